@@ -1,0 +1,2 @@
+//! The C ABI (see capi/gl.rs).
+

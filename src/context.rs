@@ -1,0 +1,1128 @@
+//! `Context`: the whole GL state, the vertex batch being built, and the
+//! framebuffer. Commands validate their arguments, record the error GL names
+//! for bad ones, and otherwise change state; drawing happens at `glEnd` or at
+//! an array draw.
+
+use crate::consts::*;
+use crate::gl::{FloatArrays, Gl};
+use crate::raster::framebuffer::{unorm24, unorm8, Framebuffer};
+use crate::state::enums::*;
+use crate::state::error::{ErrorFlag, GlError};
+use crate::state::lighting::{faces, MAX_LIGHTS};
+use crate::state::matrix::Matrix;
+use crate::state::raster::Rect;
+use crate::state::{State, MAX_ATTRIB_DEPTH, MAX_VIEWPORT};
+use crate::tnl::{self, Batch, VertexIn};
+
+/// The version string `glGetString(GL_VERSION)` returns.
+pub const VERSION: &str = concat!("1.3 gerel ", env!("CARGO_PKG_VERSION"));
+
+/// One client-side array as `gl*Pointer` set it (the address is only
+/// dereferenced by the C ABI, which knows its lifetime).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ArrayPointer {
+    /// `glEnableClientState`
+    pub enabled: bool,
+    /// Components per element.
+    pub size: i32,
+    /// Component type.
+    pub ty: DataType,
+    /// Byte stride (0 = tightly packed).
+    pub stride: i32,
+    /// Address of element 0.
+    pub address: usize,
+}
+
+impl ArrayPointer {
+    fn new(size: i32) -> Self {
+        ArrayPointer { enabled: false, size, ty: DataType::Float, stride: 0, address: 0 }
+    }
+    /// Distance in bytes between consecutive elements.
+    pub fn effective_stride(&self) -> usize {
+        if self.stride > 0 { self.stride as usize } else { self.size as usize * self.ty.size() }
+    }
+}
+
+/// Client vertex-array state.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ClientArrays {
+    /// `glVertexPointer`
+    pub vertex: ArrayPointer,
+    /// `glNormalPointer`
+    pub normal: ArrayPointer,
+    /// `glColorPointer`
+    pub color: ArrayPointer,
+    /// `glTexCoordPointer`
+    pub texcoord: ArrayPointer,
+    /// `glEdgeFlagPointer` enable (pointer unused)
+    pub edge_flag: ArrayPointer,
+}
+
+impl Default for ClientArrays {
+    fn default() -> Self {
+        ClientArrays {
+            vertex: ArrayPointer::new(4),
+            normal: ArrayPointer::new(3),
+            color: ArrayPointer::new(4),
+            texcoord: ArrayPointer::new(4),
+            edge_flag: ArrayPointer::new(1),
+        }
+    }
+}
+
+/// A GL context with its own framebuffer.
+#[derive(Debug)]
+pub struct Context {
+    /// Server state.
+    pub state: State,
+    /// The framebuffer drawn into.
+    pub framebuffer: Framebuffer,
+    /// Client vertex arrays.
+    pub arrays: ClientArrays,
+    begin_mode: Option<PrimitiveMode>,
+    batch: Batch,
+    error: ErrorFlag,
+    attrib_stack: Vec<(u32, State)>,
+    client_attrib_stack: Vec<ClientArrays>,
+}
+
+impl Context {
+    /// A context drawing into a new `width`×`height` framebuffer (1..=16384 each).
+    pub fn new(width: usize, height: usize) -> Self {
+        let w = width.clamp(1, MAX_VIEWPORT as usize);
+        let h = height.clamp(1, MAX_VIEWPORT as usize);
+        Context {
+            state: State::new(w as i32, h as i32),
+            framebuffer: Framebuffer::new(w, h),
+            arrays: ClientArrays::default(),
+            begin_mode: None,
+            batch: Batch::default(),
+            error: ErrorFlag::default(),
+            attrib_stack: Vec::new(),
+            client_attrib_stack: Vec::new(),
+        }
+    }
+
+    /// Resize the framebuffer (contents are lost); the viewport is not changed.
+    pub fn resize(&mut self, width: usize, height: usize) {
+        let w = width.clamp(1, MAX_VIEWPORT as usize);
+        let h = height.clamp(1, MAX_VIEWPORT as usize);
+        self.framebuffer = Framebuffer::new(w, h);
+    }
+
+    /// Record an error (the C ABI uses this for enums it cannot convert).
+    pub fn record_error(&mut self, e: GlError) {
+        self.error.set(e);
+    }
+
+    /// Inside `glBegin`/`glEnd`.
+    pub fn in_begin(&self) -> bool {
+        self.begin_mode.is_some()
+    }
+
+    /// For commands illegal between `glBegin` and `glEnd`: records
+    /// `GL_INVALID_OPERATION` and returns false there.
+    fn outside_begin(&mut self) -> bool {
+        if self.begin_mode.is_some() {
+            self.error.set(GlError::InvalidOperation);
+            return false;
+        }
+        true
+    }
+
+    fn current_matrix(&mut self) -> &mut Matrix {
+        self.state.transform.current_stack().top_mut()
+    }
+
+    /// `glIsEnabled`.
+    pub fn is_enabled(&self, cap: Capability) -> bool {
+        let s = &self.state;
+        match cap {
+            Capability::Lighting => s.lighting.enabled,
+            Capability::Light(i) => s.lighting.lights[i as usize].enabled,
+            Capability::ColorMaterial => s.lighting.color_material_enabled,
+            Capability::Normalize => s.transform.normalize,
+            Capability::RescaleNormal => s.transform.rescale_normal,
+            Capability::DepthTest => s.raster.depth_test,
+            Capability::CullFace => s.raster.cull_enabled,
+            Capability::ScissorTest => s.raster.scissor_test,
+            Capability::Dither => s.raster.dither,
+            Capability::Stored(v) => s.stored_caps.iter().any(|&(c, on)| c == v && on),
+        }
+    }
+
+    /// `glIsEnabled` for client arrays.
+    pub fn is_array_enabled(&self, array: ClientArray) -> bool {
+        self.array(array).enabled
+    }
+
+    /// The state of one client array.
+    pub fn array(&self, array: ClientArray) -> &ArrayPointer {
+        match array {
+            ClientArray::Vertex => &self.arrays.vertex,
+            ClientArray::Normal => &self.arrays.normal,
+            ClientArray::Color => &self.arrays.color,
+            ClientArray::TexCoord => &self.arrays.texcoord,
+            ClientArray::EdgeFlag => &self.arrays.edge_flag,
+        }
+    }
+
+    /// Mutable state of one client array.
+    pub fn array_mut(&mut self, array: ClientArray) -> &mut ArrayPointer {
+        match array {
+            ClientArray::Vertex => &mut self.arrays.vertex,
+            ClientArray::Normal => &mut self.arrays.normal,
+            ClientArray::Color => &mut self.arrays.color,
+            ClientArray::TexCoord => &mut self.arrays.texcoord,
+            ClientArray::EdgeFlag => &mut self.arrays.edge_flag,
+        }
+    }
+
+    fn set_capability(&mut self, cap: Capability, on: bool) {
+        if !self.outside_begin() {
+            return;
+        }
+        let s = &mut self.state;
+        match cap {
+            Capability::Lighting => s.lighting.enabled = on,
+            Capability::Light(i) => s.lighting.lights[i as usize].enabled = on,
+            Capability::ColorMaterial => {
+                s.lighting.color_material_enabled = on;
+                if on {
+                    let c = s.current.color;
+                    s.lighting.apply_color_material(c);
+                }
+            }
+            Capability::Normalize => s.transform.normalize = on,
+            Capability::RescaleNormal => s.transform.rescale_normal = on,
+            Capability::DepthTest => s.raster.depth_test = on,
+            Capability::CullFace => s.raster.cull_enabled = on,
+            Capability::ScissorTest => s.raster.scissor_test = on,
+            Capability::Dither => s.raster.dither = on,
+            Capability::Stored(v) => match s.stored_caps.iter_mut().find(|(c, _)| *c == v) {
+                Some(entry) => entry.1 = on,
+                None => s.stored_caps.push((v, on)),
+            },
+        }
+    }
+
+    /// `glEnableClientState` / `glDisableClientState`.
+    pub fn set_client_state(&mut self, array: ClientArray, on: bool) {
+        self.array_mut(array).enabled = on;
+    }
+
+    /// `gl*Pointer`: validate and store a client array pointer.
+    pub fn set_array_pointer(&mut self, array: ClientArray, size: i32, ty: DataType, stride: i32, address: usize) {
+        let sizes: &[i32] = match array {
+            ClientArray::Vertex => &[2, 3, 4],
+            ClientArray::Normal => &[3],
+            ClientArray::Color => &[3, 4],
+            ClientArray::TexCoord => &[1, 2, 3, 4],
+            ClientArray::EdgeFlag => &[1],
+        };
+        let types: &[DataType] = match array {
+            ClientArray::Vertex | ClientArray::TexCoord => &[DataType::Short, DataType::Int, DataType::Float, DataType::Double],
+            ClientArray::Normal => &[DataType::Byte, DataType::Short, DataType::Int, DataType::Float, DataType::Double],
+            ClientArray::Color => &[
+                DataType::Byte,
+                DataType::UnsignedByte,
+                DataType::Short,
+                DataType::UnsignedShort,
+                DataType::Int,
+                DataType::UnsignedInt,
+                DataType::Float,
+                DataType::Double,
+            ],
+            ClientArray::EdgeFlag => &[DataType::UnsignedByte],
+        };
+        if !sizes.contains(&size) || stride < 0 {
+            self.error.set(GlError::InvalidValue);
+            return;
+        }
+        if !types.contains(&ty) {
+            self.error.set(GlError::InvalidEnum);
+            return;
+        }
+        let p = self.array_mut(array);
+        p.size = size;
+        p.ty = ty;
+        p.stride = stride;
+        p.address = address;
+    }
+
+    /// `glRect`: a polygon in the z = 0 plane.
+    pub fn rect(&mut self, x1: f32, y1: f32, x2: f32, y2: f32) {
+        if !self.outside_begin() {
+            return;
+        }
+        self.begin(PrimitiveMode::Polygon);
+        self.vertex2(x1, y1);
+        self.vertex2(x2, y1);
+        self.vertex2(x2, y2);
+        self.vertex2(x1, y2);
+        self.end();
+    }
+
+    /// `glGetError`.
+    pub fn take_error(&mut self) -> Option<GlError> {
+        self.error.take()
+    }
+
+    /// `glGetString`.
+    pub fn get_string(&self, name: StringName) -> &'static str {
+        match name {
+            StringName::Vendor => "gerel\0",
+            StringName::Renderer => "gerel software rasterizer\0",
+            StringName::Version => concat!("1.3 gerel ", env!("CARGO_PKG_VERSION"), "\0"),
+            StringName::Extensions => "GL_EXT_rescale_normal GL_EXT_separate_specular_color\0",
+        }
+    }
+
+    /// `glPixelStorei`.
+    pub fn pixel_store(&mut self, pname: PixelStoreParam, value: i32) {
+        if !self.outside_begin() {
+            return;
+        }
+        let ps = &mut self.state.pixel_store;
+        let align = matches!(pname, PixelStoreParam::PackAlignment | PixelStoreParam::UnpackAlignment);
+        if (align && ![1, 2, 4, 8].contains(&value)) || (!align && value < 0) {
+            self.error.set(GlError::InvalidValue);
+            return;
+        }
+        match pname {
+            PixelStoreParam::PackAlignment => ps.pack_alignment = value,
+            PixelStoreParam::PackRowLength => ps.pack_row_length = value,
+            PixelStoreParam::PackSkipRows => ps.pack_skip_rows = value,
+            PixelStoreParam::PackSkipPixels => ps.pack_skip_pixels = value,
+            PixelStoreParam::UnpackAlignment => ps.unpack_alignment = value,
+            PixelStoreParam::UnpackRowLength => ps.unpack_row_length = value,
+            PixelStoreParam::UnpackSkipRows => ps.unpack_skip_rows = value,
+            PixelStoreParam::UnpackSkipPixels => ps.unpack_skip_pixels = value,
+        }
+    }
+
+    /// Bytes `glReadPixels` writes for a `width`×`height` read, under the pack state.
+    pub fn read_pixels_size(&self, width: i32, height: i32, format: PixelFormat, ty: PixelType) -> usize {
+        let (row_bytes, stride) = self.pack_layout(width, format, ty);
+        let ps = &self.state.pixel_store;
+        if width <= 0 || height <= 0 {
+            return 0;
+        }
+        (ps.pack_skip_rows as usize + height as usize - 1) * stride + ps.pack_skip_pixels as usize * pixel_bytes(format, ty) + row_bytes
+    }
+
+    fn pack_layout(&self, width: i32, format: PixelFormat, ty: PixelType) -> (usize, usize) {
+        let ps = &self.state.pixel_store;
+        let bpp = pixel_bytes(format, ty);
+        let row_pixels = if ps.pack_row_length > 0 { ps.pack_row_length } else { width.max(0) } as usize;
+        let align = ps.pack_alignment as usize;
+        let stride = (row_pixels * bpp).div_ceil(align) * align;
+        (width.max(0) as usize * bpp, stride)
+    }
+
+    /// `glReadPixels` into `out` (which must hold `read_pixels_size` bytes).
+    #[allow(clippy::too_many_arguments)]
+    pub fn read_pixels(&mut self, x: i32, y: i32, width: i32, height: i32, format: PixelFormat, ty: PixelType, out: &mut [u8]) {
+        if !self.outside_begin() {
+            return;
+        }
+        if width < 0 || height < 0 {
+            self.error.set(GlError::InvalidValue);
+            return;
+        }
+        if out.len() < self.read_pixels_size(width, height, format, ty) {
+            self.error.set(GlError::InvalidOperation);
+            return;
+        }
+        let (_, stride) = self.pack_layout(width, format, ty);
+        let ps = self.state.pixel_store;
+        let bpp = pixel_bytes(format, ty);
+        let fb = &self.framebuffer;
+        for row in 0..height {
+            let gy = y + row;
+            let base = (ps.pack_skip_rows + row) as usize * stride + ps.pack_skip_pixels as usize * bpp;
+            for col in 0..width {
+                let gx = x + col;
+                if gx < 0 || gy < 0 || gx as usize >= fb.width() || gy as usize >= fb.height() {
+                    continue; // outside the window: undefined; left untouched
+                }
+                let idx = fb.index(gx as usize, fb.height() - 1 - gy as usize);
+                let p = fb.color[idx];
+                let values: Vec<f32> = match format {
+                    PixelFormat::Rgba => p.iter().map(|&c| c as f32 / 255.0).collect(),
+                    PixelFormat::Rgb => p[..3].iter().map(|&c| c as f32 / 255.0).collect(),
+                    PixelFormat::Alpha => vec![p[3] as f32 / 255.0],
+                    PixelFormat::DepthComponent => vec![fb.depth[idx] as f32 / 16_777_215.0],
+                };
+                let at = base + col as usize * bpp;
+                match ty {
+                    PixelType::UnsignedByte => {
+                        for (k, v) in values.iter().enumerate() {
+                            out[at + k] = match format {
+                                PixelFormat::DepthComponent => unorm8(*v),
+                                _ => if format == PixelFormat::Alpha { p[3] } else { p[k] },
+                            };
+                        }
+                    }
+                    PixelType::Float => {
+                        for (k, v) in values.iter().enumerate() {
+                            out[at + 4 * k..at + 4 * k + 4].copy_from_slice(&v.to_ne_bytes());
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// `glPushAttrib`.
+    pub fn push_attrib(&mut self, mask: u32) {
+        if !self.outside_begin() {
+            return;
+        }
+        if self.attrib_stack.len() >= MAX_ATTRIB_DEPTH {
+            self.error.set(GlError::StackOverflow);
+            return;
+        }
+        self.attrib_stack.push((mask, self.state.clone()));
+    }
+
+    /// `glPopAttrib`: restores the groups its push named.
+    pub fn pop_attrib(&mut self) {
+        if !self.outside_begin() {
+            return;
+        }
+        let Some((mask, saved)) = self.attrib_stack.pop() else {
+            self.error.set(GlError::StackUnderflow);
+            return;
+        };
+        let s = &mut self.state;
+        let has = |bit: u32| mask & bit != 0;
+        if has(GL_CURRENT_BIT) {
+            s.current = saved.current;
+        }
+        if has(GL_ENABLE_BIT) {
+            s.lighting.enabled = saved.lighting.enabled;
+            for i in 0..MAX_LIGHTS {
+                s.lighting.lights[i].enabled = saved.lighting.lights[i].enabled;
+            }
+            s.lighting.color_material_enabled = saved.lighting.color_material_enabled;
+            s.transform.normalize = saved.transform.normalize;
+            s.transform.rescale_normal = saved.transform.rescale_normal;
+            s.raster.depth_test = saved.raster.depth_test;
+            s.raster.cull_enabled = saved.raster.cull_enabled;
+            s.raster.scissor_test = saved.raster.scissor_test;
+            s.raster.dither = saved.raster.dither;
+            s.stored_caps = saved.stored_caps.clone();
+        }
+        if has(GL_LIGHTING_BIT) {
+            s.lighting = saved.lighting.clone();
+            s.raster.shade_model = saved.raster.shade_model;
+        }
+        if has(GL_VIEWPORT_BIT) {
+            s.viewport = saved.viewport;
+        }
+        if has(GL_TRANSFORM_BIT) {
+            s.transform.mode = saved.transform.mode;
+            s.transform.normalize = saved.transform.normalize;
+            s.transform.rescale_normal = saved.transform.rescale_normal;
+        }
+        if has(GL_COLOR_BUFFER_BIT) {
+            s.raster.clear_color = saved.raster.clear_color;
+            s.raster.color_mask = saved.raster.color_mask;
+            s.raster.dither = saved.raster.dither;
+        }
+        if has(GL_DEPTH_BUFFER_BIT) {
+            s.raster.depth_test = saved.raster.depth_test;
+            s.raster.depth_func = saved.raster.depth_func;
+            s.raster.depth_mask = saved.raster.depth_mask;
+            s.raster.clear_depth = saved.raster.clear_depth;
+        }
+        if has(GL_STENCIL_BUFFER_BIT) {
+            s.raster.clear_stencil = saved.raster.clear_stencil;
+        }
+        if has(GL_POLYGON_BIT) {
+            s.raster.cull_enabled = saved.raster.cull_enabled;
+            s.raster.cull_face = saved.raster.cull_face;
+            s.raster.front_face = saved.raster.front_face;
+            s.raster.polygon_mode = saved.raster.polygon_mode;
+        }
+        if has(GL_POINT_BIT) {
+            s.raster.point_size = saved.raster.point_size;
+        }
+        if has(GL_LINE_BIT) {
+            s.raster.line_width = saved.raster.line_width;
+        }
+        if has(GL_SCISSOR_BIT) {
+            s.raster.scissor_test = saved.raster.scissor_test;
+            s.raster.scissor = saved.raster.scissor;
+        }
+        if has(GL_HINT_BIT) {
+            s.raster.hints = saved.raster.hints;
+        }
+    }
+
+    /// `glPushClientAttrib` (the vertex-array group).
+    pub fn push_client_attrib(&mut self, _mask: u32) {
+        if self.client_attrib_stack.len() >= MAX_ATTRIB_DEPTH {
+            self.error.set(GlError::StackOverflow);
+            return;
+        }
+        self.client_attrib_stack.push(self.arrays);
+    }
+
+    /// `glPopClientAttrib`.
+    pub fn pop_client_attrib(&mut self) {
+        match self.client_attrib_stack.pop() {
+            Some(a) => self.arrays = a,
+            None => self.error.set(GlError::StackUnderflow),
+        }
+    }
+
+    /// `glHint`.
+    pub fn hint(&mut self, target: HintTarget, mode: HintMode) {
+        if !self.outside_begin() {
+            return;
+        }
+        let i = match target {
+            HintTarget::PerspectiveCorrection => 0,
+            HintTarget::PointSmooth => 1,
+            HintTarget::LineSmooth => 2,
+            HintTarget::PolygonSmooth => 3,
+            HintTarget::Fog => 4,
+        };
+        self.state.raster.hints[i] = mode;
+    }
+
+    /// `glClearStencil`.
+    pub fn clear_stencil(&mut self, s: i32) {
+        if self.outside_begin() {
+            self.state.raster.clear_stencil = s;
+        }
+    }
+
+    /// `glLoadTransposeMatrixf`.
+    pub fn load_transpose_matrix(&mut self, m: &[f32; 16]) {
+        self.load_matrix(&transpose(m));
+    }
+
+    /// `glMultTransposeMatrixf`.
+    pub fn mult_transpose_matrix(&mut self, m: &[f32; 16]) {
+        self.mult_matrix(&transpose(m));
+    }
+
+    /// `glGetLightfv`: `None` (and `GL_INVALID_ENUM`) for a light index out of range.
+    pub fn get_light(&mut self, light: u8, pname: LightParam) -> Option<Vec<f32>> {
+        if light as usize >= MAX_LIGHTS {
+            self.error.set(GlError::InvalidEnum);
+            return None;
+        }
+        let l = &self.state.lighting.lights[light as usize];
+        Some(match pname {
+            LightParam::Ambient => l.ambient.to_vec(),
+            LightParam::Diffuse => l.diffuse.to_vec(),
+            LightParam::Specular => l.specular.to_vec(),
+            LightParam::Position => l.eye_position.to_vec(),
+            LightParam::SpotDirection => l.spot_direction.to_vec(),
+            LightParam::SpotExponent => vec![l.spot_exponent],
+            LightParam::SpotCutoff => vec![l.spot_cutoff],
+            LightParam::ConstantAttenuation => vec![l.attenuation[0]],
+            LightParam::LinearAttenuation => vec![l.attenuation[1]],
+            LightParam::QuadraticAttenuation => vec![l.attenuation[2]],
+        })
+    }
+
+    /// `glGetMaterialfv`: `face` must be `GL_FRONT` or `GL_BACK`.
+    pub fn get_material(&mut self, face: Face, pname: MaterialParam) -> Option<Vec<f32>> {
+        let side = match face {
+            Face::Front => 0,
+            Face::Back => 1,
+            Face::FrontAndBack => {
+                self.error.set(GlError::InvalidEnum);
+                return None;
+            }
+        };
+        let m = &self.state.lighting.materials[side];
+        Some(match pname {
+            MaterialParam::Ambient => m.ambient.to_vec(),
+            MaterialParam::Diffuse => m.diffuse.to_vec(),
+            MaterialParam::Specular => m.specular.to_vec(),
+            MaterialParam::Emission => m.emission.to_vec(),
+            MaterialParam::Shininess => vec![m.shininess],
+            MaterialParam::ColorIndexes => m.color_indexes.to_vec(),
+            MaterialParam::AmbientAndDiffuse => {
+                self.error.set(GlError::InvalidEnum);
+                return None;
+            }
+        })
+    }
+
+    /// The values of a `glGet` query. `glGet` is a table keyed by raw
+    /// enumerants, so this is the one core function that takes one.
+    pub fn get(&mut self, pname: u32) -> Option<Vec<f64>> {
+        let s = &self.state;
+        let b = |v: bool| if v { 1.0 } else { 0.0 };
+        let f4 = |v: [f32; 4]| v.iter().map(|&x| x as f64).collect::<Vec<_>>();
+        let m16 = |m: &[f32; 16]| m.iter().map(|&x| x as f64).collect::<Vec<_>>();
+        let rect = |r: Rect| vec![r.x as f64, r.y as f64, r.width as f64, r.height as f64];
+        let light_base = GL_LIGHT0;
+        let v = match pname {
+            GL_CURRENT_COLOR => f4(s.current.color),
+            GL_CURRENT_NORMAL => s.current.normal.iter().map(|&x| x as f64).collect(),
+            GL_CURRENT_TEXTURE_COORDS => f4(s.current.texcoord),
+            GL_EDGE_FLAG => vec![b(s.current.edge_flag)],
+            GL_MATRIX_MODE => vec![s.transform.mode as u32 as f64],
+            GL_MODELVIEW_MATRIX => m16(&s.transform.modelview.top().m),
+            GL_PROJECTION_MATRIX => m16(&s.transform.projection.top().m),
+            GL_TEXTURE_MATRIX => m16(&s.transform.texture.top().m),
+            GL_TRANSPOSE_MODELVIEW_MATRIX => m16(&transpose(&s.transform.modelview.top().m)),
+            GL_TRANSPOSE_PROJECTION_MATRIX => m16(&transpose(&s.transform.projection.top().m)),
+            GL_MODELVIEW_STACK_DEPTH => vec![s.transform.modelview.depth() as f64],
+            GL_PROJECTION_STACK_DEPTH => vec![s.transform.projection.depth() as f64],
+            GL_TEXTURE_STACK_DEPTH => vec![s.transform.texture.depth() as f64],
+            GL_MAX_MODELVIEW_STACK_DEPTH => vec![s.transform.modelview.max_depth() as f64],
+            GL_MAX_PROJECTION_STACK_DEPTH => vec![s.transform.projection.max_depth() as f64],
+            GL_MAX_TEXTURE_STACK_DEPTH => vec![s.transform.texture.max_depth() as f64],
+            GL_MAX_ATTRIB_STACK_DEPTH => vec![MAX_ATTRIB_DEPTH as f64],
+            GL_ATTRIB_STACK_DEPTH => vec![self.attrib_stack.len() as f64],
+            GL_VIEWPORT => rect(s.viewport.rect),
+            GL_DEPTH_RANGE => s.viewport.depth_range.to_vec(),
+            GL_MAX_VIEWPORT_DIMS => vec![MAX_VIEWPORT as f64; 2],
+            GL_MAX_LIGHTS => vec![MAX_LIGHTS as f64],
+            GL_MAX_CLIP_PLANES => vec![6.0],
+            GL_SUBPIXEL_BITS => vec![8.0],
+            GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => vec![8.0],
+            GL_DEPTH_BITS => vec![24.0],
+            GL_STENCIL_BITS => vec![8.0],
+            GL_DOUBLEBUFFER => vec![0.0],
+            GL_LIGHT_MODEL_AMBIENT => f4(s.lighting.model.ambient),
+            GL_LIGHT_MODEL_LOCAL_VIEWER => vec![b(s.lighting.model.local_viewer)],
+            GL_LIGHT_MODEL_TWO_SIDE => vec![b(s.lighting.model.two_side)],
+            GL_LIGHT_MODEL_COLOR_CONTROL => vec![if s.lighting.model.separate_specular { GL_SEPARATE_SPECULAR_COLOR } else { GL_SINGLE_COLOR } as f64],
+            GL_COLOR_MATERIAL_FACE => vec![s.lighting.color_material_face as u32 as f64],
+            GL_COLOR_MATERIAL_PARAMETER => vec![s.lighting.color_material_param as u32 as f64],
+            GL_SHADE_MODEL => vec![s.raster.shade_model as u32 as f64],
+            GL_CULL_FACE_MODE => vec![s.raster.cull_face as u32 as f64],
+            GL_FRONT_FACE => vec![s.raster.front_face as u32 as f64],
+            GL_POLYGON_MODE => s.raster.polygon_mode.iter().map(|&m| m as u32 as f64).collect(),
+            GL_POINT_SIZE => vec![s.raster.point_size as f64],
+            GL_POINT_SIZE_RANGE => vec![1.0, 255.0],
+            GL_POINT_SIZE_GRANULARITY => vec![0.125],
+            GL_LINE_WIDTH => vec![s.raster.line_width as f64],
+            GL_LINE_WIDTH_RANGE => vec![1.0, 255.0],
+            GL_LINE_WIDTH_GRANULARITY => vec![0.125],
+            GL_DEPTH_FUNC => vec![s.raster.depth_func as u32 as f64],
+            GL_DEPTH_WRITEMASK => vec![b(s.raster.depth_mask)],
+            GL_DEPTH_CLEAR_VALUE => vec![s.raster.clear_depth],
+            GL_STENCIL_CLEAR_VALUE => vec![s.raster.clear_stencil as f64],
+            GL_COLOR_CLEAR_VALUE => f4(s.raster.clear_color),
+            GL_COLOR_WRITEMASK => s.raster.color_mask.iter().map(|&m| b(m)).collect(),
+            GL_SCISSOR_BOX => rect(s.raster.scissor),
+            GL_PACK_ALIGNMENT => vec![s.pixel_store.pack_alignment as f64],
+            GL_PACK_ROW_LENGTH => vec![s.pixel_store.pack_row_length as f64],
+            GL_PACK_SKIP_ROWS => vec![s.pixel_store.pack_skip_rows as f64],
+            GL_PACK_SKIP_PIXELS => vec![s.pixel_store.pack_skip_pixels as f64],
+            GL_UNPACK_ALIGNMENT => vec![s.pixel_store.unpack_alignment as f64],
+            GL_UNPACK_ROW_LENGTH => vec![s.pixel_store.unpack_row_length as f64],
+            GL_UNPACK_SKIP_ROWS => vec![s.pixel_store.unpack_skip_rows as f64],
+            GL_UNPACK_SKIP_PIXELS => vec![s.pixel_store.unpack_skip_pixels as f64],
+            GL_PERSPECTIVE_CORRECTION_HINT => vec![s.raster.hints[0] as u32 as f64],
+            GL_POINT_SMOOTH_HINT => vec![s.raster.hints[1] as u32 as f64],
+            GL_LINE_SMOOTH_HINT => vec![s.raster.hints[2] as u32 as f64],
+            GL_POLYGON_SMOOTH_HINT => vec![s.raster.hints[3] as u32 as f64],
+            GL_FOG_HINT => vec![s.raster.hints[4] as u32 as f64],
+            GL_VERTEX_ARRAY_SIZE => vec![self.arrays.vertex.size as f64],
+            GL_VERTEX_ARRAY_TYPE => vec![self.arrays.vertex.ty as u32 as f64],
+            GL_VERTEX_ARRAY_STRIDE => vec![self.arrays.vertex.stride as f64],
+            GL_NORMAL_ARRAY_TYPE => vec![self.arrays.normal.ty as u32 as f64],
+            GL_NORMAL_ARRAY_STRIDE => vec![self.arrays.normal.stride as f64],
+            GL_COLOR_ARRAY_SIZE => vec![self.arrays.color.size as f64],
+            GL_COLOR_ARRAY_TYPE => vec![self.arrays.color.ty as u32 as f64],
+            GL_COLOR_ARRAY_STRIDE => vec![self.arrays.color.stride as f64],
+            GL_TEXTURE_COORD_ARRAY_SIZE => vec![self.arrays.texcoord.size as f64],
+            GL_TEXTURE_COORD_ARRAY_TYPE => vec![self.arrays.texcoord.ty as u32 as f64],
+            GL_TEXTURE_COORD_ARRAY_STRIDE => vec![self.arrays.texcoord.stride as f64],
+            p if (light_base..light_base + 8).contains(&p) => vec![b(s.lighting.lights[(p - light_base) as usize].enabled)],
+            p => match (Capability::try_from(p), ClientArray::try_from(p)) {
+                (Ok(cap), _) => vec![b(self.is_enabled(cap))],
+                (_, Ok(a)) => vec![b(self.is_array_enabled(a))],
+                _ => {
+                    self.error.set(GlError::InvalidEnum);
+                    return None;
+                }
+            },
+        };
+        Some(v)
+    }
+
+    /// Append one vertex to the batch, with the current attributes.
+    fn emit_vertex(&mut self, position: [f32; 4]) {
+        let c = &self.state.current;
+        let material = self.batch.materials.len().saturating_sub(1) as u32;
+        self.batch.vertices.push(VertexIn {
+            position,
+            normal: c.normal,
+            color: c.color,
+            texcoord: c.texcoord,
+            edge_flag: c.edge_flag,
+            material,
+        });
+    }
+
+    /// Run a batch of vertices through the pipeline.
+    fn draw_batch(&mut self, mode: PrimitiveMode, batch: &Batch) {
+        tnl::draw(&self.state, &mut self.framebuffer, mode, batch);
+    }
+
+    /// Draw `count` array elements fetched by `fetch` (index → vertex).
+    pub fn draw_fetched(&mut self, mode: PrimitiveMode, count: usize, fetch: &mut dyn FnMut(usize, &mut VertexIn)) {
+        if !self.outside_begin() {
+            return;
+        }
+        let mut batch = Batch { vertices: Vec::with_capacity(count), materials: vec![self.state.lighting.materials] };
+        let c = self.state.current;
+        for i in 0..count {
+            let mut v = VertexIn {
+                position: [0.0, 0.0, 0.0, 1.0],
+                normal: c.normal,
+                color: c.color,
+                texcoord: c.texcoord,
+                edge_flag: c.edge_flag,
+                material: 0,
+            };
+            fetch(i, &mut v);
+            batch.vertices.push(v);
+        }
+        // GL leaves the current normal/colour undefined after arrays; Mesa keeps the last.
+        self.draw_batch(mode, &batch);
+    }
+}
+
+fn pixel_bytes(format: PixelFormat, ty: PixelType) -> usize {
+    let comps = match format {
+        PixelFormat::Rgba => 4,
+        PixelFormat::Rgb => 3,
+        PixelFormat::Alpha | PixelFormat::DepthComponent => 1,
+    };
+    comps * match ty {
+        PixelType::UnsignedByte => 1,
+        PixelType::Float => 4,
+    }
+}
+
+fn transpose(m: &[f32; 16]) -> [f32; 16] {
+    std::array::from_fn(|i| m[(i % 4) * 4 + i / 4])
+}
+
+fn finite_f32(v: f64) -> f32 {
+    v as f32
+}
+
+impl Gl for Context {
+    fn viewport(&mut self, x: i32, y: i32, width: i32, height: i32) {
+        if !self.outside_begin() {
+            return;
+        }
+        if width < 0 || height < 0 {
+            self.error.set(GlError::InvalidValue);
+            return;
+        }
+        self.state.viewport.rect = Rect { x, y, width: width.min(MAX_VIEWPORT), height: height.min(MAX_VIEWPORT) };
+    }
+
+    fn depth_range(&mut self, near: f64, far: f64) {
+        if self.outside_begin() {
+            self.state.viewport.depth_range = [near.clamp(0.0, 1.0), far.clamp(0.0, 1.0)];
+        }
+    }
+
+    fn matrix_mode(&mut self, mode: MatrixMode) {
+        if self.outside_begin() {
+            self.state.transform.mode = mode;
+        }
+    }
+
+    fn load_identity(&mut self) {
+        if self.outside_begin() {
+            *self.current_matrix() = Matrix::identity();
+        }
+    }
+
+    fn load_matrix(&mut self, m: &[f32; 16]) {
+        if self.outside_begin() {
+            *self.current_matrix() = Matrix::from_cols(*m);
+        }
+    }
+
+    fn mult_matrix(&mut self, m: &[f32; 16]) {
+        if self.outside_begin() {
+            self.current_matrix().mult_general(m);
+        }
+    }
+
+    fn push_matrix(&mut self) {
+        if self.outside_begin() && !self.state.transform.current_stack().push() {
+            self.error.set(GlError::StackOverflow);
+        }
+    }
+
+    fn pop_matrix(&mut self) {
+        if self.outside_begin() && !self.state.transform.current_stack().pop() {
+            self.error.set(GlError::StackUnderflow);
+        }
+    }
+
+    fn translate(&mut self, x: f32, y: f32, z: f32) {
+        if self.outside_begin() {
+            self.current_matrix().translate(x, y, z);
+        }
+    }
+
+    fn rotate(&mut self, angle: f32, x: f32, y: f32, z: f32) {
+        if self.outside_begin() {
+            self.current_matrix().rotate(angle, x, y, z);
+        }
+    }
+
+    fn scale(&mut self, x: f32, y: f32, z: f32) {
+        if self.outside_begin() {
+            self.current_matrix().scale(x, y, z);
+        }
+    }
+
+    fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+        if !self.outside_begin() {
+            return;
+        }
+        if l == r || b == t || n == f {
+            self.error.set(GlError::InvalidValue);
+            return;
+        }
+        let a = [l, r, b, t, n, f].map(finite_f32);
+        self.current_matrix().ortho(a[0], a[1], a[2], a[3], a[4], a[5]);
+    }
+
+    fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+        if !self.outside_begin() {
+            return;
+        }
+        if n <= 0.0 || f <= 0.0 || l == r || b == t || n == f {
+            self.error.set(GlError::InvalidValue);
+            return;
+        }
+        let a = [l, r, b, t, n, f].map(finite_f32);
+        self.current_matrix().frustum(a[0], a[1], a[2], a[3], a[4], a[5]);
+    }
+
+    fn enable(&mut self, cap: Capability) {
+        self.set_capability(cap, true);
+    }
+
+    fn disable(&mut self, cap: Capability) {
+        self.set_capability(cap, false);
+    }
+
+    fn clear_color(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        if self.outside_begin() {
+            self.state.raster.clear_color = [r, g, b, a].map(|c| c.clamp(0.0, 1.0));
+        }
+    }
+
+    fn clear_depth(&mut self, d: f64) {
+        if self.outside_begin() {
+            self.state.raster.clear_depth = d.clamp(0.0, 1.0);
+        }
+    }
+
+    fn clear(&mut self, mask: u32) {
+        if !self.outside_begin() {
+            return;
+        }
+        let known = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | 0x200; // + ACCUM
+        if mask & !known != 0 {
+            self.error.set(GlError::InvalidValue);
+            return;
+        }
+        let region = tnl::draw_region(&self.state, &self.framebuffer);
+        if region.x0 >= region.x1 || region.y0 >= region.y1 {
+            return;
+        }
+        let rect = (region.x0 as usize, region.y0 as usize, region.x1 as usize, region.y1 as usize);
+        let r = &self.state.raster;
+        if mask & GL_COLOR_BUFFER_BIT != 0 {
+            let c = r.clear_color.map(unorm8);
+            self.framebuffer.clear_color(rect, c, r.color_mask);
+        }
+        if mask & GL_DEPTH_BUFFER_BIT != 0 && r.depth_mask {
+            self.framebuffer.clear_depth(rect, unorm24(r.clear_depth as f32));
+        }
+        if mask & GL_STENCIL_BUFFER_BIT != 0 {
+            self.framebuffer.clear_stencil(rect, r.clear_stencil as u8);
+        }
+    }
+
+    fn shade_model(&mut self, model: ShadeModel) {
+        if self.outside_begin() {
+            self.state.raster.shade_model = model;
+        }
+    }
+
+    fn cull_face(&mut self, face: Face) {
+        if self.outside_begin() {
+            self.state.raster.cull_face = face;
+        }
+    }
+
+    fn front_face(&mut self, dir: FrontFace) {
+        if self.outside_begin() {
+            self.state.raster.front_face = dir;
+        }
+    }
+
+    fn polygon_mode(&mut self, face: Face, mode: PolygonMode) {
+        if self.outside_begin() {
+            for &side in faces(face) {
+                self.state.raster.polygon_mode[side] = mode;
+            }
+        }
+    }
+
+    fn depth_func(&mut self, func: CompareFunc) {
+        if self.outside_begin() {
+            self.state.raster.depth_func = func;
+        }
+    }
+
+    fn depth_mask(&mut self, write: bool) {
+        if self.outside_begin() {
+            self.state.raster.depth_mask = write;
+        }
+    }
+
+    fn color_mask(&mut self, r: bool, g: bool, b: bool, a: bool) {
+        if self.outside_begin() {
+            self.state.raster.color_mask = [r, g, b, a];
+        }
+    }
+
+    fn scissor(&mut self, x: i32, y: i32, width: i32, height: i32) {
+        if !self.outside_begin() {
+            return;
+        }
+        if width < 0 || height < 0 {
+            self.error.set(GlError::InvalidValue);
+            return;
+        }
+        self.state.raster.scissor = Rect { x, y, width, height };
+    }
+
+    fn point_size(&mut self, size: f32) {
+        if !self.outside_begin() {
+            return;
+        }
+        if !(size > 0.0) {
+            self.error.set(GlError::InvalidValue);
+            return;
+        }
+        self.state.raster.point_size = size;
+    }
+
+    fn line_width(&mut self, width: f32) {
+        if !self.outside_begin() {
+            return;
+        }
+        if !(width > 0.0) {
+            self.error.set(GlError::InvalidValue);
+            return;
+        }
+        self.state.raster.line_width = width;
+    }
+
+    fn light(&mut self, light: u8, pname: LightParam, params: &[f32]) {
+        if !self.outside_begin() {
+            return;
+        }
+        if light as usize >= MAX_LIGHTS {
+            self.error.set(GlError::InvalidEnum);
+            return;
+        }
+        if params.len() < pname.count() {
+            self.error.set(GlError::InvalidValue);
+            return;
+        }
+        let p = params;
+        let v = p[0];
+        match pname {
+            LightParam::SpotExponent if !(0.0..=128.0).contains(&v) => return self.error.set(GlError::InvalidValue),
+            LightParam::SpotCutoff if !((0.0..=90.0).contains(&v) || v == 180.0) => return self.error.set(GlError::InvalidValue),
+            LightParam::ConstantAttenuation | LightParam::LinearAttenuation | LightParam::QuadraticAttenuation if !(v >= 0.0) => {
+                return self.error.set(GlError::InvalidValue);
+            }
+            _ => {}
+        }
+        let mv = self.state.transform.modelview.top().m;
+        let l = &mut self.state.lighting.lights[light as usize];
+        match pname {
+            LightParam::Ambient => l.ambient = [p[0], p[1], p[2], p[3]],
+            LightParam::Diffuse => l.diffuse = [p[0], p[1], p[2], p[3]],
+            LightParam::Specular => l.specular = [p[0], p[1], p[2], p[3]],
+            LightParam::Position => l.set_position(&mv, [p[0], p[1], p[2], p[3]]),
+            LightParam::SpotDirection => l.set_spot_direction(&mv, [p[0], p[1], p[2]]),
+            LightParam::SpotExponent => l.spot_exponent = v,
+            LightParam::SpotCutoff => l.spot_cutoff = v,
+            LightParam::ConstantAttenuation => l.attenuation[0] = v,
+            LightParam::LinearAttenuation => l.attenuation[1] = v,
+            LightParam::QuadraticAttenuation => l.attenuation[2] = v,
+        }
+    }
+
+    fn light_model(&mut self, pname: LightModelParam, params: &[f32]) {
+        if !self.outside_begin() {
+            return;
+        }
+        let need = if pname == LightModelParam::Ambient { 4 } else { 1 };
+        if params.len() < need {
+            self.error.set(GlError::InvalidValue);
+            return;
+        }
+        let m = &mut self.state.lighting.model;
+        match pname {
+            LightModelParam::Ambient => m.ambient = [params[0], params[1], params[2], params[3]],
+            LightModelParam::LocalViewer => m.local_viewer = params[0] != 0.0,
+            LightModelParam::TwoSide => m.two_side = params[0] != 0.0,
+            LightModelParam::ColorControl => match params[0] as u32 {
+                GL_SINGLE_COLOR => m.separate_specular = false,
+                GL_SEPARATE_SPECULAR_COLOR => m.separate_specular = true,
+                _ => self.error.set(GlError::InvalidEnum),
+            },
+        }
+    }
+
+    fn material(&mut self, face: Face, pname: MaterialParam, params: &[f32]) {
+        if params.len() < pname.count() {
+            self.error.set(GlError::InvalidValue);
+            return;
+        }
+        if pname == MaterialParam::Shininess && !(0.0..=128.0).contains(&params[0]) {
+            self.error.set(GlError::InvalidValue);
+            return;
+        }
+        let p = params;
+        for &side in faces(face) {
+            let m = &mut self.state.lighting.materials[side];
+            let c4 = || [p[0], p[1], p[2], p[3]];
+            match pname {
+                MaterialParam::Ambient => m.ambient = c4(),
+                MaterialParam::Diffuse => m.diffuse = c4(),
+                MaterialParam::Specular => m.specular = c4(),
+                MaterialParam::Emission => m.emission = c4(),
+                MaterialParam::Shininess => m.shininess = p[0],
+                MaterialParam::AmbientAndDiffuse => {
+                    m.ambient = c4();
+                    m.diffuse = c4();
+                }
+                MaterialParam::ColorIndexes => m.color_indexes = [p[0], p[1], p[2]],
+            }
+        }
+        if self.in_begin() {
+            // glMaterial between glBegin and glEnd applies from the next vertex on.
+            self.batch.materials.push(self.state.lighting.materials);
+        }
+    }
+
+    fn color_material(&mut self, face: Face, mode: ColorMaterialParam) {
+        if !self.outside_begin() {
+            return;
+        }
+        self.state.lighting.color_material_face = face;
+        self.state.lighting.color_material_param = mode;
+        if self.state.lighting.color_material_enabled {
+            let c = self.state.current.color;
+            self.state.lighting.apply_color_material(c);
+        }
+    }
+
+    fn begin(&mut self, mode: PrimitiveMode) {
+        if !self.outside_begin() {
+            return;
+        }
+        self.begin_mode = Some(mode);
+        self.batch.vertices.clear();
+        self.batch.materials.clear();
+        self.batch.materials.push(self.state.lighting.materials);
+    }
+
+    fn end(&mut self) {
+        let Some(mode) = self.begin_mode.take() else {
+            self.error.set(GlError::InvalidOperation);
+            return;
+        };
+        let batch = std::mem::take(&mut self.batch);
+        self.draw_batch(mode, &batch);
+        self.batch = batch;
+    }
+
+    fn vertex4(&mut self, x: f32, y: f32, z: f32, w: f32) {
+        // Outside glBegin/glEnd a vertex is undefined behaviour in GL; Mesa ignores it.
+        if self.in_begin() {
+            self.emit_vertex([x, y, z, w]);
+        }
+    }
+
+    fn normal3(&mut self, x: f32, y: f32, z: f32) {
+        self.state.current.normal = [x, y, z];
+    }
+
+    fn color4(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        self.state.current.color = [r, g, b, a];
+        if self.state.lighting.color_material_enabled {
+            self.state.lighting.apply_color_material([r, g, b, a]);
+        }
+    }
+
+    fn tex_coord4(&mut self, s: f32, t: f32, r: f32, q: f32) {
+        self.state.current.texcoord = [s, t, r, q];
+    }
+
+    fn edge_flag(&mut self, flag: bool) {
+        self.state.current.edge_flag = flag;
+    }
+
+    fn draw_float_arrays(&mut self, mode: PrimitiveMode, arrays: &FloatArrays<'_>, indices: Option<&[u32]>) {
+        let vsize = arrays.vertex.0.clamp(2, 4) as usize;
+        let n_vertices = arrays.vertex.1.len() / vsize;
+        let count = indices.map_or(n_vertices, |i| i.len());
+        let get = |data: &[f32], size: usize, i: usize, default: [f32; 4]| -> Option<[f32; 4]> {
+            let s = data.get(i * size..i * size + size)?;
+            let mut out = default;
+            out[..size].copy_from_slice(s);
+            Some(out)
+        };
+        self.draw_fetched(mode, count, &mut |k, v| {
+            let i = indices.map_or(k, |ix| ix[k] as usize);
+            if let Some(p) = get(arrays.vertex.1, vsize, i, [0.0, 0.0, 0.0, 1.0]) {
+                v.position = p;
+            } else {
+                v.position = [f32::NAN; 4]; // out of range: the primitive is dropped
+            }
+            if let Some(n) = arrays.normal.and_then(|d| get(d, 3, i, [0.0; 4])) {
+                v.normal = [n[0], n[1], n[2]];
+            }
+            if let Some(c) = arrays.color.and_then(|(s, d)| get(d, s as usize, i, [0.0, 0.0, 0.0, 1.0])) {
+                v.color = c;
+            }
+            if let Some(t) = arrays.texcoord.and_then(|(s, d)| get(d, s as usize, i, [0.0, 0.0, 0.0, 1.0])) {
+                v.texcoord = t;
+            }
+        });
+    }
+
+    fn finish(&mut self) {}
+
+    fn get_error(&mut self) -> u32 {
+        self.take_error().map_or(GL_NO_ERROR, |e| e as u32)
+    }
+
+    fn read_rgba(&mut self) -> Vec<u8> {
+        self.framebuffer.rgba_bottom_up()
+    }
+}

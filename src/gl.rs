@@ -1,0 +1,107 @@
+//! `trait Gl`: the immediate-mode command set a scene is written against, so the
+//! same scene can be rendered by gerel's [`Context`](crate::Context) and by Mesa
+//! (the OSMesa reference binding), feeding both the very same commands.
+
+use crate::state::enums::*;
+
+/// Client-side vertex data for one array draw (what freeglut's shapes hand to
+/// `glVertexPointer` / `glNormalPointer` / ... with type `GL_FLOAT`).
+#[derive(Clone, Copy, Debug)]
+pub struct FloatArrays<'a> {
+    /// Components per position (2, 3 or 4) and the tightly packed data.
+    pub vertex: (i32, &'a [f32]),
+    /// Normals, three per vertex.
+    pub normal: Option<&'a [f32]>,
+    /// Colours: components (3 or 4) and data.
+    pub color: Option<(i32, &'a [f32])>,
+    /// Texture coordinates: components and data.
+    pub texcoord: Option<(i32, &'a [f32])>,
+}
+
+/// The OpenGL 1.x immediate-mode commands, with typed enums.
+#[allow(missing_docs)]
+pub trait Gl {
+    fn viewport(&mut self, x: i32, y: i32, width: i32, height: i32);
+    fn depth_range(&mut self, near: f64, far: f64);
+    fn matrix_mode(&mut self, mode: MatrixMode);
+    fn load_identity(&mut self);
+    fn load_matrix(&mut self, m: &[f32; 16]);
+    fn mult_matrix(&mut self, m: &[f32; 16]);
+    fn push_matrix(&mut self);
+    fn pop_matrix(&mut self);
+    fn translate(&mut self, x: f32, y: f32, z: f32);
+    fn rotate(&mut self, angle: f32, x: f32, y: f32, z: f32);
+    fn scale(&mut self, x: f32, y: f32, z: f32);
+    fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64);
+    fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64);
+
+    fn enable(&mut self, cap: Capability);
+    fn disable(&mut self, cap: Capability);
+    fn clear_color(&mut self, r: f32, g: f32, b: f32, a: f32);
+    fn clear_depth(&mut self, d: f64);
+    fn clear(&mut self, mask: u32);
+    fn shade_model(&mut self, model: ShadeModel);
+    fn cull_face(&mut self, face: Face);
+    fn front_face(&mut self, dir: FrontFace);
+    fn polygon_mode(&mut self, face: Face, mode: PolygonMode);
+    fn depth_func(&mut self, func: CompareFunc);
+    fn depth_mask(&mut self, write: bool);
+    fn color_mask(&mut self, r: bool, g: bool, b: bool, a: bool);
+    fn scissor(&mut self, x: i32, y: i32, width: i32, height: i32);
+    fn point_size(&mut self, size: f32);
+    fn line_width(&mut self, width: f32);
+
+    fn light(&mut self, light: u8, pname: LightParam, params: &[f32]);
+    fn light_model(&mut self, pname: LightModelParam, params: &[f32]);
+    fn material(&mut self, face: Face, pname: MaterialParam, params: &[f32]);
+    fn color_material(&mut self, face: Face, mode: ColorMaterialParam);
+
+    fn begin(&mut self, mode: PrimitiveMode);
+    fn end(&mut self);
+    fn vertex4(&mut self, x: f32, y: f32, z: f32, w: f32);
+    fn normal3(&mut self, x: f32, y: f32, z: f32);
+    fn color4(&mut self, r: f32, g: f32, b: f32, a: f32);
+    fn tex_coord4(&mut self, s: f32, t: f32, r: f32, q: f32);
+    fn edge_flag(&mut self, flag: bool);
+
+    /// `glDrawArrays(mode, 0, n)` when `indices` is `None`, else
+    /// `glDrawElements(mode, .., GL_UNSIGNED_INT, indices)`, over `arrays`.
+    fn draw_float_arrays(&mut self, mode: PrimitiveMode, arrays: &FloatArrays<'_>, indices: Option<&[u32]>);
+
+    fn finish(&mut self);
+    fn get_error(&mut self) -> u32;
+    /// The colour buffer as `glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE)` returns it.
+    fn read_rgba(&mut self) -> Vec<u8>;
+
+    /// `glVertex3f`.
+    fn vertex3(&mut self, x: f32, y: f32, z: f32) {
+        self.vertex4(x, y, z, 1.0)
+    }
+    /// `glVertex2f`.
+    fn vertex2(&mut self, x: f32, y: f32) {
+        self.vertex4(x, y, 0.0, 1.0)
+    }
+    /// `glColor3f`.
+    fn color3(&mut self, r: f32, g: f32, b: f32) {
+        self.color4(r, g, b, 1.0)
+    }
+}
+
+impl Capability {
+    /// The `GLenum` of the capability.
+    pub fn to_gl(self) -> u32 {
+        use crate::consts::*;
+        match self {
+            Capability::Lighting => GL_LIGHTING,
+            Capability::Light(i) => GL_LIGHT0 + i as u32,
+            Capability::ColorMaterial => GL_COLOR_MATERIAL,
+            Capability::Normalize => GL_NORMALIZE,
+            Capability::RescaleNormal => GL_RESCALE_NORMAL,
+            Capability::DepthTest => GL_DEPTH_TEST,
+            Capability::CullFace => GL_CULL_FACE,
+            Capability::ScissorTest => GL_SCISSOR_TEST,
+            Capability::Dither => GL_DITHER,
+            Capability::Stored(v) => v,
+        }
+    }
+}

@@ -1,0 +1,66 @@
+//! Per-fragment operations: depth test and write, colour mask, colour write.
+//!
+//! The operations a draw needs are folded once per draw into [`FragmentOps`]; a
+//! disabled test is `None` and costs nothing per pixel. Stencil, alpha test,
+//! blending and fog join here as further optional stages.
+
+use super::framebuffer::{unorm8, unorm24, Framebuffer};
+use crate::state::enums::CompareFunc;
+use crate::state::State;
+
+/// Depth test settings for a draw.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DepthOp {
+    /// Comparison.
+    pub func: CompareFunc,
+    /// `glDepthMask`.
+    pub write: bool,
+}
+
+/// The fragment stage of one draw.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FragmentOps {
+    /// Depth test, if enabled.
+    pub depth: Option<DepthOp>,
+    /// Channels written.
+    pub color_mask: [bool; 4],
+    /// Add the secondary colour (separate specular).
+    pub add_secondary: bool,
+}
+
+impl FragmentOps {
+    /// The operations the state asks for.
+    pub fn from_state(state: &State) -> Self {
+        let r = &state.raster;
+        FragmentOps {
+            depth: r.depth_test.then_some(DepthOp { func: r.depth_func, write: r.depth_mask }),
+            color_mask: r.color_mask,
+            add_secondary: state.lighting.enabled && state.lighting.model.separate_specular,
+        }
+    }
+
+    /// Process one fragment at buffer index `i` with depth `z` in [0, 1] and colour.
+    #[inline]
+    pub fn shade(&self, fb: &mut Framebuffer, i: usize, z: f32, color: [f32; 4]) {
+        if let Some(d) = self.depth {
+            let z24 = unorm24(z);
+            if !d.func.passes(z24, fb.depth[i]) {
+                return;
+            }
+            if d.write {
+                fb.depth[i] = z24;
+            }
+        }
+        let rgba = [unorm8(color[0]), unorm8(color[1]), unorm8(color[2]), unorm8(color[3])];
+        if self.color_mask == [true; 4] {
+            fb.color[i] = rgba;
+        } else {
+            let p = &mut fb.color[i];
+            for c in 0..4 {
+                if self.color_mask[c] {
+                    p[c] = rgba[c];
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,127 @@
+//! Colour, depth and stencil storage.
+//!
+//! Rows are stored top row first: rasterization happens in Mesa's y-down window
+//! space, and `read_*` flips to GL's bottom-up order when asked to.
+
+/// Float colour channel to 8 bits: `round_half_even(clamp(c, 0, 1) * 255)`.
+#[inline]
+pub fn unorm8(c: f32) -> u8 {
+    let c = if c > 0.0 { c.min(1.0) } else { 0.0 };
+    (c * 255.0).round_ties_even() as u8
+}
+
+/// Depth in [0, 1] to 24 bits as llvmpipe converts it (`iround(z * (2²⁴-1))`).
+#[inline]
+pub fn unorm24(z: f32) -> u32 {
+    let z = if z > 0.0 { z.min(1.0) } else { 0.0 };
+    (z * 16_777_215.0).round_ties_even() as u32
+}
+
+/// A framebuffer: RGBA8 colour, 24-bit depth, 8-bit stencil.
+#[derive(Clone, Debug)]
+pub struct Framebuffer {
+    width: usize,
+    height: usize,
+    /// RGBA8, one `[r, g, b, a]` per pixel, top row first.
+    pub color: Vec<[u8; 4]>,
+    /// 24-bit depth, top row first.
+    pub depth: Vec<u32>,
+    /// 8-bit stencil, top row first.
+    pub stencil: Vec<u8>,
+}
+
+impl Framebuffer {
+    /// A framebuffer of `width`×`height`, cleared to black, depth 1, stencil 0.
+    pub fn new(width: usize, height: usize) -> Self {
+        let n = width * height;
+        Framebuffer {
+            width,
+            height,
+            color: vec![[0, 0, 0, 0]; n],
+            depth: vec![0x00ff_ffff; n],
+            stencil: vec![0; n],
+        }
+    }
+    /// Width in pixels.
+    pub fn width(&self) -> usize {
+        self.width
+    }
+    /// Height in pixels.
+    pub fn height(&self) -> usize {
+        self.height
+    }
+    /// Index of pixel (x, y) in y-down space.
+    #[inline]
+    pub fn index(&self, x: usize, y: usize) -> usize {
+        y * self.width + x
+    }
+    /// Pixel (x, y) with y counted from the bottom, as GL counts it.
+    pub fn pixel_gl(&self, x: usize, y: usize) -> [u8; 4] {
+        self.color[self.index(x, self.height - 1 - y)]
+    }
+    /// Fill a rectangle (y-down, half-open) of the colour buffer, honouring a channel mask.
+    pub fn clear_color(&mut self, rect: (usize, usize, usize, usize), value: [u8; 4], mask: [bool; 4]) {
+        let (x0, y0, x1, y1) = rect;
+        let full = mask == [true; 4];
+        for y in y0..y1 {
+            let row = &mut self.color[y * self.width + x0..y * self.width + x1];
+            if full {
+                row.fill(value);
+            } else {
+                for p in row {
+                    for c in 0..4 {
+                        if mask[c] {
+                            p[c] = value[c];
+                        }
+                    }
+                }
+            }
+        }
+    }
+    /// Fill a rectangle of the depth buffer.
+    pub fn clear_depth(&mut self, rect: (usize, usize, usize, usize), value: u32) {
+        let (x0, y0, x1, y1) = rect;
+        for y in y0..y1 {
+            self.depth[y * self.width + x0..y * self.width + x1].fill(value);
+        }
+    }
+    /// Fill a rectangle of the stencil buffer.
+    pub fn clear_stencil(&mut self, rect: (usize, usize, usize, usize), value: u8) {
+        let (x0, y0, x1, y1) = rect;
+        for y in y0..y1 {
+            self.stencil[y * self.width + x0..y * self.width + x1].fill(value);
+        }
+    }
+    /// The colour buffer as RGBA bytes, bottom row first (glReadPixels order).
+    pub fn rgba_bottom_up(&self) -> Vec<u8> {
+        let mut out = Vec::with_capacity(self.width * self.height * 4);
+        for y in (0..self.height).rev() {
+            for p in &self.color[y * self.width..(y + 1) * self.width] {
+                out.extend_from_slice(p);
+            }
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unorm8_rounds_half_to_even_and_clamps() {
+        assert_eq!(unorm8(0.5), 128); // 127.5 → 128 (even)
+        assert_eq!(unorm8(1.5 / 255.0), 2);
+        assert_eq!(unorm8(2.5 / 255.0), 2);
+        assert_eq!(unorm8(-1.0), 0);
+        assert_eq!(unorm8(f32::NAN), 0);
+        assert_eq!(unorm8(7.0), 255);
+    }
+
+    #[test]
+    fn unorm24_ends() {
+        assert_eq!(unorm24(1.0), 0xff_ffff);
+        assert_eq!(unorm24(0.0), 0);
+        assert_eq!(unorm24(0.5), 0x80_0000);
+    }
+}

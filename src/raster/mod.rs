@@ -1,0 +1,8 @@
+//! From clipped primitives in window space to fragments in the framebuffer.
+
+pub mod fragment;
+pub mod framebuffer;
+pub mod line;
+pub mod point;
+pub mod setup;
+pub mod triangle;

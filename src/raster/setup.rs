@@ -1,0 +1,193 @@
+//! Triangle setup as llvmpipe does it (`lp_setup_tri.c`, `lp_state_setup.c`):
+//! positions snapped to 1/256 pixel after moving the pixel centre to the
+//! origin, 64-bit edge functions with Mesa's bottom-left fill rule in y-down
+//! space, and attribute planes fitted in `f32` from the unsnapped vertices with
+//! v0 as the origin.
+
+use crate::tnl::mathfn::fmuladd;
+
+/// Subpixel bits (llvmpipe `FIXED_ORDER`).
+pub const FIXED_ORDER: i32 = 8;
+/// One pixel in fixed point.
+pub const FIXED_ONE: f32 = (1 << FIXED_ORDER) as f32;
+
+/// A vertex in window space, y down, ready for setup.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ScreenVertex {
+    /// x in pixels.
+    pub x: f32,
+    /// y in pixels, from the top.
+    pub y: f32,
+    /// Depth in [0, 1] (before clamping).
+    pub z: f32,
+    /// 1 / w_clip.
+    pub oow: f32,
+    /// Primary colour.
+    pub color: [f32; 4],
+    /// Secondary colour.
+    pub spec: [f32; 4],
+    /// Back-face primary colour (two-sided lighting).
+    pub back: [f32; 4],
+    /// Back-face secondary colour.
+    pub back_spec: [f32; 4],
+}
+
+/// Snap a window coordinate: `round_half_even((v - 0.5) * 256)` (cvtps2dq).
+#[inline]
+pub fn snap(v: f32) -> i32 {
+    let f = (v - 0.5) * FIXED_ONE;
+    if f.is_nan() || f.abs() >= 2_147_483_648.0 {
+        return i32::MIN; // cvtps2dq's "integer indefinite"
+    }
+    f.round_ties_even() as i32
+}
+
+/// One edge of a triangle: inside where `c - dcdx·X + dcdy·Y > 0`, X and Y in fixed point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Edge {
+    /// Constant term, fill-rule bias included.
+    pub c: i64,
+    /// dc/dx (unscaled: multiply by the fixed-point X).
+    pub dcdx: i64,
+    /// dc/dy.
+    pub dcdy: i64,
+}
+
+impl Edge {
+    /// Edge from fixed-point vertex i to vertex j, with the bottom-left rule.
+    pub fn new(xi: i32, yi: i32, xj: i32, yj: i32) -> Edge {
+        let dcdx = (yi - yj) as i64;
+        let dcdy = (xi - xj) as i64;
+        let mut c = dcdx * xi as i64 - dcdy * yi as i64;
+        if dcdx < 0 || (dcdx == 0 && dcdy < 0) {
+            c += 1;
+        }
+        Edge { c, dcdx, dcdy }
+    }
+    /// Edge value at pixel (px, py) (y-down pixel indices).
+    #[inline]
+    pub fn at(&self, px: i64, py: i64) -> i64 {
+        self.c - self.dcdx * (px << FIXED_ORDER) + self.dcdy * (py << FIXED_ORDER)
+    }
+}
+
+/// The float setup llvmpipe's JIT does once per triangle.
+#[derive(Clone, Copy, Debug)]
+pub struct PlaneSetup {
+    x0_center: f32,
+    y0_center: f32,
+    dx01_ooa: f32,
+    dy01_ooa: f32,
+    dx20_ooa: f32,
+    dy20_ooa: f32,
+}
+
+/// An attribute plane: value at pixel (X, Y) is `fma(dady, Y, fma(dadx, X, a0))`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Plane {
+    /// Value at the framebuffer origin, pixel centre folded in.
+    pub a0: f32,
+    /// Step per pixel in x.
+    pub dadx: f32,
+    /// Step per pixel in y.
+    pub dady: f32,
+}
+
+impl Plane {
+    /// Value at pixel (x, y).
+    #[inline]
+    pub fn at(&self, x: f32, y: f32) -> f32 {
+        fmuladd(self.dady, y, fmuladd(self.dadx, x, self.a0))
+    }
+    /// A constant (flat) plane.
+    pub fn constant(v: f32) -> Plane {
+        Plane { a0: v, dadx: 0.0, dady: 0.0 }
+    }
+}
+
+impl PlaneSetup {
+    /// `init_args` of `lp_state_setup.c`.
+    pub fn new(v0: &ScreenVertex, v1: &ScreenVertex, v2: &ScreenVertex) -> Self {
+        let dx01 = v0.x - v1.x;
+        let dy01 = v0.y - v1.y;
+        let dx20 = v2.x - v0.x;
+        let dy20 = v2.y - v0.y;
+        let e = dx01 * dy20;
+        let f = dy01 * dx20;
+        let ooa = 1.0 / (e - f);
+        PlaneSetup {
+            x0_center: v0.x - 0.5,
+            y0_center: v0.y - 0.5,
+            dx01_ooa: dx01 * ooa,
+            dy01_ooa: dy01 * ooa,
+            dx20_ooa: dx20 * ooa,
+            dy20_ooa: dy20 * ooa,
+        }
+    }
+    /// `calc_coef4` for one channel.
+    #[inline]
+    pub fn plane(&self, a0: f32, a1: f32, a2: f32) -> Plane {
+        let da01 = a0 - a1;
+        let da20 = a2 - a0;
+        let dadx = da01 * self.dy20_ooa - da20 * self.dy01_ooa;
+        let dady = da20 * self.dx01_ooa - da01 * self.dx20_ooa;
+        let origin = a0 - (dadx * self.x0_center + dady * self.y0_center);
+        Plane { a0: origin, dadx, dady }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sv(x: f32, y: f32) -> ScreenVertex {
+        ScreenVertex { x, y, ..Default::default() }
+    }
+
+    #[test]
+    fn snapping_rounds_half_to_even_in_256ths() {
+        assert_eq!(snap(0.5), 0);
+        assert_eq!(snap(1.5), 256);
+        assert_eq!(snap(0.5 + 1.5 / 256.0), 2);
+        assert_eq!(snap(0.5 + 2.5 / 256.0), 2);
+        assert_eq!(snap(f32::NAN), i32::MIN);
+    }
+
+    #[test]
+    fn plane_reproduces_vertex_values_exactly_enough() {
+        let (a, b, c) = (sv(10.25, 3.5), sv(40.0, 20.75), sv(5.0, 33.0));
+        let s = PlaneSetup::new(&a, &b, &c);
+        let p = s.plane(0.2, 0.9, 0.4);
+        for (v, want) in [(a, 0.2f64), (b, 0.9), (c, 0.4)] {
+            let got = p.at(v.x - 0.5, v.y - 0.5) as f64;
+            assert!((got - want).abs() < 1e-5, "{got} vs {want}");
+        }
+    }
+
+    #[test]
+    fn shared_edge_is_owned_by_exactly_one_triangle() {
+        // Two triangles sharing the diagonal of a square: every pixel centre
+        // strictly inside the square is covered exactly once.
+        let p = [(0.5f32, 0.5f32), (8.5, 0.5), (8.5, 8.5), (0.5, 8.5)];
+        let f = p.map(|(x, y)| (snap(x), snap(y)));
+        let tri_edges = |a: usize, b: usize, c: usize| {
+            [Edge::new(f[a].0, f[a].1, f[b].0, f[b].1), Edge::new(f[b].0, f[b].1, f[c].0, f[c].1), Edge::new(f[c].0, f[c].1, f[a].0, f[a].1)]
+        };
+        // Both wound with positive Mesa area (dx01*dy20 - dx20*dy01 > 0).
+        let area = |a: usize, b: usize, c: usize| {
+            let (dx01, dy01) = ((f[a].0 - f[b].0) as i64, (f[a].1 - f[b].1) as i64);
+            let (dx20, dy20) = ((f[c].0 - f[a].0) as i64, (f[c].1 - f[a].1) as i64);
+            dx01 * dy20 - dx20 * dy01
+        };
+        let t1 = if area(0, 1, 2) > 0 { tri_edges(0, 1, 2) } else { tri_edges(1, 0, 2) };
+        let t2 = if area(0, 2, 3) > 0 { tri_edges(0, 2, 3) } else { tri_edges(2, 0, 3) };
+        for y in 0..10 {
+            for x in 0..10 {
+                let inside = |t: &[Edge; 3]| t.iter().all(|e| e.at(x, y) > 0);
+                let hits = inside(&t1) as u32 + inside(&t2) as u32;
+                let expect = u32::from((0..8).contains(&x) && (1..9).contains(&y));
+                assert_eq!(hits, expect, "pixel {x},{y}");
+            }
+        }
+    }
+}

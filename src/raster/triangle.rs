@@ -1,0 +1,144 @@
+//! Triangle rasterization: coverage by three edge functions over the bounding
+//! box, attributes from planes, then the fragment stage.
+
+use super::fragment::FragmentOps;
+use super::framebuffer::Framebuffer;
+use super::setup::{snap, Edge, Plane, PlaneSetup, ScreenVertex, FIXED_ORDER};
+
+/// Pixel region a draw may touch, y-down, inclusive-exclusive.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DrawRegion {
+    /// Left, inclusive.
+    pub x0: i32,
+    /// Top, inclusive.
+    pub y0: i32,
+    /// Right, exclusive.
+    pub x1: i32,
+    /// Bottom, exclusive.
+    pub y1: i32,
+}
+
+/// Which faces survive culling.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Facing {
+    /// Triangles with positive Mesa area (counter-clockwise in GL window space) are front faces.
+    pub ccw_is_front: bool,
+    /// Cull front faces.
+    pub cull_front: bool,
+    /// Cull back faces.
+    pub cull_back: bool,
+}
+
+/// Signed area in fixed point of the snapped triangle, and its snapped positions.
+pub fn fixed_area(v: [&ScreenVertex; 3]) -> (i64, [(i32, i32); 3]) {
+    let f = v.map(|p| (snap(p.x), snap(p.y)));
+    let dx01 = f[0].0 as i64 - f[1].0 as i64;
+    let dy01 = f[0].1 as i64 - f[1].1 as i64;
+    let dx20 = f[2].0 as i64 - f[0].0 as i64;
+    let dy20 = f[2].1 as i64 - f[0].1 as i64;
+    (dx01 * dy20 - dx20 * dy01, f)
+}
+
+/// Whether a triangle with this fixed-point area is front-facing.
+pub fn is_front(area: i64, facing: &Facing) -> bool {
+    (area > 0) == facing.ccw_is_front
+}
+
+/// Rasterize one triangle. With `two_side`, back faces take the back colours;
+/// `flat` uses the last vertex's colours.
+pub fn draw_triangle(
+    fb: &mut Framebuffer,
+    ops: &FragmentOps,
+    region: DrawRegion,
+    facing: &Facing,
+    verts: [&ScreenVertex; 3],
+    flat: bool,
+    two_side: bool,
+) {
+    let (area, mut f) = fixed_area(verts);
+    if area == 0 || f.iter().any(|p| p.0 == i32::MIN || p.1 == i32::MIN) {
+        return;
+    }
+    let front = is_front(area, facing);
+    if (front && facing.cull_front) || (!front && facing.cull_back) {
+        return;
+    }
+    let mut v = verts;
+    if area < 0 {
+        // Last-vertex convention: swap v0 and v1 so the area is positive.
+        v.swap(0, 1);
+        f.swap(0, 1);
+    }
+    let xs = [f[0].0, f[1].0, f[2].0];
+    let ys = [f[0].1, f[1].1, f[2].1];
+    // Bounding box with the bottom-left rule's rounding (lp_setup_tri.c).
+    let bx0 = (*xs.iter().min().unwrap_or(&0)) >> FIXED_ORDER;
+    let bx1 = (*xs.iter().max().unwrap_or(&0) - 1) >> FIXED_ORDER;
+    let by0 = (*ys.iter().min().unwrap_or(&0) + 1) >> FIXED_ORDER;
+    let by1 = (*ys.iter().max().unwrap_or(&0)) >> FIXED_ORDER;
+    let x0 = bx0.max(region.x0);
+    let x1 = bx1.min(region.x1 - 1);
+    let y0 = by0.max(region.y0);
+    let y1 = by1.min(region.y1 - 1);
+    if x0 > x1 || y0 > y1 {
+        return;
+    }
+    let edges = [
+        Edge::new(xs[0], ys[0], xs[1], ys[1]),
+        Edge::new(xs[1], ys[1], xs[2], ys[2]),
+        Edge::new(xs[2], ys[2], xs[0], ys[0]),
+    ];
+    let colors = v.map(|p| if two_side && !front { (p.back, p.back_spec) } else { (p.color, p.spec) });
+    let setup = PlaneSetup::new(v[0], v[1], v[2]);
+    let z = setup.plane(v[0].z, v[1].z, v[2].z);
+    let w = setup.plane(v[0].oow, v[1].oow, v[2].oow);
+    let channel_planes = |which: usize| -> [Plane; 4] {
+        std::array::from_fn(|c| {
+            let a = |i: usize| if which == 0 { colors[i].0[c] } else { colors[i].1[c] };
+            if flat {
+                Plane::constant(a(2))
+            } else {
+                setup.plane(a(0) * v[0].oow, a(1) * v[1].oow, a(2) * v[2].oow)
+            }
+        })
+    };
+    let color = channel_planes(0);
+    let spec = if ops.add_secondary { channel_planes(1) } else { [Plane::default(); 4] };
+    for py in y0..=y1 {
+        let fy = py as f32;
+        let mut e = edges.map(|ed| ed.at(x0 as i64, py as i64));
+        let steps = edges.map(|ed| ed.dcdx << FIXED_ORDER);
+        for px in x0..=x1 {
+            if e[0] > 0 && e[1] > 0 && e[2] > 0 {
+                let fx = px as f32;
+                let zv = z.at(fx, fy);
+                let mut c = [0.0f32; 4];
+                if flat {
+                    for k in 0..4 {
+                        c[k] = color[k].a0;
+                    }
+                } else {
+                    let inv_w = 1.0 / w.at(fx, fy);
+                    for k in 0..4 {
+                        c[k] = color[k].at(fx, fy) * inv_w;
+                    }
+                    if ops.add_secondary {
+                        for k in 0..3 {
+                            c[k] += spec[k].at(fx, fy) * inv_w;
+                        }
+                    }
+                }
+                if flat && ops.add_secondary {
+                    for k in 0..3 {
+                        c[k] += spec[k].a0;
+                    }
+                }
+                let i = fb.index(px as usize, py as usize);
+                ops.shade(fb, i, zv, c);
+            }
+            for k in 0..3 {
+                e[k] -= steps[k];
+            }
+        }
+    }
+}

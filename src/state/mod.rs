@@ -1,0 +1,162 @@
+//! What the GL commands set: plain data, validated at the command boundary.
+
+pub mod enums;
+pub mod error;
+pub mod lighting;
+pub mod matrix;
+pub mod raster;
+
+use enums::MatrixMode;
+use lighting::Lighting;
+use matrix::MatrixStack;
+use raster::{RasterState, Rect};
+
+/// Mesa's stack depths.
+pub const MAX_MODELVIEW_DEPTH: usize = 32;
+/// Mesa's projection stack depth.
+pub const MAX_PROJECTION_DEPTH: usize = 32;
+/// Mesa's texture stack depth.
+pub const MAX_TEXTURE_DEPTH: usize = 10;
+/// Mesa's attribute stack depth.
+pub const MAX_ATTRIB_DEPTH: usize = 16;
+/// Largest framebuffer side.
+pub const MAX_VIEWPORT: i32 = 16384;
+
+/// The current vertex attributes (`glNormal`, `glColor`, `glTexCoord`, `glEdgeFlag`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Current {
+    /// Current normal.
+    pub normal: [f32; 3],
+    /// Current colour.
+    pub color: [f32; 4],
+    /// Current texture coordinates.
+    pub texcoord: [f32; 4],
+    /// Current edge flag.
+    pub edge_flag: bool,
+}
+
+impl Default for Current {
+    fn default() -> Self {
+        Current { normal: [0.0, 0.0, 1.0], color: [1.0; 4], texcoord: [0.0, 0.0, 0.0, 1.0], edge_flag: true }
+    }
+}
+
+/// Viewport transform and depth range.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Viewport {
+    /// `glViewport`
+    pub rect: Rect,
+    /// `glDepthRange` near, far (clamped to [0, 1]).
+    pub depth_range: [f64; 2],
+}
+
+/// The transform state: matrix stacks and which one commands address.
+#[derive(Clone, Debug)]
+pub struct Transform {
+    /// `glMatrixMode`
+    pub mode: MatrixMode,
+    /// Modelview stack.
+    pub modelview: MatrixStack,
+    /// Projection stack.
+    pub projection: MatrixStack,
+    /// Texture stack.
+    pub texture: MatrixStack,
+    /// `GL_NORMALIZE`
+    pub normalize: bool,
+    /// `GL_RESCALE_NORMAL`
+    pub rescale_normal: bool,
+}
+
+impl Default for Transform {
+    fn default() -> Self {
+        Transform {
+            mode: MatrixMode::Modelview,
+            modelview: MatrixStack::new(MAX_MODELVIEW_DEPTH),
+            projection: MatrixStack::new(MAX_PROJECTION_DEPTH),
+            texture: MatrixStack::new(MAX_TEXTURE_DEPTH),
+            normalize: false,
+            rescale_normal: false,
+        }
+    }
+}
+
+impl Transform {
+    /// The stack `glMatrixMode` selects.
+    pub fn current_stack(&mut self) -> &mut MatrixStack {
+        match self.mode {
+            MatrixMode::Modelview => &mut self.modelview,
+            MatrixMode::Projection => &mut self.projection,
+            MatrixMode::Texture => &mut self.texture,
+        }
+    }
+}
+
+/// Pixel pack and unpack parameters (`glPixelStore`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PixelStore {
+    /// `GL_PACK_ALIGNMENT`
+    pub pack_alignment: i32,
+    /// `GL_PACK_ROW_LENGTH`
+    pub pack_row_length: i32,
+    /// `GL_PACK_SKIP_ROWS`
+    pub pack_skip_rows: i32,
+    /// `GL_PACK_SKIP_PIXELS`
+    pub pack_skip_pixels: i32,
+    /// `GL_UNPACK_ALIGNMENT`
+    pub unpack_alignment: i32,
+    /// `GL_UNPACK_ROW_LENGTH`
+    pub unpack_row_length: i32,
+    /// `GL_UNPACK_SKIP_ROWS`
+    pub unpack_skip_rows: i32,
+    /// `GL_UNPACK_SKIP_PIXELS`
+    pub unpack_skip_pixels: i32,
+}
+
+impl Default for PixelStore {
+    fn default() -> Self {
+        PixelStore {
+            pack_alignment: 4,
+            pack_row_length: 0,
+            pack_skip_rows: 0,
+            pack_skip_pixels: 0,
+            unpack_alignment: 4,
+            unpack_row_length: 0,
+            unpack_skip_rows: 0,
+            unpack_skip_pixels: 0,
+        }
+    }
+}
+
+/// The server-side GL state that `glPushAttrib` can save, grouped as GL groups it.
+#[derive(Clone, Debug)]
+pub struct State {
+    /// Current vertex attributes.
+    pub current: Current,
+    /// Matrices.
+    pub transform: Transform,
+    /// Viewport.
+    pub viewport: Viewport,
+    /// Lighting.
+    pub lighting: Lighting,
+    /// Rasterization and fragment operations.
+    pub raster: RasterState,
+    /// Pixel storage.
+    pub pixel_store: PixelStore,
+    /// Capabilities accepted but not yet implemented, with their on/off value.
+    pub stored_caps: Vec<(u32, bool)>,
+}
+
+impl State {
+    /// GL's initial state for a `width`×`height` drawable.
+    pub fn new(width: i32, height: i32) -> Self {
+        State {
+            current: Current::default(),
+            transform: Transform::default(),
+            viewport: Viewport { rect: Rect { x: 0, y: 0, width, height }, depth_range: [0.0, 1.0] },
+            lighting: Lighting::default(),
+            raster: RasterState::new(width, height),
+            pixel_store: PixelStore::default(),
+            stored_caps: Vec::new(),
+        }
+    }
+}

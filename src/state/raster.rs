@@ -1,0 +1,84 @@
+//! Rasterization and per-fragment state: culling, polygon modes, depth, masks,
+//! scissor, clear values, point and line sizes, hints.
+
+use super::enums::{CompareFunc, Face, FrontFace, HintMode, PolygonMode, ShadeModel};
+
+/// A rectangle in window coordinates (GL's y-up convention).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Rect {
+    /// Left.
+    pub x: i32,
+    /// Bottom.
+    pub y: i32,
+    /// Width.
+    pub width: i32,
+    /// Height.
+    pub height: i32,
+}
+
+/// What decides which fragments a primitive makes and how they are written.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RasterState {
+    /// `glShadeModel`
+    pub shade_model: ShadeModel,
+    /// `GL_CULL_FACE`
+    pub cull_enabled: bool,
+    /// `glCullFace`
+    pub cull_face: Face,
+    /// `glFrontFace`
+    pub front_face: FrontFace,
+    /// `glPolygonMode` for front and back faces.
+    pub polygon_mode: [PolygonMode; 2],
+    /// `glPointSize`
+    pub point_size: f32,
+    /// `glLineWidth`
+    pub line_width: f32,
+    /// `GL_DEPTH_TEST`
+    pub depth_test: bool,
+    /// `glDepthFunc`
+    pub depth_func: CompareFunc,
+    /// `glDepthMask`
+    pub depth_mask: bool,
+    /// `glColorMask` (r, g, b, a)
+    pub color_mask: [bool; 4],
+    /// `GL_SCISSOR_TEST`
+    pub scissor_test: bool,
+    /// `glScissor`
+    pub scissor: Rect,
+    /// `glClearColor`
+    pub clear_color: [f32; 4],
+    /// `glClearDepth`
+    pub clear_depth: f64,
+    /// `glClearStencil`
+    pub clear_stencil: i32,
+    /// `GL_DITHER` (stored; RGBA8 output does not dither)
+    pub dither: bool,
+    /// `glHint` values, by target: perspective, point, line, polygon, fog.
+    pub hints: [HintMode; 5],
+}
+
+impl RasterState {
+    /// GL's initial state for a window of the given size.
+    pub fn new(width: i32, height: i32) -> Self {
+        RasterState {
+            shade_model: ShadeModel::Smooth,
+            cull_enabled: false,
+            cull_face: Face::Back,
+            front_face: FrontFace::Ccw,
+            polygon_mode: [PolygonMode::Fill; 2],
+            point_size: 1.0,
+            line_width: 1.0,
+            depth_test: false,
+            depth_func: CompareFunc::Less,
+            depth_mask: true,
+            color_mask: [true; 4],
+            scissor_test: false,
+            scissor: Rect { x: 0, y: 0, width, height },
+            clear_color: [0.0; 4],
+            clear_depth: 1.0,
+            clear_stencil: 0,
+            dither: true,
+            hints: [HintMode::DontCare; 5],
+        }
+    }
+}

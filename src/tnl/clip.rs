@@ -1,0 +1,150 @@
+//! Homogeneous clipping of triangles against the view volume, as Mesa's
+//! `draw_pipe_clip.c` does it: planes in the order x ≤ w, x ≥ −w, y ≤ w,
+//! y ≥ −w, z ≥ −w, z ≤ w; new vertices interpolated in clip space and mapped
+//! to the window in plain `f32`; only triangles that cross a plane are clipped.
+
+use super::Vert;
+
+/// Plane distance of a clip-space position: ≥ 0 inside.
+#[inline]
+pub fn plane_distance(p: &[f32; 4], plane: usize) -> f32 {
+    match plane {
+        0 => p[3] - p[0],
+        1 => p[0] + p[3],
+        2 => p[3] - p[1],
+        3 => p[1] + p[3],
+        4 => p[2] + p[3],
+        _ => p[3] - p[2],
+    }
+}
+
+/// Bit i set when the position is outside plane i.
+#[inline]
+pub fn clip_mask(p: &[f32; 4]) -> u8 {
+    let mut m = 0;
+    for plane in 0..6 {
+        if plane_distance(p, plane) < 0.0 {
+            m |= 1 << plane;
+        }
+    }
+    m
+}
+
+fn lerp4(t: f32, out: &[f32; 4], inn: &[f32; 4]) -> [f32; 4] {
+    std::array::from_fn(|c| out[c] + t * (inn[c] - out[c]))
+}
+
+/// The window mapping used for vertices the clipper creates.
+#[derive(Clone, Copy, Debug)]
+pub struct WindowMap {
+    /// Viewport scale (y negative: y-down).
+    pub scale: [f32; 3],
+    /// Viewport translate.
+    pub translate: [f32; 3],
+}
+
+/// A vertex made on a clip plane between `out` and `inn` at parameter `t`.
+pub fn interpolate(t: f32, out: &Vert, inn: &Vert, map: &WindowMap) -> Vert {
+    let clip = lerp4(t, &out.clip, &inn.clip);
+    let oow = 1.0 / clip[3];
+    let mut v = *out;
+    v.clip = clip;
+    v.mask = 0;
+    v.screen.x = clip[0] * oow * map.scale[0] + map.translate[0];
+    v.screen.y = clip[1] * oow * map.scale[1] + map.translate[1];
+    v.screen.z = clip[2] * oow * map.scale[2] + map.translate[2];
+    v.screen.oow = oow;
+    v.screen.color = lerp4(t, &out.screen.color, &inn.screen.color);
+    v.screen.spec = lerp4(t, &out.screen.spec, &inn.screen.spec);
+    v.screen.back = lerp4(t, &out.screen.back, &inn.screen.back);
+    v.screen.back_spec = lerp4(t, &out.screen.back_spec, &inn.screen.back_spec);
+    v
+}
+
+/// Clip the triangle `tri` (whose vertices' masks are not all zero) and return
+/// the polygon, or an empty list. `flat` copies the provoking vertex's colours
+/// to the polygon's first vertex, as Mesa does.
+pub fn clip_triangle(tri: [&Vert; 3], mut mask: u8, map: &WindowMap, flat: bool) -> Vec<Vert> {
+    let mut poly: Vec<Vert> = tri.iter().map(|v| **v).collect();
+    let provoking = *tri[2];
+    while mask != 0 && poly.len() >= 3 {
+        let plane = mask.trailing_zeros() as usize;
+        mask &= !(1 << plane);
+        let n = poly.len();
+        let mut out = Vec::with_capacity(n + 1);
+        let mut prev = poly[0];
+        let mut dp_prev = plane_distance(&prev.clip, plane);
+        if !dp_prev.is_finite() {
+            return Vec::new();
+        }
+        for i in 1..=n {
+            let vert = poly[i % n];
+            let dp = plane_distance(&vert.clip, plane);
+            if !dp.is_finite() {
+                return Vec::new();
+            }
+            let different_sign = if dp_prev >= 0.0 {
+                out.push(prev);
+                dp < 0.0
+            } else {
+                dp >= 0.0
+            };
+            if different_sign {
+                let denom = dp - dp_prev;
+                let new_vert = if dp < 0.0 {
+                    if -dp < dp_prev { interpolate(dp / denom, &vert, &prev, map) } else { interpolate(-dp_prev / denom, &prev, &vert, map) }
+                } else if -dp_prev < dp {
+                    interpolate(-dp_prev / denom, &prev, &vert, map)
+                } else {
+                    interpolate(dp / denom, &vert, &prev, map)
+                };
+                out.push(new_vert);
+            }
+            prev = vert;
+            dp_prev = dp;
+        }
+        poly = out;
+    }
+    if poly.len() < 3 {
+        return Vec::new();
+    }
+    if flat && poly[0] != provoking {
+        poly[0].screen.color = provoking.screen.color;
+        poly[0].screen.spec = provoking.screen.spec;
+        poly[0].screen.back = provoking.screen.back;
+        poly[0].screen.back_spec = provoking.screen.back_spec;
+    }
+    poly
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn vert(x: f32, y: f32, z: f32, w: f32) -> Vert {
+        let mut v = Vert::default();
+        v.clip = [x, y, z, w];
+        v.mask = clip_mask(&v.clip);
+        v
+    }
+
+    #[test]
+    fn triangle_crossing_near_plane_is_cut_on_it() {
+        let map = WindowMap { scale: [1.0; 3], translate: [0.0; 3] };
+        let (a, b, c) = (vert(0.0, 0.0, -2.0, 1.0), vert(0.5, 0.0, 0.0, 1.0), vert(0.0, 0.5, 0.0, 1.0));
+        let poly = clip_triangle([&a, &b, &c], a.mask | b.mask | c.mask, &map, false);
+        assert_eq!(poly.len(), 4);
+        for v in &poly {
+            assert!(v.clip[2] >= -v.clip[3] - 1e-6);
+        }
+        // The exact intersection of edge a-b with z = -w is at t = 1/2 from a.
+        assert!(poly.iter().any(|v| (v.clip[0] - 0.25).abs() < 1e-6 && (v.clip[2] + 1.0).abs() < 1e-6));
+    }
+
+    #[test]
+    fn nan_vertex_drops_the_triangle() {
+        let map = WindowMap { scale: [1.0; 3], translate: [0.0; 3] };
+        let (a, b, c) = (vert(f32::NAN, 0.0, 0.0, 1.0), vert(2.0, 0.0, 0.0, 1.0), vert(0.0, 0.5, 0.0, 1.0));
+        assert!(clip_triangle([&a, &b, &c], 1, &map, false).is_empty());
+    }
+}

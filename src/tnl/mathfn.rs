@@ -1,0 +1,135 @@
+//! Transcendental functions as llvmpipe's JIT computes them (gallivm
+//! `lp_bld_arit.c`): `pow` is `exp2(log2(x) * y)` through two minimax
+//! polynomials, `rsqrt` is `1 / sqrt`, and `lp_build_mad` is `llvm.fmuladd`,
+//! which LLVM fuses on a host with FMA. Specular highlights and spot falloff go
+//! through these, so gerel evaluates them the same way to get the same pixels.
+
+use std::sync::OnceLock;
+
+/// Whether this CPU fuses `llvm.fmuladd` (llvmpipe JITs for the host CPU).
+pub fn host_has_fma() -> bool {
+    static FMA: OnceLock<bool> = OnceLock::new();
+    *FMA.get_or_init(|| {
+        #[cfg(target_arch = "x86_64")]
+        {
+            std::arch::is_x86_feature_detected!("fma")
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            true
+        }
+    })
+}
+
+/// `a * b + c` as `llvm.fmuladd`: fused where the host has FMA.
+#[inline]
+pub fn fmuladd(a: f32, b: f32, c: f32) -> f32 {
+    if host_has_fma() { a.mul_add(b, c) } else { a * b + c }
+}
+
+/// gallivm `lp_build_polynomial`: even and odd Horner chains in `x²`.
+fn polynomial(x: f32, coeffs: &[f32]) -> f32 {
+    let x2 = x * x;
+    let (mut even, mut odd): (Option<f32>, Option<f32>) = (None, None);
+    for (i, &c) in coeffs.iter().enumerate().rev() {
+        let chain = if i % 2 == 0 { &mut even } else { &mut odd };
+        *chain = Some(match *chain {
+            Some(acc) => fmuladd(x2, acc, c),
+            None => c,
+        });
+    }
+    match (odd, even) {
+        (Some(o), Some(e)) => fmuladd(o, x, e),
+        (None, Some(e)) => e,
+        _ => 0.0,
+    }
+}
+
+const EXP2_POLY: [f32; 6] = [
+    1.0,
+    0.693_153_073_200_168_932_794,
+    0.240_153_617_044_375_388_211,
+    0.055_826_318_053_295_666_477_5,
+    0.008_989_340_090_494_663_911_01,
+    0.001_877_576_675_191_479_126_99,
+];
+
+const LOG2_POLY: [f32; 5] = [
+    2.885_390_093_433_091_783_25,
+    0.961_791_550_404_184_197_881,
+    0.577_440_339_438_736_392_009,
+    0.403_343_858_251_329_912_514,
+    0.406_718_052_498_846_252_698,
+];
+
+/// gallivm `lp_build_exp2`.
+pub fn exp2(x: f32) -> f32 {
+    if x.is_nan() {
+        return x;
+    }
+    let x = x.clamp(-126.99999, 128.0);
+    let ipart = x.floor();
+    let fpart = x - ipart;
+    let expipart = f32::from_bits((((ipart as i32) + 127) << 23) as u32);
+    expipart * polynomial(fpart, &EXP2_POLY)
+}
+
+/// gallivm `lp_build_log2_safe`.
+pub fn log2(x: f32) -> f32 {
+    let bits = x.to_bits();
+    let exponent = ((bits & 0x7f80_0000) >> 23) as i32 - 127;
+    let mant = f32::from_bits((bits & 0x007f_ffff) | 1.0f32.to_bits());
+    let y = (mant - 1.0) / (mant + 1.0);
+    let z = y * y;
+    let res = fmuladd(y, polynomial(z, &LOG2_POLY), exponent as f32);
+    if x < 0.0 || x.is_nan() {
+        f32::NAN
+    } else if x == 0.0 {
+        f32::NEG_INFINITY
+    } else if x >= f32::INFINITY {
+        f32::INFINITY
+    } else {
+        res
+    }
+}
+
+/// gallivm `lp_build_pow`: `0` when `x == 0`, else `exp2(log2(x) * y)`.
+pub fn pow(x: f32, y: f32) -> f32 {
+    if x == 0.0 { 0.0 } else { exp2(log2(x) * y) }
+}
+
+/// `RSQ` of an ARB program as llvmpipe runs it: `1 / sqrt(|x|)`.
+#[inline]
+pub fn rsq(x: f32) -> f32 {
+    1.0 / x.abs().sqrt()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pow_is_close_to_exact() {
+        for &(x, y) in &[(0.5f32, 50.0f32), (0.9, 125.0), (0.99, 128.0), (0.3, 2.0), (1.0, 10.0), (0.7, 0.0)] {
+            let exact = (x as f64).powf(y as f64);
+            let got = pow(x, y) as f64;
+            assert!((got - exact).abs() <= 1e-5 + exact * 2e-5, "pow({x},{y}) = {got}, exact {exact}");
+        }
+    }
+
+    #[test]
+    fn pow_edge_cases() {
+        assert_eq!(pow(0.0, 5.0), 0.0);
+        assert_eq!(pow(0.0, 0.0), 0.0);
+        assert_eq!(pow(0.25, 0.0), 1.0);
+        assert_eq!(exp2(200.0), exp2(128.0));
+        assert!(exp2(-500.0) < 1e-37);
+    }
+
+    #[test]
+    fn log2_of_powers_of_two_is_exact() {
+        for e in -20..20 {
+            assert_eq!(log2(2f32.powi(e)), e as f32);
+        }
+    }
+}

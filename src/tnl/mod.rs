@@ -1,0 +1,271 @@
+//! The vertex stage: transform, lighting, primitive assembly and clipping, then
+//! hand-off to the rasterizer. One call processes one batch (a `glBegin`/`glEnd`
+//! pair or a `glDrawArrays`/`glDrawElements`).
+
+pub mod assemble;
+pub mod clip;
+pub mod light;
+pub mod mathfn;
+
+use crate::raster::fragment::FragmentOps;
+use crate::raster::framebuffer::Framebuffer;
+use crate::raster::line::draw_line;
+use crate::raster::point::draw_point;
+use crate::raster::setup::ScreenVertex;
+use crate::raster::triangle::{draw_triangle, fixed_area, is_front, DrawRegion, Facing};
+use crate::state::enums::{Face, FrontFace, PolygonMode, PrimitiveMode, ShadeModel};
+use crate::state::lighting::Material;
+use crate::state::State;
+use assemble::{assemble, Assembled};
+use clip::{clip_mask, clip_triangle, WindowMap};
+use light::{clamp4, LightingSetup, LitColors};
+use mathfn::fmuladd;
+
+/// One vertex as the application specified it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct VertexIn {
+    /// Object-space position.
+    pub position: [f32; 4],
+    /// Normal.
+    pub normal: [f32; 3],
+    /// Colour.
+    pub color: [f32; 4],
+    /// Texture coordinates (stored; texturing comes later).
+    pub texcoord: [f32; 4],
+    /// Edge flag.
+    pub edge_flag: bool,
+    /// Index of the materials in force at this vertex (`glMaterial` inside `glBegin`).
+    pub material: u32,
+}
+
+/// One vertex after the vertex stage.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Vert {
+    /// Clip-space position.
+    pub clip: [f32; 4],
+    /// Outside-plane bits.
+    pub mask: u8,
+    /// Window-space position and colours.
+    pub screen: ScreenVertex,
+}
+
+/// A batch of vertices waiting for the pipeline, with the materials they reference.
+#[derive(Clone, Debug, Default)]
+pub struct Batch {
+    /// The vertices.
+    pub vertices: Vec<VertexIn>,
+    /// Material snapshots referenced by `VertexIn::material`.
+    pub materials: Vec<[Material; 2]>,
+}
+
+/// Viewport transform in y-down window space, as st/mesa sets llvmpipe's.
+pub fn window_map(state: &State, fb_height: usize) -> WindowMap {
+    let vp = state.viewport.rect;
+    let half_w = 0.5f32 * vp.width as f32;
+    let half_h = 0.5f32 * vp.height as f32;
+    let [n, f] = state.viewport.depth_range;
+    WindowMap {
+        scale: [half_w, -half_h, (0.5 * (f - n)) as f32],
+        translate: [half_w + vp.x as f32, fb_height as f32 - (half_h + vp.y as f32), (0.5 * (n + f)) as f32],
+    }
+}
+
+/// `((x·c0 + y·c1) + z·c2) + w·c3`: the MUL/MAD chain of Mesa's transposed transform.
+#[inline]
+fn transform4(m: &[f32; 16], p: &[f32; 4]) -> [f32; 4] {
+    std::array::from_fn(|r| {
+        let t = p[0] * m[r];
+        let t = p[1] * m[4 + r] + t;
+        let t = p[2] * m[8 + r] + t;
+        p[3] * m[12 + r] + t
+    })
+}
+
+/// The pixel region a draw may touch: the framebuffer, cut by the scissor.
+pub fn draw_region(state: &State, fb: &Framebuffer) -> DrawRegion {
+    let (w, h) = (fb.width() as i32, fb.height() as i32);
+    let mut r = DrawRegion { x0: 0, y0: 0, x1: w, y1: h };
+    if state.raster.scissor_test {
+        let s = state.raster.scissor;
+        r.x0 = r.x0.max(s.x);
+        r.x1 = r.x1.min(s.x.saturating_add(s.width));
+        r.y0 = r.y0.max(h - s.y.saturating_add(s.height));
+        r.y1 = r.y1.min(h - s.y);
+    }
+    r
+}
+
+/// Run the vertex stage and rasterize a batch drawn as `mode`.
+pub fn draw(state: &State, fb: &mut Framebuffer, mode: PrimitiveMode, batch: &Batch) {
+    let n = batch.vertices.len();
+    if n == 0 {
+        return;
+    }
+    let map = window_map(state, fb.height());
+    let verts = vertex_stage(state, &map, batch);
+    let mut prims = Assembled::default();
+    assemble(mode, n, &mut prims);
+    let ops = FragmentOps::from_state(state);
+    let region = draw_region(state, fb);
+    if region.x0 >= region.x1 || region.y0 >= region.y1 {
+        return;
+    }
+    let raster = &state.raster;
+    let flat = raster.shade_model == ShadeModel::Flat;
+    let facing = Facing {
+        ccw_is_front: raster.front_face == FrontFace::Ccw,
+        cull_front: raster.cull_enabled && matches!(raster.cull_face, Face::Front | Face::FrontAndBack),
+        cull_back: raster.cull_enabled && matches!(raster.cull_face, Face::Back | Face::FrontAndBack),
+    };
+    let two_side = state.lighting.enabled && state.lighting.model.two_side;
+    let ctx = DrawContext { ops, region, facing, flat, two_side, map, point_size: raster.point_size, polygon_mode: raster.polygon_mode };
+    for t in &prims.tris {
+        let tri = t.v.map(|i| &verts[i as usize]);
+        ctx.triangle(fb, tri, t.edges);
+    }
+    for l in &prims.lines {
+        ctx.line(fb, &verts[l[0] as usize], &verts[l[1] as usize]);
+    }
+    for &p in &prims.points {
+        ctx.point(fb, &verts[p as usize]);
+    }
+}
+
+/// Transform and light every vertex of the batch.
+fn vertex_stage(state: &State, map: &WindowMap, batch: &Batch) -> Vec<Vert> {
+    let mv = state.transform.modelview.top();
+    let mvp = state.transform.projection.top().mul(mv);
+    let lighting = state.lighting.enabled.then(|| {
+        LightingSetup::new(&state.lighting, mv, state.transform.normalize, state.transform.rescale_normal)
+    });
+    let need_eye = lighting.as_ref().is_some_and(|l| l.needs_eye_position());
+    let mut lit = LitColors::default();
+    batch
+        .vertices
+        .iter()
+        .map(|v| {
+            let clip = transform4(&mvp.m, &v.position);
+            let mut screen = ScreenVertex::default();
+            match &lighting {
+                Some(setup) => {
+                    let eye = if need_eye { transform4(&mv.m, &v.position) } else { [0.0; 4] };
+                    let normal = setup.prepare_normal(v.normal);
+                    let materials = batch.materials.get(v.material as usize).unwrap_or(&state.lighting.materials);
+                    setup.shade(normal, eye, v.color, materials, &mut lit);
+                    screen.color = lit.front;
+                    screen.spec = lit.front_spec;
+                    screen.back = lit.back;
+                    screen.back_spec = lit.back_spec;
+                }
+                None => screen.color = clamp4(v.color),
+            }
+            // The JIT's viewport: x * (1/w), then fmuladd with scale and translate.
+            let oow = 1.0 / clip[3];
+            screen.x = fmuladd(clip[0] * oow, map.scale[0], map.translate[0]);
+            screen.y = fmuladd(clip[1] * oow, map.scale[1], map.translate[1]);
+            screen.z = fmuladd(clip[2] * oow, map.scale[2], map.translate[2]);
+            screen.oow = oow;
+            Vert { clip, mask: clip_mask(&clip), screen }
+        })
+        .collect()
+}
+
+/// What rasterizing the primitives of one draw needs.
+struct DrawContext {
+    ops: FragmentOps,
+    region: DrawRegion,
+    facing: Facing,
+    flat: bool,
+    two_side: bool,
+    map: WindowMap,
+    point_size: f32,
+    polygon_mode: [PolygonMode; 2],
+}
+
+impl DrawContext {
+    fn triangle(&self, fb: &mut Framebuffer, tri: [&Vert; 3], edges: [bool; 3]) {
+        let mask = tri[0].mask | tri[1].mask | tri[2].mask;
+        if tri[0].mask & tri[1].mask & tri[2].mask != 0 {
+            return;
+        }
+        if mask == 0 {
+            self.setup_triangle(fb, tri, edges);
+            return;
+        }
+        let poly = clip_triangle(tri, mask, &self.map, self.flat);
+        for i in 2..poly.len() {
+            // emit_poly: (v[i-1], v[i], v0), the provoking vertex last.
+            let e = [true, i == poly.len() - 1, i == 2];
+            let edges = if poly.len() == 3 { edges } else { e };
+            self.setup_triangle(fb, [&poly[i - 1], &poly[i], &poly[0]], edges);
+        }
+    }
+
+    fn setup_triangle(&self, fb: &mut Framebuffer, tri: [&Vert; 3], edges: [bool; 3]) {
+        let s = [&tri[0].screen, &tri[1].screen, &tri[2].screen];
+        let mode = if self.polygon_mode == [PolygonMode::Fill; 2] {
+            PolygonMode::Fill
+        } else {
+            let (area, _) = fixed_area(s);
+            if area == 0 {
+                return;
+            }
+            let front = is_front(area, &self.facing);
+            if (front && self.facing.cull_front) || (!front && self.facing.cull_back) {
+                return;
+            }
+            self.polygon_mode[usize::from(!front)]
+        };
+        match mode {
+            PolygonMode::Fill => draw_triangle(fb, &self.ops, self.region, &self.facing, s, self.flat, self.two_side),
+            PolygonMode::Line => {
+                for k in 0..3 {
+                    if edges[k] {
+                        let (a, b) = (s[k], s[(k + 1) % 3]);
+                        let mut b2 = *b;
+                        if self.flat {
+                            b2.color = s[2].color;
+                        }
+                        draw_line(fb, &self.ops, self.region, a, &b2, self.flat);
+                    }
+                }
+            }
+            PolygonMode::Point => {
+                for (k, v) in s.iter().enumerate() {
+                    if edges[k] || edges[(k + 2) % 3] {
+                        let color = if self.flat { s[2].color } else { v.color };
+                        draw_point(fb, &self.ops, self.region, v, self.point_size, color);
+                    }
+                }
+            }
+        }
+    }
+
+    fn line(&self, fb: &mut Framebuffer, a: &Vert, b: &Vert) {
+        // Lines are clipped against near and far only; x and y by the draw region.
+        let (mut a, mut b) = (*a, *b);
+        for plane in [4usize, 5] {
+            let da = clip::plane_distance(&a.clip, plane);
+            let db = clip::plane_distance(&b.clip, plane);
+            if !(da.is_finite() && db.is_finite()) || (da < 0.0 && db < 0.0) {
+                return;
+            }
+            if da < 0.0 {
+                a = clip::interpolate(da / (da - db), &a, &b, &self.map);
+            } else if db < 0.0 {
+                b = clip::interpolate(db / (db - da), &b, &a, &self.map);
+            }
+        }
+        if a.clip[3] <= 0.0 || b.clip[3] <= 0.0 {
+            return;
+        }
+        draw_line(fb, &self.ops, self.region, &a.screen, &b.screen, self.flat);
+    }
+
+    fn point(&self, fb: &mut Framebuffer, v: &Vert) {
+        if v.mask & 0b11_0000 != 0 || !(v.clip[3] > 0.0) {
+            return;
+        }
+        draw_point(fb, &self.ops, self.region, &v.screen, self.point_size, v.screen.color);
+    }
+}
