@@ -669,12 +669,12 @@ impl Context {
     }
 
     /// Run a batch of vertices through the pipeline.
-    fn draw_batch(&mut self, mode: PrimitiveMode, batch: &Batch) {
-        tnl::draw(&self.state, &mut self.framebuffer, mode, batch);
+    fn draw_batch(&mut self, mode: PrimitiveMode, batch: &Batch, indexed: bool) {
+        tnl::draw(&self.state, &mut self.framebuffer, mode, batch, indexed);
     }
 
     /// Draw `count` array elements fetched by `fetch` (index → vertex).
-    pub fn draw_fetched(&mut self, mode: PrimitiveMode, count: usize, fetch: &mut dyn FnMut(usize, &mut VertexIn)) {
+    pub fn draw_fetched(&mut self, mode: PrimitiveMode, count: usize, indexed: bool, fetch: &mut dyn FnMut(usize, &mut VertexIn)) {
         if !self.outside_begin() {
             return;
         }
@@ -693,7 +693,7 @@ impl Context {
             batch.vertices.push(v);
         }
         // GL leaves the current normal/colour undefined after arrays; Mesa keeps the last.
-        self.draw_batch(mode, &batch);
+        self.draw_batch(mode, &batch, indexed);
     }
 }
 
@@ -1057,7 +1057,7 @@ impl Gl for Context {
             return;
         };
         let batch = std::mem::take(&mut self.batch);
-        self.draw_batch(mode, &batch);
+        self.draw_batch(mode, &batch, false);
         self.batch = batch;
     }
 
@@ -1097,7 +1097,7 @@ impl Gl for Context {
             out[..size].copy_from_slice(s);
             Some(out)
         };
-        self.draw_fetched(mode, count, &mut |k, v| {
+        self.draw_fetched(mode, count, indices.is_some(), &mut |k, v| {
             let i = indices.map_or(k, |ix| ix[k] as usize);
             if let Some(p) = get(arrays.vertex.1, vsize, i, [0.0, 0.0, 0.0, 1.0]) {
                 v.position = p;

@@ -22,6 +22,7 @@ pub mod consts;
 pub mod context;
 pub mod convert;
 pub mod gl;
+pub mod glut;
 pub mod raster;
 pub mod reference;
 pub mod state;

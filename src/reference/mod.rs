@@ -1,1 +1,3 @@
-//! Reference renderers.
+//! Reference renderers the differential tests compare against.
+
+pub mod osmesa;

@@ -30,8 +30,28 @@ fn tri(v: [usize; 3], edges: [bool; 3]) -> Tri {
     Tri { v: [v[0] as u32, v[1] as u32, v[2] as u32], edges }
 }
 
+/// How a draw reaches llvmpipe, which decides how quads are split.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Route {
+    /// Drawn with indices (`glDrawElements`), not a linear run.
+    pub indexed: bool,
+    /// Goes through Mesa's draw pipeline (a vertex needs clipping, or a polygon
+    /// mode is not fill) instead of straight to llvmpipe's setup.
+    pub pipeline: bool,
+    /// Flat shading (llvmpipe's `uses_constant_interp`).
+    pub flat: bool,
+}
+
+impl Route {
+    /// llvmpipe's direct linear path splits smooth quads on the v0–v2 diagonal
+    /// (`lp_setup_draw_arrays`); every other path splits on v1–v3.
+    fn quads_on_v0_v2(&self) -> bool {
+        !self.indexed && !self.pipeline && !self.flat
+    }
+}
+
 /// Decompose `n` vertices drawn as `mode`.
-pub fn assemble(mode: PrimitiveMode, n: usize, out: &mut Assembled) {
+pub fn assemble(mode: PrimitiveMode, n: usize, route: Route, out: &mut Assembled) {
     use PrimitiveMode::*;
     match mode {
         Points => out.points.extend((0..n).map(|i| i as u32)),
@@ -56,6 +76,11 @@ pub fn assemble(mode: PrimitiveMode, n: usize, out: &mut Assembled) {
         Quads => {
             for q in 0..n / 4 {
                 let b = 4 * q;
+                if route.quads_on_v0_v2() {
+                    out.tris.push(tri([b, b + 1, b + 2], [true, true, false]));
+                    out.tris.push(tri([b, b + 2, b + 3], [false, true, true]));
+                    continue;
+                }
                 // Diagonal v1-v3; "GL quads don't follow provoking vertex convention":
                 // both halves end with the quad's last vertex.
                 out.tris.push(tri([b, b + 1, b + 3], [true, false, true]));
@@ -84,8 +109,12 @@ mod tests {
     use super::*;
 
     fn tris(mode: PrimitiveMode, n: usize) -> Vec<[u32; 3]> {
+        tris_routed(mode, n, Route { indexed: true, ..Default::default() })
+    }
+
+    fn tris_routed(mode: PrimitiveMode, n: usize, route: Route) -> Vec<[u32; 3]> {
         let mut a = Assembled::default();
-        assemble(mode, n, &mut a);
+        assemble(mode, n, route, &mut a);
         a.tris.iter().map(|t| t.v).collect()
     }
 
@@ -98,6 +127,13 @@ mod tests {
     fn quads_and_quad_strip_split_on_the_diagonal_to_the_last_vertex() {
         assert_eq!(tris(PrimitiveMode::Quads, 4), vec![[0, 1, 3], [1, 2, 3]]);
         assert_eq!(tris(PrimitiveMode::QuadStrip, 6), vec![[0, 1, 3], [2, 0, 3], [2, 3, 5], [4, 2, 5]]);
+    }
+
+    #[test]
+    fn smooth_linear_quads_split_on_v0_v2() {
+        assert_eq!(tris_routed(PrimitiveMode::Quads, 4, Route::default()), vec![[0, 1, 2], [0, 2, 3]]);
+        let flat = Route { flat: true, ..Default::default() };
+        assert_eq!(tris_routed(PrimitiveMode::Quads, 4, flat), vec![[0, 1, 3], [1, 2, 3]]);
     }
 
     #[test]

@@ -10,14 +10,22 @@ use crate::state::matrix::{transform_point, Matrix, M4};
 type V3 = [f32; 3];
 type V4 = [f32; 4];
 
+/// `DP3` of the vertex program as llvmpipe runs it: NIR scalarizes the dot
+/// product from the last channel down, so the sum is `(z·z' + y·y') + x·x'`.
 #[inline]
 fn dot3(a: &[f32], b: &[f32]) -> f32 {
+    (a[2] * b[2] + a[1] * b[1]) + a[0] * b[0]
+}
+
+/// A dot product in Mesa's C code (`DOT3`, `LEN_SQUARED_3FV`): left to right.
+#[inline]
+fn dot3_c(a: &[f32], b: &[f32]) -> f32 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 /// Mesa's `NORMALIZE_3FV` (done on the CPU for state): `v * (1/sqrtf(|v|²))`.
 fn normalize_state(v: V3) -> V3 {
-    let len = dot3(&v, &v);
+    let len = dot3_c(&v, &v);
     if len == 0.0 {
         return v;
     }
@@ -283,15 +291,16 @@ impl LightingSetup {
         let n_lights = self.lights.len();
         for (index, l) in self.lights.iter().enumerate() {
             let last = index + 1 == n_lights;
-            let mut dist = 0.0;
+            let mut len_sq = 0.0;
             let vp: V3 = if l.positional {
                 let v = [l.position[0] - eye[0], l.position[1] - eye[1], l.position[2] - eye[2]];
-                dist = rsq(dot3(&v, &v));
-                [v[0] * dist, v[1] * dist, v[2] * dist]
+                len_sq = dot3(&v, &v);
+                let inv_len = rsq(len_sq);
+                [v[0] * inv_len, v[1] * inv_len, v[2] * inv_len]
             } else {
                 [l.position[0], l.position[1], l.position[2]]
             };
-            let att = self.attenuation(l, vp, dist);
+            let att = self.attenuation(l, vp, len_sq);
             let products = if varying { light_products(&l.light, mat) } else { l.products[side] };
             // dots = (N·L, N·H, shininess); with shininess zero every channel is N·L.
             let (nl, nh, exponent) = if self.shininess_zero {
@@ -344,17 +353,21 @@ impl LightingSetup {
         }
     }
 
-    /// Spot × distance attenuation (Mesa's `calculate_light_attenuation`).
-    fn attenuation(&self, l: &LightSetup, vp: V3, dist: f32) -> Option<f32> {
+    /// Spot × distance attenuation (Mesa's `calculate_light_attenuation`);
+    /// `len_sq` is the squared distance to a positional light.
+    fn attenuation(&self, l: &LightSetup, vp: V3, len_sq: f32) -> Option<f32> {
         let spot = l.spot.map(|(dir, cos_cutoff, exponent)| {
-            let s = -vp[0] * dir[0] + -vp[1] * dir[1] + -vp[2] * dir[2];
+            let s = dot3(&[-vp[0], -vp[1], -vp[2]], &dir);
             let inside = if cos_cutoff < s { 1.0 } else { 0.0 };
             inside * pow(s.abs(), exponent)
         });
         let distance = l.attenuation.map(|k| {
-            // dist = (1/d, d, d, 1/d) → (1/d * d, d, d * d): the program's own arithmetic.
-            let d = 1.0 / dist;
-            let terms = [dist * d, d, d * d];
+            // The program forms (1/d · d, d, d · d) from RSQ and RCP(RSQ). NIR
+            // rewrites RCP(RSQ(x)) as SQRT(x) and SQRT(x)·SQRT(x) as |x|, so d is a
+            // correctly rounded square root and d² is the squared length itself.
+            let inv_d = rsq(len_sq);
+            let d = len_sq.abs().sqrt();
+            let terms = [inv_d * d, d, len_sq.abs()];
             1.0 / dot3(&k, &terms)
         });
         match (spot, distance) {
@@ -427,7 +440,7 @@ mod tests {
         lighting.lights[0].eye_position = [0.0, 0.0, 2.0, 1.0];
         lighting.lights[0].attenuation = [1.0, 0.5, 0.25];
         let setup = LightingSetup::new(&lighting, &Matrix::identity(), false, false);
-        let att = setup.attenuation(&setup.lights[0], [0.0, 0.0, 1.0], 0.5).unwrap();
+        let att = setup.attenuation(&setup.lights[0], [0.0, 0.0, 1.0], 4.0).unwrap();
         assert!((att - 1.0 / (1.0 + 0.5 * 2.0 + 0.25 * 4.0)).abs() < 1e-6);
     }
 

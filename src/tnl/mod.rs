@@ -16,7 +16,7 @@ use crate::raster::triangle::{draw_triangle, fixed_area, is_front, DrawRegion, F
 use crate::state::enums::{Face, FrontFace, PolygonMode, PrimitiveMode, ShadeModel};
 use crate::state::lighting::Material;
 use crate::state::State;
-use assemble::{assemble, Assembled};
+use assemble::{assemble, Assembled, Route};
 use clip::{clip_mask, clip_triangle, WindowMap};
 use light::{clamp4, LightingSetup, LitColors};
 use mathfn::fmuladd;
@@ -95,16 +95,23 @@ pub fn draw_region(state: &State, fb: &Framebuffer) -> DrawRegion {
     r
 }
 
-/// Run the vertex stage and rasterize a batch drawn as `mode`.
-pub fn draw(state: &State, fb: &mut Framebuffer, mode: PrimitiveMode, batch: &Batch) {
+/// Run the vertex stage and rasterize a batch drawn as `mode` (`indexed` for
+/// `glDrawElements`).
+pub fn draw(state: &State, fb: &mut Framebuffer, mode: PrimitiveMode, batch: &Batch, indexed: bool) {
     let n = batch.vertices.len();
     if n == 0 {
         return;
     }
     let map = window_map(state, fb.height());
     let verts = vertex_stage(state, &map, batch);
+    let any_clipped = verts.iter().any(|v| v.mask != 0);
+    let route = Route {
+        indexed,
+        pipeline: any_clipped || state.raster.polygon_mode != [PolygonMode::Fill; 2],
+        flat: state.raster.shade_model == ShadeModel::Flat,
+    };
     let mut prims = Assembled::default();
-    assemble(mode, n, &mut prims);
+    assemble(mode, n, route, &mut prims);
     let ops = FragmentOps::from_state(state);
     let region = draw_region(state, fb);
     if region.x0 >= region.x1 || region.y0 >= region.y1 {
@@ -129,6 +136,22 @@ pub fn draw(state: &State, fb: &mut Framebuffer, mode: PrimitiveMode, batch: &Ba
     for &p in &prims.points {
         ctx.point(fb, &verts[p as usize]);
     }
+}
+
+/// The lit colours of `vertices` under `state` (lighting must be enabled), as
+/// the vertex stage computes them; for tests that compare them with Mesa's.
+pub fn light_vertices(state: &State, vertices: &[VertexIn]) -> Vec<LitColors> {
+    let mv = state.transform.modelview.top();
+    let setup = LightingSetup::new(&state.lighting, mv, state.transform.normalize, state.transform.rescale_normal);
+    vertices
+        .iter()
+        .map(|v| {
+            let eye = transform4(&mv.m, &v.position);
+            let mut lit = LitColors::default();
+            setup.shade(setup.prepare_normal(v.normal), eye, v.color, &state.lighting.materials, &mut lit);
+            lit
+        })
+        .collect()
 }
 
 /// Transform and light every vertex of the batch.

@@ -1,0 +1,247 @@
+//! Mesa's OSMesa, loaded at run time (`libOSMesa.so.8`), behind the same
+//! [`Gl`] trait as gerel's [`Context`](crate::Context): the reference renderer of
+//! the differential tests and benchmarks. The driver (llvmpipe or softpipe) is
+//! Mesa's choice from `GALLIUM_DRIVER`, read when the first context is made.
+
+use crate::consts::*;
+use crate::gl::{FloatArrays, Gl};
+use crate::state::enums::*;
+use libloading::Library;
+use std::ffi::c_void;
+
+macro_rules! gl_table {
+    ($($name:ident : fn($($arg:ty),*) $(-> $ret:ty)?;)*) => {
+        #[allow(non_snake_case)]
+        struct Table { $($name: unsafe extern "C" fn($($arg),*) $(-> $ret)?,)* }
+        impl Table {
+            #[allow(non_snake_case)]
+            fn load(lib: &Library) -> Result<Table, String> {
+                // SAFETY: each symbol is looked up by its GL name and given the
+                // signature of the Khronos header.
+                unsafe {
+                    Ok(Table { $($name: *lib
+                        .get::<unsafe extern "C" fn($($arg),*) $(-> $ret)?>(concat!(stringify!($name), "\0").as_bytes())
+                        .map_err(|e| format!("{}: {e}", stringify!($name)))?,)* })
+                }
+            }
+        }
+    };
+}
+
+gl_table! {
+    OSMesaCreateContextExt: fn(u32, i32, i32, i32, *mut c_void) -> *mut c_void;
+    OSMesaMakeCurrent: fn(*mut c_void, *mut c_void, u32, i32, i32) -> u8;
+    OSMesaDestroyContext: fn(*mut c_void);
+    glViewport: fn(i32, i32, i32, i32);
+    glDepthRange: fn(f64, f64);
+    glMatrixMode: fn(u32);
+    glLoadIdentity: fn();
+    glLoadMatrixf: fn(*const f32);
+    glMultMatrixf: fn(*const f32);
+    glPushMatrix: fn();
+    glPopMatrix: fn();
+    glTranslatef: fn(f32, f32, f32);
+    glRotatef: fn(f32, f32, f32, f32);
+    glScalef: fn(f32, f32, f32);
+    glOrtho: fn(f64, f64, f64, f64, f64, f64);
+    glFrustum: fn(f64, f64, f64, f64, f64, f64);
+    glEnable: fn(u32);
+    glDisable: fn(u32);
+    glClearColor: fn(f32, f32, f32, f32);
+    glClearDepth: fn(f64);
+    glClear: fn(u32);
+    glShadeModel: fn(u32);
+    glCullFace: fn(u32);
+    glFrontFace: fn(u32);
+    glPolygonMode: fn(u32, u32);
+    glDepthFunc: fn(u32);
+    glDepthMask: fn(u8);
+    glColorMask: fn(u8, u8, u8, u8);
+    glScissor: fn(i32, i32, i32, i32);
+    glPointSize: fn(f32);
+    glLineWidth: fn(f32);
+    glLightfv: fn(u32, u32, *const f32);
+    glLightModelfv: fn(u32, *const f32);
+    glMaterialfv: fn(u32, u32, *const f32);
+    glColorMaterial: fn(u32, u32);
+    glBegin: fn(u32);
+    glEnd: fn();
+    glVertex4f: fn(f32, f32, f32, f32);
+    glNormal3f: fn(f32, f32, f32);
+    glColor4f: fn(f32, f32, f32, f32);
+    glTexCoord4f: fn(f32, f32, f32, f32);
+    glEdgeFlag: fn(u8);
+    glEnableClientState: fn(u32);
+    glDisableClientState: fn(u32);
+    glVertexPointer: fn(i32, u32, i32, *const c_void);
+    glNormalPointer: fn(u32, i32, *const c_void);
+    glColorPointer: fn(i32, u32, i32, *const c_void);
+    glTexCoordPointer: fn(i32, u32, i32, *const c_void);
+    glDrawArrays: fn(u32, i32, i32);
+    glDrawElements: fn(u32, i32, u32, *const c_void);
+    glFinish: fn();
+    glGetError: fn() -> u32;
+    glReadPixels: fn(i32, i32, i32, i32, u32, u32, *mut c_void);
+    glPixelStorei: fn(u32, i32);
+}
+
+/// An OSMesa context rendering into its own RGBA buffer.
+pub struct OsMesa {
+    gl: Table,
+    ctx: *mut c_void,
+    buffer: Vec<f32>,
+    float: bool,
+    width: usize,
+    height: usize,
+    _lib: Library,
+}
+
+impl OsMesa {
+    /// Load `libOSMesa.so.8` and make a `width`×`height` RGBA context with 24-bit
+    /// depth and 8-bit stencil current on this thread.
+    pub fn new(width: usize, height: usize) -> Result<OsMesa, String> {
+        Self::with_type(width, height, false)
+    }
+
+    /// Like [`OsMesa::new`], with a `GL_FLOAT` RGBA colour buffer when `float`:
+    /// fragment colours are then stored unquantized (for diagnosing 1-ulp differences).
+    pub fn with_type(width: usize, height: usize, float: bool) -> Result<OsMesa, String> {
+        // SAFETY: loading Mesa runs its initialisers, which have no preconditions.
+        let lib = unsafe { Library::new("libOSMesa.so.8") }
+            .map_err(|e| format!("cannot load libOSMesa.so.8 ({e}); install it with `apt-get install libosmesa6`"))?;
+        let gl = Table::load(&lib)?;
+        const OSMESA_RGBA: u32 = GL_RGBA;
+        // SAFETY: plain OSMesa calls with valid arguments; the buffer outlives the context.
+        unsafe {
+            let ctx = (gl.OSMesaCreateContextExt)(OSMESA_RGBA, 24, 8, 0, std::ptr::null_mut());
+            if ctx.is_null() {
+                return Err("OSMesaCreateContextExt failed".into());
+            }
+            let mut buffer = vec![0f32; width * height * 4];
+            let ty = if float { GL_FLOAT } else { GL_UNSIGNED_BYTE };
+            if (gl.OSMesaMakeCurrent)(ctx, buffer.as_mut_ptr().cast(), ty, width as i32, height as i32) == 0 {
+                (gl.OSMesaDestroyContext)(ctx);
+                return Err("OSMesaMakeCurrent failed".into());
+            }
+            (gl.glPixelStorei)(GL_PACK_ALIGNMENT, 1);
+            Ok(OsMesa { gl, ctx, buffer, float, width, height, _lib: lib })
+        }
+    }
+}
+
+impl OsMesa {
+    /// `glReadPixels(GL_RGBA, GL_FLOAT)` of the whole buffer.
+    pub fn read_rgba_f32(&mut self) -> Vec<f32> {
+        let mut out = vec![0f32; self.width * self.height * 4];
+        // SAFETY: `out` holds width*height RGBA floats.
+        unsafe {
+            (self.gl.glFinish)();
+            (self.gl.glReadPixels)(0, 0, self.width as i32, self.height as i32, GL_RGBA, GL_FLOAT, out.as_mut_ptr().cast());
+        }
+        out
+    }
+}
+
+impl Drop for OsMesa {
+    fn drop(&mut self) {
+        // SAFETY: the context was created by this library and is destroyed once.
+        unsafe { (self.gl.OSMesaDestroyContext)(self.ctx) }
+    }
+}
+
+fn cap(c: Capability) -> u32 {
+    c.to_gl()
+}
+
+// SAFETY (for every method below): each call passes values of the types the GL
+// function takes, and pointers only to live slices of the right length.
+impl Gl for OsMesa {
+    fn viewport(&mut self, x: i32, y: i32, w: i32, h: i32) { unsafe { (self.gl.glViewport)(x, y, w, h) } }
+    fn depth_range(&mut self, n: f64, f: f64) { unsafe { (self.gl.glDepthRange)(n, f) } }
+    fn matrix_mode(&mut self, m: MatrixMode) { unsafe { (self.gl.glMatrixMode)(m as u32) } }
+    fn load_identity(&mut self) { unsafe { (self.gl.glLoadIdentity)() } }
+    fn load_matrix(&mut self, m: &[f32; 16]) { unsafe { (self.gl.glLoadMatrixf)(m.as_ptr()) } }
+    fn mult_matrix(&mut self, m: &[f32; 16]) { unsafe { (self.gl.glMultMatrixf)(m.as_ptr()) } }
+    fn push_matrix(&mut self) { unsafe { (self.gl.glPushMatrix)() } }
+    fn pop_matrix(&mut self) { unsafe { (self.gl.glPopMatrix)() } }
+    fn translate(&mut self, x: f32, y: f32, z: f32) { unsafe { (self.gl.glTranslatef)(x, y, z) } }
+    fn rotate(&mut self, a: f32, x: f32, y: f32, z: f32) { unsafe { (self.gl.glRotatef)(a, x, y, z) } }
+    fn scale(&mut self, x: f32, y: f32, z: f32) { unsafe { (self.gl.glScalef)(x, y, z) } }
+    fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) { unsafe { (self.gl.glOrtho)(l, r, b, t, n, f) } }
+    fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) { unsafe { (self.gl.glFrustum)(l, r, b, t, n, f) } }
+    fn enable(&mut self, c: Capability) { unsafe { (self.gl.glEnable)(cap(c)) } }
+    fn disable(&mut self, c: Capability) { unsafe { (self.gl.glDisable)(cap(c)) } }
+    fn clear_color(&mut self, r: f32, g: f32, b: f32, a: f32) { unsafe { (self.gl.glClearColor)(r, g, b, a) } }
+    fn clear_depth(&mut self, d: f64) { unsafe { (self.gl.glClearDepth)(d) } }
+    fn clear(&mut self, mask: u32) { unsafe { (self.gl.glClear)(mask) } }
+    fn shade_model(&mut self, m: ShadeModel) { unsafe { (self.gl.glShadeModel)(m as u32) } }
+    fn cull_face(&mut self, f: Face) { unsafe { (self.gl.glCullFace)(f as u32) } }
+    fn front_face(&mut self, d: FrontFace) { unsafe { (self.gl.glFrontFace)(d as u32) } }
+    fn polygon_mode(&mut self, f: Face, m: PolygonMode) { unsafe { (self.gl.glPolygonMode)(f as u32, m as u32) } }
+    fn depth_func(&mut self, f: CompareFunc) { unsafe { (self.gl.glDepthFunc)(f as u32) } }
+    fn depth_mask(&mut self, w: bool) { unsafe { (self.gl.glDepthMask)(w as u8) } }
+    fn color_mask(&mut self, r: bool, g: bool, b: bool, a: bool) { unsafe { (self.gl.glColorMask)(r as u8, g as u8, b as u8, a as u8) } }
+    fn scissor(&mut self, x: i32, y: i32, w: i32, h: i32) { unsafe { (self.gl.glScissor)(x, y, w, h) } }
+    fn point_size(&mut self, s: f32) { unsafe { (self.gl.glPointSize)(s) } }
+    fn line_width(&mut self, w: f32) { unsafe { (self.gl.glLineWidth)(w) } }
+    fn light(&mut self, light: u8, p: LightParam, v: &[f32]) {
+        let mut buf = [0.0f32; 4];
+        buf[..v.len().min(4)].copy_from_slice(&v[..v.len().min(4)]);
+        unsafe { (self.gl.glLightfv)(GL_LIGHT0 + light as u32, p as u32, buf.as_ptr()) }
+    }
+    fn light_model(&mut self, p: LightModelParam, v: &[f32]) {
+        let mut buf = [0.0f32; 4];
+        buf[..v.len().min(4)].copy_from_slice(&v[..v.len().min(4)]);
+        unsafe { (self.gl.glLightModelfv)(p as u32, buf.as_ptr()) }
+    }
+    fn material(&mut self, f: Face, p: MaterialParam, v: &[f32]) {
+        let mut buf = [0.0f32; 4];
+        buf[..v.len().min(4)].copy_from_slice(&v[..v.len().min(4)]);
+        unsafe { (self.gl.glMaterialfv)(f as u32, p as u32, buf.as_ptr()) }
+    }
+    fn color_material(&mut self, f: Face, m: ColorMaterialParam) { unsafe { (self.gl.glColorMaterial)(f as u32, m as u32) } }
+    fn begin(&mut self, m: PrimitiveMode) { unsafe { (self.gl.glBegin)(m as u32) } }
+    fn end(&mut self) { unsafe { (self.gl.glEnd)() } }
+    fn vertex4(&mut self, x: f32, y: f32, z: f32, w: f32) { unsafe { (self.gl.glVertex4f)(x, y, z, w) } }
+    fn normal3(&mut self, x: f32, y: f32, z: f32) { unsafe { (self.gl.glNormal3f)(x, y, z) } }
+    fn color4(&mut self, r: f32, g: f32, b: f32, a: f32) { unsafe { (self.gl.glColor4f)(r, g, b, a) } }
+    fn tex_coord4(&mut self, s: f32, t: f32, r: f32, q: f32) { unsafe { (self.gl.glTexCoord4f)(s, t, r, q) } }
+    fn edge_flag(&mut self, f: bool) { unsafe { (self.gl.glEdgeFlag)(f as u8) } }
+    fn draw_float_arrays(&mut self, mode: PrimitiveMode, a: &FloatArrays<'_>, indices: Option<&[u32]>) {
+        let g = &self.gl;
+        unsafe {
+            (g.glEnableClientState)(GL_VERTEX_ARRAY);
+            (g.glVertexPointer)(a.vertex.0, GL_FLOAT, 0, a.vertex.1.as_ptr().cast());
+            if let Some(n) = a.normal {
+                (g.glEnableClientState)(GL_NORMAL_ARRAY);
+                (g.glNormalPointer)(GL_FLOAT, 0, n.as_ptr().cast());
+            }
+            if let Some((s, c)) = a.color {
+                (g.glEnableClientState)(GL_COLOR_ARRAY);
+                (g.glColorPointer)(s, GL_FLOAT, 0, c.as_ptr().cast());
+            }
+            if let Some((s, t)) = a.texcoord {
+                (g.glEnableClientState)(GL_TEXTURE_COORD_ARRAY);
+                (g.glTexCoordPointer)(s, GL_FLOAT, 0, t.as_ptr().cast());
+            }
+            match indices {
+                Some(ix) => (g.glDrawElements)(mode as u32, ix.len() as i32, GL_UNSIGNED_INT, ix.as_ptr().cast()),
+                None => (g.glDrawArrays)(mode as u32, 0, (a.vertex.1.len() / a.vertex.0 as usize) as i32),
+            }
+            for array in [GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_TEXTURE_COORD_ARRAY] {
+                (g.glDisableClientState)(array);
+            }
+        }
+    }
+    fn finish(&mut self) { unsafe { (self.gl.glFinish)() } }
+    fn get_error(&mut self) -> u32 { unsafe { (self.gl.glGetError)() } }
+    fn read_rgba(&mut self) -> Vec<u8> {
+        let mut out = vec![0u8; self.width * self.height * 4];
+        unsafe {
+            (self.gl.glFinish)();
+            (self.gl.glReadPixels)(0, 0, self.width as i32, self.height as i32, GL_RGBA, GL_UNSIGNED_BYTE, out.as_mut_ptr().cast());
+        }
+        let _ = (&self.buffer, self.float);
+        out
+    }
+}

@@ -1,0 +1,629 @@
+//! The differential scenes: each is written once against `trait Gl` and
+//! rendered by gerel and by Mesa.
+#![allow(dead_code)]
+
+use gerel::consts::*;
+use gerel::enums::*;
+use gerel::glut::shapes::solid_sphere;
+use gerel::{FloatArrays, Gl};
+
+/// A scene and its size.
+pub struct Scene {
+    /// Name (file names under target/differential/).
+    pub name: &'static str,
+    /// Width and height.
+    pub size: (usize, usize),
+    /// Draws the scene.
+    pub draw: fn(&mut dyn Gl),
+}
+
+const CLEAR: u32 = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT;
+
+fn ortho_2d(gl: &mut dyn Gl, w: f64, h: f64) {
+    gl.matrix_mode(MatrixMode::Projection);
+    gl.load_identity();
+    gl.ortho(0.0, w, 0.0, h, -1.0, 1.0);
+    gl.matrix_mode(MatrixMode::Modelview);
+    gl.load_identity();
+}
+
+/// The lecture's reshape: `glOrtho(±1.5)` aspect-corrected.
+fn lecture_ortho(gl: &mut dyn Gl, w: i32, h: i32) {
+    gl.viewport(0, 0, w, h);
+    gl.matrix_mode(MatrixMode::Projection);
+    gl.load_identity();
+    if w <= h {
+        let a = h as f64 / w as f64;
+        gl.ortho(-1.5, 1.5, -1.5 * a, 1.5 * a, -10.0, 10.0);
+    } else {
+        let a = w as f64 / h as f64;
+        gl.ortho(-1.5 * a, 1.5 * a, -1.5, 1.5, -10.0, 10.0);
+    }
+    gl.matrix_mode(MatrixMode::Modelview);
+    gl.load_identity();
+}
+
+fn perspective(gl: &mut dyn Gl, fovy: f64, aspect: f64, near: f64, far: f64) {
+    // gluPerspective, in double as libGLU computes it.
+    let ymax = near * (fovy * std::f64::consts::PI / 360.0).tan();
+    gl.matrix_mode(MatrixMode::Projection);
+    gl.load_identity();
+    gl.frustum(-ymax * aspect, ymax * aspect, -ymax, ymax, near, far);
+    gl.matrix_mode(MatrixMode::Modelview);
+    gl.load_identity();
+}
+
+/// The lecture's `init()`: white clear... (black), directional light at (1,1,1,0),
+/// specular (1,1,1,1), shininess 50, smooth, depth test.
+fn lecture_light_setup(gl: &mut dyn Gl, shininess: f32) {
+    gl.clear_color(0.0, 0.0, 0.0, 0.0);
+    gl.shade_model(ShadeModel::Smooth);
+    gl.material(Face::Front, MaterialParam::Specular, &[1.0, 1.0, 1.0, 1.0]);
+    gl.material(Face::Front, MaterialParam::Shininess, &[shininess]);
+    gl.light(0, LightParam::Position, &[1.0, 1.0, 1.0, 0.0]);
+    gl.enable(Capability::Lighting);
+    gl.enable(Capability::Light(0));
+    gl.enable(Capability::DepthTest);
+}
+
+fn lecture_sphere_with(gl: &mut dyn Gl, shininess: f32) {
+    lecture_light_setup(gl, shininess);
+    lecture_ortho(gl, 500, 500);
+    gl.clear(CLEAR);
+    solid_sphere(gl, 1.0, 20, 16);
+    gl.finish();
+}
+
+fn lecture_sphere(gl: &mut dyn Gl) {
+    lecture_sphere_with(gl, 50.0);
+}
+fn shininess_0(gl: &mut dyn Gl) {
+    lecture_sphere_with(gl, 0.0);
+}
+fn shininess_125(gl: &mut dyn Gl) {
+    lecture_sphere_with(gl, 125.0);
+}
+fn shininess_128(gl: &mut dyn Gl) {
+    lecture_sphere_with(gl, 128.0);
+}
+
+fn small_lit(gl: &mut dyn Gl, setup: fn(&mut dyn Gl)) {
+    gl.clear_color(0.1, 0.1, 0.2, 1.0);
+    gl.enable(Capability::DepthTest);
+    gl.enable(Capability::Lighting);
+    gl.enable(Capability::Light(0));
+    lecture_ortho(gl, 256, 256);
+    setup(gl);
+    gl.clear(CLEAR);
+    solid_sphere(gl, 1.2, 24, 18);
+}
+
+fn point_light(gl: &mut dyn Gl) {
+    small_lit(gl, |gl| {
+        gl.light(0, LightParam::Position, &[2.0, 4.0, 6.0, 1.0]);
+        gl.material(Face::Front, MaterialParam::Specular, &[1.0, 1.0, 1.0, 1.0]);
+        gl.material(Face::Front, MaterialParam::Shininess, &[30.0]);
+    });
+}
+
+fn spot_light(gl: &mut dyn Gl) {
+    small_lit(gl, |gl| {
+        gl.light(0, LightParam::Position, &[0.0, 0.0, 3.0, 1.0]);
+        gl.light(0, LightParam::SpotDirection, &[0.1, 0.2, -1.0]);
+        gl.light(0, LightParam::SpotCutoff, &[25.0]);
+        gl.light(0, LightParam::SpotExponent, &[8.0]);
+        gl.material(Face::Front, MaterialParam::Specular, &[0.5, 0.5, 0.5, 1.0]);
+        gl.material(Face::Front, MaterialParam::Shininess, &[20.0]);
+    });
+}
+
+fn attenuated_light(gl: &mut dyn Gl) {
+    small_lit(gl, |gl| {
+        gl.light(0, LightParam::Position, &[1.0, 1.0, 2.0, 1.0]);
+        gl.light(0, LightParam::ConstantAttenuation, &[0.5]);
+        gl.light(0, LightParam::LinearAttenuation, &[0.3]);
+        gl.light(0, LightParam::QuadraticAttenuation, &[0.2]);
+        gl.light(0, LightParam::Diffuse, &[1.5, 1.2, 1.0, 1.0]);
+    });
+}
+
+fn local_viewer(gl: &mut dyn Gl) {
+    small_lit(gl, |gl| {
+        gl.light_model(LightModelParam::LocalViewer, &[1.0]);
+        gl.light(0, LightParam::Position, &[1.0, 1.0, 1.0, 0.0]);
+        gl.material(Face::Front, MaterialParam::Specular, &[1.0, 1.0, 1.0, 1.0]);
+        gl.material(Face::Front, MaterialParam::Shininess, &[40.0]);
+        gl.translate(0.0, 0.0, -3.0);
+    });
+}
+
+fn emission(gl: &mut dyn Gl) {
+    small_lit(gl, |gl| {
+        gl.material(Face::Front, MaterialParam::Emission, &[0.3, 0.1, 0.0, 1.0]);
+        gl.material(Face::Front, MaterialParam::Diffuse, &[0.2, 0.4, 0.8, 1.0]);
+    });
+}
+
+fn two_lights_separate_specular(gl: &mut dyn Gl) {
+    small_lit(gl, |gl| {
+        gl.enable(Capability::Light(1));
+        gl.light(1, LightParam::Position, &[-1.0, 0.5, 1.0, 0.0]);
+        gl.light(1, LightParam::Diffuse, &[0.8, 0.2, 0.2, 1.0]);
+        gl.light(1, LightParam::Specular, &[1.0, 1.0, 0.0, 1.0]);
+        gl.light_model(LightModelParam::ColorControl, &[GL_SEPARATE_SPECULAR_COLOR as f32]);
+        gl.material(Face::Front, MaterialParam::Specular, &[1.0, 1.0, 1.0, 1.0]);
+        gl.material(Face::Front, MaterialParam::Shininess, &[60.0]);
+    });
+}
+
+fn lecture_colors_pale_red_yellow(gl: &mut dyn Gl) {
+    small_lit(gl, |gl| {
+        gl.light(0, LightParam::Ambient, &[0.1, 0.0, 0.0, 1.0]);
+        gl.light(0, LightParam::Diffuse, &[1.0, 1.0, 0.0, 1.0]);
+        gl.light(0, LightParam::Specular, &[1.0, 1.0, 0.0, 1.0]);
+        gl.material(Face::Front, MaterialParam::Specular, &[1.0, 1.0, 1.0, 1.0]);
+        gl.material(Face::Front, MaterialParam::Shininess, &[50.0]);
+    });
+}
+
+fn pure_ambient(gl: &mut dyn Gl) {
+    small_lit(gl, |gl| {
+        gl.light_model(LightModelParam::Ambient, &[0.9, 0.9, 0.9, 1.0]);
+        gl.light(0, LightParam::Diffuse, &[0.0, 0.0, 0.0, 1.0]);
+        gl.light(0, LightParam::Specular, &[0.0, 0.0, 0.0, 1.0]);
+    });
+}
+
+fn normalize_nonuniform(gl: &mut dyn Gl) {
+    small_lit(gl, |gl| {
+        gl.enable(Capability::Normalize);
+        gl.light(0, LightParam::Position, &[1.0, 1.0, 1.0, 0.0]);
+        gl.material(Face::Front, MaterialParam::Specular, &[1.0, 1.0, 1.0, 1.0]);
+        gl.material(Face::Front, MaterialParam::Shininess, &[50.0]);
+        gl.rotate(30.0, 0.0, 0.0, 1.0);
+        gl.scale(1.0, 0.6, 0.8);
+    });
+}
+
+fn rescale_uniform(gl: &mut dyn Gl) {
+    small_lit(gl, |gl| {
+        gl.enable(Capability::RescaleNormal);
+        gl.light(0, LightParam::Position, &[1.0, 1.0, 1.0, 0.0]);
+        gl.material(Face::Front, MaterialParam::Specular, &[1.0, 1.0, 1.0, 1.0]);
+        gl.material(Face::Front, MaterialParam::Shininess, &[50.0]);
+        gl.scale(0.7, 0.7, 0.7);
+    });
+}
+
+fn unnormalized_scale(gl: &mut dyn Gl) {
+    small_lit(gl, |gl| {
+        gl.light(0, LightParam::Position, &[1.0, 1.0, 1.0, 0.0]);
+        gl.scale(0.8, 0.8, 0.8);
+    });
+}
+
+fn rotated_object_space(gl: &mut dyn Gl) {
+    small_lit(gl, |gl| {
+        gl.light(0, LightParam::Position, &[1.0, 1.0, 1.0, 0.0]);
+        gl.material(Face::Front, MaterialParam::Specular, &[1.0, 1.0, 1.0, 1.0]);
+        gl.material(Face::Front, MaterialParam::Shininess, &[50.0]);
+        gl.rotate(40.0, 1.0, 1.0, 0.0);
+        gl.translate(0.1, 0.0, 0.0);
+    });
+}
+
+fn color_material(gl: &mut dyn Gl) {
+    gl.clear_color(0.0, 0.0, 0.0, 1.0);
+    gl.enable(Capability::Lighting);
+    gl.enable(Capability::Light(0));
+    gl.enable(Capability::ColorMaterial);
+    gl.color_material(Face::Front, ColorMaterialParam::AmbientAndDiffuse);
+    ortho_2d(gl, 128.0, 128.0);
+    gl.viewport(0, 0, 128, 128);
+    gl.clear(CLEAR);
+    gl.begin(PrimitiveMode::Triangles);
+    gl.normal3(0.0, 0.0, 1.0);
+    gl.color3(1.0, 0.2, 0.2);
+    gl.vertex2(5.0, 5.0);
+    gl.color3(0.2, 1.0, 0.2);
+    gl.vertex2(120.0, 10.0);
+    gl.normal3(0.6, 0.0, 0.8);
+    gl.color3(0.2, 0.2, 1.0);
+    gl.vertex2(60.0, 120.0);
+    gl.end();
+}
+
+fn two_sided(gl: &mut dyn Gl) {
+    gl.clear_color(0.0, 0.0, 0.0, 1.0);
+    gl.enable(Capability::Lighting);
+    gl.enable(Capability::Light(0));
+    gl.light_model(LightModelParam::TwoSide, &[1.0]);
+    gl.material(Face::Front, MaterialParam::Diffuse, &[0.9, 0.3, 0.1, 1.0]);
+    gl.material(Face::Back, MaterialParam::Diffuse, &[0.1, 0.3, 0.9, 1.0]);
+    lecture_ortho(gl, 160, 160);
+    gl.clear(CLEAR);
+    // A fan whose left half faces the viewer and right half faces away.
+    gl.begin(PrimitiveMode::Quads);
+    gl.normal3(0.0, 0.3, 1.0);
+    gl.vertex2(-1.4, -1.0);
+    gl.vertex2(-0.1, -1.2);
+    gl.vertex2(-0.1, 1.1);
+    gl.vertex2(-1.3, 1.0);
+    gl.normal3(0.2, 0.0, 1.0);
+    gl.vertex2(0.1, -1.2);
+    gl.vertex2(0.1, 1.1);
+    gl.vertex2(1.4, 1.0);
+    gl.vertex2(1.3, -1.0);
+    gl.end();
+}
+
+fn colored_triangles(gl: &mut dyn Gl, mode: PrimitiveMode, pts: &[(f32, f32)]) {
+    gl.clear_color(0.0, 0.0, 0.0, 1.0);
+    gl.clear(CLEAR);
+    gl.begin(mode);
+    for (i, &(x, y)) in pts.iter().enumerate() {
+        let k = i as f32;
+        gl.color3((k * 0.37).fract(), (k * 0.61 + 0.2).fract(), (k * 0.13 + 0.5).fract());
+        gl.vertex2(x, y);
+    }
+    gl.end();
+}
+
+fn grid_points(n: usize, w: f32, h: f32, jitter: f32) -> Vec<(f32, f32)> {
+    (0..n)
+        .map(|i| {
+            let t = i as f32;
+            let x = 8.0 + (t * 37.7) % (w - 16.0) + (t * 1.3).sin() * jitter;
+            let y = 8.0 + (t * 23.3) % (h - 16.0) + (t * 0.7).cos() * jitter;
+            (x, y)
+        })
+        .collect()
+}
+
+fn zigzag(n: usize, w: f32, h: f32) -> Vec<(f32, f32)> {
+    (0..n).map(|i| (10.0 + i as f32 * (w - 20.0) / n as f32 + 0.3, if i % 2 == 0 { 20.3 } else { h - 20.7 })).collect()
+}
+
+fn mode_scene(gl: &mut dyn Gl, mode: PrimitiveMode, pts: Vec<(f32, f32)>, flat: bool) {
+    ortho_2d(gl, 200.0, 200.0);
+    gl.viewport(0, 0, 200, 200);
+    gl.shade_model(if flat { ShadeModel::Flat } else { ShadeModel::Smooth });
+    colored_triangles(gl, mode, &pts);
+}
+
+fn fan_points() -> Vec<(f32, f32)> {
+    let mut v = vec![(100.3, 100.6)];
+    for i in 0..9 {
+        let a = i as f32 * 0.7;
+        v.push((100.3 + 85.0 * a.cos(), 100.6 + 85.0 * a.sin()));
+    }
+    v
+}
+
+fn polygon_points() -> Vec<(f32, f32)> {
+    (0..7).map(|i| {
+        let a = i as f32 * std::f32::consts::TAU / 7.0 + 0.2;
+        (100.1 + 90.0 * a.cos(), 99.7 + 80.0 * a.sin())
+    }).collect()
+}
+
+fn quad_points() -> Vec<(f32, f32)> {
+    vec![(10.5, 10.25), (90.0, 15.0), (95.5, 90.0), (12.0, 85.0), (110.0, 110.0), (190.0, 105.0), (185.0, 190.0), (105.0, 185.5)]
+}
+
+fn quad_strip_points() -> Vec<(f32, f32)> {
+    (0..10).map(|i| (10.0 + (i / 2) as f32 * 45.0 + (i % 2) as f32 * 3.0, if i % 2 == 0 { 20.0 } else { 180.0 - i as f32 * 4.0 })).collect()
+}
+
+fn points(gl: &mut dyn Gl) {
+    ortho_2d(gl, 100.0, 100.0);
+    gl.viewport(0, 0, 100, 100);
+    gl.clear(CLEAR);
+    for (k, size) in [1.0f32, 2.0, 3.0, 4.5].iter().enumerate() {
+        gl.point_size(*size);
+        gl.begin(PrimitiveMode::Points);
+        for i in 0..8 {
+            gl.color3(1.0, i as f32 / 8.0, k as f32 / 4.0);
+            gl.vertex2(5.0 + i as f32 * 11.3 + k as f32 * 0.25, 10.0 + k as f32 * 22.0 + i as f32 * 0.37);
+        }
+        gl.end();
+    }
+}
+
+fn lines(gl: &mut dyn Gl) {
+    ortho_2d(gl, 100.0, 100.0);
+    gl.viewport(0, 0, 100, 100);
+    gl.clear(CLEAR);
+    gl.begin(PrimitiveMode::Lines);
+    for i in 0..12 {
+        let a = i as f32 * 0.52;
+        gl.color3(1.0, 1.0, 1.0);
+        gl.vertex2(50.0, 50.0);
+        gl.color3(i as f32 / 12.0, 0.5, 1.0);
+        gl.vertex2(50.0 + 45.0 * a.cos(), 50.0 + 45.0 * a.sin());
+    }
+    gl.end();
+}
+
+fn fill_rule_grid(gl: &mut dyn Gl) {
+    // Small and thin triangles sharing edges on a jittered grid: every interior
+    // edge is shared by two triangles of different colours.
+    ortho_2d(gl, 64.0, 64.0);
+    gl.viewport(0, 0, 64, 64);
+    gl.shade_model(ShadeModel::Flat);
+    gl.clear(CLEAR);
+    let p = |i: usize, j: usize| -> (f32, f32) {
+        let jx = ((i * 7 + j * 13) % 5) as f32 * 0.19 - 0.4;
+        let jy = ((i * 11 + j * 3) % 7) as f32 * 0.13 - 0.4;
+        (2.0 + i as f32 * 4.5 + jx, 2.0 + j as f32 * 3.25 + jy)
+    };
+    gl.begin(PrimitiveMode::Triangles);
+    let mut k = 0;
+    for j in 0..18 {
+        for i in 0..13 {
+            for tri in [[p(i, j), p(i + 1, j), p(i + 1, j + 1)], [p(i, j), p(i + 1, j + 1), p(i, j + 1)]] {
+                k += 1;
+                gl.color3((k % 7) as f32 / 6.0, (k % 5) as f32 / 4.0, (k % 3) as f32 / 2.0);
+                for (x, y) in tri {
+                    gl.vertex2(x, y);
+                }
+            }
+        }
+    }
+    // Slivers: long thin triangles.
+    for i in 0..10 {
+        gl.color3(1.0, 1.0, (i % 2) as f32);
+        let x = 1.3 + i as f32 * 6.1;
+        gl.vertex2(x, 60.0);
+        gl.vertex2(x + 0.7, 60.2);
+        gl.vertex2(x + 5.9, 1.1);
+    }
+    gl.end();
+}
+
+fn near_clip(gl: &mut dyn Gl) {
+    perspective(gl, 60.0, 1.0, 1.0, 20.0);
+    gl.viewport(0, 0, 160, 160);
+    gl.enable(Capability::DepthTest);
+    gl.clear(CLEAR);
+    gl.begin(PrimitiveMode::Triangles);
+    gl.color3(1.0, 0.0, 0.0);
+    gl.vertex3(-1.0, -0.5, 0.5);
+    gl.color3(0.0, 1.0, 0.0);
+    gl.vertex3(1.0, -0.6, -6.0);
+    gl.color3(0.0, 0.0, 1.0);
+    gl.vertex3(-0.2, 1.0, -5.0);
+    gl.color3(1.0, 1.0, 0.0);
+    gl.vertex3(0.5, 0.5, -0.2);
+    gl.color3(0.0, 1.0, 1.0);
+    gl.vertex3(-1.5, 0.3, -4.0);
+    gl.color3(1.0, 0.0, 1.0);
+    gl.vertex3(0.6, -1.2, -3.0);
+    gl.end();
+}
+
+fn side_clip(gl: &mut dyn Gl) {
+    ortho_2d(gl, 100.0, 100.0);
+    gl.viewport(0, 0, 100, 100);
+    gl.clear(CLEAR);
+    colored_triangles(gl, PrimitiveMode::Triangles, &[(-40.0, 10.0), (60.0, 30.0), (20.0, 140.0), (70.0, -30.0), (150.0, 50.0), (90.0, 90.0)]);
+}
+
+fn perspective_sphere(gl: &mut dyn Gl) {
+    gl.clear_color(0.0, 0.0, 0.0, 1.0);
+    gl.enable(Capability::DepthTest);
+    gl.enable(Capability::Lighting);
+    gl.enable(Capability::Light(0));
+    gl.light(0, LightParam::Position, &[1.0, 2.0, 3.0, 0.0]);
+    gl.material(Face::Front, MaterialParam::Specular, &[1.0, 1.0, 1.0, 1.0]);
+    gl.material(Face::Front, MaterialParam::Shininess, &[25.0]);
+    gl.viewport(0, 0, 200, 200);
+    perspective(gl, 45.0, 1.0, 1.0, 10.0);
+    gl.translate(0.0, 0.0, -4.0);
+    gl.clear(CLEAR);
+    solid_sphere(gl, 1.0, 32, 24);
+}
+
+fn depth_funcs(gl: &mut dyn Gl) {
+    ortho_2d(gl, 120.0, 120.0);
+    gl.viewport(0, 0, 120, 120);
+    gl.enable(Capability::DepthTest);
+    gl.clear(CLEAR);
+    let funcs = [CompareFunc::Less, CompareFunc::Lequal, CompareFunc::Greater, CompareFunc::Gequal, CompareFunc::Equal, CompareFunc::Notequal, CompareFunc::Always, CompareFunc::Never];
+    // A tilted base plane first, then for each function a quad crossing it.
+    gl.depth_func(CompareFunc::Always);
+    gl.begin(PrimitiveMode::Quads);
+    gl.color3(0.3, 0.3, 0.3);
+    gl.vertex3(0.0, 0.0, -0.5);
+    gl.vertex3(120.0, 0.0, 0.5);
+    gl.vertex3(120.0, 120.0, 0.5);
+    gl.vertex3(0.0, 120.0, -0.5);
+    gl.end();
+    for (i, f) in funcs.iter().enumerate() {
+        gl.depth_func(*f);
+        let y = 3.0 + i as f32 * 14.5;
+        gl.begin(PrimitiveMode::Quads);
+        gl.color3(1.0, i as f32 / 8.0, 0.2);
+        gl.vertex3(5.0, y, 0.6);
+        gl.vertex3(115.0, y, -0.6);
+        gl.vertex3(115.0, y + 12.0, -0.6);
+        gl.vertex3(5.0, y + 12.0, 0.6);
+        gl.end();
+    }
+    gl.depth_func(CompareFunc::Less);
+}
+
+fn culled(gl: &mut dyn Gl, face: Face, front: FrontFace) {
+    ortho_2d(gl, 100.0, 100.0);
+    gl.viewport(0, 0, 100, 100);
+    gl.enable(Capability::CullFace);
+    gl.cull_face(face);
+    gl.front_face(front);
+    gl.clear(CLEAR);
+    // Counter-clockwise on the left, clockwise on the right.
+    colored_triangles(gl, PrimitiveMode::Triangles, &[(5.0, 10.0), (45.0, 12.0), (25.0, 90.0), (55.0, 10.0), (75.0, 90.0), (95.0, 12.0)]);
+}
+
+fn polygon_mode_scene(gl: &mut dyn Gl, mode: PolygonMode) {
+    ortho_2d(gl, 100.0, 100.0);
+    gl.viewport(0, 0, 100, 100);
+    gl.polygon_mode(Face::FrontAndBack, mode);
+    gl.point_size(2.0);
+    gl.clear(CLEAR);
+    colored_triangles(gl, PrimitiveMode::Quads, &[(10.5, 10.5), (60.0, 15.0), (55.0, 60.0), (12.0, 50.0)]);
+    colored_triangles(gl, PrimitiveMode::Polygon, &[(70.0, 70.0), (95.0, 75.0), (92.0, 95.0), (75.0, 97.0), (65.0, 85.0)]);
+}
+
+fn scissor_and_mask(gl: &mut dyn Gl) {
+    ortho_2d(gl, 100.0, 100.0);
+    gl.viewport(0, 0, 100, 100);
+    gl.clear_color(0.2, 0.4, 0.6, 1.0);
+    gl.clear(CLEAR);
+    gl.enable(Capability::ScissorTest);
+    gl.scissor(10, 20, 60, 50);
+    gl.clear_color(0.9, 0.1, 0.1, 1.0);
+    gl.clear(GL_COLOR_BUFFER_BIT);
+    gl.color_mask(true, false, true, true);
+    colored_triangles_no_clear(gl, &[(0.0, 0.0), (100.0, 10.0), (40.0, 100.0)]);
+    gl.color_mask(true, true, true, true);
+}
+
+fn colored_triangles_no_clear(gl: &mut dyn Gl, pts: &[(f32, f32)]) {
+    gl.begin(PrimitiveMode::Triangles);
+    for (i, &(x, y)) in pts.iter().enumerate() {
+        gl.color3(i as f32 * 0.4, 1.0 - i as f32 * 0.3, 0.5);
+        gl.vertex2(x, y);
+    }
+    gl.end();
+}
+
+fn vertex_array_strip(gl: &mut dyn Gl) {
+    ortho_2d(gl, 100.0, 100.0);
+    gl.viewport(0, 0, 100, 100);
+    gl.clear(CLEAR);
+    let pos: Vec<f32> = (0..12).flat_map(|i| [5.0 + i as f32 * 8.0, if i % 2 == 0 { 10.0 } else { 90.0 }, 0.0]).collect();
+    let col: Vec<f32> = (0..12).flat_map(|i| [i as f32 / 12.0, 1.0 - i as f32 / 12.0, 0.5, 1.0]).collect();
+    let arrays = FloatArrays { vertex: (3, &pos), normal: None, color: Some((4, &col)), texcoord: None };
+    gl.draw_float_arrays(PrimitiveMode::TriangleStrip, &arrays, None);
+}
+
+fn immediate_strip(gl: &mut dyn Gl) {
+    ortho_2d(gl, 100.0, 100.0);
+    gl.viewport(0, 0, 100, 100);
+    gl.clear(CLEAR);
+    gl.begin(PrimitiveMode::TriangleStrip);
+    for i in 0..12 {
+        gl.color4(i as f32 / 12.0, 1.0 - i as f32 / 12.0, 0.5, 1.0);
+        gl.vertex3(5.0 + i as f32 * 8.0, if i % 2 == 0 { 10.0 } else { 90.0 }, 0.0);
+    }
+    gl.end();
+}
+
+fn lecture_cylinder(gl: &mut dyn Gl) {
+    // The lecture's GL_QUAD_STRIP cylinder with normals (cos t, 0, sin t).
+    gl.clear_color(0.0, 0.0, 0.0, 1.0);
+    gl.enable(Capability::Lighting);
+    gl.enable(Capability::Light(0));
+    gl.enable(Capability::DepthTest);
+    gl.light(0, LightParam::Position, &[1.0, 1.0, 1.0, 0.0]);
+    lecture_ortho(gl, 200, 200);
+    gl.rotate(20.0, 1.0, 0.0, 0.0);
+    gl.clear(CLEAR);
+    gl.begin(PrimitiveMode::QuadStrip);
+    for i in 0..=24 {
+        let t = i as f32 * std::f32::consts::TAU / 24.0;
+        gl.normal3(t.cos(), 0.0, t.sin());
+        gl.vertex3(t.cos(), 1.0, t.sin());
+        gl.vertex3(t.cos(), -1.0, t.sin());
+    }
+    gl.end();
+}
+
+fn lecture_tetrahedron(gl: &mut dyn Gl) {
+    // Four GL_TRIANGLES with one glNormal3f per face, flat shaded.
+    gl.clear_color(0.0, 0.0, 0.0, 1.0);
+    gl.enable(Capability::Lighting);
+    gl.enable(Capability::Light(0));
+    gl.enable(Capability::DepthTest);
+    gl.shade_model(ShadeModel::Flat);
+    gl.light(0, LightParam::Position, &[1.0, 1.0, 1.0, 0.0]);
+    lecture_ortho(gl, 200, 200);
+    gl.scale(0.7, 0.7, 0.7);
+    gl.rotate(25.0, 1.0, 1.0, 0.0);
+    gl.clear(CLEAR);
+    let v = [[-1.0f32, -1.0, -1.0], [1.0, -1.0, 1.0], [-1.0, 1.0, 1.0], [1.0, 1.0, -1.0]];
+    let faces = [[1usize, 3, 2], [0, 2, 3], [0, 3, 1], [0, 1, 2]];
+    gl.begin(PrimitiveMode::Triangles);
+    for f in faces {
+        let (a, b, c) = (v[f[0]], v[f[1]], v[f[2]]);
+        let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+        let w = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+        let n = [u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]];
+        let l = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+        gl.normal3(n[0] / l, n[1] / l, n[2] / l);
+        for p in [a, b, c] {
+            gl.vertex3(p[0], p[1], p[2]);
+        }
+    }
+    gl.end();
+}
+
+macro_rules! scenes {
+    ($($name:ident = $size:expr => $body:expr;)*) => {
+        /// Every scene.
+        pub fn all() -> Vec<Scene> {
+            vec![$(Scene { name: stringify!($name), size: $size, draw: $body },)*]
+        }
+    };
+}
+
+scenes! {
+    lecture_sphere = (500, 500) => lecture_sphere;
+    shininess_0 = (500, 500) => shininess_0;
+    shininess_125 = (500, 500) => shininess_125;
+    shininess_128 = (500, 500) => shininess_128;
+    point_light_2_4_6 = (256, 256) => point_light;
+    spot_light = (256, 256) => spot_light;
+    attenuated_light = (256, 256) => attenuated_light;
+    local_viewer = (256, 256) => local_viewer;
+    emission = (256, 256) => emission;
+    two_lights_separate_specular = (256, 256) => two_lights_separate_specular;
+    pale_red_yellow_light = (256, 256) => lecture_colors_pale_red_yellow;
+    pure_ambient = (256, 256) => pure_ambient;
+    normalize_nonuniform_scale = (256, 256) => normalize_nonuniform;
+    rescale_normal_uniform_scale = (256, 256) => rescale_uniform;
+    unnormalized_uniform_scale = (256, 256) => unnormalized_scale;
+    rotated_object_space_lighting = (256, 256) => rotated_object_space;
+    color_material = (128, 128) => color_material;
+    two_sided_lighting = (160, 160) => two_sided;
+    points = (100, 100) => points;
+    lines = (100, 100) => lines;
+    line_strip = (200, 200) => |gl| mode_scene(gl, PrimitiveMode::LineStrip, zigzag(9, 200.0, 200.0), false);
+    line_loop = (200, 200) => |gl| mode_scene(gl, PrimitiveMode::LineLoop, polygon_points(), false);
+    triangles_smooth = (200, 200) => |gl| mode_scene(gl, PrimitiveMode::Triangles, grid_points(30, 200.0, 200.0, 3.0), false);
+    triangles_flat = (200, 200) => |gl| mode_scene(gl, PrimitiveMode::Triangles, grid_points(30, 200.0, 200.0, 3.0), true);
+    triangle_strip_smooth = (200, 200) => |gl| mode_scene(gl, PrimitiveMode::TriangleStrip, zigzag(11, 200.0, 200.0), false);
+    triangle_strip_flat = (200, 200) => |gl| mode_scene(gl, PrimitiveMode::TriangleStrip, zigzag(11, 200.0, 200.0), true);
+    triangle_fan_smooth = (200, 200) => |gl| mode_scene(gl, PrimitiveMode::TriangleFan, fan_points(), false);
+    triangle_fan_flat = (200, 200) => |gl| mode_scene(gl, PrimitiveMode::TriangleFan, fan_points(), true);
+    quads_smooth = (200, 200) => |gl| mode_scene(gl, PrimitiveMode::Quads, quad_points(), false);
+    quads_flat = (200, 200) => |gl| mode_scene(gl, PrimitiveMode::Quads, quad_points(), true);
+    quad_strip_smooth = (200, 200) => |gl| mode_scene(gl, PrimitiveMode::QuadStrip, quad_strip_points(), false);
+    quad_strip_flat = (200, 200) => |gl| mode_scene(gl, PrimitiveMode::QuadStrip, quad_strip_points(), true);
+    polygon_smooth = (200, 200) => |gl| mode_scene(gl, PrimitiveMode::Polygon, polygon_points(), false);
+    polygon_flat = (200, 200) => |gl| mode_scene(gl, PrimitiveMode::Polygon, polygon_points(), true);
+    fill_rule_grid = (64, 64) => fill_rule_grid;
+    near_plane_clip = (160, 160) => near_clip;
+    side_clip = (100, 100) => side_clip;
+    perspective_sphere = (200, 200) => perspective_sphere;
+    depth_functions = (120, 120) => depth_funcs;
+    cull_back_ccw = (100, 100) => |gl| culled(gl, Face::Back, FrontFace::Ccw);
+    cull_front_cw = (100, 100) => |gl| culled(gl, Face::Front, FrontFace::Cw);
+    polygon_mode_line = (100, 100) => |gl| polygon_mode_scene(gl, PolygonMode::Line);
+    polygon_mode_point = (100, 100) => |gl| polygon_mode_scene(gl, PolygonMode::Point);
+    scissor_and_color_mask = (100, 100) => scissor_and_mask;
+    vertex_array_strip = (100, 100) => vertex_array_strip;
+    immediate_strip = (100, 100) => immediate_strip;
+    lecture_cylinder_quad_strip = (200, 200) => lecture_cylinder;
+    lecture_tetrahedron_flat = (200, 200) => lecture_tetrahedron;
+}
