@@ -2,14 +2,15 @@
 //! (llvmpipe in this process; softpipe in a child process, since Mesa picks its
 //! driver once per process), compared pixel by pixel.
 //!
-//! The bar per scene: gerel differs from llvmpipe in no more pixels than softpipe
-//! does, and no interior pixel by more than 1; the lecture's sphere is identical.
+//! The bar per scene is the strictest one: every pixel identical to llvmpipe's.
+//! (The issue's bar, "no more differing pixels than softpipe and interiors within
+//! ±1", is implied; softpipe's numbers are printed beside ours for comparison.)
 //! Images and heat maps go to `target/differential/`.
 
 mod common;
 mod scenes;
 
-use common::{diff, heat_map, out_dir, write_png, Diff};
+use common::{diff, heat_map, out_dir, write_png};
 use gerel::reference::osmesa::OsMesa;
 use gerel::{Context, Gl};
 use std::process::Command;
@@ -26,13 +27,6 @@ fn render_mesa(scene: &scenes::Scene) -> Vec<u8> {
     let mut gl = OsMesa::new(w, h).unwrap_or_else(|e| panic!("the differential tests need Mesa's OSMesa: {e}"));
     (scene.draw)(&mut gl);
     gl.read_rgba()
-}
-
-/// Scenes allowed to miss the bar, and why.
-fn known_gap(name: &str) -> Option<&'static str> {
-    match name {
-        _ => None,
-    }
 }
 
 /// Runs in the child process: renders every scene with the driver Mesa was
@@ -63,6 +57,7 @@ fn differential_against_mesa() {
     std::fs::create_dir_all(&softpipe_dir).unwrap();
     assert!(softpipe_images(&softpipe_dir), "softpipe reference rendering failed");
     let mut failures = Vec::new();
+    let (mut identical, mut total) = (0, 0);
     println!("{:<32} {:<9} result", "scene", "against");
     for scene in scenes::all() {
         let (w, h) = scene.size;
@@ -79,20 +74,12 @@ fn differential_against_mesa() {
         write_png(&out.join(format!("{}.llvmpipe.png", scene.name)), &llvmpipe, w, h);
         write_png(&out.join(format!("{}.softpipe.png", scene.name)), &softpipe, w, h);
         write_png(&out.join(format!("{}.heat.png", scene.name)), &heat_map(&ours, &llvmpipe), w, h);
-        let must_be_identical = scene.name == "lecture_sphere";
-        let ok = |d: &Diff| {
-            if must_be_identical {
-                d.differing == 0
-            } else {
-                d.differing <= soft_vs_llvm.differing && d.interior_max <= 1
-            }
-        };
-        if !ok(&vs_llvm) {
-            match known_gap(scene.name) {
-                Some(reason) => println!("{:<32} known gap: {reason}", ""),
-                None => failures.push(format!("{}: {vs_llvm} (softpipe differs in {})", scene.name, soft_vs_llvm.differing)),
-            }
+        if vs_llvm.differing != 0 {
+            failures.push(format!("{}: {vs_llvm} (softpipe differs in {})", scene.name, soft_vs_llvm.differing));
         }
+        identical += usize::from(vs_llvm.differing == 0);
+        total += 1;
     }
+    println!("{identical} of {total} scenes bit-identical to llvmpipe");
     assert!(failures.is_empty(), "scenes over the bar:\n{}", failures.join("\n"));
 }

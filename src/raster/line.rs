@@ -1,47 +1,220 @@
-//! Lines of width 1: one fragment per pixel column (x-major) or row (y-major)
-//! between the endpoints, the last pixel left out as GL's diamond-exit rule
-//! leaves it out, colours interpolated along the line.
-//!
-//! llvmpipe draws lines as thin quads with its own diamond-exit adjustments
-//! (`lp_setup_line.c`); this walker agrees with it on the pixels a line passes
-//! through but can differ at the endpoints. The line scenes report the difference.
+//! Non-smooth lines as llvmpipe draws them (`lp_setup_line.c`): the segment
+//! becomes a quad `width` pixels across the minor axis, its ends moved by
+//! Mesa's diamond-exit test, covered with four edge functions under the
+//! bottom-left rule; attributes come from planes along the major axis.
 
 use super::fragment::FragmentOps;
 use super::framebuffer::Framebuffer;
-use super::setup::ScreenVertex;
+use super::setup::{Edge, Plane, ScreenVertex, FIXED_ORDER};
 use super::triangle::DrawRegion;
 
-/// Rasterize a line from `a` to `b`; `flat` uses `b`'s colour.
-pub fn draw_line(fb: &mut Framebuffer, ops: &FragmentOps, region: DrawRegion, a: &ScreenVertex, b: &ScreenVertex, flat: bool) {
-    let (dx, dy) = (b.x - a.x, b.y - a.y);
-    if !(dx.is_finite() && dy.is_finite()) || (dx == 0.0 && dy == 0.0) {
+const FIXED_ONE: i32 = 1 << FIXED_ORDER;
+
+/// `subpixel_snap` of the line and point code: `util_iround(v · 256)`, which
+/// rounds half away from zero through a float addition.
+fn snap_round(v: f32) -> i32 {
+    let f = v * FIXED_ONE as f32;
+    if !f.is_finite() || f.abs() >= 2.0e9 {
+        return i32::MIN;
+    }
+    if f >= 0.0 { (f + 0.5) as i32 } else { (f - 0.5) as i32 }
+}
+
+/// `util_iround`.
+fn iround(v: f32) -> i32 {
+    if v >= 0.0 { (v + 0.5) as i32 } else { (v - 0.5) as i32 }
+}
+
+fn sign(x: f32) -> bool {
+    x >= 0.0
+}
+
+fn fracf(f: f32) -> f32 {
+    f - f.floor()
+}
+
+/// Plane of one attribute along the line (`linear_coef`), from the original v1.
+fn line_plane(a1: f32, a2: f32, info_dx: f32, info_dy: f32, ooa: f32, v1: &ScreenVertex) -> Plane {
+    let da21 = a1 - a2;
+    let dadx = da21 * info_dx * ooa;
+    let dady = da21 * info_dy * ooa;
+    Plane { a0: a1 - (dadx * (v1.x - 0.5) + dady * (v1.y - 0.5)), dadx, dady }
+}
+
+/// Rasterize a line from `a` to `b` of `width` pixels; `flat` uses `b`'s colour.
+pub fn draw_line(fb: &mut Framebuffer, ops: &FragmentOps, region: DrawRegion, a: &ScreenVertex, b: &ScreenVertex, width: f32, flat: bool) {
+    let (orig1, orig2) = (a, b);
+    let (mut v1, mut v2) = (a, b);
+    let mut dx = v1.x - v2.x;
+    let mut dy = v1.y - v2.y;
+    let area = dx * dx + dy * dy;
+    if area == 0.0 || !area.is_finite() {
         return;
     }
-    let x_major = dx.abs() >= dy.abs();
-    let (start, end, major_a, major_d) = if x_major { (a.x, b.x, a.x, dx) } else { (a.y, b.y, a.y, dy) };
-    // Pixels whose centre lies in [start, end) along the major axis (half-open toward b).
-    let (lo, hi) = if start <= end { (start, end) } else { (end, start) };
-    let first = (lo - 0.5).ceil() as i64;
-    let last = (hi - 0.5).ceil() as i64 - 1;
-    let limit = if x_major { (region.x0 as i64, region.x1 as i64 - 1) } else { (region.y0 as i64, region.y1 as i64 - 1) };
-    let first = first.max(limit.0);
-    let last = last.min(limit.1);
-    for m in first..=last {
-        let centre = m as f32 + 0.5;
-        let t = (centre - major_a) / major_d;
-        let minor = if x_major { a.y + t * dy } else { a.x + t * dx };
-        let n = minor.floor() as i64;
-        let (px, py) = if x_major { (m, n) } else { (n, m) };
-        if px < region.x0 as i64 || px >= region.x1 as i64 || py < region.y0 as i64 || py >= region.y1 as i64 {
-            continue;
+    let ooa = 1.0 / area;
+    let (mut info_dx, mut info_dy) = (dx, dy);
+    let width = width.max(1.0);
+    let fixed_width = iround(width) * FIXED_ONE;
+    let (mut x_offset, mut y_offset, mut x_offset_end, mut y_offset_end) = (0.0f32, 0.0f32, 0.0f32, 0.0f32);
+    let x1diff = v1.x - v1.x.floor() - 0.5;
+    let y1diff = v1.y - v1.y.floor() - 0.5;
+    let mut x2diff = v2.x - v2.x.floor() - 0.5;
+    let mut y2diff = v2.y - v2.y.floor() - 0.5;
+    let (x, y): ([i32; 4], [i32; 4]);
+    if dx.abs() >= dy.abs() {
+        let dydx = dy / dx;
+        if y2diff == -0.5 && dy < 0.0 {
+            y2diff = 0.5;
         }
-        let z = a.z + t * (b.z - a.z);
-        let color = if flat {
-            b.color
+        let draw_start = if x1diff.abs() + y1diff.abs() < 0.5 {
+            true
+        } else if sign(x1diff) == sign(-dx) {
+            false
+        } else if sign(-y1diff) != sign(dy) {
+            true
         } else {
-            std::array::from_fn(|c| a.color[c] + t * (b.color[c] - a.color[c]))
+            let yi = fracf(v1.y) + x1diff * dydx;
+            yi < 1.0 && yi > 0.0
         };
-        let i = fb.index(px as usize, py as usize);
-        ops.shade(fb, i, z, color);
+        let draw_end = if x2diff.abs() + y2diff.abs() < 0.5 {
+            false
+        } else if sign(x2diff) != sign(-dx) {
+            false
+        } else if sign(-y2diff) == sign(dy) {
+            true
+        } else {
+            let yi = fracf(v2.y) + x2diff * dydx;
+            yi < 1.0 && yi > 0.0
+        };
+        let will_draw_start = sign(-x1diff) != sign(dx);
+        let will_draw_end = sign(x2diff) == sign(-dx) || x2diff == 0.0;
+        info_dx *= 1.0 + dydx * dydx;
+        info_dy = 0.0;
+        if dx < 0.0 {
+            std::mem::swap(&mut v1, &mut v2);
+            dx = -dx;
+            dy = -dy;
+            if will_draw_start != draw_start {
+                x_offset_end = -x1diff - 0.5;
+                y_offset_end = x_offset_end * dydx;
+            }
+            if will_draw_end != draw_end {
+                x_offset = -x2diff - 0.5;
+                y_offset = x_offset * dydx;
+            }
+        } else {
+            if will_draw_start != draw_start {
+                x_offset = -x1diff + 0.5;
+                y_offset = x_offset * dydx;
+            }
+            if will_draw_end != draw_end {
+                x_offset_end = -x2diff + 0.5;
+                y_offset_end = x_offset_end * dydx;
+            }
+        }
+        let sx0 = snap_round(v1.x + x_offset - 0.5);
+        let sx1 = snap_round(v2.x + x_offset_end - 0.5);
+        let sy0 = snap_round(v1.y + y_offset - 0.5);
+        let sy1 = snap_round(v2.y + y_offset_end - 0.5);
+        x = [sx0, sx1, sx1, sx0];
+        y = [sy0 - fixed_width / 2, sy1 - fixed_width / 2, sy1 + fixed_width / 2, sy0 + fixed_width / 2];
+    } else {
+        let dxdy = dx / dy;
+        if x2diff == -0.5 && dx < 0.0 {
+            x2diff = 0.5;
+        }
+        let draw_start = if x1diff.abs() + y1diff.abs() < 0.5 {
+            true
+        } else if sign(-y1diff) == sign(dy) {
+            false
+        } else if sign(x1diff) != sign(-dx) {
+            true
+        } else {
+            let xi = fracf(v1.x) + y1diff * dxdy;
+            xi < 1.0 && xi > 0.0
+        };
+        let draw_end = if x2diff.abs() + y2diff.abs() < 0.5 {
+            false
+        } else if sign(-y2diff) != sign(dy) {
+            false
+        } else if sign(x2diff) == sign(-dx) {
+            true
+        } else {
+            let xi = fracf(v2.x) + y2diff * dxdy;
+            xi < 1.0 && xi >= 0.0
+        };
+        let will_draw_start = sign(y1diff) == sign(dy);
+        let will_draw_end = sign(-y2diff) == sign(dy) || y2diff == 0.0;
+        info_dx = 0.0;
+        info_dy *= 1.0 + dxdy * dxdy;
+        if dy > 0.0 {
+            std::mem::swap(&mut v1, &mut v2);
+            dx = -dx;
+            dy = -dy;
+            if will_draw_start != draw_start {
+                y_offset_end = -y1diff + 0.5;
+                x_offset_end = y_offset_end * dxdy;
+            }
+            if will_draw_end != draw_end {
+                y_offset = -y2diff + 0.5;
+                x_offset = y_offset * dxdy;
+            }
+        } else {
+            if will_draw_start != draw_start {
+                y_offset = -y1diff - 0.5;
+                x_offset = y_offset * dxdy;
+            }
+            if will_draw_end != draw_end {
+                y_offset_end = -y2diff - 0.5;
+                x_offset_end = y_offset_end * dxdy;
+            }
+        }
+        let sx0 = snap_round(v1.x + x_offset - 0.5);
+        let sx1 = snap_round(v2.x + x_offset_end - 0.5);
+        let sy0 = snap_round(v1.y + y_offset - 0.5);
+        let sy1 = snap_round(v2.y + y_offset_end - 0.5);
+        x = [sx0 - fixed_width / 2, sx1 - fixed_width / 2, sx1 + fixed_width / 2, sx0 + fixed_width / 2];
+        y = [sy0, sy1, sy1, sy0];
+    }
+    let _ = (dx, dy);
+    if x.iter().chain(y.iter()).any(|&c| c == i32::MIN) {
+        return;
+    }
+    let min = |v: &[i32; 4]| *v.iter().min().unwrap_or(&0);
+    let max = |v: &[i32; 4]| *v.iter().max().unwrap_or(&0);
+    let adj = 1;
+    let bx0 = (min(&x) + FIXED_ONE - 1) >> FIXED_ORDER;
+    let bx1 = ((max(&x) + FIXED_ONE - 1) >> FIXED_ORDER) - 1;
+    let by0 = (min(&y) + FIXED_ONE - 1 + adj) >> FIXED_ORDER;
+    let by1 = ((max(&y) + FIXED_ONE - 1 + adj) >> FIXED_ORDER) - 1;
+    let x0 = bx0.max(region.x0);
+    let x1 = bx1.min(region.x1 - 1);
+    let y0 = by0.max(region.y0);
+    let y1 = by1.min(region.y1 - 1);
+    if x0 > x1 || y0 > y1 {
+        return;
+    }
+    let edges: [Edge; 4] = std::array::from_fn(|i| Edge::new(x[i], y[i], x[(i + 1) % 4], y[(i + 1) % 4]));
+    // Planes are fitted from the vertices as given (before the swap above).
+    let plane = |a1: f32, a2: f32| line_plane(a1, a2, info_dx, info_dy, ooa, orig1);
+    let z = plane(orig1.z, orig2.z);
+    let w = plane(orig1.oow, orig2.oow);
+    let color: [Plane; 4] = std::array::from_fn(|c| {
+        if flat { Plane::constant(orig2.color[c]) } else { plane(orig1.color[c] * orig1.oow, orig2.color[c] * orig2.oow) }
+    });
+    for py in y0..=y1 {
+        for px in x0..=x1 {
+            if edges.iter().all(|e| e.at(px as i64, py as i64) > 0) {
+                let (fx, fy) = (px as f32, py as f32);
+                let c: [f32; 4] = if flat {
+                    std::array::from_fn(|k| color[k].a0)
+                } else {
+                    let inv_w = 1.0 / w.at(fx, fy);
+                    std::array::from_fn(|k| color[k].at(fx, fy) * inv_w)
+                };
+                let i = fb.index(px as usize, py as usize);
+                ops.shade(fb, i, z.at(fx, fy), c);
+            }
+        }
     }
 }

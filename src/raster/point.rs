@@ -1,32 +1,49 @@
-//! Points: a square of side `glPointSize` centred on the vertex, covering the
-//! pixels whose centres fall inside it under the same bottom-left rule as
-//! triangles (llvmpipe rasterizes non-smooth points as such squares).
+//! Non-sprite points as llvmpipe draws them (`lp_setup_point.c`, "legacy
+//! points"): the size is rounded to whole pixels (halves down), a square of
+//! that many pixels is placed around the pixel holding the vertex (odd sizes)
+//! or the nearest pixel corner (even sizes), and every pixel of it is covered.
 
 use super::fragment::FragmentOps;
 use super::framebuffer::Framebuffer;
-use super::setup::{snap, ScreenVertex, FIXED_ORDER};
+use super::setup::{ScreenVertex, FIXED_ORDER};
 use super::triangle::DrawRegion;
 
-/// Rasterize a point of `size` pixels (clamped to at least 1).
-pub fn draw_point(fb: &mut Framebuffer, ops: &FragmentOps, region: DrawRegion, v: &ScreenVertex, size: f32, color: [f32; 4]) {
-    let half = (size.clamp(1.0, 2048.0) * 0.5 * (1 << FIXED_ORDER) as f32) as i64;
-    let (cx, cy) = (snap(v.x), snap(v.y));
-    if cx == i32::MIN || cy == i32::MIN {
-        return;
+const FIXED_ONE: i32 = 1 << FIXED_ORDER;
+
+/// `util_iround(v · 256)`: half away from zero, through a float addition.
+fn snap_round(v: f32) -> Option<i32> {
+    let f = v * FIXED_ONE as f32;
+    if !f.is_finite() || f.abs() >= 2.0e9 {
+        return None;
     }
-    let (cx, cy) = (cx as i64, cy as i64);
-    let one = 1i64 << FIXED_ORDER;
-    // Left edge inclusive, right exclusive; in y-down the top is exclusive, the bottom inclusive.
-    let x0 = ((cx - half) + one - 1).div_euclid(one);
-    let x1 = (cx + half - 1).div_euclid(one);
-    let y0 = (cy - half).div_euclid(one) + 1;
-    let y1 = (cy + half).div_euclid(one);
-    let x0 = x0.max(region.x0 as i64);
-    let x1 = x1.min(region.x1 as i64 - 1);
-    let y0 = y0.max(region.y0 as i64);
-    let y1 = y1.min(region.y1 as i64 - 1);
-    for py in y0..=y1 {
-        for px in x0..=x1 {
+    Some(if f >= 0.0 { (f + 0.5) as i32 } else { (f - 0.5) as i32 })
+}
+
+/// Largest point side llvmpipe draws (`LP_MAX_POINT_WIDTH`).
+pub const MAX_POINT_SIZE: f32 = 255.0;
+
+/// Rasterize a point of `size` pixels with a constant colour.
+pub fn draw_point(fb: &mut Framebuffer, ops: &FragmentOps, region: DrawRegion, v: &ScreenVertex, size: f32, color: [f32; 4]) {
+    let size = size.min(MAX_POINT_SIZE);
+    let (Some(x0), Some(y0), Some(s)) = (snap_round(v.x), snap_round(v.y), snap_round(size)) else {
+        return;
+    };
+    let y0 = y0 - 1; // the bottom-edge rule's adjustment
+    let fixed_width = FIXED_ONE.max((s + FIXED_ONE / 2 - 1) & !(FIXED_ONE - 1));
+    let w = fixed_width >> FIXED_ORDER;
+    let (bx0, by0) = if w == 1 {
+        (x0 >> FIXED_ORDER, y0 >> FIXED_ORDER)
+    } else if w & 1 == 1 {
+        ((x0 >> FIXED_ORDER) - (w - 1) / 2, (y0 >> FIXED_ORDER) - (w - 1) / 2)
+    } else {
+        (((x0 + FIXED_ONE / 2) >> FIXED_ORDER) - w / 2, ((y0 + FIXED_ONE / 2) >> FIXED_ORDER) - w / 2)
+    };
+    let x_start = bx0.max(region.x0);
+    let x_end = (bx0 + w - 1).min(region.x1 - 1);
+    let y_start = by0.max(region.y0);
+    let y_end = (by0 + w - 1).min(region.y1 - 1);
+    for py in y_start..=y_end {
+        for px in x_start..=x_end {
             let i = fb.index(px as usize, py as usize);
             ops.shade(fb, i, v.z, color);
         }

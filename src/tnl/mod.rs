@@ -125,7 +125,7 @@ pub fn draw(state: &State, fb: &mut Framebuffer, mode: PrimitiveMode, batch: &Ba
         cull_back: raster.cull_enabled && matches!(raster.cull_face, Face::Back | Face::FrontAndBack),
     };
     let two_side = state.lighting.enabled && state.lighting.model.two_side;
-    let ctx = DrawContext { ops, region, facing, flat, two_side, map, point_size: raster.point_size, polygon_mode: raster.polygon_mode };
+    let ctx = DrawContext { ops, region, facing, flat, two_side, map, point_size: raster.point_size, line_width: raster.line_width, polygon_mode: raster.polygon_mode };
     for t in &prims.tris {
         let tri = t.v.map(|i| &verts[i as usize]);
         ctx.triangle(fb, tri, t.edges);
@@ -202,6 +202,7 @@ struct DrawContext {
     two_side: bool,
     map: WindowMap,
     point_size: f32,
+    line_width: f32,
     polygon_mode: [PolygonMode; 2],
 }
 
@@ -249,7 +250,7 @@ impl DrawContext {
                         if self.flat {
                             b2.color = s[2].color;
                         }
-                        draw_line(fb, &self.ops, self.region, a, &b2, self.flat);
+                        draw_line(fb, &self.ops, self.region, a, &b2, self.line_width, self.flat);
                     }
                 }
             }
@@ -282,7 +283,7 @@ impl DrawContext {
         if a.clip[3] <= 0.0 || b.clip[3] <= 0.0 {
             return;
         }
-        draw_line(fb, &self.ops, self.region, &a.screen, &b.screen, self.flat);
+        draw_line(fb, &self.ops, self.region, &a.screen, &b.screen, self.line_width, self.flat);
     }
 
     fn point(&self, fb: &mut Framebuffer, v: &Vert) {

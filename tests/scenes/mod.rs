@@ -242,14 +242,16 @@ fn two_sided(gl: &mut dyn Gl) {
     gl.material(Face::Back, MaterialParam::Diffuse, &[0.1, 0.3, 0.9, 1.0]);
     lecture_ortho(gl, 160, 160);
     gl.clear(CLEAR);
-    // A fan whose left half faces the viewer and right half faces away.
+    // The left quad faces the viewer, the right one faces away.
     gl.begin(PrimitiveMode::Quads);
     gl.normal3(0.0, 0.3, 1.0);
     gl.vertex2(-1.4, -1.0);
     gl.vertex2(-0.1, -1.2);
     gl.vertex2(-0.1, 1.1);
     gl.vertex2(-1.3, 1.0);
-    gl.normal3(0.2, 0.0, 1.0);
+    // This quad is wound clockwise (a back face) and its normal points away, so
+    // two-sided lighting flips the normal towards the light.
+    gl.normal3(0.2, 0.0, -1.0);
     gl.vertex2(0.1, -1.2);
     gl.vertex2(0.1, 1.1);
     gl.vertex2(1.4, 1.0);
@@ -260,6 +262,10 @@ fn two_sided(gl: &mut dyn Gl) {
 fn colored_triangles(gl: &mut dyn Gl, mode: PrimitiveMode, pts: &[(f32, f32)]) {
     gl.clear_color(0.0, 0.0, 0.0, 1.0);
     gl.clear(CLEAR);
+    colored_vertices(gl, mode, pts);
+}
+
+fn colored_vertices(gl: &mut dyn Gl, mode: PrimitiveMode, pts: &[(f32, f32)]) {
     gl.begin(mode);
     for (i, &(x, y)) in pts.iter().enumerate() {
         let k = i as f32;
@@ -471,7 +477,7 @@ fn polygon_mode_scene(gl: &mut dyn Gl, mode: PolygonMode) {
     gl.point_size(2.0);
     gl.clear(CLEAR);
     colored_triangles(gl, PrimitiveMode::Quads, &[(10.5, 10.5), (60.0, 15.0), (55.0, 60.0), (12.0, 50.0)]);
-    colored_triangles(gl, PrimitiveMode::Polygon, &[(70.0, 70.0), (95.0, 75.0), (92.0, 95.0), (75.0, 97.0), (65.0, 85.0)]);
+    colored_vertices(gl, PrimitiveMode::Polygon, &[(70.0, 70.0), (95.0, 75.0), (92.0, 95.0), (75.0, 97.0), (65.0, 85.0)]);
 }
 
 fn scissor_and_mask(gl: &mut dyn Gl) {
