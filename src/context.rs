@@ -263,8 +263,13 @@ impl Context {
         self.end();
     }
 
-    /// `glGetError`.
+    /// `glGetError`: the pending error, cleared. Between `glBegin` and `glEnd`
+    /// the call itself is an error (`GL_INVALID_OPERATION`) and reports none.
     pub fn take_error(&mut self) -> Option<GlError> {
+        if self.in_begin() {
+            self.error.set(GlError::InvalidOperation);
+            return None;
+        }
         self.error.take()
     }
 
@@ -349,9 +354,10 @@ impl Context {
                 let idx = fb.index(gx as usize, fb.height() - 1 - gy as usize);
                 let p = fb.color[idx];
                 let values: Vec<f32> = match format {
-                    PixelFormat::Rgba => p.iter().map(|&c| c as f32 / 255.0).collect(),
-                    PixelFormat::Rgb => p[..3].iter().map(|&c| c as f32 / 255.0).collect(),
-                    PixelFormat::Alpha => vec![p[3] as f32 / 255.0],
+                    // As Mesa's unpack: multiply by the reciprocal (not a division).
+                    PixelFormat::Rgba => p.iter().map(|&c| c as f32 * (1.0 / 255.0)).collect(),
+                    PixelFormat::Rgb => p[..3].iter().map(|&c| c as f32 * (1.0 / 255.0)).collect(),
+                    PixelFormat::Alpha => vec![p[3] as f32 * (1.0 / 255.0)],
                     PixelFormat::DepthComponent => vec![fb.depth[idx] as f32 / 16_777_215.0],
                 };
                 let at = base + col as usize * bpp;

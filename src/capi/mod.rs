@@ -1,2 +1,75 @@
-//! The C ABI (see capi/gl.rs).
+//! The C ABI: `extern "C"` entry points with the exact OpenGL (and, for
+//! contexts, OSMesa) names and signatures. This layer converts raw pointers to
+//! slices and `GLenum`s to typed enums (unknown values become
+//! `GL_INVALID_ENUM`) and forwards to the current [`Context`]; no GL logic
+//! lives here. No panic crosses the boundary: each entry point runs under
+//! `catch_unwind`, and a call with no current context does nothing.
 
+pub mod gl;
+pub mod osmesa;
+
+use crate::state::error::GlError;
+use crate::Context;
+use std::cell::Cell;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+thread_local! {
+    /// The context current on this thread (owned by whoever created it).
+    static CURRENT: Cell<*mut Context> = const { Cell::new(std::ptr::null_mut()) };
+}
+
+/// Make `ctx` current on this thread (null: none).
+pub(crate) fn set_current(ctx: *mut Context) {
+    CURRENT.with(|c| c.set(ctx));
+}
+
+/// The context current on this thread, or null.
+pub(crate) fn current_ptr() -> *mut Context {
+    CURRENT.with(|c| c.get())
+}
+
+/// Run `f` on the current context; `default` when there is none or `f` panics.
+pub(crate) fn with_current<R>(default: R, f: impl FnOnce(&mut Context) -> R) -> R {
+    let ptr = current_ptr();
+    if ptr.is_null() {
+        return default;
+    }
+    // SAFETY: a current context pointer comes from `Box::into_raw` in
+    // `OSMesaCreateContext*` and stays valid until `OSMesaDestroyContext`, which
+    // clears it from this thread first; GL calls are not re-entrant, so this is
+    // the only reference alive during `f`.
+    let ctx = unsafe { &mut *ptr };
+    match catch_unwind(AssertUnwindSafe(|| f(ctx))) {
+        Ok(r) => r,
+        Err(_) => {
+            // A bug in gerel: report it as GL reports running out of resources.
+            // SAFETY: as above; the panicking borrow has ended.
+            unsafe { (*ptr).record_error(GlError::OutOfMemory) };
+            default
+        }
+    }
+}
+
+/// Convert a `GLenum` to a typed enum, or record `GL_INVALID_ENUM` and return `None`.
+pub(crate) fn enum_or_error<T: TryFrom<u32>>(ctx: &mut Context, value: u32) -> Option<T> {
+    match T::try_from(value) {
+        Ok(v) => Some(v),
+        Err(_) => {
+            ctx.record_error(GlError::InvalidEnum);
+            None
+        }
+    }
+}
+
+/// A slice from a C pointer and a count; `None` for a null pointer.
+///
+/// # Safety
+/// A non-null `ptr` must point to `len` readable values of `T`.
+pub(crate) unsafe fn slice<'a, T>(ptr: *const T, len: usize) -> Option<&'a [T]> {
+    if ptr.is_null() {
+        None
+    } else {
+        // SAFETY: guaranteed by the caller.
+        Some(unsafe { std::slice::from_raw_parts(ptr, len) })
+    }
+}

@@ -1,0 +1,1086 @@
+//! OpenGL 1.3 entry points.
+#![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments, missing_docs)]
+
+use super::{enum_or_error, slice, with_current};
+use crate::consts::*;
+use crate::context::ArrayPointer;
+use crate::convert::*;
+use crate::gl::Gl;
+use crate::state::enums::*;
+use crate::state::error::GlError;
+use crate::tnl::VertexIn;
+use crate::Context;
+use std::ffi::c_void;
+
+pub type GLboolean = u8;
+pub type GLbitfield = u32;
+pub type GLbyte = i8;
+pub type GLshort = i16;
+pub type GLint = i32;
+pub type GLsizei = i32;
+pub type GLubyte = u8;
+pub type GLushort = u16;
+pub type GLuint = u32;
+pub type GLfloat = f32;
+pub type GLclampf = f32;
+pub type GLdouble = f64;
+pub type GLclampd = f64;
+
+fn invalid_value(ctx: &mut Context) {
+    ctx.record_error(GlError::InvalidValue);
+}
+
+// ---------------------------------------------------------------- vertices
+
+fn vertex(v: [f32; 4]) {
+    with_current((), |c| c.vertex4(v[0], v[1], v[2], v[3]));
+}
+
+macro_rules! vertex2 {
+    ($name:ident, $namev:ident, $t:ty) => {
+        #[unsafe(no_mangle)]
+        pub extern "C" fn $name(x: $t, y: $t) {
+            vertex([x as f32, y as f32, 0.0, 1.0]);
+        }
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $namev(v: *const $t) {
+            if let Some(v) = unsafe { slice(v, 2) } {
+                vertex([v[0] as f32, v[1] as f32, 0.0, 1.0]);
+            }
+        }
+    };
+}
+macro_rules! vertex3 {
+    ($name:ident, $namev:ident, $t:ty) => {
+        #[unsafe(no_mangle)]
+        pub extern "C" fn $name(x: $t, y: $t, z: $t) {
+            vertex([x as f32, y as f32, z as f32, 1.0]);
+        }
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $namev(v: *const $t) {
+            if let Some(v) = unsafe { slice(v, 3) } {
+                vertex([v[0] as f32, v[1] as f32, v[2] as f32, 1.0]);
+            }
+        }
+    };
+}
+macro_rules! vertex4 {
+    ($name:ident, $namev:ident, $t:ty) => {
+        #[unsafe(no_mangle)]
+        pub extern "C" fn $name(x: $t, y: $t, z: $t, w: $t) {
+            vertex([x as f32, y as f32, z as f32, w as f32]);
+        }
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $namev(v: *const $t) {
+            if let Some(v) = unsafe { slice(v, 4) } {
+                vertex([v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32]);
+            }
+        }
+    };
+}
+vertex2!(glVertex2s, glVertex2sv, GLshort);
+vertex2!(glVertex2i, glVertex2iv, GLint);
+vertex2!(glVertex2f, glVertex2fv, GLfloat);
+vertex2!(glVertex2d, glVertex2dv, GLdouble);
+vertex3!(glVertex3s, glVertex3sv, GLshort);
+vertex3!(glVertex3i, glVertex3iv, GLint);
+vertex3!(glVertex3f, glVertex3fv, GLfloat);
+vertex3!(glVertex3d, glVertex3dv, GLdouble);
+vertex4!(glVertex4s, glVertex4sv, GLshort);
+vertex4!(glVertex4i, glVertex4iv, GLint);
+vertex4!(glVertex4f, glVertex4fv, GLfloat);
+vertex4!(glVertex4d, glVertex4dv, GLdouble);
+
+macro_rules! normal3 {
+    ($name:ident, $namev:ident, $t:ty, $conv:expr) => {
+        #[unsafe(no_mangle)]
+        pub extern "C" fn $name(x: $t, y: $t, z: $t) {
+            let f = $conv;
+            with_current((), |c| c.normal3(f(x), f(y), f(z)));
+        }
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $namev(v: *const $t) {
+            if let Some(v) = unsafe { slice(v, 3) } {
+                $name(v[0], v[1], v[2]);
+            }
+        }
+    };
+}
+normal3!(glNormal3b, glNormal3bv, GLbyte, byte_to_float);
+normal3!(glNormal3s, glNormal3sv, GLshort, short_to_float);
+normal3!(glNormal3i, glNormal3iv, GLint, int_to_float);
+normal3!(glNormal3f, glNormal3fv, GLfloat, |v: f32| v);
+normal3!(glNormal3d, glNormal3dv, GLdouble, |v: f64| v as f32);
+
+macro_rules! color {
+    ($n3:ident, $n3v:ident, $n4:ident, $n4v:ident, $t:ty, $conv:expr) => {
+        #[unsafe(no_mangle)]
+        pub extern "C" fn $n3(r: $t, g: $t, b: $t) {
+            let f = $conv;
+            with_current((), |c| c.color4(f(r), f(g), f(b), 1.0));
+        }
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $n3v(v: *const $t) {
+            if let Some(v) = unsafe { slice(v, 3) } {
+                $n3(v[0], v[1], v[2]);
+            }
+        }
+        #[unsafe(no_mangle)]
+        pub extern "C" fn $n4(r: $t, g: $t, b: $t, a: $t) {
+            let f = $conv;
+            with_current((), |c| c.color4(f(r), f(g), f(b), f(a)));
+        }
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $n4v(v: *const $t) {
+            if let Some(v) = unsafe { slice(v, 4) } {
+                $n4(v[0], v[1], v[2], v[3]);
+            }
+        }
+    };
+}
+color!(glColor3b, glColor3bv, glColor4b, glColor4bv, GLbyte, byte_to_float);
+color!(glColor3s, glColor3sv, glColor4s, glColor4sv, GLshort, short_to_float);
+color!(glColor3i, glColor3iv, glColor4i, glColor4iv, GLint, int_to_float);
+color!(glColor3f, glColor3fv, glColor4f, glColor4fv, GLfloat, |v: f32| v);
+color!(glColor3d, glColor3dv, glColor4d, glColor4dv, GLdouble, |v: f64| v as f32);
+color!(glColor3ub, glColor3ubv, glColor4ub, glColor4ubv, GLubyte, ubyte_to_float);
+color!(glColor3us, glColor3usv, glColor4us, glColor4usv, GLushort, ushort_to_float);
+color!(glColor3ui, glColor3uiv, glColor4ui, glColor4uiv, GLuint, uint_to_float);
+
+fn tex_coord(t: [f32; 4]) {
+    with_current((), |c| c.tex_coord4(t[0], t[1], t[2], t[3]));
+}
+
+macro_rules! tex_coord {
+    ($name:ident, $namev:ident, $t:ty, $n:literal) => {
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $namev(v: *const $t) {
+            if let Some(v) = unsafe { slice(v, $n) } {
+                let mut t = [0.0, 0.0, 0.0, 1.0];
+                for (d, s) in t.iter_mut().zip(v) {
+                    *d = *s as f32;
+                }
+                tex_coord(t);
+            }
+        }
+    };
+}
+tex_coord!(glTexCoord1s, glTexCoord1sv, GLshort, 1);
+tex_coord!(glTexCoord1i, glTexCoord1iv, GLint, 1);
+tex_coord!(glTexCoord1f, glTexCoord1fv, GLfloat, 1);
+tex_coord!(glTexCoord1d, glTexCoord1dv, GLdouble, 1);
+tex_coord!(glTexCoord2s, glTexCoord2sv, GLshort, 2);
+tex_coord!(glTexCoord2i, glTexCoord2iv, GLint, 2);
+tex_coord!(glTexCoord2f, glTexCoord2fv, GLfloat, 2);
+tex_coord!(glTexCoord2d, glTexCoord2dv, GLdouble, 2);
+tex_coord!(glTexCoord3s, glTexCoord3sv, GLshort, 3);
+tex_coord!(glTexCoord3i, glTexCoord3iv, GLint, 3);
+tex_coord!(glTexCoord3f, glTexCoord3fv, GLfloat, 3);
+tex_coord!(glTexCoord3d, glTexCoord3dv, GLdouble, 3);
+tex_coord!(glTexCoord4s, glTexCoord4sv, GLshort, 4);
+tex_coord!(glTexCoord4i, glTexCoord4iv, GLint, 4);
+tex_coord!(glTexCoord4f, glTexCoord4fv, GLfloat, 4);
+tex_coord!(glTexCoord4d, glTexCoord4dv, GLdouble, 4);
+
+macro_rules! tex_coord_scalar {
+    ($t:ty: $($name:ident($($arg:ident),*);)*) => {$(
+        #[unsafe(no_mangle)]
+        pub extern "C" fn $name($($arg: $t),*) {
+            let mut t = [0.0, 0.0, 0.0, 1.0];
+            for (d, s) in t.iter_mut().zip([$($arg),*]) {
+                *d = s as f32;
+            }
+            tex_coord(t);
+        }
+    )*};
+}
+tex_coord_scalar!(GLshort: glTexCoord1s(s); glTexCoord2s(s, t); glTexCoord3s(s, t, r); glTexCoord4s(s, t, r, q););
+tex_coord_scalar!(GLint: glTexCoord1i(s); glTexCoord2i(s, t); glTexCoord3i(s, t, r); glTexCoord4i(s, t, r, q););
+tex_coord_scalar!(GLfloat: glTexCoord1f(s); glTexCoord2f(s, t); glTexCoord3f(s, t, r); glTexCoord4f(s, t, r, q););
+tex_coord_scalar!(GLdouble: glTexCoord1d(s); glTexCoord2d(s, t); glTexCoord3d(s, t, r); glTexCoord4d(s, t, r, q););
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEdgeFlag(flag: GLboolean) {
+    with_current((), |c| c.edge_flag(flag != 0));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glEdgeFlagv(flag: *const GLboolean) {
+    if let Some(f) = unsafe { slice(flag, 1) } {
+        glEdgeFlag(f[0]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glBegin(mode: GLenum) {
+    with_current((), |c| {
+        if let Some(m) = enum_or_error::<PrimitiveMode>(c, mode) {
+            c.begin(m);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEnd() {
+    with_current((), |c| c.end());
+}
+
+macro_rules! rect {
+    ($name:ident, $namev:ident, $t:ty) => {
+        #[unsafe(no_mangle)]
+        pub extern "C" fn $name(x1: $t, y1: $t, x2: $t, y2: $t) {
+            with_current((), |c| c.rect(x1 as f32, y1 as f32, x2 as f32, y2 as f32));
+        }
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $namev(v1: *const $t, v2: *const $t) {
+            if let (Some(a), Some(b)) = unsafe { (slice(v1, 2), slice(v2, 2)) } {
+                $name(a[0], a[1], b[0], b[1]);
+            }
+        }
+    };
+}
+rect!(glRects, glRectsv, GLshort);
+rect!(glRecti, glRectiv, GLint);
+rect!(glRectf, glRectfv, GLfloat);
+rect!(glRectd, glRectdv, GLdouble);
+
+// ------------------------------------------------------------ vertex arrays
+
+fn client_array(ctx: &mut Context, array: GLenum) -> Option<ClientArray> {
+    enum_or_error(ctx, array)
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEnableClientState(array: GLenum) {
+    with_current((), |c| {
+        if let Some(a) = client_array(c, array) {
+            c.set_client_state(a, true);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glDisableClientState(array: GLenum) {
+    with_current((), |c| {
+        if let Some(a) = client_array(c, array) {
+            c.set_client_state(a, false);
+        }
+    });
+}
+
+fn set_pointer(array: ClientArray, size: GLint, ty: GLenum, stride: GLsizei, ptr: *const c_void) {
+    with_current((), |c| {
+        if let Some(t) = enum_or_error::<DataType>(c, ty) {
+            c.set_array_pointer(array, size, t, stride, ptr as usize);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertexPointer(size: GLint, ty: GLenum, stride: GLsizei, ptr: *const c_void) {
+    set_pointer(ClientArray::Vertex, size, ty, stride, ptr);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glNormalPointer(ty: GLenum, stride: GLsizei, ptr: *const c_void) {
+    set_pointer(ClientArray::Normal, 3, ty, stride, ptr);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glColorPointer(size: GLint, ty: GLenum, stride: GLsizei, ptr: *const c_void) {
+    set_pointer(ClientArray::Color, size, ty, stride, ptr);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoordPointer(size: GLint, ty: GLenum, stride: GLsizei, ptr: *const c_void) {
+    set_pointer(ClientArray::TexCoord, size, ty, stride, ptr);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEdgeFlagPointer(stride: GLsizei, ptr: *const c_void) {
+    set_pointer(ClientArray::EdgeFlag, 1, GL_UNSIGNED_BYTE, stride, ptr);
+}
+
+/// Read component `k` of element `i` of a client array.
+///
+/// # Safety
+/// The array's address must point to at least `i + 1` elements of its layout.
+unsafe fn read_component(a: &ArrayPointer, i: usize, k: usize, normalized: bool) -> f32 {
+    let p = (a.address + i * a.effective_stride() + k * a.ty.size()) as *const u8;
+    // SAFETY: guaranteed by the caller; reads are unaligned-safe.
+    unsafe {
+        match a.ty {
+            DataType::Byte => {
+                let v = p.cast::<i8>().read_unaligned();
+                if normalized { byte_to_float(v) } else { v as f32 }
+            }
+            DataType::UnsignedByte => {
+                let v = p.read_unaligned();
+                if normalized { ubyte_to_float(v) } else { v as f32 }
+            }
+            DataType::Short => {
+                let v = p.cast::<i16>().read_unaligned();
+                if normalized { short_to_float(v) } else { v as f32 }
+            }
+            DataType::UnsignedShort => {
+                let v = p.cast::<u16>().read_unaligned();
+                if normalized { ushort_to_float(v) } else { v as f32 }
+            }
+            DataType::Int => {
+                let v = p.cast::<i32>().read_unaligned();
+                if normalized { int_to_float(v) } else { v as f32 }
+            }
+            DataType::UnsignedInt => {
+                let v = p.cast::<u32>().read_unaligned();
+                if normalized { uint_to_float(v) } else { v as f32 }
+            }
+            DataType::Float => p.cast::<f32>().read_unaligned(),
+            DataType::Double => p.cast::<f64>().read_unaligned() as f32,
+        }
+    }
+}
+
+/// Fill `v` from element `i` of the enabled arrays.
+///
+/// # Safety
+/// Every enabled array must hold element `i`.
+unsafe fn fetch_element(arrays: &crate::context::ClientArrays, i: usize, v: &mut VertexIn) {
+    // SAFETY: forwarded from the caller.
+    unsafe {
+        let a = &arrays.vertex;
+        if a.enabled && a.address != 0 {
+            let mut p = [0.0, 0.0, 0.0, 1.0];
+            for (k, d) in p.iter_mut().enumerate().take(a.size as usize) {
+                *d = read_component(a, i, k, false);
+            }
+            v.position = p;
+        }
+        let a = &arrays.normal;
+        if a.enabled && a.address != 0 {
+            v.normal = std::array::from_fn(|k| read_component(a, i, k, true));
+        }
+        let a = &arrays.color;
+        if a.enabled && a.address != 0 {
+            let mut col = [0.0, 0.0, 0.0, 1.0];
+            for (k, d) in col.iter_mut().enumerate().take(a.size as usize) {
+                *d = read_component(a, i, k, true);
+            }
+            v.color = col;
+        }
+        let a = &arrays.texcoord;
+        if a.enabled && a.address != 0 {
+            let mut t = [0.0, 0.0, 0.0, 1.0];
+            for (k, d) in t.iter_mut().enumerate().take(a.size as usize) {
+                *d = read_component(a, i, k, false);
+            }
+            v.texcoord = t;
+        }
+        let a = &arrays.edge_flag;
+        if a.enabled && a.address != 0 {
+            v.edge_flag = read_component(a, i, 0, false) != 0.0;
+        }
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glArrayElement(i: GLint) {
+    with_current((), |c| {
+        if i < 0 {
+            return invalid_value(c);
+        }
+        let cur = c.state.current;
+        let mut v = VertexIn {
+            position: [0.0, 0.0, 0.0, 1.0],
+            normal: cur.normal,
+            color: cur.color,
+            texcoord: cur.texcoord,
+            edge_flag: cur.edge_flag,
+            material: 0,
+        };
+        let arrays = c.arrays;
+        // SAFETY: the application promises element i exists in each enabled array.
+        unsafe { fetch_element(&arrays, i as usize, &mut v) };
+        if arrays.normal.enabled {
+            c.normal3(v.normal[0], v.normal[1], v.normal[2]);
+        }
+        if arrays.color.enabled {
+            c.color4(v.color[0], v.color[1], v.color[2], v.color[3]);
+        }
+        if arrays.texcoord.enabled {
+            c.tex_coord4(v.texcoord[0], v.texcoord[1], v.texcoord[2], v.texcoord[3]);
+        }
+        if arrays.edge_flag.enabled {
+            c.edge_flag(v.edge_flag);
+        }
+        if arrays.vertex.enabled {
+            c.vertex4(v.position[0], v.position[1], v.position[2], v.position[3]);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
+    with_current((), |c| {
+        let Some(m) = enum_or_error::<PrimitiveMode>(c, mode) else { return };
+        if count < 0 || first < 0 {
+            return invalid_value(c);
+        }
+        if !c.arrays.vertex.enabled {
+            return;
+        }
+        let arrays = c.arrays;
+        // SAFETY: the application promises elements first..first+count exist.
+        c.draw_fetched(m, count as usize, false, &mut |k, v| unsafe { fetch_element(&arrays, first as usize + k, v) });
+    });
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glDrawElements(mode: GLenum, count: GLsizei, ty: GLenum, indices: *const c_void) {
+    with_current((), |c| {
+        let Some(m) = enum_or_error::<PrimitiveMode>(c, mode) else { return };
+        if count < 0 {
+            return invalid_value(c);
+        }
+        let index_size = match ty {
+            GL_UNSIGNED_BYTE => 1,
+            GL_UNSIGNED_SHORT => 2,
+            GL_UNSIGNED_INT => 4,
+            _ => return c.record_error(GlError::InvalidEnum),
+        };
+        if !c.arrays.vertex.enabled || indices.is_null() {
+            return;
+        }
+        let arrays = c.arrays;
+        let base = indices as usize;
+        let index = |k: usize| -> usize {
+            let p = (base + k * index_size) as *const u8;
+            // SAFETY: the application promises `count` indices of this type.
+            unsafe {
+                match index_size {
+                    1 => p.read() as usize,
+                    2 => p.cast::<u16>().read_unaligned() as usize,
+                    _ => p.cast::<u32>().read_unaligned() as usize,
+                }
+            }
+        };
+        // SAFETY: the application promises every index names an existing element.
+        c.draw_fetched(m, count as usize, true, &mut |k, v| unsafe { fetch_element(&arrays, index(k), v) });
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: *const c_void) {
+    with_current((), |c| {
+        let Some(f) = enum_or_error::<InterleavedFormat>(c, format) else { return };
+        if stride < 0 {
+            return invalid_value(c);
+        }
+        use InterleavedFormat::*;
+        // (texcoord size, colour (size, type), normal?, vertex size, offsets c/n/v, total bytes)
+        let f4 = 4;
+        let (st, color, normal, sv, pc, pn, pv, s): (i32, Option<(i32, DataType)>, bool, i32, usize, usize, usize, i32) = match f {
+            V2f => (0, None, false, 2, 0, 0, 0, 2 * f4),
+            V3f => (0, None, false, 3, 0, 0, 0, 3 * f4),
+            C4ubV2f => (0, Some((4, DataType::UnsignedByte)), false, 2, 0, 0, 4, 4 + 2 * f4),
+            C4ubV3f => (0, Some((4, DataType::UnsignedByte)), false, 3, 0, 0, 4, 4 + 3 * f4),
+            C3fV3f => (0, Some((3, DataType::Float)), false, 3, 0, 0, 12, 6 * f4),
+            N3fV3f => (0, None, true, 3, 0, 0, 12, 6 * f4),
+            C4fN3fV3f => (0, Some((4, DataType::Float)), true, 3, 0, 16, 28, 10 * f4),
+            T2fV3f => (2, None, false, 3, 0, 0, 8, 5 * f4),
+            T4fV4f => (4, None, false, 4, 0, 0, 16, 8 * f4),
+            T2fC4ubV3f => (2, Some((4, DataType::UnsignedByte)), false, 3, 8, 0, 12, 4 + 5 * f4),
+            T2fC3fV3f => (2, Some((3, DataType::Float)), false, 3, 8, 0, 20, 8 * f4),
+            T2fN3fV3f => (2, None, true, 3, 0, 8, 20, 8 * f4),
+            T2fC4fN3fV3f => (2, Some((4, DataType::Float)), true, 3, 8, 24, 36, 12 * f4),
+            T4fC4fN3fV4f => (4, Some((4, DataType::Float)), true, 4, 16, 32, 44, 15 * f4),
+        };
+        let stride = if stride == 0 { s } else { stride };
+        let base = pointer as usize;
+        c.set_client_state(ClientArray::EdgeFlag, false);
+        c.set_client_state(ClientArray::TexCoord, st > 0);
+        if st > 0 {
+            c.set_array_pointer(ClientArray::TexCoord, st, DataType::Float, stride, base);
+        }
+        c.set_client_state(ClientArray::Color, color.is_some());
+        if let Some((size, ty)) = color {
+            c.set_array_pointer(ClientArray::Color, size, ty, stride, base + pc);
+        }
+        c.set_client_state(ClientArray::Normal, normal);
+        if normal {
+            c.set_array_pointer(ClientArray::Normal, 3, DataType::Float, stride, base + pn);
+        }
+        c.set_client_state(ClientArray::Vertex, true);
+        c.set_array_pointer(ClientArray::Vertex, sv, DataType::Float, stride, base + pv);
+    });
+}
+
+// ---------------------------------------------------------------- transform
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMatrixMode(mode: GLenum) {
+    with_current((), |c| {
+        if let Some(m) = enum_or_error::<MatrixMode>(c, mode) {
+            c.matrix_mode(m);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glLoadIdentity() {
+    with_current((), |c| c.load_identity());
+}
+
+fn matrix_from<T: Copy + Into<f64>>(m: *const T) -> Option<[f32; 16]> {
+    // SAFETY: GL requires 16 values at `m`.
+    let s = unsafe { slice(m, 16) }?;
+    Some(std::array::from_fn(|i| s[i].into() as f32))
+}
+
+macro_rules! matrix_fn {
+    ($name:ident, $t:ty, $method:ident) => {
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name(m: *const $t) {
+            if let Some(m) = matrix_from(m) {
+                with_current((), |c| c.$method(&m));
+            }
+        }
+    };
+}
+matrix_fn!(glLoadMatrixf, GLfloat, load_matrix);
+matrix_fn!(glLoadMatrixd, GLdouble, load_matrix);
+matrix_fn!(glMultMatrixf, GLfloat, mult_matrix);
+matrix_fn!(glMultMatrixd, GLdouble, mult_matrix);
+matrix_fn!(glLoadTransposeMatrixf, GLfloat, load_transpose_matrix);
+matrix_fn!(glLoadTransposeMatrixd, GLdouble, load_transpose_matrix);
+matrix_fn!(glMultTransposeMatrixf, GLfloat, mult_transpose_matrix);
+matrix_fn!(glMultTransposeMatrixd, GLdouble, mult_transpose_matrix);
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPushMatrix() {
+    with_current((), |c| c.push_matrix());
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPopMatrix() {
+    with_current((), |c| c.pop_matrix());
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTranslatef(x: GLfloat, y: GLfloat, z: GLfloat) {
+    with_current((), |c| c.translate(x, y, z));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTranslated(x: GLdouble, y: GLdouble, z: GLdouble) {
+    glTranslatef(x as f32, y as f32, z as f32);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRotatef(angle: GLfloat, x: GLfloat, y: GLfloat, z: GLfloat) {
+    with_current((), |c| c.rotate(angle, x, y, z));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRotated(angle: GLdouble, x: GLdouble, y: GLdouble, z: GLdouble) {
+    glRotatef(angle as f32, x as f32, y as f32, z as f32);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glScalef(x: GLfloat, y: GLfloat, z: GLfloat) {
+    with_current((), |c| c.scale(x, y, z));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glScaled(x: GLdouble, y: GLdouble, z: GLdouble) {
+    glScalef(x as f32, y as f32, z as f32);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glOrtho(l: GLdouble, r: GLdouble, b: GLdouble, t: GLdouble, n: GLdouble, f: GLdouble) {
+    with_current((), |c| c.ortho(l, r, b, t, n, f));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glFrustum(l: GLdouble, r: GLdouble, b: GLdouble, t: GLdouble, n: GLdouble, f: GLdouble) {
+    with_current((), |c| c.frustum(l, r, b, t, n, f));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glViewport(x: GLint, y: GLint, w: GLsizei, h: GLsizei) {
+    with_current((), |c| c.viewport(x, y, w, h));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glDepthRange(n: GLclampd, f: GLclampd) {
+    with_current((), |c| c.depth_range(n, f));
+}
+
+// ----------------------------------------------------------------- lighting
+
+fn light_index(ctx: &mut Context, light: GLenum) -> Option<u8> {
+    if (GL_LIGHT0..GL_LIGHT0 + 8).contains(&light) {
+        Some((light - GL_LIGHT0) as u8)
+    } else {
+        ctx.record_error(GlError::InvalidEnum);
+        None
+    }
+}
+
+fn is_color_param(pname: GLenum) -> bool {
+    matches!(pname, GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_EMISSION | GL_AMBIENT_AND_DIFFUSE | GL_LIGHT_MODEL_AMBIENT)
+}
+
+/// Integer parameters: colours map [-2³¹, 2³¹-1] to [-1, 1]; others convert as numbers.
+fn ints_to_floats(pname: GLenum, v: &[GLint]) -> Vec<f32> {
+    v.iter().map(|&i| if is_color_param(pname) { int_to_float(i) } else { i as f32 }).collect()
+}
+
+fn light_call(light: GLenum, pname: GLenum, params: &[f32], scalar: bool) {
+    with_current((), |c| {
+        let Some(i) = light_index(c, light) else { return };
+        let Some(p) = enum_or_error::<LightParam>(c, pname) else { return };
+        if scalar && p.count() != 1 {
+            return c.record_error(GlError::InvalidEnum);
+        }
+        c.light(i, p, params);
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glLightf(light: GLenum, pname: GLenum, param: GLfloat) {
+    light_call(light, pname, &[param], true);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glLighti(light: GLenum, pname: GLenum, param: GLint) {
+    light_call(light, pname, &[param as f32], true);
+}
+
+fn param_count(pname: GLenum) -> usize {
+    match LightParam::try_from(pname) {
+        Ok(p) => p.count(),
+        Err(_) => 1,
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glLightfv(light: GLenum, pname: GLenum, params: *const GLfloat) {
+    if let Some(v) = unsafe { slice(params, param_count(pname)) } {
+        light_call(light, pname, v, false);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glLightiv(light: GLenum, pname: GLenum, params: *const GLint) {
+    if let Some(v) = unsafe { slice(params, param_count(pname)) } {
+        light_call(light, pname, &ints_to_floats(pname, v), false);
+    }
+}
+
+fn light_model_call(pname: GLenum, params: &[f32]) {
+    with_current((), |c| {
+        if let Some(p) = enum_or_error::<LightModelParam>(c, pname) {
+            c.light_model(p, params);
+        }
+    });
+}
+
+fn light_model_count(pname: GLenum) -> usize {
+    if pname == GL_LIGHT_MODEL_AMBIENT { 4 } else { 1 }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glLightModelf(pname: GLenum, param: GLfloat) {
+    if pname == GL_LIGHT_MODEL_AMBIENT {
+        return with_current((), |c| c.record_error(GlError::InvalidEnum));
+    }
+    light_model_call(pname, &[param]);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glLightModeli(pname: GLenum, param: GLint) {
+    glLightModelf(pname, param as f32);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glLightModelfv(pname: GLenum, params: *const GLfloat) {
+    if let Some(v) = unsafe { slice(params, light_model_count(pname)) } {
+        light_model_call(pname, v);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glLightModeliv(pname: GLenum, params: *const GLint) {
+    if let Some(v) = unsafe { slice(params, light_model_count(pname)) } {
+        light_model_call(pname, &ints_to_floats(pname, v));
+    }
+}
+
+fn material_call(face: GLenum, pname: GLenum, params: &[f32], scalar: bool) {
+    with_current((), |c| {
+        let Some(f) = enum_or_error::<Face>(c, face) else { return };
+        let Some(p) = enum_or_error::<MaterialParam>(c, pname) else { return };
+        if scalar && p != MaterialParam::Shininess {
+            return c.record_error(GlError::InvalidEnum);
+        }
+        c.material(f, p, params);
+    });
+}
+
+fn material_count(pname: GLenum) -> usize {
+    MaterialParam::try_from(pname).map_or(1, |p| p.count())
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMaterialf(face: GLenum, pname: GLenum, param: GLfloat) {
+    material_call(face, pname, &[param], true);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMateriali(face: GLenum, pname: GLenum, param: GLint) {
+    material_call(face, pname, &[param as f32], true);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMaterialfv(face: GLenum, pname: GLenum, params: *const GLfloat) {
+    if let Some(v) = unsafe { slice(params, material_count(pname)) } {
+        material_call(face, pname, v, false);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMaterialiv(face: GLenum, pname: GLenum, params: *const GLint) {
+    if let Some(v) = unsafe { slice(params, material_count(pname)) } {
+        material_call(face, pname, &ints_to_floats(pname, v), false);
+    }
+}
+
+fn write_out<T: Copy>(out: *mut T, values: &[T]) {
+    if out.is_null() {
+        return;
+    }
+    // SAFETY: GL requires room for every value of the query at `out`.
+    unsafe { std::ptr::copy_nonoverlapping(values.as_ptr(), out, values.len()) };
+}
+
+fn float_to_int_color(f: f32) -> GLint {
+    // Mesa's FLOAT_TO_INT for colour-like values.
+    (f as f64 * 2147483647.0).clamp(i32::MIN as f64, i32::MAX as f64) as GLint
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetLightfv(light: GLenum, pname: GLenum, params: *mut GLfloat) {
+    with_current((), |c| {
+        let Some(i) = light_index(c, light) else { return };
+        let Some(p) = enum_or_error::<LightParam>(c, pname) else { return };
+        if let Some(v) = c.get_light(i, p) {
+            write_out(params, &v);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetLightiv(light: GLenum, pname: GLenum, params: *mut GLint) {
+    with_current((), |c| {
+        let Some(i) = light_index(c, light) else { return };
+        let Some(p) = enum_or_error::<LightParam>(c, pname) else { return };
+        if let Some(v) = c.get_light(i, p) {
+            let ints: Vec<GLint> =
+                v.iter().map(|&f| if is_color_param(pname) { float_to_int_color(f) } else { f.round() as GLint }).collect();
+            write_out(params, &ints);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetMaterialfv(face: GLenum, pname: GLenum, params: *mut GLfloat) {
+    with_current((), |c| {
+        let Some(f) = enum_or_error::<Face>(c, face) else { return };
+        let Some(p) = enum_or_error::<MaterialParam>(c, pname) else { return };
+        if let Some(v) = c.get_material(f, p) {
+            write_out(params, &v);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetMaterialiv(face: GLenum, pname: GLenum, params: *mut GLint) {
+    with_current((), |c| {
+        let Some(f) = enum_or_error::<Face>(c, face) else { return };
+        let Some(p) = enum_or_error::<MaterialParam>(c, pname) else { return };
+        if let Some(v) = c.get_material(f, p) {
+            let ints: Vec<GLint> =
+                v.iter().map(|&x| if is_color_param(pname) { float_to_int_color(x) } else { x.round() as GLint }).collect();
+            write_out(params, &ints);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glColorMaterial(face: GLenum, mode: GLenum) {
+    with_current((), |c| {
+        let Some(f) = enum_or_error::<Face>(c, face) else { return };
+        let Some(m) = enum_or_error::<ColorMaterialParam>(c, mode) else { return };
+        c.color_material(f, m);
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glShadeModel(mode: GLenum) {
+    with_current((), |c| {
+        if let Some(m) = enum_or_error::<ShadeModel>(c, mode) {
+            c.shade_model(m);
+        }
+    });
+}
+
+// ------------------------------------------------- rasterization, fragments
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEnable(cap: GLenum) {
+    with_current((), |c| {
+        if let Some(cap) = enum_or_error::<Capability>(c, cap) {
+            c.enable(cap);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glDisable(cap: GLenum) {
+    with_current((), |c| {
+        if let Some(cap) = enum_or_error::<Capability>(c, cap) {
+            c.disable(cap);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
+    with_current(0, |c| {
+        if let Ok(a) = ClientArray::try_from(cap) {
+            return c.is_array_enabled(a) as GLboolean;
+        }
+        match enum_or_error::<Capability>(c, cap) {
+            Some(cap) => c.is_enabled(cap) as GLboolean,
+            None => 0,
+        }
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glClear(mask: GLbitfield) {
+    with_current((), |c| c.clear(mask));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glClearColor(r: GLclampf, g: GLclampf, b: GLclampf, a: GLclampf) {
+    with_current((), |c| c.clear_color(r, g, b, a));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glClearDepth(d: GLclampd) {
+    with_current((), |c| c.clear_depth(d));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glClearStencil(s: GLint) {
+    with_current((), |c| c.clear_stencil(s));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glDepthFunc(func: GLenum) {
+    with_current((), |c| {
+        if let Some(f) = enum_or_error::<CompareFunc>(c, func) {
+            c.depth_func(f);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glDepthMask(flag: GLboolean) {
+    with_current((), |c| c.depth_mask(flag != 0));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glColorMask(r: GLboolean, g: GLboolean, b: GLboolean, a: GLboolean) {
+    with_current((), |c| c.color_mask(r != 0, g != 0, b != 0, a != 0));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCullFace(mode: GLenum) {
+    with_current((), |c| {
+        if let Some(f) = enum_or_error::<Face>(c, mode) {
+            c.cull_face(f);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glFrontFace(mode: GLenum) {
+    with_current((), |c| {
+        if let Some(f) = enum_or_error::<FrontFace>(c, mode) {
+            c.front_face(f);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPolygonMode(face: GLenum, mode: GLenum) {
+    with_current((), |c| {
+        let Some(f) = enum_or_error::<Face>(c, face) else { return };
+        let Some(m) = enum_or_error::<PolygonMode>(c, mode) else { return };
+        c.polygon_mode(f, m);
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPointSize(size: GLfloat) {
+    with_current((), |c| c.point_size(size));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glLineWidth(width: GLfloat) {
+    with_current((), |c| c.line_width(width));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glScissor(x: GLint, y: GLint, w: GLsizei, h: GLsizei) {
+    with_current((), |c| c.scissor(x, y, w, h));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
+    with_current((), |c| {
+        let Some(t) = enum_or_error::<HintTarget>(c, target) else { return };
+        let Some(m) = enum_or_error::<HintMode>(c, mode) else { return };
+        c.hint(t, m);
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glFlush() {
+    with_current((), |c| c.finish());
+    super::osmesa::after_flush();
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glFinish() {
+    glFlush();
+}
+
+// ------------------------------------------------------------------ queries
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetError() -> GLenum {
+    with_current(GL_NO_ERROR, |c| c.get_error())
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
+    with_current(std::ptr::null(), |c| match enum_or_error::<StringName>(c, name) {
+        Some(n) => c.get_string(n).as_ptr(),
+        None => std::ptr::null(),
+    })
+}
+
+/// Queries whose floats convert to integers as colours do (GL 1.3 §6.1.2).
+fn is_normalized_query(pname: GLenum) -> bool {
+    matches!(
+        pname,
+        GL_CURRENT_COLOR | GL_COLOR_CLEAR_VALUE | GL_LIGHT_MODEL_AMBIENT | GL_DEPTH_RANGE | GL_DEPTH_CLEAR_VALUE | GL_CURRENT_NORMAL
+    )
+}
+
+fn get_values(pname: GLenum) -> Option<Vec<f64>> {
+    with_current(None, |c| if c.in_begin() {
+        c.record_error(GlError::InvalidOperation);
+        None
+    } else {
+        c.get(pname)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetBooleanv(pname: GLenum, params: *mut GLboolean) {
+    if let Some(v) = get_values(pname) {
+        write_out(params, &v.iter().map(|&x| (x != 0.0) as GLboolean).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetIntegerv(pname: GLenum, params: *mut GLint) {
+    if let Some(v) = get_values(pname) {
+        let normalized = is_normalized_query(pname);
+        let ints: Vec<GLint> = v
+            .iter()
+            .map(|&x| if normalized { float_to_int_color(x as f32) } else { x.round().clamp(i32::MIN as f64, i32::MAX as f64) as GLint })
+            .collect();
+        write_out(params, &ints);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetFloatv(pname: GLenum, params: *mut GLfloat) {
+    if let Some(v) = get_values(pname) {
+        write_out(params, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetDoublev(pname: GLenum, params: *mut GLdouble) {
+    if let Some(v) = get_values(pname) {
+        write_out(params, &v);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelStorei(pname: GLenum, param: GLint) {
+    with_current((), |c| {
+        if let Some(p) = enum_or_error::<PixelStoreParam>(c, pname) {
+            c.pixel_store(p, param);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
+    glPixelStorei(pname, param.round() as GLint);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glReadPixels(x: GLint, y: GLint, w: GLsizei, h: GLsizei, format: GLenum, ty: GLenum, pixels: *mut c_void) {
+    with_current((), |c| {
+        let Some(f) = enum_or_error::<PixelFormat>(c, format) else { return };
+        let Some(t) = enum_or_error::<PixelType>(c, ty) else { return };
+        if w < 0 || h < 0 {
+            return invalid_value(c);
+        }
+        if pixels.is_null() {
+            return;
+        }
+        let len = c.read_pixels_size(w, h, f, t);
+        // SAFETY: GL requires `pixels` to hold the image under the pack state.
+        let out = unsafe { std::slice::from_raw_parts_mut(pixels.cast::<u8>(), len) };
+        c.read_pixels(x, y, w, h, f, t, out);
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPushAttrib(mask: GLbitfield) {
+    with_current((), |c| c.push_attrib(mask));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPopAttrib() {
+    with_current((), |c| c.pop_attrib());
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPushClientAttrib(mask: GLbitfield) {
+    with_current((), |c| c.push_client_attrib(mask));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPopClientAttrib() {
+    with_current((), |c| c.pop_client_attrib());
+}

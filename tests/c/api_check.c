@@ -1,0 +1,287 @@
+/* Exercises the GL 1.3 commands through the C ABI and prints what a program can
+ * observe: glGetError after each misuse, queried state, and checksums of read
+ * pixels. Linked once against gerel and once against Mesa's libOSMesa, the two
+ * outputs must be identical line for line. */
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define W 64
+#define H 48
+
+static void err(const char *what) { printf("%-40s error 0x%04x\n", what, glGetError()); }
+
+static unsigned long checksum(const unsigned char *p, size_t n) {
+    unsigned long h = 1469598103u;
+    for (size_t i = 0; i < n; i++) h = (h ^ p[i]) * 16777619u;
+    return h & 0xffffffffu;
+}
+
+static void print_floats(const char *name, GLenum pname, int n) {
+    GLfloat v[16];
+    memset(v, 0, sizeof v);
+    glGetFloatv(pname, v);
+    printf("%-40s", name);
+    for (int i = 0; i < n; i++) printf(" %.9g", v[i]);
+    printf("\n");
+}
+
+static void print_ints(const char *name, GLenum pname, int n) {
+    GLint v[16];
+    memset(v, 0, sizeof v);
+    glGetIntegerv(pname, v);
+    printf("%-40s", name);
+    for (int i = 0; i < n; i++) printf(" %d", v[i]);
+    printf("\n");
+}
+
+static void errors(void) {
+    int i;
+    glGetError();
+    glBegin(0x1234); err("glBegin(bad mode)");
+    glEnd(); err("glEnd outside glBegin");
+    glBegin(GL_TRIANGLES); glBegin(GL_POINTS); err("glBegin inside glBegin"); glEnd(); err("glEnd after nested begin");
+    glBegin(GL_POINTS); glMatrixMode(GL_PROJECTION); err("glMatrixMode inside glBegin"); glEnd();
+    glBegin(GL_POINTS); { GLint v[4]; glGetIntegerv(GL_MATRIX_MODE, v); } err("glGet inside glBegin"); glEnd();
+    glMatrixMode(GL_MODELVIEW);
+    for (i = 0; i < 31; i++) glPushMatrix();
+    err("31 pushes of the modelview stack");
+    glPushMatrix(); err("32nd push (overflow)");
+    for (i = 0; i < 31; i++) glPopMatrix();
+    err("31 pops");
+    glPopMatrix(); err("pop of the last matrix (underflow)");
+    glMatrixMode(GL_PROJECTION);
+    for (i = 0; i < 32; i++) glPushMatrix();
+    err("32 projection pushes");
+    for (i = 0; i < 31; i++) glPopMatrix();
+    glMatrixMode(GL_TEXTURE);
+    for (i = 0; i < 9; i++) glPushMatrix();
+    err("9 texture pushes");
+    glPushMatrix(); err("10th texture push");
+    for (i = 0; i < 9; i++) glPopMatrix();
+    glMatrixMode(GL_MODELVIEW);
+    glMatrixMode(0x1703); err("glMatrixMode(bad)");
+    glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 100.0f); err("spot cutoff 100");
+    glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 129.0f); err("spot exponent 129");
+    glLightf(GL_LIGHT0, GL_CONSTANT_ATTENUATION, -1.0f); err("negative attenuation");
+    glLightf(GL_LIGHT0 + 8, GL_SPOT_EXPONENT, 1.0f); err("GL_LIGHT8");
+    glLightf(GL_LIGHT0, 0x1300, 1.0f); err("glLightf(bad pname)");
+    glMaterialf(GL_FRONT, GL_SHININESS, 200.0f); err("shininess 200");
+    glMaterialf(0x1234, GL_SHININESS, 2.0f); err("glMaterialf(bad face)");
+    glEnable(0xdead); err("glEnable(bad)");
+    glDisable(0xdead); err("glDisable(bad)");
+    glViewport(0, 0, -1, 5); err("negative viewport");
+    glScissor(0, 0, 4, -5); err("negative scissor");
+    glPointSize(0.0f); err("point size 0");
+    glLineWidth(-1.0f); err("line width -1");
+    glClear(0x1); err("glClear(bad bit)");
+    glDepthFunc(GL_LINE); err("glDepthFunc(bad)");
+    glShadeModel(GL_LINE); err("glShadeModel(bad)");
+    glCullFace(GL_CCW); err("glCullFace(bad)");
+    glFrontFace(GL_FRONT); err("glFrontFace(bad)");
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL + 1); err("glPolygonMode(bad)");
+    glOrtho(1, 1, 0, 1, 0, 1); err("glOrtho(l == r)");
+    glFrustum(-1, 1, -1, 1, 0, 10); err("glFrustum(near 0)");
+    glDrawArrays(GL_TRIANGLES, 0, -1); err("glDrawArrays(count -1)");
+    glDrawArrays(0x77, 0, 3); err("glDrawArrays(bad mode)");
+    glDrawElements(GL_TRIANGLES, 3, GL_FLOAT, (void *)0); err("glDrawElements(GL_FLOAT indices)");
+    glVertexPointer(5, GL_FLOAT, 0, 0); err("glVertexPointer(size 5)");
+    glVertexPointer(3, GL_UNSIGNED_BYTE, 0, 0); err("glVertexPointer(GL_UNSIGNED_BYTE)");
+    glColorPointer(3, GL_FLOAT, -4, 0); err("glColorPointer(stride -4)");
+    glEnableClientState(0x1234); err("glEnableClientState(bad)");
+    glPixelStorei(GL_PACK_ALIGNMENT, 3); err("pack alignment 3");
+    glPixelStorei(GL_PACK_ROW_LENGTH, -1); err("pack row length -1");
+    glPixelStorei(0x1234, 1); err("glPixelStorei(bad)");
+    glPopAttrib(); err("glPopAttrib on empty stack");
+    for (i = 0; i < 16; i++) glPushAttrib(GL_ALL_ATTRIB_BITS);
+    err("16 attribute pushes");
+    glPushAttrib(GL_ALL_ATTRIB_BITS); err("17th attribute push");
+    for (i = 0; i < 16; i++) glPopAttrib();
+    glHint(GL_FOG_HINT, GL_FOG); err("glHint(bad mode)");
+    glGetString(0x1234); err("glGetString(bad)");
+    glEnable(0xdead); glViewport(0, 0, -1, -1);
+    {
+        GLenum first = glGetError();
+        GLenum second = glGetError();
+        printf("%-40s error 0x%04x then 0x%04x\n", "two errors: first kept", first, second);
+    }
+    glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_FLAT); err("color control GL_FLAT");
+    glColorMaterial(GL_FRONT, GL_SHININESS); err("glColorMaterial(GL_SHININESS)");
+    glReadPixels(0, 0, 1, 1, GL_RGBA, 0x1234, 0); err("glReadPixels(bad type)");
+    glReadPixels(0, 0, -1, 1, GL_RGBA, GL_UNSIGNED_BYTE, 0); err("glReadPixels(width -1)");
+    glGetError();
+}
+
+static void state(void) {
+    GLfloat m[16], pos[4] = {1, 2, 3, 1}, dir[3] = {0, 0, -1}, v[4];
+    print_ints("GL_MAX_LIGHTS", GL_MAX_LIGHTS, 1);
+    print_ints("GL_MAX_MODELVIEW_STACK_DEPTH", GL_MAX_MODELVIEW_STACK_DEPTH, 1);
+    print_ints("GL_MAX_PROJECTION_STACK_DEPTH", GL_MAX_PROJECTION_STACK_DEPTH, 1);
+    print_ints("GL_MAX_TEXTURE_STACK_DEPTH", GL_MAX_TEXTURE_STACK_DEPTH, 1);
+    print_ints("GL_MAX_ATTRIB_STACK_DEPTH", GL_MAX_ATTRIB_STACK_DEPTH, 1);
+    print_ints("GL_VIEWPORT", GL_VIEWPORT, 4);
+    print_ints("GL_SCISSOR_BOX", GL_SCISSOR_BOX, 4);
+    print_floats("GL_DEPTH_RANGE", GL_DEPTH_RANGE, 2);
+    print_ints("GL_RED_BITS etc", GL_RED_BITS, 1);
+    print_ints("GL_DEPTH_BITS", GL_DEPTH_BITS, 1);
+    print_ints("GL_STENCIL_BITS", GL_STENCIL_BITS, 1);
+    print_ints("GL_MATRIX_MODE", GL_MATRIX_MODE, 1);
+    print_ints("GL_SHADE_MODEL", GL_SHADE_MODEL, 1);
+    print_ints("GL_FRONT_FACE", GL_FRONT_FACE, 1);
+    print_ints("GL_CULL_FACE_MODE", GL_CULL_FACE_MODE, 1);
+    print_ints("GL_POLYGON_MODE", GL_POLYGON_MODE, 2);
+    print_ints("GL_DEPTH_FUNC", GL_DEPTH_FUNC, 1);
+    print_floats("GL_CURRENT_NORMAL", GL_CURRENT_NORMAL, 3);
+    print_floats("GL_CURRENT_TEXTURE_COORDS", GL_CURRENT_TEXTURE_COORDS, 4);
+    print_floats("GL_LIGHT_MODEL_AMBIENT", GL_LIGHT_MODEL_AMBIENT, 4);
+    print_ints("GL_LIGHT_MODEL_AMBIENT (int)", GL_LIGHT_MODEL_AMBIENT, 4);
+    glColor4ub(255, 128, 0, 64);
+    print_floats("GL_CURRENT_COLOR after glColor4ub", GL_CURRENT_COLOR, 4);
+    glColor3s(16384, -1, 32767);
+    print_floats("GL_CURRENT_COLOR after glColor3s", GL_CURRENT_COLOR, 4);
+    glNormal3b(127, -128, 0);
+    print_floats("GL_CURRENT_NORMAL after glNormal3b", GL_CURRENT_NORMAL, 3);
+    glTexCoord2i(3, 4);
+    print_floats("GL_CURRENT_TEXTURE_COORDS after glTexCoord2i", GL_CURRENT_TEXTURE_COORDS, 4);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glTranslatef(1, 2, 3);
+    glRotatef(30, 1, 2, 3);
+    glScalef(2, 0.5f, 1);
+    print_floats("GL_MODELVIEW_MATRIX", GL_MODELVIEW_MATRIX, 16);
+    print_floats("GL_TRANSPOSE_MODELVIEW_MATRIX", GL_TRANSPOSE_MODELVIEW_MATRIX, 16);
+    glLightfv(GL_LIGHT1, GL_POSITION, pos);
+    glLightfv(GL_LIGHT1, GL_SPOT_DIRECTION, dir);
+    glGetLightfv(GL_LIGHT1, GL_POSITION, v);
+    printf("%-40s %.9g %.9g %.9g %.9g\n", "light 1 eye position", v[0], v[1], v[2], v[3]);
+    glGetLightfv(GL_LIGHT1, GL_SPOT_DIRECTION, v);
+    printf("%-40s %.9g %.9g %.9g\n", "light 1 spot direction", v[0], v[1], v[2]);
+    glGetLightfv(GL_LIGHT0, GL_DIFFUSE, v);
+    printf("%-40s %.9g %.9g %.9g %.9g\n", "light 0 diffuse", v[0], v[1], v[2], v[3]);
+    glGetLightfv(GL_LIGHT2, GL_SPECULAR, v);
+    printf("%-40s %.9g %.9g %.9g %.9g\n", "light 2 specular", v[0], v[1], v[2], v[3]);
+    glMaterialf(GL_BACK, GL_SHININESS, 17);
+    glGetMaterialfv(GL_BACK, GL_SHININESS, v);
+    printf("%-40s %.9g\n", "back shininess", v[0]);
+    glGetMaterialfv(GL_FRONT, GL_DIFFUSE, v);
+    printf("%-40s %.9g %.9g %.9g %.9g\n", "front diffuse", v[0], v[1], v[2], v[3]);
+    glEnable(GL_COLOR_MATERIAL);
+    glColor3f(0.25f, 0.5f, 0.75f);
+    glGetMaterialfv(GL_FRONT, GL_AMBIENT, v);
+    printf("%-40s %.9g %.9g %.9g %.9g\n", "colour-material ambient", v[0], v[1], v[2], v[3]);
+    glDisable(GL_COLOR_MATERIAL);
+    glEnable(GL_LIGHTING);
+    glPushAttrib(GL_ENABLE_BIT);
+    glDisable(GL_LIGHTING);
+    glEnable(GL_DEPTH_TEST);
+    glPopAttrib();
+    printf("%-40s %d %d\n", "lighting, depth test after pop", glIsEnabled(GL_LIGHTING), glIsEnabled(GL_DEPTH_TEST));
+    glPushAttrib(GL_LIGHTING_BIT | GL_POLYGON_BIT);
+    glShadeModel(GL_FLAT);
+    glCullFace(GL_FRONT);
+    glPopAttrib();
+    print_ints("shade model, cull face after pop", GL_SHADE_MODEL, 1);
+    print_ints("GL_CULL_FACE_MODE after pop", GL_CULL_FACE_MODE, 1);
+    glDisable(GL_LIGHTING);
+    glGetFloatv(GL_MODELVIEW_MATRIX, m);
+    glLoadIdentity();
+    glEnableClientState(GL_NORMAL_ARRAY);
+    printf("%-40s %d %d\n", "normal array, vertex array enabled", glIsEnabled(GL_NORMAL_ARRAY), glIsEnabled(GL_VERTEX_ARRAY));
+    glDisableClientState(GL_NORMAL_ARRAY);
+    printf("%-40s %s\n", "GL_VERSION begins with a digit", (glGetString(GL_VERSION)[0] >= '1') ? "yes" : "no");
+}
+
+static void draw(void) {
+    static const GLshort quad_xy[] = {4, 4, 28, 6, 26, 20, 6, 22};
+    static const GLubyte quad_rgb[] = {255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 0};
+    static const GLfloat tri_interleaved[] = {
+        /* C3F_V3F */
+        1, 1, 0, 34, 4, 0, 0, 1, 1, 60, 6, 0, 1, 0, 1, 50, 22, 0,
+    };
+    static const GLubyte idx[] = {0, 1, 2, 0, 2, 3};
+    int i;
+    glViewport(0, 0, W, H);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, W, 0, H, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glClearColor(0.1f, 0.2f, 0.3f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glVertexPointer(2, GL_SHORT, 0, quad_xy);
+    glColorPointer(3, GL_UNSIGNED_BYTE, 0, quad_rgb);
+    glDrawElements(GL_TRIANGLES, 6, GL_UNSIGNED_BYTE, idx);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glInterleavedArrays(GL_C3F_V3F, 0, tri_interleaved);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glColor3f(1, 1, 0);
+    glRecti(40, 30, 60, 44);
+    glColor3ub(200, 100, 50);
+    glRectf(2.5f, 30.5f, 20.25f, 44.75f);
+    glBegin(GL_LINE_LOOP);
+    for (i = 0; i < 5; i++) { glColor3f(i / 5.0f, 1, 0.5f); glVertex2f(24 + 6 * (i % 3), 26 + 3.3f * i); }
+    glEnd();
+    glPointSize(3);
+    glBegin(GL_POINTS);
+    glColor3f(1, 0, 1); glVertex2i(10, 26); glVertex3d(52.5, 26.5, 0); glVertex4f(60, 2, 0, 1);
+    glEnd();
+    glVertexPointer(2, GL_SHORT, 0, quad_xy);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glColor3f(0, 1, 1);
+    glBegin(GL_LINE_STRIP);
+    glArrayElement(0); glArrayElement(2); glArrayElement(1);
+    glEnd();
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glFinish();
+}
+
+static void read_back(void) {
+    static unsigned char buf[W * H * 16 + 4096];
+    static float fbuf[W * H * 4];
+    memset(buf, 0xcd, sizeof buf);
+    glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, buf);
+    printf("%-40s %08lx\n", "RGBA/UNSIGNED_BYTE", checksum(buf, W * H * 4));
+    memset(buf, 0xcd, sizeof buf);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(3, 5, 13, 9, GL_RGB, GL_UNSIGNED_BYTE, buf);
+    printf("%-40s %08lx\n", "RGB 13x9, alignment 4", checksum(buf, 16 * 9 * 3 + 64));
+    memset(buf, 0xcd, sizeof buf);
+    glPixelStorei(GL_PACK_ALIGNMENT, 8);
+    glPixelStorei(GL_PACK_ROW_LENGTH, 20);
+    glPixelStorei(GL_PACK_SKIP_ROWS, 2);
+    glPixelStorei(GL_PACK_SKIP_PIXELS, 3);
+    glReadPixels(10, 7, 11, 6, GL_RGBA, GL_UNSIGNED_BYTE, buf);
+    printf("%-40s %08lx\n", "RGBA with row length 20, skips 2/3", checksum(buf, 20 * 4 * 9));
+    glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+    glPixelStorei(GL_PACK_SKIP_ROWS, 0);
+    glPixelStorei(GL_PACK_SKIP_PIXELS, 0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, fbuf);
+    printf("%-40s %08lx\n", "RGBA/FLOAT", checksum((unsigned char *)fbuf, sizeof fbuf));
+    glReadPixels(0, 0, W, H, GL_RGB, GL_FLOAT, fbuf);
+    printf("%-40s %08lx\n", "RGB/FLOAT", checksum((unsigned char *)fbuf, W * H * 3 * 4));
+    err("after reads");
+}
+
+int main(void) {
+    static unsigned char image[W * H * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
+    if (!ctx || !OSMesaMakeCurrent(ctx, image, GL_UNSIGNED_BYTE, W, H)) {
+        printf("no context\n");
+        return 1;
+    }
+    printf("%-40s %p\n", "current context is the one created", (void *)(OSMesaGetCurrentContext() == ctx ? (void *)1 : 0));
+    errors();
+    state();
+    draw();
+    printf("%-40s %08lx\n", "OSMesa buffer after glFinish", checksum(image, sizeof image));
+    read_back();
+    OSMesaDestroyContext(ctx);
+    return 0;
+}
