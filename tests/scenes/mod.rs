@@ -574,6 +574,163 @@ fn lecture_tetrahedron(gl: &mut dyn Gl) {
     gl.end();
 }
 
+// ----------------------------------------------------------- extreme input
+
+fn nan_and_inf_vertices(gl: &mut dyn Gl) {
+    ortho_2d(gl, 100.0, 100.0);
+    gl.viewport(0, 0, 100, 100);
+    gl.clear(CLEAR);
+    let bad = [f32::NAN, f32::INFINITY, f32::NEG_INFINITY];
+    gl.begin(PrimitiveMode::Triangles);
+    for (i, b) in bad.iter().enumerate() {
+        let x = 10.0 + i as f32 * 30.0;
+        gl.color3(1.0, 0.5, 0.0);
+        gl.vertex2(x, 10.0);
+        gl.vertex2(x + 20.0, 10.0);
+        gl.vertex2(*b, 40.0);
+        // A good triangle after each bad one must still draw.
+        gl.color3(0.0, 1.0, 0.5);
+        gl.vertex2(x, 50.0);
+        gl.vertex2(x + 20.0, 50.0);
+        gl.vertex2(x + 10.0, 80.0);
+    }
+    gl.end();
+    gl.begin(PrimitiveMode::Lines);
+    gl.vertex2(5.0, 95.0);
+    gl.vertex2(f32::NAN, 5.0);
+    gl.vertex2(5.0, 90.0);
+    gl.vertex2(95.0, 90.0);
+    gl.end();
+    gl.begin(PrimitiveMode::Points);
+    gl.vertex2(f32::INFINITY, 50.0);
+    gl.vertex2(50.0, 92.0);
+    gl.end();
+}
+
+fn huge_coordinates(gl: &mut dyn Gl) {
+    ortho_2d(gl, 100.0, 100.0);
+    gl.viewport(0, 0, 100, 100);
+    gl.clear(CLEAR);
+    gl.begin(PrimitiveMode::Triangles);
+    gl.color3(1.0, 0.0, 0.0);
+    gl.vertex2(-1.0e30, -1.0e30);
+    gl.color3(0.0, 1.0, 0.0);
+    gl.vertex2(1.0e30, -1.0e29);
+    gl.color3(0.0, 0.0, 1.0);
+    gl.vertex2(50.0, 1.0e30);
+    gl.color3(1.0, 1.0, 1.0);
+    gl.vertex2(3.0e38, 3.0e38);
+    gl.vertex2(3.0e38, 2.0e38);
+    gl.vertex2(2.0e38, 3.0e38);
+    gl.end();
+}
+
+fn w_zero_and_negative(gl: &mut dyn Gl) {
+    gl.viewport(0, 0, 100, 100);
+    gl.clear(CLEAR);
+    gl.begin(PrimitiveMode::Triangles);
+    gl.color3(1.0, 1.0, 0.0);
+    gl.vertex4(-0.5, -0.5, 0.0, 1.0);
+    gl.vertex4(0.5, -0.5, 0.0, 0.0);
+    gl.vertex4(0.0, 0.5, 0.0, 1.0);
+    gl.color3(0.0, 1.0, 1.0);
+    gl.vertex4(-0.9, 0.6, 0.0, -1.0);
+    gl.vertex4(0.9, 0.6, 0.0, 1.0);
+    gl.vertex4(0.0, 0.9, 0.0, 1.0);
+    gl.color3(1.0, 0.0, 1.0);
+    gl.vertex4(0.2, -0.9, 0.0, -1.0);
+    gl.vertex4(0.9, -0.9, 0.0, -1.0);
+    gl.vertex4(0.5, -0.2, 0.0, -1.0);
+    gl.end();
+}
+
+fn degenerate_triangles(gl: &mut dyn Gl) {
+    ortho_2d(gl, 100.0, 100.0);
+    gl.viewport(0, 0, 100, 100);
+    gl.clear(CLEAR);
+    gl.begin(PrimitiveMode::Triangles);
+    gl.color3(1.0, 1.0, 1.0);
+    for (a, b, c) in [
+        ((10.0, 10.0), (10.0, 10.0), (10.0, 10.0)),
+        ((10.0, 20.0), (50.0, 20.0), (90.0, 20.0)),
+        ((10.5, 30.5), (10.5 + 1e-20, 30.5), (10.5, 30.5 + 1e-20)),
+        ((20.0, 40.0), (80.0, 40.0001), (50.0, 40.0)),
+        ((5.0, 60.0), (95.0, 60.2), (50.0, 60.1)),
+    ] {
+        gl.vertex2(a.0, a.1);
+        gl.vertex2(b.0, b.1);
+        gl.vertex2(c.0, c.1);
+    }
+    gl.end();
+    gl.begin(PrimitiveMode::Lines);
+    gl.vertex2(30.0, 80.0);
+    gl.vertex2(30.0, 80.0);
+    gl.end();
+}
+
+fn zero_normal_normalized(gl: &mut dyn Gl) {
+    gl.enable(Capability::Lighting);
+    gl.enable(Capability::Light(0));
+    gl.enable(Capability::Normalize);
+    ortho_2d(gl, 100.0, 100.0);
+    gl.viewport(0, 0, 100, 100);
+    gl.clear(CLEAR);
+    gl.begin(PrimitiveMode::Triangles);
+    gl.normal3(0.0, 0.0, 0.0);
+    gl.vertex2(10.0, 10.0);
+    gl.normal3(0.0, 0.0, 1.0);
+    gl.vertex2(90.0, 10.0);
+    gl.normal3(1e-30, 0.0, 1e-30);
+    gl.vertex2(50.0, 60.0);
+    gl.normal3(1e30, 1e30, 1e30);
+    gl.vertex2(10.0, 70.0);
+    gl.normal3(f32::NAN, 0.0, 1.0);
+    gl.vertex2(90.0, 70.0);
+    gl.normal3(0.0, 0.0, 1.0);
+    gl.vertex2(50.0, 95.0);
+    gl.end();
+}
+
+fn offset_viewport_and_scissor(gl: &mut dyn Gl) {
+    gl.viewport(-60, 30, 200, 150);
+    gl.enable(Capability::ScissorTest);
+    gl.scissor(-10, 20, 70, 500);
+    gl.clear_color(0.3, 0.0, 0.0, 1.0);
+    gl.clear(CLEAR);
+    colored_vertices(gl, PrimitiveMode::Triangles, &[(-1.0, -1.0), (1.0, -0.8), (0.1, 1.0)]);
+}
+
+fn reversed_depth_range(gl: &mut dyn Gl) {
+    gl.viewport(0, 0, 100, 100);
+    gl.depth_range(1.0, 0.0);
+    gl.enable(Capability::DepthTest);
+    gl.clear_depth(0.0);
+    gl.depth_func(CompareFunc::Greater);
+    gl.clear(CLEAR);
+    gl.begin(PrimitiveMode::Triangles);
+    gl.color3(1.0, 0.0, 0.0);
+    gl.vertex3(-0.9, -0.9, 0.5);
+    gl.vertex3(0.9, -0.9, 0.5);
+    gl.vertex3(0.0, 0.9, -0.5);
+    gl.color3(0.0, 0.0, 1.0);
+    gl.vertex3(-0.9, 0.9, 0.0);
+    gl.vertex3(0.9, 0.9, 0.0);
+    gl.vertex3(0.0, -0.9, 0.0);
+    gl.end();
+}
+
+fn extreme_exponents(gl: &mut dyn Gl) {
+    small_lit(gl, |gl| {
+        gl.light(0, LightParam::Position, &[0.0, 0.0, 4.0, 1.0]);
+        gl.light(0, LightParam::SpotDirection, &[0.0, 0.0, -1.0]);
+        gl.light(0, LightParam::SpotCutoff, &[89.9]);
+        gl.light(0, LightParam::SpotExponent, &[128.0]);
+        gl.light(0, LightParam::QuadraticAttenuation, &[1e-30]);
+        gl.material(Face::Front, MaterialParam::Specular, &[1.0, 1.0, 1.0, 1.0]);
+        gl.material(Face::Front, MaterialParam::Shininess, &[128.0]);
+    });
+}
+
 macro_rules! scenes {
     ($($name:ident = $size:expr => $body:expr;)*) => {
         /// Every scene.
@@ -632,4 +789,12 @@ scenes! {
     immediate_strip = (100, 100) => immediate_strip;
     lecture_cylinder_quad_strip = (200, 200) => lecture_cylinder;
     lecture_tetrahedron_flat = (200, 200) => lecture_tetrahedron;
+    nan_and_inf_vertices = (100, 100) => nan_and_inf_vertices;
+    huge_coordinates = (100, 100) => huge_coordinates;
+    w_zero_and_negative = (100, 100) => w_zero_and_negative;
+    degenerate_triangles = (100, 100) => degenerate_triangles;
+    zero_normal_normalized = (100, 100) => zero_normal_normalized;
+    offset_viewport_and_scissor = (100, 100) => offset_viewport_and_scissor;
+    reversed_depth_range = (100, 100) => reversed_depth_range;
+    extreme_exponents = (256, 256) => extreme_exponents;
 }
