@@ -66,7 +66,12 @@ pub trait Gl {
 
     /// `glDrawArrays(mode, 0, n)` when `indices` is `None`, else
     /// `glDrawElements(mode, .., GL_UNSIGNED_INT, indices)`, over `arrays`.
-    fn draw_float_arrays(&mut self, mode: PrimitiveMode, arrays: &FloatArrays<'_>, indices: Option<&[u32]>);
+    fn draw_float_arrays(
+        &mut self,
+        mode: PrimitiveMode,
+        arrays: &FloatArrays<'_>,
+        indices: Option<&[u32]>,
+    );
 
     fn finish(&mut self);
     fn get_error(&mut self) -> u32;

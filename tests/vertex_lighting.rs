@@ -5,7 +5,7 @@
 
 use gerel::enums::*;
 use gerel::reference::osmesa::OsMesa;
-use gerel::tnl::{light_vertices, VertexIn};
+use gerel::tnl::{VertexIn, light_vertices};
 use gerel::{Context, Gl};
 
 const N: usize = 100;
@@ -17,7 +17,12 @@ fn normal_at(x: usize, y: usize) -> [f32; 3] {
 }
 
 fn position_at(x: usize, y: usize) -> [f32; 4] {
-    [x as f32 + 0.5, y as f32 + 0.5, (x as f32 - 50.0) * 0.05 + (y as f32) * 0.01, 1.0]
+    [
+        x as f32 + 0.5,
+        y as f32 + 0.5,
+        (x as f32 - 50.0) * 0.05 + (y as f32) * 0.01,
+        1.0,
+    ]
 }
 
 /// The projection `ortho(0..N) · MV⁻¹`, so points land on pixel centres
@@ -36,7 +41,9 @@ fn projection_undoing(mv: &[f32; 16]) -> [f32; 16] {
     let mut p = [0.0f32; 16];
     for c in 0..4 {
         for r in 0..4 {
-            p[c * 4 + r] = (0..4).map(|k| ortho[k * 4 + r] * inv[c * 4 + k]).sum::<f64>() as f32;
+            p[c * 4 + r] = (0..4)
+                .map(|k| ortho[k * 4 + r] * inv[c * 4 + k])
+                .sum::<f64>() as f32;
         }
     }
     p
@@ -52,17 +59,20 @@ fn invert4(m: &[f64]) -> Vec<f64> {
         a[r][4 + r] = 1.0;
     }
     for col in 0..4 {
-        let pivot = (col..4).max_by(|&i, &j| a[i][col].abs().total_cmp(&a[j][col].abs())).unwrap();
+        let pivot = (col..4)
+            .max_by(|&i, &j| a[i][col].abs().total_cmp(&a[j][col].abs()))
+            .unwrap();
         a.swap(col, pivot);
         let d = a[col][col];
         for v in a[col].iter_mut() {
             *v /= d;
         }
-        for r in 0..4 {
+        let pivot_row = a[col];
+        for (r, row) in a.iter_mut().enumerate() {
             if r != col {
-                let f = a[r][col];
-                for k in 0..8 {
-                    a[r][k] -= f * a[col][k];
+                let f = row[col];
+                for (v, p) in row.iter_mut().zip(pivot_row) {
+                    *v -= f * p;
                 }
             }
         }
@@ -105,7 +115,9 @@ type Config = (&'static str, fn(&mut dyn Gl));
 
 fn configs() -> Vec<Config> {
     vec![
-        ("directional", |gl| gl.light(0, LightParam::Position, &[1.0, 1.0, 1.0, 0.0])),
+        ("directional", |gl| {
+            gl.light(0, LightParam::Position, &[1.0, 1.0, 1.0, 0.0])
+        }),
         ("directional specular 50", |gl| {
             gl.light(0, LightParam::Position, &[1.0, 1.0, 1.0, 0.0]);
             gl.material(Face::Front, MaterialParam::Specular, &[1.0, 1.0, 1.0, 1.0]);
@@ -154,7 +166,10 @@ fn configs() -> Vec<Config> {
             gl.material(Face::Front, MaterialParam::Shininess, &[40.0]);
         }),
         ("separate specular, two lights", |gl| {
-            gl.light_model(LightModelParam::ColorControl, &[gerel::consts::GL_SEPARATE_SPECULAR_COLOR as f32]);
+            gl.light_model(
+                LightModelParam::ColorControl,
+                &[gerel::consts::GL_SEPARATE_SPECULAR_COLOR as f32],
+            );
             gl.enable(Capability::Light(1));
             gl.light(1, LightParam::Position, &[-1.0, 0.5, 1.0, 0.0]);
             gl.light(1, LightParam::Diffuse, &[0.8, 0.2, 0.2, 1.0]);
@@ -207,7 +222,8 @@ fn lit_vertex_colours_are_bit_identical_to_mesa() {
         config(&mut ctx);
         let projection = projection_undoing(&ctx.state.transform.modelview.top().m);
 
-        let mut mesa = OsMesa::with_type(N, N, true).unwrap_or_else(|e| panic!("needs Mesa's OSMesa: {e}"));
+        let mut mesa =
+            OsMesa::with_type(N, N, true).unwrap_or_else(|e| panic!("needs Mesa's OSMesa: {e}"));
         setup_common(&mut mesa);
         config(&mut mesa);
         draw_points(&mut mesa, color, &projection);
@@ -230,20 +246,31 @@ fn lit_vertex_colours_are_bit_identical_to_mesa() {
         for (i, lit) in ours.iter().enumerate() {
             let mut c = lit.front;
             if ctx.state.lighting.model.separate_specular {
-                for k in 0..3 {
-                    c[k] = (c[k] + lit.front_spec[k]).min(1.0);
+                for (v, s) in c.iter_mut().zip(lit.front_spec).take(3) {
+                    *v = (*v + s).min(1.0);
                 }
             }
             let m = &theirs[i * 4..i * 4 + 4];
             if c[..] != m[..] {
                 differing += 1;
-                worst = worst.max(c.iter().zip(m).map(|(a, b)| (a - b).abs()).fold(0.0, f32::max));
+                worst = worst.max(
+                    c.iter()
+                        .zip(m)
+                        .map(|(a, b)| (a - b).abs())
+                        .fold(0.0, f32::max),
+                );
             }
         }
-        println!("{name:<48} {differing:>5} of {} differ (largest {worst:e})", N * N);
+        println!(
+            "{name:<48} {differing:>5} of {} differ (largest {worst:e})",
+            N * N
+        );
         if differing > 0 {
             failures.push(name);
         }
     }
-    assert!(failures.is_empty(), "configurations whose vertex colours differ from Mesa's: {failures:?}");
+    assert!(
+        failures.is_empty(),
+        "configurations whose vertex colours differ from Mesa's: {failures:?}"
+    );
 }

@@ -1,7 +1,13 @@
 //! OpenGL 1.3 entry points.
-#![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments, missing_docs)]
+#![allow(
+    non_snake_case,
+    clippy::missing_safety_doc,
+    clippy::too_many_arguments,
+    missing_docs
+)]
 
 use super::{enum_or_error, slice, with_current};
+use crate::Context;
 use crate::consts::*;
 use crate::context::ArrayPointer;
 use crate::convert::*;
@@ -9,7 +15,6 @@ use crate::gl::Gl;
 use crate::state::enums::*;
 use crate::state::error::GlError;
 use crate::tnl::VertexIn;
-use crate::Context;
 use std::ffi::c_void;
 
 pub type GLboolean = u8;
@@ -138,14 +143,70 @@ macro_rules! color {
         }
     };
 }
-color!(glColor3b, glColor3bv, glColor4b, glColor4bv, GLbyte, byte_to_float);
-color!(glColor3s, glColor3sv, glColor4s, glColor4sv, GLshort, short_to_float);
-color!(glColor3i, glColor3iv, glColor4i, glColor4iv, GLint, int_to_float);
-color!(glColor3f, glColor3fv, glColor4f, glColor4fv, GLfloat, |v: f32| v);
-color!(glColor3d, glColor3dv, glColor4d, glColor4dv, GLdouble, |v: f64| v as f32);
-color!(glColor3ub, glColor3ubv, glColor4ub, glColor4ubv, GLubyte, ubyte_to_float);
-color!(glColor3us, glColor3usv, glColor4us, glColor4usv, GLushort, ushort_to_float);
-color!(glColor3ui, glColor3uiv, glColor4ui, glColor4uiv, GLuint, uint_to_float);
+color!(
+    glColor3b,
+    glColor3bv,
+    glColor4b,
+    glColor4bv,
+    GLbyte,
+    byte_to_float
+);
+color!(
+    glColor3s,
+    glColor3sv,
+    glColor4s,
+    glColor4sv,
+    GLshort,
+    short_to_float
+);
+color!(
+    glColor3i,
+    glColor3iv,
+    glColor4i,
+    glColor4iv,
+    GLint,
+    int_to_float
+);
+color!(
+    glColor3f,
+    glColor3fv,
+    glColor4f,
+    glColor4fv,
+    GLfloat,
+    |v: f32| v
+);
+color!(
+    glColor3d,
+    glColor3dv,
+    glColor4d,
+    glColor4dv,
+    GLdouble,
+    |v: f64| v as f32
+);
+color!(
+    glColor3ub,
+    glColor3ubv,
+    glColor4ub,
+    glColor4ubv,
+    GLubyte,
+    ubyte_to_float
+);
+color!(
+    glColor3us,
+    glColor3usv,
+    glColor4us,
+    glColor4usv,
+    GLushort,
+    ushort_to_float
+);
+color!(
+    glColor3ui,
+    glColor3uiv,
+    glColor4ui,
+    glColor4uiv,
+    GLuint,
+    uint_to_float
+);
 
 fn tex_coord(t: [f32; 4]) {
     with_current((), |c| c.tex_coord4(t[0], t[1], t[2], t[3]));
@@ -312,27 +373,51 @@ unsafe fn read_component(a: &ArrayPointer, i: usize, k: usize, normalized: bool)
         match a.ty {
             DataType::Byte => {
                 let v = p.cast::<i8>().read_unaligned();
-                if normalized { byte_to_float(v) } else { v as f32 }
+                if normalized {
+                    byte_to_float(v)
+                } else {
+                    v as f32
+                }
             }
             DataType::UnsignedByte => {
                 let v = p.read_unaligned();
-                if normalized { ubyte_to_float(v) } else { v as f32 }
+                if normalized {
+                    ubyte_to_float(v)
+                } else {
+                    v as f32
+                }
             }
             DataType::Short => {
                 let v = p.cast::<i16>().read_unaligned();
-                if normalized { short_to_float(v) } else { v as f32 }
+                if normalized {
+                    short_to_float(v)
+                } else {
+                    v as f32
+                }
             }
             DataType::UnsignedShort => {
                 let v = p.cast::<u16>().read_unaligned();
-                if normalized { ushort_to_float(v) } else { v as f32 }
+                if normalized {
+                    ushort_to_float(v)
+                } else {
+                    v as f32
+                }
             }
             DataType::Int => {
                 let v = p.cast::<i32>().read_unaligned();
-                if normalized { int_to_float(v) } else { v as f32 }
+                if normalized {
+                    int_to_float(v)
+                } else {
+                    v as f32
+                }
             }
             DataType::UnsignedInt => {
                 let v = p.cast::<u32>().read_unaligned();
-                if normalized { uint_to_float(v) } else { v as f32 }
+                if normalized {
+                    uint_to_float(v)
+                } else {
+                    v as f32
+                }
             }
             DataType::Float => p.cast::<f32>().read_unaligned(),
             DataType::Double => p.cast::<f64>().read_unaligned() as f32,
@@ -421,7 +506,9 @@ pub extern "C" fn glArrayElement(i: GLint) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
     with_current((), |c| {
-        let Some(m) = enum_or_error::<PrimitiveMode>(c, mode) else { return };
+        let Some(m) = enum_or_error::<PrimitiveMode>(c, mode) else {
+            return;
+        };
         if count < 0 || first < 0 {
             return invalid_value(c);
         }
@@ -430,14 +517,23 @@ pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
         }
         let arrays = c.arrays;
         // SAFETY: the application promises elements first..first+count exist.
-        c.draw_fetched(m, count as usize, false, &mut |k, v| unsafe { fetch_element(&arrays, first as usize + k, v) });
+        c.draw_fetched(m, count as usize, false, &mut |k, v| unsafe {
+            fetch_element(&arrays, first as usize + k, v)
+        });
     });
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn glDrawElements(mode: GLenum, count: GLsizei, ty: GLenum, indices: *const c_void) {
+pub unsafe extern "C" fn glDrawElements(
+    mode: GLenum,
+    count: GLsizei,
+    ty: GLenum,
+    indices: *const c_void,
+) {
     with_current((), |c| {
-        let Some(m) = enum_or_error::<PrimitiveMode>(c, mode) else { return };
+        let Some(m) = enum_or_error::<PrimitiveMode>(c, mode) else {
+            return;
+        };
         if count < 0 {
             return invalid_value(c);
         }
@@ -464,31 +560,75 @@ pub unsafe extern "C" fn glDrawElements(mode: GLenum, count: GLsizei, ty: GLenum
             }
         };
         // SAFETY: the application promises every index names an existing element.
-        c.draw_fetched(m, count as usize, true, &mut |k, v| unsafe { fetch_element(&arrays, index(k), v) });
+        c.draw_fetched(m, count as usize, true, &mut |k, v| unsafe {
+            fetch_element(&arrays, index(k), v)
+        });
     });
 }
+
+/// Texcoord size, colour (size, type), normal?, vertex size, offsets of colour,
+/// normal and vertex, and the element size, of one `glInterleavedArrays` format.
+type InterleavedLayout = (
+    i32,
+    Option<(i32, DataType)>,
+    bool,
+    i32,
+    usize,
+    usize,
+    usize,
+    i32,
+);
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: *const c_void) {
     with_current((), |c| {
-        let Some(f) = enum_or_error::<InterleavedFormat>(c, format) else { return };
+        let Some(f) = enum_or_error::<InterleavedFormat>(c, format) else {
+            return;
+        };
         if stride < 0 {
             return invalid_value(c);
         }
         use InterleavedFormat::*;
         // (texcoord size, colour (size, type), normal?, vertex size, offsets c/n/v, total bytes)
         let f4 = 4;
-        let (st, color, normal, sv, pc, pn, pv, s): (i32, Option<(i32, DataType)>, bool, i32, usize, usize, usize, i32) = match f {
+        let (st, color, normal, sv, pc, pn, pv, s): InterleavedLayout = match f {
             V2f => (0, None, false, 2, 0, 0, 0, 2 * f4),
             V3f => (0, None, false, 3, 0, 0, 0, 3 * f4),
-            C4ubV2f => (0, Some((4, DataType::UnsignedByte)), false, 2, 0, 0, 4, 4 + 2 * f4),
-            C4ubV3f => (0, Some((4, DataType::UnsignedByte)), false, 3, 0, 0, 4, 4 + 3 * f4),
+            C4ubV2f => (
+                0,
+                Some((4, DataType::UnsignedByte)),
+                false,
+                2,
+                0,
+                0,
+                4,
+                4 + 2 * f4,
+            ),
+            C4ubV3f => (
+                0,
+                Some((4, DataType::UnsignedByte)),
+                false,
+                3,
+                0,
+                0,
+                4,
+                4 + 3 * f4,
+            ),
             C3fV3f => (0, Some((3, DataType::Float)), false, 3, 0, 0, 12, 6 * f4),
             N3fV3f => (0, None, true, 3, 0, 0, 12, 6 * f4),
             C4fN3fV3f => (0, Some((4, DataType::Float)), true, 3, 0, 16, 28, 10 * f4),
             T2fV3f => (2, None, false, 3, 0, 0, 8, 5 * f4),
             T4fV4f => (4, None, false, 4, 0, 0, 16, 8 * f4),
-            T2fC4ubV3f => (2, Some((4, DataType::UnsignedByte)), false, 3, 8, 0, 12, 4 + 5 * f4),
+            T2fC4ubV3f => (
+                2,
+                Some((4, DataType::UnsignedByte)),
+                false,
+                3,
+                8,
+                0,
+                12,
+                4 + 5 * f4,
+            ),
             T2fC3fV3f => (2, Some((3, DataType::Float)), false, 3, 8, 0, 20, 8 * f4),
             T2fN3fV3f => (2, None, true, 3, 0, 8, 20, 8 * f4),
             T2fC4fN3fV3f => (2, Some((4, DataType::Float)), true, 3, 8, 24, 36, 12 * f4),
@@ -596,12 +736,26 @@ pub extern "C" fn glScaled(x: GLdouble, y: GLdouble, z: GLdouble) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glOrtho(l: GLdouble, r: GLdouble, b: GLdouble, t: GLdouble, n: GLdouble, f: GLdouble) {
+pub extern "C" fn glOrtho(
+    l: GLdouble,
+    r: GLdouble,
+    b: GLdouble,
+    t: GLdouble,
+    n: GLdouble,
+    f: GLdouble,
+) {
     with_current((), |c| c.ortho(l, r, b, t, n, f));
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glFrustum(l: GLdouble, r: GLdouble, b: GLdouble, t: GLdouble, n: GLdouble, f: GLdouble) {
+pub extern "C" fn glFrustum(
+    l: GLdouble,
+    r: GLdouble,
+    b: GLdouble,
+    t: GLdouble,
+    n: GLdouble,
+    f: GLdouble,
+) {
     with_current((), |c| c.frustum(l, r, b, t, n, f));
 }
 
@@ -627,18 +781,38 @@ fn light_index(ctx: &mut Context, light: GLenum) -> Option<u8> {
 }
 
 fn is_color_param(pname: GLenum) -> bool {
-    matches!(pname, GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_EMISSION | GL_AMBIENT_AND_DIFFUSE | GL_LIGHT_MODEL_AMBIENT)
+    matches!(
+        pname,
+        GL_AMBIENT
+            | GL_DIFFUSE
+            | GL_SPECULAR
+            | GL_EMISSION
+            | GL_AMBIENT_AND_DIFFUSE
+            | GL_LIGHT_MODEL_AMBIENT
+    )
 }
 
 /// Integer parameters: colours map [-2³¹, 2³¹-1] to [-1, 1]; others convert as numbers.
 fn ints_to_floats(pname: GLenum, v: &[GLint]) -> Vec<f32> {
-    v.iter().map(|&i| if is_color_param(pname) { int_to_float(i) } else { i as f32 }).collect()
+    v.iter()
+        .map(|&i| {
+            if is_color_param(pname) {
+                int_to_float(i)
+            } else {
+                i as f32
+            }
+        })
+        .collect()
 }
 
 fn light_call(light: GLenum, pname: GLenum, params: &[f32], scalar: bool) {
     with_current((), |c| {
-        let Some(i) = light_index(c, light) else { return };
-        let Some(p) = enum_or_error::<LightParam>(c, pname) else { return };
+        let Some(i) = light_index(c, light) else {
+            return;
+        };
+        let Some(p) = enum_or_error::<LightParam>(c, pname) else {
+            return;
+        };
         if scalar && p.count() != 1 {
             return c.record_error(GlError::InvalidEnum);
         }
@@ -686,7 +860,11 @@ fn light_model_call(pname: GLenum, params: &[f32]) {
 }
 
 fn light_model_count(pname: GLenum) -> usize {
-    if pname == GL_LIGHT_MODEL_AMBIENT { 4 } else { 1 }
+    if pname == GL_LIGHT_MODEL_AMBIENT {
+        4
+    } else {
+        1
+    }
 }
 
 #[unsafe(no_mangle)]
@@ -718,8 +896,12 @@ pub unsafe extern "C" fn glLightModeliv(pname: GLenum, params: *const GLint) {
 
 fn material_call(face: GLenum, pname: GLenum, params: &[f32], scalar: bool) {
     with_current((), |c| {
-        let Some(f) = enum_or_error::<Face>(c, face) else { return };
-        let Some(p) = enum_or_error::<MaterialParam>(c, pname) else { return };
+        let Some(f) = enum_or_error::<Face>(c, face) else {
+            return;
+        };
+        let Some(p) = enum_or_error::<MaterialParam>(c, pname) else {
+            return;
+        };
         if scalar && p != MaterialParam::Shininess {
             return c.record_error(GlError::InvalidEnum);
         }
@@ -771,8 +953,12 @@ fn float_to_int_color(f: f32) -> GLint {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetLightfv(light: GLenum, pname: GLenum, params: *mut GLfloat) {
     with_current((), |c| {
-        let Some(i) = light_index(c, light) else { return };
-        let Some(p) = enum_or_error::<LightParam>(c, pname) else { return };
+        let Some(i) = light_index(c, light) else {
+            return;
+        };
+        let Some(p) = enum_or_error::<LightParam>(c, pname) else {
+            return;
+        };
         if let Some(v) = c.get_light(i, p) {
             write_out(params, &v);
         }
@@ -782,11 +968,23 @@ pub unsafe extern "C" fn glGetLightfv(light: GLenum, pname: GLenum, params: *mut
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetLightiv(light: GLenum, pname: GLenum, params: *mut GLint) {
     with_current((), |c| {
-        let Some(i) = light_index(c, light) else { return };
-        let Some(p) = enum_or_error::<LightParam>(c, pname) else { return };
+        let Some(i) = light_index(c, light) else {
+            return;
+        };
+        let Some(p) = enum_or_error::<LightParam>(c, pname) else {
+            return;
+        };
         if let Some(v) = c.get_light(i, p) {
-            let ints: Vec<GLint> =
-                v.iter().map(|&f| if is_color_param(pname) { float_to_int_color(f) } else { f.round() as GLint }).collect();
+            let ints: Vec<GLint> = v
+                .iter()
+                .map(|&f| {
+                    if is_color_param(pname) {
+                        float_to_int_color(f)
+                    } else {
+                        f.round() as GLint
+                    }
+                })
+                .collect();
             write_out(params, &ints);
         }
     });
@@ -795,8 +993,12 @@ pub unsafe extern "C" fn glGetLightiv(light: GLenum, pname: GLenum, params: *mut
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetMaterialfv(face: GLenum, pname: GLenum, params: *mut GLfloat) {
     with_current((), |c| {
-        let Some(f) = enum_or_error::<Face>(c, face) else { return };
-        let Some(p) = enum_or_error::<MaterialParam>(c, pname) else { return };
+        let Some(f) = enum_or_error::<Face>(c, face) else {
+            return;
+        };
+        let Some(p) = enum_or_error::<MaterialParam>(c, pname) else {
+            return;
+        };
         if let Some(v) = c.get_material(f, p) {
             write_out(params, &v);
         }
@@ -806,11 +1008,23 @@ pub unsafe extern "C" fn glGetMaterialfv(face: GLenum, pname: GLenum, params: *m
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetMaterialiv(face: GLenum, pname: GLenum, params: *mut GLint) {
     with_current((), |c| {
-        let Some(f) = enum_or_error::<Face>(c, face) else { return };
-        let Some(p) = enum_or_error::<MaterialParam>(c, pname) else { return };
+        let Some(f) = enum_or_error::<Face>(c, face) else {
+            return;
+        };
+        let Some(p) = enum_or_error::<MaterialParam>(c, pname) else {
+            return;
+        };
         if let Some(v) = c.get_material(f, p) {
-            let ints: Vec<GLint> =
-                v.iter().map(|&x| if is_color_param(pname) { float_to_int_color(x) } else { x.round() as GLint }).collect();
+            let ints: Vec<GLint> = v
+                .iter()
+                .map(|&x| {
+                    if is_color_param(pname) {
+                        float_to_int_color(x)
+                    } else {
+                        x.round() as GLint
+                    }
+                })
+                .collect();
             write_out(params, &ints);
         }
     });
@@ -819,8 +1033,12 @@ pub unsafe extern "C" fn glGetMaterialiv(face: GLenum, pname: GLenum, params: *m
 #[unsafe(no_mangle)]
 pub extern "C" fn glColorMaterial(face: GLenum, mode: GLenum) {
     with_current((), |c| {
-        let Some(f) = enum_or_error::<Face>(c, face) else { return };
-        let Some(m) = enum_or_error::<ColorMaterialParam>(c, mode) else { return };
+        let Some(f) = enum_or_error::<Face>(c, face) else {
+            return;
+        };
+        let Some(m) = enum_or_error::<ColorMaterialParam>(c, mode) else {
+            return;
+        };
         c.color_material(f, m);
     });
 }
@@ -927,8 +1145,12 @@ pub extern "C" fn glFrontFace(mode: GLenum) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glPolygonMode(face: GLenum, mode: GLenum) {
     with_current((), |c| {
-        let Some(f) = enum_or_error::<Face>(c, face) else { return };
-        let Some(m) = enum_or_error::<PolygonMode>(c, mode) else { return };
+        let Some(f) = enum_or_error::<Face>(c, face) else {
+            return;
+        };
+        let Some(m) = enum_or_error::<PolygonMode>(c, mode) else {
+            return;
+        };
         c.polygon_mode(f, m);
     });
 }
@@ -951,8 +1173,12 @@ pub extern "C" fn glScissor(x: GLint, y: GLint, w: GLsizei, h: GLsizei) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
     with_current((), |c| {
-        let Some(t) = enum_or_error::<HintTarget>(c, target) else { return };
-        let Some(m) = enum_or_error::<HintMode>(c, mode) else { return };
+        let Some(t) = enum_or_error::<HintTarget>(c, target) else {
+            return;
+        };
+        let Some(m) = enum_or_error::<HintMode>(c, mode) else {
+            return;
+        };
         c.hint(t, m);
     });
 }
@@ -977,9 +1203,11 @@ pub extern "C" fn glGetError() -> GLenum {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
-    with_current(std::ptr::null(), |c| match enum_or_error::<StringName>(c, name) {
-        Some(n) => c.get_string(n).as_ptr(),
-        None => std::ptr::null(),
+    with_current(std::ptr::null(), |c| {
+        match enum_or_error::<StringName>(c, name) {
+            Some(n) => c.get_string(n).as_ptr(),
+            None => std::ptr::null(),
+        }
     })
 }
 
@@ -987,23 +1215,35 @@ pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
 fn is_normalized_query(pname: GLenum) -> bool {
     matches!(
         pname,
-        GL_CURRENT_COLOR | GL_COLOR_CLEAR_VALUE | GL_LIGHT_MODEL_AMBIENT | GL_DEPTH_RANGE | GL_DEPTH_CLEAR_VALUE | GL_CURRENT_NORMAL
+        GL_CURRENT_COLOR
+            | GL_COLOR_CLEAR_VALUE
+            | GL_LIGHT_MODEL_AMBIENT
+            | GL_DEPTH_RANGE
+            | GL_DEPTH_CLEAR_VALUE
+            | GL_CURRENT_NORMAL
     )
 }
 
 fn get_values(pname: GLenum) -> Option<Vec<f64>> {
-    with_current(None, |c| if c.in_begin() {
-        c.record_error(GlError::InvalidOperation);
-        None
-    } else {
-        c.get(pname)
+    with_current(None, |c| {
+        if c.in_begin() {
+            c.record_error(GlError::InvalidOperation);
+            None
+        } else {
+            c.get(pname)
+        }
     })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetBooleanv(pname: GLenum, params: *mut GLboolean) {
     if let Some(v) = get_values(pname) {
-        write_out(params, &v.iter().map(|&x| (x != 0.0) as GLboolean).collect::<Vec<_>>());
+        write_out(
+            params,
+            &v.iter()
+                .map(|&x| (x != 0.0) as GLboolean)
+                .collect::<Vec<_>>(),
+        );
     }
 }
 
@@ -1013,7 +1253,13 @@ pub unsafe extern "C" fn glGetIntegerv(pname: GLenum, params: *mut GLint) {
         let normalized = is_normalized_query(pname);
         let ints: Vec<GLint> = v
             .iter()
-            .map(|&x| if normalized { float_to_int_color(x as f32) } else { x.round().clamp(i32::MIN as f64, i32::MAX as f64) as GLint })
+            .map(|&x| {
+                if normalized {
+                    float_to_int_color(x as f32)
+                } else {
+                    x.round().clamp(i32::MIN as f64, i32::MAX as f64) as GLint
+                }
+            })
             .collect();
         write_out(params, &ints);
     }
@@ -1048,10 +1294,22 @@ pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn glReadPixels(x: GLint, y: GLint, w: GLsizei, h: GLsizei, format: GLenum, ty: GLenum, pixels: *mut c_void) {
+pub unsafe extern "C" fn glReadPixels(
+    x: GLint,
+    y: GLint,
+    w: GLsizei,
+    h: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+    pixels: *mut c_void,
+) {
     with_current((), |c| {
-        let Some(f) = enum_or_error::<PixelFormat>(c, format) else { return };
-        let Some(t) = enum_or_error::<PixelType>(c, ty) else { return };
+        let Some(f) = enum_or_error::<PixelFormat>(c, format) else {
+            return;
+        };
+        let Some(t) = enum_or_error::<PixelType>(c, ty) else {
+            return;
+        };
         if w < 0 || h < 0 {
             return invalid_value(c);
         }

@@ -8,10 +8,10 @@
 pub mod gl;
 pub mod osmesa;
 
-use crate::state::error::GlError;
 use crate::Context;
+use crate::state::error::GlError;
 use std::cell::Cell;
-use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::panic::{AssertUnwindSafe, catch_unwind};
 
 thread_local! {
     /// The context current on this thread (owned by whoever created it).

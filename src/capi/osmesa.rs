@@ -3,8 +3,8 @@
 #![allow(non_snake_case, clippy::missing_safety_doc, missing_docs)]
 
 use super::{current_ptr, set_current};
-use crate::consts::*;
 use crate::Context;
+use crate::consts::*;
 use std::cell::Cell;
 use std::ffi::c_void;
 
@@ -52,7 +52,9 @@ fn bytes_per_pixel(format: u32) -> Option<usize> {
 impl OsMesaContext {
     /// Copy the framebuffer into the caller's buffer (Mesa does this at flush).
     fn write_back(&mut self) {
-        let Some(bpp) = bytes_per_pixel(self.format) else { return };
+        let Some(bpp) = bytes_per_pixel(self.format) else {
+            return;
+        };
         if self.buffer.is_null() {
             return;
         }
@@ -63,7 +65,9 @@ impl OsMesaContext {
             let gl_row = if self.y_up { y } else { h - 1 - y };
             let src_row = fb.height() - 1 - gl_row;
             // SAFETY: the buffer holds `height` rows of `row_length` pixels (MakeCurrent's contract).
-            let dst = unsafe { std::slice::from_raw_parts_mut(self.buffer.add(y * self.row_length * bpp), w * bpp) };
+            let dst = unsafe {
+                std::slice::from_raw_parts_mut(self.buffer.add(y * self.row_length * bpp), w * bpp)
+            };
             for x in 0..w {
                 let [r, g, b, a] = fb.color[fb.index(x, src_row)];
                 let px: &[u8] = match self.format {
@@ -89,7 +93,13 @@ pub(crate) fn after_flush() {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn OSMesaCreateContextExt(format: u32, _depth: i32, _stencil: i32, _accum: i32, _share: *mut c_void) -> *mut c_void {
+pub extern "C" fn OSMesaCreateContextExt(
+    format: u32,
+    _depth: i32,
+    _stencil: i32,
+    _accum: i32,
+    _share: *mut c_void,
+) -> *mut c_void {
     if bytes_per_pixel(format).is_none() {
         return std::ptr::null_mut();
     }
@@ -126,8 +136,21 @@ pub unsafe extern "C" fn OSMesaDestroyContext(ctx: *mut c_void) {
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn OSMesaMakeCurrent(ctx: *mut c_void, buffer: *mut c_void, ty: u32, width: i32, height: i32) -> u8 {
-    if ctx.is_null() || buffer.is_null() || ty != GL_UNSIGNED_BYTE || width < 1 || height < 1 || width > 16384 || height > 16384 {
+pub unsafe extern "C" fn OSMesaMakeCurrent(
+    ctx: *mut c_void,
+    buffer: *mut c_void,
+    ty: u32,
+    width: i32,
+    height: i32,
+) -> u8 {
+    if ctx.is_null()
+        || buffer.is_null()
+        || ty != GL_UNSIGNED_BYTE
+        || width < 1
+        || height < 1
+        || width > 16384
+        || height > 16384
+    {
         return 0;
     }
     let p = ctx.cast::<OsMesaContext>();
@@ -168,9 +191,13 @@ pub extern "C" fn OSMesaPixelStore(pname: i32, value: i32) {
     // SAFETY: the current OSMesa context is live.
     let c = unsafe { &mut *p };
     match pname {
-        OSMESA_ROW_LENGTH if value >= 0 => c.row_length = if value == 0 { c.width } else { value as usize },
+        OSMESA_ROW_LENGTH if value >= 0 => {
+            c.row_length = if value == 0 { c.width } else { value as usize }
+        }
         OSMESA_Y_UP => c.y_up = value != 0,
-        _ => c.ctx.record_error(crate::state::error::GlError::InvalidEnum),
+        _ => c
+            .ctx
+            .record_error(crate::state::error::GlError::InvalidEnum),
     }
 }
 

@@ -88,7 +88,12 @@ pub fn solid_sphere(gl: &mut dyn Gl, radius: f64, slices: i32, stacks: i32) {
     if v.is_empty() {
         return;
     }
-    let arrays = FloatArrays { vertex: (3, &v), normal: Some(&n), color: None, texcoord: None };
+    let arrays = FloatArrays {
+        vertex: (3, &v),
+        normal: Some(&n),
+        color: None,
+        texcoord: None,
+    };
     for strip in sphere_strips(slices, stacks) {
         gl.draw_float_arrays(PrimitiveMode::TriangleStrip, &arrays, Some(&strip));
     }

@@ -4,9 +4,9 @@
 //! disabled test is `None` and costs nothing per pixel. Stencil, alpha test,
 //! blending and fog join here as further optional stages.
 
-use super::framebuffer::{unorm8, unorm24, Framebuffer};
-use crate::state::enums::CompareFunc;
+use super::framebuffer::{Framebuffer, unorm8, unorm24};
 use crate::state::State;
+use crate::state::enums::CompareFunc;
 
 /// Depth test settings for a draw.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -33,7 +33,10 @@ impl FragmentOps {
     pub fn from_state(state: &State) -> Self {
         let r = &state.raster;
         FragmentOps {
-            depth: r.depth_test.then_some(DepthOp { func: r.depth_func, write: r.depth_mask }),
+            depth: r.depth_test.then_some(DepthOp {
+                func: r.depth_func,
+                write: r.depth_mask,
+            }),
             color_mask: r.color_mask,
             add_secondary: state.lighting.enabled && state.lighting.model.separate_specular,
         }
@@ -51,7 +54,12 @@ impl FragmentOps {
                 fb.depth[i] = z24;
             }
         }
-        let rgba = [unorm8(color[0]), unorm8(color[1]), unorm8(color[2]), unorm8(color[3])];
+        let rgba = [
+            unorm8(color[0]),
+            unorm8(color[1]),
+            unorm8(color[2]),
+            unorm8(color[3]),
+        ];
         if self.color_mask == [true; 4] {
             fb.color[i] = rgba;
         } else {

@@ -60,7 +60,12 @@ impl Framebuffer {
         self.color[self.index(x, self.height - 1 - y)]
     }
     /// Fill a rectangle (y-down, half-open) of the colour buffer, honouring a channel mask.
-    pub fn clear_color(&mut self, rect: (usize, usize, usize, usize), value: [u8; 4], mask: [bool; 4]) {
+    pub fn clear_color(
+        &mut self,
+        rect: (usize, usize, usize, usize),
+        value: [u8; 4],
+        mask: [bool; 4],
+    ) {
         let (x0, y0, x1, y1) = rect;
         let full = mask == [true; 4];
         for y in y0..y1 {

@@ -5,7 +5,7 @@
 
 use super::fragment::FragmentOps;
 use super::framebuffer::Framebuffer;
-use super::setup::{Edge, Plane, ScreenVertex, FIXED_ORDER};
+use super::setup::{Edge, FIXED_ORDER, Plane, ScreenVertex};
 use super::triangle::DrawRegion;
 
 const FIXED_ONE: i32 = 1 << FIXED_ORDER;
@@ -17,12 +17,20 @@ fn snap_round(v: f32) -> i32 {
     if !f.is_finite() || f.abs() >= 2.0e9 {
         return i32::MIN;
     }
-    if f >= 0.0 { (f + 0.5) as i32 } else { (f - 0.5) as i32 }
+    if f >= 0.0 {
+        (f + 0.5) as i32
+    } else {
+        (f - 0.5) as i32
+    }
 }
 
 /// `util_iround`.
 fn iround(v: f32) -> i32 {
-    if v >= 0.0 { (v + 0.5) as i32 } else { (v - 0.5) as i32 }
+    if v >= 0.0 {
+        (v + 0.5) as i32
+    } else {
+        (v - 0.5) as i32
+    }
 }
 
 fn sign(x: f32) -> bool {
@@ -38,11 +46,23 @@ fn line_plane(a1: f32, a2: f32, info_dx: f32, info_dy: f32, ooa: f32, v1: &Scree
     let da21 = a1 - a2;
     let dadx = da21 * info_dx * ooa;
     let dady = da21 * info_dy * ooa;
-    Plane { a0: a1 - (dadx * (v1.x - 0.5) + dady * (v1.y - 0.5)), dadx, dady }
+    Plane {
+        a0: a1 - (dadx * (v1.x - 0.5) + dady * (v1.y - 0.5)),
+        dadx,
+        dady,
+    }
 }
 
 /// Rasterize a line from `a` to `b` of `width` pixels; `flat` uses `b`'s colour.
-pub fn draw_line(fb: &mut Framebuffer, ops: &FragmentOps, region: DrawRegion, a: &ScreenVertex, b: &ScreenVertex, width: f32, flat: bool) {
+pub fn draw_line(
+    fb: &mut Framebuffer,
+    ops: &FragmentOps,
+    region: DrawRegion,
+    a: &ScreenVertex,
+    b: &ScreenVertex,
+    width: f32,
+    flat: bool,
+) {
     let (orig1, orig2) = (a, b);
     let (mut v1, mut v2) = (a, b);
     let mut dx = v1.x - v2.x;
@@ -55,7 +75,8 @@ pub fn draw_line(fb: &mut Framebuffer, ops: &FragmentOps, region: DrawRegion, a:
     let (mut info_dx, mut info_dy) = (dx, dy);
     let width = width.max(1.0);
     let fixed_width = iround(width) * FIXED_ONE;
-    let (mut x_offset, mut y_offset, mut x_offset_end, mut y_offset_end) = (0.0f32, 0.0f32, 0.0f32, 0.0f32);
+    let (mut x_offset, mut y_offset, mut x_offset_end, mut y_offset_end) =
+        (0.0f32, 0.0f32, 0.0f32, 0.0f32);
     let x1diff = v1.x - v1.x.floor() - 0.5;
     let y1diff = v1.y - v1.y.floor() - 0.5;
     let mut x2diff = v2.x - v2.x.floor() - 0.5;
@@ -76,9 +97,7 @@ pub fn draw_line(fb: &mut Framebuffer, ops: &FragmentOps, region: DrawRegion, a:
             let yi = fracf(v1.y) + x1diff * dydx;
             yi < 1.0 && yi > 0.0
         };
-        let draw_end = if x2diff.abs() + y2diff.abs() < 0.5 {
-            false
-        } else if sign(x2diff) != sign(-dx) {
+        let draw_end = if x2diff.abs() + y2diff.abs() < 0.5 || sign(x2diff) != sign(-dx) {
             false
         } else if sign(-y2diff) == sign(dy) {
             true
@@ -117,7 +136,12 @@ pub fn draw_line(fb: &mut Framebuffer, ops: &FragmentOps, region: DrawRegion, a:
         let sy0 = snap_round(v1.y + y_offset - 0.5);
         let sy1 = snap_round(v2.y + y_offset_end - 0.5);
         x = [sx0, sx1, sx1, sx0];
-        y = [sy0 - fixed_width / 2, sy1 - fixed_width / 2, sy1 + fixed_width / 2, sy0 + fixed_width / 2];
+        y = [
+            sy0 - fixed_width / 2,
+            sy1 - fixed_width / 2,
+            sy1 + fixed_width / 2,
+            sy0 + fixed_width / 2,
+        ];
     } else {
         let dxdy = dx / dy;
         if x2diff == -0.5 && dx < 0.0 {
@@ -133,15 +157,13 @@ pub fn draw_line(fb: &mut Framebuffer, ops: &FragmentOps, region: DrawRegion, a:
             let xi = fracf(v1.x) + y1diff * dxdy;
             xi < 1.0 && xi > 0.0
         };
-        let draw_end = if x2diff.abs() + y2diff.abs() < 0.5 {
-            false
-        } else if sign(-y2diff) != sign(dy) {
+        let draw_end = if x2diff.abs() + y2diff.abs() < 0.5 || sign(-y2diff) != sign(dy) {
             false
         } else if sign(x2diff) == sign(-dx) {
             true
         } else {
             let xi = fracf(v2.x) + y2diff * dxdy;
-            xi < 1.0 && xi >= 0.0
+            (0.0..1.0).contains(&xi)
         };
         let will_draw_start = sign(y1diff) == sign(dy);
         let will_draw_end = sign(-y2diff) == sign(dy) || y2diff == 0.0;
@@ -173,7 +195,12 @@ pub fn draw_line(fb: &mut Framebuffer, ops: &FragmentOps, region: DrawRegion, a:
         let sx1 = snap_round(v2.x + x_offset_end - 0.5);
         let sy0 = snap_round(v1.y + y_offset - 0.5);
         let sy1 = snap_round(v2.y + y_offset_end - 0.5);
-        x = [sx0 - fixed_width / 2, sx1 - fixed_width / 2, sx1 + fixed_width / 2, sx0 + fixed_width / 2];
+        x = [
+            sx0 - fixed_width / 2,
+            sx1 - fixed_width / 2,
+            sx1 + fixed_width / 2,
+            sx0 + fixed_width / 2,
+        ];
         y = [sy0, sy1, sy1, sy0];
     }
     let _ = (dx, dy);
@@ -194,13 +221,18 @@ pub fn draw_line(fb: &mut Framebuffer, ops: &FragmentOps, region: DrawRegion, a:
     if x0 > x1 || y0 > y1 {
         return;
     }
-    let edges: [Edge; 4] = std::array::from_fn(|i| Edge::new(x[i], y[i], x[(i + 1) % 4], y[(i + 1) % 4]));
+    let edges: [Edge; 4] =
+        std::array::from_fn(|i| Edge::new(x[i], y[i], x[(i + 1) % 4], y[(i + 1) % 4]));
     // Planes are fitted from the vertices as given (before the swap above).
     let plane = |a1: f32, a2: f32| line_plane(a1, a2, info_dx, info_dy, ooa, orig1);
     let z = plane(orig1.z, orig2.z);
     let w = plane(orig1.oow, orig2.oow);
     let color: [Plane; 4] = std::array::from_fn(|c| {
-        if flat { Plane::constant(orig2.color[c]) } else { plane(orig1.color[c] * orig1.oow, orig2.color[c] * orig2.oow) }
+        if flat {
+            Plane::constant(orig2.color[c])
+        } else {
+            plane(orig1.color[c] * orig1.oow, orig2.color[c] * orig2.oow)
+        }
     });
     for py in y0..=y1 {
         for px in x0..=x1 {

@@ -5,7 +5,7 @@
 
 use super::fragment::FragmentOps;
 use super::framebuffer::Framebuffer;
-use super::setup::{ScreenVertex, FIXED_ORDER};
+use super::setup::{FIXED_ORDER, ScreenVertex};
 use super::triangle::DrawRegion;
 
 const FIXED_ONE: i32 = 1 << FIXED_ORDER;
@@ -16,14 +16,25 @@ fn snap_round(v: f32) -> Option<i32> {
     if !f.is_finite() || f.abs() >= 2.0e9 {
         return None;
     }
-    Some(if f >= 0.0 { (f + 0.5) as i32 } else { (f - 0.5) as i32 })
+    Some(if f >= 0.0 {
+        (f + 0.5) as i32
+    } else {
+        (f - 0.5) as i32
+    })
 }
 
 /// Largest point side llvmpipe draws (`LP_MAX_POINT_WIDTH`).
 pub const MAX_POINT_SIZE: f32 = 255.0;
 
 /// Rasterize a point of `size` pixels with a constant colour.
-pub fn draw_point(fb: &mut Framebuffer, ops: &FragmentOps, region: DrawRegion, v: &ScreenVertex, size: f32, color: [f32; 4]) {
+pub fn draw_point(
+    fb: &mut Framebuffer,
+    ops: &FragmentOps,
+    region: DrawRegion,
+    v: &ScreenVertex,
+    size: f32,
+    color: [f32; 4],
+) {
     let size = size.min(MAX_POINT_SIZE);
     let (Some(x0), Some(y0), Some(s)) = (snap_round(v.x), snap_round(v.y), snap_round(size)) else {
         return;
@@ -34,9 +45,15 @@ pub fn draw_point(fb: &mut Framebuffer, ops: &FragmentOps, region: DrawRegion, v
     let (bx0, by0) = if w == 1 {
         (x0 >> FIXED_ORDER, y0 >> FIXED_ORDER)
     } else if w & 1 == 1 {
-        ((x0 >> FIXED_ORDER) - (w - 1) / 2, (y0 >> FIXED_ORDER) - (w - 1) / 2)
+        (
+            (x0 >> FIXED_ORDER) - (w - 1) / 2,
+            (y0 >> FIXED_ORDER) - (w - 1) / 2,
+        )
     } else {
-        (((x0 + FIXED_ONE / 2) >> FIXED_ORDER) - w / 2, ((y0 + FIXED_ONE / 2) >> FIXED_ORDER) - w / 2)
+        (
+            ((x0 + FIXED_ONE / 2) >> FIXED_ORDER) - w / 2,
+            ((y0 + FIXED_ONE / 2) >> FIXED_ORDER) - w / 2,
+        )
     };
     let x_start = bx0.max(region.x0);
     let x_end = (bx0 + w - 1).min(region.x1 - 1);

@@ -3,7 +3,7 @@
 
 use super::fragment::FragmentOps;
 use super::framebuffer::Framebuffer;
-use super::setup::{snap, Edge, Plane, PlaneSetup, ScreenVertex, FIXED_ORDER};
+use super::setup::{Edge, FIXED_ORDER, Plane, PlaneSetup, ScreenVertex, snap};
 
 /// Pixel region a draw may touch, y-down, inclusive-exclusive.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -88,13 +88,25 @@ pub fn draw_triangle(
         Edge::new(xs[1], ys[1], xs[2], ys[2]),
         Edge::new(xs[2], ys[2], xs[0], ys[0]),
     ];
-    let colors = v.map(|p| if two_side && !front { (p.back, p.back_spec) } else { (p.color, p.spec) });
+    let colors = v.map(|p| {
+        if two_side && !front {
+            (p.back, p.back_spec)
+        } else {
+            (p.color, p.spec)
+        }
+    });
     let setup = PlaneSetup::new(v[0], v[1], v[2]);
     let z = setup.plane(v[0].z, v[1].z, v[2].z);
     let w = setup.plane(v[0].oow, v[1].oow, v[2].oow);
     let channel_planes = |which: usize| -> [Plane; 4] {
         std::array::from_fn(|c| {
-            let a = |i: usize| if which == 0 { colors[i].0[c] } else { colors[i].1[c] };
+            let a = |i: usize| {
+                if which == 0 {
+                    colors[i].0[c]
+                } else {
+                    colors[i].1[c]
+                }
+            };
             if flat {
                 Plane::constant(a(2))
             } else {
@@ -103,7 +115,11 @@ pub fn draw_triangle(
         })
     };
     let color = channel_planes(0);
-    let spec = if ops.add_secondary { channel_planes(1) } else { [Plane::default(); 4] };
+    let spec = if ops.add_secondary {
+        channel_planes(1)
+    } else {
+        [Plane::default(); 4]
+    };
     for py in y0..=y1 {
         let fy = py as f32;
         let mut e = edges.map(|ed| ed.at(x0 as i64, py as i64));

@@ -107,8 +107,11 @@ impl OsMesa {
     /// fragment colours are then stored unquantized (for diagnosing 1-ulp differences).
     pub fn with_type(width: usize, height: usize, float: bool) -> Result<OsMesa, String> {
         // SAFETY: loading Mesa runs its initialisers, which have no preconditions.
-        let lib = unsafe { Library::new("libOSMesa.so.8") }
-            .map_err(|e| format!("cannot load libOSMesa.so.8 ({e}); install it with `apt-get install libosmesa6`"))?;
+        let lib = unsafe { Library::new("libOSMesa.so.8") }.map_err(|e| {
+            format!(
+                "cannot load libOSMesa.so.8 ({e}); install it with `apt-get install libosmesa6`"
+            )
+        })?;
         let gl = Table::load(&lib)?;
         const OSMESA_RGBA: u32 = GL_RGBA;
         // SAFETY: plain OSMesa calls with valid arguments; the buffer outlives the context.
@@ -119,12 +122,27 @@ impl OsMesa {
             }
             let mut buffer = vec![0f32; width * height * 4];
             let ty = if float { GL_FLOAT } else { GL_UNSIGNED_BYTE };
-            if (gl.OSMesaMakeCurrent)(ctx, buffer.as_mut_ptr().cast(), ty, width as i32, height as i32) == 0 {
+            if (gl.OSMesaMakeCurrent)(
+                ctx,
+                buffer.as_mut_ptr().cast(),
+                ty,
+                width as i32,
+                height as i32,
+            ) == 0
+            {
                 (gl.OSMesaDestroyContext)(ctx);
                 return Err("OSMesaMakeCurrent failed".into());
             }
             (gl.glPixelStorei)(GL_PACK_ALIGNMENT, 1);
-            Ok(OsMesa { gl, ctx, buffer, float, width, height, _lib: lib })
+            Ok(OsMesa {
+                gl,
+                ctx,
+                buffer,
+                float,
+                width,
+                height,
+                _lib: lib,
+            })
         }
     }
 }
@@ -136,7 +154,15 @@ impl OsMesa {
         // SAFETY: `out` holds width*height RGBA floats.
         unsafe {
             (self.gl.glFinish)();
-            (self.gl.glReadPixels)(0, 0, self.width as i32, self.height as i32, GL_RGBA, GL_FLOAT, out.as_mut_ptr().cast());
+            (self.gl.glReadPixels)(
+                0,
+                0,
+                self.width as i32,
+                self.height as i32,
+                GL_RGBA,
+                GL_FLOAT,
+                out.as_mut_ptr().cast(),
+            );
         }
         out
     }
@@ -156,34 +182,90 @@ fn cap(c: Capability) -> u32 {
 // SAFETY (for every method below): each call passes values of the types the GL
 // function takes, and pointers only to live slices of the right length.
 impl Gl for OsMesa {
-    fn viewport(&mut self, x: i32, y: i32, w: i32, h: i32) { unsafe { (self.gl.glViewport)(x, y, w, h) } }
-    fn depth_range(&mut self, n: f64, f: f64) { unsafe { (self.gl.glDepthRange)(n, f) } }
-    fn matrix_mode(&mut self, m: MatrixMode) { unsafe { (self.gl.glMatrixMode)(m as u32) } }
-    fn load_identity(&mut self) { unsafe { (self.gl.glLoadIdentity)() } }
-    fn load_matrix(&mut self, m: &[f32; 16]) { unsafe { (self.gl.glLoadMatrixf)(m.as_ptr()) } }
-    fn mult_matrix(&mut self, m: &[f32; 16]) { unsafe { (self.gl.glMultMatrixf)(m.as_ptr()) } }
-    fn push_matrix(&mut self) { unsafe { (self.gl.glPushMatrix)() } }
-    fn pop_matrix(&mut self) { unsafe { (self.gl.glPopMatrix)() } }
-    fn translate(&mut self, x: f32, y: f32, z: f32) { unsafe { (self.gl.glTranslatef)(x, y, z) } }
-    fn rotate(&mut self, a: f32, x: f32, y: f32, z: f32) { unsafe { (self.gl.glRotatef)(a, x, y, z) } }
-    fn scale(&mut self, x: f32, y: f32, z: f32) { unsafe { (self.gl.glScalef)(x, y, z) } }
-    fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) { unsafe { (self.gl.glOrtho)(l, r, b, t, n, f) } }
-    fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) { unsafe { (self.gl.glFrustum)(l, r, b, t, n, f) } }
-    fn enable(&mut self, c: Capability) { unsafe { (self.gl.glEnable)(cap(c)) } }
-    fn disable(&mut self, c: Capability) { unsafe { (self.gl.glDisable)(cap(c)) } }
-    fn clear_color(&mut self, r: f32, g: f32, b: f32, a: f32) { unsafe { (self.gl.glClearColor)(r, g, b, a) } }
-    fn clear_depth(&mut self, d: f64) { unsafe { (self.gl.glClearDepth)(d) } }
-    fn clear(&mut self, mask: u32) { unsafe { (self.gl.glClear)(mask) } }
-    fn shade_model(&mut self, m: ShadeModel) { unsafe { (self.gl.glShadeModel)(m as u32) } }
-    fn cull_face(&mut self, f: Face) { unsafe { (self.gl.glCullFace)(f as u32) } }
-    fn front_face(&mut self, d: FrontFace) { unsafe { (self.gl.glFrontFace)(d as u32) } }
-    fn polygon_mode(&mut self, f: Face, m: PolygonMode) { unsafe { (self.gl.glPolygonMode)(f as u32, m as u32) } }
-    fn depth_func(&mut self, f: CompareFunc) { unsafe { (self.gl.glDepthFunc)(f as u32) } }
-    fn depth_mask(&mut self, w: bool) { unsafe { (self.gl.glDepthMask)(w as u8) } }
-    fn color_mask(&mut self, r: bool, g: bool, b: bool, a: bool) { unsafe { (self.gl.glColorMask)(r as u8, g as u8, b as u8, a as u8) } }
-    fn scissor(&mut self, x: i32, y: i32, w: i32, h: i32) { unsafe { (self.gl.glScissor)(x, y, w, h) } }
-    fn point_size(&mut self, s: f32) { unsafe { (self.gl.glPointSize)(s) } }
-    fn line_width(&mut self, w: f32) { unsafe { (self.gl.glLineWidth)(w) } }
+    fn viewport(&mut self, x: i32, y: i32, w: i32, h: i32) {
+        unsafe { (self.gl.glViewport)(x, y, w, h) }
+    }
+    fn depth_range(&mut self, n: f64, f: f64) {
+        unsafe { (self.gl.glDepthRange)(n, f) }
+    }
+    fn matrix_mode(&mut self, m: MatrixMode) {
+        unsafe { (self.gl.glMatrixMode)(m as u32) }
+    }
+    fn load_identity(&mut self) {
+        unsafe { (self.gl.glLoadIdentity)() }
+    }
+    fn load_matrix(&mut self, m: &[f32; 16]) {
+        unsafe { (self.gl.glLoadMatrixf)(m.as_ptr()) }
+    }
+    fn mult_matrix(&mut self, m: &[f32; 16]) {
+        unsafe { (self.gl.glMultMatrixf)(m.as_ptr()) }
+    }
+    fn push_matrix(&mut self) {
+        unsafe { (self.gl.glPushMatrix)() }
+    }
+    fn pop_matrix(&mut self) {
+        unsafe { (self.gl.glPopMatrix)() }
+    }
+    fn translate(&mut self, x: f32, y: f32, z: f32) {
+        unsafe { (self.gl.glTranslatef)(x, y, z) }
+    }
+    fn rotate(&mut self, a: f32, x: f32, y: f32, z: f32) {
+        unsafe { (self.gl.glRotatef)(a, x, y, z) }
+    }
+    fn scale(&mut self, x: f32, y: f32, z: f32) {
+        unsafe { (self.gl.glScalef)(x, y, z) }
+    }
+    fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+        unsafe { (self.gl.glOrtho)(l, r, b, t, n, f) }
+    }
+    fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+        unsafe { (self.gl.glFrustum)(l, r, b, t, n, f) }
+    }
+    fn enable(&mut self, c: Capability) {
+        unsafe { (self.gl.glEnable)(cap(c)) }
+    }
+    fn disable(&mut self, c: Capability) {
+        unsafe { (self.gl.glDisable)(cap(c)) }
+    }
+    fn clear_color(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        unsafe { (self.gl.glClearColor)(r, g, b, a) }
+    }
+    fn clear_depth(&mut self, d: f64) {
+        unsafe { (self.gl.glClearDepth)(d) }
+    }
+    fn clear(&mut self, mask: u32) {
+        unsafe { (self.gl.glClear)(mask) }
+    }
+    fn shade_model(&mut self, m: ShadeModel) {
+        unsafe { (self.gl.glShadeModel)(m as u32) }
+    }
+    fn cull_face(&mut self, f: Face) {
+        unsafe { (self.gl.glCullFace)(f as u32) }
+    }
+    fn front_face(&mut self, d: FrontFace) {
+        unsafe { (self.gl.glFrontFace)(d as u32) }
+    }
+    fn polygon_mode(&mut self, f: Face, m: PolygonMode) {
+        unsafe { (self.gl.glPolygonMode)(f as u32, m as u32) }
+    }
+    fn depth_func(&mut self, f: CompareFunc) {
+        unsafe { (self.gl.glDepthFunc)(f as u32) }
+    }
+    fn depth_mask(&mut self, w: bool) {
+        unsafe { (self.gl.glDepthMask)(w as u8) }
+    }
+    fn color_mask(&mut self, r: bool, g: bool, b: bool, a: bool) {
+        unsafe { (self.gl.glColorMask)(r as u8, g as u8, b as u8, a as u8) }
+    }
+    fn scissor(&mut self, x: i32, y: i32, w: i32, h: i32) {
+        unsafe { (self.gl.glScissor)(x, y, w, h) }
+    }
+    fn point_size(&mut self, s: f32) {
+        unsafe { (self.gl.glPointSize)(s) }
+    }
+    fn line_width(&mut self, w: f32) {
+        unsafe { (self.gl.glLineWidth)(w) }
+    }
     fn light(&mut self, light: u8, p: LightParam, v: &[f32]) {
         let mut buf = [0.0f32; 4];
         buf[..v.len().min(4)].copy_from_slice(&v[..v.len().min(4)]);
@@ -199,15 +281,36 @@ impl Gl for OsMesa {
         buf[..v.len().min(4)].copy_from_slice(&v[..v.len().min(4)]);
         unsafe { (self.gl.glMaterialfv)(f as u32, p as u32, buf.as_ptr()) }
     }
-    fn color_material(&mut self, f: Face, m: ColorMaterialParam) { unsafe { (self.gl.glColorMaterial)(f as u32, m as u32) } }
-    fn begin(&mut self, m: PrimitiveMode) { unsafe { (self.gl.glBegin)(m as u32) } }
-    fn end(&mut self) { unsafe { (self.gl.glEnd)() } }
-    fn vertex4(&mut self, x: f32, y: f32, z: f32, w: f32) { unsafe { (self.gl.glVertex4f)(x, y, z, w) } }
-    fn normal3(&mut self, x: f32, y: f32, z: f32) { unsafe { (self.gl.glNormal3f)(x, y, z) } }
-    fn color4(&mut self, r: f32, g: f32, b: f32, a: f32) { unsafe { (self.gl.glColor4f)(r, g, b, a) } }
-    fn tex_coord4(&mut self, s: f32, t: f32, r: f32, q: f32) { unsafe { (self.gl.glTexCoord4f)(s, t, r, q) } }
-    fn edge_flag(&mut self, f: bool) { unsafe { (self.gl.glEdgeFlag)(f as u8) } }
-    fn draw_float_arrays(&mut self, mode: PrimitiveMode, a: &FloatArrays<'_>, indices: Option<&[u32]>) {
+    fn color_material(&mut self, f: Face, m: ColorMaterialParam) {
+        unsafe { (self.gl.glColorMaterial)(f as u32, m as u32) }
+    }
+    fn begin(&mut self, m: PrimitiveMode) {
+        unsafe { (self.gl.glBegin)(m as u32) }
+    }
+    fn end(&mut self) {
+        unsafe { (self.gl.glEnd)() }
+    }
+    fn vertex4(&mut self, x: f32, y: f32, z: f32, w: f32) {
+        unsafe { (self.gl.glVertex4f)(x, y, z, w) }
+    }
+    fn normal3(&mut self, x: f32, y: f32, z: f32) {
+        unsafe { (self.gl.glNormal3f)(x, y, z) }
+    }
+    fn color4(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        unsafe { (self.gl.glColor4f)(r, g, b, a) }
+    }
+    fn tex_coord4(&mut self, s: f32, t: f32, r: f32, q: f32) {
+        unsafe { (self.gl.glTexCoord4f)(s, t, r, q) }
+    }
+    fn edge_flag(&mut self, f: bool) {
+        unsafe { (self.gl.glEdgeFlag)(f as u8) }
+    }
+    fn draw_float_arrays(
+        &mut self,
+        mode: PrimitiveMode,
+        a: &FloatArrays<'_>,
+        indices: Option<&[u32]>,
+    ) {
         let g = &self.gl;
         unsafe {
             (g.glEnableClientState)(GL_VERTEX_ARRAY);
@@ -225,21 +328,47 @@ impl Gl for OsMesa {
                 (g.glTexCoordPointer)(s, GL_FLOAT, 0, t.as_ptr().cast());
             }
             match indices {
-                Some(ix) => (g.glDrawElements)(mode as u32, ix.len() as i32, GL_UNSIGNED_INT, ix.as_ptr().cast()),
-                None => (g.glDrawArrays)(mode as u32, 0, (a.vertex.1.len() / a.vertex.0 as usize) as i32),
+                Some(ix) => (g.glDrawElements)(
+                    mode as u32,
+                    ix.len() as i32,
+                    GL_UNSIGNED_INT,
+                    ix.as_ptr().cast(),
+                ),
+                None => (g.glDrawArrays)(
+                    mode as u32,
+                    0,
+                    (a.vertex.1.len() / a.vertex.0 as usize) as i32,
+                ),
             }
-            for array in [GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_TEXTURE_COORD_ARRAY] {
+            for array in [
+                GL_VERTEX_ARRAY,
+                GL_NORMAL_ARRAY,
+                GL_COLOR_ARRAY,
+                GL_TEXTURE_COORD_ARRAY,
+            ] {
                 (g.glDisableClientState)(array);
             }
         }
     }
-    fn finish(&mut self) { unsafe { (self.gl.glFinish)() } }
-    fn get_error(&mut self) -> u32 { unsafe { (self.gl.glGetError)() } }
+    fn finish(&mut self) {
+        unsafe { (self.gl.glFinish)() }
+    }
+    fn get_error(&mut self) -> u32 {
+        unsafe { (self.gl.glGetError)() }
+    }
     fn read_rgba(&mut self) -> Vec<u8> {
         let mut out = vec![0u8; self.width * self.height * 4];
         unsafe {
             (self.gl.glFinish)();
-            (self.gl.glReadPixels)(0, 0, self.width as i32, self.height as i32, GL_RGBA, GL_UNSIGNED_BYTE, out.as_mut_ptr().cast());
+            (self.gl.glReadPixels)(
+                0,
+                0,
+                self.width as i32,
+                self.height as i32,
+                GL_RGBA,
+                GL_UNSIGNED_BYTE,
+                out.as_mut_ptr().cast(),
+            );
         }
         let _ = (&self.buffer, self.float);
         out

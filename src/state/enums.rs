@@ -100,7 +100,9 @@ impl TryFrom<u32> for Capability {
     fn try_from(value: u32) -> Result<Self, InvalidEnum> {
         Ok(match value {
             GL_LIGHTING => Capability::Lighting,
-            v if (GL_LIGHT0..GL_LIGHT0 + 8).contains(&v) => Capability::Light((v - GL_LIGHT0) as u8),
+            v if (GL_LIGHT0..GL_LIGHT0 + 8).contains(&v) => {
+                Capability::Light((v - GL_LIGHT0) as u8)
+            }
             GL_COLOR_MATERIAL => Capability::ColorMaterial,
             GL_NORMALIZE => Capability::Normalize,
             GL_RESCALE_NORMAL => Capability::RescaleNormal,
@@ -108,9 +110,18 @@ impl TryFrom<u32> for Capability {
             GL_CULL_FACE => Capability::CullFace,
             GL_SCISSOR_TEST => Capability::ScissorTest,
             GL_DITHER => Capability::Dither,
-            GL_BLEND | GL_ALPHA_TEST | GL_STENCIL_TEST | GL_FOG | GL_TEXTURE_1D | GL_TEXTURE_2D
-            | GL_POINT_SMOOTH | GL_LINE_SMOOTH | GL_LINE_STIPPLE | GL_POLYGON_SMOOTH
-            | GL_POLYGON_STIPPLE | GL_POLYGON_OFFSET_FILL => Capability::Stored(value),
+            GL_BLEND
+            | GL_ALPHA_TEST
+            | GL_STENCIL_TEST
+            | GL_FOG
+            | GL_TEXTURE_1D
+            | GL_TEXTURE_2D
+            | GL_POINT_SMOOTH
+            | GL_LINE_SMOOTH
+            | GL_LINE_STIPPLE
+            | GL_POLYGON_SMOOTH
+            | GL_POLYGON_STIPPLE
+            | GL_POLYGON_OFFSET_FILL => Capability::Stored(value),
             v if (GL_CLIP_PLANE0..GL_CLIP_PLANE0 + 6).contains(&v) => Capability::Stored(value),
             _ => return Err(InvalidEnum),
         })
@@ -280,7 +291,10 @@ impl LightParam {
     /// How many values the parameter takes.
     pub fn count(self) -> usize {
         match self {
-            LightParam::Ambient | LightParam::Diffuse | LightParam::Specular | LightParam::Position => 4,
+            LightParam::Ambient
+            | LightParam::Diffuse
+            | LightParam::Specular
+            | LightParam::Position => 4,
             LightParam::SpotDirection => 3,
             _ => 1,
         }

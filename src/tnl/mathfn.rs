@@ -24,14 +24,19 @@ pub fn host_has_fma() -> bool {
 /// `a * b + c` as `llvm.fmuladd`: fused where the host has FMA.
 #[inline]
 pub fn fmuladd(a: f32, b: f32, c: f32) -> f32 {
-    if host_has_fma() { a.mul_add(b, c) } else { a * b + c }
+    if host_has_fma() {
+        a.mul_add(b, c)
+    } else {
+        a * b + c
+    }
 }
 
 /// gallivm `lp_build_polynomial`: even and odd Horner chains in `x²`.
-fn polynomial(x: f32, coeffs: &[f32]) -> f32 {
+fn polynomial(x: f32, coeffs: &[f64]) -> f32 {
     let x2 = x * x;
     let (mut even, mut odd): (Option<f32>, Option<f32>) = (None, None);
     for (i, &c) in coeffs.iter().enumerate().rev() {
+        let c = c as f32;
         let chain = if i % 2 == 0 { &mut even } else { &mut odd };
         *chain = Some(match *chain {
             Some(acc) => fmuladd(x2, acc, c),
@@ -45,7 +50,10 @@ fn polynomial(x: f32, coeffs: &[f32]) -> f32 {
     }
 }
 
-const EXP2_POLY: [f32; 6] = [
+/// Mesa's coefficients, as `double`s; the JIT converts them to `float`. They are
+/// quoted digit for digit from `lp_bld_arit.c` so they can be checked against it.
+#[allow(clippy::excessive_precision)]
+const EXP2_POLY: [f64; 6] = [
     1.0,
     0.693_153_073_200_168_932_794,
     0.240_153_617_044_375_388_211,
@@ -54,7 +62,8 @@ const EXP2_POLY: [f32; 6] = [
     0.001_877_576_675_191_479_126_99,
 ];
 
-const LOG2_POLY: [f32; 5] = [
+#[allow(clippy::excessive_precision)]
+const LOG2_POLY: [f64; 5] = [
     2.885_390_093_433_091_783_25,
     0.961_791_550_404_184_197_881,
     0.577_440_339_438_736_392_009,
@@ -110,10 +119,20 @@ mod tests {
 
     #[test]
     fn pow_is_close_to_exact() {
-        for &(x, y) in &[(0.5f32, 50.0f32), (0.9, 125.0), (0.99, 128.0), (0.3, 2.0), (1.0, 10.0), (0.7, 0.0)] {
+        for &(x, y) in &[
+            (0.5f32, 50.0f32),
+            (0.9, 125.0),
+            (0.99, 128.0),
+            (0.3, 2.0),
+            (1.0, 10.0),
+            (0.7, 0.0),
+        ] {
             let exact = (x as f64).powf(y as f64);
             let got = pow(x, y) as f64;
-            assert!((got - exact).abs() <= 1e-5 + exact * 2e-5, "pow({x},{y}) = {got}, exact {exact}");
+            assert!(
+                (got - exact).abs() <= 1e-5 + exact * 2e-5,
+                "pow({x},{y}) = {got}, exact {exact}"
+            );
         }
     }
 

@@ -150,7 +150,10 @@ fn two_lights_separate_specular(gl: &mut dyn Gl) {
         gl.light(1, LightParam::Position, &[-1.0, 0.5, 1.0, 0.0]);
         gl.light(1, LightParam::Diffuse, &[0.8, 0.2, 0.2, 1.0]);
         gl.light(1, LightParam::Specular, &[1.0, 1.0, 0.0, 1.0]);
-        gl.light_model(LightModelParam::ColorControl, &[GL_SEPARATE_SPECULAR_COLOR as f32]);
+        gl.light_model(
+            LightModelParam::ColorControl,
+            &[GL_SEPARATE_SPECULAR_COLOR as f32],
+        );
         gl.material(Face::Front, MaterialParam::Specular, &[1.0, 1.0, 1.0, 1.0]);
         gl.material(Face::Front, MaterialParam::Shininess, &[60.0]);
     });
@@ -269,7 +272,11 @@ fn colored_vertices(gl: &mut dyn Gl, mode: PrimitiveMode, pts: &[(f32, f32)]) {
     gl.begin(mode);
     for (i, &(x, y)) in pts.iter().enumerate() {
         let k = i as f32;
-        gl.color3((k * 0.37).fract(), (k * 0.61 + 0.2).fract(), (k * 0.13 + 0.5).fract());
+        gl.color3(
+            (k * 0.37).fract(),
+            (k * 0.61 + 0.2).fract(),
+            (k * 0.13 + 0.5).fract(),
+        );
         gl.vertex2(x, y);
     }
     gl.end();
@@ -287,13 +294,24 @@ fn grid_points(n: usize, w: f32, h: f32, jitter: f32) -> Vec<(f32, f32)> {
 }
 
 fn zigzag(n: usize, w: f32, h: f32) -> Vec<(f32, f32)> {
-    (0..n).map(|i| (10.0 + i as f32 * (w - 20.0) / n as f32 + 0.3, if i % 2 == 0 { 20.3 } else { h - 20.7 })).collect()
+    (0..n)
+        .map(|i| {
+            (
+                10.0 + i as f32 * (w - 20.0) / n as f32 + 0.3,
+                if i % 2 == 0 { 20.3 } else { h - 20.7 },
+            )
+        })
+        .collect()
 }
 
 fn mode_scene(gl: &mut dyn Gl, mode: PrimitiveMode, pts: Vec<(f32, f32)>, flat: bool) {
     ortho_2d(gl, 200.0, 200.0);
     gl.viewport(0, 0, 200, 200);
-    gl.shade_model(if flat { ShadeModel::Flat } else { ShadeModel::Smooth });
+    gl.shade_model(if flat {
+        ShadeModel::Flat
+    } else {
+        ShadeModel::Smooth
+    });
     colored_triangles(gl, mode, &pts);
 }
 
@@ -307,18 +325,40 @@ fn fan_points() -> Vec<(f32, f32)> {
 }
 
 fn polygon_points() -> Vec<(f32, f32)> {
-    (0..7).map(|i| {
-        let a = i as f32 * std::f32::consts::TAU / 7.0 + 0.2;
-        (100.1 + 90.0 * a.cos(), 99.7 + 80.0 * a.sin())
-    }).collect()
+    (0..7)
+        .map(|i| {
+            let a = i as f32 * std::f32::consts::TAU / 7.0 + 0.2;
+            (100.1 + 90.0 * a.cos(), 99.7 + 80.0 * a.sin())
+        })
+        .collect()
 }
 
 fn quad_points() -> Vec<(f32, f32)> {
-    vec![(10.5, 10.25), (90.0, 15.0), (95.5, 90.0), (12.0, 85.0), (110.0, 110.0), (190.0, 105.0), (185.0, 190.0), (105.0, 185.5)]
+    vec![
+        (10.5, 10.25),
+        (90.0, 15.0),
+        (95.5, 90.0),
+        (12.0, 85.0),
+        (110.0, 110.0),
+        (190.0, 105.0),
+        (185.0, 190.0),
+        (105.0, 185.5),
+    ]
 }
 
 fn quad_strip_points() -> Vec<(f32, f32)> {
-    (0..10).map(|i| (10.0 + (i / 2) as f32 * 45.0 + (i % 2) as f32 * 3.0, if i % 2 == 0 { 20.0 } else { 180.0 - i as f32 * 4.0 })).collect()
+    (0..10)
+        .map(|i| {
+            (
+                10.0 + (i / 2) as f32 * 45.0 + (i % 2) as f32 * 3.0,
+                if i % 2 == 0 {
+                    20.0
+                } else {
+                    180.0 - i as f32 * 4.0
+                },
+            )
+        })
+        .collect()
 }
 
 fn points(gl: &mut dyn Gl) {
@@ -330,7 +370,10 @@ fn points(gl: &mut dyn Gl) {
         gl.begin(PrimitiveMode::Points);
         for i in 0..8 {
             gl.color3(1.0, i as f32 / 8.0, k as f32 / 4.0);
-            gl.vertex2(5.0 + i as f32 * 11.3 + k as f32 * 0.25, 10.0 + k as f32 * 22.0 + i as f32 * 0.37);
+            gl.vertex2(
+                5.0 + i as f32 * 11.3 + k as f32 * 0.25,
+                10.0 + k as f32 * 22.0 + i as f32 * 0.37,
+            );
         }
         gl.end();
     }
@@ -367,9 +410,16 @@ fn fill_rule_grid(gl: &mut dyn Gl) {
     let mut k = 0;
     for j in 0..18 {
         for i in 0..13 {
-            for tri in [[p(i, j), p(i + 1, j), p(i + 1, j + 1)], [p(i, j), p(i + 1, j + 1), p(i, j + 1)]] {
+            for tri in [
+                [p(i, j), p(i + 1, j), p(i + 1, j + 1)],
+                [p(i, j), p(i + 1, j + 1), p(i, j + 1)],
+            ] {
                 k += 1;
-                gl.color3((k % 7) as f32 / 6.0, (k % 5) as f32 / 4.0, (k % 3) as f32 / 2.0);
+                gl.color3(
+                    (k % 7) as f32 / 6.0,
+                    (k % 5) as f32 / 4.0,
+                    (k % 3) as f32 / 2.0,
+                );
                 for (x, y) in tri {
                     gl.vertex2(x, y);
                 }
@@ -412,7 +462,18 @@ fn side_clip(gl: &mut dyn Gl) {
     ortho_2d(gl, 100.0, 100.0);
     gl.viewport(0, 0, 100, 100);
     gl.clear(CLEAR);
-    colored_triangles(gl, PrimitiveMode::Triangles, &[(-40.0, 10.0), (60.0, 30.0), (20.0, 140.0), (70.0, -30.0), (150.0, 50.0), (90.0, 90.0)]);
+    colored_triangles(
+        gl,
+        PrimitiveMode::Triangles,
+        &[
+            (-40.0, 10.0),
+            (60.0, 30.0),
+            (20.0, 140.0),
+            (70.0, -30.0),
+            (150.0, 50.0),
+            (90.0, 90.0),
+        ],
+    );
 }
 
 fn perspective_sphere(gl: &mut dyn Gl) {
@@ -435,7 +496,16 @@ fn depth_funcs(gl: &mut dyn Gl) {
     gl.viewport(0, 0, 120, 120);
     gl.enable(Capability::DepthTest);
     gl.clear(CLEAR);
-    let funcs = [CompareFunc::Less, CompareFunc::Lequal, CompareFunc::Greater, CompareFunc::Gequal, CompareFunc::Equal, CompareFunc::Notequal, CompareFunc::Always, CompareFunc::Never];
+    let funcs = [
+        CompareFunc::Less,
+        CompareFunc::Lequal,
+        CompareFunc::Greater,
+        CompareFunc::Gequal,
+        CompareFunc::Equal,
+        CompareFunc::Notequal,
+        CompareFunc::Always,
+        CompareFunc::Never,
+    ];
     // A tilted base plane first, then for each function a quad crossing it.
     gl.depth_func(CompareFunc::Always);
     gl.begin(PrimitiveMode::Quads);
@@ -467,7 +537,18 @@ fn culled(gl: &mut dyn Gl, face: Face, front: FrontFace) {
     gl.front_face(front);
     gl.clear(CLEAR);
     // Counter-clockwise on the left, clockwise on the right.
-    colored_triangles(gl, PrimitiveMode::Triangles, &[(5.0, 10.0), (45.0, 12.0), (25.0, 90.0), (55.0, 10.0), (75.0, 90.0), (95.0, 12.0)]);
+    colored_triangles(
+        gl,
+        PrimitiveMode::Triangles,
+        &[
+            (5.0, 10.0),
+            (45.0, 12.0),
+            (25.0, 90.0),
+            (55.0, 10.0),
+            (75.0, 90.0),
+            (95.0, 12.0),
+        ],
+    );
 }
 
 fn polygon_mode_scene(gl: &mut dyn Gl, mode: PolygonMode) {
@@ -476,8 +557,22 @@ fn polygon_mode_scene(gl: &mut dyn Gl, mode: PolygonMode) {
     gl.polygon_mode(Face::FrontAndBack, mode);
     gl.point_size(2.0);
     gl.clear(CLEAR);
-    colored_triangles(gl, PrimitiveMode::Quads, &[(10.5, 10.5), (60.0, 15.0), (55.0, 60.0), (12.0, 50.0)]);
-    colored_vertices(gl, PrimitiveMode::Polygon, &[(70.0, 70.0), (95.0, 75.0), (92.0, 95.0), (75.0, 97.0), (65.0, 85.0)]);
+    colored_triangles(
+        gl,
+        PrimitiveMode::Quads,
+        &[(10.5, 10.5), (60.0, 15.0), (55.0, 60.0), (12.0, 50.0)],
+    );
+    colored_vertices(
+        gl,
+        PrimitiveMode::Polygon,
+        &[
+            (70.0, 70.0),
+            (95.0, 75.0),
+            (92.0, 95.0),
+            (75.0, 97.0),
+            (65.0, 85.0),
+        ],
+    );
 }
 
 fn scissor_and_mask(gl: &mut dyn Gl) {
@@ -507,9 +602,24 @@ fn vertex_array_strip(gl: &mut dyn Gl) {
     ortho_2d(gl, 100.0, 100.0);
     gl.viewport(0, 0, 100, 100);
     gl.clear(CLEAR);
-    let pos: Vec<f32> = (0..12).flat_map(|i| [5.0 + i as f32 * 8.0, if i % 2 == 0 { 10.0 } else { 90.0 }, 0.0]).collect();
-    let col: Vec<f32> = (0..12).flat_map(|i| [i as f32 / 12.0, 1.0 - i as f32 / 12.0, 0.5, 1.0]).collect();
-    let arrays = FloatArrays { vertex: (3, &pos), normal: None, color: Some((4, &col)), texcoord: None };
+    let pos: Vec<f32> = (0..12)
+        .flat_map(|i| {
+            [
+                5.0 + i as f32 * 8.0,
+                if i % 2 == 0 { 10.0 } else { 90.0 },
+                0.0,
+            ]
+        })
+        .collect();
+    let col: Vec<f32> = (0..12)
+        .flat_map(|i| [i as f32 / 12.0, 1.0 - i as f32 / 12.0, 0.5, 1.0])
+        .collect();
+    let arrays = FloatArrays {
+        vertex: (3, &pos),
+        normal: None,
+        color: Some((4, &col)),
+        texcoord: None,
+    };
     gl.draw_float_arrays(PrimitiveMode::TriangleStrip, &arrays, None);
 }
 
@@ -520,7 +630,11 @@ fn immediate_strip(gl: &mut dyn Gl) {
     gl.begin(PrimitiveMode::TriangleStrip);
     for i in 0..12 {
         gl.color4(i as f32 / 12.0, 1.0 - i as f32 / 12.0, 0.5, 1.0);
-        gl.vertex3(5.0 + i as f32 * 8.0, if i % 2 == 0 { 10.0 } else { 90.0 }, 0.0);
+        gl.vertex3(
+            5.0 + i as f32 * 8.0,
+            if i % 2 == 0 { 10.0 } else { 90.0 },
+            0.0,
+        );
     }
     gl.end();
 }
@@ -557,14 +671,23 @@ fn lecture_tetrahedron(gl: &mut dyn Gl) {
     gl.scale(0.7, 0.7, 0.7);
     gl.rotate(25.0, 1.0, 1.0, 0.0);
     gl.clear(CLEAR);
-    let v = [[-1.0f32, -1.0, -1.0], [1.0, -1.0, 1.0], [-1.0, 1.0, 1.0], [1.0, 1.0, -1.0]];
+    let v = [
+        [-1.0f32, -1.0, -1.0],
+        [1.0, -1.0, 1.0],
+        [-1.0, 1.0, 1.0],
+        [1.0, 1.0, -1.0],
+    ];
     let faces = [[1usize, 3, 2], [0, 2, 3], [0, 3, 1], [0, 1, 2]];
     gl.begin(PrimitiveMode::Triangles);
     for f in faces {
         let (a, b, c) = (v[f[0]], v[f[1]], v[f[2]]);
         let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
         let w = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
-        let n = [u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]];
+        let n = [
+            u[1] * w[2] - u[2] * w[1],
+            u[2] * w[0] - u[0] * w[2],
+            u[0] * w[1] - u[1] * w[0],
+        ];
         let l = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
         gl.normal3(n[0] / l, n[1] / l, n[2] / l);
         for p in [a, b, c] {
@@ -697,7 +820,11 @@ fn offset_viewport_and_scissor(gl: &mut dyn Gl) {
     gl.scissor(-10, 20, 70, 500);
     gl.clear_color(0.3, 0.0, 0.0, 1.0);
     gl.clear(CLEAR);
-    colored_vertices(gl, PrimitiveMode::Triangles, &[(-1.0, -1.0), (1.0, -0.8), (0.1, 1.0)]);
+    colored_vertices(
+        gl,
+        PrimitiveMode::Triangles,
+        &[(-1.0, -1.0), (1.0, -0.8), (0.1, 1.0)],
+    );
 }
 
 fn reversed_depth_range(gl: &mut dyn Gl) {
