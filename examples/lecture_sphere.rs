@@ -7,9 +7,7 @@ use gerel::glut::shapes::solid_sphere;
 use gerel::{Context, Gl};
 
 fn main() {
-    let path = std::env::args()
-        .nth(1)
-        .unwrap_or_else(|| "lecture_sphere.png".into());
+    let path = std::env::args().nth(1).unwrap_or_else(|| "lecture_sphere.png".into());
     let (w, h) = (500, 500);
     let mut gl = Context::new(w, h);
     // init(): specular white, shininess 50, light at (1,1,1,0), smooth, depth test.

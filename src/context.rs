@@ -4,7 +4,7 @@
 //! an array draw.
 
 use crate::consts::*;
-use crate::gl::{FloatArrays, Gl};
+use crate::gl::{Elements, FloatArrays, Gl};
 use crate::raster::framebuffer::{Framebuffer, unorm8, unorm24};
 use crate::state::enums::*;
 use crate::state::error::{ErrorFlag, GlError};
@@ -35,21 +35,11 @@ pub struct ArrayPointer {
 
 impl ArrayPointer {
     fn new(size: i32) -> Self {
-        ArrayPointer {
-            enabled: false,
-            size,
-            ty: DataType::Float,
-            stride: 0,
-            address: 0,
-        }
+        ArrayPointer { enabled: false, size, ty: DataType::Float, stride: 0, address: 0 }
     }
     /// Distance in bytes between consecutive elements.
     pub fn effective_stride(&self) -> usize {
-        if self.stride > 0 {
-            self.stride as usize
-        } else {
-            self.size as usize * self.ty.size()
-        }
+        if self.stride > 0 { self.stride as usize } else { self.size as usize * self.ty.size() }
     }
 }
 
@@ -222,14 +212,7 @@ impl Context {
     }
 
     /// `gl*Pointer`: validate and store a client array pointer.
-    pub fn set_array_pointer(
-        &mut self,
-        array: ClientArray,
-        size: i32,
-        ty: DataType,
-        stride: i32,
-        address: usize,
-    ) {
+    pub fn set_array_pointer(&mut self, array: ClientArray, size: i32, ty: DataType, stride: i32, address: usize) {
         let sizes: &[i32] = match array {
             ClientArray::Vertex => &[2, 3, 4],
             ClientArray::Normal => &[3],
@@ -238,19 +221,10 @@ impl Context {
             ClientArray::EdgeFlag => &[1],
         };
         let types: &[DataType] = match array {
-            ClientArray::Vertex | ClientArray::TexCoord => &[
-                DataType::Short,
-                DataType::Int,
-                DataType::Float,
-                DataType::Double,
-            ],
-            ClientArray::Normal => &[
-                DataType::Byte,
-                DataType::Short,
-                DataType::Int,
-                DataType::Float,
-                DataType::Double,
-            ],
+            ClientArray::Vertex | ClientArray::TexCoord => {
+                &[DataType::Short, DataType::Int, DataType::Float, DataType::Double]
+            }
+            ClientArray::Normal => &[DataType::Byte, DataType::Short, DataType::Int, DataType::Float, DataType::Double],
             ClientArray::Color => &[
                 DataType::Byte,
                 DataType::UnsignedByte,
@@ -317,10 +291,7 @@ impl Context {
             return;
         }
         let ps = &mut self.state.pixel_store;
-        let align = matches!(
-            pname,
-            PixelStoreParam::PackAlignment | PixelStoreParam::UnpackAlignment
-        );
+        let align = matches!(pname, PixelStoreParam::PackAlignment | PixelStoreParam::UnpackAlignment);
         if (align && ![1, 2, 4, 8].contains(&value)) || (!align && value < 0) {
             self.error.set(GlError::InvalidValue);
             return;
@@ -338,13 +309,7 @@ impl Context {
     }
 
     /// Bytes `glReadPixels` writes for a `width`×`height` read, under the pack state.
-    pub fn read_pixels_size(
-        &self,
-        width: i32,
-        height: i32,
-        format: PixelFormat,
-        ty: PixelType,
-    ) -> usize {
+    pub fn read_pixels_size(&self, width: i32, height: i32, format: PixelFormat, ty: PixelType) -> usize {
         let (row_bytes, stride) = self.pack_layout(width, format, ty);
         let ps = &self.state.pixel_store;
         if width <= 0 || height <= 0 {
@@ -358,11 +323,7 @@ impl Context {
     fn pack_layout(&self, width: i32, format: PixelFormat, ty: PixelType) -> (usize, usize) {
         let ps = &self.state.pixel_store;
         let bpp = pixel_bytes(format, ty);
-        let row_pixels = if ps.pack_row_length > 0 {
-            ps.pack_row_length
-        } else {
-            width.max(0)
-        } as usize;
+        let row_pixels = if ps.pack_row_length > 0 { ps.pack_row_length } else { width.max(0) } as usize;
         let align = ps.pack_alignment as usize;
         let stride = (row_pixels * bpp).div_ceil(align) * align;
         (width.max(0) as usize * bpp, stride)
@@ -397,8 +358,7 @@ impl Context {
         let fb = &self.framebuffer;
         for row in 0..height {
             let gy = y + row;
-            let base =
-                (ps.pack_skip_rows + row) as usize * stride + ps.pack_skip_pixels as usize * bpp;
+            let base = (ps.pack_skip_rows + row) as usize * stride + ps.pack_skip_pixels as usize * bpp;
             for col in 0..width {
                 let gx = x + col;
                 if gx < 0 || gy < 0 || gx as usize >= fb.width() || gy as usize >= fb.height() {
@@ -662,22 +622,16 @@ impl Context {
             GL_LIGHT_MODEL_AMBIENT => f4(s.lighting.model.ambient),
             GL_LIGHT_MODEL_LOCAL_VIEWER => vec![b(s.lighting.model.local_viewer)],
             GL_LIGHT_MODEL_TWO_SIDE => vec![b(s.lighting.model.two_side)],
-            GL_LIGHT_MODEL_COLOR_CONTROL => vec![if s.lighting.model.separate_specular {
-                GL_SEPARATE_SPECULAR_COLOR
-            } else {
-                GL_SINGLE_COLOR
-            } as f64],
+            GL_LIGHT_MODEL_COLOR_CONTROL => {
+                vec![if s.lighting.model.separate_specular { GL_SEPARATE_SPECULAR_COLOR } else { GL_SINGLE_COLOR }
+                    as f64]
+            }
             GL_COLOR_MATERIAL_FACE => vec![s.lighting.color_material_face as u32 as f64],
             GL_COLOR_MATERIAL_PARAMETER => vec![s.lighting.color_material_param as u32 as f64],
             GL_SHADE_MODEL => vec![s.raster.shade_model as u32 as f64],
             GL_CULL_FACE_MODE => vec![s.raster.cull_face as u32 as f64],
             GL_FRONT_FACE => vec![s.raster.front_face as u32 as f64],
-            GL_POLYGON_MODE => s
-                .raster
-                .polygon_mode
-                .iter()
-                .map(|&m| m as u32 as f64)
-                .collect(),
+            GL_POLYGON_MODE => s.raster.polygon_mode.iter().map(|&m| m as u32 as f64).collect(),
             GL_POINT_SIZE => vec![s.raster.point_size as f64],
             GL_POINT_SIZE_RANGE => vec![1.0, 255.0],
             GL_POINT_SIZE_GRANULARITY => vec![0.125],
@@ -760,10 +714,7 @@ impl Context {
         if !self.outside_begin() {
             return;
         }
-        let mut batch = Batch {
-            vertices: Vec::with_capacity(count),
-            materials: vec![self.state.lighting.materials],
-        };
+        let mut batch = Batch { vertices: Vec::with_capacity(count), materials: vec![self.state.lighting.materials] };
         let c = self.state.current;
         for i in 0..count {
             let mut v = VertexIn {
@@ -812,12 +763,7 @@ impl Gl for Context {
             self.error.set(GlError::InvalidValue);
             return;
         }
-        self.state.viewport.rect = Rect {
-            x,
-            y,
-            width: width.min(MAX_VIEWPORT),
-            height: height.min(MAX_VIEWPORT),
-        };
+        self.state.viewport.rect = Rect { x, y, width: width.min(MAX_VIEWPORT), height: height.min(MAX_VIEWPORT) };
     }
 
     fn depth_range(&mut self, near: f64, far: f64) {
@@ -889,8 +835,7 @@ impl Gl for Context {
             return;
         }
         let a = [l, r, b, t, n, f].map(finite_f32);
-        self.current_matrix()
-            .ortho(a[0], a[1], a[2], a[3], a[4], a[5]);
+        self.current_matrix().ortho(a[0], a[1], a[2], a[3], a[4], a[5]);
     }
 
     fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
@@ -902,8 +847,7 @@ impl Gl for Context {
             return;
         }
         let a = [l, r, b, t, n, f].map(finite_f32);
-        self.current_matrix()
-            .frustum(a[0], a[1], a[2], a[3], a[4], a[5]);
+        self.current_matrix().frustum(a[0], a[1], a[2], a[3], a[4], a[5]);
     }
 
     fn enable(&mut self, cap: Capability) {
@@ -939,20 +883,14 @@ impl Gl for Context {
         if region.x0 >= region.x1 || region.y0 >= region.y1 {
             return;
         }
-        let rect = (
-            region.x0 as usize,
-            region.y0 as usize,
-            region.x1 as usize,
-            region.y1 as usize,
-        );
+        let rect = (region.x0 as usize, region.y0 as usize, region.x1 as usize, region.y1 as usize);
         let r = &self.state.raster;
         if mask & GL_COLOR_BUFFER_BIT != 0 {
             let c = r.clear_color.map(unorm8);
             self.framebuffer.clear_color(rect, c, r.color_mask);
         }
         if mask & GL_DEPTH_BUFFER_BIT != 0 && r.depth_mask {
-            self.framebuffer
-                .clear_depth(rect, unorm24(r.clear_depth as f32));
+            self.framebuffer.clear_depth(rect, unorm24(r.clear_depth as f32));
         }
         if mask & GL_STENCIL_BUFFER_BIT != 0 {
             self.framebuffer.clear_stencil(rect, r.clear_stencil as u8);
@@ -1011,12 +949,7 @@ impl Gl for Context {
             self.error.set(GlError::InvalidValue);
             return;
         }
-        self.state.raster.scissor = Rect {
-            x,
-            y,
-            width,
-            height,
-        };
+        self.state.raster.scissor = Rect { x, y, width, height };
     }
 
     fn point_size(&mut self, size: f32) {
@@ -1062,9 +995,7 @@ impl Gl for Context {
             LightParam::SpotCutoff if !((0.0..=90.0).contains(&v) || v == 180.0) => {
                 return self.error.set(GlError::InvalidValue);
             }
-            LightParam::ConstantAttenuation
-            | LightParam::LinearAttenuation
-            | LightParam::QuadraticAttenuation
+            LightParam::ConstantAttenuation | LightParam::LinearAttenuation | LightParam::QuadraticAttenuation
                 if v.is_nan() || v < 0.0 =>
             {
                 return self.error.set(GlError::InvalidValue);
@@ -1091,11 +1022,7 @@ impl Gl for Context {
         if !self.outside_begin() {
             return;
         }
-        let need = if pname == LightModelParam::Ambient {
-            4
-        } else {
-            1
-        };
+        let need = if pname == LightModelParam::Ambient { 4 } else { 1 };
         if params.len() < need {
             self.error.set(GlError::InvalidValue);
             return;
@@ -1203,15 +1130,12 @@ impl Gl for Context {
         self.state.current.edge_flag = flag;
     }
 
-    fn draw_float_arrays(
-        &mut self,
-        mode: PrimitiveMode,
-        arrays: &FloatArrays<'_>,
-        indices: Option<&[u32]>,
-    ) {
+    fn draw_float_arrays(&mut self, mode: PrimitiveMode, arrays: &FloatArrays<'_>, elements: Elements<'_>) {
         let vsize = arrays.vertex.0.clamp(2, 4) as usize;
-        let n_vertices = arrays.vertex.1.len() / vsize;
-        let count = indices.map_or(n_vertices, |i| i.len());
+        let (indices, first, count) = match elements {
+            Elements::Range { first, count } => (None, first, count),
+            Elements::Indices(ix) => (Some(ix), 0, ix.len()),
+        };
         let get = |data: &[f32], size: usize, i: usize, default: [f32; 4]| -> Option<[f32; 4]> {
             let s = data.get(i * size..i * size + size)?;
             let mut out = default;
@@ -1219,7 +1143,7 @@ impl Gl for Context {
             Some(out)
         };
         self.draw_fetched(mode, count, indices.is_some(), &mut |k, v| {
-            let i = indices.map_or(k, |ix| ix[k] as usize);
+            let i = indices.map_or(first + k, |ix| ix[k] as usize);
             if let Some(p) = get(arrays.vertex.1, vsize, i, [0.0, 0.0, 0.0, 1.0]) {
                 v.position = p;
             } else {
@@ -1228,16 +1152,10 @@ impl Gl for Context {
             if let Some(n) = arrays.normal.and_then(|d| get(d, 3, i, [0.0; 4])) {
                 v.normal = [n[0], n[1], n[2]];
             }
-            if let Some(c) = arrays
-                .color
-                .and_then(|(s, d)| get(d, s as usize, i, [0.0, 0.0, 0.0, 1.0]))
-            {
+            if let Some(c) = arrays.color.and_then(|(s, d)| get(d, s as usize, i, [0.0, 0.0, 0.0, 1.0])) {
                 v.color = c;
             }
-            if let Some(t) = arrays
-                .texcoord
-                .and_then(|(s, d)| get(d, s as usize, i, [0.0, 0.0, 0.0, 1.0]))
-            {
+            if let Some(t) = arrays.texcoord.and_then(|(s, d)| get(d, s as usize, i, [0.0, 0.0, 0.0, 1.0])) {
                 v.texcoord = t;
             }
         });

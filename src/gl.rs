@@ -18,6 +18,27 @@ pub struct FloatArrays<'a> {
     pub texcoord: Option<(i32, &'a [f32])>,
 }
 
+/// Which elements an array draw takes.
+#[derive(Clone, Copy, Debug)]
+pub enum Elements<'a> {
+    /// `glDrawArrays(mode, first, count)`.
+    Range {
+        /// First element.
+        first: usize,
+        /// Number of elements.
+        count: usize,
+    },
+    /// `glDrawElements(mode, indices.len(), ..., indices)`.
+    Indices(&'a [u32]),
+}
+
+impl Elements<'_> {
+    /// All `n` elements in order.
+    pub fn all(n: usize) -> Self {
+        Elements::Range { first: 0, count: n }
+    }
+}
+
 /// The OpenGL 1.x immediate-mode commands, with typed enums.
 #[allow(missing_docs)]
 pub trait Gl {
@@ -64,14 +85,8 @@ pub trait Gl {
     fn tex_coord4(&mut self, s: f32, t: f32, r: f32, q: f32);
     fn edge_flag(&mut self, flag: bool);
 
-    /// `glDrawArrays(mode, 0, n)` when `indices` is `None`, else
-    /// `glDrawElements(mode, .., GL_UNSIGNED_INT, indices)`, over `arrays`.
-    fn draw_float_arrays(
-        &mut self,
-        mode: PrimitiveMode,
-        arrays: &FloatArrays<'_>,
-        indices: Option<&[u32]>,
-    );
+    /// `glDrawArrays` or `glDrawElements` over `arrays` (enabled for the call only).
+    fn draw_float_arrays(&mut self, mode: PrimitiveMode, arrays: &FloatArrays<'_>, elements: Elements<'_>);
 
     fn finish(&mut self);
     fn get_error(&mut self) -> u32;

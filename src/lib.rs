@@ -29,5 +29,5 @@ pub mod state;
 pub mod tnl;
 
 pub use context::Context;
-pub use gl::{FloatArrays, Gl};
+pub use gl::{Elements, FloatArrays, Gl};
 pub use state::enums;

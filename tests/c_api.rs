@@ -11,25 +11,17 @@ fn target_dir() -> PathBuf {
 }
 
 fn profile() -> &'static str {
-    if cfg!(debug_assertions) {
-        "debug"
-    } else {
-        "release"
-    }
+    if cfg!(debug_assertions) { "debug" } else { "release" }
 }
 
 /// Build the cdylib (`cargo test` builds only the rlib) and return its directory.
 fn build_library() -> PathBuf {
     let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
-    cmd.args(["build", "--lib"])
-        .current_dir(env!("CARGO_MANIFEST_DIR"));
+    cmd.args(["build", "--lib"]).current_dir(env!("CARGO_MANIFEST_DIR"));
     if profile() == "release" {
         cmd.arg("--release");
     }
-    assert!(
-        cmd.status().expect("run cargo build").success(),
-        "cargo build --lib failed"
-    );
+    assert!(cmd.status().expect("run cargo build").success(), "cargo build --lib failed");
     target_dir().join(profile())
 }
 
@@ -45,11 +37,7 @@ fn run(cmd: &mut Command) -> String {
 }
 
 fn compile(source: &Path, object: &Path) {
-    run(Command::new("cc")
-        .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-c"])
-        .arg(source)
-        .arg("-o")
-        .arg(object));
+    run(Command::new("cc").args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-c"]).arg(source).arg("-o").arg(object));
 }
 
 #[test]
@@ -58,10 +46,7 @@ fn c_program_sees_the_same_gl_as_mesa() {
     let out = target_dir().join("c_api");
     std::fs::create_dir_all(&out).unwrap();
     let object = out.join("api_check.o");
-    compile(
-        &PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/c/api_check.c"),
-        &object,
-    );
+    compile(&PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/c/api_check.c"), &object);
     let with_gerel = out.join("api_check_gerel");
     let with_mesa = out.join("api_check_mesa");
     run(Command::new("cc")
@@ -71,11 +56,7 @@ fn c_program_sees_the_same_gl_as_mesa() {
         .arg(format!("-L{}", lib_dir.display()))
         .arg("-lgerel")
         .arg(format!("-Wl,-rpath,{}", lib_dir.display())));
-    run(Command::new("cc")
-        .arg(&object)
-        .arg("-o")
-        .arg(&with_mesa)
-        .arg("-l:libOSMesa.so.8"));
+    run(Command::new("cc").arg(&object).arg("-o").arg(&with_mesa).arg("-l:libOSMesa.so.8"));
     let ours = run(&mut Command::new(&with_gerel));
     let theirs = run(&mut Command::new(&with_mesa));
     std::fs::write(out.join("gerel.txt"), &ours).unwrap();
@@ -87,14 +68,6 @@ fn c_program_sees_the_same_gl_as_mesa() {
         }
     }
     println!("{} lines compared", theirs.lines().count());
-    assert_eq!(
-        ours.lines().count(),
-        theirs.lines().count(),
-        "different number of lines"
-    );
-    assert!(
-        mismatches.is_empty(),
-        "C-visible differences from Mesa:\n{}",
-        mismatches.join("\n")
-    );
+    assert_eq!(ours.lines().count(), theirs.lines().count(), "different number of lines");
+    assert!(mismatches.is_empty(), "C-visible differences from Mesa:\n{}", mismatches.join("\n"));
 }

@@ -8,11 +8,7 @@ fn source_is_formatted() {
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output();
     match out {
-        Ok(o) => assert!(
-            o.status.success(),
-            "cargo fmt --check:\n{}",
-            String::from_utf8_lossy(&o.stdout)
-        ),
+        Ok(o) => assert!(o.status.success(), "cargo fmt --check:\n{}", String::from_utf8_lossy(&o.stdout)),
         Err(e) => panic!("cannot run cargo fmt: {e}"),
     }
 }

@@ -17,12 +17,7 @@ fn normal_at(x: usize, y: usize) -> [f32; 3] {
 }
 
 fn position_at(x: usize, y: usize) -> [f32; 4] {
-    [
-        x as f32 + 0.5,
-        y as f32 + 0.5,
-        (x as f32 - 50.0) * 0.05 + (y as f32) * 0.01,
-        1.0,
-    ]
+    [x as f32 + 0.5, y as f32 + 0.5, (x as f32 - 50.0) * 0.05 + (y as f32) * 0.01, 1.0]
 }
 
 /// The projection `ortho(0..N) · MV⁻¹`, so points land on pixel centres
@@ -41,9 +36,7 @@ fn projection_undoing(mv: &[f32; 16]) -> [f32; 16] {
     let mut p = [0.0f32; 16];
     for c in 0..4 {
         for r in 0..4 {
-            p[c * 4 + r] = (0..4)
-                .map(|k| ortho[k * 4 + r] * inv[c * 4 + k])
-                .sum::<f64>() as f32;
+            p[c * 4 + r] = (0..4).map(|k| ortho[k * 4 + r] * inv[c * 4 + k]).sum::<f64>() as f32;
         }
     }
     p
@@ -59,9 +52,7 @@ fn invert4(m: &[f64]) -> Vec<f64> {
         a[r][4 + r] = 1.0;
     }
     for col in 0..4 {
-        let pivot = (col..4)
-            .max_by(|&i, &j| a[i][col].abs().total_cmp(&a[j][col].abs()))
-            .unwrap();
+        let pivot = (col..4).max_by(|&i, &j| a[i][col].abs().total_cmp(&a[j][col].abs())).unwrap();
         a.swap(col, pivot);
         let d = a[col][col];
         for v in a[col].iter_mut() {
@@ -115,9 +106,7 @@ type Config = (&'static str, fn(&mut dyn Gl));
 
 fn configs() -> Vec<Config> {
     vec![
-        ("directional", |gl| {
-            gl.light(0, LightParam::Position, &[1.0, 1.0, 1.0, 0.0])
-        }),
+        ("directional", |gl| gl.light(0, LightParam::Position, &[1.0, 1.0, 1.0, 0.0])),
         ("directional specular 50", |gl| {
             gl.light(0, LightParam::Position, &[1.0, 1.0, 1.0, 0.0]);
             gl.material(Face::Front, MaterialParam::Specular, &[1.0, 1.0, 1.0, 1.0]);
@@ -166,10 +155,7 @@ fn configs() -> Vec<Config> {
             gl.material(Face::Front, MaterialParam::Shininess, &[40.0]);
         }),
         ("separate specular, two lights", |gl| {
-            gl.light_model(
-                LightModelParam::ColorControl,
-                &[gerel::consts::GL_SEPARATE_SPECULAR_COLOR as f32],
-            );
+            gl.light_model(LightModelParam::ColorControl, &[gerel::consts::GL_SEPARATE_SPECULAR_COLOR as f32]);
             gl.enable(Capability::Light(1));
             gl.light(1, LightParam::Position, &[-1.0, 0.5, 1.0, 0.0]);
             gl.light(1, LightParam::Diffuse, &[0.8, 0.2, 0.2, 1.0]);
@@ -222,8 +208,7 @@ fn lit_vertex_colours_are_bit_identical_to_mesa() {
         config(&mut ctx);
         let projection = projection_undoing(&ctx.state.transform.modelview.top().m);
 
-        let mut mesa =
-            OsMesa::with_type(N, N, true).unwrap_or_else(|e| panic!("needs Mesa's OSMesa: {e}"));
+        let mut mesa = OsMesa::with_type(N, N, true).unwrap_or_else(|e| panic!("needs Mesa's OSMesa: {e}"));
         setup_common(&mut mesa);
         config(&mut mesa);
         draw_points(&mut mesa, color, &projection);
@@ -253,24 +238,13 @@ fn lit_vertex_colours_are_bit_identical_to_mesa() {
             let m = &theirs[i * 4..i * 4 + 4];
             if c[..] != m[..] {
                 differing += 1;
-                worst = worst.max(
-                    c.iter()
-                        .zip(m)
-                        .map(|(a, b)| (a - b).abs())
-                        .fold(0.0, f32::max),
-                );
+                worst = worst.max(c.iter().zip(m).map(|(a, b)| (a - b).abs()).fold(0.0, f32::max));
             }
         }
-        println!(
-            "{name:<48} {differing:>5} of {} differ (largest {worst:e})",
-            N * N
-        );
+        println!("{name:<48} {differing:>5} of {} differ (largest {worst:e})", N * N);
         if differing > 0 {
             failures.push(name);
         }
     }
-    assert!(
-        failures.is_empty(),
-        "configurations whose vertex colours differ from Mesa's: {failures:?}"
-    );
+    assert!(failures.is_empty(), "configurations whose vertex colours differ from Mesa's: {failures:?}");
 }

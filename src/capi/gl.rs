@@ -1,10 +1,5 @@
 //! OpenGL 1.3 entry points.
-#![allow(
-    non_snake_case,
-    clippy::missing_safety_doc,
-    clippy::too_many_arguments,
-    missing_docs
-)]
+#![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments, missing_docs)]
 
 use super::{enum_or_error, slice, with_current};
 use crate::Context;
@@ -143,70 +138,14 @@ macro_rules! color {
         }
     };
 }
-color!(
-    glColor3b,
-    glColor3bv,
-    glColor4b,
-    glColor4bv,
-    GLbyte,
-    byte_to_float
-);
-color!(
-    glColor3s,
-    glColor3sv,
-    glColor4s,
-    glColor4sv,
-    GLshort,
-    short_to_float
-);
-color!(
-    glColor3i,
-    glColor3iv,
-    glColor4i,
-    glColor4iv,
-    GLint,
-    int_to_float
-);
-color!(
-    glColor3f,
-    glColor3fv,
-    glColor4f,
-    glColor4fv,
-    GLfloat,
-    |v: f32| v
-);
-color!(
-    glColor3d,
-    glColor3dv,
-    glColor4d,
-    glColor4dv,
-    GLdouble,
-    |v: f64| v as f32
-);
-color!(
-    glColor3ub,
-    glColor3ubv,
-    glColor4ub,
-    glColor4ubv,
-    GLubyte,
-    ubyte_to_float
-);
-color!(
-    glColor3us,
-    glColor3usv,
-    glColor4us,
-    glColor4usv,
-    GLushort,
-    ushort_to_float
-);
-color!(
-    glColor3ui,
-    glColor3uiv,
-    glColor4ui,
-    glColor4uiv,
-    GLuint,
-    uint_to_float
-);
+color!(glColor3b, glColor3bv, glColor4b, glColor4bv, GLbyte, byte_to_float);
+color!(glColor3s, glColor3sv, glColor4s, glColor4sv, GLshort, short_to_float);
+color!(glColor3i, glColor3iv, glColor4i, glColor4iv, GLint, int_to_float);
+color!(glColor3f, glColor3fv, glColor4f, glColor4fv, GLfloat, |v: f32| v);
+color!(glColor3d, glColor3dv, glColor4d, glColor4dv, GLdouble, |v: f64| v as f32);
+color!(glColor3ub, glColor3ubv, glColor4ub, glColor4ubv, GLubyte, ubyte_to_float);
+color!(glColor3us, glColor3usv, glColor4us, glColor4usv, GLushort, ushort_to_float);
+color!(glColor3ui, glColor3uiv, glColor4ui, glColor4uiv, GLuint, uint_to_float);
 
 fn tex_coord(t: [f32; 4]) {
     with_current((), |c| c.tex_coord4(t[0], t[1], t[2], t[3]));
@@ -373,51 +312,27 @@ unsafe fn read_component(a: &ArrayPointer, i: usize, k: usize, normalized: bool)
         match a.ty {
             DataType::Byte => {
                 let v = p.cast::<i8>().read_unaligned();
-                if normalized {
-                    byte_to_float(v)
-                } else {
-                    v as f32
-                }
+                if normalized { byte_to_float(v) } else { v as f32 }
             }
             DataType::UnsignedByte => {
                 let v = p.read_unaligned();
-                if normalized {
-                    ubyte_to_float(v)
-                } else {
-                    v as f32
-                }
+                if normalized { ubyte_to_float(v) } else { v as f32 }
             }
             DataType::Short => {
                 let v = p.cast::<i16>().read_unaligned();
-                if normalized {
-                    short_to_float(v)
-                } else {
-                    v as f32
-                }
+                if normalized { short_to_float(v) } else { v as f32 }
             }
             DataType::UnsignedShort => {
                 let v = p.cast::<u16>().read_unaligned();
-                if normalized {
-                    ushort_to_float(v)
-                } else {
-                    v as f32
-                }
+                if normalized { ushort_to_float(v) } else { v as f32 }
             }
             DataType::Int => {
                 let v = p.cast::<i32>().read_unaligned();
-                if normalized {
-                    int_to_float(v)
-                } else {
-                    v as f32
-                }
+                if normalized { int_to_float(v) } else { v as f32 }
             }
             DataType::UnsignedInt => {
                 let v = p.cast::<u32>().read_unaligned();
-                if normalized {
-                    uint_to_float(v)
-                } else {
-                    v as f32
-                }
+                if normalized { uint_to_float(v) } else { v as f32 }
             }
             DataType::Float => p.cast::<f32>().read_unaligned(),
             DataType::Double => p.cast::<f64>().read_unaligned() as f32,
@@ -517,19 +432,12 @@ pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
         }
         let arrays = c.arrays;
         // SAFETY: the application promises elements first..first+count exist.
-        c.draw_fetched(m, count as usize, false, &mut |k, v| unsafe {
-            fetch_element(&arrays, first as usize + k, v)
-        });
+        c.draw_fetched(m, count as usize, false, &mut |k, v| unsafe { fetch_element(&arrays, first as usize + k, v) });
     });
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn glDrawElements(
-    mode: GLenum,
-    count: GLsizei,
-    ty: GLenum,
-    indices: *const c_void,
-) {
+pub unsafe extern "C" fn glDrawElements(mode: GLenum, count: GLsizei, ty: GLenum, indices: *const c_void) {
     with_current((), |c| {
         let Some(m) = enum_or_error::<PrimitiveMode>(c, mode) else {
             return;
@@ -560,24 +468,13 @@ pub unsafe extern "C" fn glDrawElements(
             }
         };
         // SAFETY: the application promises every index names an existing element.
-        c.draw_fetched(m, count as usize, true, &mut |k, v| unsafe {
-            fetch_element(&arrays, index(k), v)
-        });
+        c.draw_fetched(m, count as usize, true, &mut |k, v| unsafe { fetch_element(&arrays, index(k), v) });
     });
 }
 
 /// Texcoord size, colour (size, type), normal?, vertex size, offsets of colour,
 /// normal and vertex, and the element size, of one `glInterleavedArrays` format.
-type InterleavedLayout = (
-    i32,
-    Option<(i32, DataType)>,
-    bool,
-    i32,
-    usize,
-    usize,
-    usize,
-    i32,
-);
+type InterleavedLayout = (i32, Option<(i32, DataType)>, bool, i32, usize, usize, usize, i32);
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: *const c_void) {
@@ -594,41 +491,14 @@ pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: 
         let (st, color, normal, sv, pc, pn, pv, s): InterleavedLayout = match f {
             V2f => (0, None, false, 2, 0, 0, 0, 2 * f4),
             V3f => (0, None, false, 3, 0, 0, 0, 3 * f4),
-            C4ubV2f => (
-                0,
-                Some((4, DataType::UnsignedByte)),
-                false,
-                2,
-                0,
-                0,
-                4,
-                4 + 2 * f4,
-            ),
-            C4ubV3f => (
-                0,
-                Some((4, DataType::UnsignedByte)),
-                false,
-                3,
-                0,
-                0,
-                4,
-                4 + 3 * f4,
-            ),
+            C4ubV2f => (0, Some((4, DataType::UnsignedByte)), false, 2, 0, 0, 4, 4 + 2 * f4),
+            C4ubV3f => (0, Some((4, DataType::UnsignedByte)), false, 3, 0, 0, 4, 4 + 3 * f4),
             C3fV3f => (0, Some((3, DataType::Float)), false, 3, 0, 0, 12, 6 * f4),
             N3fV3f => (0, None, true, 3, 0, 0, 12, 6 * f4),
             C4fN3fV3f => (0, Some((4, DataType::Float)), true, 3, 0, 16, 28, 10 * f4),
             T2fV3f => (2, None, false, 3, 0, 0, 8, 5 * f4),
             T4fV4f => (4, None, false, 4, 0, 0, 16, 8 * f4),
-            T2fC4ubV3f => (
-                2,
-                Some((4, DataType::UnsignedByte)),
-                false,
-                3,
-                8,
-                0,
-                12,
-                4 + 5 * f4,
-            ),
+            T2fC4ubV3f => (2, Some((4, DataType::UnsignedByte)), false, 3, 8, 0, 12, 4 + 5 * f4),
             T2fC3fV3f => (2, Some((3, DataType::Float)), false, 3, 8, 0, 20, 8 * f4),
             T2fN3fV3f => (2, None, true, 3, 0, 8, 20, 8 * f4),
             T2fC4fN3fV3f => (2, Some((4, DataType::Float)), true, 3, 8, 24, 36, 12 * f4),
@@ -736,26 +606,12 @@ pub extern "C" fn glScaled(x: GLdouble, y: GLdouble, z: GLdouble) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glOrtho(
-    l: GLdouble,
-    r: GLdouble,
-    b: GLdouble,
-    t: GLdouble,
-    n: GLdouble,
-    f: GLdouble,
-) {
+pub extern "C" fn glOrtho(l: GLdouble, r: GLdouble, b: GLdouble, t: GLdouble, n: GLdouble, f: GLdouble) {
     with_current((), |c| c.ortho(l, r, b, t, n, f));
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glFrustum(
-    l: GLdouble,
-    r: GLdouble,
-    b: GLdouble,
-    t: GLdouble,
-    n: GLdouble,
-    f: GLdouble,
-) {
+pub extern "C" fn glFrustum(l: GLdouble, r: GLdouble, b: GLdouble, t: GLdouble, n: GLdouble, f: GLdouble) {
     with_current((), |c| c.frustum(l, r, b, t, n, f));
 }
 
@@ -783,26 +639,13 @@ fn light_index(ctx: &mut Context, light: GLenum) -> Option<u8> {
 fn is_color_param(pname: GLenum) -> bool {
     matches!(
         pname,
-        GL_AMBIENT
-            | GL_DIFFUSE
-            | GL_SPECULAR
-            | GL_EMISSION
-            | GL_AMBIENT_AND_DIFFUSE
-            | GL_LIGHT_MODEL_AMBIENT
+        GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_EMISSION | GL_AMBIENT_AND_DIFFUSE | GL_LIGHT_MODEL_AMBIENT
     )
 }
 
 /// Integer parameters: colours map [-2³¹, 2³¹-1] to [-1, 1]; others convert as numbers.
 fn ints_to_floats(pname: GLenum, v: &[GLint]) -> Vec<f32> {
-    v.iter()
-        .map(|&i| {
-            if is_color_param(pname) {
-                int_to_float(i)
-            } else {
-                i as f32
-            }
-        })
-        .collect()
+    v.iter().map(|&i| if is_color_param(pname) { int_to_float(i) } else { i as f32 }).collect()
 }
 
 fn light_call(light: GLenum, pname: GLenum, params: &[f32], scalar: bool) {
@@ -860,11 +703,7 @@ fn light_model_call(pname: GLenum, params: &[f32]) {
 }
 
 fn light_model_count(pname: GLenum) -> usize {
-    if pname == GL_LIGHT_MODEL_AMBIENT {
-        4
-    } else {
-        1
-    }
+    if pname == GL_LIGHT_MODEL_AMBIENT { 4 } else { 1 }
 }
 
 #[unsafe(no_mangle)]
@@ -977,13 +816,7 @@ pub unsafe extern "C" fn glGetLightiv(light: GLenum, pname: GLenum, params: *mut
         if let Some(v) = c.get_light(i, p) {
             let ints: Vec<GLint> = v
                 .iter()
-                .map(|&f| {
-                    if is_color_param(pname) {
-                        float_to_int_color(f)
-                    } else {
-                        f.round() as GLint
-                    }
-                })
+                .map(|&f| if is_color_param(pname) { float_to_int_color(f) } else { f.round() as GLint })
                 .collect();
             write_out(params, &ints);
         }
@@ -1017,13 +850,7 @@ pub unsafe extern "C" fn glGetMaterialiv(face: GLenum, pname: GLenum, params: *m
         if let Some(v) = c.get_material(f, p) {
             let ints: Vec<GLint> = v
                 .iter()
-                .map(|&x| {
-                    if is_color_param(pname) {
-                        float_to_int_color(x)
-                    } else {
-                        x.round() as GLint
-                    }
-                })
+                .map(|&x| if is_color_param(pname) { float_to_int_color(x) } else { x.round() as GLint })
                 .collect();
             write_out(params, &ints);
         }
@@ -1203,11 +1030,9 @@ pub extern "C" fn glGetError() -> GLenum {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
-    with_current(std::ptr::null(), |c| {
-        match enum_or_error::<StringName>(c, name) {
-            Some(n) => c.get_string(n).as_ptr(),
-            None => std::ptr::null(),
-        }
+    with_current(std::ptr::null(), |c| match enum_or_error::<StringName>(c, name) {
+        Some(n) => c.get_string(n).as_ptr(),
+        None => std::ptr::null(),
     })
 }
 
@@ -1238,12 +1063,7 @@ fn get_values(pname: GLenum) -> Option<Vec<f64>> {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetBooleanv(pname: GLenum, params: *mut GLboolean) {
     if let Some(v) = get_values(pname) {
-        write_out(
-            params,
-            &v.iter()
-                .map(|&x| (x != 0.0) as GLboolean)
-                .collect::<Vec<_>>(),
-        );
+        write_out(params, &v.iter().map(|&x| (x != 0.0) as GLboolean).collect::<Vec<_>>());
     }
 }
 

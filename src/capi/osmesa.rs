@@ -65,9 +65,7 @@ impl OsMesaContext {
             let gl_row = if self.y_up { y } else { h - 1 - y };
             let src_row = fb.height() - 1 - gl_row;
             // SAFETY: the buffer holds `height` rows of `row_length` pixels (MakeCurrent's contract).
-            let dst = unsafe {
-                std::slice::from_raw_parts_mut(self.buffer.add(y * self.row_length * bpp), w * bpp)
-            };
+            let dst = unsafe { std::slice::from_raw_parts_mut(self.buffer.add(y * self.row_length * bpp), w * bpp) };
             for x in 0..w {
                 let [r, g, b, a] = fb.color[fb.index(x, src_row)];
                 let px: &[u8] = match self.format {
@@ -191,13 +189,9 @@ pub extern "C" fn OSMesaPixelStore(pname: i32, value: i32) {
     // SAFETY: the current OSMesa context is live.
     let c = unsafe { &mut *p };
     match pname {
-        OSMESA_ROW_LENGTH if value >= 0 => {
-            c.row_length = if value == 0 { c.width } else { value as usize }
-        }
+        OSMESA_ROW_LENGTH if value >= 0 => c.row_length = if value == 0 { c.width } else { value as usize },
         OSMESA_Y_UP => c.y_up = value != 0,
-        _ => c
-            .ctx
-            .record_error(crate::state::error::GlError::InvalidEnum),
+        _ => c.ctx.record_error(crate::state::error::GlError::InvalidEnum),
     }
 }
 

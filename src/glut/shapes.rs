@@ -1,9 +1,15 @@
-//! freeglut 3.4's solid shapes, vertex for vertex (`fg_geometry.c`): the same
-//! float tables, the same vertex and index order, drawn the way freeglut draws
-//! them (client arrays, one `glDrawElements(GL_TRIANGLE_STRIP)` per stack).
+//! freeglut 3.4's shapes, vertex for vertex (`fg_geometry.c`, `fg_teapot.c`):
+//! the same `f32` tables and arithmetic, the same vertex and index order, drawn
+//! as freeglut draws them — client arrays, `glDrawArrays` for triangle-faced
+//! polyhedra, one `glDrawElements(GL_TRIANGLES)` for the others, and one
+//! `glDrawElements(GL_TRIANGLE_STRIP)` per stack for round shapes — so gerel and
+//! Mesa receive identical vertices.
 
-use crate::gl::{FloatArrays, Gl};
+use super::polyhedra_data::{CUBE, DODECAHEDRON, ICOSAHEDRON, OCTAHEDRON, RHOMBIC_DODECAHEDRON, TETRAHEDRON};
+use super::teapot_data::{CONTROL_POINTS, PATCHES};
+use crate::gl::{Elements, FloatArrays, Gl};
 use crate::state::enums::PrimitiveMode;
+use std::sync::Mutex;
 
 /// freeglut's `fghCircleTable`: `n` samples of a full (or half) circle plus a
 /// closing duplicate; a negative `n` runs the other way.
@@ -29,6 +35,63 @@ pub fn circle_table(n: i32, half_circle: bool) -> (Vec<f32>, Vec<f32>) {
     (sint, cost)
 }
 
+/// `fghDrawGeometrySolid` (the GL 1.1 path).
+fn draw_solid(
+    gl: &mut dyn Gl,
+    verts: &[f32],
+    norms: &[f32],
+    texcs: Option<&[f32]>,
+    indices: Option<&[u32]>,
+    parts: usize,
+    per_part: usize,
+) {
+    let arrays = FloatArrays { vertex: (3, verts), normal: Some(norms), color: None, texcoord: texcs.map(|t| (2, t)) };
+    match indices {
+        None => gl.draw_float_arrays(PrimitiveMode::Triangles, &arrays, Elements::all(verts.len() / 3)),
+        Some(ix) if parts > 1 => {
+            for part in ix.chunks(per_part).take(parts) {
+                gl.draw_float_arrays(PrimitiveMode::TriangleStrip, &arrays, Elements::Indices(part));
+            }
+        }
+        Some(ix) => {
+            gl.draw_float_arrays(PrimitiveMode::Triangles, &arrays, Elements::Indices(&ix[..per_part.min(ix.len())]))
+        }
+    }
+}
+
+/// A set of line primitives for `fghDrawGeometryWire`.
+struct WireParts<'a> {
+    indices: Option<&'a [u32]>,
+    parts: usize,
+    per_part: usize,
+}
+
+/// `fghDrawGeometryWire` (the GL 1.1 path): `first` in `mode`, `second` as line loops.
+fn draw_wire(
+    gl: &mut dyn Gl,
+    verts: &[f32],
+    norms: &[f32],
+    mode: PrimitiveMode,
+    first: WireParts<'_>,
+    second: Option<WireParts<'_>>,
+) {
+    let arrays = FloatArrays { vertex: (3, verts), normal: Some(norms), color: None, texcoord: None };
+    for i in 0..first.parts {
+        let elements = match first.indices {
+            None => Elements::Range { first: i * first.per_part, count: first.per_part },
+            Some(ix) => Elements::Indices(&ix[i * first.per_part..(i + 1) * first.per_part]),
+        };
+        gl.draw_float_arrays(mode, &arrays, elements);
+    }
+    if let Some(WireParts { indices: Some(ix), parts, per_part }) = second {
+        for part in ix.chunks(per_part).take(parts) {
+            gl.draw_float_arrays(PrimitiveMode::LineLoop, &arrays, Elements::Indices(part));
+        }
+    }
+}
+
+// ------------------------------------------------------------------ sphere
+
 /// Vertices and normals of freeglut's sphere (`fghGenerateSphere`).
 pub fn sphere_geometry(radius: f32, slices: i32, stacks: i32) -> (Vec<f32>, Vec<f32>) {
     if slices <= 0 || stacks < 2 {
@@ -53,50 +116,544 @@ pub fn sphere_geometry(radius: f32, slices: i32, stacks: i32) -> (Vec<f32>, Vec<
 }
 
 /// Strip indices of freeglut's solid sphere: `stacks` strips of `(slices+1)*2`.
-pub fn sphere_strips(slices: i32, stacks: i32) -> Vec<Vec<u32>> {
+pub fn sphere_strips(slices: i32, stacks: i32) -> Vec<u32> {
     let (slices, stacks) = (slices as u32, stacks as u32);
     let n_vert = slices * (stacks - 1) + 2;
-    let mut strips = Vec::with_capacity(stacks as usize);
-    let mut top = Vec::new();
+    let mut idx = Vec::with_capacity(((slices + 1) * 2 * stacks) as usize);
     for j in 0..slices {
-        top.extend_from_slice(&[j + 1, 0]);
+        idx.extend_from_slice(&[j + 1, 0]);
     }
-    top.extend_from_slice(&[1, 0]);
-    strips.push(top);
+    idx.extend_from_slice(&[1, 0]);
     for i in 0..stacks - 2 {
         let offset = 1 + i * slices;
-        let mut s = Vec::new();
         for j in 0..slices {
-            s.extend_from_slice(&[offset + j + slices, offset + j]);
+            idx.extend_from_slice(&[offset + j + slices, offset + j]);
         }
-        s.extend_from_slice(&[offset + slices, offset]);
-        strips.push(s);
+        idx.extend_from_slice(&[offset + slices, offset]);
     }
     let offset = 1 + (stacks - 2) * slices;
-    let mut bottom = Vec::new();
     for j in 0..slices {
-        bottom.extend_from_slice(&[n_vert - 1, offset + j]);
+        idx.extend_from_slice(&[n_vert - 1, offset + j]);
     }
-    bottom.extend_from_slice(&[n_vert - 1, offset]);
-    strips.push(bottom);
-    strips
+    idx.extend_from_slice(&[n_vert - 1, offset]);
+    idx
 }
 
-/// `glutSolidSphere`.
-pub fn solid_sphere(gl: &mut dyn Gl, radius: f64, slices: i32, stacks: i32) {
+fn sphere(gl: &mut dyn Gl, radius: f64, slices: i32, stacks: i32, wire: bool) {
     let (v, n) = sphere_geometry(radius as f32, slices, stacks);
     if v.is_empty() {
         return;
     }
-    let arrays = FloatArrays {
-        vertex: (3, &v),
-        normal: Some(&n),
-        color: None,
-        texcoord: None,
-    };
-    for strip in sphere_strips(slices, stacks) {
-        gl.draw_float_arrays(PrimitiveMode::TriangleStrip, &arrays, Some(&strip));
+    let (sl, st) = (slices as usize, stacks as usize);
+    if wire {
+        let n_vert = (v.len() / 3) as u32;
+        let stack_idx: Vec<u32> = (0..st - 1).flat_map(|i| (0..sl).map(move |j| (1 + i * sl + j) as u32)).collect();
+        let mut slice_idx = Vec::with_capacity(sl * (st + 1));
+        for i in 0..sl {
+            slice_idx.push(0);
+            slice_idx.extend((0..st - 1).map(|j| (1 + i + j * sl) as u32));
+            slice_idx.push(n_vert - 1);
+        }
+        let first = WireParts { indices: Some(&slice_idx), parts: sl, per_part: st + 1 };
+        let second = WireParts { indices: Some(&stack_idx), parts: st - 1, per_part: sl };
+        draw_wire(gl, &v, &n, PrimitiveMode::LineStrip, first, Some(second));
+    } else {
+        draw_solid(gl, &v, &n, None, Some(&sphere_strips(slices, stacks)), st, (sl + 1) * 2);
     }
+}
+
+/// `glutSolidSphere`.
+pub fn solid_sphere(gl: &mut dyn Gl, radius: f64, slices: i32, stacks: i32) {
+    sphere(gl, radius, slices, stacks, false);
+}
+
+/// `glutWireSphere`.
+pub fn wire_sphere(gl: &mut dyn Gl, radius: f64, slices: i32, stacks: i32) {
+    sphere(gl, radius, slices, stacks, true);
+}
+
+// -------------------------------------------------------- cone and cylinder
+
+fn cone_geometry(base: f32, height: f32, slices: i32, stacks: i32) -> (Vec<f32>, Vec<f32>) {
+    if slices <= 0 || stacks < 1 {
+        return (Vec::new(), Vec::new());
+    }
+    let (sint, cost) = circle_table(-slices, false);
+    let z_step = height / stacks as f32;
+    let r_step = base / stacks as f32;
+    let hyp = ((height * height + base * base) as f64).sqrt();
+    let cosn = (height as f64 / hyp) as f32;
+    let sinn = (base as f64 / hyp) as f32;
+    let (mut z, mut r) = (0.0f32, base);
+    let mut v = vec![0.0, 0.0, z];
+    let mut n = vec![0.0, 0.0, -1.0];
+    for j in 0..slices as usize {
+        v.extend_from_slice(&[cost[j] * r, sint[j] * r, z]);
+        n.extend_from_slice(&[0.0, 0.0, -1.0]);
+    }
+    for _ in 0..=stacks {
+        for j in 0..slices as usize {
+            v.extend_from_slice(&[cost[j] * r, sint[j] * r, z]);
+            n.extend_from_slice(&[cost[j] * cosn, sint[j] * cosn, sinn]);
+        }
+        z += z_step;
+        r -= r_step;
+    }
+    (v, n)
+}
+
+fn cylinder_geometry(radius: f32, height: f32, slices: i32, stacks: i32) -> (Vec<f32>, Vec<f32>) {
+    if slices <= 0 || stacks < 1 {
+        return (Vec::new(), Vec::new());
+    }
+    let (sint, cost) = circle_table(-slices, false);
+    let z_step = height / stacks as f32;
+    let mut z = 0.0f32;
+    let mut v = vec![0.0, 0.0, 0.0];
+    let mut n = vec![0.0, 0.0, -1.0];
+    for j in 0..slices as usize {
+        v.extend_from_slice(&[cost[j] * radius, sint[j] * radius, z]);
+        n.extend_from_slice(&[0.0, 0.0, -1.0]);
+    }
+    for _ in 0..=stacks {
+        for j in 0..slices as usize {
+            v.extend_from_slice(&[cost[j] * radius, sint[j] * radius, z]);
+            n.extend_from_slice(&[cost[j], sint[j], 0.0]);
+        }
+        z += z_step;
+    }
+    z -= z_step;
+    for j in 0..slices as usize {
+        v.extend_from_slice(&[cost[j] * radius, sint[j] * radius, z]);
+        n.extend_from_slice(&[0.0, 0.0, 1.0]);
+    }
+    v.extend_from_slice(&[0.0, 0.0, height]);
+    n.extend_from_slice(&[0.0, 0.0, 1.0]);
+    (v, n)
+}
+
+/// Strips shared by the cone and cylinder: the bottom cap fan, then `stacks` side strips.
+fn cap_and_side_strips(slices: u32, stacks: u32) -> Vec<u32> {
+    let mut idx = Vec::new();
+    for j in 0..slices {
+        idx.extend_from_slice(&[0, j + 1]);
+    }
+    idx.extend_from_slice(&[0, 1]);
+    for i in 0..stacks {
+        let offset = 1 + (i + 1) * slices;
+        for j in 0..slices {
+            idx.extend_from_slice(&[offset + j, offset + j + slices]);
+        }
+        idx.extend_from_slice(&[offset, offset + slices]);
+    }
+    idx
+}
+
+/// Wire pieces shared by the cone and cylinder: side lines and `rings` loops.
+fn cone_wire(gl: &mut dyn Gl, v: &[f32], n: &[f32], slices: usize, stacks: usize, rings: usize) {
+    let stack_idx: Vec<u32> =
+        (0..rings).flat_map(|i| (0..slices).map(move |j| (1 + (i + 1) * slices + j) as u32)).collect();
+    let slice_idx: Vec<u32> =
+        (0..slices).flat_map(|i| [(1 + i + slices) as u32, (1 + i + (stacks + 1) * slices) as u32]).collect();
+    let first = WireParts { indices: Some(&slice_idx), parts: 1, per_part: slices * 2 };
+    let second = WireParts { indices: Some(&stack_idx), parts: rings, per_part: slices };
+    draw_wire(gl, v, n, PrimitiveMode::Lines, first, Some(second));
+}
+
+fn cone(gl: &mut dyn Gl, base: f64, height: f64, slices: i32, stacks: i32, wire: bool) {
+    let (v, n) = cone_geometry(base as f32, height as f32, slices, stacks);
+    if v.is_empty() {
+        return;
+    }
+    let (sl, st) = (slices as usize, stacks as usize);
+    if wire {
+        cone_wire(gl, &v, &n, sl, st, st);
+    } else {
+        draw_solid(gl, &v, &n, None, Some(&cap_and_side_strips(sl as u32, st as u32)), st + 1, (sl + 1) * 2);
+    }
+}
+
+/// `glutSolidCone`.
+pub fn solid_cone(gl: &mut dyn Gl, base: f64, height: f64, slices: i32, stacks: i32) {
+    cone(gl, base, height, slices, stacks, false);
+}
+
+/// `glutWireCone`.
+pub fn wire_cone(gl: &mut dyn Gl, base: f64, height: f64, slices: i32, stacks: i32) {
+    cone(gl, base, height, slices, stacks, true);
+}
+
+fn cylinder(gl: &mut dyn Gl, radius: f64, height: f64, slices: i32, stacks: i32, wire: bool) {
+    let (v, n) = cylinder_geometry(radius as f32, height as f32, slices, stacks);
+    if v.is_empty() {
+        return;
+    }
+    let (sl, st) = (slices as usize, stacks as usize);
+    if wire {
+        cone_wire(gl, &v, &n, sl, st, st + 1);
+    } else {
+        let mut idx = cap_and_side_strips(sl as u32, st as u32);
+        let n_vert = (v.len() / 3) as u32;
+        let offset = (1 + (st + 2) * sl) as u32;
+        for j in 0..sl as u32 {
+            idx.extend_from_slice(&[offset + j, n_vert - 1]);
+        }
+        idx.extend_from_slice(&[offset, n_vert - 1]);
+        draw_solid(gl, &v, &n, None, Some(&idx), st + 2, (sl + 1) * 2);
+    }
+}
+
+/// `glutSolidCylinder`.
+pub fn solid_cylinder(gl: &mut dyn Gl, radius: f64, height: f64, slices: i32, stacks: i32) {
+    cylinder(gl, radius, height, slices, stacks, false);
+}
+
+/// `glutWireCylinder`.
+pub fn wire_cylinder(gl: &mut dyn Gl, radius: f64, height: f64, slices: i32, stacks: i32) {
+    cylinder(gl, radius, height, slices, stacks, true);
+}
+
+// -------------------------------------------------------------------- torus
+
+fn torus(gl: &mut dyn Gl, inner: f64, outer: f64, sides: i32, rings: i32, wire: bool) {
+    if sides < 2 || rings < 2 {
+        return;
+    }
+    let (ir, or) = (inner as f32, outer as f32);
+    let (spsi, cpsi) = circle_table(rings, false);
+    let (sphi, cphi) = circle_table(-sides, false);
+    let (ns, nr) = (sides as usize, rings as usize);
+    let mut v = Vec::with_capacity(ns * nr * 3);
+    let mut n = Vec::with_capacity(ns * nr * 3);
+    for j in 0..nr {
+        for i in 0..ns {
+            v.extend_from_slice(&[cpsi[j] * (or + cphi[i] * ir), spsi[j] * (or + cphi[i] * ir), sphi[i] * ir]);
+            n.extend_from_slice(&[cpsi[j] * cphi[i], spsi[j] * cphi[i], sphi[i]]);
+        }
+    }
+    if wire {
+        let ring_idx: Vec<u32> = (0..nr).flat_map(|j| (0..ns).map(move |i| (j * ns + i) as u32)).collect();
+        let side_idx: Vec<u32> = (0..ns).flat_map(|i| (0..nr).map(move |j| (j * ns + i) as u32)).collect();
+        let first = WireParts { indices: Some(&ring_idx), parts: nr, per_part: ns };
+        let second = WireParts { indices: Some(&side_idx), parts: ns, per_part: nr };
+        draw_wire(gl, &v, &n, PrimitiveMode::LineLoop, first, Some(second));
+    } else {
+        let mut idx = Vec::with_capacity(ns * (nr + 1) * 2);
+        for i in 0..ns as i64 {
+            let ioff = if i == ns as i64 - 1 { -i } else { 1 };
+            for j in 0..nr as i64 {
+                let offset = j * ns as i64 + i;
+                idx.extend_from_slice(&[offset as u32, (offset + ioff) as u32]);
+            }
+            idx.extend_from_slice(&[i as u32, (i + ioff) as u32]);
+        }
+        draw_solid(gl, &v, &n, None, Some(&idx), ns, (nr + 1) * 2);
+    }
+}
+
+/// `glutSolidTorus`.
+pub fn solid_torus(gl: &mut dyn Gl, inner: f64, outer: f64, sides: i32, rings: i32) {
+    torus(gl, inner, outer, sides, rings, false);
+}
+
+/// `glutWireTorus`.
+pub fn wire_torus(gl: &mut dyn Gl, inner: f64, outer: f64, sides: i32, rings: i32) {
+    torus(gl, inner, outer, sides, rings, true);
+}
+
+// ---------------------------------------------------------------- polyhedra
+
+/// A polyhedron as freeglut tabulates it: vertices, one normal per face, and
+/// each face's vertex indices.
+pub struct Polyhedron {
+    /// Vertex positions.
+    pub vertices: &'static [[f32; 3]],
+    /// One normal per face.
+    pub normals: &'static [[f32; 3]],
+    /// Each face's corners, in order.
+    pub faces: &'static [&'static [u8]],
+}
+
+/// `fghGenerateGeometryWithIndexArray`: one vertex per face corner with the
+/// face's normal, and for quads and pentagons the triangle indices.
+fn polyhedron_geometry(p: &Polyhedron) -> (Vec<f32>, Vec<f32>, Option<Vec<u32>>) {
+    let mut v = Vec::new();
+    let mut n = Vec::new();
+    let edges = p.faces[0].len();
+    let decomposition: &[u32] = match edges {
+        4 => &[0, 1, 2, 0, 2, 3],
+        5 => &[0, 1, 2, 0, 2, 4, 4, 2, 3],
+        _ => &[],
+    };
+    let mut idx = Vec::new();
+    for (f, face) in p.faces.iter().enumerate() {
+        for &corner in face.iter() {
+            v.extend_from_slice(&p.vertices[corner as usize]);
+            n.extend_from_slice(&p.normals[f]);
+        }
+        let first = (f * edges) as u32;
+        idx.extend(decomposition.iter().map(|d| first + d));
+    }
+    (v, n, (!decomposition.is_empty()).then_some(idx))
+}
+
+fn polyhedron(gl: &mut dyn Gl, p: &Polyhedron, scale: Option<f32>, wire: bool) {
+    let (mut v, n, idx) = polyhedron_geometry(p);
+    if let Some(s) = scale.filter(|&s| s != 1.0) {
+        v.iter_mut().for_each(|c| *c *= s);
+    }
+    let edges = p.faces[0].len();
+    if wire {
+        draw_wire(
+            gl,
+            &v,
+            &n,
+            PrimitiveMode::LineLoop,
+            WireParts { indices: None, parts: p.faces.len(), per_part: edges },
+            None,
+        );
+    } else {
+        let count = idx.as_ref().map_or(0, |i| i.len());
+        draw_solid(gl, &v, &n, None, idx.as_deref(), 1, count);
+    }
+}
+
+/// `glutSolidCube`.
+pub fn solid_cube(gl: &mut dyn Gl, size: f64) {
+    polyhedron(gl, &CUBE, Some(size as f32), false);
+}
+/// `glutWireCube`.
+pub fn wire_cube(gl: &mut dyn Gl, size: f64) {
+    polyhedron(gl, &CUBE, Some(size as f32), true);
+}
+/// `glutSolidTetrahedron`.
+pub fn solid_tetrahedron(gl: &mut dyn Gl) {
+    polyhedron(gl, &TETRAHEDRON, None, false);
+}
+/// `glutWireTetrahedron`.
+pub fn wire_tetrahedron(gl: &mut dyn Gl) {
+    polyhedron(gl, &TETRAHEDRON, None, true);
+}
+/// `glutSolidOctahedron`.
+pub fn solid_octahedron(gl: &mut dyn Gl) {
+    polyhedron(gl, &OCTAHEDRON, None, false);
+}
+/// `glutWireOctahedron`.
+pub fn wire_octahedron(gl: &mut dyn Gl) {
+    polyhedron(gl, &OCTAHEDRON, None, true);
+}
+/// `glutSolidDodecahedron`.
+pub fn solid_dodecahedron(gl: &mut dyn Gl) {
+    polyhedron(gl, &DODECAHEDRON, None, false);
+}
+/// `glutWireDodecahedron`.
+pub fn wire_dodecahedron(gl: &mut dyn Gl) {
+    polyhedron(gl, &DODECAHEDRON, None, true);
+}
+/// `glutSolidIcosahedron`.
+pub fn solid_icosahedron(gl: &mut dyn Gl) {
+    polyhedron(gl, &ICOSAHEDRON, None, false);
+}
+/// `glutWireIcosahedron`.
+pub fn wire_icosahedron(gl: &mut dyn Gl) {
+    polyhedron(gl, &ICOSAHEDRON, None, true);
+}
+/// `glutSolidRhombicDodecahedron`.
+pub fn solid_rhombic_dodecahedron(gl: &mut dyn Gl) {
+    polyhedron(gl, &RHOMBIC_DODECAHEDRON, None, false);
+}
+/// `glutWireRhombicDodecahedron`.
+pub fn wire_rhombic_dodecahedron(gl: &mut dyn Gl) {
+    polyhedron(gl, &RHOMBIC_DODECAHEDRON, None, true);
+}
+
+// ------------------------------------------------------------------- teapot
+
+const SOLID_SUBDIVISIONS: usize = 8;
+const WIRE_SUBDIVISIONS: usize = 10;
+/// Six patches rotated into four quadrants, four mirrored once.
+const TEAPOT_PATCHES: usize = 6 * 4 + 4 * 2;
+const TEAPOT_Z_OFFSET: f32 = 1.575;
+
+/// `bernstein3`: the cubic Bernstein basis and its derivative at `x`.
+fn bernstein3(i: usize, x: f32) -> (f32, f32) {
+    let invx = 1.0 - x;
+    match i {
+        0 => {
+            let t = invx * invx;
+            (invx * t, -3.0 * t)
+        }
+        1 => {
+            let t = invx * invx;
+            (3.0 * x * t, 3.0 * t - 6.0 * x * invx)
+        }
+        2 => {
+            let t = x * x;
+            (3.0 * t * invx, 6.0 * x * invx - 3.0 * t)
+        }
+        _ => {
+            let t = x * x;
+            (x * t, 3.0 * t)
+        }
+    }
+}
+
+type Bernstein = Vec<[f32; 4]>;
+
+fn bernstein_tables(n: usize) -> (Bernstein, Bernstein) {
+    let mut b0 = vec![[0.0; 4]; n];
+    let mut b1 = vec![[0.0; 4]; n];
+    for s in 0..n {
+        let x = s as f32 / (n as f32 - 1.0);
+        for i in 0..4 {
+            (b0[s][i], b1[s][i]) = bernstein3(i, x);
+        }
+    }
+    (b0, b1)
+}
+
+/// `rotOrReflect`: append 3 rotated copies (`copies` 4) or a mirrored copy
+/// with reversed rows (`copies` 2) of the first patch's values.
+fn rotate_or_reflect(copies: usize, n: usize, vals: &mut Vec<f32>, start: usize) {
+    let n_vals = n * n * 3;
+    let patch: Vec<f32> = vals[start..start + n_vals].to_vec();
+    if copies == 4 {
+        for quadrant in 1..4 {
+            for p in patch.chunks(3) {
+                let (x, y, z) = (p[0], p[1], p[2]);
+                vals.extend_from_slice(&match quadrant {
+                    1 => [z, y, -x],
+                    2 => [-x, y, -z],
+                    _ => [-z, y, x],
+                });
+            }
+        }
+    } else {
+        for u in 0..n {
+            let off = (n - u - 1) * n * 3;
+            for p in patch[off..off + n * 3].chunks(3) {
+                vals.extend_from_slice(&[p[0], p[1], -p[2]]);
+            }
+        }
+    }
+}
+
+/// The teapot's vertices and normals at one scale (`fghTeaset`, `evalBezierWithNorm`).
+fn teapot_geometry(scale: f32, n: usize) -> (Vec<f32>, Vec<f32>) {
+    let (b0, b1) = bernstein_tables(n);
+    let mut verts = Vec::with_capacity(n * n * TEAPOT_PATCHES * 3);
+    let mut norms = Vec::with_capacity(n * n * TEAPOT_PATCHES * 3);
+    for (p, patch) in PATCHES.iter().enumerate() {
+        let copies = if p < 6 { 4 } else { 2 };
+        let normal_fix = match p {
+            3 => Some(1.0f32),
+            5 => Some(-1.0),
+            _ => None,
+        };
+        let mut cp = [[[0.0f32; 3]; 4]; 4];
+        for (i, &k) in patch.iter().enumerate() {
+            let c = CONTROL_POINTS[k];
+            cp[i / 4][i % 4] = [c[0] * scale / 2.0, (c[2] - TEAPOT_Z_OFFSET) * scale / 2.0, -c[1] * scale / 2.0];
+        }
+        let (vstart, nstart) = (verts.len(), norms.len());
+        for u in 0..n {
+            for v in 0..n {
+                let (mut vert, mut tan1, mut tan2) = ([0.0f32; 3], [0.0f32; 3], [0.0f32; 3]);
+                for i in 0..4 {
+                    let (mut v0, mut v1) = ([0.0f32; 3], [0.0f32; 3]);
+                    for j in 0..4 {
+                        for k in 0..3 {
+                            v0[k] += b0[v][j] * cp[i][j][k];
+                            v1[k] += b1[v][j] * cp[i][j][k];
+                        }
+                    }
+                    for k in 0..3 {
+                        vert[k] += b0[u][i] * v0[k];
+                        tan1[k] += b0[u][i] * v1[k];
+                        tan2[k] += b1[u][i] * v0[k];
+                    }
+                }
+                let mut nrm = [
+                    tan1[1] * tan2[2] - tan1[2] * tan2[1],
+                    tan1[2] * tan2[0] - tan1[0] * tan2[2],
+                    tan1[0] * tan2[1] - tan1[1] * tan2[0],
+                ];
+                let len = ((nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]) as f64).sqrt() as f32;
+                nrm.iter_mut().for_each(|c| *c /= len);
+                if let (Some(y), 0) = (normal_fix, u) {
+                    nrm = [0.0, y, 0.0];
+                }
+                verts.extend_from_slice(&vert);
+                norms.extend_from_slice(&nrm);
+            }
+        }
+        rotate_or_reflect(copies, n, &mut verts, vstart);
+        rotate_or_reflect(copies, n, &mut norms, nstart);
+    }
+    (verts, norms)
+}
+
+/// freeglut computes the teapot's normals once, at the scale of the first call,
+/// and reuses them; so does gerel, per solid and wire form.
+static TEAPOT_NORMALS: Mutex<[Option<Vec<f32>>; 2]> = Mutex::new([None, None]);
+
+fn teapot(gl: &mut dyn Gl, size: f64, wire: bool) {
+    let scale = size as f32;
+    let n = if wire { WIRE_SUBDIVISIONS } else { SOLID_SUBDIVISIONS };
+    let (verts, fresh_normals) = teapot_geometry(scale, n);
+    let norms = {
+        let mut cache = TEAPOT_NORMALS.lock().unwrap_or_else(|e| e.into_inner());
+        cache[usize::from(wire)].get_or_insert(fresh_normals).clone()
+    };
+    if wire {
+        let mut idx = Vec::with_capacity(TEAPOT_PATCHES * n * n * 2);
+        for p in 0..TEAPOT_PATCHES {
+            let base = n * n * p;
+            for c in 0..n {
+                idx.extend((0..n).map(|r| (base + r * n + c) as u32));
+            }
+        }
+        for p in 0..TEAPOT_PATCHES {
+            let base = n * n * p;
+            for r in 0..n {
+                idx.extend((0..n).map(|c| (base + r * n + c) as u32));
+            }
+        }
+        let first = WireParts { indices: Some(&idx), parts: TEAPOT_PATCHES * n * 2, per_part: n };
+        draw_wire(gl, &verts, &norms, PrimitiveMode::LineStrip, first, None);
+    } else {
+        let mut texcs = Vec::with_capacity(TEAPOT_PATCHES * n * n * 2);
+        for _ in 0..TEAPOT_PATCHES {
+            for r in 0..n {
+                for c in 0..n {
+                    texcs.extend_from_slice(&[r as f32 / (n as f32 - 1.0), c as f32 / (n as f32 - 1.0)]);
+                }
+            }
+        }
+        let mut idx = Vec::with_capacity(TEAPOT_PATCHES * (n - 1) * (n - 1) * 6);
+        for p in 0..TEAPOT_PATCHES {
+            let base = n * n * p;
+            for r in 0..n - 1 {
+                for c in 0..n - 1 {
+                    let row1 = (base + r * n + c) as u32;
+                    let row2 = row1 + n as u32;
+                    idx.extend_from_slice(&[row1, row2, row2 + 1, row1, row2 + 1, row1 + 1]);
+                }
+            }
+        }
+        let count = idx.len();
+        draw_solid(gl, &verts, &norms, Some(&texcs), Some(&idx), 1, count);
+    }
+}
+
+/// `glutSolidTeapot`.
+pub fn solid_teapot(gl: &mut dyn Gl, size: f64) {
+    teapot(gl, size, false);
+}
+
+/// `glutWireTeapot`.
+pub fn wire_teapot(gl: &mut dyn Gl, size: f64) {
+    teapot(gl, size, true);
 }
 
 #[cfg(test)]
@@ -117,8 +674,25 @@ mod tests {
 
     #[test]
     fn strips_cover_every_quad() {
-        let s = sphere_strips(20, 16);
-        assert_eq!(s.len(), 16);
-        assert!(s.iter().all(|strip| strip.len() == 42));
+        assert_eq!(sphere_strips(20, 16).len(), 16 * 42);
+    }
+
+    #[test]
+    fn polyhedron_normals_point_outwards() {
+        for p in [&CUBE, &TETRAHEDRON, &OCTAHEDRON, &DODECAHEDRON, &ICOSAHEDRON, &RHOMBIC_DODECAHEDRON] {
+            let (v, n, _) = polyhedron_geometry(p);
+            for (a, b) in v.chunks(3).zip(n.chunks(3)) {
+                assert!(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] > 0.0);
+            }
+        }
+    }
+
+    #[test]
+    fn teapot_has_freeglut_counts() {
+        let (v, n) = teapot_geometry(1.0, SOLID_SUBDIVISIONS);
+        assert_eq!(v.len(), 2048 * 3);
+        assert_eq!(n.len(), 2048 * 3);
+        // Lid top and bottom centre normals are fixed to ±y.
+        assert_eq!(&n[3 * 64 * 4 * 3..3 * 64 * 4 * 3 + 3], &[0.0, 1.0, 0.0]);
     }
 }

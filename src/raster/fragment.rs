@@ -33,10 +33,7 @@ impl FragmentOps {
     pub fn from_state(state: &State) -> Self {
         let r = &state.raster;
         FragmentOps {
-            depth: r.depth_test.then_some(DepthOp {
-                func: r.depth_func,
-                write: r.depth_mask,
-            }),
+            depth: r.depth_test.then_some(DepthOp { func: r.depth_func, write: r.depth_mask }),
             color_mask: r.color_mask,
             add_secondary: state.lighting.enabled && state.lighting.model.separate_specular,
         }
@@ -54,12 +51,7 @@ impl FragmentOps {
                 fb.depth[i] = z24;
             }
         }
-        let rgba = [
-            unorm8(color[0]),
-            unorm8(color[1]),
-            unorm8(color[2]),
-            unorm8(color[3]),
-        ];
+        let rgba = [unorm8(color[0]), unorm8(color[1]), unorm8(color[2]), unorm8(color[3])];
         if self.color_mask == [true; 4] {
             fb.color[i] = rgba;
         } else {

@@ -34,13 +34,7 @@ impl Framebuffer {
     /// A framebuffer of `width`×`height`, cleared to black, depth 1, stencil 0.
     pub fn new(width: usize, height: usize) -> Self {
         let n = width * height;
-        Framebuffer {
-            width,
-            height,
-            color: vec![[0, 0, 0, 0]; n],
-            depth: vec![0x00ff_ffff; n],
-            stencil: vec![0; n],
-        }
+        Framebuffer { width, height, color: vec![[0, 0, 0, 0]; n], depth: vec![0x00ff_ffff; n], stencil: vec![0; n] }
     }
     /// Width in pixels.
     pub fn width(&self) -> usize {
@@ -60,12 +54,7 @@ impl Framebuffer {
         self.color[self.index(x, self.height - 1 - y)]
     }
     /// Fill a rectangle (y-down, half-open) of the colour buffer, honouring a channel mask.
-    pub fn clear_color(
-        &mut self,
-        rect: (usize, usize, usize, usize),
-        value: [u8; 4],
-        mask: [bool; 4],
-    ) {
+    pub fn clear_color(&mut self, rect: (usize, usize, usize, usize), value: [u8; 4], mask: [bool; 4]) {
         let (x0, y0, x1, y1) = rect;
         let full = mask == [true; 4];
         for y in y0..y1 {

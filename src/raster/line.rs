@@ -17,20 +17,12 @@ fn snap_round(v: f32) -> i32 {
     if !f.is_finite() || f.abs() >= 2.0e9 {
         return i32::MIN;
     }
-    if f >= 0.0 {
-        (f + 0.5) as i32
-    } else {
-        (f - 0.5) as i32
-    }
+    if f >= 0.0 { (f + 0.5) as i32 } else { (f - 0.5) as i32 }
 }
 
 /// `util_iround`.
 fn iround(v: f32) -> i32 {
-    if v >= 0.0 {
-        (v + 0.5) as i32
-    } else {
-        (v - 0.5) as i32
-    }
+    if v >= 0.0 { (v + 0.5) as i32 } else { (v - 0.5) as i32 }
 }
 
 fn sign(x: f32) -> bool {
@@ -46,11 +38,7 @@ fn line_plane(a1: f32, a2: f32, info_dx: f32, info_dy: f32, ooa: f32, v1: &Scree
     let da21 = a1 - a2;
     let dadx = da21 * info_dx * ooa;
     let dady = da21 * info_dy * ooa;
-    Plane {
-        a0: a1 - (dadx * (v1.x - 0.5) + dady * (v1.y - 0.5)),
-        dadx,
-        dady,
-    }
+    Plane { a0: a1 - (dadx * (v1.x - 0.5) + dady * (v1.y - 0.5)), dadx, dady }
 }
 
 /// Rasterize a line from `a` to `b` of `width` pixels; `flat` uses `b`'s colour.
@@ -75,8 +63,7 @@ pub fn draw_line(
     let (mut info_dx, mut info_dy) = (dx, dy);
     let width = width.max(1.0);
     let fixed_width = iround(width) * FIXED_ONE;
-    let (mut x_offset, mut y_offset, mut x_offset_end, mut y_offset_end) =
-        (0.0f32, 0.0f32, 0.0f32, 0.0f32);
+    let (mut x_offset, mut y_offset, mut x_offset_end, mut y_offset_end) = (0.0f32, 0.0f32, 0.0f32, 0.0f32);
     let x1diff = v1.x - v1.x.floor() - 0.5;
     let y1diff = v1.y - v1.y.floor() - 0.5;
     let mut x2diff = v2.x - v2.x.floor() - 0.5;
@@ -136,12 +123,7 @@ pub fn draw_line(
         let sy0 = snap_round(v1.y + y_offset - 0.5);
         let sy1 = snap_round(v2.y + y_offset_end - 0.5);
         x = [sx0, sx1, sx1, sx0];
-        y = [
-            sy0 - fixed_width / 2,
-            sy1 - fixed_width / 2,
-            sy1 + fixed_width / 2,
-            sy0 + fixed_width / 2,
-        ];
+        y = [sy0 - fixed_width / 2, sy1 - fixed_width / 2, sy1 + fixed_width / 2, sy0 + fixed_width / 2];
     } else {
         let dxdy = dx / dy;
         if x2diff == -0.5 && dx < 0.0 {
@@ -195,12 +177,7 @@ pub fn draw_line(
         let sx1 = snap_round(v2.x + x_offset_end - 0.5);
         let sy0 = snap_round(v1.y + y_offset - 0.5);
         let sy1 = snap_round(v2.y + y_offset_end - 0.5);
-        x = [
-            sx0 - fixed_width / 2,
-            sx1 - fixed_width / 2,
-            sx1 + fixed_width / 2,
-            sx0 + fixed_width / 2,
-        ];
+        x = [sx0 - fixed_width / 2, sx1 - fixed_width / 2, sx1 + fixed_width / 2, sx0 + fixed_width / 2];
         y = [sy0, sy1, sy1, sy0];
     }
     let _ = (dx, dy);
@@ -221,8 +198,7 @@ pub fn draw_line(
     if x0 > x1 || y0 > y1 {
         return;
     }
-    let edges: [Edge; 4] =
-        std::array::from_fn(|i| Edge::new(x[i], y[i], x[(i + 1) % 4], y[(i + 1) % 4]));
+    let edges: [Edge; 4] = std::array::from_fn(|i| Edge::new(x[i], y[i], x[(i + 1) % 4], y[(i + 1) % 4]));
     // Planes are fitted from the vertices as given (before the swap above).
     let plane = |a1: f32, a2: f32| line_plane(a1, a2, info_dx, info_dy, ooa, orig1);
     let z = plane(orig1.z, orig2.z);

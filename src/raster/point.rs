@@ -16,11 +16,7 @@ fn snap_round(v: f32) -> Option<i32> {
     if !f.is_finite() || f.abs() >= 2.0e9 {
         return None;
     }
-    Some(if f >= 0.0 {
-        (f + 0.5) as i32
-    } else {
-        (f - 0.5) as i32
-    })
+    Some(if f >= 0.0 { (f + 0.5) as i32 } else { (f - 0.5) as i32 })
 }
 
 /// Largest point side llvmpipe draws (`LP_MAX_POINT_WIDTH`).
@@ -45,15 +41,9 @@ pub fn draw_point(
     let (bx0, by0) = if w == 1 {
         (x0 >> FIXED_ORDER, y0 >> FIXED_ORDER)
     } else if w & 1 == 1 {
-        (
-            (x0 >> FIXED_ORDER) - (w - 1) / 2,
-            (y0 >> FIXED_ORDER) - (w - 1) / 2,
-        )
+        ((x0 >> FIXED_ORDER) - (w - 1) / 2, (y0 >> FIXED_ORDER) - (w - 1) / 2)
     } else {
-        (
-            ((x0 + FIXED_ONE / 2) >> FIXED_ORDER) - w / 2,
-            ((y0 + FIXED_ONE / 2) >> FIXED_ORDER) - w / 2,
-        )
+        (((x0 + FIXED_ONE / 2) >> FIXED_ORDER) - w / 2, ((y0 + FIXED_ONE / 2) >> FIXED_ORDER) - w / 2)
     };
     let x_start = bx0.max(region.x0);
     let x_end = (bx0 + w - 1).min(region.x1 - 1);

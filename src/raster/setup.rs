@@ -101,11 +101,7 @@ impl Plane {
     }
     /// A constant (flat) plane.
     pub fn constant(v: f32) -> Plane {
-        Plane {
-            a0: v,
-            dadx: 0.0,
-            dady: 0.0,
-        }
+        Plane { a0: v, dadx: 0.0, dady: 0.0 }
     }
 }
 
@@ -136,11 +132,7 @@ impl PlaneSetup {
         let dadx = da01 * self.dy20_ooa - da20 * self.dy01_ooa;
         let dady = da20 * self.dx01_ooa - da01 * self.dx20_ooa;
         let origin = a0 - (dadx * self.x0_center + dady * self.y0_center);
-        Plane {
-            a0: origin,
-            dadx,
-            dady,
-        }
+        Plane { a0: origin, dadx, dady }
     }
 }
 
@@ -149,11 +141,7 @@ mod tests {
     use super::*;
 
     fn sv(x: f32, y: f32) -> ScreenVertex {
-        ScreenVertex {
-            x,
-            y,
-            ..Default::default()
-        }
+        ScreenVertex { x, y, ..Default::default() }
     }
 
     #[test]
@@ -195,16 +183,8 @@ mod tests {
             let (dx20, dy20) = ((f[c].0 - f[a].0) as i64, (f[c].1 - f[a].1) as i64);
             dx01 * dy20 - dx20 * dy01
         };
-        let t1 = if area(0, 1, 2) > 0 {
-            tri_edges(0, 1, 2)
-        } else {
-            tri_edges(1, 0, 2)
-        };
-        let t2 = if area(0, 2, 3) > 0 {
-            tri_edges(0, 2, 3)
-        } else {
-            tri_edges(2, 0, 3)
-        };
+        let t1 = if area(0, 1, 2) > 0 { tri_edges(0, 1, 2) } else { tri_edges(1, 0, 2) };
+        let t2 = if area(0, 2, 3) > 0 { tri_edges(0, 2, 3) } else { tri_edges(2, 0, 3) };
         for y in 0..10 {
             for x in 0..10 {
                 let inside = |t: &[Edge; 3]| t.iter().all(|e| e.at(x, y) > 0);

@@ -88,38 +88,20 @@ pub fn draw_triangle(
         Edge::new(xs[1], ys[1], xs[2], ys[2]),
         Edge::new(xs[2], ys[2], xs[0], ys[0]),
     ];
-    let colors = v.map(|p| {
-        if two_side && !front {
-            (p.back, p.back_spec)
-        } else {
-            (p.color, p.spec)
-        }
-    });
+    let colors = v.map(|p| if two_side && !front { (p.back, p.back_spec) } else { (p.color, p.spec) });
     let setup = PlaneSetup::new(v[0], v[1], v[2]);
     let z = setup.plane(v[0].z, v[1].z, v[2].z);
     let w = setup.plane(v[0].oow, v[1].oow, v[2].oow);
     let channel_planes = |which: usize| -> [Plane; 4] {
         std::array::from_fn(|c| {
             let a = |i: usize| {
-                if which == 0 {
-                    colors[i].0[c]
-                } else {
-                    colors[i].1[c]
-                }
+                if which == 0 { colors[i].0[c] } else { colors[i].1[c] }
             };
-            if flat {
-                Plane::constant(a(2))
-            } else {
-                setup.plane(a(0) * v[0].oow, a(1) * v[1].oow, a(2) * v[2].oow)
-            }
+            if flat { Plane::constant(a(2)) } else { setup.plane(a(0) * v[0].oow, a(1) * v[1].oow, a(2) * v[2].oow) }
         })
     };
     let color = channel_planes(0);
-    let spec = if ops.add_secondary {
-        channel_planes(1)
-    } else {
-        [Plane::default(); 4]
-    };
+    let spec = if ops.add_secondary { channel_planes(1) } else { [Plane::default(); 4] };
     for py in y0..=y1 {
         let fy = py as f32;
         let mut e = edges.map(|ed| ed.at(x0 as i64, py as i64));

@@ -4,7 +4,7 @@
 //! Mesa's choice from `GALLIUM_DRIVER`, read when the first context is made.
 
 use crate::consts::*;
-use crate::gl::{FloatArrays, Gl};
+use crate::gl::{Elements, FloatArrays, Gl};
 use crate::state::enums::*;
 use libloading::Library;
 use std::ffi::c_void;
@@ -107,11 +107,8 @@ impl OsMesa {
     /// fragment colours are then stored unquantized (for diagnosing 1-ulp differences).
     pub fn with_type(width: usize, height: usize, float: bool) -> Result<OsMesa, String> {
         // SAFETY: loading Mesa runs its initialisers, which have no preconditions.
-        let lib = unsafe { Library::new("libOSMesa.so.8") }.map_err(|e| {
-            format!(
-                "cannot load libOSMesa.so.8 ({e}); install it with `apt-get install libosmesa6`"
-            )
-        })?;
+        let lib = unsafe { Library::new("libOSMesa.so.8") }
+            .map_err(|e| format!("cannot load libOSMesa.so.8 ({e}); install it with `apt-get install libosmesa6`"))?;
         let gl = Table::load(&lib)?;
         const OSMESA_RGBA: u32 = GL_RGBA;
         // SAFETY: plain OSMesa calls with valid arguments; the buffer outlives the context.
@@ -122,27 +119,12 @@ impl OsMesa {
             }
             let mut buffer = vec![0f32; width * height * 4];
             let ty = if float { GL_FLOAT } else { GL_UNSIGNED_BYTE };
-            if (gl.OSMesaMakeCurrent)(
-                ctx,
-                buffer.as_mut_ptr().cast(),
-                ty,
-                width as i32,
-                height as i32,
-            ) == 0
-            {
+            if (gl.OSMesaMakeCurrent)(ctx, buffer.as_mut_ptr().cast(), ty, width as i32, height as i32) == 0 {
                 (gl.OSMesaDestroyContext)(ctx);
                 return Err("OSMesaMakeCurrent failed".into());
             }
             (gl.glPixelStorei)(GL_PACK_ALIGNMENT, 1);
-            Ok(OsMesa {
-                gl,
-                ctx,
-                buffer,
-                float,
-                width,
-                height,
-                _lib: lib,
-            })
+            Ok(OsMesa { gl, ctx, buffer, float, width, height, _lib: lib })
         }
     }
 }
@@ -305,12 +287,7 @@ impl Gl for OsMesa {
     fn edge_flag(&mut self, f: bool) {
         unsafe { (self.gl.glEdgeFlag)(f as u8) }
     }
-    fn draw_float_arrays(
-        &mut self,
-        mode: PrimitiveMode,
-        a: &FloatArrays<'_>,
-        indices: Option<&[u32]>,
-    ) {
+    fn draw_float_arrays(&mut self, mode: PrimitiveMode, a: &FloatArrays<'_>, elements: Elements<'_>) {
         let g = &self.gl;
         unsafe {
             (g.glEnableClientState)(GL_VERTEX_ARRAY);
@@ -327,25 +304,13 @@ impl Gl for OsMesa {
                 (g.glEnableClientState)(GL_TEXTURE_COORD_ARRAY);
                 (g.glTexCoordPointer)(s, GL_FLOAT, 0, t.as_ptr().cast());
             }
-            match indices {
-                Some(ix) => (g.glDrawElements)(
-                    mode as u32,
-                    ix.len() as i32,
-                    GL_UNSIGNED_INT,
-                    ix.as_ptr().cast(),
-                ),
-                None => (g.glDrawArrays)(
-                    mode as u32,
-                    0,
-                    (a.vertex.1.len() / a.vertex.0 as usize) as i32,
-                ),
+            match elements {
+                Elements::Indices(ix) => {
+                    (g.glDrawElements)(mode as u32, ix.len() as i32, GL_UNSIGNED_INT, ix.as_ptr().cast())
+                }
+                Elements::Range { first, count } => (g.glDrawArrays)(mode as u32, first as i32, count as i32),
             }
-            for array in [
-                GL_VERTEX_ARRAY,
-                GL_NORMAL_ARRAY,
-                GL_COLOR_ARRAY,
-                GL_TEXTURE_COORD_ARRAY,
-            ] {
+            for array in [GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_TEXTURE_COORD_ARRAY] {
                 (g.glDisableClientState)(array);
             }
         }

@@ -100,9 +100,7 @@ impl TryFrom<u32> for Capability {
     fn try_from(value: u32) -> Result<Self, InvalidEnum> {
         Ok(match value {
             GL_LIGHTING => Capability::Lighting,
-            v if (GL_LIGHT0..GL_LIGHT0 + 8).contains(&v) => {
-                Capability::Light((v - GL_LIGHT0) as u8)
-            }
+            v if (GL_LIGHT0..GL_LIGHT0 + 8).contains(&v) => Capability::Light((v - GL_LIGHT0) as u8),
             GL_COLOR_MATERIAL => Capability::ColorMaterial,
             GL_NORMALIZE => Capability::Normalize,
             GL_RESCALE_NORMAL => Capability::RescaleNormal,
@@ -291,10 +289,7 @@ impl LightParam {
     /// How many values the parameter takes.
     pub fn count(self) -> usize {
         match self {
-            LightParam::Ambient
-            | LightParam::Diffuse
-            | LightParam::Specular
-            | LightParam::Position => 4,
+            LightParam::Ambient | LightParam::Diffuse | LightParam::Specular | LightParam::Position => 4,
             LightParam::SpotDirection => 3,
             _ => 1,
         }

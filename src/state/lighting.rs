@@ -33,11 +33,7 @@ pub struct Light {
 impl Light {
     /// GL's defaults; light 0 is white, the others black.
     pub fn default_for(index: usize) -> Self {
-        let bright = if index == 0 {
-            [1.0, 1.0, 1.0, 1.0]
-        } else {
-            [0.0, 0.0, 0.0, 1.0]
-        };
+        let bright = if index == 0 { [1.0, 1.0, 1.0, 1.0] } else { [0.0, 0.0, 0.0, 1.0] };
         Light {
             enabled: false,
             ambient: [0.0, 0.0, 0.0, 1.0],
@@ -151,12 +147,7 @@ pub struct LightModel {
 
 impl Default for LightModel {
     fn default() -> Self {
-        LightModel {
-            ambient: [0.2, 0.2, 0.2, 1.0],
-            local_viewer: false,
-            two_side: false,
-            separate_specular: false,
-        }
+        LightModel { ambient: [0.2, 0.2, 0.2, 1.0], local_viewer: false, two_side: false, separate_specular: false }
     }
 }
 

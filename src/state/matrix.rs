@@ -7,9 +7,7 @@
 pub type M4 = [f32; 16];
 
 /// The identity matrix.
-pub const IDENTITY: M4 = [
-    1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
-];
+pub const IDENTITY: M4 = [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0];
 
 /// What is known about a matrix's shape, accumulated as Mesa's `MAT_FLAG_*` are.
 mod flag {
@@ -21,14 +19,8 @@ mod flag {
     pub const GENERAL_3D: u32 = 0x20;
     pub const PERSPECTIVE: u32 = 0x40;
     pub const SINGULAR: u32 = 0x80;
-    pub const GEOMETRY: u32 = GENERAL
-        | ROTATION
-        | TRANSLATION
-        | UNIFORM_SCALE
-        | GENERAL_SCALE
-        | GENERAL_3D
-        | PERSPECTIVE
-        | SINGULAR;
+    pub const GEOMETRY: u32 =
+        GENERAL | ROTATION | TRANSLATION | UNIFORM_SCALE | GENERAL_SCALE | GENERAL_3D | PERSPECTIVE | SINGULAR;
     pub const ANGLE_PRESERVING: u32 = ROTATION | TRANSLATION | UNIFORM_SCALE;
     pub const LENGTH_PRESERVING: u32 = ROTATION | TRANSLATION;
     pub const THREE_D: u32 = ROTATION | TRANSLATION | UNIFORM_SCALE | GENERAL_SCALE | GENERAL_3D;
@@ -78,8 +70,7 @@ fn matmul4(a: &M4, b: &M4) -> M4 {
     for i in 0..4 {
         let (ai0, ai1, ai2, ai3) = (at(a, i, 0), at(a, i, 1), at(a, i, 2), at(a, i, 3));
         for j in 0..4 {
-            p[j * 4 + i] =
-                ai0 * at(b, 0, j) + ai1 * at(b, 1, j) + ai2 * at(b, 2, j) + ai3 * at(b, 3, j);
+            p[j * 4 + i] = ai0 * at(b, 0, j) + ai1 * at(b, 1, j) + ai2 * at(b, 2, j) + ai3 * at(b, 3, j);
         }
     }
     p
@@ -102,44 +93,24 @@ fn matmul34(a: &M4, b: &M4) -> M4 {
 impl Matrix {
     /// The identity.
     pub fn identity() -> Self {
-        Matrix {
-            m: IDENTITY,
-            flags: 0,
-            flags_from_scratch: false,
-        }
+        Matrix { m: IDENTITY, flags: 0, flags_from_scratch: false }
     }
 
     /// A matrix loaded from 16 column-major values (`glLoadMatrix`).
     pub fn from_cols(m: M4) -> Self {
-        Matrix {
-            m,
-            flags: flag::GENERAL,
-            flags_from_scratch: true,
-        }
+        Matrix { m, flags: flag::GENERAL, flags_from_scratch: true }
     }
 
     /// `self * other`, choosing the product Mesa chooses for the joined flags.
     pub fn mul(&self, other: &Matrix) -> Matrix {
         let flags = self.flags | other.flags;
-        let m = if only(flags, flag::THREE_D) {
-            matmul34(&self.m, &other.m)
-        } else {
-            matmul4(&self.m, &other.m)
-        };
-        Matrix {
-            m,
-            flags,
-            flags_from_scratch: self.flags_from_scratch || other.flags_from_scratch,
-        }
+        let m = if only(flags, flag::THREE_D) { matmul34(&self.m, &other.m) } else { matmul4(&self.m, &other.m) };
+        Matrix { m, flags, flags_from_scratch: self.flags_from_scratch || other.flags_from_scratch }
     }
 
     fn mult_with_flags(&mut self, m: &M4, flags: u32) {
         self.flags |= flags;
-        self.m = if only(self.flags, flag::THREE_D) {
-            matmul34(&self.m, m)
-        } else {
-            matmul4(&self.m, m)
-        };
+        self.m = if only(self.flags, flag::THREE_D) { matmul34(&self.m, m) } else { matmul4(&self.m, m) };
     }
 
     /// `glMultMatrix`: a general multiply, flags recomputed later.
@@ -262,11 +233,7 @@ impl Matrix {
 
     /// The flags after Mesa's analysis (from scratch when they were lost).
     fn analysed_flags(&self) -> u32 {
-        if self.flags_from_scratch {
-            analyse_from_scratch(&self.m, self.flags).1
-        } else {
-            self.flags
-        }
+        if self.flags_from_scratch { analyse_from_scratch(&self.m, self.flags).1 } else { self.flags }
     }
 
     fn kind(&self) -> (Kind, u32) {
@@ -294,18 +261,10 @@ impl Matrix {
 fn analyse_from_flags(m: &M4, flags: u32) -> Kind {
     if only(flags, 0) {
         Kind::Identity
-    } else if only(
-        flags,
-        flag::TRANSLATION | flag::UNIFORM_SCALE | flag::GENERAL_SCALE,
-    ) {
-        if m[10] == 1.0 && m[14] == 0.0 {
-            Kind::TwoDNoRot
-        } else {
-            Kind::ThreeDNoRot
-        }
+    } else if only(flags, flag::TRANSLATION | flag::UNIFORM_SCALE | flag::GENERAL_SCALE) {
+        if m[10] == 1.0 && m[14] == 0.0 { Kind::TwoDNoRot } else { Kind::ThreeDNoRot }
     } else if only(flags, flag::THREE_D) {
-        if m[8] == 0.0 && m[9] == 0.0 && m[2] == 0.0 && m[6] == 0.0 && m[10] == 1.0 && m[14] == 0.0
-        {
+        if m[8] == 0.0 && m[9] == 0.0 && m[2] == 0.0 && m[6] == 0.0 && m[10] == 1.0 && m[14] == 0.0 {
             Kind::TwoD
         } else {
             Kind::ThreeD
@@ -352,11 +311,7 @@ fn analyse_from_scratch(m: &M4, flags: u32) -> (Kind, u32) {
         if sq(mm - 1.0) > sq(1e-6) || sq(m4m4 - 1.0) > sq(1e-6) {
             flags |= flag::GENERAL_SCALE;
         }
-        flags |= if sq(mm4) > sq(1e-6) {
-            flag::GENERAL_3D
-        } else {
-            flag::ROTATION
-        };
+        flags |= if sq(mm4) > sq(1e-6) { flag::GENERAL_3D } else { flag::ROTATION };
     } else if zero(&[4, 8, 1, 9, 2, 6]) && bottom_zero {
         kind = Kind::ThreeDNoRot;
         if sq(m[0] - m[5]) < sq(1e-6) && sq(m[0] - m[10]) < sq(1e-6) {
@@ -378,17 +333,10 @@ fn analyse_from_scratch(m: &M4, flags: u32) -> (Kind, u32) {
             flags |= flag::GENERAL_SCALE;
         }
         if sq(d1) < sq(1e-6) {
-            let cp = [
-                m[1] * m[6] - m[2] * m[5] - m[8],
-                m[2] * m[4] - m[0] * m[6] - m[9],
-                m[0] * m[5] - m[1] * m[4] - m[10],
-            ];
+            let cp =
+                [m[1] * m[6] - m[2] * m[5] - m[8], m[2] * m[4] - m[0] * m[6] - m[9], m[0] * m[5] - m[1] * m[4] - m[10]];
             let len2 = cp[0] * cp[0] + cp[1] * cp[1] + cp[2] * cp[2];
-            flags |= if len2 < sq(1e-6) {
-                flag::ROTATION
-            } else {
-                flag::GENERAL_3D
-            };
+            flags |= if len2 < sq(1e-6) { flag::ROTATION } else { flag::GENERAL_3D };
         } else {
             flags |= flag::GENERAL_3D;
         }
@@ -405,69 +353,50 @@ fn analyse_from_scratch(m: &M4, flags: u32) -> (Kind, u32) {
 /// Mesa's `util_invert_mat4x4` (cofactor expansion in float).
 fn invert_general(m: &M4) -> Option<M4> {
     let mut inv = [0.0f32; 16];
-    inv[0] = m[5] * m[10] * m[15] - m[5] * m[11] * m[14] - m[9] * m[6] * m[15]
-        + m[9] * m[7] * m[14]
-        + m[13] * m[6] * m[11]
-        - m[13] * m[7] * m[10];
-    inv[4] = -m[4] * m[10] * m[15] + m[4] * m[11] * m[14] + m[8] * m[6] * m[15]
-        - m[8] * m[7] * m[14]
-        - m[12] * m[6] * m[11]
-        + m[12] * m[7] * m[10];
-    inv[8] = m[4] * m[9] * m[15] - m[4] * m[11] * m[13] - m[8] * m[5] * m[15]
-        + m[8] * m[7] * m[13]
-        + m[12] * m[5] * m[11]
-        - m[12] * m[7] * m[9];
-    inv[12] = -m[4] * m[9] * m[14] + m[4] * m[10] * m[13] + m[8] * m[5] * m[14]
-        - m[8] * m[6] * m[13]
-        - m[12] * m[5] * m[10]
-        + m[12] * m[6] * m[9];
-    inv[1] = -m[1] * m[10] * m[15] + m[1] * m[11] * m[14] + m[9] * m[2] * m[15]
-        - m[9] * m[3] * m[14]
-        - m[13] * m[2] * m[11]
-        + m[13] * m[3] * m[10];
-    inv[5] = m[0] * m[10] * m[15] - m[0] * m[11] * m[14] - m[8] * m[2] * m[15]
-        + m[8] * m[3] * m[14]
-        + m[12] * m[2] * m[11]
-        - m[12] * m[3] * m[10];
-    inv[9] = -m[0] * m[9] * m[15] + m[0] * m[11] * m[13] + m[8] * m[1] * m[15]
-        - m[8] * m[3] * m[13]
-        - m[12] * m[1] * m[11]
-        + m[12] * m[3] * m[9];
-    inv[13] = m[0] * m[9] * m[14] - m[0] * m[10] * m[13] - m[8] * m[1] * m[14]
-        + m[8] * m[2] * m[13]
-        + m[12] * m[1] * m[10]
-        - m[12] * m[2] * m[9];
-    inv[2] = m[1] * m[6] * m[15] - m[1] * m[7] * m[14] - m[5] * m[2] * m[15]
-        + m[5] * m[3] * m[14]
-        + m[13] * m[2] * m[7]
-        - m[13] * m[3] * m[6];
-    inv[6] = -m[0] * m[6] * m[15] + m[0] * m[7] * m[14] + m[4] * m[2] * m[15]
-        - m[4] * m[3] * m[14]
-        - m[12] * m[2] * m[7]
-        + m[12] * m[3] * m[6];
-    inv[10] = m[0] * m[5] * m[15] - m[0] * m[7] * m[13] - m[4] * m[1] * m[15]
-        + m[4] * m[3] * m[13]
-        + m[12] * m[1] * m[7]
-        - m[12] * m[3] * m[5];
-    inv[14] = -m[0] * m[5] * m[14] + m[0] * m[6] * m[13] + m[4] * m[1] * m[14]
-        - m[4] * m[2] * m[13]
-        - m[12] * m[1] * m[6]
-        + m[12] * m[2] * m[5];
-    inv[3] = -m[1] * m[6] * m[11] + m[1] * m[7] * m[10] + m[5] * m[2] * m[11]
-        - m[5] * m[3] * m[10]
-        - m[9] * m[2] * m[7]
-        + m[9] * m[3] * m[6];
-    inv[7] = m[0] * m[6] * m[11] - m[0] * m[7] * m[10] - m[4] * m[2] * m[11]
-        + m[4] * m[3] * m[10]
-        + m[8] * m[2] * m[7]
+    inv[0] =
+        m[5] * m[10] * m[15] - m[5] * m[11] * m[14] - m[9] * m[6] * m[15] + m[9] * m[7] * m[14] + m[13] * m[6] * m[11]
+            - m[13] * m[7] * m[10];
+    inv[4] =
+        -m[4] * m[10] * m[15] + m[4] * m[11] * m[14] + m[8] * m[6] * m[15] - m[8] * m[7] * m[14] - m[12] * m[6] * m[11]
+            + m[12] * m[7] * m[10];
+    inv[8] =
+        m[4] * m[9] * m[15] - m[4] * m[11] * m[13] - m[8] * m[5] * m[15] + m[8] * m[7] * m[13] + m[12] * m[5] * m[11]
+            - m[12] * m[7] * m[9];
+    inv[12] =
+        -m[4] * m[9] * m[14] + m[4] * m[10] * m[13] + m[8] * m[5] * m[14] - m[8] * m[6] * m[13] - m[12] * m[5] * m[10]
+            + m[12] * m[6] * m[9];
+    inv[1] =
+        -m[1] * m[10] * m[15] + m[1] * m[11] * m[14] + m[9] * m[2] * m[15] - m[9] * m[3] * m[14] - m[13] * m[2] * m[11]
+            + m[13] * m[3] * m[10];
+    inv[5] =
+        m[0] * m[10] * m[15] - m[0] * m[11] * m[14] - m[8] * m[2] * m[15] + m[8] * m[3] * m[14] + m[12] * m[2] * m[11]
+            - m[12] * m[3] * m[10];
+    inv[9] =
+        -m[0] * m[9] * m[15] + m[0] * m[11] * m[13] + m[8] * m[1] * m[15] - m[8] * m[3] * m[13] - m[12] * m[1] * m[11]
+            + m[12] * m[3] * m[9];
+    inv[13] =
+        m[0] * m[9] * m[14] - m[0] * m[10] * m[13] - m[8] * m[1] * m[14] + m[8] * m[2] * m[13] + m[12] * m[1] * m[10]
+            - m[12] * m[2] * m[9];
+    inv[2] =
+        m[1] * m[6] * m[15] - m[1] * m[7] * m[14] - m[5] * m[2] * m[15] + m[5] * m[3] * m[14] + m[13] * m[2] * m[7]
+            - m[13] * m[3] * m[6];
+    inv[6] =
+        -m[0] * m[6] * m[15] + m[0] * m[7] * m[14] + m[4] * m[2] * m[15] - m[4] * m[3] * m[14] - m[12] * m[2] * m[7]
+            + m[12] * m[3] * m[6];
+    inv[10] =
+        m[0] * m[5] * m[15] - m[0] * m[7] * m[13] - m[4] * m[1] * m[15] + m[4] * m[3] * m[13] + m[12] * m[1] * m[7]
+            - m[12] * m[3] * m[5];
+    inv[14] =
+        -m[0] * m[5] * m[14] + m[0] * m[6] * m[13] + m[4] * m[1] * m[14] - m[4] * m[2] * m[13] - m[12] * m[1] * m[6]
+            + m[12] * m[2] * m[5];
+    inv[3] =
+        -m[1] * m[6] * m[11] + m[1] * m[7] * m[10] + m[5] * m[2] * m[11] - m[5] * m[3] * m[10] - m[9] * m[2] * m[7]
+            + m[9] * m[3] * m[6];
+    inv[7] = m[0] * m[6] * m[11] - m[0] * m[7] * m[10] - m[4] * m[2] * m[11] + m[4] * m[3] * m[10] + m[8] * m[2] * m[7]
         - m[8] * m[3] * m[6];
-    inv[11] = -m[0] * m[5] * m[11] + m[0] * m[7] * m[9] + m[4] * m[1] * m[11]
-        - m[4] * m[3] * m[9]
-        - m[8] * m[1] * m[7]
+    inv[11] = -m[0] * m[5] * m[11] + m[0] * m[7] * m[9] + m[4] * m[1] * m[11] - m[4] * m[3] * m[9] - m[8] * m[1] * m[7]
         + m[8] * m[3] * m[5];
-    inv[15] = m[0] * m[5] * m[10] - m[0] * m[6] * m[9] - m[4] * m[1] * m[10]
-        + m[4] * m[2] * m[9]
-        + m[8] * m[1] * m[6]
+    inv[15] = m[0] * m[5] * m[10] - m[0] * m[6] * m[9] - m[4] * m[1] * m[10] + m[4] * m[2] * m[9] + m[8] * m[1] * m[6]
         - m[8] * m[2] * m[5];
     let det = m[0] * inv[0] + m[1] * inv[4] + m[2] * inv[8] + m[3] * inv[12];
     if det == 0.0 || !det.is_finite() {
@@ -515,9 +444,7 @@ fn invert_3d_general(m: &M4) -> Option<M4> {
 
 fn translation_part(m: &M4, out: &mut M4) {
     for r in 0..3 {
-        out[12 + r] = -(at(m, 0, 3) * at(out, r, 0)
-            + at(m, 1, 3) * at(out, r, 1)
-            + at(m, 2, 3) * at(out, r, 2));
+        out[12 + r] = -(at(m, 0, 3) * at(out, r, 0) + at(m, 1, 3) * at(out, r, 1) + at(m, 2, 3) * at(out, r, 2));
     }
 }
 
@@ -527,8 +454,7 @@ fn invert_3d(m: &M4, flags: u32) -> Option<M4> {
     }
     let mut out = IDENTITY;
     if flags & flag::UNIFORM_SCALE != 0 {
-        let scale =
-            at(m, 0, 0) * at(m, 0, 0) + at(m, 0, 1) * at(m, 0, 1) + at(m, 0, 2) * at(m, 0, 2);
+        let scale = at(m, 0, 0) * at(m, 0, 0) + at(m, 0, 1) * at(m, 0, 1) + at(m, 0, 2) * at(m, 0, 2);
         if scale == 0.0 {
             return None;
         }
@@ -596,10 +522,7 @@ pub struct MatrixStack {
 impl MatrixStack {
     /// A stack holding the identity, at most `max_depth` deep.
     pub fn new(max_depth: usize) -> Self {
-        MatrixStack {
-            stack: vec![Matrix::identity()],
-            max_depth,
-        }
+        MatrixStack { stack: vec![Matrix::identity()], max_depth }
     }
     /// The current (top) matrix.
     pub fn top(&self) -> &Matrix {
@@ -607,9 +530,7 @@ impl MatrixStack {
     }
     /// The current matrix, for modification.
     pub fn top_mut(&mut self) -> &mut Matrix {
-        self.stack
-            .last_mut()
-            .expect("a matrix stack is never empty")
+        self.stack.last_mut().expect("a matrix stack is never empty")
     }
     /// Depth, 1 when only the base matrix is there.
     pub fn depth(&self) -> usize {
@@ -652,9 +573,7 @@ mod tests {
     use super::*;
 
     fn close(a: &M4, b: &[f64; 16], tol: f64) -> bool {
-        a.iter()
-            .zip(b.iter())
-            .all(|(x, y)| (*x as f64 - y).abs() <= tol)
+        a.iter().zip(b.iter()).all(|(x, y)| (*x as f64 - y).abs() <= tol)
     }
 
     #[test]
@@ -662,9 +581,7 @@ mod tests {
         let mut m = Matrix::identity();
         m.rotate(30.0, 0.0, 0.0, 1.0);
         let (s, c) = (30f64.to_radians().sin(), 30f64.to_radians().cos());
-        let exact = [
-            c, s, 0.0, 0.0, -s, c, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
-        ];
+        let exact = [c, s, 0.0, 0.0, -s, c, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0];
         assert!(close(&m.m, &exact, 1e-7));
     }
 
@@ -695,9 +612,7 @@ mod tests {
         let mut d = Matrix::identity();
         d.frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0);
         cases.push(d);
-        let mut e = Matrix::from_cols([
-            1.0, 2.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.5, 0.0, 3.0, 0.0, 1.0, 1.0, 1.0, 1.0,
-        ]);
+        let mut e = Matrix::from_cols([1.0, 2.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.5, 0.0, 3.0, 0.0, 1.0, 1.0, 1.0, 1.0]);
         e.scale(1.0, 2.0, 1.0);
         cases.push(e);
         let id: [f64; 16] = IDENTITY.map(|v| v as f64);

@@ -37,12 +37,7 @@ pub struct Current {
 
 impl Default for Current {
     fn default() -> Self {
-        Current {
-            normal: [0.0, 0.0, 1.0],
-            color: [1.0; 4],
-            texcoord: [0.0, 0.0, 0.0, 1.0],
-            edge_flag: true,
-        }
+        Current { normal: [0.0, 0.0, 1.0], color: [1.0; 4], texcoord: [0.0, 0.0, 0.0, 1.0], edge_flag: true }
     }
 }
 
@@ -157,15 +152,7 @@ impl State {
         State {
             current: Current::default(),
             transform: Transform::default(),
-            viewport: Viewport {
-                rect: Rect {
-                    x: 0,
-                    y: 0,
-                    width,
-                    height,
-                },
-                depth_range: [0.0, 1.0],
-            },
+            viewport: Viewport { rect: Rect { x: 0, y: 0, width, height }, depth_range: [0.0, 1.0] },
             lighting: Lighting::default(),
             raster: RasterState::new(width, height),
             pixel_store: PixelStore::default(),

@@ -73,12 +73,7 @@ impl RasterState {
             depth_mask: true,
             color_mask: [true; 4],
             scissor_test: false,
-            scissor: Rect {
-                x: 0,
-                y: 0,
-                width,
-                height,
-            },
+            scissor: Rect { x: 0, y: 0, width, height },
             clear_color: [0.0; 4],
             clear_depth: 1.0,
             clear_stencil: 0,

@@ -27,10 +27,7 @@ pub struct Assembled {
 }
 
 fn tri(v: [usize; 3], edges: [bool; 3]) -> Tri {
-    Tri {
-        v: [v[0] as u32, v[1] as u32, v[2] as u32],
-        edges,
-    }
+    Tri { v: [v[0] as u32, v[1] as u32, v[2] as u32], edges }
 }
 
 /// How a draw reaches llvmpipe, which decides how quads are split.
@@ -58,9 +55,7 @@ pub fn assemble(mode: PrimitiveMode, n: usize, route: Route, out: &mut Assembled
     use PrimitiveMode::*;
     match mode {
         Points => out.points.extend((0..n).map(|i| i as u32)),
-        Lines => out
-            .lines
-            .extend((0..n / 2).map(|i| [2 * i as u32, 2 * i as u32 + 1])),
+        Lines => out.lines.extend((0..n / 2).map(|i| [2 * i as u32, 2 * i as u32 + 1])),
         LineStrip | LineLoop => {
             if n >= 2 {
                 out.lines.extend((1..n).map(|i| [i as u32 - 1, i as u32]));
@@ -69,9 +64,7 @@ pub fn assemble(mode: PrimitiveMode, n: usize, route: Route, out: &mut Assembled
                 }
             }
         }
-        Triangles => out
-            .tris
-            .extend((0..n / 3).map(|i| tri([3 * i, 3 * i + 1, 3 * i + 2], [true; 3]))),
+        Triangles => out.tris.extend((0..n / 3).map(|i| tri([3 * i, 3 * i + 1, 3 * i + 2], [true; 3]))),
         TriangleStrip => {
             for i in 2..n {
                 // Odd triangles swap their first two vertices so the newest stays last.
@@ -79,9 +72,7 @@ pub fn assemble(mode: PrimitiveMode, n: usize, route: Route, out: &mut Assembled
                 out.tris.push(tri([i + odd - 2, i - odd - 1, i], [true; 3]));
             }
         }
-        TriangleFan => out
-            .tris
-            .extend((2..n).map(|i| tri([0, i - 1, i], [true; 3]))),
+        TriangleFan => out.tris.extend((2..n).map(|i| tri([0, i - 1, i], [true; 3]))),
         Quads => {
             for q in 0..n / 4 {
                 let b = 4 * q;
@@ -93,8 +84,7 @@ pub fn assemble(mode: PrimitiveMode, n: usize, route: Route, out: &mut Assembled
                 // Diagonal v1-v3; "GL quads don't follow provoking vertex convention":
                 // both halves end with the quad's last vertex.
                 out.tris.push(tri([b, b + 1, b + 3], [true, false, true]));
-                out.tris
-                    .push(tri([b + 1, b + 2, b + 3], [true, true, false]));
+                out.tris.push(tri([b + 1, b + 2, b + 3], [true, true, false]));
             }
         }
         QuadStrip => {
@@ -108,8 +98,7 @@ pub fn assemble(mode: PrimitiveMode, n: usize, route: Route, out: &mut Assembled
         Polygon => {
             // (v[i-1], v[i], v0): the first vertex is emitted last and provokes.
             for i in 2..n {
-                out.tris
-                    .push(tri([i - 1, i, 0], [true, i == n - 1, i == 2]));
+                out.tris.push(tri([i - 1, i, 0], [true, i == n - 1, i == 2]));
             }
         }
     }
@@ -120,14 +109,7 @@ mod tests {
     use super::*;
 
     fn tris(mode: PrimitiveMode, n: usize) -> Vec<[u32; 3]> {
-        tris_routed(
-            mode,
-            n,
-            Route {
-                indexed: true,
-                ..Default::default()
-            },
-        )
+        tris_routed(mode, n, Route { indexed: true, ..Default::default() })
     }
 
     fn tris_routed(mode: PrimitiveMode, n: usize, route: Route) -> Vec<[u32; 3]> {
@@ -138,47 +120,26 @@ mod tests {
 
     #[test]
     fn strip_keeps_newest_vertex_last() {
-        assert_eq!(
-            tris(PrimitiveMode::TriangleStrip, 5),
-            vec![[0, 1, 2], [2, 1, 3], [2, 3, 4]]
-        );
+        assert_eq!(tris(PrimitiveMode::TriangleStrip, 5), vec![[0, 1, 2], [2, 1, 3], [2, 3, 4]]);
     }
 
     #[test]
     fn quads_and_quad_strip_split_on_the_diagonal_to_the_last_vertex() {
         assert_eq!(tris(PrimitiveMode::Quads, 4), vec![[0, 1, 3], [1, 2, 3]]);
-        assert_eq!(
-            tris(PrimitiveMode::QuadStrip, 6),
-            vec![[0, 1, 3], [2, 0, 3], [2, 3, 5], [4, 2, 5]]
-        );
+        assert_eq!(tris(PrimitiveMode::QuadStrip, 6), vec![[0, 1, 3], [2, 0, 3], [2, 3, 5], [4, 2, 5]]);
     }
 
     #[test]
     fn smooth_linear_quads_split_on_v0_v2() {
-        assert_eq!(
-            tris_routed(PrimitiveMode::Quads, 4, Route::default()),
-            vec![[0, 1, 2], [0, 2, 3]]
-        );
-        let flat = Route {
-            flat: true,
-            ..Default::default()
-        };
-        assert_eq!(
-            tris_routed(PrimitiveMode::Quads, 4, flat),
-            vec![[0, 1, 3], [1, 2, 3]]
-        );
+        assert_eq!(tris_routed(PrimitiveMode::Quads, 4, Route::default()), vec![[0, 1, 2], [0, 2, 3]]);
+        let flat = Route { flat: true, ..Default::default() };
+        assert_eq!(tris_routed(PrimitiveMode::Quads, 4, flat), vec![[0, 1, 3], [1, 2, 3]]);
     }
 
     #[test]
     fn polygon_and_fan() {
-        assert_eq!(
-            tris(PrimitiveMode::Polygon, 5),
-            vec![[1, 2, 0], [2, 3, 0], [3, 4, 0]]
-        );
-        assert_eq!(
-            tris(PrimitiveMode::TriangleFan, 4),
-            vec![[0, 1, 2], [0, 2, 3]]
-        );
+        assert_eq!(tris(PrimitiveMode::Polygon, 5), vec![[1, 2, 0], [2, 3, 0], [3, 4, 0]]);
+        assert_eq!(tris(PrimitiveMode::TriangleFan, 4), vec![[0, 1, 2], [0, 2, 3]]);
     }
 
     #[test]

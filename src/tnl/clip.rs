@@ -134,38 +134,21 @@ mod tests {
 
     #[test]
     fn triangle_crossing_near_plane_is_cut_on_it() {
-        let map = WindowMap {
-            scale: [1.0; 3],
-            translate: [0.0; 3],
-        };
-        let (a, b, c) = (
-            vert(0.0, 0.0, -2.0, 1.0),
-            vert(0.5, 0.0, 0.0, 1.0),
-            vert(0.0, 0.5, 0.0, 1.0),
-        );
+        let map = WindowMap { scale: [1.0; 3], translate: [0.0; 3] };
+        let (a, b, c) = (vert(0.0, 0.0, -2.0, 1.0), vert(0.5, 0.0, 0.0, 1.0), vert(0.0, 0.5, 0.0, 1.0));
         let poly = clip_triangle([&a, &b, &c], a.mask | b.mask | c.mask, &map, false);
         assert_eq!(poly.len(), 4);
         for v in &poly {
             assert!(v.clip[2] >= -v.clip[3] - 1e-6);
         }
         // The exact intersection of edge a-b with z = -w is at t = 1/2 from a.
-        assert!(
-            poly.iter()
-                .any(|v| (v.clip[0] - 0.25).abs() < 1e-6 && (v.clip[2] + 1.0).abs() < 1e-6)
-        );
+        assert!(poly.iter().any(|v| (v.clip[0] - 0.25).abs() < 1e-6 && (v.clip[2] + 1.0).abs() < 1e-6));
     }
 
     #[test]
     fn nan_vertex_drops_the_triangle() {
-        let map = WindowMap {
-            scale: [1.0; 3],
-            translate: [0.0; 3],
-        };
-        let (a, b, c) = (
-            vert(f32::NAN, 0.0, 0.0, 1.0),
-            vert(2.0, 0.0, 0.0, 1.0),
-            vert(0.0, 0.5, 0.0, 1.0),
-        );
+        let map = WindowMap { scale: [1.0; 3], translate: [0.0; 3] };
+        let (a, b, c) = (vert(f32::NAN, 0.0, 0.0, 1.0), vert(2.0, 0.0, 0.0, 1.0), vert(0.0, 0.5, 0.0, 1.0));
         assert!(clip_triangle([&a, &b, &c], 1, &map, false).is_empty());
     }
 }

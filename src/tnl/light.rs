@@ -107,11 +107,7 @@ pub struct LitColors {
 fn light_products(l: &Light, m: &Material) -> [V4; 3] {
     // Mesa's STATE_LIGHTPROD: rgb = light * material, alpha = material alpha.
     let p = |a: V4, b: V4| [a[0] * b[0], a[1] * b[1], a[2] * b[2], b[3]];
-    [
-        p(l.ambient, m.ambient),
-        p(l.diffuse, m.diffuse),
-        p(l.specular, m.specular),
-    ]
+    [p(l.ambient, m.ambient), p(l.diffuse, m.diffuse), p(l.specular, m.specular)]
 }
 
 /// Mesa's `_NeedEyeCoords` for lighting.
@@ -147,25 +143,17 @@ impl LightingSetup {
         } else {
             NormalPath::Raw
         };
-        let eye_z_dir: V3 = if eye_space {
-            [0.0, 0.0, 1.0]
-        } else {
-            [mv[2], mv[6], mv[10]]
-        };
+        let eye_z_dir: V3 = if eye_space { [0.0, 0.0, 1.0] } else { [mv[2], mv[6], mv[10]] };
         let materials = &lighting.materials;
-        let shininess_zero = materials[0].shininess == 0.0
-            && !(lighting.model.two_side && materials[1].shininess != 0.0);
+        let shininess_zero =
+            materials[0].shininess == 0.0 && !(lighting.model.two_side && materials[1].shininess != 0.0);
         let lights = lighting
             .lights
             .iter()
             .filter(|l| l.enabled)
             .take(MAX_LIGHTS)
             .map(|l| {
-                let mut position = if eye_space {
-                    l.eye_position
-                } else {
-                    transform_point(&inv, l.eye_position)
-                };
+                let mut position = if eye_space { l.eye_position } else { transform_point(&inv, l.eye_position) };
                 let positional = l.is_positional();
                 let mut half = [0.0; 3];
                 if positional {
@@ -175,11 +163,7 @@ impl LightingSetup {
                     }
                 } else {
                     let vp = normalize_state([position[0], position[1], position[2]]);
-                    let h = [
-                        vp[0] + eye_z_dir[0],
-                        vp[1] + eye_z_dir[1],
-                        vp[2] + eye_z_dir[2],
-                    ];
+                    let h = [vp[0] + eye_z_dir[0], vp[1] + eye_z_dir[1], vp[2] + eye_z_dir[2]];
                     half = normalize_state(h);
                     position = [vp[0], vp[1], vp[2], position[3]];
                 }
@@ -201,10 +185,7 @@ impl LightingSetup {
                     spot,
                     attenuation: (l.is_attenuated() && positional).then_some(l.attenuation),
                     light: *l,
-                    products: [
-                        light_products(l, &materials[0]),
-                        light_products(l, &materials[1]),
-                    ],
+                    products: [light_products(l, &materials[0]), light_products(l, &materials[1])],
                 }
             })
             .collect();
@@ -270,30 +251,14 @@ impl LightingSetup {
 
     /// Light one vertex. `eye` is its eye-space position (when needed), `color` its
     /// colour (for colour material), `materials` the materials current at the vertex.
-    pub fn shade(
-        &self,
-        normal: V3,
-        eye: V4,
-        color: V4,
-        materials: &[Material; 2],
-        out: &mut LitColors,
-    ) {
-        let eye_hat = if self.local_viewer {
-            normalize_prog([eye[0], eye[1], eye[2]])
-        } else {
-            [0.0; 3]
-        };
+    pub fn shade(&self, normal: V3, eye: V4, color: V4, materials: &[Material; 2], out: &mut LitColors) {
+        let eye_hat = if self.local_viewer { normalize_prog([eye[0], eye[1], eye[2]]) } else { [0.0; 3] };
         let sides: &[usize] = if self.two_side { &[0, 1] } else { &[0] };
         for &side in sides {
             let mut mat = materials[side];
             let tracked = self.tracked.which[side];
             if tracked.iter().any(|&t| t) {
-                let slots = [
-                    &mut mat.ambient,
-                    &mut mat.diffuse,
-                    &mut mat.specular,
-                    &mut mat.emission,
-                ];
+                let slots = [&mut mat.ambient, &mut mat.diffuse, &mut mat.specular, &mut mat.emission];
                 for (slot, &t) in slots.into_iter().zip(tracked.iter()) {
                     if t {
                         *slot = color;
@@ -312,18 +277,9 @@ impl LightingSetup {
         }
     }
 
-    fn shade_side(
-        &self,
-        side: usize,
-        normal: V3,
-        eye: V4,
-        eye_hat: V3,
-        mat: &Material,
-        varying: bool,
-    ) -> (V4, V4) {
+    fn shade_side(&self, side: usize, normal: V3, eye: V4, eye_hat: V3, mat: &Material, varying: bool) -> (V4, V4) {
         // Scene colour: emission + model ambient × material ambient; alpha = diffuse alpha.
-        let mut col0: V4 =
-            std::array::from_fn(|c| self.model_ambient[c] * mat.ambient[c] + mat.emission[c]);
+        let mut col0: V4 = std::array::from_fn(|c| self.model_ambient[c] * mat.ambient[c] + mat.emission[c]);
         col0[3] = mat.diffuse[3];
         let alpha = col0[3];
         let mut col1 = [0.0, 0.0, 0.0, 1.0];
@@ -334,11 +290,7 @@ impl LightingSetup {
             let last = index + 1 == n_lights;
             let mut len_sq = 0.0;
             let vp: V3 = if l.positional {
-                let v = [
-                    l.position[0] - eye[0],
-                    l.position[1] - eye[1],
-                    l.position[2] - eye[2],
-                ];
+                let v = [l.position[0] - eye[0], l.position[1] - eye[1], l.position[2] - eye[2]];
                 len_sq = dot3(&v, &v);
                 let inv_len = rsq(len_sq);
                 [v[0] * inv_len, v[1] * inv_len, v[2] * inv_len]
@@ -346,30 +298,18 @@ impl LightingSetup {
                 [l.position[0], l.position[1], l.position[2]]
             };
             let att = self.attenuation(l, vp, len_sq);
-            let products = if varying {
-                light_products(&l.light, mat)
-            } else {
-                l.products[side]
-            };
+            let products = if varying { light_products(&l.light, mat) } else { l.products[side] };
             // dots = (N·L, N·H, shininess); with shininess zero every channel is N·L.
             let (nl, nh, exponent) = if self.shininess_zero {
                 let d = sign * dot3(&normal, &vp);
                 (d, d, d)
             } else {
                 let half = self.half_vector(l, vp, eye_hat);
-                (
-                    sign * dot3(&normal, &vp),
-                    sign * dot3(&normal, &half),
-                    mat.shininess,
-                )
+                (sign * dot3(&normal, &vp), sign * dot3(&normal, &half), mat.shininess)
             };
             let (lit_y, lit_z) = if att.is_some() || !self.shininess_zero {
                 // LIT (used whenever there is attenuation, even for shininess 0).
-                let z = if 0.0 >= nl {
-                    0.0
-                } else {
-                    pow(nh.max(0.0), exponent.clamp(-128.0, 128.0))
-                };
+                let z = if 0.0 >= nl { 0.0 } else { pow(nh.max(0.0), exponent.clamp(-128.0, 128.0)) };
                 (nl.max(0.0), z)
             } else {
                 // emit_degenerate_lit: full specular wherever N·L > 0.
@@ -399,14 +339,7 @@ impl LightingSetup {
         }
         col0[3] = alpha;
         col1[3] = 1.0;
-        (
-            clamp4(col0),
-            if self.separate_specular {
-                clamp4(col1)
-            } else {
-                [0.0; 4]
-            },
-        )
+        (clamp4(col0), if self.separate_specular { clamp4(col1) } else { [0.0; 4] })
     }
 
     fn half_vector(&self, l: &LightSetup, vp: V3, eye_hat: V3) -> V3 {
@@ -469,8 +402,7 @@ mod tests {
         let li = &lighting.lights[0];
         let mut out = [0.0; 3];
         for (c, slot) in out.iter_mut().enumerate() {
-            let mut v =
-                lighting.model.ambient[c] as f64 * m.ambient[c] as f64 + m.emission[c] as f64;
+            let mut v = lighting.model.ambient[c] as f64 * m.ambient[c] as f64 + m.emission[c] as f64;
             v += li.ambient[c] as f64 * m.ambient[c] as f64;
             v += nl.max(0.0) * li.diffuse[c] as f64 * m.diffuse[c] as f64;
             if nl > 0.0 {
@@ -483,30 +415,18 @@ mod tests {
 
     #[test]
     fn directional_light_matches_exact_formula() {
-        let mut lighting = Lighting {
-            enabled: true,
-            ..Default::default()
-        };
+        let mut lighting = Lighting { enabled: true, ..Default::default() };
         lighting.lights[0].enabled = true;
         lighting.lights[0].eye_position = [1.0, 1.0, 1.0, 0.0];
         lighting.materials[0].specular = [1.0; 4];
         lighting.materials[0].shininess = 50.0;
         let setup = LightingSetup::new(&lighting, &Matrix::identity(), false, false);
-        for n in [
-            [0.0f32, 0.0, 1.0],
-            [0.6, 0.0, 0.8],
-            [0.577_350_3, 0.577_350_3, 0.577_350_3],
-            [0.0, -1.0, 0.0],
-        ] {
+        for n in [[0.0f32, 0.0, 1.0], [0.6, 0.0, 0.8], [0.577_350_3, 0.577_350_3, 0.577_350_3], [0.0, -1.0, 0.0]] {
             let mut out = LitColors::default();
             setup.shade(n, [0.0; 4], [1.0; 4], &lighting.materials, &mut out);
             let e = exact(n.map(|v| v as f64), [1.0, 1.0, 1.0], 50.0, &lighting);
             for c in 0..3 {
-                assert!(
-                    (out.front[c] as f64 - e[c]).abs() < 2e-5,
-                    "{n:?}: {:?} vs {e:?}",
-                    out.front
-                );
+                assert!((out.front[c] as f64 - e[c]).abs() < 2e-5, "{n:?}: {:?} vs {e:?}", out.front);
             }
         }
     }
@@ -518,9 +438,7 @@ mod tests {
         lighting.lights[0].eye_position = [0.0, 0.0, 2.0, 1.0];
         lighting.lights[0].attenuation = [1.0, 0.5, 0.25];
         let setup = LightingSetup::new(&lighting, &Matrix::identity(), false, false);
-        let att = setup
-            .attenuation(&setup.lights[0], [0.0, 0.0, 1.0], 4.0)
-            .unwrap();
+        let att = setup.attenuation(&setup.lights[0], [0.0, 0.0, 1.0], 4.0).unwrap();
         assert!((att - 1.0 / (1.0 + 0.5 * 2.0 + 0.25 * 4.0)).abs() < 1e-6);
     }
 
@@ -531,22 +449,10 @@ mod tests {
         lighting.materials[0].specular = [1.0; 4];
         let setup = LightingSetup::new(&lighting, &Matrix::identity(), false, false);
         let mut out = LitColors::default();
-        setup.shade(
-            [0.0, 1.0, 0.0],
-            [0.0; 4],
-            [1.0; 4],
-            &lighting.materials,
-            &mut out,
-        );
+        setup.shade([0.0, 1.0, 0.0], [0.0; 4], [1.0; 4], &lighting.materials, &mut out);
         // N·L = 0: no diffuse and no specular, only ambient terms.
         assert!((out.front[0] - 0.04).abs() < 1e-6);
-        setup.shade(
-            [0.0, 0.6, 0.8],
-            [0.0; 4],
-            [1.0; 4],
-            &lighting.materials,
-            &mut out,
-        );
+        setup.shade([0.0, 0.6, 0.8], [0.0; 4], [1.0; 4], &lighting.materials, &mut out);
         assert_eq!(out.front[0], 1.0);
     }
 }

@@ -24,11 +24,7 @@ pub fn host_has_fma() -> bool {
 /// `a * b + c` as `llvm.fmuladd`: fused where the host has FMA.
 #[inline]
 pub fn fmuladd(a: f32, b: f32, c: f32) -> f32 {
-    if host_has_fma() {
-        a.mul_add(b, c)
-    } else {
-        a * b + c
-    }
+    if host_has_fma() { a.mul_add(b, c) } else { a * b + c }
 }
 
 /// gallivm `lp_build_polynomial`: even and odd Horner chains in `x²`.
@@ -119,20 +115,10 @@ mod tests {
 
     #[test]
     fn pow_is_close_to_exact() {
-        for &(x, y) in &[
-            (0.5f32, 50.0f32),
-            (0.9, 125.0),
-            (0.99, 128.0),
-            (0.3, 2.0),
-            (1.0, 10.0),
-            (0.7, 0.0),
-        ] {
+        for &(x, y) in &[(0.5f32, 50.0f32), (0.9, 125.0), (0.99, 128.0), (0.3, 2.0), (1.0, 10.0), (0.7, 0.0)] {
             let exact = (x as f64).powf(y as f64);
             let got = pow(x, y) as f64;
-            assert!(
-                (got - exact).abs() <= 1e-5 + exact * 2e-5,
-                "pow({x},{y}) = {got}, exact {exact}"
-            );
+            assert!((got - exact).abs() <= 1e-5 + exact * 2e-5, "pow({x},{y}) = {got}, exact {exact}");
         }
     }
 

@@ -66,11 +66,7 @@ pub fn window_map(state: &State, fb_height: usize) -> WindowMap {
     let [n, f] = state.viewport.depth_range;
     WindowMap {
         scale: [half_w, -half_h, (0.5 * (f - n)) as f32],
-        translate: [
-            half_w + vp.x as f32,
-            fb_height as f32 - (half_h + vp.y as f32),
-            (0.5 * (n + f)) as f32,
-        ],
+        translate: [half_w + vp.x as f32, fb_height as f32 - (half_h + vp.y as f32), (0.5 * (n + f)) as f32],
     }
 }
 
@@ -88,12 +84,7 @@ fn transform4(m: &[f32; 16], p: &[f32; 4]) -> [f32; 4] {
 /// The pixel region a draw may touch: the framebuffer, cut by the scissor.
 pub fn draw_region(state: &State, fb: &Framebuffer) -> DrawRegion {
     let (w, h) = (fb.width() as i32, fb.height() as i32);
-    let mut r = DrawRegion {
-        x0: 0,
-        y0: 0,
-        x1: w,
-        y1: h,
-    };
+    let mut r = DrawRegion { x0: 0, y0: 0, x1: w, y1: h };
     if state.raster.scissor_test {
         let s = state.raster.scissor;
         r.x0 = r.x0.max(s.x);
@@ -106,13 +97,7 @@ pub fn draw_region(state: &State, fb: &Framebuffer) -> DrawRegion {
 
 /// Run the vertex stage and rasterize a batch drawn as `mode` (`indexed` for
 /// `glDrawElements`).
-pub fn draw(
-    state: &State,
-    fb: &mut Framebuffer,
-    mode: PrimitiveMode,
-    batch: &Batch,
-    indexed: bool,
-) {
+pub fn draw(state: &State, fb: &mut Framebuffer, mode: PrimitiveMode, batch: &Batch, indexed: bool) {
     let n = batch.vertices.len();
     if n == 0 {
         return;
@@ -136,10 +121,8 @@ pub fn draw(
     let flat = raster.shade_model == ShadeModel::Flat;
     let facing = Facing {
         ccw_is_front: raster.front_face == FrontFace::Ccw,
-        cull_front: raster.cull_enabled
-            && matches!(raster.cull_face, Face::Front | Face::FrontAndBack),
-        cull_back: raster.cull_enabled
-            && matches!(raster.cull_face, Face::Back | Face::FrontAndBack),
+        cull_front: raster.cull_enabled && matches!(raster.cull_face, Face::Front | Face::FrontAndBack),
+        cull_back: raster.cull_enabled && matches!(raster.cull_face, Face::Back | Face::FrontAndBack),
     };
     let two_side = state.lighting.enabled && state.lighting.model.two_side;
     let ctx = DrawContext {
@@ -169,24 +152,13 @@ pub fn draw(
 /// the vertex stage computes them; for tests that compare them with Mesa's.
 pub fn light_vertices(state: &State, vertices: &[VertexIn]) -> Vec<LitColors> {
     let mv = state.transform.modelview.top();
-    let setup = LightingSetup::new(
-        &state.lighting,
-        mv,
-        state.transform.normalize,
-        state.transform.rescale_normal,
-    );
+    let setup = LightingSetup::new(&state.lighting, mv, state.transform.normalize, state.transform.rescale_normal);
     vertices
         .iter()
         .map(|v| {
             let eye = transform4(&mv.m, &v.position);
             let mut lit = LitColors::default();
-            setup.shade(
-                setup.prepare_normal(v.normal),
-                eye,
-                v.color,
-                &state.lighting.materials,
-                &mut lit,
-            );
+            setup.shade(setup.prepare_normal(v.normal), eye, v.color, &state.lighting.materials, &mut lit);
             lit
         })
         .collect()
@@ -196,14 +168,10 @@ pub fn light_vertices(state: &State, vertices: &[VertexIn]) -> Vec<LitColors> {
 fn vertex_stage(state: &State, map: &WindowMap, batch: &Batch) -> Vec<Vert> {
     let mv = state.transform.modelview.top();
     let mvp = state.transform.projection.top().mul(mv);
-    let lighting = state.lighting.enabled.then(|| {
-        LightingSetup::new(
-            &state.lighting,
-            mv,
-            state.transform.normalize,
-            state.transform.rescale_normal,
-        )
-    });
+    let lighting = state
+        .lighting
+        .enabled
+        .then(|| LightingSetup::new(&state.lighting, mv, state.transform.normalize, state.transform.rescale_normal));
     let need_eye = lighting.as_ref().is_some_and(|l| l.needs_eye_position());
     let mut lit = LitColors::default();
     batch
@@ -214,16 +182,9 @@ fn vertex_stage(state: &State, map: &WindowMap, batch: &Batch) -> Vec<Vert> {
             let mut screen = ScreenVertex::default();
             match &lighting {
                 Some(setup) => {
-                    let eye = if need_eye {
-                        transform4(&mv.m, &v.position)
-                    } else {
-                        [0.0; 4]
-                    };
+                    let eye = if need_eye { transform4(&mv.m, &v.position) } else { [0.0; 4] };
                     let normal = setup.prepare_normal(v.normal);
-                    let materials = batch
-                        .materials
-                        .get(v.material as usize)
-                        .unwrap_or(&state.lighting.materials);
+                    let materials = batch.materials.get(v.material as usize).unwrap_or(&state.lighting.materials);
                     setup.shade(normal, eye, v.color, materials, &mut lit);
                     screen.color = lit.front;
                     screen.spec = lit.front_spec;
@@ -238,11 +199,7 @@ fn vertex_stage(state: &State, map: &WindowMap, batch: &Batch) -> Vec<Vert> {
             screen.y = fmuladd(clip[1] * oow, map.scale[1], map.translate[1]);
             screen.z = fmuladd(clip[2] * oow, map.scale[2], map.translate[2]);
             screen.oow = oow;
-            Vert {
-                clip,
-                mask: clip_mask(&clip),
-                screen,
-            }
+            Vert { clip, mask: clip_mask(&clip), screen }
         })
         .collect()
 }
@@ -295,15 +252,7 @@ impl DrawContext {
             self.polygon_mode[usize::from(!front)]
         };
         match mode {
-            PolygonMode::Fill => draw_triangle(
-                fb,
-                &self.ops,
-                self.region,
-                &self.facing,
-                s,
-                self.flat,
-                self.two_side,
-            ),
+            PolygonMode::Fill => draw_triangle(fb, &self.ops, self.region, &self.facing, s, self.flat, self.two_side),
             PolygonMode::Line => {
                 for k in 0..3 {
                     if edges[k] {
@@ -312,15 +261,7 @@ impl DrawContext {
                         if self.flat {
                             b2.color = s[2].color;
                         }
-                        draw_line(
-                            fb,
-                            &self.ops,
-                            self.region,
-                            a,
-                            &b2,
-                            self.line_width,
-                            self.flat,
-                        );
+                        draw_line(fb, &self.ops, self.region, a, &b2, self.line_width, self.flat);
                     }
                 }
             }
@@ -353,28 +294,13 @@ impl DrawContext {
         if a.clip[3] <= 0.0 || b.clip[3] <= 0.0 {
             return;
         }
-        draw_line(
-            fb,
-            &self.ops,
-            self.region,
-            &a.screen,
-            &b.screen,
-            self.line_width,
-            self.flat,
-        );
+        draw_line(fb, &self.ops, self.region, &a.screen, &b.screen, self.line_width, self.flat);
     }
 
     fn point(&self, fb: &mut Framebuffer, v: &Vert) {
         if v.mask & 0b11_0000 != 0 || v.clip[3].is_nan() || v.clip[3] <= 0.0 {
             return;
         }
-        draw_point(
-            fb,
-            &self.ops,
-            self.region,
-            &v.screen,
-            self.point_size,
-            v.screen.color,
-        );
+        draw_point(fb, &self.ops, self.region, &v.screen, self.point_size, v.screen.color);
     }
 }

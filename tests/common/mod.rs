@@ -30,11 +30,7 @@ pub struct Diff {
 const EDGE_STEP: i32 = 24;
 
 fn channel_max_diff(a: &[u8], b: &[u8]) -> u8 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| x.abs_diff(*y))
-        .max()
-        .unwrap_or(0)
+    a.iter().zip(b).map(|(x, y)| x.abs_diff(*y)).max().unwrap_or(0)
 }
 
 fn is_edge(reference: &[u8], w: usize, h: usize, x: usize, y: usize) -> bool {
@@ -47,11 +43,7 @@ fn is_edge(reference: &[u8], w: usize, h: usize, x: usize, y: usize) -> bool {
                 continue;
             }
             let other = at(nx as usize, ny as usize);
-            if me
-                .iter()
-                .zip(other)
-                .any(|(a, b)| (*a as i32 - *b as i32).abs() > EDGE_STEP)
-            {
+            if me.iter().zip(other).any(|(a, b)| (*a as i32 - *b as i32).abs() > EDGE_STEP) {
                 return true;
             }
         }
@@ -61,10 +53,7 @@ fn is_edge(reference: &[u8], w: usize, h: usize, x: usize, y: usize) -> bool {
 
 /// Compare `ours` against `reference` (both RGBA, same size).
 pub fn diff(ours: &[u8], reference: &[u8], w: usize, h: usize) -> Diff {
-    let mut d = Diff {
-        pixels: w * h,
-        ..Default::default()
-    };
+    let mut d = Diff { pixels: w * h, ..Default::default() };
     let mut sq = 0.0f64;
     for y in 0..h {
         for x in 0..w {
@@ -88,11 +77,7 @@ pub fn diff(ours: &[u8], reference: &[u8], w: usize, h: usize) -> Diff {
         }
     }
     let mse = sq / (w * h * 3) as f64;
-    d.psnr = if mse == 0.0 {
-        f64::INFINITY
-    } else {
-        10.0 * (255.0f64 * 255.0 / mse).log10()
-    };
+    d.psnr = if mse == 0.0 { f64::INFINITY } else { 10.0 * (255.0f64 * 255.0 / mse).log10() };
     d
 }
 
@@ -107,20 +92,14 @@ impl std::fmt::Display for Diff {
             self.edge,
             self.interior,
             self.interior_max,
-            if self.psnr.is_infinite() {
-                "inf".to_string()
-            } else {
-                format!("{:.1}", self.psnr)
-            }
+            if self.psnr.is_infinite() { "inf".to_string() } else { format!("{:.1}", self.psnr) }
         )
     }
 }
 
 /// Where the images of a test go.
 pub fn out_dir(kind: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("target")
-        .join(kind);
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target").join(kind);
     std::fs::create_dir_all(&dir).expect("create output directory");
     dir
 }

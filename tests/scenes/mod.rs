@@ -5,7 +5,7 @@
 use gerel::consts::*;
 use gerel::enums::*;
 use gerel::glut::shapes::solid_sphere;
-use gerel::{FloatArrays, Gl};
+use gerel::{Elements, FloatArrays, Gl};
 
 /// A scene and its size.
 pub struct Scene {
@@ -150,10 +150,7 @@ fn two_lights_separate_specular(gl: &mut dyn Gl) {
         gl.light(1, LightParam::Position, &[-1.0, 0.5, 1.0, 0.0]);
         gl.light(1, LightParam::Diffuse, &[0.8, 0.2, 0.2, 1.0]);
         gl.light(1, LightParam::Specular, &[1.0, 1.0, 0.0, 1.0]);
-        gl.light_model(
-            LightModelParam::ColorControl,
-            &[GL_SEPARATE_SPECULAR_COLOR as f32],
-        );
+        gl.light_model(LightModelParam::ColorControl, &[GL_SEPARATE_SPECULAR_COLOR as f32]);
         gl.material(Face::Front, MaterialParam::Specular, &[1.0, 1.0, 1.0, 1.0]);
         gl.material(Face::Front, MaterialParam::Shininess, &[60.0]);
     });
@@ -272,11 +269,7 @@ fn colored_vertices(gl: &mut dyn Gl, mode: PrimitiveMode, pts: &[(f32, f32)]) {
     gl.begin(mode);
     for (i, &(x, y)) in pts.iter().enumerate() {
         let k = i as f32;
-        gl.color3(
-            (k * 0.37).fract(),
-            (k * 0.61 + 0.2).fract(),
-            (k * 0.13 + 0.5).fract(),
-        );
+        gl.color3((k * 0.37).fract(), (k * 0.61 + 0.2).fract(), (k * 0.13 + 0.5).fract());
         gl.vertex2(x, y);
     }
     gl.end();
@@ -294,24 +287,13 @@ fn grid_points(n: usize, w: f32, h: f32, jitter: f32) -> Vec<(f32, f32)> {
 }
 
 fn zigzag(n: usize, w: f32, h: f32) -> Vec<(f32, f32)> {
-    (0..n)
-        .map(|i| {
-            (
-                10.0 + i as f32 * (w - 20.0) / n as f32 + 0.3,
-                if i % 2 == 0 { 20.3 } else { h - 20.7 },
-            )
-        })
-        .collect()
+    (0..n).map(|i| (10.0 + i as f32 * (w - 20.0) / n as f32 + 0.3, if i % 2 == 0 { 20.3 } else { h - 20.7 })).collect()
 }
 
 fn mode_scene(gl: &mut dyn Gl, mode: PrimitiveMode, pts: Vec<(f32, f32)>, flat: bool) {
     ortho_2d(gl, 200.0, 200.0);
     gl.viewport(0, 0, 200, 200);
-    gl.shade_model(if flat {
-        ShadeModel::Flat
-    } else {
-        ShadeModel::Smooth
-    });
+    gl.shade_model(if flat { ShadeModel::Flat } else { ShadeModel::Smooth });
     colored_triangles(gl, mode, &pts);
 }
 
@@ -351,11 +333,7 @@ fn quad_strip_points() -> Vec<(f32, f32)> {
         .map(|i| {
             (
                 10.0 + (i / 2) as f32 * 45.0 + (i % 2) as f32 * 3.0,
-                if i % 2 == 0 {
-                    20.0
-                } else {
-                    180.0 - i as f32 * 4.0
-                },
+                if i % 2 == 0 { 20.0 } else { 180.0 - i as f32 * 4.0 },
             )
         })
         .collect()
@@ -370,10 +348,7 @@ fn points(gl: &mut dyn Gl) {
         gl.begin(PrimitiveMode::Points);
         for i in 0..8 {
             gl.color3(1.0, i as f32 / 8.0, k as f32 / 4.0);
-            gl.vertex2(
-                5.0 + i as f32 * 11.3 + k as f32 * 0.25,
-                10.0 + k as f32 * 22.0 + i as f32 * 0.37,
-            );
+            gl.vertex2(5.0 + i as f32 * 11.3 + k as f32 * 0.25, 10.0 + k as f32 * 22.0 + i as f32 * 0.37);
         }
         gl.end();
     }
@@ -410,16 +385,9 @@ fn fill_rule_grid(gl: &mut dyn Gl) {
     let mut k = 0;
     for j in 0..18 {
         for i in 0..13 {
-            for tri in [
-                [p(i, j), p(i + 1, j), p(i + 1, j + 1)],
-                [p(i, j), p(i + 1, j + 1), p(i, j + 1)],
-            ] {
+            for tri in [[p(i, j), p(i + 1, j), p(i + 1, j + 1)], [p(i, j), p(i + 1, j + 1), p(i, j + 1)]] {
                 k += 1;
-                gl.color3(
-                    (k % 7) as f32 / 6.0,
-                    (k % 5) as f32 / 4.0,
-                    (k % 3) as f32 / 2.0,
-                );
+                gl.color3((k % 7) as f32 / 6.0, (k % 5) as f32 / 4.0, (k % 3) as f32 / 2.0);
                 for (x, y) in tri {
                     gl.vertex2(x, y);
                 }
@@ -465,14 +433,7 @@ fn side_clip(gl: &mut dyn Gl) {
     colored_triangles(
         gl,
         PrimitiveMode::Triangles,
-        &[
-            (-40.0, 10.0),
-            (60.0, 30.0),
-            (20.0, 140.0),
-            (70.0, -30.0),
-            (150.0, 50.0),
-            (90.0, 90.0),
-        ],
+        &[(-40.0, 10.0), (60.0, 30.0), (20.0, 140.0), (70.0, -30.0), (150.0, 50.0), (90.0, 90.0)],
     );
 }
 
@@ -540,14 +501,7 @@ fn culled(gl: &mut dyn Gl, face: Face, front: FrontFace) {
     colored_triangles(
         gl,
         PrimitiveMode::Triangles,
-        &[
-            (5.0, 10.0),
-            (45.0, 12.0),
-            (25.0, 90.0),
-            (55.0, 10.0),
-            (75.0, 90.0),
-            (95.0, 12.0),
-        ],
+        &[(5.0, 10.0), (45.0, 12.0), (25.0, 90.0), (55.0, 10.0), (75.0, 90.0), (95.0, 12.0)],
     );
 }
 
@@ -557,21 +511,11 @@ fn polygon_mode_scene(gl: &mut dyn Gl, mode: PolygonMode) {
     gl.polygon_mode(Face::FrontAndBack, mode);
     gl.point_size(2.0);
     gl.clear(CLEAR);
-    colored_triangles(
-        gl,
-        PrimitiveMode::Quads,
-        &[(10.5, 10.5), (60.0, 15.0), (55.0, 60.0), (12.0, 50.0)],
-    );
+    colored_triangles(gl, PrimitiveMode::Quads, &[(10.5, 10.5), (60.0, 15.0), (55.0, 60.0), (12.0, 50.0)]);
     colored_vertices(
         gl,
         PrimitiveMode::Polygon,
-        &[
-            (70.0, 70.0),
-            (95.0, 75.0),
-            (92.0, 95.0),
-            (75.0, 97.0),
-            (65.0, 85.0),
-        ],
+        &[(70.0, 70.0), (95.0, 75.0), (92.0, 95.0), (75.0, 97.0), (65.0, 85.0)],
     );
 }
 
@@ -602,25 +546,11 @@ fn vertex_array_strip(gl: &mut dyn Gl) {
     ortho_2d(gl, 100.0, 100.0);
     gl.viewport(0, 0, 100, 100);
     gl.clear(CLEAR);
-    let pos: Vec<f32> = (0..12)
-        .flat_map(|i| {
-            [
-                5.0 + i as f32 * 8.0,
-                if i % 2 == 0 { 10.0 } else { 90.0 },
-                0.0,
-            ]
-        })
-        .collect();
-    let col: Vec<f32> = (0..12)
-        .flat_map(|i| [i as f32 / 12.0, 1.0 - i as f32 / 12.0, 0.5, 1.0])
-        .collect();
-    let arrays = FloatArrays {
-        vertex: (3, &pos),
-        normal: None,
-        color: Some((4, &col)),
-        texcoord: None,
-    };
-    gl.draw_float_arrays(PrimitiveMode::TriangleStrip, &arrays, None);
+    let pos: Vec<f32> =
+        (0..12).flat_map(|i| [5.0 + i as f32 * 8.0, if i % 2 == 0 { 10.0 } else { 90.0 }, 0.0]).collect();
+    let col: Vec<f32> = (0..12).flat_map(|i| [i as f32 / 12.0, 1.0 - i as f32 / 12.0, 0.5, 1.0]).collect();
+    let arrays = FloatArrays { vertex: (3, &pos), normal: None, color: Some((4, &col)), texcoord: None };
+    gl.draw_float_arrays(PrimitiveMode::TriangleStrip, &arrays, Elements::all(12));
 }
 
 fn immediate_strip(gl: &mut dyn Gl) {
@@ -630,11 +560,7 @@ fn immediate_strip(gl: &mut dyn Gl) {
     gl.begin(PrimitiveMode::TriangleStrip);
     for i in 0..12 {
         gl.color4(i as f32 / 12.0, 1.0 - i as f32 / 12.0, 0.5, 1.0);
-        gl.vertex3(
-            5.0 + i as f32 * 8.0,
-            if i % 2 == 0 { 10.0 } else { 90.0 },
-            0.0,
-        );
+        gl.vertex3(5.0 + i as f32 * 8.0, if i % 2 == 0 { 10.0 } else { 90.0 }, 0.0);
     }
     gl.end();
 }
@@ -671,23 +597,14 @@ fn lecture_tetrahedron(gl: &mut dyn Gl) {
     gl.scale(0.7, 0.7, 0.7);
     gl.rotate(25.0, 1.0, 1.0, 0.0);
     gl.clear(CLEAR);
-    let v = [
-        [-1.0f32, -1.0, -1.0],
-        [1.0, -1.0, 1.0],
-        [-1.0, 1.0, 1.0],
-        [1.0, 1.0, -1.0],
-    ];
+    let v = [[-1.0f32, -1.0, -1.0], [1.0, -1.0, 1.0], [-1.0, 1.0, 1.0], [1.0, 1.0, -1.0]];
     let faces = [[1usize, 3, 2], [0, 2, 3], [0, 3, 1], [0, 1, 2]];
     gl.begin(PrimitiveMode::Triangles);
     for f in faces {
         let (a, b, c) = (v[f[0]], v[f[1]], v[f[2]]);
         let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
         let w = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
-        let n = [
-            u[1] * w[2] - u[2] * w[1],
-            u[2] * w[0] - u[0] * w[2],
-            u[0] * w[1] - u[1] * w[0],
-        ];
+        let n = [u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]];
         let l = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
         gl.normal3(n[0] / l, n[1] / l, n[2] / l);
         for p in [a, b, c] {
@@ -820,11 +737,7 @@ fn offset_viewport_and_scissor(gl: &mut dyn Gl) {
     gl.scissor(-10, 20, 70, 500);
     gl.clear_color(0.3, 0.0, 0.0, 1.0);
     gl.clear(CLEAR);
-    colored_vertices(
-        gl,
-        PrimitiveMode::Triangles,
-        &[(-1.0, -1.0), (1.0, -0.8), (0.1, 1.0)],
-    );
+    colored_vertices(gl, PrimitiveMode::Triangles, &[(-1.0, -1.0), (1.0, -0.8), (0.1, 1.0)]);
 }
 
 fn reversed_depth_range(gl: &mut dyn Gl) {
