@@ -17,11 +17,13 @@
 //! ```
 #![warn(missing_docs)]
 
+#[cfg(feature = "capi")]
 pub mod capi;
 pub mod consts;
 pub mod context;
 pub mod convert;
 pub mod gl;
+pub mod glu;
 pub mod glut;
 pub mod raster;
 pub mod reference;

@@ -25,7 +25,7 @@ fn render_gerel(scene: &scenes::Scene) -> Vec<u8> {
 fn render_mesa(scene: &scenes::Scene) -> Vec<u8> {
     let (w, h) = scene.size;
     let mut gl = OsMesa::new(w, h).unwrap_or_else(|e| panic!("the differential tests need Mesa's OSMesa: {e}"));
-    (scene.draw)(&mut gl);
+    (scene.draw)(&mut *gl);
     gl.read_rgba()
 }
 

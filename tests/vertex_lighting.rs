@@ -209,9 +209,9 @@ fn lit_vertex_colours_are_bit_identical_to_mesa() {
         let projection = projection_undoing(&ctx.state.transform.modelview.top().m);
 
         let mut mesa = OsMesa::with_type(N, N, true).unwrap_or_else(|e| panic!("needs Mesa's OSMesa: {e}"));
-        setup_common(&mut mesa);
-        config(&mut mesa);
-        draw_points(&mut mesa, color, &projection);
+        setup_common(&mut *mesa);
+        config(&mut *mesa);
+        draw_points(&mut *mesa, color, &projection);
         let theirs = mesa.read_rgba_f32();
 
         ctx.color4(color[0], color[1], color[2], color[3]);

@@ -1014,6 +1014,7 @@ pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
 pub extern "C" fn glFlush() {
     with_current((), |c| c.finish());
     super::osmesa::after_flush();
+    super::glut::after_flush();
 }
 
 #[unsafe(no_mangle)]

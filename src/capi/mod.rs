@@ -6,6 +6,7 @@
 //! `catch_unwind`, and a call with no current context does nothing.
 
 pub mod gl;
+pub mod glut;
 pub mod osmesa;
 
 use crate::Context;

@@ -83,17 +83,64 @@ gl_table! {
     glGetError: fn() -> u32;
     glReadPixels: fn(i32, i32, i32, i32, u32, u32, *mut c_void);
     glPixelStorei: fn(u32, i32);
+    OSMesaGetIntegerv: fn(i32, *mut i32);
 }
 
-/// An OSMesa context rendering into its own RGBA buffer.
-pub struct OsMesa {
+/// Mesa's GL functions, loaded from `libOSMesa.so.8`, acting on whatever
+/// OSMesa context is current on this thread.
+pub struct MesaGl {
     gl: Table,
+    _lib: Library,
+}
+
+impl MesaGl {
+    /// Load `libOSMesa.so.8` (once per process; later loads share it).
+    pub fn load() -> Result<MesaGl, String> {
+        // SAFETY: loading Mesa runs its initialisers, which have no preconditions.
+        let lib = unsafe { Library::new("libOSMesa.so.8") }
+            .map_err(|e| format!("cannot load libOSMesa.so.8 ({e}); install it with `apt-get install libosmesa6`"))?;
+        let gl = Table::load(&lib)?;
+        Ok(MesaGl { gl, _lib: lib })
+    }
+
+    /// Size of the current OSMesa buffer.
+    fn current_size(&self) -> (usize, usize) {
+        const OSMESA_WIDTH: i32 = 0x20;
+        const OSMESA_HEIGHT: i32 = 0x21;
+        let (mut w, mut h) = (0i32, 0i32);
+        // SAFETY: plain queries into two ints.
+        unsafe {
+            (self.gl.OSMesaGetIntegerv)(OSMESA_WIDTH, &mut w);
+            (self.gl.OSMesaGetIntegerv)(OSMESA_HEIGHT, &mut h);
+        }
+        (w.max(0) as usize, h.max(0) as usize)
+    }
+
+    fn read(&mut self, ty: u32, bytes_per_channel: usize) -> Vec<u8> {
+        let (w, h) = self.current_size();
+        let mut out = vec![0u8; w * h * 4 * bytes_per_channel];
+        // SAFETY: `out` holds the whole current buffer in the requested type.
+        unsafe {
+            (self.gl.glFinish)();
+            (self.gl.glPixelStorei)(GL_PACK_ALIGNMENT, 1);
+            (self.gl.glReadPixels)(0, 0, w as i32, h as i32, GL_RGBA, ty, out.as_mut_ptr().cast());
+        }
+        out
+    }
+
+    /// `glReadPixels(GL_RGBA, GL_FLOAT)` of the whole current buffer.
+    pub fn read_rgba_f32(&mut self) -> Vec<f32> {
+        self.read(GL_FLOAT, 4).chunks(4).map(|b| f32::from_ne_bytes([b[0], b[1], b[2], b[3]])).collect()
+    }
+}
+
+/// An OSMesa context rendering into its own buffer (RGBA8, or RGBA float).
+pub struct OsMesa {
+    mesa: MesaGl,
     ctx: *mut c_void,
     buffer: Vec<f32>,
     float: bool,
-    width: usize,
-    height: usize,
-    _lib: Library,
+    dims: (usize, usize),
 }
 
 impl OsMesa {
@@ -106,54 +153,61 @@ impl OsMesa {
     /// Like [`OsMesa::new`], with a `GL_FLOAT` RGBA colour buffer when `float`:
     /// fragment colours are then stored unquantized (for diagnosing 1-ulp differences).
     pub fn with_type(width: usize, height: usize, float: bool) -> Result<OsMesa, String> {
-        // SAFETY: loading Mesa runs its initialisers, which have no preconditions.
-        let lib = unsafe { Library::new("libOSMesa.so.8") }
-            .map_err(|e| format!("cannot load libOSMesa.so.8 ({e}); install it with `apt-get install libosmesa6`"))?;
-        let gl = Table::load(&lib)?;
+        let mesa = MesaGl::load()?;
         const OSMESA_RGBA: u32 = GL_RGBA;
-        // SAFETY: plain OSMesa calls with valid arguments; the buffer outlives the context.
-        unsafe {
-            let ctx = (gl.OSMesaCreateContextExt)(OSMESA_RGBA, 24, 8, 0, std::ptr::null_mut());
-            if ctx.is_null() {
-                return Err("OSMesaCreateContextExt failed".into());
-            }
-            let mut buffer = vec![0f32; width * height * 4];
-            let ty = if float { GL_FLOAT } else { GL_UNSIGNED_BYTE };
-            if (gl.OSMesaMakeCurrent)(ctx, buffer.as_mut_ptr().cast(), ty, width as i32, height as i32) == 0 {
-                (gl.OSMesaDestroyContext)(ctx);
-                return Err("OSMesaMakeCurrent failed".into());
-            }
-            (gl.glPixelStorei)(GL_PACK_ALIGNMENT, 1);
-            Ok(OsMesa { gl, ctx, buffer, float, width, height, _lib: lib })
+        // SAFETY: plain OSMesa call with valid arguments.
+        let ctx = unsafe { (mesa.gl.OSMesaCreateContextExt)(OSMESA_RGBA, 24, 8, 0, std::ptr::null_mut()) };
+        if ctx.is_null() {
+            return Err("OSMesaCreateContextExt failed".into());
         }
+        let mut m = OsMesa { mesa, ctx, buffer: Vec::new(), float, dims: (0, 0) };
+        m.resize(width, height)?;
+        Ok(m)
+    }
+
+    /// Give the context a new `width`×`height` buffer and make it current.
+    pub fn resize(&mut self, width: usize, height: usize) -> Result<(), String> {
+        self.buffer = vec![0f32; width * height * 4];
+        self.dims = (width, height);
+        self.make_current()
+    }
+
+    /// Make this context (and its buffer) current on this thread.
+    pub fn make_current(&mut self) -> Result<(), String> {
+        let ty = if self.float { GL_FLOAT } else { GL_UNSIGNED_BYTE };
+        let (w, h) = (self.width(), self.height());
+        // SAFETY: the buffer is large enough for either type and outlives the binding.
+        let ok = unsafe {
+            (self.mesa.gl.OSMesaMakeCurrent)(self.ctx, self.buffer.as_mut_ptr().cast(), ty, w as i32, h as i32)
+        };
+        if ok == 0 { Err("OSMesaMakeCurrent failed".into()) } else { Ok(()) }
+    }
+
+    fn width(&self) -> usize {
+        self.dims.0
+    }
+    fn height(&self) -> usize {
+        self.dims.1
     }
 }
 
-impl OsMesa {
-    /// `glReadPixels(GL_RGBA, GL_FLOAT)` of the whole buffer.
-    pub fn read_rgba_f32(&mut self) -> Vec<f32> {
-        let mut out = vec![0f32; self.width * self.height * 4];
-        // SAFETY: `out` holds width*height RGBA floats.
-        unsafe {
-            (self.gl.glFinish)();
-            (self.gl.glReadPixels)(
-                0,
-                0,
-                self.width as i32,
-                self.height as i32,
-                GL_RGBA,
-                GL_FLOAT,
-                out.as_mut_ptr().cast(),
-            );
-        }
-        out
+impl std::ops::Deref for OsMesa {
+    type Target = MesaGl;
+    fn deref(&self) -> &MesaGl {
+        &self.mesa
+    }
+}
+
+impl std::ops::DerefMut for OsMesa {
+    fn deref_mut(&mut self) -> &mut MesaGl {
+        &mut self.mesa
     }
 }
 
 impl Drop for OsMesa {
     fn drop(&mut self) {
         // SAFETY: the context was created by this library and is destroyed once.
-        unsafe { (self.gl.OSMesaDestroyContext)(self.ctx) }
+        unsafe { (self.mesa.gl.OSMesaDestroyContext)(self.ctx) }
     }
 }
 
@@ -163,7 +217,7 @@ fn cap(c: Capability) -> u32 {
 
 // SAFETY (for every method below): each call passes values of the types the GL
 // function takes, and pointers only to live slices of the right length.
-impl Gl for OsMesa {
+impl Gl for MesaGl {
     fn viewport(&mut self, x: i32, y: i32, w: i32, h: i32) {
         unsafe { (self.gl.glViewport)(x, y, w, h) }
     }
@@ -322,20 +376,6 @@ impl Gl for OsMesa {
         unsafe { (self.gl.glGetError)() }
     }
     fn read_rgba(&mut self) -> Vec<u8> {
-        let mut out = vec![0u8; self.width * self.height * 4];
-        unsafe {
-            (self.gl.glFinish)();
-            (self.gl.glReadPixels)(
-                0,
-                0,
-                self.width as i32,
-                self.height as i32,
-                GL_RGBA,
-                GL_UNSIGNED_BYTE,
-                out.as_mut_ptr().cast(),
-            );
-        }
-        let _ = (&self.buffer, self.float);
-        out
+        self.read(GL_UNSIGNED_BYTE, 1)
     }
 }

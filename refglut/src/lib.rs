@@ -1,0 +1,65 @@
+//! gerel's GLUT and GLU, rendering with Mesa: a C program linked against this
+//! library and `libOSMesa.so.8` gets freeglut's behaviour from gerel's own GLUT
+//! code (same shapes, same GLU arithmetic, same headless main loop), while every
+//! `gl*` call goes to Mesa. The differential tests compare gerel against it.
+
+use gerel::Gl;
+use gerel::glut::runtime::{Backend, Glut, GlutHandle};
+use gerel::reference::osmesa::{MesaGl, OsMesa};
+use std::cell::RefCell;
+
+/// Windows are OSMesa contexts with their own buffers.
+pub struct MesaBackend;
+
+impl Backend for MesaBackend {
+    type Context = OsMesa;
+    fn create_context(&mut self, width: usize, height: usize) -> Option<OsMesa> {
+        OsMesa::new(width, height).map_err(|e| eprintln!("gerel-refglut: {e}")).ok()
+    }
+    fn make_current(&mut self, ctx: &mut OsMesa) {
+        if let Err(e) = ctx.make_current() {
+            eprintln!("gerel-refglut: {e}");
+        }
+    }
+    fn resize(&mut self, ctx: &mut OsMesa, width: usize, height: usize) {
+        if let Err(e) = ctx.resize(width, height) {
+            eprintln!("gerel-refglut: {e}");
+        }
+    }
+    fn read_frame(&mut self, ctx: &mut OsMesa) -> Vec<u8> {
+        ctx.read_rgba()
+    }
+    fn gl<'a>(&'a mut self, ctx: &'a mut OsMesa) -> &'a mut dyn Gl {
+        &mut **ctx
+    }
+}
+
+thread_local! {
+    static GLUT: RefCell<Glut<MesaBackend>> = RefCell::new(Glut::new(MesaBackend));
+    static MESA: RefCell<Option<MesaGl>> = const { RefCell::new(None) };
+}
+
+/// The GLUT state of this thread.
+pub struct MesaGlut;
+
+impl GlutHandle for MesaGlut {
+    type B = MesaBackend;
+    fn with<R>(f: impl FnOnce(&mut Glut<MesaBackend>) -> R) -> Option<R> {
+        GLUT.with(|g| g.try_borrow_mut().ok().map(|mut g| f(&mut g)))
+    }
+}
+
+/// Run `f` with Mesa's GL (acting on the current OSMesa context).
+pub fn with_mesa_gl(f: &mut dyn FnMut(&mut dyn Gl)) {
+    MESA.with(|m| {
+        let Ok(mut m) = m.try_borrow_mut() else { return };
+        if m.is_none() {
+            *m = MesaGl::load().map_err(|e| eprintln!("gerel-refglut: {e}")).ok();
+        }
+        if let Some(gl) = m.as_mut() {
+            f(gl);
+        }
+    });
+}
+
+gerel::export_glut_and_glu!(MesaGlut, with_mesa_gl);

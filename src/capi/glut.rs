@@ -1,0 +1,63 @@
+//! GLUT and GLU for gerel's own contexts: the backend that makes a
+//! [`Context`] per window, and the C entry points (expanded from
+//! [`export_glut_and_glu!`](crate::export_glut_and_glu)).
+
+use super::{set_current, with_current};
+use crate::Context;
+use crate::gl::Gl;
+use crate::glut::runtime::{Backend, Glut, GlutHandle};
+use std::cell::RefCell;
+
+/// Windows are gerel contexts.
+pub struct GerelBackend;
+
+impl Backend for GerelBackend {
+    type Context = Box<Context>;
+    fn create_context(&mut self, width: usize, height: usize) -> Option<Box<Context>> {
+        Some(Box::new(Context::new(width, height)))
+    }
+    fn make_current(&mut self, ctx: &mut Box<Context>) {
+        set_current(&mut **ctx);
+    }
+    fn resize(&mut self, ctx: &mut Box<Context>, width: usize, height: usize) {
+        ctx.resize(width, height);
+    }
+    fn read_frame(&mut self, ctx: &mut Box<Context>) -> Vec<u8> {
+        ctx.read_rgba()
+    }
+    fn gl<'a>(&'a mut self, ctx: &'a mut Box<Context>) -> &'a mut dyn Gl {
+        &mut **ctx
+    }
+}
+
+thread_local! {
+    static GLUT: RefCell<Glut<GerelBackend>> = RefCell::new(Glut::new(GerelBackend));
+}
+
+/// The GLUT state of this thread.
+pub struct GerelGlut;
+
+impl GlutHandle for GerelGlut {
+    type B = GerelBackend;
+    fn with<R>(f: impl FnOnce(&mut Glut<GerelBackend>) -> R) -> Option<R> {
+        GLUT.with(|g| g.try_borrow_mut().ok().map(|mut g| f(&mut g)))
+    }
+}
+
+/// Run `f` on the current context as a [`Gl`] (nothing without one).
+pub fn with_current_gl(f: &mut dyn FnMut(&mut dyn Gl)) {
+    with_current((), |ctx| f(ctx));
+}
+
+/// After `glFlush`: a single-buffered GLUT window presents its frame.
+pub(crate) fn after_flush() {
+    GerelGlut::with(|g| {
+        let current = super::current_ptr();
+        let single = g.current_window().is_some_and(|w| !w.double_buffered && std::ptr::eq(&*w.context, current));
+        if single {
+            g.present_current();
+        }
+    });
+}
+
+crate::export_glut_and_glu!(GerelGlut, with_current_gl);

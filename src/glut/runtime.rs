@@ -1,0 +1,488 @@
+//! GLUT's windows, callbacks and main loop, independent of what renders: a
+//! [`Backend`] supplies contexts (gerel's own, or Mesa's through OSMesa for the
+//! reference build), a [`Surface`] receives presented frames.
+//!
+//! Callbacks are C function pointers that may call back into GLUT, so the state
+//! is never borrowed while one runs: every step takes the state, copies out
+//! what it needs, releases it, then calls.
+
+use super::consts::*;
+use super::surface::Surface;
+use super::surface::headless::PngSurface;
+use crate::gl::Gl;
+use std::ffi::{c_int, c_uchar};
+use std::path::PathBuf;
+
+/// `void (*)(void)`: display, idle, close.
+pub type VoidFn = extern "C" fn();
+/// `void (*)(int, int)`: reshape, motion.
+pub type IntIntFn = extern "C" fn(c_int, c_int);
+/// `void (*)(unsigned char, int, int)`: keyboard.
+pub type KeyboardFn = extern "C" fn(c_uchar, c_int, c_int);
+/// `void (*)(int, int, int)`: special keys.
+pub type SpecialFn = extern "C" fn(c_int, c_int, c_int);
+/// `void (*)(int, int, int, int)`: mouse buttons.
+pub type MouseFn = extern "C" fn(c_int, c_int, c_int, c_int);
+/// `void (*)(int)`: visibility, entry, timers.
+pub type IntFn = extern "C" fn(c_int);
+
+/// Simulated time per main-loop turn in headless mode (a 62.5 Hz frame clock).
+pub const FRAME_MS: u64 = 16;
+
+/// What renders for GLUT.
+pub trait Backend {
+    /// One window's GL context.
+    type Context;
+    /// Make a context with a `width`×`height` drawable.
+    fn create_context(&mut self, width: usize, height: usize) -> Option<Self::Context>;
+    /// Make `ctx` current on this thread.
+    fn make_current(&mut self, ctx: &mut Self::Context);
+    /// Give `ctx` a new drawable size (contents lost).
+    fn resize(&mut self, ctx: &mut Self::Context, width: usize, height: usize);
+    /// The context's colour buffer, bottom row first.
+    fn read_frame(&mut self, ctx: &mut Self::Context) -> Vec<u8>;
+    /// The GL commands of `ctx` (it must be current).
+    fn gl<'a>(&'a mut self, ctx: &'a mut Self::Context) -> &'a mut dyn Gl;
+}
+
+/// A window's callbacks.
+#[derive(Clone, Copy, Default)]
+#[allow(missing_docs)]
+pub struct Callbacks {
+    pub display: Option<VoidFn>,
+    pub reshape: Option<IntIntFn>,
+    pub keyboard: Option<KeyboardFn>,
+    pub keyboard_up: Option<KeyboardFn>,
+    pub special: Option<SpecialFn>,
+    pub special_up: Option<SpecialFn>,
+    pub mouse: Option<MouseFn>,
+    pub motion: Option<IntIntFn>,
+    pub passive_motion: Option<IntIntFn>,
+    pub visibility: Option<IntFn>,
+    pub entry: Option<IntFn>,
+    pub close: Option<VoidFn>,
+}
+
+/// One GLUT window.
+pub struct Window<C> {
+    /// GLUT's window id (1, 2, ...).
+    pub id: c_int,
+    /// Title.
+    pub title: String,
+    /// Size of the drawable.
+    pub size: (c_int, c_int),
+    /// Position (as requested; headless has no screen).
+    pub position: (c_int, c_int),
+    /// A size requested by `glutReshapeWindow`, applied at the next loop turn.
+    pub pending_size: Option<(c_int, c_int)>,
+    /// `GLUT_DOUBLE`.
+    pub double_buffered: bool,
+    /// Callbacks.
+    pub callbacks: Callbacks,
+    /// A redisplay is posted.
+    pub redisplay: bool,
+    /// Reshape (and visibility) have been sent.
+    pub mapped: bool,
+    /// The GL context.
+    pub context: C,
+    surface: Box<dyn Surface>,
+}
+
+struct Timer {
+    due: u64,
+    sequence: u64,
+    func: IntFn,
+    value: c_int,
+}
+
+/// All of GLUT's state.
+pub struct Glut<B: Backend> {
+    /// What renders.
+    pub backend: B,
+    windows: Vec<Window<B::Context>>,
+    current: Option<c_int>,
+    next_id: c_int,
+    /// `glutInitDisplayMode`.
+    pub display_mode: u32,
+    /// `glutInitWindowSize`.
+    pub init_size: (c_int, c_int),
+    /// `glutInitWindowPosition`.
+    pub init_position: (c_int, c_int),
+    /// `glutInit` was called.
+    pub initialized: bool,
+    /// The program name from `argv[0]`, for the default output file.
+    pub program: String,
+    idle: Option<VoidFn>,
+    timers: Vec<Timer>,
+    timer_sequence: u64,
+    clock_ms: u64,
+    leave: bool,
+    /// `GLUT_ACTION_ON_WINDOW_CLOSE`.
+    pub action_on_close: u32,
+}
+
+impl<B: Backend> Glut<B> {
+    /// GLUT before `glutInit`.
+    pub fn new(backend: B) -> Self {
+        Glut {
+            backend,
+            windows: Vec::new(),
+            current: None,
+            next_id: 1,
+            display_mode: GLUT_RGBA | GLUT_SINGLE,
+            init_size: (300, 300),
+            init_position: (-1, -1),
+            initialized: false,
+            program: "gerel".into(),
+            idle: None,
+            timers: Vec::new(),
+            timer_sequence: 0,
+            clock_ms: 0,
+            leave: false,
+            action_on_close: GLUT_ACTION_EXIT,
+        }
+    }
+
+    fn window_index(&self, id: c_int) -> Option<usize> {
+        self.windows.iter().position(|w| w.id == id)
+    }
+
+    /// The current window.
+    pub fn current_window(&mut self) -> Option<&mut Window<B::Context>> {
+        let i = self.window_index(self.current?)?;
+        self.windows.get_mut(i)
+    }
+
+    /// The window with `id`.
+    pub fn window(&mut self, id: c_int) -> Option<&mut Window<B::Context>> {
+        let i = self.window_index(id)?;
+        self.windows.get_mut(i)
+    }
+
+    /// Ids of all windows, in creation order.
+    pub fn window_ids(&self) -> Vec<c_int> {
+        self.windows.iter().map(|w| w.id).collect()
+    }
+
+    /// The current window's id, or 0.
+    pub fn current_id(&self) -> c_int {
+        self.current.unwrap_or(0)
+    }
+
+    fn output_path(&self, id: c_int) -> PathBuf {
+        let base = std::env::var_os("GEREL_OUTPUT")
+            .map(PathBuf::from)
+            .unwrap_or_else(|| PathBuf::from(format!("{}.png", self.program)));
+        if id == 1 {
+            return base;
+        }
+        let stem = base.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+        base.with_file_name(format!("{stem}-{id}.png"))
+    }
+
+    /// `glutCreateWindow`: a window of the initial size, made current; 0 on failure.
+    pub fn create_window(&mut self, title: &str) -> c_int {
+        let (w, h) = (self.init_size.0.clamp(1, 16384), self.init_size.1.clamp(1, 16384));
+        let Some(mut context) = self.backend.create_context(w as usize, h as usize) else {
+            eprintln!("gerel: cannot create a {w}x{h} GL context");
+            return 0;
+        };
+        self.backend.make_current(&mut context);
+        let id = self.next_id;
+        self.next_id += 1;
+        let surface = Box::new(PngSurface::new(self.output_path(id)));
+        self.windows.push(Window {
+            id,
+            title: title.to_string(),
+            size: (w, h),
+            position: self.init_position,
+            pending_size: None,
+            double_buffered: self.display_mode & GLUT_DOUBLE != 0,
+            callbacks: Callbacks::default(),
+            redisplay: true,
+            mapped: false,
+            context,
+            surface,
+        });
+        self.current = Some(id);
+        id
+    }
+
+    /// `glutDestroyWindow`.
+    pub fn destroy_window(&mut self, id: c_int) {
+        if let Some(i) = self.window_index(id) {
+            self.windows.remove(i);
+            if self.current == Some(id) {
+                self.current = None;
+            }
+        }
+    }
+
+    /// `glutSetWindow`: make window `id` and its context current.
+    pub fn set_window(&mut self, id: c_int) {
+        let Some(i) = self.window_index(id) else { return };
+        let ctx = &mut self.windows[i].context;
+        self.backend.make_current(ctx);
+        self.current = Some(id);
+    }
+
+    /// Present the current window's frame to its surface.
+    pub fn present_current(&mut self) {
+        let Some(i) = self.current.and_then(|id| self.window_index(id)) else { return };
+        let w = &mut self.windows[i];
+        let frame = self.backend.read_frame(&mut w.context);
+        w.surface.present(&frame, w.size.0 as usize, w.size.1 as usize);
+    }
+
+    /// `glutTimerFunc`.
+    pub fn add_timer(&mut self, ms: u32, func: IntFn, value: c_int) {
+        self.timer_sequence += 1;
+        self.timers.push(Timer { due: self.clock_ms + ms as u64, sequence: self.timer_sequence, func, value });
+    }
+
+    /// `glutIdleFunc`.
+    pub fn set_idle(&mut self, f: Option<VoidFn>) {
+        self.idle = f;
+    }
+
+    /// `glutGet(GLUT_ELAPSED_TIME)`: milliseconds on the (deterministic, headless) clock.
+    pub fn elapsed_ms(&self) -> u64 {
+        self.clock_ms
+    }
+
+    /// `glutLeaveMainLoop`.
+    pub fn leave_main_loop(&mut self) {
+        self.leave = true;
+    }
+
+    /// `glutGet`.
+    pub fn get(&mut self, query: u32) -> c_int {
+        let mode = self.display_mode;
+        let win = self.current_window().map(|w| (w.size, w.position, w.double_buffered));
+        let (size, pos, double) = win.unwrap_or(((0, 0), (0, 0), false));
+        match query {
+            GLUT_WINDOW_X => pos.0.max(0),
+            GLUT_WINDOW_Y => pos.1.max(0),
+            GLUT_WINDOW_WIDTH => size.0,
+            GLUT_WINDOW_HEIGHT => size.1,
+            GLUT_WINDOW_BUFFER_SIZE => 32,
+            GLUT_WINDOW_RED_SIZE | GLUT_WINDOW_GREEN_SIZE | GLUT_WINDOW_BLUE_SIZE | GLUT_WINDOW_ALPHA_SIZE => 8,
+            GLUT_WINDOW_DEPTH_SIZE => 24,
+            GLUT_WINDOW_STENCIL_SIZE => 8,
+            GLUT_WINDOW_DOUBLEBUFFER => double as c_int,
+            GLUT_WINDOW_RGBA => 1,
+            GLUT_WINDOW_PARENT | GLUT_WINDOW_NUM_CHILDREN | GLUT_WINDOW_NUM_SAMPLES | GLUT_WINDOW_STEREO => 0,
+            GLUT_SCREEN_WIDTH => 1920,
+            GLUT_SCREEN_HEIGHT => 1080,
+            GLUT_INIT_WINDOW_X => self.init_position.0,
+            GLUT_INIT_WINDOW_Y => self.init_position.1,
+            GLUT_INIT_WINDOW_WIDTH => self.init_size.0,
+            GLUT_INIT_WINDOW_HEIGHT => self.init_size.1,
+            GLUT_INIT_DISPLAY_MODE => mode as c_int,
+            GLUT_DISPLAY_MODE_POSSIBLE => 1,
+            GLUT_ELAPSED_TIME => self.clock_ms.min(i32::MAX as u64) as c_int,
+            GLUT_INIT_STATE => self.initialized as c_int,
+            GLUT_ACTION_ON_WINDOW_CLOSE => self.action_on_close as c_int,
+            GLUT_VERSION => 30400,
+            GLUT_FULL_SCREEN => 0,
+            _ => -1,
+        }
+    }
+}
+
+/// Access to the one GLUT state of a library build.
+pub trait GlutHandle: 'static {
+    /// The backend of this build.
+    type B: Backend;
+    /// Run `f` on the state; `None` if GLUT is busy (a re-entrant call).
+    fn with<R>(f: impl FnOnce(&mut Glut<Self::B>) -> R) -> Option<R>;
+}
+
+/// The number of main-loop turns to run headless (`GEREL_FRAMES`, default 1).
+pub fn headless_frames() -> u64 {
+    std::env::var("GEREL_FRAMES").ok().and_then(|s| s.trim().parse().ok()).filter(|&n| n > 0).unwrap_or(1)
+}
+
+/// Map the windows that have not been shown yet, and apply pending
+/// `glutReshapeWindow` sizes: resize, reshape (or the default viewport), then
+/// visibility for a first showing.
+fn map_new_windows<H: GlutHandle>() {
+    let ids = H::with(|g| g.window_ids()).unwrap_or_default();
+    for id in ids {
+        let todo = H::with(|g| {
+            g.set_window(id);
+            let Glut { backend, windows, .. } = g;
+            let w = windows.iter_mut().find(|w| w.id == id)?;
+            let resized = w.pending_size.take().filter(|&s| s != w.size);
+            if w.mapped && resized.is_none() {
+                return None;
+            }
+            if let Some((pw, ph)) = resized {
+                w.size = (pw.clamp(1, 16384), ph.clamp(1, 16384));
+                w.redisplay = true;
+                backend.resize(&mut w.context, w.size.0 as usize, w.size.1 as usize);
+            }
+            let first = !w.mapped;
+            w.mapped = true;
+            if w.callbacks.reshape.is_none() {
+                backend.gl(&mut w.context).viewport(0, 0, w.size.0, w.size.1);
+            }
+            Some((w.size, w.callbacks, first))
+        })
+        .flatten();
+        if let Some((size, cbs, first)) = todo {
+            if let Some(reshape) = cbs.reshape {
+                reshape(size.0, size.1);
+            }
+            if let (true, Some(vis)) = (first, cbs.visibility) {
+                vis(GLUT_VISIBLE as c_int);
+            }
+        }
+    }
+}
+
+/// Call display for every window with a redisplay posted.
+fn display_pending<H: GlutHandle>() {
+    let ids = H::with(|g| g.window_ids()).unwrap_or_default();
+    for id in ids {
+        let todo = H::with(|g| {
+            let w = g.window(id)?;
+            if !w.redisplay {
+                return None;
+            }
+            w.redisplay = false;
+            let (display, double) = (w.callbacks.display, w.double_buffered);
+            g.set_window(id);
+            Some((display, double))
+        })
+        .flatten();
+        if let Some((Some(display), double)) = todo {
+            display();
+            if !double {
+                // A single-buffered window shows what display drew.
+                H::with(|g| {
+                    g.set_window(id);
+                    g.present_current();
+                });
+            }
+        }
+    }
+}
+
+/// Fire the timers due by now, earliest first.
+fn fire_timers<H: GlutHandle>() {
+    loop {
+        let next = H::with(|g| {
+            let now = g.clock_ms;
+            let i = g
+                .timers
+                .iter()
+                .enumerate()
+                .filter(|(_, t)| t.due <= now)
+                .min_by_key(|(_, t)| (t.due, t.sequence))
+                .map(|(i, _)| i)?;
+            let t = g.timers.remove(i);
+            Some((t.func, t.value))
+        })
+        .flatten();
+        match next {
+            Some((f, v)) => f(v),
+            None => break,
+        }
+    }
+}
+
+/// One turn of the main loop: apply reshapes, timers and idle (after the first
+/// turn), then redisplay.
+pub fn loop_turn<H: GlutHandle>(first: bool) {
+    if !first {
+        H::with(|g| g.clock_ms += FRAME_MS);
+        fire_timers::<H>();
+        if let Some(idle) = H::with(|g| g.idle).flatten() {
+            idle();
+        }
+    }
+    map_new_windows::<H>();
+    display_pending::<H>();
+}
+
+/// `glutMainLoop`, headless: `GEREL_FRAMES` turns (default 1), then exit(0) —
+/// or return, after `glutLeaveMainLoop` with `GLUT_ACTION_GLUTMAINLOOP_RETURNS`
+/// or `GLUT_ACTION_CONTINUE_EXECUTION`.
+pub fn main_loop<H: GlutHandle>() {
+    let frames = headless_frames();
+    for frame in 0..frames {
+        loop_turn::<H>(frame == 0);
+        let (leave, no_windows) = H::with(|g| (g.leave, g.windows.is_empty())).unwrap_or((true, true));
+        if leave || no_windows {
+            break;
+        }
+    }
+    let action = H::with(|g| {
+        g.leave = false;
+        g.action_on_close
+    })
+    .unwrap_or(GLUT_ACTION_EXIT);
+    if action == GLUT_ACTION_EXIT {
+        std::process::exit(0);
+    }
+}
+
+/// `glutInit`'s argument handling: which of `args` GLUT keeps for itself
+/// (freeglut's `-display`, `-geometry`, `-direct`, `-indirect`, `-iconic`,
+/// `-gldebug`, `-sync`), and the geometry asked for.
+pub fn glut_options(args: &[String]) -> (Vec<usize>, Option<((c_int, c_int), Option<(c_int, c_int)>)>) {
+    let mut consumed = Vec::new();
+    let mut geometry = None;
+    let mut i = 1;
+    while i < args.len() {
+        match args[i].as_str() {
+            "-display" | "-geometry" if i + 1 < args.len() => {
+                if args[i] == "-geometry" {
+                    geometry = parse_geometry(&args[i + 1]);
+                }
+                consumed.extend([i, i + 1]);
+                i += 2;
+            }
+            "-direct" | "-indirect" | "-iconic" | "-gldebug" | "-sync" => {
+                consumed.push(i);
+                i += 1;
+            }
+            _ => i += 1,
+        }
+    }
+    (consumed, geometry)
+}
+
+/// `WxH[+X+Y]`.
+fn parse_geometry(s: &str) -> Option<((c_int, c_int), Option<(c_int, c_int)>)> {
+    let (size, pos) = match s.find(['+', '-']) {
+        Some(p) => (&s[..p], Some(&s[p..])),
+        None => (s, None),
+    };
+    let (w, h) = size.split_once(['x', 'X'])?;
+    let size = (w.parse().ok()?, h.parse().ok()?);
+    let pos = pos.and_then(|p| {
+        let split = p[1..].find(['+', '-'])? + 1;
+        Some((p[..split].parse().ok()?, p[split..].parse().ok()?))
+    });
+    Some((size, pos))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn glut_options_are_found_and_geometry_parsed() {
+        let args: Vec<String> = ["prog", "-geometry", "640x480+10+20", "keep", "-iconic", "-display", ":0", "x"]
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
+        let (consumed, geometry) = glut_options(&args);
+        assert_eq!(consumed, vec![1, 2, 4, 5, 6]);
+        assert_eq!(geometry, Some(((640, 480), Some((10, 20)))));
+        assert_eq!(parse_geometry("100x50"), Some(((100, 50), None)));
+        assert_eq!(parse_geometry("bad"), None);
+    }
+}
