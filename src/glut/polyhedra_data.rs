@@ -1,7 +1,7 @@
 //! freeglut 3.4's polyhedra tables (`fg_geometry.c`): vertices, one normal per
 //! face, and each face's corners, with freeglut's literals digit for digit so
 //! they round to the same `f32`s.
-#![allow(clippy::excessive_precision, clippy::unreadable_literal)]
+#![allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::approx_constant)]
 
 use super::shapes::Polyhedron;
 

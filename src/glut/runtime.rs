@@ -428,10 +428,13 @@ pub fn main_loop<H: GlutHandle>() {
     }
 }
 
+/// A `-geometry` option: size, and position if given.
+pub type Geometry = ((c_int, c_int), Option<(c_int, c_int)>);
+
 /// `glutInit`'s argument handling: which of `args` GLUT keeps for itself
 /// (freeglut's `-display`, `-geometry`, `-direct`, `-indirect`, `-iconic`,
 /// `-gldebug`, `-sync`), and the geometry asked for.
-pub fn glut_options(args: &[String]) -> (Vec<usize>, Option<((c_int, c_int), Option<(c_int, c_int)>)>) {
+pub fn glut_options(args: &[String]) -> (Vec<usize>, Option<Geometry>) {
     let mut consumed = Vec::new();
     let mut geometry = None;
     let mut i = 1;
@@ -455,7 +458,7 @@ pub fn glut_options(args: &[String]) -> (Vec<usize>, Option<((c_int, c_int), Opt
 }
 
 /// `WxH[+X+Y]`.
-fn parse_geometry(s: &str) -> Option<((c_int, c_int), Option<(c_int, c_int)>)> {
+fn parse_geometry(s: &str) -> Option<Geometry> {
     let (size, pos) = match s.find(['+', '-']) {
         Some(p) => (&s[..p], Some(&s[p..])),
         None => (s, None),
