@@ -37,7 +37,12 @@ fn run(cmd: &mut Command) -> String {
 }
 
 fn compile(source: &Path, object: &Path) {
-    run(Command::new("cc").args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-c"]).arg(source).arg("-o").arg(object));
+    let include = format!("-I{}", PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("include").display());
+    run(Command::new("cc")
+        .args(["-std=c99", "-Wall", "-Wextra", "-Werror", &include, "-c"])
+        .arg(source)
+        .arg("-o")
+        .arg(object));
 }
 
 #[test]

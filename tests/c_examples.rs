@@ -68,7 +68,13 @@ fn lecture_programs_match_mesa() {
     for src in &examples {
         let name = src.file_stem().unwrap().to_string_lossy().into_owned();
         let object = out.join(format!("{name}.o"));
-        run(Command::new("cc").args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-c"]).arg(src).arg("-o").arg(&object));
+        // Compiled against gerel's headers (include/GL/), once for both links.
+        let include = format!("-I{}", root().join("include").display());
+        run(Command::new("cc")
+            .args(["-std=c99", "-Wall", "-Wextra", "-Werror", &include, "-c"])
+            .arg(src)
+            .arg("-o")
+            .arg(&object));
         let rpath = format!("-Wl,-rpath,{}", lib_dir.display());
         let lib_flag = format!("-L{}", lib_dir.display());
         let gerel_exe = out.join(format!("{name}-gerel"));

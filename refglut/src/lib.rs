@@ -62,4 +62,12 @@ pub fn with_mesa_gl(f: &mut dyn FnMut(&mut dyn Gl)) {
     });
 }
 
-gerel::export_glut_and_glu!(MesaGlut, with_mesa_gl);
+// What `glut_exports` (shared with gerel's own library) expects of its parent.
+use gerel as lib;
+type Handle = MesaGlut;
+fn with_gl(f: &mut dyn FnMut(&mut dyn Gl)) {
+    with_mesa_gl(f);
+}
+
+#[path = "../../src/capi/glut_exports.rs"]
+mod glut_exports;

@@ -82,7 +82,14 @@ fn cflags() -> String {
 }
 
 fn libs(sdk: &Path) -> Vec<String> {
-    vec![format!("-L{}", sdk.display()), format!("-Wl,-rpath,{}", sdk.display()), "-lglut".into(), "-lGLU".into(), "-lGL".into(), "-lm".into()]
+    vec![
+        format!("-L{}", sdk.display()),
+        format!("-Wl,-rpath,{}", sdk.display()),
+        "-lglut".into(),
+        "-lGLU".into(),
+        "-lGL".into(),
+        "-lm".into(),
+    ]
 }
 
 struct RunArgs {

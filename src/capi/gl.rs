@@ -12,19 +12,10 @@ use crate::state::error::GlError;
 use crate::tnl::VertexIn;
 use std::ffi::c_void;
 
-pub type GLboolean = u8;
-pub type GLbitfield = u32;
-pub type GLbyte = i8;
-pub type GLshort = i16;
-pub type GLint = i32;
-pub type GLsizei = i32;
-pub type GLubyte = u8;
-pub type GLushort = u16;
-pub type GLuint = u32;
-pub type GLfloat = f32;
-pub type GLclampf = f32;
-pub type GLdouble = f64;
-pub type GLclampd = f64;
+pub use crate::consts::{
+    GLbitfield, GLboolean, GLbyte, GLclampd, GLclampf, GLdouble, GLfloat, GLint, GLshort, GLsizei, GLubyte, GLuint,
+    GLushort,
+};
 
 fn invalid_value(ctx: &mut Context) {
     ctx.record_error(GlError::InvalidValue);
@@ -36,168 +27,702 @@ fn vertex(v: [f32; 4]) {
     with_current((), |c| c.vertex4(v[0], v[1], v[2], v[3]));
 }
 
-macro_rules! vertex2 {
-    ($name:ident, $namev:ident, $t:ty) => {
-        #[unsafe(no_mangle)]
-        pub extern "C" fn $name(x: $t, y: $t) {
-            vertex([x as f32, y as f32, 0.0, 1.0]);
-        }
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $namev(v: *const $t) {
-            if let Some(v) = unsafe { slice(v, 2) } {
-                vertex([v[0] as f32, v[1] as f32, 0.0, 1.0]);
-            }
-        }
-    };
-}
-macro_rules! vertex3 {
-    ($name:ident, $namev:ident, $t:ty) => {
-        #[unsafe(no_mangle)]
-        pub extern "C" fn $name(x: $t, y: $t, z: $t) {
-            vertex([x as f32, y as f32, z as f32, 1.0]);
-        }
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $namev(v: *const $t) {
-            if let Some(v) = unsafe { slice(v, 3) } {
-                vertex([v[0] as f32, v[1] as f32, v[2] as f32, 1.0]);
-            }
-        }
-    };
-}
-macro_rules! vertex4 {
-    ($name:ident, $namev:ident, $t:ty) => {
-        #[unsafe(no_mangle)]
-        pub extern "C" fn $name(x: $t, y: $t, z: $t, w: $t) {
-            vertex([x as f32, y as f32, z as f32, w as f32]);
-        }
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $namev(v: *const $t) {
-            if let Some(v) = unsafe { slice(v, 4) } {
-                vertex([v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32]);
-            }
-        }
-    };
-}
-vertex2!(glVertex2s, glVertex2sv, GLshort);
-vertex2!(glVertex2i, glVertex2iv, GLint);
-vertex2!(glVertex2f, glVertex2fv, GLfloat);
-vertex2!(glVertex2d, glVertex2dv, GLdouble);
-vertex3!(glVertex3s, glVertex3sv, GLshort);
-vertex3!(glVertex3i, glVertex3iv, GLint);
-vertex3!(glVertex3f, glVertex3fv, GLfloat);
-vertex3!(glVertex3d, glVertex3dv, GLdouble);
-vertex4!(glVertex4s, glVertex4sv, GLshort);
-vertex4!(glVertex4i, glVertex4iv, GLint);
-vertex4!(glVertex4f, glVertex4fv, GLfloat);
-vertex4!(glVertex4d, glVertex4dv, GLdouble);
-
-macro_rules! normal3 {
-    ($name:ident, $namev:ident, $t:ty, $conv:expr) => {
-        #[unsafe(no_mangle)]
-        pub extern "C" fn $name(x: $t, y: $t, z: $t) {
-            let f = $conv;
-            with_current((), |c| c.normal3(f(x), f(y), f(z)));
-        }
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $namev(v: *const $t) {
-            if let Some(v) = unsafe { slice(v, 3) } {
-                $name(v[0], v[1], v[2]);
-            }
-        }
-    };
-}
-normal3!(glNormal3b, glNormal3bv, GLbyte, byte_to_float);
-normal3!(glNormal3s, glNormal3sv, GLshort, short_to_float);
-normal3!(glNormal3i, glNormal3iv, GLint, int_to_float);
-normal3!(glNormal3f, glNormal3fv, GLfloat, |v: f32| v);
-normal3!(glNormal3d, glNormal3dv, GLdouble, |v: f64| v as f32);
-
-macro_rules! color {
-    ($n3:ident, $n3v:ident, $n4:ident, $n4v:ident, $t:ty, $conv:expr) => {
-        #[unsafe(no_mangle)]
-        pub extern "C" fn $n3(r: $t, g: $t, b: $t) {
-            let f = $conv;
-            with_current((), |c| c.color4(f(r), f(g), f(b), 1.0));
-        }
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $n3v(v: *const $t) {
-            if let Some(v) = unsafe { slice(v, 3) } {
-                $n3(v[0], v[1], v[2]);
-            }
-        }
-        #[unsafe(no_mangle)]
-        pub extern "C" fn $n4(r: $t, g: $t, b: $t, a: $t) {
-            let f = $conv;
-            with_current((), |c| c.color4(f(r), f(g), f(b), f(a)));
-        }
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $n4v(v: *const $t) {
-            if let Some(v) = unsafe { slice(v, 4) } {
-                $n4(v[0], v[1], v[2], v[3]);
-            }
-        }
-    };
-}
-color!(glColor3b, glColor3bv, glColor4b, glColor4bv, GLbyte, byte_to_float);
-color!(glColor3s, glColor3sv, glColor4s, glColor4sv, GLshort, short_to_float);
-color!(glColor3i, glColor3iv, glColor4i, glColor4iv, GLint, int_to_float);
-color!(glColor3f, glColor3fv, glColor4f, glColor4fv, GLfloat, |v: f32| v);
-color!(glColor3d, glColor3dv, glColor4d, glColor4dv, GLdouble, |v: f64| v as f32);
-color!(glColor3ub, glColor3ubv, glColor4ub, glColor4ubv, GLubyte, ubyte_to_float);
-color!(glColor3us, glColor3usv, glColor4us, glColor4usv, GLushort, ushort_to_float);
-color!(glColor3ui, glColor3uiv, glColor4ui, glColor4uiv, GLuint, uint_to_float);
-
 fn tex_coord(t: [f32; 4]) {
     with_current((), |c| c.tex_coord4(t[0], t[1], t[2], t[3]));
 }
 
-macro_rules! tex_coord {
-    ($name:ident, $namev:ident, $t:ty, $n:literal) => {
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $namev(v: *const $t) {
-            if let Some(v) = unsafe { slice(v, $n) } {
-                let mut t = [0.0, 0.0, 0.0, 1.0];
-                for (d, s) in t.iter_mut().zip(v) {
-                    *d = *s as f32;
-                }
-                tex_coord(t);
-            }
-        }
-    };
+// Generated families: one function per GL name, so cbindgen sees each.
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertex2s(x: GLshort, y: GLshort) {
+    vertex([x as f32, y as f32, 0.0, 1.0]);
 }
-tex_coord!(glTexCoord1s, glTexCoord1sv, GLshort, 1);
-tex_coord!(glTexCoord1i, glTexCoord1iv, GLint, 1);
-tex_coord!(glTexCoord1f, glTexCoord1fv, GLfloat, 1);
-tex_coord!(glTexCoord1d, glTexCoord1dv, GLdouble, 1);
-tex_coord!(glTexCoord2s, glTexCoord2sv, GLshort, 2);
-tex_coord!(glTexCoord2i, glTexCoord2iv, GLint, 2);
-tex_coord!(glTexCoord2f, glTexCoord2fv, GLfloat, 2);
-tex_coord!(glTexCoord2d, glTexCoord2dv, GLdouble, 2);
-tex_coord!(glTexCoord3s, glTexCoord3sv, GLshort, 3);
-tex_coord!(glTexCoord3i, glTexCoord3iv, GLint, 3);
-tex_coord!(glTexCoord3f, glTexCoord3fv, GLfloat, 3);
-tex_coord!(glTexCoord3d, glTexCoord3dv, GLdouble, 3);
-tex_coord!(glTexCoord4s, glTexCoord4sv, GLshort, 4);
-tex_coord!(glTexCoord4i, glTexCoord4iv, GLint, 4);
-tex_coord!(glTexCoord4f, glTexCoord4fv, GLfloat, 4);
-tex_coord!(glTexCoord4d, glTexCoord4dv, GLdouble, 4);
 
-macro_rules! tex_coord_scalar {
-    ($t:ty: $($name:ident($($arg:ident),*);)*) => {$(
-        #[unsafe(no_mangle)]
-        pub extern "C" fn $name($($arg: $t),*) {
-            let mut t = [0.0, 0.0, 0.0, 1.0];
-            for (d, s) in t.iter_mut().zip([$($arg),*]) {
-                *d = s as f32;
-            }
-            tex_coord(t);
-        }
-    )*};
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glVertex2sv(v: *const GLshort) {
+    if let Some(v) = unsafe { slice(v, 2) } {
+        glVertex2s(v[0], v[1]);
+    }
 }
-tex_coord_scalar!(GLshort: glTexCoord1s(s); glTexCoord2s(s, t); glTexCoord3s(s, t, r); glTexCoord4s(s, t, r, q););
-tex_coord_scalar!(GLint: glTexCoord1i(s); glTexCoord2i(s, t); glTexCoord3i(s, t, r); glTexCoord4i(s, t, r, q););
-tex_coord_scalar!(GLfloat: glTexCoord1f(s); glTexCoord2f(s, t); glTexCoord3f(s, t, r); glTexCoord4f(s, t, r, q););
-tex_coord_scalar!(GLdouble: glTexCoord1d(s); glTexCoord2d(s, t); glTexCoord3d(s, t, r); glTexCoord4d(s, t, r, q););
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertex2i(x: GLint, y: GLint) {
+    vertex([x as f32, y as f32, 0.0, 1.0]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glVertex2iv(v: *const GLint) {
+    if let Some(v) = unsafe { slice(v, 2) } {
+        glVertex2i(v[0], v[1]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertex2f(x: GLfloat, y: GLfloat) {
+    vertex([x, y, 0.0, 1.0]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glVertex2fv(v: *const GLfloat) {
+    if let Some(v) = unsafe { slice(v, 2) } {
+        glVertex2f(v[0], v[1]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertex2d(x: GLdouble, y: GLdouble) {
+    vertex([x as f32, y as f32, 0.0, 1.0]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glVertex2dv(v: *const GLdouble) {
+    if let Some(v) = unsafe { slice(v, 2) } {
+        glVertex2d(v[0], v[1]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertex3s(x: GLshort, y: GLshort, z: GLshort) {
+    vertex([x as f32, y as f32, z as f32, 1.0]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glVertex3sv(v: *const GLshort) {
+    if let Some(v) = unsafe { slice(v, 3) } {
+        glVertex3s(v[0], v[1], v[2]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertex3i(x: GLint, y: GLint, z: GLint) {
+    vertex([x as f32, y as f32, z as f32, 1.0]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glVertex3iv(v: *const GLint) {
+    if let Some(v) = unsafe { slice(v, 3) } {
+        glVertex3i(v[0], v[1], v[2]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertex3f(x: GLfloat, y: GLfloat, z: GLfloat) {
+    vertex([x, y, z, 1.0]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glVertex3fv(v: *const GLfloat) {
+    if let Some(v) = unsafe { slice(v, 3) } {
+        glVertex3f(v[0], v[1], v[2]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertex3d(x: GLdouble, y: GLdouble, z: GLdouble) {
+    vertex([x as f32, y as f32, z as f32, 1.0]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glVertex3dv(v: *const GLdouble) {
+    if let Some(v) = unsafe { slice(v, 3) } {
+        glVertex3d(v[0], v[1], v[2]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertex4s(x: GLshort, y: GLshort, z: GLshort, w: GLshort) {
+    vertex([x as f32, y as f32, z as f32, w as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glVertex4sv(v: *const GLshort) {
+    if let Some(v) = unsafe { slice(v, 4) } {
+        glVertex4s(v[0], v[1], v[2], v[3]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertex4i(x: GLint, y: GLint, z: GLint, w: GLint) {
+    vertex([x as f32, y as f32, z as f32, w as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glVertex4iv(v: *const GLint) {
+    if let Some(v) = unsafe { slice(v, 4) } {
+        glVertex4i(v[0], v[1], v[2], v[3]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertex4f(x: GLfloat, y: GLfloat, z: GLfloat, w: GLfloat) {
+    vertex([x, y, z, w]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glVertex4fv(v: *const GLfloat) {
+    if let Some(v) = unsafe { slice(v, 4) } {
+        glVertex4f(v[0], v[1], v[2], v[3]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertex4d(x: GLdouble, y: GLdouble, z: GLdouble, w: GLdouble) {
+    vertex([x as f32, y as f32, z as f32, w as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glVertex4dv(v: *const GLdouble) {
+    if let Some(v) = unsafe { slice(v, 4) } {
+        glVertex4d(v[0], v[1], v[2], v[3]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glNormal3b(x: GLbyte, y: GLbyte, z: GLbyte) {
+    with_current((), |ctx| ctx.normal3(byte_to_float(x), byte_to_float(y), byte_to_float(z)));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glNormal3bv(v: *const GLbyte) {
+    if let Some(v) = unsafe { slice(v, 3) } {
+        glNormal3b(v[0], v[1], v[2]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glNormal3s(x: GLshort, y: GLshort, z: GLshort) {
+    with_current((), |ctx| ctx.normal3(short_to_float(x), short_to_float(y), short_to_float(z)));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glNormal3sv(v: *const GLshort) {
+    if let Some(v) = unsafe { slice(v, 3) } {
+        glNormal3s(v[0], v[1], v[2]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glNormal3i(x: GLint, y: GLint, z: GLint) {
+    with_current((), |ctx| ctx.normal3(int_to_float(x), int_to_float(y), int_to_float(z)));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glNormal3iv(v: *const GLint) {
+    if let Some(v) = unsafe { slice(v, 3) } {
+        glNormal3i(v[0], v[1], v[2]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glNormal3f(x: GLfloat, y: GLfloat, z: GLfloat) {
+    with_current((), |ctx| ctx.normal3(x, y, z));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glNormal3fv(v: *const GLfloat) {
+    if let Some(v) = unsafe { slice(v, 3) } {
+        glNormal3f(v[0], v[1], v[2]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glNormal3d(x: GLdouble, y: GLdouble, z: GLdouble) {
+    with_current((), |ctx| ctx.normal3(x as f32, y as f32, z as f32));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glNormal3dv(v: *const GLdouble) {
+    if let Some(v) = unsafe { slice(v, 3) } {
+        glNormal3d(v[0], v[1], v[2]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor3b(r: GLbyte, g: GLbyte, b: GLbyte) {
+    with_current((), |ctx| ctx.color4(byte_to_float(r), byte_to_float(g), byte_to_float(b), 1.0));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor3bv(v: *const GLbyte) {
+    if let Some(v) = unsafe { slice(v, 3) } {
+        glColor3b(v[0], v[1], v[2]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor4b(r: GLbyte, g: GLbyte, b: GLbyte, a: GLbyte) {
+    with_current((), |ctx| ctx.color4(byte_to_float(r), byte_to_float(g), byte_to_float(b), byte_to_float(a)));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor4bv(v: *const GLbyte) {
+    if let Some(v) = unsafe { slice(v, 4) } {
+        glColor4b(v[0], v[1], v[2], v[3]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor3s(r: GLshort, g: GLshort, b: GLshort) {
+    with_current((), |ctx| ctx.color4(short_to_float(r), short_to_float(g), short_to_float(b), 1.0));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor3sv(v: *const GLshort) {
+    if let Some(v) = unsafe { slice(v, 3) } {
+        glColor3s(v[0], v[1], v[2]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor4s(r: GLshort, g: GLshort, b: GLshort, a: GLshort) {
+    with_current((), |ctx| ctx.color4(short_to_float(r), short_to_float(g), short_to_float(b), short_to_float(a)));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor4sv(v: *const GLshort) {
+    if let Some(v) = unsafe { slice(v, 4) } {
+        glColor4s(v[0], v[1], v[2], v[3]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor3i(r: GLint, g: GLint, b: GLint) {
+    with_current((), |ctx| ctx.color4(int_to_float(r), int_to_float(g), int_to_float(b), 1.0));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor3iv(v: *const GLint) {
+    if let Some(v) = unsafe { slice(v, 3) } {
+        glColor3i(v[0], v[1], v[2]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor4i(r: GLint, g: GLint, b: GLint, a: GLint) {
+    with_current((), |ctx| ctx.color4(int_to_float(r), int_to_float(g), int_to_float(b), int_to_float(a)));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor4iv(v: *const GLint) {
+    if let Some(v) = unsafe { slice(v, 4) } {
+        glColor4i(v[0], v[1], v[2], v[3]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor3f(r: GLfloat, g: GLfloat, b: GLfloat) {
+    with_current((), |ctx| ctx.color4(r, g, b, 1.0));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor3fv(v: *const GLfloat) {
+    if let Some(v) = unsafe { slice(v, 3) } {
+        glColor3f(v[0], v[1], v[2]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor4f(r: GLfloat, g: GLfloat, b: GLfloat, a: GLfloat) {
+    with_current((), |ctx| ctx.color4(r, g, b, a));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor4fv(v: *const GLfloat) {
+    if let Some(v) = unsafe { slice(v, 4) } {
+        glColor4f(v[0], v[1], v[2], v[3]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor3d(r: GLdouble, g: GLdouble, b: GLdouble) {
+    with_current((), |ctx| ctx.color4(r as f32, g as f32, b as f32, 1.0));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor3dv(v: *const GLdouble) {
+    if let Some(v) = unsafe { slice(v, 3) } {
+        glColor3d(v[0], v[1], v[2]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor4d(r: GLdouble, g: GLdouble, b: GLdouble, a: GLdouble) {
+    with_current((), |ctx| ctx.color4(r as f32, g as f32, b as f32, a as f32));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor4dv(v: *const GLdouble) {
+    if let Some(v) = unsafe { slice(v, 4) } {
+        glColor4d(v[0], v[1], v[2], v[3]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor3ub(r: GLubyte, g: GLubyte, b: GLubyte) {
+    with_current((), |ctx| ctx.color4(ubyte_to_float(r), ubyte_to_float(g), ubyte_to_float(b), 1.0));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor3ubv(v: *const GLubyte) {
+    if let Some(v) = unsafe { slice(v, 3) } {
+        glColor3ub(v[0], v[1], v[2]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor4ub(r: GLubyte, g: GLubyte, b: GLubyte, a: GLubyte) {
+    with_current((), |ctx| ctx.color4(ubyte_to_float(r), ubyte_to_float(g), ubyte_to_float(b), ubyte_to_float(a)));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor4ubv(v: *const GLubyte) {
+    if let Some(v) = unsafe { slice(v, 4) } {
+        glColor4ub(v[0], v[1], v[2], v[3]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor3us(r: GLushort, g: GLushort, b: GLushort) {
+    with_current((), |ctx| ctx.color4(ushort_to_float(r), ushort_to_float(g), ushort_to_float(b), 1.0));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor3usv(v: *const GLushort) {
+    if let Some(v) = unsafe { slice(v, 3) } {
+        glColor3us(v[0], v[1], v[2]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor4us(r: GLushort, g: GLushort, b: GLushort, a: GLushort) {
+    with_current((), |ctx| ctx.color4(ushort_to_float(r), ushort_to_float(g), ushort_to_float(b), ushort_to_float(a)));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor4usv(v: *const GLushort) {
+    if let Some(v) = unsafe { slice(v, 4) } {
+        glColor4us(v[0], v[1], v[2], v[3]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor3ui(r: GLuint, g: GLuint, b: GLuint) {
+    with_current((), |ctx| ctx.color4(uint_to_float(r), uint_to_float(g), uint_to_float(b), 1.0));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor3uiv(v: *const GLuint) {
+    if let Some(v) = unsafe { slice(v, 3) } {
+        glColor3ui(v[0], v[1], v[2]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor4ui(r: GLuint, g: GLuint, b: GLuint, a: GLuint) {
+    with_current((), |ctx| ctx.color4(uint_to_float(r), uint_to_float(g), uint_to_float(b), uint_to_float(a)));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor4uiv(v: *const GLuint) {
+    if let Some(v) = unsafe { slice(v, 4) } {
+        glColor4ui(v[0], v[1], v[2], v[3]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord1s(s: GLshort) {
+    tex_coord([s as f32, 0.0, 0.0, 1.0]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord1sv(v: *const GLshort) {
+    if let Some(v) = unsafe { slice(v, 1) } {
+        glTexCoord1s(v[0]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord1i(s: GLint) {
+    tex_coord([s as f32, 0.0, 0.0, 1.0]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord1iv(v: *const GLint) {
+    if let Some(v) = unsafe { slice(v, 1) } {
+        glTexCoord1i(v[0]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord1f(s: GLfloat) {
+    tex_coord([s, 0.0, 0.0, 1.0]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord1fv(v: *const GLfloat) {
+    if let Some(v) = unsafe { slice(v, 1) } {
+        glTexCoord1f(v[0]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord1d(s: GLdouble) {
+    tex_coord([s as f32, 0.0, 0.0, 1.0]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord1dv(v: *const GLdouble) {
+    if let Some(v) = unsafe { slice(v, 1) } {
+        glTexCoord1d(v[0]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord2s(s: GLshort, t: GLshort) {
+    tex_coord([s as f32, t as f32, 0.0, 1.0]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord2sv(v: *const GLshort) {
+    if let Some(v) = unsafe { slice(v, 2) } {
+        glTexCoord2s(v[0], v[1]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord2i(s: GLint, t: GLint) {
+    tex_coord([s as f32, t as f32, 0.0, 1.0]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord2iv(v: *const GLint) {
+    if let Some(v) = unsafe { slice(v, 2) } {
+        glTexCoord2i(v[0], v[1]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord2f(s: GLfloat, t: GLfloat) {
+    tex_coord([s, t, 0.0, 1.0]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord2fv(v: *const GLfloat) {
+    if let Some(v) = unsafe { slice(v, 2) } {
+        glTexCoord2f(v[0], v[1]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord2d(s: GLdouble, t: GLdouble) {
+    tex_coord([s as f32, t as f32, 0.0, 1.0]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord2dv(v: *const GLdouble) {
+    if let Some(v) = unsafe { slice(v, 2) } {
+        glTexCoord2d(v[0], v[1]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord3s(s: GLshort, t: GLshort, r: GLshort) {
+    tex_coord([s as f32, t as f32, r as f32, 1.0]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord3sv(v: *const GLshort) {
+    if let Some(v) = unsafe { slice(v, 3) } {
+        glTexCoord3s(v[0], v[1], v[2]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord3i(s: GLint, t: GLint, r: GLint) {
+    tex_coord([s as f32, t as f32, r as f32, 1.0]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord3iv(v: *const GLint) {
+    if let Some(v) = unsafe { slice(v, 3) } {
+        glTexCoord3i(v[0], v[1], v[2]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord3f(s: GLfloat, t: GLfloat, r: GLfloat) {
+    tex_coord([s, t, r, 1.0]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord3fv(v: *const GLfloat) {
+    if let Some(v) = unsafe { slice(v, 3) } {
+        glTexCoord3f(v[0], v[1], v[2]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord3d(s: GLdouble, t: GLdouble, r: GLdouble) {
+    tex_coord([s as f32, t as f32, r as f32, 1.0]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord3dv(v: *const GLdouble) {
+    if let Some(v) = unsafe { slice(v, 3) } {
+        glTexCoord3d(v[0], v[1], v[2]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord4s(s: GLshort, t: GLshort, r: GLshort, q: GLshort) {
+    tex_coord([s as f32, t as f32, r as f32, q as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord4sv(v: *const GLshort) {
+    if let Some(v) = unsafe { slice(v, 4) } {
+        glTexCoord4s(v[0], v[1], v[2], v[3]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord4i(s: GLint, t: GLint, r: GLint, q: GLint) {
+    tex_coord([s as f32, t as f32, r as f32, q as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord4iv(v: *const GLint) {
+    if let Some(v) = unsafe { slice(v, 4) } {
+        glTexCoord4i(v[0], v[1], v[2], v[3]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord4f(s: GLfloat, t: GLfloat, r: GLfloat, q: GLfloat) {
+    tex_coord([s, t, r, q]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord4fv(v: *const GLfloat) {
+    if let Some(v) = unsafe { slice(v, 4) } {
+        glTexCoord4f(v[0], v[1], v[2], v[3]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord4d(s: GLdouble, t: GLdouble, r: GLdouble, q: GLdouble) {
+    tex_coord([s as f32, t as f32, r as f32, q as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord4dv(v: *const GLdouble) {
+    if let Some(v) = unsafe { slice(v, 4) } {
+        glTexCoord4d(v[0], v[1], v[2], v[3]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRects(x1: GLshort, y1: GLshort, x2: GLshort, y2: GLshort) {
+    with_current((), |ctx| ctx.rect(x1 as f32, y1 as f32, x2 as f32, y2 as f32));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRectsv(v1: *const GLshort, v2: *const GLshort) {
+    if let (Some(a), Some(b)) = unsafe { (slice(v1, 2), slice(v2, 2)) } {
+        glRects(a[0], a[1], b[0], b[1]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRecti(x1: GLint, y1: GLint, x2: GLint, y2: GLint) {
+    with_current((), |ctx| ctx.rect(x1 as f32, y1 as f32, x2 as f32, y2 as f32));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRectiv(v1: *const GLint, v2: *const GLint) {
+    if let (Some(a), Some(b)) = unsafe { (slice(v1, 2), slice(v2, 2)) } {
+        glRecti(a[0], a[1], b[0], b[1]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRectf(x1: GLfloat, y1: GLfloat, x2: GLfloat, y2: GLfloat) {
+    with_current((), |ctx| ctx.rect(x1, y1, x2, y2));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRectfv(v1: *const GLfloat, v2: *const GLfloat) {
+    if let (Some(a), Some(b)) = unsafe { (slice(v1, 2), slice(v2, 2)) } {
+        glRectf(a[0], a[1], b[0], b[1]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRectd(x1: GLdouble, y1: GLdouble, x2: GLdouble, y2: GLdouble) {
+    with_current((), |ctx| ctx.rect(x1 as f32, y1 as f32, x2 as f32, y2 as f32));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRectdv(v1: *const GLdouble, v2: *const GLdouble) {
+    if let (Some(a), Some(b)) = unsafe { (slice(v1, 2), slice(v2, 2)) } {
+        glRectd(a[0], a[1], b[0], b[1]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
+    if let Some(m) = matrix_from(m) {
+        with_current((), |c| c.load_matrix(&m));
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glLoadMatrixd(m: *const GLdouble) {
+    if let Some(m) = matrix_from(m) {
+        with_current((), |c| c.load_matrix(&m));
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultMatrixf(m: *const GLfloat) {
+    if let Some(m) = matrix_from(m) {
+        with_current((), |c| c.mult_matrix(&m));
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
+    if let Some(m) = matrix_from(m) {
+        with_current((), |c| c.mult_matrix(&m));
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glLoadTransposeMatrixf(m: *const GLfloat) {
+    if let Some(m) = matrix_from(m) {
+        with_current((), |c| c.load_transpose_matrix(&m));
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glLoadTransposeMatrixd(m: *const GLdouble) {
+    if let Some(m) = matrix_from(m) {
+        with_current((), |c| c.load_transpose_matrix(&m));
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultTransposeMatrixf(m: *const GLfloat) {
+    if let Some(m) = matrix_from(m) {
+        with_current((), |c| c.mult_transpose_matrix(&m));
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultTransposeMatrixd(m: *const GLdouble) {
+    if let Some(m) = matrix_from(m) {
+        with_current((), |c| c.mult_transpose_matrix(&m));
+    }
+}
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glEdgeFlag(flag: GLboolean) {
@@ -224,25 +749,6 @@ pub extern "C" fn glBegin(mode: GLenum) {
 pub extern "C" fn glEnd() {
     with_current((), |c| c.end());
 }
-
-macro_rules! rect {
-    ($name:ident, $namev:ident, $t:ty) => {
-        #[unsafe(no_mangle)]
-        pub extern "C" fn $name(x1: $t, y1: $t, x2: $t, y2: $t) {
-            with_current((), |c| c.rect(x1 as f32, y1 as f32, x2 as f32, y2 as f32));
-        }
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $namev(v1: *const $t, v2: *const $t) {
-            if let (Some(a), Some(b)) = unsafe { (slice(v1, 2), slice(v2, 2)) } {
-                $name(a[0], a[1], b[0], b[1]);
-            }
-        }
-    };
-}
-rect!(glRects, glRectsv, GLshort);
-rect!(glRecti, glRectiv, GLint);
-rect!(glRectf, glRectfv, GLfloat);
-rect!(glRectd, glRectdv, GLdouble);
 
 // ------------------------------------------------------------ vertex arrays
 
@@ -545,25 +1051,6 @@ fn matrix_from<T: Copy + Into<f64>>(m: *const T) -> Option<[f32; 16]> {
     let s = unsafe { slice(m, 16) }?;
     Some(std::array::from_fn(|i| s[i].into() as f32))
 }
-
-macro_rules! matrix_fn {
-    ($name:ident, $t:ty, $method:ident) => {
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $name(m: *const $t) {
-            if let Some(m) = matrix_from(m) {
-                with_current((), |c| c.$method(&m));
-            }
-        }
-    };
-}
-matrix_fn!(glLoadMatrixf, GLfloat, load_matrix);
-matrix_fn!(glLoadMatrixd, GLdouble, load_matrix);
-matrix_fn!(glMultMatrixf, GLfloat, mult_matrix);
-matrix_fn!(glMultMatrixd, GLdouble, mult_matrix);
-matrix_fn!(glLoadTransposeMatrixf, GLfloat, load_transpose_matrix);
-matrix_fn!(glLoadTransposeMatrixd, GLdouble, load_transpose_matrix);
-matrix_fn!(glMultTransposeMatrixf, GLfloat, mult_transpose_matrix);
-matrix_fn!(glMultTransposeMatrixd, GLdouble, mult_transpose_matrix);
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glPushMatrix() {

@@ -1,6 +1,5 @@
 //! GLUT and GLU for gerel's own contexts: the backend that makes a
-//! [`Context`] per window, and the C entry points (expanded from
-//! [`export_glut_and_glu!`](crate::export_glut_and_glu)).
+//! [`Context`] per window. The C entry points are in `glut_exports.rs`.
 
 use super::{set_current, with_current};
 use crate::Context;
@@ -59,5 +58,3 @@ pub(crate) fn after_flush() {
         }
     });
 }
-
-crate::export_glut_and_glu!(GerelGlut, with_current_gl);

@@ -7,7 +7,15 @@
 
 pub mod gl;
 pub mod glut;
+pub mod glut_exports;
 pub mod osmesa;
+
+// What `glut_exports` expects of its parent (it is shared with refglut/).
+use crate as lib;
+type Handle = glut::GerelGlut;
+fn with_gl(f: &mut dyn FnMut(&mut dyn crate::Gl)) {
+    glut::with_current_gl(f);
+}
 
 use crate::Context;
 use crate::state::error::GlError;

@@ -8,8 +8,19 @@ use crate::consts::*;
 use std::cell::Cell;
 use std::ffi::c_void;
 
-pub const OSMESA_COLOR_INDEX: u32 = GL_COLOR_INDEX_ENUM;
-const GL_COLOR_INDEX_ENUM: u32 = 0x1900;
+use super::gl::{GLboolean, GLint, GLsizei};
+use crate::consts::GLenum;
+
+/// `OSMesaContext`, opaque to C (no `repr(C)`: cbindgen declares it incomplete).
+#[allow(non_camel_case_types)]
+pub struct osmesa_context {
+    _private: [u8; 0],
+}
+
+/// A handle to an OSMesa context.
+pub type OSMesaContext = *mut osmesa_context;
+
+pub const OSMESA_COLOR_INDEX: u32 = 0x1900;
 pub const OSMESA_RGBA: u32 = GL_RGBA;
 pub const OSMESA_BGRA: u32 = 0x1;
 pub const OSMESA_ARGB: u32 = 0x2;
@@ -92,12 +103,14 @@ pub(crate) fn after_flush() {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn OSMesaCreateContextExt(
-    format: u32,
-    _depth: i32,
-    _stencil: i32,
-    _accum: i32,
-    _share: *mut c_void,
-) -> *mut c_void {
+    format: GLenum,
+    depth_bits: GLint,
+    stencil_bits: GLint,
+    accum_bits: GLint,
+    sharelist: OSMesaContext,
+) -> OSMesaContext {
+    // gerel always has 24-bit depth and 8-bit stencil; contexts share nothing.
+    let _ = (depth_bits, stencil_bits, accum_bits, sharelist);
     if bytes_per_pixel(format).is_none() {
         return std::ptr::null_mut();
     }
@@ -115,12 +128,12 @@ pub extern "C" fn OSMesaCreateContextExt(
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn OSMesaCreateContext(format: u32, share: *mut c_void) -> *mut c_void {
-    OSMesaCreateContextExt(format, 24, 8, 0, share)
+pub extern "C" fn OSMesaCreateContext(format: GLenum, sharelist: OSMesaContext) -> OSMesaContext {
+    OSMesaCreateContextExt(format, 24, 8, 0, sharelist)
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn OSMesaDestroyContext(ctx: *mut c_void) {
+pub unsafe extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
     if ctx.is_null() {
         return;
     }
@@ -135,12 +148,12 @@ pub unsafe extern "C" fn OSMesaDestroyContext(ctx: *mut c_void) {
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn OSMesaMakeCurrent(
-    ctx: *mut c_void,
+    ctx: OSMesaContext,
     buffer: *mut c_void,
-    ty: u32,
-    width: i32,
-    height: i32,
-) -> u8 {
+    ty: GLenum,
+    width: GLsizei,
+    height: GLsizei,
+) -> GLboolean {
     if ctx.is_null()
         || buffer.is_null()
         || ty != GL_UNSIGNED_BYTE
@@ -175,13 +188,13 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn OSMesaGetCurrentContext() -> *mut c_void {
+pub extern "C" fn OSMesaGetCurrentContext() -> OSMesaContext {
     let _ = current_ptr();
     CURRENT_OSMESA.with(|c| c.get()).cast()
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn OSMesaPixelStore(pname: i32, value: i32) {
+pub extern "C" fn OSMesaPixelStore(pname: GLint, value: GLint) {
     let p = CURRENT_OSMESA.with(|c| c.get());
     if p.is_null() {
         return;
@@ -196,7 +209,7 @@ pub extern "C" fn OSMesaPixelStore(pname: i32, value: i32) {
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn OSMesaGetIntegerv(pname: i32, value: *mut i32) {
+pub unsafe extern "C" fn OSMesaGetIntegerv(pname: GLint, value: *mut GLint) {
     let p = CURRENT_OSMESA.with(|c| c.get());
     if p.is_null() || value.is_null() {
         return;

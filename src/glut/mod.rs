@@ -4,7 +4,6 @@
 //! same code drives gerel and, for the reference build, Mesa.
 
 pub mod consts;
-pub mod export;
 pub mod runtime;
 pub mod shapes;
 pub mod surface;

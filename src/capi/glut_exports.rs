@@ -1,0 +1,676 @@
+//! The `glut*` and `glu*` C entry points. This one file serves two libraries:
+//! gerel's own (`capi::glut`) and the reference GLUT over Mesa (`refglut/`),
+//! which includes it with `#[path]`. Each parent module provides `lib` (the
+//! gerel crate), `Handle` (its [`GlutHandle`]) and `with_gl` (the current GL).
+#![allow(non_snake_case, clippy::missing_safety_doc, missing_docs, clippy::too_many_arguments)]
+
+use super::lib::Gl;
+use super::lib::consts::{GLboolean, GLdouble, GLenum, GLint, GLubyte};
+use super::lib::glu::consts::*;
+use super::lib::glu::quadric::{DrawStyle, Normals, Quadric};
+use super::lib::glut::consts::*;
+use super::lib::glut::runtime::{self, GlutHandle};
+use super::lib::glut::shapes;
+use std::ffi::{CStr, c_char, c_int, c_uchar, c_uint};
+
+type H = super::Handle;
+
+fn gl_do(f: &mut dyn FnMut(&mut dyn Gl)) {
+    super::with_gl(f);
+}
+
+fn c_str(p: *const c_char) -> String {
+    if p.is_null() {
+        return String::new();
+    }
+    // SAFETY: GLUT strings are NUL-terminated C strings.
+    unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glutInit(argc: *mut c_int, argv: *mut *mut c_char) {
+    let mut args = Vec::new();
+    if !argc.is_null() && !argv.is_null() {
+        // SAFETY: argv holds *argc C strings.
+        let n = unsafe { *argc }.max(0) as usize;
+        for i in 0..n {
+            args.push(c_str(unsafe { *argv.add(i) }));
+        }
+    }
+    let (consumed, geometry) = runtime::glut_options(&args);
+    if !consumed.is_empty() {
+        // Remove GLUT's own options from argv, as freeglut does.
+        let mut kept = 0usize;
+        for i in 0..args.len() {
+            if !consumed.contains(&i) {
+                // SAFETY: both indices are within the original argv.
+                unsafe { *argv.add(kept) = *argv.add(i) };
+                kept += 1;
+            }
+        }
+        // SAFETY: argc is valid; argv keeps its NULL terminator slot.
+        unsafe {
+            *argv.add(kept) = std::ptr::null_mut();
+            *argc = kept as c_int;
+        }
+    }
+    let program = args
+        .first()
+        .map(|a| std::path::Path::new(a).file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default())
+        .filter(|p| !p.is_empty());
+    H::with(|g| {
+        g.initialized = true;
+        if let Some(p) = program {
+            g.program = p;
+        }
+        if let Some((size, pos)) = geometry {
+            g.init_size = size;
+            if let Some(p) = pos {
+                g.init_position = p;
+            }
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutInitDisplayMode(mode: c_uint) {
+    H::with(|g| g.display_mode = mode);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutInitWindowSize(w: c_int, h: c_int) {
+    H::with(|g| {
+        if w > 0 && h > 0 {
+            g.init_size = (w, h)
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutInitWindowPosition(x: c_int, y: c_int) {
+    H::with(|g| g.init_position = (x, y));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutCreateWindow(title: *const c_char) -> c_int {
+    let title = c_str(title);
+    H::with(|g| g.create_window(&title)).unwrap_or(0)
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutDestroyWindow(id: c_int) {
+    H::with(|g| g.destroy_window(id));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetWindow(id: c_int) {
+    H::with(|g| g.set_window(id));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutGetWindow() -> c_int {
+    H::with(|g| g.current_id()).unwrap_or(0)
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetWindowTitle(title: *const c_char) {
+    let title = c_str(title);
+    H::with(|g| {
+        if let Some(w) = g.current_window() {
+            w.title = title;
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetIconTitle(_title: *const c_char) {}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutReshapeWindow(w: c_int, h: c_int) {
+    H::with(|g| {
+        if let Some(win) = g.current_window() {
+            win.pending_size = Some((w, h));
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutPositionWindow(x: c_int, y: c_int) {
+    H::with(|g| {
+        if let Some(win) = g.current_window() {
+            win.position = (x, y);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutFullScreen() {
+    H::with(|g| {
+        let screen = (g.get(GLUT_SCREEN_WIDTH), g.get(GLUT_SCREEN_HEIGHT));
+        if let Some(win) = g.current_window() {
+            win.pending_size = Some(screen);
+            win.position = (0, 0);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutShowWindow() {}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutHideWindow() {}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutIconifyWindow() {}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutPostRedisplay() {
+    H::with(|g| {
+        if let Some(w) = g.current_window() {
+            w.redisplay = true;
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutPostWindowRedisplay(id: c_int) {
+    H::with(|g| {
+        if let Some(w) = g.window(id) {
+            w.redisplay = true;
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSwapBuffers() {
+    gl_do(&mut |gl| gl.finish());
+    H::with(|g| g.present_current());
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMainLoop() {
+    runtime::main_loop::<H>();
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMainLoopEvent() {
+    let first = H::with(|g| g.elapsed_ms() == 0).unwrap_or(true);
+    runtime::loop_turn::<H>(first);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutLeaveMainLoop() {
+    H::with(|g| g.leave_main_loop());
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetOption(what: u32, value: c_int) {
+    H::with(|g| {
+        if what == GLUT_ACTION_ON_WINDOW_CLOSE {
+            g.action_on_close = value as u32;
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutGet(query: u32) -> c_int {
+    H::with(|g| g.get(query)).unwrap_or(-1)
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutGetModifiers() -> c_int {
+    0
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutDisplayFunc(f: Option<extern "C" fn()>) {
+    H::with(|g| match g.current_window() {
+        Some(w) => w.callbacks.display = f,
+        None => eprintln!("gerel: glutDisplayFunc called with no current window"),
+    });
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutReshapeFunc(f: Option<extern "C" fn(c_int, c_int)>) {
+    H::with(|g| match g.current_window() {
+        Some(w) => w.callbacks.reshape = f,
+        None => eprintln!("gerel: glutReshapeFunc called with no current window"),
+    });
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutKeyboardFunc(f: Option<extern "C" fn(c_uchar, c_int, c_int)>) {
+    H::with(|g| match g.current_window() {
+        Some(w) => w.callbacks.keyboard = f,
+        None => eprintln!("gerel: glutKeyboardFunc called with no current window"),
+    });
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutKeyboardUpFunc(f: Option<extern "C" fn(c_uchar, c_int, c_int)>) {
+    H::with(|g| match g.current_window() {
+        Some(w) => w.callbacks.keyboard_up = f,
+        None => eprintln!("gerel: glutKeyboardUpFunc called with no current window"),
+    });
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSpecialFunc(f: Option<extern "C" fn(c_int, c_int, c_int)>) {
+    H::with(|g| match g.current_window() {
+        Some(w) => w.callbacks.special = f,
+        None => eprintln!("gerel: glutSpecialFunc called with no current window"),
+    });
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSpecialUpFunc(f: Option<extern "C" fn(c_int, c_int, c_int)>) {
+    H::with(|g| match g.current_window() {
+        Some(w) => w.callbacks.special_up = f,
+        None => eprintln!("gerel: glutSpecialUpFunc called with no current window"),
+    });
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMouseFunc(f: Option<extern "C" fn(c_int, c_int, c_int, c_int)>) {
+    H::with(|g| match g.current_window() {
+        Some(w) => w.callbacks.mouse = f,
+        None => eprintln!("gerel: glutMouseFunc called with no current window"),
+    });
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMotionFunc(f: Option<extern "C" fn(c_int, c_int)>) {
+    H::with(|g| match g.current_window() {
+        Some(w) => w.callbacks.motion = f,
+        None => eprintln!("gerel: glutMotionFunc called with no current window"),
+    });
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutPassiveMotionFunc(f: Option<extern "C" fn(c_int, c_int)>) {
+    H::with(|g| match g.current_window() {
+        Some(w) => w.callbacks.passive_motion = f,
+        None => eprintln!("gerel: glutPassiveMotionFunc called with no current window"),
+    });
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutVisibilityFunc(f: Option<extern "C" fn(c_int)>) {
+    H::with(|g| match g.current_window() {
+        Some(w) => w.callbacks.visibility = f,
+        None => eprintln!("gerel: glutVisibilityFunc called with no current window"),
+    });
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutEntryFunc(f: Option<extern "C" fn(c_int)>) {
+    H::with(|g| match g.current_window() {
+        Some(w) => w.callbacks.entry = f,
+        None => eprintln!("gerel: glutEntryFunc called with no current window"),
+    });
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutCloseFunc(f: Option<extern "C" fn()>) {
+    H::with(|g| match g.current_window() {
+        Some(w) => w.callbacks.close = f,
+        None => eprintln!("gerel: glutCloseFunc called with no current window"),
+    });
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWMCloseFunc(f: Option<extern "C" fn()>) {
+    H::with(|g| match g.current_window() {
+        Some(w) => w.callbacks.close = f,
+        None => eprintln!("gerel: glutWMCloseFunc called with no current window"),
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutIdleFunc(f: Option<extern "C" fn()>) {
+    H::with(|g| g.set_idle(f));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutTimerFunc(ms: c_uint, f: Option<extern "C" fn(c_int)>, value: c_int) {
+    if let Some(f) = f {
+        H::with(|g| g.add_timer(ms, f, value));
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidSphere(r: f64, slices: c_int, stacks: c_int) {
+    gl_do(&mut |gl| shapes::solid_sphere(gl, r, slices, stacks));
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireSphere(r: f64, slices: c_int, stacks: c_int) {
+    gl_do(&mut |gl| shapes::wire_sphere(gl, r, slices, stacks));
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidCone(b: f64, h: f64, slices: c_int, stacks: c_int) {
+    gl_do(&mut |gl| shapes::solid_cone(gl, b, h, slices, stacks));
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireCone(b: f64, h: f64, slices: c_int, stacks: c_int) {
+    gl_do(&mut |gl| shapes::wire_cone(gl, b, h, slices, stacks));
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidCylinder(r: f64, h: f64, slices: c_int, stacks: c_int) {
+    gl_do(&mut |gl| shapes::solid_cylinder(gl, r, h, slices, stacks));
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireCylinder(r: f64, h: f64, slices: c_int, stacks: c_int) {
+    gl_do(&mut |gl| shapes::wire_cylinder(gl, r, h, slices, stacks));
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidTorus(i: f64, o: f64, sides: c_int, rings: c_int) {
+    gl_do(&mut |gl| shapes::solid_torus(gl, i, o, sides, rings));
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireTorus(i: f64, o: f64, sides: c_int, rings: c_int) {
+    gl_do(&mut |gl| shapes::wire_torus(gl, i, o, sides, rings));
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidCube(size: f64) {
+    gl_do(&mut |gl| shapes::solid_cube(gl, size));
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireCube(size: f64) {
+    gl_do(&mut |gl| shapes::wire_cube(gl, size));
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidTeapot(size: f64) {
+    gl_do(&mut |gl| shapes::solid_teapot(gl, size));
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireTeapot(size: f64) {
+    gl_do(&mut |gl| shapes::wire_teapot(gl, size));
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidTetrahedron() {
+    gl_do(&mut |gl| shapes::solid_tetrahedron(gl));
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireTetrahedron() {
+    gl_do(&mut |gl| shapes::wire_tetrahedron(gl));
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidOctahedron() {
+    gl_do(&mut |gl| shapes::solid_octahedron(gl));
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireOctahedron() {
+    gl_do(&mut |gl| shapes::wire_octahedron(gl));
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidDodecahedron() {
+    gl_do(&mut |gl| shapes::solid_dodecahedron(gl));
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireDodecahedron() {
+    gl_do(&mut |gl| shapes::wire_dodecahedron(gl));
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidIcosahedron() {
+    gl_do(&mut |gl| shapes::solid_icosahedron(gl));
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireIcosahedron() {
+    gl_do(&mut |gl| shapes::wire_icosahedron(gl));
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidRhombicDodecahedron() {
+    gl_do(&mut |gl| shapes::solid_rhombic_dodecahedron(gl));
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireRhombicDodecahedron() {
+    gl_do(&mut |gl| shapes::wire_rhombic_dodecahedron(gl));
+}
+
+// ------------------------------------------------------------ GLU
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluOrtho2D(l: GLdouble, r: GLdouble, b: GLdouble, t: GLdouble) {
+    gl_do(&mut |gl| super::lib::glu::ortho_2d(gl, l, r, b, t));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluPerspective(fovy: GLdouble, aspect: GLdouble, n: GLdouble, f: GLdouble) {
+    gl_do(&mut |gl| super::lib::glu::perspective(gl, fovy, aspect, n, f));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluLookAt(
+    ex: GLdouble,
+    ey: GLdouble,
+    ez: GLdouble,
+    cx: GLdouble,
+    cy: GLdouble,
+    cz: GLdouble,
+    ux: GLdouble,
+    uy: GLdouble,
+    uz: GLdouble,
+) {
+    gl_do(&mut |gl| super::lib::glu::look_at(gl, ex, ey, ez, cx, cy, cz, ux, uy, uz));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluPickMatrix(x: GLdouble, y: GLdouble, dx: GLdouble, dy: GLdouble, viewport: *mut GLint) {
+    if viewport.is_null() {
+        return;
+    }
+    // SAFETY: GLU takes a 4-int viewport.
+    let vp = unsafe { std::slice::from_raw_parts(viewport, 4) };
+    let vp = [vp[0], vp[1], vp[2], vp[3]];
+    gl_do(&mut |gl| super::lib::glu::pick_matrix(gl, x, y, dx, dy, vp));
+}
+
+unsafe fn read16(p: *const GLdouble) -> Option<[GLdouble; 16]> {
+    if p.is_null() {
+        return None;
+    }
+    // SAFETY: the caller passes 16 doubles.
+    let s = unsafe { std::slice::from_raw_parts(p, 16) };
+    Some(std::array::from_fn(|i| s[i]))
+}
+
+unsafe fn read_viewport(p: *const GLint) -> Option<[GLint; 4]> {
+    if p.is_null() {
+        return None;
+    }
+    // SAFETY: the caller passes 4 ints.
+    let s = unsafe { std::slice::from_raw_parts(p, 4) };
+    Some([s[0], s[1], s[2], s[3]])
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluProject(
+    ox: GLdouble,
+    oy: GLdouble,
+    oz: GLdouble,
+    model: *const GLdouble,
+    proj: *const GLdouble,
+    viewport: *const GLint,
+    wx: *mut GLdouble,
+    wy: *mut GLdouble,
+    wz: *mut GLdouble,
+) -> GLint {
+    // SAFETY: pointers as GLU documents them.
+    let (Some(m), Some(p), Some(v)) =
+        (unsafe { read16(model) }, unsafe { read16(proj) }, unsafe { read_viewport(viewport) })
+    else {
+        return 0;
+    };
+    match super::lib::glu::project([ox, oy, oz], &m, &p, v) {
+        Some(w) if !wx.is_null() && !wy.is_null() && !wz.is_null() => {
+            // SAFETY: non-null outputs.
+            unsafe { (*wx, *wy, *wz) = (w[0], w[1], w[2]) };
+            1
+        }
+        _ => 0,
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluUnProject(
+    wx: GLdouble,
+    wy: GLdouble,
+    wz: GLdouble,
+    model: *const GLdouble,
+    proj: *const GLdouble,
+    viewport: *const GLint,
+    ox: *mut GLdouble,
+    oy: *mut GLdouble,
+    oz: *mut GLdouble,
+) -> GLint {
+    // SAFETY: pointers as GLU documents them.
+    let (Some(m), Some(p), Some(v)) =
+        (unsafe { read16(model) }, unsafe { read16(proj) }, unsafe { read_viewport(viewport) })
+    else {
+        return 0;
+    };
+    match super::lib::glu::un_project([wx, wy, wz], &m, &p, v) {
+        Some(o) if !ox.is_null() && !oy.is_null() && !oz.is_null() => {
+            // SAFETY: non-null outputs.
+            unsafe { (*ox, *oy, *oz) = (o[0], o[1], o[2]) };
+            1
+        }
+        _ => 0,
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluErrorString(code: GLenum) -> *const GLubyte {
+    super::lib::glu::error_string(code).map_or(std::ptr::null(), |s| s.as_ptr())
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluGetString(name: GLenum) -> *const GLubyte {
+    super::lib::glu::get_string(name).map_or(std::ptr::null(), |s| s.as_ptr())
+}
+
+/// `GLUquadric`, opaque to C (no `repr(C)`: cbindgen declares it incomplete).
+pub struct GLUquadric {
+    _private: [u8; 0],
+}
+
+/// GLU 1.1's name for it.
+#[allow(dead_code)] // only for the C header
+pub type GLUquadricObj = GLUquadric;
+
+/// What a `GLUquadric *` points to: the state and its error callback.
+pub struct QuadricObject {
+    q: Quadric,
+    /// GLU types the callback `void (*)(void)` (`_GLUfuncptr`); it is called with the error code.
+    error: Option<unsafe extern "C" fn()>,
+}
+
+impl QuadricObject {
+    fn report(&self, code: GLenum) {
+        if let Some(cb) = self.error {
+            // SAFETY: GLU_ERROR callbacks take the error code, as GLU documents;
+            // the pointer was registered for exactly that.
+            let cb: unsafe extern "C" fn(GLenum) = unsafe { std::mem::transmute(cb) };
+            unsafe { cb(code) };
+        }
+    }
+}
+
+unsafe fn quadric<'a>(q: *mut GLUquadric) -> Option<&'a mut QuadricObject> {
+    // SAFETY: quadric pointers come from gluNewQuadric.
+    unsafe { q.cast::<QuadricObject>().as_mut() }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluNewQuadric() -> *mut GLUquadric {
+    Box::into_raw(Box::new(QuadricObject { q: Quadric::default(), error: None })).cast()
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluDeleteQuadric(q: *mut GLUquadric) {
+    if !q.is_null() {
+        // SAFETY: from gluNewQuadric, deleted once.
+        drop(unsafe { Box::from_raw(q.cast::<QuadricObject>()) });
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluQuadricCallback(q: *mut GLUquadric, which: GLenum, f: Option<unsafe extern "C" fn()>) {
+    let Some(q) = (unsafe { quadric(q) }) else { return };
+    if which == GLU_ERROR { q.error = f } else { q.report(GLU_INVALID_ENUM) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluQuadricNormals(q: *mut GLUquadric, normals: GLenum) {
+    let Some(q) = (unsafe { quadric(q) }) else { return };
+    q.q.normals = match normals {
+        GLU_SMOOTH => Normals::Smooth,
+        GLU_FLAT => Normals::Flat,
+        GLU_NONE => Normals::None,
+        _ => return q.report(GLU_INVALID_ENUM),
+    };
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluQuadricTexture(q: *mut GLUquadric, texture: GLboolean) {
+    if let Some(q) = unsafe { quadric(q) } {
+        q.q.texture = texture != 0;
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluQuadricOrientation(q: *mut GLUquadric, orientation: GLenum) {
+    let Some(q) = (unsafe { quadric(q) }) else { return };
+    q.q.inside = match orientation {
+        GLU_OUTSIDE => false,
+        GLU_INSIDE => true,
+        _ => return q.report(GLU_INVALID_ENUM),
+    };
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluQuadricDrawStyle(q: *mut GLUquadric, style: GLenum) {
+    let Some(q) = (unsafe { quadric(q) }) else { return };
+    q.q.style = match style {
+        GLU_FILL => DrawStyle::Fill,
+        GLU_LINE => DrawStyle::Line,
+        GLU_SILHOUETTE => DrawStyle::Silhouette,
+        GLU_POINT => DrawStyle::Point,
+        _ => return q.report(GLU_INVALID_ENUM),
+    };
+}
+
+fn quadric_draw(
+    q: *mut GLUquadric,
+    f: &mut dyn FnMut(&Quadric, &mut dyn Gl) -> Result<(), super::lib::glu::quadric::InvalidValue>,
+) {
+    // SAFETY: from gluNewQuadric.
+    let Some(q) = (unsafe { quadric(q) }) else { return };
+    let state = q.q;
+    let mut failed = false;
+    gl_do(&mut |gl| failed = f(&state, gl).is_err());
+    if failed {
+        q.report(GLU_INVALID_VALUE);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluCylinder(
+    q: *mut GLUquadric,
+    base: GLdouble,
+    top: GLdouble,
+    height: GLdouble,
+    slices: GLint,
+    stacks: GLint,
+) {
+    quadric_draw(q, &mut |s, gl| s.cylinder(gl, base, top, height, slices, stacks));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluDisk(q: *mut GLUquadric, inner: GLdouble, outer: GLdouble, slices: GLint, loops: GLint) {
+    quadric_draw(q, &mut |s, gl| s.disk(gl, inner, outer, slices, loops));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluPartialDisk(
+    q: *mut GLUquadric,
+    inner: GLdouble,
+    outer: GLdouble,
+    slices: GLint,
+    loops: GLint,
+    start: GLdouble,
+    sweep: GLdouble,
+) {
+    quadric_draw(q, &mut |s, gl| s.partial_disk(gl, inner, outer, slices, loops, start, sweep));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluSphere(q: *mut GLUquadric, radius: GLdouble, slices: GLint, stacks: GLint) {
+    quadric_draw(q, &mut |s, gl| s.sphere(gl, radius, slices, stacks));
+}
