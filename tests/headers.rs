@@ -241,7 +241,7 @@ fn headers_agree_with_the_system_headers() {
         panic!("gerel's headers disagree with the system's:\n{e}");
     }
     println!("{checked} constants and every prototype checked against the system headers");
-    assert!(checked > 900);
+    assert!(checked > 1000, "only {checked} constants found");
 }
 
 #[test]
