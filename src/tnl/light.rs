@@ -89,6 +89,8 @@ pub struct LightingSetup {
     shininess_zero: bool,
     model_ambient: V4,
     tracked: Tracked,
+    /// Materials differ between vertices: light products are formed per vertex.
+    materials_vary: bool,
 }
 
 /// Lit colours of one vertex (clamped to [0, 1]).
@@ -123,6 +125,19 @@ fn needs_eye_space(lighting: &Lighting, modelview: &Matrix) -> bool {
 impl LightingSetup {
     /// Prepare lighting for a batch drawn under `modelview`.
     pub fn new(lighting: &Lighting, modelview: &Matrix, normalize: bool, rescale: bool) -> Self {
+        Self::with_materials(lighting, modelview, normalize, rescale, &[])
+    }
+
+    /// Like [`LightingSetup::new`] for a batch whose vertices carry their own
+    /// materials (`glMaterial` between `glBegin` and `glEnd`): `snapshots` are
+    /// the materials in force at some vertex; more than one makes them vary.
+    pub fn with_materials(
+        lighting: &Lighting,
+        modelview: &Matrix,
+        normalize: bool,
+        rescale: bool,
+        snapshots: &[[Material; 2]],
+    ) -> Self {
         let eye_space = needs_eye_space(lighting, modelview);
         let inv = modelview.inverse();
         let mv = &modelview.m;
@@ -145,8 +160,11 @@ impl LightingSetup {
         };
         let eye_z_dir: V3 = if eye_space { [0.0, 0.0, 1.0] } else { [mv[2], mv[6], mv[10]] };
         let materials = &lighting.materials;
-        let shininess_zero =
-            materials[0].shininess == 0.0 && !(lighting.model.two_side && materials[1].shininess != 0.0);
+        // Mesa's check_active_shininess: a shininess that varies per vertex counts as non-zero.
+        let all = std::iter::once(materials).chain(snapshots.iter());
+        let shininess_zero = all.clone().all(|m| m[0].shininess == 0.0)
+            && !(lighting.model.two_side && all.clone().any(|m| m[1].shininess != 0.0));
+        let materials_vary = snapshots.len() > 1;
         let lights = lighting
             .lights
             .iter()
@@ -216,6 +234,7 @@ impl LightingSetup {
             shininess_zero,
             model_ambient: lighting.model.ambient,
             tracked,
+            materials_vary,
         }
     }
 
@@ -265,7 +284,7 @@ impl LightingSetup {
                     }
                 }
             }
-            let varying = tracked.iter().any(|&t| t);
+            let varying = self.materials_vary || tracked.iter().any(|&t| t);
             let (primary, secondary) = self.shade_side(side, normal, eye, eye_hat, &mat, varying);
             if side == 0 {
                 out.front = primary;

@@ -47,6 +47,8 @@ pub struct Vert {
     pub mask: u8,
     /// Window-space position and colours.
     pub screen: ScreenVertex,
+    /// `glEdgeFlag`: the polygon edge starting here is drawn in line and point modes.
+    pub edge: bool,
 }
 
 /// A batch of vertices waiting for the pipeline, with the materials they reference.
@@ -168,10 +170,10 @@ pub fn light_vertices(state: &State, vertices: &[VertexIn]) -> Vec<LitColors> {
 fn vertex_stage(state: &State, map: &WindowMap, batch: &Batch) -> Vec<Vert> {
     let mv = state.transform.modelview.top();
     let mvp = state.transform.projection.top().mul(mv);
-    let lighting = state
-        .lighting
-        .enabled
-        .then(|| LightingSetup::new(&state.lighting, mv, state.transform.normalize, state.transform.rescale_normal));
+    let lighting = state.lighting.enabled.then(|| {
+        let t = &state.transform;
+        LightingSetup::with_materials(&state.lighting, mv, t.normalize, t.rescale_normal, &batch.materials)
+    });
     let need_eye = lighting.as_ref().is_some_and(|l| l.needs_eye_position());
     let mut lit = LitColors::default();
     batch
@@ -199,7 +201,7 @@ fn vertex_stage(state: &State, map: &WindowMap, batch: &Batch) -> Vec<Vert> {
             screen.y = fmuladd(clip[1] * oow, map.scale[1], map.translate[1]);
             screen.z = fmuladd(clip[2] * oow, map.scale[2], map.translate[2]);
             screen.oow = oow;
-            Vert { clip, mask: clip_mask(&clip), screen }
+            Vert { clip, mask: clip_mask(&clip), screen, edge: v.edge_flag }
         })
         .collect()
 }
@@ -253,9 +255,12 @@ impl DrawContext {
         };
         match mode {
             PolygonMode::Fill => draw_triangle(fb, &self.ops, self.region, &self.facing, s, self.flat, self.two_side),
+            // Mesa's unfilled stage: an edge (or its first vertex) is drawn when it is a
+            // polygon boundary and the vertex starting it has its edge flag set;
+            // lines in the order v2→v0, v0→v1, v1→v2.
             PolygonMode::Line => {
-                for k in 0..3 {
-                    if edges[k] {
+                for k in [2, 0, 1] {
+                    if edges[k] && tri[k].edge {
                         let (a, b) = (s[k], s[(k + 1) % 3]);
                         let mut b2 = *b;
                         if self.flat {
@@ -267,7 +272,7 @@ impl DrawContext {
             }
             PolygonMode::Point => {
                 for (k, v) in s.iter().enumerate() {
-                    if edges[k] || edges[(k + 2) % 3] {
+                    if edges[k] && tri[k].edge {
                         let color = if self.flat { s[2].color } else { v.color };
                         draw_point(fb, &self.ops, self.region, v, self.point_size, color);
                     }

@@ -771,6 +771,50 @@ fn extreme_exponents(gl: &mut dyn Gl) {
     });
 }
 
+fn polygon_mode_line_flat(gl: &mut dyn Gl) {
+    gl.shade_model(ShadeModel::Flat);
+    polygon_mode_scene(gl, PolygonMode::Line);
+}
+
+fn edge_flags(gl: &mut dyn Gl) {
+    ortho_2d(gl, 100.0, 100.0);
+    gl.viewport(0, 0, 100, 100);
+    gl.polygon_mode(Face::FrontAndBack, PolygonMode::Line);
+    gl.clear(CLEAR);
+    gl.begin(PrimitiveMode::Polygon);
+    for (i, (x, y)) in
+        [(10.0f32, 10.0f32), (90.0, 12.0), (85.0, 60.0), (50.0, 92.0), (12.0, 70.0)].into_iter().enumerate()
+    {
+        gl.edge_flag(i % 2 == 0);
+        gl.color3(1.0, i as f32 / 5.0, 0.3);
+        gl.vertex2(x, y);
+    }
+    gl.end();
+    gl.polygon_mode(Face::FrontAndBack, PolygonMode::Point);
+    gl.point_size(3.0);
+    gl.begin(PrimitiveMode::Triangles);
+    for (i, (x, y)) in [(20.0f32, 30.0f32), (40.0, 35.0), (30.0, 50.0)].into_iter().enumerate() {
+        gl.edge_flag(i != 1);
+        gl.vertex2(x, y);
+    }
+    gl.end();
+}
+
+fn material_in_begin_end(gl: &mut dyn Gl) {
+    gl.enable(Capability::Lighting);
+    gl.enable(Capability::Light(0));
+    ortho_2d(gl, 100.0, 100.0);
+    gl.viewport(0, 0, 100, 100);
+    gl.clear(CLEAR);
+    gl.begin(PrimitiveMode::TriangleStrip);
+    for i in 0..10 {
+        gl.material(Face::Front, MaterialParam::Diffuse, &[i as f32 / 10.0, 1.0 - i as f32 / 10.0, 0.4, 1.0]);
+        gl.normal3(0.0, (i as f32 * 0.3).sin() * 0.5, 1.0);
+        gl.vertex2(5.0 + i as f32 * 10.0, if i % 2 == 0 { 10.0 } else { 90.0 });
+    }
+    gl.end();
+}
+
 macro_rules! scenes {
     ($($name:ident = $size:expr => $body:expr;)*) => {
         /// Every scene.
@@ -837,4 +881,7 @@ scenes! {
     offset_viewport_and_scissor = (100, 100) => offset_viewport_and_scissor;
     reversed_depth_range = (100, 100) => reversed_depth_range;
     extreme_exponents = (256, 256) => extreme_exponents;
+    polygon_mode_line_flat = (100, 100) => polygon_mode_line_flat;
+    edge_flags_in_line_and_point_modes = (100, 100) => edge_flags;
+    material_inside_begin_end = (100, 100) => material_in_begin_end;
 }
