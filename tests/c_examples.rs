@@ -2,8 +2,9 @@
 //! object file, linked against gerel (`-lgerel`) and against Mesa
 //! (`libOSMesa.so.8` plus `gerel-refglut`, gerel's own GLUT and GLU driving
 //! OSMesa, so both sides get the same vertices), run headless, and the two
-//! PNGs compared pixel by pixel — against llvmpipe and against softpipe. The
-//! bar: every pixel identical to llvmpipe.
+//! PNGs compared pixel by pixel — against llvmpipe and against softpipe. On
+//! Mesa's side GLU is the system's libGLU, so gerel's GLU is checked against the
+//! real one. The bar: every pixel identical to llvmpipe.
 
 mod common;
 
@@ -80,8 +81,11 @@ fn lecture_programs_match_mesa() {
         let gerel_exe = out.join(format!("{name}-gerel"));
         let mesa_exe = out.join(format!("{name}-mesa"));
         run(Command::new("cc").arg(&object).arg("-o").arg(&gerel_exe).args([&lib_flag, "-lgerel", "-lm", &rpath]));
+        // Mesa's side: the system's libGLU (SGI's code) first, so GLU is the real
+        // one; GLUT from gerel-refglut; GL from libOSMesa.
         run(Command::new("cc").arg(&object).arg("-o").arg(&mesa_exe).args([
             &lib_flag,
+            "-l:libGLU.so.1",
             "-lgerel_refglut",
             "-l:libOSMesa.so.8",
             "-lm",
@@ -94,7 +98,9 @@ fn lecture_programs_match_mesa() {
         ];
         for (label, exe, driver) in pngs {
             let mut cmd = Command::new(exe);
+            // Five frames: animated programs advance, the others draw once.
             cmd.env("GEREL_HEADLESS", "1")
+                .env("GEREL_FRAMES", "5")
                 .env("GEREL_OUTPUT", out.join(format!("{name}.{label}.png")))
                 .current_dir(&out);
             if let Some(d) = driver {
