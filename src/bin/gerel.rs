@@ -5,6 +5,7 @@
 //! gerel cflags        # -I for gerel's GL/glu.h/glut.h
 //! gerel libs          # -L/-rpath/-l flags: cc prog.c $(gerel cflags) $(gerel libs)
 //! gerel sdk           # print the directory with libGL.so, libGLU.so, libglut.so and pkg-config files
+//! gerel dropin        # print a directory to put first in LD_LIBRARY_PATH: Mesa's and freeglut's sonames, all gerel
 //! ```
 
 use std::path::{Path, PathBuf};
@@ -14,7 +15,8 @@ const USAGE: &str = "usage:
   gerel run prog.c [-o out.png] [--frames N] [-- program arguments]
   gerel cflags
   gerel libs
-  gerel sdk";
+  gerel sdk
+  gerel dropin";
 
 /// The directory holding `libgerel.so` (the one this executable was built with).
 fn lib_dir() -> PathBuf {
@@ -75,6 +77,23 @@ fn ensure_sdk() -> Result<PathBuf, String> {
         std::fs::write(pc.join(file), text).map_err(|e| format!("{file}: {e}"))?;
     }
     Ok(sdk)
+}
+
+/// The drop-in directory: the sonames programs built against Mesa and freeglut
+/// load (`libGL.so.1`, `libOpenGL.so.0`, `libGLU.so.1`, `libglut.so.3`,
+/// `libglut.so.3.12`, `libOSMesa.so.8`), all links to the one `libgerel.so`, so
+/// `LD_LIBRARY_PATH=$(gerel dropin) ./prog` runs an unmodified binary on gerel.
+fn ensure_dropin() -> Result<PathBuf, String> {
+    let dir = ensure_library()?;
+    let dropin = dir.join("dropin");
+    std::fs::create_dir_all(&dropin).map_err(|e| format!("{}: {e}", dropin.display()))?;
+    for name in ["libGL.so.1", "libOpenGL.so.0", "libGLU.so.1", "libglut.so.3", "libglut.so.3.12", "libOSMesa.so.8"] {
+        let link = dropin.join(name);
+        if std::fs::symlink_metadata(&link).is_err() {
+            std::os::unix::fs::symlink("../libgerel.so", &link).map_err(|e| format!("{}: {e}", link.display()))?;
+        }
+    }
+    Ok(dropin)
 }
 
 fn cflags() -> String {
@@ -185,6 +204,10 @@ fn main() -> ExitCode {
         }),
         Some("sdk") => ensure_sdk().map(|sdk| {
             println!("{}", sdk.display());
+            ExitCode::SUCCESS
+        }),
+        Some("dropin") => ensure_dropin().map(|d| {
+            println!("{}", d.display());
             ExitCode::SUCCESS
         }),
         _ => {
