@@ -61,10 +61,16 @@ fn system_built_programs_run_on_gerel_through_the_dropin_directory() {
             Command::new(&system_exe)
                 .env("LD_LIBRARY_PATH", &dropin)
                 .env("LD_DEBUG", "files")
+                .env("GEREL_HEADLESS", "1")
                 .env("GEREL_FRAMES", "3")
                 .env("GEREL_OUTPUT", &dropin_png),
         );
-        check(Command::new(&direct_exe).env("GEREL_FRAMES", "3").env("GEREL_OUTPUT", &direct_png));
+        check(
+            Command::new(&direct_exe)
+                .env("GEREL_HEADLESS", "1")
+                .env("GEREL_FRAMES", "3")
+                .env("GEREL_OUTPUT", &direct_png),
+        );
         let loader = String::from_utf8_lossy(&run.stderr);
         let inits: Vec<&str> = loader.lines().filter(|l| l.contains("calling init:")).collect();
         let gerel_inits = inits.iter().filter(|l| l.contains(&dropin)).count();

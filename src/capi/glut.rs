@@ -21,6 +21,11 @@ impl Backend for GerelBackend {
     fn resize(&mut self, ctx: &mut Box<Context>, width: usize, height: usize) {
         ctx.resize(width, height);
     }
+    fn destroy(&mut self, ctx: &mut Box<Context>) {
+        if std::ptr::eq(super::current_ptr(), &**ctx) {
+            set_current(std::ptr::null_mut());
+        }
+    }
     fn read_frame(&mut self, ctx: &mut Box<Context>) -> Vec<u8> {
         ctx.read_rgba()
     }

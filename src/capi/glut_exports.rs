@@ -37,7 +37,7 @@ pub unsafe extern "C" fn glutInit(argc: *mut c_int, argv: *mut *mut c_char) {
             args.push(c_str(unsafe { *argv.add(i) }));
         }
     }
-    let (consumed, geometry) = runtime::glut_options(&args);
+    let runtime::GlutOptions { consumed, geometry, display } = runtime::glut_options(&args);
     if !consumed.is_empty() {
         // Remove GLUT's own options from argv, as freeglut does.
         let mut kept = 0usize;
@@ -60,6 +60,7 @@ pub unsafe extern "C" fn glutInit(argc: *mut c_int, argv: *mut *mut c_char) {
         .filter(|p| !p.is_empty());
     H::with(|g| {
         g.initialized = true;
+        g.display_name = display;
         if let Some(p) = program {
             g.program = p;
         }
@@ -115,11 +116,7 @@ pub extern "C" fn glutGetWindow() -> c_int {
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSetWindowTitle(title: *const c_char) {
     let title = c_str(title);
-    H::with(|g| {
-        if let Some(w) = g.current_window() {
-            w.title = title;
-        }
-    });
+    H::with(|g| g.set_title(&title));
 }
 
 #[unsafe(no_mangle)]
@@ -127,31 +124,17 @@ pub extern "C" fn glutSetIconTitle(_title: *const c_char) {}
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutReshapeWindow(w: c_int, h: c_int) {
-    H::with(|g| {
-        if let Some(win) = g.current_window() {
-            win.pending_size = Some((w, h));
-        }
-    });
+    H::with(|g| g.reshape_window(w, h));
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutPositionWindow(x: c_int, y: c_int) {
-    H::with(|g| {
-        if let Some(win) = g.current_window() {
-            win.position = (x, y);
-        }
-    });
+    H::with(|g| g.position_window(x, y));
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutFullScreen() {
-    H::with(|g| {
-        let screen = (g.get(GLUT_SCREEN_WIDTH), g.get(GLUT_SCREEN_HEIGHT));
-        if let Some(win) = g.current_window() {
-            win.pending_size = Some(screen);
-            win.position = (0, 0);
-        }
-    });
+    H::with(|g| g.full_screen());
 }
 
 #[unsafe(no_mangle)]
@@ -192,8 +175,7 @@ pub extern "C" fn glutMainLoop() {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMainLoopEvent() {
-    let first = H::with(|g| g.elapsed_ms() == 0).unwrap_or(true);
-    runtime::loop_turn::<H>(first);
+    runtime::main_loop_event::<H>();
 }
 
 #[unsafe(no_mangle)]
@@ -217,7 +199,8 @@ pub extern "C" fn glutGet(query: u32) -> c_int {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutGetModifiers() -> c_int {
-    0
+    // Outside an input callback freeglut warns and answers 0.
+    H::with(|g| g.modifiers).flatten().unwrap_or(0)
 }
 
 #[unsafe(no_mangle)]

@@ -7,11 +7,15 @@
 //! what it needs, releases it, then calls.
 
 use super::consts::*;
-use super::surface::Surface;
 use super::surface::headless::PngSurface;
+use super::surface::x11::keys::{self, GlutKey};
+use super::surface::x11::{self, X11Display};
+use super::surface::{Surface, WindowEvent};
 use crate::gl::Gl;
 use std::ffi::{c_int, c_uchar};
 use std::path::PathBuf;
+use std::rc::Rc;
+use std::time::{Duration, Instant};
 
 /// `void (*)(void)`: display, idle, close.
 pub type VoidFn = extern "C" fn();
@@ -41,6 +45,8 @@ pub trait Backend {
     fn resize(&mut self, ctx: &mut Self::Context, width: usize, height: usize);
     /// The context's colour buffer, bottom row first.
     fn read_frame(&mut self, ctx: &mut Self::Context) -> Vec<u8>;
+    /// `ctx` is about to be dropped: stop it being current anywhere.
+    fn destroy(&mut self, _ctx: &mut Self::Context) {}
     /// The GL commands of `ctx` (it must be current).
     fn gl<'a>(&'a mut self, ctx: &'a mut Self::Context) -> &'a mut dyn Gl;
 }
@@ -83,6 +89,8 @@ pub struct Window<C> {
     pub redisplay: bool,
     /// Reshape (and visibility) have been sent.
     pub mapped: bool,
+    /// Last visibility reported to the visibility callback.
+    pub visible: bool,
     /// The GL context.
     pub context: C,
     surface: Box<dyn Surface>,
@@ -116,9 +124,21 @@ pub struct Glut<B: Backend> {
     timers: Vec<Timer>,
     timer_sequence: u64,
     clock_ms: u64,
+    /// Headless main-loop turns run.
+    turns: u64,
     leave: bool,
     /// `GLUT_ACTION_ON_WINDOW_CLOSE`.
     pub action_on_close: u32,
+    /// `glutInit`'s `-display`.
+    pub display_name: Option<String>,
+    /// The X display windows open on; `None` while headless.
+    x11: Option<Rc<X11Display>>,
+    /// Whether a display has been looked for (once, at the first window).
+    window_system_chosen: bool,
+    /// Start of the real clock (windowed programs).
+    started: Instant,
+    /// `glutGetModifiers` while an input callback runs.
+    pub modifiers: Option<c_int>,
 }
 
 impl<B: Backend> Glut<B> {
@@ -138,8 +158,14 @@ impl<B: Backend> Glut<B> {
             timers: Vec::new(),
             timer_sequence: 0,
             clock_ms: 0,
+            turns: 0,
             leave: false,
             action_on_close: GLUT_ACTION_EXIT,
+            display_name: None,
+            x11: None,
+            window_system_chosen: false,
+            started: Instant::now(),
+            modifiers: None,
         }
     }
 
@@ -180,6 +206,31 @@ impl<B: Backend> Glut<B> {
         base.with_file_name(format!("{stem}-{id}.png"))
     }
 
+    /// The display to open windows on, chosen at the first window: X11 when
+    /// `DISPLAY` is reachable (unless `GEREL_HEADLESS`), else headless.
+    fn window_system(&mut self) -> Option<Rc<X11Display>> {
+        if !self.window_system_chosen {
+            self.window_system_chosen = true;
+            self.x11 = x11::open_display(self.display_name.as_deref());
+            self.started = Instant::now();
+        }
+        self.x11.clone()
+    }
+
+    /// Windows are on a display (not headless).
+    pub fn windowed(&self) -> bool {
+        self.x11.is_some()
+    }
+
+    /// Milliseconds since GLUT started: real time with a display, the
+    /// deterministic frame clock headless.
+    pub fn now_ms(&self) -> u64 {
+        match self.x11 {
+            Some(_) => self.started.elapsed().as_millis() as u64,
+            None => self.clock_ms,
+        }
+    }
+
     /// `glutCreateWindow`: a window of the initial size, made current; 0 on failure.
     pub fn create_window(&mut self, title: &str) -> c_int {
         let (w, h) = (self.init_size.0.clamp(1, 16384), self.init_size.1.clamp(1, 16384));
@@ -190,7 +241,11 @@ impl<B: Backend> Glut<B> {
         self.backend.make_current(&mut context);
         let id = self.next_id;
         self.next_id += 1;
-        let surface = Box::new(PngSurface::new(self.output_path(id)));
+        let window = self.window_system().and_then(|d| d.create_window(title, (w, h), self.init_position));
+        let surface: Box<dyn Surface> = match window {
+            Some(win) => Box::new(win),
+            None => Box::new(PngSurface::new(self.output_path(id))),
+        };
         self.windows.push(Window {
             id,
             title: title.to_string(),
@@ -201,6 +256,7 @@ impl<B: Backend> Glut<B> {
             callbacks: Callbacks::default(),
             redisplay: true,
             mapped: false,
+            visible: false,
             context,
             surface,
         });
@@ -211,7 +267,8 @@ impl<B: Backend> Glut<B> {
     /// `glutDestroyWindow`.
     pub fn destroy_window(&mut self, id: c_int) {
         if let Some(i) = self.window_index(id) {
-            self.windows.remove(i);
+            let mut w = self.windows.remove(i);
+            self.backend.destroy(&mut w.context);
             if self.current == Some(id) {
                 self.current = None;
             }
@@ -234,20 +291,52 @@ impl<B: Backend> Glut<B> {
         w.surface.present(&frame, w.size.0 as usize, w.size.1 as usize);
     }
 
+    /// `glutSetWindowTitle`.
+    pub fn set_title(&mut self, title: &str) {
+        if let Some(w) = self.current_window() {
+            w.title = title.to_string();
+            w.surface.set_title(title);
+        }
+    }
+
+    /// `glutReshapeWindow`: asked of the window system, or applied at the next turn.
+    pub fn reshape_window(&mut self, width: c_int, height: c_int) {
+        if let Some(w) = self.current_window()
+            && !w.surface.request_size(width, height)
+        {
+            w.pending_size = Some((width, height));
+        }
+    }
+
+    /// `glutPositionWindow`.
+    pub fn position_window(&mut self, x: c_int, y: c_int) {
+        if let Some(w) = self.current_window()
+            && !w.surface.request_position(x, y)
+        {
+            w.position = (x, y);
+        }
+    }
+
+    /// `glutFullScreen`: the window covers the screen.
+    pub fn full_screen(&mut self) {
+        let screen = (self.get(GLUT_SCREEN_WIDTH), self.get(GLUT_SCREEN_HEIGHT));
+        if let Some(w) = self.current_window()
+            && !w.surface.full_screen()
+        {
+            w.pending_size = Some(screen);
+            w.position = (0, 0);
+        }
+    }
+
     /// `glutTimerFunc`.
     pub fn add_timer(&mut self, ms: u32, func: IntFn, value: c_int) {
         self.timer_sequence += 1;
-        self.timers.push(Timer { due: self.clock_ms + ms as u64, sequence: self.timer_sequence, func, value });
+        self.timers.push(Timer { due: self.now_ms() + ms as u64, sequence: self.timer_sequence, func, value });
     }
 
     /// `glutIdleFunc`.
     pub fn set_idle(&mut self, f: Option<VoidFn>) {
         self.idle = f;
-    }
-
-    /// `glutGet(GLUT_ELAPSED_TIME)`: milliseconds on the (deterministic, headless) clock.
-    pub fn elapsed_ms(&self) -> u64 {
-        self.clock_ms
     }
 
     /// `glutLeaveMainLoop`.
@@ -260,6 +349,7 @@ impl<B: Backend> Glut<B> {
         let mode = self.display_mode;
         let win = self.current_window().map(|w| (w.size, w.position, w.double_buffered));
         let (size, pos, double) = win.unwrap_or(((0, 0), (0, 0), false));
+        let screen = self.x11.as_ref().map_or((1920, 1080), |d| d.screen_size());
         match query {
             GLUT_WINDOW_X => pos.0.max(0),
             GLUT_WINDOW_Y => pos.1.max(0),
@@ -272,15 +362,15 @@ impl<B: Backend> Glut<B> {
             GLUT_WINDOW_DOUBLEBUFFER => double as c_int,
             GLUT_WINDOW_RGBA => 1,
             GLUT_WINDOW_PARENT | GLUT_WINDOW_NUM_CHILDREN | GLUT_WINDOW_NUM_SAMPLES | GLUT_WINDOW_STEREO => 0,
-            GLUT_SCREEN_WIDTH => 1920,
-            GLUT_SCREEN_HEIGHT => 1080,
+            GLUT_SCREEN_WIDTH => screen.0,
+            GLUT_SCREEN_HEIGHT => screen.1,
             GLUT_INIT_WINDOW_X => self.init_position.0,
             GLUT_INIT_WINDOW_Y => self.init_position.1,
             GLUT_INIT_WINDOW_WIDTH => self.init_size.0,
             GLUT_INIT_WINDOW_HEIGHT => self.init_size.1,
             GLUT_INIT_DISPLAY_MODE => mode as c_int,
             GLUT_DISPLAY_MODE_POSSIBLE => 1,
-            GLUT_ELAPSED_TIME => self.clock_ms.min(i32::MAX as u64) as c_int,
+            GLUT_ELAPSED_TIME => self.now_ms().min(i32::MAX as u64) as c_int,
             GLUT_INIT_STATE => self.initialized as c_int,
             GLUT_ACTION_ON_WINDOW_CLOSE => self.action_on_close as c_int,
             GLUT_VERSION => 30400,
@@ -324,6 +414,7 @@ fn map_new_windows<H: GlutHandle>() {
             }
             let first = !w.mapped;
             w.mapped = true;
+            w.visible |= first;
             if w.callbacks.reshape.is_none() {
                 backend.gl(&mut w.context).viewport(0, 0, w.size.0, w.size.1);
             }
@@ -373,7 +464,7 @@ fn display_pending<H: GlutHandle>() {
 fn fire_timers<H: GlutHandle>() {
     loop {
         let next = H::with(|g| {
-            let now = g.clock_ms;
+            let now = g.now_ms();
             let i = g
                 .timers
                 .iter()
@@ -392,9 +483,14 @@ fn fire_timers<H: GlutHandle>() {
     }
 }
 
-/// One turn of the main loop: apply reshapes, timers and idle (after the first
-/// turn), then redisplay.
-pub fn loop_turn<H: GlutHandle>(first: bool) {
+/// One headless turn of the main loop: after the first, advance the frame
+/// clock and run timers and idle; then apply reshapes and redisplay.
+pub fn loop_turn<H: GlutHandle>() {
+    let first = H::with(|g| {
+        g.turns += 1;
+        g.turns == 1
+    })
+    .unwrap_or(true);
     if !first {
         H::with(|g| g.clock_ms += FRAME_MS);
         fire_timers::<H>();
@@ -406,16 +502,33 @@ pub fn loop_turn<H: GlutHandle>(first: bool) {
     display_pending::<H>();
 }
 
-/// `glutMainLoop`, headless: `GEREL_FRAMES` turns (default 1), then exit(0) —
-/// or return, after `glutLeaveMainLoop` with `GLUT_ACTION_GLUTMAINLOOP_RETURNS`
-/// or `GLUT_ACTION_CONTINUE_EXECUTION`.
+/// `glutMainLoopEvent`: one turn, without waiting.
+pub fn main_loop_event<H: GlutHandle>() {
+    if H::with(|g| g.windowed()).unwrap_or(false) {
+        window_turn::<H>();
+    } else {
+        loop_turn::<H>();
+    }
+}
+
+/// The main loop is over: `glutLeaveMainLoop`, or no window is left.
+fn loop_done<H: GlutHandle>() -> bool {
+    H::with(|g| g.leave || g.windows.is_empty()).unwrap_or(true)
+}
+
+/// `glutMainLoop`: headless, `GEREL_FRAMES` turns (default 1); with a display,
+/// until the last window closes (or `GEREL_FRAMES` turns, when set). Then
+/// exit(0) — or return, after `glutLeaveMainLoop` with
+/// `GLUT_ACTION_GLUTMAINLOOP_RETURNS` or `GLUT_ACTION_CONTINUE_EXECUTION`.
 pub fn main_loop<H: GlutHandle>() {
-    let frames = headless_frames();
-    for frame in 0..frames {
-        loop_turn::<H>(frame == 0);
-        let (leave, no_windows) = H::with(|g| (g.leave, g.windows.is_empty())).unwrap_or((true, true));
-        if leave || no_windows {
-            break;
+    if H::with(|g| g.windowed()).unwrap_or(false) {
+        window_loop::<H>();
+    } else {
+        for _ in 0..headless_frames() {
+            loop_turn::<H>();
+            if loop_done::<H>() {
+                break;
+            }
         }
     }
     let action = H::with(|g| {
@@ -428,33 +541,192 @@ pub fn main_loop<H: GlutHandle>() {
     }
 }
 
+/// One turn with a display, as freeglut's `glutMainLoopEvent`: the window
+/// system's events, due timers, reshapes, then the redisplays posted.
+fn window_turn<H: GlutHandle>() {
+    dispatch_events::<H>();
+    fire_timers::<H>();
+    map_new_windows::<H>();
+    display_pending::<H>();
+}
+
+/// The main loop with a display: turns, with idle between them — or, with no
+/// idle callback, sleep until an event or the next timer.
+fn window_loop<H: GlutHandle>() {
+    let limit = std::env::var("GEREL_FRAMES").ok().and_then(|s| s.trim().parse::<u64>().ok());
+    let mut turns = 0;
+    loop {
+        window_turn::<H>();
+        turns += 1;
+        if loop_done::<H>() || limit.is_some_and(|n| turns >= n) {
+            break;
+        }
+        match H::with(|g| g.idle).flatten() {
+            Some(idle) => idle(),
+            None => {
+                H::with(|g| g.wait_for_work());
+            }
+        }
+    }
+}
+
+impl<B: Backend> Glut<B> {
+    /// Sleep until the window system has an event or a timer is due, unless
+    /// a redisplay or reshape is already waiting.
+    fn wait_for_work(&self) {
+        let Some(display) = &self.x11 else { return };
+        if self.windows.iter().any(|w| w.redisplay || w.pending_size.is_some()) {
+            return;
+        }
+        let now = self.now_ms();
+        let next_timer = self.timers.iter().map(|t| t.due.saturating_sub(now)).min();
+        display.wait(next_timer.map(Duration::from_millis));
+    }
+
+    /// The window system's events, each with the GLUT window it is for.
+    fn take_events(&self) -> Vec<(c_int, WindowEvent)> {
+        let Some(display) = &self.x11 else { return Vec::new() };
+        let window_of = |native| self.windows.iter().find(|w| w.surface.native_id() == Some(native)).map(|w| w.id);
+        display.take_events().into_iter().filter_map(|(native, e)| Some((window_of(native)?, e))).collect()
+    }
+}
+
+/// Hand every pending window-system event to its window.
+fn dispatch_events<H: GlutHandle>() {
+    for (id, event) in H::with(|g| g.take_events()).unwrap_or_default() {
+        dispatch::<H>(id, event);
+    }
+}
+
+/// Run an input callback with `glutGetModifiers` answering for `state`.
+fn with_modifiers<H: GlutHandle>(state: u16, f: impl FnOnce()) {
+    H::with(|g| g.modifiers = Some(keys::glut_modifiers(state)));
+    f();
+    H::with(|g| g.modifiers = None);
+}
+
+/// One event for window `id`: window state first (GLUT is not borrowed while
+/// a callback runs), then the callback freeglut would call.
+fn dispatch<H: GlutHandle>(id: c_int, event: WindowEvent) {
+    use WindowEvent as E;
+    let callbacks = H::with(|g| {
+        let w = g.window(id)?;
+        let mut visibility_changed = false;
+        match event {
+            E::Expose => w.redisplay = true,
+            E::Configure { x, y, width, height } => {
+                w.position = (x, y);
+                if (width, height) != w.size {
+                    w.pending_size = Some((width, height));
+                }
+            }
+            E::Visible(v) => {
+                visibility_changed = w.visible != v;
+                w.visible = v;
+            }
+            _ => {}
+        }
+        let callbacks = w.callbacks;
+        g.set_window(id);
+        Some((callbacks, visibility_changed))
+    })
+    .flatten();
+    let Some((cbs, visibility_changed)) = callbacks else { return };
+    let up_down = |down: bool| if down { GLUT_DOWN } else { GLUT_UP } as c_int;
+    match event {
+        E::Key { down, key: GlutKey::Char(c), x, y, state } => {
+            if let Some(f) = if down { cbs.keyboard } else { cbs.keyboard_up } {
+                with_modifiers::<H>(state, || f(c, x, y));
+            }
+        }
+        E::Key { down, key: GlutKey::Special(k), x, y, state } => {
+            if let Some(f) = if down { cbs.special } else { cbs.special_up } {
+                with_modifiers::<H>(state, || f(k, x, y));
+            }
+        }
+        E::Button { down, button, x, y, state } => {
+            if let Some(f) = cbs.mouse {
+                with_modifiers::<H>(state, || f(button, up_down(down), x, y));
+            }
+        }
+        E::Motion { x, y, state } => {
+            let held = state & keys::BUTTONS_MASK != 0;
+            if let Some(f) = if held { cbs.motion } else { cbs.passive_motion } {
+                with_modifiers::<H>(state, || f(x, y));
+            }
+        }
+        E::Crossing { entered } => {
+            if let Some(f) = cbs.entry {
+                f(if entered { GLUT_ENTERED } else { GLUT_LEFT } as c_int);
+            }
+        }
+        E::Visible(v) if visibility_changed => {
+            if let Some(f) = cbs.visibility {
+                f(if v { GLUT_VISIBLE } else { GLUT_NOT_VISIBLE } as c_int);
+            }
+        }
+        E::Close => close_window::<H>(id, cbs.close),
+        _ => {}
+    }
+}
+
+/// The window manager closed window `id`: as freeglut, the close callback,
+/// the window destroyed, then `GLUT_ACTION_ON_WINDOW_CLOSE`.
+fn close_window<H: GlutHandle>(id: c_int, close: Option<VoidFn>) {
+    if let Some(f) = close {
+        f();
+    }
+    let action = H::with(|g| {
+        g.destroy_window(id);
+        g.action_on_close
+    })
+    .unwrap_or(GLUT_ACTION_EXIT);
+    if action == GLUT_ACTION_EXIT {
+        std::process::exit(0);
+    }
+    if action == GLUT_ACTION_GLUTMAINLOOP_RETURNS {
+        H::with(|g| g.leave = true);
+    }
+}
+
 /// A `-geometry` option: size, and position if given.
 pub type Geometry = ((c_int, c_int), Option<(c_int, c_int)>);
 
-/// `glutInit`'s argument handling: which of `args` GLUT keeps for itself
-/// (freeglut's `-display`, `-geometry`, `-direct`, `-indirect`, `-iconic`,
-/// `-gldebug`, `-sync`), and the geometry asked for.
-pub fn glut_options(args: &[String]) -> (Vec<usize>, Option<Geometry>) {
-    let mut consumed = Vec::new();
-    let mut geometry = None;
+/// What `glutInit` takes from the command line.
+#[derive(Debug, Default, PartialEq)]
+pub struct GlutOptions {
+    /// Indices of the arguments GLUT keeps for itself.
+    pub consumed: Vec<usize>,
+    /// `-geometry WxH[+X+Y]`.
+    pub geometry: Option<Geometry>,
+    /// `-display name`.
+    pub display: Option<String>,
+}
+
+/// `glutInit`'s argument handling: freeglut's `-display`, `-geometry`,
+/// `-direct`, `-indirect`, `-iconic`, `-gldebug`, `-sync`.
+pub fn glut_options(args: &[String]) -> GlutOptions {
+    let mut o = GlutOptions::default();
     let mut i = 1;
     while i < args.len() {
         match args[i].as_str() {
             "-display" | "-geometry" if i + 1 < args.len() => {
                 if args[i] == "-geometry" {
-                    geometry = parse_geometry(&args[i + 1]);
+                    o.geometry = parse_geometry(&args[i + 1]);
+                } else {
+                    o.display = Some(args[i + 1].clone());
                 }
-                consumed.extend([i, i + 1]);
+                o.consumed.extend([i, i + 1]);
                 i += 2;
             }
             "-direct" | "-indirect" | "-iconic" | "-gldebug" | "-sync" => {
-                consumed.push(i);
+                o.consumed.push(i);
                 i += 1;
             }
             _ => i += 1,
         }
     }
-    (consumed, geometry)
+    o
 }
 
 /// `WxH[+X+Y]`.
@@ -482,9 +754,10 @@ mod tests {
             .iter()
             .map(|s| s.to_string())
             .collect();
-        let (consumed, geometry) = glut_options(&args);
-        assert_eq!(consumed, vec![1, 2, 4, 5, 6]);
-        assert_eq!(geometry, Some(((640, 480), Some((10, 20)))));
+        let o = glut_options(&args);
+        assert_eq!(o.consumed, vec![1, 2, 4, 5, 6]);
+        assert_eq!(o.geometry, Some(((640, 480), Some((10, 20)))));
+        assert_eq!(o.display.as_deref(), Some(":0"));
         assert_eq!(parse_geometry("100x50"), Some(((100, 50), None)));
         assert_eq!(parse_geometry("bad"), None);
     }

@@ -1,11 +1,77 @@
-//! Where a presented frame goes. Headless: a PNG file. (A window on X11 is the
-//! next surface; it implements the same trait.)
+//! Where a presented frame goes, and what a window system reports back.
+//! Headless: a PNG file. With a display: an X11 window.
 
 pub mod headless;
+pub mod x11;
+
+use x11::keys::GlutKey;
 
 /// Receives every frame a window presents (`glutSwapBuffers`, or `glFlush` in a
-/// single-buffered window).
+/// single-buffered window), and carries the window-system requests GLUT makes.
 pub trait Surface {
     /// Show (or store) a frame: RGBA bytes, bottom row first, `width`×`height`.
     fn present(&mut self, rgba_bottom_up: &[u8], width: usize, height: usize);
+    /// The window system's id of the window (its events name it), if any.
+    fn native_id(&self) -> Option<u32> {
+        None
+    }
+    /// `glutSetWindowTitle`.
+    fn set_title(&mut self, _title: &str) {}
+    /// `glutReshapeWindow`: true when the window system will report the new
+    /// size as an event; false when GLUT applies it itself.
+    fn request_size(&mut self, _width: i32, _height: i32) -> bool {
+        false
+    }
+    /// `glutPositionWindow`: true when the window system will report it.
+    fn request_position(&mut self, _x: i32, _y: i32) -> bool {
+        false
+    }
+    /// `glutFullScreen`: true when the window system will report the new size.
+    fn full_screen(&mut self) -> bool {
+        false
+    }
+}
+
+/// What happened to a window, in GLUT's terms (coordinates in window pixels,
+/// y down; `state` is the X modifier and button mask).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[allow(missing_docs)]
+pub enum WindowEvent {
+    /// Contents lost: display again.
+    Expose,
+    /// The window moved or changed size.
+    Configure {
+        x: i32,
+        y: i32,
+        width: i32,
+        height: i32,
+    },
+    Key {
+        down: bool,
+        key: GlutKey,
+        x: i32,
+        y: i32,
+        state: u16,
+    },
+    /// `button` is GLUT's (0 left, 1 middle, 2 right, 3/4 wheel).
+    Button {
+        down: bool,
+        button: i32,
+        x: i32,
+        y: i32,
+        state: u16,
+    },
+    Motion {
+        x: i32,
+        y: i32,
+        state: u16,
+    },
+    /// The pointer entered or left.
+    Crossing {
+        entered: bool,
+    },
+    /// Shown (or partly), or hidden / fully covered.
+    Visible(bool),
+    /// The window manager's close button (`WM_DELETE_WINDOW`).
+    Close,
 }

@@ -1,0 +1,425 @@
+//! The window surface: a connection to the X server (pure Rust, x11rb; nothing
+//! X11 is needed at build time), one X window per GLUT window, frames copied
+//! in with `PutImage`, and the server's events turned into [`WindowEvent`]s.
+
+pub mod keys;
+
+use super::{Surface, WindowEvent};
+use keys::Keymap;
+use std::cell::RefCell;
+use std::collections::VecDeque;
+use std::os::unix::io::AsRawFd;
+use std::rc::Rc;
+use std::time::Duration;
+use x11rb::connection::Connection;
+use x11rb::image::{BitsPerPixel, Image, ImageOrder, PixelLayout, ScanlinePad};
+use x11rb::properties::{WmSizeHints, WmSizeHintsSpecification};
+use x11rb::protocol::Event;
+use x11rb::protocol::xproto::{
+    AtomEnum, ClientMessageEvent, ConfigureWindowAux, ConnectionExt as _, CreateGCAux, CreateWindowAux, EventMask,
+    PropMode, Visualtype, WindowClass,
+};
+use x11rb::rust_connection::RustConnection;
+use x11rb::wrapper::ConnectionExt as _;
+
+x11rb::atom_manager! {
+    /// The atoms GLUT's windows use.
+    Atoms: AtomsCookie {
+        WM_PROTOCOLS,
+        WM_DELETE_WINDOW,
+        _NET_WM_NAME,
+        _NET_WM_STATE,
+        _NET_WM_STATE_FULLSCREEN,
+        UTF8_STRING,
+    }
+}
+
+/// How the screen's pixels are laid out, for converting frames.
+#[derive(Debug, Clone, Copy)]
+struct PixelFormat {
+    depth: u8,
+    bits_per_pixel: BitsPerPixel,
+    scanline_pad: ScanlinePad,
+    byte_order: ImageOrder,
+    layout: PixelLayout,
+    /// 32 bits per pixel, least significant byte first, red/green/blue in bits
+    /// 16/8/0: frames are copied as B, G, R, X bytes without `put_pixel`.
+    bgrx: bool,
+}
+
+/// One connection to an X server, shared by all windows.
+pub struct X11Display {
+    conn: RustConnection,
+    screen: usize,
+    atoms: Atoms,
+    format: PixelFormat,
+    keymap: RefCell<Keymap>,
+    /// Events read while waiting, not yet handed out.
+    queue: RefCell<VecDeque<Event>>,
+}
+
+/// Why the window system could not be used.
+fn unusable(display_name: &str, why: impl std::fmt::Display) -> Option<Rc<X11Display>> {
+    eprintln!("gerel: cannot use display {display_name:?} ({why}); rendering headless");
+    None
+}
+
+/// The display to open windows on: `None` (headless) when `GEREL_HEADLESS` is
+/// set to anything but `0`, when there is no `DISPLAY`, or — with one line on
+/// stderr — when the server cannot be reached or has no true-colour visual.
+pub fn open_display(name: Option<&str>) -> Option<Rc<X11Display>> {
+    if std::env::var("GEREL_HEADLESS").is_ok_and(|v| !v.is_empty() && v != "0") {
+        return None;
+    }
+    let env_name = std::env::var("DISPLAY").unwrap_or_default();
+    let name = name.map(str::to_string).unwrap_or(env_name);
+    if name.is_empty() {
+        return None;
+    }
+    let (conn, screen) = match RustConnection::connect(Some(&name)) {
+        Ok(c) => c,
+        Err(e) => return unusable(&name, e),
+    };
+    let atoms = match Atoms::new(&conn).map_err(|e| e.to_string()).and_then(|c| c.reply().map_err(|e| e.to_string())) {
+        Ok(a) => a,
+        Err(e) => return unusable(&name, e),
+    };
+    let Some(format) = pixel_format(&conn, screen) else {
+        return unusable(&name, "no 15-, 16-, 24- or 32-bit true-colour root visual");
+    };
+    let display = X11Display {
+        conn,
+        screen,
+        atoms,
+        format,
+        keymap: RefCell::new(Keymap::default()),
+        queue: RefCell::new(VecDeque::new()),
+    };
+    display.refresh_keymap();
+    Some(Rc::new(display))
+}
+
+fn pixel_format(conn: &RustConnection, screen: usize) -> Option<PixelFormat> {
+    let setup = conn.setup();
+    let s = setup.roots.get(screen)?;
+    let visual: &Visualtype = s
+        .allowed_depths
+        .iter()
+        .filter(|d| d.depth == s.root_depth)
+        .flat_map(|d| d.visuals.iter())
+        .find(|v| v.visual_id == s.root_visual)?;
+    if visual.class != x11rb::protocol::xproto::VisualClass::TRUE_COLOR || s.root_depth < 15 {
+        return None;
+    }
+    let layout = PixelLayout::from_visual_type(*visual).ok()?;
+    let pf = setup.pixmap_formats.iter().find(|f| f.depth == s.root_depth)?;
+    let bits_per_pixel = BitsPerPixel::try_from(pf.bits_per_pixel).ok()?;
+    let scanline_pad = ScanlinePad::try_from(pf.scanline_pad).ok()?;
+    let byte_order = ImageOrder::try_from(setup.image_byte_order).ok()?;
+    let bgrx = pf.bits_per_pixel == 32
+        && byte_order == ImageOrder::LsbFirst
+        && (visual.red_mask, visual.green_mask, visual.blue_mask) == (0xff0000, 0xff00, 0xff);
+    Some(PixelFormat { depth: s.root_depth, bits_per_pixel, scanline_pad, byte_order, layout, bgrx })
+}
+
+/// The X connection is gone: as with Xlib's default I/O error handler (which
+/// freeglut keeps), the program ends.
+fn connection_lost(e: impl std::fmt::Display) -> ! {
+    eprintln!("gerel: lost the connection to the X server ({e})");
+    std::process::exit(1)
+}
+
+impl X11Display {
+    /// The screen's size in pixels.
+    pub fn screen_size(&self) -> (i32, i32) {
+        let s = &self.conn.setup().roots[self.screen];
+        (s.width_in_pixels as i32, s.height_in_pixels as i32)
+    }
+
+    fn refresh_keymap(&self) {
+        let setup = self.conn.setup();
+        let (min, max) = (setup.min_keycode, setup.max_keycode);
+        let reply = self.conn.get_keyboard_mapping(min, max - min + 1).ok().and_then(|c| c.reply().ok());
+        if let Some(r) = reply {
+            *self.keymap.borrow_mut() =
+                Keymap { min_keycode: min, per_keycode: r.keysyms_per_keycode as usize, keysyms: r.keysyms };
+        }
+    }
+
+    /// Open a window: `size`, at `position` unless it is negative (then the
+    /// window manager places it), titled, mapped.
+    pub fn create_window(self: &Rc<Self>, title: &str, size: (i32, i32), position: (i32, i32)) -> Option<X11Window> {
+        let conn = &self.conn;
+        let root = conn.setup().roots[self.screen].root;
+        let (window, gc) = (conn.generate_id().ok()?, conn.generate_id().ok()?);
+        let mask = EventMask::EXPOSURE
+            | EventMask::STRUCTURE_NOTIFY
+            | EventMask::KEY_PRESS
+            | EventMask::KEY_RELEASE
+            | EventMask::BUTTON_PRESS
+            | EventMask::BUTTON_RELEASE
+            | EventMask::POINTER_MOTION
+            | EventMask::ENTER_WINDOW
+            | EventMask::LEAVE_WINDOW
+            | EventMask::VISIBILITY_CHANGE;
+        let (w, h) = (size.0.clamp(1, 16384) as u16, size.1.clamp(1, 16384) as u16);
+        let placed = position.0 >= 0 && position.1 >= 0;
+        let (x, y) = if placed {
+            (position.0.min(i16::MAX as i32) as i16, position.1.min(i16::MAX as i32) as i16)
+        } else {
+            (0, 0)
+        };
+        // No background: an exposed window keeps its pixels until display redraws them.
+        let aux = CreateWindowAux::new().event_mask(mask).background_pixmap(x11rb::NONE).border_pixel(0);
+        let sent = conn
+            .create_window(0, window, root, x, y, w, h, 0, WindowClass::INPUT_OUTPUT, 0, &aux)
+            .and_then(|_| conn.create_gc(gc, window, &CreateGCAux::new().graphics_exposures(0)))
+            .and_then(|_| {
+                conn.change_property32(
+                    PropMode::REPLACE,
+                    window,
+                    self.atoms.WM_PROTOCOLS,
+                    AtomEnum::ATOM,
+                    &[self.atoms.WM_DELETE_WINDOW],
+                )
+            })
+            .and_then(|_| {
+                conn.change_property8(
+                    PropMode::REPLACE,
+                    window,
+                    AtomEnum::WM_CLASS,
+                    AtomEnum::STRING,
+                    b"freeglut\0freeglut\0",
+                )
+            });
+        let mut hints = WmSizeHints::new();
+        if placed {
+            hints.position = Some((WmSizeHintsSpecification::UserSpecified, x as i32, y as i32));
+        }
+        hints.size = Some((WmSizeHintsSpecification::UserSpecified, w as i32, h as i32));
+        let sent = sent.and_then(|_| hints.set_normal_hints(conn, window)).and_then(|_| conn.map_window(window));
+        if let Err(e) = sent {
+            connection_lost(e);
+        }
+        let mut surface = X11Window { display: Rc::clone(self), window, gc, image: None };
+        surface.set_title(title);
+        Some(surface)
+    }
+
+    /// Every event that has arrived, translated, with the window it is for.
+    pub fn take_events(&self) -> Vec<(u32, WindowEvent)> {
+        let mut out = Vec::new();
+        loop {
+            let queued = self.queue.borrow_mut().pop_front();
+            let event = match queued {
+                Some(e) => e,
+                None => match self.conn.poll_for_event() {
+                    Ok(Some(e)) => e,
+                    Ok(None) => break,
+                    Err(e) => connection_lost(e),
+                },
+            };
+            if let Some(translated) = self.translate(event) {
+                out.push(translated);
+            }
+        }
+        out
+    }
+
+    fn translate(&self, event: Event) -> Option<(u32, WindowEvent)> {
+        use WindowEvent as W;
+        Some(match event {
+            Event::Expose(e) if e.count == 0 => (e.window, W::Expose),
+            Event::ConfigureNotify(e) => (
+                e.window,
+                W::Configure { x: e.x as i32, y: e.y as i32, width: e.width as i32, height: e.height as i32 },
+            ),
+            Event::KeyPress(e) | Event::KeyRelease(e) => {
+                let down = e.response_type & 0x7f == x11rb::protocol::xproto::KEY_PRESS_EVENT;
+                let state = u16::from(e.state);
+                let key = keys::translate(&self.keymap.borrow(), e.detail, state)?;
+                (e.event, W::Key { down, key, x: e.event_x as i32, y: e.event_y as i32, state })
+            }
+            Event::ButtonPress(e) | Event::ButtonRelease(e) => {
+                let down = e.response_type & 0x7f == x11rb::protocol::xproto::BUTTON_PRESS_EVENT;
+                let (x, y, state) = (e.event_x as i32, e.event_y as i32, u16::from(e.state));
+                (e.event, W::Button { down, button: e.detail as i32 - 1, x, y, state })
+            }
+            Event::MotionNotify(e) => {
+                (e.event, W::Motion { x: e.event_x as i32, y: e.event_y as i32, state: u16::from(e.state) })
+            }
+            Event::EnterNotify(e) => (e.event, W::Crossing { entered: true }),
+            Event::LeaveNotify(e) => (e.event, W::Crossing { entered: false }),
+            Event::UnmapNotify(e) => (e.window, W::Visible(false)),
+            Event::VisibilityNotify(e) => {
+                (e.window, W::Visible(e.state != x11rb::protocol::xproto::Visibility::FULLY_OBSCURED))
+            }
+            Event::ClientMessage(e)
+                if e.type_ == self.atoms.WM_PROTOCOLS && e.data.as_data32()[0] == self.atoms.WM_DELETE_WINDOW =>
+            {
+                (e.window, W::Close)
+            }
+            Event::MappingNotify(_) => {
+                self.refresh_keymap();
+                return None;
+            }
+            _ => return None,
+        })
+    }
+
+    /// Sleep until an event arrives or `timeout` passes (forever if `None`).
+    pub fn wait(&self, timeout: Option<Duration>) {
+        if let Err(e) = self.conn.flush() {
+            connection_lost(e);
+        }
+        if !self.queue.borrow().is_empty() {
+            return;
+        }
+        match self.conn.poll_for_event() {
+            Ok(Some(e)) => return self.queue.borrow_mut().push_back(e),
+            Ok(None) => {}
+            Err(e) => connection_lost(e),
+        }
+        let mut fd = libc::pollfd { fd: self.conn.stream().as_raw_fd(), events: libc::POLLIN, revents: 0 };
+        let ms = timeout.map_or(-1, |t| t.as_millis().min(i32::MAX as u128) as i32);
+        // SAFETY: one valid pollfd for the duration of the call.
+        unsafe { libc::poll(&mut fd, 1, ms) };
+    }
+}
+
+/// One X window showing a GLUT window's frames.
+pub struct X11Window {
+    display: Rc<X11Display>,
+    window: u32,
+    gc: u32,
+    /// The last frame in the server's format, reused while the size holds.
+    image: Option<Image<'static>>,
+}
+
+impl X11Window {
+    fn send(&self, result: Result<impl Sized, x11rb::errors::ConnectionError>) {
+        if let Err(e) = result.and_then(|_| self.display.conn.flush()) {
+            connection_lost(e);
+        }
+    }
+
+    /// Convert a frame (RGBA, bottom row first) into `image` (top row first).
+    fn convert(&self, image: &mut Image<'static>, rgba_bottom_up: &[u8], width: usize, height: usize) {
+        let format = self.display.format;
+        if format.bgrx {
+            let stride = image.data().len() / height.max(1);
+            for (y, dst) in image.data_mut().chunks_mut(stride).enumerate().take(height) {
+                let Some(src) = rgba_bottom_up.get((height - 1 - y) * width * 4..(height - y) * width * 4) else {
+                    return;
+                };
+                for (d, s) in dst.chunks_exact_mut(4).zip(src.chunks_exact(4)) {
+                    d.copy_from_slice(&[s[2], s[1], s[0], 0]);
+                }
+            }
+            return;
+        }
+        for y in 0..height {
+            for x in 0..width {
+                let i = ((height - 1 - y) * width + x) * 4;
+                let Some(p) = rgba_bottom_up.get(i..i + 3) else { return };
+                let wide = |c: u8| c as u16 * 257;
+                image.put_pixel(x as u16, y as u16, format.layout.encode((wide(p[0]), wide(p[1]), wide(p[2]))));
+            }
+        }
+    }
+}
+
+impl Surface for X11Window {
+    fn present(&mut self, rgba_bottom_up: &[u8], width: usize, height: usize) {
+        let (w, h) = (width.min(u16::MAX as usize) as u16, height.min(u16::MAX as usize) as u16);
+        if w == 0 || h == 0 {
+            return;
+        }
+        let f = self.display.format;
+        let mut image = match self.image.take() {
+            Some(img) if (img.width(), img.height()) == (w, h) => img,
+            _ => Image::allocate(w, h, f.scanline_pad, f.depth, f.bits_per_pixel, f.byte_order),
+        };
+        self.convert(&mut image, rgba_bottom_up, w as usize, h as usize);
+        self.send(image.put(&self.display.conn, self.window, self.gc, 0, 0));
+        self.image = Some(image);
+    }
+
+    fn native_id(&self) -> Option<u32> {
+        Some(self.window)
+    }
+
+    fn set_title(&mut self, title: &str) {
+        let conn = &self.display.conn;
+        let latin1: Vec<u8> = title.chars().map(|c| if (c as u32) < 256 { c as u8 } else { b'?' }).collect();
+        let a = &self.display.atoms;
+        self.send(
+            conn.change_property8(PropMode::REPLACE, self.window, AtomEnum::WM_NAME, AtomEnum::STRING, &latin1)
+                .and_then(|_| {
+                    conn.change_property8(
+                        PropMode::REPLACE,
+                        self.window,
+                        a._NET_WM_NAME,
+                        a.UTF8_STRING,
+                        title.as_bytes(),
+                    )
+                }),
+        );
+    }
+
+    fn request_size(&mut self, width: i32, height: i32) -> bool {
+        let aux = ConfigureWindowAux::new().width(width.clamp(1, 16384) as u32).height(height.clamp(1, 16384) as u32);
+        self.send(self.display.conn.configure_window(self.window, &aux));
+        true
+    }
+
+    fn request_position(&mut self, x: i32, y: i32) -> bool {
+        self.send(self.display.conn.configure_window(self.window, &ConfigureWindowAux::new().x(x).y(y)));
+        true
+    }
+
+    fn full_screen(&mut self) -> bool {
+        // Ask the window manager (EWMH), and — for a server without one, like
+        // Xvfb — cover the screen ourselves; a manager overrides the latter.
+        let d = &self.display;
+        let root = d.conn.setup().roots[d.screen].root;
+        let (a, fullscreen) = (d.atoms._NET_WM_STATE, d.atoms._NET_WM_STATE_FULLSCREEN);
+        let message = ClientMessageEvent::new(32, self.window, a, [1, fullscreen, 0, 1, 0]);
+        let mask = EventMask::SUBSTRUCTURE_REDIRECT | EventMask::SUBSTRUCTURE_NOTIFY;
+        let (w, h) = d.screen_size();
+        let aux = ConfigureWindowAux::new().x(0).y(0).width(w as u32).height(h as u32);
+        self.send(
+            d.conn.send_event(false, root, mask, message).and_then(|_| d.conn.configure_window(self.window, &aux)),
+        );
+        true
+    }
+}
+
+impl Drop for X11Window {
+    fn drop(&mut self) {
+        let conn = &self.display.conn;
+        let _ = conn.free_gc(self.gc).and_then(|_| conn.destroy_window(self.window)).and_then(|_| conn.flush());
+    }
+}
+
+/// Read a window's pixels back from the server as RGBA, top row first — for
+/// tests that compare what a window shows with the headless image.
+pub fn read_window(conn: &RustConnection, window: u32, width: u16, height: u16) -> Option<Vec<u8>> {
+    let (image, visual_id) = Image::get(conn, window, 0, 0, width, height).ok()?;
+    let visual = conn
+        .setup()
+        .roots
+        .iter()
+        .flat_map(|s| s.allowed_depths.iter())
+        .flat_map(|d| d.visuals.iter())
+        .find(|v| v.visual_id == visual_id)?;
+    let layout = PixelLayout::from_visual_type(*visual).ok()?;
+    let mut out = Vec::with_capacity(width as usize * height as usize * 4);
+    for y in 0..height {
+        for x in 0..width {
+            let (r, g, b) = layout.decode(image.get_pixel(x, y));
+            out.extend_from_slice(&[(r >> 8) as u8, (g >> 8) as u8, (b >> 8) as u8, 255]);
+        }
+    }
+    Some(out)
+}
