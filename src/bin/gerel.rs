@@ -13,6 +13,7 @@ use std::process::{Command, ExitCode};
 
 const USAGE: &str = "usage:
   gerel run prog.c [-o out.png] [--frames N] [-- program arguments]
+      (a window when DISPLAY is set, else prog.png; -o always writes a PNG, headless)
   gerel cflags
   gerel libs
   gerel sdk
@@ -166,14 +167,21 @@ fn run(args: &[String]) -> Result<ExitCode, String> {
     if !status.success() {
         return Err(format!("{cc} failed to build {}", r.source.display()));
     }
+    // An output file asked for means a PNG, whether or not there is a display.
+    let headless = r.output.is_some();
     let output = r.output.unwrap_or_else(|| PathBuf::from(format!("{stem}.png")));
+    let written_before = std::fs::metadata(&output).and_then(|m| m.modified()).ok();
     let mut cmd = Command::new(&exe);
     cmd.arg0_name(&stem).args(&r.program_args).env("GEREL_OUTPUT", &output);
+    if headless {
+        cmd.env("GEREL_HEADLESS", "1");
+    }
     if let Some(n) = r.frames {
         cmd.env("GEREL_FRAMES", n.to_string());
     }
     let status = cmd.status().map_err(|e| format!("{}: {e}", exe.display()))?;
-    if status.success() && output.exists() {
+    let written = std::fs::metadata(&output).and_then(|m| m.modified()).ok();
+    if status.success() && written.is_some() && written != written_before {
         eprintln!("gerel: {} wrote {}", stem, output.display());
     }
     Ok(ExitCode::from(status.code().unwrap_or(1).clamp(0, 255) as u8))

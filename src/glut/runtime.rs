@@ -8,9 +8,8 @@
 
 use super::consts::*;
 use super::surface::headless::PngSurface;
-use super::surface::x11::keys::{self, GlutKey};
-use super::surface::x11::{self, X11Display};
-use super::surface::{Surface, WindowEvent};
+use super::surface::keys::{self, GlutKey};
+use super::surface::{self, Display, Surface, WindowEvent};
 use crate::gl::Gl;
 use std::ffi::{c_int, c_uchar};
 use std::path::PathBuf;
@@ -132,7 +131,7 @@ pub struct Glut<B: Backend> {
     /// `glutInit`'s `-display`.
     pub display_name: Option<String>,
     /// The X display windows open on; `None` while headless.
-    x11: Option<Rc<X11Display>>,
+    x11: Option<Rc<Display>>,
     /// Whether a display has been looked for (once, at the first window).
     window_system_chosen: bool,
     /// Start of the real clock (windowed programs).
@@ -208,10 +207,10 @@ impl<B: Backend> Glut<B> {
 
     /// The display to open windows on, chosen at the first window: X11 when
     /// `DISPLAY` is reachable (unless `GEREL_HEADLESS`), else headless.
-    fn window_system(&mut self) -> Option<Rc<X11Display>> {
+    fn window_system(&mut self) -> Option<Rc<Display>> {
         if !self.window_system_chosen {
             self.window_system_chosen = true;
-            self.x11 = x11::open_display(self.display_name.as_deref());
+            self.x11 = surface::open_display(self.display_name.as_deref());
             self.started = Instant::now();
         }
         self.x11.clone()
@@ -242,10 +241,7 @@ impl<B: Backend> Glut<B> {
         let id = self.next_id;
         self.next_id += 1;
         let window = self.window_system().and_then(|d| d.create_window(title, (w, h), self.init_position));
-        let surface: Box<dyn Surface> = match window {
-            Some(win) => Box::new(win),
-            None => Box::new(PngSurface::new(self.output_path(id))),
-        };
+        let surface = window.unwrap_or_else(|| Box::new(PngSurface::new(self.output_path(id))));
         self.windows.push(Window {
             id,
             title: title.to_string(),

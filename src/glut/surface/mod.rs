@@ -2,9 +2,15 @@
 //! Headless: a PNG file. With a display: an X11 window.
 
 pub mod headless;
+pub mod keys;
+#[cfg(feature = "x11")]
 pub mod x11;
 
-use x11::keys::GlutKey;
+use keys::GlutKey;
+#[cfg(not(feature = "x11"))]
+pub use no_window_system::{Display, open_display};
+#[cfg(feature = "x11")]
+pub use x11::{X11Display as Display, open_display};
 
 /// Receives every frame a window presents (`glutSwapBuffers`, or `glFlush` in a
 /// single-buffered window), and carries the window-system requests GLUT makes.
@@ -74,4 +80,41 @@ pub enum WindowEvent {
     Visible(bool),
     /// The window manager's close button (`WM_DELETE_WINDOW`).
     Close,
+}
+
+/// Without the `x11` feature there is no display: every window is headless.
+#[cfg(not(feature = "x11"))]
+mod no_window_system {
+    use super::{Surface, WindowEvent};
+    use std::rc::Rc;
+    use std::time::Duration;
+
+    /// A display that cannot exist.
+    pub enum Display {}
+
+    /// Always headless.
+    pub fn open_display(_name: Option<&str>) -> Option<Rc<Display>> {
+        None
+    }
+
+    #[allow(missing_docs)]
+    impl Display {
+        pub fn screen_size(&self) -> (i32, i32) {
+            match *self {}
+        }
+        pub fn create_window(
+            self: &Rc<Self>,
+            _title: &str,
+            _size: (i32, i32),
+            _position: (i32, i32),
+        ) -> Option<Box<dyn Surface>> {
+            match **self {}
+        }
+        pub fn take_events(&self) -> Vec<(u32, WindowEvent)> {
+            match *self {}
+        }
+        pub fn wait(&self, _timeout: Option<Duration>) {
+            match *self {}
+        }
+    }
 }

@@ -2,10 +2,8 @@
 //! X11 is needed at build time), one X window per GLUT window, frames copied
 //! in with `PutImage`, and the server's events turned into [`WindowEvent`]s.
 
-pub mod keys;
-
+use super::keys::{self, Keymap};
 use super::{Surface, WindowEvent};
-use keys::Keymap;
 use std::cell::RefCell;
 use std::collections::VecDeque;
 use std::os::unix::io::AsRawFd;
@@ -148,7 +146,12 @@ impl X11Display {
 
     /// Open a window: `size`, at `position` unless it is negative (then the
     /// window manager places it), titled, mapped.
-    pub fn create_window(self: &Rc<Self>, title: &str, size: (i32, i32), position: (i32, i32)) -> Option<X11Window> {
+    pub fn create_window(
+        self: &Rc<Self>,
+        title: &str,
+        size: (i32, i32),
+        position: (i32, i32),
+    ) -> Option<Box<dyn Surface>> {
         let conn = &self.conn;
         let root = conn.setup().roots[self.screen].root;
         let (window, gc) = (conn.generate_id().ok()?, conn.generate_id().ok()?);
@@ -203,7 +206,7 @@ impl X11Display {
         }
         let mut surface = X11Window { display: Rc::clone(self), window, gc, image: None };
         surface.set_title(title);
-        Some(surface)
+        Some(Box::new(surface))
     }
 
     /// Every event that has arrived, translated, with the window it is for.
