@@ -1167,6 +1167,16 @@ impl Gl for Context {
         self.take_error().map_or(GL_NO_ERROR, |e| e as u32)
     }
 
+    fn query_string(&mut self, name: u32) -> String {
+        match StringName::try_from(name) {
+            Ok(n) => Context::get_string(self, n).trim_end_matches('\0').to_string(),
+            Err(_) => {
+                self.record_error(GlError::InvalidEnum);
+                String::new()
+            }
+        }
+    }
+
     fn read_rgba(&mut self) -> Vec<u8> {
         self.framebuffer.rgba_bottom_up()
     }

@@ -90,6 +90,8 @@ pub trait Gl {
 
     fn finish(&mut self);
     fn get_error(&mut self) -> u32;
+    /// `glGetString` as text (empty for an invalid name, which sets the error).
+    fn query_string(&mut self, name: u32) -> String;
     /// The colour buffer as `glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE)` returns it.
     fn read_rgba(&mut self) -> Vec<u8>;
 

@@ -51,7 +51,9 @@ const HEADERS: &[Header] = &[
         guard: "GEREL_FREEGLUT_STD_H",
         includes: &["GL/gl.h", "GL/glu.h"],
         owns: |n| n.starts_with("GLUT_") || n.starts_with("glut"),
-        preamble: "",
+        // freeglut's own spelling: an unprototyped function pointer, which
+        // cbindgen cannot write (it would say `(void)`, a different type to C).
+        preamble: "typedef void (*GLUTproc)();\n",
     },
     Header {
         file: "osmesa.h",
@@ -155,7 +157,7 @@ fn expected_headers() -> Vec<(String, String)> {
             h.file
         ));
         cfg.after_includes = Some(h.preamble.to_string()).filter(|p| !p.is_empty());
-        cfg.export.exclude = names.iter().filter(|n| !(h.owns)(n)).cloned().collect();
+        cfg.export.exclude.extend(names.iter().filter(|n| !(h.owns)(n)).cloned());
         // cbindgen's `exclude` covers constants and types; its function
         // declarations are split per API here.
         out.push((h.file.to_string(), keep_functions(&generate(cfg), h.owns)));

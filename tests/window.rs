@@ -187,6 +187,7 @@ fn a_glut_window_on_xvfb_shows_the_frame_and_delivers_input_resize_and_close() {
     let server = Xvfb::start();
     let started = Instant::now();
     let mut program = Program::start(&exe, &server.display, &[]);
+    program.expect("queries 1 1 1 0");
     program.expect("reshape 200 150 0 0");
     program.expect("display 200 150 0 0");
     println!(
@@ -253,6 +254,27 @@ fn a_glut_window_on_xvfb_shows_the_frame_and_delivers_input_resize_and_close() {
     button(5, true);
     program.expect("mouse 4 0 60 50");
     button(5, false);
+    // With a wheel callback (registered from a key callback), the wheel goes there, presses only.
+    key(0x77, true);
+    key(0x77, false);
+    program.expect("keyboard 119 60 50 0");
+    button(4, true);
+    button(4, false);
+    button(5, true);
+    button(5, false);
+    program.expect("wheel 0 1 60 50");
+    program.expect("wheel 0 -1 60 50");
+    // glutWarpPointer moves the pointer in window coordinates; glutSetCursor hides it.
+    key(0x6d, true);
+    key(0x6d, false);
+    program.expect("passive 5 6 0 0");
+    key(0x63, true);
+    key(0x63, false);
+    program.expect("cursor 101 0 0 0");
+    let pointer = conn.query_pointer(window).unwrap().reply().unwrap();
+    assert_eq!((pointer.win_x, pointer.win_y), (5, 6), "pointer after glutWarpPointer");
+    fake(MOTION_NOTIFY_EVENT, 0, 70, 70);
+    program.expect("passive 60 50 0 0");
 
     // Resize: reshape and display at the new size, and the window shows it.
     conn.configure_window(window, &ConfigureWindowAux::new().width(320).height(240)).unwrap();
@@ -262,6 +284,28 @@ fn a_glut_window_on_xvfb_shows_the_frame_and_delivers_input_resize_and_close() {
     sync(&conn);
     let shown = read_window(&conn, window, 320, 240).unwrap();
     compare(&shown, &headless_image(&exe, &["320", "240"], "window_events_320x240"), "320x240 frame after resize");
+
+    // glutPositionWindow: the position callback; glutFullScreenToggle: the whole
+    // screen (no window manager on Xvfb, so gerel sets the geometry), and back.
+    key(0x70, true);
+    key(0x70, false);
+    program.expect("position 30 40 0 0");
+    let geometry = conn.get_geometry(window).unwrap().reply().unwrap();
+    assert_eq!((geometry.x, geometry.y), (30, 40), "window position after glutPositionWindow");
+    fake(MOTION_NOTIFY_EVENT, 0, 90, 90);
+    key(0x66, true);
+    key(0x66, false);
+    program.expect("position 0 0 0 0");
+    program.expect("reshape 640 480 0 0");
+    program.expect("display 640 480 0 0");
+    key(0x66, true);
+    key(0x66, false);
+    // One ConfigureNotify: position first, then reshape, as freeglut orders them.
+    program.expect("position 30 40 0 0");
+    program.expect("reshape 320 240 0 0");
+
+    // Mapped and unobscured: the window-status callback heard GLUT_FULLY_RETAINED (its place among the first lines varies).
+    assert!(program.seen.iter().any(|l| l == "status 1 0 0 0"), "no window status: {:?}", program.seen);
 
     // The window manager's close button: close callback, then exit(0).
     let atom = |name: &str| conn.intern_atom(false, name.as_bytes()).unwrap().reply().unwrap().atom;

@@ -5,6 +5,8 @@
 
 #include <GL/gl.h>
 #include <GL/glu.h>
+typedef void (*GLUTproc)();
+
 
 #define GLUT_API_VERSION 4
 
@@ -482,6 +484,40 @@ void glutPositionWindow(int x, int y);
 
 void glutFullScreen(void);
 
+void glutLeaveFullScreen(void);
+
+void glutFullScreenToggle(void);
+
+void glutPopWindow(void);
+
+void glutPushWindow(void);
+
+void glutWarpPointer(int x, int y);
+
+void glutSetCursor(int cursor);
+
+void glutSetWindowData(void *data);
+
+void *glutGetWindowData(void);
+
+void glutIgnoreKeyRepeat(int ignore);
+
+void glutSetKeyRepeat(int mode);
+
+void glutExit(void);
+
+void glutInitContextVersion(int major, int minor);
+
+void glutInitContextFlags(int flags);
+
+void glutInitContextProfile(int profile);
+
+void glutReportErrors(void);
+
+int glutExtensionSupported(const char *name);
+
+GLUTproc glutGetProcAddress(const char *name);
+
 void glutShowWindow(void);
 
 void glutHideWindow(void);
@@ -531,6 +567,12 @@ void glutEntryFunc(void (*f)(int));
 void glutCloseFunc(void (*f)(void));
 
 void glutWMCloseFunc(void (*f)(void));
+
+void glutMouseWheelFunc(void (*f)(int, int, int, int));
+
+void glutPositionFunc(void (*f)(int, int));
+
+void glutWindowStatusFunc(void (*f)(int));
 
 void glutIdleFunc(void (*f)(void));
 

@@ -351,6 +351,22 @@ GLint gluUnProject(GLdouble wx,
                    GLdouble *oy,
                    GLdouble *oz);
 
+GLint gluUnProject4(GLdouble wx,
+                    GLdouble wy,
+                    GLdouble wz,
+                    GLdouble clip_w,
+                    const GLdouble *model,
+                    const GLdouble *proj,
+                    const GLint *viewport,
+                    GLdouble near,
+                    GLdouble far,
+                    GLdouble *ox,
+                    GLdouble *oy,
+                    GLdouble *oz,
+                    GLdouble *ow);
+
+GLboolean gluCheckExtension(const GLubyte *name, const GLubyte *list);
+
 const GLubyte *gluErrorString(GLenum code);
 
 const GLubyte *gluGetString(GLenum name);

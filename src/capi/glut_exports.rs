@@ -5,13 +5,13 @@
 #![allow(non_snake_case, clippy::missing_safety_doc, missing_docs, clippy::too_many_arguments)]
 
 use super::lib::Gl;
-use super::lib::consts::{GLboolean, GLdouble, GLenum, GLint, GLubyte};
+use super::lib::consts::{GL_EXTENSIONS, GLboolean, GLdouble, GLenum, GLint, GLubyte};
 use super::lib::glu::consts::*;
 use super::lib::glu::quadric::{DrawStyle, Normals, Quadric};
 use super::lib::glut::consts::*;
 use super::lib::glut::runtime::{self, GlutHandle};
 use super::lib::glut::shapes;
-use std::ffi::{CStr, c_char, c_int, c_uchar, c_uint};
+use std::ffi::{CStr, c_char, c_int, c_uchar, c_uint, c_void};
 
 type H = super::Handle;
 
@@ -134,8 +134,152 @@ pub extern "C" fn glutPositionWindow(x: c_int, y: c_int) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutFullScreen() {
-    H::with(|g| g.full_screen());
+    H::with(|g| g.set_full_screen(true));
 }
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutLeaveFullScreen() {
+    H::with(|g| g.set_full_screen(false));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutFullScreenToggle() {
+    H::with(|g| g.toggle_full_screen());
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutPopWindow() {
+    H::with(|g| g.with_surface(|s| s.restack(true)));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutPushWindow() {
+    H::with(|g| g.with_surface(|s| s.restack(false)));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWarpPointer(x: c_int, y: c_int) {
+    H::with(|g| g.with_surface(|s| s.warp_pointer(x, y)));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetCursor(cursor: c_int) {
+    H::with(|g| {
+        if let Some(w) = g.current_window() {
+            w.cursor = cursor;
+        }
+        g.with_surface(|s| s.set_cursor(cursor));
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetWindowData(data: *mut c_void) {
+    H::with(|g| {
+        if let Some(w) = g.current_window() {
+            w.user_data = data as usize;
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutGetWindowData() -> *mut c_void {
+    H::with(|g| g.current_window().map(|w| w.user_data)).flatten().unwrap_or(0) as *mut c_void
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutIgnoreKeyRepeat(ignore: c_int) {
+    H::with(|g| {
+        if let Some(w) = g.current_window() {
+            w.ignore_key_repeat = ignore != 0;
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetKeyRepeat(mode: c_int) {
+    match mode as u32 {
+        GLUT_KEY_REPEAT_OFF | GLUT_KEY_REPEAT_ON | GLUT_KEY_REPEAT_DEFAULT => {
+            H::with(|g| g.key_repeat = mode as u32);
+        }
+        _ => eprintln!("gerel: glutSetKeyRepeat: invalid mode {mode}"),
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutExit() {
+    H::with(|g| g.exit());
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutInitContextVersion(major: c_int, minor: c_int) {
+    H::with(|g| (g.context_request.0, g.context_request.1) = (major, minor));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutInitContextFlags(flags: c_int) {
+    H::with(|g| g.context_request.2 = flags);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutInitContextProfile(profile: c_int) {
+    H::with(|g| g.context_request.3 = profile);
+}
+
+/// `glutReportErrors`: each pending GL error on stderr, as freeglut words it.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutReportErrors() {
+    let program = H::with(|g| g.program.clone()).unwrap_or_default();
+    let mut errors = Vec::new();
+    gl_do(&mut |gl| {
+        // A context holds at most one error flag per kind; stop at a repeat all the same.
+        while let Some(e) = Some(gl.get_error()).filter(|&e| e != 0 && errors.len() < 8) {
+            errors.push(e);
+        }
+    });
+    for e in errors {
+        let text = super::lib::glu::error_string(e).map_or("unknown error", |t| t.trim_end_matches('\0'));
+        eprintln!("freeglut ({program}): GL error: {text}");
+    }
+}
+
+/// `glutExtensionSupported`: whether `name` is a whole word of `GL_EXTENSIONS`.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutExtensionSupported(name: *const c_char) -> c_int {
+    let name = c_str(name);
+    let mut supported = false;
+    gl_do(&mut |gl| supported = super::lib::glu::extension_listed(&name, &gl.query_string(GL_EXTENSIONS)));
+    supported as c_int
+}
+
+/// `glutGetProcAddress`: any entry point this library exports (GL 1.0 included),
+/// else whatever the process's libraries export under that name.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glutGetProcAddress(name: *const c_char) -> GLUTproc {
+    if name.is_null() {
+        return None;
+    }
+    // SAFETY: `name` is a C string (checked non-null); `dladdr` gets an address
+    // inside this library, `dlopen(RTLD_NOLOAD)` only finds it already loaded.
+    unsafe {
+        let mut info: libc::Dl_info = std::mem::zeroed();
+        let mut found = std::ptr::null_mut();
+        if libc::dladdr(glutGetProcAddress as *const c_void, &mut info) != 0 && !info.dli_fname.is_null() {
+            let this = libc::dlopen(info.dli_fname, libc::RTLD_LAZY | libc::RTLD_NOLOAD);
+            if !this.is_null() {
+                found = libc::dlsym(this, name);
+                libc::dlclose(this);
+            }
+        }
+        if found.is_null() {
+            found = libc::dlsym(libc::RTLD_DEFAULT, name);
+        }
+        // SAFETY: a function's address as a nullable function pointer.
+        std::mem::transmute::<*mut c_void, GLUTproc>(found)
+    }
+}
+
+/// `GLUTproc`: a function pointer of unknown type, cast by the caller.
+pub type GLUTproc = Option<unsafe extern "C" fn()>;
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutShowWindow() {}
@@ -205,93 +349,75 @@ pub extern "C" fn glutGetModifiers() -> c_int {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutDisplayFunc(f: Option<extern "C" fn()>) {
-    H::with(|g| match g.current_window() {
-        Some(w) => w.callbacks.display = f,
-        None => eprintln!("gerel: glutDisplayFunc called with no current window"),
-    });
+    set_callback("glutDisplayFunc", |c| c.display = f);
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutReshapeFunc(f: Option<extern "C" fn(c_int, c_int)>) {
-    H::with(|g| match g.current_window() {
-        Some(w) => w.callbacks.reshape = f,
-        None => eprintln!("gerel: glutReshapeFunc called with no current window"),
-    });
+    set_callback("glutReshapeFunc", |c| c.reshape = f);
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutKeyboardFunc(f: Option<extern "C" fn(c_uchar, c_int, c_int)>) {
-    H::with(|g| match g.current_window() {
-        Some(w) => w.callbacks.keyboard = f,
-        None => eprintln!("gerel: glutKeyboardFunc called with no current window"),
-    });
+    set_callback("glutKeyboardFunc", |c| c.keyboard = f);
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutKeyboardUpFunc(f: Option<extern "C" fn(c_uchar, c_int, c_int)>) {
-    H::with(|g| match g.current_window() {
-        Some(w) => w.callbacks.keyboard_up = f,
-        None => eprintln!("gerel: glutKeyboardUpFunc called with no current window"),
-    });
+    set_callback("glutKeyboardUpFunc", |c| c.keyboard_up = f);
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSpecialFunc(f: Option<extern "C" fn(c_int, c_int, c_int)>) {
-    H::with(|g| match g.current_window() {
-        Some(w) => w.callbacks.special = f,
-        None => eprintln!("gerel: glutSpecialFunc called with no current window"),
-    });
+    set_callback("glutSpecialFunc", |c| c.special = f);
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSpecialUpFunc(f: Option<extern "C" fn(c_int, c_int, c_int)>) {
-    H::with(|g| match g.current_window() {
-        Some(w) => w.callbacks.special_up = f,
-        None => eprintln!("gerel: glutSpecialUpFunc called with no current window"),
-    });
+    set_callback("glutSpecialUpFunc", |c| c.special_up = f);
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMouseFunc(f: Option<extern "C" fn(c_int, c_int, c_int, c_int)>) {
-    H::with(|g| match g.current_window() {
-        Some(w) => w.callbacks.mouse = f,
-        None => eprintln!("gerel: glutMouseFunc called with no current window"),
-    });
+    set_callback("glutMouseFunc", |c| c.mouse = f);
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMotionFunc(f: Option<extern "C" fn(c_int, c_int)>) {
-    H::with(|g| match g.current_window() {
-        Some(w) => w.callbacks.motion = f,
-        None => eprintln!("gerel: glutMotionFunc called with no current window"),
-    });
+    set_callback("glutMotionFunc", |c| c.motion = f);
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutPassiveMotionFunc(f: Option<extern "C" fn(c_int, c_int)>) {
-    H::with(|g| match g.current_window() {
-        Some(w) => w.callbacks.passive_motion = f,
-        None => eprintln!("gerel: glutPassiveMotionFunc called with no current window"),
-    });
+    set_callback("glutPassiveMotionFunc", |c| c.passive_motion = f);
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutVisibilityFunc(f: Option<extern "C" fn(c_int)>) {
-    H::with(|g| match g.current_window() {
-        Some(w) => w.callbacks.visibility = f,
-        None => eprintln!("gerel: glutVisibilityFunc called with no current window"),
-    });
+    set_callback("glutVisibilityFunc", |c| c.visibility = f);
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutEntryFunc(f: Option<extern "C" fn(c_int)>) {
-    H::with(|g| match g.current_window() {
-        Some(w) => w.callbacks.entry = f,
-        None => eprintln!("gerel: glutEntryFunc called with no current window"),
-    });
+    set_callback("glutEntryFunc", |c| c.entry = f);
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutCloseFunc(f: Option<extern "C" fn()>) {
-    H::with(|g| match g.current_window() {
-        Some(w) => w.callbacks.close = f,
-        None => eprintln!("gerel: glutCloseFunc called with no current window"),
-    });
+    set_callback("glutCloseFunc", |c| c.close = f);
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWMCloseFunc(f: Option<extern "C" fn()>) {
+    set_callback("glutWMCloseFunc", |c| c.close = f);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMouseWheelFunc(f: Option<extern "C" fn(c_int, c_int, c_int, c_int)>) {
+    set_callback("glutMouseWheelFunc", |c| c.mouse_wheel = f);
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutPositionFunc(f: Option<extern "C" fn(c_int, c_int)>) {
+    set_callback("glutPositionFunc", |c| c.position = f);
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWindowStatusFunc(f: Option<extern "C" fn(c_int)>) {
+    set_callback("glutWindowStatusFunc", |c| c.window_status = f);
+}
+
+/// Set one of the current window's callbacks (freeglut warns without a window).
+fn set_callback(name: &str, set: impl FnOnce(&mut runtime::Callbacks)) {
     H::with(|g| match g.current_window() {
-        Some(w) => w.callbacks.close = f,
-        None => eprintln!("gerel: glutWMCloseFunc called with no current window"),
+        Some(w) => set(&mut w.callbacks),
+        None => eprintln!("gerel: {name} called with no current window"),
     });
 }
 
@@ -506,6 +632,45 @@ pub unsafe extern "C" fn gluUnProject(
         }
         _ => 0,
     }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluUnProject4(
+    wx: GLdouble,
+    wy: GLdouble,
+    wz: GLdouble,
+    clip_w: GLdouble,
+    model: *const GLdouble,
+    proj: *const GLdouble,
+    viewport: *const GLint,
+    near: GLdouble,
+    far: GLdouble,
+    ox: *mut GLdouble,
+    oy: *mut GLdouble,
+    oz: *mut GLdouble,
+    ow: *mut GLdouble,
+) -> GLint {
+    // SAFETY: pointers as GLU documents them.
+    let (Some(m), Some(p), Some(v)) =
+        (unsafe { read16(model) }, unsafe { read16(proj) }, unsafe { read_viewport(viewport) })
+    else {
+        return 0;
+    };
+    match super::lib::glu::un_project4([wx, wy, wz, clip_w], &m, &p, v, near, far) {
+        Some(o) if ![ox, oy, oz, ow].iter().any(|p| p.is_null()) => {
+            // SAFETY: non-null outputs.
+            unsafe { (*ox, *oy, *oz, *ow) = (o[0], o[1], o[2], o[3]) };
+            1
+        }
+        _ => 0,
+    }
+}
+
+/// `gluCheckExtension`: `name` is a whole word of `list`.
+#[unsafe(no_mangle)]
+pub extern "C" fn gluCheckExtension(name: *const GLubyte, list: *const GLubyte) -> GLboolean {
+    let (name, list) = (c_str(name.cast()), c_str(list.cast()));
+    super::lib::glu::extension_listed(&name, &list) as GLboolean
 }
 
 #[unsafe(no_mangle)]

@@ -163,18 +163,35 @@ pub fn project(obj: [f64; 3], model: &[f64; 16], proj: &[f64; 16], viewport: [i3
 
 /// `gluUnProject`: object coordinates of a window point, or `None`.
 pub fn un_project(win: [f64; 3], model: &[f64; 16], proj: &[f64; 16], viewport: [i32; 4]) -> Option<[f64; 3]> {
+    let out = un_project_clip([win[0], win[1], win[2], 1.0], model, proj, viewport)?;
+    Some([out[0] / out[3], out[1] / out[3], out[2] / out[3]])
+}
+
+/// `gluUnProject4`: window x, y, depth (within `near`..`far`) and clip w back
+/// to homogeneous object coordinates — not divided by w, as libGLU leaves them.
+pub fn un_project4(
+    win: [f64; 4],
+    model: &[f64; 16],
+    proj: &[f64; 16],
+    viewport: [i32; 4],
+    near: f64,
+    far: f64,
+) -> Option<[f64; 4]> {
+    un_project_clip([win[0], win[1], (win[2] - near) / (far - near), win[3]], model, proj, viewport)
+}
+
+/// Window x, y and depth in 0..1 (with w) through the inverse of
+/// projection × modelview; `None` when it is singular or w comes out 0.
+fn un_project_clip(win: [f64; 4], model: &[f64; 16], proj: &[f64; 16], viewport: [i32; 4]) -> Option<[f64; 4]> {
     let m = invert(&mult_matrices(model, proj))?;
-    let mut v = [win[0], win[1], win[2], 1.0];
+    let mut v = win;
     v[0] = (v[0] - viewport[0] as f64) / viewport[2] as f64;
     v[1] = (v[1] - viewport[1] as f64) / viewport[3] as f64;
     for c in v.iter_mut().take(3) {
         *c = *c * 2.0 - 1.0;
     }
     let out = mult_matrix_vec(&m, v);
-    if out[3] == 0.0 {
-        return None;
-    }
-    Some([out[0] / out[3], out[1] / out[3], out[2] / out[3]])
+    (out[3] != 0.0).then_some(out)
 }
 
 /// `gluErrorString`: GL and GLU error names as libGLU spells them.
@@ -195,6 +212,12 @@ pub fn error_string(code: u32) -> Option<&'static str> {
         100904 => "invalid operation\0",
         _ => return None,
     })
+}
+
+/// `gluCheckExtension` and `glutExtensionSupported`: `name` is one of the
+/// space-separated words of `list` (a prefix of a longer name does not count).
+pub fn extension_listed(name: &str, list: &str) -> bool {
+    !name.is_empty() && !name.contains(' ') && list.split(' ').any(|w| w == name)
 }
 
 /// `gluGetString`: `GLU_VERSION` and `GLU_EXTENSIONS`.
@@ -239,6 +262,24 @@ mod tests {
         for (a, b) in o.iter().zip([0.3, 0.2, -0.1]) {
             assert!((a - b).abs() < 1e-9);
         }
+    }
+
+    #[test]
+    fn un_project4_keeps_w_and_maps_the_depth_range() {
+        let id = [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+        // Window (75, 50) in a 100x100 viewport at (25, 0); depth 0.75 within 0.5..1 is NDC 0.
+        let o = un_project4([75.0, 50.0, 0.75, 2.0], &id, &id, [25, 0, 100, 100], 0.5, 1.0).unwrap();
+        assert_eq!(o, [0.0, 0.0, 0.0, 2.0]);
+        assert_eq!(un_project4([0.0; 4], &id, &[0.0; 16], [0, 0, 1, 1], 0.0, 1.0), None);
+    }
+
+    #[test]
+    fn extensions_match_whole_words_only() {
+        let list = "GL_EXT_rescale_normal GL_EXT_separate_specular_color";
+        assert!(extension_listed("GL_EXT_rescale_normal", list));
+        assert!(!extension_listed("GL_EXT_rescale", list));
+        assert!(!extension_listed("", list));
+        assert!(!extension_listed("GL_EXT_rescale_normal GL_EXT_separate_specular_color", list));
     }
 
     #[test]

@@ -66,6 +66,10 @@ pub struct Callbacks {
     pub visibility: Option<IntFn>,
     pub entry: Option<IntFn>,
     pub close: Option<VoidFn>,
+    /// `glutMouseWheelFunc`: (wheel, direction, x, y).
+    pub mouse_wheel: Option<MouseFn>,
+    pub position: Option<IntIntFn>,
+    pub window_status: Option<IntFn>,
 }
 
 /// One GLUT window.
@@ -90,6 +94,18 @@ pub struct Window<C> {
     pub mapped: bool,
     /// Last visibility reported to the visibility callback.
     pub visible: bool,
+    /// Last `GLUT_HIDDEN` … `GLUT_FULLY_COVERED` reported to the window-status callback.
+    pub status: Option<c_int>,
+    /// `glutSetWindowData`.
+    pub user_data: usize,
+    /// `glutIgnoreKeyRepeat`.
+    pub ignore_key_repeat: bool,
+    /// A key release was an auto-repeat: drop the press that follows.
+    key_repeating: bool,
+    /// Position and size to return to when leaving full screen.
+    pub windowed_geometry: Option<((c_int, c_int), (c_int, c_int))>,
+    /// `glutSetCursor`.
+    pub cursor: c_int,
     /// The GL context.
     pub context: C,
     surface: Box<dyn Surface>,
@@ -138,6 +154,11 @@ pub struct Glut<B: Backend> {
     started: Instant,
     /// `glutGetModifiers` while an input callback runs.
     pub modifiers: Option<c_int>,
+    /// `glutSetKeyRepeat`.
+    pub key_repeat: u32,
+    /// `glutInitContextVersion` (major, minor), `glutInitContextFlags`, `glutInitContextProfile`:
+    /// kept for `glutGet`; every context is GL 1.3 compatibility whatever is asked.
+    pub context_request: (c_int, c_int, c_int, c_int),
 }
 
 impl<B: Backend> Glut<B> {
@@ -165,6 +186,8 @@ impl<B: Backend> Glut<B> {
             window_system_chosen: false,
             started: Instant::now(),
             modifiers: None,
+            key_repeat: GLUT_KEY_REPEAT_DEFAULT,
+            context_request: (1, 0, 0, 0),
         }
     }
 
@@ -253,6 +276,12 @@ impl<B: Backend> Glut<B> {
             redisplay: true,
             mapped: false,
             visible: false,
+            status: None,
+            user_data: 0,
+            ignore_key_repeat: false,
+            key_repeating: false,
+            windowed_geometry: None,
+            cursor: GLUT_CURSOR_INHERIT as c_int,
             context,
             surface,
         });
@@ -313,15 +342,57 @@ impl<B: Backend> Glut<B> {
         }
     }
 
-    /// `glutFullScreen`: the window covers the screen.
-    pub fn full_screen(&mut self) {
+    /// `glutFullScreen` (`on`) and `glutLeaveFullScreen`: the window covers the
+    /// screen, or returns to where it was.
+    pub fn set_full_screen(&mut self, on: bool) {
         let screen = (self.get(GLUT_SCREEN_WIDTH), self.get(GLUT_SCREEN_HEIGHT));
-        if let Some(w) = self.current_window()
-            && !w.surface.full_screen()
-        {
-            w.pending_size = Some(screen);
-            w.position = (0, 0);
+        let Some(w) = self.current_window() else { return };
+        if on == w.windowed_geometry.is_some() {
+            return;
         }
+        let (position, size) = match on {
+            true => {
+                w.windowed_geometry = Some((w.position, w.size));
+                ((0, 0), screen)
+            }
+            false => w.windowed_geometry.take().unwrap_or((w.position, w.size)),
+        };
+        if !w.surface.set_full_screen(on, position, size) {
+            w.pending_size = Some(size);
+            w.position = position;
+        }
+    }
+
+    /// `glutFullScreenToggle`.
+    pub fn toggle_full_screen(&mut self) {
+        let on = self.current_window().is_some_and(|w| w.windowed_geometry.is_none());
+        self.set_full_screen(on);
+    }
+
+    /// Run `f` on the current window's surface (requests to the window system).
+    pub fn with_surface(&mut self, f: impl FnOnce(&mut dyn Surface)) {
+        if let Some(w) = self.current_window() {
+            f(&mut *w.surface);
+        }
+    }
+
+    /// `glutExit`: every window closed and GLUT back to its state before `glutInit`.
+    pub fn exit(&mut self) {
+        for id in self.window_ids() {
+            self.destroy_window(id);
+        }
+        self.current = None;
+        self.next_id = 1;
+        self.display_mode = GLUT_RGBA | GLUT_SINGLE;
+        (self.init_size, self.init_position) = ((300, 300), (-1, -1));
+        self.initialized = false;
+        self.idle = None;
+        self.timers.clear();
+        (self.clock_ms, self.turns, self.leave) = (0, 0, false);
+        self.action_on_close = GLUT_ACTION_EXIT;
+        (self.x11, self.window_system_chosen, self.display_name) = (None, false, None);
+        self.key_repeat = GLUT_KEY_REPEAT_DEFAULT;
+        self.context_request = (1, 0, 0, 0);
     }
 
     /// `glutTimerFunc`.
@@ -370,7 +441,12 @@ impl<B: Backend> Glut<B> {
             GLUT_INIT_STATE => self.initialized as c_int,
             GLUT_ACTION_ON_WINDOW_CLOSE => self.action_on_close as c_int,
             GLUT_VERSION => 30400,
-            GLUT_FULL_SCREEN => 0,
+            GLUT_FULL_SCREEN => self.current_window().is_some_and(|w| w.windowed_geometry.is_some()) as c_int,
+            GLUT_WINDOW_CURSOR => self.current_window().map_or(0, |w| w.cursor),
+            GLUT_INIT_MAJOR_VERSION => self.context_request.0,
+            GLUT_INIT_MINOR_VERSION => self.context_request.1,
+            GLUT_INIT_FLAGS => self.context_request.2,
+            GLUT_INIT_PROFILE => self.context_request.3,
             _ => -1,
         }
     }
@@ -606,7 +682,10 @@ fn with_modifiers<H: GlutHandle>(state: u16, f: impl FnOnce()) {
 fn dispatch<H: GlutHandle>(id: c_int, event: WindowEvent) {
     use WindowEvent as E;
     let callbacks = H::with(|g| {
+        let key_repeat_off = g.key_repeat == GLUT_KEY_REPEAT_OFF;
+        let display = g.x11.clone();
         let w = g.window(id)?;
+        let old_position = w.position;
         let mut visibility_changed = false;
         match event {
             E::Expose => w.redisplay = true,
@@ -616,33 +695,67 @@ fn dispatch<H: GlutHandle>(id: c_int, event: WindowEvent) {
                     w.pending_size = Some((width, height));
                 }
             }
-            E::Visible(v) => {
+            E::Status(status) => {
+                let v = status != GLUT_HIDDEN as c_int && status != GLUT_FULLY_COVERED as c_int;
                 visibility_changed = w.visible != v;
                 w.visible = v;
+                if w.status == Some(status) {
+                    return None;
+                }
+                w.status = Some(status);
+            }
+            E::Key { down, keycode, .. } => {
+                // freeglut's auto-repeat filter: a release while the key is
+                // still held is a repeat; it and the press after it are dropped.
+                let ignoring = key_repeat_off || w.ignore_key_repeat;
+                if !ignoring {
+                    w.key_repeating = false;
+                } else if !down {
+                    w.key_repeating = display.as_ref().is_some_and(|d| d.key_is_down(keycode));
+                }
+                if w.key_repeating {
+                    if down {
+                        w.key_repeating = false;
+                    }
+                    return None;
+                }
             }
             _ => {}
         }
+        let moved = matches!(event, E::Configure { .. }) && w.position != old_position;
         let callbacks = w.callbacks;
         g.set_window(id);
-        Some((callbacks, visibility_changed))
+        Some((callbacks, visibility_changed, moved))
     })
     .flatten();
-    let Some((cbs, visibility_changed)) = callbacks else { return };
+    let Some((cbs, visibility_changed, moved)) = callbacks else { return };
     let up_down = |down: bool| if down { GLUT_DOWN } else { GLUT_UP } as c_int;
     match event {
-        E::Key { down, key: GlutKey::Char(c), x, y, state } => {
+        E::Key { down, key: GlutKey::Char(c), x, y, state, .. } => {
             if let Some(f) = if down { cbs.keyboard } else { cbs.keyboard_up } {
                 with_modifiers::<H>(state, || f(c, x, y));
             }
         }
-        E::Key { down, key: GlutKey::Special(k), x, y, state } => {
+        E::Key { down, key: GlutKey::Special(k), x, y, state, .. } => {
             if let Some(f) = if down { cbs.special } else { cbs.special_up } {
                 with_modifiers::<H>(state, || f(k, x, y));
+            }
+        }
+        // The wheel (buttons 3 and 4) goes to the wheel callback when there is
+        // one — presses only, 3 as +1 — and to the mouse callback otherwise.
+        E::Button { down, button: b @ (3 | 4), x, y, state } if cbs.mouse_wheel.is_some() => {
+            if let (true, Some(f)) = (down, cbs.mouse_wheel) {
+                with_modifiers::<H>(state, || f(0, if b == 3 { 1 } else { -1 }, x, y));
             }
         }
         E::Button { down, button, x, y, state } => {
             if let Some(f) = cbs.mouse {
                 with_modifiers::<H>(state, || f(button, up_down(down), x, y));
+            }
+        }
+        E::Configure { x, y, .. } if moved => {
+            if let Some(f) = cbs.position {
+                f(x, y);
             }
         }
         E::Motion { x, y, state } => {
@@ -656,9 +769,13 @@ fn dispatch<H: GlutHandle>(id: c_int, event: WindowEvent) {
                 f(if entered { GLUT_ENTERED } else { GLUT_LEFT } as c_int);
             }
         }
-        E::Visible(v) if visibility_changed => {
-            if let Some(f) = cbs.visibility {
-                f(if v { GLUT_VISIBLE } else { GLUT_NOT_VISIBLE } as c_int);
+        E::Status(status) => {
+            if let Some(f) = cbs.window_status {
+                f(status);
+            }
+            let visible = status != GLUT_HIDDEN as c_int && status != GLUT_FULLY_COVERED as c_int;
+            if let (true, Some(f)) = (visibility_changed, cbs.visibility) {
+                f(if visible { GLUT_VISIBLE } else { GLUT_NOT_VISIBLE } as c_int);
             }
         }
         E::Close => close_window::<H>(id, cbs.close),

@@ -81,6 +81,7 @@ gl_table! {
     glDrawElements: fn(u32, i32, u32, *const c_void);
     glFinish: fn();
     glGetError: fn() -> u32;
+    glGetString: fn(u32) -> *const u8;
     glReadPixels: fn(i32, i32, i32, i32, u32, u32, *mut c_void);
     glPixelStorei: fn(u32, i32);
     OSMesaGetIntegerv: fn(i32, *mut i32);
@@ -374,6 +375,14 @@ impl Gl for MesaGl {
     }
     fn get_error(&mut self) -> u32 {
         unsafe { (self.gl.glGetError)() }
+    }
+    fn query_string(&mut self, name: u32) -> String {
+        let p = unsafe { (self.gl.glGetString)(name) };
+        if p.is_null() {
+            return String::new();
+        }
+        // SAFETY: Mesa returns a NUL-terminated static string.
+        unsafe { std::ffi::CStr::from_ptr(p.cast()) }.to_string_lossy().into_owned()
     }
     fn read_rgba(&mut self) -> Vec<u8> {
         self.read(GL_UNSIGNED_BYTE, 1)

@@ -1,7 +1,7 @@
 /* A GLUT program for the window tests: a lit sphere, and one line on stdout
  * per callback with its arguments, so the test can check that the X server's
  * events reach the right callbacks with the right values. */
-#include <GL/glut.h>
+#include <GL/freeglut.h>
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -41,7 +41,26 @@ static void reshape(int w, int h)
     say("reshape", w, h, 0, 0);
 }
 
-static void keyboard(unsigned char key, int x, int y) { say("keyboard", key, x, y, glutGetModifiers()); }
+static void wheel(int wheel, int direction, int x, int y) { say("wheel", wheel, direction, x, y); }
+static void position(int x, int y) { say("position", x, y, 0, 0); }
+static void status(int state) { say("status", state, 0, 0, 0); }
+
+/* Keys that call GLUT back: w registers a wheel callback, p moves the window,
+ * f toggles full screen, m warps the pointer, c hides the cursor. */
+static void keyboard(unsigned char key, int x, int y)
+{
+    say("keyboard", key, x, y, glutGetModifiers());
+    switch (key) {
+    case 'w': glutMouseWheelFunc(wheel); break;
+    case 'p': glutPositionWindow(30, 40); break;
+    case 'f': glutFullScreenToggle(); break;
+    case 'm': glutWarpPointer(5, 6); break;
+    case 'c':
+        glutSetCursor(GLUT_CURSOR_NONE);
+        say("cursor", glutGet(GLUT_WINDOW_CURSOR), 0, 0, 0);
+        break;
+    }
+}
 static void keyboard_up(unsigned char key, int x, int y) { say("keyboard_up", key, x, y, glutGetModifiers()); }
 static void special(int key, int x, int y) { say("special", key, x, y, glutGetModifiers()); }
 static void special_up(int key, int x, int y) { say("special_up", key, x, y, glutGetModifiers()); }
@@ -70,6 +89,14 @@ int main(int argc, char **argv)
     glutPassiveMotionFunc(passive);
     glutEntryFunc(entry);
     glutCloseFunc(closed);
+    glutPositionFunc(position);
+    glutWindowStatusFunc(status);
+    {
+        static int data;
+        glutSetWindowData(&data);
+        say("queries", glutGetWindowData() == &data, glutGetProcAddress("glBegin") == (GLUTproc)glBegin,
+            glutExtensionSupported("GL_EXT_rescale_normal"), glutExtensionSupported("GL_EXT_rescale"));
+    }
     glutMainLoop();
     return 0;
 }

@@ -32,10 +32,17 @@ pub trait Surface {
     fn request_position(&mut self, _x: i32, _y: i32) -> bool {
         false
     }
-    /// `glutFullScreen`: true when the window system will report the new size.
-    fn full_screen(&mut self) -> bool {
+    /// `glutFullScreen` / `glutLeaveFullScreen`, to `position` and `size`:
+    /// true when the window system will report the new geometry.
+    fn set_full_screen(&mut self, _on: bool, _position: (i32, i32), _size: (i32, i32)) -> bool {
         false
     }
+    /// `glutPopWindow` (`raise`) / `glutPushWindow`.
+    fn restack(&mut self, _raise: bool) {}
+    /// `glutWarpPointer`, in window coordinates.
+    fn warp_pointer(&mut self, _x: i32, _y: i32) {}
+    /// `glutSetCursor` with a `GLUT_CURSOR_*` value.
+    fn set_cursor(&mut self, _cursor: i32) {}
 }
 
 /// What happened to a window, in GLUT's terms (coordinates in window pixels,
@@ -52,9 +59,11 @@ pub enum WindowEvent {
         width: i32,
         height: i32,
     },
+    /// `keycode` is the window system's, for auto-repeat detection.
     Key {
         down: bool,
         key: GlutKey,
+        keycode: u8,
         x: i32,
         y: i32,
         state: u16,
@@ -76,8 +85,8 @@ pub enum WindowEvent {
     Crossing {
         entered: bool,
     },
-    /// Shown (or partly), or hidden / fully covered.
-    Visible(bool),
+    /// `GLUT_HIDDEN`, `GLUT_FULLY_RETAINED`, `GLUT_PARTIALLY_RETAINED` or `GLUT_FULLY_COVERED`.
+    Status(i32),
     /// The window manager's close button (`WM_DELETE_WINDOW`).
     Close,
 }
@@ -114,6 +123,9 @@ mod no_window_system {
             match *self {}
         }
         pub fn wait(&self, _timeout: Option<Duration>) {
+            match *self {}
+        }
+        pub fn key_is_down(&self, _keycode: u8) -> bool {
             match *self {}
         }
     }

@@ -4,6 +4,7 @@
 
 use super::keys::{self, Keymap};
 use super::{Surface, WindowEvent};
+use crate::glut::consts::*;
 use std::cell::RefCell;
 use std::collections::VecDeque;
 use std::os::unix::io::AsRawFd;
@@ -14,8 +15,8 @@ use x11rb::image::{BitsPerPixel, Image, ImageOrder, PixelLayout, ScanlinePad};
 use x11rb::properties::{WmSizeHints, WmSizeHintsSpecification};
 use x11rb::protocol::Event;
 use x11rb::protocol::xproto::{
-    AtomEnum, ClientMessageEvent, ConfigureWindowAux, ConnectionExt as _, CreateGCAux, CreateWindowAux, EventMask,
-    PropMode, Visualtype, WindowClass,
+    AtomEnum, ChangeWindowAttributesAux, ClientMessageEvent, ConfigureWindowAux, ConnectionExt as _, CreateGCAux,
+    CreateWindowAux, EventMask, PropMode, Rectangle, StackMode, Visualtype, WindowClass,
 };
 use x11rb::rust_connection::RustConnection;
 use x11rb::wrapper::ConnectionExt as _;
@@ -241,7 +242,7 @@ impl X11Display {
                 let down = e.response_type & 0x7f == x11rb::protocol::xproto::KEY_PRESS_EVENT;
                 let state = u16::from(e.state);
                 let key = keys::translate(&self.keymap.borrow(), e.detail, state)?;
-                (e.event, W::Key { down, key, x: e.event_x as i32, y: e.event_y as i32, state })
+                (e.event, W::Key { down, key, keycode: e.detail, x: e.event_x as i32, y: e.event_y as i32, state })
             }
             Event::ButtonPress(e) | Event::ButtonRelease(e) => {
                 let down = e.response_type & 0x7f == x11rb::protocol::xproto::BUTTON_PRESS_EVENT;
@@ -253,9 +254,15 @@ impl X11Display {
             }
             Event::EnterNotify(e) => (e.event, W::Crossing { entered: true }),
             Event::LeaveNotify(e) => (e.event, W::Crossing { entered: false }),
-            Event::UnmapNotify(e) => (e.window, W::Visible(false)),
+            Event::UnmapNotify(e) => (e.window, W::Status(GLUT_HIDDEN as i32)),
             Event::VisibilityNotify(e) => {
-                (e.window, W::Visible(e.state != x11rb::protocol::xproto::Visibility::FULLY_OBSCURED))
+                use x11rb::protocol::xproto::Visibility;
+                let status = match e.state {
+                    Visibility::UNOBSCURED => GLUT_FULLY_RETAINED,
+                    Visibility::PARTIALLY_OBSCURED => GLUT_PARTIALLY_RETAINED,
+                    _ => GLUT_FULLY_COVERED,
+                };
+                (e.window, W::Status(status as i32))
             }
             Event::ClientMessage(e)
                 if e.type_ == self.atoms.WM_PROTOCOLS && e.data.as_data32()[0] == self.atoms.WM_DELETE_WINDOW =>
@@ -268,6 +275,36 @@ impl X11Display {
             }
             _ => return None,
         })
+    }
+
+    /// The key is held now (`QueryKeymap`): a release of it is an auto-repeat.
+    pub fn key_is_down(&self, keycode: u8) -> bool {
+        let keys = self.conn.query_keymap().ok().and_then(|c| c.reply().ok()).map(|r| r.keys).unwrap_or_default();
+        keys.get(keycode as usize / 8).is_some_and(|b| b & (1 << (keycode % 8)) != 0)
+    }
+
+    /// A cursor from the X cursor font (black on white, as `XCreateFontCursor`).
+    fn font_cursor(&self, shape: u16) -> Option<u32> {
+        let conn = &self.conn;
+        let (font, cursor) = (conn.generate_id().ok()?, conn.generate_id().ok()?);
+        conn.open_font(font, b"cursor").ok()?;
+        conn.create_glyph_cursor(cursor, font, font, shape, shape + 1, 0, 0, 0, 0xffff, 0xffff, 0xffff).ok()?;
+        conn.close_font(font).ok()?;
+        Some(cursor)
+    }
+
+    /// An invisible cursor: a 1×1 cursor whose mask is empty.
+    fn empty_cursor(&self) -> Option<u32> {
+        let conn = &self.conn;
+        let root = conn.setup().roots[self.screen].root;
+        let (pixmap, gc, cursor) = (conn.generate_id().ok()?, conn.generate_id().ok()?, conn.generate_id().ok()?);
+        conn.create_pixmap(1, pixmap, root, 1, 1).ok()?;
+        conn.create_gc(gc, pixmap, &CreateGCAux::new().foreground(0)).ok()?;
+        conn.poly_fill_rectangle(pixmap, gc, &[Rectangle { x: 0, y: 0, width: 1, height: 1 }]).ok()?;
+        conn.create_cursor(cursor, pixmap, pixmap, 0, 0, 0, 0, 0, 0, 0, 0).ok()?;
+        conn.free_gc(gc).ok()?;
+        conn.free_pixmap(pixmap).ok()?;
+        Some(cursor)
     }
 
     /// Sleep until an event arrives or `timeout` passes (forever if `None`).
@@ -381,22 +418,58 @@ impl Surface for X11Window {
         true
     }
 
-    fn full_screen(&mut self) -> bool {
+    fn set_full_screen(&mut self, on: bool, position: (i32, i32), size: (i32, i32)) -> bool {
         // Ask the window manager (EWMH), and — for a server without one, like
-        // Xvfb — cover the screen ourselves; a manager overrides the latter.
+        // Xvfb — set the geometry ourselves; a manager overrides the latter.
         let d = &self.display;
         let root = d.conn.setup().roots[d.screen].root;
         let (a, fullscreen) = (d.atoms._NET_WM_STATE, d.atoms._NET_WM_STATE_FULLSCREEN);
-        let message = ClientMessageEvent::new(32, self.window, a, [1, fullscreen, 0, 1, 0]);
+        let message = ClientMessageEvent::new(32, self.window, a, [on as u32, fullscreen, 0, 1, 0]);
         let mask = EventMask::SUBSTRUCTURE_REDIRECT | EventMask::SUBSTRUCTURE_NOTIFY;
-        let (w, h) = d.screen_size();
-        let aux = ConfigureWindowAux::new().x(0).y(0).width(w as u32).height(h as u32);
+        let aux = ConfigureWindowAux::new()
+            .x(position.0)
+            .y(position.1)
+            .width(size.0.clamp(1, 16384) as u32)
+            .height(size.1.clamp(1, 16384) as u32);
         self.send(
             d.conn.send_event(false, root, mask, message).and_then(|_| d.conn.configure_window(self.window, &aux)),
         );
         true
     }
+
+    fn restack(&mut self, raise: bool) {
+        let mode = if raise { StackMode::ABOVE } else { StackMode::BELOW };
+        self.send(self.display.conn.configure_window(self.window, &ConfigureWindowAux::new().stack_mode(mode)));
+    }
+
+    fn warp_pointer(&mut self, x: i32, y: i32) {
+        let (x, y) =
+            (x.clamp(i16::MIN as i32, i16::MAX as i32) as i16, y.clamp(i16::MIN as i32, i16::MAX as i32) as i16);
+        self.send(self.display.conn.warp_pointer(x11rb::NONE, self.window, 0, 0, 0, 0, x, y));
+    }
+
+    fn set_cursor(&mut self, cursor: i32) {
+        // freeglut: shapes of the X cursor font; FULL_CROSSHAIR shows as
+        // CROSSHAIR; NONE is an empty cursor; INHERIT takes the parent's.
+        let cursor = if cursor == GLUT_CURSOR_FULL_CROSSHAIR as i32 { GLUT_CURSOR_CROSSHAIR as i32 } else { cursor };
+        let glyph = usize::try_from(cursor).ok().and_then(|i| CURSOR_FONT_SHAPES.get(i).copied());
+        let id = match (glyph, cursor as u32) {
+            (Some(shape), _) => self.display.font_cursor(shape),
+            (None, GLUT_CURSOR_NONE) => self.display.empty_cursor(),
+            (None, GLUT_CURSOR_INHERIT) => Some(x11rb::NONE),
+            _ => None, // freeglut stops the program here; an unknown cursor is ignored instead
+        };
+        if let Some(id) = id {
+            let aux = ChangeWindowAttributesAux::new().cursor(id);
+            self.send(self.display.conn.change_window_attributes(self.window, &aux));
+        }
+    }
 }
+
+/// The X cursor font's shape for each `GLUT_CURSOR_*` from RIGHT_ARROW (0) to
+/// BOTTOM_LEFT_CORNER (19), as freeglut 3.4 picks them (`XC_*` of `X11/cursorfont.h`).
+const CURSOR_FONT_SHAPES: [u16; 20] =
+    [2, 132, 58, 88, 92, 50, 124, 150, 152, 34, 116, 108, 138, 16, 70, 96, 134, 136, 14, 12];
 
 impl Drop for X11Window {
     fn drop(&mut self) {
