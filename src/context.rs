@@ -107,7 +107,15 @@ impl Context {
     pub fn resize(&mut self, width: usize, height: usize) {
         let w = width.clamp(1, MAX_VIEWPORT as usize);
         let h = height.clamp(1, MAX_VIEWPORT as usize);
-        self.framebuffer = Framebuffer::new(w, h);
+        let (depth_bits, stencil_bits) = (self.framebuffer.depth_bits, self.framebuffer.stencil_bits);
+        self.framebuffer = Framebuffer::with_visual(w, h, depth_bits, stencil_bits);
+    }
+
+    /// Choose the drawable's buffers: a depth buffer or none, a stencil buffer
+    /// or none (contents are lost). OSMesa contexts ask for this.
+    pub fn set_visual(&mut self, depth: bool, stencil: bool) {
+        let (w, h) = (self.framebuffer.width(), self.framebuffer.height());
+        self.framebuffer = Framebuffer::with_visual(w, h, if depth { 24 } else { 0 }, if stencil { 8 } else { 0 });
     }
 
     /// Record an error (the C ABI uses this for enums it cannot convert).
@@ -616,8 +624,8 @@ impl Context {
             GL_MAX_CLIP_PLANES => vec![6.0],
             GL_SUBPIXEL_BITS => vec![8.0],
             GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => vec![8.0],
-            GL_DEPTH_BITS => vec![24.0],
-            GL_STENCIL_BITS => vec![8.0],
+            GL_DEPTH_BITS => vec![self.framebuffer.depth_bits as f64],
+            GL_STENCIL_BITS => vec![self.framebuffer.stencil_bits as f64],
             GL_DOUBLEBUFFER => vec![0.0],
             GL_LIGHT_MODEL_AMBIENT => f4(s.lighting.model.ambient),
             GL_LIGHT_MODEL_LOCAL_VIEWER => vec![b(s.lighting.model.local_viewer)],

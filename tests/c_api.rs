@@ -45,15 +45,16 @@ fn compile(source: &Path, object: &Path) {
         .arg(object));
 }
 
-#[test]
-fn c_program_sees_the_same_gl_as_mesa() {
+/// Compile `tests/c/<name>.c` once, link it against gerel and against Mesa,
+/// run both and compare what they print, line by line.
+fn same_output_as_mesa(name: &str) {
     let lib_dir = build_library();
     let out = target_dir().join("c_api");
     std::fs::create_dir_all(&out).unwrap();
-    let object = out.join("api_check.o");
-    compile(&PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/c/api_check.c"), &object);
-    let with_gerel = out.join("api_check_gerel");
-    let with_mesa = out.join("api_check_mesa");
+    let object = out.join(format!("{name}.o"));
+    compile(&PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("tests/c/{name}.c")), &object);
+    let with_gerel = out.join(format!("{name}_gerel"));
+    let with_mesa = out.join(format!("{name}_mesa"));
     run(Command::new("cc")
         .arg(&object)
         .arg("-o")
@@ -64,15 +65,27 @@ fn c_program_sees_the_same_gl_as_mesa() {
     run(Command::new("cc").arg(&object).arg("-o").arg(&with_mesa).arg("-l:libOSMesa.so.8"));
     let ours = run(&mut Command::new(&with_gerel));
     let theirs = run(&mut Command::new(&with_mesa));
-    std::fs::write(out.join("gerel.txt"), &ours).unwrap();
-    std::fs::write(out.join("mesa.txt"), &theirs).unwrap();
+    std::fs::write(out.join(format!("{name}.gerel.txt")), &ours).unwrap();
+    std::fs::write(out.join(format!("{name}.mesa.txt")), &theirs).unwrap();
     let mut mismatches = Vec::new();
     for (a, b) in ours.lines().zip(theirs.lines()) {
         if a != b {
             mismatches.push(format!("gerel: {a}\n mesa: {b}"));
         }
     }
-    println!("{} lines compared", theirs.lines().count());
-    assert_eq!(ours.lines().count(), theirs.lines().count(), "different number of lines");
-    assert!(mismatches.is_empty(), "C-visible differences from Mesa:\n{}", mismatches.join("\n"));
+    println!("{name}: {} lines compared", theirs.lines().count());
+    assert_eq!(ours.lines().count(), theirs.lines().count(), "{name}: different number of lines");
+    assert!(mismatches.is_empty(), "{name}: C-visible differences from Mesa:\n{}", mismatches.join("\n"));
+}
+
+/// GL errors for misuse, queried state, pixel checksums.
+#[test]
+fn c_program_sees_the_same_gl_as_mesa() {
+    same_output_as_mesa("api_check");
+}
+
+/// The OSMesa calls: return values, outputs, buffers in every format.
+#[test]
+fn c_program_sees_the_same_osmesa_as_mesa() {
+    same_output_as_mesa("osmesa_check");
 }

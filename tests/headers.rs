@@ -60,7 +60,8 @@ const HEADERS: &[Header] = &[
         guard: "GEREL_OSMESA_H",
         includes: &["GL/gl.h"],
         owns: |n| n.starts_with("OSMESA_") || n.starts_with("OSMesa") || n == "osmesa_context",
-        preamble: "",
+        // As GLUTproc: Mesa's unprototyped spelling.
+        preamble: "typedef void (*OSMESAproc)();\n",
     },
 ];
 

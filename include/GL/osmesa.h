@@ -4,6 +4,8 @@
 #define GEREL_OSMESA_H
 
 #include <GL/gl.h>
+typedef void (*OSMESAproc)();
+
 
 #define OSMESA_COLOR_INDEX 6400
 
@@ -35,6 +37,22 @@
 
 #define OSMESA_MAX_HEIGHT 37
 
+#define OSMESA_DEPTH_BITS 48
+
+#define OSMESA_STENCIL_BITS 49
+
+#define OSMESA_ACCUM_BITS 50
+
+#define OSMESA_PROFILE 51
+
+#define OSMESA_CORE_PROFILE 52
+
+#define OSMESA_COMPAT_PROFILE 53
+
+#define OSMESA_CONTEXT_MAJOR_VERSION 54
+
+#define OSMESA_CONTEXT_MINOR_VERSION 55
+
 typedef struct osmesa_context osmesa_context;
 
 typedef osmesa_context *OSMesaContext;
@@ -51,6 +69,8 @@ OSMesaContext OSMesaCreateContextExt(GLenum format,
 
 OSMesaContext OSMesaCreateContext(GLenum format, OSMesaContext sharelist);
 
+OSMesaContext OSMesaCreateContextAttribs(const GLint *attribs, OSMesaContext sharelist);
+
 void OSMesaDestroyContext(OSMesaContext ctx);
 
 GLboolean OSMesaMakeCurrent(OSMesaContext ctx,
@@ -64,6 +84,24 @@ OSMesaContext OSMesaGetCurrentContext(void);
 void OSMesaPixelStore(GLint pname, GLint value);
 
 void OSMesaGetIntegerv(GLint pname, GLint *value);
+
+GLboolean OSMesaGetDepthBuffer(OSMesaContext ctx,
+                               GLint *width,
+                               GLint *height,
+                               GLint *bytes_per_value,
+                               void **buffer);
+
+GLboolean OSMesaGetColorBuffer(OSMesaContext ctx,
+                               GLint *width,
+                               GLint *height,
+                               GLint *format,
+                               void **buffer);
+
+OSMESAproc OSMesaGetProcAddress(const char *name);
+
+void OSMesaColorClamp(GLboolean enable);
+
+void OSMesaPostprocess(OSMesaContext ctx, const char *filter, unsigned int enable_value);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -258,24 +258,9 @@ pub unsafe extern "C" fn glutGetProcAddress(name: *const c_char) -> GLUTproc {
     if name.is_null() {
         return None;
     }
-    // SAFETY: `name` is a C string (checked non-null); `dladdr` gets an address
-    // inside this library, `dlopen(RTLD_NOLOAD)` only finds it already loaded.
-    unsafe {
-        let mut info: libc::Dl_info = std::mem::zeroed();
-        let mut found = std::ptr::null_mut();
-        if libc::dladdr(glutGetProcAddress as *const c_void, &mut info) != 0 && !info.dli_fname.is_null() {
-            let this = libc::dlopen(info.dli_fname, libc::RTLD_LAZY | libc::RTLD_NOLOAD);
-            if !this.is_null() {
-                found = libc::dlsym(this, name);
-                libc::dlclose(this);
-            }
-        }
-        if found.is_null() {
-            found = libc::dlsym(libc::RTLD_DEFAULT, name);
-        }
-        // SAFETY: a function's address as a nullable function pointer.
-        std::mem::transmute::<*mut c_void, GLUTproc>(found)
-    }
+    // SAFETY: a C string (checked non-null); a function's address (or null)
+    // as a nullable function pointer.
+    unsafe { std::mem::transmute::<*mut c_void, GLUTproc>(super::lib::proc_address::lookup(name)) }
 }
 
 /// `GLUTproc`: a function pointer of unknown type, cast by the caller.

@@ -29,11 +29,11 @@ pub struct FragmentOps {
 }
 
 impl FragmentOps {
-    /// The operations the state asks for.
-    pub fn from_state(state: &State) -> Self {
+    /// The operations the state asks for, on a framebuffer with or without a depth buffer.
+    pub fn from_state(state: &State, has_depth_buffer: bool) -> Self {
         let r = &state.raster;
         FragmentOps {
-            depth: r.depth_test.then_some(DepthOp { func: r.depth_func, write: r.depth_mask }),
+            depth: (r.depth_test && has_depth_buffer).then_some(DepthOp { func: r.depth_func, write: r.depth_mask }),
             color_mask: r.color_mask,
             add_secondary: state.lighting.enabled && state.lighting.model.separate_specular,
         }

@@ -28,13 +28,24 @@ pub struct Framebuffer {
     pub depth: Vec<u32>,
     /// 8-bit stencil, top row first.
     pub stencil: Vec<u8>,
+    /// The buffers the drawable was created with (the visual): 24 or 0 depth
+    /// bits, 8 or 0 stencil bits. Storage is always there; without a depth
+    /// buffer the depth test passes, as GL 1.3 §4.1.5 says.
+    pub depth_bits: u8,
+    /// See `depth_bits`.
+    pub stencil_bits: u8,
 }
 
 impl Framebuffer {
     /// A framebuffer of `width`×`height`, cleared to black, depth 1, stencil 0.
     pub fn new(width: usize, height: usize) -> Self {
+        Self::with_visual(width, height, 24, 8)
+    }
+    /// A framebuffer with `depth_bits` (0 or 24) and `stencil_bits` (0 or 8).
+    pub fn with_visual(width: usize, height: usize, depth_bits: u8, stencil_bits: u8) -> Self {
         let n = width * height;
-        Framebuffer { width, height, color: vec![[0, 0, 0, 0]; n], depth: vec![0x00ff_ffff; n], stencil: vec![0; n] }
+        let (depth, stencil) = (vec![0x00ff_ffff; n], vec![0; n]);
+        Framebuffer { width, height, color: vec![[0, 0, 0, 0]; n], depth, stencil, depth_bits, stencil_bits }
     }
     /// Width in pixels.
     pub fn width(&self) -> usize {
