@@ -1,0 +1,254 @@
+//! `gerel-bench`: each scene rendered by gerel and by Mesa's OSMesa — llvmpipe
+//! with its default threads, llvmpipe with `LP_NUM_THREADS=0`, softpipe — in
+//! the same run, interleaved frame by frame (A B C D A B C D …) after a
+//! warm-up, each renderer in its own worker process (Mesa reads its driver
+//! choice once per process). Reports per scene and renderer the median frame
+//! time with min–max, the ratio to llvmpipe, and the error against llvmpipe's
+//! image; writes the table to `target/bench/results.md`.
+//!
+//! `cargo run --release --bin gerel-bench [-- --frames N] [--warmup N] [--scenes a,b] [--out DIR]`
+
+mod scenes;
+
+use gerel::Gl;
+use gerel::reference::osmesa::OsMesa;
+use std::collections::HashMap;
+use std::io::{BufRead, BufReader, Write};
+use std::path::PathBuf;
+use std::process::{Child, ChildStdin, ChildStdout, Command, Stdio};
+use std::time::Instant;
+
+/// A renderer: its name in the table and the environment its worker runs in.
+struct Renderer {
+    name: &'static str,
+    mesa: bool,
+    env: &'static [(&'static str, &'static str)],
+}
+
+const RENDERERS: &[Renderer] = &[
+    Renderer { name: "gerel", mesa: false, env: &[] },
+    Renderer { name: "llvmpipe", mesa: true, env: &[("GALLIUM_DRIVER", "llvmpipe")] },
+    Renderer { name: "llvmpipe 1 thread", mesa: true, env: &[("GALLIUM_DRIVER", "llvmpipe"), ("LP_NUM_THREADS", "0")] },
+    Renderer { name: "softpipe", mesa: true, env: &[("GALLIUM_DRIVER", "softpipe")] },
+];
+
+fn out_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target").join("bench")
+}
+
+// ---------------------------------------------------------------- worker
+
+/// One renderer's contexts, one per scene (so no scene inherits another's state).
+enum Contexts {
+    Gerel(HashMap<&'static str, gerel::Context>),
+    Mesa(HashMap<&'static str, OsMesa>),
+}
+
+impl Contexts {
+    /// Run `f` on the scene's context (made and current).
+    fn with(&mut self, scene: &scenes::Scene, f: &mut dyn FnMut(&mut dyn Gl)) {
+        let (w, h) = scene.size;
+        match self {
+            Contexts::Gerel(map) => f(map.entry(scene.name).or_insert_with(|| gerel::Context::new(w, h))),
+            Contexts::Mesa(map) => {
+                let m = map.entry(scene.name).or_insert_with(|| OsMesa::new(w, h).expect("libOSMesa.so.8"));
+                m.make_current().expect("OSMesaMakeCurrent");
+                f(&mut **m)
+            }
+        }
+    }
+}
+
+/// The worker: reads `frame <scene>` (answers the frame's time in ns) and
+/// `image <scene> <path>` (writes the scene's RGBA, bottom row first) until EOF.
+fn worker(mesa: bool) {
+    let scenes = scenes::all();
+    let mut contexts = if mesa { Contexts::Mesa(HashMap::new()) } else { Contexts::Gerel(HashMap::new()) };
+    let stdout = std::io::stdout();
+    for line in std::io::stdin().lock().lines().map_while(Result::ok) {
+        let words: Vec<&str> = line.split_whitespace().collect();
+        let Some(scene) = words.get(1).and_then(|n| scenes.iter().find(|s| s.name == *n)) else { break };
+        let reply = match words[0] {
+            "frame" => {
+                let mut ns = 0u128;
+                contexts.with(scene, &mut |gl| {
+                    let t = Instant::now();
+                    (scene.draw)(gl, scene.size);
+                    ns = t.elapsed().as_nanos();
+                });
+                ns.to_string()
+            }
+            "image" => {
+                contexts.with(scene, &mut |gl| {
+                    (scene.draw)(gl, scene.size);
+                    std::fs::write(words[2], gl.read_rgba()).expect("write the image");
+                });
+                "ok".into()
+            }
+            _ => break,
+        };
+        let mut out = stdout.lock();
+        let _ = writeln!(out, "{reply}");
+        let _ = out.flush();
+    }
+}
+
+// ---------------------------------------------------------------- driver
+
+struct Worker {
+    child: Child,
+    input: ChildStdin,
+    output: BufReader<ChildStdout>,
+}
+
+impl Worker {
+    fn start(r: &Renderer) -> Worker {
+        let mut cmd = Command::new(std::env::current_exe().expect("this executable"));
+        cmd.arg("--worker").arg(if r.mesa { "mesa" } else { "gerel" });
+        cmd.env_remove("LP_NUM_THREADS").env_remove("GALLIUM_DRIVER");
+        for (k, v) in r.env {
+            cmd.env(k, v);
+        }
+        let mut child = cmd.stdin(Stdio::piped()).stdout(Stdio::piped()).spawn().expect("start a worker");
+        let input = child.stdin.take().unwrap();
+        let output = BufReader::new(child.stdout.take().unwrap());
+        Worker { child, input, output }
+    }
+
+    fn ask(&mut self, request: &str) -> String {
+        writeln!(self.input, "{request}").expect("worker alive");
+        let mut line = String::new();
+        self.output.read_line(&mut line).expect("worker answers");
+        assert!(!line.is_empty(), "the worker died on {request:?}");
+        line.trim().to_string()
+    }
+}
+
+impl Drop for Worker {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+/// Median, min and max of frame times, in ms.
+fn summary(times: &mut [f64]) -> (f64, f64, f64) {
+    times.sort_by(f64::total_cmp);
+    let n = times.len();
+    let median = if n % 2 == 1 { times[n / 2] } else { (times[n / 2 - 1] + times[n / 2]) / 2.0 };
+    (median, times[0], times[n - 1])
+}
+
+/// Against a reference image: differing pixels, max channel difference, PSNR (dB).
+fn error(ours: &[u8], reference: &[u8]) -> (usize, u8, f64) {
+    let (mut differing, mut max, mut sq) = (0, 0u8, 0f64);
+    for (a, b) in ours.chunks(4).zip(reference.chunks(4)) {
+        let d = a.iter().zip(b).map(|(x, y)| x.abs_diff(*y)).max().unwrap_or(0);
+        differing += (d > 0) as usize;
+        max = max.max(d);
+        sq += a.iter().zip(b).take(3).map(|(x, y)| (*x as f64 - *y as f64).powi(2)).sum::<f64>();
+    }
+    let mse = sq / (ours.len() / 4 * 3).max(1) as f64;
+    let psnr = if mse == 0.0 { f64::INFINITY } else { 10.0 * (255.0f64 * 255.0 / mse).log10() };
+    (differing, max, psnr)
+}
+
+struct Options {
+    frames: usize,
+    warmup: usize,
+    scenes: Option<Vec<String>>,
+    out: PathBuf,
+}
+
+fn options() -> Options {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let mut o = Options { frames: 15, warmup: 2, scenes: None, out: out_dir() };
+    let mut i = 0;
+    while i < args.len() {
+        let value = args.get(i + 1).cloned().unwrap_or_default();
+        match args[i].as_str() {
+            "--frames" => o.frames = value.parse().expect("--frames N"),
+            "--warmup" => o.warmup = value.parse().expect("--warmup N"),
+            "--scenes" => o.scenes = Some(value.split(',').map(str::to_string).collect()),
+            "--out" => o.out = PathBuf::from(value),
+            "--bench" => {
+                i += 1; // cargo bench passes --bench
+                continue;
+            }
+            other => panic!(
+                "unknown option {other}; usage: gerel-bench [--frames N] [--warmup N] [--scenes a,b] [--out DIR]"
+            ),
+        }
+        i += 2;
+    }
+    o.frames = o.frames.max(1);
+    o
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    if args.get(1).map(String::as_str) == Some("--worker") {
+        return worker(args.get(2).map(String::as_str) == Some("mesa"));
+    }
+    let o = options();
+    let scenes: Vec<scenes::Scene> = scenes::all()
+        .into_iter()
+        .filter(|s| o.scenes.as_ref().is_none_or(|names| names.iter().any(|n| n == s.name)))
+        .collect();
+    let mut workers: Vec<Worker> = RENDERERS.iter().map(Worker::start).collect();
+    let dir = o.out.clone();
+    std::fs::create_dir_all(&dir).expect("the output directory");
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let mut table = String::from(
+        "| scene | renderer | ms/frame median [min–max] | ratio to llvmpipe | pixels differing from llvmpipe | max diff | PSNR dB |\n\
+         |---|---|---|---|---|---|---|\n",
+    );
+    for scene in &scenes {
+        let ask_frame = |w: &mut Worker| w.ask(&format!("frame {}", scene.name)).parse::<f64>().expect("ns") / 1e6;
+        for _ in 0..o.warmup {
+            workers.iter_mut().for_each(|w| {
+                ask_frame(w);
+            });
+        }
+        let mut times = vec![Vec::new(); workers.len()];
+        for _ in 0..o.frames {
+            for (w, t) in workers.iter_mut().zip(&mut times) {
+                t.push(ask_frame(w));
+            }
+        }
+        let images: Vec<Vec<u8>> = workers
+            .iter_mut()
+            .zip(RENDERERS)
+            .map(|(w, r)| {
+                let path = dir.join(format!("{}.{}.rgba", scene.name, r.name.replace(' ', "_")));
+                w.ask(&format!("image {} {}", scene.name, path.display()));
+                std::fs::read(&path).expect("worker image")
+            })
+            .collect();
+        let medians: Vec<(f64, f64, f64)> = times.iter_mut().map(|t| summary(t)).collect();
+        let llvmpipe = medians[1].0;
+        for (i, r) in RENDERERS.iter().enumerate() {
+            let (median, min, max) = medians[i];
+            let (differing, max_diff, psnr) = error(&images[i], &images[1]);
+            let ratio = llvmpipe / median;
+            let ratio = if i == 1 {
+                "1".to_string()
+            } else {
+                format!("{ratio:.2}× {}", if ratio >= 1.0 { "faster" } else { "slower" })
+            };
+            let row = format!(
+                "| {} {}×{} | {} | {median:.3} [{min:.3}–{max:.3}] | {ratio} | {differing} | {max_diff} | {psnr:.1} |\n",
+                scene.name, scene.size.0, scene.size.1, r.name
+            );
+            print!("{row}");
+            table += &row;
+        }
+    }
+    let header = format!(
+        "# gerel against Mesa 22.3.6 OSMesa\n\n{} frames per scene and renderer after {} warm-up, interleaved; \
+         {threads} CPU threads available; gerel single-threaded.\n\n",
+        o.frames, o.warmup
+    );
+    std::fs::write(dir.join("results.md"), header + &table).expect("results.md");
+    println!("written {}", dir.join("results.md").display());
+}

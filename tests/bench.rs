@@ -1,0 +1,31 @@
+//! A short run of the benchmark (`gerel-bench`, one frame per scene and
+//! renderer) so it cannot rot: it must run every renderer, write its table,
+//! and find gerel's images identical to llvmpipe's.
+
+use std::process::Command;
+
+#[test]
+fn a_short_benchmark_run_writes_its_table() {
+    let out = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/bench-smoke");
+    let run = Command::new(env!("CARGO_BIN_EXE_gerel-bench"))
+        .args(["--frames", "1", "--warmup", "0", "--scenes", "empty,lecture_sphere,all_lights", "--out"])
+        .arg(&out)
+        .output()
+        .expect("run gerel-bench");
+    assert!(run.status.success(), "gerel-bench failed:\n{}", String::from_utf8_lossy(&run.stderr));
+    let table = std::fs::read_to_string(out.join("results.md")).expect("results.md");
+    for scene in ["empty", "lecture_sphere", "all_lights"] {
+        for renderer in ["gerel", "llvmpipe", "llvmpipe 1 thread", "softpipe"] {
+            let row = table
+                .lines()
+                .find(|l| l.starts_with(&format!("| {scene} ")) && l.contains(&format!("| {renderer} |")))
+                .unwrap_or_else(|| panic!("no row for {scene} / {renderer}:\n{table}"));
+            if renderer == "gerel" {
+                // Columns: scene, renderer, time, ratio, pixels differing, max diff, PSNR.
+                let cells: Vec<&str> = row.split('|').map(str::trim).collect();
+                assert_eq!(cells[5], "0", "gerel differs from llvmpipe in {scene}: {row}");
+            }
+        }
+    }
+    print!("{table}");
+}
