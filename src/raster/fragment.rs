@@ -40,7 +40,9 @@ impl FragmentOps {
     }
 
     /// Process one fragment at buffer index `i` with depth `z` in [0, 1] and colour.
-    #[inline]
+    // Always inlined, so that it is compiled with the caller's target features
+    // (see `draw_triangle_fma`).
+    #[inline(always)]
     pub fn shade(&self, fb: &mut Framebuffer, i: usize, z: f32, color: [f32; 4]) {
         if let Some(d) = self.depth {
             let z24 = unorm24(z);

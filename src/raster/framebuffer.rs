@@ -4,14 +4,14 @@
 //! space, and `read_*` flips to GL's bottom-up order when asked to.
 
 /// Float colour channel to 8 bits: `round_half_even(clamp(c, 0, 1) * 255)`.
-#[inline]
+#[inline(always)]
 pub fn unorm8(c: f32) -> u8 {
     let c = if c > 0.0 { c.min(1.0) } else { 0.0 };
     (c * 255.0).round_ties_even() as u8
 }
 
 /// Depth in [0, 1] to 24 bits as llvmpipe converts it (`iround(z * (2²⁴-1))`).
-#[inline]
+#[inline(always)]
 pub fn unorm24(z: f32) -> u32 {
     let z = if z > 0.0 { z.min(1.0) } else { 0.0 };
     (z * 16_777_215.0).round_ties_even() as u32

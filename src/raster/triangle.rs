@@ -55,6 +55,43 @@ pub fn draw_triangle(
     flat: bool,
     two_side: bool,
 ) {
+    #[cfg(target_arch = "x86_64")]
+    if crate::tnl::mathfn::host_has_fma() && std::arch::is_x86_feature_detected!("sse4.1") {
+        // SAFETY: the CPU has FMA and SSE4.1 (checked just above).
+        return unsafe { draw_triangle_fma(fb, ops, region, facing, verts, flat, two_side) };
+    }
+    draw_triangle_any(fb, ops, region, facing, verts, flat, two_side)
+}
+
+/// [`draw_triangle`] compiled for FMA and SSE4.1: the per-pixel planes' fused
+/// multiply-adds (which llvmpipe fuses on such a CPU) become single
+/// instructions instead of calls to a software `fmaf`, and round-half-even
+/// becomes `roundss` instead of a call to `rintf` — the same results, found
+/// by profiling to be half the fill time.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "fma,sse4.1")]
+unsafe fn draw_triangle_fma(
+    fb: &mut Framebuffer,
+    ops: &FragmentOps,
+    region: DrawRegion,
+    facing: &Facing,
+    verts: [&ScreenVertex; 3],
+    flat: bool,
+    two_side: bool,
+) {
+    draw_triangle_any(fb, ops, region, facing, verts, flat, two_side)
+}
+
+#[inline(always)]
+fn draw_triangle_any(
+    fb: &mut Framebuffer,
+    ops: &FragmentOps,
+    region: DrawRegion,
+    facing: &Facing,
+    verts: [&ScreenVertex; 3],
+    flat: bool,
+    two_side: bool,
+) {
     let (area, mut f) = fixed_area(verts);
     if area == 0 || f.iter().any(|p| p.0 == i32::MIN || p.1 == i32::MIN) {
         return;
