@@ -1,6 +1,7 @@
 //! A short run of the benchmark (`gerel-bench`, one frame per scene and
-//! renderer) so it cannot rot: it must run every renderer, write its table,
-//! and find gerel's images identical to llvmpipe's.
+//! renderer) so it cannot rot: it must run every renderer, write its table and
+//! plot, find gerel's images identical to llvmpipe's, and measure the error
+//! against the exact sphere falling as the tessellation gets finer.
 
 use std::process::Command;
 
@@ -8,13 +9,22 @@ use std::process::Command;
 fn a_short_benchmark_run_writes_its_table() {
     let out = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/bench-smoke");
     let run = Command::new(env!("CARGO_BIN_EXE_gerel-bench"))
-        .args(["--frames", "1", "--warmup", "0", "--scenes", "empty,lecture_sphere,all_lights", "--out"])
+        .args([
+            "--frames",
+            "1",
+            "--warmup",
+            "0",
+            "--scenes",
+            "empty,lecture_sphere,all_lights,sweep_8x6,sweep_64x48",
+            "--out",
+        ])
         .arg(&out)
         .output()
         .expect("run gerel-bench");
     assert!(run.status.success(), "gerel-bench failed:\n{}", String::from_utf8_lossy(&run.stderr));
     let table = std::fs::read_to_string(out.join("results.md")).expect("results.md");
-    for scene in ["empty", "lecture_sphere", "all_lights"] {
+    let mut exact_rmse = std::collections::HashMap::new();
+    for scene in ["empty", "lecture_sphere", "all_lights", "sweep_8x6", "sweep_64x48"] {
         for renderer in ["gerel", "llvmpipe", "llvmpipe 1 thread", "softpipe"] {
             let row = table
                 .lines()
@@ -24,8 +34,15 @@ fn a_short_benchmark_run_writes_its_table() {
                 // Columns: scene, renderer, time, ratio, pixels differing, max diff, PSNR.
                 let cells: Vec<&str> = row.split('|').map(str::trim).collect();
                 assert_eq!(cells[5], "0", "gerel differs from llvmpipe in {scene}: {row}");
+                if let Ok(rmse) = cells[8].parse::<f64>() {
+                    exact_rmse.insert(scene, rmse);
+                }
             }
         }
     }
+    // The exact image applies to the lecture's sphere and the sweep, not to the others.
+    assert_eq!(exact_rmse.len(), 3, "RMSE against the exact sphere for lecture_sphere and the sweep: {exact_rmse:?}");
+    assert!(exact_rmse["sweep_64x48"] < exact_rmse["sweep_8x6"], "finer tessellation must be closer: {exact_rmse:?}");
+    assert!(out.join("error_vs_time.svg").exists() && out.join("error_vs_time.png").exists(), "the plot");
     print!("{table}");
 }

@@ -8,6 +8,7 @@
 //!
 //! `cargo run --release --bin gerel-bench [-- --frames N] [--warmup N] [--scenes a,b] [--out DIR]`
 
+mod plot;
 mod scenes;
 
 use gerel::Gl;
@@ -153,6 +154,19 @@ fn error(ours: &[u8], reference: &[u8]) -> (usize, u8, f64) {
     (differing, max, psnr)
 }
 
+/// Against the exact image: RMSE and max error over RGB, in 8-bit units.
+fn analytic_error(ours: &[u8], exact: &[[f64; 3]]) -> (f64, f64) {
+    let (mut sq, mut max) = (0f64, 0f64);
+    for (a, e) in ours.chunks(4).zip(exact) {
+        for c in 0..3 {
+            let d = (a[c] as f64 - e[c]).abs();
+            sq += d * d;
+            max = max.max(d);
+        }
+    }
+    ((sq / (exact.len() * 3).max(1) as f64).sqrt(), max)
+}
+
 struct Options {
     frames: usize,
     warmup: usize,
@@ -200,9 +214,10 @@ fn main() {
     std::fs::create_dir_all(&dir).expect("the output directory");
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     let mut table = String::from(
-        "| scene | renderer | ms/frame median [min–max] | ratio to llvmpipe | pixels differing from llvmpipe | max diff | PSNR dB |\n\
-         |---|---|---|---|---|---|---|\n",
+        "| scene | renderer | ms/frame median [min–max] | ratio to llvmpipe | pixels differing from llvmpipe | max diff | PSNR dB | RMSE vs exact | max err vs exact |\n\
+         |---|---|---|---|---|---|---|---|---|\n",
     );
+    let mut points = Vec::new();
     for scene in &scenes {
         let ask_frame = |w: &mut Worker| w.ask(&format!("frame {}", scene.name)).parse::<f64>().expect("ns") / 1e6;
         for _ in 0..o.warmup {
@@ -226,6 +241,7 @@ fn main() {
             })
             .collect();
         let medians: Vec<(f64, f64, f64)> = times.iter_mut().map(|t| summary(t)).collect();
+        let exact = scene.ideal_sphere.then(|| scenes::analytic_sphere(scene.size));
         let llvmpipe = medians[1].0;
         for (i, r) in RENDERERS.iter().enumerate() {
             let (median, min, max) = medians[i];
@@ -236,8 +252,16 @@ fn main() {
             } else {
                 format!("{ratio:.2}× {}", if ratio >= 1.0 { "faster" } else { "slower" })
             };
+            let (rmse, max_err) = match &exact {
+                Some(e) => {
+                    let (rmse, max_err) = analytic_error(&images[i], e);
+                    points.push(plot::Point { scene: scene.name, renderer: r.name, ms: median, rmse });
+                    (format!("{rmse:.3}"), format!("{max_err:.1}"))
+                }
+                None => ("–".into(), "–".into()),
+            };
             let row = format!(
-                "| {} {}×{} | {} | {median:.3} [{min:.3}–{max:.3}] | {ratio} | {differing} | {max_diff} | {psnr:.1} |\n",
+                "| {} {}×{} | {} | {median:.3} [{min:.3}–{max:.3}] | {ratio} | {differing} | {max_diff} | {psnr:.1} | {rmse} | {max_err} |\n",
                 scene.name, scene.size.0, scene.size.1, r.name
             );
             print!("{row}");
@@ -250,5 +274,10 @@ fn main() {
         o.frames, o.warmup
     );
     std::fs::write(dir.join("results.md"), header + &table).expect("results.md");
+    if !points.is_empty() {
+        let names: Vec<&str> = RENDERERS.iter().map(|r| r.name).collect();
+        plot::write(&points, &names, scenes::SWEEP, &dir.join("error_vs_time"));
+        println!("written {}", dir.join("error_vs_time.svg").display());
+    }
     println!("written {}", dir.join("results.md").display());
 }

@@ -15,6 +15,9 @@ pub struct Scene {
     pub size: (usize, usize),
     /// One frame.
     pub draw: fn(&mut dyn Gl, (usize, usize)),
+    /// The scene is the lecture's unit sphere under the lecture's light and
+    /// projection, so the exact image of an ideal sphere applies ([`analytic_sphere`]).
+    pub ideal_sphere: bool,
 }
 
 const CLEAR: u32 = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT;
@@ -157,17 +160,74 @@ fn all_lights(gl: &mut dyn Gl, size: (usize, usize)) {
     gl.finish();
 }
 
+/// The lecture's sphere at `S` slices × `T` stacks: the tessellation sweep.
+fn sweep<const S: i32, const T: i32>(gl: &mut dyn Gl, size: (usize, usize)) {
+    lecture_light(gl);
+    lecture_ortho(gl, size);
+    gl.clear(CLEAR);
+    solid_sphere(gl, 1.0, S, T);
+    gl.finish();
+}
+
+/// The tessellations of the sweep (slices × stacks), coarse to fine.
+pub const SWEEP: &[&str] = &["sweep_8x6", "sweep_16x12", "sweep_32x24", "sweep_64x48", "sweep_128x96", "sweep_256x192"];
+
 /// Every scene, in the table's order.
 pub fn all() -> Vec<Scene> {
+    let scene = |name, size, draw, ideal_sphere| Scene { name, size, draw, ideal_sphere };
     vec![
-        Scene { name: "empty", size: (500, 500), draw: empty },
-        Scene { name: "lecture_sphere", size: (500, 500), draw: lecture_sphere },
-        Scene { name: "heavy", size: (500, 500), draw: heavy },
-        Scene { name: "fill", size: (500, 500), draw: fill },
-        Scene { name: "immediate", size: (500, 500), draw: immediate },
-        Scene { name: "state_churn", size: (500, 500), draw: state_churn },
-        Scene { name: "all_lights", size: (500, 500), draw: all_lights },
-        Scene { name: "heavy_1080p", size: (1920, 1080), draw: heavy },
-        Scene { name: "fill_1080p", size: (1920, 1080), draw: fill },
+        scene("empty", (500, 500), empty, false),
+        scene("lecture_sphere", (500, 500), lecture_sphere, true),
+        scene("heavy", (500, 500), heavy, true),
+        scene("fill", (500, 500), fill, false),
+        scene("immediate", (500, 500), immediate, false),
+        scene("state_churn", (500, 500), state_churn, false),
+        scene("all_lights", (500, 500), all_lights, false),
+        scene("heavy_1080p", (1920, 1080), heavy, true),
+        scene("fill_1080p", (1920, 1080), fill, false),
+        scene(SWEEP[0], (500, 500), sweep::<8, 6>, true),
+        scene(SWEEP[1], (500, 500), sweep::<16, 12>, true),
+        scene(SWEEP[2], (500, 500), sweep::<32, 24>, true),
+        scene(SWEEP[3], (500, 500), sweep::<64, 48>, true),
+        scene(SWEEP[4], (500, 500), sweep::<128, 96>, true),
+        scene(SWEEP[5], (500, 500), sweep::<256, 192>, true),
     ]
+}
+
+/// The exact image of the scenes with `ideal_sphere`: a ray-cast unit sphere
+/// under the lecture's orthographic projection, lit per pixel in f64 by the GL
+/// lighting equation with the lecture's light (directional, (1,1,1,0)) and
+/// material (GL defaults, white specular, shininess 50), infinite viewer.
+/// RGB in 0–255 (unrounded), bottom row first, as `glReadPixels` orders rows.
+pub fn analytic_sphere((w, h): (usize, usize)) -> Vec<[f64; 3]> {
+    let (wf, hf) = (w as f64, h as f64);
+    // lecture_ortho's half extents.
+    let (ex, ey) = if w <= h { (1.5, 1.5 * hf / wf) } else { (1.5 * wf / hf, 1.5) };
+    let norm = |v: [f64; 3]| {
+        let l = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        v.map(|c| c / l)
+    };
+    let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let l = norm([1.0, 1.0, 1.0]);
+    let half = norm([l[0], l[1], l[2] + 1.0]);
+    let (global_ambient, ambient, diffuse) = (0.2, 0.2, 0.8);
+    let mut out = Vec::with_capacity(w * h);
+    for py in 0..h {
+        for px in 0..w {
+            let x = -ex + 2.0 * ex * (px as f64 + 0.5) / wf;
+            let y = -ey + 2.0 * ey * (py as f64 + 0.5) / hf;
+            let r2 = x * x + y * y;
+            if r2 > 1.0 {
+                out.push([0.0; 3]);
+                continue;
+            }
+            let n = [x, y, (1.0 - r2).sqrt()];
+            let nl = dot(n, l);
+            let lit = global_ambient * ambient
+                + nl.max(0.0) * diffuse
+                + if nl > 0.0 { dot(n, half).max(0.0).powf(50.0) } else { 0.0 };
+            out.push([lit.clamp(0.0, 1.0) * 255.0; 3]);
+        }
+    }
+    out
 }
