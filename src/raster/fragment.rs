@@ -40,19 +40,37 @@ impl FragmentOps {
     }
 
     /// Process one fragment at buffer index `i` with depth `z` in [0, 1] and colour.
+    #[inline(always)]
+    pub fn shade(&self, fb: &mut Framebuffer, i: usize, z: f32, color: [f32; 4]) {
+        if self.depth_passes(fb, i, z) {
+            self.write_color(fb, i, color);
+        }
+    }
+
+    /// The depth test for the fragment at `i` (writing its depth when it
+    /// passes and the mask allows): done before the colour is interpolated, so
+    /// hidden fragments cost no colour work. (With no test after it that can
+    /// discard a fragment, writing depth here is what GL's order gives; an
+    /// alpha or stencil test must come before the write.)
     // Always inlined, so that it is compiled with the caller's target features
     // (see `draw_triangle_fma`).
     #[inline(always)]
-    pub fn shade(&self, fb: &mut Framebuffer, i: usize, z: f32, color: [f32; 4]) {
+    pub fn depth_passes(&self, fb: &mut Framebuffer, i: usize, z: f32) -> bool {
         if let Some(d) = self.depth {
             let z24 = unorm24(z);
             if !d.func.passes(z24, fb.depth[i]) {
-                return;
+                return false;
             }
             if d.write {
                 fb.depth[i] = z24;
             }
         }
+        true
+    }
+
+    /// Write a fragment's colour (8-bit, through the colour mask).
+    #[inline(always)]
+    pub fn write_color(&self, fb: &mut Framebuffer, i: usize, color: [f32; 4]) {
         let rgba = [unorm8(color[0]), unorm8(color[1]), unorm8(color[2]), unorm8(color[3])];
         if self.color_mask == [true; 4] {
             fb.color[i] = rgba;

@@ -99,6 +99,16 @@ impl Plane {
     pub fn at(&self, x: f32, y: f32) -> f32 {
         fmuladd(self.dady, y, fmuladd(self.dadx, x, self.a0))
     }
+    /// [`Plane::at`] with the fusing decided by the caller (`FUSED` is
+    /// `host_has_fma()`), so an inner loop does not ask each time.
+    #[inline(always)]
+    pub fn at_with<const FUSED: bool>(&self, x: f32, y: f32) -> f32 {
+        if FUSED {
+            self.dady.mul_add(y, self.dadx.mul_add(x, self.a0))
+        } else {
+            self.dady * y + (self.dadx * x + self.a0)
+        }
+    }
     /// A constant (flat) plane.
     pub fn constant(v: f32) -> Plane {
         Plane { a0: v, dadx: 0.0, dady: 0.0 }

@@ -60,7 +60,11 @@ pub fn draw_triangle(
         // SAFETY: the CPU has FMA and SSE4.1 (checked just above).
         return unsafe { draw_triangle_fma(fb, ops, region, facing, verts, flat, two_side) };
     }
-    draw_triangle_any(fb, ops, region, facing, verts, flat, two_side)
+    if crate::tnl::mathfn::host_has_fma() {
+        draw_triangle_any::<true>(fb, ops, region, facing, verts, flat, two_side)
+    } else {
+        draw_triangle_any::<false>(fb, ops, region, facing, verts, flat, two_side)
+    }
 }
 
 /// [`draw_triangle`] compiled for FMA and SSE4.1: the per-pixel planes' fused
@@ -79,11 +83,13 @@ unsafe fn draw_triangle_fma(
     flat: bool,
     two_side: bool,
 ) {
-    draw_triangle_any(fb, ops, region, facing, verts, flat, two_side)
+    draw_triangle_any::<true>(fb, ops, region, facing, verts, flat, two_side)
 }
 
+/// The rasterizer; `FUSED`: the planes' multiply-adds are fused (the host has
+/// FMA, as llvmpipe's JIT then fuses them).
 #[inline(always)]
-fn draw_triangle_any(
+fn draw_triangle_any<const FUSED: bool>(
     fb: &mut Framebuffer,
     ops: &FragmentOps,
     region: DrawRegion,
@@ -144,22 +150,22 @@ fn draw_triangle_any(
         let mut e = edges.map(|ed| ed.at(x0 as i64, py as i64));
         let steps = edges.map(|ed| ed.dcdx << FIXED_ORDER);
         for px in x0..=x1 {
-            if e[0] > 0 && e[1] > 0 && e[2] > 0 {
-                let fx = px as f32;
-                let zv = z.at(fx, fy);
+            let i = fb.index(px as usize, py as usize);
+            let fx = px as f32;
+            if e[0] > 0 && e[1] > 0 && e[2] > 0 && ops.depth_passes(fb, i, z.at_with::<FUSED>(fx, fy)) {
                 let mut c = [0.0f32; 4];
                 if flat {
                     for k in 0..4 {
                         c[k] = color[k].a0;
                     }
                 } else {
-                    let inv_w = 1.0 / w.at(fx, fy);
+                    let inv_w = 1.0 / w.at_with::<FUSED>(fx, fy);
                     for k in 0..4 {
-                        c[k] = color[k].at(fx, fy) * inv_w;
+                        c[k] = color[k].at_with::<FUSED>(fx, fy) * inv_w;
                     }
                     if ops.add_secondary {
                         for k in 0..3 {
-                            c[k] += spec[k].at(fx, fy) * inv_w;
+                            c[k] += spec[k].at_with::<FUSED>(fx, fy) * inv_w;
                         }
                     }
                 }
@@ -168,8 +174,7 @@ fn draw_triangle_any(
                         c[k] += spec[k].a0;
                     }
                 }
-                let i = fb.index(px as usize, py as usize);
-                ops.shade(fb, i, zv, c);
+                ops.write_color(fb, i, c);
             }
             for k in 0..3 {
                 e[k] -= steps[k];
