@@ -145,6 +145,9 @@ fn draw_triangle_any<const FUSED: bool>(
     };
     let color = channel_planes(0);
     let spec = if ops.add_secondary { channel_planes(1) } else { [Plane::default(); 4] };
+    // Every vertex at w = 1 (orthographic): 1/w is exactly 1 at every pixel, so
+    // the division is skipped — the same bits, a division less per pixel.
+    let unit_w = w.dadx == 0.0 && w.dady == 0.0 && w.a0 == 1.0;
     for py in y0..=y1 {
         let fy = py as f32;
         let mut e = edges.map(|ed| ed.at(x0 as i64, py as i64));
@@ -159,7 +162,7 @@ fn draw_triangle_any<const FUSED: bool>(
                         c[k] = color[k].a0;
                     }
                 } else {
-                    let inv_w = 1.0 / w.at_with::<FUSED>(fx, fy);
+                    let inv_w = if unit_w { 1.0 } else { 1.0 / w.at_with::<FUSED>(fx, fy) };
                     for k in 0..4 {
                         c[k] = color[k].at_with::<FUSED>(fx, fy) * inv_w;
                     }
