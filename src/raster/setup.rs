@@ -33,13 +33,17 @@ pub struct ScreenVertex {
 }
 
 /// Snap a window coordinate: `round_half_even((v - 0.5) * 256)` (cvtps2dq).
-#[inline]
+#[inline(always)]
 pub fn snap(v: f32) -> i32 {
     let f = (v - 0.5) * FIXED_ONE;
     if f.is_nan() || f.abs() >= 2_147_483_648.0 {
         return i32::MIN; // cvtps2dq's "integer indefinite"
     }
-    f.round_ties_even() as i32
+    // Round half to even without a call to libm's `rintf` (which is what
+    // `round_ties_even` becomes without SSE4.1): adding and removing 1.5·2⁵²
+    // in f64 leaves the nearest integer, ties to even, for any |f| < 2⁵¹.
+    const ROUND: f64 = 6_755_399_441_055_744.0;
+    ((f as f64 + ROUND) - ROUND) as i32
 }
 
 /// One edge of a triangle: inside where `c - dcdx·X + dcdy·Y > 0`, X and Y in fixed point.
@@ -160,6 +164,10 @@ mod tests {
         assert_eq!(snap(1.5), 256);
         assert_eq!(snap(0.5 + 1.5 / 256.0), 2);
         assert_eq!(snap(0.5 + 2.5 / 256.0), 2);
+        assert_eq!(snap(0.5 - 1.5 / 256.0), -2);
+        assert_eq!(snap(0.5 - 2.5 / 256.0), -2);
+        assert_eq!(snap(0.5 + 3.5 / 256.0), 4);
+        assert_eq!(snap(8_000_000.0), 2_047_999_872);
         assert_eq!(snap(f32::NAN), i32::MIN);
     }
 

@@ -30,6 +30,7 @@ pub struct Facing {
 }
 
 /// Signed area in fixed point of the snapped triangle, and its snapped positions.
+#[inline]
 pub fn fixed_area(v: [&ScreenVertex; 3]) -> (i64, [(i32, i32); 3]) {
     let f = v.map(|p| (snap(p.x), snap(p.y)));
     let dx01 = f[0].0 as i64 - f[1].0 as i64;
