@@ -5,7 +5,7 @@
 
 use super::fragment::FragmentOps;
 use super::framebuffer::Framebuffer;
-use super::setup::{Edge, FIXED_ORDER, Plane, ScreenVertex};
+use super::setup::{ColorPlanes, Edge, FIXED_ORDER, Plane, ScreenVertex};
 use super::triangle::DrawRegion;
 
 const FIXED_ONE: i32 = 1 << FIXED_ORDER;
@@ -210,16 +210,15 @@ pub fn draw_line(
             plane(orig1.color[c] * orig1.oow, orig2.color[c] * orig2.oow)
         }
     });
+    // Lines take the primary colour only: the secondary colour of separate
+    // specular is not added to lines yet (no scene compares that with Mesa).
+    let colors = ColorPlanes::new(color, None, w, flat);
+    let fused = crate::tnl::mathfn::host_has_fma();
     for py in y0..=y1 {
         for px in x0..=x1 {
             if edges.iter().all(|e| e.at(px as i64, py as i64) > 0) {
                 let (fx, fy) = (px as f32, py as f32);
-                let c: [f32; 4] = if flat {
-                    std::array::from_fn(|k| color[k].a0)
-                } else {
-                    let inv_w = 1.0 / w.at(fx, fy);
-                    std::array::from_fn(|k| color[k].at(fx, fy) * inv_w)
-                };
+                let c = if fused { colors.at::<true>(fx, fy) } else { colors.at::<false>(fx, fy) };
                 let i = fb.index(px as usize, py as usize);
                 ops.shade(fb, i, z.at(fx, fy), c);
             }

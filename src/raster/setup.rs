@@ -119,6 +119,55 @@ impl Plane {
     }
 }
 
+/// A primitive's fragment colour: the primary colour's planes and, when the
+/// secondary colour is added (separate specular), its planes, fitted to
+/// colour·(1/w) and divided at each pixel by the interpolated 1/w; constants
+/// when flat. Triangles and lines both colour their fragments through it.
+#[derive(Clone, Copy, Debug)]
+pub struct ColorPlanes {
+    /// Primary colour (RGBA).
+    pub color: [Plane; 4],
+    /// Secondary colour (RGB used), when it is added.
+    pub secondary: Option<[Plane; 4]>,
+    /// 1/w.
+    pub w: Plane,
+    /// Flat shading: the planes are constants and no division happens.
+    pub flat: bool,
+    /// 1/w is exactly 1 everywhere (every vertex at w = 1, as under an
+    /// orthographic projection): the division by 1 is skipped, same bits.
+    unit_w: bool,
+}
+
+impl ColorPlanes {
+    /// Colour planes over the 1/w plane `w`.
+    pub fn new(color: [Plane; 4], secondary: Option<[Plane; 4]>, w: Plane, flat: bool) -> Self {
+        let unit_w = w.dadx == 0.0 && w.dady == 0.0 && w.a0 == 1.0;
+        ColorPlanes { color, secondary, w, flat, unit_w }
+    }
+
+    /// The colour at pixel (x, y); `FUSED` as in [`Plane::at_with`].
+    #[inline(always)]
+    pub fn at<const FUSED: bool>(&self, x: f32, y: f32) -> [f32; 4] {
+        if self.flat {
+            let mut c = self.color.map(|p| p.a0);
+            if let Some(s) = &self.secondary {
+                for k in 0..3 {
+                    c[k] += s[k].a0;
+                }
+            }
+            return c;
+        }
+        let inv_w = if self.unit_w { 1.0 } else { 1.0 / self.w.at_with::<FUSED>(x, y) };
+        let mut c = self.color.map(|p| p.at_with::<FUSED>(x, y) * inv_w);
+        if let Some(s) = &self.secondary {
+            for k in 0..3 {
+                c[k] += s[k].at_with::<FUSED>(x, y) * inv_w;
+            }
+        }
+        c
+    }
+}
+
 impl PlaneSetup {
     /// `init_args` of `lp_state_setup.c`.
     pub fn new(v0: &ScreenVertex, v1: &ScreenVertex, v2: &ScreenVertex) -> Self {

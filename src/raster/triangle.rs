@@ -3,7 +3,7 @@
 
 use super::fragment::FragmentOps;
 use super::framebuffer::Framebuffer;
-use super::setup::{Edge, FIXED_ORDER, Plane, PlaneSetup, ScreenVertex, snap};
+use super::setup::{ColorPlanes, Edge, FIXED_ORDER, Plane, PlaneSetup, ScreenVertex, snap};
 
 /// Pixel region a draw may touch, y-down, inclusive-exclusive.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -144,41 +144,16 @@ fn draw_triangle_any<const FUSED: bool>(
             if flat { Plane::constant(a(2)) } else { setup.plane(a(0) * v[0].oow, a(1) * v[1].oow, a(2) * v[2].oow) }
         })
     };
-    let color = channel_planes(0);
-    let spec = if ops.add_secondary { channel_planes(1) } else { [Plane::default(); 4] };
-    // Every vertex at w = 1 (orthographic): 1/w is exactly 1 at every pixel, so
-    // the division is skipped — the same bits, a division less per pixel.
-    let unit_w = w.dadx == 0.0 && w.dady == 0.0 && w.a0 == 1.0;
+    let colors = ColorPlanes::new(channel_planes(0), ops.add_secondary.then(|| channel_planes(1)), w, flat);
     for py in y0..=y1 {
         let fy = py as f32;
+        let row = fb.index(0, py as usize);
         let mut e = edges.map(|ed| ed.at(x0 as i64, py as i64));
         let steps = edges.map(|ed| ed.dcdx << FIXED_ORDER);
         for px in x0..=x1 {
-            let i = fb.index(px as usize, py as usize);
-            let fx = px as f32;
+            let (i, fx) = (row + px as usize, px as f32);
             if e[0] > 0 && e[1] > 0 && e[2] > 0 && ops.depth_passes(fb, i, z.at_with::<FUSED>(fx, fy)) {
-                let mut c = [0.0f32; 4];
-                if flat {
-                    for k in 0..4 {
-                        c[k] = color[k].a0;
-                    }
-                } else {
-                    let inv_w = if unit_w { 1.0 } else { 1.0 / w.at_with::<FUSED>(fx, fy) };
-                    for k in 0..4 {
-                        c[k] = color[k].at_with::<FUSED>(fx, fy) * inv_w;
-                    }
-                    if ops.add_secondary {
-                        for k in 0..3 {
-                            c[k] += spec[k].at_with::<FUSED>(fx, fy) * inv_w;
-                        }
-                    }
-                }
-                if flat && ops.add_secondary {
-                    for k in 0..3 {
-                        c[k] += spec[k].a0;
-                    }
-                }
-                ops.write_color(fb, i, c);
+                ops.write_color(fb, i, colors.at::<FUSED>(fx, fy));
             }
             for k in 0..3 {
                 e[k] -= steps[k];
