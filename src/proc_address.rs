@@ -4,13 +4,15 @@ use std::ffi::{c_char, c_void};
 
 /// The address of the function `name` that the library containing this code
 /// exports (so every GL entry point gerel has, 1.0 included), else of whatever
-/// the process's libraries export under that name, else null.
+/// the process's libraries export under that name, else `None` — as the
+/// untyped function pointer `glutGetProcAddress` and `OSMesaGetProcAddress`
+/// return, for the caller to cast.
 ///
 /// # Safety
 /// `name` is null or a NUL-terminated string.
-pub unsafe fn lookup(name: *const c_char) -> *mut c_void {
+pub unsafe fn lookup(name: *const c_char) -> Option<unsafe extern "C" fn()> {
     if name.is_null() {
-        return std::ptr::null_mut();
+        return None;
     }
     // SAFETY: `dladdr` is given an address inside this library;
     // `dlopen(RTLD_NOLOAD)` only finds a library already loaded, whose handle
@@ -28,6 +30,7 @@ pub unsafe fn lookup(name: *const c_char) -> *mut c_void {
         if found.is_null() {
             found = libc::dlsym(libc::RTLD_DEFAULT, name);
         }
-        found
+        // A function's address, or null, as a nullable function pointer.
+        std::mem::transmute::<*mut c_void, Option<unsafe extern "C" fn()>>(found)
     }
 }

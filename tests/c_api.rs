@@ -3,41 +3,19 @@
 //! must print the same thing: the same GL errors for the same misuse, the same
 //! queried state, the same pixel checksums.
 
-use std::path::{Path, PathBuf};
+mod common;
+
+use common::{cargo_build, root, run};
+use std::path::Path;
 use std::process::Command;
 
-fn target_dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target")
-}
-
-fn profile() -> &'static str {
-    if cfg!(debug_assertions) { "debug" } else { "release" }
-}
-
-/// Build the cdylib (`cargo test` builds only the rlib) and return its directory.
-fn build_library() -> PathBuf {
-    let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
-    cmd.args(["build", "--lib"]).current_dir(env!("CARGO_MANIFEST_DIR"));
-    if profile() == "release" {
-        cmd.arg("--release");
-    }
-    assert!(cmd.status().expect("run cargo build").success(), "cargo build --lib failed");
-    target_dir().join(profile())
-}
-
-fn run(cmd: &mut Command) -> String {
-    let out = cmd.output().unwrap_or_else(|e| panic!("{cmd:?}: {e}"));
-    assert!(
-        out.status.success(),
-        "{cmd:?} failed: {}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).expect("utf-8 output")
+/// What `cmd` printed (it must succeed).
+fn stdout_of(cmd: &mut Command) -> String {
+    String::from_utf8(run(cmd).stdout).expect("utf-8 output")
 }
 
 fn compile(source: &Path, object: &Path) {
-    let include = format!("-I{}", PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("include").display());
+    let include = format!("-I{}", root().join("include").display());
     run(Command::new("cc")
         .args(["-std=c99", "-Wall", "-Wextra", "-Werror", &include, "-c"])
         .arg(source)
@@ -48,11 +26,11 @@ fn compile(source: &Path, object: &Path) {
 /// Compile `tests/c/<name>.c` once, link it against gerel and against Mesa,
 /// run both and compare what they print, line by line.
 fn same_output_as_mesa(name: &str) {
-    let lib_dir = build_library();
-    let out = target_dir().join("c_api");
+    let lib_dir = cargo_build(&["--lib"]);
+    let out = root().join("target").join("c_api");
     std::fs::create_dir_all(&out).unwrap();
     let object = out.join(format!("{name}.o"));
-    compile(&PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("tests/c/{name}.c")), &object);
+    compile(&root().join(format!("tests/c/{name}.c")), &object);
     let with_gerel = out.join(format!("{name}_gerel"));
     let with_mesa = out.join(format!("{name}_mesa"));
     run(Command::new("cc")
@@ -63,8 +41,8 @@ fn same_output_as_mesa(name: &str) {
         .arg("-lgerel")
         .arg(format!("-Wl,-rpath,{}", lib_dir.display())));
     run(Command::new("cc").arg(&object).arg("-o").arg(&with_mesa).arg("-l:libOSMesa.so.8"));
-    let ours = run(&mut Command::new(&with_gerel));
-    let theirs = run(&mut Command::new(&with_mesa));
+    let ours = stdout_of(&mut Command::new(&with_gerel));
+    let theirs = stdout_of(&mut Command::new(&with_mesa));
     std::fs::write(out.join(format!("{name}.gerel.txt")), &ours).unwrap();
     std::fs::write(out.join(format!("{name}.mesa.txt")), &theirs).unwrap();
     let mut mismatches = Vec::new();

@@ -8,37 +8,9 @@
 
 mod common;
 
-use common::{diff, heat_map, out_dir, write_png};
+use common::{cargo_build, diff, heat_map, out_dir, profile, root, run, write_png};
 use std::path::{Path, PathBuf};
 use std::process::Command;
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn profile() -> &'static str {
-    if cfg!(debug_assertions) { "debug" } else { "release" }
-}
-
-fn cargo_build(args: &[&str]) {
-    let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
-    cmd.arg("build").args(args).current_dir(root());
-    if profile() == "release" {
-        cmd.arg("--release");
-    }
-    assert!(cmd.status().expect("run cargo build").success(), "cargo build {args:?} failed");
-}
-
-fn run(cmd: &mut Command) {
-    let out = cmd.output().unwrap_or_else(|e| panic!("{cmd:?}: {e}"));
-    assert!(
-        out.status.success(),
-        "{cmd:?} failed ({}):\n{}{}",
-        out.status,
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-}
 
 /// Decode a PNG into RGBA, bottom row first (as glReadPixels and `common` use).
 fn load_png(path: &Path) -> (Vec<u8>, usize, usize) {

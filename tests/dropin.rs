@@ -4,37 +4,14 @@
 //! `LD_LIBRARY_PATH`; the loader loads gerel once and nothing of Mesa's or
 //! freeglut's, and the picture equals the one gerel renders when linked directly.
 
-use std::path::PathBuf;
+mod common;
+
+use common::{cargo_build, root, run as check};
 use std::process::Command;
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn profile() -> &'static str {
-    if cfg!(debug_assertions) { "debug" } else { "release" }
-}
-
-fn check(cmd: &mut Command) -> std::process::Output {
-    let out = cmd.output().unwrap_or_else(|e| panic!("{cmd:?}: {e}"));
-    assert!(
-        out.status.success(),
-        "{cmd:?}:\n{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    out
-}
 
 #[test]
 fn system_built_programs_run_on_gerel_through_the_dropin_directory() {
-    let mut build = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
-    build.args(["build", "--bin", "gerel", "--lib"]).current_dir(root());
-    if profile() == "release" {
-        build.arg("--release");
-    }
-    check(&mut build);
-    let bin_dir = root().join("target").join(profile());
+    let bin_dir = cargo_build(&["--bin", "gerel", "--lib"]);
     let dropin =
         String::from_utf8(check(Command::new(bin_dir.join("gerel")).arg("dropin")).stdout).unwrap().trim().to_string();
     let out = root().join("target").join("dropin-test");
@@ -154,13 +131,7 @@ fn reason(soname: &str, name: &str, declared_in_gl_h: &std::collections::BTreeSe
 /// test fails when the list is stale; `GEREL_WRITE_SYMBOLS=1` rewrites it.
 #[test]
 fn the_list_of_symbols_gerel_does_not_export_is_current() {
-    let mut build = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
-    build.args(["build", "--lib"]).current_dir(root());
-    if profile() == "release" {
-        build.arg("--release");
-    }
-    check(&mut build);
-    let ours = exported_functions(&root().join("target").join(profile()).join("libgerel.so"));
+    let ours = exported_functions(&cargo_build(&["--lib"]).join("libgerel.so"));
     let gl_h = std::fs::read_to_string("/usr/include/GL/gl.h").expect("libgl-dev's GL/gl.h");
     let declared: std::collections::BTreeSet<String> = gl_h
         .split("GLAPIENTRY")

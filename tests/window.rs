@@ -5,6 +5,9 @@
 //! resize re-runs reshape and display at the new size; the window manager's
 //! close ends the program with status 0.
 
+mod common;
+
+use common::{cargo_build, root, run as check};
 use gerel::glut::surface::x11::read_window;
 use std::io::{BufRead, BufReader, Read};
 use std::path::{Path, PathBuf};
@@ -22,19 +25,6 @@ use x11rb::rust_connection::RustConnection;
 const TIMEOUT: Duration = Duration::from_secs(10);
 const TITLE: &str = "gerel window test";
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn profile() -> &'static str {
-    if cfg!(debug_assertions) { "debug" } else { "release" }
-}
-
-fn check(cmd: &mut Command) {
-    let out = cmd.output().unwrap_or_else(|e| panic!("{cmd:?}: {e}"));
-    assert!(out.status.success(), "{cmd:?}:\n{}", String::from_utf8_lossy(&out.stderr));
-}
-
 /// The test program, compiled against `include/` and linked with gerel (once).
 fn build_program() -> PathBuf {
     static EXE: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
@@ -42,13 +32,7 @@ fn build_program() -> PathBuf {
 }
 
 fn build_program_once() -> PathBuf {
-    let mut build = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
-    build.args(["build", "--lib"]).current_dir(root());
-    if profile() == "release" {
-        build.arg("--release");
-    }
-    check(&mut build);
-    let lib = root().join("target").join(profile());
+    let lib = cargo_build(&["--lib"]);
     let out = root().join("target").join("window-test");
     std::fs::create_dir_all(&out).unwrap();
     let exe = out.join("window_events");

@@ -9,6 +9,7 @@ use gerel::reference::osmesa::{MesaGl, OsMesa};
 use std::cell::RefCell;
 
 /// Windows are OSMesa contexts with their own buffers.
+#[derive(Default)]
 pub struct MesaBackend;
 
 impl Backend for MesaBackend {

@@ -8,6 +8,7 @@ use crate::glut::runtime::{Backend, Glut, GlutHandle};
 use std::cell::RefCell;
 
 /// Windows are gerel contexts.
+#[derive(Default)]
 pub struct GerelBackend;
 
 impl Backend for GerelBackend {

@@ -255,12 +255,8 @@ pub extern "C" fn glutExtensionSupported(name: *const c_char) -> c_int {
 /// else whatever the process's libraries export under that name.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glutGetProcAddress(name: *const c_char) -> GLUTproc {
-    if name.is_null() {
-        return None;
-    }
-    // SAFETY: a C string (checked non-null); a function's address (or null)
-    // as a nullable function pointer.
-    unsafe { std::mem::transmute::<*mut c_void, GLUTproc>(super::lib::proc_address::lookup(name)) }
+    // SAFETY: a C string or null.
+    unsafe { super::lib::proc_address::lookup(name) }
 }
 
 /// `GLUTproc`: a function pointer of unknown type, cast by the caller.

@@ -149,23 +149,26 @@ impl OsMesaContext {
     /// Bring `OSMesaGetDepthBuffer`'s copy up to date (if it was asked for),
     /// in the same allocation while the size holds.
     fn refresh_depth_copy(&mut self) {
-        let Some(old) = self.depth_copy.take() else { return };
-        let new = self.depth_values();
-        self.depth_copy = Some(if old.len() == new.len() {
-            let mut old = old;
-            old.copy_from_slice(&new);
-            old
-        } else {
-            self.retired_depth_copies.push(old);
-            new
-        });
+        let Some(mut copy) = self.depth_copy.take() else { return };
+        let fb = &self.ctx.framebuffer;
+        let len = fb.width() * fb.height() * self.depth_stencil.bytes_per_value();
+        if copy.capacity() < len {
+            // Grown: a handed-out pointer to the old allocation stays valid
+            // (see `retired_depth_copies`); the first copy has none to keep.
+            let old = std::mem::replace(&mut copy, Vec::with_capacity(len));
+            if old.capacity() > 0 {
+                self.retired_depth_copies.push(old);
+            }
+        }
+        self.write_depth_values(&mut copy);
+        self.depth_copy = Some(copy);
     }
 
-    /// The depth/stencil buffer in Mesa's layout, bottom row first.
-    fn depth_values(&self) -> Vec<u8> {
+    /// The depth/stencil buffer in Mesa's layout, bottom row first, written
+    /// over `out` (whose allocation, when large enough, is kept).
+    fn write_depth_values(&self, out: &mut Vec<u8>) {
         let fb = &self.ctx.framebuffer;
-        let bpv = self.depth_stencil.bytes_per_value();
-        let mut out = Vec::with_capacity(fb.width() * fb.height() * bpv);
+        out.clear();
         for y in (0..fb.height()).rev() {
             for x in 0..fb.width() {
                 let i = fb.index(x, y);
@@ -177,7 +180,6 @@ impl OsMesaContext {
                 }
             }
         }
-        out
     }
 }
 
@@ -430,7 +432,8 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
     };
     // Taken at the first call; after that only flushes refresh it, as in Mesa.
     if c.depth_copy.is_none() {
-        c.depth_copy = Some(c.depth_values());
+        c.depth_copy = Some(Vec::new());
+        c.refresh_depth_copy();
     }
     let fb = &c.ctx.framebuffer;
     let dims = [fb.width() as GLint, fb.height() as GLint, c.depth_stencil.bytes_per_value() as GLint];
@@ -466,8 +469,8 @@ pub type OSMESAproc = Option<unsafe extern "C" fn()>;
 /// `OSMesaGetProcAddress`: every OSMesa and GL entry point gerel exports.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn OSMesaGetProcAddress(name: *const c_char) -> OSMESAproc {
-    // SAFETY: a C string or null; a function's address (or null) as a nullable function pointer.
-    unsafe { std::mem::transmute::<*mut c_void, OSMESAproc>(crate::proc_address::lookup(name)) }
+    // SAFETY: a C string or null.
+    unsafe { crate::proc_address::lookup(name) }
 }
 
 /// `OSMesaColorClamp`: fragment colour clamping, which matters only for

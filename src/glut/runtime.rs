@@ -32,8 +32,8 @@ pub type IntFn = extern "C" fn(c_int);
 /// Simulated time per main-loop turn in headless mode (a 62.5 Hz frame clock).
 pub const FRAME_MS: u64 = 16;
 
-/// What renders for GLUT.
-pub trait Backend {
+/// What renders for GLUT (`Default`: `glutExit` starts GLUT afresh on it).
+pub trait Backend: Default {
     /// One window's GL context.
     type Context;
     /// Make a context with a `width`×`height` drawable.
@@ -381,18 +381,7 @@ impl<B: Backend> Glut<B> {
         for id in self.window_ids() {
             self.destroy_window(id);
         }
-        self.current = None;
-        self.next_id = 1;
-        self.display_mode = GLUT_RGBA | GLUT_SINGLE;
-        (self.init_size, self.init_position) = ((300, 300), (-1, -1));
-        self.initialized = false;
-        self.idle = None;
-        self.timers.clear();
-        (self.clock_ms, self.turns, self.leave) = (0, 0, false);
-        self.action_on_close = GLUT_ACTION_EXIT;
-        (self.x11, self.window_system_chosen, self.display_name) = (None, false, None);
-        self.key_repeat = GLUT_KEY_REPEAT_DEFAULT;
-        self.context_request = (1, 0, 0, 0);
+        *self = Glut::new(std::mem::take(&mut self.backend));
     }
 
     /// `glutTimerFunc`.

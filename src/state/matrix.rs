@@ -352,7 +352,28 @@ fn analyse_from_scratch(m: &M4, flags: u32) -> (Kind, u32) {
 
 /// Mesa's `util_invert_mat4x4` (cofactor expansion in float).
 fn invert_general(m: &M4) -> Option<M4> {
-    let mut inv = [0.0f32; 16];
+    let (inv, det) = adjugate_and_determinant(m);
+    if det == 0.0 || !det.is_finite() {
+        return None;
+    }
+    let det = 1.0 / det;
+    Some(inv.map(|v| v * det))
+}
+
+/// The cofactor expansion of a column-major 4×4 matrix that Mesa's
+/// `util_invert_mat4x4` (in f32) and libGLU's `__gluInvertMatrixd` (in f64)
+/// both use, term for term: the adjugate and the determinant. The inverse is
+/// the adjugate times `1 / det`; each caller decides which determinants it
+/// refuses.
+pub fn adjugate_and_determinant<T>(m: &[T; 16]) -> ([T; 16], T)
+where
+    T: Copy
+        + std::ops::Add<Output = T>
+        + std::ops::Sub<Output = T>
+        + std::ops::Mul<Output = T>
+        + std::ops::Neg<Output = T>,
+{
+    let mut inv = *m; // every entry is overwritten below
     inv[0] =
         m[5] * m[10] * m[15] - m[5] * m[11] * m[14] - m[9] * m[6] * m[15] + m[9] * m[7] * m[14] + m[13] * m[6] * m[11]
             - m[13] * m[7] * m[10];
@@ -399,14 +420,7 @@ fn invert_general(m: &M4) -> Option<M4> {
     inv[15] = m[0] * m[5] * m[10] - m[0] * m[6] * m[9] - m[4] * m[1] * m[10] + m[4] * m[2] * m[9] + m[8] * m[1] * m[6]
         - m[8] * m[2] * m[5];
     let det = m[0] * inv[0] + m[1] * inv[4] + m[2] * inv[8] + m[3] * inv[12];
-    if det == 0.0 || !det.is_finite() {
-        return None;
-    }
-    let det = 1.0 / det;
-    for v in inv.iter_mut() {
-        *v *= det;
-    }
-    Some(inv)
+    (inv, det)
 }
 
 fn invert_3d_general(m: &M4) -> Option<M4> {

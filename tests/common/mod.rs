@@ -1,8 +1,45 @@
-//! Pixel-by-pixel comparison of two renderings, with the report line and the
-//! images (both sides and a heat map) written under `target/differential/`.
+//! What the integration tests share: pixel-by-pixel comparison of two
+//! renderings (the report line, both images and a heat map under `target/`),
+//! and building and running the programs the tests compare.
 #![allow(dead_code)]
 
 use std::path::PathBuf;
+use std::process::{Command, Output};
+
+/// The crate's directory.
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The profile the tests were built in (`debug` or `release`).
+pub fn profile() -> &'static str {
+    if cfg!(debug_assertions) { "debug" } else { "release" }
+}
+
+/// `cargo build <args>` in the tests' profile — `cargo test` builds only the
+/// rlib, and C programs link the cdylib — and return `target/<profile>`.
+pub fn cargo_build(args: &[&str]) -> PathBuf {
+    let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
+    cmd.arg("build").args(args).current_dir(root());
+    if profile() == "release" {
+        cmd.arg("--release");
+    }
+    run(&mut cmd);
+    root().join("target").join(profile())
+}
+
+/// Run `cmd`; the test fails, showing its output, unless it succeeds.
+pub fn run(cmd: &mut Command) -> Output {
+    let out = cmd.output().unwrap_or_else(|e| panic!("{cmd:?}: {e}"));
+    assert!(
+        out.status.success(),
+        "{cmd:?} failed ({}):\n{}{}",
+        out.status,
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
+}
 
 /// How two RGBA images differ.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

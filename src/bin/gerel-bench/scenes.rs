@@ -55,21 +55,14 @@ fn empty(gl: &mut dyn Gl, _size: (usize, usize)) {
     gl.finish();
 }
 
-/// `light.c`'s frame: the freeglut 20×16 sphere, lit as the lecture lights it.
-fn lecture_sphere(gl: &mut dyn Gl, size: (usize, usize)) {
+/// The lecture's unit sphere at `S` slices × `T` stacks, lit as the lecture
+/// lights it: `light.c`'s frame at 20×16, *heavy* at 400×400 (≈ 320k
+/// triangles), and the tessellation sweep.
+fn lit_sphere<const S: i32, const T: i32>(gl: &mut dyn Gl, size: (usize, usize)) {
     lecture_light(gl);
     lecture_ortho(gl, size);
     gl.clear(CLEAR);
-    solid_sphere(gl, 1.0, 20, 16);
-    gl.finish();
-}
-
-/// The lecture's sphere at 400×400 slices × stacks (≈ 320k triangles).
-fn heavy(gl: &mut dyn Gl, size: (usize, usize)) {
-    lecture_light(gl);
-    lecture_ortho(gl, size);
-    gl.clear(CLEAR);
-    solid_sphere(gl, 1.0, 400, 400);
+    solid_sphere(gl, 1.0, S, T);
     gl.finish();
 }
 
@@ -160,15 +153,6 @@ fn all_lights(gl: &mut dyn Gl, size: (usize, usize)) {
     gl.finish();
 }
 
-/// The lecture's sphere at `S` slices × `T` stacks: the tessellation sweep.
-fn sweep<const S: i32, const T: i32>(gl: &mut dyn Gl, size: (usize, usize)) {
-    lecture_light(gl);
-    lecture_ortho(gl, size);
-    gl.clear(CLEAR);
-    solid_sphere(gl, 1.0, S, T);
-    gl.finish();
-}
-
 /// The tessellations of the sweep (slices × stacks), coarse to fine.
 pub const SWEEP: &[&str] = &["sweep_8x6", "sweep_16x12", "sweep_32x24", "sweep_64x48", "sweep_128x96", "sweep_256x192"];
 
@@ -177,20 +161,20 @@ pub fn all() -> Vec<Scene> {
     let scene = |name, size, draw, ideal_sphere| Scene { name, size, draw, ideal_sphere };
     vec![
         scene("empty", (500, 500), empty, false),
-        scene("lecture_sphere", (500, 500), lecture_sphere, true),
-        scene("heavy", (500, 500), heavy, true),
+        scene("lecture_sphere", (500, 500), lit_sphere::<20, 16>, true),
+        scene("heavy", (500, 500), lit_sphere::<400, 400>, true),
         scene("fill", (500, 500), fill, false),
         scene("immediate", (500, 500), immediate, false),
         scene("state_churn", (500, 500), state_churn, false),
         scene("all_lights", (500, 500), all_lights, false),
-        scene("heavy_1080p", (1920, 1080), heavy, true),
+        scene("heavy_1080p", (1920, 1080), lit_sphere::<400, 400>, true),
         scene("fill_1080p", (1920, 1080), fill, false),
-        scene(SWEEP[0], (500, 500), sweep::<8, 6>, true),
-        scene(SWEEP[1], (500, 500), sweep::<16, 12>, true),
-        scene(SWEEP[2], (500, 500), sweep::<32, 24>, true),
-        scene(SWEEP[3], (500, 500), sweep::<64, 48>, true),
-        scene(SWEEP[4], (500, 500), sweep::<128, 96>, true),
-        scene(SWEEP[5], (500, 500), sweep::<256, 192>, true),
+        scene(SWEEP[0], (500, 500), lit_sphere::<8, 6>, true),
+        scene(SWEEP[1], (500, 500), lit_sphere::<16, 12>, true),
+        scene(SWEEP[2], (500, 500), lit_sphere::<32, 24>, true),
+        scene(SWEEP[3], (500, 500), lit_sphere::<64, 48>, true),
+        scene(SWEEP[4], (500, 500), lit_sphere::<128, 96>, true),
+        scene(SWEEP[5], (500, 500), lit_sphere::<256, 192>, true),
     ]
 }
 
