@@ -5,6 +5,7 @@
 
 use crate::consts::*;
 use crate::gl::{Elements, FloatArrays, Gl};
+use crate::list::{Command, DisplayLists, MAX_LIST_NESTING, Replay};
 use crate::raster::framebuffer::{Framebuffer, unorm8, unorm24};
 use crate::state::enums::*;
 use crate::state::error::{ErrorFlag, GlError};
@@ -13,6 +14,25 @@ use crate::state::matrix::Matrix;
 use crate::state::raster::Rect;
 use crate::state::{MAX_ATTRIB_DEPTH, MAX_VIEWPORT, State};
 use crate::tnl::{self, Batch, VertexIn};
+
+/// While a display list is being compiled, store the call as a closure that
+/// makes it again, run it now (unrecorded) only in `GL_COMPILE_AND_EXECUTE`,
+/// and return. `let`s copy borrowed arguments into the closure.
+macro_rules! compile {
+    ($ctx:ident $(, let $own:ident = $val:expr)*; |$c:ident| $body:expr) => {
+        if $ctx.lists.recording() {
+            $(let $own = $val;)*
+            let replay: Replay = Box::new(move |$c: &mut Context| {
+                $body;
+            });
+            if $ctx.lists.executing() {
+                $ctx.unrecorded(&*replay);
+            }
+            $ctx.lists.record(Command::Call(replay));
+            return;
+        }
+    };
+}
 
 /// The version string `glGetString(GL_VERSION)` returns.
 pub const VERSION: &str = concat!("1.3 gerel ", env!("CARGO_PKG_VERSION"));
@@ -70,6 +90,33 @@ impl Default for ClientArrays {
     }
 }
 
+/// Which vertex attributes an array draw takes from arrays (the others keep
+/// their current values): what a display list stores per vertex.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Fetched {
+    /// Normals come from an array.
+    pub normal: bool,
+    /// Colours come from an array.
+    pub color: bool,
+    /// Texture coordinates come from an array.
+    pub texcoord: bool,
+    /// Edge flags come from an array.
+    pub edge_flag: bool,
+}
+
+impl ClientArrays {
+    /// The attributes the enabled arrays supply.
+    pub fn fetched(&self) -> Fetched {
+        let on = |a: &ArrayPointer| a.enabled && a.address != 0;
+        Fetched {
+            normal: on(&self.normal),
+            color: on(&self.color),
+            texcoord: on(&self.texcoord),
+            edge_flag: on(&self.edge_flag),
+        }
+    }
+}
+
 /// A GL context with its own framebuffer.
 #[derive(Debug)]
 pub struct Context {
@@ -80,7 +127,10 @@ pub struct Context {
     /// Client vertex arrays.
     pub arrays: ClientArrays,
     begin_mode: Option<PrimitiveMode>,
+    /// The open primitive came from a display list (drawn as Mesa draws lists).
+    begin_from_list: bool,
     batch: Batch,
+    pub(crate) lists: DisplayLists,
     error: ErrorFlag,
     attrib_stack: Vec<(u32, State)>,
     client_attrib_stack: Vec<ClientArrays>,
@@ -96,7 +146,9 @@ impl Context {
             framebuffer: Framebuffer::new(w, h),
             arrays: ClientArrays::default(),
             begin_mode: None,
+            begin_from_list: false,
             batch: Batch::default(),
+            lists: DisplayLists::default(),
             error: ErrorFlag::default(),
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
@@ -187,6 +239,7 @@ impl Context {
     }
 
     fn set_capability(&mut self, cap: Capability, on: bool) {
+        compile!(self; |c| c.set_capability(cap, on));
         if !self.outside_begin() {
             return;
         }
@@ -262,6 +315,7 @@ impl Context {
 
     /// `glRect`: a polygon in the z = 0 plane.
     pub fn rect(&mut self, x1: f32, y1: f32, x2: f32, y2: f32) {
+        compile!(self; |c| c.rect(x1, y1, x2, y2));
         if !self.outside_begin() {
             return;
         }
@@ -409,6 +463,7 @@ impl Context {
 
     /// `glPushAttrib`.
     pub fn push_attrib(&mut self, mask: u32) {
+        compile!(self; |c| c.push_attrib(mask));
         if !self.outside_begin() {
             return;
         }
@@ -421,6 +476,7 @@ impl Context {
 
     /// `glPopAttrib`: restores the groups its push named.
     pub fn pop_attrib(&mut self) {
+        compile!(self; |c| c.pop_attrib());
         if !self.outside_begin() {
             return;
         }
@@ -492,6 +548,9 @@ impl Context {
         if has(GL_HINT_BIT) {
             s.raster.hints = saved.raster.hints;
         }
+        if has(GL_LIST_BIT) {
+            s.list_base = saved.list_base;
+        }
     }
 
     /// `glPushClientAttrib` (the vertex-array group).
@@ -513,6 +572,7 @@ impl Context {
 
     /// `glHint`.
     pub fn hint(&mut self, target: HintTarget, mode: HintMode) {
+        compile!(self; |c| c.hint(target, mode));
         if !self.outside_begin() {
             return;
         }
@@ -528,6 +588,7 @@ impl Context {
 
     /// `glClearStencil`.
     pub fn clear_stencil(&mut self, s: i32) {
+        compile!(self; |c| c.clear_stencil(s));
         if self.outside_begin() {
             self.state.raster.clear_stencil = s;
         }
@@ -621,6 +682,10 @@ impl Context {
             GL_DEPTH_RANGE => s.viewport.depth_range.to_vec(),
             GL_MAX_VIEWPORT_DIMS => vec![MAX_VIEWPORT as f64; 2],
             GL_MAX_LIGHTS => vec![MAX_LIGHTS as f64],
+            GL_LIST_BASE => vec![s.list_base as f64],
+            GL_LIST_INDEX => vec![self.lists.open_list().map_or(0.0, |(id, _)| id as f64)],
+            GL_LIST_MODE => vec![self.lists.open_list().map_or(0.0, |(_, mode)| mode as u32 as f64)],
+            GL_MAX_LIST_NESTING => vec![MAX_LIST_NESTING as f64],
             GL_MAX_CLIP_PLANES => vec![6.0],
             GL_SUBPIXEL_BITS => vec![8.0],
             GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => vec![8.0],
@@ -706,6 +771,81 @@ impl Context {
         });
     }
 
+    /// `glBegin`, from the application or (`from_list`) replayed from a display list.
+    pub(crate) fn open_primitive(&mut self, mode: PrimitiveMode, from_list: bool) {
+        if !self.outside_begin() {
+            return;
+        }
+        self.begin_mode = Some(mode);
+        self.begin_from_list = from_list;
+        self.batch.vertices.clear();
+        self.batch.materials.clear();
+        self.batch.materials.push(self.state.lighting.materials);
+    }
+
+    /// `glIsList`.
+    pub fn is_list(&mut self, list: u32) -> bool {
+        self.outside_begin() && self.lists.exists(list)
+    }
+
+    /// `glListBase`.
+    pub fn list_base(&mut self, base: u32) {
+        compile!(self; |c| c.list_base(base));
+        if self.outside_begin() {
+            self.state.list_base = base;
+        }
+    }
+
+    /// `glCallLists`, the names already read from the caller's array (each is
+    /// added to the list base when it runs).
+    pub fn call_lists(&mut self, offsets: &[u32]) {
+        compile!(self, let offsets = offsets.to_vec(); |c| c.call_lists(&offsets));
+        for &offset in offsets {
+            let id = self.state.list_base.wrapping_add(offset);
+            self.execute_list(id);
+        }
+    }
+
+    /// Compile an array draw into the open display list: GL dereferences the
+    /// arrays now, as `glBegin`, one `glArrayElement` per element and `glEnd`
+    /// would (only the attributes that come from arrays are stored).
+    fn record_fetched(
+        &mut self,
+        mode: PrimitiveMode,
+        count: usize,
+        fetched: Fetched,
+        fetch: &mut dyn FnMut(usize, &mut VertexIn),
+    ) {
+        self.lists.record(Command::Begin(mode));
+        let c = self.state.current;
+        for i in 0..count {
+            let mut v = VertexIn {
+                position: [0.0, 0.0, 0.0, 1.0],
+                normal: c.normal,
+                color: c.color,
+                texcoord: c.texcoord,
+                edge_flag: c.edge_flag,
+                material: 0,
+            };
+            fetch(i, &mut v);
+            if fetched.normal {
+                self.lists.record(Command::Normal(v.normal));
+            }
+            if fetched.color {
+                self.lists.record(Command::Color(v.color));
+            }
+            if fetched.texcoord {
+                self.lists.record(Command::TexCoord(v.texcoord));
+            }
+            if fetched.edge_flag {
+                let flag = v.edge_flag;
+                self.lists.record(Command::Call(Box::new(move |c: &mut Context| c.edge_flag(flag))));
+            }
+            self.lists.record(Command::Vertex(v.position));
+        }
+        self.lists.record(Command::End);
+    }
+
     /// Run a batch of vertices through the pipeline.
     fn draw_batch(&mut self, mode: PrimitiveMode, batch: &Batch, indexed: bool) {
         tnl::draw(&self.state, &mut self.framebuffer, mode, batch, indexed);
@@ -717,10 +857,17 @@ impl Context {
         mode: PrimitiveMode,
         count: usize,
         indexed: bool,
+        fetched: Fetched,
         fetch: &mut dyn FnMut(usize, &mut VertexIn),
     ) {
         if !self.outside_begin() {
             return;
+        }
+        if self.lists.recording() {
+            self.record_fetched(mode, count, fetched, fetch);
+            if !self.lists.executing() {
+                return;
+            }
         }
         let mut batch = Batch { vertices: Vec::with_capacity(count), materials: vec![self.state.lighting.materials] };
         let c = self.state.current;
@@ -764,6 +911,7 @@ fn finite_f32(v: f64) -> f32 {
 
 impl Gl for Context {
     fn viewport(&mut self, x: i32, y: i32, width: i32, height: i32) {
+        compile!(self; |c| c.viewport(x, y, width, height));
         if !self.outside_begin() {
             return;
         }
@@ -775,66 +923,77 @@ impl Gl for Context {
     }
 
     fn depth_range(&mut self, near: f64, far: f64) {
+        compile!(self; |c| c.depth_range(near, far));
         if self.outside_begin() {
             self.state.viewport.depth_range = [near.clamp(0.0, 1.0), far.clamp(0.0, 1.0)];
         }
     }
 
     fn matrix_mode(&mut self, mode: MatrixMode) {
+        compile!(self; |c| c.matrix_mode(mode));
         if self.outside_begin() {
             self.state.transform.mode = mode;
         }
     }
 
     fn load_identity(&mut self) {
+        compile!(self; |c| c.load_identity());
         if self.outside_begin() {
             *self.current_matrix() = Matrix::identity();
         }
     }
 
     fn load_matrix(&mut self, m: &[f32; 16]) {
+        compile!(self, let m = *m; |c| c.load_matrix(&m));
         if self.outside_begin() {
             *self.current_matrix() = Matrix::from_cols(*m);
         }
     }
 
     fn mult_matrix(&mut self, m: &[f32; 16]) {
+        compile!(self, let m = *m; |c| c.mult_matrix(&m));
         if self.outside_begin() {
             self.current_matrix().mult_general(m);
         }
     }
 
     fn push_matrix(&mut self) {
+        compile!(self; |c| c.push_matrix());
         if self.outside_begin() && !self.state.transform.current_stack().push() {
             self.error.set(GlError::StackOverflow);
         }
     }
 
     fn pop_matrix(&mut self) {
+        compile!(self; |c| c.pop_matrix());
         if self.outside_begin() && !self.state.transform.current_stack().pop() {
             self.error.set(GlError::StackUnderflow);
         }
     }
 
     fn translate(&mut self, x: f32, y: f32, z: f32) {
+        compile!(self; |c| c.translate(x, y, z));
         if self.outside_begin() {
             self.current_matrix().translate(x, y, z);
         }
     }
 
     fn rotate(&mut self, angle: f32, x: f32, y: f32, z: f32) {
+        compile!(self; |c| c.rotate(angle, x, y, z));
         if self.outside_begin() {
             self.current_matrix().rotate(angle, x, y, z);
         }
     }
 
     fn scale(&mut self, x: f32, y: f32, z: f32) {
+        compile!(self; |c| c.scale(x, y, z));
         if self.outside_begin() {
             self.current_matrix().scale(x, y, z);
         }
     }
 
     fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+        compile!(self; |c| c.ortho(l, r, b, t, n, f));
         if !self.outside_begin() {
             return;
         }
@@ -847,6 +1006,7 @@ impl Gl for Context {
     }
 
     fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+        compile!(self; |c| c.frustum(l, r, b, t, n, f));
         if !self.outside_begin() {
             return;
         }
@@ -867,18 +1027,21 @@ impl Gl for Context {
     }
 
     fn clear_color(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        compile!(self; |c| c.clear_color(r, g, b, a));
         if self.outside_begin() {
             self.state.raster.clear_color = [r, g, b, a].map(|c| c.clamp(0.0, 1.0));
         }
     }
 
     fn clear_depth(&mut self, d: f64) {
+        compile!(self; |c| c.clear_depth(d));
         if self.outside_begin() {
             self.state.raster.clear_depth = d.clamp(0.0, 1.0);
         }
     }
 
     fn clear(&mut self, mask: u32) {
+        compile!(self; |c| c.clear(mask));
         if !self.outside_begin() {
             return;
         }
@@ -906,24 +1069,28 @@ impl Gl for Context {
     }
 
     fn shade_model(&mut self, model: ShadeModel) {
+        compile!(self; |c| c.shade_model(model));
         if self.outside_begin() {
             self.state.raster.shade_model = model;
         }
     }
 
     fn cull_face(&mut self, face: Face) {
+        compile!(self; |c| c.cull_face(face));
         if self.outside_begin() {
             self.state.raster.cull_face = face;
         }
     }
 
     fn front_face(&mut self, dir: FrontFace) {
+        compile!(self; |c| c.front_face(dir));
         if self.outside_begin() {
             self.state.raster.front_face = dir;
         }
     }
 
     fn polygon_mode(&mut self, face: Face, mode: PolygonMode) {
+        compile!(self; |c| c.polygon_mode(face, mode));
         if self.outside_begin() {
             for &side in faces(face) {
                 self.state.raster.polygon_mode[side] = mode;
@@ -932,24 +1099,28 @@ impl Gl for Context {
     }
 
     fn depth_func(&mut self, func: CompareFunc) {
+        compile!(self; |c| c.depth_func(func));
         if self.outside_begin() {
             self.state.raster.depth_func = func;
         }
     }
 
     fn depth_mask(&mut self, write: bool) {
+        compile!(self; |c| c.depth_mask(write));
         if self.outside_begin() {
             self.state.raster.depth_mask = write;
         }
     }
 
     fn color_mask(&mut self, r: bool, g: bool, b: bool, a: bool) {
+        compile!(self; |c| c.color_mask(r, g, b, a));
         if self.outside_begin() {
             self.state.raster.color_mask = [r, g, b, a];
         }
     }
 
     fn scissor(&mut self, x: i32, y: i32, width: i32, height: i32) {
+        compile!(self; |c| c.scissor(x, y, width, height));
         if !self.outside_begin() {
             return;
         }
@@ -961,6 +1132,7 @@ impl Gl for Context {
     }
 
     fn point_size(&mut self, size: f32) {
+        compile!(self; |c| c.point_size(size));
         if !self.outside_begin() {
             return;
         }
@@ -972,6 +1144,7 @@ impl Gl for Context {
     }
 
     fn line_width(&mut self, width: f32) {
+        compile!(self; |c| c.line_width(width));
         if !self.outside_begin() {
             return;
         }
@@ -983,6 +1156,7 @@ impl Gl for Context {
     }
 
     fn light(&mut self, light: u8, pname: LightParam, params: &[f32]) {
+        compile!(self, let p = params.to_vec(); |c| c.light(light, pname, &p));
         if !self.outside_begin() {
             return;
         }
@@ -1027,6 +1201,7 @@ impl Gl for Context {
     }
 
     fn light_model(&mut self, pname: LightModelParam, params: &[f32]) {
+        compile!(self, let p = params.to_vec(); |c| c.light_model(pname, &p));
         if !self.outside_begin() {
             return;
         }
@@ -1049,6 +1224,7 @@ impl Gl for Context {
     }
 
     fn material(&mut self, face: Face, pname: MaterialParam, params: &[f32]) {
+        compile!(self, let p = params.to_vec(); |c| c.material(face, pname, &p));
         if params.len() < pname.count() {
             self.error.set(GlError::InvalidValue);
             return;
@@ -1081,6 +1257,7 @@ impl Gl for Context {
     }
 
     fn color_material(&mut self, face: Face, mode: ColorMaterialParam) {
+        compile!(self; |c| c.color_material(face, mode));
         if !self.outside_begin() {
             return;
         }
@@ -1093,26 +1270,29 @@ impl Gl for Context {
     }
 
     fn begin(&mut self, mode: PrimitiveMode) {
-        if !self.outside_begin() {
+        if self.lists.recording() && !self.lists.record(Command::Begin(mode)) {
             return;
         }
-        self.begin_mode = Some(mode);
-        self.batch.vertices.clear();
-        self.batch.materials.clear();
-        self.batch.materials.push(self.state.lighting.materials);
+        self.open_primitive(mode, false);
     }
 
     fn end(&mut self) {
+        if self.lists.recording() && !self.lists.record(Command::End) {
+            return;
+        }
         let Some(mode) = self.begin_mode.take() else {
             self.error.set(GlError::InvalidOperation);
             return;
         };
         let batch = std::mem::take(&mut self.batch);
-        self.draw_batch(mode, &batch, false);
+        self.draw_batch(mode, &batch, self.begin_from_list);
         self.batch = batch;
     }
 
     fn vertex4(&mut self, x: f32, y: f32, z: f32, w: f32) {
+        if self.lists.recording() && !self.lists.record(Command::Vertex([x, y, z, w])) {
+            return;
+        }
         // Outside glBegin/glEnd a vertex is undefined behaviour in GL; Mesa ignores it.
         if self.in_begin() {
             self.emit_vertex([x, y, z, w]);
@@ -1120,10 +1300,16 @@ impl Gl for Context {
     }
 
     fn normal3(&mut self, x: f32, y: f32, z: f32) {
+        if self.lists.recording() && !self.lists.record(Command::Normal([x, y, z])) {
+            return;
+        }
         self.state.current.normal = [x, y, z];
     }
 
     fn color4(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        if self.lists.recording() && !self.lists.record(Command::Color([r, g, b, a])) {
+            return;
+        }
         self.state.current.color = [r, g, b, a];
         if self.state.lighting.color_material_enabled {
             self.state.lighting.apply_color_material([r, g, b, a]);
@@ -1131,10 +1317,14 @@ impl Gl for Context {
     }
 
     fn tex_coord4(&mut self, s: f32, t: f32, r: f32, q: f32) {
+        if self.lists.recording() && !self.lists.record(Command::TexCoord([s, t, r, q])) {
+            return;
+        }
         self.state.current.texcoord = [s, t, r, q];
     }
 
     fn edge_flag(&mut self, flag: bool) {
+        compile!(self; |c| c.edge_flag(flag));
         self.state.current.edge_flag = flag;
     }
 
@@ -1150,7 +1340,13 @@ impl Gl for Context {
             out[..size].copy_from_slice(s);
             Some(out)
         };
-        self.draw_fetched(mode, count, indices.is_some(), &mut |k, v| {
+        let fetched = Fetched {
+            normal: arrays.normal.is_some(),
+            color: arrays.color.is_some(),
+            texcoord: arrays.texcoord.is_some(),
+            edge_flag: false,
+        };
+        self.draw_fetched(mode, count, indices.is_some(), fetched, &mut |k, v| {
             let i = indices.map_or(first + k, |ix| ix[k] as usize);
             if let Some(p) = get(arrays.vertex.1, vsize, i, [0.0, 0.0, 0.0, 1.0]) {
                 v.position = p;
@@ -1167,6 +1363,57 @@ impl Gl for Context {
                 v.texcoord = t;
             }
         });
+    }
+
+    fn new_list(&mut self, list: u32, mode: ListMode) {
+        if !self.outside_begin() {
+            return;
+        }
+        if list == 0 {
+            return self.error.set(GlError::InvalidValue);
+        }
+        if !self.lists.open(list, mode) {
+            self.error.set(GlError::InvalidOperation);
+        }
+    }
+
+    fn end_list(&mut self) {
+        // Mesa reports a list closed inside an executed glBegin, and closes it.
+        if self.in_begin() && self.lists.executing() {
+            self.error.set(GlError::InvalidOperation);
+        }
+        if !self.lists.close() {
+            self.error.set(GlError::InvalidOperation);
+        }
+    }
+
+    fn call_list(&mut self, list: u32) {
+        compile!(self; |c| c.call_list(list));
+        if list == 0 {
+            return self.error.set(GlError::InvalidValue);
+        }
+        self.execute_list(list);
+    }
+
+    fn gen_lists(&mut self, range: i32) -> u32 {
+        if !self.outside_begin() {
+            return 0;
+        }
+        if range < 0 {
+            self.error.set(GlError::InvalidValue);
+            return 0;
+        }
+        self.lists.reserve(range as u32)
+    }
+
+    fn delete_lists(&mut self, list: u32, range: i32) {
+        if !self.outside_begin() {
+            return;
+        }
+        if range < 0 {
+            return self.error.set(GlError::InvalidValue);
+        }
+        self.lists.delete(list, range as u32);
     }
 
     fn finish(&mut self) {}

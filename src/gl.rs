@@ -88,6 +88,17 @@ pub trait Gl {
     /// `glDrawArrays` or `glDrawElements` over `arrays` (enabled for the call only).
     fn draw_float_arrays(&mut self, mode: PrimitiveMode, arrays: &FloatArrays<'_>, elements: Elements<'_>);
 
+    /// `glNewList`.
+    fn new_list(&mut self, list: u32, mode: ListMode);
+    /// `glEndList`.
+    fn end_list(&mut self);
+    /// `glCallList`.
+    fn call_list(&mut self, list: u32);
+    /// `glGenLists`.
+    fn gen_lists(&mut self, range: i32) -> u32;
+    /// `glDeleteLists`.
+    fn delete_lists(&mut self, list: u32, range: i32);
+
     fn finish(&mut self);
     fn get_error(&mut self) -> u32;
     /// `glGetString` as text (empty for an invalid name, which sets the error).

@@ -25,6 +25,7 @@ pub mod convert;
 pub mod gl;
 pub mod glu;
 pub mod glut;
+pub mod list;
 pub mod proc_address;
 pub mod raster;
 pub mod reference;

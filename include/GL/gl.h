@@ -1989,6 +1989,22 @@ void glPushClientAttrib(GLbitfield mask);
 
 void glPopClientAttrib(void);
 
+void glNewList(GLuint list, GLenum mode);
+
+void glEndList(void);
+
+void glCallList(GLuint list);
+
+void glCallLists(GLsizei n, GLenum ty, const void *lists);
+
+GLuint glGenLists(GLsizei range);
+
+void glDeleteLists(GLuint list, GLsizei range);
+
+GLboolean glIsList(GLuint list);
+
+void glListBase(GLuint base);
+
 #ifdef __cplusplus
 }  // extern "C"
 #endif  // __cplusplus

@@ -938,7 +938,9 @@ pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
         }
         let arrays = c.arrays;
         // SAFETY: the application promises elements first..first+count exist.
-        c.draw_fetched(m, count as usize, false, &mut |k, v| unsafe { fetch_element(&arrays, first as usize + k, v) });
+        c.draw_fetched(m, count as usize, false, arrays.fetched(), &mut |k, v| unsafe {
+            fetch_element(&arrays, first as usize + k, v)
+        });
     });
 }
 
@@ -974,7 +976,9 @@ pub unsafe extern "C" fn glDrawElements(mode: GLenum, count: GLsizei, ty: GLenum
             }
         };
         // SAFETY: the application promises every index names an existing element.
-        c.draw_fetched(m, count as usize, true, &mut |k, v| unsafe { fetch_element(&arrays, index(k), v) });
+        c.draw_fetched(m, count as usize, true, arrays.fetched(), &mut |k, v| unsafe {
+            fetch_element(&arrays, index(k), v)
+        });
     });
 }
 
@@ -1649,4 +1653,91 @@ pub extern "C" fn glPushClientAttrib(mask: GLbitfield) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glPopClientAttrib() {
     with_current((), |c| c.pop_client_attrib());
+}
+
+// ------------------------------------------------------------ display lists
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glNewList(list: GLuint, mode: GLenum) {
+    with_current((), |c| {
+        if let Some(m) = enum_or_error::<ListMode>(c, mode) {
+            c.new_list(list, m);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEndList() {
+    with_current((), |c| c.end_list());
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCallList(list: GLuint) {
+    with_current((), |c| c.call_list(list));
+}
+
+/// The list names of `glCallLists(n, ty, lists)` (before the list base is
+/// added), decoded as Mesa does.
+///
+/// # Safety
+/// `lists` must hold `n` names of type `ty`, one of `GL_BYTE` … `GL_4_BYTES`.
+unsafe fn list_names(n: usize, ty: GLenum, lists: *const c_void) -> Vec<u32> {
+    let size = match ty {
+        GL_BYTE | GL_UNSIGNED_BYTE => 1,
+        GL_SHORT | GL_UNSIGNED_SHORT | GL_2_BYTES => 2,
+        GL_3_BYTES => 3,
+        _ => 4,
+    };
+    // SAFETY: the caller promises `n` names of type `ty`.
+    let raw = unsafe { std::slice::from_raw_parts(lists.cast::<u8>(), n * size) };
+    raw.chunks_exact(size)
+        .map(|at| match ty {
+            GL_BYTE => at[0] as i8 as i32 as u32,
+            GL_UNSIGNED_BYTE => at[0] as u32,
+            GL_SHORT => i16::from_ne_bytes([at[0], at[1]]) as i32 as u32,
+            GL_UNSIGNED_SHORT => u16::from_ne_bytes([at[0], at[1]]) as u32,
+            GL_INT | GL_UNSIGNED_INT => u32::from_ne_bytes([at[0], at[1], at[2], at[3]]),
+            GL_FLOAT => f32::from_ne_bytes([at[0], at[1], at[2], at[3]]) as i32 as u32,
+            // GL_2_BYTES, GL_3_BYTES, GL_4_BYTES: most significant byte first.
+            _ => at.iter().fold(0u32, |acc, &b| (acc << 8) | b as u32),
+        })
+        .collect()
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glCallLists(n: GLsizei, ty: GLenum, lists: *const c_void) {
+    with_current((), |c| {
+        if !(GL_BYTE..=GL_4_BYTES).contains(&ty) {
+            return c.record_error(GlError::InvalidEnum);
+        }
+        if n < 0 {
+            return invalid_value(c);
+        }
+        if n == 0 || lists.is_null() {
+            return;
+        }
+        // SAFETY: GL requires `lists` to hold `n` names of type `ty`.
+        let names = unsafe { list_names(n as usize, ty, lists) };
+        c.call_lists(&names);
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGenLists(range: GLsizei) -> GLuint {
+    with_current(0, |c| c.gen_lists(range))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glDeleteLists(list: GLuint, range: GLsizei) {
+    with_current((), |c| c.delete_lists(list, range));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glIsList(list: GLuint) -> GLboolean {
+    with_current(0, |c| c.is_list(list) as GLboolean)
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glListBase(base: GLuint) {
+    with_current((), |c| c.list_base(base));
 }

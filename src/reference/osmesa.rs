@@ -79,6 +79,11 @@ gl_table! {
     glTexCoordPointer: fn(i32, u32, i32, *const c_void);
     glDrawArrays: fn(u32, i32, i32);
     glDrawElements: fn(u32, i32, u32, *const c_void);
+    glNewList: fn(u32, u32);
+    glEndList: fn();
+    glCallList: fn(u32);
+    glGenLists: fn(i32) -> u32;
+    glDeleteLists: fn(u32, i32);
     glFinish: fn();
     glGetError: fn() -> u32;
     glGetString: fn(u32) -> *const u8;
@@ -369,6 +374,21 @@ impl Gl for MesaGl {
                 (g.glDisableClientState)(array);
             }
         }
+    }
+    fn new_list(&mut self, list: u32, mode: ListMode) {
+        unsafe { (self.gl.glNewList)(list, mode as u32) }
+    }
+    fn end_list(&mut self) {
+        unsafe { (self.gl.glEndList)() }
+    }
+    fn call_list(&mut self, list: u32) {
+        unsafe { (self.gl.glCallList)(list) }
+    }
+    fn gen_lists(&mut self, range: i32) -> u32 {
+        unsafe { (self.gl.glGenLists)(range) }
+    }
+    fn delete_lists(&mut self, list: u32, range: i32) {
+        unsafe { (self.gl.glDeleteLists)(list, range) }
     }
     fn finish(&mut self) {
         unsafe { (self.gl.glFinish)() }

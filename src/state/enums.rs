@@ -478,3 +478,13 @@ gl_enum! {
         T4fC4fN3fV4f = GL_T4F_C4F_N3F_V4F,
     }
 }
+
+gl_enum! {
+    /// `glNewList`'s mode.
+    pub enum ListMode {
+        /// `GL_COMPILE`: record only.
+        Compile = GL_COMPILE,
+        /// `GL_COMPILE_AND_EXECUTE`: record and run each command now.
+        CompileAndExecute = GL_COMPILE_AND_EXECUTE,
+    }
+}

@@ -144,6 +144,8 @@ pub struct State {
     pub pixel_store: PixelStore,
     /// Capabilities accepted but not yet implemented, with their on/off value.
     pub stored_caps: Vec<(u32, bool)>,
+    /// `glListBase`: added to each name `glCallLists` runs.
+    pub list_base: u32,
 }
 
 impl State {
@@ -157,6 +159,7 @@ impl State {
             raster: RasterState::new(width, height),
             pixel_store: PixelStore::default(),
             stored_caps: Vec::new(),
+            list_base: 0,
         }
     }
 }

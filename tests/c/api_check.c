@@ -269,6 +269,87 @@ static void read_back(void) {
     err("after reads");
 }
 
+/* Display lists: names, errors, queries while compiling, glCallLists types. */
+static void lists(void) {
+    GLuint base = glGenLists(3);
+    printf("%-40s %u %d %d\n", "glGenLists(3), IsList base/base+3", base, glIsList(base), glIsList(base + 3));
+    glGenLists(-1);
+    err("glGenLists(-1)");
+    printf("%-40s %u\n", "glGenLists(0)", glGenLists(0));
+    glNewList(0, GL_COMPILE);
+    err("glNewList(0)");
+    glNewList(base, GL_RENDER);
+    err("glNewList(bad mode)");
+    glEndList();
+    err("glEndList without glNewList");
+    glNewList(base, GL_COMPILE);
+    print_ints("GL_LIST_INDEX while compiling", GL_LIST_INDEX, 1);
+    print_ints("GL_LIST_MODE while compiling", GL_LIST_MODE, 1);
+    glNewList(base + 1, GL_COMPILE);
+    err("nested glNewList");
+    glColor3f(0.25f, 0.5f, 0.75f);
+    glTranslatef(1, 2, 3);
+    glViewport(0, 0, -1, 1); /* compiled: the error comes when it runs */
+    glEndList();
+    err("compiled bad glViewport");
+    print_floats("current colour not changed by GL_COMPILE", GL_CURRENT_COLOR, 4);
+    print_ints("GL_LIST_INDEX / MODE after", GL_LIST_INDEX, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glCallList(base);
+    err("glCallList: the compiled error");
+    print_floats("colour after glCallList", GL_CURRENT_COLOR, 4);
+    print_floats("modelview after glCallList", GL_MODELVIEW_MATRIX, 16);
+    glCallList(0);
+    err("glCallList(0)");
+    glCallList(9999);
+    err("glCallList(unknown)");
+    glNewList(base + 1, GL_COMPILE_AND_EXECUTE);
+    glTranslatef(10, 0, 0);
+    glEndList();
+    print_floats("modelview after COMPILE_AND_EXECUTE", GL_MODELVIEW_MATRIX, 16);
+    glLoadIdentity();
+    glListBase(base);
+    print_ints("GL_LIST_BASE", GL_LIST_BASE, 1);
+    GLubyte ub[2] = {0, 1};
+    glCallLists(2, GL_UNSIGNED_BYTE, ub);
+    print_floats("modelview after glCallLists(ubyte)", GL_MODELVIEW_MATRIX, 16);
+    err("glCallLists ran the bad glViewport");
+    glLoadIdentity();
+    GLubyte two[2] = {0, 1}; /* GL_2_BYTES: 0*256 + 1 */
+    glCallLists(1, GL_2_BYTES, two);
+    GLfloat fl[1] = {1.9f};
+    glCallLists(1, GL_FLOAT, fl);
+    print_floats("modelview after 2_BYTES and FLOAT", GL_MODELVIEW_MATRIX, 16);
+    glCallLists(1, GL_DOUBLE, fl);
+    err("glCallLists(GL_DOUBLE)");
+    glCallLists(-1, GL_UNSIGNED_BYTE, ub);
+    err("glCallLists(-1)");
+    glPushAttrib(GL_LIST_BIT);
+    glListBase(77);
+    glPopAttrib();
+    print_ints("GL_LIST_BASE after push/pop LIST_BIT", GL_LIST_BASE, 1);
+    glListBase(0);
+    glDeleteLists(base, -1);
+    err("glDeleteLists(-1)");
+    glDeleteLists(base, 3);
+    printf("%-40s %d %d\n", "IsList after delete", glIsList(base), glIsList(base + 1));
+    print_ints("GL_MAX_LIST_NESTING", GL_MAX_LIST_NESTING, 1);
+    /* A list that calls itself stops at the nesting limit. */
+    glNewList(5, GL_COMPILE);
+    glTranslatef(0, 0, 1);
+    glCallList(5);
+    glEndList();
+    glLoadIdentity();
+    glCallList(5);
+    print_floats("self-calling list (translate per level)", GL_MODELVIEW_MATRIX, 16);
+    glBegin(GL_TRIANGLES);
+    glNewList(6, GL_COMPILE);
+    glEnd();
+    err("glNewList inside glBegin");
+    glLoadIdentity();
+}
+
 int main(void) {
     static unsigned char image[W * H * 4];
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
@@ -279,6 +360,7 @@ int main(void) {
     printf("%-40s %p\n", "current context is the one created", (void *)(OSMesaGetCurrentContext() == ctx ? (void *)1 : 0));
     errors();
     state();
+    lists();
     draw();
     printf("%-40s %08lx\n", "OSMesa buffer after glFinish", checksum(image, sizeof image));
     read_back();

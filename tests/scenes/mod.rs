@@ -815,6 +815,150 @@ fn material_in_begin_end(gl: &mut dyn Gl) {
     gl.end();
 }
 
+// ------------------------------------------------------------ display lists
+
+/// Smooth quads compiled into a list: Mesa replays a list as one indexed
+/// draw, which llvmpipe splits (v0,v1,v3),(v1,v2,v3), not as immediate quads.
+fn list_quads(gl: &mut dyn Gl) {
+    let id = gl.gen_lists(1);
+    gl.new_list(id, ListMode::Compile);
+    mode_scene(gl, PrimitiveMode::Quads, quad_points(), false);
+    gl.end_list();
+    gl.clear(CLEAR); // compiled, not run: the list does the drawing
+    gl.call_list(id);
+}
+
+/// A lit sphere (freeglut's arrays, dereferenced at compile time) called
+/// twice, with the material and matrix set outside the list between calls.
+fn list_sphere_twice(gl: &mut dyn Gl) {
+    lecture_light_setup(gl, 50.0);
+    lecture_ortho(gl, 256, 256);
+    gl.clear(CLEAR);
+    let id = gl.gen_lists(2) + 1;
+    gl.new_list(id, ListMode::Compile);
+    solid_sphere(gl, 0.7, 18, 12);
+    gl.end_list();
+    gl.push_matrix();
+    gl.translate(-0.7, 0.0, 0.0);
+    gl.call_list(id);
+    gl.pop_matrix();
+    gl.material(Face::Front, MaterialParam::Diffuse, &[0.9, 0.3, 0.2, 1.0]);
+    gl.translate(0.7, 0.2, 0.0);
+    gl.call_list(id);
+}
+
+/// COMPILE_AND_EXECUTE, a nested call, state commands and a colour inside the
+/// list, a deleted list and an unknown name (both do nothing).
+fn list_nested(gl: &mut dyn Gl) {
+    ortho_2d(gl, 100.0, 100.0);
+    gl.viewport(0, 0, 100, 100);
+    gl.clear(CLEAR);
+    let strip = 7;
+    gl.new_list(strip, ListMode::Compile);
+    gl.shade_model(ShadeModel::Flat);
+    gl.begin(PrimitiveMode::QuadStrip);
+    for i in 0..8 {
+        gl.color3(i as f32 / 8.0, 0.5, 1.0 - i as f32 / 8.0);
+        gl.vertex2(5.0 + (i / 2) as f32 * 12.0, if i % 2 == 0 { 5.0 } else { 40.0 + i as f32 });
+    }
+    gl.end();
+    gl.end_list();
+    let outer = 9;
+    gl.new_list(outer, ListMode::CompileAndExecute);
+    gl.translate(2.5, 1.25, 0.0);
+    gl.shade_model(ShadeModel::Smooth);
+    gl.begin(PrimitiveMode::Triangles);
+    gl.color3(1.0, 0.2, 0.1);
+    gl.vertex2(60.0, 10.0);
+    gl.color3(0.1, 1.0, 0.2);
+    gl.vertex2(95.0, 30.0);
+    gl.vertex2(70.0, 60.0);
+    gl.end();
+    gl.call_list(strip);
+    gl.end_list();
+    gl.load_identity();
+    gl.translate(0.0, 50.0, 0.0);
+    gl.call_list(outer);
+    gl.delete_lists(strip, 1);
+    gl.call_list(strip);
+    gl.call_list(12345);
+}
+
+/// A glxgears-style gear (flat QUAD_STRIPs and QUADS with face normals) in a
+/// list, drawn lit from two angles.
+fn list_gear(gl: &mut dyn Gl) {
+    gl.light(0, LightParam::Position, &[5.0, 5.0, 10.0, 0.0]);
+    gl.enable(Capability::CullFace);
+    gl.enable(Capability::Lighting);
+    gl.enable(Capability::Light(0));
+    gl.enable(Capability::DepthTest);
+    gl.matrix_mode(MatrixMode::Projection);
+    gl.load_identity();
+    gl.frustum(-1.0, 1.0, -1.0, 1.0, 5.0, 60.0);
+    gl.matrix_mode(MatrixMode::Modelview);
+    gl.load_identity();
+    gl.translate(0.0, 0.0, -40.0);
+    gl.viewport(0, 0, 200, 200);
+    gl.clear(CLEAR);
+    let id = gl.gen_lists(1);
+    gl.new_list(id, ListMode::Compile);
+    gl.material(Face::FrontAndBack, MaterialParam::AmbientAndDiffuse, &[0.8, 0.1, 0.0, 1.0]);
+    gear(gl, 1.0, 4.0, 1.0, 20, 0.7);
+    gl.end_list();
+    for (angle, x) in [(20.0, -3.0), (-35.0, 3.5)] {
+        gl.push_matrix();
+        gl.translate(x, 0.0, 0.0);
+        gl.rotate(angle, 1.0, 0.6, 0.0);
+        gl.call_list(id);
+        gl.pop_matrix();
+    }
+}
+
+fn gear(gl: &mut dyn Gl, inner: f32, outer: f32, width: f32, teeth: usize, depth: f32) {
+    let (r0, r1, r2) = (inner, outer - depth / 2.0, outer + depth / 2.0);
+    let da = std::f32::consts::TAU / teeth as f32 / 4.0;
+    let z = width * 0.5;
+    gl.shade_model(ShadeModel::Flat);
+    gl.normal3(0.0, 0.0, 1.0);
+    gl.begin(PrimitiveMode::QuadStrip);
+    for i in 0..=teeth {
+        let a = i as f32 * std::f32::consts::TAU / teeth as f32;
+        gl.vertex3(r0 * a.cos(), r0 * a.sin(), z);
+        gl.vertex3(r1 * a.cos(), r1 * a.sin(), z);
+    }
+    gl.end();
+    gl.begin(PrimitiveMode::Quads);
+    for i in 0..teeth {
+        let a = i as f32 * std::f32::consts::TAU / teeth as f32;
+        gl.vertex3(r1 * a.cos(), r1 * a.sin(), z);
+        gl.vertex3(r2 * (a + da).cos(), r2 * (a + da).sin(), z);
+        gl.vertex3(r2 * (a + 2.0 * da).cos(), r2 * (a + 2.0 * da).sin(), z);
+        gl.vertex3(r1 * (a + 3.0 * da).cos(), r1 * (a + 3.0 * da).sin(), z);
+    }
+    gl.end();
+    gl.begin(PrimitiveMode::QuadStrip);
+    for i in 0..teeth {
+        let a = i as f32 * std::f32::consts::TAU / teeth as f32;
+        for (b, r) in [(a, r1), (a + da, r2), (a + 2.0 * da, r2), (a + 3.0 * da, r1)] {
+            gl.normal3(b.cos(), b.sin(), 0.0);
+            gl.vertex3(r * b.cos(), r * b.sin(), z);
+            gl.vertex3(r * b.cos(), r * b.sin(), -z);
+        }
+    }
+    gl.vertex3(r1, 0.0, z);
+    gl.vertex3(r1, 0.0, -z);
+    gl.end();
+    gl.shade_model(ShadeModel::Smooth);
+    gl.begin(PrimitiveMode::QuadStrip);
+    for i in 0..=teeth {
+        let a = i as f32 * std::f32::consts::TAU / teeth as f32;
+        gl.normal3(-a.cos(), -a.sin(), 0.0);
+        gl.vertex3(r0 * a.cos(), r0 * a.sin(), -z);
+        gl.vertex3(r0 * a.cos(), r0 * a.sin(), z);
+    }
+    gl.end();
+}
+
 macro_rules! scenes {
     ($($name:ident = $size:expr => $body:expr;)*) => {
         /// Every scene.
@@ -884,4 +1028,8 @@ scenes! {
     polygon_mode_line_flat = (100, 100) => polygon_mode_line_flat;
     edge_flags_in_line_and_point_modes = (100, 100) => edge_flags;
     material_inside_begin_end = (100, 100) => material_in_begin_end;
+    list_quads_smooth = (200, 200) => list_quads;
+    list_sphere_called_twice = (256, 256) => list_sphere_twice;
+    list_nested_compile_and_execute = (100, 100) => list_nested;
+    list_gear_flat = (200, 200) => list_gear;
 }

@@ -1,0 +1,188 @@
+//! Display lists: what `glNewList` … `glEndList` record and `glCallList` replays.
+//!
+//! Vertex commands (most of what a list holds) are stored inline; every other
+//! command as a closure that makes the same call again on the context. The
+//! context decides which calls are compiled (GL 1.3 §5.4 lists those that are
+//! not: queries, client state, pixel store, flush/finish, list management).
+
+use crate::Context;
+use crate::state::enums::{ListMode, PrimitiveMode};
+use std::collections::BTreeMap;
+use std::sync::Arc;
+
+/// `GL_MAX_LIST_NESTING` (Mesa's value): deeper `glCallList`s are ignored.
+pub const MAX_LIST_NESTING: u32 = 64;
+
+/// A state command replayed by calling the context again.
+pub type Replay = Box<dyn Fn(&mut Context) + Send + Sync>;
+
+/// One recorded command.
+pub enum Command {
+    /// `glBegin` compiled into a list. Mesa replays a list's vertices as one
+    /// indexed draw, and llvmpipe splits indexed quads differently from
+    /// immediate ones, so the replayed primitive is marked as list-made.
+    Begin(PrimitiveMode),
+    /// `glEnd`.
+    End,
+    /// `glVertex`.
+    Vertex([f32; 4]),
+    /// `glNormal`.
+    Normal([f32; 3]),
+    /// `glColor`.
+    Color([f32; 4]),
+    /// `glTexCoord`.
+    TexCoord([f32; 4]),
+    /// Any other compiled command.
+    Call(Replay),
+}
+
+/// The list being compiled.
+struct Compiling {
+    id: u32,
+    mode: ListMode,
+    commands: Vec<Command>,
+}
+
+/// A context's display lists and the compile/replay bookkeeping.
+#[derive(Default)]
+pub struct DisplayLists {
+    /// Finished lists by name; an empty list is a name `glGenLists` reserved.
+    lists: BTreeMap<u32, Arc<[Command]>>,
+    compiling: Option<Compiling>,
+    /// `glCallList` nesting now; nothing is recorded while a list runs.
+    depth: u32,
+}
+
+impl std::fmt::Debug for DisplayLists {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("DisplayLists")
+            .field("lists", &self.lists.len())
+            .field("compiling", &self.compiling.as_ref().map(|c| (c.id, c.mode, c.commands.len())))
+            .field("depth", &self.depth)
+            .finish()
+    }
+}
+
+impl DisplayLists {
+    /// A call made now is to be recorded (a list is open and none is running).
+    #[inline]
+    pub fn recording(&self) -> bool {
+        self.compiling.is_some() && self.depth == 0
+    }
+
+    /// Whether the open list also executes its commands.
+    pub fn executing(&self) -> bool {
+        self.compiling.as_ref().is_some_and(|c| c.mode == ListMode::CompileAndExecute)
+    }
+
+    /// Append a command to the open list; true when it is to run now as well
+    /// (`GL_COMPILE_AND_EXECUTE`).
+    pub fn record(&mut self, command: Command) -> bool {
+        match &mut self.compiling {
+            Some(c) => {
+                c.commands.push(command);
+                c.mode == ListMode::CompileAndExecute
+            }
+            None => true,
+        }
+    }
+
+    /// `GL_LIST_INDEX` and `GL_LIST_MODE` (0 when no list is open).
+    pub fn open_list(&self) -> Option<(u32, ListMode)> {
+        self.compiling.as_ref().map(|c| (c.id, c.mode))
+    }
+
+    /// Start compiling `id`; false if a list is already open.
+    pub fn open(&mut self, id: u32, mode: ListMode) -> bool {
+        if self.compiling.is_some() {
+            return false;
+        }
+        self.compiling = Some(Compiling { id, mode, commands: Vec::new() });
+        true
+    }
+
+    /// Finish the open list (replacing any list of that name); false if none is open.
+    pub fn close(&mut self) -> bool {
+        match self.compiling.take() {
+            Some(c) => {
+                self.lists.insert(c.id, c.commands.into());
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// `glIsList`.
+    pub fn exists(&self, id: u32) -> bool {
+        self.lists.contains_key(&id)
+    }
+
+    /// `glGenLists`: reserve `range` consecutive unused names after the
+    /// largest one in use (Mesa's choice); 0 when they would not fit.
+    pub fn reserve(&mut self, range: u32) -> u32 {
+        let base = self.lists.keys().next_back().map_or(1, |&k| k.saturating_add(1));
+        if range == 0 || base.checked_add(range - 1).is_none() {
+            return 0;
+        }
+        for id in base..base + range {
+            self.lists.insert(id, Arc::from(Vec::new()));
+        }
+        base
+    }
+
+    /// `glDeleteLists`.
+    pub fn delete(&mut self, first: u32, range: u32) {
+        let last = first.saturating_add(range);
+        let doomed: Vec<u32> = self.lists.range(first..last).map(|(&k, _)| k).collect();
+        for id in doomed {
+            self.lists.remove(&id);
+        }
+    }
+
+    /// The commands of list `id`, if it exists and nesting allows one more level.
+    fn enter(&mut self, id: u32) -> Option<Arc<[Command]>> {
+        if self.depth >= MAX_LIST_NESTING {
+            return None;
+        }
+        let list = self.lists.get(&id)?.clone();
+        self.depth += 1;
+        Some(list)
+    }
+
+    fn leave(&mut self) {
+        self.depth -= 1;
+    }
+}
+
+impl Context {
+    /// Run list `id` (nothing if it does not exist or nesting is too deep).
+    pub(crate) fn execute_list(&mut self, id: u32) {
+        let Some(list) = self.lists.enter(id) else {
+            return;
+        };
+        for command in list.iter() {
+            self.replay(command);
+        }
+        self.lists.leave();
+    }
+
+    /// Run `f` as a list runs its commands: nothing it calls is recorded.
+    pub(crate) fn unrecorded(&mut self, f: &dyn Fn(&mut Context)) {
+        self.lists.depth += 1;
+        f(self);
+        self.lists.depth -= 1;
+    }
+
+    fn replay(&mut self, command: &Command) {
+        use crate::gl::Gl;
+        match command {
+            Command::Begin(mode) => self.open_primitive(*mode, true),
+            Command::End => self.end(),
+            Command::Vertex(v) => self.vertex4(v[0], v[1], v[2], v[3]),
+            Command::Normal(n) => self.normal3(n[0], n[1], n[2]),
+            Command::Color(c) => self.color4(c[0], c[1], c[2], c[3]),
+            Command::TexCoord(t) => self.tex_coord4(t[0], t[1], t[2], t[3]),
+            Command::Call(f) => f(self),
+        }
+    }
+}
