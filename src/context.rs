@@ -160,7 +160,9 @@ impl Context {
         let w = width.clamp(1, MAX_VIEWPORT as usize);
         let h = height.clamp(1, MAX_VIEWPORT as usize);
         let (depth_bits, stencil_bits) = (self.framebuffer.depth_bits, self.framebuffer.stencil_bits);
+        let double = self.framebuffer.double_buffered();
         self.framebuffer = Framebuffer::with_visual(w, h, depth_bits, stencil_bits);
+        self.framebuffer.set_double_buffered(double);
     }
 
     /// Choose the drawable's buffers: a depth buffer or none, a stencil buffer
@@ -168,6 +170,60 @@ impl Context {
     pub fn set_visual(&mut self, depth: bool, stencil: bool) {
         let (w, h) = (self.framebuffer.width(), self.framebuffer.height());
         self.framebuffer = Framebuffer::with_visual(w, h, if depth { 24 } else { 0 }, if stencil { 8 } else { 0 });
+    }
+
+    /// Give the drawable a back buffer, drawn into and read from by default
+    /// (GLX double-buffered visuals), or take it away (contents are lost).
+    pub fn set_double_buffered(&mut self, double: bool) {
+        self.framebuffer.set_double_buffered(double);
+        let initial = if double { ColorBuffer::Back } else { ColorBuffer::Front };
+        self.state.raster.draw_buffer = initial;
+        self.state.raster.read_buffer = initial;
+    }
+
+    /// `glDrawBuffer`.
+    pub fn draw_buffer(&mut self, buffer: ColorBuffer) {
+        compile!(self; |c| c.draw_buffer(buffer));
+        if !self.outside_begin() {
+            return;
+        }
+        match buffer.plane(self.framebuffer.double_buffered()) {
+            Some(_) => self.state.raster.draw_buffer = buffer,
+            None => self.error.set(GlError::InvalidOperation),
+        }
+    }
+
+    /// `glReadBuffer`.
+    pub fn read_buffer(&mut self, buffer: ColorBuffer) {
+        compile!(self; |c| c.read_buffer(buffer));
+        if !self.outside_begin() {
+            return;
+        }
+        // Mesa reads GL_FRONT_AND_BACK as the front buffer.
+        match buffer.plane(self.framebuffer.double_buffered()) {
+            Some(_) => self.state.raster.read_buffer = buffer,
+            None => self.error.set(GlError::InvalidOperation),
+        }
+    }
+
+    /// Point the framebuffer's drawn colour buffer at the one `glDrawBuffer`
+    /// names. `GL_FRONT_AND_BACK` draws into the front only (not yet both).
+    fn select_draw_buffer(&mut self) {
+        let double = self.framebuffer.double_buffered();
+        let front = self.state.raster.draw_buffer.plane(double).unwrap_or(true);
+        self.framebuffer.select(front);
+    }
+
+    /// Run `draw` with the colour writes `glDrawBuffer(GL_NONE)` leaves out.
+    fn with_draw_buffer(&mut self, draw: impl FnOnce(&mut Self)) {
+        self.select_draw_buffer();
+        if self.state.raster.draw_buffer == ColorBuffer::None {
+            let mask = std::mem::take(&mut self.state.raster.color_mask); // all false
+            draw(self);
+            self.state.raster.color_mask = mask;
+        } else {
+            draw(self);
+        }
     }
 
     /// Record an error (the C ABI uses this for enums it cannot convert).
@@ -418,6 +474,7 @@ impl Context {
         let ps = self.state.pixel_store;
         let bpp = pixel_bytes(format, ty);
         let fb = &self.framebuffer;
+        let plane = fb.read_plane(self.state.raster.read_buffer.plane(fb.double_buffered()).unwrap_or(true));
         for row in 0..height {
             let gy = y + row;
             let base = (ps.pack_skip_rows + row) as usize * stride + ps.pack_skip_pixels as usize * bpp;
@@ -427,7 +484,7 @@ impl Context {
                     continue; // outside the window: undefined; left untouched
                 }
                 let idx = fb.index(gx as usize, fb.height() - 1 - gy as usize);
-                let p = fb.color[idx];
+                let p = plane[idx];
                 let values: Vec<f32> = match format {
                     // As Mesa's unpack: multiply by the reciprocal (not a division).
                     PixelFormat::Rgba => p.iter().map(|&c| c as f32 * (1.0 / 255.0)).collect(),
@@ -484,6 +541,16 @@ impl Context {
             self.error.set(GlError::StackUnderflow);
             return;
         };
+        self.restore_groups(mask, &saved);
+    }
+
+    /// `glXCopyContext`: take the attribute groups in `mask` from `from`.
+    pub fn copy_state(&mut self, from: &State, mask: u32) {
+        self.restore_groups(mask, from);
+    }
+
+    /// Set the attribute groups in `mask` (`GL_*_BIT`) to their values in `saved`.
+    fn restore_groups(&mut self, mask: u32, saved: &State) {
         let s = &mut self.state;
         let has = |bit: u32| mask & bit != 0;
         if has(GL_CURRENT_BIT) {
@@ -515,7 +582,11 @@ impl Context {
             s.transform.normalize = saved.transform.normalize;
             s.transform.rescale_normal = saved.transform.rescale_normal;
         }
+        if has(GL_PIXEL_MODE_BIT) {
+            s.raster.read_buffer = saved.raster.read_buffer;
+        }
         if has(GL_COLOR_BUFFER_BIT) {
+            s.raster.draw_buffer = saved.raster.draw_buffer;
             s.raster.clear_color = saved.raster.clear_color;
             s.raster.color_mask = saved.raster.color_mask;
             s.raster.dither = saved.raster.dither;
@@ -691,7 +762,9 @@ impl Context {
             GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => vec![8.0],
             GL_DEPTH_BITS => vec![self.framebuffer.depth_bits as f64],
             GL_STENCIL_BITS => vec![self.framebuffer.stencil_bits as f64],
-            GL_DOUBLEBUFFER => vec![0.0],
+            GL_DOUBLEBUFFER => vec![b(self.framebuffer.double_buffered())],
+            GL_DRAW_BUFFER => vec![s.raster.draw_buffer as u32 as f64],
+            GL_READ_BUFFER => vec![s.raster.read_buffer as u32 as f64],
             GL_LIGHT_MODEL_AMBIENT => f4(s.lighting.model.ambient),
             GL_LIGHT_MODEL_LOCAL_VIEWER => vec![b(s.lighting.model.local_viewer)],
             GL_LIGHT_MODEL_TWO_SIDE => vec![b(s.lighting.model.two_side)],
@@ -848,7 +921,7 @@ impl Context {
 
     /// Run a batch of vertices through the pipeline.
     fn draw_batch(&mut self, mode: PrimitiveMode, batch: &Batch, indexed: bool) {
-        tnl::draw(&self.state, &mut self.framebuffer, mode, batch, indexed);
+        self.with_draw_buffer(|c| tnl::draw(&c.state, &mut c.framebuffer, mode, batch, indexed));
     }
 
     /// Draw `count` array elements fetched by `fetch` (index → vertex).
@@ -1055,11 +1128,13 @@ impl Gl for Context {
             return;
         }
         let rect = (region.x0 as usize, region.y0 as usize, region.x1 as usize, region.y1 as usize);
-        let r = &self.state.raster;
         if mask & GL_COLOR_BUFFER_BIT != 0 {
-            let c = r.clear_color.map(unorm8);
-            self.framebuffer.clear_color(rect, c, r.color_mask);
+            self.with_draw_buffer(|c| {
+                let r = &c.state.raster;
+                c.framebuffer.clear_color(rect, r.clear_color.map(unorm8), r.color_mask);
+            });
         }
+        let r = &self.state.raster;
         if mask & GL_DEPTH_BUFFER_BIT != 0 && r.depth_mask {
             self.framebuffer.clear_depth(rect, unorm24(r.clear_depth as f32));
         }

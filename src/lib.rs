@@ -25,6 +25,8 @@ pub mod convert;
 pub mod gl;
 pub mod glu;
 pub mod glut;
+#[cfg(feature = "capi")]
+pub mod glx;
 pub mod list;
 pub mod proc_address;
 pub mod raster;

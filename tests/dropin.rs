@@ -79,7 +79,11 @@ fn exported_functions(lib: &std::path::Path) -> std::collections::BTreeSet<Strin
 fn reason(soname: &str, name: &str, declared_in_gl_h: &std::collections::BTreeSet<String>) -> &'static str {
     let starts = |p: &[&str]| p.iter().any(|p| name.starts_with(p));
     match () {
-        _ if name.starts_with("glX") => "GLX: not implemented yet",
+        _ if matches!(name, "glXCreatePbuffer" | "glXDestroyPbuffer") => {
+            "GLX pbuffers: gerel presents into X drawables, and a pbuffer has none (not yet)"
+        }
+        _ if name == "glXUseXFont" => "GLX fonts: need glBitmap, not yet",
+        _ if name.starts_with("glX") => "GLX extensions gerel does not advertise (it offers GLX_ARB_get_proc_address)",
         _ if name.starts_with("OSMesa") => "OSMesa calls not implemented yet",
         _ if declared_in_gl_h.contains(name) => {
             "GL 1.0–1.3 (declared in GL/gl.h) not implemented yet: texturing, blending, stencil/alpha test, fog, \

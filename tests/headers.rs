@@ -22,10 +22,15 @@ struct Header {
     preamble: &'static str,
 }
 
+fn is_glx(n: &str) -> bool {
+    n.starts_with("GLX") || n.starts_with("glX") || n.starts_with("__GLX")
+}
+
 fn is_gl(n: &str) -> bool {
-    (n.starts_with("GL_")
-        || (n.starts_with("gl") && !n.starts_with("glu"))
-        || n.starts_with("GL") && !n.starts_with("GLU"))
+    !is_glx(n)
+        && (n.starts_with("GL_")
+            || (n.starts_with("gl") && !n.starts_with("glu"))
+            || n.starts_with("GL") && !n.starts_with("GLU"))
         && !n.starts_with("GLUquadric")
 }
 
@@ -56,6 +61,14 @@ const HEADERS: &[Header] = &[
         preamble: "typedef void (*GLUTproc)();\n",
     },
     Header {
+        file: "glx.h",
+        guard: "GEREL_GLX_H",
+        // Display, XVisualInfo, Bool, Window and Pixmap are Xlib's.
+        includes: &["X11/Xlib.h", "X11/Xutil.h", "GL/gl.h"],
+        owns: is_glx,
+        preamble: "",
+    },
+    Header {
         file: "osmesa.h",
         guard: "GEREL_OSMESA_H",
         includes: &["GL/gl.h"],
@@ -64,6 +77,10 @@ const HEADERS: &[Header] = &[
         preamble: "typedef void (*OSMESAproc)();\n",
     },
 ];
+
+/// The system's headers that gerel's are checked against.
+const SYSTEM_HEADERS: &str =
+    "#include <GL/gl.h>\n#include <GL/glu.h>\n#include <GL/freeglut.h>\n#include <GL/glx.h>\n#include <GL/osmesa.h>\n";
 
 /// Wrappers freeglut ships around its standard header.
 const WRAPPERS: &[(&str, &str)] = &[
@@ -107,7 +124,7 @@ fn all_names(text: &str) -> BTreeSet<String> {
         } else {
             None
         };
-        if let Some(n) = name.filter(|n| !n.is_empty() && !n.starts_with("__")) {
+        if let Some(n) = name.filter(|n| !n.is_empty() && (!n.starts_with("__") || n.starts_with("__GLX"))) {
             names.insert(n.to_string());
         }
     }
@@ -221,8 +238,7 @@ fn headers_agree_with_the_system_headers() {
         .map(|h| (h.file.to_string(), std::fs::read_to_string(dir.join(h.file)).expect("generated header")))
         .collect();
     // 1. Every constant gerel defines has the value the system headers give it.
-    let mut c =
-        String::from("#include <GL/gl.h>\n#include <GL/glu.h>\n#include <GL/freeglut.h>\n#include <GL/osmesa.h>\n");
+    let mut c = String::from(SYSTEM_HEADERS);
     let mut checked = 0;
     for (_, text) in &ours {
         for (name, value) in numeric_defines(text) {
@@ -251,8 +267,7 @@ fn headers_agree_with_the_system_headers() {
 fn every_constant_is_known_to_the_system_headers() {
     // A name only gerel defines would be a typo or an invention.
     let dir = root().join("include").join("GL");
-    let mut c =
-        String::from("#include <GL/gl.h>\n#include <GL/glu.h>\n#include <GL/freeglut.h>\n#include <GL/osmesa.h>\n");
+    let mut c = String::from(SYSTEM_HEADERS);
     for h in HEADERS {
         let text = std::fs::read_to_string(dir.join(h.file)).expect("generated header");
         for (name, _) in numeric_defines(&text) {

@@ -7,6 +7,7 @@
 
 mod common;
 
+use common::x11::{Xvfb, find_window};
 use common::{cargo_build, root, run as check};
 use gerel::glut::surface::x11::read_window;
 use std::io::{BufRead, BufReader, Read};
@@ -16,8 +17,8 @@ use std::sync::mpsc::{Receiver, channel};
 use std::time::{Duration, Instant};
 use x11rb::connection::Connection;
 use x11rb::protocol::xproto::{
-    AtomEnum, BUTTON_PRESS_EVENT, BUTTON_RELEASE_EVENT, ClientMessageEvent, ConfigureWindowAux, ConnectionExt as _,
-    EventMask, KEY_PRESS_EVENT, KEY_RELEASE_EVENT, MOTION_NOTIFY_EVENT,
+    BUTTON_PRESS_EVENT, BUTTON_RELEASE_EVENT, ClientMessageEvent, ConfigureWindowAux, ConnectionExt as _, EventMask,
+    KEY_PRESS_EVENT, KEY_RELEASE_EVENT, MOTION_NOTIFY_EVENT,
 };
 use x11rb::protocol::xtest::ConnectionExt as _;
 use x11rb::rust_connection::RustConnection;
@@ -48,34 +49,6 @@ fn build_program_once() -> PathBuf {
             .args(["-lgerel", "-lm"]),
     );
     exe
-}
-
-/// An Xvfb server on a free display, stopped when dropped.
-struct Xvfb {
-    server: Child,
-    display: String,
-}
-
-impl Xvfb {
-    fn start() -> Xvfb {
-        let mut server = Command::new("Xvfb")
-            .args(["-displayfd", "1", "-screen", "0", "640x480x24", "-nolisten", "tcp"])
-            .stdout(Stdio::piped())
-            .stderr(Stdio::null())
-            .spawn()
-            .expect("Xvfb must be installed for the window tests (apt-get install -y xvfb)");
-        let mut number = String::new();
-        BufReader::new(server.stdout.take().unwrap()).read_line(&mut number).unwrap();
-        assert!(!number.trim().is_empty(), "Xvfb did not report its display");
-        Xvfb { server, display: format!(":{}", number.trim()) }
-    }
-}
-
-impl Drop for Xvfb {
-    fn drop(&mut self) {
-        let _ = self.server.kill();
-        let _ = self.server.wait();
-    }
 }
 
 /// The program under test, its stdout read line by line.
@@ -134,21 +107,6 @@ fn headless_image(exe: &Path, args: &[&str], name: &str) -> Vec<u8> {
     tiny_skia::Pixmap::load_png(&png).expect("headless PNG").data().to_vec()
 }
 
-fn find_window(conn: &RustConnection, root_window: u32) -> u32 {
-    let deadline = Instant::now() + TIMEOUT;
-    while Instant::now() < deadline {
-        let children = conn.query_tree(root_window).unwrap().reply().unwrap().children;
-        for w in children {
-            let name = conn.get_property(false, w, AtomEnum::WM_NAME, AtomEnum::STRING, 0, 64).unwrap().reply();
-            if name.is_ok_and(|n| n.value == TITLE.as_bytes()) {
-                return w;
-            }
-        }
-        std::thread::sleep(Duration::from_millis(10));
-    }
-    panic!("no window titled {TITLE:?} appeared");
-}
-
 fn keycode(conn: &RustConnection, keysym: u32) -> u8 {
     let setup = conn.setup();
     let (min, max) = (setup.min_keycode, setup.max_keycode);
@@ -181,7 +139,7 @@ fn a_glut_window_on_xvfb_shows_the_frame_and_delivers_input_resize_and_close() {
 
     let (conn, screen) = RustConnection::connect(Some(&server.display)).unwrap();
     let root_window = conn.setup().roots[screen].root;
-    let window = find_window(&conn, root_window);
+    let window = find_window(&conn, TITLE, root_window);
     let geometry = conn.get_geometry(window).unwrap().reply().unwrap();
     assert_eq!((geometry.x, geometry.y, geometry.width, geometry.height), (10, 20, 200, 150), "window geometry");
     let shown = read_window(&conn, window, 200, 150).unwrap();

@@ -2005,6 +2005,10 @@ GLboolean glIsList(GLuint list);
 
 void glListBase(GLuint base);
 
+void glDrawBuffer(GLenum mode);
+
+void glReadBuffer(GLenum mode);
+
 #ifdef __cplusplus
 }  // extern "C"
 #endif  // __cplusplus

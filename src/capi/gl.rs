@@ -1108,6 +1108,8 @@ pub extern "C" fn glFrustum(l: GLdouble, r: GLdouble, b: GLdouble, t: GLdouble, 
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glViewport(x: GLint, y: GLint, w: GLsizei, h: GLsizei) {
+    // A GLX drawable may have been resized: Mesa revalidates its size here too.
+    crate::glx::revalidate();
     with_current((), |c| c.viewport(x, y, w, h));
 }
 
@@ -1506,6 +1508,7 @@ pub extern "C" fn glFlush() {
     with_current((), |c| c.finish());
     super::osmesa::after_flush();
     super::glut::after_flush();
+    crate::glx::after_flush();
 }
 
 #[unsafe(no_mangle)]
@@ -1740,4 +1743,24 @@ pub extern "C" fn glIsList(list: GLuint) -> GLboolean {
 #[unsafe(no_mangle)]
 pub extern "C" fn glListBase(base: GLuint) {
     with_current((), |c| c.list_base(base));
+}
+
+// ---------------------------------------------------------- colour buffers
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glDrawBuffer(mode: GLenum) {
+    with_current((), |c| {
+        if let Some(b) = enum_or_error::<ColorBuffer>(c, mode) {
+            c.draw_buffer(b);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glReadBuffer(mode: GLenum) {
+    with_current((), |c| {
+        if let Some(b) = enum_or_error::<ColorBuffer>(c, mode) {
+            c.read_buffer(b);
+        }
+    });
 }

@@ -8,6 +8,7 @@
 pub mod gl;
 pub mod glut;
 pub mod glut_exports;
+pub mod glx;
 pub mod osmesa;
 
 // What `glut_exports` expects of its parent (it is shared with refglut/).

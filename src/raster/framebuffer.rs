@@ -22,8 +22,13 @@ pub fn unorm24(z: f32) -> u32 {
 pub struct Framebuffer {
     width: usize,
     height: usize,
-    /// RGBA8, one `[r, g, b, a]` per pixel, top row first.
+    /// RGBA8, one `[r, g, b, a]` per pixel, top row first: the colour buffer
+    /// drawn into (of a double-buffered drawable: back or front, see `other`).
     pub color: Vec<[u8; 4]>,
+    /// The other colour buffer of a double-buffered drawable (empty when
+    /// single-buffered); `color` is the front one when `drawing_front`.
+    other: Vec<[u8; 4]>,
+    drawing_front: bool,
     /// 24-bit depth, top row first.
     pub depth: Vec<u32>,
     /// 8-bit stencil, top row first.
@@ -45,7 +50,53 @@ impl Framebuffer {
     pub fn with_visual(width: usize, height: usize, depth_bits: u8, stencil_bits: u8) -> Self {
         let n = width * height;
         let (depth, stencil) = (vec![0x00ff_ffff; n], vec![0; n]);
-        Framebuffer { width, height, color: vec![[0, 0, 0, 0]; n], depth, stencil, depth_bits, stencil_bits }
+        let color = vec![[0, 0, 0, 0]; n];
+        Framebuffer {
+            width,
+            height,
+            color,
+            other: Vec::new(),
+            drawing_front: true,
+            depth,
+            stencil,
+            depth_bits,
+            stencil_bits,
+        }
+    }
+    /// Give the drawable a back buffer (drawn into from now on) or take it away.
+    pub fn set_double_buffered(&mut self, double: bool) {
+        self.select(true);
+        self.other = if double { vec![[0, 0, 0, 0]; self.width * self.height] } else { Vec::new() };
+        self.select(!double);
+    }
+    /// The drawable has a back buffer.
+    pub fn double_buffered(&self) -> bool {
+        !self.other.is_empty()
+    }
+    /// Draw into the front (`true`) or back colour buffer from now on (a
+    /// single-buffered drawable has only the front one).
+    pub fn select(&mut self, front: bool) {
+        if front != self.drawing_front && !self.other.is_empty() {
+            std::mem::swap(&mut self.color, &mut self.other);
+            self.drawing_front = front;
+        }
+    }
+    /// The front colour buffer (what a window shows), top row first.
+    pub fn front(&self) -> &[[u8; 4]] {
+        if self.drawing_front { &self.color } else { &self.other }
+    }
+    /// The colour buffer `glReadBuffer` names: front or back.
+    pub fn read_plane(&self, front: bool) -> &[[u8; 4]] {
+        if front == self.drawing_front || self.other.is_empty() { &self.color } else { &self.other }
+    }
+    /// `glXSwapBuffers`: the back buffer becomes what the front shows; the back
+    /// keeps its contents (as Mesa's software drivers copy rather than flip).
+    pub fn swap_buffers(&mut self) {
+        if !self.other.is_empty() {
+            let (front, back) =
+                if self.drawing_front { (&mut self.color, &self.other) } else { (&mut self.other, &self.color) };
+            front.copy_from_slice(back);
+        }
     }
     /// Width in pixels.
     pub fn width(&self) -> usize {
@@ -121,6 +172,27 @@ mod tests {
         assert_eq!(unorm8(-1.0), 0);
         assert_eq!(unorm8(f32::NAN), 0);
         assert_eq!(unorm8(7.0), 255);
+    }
+
+    #[test]
+    fn front_and_back_buffers() {
+        let mut fb = Framebuffer::new(2, 1);
+        fb.set_double_buffered(true);
+        fb.color[0] = [1, 2, 3, 4]; // drawn into the back buffer
+        assert_eq!(fb.front()[0], [0, 0, 0, 0]);
+        assert_eq!(fb.read_plane(false)[0], [1, 2, 3, 4]);
+        fb.swap_buffers();
+        assert_eq!(fb.front()[0], [1, 2, 3, 4]);
+        assert_eq!(fb.read_plane(false)[0], [1, 2, 3, 4]); // the back keeps its contents
+        fb.select(true);
+        fb.color[1] = [9, 9, 9, 9]; // now into the front
+        assert_eq!(fb.front()[1], [9, 9, 9, 9]);
+        assert_eq!(fb.read_plane(false)[1], [0, 0, 0, 0]);
+        let mut single = Framebuffer::new(1, 1);
+        single.select(false); // no back buffer: stays on the front
+        single.color[0] = [5, 5, 5, 5];
+        assert_eq!(single.front()[0], [5, 5, 5, 5]);
+        assert!(!single.double_buffered());
     }
 
     #[test]

@@ -488,3 +488,52 @@ gl_enum! {
         CompileAndExecute = GL_COMPILE_AND_EXECUTE,
     }
 }
+
+gl_enum! {
+    /// `glDrawBuffer` / `glReadBuffer` names.
+    pub enum ColorBuffer {
+        /// `GL_NONE`
+        None = GL_NONE,
+        /// `GL_FRONT_LEFT`
+        FrontLeft = GL_FRONT_LEFT,
+        /// `GL_FRONT_RIGHT`
+        FrontRight = GL_FRONT_RIGHT,
+        /// `GL_BACK_LEFT`
+        BackLeft = GL_BACK_LEFT,
+        /// `GL_BACK_RIGHT`
+        BackRight = GL_BACK_RIGHT,
+        /// `GL_FRONT`
+        Front = GL_FRONT,
+        /// `GL_BACK`
+        Back = GL_BACK,
+        /// `GL_LEFT`
+        Left = GL_LEFT,
+        /// `GL_RIGHT`
+        Right = GL_RIGHT,
+        /// `GL_FRONT_AND_BACK`
+        FrontAndBack = GL_FRONT_AND_BACK,
+        /// `GL_AUX0`
+        Aux0 = GL_AUX0,
+        /// `GL_AUX1`
+        Aux1 = GL_AUX1,
+        /// `GL_AUX2`
+        Aux2 = GL_AUX2,
+        /// `GL_AUX3`
+        Aux3 = GL_AUX3,
+    }
+}
+
+impl ColorBuffer {
+    /// The colour buffer it names on a mono drawable without aux buffers:
+    /// `Some(true)` the front, `Some(false)` the back (only if `double`),
+    /// `None` a buffer the drawable lacks (`GL_INVALID_OPERATION`).
+    /// `GL_NONE` and `GL_FRONT_AND_BACK` name the front here (see the callers).
+    pub fn plane(self, double: bool) -> Option<bool> {
+        match self {
+            ColorBuffer::None | ColorBuffer::FrontLeft | ColorBuffer::Front | ColorBuffer::Left => Some(true),
+            ColorBuffer::FrontAndBack => Some(true),
+            ColorBuffer::BackLeft | ColorBuffer::Back if double => Some(false),
+            _ => None,
+        }
+    }
+}

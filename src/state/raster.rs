@@ -1,7 +1,7 @@
 //! Rasterization and per-fragment state: culling, polygon modes, depth, masks,
 //! scissor, clear values, point and line sizes, hints.
 
-use super::enums::{CompareFunc, Face, FrontFace, HintMode, PolygonMode, ShadeModel};
+use super::enums::{ColorBuffer, CompareFunc, Face, FrontFace, HintMode, PolygonMode, ShadeModel};
 
 /// A rectangle in window coordinates (GL's y-up convention).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -55,6 +55,10 @@ pub struct RasterState {
     pub dither: bool,
     /// `glHint` values, by target: perspective, point, line, polygon, fog.
     pub hints: [HintMode; 5],
+    /// `glDrawBuffer`.
+    pub draw_buffer: ColorBuffer,
+    /// `glReadBuffer`.
+    pub read_buffer: ColorBuffer,
 }
 
 impl RasterState {
@@ -79,6 +83,8 @@ impl RasterState {
             clear_stencil: 0,
             dither: true,
             hints: [HintMode::DontCare; 5],
+            draw_buffer: ColorBuffer::Front,
+            read_buffer: ColorBuffer::Front,
         }
     }
 }

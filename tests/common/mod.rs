@@ -3,6 +3,8 @@
 //! and building and running the programs the tests compare.
 #![allow(dead_code)]
 
+pub mod x11;
+
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
