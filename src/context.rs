@@ -206,24 +206,39 @@ impl Context {
         }
     }
 
-    /// Point the framebuffer's drawn colour buffer at the one `glDrawBuffer`
-    /// names. `GL_FRONT_AND_BACK` draws into the front only (not yet both).
-    fn select_draw_buffer(&mut self) {
+    /// Run `draw` against the colour buffer(s) `glDrawBuffer` names.
+    fn with_draw_buffer(&mut self, draw: impl Fn(&mut Self)) {
+        let buffer = self.state.raster.draw_buffer;
         let double = self.framebuffer.double_buffered();
-        let front = self.state.raster.draw_buffer.plane(double).unwrap_or(true);
-        self.framebuffer.select(front);
-    }
-
-    /// Run `draw` with the colour writes `glDrawBuffer(GL_NONE)` leaves out.
-    fn with_draw_buffer(&mut self, draw: impl FnOnce(&mut Self)) {
-        self.select_draw_buffer();
-        if self.state.raster.draw_buffer == ColorBuffer::None {
+        if buffer == ColorBuffer::None {
+            // No colour buffer: depth (and stencil) still take the fragments.
             let mask = std::mem::take(&mut self.state.raster.color_mask); // all false
             draw(self);
             self.state.raster.color_mask = mask;
+        } else if buffer.both(double) {
+            // Every fragment goes to both: draw into the back, then into the
+            // front from the same depth and stencil, so the same fragments pass.
+            let (depth, stencil) = (self.framebuffer.depth.clone(), self.framebuffer.stencil.clone());
+            self.framebuffer.select(false);
+            draw(self);
+            let depth = std::mem::replace(&mut self.framebuffer.depth, depth);
+            let stencil = std::mem::replace(&mut self.framebuffer.stencil, stencil);
+            self.framebuffer.select(true);
+            draw(self);
+            (self.framebuffer.depth, self.framebuffer.stencil) = (depth, stencil);
         } else {
+            self.framebuffer.select(buffer.plane(double).unwrap_or(true));
             draw(self);
         }
+    }
+
+    /// An argument error of a command display lists compile, found before the
+    /// command could be made: inside `glNewList` it is compiled and raised each
+    /// time the list runs (Mesa's compile errors), and raised now unless the
+    /// list is only compiled.
+    pub fn command_error(&mut self, e: GlError) {
+        compile!(self; |c| c.command_error(e));
+        self.error.set(e);
     }
 
     /// Record an error (the C ABI uses this for enums it cannot convert).
@@ -238,7 +253,7 @@ impl Context {
 
     /// For commands illegal between `glBegin` and `glEnd`: records
     /// `GL_INVALID_OPERATION` and returns false there.
-    fn outside_begin(&mut self) -> bool {
+    pub(crate) fn outside_begin(&mut self) -> bool {
         if self.begin_mode.is_some() {
             self.error.set(GlError::InvalidOperation);
             return false;
@@ -889,8 +904,8 @@ impl Context {
         fetched: Fetched,
         fetch: &mut dyn FnMut(usize, &mut VertexIn),
     ) {
-        self.lists.record(Command::Begin(mode));
         let c = self.state.current;
+        let mut body = Vec::with_capacity(count * 2);
         for i in 0..count {
             let mut v = VertexIn {
                 position: [0.0, 0.0, 0.0, 1.0],
@@ -902,21 +917,21 @@ impl Context {
             };
             fetch(i, &mut v);
             if fetched.normal {
-                self.lists.record(Command::Normal(v.normal));
+                body.push(Command::Normal(v.normal));
             }
             if fetched.color {
-                self.lists.record(Command::Color(v.color));
+                body.push(Command::Color(v.color));
             }
             if fetched.texcoord {
-                self.lists.record(Command::TexCoord(v.texcoord));
+                body.push(Command::TexCoord(v.texcoord));
             }
             if fetched.edge_flag {
                 let flag = v.edge_flag;
-                self.lists.record(Command::Call(Box::new(move |c: &mut Context| c.edge_flag(flag))));
+                body.push(Command::Call(Box::new(move |c: &mut Context| c.edge_flag(flag))));
             }
-            self.lists.record(Command::Vertex(v.position));
+            body.push(Command::Vertex(v.position));
         }
-        self.lists.record(Command::End);
+        self.lists.record(Command::Arrays(mode, body));
     }
 
     /// Run a batch of vertices through the pipeline.
@@ -1325,6 +1340,10 @@ impl Gl for Context {
                 MaterialParam::ColorIndexes => m.color_indexes = [p[0], p[1], p[2]],
             }
         }
+        // What colour material tracks keeps the current colour (Mesa ignores
+        // glMaterial for those parameters while it is enabled).
+        let color = self.state.current.color;
+        self.state.lighting.apply_color_material(color);
         if self.in_begin() {
             // glMaterial between glBegin and glEnd applies from the next vertex on.
             self.batch.materials.push(self.state.lighting.materials);

@@ -32,6 +32,10 @@ pub enum Command {
     Color([f32; 4]),
     /// `glTexCoord`.
     TexCoord([f32; 4]),
+    /// A compiled `glDrawArrays` / `glDrawElements`: the elements' vertex
+    /// commands, replayed as one primitive — or, inside `glBegin`, refused
+    /// with `GL_INVALID_OPERATION` as a whole (as Mesa refuses its list node).
+    Arrays(PrimitiveMode, Vec<Command>),
     /// Any other compiled command.
     Call(Replay),
 }
@@ -182,6 +186,15 @@ impl Context {
             Command::Normal(n) => self.normal3(n[0], n[1], n[2]),
             Command::Color(c) => self.color4(c[0], c[1], c[2], c[3]),
             Command::TexCoord(t) => self.tex_coord4(t[0], t[1], t[2], t[3]),
+            Command::Arrays(mode, body) => {
+                if self.outside_begin() {
+                    self.open_primitive(*mode, true);
+                    for command in body {
+                        self.replay(command);
+                    }
+                    self.end();
+                }
+            }
             Command::Call(f) => f(self),
         }
     }

@@ -1,10 +1,10 @@
 //! OpenGL 1.3 entry points.
 #![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments, missing_docs)]
 
-use super::{enum_or_error, slice, with_current};
+use super::{enum_or_error, enum_or_error_now, slice, with_current};
 use crate::Context;
 use crate::consts::*;
-use crate::context::ArrayPointer;
+use crate::context::{ArrayPointer, Fetched};
 use crate::convert::*;
 use crate::gl::Gl;
 use crate::state::enums::*;
@@ -753,7 +753,7 @@ pub extern "C" fn glEnd() {
 // ------------------------------------------------------------ vertex arrays
 
 fn client_array(ctx: &mut Context, array: GLenum) -> Option<ClientArray> {
-    enum_or_error(ctx, array)
+    enum_or_error_now(ctx, array)
 }
 
 #[unsafe(no_mangle)]
@@ -934,7 +934,8 @@ pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
             return invalid_value(c);
         }
         if !c.arrays.vertex.enabled {
-            return;
+            // Nothing to draw, but still the errors (and the compiled draw) of one.
+            return c.draw_fetched(m, 0, false, Fetched::default(), &mut |_, _| {});
         }
         let arrays = c.arrays;
         // SAFETY: the application promises elements first..first+count exist.
@@ -957,10 +958,10 @@ pub unsafe extern "C" fn glDrawElements(mode: GLenum, count: GLsizei, ty: GLenum
             GL_UNSIGNED_BYTE => 1,
             GL_UNSIGNED_SHORT => 2,
             GL_UNSIGNED_INT => 4,
-            _ => return c.record_error(GlError::InvalidEnum),
+            _ => return c.command_error(GlError::InvalidEnum),
         };
         if !c.arrays.vertex.enabled || indices.is_null() {
-            return;
+            return c.draw_fetched(m, 0, true, Fetched::default(), &mut |_, _| {});
         }
         let arrays = c.arrays;
         let base = indices as usize;
@@ -989,7 +990,7 @@ type InterleavedLayout = (i32, Option<(i32, DataType)>, bool, i32, usize, usize,
 #[unsafe(no_mangle)]
 pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: *const c_void) {
     with_current((), |c| {
-        let Some(f) = enum_or_error::<InterleavedFormat>(c, format) else {
+        let Some(f) = enum_or_error_now::<InterleavedFormat>(c, format) else {
             return;
         };
         if stride < 0 {
@@ -1288,7 +1289,7 @@ pub unsafe extern "C" fn glGetLightfv(light: GLenum, pname: GLenum, params: *mut
         let Some(i) = light_index(c, light) else {
             return;
         };
-        let Some(p) = enum_or_error::<LightParam>(c, pname) else {
+        let Some(p) = enum_or_error_now::<LightParam>(c, pname) else {
             return;
         };
         if let Some(v) = c.get_light(i, p) {
@@ -1303,7 +1304,7 @@ pub unsafe extern "C" fn glGetLightiv(light: GLenum, pname: GLenum, params: *mut
         let Some(i) = light_index(c, light) else {
             return;
         };
-        let Some(p) = enum_or_error::<LightParam>(c, pname) else {
+        let Some(p) = enum_or_error_now::<LightParam>(c, pname) else {
             return;
         };
         if let Some(v) = c.get_light(i, p) {
@@ -1319,10 +1320,10 @@ pub unsafe extern "C" fn glGetLightiv(light: GLenum, pname: GLenum, params: *mut
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetMaterialfv(face: GLenum, pname: GLenum, params: *mut GLfloat) {
     with_current((), |c| {
-        let Some(f) = enum_or_error::<Face>(c, face) else {
+        let Some(f) = enum_or_error_now::<Face>(c, face) else {
             return;
         };
-        let Some(p) = enum_or_error::<MaterialParam>(c, pname) else {
+        let Some(p) = enum_or_error_now::<MaterialParam>(c, pname) else {
             return;
         };
         if let Some(v) = c.get_material(f, p) {
@@ -1334,10 +1335,10 @@ pub unsafe extern "C" fn glGetMaterialfv(face: GLenum, pname: GLenum, params: *m
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetMaterialiv(face: GLenum, pname: GLenum, params: *mut GLint) {
     with_current((), |c| {
-        let Some(f) = enum_or_error::<Face>(c, face) else {
+        let Some(f) = enum_or_error_now::<Face>(c, face) else {
             return;
         };
-        let Some(p) = enum_or_error::<MaterialParam>(c, pname) else {
+        let Some(p) = enum_or_error_now::<MaterialParam>(c, pname) else {
             return;
         };
         if let Some(v) = c.get_material(f, p) {
@@ -1377,6 +1378,10 @@ pub extern "C" fn glShadeModel(mode: GLenum) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glEnable(cap: GLenum) {
     with_current((), |c| {
+        // Mesa's compatibility contexts take the client arrays here too.
+        if let Ok(a) = ClientArray::try_from(cap) {
+            return c.set_client_state(a, true);
+        }
         if let Some(cap) = enum_or_error::<Capability>(c, cap) {
             c.enable(cap);
         }
@@ -1386,6 +1391,9 @@ pub extern "C" fn glEnable(cap: GLenum) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glDisable(cap: GLenum) {
     with_current((), |c| {
+        if let Ok(a) = ClientArray::try_from(cap) {
+            return c.set_client_state(a, false);
+        }
         if let Some(cap) = enum_or_error::<Capability>(c, cap) {
             c.disable(cap);
         }
@@ -1398,7 +1406,7 @@ pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
         if let Ok(a) = ClientArray::try_from(cap) {
             return c.is_array_enabled(a) as GLboolean;
         }
-        match enum_or_error::<Capability>(c, cap) {
+        match enum_or_error_now::<Capability>(c, cap) {
             Some(cap) => c.is_enabled(cap) as GLboolean,
             None => 0,
         }
@@ -1525,7 +1533,7 @@ pub extern "C" fn glGetError() -> GLenum {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
-    with_current(std::ptr::null(), |c| match enum_or_error::<StringName>(c, name) {
+    with_current(std::ptr::null(), |c| match enum_or_error_now::<StringName>(c, name) {
         Some(n) => c.get_string(n).as_ptr(),
         None => std::ptr::null(),
     })
@@ -1597,7 +1605,7 @@ pub unsafe extern "C" fn glGetDoublev(pname: GLenum, params: *mut GLdouble) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glPixelStorei(pname: GLenum, param: GLint) {
     with_current((), |c| {
-        if let Some(p) = enum_or_error::<PixelStoreParam>(c, pname) {
+        if let Some(p) = enum_or_error_now::<PixelStoreParam>(c, pname) {
             c.pixel_store(p, param);
         }
     });
@@ -1619,10 +1627,10 @@ pub unsafe extern "C" fn glReadPixels(
     pixels: *mut c_void,
 ) {
     with_current((), |c| {
-        let Some(f) = enum_or_error::<PixelFormat>(c, format) else {
+        let Some(f) = enum_or_error_now::<PixelFormat>(c, format) else {
             return;
         };
-        let Some(t) = enum_or_error::<PixelType>(c, ty) else {
+        let Some(t) = enum_or_error_now::<PixelType>(c, ty) else {
             return;
         };
         if w < 0 || h < 0 {
@@ -1663,7 +1671,7 @@ pub extern "C" fn glPopClientAttrib() {
 #[unsafe(no_mangle)]
 pub extern "C" fn glNewList(list: GLuint, mode: GLenum) {
     with_current((), |c| {
-        if let Some(m) = enum_or_error::<ListMode>(c, mode) {
+        if let Some(m) = enum_or_error_now::<ListMode>(c, mode) {
             c.new_list(list, m);
         }
     });

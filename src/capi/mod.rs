@@ -60,8 +60,22 @@ pub(crate) fn with_current<R>(default: R, f: impl FnOnce(&mut Context) -> R) -> 
     }
 }
 
-/// Convert a `GLenum` to a typed enum, or record `GL_INVALID_ENUM` and return `None`.
+/// Convert a `GLenum` argument of a command display lists compile to a typed
+/// enum, or report `GL_INVALID_ENUM` and return `None`. Inside `glNewList` the
+/// error is compiled too and raised each time the list runs, as Mesa does.
 pub(crate) fn enum_or_error<T: TryFrom<u32>>(ctx: &mut Context, value: u32) -> Option<T> {
+    match T::try_from(value) {
+        Ok(v) => Some(v),
+        Err(_) => {
+            ctx.command_error(GlError::InvalidEnum);
+            None
+        }
+    }
+}
+
+/// As [`enum_or_error`], for the commands that are never compiled (queries,
+/// client state, pixel store, list management): the error is raised now.
+pub(crate) fn enum_or_error_now<T: TryFrom<u32>>(ctx: &mut Context, value: u32) -> Option<T> {
     match T::try_from(value) {
         Ok(v) => Some(v),
         Err(_) => {

@@ -527,7 +527,8 @@ impl ColorBuffer {
     /// The colour buffer it names on a mono drawable without aux buffers:
     /// `Some(true)` the front, `Some(false)` the back (only if `double`),
     /// `None` a buffer the drawable lacks (`GL_INVALID_OPERATION`).
-    /// `GL_NONE` and `GL_FRONT_AND_BACK` name the front here (see the callers).
+    /// `GL_NONE`, `GL_LEFT` and `GL_FRONT_AND_BACK` name the front here (see
+    /// [`ColorBuffer::both`]).
     pub fn plane(self, double: bool) -> Option<bool> {
         match self {
             ColorBuffer::None | ColorBuffer::FrontLeft | ColorBuffer::Front | ColorBuffer::Left => Some(true),
@@ -535,5 +536,10 @@ impl ColorBuffer {
             ColorBuffer::BackLeft | ColorBuffer::Back if double => Some(false),
             _ => None,
         }
+    }
+
+    /// It names both colour buffers of a double-buffered mono drawable.
+    pub fn both(self, double: bool) -> bool {
+        double && matches!(self, ColorBuffer::FrontAndBack | ColorBuffer::Left)
     }
 }

@@ -348,6 +348,49 @@ static void lists(void) {
     glEnd();
     err("glNewList inside glBegin");
     glLoadIdentity();
+    /* A bad enum in a compiled command is an error now (COMPILE_AND_EXECUTE) and each time it runs. */
+    glNewList(7, GL_COMPILE_AND_EXECUTE);
+    glBegin(10000);
+    glEnd();
+    glEndList();
+    err("compiled glBegin(bad) while compiling");
+    glCallList(7);
+    err("compiled glBegin(bad) when called");
+    glNewList(8, GL_COMPILE);
+    glShadeModel(GL_TRIANGLES);
+    glEndList();
+    err("compiled glShadeModel(bad), GL_COMPILE");
+    glCallList(8);
+    err("compiled glShadeModel(bad) when called");
+    /* A compiled array draw run inside glBegin is refused whole. */
+    glNewList(9, GL_COMPILE);
+    glDrawArrays(GL_QUADS, 0, 4); /* arrays disabled: still compiled */
+    glEndList();
+    glBegin(GL_QUADS);
+    glCallList(9);
+    glEnd();
+    err("compiled glDrawArrays inside glBegin");
+    glDeleteLists(5, 5);
+    /* glEnable takes client arrays too (compatibility). */
+    glEnable(GL_NORMAL_ARRAY);
+    printf("%-40s %d\n", "glEnable(GL_NORMAL_ARRAY) enables it", glIsEnabled(GL_NORMAL_ARRAY));
+    glDisable(GL_NORMAL_ARRAY);
+    err("glEnable/glDisable(GL_NORMAL_ARRAY)");
+    /* glMaterial leaves what colour material tracks alone. */
+    GLfloat red[4] = {1, 0, 0, 1}, green[4] = {0, 1, 0, 1};
+    glColorMaterial(GL_FRONT_AND_BACK, GL_DIFFUSE);
+    glEnable(GL_COLOR_MATERIAL);
+    glColor4fv(green);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, red);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, red);
+    print_floats("tracked diffuse after glMaterial(red)", GL_CURRENT_COLOR, 4);
+    GLfloat m[4];
+    glGetMaterialfv(GL_FRONT, GL_DIFFUSE, m);
+    printf("%-40s %g %g %g %g\n", "diffuse (tracked)", m[0], m[1], m[2], m[3]);
+    glGetMaterialfv(GL_BACK, GL_AMBIENT, m);
+    printf("%-40s %g %g %g %g\n", "ambient (not tracked)", m[0], m[1], m[2], m[3]);
+    glDisable(GL_COLOR_MATERIAL);
+    glColor4f(1, 1, 1, 1);
 }
 
 int main(void) {
