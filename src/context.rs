@@ -278,6 +278,10 @@ impl Context {
             Capability::CullFace => s.raster.cull_enabled,
             Capability::ScissorTest => s.raster.scissor_test,
             Capability::Dither => s.raster.dither,
+            Capability::AlphaTest => s.raster.alpha_test,
+            Capability::StencilTest => s.raster.stencil_test,
+            Capability::Blend => s.raster.blend,
+            Capability::ColorLogicOp => s.raster.logic_op_enabled,
             Capability::Stored(v) => s.stored_caps.iter().any(|&(c, on)| c == v && on),
         }
     }
@@ -331,6 +335,10 @@ impl Context {
             Capability::CullFace => s.raster.cull_enabled = on,
             Capability::ScissorTest => s.raster.scissor_test = on,
             Capability::Dither => s.raster.dither = on,
+            Capability::AlphaTest => s.raster.alpha_test = on,
+            Capability::StencilTest => s.raster.stencil_test = on,
+            Capability::Blend => s.raster.blend = on,
+            Capability::ColorLogicOp => s.raster.logic_op_enabled = on,
             Capability::Stored(v) => match s.stored_caps.iter_mut().find(|(c, _)| *c == v) {
                 Some(entry) => entry.1 = on,
                 None => s.stored_caps.push((v, on)),
@@ -414,7 +422,8 @@ impl Context {
             StringName::Vendor => "gerel\0",
             StringName::Renderer => "gerel software rasterizer\0",
             StringName::Version => concat!("1.3 gerel ", env!("CARGO_PKG_VERSION"), "\0"),
-            StringName::Extensions => "GL_EXT_rescale_normal GL_EXT_separate_specular_color\0",
+            // Mesa ends the list with a space; programs that split it (piglit's glinfo) rely on that.
+            StringName::Extensions => "GL_EXT_rescale_normal GL_EXT_separate_specular_color \0",
         }
     }
 
@@ -583,6 +592,10 @@ impl Context {
             s.raster.cull_enabled = saved.raster.cull_enabled;
             s.raster.scissor_test = saved.raster.scissor_test;
             s.raster.dither = saved.raster.dither;
+            s.raster.alpha_test = saved.raster.alpha_test;
+            s.raster.stencil_test = saved.raster.stencil_test;
+            s.raster.blend = saved.raster.blend;
+            s.raster.logic_op_enabled = saved.raster.logic_op_enabled;
             s.stored_caps = saved.stored_caps.clone();
         }
         if has(GL_LIGHTING_BIT) {
@@ -601,6 +614,12 @@ impl Context {
             s.raster.read_buffer = saved.raster.read_buffer;
         }
         if has(GL_COLOR_BUFFER_BIT) {
+            s.raster.alpha_test = saved.raster.alpha_test;
+            s.raster.alpha_func = saved.raster.alpha_func;
+            s.raster.blend = saved.raster.blend;
+            s.raster.blend_func = saved.raster.blend_func;
+            s.raster.logic_op_enabled = saved.raster.logic_op_enabled;
+            s.raster.logic_op = saved.raster.logic_op;
             s.raster.draw_buffer = saved.raster.draw_buffer;
             s.raster.clear_color = saved.raster.clear_color;
             s.raster.color_mask = saved.raster.color_mask;
@@ -613,6 +632,8 @@ impl Context {
             s.raster.clear_depth = saved.raster.clear_depth;
         }
         if has(GL_STENCIL_BUFFER_BIT) {
+            s.raster.stencil_test = saved.raster.stencil_test;
+            s.raster.stencil = saved.raster.stencil;
             s.raster.clear_stencil = saved.raster.clear_stencil;
         }
         if has(GL_POLYGON_BIT) {
@@ -670,14 +691,6 @@ impl Context {
             HintTarget::Fog => 4,
         };
         self.state.raster.hints[i] = mode;
-    }
-
-    /// `glClearStencil`.
-    pub fn clear_stencil(&mut self, s: i32) {
-        compile!(self; |c| c.clear_stencil(s));
-        if self.outside_begin() {
-            self.state.raster.clear_stencil = s;
-        }
     }
 
     /// `glLoadTransposeMatrixf`.
@@ -803,6 +816,18 @@ impl Context {
             GL_DEPTH_WRITEMASK => vec![b(s.raster.depth_mask)],
             GL_DEPTH_CLEAR_VALUE => vec![s.raster.clear_depth],
             GL_STENCIL_CLEAR_VALUE => vec![s.raster.clear_stencil as f64],
+            GL_ALPHA_TEST_FUNC => vec![s.raster.alpha_func.0 as u32 as f64],
+            GL_ALPHA_TEST_REF => vec![s.raster.alpha_func.1 as f64],
+            GL_BLEND_SRC => vec![s.raster.blend_func.0 as u32 as f64],
+            GL_BLEND_DST => vec![s.raster.blend_func.1 as u32 as f64],
+            GL_LOGIC_OP_MODE => vec![s.raster.logic_op as u32 as f64],
+            GL_STENCIL_FUNC => vec![s.raster.stencil.func as u32 as f64],
+            GL_STENCIL_REF => vec![self.stencil_reference() as f64],
+            GL_STENCIL_VALUE_MASK => vec![s.raster.stencil.value_mask as f64],
+            GL_STENCIL_FAIL => vec![s.raster.stencil.ops[0] as u32 as f64],
+            GL_STENCIL_PASS_DEPTH_FAIL => vec![s.raster.stencil.ops[1] as u32 as f64],
+            GL_STENCIL_PASS_DEPTH_PASS => vec![s.raster.stencil.ops[2] as u32 as f64],
+            GL_STENCIL_WRITEMASK => vec![s.raster.stencil.write_mask as f64],
             GL_COLOR_CLEAR_VALUE => f4(s.raster.clear_color),
             GL_COLOR_WRITEMASK => s.raster.color_mask.iter().map(|&m| b(m)).collect(),
             GL_SCISSOR_BOX => rect(s.raster.scissor),
@@ -869,6 +894,12 @@ impl Context {
         self.batch.vertices.clear();
         self.batch.materials.clear();
         self.batch.materials.push(self.state.lighting.materials);
+    }
+
+    /// The stencil reference clamped to the stencil buffer's range (what GL uses and reports).
+    pub fn stencil_reference(&self) -> i32 {
+        let max = (1i32 << self.framebuffer.stencil_bits.min(8)) - 1;
+        self.state.raster.stencil.reference.clamp(0, max.max(0))
     }
 
     /// `glIsList`.
@@ -1154,7 +1185,7 @@ impl Gl for Context {
             self.framebuffer.clear_depth(rect, unorm24(r.clear_depth as f32));
         }
         if mask & GL_STENCIL_BUFFER_BIT != 0 {
-            self.framebuffer.clear_stencil(rect, r.clear_stencil as u8);
+            self.framebuffer.clear_stencil(rect, r.clear_stencil as u8, r.stencil.write_mask as u8);
         }
     }
 
@@ -1457,6 +1488,57 @@ impl Gl for Context {
                 v.texcoord = t;
             }
         });
+    }
+
+    fn alpha_func(&mut self, func: CompareFunc, reference: f32) {
+        compile!(self; |c| c.alpha_func(func, reference));
+        if self.outside_begin() {
+            // Mesa keeps the reference clamped for fixed-point colour buffers.
+            self.state.raster.alpha_func = (func, reference.clamp(0.0, 1.0));
+        }
+    }
+
+    fn blend_func(&mut self, src: BlendFactor, dst: BlendFactor) {
+        compile!(self; |c| c.blend_func(src, dst));
+        if self.outside_begin() {
+            self.state.raster.blend_func = (src, dst);
+        }
+    }
+
+    fn logic_op(&mut self, op: LogicOp) {
+        compile!(self; |c| c.logic_op(op));
+        if self.outside_begin() {
+            self.state.raster.logic_op = op;
+        }
+    }
+
+    fn stencil_func(&mut self, func: CompareFunc, reference: i32, mask: u32) {
+        compile!(self; |c| c.stencil_func(func, reference, mask));
+        if self.outside_begin() {
+            let st = &mut self.state.raster.stencil;
+            (st.func, st.reference, st.value_mask) = (func, reference, mask);
+        }
+    }
+
+    fn stencil_op(&mut self, fail: StencilAction, depth_fail: StencilAction, depth_pass: StencilAction) {
+        compile!(self; |c| c.stencil_op(fail, depth_fail, depth_pass));
+        if self.outside_begin() {
+            self.state.raster.stencil.ops = [fail, depth_fail, depth_pass];
+        }
+    }
+
+    fn stencil_mask(&mut self, mask: u32) {
+        compile!(self; |c| c.stencil_mask(mask));
+        if self.outside_begin() {
+            self.state.raster.stencil.write_mask = mask;
+        }
+    }
+
+    fn clear_stencil(&mut self, s: i32) {
+        compile!(self; |c| c.clear_stencil(s));
+        if self.outside_begin() {
+            self.state.raster.clear_stencil = s;
+        }
     }
 
     fn new_list(&mut self, list: u32, mode: ListMode) {

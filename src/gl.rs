@@ -70,6 +70,20 @@ pub trait Gl {
     fn color_mask(&mut self, r: bool, g: bool, b: bool, a: bool);
     fn scissor(&mut self, x: i32, y: i32, width: i32, height: i32);
     fn point_size(&mut self, size: f32);
+    /// `glAlphaFunc`.
+    fn alpha_func(&mut self, func: CompareFunc, reference: f32);
+    /// `glBlendFunc`.
+    fn blend_func(&mut self, src: BlendFactor, dst: BlendFactor);
+    /// `glLogicOp`.
+    fn logic_op(&mut self, op: LogicOp);
+    /// `glStencilFunc`.
+    fn stencil_func(&mut self, func: CompareFunc, reference: i32, mask: u32);
+    /// `glStencilOp`: on stencil fail, on depth fail, on depth pass.
+    fn stencil_op(&mut self, fail: StencilAction, depth_fail: StencilAction, depth_pass: StencilAction);
+    /// `glStencilMask`.
+    fn stencil_mask(&mut self, mask: u32);
+    /// `glClearStencil`.
+    fn clear_stencil(&mut self, s: i32);
     fn line_width(&mut self, width: f32);
 
     fn light(&mut self, light: u8, pname: LightParam, params: &[f32]);
@@ -134,6 +148,10 @@ impl Capability {
             Capability::CullFace => GL_CULL_FACE,
             Capability::ScissorTest => GL_SCISSOR_TEST,
             Capability::Dither => GL_DITHER,
+            Capability::AlphaTest => GL_ALPHA_TEST,
+            Capability::StencilTest => GL_STENCIL_TEST,
+            Capability::Blend => GL_BLEND,
+            Capability::ColorLogicOp => GL_COLOR_LOGIC_OP,
             Capability::Stored(v) => v,
         }
     }

@@ -2009,6 +2009,18 @@ void glDrawBuffer(GLenum mode);
 
 void glReadBuffer(GLenum mode);
 
+void glAlphaFunc(GLenum func, GLclampf reference);
+
+void glBlendFunc(GLenum sfactor, GLenum dfactor);
+
+void glLogicOp(GLenum opcode);
+
+void glStencilFunc(GLenum func, GLint reference, GLuint mask);
+
+void glStencilOp(GLenum fail, GLenum zfail, GLenum zpass);
+
+void glStencilMask(GLuint mask);
+
 #ifdef __cplusplus
 }  // extern "C"
 #endif  // __cplusplus

@@ -1772,3 +1772,58 @@ pub extern "C" fn glReadBuffer(mode: GLenum) {
         }
     });
 }
+
+// ------------------------------------------------------- fragment operations
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glAlphaFunc(func: GLenum, reference: GLclampf) {
+    with_current((), |c| {
+        if let Some(f) = enum_or_error::<CompareFunc>(c, func) {
+            c.alpha_func(f, reference);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendFunc(sfactor: GLenum, dfactor: GLenum) {
+    with_current((), |c| {
+        if let (Some(s), Some(d)) = (enum_or_error::<BlendFactor>(c, sfactor), enum_or_error::<BlendFactor>(c, dfactor))
+        {
+            c.blend_func(s, d);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glLogicOp(opcode: GLenum) {
+    with_current((), |c| {
+        if let Some(op) = enum_or_error::<LogicOp>(c, opcode) {
+            c.logic_op(op);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glStencilFunc(func: GLenum, reference: GLint, mask: GLuint) {
+    with_current((), |c| {
+        if let Some(f) = enum_or_error::<CompareFunc>(c, func) {
+            c.stencil_func(f, reference, mask);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glStencilOp(fail: GLenum, zfail: GLenum, zpass: GLenum) {
+    with_current((), |c| {
+        let ops = [fail, zfail, zpass].map(StencilAction::try_from);
+        match ops {
+            [Ok(f), Ok(zf), Ok(zp)] => c.stencil_op(f, zf, zp),
+            _ => c.command_error(GlError::InvalidEnum),
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glStencilMask(mask: GLuint) {
+    with_current((), |c| c.stencil_mask(mask));
+}

@@ -3,8 +3,8 @@
 //!
 //! Every TrueColor visual of 15 bits or more can be drawn into (gerel renders
 //! RGBA8 in memory and converts when presenting). Each visual gives two
-//! configurations, double- and single-buffered, both with 24 depth and 8
-//! stencil bits; alpha bits only where the visual is 32 bits deep.
+//! configurations, double- and single-buffered, both with 8 alpha, 24 depth
+//! and 8 stencil bits.
 
 use super::xlib::XVisualInfo;
 use std::ffi::c_int;
@@ -82,11 +82,10 @@ impl Config {
         mask.count_ones() as i32
     }
 
-    /// Alpha bits: the bits of a 32-deep visual beyond its colour masks.
+    /// Alpha bits: gerel's colour buffers always hold alpha (in memory; what
+    /// the X visual shows is RGB), as Mesa's configurations on 24-bit visuals do.
     fn alpha_bits(&self) -> i32 {
-        let v = &self.visual;
-        let rgb = Self::channel_bits(v.red_mask) + Self::channel_bits(v.green_mask) + Self::channel_bits(v.blue_mask);
-        (v.depth - rgb).clamp(0, 8)
+        8
     }
 
     /// The value of attribute `name`, or `None` for an unknown one.
@@ -252,8 +251,8 @@ mod tests {
     #[test]
     fn unmet_and_unknown_requests() {
         let c = configs_for(&[visual(24)])[0];
-        assert_eq!(satisfies(&c, &[(GLX_ALPHA_SIZE, 1)], true), Ok(false)); // 24-deep: no alpha
-        assert_eq!(satisfies(&configs_for(&[visual(32)])[0], &[(GLX_ALPHA_SIZE, 8)], true), Ok(true));
+        assert_eq!(satisfies(&c, &[(GLX_ALPHA_SIZE, 8)], true), Ok(true)); // alpha in memory
+        assert_eq!(satisfies(&c, &[(GLX_ALPHA_SIZE, 9)], true), Ok(false));
         assert_eq!(satisfies(&c, &[(GLX_STEREO, 1)], true), Ok(false));
         assert_eq!(satisfies(&c, &[(GLX_ACCUM_RED_SIZE, 1)], true), Ok(false));
         assert_eq!(satisfies(&c, &[(GLX_DOUBLEBUFFER, GLX_DONT_CARE)], true), Ok(true));

@@ -1,12 +1,15 @@
-//! Per-fragment operations: depth test and write, colour mask, colour write.
+//! Per-fragment operations in GL's order: alpha test, stencil test, depth
+//! test, blending or logic op, colour mask, write.
 //!
 //! The operations a draw needs are folded once per draw into [`FragmentOps`]; a
-//! disabled test is `None` and costs nothing per pixel. Stencil, alpha test,
-//! blending and fog join here as further optional stages.
+//! disabled stage is `None` and costs a predictable branch per fragment. The
+//! arithmetic is llvmpipe's for an RGBA8 colour buffer: the alpha test compares
+//! in 8 bits (`lp_build_alpha_test`), blending works on 8-bit values with
+//! `lp_build_mul_norm`'s rounding and saturating adds (`lp_bld_blend_aos.c`).
 
 use super::framebuffer::{Framebuffer, unorm8, unorm24};
 use crate::state::State;
-use crate::state::enums::CompareFunc;
+use crate::state::enums::{BlendFactor, CompareFunc, LogicOp, StencilAction};
 
 /// Depth test settings for a draw.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -17,11 +20,52 @@ pub struct DepthOp {
     pub write: bool,
 }
 
+/// The alpha test of a draw: comparison and 8-bit reference.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AlphaTest {
+    /// Comparison of the fragment's alpha against the reference.
+    pub func: CompareFunc,
+    /// The reference in colour-buffer precision.
+    pub reference: u32,
+}
+
+/// The stencil test of a draw, with the reference already clamped.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StencilOp {
+    /// Comparison of `reference & mask` against `stored & mask`.
+    pub func: CompareFunc,
+    /// Reference value.
+    pub reference: u8,
+    /// `glStencilFunc` mask.
+    pub mask: u8,
+    /// On stencil fail, depth fail, depth pass.
+    pub ops: [StencilAction; 3],
+    /// `glStencilMask`.
+    pub write_mask: u8,
+}
+
+/// How a fragment's colour meets the one in the buffer.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ColorOp {
+    /// Replace it.
+    Replace,
+    /// `glBlendFunc(src, dst)` with `GL_FUNC_ADD`.
+    Blend(BlendFactor, BlendFactor),
+    /// `glLogicOp` (which takes precedence over blending).
+    Logic(LogicOp),
+}
+
 /// The fragment stage of one draw.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FragmentOps {
+    /// Alpha test, if enabled.
+    pub alpha: Option<AlphaTest>,
+    /// Stencil test, if enabled and the drawable has a stencil buffer.
+    pub stencil: Option<StencilOp>,
     /// Depth test, if enabled.
     pub depth: Option<DepthOp>,
+    /// Blending or logic op.
+    pub color_op: ColorOp,
     /// Channels written.
     pub color_mask: [bool; 4],
     /// Add the secondary colour (separate specular).
@@ -29,33 +73,77 @@ pub struct FragmentOps {
 }
 
 impl FragmentOps {
-    /// The operations the state asks for, on a framebuffer with or without a depth buffer.
-    pub fn from_state(state: &State, has_depth_buffer: bool) -> Self {
+    /// The operations the state asks for, on a framebuffer with or without
+    /// depth and stencil buffers.
+    pub fn from_state(state: &State, has_depth_buffer: bool, stencil_bits: u8) -> Self {
         let r = &state.raster;
+        let st = &r.stencil;
+        let max = ((1u32 << stencil_bits.min(8)) - 1) as i32;
         FragmentOps {
+            alpha: r.alpha_test.then(|| AlphaTest { func: r.alpha_func.0, reference: alpha_unorm8(r.alpha_func.1) }),
+            stencil: (r.stencil_test && stencil_bits > 0).then(|| StencilOp {
+                func: st.func,
+                reference: st.reference.clamp(0, max) as u8,
+                mask: st.value_mask as u8,
+                ops: st.ops,
+                write_mask: st.write_mask as u8,
+            }),
             depth: (r.depth_test && has_depth_buffer).then_some(DepthOp { func: r.depth_func, write: r.depth_mask }),
+            color_op: if r.logic_op_enabled {
+                ColorOp::Logic(r.logic_op)
+            } else if r.blend && r.blend_func != (BlendFactor::One, BlendFactor::Zero) {
+                ColorOp::Blend(r.blend_func.0, r.blend_func.1)
+            } else {
+                ColorOp::Replace
+            },
             color_mask: r.color_mask,
             add_secondary: state.lighting.enabled && state.lighting.model.separate_specular,
         }
     }
 
-    /// Process one fragment at buffer index `i` with depth `z` in [0, 1] and colour.
-    #[inline(always)]
-    pub fn shade(&self, fb: &mut Framebuffer, i: usize, z: f32, color: [f32; 4]) {
-        if self.depth_passes(fb, i, z) {
-            self.write_color(fb, i, color);
-        }
-    }
-
-    /// The depth test for the fragment at `i` (writing its depth when it
-    /// passes and the mask allows): done before the colour is interpolated, so
-    /// hidden fragments cost no colour work. (With no test after it that can
-    /// discard a fragment, writing depth here is what GL's order gives; an
-    /// alpha or stencil test must come before the write.)
+    /// Process one fragment at buffer index `i` with depth `z` in [0, 1]; its
+    /// colour is computed only if the tests before it need it or it survives.
     // Always inlined, so that it is compiled with the caller's target features
     // (see `draw_triangle_fma`).
     #[inline(always)]
-    pub fn depth_passes(&self, fb: &mut Framebuffer, i: usize, z: f32) -> bool {
+    pub fn shade(&self, fb: &mut Framebuffer, i: usize, z: f32, color: impl FnOnce() -> [f32; 4]) {
+        match self.alpha {
+            None => {
+                if self.tests_pass(fb, i, z) {
+                    self.write_color(fb, i, color());
+                }
+            }
+            Some(a) => {
+                let c = color();
+                if a.func.passes(alpha_unorm8(c[3]), a.reference) && self.tests_pass(fb, i, z) {
+                    self.write_color(fb, i, c);
+                }
+            }
+        }
+    }
+
+    /// The stencil and depth tests for the fragment at `i`, with their
+    /// writes: done before the colour is interpolated when no alpha test
+    /// needs it, so hidden fragments cost no colour work.
+    #[inline(always)]
+    fn tests_pass(&self, fb: &mut Framebuffer, i: usize, z: f32) -> bool {
+        let Some(s) = self.stencil else {
+            return self.depth_passes(fb, i, z);
+        };
+        let stored = fb.stencil[i];
+        if !s.func.passes((s.reference & s.mask) as u32, (stored & s.mask) as u32) {
+            fb.stencil[i] = s.update(stored, s.ops[0]);
+            return false;
+        }
+        let depth_ok = self.depth_passes(fb, i, z);
+        fb.stencil[i] = s.update(stored, if depth_ok { s.ops[2] } else { s.ops[1] });
+        depth_ok
+    }
+
+    /// The depth test for the fragment at `i`, writing its depth when it
+    /// passes and the mask allows.
+    #[inline(always)]
+    fn depth_passes(&self, fb: &mut Framebuffer, i: usize, z: f32) -> bool {
         if let Some(d) = self.depth {
             let z24 = unorm24(z);
             if !d.func.passes(z24, fb.depth[i]) {
@@ -68,10 +156,18 @@ impl FragmentOps {
         true
     }
 
-    /// Write a fragment's colour (8-bit, through the colour mask).
+    /// Write a fragment's colour: to 8 bits, blended or combined, through the mask.
     #[inline(always)]
-    pub fn write_color(&self, fb: &mut Framebuffer, i: usize, color: [f32; 4]) {
-        let rgba = [unorm8(color[0]), unorm8(color[1]), unorm8(color[2]), unorm8(color[3])];
+    fn write_color(&self, fb: &mut Framebuffer, i: usize, color: [f32; 4]) {
+        let src = [unorm8(color[0]), unorm8(color[1]), unorm8(color[2]), unorm8(color[3])];
+        let rgba = match self.color_op {
+            ColorOp::Replace => src,
+            ColorOp::Blend(sf, df) => blend(src, fb.color[i], sf, df),
+            ColorOp::Logic(op) => {
+                let dst = fb.color[i];
+                std::array::from_fn(|c| logic(op, src[c], dst[c]))
+            }
+        };
         if self.color_mask == [true; 4] {
             fb.color[i] = rgba;
         } else {
@@ -82,5 +178,129 @@ impl FragmentOps {
                 }
             }
         }
+    }
+}
+
+impl StencilOp {
+    /// The stencil value after `action`, through the write mask.
+    #[inline(always)]
+    fn update(&self, stored: u8, action: StencilAction) -> u8 {
+        let new = match action {
+            StencilAction::Keep => return stored,
+            StencilAction::Zero => 0,
+            StencilAction::Replace => self.reference,
+            StencilAction::Incr => stored.saturating_add(1),
+            StencilAction::Decr => stored.saturating_sub(1),
+            StencilAction::Invert => !stored,
+        };
+        (stored & !self.write_mask) | (new & self.write_mask)
+    }
+}
+
+/// A value in [0, 1] to 8 bits as `lp_build_clamped_float_to_unsigned_norm`
+/// does for the alpha test: `x · (255/256)` plus 2^15, whose low mantissa
+/// byte is the result (so rounding is the add's, half to even) — not the
+/// colour write's `x · 255` conversion.
+#[inline(always)]
+pub fn alpha_unorm8(x: f32) -> u32 {
+    let x = if x > 0.0 { x.min(1.0) } else { 0.0 }; // NaN → 0
+    ((x * (255.0f32 / 256.0) + 32768.0).to_bits()) & 0xff
+}
+
+/// `a · b / 255` in 8 bits as `lp_build_mul_norm` approximates it:
+/// `(ab + (ab >> 8) + 128) >> 8` (within one of the exact value).
+#[inline(always)]
+fn mul8(a: u8, b: u8) -> u8 {
+    let ab = a as u32 * b as u32;
+    ((ab + (ab >> 8) + 128) >> 8) as u8
+}
+
+/// `glBlendFunc` with `GL_FUNC_ADD` on 8-bit values (llvmpipe's AOS blend:
+/// factor products by [`mul8`], a saturating add).
+#[inline(always)]
+fn blend(src: [u8; 4], dst: [u8; 4], sf: BlendFactor, df: BlendFactor) -> [u8; 4] {
+    let sa = src[3];
+    let factor = |f: BlendFactor, c: usize| -> u8 {
+        match f {
+            BlendFactor::Zero => 0,
+            BlendFactor::One => 255,
+            BlendFactor::SrcColor => src[c],
+            BlendFactor::OneMinusSrcColor => !src[c],
+            BlendFactor::SrcAlpha => sa,
+            BlendFactor::OneMinusSrcAlpha => !sa,
+            BlendFactor::DstAlpha => dst[3],
+            BlendFactor::OneMinusDstAlpha => !dst[3],
+            BlendFactor::DstColor => dst[c],
+            BlendFactor::OneMinusDstColor => !dst[c],
+            // min(As, 1 - Ad) for colour, one for alpha.
+            BlendFactor::SrcAlphaSaturate if c == 3 => 255,
+            BlendFactor::SrcAlphaSaturate => sa.min(!dst[3]),
+        }
+    };
+    std::array::from_fn(|c| mul8(src[c], factor(sf, c)).saturating_add(mul8(dst[c], factor(df, c))))
+}
+
+/// `glLogicOp` on one 8-bit channel.
+#[inline(always)]
+fn logic(op: LogicOp, s: u8, d: u8) -> u8 {
+    match op {
+        LogicOp::Clear => 0,
+        LogicOp::And => s & d,
+        LogicOp::AndReverse => s & !d,
+        LogicOp::Copy => s,
+        LogicOp::AndInverted => !s & d,
+        LogicOp::Noop => d,
+        LogicOp::Xor => s ^ d,
+        LogicOp::Or => s | d,
+        LogicOp::Nor => !(s | d),
+        LogicOp::Equiv => !(s ^ d),
+        LogicOp::Invert => !d,
+        LogicOp::OrReverse => s | !d,
+        LogicOp::CopyInverted => !s,
+        LogicOp::OrInverted => !s | d,
+        LogicOp::Nand => !(s & d),
+        LogicOp::Set => 255,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mul8_is_mesas_approximate_division_by_255() {
+        // Not always the nearest value (152·229/255 = 136.502 gives 136), as in llvmpipe.
+        for a in 0..=255u32 {
+            for b in 0..=255u32 {
+                let exact = (a * b) as f64 / 255.0;
+                assert!((mul8(a as u8, b as u8) as f64 - exact).abs() < 1.0, "{a}·{b}");
+            }
+            assert_eq!(mul8(a as u8, 255), a as u8); // 1 is exact
+        }
+        assert_eq!(mul8(152, 229), 136);
+    }
+
+    #[test]
+    fn alpha_test_precision_is_the_add_of_2_pow_15() {
+        assert_eq!(alpha_unorm8(0.0), 0);
+        assert_eq!(alpha_unorm8(1.0), 255);
+        assert_eq!(alpha_unorm8(0.5), 128); // 127.5 → 128 (even)
+        assert_eq!(alpha_unorm8(f32::NAN), 0);
+        assert_eq!(alpha_unorm8(-3.0), 0);
+    }
+
+    #[test]
+    fn stencil_updates_through_the_write_mask() {
+        let s = StencilOp {
+            func: CompareFunc::Always,
+            reference: 0xf0,
+            mask: 0xff,
+            ops: [StencilAction::Keep; 3],
+            write_mask: 0x0f,
+        };
+        assert_eq!(s.update(0x33, StencilAction::Replace), 0x30);
+        assert_eq!(s.update(0xff, StencilAction::Incr), 0xff);
+        assert_eq!(s.update(0x00, StencilAction::Decr), 0x00);
+        assert_eq!(s.update(0x35, StencilAction::Invert), 0x3a);
     }
 }

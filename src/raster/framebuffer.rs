@@ -142,10 +142,12 @@ impl Framebuffer {
         }
     }
     /// Fill a rectangle of the stencil buffer.
-    pub fn clear_stencil(&mut self, rect: (usize, usize, usize, usize), value: u8) {
+    pub fn clear_stencil(&mut self, rect: (usize, usize, usize, usize), value: u8, write_mask: u8) {
         let (x0, y0, x1, y1) = rect;
         for y in y0..y1 {
-            self.stencil[y * self.width + x0..y * self.width + x1].fill(value);
+            for s in &mut self.stencil[y * self.width + x0..y * self.width + x1] {
+                *s = (*s & !write_mask) | (value & write_mask);
+            }
         }
     }
     /// The colour buffer as RGBA bytes, bottom row first (glReadPixels order).

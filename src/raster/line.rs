@@ -218,9 +218,10 @@ pub fn draw_line(
         for px in x0..=x1 {
             if edges.iter().all(|e| e.at(px as i64, py as i64) > 0) {
                 let (fx, fy) = (px as f32, py as f32);
-                let c = if fused { colors.at::<true>(fx, fy) } else { colors.at::<false>(fx, fy) };
                 let i = fb.index(px as usize, py as usize);
-                ops.shade(fb, i, z.at(fx, fy), c);
+                ops.shade(fb, i, z.at(fx, fy), || {
+                    if fused { colors.at::<true>(fx, fy) } else { colors.at::<false>(fx, fy) }
+                });
             }
         }
     }

@@ -52,7 +52,7 @@ pub fn draw_point(
     for py in y_start..=y_end {
         for px in x_start..=x_end {
             let i = fb.index(px as usize, py as usize);
-            ops.shade(fb, i, v.z, color);
+            ops.shade(fb, i, v.z, || color);
         }
     }
 }

@@ -152,8 +152,8 @@ fn draw_triangle_any<const FUSED: bool>(
         let steps = edges.map(|ed| ed.dcdx << FIXED_ORDER);
         for px in x0..=x1 {
             let (i, fx) = (row + px as usize, px as f32);
-            if e[0] > 0 && e[1] > 0 && e[2] > 0 && ops.depth_passes(fb, i, z.at_with::<FUSED>(fx, fy)) {
-                ops.write_color(fb, i, colors.at::<FUSED>(fx, fy));
+            if e[0] > 0 && e[1] > 0 && e[2] > 0 {
+                ops.shade(fb, i, z.at_with::<FUSED>(fx, fy), || colors.at::<FUSED>(fx, fy));
             }
             for k in 0..3 {
                 e[k] -= steps[k];

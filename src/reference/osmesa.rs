@@ -59,6 +59,13 @@ gl_table! {
     glColorMask: fn(u8, u8, u8, u8);
     glScissor: fn(i32, i32, i32, i32);
     glPointSize: fn(f32);
+    glAlphaFunc: fn(u32, f32);
+    glBlendFunc: fn(u32, u32);
+    glLogicOp: fn(u32);
+    glStencilFunc: fn(u32, i32, u32);
+    glStencilOp: fn(u32, u32, u32);
+    glStencilMask: fn(u32);
+    glClearStencil: fn(i32);
     glLineWidth: fn(f32);
     glLightfv: fn(u32, u32, *const f32);
     glLightModelfv: fn(u32, *const f32);
@@ -374,6 +381,27 @@ impl Gl for MesaGl {
                 (g.glDisableClientState)(array);
             }
         }
+    }
+    fn alpha_func(&mut self, func: CompareFunc, reference: f32) {
+        unsafe { (self.gl.glAlphaFunc)(func as u32, reference) }
+    }
+    fn blend_func(&mut self, src: BlendFactor, dst: BlendFactor) {
+        unsafe { (self.gl.glBlendFunc)(src as u32, dst as u32) }
+    }
+    fn logic_op(&mut self, op: LogicOp) {
+        unsafe { (self.gl.glLogicOp)(op as u32) }
+    }
+    fn stencil_func(&mut self, func: CompareFunc, reference: i32, mask: u32) {
+        unsafe { (self.gl.glStencilFunc)(func as u32, reference, mask) }
+    }
+    fn stencil_op(&mut self, fail: StencilAction, depth_fail: StencilAction, depth_pass: StencilAction) {
+        unsafe { (self.gl.glStencilOp)(fail as u32, depth_fail as u32, depth_pass as u32) }
+    }
+    fn stencil_mask(&mut self, mask: u32) {
+        unsafe { (self.gl.glStencilMask)(mask) }
+    }
+    fn clear_stencil(&mut self, s: i32) {
+        unsafe { (self.gl.glClearStencil)(s) }
     }
     fn new_list(&mut self, list: u32, mode: ListMode) {
         unsafe { (self.gl.glNewList)(list, mode as u32) }

@@ -91,6 +91,14 @@ pub enum Capability {
     ScissorTest,
     /// `GL_DITHER` (accepted and stored; an RGBA8 target does not dither)
     Dither,
+    /// `GL_ALPHA_TEST`
+    AlphaTest,
+    /// `GL_STENCIL_TEST`
+    StencilTest,
+    /// `GL_BLEND`
+    Blend,
+    /// `GL_COLOR_LOGIC_OP`
+    ColorLogicOp,
     /// Accepted and stored; the feature itself comes later (blend, stencil, ...).
     Stored(u32),
 }
@@ -108,9 +116,11 @@ impl TryFrom<u32> for Capability {
             GL_CULL_FACE => Capability::CullFace,
             GL_SCISSOR_TEST => Capability::ScissorTest,
             GL_DITHER => Capability::Dither,
-            GL_BLEND
-            | GL_ALPHA_TEST
-            | GL_STENCIL_TEST
+            GL_ALPHA_TEST => Capability::AlphaTest,
+            GL_STENCIL_TEST => Capability::StencilTest,
+            GL_BLEND => Capability::Blend,
+            GL_COLOR_LOGIC_OP => Capability::ColorLogicOp,
+            GL_INDEX_LOGIC_OP
             | GL_FOG
             | GL_TEXTURE_1D
             | GL_TEXTURE_2D
@@ -541,5 +551,89 @@ impl ColorBuffer {
     /// It names both colour buffers of a double-buffered mono drawable.
     pub fn both(self, double: bool) -> bool {
         double && matches!(self, ColorBuffer::FrontAndBack | ColorBuffer::Left)
+    }
+}
+
+gl_enum! {
+    /// A factor of `glBlendFunc`.
+    pub enum BlendFactor {
+        /// `GL_ZERO`
+        Zero = GL_ZERO,
+        /// `GL_ONE`
+        One = GL_ONE,
+        /// `GL_SRC_COLOR`
+        SrcColor = GL_SRC_COLOR,
+        /// `GL_ONE_MINUS_SRC_COLOR`
+        OneMinusSrcColor = GL_ONE_MINUS_SRC_COLOR,
+        /// `GL_SRC_ALPHA`
+        SrcAlpha = GL_SRC_ALPHA,
+        /// `GL_ONE_MINUS_SRC_ALPHA`
+        OneMinusSrcAlpha = GL_ONE_MINUS_SRC_ALPHA,
+        /// `GL_DST_ALPHA`
+        DstAlpha = GL_DST_ALPHA,
+        /// `GL_ONE_MINUS_DST_ALPHA`
+        OneMinusDstAlpha = GL_ONE_MINUS_DST_ALPHA,
+        /// `GL_DST_COLOR`
+        DstColor = GL_DST_COLOR,
+        /// `GL_ONE_MINUS_DST_COLOR`
+        OneMinusDstColor = GL_ONE_MINUS_DST_COLOR,
+        /// `GL_SRC_ALPHA_SATURATE`
+        SrcAlphaSaturate = GL_SRC_ALPHA_SATURATE,
+    }
+}
+
+gl_enum! {
+    /// What `glStencilOp` does to a stencil value.
+    pub enum StencilAction {
+        /// `GL_KEEP`
+        Keep = GL_KEEP,
+        /// `GL_ZERO`
+        Zero = GL_ZERO,
+        /// `GL_REPLACE`
+        Replace = GL_REPLACE,
+        /// `GL_INCR` (saturating)
+        Incr = GL_INCR,
+        /// `GL_DECR` (saturating)
+        Decr = GL_DECR,
+        /// `GL_INVERT`
+        Invert = GL_INVERT,
+    }
+}
+
+gl_enum! {
+    /// `glLogicOp`'s operation on the source and destination bits.
+    pub enum LogicOp {
+        /// `GL_CLEAR`
+        Clear = GL_CLEAR,
+        /// `GL_AND`
+        And = GL_AND,
+        /// `GL_AND_REVERSE`
+        AndReverse = GL_AND_REVERSE,
+        /// `GL_COPY`
+        Copy = GL_COPY,
+        /// `GL_AND_INVERTED`
+        AndInverted = GL_AND_INVERTED,
+        /// `GL_NOOP`
+        Noop = GL_NOOP,
+        /// `GL_XOR`
+        Xor = GL_XOR,
+        /// `GL_OR`
+        Or = GL_OR,
+        /// `GL_NOR`
+        Nor = GL_NOR,
+        /// `GL_EQUIV`
+        Equiv = GL_EQUIV,
+        /// `GL_INVERT`
+        Invert = GL_INVERT,
+        /// `GL_OR_REVERSE`
+        OrReverse = GL_OR_REVERSE,
+        /// `GL_COPY_INVERTED`
+        CopyInverted = GL_COPY_INVERTED,
+        /// `GL_OR_INVERTED`
+        OrInverted = GL_OR_INVERTED,
+        /// `GL_NAND`
+        Nand = GL_NAND,
+        /// `GL_SET`
+        Set = GL_SET,
     }
 }

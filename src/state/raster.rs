@@ -1,7 +1,9 @@
 //! Rasterization and per-fragment state: culling, polygon modes, depth, masks,
 //! scissor, clear values, point and line sizes, hints.
 
-use super::enums::{ColorBuffer, CompareFunc, Face, FrontFace, HintMode, PolygonMode, ShadeModel};
+use super::enums::{
+    BlendFactor, ColorBuffer, CompareFunc, Face, FrontFace, HintMode, LogicOp, PolygonMode, ShadeModel, StencilAction,
+};
 
 /// A rectangle in window coordinates (GL's y-up convention).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -55,6 +57,22 @@ pub struct RasterState {
     pub dither: bool,
     /// `glHint` values, by target: perspective, point, line, polygon, fog.
     pub hints: [HintMode; 5],
+    /// `GL_ALPHA_TEST`
+    pub alpha_test: bool,
+    /// `glAlphaFunc`: comparison and reference (clamped to [0, 1]).
+    pub alpha_func: (CompareFunc, f32),
+    /// `GL_STENCIL_TEST`
+    pub stencil_test: bool,
+    /// `glStencilFunc`, `glStencilOp`, `glStencilMask`.
+    pub stencil: Stencil,
+    /// `GL_BLEND`
+    pub blend: bool,
+    /// `glBlendFunc`: source and destination factors.
+    pub blend_func: (BlendFactor, BlendFactor),
+    /// `GL_COLOR_LOGIC_OP`
+    pub logic_op_enabled: bool,
+    /// `glLogicOp`
+    pub logic_op: LogicOp,
     /// `glDrawBuffer`.
     pub draw_buffer: ColorBuffer,
     /// `glReadBuffer`.
@@ -83,8 +101,43 @@ impl RasterState {
             clear_stencil: 0,
             dither: true,
             hints: [HintMode::DontCare; 5],
+            alpha_test: false,
+            alpha_func: (CompareFunc::Always, 0.0),
+            stencil_test: false,
+            stencil: Stencil::default(),
+            blend: false,
+            blend_func: (BlendFactor::One, BlendFactor::Zero),
+            logic_op_enabled: false,
+            logic_op: LogicOp::Copy,
             draw_buffer: ColorBuffer::Front,
             read_buffer: ColorBuffer::Front,
+        }
+    }
+}
+
+/// The stencil test's settings.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Stencil {
+    /// `glStencilFunc` comparison.
+    pub func: CompareFunc,
+    /// `glStencilFunc` reference (as given; clamped to the buffer's range when used).
+    pub reference: i32,
+    /// `glStencilFunc` mask.
+    pub value_mask: u32,
+    /// `glStencilOp`: when the stencil test fails, when it passes and the depth test fails, when both pass.
+    pub ops: [StencilAction; 3],
+    /// `glStencilMask`
+    pub write_mask: u32,
+}
+
+impl Default for Stencil {
+    fn default() -> Self {
+        Stencil {
+            func: CompareFunc::Always,
+            reference: 0,
+            value_mask: u32::MAX,
+            ops: [StencilAction::Keep; 3],
+            write_mask: u32::MAX,
         }
     }
 }

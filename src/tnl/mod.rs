@@ -114,7 +114,7 @@ pub fn draw(state: &State, fb: &mut Framebuffer, mode: PrimitiveMode, batch: &Ba
     };
     let mut prims = Assembled::default();
     assemble(mode, n, route, &mut prims);
-    let ops = FragmentOps::from_state(state, fb.depth_bits > 0);
+    let ops = FragmentOps::from_state(state, fb.depth_bits > 0, fb.stencil_bits);
     let region = draw_region(state, fb);
     if region.x0 >= region.x1 || region.y0 >= region.y1 {
         return;

@@ -393,6 +393,58 @@ static void lists(void) {
     glColor4f(1, 1, 1, 1);
 }
 
+/* Fragment operations: state, queries, errors, attribute groups. */
+static void fragment_ops(void) {
+    glAlphaFunc(GL_GEQUAL, 1.7f);
+    print_floats("GL_ALPHA_TEST_REF (clamped)", GL_ALPHA_TEST_REF, 1);
+    print_ints("GL_ALPHA_TEST_FUNC", GL_ALPHA_TEST_FUNC, 1);
+    glAlphaFunc(GL_ONE, 0.5f);
+    err("glAlphaFunc(bad)");
+    glBlendFunc(GL_SRC_ALPHA_SATURATE, GL_ONE_MINUS_DST_COLOR);
+    print_ints("GL_BLEND_SRC, GL_BLEND_DST", GL_BLEND_SRC, 1);
+    print_ints("GL_BLEND_DST", GL_BLEND_DST, 1);
+    glBlendFunc(GL_NEVER, GL_ONE);
+    err("glBlendFunc(bad)");
+    glStencilFunc(GL_LEQUAL, 300, 0x0f);
+    print_ints("GL_STENCIL_REF (clamped to 8 bits)", GL_STENCIL_REF, 1);
+    print_ints("GL_STENCIL_VALUE_MASK", GL_STENCIL_VALUE_MASK, 1);
+    glStencilFunc(GL_LEQUAL, -4, 0xff);
+    print_ints("GL_STENCIL_REF (negative)", GL_STENCIL_REF, 1);
+    glStencilOp(GL_INCR, GL_INVERT, GL_REPLACE);
+    print_ints("GL_STENCIL_FAIL", GL_STENCIL_FAIL, 1);
+    print_ints("GL_STENCIL_PASS_DEPTH_FAIL", GL_STENCIL_PASS_DEPTH_FAIL, 1);
+    print_ints("GL_STENCIL_PASS_DEPTH_PASS", GL_STENCIL_PASS_DEPTH_PASS, 1);
+    glStencilOp(GL_KEEP, GL_ADD, GL_KEEP);
+    err("glStencilOp(bad)");
+    glStencilMask(0x3c);
+    print_ints("GL_STENCIL_WRITEMASK", GL_STENCIL_WRITEMASK, 1);
+    glLogicOp(GL_NAND);
+    print_ints("GL_LOGIC_OP_MODE", GL_LOGIC_OP_MODE, 1);
+    glLogicOp(GL_ADD);
+    err("glLogicOp(bad)");
+    glPushAttrib(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glEnable(GL_BLEND);
+    glEnable(GL_ALPHA_TEST);
+    glEnable(GL_STENCIL_TEST);
+    glEnable(GL_COLOR_LOGIC_OP);
+    glBlendFunc(GL_ONE, GL_ONE);
+    glStencilMask(0xff);
+    printf("%-40s %d %d %d %d\n", "enabled blend alpha stencil logic", glIsEnabled(GL_BLEND), glIsEnabled(GL_ALPHA_TEST),
+           glIsEnabled(GL_STENCIL_TEST), glIsEnabled(GL_COLOR_LOGIC_OP));
+    glPopAttrib();
+    printf("%-40s %d %d %d %d\n", "after glPopAttrib", glIsEnabled(GL_BLEND), glIsEnabled(GL_ALPHA_TEST),
+           glIsEnabled(GL_STENCIL_TEST), glIsEnabled(GL_COLOR_LOGIC_OP));
+    print_ints("GL_BLEND_SRC restored", GL_BLEND_SRC, 1);
+    print_ints("GL_STENCIL_WRITEMASK restored", GL_STENCIL_WRITEMASK, 1);
+    glStencilMask(0xff);
+    glStencilFunc(GL_ALWAYS, 0, 0xffffffff);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    glAlphaFunc(GL_ALWAYS, 0);
+    glBlendFunc(GL_ONE, GL_ZERO);
+    glLogicOp(GL_COPY);
+    err("after fragment ops");
+}
+
 int main(void) {
     static unsigned char image[W * H * 4];
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
@@ -404,6 +456,7 @@ int main(void) {
     errors();
     state();
     lists();
+    fragment_ops();
     draw();
     printf("%-40s %08lx\n", "OSMesa buffer after glFinish", checksum(image, sizeof image));
     read_back();

@@ -959,6 +959,285 @@ fn gear(gl: &mut dyn Gl, inner: f32, outer: f32, width: f32, teeth: usize, depth
     gl.end();
 }
 
+// ---------------------------------------------------- fragment operations
+
+fn quad(gl: &mut dyn Gl, x0: f32, y0: f32, x1: f32, y1: f32) {
+    gl.begin(PrimitiveMode::Quads);
+    gl.vertex2(x0, y0);
+    gl.vertex2(x1, y0);
+    gl.vertex2(x1, y1);
+    gl.vertex2(x0, y1);
+    gl.end();
+}
+
+/// A smooth background with alpha, for blending to read from.
+fn blend_background(gl: &mut dyn Gl, w: f32, h: f32) {
+    gl.begin(PrimitiveMode::Quads);
+    gl.color4(0.9, 0.1, 0.2, 0.3);
+    gl.vertex2(0.0, 0.0);
+    gl.color4(0.2, 0.8, 0.1, 0.9);
+    gl.vertex2(w, 0.0);
+    gl.color4(0.1, 0.3, 0.9, 0.6);
+    gl.vertex2(w, h);
+    gl.color4(0.7, 0.7, 0.2, 0.0);
+    gl.vertex2(0.0, h);
+    gl.end();
+}
+
+const BLEND_FACTORS: [BlendFactor; 11] = [
+    BlendFactor::Zero,
+    BlendFactor::One,
+    BlendFactor::SrcColor,
+    BlendFactor::OneMinusSrcColor,
+    BlendFactor::SrcAlpha,
+    BlendFactor::OneMinusSrcAlpha,
+    BlendFactor::DstAlpha,
+    BlendFactor::OneMinusDstAlpha,
+    BlendFactor::DstColor,
+    BlendFactor::OneMinusDstColor,
+    BlendFactor::SrcAlphaSaturate,
+];
+
+/// Every pair of blend factors, one cell each, a smooth translucent source over
+/// a smooth background.
+fn blend_factor_pairs(gl: &mut dyn Gl) {
+    ortho_2d(gl, 220.0, 220.0);
+    gl.viewport(0, 0, 220, 220);
+    gl.clear(CLEAR);
+    blend_background(gl, 220.0, 220.0);
+    gl.enable(Capability::Blend);
+    for (i, &sf) in BLEND_FACTORS.iter().enumerate() {
+        for (j, &df) in BLEND_FACTORS.iter().enumerate() {
+            gl.blend_func(sf, df);
+            let (x, y) = (i as f32 * 20.0, j as f32 * 20.0);
+            gl.begin(PrimitiveMode::Triangles);
+            gl.color4(0.8, 0.4, 0.1, 0.25);
+            gl.vertex2(x + 1.0, y + 1.0);
+            gl.color4(0.1, 0.9, 0.5, 0.75);
+            gl.vertex2(x + 19.0, y + 2.0);
+            gl.color4(0.5, 0.2, 1.0, 0.5);
+            gl.vertex2(x + 10.0, y + 19.0);
+            gl.end();
+        }
+    }
+}
+
+/// The common transparency set-up over a lit sphere, drawn back to front.
+fn blend_transparent_over_lit(gl: &mut dyn Gl) {
+    lecture_light_setup(gl, 50.0);
+    lecture_ortho(gl, 200, 200);
+    gl.clear(CLEAR);
+    solid_sphere(gl, 1.0, 24, 18);
+    gl.disable(Capability::Lighting);
+    gl.enable(Capability::Blend);
+    gl.blend_func(BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha);
+    gl.depth_mask(false);
+    gl.begin(PrimitiveMode::Triangles);
+    for k in 0..6 {
+        let a = k as f32 * 1.047;
+        gl.color4(a.cos().abs(), 0.5, a.sin().abs(), 0.15 + 0.13 * k as f32);
+        gl.vertex3(1.4 * a.cos(), 1.4 * a.sin(), 1.5);
+        gl.vertex3(1.4 * (a + 2.0).cos(), 1.4 * (a + 2.0).sin(), 1.5);
+        gl.color4(0.0, 0.0, 0.0, 1.0);
+        gl.vertex3(0.0, 0.0, 1.5);
+    }
+    gl.end();
+}
+
+/// Each comparison of the alpha test, against a ramp of alpha, at two references.
+fn alpha_test_funcs(gl: &mut dyn Gl) {
+    ortho_2d(gl, 256.0, 128.0);
+    gl.viewport(0, 0, 256, 128);
+    gl.clear(CLEAR);
+    gl.enable(Capability::AlphaTest);
+    let funcs = [
+        CompareFunc::Never,
+        CompareFunc::Less,
+        CompareFunc::Equal,
+        CompareFunc::Lequal,
+        CompareFunc::Greater,
+        CompareFunc::Notequal,
+        CompareFunc::Gequal,
+        CompareFunc::Always,
+    ];
+    for (i, &f) in funcs.iter().enumerate() {
+        for (j, r) in [0.5f32, 0.2].iter().enumerate() {
+            gl.alpha_func(f, *r);
+            let (y0, y1) = (i as f32 * 16.0, i as f32 * 16.0 + 15.0);
+            let x0 = j as f32 * 128.0;
+            gl.begin(PrimitiveMode::Quads);
+            gl.color4(1.0, 0.2, 0.2, 0.0);
+            gl.vertex2(x0, y0);
+            gl.color4(0.2, 1.0, 0.2, 1.0);
+            gl.vertex2(x0 + 128.0, y0);
+            gl.vertex2(x0 + 128.0, y1);
+            gl.color4(1.0, 0.2, 0.2, 0.0);
+            gl.vertex2(x0, y1);
+            gl.end();
+        }
+    }
+}
+
+/// Stencil: shapes written with REPLACE, INCR, DECR and INVERT (one through a
+/// write mask, one only where the depth test fails), a masked clear, then
+/// colour drawn where the stencil compares EQUAL, LESS, NOTEQUAL and GEQUAL.
+fn stencil_ops(gl: &mut dyn Gl) {
+    ortho_2d(gl, 160.0, 160.0);
+    gl.viewport(0, 0, 160, 160);
+    gl.clear_stencil(0);
+    gl.clear(CLEAR | GL_STENCIL_BUFFER_BIT);
+    gl.enable(Capability::StencilTest);
+    gl.color_mask(false, false, false, false);
+    gl.stencil_func(CompareFunc::Always, 1, 0xff);
+    gl.stencil_op(StencilAction::Keep, StencilAction::Keep, StencilAction::Replace);
+    quad(gl, 10.0, 10.0, 110.0, 110.0);
+    gl.stencil_op(StencilAction::Keep, StencilAction::Keep, StencilAction::Incr);
+    quad(gl, 50.0, 50.0, 150.0, 150.0);
+    quad(gl, 70.0, 20.0, 100.0, 140.0);
+    gl.stencil_op(StencilAction::Keep, StencilAction::Keep, StencilAction::Decr);
+    quad(gl, 0.0, 60.0, 160.0, 80.0);
+    gl.stencil_mask(0x0f);
+    gl.stencil_op(StencilAction::Keep, StencilAction::Keep, StencilAction::Invert);
+    quad(gl, 120.0, 0.0, 140.0, 160.0);
+    gl.stencil_mask(0xff);
+    // Depth-fail writes: a far quad, then a nearer-than-it test that fails.
+    gl.enable(Capability::DepthTest);
+    gl.stencil_op(StencilAction::Keep, StencilAction::Keep, StencilAction::Keep);
+    gl.begin(PrimitiveMode::Quads);
+    for (x, y) in [(20.0, 120.0), (60.0, 120.0), (60.0, 150.0), (20.0, 150.0)] {
+        gl.vertex3(x, y, 0.5);
+    }
+    gl.end();
+    gl.stencil_func(CompareFunc::Always, 7, 0xff);
+    gl.stencil_op(StencilAction::Keep, StencilAction::Replace, StencilAction::Zero);
+    gl.begin(PrimitiveMode::Quads);
+    for (x, y) in [(10.0, 115.0), (45.0, 115.0), (45.0, 158.0), (10.0, 158.0)] {
+        gl.vertex3(x, y, 0.9);
+    }
+    gl.end();
+    gl.disable(Capability::DepthTest);
+    gl.color_mask(true, true, true, true);
+    gl.stencil_op(StencilAction::Keep, StencilAction::Keep, StencilAction::Keep);
+    let reads = [
+        (CompareFunc::Equal, 1, [1.0, 0.0, 0.0]),
+        (CompareFunc::Equal, 2, [0.0, 1.0, 0.0]),
+        (CompareFunc::Equal, 3, [0.0, 0.0, 1.0]),
+        (CompareFunc::Less, 3, [1.0, 1.0, 0.0]),
+        (CompareFunc::Equal, 7, [1.0, 1.0, 1.0]),
+    ];
+    for (f, r, c) in reads {
+        gl.stencil_func(f, r, 0xff);
+        gl.color3(c[0], c[1], c[2]);
+        quad(gl, 0.0, 0.0, 160.0, 160.0);
+    }
+    gl.stencil_func(CompareFunc::Notequal, 0, 0x0f);
+    gl.color4(0.5, 0.2, 0.8, 1.0);
+    quad(gl, 0.0, 0.0, 30.0, 160.0);
+}
+
+/// The lecture's planar shadow: the floor marks the stencil, the shadow
+/// (the sphere flattened onto the floor) darkens it once, blended, where the
+/// stencil says floor and not yet shadowed.
+fn stencil_planar_shadow(gl: &mut dyn Gl) {
+    gl.clear_color(0.3, 0.4, 0.6, 1.0);
+    gl.clear_stencil(0);
+    perspective(gl, 40.0, 1.0, 1.0, 20.0);
+    gl.translate(0.0, -0.6, -6.0);
+    gl.rotate(25.0, 1.0, 0.0, 0.0);
+    gl.clear(CLEAR | GL_STENCIL_BUFFER_BIT);
+    gl.enable(Capability::DepthTest);
+    gl.enable(Capability::StencilTest);
+    gl.stencil_func(CompareFunc::Always, 1, 0xff);
+    gl.stencil_op(StencilAction::Keep, StencilAction::Keep, StencilAction::Replace);
+    // The floor's colour keeps away from a rounding edge (0.7 · 255 = 178.5):
+    // there a large perspective quad still differs from llvmpipe by one unit
+    // in rows of pixels, an open question (see the notes) this scene is not about.
+    gl.color3(0.8, 0.8, 0.65);
+    gl.begin(PrimitiveMode::Quads);
+    for (x, z) in [(-2.0, -2.0), (-2.0, 2.0), (2.0, 2.0), (2.0, -2.0)] {
+        gl.vertex3(x, 0.0, z);
+    }
+    gl.end();
+    // Shadow: project y onto the floor from a light at (2, 4, 1).
+    let (lx, ly, lz) = (2.0f32, 4.0f32, 1.0f32);
+    let shadow = [ly, 0.0, 0.0, 0.0, -lx, 0.0, -lz, -1.0, 0.0, 0.0, ly, 0.0, 0.0, 0.0, 0.0, ly];
+    gl.disable(Capability::DepthTest);
+    gl.enable(Capability::Blend);
+    gl.blend_func(BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha);
+    gl.stencil_func(CompareFunc::Equal, 1, 0xff);
+    gl.stencil_op(StencilAction::Keep, StencilAction::Keep, StencilAction::Incr);
+    gl.push_matrix();
+    gl.mult_matrix(&shadow);
+    gl.translate(0.0, 0.8, 0.0);
+    gl.color4(0.0, 0.0, 0.0, 0.5);
+    solid_sphere(gl, 0.6, 20, 14);
+    gl.pop_matrix();
+    gl.disable(Capability::Blend);
+    gl.disable(Capability::StencilTest);
+    gl.enable(Capability::DepthTest);
+    lecture_light_setup(gl, 50.0);
+    gl.clear_color(0.3, 0.4, 0.6, 1.0);
+    gl.translate(0.0, 0.8, 0.0);
+    solid_sphere(gl, 0.6, 20, 14);
+}
+
+/// Every logic op, over a smooth background.
+fn logic_ops(gl: &mut dyn Gl) {
+    ortho_2d(gl, 160.0, 160.0);
+    gl.viewport(0, 0, 160, 160);
+    gl.clear(CLEAR);
+    blend_background(gl, 160.0, 160.0);
+    gl.enable(Capability::ColorLogicOp);
+    let ops = [
+        LogicOp::Clear,
+        LogicOp::And,
+        LogicOp::AndReverse,
+        LogicOp::Copy,
+        LogicOp::AndInverted,
+        LogicOp::Noop,
+        LogicOp::Xor,
+        LogicOp::Or,
+        LogicOp::Nor,
+        LogicOp::Equiv,
+        LogicOp::Invert,
+        LogicOp::OrReverse,
+        LogicOp::CopyInverted,
+        LogicOp::OrInverted,
+        LogicOp::Nand,
+        LogicOp::Set,
+    ];
+    for (k, &op) in ops.iter().enumerate() {
+        gl.logic_op(op);
+        let (x, y) = ((k % 4) as f32 * 40.0, (k / 4) as f32 * 40.0);
+        gl.begin(PrimitiveMode::Triangles);
+        gl.color4(0.9, 0.5, 0.1, 0.7);
+        gl.vertex2(x + 2.0, y + 2.0);
+        gl.color4(0.2, 0.6, 1.0, 0.2);
+        gl.vertex2(x + 38.0, y + 5.0);
+        gl.color4(0.5, 1.0, 0.3, 1.0);
+        gl.vertex2(x + 20.0, y + 38.0);
+        gl.end();
+    }
+}
+
+/// A constant colour (0.7 · 255 = 178.5, on the rounding edge) across a
+/// perspective triangle: llvmpipe divides each channel by the interpolated
+/// 1/w (LLVM folds its `a · (1/w)` into `a / w`); a multiply by the reciprocal
+/// rounds differently in a few hundred pixels.
+fn perspective_constant_color(gl: &mut dyn Gl) {
+    gl.clear_color(0.3, 0.4, 0.6, 1.0);
+    perspective(gl, 40.0, 1.0, 1.0, 20.0);
+    gl.translate(0.0, -0.6, -6.0);
+    gl.rotate(25.0, 1.0, 0.0, 0.0);
+    gl.clear(CLEAR);
+    gl.color3(0.8, 0.8, 0.7);
+    gl.begin(PrimitiveMode::Triangles);
+    for (x, z) in [(-1.2, -1.2), (-1.2, 1.2), (1.2, 1.2)] {
+        gl.vertex3(x, 0.0, z);
+    }
+    gl.end();
+}
+
 macro_rules! scenes {
     ($($name:ident = $size:expr => $body:expr;)*) => {
         /// Every scene.
@@ -1032,4 +1311,11 @@ scenes! {
     list_sphere_called_twice = (256, 256) => list_sphere_twice;
     list_nested_compile_and_execute = (100, 100) => list_nested;
     list_gear_flat = (200, 200) => list_gear;
+    blend_factor_pairs = (220, 220) => blend_factor_pairs;
+    blend_transparent_over_lit = (200, 200) => blend_transparent_over_lit;
+    alpha_test_funcs = (256, 128) => alpha_test_funcs;
+    stencil_ops = (160, 160) => stencil_ops;
+    stencil_planar_shadow = (200, 200) => stencil_planar_shadow;
+    logic_ops = (160, 160) => logic_ops;
+    perspective_constant_color = (200, 200) => perspective_constant_color;
 }

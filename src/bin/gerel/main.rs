@@ -6,7 +6,11 @@
 //! gerel libs          # -L/-rpath/-l flags: cc prog.c $(gerel cflags) $(gerel libs)
 //! gerel sdk           # print the directory with libGL.so, libGLU.so, libglut.so and pkg-config files
 //! gerel dropin        # print a directory to put first in LD_LIBRARY_PATH: Mesa's and freeglut's sonames, all gerel
+//! gerel piglit [--reference] [--jobs N] [--out FILE] [--only TEST...]
+//!                     # piglit's GL 1.x tests on gerel (and Mesa), as a Markdown table
 //! ```
+
+mod piglit;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
@@ -17,7 +21,9 @@ const USAGE: &str = "usage:
   gerel cflags
   gerel libs
   gerel sdk
-  gerel dropin";
+  gerel dropin
+  gerel piglit [--reference] [--jobs N] [--out FILE] [--only TEST...]
+      (piglit's GL 1.0-1.5 tests under GLX on an Xvfb, on gerel; --reference: on Mesa too)";
 
 /// The directory holding `libgerel.so` (the one this executable was built with).
 fn lib_dir() -> PathBuf {
@@ -218,6 +224,7 @@ fn main() -> ExitCode {
             println!("{}", d.display());
             ExitCode::SUCCESS
         }),
+        Some("piglit") => ensure_dropin().and_then(|d| piglit::main(&args[1..], &d)),
         _ => {
             eprintln!("{USAGE}");
             return ExitCode::from(2);
