@@ -5,4 +5,5 @@ pub mod framebuffer;
 pub mod line;
 pub mod point;
 pub mod setup;
+pub mod span;
 pub mod triangle;

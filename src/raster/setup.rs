@@ -73,6 +73,25 @@ impl Edge {
     pub fn at(&self, px: i64, py: i64) -> i64 {
         self.c - self.dcdx * (px << FIXED_ORDER) + self.dcdy * (py << FIXED_ORDER)
     }
+    /// The pixels `x0 + k`, `k` in `lo..=hi`, of row `py` inside this edge
+    /// (`at > 0`), solved exactly in integers instead of testing each pixel:
+    /// `at(x0 + k) = at(x0) − S·k` with `S = dcdx·2⁸`. Empty when `lo > hi`.
+    #[inline]
+    pub fn inside_span(&self, x0: i64, py: i64, lo: i64, hi: i64) -> (i64, i64) {
+        let e0 = self.at(x0, py);
+        let s = self.dcdx << FIXED_ORDER;
+        if s > 0 {
+            // e0 − s·k > 0  ⟺  k ≤ ⌊(e0 − 1) / s⌋
+            (lo, hi.min((e0 - 1).div_euclid(s)))
+        } else if s < 0 {
+            // e0 + t·k > 0 (t = −s)  ⟺  k ≥ ⌊−e0 / t⌋ + 1
+            (lo.max((-e0).div_euclid(-s) + 1), hi)
+        } else if e0 > 0 {
+            (lo, hi)
+        } else {
+            (lo, lo - 1)
+        }
+    }
 }
 
 /// The float setup llvmpipe's JIT does once per triangle.
@@ -145,6 +164,11 @@ impl ColorPlanes {
         ColorPlanes { color, secondary, w, flat, unit_w }
     }
 
+    /// 1/w is exactly 1 everywhere (the division is skipped).
+    pub fn unit_w(&self) -> bool {
+        self.unit_w
+    }
+
     /// The colour at pixel (x, y); `FUSED` as in [`Plane::at_with`].
     #[inline(always)]
     pub fn at<const FUSED: bool>(&self, x: f32, y: f32) -> [f32; 4] {
@@ -205,6 +229,21 @@ impl PlaneSetup {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn inside_span_is_the_pixels_that_pass() {
+        let edges = [Edge::new(0, 0, 3000, 700), Edge::new(3000, 700, -500, 2600), Edge::new(-500, 2600, 0, 0)];
+        for e in edges.iter().chain(&[Edge { c: 5, dcdx: 0, dcdy: 0 }, Edge { c: 0, dcdx: 0, dcdy: 3 }]) {
+            for py in -3..15 {
+                for x0 in [-7i64, 0, 4] {
+                    let (lo, hi) = e.inside_span(x0, py, 0, 20);
+                    for k in 0..=20 {
+                        assert_eq!((lo..=hi).contains(&k), e.at(x0 + k, py) > 0, "{e:?} row {py} x0 {x0} k {k}");
+                    }
+                }
+            }
+        }
+    }
 
     fn sv(x: f32, y: f32) -> ScreenVertex {
         ScreenVertex { x, y, ..Default::default() }

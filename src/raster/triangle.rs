@@ -4,6 +4,9 @@
 use super::fragment::FragmentOps;
 use super::framebuffer::Framebuffer;
 use super::setup::{ColorPlanes, Edge, FIXED_ORDER, Plane, PlaneSetup, ScreenVertex, snap};
+use super::span::WideOps;
+#[cfg(target_arch = "x86_64")]
+use super::span::{Run, shade_row};
 
 /// Pixel region a draw may touch, y-down, inclusive-exclusive.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -145,19 +148,29 @@ fn draw_triangle_any<const FUSED: bool>(
         })
     };
     let colors = ColorPlanes::new(channel_planes(0), ops.add_secondary.then(|| channel_planes(1)), w, flat);
+    // Eight pixels at a time where the fragment stage allows (same bits).
+    let wide = if FUSED { WideOps::for_ops(ops) } else { None };
     for py in y0..=y1 {
         let fy = py as f32;
         let row = fb.index(0, py as usize);
-        let mut e = edges.map(|ed| ed.at(x0 as i64, py as i64));
-        let steps = edges.map(|ed| ed.dcdx << FIXED_ORDER);
-        for px in x0..=x1 {
+        // The covered run of this row, from the three edges.
+        let (mut lo, mut hi) = (0, (x1 - x0) as i64);
+        for ed in &edges {
+            (lo, hi) = ed.inside_span(x0 as i64, py as i64, lo, hi);
+        }
+        #[cfg(target_arch = "x86_64")]
+        if let Some(w) = &wide {
+            if lo <= hi {
+                // SAFETY: `wide` exists only on an AVX2+FMA host; the run is
+                // inside the clipped bounding box, so inside the row.
+                let run = Run { row, py: py as i64, xl: x0 as i64 + lo, xr: x0 as i64 + hi };
+                unsafe { shade_row(fb, w, &z, &colors, run) };
+            }
+            continue;
+        }
+        for px in (x0 as i64 + lo)..=(x0 as i64 + hi) {
             let (i, fx) = (row + px as usize, px as f32);
-            if e[0] > 0 && e[1] > 0 && e[2] > 0 {
-                ops.shade(fb, i, z.at_with::<FUSED>(fx, fy), || colors.at::<FUSED>(fx, fy));
-            }
-            for k in 0..3 {
-                e[k] -= steps[k];
-            }
+            ops.shade(fb, i, z.at_with::<FUSED>(fx, fy), || colors.at::<FUSED>(fx, fy));
         }
     }
 }

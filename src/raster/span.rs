@@ -1,0 +1,149 @@
+//! Eight pixels at a time: a triangle row's covered run shaded with AVX2 for
+//! the common fragment stage (depth test or none, colour replaced with all
+//! channels written, no alpha or stencil test, no secondary colour).
+//!
+//! Each lane does exactly the scalar path's arithmetic — the same fused
+//! multiply-adds in the same order, the same per-channel division by 1/w,
+//! the same clamps and round-half-even conversions (`cvtps2dq` under the
+//! default rounding mode) — so the pixels are bit-identical to
+//! [`FragmentOps::shade`](super::fragment::FragmentOps::shade); only the
+//! loop is wider.
+
+use super::fragment::{ColorOp, DepthOp, FragmentOps};
+use super::framebuffer::Framebuffer;
+use super::setup::{ColorPlanes, Plane};
+use crate::state::enums::CompareFunc;
+
+/// What the wide path needs to know of a draw, if it can take it.
+#[derive(Clone, Copy, Debug)]
+pub struct WideOps {
+    depth: Option<DepthOp>,
+}
+
+impl WideOps {
+    /// The wide path for `ops`, when the host has AVX2 and FMA and the
+    /// fragment stage is the common one.
+    pub fn for_ops(ops: &FragmentOps) -> Option<WideOps> {
+        let simple = ops.alpha.is_none()
+            && ops.stencil.is_none()
+            && ops.color_op == ColorOp::Replace
+            && ops.color_mask == [true; 4]
+            && !ops.add_secondary;
+        (simple && host_has_avx2_fma()).then_some(WideOps { depth: ops.depth })
+    }
+}
+
+fn host_has_avx2_fma() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// The covered pixels `xl..=xr` of row `py`, whose buffer row starts at index `row`.
+#[derive(Clone, Copy, Debug)]
+pub struct Run {
+    /// Buffer index of the row's first pixel.
+    pub row: usize,
+    /// Row (y-down).
+    pub py: i64,
+    /// First covered pixel.
+    pub xl: i64,
+    /// Last covered pixel.
+    pub xr: i64,
+}
+
+/// Shade one run of a triangle row.
+///
+/// # Safety
+/// Only call with a [`WideOps`] (which checked AVX2 and FMA); the run lies
+/// inside the framebuffer row.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+pub unsafe fn shade_row(fb: &mut Framebuffer, wide: &WideOps, z: &Plane, colors: &ColorPlanes, run: Run) {
+    use std::arch::x86_64::*;
+    let Run { row, py, xl, xr } = run;
+    let fy = _mm256_set1_ps(py as f32);
+    let lanes = _mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0);
+    let lane_index = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    let zero = _mm256_setzero_ps();
+    let one = _mm256_set1_ps(1.0);
+    // One plane at eight x: fma(dady, y, fma(dadx, x, a0)), as Plane::at_with::<true>.
+    let plane = |p: &Plane, fx: __m256| {
+        _mm256_fmadd_ps(_mm256_set1_ps(p.dady), fy, _mm256_fmadd_ps(_mm256_set1_ps(p.dadx), fx, _mm256_set1_ps(p.a0)))
+    };
+    // c > 0 ? min(c, 1) : 0 (NaN → 0): max_ps returns its second operand for NaN.
+    let clamp01 = |c: __m256| _mm256_min_ps(_mm256_max_ps(c, zero), one);
+    let depth_ptr = fb.depth.as_mut_ptr();
+    let color_ptr = fb.color.as_mut_ptr().cast::<i32>();
+    let mut px = xl;
+    while px <= xr {
+        let n = (xr - px + 1).min(8) as i32;
+        let valid = _mm256_cmpgt_epi32(_mm256_set1_epi32(n), lane_index);
+        let fx = _mm256_add_ps(_mm256_set1_ps(px as f32), lanes);
+        let i = row + px as usize;
+        // SAFETY: lanes past `n` are masked off in every load and store.
+        let mut pass = valid;
+        if let Some(d) = wide.depth {
+            let z24 = _mm256_cvtps_epi32(_mm256_mul_ps(clamp01(plane(z, fx)), _mm256_set1_ps(16_777_215.0)));
+            let stored = unsafe { _mm256_maskload_epi32(depth_ptr.add(i).cast(), valid) };
+            pass = _mm256_and_si256(pass, compare(d.func, z24, stored));
+            if d.write {
+                unsafe { _mm256_maskstore_epi32(depth_ptr.add(i).cast(), pass, z24) };
+            }
+        }
+        if _mm256_movemask_epi8(pass) != 0 {
+            let rgba = if colors.flat {
+                let c = colors.color.map(|p| p.a0);
+                to_bytes(c.map(|v| _mm256_set1_ps(v)), clamp01)
+            } else {
+                let w = if colors.unit_w() { one } else { plane(&colors.w, fx) };
+                to_bytes(colors.color.map(|p| _mm256_div_ps(plane(&p, fx), w)), clamp01)
+            };
+            unsafe { _mm256_maskstore_epi32(color_ptr.add(i), pass, rgba) };
+        }
+        px += 8;
+    }
+}
+
+/// Four channels of eight pixels to packed RGBA8 (`unorm8` per lane).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn to_bytes(
+    c: [std::arch::x86_64::__m256; 4],
+    clamp01: impl Fn(std::arch::x86_64::__m256) -> std::arch::x86_64::__m256,
+) -> std::arch::x86_64::__m256i {
+    use std::arch::x86_64::*;
+    let scale = _mm256_set1_ps(255.0);
+    let q = c.map(|v| _mm256_cvtps_epi32(_mm256_mul_ps(clamp01(v), scale)));
+    let gb = _mm256_or_si256(_mm256_slli_epi32(q[1], 8), _mm256_slli_epi32(q[2], 16));
+    _mm256_or_si256(_mm256_or_si256(q[0], gb), _mm256_slli_epi32(q[3], 24))
+}
+
+/// Lanes where `incoming FUNC stored` holds (24-bit values: signed compares are exact).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn compare(
+    func: CompareFunc,
+    incoming: std::arch::x86_64::__m256i,
+    stored: std::arch::x86_64::__m256i,
+) -> std::arch::x86_64::__m256i {
+    use std::arch::x86_64::*;
+    let all = _mm256_set1_epi32(-1);
+    let gt = |a, b| _mm256_cmpgt_epi32(a, b);
+    let not = |m| _mm256_xor_si256(m, all);
+    match func {
+        CompareFunc::Never => _mm256_setzero_si256(),
+        CompareFunc::Less => gt(stored, incoming),
+        CompareFunc::Equal => _mm256_cmpeq_epi32(incoming, stored),
+        CompareFunc::Lequal => not(gt(incoming, stored)),
+        CompareFunc::Greater => gt(incoming, stored),
+        CompareFunc::Notequal => not(_mm256_cmpeq_epi32(incoming, stored)),
+        CompareFunc::Gequal => not(gt(stored, incoming)),
+        CompareFunc::Always => all,
+    }
+}
