@@ -135,6 +135,39 @@ fn draw_triangle_any<const FUSED: bool>(
         Edge::new(xs[1], ys[1], xs[2], ys[2]),
         Edge::new(xs[2], ys[2], xs[0], ys[0]),
     ];
+    let width = (x1 - x0) as i64;
+    // The covered run of a row. Narrow boxes (most triangles of a dense mesh)
+    // test their few pixels; wide ones solve each edge with one division.
+    let run = |py: i32| -> (i64, i64) {
+        if width < 8 {
+            let mut e = edges.map(|ed| ed.at(x0 as i64, py as i64));
+            let steps = edges.map(|ed| ed.dcdx << FIXED_ORDER);
+            let (mut lo, mut hi) = (width + 1, width);
+            for k in 0..=width {
+                if e[0] > 0 && e[1] > 0 && e[2] > 0 {
+                    lo = lo.min(k);
+                    hi = k;
+                }
+                for j in 0..3 {
+                    e[j] -= steps[j];
+                }
+            }
+            return (lo, hi);
+        }
+        let (mut lo, mut hi) = (0, width);
+        for ed in &edges {
+            (lo, hi) = ed.inside_span(x0 as i64, py as i64, lo, hi);
+        }
+        (lo, hi)
+    };
+    // Most triangles of a finely tessellated mesh cover no pixel centre:
+    // find that out before any attribute plane is set up.
+    let Some(first_row) = (y0..=y1).find(|&py| {
+        let (lo, hi) = run(py);
+        lo <= hi
+    }) else {
+        return;
+    };
     let colors = v.map(|p| if two_side && !front { (p.back, p.back_spec) } else { (p.color, p.spec) });
     let setup = PlaneSetup::new(v[0], v[1], v[2]);
     let z = setup.plane(v[0].z, v[1].z, v[2].z);
@@ -150,14 +183,11 @@ fn draw_triangle_any<const FUSED: bool>(
     let colors = ColorPlanes::new(channel_planes(0), ops.add_secondary.then(|| channel_planes(1)), w, flat);
     // Eight pixels at a time where the fragment stage allows (same bits).
     let wide = if FUSED { WideOps::for_ops(ops) } else { None };
-    for py in y0..=y1 {
+    for py in first_row..=y1 {
         let fy = py as f32;
         let row = fb.index(0, py as usize);
         // The covered run of this row, from the three edges.
-        let (mut lo, mut hi) = (0, (x1 - x0) as i64);
-        for ed in &edges {
-            (lo, hi) = ed.inside_span(x0 as i64, py as i64, lo, hi);
-        }
+        let (lo, hi) = run(py);
         #[cfg(target_arch = "x86_64")]
         if let Some(w) = &wide {
             if lo <= hi {
