@@ -129,6 +129,13 @@ pub struct Context {
     begin_mode: Option<PrimitiveMode>,
     /// The open primitive came from a display list (drawn as Mesa draws lists).
     begin_from_list: bool,
+    /// Mesa's immediate-mode vertex format (vbo_exec): whether positions and
+    /// colours are per-vertex attributes now. A colour is per-vertex when
+    /// glColor came while the format had positions (inside glBegin, or after
+    /// a glEnd with no state change since); state changes and draws reset the
+    /// format, and so does glBegin when it has no positions yet.
+    format_has_position: bool,
+    format_has_color: bool,
     batch: Batch,
     pub(crate) lists: DisplayLists,
     error: ErrorFlag,
@@ -147,6 +154,8 @@ impl Context {
             arrays: ClientArrays::default(),
             begin_mode: None,
             begin_from_list: false,
+            format_has_position: false,
+            format_has_color: false,
             batch: Batch::default(),
             lists: DisplayLists::default(),
             error: ErrorFlag::default(),
@@ -258,6 +267,9 @@ impl Context {
             self.error.set(GlError::InvalidOperation);
             return false;
         }
+        // Mesa flushes its vertices (FLUSH_VERTICES) before each such command.
+        self.format_has_position = false;
+        self.format_has_color = false;
         true
     }
 
@@ -282,6 +294,7 @@ impl Context {
             Capability::StencilTest => s.raster.stencil_test,
             Capability::Blend => s.raster.blend,
             Capability::ColorLogicOp => s.raster.logic_op_enabled,
+            Capability::PolygonOffset(k) => s.raster.polygon_offset_enabled[k as usize],
             Capability::Stored(v) => s.stored_caps.iter().any(|&(c, on)| c == v && on),
         }
     }
@@ -339,6 +352,7 @@ impl Context {
             Capability::StencilTest => s.raster.stencil_test = on,
             Capability::Blend => s.raster.blend = on,
             Capability::ColorLogicOp => s.raster.logic_op_enabled = on,
+            Capability::PolygonOffset(k) => s.raster.polygon_offset_enabled[k as usize] = on,
             Capability::Stored(v) => match s.stored_caps.iter_mut().find(|(c, _)| *c == v) {
                 Some(entry) => entry.1 = on,
                 None => s.stored_caps.push((v, on)),
@@ -596,6 +610,7 @@ impl Context {
             s.raster.stencil_test = saved.raster.stencil_test;
             s.raster.blend = saved.raster.blend;
             s.raster.logic_op_enabled = saved.raster.logic_op_enabled;
+            s.raster.polygon_offset_enabled = saved.raster.polygon_offset_enabled;
             s.stored_caps = saved.stored_caps.clone();
         }
         if has(GL_LIGHTING_BIT) {
@@ -641,6 +656,8 @@ impl Context {
             s.raster.cull_face = saved.raster.cull_face;
             s.raster.front_face = saved.raster.front_face;
             s.raster.polygon_mode = saved.raster.polygon_mode;
+            s.raster.polygon_offset_enabled = saved.raster.polygon_offset_enabled;
+            s.raster.polygon_offset = saved.raster.polygon_offset;
         }
         if has(GL_POINT_BIT) {
             s.raster.point_size = saved.raster.point_size;
@@ -821,6 +838,8 @@ impl Context {
             GL_BLEND_SRC => vec![s.raster.blend_func.0 as u32 as f64],
             GL_BLEND_DST => vec![s.raster.blend_func.1 as u32 as f64],
             GL_LOGIC_OP_MODE => vec![s.raster.logic_op as u32 as f64],
+            GL_POLYGON_OFFSET_FACTOR => vec![s.raster.polygon_offset.0 as f64],
+            GL_POLYGON_OFFSET_UNITS => vec![s.raster.polygon_offset.1 as f64],
             GL_STENCIL_FUNC => vec![s.raster.stencil.func as u32 as f64],
             GL_STENCIL_REF => vec![self.stencil_reference() as f64],
             GL_STENCIL_VALUE_MASK => vec![s.raster.stencil.value_mask as f64],
@@ -886,8 +905,13 @@ impl Context {
 
     /// `glBegin`, from the application or (`from_list`) replayed from a display list.
     pub(crate) fn open_primitive(&mut self, mode: PrimitiveMode, from_list: bool) {
-        if !self.outside_begin() {
-            return;
+        if self.begin_mode.is_some() {
+            return self.error.set(GlError::InvalidOperation);
+        }
+        // vbo_exec's glBegin: attributes given outside glBegin/glEnd with no
+        // positions in the format become current values, not per-vertex.
+        if !self.format_has_position {
+            self.format_has_color = false;
         }
         self.begin_mode = Some(mode);
         self.begin_from_list = from_list;
@@ -988,7 +1012,11 @@ impl Context {
                 return;
             }
         }
-        let mut batch = Batch { vertices: Vec::with_capacity(count), materials: vec![self.state.lighting.materials] };
+        let mut batch = Batch {
+            vertices: Vec::with_capacity(count),
+            materials: vec![self.state.lighting.materials],
+            uniform_color: !fetched.color,
+        };
         let c = self.state.current;
         for i in 0..count {
             let mut v = VertexIn {
@@ -1409,7 +1437,8 @@ impl Gl for Context {
             self.error.set(GlError::InvalidOperation);
             return;
         };
-        let batch = std::mem::take(&mut self.batch);
+        let mut batch = std::mem::take(&mut self.batch);
+        batch.uniform_color = if self.begin_from_list { !self.lists.color_seen() } else { !self.format_has_color };
         self.draw_batch(mode, &batch, self.begin_from_list);
         self.batch = batch;
     }
@@ -1420,6 +1449,7 @@ impl Gl for Context {
         }
         // Outside glBegin/glEnd a vertex is undefined behaviour in GL; Mesa ignores it.
         if self.in_begin() {
+            self.format_has_position = true;
             self.emit_vertex([x, y, z, w]);
         }
     }
@@ -1436,6 +1466,7 @@ impl Gl for Context {
             return;
         }
         self.state.current.color = [r, g, b, a];
+        self.format_has_color = true;
         if self.state.lighting.color_material_enabled {
             self.state.lighting.apply_color_material([r, g, b, a]);
         }
@@ -1541,6 +1572,13 @@ impl Gl for Context {
         }
     }
 
+    fn polygon_offset(&mut self, factor: f32, units: f32) {
+        compile!(self; |c| c.polygon_offset(factor, units));
+        if self.outside_begin() {
+            self.state.raster.polygon_offset = (factor, units);
+        }
+    }
+
     fn new_list(&mut self, list: u32, mode: ListMode) {
         if !self.outside_begin() {
             return;
@@ -1592,7 +1630,10 @@ impl Gl for Context {
         self.lists.delete(list, range as u32);
     }
 
-    fn finish(&mut self) {}
+    fn finish(&mut self) {
+        self.format_has_position = false;
+        self.format_has_color = false;
+    }
 
     fn get_error(&mut self) -> u32 {
         self.take_error().map_or(GL_NO_ERROR, |e| e as u32)

@@ -82,6 +82,8 @@ pub trait Gl {
     fn stencil_op(&mut self, fail: StencilAction, depth_fail: StencilAction, depth_pass: StencilAction);
     /// `glStencilMask`.
     fn stencil_mask(&mut self, mask: u32);
+    /// `glPolygonOffset`.
+    fn polygon_offset(&mut self, factor: f32, units: f32);
     /// `glClearStencil`.
     fn clear_stencil(&mut self, s: i32);
     fn line_width(&mut self, width: f32);
@@ -152,6 +154,9 @@ impl Capability {
             Capability::StencilTest => GL_STENCIL_TEST,
             Capability::Blend => GL_BLEND,
             Capability::ColorLogicOp => GL_COLOR_LOGIC_OP,
+            Capability::PolygonOffset(0) => GL_POLYGON_OFFSET_FILL,
+            Capability::PolygonOffset(1) => GL_POLYGON_OFFSET_LINE,
+            Capability::PolygonOffset(_) => GL_POLYGON_OFFSET_POINT,
             Capability::Stored(v) => v,
         }
     }

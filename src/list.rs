@@ -55,6 +55,8 @@ pub struct DisplayLists {
     compiling: Option<Compiling>,
     /// `glCallList` nesting now; nothing is recorded while a list runs.
     depth: u32,
+    /// A colour command ran in the list being run (its vertices carry colour).
+    color_seen: bool,
 }
 
 impl std::fmt::Debug for DisplayLists {
@@ -72,6 +74,11 @@ impl DisplayLists {
     #[inline]
     pub fn recording(&self) -> bool {
         self.compiling.is_some() && self.depth == 0
+    }
+
+    /// Whether a colour command has run in the current (outermost) list call.
+    pub fn color_seen(&self) -> bool {
+        self.color_seen
     }
 
     /// Whether the open list also executes its commands.
@@ -149,6 +156,9 @@ impl DisplayLists {
             return None;
         }
         let list = self.lists.get(&id)?.clone();
+        if self.depth == 0 {
+            self.color_seen = false;
+        }
         self.depth += 1;
         Some(list)
     }
@@ -184,7 +194,10 @@ impl Context {
             Command::End => self.end(),
             Command::Vertex(v) => self.vertex4(v[0], v[1], v[2], v[3]),
             Command::Normal(n) => self.normal3(n[0], n[1], n[2]),
-            Command::Color(c) => self.color4(c[0], c[1], c[2], c[3]),
+            Command::Color(c) => {
+                self.lists.color_seen = true;
+                self.color4(c[0], c[1], c[2], c[3])
+            }
             Command::TexCoord(t) => self.tex_coord4(t[0], t[1], t[2], t[3]),
             Command::Arrays(mode, body) => {
                 if self.outside_begin() {

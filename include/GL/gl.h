@@ -2021,6 +2021,8 @@ void glStencilOp(GLenum fail, GLenum zfail, GLenum zpass);
 
 void glStencilMask(GLuint mask);
 
+void glPolygonOffset(GLfloat factor, GLfloat units);
+
 #ifdef __cplusplus
 }  // extern "C"
 #endif  // __cplusplus

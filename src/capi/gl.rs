@@ -1827,3 +1827,8 @@ pub extern "C" fn glStencilOp(fail: GLenum, zfail: GLenum, zpass: GLenum) {
 pub extern "C" fn glStencilMask(mask: GLuint) {
     with_current((), |c| c.stencil_mask(mask));
 }
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
+    with_current((), |c| c.polygon_offset(factor, units));
+}

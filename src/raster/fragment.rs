@@ -70,6 +70,9 @@ pub struct FragmentOps {
     pub color_mask: [bool; 4],
     /// Add the secondary colour (separate specular).
     pub add_secondary: bool,
+    /// Polygon offset of filled triangles: units (in depth-buffer steps, as
+    /// llvmpipe scales them) and factor.
+    pub polygon_offset: Option<(f32, f32)>,
 }
 
 impl FragmentOps {
@@ -98,6 +101,7 @@ impl FragmentOps {
             },
             color_mask: r.color_mask,
             add_secondary: state.lighting.enabled && state.lighting.model.separate_specular,
+            polygon_offset: polygon_offset(r.polygon_offset_enabled, r.polygon_offset, has_depth_buffer),
         }
     }
 
@@ -179,6 +183,29 @@ impl FragmentOps {
             }
         }
     }
+}
+
+/// llvmpipe's polygon offset set-up: any of the three enables turns it on
+/// (for filled triangles: llvmpipe does not look at which one), and the units
+/// become `units · mrd · 2` with mrd = 1/(2²⁴ − 1), in double, then float.
+fn polygon_offset(enabled: [bool; 3], (factor, units): (f32, f32), has_depth_buffer: bool) -> Option<(f32, f32)> {
+    let _ = has_depth_buffer; // without a depth buffer, llvmpipe still assumes D24
+    let units = (units as f64 * (1.0 / 16_777_215.0) * 2.0) as f32;
+    (enabled.contains(&true) && (units != 0.0 || factor != 0.0)).then_some((units, factor))
+}
+
+/// The depth offset of one triangle (window positions `(x, y, z)` in the
+/// order the plane set-up uses): `lp_do_offset_tri`.
+pub fn triangle_depth_offset(v: [[f32; 3]; 3], (units, factor): (f32, f32)) -> f32 {
+    let [p0, p1, p2] = v;
+    let (dx01, dy01, dz01) = (p0[0] - p1[0], p0[1] - p1[1], p0[2] - p1[2]);
+    let (dx20, dy20, dz20) = (p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]);
+    let ooa = 1.0 / (dx01 * dy20 - dy01 * dx20);
+    let dzdx = ((dz20 * dy01 - dy20 * dz01) * ooa).abs();
+    let dzdy = ((dx20 * dz01 - dz20 * dx01) * ooa).abs();
+    // LLVMRealUGT: unordered or greater picks dzdx.
+    let max = if dzdx <= dzdy { dzdy } else { dzdx };
+    units + max * factor
 }
 
 impl StencilOp {

@@ -181,14 +181,12 @@ impl ColorPlanes {
             }
             return c;
         }
-        // llvmpipe builds `a · rcp(w)` with rcp(w) = 1/w, and LLVM turns that
-        // into `a / w`: a true division per channel, which is what matches
-        // (a constant colour at an exact .5 in perspective shows the difference).
-        let w = if self.unit_w { 1.0 } else { self.w.at_with::<FUSED>(x, y) };
-        let mut c = self.color.map(|p| p.at_with::<FUSED>(x, y) / w);
+        // `a · rcp(w)`, rcp(w) = 1/w, as lp_bld_interp.c builds it.
+        let inv_w = if self.unit_w { 1.0 } else { 1.0 / self.w.at_with::<FUSED>(x, y) };
+        let mut c = self.color.map(|p| p.at_with::<FUSED>(x, y) * inv_w);
         if let Some(s) = &self.secondary {
             for k in 0..3 {
-                c[k] += s[k].at_with::<FUSED>(x, y) / w;
+                c[k] += s[k].at_with::<FUSED>(x, y) * inv_w;
             }
         }
         c

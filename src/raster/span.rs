@@ -55,6 +55,8 @@ pub struct Run {
     pub xl: i64,
     /// Last covered pixel.
     pub xr: i64,
+    /// Polygon offset added to each depth (0 without).
+    pub z_offset: f32,
 }
 
 /// Shade one run of a triangle row.
@@ -66,7 +68,8 @@ pub struct Run {
 #[target_feature(enable = "avx2,fma")]
 pub unsafe fn shade_row(fb: &mut Framebuffer, wide: &WideOps, z: &Plane, colors: &ColorPlanes, run: Run) {
     use std::arch::x86_64::*;
-    let Run { row, py, xl, xr } = run;
+    let Run { row, py, xl, xr, z_offset } = run;
+    let z_offset = _mm256_set1_ps(z_offset);
     let fy = _mm256_set1_ps(py as f32);
     let lanes = _mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0);
     let lane_index = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
@@ -89,7 +92,8 @@ pub unsafe fn shade_row(fb: &mut Framebuffer, wide: &WideOps, z: &Plane, colors:
         // SAFETY: lanes past `n` are masked off in every load and store.
         let mut pass = valid;
         if let Some(d) = wide.depth {
-            let z24 = _mm256_cvtps_epi32(_mm256_mul_ps(clamp01(plane(z, fx)), _mm256_set1_ps(16_777_215.0)));
+            let zf = _mm256_add_ps(plane(z, fx), z_offset);
+            let z24 = _mm256_cvtps_epi32(_mm256_mul_ps(clamp01(zf), _mm256_set1_ps(16_777_215.0)));
             let stored = unsafe { _mm256_maskload_epi32(depth_ptr.add(i).cast(), valid) };
             pass = _mm256_and_si256(pass, compare(d.func, z24, stored));
             if d.write {
@@ -102,7 +106,8 @@ pub unsafe fn shade_row(fb: &mut Framebuffer, wide: &WideOps, z: &Plane, colors:
                 to_bytes(c.map(|v| _mm256_set1_ps(v)), clamp01)
             } else {
                 let w = if colors.unit_w() { one } else { plane(&colors.w, fx) };
-                to_bytes(colors.color.map(|p| _mm256_div_ps(plane(&p, fx), w)), clamp01)
+                let inv_w = _mm256_div_ps(one, w);
+                to_bytes(colors.color.map(|p| _mm256_mul_ps(plane(&p, fx), inv_w)), clamp01)
             };
             unsafe { _mm256_maskstore_epi32(color_ptr.add(i), pass, rgba) };
         }

@@ -1,7 +1,7 @@
 //! Triangle rasterization: coverage by three edge functions over the bounding
 //! box, attributes from planes, then the fragment stage.
 
-use super::fragment::FragmentOps;
+use super::fragment::{FragmentOps, triangle_depth_offset};
 use super::framebuffer::Framebuffer;
 use super::setup::{ColorPlanes, Edge, FIXED_ORDER, Plane, PlaneSetup, ScreenVertex, snap};
 use super::span::WideOps;
@@ -171,6 +171,8 @@ fn draw_triangle_any<const FUSED: bool>(
     let colors = v.map(|p| if two_side && !front { (p.back, p.back_spec) } else { (p.color, p.spec) });
     let setup = PlaneSetup::new(v[0], v[1], v[2]);
     let z = setup.plane(v[0].z, v[1].z, v[2].z);
+    // Added to each fragment's depth after the plane, as llvmpipe adds it.
+    let z_offset = ops.polygon_offset.map_or(0.0, |o| triangle_depth_offset(v.map(|p| [p.x, p.y, p.z]), o));
     let w = setup.plane(v[0].oow, v[1].oow, v[2].oow);
     let channel_planes = |which: usize| -> [Plane; 4] {
         std::array::from_fn(|c| {
@@ -193,14 +195,14 @@ fn draw_triangle_any<const FUSED: bool>(
             if lo <= hi {
                 // SAFETY: `wide` exists only on an AVX2+FMA host; the run is
                 // inside the clipped bounding box, so inside the row.
-                let run = Run { row, py: py as i64, xl: x0 as i64 + lo, xr: x0 as i64 + hi };
+                let run = Run { row, py: py as i64, xl: x0 as i64 + lo, xr: x0 as i64 + hi, z_offset };
                 unsafe { shade_row(fb, w, &z, &colors, run) };
             }
             continue;
         }
         for px in (x0 as i64 + lo)..=(x0 as i64 + hi) {
             let (i, fx) = (row + px as usize, px as f32);
-            ops.shade(fb, i, z.at_with::<FUSED>(fx, fy), || colors.at::<FUSED>(fx, fy));
+            ops.shade(fb, i, z.at_with::<FUSED>(fx, fy) + z_offset, || colors.at::<FUSED>(fx, fy));
         }
     }
 }

@@ -66,6 +66,7 @@ gl_table! {
     glStencilOp: fn(u32, u32, u32);
     glStencilMask: fn(u32);
     glClearStencil: fn(i32);
+    glPolygonOffset: fn(f32, f32);
     glLineWidth: fn(f32);
     glLightfv: fn(u32, u32, *const f32);
     glLightModelfv: fn(u32, *const f32);
@@ -399,6 +400,9 @@ impl Gl for MesaGl {
     }
     fn stencil_mask(&mut self, mask: u32) {
         unsafe { (self.gl.glStencilMask)(mask) }
+    }
+    fn polygon_offset(&mut self, factor: f32, units: f32) {
+        unsafe { (self.gl.glPolygonOffset)(factor, units) }
     }
     fn clear_stencil(&mut self, s: i32) {
         unsafe { (self.gl.glClearStencil)(s) }

@@ -99,6 +99,8 @@ pub enum Capability {
     Blend,
     /// `GL_COLOR_LOGIC_OP`
     ColorLogicOp,
+    /// `GL_POLYGON_OFFSET_FILL`, `GL_POLYGON_OFFSET_LINE`, `GL_POLYGON_OFFSET_POINT` (0, 1, 2)
+    PolygonOffset(u8),
     /// Accepted and stored; the feature itself comes later (blend, stencil, ...).
     Stored(u32),
 }
@@ -120,16 +122,11 @@ impl TryFrom<u32> for Capability {
             GL_STENCIL_TEST => Capability::StencilTest,
             GL_BLEND => Capability::Blend,
             GL_COLOR_LOGIC_OP => Capability::ColorLogicOp,
-            GL_INDEX_LOGIC_OP
-            | GL_FOG
-            | GL_TEXTURE_1D
-            | GL_TEXTURE_2D
-            | GL_POINT_SMOOTH
-            | GL_LINE_SMOOTH
-            | GL_LINE_STIPPLE
-            | GL_POLYGON_SMOOTH
-            | GL_POLYGON_STIPPLE
-            | GL_POLYGON_OFFSET_FILL => Capability::Stored(value),
+            GL_INDEX_LOGIC_OP | GL_FOG | GL_TEXTURE_1D | GL_TEXTURE_2D | GL_POINT_SMOOTH | GL_LINE_SMOOTH
+            | GL_LINE_STIPPLE | GL_POLYGON_SMOOTH | GL_POLYGON_STIPPLE => Capability::Stored(value),
+            GL_POLYGON_OFFSET_FILL => Capability::PolygonOffset(0),
+            GL_POLYGON_OFFSET_LINE => Capability::PolygonOffset(1),
+            GL_POLYGON_OFFSET_POINT => Capability::PolygonOffset(2),
             v if (GL_CLIP_PLANE0..GL_CLIP_PLANE0 + 6).contains(&v) => Capability::Stored(value),
             _ => return Err(InvalidEnum),
         })

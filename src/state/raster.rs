@@ -73,6 +73,10 @@ pub struct RasterState {
     pub logic_op_enabled: bool,
     /// `glLogicOp`
     pub logic_op: LogicOp,
+    /// `GL_POLYGON_OFFSET_FILL`, `_LINE`, `_POINT`.
+    pub polygon_offset_enabled: [bool; 3],
+    /// `glPolygonOffset`: factor and units.
+    pub polygon_offset: (f32, f32),
     /// `glDrawBuffer`.
     pub draw_buffer: ColorBuffer,
     /// `glReadBuffer`.
@@ -109,6 +113,8 @@ impl RasterState {
             blend_func: (BlendFactor::One, BlendFactor::Zero),
             logic_op_enabled: false,
             logic_op: LogicOp::Copy,
+            polygon_offset_enabled: [false; 3],
+            polygon_offset: (0.0, 0.0),
             draw_buffer: ColorBuffer::Front,
             read_buffer: ColorBuffer::Front,
         }

@@ -58,6 +58,10 @@ pub struct Batch {
     pub vertices: Vec<VertexIn>,
     /// Material snapshots referenced by `VertexIn::material`.
     pub materials: Vec<[Material; 2]>,
+    /// The colour is the same uniform value for every vertex (see
+    /// `Context::end`): with lighting off Mesa's fragment shader then reads
+    /// it exactly, not interpolated.
+    pub uniform_color: bool,
 }
 
 /// Viewport transform in y-down window space, as st/mesa sets llvmpipe's.
@@ -132,6 +136,7 @@ pub fn draw(state: &State, fb: &mut Framebuffer, mode: PrimitiveMode, batch: &Ba
         region,
         facing,
         flat,
+        constant_color: flat || (batch.uniform_color && !state.lighting.enabled),
         two_side,
         map,
         point_size: raster.point_size,
@@ -212,6 +217,8 @@ struct DrawContext {
     region: DrawRegion,
     facing: Facing,
     flat: bool,
+    /// Colour planes are constants: flat shading, or one uniform colour.
+    constant_color: bool,
     two_side: bool,
     map: WindowMap,
     point_size: f32,
@@ -254,7 +261,9 @@ impl DrawContext {
             self.polygon_mode[usize::from(!front)]
         };
         match mode {
-            PolygonMode::Fill => draw_triangle(fb, &self.ops, self.region, &self.facing, s, self.flat, self.two_side),
+            PolygonMode::Fill => {
+                draw_triangle(fb, &self.ops, self.region, &self.facing, s, self.constant_color, self.two_side)
+            }
             // Mesa's unfilled stage: an edge (or its first vertex) is drawn when it is a
             // polygon boundary and the vertex starting it has its edge flag set;
             // lines in the order v2→v0, v0→v1, v1→v2.
@@ -266,7 +275,7 @@ impl DrawContext {
                         if self.flat {
                             b2.color = s[2].color;
                         }
-                        draw_line(fb, &self.ops, self.region, a, &b2, self.line_width, self.flat);
+                        draw_line(fb, &self.ops, self.region, a, &b2, self.line_width, self.constant_color);
                     }
                 }
             }
@@ -299,7 +308,7 @@ impl DrawContext {
         if a.clip[3] <= 0.0 || b.clip[3] <= 0.0 {
             return;
         }
-        draw_line(fb, &self.ops, self.region, &a.screen, &b.screen, self.line_width, self.flat);
+        draw_line(fb, &self.ops, self.region, &a.screen, &b.screen, self.line_width, self.constant_color);
     }
 
     fn point(&self, fb: &mut Framebuffer, v: &Vert) {

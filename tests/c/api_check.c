@@ -442,6 +442,14 @@ static void fragment_ops(void) {
     glAlphaFunc(GL_ALWAYS, 0);
     glBlendFunc(GL_ONE, GL_ZERO);
     glLogicOp(GL_COPY);
+    glPolygonOffset(1.5f, -2.0f);
+    print_floats("GL_POLYGON_OFFSET_FACTOR", GL_POLYGON_OFFSET_FACTOR, 1);
+    print_floats("GL_POLYGON_OFFSET_UNITS", GL_POLYGON_OFFSET_UNITS, 1);
+    glEnable(GL_POLYGON_OFFSET_LINE);
+    printf("%-40s %d %d %d\n", "offset fill line point enabled", glIsEnabled(GL_POLYGON_OFFSET_FILL),
+           glIsEnabled(GL_POLYGON_OFFSET_LINE), glIsEnabled(GL_POLYGON_OFFSET_POINT));
+    glDisable(GL_POLYGON_OFFSET_LINE);
+    glPolygonOffset(0, 0);
     err("after fragment ops");
 }
 

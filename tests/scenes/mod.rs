@@ -1149,10 +1149,9 @@ fn stencil_planar_shadow(gl: &mut dyn Gl) {
     gl.enable(Capability::StencilTest);
     gl.stencil_func(CompareFunc::Always, 1, 0xff);
     gl.stencil_op(StencilAction::Keep, StencilAction::Keep, StencilAction::Replace);
-    // The floor's colour keeps away from a rounding edge (0.7 · 255 = 178.5):
-    // there a large perspective quad still differs from llvmpipe by one unit
-    // in rows of pixels, an open question (see the notes) this scene is not about.
-    gl.color3(0.8, 0.8, 0.65);
+    // 0.7 · 255 = 178.5: a rounding edge, exact only because the colour is
+    // uniform (see `perspective_constant_color`).
+    gl.color3(0.8, 0.8, 0.7);
     gl.begin(PrimitiveMode::Quads);
     for (x, z) in [(-2.0, -2.0), (-2.0, 2.0), (2.0, 2.0), (2.0, -2.0)] {
         gl.vertex3(x, 0.0, z);
@@ -1220,10 +1219,12 @@ fn logic_ops(gl: &mut dyn Gl) {
     }
 }
 
-/// A constant colour (0.7 · 255 = 178.5, on the rounding edge) across a
-/// perspective triangle: llvmpipe divides each channel by the interpolated
-/// 1/w (LLVM folds its `a · (1/w)` into `a / w`); a multiply by the reciprocal
-/// rounds differently in a few hundred pixels.
+/// A colour set before glBegin (0.7 · 255 = 178.5, on a rounding edge) across
+/// a perspective triangle, lighting off: Mesa's fixed-function vertex program
+/// reads a colour that is not per-vertex as a uniform (ffvertex_prog.c
+/// `register_input`), NIR's varying linking hands that uniform straight to
+/// the fragment shader, and the colour is exact — not interpolated through
+/// 1/w, which rounds either way in rows of pixels.
 fn perspective_constant_color(gl: &mut dyn Gl) {
     gl.clear_color(0.3, 0.4, 0.6, 1.0);
     perspective(gl, 40.0, 1.0, 1.0, 20.0);
@@ -1234,6 +1235,44 @@ fn perspective_constant_color(gl: &mut dyn Gl) {
     gl.begin(PrimitiveMode::Triangles);
     for (x, z) in [(-1.2, -1.2), (-1.2, 1.2), (1.2, 1.2)] {
         gl.vertex3(x, 0.0, z);
+    }
+    gl.end();
+}
+
+/// Polygon offset: a decal coplanar with a tilted, lit quad drawn with and
+/// without offset (z-fighting against none), and a pushed-back surface.
+fn polygon_offset_decals(gl: &mut dyn Gl) {
+    perspective(gl, 45.0, 1.0, 1.0, 10.0);
+    gl.translate(0.0, 0.0, -4.0);
+    gl.rotate(55.0, 1.0, 0.3, 0.0);
+    gl.clear(CLEAR);
+    gl.enable(Capability::DepthTest);
+    gl.color3(0.6, 0.6, 0.6);
+    quad(gl, -1.5, -1.5, 1.5, 1.5);
+    gl.depth_func(CompareFunc::Lequal);
+    gl.color3(0.9, 0.2, 0.1);
+    quad(gl, -1.2, -1.2, -0.1, 1.2); // no offset: fights the base quad
+    gl.enable(Capability::PolygonOffset(0));
+    gl.polygon_offset(-1.0, -2.0);
+    gl.color3(0.1, 0.8, 0.2);
+    quad(gl, 0.1, -1.2, 1.2, 1.2);
+    gl.polygon_offset(4.0, 8.0);
+    gl.color3(0.2, 0.3, 1.0);
+    quad(gl, -0.5, -0.5, 0.5, 0.5); // pushed behind the base: hidden where it overlaps
+    gl.disable(Capability::PolygonOffset(0));
+}
+
+/// The same colour given per vertex (inside glBegin): now it is a varying,
+/// interpolated through 1/w and rounding either way at 229.5 and 25.5.
+fn perspective_per_vertex_color(gl: &mut dyn Gl) {
+    perspective(gl, 45.0, 1.0, 1.0, 10.0);
+    gl.translate(0.0, 0.0, -4.0);
+    gl.rotate(55.0, 1.0, 0.3, 0.0);
+    gl.clear(CLEAR);
+    gl.begin(PrimitiveMode::Quads);
+    for (x, y) in [(-1.2, -1.2), (-0.1, -1.2), (-0.1, 1.2), (-1.2, 1.2)] {
+        gl.color3(0.9, 0.2, 0.1);
+        gl.vertex2(x, y);
     }
     gl.end();
 }
@@ -1318,4 +1357,6 @@ scenes! {
     stencil_planar_shadow = (200, 200) => stencil_planar_shadow;
     logic_ops = (160, 160) => logic_ops;
     perspective_constant_color = (200, 200) => perspective_constant_color;
+    polygon_offset_decals = (200, 200) => polygon_offset_decals;
+    perspective_per_vertex_color = (200, 200) => perspective_per_vertex_color;
 }
