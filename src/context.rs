@@ -12,7 +12,7 @@ use crate::state::error::{ErrorFlag, GlError};
 use crate::state::lighting::{MAX_LIGHTS, faces};
 use crate::state::matrix::Matrix;
 use crate::state::raster::Rect;
-use crate::state::{MAX_ATTRIB_DEPTH, MAX_VIEWPORT, State};
+use crate::state::{MAX_ATTRIB_DEPTH, MAX_CLIP_PLANES, MAX_VIEWPORT, State};
 use crate::tnl::{self, Batch, VertexIn};
 
 /// While a display list is being compiled, store the call as a closure that
@@ -295,6 +295,7 @@ impl Context {
             Capability::Blend => s.raster.blend,
             Capability::ColorLogicOp => s.raster.logic_op_enabled,
             Capability::PolygonOffset(k) => s.raster.polygon_offset_enabled[k as usize],
+            Capability::ClipPlane(i) => s.transform.clip_enabled[i as usize],
             Capability::Stored(v) => s.stored_caps.iter().any(|&(c, on)| c == v && on),
         }
     }
@@ -353,6 +354,7 @@ impl Context {
             Capability::Blend => s.raster.blend = on,
             Capability::ColorLogicOp => s.raster.logic_op_enabled = on,
             Capability::PolygonOffset(k) => s.raster.polygon_offset_enabled[k as usize] = on,
+            Capability::ClipPlane(i) => s.transform.clip_enabled[i as usize] = on,
             Capability::Stored(v) => match s.stored_caps.iter_mut().find(|(c, _)| *c == v) {
                 Some(entry) => entry.1 = on,
                 None => s.stored_caps.push((v, on)),
@@ -611,6 +613,7 @@ impl Context {
             s.raster.blend = saved.raster.blend;
             s.raster.logic_op_enabled = saved.raster.logic_op_enabled;
             s.raster.polygon_offset_enabled = saved.raster.polygon_offset_enabled;
+            s.transform.clip_enabled = saved.transform.clip_enabled;
             s.stored_caps = saved.stored_caps.clone();
         }
         if has(GL_LIGHTING_BIT) {
@@ -621,6 +624,8 @@ impl Context {
             s.viewport = saved.viewport;
         }
         if has(GL_TRANSFORM_BIT) {
+            s.transform.clip_planes = saved.transform.clip_planes;
+            s.transform.clip_enabled = saved.transform.clip_enabled;
             s.transform.mode = saved.transform.mode;
             s.transform.normalize = saved.transform.normalize;
             s.transform.rescale_normal = saved.transform.rescale_normal;
@@ -802,7 +807,7 @@ impl Context {
             GL_LIST_INDEX => vec![self.lists.open_list().map_or(0.0, |(id, _)| id as f64)],
             GL_LIST_MODE => vec![self.lists.open_list().map_or(0.0, |(_, mode)| mode as u32 as f64)],
             GL_MAX_LIST_NESTING => vec![MAX_LIST_NESTING as f64],
-            GL_MAX_CLIP_PLANES => vec![6.0],
+            GL_MAX_CLIP_PLANES => vec![MAX_CLIP_PLANES as f64],
             GL_SUBPIXEL_BITS => vec![8.0],
             GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => vec![8.0],
             GL_DEPTH_BITS => vec![self.framebuffer.depth_bits as f64],
@@ -918,6 +923,18 @@ impl Context {
         self.batch.vertices.clear();
         self.batch.materials.clear();
         self.batch.materials.push(self.state.lighting.materials);
+    }
+
+    /// `glGetClipPlane`: the eye-space plane.
+    pub fn get_clip_plane(&mut self, i: usize) -> Option<[f64; 4]> {
+        if !self.outside_begin() {
+            return None;
+        }
+        if i >= MAX_CLIP_PLANES {
+            self.error.set(GlError::InvalidEnum);
+            return None;
+        }
+        Some(self.state.transform.clip_planes[i].map(|v| v as f64))
     }
 
     /// The stencil reference clamped to the stencil buffer's range (what GL uses and reports).
@@ -1577,6 +1594,19 @@ impl Gl for Context {
         if self.outside_begin() {
             self.state.raster.polygon_offset = (factor, units);
         }
+    }
+
+    fn clip_plane(&mut self, i: usize, equation: [f64; 4]) {
+        compile!(self; |c| c.clip_plane(i, equation));
+        if !self.outside_begin() {
+            return;
+        }
+        if i >= MAX_CLIP_PLANES {
+            return self.error.set(GlError::InvalidEnum);
+        }
+        let inverse = self.state.transform.modelview.top().inverse();
+        self.state.transform.clip_planes[i] =
+            crate::state::matrix::transform_vector(equation.map(|v| v as f32), &inverse);
     }
 
     fn new_list(&mut self, list: u32, mode: ListMode) {

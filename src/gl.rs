@@ -82,6 +82,8 @@ pub trait Gl {
     fn stencil_op(&mut self, fail: StencilAction, depth_fail: StencilAction, depth_pass: StencilAction);
     /// `glStencilMask`.
     fn stencil_mask(&mut self, mask: u32);
+    /// `glClipPlane(GL_CLIP_PLANE0 + i, equation)`.
+    fn clip_plane(&mut self, i: usize, equation: [f64; 4]);
     /// `glPolygonOffset`.
     fn polygon_offset(&mut self, factor: f32, units: f32);
     /// `glClearStencil`.
@@ -157,6 +159,7 @@ impl Capability {
             Capability::PolygonOffset(0) => GL_POLYGON_OFFSET_FILL,
             Capability::PolygonOffset(1) => GL_POLYGON_OFFSET_LINE,
             Capability::PolygonOffset(_) => GL_POLYGON_OFFSET_POINT,
+            Capability::ClipPlane(i) => GL_CLIP_PLANE0 + i as u32,
             Capability::Stored(v) => v,
         }
     }

@@ -86,7 +86,7 @@ fn reason(soname: &str, name: &str, declared_in_gl_h: &std::collections::BTreeSe
         _ if name.starts_with("glX") => "GLX extensions gerel does not advertise (it offers GLX_ARB_get_proc_address)",
         _ if name.starts_with("OSMesa") => "OSMesa calls not implemented yet",
         _ if declared_in_gl_h.contains(name) => {
-            "GL 1.0–1.3 (declared in GL/gl.h) not implemented yet: texturing, fog, clip planes, stippling, \
+            "GL 1.0–1.3 (declared in GL/gl.h) not implemented yet: texturing, fog, stippling, \
              pixel transfer and drawing, evaluators, selection and feedback, colour index"
         }
         _ if name.starts_with("gl") && name[2..].starts_with(char::is_uppercase) && !soname.starts_with("libglut") => {

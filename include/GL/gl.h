@@ -2023,6 +2023,10 @@ void glStencilMask(GLuint mask);
 
 void glPolygonOffset(GLfloat factor, GLfloat units);
 
+void glClipPlane(GLenum plane, const GLdouble *equation);
+
+void glGetClipPlane(GLenum plane, GLdouble *equation);
+
 #ifdef __cplusplus
 }  // extern "C"
 #endif  // __cplusplus

@@ -1832,3 +1832,24 @@ pub extern "C" fn glStencilMask(mask: GLuint) {
 pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
     with_current((), |c| c.polygon_offset(factor, units));
 }
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glClipPlane(plane: GLenum, equation: *const GLdouble) {
+    with_current((), |c| {
+        let i = plane.wrapping_sub(GL_CLIP_PLANE0) as usize;
+        // SAFETY: GL requires four doubles.
+        if let Some(e) = unsafe { slice(equation, 4) } {
+            c.clip_plane(i, [e[0], e[1], e[2], e[3]]);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetClipPlane(plane: GLenum, equation: *mut GLdouble) {
+    with_current((), |c| {
+        let i = plane.wrapping_sub(GL_CLIP_PLANE0) as usize;
+        if let Some(v) = c.get_clip_plane(i) {
+            write_out(equation, &v);
+        }
+    });
+}

@@ -67,6 +67,7 @@ gl_table! {
     glStencilMask: fn(u32);
     glClearStencil: fn(i32);
     glPolygonOffset: fn(f32, f32);
+    glClipPlane: fn(u32, *const f64);
     glLineWidth: fn(f32);
     glLightfv: fn(u32, u32, *const f32);
     glLightModelfv: fn(u32, *const f32);
@@ -400,6 +401,9 @@ impl Gl for MesaGl {
     }
     fn stencil_mask(&mut self, mask: u32) {
         unsafe { (self.gl.glStencilMask)(mask) }
+    }
+    fn clip_plane(&mut self, i: usize, equation: [f64; 4]) {
+        unsafe { (self.gl.glClipPlane)(GL_CLIP_PLANE0 + i as u32, equation.as_ptr()) }
     }
     fn polygon_offset(&mut self, factor: f32, units: f32) {
         unsafe { (self.gl.glPolygonOffset)(factor, units) }

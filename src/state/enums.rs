@@ -101,6 +101,8 @@ pub enum Capability {
     ColorLogicOp,
     /// `GL_POLYGON_OFFSET_FILL`, `GL_POLYGON_OFFSET_LINE`, `GL_POLYGON_OFFSET_POINT` (0, 1, 2)
     PolygonOffset(u8),
+    /// `GL_CLIP_PLANEi`
+    ClipPlane(u8),
     /// Accepted and stored; the feature itself comes later (blend, stencil, ...).
     Stored(u32),
 }
@@ -127,7 +129,9 @@ impl TryFrom<u32> for Capability {
             GL_POLYGON_OFFSET_FILL => Capability::PolygonOffset(0),
             GL_POLYGON_OFFSET_LINE => Capability::PolygonOffset(1),
             GL_POLYGON_OFFSET_POINT => Capability::PolygonOffset(2),
-            v if (GL_CLIP_PLANE0..GL_CLIP_PLANE0 + 6).contains(&v) => Capability::Stored(value),
+            v if (GL_CLIP_PLANE0..GL_CLIP_PLANE0 + crate::state::MAX_CLIP_PLANES as u32).contains(&v) => {
+                Capability::ClipPlane((v - GL_CLIP_PLANE0) as u8)
+            }
             _ => return Err(InvalidEnum),
         })
     }

@@ -573,6 +573,12 @@ impl MatrixStack {
     }
 }
 
+/// `_mesa_transform_vector`: the row vector `v` times `m`, each component
+/// summed left to right — how Mesa carries a plane into another space.
+pub fn transform_vector(v: [f32; 4], m: &M4) -> [f32; 4] {
+    std::array::from_fn(|j| v[0] * m[4 * j] + v[1] * m[4 * j + 1] + v[2] * m[4 * j + 2] + v[3] * m[4 * j + 3])
+}
+
 /// Transform a point by a column-major matrix, summing as Mesa's `TRANSFORM_POINT`.
 pub fn transform_point(m: &M4, p: [f32; 4]) -> [f32; 4] {
     let mut q = [0.0; 4];

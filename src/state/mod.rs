@@ -19,6 +19,8 @@ pub const MAX_PROJECTION_DEPTH: usize = 32;
 pub const MAX_TEXTURE_DEPTH: usize = 10;
 /// Mesa's attribute stack depth.
 pub const MAX_ATTRIB_DEPTH: usize = 16;
+/// User clip planes (llvmpipe's number).
+pub const MAX_CLIP_PLANES: usize = 8;
 /// Largest framebuffer side.
 pub const MAX_VIEWPORT: i32 = 16384;
 
@@ -65,6 +67,10 @@ pub struct Transform {
     pub normalize: bool,
     /// `GL_RESCALE_NORMAL`
     pub rescale_normal: bool,
+    /// `glClipPlane` planes in eye space, as Mesa keeps them.
+    pub clip_planes: [[f32; 4]; MAX_CLIP_PLANES],
+    /// `GL_CLIP_PLANEi`
+    pub clip_enabled: [bool; MAX_CLIP_PLANES],
 }
 
 impl Default for Transform {
@@ -76,6 +82,8 @@ impl Default for Transform {
             texture: MatrixStack::new(MAX_TEXTURE_DEPTH),
             normalize: false,
             rescale_normal: false,
+            clip_planes: [[0.0; 4]; MAX_CLIP_PLANES],
+            clip_enabled: [false; MAX_CLIP_PLANES],
         }
     }
 }

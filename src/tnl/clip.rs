@@ -4,27 +4,51 @@
 //! to the window in plain `f32`; only triangles that cross a plane are clipped.
 
 use super::Vert;
+use crate::state::MAX_CLIP_PLANES;
 
-/// Plane distance of a clip-space position: ≥ 0 inside.
+/// The enabled user clip planes of a draw, in clip space (Mesa's
+/// `_ClipUserPlane`: the eye-space plane times the inverse projection).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct UserPlanes {
+    /// Plane `i` is clip plane 6 + i.
+    pub planes: [[f32; 4]; MAX_CLIP_PLANES],
+    /// Bit i: `GL_CLIP_PLANEi` is enabled.
+    pub enabled: u8,
+}
+
+/// Plane distance of a clip-space position: ≥ 0 inside. Planes 0–5 are the
+/// view volume's, 6–13 the user planes (`dot4` in C order, as
+/// `draw_pipe_clip.c`'s `getclipdist`).
 #[inline]
-pub fn plane_distance(p: &[f32; 4], plane: usize) -> f32 {
+pub fn plane_distance(p: &[f32; 4], plane: usize, user: &UserPlanes) -> f32 {
     match plane {
         0 => p[3] - p[0],
         1 => p[0] + p[3],
         2 => p[3] - p[1],
         3 => p[1] + p[3],
         4 => p[2] + p[3],
-        _ => p[3] - p[2],
+        5 => p[3] - p[2],
+        _ => {
+            let q = &user.planes[plane - 6];
+            p[0] * q[0] + p[1] * q[1] + p[2] * q[2] + p[3] * q[3]
+        }
     }
 }
 
-/// Bit i set when the position is outside plane i.
+/// Bit i set when the position is outside plane i (user planes from bit 6).
 #[inline]
-pub fn clip_mask(p: &[f32; 4]) -> u8 {
+pub fn clip_mask(p: &[f32; 4], user: &UserPlanes) -> u16 {
     let mut m = 0;
     for plane in 0..6 {
-        if plane_distance(p, plane) < 0.0 {
+        if plane_distance(p, plane, user) < 0.0 {
             m |= 1 << plane;
+        }
+    }
+    if user.enabled != 0 {
+        for i in 0..MAX_CLIP_PLANES {
+            if user.enabled & (1 << i) != 0 && plane_distance(p, 6 + i, user) < 0.0 {
+                m |= 1 << (6 + i);
+            }
         }
     }
     m
@@ -64,7 +88,7 @@ pub fn interpolate(t: f32, out: &Vert, inn: &Vert, map: &WindowMap) -> Vert {
 /// Clip the triangle `tri` (whose vertices' masks are not all zero) and return
 /// the polygon, or an empty list. `flat` copies the provoking vertex's colours
 /// to the polygon's first vertex, as Mesa does.
-pub fn clip_triangle(tri: [&Vert; 3], mut mask: u8, map: &WindowMap, flat: bool) -> Vec<Vert> {
+pub fn clip_triangle(tri: [&Vert; 3], mut mask: u16, map: &WindowMap, flat: bool, user: &UserPlanes) -> Vec<Vert> {
     let mut poly: Vec<Vert> = tri.iter().map(|v| **v).collect();
     let provoking = *tri[2];
     while mask != 0 && poly.len() >= 3 {
@@ -73,13 +97,13 @@ pub fn clip_triangle(tri: [&Vert; 3], mut mask: u8, map: &WindowMap, flat: bool)
         let n = poly.len();
         let mut out = Vec::with_capacity(n + 1);
         let mut prev = poly[0];
-        let mut dp_prev = plane_distance(&prev.clip, plane);
+        let mut dp_prev = plane_distance(&prev.clip, plane, user);
         if !dp_prev.is_finite() {
             return Vec::new();
         }
         for i in 1..=n {
             let vert = poly[i % n];
-            let dp = plane_distance(&vert.clip, plane);
+            let dp = plane_distance(&vert.clip, plane, user);
             if !dp.is_finite() {
                 return Vec::new();
             }
@@ -128,7 +152,7 @@ mod tests {
     fn vert(x: f32, y: f32, z: f32, w: f32) -> Vert {
         let mut v = Vert::default();
         v.clip = [x, y, z, w];
-        v.mask = clip_mask(&v.clip);
+        v.mask = clip_mask(&v.clip, &UserPlanes::default());
         v
     }
 
@@ -136,7 +160,7 @@ mod tests {
     fn triangle_crossing_near_plane_is_cut_on_it() {
         let map = WindowMap { scale: [1.0; 3], translate: [0.0; 3] };
         let (a, b, c) = (vert(0.0, 0.0, -2.0, 1.0), vert(0.5, 0.0, 0.0, 1.0), vert(0.0, 0.5, 0.0, 1.0));
-        let poly = clip_triangle([&a, &b, &c], a.mask | b.mask | c.mask, &map, false);
+        let poly = clip_triangle([&a, &b, &c], a.mask | b.mask | c.mask, &map, false, &UserPlanes::default());
         assert_eq!(poly.len(), 4);
         for v in &poly {
             assert!(v.clip[2] >= -v.clip[3] - 1e-6);
@@ -149,6 +173,6 @@ mod tests {
     fn nan_vertex_drops_the_triangle() {
         let map = WindowMap { scale: [1.0; 3], translate: [0.0; 3] };
         let (a, b, c) = (vert(f32::NAN, 0.0, 0.0, 1.0), vert(2.0, 0.0, 0.0, 1.0), vert(0.0, 0.5, 0.0, 1.0));
-        assert!(clip_triangle([&a, &b, &c], 1, &map, false).is_empty());
+        assert!(clip_triangle([&a, &b, &c], 1, &map, false, &UserPlanes::default()).is_empty());
     }
 }

@@ -13,11 +13,12 @@ use crate::raster::line::draw_line;
 use crate::raster::point::draw_point;
 use crate::raster::setup::ScreenVertex;
 use crate::raster::triangle::{DrawRegion, Facing, draw_triangle, fixed_area, is_front};
+use crate::state::MAX_CLIP_PLANES;
 use crate::state::State;
 use crate::state::enums::{Face, FrontFace, PolygonMode, PrimitiveMode, ShadeModel};
 use crate::state::lighting::Material;
 use assemble::{Assembled, Route, assemble};
-use clip::{WindowMap, clip_mask, clip_triangle};
+use clip::{UserPlanes, WindowMap, clip_mask, clip_triangle};
 use light::{LightingSetup, LitColors, clamp4};
 use mathfn::fmuladd;
 
@@ -44,7 +45,7 @@ pub struct Vert {
     /// Clip-space position.
     pub clip: [f32; 4],
     /// Outside-plane bits.
-    pub mask: u8,
+    pub mask: u16,
     /// Window-space position and colours.
     pub screen: ScreenVertex,
     /// `glEdgeFlag`: the polygon edge starting here is drawn in line and point modes.
@@ -109,7 +110,8 @@ pub fn draw(state: &State, fb: &mut Framebuffer, mode: PrimitiveMode, batch: &Ba
         return;
     }
     let map = window_map(state, fb.height());
-    let verts = vertex_stage(state, &map, batch);
+    let user = user_planes(state);
+    let verts = vertex_stage(state, &map, batch, &user);
     let any_clipped = verts.iter().any(|v| v.mask != 0);
     let route = Route {
         indexed,
@@ -137,6 +139,7 @@ pub fn draw(state: &State, fb: &mut Framebuffer, mode: PrimitiveMode, batch: &Ba
         facing,
         flat,
         constant_color: flat || (batch.uniform_color && !state.lighting.enabled),
+        user,
         two_side,
         map,
         point_size: raster.point_size,
@@ -172,7 +175,24 @@ pub fn light_vertices(state: &State, vertices: &[VertexIn]) -> Vec<LitColors> {
 }
 
 /// Transform and light every vertex of the batch.
-fn vertex_stage(state: &State, map: &WindowMap, batch: &Batch) -> Vec<Vert> {
+/// The enabled clip planes in clip space: each eye-space plane times the
+/// inverse of the current projection (`_mesa_update_clip_plane`).
+fn user_planes(state: &State) -> UserPlanes {
+    let t = &state.transform;
+    let mut user = UserPlanes::default();
+    if t.clip_enabled.contains(&true) {
+        let inverse = t.projection.top().inverse();
+        for i in 0..MAX_CLIP_PLANES {
+            if t.clip_enabled[i] {
+                user.enabled |= 1 << i;
+                user.planes[i] = crate::state::matrix::transform_vector(t.clip_planes[i], &inverse);
+            }
+        }
+    }
+    user
+}
+
+fn vertex_stage(state: &State, map: &WindowMap, batch: &Batch, user: &UserPlanes) -> Vec<Vert> {
     let mv = state.transform.modelview.top();
     let mvp = state.transform.projection.top().mul(mv);
     let lighting = state.lighting.enabled.then(|| {
@@ -206,7 +226,7 @@ fn vertex_stage(state: &State, map: &WindowMap, batch: &Batch) -> Vec<Vert> {
             screen.y = fmuladd(clip[1] * oow, map.scale[1], map.translate[1]);
             screen.z = fmuladd(clip[2] * oow, map.scale[2], map.translate[2]);
             screen.oow = oow;
-            Vert { clip, mask: clip_mask(&clip), screen, edge: v.edge_flag }
+            Vert { clip, mask: clip_mask(&clip, user), screen, edge: v.edge_flag }
         })
         .collect()
 }
@@ -217,6 +237,8 @@ struct DrawContext {
     region: DrawRegion,
     facing: Facing,
     flat: bool,
+    /// The enabled user clip planes.
+    user: UserPlanes,
     /// Colour planes are constants: flat shading, or one uniform colour.
     constant_color: bool,
     two_side: bool,
@@ -236,7 +258,7 @@ impl DrawContext {
             self.setup_triangle(fb, tri, edges);
             return;
         }
-        let poly = clip_triangle(tri, mask, &self.map, self.flat);
+        let poly = clip_triangle(tri, mask, &self.map, self.flat, &self.user);
         for i in 2..poly.len() {
             // emit_poly: (v[i-1], v[i], v0), the provoking vertex last.
             let e = [true, i == poly.len() - 1, i == 2];
@@ -291,11 +313,13 @@ impl DrawContext {
     }
 
     fn line(&self, fb: &mut Framebuffer, a: &Vert, b: &Vert) {
-        // Lines are clipped against near and far only; x and y by the draw region.
+        // Lines are clipped against near and far and the user planes; x and y
+        // by the draw region.
         let (mut a, mut b) = (*a, *b);
-        for plane in [4usize, 5] {
-            let da = clip::plane_distance(&a.clip, plane);
-            let db = clip::plane_distance(&b.clip, plane);
+        let user_planes = (0..MAX_CLIP_PLANES).filter(|i| self.user.enabled & (1 << i) != 0).map(|i| 6 + i);
+        for plane in [4usize, 5].into_iter().chain(user_planes) {
+            let da = clip::plane_distance(&a.clip, plane, &self.user);
+            let db = clip::plane_distance(&b.clip, plane, &self.user);
             if !(da.is_finite() && db.is_finite()) || (da < 0.0 && db < 0.0) {
                 return;
             }
@@ -312,7 +336,8 @@ impl DrawContext {
     }
 
     fn point(&self, fb: &mut Framebuffer, v: &Vert) {
-        if v.mask & 0b11_0000 != 0 || v.clip[3].is_nan() || v.clip[3] <= 0.0 {
+        // Outside near, far or a user plane: gone (x and y by the region).
+        if v.mask & !0b1111 != 0 || v.clip[3].is_nan() || v.clip[3] <= 0.0 {
             return;
         }
         draw_point(fb, &self.ops, self.region, &v.screen, self.point_size, v.screen.color);

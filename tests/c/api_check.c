@@ -450,6 +450,24 @@ static void fragment_ops(void) {
            glIsEnabled(GL_POLYGON_OFFSET_LINE), glIsEnabled(GL_POLYGON_OFFSET_POINT));
     glDisable(GL_POLYGON_OFFSET_LINE);
     glPolygonOffset(0, 0);
+    /* Clip planes are stored in eye space by the modelview in force. */
+    GLdouble eq[4] = {1, 2, 3, 4}, back[4] = {0, 0, 0, 0};
+    glMatrixMode(GL_MODELVIEW);
+    glPushMatrix();
+    glTranslatef(1, 2, 3);
+    glScalef(2, 2, 2);
+    glClipPlane(GL_CLIP_PLANE3, eq);
+    glPopMatrix();
+    glGetClipPlane(GL_CLIP_PLANE3, back);
+    printf("%-40s %.9g %.9g %.9g %.9g\n", "glGetClipPlane (eye space)", back[0], back[1], back[2], back[3]);
+    glClipPlane(GL_CLIP_PLANE0 + 6, eq);
+    err("glClipPlane(GL_CLIP_PLANE6)");
+    glEnable(GL_CLIP_PLANE3);
+    glPushAttrib(GL_ENABLE_BIT);
+    glDisable(GL_CLIP_PLANE3);
+    glPopAttrib();
+    printf("%-40s %d\n", "GL_CLIP_PLANE3 after push/pop enable", glIsEnabled(GL_CLIP_PLANE3));
+    glDisable(GL_CLIP_PLANE3);
     err("after fragment ops");
 }
 

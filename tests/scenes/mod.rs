@@ -1277,6 +1277,40 @@ fn perspective_per_vertex_color(gl: &mut dyn Gl) {
     gl.end();
 }
 
+/// User clip planes: the lit sphere under perspective cut by a plane given
+/// under one modelview and another given under a rotation (planes are fixed in
+/// eye space when specified), and a line loop and points clipped too.
+fn clip_planes_sphere(gl: &mut dyn Gl) {
+    lecture_light_setup(gl, 50.0);
+    perspective(gl, 40.0, 1.0, 1.0, 10.0);
+    gl.translate(0.0, 0.0, -4.0);
+    gl.clear(CLEAR);
+    gl.clip_plane(0, [1.0, 0.3, 0.0, 0.35]);
+    gl.push_matrix();
+    gl.rotate(35.0, 0.0, 0.0, 1.0);
+    gl.clip_plane(2, [0.0, -1.0, 0.2, 0.6]);
+    gl.pop_matrix();
+    gl.enable(Capability::ClipPlane(0));
+    gl.enable(Capability::ClipPlane(2));
+    gl.rotate(20.0, 1.0, 0.0, 0.0);
+    solid_sphere(gl, 1.0, 28, 20);
+    gl.disable(Capability::Lighting);
+    gl.color3(1.0, 1.0, 0.2);
+    gl.begin(PrimitiveMode::LineLoop);
+    for k in 0..24 {
+        let a = k as f32 * std::f32::consts::TAU / 24.0;
+        gl.vertex3(1.3 * a.cos(), 1.3 * a.sin(), 0.2);
+    }
+    gl.end();
+    gl.point_size(3.0);
+    gl.begin(PrimitiveMode::Points);
+    for k in 0..40 {
+        let a = k as f32 * 0.37;
+        gl.vertex3(1.15 * a.cos(), 1.15 * (a * 1.7).sin(), 0.5);
+    }
+    gl.end();
+}
+
 macro_rules! scenes {
     ($($name:ident = $size:expr => $body:expr;)*) => {
         /// Every scene.
@@ -1359,4 +1393,5 @@ scenes! {
     perspective_constant_color = (200, 200) => perspective_constant_color;
     polygon_offset_decals = (200, 200) => polygon_offset_decals;
     perspective_per_vertex_color = (200, 200) => perspective_per_vertex_color;
+    clip_planes_sphere = (200, 200) => clip_planes_sphere;
 }
