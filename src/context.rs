@@ -979,14 +979,7 @@ impl Context {
         let c = self.state.current;
         let mut body = Vec::with_capacity(count * 2);
         for i in 0..count {
-            let mut v = VertexIn {
-                position: [0.0, 0.0, 0.0, 1.0],
-                normal: c.normal,
-                color: c.color,
-                texcoord: c.texcoord,
-                edge_flag: c.edge_flag,
-                material: 0,
-            };
+            let mut v = VertexIn::with_current(&c);
             fetch(i, &mut v);
             if fetched.normal {
                 body.push(Command::Normal(v.normal));
@@ -1036,14 +1029,7 @@ impl Context {
         };
         let c = self.state.current;
         for i in 0..count {
-            let mut v = VertexIn {
-                position: [0.0, 0.0, 0.0, 1.0],
-                normal: c.normal,
-                color: c.color,
-                texcoord: c.texcoord,
-                edge_flag: c.edge_flag,
-                material: 0,
-            };
+            let mut v = VertexIn::with_current(&c);
             fetch(i, &mut v);
             batch.vertices.push(v);
         }

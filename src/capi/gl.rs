@@ -895,14 +895,7 @@ pub extern "C" fn glArrayElement(i: GLint) {
             return invalid_value(c);
         }
         let cur = c.state.current;
-        let mut v = VertexIn {
-            position: [0.0, 0.0, 0.0, 1.0],
-            normal: cur.normal,
-            color: cur.color,
-            texcoord: cur.texcoord,
-            edge_flag: cur.edge_flag,
-            material: 0,
-        };
+        let mut v = VertexIn::with_current(&cur);
         let arrays = c.arrays;
         // SAFETY: the application promises element i exists in each enabled array.
         unsafe { fetch_element(&arrays, i as usize, &mut v) };

@@ -39,6 +39,21 @@ pub struct VertexIn {
     pub material: u32,
 }
 
+impl VertexIn {
+    /// A vertex at the origin with the current attributes (what an array
+    /// element starts from before its arrays are read).
+    pub fn with_current(c: &crate::state::Current) -> Self {
+        VertexIn {
+            position: [0.0, 0.0, 0.0, 1.0],
+            normal: c.normal,
+            color: c.color,
+            texcoord: c.texcoord,
+            edge_flag: c.edge_flag,
+            material: 0,
+        }
+    }
+}
+
 /// One vertex after the vertex stage.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Vert {
