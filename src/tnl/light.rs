@@ -12,18 +12,19 @@ type V4 = [f32; 4];
 
 /// `DP3` of the vertex program as llvmpipe runs it: NIR scalarizes the dot
 /// product from the last channel down, so the sum is `(z·z' + y·y') + x·x'`.
-#[inline]
+#[inline(always)]
 fn dot3(a: &[f32], b: &[f32]) -> f32 {
     (a[2] * b[2] + a[1] * b[1]) + a[0] * b[0]
 }
 
 /// A dot product in Mesa's C code (`DOT3`, `LEN_SQUARED_3FV`): left to right.
-#[inline]
+#[inline(always)]
 fn dot3_c(a: &[f32], b: &[f32]) -> f32 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 /// Mesa's `NORMALIZE_3FV` (done on the CPU for state): `v * (1/sqrtf(|v|²))`.
+#[inline(always)]
 fn normalize_state(v: V3) -> V3 {
     let len = dot3_c(&v, &v);
     if len == 0.0 {
@@ -34,7 +35,7 @@ fn normalize_state(v: V3) -> V3 {
 }
 
 /// ARB `DP3; RSQ; MUL` normalization as the vertex program does it.
-#[inline]
+#[inline(always)]
 fn normalize_prog(v: V3) -> V3 {
     let r = rsq(dot3(&v, &v));
     [v[0] * r, v[1] * r, v[2] * r]
@@ -254,6 +255,7 @@ impl LightingSetup {
     }
 
     /// The normal as the lighting equation sees it.
+    #[inline(always)]
     pub fn prepare_normal(&self, n: V3) -> V3 {
         let n = if self.eye_space {
             let m = &self.normal_matrix;
@@ -270,6 +272,7 @@ impl LightingSetup {
 
     /// Light one vertex. `eye` is its eye-space position (when needed), `color` its
     /// colour (for colour material), `materials` the materials current at the vertex.
+    #[inline(always)]
     pub fn shade(&self, normal: V3, eye: V4, color: V4, materials: &[Material; 2], out: &mut LitColors) {
         let eye_hat = if self.local_viewer { normalize_prog([eye[0], eye[1], eye[2]]) } else { [0.0; 3] };
         let sides: &[usize] = if self.two_side { &[0, 1] } else { &[0] };
@@ -296,6 +299,7 @@ impl LightingSetup {
         }
     }
 
+    #[inline(always)]
     fn shade_side(&self, side: usize, normal: V3, eye: V4, eye_hat: V3, mat: &Material, varying: bool) -> (V4, V4) {
         // Scene colour: emission + model ambient × material ambient; alpha = diffuse alpha.
         let mut col0: V4 = std::array::from_fn(|c| self.model_ambient[c] * mat.ambient[c] + mat.emission[c]);
@@ -361,6 +365,7 @@ impl LightingSetup {
         (clamp4(col0), if self.separate_specular { clamp4(col1) } else { [0.0; 4] })
     }
 
+    #[inline(always)]
     fn half_vector(&self, l: &LightSetup, vp: V3, eye_hat: V3) -> V3 {
         if self.local_viewer {
             normalize_prog([vp[0] - eye_hat[0], vp[1] - eye_hat[1], vp[2] - eye_hat[2]])
@@ -373,6 +378,7 @@ impl LightingSetup {
 
     /// Spot × distance attenuation (Mesa's `calculate_light_attenuation`);
     /// `len_sq` is the squared distance to a positional light.
+    #[inline(always)]
     fn attenuation(&self, l: &LightSetup, vp: V3, len_sq: f32) -> Option<f32> {
         let spot = l.spot.map(|(dir, cos_cutoff, exponent)| {
             let s = dot3(&[-vp[0], -vp[1], -vp[2]], &dir);
@@ -398,6 +404,7 @@ impl LightingSetup {
 }
 
 /// Vertex colours are clamped to [0, 1] before interpolation.
+#[inline(always)]
 pub fn clamp4(c: V4) -> V4 {
     c.map(|v| if v > 0.0 { v.min(1.0) } else { 0.0 })
 }

@@ -22,12 +22,13 @@ pub fn host_has_fma() -> bool {
 }
 
 /// `a * b + c` as `llvm.fmuladd`: fused where the host has FMA.
-#[inline]
+#[inline(always)]
 pub fn fmuladd(a: f32, b: f32, c: f32) -> f32 {
     if host_has_fma() { a.mul_add(b, c) } else { a * b + c }
 }
 
 /// gallivm `lp_build_polynomial`: even and odd Horner chains in `x²`.
+#[inline(always)]
 fn polynomial(x: f32, coeffs: &[f64]) -> f32 {
     let x2 = x * x;
     let (mut even, mut odd): (Option<f32>, Option<f32>) = (None, None);
@@ -68,6 +69,7 @@ const LOG2_POLY: [f64; 5] = [
 ];
 
 /// gallivm `lp_build_exp2`.
+#[inline(always)]
 pub fn exp2(x: f32) -> f32 {
     if x.is_nan() {
         return x;
@@ -80,6 +82,7 @@ pub fn exp2(x: f32) -> f32 {
 }
 
 /// gallivm `lp_build_log2_safe`.
+#[inline(always)]
 pub fn log2(x: f32) -> f32 {
     let bits = x.to_bits();
     let exponent = ((bits & 0x7f80_0000) >> 23) as i32 - 127;
@@ -99,12 +102,13 @@ pub fn log2(x: f32) -> f32 {
 }
 
 /// gallivm `lp_build_pow`: `0` when `x == 0`, else `exp2(log2(x) * y)`.
+#[inline(always)]
 pub fn pow(x: f32, y: f32) -> f32 {
     if x == 0.0 { 0.0 } else { exp2(log2(x) * y) }
 }
 
 /// `RSQ` of an ARB program as llvmpipe runs it: `1 / sqrt(|x|)`.
-#[inline]
+#[inline(always)]
 pub fn rsq(x: f32) -> f32 {
     1.0 / x.abs().sqrt()
 }

@@ -207,7 +207,26 @@ fn user_planes(state: &State) -> UserPlanes {
     user
 }
 
+/// The vertex stage; on an x86-64 with FMA and SSE4.1 compiled for them, so
+/// the lighting's fused multiply-adds and floors are instructions rather than
+/// libm's software `fmaf` and `floorf` (the same results: both round once).
 fn vertex_stage(state: &State, map: &WindowMap, batch: &Batch, user: &UserPlanes) -> Vec<Vert> {
+    #[cfg(target_arch = "x86_64")]
+    if mathfn::host_has_fma() && std::arch::is_x86_feature_detected!("sse4.1") {
+        // SAFETY: the CPU has FMA and SSE4.1 (checked just above).
+        return unsafe { vertex_stage_fma(state, map, batch, user) };
+    }
+    vertex_stage_any(state, map, batch, user)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "fma,sse4.1")]
+unsafe fn vertex_stage_fma(state: &State, map: &WindowMap, batch: &Batch, user: &UserPlanes) -> Vec<Vert> {
+    vertex_stage_any(state, map, batch, user)
+}
+
+#[inline(always)]
+fn vertex_stage_any(state: &State, map: &WindowMap, batch: &Batch, user: &UserPlanes) -> Vec<Vert> {
     let mv = state.transform.modelview.top();
     let mvp = state.transform.projection.top().mul(mv);
     let lighting = state.lighting.enabled.then(|| {
@@ -216,34 +235,34 @@ fn vertex_stage(state: &State, map: &WindowMap, batch: &Batch, user: &UserPlanes
     });
     let need_eye = lighting.as_ref().is_some_and(|l| l.needs_eye_position());
     let mut lit = LitColors::default();
-    batch
-        .vertices
-        .iter()
-        .map(|v| {
-            let clip = transform4(&mvp.m, &v.position);
-            let mut screen = ScreenVertex::default();
-            match &lighting {
-                Some(setup) => {
-                    let eye = if need_eye { transform4(&mv.m, &v.position) } else { [0.0; 4] };
-                    let normal = setup.prepare_normal(v.normal);
-                    let materials = batch.materials.get(v.material as usize).unwrap_or(&state.lighting.materials);
-                    setup.shade(normal, eye, v.color, materials, &mut lit);
-                    screen.color = lit.front;
-                    screen.spec = lit.front_spec;
-                    screen.back = lit.back;
-                    screen.back_spec = lit.back_spec;
-                }
-                None => screen.color = clamp4(v.color),
+    // A plain loop, not an iterator adapter: a closure would be compiled
+    // without the caller's target features (and call libm's `fmaf`).
+    let mut out = Vec::with_capacity(batch.vertices.len());
+    for v in &batch.vertices {
+        let clip = transform4(&mvp.m, &v.position);
+        let mut screen = ScreenVertex::default();
+        match &lighting {
+            Some(setup) => {
+                let eye = if need_eye { transform4(&mv.m, &v.position) } else { [0.0; 4] };
+                let normal = setup.prepare_normal(v.normal);
+                let materials = batch.materials.get(v.material as usize).unwrap_or(&state.lighting.materials);
+                setup.shade(normal, eye, v.color, materials, &mut lit);
+                screen.color = lit.front;
+                screen.spec = lit.front_spec;
+                screen.back = lit.back;
+                screen.back_spec = lit.back_spec;
             }
-            // The JIT's viewport: x * (1/w), then fmuladd with scale and translate.
-            let oow = 1.0 / clip[3];
-            screen.x = fmuladd(clip[0] * oow, map.scale[0], map.translate[0]);
-            screen.y = fmuladd(clip[1] * oow, map.scale[1], map.translate[1]);
-            screen.z = fmuladd(clip[2] * oow, map.scale[2], map.translate[2]);
-            screen.oow = oow;
-            Vert { clip, mask: clip_mask(&clip, user), screen, edge: v.edge_flag }
-        })
-        .collect()
+            None => screen.color = clamp4(v.color),
+        }
+        // The JIT's viewport: x * (1/w), then fmuladd with scale and translate.
+        let oow = 1.0 / clip[3];
+        screen.x = fmuladd(clip[0] * oow, map.scale[0], map.translate[0]);
+        screen.y = fmuladd(clip[1] * oow, map.scale[1], map.translate[1]);
+        screen.z = fmuladd(clip[2] * oow, map.scale[2], map.translate[2]);
+        screen.oow = oow;
+        out.push(Vert { clip, mask: clip_mask(&clip, user), screen, edge: v.edge_flag });
+    }
+    out
 }
 
 /// What rasterizing the primitives of one draw needs.
