@@ -2027,6 +2027,13 @@ void glClipPlane(GLenum plane, const GLdouble *equation);
 
 void glGetClipPlane(GLenum plane, GLdouble *equation);
 
+void glDrawRangeElements(GLenum mode,
+                         GLuint start,
+                         GLuint end,
+                         GLsizei count,
+                         GLenum ty,
+                         const void *indices);
+
 #ifdef __cplusplus
 }  // extern "C"
 #endif  // __cplusplus

@@ -1846,3 +1846,20 @@ pub unsafe extern "C" fn glGetClipPlane(plane: GLenum, equation: *mut GLdouble) 
         }
     });
 }
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glDrawRangeElements(
+    mode: GLenum,
+    start: GLuint,
+    end: GLuint,
+    count: GLsizei,
+    ty: GLenum,
+    indices: *const c_void,
+) {
+    // GL 1.2: the range is a promise about the indices, not a filter; Mesa
+    // checks it is ordered and draws as glDrawElements does.
+    if end < start {
+        return with_current((), invalid_value);
+    }
+    unsafe { glDrawElements(mode, count, ty, indices) }
+}

@@ -468,6 +468,11 @@ static void fragment_ops(void) {
     glPopAttrib();
     printf("%-40s %d\n", "GL_CLIP_PLANE3 after push/pop enable", glIsEnabled(GL_CLIP_PLANE3));
     glDisable(GL_CLIP_PLANE3);
+    GLubyte idx[3] = {0, 1, 2};
+    glDrawRangeElements(GL_TRIANGLES, 5, 2, 3, GL_UNSIGNED_BYTE, idx);
+    err("glDrawRangeElements(end < start)");
+    glDrawRangeElements(GL_TRIANGLES, 0, 2, -1, GL_UNSIGNED_BYTE, idx);
+    err("glDrawRangeElements(count < 0)");
     err("after fragment ops");
 }
 
