@@ -14,7 +14,8 @@ pub struct MesaBackend;
 
 impl Backend for MesaBackend {
     type Context = OsMesa;
-    fn create_context(&mut self, width: usize, height: usize) -> Option<OsMesa> {
+    fn create_context(&mut self, width: usize, height: usize, _double: bool) -> Option<OsMesa> {
+        // OSMesa has only a front buffer: GLUT_DOUBLE windows draw into it too.
         OsMesa::new(width, height).map_err(|e| eprintln!("gerel-refglut: {e}")).ok()
     }
     fn make_current(&mut self, ctx: &mut OsMesa) {

@@ -13,8 +13,10 @@ pub struct GerelBackend;
 
 impl Backend for GerelBackend {
     type Context = Box<Context>;
-    fn create_context(&mut self, width: usize, height: usize) -> Option<Box<Context>> {
-        Some(Box::new(Context::new(width, height)))
+    fn create_context(&mut self, width: usize, height: usize, double: bool) -> Option<Box<Context>> {
+        let mut ctx = Box::new(Context::new(width, height));
+        ctx.set_double_buffered(double);
+        Some(ctx)
     }
     fn make_current(&mut self, ctx: &mut Box<Context>) {
         set_current(&mut **ctx);
@@ -28,7 +30,10 @@ impl Backend for GerelBackend {
         }
     }
     fn read_frame(&mut self, ctx: &mut Box<Context>) -> Vec<u8> {
-        ctx.read_rgba()
+        ctx.framebuffer.front_rgba_bottom_up()
+    }
+    fn swap_buffers(&mut self, ctx: &mut Box<Context>) {
+        ctx.framebuffer.swap_buffers();
     }
     fn gl<'a>(&'a mut self, ctx: &'a mut Box<Context>) -> &'a mut dyn Gl {
         &mut **ctx
@@ -54,12 +59,16 @@ pub fn with_current_gl(f: &mut dyn FnMut(&mut dyn Gl)) {
     with_current((), |ctx| f(ctx));
 }
 
-/// After `glFlush`: a single-buffered GLUT window presents its frame.
+/// After `glFlush`: a GLUT window that draws into what it shows (single-
+/// buffered, or `glDrawBuffer(GL_FRONT)`) presents its frame.
 pub(crate) fn after_flush() {
     GerelGlut::with(|g| {
         let current = super::current_ptr();
-        let single = g.current_window().is_some_and(|w| !w.double_buffered && std::ptr::eq(&*w.context, current));
-        if single {
+        let shows_drawing = g.current_window().is_some_and(|w| {
+            let front = w.context.state.raster.draw_buffer.plane(w.double_buffered) == Some(true);
+            std::ptr::eq(&*w.context, current) && (!w.double_buffered || front)
+        });
+        if shows_drawing {
             g.present_current();
         }
     });

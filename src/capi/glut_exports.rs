@@ -290,7 +290,7 @@ pub extern "C" fn glutPostWindowRedisplay(id: c_int) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSwapBuffers() {
     gl_do(&mut |gl| gl.finish());
-    H::with(|g| g.present_current());
+    H::with(|g| g.swap_current());
 }
 
 #[unsafe(no_mangle)]

@@ -36,14 +36,18 @@ pub const FRAME_MS: u64 = 16;
 pub trait Backend: Default {
     /// One window's GL context.
     type Context;
-    /// Make a context with a `width`×`height` drawable.
-    fn create_context(&mut self, width: usize, height: usize) -> Option<Self::Context>;
+    /// Make a context with a `width`×`height` drawable, with a back buffer
+    /// when `double` (`GLUT_DOUBLE`).
+    fn create_context(&mut self, width: usize, height: usize, double: bool) -> Option<Self::Context>;
     /// Make `ctx` current on this thread.
     fn make_current(&mut self, ctx: &mut Self::Context);
     /// Give `ctx` a new drawable size (contents lost).
     fn resize(&mut self, ctx: &mut Self::Context, width: usize, height: usize);
-    /// The context's colour buffer, bottom row first.
+    /// What the window shows (the front colour buffer), bottom row first.
     fn read_frame(&mut self, ctx: &mut Self::Context) -> Vec<u8>;
+    /// `glutSwapBuffers`: the back buffer becomes the front (nothing for a
+    /// context without one).
+    fn swap_buffers(&mut self, _ctx: &mut Self::Context) {}
     /// `ctx` is about to be dropped: stop it being current anywhere.
     fn destroy(&mut self, _ctx: &mut Self::Context) {}
     /// The GL commands of `ctx` (it must be current).
@@ -256,7 +260,8 @@ impl<B: Backend> Glut<B> {
     /// `glutCreateWindow`: a window of the initial size, made current; 0 on failure.
     pub fn create_window(&mut self, title: &str) -> c_int {
         let (w, h) = (self.init_size.0.clamp(1, 16384), self.init_size.1.clamp(1, 16384));
-        let Some(mut context) = self.backend.create_context(w as usize, h as usize) else {
+        let double = self.display_mode & GLUT_DOUBLE != 0;
+        let Some(mut context) = self.backend.create_context(w as usize, h as usize, double) else {
             eprintln!("gerel: cannot create a {w}x{h} GL context");
             return 0;
         };
@@ -271,7 +276,7 @@ impl<B: Backend> Glut<B> {
             size: (w, h),
             position: self.init_position,
             pending_size: None,
-            double_buffered: self.display_mode & GLUT_DOUBLE != 0,
+            double_buffered: double,
             callbacks: Callbacks::default(),
             redisplay: true,
             mapped: false,
@@ -306,6 +311,15 @@ impl<B: Backend> Glut<B> {
         let ctx = &mut self.windows[i].context;
         self.backend.make_current(ctx);
         self.current = Some(id);
+    }
+
+    /// `glutSwapBuffers` on the current window: swap, then show the new front.
+    pub fn swap_current(&mut self) {
+        let Some(i) = self.current.and_then(|id| self.window_index(id)) else { return };
+        if self.windows[i].double_buffered {
+            self.backend.swap_buffers(&mut self.windows[i].context);
+        }
+        self.present_current();
     }
 
     /// Present the current window's frame to its surface.

@@ -150,11 +150,18 @@ impl Framebuffer {
             }
         }
     }
-    /// The colour buffer as RGBA bytes, bottom row first (glReadPixels order).
+    /// The colour buffer drawn into as RGBA bytes, bottom row first (glReadPixels order).
     pub fn rgba_bottom_up(&self) -> Vec<u8> {
+        self.bottom_up(&self.color)
+    }
+    /// The front colour buffer (what a window shows) the same way.
+    pub fn front_rgba_bottom_up(&self) -> Vec<u8> {
+        self.bottom_up(self.front())
+    }
+    fn bottom_up(&self, plane: &[[u8; 4]]) -> Vec<u8> {
         let mut out = Vec::with_capacity(self.width * self.height * 4);
         for y in (0..self.height).rev() {
-            for p in &self.color[y * self.width..(y + 1) * self.width] {
+            for p in &plane[y * self.width..(y + 1) * self.width] {
                 out.extend_from_slice(p);
             }
         }
