@@ -1,7 +1,8 @@
 //! A short run of the benchmark (`gerel-bench`, one frame per scene and
 //! renderer) so it cannot rot: it must run every renderer, write its table and
-//! plot, find gerel's images identical to llvmpipe's, and measure the error
-//! against the exact sphere falling as the tessellation gets finer.
+//! plot, find gerel's images identical to llvmpipe's, measure the error
+//! against the exact sphere falling as the tessellation gets finer, and time
+//! light.c's start to first frame on gerel and on Mesa.
 
 use std::process::Command;
 
@@ -16,6 +17,8 @@ fn a_short_benchmark_run_writes_its_table() {
             "0",
             "--scenes",
             "empty,lecture_sphere,all_lights,sweep_8x6,sweep_64x48",
+            "--startup",
+            "1",
             "--out",
         ])
         .arg(&out)
@@ -23,6 +26,13 @@ fn a_short_benchmark_run_writes_its_table() {
         .expect("run gerel-bench");
     assert!(run.status.success(), "gerel-bench failed:\n{}", String::from_utf8_lossy(&run.stderr));
     let table = std::fs::read_to_string(out.join("results.md")).expect("results.md");
+    // light.c's start to first frame and peak memory, on both.
+    for renderer in ["| gerel |", "| Mesa llvmpipe |"] {
+        assert!(
+            table.lines().any(|l| l.starts_with(renderer) && l.contains("×")),
+            "no start-up row for {renderer}:\n{table}"
+        );
+    }
     let mut exact_rmse = std::collections::HashMap::new();
     for scene in ["empty", "lecture_sphere", "all_lights", "sweep_8x6", "sweep_64x48"] {
         for renderer in ["gerel", "llvmpipe", "llvmpipe 1 thread", "softpipe"] {

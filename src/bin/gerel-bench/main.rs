@@ -4,12 +4,14 @@
 //! warm-up, each renderer in its own worker process (Mesa reads its driver
 //! choice once per process). Reports per scene and renderer the median frame
 //! time with min–max, the ratio to llvmpipe, and the error against llvmpipe's
-//! image; writes the table to `target/bench/results.md`.
+//! image; writes the table to `target/bench/results.md`, with the lecture's
+//! `light.c` start-to-first-frame time and peak memory on gerel and on Mesa.
 //!
-//! `cargo run --release --bin gerel-bench [-- --frames N] [--warmup N] [--scenes a,b] [--out DIR]`
+//! `cargo run --release --bin gerel-bench [-- --frames N] [--warmup N] [--scenes a,b] [--startup RUNS] [--out DIR]`
 
 mod plot;
 mod scenes;
+mod startup;
 
 use gerel::Gl;
 use gerel::reference::osmesa::OsMesa;
@@ -171,12 +173,13 @@ struct Options {
     frames: usize,
     warmup: usize,
     scenes: Option<Vec<String>>,
+    startup_runs: usize,
     out: PathBuf,
 }
 
 fn options() -> Options {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let mut o = Options { frames: 15, warmup: 2, scenes: None, out: out_dir() };
+    let mut o = Options { frames: 15, warmup: 2, scenes: None, startup_runs: 7, out: out_dir() };
     let mut i = 0;
     while i < args.len() {
         let value = args.get(i + 1).cloned().unwrap_or_default();
@@ -185,12 +188,13 @@ fn options() -> Options {
             "--warmup" => o.warmup = value.parse().expect("--warmup N"),
             "--scenes" => o.scenes = Some(value.split(',').map(str::to_string).collect()),
             "--out" => o.out = PathBuf::from(value),
+            "--startup" => o.startup_runs = value.parse().expect("--startup RUNS (0: skip)"),
             "--bench" => {
                 i += 1; // cargo bench passes --bench
                 continue;
             }
             other => panic!(
-                "unknown option {other}; usage: gerel-bench [--frames N] [--warmup N] [--scenes a,b] [--out DIR]"
+                "unknown option {other}; usage: gerel-bench [--frames N] [--warmup N] [--scenes a,b] [--startup RUNS] [--out DIR]"
             ),
         }
         i += 2;
@@ -209,9 +213,12 @@ fn main() {
         .into_iter()
         .filter(|s| o.scenes.as_ref().is_none_or(|names| names.iter().any(|n| n == s.name)))
         .collect();
-    let mut workers: Vec<Worker> = RENDERERS.iter().map(Worker::start).collect();
     let dir = o.out.clone();
     std::fs::create_dir_all(&dir).expect("the output directory");
+    // First, while this process is small: a child's peak memory counts the
+    // parent it was spawned from (see startup.rs).
+    let startup = if o.startup_runs > 0 { startup::section(&dir, o.startup_runs) } else { None };
+    let mut workers: Vec<Worker> = RENDERERS.iter().map(Worker::start).collect();
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     let mut table = String::from(
         "| scene | renderer | ms/frame median [min–max] | ratio to llvmpipe | pixels differing from llvmpipe | max diff | PSNR dB | RMSE vs exact | max err vs exact |\n\
@@ -273,7 +280,10 @@ fn main() {
          {threads} CPU threads available; gerel single-threaded.\n\n",
         o.frames, o.warmup
     );
-    std::fs::write(dir.join("results.md"), header + &table).expect("results.md");
+    if let Some(s) = &startup {
+        print!("{s}");
+    }
+    std::fs::write(dir.join("results.md"), header + &table + startup.as_deref().unwrap_or("")).expect("results.md");
     if !points.is_empty() {
         let names: Vec<&str> = RENDERERS.iter().map(|r| r.name).collect();
         plot::write(&points, &names, scenes::SWEEP, &dir.join("error_vs_time"));
