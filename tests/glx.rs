@@ -146,6 +146,9 @@ fn glxgears_draws_its_gears_on_gerel() {
     // Its three gears: red, green and blue, lit, on black.
     let count = |f: &dyn Fn(&[u8]) -> bool| pixels.chunks_exact(4).filter(|p| f(p)).count();
     // (materials (0.8, 0.1, 0), (0, 0.8, 0.2), (0.2, 0.2, 1)): one channel dominates.
+    // The bounds are a quarter or less of what a 300×300 frame shows (~16k red,
+    // ~4k green, ~3.5k blue pixels whatever the angle), so any frame with the
+    // three gears passes and a black, blank or one-colour window does not.
     let dominant = |p: &[u8], c: usize| p[c] > 100 && (0..3).all(|k| k == c || p[k] * 2 < p[c]);
     let red = count(&|p| dominant(p, 0));
     let green = count(&|p| dominant(p, 1));

@@ -8,6 +8,7 @@
 //! `lp_build_mul_norm`'s rounding and saturating adds (`lp_bld_blend_aos.c`).
 
 use super::framebuffer::{Framebuffer, unorm8, unorm24};
+use super::span::WideOps;
 use crate::state::State;
 use crate::state::enums::{BlendFactor, CompareFunc, LogicOp, StencilAction};
 
@@ -73,6 +74,9 @@ pub struct FragmentOps {
     /// Polygon offset of filled triangles: units (in depth-buffer steps, as
     /// llvmpipe scales them) and factor.
     pub polygon_offset: Option<(f32, f32)>,
+    /// The eight-pixel span path, when this stage and the host allow it
+    /// (decided once per draw).
+    pub wide: Option<WideOps>,
 }
 
 impl FragmentOps {
@@ -82,7 +86,7 @@ impl FragmentOps {
         let r = &state.raster;
         let st = &r.stencil;
         let max = ((1u32 << stencil_bits.min(8)) - 1) as i32;
-        FragmentOps {
+        let mut ops = FragmentOps {
             alpha: r.alpha_test.then(|| AlphaTest { func: r.alpha_func.0, reference: alpha_unorm8(r.alpha_func.1) }),
             stencil: (r.stencil_test && stencil_bits > 0).then(|| StencilOp {
                 func: st.func,
@@ -101,8 +105,11 @@ impl FragmentOps {
             },
             color_mask: r.color_mask,
             add_secondary: state.lighting.enabled && state.lighting.model.separate_specular,
-            polygon_offset: polygon_offset(r.polygon_offset_enabled, r.polygon_offset, has_depth_buffer),
-        }
+            polygon_offset: polygon_offset(r.polygon_offset_enabled, r.polygon_offset),
+            wide: None,
+        };
+        ops.wide = WideOps::for_ops(&ops);
+        ops
     }
 
     /// Process one fragment at buffer index `i` with depth `z` in [0, 1]; its
@@ -187,9 +194,9 @@ impl FragmentOps {
 
 /// llvmpipe's polygon offset set-up: any of the three enables turns it on
 /// (for filled triangles: llvmpipe does not look at which one), and the units
-/// become `units · mrd · 2` with mrd = 1/(2²⁴ − 1), in double, then float.
-fn polygon_offset(enabled: [bool; 3], (factor, units): (f32, f32), has_depth_buffer: bool) -> Option<(f32, f32)> {
-    let _ = has_depth_buffer; // without a depth buffer, llvmpipe still assumes D24
+/// become `units · mrd · 2` with mrd = 1/(2²⁴ − 1), in double, then float
+/// (llvmpipe assumes D24 even without a depth buffer).
+fn polygon_offset(enabled: [bool; 3], (factor, units): (f32, f32)) -> Option<(f32, f32)> {
     let units = (units as f64 * (1.0 / 16_777_215.0) * 2.0) as f32;
     (enabled.contains(&true) && (units != 0.0 || factor != 0.0)).then_some((units, factor))
 }

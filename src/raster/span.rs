@@ -15,7 +15,7 @@ use super::setup::{ColorPlanes, Plane};
 use crate::state::enums::CompareFunc;
 
 /// What the wide path needs to know of a draw, if it can take it.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct WideOps {
     depth: Option<DepthOp>,
 }

@@ -4,7 +4,6 @@
 use super::fragment::{FragmentOps, triangle_depth_offset};
 use super::framebuffer::Framebuffer;
 use super::setup::{ColorPlanes, Edge, FIXED_ORDER, Plane, PlaneSetup, ScreenVertex, snap};
-use super::span::WideOps;
 #[cfg(target_arch = "x86_64")]
 use super::span::{Run, shade_row};
 
@@ -162,10 +161,7 @@ fn draw_triangle_any<const FUSED: bool>(
     };
     // Most triangles of a finely tessellated mesh cover no pixel centre:
     // find that out before any attribute plane is set up.
-    let Some(first_row) = (y0..=y1).find(|&py| {
-        let (lo, hi) = run(py);
-        lo <= hi
-    }) else {
+    let Some((first_row, first_run)) = (y0..=y1).map(|py| (py, run(py))).find(|&(_, (lo, hi))| lo <= hi) else {
         return;
     };
     let colors = v.map(|p| if two_side && !front { (p.back, p.back_spec) } else { (p.color, p.spec) });
@@ -184,12 +180,12 @@ fn draw_triangle_any<const FUSED: bool>(
     };
     let colors = ColorPlanes::new(channel_planes(0), ops.add_secondary.then(|| channel_planes(1)), w, flat);
     // Eight pixels at a time where the fragment stage allows (same bits).
-    let wide = if FUSED { WideOps::for_ops(ops) } else { None };
+    let wide = if FUSED { ops.wide } else { None };
     for py in first_row..=y1 {
         let fy = py as f32;
         let row = fb.index(0, py as usize);
         // The covered run of this row, from the three edges.
-        let (lo, hi) = run(py);
+        let (lo, hi) = if py == first_row { first_run } else { run(py) };
         #[cfg(target_arch = "x86_64")]
         if let Some(w) = &wide {
             if lo <= hi {

@@ -961,6 +961,16 @@ fn gear(gl: &mut dyn Gl, inner: f32, outer: f32, width: f32, teeth: usize, depth
 
 // ---------------------------------------------------- fragment operations
 
+/// One smooth triangle: positions with their RGBA colours.
+fn rgba_triangle(gl: &mut dyn Gl, corners: [((f32, f32), [f32; 4]); 3]) {
+    gl.begin(PrimitiveMode::Triangles);
+    for ((x, y), c) in corners {
+        gl.color4(c[0], c[1], c[2], c[3]);
+        gl.vertex2(x, y);
+    }
+    gl.end();
+}
+
 fn quad(gl: &mut dyn Gl, x0: f32, y0: f32, x1: f32, y1: f32) {
     gl.begin(PrimitiveMode::Quads);
     gl.vertex2(x0, y0);
@@ -1010,14 +1020,14 @@ fn blend_factor_pairs(gl: &mut dyn Gl) {
         for (j, &df) in BLEND_FACTORS.iter().enumerate() {
             gl.blend_func(sf, df);
             let (x, y) = (i as f32 * 20.0, j as f32 * 20.0);
-            gl.begin(PrimitiveMode::Triangles);
-            gl.color4(0.8, 0.4, 0.1, 0.25);
-            gl.vertex2(x + 1.0, y + 1.0);
-            gl.color4(0.1, 0.9, 0.5, 0.75);
-            gl.vertex2(x + 19.0, y + 2.0);
-            gl.color4(0.5, 0.2, 1.0, 0.5);
-            gl.vertex2(x + 10.0, y + 19.0);
-            gl.end();
+            rgba_triangle(
+                gl,
+                [
+                    ((x + 1.0, y + 1.0), [0.8, 0.4, 0.1, 0.25]),
+                    ((x + 19.0, y + 2.0), [0.1, 0.9, 0.5, 0.75]),
+                    ((x + 10.0, y + 19.0), [0.5, 0.2, 1.0, 0.5]),
+                ],
+            );
         }
     }
 }
@@ -1100,7 +1110,8 @@ fn stencil_ops(gl: &mut dyn Gl) {
     gl.stencil_op(StencilAction::Keep, StencilAction::Keep, StencilAction::Invert);
     quad(gl, 120.0, 0.0, 140.0, 160.0);
     gl.stencil_mask(0xff);
-    // Depth-fail writes: a far quad, then a nearer-than-it test that fails.
+    // Depth-fail writes: a quad at depth 0.25, then one behind it (depth 0.95)
+    // that fails the depth test where they overlap (stencil 7 there, 0 elsewhere).
     gl.enable(Capability::DepthTest);
     gl.stencil_op(StencilAction::Keep, StencilAction::Keep, StencilAction::Keep);
     gl.begin(PrimitiveMode::Quads);
@@ -1112,7 +1123,7 @@ fn stencil_ops(gl: &mut dyn Gl) {
     gl.stencil_op(StencilAction::Keep, StencilAction::Replace, StencilAction::Zero);
     gl.begin(PrimitiveMode::Quads);
     for (x, y) in [(10.0, 115.0), (45.0, 115.0), (45.0, 158.0), (10.0, 158.0)] {
-        gl.vertex3(x, y, 0.9);
+        gl.vertex3(x, y, -0.9);
     }
     gl.end();
     gl.disable(Capability::DepthTest);
@@ -1208,14 +1219,14 @@ fn logic_ops(gl: &mut dyn Gl) {
     for (k, &op) in ops.iter().enumerate() {
         gl.logic_op(op);
         let (x, y) = ((k % 4) as f32 * 40.0, (k / 4) as f32 * 40.0);
-        gl.begin(PrimitiveMode::Triangles);
-        gl.color4(0.9, 0.5, 0.1, 0.7);
-        gl.vertex2(x + 2.0, y + 2.0);
-        gl.color4(0.2, 0.6, 1.0, 0.2);
-        gl.vertex2(x + 38.0, y + 5.0);
-        gl.color4(0.5, 1.0, 0.3, 1.0);
-        gl.vertex2(x + 20.0, y + 38.0);
-        gl.end();
+        rgba_triangle(
+            gl,
+            [
+                ((x + 2.0, y + 2.0), [0.9, 0.5, 0.1, 0.7]),
+                ((x + 38.0, y + 5.0), [0.2, 0.6, 1.0, 0.2]),
+                ((x + 20.0, y + 38.0), [0.5, 1.0, 0.3, 1.0]),
+            ],
+        );
     }
 }
 
