@@ -835,3 +835,10 @@ pub const GL_UNSIGNED_INT_8_24_REV_MESA: GLenum = 0x8752;
 pub const GL_UNSIGNED_SHORT_15_1_MESA: GLenum = 0x8753;
 pub const GL_UNSIGNED_SHORT_1_15_REV_MESA: GLenum = 0x8754;
 pub const GL_ALPHA_BLEND_EQUATION_ATI: GLenum = 0x883D;
+// GL 1.4 texture enumerants gerel takes (glext.h names)
+pub const GL_MIRRORED_REPEAT: GLenum = 0x8370;
+pub const GL_TEXTURE_FILTER_CONTROL: GLenum = 0x8500;
+pub const GL_TEXTURE_LOD_BIAS: GLenum = 0x8501;
+pub const GL_MAX_TEXTURE_LOD_BIAS: GLenum = 0x84FD;
+pub const GL_GENERATE_MIPMAP: GLenum = 0x8191;
+pub const GL_GENERATE_MIPMAP_HINT: GLenum = 0x8192;

@@ -5,7 +5,7 @@
 
 use crate::consts::*;
 use crate::gl::{Elements, FloatArrays, Gl};
-use crate::list::{Command, DisplayLists, MAX_LIST_NESTING, Replay};
+use crate::list::{Command, DisplayLists, MAX_LIST_NESTING};
 use crate::raster::framebuffer::{Framebuffer, unorm8, unorm24};
 use crate::state::enums::*;
 use crate::state::error::{ErrorFlag, GlError};
@@ -22,17 +22,20 @@ macro_rules! compile {
     ($ctx:ident $(, let $own:ident = $val:expr)*; |$c:ident| $body:expr) => {
         if $ctx.lists.recording() {
             $(let $own = $val;)*
-            let replay: Replay = Box::new(move |$c: &mut Context| {
+            let replay: $crate::list::Replay = Box::new(move |$c: &mut $crate::context::Context| {
                 $body;
             });
             if $ctx.lists.executing() {
                 $ctx.unrecorded(&*replay);
             }
-            $ctx.lists.record(Command::Call(replay));
+            $ctx.lists.record($crate::list::Command::Call(replay));
             return;
         }
     };
 }
+
+mod texture;
+pub use texture::TexImageArgs;
 
 /// The version string `glGetString(GL_VERSION)` returns.
 pub const VERSION: &str = concat!("1.3 gerel ", env!("CARGO_PKG_VERSION"));
@@ -72,8 +75,8 @@ pub struct ClientArrays {
     pub normal: ArrayPointer,
     /// `glColorPointer`
     pub color: ArrayPointer,
-    /// `glTexCoordPointer`
-    pub texcoord: ArrayPointer,
+    /// `glTexCoordPointer`, per texture unit (`glClientActiveTexture`).
+    pub texcoord: [ArrayPointer; crate::texture::MAX_TEXTURE_UNITS],
     /// `glEdgeFlagPointer` enable (pointer unused)
     pub edge_flag: ArrayPointer,
 }
@@ -84,7 +87,7 @@ impl Default for ClientArrays {
             vertex: ArrayPointer::new(4),
             normal: ArrayPointer::new(3),
             color: ArrayPointer::new(4),
-            texcoord: ArrayPointer::new(4),
+            texcoord: [ArrayPointer::new(4); crate::texture::MAX_TEXTURE_UNITS],
             edge_flag: ArrayPointer::new(1),
         }
     }
@@ -98,8 +101,8 @@ pub struct Fetched {
     pub normal: bool,
     /// Colours come from an array.
     pub color: bool,
-    /// Texture coordinates come from an array.
-    pub texcoord: bool,
+    /// Texture coordinates come from an array, by unit (bit i: unit i).
+    pub texcoord: u8,
     /// Edge flags come from an array.
     pub edge_flag: bool,
 }
@@ -111,7 +114,7 @@ impl ClientArrays {
         Fetched {
             normal: on(&self.normal),
             color: on(&self.color),
-            texcoord: on(&self.texcoord),
+            texcoord: self.texcoord.iter().enumerate().fold(0, |m, (i, a)| if on(a) { m | 1 << i } else { m }),
             edge_flag: on(&self.edge_flag),
         }
     }
@@ -138,6 +141,8 @@ pub struct Context {
     format_has_color: bool,
     batch: Batch,
     pub(crate) lists: DisplayLists,
+    /// Texture objects.
+    pub textures: crate::texture::Textures,
     error: ErrorFlag,
     attrib_stack: Vec<(u32, State)>,
     client_attrib_stack: Vec<ClientArrays>,
@@ -158,6 +163,7 @@ impl Context {
             format_has_color: false,
             batch: Batch::default(),
             lists: DisplayLists::default(),
+            textures: crate::texture::Textures::default(),
             error: ErrorFlag::default(),
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
@@ -274,7 +280,7 @@ impl Context {
     }
 
     fn current_matrix(&mut self) -> &mut Matrix {
-        self.state.transform.current_stack().top_mut()
+        self.state.transform.current_stack(self.state.texture.active).top_mut()
     }
 
     /// `glIsEnabled`.
@@ -296,6 +302,8 @@ impl Context {
             Capability::ColorLogicOp => s.raster.logic_op_enabled,
             Capability::PolygonOffset(k) => s.raster.polygon_offset_enabled[k as usize],
             Capability::ClipPlane(i) => s.transform.clip_enabled[i as usize],
+            Capability::Texture(t) => s.texture.unit().enabled[t as usize],
+            Capability::TexGen(k) => s.texture.unit().texgen[k as usize].enabled,
             Capability::Stored(v) => s.stored_caps.iter().any(|&(c, on)| c == v && on),
         }
     }
@@ -311,7 +319,7 @@ impl Context {
             ClientArray::Vertex => &self.arrays.vertex,
             ClientArray::Normal => &self.arrays.normal,
             ClientArray::Color => &self.arrays.color,
-            ClientArray::TexCoord => &self.arrays.texcoord,
+            ClientArray::TexCoord => &self.arrays.texcoord[self.state.texture.client_active],
             ClientArray::EdgeFlag => &self.arrays.edge_flag,
         }
     }
@@ -322,7 +330,7 @@ impl Context {
             ClientArray::Vertex => &mut self.arrays.vertex,
             ClientArray::Normal => &mut self.arrays.normal,
             ClientArray::Color => &mut self.arrays.color,
-            ClientArray::TexCoord => &mut self.arrays.texcoord,
+            ClientArray::TexCoord => &mut self.arrays.texcoord[self.state.texture.client_active],
             ClientArray::EdgeFlag => &mut self.arrays.edge_flag,
         }
     }
@@ -355,6 +363,8 @@ impl Context {
             Capability::ColorLogicOp => s.raster.logic_op_enabled = on,
             Capability::PolygonOffset(k) => s.raster.polygon_offset_enabled[k as usize] = on,
             Capability::ClipPlane(i) => s.transform.clip_enabled[i as usize] = on,
+            Capability::Texture(t) => s.texture.unit_mut().enabled[t as usize] = on,
+            Capability::TexGen(k) => s.texture.unit_mut().texgen[k as usize].enabled = on,
             Capability::Stored(v) => match s.stored_caps.iter_mut().find(|(c, _)| *c == v) {
                 Some(entry) => entry.1 = on,
                 None => s.stored_caps.push((v, on)),
@@ -614,7 +624,18 @@ impl Context {
             s.raster.logic_op_enabled = saved.raster.logic_op_enabled;
             s.raster.polygon_offset_enabled = saved.raster.polygon_offset_enabled;
             s.transform.clip_enabled = saved.transform.clip_enabled;
+            for (u, v) in s.texture.units.iter_mut().zip(&saved.texture.units) {
+                u.enabled = v.enabled;
+                for (g, h) in u.texgen.iter_mut().zip(&v.texgen) {
+                    g.enabled = h.enabled;
+                }
+            }
             s.stored_caps = saved.stored_caps.clone();
+        }
+        if has(GL_TEXTURE_BIT) {
+            // Units (enables, bindings, environment, generation) and the
+            // active unit; the bound objects' parameters stay as they are now.
+            s.texture = saved.texture.clone();
         }
         if has(GL_LIGHTING_BIT) {
             s.lighting = saved.lighting.clone();
@@ -783,20 +804,19 @@ impl Context {
         let v = match pname {
             GL_CURRENT_COLOR => f4(s.current.color),
             GL_CURRENT_NORMAL => s.current.normal.iter().map(|&x| x as f64).collect(),
-            GL_CURRENT_TEXTURE_COORDS => f4(s.current.texcoord),
             GL_EDGE_FLAG => vec![b(s.current.edge_flag)],
             GL_MATRIX_MODE => vec![s.transform.mode as u32 as f64],
             GL_MODELVIEW_MATRIX => m16(&s.transform.modelview.top().m),
             GL_PROJECTION_MATRIX => m16(&s.transform.projection.top().m),
-            GL_TEXTURE_MATRIX => m16(&s.transform.texture.top().m),
+            GL_TEXTURE_MATRIX => m16(&s.transform.texture[s.texture.active].top().m),
             GL_TRANSPOSE_MODELVIEW_MATRIX => m16(&transpose(&s.transform.modelview.top().m)),
             GL_TRANSPOSE_PROJECTION_MATRIX => m16(&transpose(&s.transform.projection.top().m)),
             GL_MODELVIEW_STACK_DEPTH => vec![s.transform.modelview.depth() as f64],
             GL_PROJECTION_STACK_DEPTH => vec![s.transform.projection.depth() as f64],
-            GL_TEXTURE_STACK_DEPTH => vec![s.transform.texture.depth() as f64],
+            GL_TEXTURE_STACK_DEPTH => vec![s.transform.texture[s.texture.active].depth() as f64],
             GL_MAX_MODELVIEW_STACK_DEPTH => vec![s.transform.modelview.max_depth() as f64],
             GL_MAX_PROJECTION_STACK_DEPTH => vec![s.transform.projection.max_depth() as f64],
-            GL_MAX_TEXTURE_STACK_DEPTH => vec![s.transform.texture.max_depth() as f64],
+            GL_MAX_TEXTURE_STACK_DEPTH => vec![s.transform.texture[0].max_depth() as f64],
             GL_MAX_ATTRIB_STACK_DEPTH => vec![MAX_ATTRIB_DEPTH as f64],
             GL_ATTRIB_STACK_DEPTH => vec![self.attrib_stack.len() as f64],
             GL_VIEWPORT => rect(s.viewport.rect),
@@ -876,12 +896,13 @@ impl Context {
             GL_COLOR_ARRAY_SIZE => vec![self.arrays.color.size as f64],
             GL_COLOR_ARRAY_TYPE => vec![self.arrays.color.ty as u32 as f64],
             GL_COLOR_ARRAY_STRIDE => vec![self.arrays.color.stride as f64],
-            GL_TEXTURE_COORD_ARRAY_SIZE => vec![self.arrays.texcoord.size as f64],
-            GL_TEXTURE_COORD_ARRAY_TYPE => vec![self.arrays.texcoord.ty as u32 as f64],
-            GL_TEXTURE_COORD_ARRAY_STRIDE => vec![self.arrays.texcoord.stride as f64],
+            GL_TEXTURE_COORD_ARRAY_SIZE => vec![self.array(ClientArray::TexCoord).size as f64],
+            GL_TEXTURE_COORD_ARRAY_TYPE => vec![self.array(ClientArray::TexCoord).ty as u32 as f64],
+            GL_TEXTURE_COORD_ARRAY_STRIDE => vec![self.array(ClientArray::TexCoord).stride as f64],
             p if (light_base..light_base + 8).contains(&p) => {
                 vec![b(s.lighting.lights[(p - light_base) as usize].enabled)]
             }
+            p if self.texture_get(p).is_some() => self.texture_get(p).unwrap_or_default(),
             p => match (Capability::try_from(p), ClientArray::try_from(p)) {
                 (Ok(cap), _) => vec![b(self.is_enabled(cap))],
                 (_, Ok(a)) => vec![b(self.is_array_enabled(a))],
@@ -892,6 +913,17 @@ impl Context {
             },
         };
         Some(v)
+    }
+
+    /// `glMultiTexCoord4f(GL_TEXTURE0 + unit, ...)`; `unit` must be a valid unit.
+    pub fn multi_tex_coord4(&mut self, unit: usize, t: [f32; 4]) {
+        if unit >= crate::texture::MAX_TEXTURE_UNITS {
+            return;
+        }
+        if self.lists.recording() && !self.lists.record(Command::TexCoord(unit as u8, t)) {
+            return;
+        }
+        self.state.current.texcoord[unit] = t;
     }
 
     /// Append one vertex to the batch, with the current attributes.
@@ -987,8 +1019,10 @@ impl Context {
             if fetched.color {
                 body.push(Command::Color(v.color));
             }
-            if fetched.texcoord {
-                body.push(Command::TexCoord(v.texcoord));
+            for (u, t) in v.texcoord.iter().enumerate() {
+                if fetched.texcoord & (1 << u) != 0 {
+                    body.push(Command::TexCoord(u as u8, *t));
+                }
             }
             if fetched.edge_flag {
                 let flag = v.edge_flag;
@@ -1001,7 +1035,7 @@ impl Context {
 
     /// Run a batch of vertices through the pipeline.
     fn draw_batch(&mut self, mode: PrimitiveMode, batch: &Batch, indexed: bool) {
-        self.with_draw_buffer(|c| tnl::draw(&c.state, &mut c.framebuffer, mode, batch, indexed));
+        self.with_draw_buffer(|c| tnl::draw(&c.state, &c.textures, &mut c.framebuffer, mode, batch, indexed));
     }
 
     /// Draw `count` array elements fetched by `fetch` (index → vertex).
@@ -1109,14 +1143,14 @@ impl Gl for Context {
 
     fn push_matrix(&mut self) {
         compile!(self; |c| c.push_matrix());
-        if self.outside_begin() && !self.state.transform.current_stack().push() {
+        if self.outside_begin() && !self.state.transform.current_stack(self.state.texture.active).push() {
             self.error.set(GlError::StackOverflow);
         }
     }
 
     fn pop_matrix(&mut self) {
         compile!(self; |c| c.pop_matrix());
-        if self.outside_begin() && !self.state.transform.current_stack().pop() {
+        if self.outside_begin() && !self.state.transform.current_stack(self.state.texture.active).pop() {
             self.error.set(GlError::StackUnderflow);
         }
     }
@@ -1476,10 +1510,7 @@ impl Gl for Context {
     }
 
     fn tex_coord4(&mut self, s: f32, t: f32, r: f32, q: f32) {
-        if self.lists.recording() && !self.lists.record(Command::TexCoord([s, t, r, q])) {
-            return;
-        }
-        self.state.current.texcoord = [s, t, r, q];
+        self.multi_tex_coord4(0, [s, t, r, q]);
     }
 
     fn edge_flag(&mut self, flag: bool) {
@@ -1502,7 +1533,7 @@ impl Gl for Context {
         let fetched = Fetched {
             normal: arrays.normal.is_some(),
             color: arrays.color.is_some(),
-            texcoord: arrays.texcoord.is_some(),
+            texcoord: arrays.texcoord.is_some() as u8,
             edge_flag: false,
         };
         self.draw_fetched(mode, count, indices.is_some(), fetched, &mut |k, v| {
@@ -1519,7 +1550,7 @@ impl Gl for Context {
                 v.color = c;
             }
             if let Some(t) = arrays.texcoord.and_then(|(s, d)| get(d, s as usize, i, [0.0, 0.0, 0.0, 1.0])) {
-                v.texcoord = t;
+                v.texcoord[0] = t;
             }
         });
     }
@@ -1644,6 +1675,62 @@ impl Gl for Context {
             return self.error.set(GlError::InvalidValue);
         }
         self.lists.delete(list, range as u32);
+    }
+
+    fn gen_texture(&mut self) -> u32 {
+        self.gen_textures(1).first().copied().unwrap_or(0)
+    }
+
+    fn bind_texture(&mut self, target: u32, name: u32) {
+        Context::bind_texture(self, target, name)
+    }
+
+    fn tex_image_2d(
+        &mut self,
+        target: u32,
+        level: i32,
+        internal: i32,
+        width: i32,
+        height: i32,
+        format: u32,
+        ty: u32,
+        data: &[u8],
+    ) {
+        let a = TexImageArgs {
+            target,
+            level,
+            internal_format: internal,
+            offset: [0, 0],
+            size: [width, height],
+            border: 0,
+            format,
+            ty,
+        };
+        // Tightly packed rows, as the trait promises.
+        let ps = crate::state::PixelStore { unpack_alignment: 1, ..self.state.pixel_store };
+        self.with_unpack(ps, |c| c.tex_image(a, Some(data)));
+    }
+
+    fn tex_parameter(&mut self, target: u32, pname: u32, values: &[f32]) {
+        Context::tex_parameter(self, target, pname, values)
+    }
+
+    fn tex_env(&mut self, pname: u32, values: &[f32]) {
+        Context::tex_env(self, GL_TEXTURE_ENV, pname, values)
+    }
+
+    fn tex_gen(&mut self, coord: u32, pname: u32, values: &[f32]) {
+        Context::tex_gen(self, coord, pname, &values.iter().map(|&v| v as f64).collect::<Vec<_>>())
+    }
+
+    fn active_texture(&mut self, unit: u32) {
+        Context::active_texture(self, unit)
+    }
+
+    fn multi_tex_coord(&mut self, unit: u32, t: [f32; 4]) {
+        if let Some(u) = unit.checked_sub(GL_TEXTURE0) {
+            self.multi_tex_coord4(u as usize, t);
+        }
     }
 
     fn finish(&mut self) {

@@ -117,6 +117,34 @@ pub trait Gl {
     /// `glDeleteLists`.
     fn delete_lists(&mut self, list: u32, range: i32);
 
+    /// `glGenTextures(1, &name)`.
+    fn gen_texture(&mut self) -> u32;
+    /// `glBindTexture`.
+    fn bind_texture(&mut self, target: u32, name: u32);
+    /// `glTexImage2D` (`GL_TEXTURE_1D` as `glTexImage1D` with `height` 1), border 0.
+    #[allow(clippy::too_many_arguments)]
+    fn tex_image_2d(
+        &mut self,
+        target: u32,
+        level: i32,
+        internal: i32,
+        width: i32,
+        height: i32,
+        format: u32,
+        ty: u32,
+        data: &[u8],
+    );
+    /// `glTexParameterfv`.
+    fn tex_parameter(&mut self, target: u32, pname: u32, values: &[f32]);
+    /// `glTexEnvfv(GL_TEXTURE_ENV, pname, values)`.
+    fn tex_env(&mut self, pname: u32, values: &[f32]);
+    /// `glTexGenfv`.
+    fn tex_gen(&mut self, coord: u32, pname: u32, values: &[f32]);
+    /// `glActiveTexture`.
+    fn active_texture(&mut self, unit: u32);
+    /// `glMultiTexCoord4f`.
+    fn multi_tex_coord(&mut self, unit: u32, t: [f32; 4]);
+
     fn finish(&mut self);
     fn get_error(&mut self) -> u32;
     /// `glGetString` as text (empty for an invalid name, which sets the error).
@@ -160,6 +188,9 @@ impl Capability {
             Capability::PolygonOffset(1) => GL_POLYGON_OFFSET_LINE,
             Capability::PolygonOffset(_) => GL_POLYGON_OFFSET_POINT,
             Capability::ClipPlane(i) => GL_CLIP_PLANE0 + i as u32,
+            Capability::Texture(0) => GL_TEXTURE_2D,
+            Capability::Texture(_) => GL_TEXTURE_1D,
+            Capability::TexGen(k) => GL_TEXTURE_GEN_S + k as u32,
             Capability::Stored(v) => v,
         }
     }

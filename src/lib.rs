@@ -32,6 +32,7 @@ pub mod proc_address;
 pub mod raster;
 pub mod reference;
 pub mod state;
+pub mod texture;
 pub mod tnl;
 
 pub use context::Context;

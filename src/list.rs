@@ -30,8 +30,8 @@ pub enum Command {
     Normal([f32; 3]),
     /// `glColor`.
     Color([f32; 4]),
-    /// `glTexCoord`.
-    TexCoord([f32; 4]),
+    /// `glMultiTexCoord` (unit 0: `glTexCoord`).
+    TexCoord(u8, [f32; 4]),
     /// A compiled `glDrawArrays` / `glDrawElements`: the elements' vertex
     /// commands, replayed as one primitive — or, inside `glBegin`, refused
     /// with `GL_INVALID_OPERATION` as a whole (as Mesa refuses its list node).
@@ -198,7 +198,7 @@ impl Context {
                 self.lists.color_seen = true;
                 self.color4(c[0], c[1], c[2], c[3])
             }
-            Command::TexCoord(t) => self.tex_coord4(t[0], t[1], t[2], t[3]),
+            Command::TexCoord(u, t) => self.multi_tex_coord4(*u as usize, *t),
             Command::Arrays(mode, body) => {
                 if self.outside_begin() {
                     self.open_primitive(*mode, true);

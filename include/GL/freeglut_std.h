@@ -454,6 +454,8 @@ typedef void (*GLUTproc)();
 
 #define GLUT_SRGB 4096
 
+
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus

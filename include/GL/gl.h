@@ -1599,6 +1599,20 @@ typedef float GLclampf;
 
 #define GL_ALPHA_BLEND_EQUATION_ATI 34877
 
+#define GL_MIRRORED_REPEAT 33648
+
+#define GL_TEXTURE_FILTER_CONTROL 34048
+
+#define GL_TEXTURE_LOD_BIAS 34049
+
+#define GL_MAX_TEXTURE_LOD_BIAS 34045
+
+#define GL_GENERATE_MIPMAP 33169
+
+#define GL_GENERATE_MIPMAP_HINT 33170
+
+
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -2033,6 +2047,144 @@ void glDrawRangeElements(GLenum mode,
                          GLsizei count,
                          GLenum ty,
                          const void *indices);
+
+void glGenTextures(GLsizei n, GLuint *textures);
+
+void glDeleteTextures(GLsizei n, const GLuint *textures);
+
+void glBindTexture(GLenum target, GLuint texture);
+
+GLboolean glIsTexture(GLuint texture);
+
+GLboolean glAreTexturesResident(GLsizei n, const GLuint *textures, GLboolean *residences);
+
+void glPrioritizeTextures(GLsizei n, const GLuint *textures, const GLclampf *priorities);
+
+void glTexImage2D(GLenum target,
+                  GLint level,
+                  GLint internalformat,
+                  GLsizei width,
+                  GLsizei height,
+                  GLint border,
+                  GLenum format,
+                  GLenum ty,
+                  const void *pixels);
+
+void glTexImage1D(GLenum target,
+                  GLint level,
+                  GLint internalformat,
+                  GLsizei width,
+                  GLint border,
+                  GLenum format,
+                  GLenum ty,
+                  const void *pixels);
+
+void glTexSubImage2D(GLenum target,
+                     GLint level,
+                     GLint xoffset,
+                     GLint yoffset,
+                     GLsizei width,
+                     GLsizei height,
+                     GLenum format,
+                     GLenum ty,
+                     const void *pixels);
+
+void glTexSubImage1D(GLenum target,
+                     GLint level,
+                     GLint xoffset,
+                     GLsizei width,
+                     GLenum format,
+                     GLenum ty,
+                     const void *pixels);
+
+void glCopyTexImage2D(GLenum target,
+                      GLint level,
+                      GLenum internalformat,
+                      GLint x,
+                      GLint y,
+                      GLsizei width,
+                      GLsizei height,
+                      GLint border);
+
+void glCopyTexImage1D(GLenum target,
+                      GLint level,
+                      GLenum internalformat,
+                      GLint x,
+                      GLint y,
+                      GLsizei width,
+                      GLint border);
+
+void glCopyTexSubImage2D(GLenum target,
+                         GLint level,
+                         GLint xoffset,
+                         GLint yoffset,
+                         GLint x,
+                         GLint y,
+                         GLsizei width,
+                         GLsizei height);
+
+void glCopyTexSubImage1D(GLenum target,
+                         GLint level,
+                         GLint xoffset,
+                         GLint x,
+                         GLint y,
+                         GLsizei width);
+
+void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum ty, void *pixels);
+
+void glTexParameterf(GLenum target, GLenum pname, GLfloat param);
+
+void glTexParameteri(GLenum target, GLenum pname, GLint param);
+
+void glTexParameterfv(GLenum target, GLenum pname, const GLfloat *params);
+
+void glTexParameteriv(GLenum target, GLenum pname, const GLint *params);
+
+void glGetTexParameterfv(GLenum target, GLenum pname, GLfloat *params);
+
+void glGetTexParameteriv(GLenum target, GLenum pname, GLint *params);
+
+void glGetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint *params);
+
+void glGetTexLevelParameterfv(GLenum target, GLint level, GLenum pname, GLfloat *params);
+
+void glTexEnvf(GLenum target, GLenum pname, GLfloat param);
+
+void glTexEnvi(GLenum target, GLenum pname, GLint param);
+
+void glTexEnvfv(GLenum target, GLenum pname, const GLfloat *params);
+
+void glTexEnviv(GLenum target, GLenum pname, const GLint *params);
+
+void glGetTexEnvfv(GLenum target, GLenum pname, GLfloat *params);
+
+void glGetTexEnviv(GLenum target, GLenum pname, GLint *params);
+
+void glTexGend(GLenum coord, GLenum pname, GLdouble param);
+
+void glTexGenf(GLenum coord, GLenum pname, GLfloat param);
+
+void glTexGeni(GLenum coord, GLenum pname, GLint param);
+
+void glTexGendv(GLenum coord, GLenum pname, const GLdouble *params);
+
+void glTexGenfv(GLenum coord, GLenum pname, const GLfloat *params);
+
+void glTexGeniv(GLenum coord, GLenum pname, const GLint *params);
+
+void glGetTexGendv(GLenum coord, GLenum pname, GLdouble *params);
+
+void glGetTexGenfv(GLenum coord, GLenum pname, GLfloat *params);
+
+void glGetTexGeniv(GLenum coord, GLenum pname, GLint *params);
+
+void glActiveTexture(GLenum texture);
+
+void glActiveTextureARB(GLenum texture);
+
+void glClientActiveTexture(GLenum texture);
+
+void glClientActiveTextureARB(GLenum texture);
 
 #ifdef __cplusplus
 }  // extern "C"

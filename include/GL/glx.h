@@ -125,6 +125,8 @@ typedef unsigned long GLXWindow;
 
 typedef void (*__GLXextFuncPtr)(void);
 
+
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus

@@ -57,6 +57,8 @@ typedef struct osmesa_context osmesa_context;
 
 typedef osmesa_context *OSMesaContext;
 
+
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus

@@ -873,13 +873,14 @@ unsafe fn fetch_element(arrays: &crate::context::ClientArrays, i: usize, v: &mut
             }
             v.color = col;
         }
-        let a = &arrays.texcoord;
-        if a.enabled && a.address != 0 {
-            let mut t = [0.0, 0.0, 0.0, 1.0];
-            for (k, d) in t.iter_mut().enumerate().take(a.size as usize) {
-                *d = read_component(a, i, k, false);
+        for (a, unit) in arrays.texcoord.iter().zip(v.texcoord.iter_mut()) {
+            if a.enabled && a.address != 0 {
+                let mut t = [0.0, 0.0, 0.0, 1.0];
+                for (k, d) in t.iter_mut().enumerate().take(a.size as usize) {
+                    *d = read_component(a, i, k, false);
+                }
+                *unit = t;
             }
-            v.texcoord = t;
         }
         let a = &arrays.edge_flag;
         if a.enabled && a.address != 0 {
@@ -905,8 +906,10 @@ pub extern "C" fn glArrayElement(i: GLint) {
         if arrays.color.enabled {
             c.color4(v.color[0], v.color[1], v.color[2], v.color[3]);
         }
-        if arrays.texcoord.enabled {
-            c.tex_coord4(v.texcoord[0], v.texcoord[1], v.texcoord[2], v.texcoord[3]);
+        for (u, a) in arrays.texcoord.iter().enumerate() {
+            if a.enabled {
+                c.multi_tex_coord4(u, v.texcoord[u]);
+            }
         }
         if arrays.edge_flag.enabled {
             c.edge_flag(v.edge_flag);

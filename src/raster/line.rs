@@ -6,7 +6,9 @@
 use super::fragment::FragmentOps;
 use super::framebuffer::Framebuffer;
 use super::setup::{ColorPlanes, Edge, FIXED_ORDER, Plane, ScreenVertex};
+use super::texcoords::TexCoordPlanes;
 use super::triangle::DrawRegion;
+use crate::texture::stage::Texturing;
 
 const FIXED_ONE: i32 = 1 << FIXED_ORDER;
 
@@ -42,6 +44,7 @@ fn line_plane(a1: f32, a2: f32, info_dx: f32, info_dy: f32, ooa: f32, v1: &Scree
 }
 
 /// Rasterize a line from `a` to `b` of `width` pixels; `flat` uses `b`'s colour.
+#[allow(clippy::too_many_arguments)]
 pub fn draw_line(
     fb: &mut Framebuffer,
     ops: &FragmentOps,
@@ -50,6 +53,7 @@ pub fn draw_line(
     b: &ScreenVertex,
     width: f32,
     flat: bool,
+    tex: Option<&Texturing>,
 ) {
     let (orig1, orig2) = (a, b);
     let (mut v1, mut v2) = (a, b);
@@ -213,14 +217,18 @@ pub fn draw_line(
     // Lines take the primary colour only: the secondary colour of separate
     // specular is not added to lines yet (no scene compares that with Mesa).
     let colors = ColorPlanes::new(color, None, w, flat);
+    let texcoords = tex.map(|t| TexCoordPlanes::line(t, orig1, orig2, w, plane));
     let fused = crate::tnl::mathfn::host_has_fma();
     for py in y0..=y1 {
         for px in x0..=x1 {
             if edges.iter().all(|e| e.at(px as i64, py as i64) > 0) {
                 let (fx, fy) = (px as f32, py as f32);
                 let i = fb.index(px as usize, py as usize);
-                ops.shade(fb, i, z.at(fx, fy), || {
-                    if fused { colors.at::<true>(fx, fy) } else { colors.at::<false>(fx, fy) }
+                ops.shade(fb, i, z.at(fx, fy), || match (&texcoords, fused) {
+                    (Some(tc), true) => tc.shade::<true>(&colors, px as i64, py as i64),
+                    (Some(tc), false) => tc.shade::<false>(&colors, px as i64, py as i64),
+                    (None, true) => colors.at::<true>(fx, fy),
+                    (None, false) => colors.at::<false>(fx, fy),
                 });
             }
         }

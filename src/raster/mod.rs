@@ -6,4 +6,5 @@ pub mod line;
 pub mod point;
 pub mod setup;
 pub mod span;
+pub mod texcoords;
 pub mod triangle;

@@ -6,7 +6,9 @@
 use super::fragment::FragmentOps;
 use super::framebuffer::Framebuffer;
 use super::setup::{FIXED_ORDER, ScreenVertex};
+use super::texcoords::TexCoordPlanes;
 use super::triangle::DrawRegion;
+use crate::texture::stage::Texturing;
 
 const FIXED_ONE: i32 = 1 << FIXED_ORDER;
 
@@ -30,7 +32,9 @@ pub fn draw_point(
     v: &ScreenVertex,
     size: f32,
     color: [f32; 4],
+    tex: Option<&Texturing>,
 ) {
+    let texcoords = tex.map(|t| TexCoordPlanes::point(t, v));
     let size = size.min(MAX_POINT_SIZE);
     let (Some(x0), Some(y0), Some(s)) = (snap_round(v.x), snap_round(v.y), snap_round(size)) else {
         return;
@@ -52,7 +56,10 @@ pub fn draw_point(
     for py in y_start..=y_end {
         for px in x_start..=x_end {
             let i = fb.index(px as usize, py as usize);
-            ops.shade(fb, i, v.z, || color);
+            match &texcoords {
+                Some(tc) => ops.shade(fb, i, v.z, || tc.shade_colors::<false>(color, None, px as i64, py as i64)),
+                None => ops.shade(fb, i, v.z, || color),
+            }
         }
     }
 }

@@ -30,6 +30,8 @@ pub struct ScreenVertex {
     pub back: [f32; 4],
     /// Back-face secondary colour.
     pub back_spec: [f32; 4],
+    /// Texture coordinates (s, t, r, q) by unit, for the units a draw samples.
+    pub tex: [[f32; 4]; crate::texture::MAX_TEXTURE_UNITS],
 }
 
 /// Snap a window coordinate: `round_half_even((v - 0.5) * 256)` (cvtps2dq).
@@ -167,6 +169,18 @@ impl ColorPlanes {
     /// 1/w is exactly 1 everywhere (the division is skipped).
     pub fn unit_w(&self) -> bool {
         self.unit_w
+    }
+
+    /// The primary colour at pixel (x, y) and the secondary one when it is
+    /// added (kept apart for the texture environment, which comes between).
+    #[inline(always)]
+    pub fn parts<const FUSED: bool>(&self, x: f32, y: f32) -> ([f32; 4], Option<[f32; 4]>) {
+        if self.flat {
+            return (self.color.map(|p| p.a0), self.secondary.map(|s| s.map(|p| p.a0)));
+        }
+        let inv_w = if self.unit_w { 1.0 } else { 1.0 / self.w.at_with::<FUSED>(x, y) };
+        let c = self.color.map(|p| p.at_with::<FUSED>(x, y) * inv_w);
+        (c, self.secondary.map(|s| s.map(|p| p.at_with::<FUSED>(x, y) * inv_w)))
     }
 
     /// The colour at pixel (x, y); `FUSED` as in [`Plane::at_with`].

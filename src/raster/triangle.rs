@@ -6,6 +6,8 @@ use super::framebuffer::Framebuffer;
 use super::setup::{ColorPlanes, Edge, FIXED_ORDER, Plane, PlaneSetup, ScreenVertex, snap};
 #[cfg(target_arch = "x86_64")]
 use super::span::{Run, shade_row};
+use super::texcoords::TexCoordPlanes;
+use crate::texture::stage::Texturing;
 
 /// Pixel region a draw may touch, y-down, inclusive-exclusive.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -48,7 +50,8 @@ pub fn is_front(area: i64, facing: &Facing) -> bool {
 }
 
 /// Rasterize one triangle. With `two_side`, back faces take the back colours;
-/// `flat` uses the last vertex's colours.
+/// `flat` uses the last vertex's colours; `tex` samples the draw's textures.
+#[allow(clippy::too_many_arguments)]
 pub fn draw_triangle(
     fb: &mut Framebuffer,
     ops: &FragmentOps,
@@ -57,16 +60,17 @@ pub fn draw_triangle(
     verts: [&ScreenVertex; 3],
     flat: bool,
     two_side: bool,
+    tex: Option<&Texturing>,
 ) {
     #[cfg(target_arch = "x86_64")]
     if crate::tnl::mathfn::host_has_fma() && std::arch::is_x86_feature_detected!("sse4.1") {
         // SAFETY: the CPU has FMA and SSE4.1 (checked just above).
-        return unsafe { draw_triangle_fma(fb, ops, region, facing, verts, flat, two_side) };
+        return unsafe { draw_triangle_fma(fb, ops, region, facing, verts, flat, two_side, tex) };
     }
     if crate::tnl::mathfn::host_has_fma() {
-        draw_triangle_any::<true>(fb, ops, region, facing, verts, flat, two_side)
+        draw_triangle_any::<true>(fb, ops, region, facing, verts, flat, two_side, tex)
     } else {
-        draw_triangle_any::<false>(fb, ops, region, facing, verts, flat, two_side)
+        draw_triangle_any::<false>(fb, ops, region, facing, verts, flat, two_side, tex)
     }
 }
 
@@ -77,6 +81,7 @@ pub fn draw_triangle(
 /// by profiling to be half the fill time.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "fma,sse4.1")]
+#[allow(clippy::too_many_arguments)]
 unsafe fn draw_triangle_fma(
     fb: &mut Framebuffer,
     ops: &FragmentOps,
@@ -85,13 +90,15 @@ unsafe fn draw_triangle_fma(
     verts: [&ScreenVertex; 3],
     flat: bool,
     two_side: bool,
+    tex: Option<&Texturing>,
 ) {
-    draw_triangle_any::<true>(fb, ops, region, facing, verts, flat, two_side)
+    draw_triangle_any::<true>(fb, ops, region, facing, verts, flat, two_side, tex)
 }
 
 /// The rasterizer; `FUSED`: the planes' multiply-adds are fused (the host has
 /// FMA, as llvmpipe's JIT then fuses them).
 #[inline(always)]
+#[allow(clippy::too_many_arguments)]
 fn draw_triangle_any<const FUSED: bool>(
     fb: &mut Framebuffer,
     ops: &FragmentOps,
@@ -100,6 +107,7 @@ fn draw_triangle_any<const FUSED: bool>(
     verts: [&ScreenVertex; 3],
     flat: bool,
     two_side: bool,
+    tex: Option<&Texturing>,
 ) {
     let (area, mut f) = fixed_area(verts);
     if area == 0 || f.iter().any(|p| p.0 == i32::MIN || p.1 == i32::MIN) {
@@ -179,8 +187,9 @@ fn draw_triangle_any<const FUSED: bool>(
         })
     };
     let colors = ColorPlanes::new(channel_planes(0), ops.add_secondary.then(|| channel_planes(1)), w, flat);
+    let texcoords = tex.map(|t| TexCoordPlanes::triangle(t, &setup, v, w));
     // Eight pixels at a time where the fragment stage allows (same bits).
-    let wide = if FUSED { ops.wide } else { None };
+    let wide = if FUSED && texcoords.is_none() { ops.wide } else { None };
     for py in first_row..=y1 {
         let fy = py as f32;
         let row = fb.index(0, py as usize);
@@ -198,7 +207,11 @@ fn draw_triangle_any<const FUSED: bool>(
         }
         for px in (x0 as i64 + lo)..=(x0 as i64 + hi) {
             let (i, fx) = (row + px as usize, px as f32);
-            ops.shade(fb, i, z.at_with::<FUSED>(fx, fy) + z_offset, || colors.at::<FUSED>(fx, fy));
+            let z = z.at_with::<FUSED>(fx, fy) + z_offset;
+            match &texcoords {
+                Some(tc) => ops.shade(fb, i, z, || tc.shade::<FUSED>(&colors, px, py as i64)),
+                None => ops.shade(fb, i, z, || colors.at::<FUSED>(fx, fy)),
+            }
         }
     }
 }

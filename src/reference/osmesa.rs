@@ -86,6 +86,15 @@ gl_table! {
     glNormalPointer: fn(u32, i32, *const c_void);
     glColorPointer: fn(i32, u32, i32, *const c_void);
     glTexCoordPointer: fn(i32, u32, i32, *const c_void);
+    glGenTextures: fn(i32, *mut u32);
+    glBindTexture: fn(u32, u32);
+    glTexImage1D: fn(u32, i32, i32, i32, i32, u32, u32, *const c_void);
+    glTexImage2D: fn(u32, i32, i32, i32, i32, i32, u32, u32, *const c_void);
+    glTexParameterfv: fn(u32, u32, *const f32);
+    glTexEnvfv: fn(u32, u32, *const f32);
+    glTexGenfv: fn(u32, u32, *const f32);
+    glActiveTexture: fn(u32);
+    glMultiTexCoord4f: fn(u32, f32, f32, f32, f32);
     glDrawArrays: fn(u32, i32, i32);
     glDrawElements: fn(u32, i32, u32, *const c_void);
     glNewList: fn(u32, u32);
@@ -425,6 +434,57 @@ impl Gl for MesaGl {
     }
     fn delete_lists(&mut self, list: u32, range: i32) {
         unsafe { (self.gl.glDeleteLists)(list, range) }
+    }
+    fn gen_texture(&mut self) -> u32 {
+        let mut name = 0;
+        unsafe { (self.gl.glGenTextures)(1, &mut name) };
+        name
+    }
+    fn bind_texture(&mut self, target: u32, name: u32) {
+        unsafe { (self.gl.glBindTexture)(target, name) }
+    }
+    fn tex_image_2d(
+        &mut self,
+        target: u32,
+        level: i32,
+        internal: i32,
+        width: i32,
+        height: i32,
+        format: u32,
+        ty: u32,
+        data: &[u8],
+    ) {
+        // Tightly packed rows, as the trait promises.
+        unsafe {
+            (self.gl.glPixelStorei)(GL_UNPACK_ALIGNMENT, 1);
+            if target == GL_TEXTURE_1D {
+                (self.gl.glTexImage1D)(target, level, internal, width, 0, format, ty, data.as_ptr().cast());
+            } else {
+                (self.gl.glTexImage2D)(target, level, internal, width, height, 0, format, ty, data.as_ptr().cast());
+            }
+            (self.gl.glPixelStorei)(GL_UNPACK_ALIGNMENT, 4);
+        }
+    }
+    fn tex_parameter(&mut self, target: u32, pname: u32, values: &[f32]) {
+        let mut v = [0.0f32; 4];
+        v[..values.len().min(4)].copy_from_slice(&values[..values.len().min(4)]);
+        unsafe { (self.gl.glTexParameterfv)(target, pname, v.as_ptr()) }
+    }
+    fn tex_env(&mut self, pname: u32, values: &[f32]) {
+        let mut v = [0.0f32; 4];
+        v[..values.len().min(4)].copy_from_slice(&values[..values.len().min(4)]);
+        unsafe { (self.gl.glTexEnvfv)(GL_TEXTURE_ENV, pname, v.as_ptr()) }
+    }
+    fn tex_gen(&mut self, coord: u32, pname: u32, values: &[f32]) {
+        let mut v = [0.0f32; 4];
+        v[..values.len().min(4)].copy_from_slice(&values[..values.len().min(4)]);
+        unsafe { (self.gl.glTexGenfv)(coord, pname, v.as_ptr()) }
+    }
+    fn active_texture(&mut self, unit: u32) {
+        unsafe { (self.gl.glActiveTexture)(unit) }
+    }
+    fn multi_tex_coord(&mut self, unit: u32, t: [f32; 4]) {
+        unsafe { (self.gl.glMultiTexCoord4f)(unit, t[0], t[1], t[2], t[3]) }
     }
     fn finish(&mut self) {
         unsafe { (self.gl.glFinish)() }

@@ -103,6 +103,10 @@ pub enum Capability {
     PolygonOffset(u8),
     /// `GL_CLIP_PLANEi`
     ClipPlane(u8),
+    /// `GL_TEXTURE_2D` (0) or `GL_TEXTURE_1D` (1) of the active texture unit.
+    Texture(u8),
+    /// `GL_TEXTURE_GEN_S`, `_T`, `_R`, `_Q` (0..3) of the active texture unit.
+    TexGen(u8),
     /// Accepted and stored; the feature itself comes later (blend, stencil, ...).
     Stored(u32),
 }
@@ -124,8 +128,14 @@ impl TryFrom<u32> for Capability {
             GL_STENCIL_TEST => Capability::StencilTest,
             GL_BLEND => Capability::Blend,
             GL_COLOR_LOGIC_OP => Capability::ColorLogicOp,
-            GL_INDEX_LOGIC_OP | GL_FOG | GL_TEXTURE_1D | GL_TEXTURE_2D | GL_POINT_SMOOTH | GL_LINE_SMOOTH
-            | GL_LINE_STIPPLE | GL_POLYGON_SMOOTH | GL_POLYGON_STIPPLE => Capability::Stored(value),
+            GL_TEXTURE_2D => Capability::Texture(0),
+            GL_TEXTURE_1D => Capability::Texture(1),
+            GL_TEXTURE_GEN_S => Capability::TexGen(0),
+            GL_TEXTURE_GEN_T => Capability::TexGen(1),
+            GL_TEXTURE_GEN_R => Capability::TexGen(2),
+            GL_TEXTURE_GEN_Q => Capability::TexGen(3),
+            GL_INDEX_LOGIC_OP | GL_FOG | GL_POINT_SMOOTH | GL_LINE_SMOOTH | GL_LINE_STIPPLE | GL_POLYGON_SMOOTH
+            | GL_POLYGON_STIPPLE => Capability::Stored(value),
             GL_POLYGON_OFFSET_FILL => Capability::PolygonOffset(0),
             GL_POLYGON_OFFSET_LINE => Capability::PolygonOffset(1),
             GL_POLYGON_OFFSET_POINT => Capability::PolygonOffset(2),

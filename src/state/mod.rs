@@ -31,15 +31,20 @@ pub struct Current {
     pub normal: [f32; 3],
     /// Current colour.
     pub color: [f32; 4],
-    /// Current texture coordinates.
-    pub texcoord: [f32; 4],
+    /// Current texture coordinates, per texture unit.
+    pub texcoord: [[f32; 4]; crate::texture::MAX_TEXTURE_UNITS],
     /// Current edge flag.
     pub edge_flag: bool,
 }
 
 impl Default for Current {
     fn default() -> Self {
-        Current { normal: [0.0, 0.0, 1.0], color: [1.0; 4], texcoord: [0.0, 0.0, 0.0, 1.0], edge_flag: true }
+        Current {
+            normal: [0.0, 0.0, 1.0],
+            color: [1.0; 4],
+            texcoord: [[0.0, 0.0, 0.0, 1.0]; crate::texture::MAX_TEXTURE_UNITS],
+            edge_flag: true,
+        }
     }
 }
 
@@ -61,8 +66,8 @@ pub struct Transform {
     pub modelview: MatrixStack,
     /// Projection stack.
     pub projection: MatrixStack,
-    /// Texture stack.
-    pub texture: MatrixStack,
+    /// Texture stacks, one per texture unit.
+    pub texture: [MatrixStack; crate::texture::MAX_TEXTURE_UNITS],
     /// `GL_NORMALIZE`
     pub normalize: bool,
     /// `GL_RESCALE_NORMAL`
@@ -79,7 +84,7 @@ impl Default for Transform {
             mode: MatrixMode::Modelview,
             modelview: MatrixStack::new(MAX_MODELVIEW_DEPTH),
             projection: MatrixStack::new(MAX_PROJECTION_DEPTH),
-            texture: MatrixStack::new(MAX_TEXTURE_DEPTH),
+            texture: std::array::from_fn(|_| MatrixStack::new(MAX_TEXTURE_DEPTH)),
             normalize: false,
             rescale_normal: false,
             clip_planes: [[0.0; 4]; MAX_CLIP_PLANES],
@@ -89,12 +94,13 @@ impl Default for Transform {
 }
 
 impl Transform {
-    /// The stack `glMatrixMode` selects.
-    pub fn current_stack(&mut self) -> &mut MatrixStack {
+    /// The stack `glMatrixMode` selects (the texture stack of `unit`, the
+    /// active texture unit).
+    pub fn current_stack(&mut self, unit: usize) -> &mut MatrixStack {
         match self.mode {
             MatrixMode::Modelview => &mut self.modelview,
             MatrixMode::Projection => &mut self.projection,
-            MatrixMode::Texture => &mut self.texture,
+            MatrixMode::Texture => &mut self.texture[unit],
         }
     }
 }
@@ -154,6 +160,8 @@ pub struct State {
     pub stored_caps: Vec<(u32, bool)>,
     /// `glListBase`: added to each name `glCallLists` runs.
     pub list_base: u32,
+    /// Texture units: enables, bindings, environment, coordinate generation.
+    pub texture: crate::texture::TextureState,
 }
 
 impl State {
@@ -168,6 +176,7 @@ impl State {
             pixel_store: PixelStore::default(),
             stored_caps: Vec::new(),
             list_base: 0,
+            texture: crate::texture::TextureState::default(),
         }
     }
 }

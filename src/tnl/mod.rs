@@ -6,6 +6,7 @@ pub mod assemble;
 pub mod clip;
 pub mod light;
 pub mod mathfn;
+pub mod texcoord;
 
 use crate::raster::fragment::FragmentOps;
 use crate::raster::framebuffer::Framebuffer;
@@ -17,10 +18,13 @@ use crate::state::MAX_CLIP_PLANES;
 use crate::state::State;
 use crate::state::enums::{Face, FrontFace, PolygonMode, PrimitiveMode, ShadeModel};
 use crate::state::lighting::Material;
+use crate::texture::Textures;
+use crate::texture::stage::Texturing;
 use assemble::{Assembled, Route, assemble};
 use clip::{UserPlanes, WindowMap, clip_mask, clip_triangle};
 use light::{LightingSetup, LitColors, clamp4};
 use mathfn::fmuladd;
+use texcoord::TexCoordStage;
 
 /// One vertex as the application specified it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -31,8 +35,8 @@ pub struct VertexIn {
     pub normal: [f32; 3],
     /// Colour.
     pub color: [f32; 4],
-    /// Texture coordinates (stored; texturing comes later).
-    pub texcoord: [f32; 4],
+    /// Texture coordinates, per texture unit.
+    pub texcoord: [[f32; 4]; crate::texture::MAX_TEXTURE_UNITS],
     /// Edge flag.
     pub edge_flag: bool,
     /// Index of the materials in force at this vertex (`glMaterial` inside `glBegin`).
@@ -119,14 +123,24 @@ pub fn draw_region(state: &State, fb: &Framebuffer) -> DrawRegion {
 
 /// Run the vertex stage and rasterize a batch drawn as `mode` (`indexed` for
 /// `glDrawElements`).
-pub fn draw(state: &State, fb: &mut Framebuffer, mode: PrimitiveMode, batch: &Batch, indexed: bool) {
+pub fn draw(
+    state: &State,
+    textures: &Textures,
+    fb: &mut Framebuffer,
+    mode: PrimitiveMode,
+    batch: &Batch,
+    indexed: bool,
+) {
     let n = batch.vertices.len();
     if n == 0 {
         return;
     }
     let map = window_map(state, fb.height());
     let user = user_planes(state);
-    let verts = vertex_stage(state, &map, batch, &user);
+    let texturing = Texturing::new(state, textures);
+    let coords =
+        texturing.as_ref().map(|t| TexCoordStage::new(state, &t.units.iter().map(|u| u.unit).collect::<Vec<_>>()));
+    let verts = vertex_stage(state, &map, batch, &user, coords.as_ref());
     let any_clipped = verts.iter().any(|v| v.mask != 0);
     let route = Route {
         indexed,
@@ -160,6 +174,7 @@ pub fn draw(state: &State, fb: &mut Framebuffer, mode: PrimitiveMode, batch: &Ba
         point_size: raster.point_size,
         line_width: raster.line_width,
         polygon_mode: raster.polygon_mode,
+        texturing: texturing.as_ref(),
     };
     for t in &prims.tris {
         let tri = t.v.map(|i| &verts[i as usize]);
@@ -210,30 +225,48 @@ fn user_planes(state: &State) -> UserPlanes {
 /// The vertex stage; on an x86-64 with FMA and SSE4.1 compiled for them, so
 /// the lighting's fused multiply-adds and floors are instructions rather than
 /// libm's software `fmaf` and `floorf` (the same results: both round once).
-fn vertex_stage(state: &State, map: &WindowMap, batch: &Batch, user: &UserPlanes) -> Vec<Vert> {
+fn vertex_stage(
+    state: &State,
+    map: &WindowMap,
+    batch: &Batch,
+    user: &UserPlanes,
+    tex: Option<&TexCoordStage>,
+) -> Vec<Vert> {
     #[cfg(target_arch = "x86_64")]
     if mathfn::host_has_fma() && std::arch::is_x86_feature_detected!("sse4.1") {
         // SAFETY: the CPU has FMA and SSE4.1 (checked just above).
-        return unsafe { vertex_stage_fma(state, map, batch, user) };
+        return unsafe { vertex_stage_fma(state, map, batch, user, tex) };
     }
-    vertex_stage_any(state, map, batch, user)
+    vertex_stage_any(state, map, batch, user, tex)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "fma,sse4.1")]
-unsafe fn vertex_stage_fma(state: &State, map: &WindowMap, batch: &Batch, user: &UserPlanes) -> Vec<Vert> {
-    vertex_stage_any(state, map, batch, user)
+unsafe fn vertex_stage_fma(
+    state: &State,
+    map: &WindowMap,
+    batch: &Batch,
+    user: &UserPlanes,
+    tex: Option<&TexCoordStage>,
+) -> Vec<Vert> {
+    vertex_stage_any(state, map, batch, user, tex)
 }
 
 #[inline(always)]
-fn vertex_stage_any(state: &State, map: &WindowMap, batch: &Batch, user: &UserPlanes) -> Vec<Vert> {
+fn vertex_stage_any(
+    state: &State,
+    map: &WindowMap,
+    batch: &Batch,
+    user: &UserPlanes,
+    tex: Option<&TexCoordStage>,
+) -> Vec<Vert> {
     let mv = state.transform.modelview.top();
     let mvp = state.transform.projection.top().mul(mv);
     let lighting = state.lighting.enabled.then(|| {
         let t = &state.transform;
         LightingSetup::with_materials(&state.lighting, mv, t.normalize, t.rescale_normal, &batch.materials)
     });
-    let need_eye = lighting.as_ref().is_some_and(|l| l.needs_eye_position());
+    let need_eye = lighting.as_ref().is_some_and(|l| l.needs_eye_position()) || tex.is_some_and(|t| t.needs_eye);
     let mut lit = LitColors::default();
     // A plain loop, not an iterator adapter: a closure would be compiled
     // without the caller's target features (and call libm's `fmaf`).
@@ -241,9 +274,9 @@ fn vertex_stage_any(state: &State, map: &WindowMap, batch: &Batch, user: &UserPl
     for v in &batch.vertices {
         let clip = transform4(&mvp.m, &v.position);
         let mut screen = ScreenVertex::default();
+        let eye = if need_eye { transform4(&mv.m, &v.position) } else { [0.0; 4] };
         match &lighting {
             Some(setup) => {
-                let eye = if need_eye { transform4(&mv.m, &v.position) } else { [0.0; 4] };
                 let normal = setup.prepare_normal(v.normal);
                 let materials = batch.materials.get(v.material as usize).unwrap_or(&state.lighting.materials);
                 setup.shade(normal, eye, v.color, materials, &mut lit);
@@ -253,6 +286,9 @@ fn vertex_stage_any(state: &State, map: &WindowMap, batch: &Batch, user: &UserPl
                 screen.back_spec = lit.back_spec;
             }
             None => screen.color = clamp4(v.color),
+        }
+        if let Some(t) = tex {
+            t.compute(&v.position, &eye, v.normal, &v.texcoord, &mut screen.tex, state.transform.normalize);
         }
         // The JIT's viewport: x * (1/w), then fmuladd with scale and translate.
         let oow = 1.0 / clip[3];
@@ -266,7 +302,7 @@ fn vertex_stage_any(state: &State, map: &WindowMap, batch: &Batch, user: &UserPl
 }
 
 /// What rasterizing the primitives of one draw needs.
-struct DrawContext {
+struct DrawContext<'a> {
     ops: FragmentOps,
     region: DrawRegion,
     facing: Facing,
@@ -280,9 +316,11 @@ struct DrawContext {
     point_size: f32,
     line_width: f32,
     polygon_mode: [PolygonMode; 2],
+    /// The texture units sampled, if any.
+    texturing: Option<&'a Texturing>,
 }
 
-impl DrawContext {
+impl DrawContext<'_> {
     fn triangle(&self, fb: &mut Framebuffer, tri: [&Vert; 3], edges: [bool; 3]) {
         let mask = tri[0].mask | tri[1].mask | tri[2].mask;
         if tri[0].mask & tri[1].mask & tri[2].mask != 0 {
@@ -317,9 +355,16 @@ impl DrawContext {
             self.polygon_mode[usize::from(!front)]
         };
         match mode {
-            PolygonMode::Fill => {
-                draw_triangle(fb, &self.ops, self.region, &self.facing, s, self.constant_color, self.two_side)
-            }
+            PolygonMode::Fill => draw_triangle(
+                fb,
+                &self.ops,
+                self.region,
+                &self.facing,
+                s,
+                self.constant_color,
+                self.two_side,
+                self.texturing,
+            ),
             // Mesa's unfilled stage: an edge (or its first vertex) is drawn when it is a
             // polygon boundary and the vertex starting it has its edge flag set;
             // lines in the order v2→v0, v0→v1, v1→v2.
@@ -331,7 +376,16 @@ impl DrawContext {
                         if self.flat {
                             b2.color = s[2].color;
                         }
-                        draw_line(fb, &self.ops, self.region, a, &b2, self.line_width, self.constant_color);
+                        draw_line(
+                            fb,
+                            &self.ops,
+                            self.region,
+                            a,
+                            &b2,
+                            self.line_width,
+                            self.constant_color,
+                            self.texturing,
+                        );
                     }
                 }
             }
@@ -339,7 +393,7 @@ impl DrawContext {
                 for (k, v) in s.iter().enumerate() {
                     if edges[k] && tri[k].edge {
                         let color = if self.flat { s[2].color } else { v.color };
-                        draw_point(fb, &self.ops, self.region, v, self.point_size, color);
+                        draw_point(fb, &self.ops, self.region, v, self.point_size, color, self.texturing);
                     }
                 }
             }
@@ -366,7 +420,16 @@ impl DrawContext {
         if a.clip[3] <= 0.0 || b.clip[3] <= 0.0 {
             return;
         }
-        draw_line(fb, &self.ops, self.region, &a.screen, &b.screen, self.line_width, self.constant_color);
+        draw_line(
+            fb,
+            &self.ops,
+            self.region,
+            &a.screen,
+            &b.screen,
+            self.line_width,
+            self.constant_color,
+            self.texturing,
+        );
     }
 
     fn point(&self, fb: &mut Framebuffer, v: &Vert) {
@@ -374,6 +437,6 @@ impl DrawContext {
         if v.mask & !0b1111 != 0 || v.clip[3].is_nan() || v.clip[3] <= 0.0 {
             return;
         }
-        draw_point(fb, &self.ops, self.region, &v.screen, self.point_size, v.screen.color);
+        draw_point(fb, &self.ops, self.region, &v.screen, self.point_size, v.screen.color, self.texturing);
     }
 }

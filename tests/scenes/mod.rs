@@ -7,6 +7,8 @@ use gerel::enums::*;
 use gerel::glut::shapes::solid_sphere;
 use gerel::{Elements, FloatArrays, Gl};
 
+mod texture;
+
 /// A scene and its size.
 pub struct Scene {
     /// Name (file names under target/differential/).
@@ -1405,4 +1407,12 @@ scenes! {
     polygon_offset_decals = (200, 200) => polygon_offset_decals;
     perspective_per_vertex_color = (200, 200) => perspective_per_vertex_color;
     clip_planes_sphere = (200, 200) => clip_planes_sphere;
+    texture_filters_and_wraps = (256, 320) => texture::filters_and_wraps;
+    texture_env_modes = (200, 240) => texture::env_modes;
+    texture_mipmap_filters = (256, 256) => texture::mipmap_filters;
+    texture_combine_modes = (160, 160) => texture::combine_modes;
+    texture_two_units_texgen = (160, 160) => texture::two_units;
+    texture_sphere_map_and_matrix = (160, 160) => texture::sphere_map_and_texture_matrix;
+    texture_lines_points_projective = (100, 100) => texture::lines_points_projective;
+    texture_1d_mipmapped = (128, 128) => texture::texture_1d_mipmapped;
 }

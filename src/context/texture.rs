@@ -1,0 +1,711 @@
+//! The texture commands of [`Context`]: objects, images, parameters,
+//! environment, coordinate generation and units, with the errors GL names.
+
+use super::Context;
+use crate::consts::*;
+use crate::state::error::GlError;
+use crate::texture::env::{CombineFn, EnvMode, Operand, Source};
+use crate::texture::unpack::{ClientFormat, ClientType, Layout, float_to_unorm8, unpack_rgba8};
+use crate::texture::{
+    BaseFormat, Filter, Image, MAX_TEXTURE_LEVELS, MAX_TEXTURE_SIZE, MAX_TEXTURE_UNITS, Target, TexGenMode,
+    TextureObject, Wrap,
+};
+
+/// A `glTexImage` / `glTexSubImage` request as the application made it.
+#[derive(Clone, Copy, Debug)]
+pub struct TexImageArgs {
+    /// `GL_TEXTURE_1D` or `GL_TEXTURE_2D`.
+    pub target: u32,
+    /// Mipmap level.
+    pub level: i32,
+    /// Internal format (`glTexImage` only).
+    pub internal_format: i32,
+    /// x and y offsets (`glTexSubImage` only).
+    pub offset: [i32; 2],
+    /// Width and height (height 1 for 1D).
+    pub size: [i32; 2],
+    /// Border width (`glTexImage` only).
+    pub border: i32,
+    /// Client format.
+    pub format: u32,
+    /// Client type.
+    pub ty: u32,
+}
+
+impl Context {
+    /// The bound object of `target` on the active unit, for modification.
+    fn bound_mut(&mut self, target: Target) -> Option<&mut TextureObject> {
+        let name = self.state.texture.unit().bound[target.index()];
+        self.textures.get_mut(target, name)
+    }
+
+    fn bound(&self, target: Target) -> Option<&TextureObject> {
+        let name = self.state.texture.unit().bound[target.index()];
+        self.textures.get(target, name).map(|a| &**a)
+    }
+
+    /// The target of a texture command, or `GL_INVALID_ENUM`.
+    fn texture_target(&mut self, target: u32) -> Option<Target> {
+        let t = Target::from_gl(target);
+        if t.is_none() {
+            self.error.set(GlError::InvalidEnum);
+        }
+        t
+    }
+
+    /// `glGenTextures`.
+    pub fn gen_textures(&mut self, n: i32) -> Vec<u32> {
+        if n < 0 {
+            self.error.set(GlError::InvalidValue);
+            return Vec::new();
+        }
+        if !self.outside_begin() {
+            return Vec::new();
+        }
+        self.textures.generate(n as usize)
+    }
+
+    /// `glDeleteTextures`: names bound on any unit revert to the default texture.
+    pub fn delete_textures(&mut self, names: &[u32]) {
+        if !self.outside_begin() {
+            return;
+        }
+        for &name in names {
+            if self.textures.delete(name) {
+                for u in self.state.texture.units.iter_mut() {
+                    for b in u.bound.iter_mut() {
+                        if *b == name {
+                            *b = 0;
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// `glIsTexture`.
+    pub fn is_texture(&mut self, name: u32) -> bool {
+        self.outside_begin() && self.textures.is_texture(name)
+    }
+
+    /// `glBindTexture`.
+    pub fn bind_texture(&mut self, target: u32, name: u32) {
+        compile!(self; |c| c.bind_texture(target, name));
+        if !self.outside_begin() {
+            return;
+        }
+        let Some(t) = self.texture_target(target) else { return };
+        if self.textures.bind(t, name).is_err() {
+            return self.error.set(GlError::InvalidOperation);
+        }
+        self.state.texture.unit_mut().bound[t.index()] = name;
+    }
+
+    /// `glActiveTexture`.
+    pub fn active_texture(&mut self, unit: u32) {
+        compile!(self; |c| c.active_texture(unit));
+        if !self.outside_begin() {
+            return;
+        }
+        match unit.checked_sub(GL_TEXTURE0) {
+            Some(i) if (i as usize) < MAX_TEXTURE_UNITS => self.state.texture.active = i as usize,
+            _ => self.error.set(GlError::InvalidEnum),
+        }
+    }
+
+    /// `glClientActiveTexture`.
+    pub fn client_active_texture(&mut self, unit: u32) {
+        match unit.checked_sub(GL_TEXTURE0) {
+            Some(i) if (i as usize) < MAX_TEXTURE_UNITS => self.state.texture.client_active = i as usize,
+            _ => self.error.set(GlError::InvalidEnum),
+        }
+    }
+
+    /// Bytes the client data of a `glTexImage`/`glTexSubImage` covers, or
+    /// `None` for arguments the command will reject anyway.
+    pub fn tex_image_bytes(&self, width: i32, height: i32, format: u32, ty: u32) -> Option<usize> {
+        let f = ClientFormat::from_gl(format)?;
+        let t = ClientType::from_gl(ty)?;
+        if width < 0 || height < 0 {
+            return None;
+        }
+        let layout = Layout::unpack(&self.state.pixel_store, width as usize, f, t);
+        Some(layout.span(width as usize, height as usize))
+    }
+
+    /// Validate format and type: `INVALID_ENUM` for unknown ones,
+    /// `INVALID_OPERATION` for a packed type with the wrong format.
+    fn client_format(&mut self, format: u32, ty: u32) -> Option<(ClientFormat, ClientType)> {
+        let (Some(f), Some(t)) = (ClientFormat::from_gl(format), ClientType::from_gl(ty)) else {
+            self.error.set(GlError::InvalidEnum);
+            return None;
+        };
+        if !t.fits(f) {
+            self.error.set(GlError::InvalidOperation);
+            return None;
+        }
+        Some((f, t))
+    }
+
+    /// `glTexImage1D` / `glTexImage2D`; `data` holds at least
+    /// `tex_image_bytes` bytes, or is `None` for an image of undefined texels.
+    pub fn tex_image(&mut self, a: TexImageArgs, data: Option<&[u8]>) {
+        compile!(self, let data = data.map(|d| d.to_vec()), let ps = self.state.pixel_store;
+            |c| c.with_unpack(ps, |c| c.tex_image(a, data.as_deref())));
+        if !self.outside_begin() {
+            return;
+        }
+        let Some(target) = self.texture_target(a.target) else { return };
+        let Some((format, ty)) = self.client_format(a.format, a.ty) else { return };
+        if a.level < 0 || a.level as usize >= MAX_TEXTURE_LEVELS {
+            return self.error.set(GlError::InvalidValue);
+        }
+        let Some(base) = BaseFormat::of_internal(a.internal_format) else {
+            return self.error.set(GlError::InvalidValue);
+        };
+        let max = (MAX_TEXTURE_SIZE >> a.level) + 2 * a.border;
+        let height_given = if target == Target::Texture1D { 1 + 2 * a.border } else { a.size[1] };
+        if !(0..=1).contains(&a.border)
+            || a.size[0] < 2 * a.border
+            || height_given < 2 * a.border
+            || a.size[0] > max
+            || height_given > max
+        {
+            return self.error.set(GlError::InvalidValue);
+        }
+        let height = if target == Target::Texture1D { 1 } else { a.size[1] };
+        let texels = match data {
+            Some(d) => {
+                let layout = Layout::unpack(&self.state.pixel_store, a.size[0] as usize, format, ty);
+                if d.len() < layout.span(a.size[0] as usize, height as usize) {
+                    return self.error.set(GlError::InvalidOperation);
+                }
+                let all = unpack_rgba8(d, &layout, a.size[0] as usize, height as usize, format, ty);
+                strip_border(&all, a.size[0] as usize, height as usize, a.border as usize, target)
+            }
+            None => vec![
+                [0, 0, 0, 0];
+                stripped(a.size[0], a.border)
+                    * stripped(height, if target == Target::Texture1D { 0 } else { a.border })
+            ],
+        };
+        let image = Image {
+            width: stripped(a.size[0], a.border),
+            height: if target == Target::Texture1D { 1 } else { stripped(height, a.border) },
+            internal_format: a.internal_format,
+            base,
+            border: a.border,
+            texels: texels.into_iter().map(|c| base.expand(c)).collect(),
+        };
+        let level = a.level as usize;
+        if let Some(obj) = self.bound_mut(target) {
+            obj.set_level(level, image);
+            if obj.params.generate_mipmap && level == obj.params.levels[0].max(0) as usize {
+                generate_mipmaps(obj, level);
+            }
+        }
+    }
+
+    /// `glTexSubImage1D` / `glTexSubImage2D`.
+    pub fn tex_sub_image(&mut self, a: TexImageArgs, data: &[u8]) {
+        compile!(self, let data = data.to_vec(), let ps = self.state.pixel_store;
+            |c| c.with_unpack(ps, |c| c.tex_sub_image(a, &data)));
+        if !self.outside_begin() {
+            return;
+        }
+        let Some(target) = self.texture_target(a.target) else { return };
+        let Some((format, ty)) = self.client_format(a.format, a.ty) else { return };
+        if a.level < 0 || a.level as usize >= MAX_TEXTURE_LEVELS {
+            return self.error.set(GlError::InvalidValue);
+        }
+        let (w, h) = (a.size[0], if target == Target::Texture1D { 1 } else { a.size[1] });
+        let (x, y) = (a.offset[0], if target == Target::Texture1D { 0 } else { a.offset[1] });
+        let Some(img) = self.bound(target).and_then(|o| o.level(a.level as usize)) else {
+            return self.error.set(GlError::InvalidOperation);
+        };
+        // Offsets count from the border's corner; the border itself is gone.
+        let b = img.border;
+        let b_y = if target == Target::Texture1D { 0 } else { b };
+        if w < 0 || h < 0 || x < -b || y < -b_y || x + w > img.width as i32 + b || y + h > img.height as i32 + b_y {
+            return self.error.set(GlError::InvalidValue);
+        }
+        let layout = Layout::unpack(&self.state.pixel_store, w as usize, format, ty);
+        if data.len() < layout.span(w as usize, h as usize) {
+            return self.error.set(GlError::InvalidOperation);
+        }
+        let texels = unpack_rgba8(data, &layout, w as usize, h as usize, format, ty);
+        let level = a.level as usize;
+        if let Some(obj) = self.bound_mut(target) {
+            if let Some(Some(img)) = obj.levels.get_mut(level) {
+                write_rect(img, x, y, w, h, &texels);
+            }
+            if obj.params.generate_mipmap && level == obj.params.levels[0].max(0) as usize {
+                generate_mipmaps(obj, level);
+            }
+        }
+    }
+
+    /// `glCopyTexImage1D` / `glCopyTexImage2D`: from the read buffer.
+    #[allow(clippy::too_many_arguments)]
+    pub fn copy_tex_image(
+        &mut self,
+        target: u32,
+        level: i32,
+        internal: i32,
+        x: i32,
+        y: i32,
+        w: i32,
+        h: i32,
+        border: i32,
+    ) {
+        compile!(self; |c| c.copy_tex_image(target, level, internal, x, y, w, h, border));
+        if !self.outside_begin() {
+            return;
+        }
+        let Some(t) = self.texture_target(target) else { return };
+        let h = if t == Target::Texture1D { 1 } else { h };
+        if w < 0 || h < 0 {
+            return self.error.set(GlError::InvalidValue);
+        }
+        let data = self.read_rect_rgba8(x, y, w, h);
+        let bytes: Vec<u8> = data.iter().flat_map(|p| *p).collect();
+        let args = TexImageArgs {
+            target,
+            level,
+            internal_format: internal,
+            offset: [0, 0],
+            size: [w, if t == Target::Texture1D { 1 } else { h }],
+            border,
+            format: GL_RGBA,
+            ty: GL_UNSIGNED_BYTE,
+        };
+        self.with_unpack(Default::default(), |c| c.tex_image(args, Some(&bytes)));
+    }
+
+    /// `glCopyTexSubImage1D` / `glCopyTexSubImage2D`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn copy_tex_sub_image(
+        &mut self,
+        target: u32,
+        level: i32,
+        xoff: i32,
+        yoff: i32,
+        x: i32,
+        y: i32,
+        w: i32,
+        h: i32,
+    ) {
+        compile!(self; |c| c.copy_tex_sub_image(target, level, xoff, yoff, x, y, w, h));
+        if !self.outside_begin() {
+            return;
+        }
+        let Some(t) = self.texture_target(target) else { return };
+        let h = if t == Target::Texture1D { 1 } else { h };
+        if w < 0 || h < 0 {
+            return self.error.set(GlError::InvalidValue);
+        }
+        let data = self.read_rect_rgba8(x, y, w, h);
+        let bytes: Vec<u8> = data.iter().flat_map(|p| *p).collect();
+        let args = TexImageArgs {
+            target,
+            level,
+            internal_format: 0,
+            offset: [xoff, yoff],
+            size: [w, h],
+            border: 0,
+            format: GL_RGBA,
+            ty: GL_UNSIGNED_BYTE,
+        };
+        self.with_unpack(Default::default(), |c| c.tex_sub_image(args, &bytes));
+    }
+
+    /// The read buffer's pixels of a rectangle (outside the window: zero), bottom row first.
+    fn read_rect_rgba8(&self, x: i32, y: i32, w: i32, h: i32) -> Vec<[u8; 4]> {
+        let fb = &self.framebuffer;
+        let plane = fb.read_plane(self.state.raster.read_buffer.plane(fb.double_buffered()).unwrap_or(true));
+        let mut out = Vec::with_capacity((w.max(0) * h.max(0)) as usize);
+        for row in 0..h {
+            for col in 0..w {
+                let (gx, gy) = (x + col, y + row);
+                let inside = gx >= 0 && gy >= 0 && (gx as usize) < fb.width() && (gy as usize) < fb.height();
+                out.push(if inside { plane[fb.index(gx as usize, fb.height() - 1 - gy as usize)] } else { [0; 4] });
+            }
+        }
+        out
+    }
+
+    /// Run `f` with `ps` as the pixel-store state (a list replays with the
+    /// unpack state it was compiled under).
+    pub(crate) fn with_unpack(&mut self, ps: crate::state::PixelStore, f: impl FnOnce(&mut Self)) {
+        let saved = std::mem::replace(&mut self.state.pixel_store, ps);
+        f(self);
+        self.state.pixel_store = saved;
+    }
+
+    /// `glTexParameterfv` (the integer forms convert first).
+    pub fn tex_parameter(&mut self, target: u32, pname: u32, values: &[f32]) {
+        compile!(self, let values = values.to_vec(); |c| c.tex_parameter(target, pname, &values));
+        if !self.outside_begin() {
+            return;
+        }
+        let Some(t) = self.texture_target(target) else { return };
+        let v0 = values.first().copied().unwrap_or(0.0);
+        let as_enum = v0 as u32;
+        let Some(obj) = self.bound_mut(t) else { return };
+        let p = &mut obj.params;
+        let bad = match pname {
+            GL_TEXTURE_MIN_FILTER => Filter::from_gl(as_enum).map(|f| p.min_filter = f).is_none(),
+            GL_TEXTURE_MAG_FILTER => match Filter::from_gl(as_enum) {
+                Some(f @ (Filter::Nearest | Filter::Linear)) => {
+                    p.mag_filter = f;
+                    false
+                }
+                _ => true,
+            },
+            GL_TEXTURE_WRAP_S => Wrap::from_gl(as_enum).map(|w| p.wrap[0] = w).is_none(),
+            GL_TEXTURE_WRAP_T => Wrap::from_gl(as_enum).map(|w| p.wrap[1] = w).is_none(),
+            GL_TEXTURE_BORDER_COLOR => {
+                if values.len() >= 4 {
+                    p.border_color = [values[0], values[1], values[2], values[3]];
+                }
+                false
+            }
+            GL_TEXTURE_PRIORITY => {
+                p.priority = v0.clamp(0.0, 1.0);
+                false
+            }
+            GL_TEXTURE_MIN_LOD => {
+                p.lod_range[0] = v0;
+                false
+            }
+            GL_TEXTURE_MAX_LOD => {
+                p.lod_range[1] = v0;
+                false
+            }
+            GL_TEXTURE_BASE_LEVEL | GL_TEXTURE_MAX_LEVEL => {
+                if v0 < 0.0 {
+                    return self.error.set(GlError::InvalidValue);
+                }
+                p.levels[usize::from(pname == GL_TEXTURE_MAX_LEVEL)] = v0 as i32;
+                false
+            }
+            GL_TEXTURE_LOD_BIAS => {
+                p.lod_bias = v0;
+                false
+            }
+            GL_GENERATE_MIPMAP => {
+                p.generate_mipmap = v0 != 0.0;
+                false
+            }
+            _ => true,
+        };
+        if bad {
+            self.error.set(GlError::InvalidEnum);
+        }
+    }
+
+    /// `glGetTexParameterfv`.
+    pub fn get_tex_parameter(&mut self, target: u32, pname: u32) -> Option<Vec<f32>> {
+        if !self.outside_begin() {
+            return None;
+        }
+        let t = self.texture_target(target)?;
+        let p = self.bound(t)?.params;
+        let e = |v: u32| vec![v as f32];
+        Some(match pname {
+            GL_TEXTURE_MIN_FILTER => e(p.min_filter.to_gl()),
+            GL_TEXTURE_MAG_FILTER => e(p.mag_filter.to_gl()),
+            GL_TEXTURE_WRAP_S => e(p.wrap[0].to_gl()),
+            GL_TEXTURE_WRAP_T => e(p.wrap[1].to_gl()),
+            GL_TEXTURE_BORDER_COLOR => p.border_color.to_vec(),
+            GL_TEXTURE_PRIORITY => vec![p.priority],
+            GL_TEXTURE_RESIDENT => vec![1.0],
+            GL_TEXTURE_MIN_LOD => vec![p.lod_range[0]],
+            GL_TEXTURE_MAX_LOD => vec![p.lod_range[1]],
+            GL_TEXTURE_BASE_LEVEL => vec![p.levels[0] as f32],
+            GL_TEXTURE_MAX_LEVEL => vec![p.levels[1] as f32],
+            GL_TEXTURE_LOD_BIAS => vec![p.lod_bias],
+            GL_GENERATE_MIPMAP => vec![p.generate_mipmap as u8 as f32],
+            _ => {
+                self.error.set(GlError::InvalidEnum);
+                return None;
+            }
+        })
+    }
+
+    /// `glGetTexLevelParameteriv`.
+    pub fn get_tex_level_parameter(&mut self, target: u32, level: i32, pname: u32) -> Option<i32> {
+        if !self.outside_begin() {
+            return None;
+        }
+        let t = self.texture_target(target)?;
+        if level < 0 || level as usize >= MAX_TEXTURE_LEVELS {
+            self.error.set(GlError::InvalidValue);
+            return None;
+        }
+        let img = self.bound(t).and_then(|o| o.level(level as usize));
+        let sizes = img.map_or([0; 6], |i| i.base.sizes());
+        Some(match pname {
+            GL_TEXTURE_WIDTH => img.map_or(0, |i| i.width as i32 + 2 * i.border),
+            GL_TEXTURE_HEIGHT => {
+                img.map_or(0, |i| if t == Target::Texture1D { 1 } else { i.height as i32 + 2 * i.border })
+            }
+            GL_TEXTURE_BORDER => img.map_or(0, |i| i.border),
+            GL_TEXTURE_INTERNAL_FORMAT => img.map_or(1, |i| i.internal_format),
+            GL_TEXTURE_RED_SIZE => sizes[0],
+            GL_TEXTURE_GREEN_SIZE => sizes[1],
+            GL_TEXTURE_BLUE_SIZE => sizes[2],
+            GL_TEXTURE_ALPHA_SIZE => sizes[3],
+            GL_TEXTURE_LUMINANCE_SIZE => sizes[4],
+            GL_TEXTURE_INTENSITY_SIZE => sizes[5],
+            _ => {
+                self.error.set(GlError::InvalidEnum);
+                return None;
+            }
+        })
+    }
+
+    /// `glGetTexImage` as RGBA8 of the level (bottom row first), with its size.
+    pub fn get_tex_image_rgba8(&mut self, target: u32, level: i32) -> Option<(usize, usize, Vec<[u8; 4]>)> {
+        if !self.outside_begin() {
+            return None;
+        }
+        let t = self.texture_target(target)?;
+        if level < 0 || level as usize >= MAX_TEXTURE_LEVELS {
+            self.error.set(GlError::InvalidValue);
+            return None;
+        }
+        let img = self.bound(t).and_then(|o| o.level(level as usize))?;
+        Some((img.width, img.height, img.texels.clone()))
+    }
+
+    /// `glTexEnvfv` (`GL_TEXTURE_ENV` and `GL_TEXTURE_FILTER_CONTROL`).
+    pub fn tex_env(&mut self, target: u32, pname: u32, values: &[f32]) {
+        compile!(self, let values = values.to_vec(); |c| c.tex_env(target, pname, &values));
+        if !self.outside_begin() {
+            return;
+        }
+        let v0 = values.first().copied().unwrap_or(0.0);
+        let e = v0 as u32;
+        let env = &mut self.state.texture.unit_mut().env;
+        let ok = match (target, pname) {
+            (GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS) => {
+                env.lod_bias = v0;
+                true
+            }
+            (GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE) => EnvMode::from_gl(e).map(|m| env.mode = m).is_some(),
+            (GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR) => {
+                if values.len() >= 4 {
+                    env.color = [values[0], values[1], values[2], values[3]];
+                }
+                true
+            }
+            (GL_TEXTURE_ENV, GL_COMBINE_RGB) => CombineFn::from_gl(e, true).map(|f| env.rgb.func = f).is_some(),
+            (GL_TEXTURE_ENV, GL_COMBINE_ALPHA) => CombineFn::from_gl(e, false).map(|f| env.alpha.func = f).is_some(),
+            (GL_TEXTURE_ENV, p @ (GL_SOURCE0_RGB | GL_SOURCE1_RGB | GL_SOURCE2_RGB)) => {
+                Source::from_gl(e).map(|s| env.rgb.sources[(p - GL_SOURCE0_RGB) as usize] = s).is_some()
+            }
+            (GL_TEXTURE_ENV, p @ (GL_SOURCE0_ALPHA | GL_SOURCE1_ALPHA | GL_SOURCE2_ALPHA)) => {
+                Source::from_gl(e).map(|s| env.alpha.sources[(p - GL_SOURCE0_ALPHA) as usize] = s).is_some()
+            }
+            (GL_TEXTURE_ENV, p @ (GL_OPERAND0_RGB | GL_OPERAND1_RGB | GL_OPERAND2_RGB)) => {
+                Operand::from_gl(e, true).map(|o| env.rgb.operands[(p - GL_OPERAND0_RGB) as usize] = o).is_some()
+            }
+            (GL_TEXTURE_ENV, p @ (GL_OPERAND0_ALPHA | GL_OPERAND1_ALPHA | GL_OPERAND2_ALPHA)) => {
+                Operand::from_gl(e, false).map(|o| env.alpha.operands[(p - GL_OPERAND0_ALPHA) as usize] = o).is_some()
+            }
+            (GL_TEXTURE_ENV, GL_RGB_SCALE | GL_ALPHA_SCALE) => {
+                if ![1.0, 2.0, 4.0].contains(&v0) {
+                    return self.error.set(GlError::InvalidValue);
+                }
+                if pname == GL_RGB_SCALE {
+                    env.rgb.scale = v0;
+                } else {
+                    env.alpha.scale = v0;
+                }
+                true
+            }
+            _ => false,
+        };
+        if !ok {
+            self.error.set(GlError::InvalidEnum);
+        }
+    }
+
+    /// `glGetTexEnvfv`.
+    pub fn get_tex_env(&mut self, target: u32, pname: u32) -> Option<Vec<f32>> {
+        if !self.outside_begin() {
+            return None;
+        }
+        let env = self.state.texture.unit().env;
+        let e = |v: u32| vec![v as f32];
+        let v = match (target, pname) {
+            (GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS) => vec![env.lod_bias],
+            (GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE) => e(env.mode.to_gl()),
+            (GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR) => env.color.to_vec(),
+            (GL_TEXTURE_ENV, GL_COMBINE_RGB) => e(env.rgb.func.to_gl()),
+            (GL_TEXTURE_ENV, GL_COMBINE_ALPHA) => e(env.alpha.func.to_gl()),
+            (GL_TEXTURE_ENV, p @ (GL_SOURCE0_RGB | GL_SOURCE1_RGB | GL_SOURCE2_RGB)) => {
+                e(env.rgb.sources[(p - GL_SOURCE0_RGB) as usize].to_gl())
+            }
+            (GL_TEXTURE_ENV, p @ (GL_SOURCE0_ALPHA | GL_SOURCE1_ALPHA | GL_SOURCE2_ALPHA)) => {
+                e(env.alpha.sources[(p - GL_SOURCE0_ALPHA) as usize].to_gl())
+            }
+            (GL_TEXTURE_ENV, p @ (GL_OPERAND0_RGB | GL_OPERAND1_RGB | GL_OPERAND2_RGB)) => {
+                e(env.rgb.operands[(p - GL_OPERAND0_RGB) as usize].to_gl())
+            }
+            (GL_TEXTURE_ENV, p @ (GL_OPERAND0_ALPHA | GL_OPERAND1_ALPHA | GL_OPERAND2_ALPHA)) => {
+                e(env.alpha.operands[(p - GL_OPERAND0_ALPHA) as usize].to_gl())
+            }
+            (GL_TEXTURE_ENV, GL_RGB_SCALE) => vec![env.rgb.scale],
+            (GL_TEXTURE_ENV, GL_ALPHA_SCALE) => vec![env.alpha.scale],
+            _ => {
+                self.error.set(GlError::InvalidEnum);
+                return None;
+            }
+        };
+        Some(v)
+    }
+
+    /// `glTexGendv` (the float and integer forms convert first).
+    pub fn tex_gen(&mut self, coord: u32, pname: u32, values: &[f64]) {
+        compile!(self, let values = values.to_vec(); |c| c.tex_gen(coord, pname, &values));
+        if !self.outside_begin() {
+            return;
+        }
+        let k = match coord {
+            GL_S => 0,
+            GL_T => 1,
+            GL_R => 2,
+            GL_Q => 3,
+            _ => return self.error.set(GlError::InvalidEnum),
+        };
+        let v = |i: usize| values.get(i).copied().unwrap_or(0.0) as f32;
+        match pname {
+            GL_TEXTURE_GEN_MODE => {
+                let mode = TexGenMode::from_gl(v(0) as u32);
+                let ok = match mode {
+                    Some(TexGenMode::SphereMap) => k < 2,
+                    Some(TexGenMode::NormalMap | TexGenMode::ReflectionMap) => k < 3,
+                    Some(_) => true,
+                    None => false,
+                };
+                match mode {
+                    Some(m) if ok => self.state.texture.unit_mut().texgen[k].mode = m,
+                    _ => self.error.set(GlError::InvalidEnum),
+                }
+            }
+            GL_OBJECT_PLANE => self.state.texture.unit_mut().texgen[k].object_plane = [v(0), v(1), v(2), v(3)],
+            GL_EYE_PLANE => {
+                // Kept in eye space: the plane times the inverse modelview, now.
+                let inverse = self.state.transform.modelview.top().inverse();
+                let plane = crate::state::matrix::transform_vector([v(0), v(1), v(2), v(3)], &inverse);
+                self.state.texture.unit_mut().texgen[k].eye_plane = plane;
+            }
+            _ => self.error.set(GlError::InvalidEnum),
+        }
+    }
+
+    /// `glGetTexGendv`.
+    pub fn get_tex_gen(&mut self, coord: u32, pname: u32) -> Option<Vec<f64>> {
+        if !self.outside_begin() {
+            return None;
+        }
+        let k = match coord {
+            GL_S => 0,
+            GL_T => 1,
+            GL_R => 2,
+            GL_Q => 3,
+            _ => {
+                self.error.set(GlError::InvalidEnum);
+                return None;
+            }
+        };
+        let g = self.state.texture.unit().texgen[k];
+        Some(match pname {
+            GL_TEXTURE_GEN_MODE => vec![g.mode.to_gl() as f64],
+            GL_OBJECT_PLANE => g.object_plane.iter().map(|&x| x as f64).collect(),
+            GL_EYE_PLANE => g.eye_plane.iter().map(|&x| x as f64).collect(),
+            _ => {
+                self.error.set(GlError::InvalidEnum);
+                return None;
+            }
+        })
+    }
+
+    /// The texture values of `glGet` (`None` when `pname` is not one).
+    pub(super) fn texture_get(&self, pname: u32) -> Option<Vec<f64>> {
+        let t = &self.state.texture;
+        Some(match pname {
+            GL_TEXTURE_BINDING_1D => vec![t.unit().bound[Target::Texture1D.index()] as f64],
+            GL_TEXTURE_BINDING_2D => vec![t.unit().bound[Target::Texture2D.index()] as f64],
+            GL_MAX_TEXTURE_SIZE => vec![MAX_TEXTURE_SIZE as f64],
+            GL_MAX_TEXTURE_UNITS => vec![MAX_TEXTURE_UNITS as f64],
+            GL_ACTIVE_TEXTURE => vec![(GL_TEXTURE0 + t.active as u32) as f64],
+            GL_CLIENT_ACTIVE_TEXTURE => vec![(GL_TEXTURE0 + t.client_active as u32) as f64],
+            GL_CURRENT_TEXTURE_COORDS => self.state.current.texcoord[t.active].iter().map(|&x| x as f64).collect(),
+            _ => return None,
+        })
+    }
+}
+
+/// Texels after a border of width `border` is taken off.
+fn stripped(size: i32, border: i32) -> usize {
+    (size - 2 * border).max(0) as usize
+}
+
+/// The inner texels of a `w`×`h` image with a border (Mesa strips borders for gallium).
+fn strip_border(all: &[[u8; 4]], w: usize, h: usize, border: usize, target: Target) -> Vec<[u8; 4]> {
+    if border == 0 {
+        return all.to_vec();
+    }
+    let by = if target == Target::Texture1D { 0 } else { border };
+    let mut out = Vec::with_capacity(w.saturating_sub(2 * border) * h.saturating_sub(2 * by));
+    for y in by..h - by {
+        out.extend_from_slice(&all[y * w + border..y * w + w - border]);
+    }
+    out
+}
+
+/// Write a rectangle at (x, y) (border coordinates: the image starts at 0) into `img`.
+fn write_rect(img: &mut Image, x: i32, y: i32, w: i32, h: i32, texels: &[[u8; 4]]) {
+    for row in 0..h {
+        for col in 0..w {
+            let (tx, ty) = (x + col, y + row);
+            if tx < 0 || ty < 0 || tx as usize >= img.width || ty as usize >= img.height {
+                continue; // the stripped border
+            }
+            img.texels[ty as usize * img.width + tx as usize] = img.base.expand(texels[(row * w + col) as usize]);
+        }
+    }
+}
+
+/// `GL_GENERATE_MIPMAP`: each level from the one above by a 2×2 box filter.
+fn generate_mipmaps(obj: &mut TextureObject, base: usize) {
+    let Some(mut prev) = obj.level(base).cloned() else { return };
+    let mut level = base;
+    while (prev.width > 1 || prev.height > 1) && level + 1 < MAX_TEXTURE_LEVELS {
+        let (w, h) = ((prev.width / 2).max(1), (prev.height / 2).max(1));
+        let mut texels = Vec::with_capacity(w * h);
+        for y in 0..h {
+            for x in 0..w {
+                let sx = [2 * x, (2 * x + 1).min(prev.width - 1)];
+                let sy = [2 * y, (2 * y + 1).min(prev.height - 1)];
+                let mut sum = [0f32; 4];
+                for &yy in &sy {
+                    for &xx in &sx {
+                        let t = prev.texels[yy * prev.width + xx];
+                        for k in 0..4 {
+                            sum[k] += t[k] as f32;
+                        }
+                    }
+                }
+                texels.push(sum.map(|s| float_to_unorm8(s / (4.0 * 255.0))));
+            }
+        }
+        let next = Image { width: w, height: h, texels, ..prev.clone() };
+        level += 1;
+        obj.set_level(level, next.clone());
+        prev = next;
+    }
+}

@@ -1,0 +1,525 @@
+//! Texture objects and their images, the per-unit texture state that
+//! `glTexEnv`, `glTexGen` and `glEnable(GL_TEXTURE_2D)` set, and what a draw
+//! needs to sample them.
+//!
+//! Images are kept as RGBA8 texels already expanded to the value GL reads from
+//! their base format (luminance `L` as `(L, L, L, 1)`, alpha `A` as
+//! `(0, 0, 0, A)`, ...), as llvmpipe's 8-bit formats with their sampler-view
+//! swizzle give them; the base format is kept for the texture environment.
+
+pub mod env;
+pub mod sample;
+pub mod stage;
+pub mod unpack;
+
+use crate::consts::*;
+use std::collections::HashMap;
+use std::sync::Arc;
+
+/// Texture units (`GL_MAX_TEXTURE_UNITS`).
+pub const MAX_TEXTURE_UNITS: usize = 4;
+/// Mipmap levels of a texture of the largest size (`GL_MAX_TEXTURE_SIZE` = 2^(levels-1)).
+pub const MAX_TEXTURE_LEVELS: usize = 13;
+/// `GL_MAX_TEXTURE_SIZE`.
+pub const MAX_TEXTURE_SIZE: i32 = 1 << (MAX_TEXTURE_LEVELS - 1);
+
+/// The texture targets gerel samples.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Target {
+    /// `GL_TEXTURE_1D`
+    Texture1D,
+    /// `GL_TEXTURE_2D`
+    Texture2D,
+}
+
+impl Target {
+    /// The target of a `GLenum`, if it is one.
+    pub fn from_gl(e: u32) -> Option<Target> {
+        match e {
+            GL_TEXTURE_1D => Some(Target::Texture1D),
+            GL_TEXTURE_2D => Some(Target::Texture2D),
+            _ => None,
+        }
+    }
+    /// Index into per-target arrays, highest GL priority first.
+    pub fn index(self) -> usize {
+        match self {
+            Target::Texture2D => 0,
+            Target::Texture1D => 1,
+        }
+    }
+    /// All targets, in GL's precedence (2D wins over 1D when both are enabled).
+    pub const ALL: [Target; 2] = [Target::Texture2D, Target::Texture1D];
+}
+
+/// The base internal format: which components an image has.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BaseFormat {
+    /// `GL_ALPHA`
+    Alpha,
+    /// `GL_LUMINANCE`
+    Luminance,
+    /// `GL_LUMINANCE_ALPHA`
+    LuminanceAlpha,
+    /// `GL_INTENSITY`
+    Intensity,
+    /// `GL_RGB`
+    Rgb,
+    /// `GL_RGBA`
+    Rgba,
+}
+
+impl BaseFormat {
+    /// The base format of an internal format `glTexImage` accepts.
+    pub fn of_internal(internal: i32) -> Option<BaseFormat> {
+        Some(match internal as u32 {
+            GL_ALPHA | GL_ALPHA4 | GL_ALPHA8 | GL_ALPHA12 | GL_ALPHA16 => BaseFormat::Alpha,
+            1 | GL_LUMINANCE | GL_LUMINANCE4 | GL_LUMINANCE8 | GL_LUMINANCE12 | GL_LUMINANCE16 => BaseFormat::Luminance,
+            2
+            | GL_LUMINANCE_ALPHA
+            | GL_LUMINANCE4_ALPHA4
+            | GL_LUMINANCE6_ALPHA2
+            | GL_LUMINANCE8_ALPHA8
+            | GL_LUMINANCE12_ALPHA4
+            | GL_LUMINANCE12_ALPHA12
+            | GL_LUMINANCE16_ALPHA16 => BaseFormat::LuminanceAlpha,
+            GL_INTENSITY | GL_INTENSITY4 | GL_INTENSITY8 | GL_INTENSITY12 | GL_INTENSITY16 => BaseFormat::Intensity,
+            3 | GL_RGB | GL_R3_G3_B2 | GL_RGB4 | GL_RGB5 | GL_RGB8 | GL_RGB10 | GL_RGB12 | GL_RGB16 => BaseFormat::Rgb,
+            4 | GL_RGBA | GL_RGBA2 | GL_RGBA4 | GL_RGB5_A1 | GL_RGBA8 | GL_RGB10_A2 | GL_RGBA12 | GL_RGBA16 => {
+                BaseFormat::Rgba
+            }
+            _ => return None,
+        })
+    }
+    /// The `GLenum` of the base format.
+    pub fn to_gl(self) -> u32 {
+        match self {
+            BaseFormat::Alpha => GL_ALPHA,
+            BaseFormat::Luminance => GL_LUMINANCE,
+            BaseFormat::LuminanceAlpha => GL_LUMINANCE_ALPHA,
+            BaseFormat::Intensity => GL_INTENSITY,
+            BaseFormat::Rgb => GL_RGB,
+            BaseFormat::Rgba => GL_RGBA,
+        }
+    }
+    /// RGBA as GL reads a texel of this format from its stored components
+    /// (`c` holds R, G, B, A, with luminance or intensity in R).
+    pub fn expand(self, c: [u8; 4]) -> [u8; 4] {
+        match self {
+            BaseFormat::Alpha => [0, 0, 0, c[3]],
+            BaseFormat::Luminance => [c[0], c[0], c[0], 255],
+            BaseFormat::LuminanceAlpha => [c[0], c[0], c[0], c[3]],
+            BaseFormat::Intensity => [c[0]; 4],
+            BaseFormat::Rgb => [c[0], c[1], c[2], 255],
+            BaseFormat::Rgba => c,
+        }
+    }
+    /// Bits per component `glGetTexLevelParameter` reports: (R, G, B, A, L, I).
+    pub fn sizes(self) -> [i32; 6] {
+        match self {
+            BaseFormat::Alpha => [0, 0, 0, 8, 0, 0],
+            BaseFormat::Luminance => [0, 0, 0, 0, 8, 0],
+            BaseFormat::LuminanceAlpha => [0, 0, 0, 8, 8, 0],
+            BaseFormat::Intensity => [0, 0, 0, 0, 0, 8],
+            BaseFormat::Rgb => [8, 8, 8, 0, 0, 0],
+            BaseFormat::Rgba => [8, 8, 8, 8, 0, 0],
+        }
+    }
+}
+
+/// One mipmap level.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Image {
+    /// Width in texels (border stripped, as Mesa strips it for gallium).
+    pub width: usize,
+    /// Height in texels (1 for 1D).
+    pub height: usize,
+    /// The internal format as the application gave it (`GL_TEXTURE_INTERNAL_FORMAT`).
+    pub internal_format: i32,
+    /// Its base format.
+    pub base: BaseFormat,
+    /// The border width given (0 or 1) — the border itself is dropped.
+    pub border: i32,
+    /// Texels, row by row from the bottom (t = 0), expanded to RGBA.
+    pub texels: Vec<[u8; 4]>,
+}
+
+/// `GL_TEXTURE_MIN_FILTER` / `GL_TEXTURE_MAG_FILTER` values.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Filter {
+    /// `GL_NEAREST`
+    Nearest,
+    /// `GL_LINEAR`
+    Linear,
+    /// `GL_NEAREST_MIPMAP_NEAREST`
+    NearestMipmapNearest,
+    /// `GL_LINEAR_MIPMAP_NEAREST`
+    LinearMipmapNearest,
+    /// `GL_NEAREST_MIPMAP_LINEAR`
+    NearestMipmapLinear,
+    /// `GL_LINEAR_MIPMAP_LINEAR`
+    LinearMipmapLinear,
+}
+
+impl Filter {
+    /// The filter of a `GLenum`.
+    pub fn from_gl(e: u32) -> Option<Filter> {
+        Some(match e {
+            GL_NEAREST => Filter::Nearest,
+            GL_LINEAR => Filter::Linear,
+            GL_NEAREST_MIPMAP_NEAREST => Filter::NearestMipmapNearest,
+            GL_LINEAR_MIPMAP_NEAREST => Filter::LinearMipmapNearest,
+            GL_NEAREST_MIPMAP_LINEAR => Filter::NearestMipmapLinear,
+            GL_LINEAR_MIPMAP_LINEAR => Filter::LinearMipmapLinear,
+            _ => return None,
+        })
+    }
+    /// The `GLenum`.
+    pub fn to_gl(self) -> u32 {
+        match self {
+            Filter::Nearest => GL_NEAREST,
+            Filter::Linear => GL_LINEAR,
+            Filter::NearestMipmapNearest => GL_NEAREST_MIPMAP_NEAREST,
+            Filter::LinearMipmapNearest => GL_LINEAR_MIPMAP_NEAREST,
+            Filter::NearestMipmapLinear => GL_NEAREST_MIPMAP_LINEAR,
+            Filter::LinearMipmapLinear => GL_LINEAR_MIPMAP_LINEAR,
+        }
+    }
+    /// Whether texels within a level are blended (the image filter is linear).
+    pub fn image_linear(self) -> bool {
+        matches!(self, Filter::Linear | Filter::LinearMipmapNearest | Filter::LinearMipmapLinear)
+    }
+    /// How levels are chosen.
+    pub fn mip(self) -> MipFilter {
+        match self {
+            Filter::Nearest | Filter::Linear => MipFilter::None,
+            Filter::NearestMipmapNearest | Filter::LinearMipmapNearest => MipFilter::Nearest,
+            Filter::NearestMipmapLinear | Filter::LinearMipmapLinear => MipFilter::Linear,
+        }
+    }
+}
+
+/// Level selection of a minification filter.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MipFilter {
+    /// Base level only.
+    None,
+    /// The nearest level.
+    Nearest,
+    /// Blend of the two nearest levels.
+    Linear,
+}
+
+/// `GL_TEXTURE_WRAP_*` values.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Wrap {
+    /// `GL_REPEAT`
+    Repeat,
+    /// `GL_CLAMP`
+    Clamp,
+    /// `GL_CLAMP_TO_EDGE`
+    ClampToEdge,
+    /// `GL_CLAMP_TO_BORDER`
+    ClampToBorder,
+    /// `GL_MIRRORED_REPEAT`
+    MirroredRepeat,
+}
+
+impl Wrap {
+    /// The wrap mode of a `GLenum`.
+    pub fn from_gl(e: u32) -> Option<Wrap> {
+        Some(match e {
+            GL_REPEAT => Wrap::Repeat,
+            GL_CLAMP => Wrap::Clamp,
+            GL_CLAMP_TO_EDGE => Wrap::ClampToEdge,
+            GL_CLAMP_TO_BORDER => Wrap::ClampToBorder,
+            GL_MIRRORED_REPEAT => Wrap::MirroredRepeat,
+            _ => return None,
+        })
+    }
+    /// The `GLenum`.
+    pub fn to_gl(self) -> u32 {
+        match self {
+            Wrap::Repeat => GL_REPEAT,
+            Wrap::Clamp => GL_CLAMP,
+            Wrap::ClampToEdge => GL_CLAMP_TO_EDGE,
+            Wrap::ClampToBorder => GL_CLAMP_TO_BORDER,
+            Wrap::MirroredRepeat => GL_MIRRORED_REPEAT,
+        }
+    }
+}
+
+/// The sampling parameters of a texture object (`glTexParameter`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SamplerParams {
+    /// `GL_TEXTURE_MIN_FILTER`
+    pub min_filter: Filter,
+    /// `GL_TEXTURE_MAG_FILTER` (`Nearest` or `Linear`)
+    pub mag_filter: Filter,
+    /// `GL_TEXTURE_WRAP_S`, `_T`.
+    pub wrap: [Wrap; 2],
+    /// `GL_TEXTURE_BORDER_COLOR`
+    pub border_color: [f32; 4],
+    /// `GL_TEXTURE_MIN_LOD`, `GL_TEXTURE_MAX_LOD`.
+    pub lod_range: [f32; 2],
+    /// `GL_TEXTURE_BASE_LEVEL`, `GL_TEXTURE_MAX_LEVEL`.
+    pub levels: [i32; 2],
+    /// `GL_TEXTURE_LOD_BIAS` (of the object, GL 1.4).
+    pub lod_bias: f32,
+    /// `GL_TEXTURE_PRIORITY`
+    pub priority: f32,
+    /// `GL_GENERATE_MIPMAP`
+    pub generate_mipmap: bool,
+}
+
+impl Default for SamplerParams {
+    fn default() -> Self {
+        SamplerParams {
+            min_filter: Filter::NearestMipmapLinear,
+            mag_filter: Filter::Linear,
+            wrap: [Wrap::Repeat; 2],
+            border_color: [0.0; 4],
+            lod_range: [-1000.0, 1000.0],
+            levels: [0, 1000],
+            lod_bias: 0.0,
+            priority: 1.0,
+            generate_mipmap: false,
+        }
+    }
+}
+
+/// A texture object: its images and sampling parameters.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct TextureObject {
+    /// The target it was first bound to (`None` until then).
+    pub target: Option<Target>,
+    /// Mipmap levels, level 0 first.
+    pub levels: Vec<Option<Image>>,
+    /// `glTexParameter` state.
+    pub params: SamplerParams,
+}
+
+impl TextureObject {
+    /// Level `i`, if it has an image.
+    pub fn level(&self, i: usize) -> Option<&Image> {
+        self.levels.get(i).and_then(|l| l.as_ref())
+    }
+
+    /// Put `image` at `level`.
+    pub fn set_level(&mut self, level: usize, image: Image) {
+        if self.levels.len() <= level {
+            self.levels.resize(level + 1, None);
+        }
+        self.levels[level] = Some(image);
+    }
+
+    /// The levels a draw samples, base first, when the texture is complete
+    /// for its filters (GL 1.5 §3.8.10); `None` when it is not.
+    pub fn complete_levels(&self, target: Target) -> Option<std::ops::RangeInclusive<usize>> {
+        let p = &self.params;
+        let base = p.levels[0].max(0) as usize;
+        let img = self.level(base)?;
+        if img.width == 0 || img.height == 0 {
+            return None;
+        }
+        if p.min_filter.mip() == MipFilter::None {
+            return Some(base..=base);
+        }
+        let top = {
+            let largest = img.width.max(if target == Target::Texture1D { 1 } else { img.height });
+            let log2 = usize::BITS - 1 - largest.leading_zeros();
+            (base + log2 as usize).min(p.levels[1].max(0) as usize)
+        };
+        if top < base {
+            return None;
+        }
+        let (mut w, mut h) = (img.width, img.height);
+        for l in base + 1..=top {
+            (w, h) = ((w / 2).max(1), (h / 2).max(1));
+            match self.level(l) {
+                Some(i) if i.width == w && i.height == h && i.internal_format == img.internal_format => {}
+                _ => return None,
+            }
+        }
+        Some(base..=top)
+    }
+}
+
+/// `glBindTexture` of a name that belongs to another target (`GL_INVALID_OPERATION`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct WrongTarget;
+
+/// The texture namespace: objects by name, name 0 being each target's default.
+#[derive(Clone, Debug, Default)]
+pub struct Textures {
+    objects: HashMap<u32, Arc<TextureObject>>,
+    /// Names `glGenTextures` returned that have not been bound yet.
+    reserved: std::collections::BTreeSet<u32>,
+    /// The default textures (name 0), by target index.
+    defaults: [Arc<TextureObject>; 2],
+}
+
+impl Textures {
+    /// Reserve `n` unused names (Mesa: the lowest free block).
+    pub fn generate(&mut self, n: usize) -> Vec<u32> {
+        let mut first = 1u32;
+        loop {
+            let end = first.saturating_add(n as u32);
+            match (first..end).find(|k| self.objects.contains_key(k) || self.reserved.contains(k)) {
+                Some(used) => first = used + 1,
+                None => break,
+            }
+        }
+        let names: Vec<u32> = (first..first + n as u32).collect();
+        self.reserved.extend(&names);
+        names
+    }
+
+    /// The object named `name` for `target` (0: the default one), created on
+    /// first bind; `Err` if the name already belongs to another target.
+    pub fn bind(&mut self, target: Target, name: u32) -> Result<Arc<TextureObject>, WrongTarget> {
+        if name == 0 {
+            let d = &mut self.defaults[target.index()];
+            Arc::make_mut(d).target = Some(target);
+            return Ok(d.clone());
+        }
+        let obj = self.objects.entry(name).or_insert_with(|| Arc::new(TextureObject::default()));
+        match obj.target {
+            Some(t) if t != target => return Err(WrongTarget),
+            Some(_) => {}
+            None => Arc::make_mut(obj).target = Some(target),
+        }
+        self.reserved.remove(&name);
+        Ok(obj.clone())
+    }
+
+    /// Forget `name` (it becomes free again).
+    pub fn delete(&mut self, name: u32) -> bool {
+        self.reserved.remove(&name);
+        name != 0 && self.objects.remove(&name).is_some()
+    }
+
+    /// `glIsTexture`: a name that has been bound and not deleted.
+    pub fn is_texture(&self, name: u32) -> bool {
+        self.objects.contains_key(&name)
+    }
+
+    /// The object bound under `name` for `target`.
+    pub fn get(&self, target: Target, name: u32) -> Option<&Arc<TextureObject>> {
+        if name == 0 { Some(&self.defaults[target.index()]) } else { self.objects.get(&name) }
+    }
+
+    /// The object to modify for `target` / `name`.
+    pub fn get_mut(&mut self, target: Target, name: u32) -> Option<&mut TextureObject> {
+        let arc = if name == 0 { Some(&mut self.defaults[target.index()]) } else { self.objects.get_mut(&name) }?;
+        Some(Arc::make_mut(arc))
+    }
+}
+
+/// `glTexGen` state of one coordinate.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TexGen {
+    /// `GL_TEXTURE_GEN_S` ... enabled.
+    pub enabled: bool,
+    /// `GL_TEXTURE_GEN_MODE`
+    pub mode: TexGenMode,
+    /// `GL_OBJECT_PLANE`
+    pub object_plane: [f32; 4],
+    /// `GL_EYE_PLANE`, in eye space (transformed at specification).
+    pub eye_plane: [f32; 4],
+}
+
+/// `GL_TEXTURE_GEN_MODE` values.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TexGenMode {
+    /// `GL_OBJECT_LINEAR`
+    ObjectLinear,
+    /// `GL_EYE_LINEAR`
+    EyeLinear,
+    /// `GL_SPHERE_MAP`
+    SphereMap,
+    /// `GL_NORMAL_MAP`
+    NormalMap,
+    /// `GL_REFLECTION_MAP`
+    ReflectionMap,
+}
+
+impl TexGenMode {
+    /// The mode of a `GLenum`.
+    pub fn from_gl(e: u32) -> Option<TexGenMode> {
+        Some(match e {
+            GL_OBJECT_LINEAR => TexGenMode::ObjectLinear,
+            GL_EYE_LINEAR => TexGenMode::EyeLinear,
+            GL_SPHERE_MAP => TexGenMode::SphereMap,
+            GL_NORMAL_MAP => TexGenMode::NormalMap,
+            GL_REFLECTION_MAP => TexGenMode::ReflectionMap,
+            _ => return None,
+        })
+    }
+    /// The `GLenum`.
+    pub fn to_gl(self) -> u32 {
+        match self {
+            TexGenMode::ObjectLinear => GL_OBJECT_LINEAR,
+            TexGenMode::EyeLinear => GL_EYE_LINEAR,
+            TexGenMode::SphereMap => GL_SPHERE_MAP,
+            TexGenMode::NormalMap => GL_NORMAL_MAP,
+            TexGenMode::ReflectionMap => GL_REFLECTION_MAP,
+        }
+    }
+}
+
+/// One texture unit's state (what `GL_TEXTURE_BIT` saves, with the bindings).
+#[derive(Clone, Debug, PartialEq)]
+pub struct TextureUnit {
+    /// `glEnable(GL_TEXTURE_2D)`, `glEnable(GL_TEXTURE_1D)`, by target index.
+    pub enabled: [bool; 2],
+    /// Bound names, by target index.
+    pub bound: [u32; 2],
+    /// `glTexEnv` state.
+    pub env: env::TexEnv,
+    /// `glTexGen` for s, t, r, q.
+    pub texgen: [TexGen; 4],
+}
+
+impl Default for TextureUnit {
+    fn default() -> Self {
+        let plane = |i: usize| std::array::from_fn(|k| if k == i { 1.0 } else { 0.0 });
+        TextureUnit {
+            enabled: [false; 2],
+            bound: [0; 2],
+            env: env::TexEnv::default(),
+            texgen: std::array::from_fn(|i| {
+                let p = if i < 2 { plane(i) } else { [0.0; 4] };
+                TexGen { enabled: false, mode: TexGenMode::EyeLinear, object_plane: p, eye_plane: p }
+            }),
+        }
+    }
+}
+
+/// The texture state of the context.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TextureState {
+    /// `glActiveTexture`
+    pub active: usize,
+    /// `glClientActiveTexture`
+    pub client_active: usize,
+    /// The units.
+    pub units: [TextureUnit; MAX_TEXTURE_UNITS],
+}
+
+impl Default for TextureState {
+    fn default() -> Self {
+        TextureState { active: 0, client_active: 0, units: std::array::from_fn(|_| TextureUnit::default()) }
+    }
+}
+
+impl TextureState {
+    /// The active unit.
+    pub fn unit(&self) -> &TextureUnit {
+        &self.units[self.active]
+    }
+    /// The active unit, to change.
+    pub fn unit_mut(&mut self) -> &mut TextureUnit {
+        &mut self.units[self.active]
+    }
+}

@@ -1,0 +1,403 @@
+//! Sampling a texture at one fragment, with llvmpipe's arithmetic.
+//!
+//! For 8-bit textures whose wrap modes are `GL_REPEAT` or `GL_CLAMP_TO_EDGE`
+//! llvmpipe filters in fixed point (`lp_bld_sample_aos.c`): coordinates are
+//! scaled by 256·size and rounded, the low 8 bits are the weight, and each lerp
+//! is `a + ((w·(b − a) + 128) >> 8)` (`pmulhrsw`); the texel becomes `f32` as
+//! `x · f32(1/255)`. The other wrap modes go through its float path
+//! (`lp_bld_sample_soa.c`), followed here in `f32`. The level of detail comes
+//! from the 2×2 quad's derivatives (`lp_build_rho`, `lp_build_lod_selector`).
+
+use super::{Image, MipFilter, SamplerParams, Target, TextureObject, Wrap};
+use std::sync::Arc;
+
+/// A complete texture as one draw samples it.
+#[derive(Clone, Debug)]
+pub struct Sampler {
+    /// The object (shared with the namespace; a later change copies it).
+    pub texture: Arc<TextureObject>,
+    /// Its target.
+    pub target: Target,
+    /// Levels sampled: base first.
+    pub first_level: usize,
+    /// Last level sampled.
+    pub last_level: usize,
+    /// Unit LOD bias plus the object's.
+    pub lod_bias: f32,
+    /// The fixed-point path applies (simple wrap modes).
+    fixed_point: bool,
+}
+
+/// What the quad's derivatives decide for one fragment.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Lod {
+    /// Minification (`lod > 0`): the minification filter applies.
+    pub minify: bool,
+    /// Integer level offset from the base level.
+    pub level: i32,
+    /// Blend weight towards the next level (linear mip filter).
+    pub fraction: f32,
+}
+
+/// `f32(1/255)`, the factor llvmpipe turns an 8-bit texel into a float with.
+const INV_255: f32 = (1.0f64 / 255.0) as f32;
+
+impl Sampler {
+    /// The sampler of a complete texture.
+    pub fn new(
+        texture: Arc<TextureObject>,
+        target: Target,
+        levels: std::ops::RangeInclusive<usize>,
+        unit_bias: f32,
+    ) -> Self {
+        let p = &texture.params;
+        let simple = |w: Wrap| matches!(w, Wrap::Repeat | Wrap::ClampToEdge);
+        let fixed_point = simple(p.wrap[0]) && (target == Target::Texture1D || simple(p.wrap[1]));
+        Sampler {
+            lod_bias: unit_bias + p.lod_bias,
+            first_level: *levels.start(),
+            last_level: *levels.end(),
+            target,
+            fixed_point,
+            texture,
+        }
+    }
+
+    fn params(&self) -> &SamplerParams {
+        &self.texture.params
+    }
+
+    /// Whether a fragment's sample depends on the level of detail (a mipmap
+    /// filter, or different minification and magnification filters).
+    pub fn needs_lod(&self) -> bool {
+        let p = self.params();
+        p.min_filter.mip() != MipFilter::None || p.min_filter.image_linear() != p.mag_filter.image_linear()
+    }
+
+    fn image(&self, level: usize) -> &Image {
+        // Complete textures have every level in first..=last.
+        self.texture.level(level.clamp(self.first_level, self.last_level)).expect("complete texture")
+    }
+
+    /// The level of detail from the quad's derivatives of (s, t), normalized:
+    /// `d[0]` = (ds/dx, dt/dx), `d[1]` = (ds/dy, dt/dy). llvmpipe by default
+    /// (no `GALLIVM_PERF=rho_approx,brilinear`) takes for 2D textures the
+    /// exact ρ² = max(|∂/∂x|², |∂/∂y|²) of the scaled derivatives and no
+    /// brilinear shortcut; 1D textures take max(|ds/dx|, |ds/dy|)·width.
+    pub fn lod(&self, d: [[f32; 2]; 2]) -> Lod {
+        let p = self.params();
+        let img = self.image(self.first_level);
+        let (w, h) = (img.width as f32, img.height as f32);
+        let squared = self.target == Target::Texture2D;
+        // No check for an infinite or NaN rho: with implicit derivatives
+        // llvmpipe has none (a quad reaching past the horizon picks the last level).
+        let rho = if squared {
+            let (sx, sy, tx, ty) = (d[0][0] * w, d[1][0] * w, d[0][1] * h, d[1][1] * h);
+            let x = sx * sx + tx * tx;
+            let y = sy * sy + ty * ty;
+            if x > y { x } else { y }
+        } else {
+            let (a, b) = (d[0][0].abs(), d[1][0].abs());
+            (if a > b { a } else { b }) * w
+        };
+        let mip = p.min_filter.mip();
+        let bias = self.lod_bias;
+        // st/mesa hands gallium max(MIN_LOD, 0) and MAX_LOD; llvmpipe applies
+        // them only when they can matter (lp_sampler_static_sampler_state).
+        let (min_lod, max_lod) = (p.lod_range[0].max(0.0), p.lod_range[1]);
+        let apply_min = min_lod > 0.0;
+        let apply_max = max_lod < 15.0;
+        if min_lod != max_lod && bias == 0.0 && !apply_min && !apply_max && mip != MipFilter::Linear {
+            // lp_build_lod_selector's shortcut without post-log2 adjustments.
+            let level = if squared { (exponent(rho) + 1) >> 1 } else { exponent(rho * std::f32::consts::SQRT_2) };
+            return Lod { minify: rho > 1.0, level, fraction: 0.0 };
+        }
+        let lod = if min_lod == max_lod {
+            min_lod
+        } else {
+            let r2 = if squared { rho } else { rho * rho };
+            let mut l = fast_log2(r2) * 0.5;
+            if bias != 0.0 {
+                l += bias;
+            }
+            if apply_max {
+                l = l.min(max_lod);
+            }
+            if apply_min {
+                l = l.max(min_lod);
+            }
+            l
+        };
+        let minify = lod > 0.0;
+        match mip {
+            MipFilter::None | MipFilter::Nearest => Lod { minify, level: iround(lod), fraction: 0.0 },
+            MipFilter::Linear => {
+                let ip = lod.floor();
+                Lod { minify, level: ifloor(lod), fraction: lod - ip }
+            }
+        }
+    }
+
+    /// The filtered texel at normalized (s, t), RGBA in [0, 1].
+    pub fn sample(&self, s: f32, t: f32, lod: Option<Lod>) -> [f32; 4] {
+        let p = *self.params();
+        let lod = lod.unwrap_or(Lod {
+            minify: p.min_filter.image_linear() == p.mag_filter.image_linear(),
+            level: 0,
+            fraction: 0.0,
+        });
+        let (filter, mip) = if lod.minify || !self.needs_lod() {
+            (p.min_filter, p.min_filter.mip())
+        } else {
+            (p.mag_filter, MipFilter::None)
+        };
+        let linear = filter.image_linear();
+        let level0 = match mip {
+            MipFilter::None => self.first_level,
+            _ => (self.first_level as i64 + lod.level as i64).clamp(self.first_level as i64, self.last_level as i64)
+                as usize,
+        };
+        if self.fixed_point {
+            let c0 = self.sample_level_fixed(level0, s, t, linear);
+            if mip != MipFilter::Linear {
+                return c0.map(|c| c as f32 * INV_255);
+            }
+            // lod_fpart · 256, truncated; no second level when it is 0.
+            let w = (lod.fraction * 256.0) as i32;
+            let level1 = (level0 + 1).min(self.last_level);
+            if w <= 0 || lod.level < 0 {
+                return c0.map(|c| c as f32 * INV_255);
+            }
+            let c1 = self.sample_level_fixed(level1, s, t, linear);
+            let w = w & 0xff;
+            return std::array::from_fn(|k| lerp8(w, c0[k], c1[k]) as f32 * INV_255);
+        }
+        let c0 = self.sample_level_float(level0, s, t, linear);
+        if mip != MipFilter::Linear || lod.level < 0 || lod.fraction <= 0.0 {
+            return c0;
+        }
+        let c1 = self.sample_level_float((level0 + 1).min(self.last_level), s, t, linear);
+        std::array::from_fn(|k| lod.fraction * (c1[k] - c0[k]) + c0[k])
+    }
+
+    /// One level, fixed point (REPEAT / CLAMP_TO_EDGE).
+    fn sample_level_fixed(&self, level: usize, s: f32, t: f32, linear: bool) -> [u8; 4] {
+        let img = self.image(level);
+        let dims2 = self.target == Target::Texture2D;
+        let wrap = self.params().wrap;
+        if !linear {
+            let i = nearest_fixed(s, img.width, wrap[0]);
+            let j = if dims2 { nearest_fixed(t, img.height, wrap[1]) } else { 0 };
+            return img.texels[j * img.width + i];
+        }
+        let (i0, i1, ws) = linear_fixed(s, img.width, wrap[0]);
+        if !dims2 {
+            let (a, b) = (img.texels[i0], img.texels[i1]);
+            return std::array::from_fn(|k| lerp8(ws, a[k], b[k]));
+        }
+        let (j0, j1, wt) = linear_fixed(t, img.height, wrap[1]);
+        let at = |i: usize, j: usize| img.texels[j * img.width + i];
+        let (v00, v01, v10, v11) = (at(i0, j0), at(i1, j0), at(i0, j1), at(i1, j1));
+        std::array::from_fn(|k| {
+            let top = lerp8(ws, v00[k], v01[k]);
+            let bottom = lerp8(ws, v10[k], v11[k]);
+            lerp8(wt, top, bottom)
+        })
+    }
+
+    /// One level through the float path (CLAMP, CLAMP_TO_BORDER, MIRRORED_REPEAT).
+    fn sample_level_float(&self, level: usize, s: f32, t: f32, linear: bool) -> [f32; 4] {
+        let img = self.image(level);
+        let dims2 = self.target == Target::Texture2D;
+        let p = self.params();
+        let border = p.border_color.map(|c| c.clamp(0.0, 1.0));
+        let texel = |i: Option<usize>, j: Option<usize>| -> [f32; 4] {
+            match (i, j) {
+                (Some(i), Some(j)) => img.texels[j * img.width + i].map(|c| c as f32 * INV_255),
+                _ => border,
+            }
+        };
+        if !linear {
+            let i = nearest_float(s, img.width, p.wrap[0]);
+            let j = if dims2 { nearest_float(t, img.height, p.wrap[1]) } else { Some(0) };
+            return texel(i, j);
+        }
+        let (i0, i1, ws) = linear_float(s, img.width, p.wrap[0]);
+        let lerp = |w: f32, a: [f32; 4], b: [f32; 4]| -> [f32; 4] { std::array::from_fn(|k| w * (b[k] - a[k]) + a[k]) };
+        if !dims2 {
+            return lerp(ws, texel(i0, Some(0)), texel(i1, Some(0)));
+        }
+        let (j0, j1, wt) = linear_float(t, img.height, p.wrap[1]);
+        let top = lerp(ws, texel(i0, j0), texel(i1, j0));
+        let bottom = lerp(ws, texel(i0, j1), texel(i1, j1));
+        lerp(wt, top, bottom)
+    }
+}
+
+/// `a + ((w·(b − a) + 128) >> 8)`: llvmpipe's 8-bit lerp with prescaled weights.
+#[inline]
+fn lerp8(w: i32, a: u8, b: u8) -> u8 {
+    let d = b as i32 - a as i32;
+    (a as i32 + ((w * d + 128) >> 8)) as u8
+}
+
+/// Round half to even, to i32 (cvtps2dq); out of range or NaN gives i32::MIN.
+#[inline]
+fn iround(v: f32) -> i32 {
+    if v.is_nan() || v.abs() >= 2_147_483_648.0 { i32::MIN } else { v.round_ties_even() as i32 }
+}
+
+/// Floor to i32 with cvttps2dq's "indefinite" for NaN and overflow.
+#[inline]
+fn ifloor(v: f32) -> i32 {
+    let f = v.floor();
+    if f.is_nan() || f.abs() >= 2_147_483_648.0 { i32::MIN } else { f as i32 }
+}
+
+/// Texel index of the nearest sample, fixed-point path.
+fn nearest_fixed(s: f32, len: usize, wrap: Wrap) -> usize {
+    let n = len as i32;
+    if wrap == Wrap::Repeat {
+        if len.is_power_of_two() {
+            return (ifloor(s * len as f32) & (n - 1)) as usize;
+        }
+        // fract_safe(s) · len, truncated
+        let f = s - s.floor();
+        let f = if f.is_nan() { 0.0 } else { f.min(1.0 - f32::EPSILON / 2.0) };
+        return ((f * len as f32) as i32).clamp(0, n - 1) as usize;
+    }
+    ifloor(s * len as f32).clamp(0, n - 1) as usize
+}
+
+/// The two texels and the 8-bit weight of a linear sample, fixed-point path.
+fn linear_fixed(s: f32, len: usize, wrap: Wrap) -> (usize, usize, i32) {
+    let n = len as i32;
+    if wrap == Wrap::Repeat && !len.is_power_of_two() {
+        // lp_build_coord_repeat_npot_linear_int
+        let f = s - s.floor();
+        let c = iround(f * len as f32 * 256.0).wrapping_sub(128);
+        let w = c & 0xff;
+        let mut i0 = c >> 8;
+        if i0 < 0 {
+            i0 = n - 1;
+        }
+        let i0 = i0.min(n - 1);
+        let i1 = if i0 == n - 1 { 0 } else { i0 + 1 };
+        return (i0 as usize, i1 as usize, w);
+    }
+    let c = iround(s * (n << 8) as f32).wrapping_sub(128);
+    let w = c & 0xff;
+    let i0 = c >> 8;
+    match wrap {
+        Wrap::Repeat => ((i0 & (n - 1)) as usize, ((i0 + 1) & (n - 1)) as usize, w),
+        _ => (i0.clamp(0, n - 1) as usize, (i0.saturating_add(1)).clamp(0, n - 1) as usize, w),
+    }
+}
+
+/// Texel index of the nearest sample, float path (`None`: the border).
+fn nearest_float(s: f32, len: usize, wrap: Wrap) -> Option<usize> {
+    let n = len as i32;
+    let u = s * len as f32;
+    let i = match wrap {
+        Wrap::Repeat => ifloor(u).rem_euclid(n),
+        Wrap::ClampToEdge | Wrap::Clamp => ifloor(u.clamp(0.0, len as f32)).min(n - 1),
+        Wrap::ClampToBorder => {
+            let i = ifloor(u.clamp(-1.0, len as f32));
+            if i < 0 || i >= n {
+                return None;
+            }
+            i
+        }
+        Wrap::MirroredRepeat => {
+            let i = ifloor(u);
+            let period = i.rem_euclid(2 * n);
+            if period < n { period } else { 2 * n - 1 - period }
+        }
+    };
+    Some(i.clamp(0, n - 1) as usize)
+}
+
+/// Two texels (`None`: the border) and the weight of a linear sample, float path.
+fn linear_float(s: f32, len: usize, wrap: Wrap) -> (Option<usize>, Option<usize>, f32) {
+    let n = len as i32;
+    let lenf = len as f32;
+    let u = match wrap {
+        // GL_CLAMP: the border is reached at the edges (half weight there).
+        Wrap::Clamp => (s * lenf).clamp(0.0, lenf) - 0.5,
+        Wrap::ClampToBorder => s.clamp(-0.5 / lenf, 1.0 + 0.5 / lenf) * lenf - 0.5,
+        _ => s * lenf - 0.5,
+    };
+    let u = if u.is_finite() { u } else { 0.0 };
+    let i0 = u.floor();
+    let w = u - i0;
+    let i0 = i0 as i32;
+    let fix = |i: i32| -> Option<usize> {
+        let i = match wrap {
+            Wrap::Repeat => i.rem_euclid(n),
+            Wrap::ClampToEdge => i.clamp(0, n - 1),
+            Wrap::Clamp | Wrap::ClampToBorder => {
+                if i < 0 || i >= n {
+                    return None;
+                }
+                i
+            }
+            Wrap::MirroredRepeat => {
+                let period = i.rem_euclid(2 * n);
+                if period < n { period } else { 2 * n - 1 - period }
+            }
+        };
+        Some(i as usize)
+    };
+    (fix(i0), fix(i0.saturating_add(1)), w)
+}
+
+/// `lp_build_extract_exponent(x, 0)`: the unbiased exponent of x's bits.
+fn exponent(x: f32) -> i32 {
+    ((x.to_bits() >> 23) & 0xff) as i32 - 127
+}
+
+/// `lp_build_fast_log2`: exponent plus mantissa − 1 (piecewise linear).
+fn fast_log2(x: f32) -> f32 {
+    let bits = x.to_bits();
+    let exponent = ((bits >> 23) & 0xff) as i32 - 128;
+    let mantissa = f32::from_bits((bits & 0x007f_ffff) | 0x3f80_0000);
+    exponent as f32 + mantissa
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lerp8_is_between_its_ends() {
+        for a in [0u8, 7, 128, 255] {
+            for b in [0u8, 9, 200, 255] {
+                for w in [0, 1, 127, 128, 255] {
+                    let r = lerp8(w, a, b);
+                    assert!(r >= a.min(b) && r <= a.max(b), "{w} {a} {b} -> {r}");
+                }
+                assert_eq!(lerp8(0, a, b), a);
+            }
+        }
+    }
+
+    #[test]
+    fn linear_repeat_wraps_both_texels() {
+        assert_eq!(linear_fixed(0.0, 4, Wrap::Repeat), (3, 0, 128));
+        assert_eq!(linear_fixed(0.5, 4, Wrap::Repeat), (1, 2, 128));
+        assert_eq!(linear_fixed(0.0, 4, Wrap::ClampToEdge), (0, 0, 128));
+        assert_eq!(linear_fixed(0.0, 3, Wrap::Repeat), (2, 0, 128));
+    }
+
+    #[test]
+    fn log2_of_rho_squared_rounds_half_up() {
+        // ilog2_sqrt: (exponent(ρ²) + 1) >> 1 is log2(ρ) rounded at √2 steps.
+        let level = |rho: f32| (exponent(rho * rho) + 1) >> 1;
+        assert_eq!(level(1.0), 0);
+        assert_eq!(level(1.5), 1);
+        assert_eq!(level(2.0), 1);
+        assert_eq!(level(5.5), 2);
+        assert_eq!(level(6.0), 3);
+        assert_eq!(fast_log2(8.0), 3.0);
+    }
+}

@@ -1,0 +1,432 @@
+//! Texturing scenes: filters and wrap modes, every environment mode with every
+//! base format, mipmap selection in perspective, combiners, two units,
+//! coordinate generation, the texture matrix, textured lines and points.
+
+use super::{CLEAR, lecture_light_setup, ortho_2d, perspective};
+use gerel::Gl;
+use gerel::consts::*;
+use gerel::enums::*;
+use gerel::glut::shapes::solid_sphere;
+
+/// A deterministic RGBA pattern: smooth ramps with a few sharp edges.
+fn pattern(w: usize, h: usize, seed: u32) -> Vec<u8> {
+    let mut out = Vec::with_capacity(w * h * 4);
+    for y in 0..h {
+        for x in 0..w {
+            let v = (x as u32 * 37 + y as u32 * 91 + seed * 53) % 256;
+            let check = ((x + y) % 2) as u32 * 120;
+            out.extend_from_slice(&[
+                v as u8,
+                ((v * 3 + check) % 256) as u8,
+                (255 - v) as u8,
+                (v / 2 + 64 + check / 2) as u8,
+            ]);
+        }
+    }
+    out
+}
+
+fn tex_quad(gl: &mut dyn Gl, (x0, y0, x1, y1): (f32, f32, f32, f32), (s0, t0, s1, t1): (f32, f32, f32, f32)) {
+    gl.begin(PrimitiveMode::Quads);
+    gl.tex_coord4(s0, t0, 0.0, 1.0);
+    gl.vertex2(x0, y0);
+    gl.tex_coord4(s1, t0, 0.0, 1.0);
+    gl.vertex2(x1, y0);
+    gl.tex_coord4(s1, t1, 0.0, 1.0);
+    gl.vertex2(x1, y1);
+    gl.tex_coord4(s0, t1, 0.0, 1.0);
+    gl.vertex2(x0, y1);
+    gl.end();
+}
+
+fn params(gl: &mut dyn Gl, min: u32, mag: u32, wrap: u32) {
+    gl.tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &[min as f32]);
+    gl.tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, &[mag as f32]);
+    gl.tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, &[wrap as f32]);
+    gl.tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, &[wrap as f32]);
+}
+
+/// Rows: REPEAT, CLAMP_TO_EDGE, CLAMP, CLAMP_TO_BORDER, MIRRORED_REPEAT;
+/// columns: nearest and linear on an 8×8 and a 5×3 (non-power-of-two) texture.
+pub fn filters_and_wraps(gl: &mut dyn Gl) {
+    ortho_2d(gl, 256.0, 320.0);
+    gl.viewport(0, 0, 256, 320);
+    gl.clear(CLEAR);
+    gl.enable(Capability::Texture(0));
+    gl.tex_env(GL_TEXTURE_ENV_MODE, &[GL_REPLACE as f32]);
+    let wraps = [GL_REPEAT, GL_CLAMP_TO_EDGE, GL_CLAMP, GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT];
+    for (row, &wrap) in wraps.iter().enumerate() {
+        for col in 0..4 {
+            let (w, h) = if col < 2 { (8, 8) } else { (5, 3) };
+            let filter = if col % 2 == 0 { GL_NEAREST } else { GL_LINEAR };
+            let name = gl.gen_texture();
+            gl.bind_texture(GL_TEXTURE_2D, name);
+            gl.tex_image_2d(
+                GL_TEXTURE_2D,
+                0,
+                GL_RGBA as i32,
+                w,
+                h,
+                GL_RGBA,
+                GL_UNSIGNED_BYTE,
+                &pattern(w as usize, h as usize, row as u32),
+            );
+            params(gl, filter, filter, wrap);
+            gl.tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, &[0.9, 0.2, 0.6, 1.0]);
+            let (x, y) = (col as f32 * 64.0 + 2.0, row as f32 * 64.0 + 2.0);
+            // Slightly rotated so texel edges cross pixel rows at odd angles.
+            gl.begin(PrimitiveMode::Quads);
+            for (k, (dx, dy)) in [(0.0, 0.0), (60.0, 3.0), (57.0, 60.0), (-3.0, 57.0)].into_iter().enumerate() {
+                let (s, t) = [(-0.7, -0.4), (1.6, -0.4), (1.6, 1.45), (-0.7, 1.45)][k];
+                gl.tex_coord4(s, t, 0.0, 1.0);
+                gl.vertex2(x + dx + 1.0, y + dy);
+            }
+            gl.end();
+        }
+    }
+}
+
+/// Columns: MODULATE, REPLACE, DECAL, BLEND, ADD; rows: the base formats
+/// RGBA, RGB, LUMINANCE, LUMINANCE_ALPHA, ALPHA, INTENSITY — each quad with a
+/// colour gradient, drawn over a background with blending so alpha shows.
+pub fn env_modes(gl: &mut dyn Gl) {
+    ortho_2d(gl, 200.0, 240.0);
+    gl.viewport(0, 0, 200, 240);
+    gl.clear_color(0.2, 0.3, 0.4, 1.0);
+    gl.clear(CLEAR);
+    gl.enable(Capability::Blend);
+    gl.blend_func(BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha);
+    gl.enable(Capability::Texture(0));
+    let formats = [GL_RGBA, GL_RGB, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_ALPHA, GL_INTENSITY];
+    let modes = [GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND, GL_ADD];
+    gl.tex_env(GL_TEXTURE_ENV_COLOR, &[0.3, 0.9, 0.5, 0.6]);
+    for (row, &format) in formats.iter().enumerate() {
+        let name = gl.gen_texture();
+        gl.bind_texture(GL_TEXTURE_2D, name);
+        gl.tex_image_2d(GL_TEXTURE_2D, 0, format as i32, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, &pattern(4, 4, 7));
+        params(gl, GL_LINEAR, GL_LINEAR, GL_REPEAT);
+        for (col, &mode) in modes.iter().enumerate() {
+            gl.tex_env(GL_TEXTURE_ENV_MODE, &[mode as f32]);
+            let (x, y) = (col as f32 * 40.0 + 2.0, row as f32 * 40.0 + 2.0);
+            gl.begin(PrimitiveMode::Quads);
+            let corners = [(0.0, 0.0), (36.0, 0.0), (36.0, 36.0), (0.0, 36.0)];
+            let colors = [[0.9, 0.3, 0.2, 0.9], [0.2, 0.8, 0.3, 0.5], [0.3, 0.4, 0.9, 0.2], [0.8, 0.8, 0.1, 1.0]];
+            for (k, (dx, dy)) in corners.into_iter().enumerate() {
+                let c = colors[k];
+                gl.color4(c[0], c[1], c[2], c[3]);
+                gl.tex_coord4(dx / 36.0 * 1.3, dy / 36.0 * 1.1, 0.0, 1.0);
+                gl.vertex2(x + dx, y + dy);
+            }
+            gl.end();
+        }
+    }
+}
+
+/// A mip chain whose levels differ in colour, so the chosen level shows.
+fn mip_chain(gl: &mut dyn Gl, size: usize) {
+    let (mut n, mut level) = (size, 0);
+    loop {
+        let mut data = pattern(n, n, level as u32 + 3);
+        for px in data.chunks_mut(4) {
+            px[(level % 3) as usize] = (40 * level as u32 + 30).min(255) as u8;
+        }
+        gl.tex_image_2d(GL_TEXTURE_2D, level, GL_RGB as i32, n as i32, n as i32, GL_RGBA, GL_UNSIGNED_BYTE, &data);
+        if n == 1 {
+            break;
+        }
+        n /= 2;
+        level += 1;
+    }
+}
+
+/// A floor in perspective, in four strips with the four mipmap filters
+/// (and, nearest, a minification-only linear filter).
+pub fn mipmap_filters(gl: &mut dyn Gl) {
+    gl.viewport(0, 0, 256, 256);
+    perspective(gl, 60.0, 1.0, 0.5, 60.0);
+    gl.clear(CLEAR);
+    gl.enable(Capability::Texture(0));
+    gl.tex_env(GL_TEXTURE_ENV_MODE, &[GL_REPLACE as f32]);
+    let filters = [
+        (GL_NEAREST_MIPMAP_NEAREST, GL_NEAREST),
+        (GL_LINEAR_MIPMAP_NEAREST, GL_LINEAR),
+        (GL_NEAREST_MIPMAP_LINEAR, GL_NEAREST),
+        (GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR),
+        (GL_LINEAR, GL_NEAREST),
+    ];
+    for (k, &(min, mag)) in filters.iter().enumerate() {
+        let name = gl.gen_texture();
+        gl.bind_texture(GL_TEXTURE_2D, name);
+        mip_chain(gl, 32);
+        params(gl, min, mag, GL_REPEAT);
+        let x0 = -5.0 + 2.0 * k as f32;
+        gl.begin(PrimitiveMode::Quads);
+        for (s, t, x, z) in
+            [(0.0, 0.0, x0, -1.0), (2.0, 0.0, x0 + 2.0, -1.0), (2.0, 30.0, x0 + 2.0, -50.0), (0.0, 30.0, x0, -50.0)]
+        {
+            gl.tex_coord4(s, t, 0.0, 1.0);
+            gl.vertex3(x, -1.2, z);
+        }
+        gl.end();
+    }
+}
+
+/// `GL_COMBINE` functions, sources, operands and scales, one per quad.
+pub fn combine_modes(gl: &mut dyn Gl) {
+    ortho_2d(gl, 160.0, 160.0);
+    gl.viewport(0, 0, 160, 160);
+    gl.clear(CLEAR);
+    gl.enable(Capability::Texture(0));
+    let name = gl.gen_texture();
+    gl.bind_texture(GL_TEXTURE_2D, name);
+    gl.tex_image_2d(GL_TEXTURE_2D, 0, GL_RGBA as i32, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, &pattern(4, 4, 11));
+    params(gl, GL_LINEAR, GL_LINEAR, GL_REPEAT);
+    gl.tex_env(GL_TEXTURE_ENV_MODE, &[GL_COMBINE as f32]);
+    gl.tex_env(GL_TEXTURE_ENV_COLOR, &[0.25, 0.5, 0.75, 0.4]);
+    type Setup = (u32, [u32; 3], [u32; 3], u32, f32, f32);
+    let setups: [Setup; 8] = [
+        (
+            GL_ADD_SIGNED,
+            [GL_TEXTURE, GL_PRIMARY_COLOR, GL_CONSTANT],
+            [GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA],
+            GL_MODULATE,
+            1.0,
+            1.0,
+        ),
+        (
+            GL_INTERPOLATE,
+            [GL_TEXTURE, GL_PRIMARY_COLOR, GL_CONSTANT],
+            [GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA],
+            GL_ADD,
+            1.0,
+            1.0,
+        ),
+        (
+            GL_SUBTRACT,
+            [GL_TEXTURE, GL_PRIMARY_COLOR, GL_CONSTANT],
+            [GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_SRC_ALPHA],
+            GL_SUBTRACT,
+            2.0,
+            1.0,
+        ),
+        (
+            GL_DOT3_RGB,
+            [GL_TEXTURE, GL_PRIMARY_COLOR, GL_CONSTANT],
+            [GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA],
+            GL_REPLACE,
+            1.0,
+            1.0,
+        ),
+        (
+            GL_DOT3_RGBA,
+            [GL_TEXTURE, GL_CONSTANT, GL_CONSTANT],
+            [GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA],
+            GL_REPLACE,
+            1.0,
+            1.0,
+        ),
+        (
+            GL_MODULATE,
+            [GL_TEXTURE, GL_CONSTANT, GL_CONSTANT],
+            [GL_ONE_MINUS_SRC_ALPHA, GL_SRC_COLOR, GL_SRC_ALPHA],
+            GL_ADD_SIGNED,
+            4.0,
+            2.0,
+        ),
+        (
+            GL_REPLACE,
+            [GL_PRIMARY_COLOR, GL_TEXTURE, GL_CONSTANT],
+            [GL_ONE_MINUS_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA],
+            GL_INTERPOLATE,
+            1.0,
+            4.0,
+        ),
+        (
+            GL_ADD,
+            [GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT],
+            [GL_SRC_ALPHA, GL_SRC_COLOR, GL_SRC_ALPHA],
+            GL_MODULATE,
+            2.0,
+            1.0,
+        ),
+    ];
+    let rgb_src = [GL_SOURCE0_RGB, GL_SOURCE1_RGB, GL_SOURCE2_RGB];
+    let rgb_op = [GL_OPERAND0_RGB, GL_OPERAND1_RGB, GL_OPERAND2_RGB];
+    let a_src = [GL_SOURCE0_ALPHA, GL_SOURCE1_ALPHA, GL_SOURCE2_ALPHA];
+    let a_op = [GL_OPERAND0_ALPHA, GL_OPERAND1_ALPHA, GL_OPERAND2_ALPHA];
+    for (i, &(rgb, sources, operands, alpha, rgb_scale, a_scale)) in setups.iter().enumerate() {
+        gl.tex_env(GL_COMBINE_RGB, &[rgb as f32]);
+        gl.tex_env(GL_COMBINE_ALPHA, &[alpha as f32]);
+        for k in 0..3 {
+            gl.tex_env(rgb_src[k], &[sources[k] as f32]);
+            gl.tex_env(rgb_op[k], &[operands[k] as f32]);
+            gl.tex_env(a_src[k], &[sources[(k + 1) % 3] as f32]);
+            gl.tex_env(a_op[k], &[if k == 1 { GL_ONE_MINUS_SRC_ALPHA } else { GL_SRC_ALPHA } as f32]);
+        }
+        gl.tex_env(GL_RGB_SCALE, &[rgb_scale]);
+        gl.tex_env(GL_ALPHA_SCALE, &[a_scale]);
+        let (x, y) = ((i % 4) as f32 * 40.0 + 2.0, (i / 4) as f32 * 40.0 + 2.0);
+        gl.begin(PrimitiveMode::Triangles);
+        for (k, (dx, dy)) in [(0.0, 0.0), (36.0, 4.0), (10.0, 36.0)].into_iter().enumerate() {
+            let c = [[0.9, 0.1, 0.4, 0.8], [0.1, 0.7, 0.9, 0.3], [0.5, 0.5, 0.1, 0.6]][k];
+            gl.color4(c[0], c[1], c[2], c[3]);
+            gl.tex_coord4(dx / 20.0, dy / 25.0, 0.0, 1.0);
+            gl.vertex2(x + dx, y + dy);
+        }
+        gl.end();
+    }
+    // Alpha shows too: write it back as grey below.
+    gl.disable(Capability::Texture(0));
+}
+
+/// Two units: a modulated pattern on unit 0 and a luminance texture added on
+/// unit 1, with their own coordinates, on a lit sphere.
+pub fn two_units(gl: &mut dyn Gl) {
+    gl.viewport(0, 0, 160, 160);
+    perspective(gl, 45.0, 1.0, 1.0, 10.0);
+    lecture_light_setup(gl, 30.0);
+    gl.clear(CLEAR);
+    gl.translate(0.0, 0.0, -4.0);
+    gl.rotate(30.0, 1.0, 0.3, 0.0);
+    let names = [gl.gen_texture(), gl.gen_texture()];
+    gl.active_texture(GL_TEXTURE0);
+    gl.bind_texture(GL_TEXTURE_2D, names[0]);
+    gl.tex_image_2d(GL_TEXTURE_2D, 0, GL_RGB as i32, 8, 8, GL_RGBA, GL_UNSIGNED_BYTE, &pattern(8, 8, 2));
+    params(gl, GL_LINEAR, GL_LINEAR, GL_REPEAT);
+    gl.tex_env(GL_TEXTURE_ENV_MODE, &[GL_MODULATE as f32]);
+    gl.enable(Capability::Texture(0));
+    gl.active_texture(GL_TEXTURE1);
+    gl.bind_texture(GL_TEXTURE_2D, names[1]);
+    gl.tex_image_2d(GL_TEXTURE_2D, 0, GL_LUMINANCE as i32, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, &pattern(4, 4, 9));
+    params(gl, GL_NEAREST, GL_NEAREST, GL_CLAMP_TO_EDGE);
+    gl.tex_env(GL_TEXTURE_ENV_MODE, &[GL_ADD as f32]);
+    gl.enable(Capability::Texture(0));
+    // Unit 1 generates its coordinates from object space; unit 0 from eye space.
+    gl.tex_gen(GL_S, GL_TEXTURE_GEN_MODE, &[GL_OBJECT_LINEAR as f32]);
+    gl.tex_gen(GL_T, GL_TEXTURE_GEN_MODE, &[GL_OBJECT_LINEAR as f32]);
+    gl.tex_gen(GL_S, GL_OBJECT_PLANE, &[0.6, 0.0, 0.3, 0.5]);
+    gl.tex_gen(GL_T, GL_OBJECT_PLANE, &[0.0, 0.6, 0.0, 0.5]);
+    gl.enable(Capability::TexGen(0));
+    gl.enable(Capability::TexGen(1));
+    gl.active_texture(GL_TEXTURE0);
+    gl.tex_gen(GL_S, GL_TEXTURE_GEN_MODE, &[GL_EYE_LINEAR as f32]);
+    gl.tex_gen(GL_T, GL_TEXTURE_GEN_MODE, &[GL_EYE_LINEAR as f32]);
+    gl.tex_gen(GL_S, GL_EYE_PLANE, &[1.5, 0.0, 0.0, 0.0]);
+    gl.tex_gen(GL_T, GL_EYE_PLANE, &[0.0, 1.5, 0.5, 0.0]);
+    gl.enable(Capability::TexGen(0));
+    gl.enable(Capability::TexGen(1));
+    solid_sphere(gl, 1.0, 24, 18);
+}
+
+/// Sphere-map generation on a lit sphere, and a texture matrix that scales
+/// and rotates the coordinates of a quad.
+pub fn sphere_map_and_texture_matrix(gl: &mut dyn Gl) {
+    gl.viewport(0, 0, 160, 160);
+    perspective(gl, 45.0, 1.0, 1.0, 10.0);
+    gl.clear(CLEAR);
+    let name = gl.gen_texture();
+    gl.bind_texture(GL_TEXTURE_2D, name);
+    gl.tex_image_2d(GL_TEXTURE_2D, 0, GL_RGBA as i32, 8, 8, GL_RGBA, GL_UNSIGNED_BYTE, &pattern(8, 8, 5));
+    params(gl, GL_LINEAR, GL_NEAREST, GL_REPEAT);
+    gl.tex_env(GL_TEXTURE_ENV_MODE, &[GL_REPLACE as f32]);
+    gl.enable(Capability::Texture(0));
+    gl.matrix_mode(MatrixMode::Texture);
+    gl.translate(0.5, 0.5, 0.0);
+    gl.rotate(25.0, 0.0, 0.0, 1.0);
+    gl.scale(2.0, 1.5, 1.0);
+    gl.matrix_mode(MatrixMode::Modelview);
+    gl.translate(-0.9, 0.0, -4.0);
+    gl.begin(PrimitiveMode::Quads);
+    for (s, t, x, y) in [(0.0, 0.0, -0.8, -0.8), (1.0, 0.0, 0.8, -0.8), (1.0, 1.0, 0.8, 0.8), (0.0, 1.0, -0.8, 0.8)] {
+        gl.tex_coord4(s, t, 0.0, 1.0);
+        gl.vertex3(x, y, 0.0);
+    }
+    gl.end();
+    gl.matrix_mode(MatrixMode::Texture);
+    gl.load_identity();
+    gl.matrix_mode(MatrixMode::Modelview);
+    gl.translate(1.8, 0.0, 0.0);
+    gl.tex_gen(GL_S, GL_TEXTURE_GEN_MODE, &[GL_SPHERE_MAP as f32]);
+    gl.tex_gen(GL_T, GL_TEXTURE_GEN_MODE, &[GL_SPHERE_MAP as f32]);
+    gl.enable(Capability::TexGen(0));
+    gl.enable(Capability::TexGen(1));
+    solid_sphere(gl, 0.8, 20, 16);
+}
+
+/// Textured lines and points (and a projective q on a quad).
+pub fn lines_points_projective(gl: &mut dyn Gl) {
+    ortho_2d(gl, 100.0, 100.0);
+    gl.viewport(0, 0, 100, 100);
+    gl.clear(CLEAR);
+    let name = gl.gen_texture();
+    gl.bind_texture(GL_TEXTURE_2D, name);
+    gl.tex_image_2d(GL_TEXTURE_2D, 0, GL_RGBA as i32, 8, 8, GL_RGBA, GL_UNSIGNED_BYTE, &pattern(8, 8, 1));
+    params(gl, GL_NEAREST, GL_NEAREST, GL_REPEAT);
+    gl.tex_env(GL_TEXTURE_ENV_MODE, &[GL_MODULATE as f32]);
+    gl.enable(Capability::Texture(0));
+    gl.color4(1.0, 1.0, 1.0, 1.0);
+    gl.line_width(3.0);
+    gl.begin(PrimitiveMode::Lines);
+    for k in 0..6 {
+        let y = 5.0 + k as f32 * 7.0;
+        gl.tex_coord4(0.0, k as f32 * 0.1, 0.0, 1.0);
+        gl.vertex2(3.0, y);
+        gl.tex_coord4(1.7, k as f32 * 0.13, 0.0, 1.0);
+        gl.vertex2(60.0, y + 9.0);
+    }
+    gl.end();
+    gl.point_size(4.0);
+    gl.begin(PrimitiveMode::Points);
+    for k in 0..12 {
+        gl.tex_coord4(k as f32 * 0.09, 0.3 + k as f32 * 0.05, 0.0, 1.0);
+        gl.vertex2(70.0 + (k % 4) as f32 * 8.0, 10.0 + (k / 4) as f32 * 9.0);
+    }
+    gl.end();
+    // Projective coordinates: q varies across the quad.
+    gl.begin(PrimitiveMode::Quads);
+    for (s, t, q, x, y) in [
+        (0.0, 0.0, 1.0, 5.0, 55.0),
+        (2.0, 0.0, 2.0, 95.0, 55.0),
+        (1.5, 1.5, 1.5, 95.0, 95.0),
+        (0.0, 0.5, 0.5, 5.0, 95.0),
+    ] {
+        gl.tex_coord4(s, t, 0.0, q);
+        gl.vertex2(x, y);
+    }
+    gl.end();
+}
+
+/// A 1D texture with a linear mipmap filter on a perspective strip.
+pub fn texture_1d_mipmapped(gl: &mut dyn Gl) {
+    gl.viewport(0, 0, 128, 128);
+    perspective(gl, 60.0, 1.0, 0.5, 40.0);
+    gl.clear(CLEAR);
+    let name = gl.gen_texture();
+    gl.bind_texture(GL_TEXTURE_1D, name);
+    let mut n = 16;
+    let mut level = 0;
+    while n >= 1 {
+        gl.tex_image_2d(
+            GL_TEXTURE_1D,
+            level,
+            GL_RGBA as i32,
+            n,
+            1,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            &pattern(n as usize, 1, level as u32),
+        );
+        n /= 2;
+        level += 1;
+    }
+    gl.tex_parameter(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, &[GL_LINEAR_MIPMAP_LINEAR as f32]);
+    gl.tex_parameter(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, &[GL_LINEAR as f32]);
+    gl.tex_env(GL_TEXTURE_ENV_MODE, &[GL_REPLACE as f32]);
+    gl.enable(Capability::Texture(1));
+    gl.begin(PrimitiveMode::Quads);
+    for (s, x, z) in [(0.0, -1.0, -1.0), (0.0, 1.0, -1.0), (12.0, 1.0, -30.0), (12.0, -1.0, -30.0)] {
+        gl.tex_coord4(s, 0.0, 0.0, 1.0);
+        gl.vertex3(x, -0.8, z);
+    }
+    gl.end();
+}
