@@ -842,3 +842,5 @@ pub const GL_TEXTURE_LOD_BIAS: GLenum = 0x8501;
 pub const GL_MAX_TEXTURE_LOD_BIAS: GLenum = 0x84FD;
 pub const GL_GENERATE_MIPMAP: GLenum = 0x8191;
 pub const GL_GENERATE_MIPMAP_HINT: GLenum = 0x8192;
+pub const GL_TEXTURE_DEPTH_SIZE: GLenum = 0x884A;
+pub const GL_TEXTURE_STENCIL_SIZE: GLenum = 0x88F1;

@@ -143,6 +143,7 @@ pub unsafe extern "C" fn glTexImage2D(
     pixels: *const c_void,
 ) {
     with_current((), |c| {
+        let target = if matches!(target, GL_TEXTURE_2D | GL_PROXY_TEXTURE_2D) { target } else { 0 };
         let a = TexImageArgs {
             target,
             level,
@@ -172,7 +173,7 @@ pub unsafe extern "C" fn glTexImage1D(
 ) {
     with_current((), |c| {
         // A 2D target passed here is GL_INVALID_ENUM.
-        let target = if target == GL_TEXTURE_1D { target } else { 0 };
+        let target = if matches!(target, GL_TEXTURE_1D | GL_PROXY_TEXTURE_1D) { target } else { 0 };
         let a = TexImageArgs {
             target,
             level,

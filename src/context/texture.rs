@@ -5,7 +5,8 @@ use super::Context;
 use crate::consts::*;
 use crate::state::error::GlError;
 use crate::texture::env::{CombineFn, EnvMode, Operand, Source};
-use crate::texture::unpack::{ClientFormat, ClientType, Layout, float_to_unorm8, unpack_rgba8};
+use crate::texture::sample::lerp8;
+use crate::texture::unpack::{ClientFormat, ClientType, Layout, unpack_rgba8};
 use crate::texture::{
     BaseFormat, Filter, Image, MAX_TEXTURE_LEVELS, MAX_TEXTURE_SIZE, MAX_TEXTURE_UNITS, Target, TexGenMode,
     TextureObject, Wrap,
@@ -42,6 +43,20 @@ impl Context {
     fn bound(&self, target: Target) -> Option<&TextureObject> {
         let name = self.state.texture.unit().bound[target.index()];
         self.textures.get(target, name).map(|a| &**a)
+    }
+
+    /// The target of an image command or query that also takes the proxy
+    /// targets: (target, is the proxy), or `GL_INVALID_ENUM`.
+    fn image_target(&mut self, target: u32) -> Option<(Target, bool)> {
+        let t = match target {
+            GL_PROXY_TEXTURE_1D => Some((Target::Texture1D, true)),
+            GL_PROXY_TEXTURE_2D => Some((Target::Texture2D, true)),
+            t => Target::from_gl(t).map(|t| (t, false)),
+        };
+        if t.is_none() {
+            self.error.set(GlError::InvalidEnum);
+        }
+        t
     }
 
     /// The target of a texture command, or `GL_INVALID_ENUM`.
@@ -155,7 +170,24 @@ impl Context {
         if !self.outside_begin() {
             return;
         }
-        let Some(target) = self.texture_target(a.target) else { return };
+        let Some((target, proxy)) = self.image_target(a.target) else { return };
+        if proxy {
+            // A proxy request that raises an error leaves the proxy all zero.
+            let earlier = self.error.take();
+            self.tex_image_checked(a, data, target, proxy);
+            let raised = self.error.take();
+            if raised.is_some() {
+                self.textures.proxies[target.index()].levels.clear();
+            }
+            if let Some(e) = earlier.or(raised) {
+                self.error.set(e);
+            }
+            return;
+        }
+        self.tex_image_checked(a, data, target, proxy);
+    }
+
+    fn tex_image_checked(&mut self, a: TexImageArgs, data: Option<&[u8]>, target: Target, proxy: bool) {
         let Some((format, ty)) = self.client_format(a.format, a.ty) else { return };
         if a.level < 0 || a.level as usize >= MAX_TEXTURE_LEVELS {
             return self.error.set(GlError::InvalidValue);
@@ -165,12 +197,34 @@ impl Context {
         };
         let max = (MAX_TEXTURE_SIZE >> a.level) + 2 * a.border;
         let height_given = if target == Target::Texture1D { 1 + 2 * a.border } else { a.size[1] };
-        if !(0..=1).contains(&a.border)
-            || a.size[0] < 2 * a.border
-            || height_given < 2 * a.border
-            || a.size[0] > max
-            || height_given > max
-        {
+        if !(0..=1).contains(&a.border) || a.size[0] < 2 * a.border || height_given < 2 * a.border {
+            return self.error.set(GlError::InvalidValue);
+        }
+        let too_large = a.size[0] > max || height_given > max;
+        if proxy {
+            // A proxy only records whether the image would fit: its state is
+            // the image's, or all zero when it would not.
+            let level = a.level as usize;
+            let proxy_obj = &mut self.textures.proxies[target.index()];
+            if too_large {
+                if let Some(l) = proxy_obj.levels.get_mut(level) {
+                    *l = None;
+                }
+            } else {
+                let height = if target == Target::Texture1D { 1 } else { stripped(a.size[1], a.border) };
+                let image = Image {
+                    width: stripped(a.size[0], a.border),
+                    height,
+                    internal_format: a.internal_format,
+                    base,
+                    border: a.border,
+                    texels: Vec::new(),
+                };
+                proxy_obj.set_level(level, image);
+            }
+            return;
+        }
+        if too_large {
             return self.error.set(GlError::InvalidValue);
         }
         let height = if target == Target::Texture1D { 1 } else { a.size[1] };
@@ -438,12 +492,16 @@ impl Context {
         if !self.outside_begin() {
             return None;
         }
-        let t = self.texture_target(target)?;
+        let (t, proxy) = self.image_target(target)?;
         if level < 0 || level as usize >= MAX_TEXTURE_LEVELS {
             self.error.set(GlError::InvalidValue);
             return None;
         }
-        let img = self.bound(t).and_then(|o| o.level(level as usize));
+        let img = if proxy {
+            self.textures.proxies[t.index()].level(level as usize)
+        } else {
+            self.bound(t).and_then(|o| o.level(level as usize))
+        };
         let sizes = img.map_or([0; 6], |i| i.base.sizes());
         Some(match pname {
             GL_TEXTURE_WIDTH => img.map_or(0, |i| i.width as i32 + 2 * i.border),
@@ -458,6 +516,8 @@ impl Context {
             GL_TEXTURE_ALPHA_SIZE => sizes[3],
             GL_TEXTURE_LUMINANCE_SIZE => sizes[4],
             GL_TEXTURE_INTENSITY_SIZE => sizes[5],
+            GL_TEXTURE_DEPTH_SIZE | GL_TEXTURE_STENCIL_SIZE | GL_TEXTURE_COMPRESSED => 0,
+            GL_TEXTURE_DEPTH => img.map_or(0, |_| 1),
             _ => {
                 self.error.set(GlError::InvalidEnum);
                 return None;
@@ -476,7 +536,22 @@ impl Context {
             return None;
         }
         let img = self.bound(t).and_then(|o| o.level(level as usize))?;
-        Some((img.width, img.height, img.texels.clone()))
+        // Read back as GL converts the base format to RGBA: luminance and
+        // intensity into red only, missing alpha as 1.
+        let base = img.base;
+        let texels = img
+            .texels
+            .iter()
+            .map(|&[r, g, b, a]| match base {
+                BaseFormat::Luminance => [r, 0, 0, 255],
+                BaseFormat::LuminanceAlpha => [r, 0, 0, a],
+                BaseFormat::Intensity => [r, 0, 0, 255],
+                BaseFormat::Alpha => [0, 0, 0, a],
+                BaseFormat::Rgb => [r, g, b, 255],
+                BaseFormat::Rgba => [r, g, b, a],
+            })
+            .collect();
+        Some((img.width, img.height, texels))
     }
 
     /// `glTexEnvfv` (`GL_TEXTURE_ENV` and `GL_TEXTURE_FILTER_CONTROL`).
@@ -680,7 +755,9 @@ fn write_rect(img: &mut Image, x: i32, y: i32, w: i32, h: i32, texels: &[[u8; 4]
     }
 }
 
-/// `GL_GENERATE_MIPMAP`: each level from the one above by a 2×2 box filter.
+/// `GL_GENERATE_MIPMAP`: each level from the one above. st/mesa generates
+/// mipmaps with a blit that samples the level above bilinearly between each
+/// 2×2 block (`util_gen_mipmap`): two of llvmpipe's 8-bit lerps at weight ½.
 fn generate_mipmaps(obj: &mut TextureObject, base: usize) {
     let Some(mut prev) = obj.level(base).cloned() else { return };
     let mut level = base;
@@ -691,16 +768,13 @@ fn generate_mipmaps(obj: &mut TextureObject, base: usize) {
             for x in 0..w {
                 let sx = [2 * x, (2 * x + 1).min(prev.width - 1)];
                 let sy = [2 * y, (2 * y + 1).min(prev.height - 1)];
-                let mut sum = [0f32; 4];
-                for &yy in &sy {
-                    for &xx in &sx {
-                        let t = prev.texels[yy * prev.width + xx];
-                        for k in 0..4 {
-                            sum[k] += t[k] as f32;
-                        }
-                    }
-                }
-                texels.push(sum.map(|s| float_to_unorm8(s / (4.0 * 255.0))));
+                let at = |xx: usize, yy: usize| prev.texels[yy * prev.width + xx];
+                let (v00, v01, v10, v11) = (at(sx[0], sy[0]), at(sx[1], sy[0]), at(sx[0], sy[1]), at(sx[1], sy[1]));
+                texels.push(std::array::from_fn(|k| {
+                    let top = lerp8(128, v00[k], v01[k]);
+                    let bottom = lerp8(128, v10[k], v11[k]);
+                    lerp8(128, top, bottom)
+                }));
             }
         }
         let next = Image { width: w, height: h, texels, ..prev.clone() };

@@ -357,6 +357,8 @@ pub struct Textures {
     reserved: std::collections::BTreeSet<u32>,
     /// The default textures (name 0), by target index.
     defaults: [Arc<TextureObject>; 2],
+    /// `GL_PROXY_TEXTURE_2D` and `_1D`: image sizes and formats only.
+    pub proxies: [TextureObject; 2],
 }
 
 impl Textures {

@@ -236,7 +236,7 @@ impl Sampler {
 
 /// `a + ((w·(b − a) + 128) >> 8)`: llvmpipe's 8-bit lerp with prescaled weights.
 #[inline]
-fn lerp8(w: i32, a: u8, b: u8) -> u8 {
+pub(crate) fn lerp8(w: i32, a: u8, b: u8) -> u8 {
     let d = b as i32 - a as i32;
     (a as i32 + ((w * d + 128) >> 8)) as u8
 }

@@ -156,11 +156,10 @@ fn subset(dir: &Path) -> Result<Vec<Test>, String> {
 fn feature_of(function: &str) -> &'static str {
     let f = function;
     let any = |prefixes: &[&str]| prefixes.iter().any(|p| f.starts_with(p));
-    if any(&["glTex", "glGenTextures", "glBindTexture", "glDeleteTextures", "glCopyTex", "glCompressedTex"])
-        || any(&["glGetTex", "glActiveTexture", "glClientActiveTexture", "glMultiTexCoord", "glIsTexture"])
-        || any(&["glAreTexturesResident", "glPrioritizeTextures"])
-    {
-        "texturing, not yet"
+    if f.contains("3D") && any(&["glTex", "glCopyTex"]) {
+        "3D textures, not yet"
+    } else if any(&["glCompressedTex", "glGetCompressedTex"]) {
+        "compressed textures, not yet"
     } else if any(&["glStencil"]) {
         "the stencil test, not yet"
     } else if any(&["glBlend"]) {
@@ -193,6 +192,13 @@ fn feature_of(function: &str) -> &'static str {
         "a GL entry point gerel lacks"
     }
 }
+
+/// Tests that loop forever on gerel, and why (found by reading their source).
+const KNOWN_HANGS: &[(&str, &str)] = &[(
+    "@max-texture-size",
+    "it reads GL_MAX_RECTANGLE_TEXTURE_SIZE without asking for GL_ARB_texture_rectangle (gerel has none), \
+     then doubles and halves an unset size forever",
+)];
 
 /// Why a test did not pass, from what it printed (and whether it asked for a
 /// multisample visual).
@@ -289,7 +295,11 @@ fn run_once(dir: &Path, test: &Test, renderer: Renderer, display: &str, dropin: 
     let multisample = args.iter().any(|a| a.starts_with("-samples="));
     let explain = |output: &str| explain(output, multisample);
     let Some(status) = status else {
-        return Outcome { result: "timeout".into(), why: format!("no result in {} s", TIMEOUT.as_secs()) };
+        let why = match KNOWN_HANGS.iter().find(|(name, _)| test.name.ends_with(name)) {
+            Some((_, why)) => format!("no result in {} s: {why}", TIMEOUT.as_secs()),
+            None => format!("no result in {} s", TIMEOUT.as_secs()),
+        };
+        return Outcome { result: "timeout".into(), why };
     };
     if let Some(sig) = std::os::unix::process::ExitStatusExt::signal(&status) {
         return Outcome { result: "crash".into(), why: format!("killed by signal {sig}: {}", explain(&output)) };
