@@ -34,6 +34,7 @@ macro_rules! compile {
     };
 }
 
+mod pixels;
 mod texture;
 pub use texture::TexImageArgs;
 
@@ -452,7 +453,7 @@ impl Context {
             StringName::Extensions => concat!(
                 "GL_ARB_multitexture GL_ARB_texture_border_clamp GL_ARB_texture_env_add GL_ARB_texture_env_combine ",
                 "GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_ARB_texture_mirrored_repeat ",
-                "GL_ARB_texture_non_power_of_two GL_ARB_transpose_matrix GL_EXT_rescale_normal ",
+                "GL_ARB_texture_non_power_of_two GL_ARB_transpose_matrix GL_ARB_window_pos GL_EXT_rescale_normal ",
                 "GL_EXT_separate_specular_color GL_EXT_texture_env_add GL_EXT_texture_env_combine ",
                 "GL_EXT_texture_lod_bias GL_EXT_texture_object GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp ",
                 "GL_SGIS_texture_lod \0"
@@ -467,7 +468,14 @@ impl Context {
         }
         let ps = &mut self.state.pixel_store;
         let align = matches!(pname, PixelStoreParam::PackAlignment | PixelStoreParam::UnpackAlignment);
-        if (align && ![1, 2, 4, 8].contains(&value)) || (!align && value < 0) {
+        let flag = matches!(
+            pname,
+            PixelStoreParam::UnpackLsbFirst
+                | PixelStoreParam::PackLsbFirst
+                | PixelStoreParam::PackSwapBytes
+                | PixelStoreParam::UnpackSwapBytes
+        );
+        if (align && ![1, 2, 4, 8].contains(&value)) || (!align && !flag && value < 0) {
             self.error.set(GlError::InvalidValue);
             return;
         }
@@ -480,6 +488,10 @@ impl Context {
             PixelStoreParam::UnpackRowLength => ps.unpack_row_length = value,
             PixelStoreParam::UnpackSkipRows => ps.unpack_skip_rows = value,
             PixelStoreParam::UnpackSkipPixels => ps.unpack_skip_pixels = value,
+            PixelStoreParam::UnpackLsbFirst => ps.unpack_lsb_first = value != 0,
+            PixelStoreParam::PackLsbFirst => ps.other_flags[0] = value != 0,
+            PixelStoreParam::PackSwapBytes => ps.other_flags[1] = value != 0,
+            PixelStoreParam::UnpackSwapBytes => ps.other_flags[2] = value != 0,
         }
     }
 
@@ -910,6 +922,7 @@ impl Context {
                 vec![b(s.lighting.lights[(p - light_base) as usize].enabled)]
             }
             p if self.texture_get(p).is_some() => self.texture_get(p).unwrap_or_default(),
+            p if self.pixel_get(p).is_some() => self.pixel_get(p).unwrap_or_default(),
             p => match (Capability::try_from(p), ClientArray::try_from(p)) {
                 (Ok(cap), _) => vec![b(self.is_enabled(cap))],
                 (_, Ok(a)) => vec![b(self.is_array_enabled(a))],

@@ -1611,6 +1611,10 @@ typedef float GLclampf;
 
 #define GL_GENERATE_MIPMAP_HINT 33170
 
+#define GL_TEXTURE_DEPTH_SIZE 34890
+
+#define GL_TEXTURE_STENCIL_SIZE 35057
+
 
 
 #ifdef __cplusplus
@@ -2048,6 +2052,148 @@ void glDrawRangeElements(GLenum mode,
                          GLenum ty,
                          const void *indices);
 
+void glRasterPos2s(GLshort x, GLshort y);
+
+void glRasterPos2sv(const GLshort *v);
+
+void glRasterPos2i(GLint x, GLint y);
+
+void glRasterPos2iv(const GLint *v);
+
+void glRasterPos2f(GLfloat x, GLfloat y);
+
+void glRasterPos2fv(const GLfloat *v);
+
+void glRasterPos2d(GLdouble x, GLdouble y);
+
+void glRasterPos2dv(const GLdouble *v);
+
+void glRasterPos3s(GLshort x, GLshort y, GLshort z);
+
+void glRasterPos3sv(const GLshort *v);
+
+void glRasterPos3i(GLint x, GLint y, GLint z);
+
+void glRasterPos3iv(const GLint *v);
+
+void glRasterPos3f(GLfloat x, GLfloat y, GLfloat z);
+
+void glRasterPos3fv(const GLfloat *v);
+
+void glRasterPos3d(GLdouble x, GLdouble y, GLdouble z);
+
+void glRasterPos3dv(const GLdouble *v);
+
+void glRasterPos4s(GLshort x, GLshort y, GLshort z, GLshort w);
+
+void glRasterPos4sv(const GLshort *v);
+
+void glRasterPos4i(GLint x, GLint y, GLint z, GLint w);
+
+void glRasterPos4iv(const GLint *v);
+
+void glRasterPos4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w);
+
+void glRasterPos4fv(const GLfloat *v);
+
+void glRasterPos4d(GLdouble x, GLdouble y, GLdouble z, GLdouble w);
+
+void glRasterPos4dv(const GLdouble *v);
+
+void glWindowPos2s(GLshort x, GLshort y);
+
+void glWindowPos2sv(const GLshort *v);
+
+void glWindowPos2sARB(GLshort x, GLshort y);
+
+void glWindowPos2svARB(const GLshort *v);
+
+void glWindowPos2i(GLint x, GLint y);
+
+void glWindowPos2iv(const GLint *v);
+
+void glWindowPos2iARB(GLint x, GLint y);
+
+void glWindowPos2ivARB(const GLint *v);
+
+void glWindowPos2f(GLfloat x, GLfloat y);
+
+void glWindowPos2fv(const GLfloat *v);
+
+void glWindowPos2fARB(GLfloat x, GLfloat y);
+
+void glWindowPos2fvARB(const GLfloat *v);
+
+void glWindowPos2d(GLdouble x, GLdouble y);
+
+void glWindowPos2dv(const GLdouble *v);
+
+void glWindowPos2dARB(GLdouble x, GLdouble y);
+
+void glWindowPos2dvARB(const GLdouble *v);
+
+void glWindowPos3s(GLshort x, GLshort y, GLshort z);
+
+void glWindowPos3sv(const GLshort *v);
+
+void glWindowPos3sARB(GLshort x, GLshort y, GLshort z);
+
+void glWindowPos3svARB(const GLshort *v);
+
+void glWindowPos3i(GLint x, GLint y, GLint z);
+
+void glWindowPos3iv(const GLint *v);
+
+void glWindowPos3iARB(GLint x, GLint y, GLint z);
+
+void glWindowPos3ivARB(const GLint *v);
+
+void glWindowPos3f(GLfloat x, GLfloat y, GLfloat z);
+
+void glWindowPos3fv(const GLfloat *v);
+
+void glWindowPos3fARB(GLfloat x, GLfloat y, GLfloat z);
+
+void glWindowPos3fvARB(const GLfloat *v);
+
+void glWindowPos3d(GLdouble x, GLdouble y, GLdouble z);
+
+void glWindowPos3dv(const GLdouble *v);
+
+void glWindowPos3dARB(GLdouble x, GLdouble y, GLdouble z);
+
+void glWindowPos3dvARB(const GLdouble *v);
+
+void glBitmap(GLsizei width,
+              GLsizei height,
+              GLfloat xorig,
+              GLfloat yorig,
+              GLfloat xmove,
+              GLfloat ymove,
+              const GLubyte *bitmap);
+
+void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum ty, const void *pixels);
+
+void glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum ty);
+
+void glPixelZoom(GLfloat xfactor, GLfloat yfactor);
+
+void glPixelTransferf(GLenum pname, GLfloat param);
+
+void glPixelTransferi(GLenum pname, GLint param);
+
+void glPixelMapfv(GLenum map, GLsizei mapsize, const GLfloat *values);
+
+void glPixelMapuiv(GLenum map, GLsizei mapsize, const GLuint *values);
+
+void glPixelMapusv(GLenum map, GLsizei mapsize, const GLushort *values);
+
+void glGetPixelMapfv(GLenum map, GLfloat *values);
+
+void glGetPixelMapuiv(GLenum map, GLuint *values);
+
+void glGetPixelMapusv(GLenum map, GLushort *values);
+
 void glGenTextures(GLsizei n, GLuint *textures);
 
 void glDeleteTextures(GLsizei n, const GLuint *textures);
@@ -2185,6 +2331,134 @@ void glActiveTextureARB(GLenum texture);
 void glClientActiveTexture(GLenum texture);
 
 void glClientActiveTextureARB(GLenum texture);
+
+void glMultiTexCoord1s(GLenum target, GLshort s);
+
+void glMultiTexCoord1sv(GLenum target, const GLshort *v);
+
+void glMultiTexCoord1sARB(GLenum target, GLshort s);
+
+void glMultiTexCoord1svARB(GLenum target, const GLshort *v);
+
+void glMultiTexCoord1i(GLenum target, GLint s);
+
+void glMultiTexCoord1iv(GLenum target, const GLint *v);
+
+void glMultiTexCoord1iARB(GLenum target, GLint s);
+
+void glMultiTexCoord1ivARB(GLenum target, const GLint *v);
+
+void glMultiTexCoord1f(GLenum target, GLfloat s);
+
+void glMultiTexCoord1fv(GLenum target, const GLfloat *v);
+
+void glMultiTexCoord1fARB(GLenum target, GLfloat s);
+
+void glMultiTexCoord1fvARB(GLenum target, const GLfloat *v);
+
+void glMultiTexCoord1d(GLenum target, GLdouble s);
+
+void glMultiTexCoord1dv(GLenum target, const GLdouble *v);
+
+void glMultiTexCoord1dARB(GLenum target, GLdouble s);
+
+void glMultiTexCoord1dvARB(GLenum target, const GLdouble *v);
+
+void glMultiTexCoord2s(GLenum target, GLshort s, GLshort t);
+
+void glMultiTexCoord2sv(GLenum target, const GLshort *v);
+
+void glMultiTexCoord2sARB(GLenum target, GLshort s, GLshort t);
+
+void glMultiTexCoord2svARB(GLenum target, const GLshort *v);
+
+void glMultiTexCoord2i(GLenum target, GLint s, GLint t);
+
+void glMultiTexCoord2iv(GLenum target, const GLint *v);
+
+void glMultiTexCoord2iARB(GLenum target, GLint s, GLint t);
+
+void glMultiTexCoord2ivARB(GLenum target, const GLint *v);
+
+void glMultiTexCoord2f(GLenum target, GLfloat s, GLfloat t);
+
+void glMultiTexCoord2fv(GLenum target, const GLfloat *v);
+
+void glMultiTexCoord2fARB(GLenum target, GLfloat s, GLfloat t);
+
+void glMultiTexCoord2fvARB(GLenum target, const GLfloat *v);
+
+void glMultiTexCoord2d(GLenum target, GLdouble s, GLdouble t);
+
+void glMultiTexCoord2dv(GLenum target, const GLdouble *v);
+
+void glMultiTexCoord2dARB(GLenum target, GLdouble s, GLdouble t);
+
+void glMultiTexCoord2dvARB(GLenum target, const GLdouble *v);
+
+void glMultiTexCoord3s(GLenum target, GLshort s, GLshort t, GLshort r);
+
+void glMultiTexCoord3sv(GLenum target, const GLshort *v);
+
+void glMultiTexCoord3sARB(GLenum target, GLshort s, GLshort t, GLshort r);
+
+void glMultiTexCoord3svARB(GLenum target, const GLshort *v);
+
+void glMultiTexCoord3i(GLenum target, GLint s, GLint t, GLint r);
+
+void glMultiTexCoord3iv(GLenum target, const GLint *v);
+
+void glMultiTexCoord3iARB(GLenum target, GLint s, GLint t, GLint r);
+
+void glMultiTexCoord3ivARB(GLenum target, const GLint *v);
+
+void glMultiTexCoord3f(GLenum target, GLfloat s, GLfloat t, GLfloat r);
+
+void glMultiTexCoord3fv(GLenum target, const GLfloat *v);
+
+void glMultiTexCoord3fARB(GLenum target, GLfloat s, GLfloat t, GLfloat r);
+
+void glMultiTexCoord3fvARB(GLenum target, const GLfloat *v);
+
+void glMultiTexCoord3d(GLenum target, GLdouble s, GLdouble t, GLdouble r);
+
+void glMultiTexCoord3dv(GLenum target, const GLdouble *v);
+
+void glMultiTexCoord3dARB(GLenum target, GLdouble s, GLdouble t, GLdouble r);
+
+void glMultiTexCoord3dvARB(GLenum target, const GLdouble *v);
+
+void glMultiTexCoord4s(GLenum target, GLshort s, GLshort t, GLshort r, GLshort q);
+
+void glMultiTexCoord4sv(GLenum target, const GLshort *v);
+
+void glMultiTexCoord4sARB(GLenum target, GLshort s, GLshort t, GLshort r, GLshort q);
+
+void glMultiTexCoord4svARB(GLenum target, const GLshort *v);
+
+void glMultiTexCoord4i(GLenum target, GLint s, GLint t, GLint r, GLint q);
+
+void glMultiTexCoord4iv(GLenum target, const GLint *v);
+
+void glMultiTexCoord4iARB(GLenum target, GLint s, GLint t, GLint r, GLint q);
+
+void glMultiTexCoord4ivARB(GLenum target, const GLint *v);
+
+void glMultiTexCoord4f(GLenum target, GLfloat s, GLfloat t, GLfloat r, GLfloat q);
+
+void glMultiTexCoord4fv(GLenum target, const GLfloat *v);
+
+void glMultiTexCoord4fARB(GLenum target, GLfloat s, GLfloat t, GLfloat r, GLfloat q);
+
+void glMultiTexCoord4fvARB(GLenum target, const GLfloat *v);
+
+void glMultiTexCoord4d(GLenum target, GLdouble s, GLdouble t, GLdouble r, GLdouble q);
+
+void glMultiTexCoord4dv(GLenum target, const GLdouble *v);
+
+void glMultiTexCoord4dARB(GLenum target, GLdouble s, GLdouble t, GLdouble r, GLdouble q);
+
+void glMultiTexCoord4dvARB(GLenum target, const GLdouble *v);
 
 #ifdef __cplusplus
 }  // extern "C"

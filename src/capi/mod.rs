@@ -10,6 +10,7 @@ pub mod glut;
 pub mod glut_exports;
 pub mod glx;
 pub mod osmesa;
+pub mod pixels;
 pub mod texture;
 
 // What `glut_exports` expects of its parent (it is shared with refglut/).

@@ -1,6 +1,9 @@
 //! Texture entry points of OpenGL 1.0–1.3 (objects, images, parameters,
 //! environment, coordinate generation, multitexture).
 #![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments, missing_docs)]
+// The typed variants are written out one per GL type (cbindgen sees no macro
+// output), so the `f32` ones convert to `f32` like the others.
+#![allow(clippy::unnecessary_cast)]
 
 use super::{slice, with_current};
 use crate::consts::*;
@@ -561,7 +564,10 @@ pub extern "C" fn glClientActiveTextureARB(texture: GLenum) {
     glClientActiveTexture(texture);
 }
 
-fn multi_tex_coord(target: GLenum, t: [f32; 4]) {
+/// `glMultiTexCoord`: the given components, the others (0, 0, 0, 1).
+fn multi_tex_coord(target: GLenum, given: &[f32]) {
+    let mut t = [0.0f32, 0.0, 0.0, 1.0];
+    t[..given.len()].copy_from_slice(given);
     with_current((), |c| match target.checked_sub(GL_TEXTURE0) {
         Some(u) if (u as usize) < crate::texture::MAX_TEXTURE_UNITS => c.multi_tex_coord4(u as usize, t),
         // Mesa ignores an out-of-range unit here (no error is raised).
@@ -569,80 +575,418 @@ fn multi_tex_coord(target: GLenum, t: [f32; 4]) {
     });
 }
 
-/// `glMultiTexCoordN{s,i,f,d}[v]` and their ARB names.
-macro_rules! multi_tex_coord {
-    ($($n:literal: $f:ident, $fv:ident, $fa:ident, $fva:ident, $t:ty;)*) => {$(
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $fv(target: GLenum, v: *const $t) {
-            if v.is_null() {
-                return;
-            }
-            let mut t = [0.0f32, 0.0, 0.0, 1.0];
-            for (k, slot) in t.iter_mut().enumerate().take($n) {
-                // SAFETY: the application passes N components.
-                *slot = unsafe { v.add(k).read() } as f32;
-            }
-            multi_tex_coord(target, t);
-        }
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $fva(target: GLenum, v: *const $t) {
-            // SAFETY: forwarded from the caller.
-            unsafe { $fv(target, v) }
-        }
-    )*};
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord1s(target: GLenum, s: GLshort) {
+    multi_tex_coord(target, &[s as f32]);
 }
 
-multi_tex_coord! {
-    1: glMultiTexCoord1s, glMultiTexCoord1sv, glMultiTexCoord1sARB, glMultiTexCoord1svARB, GLshort;
-    1: glMultiTexCoord1i, glMultiTexCoord1iv, glMultiTexCoord1iARB, glMultiTexCoord1ivARB, GLint;
-    1: glMultiTexCoord1f, glMultiTexCoord1fv, glMultiTexCoord1fARB, glMultiTexCoord1fvARB, GLfloat;
-    1: glMultiTexCoord1d, glMultiTexCoord1dv, glMultiTexCoord1dARB, glMultiTexCoord1dvARB, GLdouble;
-    2: glMultiTexCoord2s, glMultiTexCoord2sv, glMultiTexCoord2sARB, glMultiTexCoord2svARB, GLshort;
-    2: glMultiTexCoord2i, glMultiTexCoord2iv, glMultiTexCoord2iARB, glMultiTexCoord2ivARB, GLint;
-    2: glMultiTexCoord2f, glMultiTexCoord2fv, glMultiTexCoord2fARB, glMultiTexCoord2fvARB, GLfloat;
-    2: glMultiTexCoord2d, glMultiTexCoord2dv, glMultiTexCoord2dARB, glMultiTexCoord2dvARB, GLdouble;
-    3: glMultiTexCoord3s, glMultiTexCoord3sv, glMultiTexCoord3sARB, glMultiTexCoord3svARB, GLshort;
-    3: glMultiTexCoord3i, glMultiTexCoord3iv, glMultiTexCoord3iARB, glMultiTexCoord3ivARB, GLint;
-    3: glMultiTexCoord3f, glMultiTexCoord3fv, glMultiTexCoord3fARB, glMultiTexCoord3fvARB, GLfloat;
-    3: glMultiTexCoord3d, glMultiTexCoord3dv, glMultiTexCoord3dARB, glMultiTexCoord3dvARB, GLdouble;
-    4: glMultiTexCoord4s, glMultiTexCoord4sv, glMultiTexCoord4sARB, glMultiTexCoord4svARB, GLshort;
-    4: glMultiTexCoord4i, glMultiTexCoord4iv, glMultiTexCoord4iARB, glMultiTexCoord4ivARB, GLint;
-    4: glMultiTexCoord4f, glMultiTexCoord4fv, glMultiTexCoord4fARB, glMultiTexCoord4fvARB, GLfloat;
-    4: glMultiTexCoord4d, glMultiTexCoord4dv, glMultiTexCoord4dARB, glMultiTexCoord4dvARB, GLdouble;
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord1sv(target: GLenum, v: *const GLshort) {
+    // SAFETY: the application passes 1 components.
+    if let Some(v) = unsafe { slice(v, 1) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
 }
 
-/// The scalar forms: `glMultiTexCoordN{s,i,f,d}(target, s, t, r, q)`.
-macro_rules! multi_tex_coord_scalar {
-    ($($f:ident, $fa:ident, $t:ty, ($($arg:ident),*), $fill:expr;)*) => {$(
-        #[unsafe(no_mangle)]
-        pub extern "C" fn $f(target: GLenum, $($arg: $t),*) {
-            let given = [$($arg as f32),*];
-            let mut t: [f32; 4] = $fill;
-            t[..given.len()].copy_from_slice(&given);
-            multi_tex_coord(target, t);
-        }
-        #[unsafe(no_mangle)]
-        pub extern "C" fn $fa(target: GLenum, $($arg: $t),*) {
-            $f(target, $($arg),*)
-        }
-    )*};
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord1sARB(target: GLenum, s: GLshort) {
+    multi_tex_coord(target, &[s as f32]);
 }
 
-multi_tex_coord_scalar! {
-    glMultiTexCoord1s, glMultiTexCoord1sARB, GLshort, (s), [0.0, 0.0, 0.0, 1.0];
-    glMultiTexCoord1i, glMultiTexCoord1iARB, GLint, (s), [0.0, 0.0, 0.0, 1.0];
-    glMultiTexCoord1f, glMultiTexCoord1fARB, GLfloat, (s), [0.0, 0.0, 0.0, 1.0];
-    glMultiTexCoord1d, glMultiTexCoord1dARB, GLdouble, (s), [0.0, 0.0, 0.0, 1.0];
-    glMultiTexCoord2s, glMultiTexCoord2sARB, GLshort, (s, t), [0.0, 0.0, 0.0, 1.0];
-    glMultiTexCoord2i, glMultiTexCoord2iARB, GLint, (s, t), [0.0, 0.0, 0.0, 1.0];
-    glMultiTexCoord2f, glMultiTexCoord2fARB, GLfloat, (s, t), [0.0, 0.0, 0.0, 1.0];
-    glMultiTexCoord2d, glMultiTexCoord2dARB, GLdouble, (s, t), [0.0, 0.0, 0.0, 1.0];
-    glMultiTexCoord3s, glMultiTexCoord3sARB, GLshort, (s, t, r), [0.0, 0.0, 0.0, 1.0];
-    glMultiTexCoord3i, glMultiTexCoord3iARB, GLint, (s, t, r), [0.0, 0.0, 0.0, 1.0];
-    glMultiTexCoord3f, glMultiTexCoord3fARB, GLfloat, (s, t, r), [0.0, 0.0, 0.0, 1.0];
-    glMultiTexCoord3d, glMultiTexCoord3dARB, GLdouble, (s, t, r), [0.0, 0.0, 0.0, 1.0];
-    glMultiTexCoord4s, glMultiTexCoord4sARB, GLshort, (s, t, r, q), [0.0; 4];
-    glMultiTexCoord4i, glMultiTexCoord4iARB, GLint, (s, t, r, q), [0.0; 4];
-    glMultiTexCoord4f, glMultiTexCoord4fARB, GLfloat, (s, t, r, q), [0.0; 4];
-    glMultiTexCoord4d, glMultiTexCoord4dARB, GLdouble, (s, t, r, q), [0.0; 4];
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord1svARB(target: GLenum, v: *const GLshort) {
+    // SAFETY: the application passes 1 components.
+    if let Some(v) = unsafe { slice(v, 1) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord1i(target: GLenum, s: GLint) {
+    multi_tex_coord(target, &[s as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord1iv(target: GLenum, v: *const GLint) {
+    // SAFETY: the application passes 1 components.
+    if let Some(v) = unsafe { slice(v, 1) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord1iARB(target: GLenum, s: GLint) {
+    multi_tex_coord(target, &[s as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord1ivARB(target: GLenum, v: *const GLint) {
+    // SAFETY: the application passes 1 components.
+    if let Some(v) = unsafe { slice(v, 1) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord1f(target: GLenum, s: GLfloat) {
+    multi_tex_coord(target, &[s as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord1fv(target: GLenum, v: *const GLfloat) {
+    // SAFETY: the application passes 1 components.
+    if let Some(v) = unsafe { slice(v, 1) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord1fARB(target: GLenum, s: GLfloat) {
+    multi_tex_coord(target, &[s as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord1fvARB(target: GLenum, v: *const GLfloat) {
+    // SAFETY: the application passes 1 components.
+    if let Some(v) = unsafe { slice(v, 1) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord1d(target: GLenum, s: GLdouble) {
+    multi_tex_coord(target, &[s as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord1dv(target: GLenum, v: *const GLdouble) {
+    // SAFETY: the application passes 1 components.
+    if let Some(v) = unsafe { slice(v, 1) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord1dARB(target: GLenum, s: GLdouble) {
+    multi_tex_coord(target, &[s as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord1dvARB(target: GLenum, v: *const GLdouble) {
+    // SAFETY: the application passes 1 components.
+    if let Some(v) = unsafe { slice(v, 1) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord2s(target: GLenum, s: GLshort, t: GLshort) {
+    multi_tex_coord(target, &[s as f32, t as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord2sv(target: GLenum, v: *const GLshort) {
+    // SAFETY: the application passes 2 components.
+    if let Some(v) = unsafe { slice(v, 2) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord2sARB(target: GLenum, s: GLshort, t: GLshort) {
+    multi_tex_coord(target, &[s as f32, t as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord2svARB(target: GLenum, v: *const GLshort) {
+    // SAFETY: the application passes 2 components.
+    if let Some(v) = unsafe { slice(v, 2) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord2i(target: GLenum, s: GLint, t: GLint) {
+    multi_tex_coord(target, &[s as f32, t as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord2iv(target: GLenum, v: *const GLint) {
+    // SAFETY: the application passes 2 components.
+    if let Some(v) = unsafe { slice(v, 2) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord2iARB(target: GLenum, s: GLint, t: GLint) {
+    multi_tex_coord(target, &[s as f32, t as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord2ivARB(target: GLenum, v: *const GLint) {
+    // SAFETY: the application passes 2 components.
+    if let Some(v) = unsafe { slice(v, 2) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord2f(target: GLenum, s: GLfloat, t: GLfloat) {
+    multi_tex_coord(target, &[s as f32, t as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord2fv(target: GLenum, v: *const GLfloat) {
+    // SAFETY: the application passes 2 components.
+    if let Some(v) = unsafe { slice(v, 2) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord2fARB(target: GLenum, s: GLfloat, t: GLfloat) {
+    multi_tex_coord(target, &[s as f32, t as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord2fvARB(target: GLenum, v: *const GLfloat) {
+    // SAFETY: the application passes 2 components.
+    if let Some(v) = unsafe { slice(v, 2) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord2d(target: GLenum, s: GLdouble, t: GLdouble) {
+    multi_tex_coord(target, &[s as f32, t as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord2dv(target: GLenum, v: *const GLdouble) {
+    // SAFETY: the application passes 2 components.
+    if let Some(v) = unsafe { slice(v, 2) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord2dARB(target: GLenum, s: GLdouble, t: GLdouble) {
+    multi_tex_coord(target, &[s as f32, t as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord2dvARB(target: GLenum, v: *const GLdouble) {
+    // SAFETY: the application passes 2 components.
+    if let Some(v) = unsafe { slice(v, 2) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord3s(target: GLenum, s: GLshort, t: GLshort, r: GLshort) {
+    multi_tex_coord(target, &[s as f32, t as f32, r as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord3sv(target: GLenum, v: *const GLshort) {
+    // SAFETY: the application passes 3 components.
+    if let Some(v) = unsafe { slice(v, 3) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord3sARB(target: GLenum, s: GLshort, t: GLshort, r: GLshort) {
+    multi_tex_coord(target, &[s as f32, t as f32, r as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord3svARB(target: GLenum, v: *const GLshort) {
+    // SAFETY: the application passes 3 components.
+    if let Some(v) = unsafe { slice(v, 3) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord3i(target: GLenum, s: GLint, t: GLint, r: GLint) {
+    multi_tex_coord(target, &[s as f32, t as f32, r as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord3iv(target: GLenum, v: *const GLint) {
+    // SAFETY: the application passes 3 components.
+    if let Some(v) = unsafe { slice(v, 3) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord3iARB(target: GLenum, s: GLint, t: GLint, r: GLint) {
+    multi_tex_coord(target, &[s as f32, t as f32, r as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord3ivARB(target: GLenum, v: *const GLint) {
+    // SAFETY: the application passes 3 components.
+    if let Some(v) = unsafe { slice(v, 3) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord3f(target: GLenum, s: GLfloat, t: GLfloat, r: GLfloat) {
+    multi_tex_coord(target, &[s as f32, t as f32, r as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord3fv(target: GLenum, v: *const GLfloat) {
+    // SAFETY: the application passes 3 components.
+    if let Some(v) = unsafe { slice(v, 3) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord3fARB(target: GLenum, s: GLfloat, t: GLfloat, r: GLfloat) {
+    multi_tex_coord(target, &[s as f32, t as f32, r as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord3fvARB(target: GLenum, v: *const GLfloat) {
+    // SAFETY: the application passes 3 components.
+    if let Some(v) = unsafe { slice(v, 3) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord3d(target: GLenum, s: GLdouble, t: GLdouble, r: GLdouble) {
+    multi_tex_coord(target, &[s as f32, t as f32, r as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord3dv(target: GLenum, v: *const GLdouble) {
+    // SAFETY: the application passes 3 components.
+    if let Some(v) = unsafe { slice(v, 3) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord3dARB(target: GLenum, s: GLdouble, t: GLdouble, r: GLdouble) {
+    multi_tex_coord(target, &[s as f32, t as f32, r as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord3dvARB(target: GLenum, v: *const GLdouble) {
+    // SAFETY: the application passes 3 components.
+    if let Some(v) = unsafe { slice(v, 3) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord4s(target: GLenum, s: GLshort, t: GLshort, r: GLshort, q: GLshort) {
+    multi_tex_coord(target, &[s as f32, t as f32, r as f32, q as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord4sv(target: GLenum, v: *const GLshort) {
+    // SAFETY: the application passes 4 components.
+    if let Some(v) = unsafe { slice(v, 4) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord4sARB(target: GLenum, s: GLshort, t: GLshort, r: GLshort, q: GLshort) {
+    multi_tex_coord(target, &[s as f32, t as f32, r as f32, q as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord4svARB(target: GLenum, v: *const GLshort) {
+    // SAFETY: the application passes 4 components.
+    if let Some(v) = unsafe { slice(v, 4) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord4i(target: GLenum, s: GLint, t: GLint, r: GLint, q: GLint) {
+    multi_tex_coord(target, &[s as f32, t as f32, r as f32, q as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord4iv(target: GLenum, v: *const GLint) {
+    // SAFETY: the application passes 4 components.
+    if let Some(v) = unsafe { slice(v, 4) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord4iARB(target: GLenum, s: GLint, t: GLint, r: GLint, q: GLint) {
+    multi_tex_coord(target, &[s as f32, t as f32, r as f32, q as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord4ivARB(target: GLenum, v: *const GLint) {
+    // SAFETY: the application passes 4 components.
+    if let Some(v) = unsafe { slice(v, 4) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord4f(target: GLenum, s: GLfloat, t: GLfloat, r: GLfloat, q: GLfloat) {
+    multi_tex_coord(target, &[s as f32, t as f32, r as f32, q as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord4fv(target: GLenum, v: *const GLfloat) {
+    // SAFETY: the application passes 4 components.
+    if let Some(v) = unsafe { slice(v, 4) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord4fARB(target: GLenum, s: GLfloat, t: GLfloat, r: GLfloat, q: GLfloat) {
+    multi_tex_coord(target, &[s as f32, t as f32, r as f32, q as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord4fvARB(target: GLenum, v: *const GLfloat) {
+    // SAFETY: the application passes 4 components.
+    if let Some(v) = unsafe { slice(v, 4) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord4d(target: GLenum, s: GLdouble, t: GLdouble, r: GLdouble, q: GLdouble) {
+    multi_tex_coord(target, &[s as f32, t as f32, r as f32, q as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord4dv(target: GLenum, v: *const GLdouble) {
+    // SAFETY: the application passes 4 components.
+    if let Some(v) = unsafe { slice(v, 4) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord4dARB(target: GLenum, s: GLdouble, t: GLdouble, r: GLdouble, q: GLdouble) {
+    multi_tex_coord(target, &[s as f32, t as f32, r as f32, q as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord4dvARB(target: GLenum, v: *const GLdouble) {
+    // SAFETY: the application passes 4 components.
+    if let Some(v) = unsafe { slice(v, 4) } {
+        multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
+    }
 }

@@ -3,6 +3,7 @@
 pub mod fragment;
 pub mod framebuffer;
 pub mod line;
+pub mod pixels;
 pub mod point;
 pub mod setup;
 pub mod span;

@@ -421,6 +421,14 @@ gl_enum! {
         UnpackSkipRows = GL_UNPACK_SKIP_ROWS,
         /// `GL_UNPACK_SKIP_PIXELS`
         UnpackSkipPixels = GL_UNPACK_SKIP_PIXELS,
+        /// `GL_UNPACK_LSB_FIRST`
+        UnpackLsbFirst = GL_UNPACK_LSB_FIRST,
+        /// `GL_PACK_LSB_FIRST`
+        PackLsbFirst = GL_PACK_LSB_FIRST,
+        /// `GL_PACK_SWAP_BYTES`
+        PackSwapBytes = GL_PACK_SWAP_BYTES,
+        /// `GL_UNPACK_SWAP_BYTES`
+        UnpackSwapBytes = GL_UNPACK_SWAP_BYTES,
     }
 }
 

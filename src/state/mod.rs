@@ -4,6 +4,7 @@ pub mod enums;
 pub mod error;
 pub mod lighting;
 pub mod matrix;
+pub mod pixel;
 pub mod raster;
 
 use enums::MatrixMode;
@@ -124,6 +125,10 @@ pub struct PixelStore {
     pub unpack_skip_rows: i32,
     /// `GL_UNPACK_SKIP_PIXELS`
     pub unpack_skip_pixels: i32,
+    /// `GL_UNPACK_LSB_FIRST` (bitmaps: bit 0 is the leftmost pixel).
+    pub unpack_lsb_first: bool,
+    /// `GL_PACK_LSB_FIRST`, `GL_PACK_SWAP_BYTES`, `GL_UNPACK_SWAP_BYTES` (stored).
+    pub other_flags: [bool; 3],
 }
 
 impl Default for PixelStore {
@@ -137,6 +142,8 @@ impl Default for PixelStore {
             unpack_row_length: 0,
             unpack_skip_rows: 0,
             unpack_skip_pixels: 0,
+            unpack_lsb_first: false,
+            other_flags: [false; 3],
         }
     }
 }
@@ -162,6 +169,8 @@ pub struct State {
     pub list_base: u32,
     /// Texture units: enables, bindings, environment, coordinate generation.
     pub texture: crate::texture::TextureState,
+    /// The raster position and the pixel-rectangle state.
+    pub pixel: pixel::PixelState,
 }
 
 impl State {
@@ -177,6 +186,7 @@ impl State {
             stored_caps: Vec::new(),
             list_base: 0,
             texture: crate::texture::TextureState::default(),
+            pixel: pixel::PixelState::initial(),
         }
     }
 }

@@ -141,11 +141,8 @@ impl Sampler {
     /// The filtered texel at normalized (s, t), RGBA in [0, 1].
     pub fn sample(&self, s: f32, t: f32, lod: Option<Lod>) -> [f32; 4] {
         let p = *self.params();
-        let lod = lod.unwrap_or(Lod {
-            minify: p.min_filter.image_linear() == p.mag_filter.image_linear(),
-            level: 0,
-            fraction: 0.0,
-        });
+        // No derivatives (pixel rectangles): rho = 0, magnification.
+        let lod = lod.unwrap_or(Lod { minify: false, level: 0, fraction: 0.0 });
         let (filter, mip) = if lod.minify || !self.needs_lod() {
             (p.min_filter, p.min_filter.mip())
         } else {

@@ -287,6 +287,49 @@ pub fn unpack_rgba8(
     out
 }
 
+/// Read a rectangle's groups as normalized RGBA in `f32` (no 8-bit rounding),
+/// bottom row first: for depth values and pixel transfer.
+pub fn unpack_rgba_f32(
+    data: &[u8],
+    layout: &Layout,
+    width: usize,
+    height: usize,
+    format: ClientFormat,
+    ty: ClientType,
+) -> Vec<[f32; 4]> {
+    let mut out = Vec::with_capacity(width * height);
+    for row in 0..height {
+        let base = layout.start + row * layout.row_stride;
+        for col in 0..width {
+            let at = base + col * layout.group;
+            out.push(group_rgba(&data[at..at + layout.group], format, ty));
+        }
+    }
+    out
+}
+
+/// Read a rectangle of unnormalized integers (stencil indices), bottom row first.
+pub fn unpack_indices(data: &[u8], layout: &Layout, width: usize, height: usize, ty: ClientType) -> Vec<i64> {
+    let mut out = Vec::with_capacity(width * height);
+    for row in 0..height {
+        let base = layout.start + row * layout.row_stride;
+        for col in 0..width {
+            let at = base + col * layout.group;
+            let g = &data[at..at + layout.group];
+            out.push(match ty {
+                ClientType::Plain { float: true, .. } => f32::from_bits(read_uint(&g[..4])) as i64,
+                ClientType::Plain { bytes, signed: true, .. } => {
+                    let bits = bytes as u32 * 8;
+                    (((read_uint(&g[..bytes]) << (32 - bits)) as i32) >> (32 - bits)) as i64
+                }
+                ClientType::Plain { bytes, .. } => read_uint(&g[..bytes]) as i64,
+                ClientType::Packed { bytes, .. } => read_uint(&g[..bytes]) as i64,
+            });
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -440,3 +440,34 @@ impl DrawContext<'_> {
         draw_point(fb, &self.ops, self.region, &v.screen, self.point_size, v.screen.color, self.texturing);
     }
 }
+
+/// `glRasterPos`: the current attributes at object position `position` taken
+/// through the vertex stage as a vertex would be (transform, lighting,
+/// texture coordinates); invalid when the point is clipped (frustum or user
+/// planes), as Mesa's feedback stage finds.
+pub fn raster_position(state: &State, fb_height: usize, position: [f32; 4]) -> crate::state::pixel::RasterPos {
+    let mut rp = state.pixel.raster;
+    let map = window_map(state, fb_height);
+    let user = user_planes(state);
+    let mut v = VertexIn::with_current(&state.current);
+    v.position = position;
+    let batch = Batch { vertices: vec![v], materials: vec![state.lighting.materials], uniform_color: false };
+    let all_units: Vec<usize> = (0..crate::texture::MAX_TEXTURE_UNITS).collect();
+    let coords = TexCoordStage::new(state, &all_units);
+    let Some(out) = vertex_stage(state, &map, &batch, &user, Some(&coords)).pop() else {
+        return rp;
+    };
+    if out.mask != 0 || !out.clip.iter().all(|c| c.is_finite()) {
+        rp.valid = false;
+        return rp;
+    }
+    let s = &out.screen;
+    rp.valid = true;
+    rp.window = [s.x, fb_height as f32 - s.y, s.z, s.oow];
+    rp.color = s.color;
+    rp.secondary = s.spec;
+    rp.texcoords = s.tex;
+    let eye = transform4(&state.transform.modelview.top().m, &position);
+    rp.distance = (eye[0] * eye[0] + eye[1] * eye[1] + eye[2] * eye[2]).sqrt();
+    rp
+}

@@ -1,0 +1,401 @@
+//! The raster position and pixel rectangles: `glRasterPos`, `glWindowPos`,
+//! `glBitmap`, `glDrawPixels`, `glCopyPixels`, `glPixelZoom`,
+//! `glPixelTransfer`, `glPixelMap`.
+
+use super::Context;
+use crate::consts::*;
+use crate::raster::fragment::FragmentOps;
+use crate::raster::pixels::{PixelWriter, dest_range, source_index};
+use crate::state::error::GlError;
+use crate::state::pixel::MAX_PIXEL_MAP_TABLE;
+use crate::texture::stage::Texturing;
+use crate::texture::unpack::{ClientFormat, ClientType, Layout, unpack_indices, unpack_rgba_f32, unpack_rgba8};
+use crate::tnl;
+
+/// What a pixel rectangle holds.
+enum Rect {
+    /// Colours, normalized.
+    Color(Vec<[f32; 4]>),
+    /// Depth values in [0, 1].
+    Depth(Vec<f32>),
+    /// Stencil indices.
+    Stencil(Vec<i64>),
+}
+
+/// `f32(1/255)`: what llvmpipe turns an 8-bit texel into a float with (Mesa
+/// draws pixel rectangles as a texture).
+const INV_255: f32 = (1.0f64 / 255.0) as f32;
+
+impl Context {
+    /// `glRasterPos4f`.
+    pub fn raster_pos(&mut self, position: [f32; 4]) {
+        compile!(self; |c| c.raster_pos(position));
+        if !self.outside_begin() {
+            return;
+        }
+        self.state.pixel.raster = tnl::raster_position(&self.state, self.framebuffer.height(), position);
+    }
+
+    /// `glWindowPos3f`: window coordinates directly, the depth through the depth range.
+    pub fn window_pos(&mut self, x: f32, y: f32, z: f32) {
+        compile!(self; |c| c.window_pos(x, y, z));
+        if !self.outside_begin() {
+            return;
+        }
+        let [n, f] = self.state.viewport.depth_range;
+        let rp = &mut self.state.pixel.raster;
+        let zc = z.clamp(0.0, 1.0) as f64;
+        rp.window = [x, y, (n + zc * (f - n)) as f32, 1.0];
+        rp.valid = true;
+        rp.color = self.state.current.color.map(|c| c.clamp(0.0, 1.0));
+        rp.texcoords = self.state.current.texcoord;
+        rp.distance = 0.0;
+    }
+
+    /// `glPixelZoom`.
+    pub fn pixel_zoom(&mut self, x: f32, y: f32) {
+        compile!(self; |c| c.pixel_zoom(x, y));
+        if self.outside_begin() {
+            self.state.pixel.zoom = [x, y];
+        }
+    }
+
+    /// `glPixelTransferf`.
+    pub fn pixel_transfer(&mut self, pname: u32, value: f32) {
+        compile!(self; |c| c.pixel_transfer(pname, value));
+        if !self.outside_begin() {
+            return;
+        }
+        let t = &mut self.state.pixel.transfer;
+        match pname {
+            GL_RED_SCALE => t.scale[0] = value,
+            GL_GREEN_SCALE => t.scale[1] = value,
+            GL_BLUE_SCALE => t.scale[2] = value,
+            GL_ALPHA_SCALE => t.scale[3] = value,
+            GL_RED_BIAS => t.bias[0] = value,
+            GL_GREEN_BIAS => t.bias[1] = value,
+            GL_BLUE_BIAS => t.bias[2] = value,
+            GL_ALPHA_BIAS => t.bias[3] = value,
+            GL_DEPTH_SCALE => t.depth[0] = value,
+            GL_DEPTH_BIAS => t.depth[1] = value,
+            GL_MAP_COLOR => t.map_color = value != 0.0,
+            GL_MAP_STENCIL => t.map_stencil = value != 0.0,
+            GL_INDEX_SHIFT => t.index_shift = value as i32,
+            GL_INDEX_OFFSET => t.index_offset = value as i32,
+            _ => self.error.set(GlError::InvalidEnum),
+        }
+    }
+
+    /// `glGetFloatv` of a pixel-transfer value (`None` when `pname` is not one).
+    pub(super) fn pixel_get(&self, pname: u32) -> Option<Vec<f64>> {
+        let p = &self.state.pixel;
+        let t = &p.transfer;
+        let r = &p.raster;
+        let f = |v: f32| vec![v as f64];
+        let f4 = |v: [f32; 4]| v.iter().map(|&x| x as f64).collect::<Vec<_>>();
+        Some(match pname {
+            GL_RED_SCALE => f(t.scale[0]),
+            GL_GREEN_SCALE => f(t.scale[1]),
+            GL_BLUE_SCALE => f(t.scale[2]),
+            GL_ALPHA_SCALE => f(t.scale[3]),
+            GL_RED_BIAS => f(t.bias[0]),
+            GL_GREEN_BIAS => f(t.bias[1]),
+            GL_BLUE_BIAS => f(t.bias[2]),
+            GL_ALPHA_BIAS => f(t.bias[3]),
+            GL_DEPTH_SCALE => f(t.depth[0]),
+            GL_DEPTH_BIAS => f(t.depth[1]),
+            GL_MAP_COLOR => f(t.map_color as u8 as f32),
+            GL_MAP_STENCIL => f(t.map_stencil as u8 as f32),
+            GL_INDEX_SHIFT => f(t.index_shift as f32),
+            GL_INDEX_OFFSET => f(t.index_offset as f32),
+            GL_ZOOM_X => f(p.zoom[0]),
+            GL_ZOOM_Y => f(p.zoom[1]),
+            GL_CURRENT_RASTER_POSITION => f4(r.window),
+            GL_CURRENT_RASTER_POSITION_VALID => f(r.valid as u8 as f32),
+            GL_CURRENT_RASTER_COLOR => f4(r.color),
+            GL_CURRENT_RASTER_TEXTURE_COORDS => f4(r.texcoords[self.state.texture.active]),
+            GL_CURRENT_RASTER_DISTANCE => f(r.distance),
+            GL_MAX_PIXEL_MAP_TABLE => f(MAX_PIXEL_MAP_TABLE as f32),
+            p if (GL_PIXEL_MAP_I_TO_I_SIZE..=GL_PIXEL_MAP_A_TO_A_SIZE).contains(&p) => {
+                f(self.state.pixel.maps.maps[(p - GL_PIXEL_MAP_I_TO_I_SIZE) as usize].len() as f32)
+            }
+            _ => return None,
+        })
+    }
+
+    /// `glPixelMapfv` (the integer forms normalize first where GL says so).
+    pub fn pixel_map(&mut self, map: u32, values: &[f32]) {
+        compile!(self, let values = values.to_vec(); |c| c.pixel_map(map, &values));
+        if !self.outside_begin() {
+            return;
+        }
+        let Some(k) = map.checked_sub(GL_PIXEL_MAP_I_TO_I).filter(|&k| k < 10) else {
+            return self.error.set(GlError::InvalidEnum);
+        };
+        let n = values.len();
+        // The index-to-x maps need a power-of-two size.
+        if n == 0 || n > MAX_PIXEL_MAP_TABLE || (k < 6 && !n.is_power_of_two()) {
+            return self.error.set(GlError::InvalidValue);
+        }
+        let clamp = k >= 2; // maps to colours hold [0, 1]
+        self.state.pixel.maps.maps[k as usize] =
+            values.iter().map(|&v| if clamp { v.clamp(0.0, 1.0) } else { v }).collect();
+    }
+
+    /// `glGetPixelMapfv`.
+    pub fn get_pixel_map(&mut self, map: u32) -> Option<Vec<f32>> {
+        if !self.outside_begin() {
+            return None;
+        }
+        match map.checked_sub(GL_PIXEL_MAP_I_TO_I).filter(|&k| k < 10) {
+            Some(k) => Some(self.state.pixel.maps.maps[k as usize].clone()),
+            None => {
+                self.error.set(GlError::InvalidEnum);
+                None
+            }
+        }
+    }
+
+    /// Scale, bias and map a colour as `glPixelTransfer` says.
+    fn transfer_color(&self, c: [f32; 4]) -> [f32; 4] {
+        let t = &self.state.pixel.transfer;
+        let mut out: [f32; 4] = std::array::from_fn(|k| (c[k] * t.scale[k] + t.bias[k]).clamp(0.0, 1.0));
+        if t.map_color {
+            // GL_PIXEL_MAP_R_TO_R ... A_TO_A are maps 6..9.
+            out = std::array::from_fn(|k| self.state.pixel.maps.lookup(6 + k, out[k]));
+        }
+        out
+    }
+
+    /// Bytes of client data a `glDrawPixels`/`glBitmap` rectangle covers, or
+    /// `None` for arguments the command will reject anyway.
+    pub fn pixel_rect_bytes(&self, width: i32, height: i32, format: u32, ty: u32) -> Option<usize> {
+        if width < 0 || height < 0 {
+            return None;
+        }
+        let ps = &self.state.pixel_store;
+        if ty == GL_BITMAP {
+            let row = (width as usize).div_ceil(8);
+            let row_len = if ps.unpack_row_length > 0 { (ps.unpack_row_length as usize).div_ceil(8) } else { row };
+            let align = ps.unpack_alignment.max(1) as usize;
+            let stride = row_len.div_ceil(align) * align;
+            let skip = ps.unpack_skip_rows as usize * stride + ps.unpack_skip_pixels as usize / 8;
+            return Some(if height == 0 { 0 } else { skip + (height as usize - 1) * stride + row + 1 });
+        }
+        let (f, t) = (pixel_format(format)?, ClientType::from_gl(ty)?);
+        Some(Layout::unpack(ps, width as usize, f, t).span(width as usize, height as usize))
+    }
+
+    /// The fragment stage of a pixel rectangle and the texturing it gets.
+    fn pixel_ops(&self) -> (FragmentOps, Option<Texturing>) {
+        let mut ops =
+            FragmentOps::from_state(&self.state, self.framebuffer.depth_bits > 0, self.framebuffer.stencil_bits);
+        // Rectangles take no polygon offset and no secondary colour.
+        ops.polygon_offset = None;
+        ops.add_secondary = false;
+        ops.wide = None;
+        (ops, Texturing::new(&self.state, &self.textures))
+    }
+
+    /// Write a rectangle of `width`×`height` values at the raster position,
+    /// zoomed, into every drawn colour buffer.
+    fn write_rect(&mut self, width: usize, height: usize, rect: &Rect) {
+        let rp = self.state.pixel.raster;
+        if !rp.valid {
+            return;
+        }
+        let [zx, zy] = self.state.pixel.zoom;
+        let (ops, texturing) = self.pixel_ops();
+        let raster_color = rp.color;
+        self.with_draw_buffer(|c| {
+            let region = tnl::draw_region(&c.state, &c.framebuffer);
+            let writer = PixelWriter::new(&c.framebuffer, ops, region, texturing.as_ref(), &rp.texcoords);
+            let stencil_mask = c.state.raster.stencil.write_mask as u8;
+            let has_stencil = c.framebuffer.stencil_bits > 0;
+            for y in dest_range(rp.window[1], zy, height) {
+                let Some(j) = source_index(y, rp.window[1], zy, height) else { continue };
+                for x in dest_range(rp.window[0], zx, width) {
+                    let Some(i) = source_index(x, rp.window[0], zx, width) else { continue };
+                    let k = j * width + i;
+                    match rect {
+                        Rect::Color(colors) => writer.fragment(&mut c.framebuffer, x, y, rp.window[2], colors[k]),
+                        Rect::Depth(depths) => writer.fragment(&mut c.framebuffer, x, y, depths[k], raster_color),
+                        Rect::Stencil(values) => {
+                            if has_stencil && writer.inside(x, y) {
+                                let fb = &mut c.framebuffer;
+                                let at = fb.index(x as usize, fb.height() - 1 - y as usize);
+                                let v = values[k] as u8;
+                                fb.stencil[at] = (fb.stencil[at] & !stencil_mask) | (v & stencil_mask);
+                            }
+                        }
+                    }
+                }
+            }
+        });
+    }
+
+    /// `glDrawPixels`; `data` holds `pixel_rect_bytes` bytes.
+    pub fn draw_pixels(&mut self, width: i32, height: i32, format: u32, ty: u32, data: &[u8]) {
+        compile!(self, let data = data.to_vec(), let ps = self.state.pixel_store;
+            |c| c.with_unpack(ps, |c| c.draw_pixels(width, height, format, ty, &data)));
+        if !self.outside_begin() {
+            return;
+        }
+        if width < 0 || height < 0 {
+            return self.error.set(GlError::InvalidValue);
+        }
+        let (Some(f), Some(t)) = (pixel_format(format), ClientType::from_gl(ty)) else {
+            return self.error.set(GlError::InvalidEnum);
+        };
+        let special = matches!(format, GL_DEPTH_COMPONENT | GL_STENCIL_INDEX);
+        if (!special && !t.fits(f)) || (special && matches!(t, ClientType::Packed { .. })) {
+            return self.error.set(GlError::InvalidOperation);
+        }
+        if (format == GL_DEPTH_COMPONENT && self.framebuffer.depth_bits == 0)
+            || (format == GL_STENCIL_INDEX && self.framebuffer.stencil_bits == 0)
+        {
+            return self.error.set(GlError::InvalidOperation);
+        }
+        let (w, h) = (width as usize, height as usize);
+        let layout = Layout::unpack(&self.state.pixel_store, w, f, t);
+        if data.len() < layout.span(w, h) {
+            return self.error.set(GlError::InvalidOperation);
+        }
+        let rect = match format {
+            GL_DEPTH_COMPONENT => {
+                let [scale, bias] = self.state.pixel.transfer.depth;
+                let v = unpack_rgba_f32(data, &layout, w, h, f, t);
+                Rect::Depth(v.iter().map(|c| (c[0] * scale + bias).clamp(0.0, 1.0)).collect())
+            }
+            GL_STENCIL_INDEX => {
+                let tr = &self.state.pixel.transfer;
+                let shift = |v: i64| {
+                    if tr.index_shift >= 0 { v << tr.index_shift.min(62) } else { v >> (-tr.index_shift).min(62) }
+                };
+                let v = unpack_indices(data, &layout, w, h, t);
+                Rect::Stencil(v.into_iter().map(|v| shift(v) + tr.index_offset as i64).collect())
+            }
+            _ if self.state.pixel.transfer.is_identity() && ty == GL_UNSIGNED_BYTE => {
+                let v = unpack_rgba8(data, &layout, w, h, f, t);
+                Rect::Color(v.iter().map(|p| p.map(|c| c as f32 * INV_255)).collect())
+            }
+            _ => {
+                let v = unpack_rgba_f32(data, &layout, w, h, f, t);
+                Rect::Color(v.into_iter().map(|c| self.transfer_color(c)).collect())
+            }
+        };
+        self.write_rect(w, h, &rect);
+    }
+
+    /// `glCopyPixels`.
+    pub fn copy_pixels(&mut self, x: i32, y: i32, width: i32, height: i32, ty: u32) {
+        compile!(self; |c| c.copy_pixels(x, y, width, height, ty));
+        if !self.outside_begin() {
+            return;
+        }
+        if !matches!(ty, GL_COLOR | GL_DEPTH | GL_STENCIL) {
+            return self.error.set(GlError::InvalidEnum);
+        }
+        if width < 0 || height < 0 {
+            return self.error.set(GlError::InvalidValue);
+        }
+        if (ty == GL_DEPTH && self.framebuffer.depth_bits == 0)
+            || (ty == GL_STENCIL && self.framebuffer.stencil_bits == 0)
+        {
+            return self.error.set(GlError::InvalidOperation);
+        }
+        let (w, h) = (width as usize, height as usize);
+        let fb = &self.framebuffer;
+        let inside = |gx: i32, gy: i32| gx >= 0 && gy >= 0 && (gx as usize) < fb.width() && (gy as usize) < fb.height();
+        let index = |gx: i32, gy: i32| fb.index(gx as usize, fb.height() - 1 - gy as usize);
+        let plane = fb.read_plane(self.state.raster.read_buffer.plane(fb.double_buffered()).unwrap_or(true));
+        let mut colors = Vec::new();
+        let mut depths = Vec::new();
+        let mut stencils = Vec::new();
+        for row in 0..h as i32 {
+            for col in 0..w as i32 {
+                let (gx, gy) = (x + col, y + row);
+                let ok = inside(gx, gy);
+                match ty {
+                    GL_COLOR => colors.push(if ok { plane[index(gx, gy)] } else { [0; 4] }),
+                    GL_DEPTH => depths.push(if ok { fb.depth[index(gx, gy)] as f32 / 16_777_215.0 } else { 0.0 }),
+                    _ => stencils.push(if ok { fb.stencil[index(gx, gy)] as i64 } else { 0 }),
+                }
+            }
+        }
+        let rect = match ty {
+            GL_COLOR if self.state.pixel.transfer.is_identity() => {
+                Rect::Color(colors.iter().map(|p| p.map(|c| c as f32 * INV_255)).collect())
+            }
+            GL_COLOR => {
+                Rect::Color(colors.iter().map(|p| self.transfer_color(p.map(|c| c as f32 * INV_255))).collect())
+            }
+            GL_DEPTH => {
+                let [scale, bias] = self.state.pixel.transfer.depth;
+                Rect::Depth(depths.into_iter().map(|d| (d * scale + bias).clamp(0.0, 1.0)).collect())
+            }
+            _ => Rect::Stencil(stencils),
+        };
+        self.write_rect(w, h, &rect);
+    }
+
+    /// `glBitmap`; `data` holds `pixel_rect_bytes(w, h, GL_COLOR_INDEX, GL_BITMAP)`
+    /// bytes, or is empty when the bitmap only moves the raster position.
+    #[allow(clippy::too_many_arguments)]
+    pub fn bitmap(&mut self, width: i32, height: i32, xorig: f32, yorig: f32, xmove: f32, ymove: f32, data: &[u8]) {
+        compile!(self, let data = data.to_vec(), let ps = self.state.pixel_store;
+            |c| c.with_unpack(ps, |c| c.bitmap(width, height, xorig, yorig, xmove, ymove, &data)));
+        if !self.outside_begin() {
+            return;
+        }
+        if width < 0 || height < 0 {
+            return self.error.set(GlError::InvalidValue);
+        }
+        let rp = self.state.pixel.raster;
+        if !rp.valid {
+            return;
+        }
+        let (w, h) = (width as usize, height as usize);
+        let needed = self.pixel_rect_bytes(width, height, GL_COLOR_INDEX, GL_BITMAP).unwrap_or(0);
+        if w > 0 && h > 0 && data.len() >= needed {
+            // _mesa_Bitmap: the corner is floor(raster − origin + 1e-4).
+            let x0 = (rp.window[0] + 0.0001 - xorig).floor() as i32;
+            let y0 = (rp.window[1] + 0.0001 - yorig).floor() as i32;
+            let ps = self.state.pixel_store;
+            let row = w.div_ceil(8);
+            let row_len = if ps.unpack_row_length > 0 { (ps.unpack_row_length as usize).div_ceil(8) } else { row };
+            let align = ps.unpack_alignment.max(1) as usize;
+            let stride = row_len.div_ceil(align) * align;
+            let skip_bits = ps.unpack_skip_pixels as usize;
+            let start = ps.unpack_skip_rows as usize * stride;
+            let bit = |i: usize, j: usize| -> bool {
+                let b = skip_bits + i;
+                let byte = data[start + j * stride + b / 8];
+                if ps.unpack_lsb_first { byte >> (b % 8) & 1 != 0 } else { byte << (b % 8) & 0x80 != 0 }
+            };
+            let (ops, texturing) = self.pixel_ops();
+            self.with_draw_buffer(|c| {
+                let region = tnl::draw_region(&c.state, &c.framebuffer);
+                let writer = PixelWriter::new(&c.framebuffer, ops, region, texturing.as_ref(), &rp.texcoords);
+                for j in 0..h {
+                    for i in 0..w {
+                        if bit(i, j) {
+                            writer.fragment(&mut c.framebuffer, x0 + i as i32, y0 + j as i32, rp.window[2], rp.color);
+                        }
+                    }
+                }
+            });
+        }
+        self.state.pixel.raster.window[0] += xmove;
+        self.state.pixel.raster.window[1] += ymove;
+    }
+}
+
+/// The client format of a pixel rectangle (depth and stencil read through
+/// the first component).
+fn pixel_format(format: u32) -> Option<ClientFormat> {
+    match format {
+        GL_DEPTH_COMPONENT | GL_STENCIL_INDEX => Some(ClientFormat::Red),
+        f => ClientFormat::from_gl(f),
+    }
+}

@@ -1,0 +1,120 @@
+//! The raster position (`glRasterPos`, `glWindowPos`) and the state of pixel
+//! rectangles (`glPixelZoom`, `glPixelTransfer`, `glPixelMap`).
+
+use crate::texture::MAX_TEXTURE_UNITS;
+
+/// The current raster position and what it carries.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RasterPos {
+    /// Window x, y (GL's, y up), depth in [0, 1], and w as Mesa keeps it (1/w_clip).
+    pub window: [f32; 4],
+    /// `GL_CURRENT_RASTER_POSITION_VALID`.
+    pub valid: bool,
+    /// `GL_CURRENT_RASTER_COLOR` (lit when lighting is on).
+    pub color: [f32; 4],
+    /// `GL_CURRENT_RASTER_SECONDARY_COLOR`.
+    pub secondary: [f32; 4],
+    /// `GL_CURRENT_RASTER_TEXTURE_COORDS`, per unit.
+    pub texcoords: [[f32; 4]; MAX_TEXTURE_UNITS],
+    /// `GL_CURRENT_RASTER_DISTANCE`: eye-space distance.
+    pub distance: f32,
+}
+
+impl Default for RasterPos {
+    fn default() -> Self {
+        RasterPos {
+            window: [0.0, 0.0, 0.0, 1.0],
+            valid: true,
+            color: [1.0; 4],
+            secondary: [0.0, 0.0, 0.0, 1.0],
+            texcoords: [[0.0, 0.0, 0.0, 1.0]; MAX_TEXTURE_UNITS],
+            distance: 0.0,
+        }
+    }
+}
+
+/// `glPixelTransfer` scales and biases (the colour-index shifts and the
+/// map switches are stored).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PixelTransfer {
+    /// `GL_RED_SCALE` ... `GL_ALPHA_SCALE`.
+    pub scale: [f32; 4],
+    /// `GL_RED_BIAS` ... `GL_ALPHA_BIAS`.
+    pub bias: [f32; 4],
+    /// `GL_DEPTH_SCALE`, `GL_DEPTH_BIAS`.
+    pub depth: [f32; 2],
+    /// `GL_MAP_COLOR`: colours go through the R/G/B/A to R/G/B/A maps.
+    pub map_color: bool,
+    /// `GL_MAP_STENCIL`, `GL_INDEX_SHIFT`, `GL_INDEX_OFFSET`.
+    pub map_stencil: bool,
+    /// `GL_INDEX_SHIFT`.
+    pub index_shift: i32,
+    /// `GL_INDEX_OFFSET`.
+    pub index_offset: i32,
+}
+
+impl Default for PixelTransfer {
+    fn default() -> Self {
+        PixelTransfer {
+            scale: [1.0; 4],
+            bias: [0.0; 4],
+            depth: [1.0, 0.0],
+            map_color: false,
+            map_stencil: false,
+            index_shift: 0,
+            index_offset: 0,
+        }
+    }
+}
+
+impl PixelTransfer {
+    /// Whether colours are changed at all (the plain path can skip this).
+    pub fn is_identity(&self) -> bool {
+        self.scale == [1.0; 4] && self.bias == [0.0; 4] && !self.map_color
+    }
+}
+
+/// The ten pixel maps of `glPixelMap`, by `GL_PIXEL_MAP_I_TO_I` order.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PixelMaps {
+    /// Each map's entries (GL's initial maps have one entry, 0).
+    pub maps: [Vec<f32>; 10],
+}
+
+impl Default for PixelMaps {
+    fn default() -> Self {
+        PixelMaps { maps: std::array::from_fn(|_| vec![0.0]) }
+    }
+}
+
+impl PixelMaps {
+    /// Look `v` (in [0, 1]) up in map `k` as GL does: index round(v·(n−1)).
+    pub fn lookup(&self, k: usize, v: f32) -> f32 {
+        let m = &self.maps[k];
+        let i = (v.clamp(0.0, 1.0) * (m.len() - 1) as f32).round() as usize;
+        m[i.min(m.len() - 1)]
+    }
+}
+
+/// Largest `glPixelMap` size (`GL_MAX_PIXEL_MAP_TABLE`, Mesa's).
+pub const MAX_PIXEL_MAP_TABLE: usize = 256;
+
+/// Everything pixel rectangles read.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PixelState {
+    /// The raster position.
+    pub raster: RasterPos,
+    /// `glPixelZoom` x and y.
+    pub zoom: [f32; 2],
+    /// `glPixelTransfer`.
+    pub transfer: PixelTransfer,
+    /// `glPixelMap`.
+    pub maps: PixelMaps,
+}
+
+impl PixelState {
+    /// GL's initial pixel state.
+    pub fn initial() -> Self {
+        PixelState { zoom: [1.0, 1.0], ..Default::default() }
+    }
+}
