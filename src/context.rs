@@ -35,6 +35,7 @@ macro_rules! compile {
 }
 
 mod pixels;
+mod readback;
 mod texture;
 pub use texture::TexImageArgs;
 
@@ -492,98 +493,6 @@ impl Context {
             PixelStoreParam::PackLsbFirst => ps.other_flags[0] = value != 0,
             PixelStoreParam::PackSwapBytes => ps.other_flags[1] = value != 0,
             PixelStoreParam::UnpackSwapBytes => ps.other_flags[2] = value != 0,
-        }
-    }
-
-    /// Bytes `glReadPixels` writes for a `width`×`height` read, under the pack state.
-    pub fn read_pixels_size(&self, width: i32, height: i32, format: PixelFormat, ty: PixelType) -> usize {
-        let (row_bytes, stride) = self.pack_layout(width, format, ty);
-        let ps = &self.state.pixel_store;
-        if width <= 0 || height <= 0 {
-            return 0;
-        }
-        (ps.pack_skip_rows as usize + height as usize - 1) * stride
-            + ps.pack_skip_pixels as usize * pixel_bytes(format, ty)
-            + row_bytes
-    }
-
-    fn pack_layout(&self, width: i32, format: PixelFormat, ty: PixelType) -> (usize, usize) {
-        let ps = &self.state.pixel_store;
-        let bpp = pixel_bytes(format, ty);
-        let row_pixels = if ps.pack_row_length > 0 { ps.pack_row_length } else { width.max(0) } as usize;
-        let align = ps.pack_alignment as usize;
-        let stride = (row_pixels * bpp).div_ceil(align) * align;
-        (width.max(0) as usize * bpp, stride)
-    }
-
-    /// `glReadPixels` into `out` (which must hold `read_pixels_size` bytes).
-    #[allow(clippy::too_many_arguments)]
-    pub fn read_pixels(
-        &mut self,
-        x: i32,
-        y: i32,
-        width: i32,
-        height: i32,
-        format: PixelFormat,
-        ty: PixelType,
-        out: &mut [u8],
-    ) {
-        if !self.outside_begin() {
-            return;
-        }
-        if width < 0 || height < 0 {
-            self.error.set(GlError::InvalidValue);
-            return;
-        }
-        if out.len() < self.read_pixels_size(width, height, format, ty) {
-            self.error.set(GlError::InvalidOperation);
-            return;
-        }
-        let (_, stride) = self.pack_layout(width, format, ty);
-        let ps = self.state.pixel_store;
-        let bpp = pixel_bytes(format, ty);
-        let fb = &self.framebuffer;
-        let plane = fb.read_plane(self.state.raster.read_buffer.plane(fb.double_buffered()).unwrap_or(true));
-        for row in 0..height {
-            let gy = y + row;
-            let base = (ps.pack_skip_rows + row) as usize * stride + ps.pack_skip_pixels as usize * bpp;
-            for col in 0..width {
-                let gx = x + col;
-                if gx < 0 || gy < 0 || gx as usize >= fb.width() || gy as usize >= fb.height() {
-                    continue; // outside the window: undefined; left untouched
-                }
-                let idx = fb.index(gx as usize, fb.height() - 1 - gy as usize);
-                let p = plane[idx];
-                let values: Vec<f32> = match format {
-                    // As Mesa's unpack: multiply by the reciprocal (not a division).
-                    PixelFormat::Rgba => p.iter().map(|&c| c as f32 * (1.0 / 255.0)).collect(),
-                    PixelFormat::Rgb => p[..3].iter().map(|&c| c as f32 * (1.0 / 255.0)).collect(),
-                    PixelFormat::Alpha => vec![p[3] as f32 * (1.0 / 255.0)],
-                    PixelFormat::DepthComponent => vec![fb.depth[idx] as f32 / 16_777_215.0],
-                };
-                let at = base + col as usize * bpp;
-                match ty {
-                    PixelType::UnsignedByte => {
-                        for (k, v) in values.iter().enumerate() {
-                            out[at + k] = match format {
-                                PixelFormat::DepthComponent => unorm8(*v),
-                                _ => {
-                                    if format == PixelFormat::Alpha {
-                                        p[3]
-                                    } else {
-                                        p[k]
-                                    }
-                                }
-                            };
-                        }
-                    }
-                    PixelType::Float => {
-                        for (k, v) in values.iter().enumerate() {
-                            out[at + 4 * k..at + 4 * k + 4].copy_from_slice(&v.to_ne_bytes());
-                        }
-                    }
-                }
-            }
         }
     }
 
@@ -1090,19 +999,6 @@ impl Context {
         // GL leaves the current normal/colour undefined after arrays; Mesa keeps the last.
         self.draw_batch(mode, &batch, indexed);
     }
-}
-
-fn pixel_bytes(format: PixelFormat, ty: PixelType) -> usize {
-    let comps = match format {
-        PixelFormat::Rgba => 4,
-        PixelFormat::Rgb => 3,
-        PixelFormat::Alpha | PixelFormat::DepthComponent => 1,
-    };
-    comps
-        * match ty {
-            PixelType::UnsignedByte => 1,
-            PixelType::Float => 4,
-        }
 }
 
 fn transpose(m: &[f32; 16]) -> [f32; 16] {

@@ -1623,22 +1623,16 @@ pub unsafe extern "C" fn glReadPixels(
     pixels: *mut c_void,
 ) {
     with_current((), |c| {
-        let Some(f) = enum_or_error_now::<PixelFormat>(c, format) else {
-            return;
+        let Some(len) = c.read_pixels_size(w, h, format, ty) else {
+            return c.read_pixels(x, y, w, h, format, ty, &mut []);
         };
-        let Some(t) = enum_or_error_now::<PixelType>(c, ty) else {
-            return;
-        };
-        if w < 0 || h < 0 {
-            return invalid_value(c);
+        if w < 0 || h < 0 || pixels.is_null() {
+            // Nothing to write to: the errors only (a negative size stays negative).
+            return c.read_pixels(x, y, w.min(0), h.min(0), format, ty, &mut []);
         }
-        if pixels.is_null() {
-            return;
-        }
-        let len = c.read_pixels_size(w, h, f, t);
         // SAFETY: GL requires `pixels` to hold the image under the pack state.
         let out = unsafe { std::slice::from_raw_parts_mut(pixels.cast::<u8>(), len) };
-        c.read_pixels(x, y, w, h, f, t, out);
+        c.read_pixels(x, y, w, h, format, ty, out);
     });
 }
 

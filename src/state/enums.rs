@@ -379,30 +379,6 @@ gl_enum! {
 }
 
 gl_enum! {
-    /// Pixel formats `glReadPixels` writes.
-    pub enum PixelFormat {
-        /// `GL_RGBA`
-        Rgba = GL_RGBA,
-        /// `GL_RGB`
-        Rgb = GL_RGB,
-        /// `GL_ALPHA`
-        Alpha = GL_ALPHA,
-        /// `GL_DEPTH_COMPONENT`
-        DepthComponent = GL_DEPTH_COMPONENT,
-    }
-}
-
-gl_enum! {
-    /// Pixel component types `glReadPixels` writes.
-    pub enum PixelType {
-        /// `GL_UNSIGNED_BYTE`
-        UnsignedByte = GL_UNSIGNED_BYTE,
-        /// `GL_FLOAT`
-        Float = GL_FLOAT,
-    }
-}
-
-gl_enum! {
     /// Parameters of `glPixelStore`.
     pub enum PixelStoreParam {
         /// `GL_PACK_ALIGNMENT`

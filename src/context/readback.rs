@@ -1,0 +1,217 @@
+//! `glReadPixels`: the read buffer's colours, depth or stencil packed into
+//! every format and type GL 1.3 names, under the pack state of `glPixelStore`.
+//! Colours of 8-bit type are the stored bytes; other types go through `f32`
+//! (`c · f32(1/255)`, as Mesa unpacks RGBA8) and GL's conversions.
+
+use super::Context;
+use crate::consts::*;
+use crate::raster::framebuffer::unorm8;
+use crate::state::error::GlError;
+use crate::texture::unpack::{ClientFormat, ClientType};
+
+/// What a readback reads.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Source {
+    Color(ClientFormat),
+    Depth,
+    Stencil,
+}
+
+impl Source {
+    fn from_gl(format: u32) -> Option<Source> {
+        match format {
+            GL_DEPTH_COMPONENT => Some(Source::Depth),
+            GL_STENCIL_INDEX => Some(Source::Stencil),
+            f => ClientFormat::from_gl(f).map(Source::Color),
+        }
+    }
+    fn components(self) -> usize {
+        match self {
+            Source::Color(f) => f.components(),
+            _ => 1,
+        }
+    }
+}
+
+/// Bytes of one group, and of one row with its alignment.
+fn pack_layout(ctx: &Context, width: i32, src: Source, ty: ClientType) -> (usize, usize) {
+    let ps = &ctx.state.pixel_store;
+    let group = match ty {
+        ClientType::Plain { bytes, .. } => bytes * src.components(),
+        ClientType::Packed { bytes, .. } => bytes,
+    };
+    let elem = match ty {
+        ClientType::Plain { bytes, .. } | ClientType::Packed { bytes, .. } => bytes,
+    };
+    let row_groups = if ps.pack_row_length > 0 { ps.pack_row_length } else { width.max(0) } as usize;
+    let align = ps.pack_alignment.max(1) as usize;
+    let row = row_groups * group;
+    let stride = if elem >= align { row } else { row.div_ceil(align) * align };
+    (group, stride)
+}
+
+/// A normalized value in the component type `ty` (GL's float-to-integer rules).
+fn write_value(out: &mut [u8], at: usize, v: f64, ty: ClientType, integer: bool) {
+    let ClientType::Plain { bytes, signed, float } = ty else { return };
+    let bits = |x: u64| x.to_ne_bytes();
+    if float {
+        out[at..at + 4].copy_from_slice(&(v as f32).to_ne_bytes());
+        return;
+    }
+    let (max, min) = if signed {
+        ((1u64 << (bytes * 8 - 1)) - 1, -((1i64 << (bytes * 8 - 1)) - 1))
+    } else {
+        ((1u64 << (bytes * 8)) - 1, 0)
+    };
+    let x: i64 = if integer {
+        (v as i64).clamp(min, max as i64)
+    } else if signed {
+        (v.clamp(-1.0, 1.0) * max as f64).round() as i64
+    } else {
+        (v.clamp(0.0, 1.0) * max as f64).round() as i64
+    };
+    let b = bits(x as u64);
+    out[at..at + bytes].copy_from_slice(&b[..bytes]);
+}
+
+/// A packed group from normalized components.
+fn write_packed(out: &mut [u8], at: usize, c: &[f64], ty: ClientType) {
+    let ClientType::Packed { bytes, fields, rev } = ty else { return };
+    let total: u32 = fields.iter().sum();
+    let mut word = 0u32;
+    let mut shift = if rev { 0 } else { total };
+    for (k, &w) in fields.iter().enumerate() {
+        let max = (1u32 << w) - 1;
+        let f = (c.get(k).copied().unwrap_or(0.0).clamp(0.0, 1.0) * max as f64).round() as u32;
+        if rev {
+            word |= f << shift;
+            shift += w;
+        } else {
+            shift -= w;
+            word |= f << shift;
+        }
+    }
+    let b = word.to_ne_bytes();
+    match bytes {
+        1 => out[at] = word as u8,
+        2 => out[at..at + 2].copy_from_slice(&(word as u16).to_ne_bytes()),
+        _ => out[at..at + 4].copy_from_slice(&b),
+    }
+}
+
+impl Context {
+    /// Bytes `glReadPixels` writes for a `width`×`height` read under the pack
+    /// state, or `None` for a format or type it rejects.
+    pub fn read_pixels_size(&self, width: i32, height: i32, format: u32, ty: u32) -> Option<usize> {
+        let (src, t) = (Source::from_gl(format)?, ClientType::from_gl(ty)?);
+        if width <= 0 || height <= 0 {
+            return Some(0);
+        }
+        let (group, stride) = pack_layout(self, width, src, t);
+        let ps = &self.state.pixel_store;
+        Some(
+            (ps.pack_skip_rows as usize + height as usize - 1) * stride
+                + (ps.pack_skip_pixels as usize + width as usize) * group,
+        )
+    }
+
+    /// `glReadPixels` into `out` (which must hold `read_pixels_size` bytes).
+    #[allow(clippy::too_many_arguments)]
+    pub fn read_pixels(&mut self, x: i32, y: i32, width: i32, height: i32, format: u32, ty: u32, out: &mut [u8]) {
+        if !self.outside_begin() {
+            return;
+        }
+        let (Some(src), Some(t)) = (Source::from_gl(format), ClientType::from_gl(ty)) else {
+            return self.error.set(GlError::InvalidEnum);
+        };
+        if width < 0 || height < 0 {
+            return self.error.set(GlError::InvalidValue);
+        }
+        let packed_ok = match (src, t) {
+            (Source::Color(f), t) => t.fits(f),
+            (_, ClientType::Packed { .. }) => false,
+            _ => true,
+        };
+        if !packed_ok
+            || (src == Source::Depth && self.framebuffer.depth_bits == 0)
+            || (src == Source::Stencil && self.framebuffer.stencil_bits == 0)
+        {
+            return self.error.set(GlError::InvalidOperation);
+        }
+        if out.len() < self.read_pixels_size(width, height, format, ty).unwrap_or(usize::MAX) {
+            return self.error.set(GlError::InvalidOperation);
+        }
+        let (group, stride) = pack_layout(self, width, src, t);
+        let ps = self.state.pixel_store;
+        let fb = &self.framebuffer;
+        let plane = fb.read_plane(self.state.raster.read_buffer.plane(fb.double_buffered()).unwrap_or(true));
+        let comp_bytes = match t {
+            ClientType::Plain { bytes, .. } => bytes,
+            ClientType::Packed { .. } => 0,
+        };
+        let ubyte = t == ClientType::Plain { bytes: 1, signed: false, float: false };
+        for row in 0..height {
+            let gy = y + row;
+            for col in 0..width {
+                let gx = x + col;
+                if gx < 0 || gy < 0 || gx as usize >= fb.width() || gy as usize >= fb.height() {
+                    continue; // outside the window: undefined; left untouched
+                }
+                let idx = fb.index(gx as usize, fb.height() - 1 - gy as usize);
+                let at = (ps.pack_skip_rows + row) as usize * stride + (ps.pack_skip_pixels + col) as usize * group;
+                match src {
+                    Source::Depth => {
+                        let d = fb.depth[idx] as f32 / 16_777_215.0;
+                        if ubyte {
+                            out[at] = unorm8(d);
+                        } else {
+                            write_value(out, at, d as f64, t, false);
+                        }
+                    }
+                    Source::Stencil => write_value(out, at, fb.stencil[idx] as f64, t, true),
+                    Source::Color(f) => {
+                        let p = plane[idx];
+                        let n = |k: usize| p[k] as f32 * (1.0 / 255.0);
+                        let lum = || (n(0) + n(1) + n(2)).min(1.0);
+                        let comps: Vec<f32> = match f {
+                            ClientFormat::Rgba => vec![n(0), n(1), n(2), n(3)],
+                            ClientFormat::Rgb => vec![n(0), n(1), n(2)],
+                            ClientFormat::Bgra => vec![n(2), n(1), n(0), n(3)],
+                            ClientFormat::Bgr => vec![n(2), n(1), n(0)],
+                            ClientFormat::Red => vec![n(0)],
+                            ClientFormat::Green => vec![n(1)],
+                            ClientFormat::Blue => vec![n(2)],
+                            ClientFormat::Alpha => vec![n(3)],
+                            ClientFormat::Luminance => vec![lum()],
+                            ClientFormat::LuminanceAlpha => vec![lum(), n(3)],
+                        };
+                        let direct = !matches!(f, ClientFormat::Luminance | ClientFormat::LuminanceAlpha);
+                        if ubyte && direct {
+                            // The stored bytes, in the format's order.
+                            let order: &[usize] = match f {
+                                ClientFormat::Rgba => &[0, 1, 2, 3],
+                                ClientFormat::Rgb => &[0, 1, 2],
+                                ClientFormat::Bgra => &[2, 1, 0, 3],
+                                ClientFormat::Bgr => &[2, 1, 0],
+                                ClientFormat::Red => &[0],
+                                ClientFormat::Green => &[1],
+                                ClientFormat::Blue => &[2],
+                                _ => &[3],
+                            };
+                            for (k, &ch) in order.iter().enumerate() {
+                                out[at + k] = p[ch];
+                            }
+                        } else if matches!(t, ClientType::Packed { .. }) {
+                            let c: Vec<f64> = comps.iter().map(|&v| v as f64).collect();
+                            write_packed(out, at, &c, t);
+                        } else {
+                            for (k, &v) in comps.iter().enumerate() {
+                                write_value(out, at + k * comp_bytes, v as f64, t, false);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
