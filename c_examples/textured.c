@@ -2,22 +2,25 @@
  * textured.c — texture mapping under the lecture's light: a checkered floor
  * seen in perspective (mipmapped, so distant checks do not shimmer) and a lit
  * teapot whose surface colour comes from a texture (GL_MODULATE: the lit colour
- * times the texel).
+ * times the texel). The teapot's 48x40 image is not a power of two:
+ * gluBuild2DMipmaps scales it to 64x32 and builds its mipmaps, sampled
+ * trilinearly.
  */
 #include <GL/glut.h>
 
-#define CHECK 64
+#define CHECK_W 48
+#define CHECK_H 40
 #define FLOOR 64
 
-static GLubyte check[CHECK][CHECK][3];
+static GLubyte check[CHECK_H][CHECK_W][3];
 static GLuint textures[2];
 
-/* A 64x64 image of 8x8 checks in two colours. */
+/* A 48x40 image of 8x8 checks in two colours. */
 static void make_checks(void)
 {
    int i, j;
-   for (i = 0; i < CHECK; i++)
-      for (j = 0; j < CHECK; j++) {
+   for (i = 0; i < CHECK_H; i++)
+      for (j = 0; j < CHECK_W; j++) {
          int on = ((i / 8) + (j / 8)) % 2;
          check[i][j][0] = on ? 240 : 30;
          check[i][j][1] = on ? 200 : 90;
@@ -75,8 +78,8 @@ static void init(void)
    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, CHECK, CHECK, 0, GL_RGB, GL_UNSIGNED_BYTE, check);
+   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+   gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGB, CHECK_W, CHECK_H, GL_RGB, GL_UNSIGNED_BYTE, check);
 
    glBindTexture(GL_TEXTURE_2D, textures[1]);
    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);

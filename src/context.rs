@@ -1643,6 +1643,11 @@ impl Gl for Context {
         Context::active_texture(self, unit)
     }
 
+    fn unpack_state(&mut self) -> [i32; 4] {
+        let ps = &self.state.pixel_store;
+        [ps.unpack_alignment, ps.unpack_row_length, ps.unpack_skip_rows, ps.unpack_skip_pixels]
+    }
+
     fn multi_tex_coord(&mut self, unit: u32, t: [f32; 4]) {
         if let Some(u) = unit.checked_sub(GL_TEXTURE0) {
             self.multi_tex_coord4(u as usize, t);

@@ -144,6 +144,8 @@ pub trait Gl {
     fn active_texture(&mut self, unit: u32);
     /// `glMultiTexCoord4f`.
     fn multi_tex_coord(&mut self, unit: u32, t: [f32; 4]);
+    /// The unpack state: `GL_UNPACK_ALIGNMENT`, `_ROW_LENGTH`, `_SKIP_ROWS`, `_SKIP_PIXELS`.
+    fn unpack_state(&mut self) -> [i32; 4];
 
     fn finish(&mut self);
     fn get_error(&mut self) -> u32;

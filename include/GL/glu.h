@@ -319,6 +319,14 @@ extern "C" {
 
 void gluOrtho2D(GLdouble l, GLdouble r, GLdouble b, GLdouble t);
 
+GLint gluBuild2DMipmaps(GLenum target,
+                        GLint internal_format,
+                        GLint width,
+                        GLint height,
+                        GLenum format,
+                        GLenum ty,
+                        const void *data);
+
 void gluPerspective(GLdouble fovy, GLdouble aspect, GLdouble n, GLdouble f);
 
 void gluLookAt(GLdouble ex,

@@ -4,6 +4,7 @@
 //! gerel and Mesa receive identical commands.
 
 pub mod consts;
+pub mod mipmap;
 pub mod quadric;
 
 use crate::gl::Gl;

@@ -107,6 +107,7 @@ gl_table! {
     glGetString: fn(u32) -> *const u8;
     glReadPixels: fn(i32, i32, i32, i32, u32, u32, *mut c_void);
     glPixelStorei: fn(u32, i32);
+    glGetIntegerv: fn(u32, *mut i32);
     OSMesaGetIntegerv: fn(i32, *mut i32);
 }
 
@@ -482,6 +483,14 @@ impl Gl for MesaGl {
     }
     fn active_texture(&mut self, unit: u32) {
         unsafe { (self.gl.glActiveTexture)(unit) }
+    }
+    fn unpack_state(&mut self) -> [i32; 4] {
+        let names = [GL_UNPACK_ALIGNMENT, GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_ROWS, GL_UNPACK_SKIP_PIXELS];
+        names.map(|n| {
+            let mut v = 0;
+            unsafe { (self.gl.glGetIntegerv)(n, &mut v) };
+            v
+        })
     }
     fn multi_tex_coord(&mut self, unit: u32, t: [f32; 4]) {
         unsafe { (self.gl.glMultiTexCoord4f)(unit, t[0], t[1], t[2], t[3]) }

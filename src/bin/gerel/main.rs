@@ -34,17 +34,20 @@ fn include_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("include")
 }
 
-/// Make sure `libgerel.so` exists next to this executable, building it when
-/// run from the source tree.
+/// Make sure `libgerel.so` exists next to this executable and, when run from
+/// the source tree, is current: `cargo run` builds the executable and the
+/// library's rlib, not the shared library, so a stale one would otherwise be
+/// what the drop-in directory serves.
 fn ensure_library() -> Result<PathBuf, String> {
     let dir = lib_dir();
     let lib = dir.join("libgerel.so");
-    if lib.exists() {
+    let manifest = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("Cargo.toml");
+    if lib.exists() && !manifest.exists() {
         return Ok(dir);
     }
     let release = dir.file_name().is_some_and(|n| n == "release");
     let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
-    cmd.args(["build", "--lib", "--manifest-path"]).arg(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("Cargo.toml"));
+    cmd.args(["build", "--quiet", "--lib", "--manifest-path"]).arg(&manifest);
     if release {
         cmd.arg("--release");
     }

@@ -1,0 +1,263 @@
+//! `gluBuild2DMipmaps` as libGLU 9.0 builds a mipmap chain from 8-bit data:
+//! the image scaled to the nearest powers of two by its area-weighted box
+//! filter (`scale_internal_ubyte`, in `float`, truncated), then each level
+//! the rounded mean of 2×2 blocks (`(a + b + c + d + 2) / 4`), or the
+//! truncated mean of pairs once one side is 1 (`(a + b) / 2`).
+
+use super::consts::{GLU_INVALID_ENUM, GLU_INVALID_VALUE};
+use crate::consts::*;
+use crate::gl::Gl;
+use crate::texture::MAX_TEXTURE_SIZE;
+
+/// libGLU's `nearestPower`: the power of two nearest below, or above when
+/// the two leading bits are set.
+fn nearest_power(value: u32) -> u32 {
+    let (mut v, mut i) = (value, 1u32);
+    loop {
+        match v {
+            0 | 1 => return i,
+            3 => return i * 4,
+            _ => {
+                v >>= 1;
+                i *= 2;
+            }
+        }
+    }
+}
+
+/// Components per group of a client format.
+fn components(format: u32) -> Option<usize> {
+    Some(match format {
+        GL_RGBA | GL_BGRA => 4,
+        GL_RGB | GL_BGR => 3,
+        GL_LUMINANCE_ALPHA => 2,
+        GL_RED | GL_GREEN | GL_BLUE | GL_ALPHA | GL_LUMINANCE | GL_INTENSITY => 1,
+        _ => return None,
+    })
+}
+
+/// An image of `c`-component 8-bit groups, tightly packed.
+struct Image {
+    w: usize,
+    h: usize,
+    c: usize,
+    px: Vec<u8>,
+}
+
+impl Image {
+    fn at(&self, x: usize, y: usize, k: usize) -> u8 {
+        self.px[(y * self.w + x) * self.c + k]
+    }
+}
+
+/// `halveImage_ubyte` / `halve1Dimage_ubyte`.
+fn halve(img: &Image) -> Image {
+    let (w, h, c) = (img.w, img.h, img.c);
+    let (nw, nh) = ((w / 2).max(1), (h / 2).max(1));
+    let mut px = Vec::with_capacity(nw * nh * c);
+    for y in 0..nh {
+        for x in 0..nw {
+            for k in 0..c {
+                let v = if h == 1 {
+                    (img.at(2 * x, 0, k) as u32 + img.at(2 * x + 1, 0, k) as u32) / 2
+                } else if w == 1 {
+                    (img.at(0, 2 * y, k) as u32 + img.at(0, 2 * y + 1, k) as u32) / 2
+                } else {
+                    (img.at(2 * x, 2 * y, k) as u32
+                        + img.at(2 * x + 1, 2 * y, k) as u32
+                        + img.at(2 * x, 2 * y + 1, k) as u32
+                        + img.at(2 * x + 1, 2 * y + 1, k) as u32
+                        + 2)
+                        / 4
+                };
+                px.push(v as u8);
+            }
+        }
+    }
+    Image { w: nw, h: nh, c, px }
+}
+
+/// `scale_internal_ubyte`: each output texel the area-weighted mean of the
+/// input box it covers, accumulated in `float` in libGLU's order.
+fn scale(img: &Image, wo: usize, ho: usize) -> Image {
+    if img.w == wo * 2 && img.h == ho * 2 {
+        return halve(img);
+    }
+    let c = img.c;
+    let convy = img.h as f32 / ho as f32;
+    let convx = img.w as f32 / wo as f32;
+    let (convy_int, convx_int) = (convy.floor() as usize, convx.floor() as usize);
+    let (convy_float, convx_float) = (convy - convy_int as f32, convx - convx_int as f32);
+    let area = convx * convy;
+    // As libGLU reads the rows (only the last row index is clamped): a box
+    // reaching past a row's end reads on into the next row.
+    let v = |x: usize, y: usize, k: usize| img.px[((y * img.w + x) * c + k).min(img.px.len() - 1)] as f32;
+    let mut out = vec![0u8; wo * ho * c];
+    let (mut lowy_int, mut lowy_float, mut highy_int, mut highy_float) = (0usize, 0.0f32, convy_int, convy_float);
+    for i in 0..ho {
+        // Clamped so no read goes past the image.
+        highy_int = highy_int.min(img.h - 1);
+        let (mut lowx_int, mut lowx_float, mut highx_int, mut highx_float) = (0usize, 0.0f32, convx_int, convx_float);
+        for j in 0..wo {
+            let mut totals = [0.0f32; 4];
+            if highy_int > lowy_int && highx_int > lowx_int {
+                // First row, last row, first and last columns, then the body.
+                for (row, y_percent) in [(lowy_int, 1.0 - lowy_float), (highy_int, highy_float)] {
+                    for (k, t) in totals.iter_mut().enumerate().take(c) {
+                        *t += v(lowx_int, row, k) * (y_percent * (1.0 - lowx_float));
+                    }
+                    for l in lowx_int + 1..highx_int {
+                        for (k, t) in totals.iter_mut().enumerate().take(c) {
+                            *t += v(l, row, k) * y_percent;
+                        }
+                    }
+                    for (k, t) in totals.iter_mut().enumerate().take(c) {
+                        *t += v(highx_int, row, k) * (y_percent * highx_float);
+                    }
+                }
+                for m in lowy_int + 1..highy_int {
+                    for (k, t) in totals.iter_mut().enumerate().take(c) {
+                        *t += v(lowx_int, m, k) * (1.0 - lowx_float) + v(highx_int, m, k) * highx_float;
+                    }
+                }
+            } else if highy_int > lowy_int {
+                let x_percent = highx_float - lowx_float;
+                for (k, t) in totals.iter_mut().enumerate().take(c) {
+                    *t += v(lowx_int, lowy_int, k) * ((1.0 - lowy_float) * x_percent);
+                }
+                for m in lowy_int + 1..highy_int {
+                    for (k, t) in totals.iter_mut().enumerate().take(c) {
+                        *t += v(lowx_int, m, k) * x_percent;
+                    }
+                }
+                for (k, t) in totals.iter_mut().enumerate().take(c) {
+                    *t += v(lowx_int, highy_int, k) * (x_percent * highy_float);
+                }
+            } else if highx_int > lowx_int {
+                let y_percent = highy_float - lowy_float;
+                for (k, t) in totals.iter_mut().enumerate().take(c) {
+                    *t += v(lowx_int, lowy_int, k) * ((1.0 - lowx_float) * y_percent);
+                }
+                for l in lowx_int + 1..highx_int {
+                    for (k, t) in totals.iter_mut().enumerate().take(c) {
+                        *t += v(l, lowy_int, k) * y_percent;
+                    }
+                }
+                for (k, t) in totals.iter_mut().enumerate().take(c) {
+                    *t += v(highx_int, lowy_int, k) * (y_percent * highx_float);
+                }
+            } else {
+                let percent = (highy_float - lowy_float) * (highx_float - lowx_float);
+                for (k, t) in totals.iter_mut().enumerate().take(c) {
+                    *t += v(lowx_int, lowy_int, k) * percent;
+                }
+            }
+            for m in lowy_int + 1..highy_int {
+                for l in lowx_int + 1..highx_int {
+                    for (k, t) in totals.iter_mut().enumerate().take(c) {
+                        *t += v(l, m, k);
+                    }
+                }
+            }
+            for (k, t) in totals.iter().enumerate().take(c) {
+                // C's float-to-GLubyte conversion truncates.
+                out[(i * wo + j) * c + k] = (t / area) as u8;
+            }
+            lowx_int = highx_int;
+            lowx_float = highx_float;
+            highx_int += convx_int;
+            highx_float += convx_float;
+            if highx_float > 1.0 {
+                highx_float -= 1.0;
+                highx_int += 1;
+            }
+        }
+        lowy_int = highy_int;
+        lowy_float = highy_float;
+        highy_int += convy_int;
+        highy_float += convy_float;
+        if highy_float > 1.0 {
+            highy_float -= 1.0;
+            highy_int += 1;
+        }
+    }
+    Image { w: wo, h: ho, c, px: out }
+}
+
+/// `gluBuild2DMipmaps` for `GL_UNSIGNED_BYTE` data, given tightly packed
+/// (`data` holds `width·height` groups); returns 0 or a GLU error.
+#[allow(clippy::too_many_arguments)]
+pub fn build_2d_mipmaps(
+    gl: &mut dyn Gl,
+    target: u32,
+    internal: i32,
+    width: i32,
+    height: i32,
+    format: u32,
+    ty: u32,
+    data: &[u8],
+) -> i32 {
+    let Some(c) = components(format) else { return GLU_INVALID_ENUM as i32 };
+    if ty != GL_UNSIGNED_BYTE {
+        return GLU_INVALID_ENUM as i32;
+    }
+    if width < 1 || height < 1 {
+        return GLU_INVALID_VALUE as i32;
+    }
+    let (w, h) = (width as usize, height as usize);
+    if data.len() < w * h * c {
+        return GLU_INVALID_VALUE as i32;
+    }
+    // closestFit: powers of two, halved together until level 1 fits.
+    let (mut pw, mut ph) = (nearest_power(width as u32) as usize, nearest_power(height as u32) as usize);
+    while (pw > 1 || ph > 1)
+        && ((pw / 2).max(1) > MAX_TEXTURE_SIZE as usize || (ph / 2).max(1) > MAX_TEXTURE_SIZE as usize)
+    {
+        pw = (pw / 2).max(1);
+        ph = (ph / 2).max(1);
+    }
+    let image = Image { w, h, c, px: data[..w * h * c].to_vec() };
+    let mut level_image = if (w, h) == (pw, ph) { image } else { scale(&image, pw, ph) };
+    let mut level = 0;
+    loop {
+        gl.tex_image_2d(
+            target,
+            level,
+            internal,
+            level_image.w as i32,
+            level_image.h as i32,
+            format,
+            ty,
+            &level_image.px,
+        );
+        if level_image.w == 1 && level_image.h == 1 {
+            return 0;
+        }
+        level_image = halve(&level_image);
+        level += 1;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn nearest_power_rounds_as_libglu() {
+        assert_eq!(nearest_power(1), 1);
+        assert_eq!(nearest_power(3), 4);
+        assert_eq!(nearest_power(5), 4);
+        assert_eq!(nearest_power(6), 8);
+        assert_eq!(nearest_power(100), 128);
+        assert_eq!(nearest_power(80), 64);
+        assert_eq!(nearest_power(64), 64);
+    }
+
+    #[test]
+    fn halving_rounds_blocks_and_truncates_pairs() {
+        let img = Image { w: 2, h: 2, c: 1, px: vec![1, 2, 2, 2] };
+        assert_eq!(halve(&img).px, vec![2]); // (7 + 2) / 4
+        let row = Image { w: 2, h: 1, c: 1, px: vec![1, 2] };
+        assert_eq!(halve(&row).px, vec![1]); // (1 + 2) / 2
+    }
+}
