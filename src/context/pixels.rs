@@ -157,7 +157,7 @@ impl Context {
     }
 
     /// Scale, bias and map a colour as `glPixelTransfer` says.
-    fn transfer_color(&self, c: [f32; 4]) -> [f32; 4] {
+    pub(super) fn transfer_color(&self, c: [f32; 4]) -> [f32; 4] {
         let t = &self.state.pixel.transfer;
         let mut out: [f32; 4] = std::array::from_fn(|k| (c[k] * t.scale[k] + t.bias[k]).clamp(0.0, 1.0));
         if t.map_color {

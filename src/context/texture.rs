@@ -6,7 +6,7 @@ use crate::consts::*;
 use crate::state::error::GlError;
 use crate::texture::env::{CombineFn, EnvMode, Operand, Source};
 use crate::texture::sample::lerp8;
-use crate::texture::unpack::{ClientFormat, ClientType, Layout, unpack_rgba8};
+use crate::texture::unpack::{ClientFormat, ClientType, Layout, float_to_unorm8, unpack_rgba_f32, unpack_rgba8};
 use crate::texture::{
     BaseFormat, Filter, Image, MAX_TEXTURE_LEVELS, MAX_TEXTURE_SIZE, MAX_TEXTURE_UNITS, Target, TexGenMode,
     TextureObject, Wrap,
@@ -151,6 +151,11 @@ impl Context {
     /// Validate format and type: `INVALID_ENUM` for unknown ones,
     /// `INVALID_OPERATION` for a packed type with the wrong format.
     fn client_format(&mut self, format: u32, ty: u32) -> Option<(ClientFormat, ClientType)> {
+        if matches!(format, GL_DEPTH_COMPONENT | GL_STENCIL_INDEX) && ClientType::from_gl(ty).is_some() {
+            // Depth and stencil data never fit gerel's colour textures.
+            self.error.set(GlError::InvalidOperation);
+            return None;
+        }
         let (Some(f), Some(t)) = (ClientFormat::from_gl(format), ClientType::from_gl(ty)) else {
             self.error.set(GlError::InvalidEnum);
             return None;
@@ -171,23 +176,6 @@ impl Context {
             return;
         }
         let Some((target, proxy)) = self.image_target(a.target) else { return };
-        if proxy {
-            // A proxy request that raises an error leaves the proxy all zero.
-            let earlier = self.error.take();
-            self.tex_image_checked(a, data, target, proxy);
-            let raised = self.error.take();
-            if raised.is_some() {
-                self.textures.proxies[target.index()].levels.clear();
-            }
-            if let Some(e) = earlier.or(raised) {
-                self.error.set(e);
-            }
-            return;
-        }
-        self.tex_image_checked(a, data, target, proxy);
-    }
-
-    fn tex_image_checked(&mut self, a: TexImageArgs, data: Option<&[u8]>, target: Target, proxy: bool) {
         let Some((format, ty)) = self.client_format(a.format, a.ty) else { return };
         if a.level < 0 || a.level as usize >= MAX_TEXTURE_LEVELS {
             return self.error.set(GlError::InvalidValue);
@@ -234,7 +222,7 @@ impl Context {
                 if d.len() < layout.span(a.size[0] as usize, height as usize) {
                     return self.error.set(GlError::InvalidOperation);
                 }
-                let all = unpack_rgba8(d, &layout, a.size[0] as usize, height as usize, format, ty);
+                let all = self.unpack_texels(d, &layout, a.size[0] as usize, height as usize, format, ty);
                 strip_border(&all, a.size[0] as usize, height as usize, a.border as usize, target)
             }
             None => vec![
@@ -258,6 +246,15 @@ impl Context {
                 generate_mipmaps(obj, level);
             }
         }
+    }
+
+    /// Client texels as RGBA8, through `glPixelTransfer` when it changes them.
+    fn unpack_texels(&self, data: &[u8], layout: &Layout, w: usize, h: usize, f: ClientFormat, t: ClientType) -> Vec<[u8; 4]> {
+        if self.state.pixel.transfer.is_identity() {
+            return unpack_rgba8(data, layout, w, h, f, t);
+        }
+        let colors = unpack_rgba_f32(data, layout, w, h, f, t);
+        colors.into_iter().map(|c| self.transfer_color(c).map(float_to_unorm8)).collect()
     }
 
     /// `glTexSubImage1D` / `glTexSubImage2D`.
@@ -287,7 +284,7 @@ impl Context {
         if data.len() < layout.span(w as usize, h as usize) {
             return self.error.set(GlError::InvalidOperation);
         }
-        let texels = unpack_rgba8(data, &layout, w as usize, h as usize, format, ty);
+        let texels = self.unpack_texels(data, &layout, w as usize, h as usize, format, ty);
         let level = a.level as usize;
         if let Some(obj) = self.bound_mut(target) {
             if let Some(Some(img)) = obj.levels.get_mut(level) {
@@ -317,6 +314,10 @@ impl Context {
             return;
         }
         let Some(t) = self.texture_target(target) else { return };
+        // The numeric formats 1..4 are only for glTexImage (Mesa: GL_INVALID_ENUM).
+        if (1..=4).contains(&internal) || BaseFormat::of_internal(internal).is_none() {
+            return self.error.set(GlError::InvalidEnum);
+        }
         let h = if t == Target::Texture1D { 1 } else { h };
         if w < 0 || h < 0 {
             return self.error.set(GlError::InvalidValue);
@@ -418,6 +419,7 @@ impl Context {
             },
             GL_TEXTURE_WRAP_S => Wrap::from_gl(as_enum).map(|w| p.wrap[0] = w).is_none(),
             GL_TEXTURE_WRAP_T => Wrap::from_gl(as_enum).map(|w| p.wrap[1] = w).is_none(),
+            GL_TEXTURE_WRAP_R => Wrap::from_gl(as_enum).map(|w| p.wrap[2] = w).is_none(),
             GL_TEXTURE_BORDER_COLOR => {
                 if values.len() >= 4 {
                     p.border_color = [values[0], values[1], values[2], values[3]];
@@ -471,6 +473,7 @@ impl Context {
             GL_TEXTURE_MAG_FILTER => e(p.mag_filter.to_gl()),
             GL_TEXTURE_WRAP_S => e(p.wrap[0].to_gl()),
             GL_TEXTURE_WRAP_T => e(p.wrap[1].to_gl()),
+            GL_TEXTURE_WRAP_R => e(p.wrap[2].to_gl()),
             GL_TEXTURE_BORDER_COLOR => p.border_color.to_vec(),
             GL_TEXTURE_PRIORITY => vec![p.priority],
             GL_TEXTURE_RESIDENT => vec![1.0],

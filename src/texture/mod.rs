@@ -256,8 +256,8 @@ pub struct SamplerParams {
     pub min_filter: Filter,
     /// `GL_TEXTURE_MAG_FILTER` (`Nearest` or `Linear`)
     pub mag_filter: Filter,
-    /// `GL_TEXTURE_WRAP_S`, `_T`.
-    pub wrap: [Wrap; 2],
+    /// `GL_TEXTURE_WRAP_S`, `_T`, `_R` (r is kept for 3D textures to come).
+    pub wrap: [Wrap; 3],
     /// `GL_TEXTURE_BORDER_COLOR`
     pub border_color: [f32; 4],
     /// `GL_TEXTURE_MIN_LOD`, `GL_TEXTURE_MAX_LOD`.
@@ -277,7 +277,7 @@ impl Default for SamplerParams {
         SamplerParams {
             min_filter: Filter::NearestMipmapLinear,
             mag_filter: Filter::Linear,
-            wrap: [Wrap::Repeat; 2],
+            wrap: [Wrap::Repeat; 3],
             border_color: [0.0; 4],
             lod_range: [-1000.0, 1000.0],
             levels: [0, 1000],

@@ -207,7 +207,16 @@ impl Sampler {
         let img = self.image(level);
         let dims2 = self.target == Target::Texture2D;
         let p = self.params();
-        let border = p.border_color.map(|c| c.clamp(0.0, 1.0));
+        // The border colour as the base format reads it (st_translate_color).
+        let [r, g, b, a] = p.border_color.map(|c| c.clamp(0.0, 1.0));
+        let border = match img.base {
+            super::BaseFormat::Alpha => [0.0, 0.0, 0.0, a],
+            super::BaseFormat::Luminance => [r, r, r, 1.0],
+            super::BaseFormat::LuminanceAlpha => [r, r, r, a],
+            super::BaseFormat::Intensity => [r; 4],
+            super::BaseFormat::Rgb => [r, g, b, 1.0],
+            super::BaseFormat::Rgba => [r, g, b, a],
+        };
         let texel = |i: Option<usize>, j: Option<usize>| -> [f32; 4] {
             match (i, j) {
                 (Some(i), Some(j)) => img.texels[j * img.width + i].map(|c| c as f32 * INV_255),
