@@ -34,6 +34,7 @@ macro_rules! compile {
     };
 }
 
+mod buffers;
 mod pixels;
 mod readback;
 mod texture;
@@ -54,13 +55,16 @@ pub struct ArrayPointer {
     pub ty: DataType,
     /// Byte stride (0 = tightly packed).
     pub stride: i32,
-    /// Address of element 0.
+    /// Address of element 0, or its offset into `buffer`.
     pub address: usize,
+    /// The buffer object the array reads (0: client memory; `u32::MAX`: a
+    /// buffer since deleted, which draws nothing).
+    pub buffer: u32,
 }
 
 impl ArrayPointer {
     fn new(size: i32) -> Self {
-        ArrayPointer { enabled: false, size, ty: DataType::Float, stride: 0, address: 0 }
+        ArrayPointer { enabled: false, size, ty: DataType::Float, stride: 0, address: 0, buffer: 0 }
     }
     /// Distance in bytes between consecutive elements.
     pub fn effective_stride(&self) -> usize {
@@ -145,6 +149,8 @@ pub struct Context {
     pub(crate) lists: DisplayLists,
     /// Texture objects.
     pub textures: crate::texture::Textures,
+    /// Buffer objects.
+    pub buffers: crate::buffer::Buffers,
     error: ErrorFlag,
     attrib_stack: Vec<(u32, State)>,
     client_attrib_stack: Vec<ClientArrays>,
@@ -166,6 +172,7 @@ impl Context {
             batch: Batch::default(),
             lists: DisplayLists::default(),
             textures: crate::texture::Textures::default(),
+            buffers: crate::buffer::Buffers::default(),
             error: ErrorFlag::default(),
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
@@ -413,11 +420,13 @@ impl Context {
             self.error.set(GlError::InvalidEnum);
             return;
         }
+        let buffer = self.buffers.array;
         let p = self.array_mut(array);
         p.size = size;
         p.ty = ty;
         p.stride = stride;
         p.address = address;
+        p.buffer = buffer;
     }
 
     /// `glRect`: a polygon in the z = 0 plane.
@@ -454,7 +463,8 @@ impl Context {
             StringName::Extensions => concat!(
                 "GL_ARB_multitexture GL_ARB_texture_border_clamp GL_ARB_texture_env_add GL_ARB_texture_env_combine ",
                 "GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_ARB_texture_mirrored_repeat ",
-                "GL_ARB_texture_non_power_of_two GL_ARB_transpose_matrix GL_ARB_window_pos GL_EXT_rescale_normal ",
+                "GL_ARB_texture_non_power_of_two GL_ARB_transpose_matrix GL_ARB_vertex_buffer_object GL_ARB_window_pos ",
+                "GL_EXT_rescale_normal ",
                 "GL_EXT_separate_specular_color GL_EXT_texture_env_add GL_EXT_texture_env_combine ",
                 "GL_EXT_texture_lod_bias GL_EXT_texture_object GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp ",
                 "GL_SGIS_texture_lod \0"
@@ -832,6 +842,7 @@ impl Context {
             }
             p if self.texture_get(p).is_some() => self.texture_get(p).unwrap_or_default(),
             p if self.pixel_get(p).is_some() => self.pixel_get(p).unwrap_or_default(),
+            p if self.buffer_get(p).is_some() => self.buffer_get(p).unwrap_or_default(),
             p => match (Capability::try_from(p), ClientArray::try_from(p)) {
                 (Ok(cap), _) => vec![b(self.is_enabled(cap))],
                 (_, Ok(a)) => vec![b(self.is_array_enabled(a))],

@@ -17,6 +17,7 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod buffer;
 #[cfg(feature = "capi")]
 pub mod capi;
 pub mod consts;

@@ -38,7 +38,7 @@ const HEADERS: &[Header] = &[
     Header {
         file: "gl.h",
         guard: "GEREL_GL_H",
-        includes: &["stdint.h"],
+        includes: &["stddef.h", "stdint.h"],
         owns: is_gl,
         preamble: "typedef void GLvoid;\n",
     },

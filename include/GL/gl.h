@@ -3,6 +3,7 @@
 #ifndef GEREL_GL_H
 #define GEREL_GL_H
 
+#include <stddef.h>
 #include <stdint.h>
 typedef void GLvoid;
 
@@ -37,9 +38,21 @@ typedef void GLvoid;
 
 #define GL_CLIENT_VERTEX_ARRAY_BIT 2
 
-typedef int16_t GLshort;
+typedef int32_t GLsizei;
+
+typedef uint32_t GLuint;
+
+typedef uint32_t GLenum;
+
+typedef uint8_t GLboolean;
+
+typedef ptrdiff_t GLsizeiptr;
+
+typedef ptrdiff_t GLintptr;
 
 typedef int32_t GLint;
+
+typedef int16_t GLshort;
 
 typedef float GLfloat;
 
@@ -50,14 +63,6 @@ typedef int8_t GLbyte;
 typedef uint8_t GLubyte;
 
 typedef uint16_t GLushort;
-
-typedef uint32_t GLuint;
-
-typedef uint8_t GLboolean;
-
-typedef uint32_t GLenum;
-
-typedef int32_t GLsizei;
 
 typedef double GLclampd;
 
@@ -1615,11 +1620,111 @@ typedef float GLclampf;
 
 #define GL_TEXTURE_STENCIL_SIZE 35057
 
+#define GL_BUFFER_SIZE 34660
+
+#define GL_BUFFER_USAGE 34661
+
+#define GL_ARRAY_BUFFER 34962
+
+#define GL_ELEMENT_ARRAY_BUFFER 34963
+
+#define GL_ARRAY_BUFFER_BINDING 34964
+
+#define GL_ELEMENT_ARRAY_BUFFER_BINDING 34965
+
+#define GL_VERTEX_ARRAY_BUFFER_BINDING 34966
+
+#define GL_NORMAL_ARRAY_BUFFER_BINDING 34967
+
+#define GL_COLOR_ARRAY_BUFFER_BINDING 34968
+
+#define GL_INDEX_ARRAY_BUFFER_BINDING 34969
+
+#define GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING 34970
+
+#define GL_EDGE_FLAG_ARRAY_BUFFER_BINDING 34971
+
+#define GL_READ_ONLY 35000
+
+#define GL_WRITE_ONLY 35001
+
+#define GL_READ_WRITE 35002
+
+#define GL_BUFFER_ACCESS 35003
+
+#define GL_BUFFER_MAPPED 35004
+
+#define GL_BUFFER_MAP_POINTER 35005
+
+#define GL_STREAM_DRAW 35040
+
+#define GL_STREAM_READ 35041
+
+#define GL_STREAM_COPY 35042
+
+#define GL_STATIC_DRAW 35044
+
+#define GL_STATIC_READ 35045
+
+#define GL_STATIC_COPY 35046
+
+#define GL_DYNAMIC_DRAW 35048
+
+#define GL_DYNAMIC_READ 35049
+
+#define GL_DYNAMIC_COPY 35050
+
 
 
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
+
+void glGenBuffers(GLsizei n, GLuint *buffers);
+
+void glDeleteBuffers(GLsizei n, const GLuint *buffers);
+
+void glBindBuffer(GLenum target, GLuint buffer);
+
+GLboolean glIsBuffer(GLuint buffer);
+
+void glBufferData(GLenum target, GLsizeiptr size, const void *data, GLenum usage);
+
+void glBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, const void *data);
+
+void glGetBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, void *data);
+
+void *glMapBuffer(GLenum target, GLenum access);
+
+GLboolean glUnmapBuffer(GLenum target);
+
+void glGetBufferParameteriv(GLenum target, GLenum pname, GLint *params);
+
+void glGetBufferPointerv(GLenum target, GLenum pname, void **params);
+
+void glGenBuffersARB(GLsizei n, GLuint *buffers);
+
+void glDeleteBuffersARB(GLsizei n, const GLuint *buffers);
+
+void glBindBufferARB(GLenum target, GLuint buffer);
+
+GLboolean glIsBufferARB(GLuint buffer);
+
+void glBufferDataARB(GLenum target, GLsizeiptr size, const void *data, GLenum usage);
+
+void glBufferSubDataARB(GLenum target, GLintptr offset, GLsizeiptr size, const void *data);
+
+void glGetBufferSubDataARB(GLenum target, GLintptr offset, GLsizeiptr size, void *data);
+
+void *glMapBufferARB(GLenum target, GLenum access);
+
+GLboolean glUnmapBufferARB(GLenum target);
+
+void glGetBufferParameterivARB(GLenum target, GLenum pname, GLint *params);
+
+void glGetBufferPointervARB(GLenum target, GLenum pname, void **params);
+
+void glGetPointerv(GLenum pname, void **params);
 
 void glVertex2s(GLshort x, GLshort y);
 

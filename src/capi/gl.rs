@@ -897,7 +897,7 @@ pub extern "C" fn glArrayElement(i: GLint) {
         }
         let cur = c.state.current;
         let mut v = VertexIn::with_current(&cur);
-        let arrays = c.arrays;
+        let Some(arrays) = c.resolved_arrays(Some(i as usize)) else { return };
         // SAFETY: the application promises element i exists in each enabled array.
         unsafe { fetch_element(&arrays, i as usize, &mut v) };
         if arrays.normal.enabled {
@@ -933,8 +933,10 @@ pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
             // Nothing to draw, but still the errors (and the compiled draw) of one.
             return c.draw_fetched(m, 0, false, Fetched::default(), &mut |_, _| {});
         }
-        let arrays = c.arrays;
-        // SAFETY: the application promises elements first..first+count exist.
+        let last = (count > 0).then(|| first as usize + count as usize - 1);
+        let Some(arrays) = c.resolved_arrays(last) else { return };
+        // SAFETY: the application promises elements first..first+count exist
+        // (in client memory; buffer objects were checked just above).
         c.draw_fetched(m, count as usize, false, arrays.fetched(), &mut |k, v| unsafe {
             fetch_element(&arrays, first as usize + k, v)
         });
@@ -956,11 +958,10 @@ pub unsafe extern "C" fn glDrawElements(mode: GLenum, count: GLsizei, ty: GLenum
             GL_UNSIGNED_INT => 4,
             _ => return c.command_error(GlError::InvalidEnum),
         };
-        if !c.arrays.vertex.enabled || indices.is_null() {
+        let base = c.resolved_indices(indices as usize, count as usize, index_size);
+        let (true, Some(base)) = (c.arrays.vertex.enabled, base) else {
             return c.draw_fetched(m, 0, true, Fetched::default(), &mut |_, _| {});
-        }
-        let arrays = c.arrays;
-        let base = indices as usize;
+        };
         let index = |k: usize| -> usize {
             let p = (base + k * index_size) as *const u8;
             // SAFETY: the application promises `count` indices of this type.
@@ -972,7 +973,10 @@ pub unsafe extern "C" fn glDrawElements(mode: GLenum, count: GLsizei, ty: GLenum
                 }
             }
         };
-        // SAFETY: the application promises every index names an existing element.
+        let last = (0..count as usize).map(index).max();
+        let Some(arrays) = c.resolved_arrays(last) else { return };
+        // SAFETY: the application promises every index names an existing element
+        // (in client memory; buffer objects were checked just above).
         c.draw_fetched(m, count as usize, true, arrays.fetched(), &mut |k, v| unsafe {
             fetch_element(&arrays, index(k), v)
         });

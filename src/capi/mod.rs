@@ -5,6 +5,7 @@
 //! lives here. No panic crosses the boundary: each entry point runs under
 //! `catch_unwind`, and a call with no current context does nothing.
 
+pub mod buffers;
 pub mod gl;
 pub mod glut;
 pub mod glut_exports;

@@ -249,7 +249,15 @@ impl Context {
     }
 
     /// Client texels as RGBA8, through `glPixelTransfer` when it changes them.
-    fn unpack_texels(&self, data: &[u8], layout: &Layout, w: usize, h: usize, f: ClientFormat, t: ClientType) -> Vec<[u8; 4]> {
+    fn unpack_texels(
+        &self,
+        data: &[u8],
+        layout: &Layout,
+        w: usize,
+        h: usize,
+        f: ClientFormat,
+        t: ClientType,
+    ) -> Vec<[u8; 4]> {
         if self.state.pixel.transfer.is_identity() {
             return unpack_rgba8(data, layout, w, h, f, t);
         }

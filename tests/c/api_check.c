@@ -269,6 +269,105 @@ static void read_back(void) {
     err("after reads");
 }
 
+/* Textures, pixel rectangles and buffer objects: errors, queries, pixels. */
+static void textures_pixels_buffers(void) {
+    static GLubyte tex[8 * 8 * 4], buf[W * H * 4];
+    static const GLfloat quad[] = {2, 2, 0, 0, 40, 4, 1, 0, 38, 30, 1, 1, 4, 28, 0, 1};
+    static const GLubyte letter[] = {0xc0, 0x00, 0xff, 0x00, 0xc0, 0x00, 0xff, 0xc0};
+    GLuint names[3], vbo, ibo;
+    GLint v[4];
+    GLfloat f[4];
+    static const GLubyte idx[] = {0, 1, 2, 0, 2, 3};
+    int i;
+    for (i = 0; i < 8 * 8 * 4; i++) tex[i] = (GLubyte) (i * 37 + (i >> 5) * 11);
+    glGenTextures(3, names);
+    printf("%-40s %u %u %u\n", "glGenTextures", names[0], names[1], names[2]);
+    printf("%-40s %d\n", "glIsTexture before bind", glIsTexture(names[0]));
+    glBindTexture(GL_TEXTURE_2D, names[0]);
+    printf("%-40s %d\n", "glIsTexture after bind", glIsTexture(names[0]));
+    glBindTexture(GL_TEXTURE_1D, names[0]); err("bind a 2D texture as 1D");
+    glTexImage2D(GL_TEXTURE_2D, -1, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, tex); err("glTexImage2D level -1");
+    glTexImage2D(GL_TEXTURE_2D, 0, 7, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, tex); err("glTexImage2D internal format 7");
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 2, GL_RGBA, GL_UNSIGNED_BYTE, tex); err("glTexImage2D border 2");
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGB, GL_UNSIGNED_SHORT_4_4_4_4, tex); err("glTexImage2D RGB with 4444");
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, tex); err("glTexImage2D 8x8");
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 6, 6, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, tex); err("glTexSubImage2D out of the image");
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    err("glTexParameteri mag filter invalid");
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_DECAL);
+    glTexEnvi(GL_TEXTURE_ENV, GL_RGB_SCALE, 3); err("glTexEnvi GL_RGB_SCALE 3");
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, v);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_INTERNAL_FORMAT, v + 1);
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, v + 2);
+    glGetTexEnviv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, v + 3);
+    printf("%-40s %d 0x%x 0x%x 0x%x\n", "width, format, min filter, env mode", v[0], v[1], v[2], v[3]);
+    glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 1 << 20, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, v);
+    printf("%-40s %d\n", "proxy width of a too-large image", v[0]);
+    err("after the texture state");
+    glActiveTexture(GL_TEXTURE0 - 1); err("glActiveTexture(GL_TEXTURE0 - 1)");
+    print_ints("GL_TEXTURE_BINDING_2D", GL_TEXTURE_BINDING_2D, 1);
+
+    /* A textured quad from a vertex buffer, indices from an element buffer. */
+    glGenBuffers(1, &vbo);
+    glGenBuffers(1, &ibo);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_RGBA); err("glBufferData usage GL_RGBA");
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof idx, idx, GL_STATIC_DRAW);
+    glGetBufferParameteriv(GL_ARRAY_BUFFER, GL_BUFFER_SIZE, v);
+    printf("%-40s %d\n", "GL_BUFFER_SIZE", v[0]);
+    glVertexPointer(2, GL_FLOAT, 16, (const void *) 0);
+    glTexCoordPointer(2, GL_FLOAT, 16, (const void *) 8);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_TEXTURE_2D);
+    glColor3f(0.5f, 0.8f, 1.0f);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glDrawElements(GL_TRIANGLES, 6, GL_UNSIGNED_BYTE, (const void *) 0);
+    glDisable(GL_TEXTURE_2D);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    glDeleteBuffers(1, &vbo);
+    printf("%-40s %d\n", "glIsBuffer after delete", glIsBuffer(vbo));
+
+    /* The raster position, a bitmap, pixels drawn and copied. */
+    glColor3f(1, 0.5f, 0.25f);
+    glRasterPos2i(44, 30);
+    glGetFloatv(GL_CURRENT_RASTER_POSITION, f);
+    printf("%-40s %g %g %g %g\n", "GL_CURRENT_RASTER_POSITION", f[0], f[1], f[2], f[3]);
+    glBitmap(10, 4, 0, 0, 12, 1, letter);
+    glGetFloatv(GL_CURRENT_RASTER_POSITION, f);
+    printf("%-40s %g %g\n", "raster position after glBitmap", f[0], f[1]);
+    glRasterPos2i(-5, 10);
+    glGetIntegerv(GL_CURRENT_RASTER_POSITION_VALID, v);
+    printf("%-40s %d\n", "raster position valid outside", v[0]);
+    glRasterPos2i(48, 6);
+    glDrawPixels(8, 8, GL_RGBA, GL_UNSIGNED_BYTE, tex);
+    glDrawPixels(8, 8, GL_RGBA, GL_BITMAP, tex); err("glDrawPixels RGBA as bitmap");
+    glDrawPixels(-1, 8, GL_RGBA, GL_UNSIGNED_BYTE, tex); err("glDrawPixels width -1");
+    glRasterPos2i(54, 36);
+    glCopyPixels(2, 2, 8, 8, GL_COLOR);
+    glCopyPixels(2, 2, 8, 8, GL_RGBA); err("glCopyPixels type GL_RGBA");
+    err("after the pixel rectangles");
+    glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, buf);
+    printf("%-40s %08lx\n", "texture, buffers, pixels: RGBA", checksum(buf, W * H * 4));
+    glReadPixels(0, 0, W, H, GL_LUMINANCE, GL_UNSIGNED_BYTE, buf);
+    printf("%-40s %08lx\n", "LUMINANCE/UNSIGNED_BYTE", checksum(buf, W * H));
+    glReadPixels(0, 0, W, H, GL_BGRA, GL_UNSIGNED_SHORT, buf);
+    printf("%-40s %08lx\n", "BGRA/UNSIGNED_SHORT", checksum(buf, W * H * 8));
+    glReadPixels(0, 0, W / 2, H / 2, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, buf);
+    printf("%-40s %08lx\n", "RGB/UNSIGNED_SHORT_5_6_5", checksum(buf, W * H / 2));
+    glReadPixels(0, 0, W / 2, H / 2, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, buf);
+    printf("%-40s %08lx\n", "STENCIL_INDEX/UNSIGNED_BYTE", checksum(buf, W * H / 4));
+    glReadPixels(0, 0, 4, 4, GL_RGBA, GL_UNSIGNED_SHORT_5_6_5, buf); err("glReadPixels RGBA as 565");
+}
+
 /* Display lists: names, errors, queries while compiling, glCallLists types. */
 static void lists(void) {
     GLuint base = glGenLists(3);
@@ -491,6 +590,7 @@ int main(void) {
     draw();
     printf("%-40s %08lx\n", "OSMesa buffer after glFinish", checksum(image, sizeof image));
     read_back();
+    textures_pixels_buffers();
     OSMesaDestroyContext(ctx);
     return 0;
 }

@@ -1,0 +1,115 @@
+//! Buffer objects (GL 1.5, `GL_ARB_vertex_buffer_object`): the namespace,
+//! the `GL_ARRAY_BUFFER` and `GL_ELEMENT_ARRAY_BUFFER` bindings, and the data
+//! vertex arrays and indices are read from when a buffer is bound.
+
+use crate::consts::*;
+use std::collections::{BTreeSet, HashMap};
+
+/// One buffer object.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Buffer {
+    /// Its data store.
+    pub data: Vec<u8>,
+    /// `GL_BUFFER_USAGE`.
+    pub usage: u32,
+    /// `glMapBuffer` access while mapped.
+    pub mapped: Option<u32>,
+}
+
+/// Which binding point a buffer command names.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BufferTarget {
+    /// `GL_ARRAY_BUFFER`
+    Array,
+    /// `GL_ELEMENT_ARRAY_BUFFER`
+    ElementArray,
+}
+
+impl BufferTarget {
+    /// The target of a `GLenum`.
+    pub fn from_gl(e: u32) -> Option<BufferTarget> {
+        match e {
+            GL_ARRAY_BUFFER => Some(BufferTarget::Array),
+            GL_ELEMENT_ARRAY_BUFFER => Some(BufferTarget::ElementArray),
+            _ => None,
+        }
+    }
+}
+
+/// The buffer namespace and bindings.
+#[derive(Clone, Debug, Default)]
+pub struct Buffers {
+    objects: HashMap<u32, Buffer>,
+    reserved: BTreeSet<u32>,
+    /// `GL_ARRAY_BUFFER_BINDING`.
+    pub array: u32,
+    /// `GL_ELEMENT_ARRAY_BUFFER_BINDING`.
+    pub element_array: u32,
+}
+
+impl Buffers {
+    /// `glGenBuffers`: `n` unused names.
+    pub fn generate(&mut self, n: usize) -> Vec<u32> {
+        let mut names = Vec::with_capacity(n);
+        let mut k = 1u32;
+        while names.len() < n && k < u32::MAX {
+            if !self.objects.contains_key(&k) && !self.reserved.contains(&k) {
+                names.push(k);
+            }
+            k += 1;
+        }
+        self.reserved.extend(&names);
+        names
+    }
+
+    /// The name bound to `target`.
+    pub fn bound(&self, target: BufferTarget) -> u32 {
+        match target {
+            BufferTarget::Array => self.array,
+            BufferTarget::ElementArray => self.element_array,
+        }
+    }
+
+    /// `glBindBuffer`: bind (creating the object on first bind).
+    pub fn bind(&mut self, target: BufferTarget, name: u32) {
+        if name != 0 {
+            self.objects.entry(name).or_default();
+            self.reserved.remove(&name);
+        }
+        match target {
+            BufferTarget::Array => self.array = name,
+            BufferTarget::ElementArray => self.element_array = name,
+        }
+    }
+
+    /// `glDeleteBuffers` of one name; true when it existed (bindings to it revert to 0).
+    pub fn delete(&mut self, name: u32) -> bool {
+        self.reserved.remove(&name);
+        if name == 0 || self.objects.remove(&name).is_none() {
+            return false;
+        }
+        if self.array == name {
+            self.array = 0;
+        }
+        if self.element_array == name {
+            self.element_array = 0;
+        }
+        true
+    }
+
+    /// `glIsBuffer`.
+    pub fn is_buffer(&self, name: u32) -> bool {
+        self.objects.contains_key(&name)
+    }
+
+    /// The object bound to `target`, if any.
+    pub fn bound_object(&mut self, target: BufferTarget) -> Option<&mut Buffer> {
+        let name = self.bound(target);
+        self.objects.get_mut(&name)
+    }
+
+    /// The data of buffer `name`.
+    pub fn data(&self, name: u32) -> Option<&[u8]> {
+        self.objects.get(&name).map(|b| b.data.as_slice())
+    }
+}
