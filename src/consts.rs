@@ -874,3 +874,11 @@ pub const GL_STATIC_COPY: GLenum = 0x88E6;
 pub const GL_DYNAMIC_DRAW: GLenum = 0x88E8;
 pub const GL_DYNAMIC_READ: GLenum = 0x88E9;
 pub const GL_DYNAMIC_COPY: GLenum = 0x88EA;
+// GL 1.4 depth textures and shadows (GL_ARB_depth_texture, GL_ARB_shadow)
+pub const GL_DEPTH_COMPONENT16: GLenum = 0x81A5;
+pub const GL_DEPTH_COMPONENT24: GLenum = 0x81A6;
+pub const GL_DEPTH_COMPONENT32: GLenum = 0x81A7;
+pub const GL_DEPTH_TEXTURE_MODE: GLenum = 0x884B;
+pub const GL_TEXTURE_COMPARE_MODE: GLenum = 0x884C;
+pub const GL_TEXTURE_COMPARE_FUNC: GLenum = 0x884D;
+pub const GL_COMPARE_R_TO_TEXTURE: GLenum = 0x884E;

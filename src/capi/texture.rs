@@ -310,6 +310,10 @@ pub extern "C" fn glCopyTexSubImage1D(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetTexImage(target: GLenum, level: GLint, format: GLenum, ty: GLenum, pixels: *mut c_void) {
+    if format == GL_DEPTH_COMPONENT {
+        // SAFETY: forwarded from the caller.
+        return unsafe { get_depth_image(target, level, ty, pixels) };
+    }
     with_current((), |c| {
         let comps: &[usize] = match format {
             GL_RGBA => &[0, 1, 2, 3],
@@ -353,6 +357,43 @@ pub unsafe extern "C" fn glGetTexImage(target: GLenum, level: GLint, format: GLe
                         }
                     }
                 }
+            }
+        }
+    });
+}
+
+/// `glGetTexImage(GL_DEPTH_COMPONENT)`: a depth texture's values, packed
+/// tightly by rows under the pack alignment.
+unsafe fn get_depth_image(target: GLenum, level: GLint, ty: GLenum, pixels: *mut c_void) {
+    with_current((), |c| {
+        let bytes = match ty {
+            GL_UNSIGNED_BYTE => 1,
+            GL_UNSIGNED_SHORT => 2,
+            GL_UNSIGNED_INT | GL_FLOAT => 4,
+            _ => return c.record_error(GlError::InvalidEnum),
+        };
+        let Some((w, h, depth)) = c.get_tex_depth_image(target, level) else { return };
+        if pixels.is_null() {
+            return;
+        }
+        let align = c.state.pixel_store.pack_alignment.max(1) as usize;
+        let stride = (w * bytes).div_ceil(align) * align;
+        let out = pixels.cast::<u8>();
+        for y in 0..h {
+            for x in 0..w {
+                let d = depth[y * w + x] as f64;
+                let at = y * stride + x * bytes;
+                let b: [u8; 4] = match ty {
+                    GL_FLOAT => (d as f32).to_ne_bytes(),
+                    GL_UNSIGNED_INT => ((d * u32::MAX as f64).round() as u32).to_ne_bytes(),
+                    GL_UNSIGNED_SHORT => {
+                        let v = ((d * 65535.0).round() as u16).to_ne_bytes();
+                        [v[0], v[1], 0, 0]
+                    }
+                    _ => [(d * 255.0).round() as u8, 0, 0, 0],
+                };
+                // SAFETY: GL requires room for the packed image at `pixels`.
+                unsafe { std::ptr::copy_nonoverlapping(b.as_ptr(), out.add(at), bytes) };
             }
         }
     });

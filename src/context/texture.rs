@@ -139,7 +139,7 @@ impl Context {
     /// Bytes the client data of a `glTexImage`/`glTexSubImage` covers, or
     /// `None` for arguments the command will reject anyway.
     pub fn tex_image_bytes(&self, width: i32, height: i32, format: u32, ty: u32) -> Option<usize> {
-        let f = ClientFormat::from_gl(format)?;
+        let f = if format == GL_DEPTH_COMPONENT { ClientFormat::Red } else { ClientFormat::from_gl(format)? };
         let t = ClientType::from_gl(ty)?;
         if width < 0 || height < 0 {
             return None;
@@ -152,9 +152,14 @@ impl Context {
     /// `INVALID_OPERATION` for a packed type with the wrong format.
     fn client_format(&mut self, format: u32, ty: u32) -> Option<(ClientFormat, ClientType)> {
         if matches!(format, GL_DEPTH_COMPONENT | GL_STENCIL_INDEX) && ClientType::from_gl(ty).is_some() {
-            // Depth and stencil data never fit gerel's colour textures.
-            self.error.set(GlError::InvalidOperation);
-            return None;
+            // Depth values read as one component; stencil textures gerel has not.
+            return match ClientType::from_gl(ty) {
+                Some(t @ ClientType::Plain { .. }) if format == GL_DEPTH_COMPONENT => Some((ClientFormat::Red, t)),
+                _ => {
+                    self.error.set(GlError::InvalidOperation);
+                    None
+                }
+            };
         }
         let (Some(f), Some(t)) = (ClientFormat::from_gl(format), ClientType::from_gl(ty)) else {
             self.error.set(GlError::InvalidEnum);
@@ -183,6 +188,10 @@ impl Context {
         let Some(base) = BaseFormat::of_internal(a.internal_format) else {
             return self.error.set(GlError::InvalidValue);
         };
+        // Depth data goes only into depth textures, and only depth data.
+        if matches!(base, BaseFormat::Depth(_)) != (a.format == GL_DEPTH_COMPONENT) {
+            return self.error.set(GlError::InvalidOperation);
+        }
         let max = (MAX_TEXTURE_SIZE >> a.level) + 2 * a.border;
         let height_given = if target == Target::Texture1D { 1 + 2 * a.border } else { a.size[1] };
         if !(0..=1).contains(&a.border) || a.size[0] < 2 * a.border || height_given < 2 * a.border {
@@ -207,6 +216,7 @@ impl Context {
                     base,
                     border: a.border,
                     texels: Vec::new(),
+                    depth: Vec::new(),
                 };
                 proxy_obj.set_level(level, image);
             }
@@ -216,20 +226,25 @@ impl Context {
             return self.error.set(GlError::InvalidValue);
         }
         let height = if target == Target::Texture1D { 1 } else { a.size[1] };
-        let texels = match data {
+        let (w, h, b) = (a.size[0] as usize, height as usize, a.border as usize);
+        let inner =
+            stripped(a.size[0], a.border) * stripped(height, if target == Target::Texture1D { 0 } else { a.border });
+        let (texels, depth) = match data {
             Some(d) => {
-                let layout = Layout::unpack(&self.state.pixel_store, a.size[0] as usize, format, ty);
-                if d.len() < layout.span(a.size[0] as usize, height as usize) {
+                let layout = Layout::unpack(&self.state.pixel_store, w, format, ty);
+                if d.len() < layout.span(w, h) {
                     return self.error.set(GlError::InvalidOperation);
                 }
-                let all = self.unpack_texels(d, &layout, a.size[0] as usize, height as usize, format, ty);
-                strip_border(&all, a.size[0] as usize, height as usize, a.border as usize, target)
+                match base {
+                    BaseFormat::Depth(bits) => {
+                        let depth = strip_border(&self.depth_values(d, &layout, w, h, ty, bits), w, h, b, target);
+                        (depth.iter().map(|&z| depth_texel(z)).collect(), depth)
+                    }
+                    _ => (strip_border(&self.unpack_texels(d, &layout, w, h, format, ty), w, h, b, target), Vec::new()),
+                }
             }
-            None => vec![
-                [0, 0, 0, 0];
-                stripped(a.size[0], a.border)
-                    * stripped(height, if target == Target::Texture1D { 0 } else { a.border })
-            ],
+            None if matches!(base, BaseFormat::Depth(_)) => (vec![[0, 0, 0, 255]; inner], vec![0.0; inner]),
+            None => (vec![[0, 0, 0, 0]; inner], Vec::new()),
         };
         let image = Image {
             width: stripped(a.size[0], a.border),
@@ -238,6 +253,7 @@ impl Context {
             base,
             border: a.border,
             texels: texels.into_iter().map(|c| base.expand(c)).collect(),
+            depth,
         };
         let level = a.level as usize;
         if let Some(obj) = self.bound_mut(target) {
@@ -246,6 +262,16 @@ impl Context {
                 generate_mipmaps(obj, level);
             }
         }
+    }
+
+    /// Client depth values, scaled and biased (`glPixelTransfer`), clamped and
+    /// stored as a `bits`-bit depth format holds them: Mesa truncates
+    /// `d · (2^bits − 1)` (`_mesa_unpack_depth_span`), llvmpipe reads back
+    /// `z · f32(1/(2^bits − 1))`.
+    fn depth_values(&self, data: &[u8], layout: &Layout, w: usize, h: usize, t: ClientType, bits: u8) -> Vec<f32> {
+        let [scale, bias] = self.state.pixel.transfer.depth;
+        let raw = unpack_rgba_f32(data, layout, w, h, ClientFormat::Red, t);
+        raw.iter().map(|c| quantize_depth((c[0] * scale + bias).clamp(0.0, 1.0), bits)).collect()
     }
 
     /// Client texels as RGBA8, through `glPixelTransfer` when it changes them.
@@ -292,11 +318,23 @@ impl Context {
         if data.len() < layout.span(w as usize, h as usize) {
             return self.error.set(GlError::InvalidOperation);
         }
-        let texels = self.unpack_texels(data, &layout, w as usize, h as usize, format, ty);
+        let (depth_image, bits) = match self.bound(target).and_then(|o| o.level(a.level as usize)).map(|i| i.base) {
+            Some(BaseFormat::Depth(bits)) => (true, bits),
+            _ => (false, 0),
+        };
+        if depth_image != (a.format == GL_DEPTH_COMPONENT) {
+            return self.error.set(GlError::InvalidOperation);
+        }
+        let (texels, depth) = if depth_image {
+            let depth = self.depth_values(data, &layout, w as usize, h as usize, ty, bits);
+            (depth.iter().map(|&z| depth_texel(z)).collect(), depth)
+        } else {
+            (self.unpack_texels(data, &layout, w as usize, h as usize, format, ty), Vec::new())
+        };
         let level = a.level as usize;
         if let Some(obj) = self.bound_mut(target) {
             if let Some(Some(img)) = obj.levels.get_mut(level) {
-                write_rect(img, x, y, w, h, &texels);
+                write_rect(img, x, y, w, h, &texels, &depth);
             }
             if obj.params.generate_mipmap && level == obj.params.levels[0].max(0) as usize {
                 generate_mipmaps(obj, level);
@@ -330,8 +368,8 @@ impl Context {
         if w < 0 || h < 0 {
             return self.error.set(GlError::InvalidValue);
         }
-        let data = self.read_rect_rgba8(x, y, w, h);
-        let bytes: Vec<u8> = data.iter().flat_map(|p| *p).collect();
+        let depth = matches!(BaseFormat::of_internal(internal), Some(BaseFormat::Depth(_)));
+        let (bytes, format, ty) = self.read_rect_for_copy(x, y, w, h, depth);
         let args = TexImageArgs {
             target,
             level,
@@ -339,8 +377,8 @@ impl Context {
             offset: [0, 0],
             size: [w, if t == Target::Texture1D { 1 } else { h }],
             border,
-            format: GL_RGBA,
-            ty: GL_UNSIGNED_BYTE,
+            format,
+            ty,
         };
         self.with_unpack(Default::default(), |c| c.tex_image(args, Some(&bytes)));
     }
@@ -367,8 +405,11 @@ impl Context {
         if w < 0 || h < 0 {
             return self.error.set(GlError::InvalidValue);
         }
-        let data = self.read_rect_rgba8(x, y, w, h);
-        let bytes: Vec<u8> = data.iter().flat_map(|p| *p).collect();
+        let depth = self
+            .bound(t)
+            .and_then(|o| o.level(level.max(0) as usize))
+            .is_some_and(|img| matches!(img.base, BaseFormat::Depth(_)));
+        let (bytes, format, ty) = self.read_rect_for_copy(x, y, w, h, depth);
         let args = TexImageArgs {
             target,
             level,
@@ -376,10 +417,31 @@ impl Context {
             offset: [xoff, yoff],
             size: [w, h],
             border: 0,
-            format: GL_RGBA,
-            ty: GL_UNSIGNED_BYTE,
+            format,
+            ty,
         };
         self.with_unpack(Default::default(), |c| c.tex_sub_image(args, &bytes));
+    }
+
+    /// A rectangle of the read buffer as client data for a copy into a
+    /// texture: RGBA bytes, or (for a depth texture) the depth buffer's values
+    /// as floats; with the format and type to upload it as.
+    fn read_rect_for_copy(&self, x: i32, y: i32, w: i32, h: i32, depth: bool) -> (Vec<u8>, u32, u32) {
+        if !depth {
+            let data = self.read_rect_rgba8(x, y, w, h);
+            return (data.iter().flat_map(|p| *p).collect(), GL_RGBA, GL_UNSIGNED_BYTE);
+        }
+        let fb = &self.framebuffer;
+        let mut out = Vec::with_capacity((w.max(0) * h.max(0)) as usize * 4);
+        for row in 0..h {
+            for col in 0..w {
+                let (gx, gy) = (x + col, y + row);
+                let inside = gx >= 0 && gy >= 0 && (gx as usize) < fb.width() && (gy as usize) < fb.height();
+                let z = if inside { fb.depth[fb.index(gx as usize, fb.height() - 1 - gy as usize)] } else { 0 };
+                out.extend_from_slice(&((z as f64 / 16_777_215.0) as f32).to_ne_bytes());
+            }
+        }
+        (out, GL_DEPTH_COMPONENT, GL_FLOAT)
     }
 
     /// The read buffer's pixels of a rectangle (outside the window: zero), bottom row first.
@@ -461,6 +523,29 @@ impl Context {
                 p.generate_mipmap = v0 != 0.0;
                 false
             }
+            GL_TEXTURE_COMPARE_MODE => match as_enum {
+                GL_NONE => {
+                    p.compare = false;
+                    false
+                }
+                GL_COMPARE_R_TO_TEXTURE => {
+                    p.compare = true;
+                    false
+                }
+                _ => true,
+            },
+            GL_TEXTURE_COMPARE_FUNC => {
+                crate::state::enums::CompareFunc::try_from(as_enum).map(|f| p.compare_func = f).is_err()
+            }
+            GL_DEPTH_TEXTURE_MODE => {
+                let mode = match as_enum {
+                    GL_LUMINANCE => Some(BaseFormat::Luminance),
+                    GL_INTENSITY => Some(BaseFormat::Intensity),
+                    GL_ALPHA => Some(BaseFormat::Alpha),
+                    _ => None,
+                };
+                mode.map(|m| p.depth_mode = m).is_none()
+            }
             _ => true,
         };
         if bad {
@@ -491,6 +576,9 @@ impl Context {
             GL_TEXTURE_MAX_LEVEL => vec![p.levels[1] as f32],
             GL_TEXTURE_LOD_BIAS => vec![p.lod_bias],
             GL_GENERATE_MIPMAP => vec![p.generate_mipmap as u8 as f32],
+            GL_TEXTURE_COMPARE_MODE => e(if p.compare { GL_COMPARE_R_TO_TEXTURE } else { GL_NONE }),
+            GL_TEXTURE_COMPARE_FUNC => e(p.compare_func as u32),
+            GL_DEPTH_TEXTURE_MODE => e(p.depth_mode.to_gl()),
             _ => {
                 self.error.set(GlError::InvalidEnum);
                 return None;
@@ -527,7 +615,8 @@ impl Context {
             GL_TEXTURE_ALPHA_SIZE => sizes[3],
             GL_TEXTURE_LUMINANCE_SIZE => sizes[4],
             GL_TEXTURE_INTENSITY_SIZE => sizes[5],
-            GL_TEXTURE_DEPTH_SIZE | GL_TEXTURE_STENCIL_SIZE | GL_TEXTURE_COMPRESSED => 0,
+            GL_TEXTURE_DEPTH_SIZE => img.map_or(0, |i| if let BaseFormat::Depth(b) = i.base { b as i32 } else { 0 }),
+            GL_TEXTURE_STENCIL_SIZE | GL_TEXTURE_COMPRESSED => 0,
             GL_TEXTURE_DEPTH => img.map_or(0, |_| 1),
             _ => {
                 self.error.set(GlError::InvalidEnum);
@@ -559,10 +648,28 @@ impl Context {
                 BaseFormat::Intensity => [r, 0, 0, 255],
                 BaseFormat::Alpha => [0, 0, 0, a],
                 BaseFormat::Rgb => [r, g, b, 255],
-                BaseFormat::Rgba => [r, g, b, a],
+                BaseFormat::Rgba | BaseFormat::Depth(_) => [r, g, b, a],
             })
             .collect();
         Some((img.width, img.height, texels))
+    }
+
+    /// A depth texture level's values (`GL_INVALID_OPERATION` for a colour one).
+    pub fn get_tex_depth_image(&mut self, target: u32, level: i32) -> Option<(usize, usize, Vec<f32>)> {
+        if !self.outside_begin() {
+            return None;
+        }
+        let t = self.texture_target(target)?;
+        if level < 0 || level as usize >= MAX_TEXTURE_LEVELS {
+            self.error.set(GlError::InvalidValue);
+            return None;
+        }
+        let img = self.bound(t).and_then(|o| o.level(level as usize))?;
+        if img.depth.is_empty() {
+            self.error.set(GlError::InvalidOperation);
+            return None;
+        }
+        Some((img.width, img.height, img.depth.clone()))
     }
 
     /// `glTexEnvfv` (`GL_TEXTURE_ENV` and `GL_TEXTURE_FILTER_CONTROL`).
@@ -740,8 +847,25 @@ fn stripped(size: i32, border: i32) -> usize {
     (size - 2 * border).max(0) as usize
 }
 
+/// A depth value stored in a `bits`-bit depth format, as sampled.
+pub(crate) fn quantize_depth(d: f32, bits: u8) -> f32 {
+    if bits >= 32 {
+        let z = (d as f64 * u32::MAX as f64) as u32;
+        return (z as f64 / u32::MAX as f64) as f32;
+    }
+    let max = ((1u32 << bits) - 1) as f32;
+    let z = (d * max) as u32;
+    z as f32 * (1.0 / max)
+}
+
+/// The 8-bit texel a depth image keeps beside its depth (for readback).
+fn depth_texel(z: f32) -> [u8; 4] {
+    let l = float_to_unorm8(z);
+    [l, l, l, 255]
+}
+
 /// The inner texels of a `w`×`h` image with a border (Mesa strips borders for gallium).
-fn strip_border(all: &[[u8; 4]], w: usize, h: usize, border: usize, target: Target) -> Vec<[u8; 4]> {
+fn strip_border<T: Copy>(all: &[T], w: usize, h: usize, border: usize, target: Target) -> Vec<T> {
     if border == 0 {
         return all.to_vec();
     }
@@ -754,14 +878,19 @@ fn strip_border(all: &[[u8; 4]], w: usize, h: usize, border: usize, target: Targ
 }
 
 /// Write a rectangle at (x, y) (border coordinates: the image starts at 0) into `img`.
-fn write_rect(img: &mut Image, x: i32, y: i32, w: i32, h: i32, texels: &[[u8; 4]]) {
+/// `depth` holds the rectangle's depth values for a depth image (else empty).
+fn write_rect(img: &mut Image, x: i32, y: i32, w: i32, h: i32, texels: &[[u8; 4]], depth: &[f32]) {
     for row in 0..h {
         for col in 0..w {
             let (tx, ty) = (x + col, y + row);
             if tx < 0 || ty < 0 || tx as usize >= img.width || ty as usize >= img.height {
                 continue; // the stripped border
             }
-            img.texels[ty as usize * img.width + tx as usize] = img.base.expand(texels[(row * w + col) as usize]);
+            let (at, from) = (ty as usize * img.width + tx as usize, (row * w + col) as usize);
+            img.texels[at] = img.base.expand(texels[from]);
+            if let (Some(slot), Some(&z)) = (img.depth.get_mut(at), depth.get(from)) {
+                *slot = z;
+            }
         }
     }
 }
@@ -788,7 +917,19 @@ fn generate_mipmaps(obj: &mut TextureObject, base: usize) {
                 }));
             }
         }
-        let next = Image { width: w, height: h, texels, ..prev.clone() };
+        // Depth levels: the mean of each 2×2 block.
+        let depth = if prev.depth.is_empty() {
+            Vec::new()
+        } else {
+            let at = |xx: usize, yy: usize| prev.depth[yy.min(prev.height - 1) * prev.width + xx.min(prev.width - 1)];
+            (0..h)
+                .flat_map(|y| (0..w).map(move |x| (x, y)))
+                .map(|(x, y)| {
+                    (at(2 * x, 2 * y) + at(2 * x + 1, 2 * y) + at(2 * x, 2 * y + 1) + at(2 * x + 1, 2 * y + 1)) * 0.25
+                })
+                .collect()
+        };
+        let next = Image { width: w, height: h, texels, depth, ..prev.clone() };
         level += 1;
         obj.set_level(level, next.clone());
         prev = next;

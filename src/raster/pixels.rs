@@ -15,7 +15,7 @@ pub struct PixelWriter<'a> {
     region: DrawRegion,
     height: i32,
     texturing: Option<&'a Texturing>,
-    coords: [[f32; 2]; MAX_TEXTURE_UNITS],
+    coords: [[f32; 3]; MAX_TEXTURE_UNITS],
 }
 
 impl<'a> PixelWriter<'a> {
@@ -28,11 +28,11 @@ impl<'a> PixelWriter<'a> {
         texturing: Option<&'a Texturing>,
         texcoords: &[[f32; 4]; MAX_TEXTURE_UNITS],
     ) -> Self {
-        let mut coords = [[0.0; 2]; MAX_TEXTURE_UNITS];
+        let mut coords = [[0.0; 3]; MAX_TEXTURE_UNITS];
         if let Some(t) = texturing {
             for (k, u) in t.units.iter().enumerate() {
-                let [s, tt, _, q] = texcoords[u.unit];
-                coords[k] = [s / q, tt / q];
+                let [s, tt, r, q] = texcoords[u.unit];
+                coords[k] = [s / q, tt / q, r / q];
             }
         }
         PixelWriter { ops, region, height: fb.height() as i32, texturing, coords }

@@ -10,8 +10,8 @@ use crate::texture::stage::Texturing;
 /// The coordinate planes of one primitive.
 pub struct TexCoordPlanes<'a> {
     texturing: &'a Texturing,
-    /// (s, t, q) planes per unit stage, over 1/w.
-    planes: [[Plane; 3]; MAX_TEXTURE_UNITS],
+    /// (s, t, r, q) planes per unit stage, over 1/w.
+    planes: [[Plane; 4]; MAX_TEXTURE_UNITS],
     w: Plane,
     unit_w: bool,
     needs_lod: bool,
@@ -20,9 +20,9 @@ pub struct TexCoordPlanes<'a> {
 impl<'a> TexCoordPlanes<'a> {
     /// The planes of a triangle (vertices in setup order).
     pub fn triangle(texturing: &'a Texturing, setup: &PlaneSetup, v: [&ScreenVertex; 3], w: Plane) -> Self {
-        let mut planes = [[Plane::default(); 3]; MAX_TEXTURE_UNITS];
+        let mut planes = [[Plane::default(); 4]; MAX_TEXTURE_UNITS];
         for (k, u) in texturing.units.iter().enumerate() {
-            planes[k] = [0, 1, 3].map(|c| {
+            planes[k] = [0, 1, 2, 3].map(|c| {
                 let a = |i: usize| v[i].tex[u.unit][c] * v[i].oow;
                 setup.plane(a(0), a(1), a(2))
             });
@@ -31,18 +31,18 @@ impl<'a> TexCoordPlanes<'a> {
     }
 
     /// Planes already fitted (lines and points fit their own).
-    pub fn new(texturing: &'a Texturing, planes: [[Plane; 3]; MAX_TEXTURE_UNITS], w: Plane) -> Self {
+    pub fn new(texturing: &'a Texturing, planes: [[Plane; 4]; MAX_TEXTURE_UNITS], w: Plane) -> Self {
         let unit_w = w.dadx == 0.0 && w.dady == 0.0 && w.a0 == 1.0;
         TexCoordPlanes { texturing, planes, w, unit_w, needs_lod: texturing.needs_lod() }
     }
 
-    /// Unit stage k's projected (s, t) at pixel (x, y).
+    /// Unit stage k's projected (s, t, r) at pixel (x, y).
     #[inline(always)]
-    fn coord<const FUSED: bool>(&self, k: usize, x: f32, y: f32) -> [f32; 2] {
+    fn coord<const FUSED: bool>(&self, k: usize, x: f32, y: f32) -> [f32; 3] {
         let inv_w = if self.unit_w { 1.0 } else { 1.0 / self.w.at_with::<FUSED>(x, y) };
-        let [s, t, q] = self.planes[k].map(|p| p.at_with::<FUSED>(x, y) * inv_w);
+        let [s, t, r, q] = self.planes[k].map(|p| p.at_with::<FUSED>(x, y) * inv_w);
         let rq = 1.0 / q;
-        [s * rq, t * rq]
+        [s * rq, t * rq, r * rq]
     }
 
     /// The planes of a line, fitted by `plane` from its two vertices.
@@ -53,9 +53,9 @@ impl<'a> TexCoordPlanes<'a> {
         w: Plane,
         plane: impl Fn(f32, f32) -> Plane,
     ) -> Self {
-        let mut planes = [[Plane::default(); 3]; MAX_TEXTURE_UNITS];
+        let mut planes = [[Plane::default(); 4]; MAX_TEXTURE_UNITS];
         for (k, u) in texturing.units.iter().enumerate() {
-            planes[k] = [0, 1, 3].map(|c| plane(a.tex[u.unit][c] * a.oow, b.tex[u.unit][c] * b.oow));
+            planes[k] = [0, 1, 2, 3].map(|c| plane(a.tex[u.unit][c] * a.oow, b.tex[u.unit][c] * b.oow));
         }
         Self::new(texturing, planes, w)
     }
@@ -63,9 +63,9 @@ impl<'a> TexCoordPlanes<'a> {
     /// The constant planes of a point: the vertex's coordinates times its
     /// 1/w, over a constant 1/w (`point_persp_coeff`).
     pub fn point(texturing: &'a Texturing, v: &ScreenVertex) -> Self {
-        let mut planes = [[Plane::default(); 3]; MAX_TEXTURE_UNITS];
+        let mut planes = [[Plane::default(); 4]; MAX_TEXTURE_UNITS];
         for (k, u) in texturing.units.iter().enumerate() {
-            planes[k] = [0, 1, 3].map(|c| Plane::constant(v.tex[u.unit][c] * v.oow));
+            planes[k] = [0, 1, 2, 3].map(|c| Plane::constant(v.tex[u.unit][c] * v.oow));
         }
         Self::new(texturing, planes, Plane::constant(v.oow))
     }
@@ -88,7 +88,7 @@ impl<'a> TexCoordPlanes<'a> {
     ) -> [f32; 4] {
         let (fx, fy) = (px as f32, py as f32);
         let n = self.texturing.units.len();
-        let mut coords = [[0.0f32; 2]; MAX_TEXTURE_UNITS];
+        let mut coords = [[0.0f32; 3]; MAX_TEXTURE_UNITS];
         let mut lods = [None; MAX_TEXTURE_UNITS];
         for (k, u) in self.texturing.units.iter().enumerate() {
             coords[k] = self.coord::<FUSED>(k, fx, fy);

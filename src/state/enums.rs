@@ -267,14 +267,30 @@ impl CompareFunc {
     /// Does a fragment with value `incoming` pass against `stored`?
     #[inline]
     pub fn passes(self, incoming: u32, stored: u32) -> bool {
+        self.passes_by(incoming.cmp(&stored))
+    }
+
+    /// Does `incoming` pass against `stored`, in floating point (a NaN fails
+    /// every comparison but `GL_NOTEQUAL` and `GL_ALWAYS`)?
+    #[inline]
+    pub fn passes_f32(self, incoming: f32, stored: f32) -> bool {
+        match incoming.partial_cmp(&stored) {
+            Some(o) => self.passes_by(o),
+            None => matches!(self, CompareFunc::Notequal | CompareFunc::Always),
+        }
+    }
+
+    #[inline]
+    fn passes_by(self, o: std::cmp::Ordering) -> bool {
+        use std::cmp::Ordering::*;
         match self {
             CompareFunc::Never => false,
-            CompareFunc::Less => incoming < stored,
-            CompareFunc::Equal => incoming == stored,
-            CompareFunc::Lequal => incoming <= stored,
-            CompareFunc::Greater => incoming > stored,
-            CompareFunc::Notequal => incoming != stored,
-            CompareFunc::Gequal => incoming >= stored,
+            CompareFunc::Less => o == Less,
+            CompareFunc::Equal => o == Equal,
+            CompareFunc::Lequal => o != Greater,
+            CompareFunc::Greater => o == Greater,
+            CompareFunc::Notequal => o != Equal,
+            CompareFunc::Gequal => o != Less,
             CompareFunc::Always => true,
         }
     }

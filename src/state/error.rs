@@ -27,6 +27,9 @@ pub struct ErrorFlag(Option<GlError>);
 impl ErrorFlag {
     /// Record `e` unless an earlier error is still pending.
     pub fn set(&mut self, e: GlError) {
+        if std::env::var_os("GEREL_TRACE_ERRORS").is_some() {
+            eprintln!("GL error {e:?}\n{}", std::backtrace::Backtrace::force_capture());
+        }
         if self.0.is_none() {
             self.0 = Some(e);
         }

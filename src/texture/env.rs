@@ -245,7 +245,7 @@ impl TexEnv {
         let mut alpha = Combiner { operands: [Operand::Alpha; 3], ..rgb };
         match base {
             BaseFormat::Alpha => rgb.sources[0] = Previous,
-            BaseFormat::Luminance | BaseFormat::Rgb => alpha.sources[0] = Previous,
+            BaseFormat::Luminance | BaseFormat::Rgb | BaseFormat::Depth(_) => alpha.sources[0] = Previous,
             BaseFormat::LuminanceAlpha | BaseFormat::Intensity | BaseFormat::Rgba => {}
         }
         let (mut mode_rgb, mut mode_a);
@@ -260,9 +260,11 @@ impl TexEnv {
                 mode_a = CombineFn::Replace;
                 alpha.sources[0] = Previous;
                 match base {
-                    BaseFormat::Alpha | BaseFormat::Luminance | BaseFormat::LuminanceAlpha | BaseFormat::Intensity => {
-                        rgb.sources[0] = Previous
-                    }
+                    BaseFormat::Alpha
+                    | BaseFormat::Luminance
+                    | BaseFormat::LuminanceAlpha
+                    | BaseFormat::Intensity
+                    | BaseFormat::Depth(_) => rgb.sources[0] = Previous,
                     BaseFormat::Rgb => mode_rgb = CombineFn::Replace,
                     BaseFormat::Rgba => rgb.sources[2] = Texture,
                 }

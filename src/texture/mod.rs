@@ -67,6 +67,9 @@ pub enum BaseFormat {
     Rgb,
     /// `GL_RGBA`
     Rgba,
+    /// `GL_DEPTH_COMPONENT`, with the bits of the format llvmpipe stores it
+    /// in (`Z16`, `Z24X8`, `Z32`).
+    Depth(u8),
 }
 
 impl BaseFormat {
@@ -88,6 +91,9 @@ impl BaseFormat {
             4 | GL_RGBA | GL_RGBA2 | GL_RGBA4 | GL_RGB5_A1 | GL_RGBA8 | GL_RGB10_A2 | GL_RGBA12 | GL_RGBA16 => {
                 BaseFormat::Rgba
             }
+            GL_DEPTH_COMPONENT16 => BaseFormat::Depth(16),
+            GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT24 => BaseFormat::Depth(24),
+            GL_DEPTH_COMPONENT32 => BaseFormat::Depth(32),
             _ => return None,
         })
     }
@@ -100,6 +106,7 @@ impl BaseFormat {
             BaseFormat::Intensity => GL_INTENSITY,
             BaseFormat::Rgb => GL_RGB,
             BaseFormat::Rgba => GL_RGBA,
+            BaseFormat::Depth(_) => GL_DEPTH_COMPONENT,
         }
     }
     /// RGBA as GL reads a texel of this format from its stored components
@@ -111,7 +118,7 @@ impl BaseFormat {
             BaseFormat::LuminanceAlpha => [c[0], c[0], c[0], c[3]],
             BaseFormat::Intensity => [c[0]; 4],
             BaseFormat::Rgb => [c[0], c[1], c[2], 255],
-            BaseFormat::Rgba => c,
+            BaseFormat::Rgba | BaseFormat::Depth(_) => c,
         }
     }
     /// Bits per component `glGetTexLevelParameter` reports: (R, G, B, A, L, I).
@@ -123,6 +130,7 @@ impl BaseFormat {
             BaseFormat::Intensity => [0, 0, 0, 0, 0, 8],
             BaseFormat::Rgb => [8, 8, 8, 0, 0, 0],
             BaseFormat::Rgba => [8, 8, 8, 8, 0, 0],
+            BaseFormat::Depth(_) => [0; 6],
         }
     }
 }
@@ -140,8 +148,11 @@ pub struct Image {
     pub base: BaseFormat,
     /// The border width given (0 or 1) — the border itself is dropped.
     pub border: i32,
-    /// Texels, row by row from the bottom (t = 0), expanded to RGBA.
+    /// Texels, row by row from the bottom (t = 0), expanded to RGBA (for a
+    /// depth image, its depth in 8 bits as luminance).
     pub texels: Vec<[u8; 4]>,
+    /// A depth image's values as the sampler reads them (empty for colour).
+    pub depth: Vec<f32>,
 }
 
 /// `GL_TEXTURE_MIN_FILTER` / `GL_TEXTURE_MAG_FILTER` values.
@@ -270,6 +281,13 @@ pub struct SamplerParams {
     pub priority: f32,
     /// `GL_GENERATE_MIPMAP`
     pub generate_mipmap: bool,
+    /// `GL_TEXTURE_COMPARE_MODE` is `GL_COMPARE_R_TO_TEXTURE`: depth textures
+    /// return the comparison of r with the texel.
+    pub compare: bool,
+    /// `GL_TEXTURE_COMPARE_FUNC`.
+    pub compare_func: crate::state::enums::CompareFunc,
+    /// `GL_DEPTH_TEXTURE_MODE`: how a depth value reads (luminance, intensity, alpha).
+    pub depth_mode: BaseFormat,
 }
 
 impl Default for SamplerParams {
@@ -284,6 +302,9 @@ impl Default for SamplerParams {
             lod_bias: 0.0,
             priority: 1.0,
             generate_mipmap: false,
+            compare: false,
+            compare_func: crate::state::enums::CompareFunc::Lequal,
+            depth_mode: BaseFormat::Luminance,
         }
     }
 }

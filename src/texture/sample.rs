@@ -52,7 +52,9 @@ impl Sampler {
     ) -> Self {
         let p = &texture.params;
         let simple = |w: Wrap| matches!(w, Wrap::Repeat | Wrap::ClampToEdge);
-        let fixed_point = simple(p.wrap[0]) && (target == Target::Texture1D || simple(p.wrap[1]));
+        // Depth formats do not fit 8-bit unorm: always llvmpipe's float path.
+        let depth = texture.level(*levels.start()).is_some_and(|i| matches!(i.base, super::BaseFormat::Depth(_)));
+        let fixed_point = !depth && simple(p.wrap[0]) && (target == Target::Texture1D || simple(p.wrap[1]));
         Sampler {
             lod_bias: unit_bias + p.lod_bias,
             first_level: *levels.start(),
@@ -138,8 +140,23 @@ impl Sampler {
         }
     }
 
-    /// The filtered texel at normalized (s, t), RGBA in [0, 1].
-    pub fn sample(&self, s: f32, t: f32, lod: Option<Lod>) -> [f32; 4] {
+    /// The filtered texel at normalized (s, t), RGBA in [0, 1]; `r` is the
+    /// reference a depth comparison takes.
+    pub fn sample(&self, s: f32, t: f32, r: f32, lod: Option<Lod>) -> [f32; 4] {
+        let c = self.sample_color(s, t, r, lod);
+        if self.image(self.first_level).depth.is_empty() {
+            return c;
+        }
+        // A depth value (or comparison result) reads as GL_DEPTH_TEXTURE_MODE says.
+        let x = c[0];
+        match self.params().depth_mode {
+            super::BaseFormat::Intensity => [x; 4],
+            super::BaseFormat::Alpha => [0.0, 0.0, 0.0, x],
+            _ => [x, x, x, 1.0],
+        }
+    }
+
+    fn sample_color(&self, s: f32, t: f32, r: f32, lod: Option<Lod>) -> [f32; 4] {
         let p = *self.params();
         // No derivatives (pixel rectangles): rho = 0, magnification.
         let lod = lod.unwrap_or(Lod { minify: false, level: 0, fraction: 0.0 });
@@ -169,11 +186,11 @@ impl Sampler {
             let w = w & 0xff;
             return std::array::from_fn(|k| lerp8(w, c0[k], c1[k]) as f32 * INV_255);
         }
-        let c0 = self.sample_level_float(level0, s, t, linear);
+        let c0 = self.sample_level_float(level0, s, t, r, linear);
         if mip != MipFilter::Linear || lod.level < 0 || lod.fraction <= 0.0 {
             return c0;
         }
-        let c1 = self.sample_level_float((level0 + 1).min(self.last_level), s, t, linear);
+        let c1 = self.sample_level_float((level0 + 1).min(self.last_level), s, t, r, linear);
         std::array::from_fn(|k| lod.fraction * (c1[k] - c0[k]) + c0[k])
     }
 
@@ -203,21 +220,35 @@ impl Sampler {
     }
 
     /// One level through the float path (CLAMP, CLAMP_TO_BORDER, MIRRORED_REPEAT).
-    fn sample_level_float(&self, level: usize, s: f32, t: f32, linear: bool) -> [f32; 4] {
+    fn sample_level_float(&self, level: usize, s: f32, t: f32, r: f32, linear: bool) -> [f32; 4] {
         let img = self.image(level);
         let dims2 = self.target == Target::Texture2D;
         let p = self.params();
         // The border colour as the base format reads it (st_translate_color).
-        let [r, g, b, a] = p.border_color.map(|c| c.clamp(0.0, 1.0));
+        let [br, bg, bb, ba] = p.border_color.map(|c| c.clamp(0.0, 1.0));
         let border = match img.base {
-            super::BaseFormat::Alpha => [0.0, 0.0, 0.0, a],
-            super::BaseFormat::Luminance => [r, r, r, 1.0],
-            super::BaseFormat::LuminanceAlpha => [r, r, r, a],
-            super::BaseFormat::Intensity => [r; 4],
-            super::BaseFormat::Rgb => [r, g, b, 1.0],
-            super::BaseFormat::Rgba => [r, g, b, a],
+            super::BaseFormat::Alpha => [0.0, 0.0, 0.0, ba],
+            super::BaseFormat::Luminance => [br, br, br, 1.0],
+            super::BaseFormat::LuminanceAlpha => [br, br, br, ba],
+            super::BaseFormat::Intensity => [br; 4],
+            super::BaseFormat::Rgb => [br, bg, bb, 1.0],
+            super::BaseFormat::Rgba => [br, bg, bb, ba],
+            super::BaseFormat::Depth(_) => [br, br, br, 1.0],
         };
+        // Depth images: the value, or (comparing) 1 where the reference
+        // passes against it and 0 elsewhere, compared before filtering
+        // (lp_build_sample_compare); the reference clamped to [0, 1] for
+        // these unorm formats.
+        let reference = r.clamp(0.0, 1.0);
         let texel = |i: Option<usize>, j: Option<usize>| -> [f32; 4] {
+            if !img.depth.is_empty() {
+                let d = match (i, j) {
+                    (Some(i), Some(j)) => img.depth[j * img.width + i],
+                    _ => border[0],
+                };
+                let v = if p.compare { p.compare_func.passes_f32(reference, d) as u8 as f32 } else { d };
+                return [v; 4];
+            }
             match (i, j) {
                 (Some(i), Some(j)) => img.texels[j * img.width + i].map(|c| c as f32 * INV_255),
                 _ => border,

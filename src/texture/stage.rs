@@ -46,6 +46,8 @@ impl Texturing {
             });
             let Some((target, obj, levels)) = found else { continue };
             let base = obj.level(*levels.start()).map(|img| img.base)?;
+            // A depth texture combines as its GL_DEPTH_TEXTURE_MODE says.
+            let base = if let super::BaseFormat::Depth(_) = base { obj.params.depth_mode } else { base };
             let (rgb, alpha) = u.env.derived(base);
             let sampler = Sampler::new(obj, target, levels, u.env.lod_bias);
             units.push(UnitStage { unit: i, sampler, rgb, alpha, constant: u.env.color.map(|c| c.clamp(0.0, 1.0)) });
@@ -59,13 +61,13 @@ impl Texturing {
     }
 
     /// The fragment colour after the texture environments: `coords[k]` are
-    /// unit k's projected (s, t) at this fragment (indexed like `units`),
+    /// unit k's projected (s, t, r) at this fragment (indexed like `units`),
     /// `lods[k]` its level of detail where the sampler needs one.
-    pub fn shade(&self, primary: [f32; 4], coords: &[[f32; 2]], lods: &[Option<Lod>]) -> [f32; 4] {
+    pub fn shade(&self, primary: [f32; 4], coords: &[[f32; 3]], lods: &[Option<Lod>]) -> [f32; 4] {
         let mut texels = [[0.0f32; 4]; MAX_TEXTURE_UNITS];
         for (k, u) in self.units.iter().enumerate() {
-            let [s, t] = coords[k];
-            texels[u.unit] = u.sampler.sample(s, t, lods.get(k).copied().flatten());
+            let [s, t, r] = coords[k];
+            texels[u.unit] = u.sampler.sample(s, t, r, lods.get(k).copied().flatten());
         }
         let mut previous = primary;
         for u in &self.units {
