@@ -313,6 +313,7 @@ impl Context {
             Capability::ClipPlane(i) => s.transform.clip_enabled[i as usize],
             Capability::Texture(t) => s.texture.unit().enabled[t as usize],
             Capability::TexGen(k) => s.texture.unit().texgen[k as usize].enabled,
+            Capability::Fog => s.fog.enabled,
             Capability::Stored(v) => s.stored_caps.iter().any(|&(c, on)| c == v && on),
         }
     }
@@ -374,6 +375,7 @@ impl Context {
             Capability::ClipPlane(i) => s.transform.clip_enabled[i as usize] = on,
             Capability::Texture(t) => s.texture.unit_mut().enabled[t as usize] = on,
             Capability::TexGen(k) => s.texture.unit_mut().texgen[k as usize].enabled = on,
+            Capability::Fog => s.fog.enabled = on,
             Capability::Stored(v) => match s.stored_caps.iter_mut().find(|(c, _)| *c == v) {
                 Some(entry) => entry.1 = on,
                 None => s.stored_caps.push((v, on)),
@@ -570,6 +572,12 @@ impl Context {
                 }
             }
             s.stored_caps = saved.stored_caps.clone();
+        }
+        if has(GL_FOG_BIT) {
+            s.fog = saved.fog;
+        }
+        if has(GL_ENABLE_BIT) {
+            s.fog.enabled = saved.fog.enabled;
         }
         if has(GL_TEXTURE_BIT) {
             // Units (enables, bindings, environment, generation) and the
@@ -841,6 +849,12 @@ impl Context {
             p if (light_base..light_base + 8).contains(&p) => {
                 vec![b(s.lighting.lights[(p - light_base) as usize].enabled)]
             }
+            GL_FOG_MODE => vec![s.fog.mode.to_gl() as f64],
+            GL_FOG_DENSITY => vec![s.fog.density as f64],
+            GL_FOG_START => vec![s.fog.start as f64],
+            GL_FOG_END => vec![s.fog.end as f64],
+            GL_FOG_INDEX => vec![s.fog.index as f64],
+            GL_FOG_COLOR => f4(s.fog.color),
             p if self.texture_get(p).is_some() => self.texture_get(p).unwrap_or_default(),
             p if self.pixel_get(p).is_some() => self.pixel_get(p).unwrap_or_default(),
             p if self.buffer_get(p).is_some() => self.buffer_get(p).unwrap_or_default(),
@@ -854,6 +868,31 @@ impl Context {
             },
         };
         Some(v)
+    }
+
+    /// `glFogfv` (the integer forms convert first; `GL_FOG_COLOR` normalized).
+    pub fn fog(&mut self, pname: u32, values: &[f32]) {
+        compile!(self, let values = values.to_vec(); |c| c.fog(pname, &values));
+        if !self.outside_begin() {
+            return;
+        }
+        let v0 = values.first().copied().unwrap_or(0.0);
+        let f = &mut self.state.fog;
+        match pname {
+            GL_FOG_MODE => match crate::state::fog::FogMode::from_gl(v0 as u32) {
+                Some(m) => f.mode = m,
+                None => self.error.set(GlError::InvalidEnum),
+            },
+            GL_FOG_DENSITY if v0 < 0.0 => self.error.set(GlError::InvalidValue),
+            GL_FOG_DENSITY => f.density = v0,
+            GL_FOG_START => f.start = v0,
+            GL_FOG_END => f.end = v0,
+            GL_FOG_INDEX => f.index = v0,
+            GL_FOG_COLOR if values.len() >= 4 => f.color = [0, 1, 2, 3].map(|k| values[k].clamp(0.0, 1.0)),
+            // GL_FOG_COORDINATE_SOURCE: only the fragment depth (no glFogCoord yet).
+            0x8450 if v0 as u32 == 0x8452 => {}
+            _ => self.error.set(GlError::InvalidEnum),
+        }
     }
 
     /// `glMultiTexCoord4f(GL_TEXTURE0 + unit, ...)`; `unit` must be a valid unit.
@@ -1653,6 +1692,10 @@ impl Gl for Context {
 
     fn active_texture(&mut self, unit: u32) {
         Context::active_texture(self, unit)
+    }
+
+    fn fog(&mut self, pname: u32, values: &[f32]) {
+        Context::fog(self, pname, values)
     }
 
     fn unpack_state(&mut self) -> [i32; 4] {

@@ -142,6 +142,8 @@ pub trait Gl {
     fn tex_gen(&mut self, coord: u32, pname: u32, values: &[f32]);
     /// `glActiveTexture`.
     fn active_texture(&mut self, unit: u32);
+    /// `glFogfv`.
+    fn fog(&mut self, pname: u32, values: &[f32]);
     /// `glMultiTexCoord4f`.
     fn multi_tex_coord(&mut self, unit: u32, t: [f32; 4]);
     /// The unpack state: `GL_UNPACK_ALIGNMENT`, `_ROW_LENGTH`, `_SKIP_ROWS`, `_SKIP_PIXELS`.
@@ -193,6 +195,7 @@ impl Capability {
             Capability::Texture(0) => GL_TEXTURE_2D,
             Capability::Texture(_) => GL_TEXTURE_1D,
             Capability::TexGen(k) => GL_TEXTURE_GEN_S + k as u32,
+            Capability::Fog => GL_FOG,
             Capability::Stored(v) => v,
         }
     }

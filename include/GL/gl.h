@@ -2171,6 +2171,14 @@ void glDrawRangeElements(GLenum mode,
                          GLenum ty,
                          const void *indices);
 
+void glFogf(GLenum pname, GLfloat param);
+
+void glFogi(GLenum pname, GLint param);
+
+void glFogfv(GLenum pname, const GLfloat *params);
+
+void glFogiv(GLenum pname, const GLint *params);
+
 void glRasterPos2s(GLshort x, GLshort y);
 
 void glRasterPos2sv(const GLshort *v);

@@ -1543,7 +1543,9 @@ pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
 fn is_normalized_query(pname: GLenum) -> bool {
     matches!(
         pname,
-        GL_CURRENT_COLOR
+        GL_FOG_COLOR
+            | GL_CURRENT_RASTER_COLOR
+            | GL_CURRENT_COLOR
             | GL_COLOR_CLEAR_VALUE
             | GL_LIGHT_MODEL_AMBIENT
             | GL_DEPTH_RANGE
@@ -1863,4 +1865,45 @@ pub unsafe extern "C" fn glDrawRangeElements(
         return with_current((), invalid_value);
     }
     unsafe { glDrawElements(mode, count, ty, indices) }
+}
+
+// ---------------------------------------------------------------- fog
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glFogf(pname: GLenum, param: GLfloat) {
+    with_current((), |c| {
+        if pname == GL_FOG_COLOR {
+            return c.command_error(GlError::InvalidEnum);
+        }
+        c.fog(pname, &[param])
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glFogi(pname: GLenum, param: GLint) {
+    glFogf(pname, param as f32);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glFogfv(pname: GLenum, params: *const GLfloat) {
+    let n = if pname == GL_FOG_COLOR { 4 } else { 1 };
+    // SAFETY: the application passes the parameter's values.
+    if let Some(v) = unsafe { slice(params, n) } {
+        with_current((), |c| c.fog(pname, v));
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
+    let n = if pname == GL_FOG_COLOR { 4 } else { 1 };
+    // SAFETY: the application passes the parameter's values.
+    if let Some(v) = unsafe { slice(params, n) } {
+        // Colours are normalized integers (Mesa's INT_TO_FLOAT), the rest plain.
+        let f: Vec<f32> = if pname == GL_FOG_COLOR {
+            v.iter().map(|&x| ((2.0 * x as f64 + 1.0) / 4294967295.0) as f32).collect()
+        } else {
+            v.iter().map(|&x| x as f32).collect()
+        };
+        with_current((), |c| c.fog(pname, &f));
+    }
 }

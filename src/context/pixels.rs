@@ -6,9 +6,9 @@ use super::Context;
 use crate::consts::*;
 use crate::raster::fragment::FragmentOps;
 use crate::raster::pixels::{PixelWriter, dest_range, source_index};
+use crate::raster::shading::Shading;
 use crate::state::error::GlError;
 use crate::state::pixel::MAX_PIXEL_MAP_TABLE;
-use crate::texture::stage::Texturing;
 use crate::texture::unpack::{ClientFormat, ClientType, Layout, unpack_indices, unpack_rgba_f32, unpack_rgba8};
 use crate::tnl;
 
@@ -187,14 +187,14 @@ impl Context {
     }
 
     /// The fragment stage of a pixel rectangle and the texturing it gets.
-    fn pixel_ops(&self) -> (FragmentOps, Option<Texturing>) {
+    fn pixel_ops(&self) -> (FragmentOps, Option<Shading>) {
         let mut ops =
             FragmentOps::from_state(&self.state, self.framebuffer.depth_bits > 0, self.framebuffer.stencil_bits);
         // Rectangles take no polygon offset and no secondary colour.
         ops.polygon_offset = None;
         ops.add_secondary = false;
         ops.wide = None;
-        (ops, Texturing::new(&self.state, &self.textures))
+        (ops, Shading::new(&self.state, &self.textures))
     }
 
     /// Write a rectangle of `width`×`height` values at the raster position,
@@ -209,7 +209,7 @@ impl Context {
         let raster_color = rp.color;
         self.with_draw_buffer(|c| {
             let region = tnl::draw_region(&c.state, &c.framebuffer);
-            let writer = PixelWriter::new(&c.framebuffer, ops, region, texturing.as_ref(), &rp.texcoords);
+            let writer = PixelWriter::new(&c.framebuffer, ops, region, texturing.as_ref(), &rp.texcoords, rp.distance);
             let stencil_mask = c.state.raster.stencil.write_mask as u8;
             let has_stencil = c.framebuffer.stencil_bits > 0;
             for y in dest_range(rp.window[1], zy, height) {
@@ -376,7 +376,8 @@ impl Context {
             let (ops, texturing) = self.pixel_ops();
             self.with_draw_buffer(|c| {
                 let region = tnl::draw_region(&c.state, &c.framebuffer);
-                let writer = PixelWriter::new(&c.framebuffer, ops, region, texturing.as_ref(), &rp.texcoords);
+                let writer =
+                    PixelWriter::new(&c.framebuffer, ops, region, texturing.as_ref(), &rp.texcoords, rp.distance);
                 for j in 0..h {
                     for i in 0..w {
                         if bit(i, j) {

@@ -6,6 +6,6 @@ pub mod line;
 pub mod pixels;
 pub mod point;
 pub mod setup;
+pub mod shading;
 pub mod span;
-pub mod texcoords;
 pub mod triangle;

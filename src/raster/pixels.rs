@@ -5,17 +5,18 @@
 
 use super::fragment::FragmentOps;
 use super::framebuffer::Framebuffer;
+use super::shading::Shading;
 use super::triangle::DrawRegion;
 use crate::texture::MAX_TEXTURE_UNITS;
-use crate::texture::stage::Texturing;
 
 /// Writes the fragments of one pixel rectangle.
 pub struct PixelWriter<'a> {
     ops: FragmentOps,
     region: DrawRegion,
     height: i32,
-    texturing: Option<&'a Texturing>,
+    shading: Option<&'a Shading>,
     coords: [[f32; 3]; MAX_TEXTURE_UNITS],
+    fog_coord: f32,
 }
 
 impl<'a> PixelWriter<'a> {
@@ -25,17 +26,18 @@ impl<'a> PixelWriter<'a> {
         fb: &Framebuffer,
         ops: FragmentOps,
         region: DrawRegion,
-        texturing: Option<&'a Texturing>,
+        shading: Option<&'a Shading>,
         texcoords: &[[f32; 4]; MAX_TEXTURE_UNITS],
+        fog_coord: f32,
     ) -> Self {
         let mut coords = [[0.0; 3]; MAX_TEXTURE_UNITS];
-        if let Some(t) = texturing {
+        if let Some(t) = shading.and_then(|s| s.texturing.as_ref()) {
             for (k, u) in t.units.iter().enumerate() {
                 let [s, tt, r, q] = texcoords[u.unit];
                 coords[k] = [s / q, tt / q, r / q];
             }
         }
-        PixelWriter { ops, region, height: fb.height() as i32, texturing, coords }
+        PixelWriter { ops, region, height: fb.height() as i32, shading, coords, fog_coord }
     }
 
     /// Whether GL window pixel (x, y) (y up) is inside the region drawn.
@@ -50,12 +52,13 @@ impl<'a> PixelWriter<'a> {
             return;
         }
         let i = fb.index(x as usize, (self.height - 1 - y) as usize);
-        match self.texturing {
-            Some(t) => {
-                let n = t.units.len();
+        match self.shading {
+            Some(s) => self.ops.shade(fb, i, z, || {
                 let lods = [None; MAX_TEXTURE_UNITS];
-                self.ops.shade(fb, i, z, || t.shade(color, &self.coords[..n], &lods[..n]))
-            }
+                let n = s.units();
+                let c = s.texturing.as_ref().map_or(color, |t| t.shade(color, &self.coords[..n], &lods[..n]));
+                s.fog.as_ref().map_or(c, |f| f.apply(self.fog_coord, c))
+            }),
             None => self.ops.shade(fb, i, z, || color),
         }
     }

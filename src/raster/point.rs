@@ -6,9 +6,8 @@
 use super::fragment::FragmentOps;
 use super::framebuffer::Framebuffer;
 use super::setup::{FIXED_ORDER, ScreenVertex};
-use super::texcoords::TexCoordPlanes;
+use super::shading::{FragmentPlanes, Shading};
 use super::triangle::DrawRegion;
-use crate::texture::stage::Texturing;
 
 const FIXED_ONE: i32 = 1 << FIXED_ORDER;
 
@@ -32,9 +31,9 @@ pub fn draw_point(
     v: &ScreenVertex,
     size: f32,
     color: [f32; 4],
-    tex: Option<&Texturing>,
+    tex: Option<&Shading>,
 ) {
-    let texcoords = tex.map(|t| TexCoordPlanes::point(t, v));
+    let texcoords = tex.map(|t| FragmentPlanes::point(t, v));
     let size = size.min(MAX_POINT_SIZE);
     let (Some(x0), Some(y0), Some(s)) = (snap_round(v.x), snap_round(v.y), snap_round(size)) else {
         return;

@@ -32,6 +32,8 @@ pub struct ScreenVertex {
     pub back_spec: [f32; 4],
     /// Texture coordinates (s, t, r, q) by unit, for the units a draw samples.
     pub tex: [[f32; 4]; crate::texture::MAX_TEXTURE_UNITS],
+    /// The fog coordinate (|z| in eye space), when fog is on.
+    pub fog: f32,
 }
 
 /// Snap a window coordinate: `round_half_even((v - 0.5) * 256)` (cvtps2dq).

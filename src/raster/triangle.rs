@@ -4,10 +4,9 @@
 use super::fragment::{FragmentOps, triangle_depth_offset};
 use super::framebuffer::Framebuffer;
 use super::setup::{ColorPlanes, Edge, FIXED_ORDER, Plane, PlaneSetup, ScreenVertex, snap};
+use super::shading::{FragmentPlanes, Shading};
 #[cfg(target_arch = "x86_64")]
 use super::span::{Run, shade_row};
-use super::texcoords::TexCoordPlanes;
-use crate::texture::stage::Texturing;
 
 /// Pixel region a draw may touch, y-down, inclusive-exclusive.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -60,7 +59,7 @@ pub fn draw_triangle(
     verts: [&ScreenVertex; 3],
     flat: bool,
     two_side: bool,
-    tex: Option<&Texturing>,
+    tex: Option<&Shading>,
 ) {
     #[cfg(target_arch = "x86_64")]
     if crate::tnl::mathfn::host_has_fma() && std::arch::is_x86_feature_detected!("sse4.1") {
@@ -90,7 +89,7 @@ unsafe fn draw_triangle_fma(
     verts: [&ScreenVertex; 3],
     flat: bool,
     two_side: bool,
-    tex: Option<&Texturing>,
+    tex: Option<&Shading>,
 ) {
     draw_triangle_any::<true>(fb, ops, region, facing, verts, flat, two_side, tex)
 }
@@ -107,7 +106,7 @@ fn draw_triangle_any<const FUSED: bool>(
     verts: [&ScreenVertex; 3],
     flat: bool,
     two_side: bool,
-    tex: Option<&Texturing>,
+    tex: Option<&Shading>,
 ) {
     let (area, mut f) = fixed_area(verts);
     if area == 0 || f.iter().any(|p| p.0 == i32::MIN || p.1 == i32::MIN) {
@@ -187,7 +186,7 @@ fn draw_triangle_any<const FUSED: bool>(
         })
     };
     let colors = ColorPlanes::new(channel_planes(0), ops.add_secondary.then(|| channel_planes(1)), w, flat);
-    let texcoords = tex.map(|t| TexCoordPlanes::triangle(t, &setup, v, w));
+    let texcoords = tex.map(|t| FragmentPlanes::triangle(t, &setup, v, w));
     // Eight pixels at a time where the fragment stage allows (same bits).
     let wide = if FUSED && texcoords.is_none() { ops.wide } else { None };
     for py in first_row..=y1 {

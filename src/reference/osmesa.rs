@@ -94,6 +94,7 @@ gl_table! {
     glTexEnvfv: fn(u32, u32, *const f32);
     glTexGenfv: fn(u32, u32, *const f32);
     glActiveTexture: fn(u32);
+    glFogfv: fn(u32, *const f32);
     glMultiTexCoord4f: fn(u32, f32, f32, f32, f32);
     glDrawArrays: fn(u32, i32, i32);
     glDrawElements: fn(u32, i32, u32, *const c_void);
@@ -480,6 +481,11 @@ impl Gl for MesaGl {
         let mut v = [0.0f32; 4];
         v[..values.len().min(4)].copy_from_slice(&values[..values.len().min(4)]);
         unsafe { (self.gl.glTexGenfv)(coord, pname, v.as_ptr()) }
+    }
+    fn fog(&mut self, pname: u32, values: &[f32]) {
+        let mut v = [0.0f32; 4];
+        v[..values.len().min(4)].copy_from_slice(&values[..values.len().min(4)]);
+        unsafe { (self.gl.glFogfv)(pname, v.as_ptr()) }
     }
     fn active_texture(&mut self, unit: u32) {
         unsafe { (self.gl.glActiveTexture)(unit) }

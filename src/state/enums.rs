@@ -107,6 +107,8 @@ pub enum Capability {
     Texture(u8),
     /// `GL_TEXTURE_GEN_S`, `_T`, `_R`, `_Q` (0..3) of the active texture unit.
     TexGen(u8),
+    /// `GL_FOG`
+    Fog,
     /// Accepted and stored; the feature itself comes later (blend, stencil, ...).
     Stored(u32),
 }
@@ -134,7 +136,8 @@ impl TryFrom<u32> for Capability {
             GL_TEXTURE_GEN_T => Capability::TexGen(1),
             GL_TEXTURE_GEN_R => Capability::TexGen(2),
             GL_TEXTURE_GEN_Q => Capability::TexGen(3),
-            GL_INDEX_LOGIC_OP | GL_FOG | GL_POINT_SMOOTH | GL_LINE_SMOOTH | GL_LINE_STIPPLE | GL_POLYGON_SMOOTH
+            GL_FOG => Capability::Fog,
+            GL_INDEX_LOGIC_OP | GL_POINT_SMOOTH | GL_LINE_SMOOTH | GL_LINE_STIPPLE | GL_POLYGON_SMOOTH
             | GL_POLYGON_STIPPLE => Capability::Stored(value),
             GL_POLYGON_OFFSET_FILL => Capability::PolygonOffset(0),
             GL_POLYGON_OFFSET_LINE => Capability::PolygonOffset(1),

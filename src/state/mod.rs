@@ -2,6 +2,7 @@
 
 pub mod enums;
 pub mod error;
+pub mod fog;
 pub mod lighting;
 pub mod matrix;
 pub mod pixel;
@@ -171,6 +172,8 @@ pub struct State {
     pub texture: crate::texture::TextureState,
     /// The raster position and the pixel-rectangle state.
     pub pixel: pixel::PixelState,
+    /// `glFog`.
+    pub fog: fog::Fog,
 }
 
 impl State {
@@ -187,6 +190,7 @@ impl State {
             list_base: 0,
             texture: crate::texture::TextureState::default(),
             pixel: pixel::PixelState::initial(),
+            fog: fog::Fog::default(),
         }
     }
 }

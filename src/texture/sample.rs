@@ -9,6 +9,7 @@
 //! from the 2×2 quad's derivatives (`lp_build_rho`, `lp_build_lod_selector`).
 
 use super::{Image, MipFilter, SamplerParams, Target, TextureObject, Wrap};
+use crate::tnl::mathfn::fmuladd;
 use std::sync::Arc;
 
 /// A complete texture as one draw samples it.
@@ -191,7 +192,8 @@ impl Sampler {
             return c0;
         }
         let c1 = self.sample_level_float((level0 + 1).min(self.last_level), s, t, r, linear);
-        std::array::from_fn(|k| lod.fraction * (c1[k] - c0[k]) + c0[k])
+        // lp_build_lerp in float: a fused multiply-add where the host has one.
+        std::array::from_fn(|k| fmuladd(lod.fraction, c1[k] - c0[k], c0[k]))
     }
 
     /// One level, fixed point (REPEAT / CLAMP_TO_EDGE).
@@ -260,7 +262,8 @@ impl Sampler {
             return texel(i, j);
         }
         let (i0, i1, ws) = linear_float(s, img.width, p.wrap[0]);
-        let lerp = |w: f32, a: [f32; 4], b: [f32; 4]| -> [f32; 4] { std::array::from_fn(|k| w * (b[k] - a[k]) + a[k]) };
+        let lerp =
+            |w: f32, a: [f32; 4], b: [f32; 4]| -> [f32; 4] { std::array::from_fn(|k| fmuladd(w, b[k] - a[k], a[k])) };
         if !dims2 {
             return lerp(ws, texel(i0, Some(0)), texel(i1, Some(0)));
         }

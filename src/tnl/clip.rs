@@ -82,6 +82,7 @@ pub fn interpolate(t: f32, out: &Vert, inn: &Vert, map: &WindowMap) -> Vert {
     v.screen.spec = lerp4(t, &out.screen.spec, &inn.screen.spec);
     v.screen.back = lerp4(t, &out.screen.back, &inn.screen.back);
     v.screen.back_spec = lerp4(t, &out.screen.back_spec, &inn.screen.back_spec);
+    v.screen.fog = out.screen.fog + t * (inn.screen.fog - out.screen.fog);
     for (k, tc) in v.screen.tex.iter_mut().enumerate() {
         *tc = lerp4(t, &out.screen.tex[k], &inn.screen.tex[k]);
     }

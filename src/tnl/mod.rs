@@ -13,13 +13,13 @@ use crate::raster::framebuffer::Framebuffer;
 use crate::raster::line::draw_line;
 use crate::raster::point::draw_point;
 use crate::raster::setup::ScreenVertex;
+use crate::raster::shading::Shading;
 use crate::raster::triangle::{DrawRegion, Facing, draw_triangle, fixed_area, is_front};
 use crate::state::MAX_CLIP_PLANES;
 use crate::state::State;
 use crate::state::enums::{Face, FrontFace, PolygonMode, PrimitiveMode, ShadeModel};
 use crate::state::lighting::Material;
 use crate::texture::Textures;
-use crate::texture::stage::Texturing;
 use assemble::{Assembled, Route, assemble};
 use clip::{UserPlanes, WindowMap, clip_mask, clip_triangle};
 use light::{LightingSetup, LitColors, clamp4};
@@ -137,9 +137,11 @@ pub fn draw(
     }
     let map = window_map(state, fb.height());
     let user = user_planes(state);
-    let texturing = Texturing::new(state, textures);
-    let coords =
-        texturing.as_ref().map(|t| TexCoordStage::new(state, &t.units.iter().map(|u| u.unit).collect::<Vec<_>>()));
+    let shading = Shading::new(state, textures);
+    let coords = shading
+        .as_ref()
+        .and_then(|s| s.texturing.as_ref())
+        .map(|t| TexCoordStage::new(state, &t.units.iter().map(|u| u.unit).collect::<Vec<_>>()));
     let verts = vertex_stage(state, &map, batch, &user, coords.as_ref());
     let any_clipped = verts.iter().any(|v| v.mask != 0);
     let route = Route {
@@ -174,7 +176,7 @@ pub fn draw(
         point_size: raster.point_size,
         line_width: raster.line_width,
         polygon_mode: raster.polygon_mode,
-        texturing: texturing.as_ref(),
+        shading: shading.as_ref(),
     };
     for t in &prims.tris {
         let tri = t.v.map(|i| &verts[i as usize]);
@@ -267,6 +269,10 @@ fn vertex_stage_any(
         LightingSetup::with_materials(&state.lighting, mv, t.normalize, t.rescale_normal, &batch.materials)
     });
     let need_eye = lighting.as_ref().is_some_and(|l| l.needs_eye_position()) || tex.is_some_and(|t| t.needs_eye);
+    let fog = state.fog.enabled;
+    // Without an eye position the fog's z is one DP4 with the modelview's
+    // third row (ffvertex_prog's get_eye_position_z).
+    let mv_row2 = [mv.m[2], mv.m[6], mv.m[10], mv.m[14]];
     let mut lit = LitColors::default();
     // A plain loop, not an iterator adapter: a closure would be compiled
     // without the caller's target features (and call libm's `fmaf`).
@@ -289,6 +295,9 @@ fn vertex_stage_any(
         }
         if let Some(t) = tex {
             t.compute(&v.position, &eye, v.normal, &v.texcoord, &mut screen.tex, state.transform.normalize);
+        }
+        if fog {
+            screen.fog = if need_eye { eye[2] } else { texcoord::dp4(&v.position, &mv_row2) }.abs();
         }
         // The JIT's viewport: x * (1/w), then fmuladd with scale and translate.
         let oow = 1.0 / clip[3];
@@ -316,8 +325,8 @@ struct DrawContext<'a> {
     point_size: f32,
     line_width: f32,
     polygon_mode: [PolygonMode; 2],
-    /// The texture units sampled, if any.
-    texturing: Option<&'a Texturing>,
+    /// Texturing and fog, if the draw has either.
+    shading: Option<&'a Shading>,
 }
 
 impl DrawContext<'_> {
@@ -363,7 +372,7 @@ impl DrawContext<'_> {
                 s,
                 self.constant_color,
                 self.two_side,
-                self.texturing,
+                self.shading,
             ),
             // Mesa's unfilled stage: an edge (or its first vertex) is drawn when it is a
             // polygon boundary and the vertex starting it has its edge flag set;
@@ -384,7 +393,7 @@ impl DrawContext<'_> {
                             &b2,
                             self.line_width,
                             self.constant_color,
-                            self.texturing,
+                            self.shading,
                         );
                     }
                 }
@@ -393,7 +402,7 @@ impl DrawContext<'_> {
                 for (k, v) in s.iter().enumerate() {
                     if edges[k] && tri[k].edge {
                         let color = if self.flat { s[2].color } else { v.color };
-                        draw_point(fb, &self.ops, self.region, v, self.point_size, color, self.texturing);
+                        draw_point(fb, &self.ops, self.region, v, self.point_size, color, self.shading);
                     }
                 }
             }
@@ -420,16 +429,7 @@ impl DrawContext<'_> {
         if a.clip[3] <= 0.0 || b.clip[3] <= 0.0 {
             return;
         }
-        draw_line(
-            fb,
-            &self.ops,
-            self.region,
-            &a.screen,
-            &b.screen,
-            self.line_width,
-            self.constant_color,
-            self.texturing,
-        );
+        draw_line(fb, &self.ops, self.region, &a.screen, &b.screen, self.line_width, self.constant_color, self.shading);
     }
 
     fn point(&self, fb: &mut Framebuffer, v: &Vert) {
@@ -437,7 +437,7 @@ impl DrawContext<'_> {
         if v.mask & !0b1111 != 0 || v.clip[3].is_nan() || v.clip[3] <= 0.0 {
             return;
         }
-        draw_point(fb, &self.ops, self.region, &v.screen, self.point_size, v.screen.color, self.texturing);
+        draw_point(fb, &self.ops, self.region, &v.screen, self.point_size, v.screen.color, self.shading);
     }
 }
 
@@ -468,6 +468,7 @@ pub fn raster_position(state: &State, fb_height: usize, position: [f32; 4]) -> c
     rp.secondary = s.spec;
     rp.texcoords = s.tex;
     let eye = transform4(&state.transform.modelview.top().m, &position);
-    rp.distance = (eye[0] * eye[0] + eye[1] * eye[1] + eye[2] * eye[2]).sqrt();
+    // The fog coordinate Mesa keeps for the raster position: |z| in eye space.
+    rp.distance = eye[2].abs();
     rp
 }

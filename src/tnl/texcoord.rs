@@ -35,7 +35,7 @@ pub struct TexCoordStage {
 
 /// DP4 as the vertex program computes it (the lowered dot: highest component first).
 #[inline(always)]
-fn dp4(a: &[f32; 4], b: &[f32; 4]) -> f32 {
+pub(crate) fn dp4(a: &[f32; 4], b: &[f32; 4]) -> f32 {
     ((a[3] * b[3] + a[2] * b[2]) + a[1] * b[1]) + a[0] * b[0]
 }
 

@@ -7,6 +7,7 @@ use gerel::enums::*;
 use gerel::glut::shapes::solid_sphere;
 use gerel::{Elements, FloatArrays, Gl};
 
+mod fog;
 mod texture;
 
 /// A scene and its size.
@@ -1415,4 +1416,5 @@ scenes! {
     texture_sphere_map_and_matrix = (160, 160) => texture::sphere_map_and_texture_matrix;
     texture_lines_points_projective = (100, 100) => texture::lines_points_projective;
     texture_1d_mipmapped = (128, 128) => texture::texture_1d_mipmapped;
+    fog_modes = (300, 160) => fog::fog_modes;
 }

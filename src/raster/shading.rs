@@ -1,0 +1,156 @@
+//! The per-fragment colour work a draw may need beyond interpolation: the
+//! texture units (their coordinates as planes of s/w, t/w, r/w, q/w,
+//! perspective-divided at each fragment as llvmpipe's interpolation does,
+//! `a · rcp(w)`, then projected by q, `s · rcp(q)`, the lowered `TXP`, with
+//! the level of detail from the fragment's 2×2 quad), the secondary colour's
+//! sum, then fog (its coordinate interpolated the same way). A draw that
+//! needs none of it has no [`Shading`] and pays nothing.
+
+use super::setup::{ColorPlanes, Plane, PlaneSetup, ScreenVertex};
+use crate::state::State;
+use crate::state::fog::FogStage;
+use crate::texture::stage::Texturing;
+use crate::texture::{MAX_TEXTURE_UNITS, Textures};
+
+/// Texturing and fog of one draw.
+#[derive(Clone, Debug)]
+pub struct Shading {
+    /// The texture units sampled.
+    pub texturing: Option<Texturing>,
+    /// Fog.
+    pub fog: Option<FogStage>,
+}
+
+impl Shading {
+    /// The shading of a draw under `state`, `None` when it needs none.
+    pub fn new(state: &State, textures: &Textures) -> Option<Shading> {
+        let texturing = Texturing::new(state, textures);
+        let fog = FogStage::new(&state.fog);
+        (texturing.is_some() || fog.is_some()).then_some(Shading { texturing, fog })
+    }
+
+    /// The units sampled (none without texturing).
+    pub fn units(&self) -> usize {
+        self.texturing.as_ref().map_or(0, |t| t.units.len())
+    }
+}
+
+/// The planes of one primitive's texture and fog coordinates.
+pub struct FragmentPlanes<'a> {
+    shading: &'a Shading,
+    /// (s, t, r, q) planes per unit stage, over 1/w.
+    planes: [[Plane; 4]; MAX_TEXTURE_UNITS],
+    /// The fog coordinate over 1/w.
+    fog: Plane,
+    w: Plane,
+    unit_w: bool,
+    needs_lod: bool,
+}
+
+impl<'a> FragmentPlanes<'a> {
+    /// The planes of a triangle (vertices in setup order).
+    pub fn triangle(shading: &'a Shading, setup: &PlaneSetup, v: [&ScreenVertex; 3], w: Plane) -> Self {
+        Self::fitted(shading, w, &v, |a| setup.plane(a(0), a(1), a(2)))
+    }
+
+    /// The planes of a line, fitted by `plane` from its two vertices.
+    pub fn line(
+        shading: &'a Shading,
+        a: &ScreenVertex,
+        b: &ScreenVertex,
+        w: Plane,
+        plane: impl Fn(f32, f32) -> Plane,
+    ) -> Self {
+        Self::fitted(shading, w, &[a, b], |attr| plane(attr(0), attr(1)))
+    }
+
+    /// The constant planes of a point: each value times its 1/w, over a
+    /// constant 1/w (`point_persp_coeff`).
+    pub fn point(shading: &'a Shading, v: &ScreenVertex) -> Self {
+        Self::fitted(shading, Plane::constant(v.oow), &[v], |attr| Plane::constant(attr(0)))
+    }
+
+    /// Fit every plane over the vertices `v` with `fit`, which takes an
+    /// attribute's value·(1/w) at vertex i.
+    fn fitted(
+        shading: &'a Shading,
+        w: Plane,
+        v: &[&ScreenVertex],
+        fit: impl Fn(&dyn Fn(usize) -> f32) -> Plane,
+    ) -> Self {
+        let mut planes = [[Plane::default(); 4]; MAX_TEXTURE_UNITS];
+        if let Some(t) = &shading.texturing {
+            for (k, u) in t.units.iter().enumerate() {
+                planes[k] = [0, 1, 2, 3].map(|c| fit(&|i| v[i].tex[u.unit][c] * v[i].oow));
+            }
+        }
+        let fog = if shading.fog.is_some() { fit(&|i| v[i].fog * v[i].oow) } else { Plane::default() };
+        let unit_w = w.dadx == 0.0 && w.dady == 0.0 && w.a0 == 1.0;
+        let needs_lod = shading.texturing.as_ref().is_some_and(|t| t.needs_lod());
+        FragmentPlanes { shading, planes, fog, w, unit_w, needs_lod }
+    }
+
+    #[inline(always)]
+    fn inv_w<const FUSED: bool>(&self, x: f32, y: f32) -> f32 {
+        if self.unit_w { 1.0 } else { 1.0 / self.w.at_with::<FUSED>(x, y) }
+    }
+
+    /// Unit stage k's projected (s, t, r) at pixel (x, y).
+    #[inline(always)]
+    fn coord<const FUSED: bool>(&self, k: usize, x: f32, y: f32) -> [f32; 3] {
+        let inv_w = self.inv_w::<FUSED>(x, y);
+        let [s, t, r, q] = self.planes[k].map(|p| p.at_with::<FUSED>(x, y) * inv_w);
+        let rq = 1.0 / q;
+        [s * rq, t * rq, r * rq]
+    }
+
+    /// The fragment colour at pixel (px, py) from its interpolated colours.
+    #[inline(always)]
+    pub fn shade<const FUSED: bool>(&self, colors: &ColorPlanes, px: i64, py: i64) -> [f32; 4] {
+        let (primary, secondary) = colors.parts::<FUSED>(px as f32, py as f32);
+        self.shade_colors::<FUSED>(primary, secondary, px, py)
+    }
+
+    /// The fragment colour at pixel (px, py) from its primary and secondary colours.
+    #[inline(always)]
+    pub fn shade_colors<const FUSED: bool>(
+        &self,
+        primary: [f32; 4],
+        secondary: Option<[f32; 4]>,
+        px: i64,
+        py: i64,
+    ) -> [f32; 4] {
+        let (fx, fy) = (px as f32, py as f32);
+        let mut c = match &self.shading.texturing {
+            Some(t) => {
+                let n = t.units.len();
+                let mut coords = [[0.0f32; 3]; MAX_TEXTURE_UNITS];
+                let mut lods = [None; MAX_TEXTURE_UNITS];
+                for (k, u) in t.units.iter().enumerate() {
+                    coords[k] = self.coord::<FUSED>(k, fx, fy);
+                    if self.needs_lod && u.sampler.needs_lod() {
+                        // The quad's top-left pixel and its right and lower neighbours.
+                        let (qx, qy) = ((px & !1) as f32, (py & !1) as f32);
+                        let c00 = self.coord::<FUSED>(k, qx, qy);
+                        let c10 = self.coord::<FUSED>(k, qx + 1.0, qy);
+                        let c01 = self.coord::<FUSED>(k, qx, qy + 1.0);
+                        let d = [[c10[0] - c00[0], c10[1] - c00[1]], [c01[0] - c00[0], c01[1] - c00[1]]];
+                        lods[k] = Some(u.sampler.lod(d));
+                    }
+                }
+                t.shade(primary, &coords[..n], &lods[..n])
+            }
+            None => primary,
+        };
+        if let Some(s) = secondary {
+            for k in 0..3 {
+                c[k] += s[k];
+            }
+        }
+        if let Some(fog) = &self.shading.fog {
+            let fc = self.fog.at_with::<FUSED>(fx, fy) * self.inv_w::<FUSED>(fx, fy);
+            c = fog.apply(fc, c);
+        }
+        c
+    }
+}
