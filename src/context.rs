@@ -464,11 +464,11 @@ impl Context {
             // Mesa ends the list with a space; programs that split it (piglit's glinfo) rely on that.
             StringName::Extensions => concat!(
                 "GL_ARB_depth_texture GL_ARB_multitexture GL_ARB_shadow GL_ARB_texture_border_clamp GL_ARB_texture_env_add ",
-                "GL_ARB_texture_env_combine ",
+                "GL_ARB_texture_cube_map GL_ARB_texture_env_combine ",
                 "GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_ARB_texture_mirrored_repeat ",
                 "GL_ARB_texture_non_power_of_two GL_ARB_transpose_matrix GL_ARB_vertex_buffer_object GL_ARB_window_pos ",
                 "GL_EXT_rescale_normal ",
-                "GL_EXT_separate_specular_color GL_EXT_shadow_funcs GL_EXT_texture_env_add GL_EXT_texture_env_combine ",
+                "GL_EXT_separate_specular_color GL_EXT_shadow_funcs GL_EXT_texture_cube_map GL_EXT_texture_env_add GL_EXT_texture_env_combine ",
                 "GL_EXT_texture_lod_bias GL_EXT_texture_object GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp ",
                 "GL_SGIS_texture_lod \0"
             ),

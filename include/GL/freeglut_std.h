@@ -454,6 +454,8 @@ typedef void (*GLUTproc)();
 
 #define GLUT_SRGB 4096
 
+#define Target_COUNT 3
+
 
 
 #ifdef __cplusplus

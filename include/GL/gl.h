@@ -38,6 +38,8 @@ typedef void GLvoid;
 
 #define GL_CLIENT_VERTEX_ARRAY_BIT 2
 
+#define Target_COUNT 3
+
 typedef int32_t GLsizei;
 
 typedef uint32_t GLuint;

@@ -309,6 +309,8 @@
 
 #define GLU_TESS_WINDING_ABS_GEQ_TWO 100134
 
+#define Target_COUNT 3
+
 typedef struct GLUquadric GLUquadric;
 
 

@@ -109,6 +109,8 @@
 
 #define GLX_BAD_VALUE 6
 
+#define Target_COUNT 3
+
 typedef struct __GLXFBConfigRec __GLXFBConfigRec;
 
 typedef struct __GLXcontextRec __GLXcontextRec;

@@ -53,6 +53,8 @@ typedef void (*OSMESAproc)();
 
 #define OSMESA_CONTEXT_MINOR_VERSION 55
 
+#define Target_COUNT 3
+
 typedef struct osmesa_context osmesa_context;
 
 typedef osmesa_context *OSMesaContext;

@@ -119,6 +119,11 @@ pub unsafe extern "C" fn glPrioritizeTextures(n: GLsizei, textures: *const GLuin
 
 // ---------------------------------------------------------------- images
 
+/// The targets the 2D image commands take: `GL_TEXTURE_2D` and the six cube faces.
+fn is_2d_image_target(target: GLenum) -> bool {
+    target == GL_TEXTURE_2D || (GL_TEXTURE_CUBE_MAP_POSITIVE_X..GL_TEXTURE_CUBE_MAP_POSITIVE_X + 6).contains(&target)
+}
+
 /// The client bytes of an image upload, or `None` for a null pointer.
 unsafe fn image_data<'a>(
     c: &crate::Context,
@@ -146,7 +151,12 @@ pub unsafe extern "C" fn glTexImage2D(
     pixels: *const c_void,
 ) {
     with_current((), |c| {
-        let target = if matches!(target, GL_TEXTURE_2D | GL_PROXY_TEXTURE_2D) { target } else { 0 };
+        let target = if is_2d_image_target(target) || matches!(target, GL_PROXY_TEXTURE_2D | GL_PROXY_TEXTURE_CUBE_MAP)
+        {
+            target
+        } else {
+            0
+        };
         let a = TexImageArgs {
             target,
             level,
@@ -206,7 +216,7 @@ pub unsafe extern "C" fn glTexSubImage2D(
     pixels: *const c_void,
 ) {
     with_current((), |c| {
-        let target = if target == GL_TEXTURE_2D { target } else { 0 };
+        let target = if is_2d_image_target(target) { target } else { 0 };
         let a = TexImageArgs {
             target,
             level,
@@ -262,7 +272,7 @@ pub extern "C" fn glCopyTexImage2D(
     height: GLsizei,
     border: GLint,
 ) {
-    let target = if target == GL_TEXTURE_2D { target } else { 0 };
+    let target = if is_2d_image_target(target) { target } else { 0 };
     with_current((), |c| c.copy_tex_image(target, level, internalformat as i32, x, y, width, height, border));
 }
 
@@ -291,7 +301,7 @@ pub extern "C" fn glCopyTexSubImage2D(
     width: GLsizei,
     height: GLsizei,
 ) {
-    let target = if target == GL_TEXTURE_2D { target } else { 0 };
+    let target = if is_2d_image_target(target) { target } else { 0 };
     with_current((), |c| c.copy_tex_sub_image(target, level, xoffset, yoffset, x, y, width, height));
 }
 

@@ -45,13 +45,20 @@ impl Context {
         self.textures.get(target, name).map(|a| &**a)
     }
 
-    /// The target of an image command or query that also takes the proxy
-    /// targets: (target, is the proxy), or `GL_INVALID_ENUM`.
-    fn image_target(&mut self, target: u32) -> Option<(Target, bool)> {
+    /// The target of an image command or query: (target, cube face, is the
+    /// proxy), or `GL_INVALID_ENUM`. A cube map's images are named by face
+    /// (`GL_TEXTURE_CUBE_MAP_POSITIVE_X` + k), never by `GL_TEXTURE_CUBE_MAP`.
+    fn image_target(&mut self, target: u32) -> Option<(Target, usize, bool)> {
         let t = match target {
-            GL_PROXY_TEXTURE_1D => Some((Target::Texture1D, true)),
-            GL_PROXY_TEXTURE_2D => Some((Target::Texture2D, true)),
-            t => Target::from_gl(t).map(|t| (t, false)),
+            GL_PROXY_TEXTURE_1D => Some((Target::Texture1D, 0, true)),
+            GL_PROXY_TEXTURE_2D => Some((Target::Texture2D, 0, true)),
+            GL_PROXY_TEXTURE_CUBE_MAP => Some((Target::CubeMap, 0, true)),
+            f if (GL_TEXTURE_CUBE_MAP_POSITIVE_X..GL_TEXTURE_CUBE_MAP_POSITIVE_X + 6).contains(&f) => {
+                Some((Target::CubeMap, (f - GL_TEXTURE_CUBE_MAP_POSITIVE_X) as usize, false))
+            }
+            GL_TEXTURE_1D => Some((Target::Texture1D, 0, false)),
+            GL_TEXTURE_2D => Some((Target::Texture2D, 0, false)),
+            _ => None,
         };
         if t.is_none() {
             self.error.set(GlError::InvalidEnum);
@@ -180,7 +187,7 @@ impl Context {
         if !self.outside_begin() {
             return;
         }
-        let Some((target, proxy)) = self.image_target(a.target) else { return };
+        let Some((target, face, proxy)) = self.image_target(a.target) else { return };
         let Some((format, ty)) = self.client_format(a.format, a.ty) else { return };
         if a.level < 0 || a.level as usize >= MAX_TEXTURE_LEVELS {
             return self.error.set(GlError::InvalidValue);
@@ -197,11 +204,15 @@ impl Context {
         if !(0..=1).contains(&a.border) || a.size[0] < 2 * a.border || height_given < 2 * a.border {
             return self.error.set(GlError::InvalidValue);
         }
+        // Cube map faces are square.
+        if target == Target::CubeMap && a.size[0] != a.size[1] {
+            return self.error.set(GlError::InvalidValue);
+        }
         let too_large = a.size[0] > max || height_given > max;
         if proxy {
             // A proxy only records whether the image would fit: its state is
             // the image's, or all zero when it would not.
-            let level = a.level as usize;
+            let level = TextureObject::slot(face, a.level as usize);
             let proxy_obj = &mut self.textures.proxies[target.index()];
             if too_large {
                 if let Some(l) = proxy_obj.levels.get_mut(level) {
@@ -255,7 +266,7 @@ impl Context {
             texels: texels.into_iter().map(|c| base.expand(c)).collect(),
             depth,
         };
-        let level = a.level as usize;
+        let level = TextureObject::slot(face, a.level as usize);
         if let Some(obj) = self.bound_mut(target) {
             obj.set_level(level, image);
             if obj.params.generate_mipmap && level == obj.params.levels[0].max(0) as usize {
@@ -298,14 +309,17 @@ impl Context {
         if !self.outside_begin() {
             return;
         }
-        let Some(target) = self.texture_target(a.target) else { return };
+        let Some((target, face, false)) = self.image_target(a.target) else {
+            return self.error.set(GlError::InvalidEnum);
+        };
         let Some((format, ty)) = self.client_format(a.format, a.ty) else { return };
         if a.level < 0 || a.level as usize >= MAX_TEXTURE_LEVELS {
             return self.error.set(GlError::InvalidValue);
         }
         let (w, h) = (a.size[0], if target == Target::Texture1D { 1 } else { a.size[1] });
         let (x, y) = (a.offset[0], if target == Target::Texture1D { 0 } else { a.offset[1] });
-        let Some(img) = self.bound(target).and_then(|o| o.level(a.level as usize)) else {
+        let slot = TextureObject::slot(face, a.level as usize);
+        let Some(img) = self.bound(target).and_then(|o| o.level(slot)) else {
             return self.error.set(GlError::InvalidOperation);
         };
         // Offsets count from the border's corner; the border itself is gone.
@@ -318,7 +332,7 @@ impl Context {
         if data.len() < layout.span(w as usize, h as usize) {
             return self.error.set(GlError::InvalidOperation);
         }
-        let (depth_image, bits) = match self.bound(target).and_then(|o| o.level(a.level as usize)).map(|i| i.base) {
+        let (depth_image, bits) = match self.bound(target).and_then(|o| o.level(slot)).map(|i| i.base) {
             Some(BaseFormat::Depth(bits)) => (true, bits),
             _ => (false, 0),
         };
@@ -331,7 +345,7 @@ impl Context {
         } else {
             (self.unpack_texels(data, &layout, w as usize, h as usize, format, ty), Vec::new())
         };
-        let level = a.level as usize;
+        let level = slot;
         if let Some(obj) = self.bound_mut(target) {
             if let Some(Some(img)) = obj.levels.get_mut(level) {
                 write_rect(img, x, y, w, h, &texels, &depth);
@@ -359,7 +373,9 @@ impl Context {
         if !self.outside_begin() {
             return;
         }
-        let Some(t) = self.texture_target(target) else { return };
+        let Some((t, _, false)) = self.image_target(target) else {
+            return self.error.set(GlError::InvalidEnum);
+        };
         // The numeric formats 1..4 are only for glTexImage (Mesa: GL_INVALID_ENUM).
         if (1..=4).contains(&internal) || BaseFormat::of_internal(internal).is_none() {
             return self.error.set(GlError::InvalidEnum);
@@ -400,14 +416,16 @@ impl Context {
         if !self.outside_begin() {
             return;
         }
-        let Some(t) = self.texture_target(target) else { return };
+        let Some((t, face, false)) = self.image_target(target) else {
+            return self.error.set(GlError::InvalidEnum);
+        };
         let h = if t == Target::Texture1D { 1 } else { h };
         if w < 0 || h < 0 {
             return self.error.set(GlError::InvalidValue);
         }
         let depth = self
             .bound(t)
-            .and_then(|o| o.level(level.max(0) as usize))
+            .and_then(|o| o.level(TextureObject::slot(face, level.clamp(0, MAX_TEXTURE_LEVELS as i32 - 1) as usize)))
             .is_some_and(|img| matches!(img.base, BaseFormat::Depth(_)));
         let (bytes, format, ty) = self.read_rect_for_copy(x, y, w, h, depth);
         let args = TexImageArgs {
@@ -591,15 +609,16 @@ impl Context {
         if !self.outside_begin() {
             return None;
         }
-        let (t, proxy) = self.image_target(target)?;
+        let (t, face, proxy) = self.image_target(target)?;
         if level < 0 || level as usize >= MAX_TEXTURE_LEVELS {
             self.error.set(GlError::InvalidValue);
             return None;
         }
+        let slot = TextureObject::slot(face, level as usize);
         let img = if proxy {
-            self.textures.proxies[t.index()].level(level as usize)
+            self.textures.proxies[t.index()].level(slot)
         } else {
-            self.bound(t).and_then(|o| o.level(level as usize))
+            self.bound(t).and_then(|o| o.level(slot))
         };
         let sizes = img.map_or([0; 6], |i| i.base.sizes());
         Some(match pname {
@@ -630,12 +649,15 @@ impl Context {
         if !self.outside_begin() {
             return None;
         }
-        let t = self.texture_target(target)?;
+        let Some((t, face, false)) = self.image_target(target) else {
+            self.error.set(GlError::InvalidEnum);
+            return None;
+        };
         if level < 0 || level as usize >= MAX_TEXTURE_LEVELS {
             self.error.set(GlError::InvalidValue);
             return None;
         }
-        let img = self.bound(t).and_then(|o| o.level(level as usize))?;
+        let img = self.bound(t).and_then(|o| o.level(TextureObject::slot(face, level as usize)))?;
         // Read back as GL converts the base format to RGBA: luminance and
         // intensity into red only, missing alpha as 1.
         let base = img.base;
@@ -659,12 +681,15 @@ impl Context {
         if !self.outside_begin() {
             return None;
         }
-        let t = self.texture_target(target)?;
+        let Some((t, face, false)) = self.image_target(target) else {
+            self.error.set(GlError::InvalidEnum);
+            return None;
+        };
         if level < 0 || level as usize >= MAX_TEXTURE_LEVELS {
             self.error.set(GlError::InvalidValue);
             return None;
         }
-        let img = self.bound(t).and_then(|o| o.level(level as usize))?;
+        let img = self.bound(t).and_then(|o| o.level(TextureObject::slot(face, level as usize)))?;
         if img.depth.is_empty() {
             self.error.set(GlError::InvalidOperation);
             return None;
@@ -832,6 +857,8 @@ impl Context {
         Some(match pname {
             GL_TEXTURE_BINDING_1D => vec![t.unit().bound[Target::Texture1D.index()] as f64],
             GL_TEXTURE_BINDING_2D => vec![t.unit().bound[Target::Texture2D.index()] as f64],
+            GL_TEXTURE_BINDING_CUBE_MAP => vec![t.unit().bound[Target::CubeMap.index()] as f64],
+            GL_MAX_CUBE_MAP_TEXTURE_SIZE => vec![MAX_TEXTURE_SIZE as f64],
             GL_MAX_TEXTURE_SIZE => vec![MAX_TEXTURE_SIZE as f64],
             GL_MAX_TEXTURE_UNITS => vec![MAX_TEXTURE_UNITS as f64],
             GL_ACTIVE_TEXTURE => vec![(GL_TEXTURE0 + t.active as u32) as f64],

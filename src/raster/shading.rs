@@ -131,9 +131,20 @@ impl<'a> FragmentPlanes<'a> {
                     if self.needs_lod && u.sampler.needs_lod() {
                         // The quad's top-left pixel and its right and lower neighbours.
                         let (qx, qy) = ((px & !1) as f32, (py & !1) as f32);
-                        let c00 = self.coord::<FUSED>(k, qx, qy);
-                        let c10 = self.coord::<FUSED>(k, qx + 1.0, qy);
-                        let c01 = self.coord::<FUSED>(k, qx, qy + 1.0);
+                        // A cube map's derivatives are taken on the face coordinates
+                        // (each pixel on its own face: llvmpipe derives them
+                        // analytically, so mipmapped cube maps can differ).
+                        let face_coord = |c: [f32; 3]| -> [f32; 3] {
+                            if u.sampler.target == crate::texture::Target::CubeMap {
+                                let (_, s, t) = crate::texture::sample::Sampler::cube_lookup(c[0], c[1], c[2]);
+                                [s, t, 0.0]
+                            } else {
+                                c
+                            }
+                        };
+                        let c00 = face_coord(self.coord::<FUSED>(k, qx, qy));
+                        let c10 = face_coord(self.coord::<FUSED>(k, qx + 1.0, qy));
+                        let c01 = face_coord(self.coord::<FUSED>(k, qx, qy + 1.0));
                         let d = [[c10[0] - c00[0], c10[1] - c00[1]], [c01[0] - c00[0], c01[1] - c00[1]]];
                         lods[k] = Some(u.sampler.lod(d));
                     }

@@ -103,7 +103,7 @@ pub enum Capability {
     PolygonOffset(u8),
     /// `GL_CLIP_PLANEi`
     ClipPlane(u8),
-    /// `GL_TEXTURE_2D` (0) or `GL_TEXTURE_1D` (1) of the active texture unit.
+    /// `GL_TEXTURE_2D` (0), `GL_TEXTURE_1D` (1) or `GL_TEXTURE_CUBE_MAP` (2) of the active texture unit.
     Texture(u8),
     /// `GL_TEXTURE_GEN_S`, `_T`, `_R`, `_Q` (0..3) of the active texture unit.
     TexGen(u8),
@@ -132,6 +132,7 @@ impl TryFrom<u32> for Capability {
             GL_COLOR_LOGIC_OP => Capability::ColorLogicOp,
             GL_TEXTURE_2D => Capability::Texture(0),
             GL_TEXTURE_1D => Capability::Texture(1),
+            GL_TEXTURE_CUBE_MAP => Capability::Texture(2),
             GL_TEXTURE_GEN_S => Capability::TexGen(0),
             GL_TEXTURE_GEN_T => Capability::TexGen(1),
             GL_TEXTURE_GEN_R => Capability::TexGen(2),

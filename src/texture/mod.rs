@@ -30,7 +30,12 @@ pub enum Target {
     Texture1D,
     /// `GL_TEXTURE_2D`
     Texture2D,
+    /// `GL_TEXTURE_CUBE_MAP`: six square faces.
+    CubeMap,
 }
+
+/// The faces of a cube map (`GL_TEXTURE_CUBE_MAP_POSITIVE_X` + k, as gallium numbers them).
+pub const CUBE_FACES: usize = 6;
 
 impl Target {
     /// The target of a `GLenum`, if it is one.
@@ -38,18 +43,22 @@ impl Target {
         match e {
             GL_TEXTURE_1D => Some(Target::Texture1D),
             GL_TEXTURE_2D => Some(Target::Texture2D),
+            GL_TEXTURE_CUBE_MAP => Some(Target::CubeMap),
             _ => None,
         }
     }
-    /// Index into per-target arrays, highest GL priority first.
+    /// Index into per-target arrays (and of `Capability::Texture`).
     pub fn index(self) -> usize {
         match self {
             Target::Texture2D => 0,
             Target::Texture1D => 1,
+            Target::CubeMap => 2,
         }
     }
-    /// All targets, in GL's precedence (2D wins over 1D when both are enabled).
-    pub const ALL: [Target; 2] = [Target::Texture2D, Target::Texture1D];
+    /// Per-target arrays' length.
+    pub const COUNT: usize = 3;
+    /// All targets, in GL's precedence (cube map, then 2D, then 1D).
+    pub const ALL: [Target; 3] = [Target::CubeMap, Target::Texture2D, Target::Texture1D];
 }
 
 /// The base internal format: which components an image has.
@@ -334,8 +343,15 @@ impl TextureObject {
         self.levels[level] = Some(image);
     }
 
+    /// The slot of (face, level) in `levels`: a cube map's faces follow one
+    /// another, `MAX_TEXTURE_LEVELS` apart; other targets have face 0 only.
+    pub fn slot(face: usize, level: usize) -> usize {
+        face * MAX_TEXTURE_LEVELS + level
+    }
+
     /// The levels a draw samples, base first, when the texture is complete
-    /// for its filters (GL 1.5 §3.8.10); `None` when it is not.
+    /// for its filters (GL 1.5 §3.8.10) — for a cube map every face, square
+    /// and alike; `None` when it is not.
     pub fn complete_levels(&self, target: Target) -> Option<std::ops::RangeInclusive<usize>> {
         let p = &self.params;
         let base = p.levels[0].max(0) as usize;
@@ -343,10 +359,9 @@ impl TextureObject {
         if img.width == 0 || img.height == 0 {
             return None;
         }
-        if p.min_filter.mip() == MipFilter::None {
-            return Some(base..=base);
-        }
-        let top = {
+        let top = if p.min_filter.mip() == MipFilter::None {
+            base
+        } else {
             let largest = img.width.max(if target == Target::Texture1D { 1 } else { img.height });
             let log2 = usize::BITS - 1 - largest.leading_zeros();
             (base + log2 as usize).min(p.levels[1].max(0) as usize)
@@ -354,12 +369,20 @@ impl TextureObject {
         if top < base {
             return None;
         }
-        let (mut w, mut h) = (img.width, img.height);
-        for l in base + 1..=top {
-            (w, h) = ((w / 2).max(1), (h / 2).max(1));
-            match self.level(l) {
-                Some(i) if i.width == w && i.height == h && i.internal_format == img.internal_format => {}
-                _ => return None,
+        let faces = if target == Target::CubeMap { CUBE_FACES } else { 1 };
+        if target == Target::CubeMap && img.width != img.height {
+            return None;
+        }
+        for face in 0..faces {
+            let (mut w, mut h) = (img.width, img.height);
+            for l in base..=top {
+                if l > base {
+                    (w, h) = ((w / 2).max(1), (h / 2).max(1));
+                }
+                match self.level(Self::slot(face, l)) {
+                    Some(i) if i.width == w && i.height == h && i.internal_format == img.internal_format => {}
+                    _ => return None,
+                }
             }
         }
         Some(base..=top)
@@ -377,9 +400,9 @@ pub struct Textures {
     /// Names `glGenTextures` returned that have not been bound yet.
     reserved: std::collections::BTreeSet<u32>,
     /// The default textures (name 0), by target index.
-    defaults: [Arc<TextureObject>; 2],
-    /// `GL_PROXY_TEXTURE_2D` and `_1D`: image sizes and formats only.
-    pub proxies: [TextureObject; 2],
+    defaults: [Arc<TextureObject>; Target::COUNT],
+    /// `GL_PROXY_TEXTURE_2D`, `_1D` and `_CUBE_MAP`: image sizes and formats only.
+    pub proxies: [TextureObject; Target::COUNT],
 }
 
 impl Textures {
@@ -494,10 +517,10 @@ impl TexGenMode {
 /// One texture unit's state (what `GL_TEXTURE_BIT` saves, with the bindings).
 #[derive(Clone, Debug, PartialEq)]
 pub struct TextureUnit {
-    /// `glEnable(GL_TEXTURE_2D)`, `glEnable(GL_TEXTURE_1D)`, by target index.
-    pub enabled: [bool; 2],
+    /// `glEnable(GL_TEXTURE_2D)`, `_1D`, `_CUBE_MAP`, by target index.
+    pub enabled: [bool; Target::COUNT],
     /// Bound names, by target index.
-    pub bound: [u32; 2],
+    pub bound: [u32; Target::COUNT],
     /// `glTexEnv` state.
     pub env: env::TexEnv,
     /// `glTexGen` for s, t, r, q.
@@ -508,8 +531,8 @@ impl Default for TextureUnit {
     fn default() -> Self {
         let plane = |i: usize| std::array::from_fn(|k| if k == i { 1.0 } else { 0.0 });
         TextureUnit {
-            enabled: [false; 2],
-            bound: [0; 2],
+            enabled: [false; Target::COUNT],
+            bound: [0; Target::COUNT],
             env: env::TexEnv::default(),
             texgen: std::array::from_fn(|i| {
                 let p = if i < 2 { plane(i) } else { [0.0; 4] };

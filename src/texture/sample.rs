@@ -78,8 +78,37 @@ impl Sampler {
     }
 
     fn image(&self, level: usize) -> &Image {
-        // Complete textures have every level in first..=last.
-        self.texture.level(level.clamp(self.first_level, self.last_level)).expect("complete texture")
+        self.face_image(0, level)
+    }
+
+    fn face_image(&self, face: usize, level: usize) -> &Image {
+        // Complete textures have every level in first..=last (of every face).
+        let level = level.clamp(self.first_level, self.last_level);
+        self.texture.level(super::TextureObject::slot(face, level)).expect("complete texture")
+    }
+
+    /// A cube map's face and face coordinates for direction (s, t, r), as
+    /// `lp_build_cube_lookup` finds them (the major axis by |r| ≥ max(|s|, |t|),
+    /// then |s| > |t|; the sign bit of the major coordinate picks the face).
+    pub fn cube_lookup(s: f32, t: f32, r: f32) -> (usize, f32, f32) {
+        let flip = |v: f32, sign: u32| f32::from_bits(v.to_bits() ^ sign);
+        let (abs_s, abs_t, abs_r) = (s.abs(), t.abs(), r.abs());
+        let s_major = abs_s > abs_t;
+        let r_major = abs_r >= abs_s.max(abs_t);
+        let (ma, sc, tc, axis) = if r_major {
+            let sign = r.to_bits() & 0x8000_0000;
+            (r, flip(s, sign), -t, 4)
+        } else if s_major {
+            let sign = s.to_bits() & 0x8000_0000;
+            (s, flip(-r, sign), -t, 0)
+        } else {
+            let sign = t.to_bits() & 0x8000_0000;
+            (t, s, flip(r, sign), 2)
+        };
+        let face = axis | (ma.to_bits() >> 31) as usize;
+        let abs_ma = ma.abs();
+        let ima = if abs_ma > 0.0 { 0.5 / abs_ma } else { 0.0 };
+        (face, sc * ima + 0.5, tc * ima + 0.5)
     }
 
     /// The level of detail from the quad's derivatives of (s, t), normalized:
@@ -91,7 +120,7 @@ impl Sampler {
         let p = self.params();
         let img = self.image(self.first_level);
         let (w, h) = (img.width as f32, img.height as f32);
-        let squared = self.target == Target::Texture2D;
+        let squared = self.target != Target::Texture1D;
         // No check for an infinite or NaN rho: with implicit derivatives
         // llvmpipe has none (a quad reaching past the horizon picks the last level).
         let rho = if squared {
@@ -159,6 +188,7 @@ impl Sampler {
 
     fn sample_color(&self, s: f32, t: f32, r: f32, lod: Option<Lod>) -> [f32; 4] {
         let p = *self.params();
+        let (face, s, t) = if self.target == Target::CubeMap { Self::cube_lookup(s, t, r) } else { (0, s, t) };
         // No derivatives (pixel rectangles): rho = 0, magnification.
         let lod = lod.unwrap_or(Lod { minify: false, level: 0, fraction: 0.0 });
         let (filter, mip) = if lod.minify || !self.needs_lod() {
@@ -173,7 +203,7 @@ impl Sampler {
                 as usize,
         };
         if self.fixed_point {
-            let c0 = self.sample_level_fixed(level0, s, t, linear);
+            let c0 = self.sample_level_fixed(face, level0, s, t, linear);
             if mip != MipFilter::Linear {
                 return c0.map(|c| c as f32 * INV_255);
             }
@@ -183,23 +213,23 @@ impl Sampler {
             if w <= 0 || lod.level < 0 {
                 return c0.map(|c| c as f32 * INV_255);
             }
-            let c1 = self.sample_level_fixed(level1, s, t, linear);
+            let c1 = self.sample_level_fixed(face, level1, s, t, linear);
             let w = w & 0xff;
             return std::array::from_fn(|k| lerp8(w, c0[k], c1[k]) as f32 * INV_255);
         }
-        let c0 = self.sample_level_float(level0, s, t, r, linear);
+        let c0 = self.sample_level_float(face, level0, s, t, r, linear);
         if mip != MipFilter::Linear || lod.level < 0 || lod.fraction <= 0.0 {
             return c0;
         }
-        let c1 = self.sample_level_float((level0 + 1).min(self.last_level), s, t, r, linear);
+        let c1 = self.sample_level_float(face, (level0 + 1).min(self.last_level), s, t, r, linear);
         // lp_build_lerp in float: a fused multiply-add where the host has one.
         std::array::from_fn(|k| fmuladd(lod.fraction, c1[k] - c0[k], c0[k]))
     }
 
     /// One level, fixed point (REPEAT / CLAMP_TO_EDGE).
-    fn sample_level_fixed(&self, level: usize, s: f32, t: f32, linear: bool) -> [u8; 4] {
-        let img = self.image(level);
-        let dims2 = self.target == Target::Texture2D;
+    fn sample_level_fixed(&self, face: usize, level: usize, s: f32, t: f32, linear: bool) -> [u8; 4] {
+        let img = self.face_image(face, level);
+        let dims2 = self.target != Target::Texture1D;
         let wrap = self.params().wrap;
         if !linear {
             let i = nearest_fixed(s, img.width, wrap[0]);
@@ -222,9 +252,9 @@ impl Sampler {
     }
 
     /// One level through the float path (CLAMP, CLAMP_TO_BORDER, MIRRORED_REPEAT).
-    fn sample_level_float(&self, level: usize, s: f32, t: f32, r: f32, linear: bool) -> [f32; 4] {
-        let img = self.image(level);
-        let dims2 = self.target == Target::Texture2D;
+    fn sample_level_float(&self, face: usize, level: usize, s: f32, t: f32, r: f32, linear: bool) -> [f32; 4] {
+        let img = self.face_image(face, level);
+        let dims2 = self.target != Target::Texture1D;
         let p = self.params();
         // The border colour as the base format reads it (st_translate_color).
         let [br, bg, bb, ba] = p.border_color.map(|c| c.clamp(0.0, 1.0));

@@ -13,7 +13,7 @@ type V4 = [f32; 4];
 /// `DP3` of the vertex program as llvmpipe runs it: NIR scalarizes the dot
 /// product from the last channel down, so the sum is `(z·z' + y·y') + x·x'`.
 #[inline(always)]
-fn dot3(a: &[f32], b: &[f32]) -> f32 {
+pub(crate) fn dot3(a: &[f32], b: &[f32]) -> f32 {
     (a[2] * b[2] + a[1] * b[1]) + a[0] * b[0]
 }
 
@@ -36,7 +36,7 @@ fn normalize_state(v: V3) -> V3 {
 
 /// ARB `DP3; RSQ; MUL` normalization as the vertex program does it.
 #[inline(always)]
-fn normalize_prog(v: V3) -> V3 {
+pub(crate) fn normalize_prog(v: V3) -> V3 {
     let r = rsq(dot3(&v, &v));
     [v[0] * r, v[1] * r, v[2] * r]
 }

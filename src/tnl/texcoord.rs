@@ -8,6 +8,8 @@ use crate::state::State;
 use crate::state::matrix::Matrix;
 use crate::texture::{MAX_TEXTURE_UNITS, TexGenMode};
 
+use super::light::{dot3, normalize_prog};
+use super::mathfn::rsq;
 use super::transform4;
 
 /// A generated coordinate: its mode and plane.
@@ -37,15 +39,6 @@ pub struct TexCoordStage {
 #[inline(always)]
 pub(crate) fn dp4(a: &[f32; 4], b: &[f32; 4]) -> f32 {
     ((a[3] * b[3] + a[2] * b[2]) + a[1] * b[1]) + a[0] * b[0]
-}
-
-fn normalize3(v: [f32; 3]) -> [f32; 3] {
-    let len2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-    if len2 == 0.0 {
-        return v;
-    }
-    let r = 1.0 / len2.sqrt();
-    v.map(|c| c * r)
 }
 
 impl TexCoordStage {
@@ -99,17 +92,18 @@ impl TexCoordStage {
         for u in &self.units {
             let mut tc = input[u.unit];
             if let Some(generate) = &u.generate {
-                let n_eye = self.normal_matrix.map(|inv| {
-                    let n = std::array::from_fn(|r| {
-                        inv[r * 4] * normal[0] + inv[r * 4 + 1] * normal[1] + inv[r * 4 + 2] * normal[2]
-                    });
-                    if normalize { normalize3(n) } else { n }
+                // The eye-space normal by the inverse transpose, as the lighting
+                // takes it (DP3 order), normalized with the program's rsq.
+                let n_eye = self.normal_matrix.map(|m| {
+                    let n = [dot3(&normal, &m[0..3]), dot3(&normal, &m[4..7]), dot3(&normal, &m[8..11])];
+                    if normalize { normalize_prog(n) } else { n }
                 });
-                let eye_hat = normalize3([eye[0], eye[1], eye[2]]);
-                // Reflection of the eye direction about the normal.
+                let eye_hat = normalize_prog([eye[0], eye[1], eye[2]]);
+                // build_reflect_texgen: t = n·u; t = t + t; r = (−t)·n + u.
                 let reflect = n_eye.map(|n| {
-                    let d = 2.0 * (n[0] * eye_hat[0] + n[1] * eye_hat[1] + n[2] * eye_hat[2]);
-                    [eye_hat[0] - n[0] * d, eye_hat[1] - n[1] * d, eye_hat[2] - n[2] * d]
+                    let t = dot3(&n, &eye_hat);
+                    let t2 = t + t;
+                    std::array::from_fn(|k| -t2 * n[k] + eye_hat[k])
                 });
                 for (k, g) in generate.iter().enumerate() {
                     let Some((mode, plane)) = g else { continue };
@@ -117,9 +111,11 @@ impl TexCoordStage {
                         TexGenMode::ObjectLinear => dp4(pos, plane),
                         TexGenMode::EyeLinear => dp4(eye, plane),
                         TexGenMode::SphereMap => {
+                            // build_sphere_texgen: 1/m = rsq(|r + (0,0,1)|²)·½, then r/m + ½.
                             let r = reflect.unwrap_or([0.0; 3]);
-                            let m = 2.0 * (r[0] * r[0] + r[1] * r[1] + (r[2] + 1.0) * (r[2] + 1.0)).sqrt();
-                            if m == 0.0 { 0.5 } else { r[k.min(1)] / m + 0.5 }
+                            let q = [r[0], r[1], r[2] + 1.0];
+                            let inv_m = rsq(dot3(&q, &q)) * 0.5;
+                            r[k.min(1)] * inv_m + 0.5
                         }
                         TexGenMode::ReflectionMap => reflect.map_or(0.0, |r| r[k.min(2)]),
                         TexGenMode::NormalMap => n_eye.map_or(0.0, |n| n[k.min(2)]),

@@ -1417,4 +1417,5 @@ scenes! {
     texture_lines_points_projective = (100, 100) => texture::lines_points_projective;
     texture_1d_mipmapped = (128, 128) => texture::texture_1d_mipmapped;
     fog_modes = (300, 160) => fog::fog_modes;
+    texture_cube_map = (160, 160) => texture::cube_map;
 }

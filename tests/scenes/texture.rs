@@ -430,3 +430,62 @@ pub fn texture_1d_mipmapped(gl: &mut dyn Gl) {
     }
     gl.end();
 }
+
+/// A cube map with six different faces: a sphere environment-mapped with
+/// reflection-map coordinates (linear), and a quad whose explicit (s, t, r)
+/// sweep across faces (nearest, GL_REPEAT on the faces).
+pub fn cube_map(gl: &mut dyn Gl) {
+    gl.viewport(0, 0, 160, 160);
+    perspective(gl, 45.0, 1.0, 1.0, 10.0);
+    gl.clear(CLEAR);
+    let name = gl.gen_texture();
+    gl.bind_texture(GL_TEXTURE_CUBE_MAP, name);
+    for face in 0..6u32 {
+        let mut data = pattern(8, 8, face * 3 + 1);
+        for px in data.chunks_mut(4) {
+            px[(face % 3) as usize] = 40 * face as u8 + 30;
+        }
+        gl.tex_image_2d(
+            GL_TEXTURE_CUBE_MAP_POSITIVE_X + face,
+            0,
+            GL_RGB as i32,
+            8,
+            8,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            &data,
+        );
+    }
+    gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, &[GL_LINEAR as f32]);
+    gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, &[GL_LINEAR as f32]);
+    gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, &[GL_CLAMP_TO_EDGE as f32]);
+    gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, &[GL_CLAMP_TO_EDGE as f32]);
+    gl.tex_env(GL_TEXTURE_ENV_MODE, &[GL_REPLACE as f32]);
+    gl.enable(Capability::Texture(2));
+    gl.translate(-0.7, 0.3, -4.0);
+    gl.rotate(25.0, 1.0, 1.0, 0.0);
+    for (k, coord) in [GL_S, GL_T, GL_R].into_iter().enumerate() {
+        gl.tex_gen(coord, GL_TEXTURE_GEN_MODE, &[GL_REFLECTION_MAP as f32]);
+        gl.enable(Capability::TexGen(k as u8));
+    }
+    solid_sphere(gl, 0.8, 24, 18);
+    for k in 0..3u8 {
+        gl.disable(Capability::TexGen(k));
+    }
+    gl.load_identity();
+    gl.translate(0.9, -0.6, -4.0);
+    gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, &[GL_NEAREST as f32]);
+    gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, &[GL_NEAREST as f32]);
+    gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, &[GL_REPEAT as f32]);
+    gl.begin(PrimitiveMode::Quads);
+    for (s, t, r, x, y) in [
+        (1.0, -0.8, 0.6, -0.7, -0.7),
+        (-0.5, -1.0, 0.9, 0.7, -0.7),
+        (-1.0, 0.7, -0.4, 0.7, 0.7),
+        (0.6, 0.9, -1.0, -0.7, 0.7),
+    ] {
+        gl.tex_coord4(s, t, r, 1.0);
+        gl.vertex3(x, y, 0.0);
+    }
+    gl.end();
+}
