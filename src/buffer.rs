@@ -23,6 +23,10 @@ pub enum BufferTarget {
     Array,
     /// `GL_ELEMENT_ARRAY_BUFFER`
     ElementArray,
+    /// `GL_PIXEL_PACK_BUFFER`: where pixel reads write.
+    PixelPack,
+    /// `GL_PIXEL_UNPACK_BUFFER`: where pixel uploads read.
+    PixelUnpack,
 }
 
 impl BufferTarget {
@@ -31,6 +35,8 @@ impl BufferTarget {
         match e {
             GL_ARRAY_BUFFER => Some(BufferTarget::Array),
             GL_ELEMENT_ARRAY_BUFFER => Some(BufferTarget::ElementArray),
+            GL_PIXEL_PACK_BUFFER => Some(BufferTarget::PixelPack),
+            GL_PIXEL_UNPACK_BUFFER => Some(BufferTarget::PixelUnpack),
             _ => None,
         }
     }
@@ -45,6 +51,10 @@ pub struct Buffers {
     pub array: u32,
     /// `GL_ELEMENT_ARRAY_BUFFER_BINDING`.
     pub element_array: u32,
+    /// `GL_PIXEL_PACK_BUFFER_BINDING`.
+    pub pixel_pack: u32,
+    /// `GL_PIXEL_UNPACK_BUFFER_BINDING`.
+    pub pixel_unpack: u32,
 }
 
 impl Buffers {
@@ -67,6 +77,8 @@ impl Buffers {
         match target {
             BufferTarget::Array => self.array,
             BufferTarget::ElementArray => self.element_array,
+            BufferTarget::PixelPack => self.pixel_pack,
+            BufferTarget::PixelUnpack => self.pixel_unpack,
         }
     }
 
@@ -79,6 +91,8 @@ impl Buffers {
         match target {
             BufferTarget::Array => self.array = name,
             BufferTarget::ElementArray => self.element_array = name,
+            BufferTarget::PixelPack => self.pixel_pack = name,
+            BufferTarget::PixelUnpack => self.pixel_unpack = name,
         }
     }
 
@@ -91,8 +105,10 @@ impl Buffers {
         if self.array == name {
             self.array = 0;
         }
-        if self.element_array == name {
-            self.element_array = 0;
+        for b in [&mut self.element_array, &mut self.pixel_pack, &mut self.pixel_unpack] {
+            if *b == name {
+                *b = 0;
+            }
         }
         true
     }
@@ -106,6 +122,27 @@ impl Buffers {
     pub fn bound_object(&mut self, target: BufferTarget) -> Option<&mut Buffer> {
         let name = self.bound(target);
         self.objects.get_mut(&name)
+    }
+
+    /// Where a pixel read writes `len` bytes given the application's pointer
+    /// `p`: into the pack buffer at offset `p` when one is bound (`None` when
+    /// that does not fit), else `p` itself.
+    pub fn pack_target(&mut self, p: usize, len: usize) -> Option<usize> {
+        if self.pixel_pack == 0 {
+            return Some(p);
+        }
+        let b = self.objects.get_mut(&self.pixel_pack)?;
+        (p.checked_add(len)? <= b.data.len()).then(|| b.data.as_mut_ptr() as usize + p)
+    }
+
+    /// Where a pixel upload reads `len` bytes given the application's
+    /// pointer `p`: the unpack buffer at offset `p` when one is bound.
+    pub fn unpack_source(&self, p: usize, len: usize) -> Option<usize> {
+        if self.pixel_unpack == 0 {
+            return Some(p);
+        }
+        let b = self.objects.get(&self.pixel_unpack)?;
+        (p.checked_add(len)? <= b.data.len()).then(|| b.data.as_ptr() as usize + p)
     }
 
     /// The data of buffer `name`.

@@ -882,3 +882,8 @@ pub const GL_DEPTH_TEXTURE_MODE: GLenum = 0x884B;
 pub const GL_TEXTURE_COMPARE_MODE: GLenum = 0x884C;
 pub const GL_TEXTURE_COMPARE_FUNC: GLenum = 0x884D;
 pub const GL_COMPARE_R_TO_TEXTURE: GLenum = 0x884E;
+// GL 2.1 / GL_ARB_pixel_buffer_object
+pub const GL_PIXEL_PACK_BUFFER: GLenum = 0x88EB;
+pub const GL_PIXEL_UNPACK_BUFFER: GLenum = 0x88EC;
+pub const GL_PIXEL_PACK_BUFFER_BINDING: GLenum = 0x88ED;
+pub const GL_PIXEL_UNPACK_BUFFER_BINDING: GLenum = 0x88EF;

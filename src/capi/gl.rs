@@ -1632,12 +1632,14 @@ pub unsafe extern "C" fn glReadPixels(
         let Some(len) = c.read_pixels_size(w, h, format, ty) else {
             return c.read_pixels(x, y, w, h, format, ty, &mut []);
         };
-        if w < 0 || h < 0 || pixels.is_null() {
+        let dest = if w < 0 || h < 0 { None } else { super::pack_destination(c, pixels, len) };
+        let Some(dest) = dest else {
             // Nothing to write to: the errors only (a negative size stays negative).
             return c.read_pixels(x, y, w.min(0), h.min(0), format, ty, &mut []);
-        }
-        // SAFETY: GL requires `pixels` to hold the image under the pack state.
-        let out = unsafe { std::slice::from_raw_parts_mut(pixels.cast::<u8>(), len) };
+        };
+        // SAFETY: GL requires `pixels` to hold the image under the pack state
+        // (or it lies inside the pack buffer, checked above).
+        let out = unsafe { std::slice::from_raw_parts_mut(dest, len) };
         c.read_pixels(x, y, w, h, format, ty, out);
     });
 }

@@ -100,3 +100,34 @@ pub(crate) unsafe fn slice<'a, T>(ptr: *const T, len: usize) -> Option<&'a [T]> 
         Some(unsafe { std::slice::from_raw_parts(ptr, len) })
     }
 }
+
+/// The `n` bytes a pixel upload reads at the application's `p`: from the
+/// bound `GL_PIXEL_UNPACK_BUFFER` at offset `p` (empty when they do not fit
+/// there, which the command then refuses), else from client memory (`None`
+/// for a null pointer).
+///
+/// # Safety
+/// Without an unpack buffer, `p` must point to `n` readable bytes or be null.
+pub(crate) unsafe fn unpack_bytes<'a>(c: &Context, p: *const std::ffi::c_void, n: usize) -> Option<&'a [u8]> {
+    if c.buffers.pixel_unpack != 0 {
+        let Some(addr) = c.buffers.unpack_source(p as usize, n) else { return Some(&[]) };
+        // SAFETY: the range lies inside the buffer's data store.
+        return Some(unsafe { std::slice::from_raw_parts(addr as *const u8, n) });
+    }
+    // SAFETY: forwarded from the caller.
+    unsafe { slice(p.cast::<u8>(), n) }
+}
+
+/// Where a pixel read of `n` bytes writes for the application's `p`: into
+/// the bound `GL_PIXEL_PACK_BUFFER` at offset `p` (`None` when it does not
+/// fit: `GL_INVALID_OPERATION` raised), else `p` (`None` when null).
+pub(crate) fn pack_destination(c: &mut Context, p: *mut std::ffi::c_void, n: usize) -> Option<*mut u8> {
+    if c.buffers.pixel_pack != 0 {
+        let addr = c.buffers.pack_target(p as usize, n);
+        if addr.is_none() {
+            c.record_error(GlError::InvalidOperation);
+        }
+        return addr.map(|a| a as *mut u8);
+    }
+    (!p.is_null()).then_some(p.cast::<u8>())
+}

@@ -401,7 +401,7 @@ pub unsafe extern "C" fn glBitmap(
     with_current((), |c| {
         let n = c.pixel_rect_bytes(width, height, GL_COLOR_INDEX, GL_BITMAP).unwrap_or(0);
         // SAFETY: GL requires the bitmap the unpack state describes at `bitmap`.
-        let data = unsafe { slice(bitmap, n) }.unwrap_or(&[]);
+        let data = unsafe { super::unpack_bytes(c, bitmap.cast(), n) }.unwrap_or(&[]);
         c.bitmap(width, height, xorig, yorig, xmove, ymove, data);
     });
 }
@@ -417,7 +417,7 @@ pub unsafe extern "C" fn glDrawPixels(
     with_current((), |c| {
         let n = c.pixel_rect_bytes(width, height, format, ty).unwrap_or(0);
         // SAFETY: GL requires the rectangle the unpack state describes at `pixels`.
-        let data = unsafe { slice(pixels.cast::<u8>(), n) }.unwrap_or(&[]);
+        let data = unsafe { super::unpack_bytes(c, pixels, n) }.unwrap_or(&[]);
         c.draw_pixels(width, height, format, ty, data);
     });
 }

@@ -135,7 +135,7 @@ unsafe fn image_data<'a>(
 ) -> Option<&'a [u8]> {
     let n = c.tex_image_bytes(w, h, format, ty).unwrap_or(0);
     // SAFETY: GL requires the rectangle the unpack state describes at `pixels`.
-    unsafe { slice(pixels.cast::<u8>(), n) }
+    unsafe { super::unpack_bytes(c, pixels, n) }
 }
 
 #[unsafe(no_mangle)]
@@ -343,15 +343,13 @@ pub unsafe extern "C" fn glGetTexImage(target: GLenum, level: GLint, format: GLe
             _ => return c.record_error(GlError::InvalidEnum),
         };
         let Some((w, h, texels)) = c.get_tex_image_rgba8(target, level) else { return };
-        if pixels.is_null() {
-            return;
-        }
         let ps = c.state.pixel_store;
         let group = comps.len() * bytes;
         let row_groups = if ps.pack_row_length > 0 { ps.pack_row_length as usize } else { w };
         let align = ps.pack_alignment.max(1) as usize;
         let stride = (row_groups * group).div_ceil(align) * align;
-        let out = pixels.cast::<u8>();
+        let len = (ps.pack_skip_rows as usize + h.max(1) - 1) * stride + (ps.pack_skip_pixels as usize + w) * group;
+        let Some(out) = super::pack_destination(c, pixels, len) else { return };
         for y in 0..h {
             for x in 0..w {
                 let t = texels[y * w + x];
@@ -383,12 +381,9 @@ unsafe fn get_depth_image(target: GLenum, level: GLint, ty: GLenum, pixels: *mut
             _ => return c.record_error(GlError::InvalidEnum),
         };
         let Some((w, h, depth)) = c.get_tex_depth_image(target, level) else { return };
-        if pixels.is_null() {
-            return;
-        }
         let align = c.state.pixel_store.pack_alignment.max(1) as usize;
         let stride = (w * bytes).div_ceil(align) * align;
-        let out = pixels.cast::<u8>();
+        let Some(out) = super::pack_destination(c, pixels, stride * h) else { return };
         for y in 0..h {
             for x in 0..w {
                 let d = depth[y * w + x] as f64;

@@ -178,6 +178,8 @@ impl Context {
         Some(match pname {
             GL_ARRAY_BUFFER_BINDING => name(self.buffers.array),
             GL_ELEMENT_ARRAY_BUFFER_BINDING => name(self.buffers.element_array),
+            GL_PIXEL_PACK_BUFFER_BINDING => name(self.buffers.pixel_pack),
+            GL_PIXEL_UNPACK_BUFFER_BINDING => name(self.buffers.pixel_unpack),
             GL_VERTEX_ARRAY_BUFFER_BINDING => name(a.vertex.buffer),
             GL_NORMAL_ARRAY_BUFFER_BINDING => name(a.normal.buffer),
             GL_COLOR_ARRAY_BUFFER_BINDING => name(a.color.buffer),
