@@ -142,7 +142,33 @@ pub fn draw(
         .as_ref()
         .and_then(|s| s.texturing.as_ref())
         .map(|t| TexCoordStage::new(state, &t.units.iter().map(|u| u.unit).collect::<Vec<_>>()));
-    let verts = vertex_stage(state, &map, batch, &user, coords.as_ref());
+    // The transformed vertices go into a buffer kept from draw to draw: a
+    // large batch would otherwise fault in fresh pages for them every frame.
+    let mut verts = VERT_SCRATCH.with(|v| std::mem::take(&mut *v.borrow_mut()));
+    vertex_stage(state, &map, batch, &user, coords.as_ref(), &mut verts);
+    draw_verts(state, fb, mode, batch, indexed, &verts, shading.as_ref(), map, user);
+    VERT_SCRATCH.with(|v| *v.borrow_mut() = verts);
+}
+
+thread_local! {
+    /// The vertex stage's output buffer, reused across draws.
+    static VERT_SCRATCH: std::cell::RefCell<Vec<Vert>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// Assemble and rasterize transformed vertices.
+#[allow(clippy::too_many_arguments)]
+fn draw_verts(
+    state: &State,
+    fb: &mut Framebuffer,
+    mode: PrimitiveMode,
+    batch: &Batch,
+    indexed: bool,
+    verts: &[Vert],
+    shading: Option<&Shading>,
+    map: WindowMap,
+    user: UserPlanes,
+) {
+    let n = batch.vertices.len();
     let any_clipped = verts.iter().any(|v| v.mask != 0);
     let route = Route {
         indexed,
@@ -176,7 +202,7 @@ pub fn draw(
         point_size: raster.point_size,
         line_width: raster.line_width,
         polygon_mode: raster.polygon_mode,
-        shading: shading.as_ref(),
+        shading,
     };
     for t in &prims.tris {
         let tri = t.v.map(|i| &verts[i as usize]);
@@ -233,13 +259,14 @@ fn vertex_stage(
     batch: &Batch,
     user: &UserPlanes,
     tex: Option<&TexCoordStage>,
-) -> Vec<Vert> {
+    out: &mut Vec<Vert>,
+) {
     #[cfg(target_arch = "x86_64")]
     if mathfn::host_has_fma() && std::arch::is_x86_feature_detected!("sse4.1") {
         // SAFETY: the CPU has FMA and SSE4.1 (checked just above).
-        return unsafe { vertex_stage_fma(state, map, batch, user, tex) };
+        return unsafe { vertex_stage_fma(state, map, batch, user, tex, out) };
     }
-    vertex_stage_any(state, map, batch, user, tex)
+    vertex_stage_any(state, map, batch, user, tex, out)
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -250,8 +277,9 @@ unsafe fn vertex_stage_fma(
     batch: &Batch,
     user: &UserPlanes,
     tex: Option<&TexCoordStage>,
-) -> Vec<Vert> {
-    vertex_stage_any(state, map, batch, user, tex)
+    out: &mut Vec<Vert>,
+) {
+    vertex_stage_any(state, map, batch, user, tex, out)
 }
 
 #[inline(always)]
@@ -261,7 +289,8 @@ fn vertex_stage_any(
     batch: &Batch,
     user: &UserPlanes,
     tex: Option<&TexCoordStage>,
-) -> Vec<Vert> {
+    out: &mut Vec<Vert>,
+) {
     let mv = state.transform.modelview.top();
     let mvp = state.transform.projection.top().mul(mv);
     let lighting = state.lighting.enabled.then(|| {
@@ -276,7 +305,8 @@ fn vertex_stage_any(
     let mut lit = LitColors::default();
     // A plain loop, not an iterator adapter: a closure would be compiled
     // without the caller's target features (and call libm's `fmaf`).
-    let mut out = Vec::with_capacity(batch.vertices.len());
+    out.clear();
+    out.reserve(batch.vertices.len());
     for v in &batch.vertices {
         let clip = transform4(&mvp.m, &v.position);
         let mut screen = ScreenVertex::default();
@@ -307,7 +337,6 @@ fn vertex_stage_any(
         screen.oow = oow;
         out.push(Vert { clip, mask: clip_mask(&clip, user), screen, edge: v.edge_flag });
     }
-    out
 }
 
 /// What rasterizing the primitives of one draw needs.
@@ -454,7 +483,9 @@ pub fn raster_position(state: &State, fb_height: usize, position: [f32; 4]) -> c
     let batch = Batch { vertices: vec![v], materials: vec![state.lighting.materials], uniform_color: false };
     let all_units: Vec<usize> = (0..crate::texture::MAX_TEXTURE_UNITS).collect();
     let coords = TexCoordStage::new(state, &all_units);
-    let Some(out) = vertex_stage(state, &map, &batch, &user, Some(&coords)).pop() else {
+    let mut verts = Vec::with_capacity(1);
+    vertex_stage(state, &map, &batch, &user, Some(&coords), &mut verts);
+    let Some(out) = verts.pop() else {
         return rp;
     };
     if out.mask != 0 || !out.clip.iter().all(|c| c.is_finite()) {
