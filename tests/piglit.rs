@@ -1,5 +1,5 @@
 //! piglit (Debian's `piglit` package), the peer test suite, on gerel through
-//! GLX and the drop-in directory: ~35 key tests of lighting, clipping,
+//! GLX and the drop-in directory: ~55 key tests of lighting, clipping, texturing,
 //! rasterization rules, readback, errors and display lists must pass, and the
 //! whole GL 1.x subset must give what `docs/piglit.md` records for gerel (a
 //! change either way must be recorded with `gerel piglit --reference --out
@@ -51,6 +51,28 @@ const KEY_TESTS: &[&str] = &[
     "spec@!opengl 1.0@gl-1.0-dlist-beginend",
     "spec@!opengl 1.1@dlist-fdo3129-01",
     "spec@!opengl 1.1@gl-1.1-drawarrays-vertex-count 100000 varray gl_quads",
+    // texturing
+    "spec@!opengl 1.0@gl-1.0-textured-triangle",
+    "spec@!opengl 1.1@texgen",
+    "spec@!opengl 1.1@texwrap 2d bordercolor",
+    "spec@!opengl 1.1@copytexsubimage",
+    "spec@!opengl 1.1@proxy-texture",
+    "spec@!opengl 1.1@push-pop-texture-state",
+    "spec@!opengl 1.3@texunits",
+    "spec@!opengl 1.3@gl-1.3-texture-env",
+    "spec@ext_texture_env_combine@texture-env-combine",
+    "spec@arb_texture_env_crossbar@crossbar",
+    "spec@!opengl 1.5@depth-tex-compare",
+    "spec@arb_depth_texture@texdepth",
+    // the raster position, pixel rectangles, fog, buffer objects
+    "spec@!opengl 1.0@gl-1.0-rastercolor",
+    "spec@!opengl 1.0@gl-1.0-dlist-bitmap",
+    "spec@!opengl 1.0@gl-1.0-drawpixels-depth-test",
+    "spec@!opengl 1.0@gl-1.0-scissor-copypixels",
+    "spec@!opengl 1.1@draw-pixel-with-texture",
+    "spec@!opengl 1.1@teximage-scale-bias",
+    "spec@!opengl 1.1@fog-modes",
+    "spec@!opengl 1.1@gl-1.1-drawarrays-vertex-count 100000 vbo gl_quads",
 ];
 
 fn gerel() -> std::path::PathBuf {
