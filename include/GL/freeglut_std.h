@@ -454,10 +454,6 @@ typedef void (*GLUTproc)();
 
 #define GLUT_SRGB 4096
 
-#define Target_COUNT 3
-
-
-
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus

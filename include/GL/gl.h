@@ -38,8 +38,6 @@ typedef void GLvoid;
 
 #define GL_CLIENT_VERTEX_ARRAY_BIT 2
 
-#define Target_COUNT 3
-
 typedef int32_t GLsizei;
 
 typedef uint32_t GLuint;
@@ -1690,7 +1688,13 @@ typedef float GLclampf;
 
 #define GL_COMPARE_R_TO_TEXTURE 34894
 
+#define GL_PIXEL_PACK_BUFFER 35051
 
+#define GL_PIXEL_UNPACK_BUFFER 35052
+
+#define GL_PIXEL_PACK_BUFFER_BINDING 35053
+
+#define GL_PIXEL_UNPACK_BUFFER_BINDING 35055
 
 #ifdef __cplusplus
 extern "C" {

@@ -309,11 +309,7 @@
 
 #define GLU_TESS_WINDING_ABS_GEQ_TWO 100134
 
-#define Target_COUNT 3
-
 typedef struct GLUquadric GLUquadric;
-
-
 
 #ifdef __cplusplus
 extern "C" {

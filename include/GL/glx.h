@@ -109,8 +109,6 @@
 
 #define GLX_BAD_VALUE 6
 
-#define Target_COUNT 3
-
 typedef struct __GLXFBConfigRec __GLXFBConfigRec;
 
 typedef struct __GLXcontextRec __GLXcontextRec;
@@ -126,8 +124,6 @@ typedef unsigned long GLXPixmap;
 typedef unsigned long GLXWindow;
 
 typedef void (*__GLXextFuncPtr)(void);
-
-
 
 #ifdef __cplusplus
 extern "C" {

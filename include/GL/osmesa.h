@@ -53,13 +53,9 @@ typedef void (*OSMESAproc)();
 
 #define OSMESA_CONTEXT_MINOR_VERSION 55
 
-#define Target_COUNT 3
-
 typedef struct osmesa_context osmesa_context;
 
 typedef osmesa_context *OSMesaContext;
-
-
 
 #ifdef __cplusplus
 extern "C" {

@@ -251,6 +251,7 @@ impl Context {
                         let depth = strip_border(&self.depth_values(d, &layout, w, h, ty, bits), w, h, b, target);
                         (depth.iter().map(|&z| depth_texel(z)).collect(), depth)
                     }
+                    _ if b == 0 => (self.unpack_texels(d, &layout, w, h, format, ty), Vec::new()),
                     _ => (strip_border(&self.unpack_texels(d, &layout, w, h, format, ty), w, h, b, target), Vec::new()),
                 }
             }
@@ -263,7 +264,11 @@ impl Context {
             internal_format: a.internal_format,
             base,
             border: a.border,
-            texels: texels.into_iter().map(|c| base.expand(c)).collect(),
+            texels: if base == BaseFormat::Rgba {
+                texels
+            } else {
+                texels.into_iter().map(|c| base.expand(c)).collect()
+            },
             depth,
         };
         let level = TextureObject::slot(face, a.level as usize);

@@ -56,7 +56,7 @@ impl Target {
         }
     }
     /// Per-target arrays' length.
-    pub const COUNT: usize = 3;
+    pub(crate) const COUNT: usize = 3;
     /// All targets, in GL's precedence (cube map, then 2D, then 1D).
     pub const ALL: [Target; 3] = [Target::CubeMap, Target::Texture2D, Target::Texture1D];
 }

@@ -258,8 +258,22 @@ pub fn unpack_rgba8(
     format: ClientFormat,
     ty: ClientType,
 ) -> Vec<[u8; 4]> {
-    let mut out = Vec::with_capacity(width * height);
     let direct_bytes = ty == ClientType::Plain { bytes: 1, signed: false, float: false };
+    if direct_bytes && format == ClientFormat::Rgba {
+        // RGBA bytes are the texels already: one copy per row.
+        let mut out = vec![[0u8; 4]; width * height];
+        for row in 0..height {
+            let start = layout.start + row * layout.row_stride;
+            let src = &data[start..start + width * 4];
+            // SAFETY: `[u8; 4]` has size 4 and alignment 1, and row `row`
+            // of `out` holds `width` of them.
+            let dst =
+                unsafe { std::slice::from_raw_parts_mut(out.as_mut_ptr().add(row * width).cast::<u8>(), width * 4) };
+            dst.copy_from_slice(src);
+        }
+        return out;
+    }
+    let mut out = Vec::with_capacity(width * height);
     for row in 0..height {
         let base = layout.start + row * layout.row_stride;
         for col in 0..width {
