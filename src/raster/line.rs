@@ -5,7 +5,7 @@
 
 use super::fragment::FragmentOps;
 use super::framebuffer::Framebuffer;
-use super::setup::{ColorPlanes, Edge, FIXED_ORDER, Plane, ScreenVertex};
+use super::setup::{ColorPlanes, Edge, FIXED_ORDER, Plane, ScreenVertex, Varyings};
 use super::shading::{FragmentPlanes, Shading};
 use super::triangle::DrawRegion;
 
@@ -52,7 +52,7 @@ pub fn draw_line(
     b: &ScreenVertex,
     width: f32,
     flat: bool,
-    tex: Option<&Shading>,
+    tex: Option<(&Shading, [&Varyings; 2])>,
 ) {
     let (orig1, orig2) = (a, b);
     let (mut v1, mut v2) = (a, b);
@@ -216,7 +216,7 @@ pub fn draw_line(
     // Lines take the primary colour only: the secondary colour of separate
     // specular is not added to lines yet (no scene compares that with Mesa).
     let colors = ColorPlanes::new(color, None, w, flat);
-    let texcoords = tex.map(|t| FragmentPlanes::line(t, orig1, orig2, w, plane));
+    let texcoords = tex.map(|(sh, var)| FragmentPlanes::line(sh, [orig1, orig2], var, w, plane));
     let fused = crate::tnl::mathfn::host_has_fma();
     for py in y0..=y1 {
         for px in x0..=x1 {

@@ -5,7 +5,7 @@
 
 use super::fragment::FragmentOps;
 use super::framebuffer::Framebuffer;
-use super::setup::{FIXED_ORDER, ScreenVertex};
+use super::setup::{FIXED_ORDER, ScreenVertex, Varyings};
 use super::shading::{FragmentPlanes, Shading};
 use super::triangle::DrawRegion;
 
@@ -31,9 +31,9 @@ pub fn draw_point(
     v: &ScreenVertex,
     size: f32,
     color: [f32; 4],
-    tex: Option<&Shading>,
+    tex: Option<(&Shading, &Varyings)>,
 ) {
-    let texcoords = tex.map(|t| FragmentPlanes::point(t, v));
+    let texcoords = tex.map(|(sh, var)| FragmentPlanes::point(sh, v, var));
     let size = size.min(MAX_POINT_SIZE);
     let (Some(x0), Some(y0), Some(s)) = (snap_round(v.x), snap_round(v.y), snap_round(size)) else {
         return;

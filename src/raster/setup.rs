@@ -30,6 +30,13 @@ pub struct ScreenVertex {
     pub back: [f32; 4],
     /// Back-face secondary colour.
     pub back_spec: [f32; 4],
+}
+
+/// A vertex's texture and fog coordinates: made, beside its
+/// [`ScreenVertex`], only for draws that texture or fog, so that other draws
+/// carry none of it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Varyings {
     /// Texture coordinates (s, t, r, q) by unit, for the units a draw samples.
     pub tex: [[f32; 4]; crate::texture::MAX_TEXTURE_UNITS],
     /// The fog coordinate (|z| in eye space), when fog is on.

@@ -6,7 +6,7 @@
 //! sum, then fog (its coordinate interpolated the same way). A draw that
 //! needs none of it has no [`Shading`] and pays nothing.
 
-use super::setup::{ColorPlanes, Plane, PlaneSetup, ScreenVertex};
+use super::setup::{ColorPlanes, Plane, PlaneSetup, ScreenVertex, Varyings};
 use crate::state::State;
 use crate::state::fog::FogStage;
 use crate::texture::stage::Texturing;
@@ -49,42 +49,49 @@ pub struct FragmentPlanes<'a> {
 
 impl<'a> FragmentPlanes<'a> {
     /// The planes of a triangle (vertices in setup order).
-    pub fn triangle(shading: &'a Shading, setup: &PlaneSetup, v: [&ScreenVertex; 3], w: Plane) -> Self {
-        Self::fitted(shading, w, &v, |a| setup.plane(a(0), a(1), a(2)))
+    pub fn triangle(
+        shading: &'a Shading,
+        setup: &PlaneSetup,
+        v: [&ScreenVertex; 3],
+        var: [&Varyings; 3],
+        w: Plane,
+    ) -> Self {
+        Self::fitted(shading, w, &v, &var, |a| setup.plane(a(0), a(1), a(2)))
     }
 
     /// The planes of a line, fitted by `plane` from its two vertices.
     pub fn line(
         shading: &'a Shading,
-        a: &ScreenVertex,
-        b: &ScreenVertex,
+        ends: [&ScreenVertex; 2],
+        var: [&Varyings; 2],
         w: Plane,
         plane: impl Fn(f32, f32) -> Plane,
     ) -> Self {
-        Self::fitted(shading, w, &[a, b], |attr| plane(attr(0), attr(1)))
+        Self::fitted(shading, w, &ends, &var, |attr| plane(attr(0), attr(1)))
     }
 
     /// The constant planes of a point: each value times its 1/w, over a
     /// constant 1/w (`point_persp_coeff`).
-    pub fn point(shading: &'a Shading, v: &ScreenVertex) -> Self {
-        Self::fitted(shading, Plane::constant(v.oow), &[v], |attr| Plane::constant(attr(0)))
+    pub fn point(shading: &'a Shading, v: &ScreenVertex, var: &Varyings) -> Self {
+        Self::fitted(shading, Plane::constant(v.oow), &[v], &[var], |attr| Plane::constant(attr(0)))
     }
 
-    /// Fit every plane over the vertices `v` with `fit`, which takes an
-    /// attribute's value·(1/w) at vertex i.
+    /// Fit every plane over the vertices `v` (their varyings `var`) with
+    /// `fit`, which takes an attribute's value·(1/w) at vertex i.
     fn fitted(
         shading: &'a Shading,
         w: Plane,
         v: &[&ScreenVertex],
+        var: &[&Varyings],
         fit: impl Fn(&dyn Fn(usize) -> f32) -> Plane,
     ) -> Self {
         let mut planes = [[Plane::default(); 4]; MAX_TEXTURE_UNITS];
         if let Some(t) = &shading.texturing {
             for (k, u) in t.units.iter().enumerate() {
-                planes[k] = [0, 1, 2, 3].map(|c| fit(&|i| v[i].tex[u.unit][c] * v[i].oow));
+                planes[k] = [0, 1, 2, 3].map(|c| fit(&|i| var[i].tex[u.unit][c] * v[i].oow));
             }
         }
-        let fog = if shading.fog.is_some() { fit(&|i| v[i].fog * v[i].oow) } else { Plane::default() };
+        let fog = if shading.fog.is_some() { fit(&|i| var[i].fog * v[i].oow) } else { Plane::default() };
         let unit_w = w.dadx == 0.0 && w.dady == 0.0 && w.a0 == 1.0;
         let needs_lod = shading.texturing.as_ref().is_some_and(|t| t.needs_lod());
         FragmentPlanes { shading, planes, fog, w, unit_w, needs_lod }

@@ -3,7 +3,7 @@
 
 use super::fragment::{FragmentOps, triangle_depth_offset};
 use super::framebuffer::Framebuffer;
-use super::setup::{ColorPlanes, Edge, FIXED_ORDER, Plane, PlaneSetup, ScreenVertex, snap};
+use super::setup::{ColorPlanes, Edge, FIXED_ORDER, Plane, PlaneSetup, ScreenVertex, Varyings, snap};
 use super::shading::{FragmentPlanes, Shading};
 #[cfg(target_arch = "x86_64")]
 use super::span::{Run, shade_row};
@@ -59,7 +59,7 @@ pub fn draw_triangle(
     verts: [&ScreenVertex; 3],
     flat: bool,
     two_side: bool,
-    tex: Option<&Shading>,
+    tex: Option<(&Shading, [&Varyings; 3])>,
 ) {
     #[cfg(target_arch = "x86_64")]
     if crate::tnl::mathfn::host_has_fma() && std::arch::is_x86_feature_detected!("sse4.1") {
@@ -89,7 +89,7 @@ unsafe fn draw_triangle_fma(
     verts: [&ScreenVertex; 3],
     flat: bool,
     two_side: bool,
-    tex: Option<&Shading>,
+    tex: Option<(&Shading, [&Varyings; 3])>,
 ) {
     draw_triangle_any::<true>(fb, ops, region, facing, verts, flat, two_side, tex)
 }
@@ -106,7 +106,7 @@ fn draw_triangle_any<const FUSED: bool>(
     verts: [&ScreenVertex; 3],
     flat: bool,
     two_side: bool,
-    tex: Option<&Shading>,
+    tex: Option<(&Shading, [&Varyings; 3])>,
 ) {
     let (area, mut f) = fixed_area(verts);
     if area == 0 || f.iter().any(|p| p.0 == i32::MIN || p.1 == i32::MIN) {
@@ -117,10 +117,12 @@ fn draw_triangle_any<const FUSED: bool>(
         return;
     }
     let mut v = verts;
+    let mut tex_swapped = false;
     if area < 0 {
         // Last-vertex convention: swap v0 and v1 so the area is positive.
         v.swap(0, 1);
         f.swap(0, 1);
+        tex_swapped = true;
     }
     let xs = [f[0].0, f[1].0, f[2].0];
     let ys = [f[0].1, f[1].1, f[2].1];
@@ -186,7 +188,12 @@ fn draw_triangle_any<const FUSED: bool>(
         })
     };
     let colors = ColorPlanes::new(channel_planes(0), ops.add_secondary.then(|| channel_planes(1)), w, flat);
-    let texcoords = tex.map(|t| FragmentPlanes::triangle(t, &setup, v, w));
+    let texcoords = tex.map(|(sh, mut var)| {
+        if tex_swapped {
+            var.swap(0, 1);
+        }
+        FragmentPlanes::triangle(sh, &setup, v, var, w)
+    });
     // Eight pixels at a time where the fragment stage allows (same bits).
     let wide = if FUSED && texcoords.is_none() { ops.wide } else { None };
     for py in first_row..=y1 {

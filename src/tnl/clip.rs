@@ -4,6 +4,7 @@
 //! to the window in plain `f32`; only triangles that cross a plane are clipped.
 
 use super::Vert;
+use crate::raster::setup::Varyings;
 use crate::state::MAX_CLIP_PLANES;
 
 /// The enabled user clip planes of a draw, in clip space (Mesa's
@@ -68,7 +69,9 @@ pub struct WindowMap {
 }
 
 /// A vertex made on a clip plane between `out` and `inn` at parameter `t`.
-pub fn interpolate(t: f32, out: &Vert, inn: &Vert, map: &WindowMap) -> Vert {
+/// When the draw has varyings (`var`), the new vertex's are interpolated and
+/// appended there.
+pub fn interpolate(t: f32, out: &Vert, inn: &Vert, map: &WindowMap, var: Option<&mut Vec<Varyings>>) -> Vert {
     let clip = lerp4(t, &out.clip, &inn.clip);
     let oow = 1.0 / clip[3];
     let mut v = *out;
@@ -82,9 +85,14 @@ pub fn interpolate(t: f32, out: &Vert, inn: &Vert, map: &WindowMap) -> Vert {
     v.screen.spec = lerp4(t, &out.screen.spec, &inn.screen.spec);
     v.screen.back = lerp4(t, &out.screen.back, &inn.screen.back);
     v.screen.back_spec = lerp4(t, &out.screen.back_spec, &inn.screen.back_spec);
-    v.screen.fog = out.screen.fog + t * (inn.screen.fog - out.screen.fog);
-    for (k, tc) in v.screen.tex.iter_mut().enumerate() {
-        *tc = lerp4(t, &out.screen.tex[k], &inn.screen.tex[k]);
+    if let Some(vs) = var {
+        let (a, b) = (vs[out.attr as usize], vs[inn.attr as usize]);
+        let mut n = Varyings { fog: a.fog + t * (b.fog - a.fog), ..Varyings::default() };
+        for (k, tc) in n.tex.iter_mut().enumerate() {
+            *tc = lerp4(t, &a.tex[k], &b.tex[k]);
+        }
+        v.attr = vs.len() as u32;
+        vs.push(n);
     }
     v
 }
@@ -92,7 +100,14 @@ pub fn interpolate(t: f32, out: &Vert, inn: &Vert, map: &WindowMap) -> Vert {
 /// Clip the triangle `tri` (whose vertices' masks are not all zero) and return
 /// the polygon, or an empty list. `flat` copies the provoking vertex's colours
 /// to the polygon's first vertex, as Mesa does.
-pub fn clip_triangle(tri: [&Vert; 3], mut mask: u16, map: &WindowMap, flat: bool, user: &UserPlanes) -> Vec<Vert> {
+pub fn clip_triangle(
+    tri: [&Vert; 3],
+    mut mask: u16,
+    map: &WindowMap,
+    flat: bool,
+    user: &UserPlanes,
+    mut var: Option<&mut Vec<Varyings>>,
+) -> Vec<Vert> {
     let mut poly: Vec<Vert> = tri.iter().map(|v| **v).collect();
     let provoking = *tri[2];
     while mask != 0 && poly.len() >= 3 {
@@ -121,14 +136,14 @@ pub fn clip_triangle(tri: [&Vert; 3], mut mask: u16, map: &WindowMap, flat: bool
                 let denom = dp - dp_prev;
                 let new_vert = if dp < 0.0 {
                     if -dp < dp_prev {
-                        interpolate(dp / denom, &vert, &prev, map)
+                        interpolate(dp / denom, &vert, &prev, map, var.as_deref_mut())
                     } else {
-                        interpolate(-dp_prev / denom, &prev, &vert, map)
+                        interpolate(-dp_prev / denom, &prev, &vert, map, var.as_deref_mut())
                     }
                 } else if -dp_prev < dp {
-                    interpolate(-dp_prev / denom, &prev, &vert, map)
+                    interpolate(-dp_prev / denom, &prev, &vert, map, var.as_deref_mut())
                 } else {
-                    interpolate(dp / denom, &vert, &prev, map)
+                    interpolate(dp / denom, &vert, &prev, map, var.as_deref_mut())
                 };
                 out.push(new_vert);
             }
@@ -164,7 +179,7 @@ mod tests {
     fn triangle_crossing_near_plane_is_cut_on_it() {
         let map = WindowMap { scale: [1.0; 3], translate: [0.0; 3] };
         let (a, b, c) = (vert(0.0, 0.0, -2.0, 1.0), vert(0.5, 0.0, 0.0, 1.0), vert(0.0, 0.5, 0.0, 1.0));
-        let poly = clip_triangle([&a, &b, &c], a.mask | b.mask | c.mask, &map, false, &UserPlanes::default());
+        let poly = clip_triangle([&a, &b, &c], a.mask | b.mask | c.mask, &map, false, &UserPlanes::default(), None);
         assert_eq!(poly.len(), 4);
         for v in &poly {
             assert!(v.clip[2] >= -v.clip[3] - 1e-6);
@@ -177,6 +192,6 @@ mod tests {
     fn nan_vertex_drops_the_triangle() {
         let map = WindowMap { scale: [1.0; 3], translate: [0.0; 3] };
         let (a, b, c) = (vert(f32::NAN, 0.0, 0.0, 1.0), vert(2.0, 0.0, 0.0, 1.0), vert(0.0, 0.5, 0.0, 1.0));
-        assert!(clip_triangle([&a, &b, &c], 1, &map, false, &UserPlanes::default()).is_empty());
+        assert!(clip_triangle([&a, &b, &c], 1, &map, false, &UserPlanes::default(), None).is_empty());
     }
 }

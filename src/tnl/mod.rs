@@ -12,7 +12,7 @@ use crate::raster::fragment::FragmentOps;
 use crate::raster::framebuffer::Framebuffer;
 use crate::raster::line::draw_line;
 use crate::raster::point::draw_point;
-use crate::raster::setup::ScreenVertex;
+use crate::raster::setup::{ScreenVertex, Varyings};
 use crate::raster::shading::Shading;
 use crate::raster::triangle::{DrawRegion, Facing, draw_triangle, fixed_area, is_front};
 use crate::state::MAX_CLIP_PLANES;
@@ -65,6 +65,9 @@ pub struct Vert {
     pub clip: [f32; 4],
     /// Outside-plane bits.
     pub mask: u16,
+    /// Index of its texture and fog coordinates in the draw's varyings
+    /// (only draws that texture or fog have them).
+    pub attr: u32,
     /// Window-space position and colours.
     pub screen: ScreenVertex,
     /// `glEdgeFlag`: the polygon edge starting here is drawn in line and point modes.
@@ -145,8 +148,10 @@ pub fn draw(
     // The transformed vertices go into a buffer kept from draw to draw: a
     // large batch would otherwise fault in fresh pages for them every frame.
     let mut verts = VERT_SCRATCH.with(|v| std::mem::take(&mut *v.borrow_mut()));
-    vertex_stage(state, &map, batch, &user, coords.as_ref(), &mut verts);
-    draw_verts(state, fb, mode, batch, indexed, &verts, shading.as_ref(), map, user);
+    let mut varyings = Vec::new();
+    vertex_stage(state, &map, batch, &user, coords.as_ref(), &mut verts, shading.is_some().then_some(&mut varyings));
+    let shading = shading.as_ref().map(|s| (s, std::cell::RefCell::new(varyings)));
+    draw_verts(state, fb, mode, batch, indexed, &verts, shading.as_ref().map(|(s, v)| (*s, v)), map, user);
     VERT_SCRATCH.with(|v| *v.borrow_mut() = verts);
 }
 
@@ -164,7 +169,7 @@ fn draw_verts(
     batch: &Batch,
     indexed: bool,
     verts: &[Vert],
-    shading: Option<&Shading>,
+    shading: Option<(&Shading, &std::cell::RefCell<Vec<Varyings>>)>,
     map: WindowMap,
     user: UserPlanes,
 ) {
@@ -260,13 +265,14 @@ fn vertex_stage(
     user: &UserPlanes,
     tex: Option<&TexCoordStage>,
     out: &mut Vec<Vert>,
+    var: Option<&mut Vec<Varyings>>,
 ) {
     #[cfg(target_arch = "x86_64")]
     if mathfn::host_has_fma() && std::arch::is_x86_feature_detected!("sse4.1") {
         // SAFETY: the CPU has FMA and SSE4.1 (checked just above).
-        return unsafe { vertex_stage_fma(state, map, batch, user, tex, out) };
+        return unsafe { vertex_stage_fma(state, map, batch, user, tex, out, var) };
     }
-    vertex_stage_any(state, map, batch, user, tex, out)
+    vertex_stage_any(state, map, batch, user, tex, out, var)
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -278,8 +284,9 @@ unsafe fn vertex_stage_fma(
     user: &UserPlanes,
     tex: Option<&TexCoordStage>,
     out: &mut Vec<Vert>,
+    var: Option<&mut Vec<Varyings>>,
 ) {
-    vertex_stage_any(state, map, batch, user, tex, out)
+    vertex_stage_any(state, map, batch, user, tex, out, var)
 }
 
 #[inline(always)]
@@ -290,6 +297,7 @@ fn vertex_stage_any(
     user: &UserPlanes,
     tex: Option<&TexCoordStage>,
     out: &mut Vec<Vert>,
+    var: Option<&mut Vec<Varyings>>,
 ) {
     let mv = state.transform.modelview.top();
     let mvp = state.transform.projection.top().mul(mv);
@@ -307,6 +315,11 @@ fn vertex_stage_any(
     // without the caller's target features (and call libm's `fmaf`).
     out.clear();
     out.reserve(batch.vertices.len());
+    let mut var = var;
+    if let Some(vs) = var.as_deref_mut() {
+        vs.clear();
+        vs.reserve(batch.vertices.len());
+    }
     for v in &batch.vertices {
         let clip = transform4(&mvp.m, &v.position);
         let mut screen = ScreenVertex::default();
@@ -323,11 +336,17 @@ fn vertex_stage_any(
             }
             None => screen.color = clamp4(v.color),
         }
-        if let Some(t) = tex {
-            t.compute(&v.position, &eye, v.normal, &v.texcoord, &mut screen.tex, state.transform.normalize);
-        }
-        if fog {
-            screen.fog = if need_eye { eye[2] } else { texcoord::dp4(&v.position, &mv_row2) }.abs();
+        let mut attr = 0;
+        if let Some(vs) = var.as_deref_mut() {
+            let mut varyings = Varyings::default();
+            if let Some(t) = tex {
+                t.compute(&v.position, &eye, v.normal, &v.texcoord, &mut varyings.tex, state.transform.normalize);
+            }
+            if fog {
+                varyings.fog = if need_eye { eye[2] } else { texcoord::dp4(&v.position, &mv_row2) }.abs();
+            }
+            attr = vs.len() as u32;
+            vs.push(varyings);
         }
         // The JIT's viewport: x * (1/w), then fmuladd with scale and translate.
         let oow = 1.0 / clip[3];
@@ -335,7 +354,7 @@ fn vertex_stage_any(
         screen.y = fmuladd(clip[1] * oow, map.scale[1], map.translate[1]);
         screen.z = fmuladd(clip[2] * oow, map.scale[2], map.translate[2]);
         screen.oow = oow;
-        out.push(Vert { clip, mask: clip_mask(&clip, user), screen, edge: v.edge_flag });
+        out.push(Vert { clip, mask: clip_mask(&clip, user), attr, screen, edge: v.edge_flag });
     }
 }
 
@@ -354,8 +373,9 @@ struct DrawContext<'a> {
     point_size: f32,
     line_width: f32,
     polygon_mode: [PolygonMode; 2],
-    /// Texturing and fog, if the draw has either.
-    shading: Option<&'a Shading>,
+    /// Texturing and fog, if the draw has either, with its vertices'
+    /// varyings (the clipper appends to them).
+    shading: Option<(&'a Shading, &'a std::cell::RefCell<Vec<Varyings>>)>,
 }
 
 impl DrawContext<'_> {
@@ -368,7 +388,10 @@ impl DrawContext<'_> {
             self.setup_triangle(fb, tri, edges);
             return;
         }
-        let poly = clip_triangle(tri, mask, &self.map, self.flat, &self.user);
+        let poly = {
+            let mut var = self.shading.map(|(_, v)| v.borrow_mut());
+            clip_triangle(tri, mask, &self.map, self.flat, &self.user, var.as_deref_mut())
+        };
         for i in 2..poly.len() {
             // emit_poly: (v[i-1], v[i], v0), the provoking vertex last.
             let e = [true, i == poly.len() - 1, i == 2];
@@ -379,6 +402,8 @@ impl DrawContext<'_> {
 
     fn setup_triangle(&self, fb: &mut Framebuffer, tri: [&Vert; 3], edges: [bool; 3]) {
         let s = [&tri[0].screen, &tri[1].screen, &tri[2].screen];
+        let var = self.shading.map(|(sh, v)| (sh, v.borrow()));
+        let attrs = |k: usize| var.as_ref().map(|(sh, v)| (*sh, &v[tri[k].attr as usize]));
         let mode = if self.polygon_mode == [PolygonMode::Fill; 2] {
             PolygonMode::Fill
         } else {
@@ -401,7 +426,7 @@ impl DrawContext<'_> {
                 s,
                 self.constant_color,
                 self.two_side,
-                self.shading,
+                var.as_ref().map(|(sh, v)| (*sh, tri.map(|t| &v[t.attr as usize]))),
             ),
             // Mesa's unfilled stage: an edge (or its first vertex) is drawn when it is a
             // polygon boundary and the vertex starting it has its edge flag set;
@@ -422,7 +447,7 @@ impl DrawContext<'_> {
                             &b2,
                             self.line_width,
                             self.constant_color,
-                            self.shading,
+                            attrs(k).zip(attrs((k + 1) % 3)).map(|((sh, va), (_, vb))| (sh, [va, vb])),
                         );
                     }
                 }
@@ -431,7 +456,7 @@ impl DrawContext<'_> {
                 for (k, v) in s.iter().enumerate() {
                     if edges[k] && tri[k].edge {
                         let color = if self.flat { s[2].color } else { v.color };
-                        draw_point(fb, &self.ops, self.region, v, self.point_size, color, self.shading);
+                        draw_point(fb, &self.ops, self.region, v, self.point_size, color, attrs(k));
                     }
                 }
             }
@@ -449,16 +474,19 @@ impl DrawContext<'_> {
             if !(da.is_finite() && db.is_finite()) || (da < 0.0 && db < 0.0) {
                 return;
             }
+            let mut var = self.shading.map(|(_, v)| v.borrow_mut());
             if da < 0.0 {
-                a = clip::interpolate(da / (da - db), &a, &b, &self.map);
+                a = clip::interpolate(da / (da - db), &a, &b, &self.map, var.as_deref_mut());
             } else if db < 0.0 {
-                b = clip::interpolate(db / (db - da), &b, &a, &self.map);
+                b = clip::interpolate(db / (db - da), &b, &a, &self.map, var.as_deref_mut());
             }
         }
         if a.clip[3] <= 0.0 || b.clip[3] <= 0.0 {
             return;
         }
-        draw_line(fb, &self.ops, self.region, &a.screen, &b.screen, self.line_width, self.constant_color, self.shading);
+        let var = self.shading.map(|(sh, v)| (sh, v.borrow()));
+        let attrs = var.as_ref().map(|(sh, v)| (*sh, [&v[a.attr as usize], &v[b.attr as usize]]));
+        draw_line(fb, &self.ops, self.region, &a.screen, &b.screen, self.line_width, self.constant_color, attrs);
     }
 
     fn point(&self, fb: &mut Framebuffer, v: &Vert) {
@@ -466,7 +494,9 @@ impl DrawContext<'_> {
         if v.mask & !0b1111 != 0 || v.clip[3].is_nan() || v.clip[3] <= 0.0 {
             return;
         }
-        draw_point(fb, &self.ops, self.region, &v.screen, self.point_size, v.screen.color, self.shading);
+        let var = self.shading.map(|(sh, vs)| (sh, vs.borrow()));
+        let attrs = var.as_ref().map(|(sh, vs)| (*sh, &vs[v.attr as usize]));
+        draw_point(fb, &self.ops, self.region, &v.screen, self.point_size, v.screen.color, attrs);
     }
 }
 
@@ -484,7 +514,8 @@ pub fn raster_position(state: &State, fb_height: usize, position: [f32; 4]) -> c
     let all_units: Vec<usize> = (0..crate::texture::MAX_TEXTURE_UNITS).collect();
     let coords = TexCoordStage::new(state, &all_units);
     let mut verts = Vec::with_capacity(1);
-    vertex_stage(state, &map, &batch, &user, Some(&coords), &mut verts);
+    let mut varyings = Vec::with_capacity(1);
+    vertex_stage(state, &map, &batch, &user, Some(&coords), &mut verts, Some(&mut varyings));
     let Some(out) = verts.pop() else {
         return rp;
     };
@@ -497,7 +528,7 @@ pub fn raster_position(state: &State, fb_height: usize, position: [f32; 4]) -> c
     rp.window = [s.x, fb_height as f32 - s.y, s.z, s.oow];
     rp.color = s.color;
     rp.secondary = s.spec;
-    rp.texcoords = s.tex;
+    rp.texcoords = varyings.first().map_or(rp.texcoords, |v| v.tex);
     let eye = transform4(&state.transform.modelview.top().m, &position);
     // The fog coordinate Mesa keeps for the raster position: |z| in eye space.
     rp.distance = eye[2].abs();
