@@ -7,7 +7,7 @@
 
 mod common;
 
-use common::{cargo_build, root, run as check};
+use common::{cargo_build_release, root, run as check};
 use std::collections::BTreeMap;
 use std::process::Command;
 
@@ -75,8 +75,10 @@ const KEY_TESTS: &[&str] = &[
     "spec@!opengl 1.1@gl-1.1-drawarrays-vertex-count 100000 vbo gl_quads",
 ];
 
+/// The release build: the record (docs/piglit.md) is made with it, and some
+/// tests stream enough texture data that a debug build meets their timeout.
 fn gerel() -> std::path::PathBuf {
-    cargo_build(&["--bin", "gerel", "--lib"]).join("gerel")
+    cargo_build_release(&["--bin", "gerel", "--lib"]).join("gerel")
 }
 
 /// Test name → gerel's result, from a report's table.

@@ -30,6 +30,15 @@ pub fn cargo_build(args: &[&str]) -> PathBuf {
     root().join("target").join(profile())
 }
 
+/// `cargo build --release` with `args`, whatever profile the tests run in;
+/// returns `target/release`.
+pub fn cargo_build_release(args: &[&str]) -> PathBuf {
+    let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
+    cmd.arg("build").arg("--release").args(args).current_dir(root());
+    run(&mut cmd);
+    root().join("target").join("release")
+}
+
 /// Run `cmd`; the test fails, showing its output, unless it succeeds.
 pub fn run(cmd: &mut Command) -> Output {
     let out = cmd.output().unwrap_or_else(|e| panic!("{cmd:?}: {e}"));
