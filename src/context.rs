@@ -849,6 +849,11 @@ impl Context {
             p if (light_base..light_base + 8).contains(&p) => {
                 vec![b(s.lighting.lights[(p - light_base) as usize].enabled)]
             }
+            // No multisample buffers and no compressed formats (GL 1.3 allows both).
+            GL_SAMPLE_BUFFERS | GL_SAMPLES | GL_NUM_COMPRESSED_TEXTURE_FORMATS => vec![0.0],
+            GL_COMPRESSED_TEXTURE_FORMATS => Vec::new(),
+            GL_SAMPLE_COVERAGE_VALUE => vec![s.sample_coverage.0 as f64],
+            GL_SAMPLE_COVERAGE_INVERT => vec![b(s.sample_coverage.1)],
             GL_FOG_MODE => vec![s.fog.mode.to_gl() as f64],
             GL_FOG_DENSITY => vec![s.fog.density as f64],
             GL_FOG_START => vec![s.fog.start as f64],
@@ -868,6 +873,14 @@ impl Context {
             },
         };
         Some(v)
+    }
+
+    /// `glSampleCoverage`.
+    pub fn sample_coverage(&mut self, value: f32, invert: bool) {
+        compile!(self; |c| c.sample_coverage(value, invert));
+        if self.outside_begin() {
+            self.state.sample_coverage = (value.clamp(0.0, 1.0), invert);
+        }
     }
 
     /// `glFogfv` (the integer forms convert first; `GL_FOG_COLOR` normalized).

@@ -2593,6 +2593,47 @@ void glMultiTexCoord4dARB(GLenum target, GLdouble s, GLdouble t, GLdouble r, GLd
 
 void glMultiTexCoord4dvARB(GLenum target, const GLdouble *v);
 
+void glCompressedTexImage1D(GLenum _target,
+                            GLint _level,
+                            GLenum _internalformat,
+                            GLsizei _width,
+                            GLint _border,
+                            GLsizei _image_size,
+                            const void *_data);
+
+void glCompressedTexImage2D(GLenum _target,
+                            GLint _level,
+                            GLenum _internalformat,
+                            GLsizei _width,
+                            GLsizei _height,
+                            GLint _border,
+                            GLsizei _image_size,
+                            const void *_data);
+
+void glCompressedTexSubImage1D(GLenum _target,
+                               GLint _level,
+                               GLint _xoffset,
+                               GLsizei _width,
+                               GLenum _format,
+                               GLsizei _image_size,
+                               const void *_data);
+
+void glCompressedTexSubImage2D(GLenum _target,
+                               GLint _level,
+                               GLint _xoffset,
+                               GLint _yoffset,
+                               GLsizei _width,
+                               GLsizei _height,
+                               GLenum _format,
+                               GLsizei _image_size,
+                               const void *_data);
+
+void glGetCompressedTexImage(GLenum _target, GLint _level, void *_img);
+
+void glSampleCoverage(GLclampf value, GLboolean invert);
+
+void glSampleCoverageARB(GLclampf value, GLboolean invert);
+
 #ifdef __cplusplus
 }  // extern "C"
 #endif  // __cplusplus

@@ -1036,3 +1036,83 @@ pub unsafe extern "C" fn glMultiTexCoord4dvARB(target: GLenum, v: *const GLdoubl
         multi_tex_coord(target, &v.iter().map(|&x| x as f32).collect::<Vec<_>>());
     }
 }
+
+// ---------------------------------------------------------------- compressed textures, multisample
+
+/// `glCompressedTexImage*` / `glCompressedTexSubImage*`: gerel offers no
+/// compressed format (`GL_NUM_COMPRESSED_TEXTURE_FORMATS` is 0, as GL 1.3
+/// allows), so every format named is `GL_INVALID_ENUM`.
+fn no_compressed_format() {
+    with_current((), |c| c.command_error(GlError::InvalidEnum));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCompressedTexImage1D(
+    _target: GLenum,
+    _level: GLint,
+    _internalformat: GLenum,
+    _width: GLsizei,
+    _border: GLint,
+    _image_size: GLsizei,
+    _data: *const c_void,
+) {
+    no_compressed_format();
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCompressedTexImage2D(
+    _target: GLenum,
+    _level: GLint,
+    _internalformat: GLenum,
+    _width: GLsizei,
+    _height: GLsizei,
+    _border: GLint,
+    _image_size: GLsizei,
+    _data: *const c_void,
+) {
+    no_compressed_format();
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCompressedTexSubImage1D(
+    _target: GLenum,
+    _level: GLint,
+    _xoffset: GLint,
+    _width: GLsizei,
+    _format: GLenum,
+    _image_size: GLsizei,
+    _data: *const c_void,
+) {
+    no_compressed_format();
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCompressedTexSubImage2D(
+    _target: GLenum,
+    _level: GLint,
+    _xoffset: GLint,
+    _yoffset: GLint,
+    _width: GLsizei,
+    _height: GLsizei,
+    _format: GLenum,
+    _image_size: GLsizei,
+    _data: *const c_void,
+) {
+    no_compressed_format();
+}
+
+/// `glGetCompressedTexImage`: no texture of gerel's is compressed.
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetCompressedTexImage(_target: GLenum, _level: GLint, _img: *mut c_void) {
+    with_current((), |c| c.record_error(GlError::InvalidOperation));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glSampleCoverage(value: GLclampf, invert: GLboolean) {
+    with_current((), |c| c.sample_coverage(value, invert != 0));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glSampleCoverageARB(value: GLclampf, invert: GLboolean) {
+    glSampleCoverage(value, invert);
+}

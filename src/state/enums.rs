@@ -138,7 +138,15 @@ impl TryFrom<u32> for Capability {
             GL_TEXTURE_GEN_R => Capability::TexGen(2),
             GL_TEXTURE_GEN_Q => Capability::TexGen(3),
             GL_FOG => Capability::Fog,
-            GL_INDEX_LOGIC_OP | GL_POINT_SMOOTH | GL_LINE_SMOOTH | GL_LINE_STIPPLE | GL_POLYGON_SMOOTH
+            GL_MULTISAMPLE
+            | GL_SAMPLE_ALPHA_TO_COVERAGE
+            | GL_SAMPLE_ALPHA_TO_ONE
+            | GL_SAMPLE_COVERAGE
+            | GL_INDEX_LOGIC_OP
+            | GL_POINT_SMOOTH
+            | GL_LINE_SMOOTH
+            | GL_LINE_STIPPLE
+            | GL_POLYGON_SMOOTH
             | GL_POLYGON_STIPPLE => Capability::Stored(value),
             GL_POLYGON_OFFSET_FILL => Capability::PolygonOffset(0),
             GL_POLYGON_OFFSET_LINE => Capability::PolygonOffset(1),

@@ -174,6 +174,8 @@ pub struct State {
     pub pixel: pixel::PixelState,
     /// `glFog`.
     pub fog: fog::Fog,
+    /// `glSampleCoverage`: value (clamped) and invert (stored: no multisample buffers).
+    pub sample_coverage: (f32, bool),
 }
 
 impl State {
@@ -186,11 +188,14 @@ impl State {
             lighting: Lighting::default(),
             raster: RasterState::new(width, height),
             pixel_store: PixelStore::default(),
-            stored_caps: Vec::new(),
+            // GL_MULTISAMPLE starts enabled (it does nothing without
+            // multisample buffers, which gerel's visuals have not).
+            stored_caps: vec![(crate::consts::GL_MULTISAMPLE, true)],
             list_base: 0,
             texture: crate::texture::TextureState::default(),
             pixel: pixel::PixelState::initial(),
             fog: fog::Fog::default(),
+            sample_coverage: (1.0, false),
         }
     }
 }
