@@ -649,8 +649,9 @@ impl Context {
         })
     }
 
-    /// `glGetTexImage` as RGBA8 of the level (bottom row first), with its size.
-    pub fn get_tex_image_rgba8(&mut self, target: u32, level: i32) -> Option<(usize, usize, Vec<[u8; 4]>)> {
+    /// The image `glGetTexImage` reads (its errors raised: `INVALID_ENUM`
+    /// for a target it does not take, `INVALID_VALUE` for a level out of range).
+    fn image_to_read(&mut self, target: u32, level: i32) -> Option<&Image> {
         if !self.outside_begin() {
             return None;
         }
@@ -662,7 +663,12 @@ impl Context {
             self.error.set(GlError::InvalidValue);
             return None;
         }
-        let img = self.bound(t).and_then(|o| o.level(TextureObject::slot(face, level as usize)))?;
+        self.bound(t).and_then(|o| o.level(TextureObject::slot(face, level as usize)))
+    }
+
+    /// `glGetTexImage` as RGBA8 of the level (bottom row first), with its size.
+    pub fn get_tex_image_rgba8(&mut self, target: u32, level: i32) -> Option<(usize, usize, Vec<[u8; 4]>)> {
+        let img = self.image_to_read(target, level)?;
         // Read back as GL converts the base format to RGBA: luminance and
         // intensity into red only, missing alpha as 1.
         let base = img.base;
@@ -683,22 +689,11 @@ impl Context {
 
     /// A depth texture level's values (`GL_INVALID_OPERATION` for a colour one).
     pub fn get_tex_depth_image(&mut self, target: u32, level: i32) -> Option<(usize, usize, Vec<f32>)> {
-        if !self.outside_begin() {
-            return None;
-        }
-        let Some((t, face, false)) = self.image_target(target) else {
-            self.error.set(GlError::InvalidEnum);
-            return None;
-        };
-        if level < 0 || level as usize >= MAX_TEXTURE_LEVELS {
-            self.error.set(GlError::InvalidValue);
-            return None;
-        }
-        let img = self.bound(t).and_then(|o| o.level(TextureObject::slot(face, level as usize)))?;
-        if img.depth.is_empty() {
+        if self.image_to_read(target, level)?.depth.is_empty() {
             self.error.set(GlError::InvalidOperation);
             return None;
         }
+        let img = self.image_to_read(target, level)?;
         Some((img.width, img.height, img.depth.clone()))
     }
 

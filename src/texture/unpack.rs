@@ -248,6 +248,14 @@ pub fn float_to_unorm8(v: f32) -> u8 {
     (v.clamp(0.0, 1.0) * 255.0).round_ties_even() as u8
 }
 
+/// The groups of a `width`×`height` rectangle in `data`, row by row from the bottom.
+fn groups<'a>(data: &'a [u8], layout: &'a Layout, width: usize, height: usize) -> impl Iterator<Item = &'a [u8]> + 'a {
+    (0..height).flat_map(move |row| {
+        let base = layout.start + row * layout.row_stride;
+        (0..width).map(move |col| &data[base + col * layout.group..base + (col + 1) * layout.group])
+    })
+}
+
 /// Read a `width`×`height` rectangle from `data` (which must hold
 /// `layout.span(width, height)` bytes) as RGBA8, bottom row first.
 pub fn unpack_rgba8(
@@ -273,32 +281,26 @@ pub fn unpack_rgba8(
         }
         return out;
     }
-    let mut out = Vec::with_capacity(width * height);
-    for row in 0..height {
-        let base = layout.start + row * layout.row_stride;
-        for col in 0..width {
-            let at = base + col * layout.group;
-            let g = &data[at..at + layout.group];
-            if direct_bytes {
-                let b = |k: usize| g[k];
-                out.push(match format {
-                    ClientFormat::Rgba => [b(0), b(1), b(2), b(3)],
-                    ClientFormat::Rgb => [b(0), b(1), b(2), 255],
-                    ClientFormat::Bgra => [b(2), b(1), b(0), b(3)],
-                    ClientFormat::Bgr => [b(2), b(1), b(0), 255],
-                    ClientFormat::Luminance => [b(0), b(0), b(0), 255],
-                    ClientFormat::LuminanceAlpha => [b(0), b(0), b(0), b(1)],
-                    ClientFormat::Alpha => [0, 0, 0, b(0)],
-                    ClientFormat::Red => [b(0), 0, 0, 255],
-                    ClientFormat::Green => [0, b(0), 0, 255],
-                    ClientFormat::Blue => [0, 0, b(0), 255],
-                });
-            } else {
-                out.push(group_rgba(g, format, ty).map(float_to_unorm8));
+    groups(data, layout, width, height)
+        .map(|g| {
+            if !direct_bytes {
+                return group_rgba(g, format, ty).map(float_to_unorm8);
             }
-        }
-    }
-    out
+            let b = |k: usize| g[k];
+            match format {
+                ClientFormat::Rgba => [b(0), b(1), b(2), b(3)],
+                ClientFormat::Rgb => [b(0), b(1), b(2), 255],
+                ClientFormat::Bgra => [b(2), b(1), b(0), b(3)],
+                ClientFormat::Bgr => [b(2), b(1), b(0), 255],
+                ClientFormat::Luminance => [b(0), b(0), b(0), 255],
+                ClientFormat::LuminanceAlpha => [b(0), b(0), b(0), b(1)],
+                ClientFormat::Alpha => [0, 0, 0, b(0)],
+                ClientFormat::Red => [b(0), 0, 0, 255],
+                ClientFormat::Green => [0, b(0), 0, 255],
+                ClientFormat::Blue => [0, 0, b(0), 255],
+            }
+        })
+        .collect()
 }
 
 /// Read a rectangle's groups as normalized RGBA in `f32` (no 8-bit rounding),
@@ -311,37 +313,21 @@ pub fn unpack_rgba_f32(
     format: ClientFormat,
     ty: ClientType,
 ) -> Vec<[f32; 4]> {
-    let mut out = Vec::with_capacity(width * height);
-    for row in 0..height {
-        let base = layout.start + row * layout.row_stride;
-        for col in 0..width {
-            let at = base + col * layout.group;
-            out.push(group_rgba(&data[at..at + layout.group], format, ty));
-        }
-    }
-    out
+    groups(data, layout, width, height).map(|g| group_rgba(g, format, ty)).collect()
 }
 
 /// Read a rectangle of unnormalized integers (stencil indices), bottom row first.
 pub fn unpack_indices(data: &[u8], layout: &Layout, width: usize, height: usize, ty: ClientType) -> Vec<i64> {
-    let mut out = Vec::with_capacity(width * height);
-    for row in 0..height {
-        let base = layout.start + row * layout.row_stride;
-        for col in 0..width {
-            let at = base + col * layout.group;
-            let g = &data[at..at + layout.group];
-            out.push(match ty {
-                ClientType::Plain { float: true, .. } => f32::from_bits(read_uint(&g[..4])) as i64,
-                ClientType::Plain { bytes, signed: true, .. } => {
-                    let bits = bytes as u32 * 8;
-                    (((read_uint(&g[..bytes]) << (32 - bits)) as i32) >> (32 - bits)) as i64
-                }
-                ClientType::Plain { bytes, .. } => read_uint(&g[..bytes]) as i64,
-                ClientType::Packed { bytes, .. } => read_uint(&g[..bytes]) as i64,
-            });
-        }
-    }
-    out
+    groups(data, layout, width, height)
+        .map(|g| match ty {
+            ClientType::Plain { float: true, .. } => f32::from_bits(read_uint(&g[..4])) as i64,
+            ClientType::Plain { bytes, signed: true, .. } => {
+                let bits = bytes as u32 * 8;
+                (((read_uint(&g[..bytes]) << (32 - bits)) as i32) >> (32 - bits)) as i64
+            }
+            ClientType::Plain { bytes, .. } | ClientType::Packed { bytes, .. } => read_uint(&g[..bytes]) as i64,
+        })
+        .collect()
 }
 
 #[cfg(test)]
