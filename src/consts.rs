@@ -887,3 +887,14 @@ pub const GL_PIXEL_PACK_BUFFER: GLenum = 0x88EB;
 pub const GL_PIXEL_UNPACK_BUFFER: GLenum = 0x88EC;
 pub const GL_PIXEL_PACK_BUFFER_BINDING: GLenum = 0x88ED;
 pub const GL_PIXEL_UNPACK_BUFFER_BINDING: GLenum = 0x88EF;
+
+// GL 1.4 blending and stencil (GL_EXT_blend_func_separate, GL_EXT_stencil_wrap; glext.h names)
+pub const GL_BLEND_DST_RGB: GLenum = 0x80C8;
+pub const GL_BLEND_SRC_RGB: GLenum = 0x80C9;
+pub const GL_BLEND_DST_ALPHA: GLenum = 0x80CA;
+pub const GL_BLEND_SRC_ALPHA: GLenum = 0x80CB;
+pub const GL_INCR_WRAP: GLenum = 0x8507;
+pub const GL_DECR_WRAP: GLenum = 0x8508;
+// GL 2.0 / GL_EXT_blend_equation_separate
+pub const GL_BLEND_EQUATION_RGB: GLenum = 0x8009;
+pub const GL_BLEND_EQUATION_ALPHA: GLenum = 0x883D;

@@ -463,13 +463,14 @@ impl Context {
             StringName::Version => concat!("1.3 gerel ", env!("CARGO_PKG_VERSION"), "\0"),
             // Mesa ends the list with a space; programs that split it (piglit's glinfo) rely on that.
             StringName::Extensions => concat!(
-                "GL_ARB_depth_texture GL_ARB_multitexture GL_ARB_shadow GL_ARB_texture_border_clamp GL_ARB_texture_env_add ",
+                "GL_ARB_depth_texture GL_ARB_multisample GL_ARB_multitexture GL_ARB_shadow GL_ARB_texture_border_clamp GL_ARB_texture_env_add ",
                 "GL_ARB_texture_cube_map GL_ARB_texture_env_combine ",
                 "GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_ARB_texture_mirrored_repeat ",
                 "GL_ARB_texture_non_power_of_two GL_ARB_transpose_matrix GL_ARB_vertex_buffer_object GL_ARB_window_pos ",
-                "GL_EXT_rescale_normal ",
+                "GL_EXT_blend_color GL_EXT_blend_equation_separate GL_EXT_blend_func_separate GL_EXT_blend_minmax ",
+                "GL_EXT_blend_subtract GL_EXT_rescale_normal ",
                 "GL_EXT_separate_specular_color GL_EXT_shadow_funcs GL_EXT_texture_cube_map GL_EXT_texture_env_add GL_EXT_texture_env_combine ",
-                "GL_EXT_texture_lod_bias GL_EXT_texture_object GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp ",
+                "GL_EXT_stencil_wrap GL_EXT_texture_lod_bias GL_EXT_texture_object GL_NV_blend_square GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp ",
                 "GL_SGIS_texture_lod \0"
             ),
         }
@@ -573,6 +574,14 @@ impl Context {
             }
             s.stored_caps = saved.stored_caps.clone();
         }
+        if has(GL_MULTISAMPLE_BIT) {
+            s.sample_coverage = saved.sample_coverage;
+            for cap in [GL_MULTISAMPLE, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE, GL_SAMPLE_COVERAGE] {
+                let was = saved.stored_caps.iter().any(|&(c, on)| c == cap && on);
+                s.stored_caps.retain(|&(c, _)| c != cap);
+                s.stored_caps.push((cap, was));
+            }
+        }
         if has(GL_FOG_BIT) {
             s.fog = saved.fog;
         }
@@ -606,6 +615,8 @@ impl Context {
             s.raster.alpha_func = saved.raster.alpha_func;
             s.raster.blend = saved.raster.blend;
             s.raster.blend_func = saved.raster.blend_func;
+            s.raster.blend_equation = saved.raster.blend_equation;
+            s.raster.blend_color = saved.raster.blend_color;
             s.raster.logic_op_enabled = saved.raster.logic_op_enabled;
             s.raster.logic_op = saved.raster.logic_op;
             s.raster.draw_buffer = saved.raster.draw_buffer;
@@ -807,8 +818,13 @@ impl Context {
             GL_STENCIL_CLEAR_VALUE => vec![s.raster.clear_stencil as f64],
             GL_ALPHA_TEST_FUNC => vec![s.raster.alpha_func.0 as u32 as f64],
             GL_ALPHA_TEST_REF => vec![s.raster.alpha_func.1 as f64],
-            GL_BLEND_SRC => vec![s.raster.blend_func.0 as u32 as f64],
-            GL_BLEND_DST => vec![s.raster.blend_func.1 as u32 as f64],
+            GL_BLEND_SRC | GL_BLEND_SRC_RGB => vec![s.raster.blend_func[0] as u32 as f64],
+            GL_BLEND_DST | GL_BLEND_DST_RGB => vec![s.raster.blend_func[1] as u32 as f64],
+            GL_BLEND_SRC_ALPHA => vec![s.raster.blend_func[2] as u32 as f64],
+            GL_BLEND_DST_ALPHA => vec![s.raster.blend_func[3] as u32 as f64],
+            GL_BLEND_EQUATION => vec![s.raster.blend_equation[0] as u32 as f64],
+            GL_BLEND_EQUATION_ALPHA => vec![s.raster.blend_equation[1] as u32 as f64],
+            GL_BLEND_COLOR => s.raster.blend_color.map(f64::from).to_vec(),
             GL_LOGIC_OP_MODE => vec![s.raster.logic_op as u32 as f64],
             GL_POLYGON_OFFSET_FACTOR => vec![s.raster.polygon_offset.0 as f64],
             GL_POLYGON_OFFSET_UNITS => vec![s.raster.polygon_offset.1 as f64],
@@ -1544,9 +1560,27 @@ impl Gl for Context {
     }
 
     fn blend_func(&mut self, src: BlendFactor, dst: BlendFactor) {
-        compile!(self; |c| c.blend_func(src, dst));
+        self.blend_func_separate([src, dst, src, dst]);
+    }
+
+    fn blend_func_separate(&mut self, factors: [BlendFactor; 4]) {
+        compile!(self; |c| c.blend_func_separate(factors));
         if self.outside_begin() {
-            self.state.raster.blend_func = (src, dst);
+            self.state.raster.blend_func = factors;
+        }
+    }
+
+    fn blend_equation_separate(&mut self, rgb: BlendEquation, alpha: BlendEquation) {
+        compile!(self; |c| c.blend_equation_separate(rgb, alpha));
+        if self.outside_begin() {
+            self.state.raster.blend_equation = [rgb, alpha];
+        }
+    }
+
+    fn blend_color(&mut self, color: [f32; 4]) {
+        compile!(self; |c| c.blend_color(color));
+        if self.outside_begin() {
+            self.state.raster.blend_color = color.map(|x| x.clamp(0.0, 1.0));
         }
     }
 

@@ -74,6 +74,12 @@ pub trait Gl {
     fn alpha_func(&mut self, func: CompareFunc, reference: f32);
     /// `glBlendFunc`.
     fn blend_func(&mut self, src: BlendFactor, dst: BlendFactor);
+    /// `glBlendFuncSeparate`: colour source, colour destination, alpha source, alpha destination.
+    fn blend_func_separate(&mut self, factors: [BlendFactor; 4]);
+    /// `glBlendEquationSeparate` (`glBlendEquation` gives both the same).
+    fn blend_equation_separate(&mut self, rgb: BlendEquation, alpha: BlendEquation);
+    /// `glBlendColor`.
+    fn blend_color(&mut self, color: [f32; 4]);
     /// `glLogicOp`.
     fn logic_op(&mut self, op: LogicOp);
     /// `glStencilFunc`.

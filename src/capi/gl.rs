@@ -1793,6 +1793,65 @@ pub extern "C" fn glBlendFunc(sfactor: GLenum, dfactor: GLenum) {
 }
 
 #[unsafe(no_mangle)]
+pub extern "C" fn glBlendFuncSeparate(src_rgb: GLenum, dst_rgb: GLenum, src_alpha: GLenum, dst_alpha: GLenum) {
+    with_current((), |c| {
+        let mut factors = [BlendFactor::Zero; 4];
+        for (f, e) in factors.iter_mut().zip([src_rgb, dst_rgb, src_alpha, dst_alpha]) {
+            match enum_or_error::<BlendFactor>(c, e) {
+                Some(v) => *f = v,
+                None => return,
+            }
+        }
+        c.blend_func_separate(factors);
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendFuncSeparateEXT(src_rgb: GLenum, dst_rgb: GLenum, src_alpha: GLenum, dst_alpha: GLenum) {
+    glBlendFuncSeparate(src_rgb, dst_rgb, src_alpha, dst_alpha)
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendEquationSeparate(mode_rgb: GLenum, mode_alpha: GLenum) {
+    with_current((), |c| {
+        if let (Some(rgb), Some(alpha)) =
+            (enum_or_error::<BlendEquation>(c, mode_rgb), enum_or_error::<BlendEquation>(c, mode_alpha))
+        {
+            c.blend_equation_separate(rgb, alpha);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendEquationSeparateEXT(mode_rgb: GLenum, mode_alpha: GLenum) {
+    glBlendEquationSeparate(mode_rgb, mode_alpha)
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendEquation(mode: GLenum) {
+    with_current((), |c| {
+        if let Some(m) = enum_or_error::<BlendEquation>(c, mode) {
+            c.blend_equation_separate(m, m);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendEquationEXT(mode: GLenum) {
+    glBlendEquation(mode)
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendColor(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
+    with_current((), |c| c.blend_color([red, green, blue, alpha]));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendColorEXT(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
+    glBlendColor(red, green, blue, alpha)
+}
+
+#[unsafe(no_mangle)]
 pub extern "C" fn glLogicOp(opcode: GLenum) {
     with_current((), |c| {
         if let Some(op) = enum_or_error::<LogicOp>(c, opcode) {

@@ -10,7 +10,7 @@
 use super::framebuffer::{Framebuffer, unorm8, unorm24};
 use super::span::WideOps;
 use crate::state::State;
-use crate::state::enums::{BlendFactor, CompareFunc, LogicOp, StencilAction};
+use crate::state::enums::{BlendEquation, BlendFactor, CompareFunc, LogicOp, StencilAction};
 
 /// Depth test settings for a draw.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -50,10 +50,40 @@ pub struct StencilOp {
 pub enum ColorOp {
     /// Replace it.
     Replace,
-    /// `glBlendFunc(src, dst)` with `GL_FUNC_ADD`.
-    Blend(BlendFactor, BlendFactor),
+    /// Blending.
+    Blend(Blend),
     /// `glLogicOp` (which takes precedence over blending).
     Logic(LogicOp),
+}
+
+/// A draw's blending, as llvmpipe is handed it: for `GL_MIN`/`GL_MAX` the
+/// state tracker makes both factors `GL_ONE` (st_update_blend).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Blend {
+    /// Source and destination factors of the colour, then of alpha.
+    pub factors: [BlendFactor; 4],
+    /// Equations of the colour and of alpha.
+    pub equations: [BlendEquation; 2],
+    /// `glBlendColor` in 8 bits (`float_to_ubyte`, as lp_setup stores it).
+    pub constant: [u8; 4],
+}
+
+impl Blend {
+    /// The blending the state asks for, or `None` when it writes the source unchanged.
+    fn from_state(r: &crate::state::raster::RasterState) -> Option<Blend> {
+        let mut factors = r.blend_func;
+        for (k, eq) in r.blend_equation.iter().enumerate() {
+            if matches!(eq, BlendEquation::Min | BlendEquation::Max) {
+                factors[2 * k] = BlendFactor::One;
+                factors[2 * k + 1] = BlendFactor::One;
+            }
+        }
+        let replace = [BlendFactor::One, BlendFactor::Zero, BlendFactor::One, BlendFactor::Zero];
+        if factors == replace && r.blend_equation == [BlendEquation::Add; 2] {
+            return None;
+        }
+        Some(Blend { factors, equations: r.blend_equation, constant: r.blend_color.map(alpha_unorm8).map(|c| c as u8) })
+    }
 }
 
 /// The fragment stage of one draw.
@@ -98,8 +128,8 @@ impl FragmentOps {
             depth: (r.depth_test && has_depth_buffer).then_some(DepthOp { func: r.depth_func, write: r.depth_mask }),
             color_op: if r.logic_op_enabled {
                 ColorOp::Logic(r.logic_op)
-            } else if r.blend && r.blend_func != (BlendFactor::One, BlendFactor::Zero) {
-                ColorOp::Blend(r.blend_func.0, r.blend_func.1)
+            } else if let Some(b) = r.blend.then(|| Blend::from_state(r)).flatten() {
+                ColorOp::Blend(b)
             } else {
                 ColorOp::Replace
             },
@@ -173,7 +203,7 @@ impl FragmentOps {
         let src = [unorm8(color[0]), unorm8(color[1]), unorm8(color[2]), unorm8(color[3])];
         let rgba = match self.color_op {
             ColorOp::Replace => src,
-            ColorOp::Blend(sf, df) => blend(src, fb.color[i], sf, df),
+            ColorOp::Blend(b) => blend(src, fb.color[i], &b),
             ColorOp::Logic(op) => {
                 let dst = fb.color[i];
                 std::array::from_fn(|c| logic(op, src[c], dst[c]))
@@ -226,6 +256,8 @@ impl StencilOp {
             StencilAction::Incr => stored.saturating_add(1),
             StencilAction::Decr => stored.saturating_sub(1),
             StencilAction::Invert => !stored,
+            StencilAction::IncrWrap => stored.wrapping_add(1),
+            StencilAction::DecrWrap => stored.wrapping_sub(1),
         };
         (stored & !self.write_mask) | (new & self.write_mask)
     }
@@ -249,11 +281,13 @@ fn mul8(a: u8, b: u8) -> u8 {
     ((ab + (ab >> 8) + 128) >> 8) as u8
 }
 
-/// `glBlendFunc` with `GL_FUNC_ADD` on 8-bit values (llvmpipe's AOS blend:
-/// factor products by [`mul8`], a saturating add).
+/// Blending on 8-bit values as llvmpipe's AOS blend does it: each term is a
+/// [`mul8`] product, then a saturating add or subtract, or min/max of the
+/// terms (whose factors are one).
 #[inline(always)]
-fn blend(src: [u8; 4], dst: [u8; 4], sf: BlendFactor, df: BlendFactor) -> [u8; 4] {
+fn blend(src: [u8; 4], dst: [u8; 4], b: &Blend) -> [u8; 4] {
     let sa = src[3];
+    let k = b.constant;
     let factor = |f: BlendFactor, c: usize| -> u8 {
         match f {
             BlendFactor::Zero => 0,
@@ -269,9 +303,24 @@ fn blend(src: [u8; 4], dst: [u8; 4], sf: BlendFactor, df: BlendFactor) -> [u8; 4
             // min(As, 1 - Ad) for colour, one for alpha.
             BlendFactor::SrcAlphaSaturate if c == 3 => 255,
             BlendFactor::SrcAlphaSaturate => sa.min(!dst[3]),
+            BlendFactor::ConstantColor => k[c],
+            BlendFactor::OneMinusConstantColor => !k[c],
+            BlendFactor::ConstantAlpha => k[3],
+            BlendFactor::OneMinusConstantAlpha => !k[3],
         }
     };
-    std::array::from_fn(|c| mul8(src[c], factor(sf, c)).saturating_add(mul8(dst[c], factor(df, c))))
+    std::array::from_fn(|c| {
+        let pair = if c == 3 { 1 } else { 0 };
+        let s = mul8(src[c], factor(b.factors[2 * pair], c));
+        let d = mul8(dst[c], factor(b.factors[2 * pair + 1], c));
+        match b.equations[pair] {
+            BlendEquation::Add => s.saturating_add(d),
+            BlendEquation::Subtract => s.saturating_sub(d),
+            BlendEquation::ReverseSubtract => d.saturating_sub(s),
+            BlendEquation::Min => s.min(d),
+            BlendEquation::Max => s.max(d),
+        }
+    })
 }
 
 /// `glLogicOp` on one 8-bit channel.

@@ -62,6 +62,9 @@ gl_table! {
     glAlphaFunc: fn(u32, f32);
     glBlendFunc: fn(u32, u32);
     glLogicOp: fn(u32);
+    glBlendFuncSeparate: fn(u32, u32, u32, u32);
+    glBlendEquationSeparate: fn(u32, u32);
+    glBlendColor: fn(f32, f32, f32, f32);
     glStencilFunc: fn(u32, i32, u32);
     glStencilOp: fn(u32, u32, u32);
     glStencilMask: fn(u32);
@@ -400,6 +403,15 @@ impl Gl for MesaGl {
     }
     fn blend_func(&mut self, src: BlendFactor, dst: BlendFactor) {
         unsafe { (self.gl.glBlendFunc)(src as u32, dst as u32) }
+    }
+    fn blend_func_separate(&mut self, f: [BlendFactor; 4]) {
+        unsafe { (self.gl.glBlendFuncSeparate)(f[0] as u32, f[1] as u32, f[2] as u32, f[3] as u32) }
+    }
+    fn blend_equation_separate(&mut self, rgb: BlendEquation, alpha: BlendEquation) {
+        unsafe { (self.gl.glBlendEquationSeparate)(rgb as u32, alpha as u32) }
+    }
+    fn blend_color(&mut self, c: [f32; 4]) {
+        unsafe { (self.gl.glBlendColor)(c[0], c[1], c[2], c[3]) }
     }
     fn logic_op(&mut self, op: LogicOp) {
         unsafe { (self.gl.glLogicOp)(op as u32) }

@@ -602,6 +602,30 @@ gl_enum! {
         OneMinusDstColor = GL_ONE_MINUS_DST_COLOR,
         /// `GL_SRC_ALPHA_SATURATE`
         SrcAlphaSaturate = GL_SRC_ALPHA_SATURATE,
+        /// `GL_CONSTANT_COLOR` (GL_EXT_blend_color)
+        ConstantColor = GL_CONSTANT_COLOR,
+        /// `GL_ONE_MINUS_CONSTANT_COLOR`
+        OneMinusConstantColor = GL_ONE_MINUS_CONSTANT_COLOR,
+        /// `GL_CONSTANT_ALPHA`
+        ConstantAlpha = GL_CONSTANT_ALPHA,
+        /// `GL_ONE_MINUS_CONSTANT_ALPHA`
+        OneMinusConstantAlpha = GL_ONE_MINUS_CONSTANT_ALPHA,
+    }
+}
+
+gl_enum! {
+    /// How `glBlendEquation` combines the weighted source and destination.
+    pub enum BlendEquation {
+        /// `GL_FUNC_ADD`
+        Add = GL_FUNC_ADD,
+        /// `GL_FUNC_SUBTRACT`: source − destination
+        Subtract = GL_FUNC_SUBTRACT,
+        /// `GL_FUNC_REVERSE_SUBTRACT`: destination − source
+        ReverseSubtract = GL_FUNC_REVERSE_SUBTRACT,
+        /// `GL_MIN` (factors ignored)
+        Min = GL_MIN,
+        /// `GL_MAX` (factors ignored)
+        Max = GL_MAX,
     }
 }
 
@@ -620,6 +644,10 @@ gl_enum! {
         Decr = GL_DECR,
         /// `GL_INVERT`
         Invert = GL_INVERT,
+        /// `GL_INCR_WRAP` (GL_EXT_stencil_wrap)
+        IncrWrap = GL_INCR_WRAP,
+        /// `GL_DECR_WRAP`
+        DecrWrap = GL_DECR_WRAP,
     }
 }
 

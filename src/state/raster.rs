@@ -2,7 +2,8 @@
 //! scissor, clear values, point and line sizes, hints.
 
 use super::enums::{
-    BlendFactor, ColorBuffer, CompareFunc, Face, FrontFace, HintMode, LogicOp, PolygonMode, ShadeModel, StencilAction,
+    BlendEquation, BlendFactor, ColorBuffer, CompareFunc, Face, FrontFace, HintMode, LogicOp, PolygonMode, ShadeModel,
+    StencilAction,
 };
 
 /// A rectangle in window coordinates (GL's y-up convention).
@@ -67,8 +68,13 @@ pub struct RasterState {
     pub stencil: Stencil,
     /// `GL_BLEND`
     pub blend: bool,
-    /// `glBlendFunc`: source and destination factors.
-    pub blend_func: (BlendFactor, BlendFactor),
+    /// `glBlendFuncSeparate`: source and destination factors of the colour,
+    /// then of alpha (`glBlendFunc` sets both pairs).
+    pub blend_func: [BlendFactor; 4],
+    /// `glBlendEquationSeparate`: of the colour, then of alpha.
+    pub blend_equation: [BlendEquation; 2],
+    /// `glBlendColor`, clamped to [0, 1].
+    pub blend_color: [f32; 4],
     /// `GL_COLOR_LOGIC_OP`
     pub logic_op_enabled: bool,
     /// `glLogicOp`
@@ -110,7 +116,9 @@ impl RasterState {
             stencil_test: false,
             stencil: Stencil::default(),
             blend: false,
-            blend_func: (BlendFactor::One, BlendFactor::Zero),
+            blend_func: [BlendFactor::One, BlendFactor::Zero, BlendFactor::One, BlendFactor::Zero],
+            blend_equation: [BlendEquation::Add; 2],
+            blend_color: [0.0; 4],
             logic_op_enabled: false,
             logic_op: LogicOp::Copy,
             polygon_offset_enabled: [false; 3],

@@ -1035,6 +1035,69 @@ fn blend_factor_pairs(gl: &mut dyn Gl) {
     }
 }
 
+/// GL 1.4 blending: each equation (rows) with separate colour and alpha
+/// factors, including the constant colour (columns), then alpha read back as
+/// colour by a second pass so the alpha results show.
+fn blend_equations_separate(gl: &mut dyn Gl) {
+    ortho_2d(gl, 200.0, 200.0);
+    gl.viewport(0, 0, 200, 200);
+    gl.clear(CLEAR);
+    blend_background(gl, 200.0, 200.0);
+    gl.enable(Capability::Blend);
+    gl.blend_color([0.3, 0.6, 0.9, 0.45]);
+    let equations = [
+        BlendEquation::Add,
+        BlendEquation::Subtract,
+        BlendEquation::ReverseSubtract,
+        BlendEquation::Min,
+        BlendEquation::Max,
+    ];
+    let factor_sets = [
+        [BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha, BlendFactor::One, BlendFactor::Zero],
+        [
+            BlendFactor::ConstantColor,
+            BlendFactor::OneMinusConstantColor,
+            BlendFactor::ConstantAlpha,
+            BlendFactor::DstAlpha,
+        ],
+        [
+            BlendFactor::OneMinusConstantAlpha,
+            BlendFactor::SrcColor,
+            BlendFactor::DstColor,
+            BlendFactor::OneMinusSrcAlpha,
+        ],
+        [
+            BlendFactor::SrcColor,
+            BlendFactor::DstColor,
+            BlendFactor::SrcAlphaSaturate,
+            BlendFactor::OneMinusConstantColor,
+        ],
+        [BlendFactor::One, BlendFactor::One, BlendFactor::Zero, BlendFactor::ConstantColor],
+    ];
+    for (i, &eq) in equations.iter().enumerate() {
+        for (j, f) in factor_sets.iter().enumerate() {
+            gl.blend_func_separate(*f);
+            // Alpha's equation differs from the colour's in every other cell.
+            let alpha_eq = if (i + j) % 2 == 0 { eq } else { equations[(i + 2) % 5] };
+            gl.blend_equation_separate(eq, alpha_eq);
+            let (x, y) = (j as f32 * 40.0, i as f32 * 40.0);
+            rgba_triangle(
+                gl,
+                [
+                    ((x + 1.0, y + 1.0), [0.8, 0.4, 0.1, 0.25]),
+                    ((x + 39.0, y + 3.0), [0.1, 0.9, 0.5, 0.75]),
+                    ((x + 20.0, y + 39.0), [0.5, 0.2, 1.0, 0.5]),
+                ],
+            );
+        }
+    }
+    // Copy destination alpha into the colour of the right half's bottom row of cells.
+    gl.blend_equation_separate(BlendEquation::Add, BlendEquation::Add);
+    gl.blend_func_separate([BlendFactor::DstAlpha, BlendFactor::Zero, BlendFactor::One, BlendFactor::Zero]);
+    gl.color4(1.0, 1.0, 1.0, 1.0);
+    quad(gl, 100.0, 0.0, 200.0, 40.0);
+}
+
 /// The common transparency set-up over a lit sphere, drawn back to front.
 fn blend_transparent_over_lit(gl: &mut dyn Gl) {
     lecture_light_setup(gl, 50.0);
@@ -1147,6 +1210,32 @@ fn stencil_ops(gl: &mut dyn Gl) {
     gl.stencil_func(CompareFunc::Notequal, 0, 0x0f);
     gl.color4(0.5, 0.2, 0.8, 1.0);
     quad(gl, 0.0, 0.0, 30.0, 160.0);
+}
+
+/// GL 1.4's wrapping stencil operations: overlapping quads increment and
+/// decrement past 255 and 0, then each stencil value shown as a colour band.
+fn stencil_wrap(gl: &mut dyn Gl) {
+    ortho_2d(gl, 128.0, 128.0);
+    gl.viewport(0, 0, 128, 128);
+    gl.clear_stencil(254);
+    gl.clear(CLEAR);
+    gl.enable(Capability::StencilTest);
+    gl.stencil_func(CompareFunc::Always, 0, 0xff);
+    gl.stencil_op(StencilAction::Keep, StencilAction::Keep, StencilAction::IncrWrap);
+    for k in 0..4 {
+        quad(gl, 8.0 * k as f32, 0.0, 64.0, 128.0); // 254 + up to 4, wrapping
+    }
+    gl.stencil_op(StencilAction::Keep, StencilAction::Keep, StencilAction::DecrWrap);
+    for k in 0..4 {
+        quad(gl, 64.0, 0.0, 128.0 - 8.0 * k as f32, 64.0);
+    }
+    gl.stencil_op(StencilAction::Keep, StencilAction::Keep, StencilAction::Keep);
+    for (k, v) in [0, 1, 2, 250, 251, 252, 253, 254, 255].iter().enumerate() {
+        gl.stencil_func(CompareFunc::Equal, *v, 0xff);
+        let t = k as f32 / 8.0;
+        gl.color3(t, 1.0 - t, (k % 2) as f32);
+        quad(gl, 0.0, 0.0, 128.0, 128.0);
+    }
 }
 
 /// The lecture's planar shadow: the floor marks the stencil, the shadow
@@ -1400,6 +1489,8 @@ scenes! {
     list_gear_flat = (200, 200) => list_gear;
     blend_factor_pairs = (220, 220) => blend_factor_pairs;
     blend_transparent_over_lit = (200, 200) => blend_transparent_over_lit;
+    blend_equations_separate = (200, 200) => blend_equations_separate;
+    stencil_wrap = (128, 128) => stencil_wrap;
     alpha_test_funcs = (256, 128) => alpha_test_funcs;
     stencil_ops = (160, 160) => stencil_ops;
     stencil_planar_shadow = (200, 200) => stencil_planar_shadow;
