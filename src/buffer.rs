@@ -12,8 +12,21 @@ pub struct Buffer {
     pub data: Vec<u8>,
     /// `GL_BUFFER_USAGE`.
     pub usage: u32,
-    /// `glMapBuffer` access while mapped.
-    pub mapped: Option<u32>,
+    /// The mapping, while mapped (`glMapBuffer`, `glMapBufferRange`).
+    pub mapped: Option<Mapping>,
+}
+
+/// How a buffer is mapped.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Mapping {
+    /// `GL_BUFFER_ACCESS`: `GL_READ_ONLY`, `GL_WRITE_ONLY` or `GL_READ_WRITE`.
+    pub access: u32,
+    /// `GL_BUFFER_ACCESS_FLAGS`: the `GL_MAP_*_BIT`s.
+    pub flags: u32,
+    /// `GL_BUFFER_MAP_OFFSET`.
+    pub offset: usize,
+    /// `GL_BUFFER_MAP_LENGTH`.
+    pub length: usize,
 }
 
 /// Which binding point a buffer command names.

@@ -898,3 +898,14 @@ pub const GL_DECR_WRAP: GLenum = 0x8508;
 // GL 2.0 / GL_EXT_blend_equation_separate
 pub const GL_BLEND_EQUATION_RGB: GLenum = 0x8009;
 pub const GL_BLEND_EQUATION_ALPHA: GLenum = 0x883D;
+
+// GL 3.0 / GL_ARB_map_buffer_range
+pub const GL_MAP_READ_BIT: GLbitfield = 0x0001;
+pub const GL_MAP_WRITE_BIT: GLbitfield = 0x0002;
+pub const GL_MAP_INVALIDATE_RANGE_BIT: GLbitfield = 0x0004;
+pub const GL_MAP_INVALIDATE_BUFFER_BIT: GLbitfield = 0x0008;
+pub const GL_MAP_FLUSH_EXPLICIT_BIT: GLbitfield = 0x0010;
+pub const GL_MAP_UNSYNCHRONIZED_BIT: GLbitfield = 0x0020;
+pub const GL_BUFFER_ACCESS_FLAGS: GLenum = 0x911F;
+pub const GL_BUFFER_MAP_LENGTH: GLenum = 0x9120;
+pub const GL_BUFFER_MAP_OFFSET: GLenum = 0x9121;

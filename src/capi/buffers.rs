@@ -82,6 +82,21 @@ pub extern "C" fn glMapBuffer(target: GLenum, access: GLenum) -> *mut c_void {
 }
 
 #[unsafe(no_mangle)]
+pub extern "C" fn glMapBufferRange(
+    target: GLenum,
+    offset: GLintptr,
+    length: GLsizeiptr,
+    access: GLbitfield,
+) -> *mut c_void {
+    with_current(std::ptr::null_mut(), |c| c.map_buffer_range(target, offset, length, access).cast())
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glFlushMappedBufferRange(target: GLenum, offset: GLintptr, length: GLsizeiptr) {
+    with_current((), |c| c.flush_mapped_buffer_range(target, offset, length))
+}
+
+#[unsafe(no_mangle)]
 pub extern "C" fn glUnmapBuffer(target: GLenum) -> GLboolean {
     with_current(0, |c| c.unmap_buffer(target) as GLboolean)
 }

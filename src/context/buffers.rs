@@ -3,7 +3,7 @@
 //! indices that read from buffers into addresses for a draw.
 
 use super::{ClientArrays, Context};
-use crate::buffer::BufferTarget;
+use crate::buffer::{BufferTarget, Mapping};
 use crate::consts::*;
 use crate::state::error::GlError;
 
@@ -108,10 +108,15 @@ impl Context {
     /// `glMapBuffer`: the data store's address (valid until unmapped).
     pub fn map_buffer(&mut self, target: u32, access: u32) -> *mut u8 {
         let Some(t) = self.buffer_target(target) else { return std::ptr::null_mut() };
-        if !matches!(access, GL_READ_ONLY | GL_WRITE_ONLY | GL_READ_WRITE) {
-            self.error.set(GlError::InvalidEnum);
-            return std::ptr::null_mut();
-        }
+        let flags = match access {
+            GL_READ_ONLY => GL_MAP_READ_BIT,
+            GL_WRITE_ONLY => GL_MAP_WRITE_BIT,
+            GL_READ_WRITE => GL_MAP_READ_BIT | GL_MAP_WRITE_BIT,
+            _ => {
+                self.error.set(GlError::InvalidEnum);
+                return std::ptr::null_mut();
+            }
+        };
         let Some(b) = self.buffers.bound_object(t) else {
             self.error.set(GlError::InvalidOperation);
             return std::ptr::null_mut();
@@ -120,8 +125,76 @@ impl Context {
             self.error.set(GlError::InvalidOperation);
             return std::ptr::null_mut();
         }
-        b.mapped = Some(access);
+        b.mapped = Some(Mapping { access, flags, offset: 0, length: b.data.len() });
         b.data.as_mut_ptr()
+    }
+
+    /// `glMapBufferRange` (GL_ARB_map_buffer_range), validated as Mesa's
+    /// `validate_map_buffer_range` does. The store is the mapping, so the
+    /// invalidate, unsynchronized and flush bits change nothing.
+    pub fn map_buffer_range(&mut self, target: u32, offset: isize, length: isize, flags: u32) -> *mut u8 {
+        let Some(t) = self.buffer_target(target) else { return std::ptr::null_mut() };
+        let fail = |c: &mut Self, e| {
+            c.error.set(e);
+            std::ptr::null_mut()
+        };
+        if !self.outside_begin() {
+            return std::ptr::null_mut();
+        }
+        if offset < 0 || length < 0 {
+            return fail(self, GlError::InvalidValue);
+        }
+        if length == 0 {
+            return fail(self, GlError::InvalidOperation);
+        }
+        let allowed = GL_MAP_READ_BIT
+            | GL_MAP_WRITE_BIT
+            | GL_MAP_INVALIDATE_RANGE_BIT
+            | GL_MAP_INVALIDATE_BUFFER_BIT
+            | GL_MAP_FLUSH_EXPLICIT_BIT
+            | GL_MAP_UNSYNCHRONIZED_BIT;
+        if flags & !allowed != 0 {
+            return fail(self, GlError::InvalidValue);
+        }
+        let read_only_forbidden =
+            GL_MAP_INVALIDATE_RANGE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT | GL_MAP_UNSYNCHRONIZED_BIT;
+        if flags & (GL_MAP_READ_BIT | GL_MAP_WRITE_BIT) == 0
+            || (flags & GL_MAP_READ_BIT != 0 && flags & read_only_forbidden != 0)
+            || (flags & GL_MAP_FLUSH_EXPLICIT_BIT != 0 && flags & GL_MAP_WRITE_BIT == 0)
+        {
+            return fail(self, GlError::InvalidOperation);
+        }
+        let Some(b) = self.buffers.bound_object(t) else {
+            return fail(self, GlError::InvalidOperation);
+        };
+        let (offset, length) = (offset as usize, length as usize);
+        if offset.checked_add(length).is_none_or(|end| end > b.data.len()) {
+            return fail(self, GlError::InvalidValue);
+        }
+        if b.mapped.is_some() {
+            return fail(self, GlError::InvalidOperation);
+        }
+        let access = match flags & (GL_MAP_READ_BIT | GL_MAP_WRITE_BIT) {
+            GL_MAP_READ_BIT => GL_READ_ONLY,
+            GL_MAP_WRITE_BIT => GL_WRITE_ONLY,
+            _ => GL_READ_WRITE,
+        };
+        b.mapped = Some(Mapping { access, flags, offset, length });
+        b.data[offset..].as_mut_ptr()
+    }
+
+    /// `glFlushMappedBufferRange`: checks only (the mapping is the store).
+    pub fn flush_mapped_buffer_range(&mut self, target: u32, offset: isize, length: isize) {
+        let Some(t) = self.buffer_target(target) else { return };
+        let Some(b) = self.buffers.bound_object(t) else {
+            return self.error.set(GlError::InvalidOperation);
+        };
+        let Some(m) = b.mapped.filter(|m| m.flags & GL_MAP_FLUSH_EXPLICIT_BIT != 0) else {
+            return self.error.set(GlError::InvalidOperation);
+        };
+        if offset < 0 || length < 0 || offset as usize + length as usize > m.length {
+            self.error.set(GlError::InvalidValue);
+        }
     }
 
     /// `glUnmapBuffer`.
@@ -149,7 +222,10 @@ impl Context {
         Some(match pname {
             GL_BUFFER_SIZE => b.data.len() as i32,
             GL_BUFFER_USAGE => b.usage as i32,
-            GL_BUFFER_ACCESS => b.mapped.unwrap_or(GL_READ_WRITE) as i32,
+            GL_BUFFER_ACCESS => b.mapped.map_or(GL_READ_WRITE, |m| m.access) as i32,
+            GL_BUFFER_ACCESS_FLAGS => b.mapped.map_or(0, |m| m.flags) as i32,
+            GL_BUFFER_MAP_OFFSET => b.mapped.map_or(0, |m| m.offset) as i32,
+            GL_BUFFER_MAP_LENGTH => b.mapped.map_or(0, |m| m.length) as i32,
             GL_BUFFER_MAPPED => b.mapped.is_some() as i32,
             _ => {
                 self.error.set(GlError::InvalidEnum);
@@ -162,7 +238,7 @@ impl Context {
     pub fn buffer_map_pointer(&mut self, target: u32) -> *mut u8 {
         let Some(t) = self.buffer_target(target) else { return std::ptr::null_mut() };
         match self.buffers.bound_object(t) {
-            Some(b) if b.mapped.is_some() => b.data.as_mut_ptr(),
+            Some(b) if let Some(m) = b.mapped => b.data[m.offset..].as_mut_ptr(),
             Some(_) => std::ptr::null_mut(),
             None => {
                 self.error.set(GlError::InvalidOperation);
