@@ -470,7 +470,7 @@ impl Context {
                 "GL_EXT_blend_color GL_EXT_blend_equation_separate GL_EXT_blend_func_separate GL_EXT_blend_minmax ",
                 "GL_EXT_blend_subtract GL_EXT_rescale_normal ",
                 "GL_EXT_separate_specular_color GL_EXT_shadow_funcs GL_EXT_texture_cube_map GL_EXT_texture_env_add GL_EXT_texture_env_combine ",
-                "GL_EXT_stencil_wrap GL_EXT_texture_lod_bias GL_EXT_texture_object GL_NV_blend_square GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp ",
+                "GL_EXT_stencil_wrap GL_EXT_texture3D GL_EXT_texture_lod_bias GL_EXT_texture_object GL_NV_blend_square GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp ",
                 "GL_SGIS_texture_lod \0"
             ),
         }
@@ -507,6 +507,10 @@ impl Context {
             PixelStoreParam::PackLsbFirst => ps.other_flags[0] = value != 0,
             PixelStoreParam::PackSwapBytes => ps.other_flags[1] = value != 0,
             PixelStoreParam::UnpackSwapBytes => ps.other_flags[2] = value != 0,
+            PixelStoreParam::PackImageHeight => ps.images[0] = value,
+            PixelStoreParam::PackSkipImages => ps.images[1] = value,
+            PixelStoreParam::UnpackImageHeight => ps.images[2] = value,
+            PixelStoreParam::UnpackSkipImages => ps.images[3] = value,
         }
     }
 
@@ -846,6 +850,10 @@ impl Context {
             GL_UNPACK_ROW_LENGTH => vec![s.pixel_store.unpack_row_length as f64],
             GL_UNPACK_SKIP_ROWS => vec![s.pixel_store.unpack_skip_rows as f64],
             GL_UNPACK_SKIP_PIXELS => vec![s.pixel_store.unpack_skip_pixels as f64],
+            GL_PACK_IMAGE_HEIGHT => vec![s.pixel_store.images[0] as f64],
+            GL_PACK_SKIP_IMAGES => vec![s.pixel_store.images[1] as f64],
+            GL_UNPACK_IMAGE_HEIGHT => vec![s.pixel_store.images[2] as f64],
+            GL_UNPACK_SKIP_IMAGES => vec![s.pixel_store.images[3] as f64],
             GL_PERSPECTIVE_CORRECTION_HINT => vec![s.raster.hints[0] as u32 as f64],
             GL_POINT_SMOOTH_HINT => vec![s.raster.hints[1] as u32 as f64],
             GL_LINE_SMOOTH_HINT => vec![s.raster.hints[2] as u32 as f64],
@@ -1714,13 +1722,28 @@ impl Gl for Context {
             target,
             level,
             internal_format: internal,
-            offset: [0, 0],
-            size: [width, height],
+            offset: [0; 3],
+            size: [width, height, 1],
             border: 0,
             format,
             ty,
         };
         // Tightly packed rows, as the trait promises.
+        let ps = crate::state::PixelStore { unpack_alignment: 1, ..self.state.pixel_store };
+        self.with_unpack(ps, |c| c.tex_image(a, Some(data)));
+    }
+
+    fn tex_image_3d(&mut self, level: i32, internal: i32, size: [i32; 3], format: u32, ty: u32, data: &[u8]) {
+        let a = TexImageArgs {
+            target: GL_TEXTURE_3D,
+            level,
+            internal_format: internal,
+            offset: [0; 3],
+            size,
+            border: 0,
+            format,
+            ty,
+        };
         let ps = crate::state::PixelStore { unpack_alignment: 1, ..self.state.pixel_store };
         self.with_unpack(ps, |c| c.tex_image(a, Some(data)));
     }

@@ -140,6 +140,9 @@ pub trait Gl {
         ty: u32,
         data: &[u8],
     );
+    /// `glTexImage3D(GL_TEXTURE_3D, …)`, border 0, tightly packed.
+    #[allow(clippy::too_many_arguments)]
+    fn tex_image_3d(&mut self, level: i32, internal: i32, size: [i32; 3], format: u32, ty: u32, data: &[u8]);
     /// `glTexParameterfv`.
     fn tex_parameter(&mut self, target: u32, pname: u32, values: &[f32]);
     /// `glTexEnvfv(GL_TEXTURE_ENV, pname, values)`.
@@ -200,7 +203,8 @@ impl Capability {
             Capability::ClipPlane(i) => GL_CLIP_PLANE0 + i as u32,
             Capability::Texture(0) => GL_TEXTURE_2D,
             Capability::Texture(1) => GL_TEXTURE_1D,
-            Capability::Texture(_) => GL_TEXTURE_CUBE_MAP,
+            Capability::Texture(2) => GL_TEXTURE_CUBE_MAP,
+            Capability::Texture(_) => GL_TEXTURE_3D,
             Capability::TexGen(k) => GL_TEXTURE_GEN_S + k as u32,
             Capability::Fog => GL_FOG,
             Capability::Stored(v) => v,

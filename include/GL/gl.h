@@ -50,6 +50,8 @@ typedef ptrdiff_t GLsizeiptr;
 
 typedef ptrdiff_t GLintptr;
 
+typedef uint32_t GLbitfield;
+
 typedef int32_t GLint;
 
 typedef int16_t GLshort;
@@ -65,8 +67,6 @@ typedef uint8_t GLubyte;
 typedef uint16_t GLushort;
 
 typedef double GLclampd;
-
-typedef uint32_t GLbitfield;
 
 typedef float GLclampf;
 
@@ -1696,6 +1696,40 @@ typedef float GLclampf;
 
 #define GL_PIXEL_UNPACK_BUFFER_BINDING 35055
 
+#define GL_BLEND_DST_RGB 32968
+
+#define GL_BLEND_SRC_RGB 32969
+
+#define GL_BLEND_DST_ALPHA 32970
+
+#define GL_BLEND_SRC_ALPHA 32971
+
+#define GL_INCR_WRAP 34055
+
+#define GL_DECR_WRAP 34056
+
+#define GL_BLEND_EQUATION_RGB 32777
+
+#define GL_BLEND_EQUATION_ALPHA 34877
+
+#define GL_MAP_READ_BIT 1
+
+#define GL_MAP_WRITE_BIT 2
+
+#define GL_MAP_INVALIDATE_RANGE_BIT 4
+
+#define GL_MAP_INVALIDATE_BUFFER_BIT 8
+
+#define GL_MAP_FLUSH_EXPLICIT_BIT 16
+
+#define GL_MAP_UNSYNCHRONIZED_BIT 32
+
+#define GL_BUFFER_ACCESS_FLAGS 37151
+
+#define GL_BUFFER_MAP_LENGTH 37152
+
+#define GL_BUFFER_MAP_OFFSET 37153
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -1715,6 +1749,10 @@ void glBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, const void
 void glGetBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, void *data);
 
 void *glMapBuffer(GLenum target, GLenum access);
+
+void *glMapBufferRange(GLenum target, GLintptr offset, GLsizeiptr length, GLbitfield access);
+
+void glFlushMappedBufferRange(GLenum target, GLintptr offset, GLsizeiptr length);
 
 GLboolean glUnmapBuffer(GLenum target);
 
@@ -2156,6 +2194,22 @@ void glAlphaFunc(GLenum func, GLclampf reference);
 
 void glBlendFunc(GLenum sfactor, GLenum dfactor);
 
+void glBlendFuncSeparate(GLenum src_rgb, GLenum dst_rgb, GLenum src_alpha, GLenum dst_alpha);
+
+void glBlendFuncSeparateEXT(GLenum src_rgb, GLenum dst_rgb, GLenum src_alpha, GLenum dst_alpha);
+
+void glBlendEquationSeparate(GLenum mode_rgb, GLenum mode_alpha);
+
+void glBlendEquationSeparateEXT(GLenum mode_rgb, GLenum mode_alpha);
+
+void glBlendEquation(GLenum mode);
+
+void glBlendEquationEXT(GLenum mode);
+
+void glBlendColor(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha);
+
+void glBlendColorEXT(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha);
+
 void glLogicOp(GLenum opcode);
 
 void glStencilFunc(GLenum func, GLint reference, GLuint mask);
@@ -2375,6 +2429,72 @@ void glTexSubImage1D(GLenum target,
                      GLenum format,
                      GLenum ty,
                      const void *pixels);
+
+void glTexImage3D(GLenum target,
+                  GLint level,
+                  GLint internalformat,
+                  GLsizei width,
+                  GLsizei height,
+                  GLsizei depth,
+                  GLint border,
+                  GLenum format,
+                  GLenum ty,
+                  const void *pixels);
+
+void glTexSubImage3D(GLenum target,
+                     GLint level,
+                     GLint xoffset,
+                     GLint yoffset,
+                     GLint zoffset,
+                     GLsizei width,
+                     GLsizei height,
+                     GLsizei depth,
+                     GLenum format,
+                     GLenum ty,
+                     const void *pixels);
+
+void glCopyTexSubImage3D(GLenum target,
+                         GLint level,
+                         GLint xoffset,
+                         GLint yoffset,
+                         GLint zoffset,
+                         GLint x,
+                         GLint y,
+                         GLsizei width,
+                         GLsizei height);
+
+void glTexImage3DEXT(GLenum target,
+                     GLint level,
+                     GLenum internalformat,
+                     GLsizei width,
+                     GLsizei height,
+                     GLsizei depth,
+                     GLint border,
+                     GLenum format,
+                     GLenum ty,
+                     const void *pixels);
+
+void glTexSubImage3DEXT(GLenum target,
+                        GLint level,
+                        GLint xoffset,
+                        GLint yoffset,
+                        GLint zoffset,
+                        GLsizei width,
+                        GLsizei height,
+                        GLsizei depth,
+                        GLenum format,
+                        GLenum ty,
+                        const void *pixels);
+
+void glCopyTexSubImage3DEXT(GLenum target,
+                            GLint level,
+                            GLint xoffset,
+                            GLint yoffset,
+                            GLint zoffset,
+                            GLint x,
+                            GLint y,
+                            GLsizei width,
+                            GLsizei height);
 
 void glCopyTexImage2D(GLenum target,
                       GLint level,

@@ -129,11 +129,12 @@ unsafe fn image_data<'a>(
     c: &crate::Context,
     w: i32,
     h: i32,
+    d: Option<i32>,
     format: GLenum,
     ty: GLenum,
     pixels: *const c_void,
 ) -> Option<&'a [u8]> {
-    let n = c.tex_image_bytes(w, h, format, ty).unwrap_or(0);
+    let n = c.tex_image_bytes(w, h, d, format, ty).unwrap_or(0);
     // SAFETY: GL requires the rectangle the unpack state describes at `pixels`.
     unsafe { super::unpack_bytes(c, pixels, n) }
 }
@@ -161,14 +162,14 @@ pub unsafe extern "C" fn glTexImage2D(
             target,
             level,
             internal_format: internalformat,
-            offset: [0, 0],
-            size: [width, height],
+            offset: [0; 3],
+            size: [width, height, 1],
             border,
             format,
             ty,
         };
         // SAFETY: forwarded from the caller.
-        let data = unsafe { image_data(c, width, height, format, ty, pixels) };
+        let data = unsafe { image_data(c, width, height, None, format, ty, pixels) };
         c.tex_image(a, data);
     });
 }
@@ -191,14 +192,14 @@ pub unsafe extern "C" fn glTexImage1D(
             target,
             level,
             internal_format: internalformat,
-            offset: [0, 0],
-            size: [width, 1],
+            offset: [0; 3],
+            size: [width, 1, 1],
             border,
             format,
             ty,
         };
         // SAFETY: forwarded from the caller.
-        let data = unsafe { image_data(c, width, 1, format, ty, pixels) };
+        let data = unsafe { image_data(c, width, 1, None, format, ty, pixels) };
         c.tex_image(a, data);
     });
 }
@@ -221,14 +222,14 @@ pub unsafe extern "C" fn glTexSubImage2D(
             target,
             level,
             internal_format: 0,
-            offset: [xoffset, yoffset],
-            size: [width, height],
+            offset: [xoffset, yoffset, 0],
+            size: [width, height, 1],
             border: 0,
             format,
             ty,
         };
         // SAFETY: forwarded from the caller.
-        let data = unsafe { image_data(c, width, height, format, ty, pixels) };
+        let data = unsafe { image_data(c, width, height, None, format, ty, pixels) };
         c.tex_sub_image(a, data.unwrap_or(&[]));
     });
 }
@@ -249,16 +250,148 @@ pub unsafe extern "C" fn glTexSubImage1D(
             target,
             level,
             internal_format: 0,
-            offset: [xoffset, 0],
-            size: [width, 1],
+            offset: [xoffset, 0, 0],
+            size: [width, 1, 1],
             border: 0,
             format,
             ty,
         };
         // SAFETY: forwarded from the caller.
-        let data = unsafe { image_data(c, width, 1, format, ty, pixels) };
+        let data = unsafe { image_data(c, width, 1, None, format, ty, pixels) };
         c.tex_sub_image(a, data.unwrap_or(&[]));
     });
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexImage3D(
+    target: GLenum,
+    level: GLint,
+    internalformat: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    border: GLint,
+    format: GLenum,
+    ty: GLenum,
+    pixels: *const c_void,
+) {
+    with_current((), |c| {
+        let target = if matches!(target, GL_TEXTURE_3D | GL_PROXY_TEXTURE_3D) { target } else { 0 };
+        let a = TexImageArgs {
+            target,
+            level,
+            internal_format: internalformat,
+            offset: [0; 3],
+            size: [width, height, depth],
+            border,
+            format,
+            ty,
+        };
+        // SAFETY: forwarded from the caller.
+        let data = unsafe { image_data(c, width, height, Some(depth), format, ty, pixels) };
+        c.tex_image(a, data);
+    });
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexSubImage3D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    zoffset: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+    pixels: *const c_void,
+) {
+    with_current((), |c| {
+        let target = if target == GL_TEXTURE_3D { target } else { 0 };
+        let a = TexImageArgs {
+            target,
+            level,
+            internal_format: 0,
+            offset: [xoffset, yoffset, zoffset],
+            size: [width, height, depth],
+            border: 0,
+            format,
+            ty,
+        };
+        // SAFETY: forwarded from the caller.
+        let data = unsafe { image_data(c, width, height, Some(depth), format, ty, pixels) };
+        c.tex_sub_image(a, data.unwrap_or(&[]));
+    });
+}
+
+#[unsafe(no_mangle)]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn glCopyTexSubImage3D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    zoffset: GLint,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+) {
+    let target = if target == GL_TEXTURE_3D { target } else { 0 };
+    with_current((), |c| c.copy_tex_sub_image(target, level, [xoffset, yoffset, zoffset], x, y, width, height));
+}
+
+/// GL_EXT_texture3D's name (its internal format a `GLenum`, as glext.h declares it).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexImage3DEXT(
+    target: GLenum,
+    level: GLint,
+    internalformat: GLenum,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    border: GLint,
+    format: GLenum,
+    ty: GLenum,
+    pixels: *const c_void,
+) {
+    // SAFETY: forwarded from the caller.
+    unsafe { glTexImage3D(target, level, internalformat as GLint, width, height, depth, border, format, ty, pixels) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexSubImage3DEXT(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    zoffset: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+    pixels: *const c_void,
+) {
+    // SAFETY: forwarded from the caller.
+    unsafe { glTexSubImage3D(target, level, xoffset, yoffset, zoffset, width, height, depth, format, ty, pixels) }
+}
+
+#[unsafe(no_mangle)]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn glCopyTexSubImage3DEXT(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    zoffset: GLint,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+) {
+    glCopyTexSubImage3D(target, level, xoffset, yoffset, zoffset, x, y, width, height)
 }
 
 #[unsafe(no_mangle)]
@@ -273,7 +406,18 @@ pub extern "C" fn glCopyTexImage2D(
     border: GLint,
 ) {
     let target = if is_2d_image_target(target) { target } else { 0 };
-    with_current((), |c| c.copy_tex_image(target, level, internalformat as i32, x, y, width, height, border));
+    with_current((), |c| {
+        c.copy_tex_image(
+            if is_2d_image_target(target) { target } else { 0 },
+            level,
+            internalformat as i32,
+            x,
+            y,
+            width,
+            height,
+            border,
+        )
+    });
 }
 
 #[unsafe(no_mangle)]
@@ -287,7 +431,18 @@ pub extern "C" fn glCopyTexImage1D(
     border: GLint,
 ) {
     let target = if target == GL_TEXTURE_1D { target } else { 0 };
-    with_current((), |c| c.copy_tex_image(target, level, internalformat as i32, x, y, width, 1, border));
+    with_current((), |c| {
+        c.copy_tex_image(
+            if target == GL_TEXTURE_1D { target } else { 0 },
+            level,
+            internalformat as i32,
+            x,
+            y,
+            width,
+            1,
+            border,
+        )
+    });
 }
 
 #[unsafe(no_mangle)]
@@ -302,7 +457,17 @@ pub extern "C" fn glCopyTexSubImage2D(
     height: GLsizei,
 ) {
     let target = if is_2d_image_target(target) { target } else { 0 };
-    with_current((), |c| c.copy_tex_sub_image(target, level, xoffset, yoffset, x, y, width, height));
+    with_current((), |c| {
+        c.copy_tex_sub_image(
+            if is_2d_image_target(target) { target } else { 0 },
+            level,
+            [xoffset, yoffset, 0],
+            x,
+            y,
+            width,
+            height,
+        )
+    });
 }
 
 #[unsafe(no_mangle)]
@@ -315,7 +480,9 @@ pub extern "C" fn glCopyTexSubImage1D(
     width: GLsizei,
 ) {
     let target = if target == GL_TEXTURE_1D { target } else { 0 };
-    with_current((), |c| c.copy_tex_sub_image(target, level, xoffset, 0, x, y, width, 1));
+    with_current((), |c| {
+        c.copy_tex_sub_image(if target == GL_TEXTURE_1D { target } else { 0 }, level, [xoffset, 0, 0], x, y, width, 1)
+    });
 }
 
 #[unsafe(no_mangle)]
@@ -342,18 +509,26 @@ pub unsafe extern "C" fn glGetTexImage(target: GLenum, level: GLint, format: GLe
             GL_FLOAT => 4,
             _ => return c.record_error(GlError::InvalidEnum),
         };
-        let Some((w, h, texels)) = c.get_tex_image_rgba8(target, level) else { return };
+        let Some(([w, h, d], texels)) = c.get_tex_image_rgba8(target, level) else { return };
         let ps = c.state.pixel_store;
         let group = comps.len() * bytes;
         let row_groups = if ps.pack_row_length > 0 { ps.pack_row_length as usize } else { w };
         let align = ps.pack_alignment.max(1) as usize;
         let stride = (row_groups * group).div_ceil(align) * align;
-        let len = (ps.pack_skip_rows as usize + h.max(1) - 1) * stride + (ps.pack_skip_pixels as usize + w) * group;
+        // A 3D image's slices lie GL_PACK_IMAGE_HEIGHT rows apart, after GL_PACK_SKIP_IMAGES of them.
+        let (image_rows, skip_images) =
+            if d > 1 || target == GL_TEXTURE_3D { (ps.images[0], ps.images[1] as usize) } else { (0, 0) };
+        let image_stride = if image_rows > 0 { image_rows as usize } else { h } * stride;
+        let len = (skip_images + d.max(1) - 1) * image_stride
+            + (ps.pack_skip_rows as usize + h.max(1) - 1) * stride
+            + (ps.pack_skip_pixels as usize + w) * group;
         let Some(out) = super::pack_destination(c, pixels, len) else { return };
-        for y in 0..h {
+        for (z, y) in (0..d).flat_map(|z| (0..h).map(move |y| (z, y))) {
             for x in 0..w {
-                let t = texels[y * w + x];
-                let at = (ps.pack_skip_rows as usize + y) * stride + (ps.pack_skip_pixels as usize + x) * group;
+                let t = texels[(z * h + y) * w + x];
+                let at = (skip_images + z) * image_stride
+                    + (ps.pack_skip_rows as usize + y) * stride
+                    + (ps.pack_skip_pixels as usize + x) * group;
                 for (k, &ch) in comps.iter().enumerate() {
                     // SAFETY: GL requires room for the packed image at `pixels`.
                     unsafe {

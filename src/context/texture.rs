@@ -8,23 +8,23 @@ use crate::texture::env::{CombineFn, EnvMode, Operand, Source};
 use crate::texture::sample::lerp8;
 use crate::texture::unpack::{ClientFormat, ClientType, Layout, float_to_unorm8, unpack_rgba_f32, unpack_rgba8};
 use crate::texture::{
-    BaseFormat, Filter, Image, MAX_TEXTURE_LEVELS, MAX_TEXTURE_SIZE, MAX_TEXTURE_UNITS, Target, TexGenMode,
-    TextureObject, Wrap,
+    BaseFormat, Filter, Image, MAX_3D_TEXTURE_SIZE, MAX_TEXTURE_LEVELS, MAX_TEXTURE_SIZE, MAX_TEXTURE_UNITS, Target,
+    TexGenMode, TextureObject, Wrap,
 };
 
 /// A `glTexImage` / `glTexSubImage` request as the application made it.
 #[derive(Clone, Copy, Debug)]
 pub struct TexImageArgs {
-    /// `GL_TEXTURE_1D` or `GL_TEXTURE_2D`.
+    /// `GL_TEXTURE_1D`, `GL_TEXTURE_2D`, a cube face or `GL_TEXTURE_3D`.
     pub target: u32,
     /// Mipmap level.
     pub level: i32,
     /// Internal format (`glTexImage` only).
     pub internal_format: i32,
-    /// x and y offsets (`glTexSubImage` only).
-    pub offset: [i32; 2],
-    /// Width and height (height 1 for 1D).
-    pub size: [i32; 2],
+    /// x, y and z offsets (`glTexSubImage` only).
+    pub offset: [i32; 3],
+    /// Width, height and depth (1 where the target has no such dimension).
+    pub size: [i32; 3],
     /// Border width (`glTexImage` only).
     pub border: i32,
     /// Client format.
@@ -53,6 +53,8 @@ impl Context {
             GL_PROXY_TEXTURE_1D => Some((Target::Texture1D, 0, true)),
             GL_PROXY_TEXTURE_2D => Some((Target::Texture2D, 0, true)),
             GL_PROXY_TEXTURE_CUBE_MAP => Some((Target::CubeMap, 0, true)),
+            GL_PROXY_TEXTURE_3D => Some((Target::Texture3D, 0, true)),
+            GL_TEXTURE_3D => Some((Target::Texture3D, 0, false)),
             f if (GL_TEXTURE_CUBE_MAP_POSITIVE_X..GL_TEXTURE_CUBE_MAP_POSITIVE_X + 6).contains(&f) => {
                 Some((Target::CubeMap, (f - GL_TEXTURE_CUBE_MAP_POSITIVE_X) as usize, false))
             }
@@ -143,16 +145,20 @@ impl Context {
         }
     }
 
-    /// Bytes the client data of a `glTexImage`/`glTexSubImage` covers, or
-    /// `None` for arguments the command will reject anyway.
-    pub fn tex_image_bytes(&self, width: i32, height: i32, format: u32, ty: u32) -> Option<usize> {
+    /// Bytes the client data of a `glTexImage`/`glTexSubImage` covers
+    /// (`depth` is `None` for 1D and 2D images), or `None` for arguments the
+    /// command will reject anyway.
+    pub fn tex_image_bytes(&self, width: i32, height: i32, depth: Option<i32>, format: u32, ty: u32) -> Option<usize> {
         let f = if format == GL_DEPTH_COMPONENT { ClientFormat::Red } else { ClientFormat::from_gl(format)? };
         let t = ClientType::from_gl(ty)?;
-        if width < 0 || height < 0 {
+        if width < 0 || height < 0 || depth.is_some_and(|d| d < 0) {
             return None;
         }
-        let layout = Layout::unpack(&self.state.pixel_store, width as usize, f, t);
-        Some(layout.span(width as usize, height as usize))
+        let (w, h) = (width as usize, height as usize);
+        Some(match depth {
+            None => Layout::unpack(&self.state.pixel_store, w, f, t).span(w, h),
+            Some(d) => Layout::unpack_images(&self.state.pixel_store, w, h, f, t).span_images(w, h, d as usize),
+        })
     }
 
     /// Validate format and type: `INVALID_ENUM` for unknown ones,
@@ -179,7 +185,7 @@ impl Context {
         Some((f, t))
     }
 
-    /// `glTexImage1D` / `glTexImage2D`; `data` holds at least
+    /// `glTexImage1D` / `2D` / `3D`; `data` holds at least
     /// `tex_image_bytes` bytes, or is `None` for an image of undefined texels.
     pub fn tex_image(&mut self, a: TexImageArgs, data: Option<&[u8]>) {
         compile!(self, let data = data.map(|d| d.to_vec()), let ps = self.state.pixel_store;
@@ -189,26 +195,45 @@ impl Context {
         }
         let Some((target, face, proxy)) = self.image_target(a.target) else { return };
         let Some((format, ty)) = self.client_format(a.format, a.ty) else { return };
-        if a.level < 0 || a.level as usize >= MAX_TEXTURE_LEVELS {
+        let (max_size, max_levels) = max_size(target);
+        if a.level < 0 || a.level as usize >= max_levels {
             return self.error.set(GlError::InvalidValue);
         }
         let Some(base) = BaseFormat::of_internal(a.internal_format) else {
             return self.error.set(GlError::InvalidValue);
         };
-        // Depth data goes only into depth textures, and only depth data.
-        if matches!(base, BaseFormat::Depth(_)) != (a.format == GL_DEPTH_COMPONENT) {
+        // Depth data goes only into depth textures, and only depth data; 3D
+        // textures have no depth formats (Mesa: INVALID_OPERATION).
+        let depth_format = matches!(base, BaseFormat::Depth(_));
+        if depth_format != (a.format == GL_DEPTH_COMPONENT) || (depth_format && target == Target::Texture3D) {
             return self.error.set(GlError::InvalidOperation);
         }
-        let max = (MAX_TEXTURE_SIZE >> a.level) + 2 * a.border;
-        let height_given = if target == Target::Texture1D { 1 + 2 * a.border } else { a.size[1] };
-        if !(0..=1).contains(&a.border) || a.size[0] < 2 * a.border || height_given < 2 * a.border {
+        let dims = target.dims();
+        let b = a.border;
+        // The sizes given, border included; a dimension the target lacks counts as 1 + 2·border.
+        let given: [i32; 3] = std::array::from_fn(|k| if k < dims { a.size[k] } else { 1 + 2 * b });
+        if !(0..=1).contains(&b) || given.iter().any(|&n| n < 2 * b) {
             return self.error.set(GlError::InvalidValue);
         }
         // Cube map faces are square.
         if target == Target::CubeMap && a.size[0] != a.size[1] {
             return self.error.set(GlError::InvalidValue);
         }
-        let too_large = a.size[0] > max || height_given > max;
+        let max = (max_size >> a.level) + 2 * b;
+        let too_large = given.iter().any(|&n| n > max);
+        // Inner sizes (border stripped) and the raw sizes the client data has.
+        let inner: [usize; 3] = std::array::from_fn(|k| if k < dims { stripped(given[k], b) } else { 1 });
+        let raw: [usize; 3] = std::array::from_fn(|k| if k < dims { given[k] as usize } else { 1 });
+        let image = |texels, depth| Image {
+            width: inner[0],
+            height: inner[1],
+            slices: inner[2],
+            internal_format: a.internal_format,
+            base,
+            border: b,
+            texels,
+            depth,
+        };
         if proxy {
             // A proxy only records whether the image would fit: its state is
             // the image's, or all zero when it would not.
@@ -219,65 +244,79 @@ impl Context {
                     *l = None;
                 }
             } else {
-                let height = if target == Target::Texture1D { 1 } else { stripped(a.size[1], a.border) };
-                let image = Image {
-                    width: stripped(a.size[0], a.border),
-                    height,
-                    internal_format: a.internal_format,
-                    base,
-                    border: a.border,
-                    texels: Vec::new(),
-                    depth: Vec::new(),
-                };
-                proxy_obj.set_level(level, image);
+                proxy_obj.set_level(level, image(Vec::new(), Vec::new()));
             }
             return;
         }
         if too_large {
             return self.error.set(GlError::InvalidValue);
         }
-        let height = if target == Target::Texture1D { 1 } else { a.size[1] };
-        let (w, h, b) = (a.size[0] as usize, height as usize, a.border as usize);
-        let inner =
-            stripped(a.size[0], a.border) * stripped(height, if target == Target::Texture1D { 0 } else { a.border });
+        let count = inner.iter().product();
         let (texels, depth) = match data {
             Some(d) => {
-                let layout = Layout::unpack(&self.state.pixel_store, w, format, ty);
-                if d.len() < layout.span(w, h) {
+                let Some(unpacked) = self.unpack_image(d, raw, b as usize, target, format, ty, base) else {
                     return self.error.set(GlError::InvalidOperation);
-                }
-                match base {
-                    BaseFormat::Depth(bits) => {
-                        let depth = strip_border(&self.depth_values(d, &layout, w, h, ty, bits), w, h, b, target);
-                        (depth.iter().map(|&z| depth_texel(z)).collect(), depth)
-                    }
-                    _ if b == 0 => (self.unpack_texels(d, &layout, w, h, format, ty), Vec::new()),
-                    _ => (strip_border(&self.unpack_texels(d, &layout, w, h, format, ty), w, h, b, target), Vec::new()),
-                }
+                };
+                unpacked
             }
-            None if matches!(base, BaseFormat::Depth(_)) => (vec![[0, 0, 0, 255]; inner], vec![0.0; inner]),
-            None => (vec![[0, 0, 0, 0]; inner], Vec::new()),
+            None if depth_format => (vec![[0, 0, 0, 255]; count], vec![0.0; count]),
+            None => (vec![[0, 0, 0, 0]; count], Vec::new()),
         };
-        let image = Image {
-            width: stripped(a.size[0], a.border),
-            height: if target == Target::Texture1D { 1 } else { stripped(height, a.border) },
-            internal_format: a.internal_format,
-            base,
-            border: a.border,
-            texels: if base == BaseFormat::Rgba {
-                texels
-            } else {
-                texels.into_iter().map(|c| base.expand(c)).collect()
-            },
-            depth,
-        };
+        let texels =
+            if base == BaseFormat::Rgba { texels } else { texels.into_iter().map(|c| base.expand(c)).collect() };
         let level = TextureObject::slot(face, a.level as usize);
         if let Some(obj) = self.bound_mut(target) {
-            obj.set_level(level, image);
+            obj.set_level(level, image(texels, depth));
             if obj.params.generate_mipmap && level == obj.params.levels[0].max(0) as usize {
                 generate_mipmaps(obj, level);
             }
         }
+    }
+
+    /// Client data of a `raw[0]`×`raw[1]`×`raw[2]` image (border included) as
+    /// texels and (for a depth format) depth values, the border stripped;
+    /// `None` when `data` is shorter than the unpack state says it is.
+    #[allow(clippy::too_many_arguments)]
+    fn unpack_image(
+        &self,
+        data: &[u8],
+        raw: [usize; 3],
+        border: usize,
+        target: Target,
+        format: ClientFormat,
+        ty: ClientType,
+        base: BaseFormat,
+    ) -> Option<(Vec<[u8; 4]>, Vec<f32>)> {
+        let [w, h, d] = raw;
+        let ps = &self.state.pixel_store;
+        let layout = if target == Target::Texture3D {
+            Layout::unpack_images(ps, w, h, format, ty)
+        } else {
+            Layout::unpack(ps, w, format, ty)
+        };
+        if data.len() < layout.span_images(w, h, d) {
+            return None;
+        }
+        // A 3D image's border slices are dropped with the rest of the border.
+        let slices = if target == Target::Texture3D { border..d - border } else { 0..1 };
+        let (mut texels, mut depth) = (Vec::new(), Vec::new());
+        for k in slices {
+            let slice = &data[k * layout.image_stride..];
+            if let BaseFormat::Depth(bits) = base {
+                let z = strip_border(&self.depth_values(slice, &layout, w, h, ty, bits), w, h, border, target);
+                texels.extend(z.iter().map(|&z| depth_texel(z)));
+                depth.extend(z);
+            } else {
+                texels.extend(strip_border(
+                    &self.unpack_texels(slice, &layout, w, h, format, ty),
+                    w,
+                    h,
+                    border,
+                    target,
+                ));
+            }
+        }
+        Some((texels, depth))
     }
 
     /// Client depth values, scaled and biased (`glPixelTransfer`), clamped and
@@ -307,7 +346,7 @@ impl Context {
         colors.into_iter().map(|c| self.transfer_color(c).map(float_to_unorm8)).collect()
     }
 
-    /// `glTexSubImage1D` / `glTexSubImage2D`.
+    /// `glTexSubImage1D` / `2D` / `3D`.
     pub fn tex_sub_image(&mut self, a: TexImageArgs, data: &[u8]) {
         compile!(self, let data = data.to_vec(), let ps = self.state.pixel_store;
             |c| c.with_unpack(ps, |c| c.tex_sub_image(a, &data)));
@@ -318,45 +357,34 @@ impl Context {
             return self.error.set(GlError::InvalidEnum);
         };
         let Some((format, ty)) = self.client_format(a.format, a.ty) else { return };
-        if a.level < 0 || a.level as usize >= MAX_TEXTURE_LEVELS {
+        if a.level < 0 || a.level as usize >= max_size(target).1 {
             return self.error.set(GlError::InvalidValue);
         }
-        let (w, h) = (a.size[0], if target == Target::Texture1D { 1 } else { a.size[1] });
-        let (x, y) = (a.offset[0], if target == Target::Texture1D { 0 } else { a.offset[1] });
+        let dims = target.dims();
+        let size: [i32; 3] = std::array::from_fn(|k| if k < dims { a.size[k] } else { 1 });
+        let offset: [i32; 3] = std::array::from_fn(|k| if k < dims { a.offset[k] } else { 0 });
         let slot = TextureObject::slot(face, a.level as usize);
         let Some(img) = self.bound(target).and_then(|o| o.level(slot)) else {
             return self.error.set(GlError::InvalidOperation);
         };
-        // Offsets count from the border's corner; the border itself is gone.
-        let b = img.border;
-        let b_y = if target == Target::Texture1D { 0 } else { b };
-        if w < 0 || h < 0 || x < -b || y < -b_y || x + w > img.width as i32 + b || y + h > img.height as i32 + b_y {
+        if !box_fits(img, dims, offset, size) {
             return self.error.set(GlError::InvalidValue);
         }
-        let layout = Layout::unpack(&self.state.pixel_store, w as usize, format, ty);
-        if data.len() < layout.span(w as usize, h as usize) {
+        let bits = if let BaseFormat::Depth(bits) = img.base { Some(bits) } else { None };
+        if bits.is_some() != (a.format == GL_DEPTH_COMPONENT) {
             return self.error.set(GlError::InvalidOperation);
         }
-        let (depth_image, bits) = match self.bound(target).and_then(|o| o.level(slot)).map(|i| i.base) {
-            Some(BaseFormat::Depth(bits)) => (true, bits),
-            _ => (false, 0),
-        };
-        if depth_image != (a.format == GL_DEPTH_COMPONENT) {
+        let [w, h, d] = size.map(|n| n as usize);
+        let base = bits.map_or(BaseFormat::Rgba, BaseFormat::Depth);
+        let Some((texels, depth)) = self.unpack_image(data, [w, h, d], 0, target, format, ty, base) else {
             return self.error.set(GlError::InvalidOperation);
-        }
-        let (texels, depth) = if depth_image {
-            let depth = self.depth_values(data, &layout, w as usize, h as usize, ty, bits);
-            (depth.iter().map(|&z| depth_texel(z)).collect(), depth)
-        } else {
-            (self.unpack_texels(data, &layout, w as usize, h as usize, format, ty), Vec::new())
         };
-        let level = slot;
         if let Some(obj) = self.bound_mut(target) {
-            if let Some(Some(img)) = obj.levels.get_mut(level) {
-                write_rect(img, x, y, w, h, &texels, &depth);
+            if let Some(Some(img)) = obj.levels.get_mut(slot) {
+                write_box(img, offset, size, &texels, &depth);
             }
-            if obj.params.generate_mipmap && level == obj.params.levels[0].max(0) as usize {
-                generate_mipmaps(obj, level);
+            if obj.params.generate_mipmap && slot == obj.params.levels[0].max(0) as usize {
+                generate_mipmaps(obj, slot);
             }
         }
     }
@@ -378,7 +406,7 @@ impl Context {
         if !self.outside_begin() {
             return;
         }
-        let Some((t, _, false)) = self.image_target(target) else {
+        let Some((t, _, false)) = self.image_target(target).filter(|i| i.0 != Target::Texture3D) else {
             return self.error.set(GlError::InvalidEnum);
         };
         // The numeric formats 1..4 are only for glTexImage (Mesa: GL_INVALID_ENUM).
@@ -386,7 +414,9 @@ impl Context {
             return self.error.set(GlError::InvalidEnum);
         }
         let h = if t == Target::Texture1D { 1 } else { h };
-        if w < 0 || h < 0 {
+        // Sizes glTexImage would refuse are refused before the read buffer is read.
+        let max = MAX_TEXTURE_SIZE + 2 * border.clamp(0, 1);
+        if w < 0 || h < 0 || w > max || h > max {
             return self.error.set(GlError::InvalidValue);
         }
         let depth = matches!(BaseFormat::of_internal(internal), Some(BaseFormat::Depth(_)));
@@ -395,8 +425,8 @@ impl Context {
             target,
             level,
             internal_format: internal,
-            offset: [0, 0],
-            size: [w, if t == Target::Texture1D { 1 } else { h }],
+            offset: [0; 3],
+            size: [w, if t == Target::Texture1D { 1 } else { h }, 1],
             border,
             format,
             ty,
@@ -404,20 +434,11 @@ impl Context {
         self.with_unpack(Default::default(), |c| c.tex_image(args, Some(&bytes)));
     }
 
-    /// `glCopyTexSubImage1D` / `glCopyTexSubImage2D`.
+    /// `glCopyTexSubImage1D` / `2D` / `3D`: into the texel box at `offset`
+    /// (one slice deep).
     #[allow(clippy::too_many_arguments)]
-    pub fn copy_tex_sub_image(
-        &mut self,
-        target: u32,
-        level: i32,
-        xoff: i32,
-        yoff: i32,
-        x: i32,
-        y: i32,
-        w: i32,
-        h: i32,
-    ) {
-        compile!(self; |c| c.copy_tex_sub_image(target, level, xoff, yoff, x, y, w, h));
+    pub fn copy_tex_sub_image(&mut self, target: u32, level: i32, offset: [i32; 3], x: i32, y: i32, w: i32, h: i32) {
+        compile!(self; |c| c.copy_tex_sub_image(target, level, offset, x, y, w, h));
         if !self.outside_begin() {
             return;
         }
@@ -425,24 +446,20 @@ impl Context {
             return self.error.set(GlError::InvalidEnum);
         };
         let h = if t == Target::Texture1D { 1 } else { h };
-        if w < 0 || h < 0 {
+        if level < 0 || level as usize >= max_size(t).1 {
             return self.error.set(GlError::InvalidValue);
         }
-        let depth = self
-            .bound(t)
-            .and_then(|o| o.level(TextureObject::slot(face, level.clamp(0, MAX_TEXTURE_LEVELS as i32 - 1) as usize)))
-            .is_some_and(|img| matches!(img.base, BaseFormat::Depth(_)));
-        let (bytes, format, ty) = self.read_rect_for_copy(x, y, w, h, depth);
-        let args = TexImageArgs {
-            target,
-            level,
-            internal_format: 0,
-            offset: [xoff, yoff],
-            size: [w, h],
-            border: 0,
-            format,
-            ty,
+        // The destination is checked before the read buffer is read, so a
+        // huge rectangle costs nothing.
+        let Some(img) = self.bound(t).and_then(|o| o.level(TextureObject::slot(face, level as usize))) else {
+            return self.error.set(GlError::InvalidOperation);
         };
+        if !box_fits(img, t.dims(), offset, [w, h, 1]) {
+            return self.error.set(GlError::InvalidValue);
+        }
+        let depth = matches!(img.base, BaseFormat::Depth(_));
+        let (bytes, format, ty) = self.read_rect_for_copy(x, y, w, h, depth);
+        let args = TexImageArgs { target, level, internal_format: 0, offset, size: [w, h, 1], border: 0, format, ty };
         self.with_unpack(Default::default(), |c| c.tex_sub_image(args, &bytes));
     }
 
@@ -641,7 +658,9 @@ impl Context {
             GL_TEXTURE_INTENSITY_SIZE => sizes[5],
             GL_TEXTURE_DEPTH_SIZE => img.map_or(0, |i| if let BaseFormat::Depth(b) = i.base { b as i32 } else { 0 }),
             GL_TEXTURE_STENCIL_SIZE | GL_TEXTURE_COMPRESSED => 0,
-            GL_TEXTURE_DEPTH => img.map_or(0, |_| 1),
+            GL_TEXTURE_DEPTH => {
+                img.map_or(0, |i| if t == Target::Texture3D { i.slices as i32 + 2 * i.border } else { 1 })
+            }
             _ => {
                 self.error.set(GlError::InvalidEnum);
                 return None;
@@ -666,8 +685,9 @@ impl Context {
         self.bound(t).and_then(|o| o.level(TextureObject::slot(face, level as usize)))
     }
 
-    /// `glGetTexImage` as RGBA8 of the level (bottom row first), with its size.
-    pub fn get_tex_image_rgba8(&mut self, target: u32, level: i32) -> Option<(usize, usize, Vec<[u8; 4]>)> {
+    /// `glGetTexImage` as RGBA8 of the level (bottom row first, slice after
+    /// slice), with its width, height and depth.
+    pub fn get_tex_image_rgba8(&mut self, target: u32, level: i32) -> Option<([usize; 3], Vec<[u8; 4]>)> {
         let img = self.image_to_read(target, level)?;
         // Read back as GL converts the base format to RGBA: luminance and
         // intensity into red only, missing alpha as 1.
@@ -684,7 +704,7 @@ impl Context {
                 BaseFormat::Rgba | BaseFormat::Depth(_) => [r, g, b, a],
             })
             .collect();
-        Some((img.width, img.height, texels))
+        Some(([img.width, img.height, img.slices], texels))
     }
 
     /// A depth texture level's values (`GL_INVALID_OPERATION` for a colour one).
@@ -858,6 +878,8 @@ impl Context {
             GL_TEXTURE_BINDING_1D => vec![t.unit().bound[Target::Texture1D.index()] as f64],
             GL_TEXTURE_BINDING_2D => vec![t.unit().bound[Target::Texture2D.index()] as f64],
             GL_TEXTURE_BINDING_CUBE_MAP => vec![t.unit().bound[Target::CubeMap.index()] as f64],
+            GL_TEXTURE_BINDING_3D => vec![t.unit().bound[Target::Texture3D.index()] as f64],
+            GL_MAX_3D_TEXTURE_SIZE => vec![MAX_3D_TEXTURE_SIZE as f64],
             GL_MAX_CUBE_MAP_TEXTURE_SIZE => vec![MAX_TEXTURE_SIZE as f64],
             GL_MAX_TEXTURE_SIZE => vec![MAX_TEXTURE_SIZE as f64],
             GL_MAX_TEXTURE_UNITS => vec![MAX_TEXTURE_UNITS as f64],
@@ -904,19 +926,51 @@ fn strip_border<T: Copy>(all: &[T], w: usize, h: usize, border: usize, target: T
     out
 }
 
-/// Write a rectangle at (x, y) (border coordinates: the image starts at 0) into `img`.
-/// `depth` holds the rectangle's depth values for a depth image (else empty).
-fn write_rect(img: &mut Image, x: i32, y: i32, w: i32, h: i32, texels: &[[u8; 4]], depth: &[f32]) {
-    for row in 0..h {
-        for col in 0..w {
-            let (tx, ty) = (x + col, y + row);
-            if tx < 0 || ty < 0 || tx as usize >= img.width || ty as usize >= img.height {
-                continue; // the stripped border
-            }
-            let (at, from) = (ty as usize * img.width + tx as usize, (row * w + col) as usize);
-            img.texels[at] = img.base.expand(texels[from]);
-            if let (Some(slot), Some(&z)) = (img.depth.get_mut(at), depth.get(from)) {
-                *slot = z;
+/// The largest image of a target (`GL_MAX_TEXTURE_SIZE` or
+/// `GL_MAX_3D_TEXTURE_SIZE`) and its number of levels.
+fn max_size(target: Target) -> (i32, usize) {
+    if target == Target::Texture3D {
+        (MAX_3D_TEXTURE_SIZE, MAX_3D_TEXTURE_SIZE.trailing_zeros() as usize + 1)
+    } else {
+        (MAX_TEXTURE_SIZE, MAX_TEXTURE_LEVELS)
+    }
+}
+
+/// Whether a box of `size` texels at `offset` lies inside `img` (of a
+/// target with `dims` dimensions): offsets count from the border's corner,
+/// though the border itself is gone.
+fn box_fits(img: &Image, dims: usize, offset: [i32; 3], size: [i32; 3]) -> bool {
+    let extent = [img.width, img.height, img.slices];
+    (0..3).all(|k| {
+        let b = if k < dims { img.border } else { 0 };
+        size[k] >= 0 && offset[k] >= -b && offset[k].saturating_add(size[k]) <= extent[k] as i32 + b
+    })
+}
+
+/// Write a box of `size` texels at `offset` (border coordinates: the image
+/// starts at 0) into `img`; `depth` holds its depth values for a depth image
+/// (else empty).
+fn write_box(img: &mut Image, offset: [i32; 3], size: [i32; 3], texels: &[[u8; 4]], depth: &[f32]) {
+    let [w, h, d] = size;
+    let mut from = 0;
+    for slice in 0..d {
+        for row in 0..h {
+            for col in 0..w {
+                let (tx, ty, tz) = (offset[0] + col, offset[1] + row, offset[2] + slice);
+                let inside = tx >= 0
+                    && ty >= 0
+                    && tz >= 0
+                    && (tx as usize) < img.width
+                    && (ty as usize) < img.height
+                    && (tz as usize) < img.slices;
+                if inside {
+                    let at = (tz as usize * img.height + ty as usize) * img.width + tx as usize;
+                    img.texels[at] = img.base.expand(texels[from]);
+                    if let (Some(slot), Some(&z)) = (img.depth.get_mut(at), depth.get(from)) {
+                        *slot = z;
+                    }
+                } // else: the stripped border
+                from += 1;
             }
         }
     }
@@ -924,27 +978,34 @@ fn write_rect(img: &mut Image, x: i32, y: i32, w: i32, h: i32, texels: &[[u8; 4]
 
 /// `GL_GENERATE_MIPMAP`: each level from the one above. st/mesa generates
 /// mipmaps with a blit that samples the level above bilinearly between each
-/// 2×2 block (`util_gen_mipmap`): two of llvmpipe's 8-bit lerps at weight ½.
+/// 2×2 block (`util_gen_mipmap`): two of llvmpipe's 8-bit lerps at weight ½
+/// (a 3D level: between two such slices, a third lerp).
 fn generate_mipmaps(obj: &mut TextureObject, base: usize) {
     let Some(mut prev) = obj.level(base).cloned() else { return };
     let mut level = base;
-    while (prev.width > 1 || prev.height > 1) && level + 1 < MAX_TEXTURE_LEVELS {
-        let (w, h) = ((prev.width / 2).max(1), (prev.height / 2).max(1));
-        let mut texels = Vec::with_capacity(w * h);
-        for y in 0..h {
-            for x in 0..w {
-                let sx = [2 * x, (2 * x + 1).min(prev.width - 1)];
-                let sy = [2 * y, (2 * y + 1).min(prev.height - 1)];
-                let at = |xx: usize, yy: usize| prev.texels[yy * prev.width + xx];
-                let (v00, v01, v10, v11) = (at(sx[0], sy[0]), at(sx[1], sy[0]), at(sx[0], sy[1]), at(sx[1], sy[1]));
-                texels.push(std::array::from_fn(|k| {
-                    let top = lerp8(128, v00[k], v01[k]);
-                    let bottom = lerp8(128, v10[k], v11[k]);
-                    lerp8(128, top, bottom)
-                }));
+    while (prev.width > 1 || prev.height > 1 || prev.slices > 1) && level + 1 < MAX_TEXTURE_LEVELS {
+        let (w, h, d) = ((prev.width / 2).max(1), (prev.height / 2).max(1), (prev.slices / 2).max(1));
+        let mut texels = Vec::with_capacity(w * h * d);
+        let pair = |i: usize, n: usize| [2 * i, (2 * i + 1).min(n - 1)];
+        for z in 0..d {
+            let sz = pair(z, prev.slices);
+            for y in 0..h {
+                let sy = pair(y, prev.height);
+                for x in 0..w {
+                    let sx = pair(x, prev.width);
+                    let at = |xx: usize, yy: usize, zz: usize| prev.texels[(zz * prev.height + yy) * prev.width + xx];
+                    let square = |zz: usize, k: usize| {
+                        let top = lerp8(128, at(sx[0], sy[0], zz)[k], at(sx[1], sy[0], zz)[k]);
+                        let bottom = lerp8(128, at(sx[0], sy[1], zz)[k], at(sx[1], sy[1], zz)[k]);
+                        lerp8(128, top, bottom)
+                    };
+                    texels.push(std::array::from_fn(|k| {
+                        if prev.slices == 1 { square(0, k) } else { lerp8(128, square(sz[0], k), square(sz[1], k)) }
+                    }));
+                }
             }
         }
-        // Depth levels: the mean of each 2×2 block.
+        // Depth levels (2D only): the mean of each 2×2 block.
         let depth = if prev.depth.is_empty() {
             Vec::new()
         } else {
@@ -956,7 +1017,7 @@ fn generate_mipmaps(obj: &mut TextureObject, base: usize) {
                 })
                 .collect()
         };
-        let next = Image { width: w, height: h, texels, depth, ..prev.clone() };
+        let next = Image { width: w, height: h, slices: d, texels, depth, ..prev.clone() };
         level += 1;
         obj.set_level(level, next.clone());
         prev = next;

@@ -152,7 +152,10 @@ impl<'a> FragmentPlanes<'a> {
                         let c00 = face_coord(self.coord::<FUSED>(k, qx, qy));
                         let c10 = face_coord(self.coord::<FUSED>(k, qx + 1.0, qy));
                         let c01 = face_coord(self.coord::<FUSED>(k, qx, qy + 1.0));
-                        let d = [[c10[0] - c00[0], c10[1] - c00[1]], [c01[0] - c00[0], c01[1] - c00[1]]];
+                        let d = [0, 1].map(|axis| {
+                            let c = if axis == 0 { c10 } else { c01 };
+                            [c[0] - c00[0], c[1] - c00[1], c[2] - c00[2]]
+                        });
                         lods[k] = Some(u.sampler.lod(d));
                     }
                 }

@@ -93,6 +93,7 @@ gl_table! {
     glBindTexture: fn(u32, u32);
     glTexImage1D: fn(u32, i32, i32, i32, i32, u32, u32, *const c_void);
     glTexImage2D: fn(u32, i32, i32, i32, i32, i32, u32, u32, *const c_void);
+    glTexImage3D: fn(u32, i32, i32, i32, i32, i32, i32, u32, u32, *const c_void);
     glTexParameterfv: fn(u32, u32, *const f32);
     glTexEnvfv: fn(u32, u32, *const f32);
     glTexGenfv: fn(u32, u32, *const f32);
@@ -456,6 +457,13 @@ impl Gl for MesaGl {
     }
     fn bind_texture(&mut self, target: u32, name: u32) {
         unsafe { (self.gl.glBindTexture)(target, name) }
+    }
+    fn tex_image_3d(&mut self, level: i32, internal: i32, [w, h, d]: [i32; 3], format: u32, ty: u32, data: &[u8]) {
+        unsafe {
+            (self.gl.glPixelStorei)(GL_UNPACK_ALIGNMENT, 1);
+            (self.gl.glTexImage3D)(GL_TEXTURE_3D, level, internal, w, h, d, 0, format, ty, data.as_ptr().cast());
+            (self.gl.glPixelStorei)(GL_UNPACK_ALIGNMENT, 4);
+        }
     }
     fn tex_image_2d(
         &mut self,

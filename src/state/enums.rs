@@ -133,6 +133,7 @@ impl TryFrom<u32> for Capability {
             GL_TEXTURE_2D => Capability::Texture(0),
             GL_TEXTURE_1D => Capability::Texture(1),
             GL_TEXTURE_CUBE_MAP => Capability::Texture(2),
+            GL_TEXTURE_3D => Capability::Texture(3),
             GL_TEXTURE_GEN_S => Capability::TexGen(0),
             GL_TEXTURE_GEN_T => Capability::TexGen(1),
             GL_TEXTURE_GEN_R => Capability::TexGen(2),
@@ -433,6 +434,14 @@ gl_enum! {
         PackSwapBytes = GL_PACK_SWAP_BYTES,
         /// `GL_UNPACK_SWAP_BYTES`
         UnpackSwapBytes = GL_UNPACK_SWAP_BYTES,
+        /// `GL_PACK_IMAGE_HEIGHT` (3D images)
+        PackImageHeight = GL_PACK_IMAGE_HEIGHT,
+        /// `GL_PACK_SKIP_IMAGES`
+        PackSkipImages = GL_PACK_SKIP_IMAGES,
+        /// `GL_UNPACK_IMAGE_HEIGHT`
+        UnpackImageHeight = GL_UNPACK_IMAGE_HEIGHT,
+        /// `GL_UNPACK_SKIP_IMAGES`
+        UnpackSkipImages = GL_UNPACK_SKIP_IMAGES,
     }
 }
 

@@ -130,6 +130,9 @@ pub struct PixelStore {
     pub unpack_lsb_first: bool,
     /// `GL_PACK_LSB_FIRST`, `GL_PACK_SWAP_BYTES`, `GL_UNPACK_SWAP_BYTES` (stored).
     pub other_flags: [bool; 3],
+    /// `GL_PACK_IMAGE_HEIGHT`, `GL_PACK_SKIP_IMAGES`, `GL_UNPACK_IMAGE_HEIGHT`,
+    /// `GL_UNPACK_SKIP_IMAGES`: how 3D images' slices are laid out.
+    pub images: [i32; 4],
 }
 
 impl Default for PixelStore {
@@ -145,6 +148,7 @@ impl Default for PixelStore {
             unpack_skip_pixels: 0,
             unpack_lsb_first: false,
             other_flags: [false; 3],
+            images: [0; 4],
         }
     }
 }

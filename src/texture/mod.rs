@@ -22,6 +22,9 @@ pub const MAX_TEXTURE_UNITS: usize = 4;
 pub const MAX_TEXTURE_LEVELS: usize = 13;
 /// `GL_MAX_TEXTURE_SIZE`.
 pub const MAX_TEXTURE_SIZE: i32 = 1 << (MAX_TEXTURE_LEVELS - 1);
+/// `GL_MAX_3D_TEXTURE_SIZE`: 256³ RGBA8 texels are 64 MiB (llvmpipe allows
+/// 2048, whose 32 GiB no test machine holds).
+pub const MAX_3D_TEXTURE_SIZE: i32 = 256;
 
 /// The texture targets gerel samples.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -32,6 +35,8 @@ pub enum Target {
     Texture2D,
     /// `GL_TEXTURE_CUBE_MAP`: six square faces.
     CubeMap,
+    /// `GL_TEXTURE_3D`: slices of 2D images.
+    Texture3D,
 }
 
 /// The faces of a cube map (`GL_TEXTURE_CUBE_MAP_POSITIVE_X` + k, as gallium numbers them).
@@ -44,6 +49,7 @@ impl Target {
             GL_TEXTURE_1D => Some(Target::Texture1D),
             GL_TEXTURE_2D => Some(Target::Texture2D),
             GL_TEXTURE_CUBE_MAP => Some(Target::CubeMap),
+            GL_TEXTURE_3D => Some(Target::Texture3D),
             _ => None,
         }
     }
@@ -53,12 +59,22 @@ impl Target {
             Target::Texture2D => 0,
             Target::Texture1D => 1,
             Target::CubeMap => 2,
+            Target::Texture3D => 3,
+        }
+    }
+    /// Coordinates it is addressed with (s; s, t; s, t, r); a cube map's
+    /// faces are 2D.
+    pub fn dims(self) -> usize {
+        match self {
+            Target::Texture1D => 1,
+            Target::Texture2D | Target::CubeMap => 2,
+            Target::Texture3D => 3,
         }
     }
     /// Per-target arrays' length.
-    pub(crate) const COUNT: usize = 3;
-    /// All targets, in GL's precedence (cube map, then 2D, then 1D).
-    pub const ALL: [Target; 3] = [Target::CubeMap, Target::Texture2D, Target::Texture1D];
+    pub(crate) const COUNT: usize = 4;
+    /// All targets, in GL's precedence (cube map, 3D, 2D, 1D).
+    pub const ALL: [Target; 4] = [Target::CubeMap, Target::Texture3D, Target::Texture2D, Target::Texture1D];
 }
 
 /// The base internal format: which components an image has.
@@ -151,14 +167,17 @@ pub struct Image {
     pub width: usize,
     /// Height in texels (1 for 1D).
     pub height: usize,
+    /// Depth in texels, the number of slices (`GL_TEXTURE_DEPTH`; 1 but for 3D).
+    pub slices: usize,
     /// The internal format as the application gave it (`GL_TEXTURE_INTERNAL_FORMAT`).
     pub internal_format: i32,
     /// Its base format.
     pub base: BaseFormat,
     /// The border width given (0 or 1) — the border itself is dropped.
     pub border: i32,
-    /// Texels, row by row from the bottom (t = 0), expanded to RGBA (for a
-    /// depth image, its depth in 8 bits as luminance).
+    /// Texels, row by row from the bottom (t = 0), slice after slice (r = 0
+    /// first), expanded to RGBA (for a depth image, its depth in 8 bits as
+    /// luminance).
     pub texels: Vec<[u8; 4]>,
     /// A depth image's values as the sampler reads them (empty for colour).
     pub depth: Vec<f32>,
@@ -356,13 +375,13 @@ impl TextureObject {
         let p = &self.params;
         let base = p.levels[0].max(0) as usize;
         let img = self.level(base)?;
-        if img.width == 0 || img.height == 0 {
+        if img.width == 0 || img.height == 0 || img.slices == 0 {
             return None;
         }
         let top = if p.min_filter.mip() == MipFilter::None {
             base
         } else {
-            let largest = img.width.max(if target == Target::Texture1D { 1 } else { img.height });
+            let largest = img.width.max(if target == Target::Texture1D { 1 } else { img.height }).max(img.slices);
             let log2 = usize::BITS - 1 - largest.leading_zeros();
             (base + log2 as usize).min(p.levels[1].max(0) as usize)
         };
@@ -374,13 +393,17 @@ impl TextureObject {
             return None;
         }
         for face in 0..faces {
-            let (mut w, mut h) = (img.width, img.height);
+            let (mut w, mut h, mut d) = (img.width, img.height, img.slices);
             for l in base..=top {
                 if l > base {
-                    (w, h) = ((w / 2).max(1), (h / 2).max(1));
+                    (w, h, d) = ((w / 2).max(1), (h / 2).max(1), (d / 2).max(1));
                 }
                 match self.level(Self::slot(face, l)) {
-                    Some(i) if i.width == w && i.height == h && i.internal_format == img.internal_format => {}
+                    Some(i)
+                        if i.width == w
+                            && i.height == h
+                            && i.slices == d
+                            && i.internal_format == img.internal_format => {}
                     _ => return None,
                 }
             }

@@ -55,7 +55,8 @@ impl Sampler {
         let simple = |w: Wrap| matches!(w, Wrap::Repeat | Wrap::ClampToEdge);
         // Depth formats do not fit 8-bit unorm: always llvmpipe's float path.
         let depth = texture.level(*levels.start()).is_some_and(|i| matches!(i.base, super::BaseFormat::Depth(_)));
-        let fixed_point = !depth && simple(p.wrap[0]) && (target == Target::Texture1D || simple(p.wrap[1]));
+        let dims = target.dims();
+        let fixed_point = !depth && (0..dims).all(|k| simple(p.wrap[k]));
         Sampler {
             lod_bias: unit_bias + p.lod_bias,
             first_level: *levels.start(),
@@ -111,19 +112,26 @@ impl Sampler {
         (face, sc * ima + 0.5, tc * ima + 0.5)
     }
 
-    /// The level of detail from the quad's derivatives of (s, t), normalized:
-    /// `d[0]` = (ds/dx, dt/dx), `d[1]` = (ds/dy, dt/dy). llvmpipe by default
-    /// (no `GALLIVM_PERF=rho_approx,brilinear`) takes for 2D textures the
+    /// The level of detail from the quad's derivatives of (s, t, r),
+    /// normalized: `d[0]` = (ds/dx, dt/dx, dr/dx), `d[1]` the same in y
+    /// (r counts for 3D textures only). llvmpipe by default (no
+    /// `GALLIVM_PERF=rho_approx,brilinear`) takes for 2D and 3D textures the
     /// exact ρ² = max(|∂/∂x|², |∂/∂y|²) of the scaled derivatives and no
     /// brilinear shortcut; 1D textures take max(|ds/dx|, |ds/dy|)·width.
-    pub fn lod(&self, d: [[f32; 2]; 2]) -> Lod {
+    pub fn lod(&self, d: [[f32; 3]; 2]) -> Lod {
         let p = self.params();
         let img = self.image(self.first_level);
-        let (w, h) = (img.width as f32, img.height as f32);
+        let (w, h, depth) = (img.width as f32, img.height as f32, img.slices as f32);
         let squared = self.target != Target::Texture1D;
         // No check for an infinite or NaN rho: with implicit derivatives
         // llvmpipe has none (a quad reaching past the horizon picks the last level).
-        let rho = if squared {
+        let rho = if self.target == Target::Texture3D {
+            let [x, y] = d.map(|e| {
+                let (s, t, r) = (e[0] * w, e[1] * h, e[2] * depth);
+                s * s + t * t + r * r
+            });
+            if x > y { x } else { y }
+        } else if squared {
             let (sx, sy, tx, ty) = (d[0][0] * w, d[1][0] * w, d[0][1] * h, d[1][1] * h);
             let x = sx * sx + tx * tx;
             let y = sy * sy + ty * ty;
@@ -203,7 +211,7 @@ impl Sampler {
                 as usize,
         };
         if self.fixed_point {
-            let c0 = self.sample_level_fixed(face, level0, s, t, linear);
+            let c0 = self.sample_level_fixed(face, level0, [s, t, r], linear);
             if mip != MipFilter::Linear {
                 return c0.map(|c| c as f32 * INV_255);
             }
@@ -213,7 +221,7 @@ impl Sampler {
             if w <= 0 || lod.level < 0 {
                 return c0.map(|c| c as f32 * INV_255);
             }
-            let c1 = self.sample_level_fixed(face, level1, s, t, linear);
+            let c1 = self.sample_level_fixed(face, level1, [s, t, r], linear);
             let w = w & 0xff;
             return std::array::from_fn(|k| lerp8(w, c0[k], c1[k]) as f32 * INV_255);
         }
@@ -227,34 +235,45 @@ impl Sampler {
     }
 
     /// One level, fixed point (REPEAT / CLAMP_TO_EDGE).
-    fn sample_level_fixed(&self, face: usize, level: usize, s: f32, t: f32, linear: bool) -> [u8; 4] {
+    fn sample_level_fixed(&self, face: usize, level: usize, [s, t, r]: [f32; 3], linear: bool) -> [u8; 4] {
         let img = self.face_image(face, level);
-        let dims2 = self.target != Target::Texture1D;
+        let dims = self.target.dims();
         let wrap = self.params().wrap;
         if !linear {
             let i = nearest_fixed(s, img.width, wrap[0]);
-            let j = if dims2 { nearest_fixed(t, img.height, wrap[1]) } else { 0 };
-            return img.texels[j * img.width + i];
+            let j = if dims >= 2 { nearest_fixed(t, img.height, wrap[1]) } else { 0 };
+            let k = if dims == 3 { nearest_fixed(r, img.slices, wrap[2]) } else { 0 };
+            return img.texels[(k * img.height + j) * img.width + i];
         }
         let (i0, i1, ws) = linear_fixed(s, img.width, wrap[0]);
-        if !dims2 {
+        if dims == 1 {
             let (a, b) = (img.texels[i0], img.texels[i1]);
             return std::array::from_fn(|k| lerp8(ws, a[k], b[k]));
         }
         let (j0, j1, wt) = linear_fixed(t, img.height, wrap[1]);
-        let at = |i: usize, j: usize| img.texels[j * img.width + i];
-        let (v00, v01, v10, v11) = (at(i0, j0), at(i1, j0), at(i0, j1), at(i1, j1));
-        std::array::from_fn(|k| {
-            let top = lerp8(ws, v00[k], v01[k]);
-            let bottom = lerp8(ws, v10[k], v11[k]);
-            lerp8(wt, top, bottom)
-        })
+        // One slice's bilinear result (lp_build_lerp_2d).
+        let bilinear = |slice: usize| -> [u8; 4] {
+            let at = |i: usize, j: usize| img.texels[(slice * img.height + j) * img.width + i];
+            let (v00, v01, v10, v11) = (at(i0, j0), at(i1, j0), at(i0, j1), at(i1, j1));
+            std::array::from_fn(|k| {
+                let top = lerp8(ws, v00[k], v01[k]);
+                let bottom = lerp8(ws, v10[k], v11[k]);
+                lerp8(wt, top, bottom)
+            })
+        };
+        if dims == 2 {
+            return bilinear(0);
+        }
+        // lp_build_lerp_3d: between the two slices' bilinear results.
+        let (k0, k1, wr) = linear_fixed(r, img.slices, wrap[2]);
+        let (a, b) = (bilinear(k0), bilinear(k1));
+        std::array::from_fn(|k| lerp8(wr, a[k], b[k]))
     }
 
     /// One level through the float path (CLAMP, CLAMP_TO_BORDER, MIRRORED_REPEAT).
     fn sample_level_float(&self, face: usize, level: usize, s: f32, t: f32, r: f32, linear: bool) -> [f32; 4] {
         let img = self.face_image(face, level);
-        let dims2 = self.target != Target::Texture1D;
+        let dims = self.target.dims();
         let p = self.params();
         // The border colour as the base format reads it (st_translate_color).
         let [br, bg, bb, ba] = p.border_color.map(|c| c.clamp(0.0, 1.0));
@@ -272,35 +291,42 @@ impl Sampler {
         // (lp_build_sample_compare); the reference clamped to [0, 1] for
         // these unorm formats.
         let reference = r.clamp(0.0, 1.0);
-        let texel = |i: Option<usize>, j: Option<usize>| -> [f32; 4] {
+        // Texel (i, j) of slice k; `None` anywhere is the border.
+        let texel = |i: Option<usize>, j: Option<usize>, k: Option<usize>| -> [f32; 4] {
+            let at = match (i, j, k) {
+                (Some(i), Some(j), Some(k)) => Some((k * img.height + j) * img.width + i),
+                _ => None,
+            };
             if !img.depth.is_empty() {
-                let d = match (i, j) {
-                    (Some(i), Some(j)) => img.depth[j * img.width + i],
-                    _ => border[0],
-                };
+                let d = at.map_or(border[0], |a| img.depth[a]);
                 let v = if p.compare { p.compare_func.passes_f32(reference, d) as u8 as f32 } else { d };
                 return [v; 4];
             }
-            match (i, j) {
-                (Some(i), Some(j)) => img.texels[j * img.width + i].map(|c| c as f32 * INV_255),
-                _ => border,
-            }
+            at.map_or(border, |a| img.texels[a].map(|c| c as f32 * INV_255))
         };
         if !linear {
             let i = nearest_float(s, img.width, p.wrap[0]);
-            let j = if dims2 { nearest_float(t, img.height, p.wrap[1]) } else { Some(0) };
-            return texel(i, j);
+            let j = if dims >= 2 { nearest_float(t, img.height, p.wrap[1]) } else { Some(0) };
+            let k = if dims == 3 { nearest_float(r, img.slices, p.wrap[2]) } else { Some(0) };
+            return texel(i, j, k);
         }
         let (i0, i1, ws) = linear_float(s, img.width, p.wrap[0]);
         let lerp =
             |w: f32, a: [f32; 4], b: [f32; 4]| -> [f32; 4] { std::array::from_fn(|k| fmuladd(w, b[k] - a[k], a[k])) };
-        if !dims2 {
-            return lerp(ws, texel(i0, Some(0)), texel(i1, Some(0)));
+        if dims == 1 {
+            return lerp(ws, texel(i0, Some(0), Some(0)), texel(i1, Some(0), Some(0)));
         }
         let (j0, j1, wt) = linear_float(t, img.height, p.wrap[1]);
-        let top = lerp(ws, texel(i0, j0), texel(i1, j0));
-        let bottom = lerp(ws, texel(i0, j1), texel(i1, j1));
-        lerp(wt, top, bottom)
+        let bilinear = |k: Option<usize>| {
+            let top = lerp(ws, texel(i0, j0, k), texel(i1, j0, k));
+            let bottom = lerp(ws, texel(i0, j1, k), texel(i1, j1, k));
+            lerp(wt, top, bottom)
+        };
+        if dims == 2 {
+            return bilinear(Some(0));
+        }
+        let (k0, k1, wr) = linear_float(r, img.slices, p.wrap[2]);
+        lerp(wr, bilinear(k0), bilinear(k1))
     }
 }
 
@@ -378,11 +404,8 @@ fn nearest_float(s: f32, len: usize, wrap: Wrap) -> Option<usize> {
             }
             i
         }
-        Wrap::MirroredRepeat => {
-            let i = ifloor(u);
-            let period = i.rem_euclid(2 * n);
-            if period < n { period } else { 2 * n - 1 - period }
-        }
+        // Truncated (the mirrored coordinate is not negative), then clamped.
+        Wrap::MirroredRepeat => ifloor(mirror(s) * len as f32).min(n - 1),
     };
     Some(i.clamp(0, n - 1) as usize)
 }
@@ -391,6 +414,14 @@ fn nearest_float(s: f32, len: usize, wrap: Wrap) -> Option<usize> {
 fn linear_float(s: f32, len: usize, wrap: Wrap) -> (Option<usize>, Option<usize>, f32) {
     let n = len as i32;
     let lenf = len as f32;
+    if wrap == Wrap::MirroredRepeat {
+        // Mirrored once, then both texels clamped to the image.
+        let u = mirror(s) * lenf - 0.5;
+        let u = if u.is_finite() { u } else { 0.0 };
+        let i0 = u.floor();
+        let i0i = i0 as i32;
+        return (Some(i0i.max(0) as usize), Some((i0i + 1).min(n - 1) as usize), u - i0);
+    }
     let u = match wrap {
         // GL_CLAMP: the border is reached at the edges (half weight there).
         Wrap::Clamp => (s * lenf).clamp(0.0, lenf) - 0.5,
@@ -419,6 +450,15 @@ fn linear_float(s: f32, len: usize, wrap: Wrap) -> (Option<usize>, Option<usize>
         Some(i as usize)
     };
     (fix(i0), fix(i0.saturating_add(1)), w)
+}
+
+/// `lp_build_coord_mirror(s, posOnly)`: |2·(s/2 − round(s/2))|, in [0, 1]
+/// (NaN → 0).
+fn mirror(s: f32) -> f32 {
+    let c = s * 0.5;
+    let f = c - c.round_ties_even();
+    let m = (f + f).abs();
+    if m.is_nan() { 0.0 } else { m }
 }
 
 /// `lp_build_extract_exponent(x, 0)`: the unbiased exponent of x's bits.

@@ -168,6 +168,8 @@ pub struct Layout {
     pub start: usize,
     /// Bytes of one group.
     pub group: usize,
+    /// Bytes from one slice of a 3D image to the next (0 for 1D and 2D images).
+    pub image_stride: usize,
 }
 
 impl Layout {
@@ -180,7 +182,24 @@ impl Layout {
         let row_bytes = row_groups * group;
         let row_stride = if elem >= align { row_bytes } else { row_bytes.div_ceil(align) * align };
         let start = ps.unpack_skip_rows as usize * row_stride + ps.unpack_skip_pixels as usize * group;
-        Layout { row_stride, start, group }
+        Layout { row_stride, start, group, image_stride: 0 }
+    }
+    /// The layout of a `width`×`height`×depth 3D image: slices
+    /// `GL_UNPACK_IMAGE_HEIGHT` rows apart (the height when 0), after
+    /// `GL_UNPACK_SKIP_IMAGES` of them.
+    pub fn unpack_images(ps: &PixelStore, width: usize, height: usize, format: ClientFormat, ty: ClientType) -> Layout {
+        let mut l = Self::unpack(ps, width, format, ty);
+        let rows = if ps.images[2] > 0 { ps.images[2] as usize } else { height };
+        l.image_stride = rows * l.row_stride;
+        l.start += ps.images[3] as usize * l.image_stride;
+        l
+    }
+    /// Bytes a 3D image spans from the start of the client's memory.
+    pub fn span_images(&self, width: usize, height: usize, depth: usize) -> usize {
+        if depth == 0 {
+            return 0;
+        }
+        (depth - 1) * self.image_stride + self.span(width, height)
     }
     /// Bytes the rectangle spans from the start of the client's memory.
     pub fn span(&self, width: usize, height: usize) -> usize {
@@ -347,8 +366,14 @@ mod tests {
     fn packed_565_expands_to_eight_bits() {
         let ty = ClientType::from_gl(GL_UNSIGNED_SHORT_5_6_5).unwrap();
         let v: u16 = (31 << 11) | 16; // r = 31, g = 0, b = 16
-        let px =
-            unpack_rgba8(&v.to_ne_bytes(), &Layout { row_stride: 2, start: 0, group: 2 }, 1, 1, ClientFormat::Rgb, ty);
+        let px = unpack_rgba8(
+            &v.to_ne_bytes(),
+            &Layout { row_stride: 2, start: 0, group: 2, image_stride: 0 },
+            1,
+            1,
+            ClientFormat::Rgb,
+            ty,
+        );
         assert_eq!(px[0], [255, 0, 132, 255]);
     }
 }

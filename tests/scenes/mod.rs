@@ -1509,4 +1509,5 @@ scenes! {
     texture_1d_mipmapped = (128, 128) => texture::texture_1d_mipmapped;
     fog_modes = (300, 160) => fog::fog_modes;
     texture_cube_map = (160, 160) => texture::cube_map;
+    texture_3d = (200, 200) => texture::texture_3d;
 }

@@ -489,3 +489,75 @@ pub fn cube_map(gl: &mut dyn Gl) {
     }
     gl.end();
 }
+
+/// A 3D texture (GL 1.2): slices through an 8×8×4 volume at several r,
+/// nearest and linear, under each wrap mode of r; then a mipmapped 16×16×8
+/// volume on a perspective floor whose r runs with depth (trilinear).
+pub fn texture_3d(gl: &mut dyn Gl) {
+    ortho_2d(gl, 200.0, 200.0);
+    gl.viewport(0, 0, 200, 200);
+    gl.clear(CLEAR);
+    let volume = gl.gen_texture();
+    gl.bind_texture(GL_TEXTURE_3D, volume);
+    gl.tex_image_3d(0, GL_RGBA8 as i32, [8, 8, 4], GL_RGBA, GL_UNSIGNED_BYTE, &pattern(8, 32, 3));
+    gl.enable(Capability::Texture(3));
+    gl.tex_env(GL_TEXTURE_ENV_MODE, &[GL_REPLACE as f32]);
+    let wraps = [GL_REPEAT, GL_CLAMP_TO_EDGE, GL_CLAMP, GL_MIRRORED_REPEAT];
+    for (row, &wrap) in wraps.iter().enumerate() {
+        for (col, filter) in [GL_NEAREST, GL_LINEAR, GL_LINEAR, GL_NEAREST, GL_LINEAR].into_iter().enumerate() {
+            gl.tex_parameter(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, &[filter as f32]);
+            gl.tex_parameter(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, &[filter as f32]);
+            for pname in [GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R] {
+                gl.tex_parameter(GL_TEXTURE_3D, pname, &[wrap as f32]);
+            }
+            let (x, y) = (col as f32 * 40.0, row as f32 * 25.0);
+            // r from below 0 to past 1 across the columns, and across each quad.
+            let r0 = -0.4 + col as f32 * 0.37;
+            gl.begin(PrimitiveMode::Quads);
+            for (vx, vy, s, t, r) in [
+                (0.0, 0.0, -0.2, -0.1, r0),
+                (38.0, 0.0, 1.3, -0.1, r0 + 0.3),
+                (38.0, 23.0, 1.3, 1.2, r0 + 0.6),
+                (0.0, 23.0, -0.2, 1.2, r0),
+            ] {
+                gl.tex_coord4(s, t, r, 1.0);
+                gl.vertex2(x + vx, y + vy);
+            }
+            gl.end();
+        }
+    }
+    let mipmapped = gl.gen_texture();
+    gl.bind_texture(GL_TEXTURE_3D, mipmapped);
+    let (mut w, mut h, mut d, mut level) = (16, 16, 8, 0);
+    loop {
+        gl.tex_image_3d(
+            level,
+            GL_RGBA as i32,
+            [w, h, d],
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            &pattern(w as usize, (h * d) as usize, level as u32 + 7),
+        );
+        if w == 1 && h == 1 && d == 1 {
+            break;
+        }
+        (w, h, d, level) = ((w / 2).max(1), (h / 2).max(1), (d / 2).max(1), level + 1);
+    }
+    gl.tex_parameter(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, &[GL_LINEAR_MIPMAP_LINEAR as f32]);
+    gl.tex_parameter(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, &[GL_LINEAR as f32]);
+    gl.tex_env(GL_TEXTURE_ENV_MODE, &[GL_MODULATE as f32]);
+    gl.viewport(0, 100, 200, 100);
+    perspective(gl, 60.0, 2.0, 0.5, 40.0);
+    gl.color4(0.9, 1.0, 0.8, 1.0);
+    gl.begin(PrimitiveMode::Quads);
+    for (x, z, s, t, r) in [
+        (-6.0, -1.0, 0.0, 0.0, 0.0),
+        (6.0, -1.0, 4.0, 0.0, 0.0),
+        (6.0, -30.0, 4.0, 8.0, 3.0),
+        (-6.0, -30.0, 0.0, 8.0, 3.0),
+    ] {
+        gl.tex_coord4(s, t, r, 1.0);
+        gl.vertex3(x, -1.5, z);
+    }
+    gl.end();
+}
