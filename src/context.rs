@@ -314,7 +314,7 @@ impl Context {
             Capability::Texture(t) => s.texture.unit().enabled[t as usize],
             Capability::TexGen(k) => s.texture.unit().texgen[k as usize].enabled,
             Capability::Fog => s.fog.enabled,
-            Capability::Stored(v) => s.stored_caps.iter().any(|&(c, on)| c == v && on),
+            Capability::Stored(v) => s.stored_cap(v),
         }
     }
 
@@ -581,9 +581,7 @@ impl Context {
         if has(GL_MULTISAMPLE_BIT) {
             s.sample_coverage = saved.sample_coverage;
             for cap in [GL_MULTISAMPLE, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE, GL_SAMPLE_COVERAGE] {
-                let was = saved.stored_caps.iter().any(|&(c, on)| c == cap && on);
-                s.stored_caps.retain(|&(c, _)| c != cap);
-                s.stored_caps.push((cap, was));
+                s.restore_stored_cap(saved, cap);
             }
         }
         if has(GL_FOG_BIT) {
@@ -646,6 +644,10 @@ impl Context {
             s.raster.polygon_mode = saved.raster.polygon_mode;
             s.raster.polygon_offset_enabled = saved.raster.polygon_offset_enabled;
             s.raster.polygon_offset = saved.raster.polygon_offset;
+            s.restore_stored_cap(saved, GL_POLYGON_STIPPLE);
+        }
+        if has(GL_POLYGON_STIPPLE_BIT) {
+            s.raster.polygon_stipple = saved.raster.polygon_stipple;
         }
         if has(GL_POINT_BIT) {
             s.raster.point_size = saved.raster.point_size;
@@ -1583,6 +1585,11 @@ impl Gl for Context {
         if self.outside_begin() {
             self.state.raster.blend_equation = [rgb, alpha];
         }
+    }
+
+    fn polygon_stipple(&mut self, mask: &[u8; 128]) {
+        let ps = crate::state::PixelStore { unpack_alignment: 4, ..Default::default() };
+        self.with_unpack(ps, |c| Context::polygon_stipple(c, mask));
     }
 
     fn blend_color(&mut self, color: [f32; 4]) {

@@ -2381,6 +2381,10 @@ void glGetPixelMapuiv(GLenum map, GLuint *values);
 
 void glGetPixelMapusv(GLenum map, GLushort *values);
 
+void glPolygonStipple(const GLubyte *mask);
+
+void glGetPolygonStipple(GLubyte *mask);
+
 void glGenTextures(GLsizei n, GLuint *textures);
 
 void glDeleteTextures(GLsizei n, const GLuint *textures);

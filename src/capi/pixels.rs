@@ -509,3 +509,24 @@ pub unsafe extern "C" fn glGetPixelMapusv(map: GLenum, values: *mut GLushort) {
         write_out(values, &u);
     }
 }
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPolygonStipple(mask: *const GLubyte) {
+    with_current((), |c| {
+        let n = c.pixel_rect_bytes(32, 32, GL_COLOR_INDEX, GL_BITMAP).unwrap_or(0);
+        // SAFETY: GL requires the 32×32 bitmap the unpack state describes at `mask`.
+        if let Some(data) = unsafe { super::unpack_bytes(c, mask.cast(), n) } {
+            c.polygon_stipple(data);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetPolygonStipple(mask: *mut GLubyte) {
+    with_current((), |c| {
+        let Some(bytes) = c.get_polygon_stipple() else { return };
+        let Some(out) = super::pack_destination(c, mask.cast(), bytes.len()) else { return };
+        // SAFETY: GL requires room for the packed pattern at `mask`.
+        unsafe { std::ptr::copy_nonoverlapping(bytes.as_ptr(), out, bytes.len()) };
+    });
+}

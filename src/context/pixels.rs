@@ -180,7 +180,9 @@ impl Context {
             let align = ps.unpack_alignment.max(1) as usize;
             let stride = row_len.div_ceil(align) * align;
             let skip = ps.unpack_skip_rows as usize * stride + ps.unpack_skip_pixels as usize / 8;
-            return Some(if height == 0 { 0 } else { skip + (height as usize - 1) * stride + row + 1 });
+            // The last row's bits, starting inside the byte the skipped pixels end in.
+            let last = (ps.unpack_skip_pixels as usize % 8 + width as usize).div_ceil(8);
+            return Some(if height == 0 { 0 } else { skip + (height as usize - 1) * stride + last });
         }
         let (f, t) = (pixel_format(format)?, ClientType::from_gl(ty)?);
         Some(Layout::unpack(ps, width as usize, f, t).span(width as usize, height as usize))
@@ -362,17 +364,7 @@ impl Context {
             let x0 = (rp.window[0] + 0.0001 - xorig).floor() as i32;
             let y0 = (rp.window[1] + 0.0001 - yorig).floor() as i32;
             let ps = self.state.pixel_store;
-            let row = w.div_ceil(8);
-            let row_len = if ps.unpack_row_length > 0 { (ps.unpack_row_length as usize).div_ceil(8) } else { row };
-            let align = ps.unpack_alignment.max(1) as usize;
-            let stride = row_len.div_ceil(align) * align;
-            let skip_bits = ps.unpack_skip_pixels as usize;
-            let start = ps.unpack_skip_rows as usize * stride;
-            let bit = |i: usize, j: usize| -> bool {
-                let b = skip_bits + i;
-                let byte = data[start + j * stride + b / 8];
-                if ps.unpack_lsb_first { byte >> (b % 8) & 1 != 0 } else { byte << (b % 8) & 0x80 != 0 }
-            };
+            let bit = |i: usize, j: usize| bitmap_bit(&ps, data, w, i, j);
             let (ops, texturing) = self.pixel_ops();
             self.with_draw_buffer(|c| {
                 let region = tnl::draw_region(&c.state, &c.framebuffer);
@@ -390,6 +382,58 @@ impl Context {
         self.state.pixel.raster.window[0] += xmove;
         self.state.pixel.raster.window[1] += ymove;
     }
+}
+
+impl Context {
+    /// `glPolygonStipple`: a 32×32 bitmap under the unpack state; `data`
+    /// holds `pixel_rect_bytes(32, 32, GL_COLOR_INDEX, GL_BITMAP)` bytes.
+    pub fn polygon_stipple(&mut self, data: &[u8]) {
+        compile!(self, let data = data.to_vec(), let ps = self.state.pixel_store;
+            |c| c.with_unpack(ps, |c| c.polygon_stipple(&data)));
+        if !self.outside_begin() {
+            return;
+        }
+        let ps = self.state.pixel_store;
+        if data.len() < self.pixel_rect_bytes(32, 32, GL_COLOR_INDEX, GL_BITMAP).unwrap_or(usize::MAX) {
+            return;
+        }
+        self.state.raster.polygon_stipple =
+            std::array::from_fn(|j| (0..32).fold(0u32, |row, i| row | (bitmap_bit(&ps, data, 32, i, j) as u32) << i));
+    }
+
+    /// `glGetPolygonStipple`: the pattern as 32 rows of 4 bytes, packed by
+    /// the pack state's alignment (rows of 4 bytes need none), skips and
+    /// `GL_PACK_LSB_FIRST`.
+    pub fn get_polygon_stipple(&mut self) -> Option<Vec<u8>> {
+        if !self.outside_begin() {
+            return None;
+        }
+        let ps = self.state.pixel_store;
+        let row_bits = if ps.pack_row_length > 0 { ps.pack_row_length as usize } else { 32 };
+        let align = ps.pack_alignment.max(1) as usize;
+        let stride = row_bits.div_ceil(8).div_ceil(align) * align;
+        let (skip_rows, skip_bits) = (ps.pack_skip_rows as usize, ps.pack_skip_pixels as usize);
+        let mut out = vec![0u8; (skip_rows + 31) * stride + (skip_bits + 32).div_ceil(8)];
+        for (j, row) in self.state.raster.polygon_stipple.iter().enumerate() {
+            for i in (0..32).filter(|i| row >> i & 1 != 0) {
+                let b = skip_bits + i;
+                let byte = &mut out[(skip_rows + j) * stride + b / 8];
+                *byte |= if ps.other_flags[0] { 1 << (b % 8) } else { 0x80 >> (b % 8) };
+            }
+        }
+        Some(out)
+    }
+}
+
+/// Bit (i, j) of a `width`-wide bitmap under the unpack state (alignment,
+/// row length, skips, `GL_UNPACK_LSB_FIRST`), as glBitmap and glPolygonStipple read it.
+fn bitmap_bit(ps: &crate::state::PixelStore, data: &[u8], width: usize, i: usize, j: usize) -> bool {
+    let row_bytes = if ps.unpack_row_length > 0 { ps.unpack_row_length as usize } else { width }.div_ceil(8);
+    let align = ps.unpack_alignment.max(1) as usize;
+    let stride = row_bytes.div_ceil(align) * align;
+    let b = ps.unpack_skip_pixels as usize + i;
+    let byte = data[(ps.unpack_skip_rows as usize + j) * stride + b / 8];
+    if ps.unpack_lsb_first { byte >> (b % 8) & 1 != 0 } else { byte << (b % 8) & 0x80 != 0 }
 }
 
 /// The client format of a pixel rectangle (depth and stencil read through

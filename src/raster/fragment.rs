@@ -104,6 +104,9 @@ pub struct FragmentOps {
     /// Polygon offset of filled triangles: units (in depth-buffer steps, as
     /// llvmpipe scales them) and factor.
     pub polygon_offset: Option<(f32, f32)>,
+    /// `glPolygonStipple`'s pattern while `GL_POLYGON_STIPPLE` is on (filled
+    /// polygons only): row by window y from the bottom, bit by x.
+    pub polygon_stipple: Option<[u32; 32]>,
     /// The eight-pixel span path, when this stage and the host allow it
     /// (decided once per draw).
     pub wide: Option<WideOps>,
@@ -136,6 +139,7 @@ impl FragmentOps {
             color_mask: r.color_mask,
             add_secondary: state.lighting.enabled && state.lighting.model.separate_specular,
             polygon_offset: polygon_offset(r.polygon_offset_enabled, r.polygon_offset),
+            polygon_stipple: state.stored_cap(crate::consts::GL_POLYGON_STIPPLE).then_some(r.polygon_stipple),
             wide: None,
         };
         ops.wide = WideOps::for_ops(&ops);

@@ -28,7 +28,8 @@ impl WideOps {
             && ops.stencil.is_none()
             && ops.color_op == ColorOp::Replace
             && ops.color_mask == [true; 4]
-            && !ops.add_secondary;
+            && !ops.add_secondary
+            && ops.polygon_stipple.is_none();
         (simple && host_has_avx2_fma()).then_some(WideOps { depth: ops.depth })
     }
 }

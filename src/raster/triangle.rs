@@ -211,7 +211,12 @@ fn draw_triangle_any<const FUSED: bool>(
             }
             continue;
         }
+        // The stipple row of this window row (GL counts y from the bottom).
+        let stipple = ops.polygon_stipple.map(|p| p[(fb.height() - 1 - py as usize) % 32]);
         for px in (x0 as i64 + lo)..=(x0 as i64 + hi) {
+            if stipple.is_some_and(|bits| bits >> (px % 32) & 1 == 0) {
+                continue;
+            }
             let (i, fx) = (row + px as usize, px as f32);
             let z = z.at_with::<FUSED>(fx, fy) + z_offset;
             match &texcoords {

@@ -65,6 +65,7 @@ gl_table! {
     glBlendFuncSeparate: fn(u32, u32, u32, u32);
     glBlendEquationSeparate: fn(u32, u32);
     glBlendColor: fn(f32, f32, f32, f32);
+    glPolygonStipple: fn(*const u8);
     glStencilFunc: fn(u32, i32, u32);
     glStencilOp: fn(u32, u32, u32);
     glStencilMask: fn(u32);
@@ -410,6 +411,9 @@ impl Gl for MesaGl {
     }
     fn blend_equation_separate(&mut self, rgb: BlendEquation, alpha: BlendEquation) {
         unsafe { (self.gl.glBlendEquationSeparate)(rgb as u32, alpha as u32) }
+    }
+    fn polygon_stipple(&mut self, mask: &[u8; 128]) {
+        unsafe { (self.gl.glPolygonStipple)(mask.as_ptr()) }
     }
     fn blend_color(&mut self, c: [f32; 4]) {
         unsafe { (self.gl.glBlendColor)(c[0], c[1], c[2], c[3]) }

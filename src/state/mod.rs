@@ -135,6 +135,19 @@ pub struct PixelStore {
     pub images: [i32; 4],
 }
 
+impl State {
+    /// Whether a capability gerel keeps only as a flag (`Capability::Stored`) is on.
+    pub fn stored_cap(&self, cap: u32) -> bool {
+        self.stored_caps.iter().any(|&(c, on)| c == cap && on)
+    }
+    /// Take the stored capability `cap` from `saved` (`glPopAttrib`).
+    pub fn restore_stored_cap(&mut self, saved: &State, cap: u32) {
+        let was = saved.stored_cap(cap);
+        self.stored_caps.retain(|&(c, _)| c != cap);
+        self.stored_caps.push((cap, was));
+    }
+}
+
 impl Default for PixelStore {
     fn default() -> Self {
         PixelStore {

@@ -75,6 +75,9 @@ pub struct RasterState {
     pub blend_equation: [BlendEquation; 2],
     /// `glBlendColor`, clamped to [0, 1].
     pub blend_color: [f32; 4],
+    /// `glPolygonStipple`: row y (from the window's bottom, mod 32) has bit x
+    /// (mod 32) set where filled polygons draw.
+    pub polygon_stipple: [u32; 32],
     /// `GL_COLOR_LOGIC_OP`
     pub logic_op_enabled: bool,
     /// `glLogicOp`
@@ -119,6 +122,7 @@ impl RasterState {
             blend_func: [BlendFactor::One, BlendFactor::Zero, BlendFactor::One, BlendFactor::Zero],
             blend_equation: [BlendEquation::Add; 2],
             blend_color: [0.0; 4],
+            polygon_stipple: [u32::MAX; 32],
             logic_op_enabled: false,
             logic_op: LogicOp::Copy,
             polygon_offset_enabled: [false; 3],

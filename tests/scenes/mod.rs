@@ -1098,6 +1098,43 @@ fn blend_equations_separate(gl: &mut dyn Gl) {
     quad(gl, 100.0, 0.0, 200.0, 40.0);
 }
 
+/// Screen-door transparency with `glPolygonStipple`: a halftone pattern on a
+/// lit sphere in front of a quad, a second pattern on lines and points
+/// (which the stipple must leave alone), and a polygon in line mode.
+fn polygon_stipple_screen_door(gl: &mut dyn Gl) {
+    lecture_light_setup(gl, 30.0);
+    lecture_ortho(gl, 200, 200);
+    gl.clear(CLEAR);
+    gl.disable(Capability::Lighting);
+    gl.color3(0.2, 0.4, 0.9);
+    quad(gl, -1.8, -1.8, 1.8, 1.8);
+    let mut halftone = [0u8; 128];
+    for (k, b) in halftone.iter_mut().enumerate() {
+        let row = k / 4;
+        *b = if row % 2 == 0 { 0xAA } else { 0x55 } ^ if row % 8 < 4 { 0x00 } else { 0x0F };
+    }
+    gl.polygon_stipple(&halftone);
+    gl.enable(Capability::Stored(GL_POLYGON_STIPPLE));
+    gl.enable(Capability::Lighting);
+    gl.translate(0.0, 0.0, 0.5);
+    solid_sphere(gl, 1.2, 20, 16);
+    gl.disable(Capability::Lighting);
+    gl.color3(1.0, 0.9, 0.1);
+    gl.line_width(3.0);
+    gl.begin(PrimitiveMode::Lines);
+    // Inside the window: llvmpipe clips wide lines at its edges when the
+    // draw pipeline runs (it does while polygon stipple is on).
+    gl.vertex3(-1.3, -1.3, 1.0);
+    gl.vertex3(1.3, -1.0, 1.0);
+    gl.end();
+    gl.polygon_mode(Face::FrontAndBack, PolygonMode::Line);
+    gl.begin(PrimitiveMode::Triangles);
+    gl.vertex3(-1.3, 0.9, 1.0);
+    gl.vertex3(-0.5, 0.9, 1.0);
+    gl.vertex3(-0.9, 1.3, 1.0);
+    gl.end();
+}
+
 /// The common transparency set-up over a lit sphere, drawn back to front.
 fn blend_transparent_over_lit(gl: &mut dyn Gl) {
     lecture_light_setup(gl, 50.0);
@@ -1491,6 +1528,7 @@ scenes! {
     blend_transparent_over_lit = (200, 200) => blend_transparent_over_lit;
     blend_equations_separate = (200, 200) => blend_equations_separate;
     stencil_wrap = (128, 128) => stencil_wrap;
+    polygon_stipple_screen_door = (200, 200) => polygon_stipple_screen_door;
     alpha_test_funcs = (256, 128) => alpha_test_funcs;
     stencil_ops = (160, 160) => stencil_ops;
     stencil_planar_shadow = (200, 200) => stencil_planar_shadow;
