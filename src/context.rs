@@ -514,6 +514,14 @@ impl Context {
         }
     }
 
+    /// `glLineStipple`.
+    pub fn line_stipple(&mut self, factor: i32, pattern: u16) {
+        compile!(self; |c| c.line_stipple(factor, pattern));
+        if self.outside_begin() {
+            self.state.raster.line_stipple = (factor.clamp(1, 256) as u32, pattern);
+        }
+    }
+
     /// `glPushAttrib`.
     pub fn push_attrib(&mut self, mask: u32) {
         compile!(self; |c| c.push_attrib(mask));
@@ -654,6 +662,8 @@ impl Context {
         }
         if has(GL_LINE_BIT) {
             s.raster.line_width = saved.raster.line_width;
+            s.raster.line_stipple = saved.raster.line_stipple;
+            s.restore_stored_cap(saved, GL_LINE_STIPPLE);
         }
         if has(GL_SCISSOR_BIT) {
             s.raster.scissor_test = saved.raster.scissor_test;
@@ -831,6 +841,8 @@ impl Context {
             GL_BLEND_EQUATION => vec![s.raster.blend_equation[0] as u32 as f64],
             GL_BLEND_EQUATION_ALPHA => vec![s.raster.blend_equation[1] as u32 as f64],
             GL_BLEND_COLOR => s.raster.blend_color.map(f64::from).to_vec(),
+            GL_LINE_STIPPLE_PATTERN => vec![s.raster.line_stipple.1 as f64],
+            GL_LINE_STIPPLE_REPEAT => vec![s.raster.line_stipple.0 as f64],
             GL_LOGIC_OP_MODE => vec![s.raster.logic_op as u32 as f64],
             GL_POLYGON_OFFSET_FACTOR => vec![s.raster.polygon_offset.0 as f64],
             GL_POLYGON_OFFSET_UNITS => vec![s.raster.polygon_offset.1 as f64],
@@ -1585,6 +1597,10 @@ impl Gl for Context {
         if self.outside_begin() {
             self.state.raster.blend_equation = [rgb, alpha];
         }
+    }
+
+    fn line_stipple(&mut self, factor: i32, pattern: u16) {
+        Context::line_stipple(self, factor, pattern)
     }
 
     fn polygon_stipple(&mut self, mask: &[u8; 128]) {

@@ -80,6 +80,8 @@ pub trait Gl {
     fn blend_equation_separate(&mut self, rgb: BlendEquation, alpha: BlendEquation);
     /// `glBlendColor`.
     fn blend_color(&mut self, color: [f32; 4]);
+    /// `glLineStipple`.
+    fn line_stipple(&mut self, factor: i32, pattern: u16);
     /// `glPolygonStipple` of a 32×32 bitmap (rows of 4 bytes, most significant bit leftmost).
     fn polygon_stipple(&mut self, mask: &[u8; 128]);
     /// `glLogicOp`.

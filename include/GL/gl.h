@@ -2385,6 +2385,8 @@ void glPolygonStipple(const GLubyte *mask);
 
 void glGetPolygonStipple(GLubyte *mask);
 
+void glLineStipple(GLint factor, GLushort pattern);
+
 void glGenTextures(GLsizei n, GLuint *textures);
 
 void glDeleteTextures(GLsizei n, const GLuint *textures);

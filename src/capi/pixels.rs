@@ -530,3 +530,8 @@ pub unsafe extern "C" fn glGetPolygonStipple(mask: *mut GLubyte) {
         unsafe { std::ptr::copy_nonoverlapping(bytes.as_ptr(), out, bytes.len()) };
     });
 }
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glLineStipple(factor: GLint, pattern: GLushort) {
+    with_current((), |c| c.line_stipple(factor, pattern));
+}

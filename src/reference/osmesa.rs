@@ -66,6 +66,7 @@ gl_table! {
     glBlendEquationSeparate: fn(u32, u32);
     glBlendColor: fn(f32, f32, f32, f32);
     glPolygonStipple: fn(*const u8);
+    glLineStipple: fn(i32, u16);
     glStencilFunc: fn(u32, i32, u32);
     glStencilOp: fn(u32, u32, u32);
     glStencilMask: fn(u32);
@@ -411,6 +412,9 @@ impl Gl for MesaGl {
     }
     fn blend_equation_separate(&mut self, rgb: BlendEquation, alpha: BlendEquation) {
         unsafe { (self.gl.glBlendEquationSeparate)(rgb as u32, alpha as u32) }
+    }
+    fn line_stipple(&mut self, factor: i32, pattern: u16) {
+        unsafe { (self.gl.glLineStipple)(factor, pattern) }
     }
     fn polygon_stipple(&mut self, mask: &[u8; 128]) {
         unsafe { (self.gl.glPolygonStipple)(mask.as_ptr()) }

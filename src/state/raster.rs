@@ -36,6 +36,8 @@ pub struct RasterState {
     pub point_size: f32,
     /// `glLineWidth`
     pub line_width: f32,
+    /// `glLineStipple`: repeat factor (clamped to 1..=256) and 16-bit pattern.
+    pub line_stipple: (u32, u16),
     /// `GL_DEPTH_TEST`
     pub depth_test: bool,
     /// `glDepthFunc`
@@ -103,6 +105,7 @@ impl RasterState {
             polygon_mode: [PolygonMode::Fill; 2],
             point_size: 1.0,
             line_width: 1.0,
+            line_stipple: (1, 0xffff),
             depth_test: false,
             depth_func: CompareFunc::Less,
             depth_mask: true,

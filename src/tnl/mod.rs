@@ -207,13 +207,31 @@ fn draw_verts(
         point_size: raster.point_size,
         line_width: raster.line_width,
         polygon_mode: raster.polygon_mode,
+        stipple: state.stored_cap(crate::consts::GL_LINE_STIPPLE).then_some(raster.line_stipple),
+        stipple_counter: std::cell::Cell::new(0),
         shading,
     };
-    for t in &prims.tris {
+    for (k, t) in prims.tris.iter().enumerate() {
+        // Outlines restart the line stipple where draw's decomposition says:
+        // every triangle, each quad's first, a polygon's first only.
+        let restart = match mode {
+            PrimitiveMode::Quads | PrimitiveMode::QuadStrip => k % 2 == 0,
+            PrimitiveMode::Polygon => k == 0,
+            _ => true,
+        };
+        if restart {
+            ctx.stipple_counter.set(0);
+        }
         let tri = t.v.map(|i| &verts[i as usize]);
         ctx.triangle(fb, tri, t.edges);
     }
-    for l in &prims.lines {
+    // draw's decomposition restarts the stipple at every line of GL_LINES,
+    // once for a strip or loop.
+    let restart_each = mode == PrimitiveMode::Lines;
+    for (k, l) in prims.lines.iter().enumerate() {
+        if k == 0 || restart_each {
+            ctx.stipple_counter.set(0);
+        }
         ctx.line(fb, &verts[l[0] as usize], &verts[l[1] as usize]);
     }
     for &p in &prims.points {
@@ -358,6 +376,31 @@ fn vertex_stage_any(
     }
 }
 
+/// `screen_interp`: every field of a window-space vertex at `t` from `a` to `b`.
+fn lerp_screen(a: &ScreenVertex, b: &ScreenVertex, t: f32) -> ScreenVertex {
+    let l = |x: f32, y: f32| x + t * (y - x);
+    let l4 = |x: [f32; 4], y: [f32; 4]| std::array::from_fn(|k| l(x[k], y[k]));
+    ScreenVertex {
+        x: l(a.x, b.x),
+        y: l(a.y, b.y),
+        z: l(a.z, b.z),
+        oow: l(a.oow, b.oow),
+        color: l4(a.color, b.color),
+        spec: l4(a.spec, b.spec),
+        back: l4(a.back, b.back),
+        back_spec: l4(a.back_spec, b.back_spec),
+    }
+}
+
+/// The same for a vertex's texture and fog coordinates.
+fn lerp_varyings(a: &Varyings, b: &Varyings, t: f32) -> Varyings {
+    let l = |x: f32, y: f32| x + t * (y - x);
+    Varyings {
+        tex: std::array::from_fn(|u| std::array::from_fn(|k| l(a.tex[u][k], b.tex[u][k]))),
+        fog: l(a.fog, b.fog),
+    }
+}
+
 /// What rasterizing the primitives of one draw needs.
 struct DrawContext<'a> {
     ops: FragmentOps,
@@ -373,6 +416,11 @@ struct DrawContext<'a> {
     point_size: f32,
     line_width: f32,
     polygon_mode: [PolygonMode; 2],
+    /// `glLineStipple`'s factor and pattern while `GL_LINE_STIPPLE` is on.
+    stipple: Option<(u32, u16)>,
+    /// Pixels of stipple pattern used since the primitive began (draw's
+    /// stipple stage counter).
+    stipple_counter: std::cell::Cell<u32>,
     /// Texturing and fog, if the draw has either, with its vertices'
     /// varyings (the clipper appends to them).
     shading: Option<(&'a Shading, &'a std::cell::RefCell<Vec<Varyings>>)>,
@@ -439,14 +487,9 @@ impl DrawContext<'_> {
                         if self.flat {
                             b2.color = s[2].color;
                         }
-                        draw_line(
+                        self.stippled_line(
                             fb,
-                            &self.ops,
-                            self.region,
-                            a,
-                            &b2,
-                            self.line_width,
-                            self.constant_color,
+                            [a, &b2],
                             attrs(k).zip(attrs((k + 1) % 3)).map(|((sh, va), (_, vb))| (sh, [va, vb])),
                         );
                     }
@@ -486,7 +529,63 @@ impl DrawContext<'_> {
         }
         let var = self.shading.map(|(sh, v)| (sh, v.borrow()));
         let attrs = var.as_ref().map(|(sh, v)| (*sh, [&v[a.attr as usize], &v[b.attr as usize]]));
-        draw_line(fb, &self.ops, self.region, &a.screen, &b.screen, self.line_width, self.constant_color, attrs);
+        self.stippled_line(fb, [&a.screen, &b.screen], attrs);
+    }
+
+    /// A line through the stipple, as draw's stipple stage cuts it: the
+    /// pattern advances one bit per pixel of the major axis (factor pixels a
+    /// bit), and each run of set bits is drawn as its own segment, its ends
+    /// interpolated in window space.
+    fn stippled_line(
+        &self,
+        fb: &mut Framebuffer,
+        [a, b]: [&ScreenVertex; 2],
+        attrs: Option<(&Shading, [&Varyings; 2])>,
+    ) {
+        let draw =
+            |fb: &mut Framebuffer, p: &ScreenVertex, q: &ScreenVertex, at: Option<(&Shading, [&Varyings; 2])>| {
+                draw_line(fb, &self.ops, self.region, p, q, self.line_width, self.constant_color, at)
+            };
+        let Some((factor, pattern)) = self.stipple else {
+            return draw(fb, a, b, attrs);
+        };
+        let length = (a.x - b.x).abs().max((a.y - b.y).abs());
+        let pixels = if length.is_finite() { length.ceil() as u32 } else { 0 };
+        let counter = self.stipple_counter.get();
+        let on = |i: u32| pattern >> ((counter.wrapping_add(i) / factor) & 0xf) & 1 != 0;
+        // emit_segment: an end inside the line is interpolated, an end of the line kept.
+        let segment = |fb: &mut Framebuffer, t0: f32, t1: f32| {
+            let p = if t0 > 0.0 { lerp_screen(a, b, t0) } else { *a };
+            let mut q = if t1 < 1.0 { lerp_screen(a, b, t1) } else { *b };
+            if self.constant_color {
+                // Flat or uniform colour: the line's own (its last vertex's) colour.
+                (q.color, q.spec) = (b.color, b.spec);
+            }
+            match attrs {
+                None => draw(fb, &p, &q, None),
+                Some((sh, [va, vb])) => {
+                    let vp = if t0 > 0.0 { lerp_varyings(va, vb, t0) } else { *va };
+                    let vq = if t1 < 1.0 { lerp_varyings(va, vb, t1) } else { *vb };
+                    draw(fb, &p, &q, Some((sh, [&vp, &vq])));
+                }
+            }
+        };
+        let (mut state, mut start) = (false, 0.0f32);
+        for i in 0..pixels {
+            let bit = on(i);
+            if bit != state {
+                if state {
+                    segment(fb, start / length, i as f32 / length);
+                } else {
+                    start = i as f32;
+                }
+                state = bit;
+            }
+        }
+        if state && start < length {
+            segment(fb, start / length, 1.0);
+        }
+        self.stipple_counter.set(counter.wrapping_add(pixels));
     }
 
     fn point(&self, fb: &mut Framebuffer, v: &Vert) {

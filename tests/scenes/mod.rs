@@ -1135,6 +1135,53 @@ fn polygon_stipple_screen_door(gl: &mut dyn Gl) {
     gl.end();
 }
 
+/// `glLineStipple`: separate lines (each restarting the pattern), a strip
+/// and a loop (one pattern along them), factors 1 to 3, smooth colour, and an
+/// outlined polygon (each triangle restarting it).
+fn line_stipple_patterns(gl: &mut dyn Gl) {
+    ortho_2d(gl, 200.0, 200.0);
+    gl.viewport(0, 0, 200, 200);
+    gl.clear(CLEAR);
+    gl.enable(Capability::Stored(GL_LINE_STIPPLE));
+    for (k, (factor, pattern)) in [(1, 0x00ff), (2, 0x0f0f), (3, 0xa5a5), (1, 0x1c47)].into_iter().enumerate() {
+        gl.line_stipple(factor, pattern);
+        let y = 10.0 + k as f32 * 12.0;
+        gl.begin(PrimitiveMode::Lines);
+        gl.color3(1.0, 0.2, 0.1);
+        gl.vertex2(10.3, y);
+        gl.color3(0.1, 0.9, 0.3);
+        gl.vertex2(95.6, y + 7.2);
+        gl.vertex2(110.2, y);
+        gl.color3(0.2, 0.3, 1.0);
+        gl.vertex2(190.4, y + 2.5);
+        gl.end();
+    }
+    gl.line_stipple(2, 0x3f07);
+    gl.begin(PrimitiveMode::LineStrip);
+    for k in 0..7 {
+        gl.color3(k as f32 / 6.0, 1.0 - k as f32 / 6.0, 0.5);
+        gl.vertex2(12.0 + k as f32 * 28.0, 70.0 + if k % 2 == 0 { 0.0 } else { 35.5 });
+    }
+    gl.end();
+    gl.line_width(2.0);
+    gl.begin(PrimitiveMode::LineLoop);
+    for k in 0..9 {
+        let a = k as f32 * std::f32::consts::TAU / 9.0;
+        gl.vertex2(60.0 + 40.0 * a.cos(), 150.0 + 35.0 * a.sin());
+    }
+    gl.end();
+    gl.line_width(1.0);
+    gl.line_stipple(1, 0x0f0f);
+    gl.polygon_mode(Face::FrontAndBack, PolygonMode::Line);
+    gl.color3(1.0, 1.0, 0.3);
+    gl.begin(PrimitiveMode::Polygon);
+    for k in 0..6 {
+        let a = k as f32 * std::f32::consts::TAU / 6.0;
+        gl.vertex2(150.0 + 38.0 * a.cos(), 150.0 + 38.0 * a.sin());
+    }
+    gl.end();
+}
+
 /// The common transparency set-up over a lit sphere, drawn back to front.
 fn blend_transparent_over_lit(gl: &mut dyn Gl) {
     lecture_light_setup(gl, 50.0);
@@ -1529,6 +1576,7 @@ scenes! {
     blend_equations_separate = (200, 200) => blend_equations_separate;
     stencil_wrap = (128, 128) => stencil_wrap;
     polygon_stipple_screen_door = (200, 200) => polygon_stipple_screen_door;
+    line_stipple_patterns = (200, 200) => line_stipple_patterns;
     alpha_test_funcs = (256, 128) => alpha_test_funcs;
     stencil_ops = (160, 160) => stencil_ops;
     stencil_planar_shadow = (200, 200) => stencil_planar_shadow;
