@@ -35,10 +35,12 @@ macro_rules! compile {
 }
 
 mod buffers;
+mod fbo;
 mod pixels;
 mod readback;
 mod texture;
 pub use texture::TexImageArgs;
+pub(crate) use texture::quantize_depth;
 
 /// The version string `glGetString(GL_VERSION)` returns.
 pub const VERSION: &str = concat!("1.3 gerel ", env!("CARGO_PKG_VERSION"));
@@ -151,6 +153,13 @@ pub struct Context {
     pub textures: crate::texture::Textures,
     /// Buffer objects.
     pub buffers: crate::buffer::Buffers,
+    /// Framebuffer and renderbuffer objects.
+    pub fbos: crate::fbo::FramebufferObjects,
+    /// The window's framebuffer while a framebuffer object is drawn into.
+    window: Option<Box<fbo::WindowFramebuffer>>,
+    /// The bound framebuffer object's images changed since `framebuffer`
+    /// was assembled from them.
+    fbo_stale: bool,
     error: ErrorFlag,
     attrib_stack: Vec<(u32, State)>,
     client_attrib_stack: Vec<ClientArrays>,
@@ -173,6 +182,9 @@ impl Context {
             lists: DisplayLists::default(),
             textures: crate::texture::Textures::default(),
             buffers: crate::buffer::Buffers::default(),
+            fbos: Default::default(),
+            window: None,
+            fbo_stale: false,
             error: ErrorFlag::default(),
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
@@ -183,26 +195,26 @@ impl Context {
     pub fn resize(&mut self, width: usize, height: usize) {
         let w = width.clamp(1, MAX_VIEWPORT as usize);
         let h = height.clamp(1, MAX_VIEWPORT as usize);
-        let (depth_bits, stencil_bits) = (self.framebuffer.depth_bits, self.framebuffer.stencil_bits);
-        let double = self.framebuffer.double_buffered();
-        self.framebuffer = Framebuffer::with_visual(w, h, depth_bits, stencil_bits);
-        self.framebuffer.set_double_buffered(double);
+        let window = self.window_framebuffer_mut();
+        let (depth_bits, stencil_bits) = (window.depth_bits, window.stencil_bits);
+        let double = window.double_buffered();
+        *window = Framebuffer::with_visual(w, h, depth_bits, stencil_bits);
+        window.set_double_buffered(double);
     }
 
     /// Choose the drawable's buffers: a depth buffer or none, a stencil buffer
     /// or none (contents are lost). OSMesa contexts ask for this.
     pub fn set_visual(&mut self, depth: bool, stencil: bool) {
-        let (w, h) = (self.framebuffer.width(), self.framebuffer.height());
-        self.framebuffer = Framebuffer::with_visual(w, h, if depth { 24 } else { 0 }, if stencil { 8 } else { 0 });
+        let window = self.window_framebuffer_mut();
+        let (w, h) = (window.width(), window.height());
+        *window = Framebuffer::with_visual(w, h, if depth { 24 } else { 0 }, if stencil { 8 } else { 0 });
     }
 
     /// Give the drawable a back buffer, drawn into and read from by default
     /// (GLX double-buffered visuals), or take it away (contents are lost).
     pub fn set_double_buffered(&mut self, double: bool) {
-        self.framebuffer.set_double_buffered(double);
-        let initial = if double { ColorBuffer::Back } else { ColorBuffer::Front };
-        self.state.raster.draw_buffer = initial;
-        self.state.raster.read_buffer = initial;
+        self.window_framebuffer_mut().set_double_buffered(double);
+        self.set_window_buffers(if double { ColorBuffer::Back } else { ColorBuffer::Front });
     }
 
     /// `glDrawBuffer`.
@@ -211,10 +223,23 @@ impl Context {
         if !self.outside_begin() {
             return;
         }
-        match buffer.plane(self.framebuffer.double_buffered()) {
+        match self.names_buffer(buffer, true) {
             Some(_) => self.state.raster.draw_buffer = buffer,
             None => self.error.set(GlError::InvalidOperation),
         }
+    }
+
+    /// Whether `buffer` is one the framebuffer drawn into (`draw`) or read
+    /// from has: a framebuffer object has `GL_COLOR_ATTACHMENT0` (and
+    /// `GL_NONE`), the window its front and back buffers.
+    fn names_buffer(&self, buffer: ColorBuffer, draw: bool) -> Option<bool> {
+        if self.object_bound(draw) {
+            return matches!(buffer, ColorBuffer::None | ColorBuffer::ColorAttachment0).then_some(true);
+        }
+        if buffer == ColorBuffer::ColorAttachment0 {
+            return None;
+        }
+        buffer.plane(self.window_framebuffer().double_buffered())
     }
 
     /// `glReadBuffer`.
@@ -224,7 +249,7 @@ impl Context {
             return;
         }
         // Mesa reads GL_FRONT_AND_BACK as the front buffer.
-        match buffer.plane(self.framebuffer.double_buffered()) {
+        match self.names_buffer(buffer, false) {
             Some(_) => self.state.raster.read_buffer = buffer,
             None => self.error.set(GlError::InvalidOperation),
         }
@@ -232,6 +257,9 @@ impl Context {
 
     /// Run `draw` against the colour buffer(s) `glDrawBuffer` names.
     fn with_draw_buffer(&mut self, draw: impl Fn(&mut Self)) {
+        if !self.draw_target_ready() {
+            return;
+        }
         let buffer = self.state.raster.draw_buffer;
         let double = self.framebuffer.double_buffered();
         if buffer == ColorBuffer::None {
@@ -468,6 +496,7 @@ impl Context {
                 "GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_ARB_texture_mirrored_repeat ",
                 "GL_ARB_texture_non_power_of_two GL_ARB_transpose_matrix GL_ARB_vertex_buffer_object GL_ARB_window_pos ",
                 "GL_EXT_blend_color GL_EXT_blend_equation_separate GL_EXT_blend_func_separate GL_EXT_blend_minmax ",
+                "GL_EXT_framebuffer_blit GL_EXT_framebuffer_object ",
                 "GL_EXT_blend_subtract GL_EXT_rescale_normal ",
                 "GL_EXT_separate_specular_color GL_EXT_shadow_funcs GL_EXT_texture_cube_map GL_EXT_texture_env_add GL_EXT_texture_env_combine ",
                 "GL_EXT_stencil_wrap GL_EXT_texture3D GL_EXT_texture_lod_bias GL_EXT_texture_object GL_NV_blend_square GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp ",
@@ -899,6 +928,7 @@ impl Context {
             GL_FOG_INDEX => vec![s.fog.index as f64],
             GL_FOG_COLOR => f4(s.fog.color),
             p if self.texture_get(p).is_some() => self.texture_get(p).unwrap_or_default(),
+            p if self.fbo_get(p).is_some() => self.fbo_get(p).unwrap_or_default(),
             p if self.pixel_get(p).is_some() => self.pixel_get(p).unwrap_or_default(),
             p if self.buffer_get(p).is_some() => self.buffer_get(p).unwrap_or_default(),
             p => match (Capability::try_from(p), ClientArray::try_from(p)) {
@@ -1250,6 +1280,9 @@ impl Gl for Context {
         let known = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | 0x200; // + ACCUM
         if mask & !known != 0 {
             self.error.set(GlError::InvalidValue);
+            return;
+        }
+        if !self.draw_target_ready() {
             return;
         }
         let region = tnl::draw_region(&self.state, &self.framebuffer);

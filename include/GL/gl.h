@@ -1730,6 +1730,86 @@ typedef float GLclampf;
 
 #define GL_BUFFER_MAP_OFFSET 37153
 
+#define GL_FRAMEBUFFER 36160
+
+#define GL_READ_FRAMEBUFFER 36008
+
+#define GL_DRAW_FRAMEBUFFER 36009
+
+#define GL_RENDERBUFFER 36161
+
+#define GL_FRAMEBUFFER_BINDING 36006
+
+#define GL_DRAW_FRAMEBUFFER_BINDING 36006
+
+#define GL_READ_FRAMEBUFFER_BINDING 36010
+
+#define GL_RENDERBUFFER_BINDING 36007
+
+#define GL_MAX_COLOR_ATTACHMENTS 36063
+
+#define GL_MAX_RENDERBUFFER_SIZE 34024
+
+#define GL_COLOR_ATTACHMENT0 36064
+
+#define GL_DEPTH_ATTACHMENT 36096
+
+#define GL_STENCIL_ATTACHMENT 36128
+
+#define GL_FRAMEBUFFER_COMPLETE 36053
+
+#define GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT 36054
+
+#define GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT 36055
+
+#define GL_FRAMEBUFFER_INCOMPLETE_DIMENSIONS_EXT 36057
+
+#define GL_FRAMEBUFFER_INCOMPLETE_FORMATS_EXT 36058
+
+#define GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER 36059
+
+#define GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER 36060
+
+#define GL_FRAMEBUFFER_UNSUPPORTED 36061
+
+#define GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE 36048
+
+#define GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME 36049
+
+#define GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL 36050
+
+#define GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_CUBE_MAP_FACE 36051
+
+#define GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_3D_ZOFFSET 36052
+
+#define GL_RENDERBUFFER_WIDTH 36162
+
+#define GL_RENDERBUFFER_HEIGHT 36163
+
+#define GL_RENDERBUFFER_INTERNAL_FORMAT 36164
+
+#define GL_RENDERBUFFER_RED_SIZE 36176
+
+#define GL_RENDERBUFFER_GREEN_SIZE 36177
+
+#define GL_RENDERBUFFER_BLUE_SIZE 36178
+
+#define GL_RENDERBUFFER_ALPHA_SIZE 36179
+
+#define GL_RENDERBUFFER_DEPTH_SIZE 36180
+
+#define GL_RENDERBUFFER_STENCIL_SIZE 36181
+
+#define GL_STENCIL_INDEX1 36166
+
+#define GL_STENCIL_INDEX4 36167
+
+#define GL_STENCIL_INDEX8 36168
+
+#define GL_STENCIL_INDEX16 36169
+
+#define GL_INVALID_FRAMEBUFFER_OPERATION 1286
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -1783,6 +1863,134 @@ void glGetBufferParameterivARB(GLenum target, GLenum pname, GLint *params);
 void glGetBufferPointervARB(GLenum target, GLenum pname, void **params);
 
 void glGetPointerv(GLenum pname, void **params);
+
+void glGenFramebuffers(GLsizei n, GLuint *framebuffers);
+
+void glGenFramebuffersEXT(GLsizei n, GLuint *framebuffers);
+
+void glDeleteFramebuffers(GLsizei n, const GLuint *framebuffers);
+
+void glDeleteFramebuffersEXT(GLsizei n, const GLuint *framebuffers);
+
+void glBindFramebuffer(GLenum target, GLuint framebuffer);
+
+void glBindFramebufferEXT(GLenum target, GLuint framebuffer);
+
+GLboolean glIsFramebuffer(GLuint framebuffer);
+
+GLboolean glIsFramebufferEXT(GLuint framebuffer);
+
+GLenum glCheckFramebufferStatus(GLenum target);
+
+GLenum glCheckFramebufferStatusEXT(GLenum target);
+
+void glFramebufferTexture1D(GLenum target,
+                            GLenum attachment,
+                            GLenum textarget,
+                            GLuint texture,
+                            GLint level);
+
+void glFramebufferTexture1DEXT(GLenum target,
+                               GLenum attachment,
+                               GLenum textarget,
+                               GLuint texture,
+                               GLint level);
+
+void glFramebufferTexture2D(GLenum target,
+                            GLenum attachment,
+                            GLenum textarget,
+                            GLuint texture,
+                            GLint level);
+
+void glFramebufferTexture2DEXT(GLenum target,
+                               GLenum attachment,
+                               GLenum textarget,
+                               GLuint texture,
+                               GLint level);
+
+void glFramebufferTexture3D(GLenum target,
+                            GLenum attachment,
+                            GLenum textarget,
+                            GLuint texture,
+                            GLint level,
+                            GLint zoffset);
+
+void glFramebufferTexture3DEXT(GLenum target,
+                               GLenum attachment,
+                               GLenum textarget,
+                               GLuint texture,
+                               GLint level,
+                               GLint zoffset);
+
+void glFramebufferRenderbuffer(GLenum target,
+                               GLenum attachment,
+                               GLenum renderbuffertarget,
+                               GLuint renderbuffer);
+
+void glFramebufferRenderbufferEXT(GLenum target,
+                                  GLenum attachment,
+                                  GLenum renderbuffertarget,
+                                  GLuint renderbuffer);
+
+void glGetFramebufferAttachmentParameteriv(GLenum target,
+                                           GLenum attachment,
+                                           GLenum pname,
+                                           GLint *params);
+
+void glGetFramebufferAttachmentParameterivEXT(GLenum target,
+                                              GLenum attachment,
+                                              GLenum pname,
+                                              GLint *params);
+
+void glGenRenderbuffers(GLsizei n, GLuint *renderbuffers);
+
+void glGenRenderbuffersEXT(GLsizei n, GLuint *renderbuffers);
+
+void glDeleteRenderbuffers(GLsizei n, const GLuint *renderbuffers);
+
+void glDeleteRenderbuffersEXT(GLsizei n, const GLuint *renderbuffers);
+
+void glBindRenderbuffer(GLenum target, GLuint renderbuffer);
+
+void glBindRenderbufferEXT(GLenum target, GLuint renderbuffer);
+
+GLboolean glIsRenderbuffer(GLuint renderbuffer);
+
+GLboolean glIsRenderbufferEXT(GLuint renderbuffer);
+
+void glRenderbufferStorage(GLenum target, GLenum internalformat, GLsizei width, GLsizei height);
+
+void glRenderbufferStorageEXT(GLenum target, GLenum internalformat, GLsizei width, GLsizei height);
+
+void glGetRenderbufferParameteriv(GLenum target, GLenum pname, GLint *params);
+
+void glGetRenderbufferParameterivEXT(GLenum target, GLenum pname, GLint *params);
+
+void glGenerateMipmap(GLenum target);
+
+void glGenerateMipmapEXT(GLenum target);
+
+void glBlitFramebuffer(GLint src_x0,
+                       GLint src_y0,
+                       GLint src_x1,
+                       GLint src_y1,
+                       GLint dst_x0,
+                       GLint dst_y0,
+                       GLint dst_x1,
+                       GLint dst_y1,
+                       GLbitfield mask,
+                       GLenum filter);
+
+void glBlitFramebufferEXT(GLint src_x0,
+                          GLint src_y0,
+                          GLint src_x1,
+                          GLint src_y1,
+                          GLint dst_x0,
+                          GLint dst_y0,
+                          GLint dst_x1,
+                          GLint dst_y1,
+                          GLbitfield mask,
+                          GLenum filter);
 
 void glVertex2s(GLshort x, GLshort y);
 

@@ -30,10 +30,10 @@ impl Backend for GerelBackend {
         }
     }
     fn read_frame(&mut self, ctx: &mut Box<Context>) -> Vec<u8> {
-        ctx.framebuffer.front_rgba_bottom_up()
+        ctx.window_framebuffer().front_rgba_bottom_up()
     }
     fn swap_buffers(&mut self, ctx: &mut Box<Context>) {
-        ctx.framebuffer.swap_buffers();
+        ctx.window_framebuffer_mut().swap_buffers();
     }
     fn gl<'a>(&'a mut self, ctx: &'a mut Box<Context>) -> &'a mut dyn Gl {
         &mut **ctx

@@ -6,6 +6,7 @@
 //! `catch_unwind`, and a call with no current context does nothing.
 
 pub mod buffers;
+pub mod fbo;
 pub mod gl;
 pub mod glut;
 pub mod glut_exports;

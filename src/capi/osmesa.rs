@@ -122,7 +122,7 @@ impl OsMesaContext {
         if self.buffer.is_null() {
             return;
         }
-        let fb = &self.ctx.framebuffer;
+        let fb = &self.ctx.window_framebuffer();
         let (w, h) = (self.width.min(fb.width()), self.height.min(fb.height()));
         let row_length = self.row_length();
         for y in 0..h {
@@ -150,7 +150,7 @@ impl OsMesaContext {
     /// in the same allocation while the size holds.
     fn refresh_depth_copy(&mut self) {
         let Some(mut copy) = self.depth_copy.take() else { return };
-        let fb = &self.ctx.framebuffer;
+        let fb = &self.ctx.window_framebuffer();
         let len = fb.width() * fb.height() * self.depth_stencil.bytes_per_value();
         if copy.capacity() < len {
             // Grown: a handed-out pointer to the old allocation stays valid
@@ -167,7 +167,7 @@ impl OsMesaContext {
     /// The depth/stencil buffer in Mesa's layout, bottom row first, written
     /// over `out` (whose allocation, when large enough, is kept).
     fn write_depth_values(&self, out: &mut Vec<u8>) {
-        let fb = &self.ctx.framebuffer;
+        let fb = &self.ctx.window_framebuffer();
         out.clear();
         for y in (0..fb.height()).rev() {
             for x in 0..fb.width() {
@@ -337,7 +337,7 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
             matches!(ds, DepthStencil::Z24S8 | DepthStencil::S8),
         );
         c.ever_current = true;
-    } else if c.ctx.framebuffer.width() != w || c.ctx.framebuffer.height() != h {
+    } else if c.ctx.window_framebuffer().width() != w || c.ctx.window_framebuffer().height() != h {
         // A new size is a new buffer, as in Mesa (contents lost).
         c.ctx.resize(w, h);
         c.refresh_depth_copy();
@@ -435,7 +435,7 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
         c.depth_copy = Some(Vec::new());
         c.refresh_depth_copy();
     }
-    let fb = &c.ctx.framebuffer;
+    let fb = &c.ctx.window_framebuffer();
     let dims = [fb.width() as GLint, fb.height() as GLint, c.depth_stencil.bytes_per_value() as GLint];
     let pointer = c.depth_copy.as_mut().map_or(std::ptr::null_mut(), |v| v.as_mut_ptr().cast());
     // SAFETY: the caller's out-pointers.

@@ -121,6 +121,12 @@ impl Context {
         if !self.outside_begin() {
             return;
         }
+        // From the read framebuffer (a framebuffer object's or the window's).
+        self.with_read_framebuffer(|c| c.read_pixels_from(x, y, width, height, format, ty, out));
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn read_pixels_from(&mut self, x: i32, y: i32, width: i32, height: i32, format: u32, ty: u32, out: &mut [u8]) {
         let (Some(src), Some(t)) = (Source::from_gl(format), ClientType::from_gl(ty)) else {
             return self.error.set(GlError::InvalidEnum);
         };

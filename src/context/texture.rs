@@ -94,7 +94,12 @@ impl Context {
         if !self.outside_begin() {
             return;
         }
+        self.fbo_flush();
         for &name in names {
+            if self.fbos.has_texture(self.fbos.draw) {
+                self.fbo_changed();
+            }
+            self.fbos.detach(name, true);
             if self.textures.delete(name) {
                 for u in self.state.texture.units.iter_mut() {
                     for b in u.bound.iter_mut() {
@@ -193,6 +198,9 @@ impl Context {
         if !self.outside_begin() {
             return;
         }
+        // A framebuffer object may be drawing into this texture.
+        self.fbo_flush();
+        self.fbo_changed();
         let Some((target, face, proxy)) = self.image_target(a.target) else { return };
         let Some((format, ty)) = self.client_format(a.format, a.ty) else { return };
         let (max_size, max_levels) = max_size(target);
@@ -353,6 +361,8 @@ impl Context {
         if !self.outside_begin() {
             return;
         }
+        self.fbo_flush();
+        self.fbo_changed();
         let Some((target, face, false)) = self.image_target(a.target) else {
             return self.error.set(GlError::InvalidEnum);
         };
@@ -420,7 +430,9 @@ impl Context {
             return self.error.set(GlError::InvalidValue);
         }
         let depth = matches!(BaseFormat::of_internal(internal), Some(BaseFormat::Depth(_)));
-        let (bytes, format, ty) = self.read_rect_for_copy(x, y, w, h, depth);
+        let Some((bytes, format, ty)) = self.with_read_framebuffer(|c| c.read_rect_for_copy(x, y, w, h, depth)) else {
+            return;
+        };
         let args = TexImageArgs {
             target,
             level,
@@ -458,7 +470,9 @@ impl Context {
             return self.error.set(GlError::InvalidValue);
         }
         let depth = matches!(img.base, BaseFormat::Depth(_));
-        let (bytes, format, ty) = self.read_rect_for_copy(x, y, w, h, depth);
+        let Some((bytes, format, ty)) = self.with_read_framebuffer(|c| c.read_rect_for_copy(x, y, w, h, depth)) else {
+            return;
+        };
         let args = TexImageArgs { target, level, internal_format: 0, offset, size: [w, h, 1], border: 0, format, ty };
         self.with_unpack(Default::default(), |c| c.tex_sub_image(args, &bytes));
     }
@@ -674,6 +688,7 @@ impl Context {
         if !self.outside_begin() {
             return None;
         }
+        self.fbo_flush();
         let Some((t, face, false)) = self.image_target(target) else {
             self.error.set(GlError::InvalidEnum);
             return None;
@@ -980,7 +995,7 @@ fn write_box(img: &mut Image, offset: [i32; 3], size: [i32; 3], texels: &[[u8; 4
 /// mipmaps with a blit that samples the level above bilinearly between each
 /// 2×2 block (`util_gen_mipmap`): two of llvmpipe's 8-bit lerps at weight ½
 /// (a 3D level: between two such slices, a third lerp).
-fn generate_mipmaps(obj: &mut TextureObject, base: usize) {
+pub(super) fn generate_mipmaps(obj: &mut TextureObject, base: usize) {
     let Some(mut prev) = obj.level(base).cloned() else { return };
     let mut level = base;
     while (prev.width > 1 || prev.height > 1 || prev.slices > 1) && level + 1 < MAX_TEXTURE_LEVELS {

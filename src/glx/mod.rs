@@ -123,7 +123,7 @@ impl GlxContext {
             return false;
         };
         let (w, h) = (w.max(1) as usize, h.max(1) as usize);
-        if (self.gl.framebuffer.width(), self.gl.framebuffer.height()) != (w, h) {
+        if (self.gl.window_framebuffer().width(), self.gl.window_framebuffer().height()) != (w, h) {
             self.gl.resize(w, h);
         }
         true
@@ -131,7 +131,7 @@ impl GlxContext {
 
     /// Copy the front colour buffer into the drawable.
     fn present(&mut self, x: &Xlib) {
-        let fb = &self.gl.framebuffer;
+        let fb = &self.gl.window_framebuffer();
         let (w, h) = (fb.width(), fb.height());
         let stale = self.presenter.as_ref().is_some_and(|p| (p.drawable, p.width, p.height) != (self.drawable, w, h));
         if stale && let Some(p) = self.presenter.take() {
@@ -142,7 +142,7 @@ impl GlxContext {
             self.presenter = unsafe { Presenter::new(x, self.display, self.drawable, &self.config, w, h) };
         }
         if let Some(p) = &mut self.presenter {
-            p.convert(self.gl.framebuffer.front(), &self.config);
+            p.convert(self.gl.window_framebuffer().front(), &self.config);
             // SAFETY: the image and GC belong to this display and drawable.
             unsafe { p.put(x, self.display) };
         }
@@ -184,7 +184,7 @@ pub unsafe fn make_current(dpy: *mut Display, draw: Xid, read: Xid, ctx: *mut Gl
     }
     if first_binding {
         // GL: the viewport and scissor start as the first drawable's size.
-        let (w, h) = (c.gl.framebuffer.width() as i32, c.gl.framebuffer.height() as i32);
+        let (w, h) = (c.gl.window_framebuffer().width() as i32, c.gl.window_framebuffer().height() as i32);
         c.gl.state.viewport.rect = crate::state::raster::Rect { x: 0, y: 0, width: w, height: h };
         c.gl.state.raster.scissor = crate::state::raster::Rect { x: 0, y: 0, width: w, height: h };
     }
@@ -213,7 +213,7 @@ pub fn after_flush() {
     }
     // SAFETY: a current context is live and only this thread uses it.
     let c = unsafe { &mut *ctx };
-    let draws_front = c.gl.state.raster.draw_buffer.plane(c.gl.framebuffer.double_buffered()).unwrap_or(true);
+    let draws_front = c.gl.state.raster.draw_buffer.plane(c.gl.window_framebuffer().double_buffered()).unwrap_or(true);
     if let (true, Some(x)) = (draws_front, xlib::xlib()) {
         c.present(x);
     }
@@ -231,7 +231,7 @@ pub fn swap_buffers(drawable: Xid) {
         return; // GLX: no effect on a single-buffered drawable
     }
     c.gl.finish();
-    c.gl.framebuffer.swap_buffers();
+    c.gl.window_framebuffer_mut().swap_buffers();
     if let Some(x) = xlib::xlib() {
         c.present(x);
         c.follow_drawable_size(x);

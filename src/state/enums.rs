@@ -562,6 +562,8 @@ gl_enum! {
         Aux2 = GL_AUX2,
         /// `GL_AUX3`
         Aux3 = GL_AUX3,
+        /// `GL_COLOR_ATTACHMENT0`: a framebuffer object's colour image.
+        ColorAttachment0 = GL_COLOR_ATTACHMENT0,
     }
 }
 
@@ -574,6 +576,8 @@ impl ColorBuffer {
     pub fn plane(self, double: bool) -> Option<bool> {
         match self {
             ColorBuffer::None | ColorBuffer::FrontLeft | ColorBuffer::Front | ColorBuffer::Left => Some(true),
+            // A framebuffer object's one colour image.
+            ColorBuffer::ColorAttachment0 => Some(true),
             ColorBuffer::FrontAndBack => Some(true),
             ColorBuffer::BackLeft | ColorBuffer::Back if double => Some(false),
             _ => None,

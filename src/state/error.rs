@@ -18,6 +18,9 @@ pub enum GlError {
     StackUnderflow = GL_STACK_UNDERFLOW,
     /// `GL_OUT_OF_MEMORY`
     OutOfMemory = GL_OUT_OF_MEMORY,
+    /// `GL_INVALID_FRAMEBUFFER_OPERATION`: drawing into or reading from an
+    /// incomplete framebuffer object.
+    InvalidFramebufferOperation = GL_INVALID_FRAMEBUFFER_OPERATION,
 }
 
 /// Holds the first unreported error, as GL specifies (later ones are dropped).

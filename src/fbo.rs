@@ -1,0 +1,404 @@
+//! Framebuffer and renderbuffer objects (`GL_EXT_framebuffer_object`,
+//! `GL_EXT_framebuffer_blit`): the namespaces, the attachments, completeness,
+//! and the copies between an object's images and the [`Framebuffer`] it is
+//! drawn through.
+//!
+//! A bound framebuffer object is drawn through an ordinary [`Framebuffer`]
+//! assembled from its images (`materialize`) so that every drawing, clearing
+//! and reading path works on it unchanged; what was drawn goes back into the
+//! images (`resolve`) before anything else can look at them: when another
+//! framebuffer is bound, before texture commands and texturing draws, when
+//! objects are deleted. Depth is kept at 24 bits while drawn whatever the
+//! attachment's format (its own precision is restored on resolve).
+
+use crate::consts::*;
+use crate::raster::framebuffer::{Framebuffer, unorm24};
+use crate::state::enums::ColorBuffer;
+use crate::texture::{BaseFormat, Target, TextureObject, Textures};
+use std::collections::{BTreeSet, HashMap};
+
+/// Renderbuffers and framebuffers as large as textures (`GL_MAX_RENDERBUFFER_SIZE`).
+pub const MAX_RENDERBUFFER_SIZE: i32 = crate::texture::MAX_TEXTURE_SIZE;
+
+/// What a renderbuffer's internal format holds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RenderbufferKind {
+    /// Colour, of this base format.
+    Color(BaseFormat),
+    /// Depth of this many bits.
+    Depth(u8),
+    /// Stencil.
+    Stencil,
+}
+
+impl RenderbufferKind {
+    /// The kind of a `glRenderbufferStorage` internal format (`None`: not one it takes).
+    pub fn of_internal(internal: u32) -> Option<RenderbufferKind> {
+        Some(match internal {
+            GL_DEPTH_COMPONENT16 => RenderbufferKind::Depth(16),
+            GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT24 => RenderbufferKind::Depth(24),
+            GL_DEPTH_COMPONENT32 => RenderbufferKind::Depth(32),
+            GL_STENCIL_INDEX | GL_STENCIL_INDEX1 | GL_STENCIL_INDEX4 | GL_STENCIL_INDEX8 | GL_STENCIL_INDEX16 => {
+                RenderbufferKind::Stencil
+            }
+            // Colour-renderable formats: RGB and RGBA ones, and alpha,
+            // luminance and intensity as Mesa takes them for the EXT entry points.
+            f if !(1..=4).contains(&f) => match BaseFormat::of_internal(f as i32)? {
+                BaseFormat::Depth(_) => return None,
+                b => RenderbufferKind::Color(b),
+            },
+            _ => return None,
+        })
+    }
+}
+
+/// One renderbuffer: its storage in the layout of [`Framebuffer`]'s planes.
+#[derive(Clone, Debug, Default)]
+pub struct Renderbuffer {
+    /// `GL_RENDERBUFFER_INTERNAL_FORMAT` (`GL_RGBA` until storage is given).
+    pub internal_format: u32,
+    /// What it holds (`None` before `glRenderbufferStorage`).
+    pub kind: Option<RenderbufferKind>,
+    /// Width.
+    pub width: usize,
+    /// Height.
+    pub height: usize,
+    /// Colour, top row first.
+    pub color: Vec<[u8; 4]>,
+    /// Depth, 24 bits, top row first.
+    pub depth: Vec<u32>,
+    /// Stencil, top row first.
+    pub stencil: Vec<u8>,
+}
+
+/// What an attachment point holds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Attachment {
+    /// A renderbuffer, by name.
+    Renderbuffer(u32),
+    /// A texture image.
+    Texture {
+        /// The texture's name.
+        name: u32,
+        /// Its target.
+        target: Target,
+        /// The cube face (0 for other targets).
+        face: usize,
+        /// The mipmap level.
+        level: usize,
+        /// The slice of a 3D texture.
+        zoffset: usize,
+    },
+}
+
+/// The attachment points gerel has.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Point {
+    /// `GL_COLOR_ATTACHMENT0` (`GL_MAX_COLOR_ATTACHMENTS` is 1).
+    Color,
+    /// `GL_DEPTH_ATTACHMENT`.
+    Depth,
+    /// `GL_STENCIL_ATTACHMENT`.
+    Stencil,
+}
+
+impl Point {
+    /// The point an attachment enum names.
+    pub fn from_gl(e: u32) -> Option<Point> {
+        match e {
+            GL_COLOR_ATTACHMENT0 => Some(Point::Color),
+            GL_DEPTH_ATTACHMENT => Some(Point::Depth),
+            GL_STENCIL_ATTACHMENT => Some(Point::Stencil),
+            _ => None,
+        }
+    }
+    fn index(self) -> usize {
+        self as usize
+    }
+}
+
+/// One framebuffer object.
+#[derive(Clone, Debug)]
+pub struct FramebufferObject {
+    /// Colour, depth and stencil attachments.
+    pub attachments: [Option<Attachment>; 3],
+    /// Its `glDrawBuffer` and `glReadBuffer` (per framebuffer, as GL 2.0 has them).
+    pub draw_buffer: ColorBuffer,
+    /// See `draw_buffer`.
+    pub read_buffer: ColorBuffer,
+}
+
+impl Default for FramebufferObject {
+    fn default() -> Self {
+        FramebufferObject {
+            attachments: [None; 3],
+            draw_buffer: ColorBuffer::ColorAttachment0,
+            read_buffer: ColorBuffer::ColorAttachment0,
+        }
+    }
+}
+
+impl FramebufferObject {
+    /// The attachment at `point`.
+    pub fn get(&self, point: Point) -> Option<Attachment> {
+        self.attachments[point.index()]
+    }
+    /// Set or clear the attachment at `point`.
+    pub fn set(&mut self, point: Point, a: Option<Attachment>) {
+        self.attachments[point.index()] = a;
+    }
+}
+
+/// What one attached image is: its size and what it holds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct ImageInfo {
+    width: usize,
+    height: usize,
+    kind: RenderbufferKind,
+    internal_format: u32,
+}
+
+/// The namespaces and bindings.
+#[derive(Clone, Debug, Default)]
+pub struct FramebufferObjects {
+    /// Framebuffer objects by name.
+    pub framebuffers: HashMap<u32, FramebufferObject>,
+    /// Renderbuffers by name.
+    pub renderbuffers: HashMap<u32, Renderbuffer>,
+    /// Names generated and not yet bound.
+    pub generated_framebuffers: BTreeSet<u32>,
+    /// See `generated_framebuffers`.
+    pub generated_renderbuffers: BTreeSet<u32>,
+    /// `GL_DRAW_FRAMEBUFFER_BINDING` (0: the window's).
+    pub draw: u32,
+    /// `GL_READ_FRAMEBUFFER_BINDING`.
+    pub read: u32,
+    /// `GL_RENDERBUFFER_BINDING`.
+    pub renderbuffer: u32,
+}
+
+impl FramebufferObjects {
+    /// Names for `glGenFramebuffers` (`renderbuffers` false) or `glGenRenderbuffers`.
+    pub fn generate(&mut self, n: usize, renderbuffers: bool) -> Vec<u32> {
+        let mut out = Vec::with_capacity(n);
+        let mut next = 1u32;
+        while out.len() < n {
+            let used = if renderbuffers {
+                self.renderbuffers.contains_key(&next) || self.generated_renderbuffers.contains(&next)
+            } else {
+                self.framebuffers.contains_key(&next) || self.generated_framebuffers.contains(&next)
+            };
+            if !used {
+                out.push(next);
+                if renderbuffers {
+                    self.generated_renderbuffers.insert(next);
+                } else {
+                    self.generated_framebuffers.insert(next);
+                }
+            }
+            next += 1;
+        }
+        out
+    }
+
+    fn image_info(&self, a: Attachment, textures: &Textures) -> Option<ImageInfo> {
+        match a {
+            Attachment::Renderbuffer(name) => {
+                let rb = self.renderbuffers.get(&name)?;
+                Some(ImageInfo {
+                    width: rb.width,
+                    height: rb.height,
+                    kind: rb.kind?,
+                    internal_format: rb.internal_format,
+                })
+            }
+            Attachment::Texture { name, target, face, level, .. } => {
+                let img = textures.get(target, name)?.level(TextureObject::slot(face, level))?;
+                let kind = match img.base {
+                    BaseFormat::Depth(bits) => RenderbufferKind::Depth(bits),
+                    b => RenderbufferKind::Color(b),
+                };
+                Some(ImageInfo {
+                    width: img.width,
+                    height: img.height,
+                    kind,
+                    internal_format: img.internal_format as u32,
+                })
+            }
+        }
+    }
+
+    /// `glCheckFramebufferStatus` of framebuffer `name` (0 is complete), by
+    /// GL_EXT_framebuffer_object's rules (one size and one colour format).
+    pub fn status(&self, name: u32, textures: &Textures) -> u32 {
+        let Some(f) = self.framebuffers.get(&name) else { return GL_FRAMEBUFFER_COMPLETE };
+        let mut size = None;
+        let mut any = false;
+        for (k, a) in f.attachments.iter().enumerate() {
+            let Some(a) = *a else { continue };
+            any = true;
+            let Some(info) = self.image_info(a, textures) else { return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT };
+            let fits = matches!(
+                (k, info.kind),
+                (0, RenderbufferKind::Color(_)) | (1, RenderbufferKind::Depth(_)) | (2, RenderbufferKind::Stencil)
+            );
+            if !fits || info.width == 0 || info.height == 0 {
+                return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
+            }
+            match size {
+                None => size = Some((info.width, info.height)),
+                Some(s) if s != (info.width, info.height) => return GL_FRAMEBUFFER_INCOMPLETE_DIMENSIONS_EXT,
+                _ => {}
+            }
+        }
+        if !any {
+            return GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT;
+        }
+        let color = f.attachments[0].is_some();
+        if f.draw_buffer == ColorBuffer::ColorAttachment0 && !color {
+            return GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER;
+        }
+        if f.read_buffer == ColorBuffer::ColorAttachment0 && !color {
+            return GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER;
+        }
+        GL_FRAMEBUFFER_COMPLETE
+    }
+
+    /// The [`Framebuffer`] framebuffer object `name` is drawn through, its
+    /// planes filled from the attached images (1×1 when nothing is attached).
+    pub fn materialize(&self, name: u32, textures: &Textures) -> Framebuffer {
+        let f = self.framebuffers.get(&name).cloned().unwrap_or_default();
+        let infos = f.attachments.map(|a| a.and_then(|a| self.image_info(a, textures)));
+        let (w, h) = infos
+            .iter()
+            .flatten()
+            .fold(None, |acc: Option<(usize, usize)>, i| {
+                Some(acc.map_or((i.width, i.height), |(w, h)| (w.min(i.width), h.min(i.height))))
+            })
+            .unwrap_or((1, 1));
+        let (w, h) = (w.max(1), h.max(1));
+        let depth_bits = match infos[1].map(|i| i.kind) {
+            Some(RenderbufferKind::Depth(bits)) => bits,
+            _ => 0,
+        };
+        let stencil_bits = if infos[2].is_some() { 8 } else { 0 };
+        let mut fb = Framebuffer::with_visual(w, h, depth_bits, stencil_bits);
+        for (k, a) in f.attachments.iter().enumerate() {
+            match *a {
+                Some(Attachment::Renderbuffer(rb)) => {
+                    let Some(rb) = self.renderbuffers.get(&rb) else { continue };
+                    for y in 0..h.min(rb.height) {
+                        for x in 0..w.min(rb.width) {
+                            let (to, from) = (y * w + x, y * rb.width + x);
+                            match k {
+                                0 => fb.color[to] = rb.color[from],
+                                1 => fb.depth[to] = rb.depth[from],
+                                _ => fb.stencil[to] = rb.stencil[from],
+                            }
+                        }
+                    }
+                }
+                Some(Attachment::Texture { name, target, face, level, zoffset }) => {
+                    let Some(img) = textures.get(target, name).and_then(|t| t.level(TextureObject::slot(face, level)))
+                    else {
+                        continue;
+                    };
+                    let slice = zoffset.min(img.slices.saturating_sub(1)) * img.width * img.height;
+                    // Texture rows run from the bottom; framebuffer rows from the top.
+                    for y in 0..h.min(img.height) {
+                        for x in 0..w.min(img.width) {
+                            let (to, from) = ((h - 1 - y) * w + x, slice + y * img.width + x);
+                            if k == 0 {
+                                fb.color[to] = img.texels[from];
+                            } else if let Some(&z) = img.depth.get(from) {
+                                fb.depth[to] = unorm24(z);
+                            }
+                        }
+                    }
+                }
+                None => {}
+            }
+        }
+        fb
+    }
+
+    /// Put what was drawn into `fb` back into the images of framebuffer
+    /// object `name`.
+    pub fn resolve(&mut self, name: u32, fb: &Framebuffer, textures: &mut Textures) {
+        let Some(f) = self.framebuffers.get(&name).cloned() else { return };
+        let (w, h) = (fb.width(), fb.height());
+        for (k, a) in f.attachments.iter().enumerate() {
+            match *a {
+                Some(Attachment::Renderbuffer(rb)) => {
+                    let Some(rb) = self.renderbuffers.get_mut(&rb) else { continue };
+                    for y in 0..h.min(rb.height) {
+                        for x in 0..w.min(rb.width) {
+                            let (from, to) = (y * w + x, y * rb.width + x);
+                            match k {
+                                0 => rb.color[to] = fb.color[from],
+                                1 => rb.depth[to] = fb.depth[from],
+                                _ => rb.stencil[to] = fb.stencil[from],
+                            }
+                        }
+                    }
+                }
+                Some(Attachment::Texture { name, target, face, level, zoffset }) => {
+                    let Some(obj) = textures.get_mut(target, name) else { continue };
+                    let Some(Some(img)) = obj.levels.get_mut(TextureObject::slot(face, level)) else { continue };
+                    let slice = zoffset.min(img.slices.saturating_sub(1)) * img.width * img.height;
+                    let bits = if let BaseFormat::Depth(bits) = img.base { bits } else { 0 };
+                    for y in 0..h.min(img.height) {
+                        for x in 0..w.min(img.width) {
+                            let (from, to) = ((h - 1 - y) * w + x, slice + y * img.width + x);
+                            if k == 0 {
+                                img.texels[to] = img.base.expand(fb.color[from]);
+                            } else if bits > 0 {
+                                let z = crate::context::quantize_depth(fb.depth[from] as f32 / 16_777_215.0, bits);
+                                img.depth[to] = z;
+                                let l = crate::texture::unpack::float_to_unorm8(z);
+                                img.texels[to] = [l, l, l, 255];
+                            }
+                        }
+                    }
+                }
+                None => {}
+            }
+        }
+    }
+
+    /// Whether framebuffer `name` has a texture image attached.
+    pub fn has_texture(&self, name: u32) -> bool {
+        self.framebuffers
+            .get(&name)
+            .is_some_and(|f| f.attachments.iter().any(|a| matches!(a, Some(Attachment::Texture { .. }))))
+    }
+
+    /// Detach a deleted texture (`texture` true) or renderbuffer from every framebuffer.
+    pub fn detach(&mut self, name: u32, texture: bool) {
+        for f in self.framebuffers.values_mut() {
+            for a in f.attachments.iter_mut() {
+                let hit = match a {
+                    Some(Attachment::Texture { name: n, .. }) => texture && *n == name,
+                    Some(Attachment::Renderbuffer(n)) => !texture && *n == name,
+                    None => false,
+                };
+                if hit {
+                    *a = None;
+                }
+            }
+        }
+    }
+
+    /// The sizes `GL_RENDERBUFFER_*_SIZE` report for a renderbuffer.
+    pub fn renderbuffer_sizes(rb: &Renderbuffer) -> [i32; 6] {
+        match rb.kind {
+            Some(RenderbufferKind::Color(b)) => {
+                let s = b.sizes();
+                [s[0].max(s[4]).max(s[5]), s[1].max(s[4]).max(s[5]), s[2].max(s[4]).max(s[5]), s[3].max(s[5]), 0, 0]
+            }
+            Some(RenderbufferKind::Depth(bits)) => [0, 0, 0, 0, bits as i32, 0],
+            Some(RenderbufferKind::Stencil) => [0, 0, 0, 0, 0, 8],
+            None => [0; 6],
+        }
+    }
+}
