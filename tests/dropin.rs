@@ -86,9 +86,8 @@ fn reason(soname: &str, name: &str, declared_in_gl_h: &std::collections::BTreeSe
         _ if name.starts_with("glX") => "GLX extensions gerel does not advertise (it offers GLX_ARB_get_proc_address)",
         _ if name.starts_with("OSMesa") => "OSMesa calls not implemented yet",
         _ if declared_in_gl_h.contains(name) => {
-            "GL 1.0–1.3 (declared in GL/gl.h) not implemented yet: stippling, evaluators, \
-             selection and feedback, colour index, the accumulation buffer, 3D textures, \
-             the imaging subset"
+            "GL 1.0–1.3 (declared in GL/gl.h) not implemented yet: evaluators, selection and \
+             feedback, colour index, the accumulation buffer, the imaging subset, compressed 3D images"
         }
         _ if name.starts_with("gl") && name[2..].starts_with(char::is_uppercase) && !soname.starts_with("libglut") => {
             "beyond GL 1.3, the version gerel reports (GL 1.4+ and extensions)"
@@ -104,7 +103,9 @@ fn reason(soname: &str, name: &str, declared_in_gl_h: &std::collections::BTreeSe
         {
             "GLU NURBS: not implemented yet"
         }
-        _ if starts(&["gluBuild", "gluScaleImage"]) => "GLU mipmaps and image scaling: need texturing, not yet",
+        _ if starts(&["gluBuild", "gluScaleImage"]) => {
+            "GLU mipmaps other than gluBuild2DMipmaps of 8-bit data, and image scaling: not yet"
+        }
         _ if name.starts_with("glu") && !soname.starts_with("libglut") => "GLU: not implemented yet",
         _ if name.ends_with("Ucall") => "freeglut 3.4's user-data callback variants: not yet",
         _ if starts(&["glutBitmap", "glutStroke"]) => "GLUT fonts: not yet",
