@@ -1804,6 +1804,26 @@ impl Gl for Context {
         self.with_unpack(ps, |c| c.tex_image(a, Some(data)));
     }
 
+    fn gen_framebuffer(&mut self) -> u32 {
+        self.gen_fbo_names(1, false)[0]
+    }
+
+    fn bind_framebuffer(&mut self, target: u32, name: u32) {
+        Context::bind_framebuffer(self, target, name)
+    }
+
+    fn framebuffer_texture_2d(&mut self, attachment: u32, textarget: u32, texture: u32, level: i32) {
+        self.framebuffer_texture(GL_FRAMEBUFFER, attachment, textarget, texture, level, 0, 2)
+    }
+
+    fn attach_new_renderbuffer(&mut self, attachment: u32, internal: u32, width: i32, height: i32) -> u32 {
+        let name = self.gen_fbo_names(1, true)[0];
+        self.bind_renderbuffer(GL_RENDERBUFFER, name);
+        self.renderbuffer_storage(GL_RENDERBUFFER, internal, width, height);
+        self.framebuffer_renderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, name);
+        name
+    }
+
     fn tex_parameter(&mut self, target: u32, pname: u32, values: &[f32]) {
         Context::tex_parameter(self, target, pname, values)
     }

@@ -147,6 +147,15 @@ pub trait Gl {
     /// `glTexImage3D(GL_TEXTURE_3D, …)`, border 0, tightly packed.
     #[allow(clippy::too_many_arguments)]
     fn tex_image_3d(&mut self, level: i32, internal: i32, size: [i32; 3], format: u32, ty: u32, data: &[u8]);
+    /// `glGenFramebuffers(1, &name)` (framebuffer objects, GL_EXT_framebuffer_object).
+    fn gen_framebuffer(&mut self) -> u32;
+    /// `glBindFramebuffer`.
+    fn bind_framebuffer(&mut self, target: u32, name: u32);
+    /// `glFramebufferTexture2D(GL_FRAMEBUFFER, …)`.
+    fn framebuffer_texture_2d(&mut self, attachment: u32, textarget: u32, texture: u32, level: i32);
+    /// `glGenRenderbuffers(1, &name)`, bound, with `glRenderbufferStorage` of
+    /// `internal` and `width`×`height`, attached at `attachment` of the bound framebuffer.
+    fn attach_new_renderbuffer(&mut self, attachment: u32, internal: u32, width: i32, height: i32) -> u32;
     /// `glTexParameterfv`.
     fn tex_parameter(&mut self, target: u32, pname: u32, values: &[f32]);
     /// `glTexEnvfv(GL_TEXTURE_ENV, pname, values)`.

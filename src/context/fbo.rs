@@ -364,7 +364,9 @@ impl Context {
                     0
                 }
             }
-            (GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_3D_ZOFFSET_EXT, Some(Attachment::Texture { zoffset, .. })) => zoffset as i32,
+            (GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_3D_ZOFFSET_EXT, Some(Attachment::Texture { zoffset, .. })) => {
+                zoffset as i32
+            }
             _ => {
                 // Other names, or texture names of a renderbuffer (or of nothing).
                 self.error.set(if a.is_none() { GlError::InvalidOperation } else { GlError::InvalidEnum });

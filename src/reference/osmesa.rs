@@ -96,6 +96,13 @@ gl_table! {
     glTexImage1D: fn(u32, i32, i32, i32, i32, u32, u32, *const c_void);
     glTexImage2D: fn(u32, i32, i32, i32, i32, i32, u32, u32, *const c_void);
     glTexImage3D: fn(u32, i32, i32, i32, i32, i32, i32, u32, u32, *const c_void);
+    glGenFramebuffers: fn(i32, *mut u32);
+    glBindFramebuffer: fn(u32, u32);
+    glFramebufferTexture2D: fn(u32, u32, u32, u32, i32);
+    glGenRenderbuffers: fn(i32, *mut u32);
+    glBindRenderbuffer: fn(u32, u32);
+    glRenderbufferStorage: fn(u32, u32, i32, i32);
+    glFramebufferRenderbuffer: fn(u32, u32, u32, u32);
     glTexParameterfv: fn(u32, u32, *const f32);
     glTexEnvfv: fn(u32, u32, *const f32);
     glTexGenfv: fn(u32, u32, *const f32);
@@ -465,6 +472,27 @@ impl Gl for MesaGl {
     }
     fn bind_texture(&mut self, target: u32, name: u32) {
         unsafe { (self.gl.glBindTexture)(target, name) }
+    }
+    fn gen_framebuffer(&mut self) -> u32 {
+        let mut name = 0;
+        unsafe { (self.gl.glGenFramebuffers)(1, &mut name) };
+        name
+    }
+    fn bind_framebuffer(&mut self, target: u32, name: u32) {
+        unsafe { (self.gl.glBindFramebuffer)(target, name) }
+    }
+    fn framebuffer_texture_2d(&mut self, attachment: u32, textarget: u32, texture: u32, level: i32) {
+        unsafe { (self.gl.glFramebufferTexture2D)(GL_FRAMEBUFFER, attachment, textarget, texture, level) }
+    }
+    fn attach_new_renderbuffer(&mut self, attachment: u32, internal: u32, width: i32, height: i32) -> u32 {
+        let mut name = 0;
+        unsafe {
+            (self.gl.glGenRenderbuffers)(1, &mut name);
+            (self.gl.glBindRenderbuffer)(GL_RENDERBUFFER, name);
+            (self.gl.glRenderbufferStorage)(GL_RENDERBUFFER, internal, width, height);
+            (self.gl.glFramebufferRenderbuffer)(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, name);
+        }
+        name
     }
     fn tex_image_3d(&mut self, level: i32, internal: i32, [w, h, d]: [i32; 3], format: u32, ty: u32, data: &[u8]) {
         unsafe {

@@ -1596,4 +1596,5 @@ scenes! {
     fog_modes = (300, 160) => fog::fog_modes;
     texture_cube_map = (160, 160) => texture::cube_map;
     texture_3d = (200, 200) => texture::texture_3d;
+    render_to_texture = (160, 160) => texture::render_to_texture;
 }

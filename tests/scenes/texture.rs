@@ -561,3 +561,54 @@ pub fn texture_3d(gl: &mut dyn Gl) {
     }
     gl.end();
 }
+
+/// Render to texture through a framebuffer object (GL_EXT_framebuffer_object):
+/// the lecture's lit sphere drawn into a 64×64 texture with its own depth
+/// renderbuffer, then that texture on two quads of the window (one in
+/// perspective), linear and repeated, with a window-drawn square before and
+/// after so both framebuffers are switched between.
+pub fn render_to_texture(gl: &mut dyn Gl) {
+    gl.clear_color(0.1, 0.1, 0.2, 1.0);
+    gl.clear(CLEAR);
+    let tex = gl.gen_texture();
+    gl.bind_texture(GL_TEXTURE_2D, tex);
+    gl.tex_image_2d(GL_TEXTURE_2D, 0, GL_RGBA8 as i32, 64, 64, GL_RGBA, GL_UNSIGNED_BYTE, &[0; 64 * 64 * 4]);
+    gl.tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &[GL_LINEAR as f32]);
+    gl.tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, &[GL_LINEAR as f32]);
+    let fbo = gl.gen_framebuffer();
+    gl.bind_framebuffer(GL_FRAMEBUFFER, fbo);
+    gl.framebuffer_texture_2d(GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
+    gl.attach_new_renderbuffer(GL_DEPTH_ATTACHMENT, GL_DEPTH_COMPONENT24, 64, 64);
+    gl.viewport(0, 0, 64, 64);
+    lecture_light_setup(gl, 50.0);
+    gl.clear_color(0.9, 0.8, 0.2, 1.0);
+    gl.matrix_mode(MatrixMode::Projection);
+    gl.load_identity();
+    gl.ortho(-1.2, 1.2, -1.2, 1.2, -10.0, 10.0);
+    gl.matrix_mode(MatrixMode::Modelview);
+    gl.load_identity();
+    gl.clear(CLEAR);
+    solid_sphere(gl, 1.0, 20, 16);
+    gl.bind_framebuffer(GL_FRAMEBUFFER, 0);
+    gl.disable(Capability::Lighting);
+    gl.disable(Capability::DepthTest);
+    ortho_2d(gl, 160.0, 160.0);
+    gl.viewport(0, 0, 160, 160);
+    gl.color3(0.2, 0.9, 0.4);
+    gl.begin(PrimitiveMode::Quads);
+    for (x, y) in [(2.0, 2.0), (30.0, 2.0), (30.0, 30.0), (2.0, 30.0)] {
+        gl.vertex2(x, y);
+    }
+    gl.end();
+    gl.enable(Capability::Texture(0));
+    gl.tex_env(GL_TEXTURE_ENV_MODE, &[GL_REPLACE as f32]);
+    tex_quad(gl, (40.0, 10.0, 150.0, 70.0), (0.0, 0.0, 2.0, 1.0));
+    gl.viewport(0, 80, 160, 80);
+    perspective(gl, 50.0, 2.0, 0.5, 20.0);
+    gl.begin(PrimitiveMode::Quads);
+    for (x, z, s, t) in [(-2.0, -2.0, 0.0, 0.0), (2.0, -2.0, 1.0, 0.0), (2.0, -9.0, 1.0, 1.0), (-2.0, -9.0, 0.0, 1.0)] {
+        gl.tex_coord4(s, t, 0.0, 1.0);
+        gl.vertex3(x, -1.0, z);
+    }
+    gl.end();
+}
