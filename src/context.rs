@@ -38,6 +38,7 @@ mod buffers;
 mod fbo;
 mod pixels;
 mod readback;
+mod select;
 mod texture;
 pub use texture::TexImageArgs;
 pub(crate) use texture::quantize_depth;
@@ -155,6 +156,10 @@ pub struct Context {
     pub buffers: crate::buffer::Buffers,
     /// Framebuffer and renderbuffer objects.
     pub fbos: crate::fbo::FramebufferObjects,
+    /// `glRenderMode`: `GL_RENDER`, `GL_SELECT` or `GL_FEEDBACK`.
+    render_mode: u32,
+    /// Selection mode's name stack and hit records.
+    selection: select::Selection,
     /// The window's framebuffer while a framebuffer object is drawn into.
     window: Option<Box<fbo::WindowFramebuffer>>,
     /// The bound framebuffer object's images changed since `framebuffer`
@@ -183,6 +188,8 @@ impl Context {
             textures: crate::texture::Textures::default(),
             buffers: crate::buffer::Buffers::default(),
             fbos: Default::default(),
+            render_mode: GL_RENDER,
+            selection: Default::default(),
             window: None,
             fbo_stale: false,
             error: ErrorFlag::default(),
@@ -257,7 +264,8 @@ impl Context {
 
     /// Run `draw` against the colour buffer(s) `glDrawBuffer` names.
     fn with_draw_buffer(&mut self, draw: impl Fn(&mut Self)) {
-        if !self.draw_target_ready() {
+        // Selection and feedback draw nothing.
+        if !self.rendering() || !self.draw_target_ready() {
             return;
         }
         let buffer = self.state.raster.draw_buffer;
@@ -929,6 +937,7 @@ impl Context {
             GL_FOG_COLOR => f4(s.fog.color),
             p if self.texture_get(p).is_some() => self.texture_get(p).unwrap_or_default(),
             p if self.fbo_get(p).is_some() => self.fbo_get(p).unwrap_or_default(),
+            p if self.select_get(p).is_some() => self.select_get(p).unwrap_or_default(),
             p if self.pixel_get(p).is_some() => self.pixel_get(p).unwrap_or_default(),
             p if self.buffer_get(p).is_some() => self.buffer_get(p).unwrap_or_default(),
             p => match (Capability::try_from(p), ClientArray::try_from(p)) {
@@ -1096,6 +1105,15 @@ impl Context {
 
     /// Run a batch of vertices through the pipeline.
     fn draw_batch(&mut self, mode: PrimitiveMode, batch: &Batch, indexed: bool) {
+        if !self.rendering() {
+            if self.render_mode == GL_SELECT
+                && let Some((near, far)) = tnl::select_depths(&self.state, &mut self.framebuffer, mode, batch, indexed)
+            {
+                self.selection.hit(near);
+                self.selection.hit(far);
+            }
+            return;
+        }
         self.with_draw_buffer(|c| tnl::draw(&c.state, &c.textures, &mut c.framebuffer, mode, batch, indexed));
     }
 
@@ -1282,7 +1300,8 @@ impl Gl for Context {
             self.error.set(GlError::InvalidValue);
             return;
         }
-        if !self.draw_target_ready() {
+        // Mesa clears only in GL_RENDER mode.
+        if !self.rendering() || !self.draw_target_ready() {
             return;
         }
         let region = tnl::draw_region(&self.state, &self.framebuffer);

@@ -2447,6 +2447,18 @@ void glFogfv(GLenum pname, const GLfloat *params);
 
 void glFogiv(GLenum pname, const GLint *params);
 
+void glSelectBuffer(GLsizei size, GLuint *buffer);
+
+GLint glRenderMode(GLenum mode);
+
+void glInitNames(void);
+
+void glPushName(GLuint name);
+
+void glPopName(void);
+
+void glLoadName(GLuint name);
+
 void glRasterPos2s(GLshort x, GLshort y);
 
 void glRasterPos2sv(const GLshort *v);

@@ -1968,3 +1968,46 @@ pub unsafe extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
         with_current((), |c| c.fog(pname, &f));
     }
 }
+
+// ---------------------------------------------------------------- selection
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSelectBuffer(size: GLsizei, buffer: *mut GLuint) {
+    // The address is kept as a number; glRenderMode writes the records there.
+    with_current((), |c| c.select_buffer(size, buffer as usize));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRenderMode(mode: GLenum) -> GLint {
+    with_current(0, |c| {
+        let r = c.set_render_mode(mode);
+        if let Some((addr, records)) = r.records
+            && addr != 0
+        {
+            // SAFETY: the application gave glSelectBuffer room for the
+            // buffer's size, and `records` never holds more than that.
+            unsafe { std::ptr::copy_nonoverlapping(records.as_ptr(), addr as *mut GLuint, records.len()) };
+        }
+        r.value
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glInitNames() {
+    with_current((), |c| c.init_names());
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPushName(name: GLuint) {
+    with_current((), |c| c.push_name(name));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPopName() {
+    with_current((), |c| c.pop_name());
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glLoadName(name: GLuint) {
+    with_current((), |c| c.load_name(name));
+}

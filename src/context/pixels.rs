@@ -34,6 +34,11 @@ impl Context {
             return;
         }
         self.state.pixel.raster = tnl::raster_position(&self.state, self.framebuffer.height(), position);
+        let rp = self.state.pixel.raster;
+        if self.render_mode == GL_SELECT && rp.valid {
+            // A valid raster position is a hit (Mesa's _mesa_RasterPos).
+            self.selection.hit(rp.window[2]);
+        }
     }
 
     /// `glWindowPos3f`: window coordinates directly, the depth through the depth range.

@@ -134,13 +134,40 @@ pub fn draw(
     batch: &Batch,
     indexed: bool,
 ) {
+    draw_or_select(state, textures, fb, mode, batch, indexed, None)
+}
+
+/// Selection mode's draw: nothing is rasterized; the nearest and farthest
+/// window depth of the vertices of every primitive that survives clipping
+/// and culling (`None`: no hit), as Mesa's selection stage records them.
+pub fn select_depths(
+    state: &State,
+    fb: &mut Framebuffer,
+    mode: PrimitiveMode,
+    batch: &Batch,
+    indexed: bool,
+) -> Option<(f32, f32)> {
+    let hits = std::cell::Cell::new(None);
+    draw_or_select(state, &Textures::default(), fb, mode, batch, indexed, Some(&hits));
+    hits.get()
+}
+
+fn draw_or_select(
+    state: &State,
+    textures: &Textures,
+    fb: &mut Framebuffer,
+    mode: PrimitiveMode,
+    batch: &Batch,
+    indexed: bool,
+    select: Option<&std::cell::Cell<Option<(f32, f32)>>>,
+) {
     let n = batch.vertices.len();
     if n == 0 {
         return;
     }
     let map = window_map(state, fb.height());
     let user = user_planes(state);
-    let shading = Shading::new(state, textures);
+    let shading = if select.is_some() { None } else { Shading::new(state, textures) };
     let coords = shading
         .as_ref()
         .and_then(|s| s.texturing.as_ref())
@@ -151,7 +178,8 @@ pub fn draw(
     let mut varyings = Vec::new();
     vertex_stage(state, &map, batch, &user, coords.as_ref(), &mut verts, shading.is_some().then_some(&mut varyings));
     let shading = shading.as_ref().map(|s| (s, std::cell::RefCell::new(varyings)));
-    draw_verts(state, fb, mode, batch, indexed, &verts, shading.as_ref().map(|(s, v)| (*s, v)), map, user);
+    let shading = shading.as_ref().map(|(s, v)| (*s, v));
+    draw_verts(state, fb, mode, batch, indexed, &verts, shading, map, user, select);
     VERT_SCRATCH.with(|v| *v.borrow_mut() = verts);
 }
 
@@ -172,6 +200,7 @@ fn draw_verts(
     shading: Option<(&Shading, &std::cell::RefCell<Vec<Varyings>>)>,
     map: WindowMap,
     user: UserPlanes,
+    select: Option<&std::cell::Cell<Option<(f32, f32)>>>,
 ) {
     let n = batch.vertices.len();
     let any_clipped = verts.iter().any(|v| v.mask != 0);
@@ -210,6 +239,7 @@ fn draw_verts(
         stipple: state.stored_cap(crate::consts::GL_LINE_STIPPLE).then_some(raster.line_stipple),
         stipple_counter: std::cell::Cell::new(0),
         shading,
+        select,
     };
     for (k, t) in prims.tris.iter().enumerate() {
         // Outlines restart the line stipple where draw's decomposition says:
@@ -421,6 +451,8 @@ struct DrawContext<'a> {
     /// Pixels of stipple pattern used since the primitive began (draw's
     /// stipple stage counter).
     stipple_counter: std::cell::Cell<u32>,
+    /// Selection mode: where the hits' depth range goes (nothing is drawn).
+    select: Option<&'a std::cell::Cell<Option<(f32, f32)>>>,
     /// Texturing and fog, if the draw has either, with its vertices'
     /// varyings (the clipper appends to them).
     shading: Option<(&'a Shading, &'a std::cell::RefCell<Vec<Varyings>>)>,
@@ -450,6 +482,15 @@ impl DrawContext<'_> {
 
     fn setup_triangle(&self, fb: &mut Framebuffer, tri: [&Vert; 3], edges: [bool; 3]) {
         let s = [&tri[0].screen, &tri[1].screen, &tri[2].screen];
+        if self.select.is_some() {
+            // Culled triangles (zero-area ones too, when culling) make no hit.
+            let (area, _) = fixed_area(s);
+            let culling = self.facing.cull_front || self.facing.cull_back;
+            if culling && (area == 0 || self.facing_culls(area)) {
+                return;
+            }
+            return s.iter().for_each(|v| self.hit(v.z));
+        }
         let var = self.shading.map(|(sh, v)| (sh, v.borrow()));
         let attrs = |k: usize| var.as_ref().map(|(sh, v)| (*sh, &v[tri[k].attr as usize]));
         let mode = if self.polygon_mode == [PolygonMode::Fill; 2] {
@@ -527,9 +568,26 @@ impl DrawContext<'_> {
         if a.clip[3] <= 0.0 || b.clip[3] <= 0.0 {
             return;
         }
+        if self.select.is_some() {
+            self.hit(a.screen.z);
+            return self.hit(b.screen.z);
+        }
         let var = self.shading.map(|(sh, v)| (sh, v.borrow()));
         let attrs = var.as_ref().map(|(sh, v)| (*sh, [&v[a.attr as usize], &v[b.attr as usize]]));
         self.stippled_line(fb, [&a.screen, &b.screen], attrs);
+    }
+
+    /// Selection: a vertex at window depth `z` of a primitive inside the clip volume.
+    fn hit(&self, z: f32) {
+        if let Some(sel) = self.select {
+            sel.set(Some(sel.get().map_or((z, z), |(lo, hi)| (lo.min(z), hi.max(z)))));
+        }
+    }
+
+    /// Whether culling removes a triangle of signed fixed-point `area`.
+    fn facing_culls(&self, area: i64) -> bool {
+        let front = is_front(area, &self.facing);
+        (front && self.facing.cull_front) || (!front && self.facing.cull_back)
     }
 
     /// A line through the stipple, as draw's stipple stage cuts it: the
@@ -592,6 +650,9 @@ impl DrawContext<'_> {
         // Outside near, far or a user plane: gone (x and y by the region).
         if v.mask & !0b1111 != 0 || v.clip[3].is_nan() || v.clip[3] <= 0.0 {
             return;
+        }
+        if self.select.is_some() {
+            return self.hit(v.screen.z);
         }
         let var = self.shading.map(|(sh, vs)| (sh, vs.borrow()));
         let attrs = var.as_ref().map(|(sh, vs)| (*sh, &vs[v.attr as usize]));

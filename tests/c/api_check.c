@@ -575,6 +575,155 @@ static void fragment_ops(void) {
     err("after fragment ops");
 }
 
+/* GL 1.2-1.4 additions and extensions: selection hit records, blending and
+ * stipple state, 3D textures, framebuffer objects. */
+static void selection_and_objects(void) {
+    GLuint hits[32];
+    memset(hits, 0xee, sizeof hits);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, W, 0, H, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glRenderMode(GL_SELECT);
+    err("glRenderMode(GL_SELECT) without a buffer");
+    glRenderMode(GL_RENDER);
+    glSelectBuffer(32, hits);
+    glRenderMode(GL_SELECT);
+    glInitNames();
+    glPushName(7);
+    glBegin(GL_TRIANGLES); /* inside: a hit at z 0.25 .. 0.75 */
+    glVertex3f(5, 5, 0.5f); glVertex3f(20, 5, -0.5f); glVertex3f(5, 20, 0.0f);
+    glEnd();
+    glLoadName(8);
+    glBegin(GL_TRIANGLES); /* outside the volume: no hit */
+    glVertex3f(500, 5, 0); glVertex3f(520, 5, 0); glVertex3f(500, 20, 0);
+    glEnd();
+    glPushName(9);
+    glRasterPos3f(10, 10, 0.2f); /* a valid raster position is a hit */
+    glPopName();
+    glPopName();
+    glPopName();
+    err("glPopName on an empty name stack");
+    glLoadName(3);
+    err("glLoadName on an empty name stack");
+    print_ints("GL_NAME_STACK_DEPTH", GL_NAME_STACK_DEPTH, 1);
+    GLint n = glRenderMode(GL_RENDER);
+    printf("%-40s %d\n", "selection hits", n);
+    for (int i = 0; i < 12; i++) printf("%-40s %d %08x\n", "hit record value", i, hits[i]);
+    glRenderMode(0x1234);
+    err("glRenderMode(bad mode)");
+
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ZERO);
+    glBlendEquationSeparate(GL_FUNC_SUBTRACT, GL_MAX);
+    glBlendColor(0.25f, 2.0f, -1.0f, 0.5f);
+    print_ints("GL_BLEND_SRC_RGB", GL_BLEND_SRC_RGB, 1);
+    print_ints("GL_BLEND_DST_ALPHA", GL_BLEND_DST_ALPHA, 1);
+    print_ints("GL_BLEND_EQUATION_RGB", GL_BLEND_EQUATION, 1);
+    print_ints("GL_BLEND_EQUATION_ALPHA", GL_BLEND_EQUATION_ALPHA, 1);
+    print_floats("GL_BLEND_COLOR", GL_BLEND_COLOR, 4);
+    glBlendEquation(GL_LOGIC_OP);
+    err("glBlendEquation(GL_LOGIC_OP)");
+    glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_SRC_ALPHA_SATURATE + 1);
+    err("glBlendFuncSeparate(bad factor)");
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFunc(GL_ONE, GL_ZERO);
+    glLineStipple(300, 0xf0f0);
+    print_ints("GL_LINE_STIPPLE_REPEAT (clamped)", GL_LINE_STIPPLE_REPEAT, 1);
+    print_ints("GL_LINE_STIPPLE_PATTERN", GL_LINE_STIPPLE_PATTERN, 1);
+    GLubyte stipple[128], back[128];
+    for (int i = 0; i < 128; i++) stipple[i] = (GLubyte)(i * 37);
+    glPolygonStipple(stipple);
+    glGetPolygonStipple(back);
+    printf("%-40s %08lx\n", "glGetPolygonStipple", checksum(back, sizeof back));
+
+    GLuint t3;
+    glGenTextures(1, &t3);
+    glBindTexture(GL_TEXTURE_3D, t3);
+    GLubyte vol[4 * 4 * 2 * 4];
+    for (size_t i = 0; i < sizeof vol; i++) vol[i] = (GLubyte)(i * 11);
+    glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 4, 4, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, vol);
+    err("glTexImage3D");
+    GLint depth = 0;
+    glGetTexLevelParameteriv(GL_TEXTURE_3D, 0, GL_TEXTURE_DEPTH, &depth);
+    printf("%-40s %d\n", "GL_TEXTURE_DEPTH", depth);
+    glTexSubImage3D(GL_TEXTURE_3D, 0, 1, 1, 1, 2, 2, 2, GL_RGBA, GL_UNSIGNED_BYTE, vol);
+    err("glTexSubImage3D past the depth");
+    glTexImage3D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, vol);
+    err("glTexImage3D(GL_TEXTURE_2D)");
+    GLubyte vol_back[sizeof vol];
+    glGetTexImage(GL_TEXTURE_3D, 0, GL_RGBA, GL_UNSIGNED_BYTE, vol_back);
+    printf("%-40s %08lx\n", "glGetTexImage(GL_TEXTURE_3D)", checksum(vol_back, sizeof vol_back));
+    glDeleteTextures(1, &t3);
+
+    GLuint fb, rb[2], tex;
+    glGenFramebuffers(1, &fb);
+    glBindFramebuffer(GL_FRAMEBUFFER, fb);
+    printf("%-40s %04x\n", "status with nothing attached", glCheckFramebufferStatus(GL_FRAMEBUFFER));
+    glGenRenderbuffers(2, rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, rb[0]);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, 16, 8);
+    GLint v = 0;
+    glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_WIDTH, &v);
+    printf("%-40s %d\n", "GL_RENDERBUFFER_WIDTH", v);
+    glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_RED_SIZE, &v);
+    printf("%-40s %d\n", "GL_RENDERBUFFER_RED_SIZE", v);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, -1, 8);
+    err("glRenderbufferStorage(width -1)");
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
+    glBindRenderbuffer(GL_RENDERBUFFER, rb[1]);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT16, 16, 8);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
+    printf("%-40s %04x\n", "status, colour and depth", glCheckFramebufferStatus(GL_FRAMEBUFFER));
+    glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
+                                          GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &v);
+    printf("%-40s %04x\n", "colour attachment type", v);
+    glViewport(0, 0, 16, 8);
+    glClearColor(0.2f, 0.4f, 0.6f, 0.8f);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, 16, 0, 8, -1, 1);
+    glColor3f(1, 0.5f, 0);
+    glBegin(GL_TRIANGLES);
+    glVertex3f(1, 1, 0.5f); glVertex3f(14, 2, 0.5f); glVertex3f(3, 7, 0.5f);
+    glEnd();
+    glDisable(GL_DEPTH_TEST);
+    GLubyte px[16 * 8 * 4];
+    glReadPixels(0, 0, 16, 8, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    printf("%-40s %08lx\n", "framebuffer object colour", checksum(px, sizeof px));
+    GLushort z[16 * 8];
+    glReadPixels(0, 0, 16, 8, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT, z);
+    printf("%-40s %08lx\n", "framebuffer object depth", checksum((GLubyte *)z, sizeof z));
+    print_ints("GL_DEPTH_BITS of the object", GL_DEPTH_BITS, 1);
+    glDrawBuffer(GL_BACK);
+    err("glDrawBuffer(GL_BACK) on an object");
+    /* Render to texture, then read the texture back through the window. */
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
+    glClearColor(0.9f, 0.1f, 0.3f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_TRIANGLES);
+    glVertex2f(0, 0); glVertex2f(16, 0); glVertex2f(0, 8);
+    glEnd();
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    printf("%-40s %08lx\n", "rendered texture", checksum(px, sizeof px));
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
+    err("attaching to the window's framebuffer");
+    glDrawBuffer(GL_COLOR_ATTACHMENT0);
+    err("glDrawBuffer(GL_COLOR_ATTACHMENT0) on the window");
+    glDeleteFramebuffers(1, &fb);
+    glDeleteRenderbuffers(2, rb);
+    glDeleteTextures(1, &tex);
+    glViewport(0, 0, W, H);
+    err("after selection and objects");
+}
+
 int main(void) {
     static unsigned char image[W * H * 4];
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
@@ -591,6 +740,7 @@ int main(void) {
     printf("%-40s %08lx\n", "OSMesa buffer after glFinish", checksum(image, sizeof image));
     read_back();
     textures_pixels_buffers();
+    selection_and_objects();
     OSMesaDestroyContext(ctx);
     return 0;
 }
