@@ -213,7 +213,8 @@ fn draw_verts(
     assemble(mode, n, route, &mut prims);
     let ops = FragmentOps::from_state(state, fb.depth_bits > 0, fb.stencil_bits);
     let region = draw_region(state, fb);
-    if region.x0 >= region.x1 || region.y0 >= region.y1 {
+    // Selection ignores the scissor (it is a fragment test).
+    if select.is_none() && (region.x0 >= region.x1 || region.y0 >= region.y1) {
         return;
     }
     let raster = &state.raster;
