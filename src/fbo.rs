@@ -41,6 +41,8 @@ impl RenderbufferKind {
             GL_STENCIL_INDEX | GL_STENCIL_INDEX1 | GL_STENCIL_INDEX4 | GL_STENCIL_INDEX8 | GL_STENCIL_INDEX16 => {
                 RenderbufferKind::Stencil
             }
+            // Compressed formats are not renderable.
+            f if (GL_COMPRESSED_ALPHA..=GL_COMPRESSED_RGBA).contains(&f) => return None,
             // Colour-renderable formats: RGB and RGBA ones, and alpha,
             // luminance and intensity as Mesa takes them for the EXT entry points.
             f if !(1..=4).contains(&f) => match BaseFormat::of_internal(f as i32)? {

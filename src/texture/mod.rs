@@ -116,6 +116,14 @@ impl BaseFormat {
             4 | GL_RGBA | GL_RGBA2 | GL_RGBA4 | GL_RGB5_A1 | GL_RGBA8 | GL_RGB10_A2 | GL_RGBA12 | GL_RGBA16 => {
                 BaseFormat::Rgba
             }
+            // GL 1.3's generic compressed formats: an implementation may keep
+            // them uncompressed (GL_TEXTURE_COMPRESSED stays false), as gerel does.
+            GL_COMPRESSED_ALPHA => BaseFormat::Alpha,
+            GL_COMPRESSED_LUMINANCE => BaseFormat::Luminance,
+            GL_COMPRESSED_LUMINANCE_ALPHA => BaseFormat::LuminanceAlpha,
+            GL_COMPRESSED_INTENSITY => BaseFormat::Intensity,
+            GL_COMPRESSED_RGB => BaseFormat::Rgb,
+            GL_COMPRESSED_RGBA => BaseFormat::Rgba,
             GL_DEPTH_COMPONENT16 => BaseFormat::Depth(16),
             GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT24 => BaseFormat::Depth(24),
             GL_DEPTH_COMPONENT32 => BaseFormat::Depth(32),
