@@ -251,6 +251,9 @@ impl Context {
         if width < 0 || height < 0 {
             return self.error.set(GlError::InvalidValue);
         }
+        if format == GL_COLOR_INDEX {
+            return self.draw_color_index_pixels(width as usize, height as usize, ty, data);
+        }
         let (Some(f), Some(t)) = (pixel_format(format), ClientType::from_gl(ty)) else {
             return self.error.set(GlError::InvalidEnum);
         };
@@ -292,6 +295,60 @@ impl Context {
             }
         };
         self.write_rect(w, h, &rect);
+    }
+
+    /// `glDrawPixels(GL_COLOR_INDEX, …)` in RGBA mode: each index (a bit of a
+    /// `GL_BITMAP`, or a value) shifted and offset, then to RGBA by the
+    /// `I_TO_R/G/B/A` maps, masked to their size, with no RGBA scale, bias or
+    /// map after (Mesa's `_mesa_unpack_color_index_to_rgba_float`).
+    fn draw_color_index_pixels(&mut self, w: usize, h: usize, ty: u32, data: &[u8]) {
+        match self.color_index_rgba(w, h, ty, data) {
+            Ok(colors) => self.write_rect(w, h, &Rect::Color(colors)),
+            Err(e) => self.error.set(e),
+        }
+    }
+
+    /// A `w`×`h` rectangle of colour indices under the unpack state (bits of
+    /// a `GL_BITMAP`, or values of an integer or float type) as RGBA in RGBA
+    /// mode: each index shifted and offset, then looked up in the
+    /// `I_TO_R/G/B/A` maps masked to their size, with no RGBA scale, bias or
+    /// map after (Mesa's `_mesa_unpack_color_index_to_rgba_float`).
+    pub(crate) fn color_index_rgba(&self, w: usize, h: usize, ty: u32, data: &[u8]) -> Result<Vec<[f32; 4]>, GlError> {
+        let ps = self.state.pixel_store;
+        let indices: Vec<i64> = if ty == GL_BITMAP {
+            if data.len() < self.pixel_rect_bytes(w as i32, h as i32, GL_COLOR_INDEX, GL_BITMAP).unwrap_or(usize::MAX) {
+                return Err(GlError::InvalidOperation);
+            }
+            (0..h)
+                .flat_map(|j| (0..w).map(move |i| (i, j)))
+                .map(|(i, j)| bitmap_bit(&ps, data, w, i, j) as i64)
+                .collect()
+        } else {
+            let t = match ClientType::from_gl(ty) {
+                Some(t @ ClientType::Plain { .. }) => t,
+                Some(_) => return Err(GlError::InvalidOperation),
+                None => return Err(GlError::InvalidEnum),
+            };
+            let layout = Layout::unpack(&ps, w, ClientFormat::Red, t);
+            if data.len() < layout.span(w, h) {
+                return Err(GlError::InvalidOperation);
+            }
+            unpack_indices(data, &layout, w, h, t)
+        };
+        let tr = self.state.pixel.transfer;
+        let maps = &self.state.pixel.maps.maps;
+        let entry = |k: usize, i: i64| -> f32 {
+            let m = &maps[k];
+            m[(i as usize) & (m.len() - 1)]
+        };
+        Ok(indices
+            .into_iter()
+            .map(|v| {
+                let v = if tr.index_shift >= 0 { v << tr.index_shift.min(62) } else { v >> (-tr.index_shift).min(62) };
+                let index = v + tr.index_offset as i64;
+                [2, 3, 4, 5].map(|k| entry(k, index).clamp(0.0, 1.0))
+            })
+            .collect())
     }
 
     /// `glCopyPixels`.
@@ -441,11 +498,11 @@ fn bitmap_bit(ps: &crate::state::PixelStore, data: &[u8], width: usize, i: usize
     if ps.unpack_lsb_first { byte >> (b % 8) & 1 != 0 } else { byte << (b % 8) & 0x80 != 0 }
 }
 
-/// The client format of a pixel rectangle (depth and stencil read through
-/// the first component).
+/// The client format of a pixel rectangle (depth, stencil and colour indices
+/// read through the first component).
 fn pixel_format(format: u32) -> Option<ClientFormat> {
     match format {
-        GL_DEPTH_COMPONENT | GL_STENCIL_INDEX => Some(ClientFormat::Red),
+        GL_DEPTH_COMPONENT | GL_STENCIL_INDEX | GL_COLOR_INDEX => Some(ClientFormat::Red),
         f => ClientFormat::from_gl(f),
     }
 }

@@ -154,6 +154,10 @@ impl Context {
     /// (`depth` is `None` for 1D and 2D images), or `None` for arguments the
     /// command will reject anyway.
     pub fn tex_image_bytes(&self, width: i32, height: i32, depth: Option<i32>, format: u32, ty: u32) -> Option<usize> {
+        if format == GL_COLOR_INDEX && depth.is_none() {
+            let t = if ty == GL_BITMAP { ty } else { ClientType::from_gl(ty).map(|_| ty)? };
+            return self.pixel_rect_bytes(width, height, GL_COLOR_INDEX, t);
+        }
         let f = if format == GL_DEPTH_COMPONENT { ClientFormat::Red } else { ClientFormat::from_gl(format)? };
         let t = ClientType::from_gl(ty)?;
         if width < 0 || height < 0 || depth.is_some_and(|d| d < 0) {
@@ -197,6 +201,11 @@ impl Context {
             |c| c.with_unpack(ps, |c| c.tex_image(a, data.as_deref())));
         if !self.outside_begin() {
             return;
+        }
+        if let Some(rgba) = self.color_index_upload(a, data) {
+            return self.with_plain_rgba(|c| {
+                c.tex_image(TexImageArgs { format: GL_RGBA, ty: GL_UNSIGNED_BYTE, ..a }, rgba.as_deref())
+            });
         }
         // A framebuffer object may be drawing into this texture.
         self.fbo_flush();
@@ -327,6 +336,34 @@ impl Context {
         Some((texels, depth))
     }
 
+    /// A colour-index upload (1D and 2D) turned into RGBA bytes, tightly
+    /// packed (`Some(None)` when it has no data); `None` when the upload is
+    /// not one, or was refused (its error recorded).
+    fn color_index_upload(&mut self, a: TexImageArgs, data: Option<&[u8]>) -> Option<Option<Vec<u8>>> {
+        if a.format != GL_COLOR_INDEX || matches!(a.target, GL_TEXTURE_3D | GL_PROXY_TEXTURE_3D) {
+            return None;
+        }
+        let (w, h) = (a.size[0].max(0) as usize, a.size[1].max(0) as usize);
+        let Some(data) = data else { return Some(None) };
+        match self.color_index_rgba(w, h, a.ty, data) {
+            Ok(colors) => Some(Some(colors.iter().flat_map(|c| c.map(float_to_unorm8)).collect())),
+            Err(e) => {
+                // Refused: the caller goes on to refuse GL_COLOR_INDEX as a
+                // texel format, and this error is the one recorded.
+                self.error.set(e);
+                None
+            }
+        }
+    }
+
+    /// Run `f` with the default unpack state and no pixel transfer (for data
+    /// already converted).
+    fn with_plain_rgba(&mut self, f: impl FnOnce(&mut Self)) {
+        let transfer = std::mem::take(&mut self.state.pixel.transfer);
+        self.with_unpack(Default::default(), f);
+        self.state.pixel.transfer = transfer;
+    }
+
     /// Client depth values, scaled and biased (`glPixelTransfer`), clamped and
     /// stored as a `bits`-bit depth format holds them: Mesa truncates
     /// `d · (2^bits − 1)` (`_mesa_unpack_depth_span`), llvmpipe reads back
@@ -360,6 +397,12 @@ impl Context {
             |c| c.with_unpack(ps, |c| c.tex_sub_image(a, &data)));
         if !self.outside_begin() {
             return;
+        }
+        if let Some(rgba) = self.color_index_upload(a, Some(data)) {
+            let rgba = rgba.unwrap_or_default();
+            return self.with_plain_rgba(|c| {
+                c.tex_sub_image(TexImageArgs { format: GL_RGBA, ty: GL_UNSIGNED_BYTE, ..a }, &rgba)
+            });
         }
         self.fbo_flush();
         self.fbo_changed();
