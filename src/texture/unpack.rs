@@ -138,10 +138,13 @@ impl ClientType {
     pub fn fits(self, format: ClientFormat) -> bool {
         match self {
             ClientType::Plain { .. } => true,
-            ClientType::Packed { fields, .. } => {
-                let n = format.components();
-                n == fields.len() && n >= 3
-            }
+            // Three-field types go with GL_RGB only (GL 1.2's table 3.8; Mesa
+            // refuses GL_BGR with them), four-field ones with RGBA and BGRA.
+            ClientType::Packed { fields, .. } => match fields.len() {
+                3 => format == ClientFormat::Rgb,
+                4 => matches!(format, ClientFormat::Rgba | ClientFormat::Bgra),
+                _ => false,
+            },
         }
     }
     /// Bytes of one group of `format`.
@@ -170,6 +173,8 @@ pub struct Layout {
     pub group: usize,
     /// Bytes from one slice of a 3D image to the next (0 for 1D and 2D images).
     pub image_stride: usize,
+    /// `GL_UNPACK_SWAP_BYTES`: each element's bytes are reversed.
+    pub swap_bytes: bool,
 }
 
 impl Layout {
@@ -182,7 +187,7 @@ impl Layout {
         let row_bytes = row_groups * group;
         let row_stride = if elem >= align { row_bytes } else { row_bytes.div_ceil(align) * align };
         let start = ps.unpack_skip_rows as usize * row_stride + ps.unpack_skip_pixels as usize * group;
-        Layout { row_stride, start, group, image_stride: 0 }
+        Layout { row_stride, start, group, image_stride: 0, swap_bytes: ps.other_flags[2] }
     }
     /// The layout of a `width`×`height`×depth 3D image: slices
     /// `GL_UNPACK_IMAGE_HEIGHT` rows apart (the height when 0), after
@@ -268,6 +273,24 @@ pub fn float_to_unorm8(v: f32) -> u8 {
 }
 
 /// The groups of a `width`×`height` rectangle in `data`, row by row from the bottom.
+/// The client's data with each element's bytes reversed when
+/// `GL_UNPACK_SWAP_BYTES` asks for it (elements of one byte are left alone).
+fn swapped<'a>(data: &'a [u8], layout: &Layout, ty: ClientType) -> std::borrow::Cow<'a, [u8]> {
+    let element = match ty {
+        ClientType::Plain { bytes, .. } | ClientType::Packed { bytes, .. } => bytes,
+    };
+    if !layout.swap_bytes || element < 2 {
+        return std::borrow::Cow::Borrowed(data);
+    }
+    let mut out = data.to_vec();
+    // Elements start at the first group and lie `element` bytes apart within
+    // rows; row padding is not read, so swapping it too is harmless.
+    for chunk in out[layout.start.min(data.len())..].chunks_exact_mut(element) {
+        chunk.reverse();
+    }
+    std::borrow::Cow::Owned(out)
+}
+
 fn groups<'a>(data: &'a [u8], layout: &'a Layout, width: usize, height: usize) -> impl Iterator<Item = &'a [u8]> + 'a {
     (0..height).flat_map(move |row| {
         let base = layout.start + row * layout.row_stride;
@@ -300,7 +323,8 @@ pub fn unpack_rgba8(
         }
         return out;
     }
-    groups(data, layout, width, height)
+    let data = swapped(data, layout, ty);
+    groups(&data, layout, width, height)
         .map(|g| {
             if !direct_bytes {
                 return group_rgba(g, format, ty).map(float_to_unorm8);
@@ -332,12 +356,14 @@ pub fn unpack_rgba_f32(
     format: ClientFormat,
     ty: ClientType,
 ) -> Vec<[f32; 4]> {
-    groups(data, layout, width, height).map(|g| group_rgba(g, format, ty)).collect()
+    let data = swapped(data, layout, ty);
+    groups(&data, layout, width, height).map(|g| group_rgba(g, format, ty)).collect()
 }
 
 /// Read a rectangle of unnormalized integers (stencil indices), bottom row first.
 pub fn unpack_indices(data: &[u8], layout: &Layout, width: usize, height: usize, ty: ClientType) -> Vec<i64> {
-    groups(data, layout, width, height)
+    let data = swapped(data, layout, ty);
+    groups(&data, layout, width, height)
         .map(|g| match ty {
             ClientType::Plain { float: true, .. } => f32::from_bits(read_uint(&g[..4])) as i64,
             ClientType::Plain { bytes, signed: true, .. } => {
@@ -368,7 +394,7 @@ mod tests {
         let v: u16 = (31 << 11) | 16; // r = 31, g = 0, b = 16
         let px = unpack_rgba8(
             &v.to_ne_bytes(),
-            &Layout { row_stride: 2, start: 0, group: 2, image_stride: 0 },
+            &Layout { row_stride: 2, start: 0, group: 2, image_stride: 0, swap_bytes: false },
             1,
             1,
             ClientFormat::Rgb,
