@@ -160,6 +160,8 @@ pub struct Context {
     render_mode: u32,
     /// Selection mode's name stack and hit records.
     selection: select::Selection,
+    /// Feedback mode's buffer and values.
+    feedback: select::Feedback,
     /// The window's framebuffer while a framebuffer object is drawn into.
     window: Option<Box<fbo::WindowFramebuffer>>,
     /// The bound framebuffer object's images changed since `framebuffer`
@@ -190,6 +192,7 @@ impl Context {
             fbos: Default::default(),
             render_mode: GL_RENDER,
             selection: Default::default(),
+            feedback: Default::default(),
             window: None,
             fbo_stale: false,
             error: ErrorFlag::default(),
@@ -507,7 +510,7 @@ impl Context {
                 "GL_EXT_framebuffer_blit GL_EXT_framebuffer_object ",
                 "GL_EXT_blend_subtract GL_EXT_rescale_normal ",
                 "GL_EXT_separate_specular_color GL_EXT_shadow_funcs GL_EXT_texture_cube_map GL_EXT_texture_env_add GL_EXT_texture_env_combine ",
-                "GL_EXT_stencil_wrap GL_EXT_texture3D GL_EXT_texture_lod_bias GL_EXT_texture_object GL_NV_blend_square GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp ",
+                "GL_EXT_stencil_wrap GL_EXT_texture3D GL_EXT_vertex_array GL_EXT_texture_lod_bias GL_EXT_texture_object GL_NV_blend_square GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp ",
                 "GL_SGIS_texture_lod \0"
             ),
         }
@@ -1106,8 +1109,12 @@ impl Context {
     /// Run a batch of vertices through the pipeline.
     fn draw_batch(&mut self, mode: PrimitiveMode, batch: &Batch, indexed: bool) {
         if !self.rendering() {
-            if self.render_mode == GL_SELECT
-                && let Some((near, far)) = tnl::select_depths(&self.state, &mut self.framebuffer, mode, batch, indexed)
+            if self.render_mode == GL_FEEDBACK {
+                let layout = self.feedback.layout();
+                let values = tnl::feedback(&self.state, &mut self.framebuffer, mode, batch, indexed, layout);
+                self.feedback.write(&values);
+            } else if let Some((near, far)) =
+                tnl::select_depths(&self.state, &mut self.framebuffer, mode, batch, indexed)
             {
                 self.selection.hit(near);
                 self.selection.hit(far);

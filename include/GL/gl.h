@@ -2459,6 +2459,30 @@ void glPopName(void);
 
 void glLoadName(GLuint name);
 
+void glFeedbackBuffer(GLsizei size, GLenum ty, GLfloat *buffer);
+
+void glPassThrough(GLfloat token);
+
+void glVertexPointerEXT(GLint size, GLenum ty, GLsizei stride, GLsizei count, const void *ptr);
+
+void glNormalPointerEXT(GLenum ty, GLsizei stride, GLsizei count, const void *ptr);
+
+void glColorPointerEXT(GLint size, GLenum ty, GLsizei stride, GLsizei count, const void *ptr);
+
+void glTexCoordPointerEXT(GLint size, GLenum ty, GLsizei stride, GLsizei count, const void *ptr);
+
+void glEdgeFlagPointerEXT(GLsizei stride, GLsizei count, const GLboolean *ptr);
+
+void glIndexPointer(GLenum ty, GLsizei stride, const void *_ptr);
+
+void glIndexPointerEXT(GLenum ty, GLsizei stride, GLsizei count, const void *ptr);
+
+void glGetPointervEXT(GLenum pname, void **params);
+
+void glArrayElementEXT(GLint i);
+
+void glDrawArraysEXT(GLenum mode, GLint first, GLsizei count);
+
 void glRasterPos2s(GLshort x, GLshort y);
 
 void glRasterPos2sv(const GLshort *v);

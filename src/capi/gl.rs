@@ -1988,6 +1988,12 @@ pub extern "C" fn glRenderMode(mode: GLenum) -> GLint {
             // buffer's size, and `records` never holds more than that.
             unsafe { std::ptr::copy_nonoverlapping(records.as_ptr(), addr as *mut GLuint, records.len()) };
         }
+        if let Some((addr, values)) = r.feedback
+            && addr != 0
+        {
+            // SAFETY: as above, for glFeedbackBuffer's buffer.
+            unsafe { std::ptr::copy_nonoverlapping(values.as_ptr(), addr as *mut GLfloat, values.len()) };
+        }
         r.value
     })
 }
@@ -2010,4 +2016,98 @@ pub extern "C" fn glPopName() {
 #[unsafe(no_mangle)]
 pub extern "C" fn glLoadName(name: GLuint) {
     with_current((), |c| c.load_name(name));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glFeedbackBuffer(size: GLsizei, ty: GLenum, buffer: *mut GLfloat) {
+    // The address is kept as a number; glRenderMode writes the values there.
+    with_current((), |c| c.feedback_buffer(size, ty, buffer as usize));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPassThrough(token: GLfloat) {
+    with_current((), |c| c.pass_through(token));
+}
+
+// ------------------------------------------------ GL_EXT_vertex_array names
+
+/// The EXT names' `count` (elements the application promises not to change)
+/// must not be negative; otherwise it changes nothing.
+fn ext_count_ok(count: GLsizei) -> bool {
+    if count < 0 {
+        with_current((), |c| c.record_error(GlError::InvalidValue));
+        return false;
+    }
+    true
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertexPointerEXT(size: GLint, ty: GLenum, stride: GLsizei, count: GLsizei, ptr: *const c_void) {
+    if ext_count_ok(count) {
+        glVertexPointer(size, ty, stride, ptr)
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glNormalPointerEXT(ty: GLenum, stride: GLsizei, count: GLsizei, ptr: *const c_void) {
+    if ext_count_ok(count) {
+        glNormalPointer(ty, stride, ptr)
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glColorPointerEXT(size: GLint, ty: GLenum, stride: GLsizei, count: GLsizei, ptr: *const c_void) {
+    if ext_count_ok(count) {
+        glColorPointer(size, ty, stride, ptr)
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoordPointerEXT(size: GLint, ty: GLenum, stride: GLsizei, count: GLsizei, ptr: *const c_void) {
+    if ext_count_ok(count) {
+        glTexCoordPointer(size, ty, stride, ptr)
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEdgeFlagPointerEXT(stride: GLsizei, count: GLsizei, ptr: *const GLboolean) {
+    if ext_count_ok(count) {
+        glEdgeFlagPointer(stride, ptr.cast())
+    }
+}
+
+/// `glIndexPointer`: colour indices do nothing in RGBA mode (gerel's only
+/// mode), so the array is checked and not kept.
+#[unsafe(no_mangle)]
+pub extern "C" fn glIndexPointer(ty: GLenum, stride: GLsizei, _ptr: *const c_void) {
+    with_current((), |c| {
+        if !matches!(ty, GL_UNSIGNED_BYTE | GL_SHORT | GL_INT | GL_FLOAT | GL_DOUBLE) {
+            c.record_error(GlError::InvalidEnum);
+        } else if stride < 0 {
+            c.record_error(GlError::InvalidValue);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glIndexPointerEXT(ty: GLenum, stride: GLsizei, count: GLsizei, ptr: *const c_void) {
+    if ext_count_ok(count) {
+        glIndexPointer(ty, stride, ptr)
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetPointervEXT(pname: GLenum, params: *mut *mut c_void) {
+    // SAFETY: forwarded from the caller.
+    unsafe { super::buffers::glGetPointerv(pname, params) }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glArrayElementEXT(i: GLint) {
+    glArrayElement(i)
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glDrawArraysEXT(mode: GLenum, first: GLint, count: GLsizei) {
+    glDrawArrays(mode, first, count)
 }

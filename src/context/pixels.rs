@@ -251,6 +251,9 @@ impl Context {
         if width < 0 || height < 0 {
             return self.error.set(GlError::InvalidValue);
         }
+        if self.render_mode == GL_FEEDBACK {
+            return self.feedback_raster_token(GL_DRAW_PIXEL_TOKEN);
+        }
         if format == GL_COLOR_INDEX {
             return self.draw_color_index_pixels(width as usize, height as usize, ty, data);
         }
@@ -368,6 +371,9 @@ impl Context {
         {
             return self.error.set(GlError::InvalidOperation);
         }
+        if self.render_mode == GL_FEEDBACK {
+            return self.feedback_raster_token(GL_COPY_PIXEL_TOKEN);
+        }
         let (w, h) = (width as usize, height as usize);
         let fb = &self.framebuffer;
         let inside = |gx: i32, gy: i32| gx >= 0 && gy >= 0 && (gx as usize) < fb.width() && (gy as usize) < fb.height();
@@ -421,7 +427,9 @@ impl Context {
         }
         let (w, h) = (width as usize, height as usize);
         let needed = self.pixel_rect_bytes(width, height, GL_COLOR_INDEX, GL_BITMAP).unwrap_or(0);
-        if w > 0 && h > 0 && data.len() >= needed {
+        if self.render_mode == GL_FEEDBACK {
+            self.feedback_raster_token(GL_BITMAP_TOKEN);
+        } else if w > 0 && h > 0 && data.len() >= needed {
             // _mesa_Bitmap: the corner is floor(raster − origin + 1e-4).
             let x0 = (rp.window[0] + 0.0001 - xorig).floor() as i32;
             let y0 = (rp.window[1] + 0.0001 - yorig).floor() as i32;

@@ -1,6 +1,6 @@
-//! Selection (`glRenderMode(GL_SELECT)`): the name stack, hits from the
+//! Selection and feedback (`glRenderMode`): the name stack, hits from the
 //! primitives that survive clipping and culling, and hit records as Mesa's
-//! `select.c` writes them.
+//! `feedback.c` writes them; feedback's tokens and vertices.
 //!
 //! Records are kept here and copied into the application's buffer by the C
 //! entry point of `glRenderMode` (the buffer's contents are defined only once
@@ -59,13 +59,43 @@ impl Selection {
     }
 }
 
+/// The feedback state.
+#[derive(Clone, Debug, Default)]
+pub struct Feedback {
+    /// The application's buffer (`glFeedbackBuffer`): address and size in values.
+    pub buffer: (usize, usize),
+    /// `GL_FEEDBACK_BUFFER_TYPE`.
+    pub ty: u32,
+    layout: Option<crate::tnl::FeedbackLayout>,
+    /// Values written since feedback mode began (those past the size dropped).
+    values: Vec<f32>,
+    count: usize,
+}
+
+impl Feedback {
+    /// Append values (counted past the end of the buffer, as Mesa counts them).
+    pub fn write(&mut self, values: &[f32]) {
+        let room = self.buffer.1.saturating_sub(self.values.len());
+        self.values.extend_from_slice(&values[..values.len().min(room)]);
+        self.count += values.len();
+    }
+
+    /// What a vertex carries under the buffer's type.
+    pub fn layout(&self) -> crate::tnl::FeedbackLayout {
+        self.layout.unwrap_or(crate::tnl::FeedbackLayout { z: false, w: false, color: false, texture: false })
+    }
+}
+
 /// What leaving a render mode gives back: `glRenderMode`'s value, and the
 /// values to copy into the application's buffer at its address.
 pub struct RenderModeResult {
-    /// Hits (selection), or -1 when the buffer overflowed; 0 leaving GL_RENDER.
+    /// Hits (selection) or values (feedback), or -1 when the buffer
+    /// overflowed; 0 leaving GL_RENDER.
     pub value: i32,
-    /// The application's buffer address and the values for it.
+    /// The application's selection buffer address and the values for it.
     pub records: Option<(usize, Vec<u32>)>,
+    /// The application's feedback buffer address and the values for it.
+    pub feedback: Option<(usize, Vec<f32>)>,
 }
 
 impl Context {
@@ -85,7 +115,7 @@ impl Context {
 
     /// `glRenderMode`.
     pub fn set_render_mode(&mut self, mode: u32) -> RenderModeResult {
-        let none = RenderModeResult { value: 0, records: None };
+        let none = RenderModeResult { value: 0, records: None, feedback: None };
         if !self.outside_begin() {
             return none;
         }
@@ -94,9 +124,8 @@ impl Context {
             return none;
         }
         // As Mesa: entering a mode whose buffer was never given is an error,
-        // and the mode is entered all the same. Feedback has no buffer yet
-        // (no glFeedbackBuffer), so feedback mode only stops rasterization.
-        if (mode == GL_SELECT && self.selection.buffer.1 == 0) || mode == GL_FEEDBACK {
+        // and the mode is entered all the same.
+        if (mode == GL_SELECT && self.selection.buffer.1 == 0) || (mode == GL_FEEDBACK && self.feedback.buffer.1 == 0) {
             self.error.set(GlError::InvalidOperation);
         }
         let mut result = none;
@@ -108,8 +137,69 @@ impl Context {
             (s.count, s.hits) = (0, 0);
             s.names.clear();
         }
+        if self.render_mode == GL_FEEDBACK {
+            let f = &mut self.feedback;
+            result.value = if f.count > f.buffer.1 { -1 } else { f.count as i32 };
+            result.feedback = Some((f.buffer.0, std::mem::take(&mut f.values)));
+            f.count = 0;
+        }
         self.render_mode = mode;
         result
+    }
+
+    /// `glFeedbackBuffer`: `addr` is the buffer's address, kept as a number.
+    pub fn feedback_buffer(&mut self, size: i32, ty: u32, addr: usize) {
+        if !self.outside_begin() {
+            return;
+        }
+        if self.render_mode == GL_FEEDBACK {
+            return self.error.set(GlError::InvalidOperation);
+        }
+        if size < 0 || (addr == 0 && size > 0) {
+            return self.error.set(GlError::InvalidValue);
+        }
+        let layout = |z, w, color, texture| crate::tnl::FeedbackLayout { z, w, color, texture };
+        let layout = match ty {
+            GL_2D => layout(false, false, false, false),
+            GL_3D => layout(true, false, false, false),
+            GL_3D_COLOR => layout(true, false, true, false),
+            GL_3D_COLOR_TEXTURE => layout(true, false, true, true),
+            GL_4D_COLOR_TEXTURE => layout(true, true, true, true),
+            _ => return self.error.set(GlError::InvalidEnum),
+        };
+        self.feedback = Feedback { buffer: (addr, size as usize), ty, layout: Some(layout), ..Default::default() };
+    }
+
+    /// `glPassThrough`: a marker in the feedback buffer.
+    pub fn pass_through(&mut self, token: f32) {
+        compile!(self; |c| c.pass_through(token));
+        if self.outside_begin() && self.render_mode == GL_FEEDBACK {
+            self.feedback.write(&[GL_PASS_THROUGH_TOKEN as f32, token]);
+        }
+    }
+
+    /// In feedback mode, a pixel rectangle's or bitmap's token and the raster
+    /// position's vertex (when it is valid), as Mesa writes them.
+    pub(crate) fn feedback_raster_token(&mut self, token: u32) {
+        let rp = self.state.pixel.raster;
+        if self.render_mode != GL_FEEDBACK || !rp.valid {
+            return;
+        }
+        let l = self.feedback.layout();
+        let mut v = vec![token as f32, rp.window[0], rp.window[1]];
+        if l.z {
+            v.push(rp.window[2]);
+        }
+        if l.w {
+            v.push(rp.window[3]);
+        }
+        if l.color {
+            v.extend(rp.color);
+        }
+        if l.texture {
+            v.extend(rp.texcoords[0]);
+        }
+        self.feedback.write(&v);
     }
 
     /// Name-stack commands act only in selection mode, and first record a
@@ -172,6 +262,8 @@ impl Context {
             GL_NAME_STACK_DEPTH => vec![self.selection.names.len() as f64],
             GL_MAX_NAME_STACK_DEPTH => vec![MAX_NAME_STACK_DEPTH as f64],
             GL_SELECTION_BUFFER_SIZE => vec![self.selection.buffer.1 as f64],
+            GL_FEEDBACK_BUFFER_SIZE => vec![self.feedback.buffer.1 as f64],
+            GL_FEEDBACK_BUFFER_TYPE => vec![self.feedback.ty as f64],
             _ => return None,
         })
     }

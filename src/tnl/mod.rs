@@ -8,6 +8,7 @@ pub mod light;
 pub mod mathfn;
 pub mod texcoord;
 
+use crate::consts::{GL_LINE_RESET_TOKEN, GL_LINE_TOKEN, GL_POINT_TOKEN, GL_POLYGON_TOKEN};
 use crate::raster::fragment::FragmentOps;
 use crate::raster::framebuffer::Framebuffer;
 use crate::raster::line::draw_line;
@@ -148,8 +149,47 @@ pub fn select_depths(
     indexed: bool,
 ) -> Option<(f32, f32)> {
     let hits = std::cell::Cell::new(None);
-    draw_or_select(state, &Textures::default(), fb, mode, batch, indexed, Some(&hits));
+    draw_or_select(state, &Textures::default(), fb, mode, batch, indexed, Some(Capture::Select(&hits)));
     hits.get()
+}
+
+/// What a feedback vertex carries (`glFeedbackBuffer`'s type).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct FeedbackLayout {
+    /// Window z follows x and y (all but `GL_2D`).
+    pub z: bool,
+    /// Clip w follows (`GL_4D_COLOR_TEXTURE`).
+    pub w: bool,
+    /// The RGBA colour follows.
+    pub color: bool,
+    /// Unit 0's texture coordinates follow.
+    pub texture: bool,
+}
+
+/// Feedback mode's draw: nothing is rasterized; each primitive that
+/// survives clipping and culling is written as tokens and vertices (Mesa's
+/// feedback stage: triangles as `GL_POLYGON_TOKEN 3`, lines with
+/// `GL_LINE_RESET_TOKEN` where the stipple restarts).
+pub fn feedback(
+    state: &State,
+    fb: &mut Framebuffer,
+    mode: PrimitiveMode,
+    batch: &Batch,
+    indexed: bool,
+    layout: FeedbackLayout,
+) -> Vec<f32> {
+    let out = std::cell::RefCell::new(Vec::new());
+    draw_or_select(state, &Textures::default(), fb, mode, batch, indexed, Some(Capture::Feedback(&out, layout)));
+    out.into_inner()
+}
+
+/// Where selection and feedback put what a draw would have rasterized.
+#[derive(Clone, Copy)]
+enum Capture<'a> {
+    /// Selection: the depth range of the hits.
+    Select(&'a std::cell::Cell<Option<(f32, f32)>>),
+    /// Feedback: the values written, and what a vertex carries.
+    Feedback(&'a std::cell::RefCell<Vec<f32>>, FeedbackLayout),
 }
 
 fn draw_or_select(
@@ -159,7 +199,7 @@ fn draw_or_select(
     mode: PrimitiveMode,
     batch: &Batch,
     indexed: bool,
-    select: Option<&std::cell::Cell<Option<(f32, f32)>>>,
+    select: Option<Capture>,
 ) {
     let n = batch.vertices.len();
     if n == 0 {
@@ -167,11 +207,21 @@ fn draw_or_select(
     }
     let map = window_map(state, fb.height());
     let user = user_planes(state);
-    let shading = if select.is_some() { None } else { Shading::new(state, textures) };
-    let coords = shading
-        .as_ref()
-        .and_then(|s| s.texturing.as_ref())
-        .map(|t| TexCoordStage::new(state, &t.units.iter().map(|u| u.unit).collect::<Vec<_>>()));
+    let feedback = matches!(select, Some(Capture::Feedback(..)));
+    let shading = match select {
+        None => Shading::new(state, textures),
+        // Feedback carries unit 0's coordinates through clipping, untextured.
+        Some(Capture::Feedback(..)) => Some(Shading { texturing: None, fog: None }),
+        Some(Capture::Select(_)) => None,
+    };
+    let coords = if feedback {
+        Some(TexCoordStage::new(state, &[0]))
+    } else {
+        shading
+            .as_ref()
+            .and_then(|s| s.texturing.as_ref())
+            .map(|t| TexCoordStage::new(state, &t.units.iter().map(|u| u.unit).collect::<Vec<_>>()))
+    };
     // The transformed vertices go into a buffer kept from draw to draw: a
     // large batch would otherwise fault in fresh pages for them every frame.
     let mut verts = VERT_SCRATCH.with(|v| std::mem::take(&mut *v.borrow_mut()));
@@ -200,7 +250,7 @@ fn draw_verts(
     shading: Option<(&Shading, &std::cell::RefCell<Vec<Varyings>>)>,
     map: WindowMap,
     user: UserPlanes,
-    select: Option<&std::cell::Cell<Option<(f32, f32)>>>,
+    select: Option<Capture>,
 ) {
     let n = batch.vertices.len();
     let any_clipped = verts.iter().any(|v| v.mask != 0);
@@ -241,6 +291,7 @@ fn draw_verts(
         stipple_counter: std::cell::Cell::new(0),
         shading,
         select,
+        height: fb.height() as f32,
     };
     for (k, t) in prims.tris.iter().enumerate() {
         // Outlines restart the line stipple where draw's decomposition says:
@@ -452,8 +503,10 @@ struct DrawContext<'a> {
     /// Pixels of stipple pattern used since the primitive began (draw's
     /// stipple stage counter).
     stipple_counter: std::cell::Cell<u32>,
-    /// Selection mode: where the hits' depth range goes (nothing is drawn).
-    select: Option<&'a std::cell::Cell<Option<(f32, f32)>>>,
+    /// Selection or feedback: where what would be drawn goes instead.
+    select: Option<Capture<'a>>,
+    /// The window's height (feedback reports GL's y, from the bottom).
+    height: f32,
     /// Texturing and fog, if the draw has either, with its vertices'
     /// varyings (the clipper appends to them).
     shading: Option<(&'a Shading, &'a std::cell::RefCell<Vec<Varyings>>)>,
@@ -483,12 +536,15 @@ impl DrawContext<'_> {
 
     fn setup_triangle(&self, fb: &mut Framebuffer, tri: [&Vert; 3], edges: [bool; 3]) {
         let s = [&tri[0].screen, &tri[1].screen, &tri[2].screen];
-        if self.select.is_some() {
+        if let Some(capture) = self.select {
             // Culled triangles (zero-area ones too, when culling) make no hit.
             let (area, _) = fixed_area(s);
             let culling = self.facing.cull_front || self.facing.cull_back;
             if culling && (area == 0 || self.facing_culls(area)) {
                 return;
+            }
+            if let Capture::Feedback(out, layout) = capture {
+                return self.feedback_triangle(out, layout, tri, edges, area);
             }
             return s.iter().for_each(|v| self.hit(v.z));
         }
@@ -569,6 +625,13 @@ impl DrawContext<'_> {
         if a.clip[3] <= 0.0 || b.clip[3] <= 0.0 {
             return;
         }
+        if let Some(Capture::Feedback(out, layout)) = self.select {
+            // Mesa's feedback stage marks a reset only where draw's unfilled
+            // stage restarts the stipple (outlines), never for lines.
+            out.borrow_mut().push(GL_LINE_TOKEN as f32);
+            self.feedback_vertex(out, layout, &a);
+            return self.feedback_vertex(out, layout, &b);
+        }
         if self.select.is_some() {
             self.hit(a.screen.z);
             return self.hit(b.screen.z);
@@ -580,8 +643,74 @@ impl DrawContext<'_> {
 
     /// Selection: a vertex at window depth `z` of a primitive inside the clip volume.
     fn hit(&self, z: f32) {
-        if let Some(sel) = self.select {
+        if let Some(Capture::Select(sel)) = self.select {
             sel.set(Some(sel.get().map_or((z, z), |(lo, hi)| (lo.min(z), hi.max(z)))));
+        }
+    }
+
+    /// Feedback of one vertex: window x, y (GL's, from the bottom), z, clip
+    /// w, the colour its face is lit with, unit 0's texture coordinates.
+    fn feedback_vertex(&self, out: &std::cell::RefCell<Vec<f32>>, layout: FeedbackLayout, v: &Vert) {
+        let mut o = out.borrow_mut();
+        let s = &v.screen;
+        o.extend([s.x, self.height - s.y]);
+        if layout.z {
+            o.push(s.z);
+        }
+        if layout.w {
+            o.push(v.clip[3]);
+        }
+        if layout.color {
+            o.extend(s.color);
+        }
+        if layout.texture {
+            let t = self.shading.map_or([0.0, 0.0, 0.0, 1.0], |(_, vs)| vs.borrow()[v.attr as usize].tex[0]);
+            o.extend(t);
+        }
+    }
+
+    /// Feedback of a triangle: as a polygon when filled, else its outline's
+    /// lines or its points (the edges Mesa's unfilled stage draws).
+    fn feedback_triangle(
+        &self,
+        out: &std::cell::RefCell<Vec<f32>>,
+        layout: FeedbackLayout,
+        tri: [&Vert; 3],
+        edges: [bool; 3],
+        area: i64,
+    ) {
+        let mode = if self.polygon_mode == [PolygonMode::Fill; 2] {
+            PolygonMode::Fill
+        } else {
+            self.polygon_mode[usize::from(!is_front(area, &self.facing))]
+        };
+        match mode {
+            PolygonMode::Fill => {
+                out.borrow_mut().extend([GL_POLYGON_TOKEN as f32, 3.0]);
+                for v in tri {
+                    self.feedback_vertex(out, layout, v);
+                }
+            }
+            PolygonMode::Line => {
+                // An outline that restarts the stipple starts with a reset token.
+                for k in [2, 0, 1] {
+                    if edges[k] && tri[k].edge {
+                        let token = if self.stipple_counter.get() == 0 { GL_LINE_RESET_TOKEN } else { GL_LINE_TOKEN };
+                        self.stipple_counter.set(1);
+                        out.borrow_mut().push(token as f32);
+                        self.feedback_vertex(out, layout, tri[k]);
+                        self.feedback_vertex(out, layout, tri[(k + 1) % 3]);
+                    }
+                }
+            }
+            PolygonMode::Point => {
+                for k in 0..3 {
+                    if edges[k] && tri[k].edge {
+                        out.borrow_mut().push(GL_POINT_TOKEN as f32);
+                        self.feedback_vertex(out, layout, tri[k]);
+                    }
+                }
+            }
         }
     }
 
@@ -651,6 +780,10 @@ impl DrawContext<'_> {
         // Outside near, far or a user plane: gone (x and y by the region).
         if v.mask & !0b1111 != 0 || v.clip[3].is_nan() || v.clip[3] <= 0.0 {
             return;
+        }
+        if let Some(Capture::Feedback(out, layout)) = self.select {
+            out.borrow_mut().push(GL_POINT_TOKEN as f32);
+            return self.feedback_vertex(out, layout, v);
         }
         if self.select.is_some() {
             return self.hit(v.screen.z);

@@ -614,6 +614,45 @@ static void selection_and_objects(void) {
     glRenderMode(0x1234);
     err("glRenderMode(bad mode)");
 
+    /* Feedback: a triangle, one crossing the near plane (clipped), a line
+     * strip, points, a pass-through marker and a bitmap's raster position. */
+    GLfloat fbuf[256];
+    memset(fbuf, 0, sizeof fbuf);
+    glFeedbackBuffer(256, GL_3D_COLOR_TEXTURE, fbuf);
+    glRenderMode(GL_FEEDBACK);
+    glColor4f(0.1f, 0.2f, 0.3f, 0.4f);
+    glTexCoord4f(1, 2, 3, 4);
+    glBegin(GL_TRIANGLES);
+    glVertex3f(5, 5, 0.5f); glVertex3f(20, 5, -0.5f); glVertex3f(5, 20, 0.0f);
+    glColor3f(1, 0, 0);
+    glVertex3f(30, 5, 0.5f); glVertex3f(40, 5, 3.0f); glVertex3f(30, 20, 0.5f);
+    glEnd();
+    glPassThrough(42.0f);
+    glBegin(GL_LINE_STRIP);
+    glVertex2f(1, 1); glVertex2f(10, 3); glVertex2f(12, 9);
+    glEnd();
+    glBegin(GL_POINTS);
+    glVertex2f(3, 4);
+    glEnd();
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glBegin(GL_QUADS);
+    glVertex2f(2, 2); glVertex2f(9, 2); glVertex2f(9, 9); glVertex2f(2, 9);
+    glEnd();
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glRasterPos2f(8, 9);
+    glBitmap(0, 0, 0, 0, 1, 1, NULL);
+    GLint fcount = glRenderMode(GL_RENDER);
+    printf("%-40s %d\n", "feedback values", fcount);
+    for (int i = 0; i < fcount && i < 256; i++) printf("%-40s %d %.4f\n", "feedback value", i, fbuf[i]);
+    glFeedbackBuffer(4, GL_2D, fbuf);
+    glRenderMode(GL_FEEDBACK);
+    glBegin(GL_TRIANGLES);
+    glVertex2f(5, 5); glVertex2f(20, 5); glVertex2f(5, 20);
+    glEnd();
+    printf("%-40s %d\n", "feedback overflow", glRenderMode(GL_RENDER));
+    glFeedbackBuffer(4, 0x1234, fbuf);
+    err("glFeedbackBuffer(bad type)");
+
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ZERO);
     glBlendEquationSeparate(GL_FUNC_SUBTRACT, GL_MAX);
     glBlendColor(0.25f, 2.0f, -1.0f, 0.5f);
