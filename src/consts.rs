@@ -951,3 +951,8 @@ pub const GL_STENCIL_INDEX4: GLenum = 0x8D47;
 pub const GL_STENCIL_INDEX8: GLenum = 0x8D48;
 pub const GL_STENCIL_INDEX16: GLenum = 0x8D49;
 pub const GL_INVALID_FRAMEBUFFER_OPERATION: GLenum = 0x0506;
+
+// GL_EXT_packed_depth_stencil (GL 3.0 names)
+pub const GL_DEPTH_STENCIL: GLenum = 0x84F9;
+pub const GL_UNSIGNED_INT_24_8: GLenum = 0x84FA;
+pub const GL_DEPTH24_STENCIL8: GLenum = 0x88F0;

@@ -29,6 +29,9 @@ pub enum RenderbufferKind {
     Depth(u8),
     /// Stencil.
     Stencil,
+    /// 24-bit depth and 8-bit stencil (GL_EXT_packed_depth_stencil), for
+    /// the depth and the stencil attachment both.
+    DepthStencil,
 }
 
 impl RenderbufferKind {
@@ -38,6 +41,7 @@ impl RenderbufferKind {
             GL_DEPTH_COMPONENT16 => RenderbufferKind::Depth(16),
             GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT24 => RenderbufferKind::Depth(24),
             GL_DEPTH_COMPONENT32 => RenderbufferKind::Depth(32),
+            GL_DEPTH_STENCIL | GL_DEPTH24_STENCIL8 => RenderbufferKind::DepthStencil,
             GL_STENCIL_INDEX | GL_STENCIL_INDEX1 | GL_STENCIL_INDEX4 | GL_STENCIL_INDEX8 | GL_STENCIL_INDEX16 => {
                 RenderbufferKind::Stencil
             }
@@ -242,7 +246,9 @@ impl FramebufferObjects {
             let Some(info) = self.image_info(a, textures) else { return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT };
             let fits = matches!(
                 (k, info.kind),
-                (0, RenderbufferKind::Color(_)) | (1, RenderbufferKind::Depth(_)) | (2, RenderbufferKind::Stencil)
+                (0, RenderbufferKind::Color(_))
+                    | (1, RenderbufferKind::Depth(_) | RenderbufferKind::DepthStencil)
+                    | (2, RenderbufferKind::Stencil | RenderbufferKind::DepthStencil)
             );
             if !fits || info.width == 0 || info.height == 0 {
                 return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
@@ -281,6 +287,7 @@ impl FramebufferObjects {
         let (w, h) = (w.max(1), h.max(1));
         let depth_bits = match infos[1].map(|i| i.kind) {
             Some(RenderbufferKind::Depth(bits)) => bits,
+            Some(RenderbufferKind::DepthStencil) => 24,
             _ => 0,
         };
         let stencil_bits = if infos[2].is_some() { 8 } else { 0 };
@@ -400,6 +407,7 @@ impl FramebufferObjects {
             }
             Some(RenderbufferKind::Depth(bits)) => [0, 0, 0, 0, bits as i32, 0],
             Some(RenderbufferKind::Stencil) => [0, 0, 0, 0, 0, 8],
+            Some(RenderbufferKind::DepthStencil) => [0, 0, 0, 0, 24, 8],
             None => [0; 6],
         }
     }

@@ -1810,6 +1810,12 @@ typedef float GLclampf;
 
 #define GL_INVALID_FRAMEBUFFER_OPERATION 1286
 
+#define GL_DEPTH_STENCIL 34041
+
+#define GL_UNSIGNED_INT_24_8 34042
+
+#define GL_DEPTH24_STENCIL8 35056
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus

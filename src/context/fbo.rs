@@ -438,8 +438,16 @@ impl Context {
             width: width as usize,
             height: height as usize,
             color: if matches!(kind, RenderbufferKind::Color(_)) { vec![[0; 4]; n] } else { Vec::new() },
-            depth: if matches!(kind, RenderbufferKind::Depth(_)) { vec![0; n] } else { Vec::new() },
-            stencil: if kind == RenderbufferKind::Stencil { vec![0; n] } else { Vec::new() },
+            depth: if matches!(kind, RenderbufferKind::Depth(_) | RenderbufferKind::DepthStencil) {
+                vec![0; n]
+            } else {
+                Vec::new()
+            },
+            stencil: if matches!(kind, RenderbufferKind::Stencil | RenderbufferKind::DepthStencil) {
+                vec![0; n]
+            } else {
+                Vec::new()
+            },
         };
         self.fbos.renderbuffers.insert(name, rb);
         self.fbo_changed();

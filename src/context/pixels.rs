@@ -7,9 +7,13 @@ use crate::consts::*;
 use crate::raster::fragment::FragmentOps;
 use crate::raster::pixels::{PixelWriter, dest_range, source_index};
 use crate::raster::shading::Shading;
+use crate::state::enums::CompareFunc;
 use crate::state::error::GlError;
 use crate::state::pixel::MAX_PIXEL_MAP_TABLE;
 use crate::texture::unpack::{ClientFormat, ClientType, Layout, unpack_indices, unpack_rgba_f32, unpack_rgba8};
+
+/// `GL_UNSIGNED_INT_24_8`'s element: one 32-bit word, depth above stencil.
+const UINT_24_8: ClientType = ClientType::Plain { bytes: 4, signed: false, float: false };
 use crate::tnl;
 
 /// What a pixel rectangle holds.
@@ -189,6 +193,12 @@ impl Context {
             let last = (ps.unpack_skip_pixels as usize % 8 + width as usize).div_ceil(8);
             return Some(if height == 0 { 0 } else { skip + (height as usize - 1) * stride + last });
         }
+        if format == GL_DEPTH_STENCIL {
+            let t = (ty == GL_UNSIGNED_INT_24_8).then_some(UINT_24_8)?;
+            return Some(
+                Layout::unpack(ps, width as usize, ClientFormat::Red, t).span(width as usize, height as usize),
+            );
+        }
         let (f, t) = (pixel_format(format)?, ClientType::from_gl(ty)?);
         Some(Layout::unpack(ps, width as usize, f, t).span(width as usize, height as usize))
     }
@@ -257,6 +267,9 @@ impl Context {
         if format == GL_COLOR_INDEX {
             return self.draw_color_index_pixels(width as usize, height as usize, ty, data);
         }
+        if format == GL_DEPTH_STENCIL {
+            return self.draw_depth_stencil_pixels(width as usize, height as usize, ty, data);
+        }
         let (Some(f), Some(t)) = (pixel_format(format), ClientType::from_gl(ty)) else {
             return self.error.set(GlError::InvalidEnum);
         };
@@ -304,6 +317,35 @@ impl Context {
     /// `GL_BITMAP`, or a value) shifted and offset, then to RGBA by the
     /// `I_TO_R/G/B/A` maps, masked to their size, with no RGBA scale, bias or
     /// map after (Mesa's `_mesa_unpack_color_index_to_rgba_float`).
+    /// `glDrawPixels(GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8)`
+    /// (GL_EXT_packed_depth_stencil): the depth values drawn as a depth
+    /// rectangle, then the stencil values as a stencil one.
+    fn draw_depth_stencil_pixels(&mut self, w: usize, h: usize, ty: u32, data: &[u8]) {
+        if ty != GL_UNSIGNED_INT_24_8 {
+            return self.error.set(GlError::InvalidEnum);
+        }
+        if self.framebuffer.depth_bits == 0 || self.framebuffer.stencil_bits == 0 {
+            return self.error.set(GlError::InvalidOperation);
+        }
+        let layout = Layout::unpack(&self.state.pixel_store, w, ClientFormat::Red, UINT_24_8);
+        if data.len() < layout.span(w, h) {
+            return self.error.set(GlError::InvalidOperation);
+        }
+        let words = unpack_indices(data, &layout, w, h, UINT_24_8);
+        let [scale, bias] = self.state.pixel.transfer.depth;
+        let depth = words.iter().map(|&v| ((v >> 8) as f32 / 16_777_215.0 * scale + bias).clamp(0.0, 1.0)).collect();
+        // Mesa writes the depth values straight in (a depth test or mask off
+        // does not stop them, nor do the alpha and stencil tests).
+        let r = &mut self.state.raster;
+        let saved = (r.depth_test, r.depth_func, r.depth_mask, r.alpha_test, r.stencil_test);
+        (r.depth_test, r.depth_func, r.depth_mask, r.alpha_test, r.stencil_test) =
+            (true, CompareFunc::Always, true, false, false);
+        self.write_rect(w, h, &Rect::Depth(depth));
+        let r = &mut self.state.raster;
+        (r.depth_test, r.depth_func, r.depth_mask, r.alpha_test, r.stencil_test) = saved;
+        self.write_rect(w, h, &Rect::Stencil(words.iter().map(|&v| v & 0xff).collect()));
+    }
+
     fn draw_color_index_pixels(&mut self, w: usize, h: usize, ty: u32, data: &[u8]) {
         match self.color_index_rgba(w, h, ty, data) {
             Ok(colors) => self.write_rect(w, h, &Rect::Color(colors)),
@@ -359,6 +401,14 @@ impl Context {
         compile!(self; |c| c.copy_pixels(x, y, width, height, ty));
         if !self.outside_begin() {
             return;
+        }
+        if ty == GL_DEPTH_STENCIL {
+            // GL_EXT_packed_depth_stencil: both, each read before it is written.
+            if self.framebuffer.depth_bits == 0 || self.framebuffer.stencil_bits == 0 {
+                return self.error.set(GlError::InvalidOperation);
+            }
+            self.copy_pixels(x, y, width, height, GL_DEPTH);
+            return self.copy_pixels(x, y, width, height, GL_STENCIL);
         }
         if !matches!(ty, GL_COLOR | GL_DEPTH | GL_STENCIL) {
             return self.error.set(GlError::InvalidEnum);

@@ -15,6 +15,20 @@ enum Source {
     Color(ClientFormat),
     Depth,
     Stencil,
+    /// GL_EXT_packed_depth_stencil: depth in the top 24 bits, stencil below.
+    DepthStencil,
+}
+
+/// The one type `GL_DEPTH_STENCIL` is read as: one 32-bit element per pixel.
+const UINT_24_8: ClientType = ClientType::Plain { bytes: 4, signed: false, float: false };
+
+/// A readback's format and type (`GL_DEPTH_STENCIL` only as `GL_UNSIGNED_INT_24_8`).
+fn source_and_type(format: u32, ty: u32) -> Option<(Source, ClientType)> {
+    match (format, ty) {
+        (GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8) => Some((Source::DepthStencil, UINT_24_8)),
+        (GL_DEPTH_STENCIL, _) => None,
+        _ => Some((Source::from_gl(format)?, ClientType::from_gl(ty)?)),
+    }
 }
 
 impl Source {
@@ -103,7 +117,7 @@ impl Context {
     /// Bytes `glReadPixels` writes for a `width`×`height` read under the pack
     /// state, or `None` for a format or type it rejects.
     pub fn read_pixels_size(&self, width: i32, height: i32, format: u32, ty: u32) -> Option<usize> {
-        let (src, t) = (Source::from_gl(format)?, ClientType::from_gl(ty)?);
+        let (src, t) = source_and_type(format, ty)?;
         if width <= 0 || height <= 0 {
             return Some(0);
         }
@@ -127,7 +141,7 @@ impl Context {
 
     #[allow(clippy::too_many_arguments)]
     fn read_pixels_from(&mut self, x: i32, y: i32, width: i32, height: i32, format: u32, ty: u32, out: &mut [u8]) {
-        let (Some(src), Some(t)) = (Source::from_gl(format), ClientType::from_gl(ty)) else {
+        let Some((src, t)) = source_and_type(format, ty) else {
             return self.error.set(GlError::InvalidEnum);
         };
         if width < 0 || height < 0 {
@@ -141,6 +155,7 @@ impl Context {
         if !packed_ok
             || (src == Source::Depth && self.framebuffer.depth_bits == 0)
             || (src == Source::Stencil && self.framebuffer.stencil_bits == 0)
+            || (src == Source::DepthStencil && (self.framebuffer.depth_bits == 0 || self.framebuffer.stencil_bits == 0))
         {
             return self.error.set(GlError::InvalidOperation);
         }
@@ -175,6 +190,10 @@ impl Context {
                         }
                     }
                     Source::Stencil => write_value(out, at, fb.stencil[idx] as f64, t, true),
+                    Source::DepthStencil => {
+                        let v = (fb.depth[idx] << 8) | fb.stencil[idx] as u32;
+                        out[at..at + 4].copy_from_slice(&v.to_ne_bytes());
+                    }
                     Source::Color(f) => {
                         let p = plane[idx];
                         let n = |k: usize| p[k] as f32 * (1.0 / 255.0);

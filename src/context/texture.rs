@@ -154,9 +154,8 @@ impl Context {
     /// (`depth` is `None` for 1D and 2D images), or `None` for arguments the
     /// command will reject anyway.
     pub fn tex_image_bytes(&self, width: i32, height: i32, depth: Option<i32>, format: u32, ty: u32) -> Option<usize> {
-        if format == GL_COLOR_INDEX && depth.is_none() {
-            let t = if ty == GL_BITMAP { ty } else { ClientType::from_gl(ty).map(|_| ty)? };
-            return self.pixel_rect_bytes(width, height, GL_COLOR_INDEX, t);
+        if matches!(format, GL_COLOR_INDEX | GL_DEPTH_STENCIL) && depth.is_none() {
+            return self.pixel_rect_bytes(width, height, format, ty);
         }
         let f = if format == GL_DEPTH_COMPONENT { ClientFormat::Red } else { ClientFormat::from_gl(format)? };
         let t = ClientType::from_gl(ty)?;
@@ -202,10 +201,8 @@ impl Context {
         if !self.outside_begin() {
             return;
         }
-        if let Some(rgba) = self.color_index_upload(a, data) {
-            return self.with_plain_rgba(|c| {
-                c.tex_image(TexImageArgs { format: GL_RGBA, ty: GL_UNSIGNED_BYTE, ..a }, rgba.as_deref())
-            });
+        if let Some((plain, converted)) = self.converted_upload(a, data) {
+            return self.with_plain_rgba(|c| c.tex_image(plain, converted.as_deref()));
         }
         // A framebuffer object may be drawing into this texture.
         self.fbo_flush();
@@ -336,23 +333,41 @@ impl Context {
         Some((texels, depth))
     }
 
-    /// A colour-index upload (1D and 2D) turned into RGBA bytes, tightly
-    /// packed (`Some(None)` when it has no data); `None` when the upload is
-    /// not one, or was refused (its error recorded).
-    fn color_index_upload(&mut self, a: TexImageArgs, data: Option<&[u8]>) -> Option<Option<Vec<u8>>> {
-        if a.format != GL_COLOR_INDEX || matches!(a.target, GL_TEXTURE_3D | GL_PROXY_TEXTURE_3D) {
-            return None;
-        }
+    /// An upload whose client data gerel converts before unpacking: colour
+    /// indices (1D and 2D) become RGBA bytes, `GL_DEPTH_STENCIL` words
+    /// (GL_EXT_packed_depth_stencil) depth floats, both tightly packed. The
+    /// request to make instead, and its data (`None` when it has none);
+    /// `None` when the upload is not one, or was refused (its error recorded:
+    /// the caller goes on to refuse the format, and that error stays).
+    fn converted_upload(&mut self, a: TexImageArgs, data: Option<&[u8]>) -> Option<(TexImageArgs, Option<Vec<u8>>)> {
         let (w, h) = (a.size[0].max(0) as usize, a.size[1].max(0) as usize);
-        let Some(data) = data else { return Some(None) };
-        match self.color_index_rgba(w, h, a.ty, data) {
-            Ok(colors) => Some(Some(colors.iter().flat_map(|c| c.map(float_to_unorm8)).collect())),
-            Err(e) => {
-                // Refused: the caller goes on to refuse GL_COLOR_INDEX as a
-                // texel format, and this error is the one recorded.
-                self.error.set(e);
-                None
+        let three_d = matches!(a.target, GL_TEXTURE_3D | GL_PROXY_TEXTURE_3D);
+        match a.format {
+            GL_COLOR_INDEX if !three_d => {
+                let plain = TexImageArgs { format: GL_RGBA, ty: GL_UNSIGNED_BYTE, ..a };
+                let Some(data) = data else { return Some((plain, None)) };
+                match self.color_index_rgba(w, h, a.ty, data) {
+                    Ok(colors) => Some((plain, Some(colors.iter().flat_map(|c| c.map(float_to_unorm8)).collect()))),
+                    Err(e) => {
+                        self.error.set(e);
+                        None
+                    }
+                }
             }
+            GL_DEPTH_STENCIL if !three_d && a.ty == GL_UNSIGNED_INT_24_8 => {
+                let plain = TexImageArgs { format: GL_DEPTH_COMPONENT, ty: GL_FLOAT, ..a };
+                let Some(data) = data else { return Some((plain, None)) };
+                let word = ClientType::Plain { bytes: 4, signed: false, float: false };
+                let layout = Layout::unpack(&self.state.pixel_store, w, ClientFormat::Red, word);
+                if data.len() < layout.span(w, h) {
+                    self.error.set(GlError::InvalidOperation);
+                    return None;
+                }
+                let words = crate::texture::unpack::unpack_indices(data, &layout, w, h, word);
+                let depth = words.iter().flat_map(|&v| ((v >> 8) as f32 / 16_777_215.0).to_ne_bytes()).collect();
+                Some((plain, Some(depth)))
+            }
+            _ => None,
         }
     }
 
@@ -398,11 +413,9 @@ impl Context {
         if !self.outside_begin() {
             return;
         }
-        if let Some(rgba) = self.color_index_upload(a, Some(data)) {
-            let rgba = rgba.unwrap_or_default();
-            return self.with_plain_rgba(|c| {
-                c.tex_sub_image(TexImageArgs { format: GL_RGBA, ty: GL_UNSIGNED_BYTE, ..a }, &rgba)
-            });
+        if let Some((plain, converted)) = self.converted_upload(a, Some(data)) {
+            let converted = converted.unwrap_or_default();
+            return self.with_plain_rgba(|c| c.tex_sub_image(plain, &converted));
         }
         self.fbo_flush();
         self.fbo_changed();
@@ -714,7 +727,10 @@ impl Context {
             GL_TEXTURE_LUMINANCE_SIZE => sizes[4],
             GL_TEXTURE_INTENSITY_SIZE => sizes[5],
             GL_TEXTURE_DEPTH_SIZE => img.map_or(0, |i| if let BaseFormat::Depth(b) = i.base { b as i32 } else { 0 }),
-            GL_TEXTURE_STENCIL_SIZE | GL_TEXTURE_COMPRESSED => 0,
+            GL_TEXTURE_STENCIL_SIZE => img.map_or(0, |i| {
+                if matches!(i.internal_format as u32, GL_DEPTH_STENCIL | GL_DEPTH24_STENCIL8) { 8 } else { 0 }
+            }),
+            GL_TEXTURE_COMPRESSED => 0,
             GL_TEXTURE_DEPTH => {
                 img.map_or(0, |i| if t == Target::Texture3D { i.slices as i32 + 2 * i.border } else { 1 })
             }

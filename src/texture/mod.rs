@@ -125,7 +125,9 @@ impl BaseFormat {
             GL_COMPRESSED_RGB => BaseFormat::Rgb,
             GL_COMPRESSED_RGBA => BaseFormat::Rgba,
             GL_DEPTH_COMPONENT16 => BaseFormat::Depth(16),
-            GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT24 => BaseFormat::Depth(24),
+            // GL_EXT_packed_depth_stencil's formats sample as their depth (the
+            // stencil values are not kept: textures do not sample them).
+            GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT24 | GL_DEPTH_STENCIL | GL_DEPTH24_STENCIL8 => BaseFormat::Depth(24),
             GL_DEPTH_COMPONENT32 => BaseFormat::Depth(32),
             _ => return None,
         })

@@ -653,6 +653,25 @@ static void selection_and_objects(void) {
     glFeedbackBuffer(4, 0x1234, fbuf);
     err("glFeedbackBuffer(bad type)");
 
+    /* GL_EXT_packed_depth_stencil on the window's buffers. */
+    glClearDepth(0.375);
+    glClearStencil(0x5a);
+    glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    GLuint ds[8 * 4];
+    glReadPixels(0, 0, 8, 4, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, ds);
+    printf("%-40s %08x %08x\n", "depth-stencil words", ds[0], ds[31]);
+    for (int i = 0; i < 32; i++) ds[i] = ((GLuint)(i * 400000) << 8) | (GLuint)i;
+    glWindowPos2i(2, 3);
+    glDisable(GL_DEPTH_TEST);
+    glDrawPixels(8, 4, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, ds);
+    err("glDrawPixels(GL_DEPTH_STENCIL)");
+    glCopyPixels(2, 3, 4, 2, GL_DEPTH_STENCIL);
+    err("glCopyPixels(GL_DEPTH_STENCIL)");
+    glReadPixels(0, 0, 8, 4, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, ds);
+    printf("%-40s %08lx\n", "depth-stencil after draw and copy", checksum((GLubyte *)ds, sizeof ds));
+    glReadPixels(0, 0, 8, 4, GL_DEPTH_STENCIL, GL_FLOAT, ds);
+    err("glReadPixels(GL_DEPTH_STENCIL, GL_FLOAT)");
+
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ZERO);
     glBlendEquationSeparate(GL_FUNC_SUBTRACT, GL_MAX);
     glBlendColor(0.25f, 2.0f, -1.0f, 0.5f);
