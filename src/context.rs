@@ -35,6 +35,7 @@ macro_rules! compile {
 }
 
 mod buffers;
+mod eval;
 mod fbo;
 mod pixels;
 mod readback;
@@ -162,6 +163,8 @@ pub struct Context {
     selection: select::Selection,
     /// Feedback mode's buffer and values.
     feedback: select::Feedback,
+    /// The evaluators' maps (`glMap1`, `glMap2`).
+    eval_maps: crate::eval::Maps,
     /// The window's framebuffer while a framebuffer object is drawn into.
     window: Option<Box<fbo::WindowFramebuffer>>,
     /// The bound framebuffer object's images changed since `framebuffer`
@@ -193,6 +196,7 @@ impl Context {
             render_mode: GL_RENDER,
             selection: Default::default(),
             feedback: Default::default(),
+            eval_maps: Default::default(),
             window: None,
             fbo_stale: false,
             error: ErrorFlag::default(),
@@ -632,6 +636,13 @@ impl Context {
                 s.restore_stored_cap(saved, cap);
             }
         }
+        if has(GL_EVAL_BIT) {
+            s.eval_grid = saved.eval_grid;
+            let caps = (0..9u32).flat_map(|k| [GL_MAP1_COLOR_4 + k, GL_MAP2_COLOR_4 + k]).chain([GL_AUTO_NORMAL]);
+            for cap in caps {
+                s.restore_stored_cap(saved, cap);
+            }
+        }
         if has(GL_FOG_BIT) {
             s.fog = saved.fog;
         }
@@ -941,6 +952,7 @@ impl Context {
             p if self.texture_get(p).is_some() => self.texture_get(p).unwrap_or_default(),
             p if self.fbo_get(p).is_some() => self.fbo_get(p).unwrap_or_default(),
             p if self.select_get(p).is_some() => self.select_get(p).unwrap_or_default(),
+            p if self.eval_get(p).is_some() => self.eval_get(p).unwrap_or_default(),
             p if self.pixel_get(p).is_some() => self.pixel_get(p).unwrap_or_default(),
             p if self.buffer_get(p).is_some() => self.buffer_get(p).unwrap_or_default(),
             p => match (Capability::try_from(p), ClientArray::try_from(p)) {

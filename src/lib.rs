@@ -23,6 +23,7 @@ pub mod capi;
 pub mod consts;
 pub mod context;
 pub mod convert;
+pub mod eval;
 pub mod fbo;
 pub mod gl;
 pub mod glu;

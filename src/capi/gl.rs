@@ -2111,3 +2111,218 @@ pub extern "C" fn glArrayElementEXT(i: GLint) {
 pub extern "C" fn glDrawArraysEXT(mode: GLenum, first: GLint, count: GLsizei) {
     glDrawArrays(mode, first, count)
 }
+
+// ---------------------------------------------------------------- evaluators
+
+/// The control points a `glMap1`/`glMap2` call reads: `count` values of
+/// type `T` at `points` (none when the arguments will be refused anyway).
+unsafe fn map_points<T: Copy + Into<f64>>(points: *const T, count: Option<usize>) -> Vec<f32> {
+    match count {
+        // SAFETY: the application passes the points its orders and strides describe.
+        Some(n) => unsafe { slice(points, n) }.map_or(Vec::new(), |p| p.iter().map(|&v| v.into() as f32).collect()),
+        None => Vec::new(),
+    }
+}
+
+/// Values a curve map's points span: `(order − 1)·stride + dim`.
+fn map1_count(target: GLenum, stride: GLint, order: GLint) -> Option<usize> {
+    let (kind, 1) = crate::eval::target_kind(target)? else { return None };
+    let dim = crate::eval::dims(kind);
+    (order >= 1 && order as usize <= crate::eval::MAX_EVAL_ORDER && stride >= dim as i32)
+        .then(|| (order as usize - 1) * stride as usize + dim)
+}
+
+/// Values a surface map's points span.
+fn map2_count(target: GLenum, ustride: GLint, uorder: GLint, vstride: GLint, vorder: GLint) -> Option<usize> {
+    let (kind, 2) = crate::eval::target_kind(target)? else { return None };
+    let dim = crate::eval::dims(kind) as i32;
+    let max = crate::eval::MAX_EVAL_ORDER as i32;
+    let ok = (1..=max).contains(&uorder) && (1..=max).contains(&vorder) && ustride >= dim && vstride >= dim;
+    ok.then(|| ((uorder - 1) * ustride + (vorder - 1) * vstride + dim) as usize)
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMap1f(
+    target: GLenum,
+    u1: GLfloat,
+    u2: GLfloat,
+    stride: GLint,
+    order: GLint,
+    points: *const GLfloat,
+) {
+    // SAFETY: forwarded from the caller.
+    let p = unsafe { map_points(points, map1_count(target, stride, order)) };
+    with_current((), |c| c.map1(target, u1, u2, stride, order, &p));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMap1d(
+    target: GLenum,
+    u1: GLdouble,
+    u2: GLdouble,
+    stride: GLint,
+    order: GLint,
+    points: *const GLdouble,
+) {
+    // SAFETY: forwarded from the caller.
+    let p = unsafe { map_points(points, map1_count(target, stride, order)) };
+    with_current((), |c| c.map1(target, u1 as f32, u2 as f32, stride, order, &p));
+}
+
+#[unsafe(no_mangle)]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn glMap2f(
+    target: GLenum,
+    u1: GLfloat,
+    u2: GLfloat,
+    ustride: GLint,
+    uorder: GLint,
+    v1: GLfloat,
+    v2: GLfloat,
+    vstride: GLint,
+    vorder: GLint,
+    points: *const GLfloat,
+) {
+    // SAFETY: forwarded from the caller.
+    let p = unsafe { map_points(points, map2_count(target, ustride, uorder, vstride, vorder)) };
+    with_current((), |c| c.map2(target, [u1, u2], ustride, uorder, [v1, v2], vstride, vorder, &p));
+}
+
+#[unsafe(no_mangle)]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn glMap2d(
+    target: GLenum,
+    u1: GLdouble,
+    u2: GLdouble,
+    ustride: GLint,
+    uorder: GLint,
+    v1: GLdouble,
+    v2: GLdouble,
+    vstride: GLint,
+    vorder: GLint,
+    points: *const GLdouble,
+) {
+    // SAFETY: forwarded from the caller.
+    let p = unsafe { map_points(points, map2_count(target, ustride, uorder, vstride, vorder)) };
+    let (u, v) = ([u1 as f32, u2 as f32], [v1 as f32, v2 as f32]);
+    with_current((), |c| c.map2(target, u, ustride, uorder, v, vstride, vorder, &p));
+}
+
+/// Write a `glGetMap` answer through `write`.
+fn get_map(target: GLenum, query: GLenum, mut write: impl FnMut(usize, f64)) {
+    if let Some(values) = with_current(None, |c| c.get_map(target, query)) {
+        for (i, v) in values.into_iter().enumerate() {
+            write(i, v);
+        }
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetMapfv(target: GLenum, query: GLenum, v: *mut GLfloat) {
+    // SAFETY: the application passes room for the answer.
+    get_map(target, query, |i, x| unsafe { v.add(i).write(x as f32) });
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetMapdv(target: GLenum, query: GLenum, v: *mut GLdouble) {
+    // SAFETY: the application passes room for the answer.
+    get_map(target, query, |i, x| unsafe { v.add(i).write(x) });
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetMapiv(target: GLenum, query: GLenum, v: *mut GLint) {
+    // SAFETY: the application passes room for the answer.
+    get_map(target, query, |i, x| unsafe { v.add(i).write(x.round() as GLint) });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMapGrid1f(un: GLint, u1: GLfloat, u2: GLfloat) {
+    with_current((), |c| c.map_grid1(un, u1, u2));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMapGrid1d(un: GLint, u1: GLdouble, u2: GLdouble) {
+    glMapGrid1f(un, u1 as f32, u2 as f32)
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMapGrid2f(un: GLint, u1: GLfloat, u2: GLfloat, vn: GLint, v1: GLfloat, v2: GLfloat) {
+    with_current((), |c| c.map_grid2(un, [u1, u2], vn, [v1, v2]));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMapGrid2d(un: GLint, u1: GLdouble, u2: GLdouble, vn: GLint, v1: GLdouble, v2: GLdouble) {
+    glMapGrid2f(un, u1 as f32, u2 as f32, vn, v1 as f32, v2 as f32)
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEvalCoord1f(u: GLfloat) {
+    with_current((), |c| c.eval_coord1(u));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEvalCoord1d(u: GLdouble) {
+    glEvalCoord1f(u as f32)
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glEvalCoord1fv(u: *const GLfloat) {
+    // SAFETY: the application passes one value.
+    if let Some(u) = unsafe { slice(u, 1) } {
+        glEvalCoord1f(u[0])
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glEvalCoord1dv(u: *const GLdouble) {
+    // SAFETY: the application passes one value.
+    if let Some(u) = unsafe { slice(u, 1) } {
+        glEvalCoord1f(u[0] as f32)
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEvalCoord2f(u: GLfloat, v: GLfloat) {
+    with_current((), |c| c.eval_coord2(u, v));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEvalCoord2d(u: GLdouble, v: GLdouble) {
+    glEvalCoord2f(u as f32, v as f32)
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glEvalCoord2fv(u: *const GLfloat) {
+    // SAFETY: the application passes two values.
+    if let Some(u) = unsafe { slice(u, 2) } {
+        glEvalCoord2f(u[0], u[1])
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glEvalCoord2dv(u: *const GLdouble) {
+    // SAFETY: the application passes two values.
+    if let Some(u) = unsafe { slice(u, 2) } {
+        glEvalCoord2f(u[0] as f32, u[1] as f32)
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEvalPoint1(i: GLint) {
+    with_current((), |c| c.eval_point1(i));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEvalPoint2(i: GLint, j: GLint) {
+    with_current((), |c| c.eval_point2(i, j));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEvalMesh1(mode: GLenum, i1: GLint, i2: GLint) {
+    with_current((), |c| c.eval_mesh1(mode, i1, i2));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEvalMesh2(mode: GLenum, i1: GLint, i2: GLint, j1: GLint, j2: GLint) {
+    with_current((), |c| c.eval_mesh2(mode, i1, i2, j1, j2));
+}

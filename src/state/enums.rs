@@ -148,7 +148,13 @@ impl TryFrom<u32> for Capability {
             | GL_LINE_SMOOTH
             | GL_LINE_STIPPLE
             | GL_POLYGON_SMOOTH
-            | GL_POLYGON_STIPPLE => Capability::Stored(value),
+            | GL_POLYGON_STIPPLE
+            | GL_AUTO_NORMAL => Capability::Stored(value),
+            v if (GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4).contains(&v)
+                || (GL_MAP2_COLOR_4..=GL_MAP2_VERTEX_4).contains(&v) =>
+            {
+                Capability::Stored(v)
+            }
             GL_POLYGON_OFFSET_FILL => Capability::PolygonOffset(0),
             GL_POLYGON_OFFSET_LINE => Capability::PolygonOffset(1),
             GL_POLYGON_OFFSET_POINT => Capability::PolygonOffset(2),

@@ -193,6 +193,8 @@ pub struct State {
     pub fog: fog::Fog,
     /// `glSampleCoverage`: value (clamped) and invert (stored: no multisample buffers).
     pub sample_coverage: (f32, bool),
+    /// `glMapGrid1`/`glMapGrid2`.
+    pub eval_grid: crate::eval::Grid,
 }
 
 impl State {
@@ -213,6 +215,7 @@ impl State {
             pixel: pixel::PixelState::initial(),
             fog: fog::Fog::default(),
             sample_coverage: (1.0, false),
+            eval_grid: Default::default(),
         }
     }
 }

@@ -653,6 +653,83 @@ static void selection_and_objects(void) {
     glFeedbackBuffer(4, 0x1234, fbuf);
     err("glFeedbackBuffer(bad type)");
 
+    /* Evaluators, seen through feedback: a cubic curve with colours, a
+     * bicubic patch with GL_AUTO_NORMAL under lighting, a rational patch. */
+    static const GLfloat curve[4][3] = {{2, 2, 0}, {10, 30, 0.2f}, {30, 2, -0.4f}, {40, 25, 0.1f}};
+    static const GLfloat curve_colors[2][4] = {{1, 0, 0, 1}, {0, 0.5f, 1, 0.5f}};
+    GLfloat patch[4][4][3];
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++) {
+            patch[i][j][0] = 5.0f + 10.0f * (GLfloat)i;
+            patch[i][j][1] = 5.0f + 9.0f * (GLfloat)j;
+            patch[i][j][2] = ((i == 1 || i == 2) && (j == 1 || j == 2)) ? 0.6f : -0.2f * (GLfloat)(i + j) / 6.0f;
+        }
+    GLfloat rational[2][2][4] = {{{4, 4, 0, 1}, {8, 40, 0, 2}}, {{40, 6, 0, 1}, {30, 30, 0.5f, 0.5f}}};
+    /* The current colour is set in full first: after the glColor3f above,
+     * Mesa's vbo keeps the colour's stale fourth component (0.4) across an
+     * evaluation's save and restore of the current vertex, where GL has
+     * alpha 1 (gerel's); that Mesa quirk is not what this compares. */
+    glColor4f(1, 0, 0, 1);
+    glMap1f(GL_MAP1_VERTEX_3, 0, 1, 3, 4, &curve[0][0]);
+    glMap1f(GL_MAP1_COLOR_4, 0, 1, 4, 2, &curve_colors[0][0]);
+    glEnable(GL_MAP1_VERTEX_3);
+    glEnable(GL_MAP1_COLOR_4);
+    glMapGrid1f(5, 0.0f, 1.0f);
+    glFeedbackBuffer(256, GL_3D_COLOR, fbuf);
+    glRenderMode(GL_FEEDBACK);
+    glEvalMesh1(GL_LINE, 0, 5);
+    glEvalCoord1f(0.3f);
+    GLint ecount = glRenderMode(GL_RENDER);
+    printf("%-40s %d\n", "evaluated curve values", ecount);
+    for (int i = 0; i < ecount && i < 256; i++) printf("%-40s %d %.5f\n", "curve value", i, fbuf[i]);
+    glDisable(GL_MAP1_VERTEX_3);
+    glDisable(GL_MAP1_COLOR_4);
+    GLfloat cur[4];
+    glGetFloatv(GL_CURRENT_COLOR, cur);
+    printf("%-40s %.3f %.3f %.3f %.3f\n", "current colour after evaluation", cur[0], cur[1], cur[2], cur[3]);
+    glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 4, 0, 1, 12, 4, &patch[0][0][0]);
+    glEnable(GL_MAP2_VERTEX_3);
+    glEnable(GL_AUTO_NORMAL);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glMapGrid2f(3, 0.0f, 1.0f, 2, 0.0f, 1.0f);
+    glFeedbackBuffer(256, GL_3D_COLOR, fbuf);
+    glRenderMode(GL_FEEDBACK);
+    glEvalMesh2(GL_FILL, 0, 3, 0, 2);
+    ecount = glRenderMode(GL_RENDER);
+    printf("%-40s %d\n", "evaluated patch values", ecount);
+    for (int i = 0; i < ecount && i < 256; i++) printf("%-40s %d %.5f\n", "patch value", i, fbuf[i]);
+    glDisable(GL_LIGHTING);
+    glMap2f(GL_MAP2_VERTEX_4, 0, 1, 8, 2, 0, 1, 4, 2, &rational[0][0][0]);
+    glEnable(GL_MAP2_VERTEX_4);
+    glFeedbackBuffer(256, GL_4D_COLOR_TEXTURE, fbuf);
+    glRenderMode(GL_FEEDBACK);
+    glEvalMesh2(GL_POINT, 0, 2, 0, 1);
+    glEvalPoint2(1, 1);
+    ecount = glRenderMode(GL_RENDER);
+    printf("%-40s %d\n", "evaluated rational values", ecount);
+    for (int i = 0; i < ecount && i < 256; i++) printf("%-40s %d %.5f\n", "rational value", i, fbuf[i]);
+    glDisable(GL_MAP2_VERTEX_4);
+    glDisable(GL_MAP2_VERTEX_3);
+    glDisable(GL_AUTO_NORMAL);
+    GLfloat got[16];
+    glGetMapfv(GL_MAP2_VERTEX_4, GL_ORDER, got);
+    printf("%-40s %.0f %.0f\n", "GL_MAP2_VERTEX_4 order", got[0], got[1]);
+    glGetMapfv(GL_MAP1_COLOR_4, GL_COEFF, got);
+    printf("%-40s %.2f %.2f %.2f\n", "GL_MAP1_COLOR_4 coefficients", got[0], got[5], got[7]);
+    glGetMapfv(GL_MAP1_NORMAL, GL_DOMAIN, got);
+    printf("%-40s %.2f %.2f\n", "GL_MAP1_NORMAL domain", got[0], got[1]);
+    glMap1f(GL_MAP1_VERTEX_3, 0, 0, 3, 4, &curve[0][0]);
+    err("glMap1f(u1 == u2)");
+    glMap1f(GL_MAP1_VERTEX_3, 0, 1, 2, 4, &curve[0][0]);
+    err("glMap1f(stride < 3)");
+    glMap1f(GL_MAP2_VERTEX_3, 0, 1, 3, 4, &curve[0][0]);
+    err("glMap1f(a surface target)");
+    glEvalMesh2(GL_LINE_STRIP, 0, 1, 0, 1);
+    err("glEvalMesh2(bad mode)");
+    glMapGrid1f(0, 0, 1);
+    err("glMapGrid1f(0 segments)");
+
     /* GL_EXT_packed_depth_stencil on the window's buffers. */
     glClearDepth(0.375);
     glClearStencil(0x5a);
