@@ -211,9 +211,16 @@ impl Context {
         let h = height.clamp(1, MAX_VIEWPORT as usize);
         let window = self.window_framebuffer_mut();
         let (depth_bits, stencil_bits) = (window.depth_bits, window.stencil_bits);
-        let double = window.double_buffered();
+        let (double, samples) = (window.double_buffered(), window.sample_count());
         *window = Framebuffer::with_visual(w, h, depth_bits, stencil_bits);
         window.set_double_buffered(double);
+        window.set_samples(samples);
+    }
+
+    /// Make the drawable multisampled (GLX's 4× configurations, GLUT_MULTISAMPLE)
+    /// with `samples` per pixel, or single-sampled with 0 (contents are lost).
+    pub fn set_samples(&mut self, samples: usize) {
+        self.window_framebuffer_mut().set_samples(samples);
     }
 
     /// Choose the drawable's buffers: a depth buffer or none, a stencil buffer
@@ -275,6 +282,25 @@ impl Context {
         if !self.rendering() || !self.draw_target_ready() {
             return;
         }
+        self.for_each_sample(|c| c.with_draw_buffer_plane(&draw));
+    }
+
+    /// Run `change` on each sample plane of a multisample framebuffer in
+    /// turn (`Context::framebuffer` being that plane meanwhile), or once on
+    /// a single-sample one.
+    pub(crate) fn for_each_sample(&mut self, mut change: impl FnMut(&mut Self)) {
+        let Some(mut planes) = self.framebuffer.take_samples() else {
+            return change(self);
+        };
+        for plane in &mut planes {
+            std::mem::swap(&mut self.framebuffer, plane);
+            change(self);
+            std::mem::swap(&mut self.framebuffer, plane);
+        }
+        self.framebuffer.put_back_samples(planes);
+    }
+
+    fn with_draw_buffer_plane(&mut self, draw: &impl Fn(&mut Self)) {
         let buffer = self.state.raster.draw_buffer;
         let double = self.framebuffer.double_buffered();
         if buffer == ColorBuffer::None {
@@ -939,7 +965,9 @@ impl Context {
                 vec![b(s.lighting.lights[(p - light_base) as usize].enabled)]
             }
             // No multisample buffers and no compressed formats (GL 1.3 allows both).
-            GL_SAMPLE_BUFFERS | GL_SAMPLES | GL_NUM_COMPRESSED_TEXTURE_FORMATS => vec![0.0],
+            GL_SAMPLE_BUFFERS => vec![b(self.framebuffer.sample_count() > 0)],
+            GL_SAMPLES => vec![self.framebuffer.sample_count() as f64],
+            GL_NUM_COMPRESSED_TEXTURE_FORMATS => vec![0.0],
             GL_COMPRESSED_TEXTURE_FORMATS => Vec::new(),
             GL_SAMPLE_COVERAGE_VALUE => vec![s.sample_coverage.0 as f64],
             GL_SAMPLE_COVERAGE_INVERT => vec![b(s.sample_coverage.1)],
@@ -1913,6 +1941,7 @@ impl Gl for Context {
     }
 
     fn read_rgba(&mut self) -> Vec<u8> {
+        self.framebuffer.resolve();
         self.framebuffer.rgba_bottom_up()
     }
 }

@@ -13,9 +13,10 @@ pub struct GerelBackend;
 
 impl Backend for GerelBackend {
     type Context = Box<Context>;
-    fn create_context(&mut self, width: usize, height: usize, double: bool) -> Option<Box<Context>> {
+    fn create_context(&mut self, width: usize, height: usize, double: bool, samples: usize) -> Option<Box<Context>> {
         let mut ctx = Box::new(Context::new(width, height));
         ctx.set_double_buffered(double);
+        ctx.set_samples(samples);
         Some(ctx)
     }
     fn make_current(&mut self, ctx: &mut Box<Context>) {
@@ -30,7 +31,7 @@ impl Backend for GerelBackend {
         }
     }
     fn read_frame(&mut self, ctx: &mut Box<Context>) -> Vec<u8> {
-        ctx.window_framebuffer().front_rgba_bottom_up()
+        ctx.resolved_window_framebuffer().front_rgba_bottom_up()
     }
     fn swap_buffers(&mut self, ctx: &mut Box<Context>) {
         ctx.window_framebuffer_mut().swap_buffers();

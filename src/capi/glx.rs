@@ -139,7 +139,7 @@ pub unsafe extern "C" fn glXChooseVisual(dpy: *mut Display, screen: c_int, attri
         let request = config::visual_request(&config::read_attributes(attribs, true));
         match all.iter().find(|c| config::satisfies(c, &request, false) == Ok(true)) {
             Some(c) => {
-                glx::remember_choice(dpy, c.visual.visualid, c.double);
+                glx::remember_choice(dpy, c);
                 xlib::malloc_visual_info(&c.visual)
             }
             None => std::ptr::null_mut(),
@@ -215,8 +215,9 @@ pub unsafe extern "C" fn glXChooseFBConfig(
                 }
             }
         }
-        // GLX 1.4 §3.3.3 sorts single-buffered before double-buffered.
-        chosen.sort_by_key(|c| (c.double, c.id));
+        // GLX 1.4 §3.3.3 sorts single-buffered before double-buffered,
+        // then fewer samples first.
+        chosen.sort_by_key(|c| (c.double, c.samples, c.id));
         config_array(&chosen, n)
     })
 }

@@ -36,6 +36,14 @@ impl Context {
         self.window.as_ref().map_or(&self.framebuffer, |w| &w.framebuffer)
     }
 
+    /// The window's framebuffer with its samples resolved (what a window
+    /// shows and what reading it finds).
+    pub fn resolved_window_framebuffer(&mut self) -> &Framebuffer {
+        let fb = self.window_framebuffer_mut();
+        fb.resolve();
+        fb
+    }
+
     /// The same, to change.
     pub fn window_framebuffer_mut(&mut self) -> &mut Framebuffer {
         match self.window.as_mut() {
@@ -97,6 +105,8 @@ impl Context {
         if !self.draw_target_ready_for_read() {
             return None;
         }
+        // A multisample window is read through its resolve.
+        self.window_framebuffer_mut().resolve();
         if self.fbos.read == self.fbos.draw {
             return Some(read(self));
         }
@@ -528,40 +538,21 @@ impl Context {
         let Some(source) = self.with_read_framebuffer(|c| (c.framebuffer.clone(), c.state.raster.read_buffer)) else {
             return;
         };
-        let (source, read_buffer) = source;
-        let src_plane = source.read_plane(read_buffer.plane(source.double_buffered()).unwrap_or(true)).to_vec();
+        let (mut source, read_buffer) = source;
         let region = crate::tnl::draw_region(&self.state, &self.framebuffer);
-        let [sx0, sy0, sx1, sy1] = src.map(|v| v as f32);
-        let [dx0, dy0, dx1, dy1] = dst;
-        let (sw, sh) = (source.width() as i32, source.height() as i32);
-        let fb = &mut self.framebuffer;
-        let h = fb.height() as i32;
-        for dy in dy0.min(dy1)..dy0.max(dy1) {
-            for dx in dx0.min(dx1)..dx0.max(dx1) {
-                let inside = dx >= region.x0 && dx < region.x1 && (h - 1 - dy) >= region.y0 && (h - 1 - dy) < region.y1;
-                if !inside {
-                    continue;
-                }
-                // The source point the destination pixel's centre maps to.
-                let u = sx0 + (dx as f32 + 0.5 - dx0 as f32) * (sx1 - sx0) / (dx1 - dx0) as f32;
-                let v = sy0 + (dy as f32 + 0.5 - dy0 as f32) * (sy1 - sy0) / (dy1 - dy0) as f32;
-                let (x, y) = (u.floor() as i32, v.floor() as i32);
-                if x < 0 || y < 0 || x >= sw || y >= sh {
-                    continue;
-                }
-                let from = source.index(x as usize, (sh - 1 - y) as usize);
-                let to = fb.index(dx as usize, (h - 1 - dy) as usize);
-                if mask & GL_COLOR_BUFFER_BIT != 0 {
-                    fb.color[to] = src_plane[from];
-                }
-                if mask & GL_DEPTH_BUFFER_BIT != 0 && fb.depth_bits > 0 && source.depth_bits > 0 {
-                    fb.depth[to] = source.depth[from];
-                }
-                if mask & GL_STENCIL_BUFFER_BIT != 0 && fb.stencil_bits > 0 && source.stencil_bits > 0 {
-                    fb.stencil[to] = source.stencil[from];
-                }
-            }
-        }
+        let front = read_buffer.plane(source.double_buffered()).unwrap_or(true);
+        // Between multisample framebuffers of one sample count each sample
+        // is copied to its own; otherwise the source's resolve goes to
+        // every sample of the destination.
+        let source_samples = source.take_samples().filter(|p| p.len() == self.framebuffer.sample_count());
+        self.for_each_sample(|c| {
+            let sample = c.framebuffer.sample.map(|s| s.index);
+            let from = match (&source_samples, sample) {
+                (Some(planes), Some(k)) => &planes[k],
+                _ => &source,
+            };
+            blit_pixels(&mut c.framebuffer, from, from.read_plane(front), region, src, dst, mask);
+        });
     }
 
     /// The framebuffer-object queries of `glGet`.
@@ -574,5 +565,48 @@ impl Context {
             GL_MAX_RENDERBUFFER_SIZE => vec![MAX_RENDERBUFFER_SIZE as f64],
             _ => return None,
         })
+    }
+}
+
+/// `glBlitFramebuffer`'s copy of rectangle `src` of `source` (colour from
+/// `color`) to `dst` of `fb`, nearest, inside `region`.
+fn blit_pixels(
+    fb: &mut Framebuffer,
+    source: &Framebuffer,
+    color: &[[u8; 4]],
+    region: crate::raster::triangle::DrawRegion,
+    src: [i32; 4],
+    dst: [i32; 4],
+    mask: u32,
+) {
+    let [sx0, sy0, sx1, sy1] = src.map(|v| v as f32);
+    let [dx0, dy0, dx1, dy1] = dst;
+    let (sw, sh) = (source.width() as i32, source.height() as i32);
+    let h = fb.height() as i32;
+    for dy in dy0.min(dy1)..dy0.max(dy1) {
+        for dx in dx0.min(dx1)..dx0.max(dx1) {
+            let inside = dx >= region.x0 && dx < region.x1 && (h - 1 - dy) >= region.y0 && (h - 1 - dy) < region.y1;
+            if !inside {
+                continue;
+            }
+            // The source point the destination pixel's centre maps to.
+            let u = sx0 + (dx as f32 + 0.5 - dx0 as f32) * (sx1 - sx0) / (dx1 - dx0) as f32;
+            let v = sy0 + (dy as f32 + 0.5 - dy0 as f32) * (sy1 - sy0) / (dy1 - dy0) as f32;
+            let (x, y) = (u.floor() as i32, v.floor() as i32);
+            if x < 0 || y < 0 || x >= sw || y >= sh {
+                continue;
+            }
+            let from = source.index(x as usize, (sh - 1 - y) as usize);
+            let to = fb.index(dx as usize, (h - 1 - dy) as usize);
+            if mask & GL_COLOR_BUFFER_BIT != 0 {
+                fb.color[to] = color[from];
+            }
+            if mask & GL_DEPTH_BUFFER_BIT != 0 && fb.depth_bits > 0 && source.depth_bits > 0 {
+                fb.depth[to] = source.depth[from];
+            }
+            if mask & GL_STENCIL_BUFFER_BIT != 0 && fb.stencil_bits > 0 && source.stencil_bits > 0 {
+                fb.stencil[to] = source.stencil[from];
+            }
+        }
     }
 }

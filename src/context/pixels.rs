@@ -205,8 +205,8 @@ impl Context {
 
     /// The fragment stage of a pixel rectangle and the texturing it gets.
     fn pixel_ops(&self) -> (FragmentOps, Option<Shading>) {
-        let mut ops =
-            FragmentOps::from_state(&self.state, self.framebuffer.depth_bits > 0, self.framebuffer.stencil_bits);
+        let fb = &self.framebuffer;
+        let mut ops = FragmentOps::from_state(&self.state, fb.depth_bits > 0, fb.stencil_bits, fb.sample_count());
         // Rectangles take no polygon offset and no secondary colour.
         ops.polygon_offset = None;
         ops.add_secondary = false;
@@ -425,6 +425,8 @@ impl Context {
             return self.feedback_raster_token(GL_COPY_PIXEL_TOKEN);
         }
         let (w, h) = (width as usize, height as usize);
+        // A multisample buffer is copied from its resolve (into every sample).
+        self.framebuffer.resolve();
         let fb = &self.framebuffer;
         let inside = |gx: i32, gy: i32| gx >= 0 && gy >= 0 && (gx as usize) < fb.width() && (gy as usize) < fb.height();
         let index = |gx: i32, gy: i32| fb.index(gx as usize, fb.height() - 1 - gy as usize);

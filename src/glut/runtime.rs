@@ -29,6 +29,10 @@ pub type MouseFn = extern "C" fn(c_int, c_int, c_int, c_int);
 /// `void (*)(int)`: visibility, entry, timers.
 pub type IntFn = extern "C" fn(c_int);
 
+/// Samples per pixel of a `GLUT_MULTISAMPLE` window (freeglut's default
+/// request, and the count gerel's multisample framebuffers have).
+pub const MULTISAMPLE_SAMPLES: usize = 4;
+
 /// Simulated time per main-loop turn in headless mode (a 62.5 Hz frame clock).
 pub const FRAME_MS: u64 = 16;
 
@@ -37,8 +41,9 @@ pub trait Backend: Default {
     /// One window's GL context.
     type Context;
     /// Make a context with a `width`×`height` drawable, with a back buffer
-    /// when `double` (`GLUT_DOUBLE`).
-    fn create_context(&mut self, width: usize, height: usize, double: bool) -> Option<Self::Context>;
+    /// when `double` (`GLUT_DOUBLE`), `samples` per pixel (`GLUT_MULTISAMPLE`;
+    /// 0: single-sample).
+    fn create_context(&mut self, width: usize, height: usize, double: bool, samples: usize) -> Option<Self::Context>;
     /// Make `ctx` current on this thread.
     fn make_current(&mut self, ctx: &mut Self::Context);
     /// Give `ctx` a new drawable size (contents lost).
@@ -90,6 +95,8 @@ pub struct Window<C> {
     pub pending_size: Option<(c_int, c_int)>,
     /// `GLUT_DOUBLE`.
     pub double_buffered: bool,
+    /// Samples per pixel (`GLUT_MULTISAMPLE`), 0 if single-sample.
+    pub samples: usize,
     /// Callbacks.
     pub callbacks: Callbacks,
     /// A redisplay is posted.
@@ -261,7 +268,8 @@ impl<B: Backend> Glut<B> {
     pub fn create_window(&mut self, title: &str) -> c_int {
         let (w, h) = (self.init_size.0.clamp(1, 16384), self.init_size.1.clamp(1, 16384));
         let double = self.display_mode & GLUT_DOUBLE != 0;
-        let Some(mut context) = self.backend.create_context(w as usize, h as usize, double) else {
+        let samples = if self.display_mode & GLUT_MULTISAMPLE != 0 { MULTISAMPLE_SAMPLES } else { 0 };
+        let Some(mut context) = self.backend.create_context(w as usize, h as usize, double, samples) else {
             eprintln!("gerel: cannot create a {w}x{h} GL context");
             return 0;
         };
@@ -277,6 +285,7 @@ impl<B: Backend> Glut<B> {
             position: self.init_position,
             pending_size: None,
             double_buffered: double,
+            samples,
             callbacks: Callbacks::default(),
             redisplay: true,
             mapped: false,
@@ -417,8 +426,8 @@ impl<B: Backend> Glut<B> {
     /// `glutGet`.
     pub fn get(&mut self, query: u32) -> c_int {
         let mode = self.display_mode;
-        let win = self.current_window().map(|w| (w.size, w.position, w.double_buffered));
-        let (size, pos, double) = win.unwrap_or(((0, 0), (0, 0), false));
+        let win = self.current_window().map(|w| (w.size, w.position, w.double_buffered, w.samples));
+        let (size, pos, double, _) = win.unwrap_or(((0, 0), (0, 0), false, 0));
         let screen = self.x11.as_ref().map_or((1920, 1080), |d| d.screen_size());
         match query {
             GLUT_WINDOW_X => pos.0.max(0),
@@ -431,7 +440,8 @@ impl<B: Backend> Glut<B> {
             GLUT_WINDOW_STENCIL_SIZE => 8,
             GLUT_WINDOW_DOUBLEBUFFER => double as c_int,
             GLUT_WINDOW_RGBA => 1,
-            GLUT_WINDOW_PARENT | GLUT_WINDOW_NUM_CHILDREN | GLUT_WINDOW_NUM_SAMPLES | GLUT_WINDOW_STEREO => 0,
+            GLUT_WINDOW_NUM_SAMPLES => win.map_or(0, |w| w.3 as c_int),
+            GLUT_WINDOW_PARENT | GLUT_WINDOW_NUM_CHILDREN | GLUT_WINDOW_STEREO => 0,
             GLUT_SCREEN_WIDTH => screen.0,
             GLUT_SCREEN_HEIGHT => screen.1,
             GLUT_INIT_WINDOW_X => self.init_position.0,

@@ -2,9 +2,9 @@
 //! screen, and the attribute matching of `glXChooseVisual` / `glXChooseFBConfig`.
 //!
 //! Every TrueColor visual of 15 bits or more can be drawn into (gerel renders
-//! RGBA8 in memory and converts when presenting). Each visual gives two
-//! configurations, double- and single-buffered, both with 8 alpha, 24 depth
-//! and 8 stencil bits.
+//! RGBA8 in memory and converts when presenting). Each visual gives four
+//! configurations, double- and single-buffered, single-sample and 4×
+//! multisample, all with 8 alpha, 24 depth and 8 stencil bits.
 
 use super::xlib::XVisualInfo;
 use std::ffi::c_int;
@@ -75,6 +75,8 @@ pub struct Config {
     pub visual: XVisualInfo,
     /// Has a back buffer.
     pub double: bool,
+    /// Samples per pixel of a multisample configuration, else 0.
+    pub samples: u8,
 }
 
 impl Config {
@@ -105,7 +107,8 @@ impl Config {
             GLX_DEPTH_SIZE => 24,
             GLX_STENCIL_SIZE => 8,
             GLX_ACCUM_RED_SIZE | GLX_ACCUM_GREEN_SIZE | GLX_ACCUM_BLUE_SIZE | GLX_ACCUM_ALPHA_SIZE => 0,
-            GLX_SAMPLE_BUFFERS | GLX_SAMPLES => 0,
+            GLX_SAMPLE_BUFFERS => (self.samples > 0) as i32,
+            GLX_SAMPLES => self.samples as i32,
             GLX_CONFIG_CAVEAT | GLX_TRANSPARENT_TYPE => GLX_NONE,
             GLX_TRANSPARENT_INDEX_VALUE
             | GLX_TRANSPARENT_RED_VALUE
@@ -124,13 +127,19 @@ impl Config {
     }
 }
 
-/// The configurations of one screen, from its TrueColor visuals: double-
-/// buffered ones first, each pair in the server's visual order.
+/// Samples per pixel of gerel's multisample configurations.
+pub const MULTISAMPLE_SAMPLES: u8 = 4;
+
+/// The configurations of one screen, from its TrueColor visuals: single-
+/// sample ones first (what a request that does not ask for samples finds),
+/// double-buffered before single-buffered, in the server's visual order.
 pub fn configs_for(visuals: &[XVisualInfo]) -> Vec<Config> {
-    let mut out = Vec::with_capacity(visuals.len() * 2);
-    for double in [true, false] {
-        for v in visuals {
-            out.push(Config { id: out.len() as i32 + 1, visual: *v, double });
+    let mut out = Vec::with_capacity(visuals.len() * 4);
+    for samples in [0, MULTISAMPLE_SAMPLES] {
+        for double in [true, false] {
+            for v in visuals {
+                out.push(Config { id: out.len() as i32 + 1, visual: *v, double, samples });
+            }
         }
     }
     out
@@ -245,7 +254,11 @@ mod tests {
         let request = visual_request(&attrs);
         let configs = configs_for(&[visual(24)]);
         let fits: Vec<bool> = configs.iter().map(|c| satisfies(c, &request, false).unwrap()).collect();
-        assert_eq!(fits, vec![true, false]); // the double-buffered one only
+        assert_eq!(fits, vec![true, false, true, false]); // the double-buffered ones only
+        let multisample = visual_request(&[(GLX_RGBA, 1), (GLX_SAMPLE_BUFFERS, 1), (GLX_SAMPLES, 2)]);
+        let fits: Vec<bool> = configs.iter().map(|c| satisfies(c, &multisample, false).unwrap()).collect();
+        assert_eq!(fits, vec![false, false, false, true]); // single-buffered, 4 samples
+        assert_eq!(configs[3].attribute(GLX_SAMPLES), Some(4));
     }
 
     #[test]

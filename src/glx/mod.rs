@@ -22,10 +22,13 @@ use xlib::{Display, XImage, Xid, Xlib};
 /// life of the process so `GLXFBConfig` pointers into them stay valid.
 static SCREENS: Mutex<Vec<(usize, c_int, &'static [Config])>> = Mutex::new(Vec::new());
 
-/// Buffering chosen per visual by `glXChooseVisual`, for `glXCreateContext`
+/// Buffering and samples chosen per visual by `glXChooseVisual`, for `glXCreateContext`
 /// and `glXGetConfig` on that visual (Mesa's software GLX keeps the same
 /// record). A visual never chosen is double-buffered.
-static CHOSEN: Mutex<Vec<(usize, Xid, bool)>> = Mutex::new(Vec::new());
+static CHOSEN: Mutex<Vec<(usize, Xid, Choice)>> = Mutex::new(Vec::new());
+
+/// A configuration's buffering and samples per pixel.
+type Choice = (bool, u8);
 
 /// The configurations of `screen`, or `None` if the display has no such screen.
 ///
@@ -55,10 +58,11 @@ pub fn is_config(config: *const Config) -> bool {
 }
 
 /// Remember the buffering `glXChooseVisual` chose for a visual.
-pub fn remember_choice(dpy: *mut Display, visual: Xid, double: bool) {
+pub fn remember_choice(dpy: *mut Display, config: &Config) {
+    let visual = config.visual.visualid;
     let mut chosen = CHOSEN.lock().unwrap_or_else(|e| e.into_inner());
     chosen.retain(|&(d, v, _)| (d, v) != (dpy as usize, visual));
-    chosen.push((dpy as usize, visual, double));
+    chosen.push((dpy as usize, visual, (config.double, config.samples)));
 }
 
 /// The configuration a context made from `visual` uses.
@@ -66,15 +70,15 @@ pub fn remember_choice(dpy: *mut Display, visual: Xid, double: bool) {
 /// # Safety
 /// `dpy` is a live Xlib display.
 pub unsafe fn config_of_visual(dpy: *mut Display, visual: &xlib::XVisualInfo) -> Option<Config> {
-    let double = CHOSEN
+    let (double, samples) = CHOSEN
         .lock()
         .unwrap_or_else(|e| e.into_inner())
         .iter()
         .find(|&&(d, v, _)| (d, v) == (dpy as usize, visual.visualid))
-        .is_none_or(|&(_, _, double)| double);
+        .map_or((true, 0), |&(_, _, choice)| choice);
     // SAFETY: forwarded.
     let all = unsafe { configs(dpy, visual.screen) }?;
-    all.iter().find(|c| c.visual.visualid == visual.visualid && c.double == double).copied()
+    all.iter().find(|c| c.visual.visualid == visual.visualid && (c.double, c.samples) == (double, samples)).copied()
 }
 
 /// A GLX context (`GLXContext` points at one).
@@ -106,6 +110,7 @@ impl GlxContext {
     pub fn new(config: Config) -> Box<GlxContext> {
         let mut gl = Context::new(1, 1);
         gl.set_double_buffered(config.double);
+        gl.set_samples(config.samples as usize);
         Box::new(GlxContext {
             gl,
             config,
@@ -142,7 +147,7 @@ impl GlxContext {
             self.presenter = unsafe { Presenter::new(x, self.display, self.drawable, &self.config, w, h) };
         }
         if let Some(p) = &mut self.presenter {
-            p.convert(self.gl.window_framebuffer().front(), &self.config);
+            p.convert(self.gl.resolved_window_framebuffer().front(), &self.config);
             // SAFETY: the image and GC belong to this display and drawable.
             unsafe { p.put(x, self.display) };
         }

@@ -28,6 +28,69 @@ pub struct AlphaTest {
     pub func: CompareFunc,
     /// The reference in colour-buffer precision.
     pub reference: u32,
+    /// Multisample coverage from the fragment's alpha or a constant, which
+    /// comes before the alpha test (GL 1.3 §4.1.3); with it the "test" may
+    /// be `Always`.
+    pub coverage: Option<SampleCoverage>,
+}
+
+/// GL_ARB_multisample's coverage operations of a draw into a multisample
+/// framebuffer: a fragment reaches a sample plane only where its coverage
+/// has that sample's bit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SampleCoverage {
+    /// Samples per pixel.
+    pub count: u32,
+    /// `GL_SAMPLE_COVERAGE`'s mask (every bit when it is off): `value ×
+    /// count` samples, rounded, the low ones first; inverted if asked.
+    pub value_mask: u32,
+    /// `GL_SAMPLE_ALPHA_TO_COVERAGE`: alpha × count samples, rounded.
+    pub alpha_to_coverage: bool,
+    /// `GL_SAMPLE_ALPHA_TO_ONE`: alpha becomes 1 afterwards.
+    pub alpha_to_one: bool,
+}
+
+impl SampleCoverage {
+    /// The coverage the state asks for, if any, on a framebuffer of `count`
+    /// samples per pixel (0: single-sample, where none applies).
+    pub fn from_state(state: &State, count: usize) -> Option<Self> {
+        use crate::consts::*;
+        let on = |cap| state.stored_cap(cap);
+        if count < 2 || !on(GL_MULTISAMPLE) {
+            return None;
+        }
+        let (alpha_to_coverage, alpha_to_one, by_value) =
+            (on(GL_SAMPLE_ALPHA_TO_COVERAGE), on(GL_SAMPLE_ALPHA_TO_ONE), on(GL_SAMPLE_COVERAGE));
+        if !(alpha_to_coverage || alpha_to_one || by_value) {
+            return None;
+        }
+        let count = count as u32;
+        let all = (1u32 << count) - 1;
+        let (value, invert) = state.sample_coverage;
+        let value_mask = if by_value {
+            let mask = Self::low_bits(value, count);
+            if invert { !mask & all } else { mask }
+        } else {
+            all
+        };
+        Some(SampleCoverage { count, value_mask, alpha_to_coverage, alpha_to_one })
+    }
+
+    /// A mask of `fraction × count` samples (rounded), the low ones.
+    fn low_bits(fraction: f32, count: u32) -> u32 {
+        let n = (fraction.clamp(0.0, 1.0) * count as f32).round() as u32;
+        if n >= 32 { u32::MAX } else { (1u32 << n) - 1 }
+    }
+
+    /// Whether a fragment of alpha `alpha` covers sample `index`.
+    #[inline]
+    pub fn covers(&self, index: usize, alpha: f32) -> bool {
+        let mut mask = self.value_mask;
+        if self.alpha_to_coverage {
+            mask &= Self::low_bits(if alpha.is_nan() { 0.0 } else { alpha }, self.count);
+        }
+        mask >> (index as u32 % 32) & 1 != 0
+    }
 }
 
 /// The stencil test of a draw, with the reference already clamped.
@@ -115,12 +178,19 @@ pub struct FragmentOps {
 impl FragmentOps {
     /// The operations the state asks for, on a framebuffer with or without
     /// depth and stencil buffers.
-    pub fn from_state(state: &State, has_depth_buffer: bool, stencil_bits: u8) -> Self {
+    /// `samples`: samples per pixel of a multisample framebuffer, else 0.
+    pub fn from_state(state: &State, has_depth_buffer: bool, stencil_bits: u8, samples: usize) -> Self {
         let r = &state.raster;
         let st = &r.stencil;
         let max = ((1u32 << stencil_bits.min(8)) - 1) as i32;
+        let coverage = SampleCoverage::from_state(state, samples);
+        let alpha = match (r.alpha_test, coverage) {
+            (false, None) => None,
+            (true, _) => Some(AlphaTest { func: r.alpha_func.0, reference: alpha_unorm8(r.alpha_func.1), coverage }),
+            (false, Some(_)) => Some(AlphaTest { func: CompareFunc::Always, reference: 0, coverage }),
+        };
         let mut ops = FragmentOps {
-            alpha: r.alpha_test.then(|| AlphaTest { func: r.alpha_func.0, reference: alpha_unorm8(r.alpha_func.1) }),
+            alpha,
             stencil: (r.stencil_test && stencil_bits > 0).then(|| StencilOp {
                 func: st.func,
                 reference: st.reference.clamp(0, max) as u8,
@@ -159,7 +229,15 @@ impl FragmentOps {
                 }
             }
             Some(a) => {
-                let c = color();
+                let mut c = color();
+                if let Some(coverage) = a.coverage {
+                    if !coverage.covers(fb.sample.map_or(0, |s| s.index), c[3]) {
+                        return;
+                    }
+                    if coverage.alpha_to_one {
+                        c[3] = 1.0;
+                    }
+                }
                 if a.func.passes(alpha_unorm8(c[3]), a.reference) && self.tests_pass(fb, i, z) {
                     self.write_color(fb, i, c);
                 }

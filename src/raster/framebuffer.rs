@@ -39,7 +39,41 @@ pub struct Framebuffer {
     pub depth_bits: u8,
     /// See `depth_bits`.
     pub stencil_bits: u8,
+    /// A multisample drawable's samples, one plane per sample (see
+    /// [`Samples`]); the fields above then hold their resolve.
+    samples: Option<Box<Samples>>,
+    /// Of a sample plane: which sample it holds (while it is drawn into,
+    /// it stands in for the whole framebuffer).
+    pub sample: Option<SampleSlot>,
 }
+
+/// The samples of a multisample framebuffer. Each sample is a plane of its
+/// own — colour buffers, depth and stencil — and a primitive is rasterized
+/// once per plane with its sample position moved to the pixel centre:
+/// coverage, depth and the colour are all found at the sample (GL allows a
+/// multisample implementation to compute colour per sample).
+#[derive(Clone, Debug)]
+struct Samples {
+    planes: Vec<Framebuffer>,
+    /// The planes changed since the resolve in the framebuffer's own fields.
+    stale: bool,
+}
+
+/// Which sample a plane of a multisample framebuffer holds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SampleSlot {
+    /// Index of the sample, 0-based.
+    pub index: usize,
+    /// Samples per pixel.
+    pub count: usize,
+    /// The window-space shift that brings the sample's position to the
+    /// pixel centre (y down).
+    pub offset: [f32; 2],
+}
+
+/// Sample positions of the 4× pattern gerel offers (the standard one D3D and
+/// llvmpipe use), in a pixel from its top-left corner.
+pub const SAMPLE_POSITIONS_4X: [[f32; 2]; 4] = [[0.375, 0.125], [0.875, 0.375], [0.125, 0.625], [0.625, 0.875]];
 
 impl Framebuffer {
     /// A framebuffer of `width`×`height`, cleared to black, depth 1, stencil 0.
@@ -61,13 +95,83 @@ impl Framebuffer {
             stencil,
             depth_bits,
             stencil_bits,
+            samples: None,
+            sample: None,
+        }
+    }
+    /// Make the drawable multisampled with `count` samples per pixel (only
+    /// 4 is offered) or single-sampled (0); contents are lost.
+    pub fn set_samples(&mut self, count: usize) {
+        self.samples = None;
+        if count < 2 {
+            return;
+        }
+        let positions: &[[f32; 2]] = if count == 4 { &SAMPLE_POSITIONS_4X } else { &[[0.5, 0.5]] };
+        let planes = (0..count)
+            .map(|index| {
+                let mut plane = self.clone();
+                let [sx, sy] = positions[index % positions.len()];
+                plane.sample = Some(SampleSlot { index, count, offset: [0.5 - sx, 0.5 - sy] });
+                plane
+            })
+            .collect();
+        self.samples = Some(Box::new(Samples { planes, stale: false }));
+    }
+    /// Samples per pixel: 0 for a single-sample framebuffer.
+    pub fn sample_count(&self) -> usize {
+        self.samples.as_ref().map_or(0, |s| s.planes.len())
+    }
+    /// Take the sample planes out (to draw into each in turn), leaving the
+    /// resolve; give them back with [`Framebuffer::put_back_samples`].
+    pub fn take_samples(&mut self) -> Option<Vec<Framebuffer>> {
+        self.samples.as_mut().map(|s| std::mem::take(&mut s.planes))
+    }
+    /// The planes [`Framebuffer::take_samples`] took, drawn into.
+    pub fn put_back_samples(&mut self, planes: Vec<Framebuffer>) {
+        if let Some(s) = self.samples.as_mut() {
+            s.planes = planes;
+            s.stale = true;
+        }
+    }
+    /// Bring the framebuffer's own fields up to date with its samples: each
+    /// colour the rounded mean of the samples' (as a resolve blit averages
+    /// them), depth and stencil those of sample 0.
+    pub fn resolve(&mut self) {
+        let Some(samples) = self.samples.as_mut().filter(|s| s.stale && !s.planes.is_empty()) else {
+            return;
+        };
+        samples.stale = false;
+        let planes = &samples.planes;
+        let n = planes.len() as u32;
+        let mean = |i: usize, plane: fn(&Framebuffer) -> &Vec<[u8; 4]>| -> [u8; 4] {
+            std::array::from_fn(|c| {
+                let sum: u32 = planes.iter().map(|p| plane(p)[i][c] as u32).sum();
+                ((sum + n / 2) / n) as u8
+            })
+        };
+        for i in 0..self.color.len() {
+            self.color[i] = mean(i, |p| &p.color);
+        }
+        for i in 0..self.other.len() {
+            self.other[i] = mean(i, |p| &p.other);
+        }
+        self.depth.copy_from_slice(&planes[0].depth);
+        self.stencil.copy_from_slice(&planes[0].stencil);
+    }
+    /// Apply `change` to the framebuffer and to each of its sample planes.
+    fn each_plane(&mut self, change: impl Fn(&mut Framebuffer)) {
+        change(self);
+        if let Some(s) = self.samples.as_mut() {
+            s.planes.iter_mut().for_each(&change);
         }
     }
     /// Give the drawable a back buffer (drawn into from now on) or take it away.
     pub fn set_double_buffered(&mut self, double: bool) {
-        self.select(true);
-        self.other = if double { vec![[0, 0, 0, 0]; self.width * self.height] } else { Vec::new() };
-        self.select(!double);
+        self.each_plane(|fb| {
+            fb.select_plane(true);
+            fb.other = if double { vec![[0, 0, 0, 0]; fb.width * fb.height] } else { Vec::new() };
+            fb.select_plane(!double);
+        });
     }
     /// The drawable has a back buffer.
     pub fn double_buffered(&self) -> bool {
@@ -76,6 +180,9 @@ impl Framebuffer {
     /// Draw into the front (`true`) or back colour buffer from now on (a
     /// single-buffered drawable has only the front one).
     pub fn select(&mut self, front: bool) {
+        self.each_plane(|fb| fb.select_plane(front));
+    }
+    fn select_plane(&mut self, front: bool) {
         if front != self.drawing_front && !self.other.is_empty() {
             std::mem::swap(&mut self.color, &mut self.other);
             self.drawing_front = front;
@@ -92,11 +199,13 @@ impl Framebuffer {
     /// `glXSwapBuffers`: the back buffer becomes what the front shows; the back
     /// keeps its contents (as Mesa's software drivers copy rather than flip).
     pub fn swap_buffers(&mut self) {
-        if !self.other.is_empty() {
-            let (front, back) =
-                if self.drawing_front { (&mut self.color, &self.other) } else { (&mut self.other, &self.color) };
-            front.copy_from_slice(back);
-        }
+        self.each_plane(|fb| {
+            if !fb.other.is_empty() {
+                let (front, back) =
+                    if fb.drawing_front { (&mut fb.color, &fb.other) } else { (&mut fb.other, &fb.color) };
+                front.copy_from_slice(back);
+            }
+        });
     }
     /// Width in pixels.
     pub fn width(&self) -> usize {
@@ -115,8 +224,12 @@ impl Framebuffer {
     pub fn pixel_gl(&self, x: usize, y: usize) -> [u8; 4] {
         self.color[self.index(x, self.height - 1 - y)]
     }
-    /// Fill a rectangle (y-down, half-open) of the colour buffer, honouring a channel mask.
+    /// Fill a rectangle (y-down, half-open) of the colour buffer, honouring
+    /// a channel mask (every sample of it).
     pub fn clear_color(&mut self, rect: (usize, usize, usize, usize), value: [u8; 4], mask: [bool; 4]) {
+        self.each_plane(|fb| fb.clear_color_plane(rect, value, mask));
+    }
+    fn clear_color_plane(&mut self, rect: (usize, usize, usize, usize), value: [u8; 4], mask: [bool; 4]) {
         let (x0, y0, x1, y1) = rect;
         let full = mask == [true; 4];
         for y in y0..y1 {
@@ -134,21 +247,25 @@ impl Framebuffer {
             }
         }
     }
-    /// Fill a rectangle of the depth buffer.
+    /// Fill a rectangle of the depth buffer (every sample of it).
     pub fn clear_depth(&mut self, rect: (usize, usize, usize, usize), value: u32) {
         let (x0, y0, x1, y1) = rect;
-        for y in y0..y1 {
-            self.depth[y * self.width + x0..y * self.width + x1].fill(value);
-        }
+        self.each_plane(|fb| {
+            for y in y0..y1 {
+                fb.depth[y * fb.width + x0..y * fb.width + x1].fill(value);
+            }
+        });
     }
-    /// Fill a rectangle of the stencil buffer.
+    /// Fill a rectangle of the stencil buffer (every sample of it).
     pub fn clear_stencil(&mut self, rect: (usize, usize, usize, usize), value: u8, write_mask: u8) {
         let (x0, y0, x1, y1) = rect;
-        for y in y0..y1 {
-            for s in &mut self.stencil[y * self.width + x0..y * self.width + x1] {
-                *s = (*s & !write_mask) | (value & write_mask);
+        self.each_plane(|fb| {
+            for y in y0..y1 {
+                for s in &mut fb.stencil[y * fb.width + x0..y * fb.width + x1] {
+                    *s = (*s & !write_mask) | (value & write_mask);
+                }
             }
-        }
+        });
     }
     /// The colour buffer drawn into as RGBA bytes, bottom row first (glReadPixels order).
     pub fn rgba_bottom_up(&self) -> Vec<u8> {

@@ -205,7 +205,13 @@ fn draw_or_select(
     if n == 0 {
         return;
     }
-    let map = window_map(state, fb.height());
+    let mut map = window_map(state, fb.height());
+    // A sample plane of a multisample framebuffer: the primitives move so
+    // that its sample position falls on the pixel centres.
+    if let Some(slot) = fb.sample.filter(|_| state.stored_cap(crate::consts::GL_MULTISAMPLE)) {
+        map.translate[0] += slot.offset[0];
+        map.translate[1] += slot.offset[1];
+    }
     let user = user_planes(state);
     let feedback = matches!(select, Some(Capture::Feedback(..)));
     let shading = match select {
@@ -261,7 +267,8 @@ fn draw_verts(
     };
     let mut prims = Assembled::default();
     assemble(mode, n, route, &mut prims);
-    let ops = FragmentOps::from_state(state, fb.depth_bits > 0, fb.stencil_bits);
+    let samples = fb.sample.map_or(0, |s| s.count);
+    let ops = FragmentOps::from_state(state, fb.depth_bits > 0, fb.stencil_bits, samples);
     let region = draw_region(state, fb);
     // Selection ignores the scissor (it is a fragment test).
     if select.is_none() && (region.x0 >= region.x1 || region.y0 >= region.y1) {
