@@ -214,13 +214,13 @@ impl Context {
         let (double, samples) = (window.double_buffered(), window.sample_count());
         *window = Framebuffer::with_visual(w, h, depth_bits, stencil_bits);
         window.set_double_buffered(double);
-        window.set_samples(samples);
+        window.set_samples(samples, false);
     }
 
     /// Make the drawable multisampled (GLX's 4× configurations, GLUT_MULTISAMPLE)
     /// with `samples` per pixel, or single-sampled with 0 (contents are lost).
     pub fn set_samples(&mut self, samples: usize) {
-        self.window_framebuffer_mut().set_samples(samples);
+        self.window_framebuffer_mut().set_samples(samples, false);
     }
 
     /// Choose the drawable's buffers: a depth buffer or none, a stencil buffer
@@ -532,12 +532,12 @@ impl Context {
             StringName::Version => concat!("1.3 gerel ", env!("CARGO_PKG_VERSION"), "\0"),
             // Mesa ends the list with a space; programs that split it (piglit's glinfo) rely on that.
             StringName::Extensions => concat!(
-                "GL_ARB_depth_texture GL_ARB_map_buffer_range GL_ARB_multisample GL_ARB_multitexture GL_ARB_shadow GL_ARB_texture_border_clamp GL_ARB_texture_env_add ",
+                "GL_ARB_depth_texture GL_ARB_framebuffer_object GL_ARB_map_buffer_range GL_ARB_multisample GL_ARB_multitexture GL_ARB_shadow GL_ARB_texture_border_clamp GL_ARB_texture_env_add ",
                 "GL_ARB_texture_cube_map GL_ARB_texture_env_combine ",
                 "GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_ARB_texture_mirrored_repeat ",
                 "GL_ARB_texture_non_power_of_two GL_ARB_transpose_matrix GL_ARB_vertex_buffer_object GL_ARB_window_pos ",
                 "GL_EXT_blend_color GL_EXT_blend_equation_separate GL_EXT_blend_func_separate GL_EXT_blend_minmax ",
-                "GL_EXT_framebuffer_blit GL_EXT_framebuffer_object GL_EXT_packed_depth_stencil ",
+                "GL_EXT_framebuffer_blit GL_EXT_framebuffer_multisample GL_EXT_framebuffer_object GL_EXT_packed_depth_stencil ",
                 "GL_EXT_blend_subtract GL_EXT_rescale_normal ",
                 "GL_EXT_separate_specular_color GL_EXT_shadow_funcs GL_EXT_texture_cube_map GL_EXT_texture_env_add GL_EXT_texture_env_combine ",
                 "GL_EXT_stencil_wrap GL_EXT_texture3D GL_EXT_vertex_array GL_EXT_texture_lod_bias GL_EXT_texture_object GL_NV_blend_square GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp ",

@@ -20,6 +20,10 @@ use std::collections::{BTreeSet, HashMap};
 /// Renderbuffers and framebuffers as large as textures (`GL_MAX_RENDERBUFFER_SIZE`).
 pub const MAX_RENDERBUFFER_SIZE: i32 = crate::texture::MAX_TEXTURE_SIZE;
 
+/// `GL_MAX_SAMPLES`: multisample renderbuffers have this many samples, as
+/// multisample windows do.
+pub const MAX_SAMPLES: usize = 4;
+
 /// What a renderbuffer's internal format holds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum RenderbufferKind {
@@ -35,6 +39,20 @@ pub enum RenderbufferKind {
 }
 
 impl RenderbufferKind {
+    /// Bits of red, green, blue, alpha, depth and stencil (luminance and
+    /// intensity count as red, green and blue, as Mesa reports them).
+    pub fn sizes(self) -> [i32; 6] {
+        match self {
+            RenderbufferKind::Color(b) => {
+                let s = b.sizes();
+                [s[0].max(s[4]).max(s[5]), s[1].max(s[4]).max(s[5]), s[2].max(s[4]).max(s[5]), s[3].max(s[5]), 0, 0]
+            }
+            RenderbufferKind::Depth(bits) => [0, 0, 0, 0, bits as i32, 0],
+            RenderbufferKind::Stencil => [0, 0, 0, 0, 0, 8],
+            RenderbufferKind::DepthStencil => [0, 0, 0, 0, 24, 8],
+        }
+    }
+
     /// The kind of a `glRenderbufferStorage` internal format (`None`: not one it takes).
     pub fn of_internal(internal: u32) -> Option<RenderbufferKind> {
         Some(match internal {
@@ -75,6 +93,16 @@ pub struct Renderbuffer {
     pub depth: Vec<u32>,
     /// Stencil, top row first.
     pub stencil: Vec<u8>,
+    /// `GL_RENDERBUFFER_SAMPLES`: 0, or the samples per pixel of a
+    /// multisample renderbuffer, whose storage holds one plane per sample.
+    pub samples: usize,
+}
+
+impl Renderbuffer {
+    /// Where sample `sample`'s plane starts in the storage.
+    fn sample_offset(&self, sample: usize) -> usize {
+        if self.samples == 0 { 0 } else { sample.min(self.samples - 1) * self.width * self.height }
+    }
 }
 
 /// What an attachment point holds.
@@ -181,30 +209,35 @@ pub struct FramebufferObjects {
     pub read: u32,
     /// `GL_RENDERBUFFER_BINDING`.
     pub renderbuffer: u32,
+    /// The largest framebuffer and renderbuffer names ever used.
+    largest_names: (u32, u32),
 }
 
 impl FramebufferObjects {
-    /// Names for `glGenFramebuffers` (`renderbuffers` false) or `glGenRenderbuffers`.
+    /// Names for `glGenFramebuffers` (`renderbuffers` false) or
+    /// `glGenRenderbuffers`: after the largest name the namespace has ever
+    /// held, as Mesa's hash tables hand them out (deleted names are not
+    /// reused while larger ones exist).
     pub fn generate(&mut self, n: usize, renderbuffers: bool) -> Vec<u32> {
-        let mut out = Vec::with_capacity(n);
-        let mut next = 1u32;
-        while out.len() < n {
-            let used = if renderbuffers {
-                self.renderbuffers.contains_key(&next) || self.generated_renderbuffers.contains(&next)
-            } else {
-                self.framebuffers.contains_key(&next) || self.generated_framebuffers.contains(&next)
-            };
-            if !used {
-                out.push(next);
-                if renderbuffers {
-                    self.generated_renderbuffers.insert(next);
-                } else {
-                    self.generated_framebuffers.insert(next);
-                }
-            }
-            next += 1;
+        let first = self.largest_name(renderbuffers).saturating_add(1);
+        let names: Vec<u32> = (first..first.saturating_add(n as u32)).collect();
+        if renderbuffers {
+            self.generated_renderbuffers.extend(&names);
+        } else {
+            self.generated_framebuffers.extend(&names);
         }
-        out
+        self.note_name(names.last().copied().unwrap_or(0), renderbuffers);
+        names
+    }
+
+    /// Remember that `name` was used in a namespace (for [`Self::generate`]).
+    pub fn note_name(&mut self, name: u32, renderbuffers: bool) {
+        let largest = if renderbuffers { &mut self.largest_names.1 } else { &mut self.largest_names.0 };
+        *largest = (*largest).max(name);
+    }
+
+    fn largest_name(&self, renderbuffers: bool) -> u32 {
+        if renderbuffers { self.largest_names.1 } else { self.largest_names.0 }
     }
 
     fn image_info(&self, a: Attachment, textures: &Textures) -> Option<ImageInfo> {
@@ -234,11 +267,22 @@ impl FramebufferObjects {
         }
     }
 
+    /// The sizes `GL_FRAMEBUFFER_ATTACHMENT_{RED…STENCIL}_SIZE` report for
+    /// an attached image (`None`: it no longer exists).
+    pub fn attachment_sizes(&self, a: Attachment, textures: &Textures) -> Option<[i32; 6]> {
+        match a {
+            Attachment::Renderbuffer(name) => self.renderbuffers.get(&name).map(Self::renderbuffer_sizes),
+            Attachment::Texture { .. } => Some(self.image_info(a, textures)?.kind.sizes()),
+        }
+    }
+
     /// `glCheckFramebufferStatus` of framebuffer `name` (0 is complete), by
-    /// GL_EXT_framebuffer_object's rules (one size and one colour format).
+    /// GL_ARB_framebuffer_object's rules as Mesa applies them once it has
+    /// that extension: images may differ in size (the smallest is drawn
+    /// into) and colour format, not in samples.
     pub fn status(&self, name: u32, textures: &Textures) -> u32 {
         let Some(f) = self.framebuffers.get(&name) else { return GL_FRAMEBUFFER_COMPLETE };
-        let mut size = None;
+        let mut samples = None;
         let mut any = false;
         for (k, a) in f.attachments.iter().enumerate() {
             let Some(a) = *a else { continue };
@@ -253,9 +297,13 @@ impl FramebufferObjects {
             if !fits || info.width == 0 || info.height == 0 {
                 return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
             }
-            match size {
-                None => size = Some((info.width, info.height)),
-                Some(s) if s != (info.width, info.height) => return GL_FRAMEBUFFER_INCOMPLETE_DIMENSIONS_EXT,
+            let image_samples = match a {
+                Attachment::Renderbuffer(rb) => self.renderbuffers.get(&rb).map_or(0, |rb| rb.samples),
+                Attachment::Texture { .. } => 0,
+            };
+            match samples {
+                None => samples = Some(image_samples),
+                Some(s) if s != image_samples => return GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE,
                 _ => {}
             }
         }
@@ -292,13 +340,45 @@ impl FramebufferObjects {
         };
         let stencil_bits = if infos[2].is_some() { 8 } else { 0 };
         let mut fb = Framebuffer::with_visual(w, h, depth_bits, stencil_bits);
+        let samples = self.samples_of(&f);
+        fb.set_samples(samples, true);
+        match fb.take_samples() {
+            Some(mut planes) => {
+                for (s, plane) in planes.iter_mut().enumerate() {
+                    self.copy_in(&f, plane, s, textures);
+                }
+                fb.put_back_samples(planes);
+            }
+            None => self.copy_in(&f, &mut fb, 0, textures),
+        }
+        fb
+    }
+
+    /// Samples per pixel of a framebuffer object: its renderbuffers'
+    /// (completeness makes them agree), 0 for single-sample images.
+    fn samples_of(&self, f: &FramebufferObject) -> usize {
+        f.attachments
+            .iter()
+            .flatten()
+            .find_map(|a| match a {
+                Attachment::Renderbuffer(rb) => self.renderbuffers.get(rb).map(|rb| rb.samples),
+                Attachment::Texture { .. } => None,
+            })
+            .unwrap_or(0)
+    }
+
+    /// Fill `fb` (or one sample plane of it: sample `sample` of
+    /// multisample renderbuffers) from the images attached to `f`.
+    fn copy_in(&self, f: &FramebufferObject, fb: &mut Framebuffer, sample: usize, textures: &Textures) {
+        let (w, h) = (fb.width(), fb.height());
         for (k, a) in f.attachments.iter().enumerate() {
             match *a {
                 Some(Attachment::Renderbuffer(rb)) => {
                     let Some(rb) = self.renderbuffers.get(&rb) else { continue };
+                    let base = rb.sample_offset(sample);
                     for y in 0..h.min(rb.height) {
                         for x in 0..w.min(rb.width) {
-                            let (to, from) = (y * w + x, y * rb.width + x);
+                            let (to, from) = (y * w + x, base + y * rb.width + x);
                             match k {
                                 0 => fb.color[to] = rb.color[from],
                                 1 => fb.depth[to] = rb.depth[from],
@@ -328,21 +408,32 @@ impl FramebufferObjects {
                 None => {}
             }
         }
-        fb
     }
 
     /// Put what was drawn into `fb` back into the images of framebuffer
-    /// object `name`.
+    /// object `name` (each sample into its own of multisample renderbuffers).
     pub fn resolve(&mut self, name: u32, fb: &Framebuffer, textures: &mut Textures) {
         let Some(f) = self.framebuffers.get(&name).cloned() else { return };
+        match fb.sample_planes() {
+            Some(planes) => {
+                for (s, plane) in planes.iter().enumerate() {
+                    self.copy_out(&f, plane, s, textures);
+                }
+            }
+            None => self.copy_out(&f, fb, 0, textures),
+        }
+    }
+
+    fn copy_out(&mut self, f: &FramebufferObject, fb: &Framebuffer, sample: usize, textures: &mut Textures) {
         let (w, h) = (fb.width(), fb.height());
         for (k, a) in f.attachments.iter().enumerate() {
             match *a {
                 Some(Attachment::Renderbuffer(rb)) => {
                     let Some(rb) = self.renderbuffers.get_mut(&rb) else { continue };
+                    let base = rb.sample_offset(sample);
                     for y in 0..h.min(rb.height) {
                         for x in 0..w.min(rb.width) {
-                            let (from, to) = (y * w + x, y * rb.width + x);
+                            let (from, to) = (y * w + x, base + y * rb.width + x);
                             match k {
                                 0 => rb.color[to] = fb.color[from],
                                 1 => rb.depth[to] = fb.depth[from],
@@ -351,6 +442,8 @@ impl FramebufferObjects {
                         }
                     }
                 }
+                // A texture image has one sample: the first plane's.
+                Some(Attachment::Texture { .. }) if sample > 0 => {}
                 Some(Attachment::Texture { name, target, face, level, zoffset }) => {
                     let Some(obj) = textures.get_mut(target, name) else { continue };
                     let Some(Some(img)) = obj.levels.get_mut(TextureObject::slot(face, level)) else { continue };
@@ -400,15 +493,6 @@ impl FramebufferObjects {
 
     /// The sizes `GL_RENDERBUFFER_*_SIZE` report for a renderbuffer.
     pub fn renderbuffer_sizes(rb: &Renderbuffer) -> [i32; 6] {
-        match rb.kind {
-            Some(RenderbufferKind::Color(b)) => {
-                let s = b.sizes();
-                [s[0].max(s[4]).max(s[5]), s[1].max(s[4]).max(s[5]), s[2].max(s[4]).max(s[5]), s[3].max(s[5]), 0, 0]
-            }
-            Some(RenderbufferKind::Depth(bits)) => [0, 0, 0, 0, bits as i32, 0],
-            Some(RenderbufferKind::Stencil) => [0, 0, 0, 0, 0, 8],
-            Some(RenderbufferKind::DepthStencil) => [0, 0, 0, 0, 24, 8],
-            None => [0; 6],
-        }
+        rb.kind.map_or([0; 6], RenderbufferKind::sizes)
     }
 }

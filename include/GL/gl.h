@@ -1810,6 +1810,40 @@ typedef float GLclampf;
 
 #define GL_INVALID_FRAMEBUFFER_OPERATION 1286
 
+#define GL_DEPTH_STENCIL_ATTACHMENT 33306
+
+#define GL_RENDERBUFFER_SAMPLES 36011
+
+#define GL_MAX_SAMPLES 36183
+
+#define GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE 36182
+
+#define GL_FRAMEBUFFER_UNDEFINED 33305
+
+#define GL_FRAMEBUFFER_DEFAULT 33304
+
+#define GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING 33296
+
+#define GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE 33297
+
+#define GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE 33298
+
+#define GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE 33299
+
+#define GL_FRAMEBUFFER_ATTACHMENT_BLUE_SIZE 33300
+
+#define GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE 33301
+
+#define GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE 33302
+
+#define GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE 33303
+
+#define GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LAYER 36052
+
+#define GL_UNSIGNED_NORMALIZED 35863
+
+#define GL_INDEX 33314
+
 #define GL_DEPTH_STENCIL 34041
 
 #define GL_UNSIGNED_INT_24_8 34042
@@ -1967,6 +2001,30 @@ GLboolean glIsRenderbufferEXT(GLuint renderbuffer);
 void glRenderbufferStorage(GLenum target, GLenum internalformat, GLsizei width, GLsizei height);
 
 void glRenderbufferStorageEXT(GLenum target, GLenum internalformat, GLsizei width, GLsizei height);
+
+void glRenderbufferStorageMultisample(GLenum target,
+                                      GLsizei samples,
+                                      GLenum internalformat,
+                                      GLsizei width,
+                                      GLsizei height);
+
+void glRenderbufferStorageMultisampleEXT(GLenum target,
+                                         GLsizei samples,
+                                         GLenum internalformat,
+                                         GLsizei width,
+                                         GLsizei height);
+
+void glFramebufferTextureLayer(GLenum target,
+                               GLenum attachment,
+                               GLuint texture,
+                               GLint level,
+                               GLint layer);
+
+void glFramebufferTextureLayerEXT(GLenum target,
+                                  GLenum attachment,
+                                  GLuint texture,
+                                  GLint level,
+                                  GLint layer);
 
 void glGetRenderbufferParameteriv(GLenum target, GLenum pname, GLint *params);
 

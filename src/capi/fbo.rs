@@ -1,5 +1,6 @@
 //! Framebuffer-object entry points (`GL_EXT_framebuffer_object`,
-//! `GL_EXT_framebuffer_blit`), under their EXT names and GL 3.0's.
+//! `GL_EXT_framebuffer_blit`, `GL_EXT_framebuffer_multisample`,
+//! `GL_ARB_framebuffer_object`), under their EXT names and GL 3.0's.
 #![allow(non_snake_case, clippy::missing_safety_doc, missing_docs)]
 
 use super::{slice, with_current};
@@ -248,6 +249,52 @@ pub extern "C" fn glRenderbufferStorage(target: GLenum, internalformat: GLenum, 
 #[unsafe(no_mangle)]
 pub extern "C" fn glRenderbufferStorageEXT(target: GLenum, internalformat: GLenum, width: GLsizei, height: GLsizei) {
     glRenderbufferStorage(target, internalformat, width, height)
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRenderbufferStorageMultisample(
+    target: GLenum,
+    samples: GLsizei,
+    internalformat: GLenum,
+    width: GLsizei,
+    height: GLsizei,
+) {
+    with_current((), |c| c.renderbuffer_storage_multisample(target, samples, internalformat, width, height))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRenderbufferStorageMultisampleEXT(
+    target: GLenum,
+    samples: GLsizei,
+    internalformat: GLenum,
+    width: GLsizei,
+    height: GLsizei,
+) {
+    glRenderbufferStorageMultisample(target, samples, internalformat, width, height)
+}
+
+/// `glFramebufferTextureLayer`: a layer of a 3D texture (gerel has no array
+/// textures) is its slice, as `glFramebufferTexture3D` attaches it.
+#[unsafe(no_mangle)]
+pub extern "C" fn glFramebufferTextureLayer(
+    target: GLenum,
+    attachment: GLenum,
+    texture: GLuint,
+    level: GLint,
+    layer: GLint,
+) {
+    with_current((), |c| c.framebuffer_texture_layer(target, attachment, texture, level, layer))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glFramebufferTextureLayerEXT(
+    target: GLenum,
+    attachment: GLenum,
+    texture: GLuint,
+    level: GLint,
+    layer: GLint,
+) {
+    glFramebufferTextureLayer(target, attachment, texture, level, layer)
 }
 
 #[unsafe(no_mangle)]

@@ -7,7 +7,7 @@
 
 use super::Context;
 use crate::consts::*;
-use crate::fbo::{Attachment, MAX_RENDERBUFFER_SIZE, Point, Renderbuffer, RenderbufferKind};
+use crate::fbo::{Attachment, MAX_RENDERBUFFER_SIZE, MAX_SAMPLES, Point, Renderbuffer, RenderbufferKind};
 use crate::raster::framebuffer::Framebuffer;
 use crate::state::enums::ColorBuffer;
 use crate::state::error::GlError;
@@ -105,9 +105,10 @@ impl Context {
         if !self.draw_target_ready_for_read() {
             return None;
         }
-        // A multisample window is read through its resolve.
+        // A multisample framebuffer is read through its resolve.
         self.window_framebuffer_mut().resolve();
         if self.fbos.read == self.fbos.draw {
+            self.framebuffer.resolve();
             return Some(read(self));
         }
         self.fbo_flush();
@@ -117,6 +118,7 @@ impl Context {
             self.fbos.materialize(self.fbos.read, &self.textures)
         };
         let drawn = std::mem::replace(&mut self.framebuffer, source);
+        self.framebuffer.resolve();
         let (draw_state, read_state) = (self.state.raster.draw_buffer, self.state.raster.read_buffer);
         self.state.raster.read_buffer = self.read_buffer_of(self.fbos.read);
         let r = read(self);
@@ -175,6 +177,7 @@ impl Context {
         if name != 0 {
             self.fbos.generated_framebuffers.remove(&name);
             self.fbos.framebuffers.entry(name).or_default();
+            self.fbos.note_name(name, false);
         }
         if binding != Binding::Read {
             self.switch_draw_framebuffer(name);
@@ -290,12 +293,27 @@ impl Context {
         }
     }
 
-    fn attachment_point(&mut self, attachment: u32) -> Option<Point> {
-        let p = Point::from_gl(attachment);
-        if p.is_none() {
-            self.error.set(GlError::InvalidEnum);
+    /// The points an attachment enum names: `GL_DEPTH_STENCIL_ATTACHMENT`
+    /// (GL_ARB_framebuffer_object) is the depth and the stencil point both.
+    fn attachment_points(&mut self, attachment: u32) -> Option<&'static [Point]> {
+        let p: &'static [Point] = match attachment {
+            GL_DEPTH_STENCIL_ATTACHMENT => &[Point::Depth, Point::Stencil],
+            GL_COLOR_ATTACHMENT0 => &[Point::Color],
+            GL_DEPTH_ATTACHMENT => &[Point::Depth],
+            GL_STENCIL_ATTACHMENT => &[Point::Stencil],
+            _ => {
+                self.error.set(GlError::InvalidEnum);
+                return None;
+            }
+        };
+        Some(p)
+    }
+
+    /// Attach `a` at each of `points` of the object bound to `target`.
+    fn attach_all(&mut self, target: u32, points: &[Point], a: Option<Attachment>) {
+        for &point in points {
+            self.attach(target, point, a);
         }
-        p
     }
 
     /// `glFramebufferTexture1D` / `2D` / `3D`; `textarget` is the image
@@ -314,9 +332,9 @@ impl Context {
         if !self.outside_begin() {
             return;
         }
-        let Some(point) = self.attachment_point(attachment) else { return };
+        let Some(points) = self.attachment_points(attachment) else { return };
         if texture == 0 {
-            return self.attach(target, point, None);
+            return self.attach_all(target, points, None);
         }
         let (t, face) = match textarget {
             GL_TEXTURE_1D if dims == 1 => (Target::Texture1D, 0),
@@ -336,7 +354,20 @@ impl Context {
         }
         let a =
             Attachment::Texture { name: texture, target: t, face, level: level as usize, zoffset: zoffset as usize };
-        self.attach(target, point, Some(a));
+        self.attach_all(target, points, Some(a));
+    }
+
+    /// `glFramebufferTextureLayer`: layer `layer` of a 3D texture (the only
+    /// layered textures gerel has).
+    pub fn framebuffer_texture_layer(&mut self, target: u32, attachment: u32, texture: u32, level: i32, layer: i32) {
+        if !self.outside_begin() {
+            return;
+        }
+        if texture != 0 && self.textures.get(Target::Texture3D, texture).is_none() {
+            let exists = self.textures.is_texture(texture);
+            return self.error.set(if exists { GlError::InvalidOperation } else { GlError::InvalidValue });
+        }
+        self.framebuffer_texture(target, attachment, GL_TEXTURE_3D, texture, level, layer, 3);
     }
 
     /// `glFramebufferRenderbuffer`.
@@ -344,21 +375,28 @@ impl Context {
         if !self.outside_begin() {
             return;
         }
-        let Some(point) = self.attachment_point(attachment) else { return };
+        let Some(points) = self.attachment_points(attachment) else { return };
         if rb_target != GL_RENDERBUFFER {
             return self.error.set(GlError::InvalidEnum);
         }
         if renderbuffer != 0 && !self.fbos.renderbuffers.contains_key(&renderbuffer) {
             return self.error.set(GlError::InvalidOperation);
         }
-        self.attach(target, point, (renderbuffer != 0).then_some(Attachment::Renderbuffer(renderbuffer)));
+        self.attach_all(target, points, (renderbuffer != 0).then_some(Attachment::Renderbuffer(renderbuffer)));
     }
 
     /// `glGetFramebufferAttachmentParameteriv`.
     pub fn get_framebuffer_attachment_parameter(&mut self, target: u32, attachment: u32, pname: u32) -> Option<i32> {
         let name = self.target_object(target)?;
-        let point = self.attachment_point(attachment)?;
-        let a = self.fbos.framebuffers.get(&name).and_then(|f| f.get(point));
+        let points = self.attachment_points(attachment)?;
+        let f = self.fbos.framebuffers.get(&name).cloned().unwrap_or_default();
+        let a = f.get(points[0]);
+        // Of GL_DEPTH_STENCIL_ATTACHMENT only one image both points share.
+        if points.iter().any(|&p| f.get(p) != a) {
+            self.error.set(GlError::InvalidOperation);
+            return None;
+        }
+        let sizes = a.and_then(|a| self.fbos.attachment_sizes(a, &self.textures));
         let value = match (pname, a) {
             (GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, None) => GL_NONE as i32,
             (GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, Some(Attachment::Renderbuffer(_))) => GL_RENDERBUFFER as i32,
@@ -374,9 +412,25 @@ impl Context {
                     0
                 }
             }
+            // GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LAYER has the same value.
             (GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_3D_ZOFFSET_EXT, Some(Attachment::Texture { zoffset, .. })) => {
                 zoffset as i32
             }
+            (GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE..=GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, Some(_)) => {
+                sizes.map_or(0, |s| s[(pname - GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE) as usize])
+            }
+            // Of both depth and stencil the type is undefined (GL 3.0 §6.1.19).
+            (GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, Some(_)) if points.len() > 1 => {
+                self.error.set(GlError::InvalidOperation);
+                return None;
+            }
+            // A stencil-only image's is an index; a packed one's stencil is
+            // typed as its depth (Mesa's format datatype).
+            (GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, Some(_)) if sizes.is_some_and(|s| s[4] == 0 && s[5] > 0) => {
+                GL_INDEX as i32
+            }
+            (GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, Some(_)) => GL_UNSIGNED_NORMALIZED as i32,
+            (GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING, Some(_)) => GL_LINEAR as i32,
             _ => {
                 // Other names, or texture names of a renderbuffer (or of nothing).
                 self.error.set(if a.is_none() { GlError::InvalidOperation } else { GlError::InvalidEnum });
@@ -392,6 +446,7 @@ impl Context {
             return self.error.set(GlError::InvalidEnum);
         }
         if name != 0 {
+            self.fbos.note_name(name, true);
             self.fbos.generated_renderbuffers.remove(&name);
             self.fbos
                 .renderbuffers
@@ -424,6 +479,19 @@ impl Context {
 
     /// `glRenderbufferStorage`: storage of undefined contents (zero here).
     pub fn renderbuffer_storage(&mut self, target: u32, internal: u32, width: i32, height: i32) {
+        self.renderbuffer_storage_multisample(target, 0, internal, width, height);
+    }
+
+    /// `glRenderbufferStorageMultisample`: `samples` is a minimum; 1 to
+    /// `GL_MAX_SAMPLES` give gerel's one multisample count.
+    pub fn renderbuffer_storage_multisample(
+        &mut self,
+        target: u32,
+        samples: i32,
+        internal: u32,
+        width: i32,
+        height: i32,
+    ) {
         if !self.outside_begin() {
             return;
         }
@@ -433,7 +501,10 @@ impl Context {
         let Some(kind) = RenderbufferKind::of_internal(internal) else {
             return self.error.set(GlError::InvalidEnum);
         };
-        if !(0..=MAX_RENDERBUFFER_SIZE).contains(&width) || !(0..=MAX_RENDERBUFFER_SIZE).contains(&height) {
+        if !(0..=MAX_RENDERBUFFER_SIZE).contains(&width)
+            || !(0..=MAX_RENDERBUFFER_SIZE).contains(&height)
+            || !(0..=MAX_SAMPLES as i32).contains(&samples)
+        {
             return self.error.set(GlError::InvalidValue);
         }
         let name = self.fbos.renderbuffer;
@@ -441,23 +512,18 @@ impl Context {
             return self.error.set(GlError::InvalidOperation);
         }
         self.fbo_flush();
-        let n = width as usize * height as usize;
+        let samples = if samples > 0 { MAX_SAMPLES } else { 0 };
+        let n = width as usize * height as usize * samples.max(1);
+        let holds = |yes: bool| if yes { n } else { 0 };
         let rb = Renderbuffer {
             internal_format: internal,
             kind: Some(kind),
             width: width as usize,
             height: height as usize,
-            color: if matches!(kind, RenderbufferKind::Color(_)) { vec![[0; 4]; n] } else { Vec::new() },
-            depth: if matches!(kind, RenderbufferKind::Depth(_) | RenderbufferKind::DepthStencil) {
-                vec![0; n]
-            } else {
-                Vec::new()
-            },
-            stencil: if matches!(kind, RenderbufferKind::Stencil | RenderbufferKind::DepthStencil) {
-                vec![0; n]
-            } else {
-                Vec::new()
-            },
+            color: vec![[0; 4]; holds(matches!(kind, RenderbufferKind::Color(_)))],
+            depth: vec![0; holds(matches!(kind, RenderbufferKind::Depth(_) | RenderbufferKind::DepthStencil))],
+            stencil: vec![0; holds(matches!(kind, RenderbufferKind::Stencil | RenderbufferKind::DepthStencil))],
+            samples,
         };
         self.fbos.renderbuffers.insert(name, rb);
         self.fbo_changed();
@@ -485,6 +551,7 @@ impl Context {
             GL_RENDERBUFFER_ALPHA_SIZE => sizes[3],
             GL_RENDERBUFFER_DEPTH_SIZE => sizes[4],
             GL_RENDERBUFFER_STENCIL_SIZE => sizes[5],
+            GL_RENDERBUFFER_SAMPLES => rb.samples as i32,
             _ => {
                 self.error.set(GlError::InvalidEnum);
                 return None;
@@ -539,6 +606,13 @@ impl Context {
             return;
         };
         let (mut source, read_buffer) = source;
+        // GL 3.0 §4.3.3: into a multisample framebuffer only from one of the
+        // same sample count, and a multisample source's rectangle unscaled.
+        let (from, to) = (source.sample_count(), self.framebuffer.sample_count());
+        let same_rect = src[2] - src[0] == dst[2] - dst[0] && src[3] - src[1] == dst[3] - dst[1];
+        if (to > 0 && from != to) || (from > 0 && !same_rect) {
+            return self.error.set(GlError::InvalidOperation);
+        }
         let region = crate::tnl::draw_region(&self.state, &self.framebuffer);
         let front = read_buffer.plane(source.double_buffered()).unwrap_or(true);
         // Between multisample framebuffers of one sample count each sample
@@ -563,6 +637,7 @@ impl Context {
             GL_RENDERBUFFER_BINDING => vec![self.fbos.renderbuffer as f64],
             GL_MAX_COLOR_ATTACHMENTS => vec![1.0],
             GL_MAX_RENDERBUFFER_SIZE => vec![MAX_RENDERBUFFER_SIZE as f64],
+            GL_MAX_SAMPLES => vec![MAX_SAMPLES as f64],
             _ => return None,
         })
     }

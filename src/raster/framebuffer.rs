@@ -100,8 +100,11 @@ impl Framebuffer {
         }
     }
     /// Make the drawable multisampled with `count` samples per pixel (only
-    /// 4 is offered) or single-sampled (0); contents are lost.
-    pub fn set_samples(&mut self, count: usize) {
+    /// 4 is offered) or single-sampled (0); contents are lost. `y_up`: the
+    /// sample pattern is laid out from the pixel's bottom-left corner, as
+    /// llvmpipe has it in framebuffer objects (which Mesa stores bottom row
+    /// first), not from the top-left as in windows (stored top row first).
+    pub fn set_samples(&mut self, count: usize, y_up: bool) {
         self.samples = None;
         if count < 2 {
             return;
@@ -111,6 +114,7 @@ impl Framebuffer {
             .map(|index| {
                 let mut plane = self.clone();
                 let [sx, sy] = positions[index % positions.len()];
+                let sy = if y_up { 1.0 - sy } else { sy };
                 plane.sample = Some(SampleSlot { index, count, offset: [0.5 - sx, 0.5 - sy] });
                 plane
             })
@@ -120,6 +124,10 @@ impl Framebuffer {
     /// Samples per pixel: 0 for a single-sample framebuffer.
     pub fn sample_count(&self) -> usize {
         self.samples.as_ref().map_or(0, |s| s.planes.len())
+    }
+    /// The sample planes of a multisample framebuffer.
+    pub fn sample_planes(&self) -> Option<&[Framebuffer]> {
+        self.samples.as_ref().map(|s| s.planes.as_slice())
     }
     /// Take the sample planes out (to draw into each in turn), leaving the
     /// resolve; give them back with [`Framebuffer::put_back_samples`].
@@ -134,19 +142,21 @@ impl Framebuffer {
         }
     }
     /// Bring the framebuffer's own fields up to date with its samples: each
-    /// colour the rounded mean of the samples' (as a resolve blit averages
-    /// them), depth and stencil those of sample 0.
+    /// colour the mean of the samples' as llvmpipe's resolve shader takes
+    /// it (each fetched as `c · f32(1/255)`, summed in order from 0, times
+    /// `1/n`, back to 8 bits), depth and stencil those of sample 0.
     pub fn resolve(&mut self) {
         let Some(samples) = self.samples.as_mut().filter(|s| s.stale && !s.planes.is_empty()) else {
             return;
         };
         samples.stale = false;
         let planes = &samples.planes;
-        let n = planes.len() as u32;
+        const INV_255: f32 = (1.0f64 / 255.0) as f32;
+        let inv_n = (1.0 / planes.len() as f64) as f32;
         let mean = |i: usize, plane: fn(&Framebuffer) -> &Vec<[u8; 4]>| -> [u8; 4] {
             std::array::from_fn(|c| {
-                let sum: u32 = planes.iter().map(|p| plane(p)[i][c] as u32).sum();
-                ((sum + n / 2) / n) as u8
+                let sum = planes.iter().fold(0.0f32, |sum, p| sum + plane(p)[i][c] as f32 * INV_255);
+                unorm8(sum * inv_n)
             })
         };
         for i in 0..self.color.len() {

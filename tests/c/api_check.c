@@ -855,6 +855,90 @@ static void selection_and_objects(void) {
     glDeleteFramebuffers(1, &fb);
     glDeleteRenderbuffers(2, rb);
     glDeleteTextures(1, &tex);
+
+    /* GL_ARB_framebuffer_object: images of different sizes, the depth-stencil
+     * attachment point, attachment queries, multisample renderbuffers
+     * resolved by a blit (a flat colour: colour per sample or per pixel
+     * is then the same). */
+    GLuint fb2[2], rb2[4];
+    glGenFramebuffers(2, fb2);
+    glGenRenderbuffers(4, rb2);
+    glBindFramebuffer(GL_FRAMEBUFFER, fb2[0]);
+    glBindRenderbuffer(GL_RENDERBUFFER, rb2[0]);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, 16, 8);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb2[0]);
+    glBindRenderbuffer(GL_RENDERBUFFER, rb2[1]);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, 20, 10);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, rb2[1]);
+    printf("%-40s %04x\n", "status, sizes differ", glCheckFramebufferStatus(GL_FRAMEBUFFER));
+    static const GLenum fbo_pnames[] = {
+        GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE,
+        GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE,
+        GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE,
+        GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING,
+    };
+    static const GLenum fbo_points[] = {
+        GL_COLOR_ATTACHMENT0, GL_DEPTH_ATTACHMENT, GL_STENCIL_ATTACHMENT, GL_DEPTH_STENCIL_ATTACHMENT,
+    };
+    for (unsigned p = 0; p < sizeof fbo_points / sizeof *fbo_points; p++) {
+        for (unsigned q = 0; q < sizeof fbo_pnames / sizeof *fbo_pnames; q++) {
+            v = -1;
+            glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, fbo_points[p], fbo_pnames[q], &v);
+            char label[64];
+            snprintf(label, sizeof label, "attachment %04x pname %04x", fbo_points[p], fbo_pnames[q]);
+            printf("%-40s %d (error %04x)\n", label, v, glGetError());
+        }
+    }
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_STENCIL_ATTACHMENT, GL_RENDERBUFFER, 0);
+    glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT,
+                                          GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, &v);
+    err("depth-stencil query of differing images");
+    print_ints("GL_MAX_SAMPLES", GL_MAX_SAMPLES, 1);
+    glBindRenderbuffer(GL_RENDERBUFFER, rb2[2]);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 2, GL_RGBA8, 16, 8);
+    glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &v);
+    printf("%-40s %d\n", "GL_RENDERBUFFER_SAMPLES asked 2", v);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 64, GL_RGBA8, 16, 8);
+    /* Above GL_MAX_SAMPLES: GL_INVALID_VALUE by GL_ARB_framebuffer_object,
+     * GL_INVALID_OPERATION by GL_ARB_internalformat_query (Mesa has it,
+     * gerel does not): an error either way. */
+    printf("%-40s %d\n", "glRenderbufferStorageMultisample(64) errs", glGetError() != GL_NO_ERROR);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, 16, 8);
+    glBindRenderbuffer(GL_RENDERBUFFER, rb2[3]);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_DEPTH_COMPONENT24, 16, 8);
+    glBindFramebuffer(GL_FRAMEBUFFER, fb2[1]);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb2[2]);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb2[1]);
+    printf("%-40s %04x\n", "status, samples mixed", glCheckFramebufferStatus(GL_FRAMEBUFFER));
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb2[3]);
+    printf("%-40s %04x\n", "status, multisample", glCheckFramebufferStatus(GL_FRAMEBUFFER));
+    print_ints("GL_SAMPLE_BUFFERS, GL_SAMPLES", GL_SAMPLE_BUFFERS, 1);
+    print_ints("GL_SAMPLES of the object", GL_SAMPLES, 1);
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glShadeModel(GL_FLAT);
+    glColor4f(0.3f, 0.6f, 0.9f, 0.7f);
+    glBegin(GL_TRIANGLES);
+    glVertex3f(0.3f, 0.2f, 0.25f); glVertex3f(15.1f, 1.7f, -0.5f); glVertex3f(2.9f, 7.8f, 0.5f);
+    glEnd();
+    glColor4f(0.9f, 0.2f, 0.1f, 1.0f);
+    glBegin(GL_TRIANGLES);
+    glVertex3f(8.3f, 0.1f, 0.0f); glVertex3f(12.2f, 7.9f, 0.0f); glVertex3f(1.4f, 5.3f, 0.0f);
+    glEnd();
+    glDisable(GL_DEPTH_TEST);
+    glShadeModel(GL_SMOOTH);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fb2[0]);
+    glBlitFramebuffer(0, 0, 16, 8, 0, 0, 16, 8, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    err("resolving blit");
+    glBlitFramebuffer(0, 0, 16, 8, 0, 0, 32, 8, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    err("scaling blit from a multisample source");
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fb2[0]);
+    glReadPixels(0, 0, 16, 8, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    printf("%-40s %08lx\n", "multisample resolve", checksum(px, sizeof px));
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glDeleteFramebuffers(2, fb2);
+    glDeleteRenderbuffers(4, rb2);
     glViewport(0, 0, W, H);
     err("after selection and objects");
 }
