@@ -952,6 +952,13 @@ pub const GL_STENCIL_INDEX8: GLenum = 0x8D48;
 pub const GL_STENCIL_INDEX16: GLenum = 0x8D49;
 pub const GL_INVALID_FRAMEBUFFER_OPERATION: GLenum = 0x0506;
 
+// GL_ARB_texture_rg (GL 3.0 names)
+pub const GL_RG: GLenum = 0x8227;
+pub const GL_R8: GLenum = 0x8229;
+pub const GL_R16: GLenum = 0x822A;
+pub const GL_RG8: GLenum = 0x822B;
+pub const GL_RG16: GLenum = 0x822C;
+
 // GL_ARB_framebuffer_object (beyond the EXT names above)
 pub const GL_DEPTH_STENCIL_ATTACHMENT: GLenum = 0x821A;
 pub const GL_RENDERBUFFER_SAMPLES: GLenum = 0x8CAB;

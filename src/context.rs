@@ -535,7 +535,7 @@ impl Context {
                 "GL_ARB_depth_texture GL_ARB_framebuffer_object GL_ARB_map_buffer_range GL_ARB_multisample GL_ARB_multitexture GL_ARB_shadow GL_ARB_texture_border_clamp GL_ARB_texture_env_add ",
                 "GL_ARB_texture_cube_map GL_ARB_texture_env_combine ",
                 "GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_ARB_texture_mirrored_repeat ",
-                "GL_ARB_texture_non_power_of_two GL_ARB_transpose_matrix GL_ARB_vertex_buffer_object GL_ARB_window_pos ",
+                "GL_ARB_texture_non_power_of_two GL_ARB_texture_rg GL_ARB_transpose_matrix GL_ARB_vertex_buffer_object GL_ARB_window_pos ",
                 "GL_EXT_blend_color GL_EXT_blend_equation_separate GL_EXT_blend_func_separate GL_EXT_blend_minmax ",
                 "GL_EXT_framebuffer_blit GL_EXT_framebuffer_multisample GL_EXT_framebuffer_object GL_EXT_packed_depth_stencil ",
                 "GL_EXT_blend_subtract GL_EXT_rescale_normal ",
@@ -1359,7 +1359,8 @@ impl Gl for Context {
         if mask & GL_COLOR_BUFFER_BIT != 0 {
             self.with_draw_buffer(|c| {
                 let r = &c.state.raster;
-                c.framebuffer.clear_color(rect, r.clear_color.map(unorm8), r.color_mask);
+                let mask = std::array::from_fn(|k| r.color_mask[k] && c.framebuffer.channels[k]);
+                c.framebuffer.clear_color(rect, r.clear_color.map(unorm8), mask);
             });
         }
         let r = &self.state.raster;

@@ -340,6 +340,9 @@ impl FramebufferObjects {
         };
         let stencil_bits = if infos[2].is_some() { 8 } else { 0 };
         let mut fb = Framebuffer::with_visual(w, h, depth_bits, stencil_bits);
+        if let Some(RenderbufferKind::Color(format)) = infos[0].map(|i| i.kind) {
+            fb.channels = format.stored_channels();
+        }
         let samples = self.samples_of(&f);
         fb.set_samples(samples, true);
         match fb.take_samples() {
@@ -431,11 +434,17 @@ impl FramebufferObjects {
                 Some(Attachment::Renderbuffer(rb)) => {
                     let Some(rb) = self.renderbuffers.get_mut(&rb) else { continue };
                     let base = rb.sample_offset(sample);
+                    // A colour image keeps what its format holds (missing
+                    // channels read as 0, alpha as 1).
+                    let format = match rb.kind {
+                        Some(RenderbufferKind::Color(b)) => b,
+                        _ => BaseFormat::Rgba,
+                    };
                     for y in 0..h.min(rb.height) {
                         for x in 0..w.min(rb.width) {
                             let (from, to) = (y * w + x, base + y * rb.width + x);
                             match k {
-                                0 => rb.color[to] = fb.color[from],
+                                0 => rb.color[to] = format.expand(fb.color[from]),
                                 1 => rb.depth[to] = fb.depth[from],
                                 _ => rb.stencil[to] = fb.stencil[from],
                             }

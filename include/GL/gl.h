@@ -1810,6 +1810,16 @@ typedef float GLclampf;
 
 #define GL_INVALID_FRAMEBUFFER_OPERATION 1286
 
+#define GL_RG 33319
+
+#define GL_R8 33321
+
+#define GL_R16 33322
+
+#define GL_RG8 33323
+
+#define GL_RG16 33324
+
 #define GL_DEPTH_STENCIL_ATTACHMENT 33306
 
 #define GL_RENDERBUFFER_SAMPLES 36011

@@ -502,6 +502,7 @@ pub unsafe extern "C" fn glGetTexImage(target: GLenum, level: GLint, format: GLe
             GL_BLUE => &[2],
             GL_ALPHA => &[3],
             GL_LUMINANCE_ALPHA => &[0, 3],
+            GL_RG => &[0, 1],
             _ => return c.record_error(GlError::InvalidEnum),
         };
         let bytes = match ty {

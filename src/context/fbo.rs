@@ -387,6 +387,10 @@ impl Context {
 
     /// `glGetFramebufferAttachmentParameteriv`.
     pub fn get_framebuffer_attachment_parameter(&mut self, target: u32, attachment: u32, pname: u32) -> Option<i32> {
+        let b = self.binding(target)?;
+        if (if b == Binding::Read { self.fbos.read } else { self.fbos.draw }) == 0 {
+            return self.window_attachment_parameter(attachment, pname);
+        }
         let name = self.target_object(target)?;
         let points = self.attachment_points(attachment)?;
         let f = self.fbos.framebuffers.get(&name).cloned().unwrap_or_default();
@@ -434,6 +438,50 @@ impl Context {
             _ => {
                 // Other names, or texture names of a renderbuffer (or of nothing).
                 self.error.set(if a.is_none() { GlError::InvalidOperation } else { GlError::InvalidEnum });
+                return None;
+            }
+        };
+        Some(value)
+    }
+
+    /// `glGetFramebufferAttachmentParameteriv` of the window's framebuffer
+    /// (GL_ARB_framebuffer_object, as Mesa answers it): its colour buffers,
+    /// depth and stencil by `GL_FRONT_LEFT`…, `GL_DEPTH`, `GL_STENCIL`; of
+    /// type `GL_FRAMEBUFFER_DEFAULT`, or `GL_NONE` for a buffer it lacks.
+    fn window_attachment_parameter(&mut self, attachment: u32, pname: u32) -> Option<i32> {
+        let fb = self.window_framebuffer();
+        let (depth, stencil) = (fb.depth_bits as i32, fb.stencil_bits as i32);
+        // Depth and stencil together are one packed buffer: each names both
+        // sizes. A single-buffered window's back is its front (as Mesa finds it).
+        let packed = [0, 0, 0, 0, depth, stencil];
+        let sizes = match attachment {
+            GL_FRONT | GL_FRONT_LEFT | GL_BACK | GL_BACK_LEFT => Some([8, 8, 8, 8, 0, 0]),
+            GL_FRONT_RIGHT | GL_BACK_RIGHT => None,
+            GL_DEPTH => (depth > 0).then_some(packed),
+            GL_STENCIL => (stencil > 0).then_some(packed),
+            _ => {
+                self.error.set(GlError::InvalidEnum);
+                return None;
+            }
+        };
+        let value = match (pname, sizes) {
+            (GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, Some(_)) => GL_FRAMEBUFFER_DEFAULT as i32,
+            (GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, None) => GL_NONE as i32,
+            (GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE..=GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, Some(s)) => {
+                s[(pname - GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE) as usize]
+            }
+            // Depth and stencil share one packed buffer, typed as its depth.
+            (GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, Some(_)) if attachment == GL_STENCIL && depth == 0 => {
+                GL_INDEX as i32
+            }
+            (GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, Some(_)) => GL_UNSIGNED_NORMALIZED as i32,
+            (GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING, Some(_)) => GL_LINEAR as i32,
+            (_, None) => {
+                self.error.set(GlError::InvalidOperation);
+                return None;
+            }
+            _ => {
+                self.error.set(GlError::InvalidEnum);
                 return None;
             }
         };
@@ -520,7 +568,11 @@ impl Context {
             kind: Some(kind),
             width: width as usize,
             height: height as usize,
-            color: vec![[0; 4]; holds(matches!(kind, RenderbufferKind::Color(_)))],
+            // Undefined contents: zero, with what the format lacks as it reads.
+            color: match kind {
+                RenderbufferKind::Color(format) => vec![format.expand([0; 4]); n],
+                _ => Vec::new(),
+            },
             depth: vec![0; holds(matches!(kind, RenderbufferKind::Depth(_) | RenderbufferKind::DepthStencil))],
             stencil: vec![0; holds(matches!(kind, RenderbufferKind::Stencil | RenderbufferKind::DepthStencil))],
             samples,

@@ -205,8 +205,7 @@ impl Context {
 
     /// The fragment stage of a pixel rectangle and the texturing it gets.
     fn pixel_ops(&self) -> (FragmentOps, Option<Shading>) {
-        let fb = &self.framebuffer;
-        let mut ops = FragmentOps::from_state(&self.state, fb.depth_bits > 0, fb.stencil_bits, fb.sample_count());
+        let mut ops = FragmentOps::from_state(&self.state, &self.framebuffer);
         // Rectangles take no polygon offset and no secondary colour.
         ops.polygon_offset = None;
         ops.add_secondary = false;

@@ -209,6 +209,7 @@ impl Context {
                             ClientFormat::Alpha => vec![n(3)],
                             ClientFormat::Luminance => vec![lum()],
                             ClientFormat::LuminanceAlpha => vec![lum(), n(3)],
+                            ClientFormat::Rg => vec![n(0), n(1)],
                         };
                         let direct = !matches!(f, ClientFormat::Luminance | ClientFormat::LuminanceAlpha);
                         if ubyte && direct {
@@ -218,6 +219,7 @@ impl Context {
                                 ClientFormat::Rgb => &[0, 1, 2],
                                 ClientFormat::Bgra => &[2, 1, 0, 3],
                                 ClientFormat::Bgr => &[2, 1, 0],
+                                ClientFormat::Rg => &[0, 1],
                                 ClientFormat::Red => &[0],
                                 ClientFormat::Green => &[1],
                                 ClientFormat::Blue => &[2],

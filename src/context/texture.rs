@@ -776,6 +776,8 @@ impl Context {
                 BaseFormat::Alpha => [0, 0, 0, a],
                 BaseFormat::Rgb => [r, g, b, 255],
                 BaseFormat::Rgba | BaseFormat::Depth(_) => [r, g, b, a],
+                BaseFormat::Red => [r, 0, 0, 255],
+                BaseFormat::Rg => [r, g, 0, 255],
             })
             .collect();
         Some(([img.width, img.height, img.slices], texels))

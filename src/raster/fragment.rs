@@ -176,10 +176,11 @@ pub struct FragmentOps {
 }
 
 impl FragmentOps {
-    /// The operations the state asks for, on a framebuffer with or without
-    /// depth and stencil buffers.
-    /// `samples`: samples per pixel of a multisample framebuffer, else 0.
-    pub fn from_state(state: &State, has_depth_buffer: bool, stencil_bits: u8, samples: usize) -> Self {
+    /// The operations the state asks for, on framebuffer `fb` (with or
+    /// without depth and stencil buffers, multisample or not, holding which
+    /// colour channels).
+    pub fn from_state(state: &State, fb: &Framebuffer) -> Self {
+        let (has_depth_buffer, stencil_bits, samples) = (fb.depth_bits > 0, fb.stencil_bits, fb.samples_per_pixel());
         let r = &state.raster;
         let st = &r.stencil;
         let max = ((1u32 << stencil_bits.min(8)) - 1) as i32;
@@ -206,7 +207,7 @@ impl FragmentOps {
             } else {
                 ColorOp::Replace
             },
-            color_mask: r.color_mask,
+            color_mask: std::array::from_fn(|c| r.color_mask[c] && fb.channels[c]),
             add_secondary: state.lighting.enabled && state.lighting.model.separate_specular,
             polygon_offset: polygon_offset(r.polygon_offset_enabled, r.polygon_offset),
             polygon_stipple: state.stored_cap(crate::consts::GL_POLYGON_STIPPLE).then_some(r.polygon_stipple),

@@ -45,6 +45,10 @@ pub struct Framebuffer {
     /// Of a sample plane: which sample it holds (while it is drawn into,
     /// it stands in for the whole framebuffer).
     pub sample: Option<SampleSlot>,
+    /// The colour channels the buffer holds: all for windows; a framebuffer
+    /// object's colour image of format RGB, RED, RG or ALPHA holds fewer, and
+    /// the others are never written (they read as 0, alpha as 1).
+    pub channels: [bool; 4],
 }
 
 /// The samples of a multisample framebuffer. Each sample is a plane of its
@@ -97,6 +101,7 @@ impl Framebuffer {
             stencil_bits,
             samples: None,
             sample: None,
+            channels: [true; 4],
         }
     }
     /// Make the drawable multisampled with `count` samples per pixel (only
@@ -124,6 +129,11 @@ impl Framebuffer {
     /// Samples per pixel: 0 for a single-sample framebuffer.
     pub fn sample_count(&self) -> usize {
         self.samples.as_ref().map_or(0, |s| s.planes.len())
+    }
+    /// Samples per pixel of the framebuffer this is, or of the one it is a
+    /// sample plane of.
+    pub fn samples_per_pixel(&self) -> usize {
+        self.sample.map_or(self.sample_count(), |s| s.count)
     }
     /// The sample planes of a multisample framebuffer.
     pub fn sample_planes(&self) -> Option<&[Framebuffer]> {

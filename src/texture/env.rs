@@ -245,7 +245,10 @@ impl TexEnv {
         let mut alpha = Combiner { operands: [Operand::Alpha; 3], ..rgb };
         match base {
             BaseFormat::Alpha => rgb.sources[0] = Previous,
-            BaseFormat::Luminance | BaseFormat::Rgb | BaseFormat::Depth(_) => alpha.sources[0] = Previous,
+            // Red and red-green images are RGB ones to the environment.
+            BaseFormat::Luminance | BaseFormat::Rgb | BaseFormat::Red | BaseFormat::Rg | BaseFormat::Depth(_) => {
+                alpha.sources[0] = Previous
+            }
             BaseFormat::LuminanceAlpha | BaseFormat::Intensity | BaseFormat::Rgba => {}
         }
         let (mut mode_rgb, mut mode_a);
@@ -265,7 +268,7 @@ impl TexEnv {
                     | BaseFormat::LuminanceAlpha
                     | BaseFormat::Intensity
                     | BaseFormat::Depth(_) => rgb.sources[0] = Previous,
-                    BaseFormat::Rgb => mode_rgb = CombineFn::Replace,
+                    BaseFormat::Rgb | BaseFormat::Red | BaseFormat::Rg => mode_rgb = CombineFn::Replace,
                     BaseFormat::Rgba => rgb.sources[2] = Texture,
                 }
             }

@@ -95,6 +95,10 @@ pub enum BaseFormat {
     /// `GL_DEPTH_COMPONENT`, with the bits of the format llvmpipe stores it
     /// in (`Z16`, `Z24X8`, `Z32`).
     Depth(u8),
+    /// `GL_RED` (GL_ARB_texture_rg).
+    Red,
+    /// `GL_RG` (GL_ARB_texture_rg).
+    Rg,
 }
 
 impl BaseFormat {
@@ -129,6 +133,8 @@ impl BaseFormat {
             // stencil values are not kept: textures do not sample them).
             GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT24 | GL_DEPTH_STENCIL | GL_DEPTH24_STENCIL8 => BaseFormat::Depth(24),
             GL_DEPTH_COMPONENT32 => BaseFormat::Depth(32),
+            GL_RED | GL_R8 | GL_R16 => BaseFormat::Red,
+            GL_RG | GL_RG8 | GL_RG16 => BaseFormat::Rg,
             _ => return None,
         })
     }
@@ -142,6 +148,8 @@ impl BaseFormat {
             BaseFormat::Rgb => GL_RGB,
             BaseFormat::Rgba => GL_RGBA,
             BaseFormat::Depth(_) => GL_DEPTH_COMPONENT,
+            BaseFormat::Red => GL_RED,
+            BaseFormat::Rg => GL_RG,
         }
     }
     /// RGBA as GL reads a texel of this format from its stored components
@@ -154,6 +162,19 @@ impl BaseFormat {
             BaseFormat::Intensity => [c[0]; 4],
             BaseFormat::Rgb => [c[0], c[1], c[2], 255],
             BaseFormat::Rgba | BaseFormat::Depth(_) => c,
+            BaseFormat::Red => [c[0], 0, 0, 255],
+            BaseFormat::Rg => [c[0], c[1], 0, 255],
+        }
+    }
+    /// The colour channels an image of this format holds when drawn into
+    /// (luminance and intensity take red, which they replicate on reading).
+    pub fn stored_channels(self) -> [bool; 4] {
+        match self {
+            BaseFormat::Rgb => [true, true, true, false],
+            BaseFormat::Red => [true, false, false, false],
+            BaseFormat::Rg => [true, true, false, false],
+            BaseFormat::Alpha => [false, false, false, true],
+            _ => [true; 4],
         }
     }
     /// Bits per component `glGetTexLevelParameter` reports: (R, G, B, A, L, I).
@@ -166,6 +187,8 @@ impl BaseFormat {
             BaseFormat::Rgb => [8, 8, 8, 0, 0, 0],
             BaseFormat::Rgba => [8, 8, 8, 8, 0, 0],
             BaseFormat::Depth(_) => [0; 6],
+            BaseFormat::Red => [8, 0, 0, 0, 0, 0],
+            BaseFormat::Rg => [8, 8, 0, 0, 0, 0],
         }
     }
 }

@@ -285,6 +285,8 @@ impl Sampler {
             super::BaseFormat::Rgb => [br, bg, bb, 1.0],
             super::BaseFormat::Rgba => [br, bg, bb, ba],
             super::BaseFormat::Depth(_) => [br, br, br, 1.0],
+            super::BaseFormat::Red => [br, 0.0, 0.0, 1.0],
+            super::BaseFormat::Rg => [br, bg, 0.0, 1.0],
         };
         // Depth images: the value, or (comparing) 1 where the reference
         // passes against it and 0 elsewhere, compared before filtering

@@ -32,6 +32,8 @@ pub enum ClientFormat {
     Luminance,
     /// `GL_LUMINANCE_ALPHA`
     LuminanceAlpha,
+    /// `GL_RG` (GL_ARB_texture_rg): red and green.
+    Rg,
 }
 
 impl ClientFormat {
@@ -48,6 +50,7 @@ impl ClientFormat {
             GL_BGRA => ClientFormat::Bgra,
             GL_LUMINANCE => ClientFormat::Luminance,
             GL_LUMINANCE_ALPHA => ClientFormat::LuminanceAlpha,
+            GL_RG => ClientFormat::Rg,
             _ => return None,
         })
     }
@@ -59,7 +62,7 @@ impl ClientFormat {
             | ClientFormat::Blue
             | ClientFormat::Alpha
             | ClientFormat::Luminance => 1,
-            ClientFormat::LuminanceAlpha => 2,
+            ClientFormat::LuminanceAlpha | ClientFormat::Rg => 2,
             ClientFormat::Rgb | ClientFormat::Bgr => 3,
             ClientFormat::Rgba | ClientFormat::Bgra => 4,
         }
@@ -77,6 +80,7 @@ impl ClientFormat {
             ClientFormat::Bgra => [c[2], c[1], c[0], c[3]],
             ClientFormat::Luminance => [c[0], c[0], c[0], 1.0],
             ClientFormat::LuminanceAlpha => [c[0], c[0], c[0], c[1]],
+            ClientFormat::Rg => [c[0], c[1], 0.0, 1.0],
         }
     }
 }
@@ -341,6 +345,7 @@ pub fn unpack_rgba8(
                 ClientFormat::Red => [b(0), 0, 0, 255],
                 ClientFormat::Green => [0, b(0), 0, 255],
                 ClientFormat::Blue => [0, 0, b(0), 255],
+                ClientFormat::Rg => [b(0), b(1), 0, 255],
             }
         })
         .collect()

@@ -267,8 +267,7 @@ fn draw_verts(
     };
     let mut prims = Assembled::default();
     assemble(mode, n, route, &mut prims);
-    let samples = fb.sample.map_or(0, |s| s.count);
-    let ops = FragmentOps::from_state(state, fb.depth_bits > 0, fb.stencil_bits, samples);
+    let ops = FragmentOps::from_state(state, fb);
     let region = draw_region(state, fb);
     // Selection ignores the scissor (it is a fragment test).
     if select.is_none() && (region.x0 >= region.x1 || region.y0 >= region.y1) {

@@ -937,6 +937,57 @@ static void selection_and_objects(void) {
     glReadPixels(0, 0, 16, 8, GL_RGBA, GL_UNSIGNED_BYTE, px);
     printf("%-40s %08lx\n", "multisample resolve", checksum(px, sizeof px));
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    /* The window's own buffers, as GL_ARB_framebuffer_object lets them be asked. */
+    static const GLenum window_points[] = { GL_FRONT_LEFT, GL_BACK_LEFT, GL_DEPTH, GL_STENCIL, GL_COLOR_ATTACHMENT0 };
+    static const GLenum window_pnames[] = {
+        GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE,
+        GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE,
+        GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME,
+    };
+    for (unsigned p = 0; p < sizeof window_points / sizeof *window_points; p++) {
+        for (unsigned q = 0; q < sizeof window_pnames / sizeof *window_pnames; q++) {
+            v = -1;
+            glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, window_points[p], window_pnames[q], &v);
+            char label[64];
+            snprintf(label, sizeof label, "window %04x pname %04x", window_points[p], window_pnames[q]);
+            printf("%-40s %d (error %04x)\n", label, v, glGetError());
+        }
+    }
+    /* GL_ARB_texture_rg: red and red-green images and pixel data. */
+    static const GLubyte rg_texels[2 * 2 * 2] = { 10, 20, 30, 40, 50, 60, 70, 80 };
+    GLuint rg_tex;
+    glGenTextures(1, &rg_tex);
+    glBindTexture(GL_TEXTURE_2D, rg_tex);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RG8, 2, 2, 0, GL_RG, GL_UNSIGNED_BYTE, rg_texels);
+    err("glTexImage2D(GL_RG8)");
+    GLint rg_sizes[4];
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_RED_SIZE, &rg_sizes[0]);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_GREEN_SIZE, &rg_sizes[1]);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_BLUE_SIZE, &rg_sizes[2]);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_INTERNAL_FORMAT, &rg_sizes[3]);
+    printf("%-40s %d %d %d %04x\n", "GL_RG8 sizes and format", rg_sizes[0], rg_sizes[1], rg_sizes[2], rg_sizes[3]);
+    GLubyte rg_back[2 * 2 * 4];
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, rg_back);
+    printf("%-40s %08lx\n", "GL_RG8 read as RGBA", checksum(rg_back, sizeof rg_back));
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RED, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, rg_back);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RG, GL_UNSIGNED_BYTE, rg_back);
+    printf("%-40s %08lx\n", "GL_RED read as RG", checksum(rg_back, 2 * 2 * 2));
+    glDeleteTextures(1, &rg_tex);
+    glBindFramebuffer(GL_FRAMEBUFFER, fb2[0]);
+    glBindRenderbuffer(GL_RENDERBUFFER, rb2[0]);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RG8, 16, 8);
+    printf("%-40s %04x\n", "status, GL_RG8 colour", glCheckFramebufferStatus(GL_FRAMEBUFFER));
+    glClearColor(0.2f, 0.4f, 0.6f, 0.8f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, rg_back);
+    printf("%-40s %d %d %d %d\n", "GL_RG8 cleared, read as RGBA", rg_back[0], rg_back[1], rg_back[2], rg_back[3]);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glRasterPos2i(0, 0);
+    glDrawPixels(2, 2, GL_RG, GL_UNSIGNED_BYTE, rg_texels);
+    glReadPixels(0, 0, 2, 2, GL_RG, GL_UNSIGNED_BYTE, rg_back);
+    printf("%-40s %08lx\n", "glDrawPixels(GL_RG) read as RG", checksum(rg_back, 2 * 2 * 2));
+    glDrawPixels(2, 2, GL_RG, GL_UNSIGNED_SHORT_5_6_5, rg_texels);
+    err("glDrawPixels(GL_RG, 5_6_5)");
     glDeleteFramebuffers(2, fb2);
     glDeleteRenderbuffers(4, rb2);
     glViewport(0, 0, W, H);
