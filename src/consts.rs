@@ -952,6 +952,11 @@ pub const GL_STENCIL_INDEX8: GLenum = 0x8D48;
 pub const GL_STENCIL_INDEX16: GLenum = 0x8D49;
 pub const GL_INVALID_FRAMEBUFFER_OPERATION: GLenum = 0x0506;
 
+// GL_ARB_depth_buffer_float
+pub const GL_DEPTH_COMPONENT32F: GLenum = 0x8CAC;
+pub const GL_DEPTH32F_STENCIL8: GLenum = 0x8CAD;
+pub const GL_FLOAT_32_UNSIGNED_INT_24_8_REV: GLenum = 0x8DAD;
+
 // GL_ARB_texture_rg (GL 3.0 names)
 pub const GL_RG: GLenum = 0x8227;
 pub const GL_R8: GLenum = 0x8229;

@@ -532,7 +532,7 @@ impl Context {
             StringName::Version => concat!("1.3 gerel ", env!("CARGO_PKG_VERSION"), "\0"),
             // Mesa ends the list with a space; programs that split it (piglit's glinfo) rely on that.
             StringName::Extensions => concat!(
-                "GL_ARB_depth_texture GL_ARB_framebuffer_object GL_ARB_map_buffer_range GL_ARB_multisample GL_ARB_multitexture GL_ARB_shadow GL_ARB_texture_border_clamp GL_ARB_texture_env_add ",
+                "GL_ARB_depth_buffer_float GL_ARB_depth_texture GL_ARB_framebuffer_object GL_ARB_map_buffer_range GL_ARB_multisample GL_ARB_multitexture GL_ARB_shadow GL_ARB_texture_border_clamp GL_ARB_texture_env_add ",
                 "GL_ARB_texture_cube_map GL_ARB_texture_env_combine ",
                 "GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_ARB_texture_mirrored_repeat ",
                 "GL_ARB_texture_non_power_of_two GL_ARB_texture_rg GL_ARB_transpose_matrix GL_ARB_vertex_buffer_object GL_ARB_window_pos ",

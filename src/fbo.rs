@@ -14,7 +14,7 @@
 use crate::consts::*;
 use crate::raster::framebuffer::{Framebuffer, unorm24};
 use crate::state::enums::ColorBuffer;
-use crate::texture::{BaseFormat, Target, TextureObject, Textures};
+use crate::texture::{BaseFormat, DEPTH_FLOAT32, Target, TextureObject, Textures};
 use std::collections::{BTreeSet, HashMap};
 
 /// Renderbuffers and framebuffers as large as textures (`GL_MAX_RENDERBUFFER_SIZE`).
@@ -33,9 +33,9 @@ pub enum RenderbufferKind {
     Depth(u8),
     /// Stencil.
     Stencil,
-    /// 24-bit depth and 8-bit stencil (GL_EXT_packed_depth_stencil), for
-    /// the depth and the stencil attachment both.
-    DepthStencil,
+    /// Depth of this many bits and 8-bit stencil (GL_EXT_packed_depth_stencil,
+    /// GL_ARB_depth_buffer_float), for the depth and the stencil attachment both.
+    DepthStencil(u8),
 }
 
 impl RenderbufferKind {
@@ -47,9 +47,9 @@ impl RenderbufferKind {
                 let s = b.sizes();
                 [s[0].max(s[4]).max(s[5]), s[1].max(s[4]).max(s[5]), s[2].max(s[4]).max(s[5]), s[3].max(s[5]), 0, 0]
             }
-            RenderbufferKind::Depth(bits) => [0, 0, 0, 0, bits as i32, 0],
+            RenderbufferKind::Depth(bits) => [0, 0, 0, 0, crate::texture::depth_size(bits), 0],
             RenderbufferKind::Stencil => [0, 0, 0, 0, 0, 8],
-            RenderbufferKind::DepthStencil => [0, 0, 0, 0, 24, 8],
+            RenderbufferKind::DepthStencil(bits) => [0, 0, 0, 0, crate::texture::depth_size(bits), 8],
         }
     }
 
@@ -59,7 +59,9 @@ impl RenderbufferKind {
             GL_DEPTH_COMPONENT16 => RenderbufferKind::Depth(16),
             GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT24 => RenderbufferKind::Depth(24),
             GL_DEPTH_COMPONENT32 => RenderbufferKind::Depth(32),
-            GL_DEPTH_STENCIL | GL_DEPTH24_STENCIL8 => RenderbufferKind::DepthStencil,
+            GL_DEPTH_COMPONENT32F => RenderbufferKind::Depth(DEPTH_FLOAT32),
+            GL_DEPTH_STENCIL | GL_DEPTH24_STENCIL8 => RenderbufferKind::DepthStencil(24),
+            GL_DEPTH32F_STENCIL8 => RenderbufferKind::DepthStencil(DEPTH_FLOAT32),
             GL_STENCIL_INDEX | GL_STENCIL_INDEX1 | GL_STENCIL_INDEX4 | GL_STENCIL_INDEX8 | GL_STENCIL_INDEX16 => {
                 RenderbufferKind::Stencil
             }
@@ -291,8 +293,8 @@ impl FramebufferObjects {
             let fits = matches!(
                 (k, info.kind),
                 (0, RenderbufferKind::Color(_))
-                    | (1, RenderbufferKind::Depth(_) | RenderbufferKind::DepthStencil)
-                    | (2, RenderbufferKind::Stencil | RenderbufferKind::DepthStencil)
+                    | (1, RenderbufferKind::Depth(_) | RenderbufferKind::DepthStencil(_))
+                    | (2, RenderbufferKind::Stencil | RenderbufferKind::DepthStencil(_))
             );
             if !fits || info.width == 0 || info.height == 0 {
                 return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
@@ -333,9 +335,11 @@ impl FramebufferObjects {
             })
             .unwrap_or((1, 1));
         let (w, h) = (w.max(1), h.max(1));
+        // What GL_DEPTH_BITS reports (drawing is at 24 bits whatever it is).
         let depth_bits = match infos[1].map(|i| i.kind) {
-            Some(RenderbufferKind::Depth(bits)) => bits,
-            Some(RenderbufferKind::DepthStencil) => 24,
+            Some(RenderbufferKind::Depth(bits) | RenderbufferKind::DepthStencil(bits)) => {
+                crate::texture::depth_size(bits) as u8
+            }
             _ => 0,
         };
         let stencil_bits = if infos[2].is_some() { 8 } else { 0 };

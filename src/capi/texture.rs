@@ -491,6 +491,10 @@ pub unsafe extern "C" fn glGetTexImage(target: GLenum, level: GLint, format: GLe
         // SAFETY: forwarded from the caller.
         return unsafe { get_depth_image(target, level, ty, pixels) };
     }
+    if format == GL_DEPTH_STENCIL {
+        // SAFETY: forwarded from the caller.
+        return unsafe { get_depth_stencil_image(target, level, ty, pixels) };
+    }
     with_current((), |c| {
         let comps: &[usize] = match format {
             GL_RGBA => &[0, 1, 2, 3],
@@ -541,6 +545,40 @@ pub unsafe extern "C" fn glGetTexImage(target: GLenum, level: GLint, format: GLe
                         }
                     }
                 }
+            }
+        }
+    });
+}
+
+/// `glGetTexImage(GL_DEPTH_STENCIL)` of a packed depth-stencil texture: as
+/// `GL_UNSIGNED_INT_24_8` words or `GL_FLOAT_32_UNSIGNED_INT_24_8_REV` pairs,
+/// rows tightly packed (the stencil is not kept in textures: it reads 0).
+unsafe fn get_depth_stencil_image(target: GLenum, level: GLint, ty: GLenum, pixels: *mut c_void) {
+    with_current((), |c| {
+        let bytes = match ty {
+            GL_UNSIGNED_INT_24_8 => 4,
+            GL_FLOAT_32_UNSIGNED_INT_24_8_REV => 8,
+            _ => return c.record_error(GlError::InvalidEnum),
+        };
+        let Some((w, h, depth)) = c.get_tex_depth_image(target, level) else { return };
+        if !c.tex_image_is_depth_stencil(target, level) {
+            return c.record_error(GlError::InvalidOperation);
+        }
+        let align = c.state.pixel_store.pack_alignment.max(1) as usize;
+        let stride = (w * bytes).div_ceil(align) * align;
+        let Some(out) = super::pack_destination(c, pixels, stride * h) else { return };
+        for y in 0..h {
+            for x in 0..w {
+                let d = depth[y * w + x];
+                let mut group = [0u8; 8];
+                if bytes == 4 {
+                    let z24 = (d as f64 * 16_777_215.0).round() as u32;
+                    group[..4].copy_from_slice(&(z24 << 8).to_ne_bytes());
+                } else {
+                    group[..4].copy_from_slice(&d.to_ne_bytes());
+                }
+                // SAFETY: GL requires room for the packed image at `pixels`.
+                unsafe { std::ptr::copy_nonoverlapping(group.as_ptr(), out.add(y * stride + x * bytes), bytes) };
             }
         }
     });

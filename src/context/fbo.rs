@@ -573,8 +573,8 @@ impl Context {
                 RenderbufferKind::Color(format) => vec![format.expand([0; 4]); n],
                 _ => Vec::new(),
             },
-            depth: vec![0; holds(matches!(kind, RenderbufferKind::Depth(_) | RenderbufferKind::DepthStencil))],
-            stencil: vec![0; holds(matches!(kind, RenderbufferKind::Stencil | RenderbufferKind::DepthStencil))],
+            depth: vec![0; holds(matches!(kind, RenderbufferKind::Depth(_) | RenderbufferKind::DepthStencil(_)))],
+            stencil: vec![0; holds(matches!(kind, RenderbufferKind::Stencil | RenderbufferKind::DepthStencil(_)))],
             samples,
         };
         self.fbos.renderbuffers.insert(name, rb);

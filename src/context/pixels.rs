@@ -194,10 +194,17 @@ impl Context {
             return Some(if height == 0 { 0 } else { skip + (height as usize - 1) * stride + last });
         }
         if format == GL_DEPTH_STENCIL {
-            let t = (ty == GL_UNSIGNED_INT_24_8).then_some(UINT_24_8)?;
-            return Some(
-                Layout::unpack(ps, width as usize, ClientFormat::Red, t).span(width as usize, height as usize),
-            );
+            // One word a group, or two (a float and the stencil's word).
+            let words = match ty {
+                GL_UNSIGNED_INT_24_8 => 1,
+                GL_FLOAT_32_UNSIGNED_INT_24_8_REV => 2,
+                _ => return None,
+            };
+            let mut ps = *ps;
+            ps.unpack_row_length *= words;
+            ps.unpack_skip_pixels *= words;
+            let w = width as usize * words as usize;
+            return Some(Layout::unpack(&ps, w, ClientFormat::Red, UINT_24_8).span(w, height as usize));
         }
         let (f, t) = (pixel_format(format)?, ClientType::from_gl(ty)?);
         Some(Layout::unpack(ps, width as usize, f, t).span(width as usize, height as usize))
@@ -270,7 +277,10 @@ impl Context {
             return self.draw_depth_stencil_pixels(width as usize, height as usize, ty, data);
         }
         let (Some(f), Some(t)) = (pixel_format(format), ClientType::from_gl(ty)) else {
-            return self.error.set(GlError::InvalidEnum);
+            // A packed depth-stencil type with another (known) format is a mismatch.
+            let mismatch = matches!(ty, GL_UNSIGNED_INT_24_8 | GL_FLOAT_32_UNSIGNED_INT_24_8_REV)
+                && pixel_format(format).is_some();
+            return self.error.set(if mismatch { GlError::InvalidOperation } else { GlError::InvalidEnum });
         };
         let special = matches!(format, GL_DEPTH_COMPONENT | GL_STENCIL_INDEX);
         if (!special && !t.fits(f)) || (special && matches!(t, ClientType::Packed { .. })) {
@@ -320,19 +330,12 @@ impl Context {
     /// (GL_EXT_packed_depth_stencil): the depth values drawn as a depth
     /// rectangle, then the stencil values as a stencil one.
     fn draw_depth_stencil_pixels(&mut self, w: usize, h: usize, ty: u32, data: &[u8]) {
-        if ty != GL_UNSIGNED_INT_24_8 {
-            return self.error.set(GlError::InvalidEnum);
-        }
+        let Some((depth, stencil)) = self.unpack_depth_stencil(w, h, ty, data) else { return };
         if self.framebuffer.depth_bits == 0 || self.framebuffer.stencil_bits == 0 {
             return self.error.set(GlError::InvalidOperation);
         }
-        let layout = Layout::unpack(&self.state.pixel_store, w, ClientFormat::Red, UINT_24_8);
-        if data.len() < layout.span(w, h) {
-            return self.error.set(GlError::InvalidOperation);
-        }
-        let words = unpack_indices(data, &layout, w, h, UINT_24_8);
         let [scale, bias] = self.state.pixel.transfer.depth;
-        let depth = words.iter().map(|&v| ((v >> 8) as f32 / 16_777_215.0 * scale + bias).clamp(0.0, 1.0)).collect();
+        let depth = depth.iter().map(|&z| (z * scale + bias).clamp(0.0, 1.0)).collect();
         // Mesa writes the depth values straight in (a depth test or mask off
         // does not stop them, nor do the alpha and stencil tests).
         let r = &mut self.state.raster;
@@ -342,7 +345,46 @@ impl Context {
         self.write_rect(w, h, &Rect::Depth(depth));
         let r = &mut self.state.raster;
         (r.depth_test, r.depth_func, r.depth_mask, r.alpha_test, r.stencil_test) = saved;
-        self.write_rect(w, h, &Rect::Stencil(words.iter().map(|&v| v & 0xff).collect()));
+        self.write_rect(w, h, &Rect::Stencil(stencil));
+    }
+
+    /// `w`×`h` groups of `GL_DEPTH_STENCIL` data under the unpack state: as
+    /// `GL_UNSIGNED_INT_24_8` (depth in the top 24 bits) or
+    /// `GL_FLOAT_32_UNSIGNED_INT_24_8_REV` (a float, then the stencil in a
+    /// word's low 8 bits); depths in [0, 1] (floats clamped) and stencils.
+    /// `None` with the error recorded for another type or too little data.
+    pub(crate) fn unpack_depth_stencil(
+        &mut self,
+        w: usize,
+        h: usize,
+        ty: u32,
+        data: &[u8],
+    ) -> Option<(Vec<f32>, Vec<i64>)> {
+        let float = match ty {
+            GL_UNSIGNED_INT_24_8 => false,
+            GL_FLOAT_32_UNSIGNED_INT_24_8_REV => true,
+            _ => {
+                self.error.set(GlError::InvalidEnum);
+                return None;
+            }
+        };
+        // A float group is two words: unpack it as a row twice as long.
+        let words_per_group = if float { 2 } else { 1 };
+        let mut ps = self.state.pixel_store;
+        ps.unpack_row_length *= words_per_group as i32;
+        ps.unpack_skip_pixels *= words_per_group as i32;
+        let layout = Layout::unpack(&ps, w * words_per_group, ClientFormat::Red, UINT_24_8);
+        if data.len() < layout.span(w * words_per_group, h) {
+            self.error.set(GlError::InvalidOperation);
+            return None;
+        }
+        let words = unpack_indices(data, &layout, w * words_per_group, h, UINT_24_8);
+        Some(if float {
+            let depth = words.chunks(2).map(|g| f32::from_bits(g[0] as u32).clamp(0.0, 1.0)).collect();
+            (depth, words.chunks(2).map(|g| g[1] & 0xff).collect())
+        } else {
+            (words.iter().map(|&v| (v >> 8) as f32 / 16_777_215.0).collect(), words.iter().map(|&v| v & 0xff).collect())
+        })
     }
 
     fn draw_color_index_pixels(&mut self, w: usize, h: usize, ty: u32, data: &[u8]) {

@@ -17,15 +17,22 @@ enum Source {
     Stencil,
     /// GL_EXT_packed_depth_stencil: depth in the top 24 bits, stencil below.
     DepthStencil,
+    /// GL_ARB_depth_buffer_float's `GL_FLOAT_32_UNSIGNED_INT_24_8_REV`: depth
+    /// as a float, then a word with the stencil in its low 8 bits.
+    DepthStencilFloat,
 }
 
 /// The one type `GL_DEPTH_STENCIL` is read as: one 32-bit element per pixel.
 const UINT_24_8: ClientType = ClientType::Plain { bytes: 4, signed: false, float: false };
+/// `GL_FLOAT_32_UNSIGNED_INT_24_8_REV`'s 8-byte group (its alignment is 4, as
+/// a group of two 32-bit elements).
+const FLOAT_32_UINT_24_8: ClientType = ClientType::Packed { bytes: 8, fields: &[], rev: true };
 
 /// A readback's format and type (`GL_DEPTH_STENCIL` only as `GL_UNSIGNED_INT_24_8`).
 fn source_and_type(format: u32, ty: u32) -> Option<(Source, ClientType)> {
     match (format, ty) {
         (GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8) => Some((Source::DepthStencil, UINT_24_8)),
+        (GL_DEPTH_STENCIL, GL_FLOAT_32_UNSIGNED_INT_24_8_REV) => Some((Source::DepthStencilFloat, FLOAT_32_UINT_24_8)),
         (GL_DEPTH_STENCIL, _) => None,
         _ => Some((Source::from_gl(format)?, ClientType::from_gl(ty)?)),
     }
@@ -142,20 +149,26 @@ impl Context {
     #[allow(clippy::too_many_arguments)]
     fn read_pixels_from(&mut self, x: i32, y: i32, width: i32, height: i32, format: u32, ty: u32, out: &mut [u8]) {
         let Some((src, t)) = source_and_type(format, ty) else {
-            return self.error.set(GlError::InvalidEnum);
+            // A packed depth-stencil type with another (known) format is a mismatch.
+            let mismatch = matches!(ty, GL_UNSIGNED_INT_24_8 | GL_FLOAT_32_UNSIGNED_INT_24_8_REV)
+                && format != GL_DEPTH_STENCIL
+                && Source::from_gl(format).is_some();
+            return self.error.set(if mismatch { GlError::InvalidOperation } else { GlError::InvalidEnum });
         };
         if width < 0 || height < 0 {
             return self.error.set(GlError::InvalidValue);
         }
         let packed_ok = match (src, t) {
             (Source::Color(f), t) => t.fits(f),
+            (Source::DepthStencilFloat, _) => true,
             (_, ClientType::Packed { .. }) => false,
             _ => true,
         };
         if !packed_ok
             || (src == Source::Depth && self.framebuffer.depth_bits == 0)
             || (src == Source::Stencil && self.framebuffer.stencil_bits == 0)
-            || (src == Source::DepthStencil && (self.framebuffer.depth_bits == 0 || self.framebuffer.stencil_bits == 0))
+            || (matches!(src, Source::DepthStencil | Source::DepthStencilFloat)
+                && (self.framebuffer.depth_bits == 0 || self.framebuffer.stencil_bits == 0))
         {
             return self.error.set(GlError::InvalidOperation);
         }
@@ -193,6 +206,12 @@ impl Context {
                     Source::DepthStencil => {
                         let v = (fb.depth[idx] << 8) | fb.stencil[idx] as u32;
                         out[at..at + 4].copy_from_slice(&v.to_ne_bytes());
+                    }
+                    Source::DepthStencilFloat => {
+                        // Mesa's Z24 unpack: the value times 1/(2²⁴−1) in double.
+                        let z = (fb.depth[idx] as f64 * (1.0 / 16_777_215.0)) as f32;
+                        out[at..at + 4].copy_from_slice(&z.to_ne_bytes());
+                        out[at + 4..at + 8].copy_from_slice(&(fb.stencil[idx] as u32).to_ne_bytes());
                     }
                     Source::Color(f) => {
                         let p = plane[idx];

@@ -354,18 +354,14 @@ impl Context {
                     }
                 }
             }
-            GL_DEPTH_STENCIL if !three_d && a.ty == GL_UNSIGNED_INT_24_8 => {
+            GL_DEPTH_STENCIL
+                if !three_d && matches!(a.ty, GL_UNSIGNED_INT_24_8 | GL_FLOAT_32_UNSIGNED_INT_24_8_REV) =>
+            {
+                // The stencil is not kept: depth textures are sampled as depth.
                 let plain = TexImageArgs { format: GL_DEPTH_COMPONENT, ty: GL_FLOAT, ..a };
                 let Some(data) = data else { return Some((plain, None)) };
-                let word = ClientType::Plain { bytes: 4, signed: false, float: false };
-                let layout = Layout::unpack(&self.state.pixel_store, w, ClientFormat::Red, word);
-                if data.len() < layout.span(w, h) {
-                    self.error.set(GlError::InvalidOperation);
-                    return None;
-                }
-                let words = crate::texture::unpack::unpack_indices(data, &layout, w, h, word);
-                let depth = words.iter().flat_map(|&v| ((v >> 8) as f32 / 16_777_215.0).to_ne_bytes()).collect();
-                Some((plain, Some(depth)))
+                let (depth, _) = self.unpack_depth_stencil(w, h, a.ty, data)?;
+                Some((plain, Some(depth.iter().flat_map(|z| z.to_ne_bytes()).collect())))
             }
             _ => None,
         }
@@ -726,9 +722,13 @@ impl Context {
             GL_TEXTURE_ALPHA_SIZE => sizes[3],
             GL_TEXTURE_LUMINANCE_SIZE => sizes[4],
             GL_TEXTURE_INTENSITY_SIZE => sizes[5],
-            GL_TEXTURE_DEPTH_SIZE => img.map_or(0, |i| if let BaseFormat::Depth(b) = i.base { b as i32 } else { 0 }),
+            GL_TEXTURE_DEPTH_SIZE => {
+                img.map_or(0, |i| if let BaseFormat::Depth(b) = i.base { crate::texture::depth_size(b) } else { 0 })
+            }
             GL_TEXTURE_STENCIL_SIZE => img.map_or(0, |i| {
-                if matches!(i.internal_format as u32, GL_DEPTH_STENCIL | GL_DEPTH24_STENCIL8) { 8 } else { 0 }
+                let packed =
+                    matches!(i.internal_format as u32, GL_DEPTH_STENCIL | GL_DEPTH24_STENCIL8 | GL_DEPTH32F_STENCIL8);
+                if packed { 8 } else { 0 }
             }),
             GL_TEXTURE_COMPRESSED => 0,
             GL_TEXTURE_DEPTH => {
@@ -791,6 +791,13 @@ impl Context {
         }
         let img = self.image_to_read(target, level)?;
         Some((img.width, img.height, img.depth.clone()))
+    }
+
+    /// Whether a level's internal format is a packed depth-stencil one.
+    pub fn tex_image_is_depth_stencil(&mut self, target: u32, level: i32) -> bool {
+        self.image_to_read(target, level).is_some_and(|img| {
+            matches!(img.internal_format as u32, GL_DEPTH_STENCIL | GL_DEPTH24_STENCIL8 | GL_DEPTH32F_STENCIL8)
+        })
     }
 
     /// `glTexEnvfv` (`GL_TEXTURE_ENV` and `GL_TEXTURE_FILTER_CONTROL`).
@@ -974,6 +981,9 @@ fn stripped(size: i32, border: i32) -> usize {
 
 /// A depth value stored in a `bits`-bit depth format, as sampled.
 pub(crate) fn quantize_depth(d: f32, bits: u8) -> f32 {
+    if bits == crate::texture::DEPTH_FLOAT32 {
+        return d;
+    }
     if bits >= 32 {
         let z = (d as f64 * u32::MAX as f64) as u32;
         return (z as f64 / u32::MAX as f64) as f32;

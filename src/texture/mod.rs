@@ -133,6 +133,7 @@ impl BaseFormat {
             // stencil values are not kept: textures do not sample them).
             GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT24 | GL_DEPTH_STENCIL | GL_DEPTH24_STENCIL8 => BaseFormat::Depth(24),
             GL_DEPTH_COMPONENT32 => BaseFormat::Depth(32),
+            GL_DEPTH_COMPONENT32F | GL_DEPTH32F_STENCIL8 => BaseFormat::Depth(DEPTH_FLOAT32),
             GL_RED | GL_R8 | GL_R16 => BaseFormat::Red,
             GL_RG | GL_RG8 | GL_RG16 => BaseFormat::Rg,
             _ => return None,
@@ -191,6 +192,15 @@ impl BaseFormat {
             BaseFormat::Rg => [8, 8, 0, 0, 0, 0],
         }
     }
+}
+
+/// The depth "bits" of a 32-bit float depth format (GL_ARB_depth_buffer_float):
+/// its values are kept as they are, not quantized.
+pub const DEPTH_FLOAT32: u8 = u8::MAX;
+
+/// The size GL reports for depth of `bits` (32 for a float format).
+pub fn depth_size(bits: u8) -> i32 {
+    if bits == DEPTH_FLOAT32 { 32 } else { bits as i32 }
 }
 
 /// One mipmap level.

@@ -988,6 +988,57 @@ static void selection_and_objects(void) {
     printf("%-40s %08lx\n", "glDrawPixels(GL_RG) read as RG", checksum(rg_back, 2 * 2 * 2));
     glDrawPixels(2, 2, GL_RG, GL_UNSIGNED_SHORT_5_6_5, rg_texels);
     err("glDrawPixels(GL_RG, 5_6_5)");
+    /* GL_ARB_depth_buffer_float: float depth-stencil pixel data with the
+     * window's 24/8 buffer, 32-bit float depth textures and renderbuffers. */
+    GLuint ds_pairs[4 * 2 * 2];
+    static const float ds_depths[4] = { 0.0f, 0.25f, 0.6f, 1.5f };
+    for (int k = 0; k < 4; k++) {
+        memcpy(&ds_pairs[2 * k], &ds_depths[k], 4);
+        ds_pairs[2 * k + 1] = 0xabcd00u | (GLuint)(17 * k + 3);
+    }
+    glWindowPos2i(3, 2);
+    glDrawPixels(2, 2, GL_DEPTH_STENCIL, GL_FLOAT_32_UNSIGNED_INT_24_8_REV, ds_pairs);
+    err("glDrawPixels(DEPTH_STENCIL, FLOAT_32_UNSIGNED_INT_24_8_REV)");
+    GLuint ds_back[4 * 2];
+    glReadPixels(3, 2, 2, 2, GL_DEPTH_STENCIL, GL_FLOAT_32_UNSIGNED_INT_24_8_REV, ds_back);
+    for (int k = 0; k < 4; k++) {
+        float z;
+        memcpy(&z, &ds_back[2 * k], 4);
+        printf("%-40s %.9g %u\n", "float depth-stencil read back", z, ds_back[2 * k + 1]);
+    }
+    glReadPixels(3, 2, 2, 2, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, ds_back);
+    printf("%-40s %08x %08x\n", "the same as 24_8", ds_back[0], ds_back[3]);
+    glReadPixels(0, 0, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT_32_UNSIGNED_INT_24_8_REV, ds_back);
+    err("glReadPixels(DEPTH_COMPONENT, FLOAT_32_UNSIGNED_INT_24_8_REV)");
+    glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_INT_24_8, ds_back);
+    err("glDrawPixels(RGBA, UNSIGNED_INT_24_8)");
+    GLuint f32_tex;
+    glGenTextures(1, &f32_tex);
+    glBindTexture(GL_TEXTURE_2D, f32_tex);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH32F_STENCIL8, 2, 2, 0, GL_DEPTH_STENCIL,
+                 GL_FLOAT_32_UNSIGNED_INT_24_8_REV, ds_pairs);
+    err("glTexImage2D(GL_DEPTH32F_STENCIL8)");
+    GLint f32_sizes[2];
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_DEPTH_SIZE, &f32_sizes[0]);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_STENCIL_SIZE, &f32_sizes[1]);
+    printf("%-40s %d %d\n", "GL_DEPTH32F_STENCIL8 depth, stencil bits", f32_sizes[0], f32_sizes[1]);
+    float f32_back[4];
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_FLOAT, f32_back);
+    printf("%-40s %.9g %.9g %.9g %.9g\n", "its depths", f32_back[0], f32_back[1], f32_back[2], f32_back[3]);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32F, 2, 2, 0, GL_DEPTH_COMPONENT, GL_FLOAT, ds_depths);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_FLOAT, f32_back);
+    printf("%-40s %.9g %.9g %.9g %.9g\n", "GL_DEPTH_COMPONENT32F depths", f32_back[0], f32_back[1], f32_back[2], f32_back[3]);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, ds_back);
+    err("glGetTexImage(GL_DEPTH_STENCIL) of a depth-only image");
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH24_STENCIL8, 2, 2, 0, GL_DEPTH_STENCIL,
+                 GL_FLOAT_32_UNSIGNED_INT_24_8_REV, ds_pairs);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, ds_back);
+    printf("%-40s %08x %08x %08x\n", "GL_DEPTH24_STENCIL8 as 24_8, depth", ds_back[0] >> 8, ds_back[1] >> 8, ds_back[2] >> 8);
+    glDeleteTextures(1, &f32_tex);
+    glBindRenderbuffer(GL_RENDERBUFFER, rb2[3]);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH32F_STENCIL8, 4, 4);
+    glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_DEPTH_SIZE, &v);
+    printf("%-40s %d\n", "GL_DEPTH32F_STENCIL8 renderbuffer depth", v);
     glDeleteFramebuffers(2, fb2);
     glDeleteRenderbuffers(4, rb2);
     glViewport(0, 0, W, H);
