@@ -963,6 +963,8 @@ pub const GL_R8: GLenum = 0x8229;
 pub const GL_R16: GLenum = 0x822A;
 pub const GL_RG8: GLenum = 0x822B;
 pub const GL_RG16: GLenum = 0x822C;
+pub const GL_COMPRESSED_RED: GLenum = 0x8225;
+pub const GL_COMPRESSED_RG: GLenum = 0x8226;
 
 // GL_ARB_framebuffer_object (beyond the EXT names above)
 pub const GL_DEPTH_STENCIL_ATTACHMENT: GLenum = 0x821A;

@@ -66,7 +66,11 @@ impl RenderbufferKind {
                 RenderbufferKind::Stencil
             }
             // Compressed formats are not renderable.
-            f if (GL_COMPRESSED_ALPHA..=GL_COMPRESSED_RGBA).contains(&f) => return None,
+            f if (GL_COMPRESSED_ALPHA..=GL_COMPRESSED_RGBA).contains(&f)
+                || matches!(f, GL_COMPRESSED_RED | GL_COMPRESSED_RG) =>
+            {
+                return None;
+            }
             // Colour-renderable formats: RGB and RGBA ones, and alpha,
             // luminance and intensity as Mesa takes them for the EXT entry points.
             f if !(1..=4).contains(&f) => match BaseFormat::of_internal(f as i32)? {
@@ -383,11 +387,15 @@ impl FramebufferObjects {
                 Some(Attachment::Renderbuffer(rb)) => {
                     let Some(rb) = self.renderbuffers.get(&rb) else { continue };
                     let base = rb.sample_offset(sample);
+                    let format = match rb.kind {
+                        Some(RenderbufferKind::Color(b)) => b,
+                        _ => BaseFormat::Rgba,
+                    };
                     for y in 0..h.min(rb.height) {
                         for x in 0..w.min(rb.width) {
                             let (to, from) = (y * w + x, base + y * rb.width + x);
                             match k {
-                                0 => fb.color[to] = rb.color[from],
+                                0 => fb.color[to] = format.as_drawn(rb.color[from]),
                                 1 => fb.depth[to] = rb.depth[from],
                                 _ => fb.stencil[to] = rb.stencil[from],
                             }
@@ -405,7 +413,7 @@ impl FramebufferObjects {
                         for x in 0..w.min(img.width) {
                             let (to, from) = ((h - 1 - y) * w + x, slice + y * img.width + x);
                             if k == 0 {
-                                fb.color[to] = img.texels[from];
+                                fb.color[to] = img.base.as_drawn(img.texels[from]);
                             } else if let Some(&z) = img.depth.get(from) {
                                 fb.depth[to] = unorm24(z);
                             }

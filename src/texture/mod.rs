@@ -128,6 +128,8 @@ impl BaseFormat {
             GL_COMPRESSED_INTENSITY => BaseFormat::Intensity,
             GL_COMPRESSED_RGB => BaseFormat::Rgb,
             GL_COMPRESSED_RGBA => BaseFormat::Rgba,
+            GL_COMPRESSED_RED => BaseFormat::Red,
+            GL_COMPRESSED_RG => BaseFormat::Rg,
             GL_DEPTH_COMPONENT16 => BaseFormat::Depth(16),
             // GL_EXT_packed_depth_stencil's formats sample as their depth (the
             // stencil values are not kept: textures do not sample them).
@@ -168,14 +170,26 @@ impl BaseFormat {
         }
     }
     /// The colour channels an image of this format holds when drawn into
-    /// (luminance and intensity take red, which they replicate on reading).
+    /// (luminance and intensity take red).
     pub fn stored_channels(self) -> [bool; 4] {
         match self {
             BaseFormat::Rgb => [true, true, true, false],
-            BaseFormat::Red => [true, false, false, false],
+            BaseFormat::Red | BaseFormat::Luminance | BaseFormat::Intensity => [true, false, false, false],
             BaseFormat::Rg => [true, true, false, false],
             BaseFormat::Alpha => [false, false, false, true],
-            _ => [true; 4],
+            BaseFormat::LuminanceAlpha => [true, false, false, true],
+            BaseFormat::Rgba | BaseFormat::Depth(_) => [true; 4],
+        }
+    }
+    /// A texel of this format as a framebuffer drawing into the image holds
+    /// it, and as reading the framebuffer finds it: the channels the format
+    /// has (luminance and intensity in red), 0 for the others, alpha 1.
+    pub fn as_drawn(self, texel: [u8; 4]) -> [u8; 4] {
+        let c = self.expand(texel);
+        match self {
+            BaseFormat::Luminance | BaseFormat::Intensity => [c[0], 0, 0, 255],
+            BaseFormat::LuminanceAlpha => [c[0], 0, 0, c[3]],
+            _ => c,
         }
     }
     /// Bits per component `glGetTexLevelParameter` reports: (R, G, B, A, L, I).

@@ -1039,6 +1039,29 @@ static void selection_and_objects(void) {
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH32F_STENCIL8, 4, 4);
     glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_DEPTH_SIZE, &v);
     printf("%-40s %d\n", "GL_DEPTH32F_STENCIL8 renderbuffer depth", v);
+    /* Luminance, luminance-alpha, intensity and alpha images drawn into
+     * through a framebuffer object, read back from it and as textures. */
+    static const GLenum drawn_formats[] = { GL_LUMINANCE8, GL_LUMINANCE8_ALPHA8, GL_INTENSITY8, GL_ALPHA8, GL_RGB8, GL_R8 };
+    for (unsigned k = 0; k < sizeof drawn_formats / sizeof *drawn_formats; k++) {
+        GLuint drawn_tex;
+        glGenTextures(1, &drawn_tex);
+        glBindTexture(GL_TEXTURE_2D, drawn_tex);
+        glTexImage2D(GL_TEXTURE_2D, 0, drawn_formats[k], 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+        glBindFramebuffer(GL_FRAMEBUFFER, fb2[0]);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, drawn_tex, 0);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, 0);
+        GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+        glClearColor(0.25f, 0.5f, 0.75f, 0.6f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        GLubyte drawn[4] = { 0 }, as_texture[4] = { 0 };
+        glReadPixels(1, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, drawn);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, as_texture);
+        printf("drawn %04x: status %04x read %d %d %d %d texture %d %d %d %d\n", drawn_formats[k], status,
+               drawn[0], drawn[1], drawn[2], drawn[3], as_texture[0], as_texture[1], as_texture[2], as_texture[3]);
+        glDeleteTextures(1, &drawn_tex);
+    }
+    err("drawn formats");
     glDeleteFramebuffers(2, fb2);
     glDeleteRenderbuffers(4, rb2);
     glViewport(0, 0, W, H);
