@@ -34,6 +34,7 @@ macro_rules! compile {
     };
 }
 
+mod accum;
 mod buffers;
 mod eval;
 mod fbo;
@@ -211,10 +212,17 @@ impl Context {
         let h = height.clamp(1, MAX_VIEWPORT as usize);
         let window = self.window_framebuffer_mut();
         let (depth_bits, stencil_bits) = (window.depth_bits, window.stencil_bits);
-        let (double, samples) = (window.double_buffered(), window.sample_count());
+        let (double, samples, accum) = (window.double_buffered(), window.sample_count(), window.accum_bits() > 0);
         *window = Framebuffer::with_visual(w, h, depth_bits, stencil_bits);
         window.set_double_buffered(double);
+        window.set_accum(accum);
         window.set_samples(samples, false);
+    }
+
+    /// Give the drawable an accumulation buffer (GLX's configurations with
+    /// one, `GLUT_ACCUM`, OSMesa's accumulation bits) or take it away.
+    pub fn set_accum(&mut self, accum: bool) {
+        self.window_framebuffer_mut().set_accum(accum);
     }
 
     /// Make the drawable multisampled (GLX's 4× configurations, GLUT_MULTISAMPLE)
@@ -227,8 +235,9 @@ impl Context {
     /// or none (contents are lost). OSMesa contexts ask for this.
     pub fn set_visual(&mut self, depth: bool, stencil: bool) {
         let window = self.window_framebuffer_mut();
-        let (w, h) = (window.width(), window.height());
+        let (w, h, accum) = (window.width(), window.height(), window.accum_bits() > 0);
         *window = Framebuffer::with_visual(w, h, if depth { 24 } else { 0 }, if stencil { 8 } else { 0 });
+        window.set_accum(accum);
     }
 
     /// Give the drawable a back buffer, drawn into and read from by default
@@ -236,6 +245,28 @@ impl Context {
     pub fn set_double_buffered(&mut self, double: bool) {
         self.window_framebuffer_mut().set_double_buffered(double);
         self.set_window_buffers(if double { ColorBuffer::Back } else { ColorBuffer::Front });
+    }
+
+    /// `glIndex*`: the current colour index (allowed inside `glBegin`).
+    pub fn index(&mut self, index: f32) {
+        compile!(self; |c| c.index(index));
+        self.state.current.index = index;
+    }
+
+    /// `glClearIndex`.
+    pub fn clear_index(&mut self, index: f32) {
+        compile!(self; |c| c.clear_index(index));
+        if self.outside_begin() {
+            self.state.raster.color_index.0 = index;
+        }
+    }
+
+    /// `glIndexMask`.
+    pub fn index_mask(&mut self, mask: u32) {
+        compile!(self; |c| c.index_mask(mask));
+        if self.outside_begin() {
+            self.state.raster.color_index.1 = mask;
+        }
     }
 
     /// `glDrawBuffer`.
@@ -708,8 +739,12 @@ impl Context {
             s.raster.logic_op = saved.raster.logic_op;
             s.raster.draw_buffer = saved.raster.draw_buffer;
             s.raster.clear_color = saved.raster.clear_color;
+            s.raster.color_index = saved.raster.color_index;
             s.raster.color_mask = saved.raster.color_mask;
             s.raster.dither = saved.raster.dither;
+        }
+        if has(GL_ACCUM_BUFFER_BIT) {
+            s.raster.clear_accum = saved.raster.clear_accum;
         }
         if has(GL_DEPTH_BUFFER_BIT) {
             s.raster.depth_test = saved.raster.depth_test;
@@ -883,6 +918,10 @@ impl Context {
             GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => vec![8.0],
             GL_DEPTH_BITS => vec![self.framebuffer.depth_bits as f64],
             GL_STENCIL_BITS => vec![self.framebuffer.stencil_bits as f64],
+            GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => {
+                vec![self.framebuffer.accum_bits() as f64]
+            }
+            GL_ACCUM_CLEAR_VALUE => f4(s.raster.clear_accum),
             GL_DOUBLEBUFFER => vec![b(self.framebuffer.double_buffered())],
             GL_DRAW_BUFFER => vec![s.raster.draw_buffer as u32 as f64],
             GL_READ_BUFFER => vec![s.raster.read_buffer as u32 as f64],
@@ -931,6 +970,10 @@ impl Context {
             GL_STENCIL_PASS_DEPTH_PASS => vec![s.raster.stencil.ops[2] as u32 as f64],
             GL_STENCIL_WRITEMASK => vec![s.raster.stencil.write_mask as f64],
             GL_COLOR_CLEAR_VALUE => f4(s.raster.clear_color),
+            GL_CURRENT_INDEX => vec![s.current.index as f64],
+            GL_INDEX_CLEAR_VALUE => vec![s.raster.color_index.0 as f64],
+            // The mask as GL's integer query returns it (all ones: -1).
+            GL_INDEX_WRITEMASK => vec![s.raster.color_index.1 as i32 as f64],
             GL_COLOR_WRITEMASK => s.raster.color_mask.iter().map(|&m| b(m)).collect(),
             GL_SCISSOR_BOX => rect(s.raster.scissor),
             GL_PACK_ALIGNMENT => vec![s.pixel_store.pack_alignment as f64],
@@ -1342,7 +1385,7 @@ impl Gl for Context {
         if !self.outside_begin() {
             return;
         }
-        let known = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | 0x200; // + ACCUM
+        let known = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
         if mask & !known != 0 {
             self.error.set(GlError::InvalidValue);
             return;
@@ -1369,6 +1412,9 @@ impl Gl for Context {
         }
         if mask & GL_STENCIL_BUFFER_BIT != 0 {
             self.framebuffer.clear_stencil(rect, r.clear_stencil as u8, r.stencil.write_mask as u8);
+        }
+        if mask & GL_ACCUM_BUFFER_BIT != 0 {
+            self.clear_accum_buffer(rect);
         }
     }
 

@@ -2304,6 +2304,34 @@ void glMultTransposeMatrixf(const GLfloat *m);
 
 void glMultTransposeMatrixd(const GLdouble *m);
 
+void glIndexd(GLdouble c);
+
+void glIndexdv(const GLdouble *c);
+
+void glIndexf(GLfloat c);
+
+void glIndexfv(const GLfloat *c);
+
+void glIndexi(GLint c);
+
+void glIndexiv(const GLint *c);
+
+void glIndexs(GLshort c);
+
+void glIndexsv(const GLshort *c);
+
+void glIndexub(GLubyte c);
+
+void glIndexubv(const GLubyte *c);
+
+void glAccum(GLenum op, GLfloat value);
+
+void glClearAccum(GLfloat r, GLfloat g, GLfloat b, GLfloat a);
+
+void glClearIndex(GLfloat c);
+
+void glIndexMask(GLuint mask);
+
 void glEdgeFlag(GLboolean flag);
 
 void glEdgeFlagv(const GLboolean *flag);

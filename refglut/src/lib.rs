@@ -14,10 +14,18 @@ pub struct MesaBackend;
 
 impl Backend for MesaBackend {
     type Context = OsMesa;
-    fn create_context(&mut self, width: usize, height: usize, _double: bool, _samples: usize) -> Option<OsMesa> {
+    fn create_context(
+        &mut self,
+        width: usize,
+        height: usize,
+        _double: bool,
+        _samples: usize,
+        _accum: bool,
+    ) -> Option<OsMesa> {
         // OSMesa has only a front buffer: GLUT_DOUBLE windows draw into it
         // too; and no multisample buffers: GLUT_MULTISAMPLE windows are
-        // single-sample (so the lecture programs do not ask for it).
+        // single-sample (so the lecture programs do not ask for it). The
+        // lecture programs use no accumulation buffer either.
         OsMesa::new(width, height).map_err(|e| eprintln!("gerel-refglut: {e}")).ok()
     }
     fn make_current(&mut self, ctx: &mut OsMesa) {

@@ -724,6 +724,92 @@ pub unsafe extern "C" fn glMultTransposeMatrixd(m: *const GLdouble) {
     }
 }
 
+// `glIndex*`: the current colour index (RGBA drawables keep it unused).
+#[unsafe(no_mangle)]
+pub extern "C" fn glIndexd(c: GLdouble) {
+    with_current((), |ctx| ctx.index(c as f32));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glIndexdv(c: *const GLdouble) {
+    // SAFETY: the application passes one value.
+    if let Some(v) = unsafe { slice(c, 1) } {
+        glIndexd(v[0]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glIndexf(c: GLfloat) {
+    with_current((), |ctx| ctx.index(c));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glIndexfv(c: *const GLfloat) {
+    // SAFETY: the application passes one value.
+    if let Some(v) = unsafe { slice(c, 1) } {
+        glIndexf(v[0]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glIndexi(c: GLint) {
+    with_current((), |ctx| ctx.index(c as f32));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glIndexiv(c: *const GLint) {
+    // SAFETY: the application passes one value.
+    if let Some(v) = unsafe { slice(c, 1) } {
+        glIndexi(v[0]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glIndexs(c: GLshort) {
+    with_current((), |ctx| ctx.index(c as f32));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glIndexsv(c: *const GLshort) {
+    // SAFETY: the application passes one value.
+    if let Some(v) = unsafe { slice(c, 1) } {
+        glIndexs(v[0]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glIndexub(c: GLubyte) {
+    with_current((), |ctx| ctx.index(c as f32));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glIndexubv(c: *const GLubyte) {
+    // SAFETY: the application passes one value.
+    if let Some(v) = unsafe { slice(c, 1) } {
+        glIndexub(v[0]);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glAccum(op: GLenum, value: GLfloat) {
+    with_current((), |ctx| ctx.accum(op, value));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glClearAccum(r: GLfloat, g: GLfloat, b: GLfloat, a: GLfloat) {
+    with_current((), |ctx| ctx.clear_accum(r, g, b, a));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glClearIndex(c: GLfloat) {
+    with_current((), |ctx| ctx.clear_index(c));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glIndexMask(mask: GLuint) {
+    with_current((), |ctx| ctx.index_mask(mask));
+}
+
 #[unsafe(no_mangle)]
 pub extern "C" fn glEdgeFlag(flag: GLboolean) {
     with_current((), |c| c.edge_flag(flag != 0));

@@ -13,9 +13,17 @@ pub struct GerelBackend;
 
 impl Backend for GerelBackend {
     type Context = Box<Context>;
-    fn create_context(&mut self, width: usize, height: usize, double: bool, samples: usize) -> Option<Box<Context>> {
+    fn create_context(
+        &mut self,
+        width: usize,
+        height: usize,
+        double: bool,
+        samples: usize,
+        accum: bool,
+    ) -> Option<Box<Context>> {
         let mut ctx = Box::new(Context::new(width, height));
         ctx.set_double_buffered(double);
+        ctx.set_accum(accum);
         ctx.set_samples(samples);
         Some(ctx)
     }

@@ -217,7 +217,7 @@ pub unsafe extern "C" fn glXChooseFBConfig(
         }
         // GLX 1.4 §3.3.3 sorts single-buffered before double-buffered,
         // then fewer samples first.
-        chosen.sort_by_key(|c| (c.double, c.samples, c.id));
+        chosen.sort_by_key(|c| (c.double, c.samples, c.accum, c.id));
         config_array(&chosen, n)
     })
 }

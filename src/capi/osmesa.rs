@@ -82,6 +82,8 @@ pub struct OsMesaContext {
     ctx: Context,
     format: u32,
     depth_stencil: DepthStencil,
+    /// Made with accumulation bits (Mesa gives 16 a channel whatever is asked).
+    accum: bool,
     buffer: *mut u8,
     width: usize,
     height: usize,
@@ -198,7 +200,7 @@ fn known_format(format: u32) -> bool {
     bytes_per_pixel(format).is_some() || format == OSMESA_COLOR_INDEX || format == OSMESA_RGB_565
 }
 
-fn create(format: GLenum, depth_bits: GLint, stencil_bits: GLint) -> OSMesaContext {
+fn create(format: GLenum, depth_bits: GLint, stencil_bits: GLint, accum_bits: GLint) -> OSMesaContext {
     if !known_format(format) {
         return std::ptr::null_mut();
     }
@@ -207,6 +209,7 @@ fn create(format: GLenum, depth_bits: GLint, stencil_bits: GLint) -> OSMesaConte
         ctx: Context::new(1, 1),
         format,
         depth_stencil,
+        accum: accum_bits > 0,
         buffer: std::ptr::null_mut(),
         width: 0,
         height: 0,
@@ -227,9 +230,9 @@ pub extern "C" fn OSMesaCreateContextExt(
     accum_bits: GLint,
     sharelist: OSMesaContext,
 ) -> OSMesaContext {
-    // gerel has no accumulation buffer yet, and contexts share nothing (no display lists or textures yet).
-    let _ = (accum_bits, sharelist);
-    create(format, depth_bits, stencil_bits)
+    // Contexts share nothing (no display lists or textures yet).
+    let _ = sharelist;
+    create(format, depth_bits, stencil_bits, accum_bits)
 }
 
 #[unsafe(no_mangle)]
@@ -243,7 +246,7 @@ pub extern "C" fn OSMesaCreateContext(format: GLenum, sharelist: OSMesaContext) 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn OSMesaCreateContextAttribs(attribs: *const GLint, sharelist: OSMesaContext) -> OSMesaContext {
     let _ = sharelist;
-    let (mut format, mut depth, mut stencil, mut version) = (GL_RGBA, 0, 0, (1, 0));
+    let (mut format, mut depth, mut stencil, mut accum, mut version) = (GL_RGBA, 0, 0, 0, (1, 0));
     if attribs.is_null() {
         return std::ptr::null_mut();
     }
@@ -260,7 +263,7 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(attribs: *const GLint, share
             OSMESA_FORMAT if known_format(value as u32) => format = value as u32,
             OSMESA_DEPTH_BITS if value >= 0 => depth = value,
             OSMESA_STENCIL_BITS if value >= 0 => stencil = value,
-            OSMESA_ACCUM_BITS if value >= 0 => {}
+            OSMESA_ACCUM_BITS if value >= 0 => accum = value,
             OSMESA_PROFILE if value == OSMESA_COMPAT_PROFILE => {}
             OSMESA_PROFILE if value == OSMESA_CORE_PROFILE => return std::ptr::null_mut(),
             OSMESA_CONTEXT_MAJOR_VERSION if value >= 1 => version.0 = value,
@@ -282,7 +285,7 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(attribs: *const GLint, share
     if version > (1, 3) {
         return std::ptr::null_mut();
     }
-    create(format, depth, stencil)
+    create(format, depth, stencil, accum)
 }
 
 #[unsafe(no_mangle)]
@@ -336,6 +339,7 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
             matches!(ds, DepthStencil::Z24S8 | DepthStencil::Z24X8),
             matches!(ds, DepthStencil::Z24S8 | DepthStencil::S8),
         );
+        c.ctx.set_accum(c.accum);
         c.ever_current = true;
     } else if c.ctx.window_framebuffer().width() != w || c.ctx.window_framebuffer().height() != h {
         // A new size is a new buffer, as in Mesa (contents lost).

@@ -42,8 +42,15 @@ pub trait Backend: Default {
     type Context;
     /// Make a context with a `width`×`height` drawable, with a back buffer
     /// when `double` (`GLUT_DOUBLE`), `samples` per pixel (`GLUT_MULTISAMPLE`;
-    /// 0: single-sample).
-    fn create_context(&mut self, width: usize, height: usize, double: bool, samples: usize) -> Option<Self::Context>;
+    /// 0: single-sample), an accumulation buffer when `accum` (`GLUT_ACCUM`).
+    fn create_context(
+        &mut self,
+        width: usize,
+        height: usize,
+        double: bool,
+        samples: usize,
+        accum: bool,
+    ) -> Option<Self::Context>;
     /// Make `ctx` current on this thread.
     fn make_current(&mut self, ctx: &mut Self::Context);
     /// Give `ctx` a new drawable size (contents lost).
@@ -269,7 +276,8 @@ impl<B: Backend> Glut<B> {
         let (w, h) = (self.init_size.0.clamp(1, 16384), self.init_size.1.clamp(1, 16384));
         let double = self.display_mode & GLUT_DOUBLE != 0;
         let samples = if self.display_mode & GLUT_MULTISAMPLE != 0 { MULTISAMPLE_SAMPLES } else { 0 };
-        let Some(mut context) = self.backend.create_context(w as usize, h as usize, double, samples) else {
+        let accum = self.display_mode & GLUT_ACCUM != 0;
+        let Some(mut context) = self.backend.create_context(w as usize, h as usize, double, samples, accum) else {
             eprintln!("gerel: cannot create a {w}x{h} GL context");
             return 0;
         };

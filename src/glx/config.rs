@@ -2,9 +2,10 @@
 //! screen, and the attribute matching of `glXChooseVisual` / `glXChooseFBConfig`.
 //!
 //! Every TrueColor visual of 15 bits or more can be drawn into (gerel renders
-//! RGBA8 in memory and converts when presenting). Each visual gives four
+//! RGBA8 in memory and converts when presenting). Each visual gives eight
 //! configurations, double- and single-buffered, single-sample and 4×
-//! multisample, all with 8 alpha, 24 depth and 8 stencil bits.
+//! multisample, without and with a 16-bit accumulation buffer, all with 8
+//! alpha, 24 depth and 8 stencil bits.
 
 use super::xlib::XVisualInfo;
 use std::ffi::c_int;
@@ -77,6 +78,8 @@ pub struct Config {
     pub double: bool,
     /// Samples per pixel of a multisample configuration, else 0.
     pub samples: u8,
+    /// Has a 16-bit-a-channel accumulation buffer.
+    pub accum: bool,
 }
 
 impl Config {
@@ -106,7 +109,13 @@ impl Config {
             GLX_ALPHA_SIZE => self.alpha_bits(),
             GLX_DEPTH_SIZE => 24,
             GLX_STENCIL_SIZE => 8,
-            GLX_ACCUM_RED_SIZE | GLX_ACCUM_GREEN_SIZE | GLX_ACCUM_BLUE_SIZE | GLX_ACCUM_ALPHA_SIZE => 0,
+            GLX_ACCUM_RED_SIZE | GLX_ACCUM_GREEN_SIZE | GLX_ACCUM_BLUE_SIZE | GLX_ACCUM_ALPHA_SIZE => {
+                if self.accum {
+                    16
+                } else {
+                    0
+                }
+            }
             GLX_SAMPLE_BUFFERS => (self.samples > 0) as i32,
             GLX_SAMPLES => self.samples as i32,
             GLX_CONFIG_CAVEAT | GLX_TRANSPARENT_TYPE => GLX_NONE,
@@ -130,15 +139,18 @@ impl Config {
 /// Samples per pixel of gerel's multisample configurations.
 pub const MULTISAMPLE_SAMPLES: u8 = 4;
 
-/// The configurations of one screen, from its TrueColor visuals: single-
-/// sample ones first (what a request that does not ask for samples finds),
-/// double-buffered before single-buffered, in the server's visual order.
+/// The configurations of one screen, from its TrueColor visuals: without
+/// an accumulation buffer and single-sample first (what a request that asks
+/// for neither finds), double-buffered before single-buffered, in the
+/// server's visual order.
 pub fn configs_for(visuals: &[XVisualInfo]) -> Vec<Config> {
-    let mut out = Vec::with_capacity(visuals.len() * 4);
-    for samples in [0, MULTISAMPLE_SAMPLES] {
-        for double in [true, false] {
-            for v in visuals {
-                out.push(Config { id: out.len() as i32 + 1, visual: *v, double, samples });
+    let mut out = Vec::with_capacity(visuals.len() * 8);
+    for accum in [false, true] {
+        for samples in [0, MULTISAMPLE_SAMPLES] {
+            for double in [true, false] {
+                for v in visuals {
+                    out.push(Config { id: out.len() as i32 + 1, visual: *v, double, samples, accum });
+                }
             }
         }
     }
@@ -254,10 +266,10 @@ mod tests {
         let request = visual_request(&attrs);
         let configs = configs_for(&[visual(24)]);
         let fits: Vec<bool> = configs.iter().map(|c| satisfies(c, &request, false).unwrap()).collect();
-        assert_eq!(fits, vec![true, false, true, false]); // the double-buffered ones only
+        assert_eq!(fits, vec![true, false, true, false, true, false, true, false]); // the double-buffered ones
         let multisample = visual_request(&[(GLX_RGBA, 1), (GLX_SAMPLE_BUFFERS, 1), (GLX_SAMPLES, 2)]);
         let fits: Vec<bool> = configs.iter().map(|c| satisfies(c, &multisample, false).unwrap()).collect();
-        assert_eq!(fits, vec![false, false, false, true]); // single-buffered, 4 samples
+        assert_eq!(fits, vec![false, false, false, true, false, false, false, true]); // single-buffered, 4 samples
         assert_eq!(configs[3].attribute(GLX_SAMPLES), Some(4));
     }
 
@@ -268,6 +280,8 @@ mod tests {
         assert_eq!(satisfies(&c, &[(GLX_ALPHA_SIZE, 9)], true), Ok(false));
         assert_eq!(satisfies(&c, &[(GLX_STEREO, 1)], true), Ok(false));
         assert_eq!(satisfies(&c, &[(GLX_ACCUM_RED_SIZE, 1)], true), Ok(false));
+        let with_accum = configs_for(&[visual(24)])[4];
+        assert_eq!(satisfies(&with_accum, &[(GLX_ACCUM_RED_SIZE, 16)], true), Ok(true));
         assert_eq!(satisfies(&c, &[(GLX_DOUBLEBUFFER, GLX_DONT_CARE)], true), Ok(true));
         assert_eq!(satisfies(&c, &[(0x7777, 1)], true), Err(0x7777));
     }

@@ -22,13 +22,13 @@ use xlib::{Display, XImage, Xid, Xlib};
 /// life of the process so `GLXFBConfig` pointers into them stay valid.
 static SCREENS: Mutex<Vec<(usize, c_int, &'static [Config])>> = Mutex::new(Vec::new());
 
-/// Buffering and samples chosen per visual by `glXChooseVisual`, for `glXCreateContext`
+/// Buffering, samples and accumulation chosen per visual by `glXChooseVisual`, for `glXCreateContext`
 /// and `glXGetConfig` on that visual (Mesa's software GLX keeps the same
 /// record). A visual never chosen is double-buffered.
 static CHOSEN: Mutex<Vec<(usize, Xid, Choice)>> = Mutex::new(Vec::new());
 
-/// A configuration's buffering and samples per pixel.
-type Choice = (bool, u8);
+/// A configuration's buffering, samples per pixel and accumulation buffer.
+type Choice = (bool, u8, bool);
 
 /// The configurations of `screen`, or `None` if the display has no such screen.
 ///
@@ -62,7 +62,7 @@ pub fn remember_choice(dpy: *mut Display, config: &Config) {
     let visual = config.visual.visualid;
     let mut chosen = CHOSEN.lock().unwrap_or_else(|e| e.into_inner());
     chosen.retain(|&(d, v, _)| (d, v) != (dpy as usize, visual));
-    chosen.push((dpy as usize, visual, (config.double, config.samples)));
+    chosen.push((dpy as usize, visual, (config.double, config.samples, config.accum)));
 }
 
 /// The configuration a context made from `visual` uses.
@@ -70,15 +70,15 @@ pub fn remember_choice(dpy: *mut Display, config: &Config) {
 /// # Safety
 /// `dpy` is a live Xlib display.
 pub unsafe fn config_of_visual(dpy: *mut Display, visual: &xlib::XVisualInfo) -> Option<Config> {
-    let (double, samples) = CHOSEN
+    let choice = CHOSEN
         .lock()
         .unwrap_or_else(|e| e.into_inner())
         .iter()
         .find(|&&(d, v, _)| (d, v) == (dpy as usize, visual.visualid))
-        .map_or((true, 0), |&(_, _, choice)| choice);
+        .map_or((true, 0, false), |&(_, _, choice)| choice);
     // SAFETY: forwarded.
     let all = unsafe { configs(dpy, visual.screen) }?;
-    all.iter().find(|c| c.visual.visualid == visual.visualid && (c.double, c.samples) == (double, samples)).copied()
+    all.iter().find(|c| c.visual.visualid == visual.visualid && (c.double, c.samples, c.accum) == choice).copied()
 }
 
 /// A GLX context (`GLXContext` points at one).
@@ -110,6 +110,7 @@ impl GlxContext {
     pub fn new(config: Config) -> Box<GlxContext> {
         let mut gl = Context::new(1, 1);
         gl.set_double_buffered(config.double);
+        gl.set_accum(config.accum);
         gl.set_samples(config.samples as usize);
         Box::new(GlxContext {
             gl,

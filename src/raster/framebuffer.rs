@@ -45,6 +45,9 @@ pub struct Framebuffer {
     /// Of a sample plane: which sample it holds (while it is drawn into,
     /// it stands in for the whole framebuffer).
     pub sample: Option<SampleSlot>,
+    /// The accumulation buffer (`glAccum`), as Mesa keeps it: signed 16 bits
+    /// per channel, RGBA, top row first; empty when the drawable has none.
+    pub accum: Vec<[i16; 4]>,
     /// The colour channels the buffer holds: all for windows; a framebuffer
     /// object's colour image of format RGB, RED, RG or ALPHA holds fewer, and
     /// the others are never written (they read as 0, alpha as 1).
@@ -101,8 +104,17 @@ impl Framebuffer {
             stencil_bits,
             samples: None,
             sample: None,
+            accum: Vec::new(),
             channels: [true; 4],
         }
+    }
+    /// Give the drawable an accumulation buffer (cleared to 0) or take it away.
+    pub fn set_accum(&mut self, accum: bool) {
+        self.accum = if accum { vec![[0; 4]; self.width * self.height] } else { Vec::new() };
+    }
+    /// Bits per channel of the accumulation buffer (0: none).
+    pub fn accum_bits(&self) -> u8 {
+        if self.accum.is_empty() { 0 } else { 16 }
     }
     /// Make the drawable multisampled with `count` samples per pixel (only
     /// 4 is offered) or single-sampled (0); contents are lost. `y_up`: the
@@ -118,6 +130,8 @@ impl Framebuffer {
         let planes = (0..count)
             .map(|index| {
                 let mut plane = self.clone();
+                // The accumulation buffer is per pixel: the framebuffer's own.
+                plane.accum = Vec::new();
                 let [sx, sy] = positions[index % positions.len()];
                 let sy = if y_up { 1.0 - sy } else { sy };
                 plane.sample = Some(SampleSlot { index, count, offset: [0.5 - sx, 0.5 - sy] });

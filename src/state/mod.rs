@@ -37,6 +37,9 @@ pub struct Current {
     pub texcoord: [[f32; 4]; crate::texture::MAX_TEXTURE_UNITS],
     /// Current edge flag.
     pub edge_flag: bool,
+    /// Current colour index (`glIndex`: kept and queryable; in RGBA mode it
+    /// colours nothing).
+    pub index: f32,
 }
 
 impl Default for Current {
@@ -46,6 +49,7 @@ impl Default for Current {
             color: [1.0; 4],
             texcoord: [[0.0, 0.0, 0.0, 1.0]; crate::texture::MAX_TEXTURE_UNITS],
             edge_flag: true,
+            index: 1.0,
         }
     }
 }

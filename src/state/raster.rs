@@ -52,6 +52,11 @@ pub struct RasterState {
     pub scissor: Rect,
     /// `glClearColor`
     pub clear_color: [f32; 4],
+    /// `glClearAccum`, each in [-1, 1].
+    pub clear_accum: [f32; 4],
+    /// `glClearIndex` and `glIndexMask`: colour-index state, kept and
+    /// queryable (an RGBA drawable has no use for it).
+    pub color_index: (f32, u32),
     /// `glClearDepth`
     pub clear_depth: f64,
     /// `glClearStencil`
@@ -113,6 +118,8 @@ impl RasterState {
             scissor_test: false,
             scissor: Rect { x: 0, y: 0, width, height },
             clear_color: [0.0; 4],
+            color_index: (0.0, u32::MAX),
+            clear_accum: [0.0; 4],
             clear_depth: 1.0,
             clear_stencil: 0,
             dither: true,

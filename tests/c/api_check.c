@@ -1062,6 +1062,65 @@ static void selection_and_objects(void) {
         glDeleteTextures(1, &drawn_tex);
     }
     err("drawn formats");
+    /* The accumulation buffer, with Mesa's 16-bit arithmetic. */
+    print_ints("GL_ACCUM_RED_BITS", GL_ACCUM_RED_BITS, 1);
+    glClearAccum(0.1f, -0.3f, 2.0f, 0.5f);
+    print_floats("GL_ACCUM_CLEAR_VALUE", GL_ACCUM_CLEAR_VALUE, 4);
+    glClearColor(0.2f, 0.4f, 0.6f, 0.8f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_ACCUM_BUFFER_BIT);
+    glAccum(GL_ACCUM, 0.5f);
+    glColor4f(0.9f, 0.1f, 0.35f, 0.3f);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, W, 0, H, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glRecti(2, 2, 9, 7);
+    glAccum(GL_ACCUM, 0.25f);
+    glAccum(GL_MULT, 1.7f);
+    glAccum(GL_ADD, -0.05f);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(4, 0, 20, 20);
+    glAccum(GL_LOAD, 0.3f);
+    glDisable(GL_SCISSOR_TEST);
+    glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_TRUE);
+    glAccum(GL_RETURN, 1.25f);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    GLubyte accum_px[12 * 10 * 4];
+    glReadPixels(0, 0, 12, 10, GL_RGBA, GL_UNSIGNED_BYTE, accum_px);
+    printf("%-40s %08lx\n", "after glAccum", checksum(accum_px, sizeof accum_px));
+    printf("%-40s %d %d %d %d\n", "one accumulated pixel", accum_px[(3 * 12 + 3) * 4], accum_px[(3 * 12 + 3) * 4 + 1],
+           accum_px[(3 * 12 + 3) * 4 + 2], accum_px[(3 * 12 + 3) * 4 + 3]);
+    glAccum(GL_RED, 1.0f);
+    err("glAccum(GL_RED)");
+    glBegin(GL_POINTS);
+    glAccum(GL_LOAD, 1.0f);
+    glEnd();
+    err("glAccum inside glBegin");
+    glBindFramebuffer(GL_FRAMEBUFFER, fb2[0]);
+    glAccum(GL_LOAD, 1.0f);
+    err("glAccum into a framebuffer object");
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    /* Colour-index state an RGBA context keeps. */
+    glIndexi(7);
+    glBegin(GL_POINTS);
+    glIndexf(3.5f);
+    glEnd();
+    print_floats("GL_CURRENT_INDEX", GL_CURRENT_INDEX, 1);
+    glClearIndex(2.0f);
+    glIndexMask(0xf0);
+    print_floats("GL_INDEX_CLEAR_VALUE", GL_INDEX_CLEAR_VALUE, 1);
+    print_ints("GL_INDEX_WRITEMASK", GL_INDEX_WRITEMASK, 1);
+    glPushAttrib(GL_CURRENT_BIT | GL_COLOR_BUFFER_BIT | GL_ACCUM_BUFFER_BIT);
+    glIndexi(9);
+    glClearIndex(5.0f);
+    glClearAccum(0, 0, 0, 0);
+    glPopAttrib();
+    print_floats("GL_CURRENT_INDEX after pop", GL_CURRENT_INDEX, 1);
+    print_floats("GL_INDEX_CLEAR_VALUE after pop", GL_INDEX_CLEAR_VALUE, 1);
+    print_floats("GL_ACCUM_CLEAR_VALUE after pop", GL_ACCUM_CLEAR_VALUE, 4);
+    glIndexMask(~0u);
+    err("colour-index state");
     glDeleteFramebuffers(2, fb2);
     glDeleteRenderbuffers(4, rb2);
     glViewport(0, 0, W, H);
@@ -1070,7 +1129,7 @@ static void selection_and_objects(void) {
 
 int main(void) {
     static unsigned char image[W * H * 4];
-    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 16, NULL);
     if (!ctx || !OSMesaMakeCurrent(ctx, image, GL_UNSIGNED_BYTE, W, H)) {
         printf("no context\n");
         return 1;
