@@ -138,24 +138,18 @@ impl<'a> FragmentPlanes<'a> {
                     if self.needs_lod && u.sampler.needs_lod() {
                         // The quad's top-left pixel and its right and lower neighbours.
                         let (qx, qy) = ((px & !1) as f32, (py & !1) as f32);
-                        // A cube map's derivatives are taken on the face coordinates
-                        // (each pixel on its own face: llvmpipe derives them
-                        // analytically, so mipmapped cube maps can differ).
-                        let face_coord = |c: [f32; 3]| -> [f32; 3] {
-                            if u.sampler.target == crate::texture::Target::CubeMap {
-                                let (_, s, t) = crate::texture::sample::Sampler::cube_lookup(c[0], c[1], c[2]);
-                                [s, t, 0.0]
-                            } else {
-                                c
-                            }
+                        let diff = |a: [f32; 3], b: [f32; 3]| [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+                        let at = |x: f32, y: f32| self.coord::<FUSED>(k, x, y);
+                        let d = if u.sampler.target == crate::texture::Target::CubeMap {
+                            // Mipmapped cube maps take a level per pixel (llvmpipe):
+                            // the derivatives along the pixel's own row and column of
+                            // the quad (lp_build_ddx/ddy), divided on its own face.
+                            let raw = [diff(at(qx, fy), at(qx + 1.0, fy)), diff(at(fx, qy), at(fx, qy + 1.0))];
+                            crate::texture::sample::Sampler::cube_derivatives(coords[k], raw)
+                        } else {
+                            let c00 = at(qx, qy);
+                            [diff(c00, at(qx + 1.0, qy)), diff(c00, at(qx, qy + 1.0))]
                         };
-                        let c00 = face_coord(self.coord::<FUSED>(k, qx, qy));
-                        let c10 = face_coord(self.coord::<FUSED>(k, qx + 1.0, qy));
-                        let c01 = face_coord(self.coord::<FUSED>(k, qx, qy + 1.0));
-                        let d = [0, 1].map(|axis| {
-                            let c = if axis == 0 { c10 } else { c01 };
-                            [c[0] - c00[0], c[1] - c00[1], c[2] - c00[2]]
-                        });
                         lods[k] = Some(u.sampler.lod(d));
                     }
                 }

@@ -112,6 +112,35 @@ impl Sampler {
         (face, sc * ima + 0.5, tc * ima + 0.5)
     }
 
+    /// The derivatives of a cube map's face coordinates from those of the
+    /// direction `d` (in x, then y) at direction `c`, as
+    /// `lp_build_cube_lookup` derives them: on `c`'s face, `ds = ½·(dsc −
+    /// sc·dma/ma)/ma` (and the same for t), unfused, with the signed 1/ma.
+    pub fn cube_derivatives(c: [f32; 3], d: [[f32; 3]; 2]) -> [[f32; 3]; 2] {
+        let flip = |v: f32, sign: u32| f32::from_bits(v.to_bits() ^ sign);
+        let [s, t, r] = c;
+        let (abs_s, abs_t, abs_r) = (s.abs(), t.abs(), r.abs());
+        // (major, minor s, minor t) of a direction, on c's face.
+        let on_face: Box<dyn Fn([f32; 3]) -> (f32, f32, f32)> = if abs_r >= abs_s.max(abs_t) {
+            let sign = r.to_bits() & 0x8000_0000;
+            Box::new(move |v: [f32; 3]| (v[2], flip(v[0], sign), -v[1]))
+        } else if abs_s > abs_t {
+            let sign = s.to_bits() & 0x8000_0000;
+            Box::new(move |v: [f32; 3]| (v[0], flip(-v[2], sign), -v[1]))
+        } else {
+            let sign = t.to_bits() & 0x8000_0000;
+            Box::new(move |v: [f32; 3]| (v[1], v[0], flip(v[2], sign)))
+        };
+        let (ma, sc, tc) = on_face(c);
+        let ima = 1.0 / ma;
+        let ima_half = 0.5 * ima;
+        d.map(|dv| {
+            let (dma, dsc, dtc) = on_face(dv);
+            let dma_over_ma = dma * ima;
+            [(dsc - dma_over_ma * sc) * ima_half, (dtc - dma_over_ma * tc) * ima_half, 0.0]
+        })
+    }
+
     /// The level of detail from the quad's derivatives of (s, t, r),
     /// normalized: `d[0]` = (ds/dx, dt/dx, dr/dx), `d[1]` the same in y
     /// (r counts for 3D textures only). llvmpipe by default (no

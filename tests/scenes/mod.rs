@@ -1595,6 +1595,7 @@ scenes! {
     texture_1d_mipmapped = (128, 128) => texture::texture_1d_mipmapped;
     fog_modes = (300, 160) => fog::fog_modes;
     texture_cube_map = (160, 160) => texture::cube_map;
+    texture_cube_map_mipmapped = (160, 160) => texture::cube_map_mipmapped;
     texture_3d = (200, 200) => texture::texture_3d;
     render_to_texture = (160, 160) => texture::render_to_texture;
 }

@@ -490,6 +490,75 @@ pub fn cube_map(gl: &mut dyn Gl) {
     gl.end();
 }
 
+/// A mipmapped cube map, each level of each face its own colour: an
+/// environment-mapped sphere (trilinear, so the level of detail of every quad
+/// shows, including quads whose pixels lie on different faces), and small
+/// face-on quads as piglit's cubemap test draws them (nearest mipmap).
+pub fn cube_map_mipmapped(gl: &mut dyn Gl) {
+    gl.viewport(0, 0, 160, 160);
+    perspective(gl, 45.0, 1.0, 1.0, 10.0);
+    gl.clear(CLEAR);
+    let name = gl.gen_texture();
+    gl.bind_texture(GL_TEXTURE_CUBE_MAP, name);
+    for face in 0..6u32 {
+        for (level, size) in [16usize, 8, 4, 2, 1].into_iter().enumerate() {
+            let mut data = pattern(size, size, face * 5 + level as u32);
+            for px in data.chunks_mut(4) {
+                px[(face % 3) as usize] = 40 * face as u8 + 30;
+                px[((face + 1) % 3) as usize] = 50 * level as u8;
+            }
+            let target = GL_TEXTURE_CUBE_MAP_POSITIVE_X + face;
+            gl.tex_image_2d(
+                target,
+                level as i32,
+                GL_RGB as i32,
+                size as i32,
+                size as i32,
+                GL_RGBA,
+                GL_UNSIGNED_BYTE,
+                &data,
+            );
+        }
+    }
+    gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, &[GL_LINEAR_MIPMAP_LINEAR as f32]);
+    gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, &[GL_LINEAR as f32]);
+    gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, &[GL_CLAMP_TO_EDGE as f32]);
+    gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, &[GL_CLAMP_TO_EDGE as f32]);
+    gl.tex_env(GL_TEXTURE_ENV_MODE, &[GL_REPLACE as f32]);
+    gl.enable(Capability::Texture(2));
+    gl.translate(-0.6, 0.5, -5.0);
+    gl.rotate(35.0, 1.0, 0.5, 0.0);
+    for (k, coord) in [GL_S, GL_T, GL_R].into_iter().enumerate() {
+        gl.tex_gen(coord, GL_TEXTURE_GEN_MODE, &[GL_REFLECTION_MAP as f32]);
+        gl.enable(Capability::TexGen(k as u8));
+    }
+    solid_sphere(gl, 0.9, 20, 14);
+    for k in 0..3u8 {
+        gl.disable(Capability::TexGen(k));
+    }
+    // Face-on quads of 16, 8, 5 and 4 pixels at odd and even positions.
+    gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, &[GL_NEAREST_MIPMAP_NEAREST as f32]);
+    gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, &[GL_NEAREST as f32]);
+    ortho_2d(gl, 160.0, 160.0);
+    let faces: [[[f32; 3]; 4]; 2] = [
+        [[1.0, -1.0, 1.0], [1.0, -1.0, -1.0], [1.0, 1.0, -1.0], [1.0, 1.0, 1.0]],
+        [[-1.0, -1.0, -1.0], [1.0, -1.0, -1.0], [1.0, 1.0, -1.0], [-1.0, 1.0, -1.0]],
+    ];
+    let mut x = 85.0;
+    for (k, size) in [16.0f32, 8.0, 5.0, 4.0].into_iter().enumerate() {
+        for (f, corners) in faces.iter().enumerate() {
+            let (x0, y0) = (x + (k % 2) as f32, 10.0 + f as f32 * 40.0 + k as f32);
+            gl.begin(PrimitiveMode::Quads);
+            for (c, (dx, dy)) in corners.iter().zip([(0.0, 0.0), (size, 0.0), (size, size), (0.0, size)]) {
+                gl.tex_coord4(c[0], c[1], c[2], 1.0);
+                gl.vertex2(x0 + dx, y0 + dy);
+            }
+            gl.end();
+        }
+        x += size + 3.0;
+    }
+}
+
 /// A 3D texture (GL 1.2): slices through an 8×8×4 volume at several r,
 /// nearest and linear, under each wrap mode of r; then a mipmapped 16×16×8
 /// volume on a perspective floor whose r runs with depth (trilinear).
