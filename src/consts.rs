@@ -952,6 +952,13 @@ pub const GL_STENCIL_INDEX8: GLenum = 0x8D48;
 pub const GL_STENCIL_INDEX16: GLenum = 0x8D49;
 pub const GL_INVALID_FRAMEBUFFER_OPERATION: GLenum = 0x0506;
 
+// GL_EXT_texture_swizzle / GL_ARB_texture_swizzle
+pub const GL_TEXTURE_SWIZZLE_R: GLenum = 0x8E42;
+pub const GL_TEXTURE_SWIZZLE_G: GLenum = 0x8E43;
+pub const GL_TEXTURE_SWIZZLE_B: GLenum = 0x8E44;
+pub const GL_TEXTURE_SWIZZLE_A: GLenum = 0x8E45;
+pub const GL_TEXTURE_SWIZZLE_RGBA: GLenum = 0x8E46;
+
 // GL_ARB_depth_buffer_float
 pub const GL_DEPTH_COMPONENT32F: GLenum = 0x8CAC;
 pub const GL_DEPTH32F_STENCIL8: GLenum = 0x8CAD;

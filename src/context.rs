@@ -572,7 +572,7 @@ impl Context {
                 "GL_EXT_blend_subtract GL_EXT_rescale_normal ",
                 "GL_EXT_separate_specular_color GL_EXT_shadow_funcs GL_EXT_texture_cube_map GL_EXT_texture_env_add GL_EXT_texture_env_combine ",
                 "GL_EXT_stencil_wrap GL_EXT_texture3D GL_EXT_vertex_array GL_EXT_texture_lod_bias GL_EXT_texture_object GL_NV_blend_square GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp ",
-                "GL_SGIS_texture_lod \0"
+                "GL_SGIS_texture_lod GL_ARB_texture_swizzle GL_EXT_texture_swizzle \0"
             ),
         }
     }

@@ -22,7 +22,7 @@ fn write_out<T: Copy>(out: *mut T, values: &[T]) {
 /// How many values a parameter query or `*v` setter takes.
 fn count(pname: GLenum) -> usize {
     match pname {
-        GL_TEXTURE_BORDER_COLOR | GL_TEXTURE_ENV_COLOR | GL_OBJECT_PLANE | GL_EYE_PLANE => 4,
+        GL_TEXTURE_BORDER_COLOR | GL_TEXTURE_ENV_COLOR | GL_OBJECT_PLANE | GL_EYE_PLANE | GL_TEXTURE_SWIZZLE_RGBA => 4,
         _ => 1,
     }
 }

@@ -652,6 +652,20 @@ impl Context {
                 };
                 mode.map(|m| p.depth_mode = m).is_none()
             }
+            GL_TEXTURE_SWIZZLE_R..=GL_TEXTURE_SWIZZLE_A => crate::texture::Swizzle::from_gl(as_enum)
+                .map(|s| p.swizzle[(pname - GL_TEXTURE_SWIZZLE_R) as usize] = s)
+                .is_none(),
+            GL_TEXTURE_SWIZZLE_RGBA => {
+                let all: Option<Vec<_>> =
+                    values.iter().take(4).map(|&v| crate::texture::Swizzle::from_gl(v as u32)).collect();
+                match all {
+                    Some(s) if s.len() == 4 => {
+                        p.swizzle = [s[0], s[1], s[2], s[3]];
+                        false
+                    }
+                    _ => true,
+                }
+            }
             _ => true,
         };
         if bad {
@@ -685,6 +699,10 @@ impl Context {
             GL_TEXTURE_COMPARE_MODE => e(if p.compare { GL_COMPARE_R_TO_TEXTURE } else { GL_NONE }),
             GL_TEXTURE_COMPARE_FUNC => e(p.compare_func as u32),
             GL_DEPTH_TEXTURE_MODE => e(p.depth_mode.to_gl()),
+            GL_TEXTURE_SWIZZLE_R..=GL_TEXTURE_SWIZZLE_A => {
+                e(p.swizzle[(pname - GL_TEXTURE_SWIZZLE_R) as usize].to_gl())
+            }
+            GL_TEXTURE_SWIZZLE_RGBA => p.swizzle.iter().map(|s| s.to_gl() as f32).collect(),
             _ => {
                 self.error.set(GlError::InvalidEnum);
                 return None;

@@ -373,6 +373,54 @@ pub struct SamplerParams {
     pub compare_func: crate::state::enums::CompareFunc,
     /// `GL_DEPTH_TEXTURE_MODE`: how a depth value reads (luminance, intensity, alpha).
     pub depth_mode: BaseFormat,
+    /// `GL_TEXTURE_SWIZZLE_R/G/B/A` (GL_EXT_texture_swizzle): what each
+    /// channel of a sample reads.
+    pub swizzle: [Swizzle; 4],
+}
+
+/// One channel's source under `GL_TEXTURE_SWIZZLE_*`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Swizzle {
+    /// The sample's red, green, blue or alpha (0–3).
+    Channel(u8),
+    /// `GL_ZERO`
+    Zero,
+    /// `GL_ONE`
+    One,
+}
+
+impl Swizzle {
+    /// The identity: red, green, blue, alpha.
+    pub const IDENTITY: [Swizzle; 4] =
+        [Swizzle::Channel(0), Swizzle::Channel(1), Swizzle::Channel(2), Swizzle::Channel(3)];
+    /// The source a `GLenum` names.
+    pub fn from_gl(e: u32) -> Option<Swizzle> {
+        Some(match e {
+            GL_RED => Swizzle::Channel(0),
+            GL_GREEN => Swizzle::Channel(1),
+            GL_BLUE => Swizzle::Channel(2),
+            GL_ALPHA => Swizzle::Channel(3),
+            GL_ZERO => Swizzle::Zero,
+            GL_ONE => Swizzle::One,
+            _ => return None,
+        })
+    }
+    /// Its `GLenum`.
+    pub fn to_gl(self) -> u32 {
+        match self {
+            Swizzle::Channel(c) => [GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA][c as usize & 3],
+            Swizzle::Zero => GL_ZERO,
+            Swizzle::One => GL_ONE,
+        }
+    }
+    /// Apply a swizzle to an RGBA sample.
+    pub fn apply(swizzle: &[Swizzle; 4], c: [f32; 4]) -> [f32; 4] {
+        swizzle.map(|s| match s {
+            Swizzle::Channel(k) => c[k as usize & 3],
+            Swizzle::Zero => 0.0,
+            Swizzle::One => 1.0,
+        })
+    }
 }
 
 impl Default for SamplerParams {
@@ -390,6 +438,7 @@ impl Default for SamplerParams {
             compare: false,
             compare_func: crate::state::enums::CompareFunc::Lequal,
             depth_mode: BaseFormat::Luminance,
+            swizzle: Swizzle::IDENTITY,
         }
     }
 }

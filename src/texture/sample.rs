@@ -211,16 +211,20 @@ impl Sampler {
     /// reference a depth comparison takes.
     pub fn sample(&self, s: f32, t: f32, r: f32, lod: Option<Lod>) -> [f32; 4] {
         let c = self.sample_color(s, t, r, lod);
-        if self.image(self.first_level).depth.is_empty() {
-            return c;
-        }
-        // A depth value (or comparison result) reads as GL_DEPTH_TEXTURE_MODE says.
-        let x = c[0];
-        match self.params().depth_mode {
-            super::BaseFormat::Intensity => [x; 4],
-            super::BaseFormat::Alpha => [0.0, 0.0, 0.0, x],
-            _ => [x, x, x, 1.0],
-        }
+        let c = if self.image(self.first_level).depth.is_empty() {
+            c
+        } else {
+            // A depth value (or comparison result) reads as GL_DEPTH_TEXTURE_MODE says.
+            let x = c[0];
+            match self.params().depth_mode {
+                super::BaseFormat::Intensity => [x; 4],
+                super::BaseFormat::Alpha => [0.0, 0.0, 0.0, x],
+                _ => [x, x, x, 1.0],
+            }
+        };
+        // After filtering, which swizzling commutes with (border included).
+        let swizzle = &self.params().swizzle;
+        if *swizzle == super::Swizzle::IDENTITY { c } else { super::Swizzle::apply(swizzle, c) }
     }
 
     fn sample_color(&self, s: f32, t: f32, r: f32, lod: Option<Lod>) -> [f32; 4] {

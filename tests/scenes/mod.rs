@@ -1596,6 +1596,7 @@ scenes! {
     fog_modes = (300, 160) => fog::fog_modes;
     texture_cube_map = (160, 160) => texture::cube_map;
     texture_cube_map_mipmapped = (160, 160) => texture::cube_map_mipmapped;
+    texture_swizzle = (160, 120) => texture::texture_swizzle;
     texture_3d = (200, 200) => texture::texture_3d;
     render_to_texture = (160, 160) => texture::render_to_texture;
 }

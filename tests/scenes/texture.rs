@@ -490,6 +490,55 @@ pub fn cube_map(gl: &mut dyn Gl) {
     gl.end();
 }
 
+/// Texture swizzles (GL_EXT_texture_swizzle) on RGBA, luminance-alpha and
+/// red-green images, filtered linearly across a swizzled border colour, under
+/// MODULATE with blending (so every channel shows).
+pub fn texture_swizzle(gl: &mut dyn Gl) {
+    ortho_2d(gl, 160.0, 120.0);
+    gl.viewport(0, 0, 160, 120);
+    gl.clear_color(0.2, 0.3, 0.4, 1.0);
+    gl.clear(CLEAR);
+    gl.enable(Capability::Blend);
+    gl.blend_func(BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha);
+    gl.enable(Capability::Texture(0));
+    gl.tex_env(GL_TEXTURE_ENV_MODE, &[GL_MODULATE as f32]);
+    let swizzles = [
+        [GL_BLUE, GL_GREEN, GL_RED, GL_ALPHA],
+        [GL_ALPHA, GL_ZERO, GL_ONE, GL_RED],
+        [GL_GREEN, GL_GREEN, GL_GREEN, GL_ONE],
+        [GL_RED, GL_ONE, GL_ZERO, GL_BLUE],
+    ];
+    for (row, format) in [GL_RGBA, GL_LUMINANCE_ALPHA, GL_RG8].into_iter().enumerate() {
+        for (col, swizzle) in swizzles.iter().enumerate() {
+            let name = gl.gen_texture();
+            gl.bind_texture(GL_TEXTURE_2D, name);
+            gl.tex_image_2d(
+                GL_TEXTURE_2D,
+                0,
+                format as i32,
+                4,
+                4,
+                GL_RGBA,
+                GL_UNSIGNED_BYTE,
+                &pattern(4, 4, row as u32 + 7),
+            );
+            params(gl, GL_LINEAR, GL_LINEAR, GL_CLAMP_TO_BORDER);
+            gl.tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, &[0.9, 0.2, 0.6, 0.8]);
+            gl.tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, &swizzle.map(|e| e as f32));
+            let (x, y) = (col as f32 * 40.0 + 2.0, row as f32 * 40.0 + 2.0);
+            gl.color4(0.9, 1.0, 0.8, 0.9);
+            gl.begin(PrimitiveMode::Quads);
+            for (s, t, dx, dy) in
+                [(-0.3, -0.3, 0.0, 0.0), (1.3, -0.3, 36.0, 0.0), (1.3, 1.3, 36.0, 36.0), (-0.3, 1.3, 0.0, 36.0)]
+            {
+                gl.tex_coord4(s, t, 0.0, 1.0);
+                gl.vertex2(x + dx, y + dy);
+            }
+            gl.end();
+        }
+    }
+}
+
 /// A mipmapped cube map, each level of each face its own colour: an
 /// environment-mapped sphere (trilinear, so the level of detail of every quad
 /// shows, including quads whose pixels lie on different faces), and small
