@@ -60,6 +60,8 @@ impl BufferTarget {
 pub struct Buffers {
     objects: HashMap<u32, Buffer>,
     reserved: BTreeSet<u32>,
+    /// The largest name generated or bound so far.
+    largest_name: u32,
     /// `GL_ARRAY_BUFFER_BINDING`.
     pub array: u32,
     /// `GL_ELEMENT_ARRAY_BUFFER_BINDING`.
@@ -71,16 +73,12 @@ pub struct Buffers {
 }
 
 impl Buffers {
-    /// `glGenBuffers`: `n` unused names.
+    /// `glGenBuffers`: `n` unused names, after the largest ever used (as
+    /// Mesa's buffer namespace hands them out).
     pub fn generate(&mut self, n: usize) -> Vec<u32> {
-        let mut names = Vec::with_capacity(n);
-        let mut k = 1u32;
-        while names.len() < n && k < u32::MAX {
-            if !self.objects.contains_key(&k) && !self.reserved.contains(&k) {
-                names.push(k);
-            }
-            k += 1;
-        }
+        let first = self.largest_name.saturating_add(1);
+        let names: Vec<u32> = (first..first.saturating_add(n as u32)).collect();
+        self.largest_name = names.last().copied().unwrap_or(self.largest_name);
         self.reserved.extend(&names);
         names
     }
@@ -100,6 +98,7 @@ impl Buffers {
         if name != 0 {
             self.objects.entry(name).or_default();
             self.reserved.remove(&name);
+            self.largest_name = self.largest_name.max(name);
         }
         match target {
             BufferTarget::Array => self.array = name,

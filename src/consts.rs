@@ -952,6 +952,12 @@ pub const GL_STENCIL_INDEX8: GLenum = 0x8D48;
 pub const GL_STENCIL_INDEX16: GLenum = 0x8D49;
 pub const GL_INVALID_FRAMEBUFFER_OPERATION: GLenum = 0x0506;
 
+// GL_ARB_texture_rectangle
+pub const GL_TEXTURE_RECTANGLE: GLenum = 0x84F5;
+pub const GL_TEXTURE_BINDING_RECTANGLE: GLenum = 0x84F6;
+pub const GL_PROXY_TEXTURE_RECTANGLE: GLenum = 0x84F7;
+pub const GL_MAX_RECTANGLE_TEXTURE_SIZE: GLenum = 0x84F8;
+
 // GL_EXT_texture_swizzle / GL_ARB_texture_swizzle
 pub const GL_TEXTURE_SWIZZLE_R: GLenum = 0x8E42;
 pub const GL_TEXTURE_SWIZZLE_G: GLenum = 0x8E43;

@@ -121,7 +121,8 @@ pub unsafe extern "C" fn glPrioritizeTextures(n: GLsizei, textures: *const GLuin
 
 /// The targets the 2D image commands take: `GL_TEXTURE_2D` and the six cube faces.
 fn is_2d_image_target(target: GLenum) -> bool {
-    target == GL_TEXTURE_2D || (GL_TEXTURE_CUBE_MAP_POSITIVE_X..GL_TEXTURE_CUBE_MAP_POSITIVE_X + 6).contains(&target)
+    matches!(target, GL_TEXTURE_2D | GL_TEXTURE_RECTANGLE)
+        || (GL_TEXTURE_CUBE_MAP_POSITIVE_X..GL_TEXTURE_CUBE_MAP_POSITIVE_X + 6).contains(&target)
 }
 
 /// The client bytes of an image upload, or `None` for a null pointer.
@@ -152,7 +153,8 @@ pub unsafe extern "C" fn glTexImage2D(
     pixels: *const c_void,
 ) {
     with_current((), |c| {
-        let target = if is_2d_image_target(target) || matches!(target, GL_PROXY_TEXTURE_2D | GL_PROXY_TEXTURE_CUBE_MAP)
+        let target = if is_2d_image_target(target)
+            || matches!(target, GL_PROXY_TEXTURE_2D | GL_PROXY_TEXTURE_CUBE_MAP | GL_PROXY_TEXTURE_RECTANGLE)
         {
             target
         } else {

@@ -339,6 +339,7 @@ impl Context {
         let (t, face) = match textarget {
             GL_TEXTURE_1D if dims == 1 => (Target::Texture1D, 0),
             GL_TEXTURE_2D if dims == 2 => (Target::Texture2D, 0),
+            GL_TEXTURE_RECTANGLE if dims == 2 => (Target::Rectangle, 0),
             GL_TEXTURE_3D if dims == 3 => (Target::Texture3D, 0),
             f if dims == 2 && (GL_TEXTURE_CUBE_MAP_POSITIVE_X..GL_TEXTURE_CUBE_MAP_POSITIVE_X + 6).contains(&f) => {
                 (Target::CubeMap, (f - GL_TEXTURE_CUBE_MAP_POSITIVE_X) as usize)

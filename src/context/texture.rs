@@ -54,6 +54,8 @@ impl Context {
             GL_PROXY_TEXTURE_2D => Some((Target::Texture2D, 0, true)),
             GL_PROXY_TEXTURE_CUBE_MAP => Some((Target::CubeMap, 0, true)),
             GL_PROXY_TEXTURE_3D => Some((Target::Texture3D, 0, true)),
+            GL_PROXY_TEXTURE_RECTANGLE => Some((Target::Rectangle, 0, true)),
+            GL_TEXTURE_RECTANGLE => Some((Target::Rectangle, 0, false)),
             GL_TEXTURE_3D => Some((Target::Texture3D, 0, false)),
             f if (GL_TEXTURE_CUBE_MAP_POSITIVE_X..GL_TEXTURE_CUBE_MAP_POSITIVE_X + 6).contains(&f) => {
                 Some((Target::CubeMap, (f - GL_TEXTURE_CUBE_MAP_POSITIVE_X) as usize, false))
@@ -582,6 +584,22 @@ impl Context {
         let Some(t) = self.texture_target(target) else { return };
         let v0 = values.first().copied().unwrap_or(0.0);
         let as_enum = v0 as u32;
+        // A rectangle takes no mipmap filter, no repeating wrap, no base level but 0.
+        if t == Target::Rectangle {
+            let refused = match pname {
+                GL_TEXTURE_MIN_FILTER => !matches!(as_enum, GL_NEAREST | GL_LINEAR),
+                GL_TEXTURE_WRAP_S | GL_TEXTURE_WRAP_T | GL_TEXTURE_WRAP_R => {
+                    matches!(as_enum, GL_REPEAT | GL_MIRRORED_REPEAT)
+                }
+                _ => false,
+            };
+            if refused {
+                return self.error.set(GlError::InvalidEnum);
+            }
+            if pname == GL_TEXTURE_BASE_LEVEL && v0 != 0.0 {
+                return self.error.set(GlError::InvalidOperation);
+            }
+        }
         let Some(obj) = self.bound_mut(t) else { return };
         let p = &mut obj.params;
         let bad = match pname {
@@ -980,6 +998,8 @@ impl Context {
             GL_TEXTURE_BINDING_2D => vec![t.unit().bound[Target::Texture2D.index()] as f64],
             GL_TEXTURE_BINDING_CUBE_MAP => vec![t.unit().bound[Target::CubeMap.index()] as f64],
             GL_TEXTURE_BINDING_3D => vec![t.unit().bound[Target::Texture3D.index()] as f64],
+            GL_TEXTURE_BINDING_RECTANGLE => vec![t.unit().bound[Target::Rectangle.index()] as f64],
+            GL_MAX_RECTANGLE_TEXTURE_SIZE => vec![MAX_TEXTURE_SIZE as f64],
             GL_MAX_3D_TEXTURE_SIZE => vec![MAX_3D_TEXTURE_SIZE as f64],
             GL_MAX_CUBE_MAP_TEXTURE_SIZE => vec![MAX_TEXTURE_SIZE as f64],
             GL_MAX_TEXTURE_SIZE => vec![MAX_TEXTURE_SIZE as f64],
@@ -1033,10 +1053,11 @@ fn strip_border<T: Copy>(all: &[T], w: usize, h: usize, border: usize, target: T
 /// The largest image of a target (`GL_MAX_TEXTURE_SIZE` or
 /// `GL_MAX_3D_TEXTURE_SIZE`) and its number of levels.
 fn max_size(target: Target) -> (i32, usize) {
-    if target == Target::Texture3D {
-        (MAX_3D_TEXTURE_SIZE, MAX_3D_TEXTURE_SIZE.trailing_zeros() as usize + 1)
-    } else {
-        (MAX_TEXTURE_SIZE, MAX_TEXTURE_LEVELS)
+    match target {
+        Target::Texture3D => (MAX_3D_TEXTURE_SIZE, MAX_3D_TEXTURE_SIZE.trailing_zeros() as usize + 1),
+        // A rectangle has its one level (GL_MAX_RECTANGLE_TEXTURE_SIZE is GL_MAX_TEXTURE_SIZE).
+        Target::Rectangle => (MAX_TEXTURE_SIZE, 1),
+        _ => (MAX_TEXTURE_SIZE, MAX_TEXTURE_LEVELS),
     }
 }
 

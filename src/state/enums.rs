@@ -134,6 +134,7 @@ impl TryFrom<u32> for Capability {
             GL_TEXTURE_1D => Capability::Texture(1),
             GL_TEXTURE_CUBE_MAP => Capability::Texture(2),
             GL_TEXTURE_3D => Capability::Texture(3),
+            GL_TEXTURE_RECTANGLE => Capability::Texture(4),
             GL_TEXTURE_GEN_S => Capability::TexGen(0),
             GL_TEXTURE_GEN_T => Capability::TexGen(1),
             GL_TEXTURE_GEN_R => Capability::TexGen(2),

@@ -37,6 +37,9 @@ pub enum Target {
     CubeMap,
     /// `GL_TEXTURE_3D`: slices of 2D images.
     Texture3D,
+    /// `GL_TEXTURE_RECTANGLE` (GL_ARB_texture_rectangle): one 2D image of
+    /// any size, addressed in texels, not mipmapped, clamped.
+    Rectangle,
 }
 
 /// The faces of a cube map (`GL_TEXTURE_CUBE_MAP_POSITIVE_X` + k, as gallium numbers them).
@@ -50,6 +53,7 @@ impl Target {
             GL_TEXTURE_2D => Some(Target::Texture2D),
             GL_TEXTURE_CUBE_MAP => Some(Target::CubeMap),
             GL_TEXTURE_3D => Some(Target::Texture3D),
+            GL_TEXTURE_RECTANGLE => Some(Target::Rectangle),
             _ => None,
         }
     }
@@ -60,6 +64,7 @@ impl Target {
             Target::Texture1D => 1,
             Target::CubeMap => 2,
             Target::Texture3D => 3,
+            Target::Rectangle => 4,
         }
     }
     /// Coordinates it is addressed with (s; s, t; s, t, r); a cube map's
@@ -67,14 +72,24 @@ impl Target {
     pub fn dims(self) -> usize {
         match self {
             Target::Texture1D => 1,
-            Target::Texture2D | Target::CubeMap => 2,
+            Target::Texture2D | Target::CubeMap | Target::Rectangle => 2,
             Target::Texture3D => 3,
         }
     }
     /// Per-target arrays' length.
-    pub(crate) const COUNT: usize = 4;
-    /// All targets, in GL's precedence (cube map, 3D, 2D, 1D).
-    pub const ALL: [Target; 4] = [Target::CubeMap, Target::Texture3D, Target::Texture2D, Target::Texture1D];
+    pub(crate) const COUNT: usize = 5;
+    /// All targets, in GL's precedence (cube map, 3D, rectangle, 2D, 1D).
+    pub const ALL: [Target; 5] =
+        [Target::CubeMap, Target::Texture3D, Target::Rectangle, Target::Texture2D, Target::Texture1D];
+    /// The sampling parameters an object of this target starts with: a
+    /// rectangle's are linear and clamped to the edge.
+    pub fn initial_params(self) -> SamplerParams {
+        let p = SamplerParams::default();
+        match self {
+            Target::Rectangle => SamplerParams { min_filter: Filter::Linear, wrap: [Wrap::ClampToEdge; 3], ..p },
+            _ => p,
+        }
+    }
 }
 
 /// The base internal format: which components an image has.
@@ -528,6 +543,8 @@ pub struct Textures {
     objects: HashMap<u32, Arc<TextureObject>>,
     /// Names `glGenTextures` returned that have not been bound yet.
     reserved: std::collections::BTreeSet<u32>,
+    /// The largest name generated or bound so far.
+    largest_name: u32,
     /// The default textures (name 0), by target index.
     defaults: [Arc<TextureObject>; Target::COUNT],
     /// `GL_PROXY_TEXTURE_2D`, `_1D` and `_CUBE_MAP`: image sizes and formats only.
@@ -535,17 +552,12 @@ pub struct Textures {
 }
 
 impl Textures {
-    /// Reserve `n` unused names (Mesa: the lowest free block).
+    /// Reserve `n` unused names: after the largest name ever used, as Mesa's
+    /// texture namespace hands them out (it reuses none while names remain).
     pub fn generate(&mut self, n: usize) -> Vec<u32> {
-        let mut first = 1u32;
-        loop {
-            let end = first.saturating_add(n as u32);
-            match (first..end).find(|k| self.objects.contains_key(k) || self.reserved.contains(k)) {
-                Some(used) => first = used + 1,
-                None => break,
-            }
-        }
-        let names: Vec<u32> = (first..first + n as u32).collect();
+        let first = self.largest_name.saturating_add(1);
+        let names: Vec<u32> = (first..first.saturating_add(n as u32)).collect();
+        self.largest_name = names.last().copied().unwrap_or(self.largest_name);
         self.reserved.extend(&names);
         names
     }
@@ -555,14 +567,23 @@ impl Textures {
     pub fn bind(&mut self, target: Target, name: u32) -> Result<Arc<TextureObject>, WrongTarget> {
         if name == 0 {
             let d = &mut self.defaults[target.index()];
-            Arc::make_mut(d).target = Some(target);
+            if d.target.is_none() {
+                let o = Arc::make_mut(d);
+                o.target = Some(target);
+                o.params = target.initial_params();
+            }
             return Ok(d.clone());
         }
+        self.largest_name = self.largest_name.max(name);
         let obj = self.objects.entry(name).or_insert_with(|| Arc::new(TextureObject::default()));
         match obj.target {
             Some(t) if t != target => return Err(WrongTarget),
             Some(_) => {}
-            None => Arc::make_mut(obj).target = Some(target),
+            None => {
+                let o = Arc::make_mut(obj);
+                o.target = Some(target);
+                o.params = target.initial_params();
+            }
         }
         self.reserved.remove(&name);
         Ok(obj.clone())

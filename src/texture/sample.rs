@@ -26,6 +26,8 @@ pub struct Sampler {
     /// Unit LOD bias plus the object's.
     pub lod_bias: f32,
     /// The fixed-point path applies (simple wrap modes).
+    /// Coordinates count texels, not [0, 1] (rectangle textures).
+    unnormalized: bool,
     fixed_point: bool,
 }
 
@@ -63,6 +65,7 @@ impl Sampler {
             last_level: *levels.end(),
             target,
             fixed_point,
+            unnormalized: target == Target::Rectangle,
             texture,
         }
     }
@@ -150,7 +153,9 @@ impl Sampler {
     pub fn lod(&self, d: [[f32; 3]; 2]) -> Lod {
         let p = self.params();
         let img = self.image(self.first_level);
-        let (w, h, depth) = (img.width as f32, img.height as f32, img.slices as f32);
+        // Texel coordinates' derivatives are already in texels.
+        let (w, h, depth) =
+            if self.unnormalized { (1.0, 1.0, 1.0) } else { (img.width as f32, img.height as f32, img.slices as f32) };
         let squared = self.target != Target::Texture1D;
         // No check for an infinite or NaN rho: with implicit derivatives
         // llvmpipe has none (a quad reaching past the horizon picks the last level).
@@ -273,17 +278,18 @@ impl Sampler {
         let dims = self.target.dims();
         let wrap = self.params().wrap;
         if !linear {
-            let i = nearest_fixed(s, img.width, wrap[0]);
-            let j = if dims >= 2 { nearest_fixed(t, img.height, wrap[1]) } else { 0 };
-            let k = if dims == 3 { nearest_fixed(r, img.slices, wrap[2]) } else { 0 };
+            let u = self.unnormalized;
+            let i = nearest_fixed(s, img.width, wrap[0], u);
+            let j = if dims >= 2 { nearest_fixed(t, img.height, wrap[1], u) } else { 0 };
+            let k = if dims == 3 { nearest_fixed(r, img.slices, wrap[2], u) } else { 0 };
             return img.texels[(k * img.height + j) * img.width + i];
         }
-        let (i0, i1, ws) = linear_fixed(s, img.width, wrap[0]);
+        let (i0, i1, ws) = linear_fixed(s, img.width, wrap[0], self.unnormalized);
         if dims == 1 {
             let (a, b) = (img.texels[i0], img.texels[i1]);
             return std::array::from_fn(|k| lerp8(ws, a[k], b[k]));
         }
-        let (j0, j1, wt) = linear_fixed(t, img.height, wrap[1]);
+        let (j0, j1, wt) = linear_fixed(t, img.height, wrap[1], self.unnormalized);
         // One slice's bilinear result (lp_build_lerp_2d).
         let bilinear = |slice: usize| -> [u8; 4] {
             let at = |i: usize, j: usize| img.texels[(slice * img.height + j) * img.width + i];
@@ -298,7 +304,7 @@ impl Sampler {
             return bilinear(0);
         }
         // lp_build_lerp_3d: between the two slices' bilinear results.
-        let (k0, k1, wr) = linear_fixed(r, img.slices, wrap[2]);
+        let (k0, k1, wr) = linear_fixed(r, img.slices, wrap[2], self.unnormalized);
         let (a, b) = (bilinear(k0), bilinear(k1));
         std::array::from_fn(|k| lerp8(wr, a[k], b[k]))
     }
@@ -340,18 +346,19 @@ impl Sampler {
             at.map_or(border, |a| img.texels[a].map(|c| c as f32 * INV_255))
         };
         if !linear {
-            let i = nearest_float(s, img.width, p.wrap[0]);
-            let j = if dims >= 2 { nearest_float(t, img.height, p.wrap[1]) } else { Some(0) };
-            let k = if dims == 3 { nearest_float(r, img.slices, p.wrap[2]) } else { Some(0) };
+            let u = self.unnormalized;
+            let i = nearest_float(s, img.width, p.wrap[0], u);
+            let j = if dims >= 2 { nearest_float(t, img.height, p.wrap[1], u) } else { Some(0) };
+            let k = if dims == 3 { nearest_float(r, img.slices, p.wrap[2], u) } else { Some(0) };
             return texel(i, j, k);
         }
-        let (i0, i1, ws) = linear_float(s, img.width, p.wrap[0]);
+        let (i0, i1, ws) = linear_float(s, img.width, p.wrap[0], self.unnormalized);
         let lerp =
             |w: f32, a: [f32; 4], b: [f32; 4]| -> [f32; 4] { std::array::from_fn(|k| fmuladd(w, b[k] - a[k], a[k])) };
         if dims == 1 {
             return lerp(ws, texel(i0, Some(0), Some(0)), texel(i1, Some(0), Some(0)));
         }
-        let (j0, j1, wt) = linear_float(t, img.height, p.wrap[1]);
+        let (j0, j1, wt) = linear_float(t, img.height, p.wrap[1], self.unnormalized);
         let bilinear = |k: Option<usize>| {
             let top = lerp(ws, texel(i0, j0, k), texel(i1, j0, k));
             let bottom = lerp(ws, texel(i0, j1, k), texel(i1, j1, k));
@@ -360,7 +367,7 @@ impl Sampler {
         if dims == 2 {
             return bilinear(Some(0));
         }
-        let (k0, k1, wr) = linear_float(r, img.slices, p.wrap[2]);
+        let (k0, k1, wr) = linear_float(r, img.slices, p.wrap[2], self.unnormalized);
         lerp(wr, bilinear(k0), bilinear(k1))
     }
 }
@@ -385,8 +392,14 @@ fn ifloor(v: f32) -> i32 {
     if f.is_nan() || f.abs() >= 2_147_483_648.0 { i32::MIN } else { f as i32 }
 }
 
+/// The factor from a coordinate to texels: the size, or 1 for coordinates
+/// that already count texels (`unnormalized`).
+fn texel_scale(len: usize, unnormalized: bool) -> f32 {
+    if unnormalized { 1.0 } else { len as f32 }
+}
+
 /// Texel index of the nearest sample, fixed-point path.
-fn nearest_fixed(s: f32, len: usize, wrap: Wrap) -> usize {
+fn nearest_fixed(s: f32, len: usize, wrap: Wrap, unnormalized: bool) -> usize {
     let n = len as i32;
     if wrap == Wrap::Repeat {
         if len.is_power_of_two() {
@@ -397,11 +410,11 @@ fn nearest_fixed(s: f32, len: usize, wrap: Wrap) -> usize {
         let f = if f.is_nan() { 0.0 } else { f.min(1.0 - f32::EPSILON / 2.0) };
         return ((f * len as f32) as i32).clamp(0, n - 1) as usize;
     }
-    ifloor(s * len as f32).clamp(0, n - 1) as usize
+    ifloor(s * texel_scale(len, unnormalized)).clamp(0, n - 1) as usize
 }
 
 /// The two texels and the 8-bit weight of a linear sample, fixed-point path.
-fn linear_fixed(s: f32, len: usize, wrap: Wrap) -> (usize, usize, i32) {
+fn linear_fixed(s: f32, len: usize, wrap: Wrap, unnormalized: bool) -> (usize, usize, i32) {
     let n = len as i32;
     if wrap == Wrap::Repeat && !len.is_power_of_two() {
         // lp_build_coord_repeat_npot_linear_int
@@ -416,7 +429,9 @@ fn linear_fixed(s: f32, len: usize, wrap: Wrap) -> (usize, usize, i32) {
         let i1 = if i0 == n - 1 { 0 } else { i0 + 1 };
         return (i0 as usize, i1 as usize, w);
     }
-    let c = iround(s * (n << 8) as f32).wrapping_sub(128);
+    // Eight fractional bits: the size × 256, or 256 for texel coordinates.
+    let scale = if unnormalized { 256.0 } else { (n << 8) as f32 };
+    let c = iround(s * scale).wrapping_sub(128);
     let w = c & 0xff;
     let i0 = c >> 8;
     match wrap {
@@ -426,9 +441,9 @@ fn linear_fixed(s: f32, len: usize, wrap: Wrap) -> (usize, usize, i32) {
 }
 
 /// Texel index of the nearest sample, float path (`None`: the border).
-fn nearest_float(s: f32, len: usize, wrap: Wrap) -> Option<usize> {
+fn nearest_float(s: f32, len: usize, wrap: Wrap, unnormalized: bool) -> Option<usize> {
     let n = len as i32;
-    let u = s * len as f32;
+    let u = s * texel_scale(len, unnormalized);
     let i = match wrap {
         Wrap::Repeat => ifloor(u).rem_euclid(n),
         Wrap::ClampToEdge | Wrap::Clamp => ifloor(u.clamp(0.0, len as f32)).min(n - 1),
@@ -446,9 +461,10 @@ fn nearest_float(s: f32, len: usize, wrap: Wrap) -> Option<usize> {
 }
 
 /// Two texels (`None`: the border) and the weight of a linear sample, float path.
-fn linear_float(s: f32, len: usize, wrap: Wrap) -> (Option<usize>, Option<usize>, f32) {
+fn linear_float(s: f32, len: usize, wrap: Wrap, unnormalized: bool) -> (Option<usize>, Option<usize>, f32) {
     let n = len as i32;
     let lenf = len as f32;
+    let scale = texel_scale(len, unnormalized);
     if wrap == Wrap::MirroredRepeat {
         // Mirrored once, then both texels clamped to the image.
         let u = mirror(s) * lenf - 0.5;
@@ -459,9 +475,10 @@ fn linear_float(s: f32, len: usize, wrap: Wrap) -> (Option<usize>, Option<usize>
     }
     let u = match wrap {
         // GL_CLAMP: the border is reached at the edges (half weight there).
-        Wrap::Clamp => (s * lenf).clamp(0.0, lenf) - 0.5,
+        Wrap::Clamp => (s * scale).clamp(0.0, lenf) - 0.5,
+        Wrap::ClampToBorder if unnormalized => s.clamp(-0.5, lenf + 0.5) - 0.5,
         Wrap::ClampToBorder => s.clamp(-0.5 / lenf, 1.0 + 0.5 / lenf) * lenf - 0.5,
-        _ => s * lenf - 0.5,
+        _ => s * scale - 0.5,
     };
     let u = if u.is_finite() { u } else { 0.0 };
     let i0 = u.floor();
@@ -528,10 +545,13 @@ mod tests {
 
     #[test]
     fn linear_repeat_wraps_both_texels() {
-        assert_eq!(linear_fixed(0.0, 4, Wrap::Repeat), (3, 0, 128));
-        assert_eq!(linear_fixed(0.5, 4, Wrap::Repeat), (1, 2, 128));
-        assert_eq!(linear_fixed(0.0, 4, Wrap::ClampToEdge), (0, 0, 128));
-        assert_eq!(linear_fixed(0.0, 3, Wrap::Repeat), (2, 0, 128));
+        assert_eq!(linear_fixed(0.0, 4, Wrap::Repeat, false), (3, 0, 128));
+        assert_eq!(linear_fixed(0.5, 4, Wrap::Repeat, false), (1, 2, 128));
+        assert_eq!(linear_fixed(0.0, 4, Wrap::ClampToEdge, false), (0, 0, 128));
+        assert_eq!(linear_fixed(0.0, 3, Wrap::Repeat, false), (2, 0, 128));
+        // Texel coordinates (rectangles): 1.5 texels is texel 1's centre.
+        assert_eq!(linear_fixed(1.5, 4, Wrap::ClampToEdge, true), (1, 2, 0));
+        assert_eq!(nearest_float(2.7, 4, Wrap::ClampToEdge, true), Some(2));
     }
 
     #[test]

@@ -1101,6 +1101,30 @@ static void selection_and_objects(void) {
     glAccum(GL_LOAD, 1.0f);
     err("glAccum into a framebuffer object");
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    /* GL_ARB_texture_rectangle: defaults and refusals. */
+    GLuint rect_tex;
+    glGenTextures(1, &rect_tex);
+    glBindTexture(GL_TEXTURE_RECTANGLE, rect_tex);
+    print_ints("GL_TEXTURE_BINDING_RECTANGLE", GL_TEXTURE_BINDING_RECTANGLE, 1);
+    GLint rect_params[3];
+    glGetTexParameteriv(GL_TEXTURE_RECTANGLE, GL_TEXTURE_MIN_FILTER, &rect_params[0]);
+    glGetTexParameteriv(GL_TEXTURE_RECTANGLE, GL_TEXTURE_WRAP_S, &rect_params[1]);
+    glGetTexParameteriv(GL_TEXTURE_RECTANGLE, GL_TEXTURE_WRAP_T, &rect_params[2]);
+    printf("%-40s %04x %04x %04x\n", "rectangle min filter, wraps", rect_params[0], rect_params[1], rect_params[2]);
+    glTexParameteri(GL_TEXTURE_RECTANGLE, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    err("rectangle GL_REPEAT");
+    glTexParameteri(GL_TEXTURE_RECTANGLE, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    err("rectangle mipmap filter");
+    glTexParameteri(GL_TEXTURE_RECTANGLE, GL_TEXTURE_BASE_LEVEL, 1);
+    err("rectangle base level 1");
+    glTexImage2D(GL_TEXTURE_RECTANGLE, 1, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    err("rectangle level 1");
+    glTexImage2D(GL_TEXTURE_RECTANGLE, 0, GL_RGBA, 5, 3, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    err("rectangle 5x3");
+    glEnable(GL_TEXTURE_RECTANGLE);
+    printf("%-40s %d\n", "GL_TEXTURE_RECTANGLE enabled", glIsEnabled(GL_TEXTURE_RECTANGLE));
+    glDisable(GL_TEXTURE_RECTANGLE);
+    glDeleteTextures(1, &rect_tex);
     /* Colour-index state an RGBA context keeps. */
     glIndexi(7);
     glBegin(GL_POINTS);

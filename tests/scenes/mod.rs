@@ -1597,6 +1597,7 @@ scenes! {
     texture_cube_map = (160, 160) => texture::cube_map;
     texture_cube_map_mipmapped = (160, 160) => texture::cube_map_mipmapped;
     texture_swizzle = (160, 120) => texture::texture_swizzle;
+    texture_rectangle = (200, 140) => texture::texture_rectangle;
     texture_3d = (200, 200) => texture::texture_3d;
     render_to_texture = (160, 160) => texture::render_to_texture;
 }

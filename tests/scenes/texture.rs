@@ -490,6 +490,63 @@ pub fn cube_map(gl: &mut dyn Gl) {
     gl.end();
 }
 
+/// Rectangle textures (GL_ARB_texture_rectangle): a 7×5 image addressed in
+/// texels, nearest and linear, under CLAMP_TO_EDGE (the fixed-point path),
+/// CLAMP and CLAMP_TO_BORDER (the float path), the quads rotated a little;
+/// and one with its default (linear, clamp-to-edge) parameters.
+pub fn texture_rectangle(gl: &mut dyn Gl) {
+    ortho_2d(gl, 200.0, 140.0);
+    gl.viewport(0, 0, 200, 140);
+    gl.clear(CLEAR);
+    gl.enable(Capability::Texture(4));
+    gl.tex_env(GL_TEXTURE_ENV_MODE, &[GL_REPLACE as f32]);
+    let wraps = [GL_CLAMP_TO_EDGE, GL_CLAMP, GL_CLAMP_TO_BORDER];
+    for (row, &wrap) in wraps.iter().enumerate() {
+        for (col, filter) in [GL_NEAREST, GL_LINEAR].into_iter().enumerate() {
+            let name = gl.gen_texture();
+            gl.bind_texture(GL_TEXTURE_RECTANGLE, name);
+            gl.tex_image_2d(
+                GL_TEXTURE_RECTANGLE,
+                0,
+                GL_RGBA as i32,
+                7,
+                5,
+                GL_RGBA,
+                GL_UNSIGNED_BYTE,
+                &pattern(7, 5, row as u32),
+            );
+            for (pname, v) in [
+                (GL_TEXTURE_MIN_FILTER, filter),
+                (GL_TEXTURE_MAG_FILTER, filter),
+                (GL_TEXTURE_WRAP_S, wrap),
+                (GL_TEXTURE_WRAP_T, wrap),
+            ] {
+                gl.tex_parameter(GL_TEXTURE_RECTANGLE, pname, &[v as f32]);
+            }
+            gl.tex_parameter(GL_TEXTURE_RECTANGLE, GL_TEXTURE_BORDER_COLOR, &[0.9, 0.2, 0.6, 1.0]);
+            let (x, y) = (col as f32 * 64.0 + 2.0, row as f32 * 46.0 + 2.0);
+            gl.begin(PrimitiveMode::Quads);
+            for (k, (dx, dy)) in [(0.0, 0.0), (60.0, 2.0), (58.0, 42.0), (-2.0, 40.0)].into_iter().enumerate() {
+                let (s, t) = [(-1.3, -0.8), (8.4, -0.8), (8.4, 5.9), (-1.3, 5.9)][k];
+                gl.tex_coord4(s, t, 0.0, 1.0);
+                gl.vertex2(x + dx, y + dy);
+            }
+            gl.end();
+        }
+    }
+    let name = gl.gen_texture();
+    gl.bind_texture(GL_TEXTURE_RECTANGLE, name);
+    gl.tex_image_2d(GL_TEXTURE_RECTANGLE, 0, GL_RGB as i32, 7, 5, GL_RGBA, GL_UNSIGNED_BYTE, &pattern(7, 5, 9));
+    gl.begin(PrimitiveMode::Quads);
+    for (s, t, x, y) in
+        [(0.0, 0.0, 132.0, 20.0), (7.0, 0.0, 196.0, 24.0), (7.0, 5.0, 190.0, 120.0), (0.0, 5.0, 130.0, 116.0)]
+    {
+        gl.tex_coord4(s, t, 0.0, 1.0);
+        gl.vertex2(x, y);
+    }
+    gl.end();
+}
+
 /// Texture swizzles (GL_EXT_texture_swizzle) on RGBA, luminance-alpha and
 /// red-green images, filtered linearly across a swizzled border colour, under
 /// MODULATE with blending (so every channel shows).
