@@ -356,10 +356,20 @@ impl Context {
         }
     }
 
-    /// An argument error of a command display lists compile, found before the
-    /// command could be made: inside `glNewList` it is compiled and raised each
-    /// time the list runs (Mesa's compile errors), and raised now unless the
-    /// list is only compiled.
+    /// A scalar form (`glTexParameterf`, `glTexGenf`, `glLightModelf`, …)
+    /// given a vector parameter: `GL_INVALID_ENUM` as GL names it — but
+    /// between `glBegin` and `glEnd`, where the command itself is refused
+    /// first, `GL_INVALID_OPERATION`; compiled into a list, decided when the
+    /// list runs.
+    pub fn refuse_vector_pname(&mut self) {
+        compile!(self; |c| c.refuse_vector_pname());
+        if self.outside_begin_end() {
+            self.error.set(GlError::InvalidEnum);
+        }
+    }
+
+    /// An argument error of a command display lists compile (see
+    /// [`Context::refuse_vector_pname`] for scalar forms).
     pub fn command_error(&mut self, e: GlError) {
         compile!(self; |c| c.command_error(e));
         self.error.set(e);
@@ -377,6 +387,16 @@ impl Context {
 
     /// For commands illegal between `glBegin` and `glEnd`: records
     /// `GL_INVALID_OPERATION` and returns false there.
+    /// `false`, with `GL_INVALID_OPERATION`, between `glBegin` and `glEnd`
+    /// (for queries and client-state commands, which flush nothing).
+    pub fn outside_begin_end(&mut self) -> bool {
+        if self.begin_mode.is_some() {
+            self.error.set(GlError::InvalidOperation);
+            return false;
+        }
+        true
+    }
+
     pub(crate) fn outside_begin(&mut self) -> bool {
         if self.begin_mode.is_some() {
             self.error.set(GlError::InvalidOperation);
@@ -485,11 +505,17 @@ impl Context {
 
     /// `glEnableClientState` / `glDisableClientState`.
     pub fn set_client_state(&mut self, array: ClientArray, on: bool) {
+        if !self.outside_begin_end() {
+            return;
+        }
         self.array_mut(array).enabled = on;
     }
 
     /// `gl*Pointer`: validate and store a client array pointer.
     pub fn set_array_pointer(&mut self, array: ClientArray, size: i32, ty: DataType, stride: i32, address: usize) {
+        if !self.outside_begin_end() {
+            return;
+        }
         let sizes: &[i32] = match array {
             ClientArray::Vertex => &[2, 3, 4],
             ClientArray::Normal => &[3],
@@ -791,6 +817,9 @@ impl Context {
 
     /// `glPushClientAttrib` (the vertex-array group).
     pub fn push_client_attrib(&mut self, _mask: u32) {
+        if !self.outside_begin_end() {
+            return;
+        }
         if self.client_attrib_stack.len() >= MAX_ATTRIB_DEPTH {
             self.error.set(GlError::StackOverflow);
             return;
@@ -800,6 +829,9 @@ impl Context {
 
     /// `glPopClientAttrib`.
     pub fn pop_client_attrib(&mut self) {
+        if !self.outside_begin_end() {
+            return;
+        }
         match self.client_attrib_stack.pop() {
             Some(a) => self.arrays = a,
             None => self.error.set(GlError::StackUnderflow),
@@ -834,6 +866,9 @@ impl Context {
 
     /// `glGetLightfv`: `None` (and `GL_INVALID_ENUM`) for a light index out of range.
     pub fn get_light(&mut self, light: u8, pname: LightParam) -> Option<Vec<f32>> {
+        if !self.outside_begin_end() {
+            return None;
+        }
         if light as usize >= MAX_LIGHTS {
             self.error.set(GlError::InvalidEnum);
             return None;
@@ -855,6 +890,9 @@ impl Context {
 
     /// `glGetMaterialfv`: `face` must be `GL_FRONT` or `GL_BACK`.
     pub fn get_material(&mut self, face: Face, pname: MaterialParam) -> Option<Vec<f32>> {
+        if !self.outside_begin_end() {
+            return None;
+        }
         let side = match face {
             Face::Front => 0,
             Face::Back => 1,
@@ -1969,6 +2007,9 @@ impl Gl for Context {
     }
 
     fn finish(&mut self) {
+        if !self.outside_begin_end() {
+            return;
+        }
         self.format_has_position = false;
         self.format_has_color = false;
     }

@@ -185,6 +185,9 @@ pub unsafe extern "C" fn glGetBufferPointervARB(target: GLenum, pname: GLenum, p
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut c_void) {
     with_current((), |c| {
+        if !c.outside_begin_end() {
+            return;
+        }
         let a = &c.arrays;
         let p = match pname {
             GL_VERTEX_ARRAY_POINTER => a.vertex.address,

@@ -1076,6 +1076,9 @@ type InterleavedLayout = (i32, Option<(i32, DataType)>, bool, i32, usize, usize,
 #[unsafe(no_mangle)]
 pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: *const c_void) {
     with_current((), |c| {
+        if !c.outside_begin_end() {
+            return;
+        }
         let Some(f) = enum_or_error_now::<InterleavedFormat>(c, format) else {
             return;
         };
@@ -1289,7 +1292,7 @@ fn light_model_count(pname: GLenum) -> usize {
 #[unsafe(no_mangle)]
 pub extern "C" fn glLightModelf(pname: GLenum, param: GLfloat) {
     if pname == GL_LIGHT_MODEL_AMBIENT {
-        return with_current((), |c| c.record_error(GlError::InvalidEnum));
+        return with_current((), super::refuse_vector_pname);
     }
     light_model_call(pname, &[param]);
 }
@@ -1489,6 +1492,9 @@ pub extern "C" fn glDisable(cap: GLenum) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
     with_current(0, |c| {
+        if !c.outside_begin_end() {
+            return 0;
+        }
         if let Ok(a) = ClientArray::try_from(cap) {
             return c.is_array_enabled(a) as GLboolean;
         }
@@ -1619,9 +1625,14 @@ pub extern "C" fn glGetError() -> GLenum {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
-    with_current(std::ptr::null(), |c| match enum_or_error_now::<StringName>(c, name) {
-        Some(n) => c.get_string(n).as_ptr(),
-        None => std::ptr::null(),
+    with_current(std::ptr::null(), |c| {
+        if !c.outside_begin_end() {
+            return std::ptr::null();
+        }
+        match enum_or_error_now::<StringName>(c, name) {
+            Some(n) => c.get_string(n).as_ptr(),
+            None => std::ptr::null(),
+        }
     })
 }
 
@@ -2167,7 +2178,8 @@ pub extern "C" fn glEdgeFlagPointerEXT(stride: GLsizei, count: GLsizei, ptr: *co
 #[unsafe(no_mangle)]
 pub extern "C" fn glIndexPointer(ty: GLenum, stride: GLsizei, _ptr: *const c_void) {
     with_current((), |c| {
-        if !matches!(ty, GL_UNSIGNED_BYTE | GL_SHORT | GL_INT | GL_FLOAT | GL_DOUBLE) {
+        if !c.outside_begin_end() {
+        } else if !matches!(ty, GL_UNSIGNED_BYTE | GL_SHORT | GL_INT | GL_FLOAT | GL_DOUBLE) {
             c.record_error(GlError::InvalidEnum);
         } else if stride < 0 {
             c.record_error(GlError::InvalidValue);
