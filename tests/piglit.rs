@@ -1,6 +1,7 @@
 //! piglit (Debian's `piglit` package), the peer test suite, on gerel through
-//! GLX and the drop-in directory: ~55 key tests of lighting, clipping, texturing,
-//! rasterization rules, readback, errors and display lists must pass, and the
+//! GLX and the drop-in directory: ~70 key tests of lighting, clipping, texturing,
+//! rasterization rules, readback, errors, display lists, multisampling,
+//! framebuffer objects and the accumulation buffer must pass, and the
 //! whole GL 1.x subset must give what `docs/piglit.md` records for gerel (a
 //! change either way must be recorded with `gerel piglit --reference --out
 //! docs/piglit.md`).
@@ -73,6 +74,23 @@ const KEY_TESTS: &[&str] = &[
     "spec@!opengl 1.1@teximage-scale-bias",
     "spec@!opengl 1.1@fog-modes",
     "spec@!opengl 1.1@gl-1.1-drawarrays-vertex-count 100000 vbo gl_quads",
+    // blending, stippling, 3D and cube textures, selection and feedback, evaluators
+    "spec@!opengl 1.4@blendsquare",
+    "spec@!opengl 1.0@gl-1.0-rendermode-feedback",
+    "spec@!opengl 1.1@linestipple",
+    "spec@!opengl 1.2@tex3d",
+    "spec@arb_texture_cube_map@cubemap",
+    "spec@!opengl 1.1@dlist-fdo31590",
+    // multisampling, framebuffer objects, packed and float depth-stencil, accumulation
+    "spec@!opengl 1.1@depthstencil-default_fb-blit samples=4",
+    "spec@!opengl 1.1@draw-pixels samples=4",
+    "spec@!opengl 1.4@copy-pixels samples=2",
+    "spec@arb_depth_texture@depthstencil-render-miplevels 585 d=z24",
+    "spec@arb_depth_texture@get-renderbuffer-internalformat",
+    "spec@!opengl 1.1@depthstencil-default_fb-readpixels-32f_24_8_rev",
+    "spec@!opengl 1.1@getteximage-depth",
+    "spec@!opengl 1.1@clear-accum",
+    "spec@!opengl 1.1@max-texture-size",
 ];
 
 /// The release build: the record (docs/piglit.md) is made with it, and some

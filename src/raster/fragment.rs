@@ -314,6 +314,28 @@ fn polygon_offset(enabled: [bool; 3], (factor, units): (f32, f32)) -> Option<(f3
     (enabled.contains(&true) && (units != 0.0 || factor != 0.0)).then_some((units, factor))
 }
 
+/// The polygon offset (units in depth-buffer steps, factor) draw's offset
+/// stage gives polygons drawn filled (`mode` 0), as lines (1) or as points
+/// (2), if `GL_POLYGON_OFFSET_FILL` / `_LINE` / `_POINT` is on.
+pub fn unfilled_offset(state: &State, mode: usize) -> Option<(f32, f32)> {
+    let r = &state.raster;
+    polygon_offset([r.polygon_offset_enabled[mode], false, false], r.polygon_offset)
+}
+
+/// The depth offset draw's offset stage (`do_offset_tri`) gives a triangle's
+/// vertices (window positions `(x, y, z)` in draw's order) before it is
+/// drawn filled, as lines or as points.
+pub fn unfilled_depth_offset(v: [[f32; 3]; 3], (units, factor): (f32, f32)) -> f32 {
+    let [v0, v1, v2] = v;
+    let (ex, ey, ez) = (v0[0] - v2[0], v0[1] - v2[1], v0[2] - v2[2]);
+    let (fx, fy, fz) = (v1[0] - v2[0], v1[1] - v2[1], v1[2] - v2[2]);
+    let inv_det = 1.0 / (ex * fy - ey * fx);
+    let a = ey * fz - ez * fy;
+    let b = ez * fx - ex * fz;
+    let (dzdx, dzdy) = ((a * inv_det).abs(), (b * inv_det).abs());
+    units + dzdx.max(dzdy) * factor
+}
+
 /// The depth offset of one triangle (window positions `(x, y, z)` in the
 /// order the plane set-up uses): `lp_do_offset_tri`.
 pub fn triangle_depth_offset(v: [[f32; 3]; 3], (units, factor): (f32, f32)) -> f32 {

@@ -267,7 +267,14 @@ fn draw_verts(
     };
     let mut prims = Assembled::default();
     assemble(mode, n, route, &mut prims);
-    let ops = FragmentOps::from_state(state, fb);
+    let mut ops = FragmentOps::from_state(state, fb);
+    // llvmpipe's draw pipeline runs for unfilled polygons and stippling.
+    let draw_pipeline = raster_pipeline(state);
+    let draw_offset =
+        draw_pipeline.then(|| [0, 1, 2].map(|mode| crate::raster::fragment::unfilled_offset(state, mode)));
+    if draw_pipeline {
+        ops.polygon_offset = None;
+    }
     let region = draw_region(state, fb);
     // Selection ignores the scissor (it is a fragment test).
     if select.is_none() && (region.x0 >= region.x1 || region.y0 >= region.y1) {
@@ -294,6 +301,7 @@ fn draw_verts(
         line_width: raster.line_width,
         polygon_mode: raster.polygon_mode,
         stipple: state.stored_cap(crate::consts::GL_LINE_STIPPLE).then_some(raster.line_stipple),
+        draw_offset,
         stipple_counter: std::cell::Cell::new(0),
         shading,
         select,
@@ -325,6 +333,15 @@ fn draw_verts(
     for &p in &prims.points {
         ctx.point(fb, &verts[p as usize]);
     }
+}
+
+/// Whether llvmpipe draws a triangle through the draw module's pipeline
+/// (`llvmpipe_create_rasterizer_state`): unfilled polygons or stippling.
+fn raster_pipeline(state: &State) -> bool {
+    use crate::consts::{GL_LINE_STIPPLE, GL_POLYGON_STIPPLE};
+    state.raster.polygon_mode != [PolygonMode::Fill; 2]
+        || state.stored_cap(GL_POLYGON_STIPPLE)
+        || state.stored_cap(GL_LINE_STIPPLE)
 }
 
 /// The lit colours of `vertices` under `state` (lighting must be enabled), as
@@ -506,6 +523,12 @@ struct DrawContext<'a> {
     polygon_mode: [PolygonMode; 2],
     /// `glLineStipple`'s factor and pattern while `GL_LINE_STIPPLE` is on.
     stipple: Option<(u32, u16)>,
+    /// When llvmpipe hands triangles to the draw module's pipeline (unfilled
+    /// polygons, stippling): the polygon offset its offset stage gives a
+    /// triangle drawn filled, as lines, as points (`GL_POLYGON_OFFSET_FILL`,
+    /// `_LINE`, `_POINT` each), moving the vertices; llvmpipe's rasterizer
+    /// then offsets nothing. `None`: the rasterizer offsets filled triangles.
+    draw_offset: Option<[Option<(f32, f32)>; 3]>,
     /// Pixels of stipple pattern used since the primitive began (draw's
     /// stipple stage counter).
     stipple_counter: std::cell::Cell<u32>,
@@ -568,6 +591,21 @@ impl DrawContext<'_> {
                 return;
             }
             self.polygon_mode[usize::from(!front)]
+        };
+        // draw's offset stage moves a triangle's vertices before it is
+        // filled, outlined or drawn as points.
+        let offset = self.draw_offset.and_then(|o| match mode {
+            PolygonMode::Fill => o[0],
+            PolygonMode::Line => o[1],
+            PolygonMode::Point => o[2],
+        });
+        let moved = offset.map(|o| {
+            let dz = crate::raster::fragment::unfilled_depth_offset(s.map(|v| [v.x, v.y, v.z]), o);
+            s.map(|v| ScreenVertex { z: (v.z + dz).clamp(0.0, 1.0), ..*v })
+        });
+        let s = match &moved {
+            Some(m) => [&m[0], &m[1], &m[2]],
+            None => s,
         };
         match mode {
             PolygonMode::Fill => draw_triangle(

@@ -1449,6 +1449,58 @@ fn polygon_offset_decals(gl: &mut dyn Gl) {
     gl.disable(Capability::PolygonOffset(0));
 }
 
+/// Polygon offset where llvmpipe's draw module offsets (its pipeline runs for
+/// unfilled polygons and stippling): outlines and points of tilted quads
+/// pulled in front of a coplanar surface (GL_POLYGON_OFFSET_LINE, _POINT),
+/// one face filled and the other outlined, and a polygon-stippled decal
+/// (GL_POLYGON_OFFSET_FILL through the pipeline).
+fn polygon_offset_unfilled(gl: &mut dyn Gl) {
+    perspective(gl, 45.0, 1.0, 1.0, 10.0);
+    gl.translate(0.0, 0.0, -4.0);
+    gl.rotate(55.0, 1.0, 0.3, 0.0);
+    gl.clear(CLEAR);
+    gl.enable(Capability::DepthTest);
+    gl.depth_func(CompareFunc::Lequal);
+    gl.color3(0.6, 0.6, 0.6);
+    quad(gl, -1.5, -1.5, 1.5, 1.5);
+    gl.depth_func(CompareFunc::Less);
+    gl.enable(Capability::PolygonOffset(1));
+    gl.polygon_offset(-1.0, -2.0);
+    gl.polygon_mode(Face::FrontAndBack, PolygonMode::Line);
+    gl.line_width(3.0);
+    gl.color3(0.9, 0.2, 0.1);
+    quad(gl, -1.2, -1.2, -0.1, 1.2);
+    gl.line_width(1.0);
+    gl.color3(1.0, 1.0, 0.2);
+    quad(gl, -0.9, -0.9, -0.4, 0.9);
+    gl.enable(Capability::PolygonOffset(2));
+    gl.polygon_mode(Face::FrontAndBack, PolygonMode::Point);
+    gl.point_size(4.0);
+    gl.color3(0.1, 0.8, 0.2);
+    quad(gl, 0.1, -1.2, 1.2, 1.2);
+    gl.point_size(1.0);
+    // Front faces filled, back faces outlined: only the outline is offset.
+    gl.polygon_mode(Face::Front, PolygonMode::Fill);
+    gl.polygon_mode(Face::Back, PolygonMode::Line);
+    gl.color3(0.2, 0.3, 1.0);
+    quad(gl, 0.3, -0.2, 1.0, 0.5);
+    gl.polygon_mode(Face::FrontAndBack, PolygonMode::Fill);
+    gl.disable(Capability::PolygonOffset(1));
+    gl.disable(Capability::PolygonOffset(2));
+    // A stippled decal, offset through the pipeline.
+    let mut mask = [0u8; 128];
+    for (i, m) in mask.iter_mut().enumerate() {
+        *m = if (i / 4) % 2 == 0 { 0xaa } else { 0x55 };
+    }
+    gl.polygon_stipple(&mask);
+    gl.enable(Capability::Stored(GL_POLYGON_STIPPLE));
+    gl.enable(Capability::PolygonOffset(0));
+    gl.color3(0.9, 0.5, 0.9);
+    quad(gl, -0.3, -1.4, 0.6, -0.6);
+    gl.disable(Capability::PolygonOffset(0));
+    gl.disable(Capability::Stored(GL_POLYGON_STIPPLE));
+}
+
 /// The same colour given per vertex (inside glBegin): now it is a varying,
 /// interpolated through 1/w and rounding either way at 229.5 and 25.5.
 fn perspective_per_vertex_color(gl: &mut dyn Gl) {
@@ -1583,6 +1635,7 @@ scenes! {
     logic_ops = (160, 160) => logic_ops;
     perspective_constant_color = (200, 200) => perspective_constant_color;
     polygon_offset_decals = (200, 200) => polygon_offset_decals;
+    polygon_offset_unfilled = (200, 200) => polygon_offset_unfilled;
     perspective_per_vertex_color = (200, 200) => perspective_per_vertex_color;
     clip_planes_sphere = (200, 200) => clip_planes_sphere;
     texture_filters_and_wraps = (256, 320) => texture::filters_and_wraps;

@@ -154,51 +154,38 @@ fn subset(dir: &Path) -> Result<Vec<Test>, String> {
 
 /// The GL feature a missing entry point belongs to.
 fn feature_of(function: &str) -> &'static str {
-    let f = function;
-    let any = |prefixes: &[&str]| prefixes.iter().any(|p| f.starts_with(p));
-    if f.contains("3D") && any(&["glTex", "glCopyTex"]) {
-        "3D textures, not yet"
-    } else if any(&["glCompressedTex", "glGetCompressedTex"]) {
-        "compressed textures, not yet"
-    } else if any(&["glStencil"]) {
-        "the stencil test, not yet"
-    } else if any(&["glBlend"]) {
-        "blending, not yet"
-    } else if any(&["glAlphaFunc"]) {
-        "the alpha test, not yet"
-    } else if any(&["glRasterPos", "glWindowPos", "glBitmap", "glDrawPixels", "glCopyPixels", "glPixelTransfer"])
-        || any(&["glPixelMap", "glPixelZoom"])
-    {
-        "the raster position and pixel rectangles, not yet"
-    } else if any(&["glFog"]) {
-        "fog, not yet"
-    } else if any(&["glClipPlane"]) {
-        "user clip planes, not yet"
-    } else if any(&["glPolygonOffset"]) {
-        "polygon offset, not yet"
-    } else if any(&["glLogicOp"]) {
-        "logic ops, not yet"
-    } else if any(&["glLineStipple", "glPolygonStipple"]) {
-        "stippling, not yet"
-    } else if any(&["glMap", "glEval"]) {
-        "evaluators, not yet"
-    } else if any(&["glRenderMode", "glSelectBuffer", "glFeedbackBuffer", "glInitNames", "glLoadName", "glPushName"]) {
-        "selection and feedback, not yet"
-    } else if any(&["glAccum", "glClearAccum"]) {
-        "the accumulation buffer, not yet"
-    } else if any(&["glIndex", "glClearIndex"]) {
-        "colour index mode (gerel is RGBA only)"
+    let any = |prefixes: &[&str]| prefixes.iter().any(|p| function.starts_with(p));
+    if any(&["glColorTable", "glConvolution", "glHistogram", "glMinmax", "glSeparableFilter", "glGetHistogram"]) {
+        "the imaging subset, not yet"
+    } else if any(&["glFogCoord", "glSecondaryColor", "glPointParameter"]) {
+        "a GL 1.4 feature gerel does not have yet"
     } else {
         "a GL entry point gerel lacks"
     }
 }
 
 /// Tests that loop forever on gerel, and why (found by reading their source).
-const KNOWN_HANGS: &[(&str, &str)] = &[(
-    "@max-texture-size",
-    "it reads GL_MAX_RECTANGLE_TEXTURE_SIZE without asking for GL_ARB_texture_rectangle (gerel has none), \
-     then doubles and halves an unset size forever",
-)];
+/// None at present: `max-texture-size` looped while gerel lacked
+/// GL_ARB_texture_rectangle (it reads GL_MAX_RECTANGLE_TEXTURE_SIZE unasked).
+const KNOWN_HANGS: &[(&str, &str)] = &[];
+
+/// Tests gerel fails, and why (found by reading their source and output).
+const KNOWN_FAILURES: &[(&str, &str)] = &[
+    (
+        "@gl-1.0-beginend-coverage",
+        "GL names GL_INVALID_ENUM for glMaterialf, glLightModelf, glTexGenf and glTexParameterf given a \
+         vector parameter, which gerel raises and Mesa (whose behaviour the test expects) does not; and \
+         glDrawArrays/glDrawElements compiled into a GL_COMPILE_AND_EXECUTE list after its glBegin raise \
+         nothing yet",
+    ),
+    ("@polygon-offset", "fails on llvmpipe too, at another probe; not investigated yet"),
+    (
+        "@polygon-mode-offset",
+        "polygon offset with GL_LINE/GL_POINT polygon modes: gerel fails configurations 5 and 6, llvmpipe \
+         0 and 3; not investigated yet",
+    ),
+    ("@windowoverlap", "the test's binary is not in Debian's piglit package (it cannot start on Mesa either)"),
+];
 
 /// Why a test did not pass, from what it printed (and whether it asked for a
 /// multisample visual).
@@ -222,9 +209,9 @@ fn explain(output: &str, multisample: bool) -> String {
         }
         if l.contains("waffle_config_choose failed") {
             return if multisample {
-                "needs a multisample visual: gerel has none".into()
+                "needs more samples than gerel's multisample configurations have (4)".into()
             } else {
-                "no GLX configuration has what it asks for (an accumulation buffer: not yet)".into()
+                "no GLX configuration has what it asks for".into()
             };
         }
     }
@@ -311,7 +298,12 @@ fn run_once(dir: &Path, test: &Test, renderer: Renderer, display: &str, dropin: 
     });
     match result {
         Some(r) => {
-            let why = if r == "pass" { String::new() } else { explain(&output) };
+            let known = KNOWN_FAILURES.iter().find(|(name, _)| test.name.ends_with(name));
+            let why = match known {
+                _ if r == "pass" => String::new(),
+                Some((_, why)) if renderer == Renderer::Gerel && r == "fail" => why.to_string(),
+                _ => explain(&output),
+            };
             Outcome { result: r, why }
         }
         None => Outcome { result: "fail".into(), why: format!("no result line: {}", explain(&output)) },
