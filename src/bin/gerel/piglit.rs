@@ -178,12 +178,6 @@ const KNOWN_FAILURES: &[(&str, &str)] = &[
          glDrawArrays/glDrawElements compiled into a GL_COMPILE_AND_EXECUTE list after its glBegin raise \
          nothing yet",
     ),
-    ("@polygon-offset", "fails on llvmpipe too, at another probe; not investigated yet"),
-    (
-        "@polygon-mode-offset",
-        "polygon offset with GL_LINE/GL_POINT polygon modes: gerel fails configurations 5 and 6, llvmpipe \
-         0 and 3; not investigated yet",
-    ),
     ("@windowoverlap", "the test's binary is not in Debian's piglit package (it cannot start on Mesa either)"),
 ];
 
