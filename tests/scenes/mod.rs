@@ -1426,9 +1426,9 @@ fn perspective_constant_color(gl: &mut dyn Gl) {
     gl.end();
 }
 
-/// Polygon offset: a decal coplanar with a tilted, lit quad drawn with and
-/// without offset (z-fighting against none), and a pushed-back surface.
-fn polygon_offset_decals(gl: &mut dyn Gl) {
+/// The polygon-offset scenes' base: a grey quad tilted in perspective,
+/// depth-tested.
+fn tilted_grey_base(gl: &mut dyn Gl) {
     perspective(gl, 45.0, 1.0, 1.0, 10.0);
     gl.translate(0.0, 0.0, -4.0);
     gl.rotate(55.0, 1.0, 0.3, 0.0);
@@ -1436,6 +1436,12 @@ fn polygon_offset_decals(gl: &mut dyn Gl) {
     gl.enable(Capability::DepthTest);
     gl.color3(0.6, 0.6, 0.6);
     quad(gl, -1.5, -1.5, 1.5, 1.5);
+}
+
+/// Polygon offset: a decal coplanar with a tilted, lit quad drawn with and
+/// without offset (z-fighting against none), and a pushed-back surface.
+fn polygon_offset_decals(gl: &mut dyn Gl) {
+    tilted_grey_base(gl);
     gl.depth_func(CompareFunc::Lequal);
     gl.color3(0.9, 0.2, 0.1);
     quad(gl, -1.2, -1.2, -0.1, 1.2); // no offset: fights the base quad
@@ -1455,14 +1461,7 @@ fn polygon_offset_decals(gl: &mut dyn Gl) {
 /// one face filled and the other outlined, and a polygon-stippled decal
 /// (GL_POLYGON_OFFSET_FILL through the pipeline).
 fn polygon_offset_unfilled(gl: &mut dyn Gl) {
-    perspective(gl, 45.0, 1.0, 1.0, 10.0);
-    gl.translate(0.0, 0.0, -4.0);
-    gl.rotate(55.0, 1.0, 0.3, 0.0);
-    gl.clear(CLEAR);
-    gl.enable(Capability::DepthTest);
-    gl.depth_func(CompareFunc::Lequal);
-    gl.color3(0.6, 0.6, 0.6);
-    quad(gl, -1.5, -1.5, 1.5, 1.5);
+    tilted_grey_base(gl);
     gl.depth_func(CompareFunc::Less);
     gl.enable(Capability::PolygonOffset(1));
     gl.polygon_offset(-1.0, -2.0);

@@ -431,6 +431,34 @@ pub fn texture_1d_mipmapped(gl: &mut dyn Gl) {
     gl.end();
 }
 
+/// The bound cube map (minified by `min_filter`, replacing the colour) on
+/// a sphere of (radius, slices, stacks) placed by `translate` and `rotate`,
+/// with reflection-map coordinates.
+fn environment_mapped_sphere(
+    gl: &mut dyn Gl,
+    min_filter: u32,
+    translate: [f32; 3],
+    rotate: [f32; 4],
+    sphere: (f64, i32, i32),
+) {
+    gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, &[min_filter as f32]);
+    gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, &[GL_LINEAR as f32]);
+    gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, &[GL_CLAMP_TO_EDGE as f32]);
+    gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, &[GL_CLAMP_TO_EDGE as f32]);
+    gl.tex_env(GL_TEXTURE_ENV_MODE, &[GL_REPLACE as f32]);
+    gl.enable(Capability::Texture(2));
+    gl.translate(translate[0], translate[1], translate[2]);
+    gl.rotate(rotate[0], rotate[1], rotate[2], rotate[3]);
+    for (k, coord) in [GL_S, GL_T, GL_R].into_iter().enumerate() {
+        gl.tex_gen(coord, GL_TEXTURE_GEN_MODE, &[GL_REFLECTION_MAP as f32]);
+        gl.enable(Capability::TexGen(k as u8));
+    }
+    solid_sphere(gl, sphere.0, sphere.1, sphere.2);
+    for k in 0..3u8 {
+        gl.disable(Capability::TexGen(k));
+    }
+}
+
 /// A cube map with six different faces: a sphere environment-mapped with
 /// reflection-map coordinates (linear), and a quad whose explicit (s, t, r)
 /// sweep across faces (nearest, GL_REPEAT on the faces).
@@ -456,22 +484,7 @@ pub fn cube_map(gl: &mut dyn Gl) {
             &data,
         );
     }
-    gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, &[GL_LINEAR as f32]);
-    gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, &[GL_LINEAR as f32]);
-    gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, &[GL_CLAMP_TO_EDGE as f32]);
-    gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, &[GL_CLAMP_TO_EDGE as f32]);
-    gl.tex_env(GL_TEXTURE_ENV_MODE, &[GL_REPLACE as f32]);
-    gl.enable(Capability::Texture(2));
-    gl.translate(-0.7, 0.3, -4.0);
-    gl.rotate(25.0, 1.0, 1.0, 0.0);
-    for (k, coord) in [GL_S, GL_T, GL_R].into_iter().enumerate() {
-        gl.tex_gen(coord, GL_TEXTURE_GEN_MODE, &[GL_REFLECTION_MAP as f32]);
-        gl.enable(Capability::TexGen(k as u8));
-    }
-    solid_sphere(gl, 0.8, 24, 18);
-    for k in 0..3u8 {
-        gl.disable(Capability::TexGen(k));
-    }
+    environment_mapped_sphere(gl, GL_LINEAR, [-0.7, 0.3, -4.0], [25.0, 1.0, 1.0, 0.0], (0.8, 24, 18));
     gl.load_identity();
     gl.translate(0.9, -0.6, -4.0);
     gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, &[GL_NEAREST as f32]);
@@ -626,22 +639,7 @@ pub fn cube_map_mipmapped(gl: &mut dyn Gl) {
             );
         }
     }
-    gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, &[GL_LINEAR_MIPMAP_LINEAR as f32]);
-    gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, &[GL_LINEAR as f32]);
-    gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, &[GL_CLAMP_TO_EDGE as f32]);
-    gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, &[GL_CLAMP_TO_EDGE as f32]);
-    gl.tex_env(GL_TEXTURE_ENV_MODE, &[GL_REPLACE as f32]);
-    gl.enable(Capability::Texture(2));
-    gl.translate(-0.6, 0.5, -5.0);
-    gl.rotate(35.0, 1.0, 0.5, 0.0);
-    for (k, coord) in [GL_S, GL_T, GL_R].into_iter().enumerate() {
-        gl.tex_gen(coord, GL_TEXTURE_GEN_MODE, &[GL_REFLECTION_MAP as f32]);
-        gl.enable(Capability::TexGen(k as u8));
-    }
-    solid_sphere(gl, 0.9, 20, 14);
-    for k in 0..3u8 {
-        gl.disable(Capability::TexGen(k));
-    }
+    environment_mapped_sphere(gl, GL_LINEAR_MIPMAP_LINEAR, [-0.6, 0.5, -5.0], [35.0, 1.0, 0.5, 0.0], (0.9, 20, 14));
     // Face-on quads of 16, 8, 5 and 4 pixels at odd and even positions.
     gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, &[GL_NEAREST_MIPMAP_NEAREST as f32]);
     gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, &[GL_NEAREST as f32]);
