@@ -1254,6 +1254,11 @@ impl Context {
         fetched: Fetched,
         fetch: &mut dyn FnMut(usize, &mut VertexIn),
     ) {
+        // Inside a glBegin being compiled and executed: the error goes into
+        // the list too, raised again each time it runs (Mesa's save_DrawArrays).
+        if self.begin_mode.is_some() && self.lists.recording() {
+            return self.command_error(GlError::InvalidOperation);
+        }
         if !self.outside_begin() {
             return;
         }

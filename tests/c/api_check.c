@@ -1145,6 +1145,18 @@ static void selection_and_objects(void) {
     print_floats("GL_ACCUM_CLEAR_VALUE after pop", GL_ACCUM_CLEAR_VALUE, 4);
     glIndexMask(~0u);
     err("colour-index state");
+    /* glDrawArrays inside a glBegin compiled and executed: the error is
+     * compiled too, and raised again when the list is called. */
+    GLuint cae_list = glGenLists(1);
+    glNewList(cae_list, GL_COMPILE_AND_EXECUTE);
+    glBegin(GL_POINTS);
+    glDrawArrays(GL_POINTS, 0, 1);
+    glEnd();
+    glEndList();
+    err("glDrawArrays in a compiled glBegin");
+    glCallList(cae_list);
+    err("calling that list");
+    glDeleteLists(cae_list, 1);
     glDeleteFramebuffers(2, fb2);
     glDeleteRenderbuffers(4, rb2);
     glViewport(0, 0, W, H);

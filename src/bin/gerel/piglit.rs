@@ -174,9 +174,7 @@ const KNOWN_FAILURES: &[(&str, &str)] = &[
     (
         "@gl-1.0-beginend-coverage",
         "GL names GL_INVALID_ENUM for glMaterialf, glLightModelf, glTexGenf and glTexParameterf given a \
-         vector parameter, which gerel raises and Mesa (whose behaviour the test expects) does not; and \
-         glDrawArrays/glDrawElements compiled into a GL_COMPILE_AND_EXECUTE list after its glBegin raise \
-         nothing yet",
+         vector parameter, which gerel raises and Mesa (whose behaviour the test expects) does not",
     ),
     ("@windowoverlap", "the test's binary is not in Debian's piglit package (it cannot start on Mesa either)"),
 ];
