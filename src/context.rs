@@ -385,8 +385,6 @@ impl Context {
         self.begin_mode.is_some()
     }
 
-    /// For commands illegal between `glBegin` and `glEnd`: records
-    /// `GL_INVALID_OPERATION` and returns false there.
     /// `false`, with `GL_INVALID_OPERATION`, between `glBegin` and `glEnd`
     /// (for queries and client-state commands, which flush nothing).
     pub fn outside_begin_end(&mut self) -> bool {
@@ -397,9 +395,11 @@ impl Context {
         true
     }
 
+    /// For state commands illegal between `glBegin` and `glEnd`: as
+    /// [`Context::outside_begin_end`], and outside it the vertex format
+    /// starts afresh.
     pub(crate) fn outside_begin(&mut self) -> bool {
-        if self.begin_mode.is_some() {
-            self.error.set(GlError::InvalidOperation);
+        if !self.outside_begin_end() {
             return false;
         }
         // Mesa flushes its vertices (FLUSH_VERTICES) before each such command.
@@ -1445,7 +1445,7 @@ impl Gl for Context {
         if mask & GL_COLOR_BUFFER_BIT != 0 {
             self.with_draw_buffer(|c| {
                 let r = &c.state.raster;
-                let mask = std::array::from_fn(|k| r.color_mask[k] && c.framebuffer.channels[k]);
+                let mask = c.framebuffer.writable(r.color_mask);
                 c.framebuffer.clear_color(rect, r.clear_color.map(unorm8), mask);
             });
         }

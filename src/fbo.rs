@@ -105,6 +105,13 @@ pub struct Renderbuffer {
 }
 
 impl Renderbuffer {
+    /// The base format of a colour renderbuffer's storage (RGBA for others).
+    fn color_format(&self) -> BaseFormat {
+        match self.kind {
+            Some(RenderbufferKind::Color(b)) => b,
+            _ => BaseFormat::Rgba,
+        }
+    }
     /// Where sample `sample`'s plane starts in the storage.
     fn sample_offset(&self, sample: usize) -> usize {
         if self.samples == 0 { 0 } else { sample.min(self.samples - 1) * self.width * self.height }
@@ -386,11 +393,7 @@ impl FramebufferObjects {
             match *a {
                 Some(Attachment::Renderbuffer(rb)) => {
                     let Some(rb) = self.renderbuffers.get(&rb) else { continue };
-                    let base = rb.sample_offset(sample);
-                    let format = match rb.kind {
-                        Some(RenderbufferKind::Color(b)) => b,
-                        _ => BaseFormat::Rgba,
-                    };
+                    let (base, format) = (rb.sample_offset(sample), rb.color_format());
                     for y in 0..h.min(rb.height) {
                         for x in 0..w.min(rb.width) {
                             let (to, from) = (y * w + x, base + y * rb.width + x);
@@ -445,13 +448,9 @@ impl FramebufferObjects {
             match *a {
                 Some(Attachment::Renderbuffer(rb)) => {
                     let Some(rb) = self.renderbuffers.get_mut(&rb) else { continue };
-                    let base = rb.sample_offset(sample);
                     // A colour image keeps what its format holds (missing
                     // channels read as 0, alpha as 1).
-                    let format = match rb.kind {
-                        Some(RenderbufferKind::Color(b)) => b,
-                        _ => BaseFormat::Rgba,
-                    };
+                    let (base, format) = (rb.sample_offset(sample), rb.color_format());
                     for y in 0..h.min(rb.height) {
                         for x in 0..w.min(rb.width) {
                             let (from, to) = (y * w + x, base + y * rb.width + x);

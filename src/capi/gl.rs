@@ -1292,7 +1292,7 @@ fn light_model_count(pname: GLenum) -> usize {
 #[unsafe(no_mangle)]
 pub extern "C" fn glLightModelf(pname: GLenum, param: GLfloat) {
     if pname == GL_LIGHT_MODEL_AMBIENT {
-        return with_current((), super::refuse_vector_pname);
+        return with_current((), |c| c.refuse_vector_pname());
     }
     light_model_call(pname, &[param]);
 }

@@ -43,14 +43,6 @@ pub(crate) fn current_ptr() -> *mut Context {
 }
 
 /// Run `f` on the current context; `default` when there is none or `f` panics.
-/// A scalar form (`glTexParameterf`, `glTexGenf`, `glLightModelf`, …) given
-/// a vector parameter: `GL_INVALID_ENUM` as GL names it — or, between
-/// `glBegin` and `glEnd`, where the command itself is refused first,
-/// `GL_INVALID_OPERATION`.
-pub(crate) fn refuse_vector_pname(c: &mut Context) {
-    c.refuse_vector_pname();
-}
-
 pub(crate) fn with_current<R>(default: R, f: impl FnOnce(&mut Context) -> R) -> R {
     let ptr = current_ptr();
     if ptr.is_null() {

@@ -625,7 +625,7 @@ unsafe fn get_depth_image(target: GLenum, level: GLint, ty: GLenum, pixels: *mut
 #[unsafe(no_mangle)]
 pub extern "C" fn glTexParameterf(target: GLenum, pname: GLenum, param: GLfloat) {
     if count(pname) != 1 {
-        return with_current((), super::refuse_vector_pname);
+        return with_current((), |c| c.refuse_vector_pname());
     }
     with_current((), |c| c.tex_parameter(target, pname, &[param]));
 }
@@ -692,7 +692,7 @@ pub unsafe extern "C" fn glGetTexLevelParameterfv(target: GLenum, level: GLint, 
 #[unsafe(no_mangle)]
 pub extern "C" fn glTexEnvf(target: GLenum, pname: GLenum, param: GLfloat) {
     if count(pname) != 1 {
-        return with_current((), super::refuse_vector_pname);
+        return with_current((), |c| c.refuse_vector_pname());
     }
     with_current((), |c| c.tex_env(target, pname, &[param]));
 }
@@ -745,7 +745,7 @@ pub unsafe extern "C" fn glGetTexEnviv(target: GLenum, pname: GLenum, params: *m
 #[unsafe(no_mangle)]
 pub extern "C" fn glTexGend(coord: GLenum, pname: GLenum, param: GLdouble) {
     if count(pname) != 1 {
-        return with_current((), super::refuse_vector_pname);
+        return with_current((), |c| c.refuse_vector_pname());
     }
     with_current((), |c| c.tex_gen(coord, pname, &[param]));
 }

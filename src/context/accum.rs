@@ -69,9 +69,9 @@ impl Context {
         match op {
             GL_ADD if value != 0.0 => {
                 let incr = to_short(value * 32767.0);
-                self.each_accum(rect, |acc, _| acc.map(|a| a.wrapping_add(incr)));
+                self.each_accum(rect, |acc| acc.map(|a| a.wrapping_add(incr)));
             }
-            GL_MULT if value != 1.0 => self.each_accum(rect, |acc, _| acc.map(|a| to_short(a as f32 * value))),
+            GL_MULT if value != 1.0 => self.each_accum(rect, |acc| acc.map(|a| to_short(a as f32 * value))),
             GL_ACCUM if value != 0.0 => self.accumulate(rect, value, false),
             GL_LOAD => self.accumulate(rect, value, true),
             GL_RETURN => self.accum_return(rect, value),
@@ -79,13 +79,13 @@ impl Context {
         }
     }
 
-    /// Replace each accumulation value in `rect` by `f(value, pixel index)`.
-    fn each_accum(&mut self, rect: (usize, usize, usize, usize), f: impl Fn([i16; 4], usize) -> [i16; 4]) {
+    /// Replace each accumulation value in `rect` by `f(value)`.
+    fn each_accum(&mut self, rect: (usize, usize, usize, usize), f: impl Fn([i16; 4]) -> [i16; 4]) {
         let (x0, y0, x1, y1) = rect;
         let w = self.framebuffer.width();
         for y in y0..y1 {
-            for i in y * w + x0..y * w + x1 {
-                self.framebuffer.accum[i] = f(self.framebuffer.accum[i], i);
+            for a in &mut self.framebuffer.accum[y * w + x0..y * w + x1] {
+                *a = f(*a);
             }
         }
     }
@@ -94,14 +94,20 @@ impl Context {
     /// `value` into (or onto) the accumulation buffer.
     fn accumulate(&mut self, rect: (usize, usize, usize, usize), value: f32, load: bool) {
         self.framebuffer.resolve();
-        let fb = &self.framebuffer;
-        let front = self.state.raster.read_buffer.plane(fb.double_buffered()).unwrap_or(true);
-        let colors = fb.read_plane(front).to_vec();
+        let front = self.state.raster.read_buffer.plane(self.framebuffer.double_buffered()).unwrap_or(true);
+        // The accumulation buffer is taken out while the colours are read.
+        let mut accum = std::mem::take(&mut self.framebuffer.accum);
+        let colors = self.framebuffer.read_plane(front);
         let scale = value * 32767.0;
-        self.each_accum(rect, |acc, i| {
-            let add: [i16; 4] = colors[i].map(|c| to_short(c as f32 * INV_255 * scale));
-            if load { add } else { std::array::from_fn(|k| acc[k].wrapping_add(add[k])) }
-        });
+        let (x0, y0, x1, y1) = rect;
+        let w = self.framebuffer.width();
+        for y in y0..y1 {
+            for i in y * w + x0..y * w + x1 {
+                let add: [i16; 4] = colors[i].map(|c| to_short(c as f32 * INV_255 * scale));
+                accum[i] = if load { add } else { std::array::from_fn(|k| accum[i][k].wrapping_add(add[k])) };
+            }
+        }
+        self.framebuffer.accum = accum;
     }
 
     /// `GL_RETURN`: the accumulation values times `value` into the colour
@@ -111,7 +117,7 @@ impl Context {
         let scale = value / 32767.0;
         let (x0, y0, x1, y1) = rect;
         self.with_draw_buffer(|c| {
-            let mask = std::array::from_fn::<bool, 4, _>(|k| c.state.raster.color_mask[k] && c.framebuffer.channels[k]);
+            let mask = c.framebuffer.writable(c.state.raster.color_mask);
             let w = c.framebuffer.width();
             for y in y0..y1 {
                 let row = y * w + x0..y * w + x1;

@@ -711,6 +711,7 @@ fn blit_pixels(
     let [dx0, dy0, dx1, dy1] = dst;
     let (sw, sh) = (source.width() as i32, source.height() as i32);
     let h = fb.height() as i32;
+    let channels = fb.writable([true; 4]);
     for dy in dy0.min(dy1)..dy0.max(dy1) {
         for dx in dx0.min(dx1)..dx0.max(dx1) {
             let inside = dx >= region.x0 && dx < region.x1 && (h - 1 - dy) >= region.y0 && (h - 1 - dy) < region.y1;
@@ -727,7 +728,13 @@ fn blit_pixels(
             let from = source.index(x as usize, (sh - 1 - y) as usize);
             let to = fb.index(dx as usize, (h - 1 - dy) as usize);
             if mask & GL_COLOR_BUFFER_BIT != 0 {
-                fb.color[to] = color[from];
+                // Only what the destination image holds (GL_RGB8, GL_R8, …).
+                let (p, src) = (&mut fb.color[to], color[from]);
+                for c in 0..4 {
+                    if channels[c] {
+                        p[c] = src[c];
+                    }
+                }
             }
             if mask & GL_DEPTH_BUFFER_BIT != 0 && fb.depth_bits > 0 && source.depth_bits > 0 {
                 fb.depth[to] = source.depth[from];

@@ -22,13 +22,10 @@ use xlib::{Display, XImage, Xid, Xlib};
 /// life of the process so `GLXFBConfig` pointers into them stay valid.
 static SCREENS: Mutex<Vec<(usize, c_int, &'static [Config])>> = Mutex::new(Vec::new());
 
-/// Buffering, samples and accumulation chosen per visual by `glXChooseVisual`, for `glXCreateContext`
-/// and `glXGetConfig` on that visual (Mesa's software GLX keeps the same
-/// record). A visual never chosen is double-buffered.
-static CHOSEN: Mutex<Vec<(usize, Xid, Choice)>> = Mutex::new(Vec::new());
-
-/// A configuration's buffering, samples per pixel and accumulation buffer.
-type Choice = (bool, u8, bool);
+/// The configuration `glXChooseVisual` chose per (display, visual), for
+/// `glXCreateContext` and `glXGetConfig` on that visual (Mesa's software GLX
+/// keeps the same record). A visual never chosen is double-buffered.
+static CHOSEN: Mutex<Vec<(usize, Config)>> = Mutex::new(Vec::new());
 
 /// The configurations of `screen`, or `None` if the display has no such screen.
 ///
@@ -57,12 +54,12 @@ pub fn is_config(config: *const Config) -> bool {
     screens.iter().any(|(_, _, c)| c.as_ptr_range().contains(&config))
 }
 
-/// Remember the buffering `glXChooseVisual` chose for a visual.
+/// Remember the configuration `glXChooseVisual` chose for a visual.
 pub fn remember_choice(dpy: *mut Display, config: &Config) {
     let visual = config.visual.visualid;
     let mut chosen = CHOSEN.lock().unwrap_or_else(|e| e.into_inner());
-    chosen.retain(|&(d, v, _)| (d, v) != (dpy as usize, visual));
-    chosen.push((dpy as usize, visual, (config.double, config.samples, config.accum)));
+    chosen.retain(|(d, c)| (*d, c.visual.visualid) != (dpy as usize, visual));
+    chosen.push((dpy as usize, *config));
 }
 
 /// The configuration a context made from `visual` uses.
@@ -70,15 +67,15 @@ pub fn remember_choice(dpy: *mut Display, config: &Config) {
 /// # Safety
 /// `dpy` is a live Xlib display.
 pub unsafe fn config_of_visual(dpy: *mut Display, visual: &xlib::XVisualInfo) -> Option<Config> {
-    let choice = CHOSEN
-        .lock()
-        .unwrap_or_else(|e| e.into_inner())
-        .iter()
-        .find(|&&(d, v, _)| (d, v) == (dpy as usize, visual.visualid))
-        .map_or((true, 0, false), |&(_, _, choice)| choice);
+    let chosen = CHOSEN.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some((_, c)) = chosen.iter().find(|(d, c)| (*d, c.visual.visualid) == (dpy as usize, visual.visualid)) {
+        return Some(*c);
+    }
+    // Never chosen: its first configuration (double-buffered, single-sample,
+    // no accumulation buffer).
     // SAFETY: forwarded.
     let all = unsafe { configs(dpy, visual.screen) }?;
-    all.iter().find(|c| c.visual.visualid == visual.visualid && (c.double, c.samples, c.accum) == choice).copied()
+    all.iter().find(|c| c.visual.visualid == visual.visualid).copied()
 }
 
 /// A GLX context (`GLXContext` points at one).

@@ -207,7 +207,7 @@ impl FragmentOps {
             } else {
                 ColorOp::Replace
             },
-            color_mask: std::array::from_fn(|c| r.color_mask[c] && fb.channels[c]),
+            color_mask: fb.writable(r.color_mask),
             add_secondary: state.lighting.enabled && state.lighting.model.separate_specular,
             polygon_offset: polygon_offset(r.polygon_offset_enabled, r.polygon_offset),
             polygon_stipple: state.stored_cap(crate::consts::GL_POLYGON_STIPPLE).then_some(r.polygon_stipple),
@@ -317,7 +317,7 @@ fn polygon_offset(enabled: [bool; 3], (factor, units): (f32, f32)) -> Option<(f3
 /// The polygon offset (units in depth-buffer steps, factor) draw's offset
 /// stage gives polygons drawn filled (`mode` 0), as lines (1) or as points
 /// (2), if `GL_POLYGON_OFFSET_FILL` / `_LINE` / `_POINT` is on.
-pub fn unfilled_offset(state: &State, mode: usize) -> Option<(f32, f32)> {
+pub fn draw_stage_offset(state: &State, mode: usize) -> Option<(f32, f32)> {
     let r = &state.raster;
     polygon_offset([r.polygon_offset_enabled[mode], false, false], r.polygon_offset)
 }
@@ -325,7 +325,7 @@ pub fn unfilled_offset(state: &State, mode: usize) -> Option<(f32, f32)> {
 /// The depth offset draw's offset stage (`do_offset_tri`) gives a triangle's
 /// vertices (window positions `(x, y, z)` in draw's order) before it is
 /// drawn filled, as lines or as points.
-pub fn unfilled_depth_offset(v: [[f32; 3]; 3], (units, factor): (f32, f32)) -> f32 {
+pub fn draw_stage_depth_offset(v: [[f32; 3]; 3], (units, factor): (f32, f32)) -> f32 {
     let [v0, v1, v2] = v;
     let (ex, ey, ez) = (v0[0] - v2[0], v0[1] - v2[1], v0[2] - v2[2]);
     let (fx, fy, fz) = (v1[0] - v2[0], v1[1] - v2[1], v1[2] - v2[2]);

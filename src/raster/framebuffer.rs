@@ -108,6 +108,11 @@ impl Framebuffer {
             channels: [true; 4],
         }
     }
+    /// A colour mask cut to the channels the buffer holds (what any write
+    /// into it may change).
+    pub fn writable(&self, mask: [bool; 4]) -> [bool; 4] {
+        std::array::from_fn(|c| mask[c] && self.channels[c])
+    }
     /// Give the drawable an accumulation buffer (cleared to 0) or take it away.
     pub fn set_accum(&mut self, accum: bool) {
         self.accum = if accum { vec![[0; 4]; self.width * self.height] } else { Vec::new() };

@@ -28,6 +28,8 @@ pub struct Sampler {
     /// The fixed-point path applies (simple wrap modes).
     /// Coordinates count texels, not [0, 1] (rectangle textures).
     unnormalized: bool,
+    /// `GL_TEXTURE_SWIZZLE_*`, when not the identity.
+    swizzle: Option<[super::Swizzle; 4]>,
     fixed_point: bool,
 }
 
@@ -66,6 +68,7 @@ impl Sampler {
             target,
             fixed_point,
             unnormalized: target == Target::Rectangle,
+            swizzle: (p.swizzle != super::Swizzle::IDENTITY).then_some(p.swizzle),
             texture,
         }
     }
@@ -92,27 +95,13 @@ impl Sampler {
     }
 
     /// A cube map's face and face coordinates for direction (s, t, r), as
-    /// `lp_build_cube_lookup` finds them (the major axis by |r| ≥ max(|s|, |t|),
-    /// then |s| > |t|; the sign bit of the major coordinate picks the face).
+    /// `lp_build_cube_lookup` finds them.
     pub fn cube_lookup(s: f32, t: f32, r: f32) -> (usize, f32, f32) {
-        let flip = |v: f32, sign: u32| f32::from_bits(v.to_bits() ^ sign);
-        let (abs_s, abs_t, abs_r) = (s.abs(), t.abs(), r.abs());
-        let s_major = abs_s > abs_t;
-        let r_major = abs_r >= abs_s.max(abs_t);
-        let (ma, sc, tc, axis) = if r_major {
-            let sign = r.to_bits() & 0x8000_0000;
-            (r, flip(s, sign), -t, 4)
-        } else if s_major {
-            let sign = s.to_bits() & 0x8000_0000;
-            (s, flip(-r, sign), -t, 0)
-        } else {
-            let sign = t.to_bits() & 0x8000_0000;
-            (t, s, flip(r, sign), 2)
-        };
-        let face = axis | (ma.to_bits() >> 31) as usize;
+        let face = CubeFace::of([s, t, r]);
+        let (ma, sc, tc) = face.project([s, t, r]);
         let abs_ma = ma.abs();
         let ima = if abs_ma > 0.0 { 0.5 / abs_ma } else { 0.0 };
-        (face, sc * ima + 0.5, tc * ima + 0.5)
+        (face.index(ma), sc * ima + 0.5, tc * ima + 0.5)
     }
 
     /// The derivatives of a cube map's face coordinates from those of the
@@ -120,25 +109,12 @@ impl Sampler {
     /// `lp_build_cube_lookup` derives them: on `c`'s face, `ds = ½·(dsc −
     /// sc·dma/ma)/ma` (and the same for t), unfused, with the signed 1/ma.
     pub fn cube_derivatives(c: [f32; 3], d: [[f32; 3]; 2]) -> [[f32; 3]; 2] {
-        let flip = |v: f32, sign: u32| f32::from_bits(v.to_bits() ^ sign);
-        let [s, t, r] = c;
-        let (abs_s, abs_t, abs_r) = (s.abs(), t.abs(), r.abs());
-        // (major, minor s, minor t) of a direction, on c's face.
-        let on_face: Box<dyn Fn([f32; 3]) -> (f32, f32, f32)> = if abs_r >= abs_s.max(abs_t) {
-            let sign = r.to_bits() & 0x8000_0000;
-            Box::new(move |v: [f32; 3]| (v[2], flip(v[0], sign), -v[1]))
-        } else if abs_s > abs_t {
-            let sign = s.to_bits() & 0x8000_0000;
-            Box::new(move |v: [f32; 3]| (v[0], flip(-v[2], sign), -v[1]))
-        } else {
-            let sign = t.to_bits() & 0x8000_0000;
-            Box::new(move |v: [f32; 3]| (v[1], v[0], flip(v[2], sign)))
-        };
-        let (ma, sc, tc) = on_face(c);
+        let face = CubeFace::of(c);
+        let (ma, sc, tc) = face.project(c);
         let ima = 1.0 / ma;
         let ima_half = 0.5 * ima;
         d.map(|dv| {
-            let (dma, dsc, dtc) = on_face(dv);
+            let (dma, dsc, dtc) = face.project(dv);
             let dma_over_ma = dma * ima;
             [(dsc - dma_over_ma * sc) * ima_half, (dtc - dma_over_ma * tc) * ima_half, 0.0]
         })
@@ -228,8 +204,10 @@ impl Sampler {
             }
         };
         // After filtering, which swizzling commutes with (border included).
-        let swizzle = &self.params().swizzle;
-        if *swizzle == super::Swizzle::IDENTITY { c } else { super::Swizzle::apply(swizzle, c) }
+        match &self.swizzle {
+            Some(swizzle) => super::Swizzle::apply(swizzle, c),
+            None => c,
+        }
     }
 
     fn sample_color(&self, s: f32, t: f32, r: f32, lod: Option<Lod>) -> [f32; 4] {
@@ -369,6 +347,49 @@ impl Sampler {
         }
         let (k0, k1, wr) = linear_float(r, img.slices, p.wrap[2], self.unnormalized);
         lerp(wr, bilinear(k0), bilinear(k1))
+    }
+}
+
+/// The cube face a direction points at, as `lp_build_cube_lookup` picks it:
+/// the major axis by |r| ≥ max(|s|, |t|), then |s| > |t|; the sign bit of
+/// the major coordinate mirrors the minor ones and picks the face.
+#[derive(Clone, Copy)]
+struct CubeFace {
+    /// 0: x, 1: y, 2: z major.
+    axis: u8,
+    /// The major coordinate's sign bit.
+    sign: u32,
+}
+
+impl CubeFace {
+    fn of([s, t, r]: [f32; 3]) -> CubeFace {
+        let (abs_s, abs_t, abs_r) = (s.abs(), t.abs(), r.abs());
+        let (axis, major) = if abs_r >= abs_s.max(abs_t) {
+            (2, r)
+        } else if abs_s > abs_t {
+            (0, s)
+        } else {
+            (1, t)
+        };
+        CubeFace { axis, sign: major.to_bits() & 0x8000_0000 }
+    }
+
+    /// (major, minor s, minor t) of a vector (a direction or its
+    /// derivative) on this face, the minor ones mirrored by the sign.
+    #[inline]
+    fn project(self, [s, t, r]: [f32; 3]) -> (f32, f32, f32) {
+        let flip = |v: f32| f32::from_bits(v.to_bits() ^ self.sign);
+        match self.axis {
+            0 => (s, flip(-r), -t),
+            1 => (t, s, flip(r)),
+            _ => (r, flip(s), -t),
+        }
+    }
+
+    /// The face's index (`GL_TEXTURE_CUBE_MAP_POSITIVE_X` + k) for major
+    /// coordinate `ma`.
+    fn index(self, ma: f32) -> usize {
+        (2 * self.axis as usize) | (ma.to_bits() >> 31) as usize
     }
 }
 

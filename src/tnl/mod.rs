@@ -269,9 +269,9 @@ fn draw_verts(
     assemble(mode, n, route, &mut prims);
     let mut ops = FragmentOps::from_state(state, fb);
     // llvmpipe's draw pipeline runs for unfilled polygons and stippling.
-    let draw_pipeline = raster_pipeline(state);
+    let draw_pipeline = draw_module_pipeline(state);
     let draw_offset =
-        draw_pipeline.then(|| [0, 1, 2].map(|mode| crate::raster::fragment::unfilled_offset(state, mode)));
+        draw_pipeline.then(|| [0, 1, 2].map(|mode| crate::raster::fragment::draw_stage_offset(state, mode)));
     if draw_pipeline {
         ops.polygon_offset = None;
     }
@@ -337,7 +337,7 @@ fn draw_verts(
 
 /// Whether llvmpipe draws a triangle through the draw module's pipeline
 /// (`llvmpipe_create_rasterizer_state`): unfilled polygons or stippling.
-fn raster_pipeline(state: &State) -> bool {
+fn draw_module_pipeline(state: &State) -> bool {
     use crate::consts::{GL_LINE_STIPPLE, GL_POLYGON_STIPPLE};
     state.raster.polygon_mode != [PolygonMode::Fill; 2]
         || state.stored_cap(GL_POLYGON_STIPPLE)
@@ -600,7 +600,7 @@ impl DrawContext<'_> {
             PolygonMode::Point => o[2],
         });
         let moved = offset.map(|o| {
-            let dz = crate::raster::fragment::unfilled_depth_offset(s.map(|v| [v.x, v.y, v.z]), o);
+            let dz = crate::raster::fragment::draw_stage_depth_offset(s.map(|v| [v.x, v.y, v.z]), o);
             s.map(|v| ScreenVertex { z: (v.z + dz).clamp(0.0, 1.0), ..*v })
         });
         let s = match &moved {

@@ -981,6 +981,11 @@ static void selection_and_objects(void) {
     glClear(GL_COLOR_BUFFER_BIT);
     glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, rg_back);
     printf("%-40s %d %d %d %d\n", "GL_RG8 cleared, read as RGBA", rg_back[0], rg_back[1], rg_back[2], rg_back[3]);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, 1, 1, 0, 0, 1, 1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fb2[0]);
+    glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, rg_back);
+    printf("%-40s %d %d %d %d\n", "window blitted into GL_RG8", rg_back[0], rg_back[1], rg_back[2], rg_back[3]);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glRasterPos2i(0, 0);
     glDrawPixels(2, 2, GL_RG, GL_UNSIGNED_BYTE, rg_texels);
