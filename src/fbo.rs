@@ -22,7 +22,7 @@ pub const MAX_RENDERBUFFER_SIZE: i32 = crate::texture::MAX_TEXTURE_SIZE;
 
 /// `GL_MAX_SAMPLES`: multisample renderbuffers have this many samples, as
 /// multisample windows do.
-pub const MAX_SAMPLES: usize = 4;
+pub const MAX_SAMPLES: usize = crate::raster::framebuffer::MULTISAMPLE_SAMPLES;
 
 /// What a renderbuffer's internal format holds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -11,6 +11,7 @@ use super::surface::headless::PngSurface;
 use super::surface::keys::{self, GlutKey};
 use super::surface::{self, Display, Surface, WindowEvent};
 use crate::gl::Gl;
+use crate::raster::framebuffer::MULTISAMPLE_SAMPLES;
 use std::ffi::{c_int, c_uchar};
 use std::path::PathBuf;
 use std::rc::Rc;
@@ -28,10 +29,6 @@ pub type SpecialFn = extern "C" fn(c_int, c_int, c_int);
 pub type MouseFn = extern "C" fn(c_int, c_int, c_int, c_int);
 /// `void (*)(int)`: visibility, entry, timers.
 pub type IntFn = extern "C" fn(c_int);
-
-/// Samples per pixel of a `GLUT_MULTISAMPLE` window (freeglut's default
-/// request, and the count gerel's multisample framebuffers have).
-pub const MULTISAMPLE_SAMPLES: usize = 4;
 
 /// Simulated time per main-loop turn in headless mode (a 62.5 Hz frame clock).
 pub const FRAME_MS: u64 = 16;
@@ -275,6 +272,7 @@ impl<B: Backend> Glut<B> {
     pub fn create_window(&mut self, title: &str) -> c_int {
         let (w, h) = (self.init_size.0.clamp(1, 16384), self.init_size.1.clamp(1, 16384));
         let double = self.display_mode & GLUT_DOUBLE != 0;
+        // freeglut asks for 4 samples by default; gerel's multisample windows have them.
         let samples = if self.display_mode & GLUT_MULTISAMPLE != 0 { MULTISAMPLE_SAMPLES } else { 0 };
         let accum = self.display_mode & GLUT_ACCUM != 0;
         let Some(mut context) = self.backend.create_context(w as usize, h as usize, double, samples, accum) else {

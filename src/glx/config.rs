@@ -137,7 +137,7 @@ impl Config {
 }
 
 /// Samples per pixel of gerel's multisample configurations.
-pub const MULTISAMPLE_SAMPLES: u8 = 4;
+const MULTISAMPLE_SAMPLES: u8 = crate::raster::framebuffer::MULTISAMPLE_SAMPLES as u8;
 
 /// The configurations of one screen, from its TrueColor visuals: without
 /// an accumulation buffer and single-sample first (what a request that asks

@@ -82,6 +82,11 @@ pub struct SampleSlot {
 /// llvmpipe use), in a pixel from its top-left corner.
 pub const SAMPLE_POSITIONS_4X: [[f32; 2]; 4] = [[0.375, 0.125], [0.875, 0.375], [0.125, 0.625], [0.625, 0.875]];
 
+/// Samples per pixel of every multisample framebuffer gerel makes (GLX
+/// configurations, GLUT_MULTISAMPLE windows, multisample renderbuffers:
+/// llvmpipe's one multisample count too).
+pub const MULTISAMPLE_SAMPLES: usize = SAMPLE_POSITIONS_4X.len();
+
 impl Framebuffer {
     /// A framebuffer of `width`×`height`, cleared to black, depth 1, stencil 0.
     pub fn new(width: usize, height: usize) -> Self {
@@ -121,23 +126,25 @@ impl Framebuffer {
     pub fn accum_bits(&self) -> u8 {
         if self.accum.is_empty() { 0 } else { 16 }
     }
-    /// Make the drawable multisampled with `count` samples per pixel (only
-    /// 4 is offered) or single-sampled (0); contents are lost. `y_up`: the
-    /// sample pattern is laid out from the pixel's bottom-left corner, as
-    /// llvmpipe has it in framebuffer objects (which Mesa stores bottom row
-    /// first), not from the top-left as in windows (stored top row first).
-    pub fn set_samples(&mut self, count: usize, y_up: bool) {
+    /// Make the drawable multisampled (any `samples` > 0: the
+    /// [`MULTISAMPLE_SAMPLES`] of the 4× pattern) or single-sampled (0);
+    /// contents are lost. `y_up`: the pattern is laid out from the pixel's
+    /// bottom-left corner, as llvmpipe has it in framebuffer objects (which
+    /// Mesa stores bottom row first), not from the top-left as in windows
+    /// (stored top row first).
+    pub fn set_samples(&mut self, samples: usize, y_up: bool) {
         self.samples = None;
-        if count < 2 {
+        if samples == 0 {
             return;
         }
-        let positions: &[[f32; 2]] = if count == 4 { &SAMPLE_POSITIONS_4X } else { &[[0.5, 0.5]] };
-        let planes = (0..count)
-            .map(|index| {
+        let count = MULTISAMPLE_SAMPLES;
+        let planes = SAMPLE_POSITIONS_4X
+            .iter()
+            .enumerate()
+            .map(|(index, &[sx, sy])| {
                 let mut plane = self.clone();
                 // The accumulation buffer is per pixel: the framebuffer's own.
                 plane.accum = Vec::new();
-                let [sx, sy] = positions[index % positions.len()];
                 let sy = if y_up { 1.0 - sy } else { sy };
                 plane.sample = Some(SampleSlot { index, count, offset: [0.5 - sx, 0.5 - sy] });
                 plane
