@@ -144,8 +144,12 @@ impl<'a> FragmentPlanes<'a> {
                             // Mipmapped cube maps take a level per pixel (llvmpipe):
                             // the derivatives along the pixel's own row and column of
                             // the quad (lp_build_ddx/ddy), divided on its own face.
-                            let raw = [diff(at(qx, fy), at(qx + 1.0, fy)), diff(at(fx, qy), at(fx, qy + 1.0))];
-                            crate::texture::sample::Sampler::cube_derivatives(coords[k], raw)
+                            // The pixel is one end of each difference.
+                            let here = coords[k];
+                            let row = if px & 1 == 0 { diff(here, at(qx + 1.0, fy)) } else { diff(at(qx, fy), here) };
+                            let column =
+                                if py & 1 == 0 { diff(here, at(fx, qy + 1.0)) } else { diff(at(fx, qy), here) };
+                            crate::texture::sample::Sampler::cube_derivatives(here, [row, column])
                         } else {
                             let c00 = at(qx, qy);
                             [diff(c00, at(qx + 1.0, qy)), diff(c00, at(qx, qy + 1.0))]
