@@ -1,6 +1,8 @@
 //! A short run of the benchmark (`gerel-bench`, one frame per scene and
 //! renderer) so it cannot rot: it must run every renderer, write its table and
-//! plot, find gerel's images identical to llvmpipe's, measure the error
+//! plot, find gerel's images identical to llvmpipe's (the Rust scenes, the
+//! feature ladder's bottom and top rungs, and a lecture program driven
+//! through the headless GLUT's benchmark protocol), measure the error
 //! against the exact sphere falling as the tessellation gets finer, and time
 //! light.c's start to first frame on gerel and on Mesa.
 
@@ -16,7 +18,7 @@ fn a_short_benchmark_run_writes_its_table() {
             "--warmup",
             "0",
             "--scenes",
-            "empty,lecture_sphere,all_lights,sweep_8x6,sweep_64x48",
+            "empty,lecture_sphere,all_lights,sweep_8x6,sweep_64x48,ladder_00_unlit,ladder_16_clip_plane,light.c",
             "--startup",
             "1",
             "--out",
@@ -34,7 +36,16 @@ fn a_short_benchmark_run_writes_its_table() {
         );
     }
     let mut exact_rmse = std::collections::HashMap::new();
-    for scene in ["empty", "lecture_sphere", "all_lights", "sweep_8x6", "sweep_64x48"] {
+    for scene in [
+        "empty",
+        "lecture_sphere",
+        "all_lights",
+        "sweep_8x6",
+        "sweep_64x48",
+        "ladder_00_unlit",
+        "ladder_16_clip_plane",
+        "light.c",
+    ] {
         for renderer in ["gerel", "llvmpipe", "llvmpipe 1 thread", "softpipe"] {
             let row = table
                 .lines()

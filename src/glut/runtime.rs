@@ -174,6 +174,9 @@ pub struct Glut<B: Backend> {
     /// `glutInitContextVersion` (major, minor), `glutInitContextFlags`, `glutInitContextProfile`:
     /// kept for `glutGet`; every context is GL 1.3 compatibility whatever is asked.
     pub context_request: (c_int, c_int, c_int, c_int),
+    /// `GEREL_BENCH`: the benchmark drives the headless loop ([`bench_loop`]),
+    /// so frames are not presented (no PNG per frame).
+    bench: bool,
 }
 
 impl<B: Backend> Glut<B> {
@@ -203,6 +206,7 @@ impl<B: Backend> Glut<B> {
             modifiers: None,
             key_repeat: GLUT_KEY_REPEAT_DEFAULT,
             context_request: (1, 0, 0, 0),
+            bench: false,
         }
     }
 
@@ -339,7 +343,7 @@ impl<B: Backend> Glut<B> {
 
     /// Present the current window's frame to its surface.
     pub fn present_current(&mut self) {
-        let Some(i) = self.current.and_then(|id| self.window_index(id)) else { return };
+        let Some(i) = self.current.and_then(|id| self.window_index(id)).filter(|_| !self.bench) else { return };
         let w = &mut self.windows[i];
         let frame = self.backend.read_frame(&mut w.context);
         w.surface.present(&frame, w.size.0 as usize, w.size.1 as usize);
@@ -614,6 +618,8 @@ fn loop_done<H: GlutHandle>() -> bool {
 pub fn main_loop<H: GlutHandle>() {
     if H::with(|g| g.windowed()).unwrap_or(false) {
         window_loop::<H>();
+    } else if std::env::var_os("GEREL_BENCH").is_some() {
+        bench_loop::<H>();
     } else {
         for _ in 0..headless_frames() {
             loop_turn::<H>();
@@ -629,6 +635,60 @@ pub fn main_loop<H: GlutHandle>() {
     .unwrap_or(GLUT_ACTION_EXIT);
     if action == GLUT_ACTION_EXIT {
         std::process::exit(0);
+    }
+}
+
+/// The headless main loop driven by `gerel-bench` (`GEREL_BENCH` set): one
+/// request per line on standard input, one answer per line on standard output
+/// after the prefix `gerel-bench ` (the program may print lines of its own).
+/// `frame`: post a redisplay on every window, run one turn (timers, idle,
+/// display) and `glFinish` the current window, answer the nanoseconds it took; frames are not
+/// presented. `image PATH`: write the first window's RGBA (bottom row first)
+/// to PATH, answer `W H`. End of input ends the loop.
+fn bench_loop<H: GlutHandle>() {
+    use std::io::{BufRead, Write};
+    H::with(|g| g.bench = true);
+    let answer = |text: String| {
+        let mut out = std::io::stdout().lock();
+        let _ = writeln!(out, "gerel-bench {text}");
+        let _ = out.flush();
+    };
+    for line in std::io::stdin().lock().lines().map_while(Result::ok) {
+        let mut words = line.split_whitespace();
+        match (words.next(), words.next()) {
+            (Some("frame"), _) => {
+                H::with(|g| g.windows.iter_mut().for_each(|w| w.redisplay = true));
+                let start = Instant::now();
+                loop_turn::<H>();
+                // The current window is the one displayed last (Mesa's
+                // finish applies to the current context).
+                H::with(|g| {
+                    let i = g.current.and_then(|id| g.window_index(id))?;
+                    let Glut { backend, windows, .. } = g;
+                    backend.gl(&mut windows[i].context).finish();
+                    Some(())
+                });
+                answer(start.elapsed().as_nanos().to_string());
+            }
+            (Some("image"), Some(path)) => {
+                let frame = H::with(|g| {
+                    let Glut { backend, windows, .. } = g;
+                    let w = windows.first_mut()?;
+                    Some((backend.read_frame(&mut w.context), w.size))
+                })
+                .flatten();
+                let Some((rgba, (w, h))) = frame else { break };
+                if let Err(e) = std::fs::write(path, rgba) {
+                    eprintln!("gerel: cannot write {path}: {e}");
+                    break;
+                }
+                answer(format!("{w} {h}"));
+            }
+            _ => break,
+        }
+        if loop_done::<H>() {
+            break;
+        }
     }
 }
 

@@ -10,6 +10,7 @@
 //! `cargo run --release --bin gerel-bench [-- --frames N] [--warmup N] [--scenes a,b] [--startup RUNS] [--out DIR]`
 
 mod plot;
+mod programs;
 mod scenes;
 mod startup;
 
@@ -169,6 +170,120 @@ fn analytic_error(ours: &[u8], exact: &[[f64; 3]]) -> (f64, f64) {
     ((sq / (exact.len() * 3).max(1) as f64).sqrt(), max)
 }
 
+/// `--scenes` names a scene whole, or by a prefix ending in `*` (`ladder_*`).
+fn selects(pattern: &str, name: &str) -> bool {
+    pattern.strip_suffix('*').map_or(pattern == name, |prefix| name.starts_with(prefix))
+}
+
+/// Frame times (ms) of each renderer: warm-up, then `frames` rounds of one
+/// frame per renderer in turn (A B C D A B C D …).
+fn interleaved(frame: &mut [Box<dyn FnMut() -> f64 + '_>], o: &Options) -> Vec<Vec<f64>> {
+    for _ in 0..o.warmup {
+        frame.iter_mut().for_each(|f| {
+            f();
+        });
+    }
+    let mut times = vec![Vec::new(); frame.len()];
+    for _ in 0..o.frames {
+        for (f, t) in frame.iter_mut().zip(&mut times) {
+            t.push(f());
+        }
+    }
+    times
+}
+
+/// The table being written and the plot's points.
+#[derive(Default)]
+struct Report {
+    table: String,
+    points: Vec<plot::Point>,
+}
+
+impl Report {
+    /// One row per renderer for a scene: times (ms, one list per renderer, in
+    /// [`RENDERERS`] order), their final images, the exact image if any.
+    fn rows(
+        &mut self,
+        scene: &'static str,
+        size: (usize, usize),
+        mut times: Vec<Vec<f64>>,
+        images: &[Vec<u8>],
+        exact: Option<&[[f64; 3]]>,
+    ) {
+        if self.table.is_empty() {
+            self.table = "| scene | renderer | ms/frame median [min–max] | ratio to llvmpipe | pixels differing from llvmpipe \
+                          | max diff | PSNR dB | RMSE vs exact | max err vs exact |\n|---|---|---|---|---|---|---|---|---|\n"
+                .into();
+        }
+        let medians: Vec<(f64, f64, f64)> = times.iter_mut().map(|t| summary(t)).collect();
+        let llvmpipe = medians[1].0;
+        for (i, r) in RENDERERS.iter().enumerate() {
+            let (median, min, max) = medians[i];
+            let (differing, max_diff, psnr) = error(&images[i], &images[1]);
+            let ratio = llvmpipe / median;
+            let ratio = if i == 1 {
+                "1".to_string()
+            } else {
+                format!("{ratio:.2}× {}", if ratio >= 1.0 { "faster" } else { "slower" })
+            };
+            let (rmse, max_err) = match exact {
+                Some(e) => {
+                    let (rmse, max_err) = analytic_error(&images[i], e);
+                    self.points.push(plot::Point { scene, renderer: r.name, ms: median, rmse });
+                    (format!("{rmse:.3}"), format!("{max_err:.1}"))
+                }
+                None => ("–".into(), "–".into()),
+            };
+            let row = format!(
+                "| {scene} {}×{} | {} | {median:.3} [{min:.3}–{max:.3}] | {ratio} | {differing} | {max_diff} | {psnr:.1} | {rmse} | {max_err} |\n",
+                size.0, size.1, r.name
+            );
+            print!("{row}");
+            self.table += &row;
+        }
+    }
+}
+
+/// A lecture program's frames on every renderer, interleaved, each renderer
+/// its own process of the program; the rows are named `<program>.c`.
+fn measure_program(program: &programs::Program, dir: &std::path::Path, o: &Options, report: &mut Report) {
+    let mut running = Vec::new();
+    for r in RENDERERS {
+        let exe = if r.mesa { &program.mesa } else { &program.gerel };
+        match programs::Running::start(exe, dir, r.env) {
+            Some(p) => running.push(p),
+            None => return eprintln!("gerel-bench: cannot start {}; skipped", exe.display()),
+        }
+    }
+    let failed = std::cell::Cell::new(false);
+    let mut frames: Vec<Box<dyn FnMut() -> f64 + '_>> = Vec::new();
+    for p in running.iter_mut() {
+        let failed = &failed;
+        frames.push(Box::new(move || {
+            p.frame().unwrap_or_else(|| {
+                failed.set(true);
+                f64::NAN
+            })
+        }));
+    }
+    let times = interleaved(&mut frames, o);
+    drop(frames);
+    let mut images = Vec::new();
+    let mut size = (0, 0);
+    for (p, r) in running.iter_mut().zip(RENDERERS) {
+        let path = dir.join(format!("{}.{}.rgba", program.name, r.name.replace(' ', "_")));
+        match p.image(&path) {
+            Some((rgba, s)) if !failed.get() => {
+                images.push(rgba);
+                size = s;
+            }
+            _ => return eprintln!("gerel-bench: {} ended early on {}; skipped", program.name, r.name),
+        }
+    }
+    let name: &'static str = format!("{}.c", program.name).leak();
+    report.rows(name, size, times, &images, None);
+}
+
 struct Options {
     frames: usize,
     warmup: usize,
@@ -211,7 +326,7 @@ fn main() {
     let o = options();
     let scenes: Vec<scenes::Scene> = scenes::all()
         .into_iter()
-        .filter(|s| o.scenes.as_ref().is_none_or(|names| names.iter().any(|n| n == s.name)))
+        .filter(|s| o.scenes.as_ref().is_none_or(|names| names.iter().any(|n| selects(n, s.name))))
         .collect();
     let dir = o.out.clone();
     std::fs::create_dir_all(&dir).expect("the output directory");
@@ -220,24 +335,14 @@ fn main() {
     let startup = if o.startup_runs > 0 { startup::section(&dir, o.startup_runs) } else { None };
     let mut workers: Vec<Worker> = RENDERERS.iter().map(Worker::start).collect();
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let mut table = String::from(
-        "| scene | renderer | ms/frame median [min–max] | ratio to llvmpipe | pixels differing from llvmpipe | max diff | PSNR dB | RMSE vs exact | max err vs exact |\n\
-         |---|---|---|---|---|---|---|---|---|\n",
-    );
-    let mut points = Vec::new();
+    let mut report = Report::default();
     for scene in &scenes {
-        let ask_frame = |w: &mut Worker| w.ask(&format!("frame {}", scene.name)).parse::<f64>().expect("ns") / 1e6;
-        for _ in 0..o.warmup {
-            workers.iter_mut().for_each(|w| {
-                ask_frame(w);
-            });
+        let mut frames: Vec<Box<dyn FnMut() -> f64 + '_>> = Vec::new();
+        for w in workers.iter_mut() {
+            frames.push(Box::new(move || w.ask(&format!("frame {}", scene.name)).parse::<f64>().expect("ns") / 1e6));
         }
-        let mut times = vec![Vec::new(); workers.len()];
-        for _ in 0..o.frames {
-            for (w, t) in workers.iter_mut().zip(&mut times) {
-                t.push(ask_frame(w));
-            }
-        }
+        let times = interleaved(&mut frames, &o);
+        drop(frames);
         let images: Vec<Vec<u8>> = workers
             .iter_mut()
             .zip(RENDERERS)
@@ -247,34 +352,16 @@ fn main() {
                 std::fs::read(&path).expect("worker image")
             })
             .collect();
-        let medians: Vec<(f64, f64, f64)> = times.iter_mut().map(|t| summary(t)).collect();
         let exact = scene.ideal_sphere.then(|| scenes::analytic_sphere(scene.size));
-        let llvmpipe = medians[1].0;
-        for (i, r) in RENDERERS.iter().enumerate() {
-            let (median, min, max) = medians[i];
-            let (differing, max_diff, psnr) = error(&images[i], &images[1]);
-            let ratio = llvmpipe / median;
-            let ratio = if i == 1 {
-                "1".to_string()
-            } else {
-                format!("{ratio:.2}× {}", if ratio >= 1.0 { "faster" } else { "slower" })
-            };
-            let (rmse, max_err) = match &exact {
-                Some(e) => {
-                    let (rmse, max_err) = analytic_error(&images[i], e);
-                    points.push(plot::Point { scene: scene.name, renderer: r.name, ms: median, rmse });
-                    (format!("{rmse:.3}"), format!("{max_err:.1}"))
-                }
-                None => ("–".into(), "–".into()),
-            };
-            let row = format!(
-                "| {} {}×{} | {} | {median:.3} [{min:.3}–{max:.3}] | {ratio} | {differing} | {max_diff} | {psnr:.1} | {rmse} | {max_err} |\n",
-                scene.name, scene.size.0, scene.size.1, r.name
-            );
-            print!("{row}");
-            table += &row;
-        }
+        report.rows(scene.name, scene.size, times, &images, exact.as_deref());
     }
+    drop(workers);
+    let wanted =
+        |stem: &str| o.scenes.as_ref().is_none_or(|names| names.iter().any(|n| selects(n, &format!("{stem}.c"))));
+    for program in programs::build(&dir, &wanted) {
+        measure_program(&program, &dir, &o, &mut report);
+    }
+    let Report { table, points } = report;
     let header = format!(
         "# gerel against Mesa 22.3.6 OSMesa\n\n{} frames per scene and renderer after {} warm-up, interleaved; \
          {threads} CPU threads available; gerel single-threaded.\n\n",

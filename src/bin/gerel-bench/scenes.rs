@@ -153,6 +153,114 @@ fn all_lights(gl: &mut dyn Gl, size: (usize, usize)) {
     gl.finish();
 }
 
+/// The feature ladder: the lecture's sphere (20×16, 500×500) with one more
+/// feature switched on at each rung, so the table shows what each costs when
+/// on — and, by the rungs below it, that it costs nothing when off.
+pub const LADDER: &[&str] = &[
+    "ladder_00_unlit",
+    "ladder_01_depth",
+    "ladder_02_diffuse",
+    "ladder_03_specular",
+    "ladder_04_positional",
+    "ladder_05_attenuation",
+    "ladder_06_spot",
+    "ladder_07_local_viewer",
+    "ladder_08_two_side",
+    "ladder_09_second_light",
+    "ladder_10_fog",
+    "ladder_11_texture",
+    "ladder_12_blend",
+    "ladder_13_alpha_test",
+    "ladder_14_stencil",
+    "ladder_15_polygon_offset",
+    "ladder_16_clip_plane",
+];
+
+/// Rung `N` of [`LADDER`]: every feature of rungs 1..=N on.
+fn ladder<const N: usize>(gl: &mut dyn Gl, size: (usize, usize)) {
+    let on = |rung: usize| N >= rung;
+    lecture_ortho(gl, size);
+    gl.clear_color(0.0, 0.0, 0.0, 0.0);
+    gl.shade_model(ShadeModel::Smooth);
+    gl.color4(0.9, 0.8, 0.7, 0.75);
+    if on(1) {
+        gl.enable(Capability::DepthTest);
+    }
+    if on(2) {
+        gl.enable(Capability::Lighting);
+        gl.enable(Capability::Light(0));
+        gl.material(Face::FrontAndBack, MaterialParam::Diffuse, &[0.8, 0.8, 0.8, 0.75]);
+        let specular = if on(3) { [1.0, 1.0, 1.0, 1.0] } else { [0.0, 0.0, 0.0, 1.0] };
+        gl.material(Face::FrontAndBack, MaterialParam::Specular, &specular);
+        gl.material(Face::FrontAndBack, MaterialParam::Shininess, &[50.0]);
+        let w = if on(4) { 1.0 } else { 0.0 };
+        gl.light(0, LightParam::Position, &[1.0, 1.0, 3.0, w]);
+    }
+    if on(5) {
+        gl.light(0, LightParam::LinearAttenuation, &[0.1]);
+    }
+    if on(6) {
+        gl.light(0, LightParam::SpotDirection, &[-0.3, -0.3, -1.0]);
+        gl.light(0, LightParam::SpotCutoff, &[60.0]);
+        gl.light(0, LightParam::SpotExponent, &[4.0]);
+    }
+    if on(7) {
+        gl.light_model(LightModelParam::LocalViewer, &[1.0]);
+    }
+    if on(8) {
+        gl.light_model(LightModelParam::TwoSide, &[1.0]);
+    }
+    if on(9) {
+        gl.enable(Capability::Light(1));
+        gl.light(1, LightParam::Position, &[-1.0, 0.5, 1.0, 0.0]);
+        gl.light(1, LightParam::Diffuse, &[0.2, 0.3, 0.6, 1.0]);
+    }
+    if on(10) {
+        gl.enable(Capability::Fog);
+        gl.fog(GL_FOG_MODE, &[GL_LINEAR as f32]);
+        gl.fog(GL_FOG_START, &[-1.0]);
+        gl.fog(GL_FOG_END, &[3.0]);
+        gl.fog(GL_FOG_COLOR, &[0.1, 0.1, 0.2, 1.0]);
+    }
+    if on(11) {
+        // An 8×8 texture, uploaded each frame (256 bytes), texgen'd object-linear.
+        gl.bind_texture(GL_TEXTURE_2D, 1);
+        let data: Vec<u8> = (0..64).flat_map(|k| [(k * 37 % 256) as u8, (k * 91 % 256) as u8, 200, 160]).collect();
+        gl.tex_image_2d(GL_TEXTURE_2D, 0, GL_RGBA as i32, 8, 8, GL_RGBA, GL_UNSIGNED_BYTE, &data);
+        gl.tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &[GL_LINEAR as f32]);
+        gl.tex_gen(GL_S, GL_TEXTURE_GEN_MODE, &[GL_OBJECT_LINEAR as f32]);
+        gl.tex_gen(GL_T, GL_TEXTURE_GEN_MODE, &[GL_OBJECT_LINEAR as f32]);
+        gl.enable(Capability::TexGen(0));
+        gl.enable(Capability::TexGen(1));
+        gl.enable(Capability::Texture(0));
+    }
+    if on(12) {
+        gl.enable(Capability::Blend);
+        gl.blend_func(BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha);
+    }
+    if on(13) {
+        gl.enable(Capability::AlphaTest);
+        gl.alpha_func(CompareFunc::Greater, 0.1);
+    }
+    if on(14) {
+        gl.enable(Capability::StencilTest);
+        gl.stencil_func(CompareFunc::Always, 1, 0xff);
+        gl.stencil_op(StencilAction::Keep, StencilAction::Keep, StencilAction::Incr);
+    }
+    if on(15) {
+        gl.enable(Capability::PolygonOffset(0));
+        gl.polygon_offset(1.0, 1.0);
+    }
+    if on(16) {
+        // A plane the sphere lies inside: the test runs, nothing is cut.
+        gl.clip_plane(0, [1.0, 0.0, 0.0, 2.0]);
+        gl.enable(Capability::ClipPlane(0));
+    }
+    gl.clear(CLEAR | GL_STENCIL_BUFFER_BIT);
+    solid_sphere(gl, 1.0, 20, 16);
+    gl.finish();
+}
+
 /// The tessellations of the sweep (slices × stacks), coarse to fine.
 pub const SWEEP: &[&str] = &["sweep_8x6", "sweep_16x12", "sweep_32x24", "sweep_64x48", "sweep_128x96", "sweep_256x192"];
 
@@ -175,6 +283,23 @@ pub fn all() -> Vec<Scene> {
         scene(SWEEP[3], (500, 500), lit_sphere::<64, 48>, true),
         scene(SWEEP[4], (500, 500), lit_sphere::<128, 96>, true),
         scene(SWEEP[5], (500, 500), lit_sphere::<256, 192>, true),
+        scene(LADDER[0], (500, 500), ladder::<0>, false),
+        scene(LADDER[1], (500, 500), ladder::<1>, false),
+        scene(LADDER[2], (500, 500), ladder::<2>, false),
+        scene(LADDER[3], (500, 500), ladder::<3>, false),
+        scene(LADDER[4], (500, 500), ladder::<4>, false),
+        scene(LADDER[5], (500, 500), ladder::<5>, false),
+        scene(LADDER[6], (500, 500), ladder::<6>, false),
+        scene(LADDER[7], (500, 500), ladder::<7>, false),
+        scene(LADDER[8], (500, 500), ladder::<8>, false),
+        scene(LADDER[9], (500, 500), ladder::<9>, false),
+        scene(LADDER[10], (500, 500), ladder::<10>, false),
+        scene(LADDER[11], (500, 500), ladder::<11>, false),
+        scene(LADDER[12], (500, 500), ladder::<12>, false),
+        scene(LADDER[13], (500, 500), ladder::<13>, false),
+        scene(LADDER[14], (500, 500), ladder::<14>, false),
+        scene(LADDER[15], (500, 500), ladder::<15>, false),
+        scene(LADDER[16], (500, 500), ladder::<16>, false),
     ]
 }
 

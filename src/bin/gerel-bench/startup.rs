@@ -18,54 +18,12 @@ struct Build {
     driver: Option<&'static str>,
 }
 
-fn cc(args: &[&str]) -> bool {
-    Command::new("cc").args(args).status().is_ok_and(|s| s.success())
-}
-
-/// Build both programs into `out`; `None` (with a line on stderr) if the tools are missing.
+/// Both builds of light.c in `out`; `None` (with a line on stderr) if the tools are missing.
 fn builds(out: &Path) -> Option<Vec<Build>> {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let lib = std::env::current_exe().ok()?.parent()?.to_path_buf();
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let release = lib.file_name().is_some_and(|n| n == "release");
-    // One cargo run per package: built together, gerel's features would be
-    // unified into the reference GLUT (which must not export gl*).
-    for package in ["gerel", "gerel-refglut"] {
-        let mut build = Command::new(&cargo);
-        build.args(["build", "-p", package, "--lib", "--manifest-path"]).arg(root.join("Cargo.toml"));
-        if release {
-            build.arg("--release");
-        }
-        if !build.status().is_ok_and(|s| s.success()) {
-            eprintln!("startup: cannot build {package}; skipped");
-            return None;
-        }
-    }
-    let src = root.join("c_examples/light.c");
-    let (src, inc) = (src.to_str()?, format!("-I{}", root.join("include").display()));
-    let (libdir, rpath) = (format!("-L{}", lib.display()), format!("-Wl,-rpath,{}", lib.display()));
-    let gerel = out.join("light-gerel");
-    let mesa = out.join("light-mesa");
-    let ok = cc(&[src, &inc, "-o", gerel.to_str()?, &libdir, "-lgerel", "-lm", &rpath])
-        && cc(&[
-            src,
-            &inc,
-            "-o",
-            mesa.to_str()?,
-            &libdir,
-            "-l:libGLU.so.1",
-            "-lgerel_refglut",
-            "-l:libOSMesa.so.8",
-            "-lm",
-            &rpath,
-        ]);
-    if !ok {
-        eprintln!("startup: cannot compile light.c (cc, libGLU, libOSMesa); skipped");
-        return None;
-    }
+    let light = crate::programs::build(out, &|stem| stem == "light").pop()?;
     Some(vec![
-        Build { name: "gerel", exe: gerel, driver: None },
-        Build { name: "Mesa llvmpipe", exe: mesa, driver: Some("llvmpipe") },
+        Build { name: "gerel", exe: light.gerel, driver: None },
+        Build { name: "Mesa llvmpipe", exe: light.mesa, driver: Some("llvmpipe") },
     ])
 }
 
