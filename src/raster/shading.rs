@@ -139,20 +139,29 @@ impl<'a> FragmentPlanes<'a> {
                         // The quad's top-left pixel and its right and lower neighbours.
                         let (qx, qy) = ((px & !1) as f32, (py & !1) as f32);
                         let diff = |a: [f32; 3], b: [f32; 3]| [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
-                        let at = |x: f32, y: f32| self.coord::<FUSED>(k, x, y);
                         let d = if u.sampler.target == crate::texture::Target::CubeMap {
                             // Mipmapped cube maps take a level per pixel (llvmpipe):
                             // the derivatives along the pixel's own row and column of
                             // the quad (lp_build_ddx/ddy), divided on its own face.
                             // The pixel is one end of each difference.
                             let here = coords[k];
-                            let row = if px & 1 == 0 { diff(here, at(qx + 1.0, fy)) } else { diff(at(qx, fy), here) };
-                            let column =
-                                if py & 1 == 0 { diff(here, at(fx, qy + 1.0)) } else { diff(at(fx, qy), here) };
+                            let row = if px & 1 == 0 {
+                                diff(here, self.coord::<FUSED>(k, qx + 1.0, fy))
+                            } else {
+                                diff(self.coord::<FUSED>(k, qx, fy), here)
+                            };
+                            let column = if py & 1 == 0 {
+                                diff(here, self.coord::<FUSED>(k, fx, qy + 1.0))
+                            } else {
+                                diff(self.coord::<FUSED>(k, fx, qy), here)
+                            };
                             crate::texture::sample::Sampler::cube_derivatives(here, [row, column])
                         } else {
-                            let c00 = at(qx, qy);
-                            [diff(c00, at(qx + 1.0, qy)), diff(c00, at(qx, qy + 1.0))]
+                            let c00 = self.coord::<FUSED>(k, qx, qy);
+                            [
+                                diff(c00, self.coord::<FUSED>(k, qx + 1.0, qy)),
+                                diff(c00, self.coord::<FUSED>(k, qx, qy + 1.0)),
+                            ]
                         };
                         lods[k] = Some(u.sampler.lod(d));
                     }

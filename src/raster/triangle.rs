@@ -144,30 +144,10 @@ fn draw_triangle_any<const FUSED: bool>(
         Edge::new(xs[2], ys[2], xs[0], ys[0]),
     ];
     let width = (x1 - x0) as i64;
-    // The covered run of a row. Narrow boxes (most triangles of a dense mesh)
-    // test their few pixels; wide ones solve each edge with one division.
-    let run = |py: i32| -> (i64, i64) {
-        if width < 8 {
-            let mut e = edges.map(|ed| ed.at(x0 as i64, py as i64));
-            let steps = edges.map(|ed| ed.dcdx << FIXED_ORDER);
-            let (mut lo, mut hi) = (width + 1, width);
-            for k in 0..=width {
-                if e[0] > 0 && e[1] > 0 && e[2] > 0 {
-                    lo = lo.min(k);
-                    hi = k;
-                }
-                for j in 0..3 {
-                    e[j] -= steps[j];
-                }
-            }
-            return (lo, hi);
-        }
-        let (mut lo, mut hi) = (0, width);
-        for ed in &edges {
-            (lo, hi) = ed.inside_span(x0 as i64, py as i64, lo, hi);
-        }
-        (lo, hi)
-    };
+    let run = |py: i32| covered_run(&edges, x0, width, py);
+    // The per-pixel closures below are inlined (#[inline(always)]) so they
+    // are compiled with draw_triangle_fma's target features: outlined, each
+    // fused multiply-add in them was a call to a software `fmaf`.
     // Most triangles of a finely tessellated mesh cover no pixel centre:
     // find that out before any attribute plane is set up.
     let Some((first_row, first_run)) = (y0..=y1).map(|py| (py, run(py))).find(|&(_, (lo, hi))| lo <= hi) else {
@@ -220,9 +200,48 @@ fn draw_triangle_any<const FUSED: bool>(
             let (i, fx) = (row + px as usize, px as f32);
             let z = z.at_with::<FUSED>(fx, fy) + z_offset;
             match &texcoords {
-                Some(tc) => ops.shade(fb, i, z, || tc.shade::<FUSED>(&colors, px, py as i64)),
-                None => ops.shade(fb, i, z, || colors.at::<FUSED>(fx, fy)),
+                Some(tc) => ops.shade(
+                    fb,
+                    i,
+                    z,
+                    #[inline(always)]
+                    || tc.shade::<FUSED>(&colors, px, py as i64),
+                ),
+                None => ops.shade(
+                    fb,
+                    i,
+                    z,
+                    #[inline(always)]
+                    || colors.at::<FUSED>(fx, fy),
+                ),
             }
         }
     }
+}
+
+/// The covered run `lo..=hi` (offsets from `x0`) of row `py` in a bounding box
+/// `width + 1` pixels wide. Narrow boxes (most triangles of a dense mesh)
+/// test their few pixels; wide ones solve each edge with one division.
+#[inline(always)]
+fn covered_run(edges: &[Edge; 3], x0: i32, width: i64, py: i32) -> (i64, i64) {
+    if width < 8 {
+        let mut e = edges.map(|ed| ed.at(x0 as i64, py as i64));
+        let steps = edges.map(|ed| ed.dcdx << FIXED_ORDER);
+        let (mut lo, mut hi) = (width + 1, width);
+        for k in 0..=width {
+            if e[0] > 0 && e[1] > 0 && e[2] > 0 {
+                lo = lo.min(k);
+                hi = k;
+            }
+            for j in 0..3 {
+                e[j] -= steps[j];
+            }
+        }
+        return (lo, hi);
+    }
+    let (mut lo, mut hi) = (0, width);
+    for ed in edges {
+        (lo, hi) = ed.inside_span(x0 as i64, py as i64, lo, hi);
+    }
+    (lo, hi)
 }
