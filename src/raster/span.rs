@@ -30,18 +30,7 @@ impl WideOps {
             && ops.color_mask == [true; 4]
             && !ops.add_secondary
             && ops.polygon_stipple.is_none();
-        (simple && host_has_avx2_fma()).then_some(WideOps { depth: ops.depth })
-    }
-}
-
-fn host_has_avx2_fma() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        false
+        (simple && crate::tnl::lanes::host_has_avx2_fma()).then_some(WideOps { depth: ops.depth })
     }
 }
 

@@ -3,6 +3,7 @@
 //! `N·L <= 0` test, `pow` through gallivm's polynomials, Mesa's choice of object
 //! or eye space, its accumulation order and the per-vertex clamp.
 
+use super::lanes::{self, Lane, each, splat};
 use super::mathfn::{pow, rsq};
 use crate::state::lighting::{Light, Lighting, MAX_LIGHTS, Material};
 use crate::state::matrix::{M4, Matrix, transform_point};
@@ -13,7 +14,7 @@ type V4 = [f32; 4];
 /// `DP3` of the vertex program as llvmpipe runs it: NIR scalarizes the dot
 /// product from the last channel down, so the sum is `(z·z' + y·y') + x·x'`.
 #[inline(always)]
-pub(crate) fn dot3(a: &[f32], b: &[f32]) -> f32 {
+pub(crate) fn dot3<L: Lane>(a: &[L], b: &[L]) -> L {
     (a[2] * b[2] + a[1] * b[1]) + a[0] * b[0]
 }
 
@@ -36,7 +37,7 @@ fn normalize_state(v: V3) -> V3 {
 
 /// ARB `DP3; RSQ; MUL` normalization as the vertex program does it.
 #[inline(always)]
-pub(crate) fn normalize_prog(v: V3) -> V3 {
+pub(crate) fn normalize_prog<L: Lane>(v: [L; 3]) -> [L; 3] {
     let r = rsq(dot3(&v, &v));
     [v[0] * r, v[1] * r, v[2] * r]
 }
@@ -94,17 +95,17 @@ pub struct LightingSetup {
     materials_vary: bool,
 }
 
-/// Lit colours of one vertex (clamped to [0, 1]).
+/// Lit colours of one vertex, or of a batch's lanes (clamped to [0, 1]).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct LitColors {
+pub struct LitColors<L = f32> {
     /// Front primary colour.
-    pub front: V4,
+    pub front: [L; 4],
     /// Front secondary (specular) colour when separate; else zero.
-    pub front_spec: V4,
+    pub front_spec: [L; 4],
     /// Back primary colour (two-sided lighting).
-    pub back: V4,
+    pub back: [L; 4],
     /// Back secondary colour.
-    pub back_spec: V4,
+    pub back_spec: [L; 4],
 }
 
 fn light_products(l: &Light, m: &Material) -> [V4; 3] {
@@ -256,25 +257,52 @@ impl LightingSetup {
 
     /// The normal as the lighting equation sees it.
     #[inline(always)]
-    pub fn prepare_normal(&self, n: V3) -> V3 {
+    pub fn prepare_normal<L: Lane>(&self, n: [L; 3]) -> [L; 3] {
         let n = if self.eye_space {
-            let m = &self.normal_matrix;
+            let m: [L; 16] = splat(self.normal_matrix);
             [dot3(&n, &m[0..3]), dot3(&n, &m[4..7]), dot3(&n, &m[8..11])]
         } else {
             n
         };
         match self.normal_path {
             NormalPath::Raw => n,
-            NormalPath::Scaled(s) => [n[0] * s, n[1] * s, n[2] * s],
+            NormalPath::Scaled(s) => lanes::map(n, |c| c * L::splat(s)),
             NormalPath::Normalized => normalize_prog(n),
         }
+    }
+
+    /// Whether a batch's vertices can be lit in lanes ([`LightingSetup::shade_lanes`]):
+    /// their materials are the batch's, not their colours or their own.
+    pub fn lanes_allowed(&self) -> bool {
+        !self.materials_vary && self.tracked == Tracked::default()
+    }
+
+    /// Light a batch's lanes (each lane a vertex; see [`super::lanes`]) under
+    /// `materials`, which neither vary nor follow the colour
+    /// ([`LightingSetup::lanes_allowed`]).
+    #[inline(always)]
+    pub fn shade_lanes<L: Lane>(&self, normal: [L; 3], eye: [L; 4], materials: &[Material; 2]) -> LitColors<L> {
+        let eye_hat = self.eye_hat(eye);
+        let zero = [L::splat(0.0); 4];
+        let mut out = LitColors { front: zero, front_spec: zero, back: zero, back_spec: zero };
+        (out.front, out.front_spec) = self.shade_side(0, normal, eye, eye_hat, &materials[0], false);
+        if self.two_side {
+            (out.back, out.back_spec) = self.shade_side(1, normal, eye, eye_hat, &materials[1], false);
+        }
+        out
+    }
+
+    /// The normalized eye position, when the viewer is local.
+    #[inline(always)]
+    fn eye_hat<L: Lane>(&self, eye: [L; 4]) -> [L; 3] {
+        if self.local_viewer { normalize_prog([eye[0], eye[1], eye[2]]) } else { [L::splat(0.0); 3] }
     }
 
     /// Light one vertex. `eye` is its eye-space position (when needed), `color` its
     /// colour (for colour material), `materials` the materials current at the vertex.
     #[inline(always)]
     pub fn shade(&self, normal: V3, eye: V4, color: V4, materials: &[Material; 2], out: &mut LitColors) {
-        let eye_hat = if self.local_viewer { normalize_prog([eye[0], eye[1], eye[2]]) } else { [0.0; 3] };
+        let eye_hat = self.eye_hat(eye);
         let sides: &[usize] = if self.two_side { &[0, 1] } else { &[0] };
         for &side in sides {
             let mut mat = materials[side];
@@ -300,25 +328,34 @@ impl LightingSetup {
     }
 
     #[inline(always)]
-    fn shade_side(&self, side: usize, normal: V3, eye: V4, eye_hat: V3, mat: &Material, varying: bool) -> (V4, V4) {
+    fn shade_side<L: Lane>(
+        &self,
+        side: usize,
+        normal: [L; 3],
+        eye: [L; 4],
+        eye_hat: [L; 3],
+        mat: &Material,
+        varying: bool,
+    ) -> ([L; 4], [L; 4]) {
+        let (zero, one) = (L::splat(0.0), L::splat(1.0));
         // Scene colour: emission + model ambient × material ambient; alpha = diffuse alpha.
-        let mut col0: V4 = std::array::from_fn(|c| self.model_ambient[c] * mat.ambient[c] + mat.emission[c]);
-        col0[3] = mat.diffuse[3];
+        let mut col0: [L; 4] = each(|c| L::splat(self.model_ambient[c] * mat.ambient[c] + mat.emission[c]));
+        col0[3] = L::splat(mat.diffuse[3]);
         let alpha = col0[3];
-        let mut col1 = [0.0, 0.0, 0.0, 1.0];
+        let mut col1 = [zero, zero, zero, one];
         // Back faces light with the negated normal (LIT on negated dots).
-        let sign = if side == 0 { 1.0 } else { -1.0 };
+        let sign = L::splat(if side == 0 { 1.0 } else { -1.0 });
         let n_lights = self.lights.len();
         for (index, l) in self.lights.iter().enumerate() {
             let last = index + 1 == n_lights;
-            let mut len_sq = 0.0;
-            let vp: V3 = if l.positional {
-                let v = [l.position[0] - eye[0], l.position[1] - eye[1], l.position[2] - eye[2]];
+            let mut len_sq = zero;
+            let vp: [L; 3] = if l.positional {
+                let v: [L; 3] = each(|c| L::splat(l.position[c]) - eye[c]);
                 len_sq = dot3(&v, &v);
                 let inv_len = rsq(len_sq);
-                [v[0] * inv_len, v[1] * inv_len, v[2] * inv_len]
+                lanes::map(v, |c| c * inv_len)
             } else {
-                [l.position[0], l.position[1], l.position[2]]
+                each(|c| L::splat(l.position[c]))
             };
             let att = self.attenuation(l, vp, len_sq);
             let products = if varying { light_products(&l.light, mat) } else { l.products[side] };
@@ -328,62 +365,63 @@ impl LightingSetup {
                 (d, d, d)
             } else {
                 let half = self.half_vector(l, vp, eye_hat);
-                (sign * dot3(&normal, &vp), sign * dot3(&normal, &half), mat.shininess)
+                (sign * dot3(&normal, &vp), sign * dot3(&normal, &half), L::splat(mat.shininess))
             };
             let (lit_y, lit_z) = if att.is_some() || !self.shininess_zero {
                 // LIT (used whenever there is attenuation, even for shininess 0).
-                let z = if 0.0 >= nl { 0.0 } else { pow(nh.max(0.0), exponent.clamp(-128.0, 128.0)) };
-                (nl.max(0.0), z)
+                let z = L::select(zero.ge(nl), zero, pow(nh.max(zero), exponent.clamp(-128.0, 128.0)));
+                (nl.max(zero), z)
             } else {
                 // emit_degenerate_lit: full specular wherever N·L > 0.
-                (nl.max(0.0), if 0.0 < nl { 1.0 } else { 0.0 })
+                (nl.max(zero), L::select(nl.gt(zero), one, zero))
             };
             let (lit_x, lit_y, lit_z) = match att {
                 Some(a) => (Some(a), lit_y * a, lit_z * a),
                 None => (None, lit_y, lit_z),
             };
-            let [ambient, diffuse, specular] = products;
+            let [ambient, diffuse, specular] = lanes::map(products, splat::<L, 4>);
             // Intermediate lights accumulate all four channels; the last writes rgb only.
             let channels = if last { 3 } else { 4 };
             // Each MAD is a product then one addition (NIR lowers ffma), so
-            // `acc += a * b` computes exactly what the program does.
+            // `acc + a * b` computes exactly what the program does.
             for c in 0..channels {
-                col0[c] += match lit_x {
-                    Some(a) => a * ambient[c],
-                    None => ambient[c],
-                };
-                col0[c] += lit_y * diffuse[c];
+                col0[c] = col0[c]
+                    + match lit_x {
+                        Some(a) => a * ambient[c],
+                        None => ambient[c],
+                    };
+                col0[c] = col0[c] + lit_y * diffuse[c];
                 if self.separate_specular {
-                    col1[c] += lit_z * specular[c];
+                    col1[c] = col1[c] + lit_z * specular[c];
                 } else {
-                    col0[c] += lit_z * specular[c];
+                    col0[c] = col0[c] + lit_z * specular[c];
                 }
             }
         }
         col0[3] = alpha;
-        col1[3] = 1.0;
-        (clamp4(col0), if self.separate_specular { clamp4(col1) } else { [0.0; 4] })
+        col1[3] = one;
+        (clamp4(col0), if self.separate_specular { clamp4(col1) } else { [zero; 4] })
     }
 
     #[inline(always)]
-    fn half_vector(&self, l: &LightSetup, vp: V3, eye_hat: V3) -> V3 {
+    fn half_vector<L: Lane>(&self, l: &LightSetup, vp: [L; 3], eye_hat: [L; 3]) -> [L; 3] {
         if self.local_viewer {
             normalize_prog([vp[0] - eye_hat[0], vp[1] - eye_hat[1], vp[2] - eye_hat[2]])
         } else if !l.positional {
-            l.half
+            splat(l.half)
         } else {
-            normalize_prog([vp[0], vp[1], vp[2] + 1.0])
+            normalize_prog([vp[0], vp[1], vp[2] + L::splat(1.0)])
         }
     }
 
     /// Spot × distance attenuation (Mesa's `calculate_light_attenuation`);
     /// `len_sq` is the squared distance to a positional light.
     #[inline(always)]
-    fn attenuation(&self, l: &LightSetup, vp: V3, len_sq: f32) -> Option<f32> {
+    fn attenuation<L: Lane>(&self, l: &LightSetup, vp: [L; 3], len_sq: L) -> Option<L> {
         let spot = l.spot.map(|(dir, cos_cutoff, exponent)| {
-            let s = dot3(&[-vp[0], -vp[1], -vp[2]], &dir);
-            let inside = if cos_cutoff < s { 1.0 } else { 0.0 };
-            inside * pow(s.abs(), exponent)
+            let s = dot3(&[-vp[0], -vp[1], -vp[2]], &splat(dir));
+            let inside = L::select(s.gt(L::splat(cos_cutoff)), L::splat(1.0), L::splat(0.0));
+            inside * pow(s.abs(), L::splat(exponent))
         });
         let distance = l.attenuation.map(|k| {
             // The program forms (1/d · d, d, d · d) from RSQ and RCP(RSQ). NIR
@@ -392,7 +430,7 @@ impl LightingSetup {
             let inv_d = rsq(len_sq);
             let d = len_sq.abs().sqrt();
             let terms = [inv_d * d, d, len_sq.abs()];
-            1.0 / dot3(&k, &terms)
+            L::splat(1.0) / dot3(&splat(k), &terms)
         });
         match (spot, distance) {
             (Some(s), Some(d)) => Some(d * s),
@@ -405,8 +443,8 @@ impl LightingSetup {
 
 /// Vertex colours are clamped to [0, 1] before interpolation.
 #[inline(always)]
-pub fn clamp4(c: V4) -> V4 {
-    c.map(|v| if v > 0.0 { v.min(1.0) } else { 0.0 })
+pub fn clamp4<L: Lane>(c: [L; 4]) -> [L; 4] {
+    lanes::map(c, |v| L::select(v.gt(L::splat(0.0)), v.min(L::splat(1.0)), L::splat(0.0)))
 }
 
 #[cfg(test)]
@@ -480,5 +518,57 @@ mod tests {
         assert!((out.front[0] - 0.04).abs() < 1e-6);
         setup.shade([0.0, 0.6, 0.8], [0.0; 4], [1.0; 4], &lighting.materials, &mut out);
         assert_eq!(out.front[0], 1.0);
+    }
+    #[test]
+    fn lanes_light_each_vertex_to_the_same_bits() {
+        use crate::tnl::lanes::{F32x8, LANES};
+        // Every combination of the features the lighting branches on.
+        for features in 0..128u32 {
+            let on = |bit: u32| features & (1 << bit) != 0;
+            let mut lighting = Lighting { enabled: true, ..Default::default() };
+            lighting.model.local_viewer = on(0);
+            lighting.model.two_side = on(1);
+            lighting.model.separate_specular = on(2);
+            lighting.materials[0].specular = [0.9, 0.8, 0.7, 1.0];
+            lighting.materials[1].diffuse = [0.3, 0.6, 0.2, 0.5];
+            lighting.materials[0].shininess = if on(3) { 0.0 } else { 37.5 };
+            for (i, light) in lighting.lights.iter_mut().take(2).enumerate() {
+                light.enabled = true;
+                light.specular = [1.0, 0.9, 0.8, 1.0];
+                light.eye_position = [1.0 - 2.0 * i as f32, 1.0, 2.0, if on(4) { 1.0 } else { 0.0 }];
+                if on(5) {
+                    light.spot_cutoff = 50.0;
+                    light.spot_exponent = 6.0;
+                    light.spot_direction = [-0.4, -0.3, -1.0];
+                }
+                if on(6) {
+                    light.attenuation = [1.0, 0.2, 0.05];
+                }
+            }
+            let mv = Matrix::identity();
+            let setup = LightingSetup::new(&lighting, &mv, true, false);
+            assert!(setup.lanes_allowed());
+            let mut seed = 12345u32 + features;
+            let mut next = || {
+                seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+                (seed >> 8) as f32 / (1u32 << 24) as f32 * 2.0 - 1.0
+            };
+            let normals: [[f32; 3]; LANES] = std::array::from_fn(|_| [next(), next(), next()]);
+            let eyes: [[f32; 4]; LANES] = std::array::from_fn(|_| [next(), next(), next() - 3.0, 1.0]);
+            let n = std::array::from_fn(|c| F32x8(normals.map(|v| v[c])));
+            let e = std::array::from_fn(|c| F32x8(eyes.map(|v| v[c])));
+            let wide = setup.shade_lanes(setup.prepare_normal(n), e, &lighting.materials);
+            for k in 0..LANES {
+                let mut one = LitColors::default();
+                setup.shade(setup.prepare_normal(normals[k]), eyes[k], [1.0; 4], &lighting.materials, &mut one);
+                let lane = |v: &[F32x8; 4]| v.map(|c| c.0[k].to_bits());
+                let bits = |v: &[f32; 4]| v.map(f32::to_bits);
+                assert_eq!(
+                    [lane(&wide.front), lane(&wide.front_spec), lane(&wide.back), lane(&wide.back_spec)],
+                    [bits(&one.front), bits(&one.front_spec), bits(&one.back), bits(&one.back_spec)],
+                    "features {features:#b}, vertex {k}"
+                );
+            }
+        }
     }
 }

@@ -4,6 +4,7 @@
 //! which LLVM fuses on a host with FMA. Specular highlights and spot falloff go
 //! through these, so gerel evaluates them the same way to get the same pixels.
 
+use super::lanes::Lane;
 use std::sync::OnceLock;
 
 /// Whether this CPU fuses `llvm.fmuladd` (llvmpipe JITs for the host CPU).
@@ -103,14 +104,15 @@ pub fn log2(x: f32) -> f32 {
 
 /// gallivm `lp_build_pow`: `0` when `x == 0`, else `exp2(log2(x) * y)`.
 #[inline(always)]
-pub fn pow(x: f32, y: f32) -> f32 {
-    if x == 0.0 { 0.0 } else { exp2(log2(x) * y) }
+pub fn pow<L: Lane>(x: L, y: L) -> L {
+    let zero = L::splat(0.0);
+    L::select(x.eq(zero), zero, (x.log2() * y).exp2())
 }
 
 /// `RSQ` of an ARB program as llvmpipe runs it: `1 / sqrt(|x|)`.
 #[inline(always)]
-pub fn rsq(x: f32) -> f32 {
-    1.0 / x.abs().sqrt()
+pub fn rsq<L: Lane>(x: L) -> L {
+    L::splat(1.0) / x.abs().sqrt()
 }
 
 #[cfg(test)]

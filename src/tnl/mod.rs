@@ -4,6 +4,7 @@
 
 pub mod assemble;
 pub mod clip;
+pub mod lanes;
 pub mod light;
 pub mod mathfn;
 pub mod texcoord;
@@ -23,6 +24,7 @@ use crate::state::lighting::Material;
 use crate::texture::Textures;
 use assemble::{Assembled, Route, assemble};
 use clip::{UserPlanes, WindowMap, clip_mask, clip_triangle};
+use lanes::{F32x8, LANES, each};
 use light::{LightingSetup, LitColors, clamp4};
 use mathfn::fmuladd;
 use texcoord::TexCoordStage;
@@ -443,42 +445,102 @@ fn vertex_stage_any(
         vs.clear();
         vs.reserve(batch.vertices.len());
     }
-    for v in &batch.vertices {
-        let clip = transform4(&mvp.m, &v.position);
-        let mut screen = ScreenVertex::default();
-        let eye = if need_eye { transform4(&mv.m, &v.position) } else { [0.0; 4] };
-        match &lighting {
-            Some(setup) => {
-                let normal = setup.prepare_normal(v.normal);
-                let materials = batch.materials.get(v.material as usize).unwrap_or(&state.lighting.materials);
-                setup.shade(normal, eye, v.color, materials, &mut lit);
-                screen.color = lit.front;
-                screen.spec = lit.front_spec;
-                screen.back = lit.back;
-                screen.back_spec = lit.back_spec;
-            }
-            None => screen.color = clamp4(v.color),
+    // Lighting eight vertices at a time where the host has AVX2 and the
+    // materials are the batch's (see lanes.rs: the same bits per vertex).
+    let lanes = lighting.as_ref().filter(|l| l.lanes_allowed() && lanes::host_has_avx2_fma());
+    let mut lit_lanes = [LitColors::default(); LANES];
+    for group in batch.vertices.chunks(LANES) {
+        let material = group[0].material;
+        let in_lanes = lanes.filter(|_| group.len() == LANES && group.iter().all(|v| v.material == material));
+        if let Some(setup) = in_lanes {
+            let materials = batch.materials.get(material as usize).unwrap_or(&state.lighting.materials);
+            // SAFETY: `lanes` exists only on a host with AVX2 and FMA.
+            unsafe { light_in_lanes(setup, &mv.m, group, materials, &mut lit_lanes) };
         }
-        let mut attr = 0;
-        if let Some(vs) = var.as_deref_mut() {
-            let mut varyings = Varyings::default();
-            if let Some(t) = tex {
-                t.compute(&v.position, &eye, v.normal, &v.texcoord, &mut varyings.tex, state.transform.normalize);
+        for (k, v) in group.iter().enumerate() {
+            let clip = transform4(&mvp.m, &v.position);
+            let mut screen = ScreenVertex::default();
+            let eye = if need_eye { transform4(&mv.m, &v.position) } else { [0.0; 4] };
+            match &lighting {
+                Some(setup) => {
+                    if in_lanes.is_some() {
+                        lit = lit_lanes[k];
+                    } else {
+                        let normal = setup.prepare_normal(v.normal);
+                        let materials = batch.materials.get(v.material as usize).unwrap_or(&state.lighting.materials);
+                        setup.shade(normal, eye, v.color, materials, &mut lit);
+                    }
+                    screen.color = lit.front;
+                    screen.spec = lit.front_spec;
+                    screen.back = lit.back;
+                    screen.back_spec = lit.back_spec;
+                }
+                None => screen.color = clamp4(v.color),
             }
-            if fog {
-                varyings.fog = if need_eye { eye[2] } else { texcoord::dp4(&v.position, &mv_row2) }.abs();
+            let mut attr = 0;
+            if let Some(vs) = var.as_deref_mut() {
+                let mut varyings = Varyings::default();
+                if let Some(t) = tex {
+                    t.compute(&v.position, &eye, v.normal, &v.texcoord, &mut varyings.tex, state.transform.normalize);
+                }
+                if fog {
+                    varyings.fog = if need_eye { eye[2] } else { texcoord::dp4(&v.position, &mv_row2) }.abs();
+                }
+                attr = vs.len() as u32;
+                vs.push(varyings);
             }
-            attr = vs.len() as u32;
-            vs.push(varyings);
+            // The JIT's viewport: x * (1/w), then fmuladd with scale and translate.
+            let oow = 1.0 / clip[3];
+            screen.x = fmuladd(clip[0] * oow, map.scale[0], map.translate[0]);
+            screen.y = fmuladd(clip[1] * oow, map.scale[1], map.translate[1]);
+            screen.z = fmuladd(clip[2] * oow, map.scale[2], map.translate[2]);
+            screen.oow = oow;
+            out.push(Vert { clip, mask: clip_mask(&clip, user), attr, screen, edge: v.edge_flag });
         }
-        // The JIT's viewport: x * (1/w), then fmuladd with scale and translate.
-        let oow = 1.0 / clip[3];
-        screen.x = fmuladd(clip[0] * oow, map.scale[0], map.translate[0]);
-        screen.y = fmuladd(clip[1] * oow, map.scale[1], map.translate[1]);
-        screen.z = fmuladd(clip[2] * oow, map.scale[2], map.translate[2]);
-        screen.oow = oow;
-        out.push(Vert { clip, mask: clip_mask(&clip, user), attr, screen, edge: v.edge_flag });
     }
+}
+
+/// Light eight vertices in lanes ([`LightingSetup::shade_lanes`]) into `out`.
+///
+/// # Safety
+/// The host has AVX2 and FMA ([`lanes::host_has_avx2_fma`]).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn light_in_lanes(
+    setup: &LightingSetup,
+    modelview: &[f32; 16],
+    group: &[VertexIn],
+    materials: &[Material; 2],
+    out: &mut [LitColors; LANES],
+) {
+    let normal = each(|c| F32x8(each(|k| group[k].normal[c])));
+    let eye = if setup.needs_eye_position() {
+        let eyes: [[f32; 4]; LANES] = each(|k| transform4(modelview, &group[k].position));
+        each(|c| F32x8(each(|k| eyes[k][c])))
+    } else {
+        [F32x8([0.0; LANES]); 4]
+    };
+    let lit = setup.shade_lanes(setup.prepare_normal(normal), eye, materials);
+    let channel = |v: &[F32x8; 4], k: usize| each(|c| v[c].0[k]);
+    for (k, o) in out.iter_mut().enumerate() {
+        *o = LitColors {
+            front: channel(&lit.front, k),
+            front_spec: channel(&lit.front_spec, k),
+            back: channel(&lit.back, k),
+            back_spec: channel(&lit.back_spec, k),
+        };
+    }
+}
+
+#[cfg(not(target_arch = "x86_64"))]
+unsafe fn light_in_lanes(
+    _setup: &LightingSetup,
+    _modelview: &[f32; 16],
+    _group: &[VertexIn],
+    _materials: &[Material; 2],
+    _out: &mut [LitColors; LANES],
+) {
+    unreachable!("lanes need AVX2")
 }
 
 /// `screen_interp`: every field of a window-space vertex at `t` from `a` to `b`.

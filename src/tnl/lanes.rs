@@ -1,0 +1,244 @@
+//! Lanes for the vertex stage's batch-at-a-time lighting: the lighting is
+//! written once over a [`Lane`] and runs on one vertex (`f32`) or on eight
+//! at once ([`F32x8`], structure of arrays).
+//!
+//! Every `F32x8` operation is the scalar `f32` operation applied lane by lane
+//! (the same `max`, `min`, fused multiply-add, `sqrt`, gallivm `exp2`/`log2`),
+//! and a scalar `if` becomes a [`Lane::select`] of two values computed without
+//! side effects, so each lane's result is bit for bit the scalar one. Compiled
+//! inside an AVX2 function, the lane loops become vector instructions; where a
+//! loop does not vectorize (the polynomials' bit tricks), eight independent
+//! chains still overlap instead of one waiting on its own latency.
+
+use super::mathfn;
+use std::ops::{Add, Div, Mul, Neg, Sub};
+
+/// A number the lighting computes with: one vertex's or several at once.
+pub trait Lane:
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self>
+{
+    /// Per-lane truth.
+    type Mask: Copy;
+    /// Every lane `v`.
+    fn splat(v: f32) -> Self;
+    /// `f32::max` per lane.
+    fn max(self, o: Self) -> Self;
+    /// `f32::min` per lane.
+    fn min(self, o: Self) -> Self;
+    /// `f32::clamp` per lane.
+    fn clamp(self, lo: f32, hi: f32) -> Self;
+    /// `f32::abs` per lane.
+    fn abs(self) -> Self;
+    /// `f32::sqrt` per lane.
+    fn sqrt(self) -> Self;
+    /// [`mathfn::fmuladd`] per lane.
+    fn fmuladd(self, b: Self, c: Self) -> Self;
+    /// [`mathfn::exp2`] per lane.
+    fn exp2(self) -> Self;
+    /// [`mathfn::log2`] per lane.
+    fn log2(self) -> Self;
+    /// `self > o` per lane.
+    fn gt(self, o: Self) -> Self::Mask;
+    /// `self >= o` per lane.
+    fn ge(self, o: Self) -> Self::Mask;
+    /// `self == o` per lane.
+    fn eq(self, o: Self) -> Self::Mask;
+    /// `if m { a } else { b }` per lane.
+    fn select(m: Self::Mask, a: Self, b: Self) -> Self;
+}
+
+impl Lane for f32 {
+    type Mask = bool;
+    #[inline(always)]
+    fn splat(v: f32) -> Self {
+        v
+    }
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        f32::max(self, o)
+    }
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        f32::min(self, o)
+    }
+    #[inline(always)]
+    fn clamp(self, lo: f32, hi: f32) -> Self {
+        f32::clamp(self, lo, hi)
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        f32::abs(self)
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        f32::sqrt(self)
+    }
+    #[inline(always)]
+    fn fmuladd(self, b: Self, c: Self) -> Self {
+        mathfn::fmuladd(self, b, c)
+    }
+    #[inline(always)]
+    fn exp2(self) -> Self {
+        mathfn::exp2(self)
+    }
+    #[inline(always)]
+    fn log2(self) -> Self {
+        mathfn::log2(self)
+    }
+    #[inline(always)]
+    fn gt(self, o: Self) -> bool {
+        self > o
+    }
+    #[inline(always)]
+    fn ge(self, o: Self) -> bool {
+        self >= o
+    }
+    #[inline(always)]
+    fn eq(self, o: Self) -> bool {
+        self == o
+    }
+    #[inline(always)]
+    fn select(m: bool, a: Self, b: Self) -> Self {
+        if m { a } else { b }
+    }
+}
+
+/// Whether the host runs the lanes as vectors (AVX2 and FMA).
+pub fn host_has_avx2_fma() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// Lanes per batch.
+pub const LANES: usize = 8;
+
+/// Eight vertices' values of one quantity.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct F32x8(pub [f32; LANES]);
+
+/// `[f(0), f(1), …]`: `std::array::from_fn` as a plain loop. `from_fn` and
+/// `<[T; N]>::map` go through outlined helpers, which are compiled without
+/// the caller's target features (so each fused multiply-add in them was a
+/// call to a software `fmaf`, and nothing vectorized).
+#[inline(always)]
+pub fn each<T: Copy, const N: usize>(mut f: impl FnMut(usize) -> T) -> [T; N] {
+    let first = f(0);
+    let mut out = [first; N];
+    for (i, o) in out.iter_mut().enumerate().skip(1) {
+        *o = f(i);
+    }
+    out
+}
+
+/// `a.map(f)` as a plain loop (see [`each`]).
+#[inline(always)]
+pub fn map<A: Copy, B: Copy, const N: usize>(a: [A; N], f: impl Fn(A) -> B) -> [B; N] {
+    each(|i| f(a[i]))
+}
+
+/// Constants as lanes.
+#[inline(always)]
+pub fn splat<L: Lane, const N: usize>(a: [f32; N]) -> [L; N] {
+    map(a, L::splat)
+}
+
+impl F32x8 {
+    #[inline(always)]
+    fn map(self, f: impl Fn(f32) -> f32) -> Self {
+        F32x8(map(self.0, f))
+    }
+    #[inline(always)]
+    fn zip(self, o: Self, f: impl Fn(f32, f32) -> f32) -> Self {
+        F32x8(each(|i| f(self.0[i], o.0[i])))
+    }
+    #[inline(always)]
+    fn test(self, o: Self, f: impl Fn(f32, f32) -> bool) -> [bool; LANES] {
+        each(|i| f(self.0[i], o.0[i]))
+    }
+}
+
+macro_rules! lanewise_op {
+    ($trait:ident, $method:ident, $op:tt) => {
+        impl $trait for F32x8 {
+            type Output = F32x8;
+            #[inline(always)]
+            fn $method(self, o: F32x8) -> F32x8 {
+                self.zip(o, |a, b| a $op b)
+            }
+        }
+    };
+}
+lanewise_op!(Add, add, +);
+lanewise_op!(Sub, sub, -);
+lanewise_op!(Mul, mul, *);
+lanewise_op!(Div, div, /);
+
+impl Neg for F32x8 {
+    type Output = F32x8;
+    #[inline(always)]
+    fn neg(self) -> F32x8 {
+        self.map(|a| -a)
+    }
+}
+
+impl Lane for F32x8 {
+    type Mask = [bool; LANES];
+    #[inline(always)]
+    fn splat(v: f32) -> Self {
+        F32x8([v; LANES])
+    }
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        self.zip(o, f32::max)
+    }
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        self.zip(o, f32::min)
+    }
+    #[inline(always)]
+    fn clamp(self, lo: f32, hi: f32) -> Self {
+        self.map(|a| a.clamp(lo, hi))
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        self.map(f32::abs)
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        self.map(f32::sqrt)
+    }
+    #[inline(always)]
+    fn fmuladd(self, b: Self, c: Self) -> Self {
+        F32x8(each(|i| mathfn::fmuladd(self.0[i], b.0[i], c.0[i])))
+    }
+    #[inline(always)]
+    fn exp2(self) -> Self {
+        self.map(mathfn::exp2)
+    }
+    #[inline(always)]
+    fn log2(self) -> Self {
+        self.map(mathfn::log2)
+    }
+    #[inline(always)]
+    fn gt(self, o: Self) -> Self::Mask {
+        self.test(o, |a, b| a > b)
+    }
+    #[inline(always)]
+    fn ge(self, o: Self) -> Self::Mask {
+        self.test(o, |a, b| a >= b)
+    }
+    #[inline(always)]
+    fn eq(self, o: Self) -> Self::Mask {
+        self.test(o, |a, b| a == b)
+    }
+    #[inline(always)]
+    fn select(m: Self::Mask, a: Self, b: Self) -> Self {
+        F32x8(each(|i| if m[i] { a.0[i] } else { b.0[i] }))
+    }
+}
