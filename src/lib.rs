@@ -37,6 +37,7 @@ pub mod reference;
 pub mod state;
 pub mod texture;
 pub mod tnl;
+pub mod unrolled;
 
 pub use context::Context;
 pub use gl::{Elements, FloatArrays, Gl};

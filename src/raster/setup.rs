@@ -5,6 +5,7 @@
 //! v0 as the origin.
 
 use crate::tnl::mathfn::fmuladd;
+use crate::unrolled::map;
 
 /// Subpixel bits (llvmpipe `FIXED_ORDER`).
 pub const FIXED_ORDER: i32 = 8;
@@ -185,18 +186,18 @@ impl ColorPlanes {
     #[inline(always)]
     pub fn parts<const FUSED: bool>(&self, x: f32, y: f32) -> ([f32; 4], Option<[f32; 4]>) {
         if self.flat {
-            return (self.color.map(|p| p.a0), self.secondary.map(|s| s.map(|p| p.a0)));
+            return (map(self.color, |p| p.a0), self.secondary.map(|s| map(s, |p| p.a0)));
         }
         let inv_w = if self.unit_w { 1.0 } else { 1.0 / self.w.at_with::<FUSED>(x, y) };
-        let c = self.color.map(|p| p.at_with::<FUSED>(x, y) * inv_w);
-        (c, self.secondary.map(|s| s.map(|p| p.at_with::<FUSED>(x, y) * inv_w)))
+        let c = map(self.color, |p| p.at_with::<FUSED>(x, y) * inv_w);
+        (c, self.secondary.map(|s| map(s, |p| p.at_with::<FUSED>(x, y) * inv_w)))
     }
 
     /// The colour at pixel (x, y); `FUSED` as in [`Plane::at_with`].
     #[inline(always)]
     pub fn at<const FUSED: bool>(&self, x: f32, y: f32) -> [f32; 4] {
         if self.flat {
-            let mut c = self.color.map(|p| p.a0);
+            let mut c = map(self.color, |p| p.a0);
             if let Some(s) = &self.secondary {
                 for k in 0..3 {
                     c[k] += s[k].a0;
@@ -206,7 +207,7 @@ impl ColorPlanes {
         }
         // `a · rcp(w)`, rcp(w) = 1/w, as lp_bld_interp.c builds it.
         let inv_w = if self.unit_w { 1.0 } else { 1.0 / self.w.at_with::<FUSED>(x, y) };
-        let mut c = self.color.map(|p| p.at_with::<FUSED>(x, y) * inv_w);
+        let mut c = map(self.color, |p| p.at_with::<FUSED>(x, y) * inv_w);
         if let Some(s) = &self.secondary {
             for k in 0..3 {
                 c[k] += s[k].at_with::<FUSED>(x, y) * inv_w;

@@ -7,6 +7,7 @@ use super::setup::{ColorPlanes, Edge, FIXED_ORDER, Plane, PlaneSetup, ScreenVert
 use super::shading::{FragmentPlanes, Shading};
 #[cfg(target_arch = "x86_64")]
 use super::span::{Run, shade_row};
+use crate::unrolled::map;
 
 /// Pixel region a draw may touch, y-down, inclusive-exclusive.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -33,9 +34,9 @@ pub struct Facing {
 }
 
 /// Signed area in fixed point of the snapped triangle, and its snapped positions.
-#[inline]
+#[inline(always)]
 pub fn fixed_area(v: [&ScreenVertex; 3]) -> (i64, [(i32, i32); 3]) {
-    let f = v.map(|p| (snap(p.x), snap(p.y)));
+    let f = map(v, |p| (snap(p.x), snap(p.y)));
     let dx01 = f[0].0 as i64 - f[1].0 as i64;
     let dy01 = f[0].1 as i64 - f[1].1 as i64;
     let dx20 = f[2].0 as i64 - f[0].0 as i64;
@@ -144,30 +145,30 @@ fn draw_triangle_any<const FUSED: bool>(
         Edge::new(xs[2], ys[2], xs[0], ys[0]),
     ];
     let width = (x1 - x0) as i64;
-    let run = |py: i32| covered_run(&edges, x0, width, py);
     // The per-pixel closures below are inlined (#[inline(always)]) so they
     // are compiled with draw_triangle_fma's target features: outlined, each
     // fused multiply-add in them was a call to a software `fmaf`.
     // Most triangles of a finely tessellated mesh cover no pixel centre:
     // find that out before any attribute plane is set up.
-    let Some((first_row, first_run)) = (y0..=y1).map(|py| (py, run(py))).find(|&(_, (lo, hi))| lo <= hi) else {
-        return;
-    };
-    let colors = v.map(|p| if two_side && !front { (p.back, p.back_spec) } else { (p.color, p.spec) });
+    let mut first = None;
+    for py in y0..=y1 {
+        let (lo, hi) = covered_run(&edges, x0, width, py);
+        if lo <= hi {
+            first = Some((py, (lo, hi)));
+            break;
+        }
+    }
+    let Some((first_row, first_run)) = first else { return };
+    let colors = map(v, |p| if two_side && !front { (p.back, p.back_spec) } else { (p.color, p.spec) });
     let setup = PlaneSetup::new(v[0], v[1], v[2]);
     let z = setup.plane(v[0].z, v[1].z, v[2].z);
     // Added to each fragment's depth after the plane, as llvmpipe adds it.
-    let z_offset = ops.polygon_offset.map_or(0.0, |o| triangle_depth_offset(v.map(|p| [p.x, p.y, p.z]), o));
+    let z_offset = ops.polygon_offset.map_or(0.0, |o| triangle_depth_offset(map(v, |p| [p.x, p.y, p.z]), o));
     let w = setup.plane(v[0].oow, v[1].oow, v[2].oow);
-    let channel_planes = |which: usize| -> [Plane; 4] {
-        std::array::from_fn(|c| {
-            let a = |i: usize| {
-                if which == 0 { colors[i].0[c] } else { colors[i].1[c] }
-            };
-            if flat { Plane::constant(a(2)) } else { setup.plane(a(0) * v[0].oow, a(1) * v[1].oow, a(2) * v[2].oow) }
-        })
-    };
-    let colors = ColorPlanes::new(channel_planes(0), ops.add_secondary.then(|| channel_planes(1)), w, flat);
+    let oow = map(v, |p| p.oow);
+    let primary = map(colors, |c| c.0);
+    let secondary = ops.add_secondary.then(|| channel_planes(&setup, map(colors, |c| c.1), oow, flat));
+    let colors = ColorPlanes::new(channel_planes(&setup, primary, oow, flat), secondary, w, flat);
     let texcoords = tex.map(|(sh, mut var)| {
         if tex_swapped {
             var.swap(0, 1);
@@ -180,7 +181,7 @@ fn draw_triangle_any<const FUSED: bool>(
         let fy = py as f32;
         let row = fb.index(0, py as usize);
         // The covered run of this row, from the three edges.
-        let (lo, hi) = if py == first_row { first_run } else { run(py) };
+        let (lo, hi) = if py == first_row { first_run } else { covered_run(&edges, x0, width, py) };
         #[cfg(target_arch = "x86_64")]
         if let Some(w) = &wide {
             if lo <= hi {
@@ -225,8 +226,8 @@ fn draw_triangle_any<const FUSED: bool>(
 #[inline(always)]
 fn covered_run(edges: &[Edge; 3], x0: i32, width: i64, py: i32) -> (i64, i64) {
     if width < 8 {
-        let mut e = edges.map(|ed| ed.at(x0 as i64, py as i64));
-        let steps = edges.map(|ed| ed.dcdx << FIXED_ORDER);
+        let mut e = map(*edges, |ed| ed.at(x0 as i64, py as i64));
+        let steps = map(*edges, |ed| ed.dcdx << FIXED_ORDER);
         let (mut lo, mut hi) = (width + 1, width);
         for k in 0..=width {
             if e[0] > 0 && e[1] > 0 && e[2] > 0 {
@@ -244,4 +245,21 @@ fn covered_run(edges: &[Edge; 3], x0: i32, width: i64, py: i32) -> (i64, i64) {
         (lo, hi) = ed.inside_span(x0 as i64, py as i64, lo, hi);
     }
     (lo, hi)
+}
+
+/// The four planes of a colour over its vertices' `1/w` (`oow`); flat: the
+/// last vertex's, constant.
+#[inline(always)]
+fn channel_planes(setup: &PlaneSetup, color: [[f32; 4]; 3], oow: [f32; 3], flat: bool) -> [Plane; 4] {
+    // A loop, not a closure: LLVM outlined the closure (and with it the
+    // plane set-up's fused multiply-adds, then calls to a software `fmaf`).
+    let mut planes = [Plane::default(); 4];
+    for (c, plane) in planes.iter_mut().enumerate() {
+        *plane = if flat {
+            Plane::constant(color[2][c])
+        } else {
+            setup.plane(color[0][c] * oow[0], color[1][c] * oow[1], color[2][c] * oow[2])
+        };
+    }
+    planes
 }

@@ -11,6 +11,7 @@
 //! chains still overlap instead of one waiting on its own latency.
 
 use super::mathfn;
+pub use crate::unrolled::{each, map};
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
 /// A number the lighting computes with: one vertex's or several at once.
@@ -121,26 +122,6 @@ pub const LANES: usize = 8;
 /// Eight vertices' values of one quantity.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct F32x8(pub [f32; LANES]);
-
-/// `[f(0), f(1), …]`: `std::array::from_fn` as a plain loop. `from_fn` and
-/// `<[T; N]>::map` go through outlined helpers, which are compiled without
-/// the caller's target features (so each fused multiply-add in them was a
-/// call to a software `fmaf`, and nothing vectorized).
-#[inline(always)]
-pub fn each<T: Copy, const N: usize>(mut f: impl FnMut(usize) -> T) -> [T; N] {
-    let first = f(0);
-    let mut out = [first; N];
-    for (i, o) in out.iter_mut().enumerate().skip(1) {
-        *o = f(i);
-    }
-    out
-}
-
-/// `a.map(f)` as a plain loop (see [`each`]).
-#[inline(always)]
-pub fn map<A: Copy, B: Copy, const N: usize>(a: [A; N], f: impl Fn(A) -> B) -> [B; N] {
-    each(|i| f(a[i]))
-}
 
 /// Constants as lanes.
 #[inline(always)]

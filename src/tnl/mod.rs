@@ -105,7 +105,7 @@ pub fn window_map(state: &State, fb_height: usize) -> WindowMap {
 /// `((x·c0 + y·c1) + z·c2) + w·c3`: the MUL/MAD chain of Mesa's transposed transform.
 #[inline]
 fn transform4(m: &[f32; 16], p: &[f32; 4]) -> [f32; 4] {
-    std::array::from_fn(|r| {
+    each(|r| {
         let t = p[0] * m[r];
         let t = p[1] * m[4 + r] + t;
         let t = p[2] * m[8 + r] + t;
@@ -320,7 +320,7 @@ fn draw_verts(
         if restart {
             ctx.stipple_counter.set(0);
         }
-        let tri = t.v.map(|i| &verts[i as usize]);
+        let tri = lanes::map(t.v, |i| &verts[i as usize]);
         ctx.triangle(fb, tri, t.edges);
     }
     // draw's decomposition restarts the stipple at every line of GL_LINES,
@@ -546,7 +546,7 @@ unsafe fn light_in_lanes(
 /// `screen_interp`: every field of a window-space vertex at `t` from `a` to `b`.
 fn lerp_screen(a: &ScreenVertex, b: &ScreenVertex, t: f32) -> ScreenVertex {
     let l = |x: f32, y: f32| x + t * (y - x);
-    let l4 = |x: [f32; 4], y: [f32; 4]| std::array::from_fn(|k| l(x[k], y[k]));
+    let l4 = |x: [f32; 4], y: [f32; 4]| each(|k| l(x[k], y[k]));
     ScreenVertex {
         x: l(a.x, b.x),
         y: l(a.y, b.y),
@@ -562,10 +562,7 @@ fn lerp_screen(a: &ScreenVertex, b: &ScreenVertex, t: f32) -> ScreenVertex {
 /// The same for a vertex's texture and fog coordinates.
 fn lerp_varyings(a: &Varyings, b: &Varyings, t: f32) -> Varyings {
     let l = |x: f32, y: f32| x + t * (y - x);
-    Varyings {
-        tex: std::array::from_fn(|u| std::array::from_fn(|k| l(a.tex[u][k], b.tex[u][k]))),
-        fog: l(a.fog, b.fog),
-    }
+    Varyings { tex: each(|u| each(|k| l(a.tex[u][k], b.tex[u][k]))), fog: l(a.fog, b.fog) }
 }
 
 /// What rasterizing the primitives of one draw needs.
