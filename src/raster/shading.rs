@@ -9,6 +9,7 @@
 use super::setup::{ColorPlanes, Plane, PlaneSetup, ScreenVertex, Varyings};
 use crate::state::State;
 use crate::state::fog::FogStage;
+use crate::texture::sample::Lod;
 use crate::texture::stage::Texturing;
 use crate::texture::{MAX_TEXTURE_UNITS, Textures};
 
@@ -45,6 +46,10 @@ pub struct FragmentPlanes<'a> {
     w: Plane,
     unit_w: bool,
     needs_lod: bool,
+    /// The last 2×2 quad's level of detail per unit stage (all four of its
+    /// pixels take the same one, except on mipmapped cube maps): the row
+    /// loop visits a quad's two pixels of a row one after the other.
+    quad_lod: [std::cell::Cell<Option<((i64, i64), Lod)>>; MAX_TEXTURE_UNITS],
 }
 
 impl<'a> FragmentPlanes<'a> {
@@ -94,7 +99,7 @@ impl<'a> FragmentPlanes<'a> {
         let fog = if shading.fog.is_some() { fit(&|i| var[i].fog * v[i].oow) } else { Plane::default() };
         let unit_w = w.dadx == 0.0 && w.dady == 0.0 && w.a0 == 1.0;
         let needs_lod = shading.texturing.as_ref().is_some_and(|t| t.needs_lod());
-        FragmentPlanes { shading, planes, fog, w, unit_w, needs_lod }
+        FragmentPlanes { shading, planes, fog, w, unit_w, needs_lod, quad_lod: Default::default() }
     }
 
     #[inline(always)]
@@ -139,7 +144,13 @@ impl<'a> FragmentPlanes<'a> {
                         // The quad's top-left pixel and its right and lower neighbours.
                         let (qx, qy) = ((px & !1) as f32, (py & !1) as f32);
                         let diff = |a: [f32; 3], b: [f32; 3]| [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
-                        let d = if u.sampler.target == crate::texture::Target::CubeMap {
+                        let quad = (px & !1, py & !1);
+                        let cube = u.sampler.target == crate::texture::Target::CubeMap;
+                        if let Some((_, lod)) = self.quad_lod[k].get().filter(|(q, _)| !cube && *q == quad) {
+                            lods[k] = Some(lod);
+                            continue;
+                        }
+                        let d = if cube {
                             // Mipmapped cube maps take a level per pixel (llvmpipe):
                             // the derivatives along the pixel's own row and column of
                             // the quad (lp_build_ddx/ddy), divided on its own face.
@@ -163,7 +174,9 @@ impl<'a> FragmentPlanes<'a> {
                                 diff(c00, self.coord::<FUSED>(k, qx, qy + 1.0)),
                             ]
                         };
-                        lods[k] = Some(u.sampler.lod(d));
+                        let lod = u.sampler.lod(d);
+                        self.quad_lod[k].set(Some((quad, lod)));
+                        lods[k] = Some(lod);
                     }
                 }
                 t.shade(primary, &coords[..n], &lods[..n])

@@ -13,6 +13,7 @@ use super::fragment::{ColorOp, DepthOp, FragmentOps};
 use super::framebuffer::Framebuffer;
 use super::setup::{ColorPlanes, Plane};
 use crate::state::enums::CompareFunc;
+use crate::unrolled::map;
 
 /// What the wide path needs to know of a draw, if it can take it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -79,29 +80,64 @@ pub unsafe fn shade_row(fb: &mut Framebuffer, wide: &WideOps, z: &Plane, colors:
         let valid = _mm256_cmpgt_epi32(_mm256_set1_epi32(n), lane_index);
         let fx = _mm256_add_ps(_mm256_set1_ps(px as f32), lanes);
         let i = row + px as usize;
-        // SAFETY: lanes past `n` are masked off in every load and store.
+        // SAFETY: a whole group of eight lies inside the run; of a shorter
+        // one, lanes past `n` are masked off in every load and store.
+        let whole = n == 8;
         let mut pass = valid;
         if let Some(d) = wide.depth {
             let zf = _mm256_add_ps(plane(z, fx), z_offset);
             let z24 = _mm256_cvtps_epi32(_mm256_mul_ps(clamp01(zf), _mm256_set1_ps(16_777_215.0)));
-            let stored = unsafe { _mm256_maskload_epi32(depth_ptr.add(i).cast(), valid) };
+            let at = unsafe { depth_ptr.add(i).cast::<__m256i>() };
+            let stored = if whole {
+                unsafe { _mm256_loadu_si256(at) }
+            } else {
+                unsafe { _mm256_maskload_epi32(at.cast(), valid) }
+            };
             pass = _mm256_and_si256(pass, compare(d.func, z24, stored));
             if d.write {
-                unsafe { _mm256_maskstore_epi32(depth_ptr.add(i).cast(), pass, z24) };
+                unsafe { store(at, stored, z24, pass, whole) };
             }
         }
         if _mm256_movemask_epi8(pass) != 0 {
             let rgba = if colors.flat {
-                let c = colors.color.map(|p| p.a0);
-                to_bytes(c.map(|v| _mm256_set1_ps(v)), clamp01)
+                let c = map(colors.color, |p| p.a0);
+                to_bytes(map(c, |v| _mm256_set1_ps(v)), clamp01)
+            } else if colors.unit_w() {
+                // 1/w = 1 (no division: c · 1 is c).
+                to_bytes(map(colors.color, |p| plane(&p, fx)), clamp01)
             } else {
-                let w = if colors.unit_w() { one } else { plane(&colors.w, fx) };
-                let inv_w = _mm256_div_ps(one, w);
-                to_bytes(colors.color.map(|p| _mm256_mul_ps(plane(&p, fx), inv_w)), clamp01)
+                let inv_w = _mm256_div_ps(one, plane(&colors.w, fx));
+                to_bytes(map(colors.color, |p| _mm256_mul_ps(plane(&p, fx), inv_w)), clamp01)
             };
-            unsafe { _mm256_maskstore_epi32(color_ptr.add(i), pass, rgba) };
+            let at = unsafe { color_ptr.add(i).cast::<__m256i>() };
+            let old = if whole { unsafe { _mm256_loadu_si256(at) } } else { _mm256_setzero_si256() };
+            unsafe { store(at, old, rgba, pass, whole) };
         }
         px += 8;
+    }
+}
+
+/// Store `new` at `at` where `pass`, else keep `old` (what is there). A
+/// whole group blends and stores all eight: `vpmaskmovd` stores were two
+/// thirds of the fill time on the AMD machines this runs on; a shorter group
+/// stores through the mask (`old` unused).
+///
+/// # Safety
+/// `at` is valid for eight values when `whole`, for the lanes of `pass` otherwise.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn store(
+    at: *mut std::arch::x86_64::__m256i,
+    old: std::arch::x86_64::__m256i,
+    new: std::arch::x86_64::__m256i,
+    pass: std::arch::x86_64::__m256i,
+    whole: bool,
+) {
+    use std::arch::x86_64::*;
+    if whole {
+        unsafe { _mm256_storeu_si256(at, _mm256_blendv_epi8(old, new, pass)) };
+    } else {
+        unsafe { _mm256_maskstore_epi32(at.cast(), pass, new) };
     }
 }
 
@@ -114,7 +150,7 @@ fn to_bytes(
 ) -> std::arch::x86_64::__m256i {
     use std::arch::x86_64::*;
     let scale = _mm256_set1_ps(255.0);
-    let q = c.map(|v| _mm256_cvtps_epi32(_mm256_mul_ps(clamp01(v), scale)));
+    let q = map(c, |v| _mm256_cvtps_epi32(_mm256_mul_ps(clamp01(v), scale)));
     let gb = _mm256_or_si256(_mm256_slli_epi32(q[1], 8), _mm256_slli_epi32(q[2], 16));
     _mm256_or_si256(_mm256_or_si256(q[0], gb), _mm256_slli_epi32(q[3], 24))
 }

@@ -119,6 +119,7 @@ impl FogStage {
     }
 
     /// The fogged colour of a fragment with fog coordinate `c`.
+    #[inline(always)]
     pub fn apply(&self, c: f32, color: [f32; 4]) -> [f32; 4] {
         let f = match self.mode {
             FogMode::Linear => c * self.params[0] + self.params[1],

@@ -316,6 +316,7 @@ pub struct Inputs<'a> {
 }
 
 impl Inputs<'_> {
+    #[inline(always)]
     fn source(&self, s: Source) -> [f32; 4] {
         match s {
             Source::Texture => self.texels[self.unit],
@@ -326,11 +327,12 @@ impl Inputs<'_> {
         }
     }
     /// Argument `i` of `c`, as four values (alpha operands smeared).
+    #[inline(always)]
     fn arg(&self, c: &Combiner, i: usize) -> [f32; 4] {
         let v = self.source(c.sources[i]);
         match c.operands[i] {
             Operand::Color => v,
-            Operand::OneMinusColor => v.map(|x| 1.0 - x),
+            Operand::OneMinusColor => crate::unrolled::map(v, |x| 1.0 - x),
             Operand::Alpha => [v[3]; 4],
             Operand::OneMinusAlpha => [1.0 - v[3]; 4],
         }
@@ -338,30 +340,34 @@ impl Inputs<'_> {
 }
 
 /// `emit_combine`: the function on four lanes (the caller takes RGB or A).
+#[inline(always)]
 fn combine(c: &Combiner, inp: &Inputs) -> [f32; 4] {
     let a0 = inp.arg(c, 0);
-    let lanes = |f: &dyn Fn(usize) -> f32| -> [f32; 4] { std::array::from_fn(f) };
+    #[inline(always)]
+    fn lanes(f: impl Fn(usize) -> f32) -> [f32; 4] {
+        crate::unrolled::each(f)
+    }
     match c.func {
         CombineFn::Replace => a0,
         CombineFn::Modulate => {
             let a1 = inp.arg(c, 1);
-            lanes(&|k| a0[k] * a1[k])
+            lanes(|k| a0[k] * a1[k])
         }
         CombineFn::Add => {
             let a1 = inp.arg(c, 1);
-            lanes(&|k| a0[k] + a1[k])
+            lanes(|k| a0[k] + a1[k])
         }
         CombineFn::AddSigned => {
             let a1 = inp.arg(c, 1);
-            lanes(&|k| (a0[k] + a1[k]) + -0.5)
+            lanes(|k| (a0[k] + a1[k]) + -0.5)
         }
         CombineFn::Interpolate => {
             let (a1, a2) = (inp.arg(c, 1), inp.arg(c, 2));
-            lanes(&|k| a0[k] * a2[k] + a1[k] * (1.0 - a2[k]))
+            lanes(|k| a0[k] * a2[k] + a1[k] * (1.0 - a2[k]))
         }
         CombineFn::Subtract => {
             let a1 = inp.arg(c, 1);
-            lanes(&|k| a0[k] - a1[k])
+            lanes(|k| a0[k] - a1[k])
         }
         CombineFn::Dot3Rgb | CombineFn::Dot3Rgba => {
             let a1 = inp.arg(c, 1);
@@ -372,6 +378,7 @@ fn combine(c: &Combiner, inp: &Inputs) -> [f32; 4] {
     }
 }
 
+#[inline(always)]
 fn saturate(v: f32) -> f32 {
     v.clamp(0.0, 1.0)
 }
@@ -379,6 +386,7 @@ fn saturate(v: f32) -> f32 {
 /// One unit's result (`emit_texenv`): RGB from the RGB combiner, alpha from
 /// the alpha one (or the dot product for `GL_DOT3_RGBA`), scaled and clamped
 /// as Mesa's shader does.
+#[inline(always)]
 pub fn apply(rgb: &Combiner, alpha: &Combiner, inp: &Inputs) -> [f32; 4] {
     let dot3_rgba = rgb.func == CombineFn::Dot3Rgba;
     let (rgb_scale, a_scale) = match rgb.func {

@@ -10,6 +10,7 @@
 
 use super::{Image, MipFilter, SamplerParams, Target, TextureObject, Wrap};
 use crate::tnl::mathfn::fmuladd;
+use crate::unrolled::{each, map};
 use std::sync::Arc;
 
 /// A complete texture as one draw samples it.
@@ -73,21 +74,25 @@ impl Sampler {
         }
     }
 
+    #[inline(always)]
     fn params(&self) -> &SamplerParams {
         &self.texture.params
     }
 
     /// Whether a fragment's sample depends on the level of detail (a mipmap
     /// filter, or different minification and magnification filters).
+    #[inline(always)]
     pub fn needs_lod(&self) -> bool {
         let p = self.params();
         p.min_filter.mip() != MipFilter::None || p.min_filter.image_linear() != p.mag_filter.image_linear()
     }
 
+    #[inline(always)]
     fn image(&self, level: usize) -> &Image {
         self.face_image(0, level)
     }
 
+    #[inline(always)]
     fn face_image(&self, face: usize, level: usize) -> &Image {
         // Complete textures have every level in first..=last (of every face).
         let level = level.clamp(self.first_level, self.last_level);
@@ -96,6 +101,7 @@ impl Sampler {
 
     /// A cube map's face and face coordinates for direction (s, t, r), as
     /// `lp_build_cube_lookup` finds them.
+    #[inline(always)]
     pub fn cube_lookup(s: f32, t: f32, r: f32) -> (usize, f32, f32) {
         let face = CubeFace::of([s, t, r]);
         let (ma, sc, tc) = face.project([s, t, r]);
@@ -108,12 +114,13 @@ impl Sampler {
     /// direction `d` (in x, then y) at direction `c`, as
     /// `lp_build_cube_lookup` derives them: on `c`'s face, `ds = ½·(dsc −
     /// sc·dma/ma)/ma` (and the same for t), unfused, with the signed 1/ma.
+    #[inline(always)]
     pub fn cube_derivatives(c: [f32; 3], d: [[f32; 3]; 2]) -> [[f32; 3]; 2] {
         let face = CubeFace::of(c);
         let (ma, sc, tc) = face.project(c);
         let ima = 1.0 / ma;
         let ima_half = 0.5 * ima;
-        d.map(|dv| {
+        map(d, |dv| {
             let (dma, dsc, dtc) = face.project(dv);
             let dma_over_ma = dma * ima;
             [(dsc - dma_over_ma * sc) * ima_half, (dtc - dma_over_ma * tc) * ima_half, 0.0]
@@ -126,6 +133,7 @@ impl Sampler {
     /// `GALLIVM_PERF=rho_approx,brilinear`) takes for 2D and 3D textures the
     /// exact ρ² = max(|∂/∂x|², |∂/∂y|²) of the scaled derivatives and no
     /// brilinear shortcut; 1D textures take max(|ds/dx|, |ds/dy|)·width.
+    #[inline(always)]
     pub fn lod(&self, d: [[f32; 3]; 2]) -> Lod {
         let p = self.params();
         let img = self.image(self.first_level);
@@ -136,7 +144,7 @@ impl Sampler {
         // No check for an infinite or NaN rho: with implicit derivatives
         // llvmpipe has none (a quad reaching past the horizon picks the last level).
         let rho = if self.target == Target::Texture3D {
-            let [x, y] = d.map(|e| {
+            let [x, y] = map(d, |e| {
                 let (s, t, r) = (e[0] * w, e[1] * h, e[2] * depth);
                 s * s + t * t + r * r
             });
@@ -190,6 +198,7 @@ impl Sampler {
 
     /// The filtered texel at normalized (s, t), RGBA in [0, 1]; `r` is the
     /// reference a depth comparison takes.
+    #[inline(always)]
     pub fn sample(&self, s: f32, t: f32, r: f32, lod: Option<Lod>) -> [f32; 4] {
         let c = self.sample_color(s, t, r, lod);
         let c = if self.image(self.first_level).depth.is_empty() {
@@ -210,6 +219,7 @@ impl Sampler {
         }
     }
 
+    #[inline(always)]
     fn sample_color(&self, s: f32, t: f32, r: f32, lod: Option<Lod>) -> [f32; 4] {
         let p = *self.params();
         let (face, s, t) = if self.target == Target::CubeMap { Self::cube_lookup(s, t, r) } else { (0, s, t) };
@@ -229,17 +239,17 @@ impl Sampler {
         if self.fixed_point {
             let c0 = self.sample_level_fixed(face, level0, [s, t, r], linear);
             if mip != MipFilter::Linear {
-                return c0.map(|c| c as f32 * INV_255);
+                return map(c0, |c| c as f32 * INV_255);
             }
             // lod_fpart · 256, truncated; no second level when it is 0.
             let w = (lod.fraction * 256.0) as i32;
             let level1 = (level0 + 1).min(self.last_level);
             if w <= 0 || lod.level < 0 {
-                return c0.map(|c| c as f32 * INV_255);
+                return map(c0, |c| c as f32 * INV_255);
             }
             let c1 = self.sample_level_fixed(face, level1, [s, t, r], linear);
             let w = w & 0xff;
-            return std::array::from_fn(|k| lerp8(w, c0[k], c1[k]) as f32 * INV_255);
+            return each(|k| lerp8(w, c0[k], c1[k]) as f32 * INV_255);
         }
         let c0 = self.sample_level_float(face, level0, s, t, r, linear);
         if mip != MipFilter::Linear || lod.level < 0 || lod.fraction <= 0.0 {
@@ -247,10 +257,11 @@ impl Sampler {
         }
         let c1 = self.sample_level_float(face, (level0 + 1).min(self.last_level), s, t, r, linear);
         // lp_build_lerp in float: a fused multiply-add where the host has one.
-        std::array::from_fn(|k| fmuladd(lod.fraction, c1[k] - c0[k], c0[k]))
+        each(|k| fmuladd(lod.fraction, c1[k] - c0[k], c0[k]))
     }
 
     /// One level, fixed point (REPEAT / CLAMP_TO_EDGE).
+    #[inline(always)]
     fn sample_level_fixed(&self, face: usize, level: usize, [s, t, r]: [f32; 3], linear: bool) -> [u8; 4] {
         let img = self.face_image(face, level);
         let dims = self.target.dims();
@@ -265,29 +276,20 @@ impl Sampler {
         let (i0, i1, ws) = linear_fixed(s, img.width, wrap[0], self.unnormalized);
         if dims == 1 {
             let (a, b) = (img.texels[i0], img.texels[i1]);
-            return std::array::from_fn(|k| lerp8(ws, a[k], b[k]));
+            return each(|k| lerp8(ws, a[k], b[k]));
         }
         let (j0, j1, wt) = linear_fixed(t, img.height, wrap[1], self.unnormalized);
-        // One slice's bilinear result (lp_build_lerp_2d).
-        let bilinear = |slice: usize| -> [u8; 4] {
-            let at = |i: usize, j: usize| img.texels[(slice * img.height + j) * img.width + i];
-            let (v00, v01, v10, v11) = (at(i0, j0), at(i1, j0), at(i0, j1), at(i1, j1));
-            std::array::from_fn(|k| {
-                let top = lerp8(ws, v00[k], v01[k]);
-                let bottom = lerp8(ws, v10[k], v11[k]);
-                lerp8(wt, top, bottom)
-            })
-        };
         if dims == 2 {
-            return bilinear(0);
+            return bilinear(img, 0, [i0, i1], [j0, j1], [ws, wt]);
         }
         // lp_build_lerp_3d: between the two slices' bilinear results.
         let (k0, k1, wr) = linear_fixed(r, img.slices, wrap[2], self.unnormalized);
-        let (a, b) = (bilinear(k0), bilinear(k1));
-        std::array::from_fn(|k| lerp8(wr, a[k], b[k]))
+        let (a, b) = (bilinear(img, k0, [i0, i1], [j0, j1], [ws, wt]), bilinear(img, k1, [i0, i1], [j0, j1], [ws, wt]));
+        each(|k| lerp8(wr, a[k], b[k]))
     }
 
     /// One level through the float path (CLAMP, CLAMP_TO_BORDER, MIRRORED_REPEAT).
+    #[inline(always)]
     fn sample_level_float(&self, face: usize, level: usize, s: f32, t: f32, r: f32, linear: bool) -> [f32; 4] {
         let img = self.face_image(face, level);
         let dims = self.target.dims();
@@ -321,7 +323,7 @@ impl Sampler {
                 let v = if p.compare { p.compare_func.passes_f32(reference, d) as u8 as f32 } else { d };
                 return [v; 4];
             }
-            at.map_or(border, |a| img.texels[a].map(|c| c as f32 * INV_255))
+            at.map_or(border, |a| map(img.texels[a], |c| c as f32 * INV_255))
         };
         if !linear {
             let u = self.unnormalized;
@@ -331,8 +333,7 @@ impl Sampler {
             return texel(i, j, k);
         }
         let (i0, i1, ws) = linear_float(s, img.width, p.wrap[0], self.unnormalized);
-        let lerp =
-            |w: f32, a: [f32; 4], b: [f32; 4]| -> [f32; 4] { std::array::from_fn(|k| fmuladd(w, b[k] - a[k], a[k])) };
+        let lerp = |w: f32, a: [f32; 4], b: [f32; 4]| -> [f32; 4] { each(|k| fmuladd(w, b[k] - a[k], a[k])) };
         if dims == 1 {
             return lerp(ws, texel(i0, Some(0), Some(0)), texel(i1, Some(0), Some(0)));
         }
@@ -393,21 +394,35 @@ impl CubeFace {
     }
 }
 
+/// One slice's bilinear result (lp_build_lerp_2d) from texels `i` × `j`
+/// and 8-bit weights `w` (a function, not a closure, so it is inlined into
+/// the rasterizer's target features).
+#[inline(always)]
+fn bilinear(img: &Image, slice: usize, i: [usize; 2], j: [usize; 2], w: [i32; 2]) -> [u8; 4] {
+    let at = |i: usize, j: usize| img.texels[(slice * img.height + j) * img.width + i];
+    let (v00, v01, v10, v11) = (at(i[0], j[0]), at(i[1], j[0]), at(i[0], j[1]), at(i[1], j[1]));
+    each(|k| {
+        let top = lerp8(w[0], v00[k], v01[k]);
+        let bottom = lerp8(w[0], v10[k], v11[k]);
+        lerp8(w[1], top, bottom)
+    })
+}
+
 /// `a + ((w·(b − a) + 128) >> 8)`: llvmpipe's 8-bit lerp with prescaled weights.
-#[inline]
+#[inline(always)]
 pub(crate) fn lerp8(w: i32, a: u8, b: u8) -> u8 {
     let d = b as i32 - a as i32;
     (a as i32 + ((w * d + 128) >> 8)) as u8
 }
 
 /// Round half to even, to i32 (cvtps2dq); out of range or NaN gives i32::MIN.
-#[inline]
+#[inline(always)]
 fn iround(v: f32) -> i32 {
     if v.is_nan() || v.abs() >= 2_147_483_648.0 { i32::MIN } else { v.round_ties_even() as i32 }
 }
 
 /// Floor to i32 with cvttps2dq's "indefinite" for NaN and overflow.
-#[inline]
+#[inline(always)]
 fn ifloor(v: f32) -> i32 {
     let f = v.floor();
     if f.is_nan() || f.abs() >= 2_147_483_648.0 { i32::MIN } else { f as i32 }
@@ -415,11 +430,13 @@ fn ifloor(v: f32) -> i32 {
 
 /// The factor from a coordinate to texels: the size, or 1 for coordinates
 /// that already count texels (`unnormalized`).
+#[inline(always)]
 fn texel_scale(len: usize, unnormalized: bool) -> f32 {
     if unnormalized { 1.0 } else { len as f32 }
 }
 
 /// Texel index of the nearest sample, fixed-point path.
+#[inline(always)]
 fn nearest_fixed(s: f32, len: usize, wrap: Wrap, unnormalized: bool) -> usize {
     let n = len as i32;
     if wrap == Wrap::Repeat {
@@ -435,6 +452,7 @@ fn nearest_fixed(s: f32, len: usize, wrap: Wrap, unnormalized: bool) -> usize {
 }
 
 /// The two texels and the 8-bit weight of a linear sample, fixed-point path.
+#[inline(always)]
 fn linear_fixed(s: f32, len: usize, wrap: Wrap, unnormalized: bool) -> (usize, usize, i32) {
     let n = len as i32;
     if wrap == Wrap::Repeat && !len.is_power_of_two() {
@@ -462,6 +480,7 @@ fn linear_fixed(s: f32, len: usize, wrap: Wrap, unnormalized: bool) -> (usize, u
 }
 
 /// Texel index of the nearest sample, float path (`None`: the border).
+#[inline(always)]
 fn nearest_float(s: f32, len: usize, wrap: Wrap, unnormalized: bool) -> Option<usize> {
     let n = len as i32;
     let u = s * texel_scale(len, unnormalized);
@@ -482,6 +501,7 @@ fn nearest_float(s: f32, len: usize, wrap: Wrap, unnormalized: bool) -> Option<u
 }
 
 /// Two texels (`None`: the border) and the weight of a linear sample, float path.
+#[inline(always)]
 fn linear_float(s: f32, len: usize, wrap: Wrap, unnormalized: bool) -> (Option<usize>, Option<usize>, f32) {
     let n = len as i32;
     let lenf = len as f32;
@@ -527,6 +547,7 @@ fn linear_float(s: f32, len: usize, wrap: Wrap, unnormalized: bool) -> (Option<u
 
 /// `lp_build_coord_mirror(s, posOnly)`: |2·(s/2 − round(s/2))|, in [0, 1]
 /// (NaN → 0).
+#[inline(always)]
 fn mirror(s: f32) -> f32 {
     let c = s * 0.5;
     let f = c - c.round_ties_even();
@@ -535,11 +556,13 @@ fn mirror(s: f32) -> f32 {
 }
 
 /// `lp_build_extract_exponent(x, 0)`: the unbiased exponent of x's bits.
+#[inline(always)]
 fn exponent(x: f32) -> i32 {
     ((x.to_bits() >> 23) & 0xff) as i32 - 127
 }
 
 /// `lp_build_fast_log2`: exponent plus mantissa − 1 (piecewise linear).
+#[inline(always)]
 fn fast_log2(x: f32) -> f32 {
     let bits = x.to_bits();
     let exponent = ((bits >> 23) & 0xff) as i32 - 128;

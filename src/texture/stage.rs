@@ -63,6 +63,7 @@ impl Texturing {
     /// The fragment colour after the texture environments: `coords[k]` are
     /// unit k's projected (s, t, r) at this fragment (indexed like `units`),
     /// `lods[k]` its level of detail where the sampler needs one.
+    #[inline(always)]
     pub fn shade(&self, primary: [f32; 4], coords: &[[f32; 3]], lods: &[Option<Lod>]) -> [f32; 4] {
         let mut texels = [[0.0f32; 4]; MAX_TEXTURE_UNITS];
         for (k, u) in self.units.iter().enumerate() {

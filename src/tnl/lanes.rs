@@ -3,12 +3,11 @@
 //! at once ([`F32x8`], structure of arrays).
 //!
 //! Every `F32x8` operation is the scalar `f32` operation applied lane by lane
-//! (the same `max`, `min`, fused multiply-add, `sqrt`, gallivm `exp2`/`log2`),
+//! (the same `max`, `min`, fused multiply-add, `sqrt`, `floor`, exponent bits),
 //! and a scalar `if` becomes a [`Lane::select`] of two values computed without
-//! side effects, so each lane's result is bit for bit the scalar one. Compiled
-//! inside an AVX2 function, the lane loops become vector instructions; where a
-//! loop does not vectorize (the polynomials' bit tricks), eight independent
-//! chains still overlap instead of one waiting on its own latency.
+//! side effects, so each lane's result is bit for bit the scalar one (gallivm's
+//! `exp2`/`log2` in mathfn.rs are written over a `Lane` too). Compiled inside
+//! an AVX2 function, the lane loops become vector instructions.
 
 use super::mathfn;
 pub use crate::unrolled::{each, map};
@@ -34,10 +33,17 @@ pub trait Lane:
     fn sqrt(self) -> Self;
     /// [`mathfn::fmuladd`] per lane.
     fn fmuladd(self, b: Self, c: Self) -> Self;
-    /// [`mathfn::exp2`] per lane.
-    fn exp2(self) -> Self;
-    /// [`mathfn::log2`] per lane.
-    fn log2(self) -> Self;
+    /// `f32::floor` per lane.
+    fn floor(self) -> Self;
+    /// 2^self for integers in [-127, 128] (an exponent field; 128 is infinity).
+    fn pow2i(self) -> Self;
+    /// The unbiased exponent (as a float) and the mantissa in [1, 2), by
+    /// their bits (gallivm's `lp_build_log2_approx` decomposition).
+    fn exponent_mantissa(self) -> (Self, Self);
+    /// `self.is_nan()` per lane.
+    fn is_nan(self) -> Self::Mask;
+    /// `a || b` per lane.
+    fn or(a: Self::Mask, b: Self::Mask) -> Self::Mask;
     /// `self > o` per lane.
     fn gt(self, o: Self) -> Self::Mask;
     /// `self >= o` per lane.
@@ -79,12 +85,26 @@ impl Lane for f32 {
         mathfn::fmuladd(self, b, c)
     }
     #[inline(always)]
-    fn exp2(self) -> Self {
-        mathfn::exp2(self)
+    fn floor(self) -> Self {
+        f32::floor(self)
     }
     #[inline(always)]
-    fn log2(self) -> Self {
-        mathfn::log2(self)
+    fn pow2i(self) -> Self {
+        f32::from_bits((((self as i32) + 127) << 23) as u32)
+    }
+    #[inline(always)]
+    fn exponent_mantissa(self) -> (Self, Self) {
+        let bits = self.to_bits();
+        let exponent = ((bits & 0x7f80_0000) >> 23) as i32 - 127;
+        (exponent as f32, f32::from_bits((bits & 0x007f_ffff) | 1.0f32.to_bits()))
+    }
+    #[inline(always)]
+    fn is_nan(self) -> bool {
+        f32::is_nan(self)
+    }
+    #[inline(always)]
+    fn or(a: bool, b: bool) -> bool {
+        a || b
     }
     #[inline(always)]
     fn gt(self, o: Self) -> bool {
@@ -196,15 +216,33 @@ impl Lane for F32x8 {
     }
     #[inline(always)]
     fn fmuladd(self, b: Self, c: Self) -> Self {
-        F32x8(each(|i| mathfn::fmuladd(self.0[i], b.0[i], c.0[i])))
+        // The host is asked once for the eight lanes, so each loop vectorizes.
+        if mathfn::host_has_fma() {
+            F32x8(each(|i| self.0[i].mul_add(b.0[i], c.0[i])))
+        } else {
+            F32x8(each(|i| self.0[i] * b.0[i] + c.0[i]))
+        }
     }
     #[inline(always)]
-    fn exp2(self) -> Self {
-        self.map(mathfn::exp2)
+    fn floor(self) -> Self {
+        self.map(f32::floor)
     }
     #[inline(always)]
-    fn log2(self) -> Self {
-        self.map(mathfn::log2)
+    fn pow2i(self) -> Self {
+        self.map(<f32 as Lane>::pow2i)
+    }
+    #[inline(always)]
+    fn exponent_mantissa(self) -> (Self, Self) {
+        let parts: [(f32, f32); LANES] = each(|i| self.0[i].exponent_mantissa());
+        (F32x8(each(|i| parts[i].0)), F32x8(each(|i| parts[i].1)))
+    }
+    #[inline(always)]
+    fn is_nan(self) -> Self::Mask {
+        each(|i| self.0[i].is_nan())
+    }
+    #[inline(always)]
+    fn or(a: Self::Mask, b: Self::Mask) -> Self::Mask {
+        each(|i| a[i] || b[i])
     }
     #[inline(always)]
     fn gt(self, o: Self) -> Self::Mask {

@@ -30,21 +30,21 @@ pub fn fmuladd(a: f32, b: f32, c: f32) -> f32 {
 
 /// gallivm `lp_build_polynomial`: even and odd Horner chains in `x²`.
 #[inline(always)]
-fn polynomial(x: f32, coeffs: &[f64]) -> f32 {
+fn polynomial<L: Lane>(x: L, coeffs: &[f64]) -> L {
     let x2 = x * x;
-    let (mut even, mut odd): (Option<f32>, Option<f32>) = (None, None);
+    let (mut even, mut odd): (Option<L>, Option<L>) = (None, None);
     for (i, &c) in coeffs.iter().enumerate().rev() {
-        let c = c as f32;
+        let c = L::splat(c as f32);
         let chain = if i % 2 == 0 { &mut even } else { &mut odd };
         *chain = Some(match *chain {
-            Some(acc) => fmuladd(x2, acc, c),
+            Some(acc) => x2.fmuladd(acc, c),
             None => c,
         });
     }
     match (odd, even) {
-        (Some(o), Some(e)) => fmuladd(o, x, e),
+        (Some(o), Some(e)) => o.fmuladd(x, e),
         (None, Some(e)) => e,
-        _ => 0.0,
+        _ => L::splat(0.0),
     }
 }
 
@@ -71,42 +71,34 @@ const LOG2_POLY: [f64; 5] = [
 
 /// gallivm `lp_build_exp2`.
 #[inline(always)]
-pub fn exp2(x: f32) -> f32 {
-    if x.is_nan() {
-        return x;
-    }
-    let x = x.clamp(-126.99999, 128.0);
-    let ipart = x.floor();
-    let fpart = x - ipart;
-    let expipart = f32::from_bits((((ipart as i32) + 127) << 23) as u32);
-    expipart * polynomial(fpart, &EXP2_POLY)
+pub fn exp2<L: Lane>(x: L) -> L {
+    let clamped = x.clamp(-126.99999, 128.0);
+    let ipart = clamped.floor();
+    let fpart = clamped - ipart;
+    // 2^ipart from its exponent bits.
+    let expipart = ipart.pow2i();
+    L::select(x.is_nan(), x, expipart * polynomial(fpart, &EXP2_POLY))
 }
 
 /// gallivm `lp_build_log2_safe`.
 #[inline(always)]
-pub fn log2(x: f32) -> f32 {
-    let bits = x.to_bits();
-    let exponent = ((bits & 0x7f80_0000) >> 23) as i32 - 127;
-    let mant = f32::from_bits((bits & 0x007f_ffff) | 1.0f32.to_bits());
-    let y = (mant - 1.0) / (mant + 1.0);
+pub fn log2<L: Lane>(x: L) -> L {
+    let zero = L::splat(0.0);
+    let (exponent, mant) = x.exponent_mantissa();
+    let one = L::splat(1.0);
+    let y = (mant - one) / (mant + one);
     let z = y * y;
-    let res = fmuladd(y, polynomial(z, &LOG2_POLY), exponent as f32);
-    if x < 0.0 || x.is_nan() {
-        f32::NAN
-    } else if x == 0.0 {
-        f32::NEG_INFINITY
-    } else if x >= f32::INFINITY {
-        f32::INFINITY
-    } else {
-        res
-    }
+    let res = y.fmuladd(polynomial(z, &LOG2_POLY), exponent);
+    let res = L::select(x.ge(L::splat(f32::INFINITY)), L::splat(f32::INFINITY), res);
+    let res = L::select(x.eq(zero), L::splat(f32::NEG_INFINITY), res);
+    L::select(L::or(zero.gt(x), x.is_nan()), L::splat(f32::NAN), res)
 }
 
 /// gallivm `lp_build_pow`: `0` when `x == 0`, else `exp2(log2(x) * y)`.
 #[inline(always)]
 pub fn pow<L: Lane>(x: L, y: L) -> L {
     let zero = L::splat(0.0);
-    L::select(x.eq(zero), zero, (x.log2() * y).exp2())
+    L::select(x.eq(zero), zero, exp2(log2(x) * y))
 }
 
 /// `RSQ` of an ARB program as llvmpipe runs it: `1 / sqrt(|x|)`.

@@ -244,6 +244,8 @@ fn draw_or_select(
 thread_local! {
     /// The vertex stage's output buffer, reused across draws.
     static VERT_SCRATCH: std::cell::RefCell<Vec<Vert>> = const { std::cell::RefCell::new(Vec::new()) };
+    /// The assembled primitives' buffer, reused across draws.
+    static PRIM_SCRATCH: std::cell::RefCell<Assembled> = std::cell::RefCell::new(Assembled::default());
 }
 
 /// Assemble and rasterize transformed vertices.
@@ -267,7 +269,12 @@ fn draw_verts(
         pipeline: any_clipped || state.raster.polygon_mode != [PolygonMode::Fill; 2],
         flat: state.raster.shade_model == ShadeModel::Flat,
     };
-    let mut prims = Assembled::default();
+    // Kept from draw to draw, as the vertices are (a large batch's
+    // primitives would fault in fresh pages every frame).
+    let mut prims = PRIM_SCRATCH.with(|p| std::mem::take(&mut *p.borrow_mut()));
+    prims.tris.clear();
+    prims.lines.clear();
+    prims.points.clear();
     assemble(mode, n, route, &mut prims);
     let mut ops = FragmentOps::from_state(state, fb);
     // llvmpipe's draw pipeline runs for unfilled polygons and stippling.
@@ -335,6 +342,7 @@ fn draw_verts(
     for &p in &prims.points {
         ctx.point(fb, &verts[p as usize]);
     }
+    PRIM_SCRATCH.with(|p| *p.borrow_mut() = prims);
 }
 
 /// Whether llvmpipe draws a triangle through the draw module's pipeline

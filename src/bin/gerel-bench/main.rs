@@ -170,9 +170,16 @@ fn analytic_error(ours: &[u8], exact: &[[f64; 3]]) -> (f64, f64) {
     ((sq / (exact.len() * 3).max(1) as f64).sqrt(), max)
 }
 
-/// `--scenes` names a scene whole, or by a prefix ending in `*` (`ladder_*`).
+/// `--scenes` names a scene whole, by a prefix before `*` (`ladder_*`) or by
+/// a suffix after it (`*.c`: the lecture programs).
 fn selects(pattern: &str, name: &str) -> bool {
-    pattern.strip_suffix('*').map_or(pattern == name, |prefix| name.starts_with(prefix))
+    if let Some(prefix) = pattern.strip_suffix('*') {
+        name.starts_with(prefix)
+    } else if let Some(suffix) = pattern.strip_prefix('*') {
+        name.ends_with(suffix)
+    } else {
+        pattern == name
+    }
 }
 
 /// Frame times (ms) of each renderer: warm-up, then `frames` rounds of one
