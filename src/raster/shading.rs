@@ -36,6 +36,9 @@ impl Shading {
     }
 }
 
+/// A 2×2 quad (its top-left pixel) and its level of detail.
+type QuadLod = ((i64, i64), Lod);
+
 /// The planes of one primitive's texture and fog coordinates.
 pub struct FragmentPlanes<'a> {
     shading: &'a Shading,
@@ -49,7 +52,7 @@ pub struct FragmentPlanes<'a> {
     /// The last 2×2 quad's level of detail per unit stage (all four of its
     /// pixels take the same one, except on mipmapped cube maps): the row
     /// loop visits a quad's two pixels of a row one after the other.
-    quad_lod: [std::cell::Cell<Option<((i64, i64), Lod)>>; MAX_TEXTURE_UNITS],
+    quad_lod: [std::cell::Cell<Option<QuadLod>>; MAX_TEXTURE_UNITS],
 }
 
 impl<'a> FragmentPlanes<'a> {
