@@ -312,43 +312,70 @@ impl Sampler {
         // (lp_build_sample_compare); the reference clamped to [0, 1] for
         // these unorm formats.
         let reference = r.clamp(0.0, 1.0);
-        // Texel (i, j) of slice k; `None` anywhere is the border.
-        let texel = |i: Option<usize>, j: Option<usize>, k: Option<usize>| -> [f32; 4] {
-            let at = match (i, j, k) {
-                (Some(i), Some(j), Some(k)) => Some((k * img.height + j) * img.width + i),
-                _ => None,
-            };
-            if !img.depth.is_empty() {
-                let d = at.map_or(border[0], |a| img.depth[a]);
-                let v = if p.compare { p.compare_func.passes_f32(reference, d) as u8 as f32 } else { d };
-                return [v; 4];
-            }
-            at.map_or(border, |a| map(img.texels[a], |c| c as f32 * INV_255))
-        };
+        let texels = FloatTexels { img, params: p, reference, border };
         if !linear {
             let u = self.unnormalized;
             let i = nearest_float(s, img.width, p.wrap[0], u);
             let j = if dims >= 2 { nearest_float(t, img.height, p.wrap[1], u) } else { Some(0) };
             let k = if dims == 3 { nearest_float(r, img.slices, p.wrap[2], u) } else { Some(0) };
-            return texel(i, j, k);
+            return texels.texel([i, j, k]);
         }
         let (i0, i1, ws) = linear_float(s, img.width, p.wrap[0], self.unnormalized);
-        let lerp = |w: f32, a: [f32; 4], b: [f32; 4]| -> [f32; 4] { each(|k| fmuladd(w, b[k] - a[k], a[k])) };
         if dims == 1 {
-            return lerp(ws, texel(i0, Some(0), Some(0)), texel(i1, Some(0), Some(0)));
+            return lerp4(ws, texels.texel([i0, Some(0), Some(0)]), texels.texel([i1, Some(0), Some(0)]));
         }
         let (j0, j1, wt) = linear_float(t, img.height, p.wrap[1], self.unnormalized);
-        let bilinear = |k: Option<usize>| {
-            let top = lerp(ws, texel(i0, j0, k), texel(i1, j0, k));
-            let bottom = lerp(ws, texel(i0, j1, k), texel(i1, j1, k));
-            lerp(wt, top, bottom)
-        };
         if dims == 2 {
-            return bilinear(Some(0));
+            return texels.bilinear([i0, i1], [j0, j1], Some(0), [ws, wt]);
         }
         let (k0, k1, wr) = linear_float(r, img.slices, p.wrap[2], self.unnormalized);
-        lerp(wr, bilinear(k0), bilinear(k1))
+        let slice = |k| texels.bilinear([i0, i1], [j0, j1], k, [ws, wt]);
+        lerp4(wr, slice(k0), slice(k1))
     }
+}
+
+/// An image level read through the float path, with the border and the
+/// depth comparison's reference.
+struct FloatTexels<'a> {
+    img: &'a Image,
+    params: &'a SamplerParams,
+    reference: f32,
+    border: [f32; 4],
+}
+
+impl FloatTexels<'_> {
+    /// Texel `(i, j, k)`; `None` anywhere is the border. Depth images give
+    /// the value or, comparing, 1 where the reference passes against it and
+    /// 0 elsewhere (before filtering, as lp_build_sample_compare does).
+    #[inline(always)]
+    fn texel(&self, [i, j, k]: [Option<usize>; 3]) -> [f32; 4] {
+        let img = self.img;
+        let at = match (i, j, k) {
+            (Some(i), Some(j), Some(k)) => Some((k * img.height + j) * img.width + i),
+            _ => None,
+        };
+        if !img.depth.is_empty() {
+            let p = self.params;
+            let d = at.map_or(self.border[0], |a| img.depth[a]);
+            let v = if p.compare { p.compare_func.passes_f32(self.reference, d) as u8 as f32 } else { d };
+            return [v; 4];
+        }
+        at.map_or(self.border, |a| map(img.texels[a], |c| c as f32 * INV_255))
+    }
+
+    /// Slice `k`'s bilinear result from texels `i` × `j` and weights `w`.
+    #[inline(always)]
+    fn bilinear(&self, i: [Option<usize>; 2], j: [Option<usize>; 2], k: Option<usize>, w: [f32; 2]) -> [f32; 4] {
+        let top = lerp4(w[0], self.texel([i[0], j[0], k]), self.texel([i[1], j[0], k]));
+        let bottom = lerp4(w[0], self.texel([i[0], j[1], k]), self.texel([i[1], j[1], k]));
+        lerp4(w[1], top, bottom)
+    }
+}
+
+/// lp_build_lerp in float: a fused multiply-add where the host has one.
+#[inline(always)]
+fn lerp4(w: f32, a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
+    each(|k| fmuladd(w, b[k] - a[k], a[k]))
 }
 
 /// The cube face a direction points at, as `lp_build_cube_lookup` picks it:
@@ -525,7 +552,13 @@ fn linear_float(s: f32, len: usize, wrap: Wrap, unnormalized: bool) -> (Option<u
     let i0 = u.floor();
     let w = u - i0;
     let i0 = i0 as i32;
-    let fix = |i: i32| -> Option<usize> {
+    (wrap_float(i0, n, wrap), wrap_float(i0.saturating_add(1), n, wrap), w)
+}
+
+/// Texel index `i` of an image `n` wide under `wrap`, float path (`None`: the border).
+#[inline(always)]
+fn wrap_float(i: i32, n: i32, wrap: Wrap) -> Option<usize> {
+    {
         let i = match wrap {
             Wrap::Repeat => i.rem_euclid(n),
             Wrap::ClampToEdge => i.clamp(0, n - 1),
@@ -541,8 +574,7 @@ fn linear_float(s: f32, len: usize, wrap: Wrap, unnormalized: bool) -> (Option<u
             }
         };
         Some(i as usize)
-    };
-    (fix(i0), fix(i0.saturating_add(1)), w)
+    }
 }
 
 /// `lp_build_coord_mirror(s, posOnly)`: |2·(s/2 − round(s/2))|, in [0, 1]
