@@ -72,6 +72,7 @@ pub unsafe fn shade_row(fb: &mut Framebuffer, wide: &WideOps, z: &Plane, colors:
     };
     // c > 0 ? min(c, 1) : 0 (NaN → 0): max_ps returns its second operand for NaN.
     let clamp01 = |c: __m256| _mm256_min_ps(_mm256_max_ps(c, zero), one);
+    let len = if wide.depth.is_some() { fb.depth.len().min(fb.color.len()) } else { fb.color.len() };
     let depth_ptr = fb.depth.as_mut_ptr();
     let color_ptr = fb.color.as_mut_ptr().cast::<i32>();
     let mut px = xl;
@@ -80,9 +81,10 @@ pub unsafe fn shade_row(fb: &mut Framebuffer, wide: &WideOps, z: &Plane, colors:
         let valid = _mm256_cmpgt_epi32(_mm256_set1_epi32(n), lane_index);
         let fx = _mm256_add_ps(_mm256_set1_ps(px as f32), lanes);
         let i = row + px as usize;
-        // SAFETY: a whole group of eight lies inside the run; of a shorter
-        // one, lanes past `n` are masked off in every load and store.
-        let whole = n == 8;
+        // SAFETY: eight values from `i` lie inside the planes (`whole`; lanes
+        // outside the run are written back unchanged, which only this thread
+        // can see); else lanes past `n` are masked off in every load and store.
+        let whole = i + 8 <= len;
         let mut pass = valid;
         if let Some(d) = wide.depth {
             let zf = _mm256_add_ps(plane(z, fx), z_offset);
@@ -119,8 +121,8 @@ pub unsafe fn shade_row(fb: &mut Framebuffer, wide: &WideOps, z: &Plane, colors:
 
 /// Store `new` at `at` where `pass`, else keep `old` (what is there). A
 /// whole group blends and stores all eight: `vpmaskmovd` stores were two
-/// thirds of the fill time on the AMD machines this runs on; a shorter group
-/// stores through the mask (`old` unused).
+/// thirds of the fill time on the AMD machines this runs on; a group at the
+/// end of the planes stores through the mask (`old` unused).
 ///
 /// # Safety
 /// `at` is valid for eight values when `whole`, for the lanes of `pass` otherwise.
