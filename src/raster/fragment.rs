@@ -7,7 +7,7 @@
 //! in 8 bits (`lp_build_alpha_test`), blending works on 8-bit values with
 //! `lp_build_mul_norm`'s rounding and saturating adds (`lp_bld_blend_aos.c`).
 
-use super::framebuffer::{Framebuffer, unorm8, unorm24};
+use super::framebuffer::{Framebuffer, Target, unorm8, unorm24};
 use super::span::WideOps;
 use crate::state::State;
 use crate::state::enums::{BlendEquation, BlendFactor, CompareFunc, LogicOp, StencilAction};
@@ -222,7 +222,7 @@ impl FragmentOps {
     // Always inlined, so that it is compiled with the caller's target features
     // (see `draw_triangle_fma`).
     #[inline(always)]
-    pub fn shade(&self, fb: &mut Framebuffer, i: usize, z: f32, color: impl FnOnce() -> [f32; 4]) {
+    pub fn shade(&self, fb: &mut Target<'_>, i: usize, z: f32, color: impl FnOnce() -> [f32; 4]) {
         match self.alpha {
             None => {
                 if self.tests_pass(fb, i, z) {
@@ -250,7 +250,7 @@ impl FragmentOps {
     /// writes: done before the colour is interpolated when no alpha test
     /// needs it, so hidden fragments cost no colour work.
     #[inline(always)]
-    fn tests_pass(&self, fb: &mut Framebuffer, i: usize, z: f32) -> bool {
+    fn tests_pass(&self, fb: &mut Target<'_>, i: usize, z: f32) -> bool {
         let Some(s) = self.stencil else {
             return self.depth_passes(fb, i, z);
         };
@@ -267,7 +267,7 @@ impl FragmentOps {
     /// The depth test for the fragment at `i`, writing its depth when it
     /// passes and the mask allows.
     #[inline(always)]
-    fn depth_passes(&self, fb: &mut Framebuffer, i: usize, z: f32) -> bool {
+    fn depth_passes(&self, fb: &mut Target<'_>, i: usize, z: f32) -> bool {
         if let Some(d) = self.depth {
             let z24 = unorm24(z);
             if !d.func.passes(z24, fb.depth[i]) {
@@ -282,7 +282,7 @@ impl FragmentOps {
 
     /// Write a fragment's colour: to 8 bits, blended or combined, through the mask.
     #[inline(always)]
-    fn write_color(&self, fb: &mut Framebuffer, i: usize, color: [f32; 4]) {
+    fn write_color(&self, fb: &mut Target<'_>, i: usize, color: [f32; 4]) {
         let src = [unorm8(color[0]), unorm8(color[1]), unorm8(color[2]), unorm8(color[3])];
         let rgba = match self.color_op {
             ColorOp::Replace => src,

@@ -54,6 +54,64 @@ pub struct Framebuffer {
     pub channels: [bool; 4],
 }
 
+/// The rows of a framebuffer a draw writes into: its colour buffer, depth
+/// and stencil from row `first_row` (y down) on. The whole framebuffer, or
+/// a band of it ([`Target::split_rows`]) that a rasterizing thread owns.
+#[derive(Debug)]
+pub struct Target<'a> {
+    /// RGBA8 of the rows, top row first.
+    pub color: &'a mut [[u8; 4]],
+    /// 24-bit depth of the rows.
+    pub depth: &'a mut [u32],
+    /// 8-bit stencil of the rows.
+    pub stencil: &'a mut [u8],
+    /// Of a sample plane: which sample it holds.
+    pub sample: Option<SampleSlot>,
+    width: usize,
+    height: usize,
+    first_row: usize,
+    rows: usize,
+}
+
+impl<'a> Target<'a> {
+    /// Width of the framebuffer in pixels.
+    pub fn width(&self) -> usize {
+        self.width
+    }
+    /// Height of the whole framebuffer (not of the band) in pixels.
+    pub fn height(&self) -> usize {
+        self.height
+    }
+    /// The rows held, y down: `first..end`.
+    pub fn rows(&self) -> std::ops::Range<usize> {
+        self.first_row..self.first_row + self.rows
+    }
+    /// Index into the planes of pixel (x, y) in y-down space (y in [`Target::rows`]).
+    #[inline]
+    pub fn index(&self, x: usize, y: usize) -> usize {
+        (y - self.first_row) * self.width + x
+    }
+    /// The rows before `row` and the rows from it on (`row` clamped to the band).
+    pub fn split_rows(self, row: usize) -> (Target<'a>, Target<'a>) {
+        let k = row.clamp(self.first_row, self.first_row + self.rows) - self.first_row;
+        let n = k * self.width;
+        let (c0, c1) = self.color.split_at_mut(n.min(self.color.len()));
+        let (d0, d1) = self.depth.split_at_mut(n.min(self.depth.len()));
+        let (s0, s1) = self.stencil.split_at_mut(n.min(self.stencil.len()));
+        let band = |color, depth, stencil, first_row, rows| Target {
+            color,
+            depth,
+            stencil,
+            sample: self.sample,
+            width: self.width,
+            height: self.height,
+            first_row,
+            rows,
+        };
+        (band(c0, d0, s0, self.first_row, k), band(c1, d1, s1, self.first_row + k, self.rows - k))
+    }
+}
+
 /// The samples of a multisample framebuffer. Each sample is a plane of its
 /// own — colour buffers, depth and stencil — and a primitive is rasterized
 /// once per plane with its sample position moved to the pixel centre:
@@ -265,6 +323,19 @@ impl Framebuffer {
     #[inline]
     pub fn index(&self, x: usize, y: usize) -> usize {
         y * self.width + x
+    }
+    /// The whole framebuffer as the [`Target`] of a draw (the colour buffer drawn into).
+    pub fn target(&mut self) -> Target<'_> {
+        Target {
+            color: &mut self.color,
+            depth: &mut self.depth,
+            stencil: &mut self.stencil,
+            sample: self.sample,
+            width: self.width,
+            height: self.height,
+            first_row: 0,
+            rows: self.height,
+        }
     }
     /// Pixel (x, y) with y counted from the bottom, as GL counts it.
     pub fn pixel_gl(&self, x: usize, y: usize) -> [u8; 4] {

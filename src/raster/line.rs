@@ -4,7 +4,7 @@
 //! bottom-left rule; attributes come from planes along the major axis.
 
 use super::fragment::FragmentOps;
-use super::framebuffer::Framebuffer;
+use super::framebuffer::Target;
 use super::setup::{ColorPlanes, Edge, FIXED_ORDER, Plane, ScreenVertex, Varyings};
 use super::shading::{FragmentPlanes, Shading};
 use super::triangle::DrawRegion;
@@ -45,7 +45,7 @@ fn line_plane(a1: f32, a2: f32, info_dx: f32, info_dy: f32, ooa: f32, v1: &Scree
 /// Rasterize a line from `a` to `b` of `width` pixels; `flat` uses `b`'s colour.
 #[allow(clippy::too_many_arguments)]
 pub fn draw_line(
-    fb: &mut Framebuffer,
+    fb: &mut Target<'_>,
     ops: &FragmentOps,
     region: DrawRegion,
     a: &ScreenVertex,

@@ -4,7 +4,7 @@
 //! position's coordinates) and the fragment operations of the draw.
 
 use super::fragment::FragmentOps;
-use super::framebuffer::Framebuffer;
+use super::framebuffer::{Framebuffer, Target};
 use super::shading::Shading;
 use super::triangle::DrawRegion;
 use crate::texture::MAX_TEXTURE_UNITS;
@@ -47,7 +47,7 @@ impl<'a> PixelWriter<'a> {
     }
 
     /// One fragment at GL window pixel (x, y) with depth `z` and colour `color`.
-    pub fn fragment(&self, fb: &mut Framebuffer, x: i32, y: i32, z: f32, color: [f32; 4]) {
+    pub fn fragment(&self, fb: &mut Target<'_>, x: i32, y: i32, z: f32, color: [f32; 4]) {
         if !self.inside(x, y) {
             return;
         }

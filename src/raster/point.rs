@@ -4,7 +4,7 @@
 //! or the nearest pixel corner (even sizes), and every pixel of it is covered.
 
 use super::fragment::FragmentOps;
-use super::framebuffer::Framebuffer;
+use super::framebuffer::Target;
 use super::setup::{FIXED_ORDER, ScreenVertex, Varyings};
 use super::shading::{FragmentPlanes, Shading};
 use super::triangle::DrawRegion;
@@ -25,7 +25,7 @@ pub const MAX_POINT_SIZE: f32 = 255.0;
 
 /// Rasterize a point of `size` pixels with a constant colour.
 pub fn draw_point(
-    fb: &mut Framebuffer,
+    fb: &mut Target<'_>,
     ops: &FragmentOps,
     region: DrawRegion,
     v: &ScreenVertex,

@@ -10,7 +10,7 @@
 //! loop is wider.
 
 use super::fragment::{ColorOp, DepthOp, FragmentOps};
-use super::framebuffer::Framebuffer;
+use super::framebuffer::Target;
 use super::setup::{ColorPlanes, Plane};
 use crate::state::enums::CompareFunc;
 use crate::unrolled::map;
@@ -57,7 +57,7 @@ pub struct Run {
 /// inside the framebuffer row.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-pub unsafe fn shade_row(fb: &mut Framebuffer, wide: &WideOps, z: &Plane, colors: &ColorPlanes, run: Run) {
+pub unsafe fn shade_row(fb: &mut Target<'_>, wide: &WideOps, z: &Plane, colors: &ColorPlanes, run: Run) {
     use std::arch::x86_64::*;
     let Run { row, py, xl, xr, z_offset } = run;
     let z_offset = _mm256_set1_ps(z_offset);

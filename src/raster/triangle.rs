@@ -2,7 +2,7 @@
 //! box, attributes from planes, then the fragment stage.
 
 use super::fragment::{FragmentOps, triangle_depth_offset};
-use super::framebuffer::Framebuffer;
+use super::framebuffer::Target;
 use super::setup::{ColorPlanes, Edge, FIXED_ORDER, Plane, PlaneSetup, ScreenVertex, Varyings, snap};
 use super::shading::{FragmentPlanes, Shading};
 #[cfg(target_arch = "x86_64")]
@@ -53,7 +53,7 @@ pub fn is_front(area: i64, facing: &Facing) -> bool {
 /// `flat` uses the last vertex's colours; `tex` samples the draw's textures.
 #[allow(clippy::too_many_arguments)]
 pub fn draw_triangle(
-    fb: &mut Framebuffer,
+    fb: &mut Target<'_>,
     ops: &FragmentOps,
     region: DrawRegion,
     facing: &Facing,
@@ -83,7 +83,7 @@ pub fn draw_triangle(
 #[target_feature(enable = "fma,sse4.1")]
 #[allow(clippy::too_many_arguments)]
 unsafe fn draw_triangle_fma(
-    fb: &mut Framebuffer,
+    fb: &mut Target<'_>,
     ops: &FragmentOps,
     region: DrawRegion,
     facing: &Facing,
@@ -100,7 +100,7 @@ unsafe fn draw_triangle_fma(
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn draw_triangle_any<const FUSED: bool>(
-    fb: &mut Framebuffer,
+    fb: &mut Target<'_>,
     ops: &FragmentOps,
     region: DrawRegion,
     facing: &Facing,

@@ -11,7 +11,7 @@ pub mod texcoord;
 
 use crate::consts::{GL_LINE_RESET_TOKEN, GL_LINE_TOKEN, GL_POINT_TOKEN, GL_POLYGON_TOKEN};
 use crate::raster::fragment::FragmentOps;
-use crate::raster::framebuffer::Framebuffer;
+use crate::raster::framebuffer::{Framebuffer, Target};
 use crate::raster::line::draw_line;
 use crate::raster::point::draw_point;
 use crate::raster::setup::{ScreenVertex, Varyings};
@@ -316,6 +316,8 @@ fn draw_verts(
         select,
         height: fb.height() as f32,
     };
+    let mut target = fb.target();
+    let fb = &mut target;
     for (k, t) in prims.tris.iter().enumerate() {
         // Outlines restart the line stipple where draw's decomposition says:
         // every triangle, each quad's first, a polygon's first only.
@@ -609,7 +611,7 @@ struct DrawContext<'a> {
 }
 
 impl DrawContext<'_> {
-    fn triangle(&self, fb: &mut Framebuffer, tri: [&Vert; 3], edges: [bool; 3]) {
+    fn triangle(&self, fb: &mut Target<'_>, tri: [&Vert; 3], edges: [bool; 3]) {
         let mask = tri[0].mask | tri[1].mask | tri[2].mask;
         if tri[0].mask & tri[1].mask & tri[2].mask != 0 {
             return;
@@ -630,7 +632,7 @@ impl DrawContext<'_> {
         }
     }
 
-    fn setup_triangle(&self, fb: &mut Framebuffer, tri: [&Vert; 3], edges: [bool; 3]) {
+    fn setup_triangle(&self, fb: &mut Target<'_>, tri: [&Vert; 3], edges: [bool; 3]) {
         let s = [&tri[0].screen, &tri[1].screen, &tri[2].screen];
         if let Some(capture) = self.select {
             // Culled triangles (zero-area ones too, when culling) make no hit.
@@ -715,7 +717,7 @@ impl DrawContext<'_> {
         }
     }
 
-    fn line(&self, fb: &mut Framebuffer, a: &Vert, b: &Vert) {
+    fn line(&self, fb: &mut Target<'_>, a: &Vert, b: &Vert) {
         // Lines are clipped against near and far and the user planes; x and y
         // by the draw region.
         let (mut a, mut b) = (*a, *b);
@@ -837,12 +839,12 @@ impl DrawContext<'_> {
     /// interpolated in window space.
     fn stippled_line(
         &self,
-        fb: &mut Framebuffer,
+        fb: &mut Target<'_>,
         [a, b]: [&ScreenVertex; 2],
         attrs: Option<(&Shading, [&Varyings; 2])>,
     ) {
         let draw =
-            |fb: &mut Framebuffer, p: &ScreenVertex, q: &ScreenVertex, at: Option<(&Shading, [&Varyings; 2])>| {
+            |fb: &mut Target<'_>, p: &ScreenVertex, q: &ScreenVertex, at: Option<(&Shading, [&Varyings; 2])>| {
                 draw_line(fb, &self.ops, self.region, p, q, self.line_width, self.constant_color, at)
             };
         let Some((factor, pattern)) = self.stipple else {
@@ -853,7 +855,7 @@ impl DrawContext<'_> {
         let counter = self.stipple_counter.get();
         let on = |i: u32| pattern >> ((counter.wrapping_add(i) / factor) & 0xf) & 1 != 0;
         // emit_segment: an end inside the line is interpolated, an end of the line kept.
-        let segment = |fb: &mut Framebuffer, t0: f32, t1: f32| {
+        let segment = |fb: &mut Target<'_>, t0: f32, t1: f32| {
             let p = if t0 > 0.0 { lerp_screen(a, b, t0) } else { *a };
             let mut q = if t1 < 1.0 { lerp_screen(a, b, t1) } else { *b };
             if self.constant_color {
@@ -887,7 +889,7 @@ impl DrawContext<'_> {
         self.stipple_counter.set(counter.wrapping_add(pixels));
     }
 
-    fn point(&self, fb: &mut Framebuffer, v: &Vert) {
+    fn point(&self, fb: &mut Target<'_>, v: &Vert) {
         // Outside near, far or a user plane: gone (x and y by the region).
         if v.mask & !0b1111 != 0 || v.clip[3].is_nan() || v.clip[3] <= 0.0 {
             return;
