@@ -241,8 +241,12 @@ impl Context {
                     let Some(i) = source_index(x, rp.window[0], zx, width) else { continue };
                     let k = j * width + i;
                     match rect {
-                        Rect::Color(colors) => writer.fragment(&mut c.framebuffer.target(), x, y, rp.window[2], colors[k]),
-                        Rect::Depth(depths) => writer.fragment(&mut c.framebuffer.target(), x, y, depths[k], raster_color),
+                        Rect::Color(colors) => {
+                            writer.fragment(&mut c.framebuffer.target(), x, y, rp.window[2], colors[k])
+                        }
+                        Rect::Depth(depths) => {
+                            writer.fragment(&mut c.framebuffer.target(), x, y, depths[k], raster_color)
+                        }
                         Rect::Stencil(values) => {
                             if has_stencil && writer.inside(x, y) {
                                 let fb = &mut c.framebuffer;
@@ -536,7 +540,13 @@ impl Context {
                 for j in 0..h {
                     for i in 0..w {
                         if bit(i, j) {
-                            writer.fragment(&mut c.framebuffer.target(), x0 + i as i32, y0 + j as i32, rp.window[2], rp.color);
+                            writer.fragment(
+                                &mut c.framebuffer.target(),
+                                x0 + i as i32,
+                                y0 + j as i32,
+                                rp.window[2],
+                                rp.color,
+                            );
                         }
                     }
                 }

@@ -318,6 +318,21 @@ fn draw_verts(
     };
     let mut target = fb.target();
     let fb = &mut target;
+    // Filled, unshaded triangles with enough pixels to pay for a thread: two
+    // bands of rows, each drawing every triangle into its own rows (the
+    // same pixels: a pixel's fragments arrive in the same order).
+    let bandable = ctx.select.is_none()
+        && ctx.shading.is_none()
+        && !draw_pipeline
+        && ctx.polygon_mode == [PolygonMode::Fill; 2]
+        && prims.lines.is_empty()
+        && prims.points.is_empty();
+    if bandable && band::worth_it(&prims.tris, verts, region) {
+        let fill = ctx.fill();
+        band::draw(fill, target, &prims.tris, verts);
+        PRIM_SCRATCH.with(|p| *p.borrow_mut() = prims);
+        return;
+    }
     for (k, t) in prims.tris.iter().enumerate() {
         // Outlines restart the line stipple where draw's decomposition says:
         // every triangle, each quad's first, a polygon's first only.
@@ -610,25 +625,142 @@ struct DrawContext<'a> {
     shading: Option<(&'a Shading, &'a std::cell::RefCell<Vec<Varyings>>)>,
 }
 
+/// Clip a triangle and hand each triangle of the result to `emit` with its
+/// boundary edges; nothing when all three vertices are outside one plane.
+#[inline]
+fn clipped(
+    tri: [&Vert; 3],
+    edges: [bool; 3],
+    map: &WindowMap,
+    flat: bool,
+    user: &UserPlanes,
+    var: Option<&std::cell::RefCell<Vec<Varyings>>>,
+    mut emit: impl FnMut([&Vert; 3], [bool; 3]),
+) {
+    let mask = tri[0].mask | tri[1].mask | tri[2].mask;
+    if tri[0].mask & tri[1].mask & tri[2].mask != 0 {
+        return;
+    }
+    if mask == 0 {
+        return emit(tri, edges);
+    }
+    let poly = {
+        let mut var = var.map(|v| v.borrow_mut());
+        clip_triangle(tri, mask, map, flat, user, var.as_deref_mut())
+    };
+    for i in 2..poly.len() {
+        // emit_poly: (v[i-1], v[i], v0), the provoking vertex last.
+        let e = [true, i == poly.len() - 1, i == 2];
+        let edges = if poly.len() == 3 { edges } else { e };
+        emit([&poly[i - 1], &poly[i], &poly[0]], edges);
+    }
+}
+
+/// What a filled, unshaded, unselected triangle needs: a draw's state for
+/// [`band`] threads (plain values, so it may cross to another thread).
+#[derive(Clone, Copy)]
+struct Fill {
+    ops: FragmentOps,
+    region: DrawRegion,
+    facing: Facing,
+    flat: bool,
+    constant_color: bool,
+    two_side: bool,
+    user: UserPlanes,
+    map: WindowMap,
+}
+
+impl Fill {
+    /// Clip and rasterize one triangle.
+    fn triangle(&self, fb: &mut Target<'_>, tri: [&Vert; 3]) {
+        clipped(tri, [true; 3], &self.map, self.flat, &self.user, None, |t, _| {
+            let s = [&t[0].screen, &t[1].screen, &t[2].screen];
+            draw_triangle(fb, &self.ops, self.region, &self.facing, s, self.constant_color, self.two_side, None)
+        });
+    }
+}
+
+/// Two threads rasterizing one draw's triangles, each into its own band of rows.
+mod band {
+    use super::{Fill, Vert};
+    use crate::raster::framebuffer::Target;
+    use crate::raster::triangle::DrawRegion;
+    use crate::tnl::assemble::Tri;
+
+    /// Pixels of triangle bounding boxes (inside the region) below which a
+    /// draw stays on one thread. Measured on the 2-core CI machine (a VM):
+    /// starting and joining a thread costs ~0.1–0.2 ms, so the fill scene's
+    /// 500×500 quads (0.25 ms each) were slower in two bands (5.2 ms a frame
+    /// against 4.8), while its 1920×1080 quads (3–4 ms each) fill in about
+    /// half the time (70–90 ms a frame → 25–35). A pool of persistent
+    /// threads (rayon) was no better: woken per draw, and spinning afterwards
+    /// on the core the vertex work needs.
+    const MIN_PIXELS: i64 = 1_000_000;
+
+    /// Whether the draw has enough pixels for two threads (and the host two cores).
+    pub fn worth_it(tris: &[Tri], verts: &[Vert], region: DrawRegion) -> bool {
+        let mut pixels = 0i64;
+        for t in tris {
+            let s = t.v.map(|i| &verts[i as usize].screen);
+            // Clipped vertices count as the whole region (clamped below).
+            let lo = |a: f32, b: f32, c: f32| a.min(b).min(c);
+            let hi = |a: f32, b: f32, c: f32| a.max(b).max(c);
+            let (x0, x1) = (lo(s[0].x, s[1].x, s[2].x), hi(s[0].x, s[1].x, s[2].x));
+            let (y0, y1) = (lo(s[0].y, s[1].y, s[2].y), hi(s[0].y, s[1].y, s[2].y));
+            let clamp = |v: f32, a: i32, b: i32| if v.is_nan() { b as i64 } else { v.clamp(a as f32, b as f32) as i64 };
+            let w = clamp(x1, region.x0, region.x1) - clamp(x0, region.x0, region.x1);
+            let h = clamp(y1, region.y0, region.y1) - clamp(y0, region.y0, region.y1);
+            pixels += w.max(0) * h.max(0);
+            if pixels >= MIN_PIXELS {
+                return two_cores();
+            }
+        }
+        false
+    }
+
+    /// The host has two cores or more (asked once: `available_parallelism`
+    /// reads the cgroup's limits, tens of microseconds a call).
+    fn two_cores() -> bool {
+        static CORES: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+        *CORES.get_or_init(|| std::thread::available_parallelism().map_or(1, |n| n.get())) >= 2
+    }
+
+    /// Draw `tris` with `fill` into `target`: the region's upper rows on a
+    /// scoped thread, the lower ones on this one.
+    pub fn draw(fill: Fill, target: Target<'_>, tris: &[Tri], verts: &[Vert]) {
+        let r = fill.region;
+        let mid = (r.y0 + (r.y1 - r.y0) / 2).max(0) as usize;
+        let (upper, lower) = target.split_rows(mid);
+        let band = |mut fb: Target<'_>, y0: i32, y1: i32| {
+            let fill = Fill { region: DrawRegion { y0, y1, ..r }, ..fill };
+            for t in tris {
+                fill.triangle(&mut fb, t.v.map(|i| &verts[i as usize]));
+            }
+        };
+        std::thread::scope(|scope| {
+            scope.spawn(|| band(upper, r.y0, mid as i32));
+            band(lower, mid as i32, r.y1);
+        });
+    }
+}
+
 impl DrawContext<'_> {
     fn triangle(&self, fb: &mut Target<'_>, tri: [&Vert; 3], edges: [bool; 3]) {
-        let mask = tri[0].mask | tri[1].mask | tri[2].mask;
-        if tri[0].mask & tri[1].mask & tri[2].mask != 0 {
-            return;
-        }
-        if mask == 0 {
-            self.setup_triangle(fb, tri, edges);
-            return;
-        }
-        let poly = {
-            let mut var = self.shading.map(|(_, v)| v.borrow_mut());
-            clip_triangle(tri, mask, &self.map, self.flat, &self.user, var.as_deref_mut())
-        };
-        for i in 2..poly.len() {
-            // emit_poly: (v[i-1], v[i], v0), the provoking vertex last.
-            let e = [true, i == poly.len() - 1, i == 2];
-            let edges = if poly.len() == 3 { edges } else { e };
-            self.setup_triangle(fb, [&poly[i - 1], &poly[i], &poly[0]], edges);
+        let var = self.shading.map(|(_, v)| v);
+        clipped(tri, edges, &self.map, self.flat, &self.user, var, |t, e| self.setup_triangle(fb, t, e));
+    }
+
+    /// The filled-triangle state of this draw (see [`Fill`]).
+    fn fill(&self) -> Fill {
+        Fill {
+            ops: self.ops,
+            region: self.region,
+            facing: self.facing,
+            flat: self.flat,
+            constant_color: self.constant_color,
+            two_side: self.two_side,
+            user: self.user,
+            map: self.map,
         }
     }
 
@@ -843,10 +975,9 @@ impl DrawContext<'_> {
         [a, b]: [&ScreenVertex; 2],
         attrs: Option<(&Shading, [&Varyings; 2])>,
     ) {
-        let draw =
-            |fb: &mut Target<'_>, p: &ScreenVertex, q: &ScreenVertex, at: Option<(&Shading, [&Varyings; 2])>| {
-                draw_line(fb, &self.ops, self.region, p, q, self.line_width, self.constant_color, at)
-            };
+        let draw = |fb: &mut Target<'_>, p: &ScreenVertex, q: &ScreenVertex, at: Option<(&Shading, [&Varyings; 2])>| {
+            draw_line(fb, &self.ops, self.region, p, q, self.line_width, self.constant_color, at)
+        };
         let Some((factor, pattern)) = self.stipple else {
             return draw(fb, a, b, attrs);
         };

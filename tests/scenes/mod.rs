@@ -1549,6 +1549,61 @@ fn clip_planes_sphere(gl: &mut dyn Gl) {
     gl.end();
 }
 
+/// Draws of over a million pixels at 1920×1080, which gerel hands to two
+/// threads in bands of rows: lit smooth triangles across the band boundary
+/// (row 540) at crossing depths, a flat one, quads clipped by the window's
+/// sides, blended, a stencil-counted and a culled one.
+fn two_bands(gl: &mut dyn Gl) {
+    gl.clear_color(0.1, 0.1, 0.15, 1.0);
+    gl.clear_stencil(0);
+    gl.viewport(0, 0, 1920, 1080);
+    perspective(gl, 50.0, 1920.0 / 1080.0, 1.0, 20.0);
+    gl.enable(Capability::DepthTest);
+    gl.enable(Capability::Lighting);
+    gl.enable(Capability::Light(0));
+    gl.light(0, LightParam::Position, &[1.0, 2.0, 1.0, 1.0]);
+    gl.material(Face::Front, MaterialParam::Specular, &[0.8, 0.8, 0.8, 1.0]);
+    gl.material(Face::Front, MaterialParam::Shininess, &[30.0]);
+    gl.clear(CLEAR | GL_STENCIL_BUFFER_BIT);
+    let tri = |gl: &mut dyn Gl, p: [[f32; 3]; 3]| {
+        gl.begin(PrimitiveMode::Triangles);
+        for (k, v) in p.iter().enumerate() {
+            gl.normal3(0.3 * k as f32 - 0.3, 0.2 - 0.2 * k as f32, 1.0);
+            gl.vertex3(v[0], v[1], v[2]);
+        }
+        gl.end();
+    };
+    tri(gl, [[-4.0, -2.5, -5.0], [4.0, -2.0, -3.0], [0.5, 2.8, -6.0]]);
+    tri(gl, [[-4.5, 2.0, -3.5], [-1.0, -2.8, -6.5], [4.5, 2.5, -4.0]]);
+    gl.shade_model(ShadeModel::Flat);
+    tri(gl, [[-3.0, -2.9, -4.0], [3.5, -2.9, -4.2], [3.0, 1.0, -4.1]]);
+    gl.shade_model(ShadeModel::Smooth);
+    gl.disable(Capability::Lighting);
+    gl.enable(Capability::Blend);
+    gl.blend_func(BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha);
+    gl.enable(Capability::StencilTest);
+    gl.stencil_func(CompareFunc::Always, 0, 0xff);
+    gl.stencil_op(StencilAction::Keep, StencilAction::Incr, StencilAction::Incr);
+    gl.begin(PrimitiveMode::Quads);
+    for (k, &(x, y)) in [(-9.0f32, -6.0f32), (9.0, -5.0), (8.0, 6.0), (-9.0, 6.5)].iter().enumerate() {
+        gl.color4(0.2 + 0.2 * k as f32, 0.9 - 0.2 * k as f32, 0.5, 0.45);
+        gl.vertex3(x, y, -4.5);
+    }
+    gl.end();
+    gl.disable(Capability::Blend);
+    // Only where the quad above was drawn once (stencil 1), and culled when facing away.
+    gl.stencil_func(CompareFunc::Equal, 1, 0xff);
+    gl.stencil_op(StencilAction::Keep, StencilAction::Keep, StencilAction::Keep);
+    gl.enable(Capability::CullFace);
+    gl.color3(0.9, 0.4, 0.1);
+    tri(gl, [[-5.0, -3.0, -4.0], [5.0, -3.0, -4.0], [0.0, 3.5, -4.0]]);
+    gl.color3(0.1, 0.4, 0.9);
+    tri(gl, [[-5.0, -3.0, -3.9], [0.0, 3.5, -3.9], [5.0, -3.0, -3.9]]);
+    gl.disable(Capability::CullFace);
+    gl.disable(Capability::StencilTest);
+    gl.disable(Capability::DepthTest);
+}
+
 macro_rules! scenes {
     ($($name:ident = $size:expr => $body:expr;)*) => {
         /// Every scene.
@@ -1560,6 +1615,7 @@ macro_rules! scenes {
 
 scenes! {
     lecture_sphere = (500, 500) => lecture_sphere;
+    two_bands = (1920, 1080) => two_bands;
     shininess_0 = (500, 500) => shininess_0;
     shininess_125 = (500, 500) => shininess_125;
     shininess_128 = (500, 500) => shininess_128;
