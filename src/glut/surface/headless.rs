@@ -21,16 +21,28 @@ impl PngSurface {
     }
 }
 
-/// Encode RGBA (bottom row first) as an opaque PNG, top row first.
+/// Encode RGBA (bottom row first) as an opaque PNG, top row first, with
+/// the png crate's fast (fdeflate) compression: the default level's deflate
+/// was half of `light.c`'s time from process start to its PNG written.
 pub fn encode_png(rgba_bottom_up: &[u8], width: usize, height: usize) -> Option<Vec<u8>> {
-    let mut pixmap = tiny_skia::Pixmap::new(width as u32, height as u32)?;
-    for (y, row) in pixmap.data_mut().chunks_mut(width * 4).enumerate() {
-        let src = rgba_bottom_up.get((height - 1 - y) * width * 4..(height - y) * width * 4)?;
-        for (d, s) in row.chunks_mut(4).zip(src.chunks(4)) {
-            d.copy_from_slice(&[s[0], s[1], s[2], 255]);
+    if width == 0 || height == 0 || rgba_bottom_up.len() < width * height * 4 {
+        return None;
+    }
+    let mut rows = Vec::with_capacity(width * height * 4);
+    for y in (0..height).rev() {
+        for p in rgba_bottom_up[y * width * 4..(y + 1) * width * 4].chunks_exact(4) {
+            rows.extend_from_slice(&[p[0], p[1], p[2], 255]);
         }
     }
-    pixmap.encode_png().ok()
+    let mut out = Vec::new();
+    let mut encoder = png::Encoder::new(&mut out, u32::try_from(width).ok()?, u32::try_from(height).ok()?);
+    encoder.set_color(png::ColorType::Rgba);
+    encoder.set_depth(png::BitDepth::Eight);
+    encoder.set_compression(png::Compression::Fast);
+    let mut writer = encoder.write_header().ok()?;
+    writer.write_image_data(&rows).ok()?;
+    writer.finish().ok()?;
+    Some(out)
 }
 
 impl Surface for PngSurface {
