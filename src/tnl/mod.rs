@@ -697,10 +697,18 @@ mod band {
     /// on the core the vertex work needs.
     const MIN_PIXELS: i64 = 1_000_000;
 
-    /// Whether the draw has enough pixels for two threads (and the host two cores).
+    /// Triangles whose bounding boxes estimate a draw's pixels: a draw of
+    /// more is sampled at this many, evenly spread (measuring every one of
+    /// 100,000 immediate-mode triangles cost a tenth of the frame).
+    const SAMPLED: usize = 256;
+
+    /// Whether the draw has enough pixels for two threads (and the host two
+    /// cores): the triangles' bounding boxes inside the region, summed over
+    /// a sample of them and scaled to them all. Only speed depends on it.
     pub fn worth_it(tris: &[Tri], verts: &[Vert], region: DrawRegion) -> bool {
+        let stride = tris.len().div_ceil(SAMPLED).max(1);
         let mut pixels = 0i64;
-        for t in tris {
+        for t in tris.iter().step_by(stride) {
             let s = t.v.map(|i| &verts[i as usize].screen);
             // Clipped vertices count as the whole region (clamped below).
             let lo = |a: f32, b: f32, c: f32| a.min(b).min(c);
@@ -711,11 +719,8 @@ mod band {
             let w = clamp(x1, region.x0, region.x1) - clamp(x0, region.x0, region.x1);
             let h = clamp(y1, region.y0, region.y1) - clamp(y0, region.y0, region.y1);
             pixels += w.max(0) * h.max(0);
-            if pixels >= MIN_PIXELS {
-                return two_cores();
-            }
         }
-        false
+        pixels.saturating_mul(stride as i64) >= MIN_PIXELS && two_cores()
     }
 
     /// The host has two cores or more (asked once: `available_parallelism`
