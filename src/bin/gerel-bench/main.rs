@@ -371,7 +371,8 @@ fn main() {
     let Report { table, points } = report;
     let header = format!(
         "# gerel against Mesa 22.3.6 OSMesa\n\n{} frames per scene and renderer after {} warm-up, interleaved; \
-         {threads} CPU threads available; gerel single-threaded.\n\n",
+         {threads} CPU threads available; gerel on one thread, and on two (bands of rows) for a draw of over a \
+         million pixels of filled, untextured triangles.\n\n",
         o.frames, o.warmup
     );
     if let Some(s) = &startup {
