@@ -528,9 +528,9 @@ fn vertex_stage_any(
 /// Light eight vertices in lanes ([`LightingSetup::shade_lanes`]) into `out`.
 ///
 /// # Safety
-/// The host has AVX2 and FMA ([`lanes::host_has_avx2_fma`]).
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
+/// The host has AVX2 and FMA ([`lanes::host_has_avx2_fma`]; elsewhere it is
+/// never called, as that answers no).
+#[cfg_attr(target_arch = "x86_64", target_feature(enable = "avx2,fma"))]
 unsafe fn light_in_lanes(
     setup: &LightingSetup,
     modelview: &[f32; 16],
@@ -555,17 +555,6 @@ unsafe fn light_in_lanes(
             back_spec: channel(&lit.back_spec, k),
         };
     }
-}
-
-#[cfg(not(target_arch = "x86_64"))]
-unsafe fn light_in_lanes(
-    _setup: &LightingSetup,
-    _modelview: &[f32; 16],
-    _group: &[VertexIn],
-    _materials: &[Material; 2],
-    _out: &mut [LitColors; LANES],
-) {
-    unreachable!("lanes need AVX2")
 }
 
 /// `screen_interp`: every field of a window-space vertex at `t` from `a` to `b`.
