@@ -682,8 +682,8 @@ mod band {
     /// 500×500 quads (0.25 ms each) were slower in two bands (5.2 ms a frame
     /// against 4.8), while its 1920×1080 quads (3–4 ms each) fill in about
     /// half the time (70–90 ms a frame → 25–35). A pool of persistent
-    /// threads (rayon) was no better: woken per draw, and spinning afterwards
-    /// on the core the vertex work needs.
+    /// threads (rayon::join) was tried and measured slower than these scoped
+    /// threads at the same threshold.
     const MIN_PIXELS: i64 = 1_000_000;
 
     /// Triangles whose bounding boxes estimate a draw's pixels: a draw of
