@@ -8,6 +8,7 @@ use super::framebuffer::Target;
 use super::setup::{ColorPlanes, Edge, FIXED_ORDER, Plane, ScreenVertex, Varyings};
 use super::shading::{FragmentPlanes, Shading};
 use super::triangle::DrawRegion;
+use crate::unrolled::each;
 
 const FIXED_ONE: i32 = 1 << FIXED_ORDER;
 
@@ -45,6 +46,47 @@ fn line_plane(a1: f32, a2: f32, info_dx: f32, info_dy: f32, ooa: f32, v1: &Scree
 /// Rasterize a line from `a` to `b` of `width` pixels; `flat` uses `b`'s colour.
 #[allow(clippy::too_many_arguments)]
 pub fn draw_line(
+    fb: &mut Target<'_>,
+    ops: &FragmentOps,
+    region: DrawRegion,
+    a: &ScreenVertex,
+    b: &ScreenVertex,
+    width: f32,
+    flat: bool,
+    tex: Option<(&Shading, [&Varyings; 2])>,
+) {
+    #[cfg(target_arch = "x86_64")]
+    if crate::tnl::mathfn::host_has_fma() && std::arch::is_x86_feature_detected!("sse4.1") {
+        // SAFETY: the CPU has FMA and SSE4.1 (checked just above).
+        return unsafe { draw_line_fma(fb, ops, region, a, b, width, flat, tex) };
+    }
+    draw_line_any(fb, ops, region, a, b, width, flat, tex)
+}
+
+/// [`draw_line`] compiled for FMA and SSE4.1, as `draw_triangle_fma` is: the
+/// per-pixel planes' fused multiply-adds and roundings become instructions
+/// instead of calls to a software `fmaf` and `rintf` (a sixth of
+/// `wire_shapes.c`'s frame); Rust fuses only what `mul_add` asks, so the
+/// results are the same.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "fma,sse4.1")]
+#[allow(clippy::too_many_arguments)]
+unsafe fn draw_line_fma(
+    fb: &mut Target<'_>,
+    ops: &FragmentOps,
+    region: DrawRegion,
+    a: &ScreenVertex,
+    b: &ScreenVertex,
+    width: f32,
+    flat: bool,
+    tex: Option<(&Shading, [&Varyings; 2])>,
+) {
+    draw_line_any(fb, ops, region, a, b, width, flat, tex)
+}
+
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn draw_line_any(
     fb: &mut Target<'_>,
     ops: &FragmentOps,
     region: DrawRegion,
@@ -201,12 +243,12 @@ pub fn draw_line(
     if x0 > x1 || y0 > y1 {
         return;
     }
-    let edges: [Edge; 4] = std::array::from_fn(|i| Edge::new(x[i], y[i], x[(i + 1) % 4], y[(i + 1) % 4]));
+    let edges: [Edge; 4] = each(|i| Edge::new(x[i], y[i], x[(i + 1) % 4], y[(i + 1) % 4]));
     // Planes are fitted from the vertices as given (before the swap above).
     let plane = |a1: f32, a2: f32| line_plane(a1, a2, info_dx, info_dy, ooa, orig1);
     let z = plane(orig1.z, orig2.z);
     let w = plane(orig1.oow, orig2.oow);
-    let color: [Plane; 4] = std::array::from_fn(|c| {
+    let color: [Plane; 4] = each(|c| {
         if flat {
             Plane::constant(orig2.color[c])
         } else {
@@ -219,17 +261,27 @@ pub fn draw_line(
     let texcoords = tex.map(|(sh, var)| FragmentPlanes::line(sh, [orig1, orig2], var, w, plane));
     let fused = crate::tnl::mathfn::host_has_fma();
     for py in y0..=y1 {
-        for px in x0..=x1 {
-            if edges.iter().all(|e| e.at(px as i64, py as i64) > 0) {
-                let (fx, fy) = (px as f32, py as f32);
-                let i = fb.index(px as usize, py as usize);
-                ops.shade(fb, i, z.at(fx, fy), || match (&texcoords, fused) {
+        // The row's covered pixels, each edge solved exactly (as the
+        // per-pixel test `at > 0` on every edge would find them).
+        let (mut lo, mut hi) = (0, (x1 - x0) as i64);
+        for e in &edges {
+            (lo, hi) = e.inside_span(x0 as i64, py as i64, lo, hi);
+        }
+        for px in (x0 as i64 + lo) as i32..=(x0 as i64 + hi) as i32 {
+            let (fx, fy) = (px as f32, py as f32);
+            let i = fb.index(px as usize, py as usize);
+            ops.shade(
+                fb,
+                i,
+                z.at(fx, fy),
+                #[inline(always)]
+                || match (&texcoords, fused) {
                     (Some(tc), true) => tc.shade::<true>(&colors, px as i64, py as i64),
                     (Some(tc), false) => tc.shade::<false>(&colors, px as i64, py as i64),
                     (None, true) => colors.at::<true>(fx, fy),
                     (None, false) => colors.at::<false>(fx, fy),
-                });
-            }
+                },
+            );
         }
     }
 }
