@@ -475,17 +475,24 @@ fn vertex_stage_any(
     let lanes = lighting.as_ref().filter(|l| l.lanes_allowed() && lanes::host_has_avx2_fma());
     let mut lit_lanes = [LitColors::default(); LANES];
     for group in batch.vertices.chunks(LANES) {
+        // Eye positions once per vertex, for the lanes and the rest alike.
+        let mut eyes = [[0.0f32; 4]; LANES];
+        if need_eye {
+            for (eye, v) in eyes.iter_mut().zip(group) {
+                *eye = transform4(&mv.m, &v.position);
+            }
+        }
         let material = group[0].material;
         let in_lanes = lanes.filter(|_| group.len() == LANES && group.iter().all(|v| v.material == material));
         if let Some(setup) = in_lanes {
             let materials = batch.materials.get(material as usize).unwrap_or(&state.lighting.materials);
             // SAFETY: `lanes` exists only on a host with AVX2 and FMA.
-            unsafe { light_in_lanes(setup, &mv.m, group, materials, &mut lit_lanes) };
+            unsafe { light_in_lanes(setup, group, &eyes, materials, &mut lit_lanes) };
         }
         for (k, v) in group.iter().enumerate() {
             let clip = transform4(&mvp.m, &v.position);
             let mut screen = ScreenVertex::default();
-            let eye = if need_eye { transform4(&mv.m, &v.position) } else { [0.0; 4] };
+            let eye = eyes[k];
             match &lighting {
                 Some(setup) => {
                     if in_lanes.is_some() {
@@ -525,7 +532,8 @@ fn vertex_stage_any(
     }
 }
 
-/// Light eight vertices in lanes ([`LightingSetup::shade_lanes`]) into `out`.
+/// Light eight vertices in lanes ([`LightingSetup::shade_lanes`]) into `out`;
+/// `eyes` are their eye-space positions (computed when the lighting needs them).
 ///
 /// # Safety
 /// The host has AVX2 and FMA ([`lanes::host_has_avx2_fma`]; elsewhere it is
@@ -533,14 +541,13 @@ fn vertex_stage_any(
 #[cfg_attr(target_arch = "x86_64", target_feature(enable = "avx2,fma"))]
 unsafe fn light_in_lanes(
     setup: &LightingSetup,
-    modelview: &[f32; 16],
     group: &[VertexIn],
+    eyes: &[[f32; 4]; LANES],
     materials: &[Material; 2],
     out: &mut [LitColors; LANES],
 ) {
     let normal = each(|c| F32x8(each(|k| group[k].normal[c])));
     let eye = if setup.needs_eye_position() {
-        let eyes: [[f32; 4]; LANES] = each(|k| transform4(modelview, &group[k].position));
         each(|c| F32x8(each(|k| eyes[k][c])))
     } else {
         [F32x8([0.0; LANES]); 4]
