@@ -297,15 +297,9 @@ fn draw_verts(
         cull_back: raster.cull_enabled && matches!(raster.cull_face, Face::Back | Face::FrontAndBack),
     };
     let two_side = state.lighting.enabled && state.lighting.model.two_side;
+    let constant_color = flat || (batch.uniform_color && !state.lighting.enabled);
     let ctx = DrawContext {
-        ops,
-        region,
-        facing,
-        flat,
-        constant_color: flat || (batch.uniform_color && !state.lighting.enabled),
-        user,
-        two_side,
-        map,
+        fill: Fill { ops, region, facing, flat, constant_color, two_side, user, map },
         point_size: raster.point_size,
         line_width: raster.line_width,
         polygon_mode: raster.polygon_mode,
@@ -328,8 +322,7 @@ fn draw_verts(
         && prims.lines.is_empty()
         && prims.points.is_empty();
     if bandable && band::worth_it(&prims.tris, verts, region) {
-        let fill = ctx.fill();
-        band::draw(fill, target, &prims.tris, verts);
+        band::draw(ctx.fill, target, &prims.tris, verts);
         PRIM_SCRATCH.with(|p| *p.borrow_mut() = prims);
         return;
     }
@@ -547,11 +540,7 @@ unsafe fn light_in_lanes(
     out: &mut [LitColors; LANES],
 ) {
     let normal = each(|c| F32x8(each(|k| group[k].normal[c])));
-    let eye = if setup.needs_eye_position() {
-        each(|c| F32x8(each(|k| eyes[k][c])))
-    } else {
-        [F32x8([0.0; LANES]); 4]
-    };
+    let eye = if setup.needs_eye_position() { each(|c| F32x8(each(|k| eyes[k][c]))) } else { [F32x8([0.0; LANES]); 4] };
     let lit = setup.shade_lanes(setup.prepare_normal(normal), eye, materials);
     let channel = |v: &[F32x8; 4], k: usize| each(|c| v[c].0[k]);
     for (k, o) in out.iter_mut().enumerate() {
@@ -588,16 +577,8 @@ fn lerp_varyings(a: &Varyings, b: &Varyings, t: f32) -> Varyings {
 
 /// What rasterizing the primitives of one draw needs.
 struct DrawContext<'a> {
-    ops: FragmentOps,
-    region: DrawRegion,
-    facing: Facing,
-    flat: bool,
-    /// The enabled user clip planes.
-    user: UserPlanes,
-    /// Colour planes are constants: flat shading, or one uniform colour.
-    constant_color: bool,
-    two_side: bool,
-    map: WindowMap,
+    /// What filled triangles need (all a band thread is given).
+    fill: Fill,
     point_size: f32,
     line_width: f32,
     polygon_mode: [PolygonMode; 2],
@@ -660,19 +641,25 @@ struct Fill {
     region: DrawRegion,
     facing: Facing,
     flat: bool,
+    /// Colour planes are constants: flat shading, or one uniform colour.
     constant_color: bool,
     two_side: bool,
+    /// The enabled user clip planes.
     user: UserPlanes,
     map: WindowMap,
 }
 
 impl Fill {
-    /// Clip and rasterize one triangle.
+    /// Clip and rasterize one unshaded triangle.
     fn triangle(&self, fb: &mut Target<'_>, tri: [&Vert; 3]) {
         clipped(tri, [true; 3], &self.map, self.flat, &self.user, None, |t, _| {
-            let s = [&t[0].screen, &t[1].screen, &t[2].screen];
-            draw_triangle(fb, &self.ops, self.region, &self.facing, s, self.constant_color, self.two_side, None)
+            self.rasterize(fb, [&t[0].screen, &t[1].screen, &t[2].screen], None)
         });
+    }
+
+    /// Rasterize one triangle in window space, with its varyings if the draw is shaded.
+    fn rasterize(&self, fb: &mut Target<'_>, s: [&ScreenVertex; 3], tex: Option<(&Shading, [&Varyings; 3])>) {
+        draw_triangle(fb, &self.ops, self.region, &self.facing, s, self.constant_color, self.two_side, tex)
     }
 }
 
@@ -748,21 +735,7 @@ mod band {
 impl DrawContext<'_> {
     fn triangle(&self, fb: &mut Target<'_>, tri: [&Vert; 3], edges: [bool; 3]) {
         let var = self.shading.map(|(_, v)| v);
-        clipped(tri, edges, &self.map, self.flat, &self.user, var, |t, e| self.setup_triangle(fb, t, e));
-    }
-
-    /// The filled-triangle state of this draw (see [`Fill`]).
-    fn fill(&self) -> Fill {
-        Fill {
-            ops: self.ops,
-            region: self.region,
-            facing: self.facing,
-            flat: self.flat,
-            constant_color: self.constant_color,
-            two_side: self.two_side,
-            user: self.user,
-            map: self.map,
-        }
+        clipped(tri, edges, &self.fill.map, self.fill.flat, &self.fill.user, var, |t, e| self.setup_triangle(fb, t, e));
     }
 
     fn setup_triangle(&self, fb: &mut Target<'_>, tri: [&Vert; 3], edges: [bool; 3]) {
@@ -770,7 +743,7 @@ impl DrawContext<'_> {
         if let Some(capture) = self.select {
             // Culled triangles (zero-area ones too, when culling) make no hit.
             let (area, _) = fixed_area(s);
-            let culling = self.facing.cull_front || self.facing.cull_back;
+            let culling = self.fill.facing.cull_front || self.fill.facing.cull_back;
             if culling && (area == 0 || self.facing_culls(area)) {
                 return;
             }
@@ -788,8 +761,8 @@ impl DrawContext<'_> {
             if area == 0 {
                 return;
             }
-            let front = is_front(area, &self.facing);
-            if (front && self.facing.cull_front) || (!front && self.facing.cull_back) {
+            let front = is_front(area, &self.fill.facing);
+            if (front && self.fill.facing.cull_front) || (!front && self.fill.facing.cull_back) {
                 return;
             }
             self.polygon_mode[usize::from(!front)]
@@ -810,16 +783,9 @@ impl DrawContext<'_> {
             None => s,
         };
         match mode {
-            PolygonMode::Fill => draw_triangle(
-                fb,
-                &self.ops,
-                self.region,
-                &self.facing,
-                s,
-                self.constant_color,
-                self.two_side,
-                var.as_ref().map(|(sh, v)| (*sh, tri.map(|t| &v[t.attr as usize]))),
-            ),
+            PolygonMode::Fill => {
+                self.fill.rasterize(fb, s, var.as_ref().map(|(sh, v)| (*sh, tri.map(|t| &v[t.attr as usize]))))
+            }
             // Mesa's unfilled stage: an edge (or its first vertex) is drawn when it is a
             // polygon boundary and the vertex starting it has its edge flag set;
             // lines in the order v2→v0, v0→v1, v1→v2.
@@ -828,7 +794,7 @@ impl DrawContext<'_> {
                     if edges[k] && tri[k].edge {
                         let (a, b) = (s[k], s[(k + 1) % 3]);
                         let mut b2 = *b;
-                        if self.flat {
+                        if self.fill.flat {
                             b2.color = s[2].color;
                         }
                         self.stippled_line(
@@ -842,8 +808,8 @@ impl DrawContext<'_> {
             PolygonMode::Point => {
                 for (k, v) in s.iter().enumerate() {
                     if edges[k] && tri[k].edge {
-                        let color = if self.flat { s[2].color } else { v.color };
-                        draw_point(fb, &self.ops, self.region, v, self.point_size, color, attrs(k));
+                        let color = if self.fill.flat { s[2].color } else { v.color };
+                        draw_point(fb, &self.fill.ops, self.fill.region, v, self.point_size, color, attrs(k));
                     }
                 }
             }
@@ -854,18 +820,18 @@ impl DrawContext<'_> {
         // Lines are clipped against near and far and the user planes; x and y
         // by the draw region.
         let (mut a, mut b) = (*a, *b);
-        let user_planes = (0..MAX_CLIP_PLANES).filter(|i| self.user.enabled & (1 << i) != 0).map(|i| 6 + i);
+        let user_planes = (0..MAX_CLIP_PLANES).filter(|i| self.fill.user.enabled & (1 << i) != 0).map(|i| 6 + i);
         for plane in [4usize, 5].into_iter().chain(user_planes) {
-            let da = clip::plane_distance(&a.clip, plane, &self.user);
-            let db = clip::plane_distance(&b.clip, plane, &self.user);
+            let da = clip::plane_distance(&a.clip, plane, &self.fill.user);
+            let db = clip::plane_distance(&b.clip, plane, &self.fill.user);
             if !(da.is_finite() && db.is_finite()) || (da < 0.0 && db < 0.0) {
                 return;
             }
             let mut var = self.shading.map(|(_, v)| v.borrow_mut());
             if da < 0.0 {
-                a = clip::interpolate(da / (da - db), &a, &b, &self.map, var.as_deref_mut());
+                a = clip::interpolate(da / (da - db), &a, &b, &self.fill.map, var.as_deref_mut());
             } else if db < 0.0 {
-                b = clip::interpolate(db / (db - da), &b, &a, &self.map, var.as_deref_mut());
+                b = clip::interpolate(db / (db - da), &b, &a, &self.fill.map, var.as_deref_mut());
             }
         }
         if a.clip[3] <= 0.0 || b.clip[3] <= 0.0 {
@@ -928,7 +894,7 @@ impl DrawContext<'_> {
         let mode = if self.polygon_mode == [PolygonMode::Fill; 2] {
             PolygonMode::Fill
         } else {
-            self.polygon_mode[usize::from(!is_front(area, &self.facing))]
+            self.polygon_mode[usize::from(!is_front(area, &self.fill.facing))]
         };
         match mode {
             PolygonMode::Fill => {
@@ -962,8 +928,8 @@ impl DrawContext<'_> {
 
     /// Whether culling removes a triangle of signed fixed-point `area`.
     fn facing_culls(&self, area: i64) -> bool {
-        let front = is_front(area, &self.facing);
-        (front && self.facing.cull_front) || (!front && self.facing.cull_back)
+        let front = is_front(area, &self.fill.facing);
+        (front && self.fill.facing.cull_front) || (!front && self.fill.facing.cull_back)
     }
 
     /// A line through the stipple, as draw's stipple stage cuts it: the
@@ -977,7 +943,7 @@ impl DrawContext<'_> {
         attrs: Option<(&Shading, [&Varyings; 2])>,
     ) {
         let draw = |fb: &mut Target<'_>, p: &ScreenVertex, q: &ScreenVertex, at: Option<(&Shading, [&Varyings; 2])>| {
-            draw_line(fb, &self.ops, self.region, p, q, self.line_width, self.constant_color, at)
+            draw_line(fb, &self.fill.ops, self.fill.region, p, q, self.line_width, self.fill.constant_color, at)
         };
         let Some((factor, pattern)) = self.stipple else {
             return draw(fb, a, b, attrs);
@@ -990,7 +956,7 @@ impl DrawContext<'_> {
         let segment = |fb: &mut Target<'_>, t0: f32, t1: f32| {
             let p = if t0 > 0.0 { lerp_screen(a, b, t0) } else { *a };
             let mut q = if t1 < 1.0 { lerp_screen(a, b, t1) } else { *b };
-            if self.constant_color {
+            if self.fill.constant_color {
                 // Flat or uniform colour: the line's own (its last vertex's) colour.
                 (q.color, q.spec) = (b.color, b.spec);
             }
@@ -1035,7 +1001,7 @@ impl DrawContext<'_> {
         }
         let var = self.shading.map(|(sh, vs)| (sh, vs.borrow()));
         let attrs = var.as_ref().map(|(sh, vs)| (*sh, &vs[v.attr as usize]));
-        draw_point(fb, &self.ops, self.region, &v.screen, self.point_size, v.screen.color, attrs);
+        draw_point(fb, &self.fill.ops, self.fill.region, &v.screen, self.point_size, v.screen.color, attrs);
     }
 }
 
