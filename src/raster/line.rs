@@ -263,10 +263,7 @@ fn draw_line_any(
     for py in y0..=y1 {
         // The row's covered pixels, each edge solved exactly (as the
         // per-pixel test `at > 0` on every edge would find them).
-        let (mut lo, mut hi) = (0, (x1 - x0) as i64);
-        for e in &edges {
-            (lo, hi) = e.inside_span(x0 as i64, py as i64, lo, hi);
-        }
+        let (lo, hi) = Edge::inside_all(&edges, x0 as i64, py as i64, 0, (x1 - x0) as i64);
         for px in (x0 as i64 + lo) as i32..=(x0 as i64 + hi) as i32 {
             let (fx, fy) = (px as f32, py as f32);
             let i = fb.index(px as usize, py as usize);

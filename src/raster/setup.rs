@@ -104,6 +104,13 @@ impl Edge {
             (lo, lo - 1)
         }
     }
+
+    /// The pixels `lo..=hi` (offsets from `x0`) of row `py` inside every one
+    /// of `edges`, each solved exactly with [`Edge::inside_span`].
+    #[inline]
+    pub fn inside_all(edges: &[Edge], x0: i64, py: i64, lo: i64, hi: i64) -> (i64, i64) {
+        edges.iter().fold((lo, hi), |(lo, hi), e| e.inside_span(x0, py, lo, hi))
+    }
 }
 
 /// The float setup llvmpipe's JIT does once per triangle.

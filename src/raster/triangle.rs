@@ -240,11 +240,7 @@ fn covered_run(edges: &[Edge; 3], x0: i32, width: i64, py: i32) -> (i64, i64) {
         }
         return (lo, hi);
     }
-    let (mut lo, mut hi) = (0, width);
-    for ed in edges {
-        (lo, hi) = ed.inside_span(x0 as i64, py as i64, lo, hi);
-    }
-    (lo, hi)
+    Edge::inside_all(edges, x0 as i64, py as i64, 0, width)
 }
 
 /// The four planes of a colour over its vertices' `1/w` (`oow`); flat: the
