@@ -145,14 +145,14 @@ impl<'a> FragmentPlanes<'a> {
                     coords[k] = self.coord::<FUSED>(k, fx, fy);
                     if self.needs_lod && u.sampler.needs_lod() {
                         // The quad's top-left pixel and its right and lower neighbours.
-                        let (qx, qy) = ((px & !1) as f32, (py & !1) as f32);
-                        let diff = |a: [f32; 3], b: [f32; 3]| [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
                         let quad = (px & !1, py & !1);
                         let cube = u.sampler.target == crate::texture::Target::CubeMap;
                         if let Some((_, lod)) = self.quad_lod[k].get().filter(|(q, _)| !cube && *q == quad) {
                             lods[k] = Some(lod);
                             continue;
                         }
+                        let (qx, qy) = (quad.0 as f32, quad.1 as f32);
+                        let diff = |a: [f32; 3], b: [f32; 3]| [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
                         let d = if cube {
                             // Mipmapped cube maps take a level per pixel (llvmpipe):
                             // the derivatives along the pixel's own row and column of

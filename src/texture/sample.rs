@@ -284,7 +284,8 @@ impl Sampler {
         }
         // lp_build_lerp_3d: between the two slices' bilinear results.
         let (k0, k1, wr) = linear_fixed(r, img.slices, wrap[2], self.unnormalized);
-        let (a, b) = (bilinear(img, k0, [i0, i1], [j0, j1], [ws, wt]), bilinear(img, k1, [i0, i1], [j0, j1], [ws, wt]));
+        let slice = |k| bilinear(img, k, [i0, i1], [j0, j1], [ws, wt]);
+        let (a, b) = (slice(k0), slice(k1));
         each(|k| lerp8(wr, a[k], b[k]))
     }
 
@@ -558,23 +559,21 @@ fn linear_float(s: f32, len: usize, wrap: Wrap, unnormalized: bool) -> (Option<u
 /// Texel index `i` of an image `n` wide under `wrap`, float path (`None`: the border).
 #[inline(always)]
 fn wrap_float(i: i32, n: i32, wrap: Wrap) -> Option<usize> {
-    {
-        let i = match wrap {
-            Wrap::Repeat => i.rem_euclid(n),
-            Wrap::ClampToEdge => i.clamp(0, n - 1),
-            Wrap::Clamp | Wrap::ClampToBorder => {
-                if i < 0 || i >= n {
-                    return None;
-                }
-                i
+    let i = match wrap {
+        Wrap::Repeat => i.rem_euclid(n),
+        Wrap::ClampToEdge => i.clamp(0, n - 1),
+        Wrap::Clamp | Wrap::ClampToBorder => {
+            if i < 0 || i >= n {
+                return None;
             }
-            Wrap::MirroredRepeat => {
-                let period = i.rem_euclid(2 * n);
-                if period < n { period } else { 2 * n - 1 - period }
-            }
-        };
-        Some(i as usize)
-    }
+            i
+        }
+        Wrap::MirroredRepeat => {
+            let period = i.rem_euclid(2 * n);
+            if period < n { period } else { 2 * n - 1 - period }
+        }
+    };
+    Some(i as usize)
 }
 
 /// `lp_build_coord_mirror(s, posOnly)`: |2·(s/2 − round(s/2))|, in [0, 1]
