@@ -34,10 +34,10 @@ pub mod list;
 pub mod proc_address;
 pub mod raster;
 pub mod reference;
+pub mod simd;
 pub mod state;
 pub mod texture;
 pub mod tnl;
-pub mod unrolled;
 
 pub use context::Context;
 pub use gl::{Elements, FloatArrays, Gl};

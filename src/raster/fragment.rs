@@ -289,7 +289,7 @@ impl FragmentOps {
             ColorOp::Blend(b) => blend(src, fb.color[i], &b),
             ColorOp::Logic(op) => {
                 let dst = fb.color[i];
-                crate::unrolled::each(|c| logic(op, src[c], dst[c]))
+                crate::simd::unrolled::each(|c| logic(op, src[c], dst[c]))
             }
         };
         if self.color_mask == [true; 4] {
@@ -414,7 +414,7 @@ fn blend(src: [u8; 4], dst: [u8; 4], b: &Blend) -> [u8; 4] {
             BlendFactor::OneMinusConstantAlpha => !k[3],
         }
     };
-    crate::unrolled::each(|c| {
+    crate::simd::unrolled::each(|c| {
         let pair = if c == 3 { 1 } else { 0 };
         let s = mul8(src[c], factor(b.factors[2 * pair], c));
         let d = mul8(dst[c], factor(b.factors[2 * pair + 1], c));

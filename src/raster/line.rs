@@ -8,7 +8,7 @@ use super::framebuffer::Target;
 use super::setup::{ColorPlanes, Edge, FIXED_ORDER, Plane, ScreenVertex, Varyings};
 use super::shading::{FragmentPlanes, Shading};
 use super::triangle::DrawRegion;
-use crate::unrolled::each;
+use crate::simd::unrolled::each;
 
 const FIXED_ONE: i32 = 1 << FIXED_ORDER;
 
@@ -56,7 +56,7 @@ pub fn draw_line(
     tex: Option<(&Shading, [&Varyings; 2])>,
 ) {
     #[cfg(target_arch = "x86_64")]
-    if crate::tnl::mathfn::host_has_fma() && std::arch::is_x86_feature_detected!("sse4.1") {
+    if crate::simd::mathfn::host_has_fma() && std::arch::is_x86_feature_detected!("sse4.1") {
         // SAFETY: the CPU has FMA and SSE4.1 (checked just above).
         return unsafe { draw_line_fma(fb, ops, region, a, b, width, flat, tex) };
     }
@@ -259,7 +259,7 @@ fn draw_line_any(
     // specular is not added to lines yet (no scene compares that with Mesa).
     let colors = ColorPlanes::new(color, None, w, flat);
     let texcoords = tex.map(|(sh, var)| FragmentPlanes::line(sh, [orig1, orig2], var, w, plane));
-    let fused = crate::tnl::mathfn::host_has_fma();
+    let fused = crate::simd::mathfn::host_has_fma();
     for py in y0..=y1 {
         // The row's covered pixels, each edge solved exactly (as the
         // per-pixel test `at > 0` on every edge would find them).

@@ -4,8 +4,8 @@
 //! space, and attribute planes fitted in `f32` from the unsnapped vertices with
 //! v0 as the origin.
 
-use crate::tnl::mathfn::fmuladd;
-use crate::unrolled::map;
+use crate::simd::mathfn::fmuladd;
+use crate::simd::unrolled::map;
 
 /// Subpixel bits (llvmpipe `FIXED_ORDER`).
 pub const FIXED_ORDER: i32 = 8;

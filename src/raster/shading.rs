@@ -114,7 +114,7 @@ impl<'a> FragmentPlanes<'a> {
     #[inline(always)]
     fn coord<const FUSED: bool>(&self, k: usize, x: f32, y: f32) -> [f32; 3] {
         let inv_w = self.inv_w::<FUSED>(x, y);
-        let [s, t, r, q] = crate::unrolled::map(self.planes[k], |p| p.at_with::<FUSED>(x, y) * inv_w);
+        let [s, t, r, q] = crate::simd::unrolled::map(self.planes[k], |p| p.at_with::<FUSED>(x, y) * inv_w);
         let rq = 1.0 / q;
         [s * rq, t * rq, r * rq]
     }

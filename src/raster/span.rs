@@ -12,8 +12,8 @@
 use super::fragment::{ColorOp, DepthOp, FragmentOps};
 use super::framebuffer::Target;
 use super::setup::{ColorPlanes, Plane};
+use crate::simd::unrolled::map;
 use crate::state::enums::CompareFunc;
-use crate::unrolled::map;
 
 /// What the wide path needs to know of a draw, if it can take it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -31,7 +31,7 @@ impl WideOps {
             && ops.color_mask == [true; 4]
             && !ops.add_secondary
             && ops.polygon_stipple.is_none();
-        (simple && crate::tnl::lanes::host_has_avx2_fma()).then_some(WideOps { depth: ops.depth })
+        (simple && crate::simd::host_has_avx2_fma()).then_some(WideOps { depth: ops.depth })
     }
 }
 

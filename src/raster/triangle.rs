@@ -7,7 +7,7 @@ use super::setup::{ColorPlanes, Edge, FIXED_ORDER, Plane, PlaneSetup, ScreenVert
 use super::shading::{FragmentPlanes, Shading};
 #[cfg(target_arch = "x86_64")]
 use super::span::{Run, shade_row};
-use crate::unrolled::map;
+use crate::simd::unrolled::map;
 
 /// Pixel region a draw may touch, y-down, inclusive-exclusive.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -63,11 +63,11 @@ pub fn draw_triangle(
     tex: Option<(&Shading, [&Varyings; 3])>,
 ) {
     #[cfg(target_arch = "x86_64")]
-    if crate::tnl::mathfn::host_has_fma() && std::arch::is_x86_feature_detected!("sse4.1") {
+    if crate::simd::mathfn::host_has_fma() && std::arch::is_x86_feature_detected!("sse4.1") {
         // SAFETY: the CPU has FMA and SSE4.1 (checked just above).
         return unsafe { draw_triangle_fma(fb, ops, region, facing, verts, flat, two_side, tex) };
     }
-    if crate::tnl::mathfn::host_has_fma() {
+    if crate::simd::mathfn::host_has_fma() {
         draw_triangle_any::<true>(fb, ops, region, facing, verts, flat, two_side, tex)
     } else {
         draw_triangle_any::<false>(fb, ops, region, facing, verts, flat, two_side, tex)

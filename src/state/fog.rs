@@ -7,7 +7,7 @@
 //! the colour `fog·(1 − f) + colour·f`.
 
 use crate::consts::*;
-use crate::tnl::mathfn::fmuladd;
+use crate::simd::mathfn::fmuladd;
 
 /// `GL_FOG_MODE`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -95,7 +95,7 @@ pub fn exp2_llvmpipe(x: f32) -> f32 {
     let ip = x.floor();
     let f = x - ip;
     let expipart = f32::from_bits((((ip as i32) + 127) as u32) << 23);
-    let c = crate::unrolled::map(C, |v| v as f32);
+    let c = crate::simd::unrolled::map(C, |v| v as f32);
     let x2 = f * f;
     let even = fmuladd(x2, fmuladd(x2, c[4], c[2]), c[0]);
     let odd = fmuladd(x2, fmuladd(x2, c[5], c[3]), c[1]);

@@ -332,7 +332,7 @@ impl Inputs<'_> {
         let v = self.source(c.sources[i]);
         match c.operands[i] {
             Operand::Color => v,
-            Operand::OneMinusColor => crate::unrolled::map(v, |x| 1.0 - x),
+            Operand::OneMinusColor => crate::simd::unrolled::map(v, |x| 1.0 - x),
             Operand::Alpha => [v[3]; 4],
             Operand::OneMinusAlpha => [1.0 - v[3]; 4],
         }
@@ -345,7 +345,7 @@ fn combine(c: &Combiner, inp: &Inputs) -> [f32; 4] {
     let a0 = inp.arg(c, 0);
     #[inline(always)]
     fn lanes(f: impl Fn(usize) -> f32) -> [f32; 4] {
-        crate::unrolled::each(f)
+        crate::simd::unrolled::each(f)
     }
     match c.func {
         CombineFn::Replace => a0,

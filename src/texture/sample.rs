@@ -9,8 +9,8 @@
 //! from the 2×2 quad's derivatives (`lp_build_rho`, `lp_build_lod_selector`).
 
 use super::{Image, MipFilter, SamplerParams, Target, TextureObject, Wrap};
-use crate::tnl::mathfn::fmuladd;
-use crate::unrolled::{each, map};
+use crate::simd::mathfn::fmuladd;
+use crate::simd::unrolled::{each, map};
 use std::sync::Arc;
 
 /// A complete texture as one draw samples it.

@@ -3,8 +3,8 @@
 //! `N·L <= 0` test, `pow` through gallivm's polynomials, Mesa's choice of object
 //! or eye space, its accumulation order and the per-vertex clamp.
 
-use super::lanes::{self, Lane, each, splat};
-use super::mathfn::{pow, rsq};
+use crate::simd::lanes::{self, Lane, each, splat};
+use crate::simd::mathfn::{pow, rsq};
 use crate::state::lighting::{Light, Lighting, MAX_LIGHTS, Material};
 use crate::state::matrix::{M4, Matrix, transform_point};
 
@@ -521,7 +521,7 @@ mod tests {
     }
     #[test]
     fn lanes_light_each_vertex_to_the_same_bits() {
-        use crate::tnl::lanes::{F32x8, LANES};
+        use crate::simd::lanes::{F32x8, LANES};
         // Every combination of the features the lighting branches on.
         for features in 0..128u32 {
             let on = |bit: u32| features & (1 << bit) != 0;

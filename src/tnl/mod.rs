@@ -4,9 +4,7 @@
 
 pub mod assemble;
 pub mod clip;
-pub mod lanes;
 pub mod light;
-pub mod mathfn;
 pub mod texcoord;
 
 use crate::consts::{GL_LINE_RESET_TOKEN, GL_LINE_TOKEN, GL_POINT_TOKEN, GL_POLYGON_TOKEN};
@@ -17,6 +15,8 @@ use crate::raster::point::draw_point;
 use crate::raster::setup::{ScreenVertex, Varyings};
 use crate::raster::shading::Shading;
 use crate::raster::triangle::{DrawRegion, Facing, draw_triangle, fixed_area, is_front};
+use crate::simd::lanes::{self, F32x8, LANES, each};
+use crate::simd::mathfn::{self, fmuladd};
 use crate::state::MAX_CLIP_PLANES;
 use crate::state::State;
 use crate::state::enums::{Face, FrontFace, PolygonMode, PrimitiveMode, ShadeModel};
@@ -24,9 +24,7 @@ use crate::state::lighting::Material;
 use crate::texture::Textures;
 use assemble::{Assembled, Route, assemble};
 use clip::{UserPlanes, WindowMap, clip_mask, clip_triangle};
-use lanes::{F32x8, LANES, each};
 use light::{LightingSetup, LitColors, clamp4};
-use mathfn::fmuladd;
 use texcoord::TexCoordStage;
 
 /// One vertex as the application specified it.
@@ -465,7 +463,7 @@ fn vertex_stage_any(
     }
     // Lighting eight vertices at a time where the host has AVX2 and the
     // materials are the batch's (see lanes.rs: the same bits per vertex).
-    let lanes = lighting.as_ref().filter(|l| l.lanes_allowed() && lanes::host_has_avx2_fma());
+    let lanes = lighting.as_ref().filter(|l| l.lanes_allowed() && crate::simd::host_has_avx2_fma());
     let mut lit_lanes = [LitColors::default(); LANES];
     for group in batch.vertices.chunks(LANES) {
         // Eye positions once per vertex, for the lanes and the rest alike.

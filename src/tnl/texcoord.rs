@@ -9,8 +9,8 @@ use crate::state::matrix::Matrix;
 use crate::texture::{MAX_TEXTURE_UNITS, TexGenMode};
 
 use super::light::{dot3, normalize_prog};
-use super::mathfn::rsq;
 use super::transform4;
+use crate::simd::mathfn::rsq;
 
 /// A generated coordinate: its mode and plane.
 type Generated = (TexGenMode, [f32; 4]);

@@ -10,7 +10,7 @@
 //! an AVX2 function, the lane loops become vector instructions.
 
 use super::mathfn;
-pub use crate::unrolled::{each, map};
+pub use crate::simd::unrolled::{each, map};
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
 /// A number the lighting computes with: one vertex's or several at once.
