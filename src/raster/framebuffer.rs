@@ -6,15 +6,19 @@
 /// Float colour channel to 8 bits: `round_half_even(clamp(c, 0, 1) * 255)`.
 #[inline(always)]
 pub fn unorm8(c: f32) -> u8 {
-    let c = if c > 0.0 { c.min(1.0) } else { 0.0 };
-    (c * 255.0).round_ties_even() as u8
+    let c = if c > 0.0 { c.min(1.0) } else { 0.0 }; // NaN → 0
+    // SAFETY: 0 ≤ c·255 ≤ 255 after the clamp, so the integer fits: no
+    // saturating conversion (which is a compare-and-select sequence per
+    // value, and kept the fragment pipeline's lanes from vectorizing).
+    unsafe { (c * 255.0).round_ties_even().to_int_unchecked::<i32>() as u8 }
 }
 
 /// Depth in [0, 1] to 24 bits as llvmpipe converts it (`iround(z * (2²⁴-1))`).
 #[inline(always)]
 pub fn unorm24(z: f32) -> u32 {
-    let z = if z > 0.0 { z.min(1.0) } else { 0.0 };
-    (z * 16_777_215.0).round_ties_even() as u32
+    let z = if z > 0.0 { z.min(1.0) } else { 0.0 }; // NaN → 0
+    // SAFETY: 0 ≤ z·(2²⁴ − 1) ≤ 2²⁴ − 1 after the clamp (as in `unorm8`).
+    unsafe { (z * 16_777_215.0).round_ties_even().to_int_unchecked::<i32>() as u32 }
 }
 
 /// A framebuffer: RGBA8 colour, 24-bit depth, 8-bit stencil.

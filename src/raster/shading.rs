@@ -6,10 +6,14 @@
 //! sum, then fog (its coordinate interpolated the same way). A draw that
 //! needs none of it has no [`Shading`] and pays nothing.
 
+#[cfg(target_arch = "x86_64")]
+use super::fragment::lanes::{F8, Group, N, each, plane};
 use super::setup::{ColorPlanes, Plane, PlaneSetup, ScreenVertex, Varyings};
 use crate::state::State;
 use crate::state::fog::FogStage;
-use crate::texture::sample::Lod;
+#[cfg(target_arch = "x86_64")]
+use crate::texture::env::{InputLanes, apply_lanes};
+use crate::texture::sample::{Lod, Sampler};
 use crate::texture::stage::Texturing;
 use crate::texture::{MAX_TEXTURE_UNITS, Textures};
 
@@ -126,6 +130,46 @@ impl<'a> FragmentPlanes<'a> {
         self.shade_colors::<FUSED>(primary, secondary, px, py)
     }
 
+    /// Unit stage k's level of detail at pixel (px, py), whose projected
+    /// coordinates are `here`: its 2×2 quad's (the last quad's is kept, as
+    /// all four pixels take the same one), or on mipmapped cube maps the
+    /// pixel's own.
+    #[inline(always)]
+    fn lod<const FUSED: bool>(&self, k: usize, sampler: &Sampler, px: i64, py: i64, here: [f32; 3]) -> Lod {
+        let (fx, fy) = (px as f32, py as f32);
+        // The quad's top-left pixel and its right and lower neighbours.
+        let quad = (px & !1, py & !1);
+        let cube = sampler.target == crate::texture::Target::CubeMap;
+        if let Some((_, lod)) = self.quad_lod[k].get().filter(|(q, _)| !cube && *q == quad) {
+            return lod;
+        }
+        let (qx, qy) = (quad.0 as f32, quad.1 as f32);
+        let diff = |a: [f32; 3], b: [f32; 3]| [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+        let d = if cube {
+            // Mipmapped cube maps take a level per pixel (llvmpipe):
+            // the derivatives along the pixel's own row and column of
+            // the quad (lp_build_ddx/ddy), divided on its own face.
+            // The pixel is one end of each difference.
+            let row = if px & 1 == 0 {
+                diff(here, self.coord::<FUSED>(k, qx + 1.0, fy))
+            } else {
+                diff(self.coord::<FUSED>(k, qx, fy), here)
+            };
+            let column = if py & 1 == 0 {
+                diff(here, self.coord::<FUSED>(k, fx, qy + 1.0))
+            } else {
+                diff(self.coord::<FUSED>(k, fx, qy), here)
+            };
+            Sampler::cube_derivatives(here, [row, column])
+        } else {
+            let c00 = self.coord::<FUSED>(k, qx, qy);
+            [diff(c00, self.coord::<FUSED>(k, qx + 1.0, qy)), diff(c00, self.coord::<FUSED>(k, qx, qy + 1.0))]
+        };
+        let lod = sampler.lod(d);
+        self.quad_lod[k].set(Some((quad, lod)));
+        lod
+    }
+
     /// The fragment colour at pixel (px, py) from its primary and secondary colours.
     #[inline(always)]
     pub fn shade_colors<const FUSED: bool>(
@@ -144,42 +188,7 @@ impl<'a> FragmentPlanes<'a> {
                 for (k, u) in t.units.iter().enumerate() {
                     coords[k] = self.coord::<FUSED>(k, fx, fy);
                     if self.needs_lod && u.sampler.needs_lod() {
-                        // The quad's top-left pixel and its right and lower neighbours.
-                        let quad = (px & !1, py & !1);
-                        let cube = u.sampler.target == crate::texture::Target::CubeMap;
-                        if let Some((_, lod)) = self.quad_lod[k].get().filter(|(q, _)| !cube && *q == quad) {
-                            lods[k] = Some(lod);
-                            continue;
-                        }
-                        let (qx, qy) = (quad.0 as f32, quad.1 as f32);
-                        let diff = |a: [f32; 3], b: [f32; 3]| [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
-                        let d = if cube {
-                            // Mipmapped cube maps take a level per pixel (llvmpipe):
-                            // the derivatives along the pixel's own row and column of
-                            // the quad (lp_build_ddx/ddy), divided on its own face.
-                            // The pixel is one end of each difference.
-                            let here = coords[k];
-                            let row = if px & 1 == 0 {
-                                diff(here, self.coord::<FUSED>(k, qx + 1.0, fy))
-                            } else {
-                                diff(self.coord::<FUSED>(k, qx, fy), here)
-                            };
-                            let column = if py & 1 == 0 {
-                                diff(here, self.coord::<FUSED>(k, fx, qy + 1.0))
-                            } else {
-                                diff(self.coord::<FUSED>(k, fx, qy), here)
-                            };
-                            crate::texture::sample::Sampler::cube_derivatives(here, [row, column])
-                        } else {
-                            let c00 = self.coord::<FUSED>(k, qx, qy);
-                            [
-                                diff(c00, self.coord::<FUSED>(k, qx + 1.0, qy)),
-                                diff(c00, self.coord::<FUSED>(k, qx, qy + 1.0)),
-                            ]
-                        };
-                        let lod = u.sampler.lod(d);
-                        self.quad_lod[k].set(Some((quad, lod)));
-                        lods[k] = Some(lod);
+                        lods[k] = Some(self.lod::<FUSED>(k, &u.sampler, px, py, coords[k]));
                     }
                 }
                 t.shade(primary, &coords[..n], &lods[..n])
@@ -194,6 +203,74 @@ impl<'a> FragmentPlanes<'a> {
         if let Some(fog) = &self.shading.fog {
             let fc = self.fog.at_with::<FUSED>(fx, fy) * self.inv_w::<FUSED>(fx, fy);
             c = fog.apply(fc, c);
+        }
+        c
+    }
+
+    /// Unit stage k's texels at the group's eight fragments, whose projected
+    /// coordinates are `str`: in lanes where the sampler takes them, else
+    /// one fragment at a time; the levels of detail per fragment's quad.
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    fn sample_lanes<const FUSED: bool>(&self, k: usize, sampler: &Sampler, str: [F8; 3], g: &Group) -> [F8; 4] {
+        let coords = [str[0].to_array(), str[1].to_array(), str[2].to_array()];
+        let here = |l: usize| [coords[0][l], coords[1][l], coords[2][l]];
+        let live = g.live.bits();
+        let mut lods = [None; N];
+        if self.needs_lod && sampler.needs_lod() {
+            for (l, lod) in lods.iter_mut().enumerate() {
+                if live >> l & 1 != 0 {
+                    *lod = Some(self.lod::<FUSED>(k, sampler, g.px + l as i64, g.py, here(l)));
+                }
+            }
+        }
+        if sampler.samples_in_lanes() {
+            return sampler.sample_lanes(str[0], str[1], &lods, g.live);
+        }
+        let mut rgba = [[0.0f32; N]; 4];
+        for l in 0..N {
+            if live >> l & 1 != 0 {
+                let [s, t, r] = here(l);
+                let texel = sampler.sample(s, t, r, lods[l]);
+                for ch in 0..4 {
+                    rgba[ch][l] = texel[ch];
+                }
+            }
+        }
+        each!(4, |ch| F8::from_array(rgba[ch]))
+    }
+
+    /// [`FragmentPlanes::shade_colors`] for the live lanes of a group of
+    /// eight (AVX2 hosts only): the coordinates, 1/w, the sum and fog in
+    /// lanes (the same operations lane by lane), each lane's texels and
+    /// environments as one fragment's.
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    pub fn shade_lanes(&self, primary: &[F8; 4], secondary: Option<&[F8; 4]>, g: &Group) -> [F8; 4] {
+        let inv_w = if self.unit_w { F8::splat(1.0) } else { F8::splat(1.0) / plane(&self.w, g) };
+        let mut c = *primary;
+        if let Some(t) = &self.shading.texturing {
+            let mut texels = [[F8::splat(0.0); 4]; MAX_TEXTURE_UNITS];
+            for (k, u) in t.units.iter().enumerate() {
+                let [s, t, r, q]: [F8; 4] = each!(4, |c| plane(&self.planes[k][c], g) * inv_w);
+                let rq = F8::splat(1.0) / q;
+                let (s, t, r) = (s * rq, t * rq, r * rq);
+                texels[u.unit] = self.sample_lanes::<true>(k, &u.sampler, [s, t, r], g);
+            }
+            let mut previous = c;
+            for u in &t.units {
+                let inputs = InputLanes { texels: &texels, unit: u.unit, constant: u.constant, primary: c, previous };
+                previous = apply_lanes(&u.rgb, &u.alpha, &inputs);
+            }
+            c = previous;
+        }
+        if let Some(s) = secondary {
+            for k in 0..3 {
+                c[k] = c[k] + s[k];
+            }
+        }
+        if let Some(fog) = &self.shading.fog {
+            fog.apply_lanes(plane(&self.fog, g) * inv_w, &mut c);
         }
         c
     }

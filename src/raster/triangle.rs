@@ -1,6 +1,8 @@
 //! Triangle rasterization: coverage by three edge functions over the bounding
 //! box, attributes from planes, then the fragment stage.
 
+#[cfg(target_arch = "x86_64")]
+use super::fragment::pipeline::{Interpolants, shade_run};
 use super::fragment::{FragmentOps, triangle_depth_offset};
 use super::framebuffer::Target;
 use super::setup::{ColorPlanes, Edge, FIXED_ORDER, Plane, PlaneSetup, ScreenVertex, Varyings, snap};
@@ -8,6 +10,8 @@ use super::shading::{FragmentPlanes, Shading};
 #[cfg(target_arch = "x86_64")]
 use super::span::{Run, shade_row};
 use crate::simd::unrolled::map;
+
+static NOSPAN: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
 
 /// Pixel region a draw may touch, y-down, inclusive-exclusive.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -63,14 +67,19 @@ pub fn draw_triangle(
     tex: Option<(&Shading, [&Varyings; 3])>,
 ) {
     #[cfg(target_arch = "x86_64")]
+    if crate::simd::host_has_avx2_fma() && std::arch::is_x86_feature_detected!("sse4.1") {
+        // SAFETY: the CPU has AVX2, FMA and SSE4.1 (checked just above).
+        return unsafe { draw_triangle_avx2(fb, ops, region, facing, verts, flat, two_side, tex) };
+    }
+    #[cfg(target_arch = "x86_64")]
     if crate::simd::mathfn::host_has_fma() && std::arch::is_x86_feature_detected!("sse4.1") {
         // SAFETY: the CPU has FMA and SSE4.1 (checked just above).
         return unsafe { draw_triangle_fma(fb, ops, region, facing, verts, flat, two_side, tex) };
     }
     if crate::simd::mathfn::host_has_fma() {
-        draw_triangle_any::<true>(fb, ops, region, facing, verts, flat, two_side, tex)
+        draw_triangle_any::<true, false>(fb, ops, region, facing, verts, flat, two_side, tex)
     } else {
-        draw_triangle_any::<false>(fb, ops, region, facing, verts, flat, two_side, tex)
+        draw_triangle_any::<false, false>(fb, ops, region, facing, verts, flat, two_side, tex)
     }
 }
 
@@ -92,14 +101,33 @@ unsafe fn draw_triangle_fma(
     two_side: bool,
     tex: Option<(&Shading, [&Varyings; 3])>,
 ) {
-    draw_triangle_any::<true>(fb, ops, region, facing, verts, flat, two_side, tex)
+    draw_triangle_any::<true, false>(fb, ops, region, facing, verts, flat, two_side, tex)
+}
+
+/// [`draw_triangle`] compiled for AVX2 as well: the fragment pipeline's
+/// loops over eight lanes become vector instructions.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma,sse4.1")]
+#[allow(clippy::too_many_arguments)]
+unsafe fn draw_triangle_avx2(
+    fb: &mut Target<'_>,
+    ops: &FragmentOps,
+    region: DrawRegion,
+    facing: &Facing,
+    verts: [&ScreenVertex; 3],
+    flat: bool,
+    two_side: bool,
+    tex: Option<(&Shading, [&Varyings; 3])>,
+) {
+    draw_triangle_any::<true, true>(fb, ops, region, facing, verts, flat, two_side, tex)
 }
 
 /// The rasterizer; `FUSED`: the planes' multiply-adds are fused (the host has
-/// FMA, as llvmpipe's JIT then fuses them).
+/// FMA, as llvmpipe's JIT then fuses them); `WIDE`: compiled for AVX2, so
+/// the draw's fragment pipeline (eight at a time) may run.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn draw_triangle_any<const FUSED: bool>(
+fn draw_triangle_any<const FUSED: bool, const WIDE: bool>(
     fb: &mut Target<'_>,
     ops: &FragmentOps,
     region: DrawRegion,
@@ -176,7 +204,11 @@ fn draw_triangle_any<const FUSED: bool>(
         FragmentPlanes::triangle(sh, &setup, v, var, w)
     });
     // Eight pixels at a time where the fragment stage allows (same bits).
-    let wide = if FUSED && texcoords.is_none() { ops.wide } else { None };
+    let wide = if FUSED && texcoords.is_none() && !*NOSPAN.get_or_init(|| std::env::var_os("GEREL_NOSPAN").is_some()) {
+        ops.wide
+    } else {
+        None
+    };
     for py in first_row..=y1 {
         let fy = py as f32;
         let row = fb.index(0, py as usize);
@@ -189,6 +221,14 @@ fn draw_triangle_any<const FUSED: bool>(
                 // inside the clipped bounding box, so inside the row.
                 let run = Run { row, py: py as i64, xl: x0 as i64 + lo, xr: x0 as i64 + hi, z_offset };
                 unsafe { shade_row(fb, w, &z, &colors, run) };
+            }
+            continue;
+        }
+        #[cfg(target_arch = "x86_64")]
+        if let Some(pipe) = ops.pipeline.as_ref().filter(|_| WIDE) {
+            if lo <= hi {
+                let it = Interpolants { z: &z, z_offset, colors: &colors, shading: texcoords.as_ref() };
+                shade_run(fb, pipe, &it, row, py as i64, (x0 as i64 + lo, x0 as i64 + hi));
             }
             continue;
         }

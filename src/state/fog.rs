@@ -133,6 +133,40 @@ impl FogStage {
         let g = 1.0 - f;
         [self.color[0] * g + color[0] * f, self.color[1] * g + color[1] * f, self.color[2] * g + color[2] * f, color[3]]
     }
+
+    /// [`FogStage::apply`] on eight fragments (AVX2 hosts only), the mode
+    /// decided once: the same operations lane by lane.
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    pub fn apply_lanes(&self, c: crate::simd::x8::F8, color: &mut [crate::simd::x8::F8; 4]) {
+        use crate::simd::x8::F8;
+        let f = match self.mode {
+            FogMode::Linear => c * F8::splat(self.params[0]) + F8::splat(self.params[1]),
+            FogMode::Exp => {
+                let c = c.to_array();
+                let mut f = [0.0; 8];
+                for l in 0..8 {
+                    f[l] = exp2_llvmpipe(-(c[l] * self.params[2]));
+                }
+                F8::from_array(f)
+            }
+            FogMode::Exp2 => {
+                let c = c.to_array();
+                let mut f = [0.0; 8];
+                for l in 0..8 {
+                    let t = c[l] * self.params[3];
+                    f[l] = exp2_llvmpipe(-(t * t));
+                }
+                F8::from_array(f)
+            }
+        };
+        // f.clamp(0, 1), a NaN kept.
+        let f = F8::select(f.is_nan(), f, f.max(F8::splat(0.0)).min(F8::splat(1.0)));
+        let g = F8::splat(1.0) - f;
+        for (c, fog) in color.iter_mut().zip(self.color) {
+            *c = F8::splat(fog) * g + *c * f;
+        }
+    }
 }
 
 #[cfg(test)]

@@ -7,6 +7,8 @@
 use crate::consts::*;
 
 use super::BaseFormat;
+#[cfg(target_arch = "x86_64")]
+use crate::simd::x8::F8;
 
 /// `GL_TEXTURE_ENV_MODE` values.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -406,6 +408,136 @@ pub fn apply(rgb: &Combiner, alpha: &Combiner, inp: &Inputs) -> [f32; 4] {
     if rgb_scale != 1.0 || a_scale != 1.0 {
         for (k, v) in out.iter_mut().enumerate() {
             *v = saturate(*v * if k < 3 { rgb_scale } else { a_scale });
+        }
+    }
+    out
+}
+
+/// [`Inputs`] of eight fragments, channel-major (AVX2 hosts only).
+#[cfg(target_arch = "x86_64")]
+pub struct InputLanes<'a> {
+    /// Each unit's texels (units not sampled read 0).
+    pub texels: &'a [[F8; 4]],
+    /// This unit.
+    pub unit: usize,
+    /// The environment colour.
+    pub constant: [f32; 4],
+    /// The fragments' primary colour.
+    pub primary: [F8; 4],
+    /// The previous unit's result.
+    pub previous: [F8; 4],
+}
+
+#[cfg(target_arch = "x86_64")]
+impl InputLanes<'_> {
+    #[inline(always)]
+    fn source(&self, s: Source) -> [F8; 4] {
+        match s {
+            Source::Texture => self.texels[self.unit],
+            Source::TextureUnit(i) => self.texels.get(i as usize).copied().unwrap_or([F8::splat(0.0); 4]),
+            Source::Constant => {
+                let k = self.constant;
+                [F8::splat(k[0]), F8::splat(k[1]), F8::splat(k[2]), F8::splat(k[3])]
+            }
+            Source::PrimaryColor => self.primary,
+            Source::Previous => self.previous,
+        }
+    }
+    /// Argument `i` of `c` (alpha operands smeared), as [`Inputs::arg`].
+    #[inline(always)]
+    fn arg(&self, c: &Combiner, i: usize) -> [F8; 4] {
+        let v = self.source(c.sources[i]);
+        let one = F8::splat(1.0);
+        match c.operands[i] {
+            Operand::Color => v,
+            Operand::OneMinusColor => [one - v[0], one - v[1], one - v[2], one - v[3]],
+            Operand::Alpha => [v[3]; 4],
+            Operand::OneMinusAlpha => [one - v[3]; 4],
+        }
+    }
+}
+
+/// [`combine`] on eight fragments: the same operations lane by lane.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn combine_lanes(c: &Combiner, inp: &InputLanes) -> [F8; 4] {
+    let a0 = inp.arg(c, 0);
+    let mut out = a0;
+    match c.func {
+        CombineFn::Replace => {}
+        CombineFn::Modulate => {
+            let a1 = inp.arg(c, 1);
+            for k in 0..4 {
+                out[k] = a0[k] * a1[k];
+            }
+        }
+        CombineFn::Add => {
+            let a1 = inp.arg(c, 1);
+            for k in 0..4 {
+                out[k] = a0[k] + a1[k];
+            }
+        }
+        CombineFn::AddSigned => {
+            let a1 = inp.arg(c, 1);
+            for k in 0..4 {
+                out[k] = (a0[k] + a1[k]) + F8::splat(-0.5);
+            }
+        }
+        CombineFn::Interpolate => {
+            let (a1, a2) = (inp.arg(c, 1), inp.arg(c, 2));
+            for k in 0..4 {
+                out[k] = a0[k] * a2[k] + a1[k] * (F8::splat(1.0) - a2[k]);
+            }
+        }
+        CombineFn::Subtract => {
+            let a1 = inp.arg(c, 1);
+            for k in 0..4 {
+                out[k] = a0[k] - a1[k];
+            }
+        }
+        CombineFn::Dot3Rgb | CombineFn::Dot3Rgba => {
+            let a1 = inp.arg(c, 1);
+            #[inline(always)]
+            fn e(v: F8) -> F8 {
+                v * F8::splat(2.0) + F8::splat(-1.0)
+            }
+            let d = e(a0[0]) * e(a1[0]) + e(a0[1]) * e(a1[1]) + e(a0[2]) * e(a1[2]);
+            out = [d; 4];
+        }
+    }
+    out
+}
+
+/// [`apply`] on eight fragments (AVX2 hosts only).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub fn apply_lanes(rgb: &Combiner, alpha: &Combiner, inp: &InputLanes) -> [F8; 4] {
+    // `f32::clamp(v, 0, 1)`: a NaN stays NaN. (A function: closures here
+    // were outlined, without AVX2.)
+    #[inline(always)]
+    fn saturate(v: F8) -> F8 {
+        F8::select(v.is_nan(), v, v.max(F8::splat(0.0)).min(F8::splat(1.0)))
+    }
+    let dot3_rgba = rgb.func == CombineFn::Dot3Rgba;
+    let (rgb_scale, a_scale) = match rgb.func {
+        CombineFn::Dot3Rgb => (1.0, alpha.scale),
+        CombineFn::Dot3Rgba => (1.0, 1.0),
+        _ => (rgb.scale, alpha.scale),
+    };
+    let c = combine_lanes(rgb, inp);
+    let a = if dot3_rgba { c[3] } else { combine_lanes(alpha, inp)[3] };
+    let mut out = [c[0], c[1], c[2], a];
+    if rgb_scale == 1.0 && rgb.func.saturates() {
+        for v in &mut out[..3] {
+            *v = saturate(*v);
+        }
+    }
+    if a_scale == 1.0 && (if dot3_rgba { rgb.func } else { alpha.func }).saturates() {
+        out[3] = saturate(out[3]);
+    }
+    if rgb_scale != 1.0 || a_scale != 1.0 {
+        for (k, v) in out.iter_mut().enumerate() {
+            *v = saturate(*v * F8::splat(if k < 3 { rgb_scale } else { a_scale }));
         }
     }
     out

@@ -11,6 +11,8 @@
 use super::{Image, MipFilter, SamplerParams, Target, TextureObject, Wrap};
 use crate::simd::mathfn::fmuladd;
 use crate::simd::unrolled::{each, map};
+#[cfg(target_arch = "x86_64")]
+use crate::simd::x8::{F8, I8};
 use std::sync::Arc;
 
 /// A complete texture as one draw samples it.
@@ -332,6 +334,208 @@ impl Sampler {
         let (k0, k1, wr) = linear_float(r, img.slices, p.wrap[2], self.unnormalized);
         let slice = |k| texels.bilinear([i0, i1], [j0, j1], k, [ws, wt]);
         lerp4(wr, slice(k0), slice(k1))
+    }
+}
+
+/// One lane's sampling plan, decided from its level of detail as
+/// [`Sampler::sample_color`] decides it: the filter, the first level, and the
+/// second level with its 8-bit weight (linear mip filter).
+#[cfg(target_arch = "x86_64")]
+#[derive(Clone, Copy, PartialEq)]
+struct LanePlan {
+    linear: bool,
+    level0: usize,
+    second: Option<(usize, i32)>,
+}
+
+#[cfg(target_arch = "x86_64")]
+impl Sampler {
+    /// Whether [`Sampler::sample_lanes`] takes this texture: 8-bit 2D
+    /// images in the fixed-point path, no swizzle.
+    pub fn samples_in_lanes(&self) -> bool {
+        self.fixed_point && self.target == Target::Texture2D && self.swizzle.is_none()
+    }
+
+    /// [`Sampler::sample`] of eight fragments at (s, t) with their levels
+    /// of detail, for a texture [`Sampler::samples_in_lanes`] takes: the
+    /// coordinates, weights and lerps in lanes, the texels gathered; lanes
+    /// grouped by level (the lanes of a group nearly always share one).
+    #[inline(always)]
+    pub fn sample_lanes(&self, s: F8, t: F8, lods: &[Option<Lod>; 8], live: I8) -> [F8; 4] {
+        let p = *self.params();
+        let mut plans = [None; 8];
+        let bits = live.bits();
+        for (l, plan) in plans.iter_mut().enumerate() {
+            if bits >> l & 1 == 0 {
+                continue;
+            }
+            let lod = lods[l].unwrap_or(Lod { minify: false, level: 0, fraction: 0.0 });
+            let (filter, mip) = if lod.minify || !self.needs_lod() {
+                (p.min_filter, p.min_filter.mip())
+            } else {
+                (p.mag_filter, MipFilter::None)
+            };
+            let level0 =
+                match mip {
+                    MipFilter::None => self.first_level,
+                    _ => (self.first_level as i64 + lod.level as i64)
+                        .clamp(self.first_level as i64, self.last_level as i64) as usize,
+                };
+            // lod_fpart · 256, truncated; no second level when it is 0.
+            let w = (lod.fraction * 256.0) as i32;
+            let second = (mip == MipFilter::Linear && w > 0 && lod.level >= 0)
+                .then(|| ((level0 + 1).min(self.last_level), w & 0xff));
+            *plan = Some(LanePlan { linear: filter.image_linear(), level0, second });
+        }
+        let mut c0 = [I8::zero(); 4];
+        let mut c1 = [I8::zero(); 4];
+        let mut weight = [0i32; 8];
+        let mut second_lanes = 0u32;
+        // Lanes by first level (and filter), then by second level.
+        let mut todo = bits;
+        while todo != 0 {
+            let plan = plans[todo.trailing_zeros() as usize].expect("live lane");
+            let mut same = 0u32;
+            for (l, q) in plans.iter().enumerate() {
+                if todo >> l & 1 != 0 && q.is_some_and(|q| q.linear == plan.linear && q.level0 == plan.level0) {
+                    same |= 1 << l;
+                    if let Some((_, w)) = q.and_then(|q| q.second) {
+                        second_lanes |= 1 << l;
+                        weight[l] = w;
+                    }
+                }
+            }
+            let mask = lane_mask(same);
+            let c = self.level_lanes(plan.level0, plan.linear, s, t, mask);
+            for k in 0..4 {
+                c0[k] = I8::select(mask, c[k], c0[k]);
+            }
+            todo &= !same;
+        }
+        let mut todo = second_lanes;
+        while todo != 0 {
+            let first = plans[todo.trailing_zeros() as usize].expect("live lane");
+            let (level1, linear) = (first.second.map_or(first.level0, |(l, _)| l), first.linear);
+            let mut same = 0u32;
+            for (l, q) in plans.iter().enumerate() {
+                if todo >> l & 1 != 0 && q.is_some_and(|q| q.linear == linear && q.second.map(|x| x.0) == Some(level1))
+                {
+                    same |= 1 << l;
+                }
+            }
+            let mask = lane_mask(same);
+            let c = self.level_lanes(level1, linear, s, t, mask);
+            for k in 0..4 {
+                c1[k] = I8::select(mask, c[k], c1[k]);
+            }
+            todo &= !same;
+        }
+        let inv_255 = F8::splat(INV_255);
+        let blended = lane_mask(second_lanes);
+        let w = I8::from_array(weight);
+        let mut out = [F8::splat(0.0); 4];
+        for k in 0..4 {
+            let c = I8::select(blended, lerp8_lanes(w, c0[k], c1[k]), c0[k]);
+            out[k] = c.to_f32() * inv_255;
+        }
+        out
+    }
+
+    /// One level's texels at (s, t) for the lanes of `mask`, fixed point
+    /// (REPEAT / CLAMP_TO_EDGE), each channel's 8-bit values in lanes.
+    #[inline(always)]
+    fn level_lanes(&self, level: usize, linear: bool, s: F8, t: F8, mask: I8) -> [I8; 4] {
+        let img = self.face_image(0, level);
+        let wrap = self.params().wrap;
+        let (w, h) = (img.width, img.height);
+        let width = I8::splat(w as i32);
+        // Functions, not closures: closures here were outlined (without AVX2).
+        #[inline(always)]
+        fn texel(img: &Image, width: I8, i: I8, j: I8, mask: I8) -> [I8; 4] {
+            let v = I8::gather(&img.texels, j.mul_lo(width) + i, mask);
+            let byte = I8::splat(0xff);
+            [v & byte, v.shr::<8>() & byte, v.shr::<16>() & byte, v.shr::<24>()]
+        }
+        if !linear {
+            let i = nearest_fixed_lanes(s, w, wrap[0], self.unnormalized);
+            let j = nearest_fixed_lanes(t, h, wrap[1], self.unnormalized);
+            return texel(img, width, i, j, mask);
+        }
+        let (i0, i1, ws) = linear_fixed_lanes(s, w, wrap[0], self.unnormalized);
+        let (j0, j1, wt) = linear_fixed_lanes(t, h, wrap[1], self.unnormalized);
+        let (v00, v01) = (texel(img, width, i0, j0, mask), texel(img, width, i1, j0, mask));
+        let (v10, v11) = (texel(img, width, i0, j1, mask), texel(img, width, i1, j1, mask));
+        let mut out = [I8::zero(); 4];
+        for k in 0..4 {
+            let top = lerp8_lanes(ws, v00[k], v01[k]);
+            let bottom = lerp8_lanes(ws, v10[k], v11[k]);
+            out[k] = lerp8_lanes(wt, top, bottom);
+        }
+        out
+    }
+}
+
+/// A lane mask from one bit per lane.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn lane_mask(bits: u32) -> I8 {
+    let lane_bit = I8::from_array([1, 2, 4, 8, 16, 32, 64, 128]);
+    (I8::splat(bits as i32) & lane_bit).gt(I8::zero())
+}
+
+/// [`lerp8`] on lanes: `a + ((w·(b − a) + 128) >> 8)`.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn lerp8_lanes(w: I8, a: I8, b: I8) -> I8 {
+    a + (w.mul_lo(b - a) + I8::splat(128)).sar::<8>()
+}
+
+/// [`nearest_fixed`] on lanes.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn nearest_fixed_lanes(s: F8, len: usize, wrap: Wrap, unnormalized: bool) -> I8 {
+    let n = len as i32;
+    let last = I8::splat(n - 1);
+    if wrap == Wrap::Repeat {
+        if len.is_power_of_two() {
+            return (s * F8::splat(len as f32)).floor().trunc_to_int() & last;
+        }
+        // fract_safe(s) · len, truncated
+        let f = s - s.floor();
+        let f = F8::select(f.is_nan(), F8::splat(0.0), f.min(F8::splat(1.0 - f32::EPSILON / 2.0)));
+        return (f * F8::splat(len as f32)).trunc_to_int().max(I8::zero()).min(last);
+    }
+    (s * F8::splat(texel_scale(len, unnormalized))).floor().trunc_to_int().max(I8::zero()).min(last)
+}
+
+/// [`linear_fixed`] on lanes: the two texels and the 8-bit weight.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn linear_fixed_lanes(s: F8, len: usize, wrap: Wrap, unnormalized: bool) -> (I8, I8, I8) {
+    let n = len as i32;
+    let last = I8::splat(n - 1);
+    let byte = I8::splat(0xff);
+    let half = I8::splat(128);
+    if wrap == Wrap::Repeat && !len.is_power_of_two() {
+        // lp_build_coord_repeat_npot_linear_int
+        let f = s - s.floor();
+        let c = (f * F8::splat(len as f32) * F8::splat(256.0)).round_to_int() - half;
+        let w = c & byte;
+        let i0 = c.sar::<8>();
+        let i0 = I8::select(I8::zero().gt(i0), last, i0).min(last);
+        let i1 = I8::select(i0.eq(last), I8::zero(), i0 + I8::splat(1));
+        return (i0, i1, w);
+    }
+    let scale = if unnormalized { 256.0 } else { (n << 8) as f32 };
+    let c = (s * F8::splat(scale)).round_to_int() - half;
+    let w = c & byte;
+    let i0 = c.sar::<8>();
+    match wrap {
+        Wrap::Repeat => (i0 & last, (i0 + I8::splat(1)) & last, w),
+        _ => {
+            // i0.saturating_add(1): only i32::MAX >> 8 cannot overflow, so plain add.
+            (i0.max(I8::zero()).min(last), (i0 + I8::splat(1)).max(I8::zero()).min(last), w)
+        }
     }
 }
 

@@ -7,10 +7,19 @@
 //! in 8 bits (`lp_build_alpha_test`), blending works on 8-bit values with
 //! `lp_build_mul_norm`'s rounding and saturating adds (`lp_bld_blend_aos.c`).
 
+#[cfg(target_arch = "x86_64")]
+pub mod depth_stencil;
+#[cfg(target_arch = "x86_64")]
+pub mod lanes;
+pub mod pipeline;
+#[cfg(target_arch = "x86_64")]
+pub mod store;
+
 use super::framebuffer::{Framebuffer, Target, unorm8, unorm24};
 use super::span::WideOps;
 use crate::state::State;
 use crate::state::enums::{BlendEquation, BlendFactor, CompareFunc, LogicOp, StencilAction};
+use pipeline::Pipeline;
 
 /// Depth test settings for a draw.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -173,6 +182,8 @@ pub struct FragmentOps {
     /// The eight-pixel span path, when this stage and the host allow it
     /// (decided once per draw).
     pub wide: Option<WideOps>,
+    /// The stages of the eight-at-a-time pipeline, when it takes this state.
+    pub pipeline: Option<Pipeline>,
 }
 
 impl FragmentOps {
@@ -212,8 +223,10 @@ impl FragmentOps {
             polygon_offset: polygon_offset(r.polygon_offset_enabled, r.polygon_offset),
             polygon_stipple: state.stored_cap(crate::consts::GL_POLYGON_STIPPLE).then_some(r.polygon_stipple),
             wide: None,
+            pipeline: None,
         };
         ops.wide = WideOps::for_ops(&ops);
+        ops.pipeline = Pipeline::new(&ops);
         ops
     }
 
@@ -250,7 +263,7 @@ impl FragmentOps {
     /// writes: done before the colour is interpolated when no alpha test
     /// needs it, so hidden fragments cost no colour work.
     #[inline(always)]
-    fn tests_pass(&self, fb: &mut Target<'_>, i: usize, z: f32) -> bool {
+    pub(crate) fn tests_pass(&self, fb: &mut Target<'_>, i: usize, z: f32) -> bool {
         let Some(s) = self.stencil else {
             return self.depth_passes(fb, i, z);
         };
@@ -353,7 +366,7 @@ pub fn triangle_depth_offset(v: [[f32; 3]; 3], (units, factor): (f32, f32)) -> f
 impl StencilOp {
     /// The stencil value after `action`, through the write mask.
     #[inline(always)]
-    fn update(&self, stored: u8, action: StencilAction) -> u8 {
+    pub(crate) fn update(&self, stored: u8, action: StencilAction) -> u8 {
         let new = match action {
             StencilAction::Keep => return stored,
             StencilAction::Zero => 0,
@@ -381,7 +394,7 @@ pub fn alpha_unorm8(x: f32) -> u32 {
 /// `a · b / 255` in 8 bits as `lp_build_mul_norm` approximates it:
 /// `(ab + (ab >> 8) + 128) >> 8` (within one of the exact value).
 #[inline(always)]
-fn mul8(a: u8, b: u8) -> u8 {
+pub(crate) fn mul8(a: u8, b: u8) -> u8 {
     let ab = a as u32 * b as u32;
     ((ab + (ab >> 8) + 128) >> 8) as u8
 }
@@ -430,7 +443,7 @@ fn blend(src: [u8; 4], dst: [u8; 4], b: &Blend) -> [u8; 4] {
 
 /// `glLogicOp` on one 8-bit channel.
 #[inline(always)]
-fn logic(op: LogicOp, s: u8, d: u8) -> u8 {
+pub(crate) fn logic(op: LogicOp, s: u8, d: u8) -> u8 {
     match op {
         LogicOp::Clear => 0,
         LogicOp::And => s & d,

@@ -1,0 +1,77 @@
+//! Eight fragments of one row as the fragment pipeline holds them, in
+//! AVX2 registers ([`F8`], [`I8`]): each operation the scalar path's, lane by
+//! lane, so that the pixels are the one-at-a-time path's bits.
+
+use crate::raster::setup::Plane;
+pub use crate::simd::x8::{F8, I8};
+use crate::state::enums::CompareFunc;
+
+/// Fragments per group.
+pub const N: usize = 8;
+
+/// `[expr at k = 0, …, n − 1]` by a plain loop: `each!(4, |k| …)`. Not
+/// `<[T; N]>::map` nor a function taking a closure: LLVM outlined those, and
+/// an outlined helper is compiled without its caller's AVX2, so every
+/// intrinsic in it became a call.
+macro_rules! each {
+    ($n:expr, |$k:ident| $e:expr) => {{
+        let mut out = [Default::default(); $n];
+        for $k in 0..$n {
+            out[$k] = $e;
+        }
+        out
+    }};
+}
+pub(crate) use each;
+
+/// Eight fragments of row `py`, at x = `px`..`px + 8`.
+#[derive(Clone, Copy, Debug)]
+pub struct Group {
+    /// Buffer index of lane 0.
+    pub i: usize,
+    /// Lane 0's pixel x.
+    pub px: i64,
+    /// The row (y down).
+    pub py: i64,
+    /// Each lane's x as a float.
+    pub x: F8,
+    /// The row as a float.
+    pub y: F8,
+    /// The lanes with a fragment (mask).
+    pub live: I8,
+    /// Eight values from `i` lie inside the planes, so a group may load and
+    /// store all eight (lanes without a fragment written back unchanged:
+    /// masked stores were two thirds of the fill time on the AMD machines
+    /// this runs on).
+    pub whole: bool,
+}
+
+/// A plane at the group's eight pixels: `fma(dady, y, fma(dadx, x, a0))`,
+/// as [`Plane::at_with`] fused.
+#[inline(always)]
+pub fn plane(p: &Plane, g: &Group) -> F8 {
+    F8::splat(p.dady).mul_add(g.y, F8::splat(p.dadx).mul_add(g.x, F8::splat(p.a0)))
+}
+
+/// Lanes where `incoming FUNC stored` holds (values of at most 24 bits, so
+/// the signed comparisons are exact).
+#[inline(always)]
+pub fn compare(func: CompareFunc, incoming: I8, stored: I8) -> I8 {
+    match func {
+        CompareFunc::Never => I8::zero(),
+        CompareFunc::Less => stored.gt(incoming),
+        CompareFunc::Equal => incoming.eq(stored),
+        CompareFunc::Lequal => !incoming.gt(stored),
+        CompareFunc::Greater => incoming.gt(stored),
+        CompareFunc::Notequal => !incoming.eq(stored),
+        CompareFunc::Gequal => !stored.gt(incoming),
+        CompareFunc::Always => I8::splat(-1),
+    }
+}
+
+/// Floats in [0, 1] (clamped, NaN → 0) to `scale`-step integers, rounded
+/// half to even: `unorm8` (255) and `unorm24` (2²⁴ − 1) of eight lanes.
+#[inline(always)]
+pub fn unorm(v: F8, scale: f32) -> I8 {
+    (v.clamp01() * F8::splat(scale)).round_to_int()
+}

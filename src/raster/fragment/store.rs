@@ -1,0 +1,120 @@
+//! The colour write of eight fragments: to 8 bits, blended or combined by
+//! the logic op with what the buffer holds, through the colour mask, stored.
+//! The arithmetic is the one-at-a-time path's ([`super::blend`],
+//! [`super::logic`]) per channel and lane, each factor and equation decided
+//! once per group instead of per fragment.
+
+use super::lanes::{F8, Group, I8, each, unorm};
+use super::{Blend, ColorOp};
+use crate::raster::framebuffer::Target;
+use crate::simd::x8::{load_rgba, store_rgba};
+use crate::state::enums::{BlendEquation, BlendFactor, LogicOp};
+
+/// How a draw writes colour.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ColorWrite {
+    /// Replace, blend or logic op.
+    pub op: ColorOp,
+    /// Channels written.
+    pub mask: [bool; 4],
+}
+
+impl ColorWrite {
+    /// Write the live lanes' colours `c` (RGBA, unclamped floats).
+    #[inline(always)]
+    pub fn run(&self, fb: &mut Target<'_>, g: &Group, c: &[F8; 4]) {
+        let byte = I8::splat(0xff);
+        let src = each!(4, |k| unorm(c[k], 255.0));
+        let reads_dst = self.op != ColorOp::Replace || self.mask != [true; 4];
+        let old = if reads_dst || g.whole { load_rgba(fb.color, g.i, g.whole, g.live) } else { I8::zero() };
+        let dst = [old & byte, old.shr::<8>() & byte, old.shr::<16>() & byte, old.shr::<24>()];
+        let mut out = match self.op {
+            ColorOp::Replace => src,
+            ColorOp::Blend(b) => blend(&src, &dst, &b),
+            ColorOp::Logic(op) => each!(4, |k| logic(op, src[k], dst[k]) & byte),
+        };
+        for (k, o) in out.iter_mut().enumerate() {
+            if !self.mask[k] {
+                *o = dst[k];
+            }
+        }
+        let packed = out[0] | out[1].shl::<8>() | out[2].shl::<16>() | out[3].shl::<24>();
+        store_rgba(packed, fb.color, g.i, g.whole, old, g.live);
+    }
+}
+
+/// `a · b / 255` as `mul8` (`lp_build_mul_norm`): `(ab + (ab >> 8) + 128) >> 8`.
+#[inline(always)]
+fn mul8(a: I8, b: I8) -> I8 {
+    let ab = a.mul_lo(b);
+    (ab + ab.shr::<8>() + I8::splat(128)).shr::<8>()
+}
+
+/// [`super::blend`] on eight fragments: each term a [`mul8`] product, then
+/// the equation's saturating add or subtract, or min/max.
+#[inline(always)]
+fn blend(src: &[I8; 4], dst: &[I8; 4], b: &Blend) -> [I8; 4] {
+    let mut out = [I8::zero(); 4];
+    for (c, o) in out.iter_mut().enumerate() {
+        let pair = if c == 3 { 1 } else { 0 };
+        let s = mul8(src[c], factor(b.factors[2 * pair], c, src, dst, b.constant));
+        let d = mul8(dst[c], factor(b.factors[2 * pair + 1], c, src, dst, b.constant));
+        *o = match b.equations[pair] {
+            BlendEquation::Add => (s + d).min(I8::splat(255)),
+            BlendEquation::Subtract => (s - d).max(I8::zero()),
+            BlendEquation::ReverseSubtract => (d - s).max(I8::zero()),
+            BlendEquation::Min => s.min(d),
+            BlendEquation::Max => s.max(d),
+        };
+    }
+    out
+}
+
+/// Blend factor `f` for channel `c` of eight fragments (8-bit values).
+#[inline(always)]
+fn factor(f: BlendFactor, c: usize, src: &[I8; 4], dst: &[I8; 4], k: [u8; 4]) -> I8 {
+    let inv = |v: I8| I8::splat(255) - v;
+    let (sa, da) = (src[3], dst[3]);
+    match f {
+        BlendFactor::Zero => I8::zero(),
+        BlendFactor::One => I8::splat(255),
+        BlendFactor::SrcColor => src[c],
+        BlendFactor::OneMinusSrcColor => inv(src[c]),
+        BlendFactor::SrcAlpha => sa,
+        BlendFactor::OneMinusSrcAlpha => inv(sa),
+        BlendFactor::DstAlpha => da,
+        BlendFactor::OneMinusDstAlpha => inv(da),
+        BlendFactor::DstColor => dst[c],
+        BlendFactor::OneMinusDstColor => inv(dst[c]),
+        // min(As, 1 - Ad) for colour, one for alpha.
+        BlendFactor::SrcAlphaSaturate if c == 3 => I8::splat(255),
+        BlendFactor::SrcAlphaSaturate => sa.min(inv(da)),
+        BlendFactor::ConstantColor => I8::splat(k[c] as i32),
+        BlendFactor::OneMinusConstantColor => I8::splat(!k[c] as i32),
+        BlendFactor::ConstantAlpha => I8::splat(k[3] as i32),
+        BlendFactor::OneMinusConstantAlpha => I8::splat(!k[3] as i32),
+    }
+}
+
+/// [`super::logic`] on eight 8-bit values (the caller keeps the low byte).
+#[inline(always)]
+fn logic(op: LogicOp, s: I8, d: I8) -> I8 {
+    match op {
+        LogicOp::Clear => I8::zero(),
+        LogicOp::And => s & d,
+        LogicOp::AndReverse => s.and_not(d),
+        LogicOp::Copy => s,
+        LogicOp::AndInverted => d.and_not(s),
+        LogicOp::Noop => d,
+        LogicOp::Xor => s ^ d,
+        LogicOp::Or => s | d,
+        LogicOp::Nor => !(s | d),
+        LogicOp::Equiv => !(s ^ d),
+        LogicOp::Invert => !d,
+        LogicOp::OrReverse => s | !d,
+        LogicOp::CopyInverted => !s,
+        LogicOp::OrInverted => !s | d,
+        LogicOp::Nand => !(s & d),
+        LogicOp::Set => I8::splat(255),
+    }
+}

@@ -1,0 +1,389 @@
+//! Eight lanes in AVX2 registers: [`F8`] (`f32`) and [`I8`] (`i32`, also
+//! the lane masks: all ones or zero), for the fragment pipeline.
+//!
+//! Each operation is the scalar one lane by lane — IEEE add, multiply,
+//! divide and fused multiply-add; `cvtps2dq`'s round-half-even, which is
+//! `f32::round_ties_even` for the in-range values it is used on; `maxps`
+//! returning its second operand for a NaN, which is how the scalar clamps
+//! `if c > 0 { c.min(1) } else { 0 }` treat one — so a lane's bits are the
+//! scalar path's.
+//!
+//! The methods are `#[inline(always)]` wrappers of intrinsics: they become
+//! single instructions inside a function compiled with AVX2 and FMA, and
+//! must only be reached from one (the rasterizer checks
+//! [`super::host_has_avx2_fma`] before it takes the eight-lane path).
+#![cfg(target_arch = "x86_64")]
+
+use std::arch::x86_64::*;
+use std::ops::{Add, BitAnd, BitOr, BitXor, Div, Mul, Not, Sub};
+
+/// Eight `f32` lanes.
+#[derive(Clone, Copy, Debug)]
+pub struct F8(pub __m256);
+
+/// Eight `i32` lanes; as a mask, each lane all ones (true) or zero.
+#[derive(Clone, Copy, Debug)]
+pub struct I8(pub __m256i);
+
+// SAFETY (every `unsafe` block below): the intrinsics need AVX2 and FMA,
+// which the only callers (the eight-lane path, entered after
+// `host_has_avx2_fma`) are compiled with and have checked; loads and stores
+// take their pointers from slices whose lengths the caller checked.
+
+impl Default for F8 {
+    #[inline(always)]
+    fn default() -> F8 {
+        F8::splat(0.0)
+    }
+}
+
+impl Default for I8 {
+    #[inline(always)]
+    fn default() -> I8 {
+        I8::zero()
+    }
+}
+
+impl F8 {
+    /// Every lane `v`.
+    #[inline(always)]
+    pub fn splat(v: f32) -> F8 {
+        F8(unsafe { _mm256_set1_ps(v) })
+    }
+    /// The lanes `0, 1, …, 7` plus `base`.
+    #[inline(always)]
+    pub fn ramp(base: f32) -> F8 {
+        F8(unsafe { _mm256_add_ps(_mm256_set1_ps(base), _mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0)) })
+    }
+    /// From an array.
+    #[inline(always)]
+    pub fn from_array(a: [f32; 8]) -> F8 {
+        F8(unsafe { _mm256_loadu_ps(a.as_ptr()) })
+    }
+    /// To an array.
+    #[inline(always)]
+    pub fn to_array(self) -> [f32; 8] {
+        let mut a = [0.0; 8];
+        unsafe { _mm256_storeu_ps(a.as_mut_ptr(), self.0) };
+        a
+    }
+    /// `self · b + c`, fused.
+    #[inline(always)]
+    pub fn mul_add(self, b: F8, c: F8) -> F8 {
+        F8(unsafe { _mm256_fmadd_ps(self.0, b.0, c.0) })
+    }
+    /// `maxps(self, o)`: `o` where either is NaN.
+    #[inline(always)]
+    pub fn max(self, o: F8) -> F8 {
+        F8(unsafe { _mm256_max_ps(self.0, o.0) })
+    }
+    /// `minps(self, o)`: `o` where either is NaN.
+    #[inline(always)]
+    pub fn min(self, o: F8) -> F8 {
+        F8(unsafe { _mm256_min_ps(self.0, o.0) })
+    }
+    /// `if c > 0 { c.min(1) } else { 0 }` per lane (NaN → 0).
+    #[inline(always)]
+    pub fn clamp01(self) -> F8 {
+        self.max(F8::splat(0.0)).min(F8::splat(1.0))
+    }
+    /// Round half to even to `i32` (`cvtps2dq` in the default rounding mode).
+    #[inline(always)]
+    pub fn round_to_int(self) -> I8 {
+        I8(unsafe { _mm256_cvtps_epi32(self.0) })
+    }
+    /// The lanes' bits.
+    #[inline(always)]
+    pub fn to_bits(self) -> I8 {
+        I8(unsafe { _mm256_castps_si256(self.0) })
+    }
+    /// `self > o` per lane (false for NaN).
+    #[inline(always)]
+    pub fn gt(self, o: F8) -> I8 {
+        I8(unsafe { _mm256_castps_si256(_mm256_cmp_ps::<_CMP_GT_OQ>(self.0, o.0)) })
+    }
+    /// `self.is_nan()` per lane.
+    #[inline(always)]
+    pub fn is_nan(self) -> I8 {
+        I8(unsafe { _mm256_castps_si256(_mm256_cmp_ps::<_CMP_UNORD_Q>(self.0, self.0)) })
+    }
+    /// `if m { a } else { b }` per lane.
+    #[inline(always)]
+    pub fn select(m: I8, a: F8, b: F8) -> F8 {
+        F8(unsafe { _mm256_blendv_ps(b.0, a.0, _mm256_castsi256_ps(m.0)) })
+    }
+}
+
+macro_rules! f8_op {
+    ($trait:ident, $method:ident, $intrinsic:ident) => {
+        impl $trait for F8 {
+            type Output = F8;
+            #[inline(always)]
+            fn $method(self, o: F8) -> F8 {
+                F8(unsafe { $intrinsic(self.0, o.0) })
+            }
+        }
+    };
+}
+f8_op!(Add, add, _mm256_add_ps);
+f8_op!(Sub, sub, _mm256_sub_ps);
+f8_op!(Mul, mul, _mm256_mul_ps);
+f8_op!(Div, div, _mm256_div_ps);
+
+impl I8 {
+    /// Every lane `v`.
+    #[inline(always)]
+    pub fn splat(v: i32) -> I8 {
+        I8(unsafe { _mm256_set1_epi32(v) })
+    }
+    /// Lanes `l < n` true.
+    #[inline(always)]
+    pub fn first(n: i64) -> I8 {
+        let n = n.clamp(0, 8) as i32;
+        I8(unsafe { _mm256_cmpgt_epi32(_mm256_set1_epi32(n), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)) })
+    }
+    /// All lanes false / zero.
+    #[inline(always)]
+    pub fn zero() -> I8 {
+        I8(unsafe { _mm256_setzero_si256() })
+    }
+    /// From an array.
+    #[inline(always)]
+    pub fn from_array(a: [i32; 8]) -> I8 {
+        I8(unsafe { _mm256_loadu_si256(a.as_ptr().cast()) })
+    }
+    /// To an array.
+    #[inline(always)]
+    pub fn to_array(self) -> [i32; 8] {
+        let mut a = [0; 8];
+        unsafe { _mm256_storeu_si256(a.as_mut_ptr().cast(), self.0) };
+        a
+    }
+    /// Per-lane truth of a mask, one bit per lane.
+    #[inline(always)]
+    pub fn bits(self) -> u32 {
+        unsafe { _mm256_movemask_ps(_mm256_castsi256_ps(self.0)) as u32 }
+    }
+    /// Whether any lane of a mask is true.
+    #[inline(always)]
+    pub fn any(self) -> bool {
+        self.bits() != 0
+    }
+    /// `self == o` per lane.
+    #[inline(always)]
+    pub fn eq(self, o: I8) -> I8 {
+        I8(unsafe { _mm256_cmpeq_epi32(self.0, o.0) })
+    }
+    /// `self > o` per lane (signed).
+    #[inline(always)]
+    pub fn gt(self, o: I8) -> I8 {
+        I8(unsafe { _mm256_cmpgt_epi32(self.0, o.0) })
+    }
+    /// Signed minimum per lane.
+    #[inline(always)]
+    pub fn min(self, o: I8) -> I8 {
+        I8(unsafe { _mm256_min_epi32(self.0, o.0) })
+    }
+    /// Signed maximum per lane.
+    #[inline(always)]
+    pub fn max(self, o: I8) -> I8 {
+        I8(unsafe { _mm256_max_epi32(self.0, o.0) })
+    }
+    /// Low 32 bits of the product per lane.
+    #[inline(always)]
+    pub fn mul_lo(self, o: I8) -> I8 {
+        I8(unsafe { _mm256_mullo_epi32(self.0, o.0) })
+    }
+    /// Logical shift right by `N` bits.
+    #[inline(always)]
+    pub fn shr<const N: i32>(self) -> I8 {
+        I8(unsafe { _mm256_srli_epi32::<N>(self.0) })
+    }
+    /// Shift left by `N` bits.
+    #[inline(always)]
+    pub fn shl<const N: i32>(self) -> I8 {
+        I8(unsafe { _mm256_slli_epi32::<N>(self.0) })
+    }
+    /// Logical shift right by a per-group count.
+    #[inline(always)]
+    pub fn shr_by(self, n: u32) -> I8 {
+        I8(unsafe { _mm256_srl_epi32(self.0, _mm_cvtsi32_si128(n as i32)) })
+    }
+    /// `self & !o` per lane.
+    #[inline(always)]
+    pub fn and_not(self, o: I8) -> I8 {
+        I8(unsafe { _mm256_andnot_si256(o.0, self.0) })
+    }
+    /// `if m { a } else { b }` per lane (by bytes of the mask).
+    #[inline(always)]
+    pub fn select(m: I8, a: I8, b: I8) -> I8 {
+        I8(unsafe { _mm256_blendv_epi8(b.0, a.0, m.0) })
+    }
+    /// Lanes as floats.
+    #[inline(always)]
+    pub fn to_f32(self) -> F8 {
+        F8(unsafe { _mm256_cvtepi32_ps(self.0) })
+    }
+
+    /// Eight `u32` from `buf[i..]`: all eight when `whole`, else the lanes
+    /// of `mask` (others zero).
+    #[inline(always)]
+    pub fn load_u32(buf: &[u32], i: usize, whole: bool, mask: I8) -> I8 {
+        if whole {
+            let s = &buf[i..i + 8];
+            I8(unsafe { _mm256_loadu_si256(s.as_ptr().cast()) })
+        } else {
+            let mut a = [0i32; 8];
+            let m = mask.bits();
+            for (l, v) in a.iter_mut().enumerate() {
+                if m >> l & 1 != 0 {
+                    *v = buf[i + l] as i32;
+                }
+            }
+            I8::from_array(a)
+        }
+    }
+
+    /// Store the lanes of `mask` to `buf[i..]`: when `whole`, all eight
+    /// (`old`, what [`I8::load_u32`] found, where the mask is false).
+    #[inline(always)]
+    pub fn store_u32(self, buf: &mut [u32], i: usize, whole: bool, old: I8, mask: I8) {
+        if whole {
+            let s = &mut buf[i..i + 8];
+            let v = I8::select(mask, self, old);
+            unsafe { _mm256_storeu_si256(s.as_mut_ptr().cast(), v.0) };
+        } else {
+            let (a, m) = (self.to_array(), mask.bits());
+            for (l, v) in a.iter().enumerate() {
+                if m >> l & 1 != 0 {
+                    buf[i + l] = *v as u32;
+                }
+            }
+        }
+    }
+
+    /// Eight `u8` from `buf[i..]` widened to lanes (as [`I8::load_u32`]).
+    #[inline(always)]
+    pub fn load_u8(buf: &[u8], i: usize, whole: bool, mask: I8) -> I8 {
+        if whole {
+            let s: [u8; 8] = buf[i..i + 8].try_into().unwrap_or([0; 8]);
+            I8(unsafe { _mm256_cvtepu8_epi32(_mm_loadl_epi64(s.as_ptr().cast())) })
+        } else {
+            let mut a = [0i32; 8];
+            let m = mask.bits();
+            for (l, v) in a.iter_mut().enumerate() {
+                if m >> l & 1 != 0 {
+                    *v = buf[i + l] as i32;
+                }
+            }
+            I8::from_array(a)
+        }
+    }
+
+    /// Store the low bytes of the lanes of `mask` to `buf[i..]` (as [`I8::store_u32`]).
+    #[inline(always)]
+    pub fn store_u8(self, buf: &mut [u8], i: usize, whole: bool, old: I8, mask: I8) {
+        let v = I8::select(mask, self, old).to_array();
+        let m = if whole { 0xff } else { mask.bits() };
+        for (l, x) in v.iter().enumerate() {
+            if m >> l & 1 != 0 {
+                buf[i + l] = *x as u8;
+            }
+        }
+    }
+}
+
+macro_rules! i8_op {
+    ($trait:ident, $method:ident, $intrinsic:ident) => {
+        impl $trait for I8 {
+            type Output = I8;
+            #[inline(always)]
+            fn $method(self, o: I8) -> I8 {
+                I8(unsafe { $intrinsic(self.0, o.0) })
+            }
+        }
+    };
+}
+i8_op!(Add, add, _mm256_add_epi32);
+i8_op!(Sub, sub, _mm256_sub_epi32);
+i8_op!(BitAnd, bitand, _mm256_and_si256);
+i8_op!(BitOr, bitor, _mm256_or_si256);
+i8_op!(BitXor, bitxor, _mm256_xor_si256);
+
+impl Not for I8 {
+    type Output = I8;
+    #[inline(always)]
+    fn not(self) -> I8 {
+        I8(unsafe { _mm256_xor_si256(self.0, _mm256_set1_epi32(-1)) })
+    }
+}
+
+/// Eight RGBA8 pixels from `buf[i..]` as packed little-endian lanes (as
+/// [`I8::load_u32`]).
+#[inline(always)]
+pub fn load_rgba(buf: &[[u8; 4]], i: usize, whole: bool, mask: I8) -> I8 {
+    if whole {
+        let s = &buf[i..i + 8];
+        I8(unsafe { _mm256_loadu_si256(s.as_ptr().cast()) })
+    } else {
+        let mut a = [0i32; 8];
+        let m = mask.bits();
+        for (l, v) in a.iter_mut().enumerate() {
+            if m >> l & 1 != 0 {
+                *v = i32::from_le_bytes(buf[i + l]);
+            }
+        }
+        I8::from_array(a)
+    }
+}
+
+/// Store packed RGBA8 lanes of `mask` to `buf[i..]` (as [`I8::store_u32`]).
+#[inline(always)]
+pub fn store_rgba(v: I8, buf: &mut [[u8; 4]], i: usize, whole: bool, old: I8, mask: I8) {
+    if whole {
+        let s = &mut buf[i..i + 8];
+        let v = I8::select(mask, v, old);
+        unsafe { _mm256_storeu_si256(s.as_mut_ptr().cast(), v.0) };
+    } else {
+        let (a, m) = (v.to_array(), mask.bits());
+        for (l, x) in a.iter().enumerate() {
+            if m >> l & 1 != 0 {
+                buf[i + l] = x.to_le_bytes();
+            }
+        }
+    }
+}
+
+impl F8 {
+    /// `f32::floor` per lane.
+    #[inline(always)]
+    pub fn floor(self) -> F8 {
+        F8(unsafe { _mm256_floor_ps(self.0) })
+    }
+    /// Truncate to `i32` (`cvttps2dq`: `i32::MIN` for NaN or out of range).
+    #[inline(always)]
+    pub fn trunc_to_int(self) -> I8 {
+        I8(unsafe { _mm256_cvttps_epi32(self.0) })
+    }
+}
+
+impl I8 {
+    /// Arithmetic shift right by `N` bits.
+    #[inline(always)]
+    pub fn sar<const N: i32>(self) -> I8 {
+        I8(unsafe { _mm256_srai_epi32::<N>(self.0) })
+    }
+    /// `v[idx[l]]` for the lanes of `mask` (0 elsewhere); every index of
+    /// the mask must be in bounds, which is checked.
+    #[inline(always)]
+    pub fn gather(v: &[[u8; 4]], idx: I8, mask: I8) -> I8 {
+        let len = I8::splat(v.len().min(i32::MAX as usize) as i32);
+        let in_bounds = len.gt(idx) & idx.gt(I8::splat(-1));
+        if mask.and_not(in_bounds).any() {
+            return I8::zero();
+        }
+        // SAFETY: every index of the mask lies inside `v` (just checked);
+        // lanes off the mask are not read.
+        I8(unsafe { _mm256_mask_i32gather_epi32::<4>(_mm256_setzero_si256(), v.as_ptr().cast(), idx.0, mask.0) })
+    }
+}
