@@ -4,6 +4,8 @@
 //! bottom-left rule; attributes come from planes along the major axis.
 
 use super::fragment::FragmentOps;
+#[cfg(target_arch = "x86_64")]
+use super::fragment::pipeline::{Interpolants, shade_run};
 use super::framebuffer::Target;
 use super::setup::{ColorPlanes, Edge, FIXED_ORDER, Plane, ScreenVertex, Varyings};
 use super::shading::{FragmentPlanes, Shading};
@@ -56,11 +58,34 @@ pub fn draw_line(
     tex: Option<(&Shading, [&Varyings; 2])>,
 ) {
     #[cfg(target_arch = "x86_64")]
+    if crate::simd::host_has_avx2_fma() && std::arch::is_x86_feature_detected!("sse4.1") {
+        // SAFETY: the CPU has AVX2, FMA and SSE4.1 (checked just above).
+        return unsafe { draw_line_avx2(fb, ops, region, a, b, width, flat, tex) };
+    }
+    #[cfg(target_arch = "x86_64")]
     if crate::simd::mathfn::host_has_fma() && std::arch::is_x86_feature_detected!("sse4.1") {
         // SAFETY: the CPU has FMA and SSE4.1 (checked just above).
         return unsafe { draw_line_fma(fb, ops, region, a, b, width, flat, tex) };
     }
-    draw_line_any(fb, ops, region, a, b, width, flat, tex)
+    draw_line_any::<false>(fb, ops, region, a, b, width, flat, tex)
+}
+
+/// [`draw_line`] compiled for AVX2 as well: the rows go through the draw's
+/// fragment pipeline, eight fragments at a time.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma,sse4.1")]
+#[allow(clippy::too_many_arguments)]
+unsafe fn draw_line_avx2(
+    fb: &mut Target<'_>,
+    ops: &FragmentOps,
+    region: DrawRegion,
+    a: &ScreenVertex,
+    b: &ScreenVertex,
+    width: f32,
+    flat: bool,
+    tex: Option<(&Shading, [&Varyings; 2])>,
+) {
+    draw_line_any::<true>(fb, ops, region, a, b, width, flat, tex)
 }
 
 /// [`draw_line`] compiled for FMA and SSE4.1, as `draw_triangle_fma` is: the
@@ -81,12 +106,14 @@ unsafe fn draw_line_fma(
     flat: bool,
     tex: Option<(&Shading, [&Varyings; 2])>,
 ) {
-    draw_line_any(fb, ops, region, a, b, width, flat, tex)
+    draw_line_any::<false>(fb, ops, region, a, b, width, flat, tex)
 }
 
+/// The line rasterizer; `WIDE`: compiled for AVX2, so the draw's fragment
+/// pipeline may run.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn draw_line_any(
+fn draw_line_any<const WIDE: bool>(
     fb: &mut Target<'_>,
     ops: &FragmentOps,
     region: DrawRegion,
@@ -260,10 +287,22 @@ fn draw_line_any(
     let colors = ColorPlanes::new(color, None, w, flat);
     let texcoords = tex.map(|(sh, var)| FragmentPlanes::line(sh, [orig1, orig2], var, w, plane));
     let fused = crate::simd::mathfn::host_has_fma();
+    // Lines are not stippled as polygons are.
+    #[cfg(target_arch = "x86_64")]
+    let pipeline = ops.pipeline.filter(|_| WIDE).map(|p| p.without_polygon_stipple());
     for py in y0..=y1 {
         // The row's covered pixels, each edge solved exactly (as the
         // per-pixel test `at > 0` on every edge would find them).
         let (lo, hi) = Edge::inside_all(&edges, x0 as i64, py as i64, 0, (x1 - x0) as i64);
+        #[cfg(target_arch = "x86_64")]
+        if let Some(pipe) = &pipeline {
+            if lo <= hi {
+                let it = Interpolants { z: &z, z_offset: 0.0, colors: &colors, shading: texcoords.as_ref() };
+                let row = fb.index(0, py as usize);
+                shade_run(fb, pipe, &it, row, py as i64, (x0 as i64 + lo, x0 as i64 + hi));
+            }
+            continue;
+        }
         for px in (x0 as i64 + lo) as i32..=(x0 as i64 + hi) as i32 {
             let (fx, fy) = (px as f32, py as f32);
             let i = fb.index(px as usize, py as usize);

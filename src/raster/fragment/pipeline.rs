@@ -48,6 +48,11 @@ impl Pipeline {
             write: ColorWrite { op: ops.color_op, mask: ops.color_mask },
         })
     }
+
+    /// The same stages for lines and points, which polygon stipple does not touch.
+    pub fn without_polygon_stipple(self) -> Pipeline {
+        Pipeline { stipple: None, ..self }
+    }
 }
 
 /// What a primitive's fragments interpolate.
@@ -179,6 +184,229 @@ fn color(it: &Interpolants<'_, '_>, add_secondary: bool, g: &Group) -> [F8; 4] {
                 }
             }
             c
+        }
+    }
+}
+
+/// The pipeline against the one-at-a-time path (`FragmentOps::shade`, as the
+/// triangle rasterizer calls it), bit for bit, over random fragment states,
+/// planes and buffer contents.
+#[cfg(all(test, target_arch = "x86_64"))]
+mod tests {
+    use super::*;
+    use crate::raster::fragment::{AlphaTest, Blend, ColorOp, DepthOp, StencilOp};
+    use crate::raster::framebuffer::Framebuffer;
+    use crate::raster::setup::{PlaneSetup, ScreenVertex, Varyings};
+    use crate::raster::shading::Shading;
+    use crate::state::enums::{BlendEquation, BlendFactor, LogicOp, StencilAction};
+    use crate::state::fog::{Fog, FogMode, FogStage};
+
+    /// A small deterministic generator (xorshift).
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> u32 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            (self.0 >> 16) as u32
+        }
+        fn below(&mut self, n: u32) -> u32 {
+            self.next() % n
+        }
+        fn coin(&mut self) -> bool {
+            self.below(2) == 0
+        }
+        fn range(&mut self, lo: f32, hi: f32) -> f32 {
+            lo + (hi - lo) * (self.next() as f32 / u32::MAX as f32 * 65536.0).fract()
+        }
+        fn pick<T: Copy>(&mut self, of: &[T]) -> T {
+            of[self.below(of.len() as u32) as usize]
+        }
+    }
+
+    const FUNCS: [CompareFunc; 8] = [
+        CompareFunc::Never,
+        CompareFunc::Less,
+        CompareFunc::Equal,
+        CompareFunc::Lequal,
+        CompareFunc::Greater,
+        CompareFunc::Notequal,
+        CompareFunc::Gequal,
+        CompareFunc::Always,
+    ];
+    const ACTIONS: [StencilAction; 8] = [
+        StencilAction::Keep,
+        StencilAction::Zero,
+        StencilAction::Replace,
+        StencilAction::Incr,
+        StencilAction::Decr,
+        StencilAction::Invert,
+        StencilAction::IncrWrap,
+        StencilAction::DecrWrap,
+    ];
+    const FACTORS: [BlendFactor; 15] = [
+        BlendFactor::Zero,
+        BlendFactor::One,
+        BlendFactor::SrcColor,
+        BlendFactor::OneMinusSrcColor,
+        BlendFactor::SrcAlpha,
+        BlendFactor::OneMinusSrcAlpha,
+        BlendFactor::DstAlpha,
+        BlendFactor::OneMinusDstAlpha,
+        BlendFactor::DstColor,
+        BlendFactor::OneMinusDstColor,
+        BlendFactor::SrcAlphaSaturate,
+        BlendFactor::ConstantColor,
+        BlendFactor::OneMinusConstantColor,
+        BlendFactor::ConstantAlpha,
+        BlendFactor::OneMinusConstantAlpha,
+    ];
+    const EQUATIONS: [BlendEquation; 5] = [
+        BlendEquation::Add,
+        BlendEquation::Subtract,
+        BlendEquation::ReverseSubtract,
+        BlendEquation::Min,
+        BlendEquation::Max,
+    ];
+    const LOGIC: [LogicOp; 6] =
+        [LogicOp::Xor, LogicOp::Nand, LogicOp::OrReverse, LogicOp::Invert, LogicOp::Set, LogicOp::Copy];
+
+    fn random_ops(r: &mut Rng) -> FragmentOps {
+        let depth = r.coin().then(|| DepthOp { func: r.pick(&FUNCS), write: r.coin() });
+        let stencil = r.coin().then(|| StencilOp {
+            func: r.pick(&FUNCS),
+            reference: r.below(256) as u8,
+            mask: r.pick(&[0xff, 0x0f, 0x81]),
+            ops: [r.pick(&ACTIONS), r.pick(&ACTIONS), r.pick(&ACTIONS)],
+            write_mask: r.pick(&[0xff, 0xf0, 0x03]),
+        });
+        let alpha = r.coin().then(|| AlphaTest { func: r.pick(&FUNCS), reference: r.below(256), coverage: None });
+        let color_op = match r.below(3) {
+            0 => ColorOp::Replace,
+            1 => ColorOp::Blend(Blend {
+                factors: [r.pick(&FACTORS), r.pick(&FACTORS), r.pick(&FACTORS), r.pick(&FACTORS)],
+                equations: [r.pick(&EQUATIONS), r.pick(&EQUATIONS)],
+                constant: [r.below(256) as u8, r.below(256) as u8, r.below(256) as u8, r.below(256) as u8],
+            }),
+            _ => ColorOp::Logic(r.pick(&LOGIC)),
+        };
+        let color_mask = if r.coin() { [true; 4] } else { [r.coin(), r.coin(), r.coin(), r.coin()] };
+        let polygon_stipple = (r.below(4) == 0).then(|| std::array::from_fn(|_| r.next() | r.next() << 16));
+        let mut ops = FragmentOps {
+            alpha,
+            stencil,
+            depth,
+            color_op,
+            color_mask,
+            add_secondary: r.coin(),
+            polygon_offset: None,
+            polygon_stipple,
+            wide: None,
+            pipeline: None,
+        };
+        ops.pipeline = Pipeline::new(&ops);
+        ops
+    }
+
+    fn random_plane(r: &mut Rng, lo: f32, hi: f32) -> Plane {
+        Plane { a0: r.range(lo, hi), dadx: r.range(-0.05, 0.05), dady: r.range(-0.05, 0.05) }
+    }
+
+    fn random_framebuffer(r: &mut Rng, w: usize, h: usize) -> Framebuffer {
+        let mut fb = Framebuffer::new(w, h);
+        let t = fb.target();
+        for p in t.color.iter_mut() {
+            *p = [r.below(256) as u8, r.below(256) as u8, r.below(256) as u8, r.below(256) as u8];
+        }
+        for d in t.depth.iter_mut() {
+            *d = r.below(1 << 24);
+        }
+        for s in t.stencil.iter_mut() {
+            *s = r.below(256) as u8;
+        }
+        fb
+    }
+
+    #[target_feature(enable = "avx2,fma,sse4.1")]
+    fn wide(fb: &mut Target<'_>, pipe: &Pipeline, it: &Interpolants<'_, '_>, row: usize, py: i64, run: (i64, i64)) {
+        shade_run(fb, pipe, it, row, py, run)
+    }
+
+    #[target_feature(enable = "fma,sse4.1")]
+    fn one_at_a_time(
+        fb: &mut Target<'_>,
+        ops: &FragmentOps,
+        it: &Interpolants<'_, '_>,
+        row: usize,
+        py: i64,
+        run: (i64, i64),
+    ) {
+        let stipple = ops.polygon_stipple.map(|p| p[(fb.height() - 1 - py as usize) % 32]);
+        for px in run.0..=run.1 {
+            if stipple.is_some_and(|bits| bits >> (px % 32) & 1 == 0) {
+                continue;
+            }
+            let (i, fx, fy) = (row + px as usize, px as f32, py as f32);
+            let z = it.z.at_with::<true>(fx, fy) + it.z_offset;
+            match it.shading {
+                Some(tc) => ops.shade(fb, i, z, || tc.shade::<true>(it.colors, px, py)),
+                None => ops.shade(fb, i, z, || it.colors.at::<true>(fx, fy)),
+            }
+        }
+    }
+
+    #[test]
+    fn pipeline_is_the_one_at_a_time_path_bit_for_bit() {
+        if !crate::simd::host_has_avx2_fma() || !std::arch::is_x86_feature_detected!("sse4.1") {
+            return; // the pipeline exists only there
+        }
+        let (w, h) = (37, 9);
+        let mut r = Rng(0x9e37_79b9_7f4a_7c15);
+        for case in 0..3000 {
+            let ops = random_ops(&mut r);
+            let pipe = ops.pipeline.expect("no coverage, AVX2 host");
+            let flat = r.below(4) == 0;
+            let unit_w = r.below(3) == 0;
+            let wplane = if unit_w { Plane::constant(1.0) } else { random_plane(&mut r, 0.5, 2.0) };
+            let color: [Plane; 4] = std::array::from_fn(|_| random_plane(&mut r, -0.3, 1.3));
+            let secondary = ops.add_secondary.then(|| std::array::from_fn(|_| random_plane(&mut r, -0.2, 0.6)));
+            let colors = ColorPlanes::new(color, secondary, wplane, flat);
+            let z = random_plane(&mut r, -0.2, 1.2);
+            let z_offset = if r.coin() { 0.0 } else { r.range(-0.01, 0.01) };
+            // Fog over a triangle's planes, for some cases.
+            let fog = Fog {
+                enabled: true,
+                mode: r.pick(&[FogMode::Linear, FogMode::Exp, FogMode::Exp2]),
+                density: r.range(0.1, 2.0),
+                start: r.range(-1.0, 1.0),
+                end: r.range(1.5, 4.0),
+                color: [r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0), 1.0],
+                index: 0.0,
+            };
+            let shading = Shading { texturing: None, fog: FogStage::new(&fog) };
+            let sv = |x: f32, y: f32, oow: f32| ScreenVertex { x, y, oow, ..Default::default() };
+            let v = [sv(0.0, 0.0, 1.0), sv(40.0, 2.0, r.range(0.5, 1.0)), sv(5.0, 12.0, r.range(0.5, 1.0))];
+            let var: [Varyings; 3] = std::array::from_fn(|_| Varyings { fog: r.range(0.0, 5.0), ..Default::default() });
+            let setup = PlaneSetup::new(&v[0], &v[1], &v[2]);
+            let planes =
+                FragmentPlanes::triangle(&shading, &setup, [&v[0], &v[1], &v[2]], [&var[0], &var[1], &var[2]], wplane);
+            let fogged = r.coin();
+            let it = Interpolants { z: &z, z_offset, colors: &colors, shading: fogged.then_some(&planes) };
+            let mut a = random_framebuffer(&mut Rng(case + 1), w, h);
+            let mut b = a.clone();
+            let py = r.below(h as u32) as i64;
+            let xl = r.below(w as u32) as i64;
+            let xr = (xl + r.below(w as u32) as i64).min(w as i64 - 1);
+            let row = a.index(0, py as usize);
+            // SAFETY: the host has AVX2, FMA and SSE4.1 (checked above).
+            unsafe {
+                wide(&mut a.target(), &pipe, &it, row, py, (xl, xr));
+                one_at_a_time(&mut b.target(), &ops, &it, row, py, (xl, xr));
+            }
+            let (ta, tb) = (a.target(), b.target());
+            assert!(ta.color == tb.color, "colour differs in case {case}: {ops:?}");
+            assert!(ta.depth == tb.depth, "depth differs in case {case}: {ops:?}");
+            assert!(ta.stencil == tb.stencil, "stencil differs in case {case}: {ops:?}");
         }
     }
 }
