@@ -7,7 +7,7 @@
 //! needs none of it has no [`Shading`] and pays nothing.
 
 #[cfg(target_arch = "x86_64")]
-use super::fragment::lanes::{F8, Group, N, each, plane};
+use super::fragment::lanes::{F8, Group, N, each, plane, plane_at};
 use super::setup::{ColorPlanes, Plane, PlaneSetup, ScreenVertex, Varyings};
 use crate::state::State;
 use crate::state::fog::FogStage;
@@ -207,6 +207,17 @@ impl<'a> FragmentPlanes<'a> {
         c
     }
 
+    /// Unit stage k's projected (s, t, r) at eight pixels (x, y), as
+    /// [`FragmentPlanes::coord`] computes each.
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    fn coord_lanes(&self, k: usize, x: F8, y: F8) -> [F8; 3] {
+        let inv_w = if self.unit_w { F8::splat(1.0) } else { F8::splat(1.0) / plane_at(&self.w, x, y) };
+        let [s, t, r, q]: [F8; 4] = each!(4, |c| plane_at(&self.planes[k][c], x, y) * inv_w);
+        let rq = F8::splat(1.0) / q;
+        [s * rq, t * rq, r * rq]
+    }
+
     /// Unit stage k's texels at the group's eight fragments, whose projected
     /// coordinates are `str`: in lanes where the sampler takes them, else
     /// one fragment at a time; the levels of detail per fragment's quad.
@@ -218,9 +229,27 @@ impl<'a> FragmentPlanes<'a> {
         let live = g.live.bits();
         let mut lods = [None; N];
         if self.needs_lod && sampler.needs_lod() {
-            for (l, lod) in lods.iter_mut().enumerate() {
-                if live >> l & 1 != 0 {
-                    *lod = Some(self.lod::<FUSED>(k, sampler, g.px + l as i64, g.py, here(l)));
+            if sampler.target == crate::texture::Target::CubeMap {
+                // A level per pixel, from derivatives on its own face.
+                for (l, lod) in lods.iter_mut().enumerate() {
+                    if live >> l & 1 != 0 {
+                        *lod = Some(self.lod::<FUSED>(k, sampler, g.px + l as i64, g.py, here(l)));
+                    }
+                }
+            } else {
+                // Each lane's 2×2 quad: its top-left pixel and the right and
+                // lower neighbours, as `lod` takes them.
+                let qx = F8::from_array(each!(N, |l| ((g.px + l as i64) & !1) as f32));
+                let qy = F8::splat((g.py & !1) as f32);
+                let one = F8::splat(1.0);
+                let c00 = self.coord_lanes(k, qx, qy);
+                let (c10, c01) = (self.coord_lanes(k, qx + one, qy), self.coord_lanes(k, qx, qy + one));
+                let d = [each!(3, |c| c10[c] - c00[c]), each!(3, |c| c01[c] - c00[c])];
+                let lod = sampler.lod_lanes(d);
+                for (l, out) in lods.iter_mut().enumerate() {
+                    if live >> l & 1 != 0 {
+                        *out = Some(lod.lane(l));
+                    }
                 }
             }
         }

@@ -360,6 +360,16 @@ impl F8 {
     pub fn floor(self) -> F8 {
         F8(unsafe { _mm256_floor_ps(self.0) })
     }
+    /// `f32::abs` per lane (the sign bit cleared).
+    #[inline(always)]
+    pub fn abs(self) -> F8 {
+        F8(unsafe { _mm256_andnot_ps(_mm256_set1_ps(-0.0), self.0) })
+    }
+    /// Lanes of these bits.
+    #[inline(always)]
+    pub fn from_bits(b: I8) -> F8 {
+        F8(unsafe { _mm256_castsi256_ps(b.0) })
+    }
     /// Truncate to `i32` (`cvttps2dq`: `i32::MIN` for NaN or out of range).
     #[inline(always)]
     pub fn trunc_to_int(self) -> I8 {

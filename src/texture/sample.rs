@@ -475,6 +475,118 @@ impl Sampler {
     }
 }
 
+/// The levels of detail of eight fragments (AVX2 hosts only).
+#[cfg(target_arch = "x86_64")]
+#[derive(Clone, Copy)]
+pub struct LodLanes {
+    /// Minification per lane (mask).
+    pub minify: I8,
+    /// Integer level offset per lane.
+    pub level: I8,
+    /// Weight towards the next level per lane.
+    pub fraction: F8,
+}
+
+#[cfg(target_arch = "x86_64")]
+impl LodLanes {
+    /// Lane `l`'s [`Lod`].
+    #[inline(always)]
+    pub fn lane(&self, l: usize) -> Lod {
+        let (minify, level, fraction) = (self.minify.to_array(), self.level.to_array(), self.fraction.to_array());
+        Lod { minify: minify[l] != 0, level: level[l], fraction: fraction[l] }
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+impl Sampler {
+    /// [`Sampler::lod`] of eight fragments from their quads' derivatives
+    /// (`d[0]` in x, `d[1]` in y, each (s, t, r)), the same operations lane
+    /// by lane; not for cube maps (whose derivatives come per pixel).
+    #[inline(always)]
+    pub fn lod_lanes(&self, d: [[F8; 3]; 2]) -> LodLanes {
+        let p = self.params();
+        let img = self.image(self.first_level);
+        let (w, h, depth) =
+            if self.unnormalized { (1.0, 1.0, 1.0) } else { (img.width as f32, img.height as f32, img.slices as f32) };
+        let (w, h, depth) = (F8::splat(w), F8::splat(h), F8::splat(depth));
+        let squared = self.target != Target::Texture1D;
+        #[inline(always)]
+        fn larger(x: F8, y: F8) -> F8 {
+            F8::select(x.gt(y), x, y)
+        }
+        #[inline(always)]
+        fn length2(e: [F8; 3], w: F8, h: F8, depth: F8) -> F8 {
+            let (s, t, r) = (e[0] * w, e[1] * h, e[2] * depth);
+            s * s + t * t + r * r
+        }
+        let rho = if self.target == Target::Texture3D {
+            larger(length2(d[0], w, h, depth), length2(d[1], w, h, depth))
+        } else if squared {
+            let (sx, sy, tx, ty) = (d[0][0] * w, d[1][0] * w, d[0][1] * h, d[1][1] * h);
+            larger(sx * sx + tx * tx, sy * sy + ty * ty)
+        } else {
+            larger(d[0][0].abs(), d[1][0].abs()) * w
+        };
+        let mip = p.min_filter.mip();
+        let bias = self.lod_bias;
+        let (min_lod, max_lod) = (p.lod_range[0].max(0.0), p.lod_range[1]);
+        let apply_min = min_lod > 0.0;
+        let apply_max = max_lod < 15.0;
+        if min_lod != max_lod && bias == 0.0 && !apply_min && !apply_max && mip != MipFilter::Linear {
+            let level = if squared {
+                (exponent_lanes(rho) + I8::splat(1)).sar::<1>()
+            } else {
+                exponent_lanes(rho * F8::splat(std::f32::consts::SQRT_2))
+            };
+            return LodLanes { minify: rho.gt(F8::splat(1.0)), level, fraction: F8::splat(0.0) };
+        }
+        let lod = if min_lod == max_lod {
+            F8::splat(min_lod)
+        } else {
+            let r2 = if squared { rho } else { rho * rho };
+            let mut l = fast_log2_lanes(r2) * F8::splat(0.5);
+            if bias != 0.0 {
+                l = l + F8::splat(bias);
+            }
+            if apply_max {
+                // f32::min: the other operand for a NaN, as minps.
+                l = l.min(F8::splat(max_lod));
+            }
+            if apply_min {
+                l = l.max(F8::splat(min_lod));
+            }
+            l
+        };
+        let minify = lod.gt(F8::splat(0.0));
+        match mip {
+            MipFilter::None | MipFilter::Nearest => {
+                LodLanes { minify, level: lod.round_to_int(), fraction: F8::splat(0.0) }
+            }
+            MipFilter::Linear => {
+                let ip = lod.floor();
+                LodLanes { minify, level: ip.trunc_to_int(), fraction: lod - ip }
+            }
+        }
+    }
+}
+
+/// [`exponent`] on lanes.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn exponent_lanes(x: F8) -> I8 {
+    (x.to_bits().shr::<23>() & I8::splat(0xff)) - I8::splat(127)
+}
+
+/// [`fast_log2`] on lanes.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn fast_log2_lanes(x: F8) -> F8 {
+    let bits = x.to_bits();
+    let exponent = (bits.shr::<23>() & I8::splat(0xff)) - I8::splat(128);
+    let mantissa = F8::from_bits((bits & I8::splat(0x007f_ffff)) | I8::splat(0x3f80_0000));
+    exponent.to_f32() + mantissa
+}
+
 /// A lane mask from one bit per lane.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]

@@ -50,7 +50,13 @@ pub struct Group {
 /// as [`Plane::at_with`] fused.
 #[inline(always)]
 pub fn plane(p: &Plane, g: &Group) -> F8 {
-    F8::splat(p.dady).mul_add(g.y, F8::splat(p.dadx).mul_add(g.x, F8::splat(p.a0)))
+    plane_at(p, g.x, g.y)
+}
+
+/// A plane at eight pixels (x, y).
+#[inline(always)]
+pub fn plane_at(p: &Plane, x: F8, y: F8) -> F8 {
+    F8::splat(p.dady).mul_add(y, F8::splat(p.dadx).mul_add(x, F8::splat(p.a0)))
 }
 
 /// Lanes where `incoming FUNC stored` holds (values of at most 24 bits, so
