@@ -11,8 +11,6 @@ use super::shading::{FragmentPlanes, Shading};
 use super::span::{Run, shade_row};
 use crate::simd::unrolled::map;
 
-static NOSPAN: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
-
 /// Pixel region a draw may touch, y-down, inclusive-exclusive.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct DrawRegion {
@@ -204,11 +202,7 @@ fn draw_triangle_any<const FUSED: bool, const WIDE: bool>(
         FragmentPlanes::triangle(sh, &setup, v, var, w)
     });
     // Eight pixels at a time where the fragment stage allows (same bits).
-    let wide = if FUSED && texcoords.is_none() && !*NOSPAN.get_or_init(|| std::env::var_os("GEREL_NOSPAN").is_some()) {
-        ops.wide
-    } else {
-        None
-    };
+    let wide = if FUSED && texcoords.is_none() { ops.wide } else { None };
     for py in first_row..=y1 {
         let fy = py as f32;
         let row = fb.index(0, py as usize);

@@ -363,6 +363,18 @@ impl Sampler {
     #[inline(always)]
     pub fn sample_lanes(&self, s: F8, t: F8, lods: &[Option<Lod>; 8], live: I8) -> [F8; 4] {
         let p = *self.params();
+        let inv_255 = F8::splat(INV_255);
+        if !self.needs_lod() {
+            // One filter and the base level for every lane (no mipmaps, the
+            // same filter both ways).
+            let c = self.level_lanes(self.first_level, p.min_filter.image_linear(), s, t, live);
+            return [
+                c[0].to_f32() * inv_255,
+                c[1].to_f32() * inv_255,
+                c[2].to_f32() * inv_255,
+                c[3].to_f32() * inv_255,
+            ];
+        }
         let mut plans = [None; 8];
         let bits = live.bits();
         for (l, plan) in plans.iter_mut().enumerate() {
@@ -430,7 +442,6 @@ impl Sampler {
             }
             todo &= !same;
         }
-        let inv_255 = F8::splat(INV_255);
         let blended = lane_mask(second_lanes);
         let w = I8::from_array(weight);
         let mut out = [F8::splat(0.0); 4];
