@@ -1,10 +1,15 @@
 //! Per-fragment operations in GL's order: alpha test, stencil test, depth
 //! test, blending or logic op, colour mask, write.
 //!
-//! The operations a draw needs are folded once per draw into [`FragmentOps`]; a
-//! disabled stage is `None` and costs a predictable branch per fragment. The
-//! arithmetic is llvmpipe's for an RGBA8 colour buffer: the alpha test compares
-//! in 8 bits (`lp_build_alpha_test`), blending works on 8-bit values with
+//! The operations a draw needs are folded once per draw into [`FragmentOps`].
+//! On a host with AVX2 and FMA, triangles and lines run them as the draw's
+//! [`pipeline::Pipeline`], eight fragments at a time (one file per stage:
+//! `depth_stencil`, `store`; `lanes` holds the group); [`FragmentOps::shade`]
+//! is the same arithmetic one fragment at a time, for points, pixel
+//! rectangles, multisample coverage and other hosts, and the pipeline's unit
+//! test holds the two to the same bits. The arithmetic is llvmpipe's for an
+//! RGBA8 colour buffer: the alpha test compares in 8 bits
+//! (`lp_build_alpha_test`), blending works on 8-bit values with
 //! `lp_build_mul_norm`'s rounding and saturating adds (`lp_bld_blend_aos.c`).
 
 #[cfg(target_arch = "x86_64")]
