@@ -233,14 +233,7 @@ impl I8 {
             let s = &buf[i..i + 8];
             I8(unsafe { _mm256_loadu_si256(s.as_ptr().cast()) })
         } else {
-            let mut a = [0i32; 8];
-            let m = mask.bits();
-            for (l, v) in a.iter_mut().enumerate() {
-                if m >> l & 1 != 0 {
-                    *v = buf[i + l] as i32;
-                }
-            }
-            I8::from_array(a)
+            read_lanes(buf, i, mask, |v| v as i32)
         }
     }
 
@@ -253,12 +246,7 @@ impl I8 {
             let v = I8::select(mask, self, old);
             unsafe { _mm256_storeu_si256(s.as_mut_ptr().cast(), v.0) };
         } else {
-            let (a, m) = (self.to_array(), mask.bits());
-            for (l, v) in a.iter().enumerate() {
-                if m >> l & 1 != 0 {
-                    buf[i + l] = *v as u32;
-                }
-            }
+            write_lanes(self, buf, i, mask, |v| v as u32);
         }
     }
 
@@ -269,27 +257,15 @@ impl I8 {
             let s: [u8; 8] = buf[i..i + 8].try_into().unwrap_or([0; 8]);
             I8(unsafe { _mm256_cvtepu8_epi32(_mm_loadl_epi64(s.as_ptr().cast())) })
         } else {
-            let mut a = [0i32; 8];
-            let m = mask.bits();
-            for (l, v) in a.iter_mut().enumerate() {
-                if m >> l & 1 != 0 {
-                    *v = buf[i + l] as i32;
-                }
-            }
-            I8::from_array(a)
+            read_lanes(buf, i, mask, |v| v as i32)
         }
     }
 
     /// Store the low bytes of the lanes of `mask` to `buf[i..]` (as [`I8::store_u32`]).
     #[inline(always)]
     pub fn store_u8(self, buf: &mut [u8], i: usize, whole: bool, old: I8, mask: I8) {
-        let v = I8::select(mask, self, old).to_array();
-        let m = if whole { 0xff } else { mask.bits() };
-        for (l, x) in v.iter().enumerate() {
-            if m >> l & 1 != 0 {
-                buf[i + l] = *x as u8;
-            }
-        }
+        let merged = I8::select(mask, self, old);
+        write_lanes(merged, buf, i, if whole { I8::splat(-1) } else { mask }, |v| v as u8);
     }
 }
 
@@ -326,14 +302,7 @@ pub fn load_rgba(buf: &[[u8; 4]], i: usize, whole: bool, mask: I8) -> I8 {
         let s = &buf[i..i + 8];
         I8(unsafe { _mm256_loadu_si256(s.as_ptr().cast()) })
     } else {
-        let mut a = [0i32; 8];
-        let m = mask.bits();
-        for (l, v) in a.iter_mut().enumerate() {
-            if m >> l & 1 != 0 {
-                *v = i32::from_le_bytes(buf[i + l]);
-            }
-        }
-        I8::from_array(a)
+        read_lanes(buf, i, mask, i32::from_le_bytes)
     }
 }
 
@@ -345,11 +314,31 @@ pub fn store_rgba(v: I8, buf: &mut [[u8; 4]], i: usize, whole: bool, old: I8, ma
         let v = I8::select(mask, v, old);
         unsafe { _mm256_storeu_si256(s.as_mut_ptr().cast(), v.0) };
     } else {
-        let (a, m) = (v.to_array(), mask.bits());
-        for (l, x) in a.iter().enumerate() {
-            if m >> l & 1 != 0 {
-                buf[i + l] = x.to_le_bytes();
-            }
+        write_lanes(v, buf, i, mask, i32::to_le_bytes);
+    }
+}
+
+/// `buf[i + l]` as lanes, for the lanes `l` of `mask` (others zero): the
+/// per-lane loads of a group at the end of the planes.
+#[inline(always)]
+fn read_lanes<T: Copy>(buf: &[T], i: usize, mask: I8, to_lane: impl Fn(T) -> i32) -> I8 {
+    let mut a = [0i32; 8];
+    let m = mask.bits();
+    for (l, v) in a.iter_mut().enumerate() {
+        if m >> l & 1 != 0 {
+            *v = to_lane(buf[i + l]);
+        }
+    }
+    I8::from_array(a)
+}
+
+/// `buf[i + l] = v[l]` for the lanes `l` of `mask` (the per-lane stores).
+#[inline(always)]
+fn write_lanes<T>(v: I8, buf: &mut [T], i: usize, mask: I8, from_lane: impl Fn(i32) -> T) {
+    let (a, m) = (v.to_array(), mask.bits());
+    for (l, x) in a.iter().enumerate() {
+        if m >> l & 1 != 0 {
+            buf[i + l] = from_lane(*x);
         }
     }
 }
