@@ -48,6 +48,34 @@ impl DepthStencil {
     }
 }
 
+impl DepthStencil {
+    /// Whether a fragment that fails these tests changes nothing, whatever
+    /// came before them: no stencil test, or one that keeps the value when
+    /// the stencil or the depth test fails. Then the tests may be asked
+    /// before the alpha test (without writing) to spare the colour of the
+    /// fragments that would fail them.
+    pub fn failing_changes_nothing(&self) -> bool {
+        self.stencil.is_none_or(|s| s.ops[0] == StencilAction::Keep && s.ops[1] == StencilAction::Keep)
+    }
+
+    /// The live lanes of `g` that would pass the stencil and depth tests at
+    /// depths `z`, nothing written.
+    #[inline(always)]
+    pub fn would_pass(&self, fb: &Target<'_>, g: &Group, z: F8) -> I8 {
+        let mut live = g.live;
+        if let Some(s) = self.stencil {
+            let stored = I8::load_u8(fb.stencil, g.i, g.whole, live);
+            let mask = I8::splat(s.mask as i32);
+            live = live & compare(s.func, I8::splat((s.reference & s.mask) as i32), stored & mask);
+        }
+        if let Some(d) = self.depth {
+            let stored = I8::load_u32(fb.depth, g.i, g.whole, live);
+            live = live & compare(d.func, unorm(z, 16_777_215.0), stored);
+        }
+        live
+    }
+}
+
 /// [`StencilOp::update`] on eight stencil values.
 #[inline(always)]
 fn update(s: &StencilOp, stored: I8, action: StencilAction) -> I8 {

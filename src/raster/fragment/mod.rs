@@ -16,7 +16,22 @@
 pub mod depth_stencil;
 #[cfg(target_arch = "x86_64")]
 pub mod lanes;
+#[cfg(target_arch = "x86_64")]
 pub mod pipeline;
+/// Elsewhere there is no eight-lane pipeline: a type without values, so
+/// every draw goes one fragment at a time.
+#[cfg(not(target_arch = "x86_64"))]
+pub mod pipeline {
+    /// No pipeline exists on this architecture.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub enum Pipeline {}
+    impl Pipeline {
+        /// Always `None` here.
+        pub fn new(_: &super::FragmentOps) -> Option<Pipeline> {
+            None
+        }
+    }
+}
 #[cfg(target_arch = "x86_64")]
 pub mod store;
 

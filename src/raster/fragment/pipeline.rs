@@ -133,6 +133,15 @@ fn shade_group(fb: &mut Target<'_>, pipe: &Pipeline, it: &Interpolants<'_, '_>, 
             return;
         }
     }
+    if !early && let Some(t) = pipe.tests.as_ref().filter(|t| t.failing_changes_nothing()) {
+        // The tests asked first, nothing written: a fragment that would fail
+        // them changes nothing, so its colour (texturing) is not needed. They
+        // run again, with their writes, after the alpha test.
+        g.live = t.would_pass(fb, g, depth(it, g));
+        if !g.live.any() {
+            return;
+        }
+    }
     let c = color(it, pipe.add_secondary, g);
     if let Some((func, reference)) = pipe.alpha {
         // alpha_unorm8: x·(255/256) + 2¹⁵, whose low mantissa byte is the value.
@@ -277,7 +286,13 @@ mod tests {
             func: r.pick(&FUNCS),
             reference: r.below(256) as u8,
             mask: r.pick(&[0xff, 0x0f, 0x81]),
-            ops: [r.pick(&ACTIONS), r.pick(&ACTIONS), r.pick(&ACTIONS)],
+            // Half the time keeping the value on stencil and depth failure, as
+            // lets the tests be asked before the alpha test.
+            ops: if r.coin() {
+                [StencilAction::Keep, StencilAction::Keep, r.pick(&ACTIONS)]
+            } else {
+                [r.pick(&ACTIONS), r.pick(&ACTIONS), r.pick(&ACTIONS)]
+            },
             write_mask: r.pick(&[0xff, 0xf0, 0x03]),
         });
         let alpha = r.coin().then(|| AlphaTest { func: r.pick(&FUNCS), reference: r.below(256), coverage: None });
@@ -362,7 +377,7 @@ mod tests {
         }
         let (w, h) = (37, 9);
         let mut r = Rng(0x9e37_79b9_7f4a_7c15);
-        for case in 0..3000 {
+        for case in 0..4000 {
             let ops = random_ops(&mut r);
             let pipe = ops.pipeline.expect("no coverage, AVX2 host");
             let flat = r.below(4) == 0;
