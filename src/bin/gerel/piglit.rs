@@ -29,7 +29,13 @@ const SUBSET: &[&str] = &[
     "spec@arb_depth_texture@",
 ];
 
-const TIMEOUT: Duration = Duration::from_secs(60);
+/// How long a test may run before it counts as hung. `streaming-texture-leak`
+/// (5000 texture uploads and draws) takes 59–60 s on gerel on this 2-core VM
+/// (48 s of it kernel time: page faults of the uploads) and passes, and
+/// took the same with the code of before the fragment pipeline; at a limit of
+/// 60 s it was recorded as a pass on one day and a timeout on the next. The
+/// limit detects hangs; it is not a tolerance on results.
+const TIMEOUT: Duration = Duration::from_secs(120);
 
 /// One test of the profile: its name and command line.
 #[derive(Clone, Debug)]
