@@ -217,7 +217,6 @@ impl Context {
         ops.polygon_offset = None;
         ops.add_secondary = false;
         ops.wide = None;
-        ops.pipeline = None;
         (ops, Shading::new(&self.state, &self.textures))
     }
 

@@ -287,19 +287,19 @@ fn draw_line_any<const WIDE: bool>(
     let colors = ColorPlanes::new(color, None, w, flat);
     let texcoords = tex.map(|(sh, var)| FragmentPlanes::line(sh, [orig1, orig2], var, w, plane));
     let fused = crate::simd::mathfn::host_has_fma();
-    // Lines are not stippled as polygons are.
     #[cfg(target_arch = "x86_64")]
-    let pipeline = ops.pipeline.filter(|_| WIDE).map(|p| p.without_polygon_stipple());
+    let lanes = WIDE && ops.takes_lanes();
     for py in y0..=y1 {
         // The row's covered pixels, each edge solved exactly (as the
         // per-pixel test `at > 0` on every edge would find them).
         let (lo, hi) = Edge::inside_all(&edges, x0 as i64, py as i64, 0, (x1 - x0) as i64);
         #[cfg(target_arch = "x86_64")]
-        if let Some(pipe) = &pipeline {
+        if lanes {
             if lo <= hi {
                 let it = Interpolants { z: &z, z_offset: 0.0, colors: &colors, shading: texcoords.as_ref() };
                 let row = fb.index(0, py as usize);
-                shade_run(fb, pipe, &it, row, py as i64, (x0 as i64 + lo, x0 as i64 + hi));
+                // Lines are not stippled as polygons are.
+                shade_run(fb, ops, None, &it, row, py as i64, (x0 as i64 + lo, x0 as i64 + hi));
             }
             continue;
         }

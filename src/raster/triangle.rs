@@ -203,6 +203,9 @@ fn draw_triangle_any<const FUSED: bool, const WIDE: bool>(
     });
     // Eight pixels at a time where the fragment stage allows (same bits).
     let wide = if FUSED && texcoords.is_none() { ops.wide } else { None };
+    // Or the fragment pipeline, eight at a time, where it is compiled in.
+    #[cfg(target_arch = "x86_64")]
+    let lanes = WIDE && ops.takes_lanes();
     for py in first_row..=y1 {
         let fy = py as f32;
         let row = fb.index(0, py as usize);
@@ -219,10 +222,11 @@ fn draw_triangle_any<const FUSED: bool, const WIDE: bool>(
             continue;
         }
         #[cfg(target_arch = "x86_64")]
-        if let Some(pipe) = ops.pipeline.as_ref().filter(|_| WIDE) {
+        if lanes {
             if lo <= hi {
                 let it = Interpolants { z: &z, z_offset, colors: &colors, shading: texcoords.as_ref() };
-                shade_run(fb, pipe, &it, row, py as i64, (x0 as i64 + lo, x0 as i64 + hi));
+                let run = (x0 as i64 + lo, x0 as i64 + hi);
+                shade_run(fb, ops, ops.polygon_stipple.as_ref(), &it, row, py as i64, run);
             }
             continue;
         }

@@ -112,6 +112,26 @@ impl F8 {
     pub fn select(m: I8, a: F8, b: F8) -> F8 {
         F8(unsafe { _mm256_blendv_ps(b.0, a.0, _mm256_castsi256_ps(m.0)) })
     }
+    /// `f32::floor` per lane.
+    #[inline(always)]
+    pub fn floor(self) -> F8 {
+        F8(unsafe { _mm256_floor_ps(self.0) })
+    }
+    /// `f32::abs` per lane (the sign bit cleared).
+    #[inline(always)]
+    pub fn abs(self) -> F8 {
+        F8(unsafe { _mm256_andnot_ps(_mm256_set1_ps(-0.0), self.0) })
+    }
+    /// Lanes of these bits.
+    #[inline(always)]
+    pub fn from_bits(b: I8) -> F8 {
+        F8(unsafe { _mm256_castsi256_ps(b.0) })
+    }
+    /// Truncate to `i32` (`cvttps2dq`: `i32::MIN` for NaN or out of range).
+    #[inline(always)]
+    pub fn trunc_to_int(self) -> I8 {
+        I8(unsafe { _mm256_cvttps_epi32(self.0) })
+    }
 }
 
 macro_rules! f8_op {
@@ -204,11 +224,6 @@ impl I8 {
     pub fn shl<const N: i32>(self) -> I8 {
         I8(unsafe { _mm256_slli_epi32::<N>(self.0) })
     }
-    /// Logical shift right by a per-group count.
-    #[inline(always)]
-    pub fn shr_by(self, n: u32) -> I8 {
-        I8(unsafe { _mm256_srl_epi32(self.0, _mm_cvtsi32_si128(n as i32)) })
-    }
     /// `self & !o` per lane.
     #[inline(always)]
     pub fn and_not(self, o: I8) -> I8 {
@@ -218,6 +233,30 @@ impl I8 {
     #[inline(always)]
     pub fn select(m: I8, a: I8, b: I8) -> I8 {
         I8(unsafe { _mm256_blendv_epi8(b.0, a.0, m.0) })
+    }
+    /// Arithmetic shift right by `N` bits.
+    #[inline(always)]
+    pub fn sar<const N: i32>(self) -> I8 {
+        I8(unsafe { _mm256_srai_epi32::<N>(self.0) })
+    }
+    /// `v[idx[l]]` for the lanes of `mask` (0 elsewhere); every index of
+    /// the mask must be in bounds, which is checked.
+    #[inline(always)]
+    pub fn gather(v: &[[u8; 4]], idx: I8, mask: I8) -> I8 {
+        let len = I8::splat(v.len().min(i32::MAX as usize) as i32);
+        let in_bounds = len.gt(idx) & idx.gt(I8::splat(-1));
+        if mask.and_not(in_bounds).any() {
+            return I8::zero();
+        }
+        // SAFETY: every index of the mask lies inside `v` (just checked);
+        // lanes off the mask are not read.
+        I8(unsafe { _mm256_mask_i32gather_epi32::<4>(_mm256_setzero_si256(), v.as_ptr().cast(), idx.0, mask.0) })
+    }
+    /// The mask of one bit per lane (bit `l` for lane `l`).
+    #[inline(always)]
+    pub fn from_bits(bits: u32) -> I8 {
+        let lane_bit = I8::from_array([1, 2, 4, 8, 16, 32, 64, 128]);
+        (I8::splat(bits as i32) & lane_bit).gt(I8::zero())
     }
     /// Lanes as floats.
     #[inline(always)]
@@ -229,25 +268,27 @@ impl I8 {
     /// of `mask` (others zero).
     #[inline(always)]
     pub fn load_u32(buf: &[u32], i: usize, whole: bool, mask: I8) -> I8 {
-        if whole {
-            let s = &buf[i..i + 8];
-            I8(unsafe { _mm256_loadu_si256(s.as_ptr().cast()) })
-        } else {
-            read_lanes(buf, i, mask, |v| v as i32)
-        }
+        load_words(buf, i, whole, mask, |v| v as i32)
     }
 
     /// Store the lanes of `mask` to `buf[i..]`: when `whole`, all eight
     /// (`old`, what [`I8::load_u32`] found, where the mask is false).
     #[inline(always)]
     pub fn store_u32(self, buf: &mut [u32], i: usize, whole: bool, old: I8, mask: I8) {
-        if whole {
-            let s = &mut buf[i..i + 8];
-            let v = I8::select(mask, self, old);
-            unsafe { _mm256_storeu_si256(s.as_mut_ptr().cast(), v.0) };
-        } else {
-            write_lanes(self, buf, i, mask, |v| v as u32);
-        }
+        store_words(self, buf, i, whole, old, mask, |v| v as u32)
+    }
+
+    /// Eight RGBA8 pixels from `buf[i..]` as packed little-endian lanes (as
+    /// [`I8::load_u32`]).
+    #[inline(always)]
+    pub fn load_rgba(buf: &[[u8; 4]], i: usize, whole: bool, mask: I8) -> I8 {
+        load_words(buf, i, whole, mask, i32::from_le_bytes)
+    }
+
+    /// Store packed RGBA8 lanes (as [`I8::store_u32`]).
+    #[inline(always)]
+    pub fn store_rgba(self, buf: &mut [[u8; 4]], i: usize, whole: bool, old: I8, mask: I8) {
+        store_words(self, buf, i, whole, old, mask, i32::to_le_bytes)
     }
 
     /// Eight `u8` from `buf[i..]` widened to lanes (as [`I8::load_u32`]).
@@ -294,27 +335,30 @@ impl Not for I8 {
     }
 }
 
-/// Eight RGBA8 pixels from `buf[i..]` as packed little-endian lanes (as
-/// [`I8::load_u32`]).
+/// Eight 4-byte values from `buf[i..]`: one load when `whole`, else the
+/// lanes of `mask` one by one.
 #[inline(always)]
-pub fn load_rgba(buf: &[[u8; 4]], i: usize, whole: bool, mask: I8) -> I8 {
+fn load_words<T: Copy>(buf: &[T], i: usize, whole: bool, mask: I8, to_lane: impl Fn(T) -> i32) -> I8 {
+    const { assert!(size_of::<T>() == 4) };
     if whole {
         let s = &buf[i..i + 8];
         I8(unsafe { _mm256_loadu_si256(s.as_ptr().cast()) })
     } else {
-        read_lanes(buf, i, mask, i32::from_le_bytes)
+        read_lanes(buf, i, mask, to_lane)
     }
 }
 
-/// Store packed RGBA8 lanes of `mask` to `buf[i..]` (as [`I8::store_u32`]).
+/// Store the lanes of `mask` as 4-byte values to `buf[i..]`: when `whole`,
+/// all eight in one store (`old` where the mask is false).
 #[inline(always)]
-pub fn store_rgba(v: I8, buf: &mut [[u8; 4]], i: usize, whole: bool, old: I8, mask: I8) {
+fn store_words<T>(v: I8, buf: &mut [T], i: usize, whole: bool, old: I8, mask: I8, from_lane: impl Fn(i32) -> T) {
+    const { assert!(size_of::<T>() == 4) };
     if whole {
         let s = &mut buf[i..i + 8];
         let v = I8::select(mask, v, old);
         unsafe { _mm256_storeu_si256(s.as_mut_ptr().cast(), v.0) };
     } else {
-        write_lanes(v, buf, i, mask, i32::to_le_bytes);
+        write_lanes(v, buf, i, mask, from_lane);
     }
 }
 
@@ -340,49 +384,5 @@ fn write_lanes<T>(v: I8, buf: &mut [T], i: usize, mask: I8, from_lane: impl Fn(i
         if m >> l & 1 != 0 {
             buf[i + l] = from_lane(*x);
         }
-    }
-}
-
-impl F8 {
-    /// `f32::floor` per lane.
-    #[inline(always)]
-    pub fn floor(self) -> F8 {
-        F8(unsafe { _mm256_floor_ps(self.0) })
-    }
-    /// `f32::abs` per lane (the sign bit cleared).
-    #[inline(always)]
-    pub fn abs(self) -> F8 {
-        F8(unsafe { _mm256_andnot_ps(_mm256_set1_ps(-0.0), self.0) })
-    }
-    /// Lanes of these bits.
-    #[inline(always)]
-    pub fn from_bits(b: I8) -> F8 {
-        F8(unsafe { _mm256_castsi256_ps(b.0) })
-    }
-    /// Truncate to `i32` (`cvttps2dq`: `i32::MIN` for NaN or out of range).
-    #[inline(always)]
-    pub fn trunc_to_int(self) -> I8 {
-        I8(unsafe { _mm256_cvttps_epi32(self.0) })
-    }
-}
-
-impl I8 {
-    /// Arithmetic shift right by `N` bits.
-    #[inline(always)]
-    pub fn sar<const N: i32>(self) -> I8 {
-        I8(unsafe { _mm256_srai_epi32::<N>(self.0) })
-    }
-    /// `v[idx[l]]` for the lanes of `mask` (0 elsewhere); every index of
-    /// the mask must be in bounds, which is checked.
-    #[inline(always)]
-    pub fn gather(v: &[[u8; 4]], idx: I8, mask: I8) -> I8 {
-        let len = I8::splat(v.len().min(i32::MAX as usize) as i32);
-        let in_bounds = len.gt(idx) & idx.gt(I8::splat(-1));
-        if mask.and_not(in_bounds).any() {
-            return I8::zero();
-        }
-        // SAFETY: every index of the mask lies inside `v` (just checked);
-        // lanes off the mask are not read.
-        I8(unsafe { _mm256_mask_i32gather_epi32::<4>(_mm256_setzero_si256(), v.as_ptr().cast(), idx.0, mask.0) })
     }
 }

@@ -4,24 +4,15 @@
 //! three actions through the write mask, then the 24-bit depth comparison.
 
 use super::lanes::{F8, Group, I8, compare, unorm};
-use super::{DepthOp, StencilOp};
+use super::{DepthOp, FragmentOps, StencilOp};
 use crate::raster::framebuffer::Target;
 use crate::state::enums::StencilAction;
 
-/// The depth and stencil tests of a draw (either may be absent).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct DepthStencil {
-    /// The depth test.
-    pub depth: Option<DepthOp>,
-    /// The stencil test.
-    pub stencil: Option<StencilOp>,
-}
-
-impl DepthStencil {
+impl FragmentOps {
     /// Test the live lanes of `g` at depths `z` (before the clamp), update
     /// the buffers, and switch off the lanes that fail.
     #[inline(always)]
-    pub fn run(&self, fb: &mut Target<'_>, g: &mut Group, z: F8) {
+    pub(crate) fn test_group(&self, fb: &mut Target<'_>, g: &mut Group, z: F8) {
         let Some(s) = self.stencil else {
             if let Some(d) = self.depth {
                 g.live = depth_test(d, fb, g, z, g.live);
@@ -29,9 +20,7 @@ impl DepthStencil {
             return;
         };
         let stored = I8::load_u8(fb.stencil, g.i, g.whole, g.live);
-        let mask = I8::splat(s.mask as i32);
-        let reference = I8::splat((s.reference & s.mask) as i32);
-        let stencil_pass = compare(s.func, reference, stored & mask);
+        let stencil_pass = stencil_passes(&s, stored);
         let fail = g.live.and_not(stencil_pass);
         let tested = g.live & stencil_pass;
         let depth_pass = match self.depth {
@@ -46,27 +35,23 @@ impl DepthStencil {
         new.store_u8(fb.stencil, g.i, g.whole, stored, g.live);
         g.live = depth_pass;
     }
-}
 
-impl DepthStencil {
-    /// Whether a fragment that fails these tests changes nothing, whatever
-    /// came before them: no stencil test, or one that keeps the value when
-    /// the stencil or the depth test fails. Then the tests may be asked
-    /// before the alpha test (without writing) to spare the colour of the
-    /// fragments that would fail them.
-    pub fn failing_changes_nothing(&self) -> bool {
+    /// Whether a fragment that fails the stencil or depth test changes
+    /// nothing, whatever came before: no stencil test, or one that keeps
+    /// the value on stencil and on depth failure. Then the tests may be
+    /// asked before the alpha test (without writing) to spare the colour of
+    /// the fragments that would fail them.
+    pub(crate) fn failed_tests_change_nothing(&self) -> bool {
         self.stencil.is_none_or(|s| s.ops[0] == StencilAction::Keep && s.ops[1] == StencilAction::Keep)
     }
 
     /// The live lanes of `g` that would pass the stencil and depth tests at
     /// depths `z`, nothing written.
     #[inline(always)]
-    pub fn would_pass(&self, fb: &Target<'_>, g: &Group, z: F8) -> I8 {
+    pub(crate) fn group_would_pass(&self, fb: &Target<'_>, g: &Group, z: F8) -> I8 {
         let mut live = g.live;
         if let Some(s) = self.stencil {
-            let stored = I8::load_u8(fb.stencil, g.i, g.whole, live);
-            let mask = I8::splat(s.mask as i32);
-            live = live & compare(s.func, I8::splat((s.reference & s.mask) as i32), stored & mask);
+            live = live & stencil_passes(&s, I8::load_u8(fb.stencil, g.i, g.whole, live));
         }
         if let Some(d) = self.depth {
             let stored = I8::load_u32(fb.depth, g.i, g.whole, live);
@@ -74,6 +59,13 @@ impl DepthStencil {
         }
         live
     }
+}
+
+/// The lanes whose stored stencil value passes: `reference & mask` against `stored & mask`.
+#[inline(always)]
+fn stencil_passes(s: &StencilOp, stored: I8) -> I8 {
+    let mask = I8::splat(s.mask as i32);
+    compare(s.func, I8::splat((s.reference & s.mask) as i32), stored & mask)
 }
 
 /// [`StencilOp::update`] on eight stencil values.

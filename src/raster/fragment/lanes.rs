@@ -81,3 +81,10 @@ pub fn compare(func: CompareFunc, incoming: I8, stored: I8) -> I8 {
 pub fn unorm(v: F8, scale: f32) -> I8 {
     (v.clamp01() * F8::splat(scale)).round_to_int()
 }
+
+/// `alpha_unorm8` of eight lanes: `x·(255/256) + 2¹⁵`, whose low mantissa
+/// byte is the 8-bit value.
+#[inline(always)]
+pub fn alpha_unorm8(v: F8) -> I8 {
+    (v.clamp01() * F8::splat(255.0f32 / 256.0) + F8::splat(32768.0)).to_bits() & I8::splat(0xff)
+}

@@ -2,9 +2,9 @@
 //! test, blending or logic op, colour mask, write.
 //!
 //! The operations a draw needs are folded once per draw into [`FragmentOps`].
-//! On a host with AVX2 and FMA, triangles and lines run them as the draw's
-//! [`pipeline::Pipeline`], eight fragments at a time (one file per stage:
-//! `depth_stencil`, `store`; `lanes` holds the group); [`FragmentOps::shade`]
+//! On a host with AVX2 and FMA, triangles and lines run them through the
+//! fragment pipeline (`pipeline`), eight fragments at a time (one file per
+//! stage: `depth_stencil`, `store`; `lanes` holds the group); [`FragmentOps::shade`]
 //! is the same arithmetic one fragment at a time, for points, pixel
 //! rectangles, multisample coverage and other hosts, and the pipeline's unit
 //! test holds the two to the same bits. The arithmetic is llvmpipe's for an
@@ -18,20 +18,6 @@ pub mod depth_stencil;
 pub mod lanes;
 #[cfg(target_arch = "x86_64")]
 pub mod pipeline;
-/// Elsewhere there is no eight-lane pipeline: a type without values, so
-/// every draw goes one fragment at a time.
-#[cfg(not(target_arch = "x86_64"))]
-pub mod pipeline {
-    /// No pipeline exists on this architecture.
-    #[derive(Clone, Copy, Debug, PartialEq)]
-    pub enum Pipeline {}
-    impl Pipeline {
-        /// Always `None` here.
-        pub fn new(_: &super::FragmentOps) -> Option<Pipeline> {
-            None
-        }
-    }
-}
 #[cfg(target_arch = "x86_64")]
 pub mod store;
 
@@ -39,7 +25,6 @@ use super::framebuffer::{Framebuffer, Target, unorm8, unorm24};
 use super::span::WideOps;
 use crate::state::State;
 use crate::state::enums::{BlendEquation, BlendFactor, CompareFunc, LogicOp, StencilAction};
-use pipeline::Pipeline;
 
 /// Depth test settings for a draw.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -202,8 +187,6 @@ pub struct FragmentOps {
     /// The eight-pixel span path, when this stage and the host allow it
     /// (decided once per draw).
     pub wide: Option<WideOps>,
-    /// The stages of the eight-at-a-time pipeline, when it takes this state.
-    pub pipeline: Option<Pipeline>,
 }
 
 impl FragmentOps {
@@ -243,11 +226,16 @@ impl FragmentOps {
             polygon_offset: polygon_offset(r.polygon_offset_enabled, r.polygon_offset),
             polygon_stipple: state.stored_cap(crate::consts::GL_POLYGON_STIPPLE).then_some(r.polygon_stipple),
             wide: None,
-            pipeline: None,
         };
         ops.wide = WideOps::for_ops(&ops);
-        ops.pipeline = Pipeline::new(&ops);
         ops
+    }
+
+    /// Whether the draw's fragments may go through the fragment pipeline,
+    /// eight at a time: a host with AVX2 and FMA, and no multisample
+    /// coverage (which goes one fragment at a time).
+    pub fn takes_lanes(&self) -> bool {
+        crate::simd::host_has_avx2_fma() && self.alpha.is_none_or(|a| a.coverage.is_none())
     }
 
     /// Process one fragment at buffer index `i` with depth `z` in [0, 1]; its

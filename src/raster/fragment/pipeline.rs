@@ -1,59 +1,16 @@
-//! The fragment pipeline of a draw: the stages its state needs, chosen once
-//! per draw from its [`FragmentOps`], run over a row's covered pixels eight at
-//! a time in GL's order — coverage (polygon stipple), stencil and depth
-//! (early, when no alpha test can kill a fragment before them), colour
-//! interpolation, texturing and fog, the secondary colour's sum, alpha test,
-//! stencil and depth (late), then the colour write. A stage the draw does
-//! not need is `None` here and is skipped once per group of eight.
+//! The fragment pipeline of a draw: the stages its [`FragmentOps`] asks
+//! for, run over a row's covered pixels eight at a time in GL's order —
+//! coverage (polygon stipple), stencil and depth (early, when no alpha test
+//! can kill a fragment before them), colour interpolation, texturing and
+//! fog, the secondary colour's sum, alpha test, stencil and depth (late),
+//! then the colour write. A stage the draw does not need is an `Option`
+//! that is `None`, skipped once per group of eight.
 
 use super::FragmentOps;
-use super::depth_stencil::DepthStencil;
-use super::lanes::{F8, Group, I8, N, compare, each, plane};
-use super::store::ColorWrite;
+use super::lanes::{F8, Group, I8, N, alpha_unorm8, compare, each, plane};
 use crate::raster::framebuffer::Target;
 use crate::raster::setup::{ColorPlanes, Plane};
 use crate::raster::shading::FragmentPlanes;
-use crate::state::enums::CompareFunc;
-
-/// The stages of one draw's fragments.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Pipeline {
-    /// `glPolygonStipple`'s rows (filled polygons only).
-    stipple: Option<[u32; 32]>,
-    /// The alpha test's function and 8-bit reference.
-    alpha: Option<(CompareFunc, u32)>,
-    /// Stencil and depth tests, when either is on.
-    tests: Option<DepthStencil>,
-    /// Add the secondary colour.
-    add_secondary: bool,
-    /// The colour write.
-    write: ColorWrite,
-}
-
-impl Pipeline {
-    /// The pipeline for `ops`, or `None` for what it does not take yet
-    /// (multisample coverage: those draws go one fragment at a time) and on
-    /// hosts without AVX2 and FMA.
-    pub fn new(ops: &FragmentOps) -> Option<Pipeline> {
-        if !crate::simd::host_has_avx2_fma() || ops.alpha.is_some_and(|a| a.coverage.is_some()) {
-            return None;
-        }
-        let tests = (ops.depth.is_some() || ops.stencil.is_some())
-            .then_some(DepthStencil { depth: ops.depth, stencil: ops.stencil });
-        Some(Pipeline {
-            stipple: ops.polygon_stipple,
-            alpha: ops.alpha.map(|a| (a.func, a.reference)),
-            tests,
-            add_secondary: ops.add_secondary,
-            write: ColorWrite { op: ops.color_op, mask: ops.color_mask },
-        })
-    }
-
-    /// The same stages for lines and points, which polygon stipple does not touch.
-    pub fn without_polygon_stipple(self) -> Pipeline {
-        Pipeline { stipple: None, ..self }
-    }
-}
 
 /// What a primitive's fragments interpolate.
 #[derive(Clone, Copy)]
@@ -69,13 +26,15 @@ pub struct Interpolants<'p, 's> {
 }
 
 /// Shade the covered pixels `xl..=xr` of row `py`, whose buffer row starts
-/// at index `row`, eight at a time.
+/// at index `row`, eight at a time; `stipple`: the polygon stipple of a
+/// filled polygon.
 ///
-/// Only for a host with AVX2 and FMA: [`Pipeline`]s exist only there.
+/// Only for draws whose [`FragmentOps::takes_lanes`] (which checked the host).
 #[inline(always)]
-pub fn shade_run(
+pub(crate) fn shade_run(
     fb: &mut Target<'_>,
-    pipe: &Pipeline,
+    ops: &FragmentOps,
+    stipple: Option<&[u32; 32]>,
     it: &Interpolants<'_, '_>,
     row: usize,
     py: i64,
@@ -83,7 +42,7 @@ pub fn shade_run(
 ) {
     let len = shortest_plane(fb);
     // The stipple row of this window row (GL counts y from the bottom).
-    let stipple = pipe.stipple.map(|p| p[(fb.height() - 1 - py as usize) % 32]);
+    let stipple = stipple.map(|p| p[(fb.height() - 1 - py as usize) % 32]);
     let y = F8::splat(py as f32);
     let mut px = xl;
     while px <= xr {
@@ -96,7 +55,7 @@ pub fn shade_run(
         }
         // Exact: pixel coordinates are far below 2²⁴.
         let mut g = Group { i, px, py, x: F8::ramp(px as f32), y, live, whole: i + N <= len };
-        shade_group(fb, pipe, it, &mut g);
+        shade_group(fb, ops, it, &mut g);
         px += N as i64;
     }
 }
@@ -122,47 +81,49 @@ fn depth(it: &Interpolants<'_, '_>, g: &Group) -> F8 {
 
 /// The pipeline on one group.
 #[inline(always)]
-fn shade_group(fb: &mut Target<'_>, pipe: &Pipeline, it: &Interpolants<'_, '_>, g: &mut Group) {
+fn shade_group(fb: &mut Target<'_>, ops: &FragmentOps, it: &Interpolants<'_, '_>, g: &mut Group) {
     if !g.live.any() {
         return;
     }
-    let early = pipe.alpha.is_none();
-    if early && let Some(t) = &pipe.tests {
-        t.run(fb, g, depth(it, g));
+    let tests = ops.depth.is_some() || ops.stencil.is_some();
+    let z = if tests { depth(it, g) } else { F8::splat(0.0) };
+    match ops.alpha {
+        None if tests => {
+            ops.test_group(fb, g, z);
+            if !g.live.any() {
+                return;
+            }
+        }
+        Some(_) if tests && ops.failed_tests_change_nothing() => {
+            // The tests asked first, nothing written: a fragment that would
+            // fail them changes nothing, so its colour (texturing) is not
+            // needed. They run again, with their writes, after the alpha test.
+            g.live = ops.group_would_pass(fb, g, z);
+            if !g.live.any() {
+                return;
+            }
+        }
+        _ => {}
+    }
+    let c = color(it, g);
+    if let Some(a) = ops.alpha {
+        g.live = g.live & compare(a.func, alpha_unorm8(c[3]), I8::splat(a.reference as i32));
+        if tests {
+            ops.test_group(fb, g, z);
+        }
         if !g.live.any() {
             return;
         }
     }
-    if !early && let Some(t) = pipe.tests.as_ref().filter(|t| t.failing_changes_nothing()) {
-        // The tests asked first, nothing written: a fragment that would fail
-        // them changes nothing, so its colour (texturing) is not needed. They
-        // run again, with their writes, after the alpha test.
-        g.live = t.would_pass(fb, g, depth(it, g));
-        if !g.live.any() {
-            return;
-        }
-    }
-    let c = color(it, pipe.add_secondary, g);
-    if let Some((func, reference)) = pipe.alpha {
-        // alpha_unorm8: x·(255/256) + 2¹⁵, whose low mantissa byte is the value.
-        let a = (c[3].clamp01() * F8::splat(255.0f32 / 256.0) + F8::splat(32768.0)).to_bits() & I8::splat(0xff);
-        g.live = g.live & compare(func, a, I8::splat(reference as i32));
-        if let Some(t) = &pipe.tests {
-            t.run(fb, g, depth(it, g));
-        }
-        if !g.live.any() {
-            return;
-        }
-    }
-    pipe.write.run(fb, g, &c);
+    ops.write_group(fb, g, &c);
 }
 
-/// The fragment colours of the group: the primary colour (and secondary)
+/// The fragment colours of the group: the primary colour (and the
+/// secondary, which the rasterizer fits only when the draw adds it)
 /// interpolated, textured and fogged, the secondary colour added.
 #[inline(always)]
-fn color(it: &Interpolants<'_, '_>, add_secondary: bool, g: &Group) -> [F8; 4] {
+fn color(it: &Interpolants<'_, '_>, g: &Group) -> [F8; 4] {
     let cp = it.colors;
-    let secondary = cp.secondary.filter(|_| add_secondary);
     // `a · rcp(w)` as lp_bld_interp.c builds it; constants when flat.
     // (Plain `if`s: closures given to `Option::map` were outlined, and
     // compiled without AVX2.)
@@ -179,7 +140,7 @@ fn color(it: &Interpolants<'_, '_>, add_secondary: bool, g: &Group) -> [F8; 4] {
     }
     let primary: [F8; 4] = each!(4, |k| at(cp, &cp.color[k], g, inv_w));
     #[allow(clippy::manual_map)] // a closure given to `map` was outlined, without AVX2
-    let secondary: Option<[F8; 4]> = match secondary {
+    let secondary: Option<[F8; 4]> = match cp.secondary {
         Some(s) => Some(each!(4, |k| at(cp, &s[k], g, inv_w))),
         None => None,
     };
@@ -207,7 +168,7 @@ mod tests {
     use crate::raster::framebuffer::Framebuffer;
     use crate::raster::setup::{PlaneSetup, ScreenVertex, Varyings};
     use crate::raster::shading::Shading;
-    use crate::state::enums::{BlendEquation, BlendFactor, LogicOp, StencilAction};
+    use crate::state::enums::{BlendEquation, BlendFactor, CompareFunc, LogicOp, StencilAction};
     use crate::state::fog::{Fog, FogMode, FogStage};
 
     /// A small deterministic generator (xorshift).
@@ -307,7 +268,7 @@ mod tests {
         };
         let color_mask = if r.coin() { [true; 4] } else { [r.coin(), r.coin(), r.coin(), r.coin()] };
         let polygon_stipple = (r.below(4) == 0).then(|| std::array::from_fn(|_| r.next() | r.next() << 16));
-        let mut ops = FragmentOps {
+        let ops = FragmentOps {
             alpha,
             stencil,
             depth,
@@ -317,9 +278,8 @@ mod tests {
             polygon_offset: None,
             polygon_stipple,
             wide: None,
-            pipeline: None,
         };
-        ops.pipeline = Pipeline::new(&ops);
+        assert!(ops.takes_lanes(), "no coverage, AVX2 host");
         ops
     }
 
@@ -343,8 +303,8 @@ mod tests {
     }
 
     #[target_feature(enable = "avx2,fma,sse4.1")]
-    fn wide(fb: &mut Target<'_>, pipe: &Pipeline, it: &Interpolants<'_, '_>, row: usize, py: i64, run: (i64, i64)) {
-        shade_run(fb, pipe, it, row, py, run)
+    fn wide(fb: &mut Target<'_>, ops: &FragmentOps, it: &Interpolants<'_, '_>, row: usize, py: i64, run: (i64, i64)) {
+        shade_run(fb, ops, ops.polygon_stipple.as_ref(), it, row, py, run)
     }
 
     #[target_feature(enable = "fma,sse4.1")]
@@ -379,7 +339,6 @@ mod tests {
         let mut r = Rng(0x9e37_79b9_7f4a_7c15);
         for case in 0..4000 {
             let ops = random_ops(&mut r);
-            let pipe = ops.pipeline.expect("no coverage, AVX2 host");
             let flat = r.below(4) == 0;
             let unit_w = r.below(3) == 0;
             let wplane = if unit_w { Plane::constant(1.0) } else { random_plane(&mut r, 0.5, 2.0) };
@@ -415,7 +374,7 @@ mod tests {
             let row = a.index(0, py as usize);
             // SAFETY: the host has AVX2, FMA and SSE4.1 (checked above).
             unsafe {
-                wide(&mut a.target(), &pipe, &it, row, py, (xl, xr));
+                wide(&mut a.target(), &ops, &it, row, py, (xl, xr));
                 one_at_a_time(&mut b.target(), &ops, &it, row, py, (xl, xr));
             }
             let (ta, tb) = (a.target(), b.target());

@@ -5,41 +5,32 @@
 //! once per group instead of per fragment.
 
 use super::lanes::{F8, Group, I8, each, unorm};
-use super::{Blend, ColorOp};
+use super::{Blend, ColorOp, FragmentOps};
 use crate::raster::framebuffer::Target;
-use crate::simd::x8::{load_rgba, store_rgba};
 use crate::state::enums::{BlendEquation, BlendFactor, LogicOp};
 
-/// How a draw writes colour.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ColorWrite {
-    /// Replace, blend or logic op.
-    pub op: ColorOp,
-    /// Channels written.
-    pub mask: [bool; 4],
-}
-
-impl ColorWrite {
-    /// Write the live lanes' colours `c` (RGBA, unclamped floats).
+impl FragmentOps {
+    /// Write the live lanes' colours `c` (RGBA, unclamped floats): to 8
+    /// bits, blended or combined, through the colour mask.
     #[inline(always)]
-    pub fn run(&self, fb: &mut Target<'_>, g: &Group, c: &[F8; 4]) {
+    pub(crate) fn write_group(&self, fb: &mut Target<'_>, g: &Group, c: &[F8; 4]) {
         let byte = I8::splat(0xff);
         let src = each!(4, |k| unorm(c[k], 255.0));
-        let reads_dst = self.op != ColorOp::Replace || self.mask != [true; 4];
-        let old = if reads_dst || g.whole { load_rgba(fb.color, g.i, g.whole, g.live) } else { I8::zero() };
+        let reads_dst = self.color_op != ColorOp::Replace || self.color_mask != [true; 4];
+        let old = if reads_dst || g.whole { I8::load_rgba(fb.color, g.i, g.whole, g.live) } else { I8::zero() };
         let dst = [old & byte, old.shr::<8>() & byte, old.shr::<16>() & byte, old.shr::<24>()];
-        let mut out = match self.op {
+        let mut out = match self.color_op {
             ColorOp::Replace => src,
             ColorOp::Blend(b) => blend(&src, &dst, &b),
             ColorOp::Logic(op) => each!(4, |k| logic(op, src[k], dst[k]) & byte),
         };
         for (k, o) in out.iter_mut().enumerate() {
-            if !self.mask[k] {
+            if !self.color_mask[k] {
                 *o = dst[k];
             }
         }
         let packed = out[0] | out[1].shl::<8>() | out[2].shl::<16>() | out[3].shl::<24>();
-        store_rgba(packed, fb.color, g.i, g.whole, old, g.live);
+        packed.store_rgba(fb.color, g.i, g.whole, old, g.live);
     }
 }
 
