@@ -207,12 +207,18 @@ impl<'a> FragmentPlanes<'a> {
         c
     }
 
-    /// Unit stage k's projected (s, t, r) at eight pixels (x, y), as
-    /// [`FragmentPlanes::coord`] computes each.
+    /// 1/w at eight pixels (x, y), as [`FragmentPlanes::inv_w`] computes it.
     #[cfg(target_arch = "x86_64")]
     #[inline(always)]
-    fn coord_lanes(&self, k: usize, x: F8, y: F8) -> [F8; 3] {
-        let inv_w = if self.unit_w { F8::splat(1.0) } else { F8::splat(1.0) / plane_at(&self.w, x, y) };
+    fn inv_w_lanes(&self, x: F8, y: F8) -> F8 {
+        if self.unit_w { F8::splat(1.0) } else { F8::splat(1.0) / plane_at(&self.w, x, y) }
+    }
+
+    /// Unit stage k's projected (s, t, r) at eight pixels (x, y) whose 1/w
+    /// is `inv_w`, as [`FragmentPlanes::coord`] computes each.
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    fn coord_lanes(&self, k: usize, x: F8, y: F8, inv_w: F8) -> [F8; 3] {
         let [s, t, r, q]: [F8; 4] = each!(4, |c| plane_at(&self.planes[k][c], x, y) * inv_w);
         let rq = F8::splat(1.0) / q;
         [s * rq, t * rq, r * rq]
@@ -224,16 +230,15 @@ impl<'a> FragmentPlanes<'a> {
     #[cfg(target_arch = "x86_64")]
     #[inline(always)]
     fn sample_lanes<const FUSED: bool>(&self, k: usize, sampler: &Sampler, str: [F8; 3], g: &Group) -> [F8; 4] {
-        let coords = [str[0].to_array(), str[1].to_array(), str[2].to_array()];
-        let here = |l: usize| [coords[0][l], coords[1][l], coords[2][l]];
         let live = g.live.bits();
         let mut lods = [None; N];
         if self.needs_lod && sampler.needs_lod() {
             if sampler.target == crate::texture::Target::CubeMap {
                 // A level per pixel, from derivatives on its own face.
+                let coords = lane_coords(&str);
                 for (l, lod) in lods.iter_mut().enumerate() {
                     if live >> l & 1 != 0 {
-                        *lod = Some(self.lod::<FUSED>(k, sampler, g.px + l as i64, g.py, here(l)));
+                        *lod = Some(self.lod::<FUSED>(k, sampler, g.px + l as i64, g.py, coords[l]));
                     }
                 }
             } else {
@@ -242,24 +247,22 @@ impl<'a> FragmentPlanes<'a> {
                 let qx = F8::from_array(each!(N, |l| ((g.px + l as i64) & !1) as f32));
                 let qy = F8::splat((g.py & !1) as f32);
                 let one = F8::splat(1.0);
-                let c00 = self.coord_lanes(k, qx, qy);
-                let (c10, c01) = (self.coord_lanes(k, qx + one, qy), self.coord_lanes(k, qx, qy + one));
+                let (qx1, qy1) = (qx + one, qy + one);
+                let c00 = self.coord_lanes(k, qx, qy, self.inv_w_lanes(qx, qy));
+                let c10 = self.coord_lanes(k, qx1, qy, self.inv_w_lanes(qx1, qy));
+                let c01 = self.coord_lanes(k, qx, qy1, self.inv_w_lanes(qx, qy1));
                 let d = [each!(3, |c| c10[c] - c00[c]), each!(3, |c| c01[c] - c00[c])];
-                let lod = sampler.lod_lanes(d);
-                for (l, out) in lods.iter_mut().enumerate() {
-                    if live >> l & 1 != 0 {
-                        *out = Some(lod.lane(l));
-                    }
-                }
+                lods = sampler.lod_lanes(d).lods(live);
             }
         }
         if sampler.samples_in_lanes() {
             return sampler.sample_lanes(str[0], str[1], &lods, g.live);
         }
+        let coords = lane_coords(&str);
         let mut rgba = [[0.0f32; N]; 4];
         for l in 0..N {
             if live >> l & 1 != 0 {
-                let [s, t, r] = here(l);
+                let [s, t, r] = coords[l];
                 let texel = sampler.sample(s, t, r, lods[l]);
                 for ch in 0..4 {
                     rgba[ch][l] = texel[ch];
@@ -276,15 +279,13 @@ impl<'a> FragmentPlanes<'a> {
     #[cfg(target_arch = "x86_64")]
     #[inline(always)]
     pub fn shade_lanes(&self, primary: &[F8; 4], secondary: Option<&[F8; 4]>, g: &Group) -> [F8; 4] {
-        let inv_w = if self.unit_w { F8::splat(1.0) } else { F8::splat(1.0) / plane(&self.w, g) };
+        let inv_w = self.inv_w_lanes(g.x, g.y);
         let mut c = *primary;
         if let Some(t) = &self.shading.texturing {
             let mut texels = [[F8::splat(0.0); 4]; MAX_TEXTURE_UNITS];
             for (k, u) in t.units.iter().enumerate() {
-                let [s, t, r, q]: [F8; 4] = each!(4, |c| plane(&self.planes[k][c], g) * inv_w);
-                let rq = F8::splat(1.0) / q;
-                let (s, t, r) = (s * rq, t * rq, r * rq);
-                texels[u.unit] = self.sample_lanes::<true>(k, &u.sampler, [s, t, r], g);
+                let str = self.coord_lanes(k, g.x, g.y, inv_w);
+                texels[u.unit] = self.sample_lanes::<true>(k, &u.sampler, str, g);
             }
             let mut previous = c;
             for u in &t.units {
@@ -303,4 +304,16 @@ impl<'a> FragmentPlanes<'a> {
         }
         c
     }
+}
+
+/// Each lane's (s, t, r) from the three coordinates' lanes.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn lane_coords(str: &[F8; 3]) -> [[f32; 3]; N] {
+    let [s, t, r] = [str[0].to_array(), str[1].to_array(), str[2].to_array()];
+    let mut coords = [[0.0; 3]; N];
+    for (l, c) in coords.iter_mut().enumerate() {
+        *c = [s[l], t[l], r[l]];
+    }
+    coords
 }

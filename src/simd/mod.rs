@@ -8,7 +8,7 @@ pub mod lanes;
 pub mod mathfn;
 pub mod unrolled;
 #[cfg(target_arch = "x86_64")]
-pub mod x8;
+pub(crate) mod x8;
 
 pub use mathfn::host_has_fma;
 

@@ -254,7 +254,7 @@ impl I8 {
     }
     /// The mask of one bit per lane (bit `l` for lane `l`).
     #[inline(always)]
-    pub fn from_bits(bits: u32) -> I8 {
+    pub fn mask_of_bits(bits: u32) -> I8 {
         let lane_bit = I8::from_array([1, 2, 4, 8, 16, 32, 64, 128]);
         (I8::splat(bits as i32) & lane_bit).gt(I8::zero())
     }

@@ -121,17 +121,23 @@ impl FogStage {
     /// The fogged colour of a fragment with fog coordinate `c`.
     #[inline(always)]
     pub fn apply(&self, c: f32, color: [f32; 4]) -> [f32; 4] {
-        let f = match self.mode {
+        let f = self.factor(c);
+        let f = if f.is_nan() { f } else { f.clamp(0.0, 1.0) };
+        let g = 1.0 - f;
+        [self.color[0] * g + color[0] * f, self.color[1] * g + color[1] * f, self.color[2] * g + color[2] * f, color[3]]
+    }
+
+    /// The fog factor at fog coordinate `c`, before clamping.
+    #[inline(always)]
+    fn factor(&self, c: f32) -> f32 {
+        match self.mode {
             FogMode::Linear => c * self.params[0] + self.params[1],
             FogMode::Exp => exp2_llvmpipe(-(c * self.params[2])),
             FogMode::Exp2 => {
                 let t = c * self.params[3];
                 exp2_llvmpipe(-(t * t))
             }
-        };
-        let f = if f.is_nan() { f } else { f.clamp(0.0, 1.0) };
-        let g = 1.0 - f;
-        [self.color[0] * g + color[0] * f, self.color[1] * g + color[1] * f, self.color[2] * g + color[2] * f, color[3]]
+        }
     }
 
     /// [`FogStage::apply`] on eight fragments (AVX2 hosts only), the mode
@@ -142,20 +148,12 @@ impl FogStage {
         use crate::simd::x8::F8;
         let f = match self.mode {
             FogMode::Linear => c * F8::splat(self.params[0]) + F8::splat(self.params[1]),
-            FogMode::Exp => {
+            // exp2_llvmpipe one lane at a time.
+            FogMode::Exp | FogMode::Exp2 => {
                 let c = c.to_array();
                 let mut f = [0.0; 8];
                 for l in 0..8 {
-                    f[l] = exp2_llvmpipe(-(c[l] * self.params[2]));
-                }
-                F8::from_array(f)
-            }
-            FogMode::Exp2 => {
-                let c = c.to_array();
-                let mut f = [0.0; 8];
-                for l in 0..8 {
-                    let t = c[l] * self.params[3];
-                    f[l] = exp2_llvmpipe(-(t * t));
+                    f[l] = self.factor(c[l]);
                 }
                 F8::from_array(f)
             }

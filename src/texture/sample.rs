@@ -221,10 +221,12 @@ impl Sampler {
         }
     }
 
+    /// How a fragment with this level of detail samples: the image filter,
+    /// the first level and, for a linear mip filter on a minified level
+    /// that exists, the second level and the weight towards it.
     #[inline(always)]
-    fn sample_color(&self, s: f32, t: f32, r: f32, lod: Option<Lod>) -> [f32; 4] {
-        let p = *self.params();
-        let (face, s, t) = if self.target == Target::CubeMap { Self::cube_lookup(s, t, r) } else { (0, s, t) };
+    fn plan(&self, lod: Option<Lod>) -> SamplePlan {
+        let p = self.params();
         // No derivatives (pixel rectangles): rho = 0, magnification.
         let lod = lod.unwrap_or(Lod { minify: false, level: 0, fraction: 0.0 });
         let (filter, mip) = if lod.minify || !self.needs_lod() {
@@ -232,34 +234,40 @@ impl Sampler {
         } else {
             (p.mag_filter, MipFilter::None)
         };
-        let linear = filter.image_linear();
         let level0 = match mip {
             MipFilter::None => self.first_level,
             _ => (self.first_level as i64 + lod.level as i64).clamp(self.first_level as i64, self.last_level as i64)
                 as usize,
         };
+        let second =
+            (mip == MipFilter::Linear && lod.level >= 0).then(|| ((level0 + 1).min(self.last_level), lod.fraction));
+        SamplePlan { linear: filter.image_linear(), level0, second }
+    }
+
+    #[inline(always)]
+    fn sample_color(&self, s: f32, t: f32, r: f32, lod: Option<Lod>) -> [f32; 4] {
+        let (face, s, t) = if self.target == Target::CubeMap { Self::cube_lookup(s, t, r) } else { (0, s, t) };
+        let plan = self.plan(lod);
         if self.fixed_point {
-            let c0 = self.sample_level_fixed(face, level0, [s, t, r], linear);
-            if mip != MipFilter::Linear {
-                return map(c0, |c| c as f32 * INV_255);
-            }
-            // lod_fpart · 256, truncated; no second level when it is 0.
-            let w = (lod.fraction * 256.0) as i32;
-            let level1 = (level0 + 1).min(self.last_level);
-            if w <= 0 || lod.level < 0 {
-                return map(c0, |c| c as f32 * INV_255);
-            }
-            let c1 = self.sample_level_fixed(face, level1, [s, t, r], linear);
-            let w = w & 0xff;
-            return each(|k| lerp8(w, c0[k], c1[k]) as f32 * INV_255);
+            let plan = plan.fixed();
+            let c0 = self.sample_level_fixed(face, plan.level0, [s, t, r], plan.linear);
+            return match plan.second {
+                Some((level1, w)) => {
+                    let c1 = self.sample_level_fixed(face, level1, [s, t, r], plan.linear);
+                    each(|k| lerp8(w, c0[k], c1[k]) as f32 * INV_255)
+                }
+                None => map(c0, |c| c as f32 * INV_255),
+            };
         }
-        let c0 = self.sample_level_float(face, level0, s, t, r, linear);
-        if mip != MipFilter::Linear || lod.level < 0 || lod.fraction <= 0.0 {
-            return c0;
+        let c0 = self.sample_level_float(face, plan.level0, s, t, r, plan.linear);
+        match plan.second {
+            Some((level1, fraction)) if fraction > 0.0 => {
+                let c1 = self.sample_level_float(face, level1, s, t, r, plan.linear);
+                // lp_build_lerp in float: a fused multiply-add where the host has one.
+                each(|k| fmuladd(fraction, c1[k] - c0[k], c0[k]))
+            }
+            _ => c0,
         }
-        let c1 = self.sample_level_float(face, (level0 + 1).min(self.last_level), s, t, r, linear);
-        // lp_build_lerp in float: a fused multiply-add where the host has one.
-        each(|k| fmuladd(lod.fraction, c1[k] - c0[k], c0[k]))
     }
 
     /// One level, fixed point (REPEAT / CLAMP_TO_EDGE).
@@ -337,15 +345,37 @@ impl Sampler {
     }
 }
 
-/// One lane's sampling plan, decided from its level of detail as
-/// [`Sampler::sample_color`] decides it: the filter, the first level, and the
-/// second level with its 8-bit weight (linear mip filter).
-#[cfg(target_arch = "x86_64")]
-#[derive(Clone, Copy, PartialEq)]
-struct LanePlan {
+/// How one fragment samples ([`Sampler::plan`]).
+#[derive(Clone, Copy)]
+struct SamplePlan {
+    /// The image filter is linear.
+    linear: bool,
+    /// The first (or only) level.
+    level0: usize,
+    /// The second level and the weight towards it (linear mip filter).
+    second: Option<(usize, f32)>,
+}
+
+/// A [`SamplePlan`] in the fixed-point path.
+#[derive(Clone, Copy)]
+struct FixedPlan {
     linear: bool,
     level0: usize,
+    /// The second level and the 8-bit weight towards it.
     second: Option<(usize, i32)>,
+}
+
+impl SamplePlan {
+    /// The plan in the fixed-point path: the weight lod_fpart · 256,
+    /// truncated; no second level when that is 0.
+    #[inline(always)]
+    fn fixed(self) -> FixedPlan {
+        let second = self.second.and_then(|(level1, fraction)| {
+            let w = (fraction * 256.0) as i32;
+            (w > 0).then_some((level1, w & 0xff))
+        });
+        FixedPlan { linear: self.linear, level0: self.level0, second }
+    }
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -375,29 +405,13 @@ impl Sampler {
                 c[3].to_f32() * inv_255,
             ];
         }
-        let mut plans = [None; 8];
+        // Each lane's filter, first level and fixed-point second level.
+        let mut plans: [Option<FixedPlan>; 8] = [None; 8];
         let bits = live.bits();
         for (l, plan) in plans.iter_mut().enumerate() {
-            if bits >> l & 1 == 0 {
-                continue;
+            if bits >> l & 1 != 0 {
+                *plan = Some(self.plan(lods[l]).fixed());
             }
-            let lod = lods[l].unwrap_or(Lod { minify: false, level: 0, fraction: 0.0 });
-            let (filter, mip) = if lod.minify || !self.needs_lod() {
-                (p.min_filter, p.min_filter.mip())
-            } else {
-                (p.mag_filter, MipFilter::None)
-            };
-            let level0 =
-                match mip {
-                    MipFilter::None => self.first_level,
-                    _ => (self.first_level as i64 + lod.level as i64)
-                        .clamp(self.first_level as i64, self.last_level as i64) as usize,
-                };
-            // lod_fpart · 256, truncated; no second level when it is 0.
-            let w = (lod.fraction * 256.0) as i32;
-            let second = (mip == MipFilter::Linear && w > 0 && lod.level >= 0)
-                .then(|| ((level0 + 1).min(self.last_level), w & 0xff));
-            *plan = Some(LanePlan { linear: filter.image_linear(), level0, second });
         }
         let mut c0 = [I8::zero(); 4];
         let mut c1 = [I8::zero(); 4];
@@ -406,19 +420,23 @@ impl Sampler {
         // Lanes by first level (and filter), then by second level.
         let mut todo = bits;
         while todo != 0 {
-            let plan = plans[todo.trailing_zeros() as usize].expect("live lane");
+            let first = plans[todo.trailing_zeros() as usize].expect("live lane");
+            let (linear, level0) = (first.linear, first.level0);
             let mut same = 0u32;
             for (l, q) in plans.iter().enumerate() {
-                if todo >> l & 1 != 0 && q.is_some_and(|q| q.linear == plan.linear && q.level0 == plan.level0) {
+                if let Some(q) = *q
+                    && todo >> l & 1 != 0
+                    && (q.linear, q.level0) == (linear, level0)
+                {
                     same |= 1 << l;
-                    if let Some((_, w)) = q.and_then(|q| q.second) {
+                    if let Some((_, w)) = q.second {
                         second_lanes |= 1 << l;
                         weight[l] = w;
                     }
                 }
             }
-            let mask = lane_mask(same);
-            let c = self.level_lanes(plan.level0, plan.linear, s, t, mask);
+            let mask = I8::mask_of_bits(same);
+            let c = self.level_lanes(level0, linear, s, t, mask);
             for k in 0..4 {
                 c0[k] = I8::select(mask, c[k], c0[k]);
             }
@@ -427,22 +445,25 @@ impl Sampler {
         let mut todo = second_lanes;
         while todo != 0 {
             let first = plans[todo.trailing_zeros() as usize].expect("live lane");
-            let (level1, linear) = (first.second.map_or(first.level0, |(l, _)| l), first.linear);
+            let (linear, level1) = (first.linear, first.second.map(|(level, _)| level));
             let mut same = 0u32;
             for (l, q) in plans.iter().enumerate() {
-                if todo >> l & 1 != 0 && q.is_some_and(|q| q.linear == linear && q.second.map(|x| x.0) == Some(level1))
+                if let Some(q) = *q
+                    && todo >> l & 1 != 0
+                    && (q.linear, q.second.map(|(level, _)| level)) == (linear, level1)
                 {
                     same |= 1 << l;
                 }
             }
-            let mask = lane_mask(same);
+            let mask = I8::mask_of_bits(same);
+            let level1 = level1.expect("a lane blending two levels");
             let c = self.level_lanes(level1, linear, s, t, mask);
             for k in 0..4 {
                 c1[k] = I8::select(mask, c[k], c1[k]);
             }
             todo &= !same;
         }
-        let blended = lane_mask(second_lanes);
+        let blended = I8::mask_of_bits(second_lanes);
         let w = I8::from_array(weight);
         let mut out = [F8::splat(0.0); 4];
         for k in 0..4 {
@@ -500,11 +521,17 @@ pub struct LodLanes {
 
 #[cfg(target_arch = "x86_64")]
 impl LodLanes {
-    /// Lane `l`'s [`Lod`].
+    /// Each live lane's [`Lod`] (`live`: one bit per lane).
     #[inline(always)]
-    pub fn lane(&self, l: usize) -> Lod {
+    pub fn lods(&self, live: u32) -> [Option<Lod>; 8] {
         let (minify, level, fraction) = (self.minify.to_array(), self.level.to_array(), self.fraction.to_array());
-        Lod { minify: minify[l] != 0, level: level[l], fraction: fraction[l] }
+        let mut lods = [None; 8];
+        for (l, lod) in lods.iter_mut().enumerate() {
+            if live >> l & 1 != 0 {
+                *lod = Some(Lod { minify: minify[l] != 0, level: level[l], fraction: fraction[l] });
+            }
+        }
+        lods
     }
 }
 
@@ -596,14 +623,6 @@ fn fast_log2_lanes(x: F8) -> F8 {
     let exponent = (bits.shr::<23>() & I8::splat(0xff)) - I8::splat(128);
     let mantissa = F8::from_bits((bits & I8::splat(0x007f_ffff)) | I8::splat(0x3f80_0000));
     exponent.to_f32() + mantissa
-}
-
-/// A lane mask from one bit per lane.
-#[cfg(target_arch = "x86_64")]
-#[inline(always)]
-fn lane_mask(bits: u32) -> I8 {
-    let lane_bit = I8::from_array([1, 2, 4, 8, 16, 32, 64, 128]);
-    (I8::splat(bits as i32) & lane_bit).gt(I8::zero())
 }
 
 /// [`lerp8`] on lanes: `a + ((w·(b − a) + 128) >> 8)`.

@@ -170,6 +170,11 @@ mod tests {
     use crate::raster::shading::Shading;
     use crate::state::enums::{BlendEquation, BlendFactor, CompareFunc, LogicOp, StencilAction};
     use crate::state::fog::{Fog, FogMode, FogStage};
+    use crate::texture::env::{CombineFn, Combiner, EnvMode, Operand, Source, TexEnv};
+    use crate::texture::sample::Sampler;
+    use crate::texture::stage::{Texturing, UnitStage};
+    use crate::texture::{BaseFormat, Filter, Image, Target as TextureTarget, TextureObject, Wrap};
+    use std::sync::Arc;
 
     /// A small deterministic generator (xorshift).
     struct Rng(u64);
@@ -283,6 +288,100 @@ mod tests {
         ops
     }
 
+    const FILTERS: [Filter; 6] = [
+        Filter::Nearest,
+        Filter::Linear,
+        Filter::NearestMipmapNearest,
+        Filter::LinearMipmapNearest,
+        Filter::NearestMipmapLinear,
+        Filter::LinearMipmapLinear,
+    ];
+    const WRAPS: [Wrap; 5] = [Wrap::Repeat, Wrap::ClampToEdge, Wrap::Clamp, Wrap::ClampToBorder, Wrap::MirroredRepeat];
+    const ENVS: [EnvMode; 6] =
+        [EnvMode::Modulate, EnvMode::Replace, EnvMode::Decal, EnvMode::Blend, EnvMode::Add, EnvMode::Combine];
+    const COMBINE_FNS: [CombineFn; 8] = [
+        CombineFn::Replace,
+        CombineFn::Modulate,
+        CombineFn::Add,
+        CombineFn::AddSigned,
+        CombineFn::Interpolate,
+        CombineFn::Subtract,
+        CombineFn::Dot3Rgb,
+        CombineFn::Dot3Rgba,
+    ];
+    const SOURCES: [Source; 5] =
+        [Source::Texture, Source::TextureUnit(0), Source::Constant, Source::PrimaryColor, Source::Previous];
+    const OPERANDS: [Operand; 4] = [Operand::Color, Operand::OneMinusColor, Operand::Alpha, Operand::OneMinusAlpha];
+
+    /// A `GL_COMBINE` half: any function (the dot products for RGB only),
+    /// sources, operands (alpha's of the alpha kind) and scale.
+    fn random_combiner(r: &mut Rng, rgb: bool) -> Combiner {
+        Combiner {
+            func: r.pick(if rgb { &COMBINE_FNS } else { &COMBINE_FNS[..6] }),
+            sources: [r.pick(&SOURCES), r.pick(&SOURCES), r.pick(&SOURCES)],
+            operands: std::array::from_fn(|_| r.pick(if rgb { &OPERANDS } else { &OPERANDS[2..] })),
+            scale: r.pick(&[1.0, 2.0, 4.0]),
+        }
+    }
+
+    /// A complete 2D texture of random size, texels, filters and wraps (the
+    /// 8-bit path in lanes for REPEAT / CLAMP_TO_EDGE, the one-at-a-time
+    /// float path for the others), a full mipmap chain.
+    fn random_sampler(r: &mut Rng) -> Sampler {
+        let (w, h) = (1usize << r.below(6), 1usize << r.below(6));
+        let mut texture = TextureObject { target: Some(TextureTarget::Texture2D), ..Default::default() };
+        let (mut lw, mut lh) = (w, h);
+        for level in 0.. {
+            let texels = (0..lw * lh).map(|_| [0, 8, 16, 24].map(|b| (r.next() >> b) as u8)).collect();
+            let base = BaseFormat::Rgba;
+            let image = Image {
+                width: lw,
+                height: lh,
+                slices: 1,
+                internal_format: 0x1908,
+                base,
+                border: 0,
+                texels,
+                depth: vec![],
+            };
+            texture.set_level(level, image);
+            if lw == 1 && lh == 1 {
+                break;
+            }
+            (lw, lh) = ((lw / 2).max(1), (lh / 2).max(1));
+        }
+        texture.params.min_filter = r.pick(&FILTERS);
+        texture.params.mag_filter = r.pick(&FILTERS[..2]);
+        texture.params.wrap = [r.pick(&WRAPS), r.pick(&WRAPS), Wrap::Repeat];
+        texture.params.border_color = [r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0)];
+        texture.params.lod_bias = if r.coin() { 0.0 } else { r.range(-1.5, 1.5) };
+        let levels = texture.complete_levels(TextureTarget::Texture2D).expect("a full chain");
+        Sampler::new(Arc::new(texture), TextureTarget::Texture2D, levels, 0.0)
+    }
+
+    /// One or two texture units, each with a random environment.
+    fn random_texturing(r: &mut Rng) -> Texturing {
+        let units = (0..1 + r.below(2) as usize)
+            .map(|unit| {
+                let mode = r.pick(&ENVS);
+                let env = if mode == EnvMode::Combine {
+                    TexEnv {
+                        mode,
+                        rgb: random_combiner(r, true),
+                        alpha: random_combiner(r, false),
+                        ..Default::default()
+                    }
+                } else {
+                    TexEnv { mode, ..Default::default() }
+                };
+                let (rgb, alpha) = env.derived(BaseFormat::Rgba);
+                let constant = [r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0)];
+                UnitStage { unit, sampler: random_sampler(r), rgb, alpha, constant }
+            })
+            .collect();
+        Texturing { units }
+    }
+
     fn random_plane(r: &mut Rng, lo: f32, hi: f32) -> Plane {
         Plane { a0: r.range(lo, hi), dadx: r.range(-0.05, 0.05), dady: r.range(-0.05, 0.05) }
     }
@@ -357,15 +456,25 @@ mod tests {
                 color: [r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0), 1.0],
                 index: 0.0,
             };
-            let shading = Shading { texturing: None, fog: FogStage::new(&fog) };
+            // Textured in a third of the cases, over coordinates spanning from
+            // a fraction of a texel per pixel to several (magnified, minified).
+            let texturing = (r.below(3) == 0).then(|| random_texturing(&mut r));
+            let fog = if texturing.is_none() || r.coin() { FogStage::new(&fog) } else { None };
+            let shading = Shading { texturing, fog };
             let sv = |x: f32, y: f32, oow: f32| ScreenVertex { x, y, oow, ..Default::default() };
             let v = [sv(0.0, 0.0, 1.0), sv(40.0, 2.0, r.range(0.5, 1.0)), sv(5.0, 12.0, r.range(0.5, 1.0))];
-            let var: [Varyings; 3] = std::array::from_fn(|_| Varyings { fog: r.range(0.0, 5.0), ..Default::default() });
+            let spread = r.range(0.05, 6.0);
+            let var: [Varyings; 3] = std::array::from_fn(|_| Varyings {
+                tex: std::array::from_fn(|_| {
+                    [r.range(-spread, spread), r.range(-spread, spread), r.range(0.0, 1.0), r.range(0.5, 1.5)]
+                }),
+                fog: r.range(0.0, 5.0),
+            });
             let setup = PlaneSetup::new(&v[0], &v[1], &v[2]);
             let planes =
                 FragmentPlanes::triangle(&shading, &setup, [&v[0], &v[1], &v[2]], [&var[0], &var[1], &var[2]], wplane);
-            let fogged = r.coin();
-            let it = Interpolants { z: &z, z_offset, colors: &colors, shading: fogged.then_some(&planes) };
+            let shaded = shading.texturing.is_some() || r.coin();
+            let it = Interpolants { z: &z, z_offset, colors: &colors, shading: shaded.then_some(&planes) };
             let mut a = random_framebuffer(&mut Rng(case + 1), w, h);
             let mut b = a.clone();
             let py = r.below(h as u32) as i64;

@@ -1,7 +1,7 @@
 //! The colour write of eight fragments: to 8 bits, blended or combined by
 //! the logic op with what the buffer holds, through the colour mask, stored.
-//! The arithmetic is the one-at-a-time path's ([`super::blend`],
-//! [`super::logic`]) per channel and lane, each factor and equation decided
+//! The arithmetic is the one-at-a-time path's (`blend`,
+//! `logic` in the fragment module) per channel and lane, each factor and equation decided
 //! once per group instead of per fragment.
 
 use super::lanes::{F8, Group, I8, each, unorm};
