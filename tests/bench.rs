@@ -1,11 +1,11 @@
 //! A short run of the benchmark (`gerel-bench`, one frame per scene and
 //! renderer) so it cannot rot: it must run every renderer, write its table and
 //! plot, find gerel's images identical to llvmpipe's (the Rust scenes, the
-//! feature ladder's bottom and top rungs, the 1920×1080 fill drawn by two
-//! threads, and a lecture program driven through the headless GLUT's
-//! benchmark protocol), measure the error
-//! against the exact sphere falling as the tessellation gets finer, and time
-//! light.c's start to first frame on gerel and on Mesa.
+//! feature ladder's bottom and top rungs, two of the fragment ladder's, the
+//! 1920×1080 fill drawn by two threads, and a lecture program driven through
+//! the headless GLUT's benchmark protocol), measure the error against the
+//! exact sphere falling as the tessellation gets finer, and time light.c's
+//! start to first frame on gerel and on Mesa.
 
 use std::process::Command;
 
@@ -19,7 +19,7 @@ fn a_short_benchmark_run_writes_its_table() {
             "--warmup",
             "0",
             "--scenes",
-            "empty,lecture_sphere,all_lights,sweep_8x6,sweep_64x48,ladder_00_unlit,ladder_16_clip_plane,fill_1080p,light.c",
+            "empty,lecture_sphere,all_lights,sweep_8x6,sweep_64x48,ladder_00_unlit,ladder_16_clip_plane,frag_2_trilinear,frag_5_cube_map,fill_1080p,light.c",
             "--startup",
             "1",
             "--out",
@@ -45,6 +45,10 @@ fn a_short_benchmark_run_writes_its_table() {
         "sweep_64x48",
         "ladder_00_unlit",
         "ladder_16_clip_plane",
+        // The fragment ladder's mipmapped and cube-map rungs (textures made
+        // once per context by the scene's setup).
+        "frag_2_trilinear",
+        "frag_5_cube_map",
         // Its 1920×1080 quads are drawn by two threads in bands of rows.
         "fill_1080p",
         "light.c",

@@ -13,6 +13,8 @@ use crate::state::State;
 use crate::state::fog::FogStage;
 #[cfg(target_arch = "x86_64")]
 use crate::texture::env::{InputLanes, apply_lanes};
+#[cfg(target_arch = "x86_64")]
+use crate::texture::sample::LodLanes;
 use crate::texture::sample::{Lod, Sampler};
 use crate::texture::stage::Texturing;
 use crate::texture::{MAX_TEXTURE_UNITS, Textures};
@@ -231,34 +233,29 @@ impl<'a> FragmentPlanes<'a> {
     #[inline(always)]
     fn sample_lanes<const FUSED: bool>(&self, k: usize, sampler: &Sampler, str: [F8; 3], g: &Group) -> [F8; 4] {
         let live = g.live.bits();
+        let wants_lod = self.needs_lod && sampler.needs_lod();
+        if sampler.samples_in_lanes() {
+            // A 2D texture: the levels of detail stay in lanes.
+            if wants_lod {
+                let lod = self.quad_lod_lanes(k, sampler, g);
+                return sampler.sample_lanes(str[0], str[1], Some(&lod), g.live);
+            }
+            return sampler.sample_lanes(str[0], str[1], None, g.live);
+        }
+        let coords = lane_coords(&str);
         let mut lods = [None; N];
-        if self.needs_lod && sampler.needs_lod() {
+        if wants_lod {
             if sampler.target == crate::texture::Target::CubeMap {
                 // A level per pixel, from derivatives on its own face.
-                let coords = lane_coords(&str);
                 for (l, lod) in lods.iter_mut().enumerate() {
                     if live >> l & 1 != 0 {
                         *lod = Some(self.lod::<FUSED>(k, sampler, g.px + l as i64, g.py, coords[l]));
                     }
                 }
             } else {
-                // Each lane's 2×2 quad: its top-left pixel and the right and
-                // lower neighbours, as `lod` takes them.
-                let qx = F8::from_array(each!(N, |l| ((g.px + l as i64) & !1) as f32));
-                let qy = F8::splat((g.py & !1) as f32);
-                let one = F8::splat(1.0);
-                let (qx1, qy1) = (qx + one, qy + one);
-                let c00 = self.coord_lanes(k, qx, qy, self.inv_w_lanes(qx, qy));
-                let c10 = self.coord_lanes(k, qx1, qy, self.inv_w_lanes(qx1, qy));
-                let c01 = self.coord_lanes(k, qx, qy1, self.inv_w_lanes(qx, qy1));
-                let d = [each!(3, |c| c10[c] - c00[c]), each!(3, |c| c01[c] - c00[c])];
-                lods = sampler.lod_lanes(d).lods(live);
+                lods = self.quad_lod_lanes(k, sampler, g).lods(live);
             }
         }
-        if sampler.samples_in_lanes() {
-            return sampler.sample_lanes(str[0], str[1], &lods, g.live);
-        }
-        let coords = lane_coords(&str);
         let mut rgba = [[0.0f32; N]; 4];
         for l in 0..N {
             if live >> l & 1 != 0 {
@@ -270,6 +267,23 @@ impl<'a> FragmentPlanes<'a> {
             }
         }
         each!(4, |ch| F8::from_array(rgba[ch]))
+    }
+
+    /// The levels of detail of the group's fragments on unit stage k, not
+    /// for a cube map: each lane's 2×2 quad (its top-left pixel and the
+    /// right and lower neighbours, as [`FragmentPlanes::lod`] takes them).
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    fn quad_lod_lanes(&self, k: usize, sampler: &Sampler, g: &Group) -> LodLanes {
+        let qx = F8::from_array(each!(N, |l| ((g.px + l as i64) & !1) as f32));
+        let qy = F8::splat((g.py & !1) as f32);
+        let one = F8::splat(1.0);
+        let (qx1, qy1) = (qx + one, qy + one);
+        let c00 = self.coord_lanes(k, qx, qy, self.inv_w_lanes(qx, qy));
+        let c10 = self.coord_lanes(k, qx1, qy, self.inv_w_lanes(qx1, qy));
+        let c01 = self.coord_lanes(k, qx, qy1, self.inv_w_lanes(qx, qy1));
+        let d = [each!(3, |c| c10[c] - c00[c]), each!(3, |c| c01[c] - c00[c])];
+        sampler.lod_lanes(d)
     }
 
     /// [`FragmentPlanes::shade_colors`] for the live lanes of a group of

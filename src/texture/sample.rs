@@ -28,11 +28,16 @@ pub struct Sampler {
     pub last_level: usize,
     /// Unit LOD bias plus the object's.
     pub lod_bias: f32,
-    /// The fixed-point path applies (simple wrap modes).
     /// Coordinates count texels, not [0, 1] (rectangle textures).
     unnormalized: bool,
     /// `GL_TEXTURE_SWIZZLE_*`, when not the identity.
     swizzle: Option<[super::Swizzle; 4]>,
+    /// The wrap modes sampled with: the object's, but `CLAMP_TO_EDGE` in s
+    /// and t for a cube map whatever its own, as llvmpipe samples every cube
+    /// map (`lp_build_sample_soa_code`: set for seamless filtering, "even for
+    /// non-seamless"), on its 8-bit path too; softpipe honours `GL_REPEAT`.
+    wrap: [Wrap; 3],
+    /// The fixed-point path applies (simple wrap modes).
     fixed_point: bool,
 }
 
@@ -59,11 +64,15 @@ impl Sampler {
         unit_bias: f32,
     ) -> Self {
         let p = &texture.params;
+        let wrap = match target {
+            Target::CubeMap => [Wrap::ClampToEdge, Wrap::ClampToEdge, p.wrap[2]],
+            _ => p.wrap,
+        };
         let simple = |w: Wrap| matches!(w, Wrap::Repeat | Wrap::ClampToEdge);
         // Depth formats do not fit 8-bit unorm: always llvmpipe's float path.
         let depth = texture.level(*levels.start()).is_some_and(|i| matches!(i.base, super::BaseFormat::Depth(_)));
         let dims = target.dims();
-        let fixed_point = !depth && (0..dims).all(|k| simple(p.wrap[k]));
+        let fixed_point = !depth && (0..dims).all(|k| simple(wrap[k]));
         Sampler {
             lod_bias: unit_bias + p.lod_bias,
             first_level: *levels.start(),
@@ -72,6 +81,7 @@ impl Sampler {
             fixed_point,
             unnormalized: target == Target::Rectangle,
             swizzle: (p.swizzle != super::Swizzle::IDENTITY).then_some(p.swizzle),
+            wrap,
             texture,
         }
     }
@@ -275,7 +285,7 @@ impl Sampler {
     fn sample_level_fixed(&self, face: usize, level: usize, [s, t, r]: [f32; 3], linear: bool) -> [u8; 4] {
         let img = self.face_image(face, level);
         let dims = self.target.dims();
-        let wrap = self.params().wrap;
+        let wrap = self.wrap;
         if !linear {
             let u = self.unnormalized;
             let i = nearest_fixed(s, img.width, wrap[0], u);
@@ -326,20 +336,20 @@ impl Sampler {
         let texels = FloatTexels { img, params: p, reference, border };
         if !linear {
             let u = self.unnormalized;
-            let i = nearest_float(s, img.width, p.wrap[0], u);
-            let j = if dims >= 2 { nearest_float(t, img.height, p.wrap[1], u) } else { Some(0) };
-            let k = if dims == 3 { nearest_float(r, img.slices, p.wrap[2], u) } else { Some(0) };
+            let i = nearest_float(s, img.width, self.wrap[0], u);
+            let j = if dims >= 2 { nearest_float(t, img.height, self.wrap[1], u) } else { Some(0) };
+            let k = if dims == 3 { nearest_float(r, img.slices, self.wrap[2], u) } else { Some(0) };
             return texels.texel([i, j, k]);
         }
-        let (i0, i1, ws) = linear_float(s, img.width, p.wrap[0], self.unnormalized);
+        let (i0, i1, ws) = linear_float(s, img.width, self.wrap[0], self.unnormalized);
         if dims == 1 {
             return lerp4(ws, texels.texel([i0, Some(0), Some(0)]), texels.texel([i1, Some(0), Some(0)]));
         }
-        let (j0, j1, wt) = linear_float(t, img.height, p.wrap[1], self.unnormalized);
+        let (j0, j1, wt) = linear_float(t, img.height, self.wrap[1], self.unnormalized);
         if dims == 2 {
             return texels.bilinear([i0, i1], [j0, j1], Some(0), [ws, wt]);
         }
-        let (k0, k1, wr) = linear_float(r, img.slices, p.wrap[2], self.unnormalized);
+        let (k0, k1, wr) = linear_float(r, img.slices, self.wrap[2], self.unnormalized);
         let slice = |k| texels.bilinear([i0, i1], [j0, j1], k, [ws, wt]);
         lerp4(wr, slice(k0), slice(k1))
     }
@@ -391,84 +401,76 @@ impl Sampler {
     /// coordinates, weights and lerps in lanes, the texels gathered; lanes
     /// grouped by level (the lanes of a group nearly always share one).
     #[inline(always)]
-    pub fn sample_lanes(&self, s: F8, t: F8, lods: &[Option<Lod>; 8], live: I8) -> [F8; 4] {
+    pub fn sample_lanes(&self, s: F8, t: F8, lod: Option<&LodLanes>, live: I8) -> [F8; 4] {
+        // Functions, not closures: closures here were outlined (without AVX2).
+        #[inline(always)]
+        fn to_float(c: [I8; 4]) -> [F8; 4] {
+            let inv_255 = F8::splat(INV_255);
+            [c[0].to_f32() * inv_255, c[1].to_f32() * inv_255, c[2].to_f32() * inv_255, c[3].to_f32() * inv_255]
+        }
+        #[inline(always)]
+        fn flag(on: bool) -> I8 {
+            I8::splat(if on { -1 } else { 0 })
+        }
         let p = *self.params();
-        let inv_255 = F8::splat(INV_255);
         if !self.needs_lod() {
             // One filter and the base level for every lane (no mipmaps, the
             // same filter both ways).
-            let c = self.level_lanes(self.first_level, p.min_filter.image_linear(), s, t, live);
-            return [
-                c[0].to_f32() * inv_255,
-                c[1].to_f32() * inv_255,
-                c[2].to_f32() * inv_255,
-                c[3].to_f32() * inv_255,
-            ];
+            return to_float(self.level_lanes(self.first_level, p.min_filter.image_linear(), s, t, live));
         }
-        // Each lane's filter, first level and fixed-point second level.
-        let mut plans: [Option<FixedPlan>; 8] = [None; 8];
-        let bits = live.bits();
-        for (l, plan) in plans.iter_mut().enumerate() {
-            if bits >> l & 1 != 0 {
-                *plan = Some(self.plan(lods[l]).fixed());
-            }
+        // Each lane's plan, as `plan` decides it: the filter (min when
+        // minified), the first level, and the second with its weight.
+        let no_lod = LodLanes { minify: I8::zero(), level: I8::zero(), fraction: F8::splat(0.0) };
+        let lod = lod.copied().unwrap_or(no_lod);
+        let (first, last) = (self.first_level as i32, self.last_level as i32);
+        let linear = I8::select(lod.minify, flag(p.min_filter.image_linear()), flag(p.mag_filter.image_linear()));
+        let mip = p.min_filter.mip();
+        let level0 = if mip == MipFilter::None {
+            I8::splat(first)
+        } else {
+            // first + clamp(level, 0, last − first): the clamp of `plan`
+            // without overflowing.
+            let offset = lod.level.max(I8::zero()).min(I8::splat(last - first));
+            I8::select(lod.minify, I8::splat(first) + offset, I8::splat(first))
+        };
+        let (second, weight) = if mip == MipFilter::Linear {
+            // lod_fpart · 256, truncated (NaN or out of range: not above 0);
+            // no second level when it is 0 or the level is below the base.
+            let w = (lod.fraction * F8::splat(256.0)).trunc_to_int();
+            let blends = lod.minify & w.gt(I8::zero()) & lod.level.gt(I8::splat(-1)) & live;
+            (blends, w & I8::splat(0xff))
+        } else {
+            (I8::zero(), I8::zero())
+        };
+        let level1 = (level0 + I8::splat(1)).min(I8::splat(last));
+        let c0 = self.levels_lanes(level0, linear, s, t, live);
+        if !second.any() {
+            return to_float(c0);
         }
-        let mut c0 = [I8::zero(); 4];
-        let mut c1 = [I8::zero(); 4];
-        let mut weight = [0i32; 8];
-        let mut second_lanes = 0u32;
-        // Lanes by first level (and filter), then by second level.
-        let mut todo = bits;
-        while todo != 0 {
-            let first = plans[todo.trailing_zeros() as usize].expect("live lane");
-            let (linear, level0) = (first.linear, first.level0);
-            let mut same = 0u32;
-            for (l, q) in plans.iter().enumerate() {
-                if let Some(q) = *q
-                    && todo >> l & 1 != 0
-                    && (q.linear, q.level0) == (linear, level0)
-                {
-                    same |= 1 << l;
-                    if let Some((_, w)) = q.second {
-                        second_lanes |= 1 << l;
-                        weight[l] = w;
-                    }
-                }
-            }
-            let mask = I8::mask_of_bits(same);
-            let c = self.level_lanes(level0, linear, s, t, mask);
-            for k in 0..4 {
-                c0[k] = I8::select(mask, c[k], c0[k]);
-            }
-            todo &= !same;
-        }
-        let mut todo = second_lanes;
-        while todo != 0 {
-            let first = plans[todo.trailing_zeros() as usize].expect("live lane");
-            let (linear, level1) = (first.linear, first.second.map(|(level, _)| level));
-            let mut same = 0u32;
-            for (l, q) in plans.iter().enumerate() {
-                if let Some(q) = *q
-                    && todo >> l & 1 != 0
-                    && (q.linear, q.second.map(|(level, _)| level)) == (linear, level1)
-                {
-                    same |= 1 << l;
-                }
-            }
-            let mask = I8::mask_of_bits(same);
-            let level1 = level1.expect("a lane blending two levels");
-            let c = self.level_lanes(level1, linear, s, t, mask);
-            for k in 0..4 {
-                c1[k] = I8::select(mask, c[k], c1[k]);
-            }
-            todo &= !same;
-        }
-        let blended = I8::mask_of_bits(second_lanes);
-        let w = I8::from_array(weight);
-        let mut out = [F8::splat(0.0); 4];
+        let c1 = self.levels_lanes(level1, linear, s, t, second);
+        let mut c = c0;
         for k in 0..4 {
-            let c = I8::select(blended, lerp8_lanes(w, c0[k], c1[k]), c0[k]);
-            out[k] = c.to_f32() * inv_255;
+            c[k] = I8::select(second, lerp8_lanes(weight, c0[k], c1[k]), c0[k]);
+        }
+        to_float(c)
+    }
+
+    /// The texels of the lanes of `mask` at (s, t), each from its own level
+    /// and filter (`level`, `linear` a mask): one pass per distinct pair —
+    /// the lanes of a group nearly always share one.
+    #[inline(always)]
+    fn levels_lanes(&self, level: I8, linear: I8, s: F8, t: F8, mask: I8) -> [I8; 4] {
+        let (levels, linears) = (level.to_array(), linear.to_array());
+        let mut out = [I8::zero(); 4];
+        let mut todo = mask.bits();
+        while todo != 0 {
+            let l = todo.trailing_zeros() as usize;
+            let same = level.eq(I8::splat(levels[l])) & linear.eq(I8::splat(linears[l])) & I8::mask_of_bits(todo);
+            let c = self.level_lanes(levels[l] as usize, linears[l] != 0, s, t, same);
+            for k in 0..4 {
+                out[k] = I8::select(same, c[k], out[k]);
+            }
+            todo &= !same.bits();
         }
         out
     }
@@ -478,7 +480,7 @@ impl Sampler {
     #[inline(always)]
     fn level_lanes(&self, level: usize, linear: bool, s: F8, t: F8, mask: I8) -> [I8; 4] {
         let img = self.face_image(0, level);
-        let wrap = self.params().wrap;
+        let wrap = self.wrap;
         let (w, h) = (img.width, img.height);
         let width = I8::splat(w as i32);
         // Functions, not closures: closures here were outlined (without AVX2).

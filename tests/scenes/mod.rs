@@ -1704,6 +1704,7 @@ scenes! {
     fog_modes = (300, 160) => fog::fog_modes;
     texture_cube_map = (160, 160) => texture::cube_map;
     texture_cube_map_mipmapped = (160, 160) => texture::cube_map_mipmapped;
+    texture_cube_map_wraps = (160, 160) => texture::cube_map_wraps;
     texture_swizzle = (160, 120) => texture::texture_swizzle;
     texture_rectangle = (200, 140) => texture::texture_rectangle;
     texture_3d = (200, 200) => texture::texture_3d;

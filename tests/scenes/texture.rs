@@ -663,6 +663,47 @@ pub fn cube_map_mipmapped(gl: &mut dyn Gl) {
     }
 }
 
+/// A cube map left at its default wrap (`GL_REPEAT`) and under the others,
+/// linear, drawn face-on with directions reaching past each face's edges:
+/// llvmpipe samples every cube map as `CLAMP_TO_EDGE` in s and t whatever
+/// the object says (softpipe honours `GL_REPEAT`, blending across the face).
+pub fn cube_map_wraps(gl: &mut dyn Gl) {
+    gl.viewport(0, 0, 160, 160);
+    gl.clear(CLEAR);
+    let name = gl.gen_texture();
+    gl.bind_texture(GL_TEXTURE_CUBE_MAP, name);
+    for face in 0..6u32 {
+        let data = pattern(8, 8, face * 7 + 2);
+        let target = GL_TEXTURE_CUBE_MAP_POSITIVE_X + face;
+        gl.tex_image_2d(target, 0, GL_RGBA as i32, 8, 8, GL_RGBA, GL_UNSIGNED_BYTE, &data);
+    }
+    gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, &[GL_LINEAR as f32]);
+    gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_BORDER_COLOR, &[1.0, 0.0, 1.0, 1.0]);
+    gl.tex_env(GL_TEXTURE_ENV_MODE, &[GL_REPLACE as f32]);
+    gl.enable(Capability::Texture(2));
+    ortho_2d(gl, 160.0, 160.0);
+    // Five wraps across, two faces down (+Z, then −X); each quad's directions
+    // run across the whole face (to within 0.005 of its edges, clear of the
+    // ties between faces), so its outer half texel shows the wrap.
+    let wraps = [0, GL_CLAMP_TO_EDGE, GL_CLAMP, GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT];
+    for (k, wrap) in wraps.into_iter().enumerate() {
+        if wrap != 0 {
+            gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, &[wrap as f32]);
+            gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, &[wrap as f32]);
+        }
+        for face in 0..2 {
+            let (x0, y0, size) = (4.0 + 31.0 * k as f32, 10.0 + 70.0 * face as f32, 28.0);
+            gl.begin(PrimitiveMode::Quads);
+            for (u, v) in [(-0.995f32, -0.995f32), (0.995, -0.995), (0.995, 0.995), (-0.995, 0.995)] {
+                let direction = if face == 0 { [u, v, 1.0] } else { [-1.0, v, u] };
+                gl.tex_coord4(direction[0], direction[1], direction[2], 1.0);
+                gl.vertex2(x0 + (u + 1.0) / 2.0 * size, y0 + (v + 1.0) / 2.0 * size);
+            }
+            gl.end();
+        }
+    }
+}
+
 /// A 3D texture (GL 1.2): slices through an 8×8×4 volume at several r,
 /// nearest and linear, under each wrap mode of r; then a mipmapped 16×16×8
 /// volume on a perspective floor whose r runs with depth (trilinear).

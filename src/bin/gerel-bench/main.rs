@@ -53,10 +53,21 @@ impl Contexts {
     fn with(&mut self, scene: &scenes::Scene, f: &mut dyn FnMut(&mut dyn Gl)) {
         let (w, h) = scene.size;
         match self {
-            Contexts::Gerel(map) => f(map.entry(scene.name).or_insert_with(|| gerel::Context::new(w, h))),
+            Contexts::Gerel(map) => {
+                let fresh = !map.contains_key(scene.name);
+                let c = map.entry(scene.name).or_insert_with(|| gerel::Context::new(w, h));
+                if fresh {
+                    (scene.setup)(c);
+                }
+                f(c)
+            }
             Contexts::Mesa(map) => {
+                let fresh = !map.contains_key(scene.name);
                 let m = map.entry(scene.name).or_insert_with(|| OsMesa::new(w, h).expect("libOSMesa.so.8"));
                 m.make_current().expect("OSMesaMakeCurrent");
+                if fresh {
+                    (scene.setup)(&mut **m);
+                }
                 f(&mut **m)
             }
         }

@@ -13,6 +13,8 @@ pub struct Scene {
     pub name: &'static str,
     /// Framebuffer size.
     pub size: (usize, usize),
+    /// What a program's `init` does, once per context before its first frame.
+    pub setup: fn(&mut dyn Gl),
     /// One frame.
     pub draw: fn(&mut dyn Gl, (usize, usize)),
     /// The scene is the lecture's unit sphere under the lecture's light and
@@ -261,12 +263,219 @@ fn ladder<const N: usize>(gl: &mut dyn Gl, size: (usize, usize)) {
     gl.finish();
 }
 
+/// The fragment ladder: a corridor in perspective (floor and ceiling filling
+/// the window but for a strip at the horizon, the texture repeated 16 times
+/// deep), so nearly every pixel is shaded and a texture is magnified near the
+/// eye and minified far from it; each rung one fragment feature on the same
+/// corridor (smooth colours, depth test): a filter, two units, `GL_COMBINE`,
+/// a cube map, a 3-D texture, and four blended or stencilled layers over it.
+/// The textures are made once per context ([`fragment_setup`]), as programs
+/// make them in `init`.
+pub const FRAGMENT_LADDER: &[&str] = &[
+    "frag_0_nearest",
+    "frag_1_linear",
+    "frag_2_trilinear",
+    "frag_3_two_units",
+    "frag_4_combine",
+    "frag_5_cube_map",
+    "frag_6_3d",
+    "frag_7_blend",
+    "frag_8_stencil",
+];
+
+/// Texture names of the fragment ladder.
+const CHECKER: u32 = 1;
+const LIGHT_MAP: u32 = 2;
+const CUBE: u32 = 3;
+const VOLUME: u32 = 4;
+
+/// A `size`² RGBA image and its mipmap chain (2×2 box filter), from `texel(i, j)`.
+fn mip_chain(size: usize, texel: impl Fn(usize, usize) -> [u8; 4]) -> Vec<(usize, Vec<u8>)> {
+    let mut level: Vec<[u8; 4]> = (0..size * size).map(|k| texel(k % size, k / size)).collect();
+    let mut chain = vec![(size, level.concat())];
+    let mut n = size;
+    while n > 1 {
+        let half = n / 2;
+        level = (0..half * half)
+            .map(|k| {
+                let (i, j) = (2 * (k % half), 2 * (k / half));
+                let quad = [level[j * n + i], level[j * n + i + 1], level[(j + 1) * n + i], level[(j + 1) * n + i + 1]];
+                std::array::from_fn(|c| (quad.iter().map(|t| t[c] as u32).sum::<u32>() / 4) as u8)
+            })
+            .collect();
+        n = half;
+        chain.push((n, level.concat()));
+    }
+    chain
+}
+
+/// The fragment ladder's textures, made once per context: a 64² checker with coloured cells and a
+/// 32² light map (both mipmapped), a 32² cube map with a colour per face,
+/// and a 16³ volume; the filters rung `RUNG` samples them with.
+fn fragment_setup<const RUNG: usize>(gl: &mut dyn Gl) {
+    let checker = mip_chain(64, |i, j| {
+        let dark = (i / 8 + j / 8) % 2 == 0;
+        if dark { [40, (i * 4) as u8, 90, 255] } else { [230, 200, (j * 4) as u8, 255] }
+    });
+    let light = mip_chain(32, |i, j| {
+        let (x, y) = (i as f32 / 31.0 - 0.5, j as f32 / 31.0 - 0.5);
+        let v = (255.0 * (1.0 - 2.0 * (x * x + y * y)).clamp(0.2, 1.0)) as u8;
+        [v, v, (v as u32 * 3 / 4) as u8, 255]
+    });
+    for (name, chain) in [(CHECKER, &checker), (LIGHT_MAP, &light)] {
+        gl.bind_texture(GL_TEXTURE_2D, name);
+        for (level, (n, data)) in chain.iter().enumerate() {
+            let n = *n as i32;
+            gl.tex_image_2d(GL_TEXTURE_2D, level as i32, GL_RGBA as i32, n, n, GL_RGBA, GL_UNSIGNED_BYTE, data);
+        }
+    }
+    gl.bind_texture(GL_TEXTURE_CUBE_MAP, CUBE);
+    for face in 0..6u32 {
+        let data: Vec<u8> = (0..32 * 32)
+            .flat_map(|k| {
+                let stripe = ((k % 32) / 4 + (k / 32) / 4) % 2 == 0;
+                let base = [60 + 30 * face, 220 - 25 * face, 40 * face].map(|v| v as u8);
+                if stripe { base } else { base.map(|v| v / 2 + 100) }.into_iter().chain([255])
+            })
+            .collect();
+        gl.tex_image_2d(
+            GL_TEXTURE_CUBE_MAP_POSITIVE_X + face,
+            0,
+            GL_RGBA as i32,
+            32,
+            32,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            &data,
+        );
+    }
+    gl.tex_parameter(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, &[GL_LINEAR as f32]);
+    gl.bind_texture(GL_TEXTURE_3D, VOLUME);
+    let volume: Vec<u8> = (0..16 * 16 * 16)
+        .flat_map(|k: u32| [(k % 16 * 16) as u8, (k / 16 % 16 * 16) as u8, (k / 256 * 16) as u8, 255])
+        .collect();
+    gl.tex_image_3d(0, GL_RGBA as i32, [16, 16, 16], GL_RGBA, GL_UNSIGNED_BYTE, &volume);
+    gl.tex_parameter(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, &[GL_LINEAR as f32]);
+    let (min, mag) = match RUNG {
+        0 => (GL_NEAREST, GL_NEAREST),
+        1 | 4 => (GL_LINEAR, GL_LINEAR),
+        _ => (GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR),
+    };
+    gl.bind_texture(GL_TEXTURE_2D, CHECKER);
+    gl.tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &[min as f32]);
+    gl.tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, &[mag as f32]);
+    gl.bind_texture(GL_TEXTURE_2D, LIGHT_MAP);
+    gl.tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &[GL_LINEAR as f32]);
+}
+
+/// Rung `RUNG` of [`FRAGMENT_LADDER`].
+fn fragment<const RUNG: usize>(gl: &mut dyn Gl, (w, h): (usize, usize)) {
+    let aspect = w as f64 / h as f64;
+    gl.viewport(0, 0, w as i32, h as i32);
+    gl.matrix_mode(MatrixMode::Projection);
+    gl.load_identity();
+    gl.frustum(-aspect, aspect, -1.0, 1.0, 1.0, 60.0);
+    gl.matrix_mode(MatrixMode::Modelview);
+    gl.load_identity();
+    gl.clear_color(0.1, 0.1, 0.15, 1.0);
+    gl.shade_model(ShadeModel::Smooth);
+    gl.enable(Capability::DepthTest);
+    match RUNG {
+        0..=4 => {
+            gl.bind_texture(GL_TEXTURE_2D, CHECKER);
+            gl.enable(Capability::Texture(0));
+        }
+        5 => {
+            gl.bind_texture(GL_TEXTURE_CUBE_MAP, CUBE);
+            gl.enable(Capability::Texture(2));
+        }
+        6 => {
+            gl.bind_texture(GL_TEXTURE_3D, VOLUME);
+            gl.enable(Capability::Texture(3));
+        }
+        _ => {}
+    }
+    if RUNG == 3 {
+        gl.active_texture(GL_TEXTURE1);
+        gl.bind_texture(GL_TEXTURE_2D, LIGHT_MAP);
+        gl.enable(Capability::Texture(0));
+        gl.active_texture(GL_TEXTURE0);
+    }
+    if RUNG == 4 {
+        // The texture faded into the primary colour by the constant's alpha.
+        gl.tex_env(GL_TEXTURE_ENV_MODE, &[GL_COMBINE as f32]);
+        gl.tex_env(GL_COMBINE_RGB, &[GL_INTERPOLATE as f32]);
+        gl.tex_env(GL_SOURCE0_RGB, &[GL_TEXTURE as f32]);
+        gl.tex_env(GL_SOURCE1_RGB, &[GL_PRIMARY_COLOR as f32]);
+        gl.tex_env(GL_SOURCE2_RGB, &[GL_CONSTANT as f32]);
+        gl.tex_env(GL_OPERAND2_RGB, &[GL_SRC_ALPHA as f32]);
+        gl.tex_env(GL_COMBINE_ALPHA, &[GL_MODULATE as f32]);
+        gl.tex_env(GL_TEXTURE_ENV_COLOR, &[0.2, 0.4, 0.6, 0.7]);
+    }
+    if RUNG == 8 {
+        // The corridor marks the stencil; each layer passes where it is at
+        // least 1 and counts itself there.
+        gl.enable(Capability::StencilTest);
+        gl.stencil_func(CompareFunc::Always, 1, 0xff);
+        gl.stencil_op(StencilAction::Keep, StencilAction::Keep, StencilAction::Replace);
+    }
+    gl.clear(CLEAR | GL_STENCIL_BUFFER_BIT);
+    corridor(gl, RUNG == 5);
+    if RUNG >= 7 {
+        if RUNG == 7 {
+            gl.enable(Capability::Blend);
+            gl.blend_func(BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha);
+        } else {
+            gl.stencil_func(CompareFunc::Lequal, 1, 0xff);
+            gl.stencil_op(StencilAction::Keep, StencilAction::Keep, StencilAction::Incr);
+        }
+        // Four layers just past the near plane, each covering the window.
+        for i in 0..4 {
+            let z = -1.1 - 0.1 * i as f32;
+            let (ex, ey) = (1.5 * aspect as f32, 1.5);
+            gl.begin(PrimitiveMode::Quads);
+            gl.color4(0.9 - 0.2 * i as f32, 0.3 + 0.15 * i as f32, 0.5, 0.3);
+            gl.vertex3(-ex, -ey, z);
+            gl.vertex3(ex, -ey, z);
+            gl.color4(0.2, 0.8, 0.3 + 0.1 * i as f32, 0.3);
+            gl.vertex3(ex, ey, z);
+            gl.vertex3(-ex, ey, z);
+            gl.end();
+        }
+    }
+    gl.finish();
+}
+
+/// The corridor: a floor (y = −1) and a ceiling (y = 1), x in ±8, z from −1
+/// to −40, with smooth colours; on unit 0 the texture coordinates (s, t)
+/// repeat 4 × 16 with r from 0 to 1 deep into a volume — or, for a cube
+/// map (`directions`), are (x, y, z) — and on unit 1 repeat 1 × 4.
+fn corridor(gl: &mut dyn Gl, directions: bool) {
+    gl.begin(PrimitiveMode::Quads);
+    for y in [-1.0f32, 1.0] {
+        for (k, (x, z)) in [(-8.0f32, -1.0f32), (8.0, -1.0), (8.0, -40.0), (-8.0, -40.0)].into_iter().enumerate() {
+            let (s, t) = ((x + 8.0) / 4.0, (-1.0 - z) / 39.0 * 16.0);
+            let shade = if k < 2 { 1.0 } else { 0.4 };
+            gl.color4(shade, 0.9 * shade + 0.1 * (y + 1.0), 0.8, 0.6);
+            gl.multi_tex_coord(GL_TEXTURE1, [s / 4.0, t / 4.0, 0.0, 1.0]);
+            if directions {
+                gl.tex_coord4(x, y, z, 1.0);
+            } else {
+                gl.tex_coord4(s, t, (-1.0 - z) / 39.0, 1.0);
+            }
+            gl.vertex3(x, y, z);
+        }
+    }
+    gl.end();
+}
+
 /// The tessellations of the sweep (slices × stacks), coarse to fine.
 pub const SWEEP: &[&str] = &["sweep_8x6", "sweep_16x12", "sweep_32x24", "sweep_64x48", "sweep_128x96", "sweep_256x192"];
 
 /// Every scene, in the table's order.
 pub fn all() -> Vec<Scene> {
-    let scene = |name, size, draw, ideal_sphere| Scene { name, size, draw, ideal_sphere };
+    let scene = |name, size, draw, ideal_sphere| Scene { name, size, setup: |_| {}, draw, ideal_sphere };
+    let fragment_rung = |name, setup, draw| Scene { name, size: (500, 500), setup, draw, ideal_sphere: false };
     vec![
         scene("empty", (500, 500), empty, false),
         scene("lecture_sphere", (500, 500), lit_sphere::<20, 16>, true),
@@ -300,6 +509,15 @@ pub fn all() -> Vec<Scene> {
         scene(LADDER[14], (500, 500), ladder::<14>, false),
         scene(LADDER[15], (500, 500), ladder::<15>, false),
         scene(LADDER[16], (500, 500), ladder::<16>, false),
+        fragment_rung(FRAGMENT_LADDER[0], fragment_setup::<0>, fragment::<0>),
+        fragment_rung(FRAGMENT_LADDER[1], fragment_setup::<1>, fragment::<1>),
+        fragment_rung(FRAGMENT_LADDER[2], fragment_setup::<2>, fragment::<2>),
+        fragment_rung(FRAGMENT_LADDER[3], fragment_setup::<3>, fragment::<3>),
+        fragment_rung(FRAGMENT_LADDER[4], fragment_setup::<4>, fragment::<4>),
+        fragment_rung(FRAGMENT_LADDER[5], fragment_setup::<5>, fragment::<5>),
+        fragment_rung(FRAGMENT_LADDER[6], fragment_setup::<6>, fragment::<6>),
+        fragment_rung(FRAGMENT_LADDER[7], fragment_setup::<7>, fragment::<7>),
+        fragment_rung(FRAGMENT_LADDER[8], fragment_setup::<8>, fragment::<8>),
     ]
 }
 
