@@ -235,12 +235,12 @@ impl<'a> FragmentPlanes<'a> {
         let live = g.live.bits();
         let wants_lod = self.needs_lod && sampler.needs_lod();
         if sampler.samples_in_lanes() {
-            // A 2D texture: the levels of detail stay in lanes.
+            // Not a cube map: the levels of detail stay in lanes.
             if wants_lod {
                 let lod = self.quad_lod_lanes(k, sampler, g);
-                return sampler.sample_lanes(str[0], str[1], Some(&lod), g.live);
+                return sampler.sample_lanes(str, Some(&lod), g.live);
             }
-            return sampler.sample_lanes(str[0], str[1], None, g.live);
+            return sampler.sample_lanes(str, None, g.live);
         }
         let coords = lane_coords(&str);
         let mut lods = [None; N];

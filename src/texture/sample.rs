@@ -390,18 +390,19 @@ impl SamplePlan {
 
 #[cfg(target_arch = "x86_64")]
 impl Sampler {
-    /// Whether [`Sampler::sample_lanes`] takes this texture: 8-bit 2D
-    /// images in the fixed-point path, no swizzle.
+    /// Whether [`Sampler::sample_lanes`] takes this texture: 8-bit 1D, 2D,
+    /// 3D or rectangle images in the fixed-point path (not cube maps, whose
+    /// levels of detail come per pixel), no swizzle.
     pub fn samples_in_lanes(&self) -> bool {
-        self.fixed_point && self.target == Target::Texture2D && self.swizzle.is_none()
+        self.fixed_point && self.target != Target::CubeMap && self.swizzle.is_none()
     }
 
-    /// [`Sampler::sample`] of eight fragments at (s, t) with their levels
+    /// [`Sampler::sample`] of eight fragments at (s, t, r) with their levels
     /// of detail, for a texture [`Sampler::samples_in_lanes`] takes: the
     /// coordinates, weights and lerps in lanes, the texels gathered; lanes
     /// grouped by level (the lanes of a group nearly always share one).
     #[inline(always)]
-    pub fn sample_lanes(&self, s: F8, t: F8, lod: Option<&LodLanes>, live: I8) -> [F8; 4] {
+    pub fn sample_lanes(&self, str: [F8; 3], lod: Option<&LodLanes>, live: I8) -> [F8; 4] {
         // Functions, not closures: closures here were outlined (without AVX2).
         #[inline(always)]
         fn to_float(c: [I8; 4]) -> [F8; 4] {
@@ -416,7 +417,7 @@ impl Sampler {
         if !self.needs_lod() {
             // One filter and the base level for every lane (no mipmaps, the
             // same filter both ways).
-            return to_float(self.level_lanes(self.first_level, p.min_filter.image_linear(), s, t, live));
+            return to_float(self.level_lanes(self.first_level, p.min_filter.image_linear(), str, live));
         }
         // Each lane's plan, as `plan` decides it: the filter (min when
         // minified), the first level, and the second with its weight.
@@ -443,11 +444,11 @@ impl Sampler {
             (I8::zero(), I8::zero())
         };
         let level1 = (level0 + I8::splat(1)).min(I8::splat(last));
-        let c0 = self.levels_lanes(level0, linear, s, t, live);
+        let c0 = self.levels_lanes(level0, linear, str, live);
         if !second.any() {
             return to_float(c0);
         }
-        let c1 = self.levels_lanes(level1, linear, s, t, second);
+        let c1 = self.levels_lanes(level1, linear, str, second);
         let mut c = c0;
         for k in 0..4 {
             c[k] = I8::select(second, lerp8_lanes(weight, c0[k], c1[k]), c0[k]);
@@ -459,14 +460,14 @@ impl Sampler {
     /// and filter (`level`, `linear` a mask): one pass per distinct pair —
     /// the lanes of a group nearly always share one.
     #[inline(always)]
-    fn levels_lanes(&self, level: I8, linear: I8, s: F8, t: F8, mask: I8) -> [I8; 4] {
+    fn levels_lanes(&self, level: I8, linear: I8, str: [F8; 3], mask: I8) -> [I8; 4] {
         let (levels, linears) = (level.to_array(), linear.to_array());
         let mut out = [I8::zero(); 4];
         let mut todo = mask.bits();
         while todo != 0 {
             let l = todo.trailing_zeros() as usize;
             let same = level.eq(I8::splat(levels[l])) & linear.eq(I8::splat(linears[l])) & I8::mask_of_bits(todo);
-            let c = self.level_lanes(levels[l] as usize, linears[l] != 0, s, t, same);
+            let c = self.level_lanes(levels[l] as usize, linears[l] != 0, str, same);
             for k in 0..4 {
                 out[k] = I8::select(same, c[k], out[k]);
             }
@@ -475,37 +476,63 @@ impl Sampler {
         out
     }
 
-    /// One level's texels at (s, t) for the lanes of `mask`, fixed point
-    /// (REPEAT / CLAMP_TO_EDGE), each channel's 8-bit values in lanes.
+    /// One level's texels at (s, t, r) for the lanes of `mask`, fixed point
+    /// (REPEAT / CLAMP_TO_EDGE), each channel's 8-bit values in lanes: the
+    /// operations of `sample_level_fixed` for a 1D, 2D or 3D image.
     #[inline(always)]
-    fn level_lanes(&self, level: usize, linear: bool, s: F8, t: F8, mask: I8) -> [I8; 4] {
+    fn level_lanes(&self, level: usize, linear: bool, [s, t, r]: [F8; 3], mask: I8) -> [I8; 4] {
         let img = self.face_image(0, level);
-        let wrap = self.wrap;
-        let (w, h) = (img.width, img.height);
-        let width = I8::splat(w as i32);
+        let (wrap, u) = (self.wrap, self.unnormalized);
+        let dims = self.target.dims();
+        let (w, h, d) = (img.width, img.height, img.slices);
+        let (width, height) = (I8::splat(w as i32), I8::splat(h as i32));
         // Functions, not closures: closures here were outlined (without AVX2).
+        // `row` counts rows from the image's start (slice · height + j).
         #[inline(always)]
-        fn texel(img: &Image, width: I8, i: I8, j: I8, mask: I8) -> [I8; 4] {
-            let v = I8::gather(&img.texels, j.mul_lo(width) + i, mask);
+        fn texel(img: &Image, width: I8, row: I8, i: I8, mask: I8) -> [I8; 4] {
+            let v = I8::gather(&img.texels, row.mul_lo(width) + i, mask);
             let byte = I8::splat(0xff);
             [v & byte, v.shr::<8>() & byte, v.shr::<16>() & byte, v.shr::<24>()]
         }
+        #[inline(always)]
+        fn lerp(w: I8, a: [I8; 4], b: [I8; 4]) -> [I8; 4] {
+            [
+                lerp8_lanes(w, a[0], b[0]),
+                lerp8_lanes(w, a[1], b[1]),
+                lerp8_lanes(w, a[2], b[2]),
+                lerp8_lanes(w, a[3], b[3]),
+            ]
+        }
+        #[inline(always)]
+        fn bilinear(img: &Image, width: I8, [i0, i1, ws]: [I8; 3], [row0, row1]: [I8; 2], wt: I8, mask: I8) -> [I8; 4] {
+            let top = lerp(ws, texel(img, width, row0, i0, mask), texel(img, width, row0, i1, mask));
+            let bottom = lerp(ws, texel(img, width, row1, i0, mask), texel(img, width, row1, i1, mask));
+            lerp(wt, top, bottom)
+        }
+        let zero = I8::zero();
         if !linear {
-            let i = nearest_fixed_lanes(s, w, wrap[0], self.unnormalized);
-            let j = nearest_fixed_lanes(t, h, wrap[1], self.unnormalized);
-            return texel(img, width, i, j, mask);
+            let i = nearest_fixed_lanes(s, w, wrap[0], u);
+            let row = match dims {
+                1 => zero,
+                2 => nearest_fixed_lanes(t, h, wrap[1], u),
+                _ => nearest_fixed_lanes(r, d, wrap[2], u).mul_lo(height) + nearest_fixed_lanes(t, h, wrap[1], u),
+            };
+            return texel(img, width, row, i, mask);
         }
-        let (i0, i1, ws) = linear_fixed_lanes(s, w, wrap[0], self.unnormalized);
-        let (j0, j1, wt) = linear_fixed_lanes(t, h, wrap[1], self.unnormalized);
-        let (v00, v01) = (texel(img, width, i0, j0, mask), texel(img, width, i1, j0, mask));
-        let (v10, v11) = (texel(img, width, i0, j1, mask), texel(img, width, i1, j1, mask));
-        let mut out = [I8::zero(); 4];
-        for k in 0..4 {
-            let top = lerp8_lanes(ws, v00[k], v01[k]);
-            let bottom = lerp8_lanes(ws, v10[k], v11[k]);
-            out[k] = lerp8_lanes(wt, top, bottom);
+        let (i0, i1, ws) = linear_fixed_lanes(s, w, wrap[0], u);
+        if dims == 1 {
+            return lerp(ws, texel(img, width, zero, i0, mask), texel(img, width, zero, i1, mask));
         }
-        out
+        let (j0, j1, wt) = linear_fixed_lanes(t, h, wrap[1], u);
+        if dims == 2 {
+            return bilinear(img, width, [i0, i1, ws], [j0, j1], wt, mask);
+        }
+        // lp_build_lerp_3d: between the two slices' bilinear results.
+        let (k0, k1, wr) = linear_fixed_lanes(r, d, wrap[2], u);
+        let (first, second) = (k0.mul_lo(height), k1.mul_lo(height));
+        let a = bilinear(img, width, [i0, i1, ws], [first + j0, first + j1], wt, mask);
+        let b = bilinear(img, width, [i0, i1, ws], [second + j0, second + j1], wt, mask);
+        lerp(wr, a, b)
     }
 }
 

@@ -324,20 +324,35 @@ mod tests {
         }
     }
 
-    /// A complete 2D texture of random size, texels, filters and wraps (the
-    /// 8-bit path in lanes for REPEAT / CLAMP_TO_EDGE, the one-at-a-time
-    /// float path for the others), a full mipmap chain.
+    /// A complete 1D, 2D, 3D or rectangle texture of random size, texels,
+    /// filters and wraps (the 8-bit path in lanes for REPEAT /
+    /// CLAMP_TO_EDGE, the one-at-a-time float path for the others), with a
+    /// full mipmap chain but for rectangles.
     fn random_sampler(r: &mut Rng) -> Sampler {
-        let (w, h) = (1usize << r.below(6), 1usize << r.below(6));
-        let mut texture = TextureObject { target: Some(TextureTarget::Texture2D), ..Default::default() };
-        let (mut lw, mut lh) = (w, h);
+        let target = r.pick(&[
+            TextureTarget::Texture1D,
+            TextureTarget::Texture2D,
+            TextureTarget::Texture2D,
+            TextureTarget::Texture3D,
+            TextureTarget::Rectangle,
+        ]);
+        let dims = target.dims();
+        let mut size = [1usize << r.below(6), 1, 1];
+        if dims >= 2 {
+            size[1] = 1 << r.below(6);
+        }
+        if dims == 3 {
+            size[2] = 1 << r.below(4);
+        }
+        let mut texture = TextureObject { target: Some(target), params: target.initial_params(), ..Default::default() };
         for level in 0.. {
-            let texels = (0..lw * lh).map(|_| [0, 8, 16, 24].map(|b| (r.next() >> b) as u8)).collect();
+            let [w, h, d] = size;
+            let texels = (0..w * h * d).map(|_| [0, 8, 16, 24].map(|b| (r.next() >> b) as u8)).collect();
             let base = BaseFormat::Rgba;
             let image = Image {
-                width: lw,
-                height: lh,
-                slices: 1,
+                width: w,
+                height: h,
+                slices: d,
                 internal_format: 0x1908,
                 base,
                 border: 0,
@@ -345,18 +360,20 @@ mod tests {
                 depth: vec![],
             };
             texture.set_level(level, image);
-            if lw == 1 && lh == 1 {
+            if size == [1, 1, 1] || target == TextureTarget::Rectangle {
                 break;
             }
-            (lw, lh) = ((lw / 2).max(1), (lh / 2).max(1));
+            size = size.map(|n| (n / 2).max(1));
         }
-        texture.params.min_filter = r.pick(&FILTERS);
+        let rectangle = target == TextureTarget::Rectangle;
+        texture.params.min_filter = r.pick(if rectangle { &FILTERS[..2] } else { &FILTERS });
         texture.params.mag_filter = r.pick(&FILTERS[..2]);
-        texture.params.wrap = [r.pick(&WRAPS), r.pick(&WRAPS), Wrap::Repeat];
+        let wraps = if rectangle { &WRAPS[1..4] } else { &WRAPS };
+        texture.params.wrap = [r.pick(wraps), r.pick(wraps), r.pick(wraps)];
         texture.params.border_color = [r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0)];
         texture.params.lod_bias = if r.coin() { 0.0 } else { r.range(-1.5, 1.5) };
-        let levels = texture.complete_levels(TextureTarget::Texture2D).expect("a full chain");
-        Sampler::new(Arc::new(texture), TextureTarget::Texture2D, levels, 0.0)
+        let levels = texture.complete_levels(target).expect("a full chain");
+        Sampler::new(Arc::new(texture), target, levels, 0.0)
     }
 
     /// One or two texture units, each with a random environment.
