@@ -234,28 +234,28 @@ impl<'a> FragmentPlanes<'a> {
     fn sample_lanes<const FUSED: bool>(&self, k: usize, sampler: &Sampler, str: [F8; 3], g: &Group) -> [F8; 4] {
         let live = g.live.bits();
         let wants_lod = self.needs_lod && sampler.needs_lod();
-        if sampler.samples_in_lanes() {
-            // Not a cube map: the levels of detail stay in lanes.
-            if wants_lod {
-                let lod = self.quad_lod_lanes(k, sampler, g);
-                return sampler.sample_lanes(str, Some(&lod), g.live);
+        let cube = sampler.target == crate::texture::Target::CubeMap;
+        let mut lods = [None; N];
+        if wants_lod && cube {
+            // A level per pixel, from derivatives on its own face.
+            let coords = lane_coords(&str);
+            for (l, lod) in lods.iter_mut().enumerate() {
+                if live >> l & 1 != 0 {
+                    *lod = Some(self.lod::<FUSED>(k, sampler, g.px + l as i64, g.py, coords[l]));
+                }
             }
-            return sampler.sample_lanes(str, None, g.live);
+        }
+        if sampler.samples_in_lanes() {
+            if !wants_lod {
+                return sampler.sample_lanes(str, None, g.live);
+            }
+            let lod = if cube { LodLanes::of(&lods) } else { self.quad_lod_lanes(k, sampler, g) };
+            return sampler.sample_lanes(str, Some(&lod), g.live);
+        }
+        if wants_lod && !cube {
+            lods = self.quad_lod_lanes(k, sampler, g).lods(live);
         }
         let coords = lane_coords(&str);
-        let mut lods = [None; N];
-        if wants_lod {
-            if sampler.target == crate::texture::Target::CubeMap {
-                // A level per pixel, from derivatives on its own face.
-                for (l, lod) in lods.iter_mut().enumerate() {
-                    if live >> l & 1 != 0 {
-                        *lod = Some(self.lod::<FUSED>(k, sampler, g.px + l as i64, g.py, coords[l]));
-                    }
-                }
-            } else {
-                lods = self.quad_lod_lanes(k, sampler, g).lods(live);
-            }
-        }
         let mut rgba = [[0.0f32; N]; 4];
         for l in 0..N {
             if live >> l & 1 != 0 {

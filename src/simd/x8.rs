@@ -102,6 +102,11 @@ impl F8 {
     pub fn gt(self, o: F8) -> I8 {
         I8(unsafe { _mm256_castps_si256(_mm256_cmp_ps::<_CMP_GT_OQ>(self.0, o.0)) })
     }
+    /// `self >= o` per lane (false for NaN).
+    #[inline(always)]
+    pub fn ge(self, o: F8) -> I8 {
+        I8(unsafe { _mm256_castps_si256(_mm256_cmp_ps::<_CMP_GE_OQ>(self.0, o.0)) })
+    }
     /// `self.is_nan()` per lane.
     #[inline(always)]
     pub fn is_nan(self) -> I8 {

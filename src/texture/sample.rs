@@ -390,11 +390,10 @@ impl SamplePlan {
 
 #[cfg(target_arch = "x86_64")]
 impl Sampler {
-    /// Whether [`Sampler::sample_lanes`] takes this texture: 8-bit 1D, 2D,
-    /// 3D or rectangle images in the fixed-point path (not cube maps, whose
-    /// levels of detail come per pixel), no swizzle.
+    /// Whether [`Sampler::sample_lanes`] takes this texture: 8-bit images
+    /// in the fixed-point path, no swizzle.
     pub fn samples_in_lanes(&self) -> bool {
-        self.fixed_point && self.target != Target::CubeMap && self.swizzle.is_none()
+        self.fixed_point && self.swizzle.is_none()
     }
 
     /// [`Sampler::sample`] of eight fragments at (s, t, r) with their levels
@@ -414,10 +413,22 @@ impl Sampler {
             I8::splat(if on { -1 } else { 0 })
         }
         let p = *self.params();
-        if !self.needs_lod() {
+        let cube = self.target == Target::CubeMap;
+        if !self.needs_lod() && !cube {
             // One filter and the base level for every lane (no mipmaps, the
             // same filter both ways).
-            return to_float(self.level_lanes(self.first_level, p.min_filter.image_linear(), str, live));
+            return to_float(self.level_lanes(0, self.first_level, p.min_filter.image_linear(), str, live));
+        }
+        let (face, str) = if cube {
+            let (face, sc, tc) = cube_lookup_lanes(str[0], str[1], str[2]);
+            (Some(face), [sc, tc, str[2]])
+        } else {
+            (None, str)
+        };
+        if !self.needs_lod() {
+            // A cube map: the base level of each lane's face.
+            let linear = if p.min_filter.image_linear() { I8::splat(-1) } else { I8::zero() };
+            return to_float(self.levels_lanes(face, I8::splat(self.first_level as i32), linear, str, live));
         }
         // Each lane's plan, as `plan` decides it: the filter (min when
         // minified), the first level, and the second with its weight.
@@ -444,11 +455,11 @@ impl Sampler {
             (I8::zero(), I8::zero())
         };
         let level1 = (level0 + I8::splat(1)).min(I8::splat(last));
-        let c0 = self.levels_lanes(level0, linear, str, live);
+        let c0 = self.levels_lanes(face, level0, linear, str, live);
         if !second.any() {
             return to_float(c0);
         }
-        let c1 = self.levels_lanes(level1, linear, str, second);
+        let c1 = self.levels_lanes(face, level1, linear, str, second);
         let mut c = c0;
         for k in 0..4 {
             c[k] = I8::select(second, lerp8_lanes(weight, c0[k], c1[k]), c0[k]);
@@ -456,18 +467,25 @@ impl Sampler {
         to_float(c)
     }
 
-    /// The texels of the lanes of `mask` at (s, t), each from its own level
-    /// and filter (`level`, `linear` a mask): one pass per distinct pair —
-    /// the lanes of a group nearly always share one.
+    /// The texels of the lanes of `mask` at (s, t, r), each from its own
+    /// face (cube maps), level and filter (`linear` a mask): one pass per
+    /// distinct triple — the lanes of a group nearly always share one.
     #[inline(always)]
-    fn levels_lanes(&self, level: I8, linear: I8, str: [F8; 3], mask: I8) -> [I8; 4] {
+    fn levels_lanes(&self, face: Option<I8>, level: I8, linear: I8, str: [F8; 3], mask: I8) -> [I8; 4] {
+        let faces = match face {
+            Some(face) => face.to_array(),
+            None => [0; 8],
+        };
         let (levels, linears) = (level.to_array(), linear.to_array());
         let mut out = [I8::zero(); 4];
         let mut todo = mask.bits();
         while todo != 0 {
             let l = todo.trailing_zeros() as usize;
-            let same = level.eq(I8::splat(levels[l])) & linear.eq(I8::splat(linears[l])) & I8::mask_of_bits(todo);
-            let c = self.level_lanes(levels[l] as usize, linears[l] != 0, str, same);
+            let mut same = level.eq(I8::splat(levels[l])) & linear.eq(I8::splat(linears[l])) & I8::mask_of_bits(todo);
+            if let Some(face) = face {
+                same = same & face.eq(I8::splat(faces[l]));
+            }
+            let c = self.level_lanes(faces[l] as usize, levels[l] as usize, linears[l] != 0, str, same);
             for k in 0..4 {
                 out[k] = I8::select(same, c[k], out[k]);
             }
@@ -480,8 +498,8 @@ impl Sampler {
     /// (REPEAT / CLAMP_TO_EDGE), each channel's 8-bit values in lanes: the
     /// operations of `sample_level_fixed` for a 1D, 2D or 3D image.
     #[inline(always)]
-    fn level_lanes(&self, level: usize, linear: bool, [s, t, r]: [F8; 3], mask: I8) -> [I8; 4] {
-        let img = self.face_image(0, level);
+    fn level_lanes(&self, face: usize, level: usize, linear: bool, [s, t, r]: [F8; 3], mask: I8) -> [I8; 4] {
+        let img = self.face_image(face, level);
         let (wrap, u) = (self.wrap, self.unnormalized);
         let dims = self.target.dims();
         let (w, h, d) = (img.width, img.height, img.slices);
@@ -550,6 +568,18 @@ pub struct LodLanes {
 
 #[cfg(target_arch = "x86_64")]
 impl LodLanes {
+    /// The lanes of eight [`Lod`]s (a lane without one: magnified, level 0).
+    #[inline(always)]
+    pub fn of(lods: &[Option<Lod>; 8]) -> LodLanes {
+        let (mut minify, mut level, mut fraction) = ([0; 8], [0; 8], [0.0; 8]);
+        for (l, lod) in lods.iter().enumerate() {
+            if let Some(lod) = lod {
+                (minify[l], level[l], fraction[l]) = (-(lod.minify as i32), lod.level, lod.fraction);
+            }
+        }
+        LodLanes { minify: I8::from_array(minify), level: I8::from_array(level), fraction: F8::from_array(fraction) }
+    }
+
     /// Each live lane's [`Lod`] (`live`: one bit per lane).
     #[inline(always)]
     pub fn lods(&self, live: u32) -> [Option<Lod>; 8] {
@@ -652,6 +682,36 @@ fn fast_log2_lanes(x: F8) -> F8 {
     let exponent = (bits.shr::<23>() & I8::splat(0xff)) - I8::splat(128);
     let mantissa = F8::from_bits((bits & I8::splat(0x007f_ffff)) | I8::splat(0x3f80_0000));
     exponent.to_f32() + mantissa
+}
+
+/// [`Sampler::cube_lookup`] of eight directions: each lane's face and face
+/// coordinates, the same operations lane by lane (`f32::max` keeps the
+/// operand that is not NaN, which `maxps` does only for its first).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn cube_lookup_lanes(s: F8, t: F8, r: F8) -> (I8, F8, F8) {
+    #[inline(always)]
+    fn flip(v: F8, sign: I8) -> F8 {
+        F8::from_bits(v.to_bits() ^ sign)
+    }
+    let sign_bit = I8::splat(i32::MIN);
+    let (abs_s, abs_t, abs_r) = (s.abs(), t.abs(), r.abs());
+    let larger_st = F8::select(abs_t.is_nan(), abs_s, abs_s.max(abs_t));
+    let on_r = abs_r.ge(larger_st);
+    let on_s = abs_s.gt(abs_t).and_not(on_r);
+    let major = F8::select(on_r, r, F8::select(on_s, s, t));
+    let sign = major.to_bits() & sign_bit;
+    // (major, minor s, minor t) per axis: x (s, ±−r, −t), y (t, s, ±r), z (r, ±s, −t).
+    let minus_t = flip(t, sign_bit);
+    let sc = F8::select(on_r, flip(s, sign), F8::select(on_s, flip(flip(r, sign_bit), sign), s));
+    let tc = F8::select(on_r, minus_t, F8::select(on_s, minus_t, flip(r, sign)));
+    let abs_ma = major.abs();
+    let zero = F8::splat(0.0);
+    let ima = F8::select(abs_ma.gt(zero), F8::splat(0.5) / abs_ma, zero);
+    let half = F8::splat(0.5);
+    let axis = I8::select(on_r, I8::splat(2), I8::select(on_s, I8::zero(), I8::splat(1)));
+    let face = axis.shl::<1>() | major.to_bits().shr::<31>();
+    (face, sc * ima + half, tc * ima + half)
 }
 
 /// [`lerp8`] on lanes: `a + ((w·(b − a) + 128) >> 8)`.

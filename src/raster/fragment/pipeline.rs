@@ -324,7 +324,7 @@ mod tests {
         }
     }
 
-    /// A complete 1D, 2D, 3D or rectangle texture of random size, texels,
+    /// A complete 1D, 2D, 3D, rectangle or cube-map texture of random size, texels,
     /// filters and wraps (the 8-bit path in lanes for REPEAT /
     /// CLAMP_TO_EDGE, the one-at-a-time float path for the others), with a
     /// full mipmap chain but for rectangles.
@@ -335,31 +335,29 @@ mod tests {
             TextureTarget::Texture2D,
             TextureTarget::Texture3D,
             TextureTarget::Rectangle,
+            TextureTarget::CubeMap,
         ]);
         let dims = target.dims();
         let mut size = [1usize << r.below(6), 1, 1];
-        if dims >= 2 {
+        if target == TextureTarget::CubeMap {
+            size[1] = size[0];
+        } else if dims >= 2 {
             size[1] = 1 << r.below(6);
         }
         if dims == 3 {
             size[2] = 1 << r.below(4);
         }
         let mut texture = TextureObject { target: Some(target), params: target.initial_params(), ..Default::default() };
+        let faces = if target == TextureTarget::CubeMap { 6 } else { 1 };
         for level in 0.. {
-            let [w, h, d] = size;
-            let texels = (0..w * h * d).map(|_| [0, 8, 16, 24].map(|b| (r.next() >> b) as u8)).collect();
-            let base = BaseFormat::Rgba;
-            let image = Image {
-                width: w,
-                height: h,
-                slices: d,
-                internal_format: 0x1908,
-                base,
-                border: 0,
-                texels,
-                depth: vec![],
-            };
-            texture.set_level(level, image);
+            let [width, height, slices] = size;
+            for face in 0..faces {
+                let texels = (0..width * height * slices).map(|_| [0, 8, 16, 24].map(|b| (r.next() >> b) as u8));
+                let (base, internal_format, border, depth) = (BaseFormat::Rgba, 0x1908, 0, vec![]);
+                let texels = texels.collect();
+                let image = Image { width, height, slices, internal_format, base, border, texels, depth };
+                texture.set_level(TextureObject::slot(face, level), image);
+            }
             if size == [1, 1, 1] || target == TextureTarget::Rectangle {
                 break;
             }
