@@ -245,6 +245,9 @@ impl<'a> FragmentPlanes<'a> {
                 }
             }
         }
+        if sampler.samples_depth_in_lanes() {
+            return sampler.sample_depth_lanes(str, g.live);
+        }
         if sampler.samples_in_lanes() {
             if !wants_lod {
                 return sampler.sample_lanes(str, None, g.live);

@@ -247,7 +247,8 @@ impl I8 {
     /// `v[idx[l]]` for the lanes of `mask` (0 elsewhere); every index of
     /// the mask must be in bounds, which is checked.
     #[inline(always)]
-    pub fn gather(v: &[[u8; 4]], idx: I8, mask: I8) -> I8 {
+    pub fn gather<T: Copy>(v: &[T], idx: I8, mask: I8) -> I8 {
+        const { assert!(size_of::<T>() == 4) };
         let len = I8::splat(v.len().min(i32::MAX as usize) as i32);
         let in_bounds = len.gt(idx) & idx.gt(I8::splat(-1));
         if mask.and_not(in_bounds).any() {

@@ -494,6 +494,92 @@ impl Sampler {
         out
     }
 
+    /// Whether [`Sampler::sample_depth_lanes`] takes this texture: a 2D
+    /// depth image (compared or not) at one level and filter,
+    /// `CLAMP_TO_EDGE`, no swizzle — a shadow map.
+    pub fn samples_depth_in_lanes(&self) -> bool {
+        let depth = !self.image(self.first_level).depth.is_empty();
+        let edge = self.wrap[0] == Wrap::ClampToEdge && self.wrap[1] == Wrap::ClampToEdge;
+        depth && edge && self.target == Target::Texture2D && !self.needs_lod() && self.swizzle.is_none()
+    }
+
+    /// [`Sampler::sample`] of eight fragments at (s, t, r) for a texture
+    /// [`Sampler::samples_depth_in_lanes`] takes: the float path's
+    /// operations lane by lane (`nearest_float` / `linear_float` at
+    /// CLAMP_TO_EDGE, each texel compared before filtering, the lerps fused),
+    /// then read as `GL_DEPTH_TEXTURE_MODE` says.
+    #[inline(always)]
+    pub fn sample_depth_lanes(&self, [s, t, r]: [F8; 3], live: I8) -> [F8; 4] {
+        let p = self.params();
+        let img = self.image(self.first_level);
+        let (n, m) = (img.width as i32, img.height as i32);
+        // Functions, not closures: closures here were outlined (without AVX2).
+        /// A texel's value, or 1 where the reference passes against it and 0
+        /// elsewhere (`passes_f32`: a NaN passes only NOTEQUAL and ALWAYS).
+        #[inline(always)]
+        fn texel(img: &Image, p: &SamplerParams, reference: F8, i: I8, j: I8, mask: I8) -> F8 {
+            let d = F8::from_bits(I8::gather(&img.depth, j.mul_lo(I8::splat(img.width as i32)) + i, mask));
+            if !p.compare {
+                return d;
+            }
+            use crate::state::enums::CompareFunc as F;
+            let (less, greater) = (d.gt(reference), reference.gt(d));
+            let unordered = reference.is_nan() | d.is_nan();
+            let passes = match p.compare_func {
+                F::Never => I8::zero(),
+                F::Less => less,
+                F::Equal => !(less | greater | unordered),
+                F::Lequal => !(greater | unordered),
+                F::Greater => greater,
+                F::Notequal => less | greater | unordered,
+                F::Gequal => !(less | unordered),
+                F::Always => I8::splat(-1),
+            };
+            F8::select(passes, F8::splat(1.0), F8::splat(0.0))
+        }
+        /// `nearest_float` at CLAMP_TO_EDGE: floor of the clamped texel
+        /// coordinate (NaN: 0), at most the last texel.
+        #[inline(always)]
+        fn nearest(s: F8, len: i32) -> I8 {
+            let u = s * F8::splat(len as f32);
+            let u = F8::select(u.is_nan(), F8::splat(0.0), u.max(F8::splat(0.0)).min(F8::splat(len as f32)));
+            u.floor().trunc_to_int().min(I8::splat(len - 1))
+        }
+        /// `linear_float` at CLAMP_TO_EDGE: both texels clamped to the
+        /// image, the weight of the second.
+        #[inline(always)]
+        fn linear(s: F8, len: i32) -> (I8, I8, F8) {
+            let u = s * F8::splat(len as f32) - F8::splat(0.5);
+            let u = F8::select(F8::splat(f32::INFINITY).gt(u.abs()), u, F8::splat(0.0));
+            let i0 = u.floor();
+            let w = u - i0;
+            // Clamped in float first: the int conversion cannot overflow and
+            // both clamps below give what they give for the unclamped value.
+            let i0 = i0.max(F8::splat(-1.0)).min(F8::splat(len as f32)).trunc_to_int();
+            let last = I8::splat(len - 1);
+            (i0.max(I8::zero()).min(last), (i0 + I8::splat(1)).max(I8::zero()).min(last), w)
+        }
+        // The reference clamped to [0, 1] as f32::clamp does (NaN kept).
+        let reference = F8::select(r.is_nan(), r, r.clamp01());
+        let x = if !p.min_filter.image_linear() {
+            texel(img, p, reference, nearest(s, n), nearest(t, m), live)
+        } else {
+            let (i0, i1, ws) = linear(s, n);
+            let (j0, j1, wt) = linear(t, m);
+            let (v00, v01) = (texel(img, p, reference, i0, j0, live), texel(img, p, reference, i1, j0, live));
+            let (v10, v11) = (texel(img, p, reference, i0, j1, live), texel(img, p, reference, i1, j1, live));
+            let top = ws.mul_add(v01 - v00, v00);
+            let bottom = ws.mul_add(v11 - v10, v10);
+            wt.mul_add(bottom - top, top)
+        };
+        let (zero, one) = (F8::splat(0.0), F8::splat(1.0));
+        match p.depth_mode {
+            super::BaseFormat::Intensity => [x; 4],
+            super::BaseFormat::Alpha => [zero, zero, zero, x],
+            _ => [x, x, x, one],
+        }
+    }
+
     /// One level's texels at (s, t, r) for the lanes of `mask`, fixed point
     /// (REPEAT / CLAMP_TO_EDGE), each channel's 8-bit values in lanes: the
     /// operations of `sample_level_fixed` for a 1D, 2D or 3D image.

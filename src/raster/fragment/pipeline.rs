@@ -349,12 +349,22 @@ mod tests {
         }
         let mut texture = TextureObject { target: Some(target), params: target.initial_params(), ..Default::default() };
         let faces = if target == TextureTarget::CubeMap { 6 } else { 1 };
+        // Half the 2D textures hold depth (a shadow map): values on a coarse
+        // grid, so that some equal the reference.
+        let depth = target == TextureTarget::Texture2D && r.coin();
         for level in 0.. {
             let [width, height, slices] = size;
             for face in 0..faces {
-                let texels = (0..width * height * slices).map(|_| [0, 8, 16, 24].map(|b| (r.next() >> b) as u8));
-                let (base, internal_format, border, depth) = (BaseFormat::Rgba, 0x1908, 0, vec![]);
-                let texels = texels.collect();
+                let count = width * height * slices;
+                let (base, internal_format, border) =
+                    if depth { (BaseFormat::Depth(24), 0x1902, 0) } else { (BaseFormat::Rgba, 0x1908, 0) };
+                let depth: Vec<f32> =
+                    if depth { (0..count).map(|_| r.below(9) as f32 / 8.0).collect() } else { vec![] };
+                let texels: Vec<[u8; 4]> = if depth.is_empty() {
+                    (0..count).map(|_| [0, 8, 16, 24].map(|b| (r.next() >> b) as u8)).collect()
+                } else {
+                    depth.iter().map(|&d| [(d * 255.0) as u8, (d * 255.0) as u8, (d * 255.0) as u8, 255]).collect()
+                };
                 let image = Image { width, height, slices, internal_format, base, border, texels, depth };
                 texture.set_level(TextureObject::slot(face, level), image);
             }
@@ -370,6 +380,18 @@ mod tests {
         texture.params.wrap = [r.pick(wraps), r.pick(wraps), r.pick(wraps)];
         texture.params.border_color = [r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0)];
         texture.params.lod_bias = if r.coin() { 0.0 } else { r.range(-1.5, 1.5) };
+        if depth && r.below(4) != 0 {
+            // Mostly as shadow maps are sampled (their path in lanes): one
+            // level and filter, edge clamping.
+            texture.params.min_filter = r.pick(&FILTERS[..2]);
+            texture.params.mag_filter = texture.params.min_filter;
+            texture.params.wrap = [Wrap::ClampToEdge; 3];
+        }
+        if depth {
+            texture.params.compare = r.below(4) != 0;
+            texture.params.compare_func = r.pick(&FUNCS);
+            texture.params.depth_mode = r.pick(&[BaseFormat::Luminance, BaseFormat::Intensity, BaseFormat::Alpha]);
+        }
         let levels = texture.complete_levels(target).expect("a full chain");
         Sampler::new(Arc::new(texture), target, levels, 0.0)
     }
