@@ -14,7 +14,7 @@ use crate::state::fog::FogStage;
 #[cfg(target_arch = "x86_64")]
 use crate::texture::env::{InputLanes, apply_lanes};
 #[cfg(target_arch = "x86_64")]
-use crate::texture::sample::LodLanes;
+use crate::texture::sample::{LanePath, LodLanes};
 use crate::texture::sample::{Lod, Sampler};
 use crate::texture::stage::Texturing;
 use crate::texture::{MAX_TEXTURE_UNITS, Textures};
@@ -235,28 +235,34 @@ impl<'a> FragmentPlanes<'a> {
         let live = g.live.bits();
         let wants_lod = self.needs_lod && sampler.needs_lod();
         let cube = sampler.target == crate::texture::Target::CubeMap;
+        let path = sampler.lane_path();
+        if path == LanePath::Depth {
+            // One level and filter: no level of detail.
+            return sampler.sample_depth_lanes(str, g.live);
+        }
+        // The levels of detail: in lanes from each lane's quad, but a cube
+        // map's per pixel, from derivatives on its own face.
         let mut lods = [None; N];
+        let mut lod_lanes = None;
         if wants_lod && cube {
-            // A level per pixel, from derivatives on its own face.
             let coords = lane_coords(&str);
             for (l, lod) in lods.iter_mut().enumerate() {
                 if live >> l & 1 != 0 {
                     *lod = Some(self.lod::<FUSED>(k, sampler, g.px + l as i64, g.py, coords[l]));
                 }
             }
-        }
-        if sampler.samples_depth_in_lanes() {
-            return sampler.sample_depth_lanes(str, g.live);
-        }
-        if sampler.samples_in_lanes() {
-            if !wants_lod {
-                return sampler.sample_lanes(str, None, g.live);
+            if path == LanePath::Fixed {
+                lod_lanes = Some(LodLanes::of(&lods));
             }
-            let lod = if cube { LodLanes::of(&lods) } else { self.quad_lod_lanes(k, sampler, g) };
-            return sampler.sample_lanes(str, Some(&lod), g.live);
+        } else if wants_lod {
+            let lod = self.quad_lod_lanes(k, sampler, g);
+            if path != LanePath::Fixed {
+                lods = lod.lods(live);
+            }
+            lod_lanes = Some(lod);
         }
-        if wants_lod && !cube {
-            lods = self.quad_lod_lanes(k, sampler, g).lods(live);
+        if path == LanePath::Fixed {
+            return sampler.sample_lanes(str, lod_lanes.as_ref(), g.live);
         }
         let coords = lane_coords(&str);
         let mut rgba = [[0.0f32; N]; 4];

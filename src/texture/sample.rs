@@ -39,6 +39,22 @@ pub struct Sampler {
     wrap: [Wrap; 3],
     /// The fixed-point path applies (simple wrap modes).
     fixed_point: bool,
+    /// How the fragment pipeline samples it eight fragments at a time,
+    /// decided here once rather than per group.
+    #[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
+    lanes: LanePath,
+}
+
+/// Which of the eight-wide samplers takes a texture.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LanePath {
+    /// 8-bit texels, every target ([`Sampler::sample_lanes`]).
+    Fixed,
+    /// A shadow map: a 2D depth image at one level and filter,
+    /// `CLAMP_TO_EDGE` ([`Sampler::sample_depth_lanes`]).
+    Depth,
+    /// Neither (swizzles, the float path's other cases): one lane at a time.
+    OneAtATime,
 }
 
 /// What the quad's derivatives decide for one fragment.
@@ -73,16 +89,34 @@ impl Sampler {
         let depth = texture.level(*levels.start()).is_some_and(|i| matches!(i.base, super::BaseFormat::Depth(_)));
         let dims = target.dims();
         let fixed_point = !depth && (0..dims).all(|k| simple(wrap[k]));
-        Sampler {
+        let swizzled = p.swizzle != super::Swizzle::IDENTITY;
+        let mut sampler = Sampler {
             lod_bias: unit_bias + p.lod_bias,
             first_level: *levels.start(),
             last_level: *levels.end(),
             target,
             fixed_point,
             unnormalized: target == Target::Rectangle,
-            swizzle: (p.swizzle != super::Swizzle::IDENTITY).then_some(p.swizzle),
+            swizzle: swizzled.then_some(p.swizzle),
             wrap,
+            lanes: LanePath::OneAtATime,
             texture,
+        };
+        sampler.lanes = sampler.choose_lane_path(depth);
+        sampler
+    }
+
+    /// [`LanePath`] of this sampler (`depth`: its images hold depth).
+    fn choose_lane_path(&self, depth: bool) -> LanePath {
+        let edge = self.wrap[..2] == [Wrap::ClampToEdge, Wrap::ClampToEdge];
+        if self.swizzle.is_some() {
+            LanePath::OneAtATime
+        } else if self.fixed_point {
+            LanePath::Fixed
+        } else if depth && edge && self.target == Target::Texture2D && !self.needs_lod() {
+            LanePath::Depth
+        } else {
+            LanePath::OneAtATime
         }
     }
 
@@ -390,14 +424,13 @@ impl SamplePlan {
 
 #[cfg(target_arch = "x86_64")]
 impl Sampler {
-    /// Whether [`Sampler::sample_lanes`] takes this texture: 8-bit images
-    /// in the fixed-point path, no swizzle.
-    pub fn samples_in_lanes(&self) -> bool {
-        self.fixed_point && self.swizzle.is_none()
+    /// Which eight-wide sampler takes this texture.
+    pub fn lane_path(&self) -> LanePath {
+        self.lanes
     }
 
     /// [`Sampler::sample`] of eight fragments at (s, t, r) with their levels
-    /// of detail, for a texture [`Sampler::samples_in_lanes`] takes: the
+    /// of detail, for a texture of [`LanePath::Fixed`]: the
     /// coordinates, weights and lerps in lanes, the texels gathered; lanes
     /// grouped by level (the lanes of a group nearly always share one).
     #[inline(always)]
@@ -494,17 +527,8 @@ impl Sampler {
         out
     }
 
-    /// Whether [`Sampler::sample_depth_lanes`] takes this texture: a 2D
-    /// depth image (compared or not) at one level and filter,
-    /// `CLAMP_TO_EDGE`, no swizzle — a shadow map.
-    pub fn samples_depth_in_lanes(&self) -> bool {
-        let depth = !self.image(self.first_level).depth.is_empty();
-        let edge = self.wrap[0] == Wrap::ClampToEdge && self.wrap[1] == Wrap::ClampToEdge;
-        depth && edge && self.target == Target::Texture2D && !self.needs_lod() && self.swizzle.is_none()
-    }
-
     /// [`Sampler::sample`] of eight fragments at (s, t, r) for a texture
-    /// [`Sampler::samples_depth_in_lanes`] takes: the float path's
+    /// of [`LanePath::Depth`]: the float path's
     /// operations lane by lane (`nearest_float` / `linear_float` at
     /// CLAMP_TO_EDGE, each texel compared before filtering, the lerps fused),
     /// then read as `GL_DEPTH_TEXTURE_MODE` says.
