@@ -17,8 +17,8 @@ use std::sync::mpsc::{Receiver, channel};
 use std::time::{Duration, Instant};
 use x11rb::connection::Connection;
 use x11rb::protocol::xproto::{
-    BUTTON_PRESS_EVENT, BUTTON_RELEASE_EVENT, ClientMessageEvent, ConfigureWindowAux, ConnectionExt as _, EventMask,
-    KEY_PRESS_EVENT, KEY_RELEASE_EVENT, MOTION_NOTIFY_EVENT,
+    BUTTON_PRESS_EVENT, BUTTON_RELEASE_EVENT, ClientMessageEvent, ConfigureWindowAux, ConnectionExt as _,
+    CreateWindowAux, EventMask, KEY_PRESS_EVENT, KEY_RELEASE_EVENT, MOTION_NOTIFY_EVENT, WindowClass,
 };
 use x11rb::protocol::xtest::ConnectionExt as _;
 use x11rb::rust_connection::RustConnection;
@@ -226,6 +226,29 @@ fn a_glut_window_on_xvfb_shows_the_frame_and_delivers_input_resize_and_close() {
     sync(&conn);
     let shown = read_window(&conn, window, 320, 240).unwrap();
     compare(&shown, &headless_image(&exe, &["320", "240"], "window_events_320x240"), "320x240 frame after resize");
+
+    // Covered by another window and uncovered: the server has lost the
+    // pixels (no backing store), the program displays the same frame again,
+    // and gerel must send it although it equals the last one it sent.
+    let cover = conn.generate_id().unwrap();
+    let magenta = CreateWindowAux::new().background_pixel(0xff00ff).override_redirect(1);
+    let root_depth = conn.setup().roots[screen].root_depth;
+    conn.create_window(root_depth, cover, root_window, 0, 0, 400, 300, 0, WindowClass::INPUT_OUTPUT, 0, &magenta)
+        .unwrap();
+    conn.map_window(cover).unwrap();
+    sync(&conn);
+    conn.destroy_window(cover).unwrap();
+    sync(&conn);
+    // The exposure's display may come after one still queued from the
+    // resize: wait (up to 5 s) for the window to show the frame again.
+    let expected = headless_image(&exe, &["320", "240"], "window_events_320x240");
+    let waiting = Instant::now();
+    let mut shown = read_window(&conn, window, 320, 240).unwrap();
+    while shown.chunks(4).zip(expected.chunks(4)).any(|(a, b)| a[..3] != b[..3]) && waiting.elapsed().as_secs() < 5 {
+        std::thread::sleep(Duration::from_millis(20));
+        shown = read_window(&conn, window, 320, 240).unwrap();
+    }
+    compare(&shown, &expected, "320x240 frame after exposure");
 
     // glutPositionWindow: the position callback; glutFullScreenToggle: the whole
     // screen (no window manager on Xvfb, so gerel sets the geometry), and back.

@@ -5,6 +5,7 @@
 
 use gerel::Gl;
 use gerel::glut::runtime::{Backend, Glut, GlutHandle};
+use gerel::glut::surface::Frame;
 use gerel::reference::osmesa::{MesaGl, OsMesa};
 use std::cell::RefCell;
 
@@ -38,8 +39,10 @@ impl Backend for MesaBackend {
             eprintln!("gerel-refglut: {e}");
         }
     }
-    fn read_frame(&mut self, ctx: &mut OsMesa) -> Vec<u8> {
-        ctx.read_rgba()
+    fn with_frame(&mut self, ctx: &mut OsMesa, show: &mut dyn FnMut(Frame<'_>)) {
+        let rgba = ctx.read_rgba();
+        let (width, height) = (ctx.width(), ctx.height());
+        show(Frame { pixels: rgba.as_chunks::<4>().0, width, height, top_row_first: false });
     }
     fn gl<'a>(&'a mut self, ctx: &'a mut OsMesa) -> &'a mut dyn Gl {
         &mut **ctx

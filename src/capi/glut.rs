@@ -5,6 +5,7 @@ use super::{set_current, with_current};
 use crate::Context;
 use crate::gl::Gl;
 use crate::glut::runtime::{Backend, Glut, GlutHandle};
+use crate::glut::surface::Frame;
 use std::cell::RefCell;
 
 /// Windows are gerel contexts.
@@ -38,8 +39,9 @@ impl Backend for GerelBackend {
             set_current(std::ptr::null_mut());
         }
     }
-    fn read_frame(&mut self, ctx: &mut Box<Context>) -> Vec<u8> {
-        ctx.resolved_window_framebuffer().front_rgba_bottom_up()
+    fn with_frame(&mut self, ctx: &mut Box<Context>, show: &mut dyn FnMut(Frame<'_>)) {
+        let fb = ctx.resolved_window_framebuffer();
+        show(Frame { pixels: fb.front(), width: fb.width(), height: fb.height(), top_row_first: true });
     }
     fn swap_buffers(&mut self, ctx: &mut Box<Context>) {
         ctx.window_framebuffer_mut().swap_buffers();

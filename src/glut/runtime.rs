@@ -9,7 +9,7 @@
 use super::consts::*;
 use super::surface::headless::PngSurface;
 use super::surface::keys::{self, GlutKey};
-use super::surface::{self, Display, Surface, WindowEvent};
+use super::surface::{self, Display, Frame, Surface, WindowEvent};
 use crate::gl::Gl;
 use crate::raster::framebuffer::MULTISAMPLE_SAMPLES;
 use std::ffi::{c_int, c_uchar};
@@ -52,8 +52,8 @@ pub trait Backend: Default {
     fn make_current(&mut self, ctx: &mut Self::Context);
     /// Give `ctx` a new drawable size (contents lost).
     fn resize(&mut self, ctx: &mut Self::Context, width: usize, height: usize);
-    /// What the window shows (the front colour buffer), bottom row first.
-    fn read_frame(&mut self, ctx: &mut Self::Context) -> Vec<u8>;
+    /// Hand `show` what the window shows (the front colour buffer).
+    fn with_frame(&mut self, ctx: &mut Self::Context, show: &mut dyn FnMut(Frame<'_>));
     /// `glutSwapBuffers`: the back buffer becomes the front (nothing for a
     /// context without one).
     fn swap_buffers(&mut self, _ctx: &mut Self::Context) {}
@@ -345,8 +345,7 @@ impl<B: Backend> Glut<B> {
     pub fn present_current(&mut self) {
         let Some(i) = self.current.and_then(|id| self.window_index(id)).filter(|_| !self.bench) else { return };
         let w = &mut self.windows[i];
-        let frame = self.backend.read_frame(&mut w.context);
-        w.surface.present(&frame, w.size.0 as usize, w.size.1 as usize);
+        self.backend.with_frame(&mut w.context, &mut |frame| w.surface.present(frame));
     }
 
     /// `glutSetWindowTitle`.
@@ -674,7 +673,9 @@ fn bench_loop<H: GlutHandle>() {
                 let frame = H::with(|g| {
                     let Glut { backend, windows, .. } = g;
                     let w = windows.first_mut()?;
-                    Some((backend.read_frame(&mut w.context), w.size))
+                    let mut rgba = Vec::new();
+                    backend.with_frame(&mut w.context, &mut |frame| rgba = frame.rgba_bottom_up());
+                    Some((rgba, w.size))
                 })
                 .flatten();
                 let Some((rgba, (w, h))) = frame else { break };

@@ -222,10 +222,12 @@ impl OsMesa {
         if ok == 0 { Err("OSMesaMakeCurrent failed".into()) } else { Ok(()) }
     }
 
-    fn width(&self) -> usize {
+    /// The buffer's width in pixels.
+    pub fn width(&self) -> usize {
         self.dims.0
     }
-    fn height(&self) -> usize {
+    /// The buffer's height in pixels.
+    pub fn height(&self) -> usize {
         self.dims.1
     }
 }

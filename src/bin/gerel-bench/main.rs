@@ -8,11 +8,15 @@
 //! `light.c` start-to-first-frame time and peak memory on gerel and on Mesa.
 //!
 //! `cargo run --release --bin gerel-bench [-- --frames N] [--warmup N] [--scenes a,b] [--startup RUNS] [--out DIR]`
+//!
+//! `--window [--scenes light.c,teapot.c] [--frames N]`: the lecture programs
+//! in a real X window instead, gerel against Mesa + freeglut (see `window.rs`).
 
 mod plot;
 mod programs;
 mod scenes;
 mod startup;
+mod window;
 
 use gerel::Gl;
 use gerel::reference::osmesa::OsMesa;
@@ -308,27 +312,48 @@ struct Options {
     scenes: Option<Vec<String>>,
     startup_runs: usize,
     out: PathBuf,
+    /// `--window`: the programs in a real window instead (see window.rs).
+    window: bool,
+    /// `--frames` was given.
+    frames_given: bool,
 }
 
 fn options() -> Options {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let mut o = Options { frames: 15, warmup: 2, scenes: None, startup_runs: 7, out: out_dir() };
+    let mut o = Options {
+        frames: 15,
+        warmup: 2,
+        scenes: None,
+        startup_runs: 7,
+        out: out_dir(),
+        window: false,
+        frames_given: false,
+    };
     let mut i = 0;
     while i < args.len() {
         let value = args.get(i + 1).cloned().unwrap_or_default();
         match args[i].as_str() {
-            "--frames" => o.frames = value.parse().expect("--frames N"),
+            "--frames" => {
+                o.frames = value.parse().expect("--frames N");
+                o.frames_given = true;
+            }
             "--warmup" => o.warmup = value.parse().expect("--warmup N"),
             "--scenes" => o.scenes = Some(value.split(',').map(str::to_string).collect()),
             "--out" => o.out = PathBuf::from(value),
             "--startup" => o.startup_runs = value.parse().expect("--startup RUNS (0: skip)"),
-            "--bench" => {
-                i += 1; // cargo bench passes --bench
+            "--bench" | "--window" => {
+                // cargo bench passes --bench
+                o.window |= args[i] == "--window";
+                i += 1;
                 continue;
             }
-            other => panic!(
-                "unknown option {other}; usage: gerel-bench [--frames N] [--warmup N] [--scenes a,b] [--startup RUNS] [--out DIR]"
-            ),
+            other => {
+                eprintln!(
+                    "gerel-bench: unknown option {other}\nusage: gerel-bench [--frames N] [--warmup N] [--scenes a,b] \
+                     [--startup RUNS] [--out DIR]\n       gerel-bench --window [--scenes light.c,teapot.c] [--frames N]"
+                );
+                std::process::exit(2);
+            }
         }
         i += 2;
     }
@@ -342,6 +367,19 @@ fn main() {
         return worker(args.get(2).map(String::as_str) == Some("mesa"));
     }
     let o = options();
+    if o.window {
+        std::fs::create_dir_all(&o.out).expect("the output directory");
+        let programs = o.scenes.clone().unwrap_or_else(|| vec!["light.c".into()]);
+        let frames = if o.frames_given { o.frames } else { 200 };
+        match window::run(&programs, frames, 3, &o.out) {
+            Ok(table) => print!("{table}"),
+            Err(e) => {
+                eprintln!("gerel-bench --window: {e}");
+                std::process::exit(1);
+            }
+        }
+        return;
+    }
     let scenes: Vec<scenes::Scene> = scenes::all()
         .into_iter()
         .filter(|s| o.scenes.as_ref().is_none_or(|names| names.iter().any(|n| selects(n, s.name))))

@@ -1,7 +1,7 @@
 //! The headless surface: each presented frame is written as a PNG (alpha set
 //! to 255, as a window would show it), replacing the previous one.
 
-use super::Surface;
+use super::{Frame, Surface};
 use std::path::PathBuf;
 
 /// Writes frames to a PNG file.
@@ -21,16 +21,17 @@ impl PngSurface {
     }
 }
 
-/// Encode RGBA (bottom row first) as an opaque PNG, top row first, with
-/// the png crate's fast (fdeflate) compression: the default level's deflate
-/// was half of `light.c`'s time from process start to its PNG written.
-pub fn encode_png(rgba_bottom_up: &[u8], width: usize, height: usize) -> Option<Vec<u8>> {
-    if width == 0 || height == 0 || rgba_bottom_up.len() < width * height * 4 {
+/// Encode a frame as an opaque PNG (alpha 255), with the png crate's fast
+/// (fdeflate) compression: the default level's deflate was half of
+/// `light.c`'s time from process start to its PNG written.
+pub fn encode_png(frame: Frame<'_>) -> Option<Vec<u8>> {
+    let (width, height) = (frame.width, frame.height);
+    if width == 0 || height == 0 || frame.pixels.len() < width * height {
         return None;
     }
     let mut rows = Vec::with_capacity(width * height * 4);
-    for y in (0..height).rev() {
-        for p in rgba_bottom_up[y * width * 4..(y + 1) * width * 4].chunks_exact(4) {
+    for y in 0..height {
+        for p in frame.row(y)? {
             rows.extend_from_slice(&[p[0], p[1], p[2], 255]);
         }
     }
@@ -46,14 +47,14 @@ pub fn encode_png(rgba_bottom_up: &[u8], width: usize, height: usize) -> Option<
 }
 
 impl Surface for PngSurface {
-    fn present(&mut self, rgba_bottom_up: &[u8], width: usize, height: usize) {
-        match encode_png(rgba_bottom_up, width, height) {
+    fn present(&mut self, frame: Frame<'_>) {
+        match encode_png(frame) {
             Some(png) => {
                 if let Err(e) = std::fs::write(&self.path, png) {
                     eprintln!("gerel: cannot write {}: {e}", self.path.display());
                 }
             }
-            None => eprintln!("gerel: cannot encode a {width}x{height} frame"),
+            None => eprintln!("gerel: cannot encode a {}x{} frame", frame.width, frame.height),
         }
     }
 }

@@ -1,11 +1,14 @@
 //! The window surface: a connection to the X server (pure Rust, x11rb; nothing
-//! X11 is needed at build time), one X window per GLUT window, frames copied
-//! in with `PutImage`, and the server's events turned into [`WindowEvent`]s.
+//! X11 is needed at build time), one X window per GLUT window, frames handed
+//! over in shared memory (MIT-SHM; `PutImage` through the socket when the
+//! server is remote or lacks it), and the server's events turned into
+//! [`WindowEvent`]s.
 
 use super::keys::{self, Keymap};
-use super::{Surface, WindowEvent};
+use super::shm::{self, SharedImage};
+use super::{Frame, Surface, WindowEvent};
 use crate::glut::consts::*;
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 use std::collections::VecDeque;
 use std::os::unix::io::AsRawFd;
 use std::rc::Rc;
@@ -55,6 +58,11 @@ pub struct X11Display {
     keymap: RefCell<Keymap>,
     /// Events read while waiting, not yet handed out.
     queue: RefCell<VecDeque<Event>>,
+    /// Frames may go through shared memory (MIT-SHM; false once refused).
+    shm: Cell<bool>,
+    /// Windows whose pixels were lost (exposed) or never shown: the next
+    /// frame is sent even if it equals the last one.
+    damaged: RefCell<Vec<u32>>,
 }
 
 /// Why the window system could not be used.
@@ -86,6 +94,7 @@ pub fn open_display(name: Option<&str>) -> Option<Rc<X11Display>> {
     let Some(format) = pixel_format(&conn, screen) else {
         return unusable(&name, "no 15-, 16-, 24- or 32-bit true-colour root visual");
     };
+    let shm = Cell::new(shm::available(&conn));
     let display = X11Display {
         conn,
         screen,
@@ -93,6 +102,8 @@ pub fn open_display(name: Option<&str>) -> Option<Rc<X11Display>> {
         format,
         keymap: RefCell::new(Keymap::default()),
         queue: RefCell::new(VecDeque::new()),
+        shm,
+        damaged: RefCell::new(Vec::new()),
     };
     display.refresh_keymap();
     Some(Rc::new(display))
@@ -205,7 +216,7 @@ impl X11Display {
         if let Err(e) = sent {
             connection_lost(e);
         }
-        let mut surface = X11Window { display: Rc::clone(self), window, gc, image: None };
+        let mut surface = X11Window { display: Rc::clone(self), window, gc, shown: None, last: Vec::new() };
         surface.set_title(title);
         Some(Box::new(surface))
     }
@@ -230,8 +241,27 @@ impl X11Display {
         out
     }
 
+    /// `window`'s pixels are lost: show the next frame whatever it is.
+    fn damage(&self, window: u32) {
+        let mut damaged = self.damaged.borrow_mut();
+        if !damaged.contains(&window) {
+            damaged.push(window);
+        }
+    }
+
+    /// Whether `window`'s pixels were lost since its last frame (and no more).
+    fn take_damage(&self, window: u32) -> bool {
+        let mut damaged = self.damaged.borrow_mut();
+        let was = damaged.contains(&window);
+        damaged.retain(|&w| w != window);
+        was
+    }
+
     fn translate(&self, event: Event) -> Option<(u32, WindowEvent)> {
         use WindowEvent as W;
+        if let Event::Expose(e) = &event {
+            self.damage(e.window);
+        }
         Some(match event {
             Event::Expose(e) if e.count == 0 => (e.window, W::Expose),
             Event::ConfigureNotify(e) => (
@@ -333,7 +363,27 @@ pub struct X11Window {
     window: u32,
     gc: u32,
     /// The last frame in the server's format, reused while the size holds.
-    image: Option<Image<'static>>,
+    shown: Option<Shown>,
+    /// The last frame's pixels as the renderer gave them: a frame equal to
+    /// it is not sent again (checked without waiting on the server).
+    last: Vec<[u8; 4]>,
+}
+
+/// The last frame presented, as the server was given it.
+enum Shown {
+    /// In a segment the server reads (MIT-SHM).
+    Shared(SharedImage),
+    /// Sent through the socket (`PutImage`).
+    Sent(Image<'static>),
+}
+
+impl Shown {
+    fn size(&self) -> (u16, u16) {
+        match self {
+            Shown::Shared(s) => (s.width, s.height),
+            Shown::Sent(i) => (i.width(), i.height()),
+        }
+    }
 }
 
 impl X11Window {
@@ -343,25 +393,32 @@ impl X11Window {
         }
     }
 
-    /// Convert a frame (RGBA, bottom row first) into `image` (top row first).
-    fn convert(&self, image: &mut Image<'static>, rgba_bottom_up: &[u8], width: usize, height: usize) {
+    /// The image for a `w`×`h` frame: in shared memory when the server
+    /// takes it (and the pixels are B, G, R, X bytes), else a plain one.
+    fn image_for(&self, w: u16, h: u16) -> Shown {
+        let display = &self.display;
+        if display.format.bgrx && display.shm.get() {
+            if let Some(s) = SharedImage::new(&display.conn, w, h) {
+                return Shown::Shared(s);
+            }
+            // A remote or refusing server: no segment will do, from now on.
+            display.shm.set(false);
+        }
+        let f = display.format;
+        Shown::Sent(Image::allocate(w, h, f.scanline_pad, f.depth, f.bits_per_pixel, f.byte_order))
+    }
+
+    /// Convert `frame` into `image` (the server's layout, top row first).
+    fn convert(&self, image: &mut Image<'static>, frame: Frame<'_>) {
         let format = self.display.format;
+        let (width, height) = (image.width() as usize, image.height() as usize);
         if format.bgrx {
             let stride = image.data().len() / height.max(1);
-            for (y, dst) in image.data_mut().chunks_mut(stride).enumerate().take(height) {
-                let Some(src) = rgba_bottom_up.get((height - 1 - y) * width * 4..(height - y) * width * 4) else {
-                    return;
-                };
-                for (d, s) in dst.chunks_exact_mut(4).zip(src.chunks_exact(4)) {
-                    d.copy_from_slice(&[s[2], s[1], s[0], 0]);
-                }
-            }
-            return;
+            return write_bgrx(image.data_mut(), stride, frame);
         }
         for y in 0..height {
-            for x in 0..width {
-                let i = ((height - 1 - y) * width + x) * 4;
-                let Some(p) = rgba_bottom_up.get(i..i + 3) else { return };
+            let Some(row) = frame.row(y) else { break };
+            for (x, p) in row.iter().enumerate().take(width) {
                 let wide = |c: u8| c as u16 * 257;
                 image.put_pixel(x as u16, y as u16, format.layout.encode((wide(p[0]), wide(p[1]), wide(p[2]))));
             }
@@ -369,20 +426,60 @@ impl X11Window {
     }
 }
 
+/// Write `frame` into `dst` (rows `stride` bytes apart, top row first) as
+/// B, G, R, X bytes.
+fn write_bgrx(dst: &mut [u8], stride: usize, frame: Frame<'_>) {
+    for (y, out) in dst.chunks_exact_mut(stride.max(1)).take(frame.height).enumerate() {
+        let Some(src) = frame.row(y) else { break };
+        // As whole words, so the loop is vector instructions.
+        for (d, s) in out.as_chunks_mut::<4>().0.iter_mut().zip(src) {
+            let rgba = u32::from_le_bytes(*s);
+            let bgrx = (rgba >> 16 & 0xff) | (rgba & 0xff00) | (rgba & 0xff) << 16;
+            *d = bgrx.to_le_bytes();
+        }
+    }
+}
+
 impl Surface for X11Window {
-    fn present(&mut self, rgba_bottom_up: &[u8], width: usize, height: usize) {
-        let (w, h) = (width.min(u16::MAX as usize) as u16, height.min(u16::MAX as usize) as u16);
+    /// Show `frame`, unless the window already shows exactly it (a frame
+    /// presented twice, at `glFlush` and again after the display callback,
+    /// or `glFinish`, with nothing drawn between) and nothing has covered
+    /// it since.
+    fn present(&mut self, frame: Frame<'_>) {
+        let (w, h) = (frame.width.min(u16::MAX as usize) as u16, frame.height.min(u16::MAX as usize) as u16);
         if w == 0 || h == 0 {
             return;
         }
-        let f = self.display.format;
-        let mut image = match self.image.take() {
-            Some(img) if (img.width(), img.height()) == (w, h) => img,
-            _ => Image::allocate(w, h, f.scanline_pad, f.depth, f.bits_per_pixel, f.byte_order),
+        let mut shown = match self.shown.take() {
+            Some(s) if s.size() == (w, h) => s,
+            old => {
+                if let Some(Shown::Shared(s)) = &old {
+                    s.release(&self.display.conn);
+                }
+                self.display.damage(self.window);
+                self.image_for(w, h)
+            }
         };
-        self.convert(&mut image, rgba_bottom_up, w as usize, h as usize);
-        self.send(image.put(&self.display.conn, self.window, self.gc, 0, 0));
-        self.image = Some(image);
+        let damaged = self.display.take_damage(self.window);
+        let pixels = &frame.pixels[..frame.pixels.len().min(w as usize * h as usize)];
+        if !damaged && self.last == pixels {
+            self.shown = Some(shown);
+            return;
+        }
+        let conn = &self.display.conn;
+        match &mut shown {
+            Shown::Shared(s) => {
+                write_bgrx(s.pixels_mut(conn), w as usize * 4, frame);
+                self.send(s.put(conn, self.window, self.gc, self.display.format.depth));
+            }
+            Shown::Sent(image) => {
+                self.convert(image, frame);
+                self.send(image.put(conn, self.window, self.gc, 0, 0));
+            }
+        }
+        self.shown = Some(shown);
+        self.last.clear();
+        self.last.extend_from_slice(pixels);
     }
 
     fn native_id(&self) -> Option<u32> {
@@ -474,6 +571,9 @@ const CURSOR_FONT_SHAPES: [u16; 20] =
 impl Drop for X11Window {
     fn drop(&mut self) {
         let conn = &self.display.conn;
+        if let Some(Shown::Shared(s)) = &self.shown {
+            s.release(conn);
+        }
         let _ = conn.free_gc(self.gc).and_then(|_| conn.destroy_window(self.window)).and_then(|_| conn.flush());
     }
 }
