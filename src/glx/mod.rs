@@ -9,6 +9,7 @@
 
 pub mod config;
 pub mod xlib;
+mod xshm;
 
 use crate::Context;
 use crate::gl::Gl;
@@ -17,6 +18,7 @@ use std::cell::Cell;
 use std::ffi::{c_int, c_void};
 use std::sync::Mutex;
 use xlib::{Display, XImage, Xid, Xlib};
+use xshm::SharedImage;
 
 /// The configurations of each (display, screen) seen so far, kept for the
 /// life of the process so `GLXFBConfig` pointers into them stay valid.
@@ -145,9 +147,11 @@ impl GlxContext {
             self.presenter = unsafe { Presenter::new(x, self.display, self.drawable, &self.config, w, h) };
         }
         if let Some(p) = &mut self.presenter {
-            p.convert(self.gl.resolved_window_framebuffer().front(), &self.config);
             // SAFETY: the image and GC belong to this display and drawable.
-            unsafe { p.put(x, self.display) };
+            unsafe {
+                p.convert(x, self.display, self.gl.resolved_window_framebuffer().front(), &self.config);
+                p.put(x, self.display);
+            }
         }
     }
 
@@ -241,14 +245,21 @@ pub fn swap_buffers(drawable: Xid) {
     }
 }
 
-/// An `XImage` over gerel-owned pixels and a GC, for one drawable and size.
+/// An `XImage` and a GC for one drawable and size: the pixels in shared
+/// memory (MIT-SHM) when the server takes a segment, else gerel-owned and
+/// sent through the socket.
 struct Presenter {
     drawable: Xid,
     width: usize,
     height: usize,
     gc: *mut c_void,
-    image: *mut XImage,
-    data: Vec<u8>,
+    pixels: Pixels,
+}
+
+enum Pixels {
+    Shared(SharedImage),
+    /// An image over a `Vec` of gerel's.
+    Owned(*mut XImage, Vec<u8>),
 }
 
 impl Presenter {
@@ -259,44 +270,75 @@ impl Presenter {
         // SAFETY: XCreateImage with no data only computes the layout; the GC
         // is created with default values.
         unsafe {
-            let image = (x.create_image)(
-                dpy,
-                v.visual,
-                v.depth as u32,
-                xlib::Z_PIXMAP,
-                0,
-                std::ptr::null_mut(),
-                w as u32,
-                h as u32,
-                32,
-                0,
-            );
-            if image.is_null() {
-                return None;
-            }
-            let mut data = vec![0u8; (*image).bytes_per_line.max(0) as usize * h];
-            (*image).data = data.as_mut_ptr().cast();
+            let pixels = match SharedImage::new(x, dpy, v.visual, v.depth as u32, w as u32, h as u32) {
+                Some(shared) => Pixels::Shared(shared),
+                None => {
+                    let image = (x.create_image)(
+                        dpy,
+                        v.visual,
+                        v.depth as u32,
+                        xlib::Z_PIXMAP,
+                        0,
+                        std::ptr::null_mut(),
+                        w as u32,
+                        h as u32,
+                        32,
+                        0,
+                    );
+                    if image.is_null() {
+                        return None;
+                    }
+                    let mut data = vec![0u8; (*image).bytes_per_line.max(0) as usize * h];
+                    (*image).data = data.as_mut_ptr().cast();
+                    Pixels::Owned(image, data)
+                }
+            };
             let gc = (x.create_gc)(dpy, drawable, 0, std::ptr::null_mut());
-            Some(Presenter { drawable, width: w, height: h, gc, image, data })
+            Some(Presenter { drawable, width: w, height: h, gc, pixels })
+        }
+    }
+
+    fn image(&self) -> *mut XImage {
+        match &self.pixels {
+            Pixels::Shared(s) => s.image,
+            Pixels::Owned(image, _) => *image,
         }
     }
 
     /// Fill the image from RGBA pixels (top row first) in the visual's format.
-    fn convert(&mut self, rgba: &[[u8; 4]], config: &Config) {
+    ///
+    /// # Safety
+    /// `dpy` is the display the image was made on.
+    unsafe fn convert(&mut self, x: &Xlib, dpy: *mut Display, rgba: &[[u8; 4]], config: &Config) {
         // SAFETY: the image is live; its layout fields are read only.
         let (bpp, stride, lsb) = unsafe {
-            let i = &*self.image;
+            let i = &*self.image();
             (i.bits_per_pixel as usize, i.bytes_per_line as usize, i.byte_order == xlib::LSB_FIRST)
+        };
+        let data: &mut [u8] = match &mut self.pixels {
+            Pixels::Shared(s) => {
+                // SAFETY: the display is live (caller); after the wait the
+                // server no longer reads the segment, which spans
+                // `stride × height` bytes from `data`.
+                unsafe {
+                    s.wait(x, dpy);
+                    std::slice::from_raw_parts_mut((*s.image).data.cast::<u8>(), stride * self.height)
+                }
+            }
+            Pixels::Owned(_, data) => data,
         };
         let v = &config.visual;
         let bgrx = bpp == 32 && lsb && (v.red_mask, v.green_mask, v.blue_mask) == (0xff0000, 0xff00, 0xff);
         let channel = |mask: u64| (mask.trailing_zeros(), mask.count_ones().min(8));
         let (r, g, b) = (channel(v.red_mask), channel(v.green_mask), channel(v.blue_mask));
         let bytes = bpp / 8;
-        for (row, src) in self.data.chunks_exact_mut(stride.max(1)).zip(rgba.chunks_exact(self.width.max(1))) {
+        for (row, src) in data.chunks_exact_mut(stride.max(1)).zip(rgba.chunks_exact(self.width.max(1))) {
             if bgrx {
-                for (d, s) in row.chunks_exact_mut(4).zip(src) {
-                    d.copy_from_slice(&[s[2], s[1], s[0], 0xff]);
+                // As whole words, so the loop is vector instructions.
+                for (d, s) in row.as_chunks_mut::<4>().0.iter_mut().zip(src) {
+                    let rgba = u32::from_le_bytes(*s);
+                    let bgrx = (rgba >> 16 & 0xff) | (rgba & 0xff00) | (rgba & 0xff) << 16 | 0xff00_0000;
+                    *d = bgrx.to_le_bytes();
                 }
                 continue;
             }
@@ -314,26 +356,37 @@ impl Presenter {
     /// # Safety
     /// `dpy` is the display the image and GC were made on.
     unsafe fn put(&mut self, x: &Xlib, dpy: *mut Display) {
+        let (w, h) = (self.width as u32, self.height as u32);
         // SAFETY: image, GC and drawable are live on `dpy`.
         unsafe {
-            (x.put_image)(dpy, self.drawable, self.gc, self.image, 0, 0, 0, 0, self.width as u32, self.height as u32);
-            (x.flush)(dpy);
+            match &mut self.pixels {
+                Pixels::Shared(s) => s.put(x, dpy, self.drawable, self.gc, w, h),
+                Pixels::Owned(image, _) => {
+                    (x.put_image)(dpy, self.drawable, self.gc, *image, 0, 0, 0, 0, w, h);
+                    (x.flush)(dpy);
+                }
+            }
         }
     }
 
     fn release(self, x: &Xlib, dpy: *mut Display) {
-        // SAFETY: the image's data is gerel's Vec, detached before Xlib frees
-        // the structure; the GC belongs to `dpy`.
+        // SAFETY: an owned image's data is gerel's Vec, detached before Xlib
+        // frees the structure; the segment and the GC belong to `dpy`.
         unsafe {
-            (*self.image).data = std::ptr::null_mut();
-            if let Some(destroy) = (*self.image).destroy_image {
-                destroy(self.image);
+            match self.pixels {
+                Pixels::Shared(s) => s.release(x, dpy),
+                Pixels::Owned(image, data) => {
+                    (*image).data = std::ptr::null_mut();
+                    if let Some(destroy) = (*image).destroy_image {
+                        destroy(image);
+                    }
+                    drop(data);
+                }
             }
             if !self.gc.is_null() {
                 (x.free_gc)(dpy, self.gc);
             }
         }
-        drop(self.data);
     }
 }
 
