@@ -74,3 +74,28 @@ fn a_short_benchmark_run_writes_its_table() {
     assert!(out.join("error_vs_time.svg").exists() && out.join("error_vs_time.png").exists(), "the plot");
     print!("{table}");
 }
+
+/// `gerel-bench --window` on light.c, a few frames: it must build the
+/// program against the system's GL, GLU and freeglut, run it in a window
+/// (its own Xvfb) on Mesa and through `gerel dropin`, and report a finite
+/// frame time for both.
+#[test]
+fn a_short_window_benchmark_times_both_sides() {
+    let out = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/bench-window-smoke");
+    let run = Command::new(env!("CARGO_BIN_EXE_gerel-bench"))
+        .args(["--window", "--scenes", "light.c", "--frames", "5", "--out"])
+        .arg(&out)
+        .env_remove("DISPLAY")
+        .output()
+        .expect("run gerel-bench --window");
+    assert!(run.status.success(), "gerel-bench --window failed:\n{}", String::from_utf8_lossy(&run.stderr));
+    let table = std::fs::read_to_string(out.join("window.md")).expect("window.md");
+    let row =
+        table.lines().find(|l| l.starts_with("| light.c |")).unwrap_or_else(|| panic!("no light.c row:\n{table}"));
+    let cells: Vec<&str> = row.split('|').map(str::trim).collect();
+    for (side, cell) in [("gerel", cells[2]), ("Mesa", cells[3])] {
+        let ms: f64 = cell.parse().unwrap_or(f64::NAN);
+        assert!(ms.is_finite() && ms > 0.0, "{side}'s frame time in {row}");
+    }
+    print!("{table}");
+}

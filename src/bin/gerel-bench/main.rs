@@ -9,8 +9,9 @@
 //!
 //! `cargo run --release --bin gerel-bench [-- --frames N] [--warmup N] [--scenes a,b] [--startup RUNS] [--out DIR]`
 //!
-//! `--window [--scenes light.c,teapot.c] [--frames N]`: the lecture programs
-//! in a real X window instead, gerel against Mesa + freeglut (see `window.rs`).
+//! `--window [--scenes light.c,teapot.c,glxgears] [--frames N]`: lecture
+//! programs (default `light.c` and `glxgears`) in a real X window instead,
+//! gerel against Mesa + freeglut (see `window.rs`).
 
 mod plot;
 mod programs;
@@ -350,7 +351,7 @@ fn options() -> Options {
             other => {
                 eprintln!(
                     "gerel-bench: unknown option {other}\nusage: gerel-bench [--frames N] [--warmup N] [--scenes a,b] \
-                     [--startup RUNS] [--out DIR]\n       gerel-bench --window [--scenes light.c,teapot.c] [--frames N]"
+                     [--startup RUNS] [--out DIR]\n       gerel-bench --window [--scenes light.c,teapot.c,glxgears] [--frames N]"
                 );
                 std::process::exit(2);
             }
@@ -369,7 +370,7 @@ fn main() {
     let o = options();
     if o.window {
         std::fs::create_dir_all(&o.out).expect("the output directory");
-        let programs = o.scenes.clone().unwrap_or_else(|| vec!["light.c".into()]);
+        let programs = o.scenes.clone().unwrap_or_else(|| vec!["light.c".into(), "glxgears".into()]);
         let frames = if o.frames_given { o.frames } else { 200 };
         match window::run(&programs, frames, 3, &o.out) {
             Ok(table) => print!("{table}"),

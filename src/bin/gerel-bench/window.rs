@@ -5,8 +5,9 @@
 //! freeglut) and through `gerel dropin` (gerel for all three), alternately.
 //! A frame is the display callback with the present it asks for
 //! (`glutSwapBuffers`, or `glFlush` in a single-buffered window) and a
-//! `glFinish`. `glxgears` (mesa-utils) is run on both sides as well, at the
-//! frame rate it prints. Without `DISPLAY`, an Xvfb of its own is started.
+//! `glFinish`. `glxgears` (mesa-utils), when named among the programs, is
+//! run on both sides as well, at the frame rate it prints (about 45 s).
+//! Without `DISPLAY`, an Xvfb of its own is started.
 
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
@@ -156,7 +157,7 @@ pub fn run(programs: &[String], frames: usize, rounds: usize, out: &Path) -> Res
          frames; median of all frames.\n\n\
          | program | gerel ms/frame | Mesa ms/frame | gerel against Mesa |\n|---|---|---|---|\n"
     );
-    for name in programs {
+    for name in programs.iter().filter(|p| p.as_str() != "glxgears") {
         let Some(exe) = build(name, out) else {
             eprintln!("gerel-bench: cannot build {name} against -lglut -lGLU -lGL; skipped");
             continue;
@@ -170,7 +171,8 @@ pub fn run(programs: &[String], frames: usize, rounds: usize, out: &Path) -> Res
         let [g, m] = [median(&mut times[0]), median(&mut times[1])];
         table += &format!("| {name} | {g:.3} | {m:.3} | {} |\n", ratio(m / g));
     }
-    if Command::new("glxgears").arg("-help").stdout(Stdio::null()).stderr(Stdio::null()).status().is_ok() {
+    let gears = Command::new("glxgears").arg("-help").stdout(Stdio::null()).stderr(Stdio::null()).status().is_ok();
+    if programs.iter().any(|p| p == "glxgears") && gears {
         let mut fps = [Vec::new(), Vec::new()];
         for _ in 0..rounds.min(2) {
             for (side, f) in sides.iter().zip(fps.iter_mut()) {
