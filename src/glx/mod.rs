@@ -13,6 +13,7 @@ mod xshm;
 
 use crate::Context;
 use crate::gl::Gl;
+use crate::raster::framebuffer::write_bgrx_row;
 use config::Config;
 use std::cell::Cell;
 use std::ffi::{c_int, c_void};
@@ -334,12 +335,7 @@ impl Presenter {
         let bytes = bpp / 8;
         for (row, src) in data.chunks_exact_mut(stride.max(1)).zip(rgba.chunks_exact(self.width.max(1))) {
             if bgrx {
-                // As whole words, so the loop is vector instructions.
-                for (d, s) in row.as_chunks_mut::<4>().0.iter_mut().zip(src) {
-                    let rgba = u32::from_le_bytes(*s);
-                    let bgrx = (rgba >> 16 & 0xff) | (rgba & 0xff00) | (rgba & 0xff) << 16 | 0xff00_0000;
-                    *d = bgrx.to_le_bytes();
-                }
+                write_bgrx_row(row, src, 0xff);
                 continue;
             }
             for (d, s) in row.chunks_exact_mut(bytes.max(1)).zip(src) {

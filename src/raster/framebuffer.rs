@@ -407,9 +407,28 @@ impl Framebuffer {
     }
 }
 
+/// Write a row of RGBA pixels as B, G, R, X bytes (the 32-bit true-colour
+/// layout X servers on little-endian hosts use), X being `x`: whole-word
+/// operations, so the loop becomes vector instructions.
+pub fn write_bgrx_row(dst: &mut [u8], src: &[[u8; 4]], x: u8) {
+    let x = (x as u32) << 24;
+    for (d, s) in dst.as_chunks_mut::<4>().0.iter_mut().zip(src) {
+        let rgba = u32::from_le_bytes(*s);
+        let bgrx = (rgba >> 16 & 0xff) | (rgba & 0xff00) | (rgba & 0xff) << 16 | x;
+        *d = bgrx.to_le_bytes();
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn bgrx_rows_swap_red_and_blue_and_set_the_pad_byte() {
+        let mut out = [9u8; 12];
+        write_bgrx_row(&mut out, &[[1, 2, 3, 4], [250, 0, 128, 255]], 0xff);
+        assert_eq!(out, [3, 2, 1, 0xff, 128, 0, 250, 0xff, 9, 9, 9, 9], "two pixels written, the rest untouched");
+    }
 
     #[test]
     fn unorm8_rounds_half_to_even_and_clamps() {

@@ -8,6 +8,7 @@ use super::keys::{self, Keymap};
 use super::shm::{self, SharedImage};
 use super::{Frame, Surface, WindowEvent};
 use crate::glut::consts::*;
+use crate::raster::framebuffer::write_bgrx_row;
 use std::cell::{Cell, RefCell};
 use std::collections::VecDeque;
 use std::os::unix::io::AsRawFd;
@@ -431,12 +432,7 @@ impl X11Window {
 fn write_bgrx(dst: &mut [u8], stride: usize, frame: Frame<'_>) {
     for (y, out) in dst.chunks_exact_mut(stride.max(1)).take(frame.height).enumerate() {
         let Some(src) = frame.row(y) else { break };
-        // As whole words, so the loop is vector instructions.
-        for (d, s) in out.as_chunks_mut::<4>().0.iter_mut().zip(src) {
-            let rgba = u32::from_le_bytes(*s);
-            let bgrx = (rgba >> 16 & 0xff) | (rgba & 0xff00) | (rgba & 0xff) << 16;
-            *d = bgrx.to_le_bytes();
-        }
+        write_bgrx_row(out, src, 0);
     }
 }
 
