@@ -349,10 +349,13 @@ fn options() -> Options {
                 continue;
             }
             other => {
-                eprintln!(
-                    "gerel-bench: unknown option {other}\nusage: gerel-bench [--frames N] [--warmup N] [--scenes a,b] \
-                     [--startup RUNS] [--out DIR]\n       gerel-bench --window [--scenes light.c,teapot.c,glxgears] [--frames N]"
-                );
+                let usage = "usage: gerel-bench [--frames N] [--warmup N] [--scenes a,b] [--startup RUNS] [--out DIR]\n       \
+                             gerel-bench --window [--scenes light.c,teapot.c,glxgears] [--frames N]";
+                if other == "--help" || other == "-h" {
+                    println!("{usage}");
+                    std::process::exit(0);
+                }
+                eprintln!("gerel-bench: unknown option {other}\n{usage}");
                 std::process::exit(2);
             }
         }
