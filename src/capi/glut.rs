@@ -40,8 +40,7 @@ impl Backend for GerelBackend {
         }
     }
     fn with_frame(&mut self, ctx: &mut Box<Context>, show: &mut dyn FnMut(Frame<'_>)) {
-        let fb = ctx.resolved_window_framebuffer();
-        show(Frame { pixels: fb.front(), width: fb.width(), height: fb.height(), top_row_first: true });
+        show(ctx.resolved_window_framebuffer().front_frame());
     }
     fn swap_buffers(&mut self, ctx: &mut Box<Context>) {
         ctx.window_framebuffer_mut().swap_buffers();

@@ -390,18 +390,47 @@ impl Framebuffer {
     }
     /// The colour buffer drawn into as RGBA bytes, bottom row first (glReadPixels order).
     pub fn rgba_bottom_up(&self) -> Vec<u8> {
-        self.bottom_up(&self.color)
+        self.frame(&self.color).rgba_bottom_up()
     }
-    /// The front colour buffer (what a window shows) the same way.
-    pub fn front_rgba_bottom_up(&self) -> Vec<u8> {
-        self.bottom_up(self.front())
+    /// The front colour buffer: what a window shows.
+    pub fn front_frame(&self) -> Frame<'_> {
+        self.frame(self.front())
     }
-    fn bottom_up(&self, plane: &[[u8; 4]]) -> Vec<u8> {
+    fn frame<'a>(&self, plane: &'a [[u8; 4]]) -> Frame<'a> {
+        Frame { pixels: plane, width: self.width, height: self.height, top_row_first: true }
+    }
+}
+
+/// A colour buffer's pixels as the renderer stores them (gerel's framebuffer
+/// keeps the top row first, OSMesa the bottom row first): what a window is
+/// given to show, so presenting copies the pixels once.
+#[derive(Clone, Copy, Debug)]
+pub struct Frame<'a> {
+    /// The pixels, row by row.
+    pub pixels: &'a [[u8; 4]],
+    /// Pixels per row.
+    pub width: usize,
+    /// Rows.
+    pub height: usize,
+    /// `pixels` starts with the top row (else with the bottom one).
+    pub top_row_first: bool,
+}
+
+impl<'a> Frame<'a> {
+    /// Row `y` counted from the top, if the pixels hold it.
+    pub fn row(&self, y: usize) -> Option<&'a [[u8; 4]]> {
+        if y >= self.height {
+            return None;
+        }
+        let stored = if self.top_row_first { y } else { self.height - 1 - y };
+        self.pixels.get(stored * self.width..(stored + 1) * self.width)
+    }
+
+    /// RGBA bytes, bottom row first (`glReadPixels` order).
+    pub fn rgba_bottom_up(&self) -> Vec<u8> {
         let mut out = Vec::with_capacity(self.width * self.height * 4);
         for y in (0..self.height).rev() {
-            for p in &plane[y * self.width..(y + 1) * self.width] {
-                out.extend_from_slice(p);
-            }
+            out.extend(self.row(y).unwrap_or_default().iter().flatten());
         }
         out
     }

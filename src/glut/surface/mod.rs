@@ -14,40 +14,7 @@ pub use no_window_system::{Display, open_display};
 #[cfg(feature = "x11")]
 pub use x11::{X11Display as Display, open_display};
 
-/// A frame to show: `width`×`height` RGBA pixels, borrowed from the
-/// renderer as it stores them (gerel's framebuffer keeps the top row first,
-/// OSMesa the bottom row first), so presenting copies them once.
-#[derive(Clone, Copy, Debug)]
-pub struct Frame<'a> {
-    /// The pixels, row by row.
-    pub pixels: &'a [[u8; 4]],
-    /// Pixels per row.
-    pub width: usize,
-    /// Rows.
-    pub height: usize,
-    /// `pixels` starts with the top row (else with the bottom one).
-    pub top_row_first: bool,
-}
-
-impl<'a> Frame<'a> {
-    /// Row `y` counted from the top, if the pixels hold it.
-    pub fn row(&self, y: usize) -> Option<&'a [[u8; 4]]> {
-        if y >= self.height {
-            return None;
-        }
-        let stored = if self.top_row_first { y } else { self.height - 1 - y };
-        self.pixels.get(stored * self.width..(stored + 1) * self.width)
-    }
-
-    /// RGBA bytes, bottom row first (`glReadPixels` order).
-    pub fn rgba_bottom_up(&self) -> Vec<u8> {
-        let mut out = Vec::with_capacity(self.width * self.height * 4);
-        for y in (0..self.height).rev() {
-            out.extend(self.row(y).unwrap_or_default().iter().flatten());
-        }
-        out
-    }
-}
+pub use crate::raster::framebuffer::Frame;
 
 /// Receives every frame a window presents (`glutSwapBuffers`, or `glFlush` in a
 /// single-buffered window), and carries the window-system requests GLUT makes.

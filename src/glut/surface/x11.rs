@@ -61,8 +61,8 @@ pub struct X11Display {
     queue: RefCell<VecDeque<Event>>,
     /// Frames may go through shared memory (MIT-SHM; false once refused).
     shm: Cell<bool>,
-    /// Windows whose pixels were lost (exposed) or never shown: the next
-    /// frame is sent even if it equals the last one.
+    /// Windows whose pixels were lost (exposed): the next frame is sent
+    /// even if it equals the last one.
     damaged: RefCell<Vec<u32>>,
 }
 
@@ -242,14 +242,6 @@ impl X11Display {
         out
     }
 
-    /// `window`'s pixels are lost: show the next frame whatever it is.
-    fn damage(&self, window: u32) {
-        let mut damaged = self.damaged.borrow_mut();
-        if !damaged.contains(&window) {
-            damaged.push(window);
-        }
-    }
-
     /// Whether `window`'s pixels were lost since its last frame (and no more).
     fn take_damage(&self, window: u32) -> bool {
         let mut damaged = self.damaged.borrow_mut();
@@ -260,8 +252,11 @@ impl X11Display {
 
     fn translate(&self, event: Event) -> Option<(u32, WindowEvent)> {
         use WindowEvent as W;
-        if let Event::Expose(e) = &event {
-            self.damage(e.window);
+        if let Event::Expose(e) = &event
+            && !self.damaged.borrow().contains(&e.window)
+        {
+            // The server lost the pixels: show the next frame whatever it is.
+            self.damaged.borrow_mut().push(e.window);
         }
         Some(match event {
             Event::Expose(e) if e.count == 0 => (e.window, W::Expose),
@@ -452,10 +447,10 @@ impl Surface for X11Window {
                 if let Some(Shown::Shared(s)) = &old {
                     s.release(&self.display.conn);
                 }
-                self.display.damage(self.window);
                 self.image_for(w, h)
             }
         };
+        // A frame of another size than the last (or the first) never equals it.
         let damaged = self.display.take_damage(self.window);
         let pixels = &frame.pixels[..frame.pixels.len().min(w as usize * h as usize)];
         if !damaged && self.last == pixels {
