@@ -342,8 +342,8 @@ fn options() -> Options {
             "--scenes" => o.scenes = Some(value.split(',').map(str::to_string).collect()),
             "--out" => o.out = PathBuf::from(value),
             "--startup" => o.startup_runs = value.parse().expect("--startup RUNS (0: skip)"),
+            // Flags without a value (cargo bench passes --bench).
             "--bench" | "--window" => {
-                // cargo bench passes --bench
                 o.window |= args[i] == "--window";
                 i += 1;
                 continue;
