@@ -1,10 +1,10 @@
 //! A short run of the benchmark (`gerel-bench`, one frame per scene and
 //! renderer) so it cannot rot: it must run every renderer, write its table and
-//! plot, find gerel's images identical to llvmpipe's (the Rust scenes, the
-//! feature ladder's bottom and top rungs, two of the fragment ladder's, the
-//! 1920×1080 fill drawn by two threads, and a lecture program driven through
-//! the headless GLUT's benchmark protocol), measure the error against the
-//! exact sphere falling as the tessellation gets finer, and time light.c's
+//! plot, find gerel's images identical to llvmpipe's, with gerel's default
+//! threads and with one (the Rust scenes, the feature ladder's bottom and top
+//! rungs, two of the fragment ladder's, the 1920×1080 fill, and a lecture
+//! program driven through the headless GLUT's benchmark protocol), measure the
+//! error against the exact sphere falling as the tessellation gets finer, and time light.c's
 //! start to first frame on gerel and on Mesa.
 
 use std::process::Command;
@@ -49,20 +49,21 @@ fn a_short_benchmark_run_writes_its_table() {
         // once per context by the scene's setup).
         "frag_2_trilinear",
         "frag_5_cube_map",
-        // Its 1920×1080 quads are drawn by two threads in bands of rows.
+        // Its 1920×1080 quads are drawn by every thread in bands of rows
+        // (and on one thread by "gerel 1 thread").
         "fill_1080p",
         "light.c",
     ] {
-        for renderer in ["gerel", "llvmpipe", "llvmpipe 1 thread", "softpipe"] {
+        for renderer in ["gerel", "gerel 1 thread", "llvmpipe", "llvmpipe 1 thread", "softpipe"] {
             let row = table
                 .lines()
                 .find(|l| l.starts_with(&format!("| {scene} ")) && l.contains(&format!("| {renderer} |")))
                 .unwrap_or_else(|| panic!("no row for {scene} / {renderer}:\n{table}"));
-            if renderer == "gerel" {
+            if renderer.starts_with("gerel") {
                 // Columns: scene, renderer, time, ratio, pixels differing, max diff, PSNR.
                 let cells: Vec<&str> = row.split('|').map(str::trim).collect();
                 assert_eq!(cells[5], "0", "gerel differs from llvmpipe in {scene}: {row}");
-                if let Ok(rmse) = cells[8].parse::<f64>() {
+                if let Some(rmse) = cells[8].parse::<f64>().ok().filter(|_| renderer == "gerel") {
                     exact_rmse.insert(scene, rmse);
                 }
             }

@@ -351,10 +351,8 @@ impl Framebuffer {
         self.each_plane(|fb| fb.clear_color_plane(rect, value, mask));
     }
     fn clear_color_plane(&mut self, rect: (usize, usize, usize, usize), value: [u8; 4], mask: [bool; 4]) {
-        let (x0, y0, x1, y1) = rect;
         let full = mask == [true; 4];
-        for y in y0..y1 {
-            let row = &mut self.color[y * self.width + x0..y * self.width + x1];
+        each_row(&mut self.color, self.width, rect, |row| {
             if full {
                 row.fill(value);
             } else {
@@ -366,26 +364,18 @@ impl Framebuffer {
                     }
                 }
             }
-        }
+        });
     }
     /// Fill a rectangle of the depth buffer (every sample of it).
     pub fn clear_depth(&mut self, rect: (usize, usize, usize, usize), value: u32) {
-        let (x0, y0, x1, y1) = rect;
-        self.each_plane(|fb| {
-            for y in y0..y1 {
-                fb.depth[y * fb.width + x0..y * fb.width + x1].fill(value);
-            }
-        });
+        self.each_plane(|fb| each_row(&mut fb.depth, fb.width, rect, |row| row.fill(value)));
     }
     /// Fill a rectangle of the stencil buffer (every sample of it).
     pub fn clear_stencil(&mut self, rect: (usize, usize, usize, usize), value: u8, write_mask: u8) {
-        let (x0, y0, x1, y1) = rect;
         self.each_plane(|fb| {
-            for y in y0..y1 {
-                for s in &mut fb.stencil[y * fb.width + x0..y * fb.width + x1] {
-                    *s = (*s & !write_mask) | (value & write_mask);
-                }
-            }
+            each_row(&mut fb.stencil, fb.width, rect, |row| {
+                row.iter_mut().for_each(|s| *s = (*s & !write_mask) | (value & write_mask))
+            })
         });
     }
     /// The colour buffer drawn into as RGBA bytes, bottom row first (glReadPixels order).
@@ -399,6 +389,45 @@ impl Framebuffer {
     fn frame<'a>(&self, plane: &'a [[u8; 4]]) -> Frame<'a> {
         Frame { pixels: plane, width: self.width, height: self.height, top_row_first: true }
     }
+}
+
+/// Pixels of a rectangle below which a clear stays on its thread: a
+/// 500×500 colour or depth clear (1 MB) takes ~0.1 ms, worth two cores;
+/// a small scissored one is not worth the hand-off.
+const PARALLEL_CLEAR_PIXELS: usize = 64 * 1024;
+
+/// Call `fill` on the `x0..x1` part of each row `y0..y1` (y down) of a
+/// plane `width` pixels wide: on the rasterizer threads, a band of rows
+/// each, when the rectangle is large.
+fn each_row<T: Send>(
+    plane: &mut [T],
+    width: usize,
+    rect: (usize, usize, usize, usize),
+    fill: impl Fn(&mut [T]) + Sync,
+) {
+    let (x0, y0, x1, y1) = rect;
+    let Some(rows) = plane.get_mut(y0 * width..y1 * width) else { return };
+    if x1 <= x0 || x1 > width {
+        return;
+    }
+    let fill_rows = |band: &mut [T]| band.chunks_exact_mut(width).for_each(|row| fill(&mut row[x0..x1]));
+    if (x1 - x0) * (y1 - y0) < PARALLEL_CLEAR_PIXELS || super::workers::threads() < 2 {
+        return fill_rows(rows);
+    }
+    // The rasterizer's bands (whole bands of the framebuffer), so each is
+    // cleared by the core that draws it.
+    let band_rows = super::bins::BAND_ROWS as usize;
+    let mut bands = Vec::new();
+    let (mut rest, mut y) = (rows, y0);
+    while !rest.is_empty() {
+        let end = ((y / band_rows + 1) * band_rows).min(y1);
+        let (band, after) = rest.split_at_mut((end - y) * width);
+        bands.push(std::sync::Mutex::new(band));
+        (rest, y) = (after, end);
+    }
+    super::workers::run(bands.len(), y0 / band_rows, &|k| {
+        fill_rows(&mut bands[k].lock().unwrap_or_else(|e| e.into_inner()))
+    });
 }
 
 /// A colour buffer's pixels as the renderer stores them (gerel's framebuffer

@@ -1,5 +1,6 @@
 //! From clipped primitives in window space to fragments in the framebuffer.
 
+pub mod bins;
 pub mod fragment;
 pub mod framebuffer;
 pub mod line;
@@ -9,3 +10,4 @@ pub mod setup;
 pub mod shading;
 pub mod span;
 pub mod triangle;
+pub mod workers;

@@ -25,6 +25,7 @@ use crate::texture::Textures;
 use assemble::{Assembled, Route, assemble};
 use clip::{UserPlanes, WindowMap, clip_mask, clip_triangle};
 use light::{LightingSetup, LitColors, clamp4};
+use std::mem::MaybeUninit;
 use texcoord::TexCoordStage;
 
 /// One vertex as the application specified it.
@@ -310,17 +311,16 @@ fn draw_verts(
     };
     let mut target = fb.target();
     let fb = &mut target;
-    // Filled, unshaded triangles with enough pixels to pay for a thread: two
-    // bands of rows, each drawing every triangle into its own rows (the
-    // same pixels: a pixel's fragments arrive in the same order).
+    // Filled triangles with enough work to pay for more threads: bands of
+    // rows, each drawing its triangles into its own rows (the same pixels: a
+    // pixel's fragments arrive in the same order).
     let bandable = ctx.select.is_none()
-        && ctx.shading.is_none()
         && !draw_pipeline
         && ctx.polygon_mode == [PolygonMode::Fill; 2]
         && prims.lines.is_empty()
         && prims.points.is_empty();
     if bandable && band::worth_it(&prims.tris, verts, region) {
-        band::draw(ctx.fill, target, &prims.tris, verts);
+        band::draw(ctx.fill, target, &prims.tris, verts, ctx.shading);
         PRIM_SCRATCH.with(|p| *p.borrow_mut() = prims);
         return;
     }
@@ -396,9 +396,17 @@ fn user_planes(state: &State) -> UserPlanes {
     user
 }
 
-/// The vertex stage; on an x86-64 with FMA and SSE4.1 compiled for them, so
-/// the lighting's fused multiply-adds and floors are instructions rather than
-/// libm's software `fmaf` and `floorf` (the same results: both round once).
+/// Vertices of a batch from which the vertex stage runs on the rasterizer
+/// threads, in pieces of [`VERTEX_PIECE`] (a vertex costs 20-40 ns; the
+/// hand-off to a spinning worker ~0.4 µs, to a parked one ~20 µs).
+const PARALLEL_VERTICES: usize = 512;
+
+/// Vertices per piece of a parallel vertex stage (a multiple of [`LANES`]).
+const VERTEX_PIECE: usize = 256;
+
+/// Transform and light every vertex of the batch into `out` (and its
+/// texture and fog coordinates into `var`), on several threads for a large
+/// batch: each vertex is computed alone, so the split changes no bit.
 fn vertex_stage(
     state: &State,
     map: &WindowMap,
@@ -406,66 +414,133 @@ fn vertex_stage(
     user: &UserPlanes,
     tex: Option<&TexCoordStage>,
     out: &mut Vec<Vert>,
-    var: Option<&mut Vec<Varyings>>,
+    mut var: Option<&mut Vec<Varyings>>,
 ) {
-    #[cfg(target_arch = "x86_64")]
-    if mathfn::host_has_fma() && std::arch::is_x86_feature_detected!("sse4.1") {
-        // SAFETY: the CPU has FMA and SSE4.1 (checked just above).
-        return unsafe { vertex_stage_fma(state, map, batch, user, tex, out, var) };
+    let n = batch.vertices.len();
+    let setup = VertexSetup::new(state, map, batch, user, tex);
+    out.clear();
+    out.reserve(n);
+    if let Some(vs) = var.as_deref_mut() {
+        vs.clear();
+        vs.reserve(n);
     }
-    vertex_stage_any(state, map, batch, user, tex, out, var)
+    {
+        let outs = &mut out.spare_capacity_mut()[..n];
+        let vars = var.as_deref_mut().map(|v| &mut v.spare_capacity_mut()[..n]);
+        if n >= PARALLEL_VERTICES && crate::raster::workers::threads() > 1 {
+            let mut vars = vars.map(|v| v.chunks_mut(VERTEX_PIECE));
+            let pieces: Vec<_> = outs
+                .chunks_mut(VERTEX_PIECE)
+                .enumerate()
+                .map(|(k, o)| std::sync::Mutex::new((k * VERTEX_PIECE, o, vars.as_mut().and_then(|v| v.next()))))
+                .collect();
+            crate::raster::workers::run(pieces.len(), 0, &|k| {
+                let mut piece = pieces[k].lock().unwrap_or_else(|e| e.into_inner());
+                let (first, o, v) = &mut *piece;
+                setup.run(*first, o, v.as_deref_mut());
+            });
+        } else {
+            setup.run(0, outs, vars);
+        }
+    }
+    // SAFETY: `run` wrote every slot of the slices it was given, and they
+    // cover `0..n` of both buffers; a piece that panicked would have made
+    // `workers::run` panic before this point.
+    unsafe {
+        out.set_len(n);
+        if let Some(vs) = var {
+            vs.set_len(n);
+        }
+    }
+}
+
+/// What the vertex stage derives from the state once per batch.
+struct VertexSetup<'a> {
+    state: &'a State,
+    map: &'a WindowMap,
+    batch: &'a Batch,
+    user: &'a UserPlanes,
+    tex: Option<&'a TexCoordStage>,
+    mv: crate::state::matrix::Matrix,
+    mvp: crate::state::matrix::Matrix,
+    lighting: Option<LightingSetup>,
+    need_eye: bool,
+    /// Compiled for FMA and SSE4.1 (checked once per batch).
+    fma: bool,
+}
+
+impl<'a> VertexSetup<'a> {
+    fn new(
+        state: &'a State,
+        map: &'a WindowMap,
+        batch: &'a Batch,
+        user: &'a UserPlanes,
+        tex: Option<&'a TexCoordStage>,
+    ) -> Self {
+        let mv = *state.transform.modelview.top();
+        let mvp = state.transform.projection.top().mul(&mv);
+        let lighting = state.lighting.enabled.then(|| {
+            let t = &state.transform;
+            LightingSetup::with_materials(&state.lighting, &mv, t.normalize, t.rescale_normal, &batch.materials)
+        });
+        let need_eye = lighting.as_ref().is_some_and(|l| l.needs_eye_position()) || tex.is_some_and(|t| t.needs_eye);
+        #[cfg(target_arch = "x86_64")]
+        let fma = mathfn::host_has_fma() && std::arch::is_x86_feature_detected!("sse4.1");
+        #[cfg(not(target_arch = "x86_64"))]
+        let fma = false;
+        VertexSetup { state, map, batch, user, tex, mv, mvp, lighting, need_eye, fma }
+    }
+
+    /// Vertices `first..first + out.len()` of the batch into `out` (and `var`,
+    /// as long); on an x86-64 with FMA and SSE4.1 compiled for them, so the
+    /// lighting's fused multiply-adds and floors are instructions rather than
+    /// libm's software `fmaf` and `floorf` (the same results: both round once).
+    fn run(&self, first: usize, out: &mut [MaybeUninit<Vert>], var: Option<&mut [MaybeUninit<Varyings>]>) {
+        #[cfg(target_arch = "x86_64")]
+        if self.fma {
+            // SAFETY: the CPU has FMA and SSE4.1 (`VertexSetup::new` checked).
+            return unsafe { vertex_range_fma(self, first, out, var) };
+        }
+        vertex_range(self, first, out, var)
+    }
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "fma,sse4.1")]
-unsafe fn vertex_stage_fma(
-    state: &State,
-    map: &WindowMap,
-    batch: &Batch,
-    user: &UserPlanes,
-    tex: Option<&TexCoordStage>,
-    out: &mut Vec<Vert>,
-    var: Option<&mut Vec<Varyings>>,
+unsafe fn vertex_range_fma(
+    setup: &VertexSetup,
+    first: usize,
+    out: &mut [MaybeUninit<Vert>],
+    var: Option<&mut [MaybeUninit<Varyings>]>,
 ) {
-    vertex_stage_any(state, map, batch, user, tex, out, var)
+    vertex_range(setup, first, out, var)
 }
 
+/// The vertex stage for vertices `first..first + out.len()`: every slot of
+/// `out` (and of `var`) is written.
 #[inline(always)]
-fn vertex_stage_any(
-    state: &State,
-    map: &WindowMap,
-    batch: &Batch,
-    user: &UserPlanes,
-    tex: Option<&TexCoordStage>,
-    out: &mut Vec<Vert>,
-    var: Option<&mut Vec<Varyings>>,
+fn vertex_range(
+    setup: &VertexSetup,
+    first: usize,
+    out: &mut [MaybeUninit<Vert>],
+    var: Option<&mut [MaybeUninit<Varyings>]>,
 ) {
-    let mv = state.transform.modelview.top();
-    let mvp = state.transform.projection.top().mul(mv);
-    let lighting = state.lighting.enabled.then(|| {
-        let t = &state.transform;
-        LightingSetup::with_materials(&state.lighting, mv, t.normalize, t.rescale_normal, &batch.materials)
-    });
-    let need_eye = lighting.as_ref().is_some_and(|l| l.needs_eye_position()) || tex.is_some_and(|t| t.needs_eye);
+    let VertexSetup { state, map, batch, user, tex, mv, mvp, ref lighting, need_eye, .. } = *setup;
     let fog = state.fog.enabled;
     // Without an eye position the fog's z is one DP4 with the modelview's
     // third row (ffvertex_prog's get_eye_position_z).
     let mv_row2 = [mv.m[2], mv.m[6], mv.m[10], mv.m[14]];
     let mut lit = LitColors::default();
-    // A plain loop, not an iterator adapter: a closure would be compiled
-    // without the caller's target features (and call libm's `fmaf`).
-    out.clear();
-    out.reserve(batch.vertices.len());
     let mut var = var;
-    if let Some(vs) = var.as_deref_mut() {
-        vs.clear();
-        vs.reserve(batch.vertices.len());
-    }
     // Lighting eight vertices at a time where the host has AVX2 and the
     // materials are the batch's (see lanes.rs: the same bits per vertex).
     let lanes = lighting.as_ref().filter(|l| l.lanes_allowed() && crate::simd::host_has_avx2_fma());
     let mut lit_lanes = [LitColors::default(); LANES];
-    for group in batch.vertices.chunks(LANES) {
+    let vertices = &batch.vertices[first..first + out.len()];
+    let mut slot = 0;
+    // A plain loop, not an iterator adapter: a closure would be compiled
+    // without the caller's target features (and call libm's `fmaf`).
+    for group in vertices.chunks(LANES) {
         // Eye positions once per vertex, for the lanes and the rest alike.
         let mut eyes = [[0.0f32; 4]; LANES];
         if need_eye {
@@ -484,7 +559,7 @@ fn vertex_stage_any(
             let clip = transform4(&mvp.m, &v.position);
             let mut screen = ScreenVertex::default();
             let eye = eyes[k];
-            match &lighting {
+            match lighting {
                 Some(setup) => {
                     if in_lanes.is_some() {
                         lit = lit_lanes[k];
@@ -509,8 +584,8 @@ fn vertex_stage_any(
                 if fog {
                     varyings.fog = if need_eye { eye[2] } else { texcoord::dp4(&v.position, &mv_row2) }.abs();
                 }
-                attr = vs.len() as u32;
-                vs.push(varyings);
+                attr = (first + slot) as u32;
+                vs[slot] = MaybeUninit::new(varyings);
             }
             // The JIT's viewport: x * (1/w), then fmuladd with scale and translate.
             let oow = 1.0 / clip[3];
@@ -518,7 +593,8 @@ fn vertex_stage_any(
             screen.y = fmuladd(clip[1] * oow, map.scale[1], map.translate[1]);
             screen.z = fmuladd(clip[2] * oow, map.scale[2], map.translate[2]);
             screen.oow = oow;
-            out.push(Vert { clip, mask: clip_mask(&clip, user), attr, screen, edge: v.edge_flag });
+            out[slot] = MaybeUninit::new(Vert { clip, mask: clip_mask(&clip, user), attr, screen, edge: v.edge_flag });
+            slot += 1;
         }
     }
 }
@@ -648,45 +724,50 @@ struct Fill {
 }
 
 impl Fill {
-    /// Clip and rasterize one unshaded triangle.
-    fn triangle(&self, fb: &mut Target<'_>, tri: [&Vert; 3]) {
-        clipped(tri, [true; 3], &self.map, self.flat, &self.user, None, |t, _| {
-            self.rasterize(fb, [&t[0].screen, &t[1].screen, &t[2].screen], None)
-        });
-    }
-
     /// Rasterize one triangle in window space, with its varyings if the draw is shaded.
     fn rasterize(&self, fb: &mut Target<'_>, s: [&ScreenVertex; 3], tex: Option<(&Shading, [&Varyings; 3])>) {
         draw_triangle(fb, &self.ops, self.region, &self.facing, s, self.constant_color, self.two_side, tex)
     }
 }
 
-/// Two threads rasterizing one draw's triangles, each into its own band of rows.
+/// Several threads rasterizing one draw's filled triangles, each band of
+/// rows by one thread ([`crate::raster::bins`]).
 mod band {
-    use super::{Fill, Vert};
+    use super::{Fill, Vert, clipped};
+    use crate::raster::bins::Bins;
     use crate::raster::framebuffer::Target;
+    use crate::raster::setup::Varyings;
+    use crate::raster::shading::Shading;
     use crate::raster::triangle::DrawRegion;
+    use crate::raster::workers;
     use crate::tnl::assemble::Tri;
+    use std::cell::RefCell;
+    use std::sync::Mutex;
 
-    /// Pixels of triangle bounding boxes (inside the region) below which a
-    /// draw stays on one thread. Measured on the 2-core CI machine (a VM):
-    /// starting and joining a thread costs ~0.1–0.2 ms, so the fill scene's
-    /// 500×500 quads (0.25 ms each) were slower in two bands (5.2 ms a frame
-    /// against 4.8), while its 1920×1080 quads (3–4 ms each) fill in about
-    /// half the time (70–90 ms a frame → 25–35). A pool of persistent
-    /// threads (rayon::join) was tried and measured slower than these scoped
-    /// threads at the same threshold.
-    const MIN_PIXELS: i64 = 1_000_000;
+    /// Work, in pixels of triangle bounding boxes plus [`TRIANGLE_PIXELS`]
+    /// per triangle, below which a draw stays on its thread: binning and the
+    /// hand-off cost more than a second thread saves. Measured on the 2-core
+    /// CI machine: `lecture_sphere`'s 16 strips of ~5,000 pixels each, banded
+    /// from this threshold, take 0.50 ms a frame against 0.66 on one thread
+    /// (a threshold of 64,000, which leaves them on one, 0.68).
+    const MIN_WORK: i64 = 4_000;
+
+    /// A triangle's set-up, in pixels of fill: what a pixel-less triangle of
+    /// a dense mesh costs the rasterizer.
+    const TRIANGLE_PIXELS: i64 = 16;
 
     /// Triangles whose bounding boxes estimate a draw's pixels: a draw of
     /// more is sampled at this many, evenly spread (measuring every one of
     /// 100,000 immediate-mode triangles cost a tenth of the frame).
     const SAMPLED: usize = 256;
 
-    /// Whether the draw has enough pixels for two threads (and the host two
-    /// cores): the triangles' bounding boxes inside the region, summed over
-    /// a sample of them and scaled to them all. Only speed depends on it.
+    /// Whether the draw has enough work for the pool's threads: the
+    /// triangles' bounding boxes inside the region, summed over a sample of
+    /// them and scaled to them all. Only speed depends on it.
     pub fn worth_it(tris: &[Tri], verts: &[Vert], region: DrawRegion) -> bool {
+        if workers::threads() < 2 {
+            return false;
+        }
         let stride = tris.len().div_ceil(SAMPLED).max(1);
         let mut pixels = 0i64;
         for t in tris.iter().step_by(stride) {
@@ -701,32 +782,74 @@ mod band {
             let h = clamp(y1, region.y0, region.y1) - clamp(y0, region.y0, region.y1);
             pixels += w.max(0) * h.max(0);
         }
-        pixels.saturating_mul(stride as i64) >= MIN_PIXELS && two_cores()
+        let work = pixels.saturating_mul(stride as i64).saturating_add(tris.len() as i64 * TRIANGLE_PIXELS);
+        work >= MIN_WORK
     }
 
-    /// The host has two cores or more (asked once: `available_parallelism`
-    /// reads the cgroup's limits, tens of microseconds a call).
-    fn two_cores() -> bool {
-        static CORES: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
-        *CORES.get_or_init(|| std::thread::available_parallelism().map_or(1, |n| n.get())) >= 2
+    thread_local! {
+        /// The bins, kept from draw to draw.
+        static BINS: RefCell<Bins> = RefCell::new(Bins::default());
     }
 
-    /// Draw `tris` with `fill` into `target`: the region's upper rows on a
-    /// scoped thread, the lower ones on this one.
-    pub fn draw(fill: Fill, target: Target<'_>, tris: &[Tri], verts: &[Vert]) {
-        let r = fill.region;
-        let mid = (r.y0 + (r.y1 - r.y0) / 2).max(0) as usize;
-        let (upper, lower) = target.split_rows(mid);
-        let band = |mut fb: Target<'_>, y0: i32, y1: i32| {
-            let fill = Fill { region: DrawRegion { y0, y1, ..r }, ..fill };
-            for t in tris {
-                fill.triangle(&mut fb, t.v.map(|i| &verts[i as usize]));
-            }
+    /// Draw `tris` with `fill` (and `shading`, the draw's varyings) into
+    /// `target`. Triangles that cross a clip plane are clipped here first,
+    /// their new vertices (and varyings) kept beside the draw's.
+    pub fn draw(
+        fill: Fill,
+        target: Target<'_>,
+        tris: &[Tri],
+        verts: &[Vert],
+        shading: Option<(&Shading, &RefCell<Vec<Varyings>>)>,
+    ) {
+        let mut bins = BINS.with(|b| std::mem::take(&mut *b.borrow_mut()));
+        bins.reset(fill.region);
+        let mut extra: Vec<Vert> = Vec::new();
+        let base = verts.len() as u32;
+        let var = shading.map(|(_, v)| v);
+        let y_range = |s: [&Vert; 3]| {
+            let y = s.map(|v| v.screen.y);
+            (y[0].min(y[1]).min(y[2]), y[0].max(y[1]).max(y[2]))
         };
-        std::thread::scope(|scope| {
-            scope.spawn(|| band(upper, r.y0, mid as i32));
-            band(lower, mid as i32, r.y1);
+        for t in tris {
+            let tri = t.v.map(|i| &verts[i as usize]);
+            if tri[0].mask | tri[1].mask | tri[2].mask == 0 {
+                let (lo, hi) = y_range(tri);
+                bins.add(t.v, lo, hi);
+                continue;
+            }
+            clipped(tri, [true; 3], &fill.map, fill.flat, &fill.user, var, |c, _| {
+                let first = base + extra.len() as u32;
+                extra.extend(c.iter().map(|v| **v));
+                let (lo, hi) = y_range(c);
+                bins.add([first, first + 1, first + 2], lo, hi);
+            });
+        }
+        let vert = |i: u32| if i < base { &verts[i as usize] } else { &extra[(i - base) as usize] };
+        let varyings = var.map(|v| v.borrow());
+        let shading = shading.map(|(sh, _)| sh).zip(varyings.as_deref().map(Vec::as_slice));
+        // Each band's rows, to be taken by the thread that draws the band.
+        let mut rest = Some(target);
+        let targets: Vec<Mutex<Option<Target<'_>>>> = (0..bins.len())
+            .map(|k| {
+                let (_, end) = bins.rows(k);
+                let (band, after) = rest.take().map(|t| t.split_rows(end as usize)).unzip();
+                rest = after;
+                Mutex::new(band)
+            })
+            .collect();
+        let bins_ref = &bins;
+        workers::run(bins.len(), bins.first_band(), &|k| {
+            let Some(mut fb) = targets[k].lock().unwrap_or_else(|e| e.into_inner()).take() else { return };
+            let (y0, y1) = bins_ref.rows(k);
+            let fill = Fill { region: DrawRegion { y0, y1, ..fill.region }, ..fill };
+            for t in bins_ref.band(k) {
+                let v = t.map(vert);
+                let tex = shading.map(|(sh, var)| (sh, v.map(|p| &var[p.attr as usize])));
+                fill.rasterize(&mut fb, [&v[0].screen, &v[1].screen, &v[2].screen], tex);
+            }
         });
+        drop(targets);
+        BINS.with(|b| *b.borrow_mut() = bins);
     }
 }
 

@@ -1,5 +1,6 @@
-//! `gerel-bench`: each scene rendered by gerel and by Mesa's OSMesa — llvmpipe
-//! with its default threads, llvmpipe with `LP_NUM_THREADS=0`, softpipe — in
+//! `gerel-bench`: each scene rendered by gerel (with its default threads, and
+//! with `GEREL_THREADS=1`) and by Mesa's OSMesa — llvmpipe with its default
+//! threads, llvmpipe with `LP_NUM_THREADS=0`, softpipe — in
 //! the same run, interleaved frame by frame (A B C D A B C D …) after a
 //! warm-up, each renderer in its own worker process (Mesa reads its driver
 //! choice once per process). Reports per scene and renderer the median frame
@@ -36,10 +37,14 @@ struct Renderer {
 
 const RENDERERS: &[Renderer] = &[
     Renderer { name: "gerel", mesa: false, env: &[] },
+    Renderer { name: "gerel 1 thread", mesa: false, env: &[("GEREL_THREADS", "1")] },
     Renderer { name: "llvmpipe", mesa: true, env: &[("GALLIUM_DRIVER", "llvmpipe")] },
     Renderer { name: "llvmpipe 1 thread", mesa: true, env: &[("GALLIUM_DRIVER", "llvmpipe"), ("LP_NUM_THREADS", "0")] },
     Renderer { name: "softpipe", mesa: true, env: &[("GALLIUM_DRIVER", "softpipe")] },
 ];
+
+/// The reference renderer's place in [`RENDERERS`].
+const LLVMPIPE: usize = 2;
 
 fn out_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target").join("bench")
@@ -125,7 +130,7 @@ impl Worker {
     fn start(r: &Renderer) -> Worker {
         let mut cmd = Command::new(std::env::current_exe().expect("this executable"));
         cmd.arg("--worker").arg(if r.mesa { "mesa" } else { "gerel" });
-        cmd.env_remove("LP_NUM_THREADS").env_remove("GALLIUM_DRIVER");
+        cmd.env_remove("LP_NUM_THREADS").env_remove("GALLIUM_DRIVER").env_remove("GEREL_THREADS");
         for (k, v) in r.env {
             cmd.env(k, v);
         }
@@ -239,12 +244,12 @@ impl Report {
                 .into();
         }
         let medians: Vec<(f64, f64, f64)> = times.iter_mut().map(|t| summary(t)).collect();
-        let llvmpipe = medians[1].0;
+        let llvmpipe = medians[LLVMPIPE].0;
         for (i, r) in RENDERERS.iter().enumerate() {
             let (median, min, max) = medians[i];
-            let (differing, max_diff, psnr) = error(&images[i], &images[1]);
+            let (differing, max_diff, psnr) = error(&images[i], &images[LLVMPIPE]);
             let ratio = llvmpipe / median;
-            let ratio = if i == 1 {
+            let ratio = if i == LLVMPIPE {
                 "1".to_string()
             } else {
                 format!("{ratio:.2}× {}", if ratio >= 1.0 { "faster" } else { "slower" })
@@ -424,8 +429,9 @@ fn main() {
     let Report { table, points } = report;
     let header = format!(
         "# gerel against Mesa 22.3.6 OSMesa\n\n{} frames per scene and renderer after {} warm-up, interleaved; \
-         {threads} CPU threads available; gerel on one thread, and on two (bands of rows) for a draw of over a \
-         million pixels of filled, untextured triangles.\n\n",
+         {threads} CPU threads available; gerel with its default threads (one per core: large draws' vertices in \
+         pieces and their filled triangles in bands of rows on every thread, see `src/raster/workers.rs`) and with \
+         `GEREL_THREADS=1`.\n\n",
         o.frames, o.warmup
     );
     if let Some(s) = &startup {

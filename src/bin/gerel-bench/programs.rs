@@ -102,7 +102,7 @@ impl Running {
     /// Start `exe` headless in `dir`, with `env` (the renderer's driver choice).
     pub fn start(exe: &Path, dir: &Path, env: &[(&str, &str)]) -> Option<Running> {
         let mut cmd = Command::new(exe);
-        cmd.env_remove("LP_NUM_THREADS").env_remove("GALLIUM_DRIVER").env_remove("DISPLAY");
+        cmd.env_remove("LP_NUM_THREADS").env_remove("GALLIUM_DRIVER").env_remove("GEREL_THREADS").env_remove("DISPLAY");
         cmd.env("GEREL_HEADLESS", "1").env("GEREL_BENCH", "1").current_dir(dir);
         cmd.envs(env.iter().copied());
         let mut child = cmd.stdin(Stdio::piped()).stdout(Stdio::piped()).spawn().ok()?;

@@ -486,6 +486,8 @@ pub fn all() -> Vec<Scene> {
         scene("all_lights", (500, 500), all_lights, false),
         scene("heavy_1080p", (1920, 1080), lit_sphere::<400, 400>, true),
         scene("fill_1080p", (1920, 1080), fill, false),
+        scene("heavy_2160p", (3840, 2160), lit_sphere::<400, 400>, true),
+        scene("fill_2160p", (3840, 2160), fill, false),
         scene(SWEEP[0], (500, 500), lit_sphere::<8, 6>, true),
         scene(SWEEP[1], (500, 500), lit_sphere::<16, 12>, true),
         scene(SWEEP[2], (500, 500), lit_sphere::<32, 24>, true),
