@@ -392,8 +392,9 @@ impl Framebuffer {
 }
 
 /// Pixels of a rectangle below which a clear stays on its thread: a
-/// 500×500 colour or depth clear (1 MB) takes ~0.1 ms, worth two cores;
-/// a small scissored one is not worth the hand-off.
+/// 500×500 colour or depth clear (1 MB) takes ~0.1 ms, worth two cores
+/// already awake (it never wakes a parked one); a small scissored one is
+/// not worth the hand-off.
 const PARALLEL_CLEAR_PIXELS: usize = 64 * 1024;
 
 /// Call `fill` on the `x0..x1` part of each row `y0..y1` (y down) of a
@@ -411,7 +412,7 @@ fn each_row<T: Send>(
         return;
     }
     let fill_rows = |band: &mut [T]| band.chunks_exact_mut(width).for_each(|row| fill(&mut row[x0..x1]));
-    if (x1 - x0) * (y1 - y0) < PARALLEL_CLEAR_PIXELS || super::workers::threads() < 2 {
+    if (x1 - x0) * (y1 - y0) < PARALLEL_CLEAR_PIXELS || !super::workers::shares(false) {
         return fill_rows(rows);
     }
     // The rasterizer's bands (whole bands of the framebuffer), so each is
@@ -425,7 +426,7 @@ fn each_row<T: Send>(
         bands.push(std::sync::Mutex::new(band));
         (rest, y) = (after, end);
     }
-    super::workers::run(bands.len(), y0 / band_rows, &|k| {
+    super::workers::run(bands.len(), y0 / band_rows, false, &|k| {
         fill_rows(&mut bands[k].lock().unwrap_or_else(|e| e.into_inner()))
     });
 }

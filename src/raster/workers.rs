@@ -45,6 +45,8 @@ struct Shared {
     inside: AtomicUsize,
     /// A piece panicked on a worker during the current job.
     panicked: AtomicBool,
+    /// `Slot::parked`, readable without the lock.
+    parked: AtomicUsize,
     /// One caller at a time: a second context drawing on another thread at
     /// the same moment runs its job alone rather than waiting.
     caller: Mutex<()>,
@@ -60,6 +62,14 @@ struct Pool {
 /// is a number from 1 up (at most 64), else the host's cores.
 pub fn threads() -> usize {
     pool().map_or(1, |p| p.threads)
+}
+
+/// Whether a job (`large`: see [`run`]) would be shared with other threads
+/// now: the pool has them, and they are awake or the job is worth waking
+/// them for. A caller that prepares a job's pieces (binning, splitting)
+/// asks first, so a job that would run alone is not split for nothing.
+pub fn shares(large: bool) -> bool {
+    pool().is_some_and(|p| large || p.shared.parked.load(Ordering::Relaxed) == 0)
 }
 
 /// The pool, started at its first use; `None` with one thread.
@@ -88,6 +98,7 @@ impl Pool {
             generation: AtomicU64::new(0),
             inside: AtomicUsize::new(0),
             panicked: AtomicBool::new(false),
+            parked: AtomicUsize::new(0),
             caller: Mutex::new(()),
         });
         for k in 1..threads {
@@ -107,7 +118,9 @@ impl Pool {
 /// (a band of rows by its place in the framebuffer) finds each piece's
 /// pixels in the cache of the core that drew them last. A thread that has
 /// run its own pieces takes any left over, so none waits for a slow one.
-pub fn run(pieces: usize, home: usize, piece: &(dyn Fn(usize) + Sync)) {
+/// `large`: the job is worth waking parked workers for (milliseconds of
+/// work); a smaller one runs on the caller alone unless they are awake.
+pub fn run(pieces: usize, home: usize, large: bool, piece: &(dyn Fn(usize) + Sync)) {
     let Some(pool) = pool().filter(|_| pieces > 1) else {
         return (0..pieces).for_each(piece);
     };
@@ -115,6 +128,16 @@ pub fn run(pieces: usize, home: usize, piece: &(dyn Fn(usize) + Sync)) {
     let Ok(_one_caller) = shared.caller.try_lock() else {
         return (0..pieces).for_each(piece);
     };
+    // Parked workers are woken only for a large job: measured on the 2-core
+    // CI machine (a Firecracker VM), waking the second core slows the
+    // caller's core by about a millisecond (`lecture_sphere`, 0.6 ms a frame
+    // on one thread, took 1.9 ms when frames came 5 ms apart and its draws
+    // woke the worker; 2.0 ms when they only woke it and ran alone, 0.7 ms
+    // with a worker that never parks). A worker still spinning from the
+    // last job takes any job.
+    if !large && shared.parked.load(Ordering::Relaxed) > 0 {
+        return (0..pieces).for_each(piece);
+    }
     let claimed: Vec<AtomicBool> = (0..pieces).map(|_| AtomicBool::new(false)).collect();
     let threads = pool.threads;
     let job = |thread: usize| {
@@ -176,8 +199,10 @@ fn work(shared: &Shared, thread: usize) {
             let mut slot = lock(&shared.slot);
             while slot.generation == seen {
                 slot.parked += 1;
+                shared.parked.store(slot.parked, Ordering::Relaxed);
                 slot = shared.wake.wait(slot).unwrap_or_else(|e| e.into_inner());
                 slot.parked -= 1;
+                shared.parked.store(slot.parked, Ordering::Relaxed);
             }
             if slot.job.is_some() {
                 shared.inside.fetch_add(1, Ordering::Acquire);
@@ -229,7 +254,7 @@ mod tests {
         for pieces in [0, 1, 2, 7, 64] {
             let counts: Vec<AtomicUsize> = (0..pieces).map(|_| AtomicUsize::new(0)).collect();
             for _ in 0..50 {
-                run(pieces, 0, &|k| {
+                run(pieces, 0, true, &|k| {
                     counts[k].fetch_add(1, Ordering::Relaxed);
                 });
             }
@@ -244,7 +269,7 @@ mod tests {
                 s.spawn(|| {
                     for _ in 0..200 {
                         let sum = AtomicUsize::new(0);
-                        run(10, 1, &|k| {
+                        run(10, 1, true, &|k| {
                             sum.fetch_add(k + 1, Ordering::Relaxed);
                         });
                         assert_eq!(sum.load(Ordering::Relaxed), 55);
@@ -258,7 +283,7 @@ mod tests {
     fn a_panicking_piece_does_not_hang_the_caller() {
         let done = AtomicUsize::new(0);
         let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-            run(8, 0, &|k| {
+            run(8, 0, true, &|k| {
                 if k == 3 {
                     panic!("piece 3");
                 }
@@ -270,7 +295,7 @@ mod tests {
         assert!(result.is_err());
         assert!(done.load(Ordering::Relaxed) <= 7);
         let sum = AtomicUsize::new(0);
-        run(4, 3, &|k| {
+        run(4, 3, true, &|k| {
             sum.fetch_add(k, Ordering::Relaxed);
         });
         assert_eq!(sum.load(Ordering::Relaxed), 6, "the pool still works");

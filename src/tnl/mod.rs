@@ -319,8 +319,8 @@ fn draw_verts(
         && ctx.polygon_mode == [PolygonMode::Fill; 2]
         && prims.lines.is_empty()
         && prims.points.is_empty();
-    if bandable && band::worth_it(&prims.tris, verts, region) {
-        band::draw(ctx.fill, target, &prims.tris, verts, ctx.shading);
+    if let Some(large) = bandable.then(|| band::worth_it(&prims.tris, verts, region)).flatten() {
+        band::draw(ctx.fill, target, &prims.tris, verts, ctx.shading, large);
         PRIM_SCRATCH.with(|p| *p.borrow_mut() = prims);
         return;
     }
@@ -401,6 +401,10 @@ fn user_planes(state: &State) -> UserPlanes {
 /// hand-off to a spinning worker ~0.4 µs, to a parked one ~20 µs).
 const PARALLEL_VERTICES: usize = 512;
 
+/// Vertices of a batch worth waking parked rasterizer threads for (~2 ms
+/// of work; see `workers::run`).
+const WAKING_VERTICES: usize = 65_536;
+
 /// Vertices per piece of a parallel vertex stage (a multiple of [`LANES`]).
 const VERTEX_PIECE: usize = 256;
 
@@ -427,14 +431,14 @@ fn vertex_stage(
     {
         let outs = &mut out.spare_capacity_mut()[..n];
         let vars = var.as_deref_mut().map(|v| &mut v.spare_capacity_mut()[..n]);
-        if n >= PARALLEL_VERTICES && crate::raster::workers::threads() > 1 {
+        if n >= PARALLEL_VERTICES && crate::raster::workers::shares(n >= WAKING_VERTICES) {
             let mut vars = vars.map(|v| v.chunks_mut(VERTEX_PIECE));
             let pieces: Vec<_> = outs
                 .chunks_mut(VERTEX_PIECE)
                 .enumerate()
                 .map(|(k, o)| std::sync::Mutex::new((k * VERTEX_PIECE, o, vars.as_mut().and_then(|v| v.next()))))
                 .collect();
-            crate::raster::workers::run(pieces.len(), 0, &|k| {
+            crate::raster::workers::run(pieces.len(), 0, n >= WAKING_VERTICES, &|k| {
                 let mut piece = pieces[k].lock().unwrap_or_else(|e| e.into_inner());
                 let (first, o, v) = &mut *piece;
                 setup.run(*first, o, v.as_deref_mut());
@@ -752,6 +756,10 @@ mod band {
     /// (a threshold of 64,000, which leaves them on one, 0.68).
     const MIN_WORK: i64 = 4_000;
 
+    /// Work worth waking parked threads for (~2 ms; see `workers::run`): the
+    /// 1920×1080 fill's quads, not the 500×500 ones.
+    const WAKING_WORK: i64 = 1_000_000;
+
     /// A triangle's set-up, in pixels of fill: what a pixel-less triangle of
     /// a dense mesh costs the rasterizer.
     const TRIANGLE_PIXELS: i64 = 16;
@@ -761,12 +769,13 @@ mod band {
     /// 100,000 immediate-mode triangles cost a tenth of the frame).
     const SAMPLED: usize = 256;
 
-    /// Whether the draw has enough work for the pool's threads: the
+    /// Whether the draw has enough work for the pool's threads (and then
+    /// whether enough to wake them, see [`WAKING_WORK`]): the
     /// triangles' bounding boxes inside the region, summed over a sample of
     /// them and scaled to them all. Only speed depends on it.
-    pub fn worth_it(tris: &[Tri], verts: &[Vert], region: DrawRegion) -> bool {
+    pub fn worth_it(tris: &[Tri], verts: &[Vert], region: DrawRegion) -> Option<bool> {
         if workers::threads() < 2 {
-            return false;
+            return None;
         }
         let stride = tris.len().div_ceil(SAMPLED).max(1);
         let mut pixels = 0i64;
@@ -783,7 +792,8 @@ mod band {
             pixels += w.max(0) * h.max(0);
         }
         let work = pixels.saturating_mul(stride as i64).saturating_add(tris.len() as i64 * TRIANGLE_PIXELS);
-        work >= MIN_WORK
+        let large = work >= WAKING_WORK;
+        (work >= MIN_WORK && workers::shares(large)).then_some(large)
     }
 
     thread_local! {
@@ -794,12 +804,14 @@ mod band {
     /// Draw `tris` with `fill` (and `shading`, the draw's varyings) into
     /// `target`. Triangles that cross a clip plane are clipped here first,
     /// their new vertices (and varyings) kept beside the draw's.
+    /// `large`: worth waking parked threads for.
     pub fn draw(
         fill: Fill,
         target: Target<'_>,
         tris: &[Tri],
         verts: &[Vert],
         shading: Option<(&Shading, &RefCell<Vec<Varyings>>)>,
+        large: bool,
     ) {
         let mut bins = BINS.with(|b| std::mem::take(&mut *b.borrow_mut()));
         bins.reset(fill.region);
@@ -838,7 +850,7 @@ mod band {
             })
             .collect();
         let bins_ref = &bins;
-        workers::run(bins.len(), bins.first_band(), &|k| {
+        workers::run(bins.len(), bins.first_band(), large, &|k| {
             let Some(mut fb) = targets[k].lock().unwrap_or_else(|e| e.into_inner()).take() else { return };
             let (y0, y1) = bins_ref.rows(k);
             let fill = Fill { region: DrawRegion { y0, y1, ..fill.region }, ..fill };
