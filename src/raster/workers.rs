@@ -3,11 +3,13 @@
 //!
 //! [`run`] hands the pool a job of numbered pieces (a draw's bands of rows)
 //! and takes pieces itself too, so a worker that is slow to wake costs only
-//! the pieces it would have taken: a job never waits for a worker to start. Workers spin for a short while after a job (a
-//! frame's draws follow one another within microseconds; a parked thread
-//! takes ~20 µs to wake on this project's 2-core machine, a spinning one
-//! ~0.4 µs, see docs/speed-gaps.md) and then park on a condition variable,
-//! so an idle program costs nothing.
+//! the pieces it would have taken: a job never waits for a worker to start.
+//! Workers spin for a short while after a job (a frame's draws follow one
+//! another within microseconds; a spinning worker takes a job in ~0.4 µs,
+//! see docs/speed-gaps.md) and then park on a condition variable, so an
+//! idle program costs nothing. Parked workers are woken only for a job of
+//! milliseconds ([`shares`]): on the CI machine waking a core costs the
+//! caller about a millisecond.
 
 use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
 use std::sync::{Arc, Condvar, Mutex, OnceLock};
@@ -132,9 +134,9 @@ pub fn run(pieces: usize, home: usize, large: bool, piece: &(dyn Fn(usize) + Syn
     // CI machine (a Firecracker VM), waking the second core slows the
     // caller's core by about a millisecond (`lecture_sphere`, 0.6 ms a frame
     // on one thread, took 1.9 ms when frames came 5 ms apart and its draws
-    // woke the worker; 2.0 ms when they only woke it and ran alone, 0.7 ms
-    // with a worker that never parks). A worker still spinning from the
-    // last job takes any job.
+    // woke the worker; 2.0 ms when they only woke it and were drawn, still
+    // binned, alone; 0.7 ms with a worker that never parks). A worker still
+    // spinning from the last job takes any job.
     if !large && shared.parked.load(Ordering::Relaxed) > 0 {
         return (0..pieces).for_each(piece);
     }
