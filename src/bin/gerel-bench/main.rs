@@ -1,7 +1,7 @@
 //! `gerel-bench`: each scene rendered by gerel (with its default threads, and
 //! with `GEREL_THREADS=1`) and by Mesa's OSMesa — llvmpipe with its default
 //! threads, llvmpipe with `LP_NUM_THREADS=0`, softpipe — in
-//! the same run, interleaved frame by frame (A B C D A B C D …) after a
+//! the same run, interleaved frame by frame (A B C D, B C D A, …) after a
 //! warm-up, each renderer in its own worker process (Mesa reads its driver
 //! choice once per process). Reports per scene and renderer the median frame
 //! time with min–max, the ratio to llvmpipe, and the error against llvmpipe's
@@ -204,17 +204,23 @@ fn selects(pattern: &str, name: &str) -> bool {
 }
 
 /// Frame times (ms) of each renderer: warm-up, then `frames` rounds of one
-/// frame per renderer in turn (A B C D A B C D …).
+/// frame per renderer in turn, each round starting one renderer later
+/// (A B C D, B C D A, …). The rotation matters: with a fixed order the
+/// first renderer's frame always came right after softpipe's long one, and
+/// was measured 15–25% slower for it (the two gerel rows, swapped, swapped
+/// which was slower: `fill` 7.2 ms first against 5.9 second).
 fn interleaved(frame: &mut [Box<dyn FnMut() -> f64 + '_>], o: &Options) -> Vec<Vec<f64>> {
     for _ in 0..o.warmup {
         frame.iter_mut().for_each(|f| {
             f();
         });
     }
-    let mut times = vec![Vec::new(); frame.len()];
-    for _ in 0..o.frames {
-        for (f, t) in frame.iter_mut().zip(&mut times) {
-            t.push(f());
+    let n = frame.len();
+    let mut times = vec![Vec::new(); n];
+    for round in 0..o.frames {
+        for k in 0..n {
+            let r = (round + k) % n;
+            times[r].push(frame[r]());
         }
     }
     times
