@@ -5,7 +5,7 @@
 
 use super::fragment::FragmentOps;
 #[cfg(target_arch = "x86_64")]
-use super::fragment::pipeline::{Interpolants, shade_run};
+use super::fragment::pipeline::{Interpolants, RowKernel, row_kernel};
 use super::framebuffer::Target;
 use super::setup::{ColorPlanes, Edge, FIXED_ORDER, Plane, ScreenVertex, Varyings};
 use super::shading::{FragmentPlanes, Shading};
@@ -288,18 +288,21 @@ fn draw_line_any<const WIDE: bool>(
     let texcoords = tex.map(|(sh, var)| FragmentPlanes::line(sh, [orig1, orig2], var, w, plane));
     let fused = crate::simd::mathfn::host_has_fma();
     #[cfg(target_arch = "x86_64")]
-    let lanes = WIDE && ops.takes_lanes();
+    let it = Interpolants { z: &z, z_offset: 0.0, colors: &colors, shading: texcoords.as_ref() };
+    #[cfg(target_arch = "x86_64")]
+    let kernel: Option<RowKernel> = if WIDE && ops.takes_lanes() { Some(row_kernel(ops, &it)) } else { None };
     for py in y0..=y1 {
         // The row's covered pixels, each edge solved exactly (as the
         // per-pixel test `at > 0` on every edge would find them).
         let (lo, hi) = Edge::inside_all(&edges, x0 as i64, py as i64, 0, (x1 - x0) as i64);
         #[cfg(target_arch = "x86_64")]
-        if lanes {
+        if let Some(kernel) = kernel {
             if lo <= hi {
-                let it = Interpolants { z: &z, z_offset: 0.0, colors: &colors, shading: texcoords.as_ref() };
                 let row = fb.index(0, py as usize);
                 // Lines are not stippled as polygons are.
-                shade_run(fb, ops, None, &it, row, py as i64, (x0 as i64 + lo, x0 as i64 + hi));
+                // SAFETY: a kernel exists only where the host has AVX2, FMA
+                // and SSE4.1 (`takes_lanes`), and `row_kernel` chose it for `it`.
+                unsafe { kernel(fb, ops, None, &it, row, py as i64, (x0 as i64 + lo, x0 as i64 + hi)) };
             }
             continue;
         }

@@ -111,6 +111,11 @@ impl<'a> FragmentPlanes<'a> {
         FragmentPlanes { shading, planes, fog, w, unit_w, needs_lod, quad_lod: Default::default() }
     }
 
+    /// The draw's shading these planes are of.
+    pub fn shading(&self) -> &'a Shading {
+        self.shading
+    }
+
     #[inline(always)]
     fn inv_w<const FUSED: bool>(&self, x: f32, y: f32) -> f32 {
         if self.unit_w { 1.0 } else { 1.0 / self.w.at_with::<FUSED>(x, y) }
@@ -301,10 +306,33 @@ impl<'a> FragmentPlanes<'a> {
     /// environments as one fragment's.
     #[cfg(target_arch = "x86_64")]
     #[inline(always)]
-    pub fn shade_lanes(&self, primary: &[F8; 4], secondary: Option<&[F8; 4]>, g: &Group) -> [F8; 4] {
+    ///
+    /// `TEX` and `ENV`: what the kernel running it is compiled for (see
+    /// `fragment::pipeline::row_kernel`): with `TEX` ≠ 0 one unit samples a
+    /// 2D texture — in fixed point at its base level (1 nearest, 2 linear)
+    /// or mipmapped (3), or a shadow map (4) — and combines as
+    /// `env::PRESETS[ENV - 1]`.
+    pub fn shade_lanes<const TEX: u8, const ENV: u8>(
+        &self,
+        primary: &[F8; 4],
+        secondary: Option<&[F8; 4]>,
+        g: &Group,
+    ) -> [F8; 4] {
         let inv_w = self.inv_w_lanes(g.x, g.y);
         let mut c = *primary;
-        if let Some(t) = &self.shading.texturing {
+        if TEX != 0 {
+            let u = &self.shading.texturing.as_ref().expect("the kernel's texturing").units[0];
+            let str = self.coord_lanes(0, g.x, g.y, inv_w);
+            let texels = [match TEX {
+                1 | 2 => u.sampler.sample_base_lanes(TEX == 2, 2, str, g.live),
+                3 => u.sampler.sample_lanes(str, Some(&self.quad_lod_lanes(0, &u.sampler, g)), g.live),
+                _ => u.sampler.sample_depth_lanes(str, g.live),
+            }];
+            let (rgb, alpha) = crate::texture::env::PRESETS[ENV as usize - 1];
+            // The preset has no other unit's texel as a source: `texels` is this unit's alone.
+            let inputs = InputLanes { texels: &texels, unit: 0, constant: u.constant, primary: c, previous: c };
+            c = apply_lanes(&rgb, &alpha, &inputs);
+        } else if let Some(t) = &self.shading.texturing {
             let mut texels = [[F8::splat(0.0); 4]; MAX_TEXTURE_UNITS];
             for (k, u) in t.units.iter().enumerate() {
                 let str = self.coord_lanes(k, g.x, g.y, inv_w);

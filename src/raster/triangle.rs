@@ -2,7 +2,7 @@
 //! box, attributes from planes, then the fragment stage.
 
 #[cfg(target_arch = "x86_64")]
-use super::fragment::pipeline::{Interpolants, shade_run};
+use super::fragment::pipeline::{Interpolants, RowKernel, row_kernel};
 use super::fragment::{FragmentOps, triangle_depth_offset};
 use super::framebuffer::Target;
 use super::setup::{ColorPlanes, Edge, FIXED_ORDER, Plane, PlaneSetup, ScreenVertex, Varyings, snap};
@@ -205,7 +205,9 @@ fn draw_triangle_any<const FUSED: bool, const WIDE: bool>(
     let wide = if FUSED && texcoords.is_none() { ops.wide } else { None };
     // Or the fragment pipeline, eight at a time, where it is compiled in.
     #[cfg(target_arch = "x86_64")]
-    let lanes = WIDE && ops.takes_lanes();
+    let it = Interpolants { z: &z, z_offset, colors: &colors, shading: texcoords.as_ref() };
+    #[cfg(target_arch = "x86_64")]
+    let kernel: Option<RowKernel> = if WIDE && ops.takes_lanes() { Some(row_kernel(ops, &it)) } else { None };
     for py in first_row..=y1 {
         let fy = py as f32;
         let row = fb.index(0, py as usize);
@@ -222,11 +224,12 @@ fn draw_triangle_any<const FUSED: bool, const WIDE: bool>(
             continue;
         }
         #[cfg(target_arch = "x86_64")]
-        if lanes {
+        if let Some(kernel) = kernel {
             if lo <= hi {
-                let it = Interpolants { z: &z, z_offset, colors: &colors, shading: texcoords.as_ref() };
                 let run = (x0 as i64 + lo, x0 as i64 + hi);
-                shade_run(fb, ops, ops.polygon_stipple.as_ref(), &it, row, py as i64, run);
+                // SAFETY: a kernel exists only where the host has AVX2, FMA
+                // and SSE4.1 (`takes_lanes`), and `row_kernel` chose it for `it`.
+                unsafe { kernel(fb, ops, ops.polygon_stipple.as_ref(), &it, row, py as i64, run) };
             }
             continue;
         }

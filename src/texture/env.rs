@@ -303,6 +303,36 @@ impl TexEnv {
     }
 }
 
+/// Environments the fragment pipeline has kernels compiled for, with their
+/// combiners as constants (so each group's choice of sources, operands and
+/// functions folds away when a kernel is compiled): a kernel's `ENV` is an
+/// index here plus one (0: any environment, read from the unit). Each is
+/// what [`TexEnv::derived`] gives, as a unit test checks.
+pub const PRESETS: [(Combiner, Combiner); 4] = {
+    use Source::{Constant, Previous, Texture};
+    const fn half(func: CombineFn, first: Source, operands: [Operand; 3]) -> Combiner {
+        Combiner { func, sources: [first, Previous, Constant], operands, scale: 1.0 }
+    }
+    const COLOR: [Operand; 3] = [Operand::Color, Operand::Color, Operand::Alpha];
+    const ALPHA: [Operand; 3] = [Operand::Alpha; 3];
+    [
+        // GL_MODULATE of an RGBA texture.
+        (half(CombineFn::Modulate, Texture, COLOR), half(CombineFn::Modulate, Texture, ALPHA)),
+        // GL_MODULATE of an RGB (luminance, red, red-green) texture: alpha passes.
+        (half(CombineFn::Modulate, Texture, COLOR), half(CombineFn::Replace, Previous, ALPHA)),
+        // GL_REPLACE of an RGBA texture.
+        (half(CombineFn::Replace, Texture, COLOR), half(CombineFn::Replace, Texture, ALPHA)),
+        // GL_REPLACE (or GL_DECAL) of an RGB texture.
+        (half(CombineFn::Replace, Texture, COLOR), half(CombineFn::Replace, Previous, ALPHA)),
+    ]
+};
+
+/// The `ENV` of a unit combining with `rgb` and `alpha`: 1 + its index in
+/// [`PRESETS`], or 0.
+pub fn preset(rgb: &Combiner, alpha: &Combiner) -> u8 {
+    PRESETS.iter().position(|(r, a)| r == rgb && a == alpha).map_or(0, |k| k as u8 + 1)
+}
+
 /// What a combiner argument reads at one fragment.
 pub struct Inputs<'a> {
     /// Each unit's texel (units not sampled read 0).
@@ -546,6 +576,24 @@ pub fn apply_lanes(rgb: &Combiner, alpha: &Combiner, inp: &InputLanes) -> [F8; 4
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn presets_are_the_derived_combiners_of_their_environments() {
+        let derived = |mode, base| {
+            let (rgb, alpha) = TexEnv { mode, ..TexEnv::default() }.derived(base);
+            preset(&rgb, &alpha)
+        };
+        assert_eq!(derived(EnvMode::Modulate, BaseFormat::Rgba), 1);
+        assert_eq!(derived(EnvMode::Modulate, BaseFormat::Rgb), 2);
+        assert_eq!(derived(EnvMode::Modulate, BaseFormat::Luminance), 2);
+        assert_eq!(derived(EnvMode::Replace, BaseFormat::Rgba), 3);
+        assert_eq!(derived(EnvMode::Replace, BaseFormat::Rgb), 4);
+        assert_eq!(derived(EnvMode::Decal, BaseFormat::Rgb), 4);
+        // Those with other combiners have none.
+        assert_eq!(derived(EnvMode::Decal, BaseFormat::Rgba), 0);
+        assert_eq!(derived(EnvMode::Blend, BaseFormat::Rgba), 0);
+        assert_eq!(derived(EnvMode::Modulate, BaseFormat::Alpha), 0);
+    }
 
     #[test]
     fn modulate_of_an_rgb_texture_keeps_the_fragment_alpha() {

@@ -133,6 +133,12 @@ impl Sampler {
         p.min_filter.mip() != MipFilter::None || p.min_filter.image_linear() != p.mag_filter.image_linear()
     }
 
+    /// Whether the base level is filtered linearly when no level of detail
+    /// is needed (the minification filter, which then equals magnification's).
+    pub fn base_filter_linear(&self) -> bool {
+        self.params().min_filter.image_linear()
+    }
+
     #[inline(always)]
     fn image(&self, level: usize) -> &Image {
         self.face_image(0, level)
@@ -448,9 +454,7 @@ impl Sampler {
         let p = *self.params();
         let cube = self.target == Target::CubeMap;
         if !self.needs_lod() && !cube {
-            // One filter and the base level for every lane (no mipmaps, the
-            // same filter both ways).
-            return to_float(self.level_lanes(0, self.first_level, p.min_filter.image_linear(), str, live));
+            return self.sample_base_lanes(p.min_filter.image_linear(), self.target.dims(), str, live);
         }
         let (face, str) = if cube {
             let (face, sc, tc) = cube_lookup_lanes(str[0], str[1], str[2]);
@@ -500,6 +504,17 @@ impl Sampler {
         to_float(c)
     }
 
+    /// [`Sampler::sample_lanes`] of a texture that needs no level of detail
+    /// and is no cube map: one filter (`linear`) and the base level for
+    /// every lane (no mipmaps, the same filter both ways); `dims`: the
+    /// target's (a constant where a fragment kernel knows it).
+    #[inline(always)]
+    pub fn sample_base_lanes(&self, linear: bool, dims: usize, str: [F8; 3], live: I8) -> [F8; 4] {
+        let c = self.level_lanes(0, self.first_level, linear, dims, str, live);
+        let inv_255 = F8::splat(INV_255);
+        [c[0].to_f32() * inv_255, c[1].to_f32() * inv_255, c[2].to_f32() * inv_255, c[3].to_f32() * inv_255]
+    }
+
     /// The texels of the lanes of `mask` at (s, t, r), each from its own
     /// face (cube maps), level and filter (`linear` a mask): one pass per
     /// distinct triple — the lanes of a group nearly always share one.
@@ -518,7 +533,8 @@ impl Sampler {
             if let Some(face) = face {
                 same = same & face.eq(I8::splat(faces[l]));
             }
-            let c = self.level_lanes(faces[l] as usize, levels[l] as usize, linears[l] != 0, str, same);
+            let dims = self.target.dims();
+            let c = self.level_lanes(faces[l] as usize, levels[l] as usize, linears[l] != 0, dims, str, same);
             for k in 0..4 {
                 out[k] = I8::select(same, c[k], out[k]);
             }
@@ -608,10 +624,9 @@ impl Sampler {
     /// (REPEAT / CLAMP_TO_EDGE), each channel's 8-bit values in lanes: the
     /// operations of `sample_level_fixed` for a 1D, 2D or 3D image.
     #[inline(always)]
-    fn level_lanes(&self, face: usize, level: usize, linear: bool, [s, t, r]: [F8; 3], mask: I8) -> [I8; 4] {
+    fn level_lanes(&self, face: usize, level: usize, linear: bool, dims: usize, [s, t, r]: [F8; 3], mask: I8) -> [I8; 4] {
         let img = self.face_image(face, level);
         let (wrap, u) = (self.wrap, self.unnormalized);
-        let dims = self.target.dims();
         let (w, h, d) = (img.width, img.height, img.slices);
         let (width, height) = (I8::splat(w as i32), I8::splat(h as i32));
         // Functions, not closures: closures here were outlined (without AVX2).

@@ -6,11 +6,14 @@
 //! then the colour write. A stage the draw does not need is an `Option`
 //! that is `None`, skipped once per group of eight.
 
-use super::FragmentOps;
+use super::{FragmentOps, store};
 use super::lanes::{F8, Group, I8, N, alpha_unorm8, compare, each, plane};
 use crate::raster::framebuffer::Target;
 use crate::raster::setup::{ColorPlanes, Plane};
 use crate::raster::shading::FragmentPlanes;
+use crate::texture::Target as TextureTarget;
+use crate::texture::env;
+use crate::texture::sample::LanePath;
 
 /// What a primitive's fragments interpolate.
 #[derive(Clone, Copy)]
@@ -25,13 +28,92 @@ pub struct Interpolants<'p, 's> {
     pub shading: Option<&'p FragmentPlanes<'s>>,
 }
 
+/// A row kernel: [`shade_run`] compiled for one shape of fragment work.
+pub(crate) type RowKernel = unsafe fn(
+    &mut Target<'_>,
+    &FragmentOps,
+    Option<&[u32; 32]>,
+    &Interpolants<'_, '_>,
+    usize,
+    i64,
+    (i64, i64),
+);
+
+/// The kernels of one texturing shape `TEX` (≠ 0), by `ENV` − 1 and `BLEND`.
+macro_rules! kernels_of {
+    ($tex:literal) => {
+        [
+            [kernel::<$tex, 1, 0>, kernel::<$tex, 1, 1>],
+            [kernel::<$tex, 2, 0>, kernel::<$tex, 2, 1>],
+            [kernel::<$tex, 3, 0>, kernel::<$tex, 3, 1>],
+            [kernel::<$tex, 4, 0>, kernel::<$tex, 4, 1>],
+        ]
+    };
+}
+
+/// Kernels by `TEX` − 1, `ENV` − 1 and `BLEND`.
+static SHAPED: [[[RowKernel; 2]; 4]; 4] = [kernels_of!(1), kernels_of!(2), kernels_of!(3), kernels_of!(4)];
+
+/// The row kernel for a primitive's interpolants, chosen by the shape of its
+/// texturing and blending: one unit sampling a 2D texture (in fixed point at
+/// its base level, nearest or linear, or mipmapped; or a shadow map) through
+/// a preset environment has kernels of its own, where the sampler's and the
+/// environment's choices are constants, as has the usual blend (source
+/// alpha, one minus source alpha); everything else the general one. Each
+/// kernel is a function of its own, so the rasterizer's set-up does not share
+/// its registers.
+pub(crate) fn row_kernel(ops: &FragmentOps, it: &Interpolants<'_, '_>) -> RowKernel {
+    let blend = store::blend_preset(ops) as usize;
+    match texture_shape(it) {
+        Some((tex, env)) if env > 0 => SHAPED[tex as usize - 1][env as usize - 1][blend],
+        _ => [kernel::<0, 0, 0>, kernel::<0, 0, 1>][blend],
+    }
+}
+
+/// The texturing shape of `it` that has kernels of their own: `TEX` (see
+/// [`FragmentPlanes::shade_lanes`]) and `ENV` (see [`env::preset`]).
+fn texture_shape(it: &Interpolants<'_, '_>) -> Option<(u8, u8)> {
+    let texturing = it.shading.and_then(|p| p.shading().texturing.as_ref())?;
+    let [u] = texturing.units.as_slice() else { return None };
+    let sampler = &u.sampler;
+    if sampler.target != TextureTarget::Texture2D {
+        return None;
+    }
+    let tex = match sampler.lane_path() {
+        LanePath::Fixed if !sampler.needs_lod() => 1 + sampler.base_filter_linear() as u8,
+        LanePath::Fixed => 3,
+        LanePath::Depth => 4,
+        LanePath::OneAtATime => return None,
+    };
+    Some((tex, env::preset(&u.rgb, &u.alpha)))
+}
+
+/// [`shade_run`] for kernels of shape `TEX`, `ENV` (see
+/// [`FragmentPlanes::shade_lanes`]) and `BLEND` (see [`store::blend_preset`]).
+///
+/// # Safety
+/// The host has AVX2, FMA and SSE4.1 (as [`FragmentOps::takes_lanes`]
+/// checks); the interpolants' texturing and the blending have the kernel's shape.
+#[target_feature(enable = "avx2,fma,sse4.1")]
+unsafe fn kernel<const TEX: u8, const ENV: u8, const BLEND: u8>(
+    fb: &mut Target<'_>,
+    ops: &FragmentOps,
+    stipple: Option<&[u32; 32]>,
+    it: &Interpolants<'_, '_>,
+    row: usize,
+    py: i64,
+    run: (i64, i64),
+) {
+    shade_run::<TEX, ENV, BLEND>(fb, ops, stipple, it, row, py, run)
+}
+
 /// Shade the covered pixels `xl..=xr` of row `py`, whose buffer row starts
 /// at index `row`, eight at a time; `stipple`: the polygon stipple of a
 /// filled polygon.
 ///
 /// Only for draws whose [`FragmentOps::takes_lanes`] (which checked the host).
 #[inline(always)]
-pub(crate) fn shade_run(
+fn shade_run<const TEX: u8, const ENV: u8, const BLEND: u8>(
     fb: &mut Target<'_>,
     ops: &FragmentOps,
     stipple: Option<&[u32; 32]>,
@@ -55,7 +137,7 @@ pub(crate) fn shade_run(
         }
         // Exact: pixel coordinates are far below 2²⁴.
         let mut g = Group { i, px, py, x: F8::ramp(px as f32), y, live, whole: i + N <= len };
-        shade_group(fb, ops, it, &mut g);
+        shade_group::<TEX, ENV, BLEND>(fb, ops, it, &mut g);
         px += N as i64;
     }
 }
@@ -81,7 +163,12 @@ fn depth(it: &Interpolants<'_, '_>, g: &Group) -> F8 {
 
 /// The pipeline on one group.
 #[inline(always)]
-fn shade_group(fb: &mut Target<'_>, ops: &FragmentOps, it: &Interpolants<'_, '_>, g: &mut Group) {
+fn shade_group<const TEX: u8, const ENV: u8, const BLEND: u8>(
+    fb: &mut Target<'_>,
+    ops: &FragmentOps,
+    it: &Interpolants<'_, '_>,
+    g: &mut Group,
+) {
     if !g.live.any() {
         return;
     }
@@ -105,7 +192,7 @@ fn shade_group(fb: &mut Target<'_>, ops: &FragmentOps, it: &Interpolants<'_, '_>
         }
         _ => {}
     }
-    let c = color(it, g);
+    let c = color::<TEX, ENV>(it, g);
     if let Some(a) = ops.alpha {
         g.live = g.live & compare(a.func, alpha_unorm8(c[3]), I8::splat(a.reference as i32));
         if tests {
@@ -115,14 +202,14 @@ fn shade_group(fb: &mut Target<'_>, ops: &FragmentOps, it: &Interpolants<'_, '_>
             return;
         }
     }
-    ops.write_group(fb, g, &c);
+    ops.write_group::<BLEND>(fb, g, &c);
 }
 
 /// The fragment colours of the group: the primary colour (and the
 /// secondary, which the rasterizer fits only when the draw adds it)
 /// interpolated, textured and fogged, the secondary colour added.
 #[inline(always)]
-fn color(it: &Interpolants<'_, '_>, g: &Group) -> [F8; 4] {
+fn color<const TEX: u8, const ENV: u8>(it: &Interpolants<'_, '_>, g: &Group) -> [F8; 4] {
     let cp = it.colors;
     // `a · rcp(w)` as lp_bld_interp.c builds it; constants when flat.
     // (Plain `if`s: closures given to `Option::map` were outlined, and
@@ -145,7 +232,7 @@ fn color(it: &Interpolants<'_, '_>, g: &Group) -> [F8; 4] {
         None => None,
     };
     match it.shading {
-        Some(tc) => tc.shade_lanes(&primary, secondary.as_ref(), g),
+        Some(tc) => tc.shade_lanes::<TEX, ENV>(&primary, secondary.as_ref(), g),
         None => {
             let mut c = primary;
             if let Some(s) = secondary {
@@ -264,6 +351,10 @@ mod tests {
         let alpha = r.coin().then(|| AlphaTest { func: r.pick(&FUNCS), reference: r.below(256), coverage: None });
         let color_op = match r.below(3) {
             0 => ColorOp::Replace,
+            1 if r.below(3) == 0 => ColorOp::Blend(Blend {
+                constant: [r.below(256) as u8, r.below(256) as u8, r.below(256) as u8, r.below(256) as u8],
+                ..store::ALPHA_BLEND
+            }),
             1 => ColorOp::Blend(Blend {
                 factors: [r.pick(&FACTORS), r.pick(&FACTORS), r.pick(&FACTORS), r.pick(&FACTORS)],
                 equations: [r.pick(&EQUATIONS), r.pick(&EQUATIONS)],
@@ -329,6 +420,56 @@ mod tests {
     /// CLAMP_TO_EDGE, the one-at-a-time float path for the others), with a
     /// full mipmap chain but for rectangles.
     fn random_sampler(r: &mut Rng) -> Sampler {
+        random_sampler_of(r, false)
+    }
+
+    /// `hot`: a 2D texture of the shapes with kernels of their own
+    /// (`texture_shape`): RGBA or RGB texels with REPEAT or CLAMP_TO_EDGE
+    /// wraps, at one filter or mipmapped; or a shadow map (one level and
+    /// filter, CLAMP_TO_EDGE, compared or not).
+    fn random_sampler_of(r: &mut Rng, hot: bool) -> Sampler {
+        if hot {
+            let target = TextureTarget::Texture2D;
+            let mut texture = TextureObject { target: Some(target), params: target.initial_params(), ..Default::default() };
+            let kind = r.below(3);
+            let (base, internal_format) = match (kind, r.coin()) {
+                (2, _) => (BaseFormat::Depth(24), 0x1902),
+                (_, true) => (BaseFormat::Rgba, 0x1908),
+                (_, false) => (BaseFormat::Rgb, 0x1907),
+            };
+            let mut size = [1usize << r.below(6), 1 << r.below(6)];
+            for level in 0.. {
+                let [width, height] = size;
+                let depth: Vec<f32> =
+                    if kind == 2 { (0..width * height).map(|_| r.below(9) as f32 / 8.0).collect() } else { vec![] };
+                let texels = (0..width * height)
+                    .map(|k| match base {
+                        BaseFormat::Depth(_) => [(depth[k] * 255.0) as u8; 4],
+                        BaseFormat::Rgb => [r.next() as u8, (r.next() >> 8) as u8, (r.next() >> 16) as u8, 255],
+                        _ => [0, 8, 16, 24].map(|b| (r.next() >> b) as u8),
+                    })
+                    .collect();
+                let image = Image { width, height, slices: 1, internal_format, base, border: 0, texels, depth };
+                texture.set_level(TextureObject::slot(0, level), image);
+                if kind != 1 || size == [1, 1] {
+                    break;
+                }
+                size = size.map(|n| (n / 2).max(1));
+            }
+            let filter = r.pick(&FILTERS[..2]);
+            texture.params.mag_filter = filter;
+            texture.params.min_filter = if kind == 1 { r.pick(&FILTERS[2..]) } else { filter };
+            let wraps: &[Wrap] = if kind == 2 { &[Wrap::ClampToEdge] } else { &[Wrap::Repeat, Wrap::ClampToEdge] };
+            texture.params.wrap = [r.pick(wraps), r.pick(wraps), r.pick(wraps)];
+            texture.params.lod_bias = if r.coin() { 0.0 } else { r.range(-1.5, 1.5) };
+            if kind == 2 {
+                texture.params.compare = r.below(4) != 0;
+                texture.params.compare_func = r.pick(&FUNCS);
+                texture.params.depth_mode = r.pick(&[BaseFormat::Luminance, BaseFormat::Intensity]);
+            }
+            let levels = texture.complete_levels(target).expect("a full chain");
+            return Sampler::new(Arc::new(texture), target, levels, 0.0);
+        }
         let target = r.pick(&[
             TextureTarget::Texture1D,
             TextureTarget::Texture2D,
@@ -396,8 +537,22 @@ mod tests {
         Sampler::new(Arc::new(texture), target, levels, 0.0)
     }
 
-    /// One or two texture units, each with a random environment.
+    /// One or two texture units, each with a random environment; half the
+    /// time one unit of the shape with kernels of its own.
     fn random_texturing(r: &mut Rng) -> Texturing {
+        if r.coin() {
+            let sampler = random_sampler_of(r, true);
+            let base = match sampler.texture.level(0).expect("level 0").base {
+                BaseFormat::Depth(_) => sampler.texture.params.depth_mode,
+                base => base,
+            };
+            let env = TexEnv { mode: r.pick(&[EnvMode::Modulate, EnvMode::Replace, EnvMode::Decal]), ..Default::default() };
+            let (rgb, alpha) = env.derived(base);
+            let constant = [r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0)];
+            // Unit 1 sometimes: the kernel reads the unit's own texel whatever its number.
+            let unit = r.below(2) as usize;
+            return Texturing { units: vec![UnitStage { unit, sampler, rgb, alpha, constant }] };
+        }
         let units = (0..1 + r.below(2) as usize)
             .map(|unit| {
                 let mode = r.pick(&ENVS);
@@ -438,9 +593,9 @@ mod tests {
         fb
     }
 
-    #[target_feature(enable = "avx2,fma,sse4.1")]
-    fn wide(fb: &mut Target<'_>, ops: &FragmentOps, it: &Interpolants<'_, '_>, row: usize, py: i64, run: (i64, i64)) {
-        shade_run(fb, ops, ops.polygon_stipple.as_ref(), it, row, py, run)
+    /// Through the kernel a rasterizer would take.
+    unsafe fn wide(fb: &mut Target<'_>, ops: &FragmentOps, it: &Interpolants<'_, '_>, row: usize, py: i64, run: (i64, i64)) {
+        unsafe { row_kernel(ops, it)(fb, ops, ops.polygon_stipple.as_ref(), it, row, py, run) }
     }
 
     #[target_feature(enable = "fma,sse4.1")]
@@ -473,7 +628,9 @@ mod tests {
         }
         let (w, h) = (37, 9);
         let mut r = Rng(0x9e37_79b9_7f4a_7c15);
-        for case in 0..4000 {
+        // Cases per kernel of its own: [TEX - 1][ENV], and with the preset blend.
+        let (mut specialised, mut blended) = ([[0; 5]; 4], 0);
+        for case in 0..8000 {
             let ops = random_ops(&mut r);
             let flat = r.below(4) == 0;
             let unit_w = r.below(3) == 0;
@@ -512,6 +669,10 @@ mod tests {
                 FragmentPlanes::triangle(&shading, &setup, [&v[0], &v[1], &v[2]], [&var[0], &var[1], &var[2]], wplane);
             let shaded = shading.texturing.is_some() || r.coin();
             let it = Interpolants { z: &z, z_offset, colors: &colors, shading: shaded.then_some(&planes) };
+            if let Some((tex, env)) = texture_shape(&it) {
+                specialised[tex as usize - 1][env as usize] += 1;
+            }
+            blended += store::blend_preset(&ops) as usize;
             let mut a = random_framebuffer(&mut Rng(case + 1), w, h);
             let mut b = a.clone();
             let py = r.below(h as u32) as i64;
@@ -528,5 +689,12 @@ mod tests {
             assert!(ta.depth == tb.depth, "depth differs in case {case}: {ops:?}");
             assert!(ta.stencil == tb.stencil, "stencil differs in case {case}: {ops:?}");
         }
+        // Every kernel of its own was held to the same bits, dozens of times.
+        for (tex, counts) in specialised.iter().enumerate() {
+            for (env, &n) in counts.iter().enumerate().skip(1) {
+                assert!(n >= 10, "kernel (TEX {}, ENV {env}) ran {n} cases: {specialised:?}", tex + 1);
+            }
+        }
+        assert!(blended >= 100, "the preset blend ran {blended} cases");
     }
 }

@@ -13,7 +13,9 @@ impl FragmentOps {
     /// Write the live lanes' colours `c` (RGBA, unclamped floats): to 8
     /// bits, blended or combined, through the colour mask.
     #[inline(always)]
-    pub(crate) fn write_group(&self, fb: &mut Target<'_>, g: &Group, c: &[F8; 4]) {
+    ///
+    /// `BLEND` 1: the kernel is compiled for [`ALPHA_BLEND`] (see [`blend_preset`]).
+    pub(crate) fn write_group<const BLEND: u8>(&self, fb: &mut Target<'_>, g: &Group, c: &[F8; 4]) {
         let byte = I8::splat(0xff);
         let src = each!(4, |k| unorm(c[k], 255.0));
         let reads_dst = self.color_op != ColorOp::Replace || self.color_mask != [true; 4];
@@ -21,6 +23,8 @@ impl FragmentOps {
         let dst = [old & byte, old.shr::<8>() & byte, old.shr::<16>() & byte, old.shr::<24>()];
         let mut out = match self.color_op {
             ColorOp::Replace => src,
+            // The preset's factors and equations as constants (no constant colour read).
+            ColorOp::Blend(b) if BLEND == 1 => blend(&src, &dst, &Blend { constant: b.constant, ..ALPHA_BLEND }),
             ColorOp::Blend(b) => blend(&src, &dst, &b),
             ColorOp::Logic(op) => each!(4, |k| logic(op, src[k], dst[k]) & byte),
         };
@@ -31,6 +35,22 @@ impl FragmentOps {
         }
         let packed = out[0] | out[1].shl::<8>() | out[2].shl::<16>() | out[3].shl::<24>();
         packed.store_rgba(fb.color, g.i, g.whole, old, g.live);
+    }
+}
+
+/// The blending most programs ask for, which kernels are compiled for:
+/// `glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)`, `GL_FUNC_ADD`.
+pub(crate) const ALPHA_BLEND: Blend = Blend {
+    factors: [BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha, BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha],
+    equations: [BlendEquation::Add; 2],
+    constant: [0; 4],
+};
+
+/// A kernel's `BLEND` for `ops`: 1 when it blends as [`ALPHA_BLEND`], else 0.
+pub(crate) fn blend_preset(ops: &FragmentOps) -> u8 {
+    match ops.color_op {
+        ColorOp::Blend(b) => (b.factors == ALPHA_BLEND.factors && b.equations == ALPHA_BLEND.equations) as u8,
+        _ => 0,
     }
 }
 
