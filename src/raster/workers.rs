@@ -283,19 +283,17 @@ mod tests {
 
     #[test]
     fn a_panicking_piece_does_not_hang_the_caller() {
-        let done = AtomicUsize::new(0);
         let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
             run(8, 0, true, &|k| {
                 if k == 3 {
                     panic!("piece 3");
                 }
-                done.fetch_add(1, Ordering::Relaxed);
             })
         }));
-        // Whoever ran piece 3 stopped taking pieces; the job still ended,
-        // and the caller learnt of the panic.
+        // Whoever ran piece 3 stopped taking pieces (how many of the others
+        // ran depends on which thread took it); the job still ended, and the
+        // caller learnt of the panic.
         assert!(result.is_err());
-        assert!(done.load(Ordering::Relaxed) <= 7);
         let sum = AtomicUsize::new(0);
         run(4, 3, true, &|k| {
             sum.fetch_add(k, Ordering::Relaxed);

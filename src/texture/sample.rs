@@ -624,7 +624,15 @@ impl Sampler {
     /// (REPEAT / CLAMP_TO_EDGE), each channel's 8-bit values in lanes: the
     /// operations of `sample_level_fixed` for a 1D, 2D or 3D image.
     #[inline(always)]
-    fn level_lanes(&self, face: usize, level: usize, linear: bool, dims: usize, [s, t, r]: [F8; 3], mask: I8) -> [I8; 4] {
+    fn level_lanes(
+        &self,
+        face: usize,
+        level: usize,
+        linear: bool,
+        dims: usize,
+        [s, t, r]: [F8; 3],
+        mask: I8,
+    ) -> [I8; 4] {
         let img = self.face_image(face, level);
         let (wrap, u) = (self.wrap, self.unnormalized);
         let (w, h, d) = (img.width, img.height, img.slices);

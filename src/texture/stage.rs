@@ -19,6 +19,16 @@ pub struct UnitStage {
     pub alpha: Combiner,
     /// `GL_TEXTURE_ENV_COLOR`.
     pub constant: [f32; 4],
+    /// Which of [`env::PRESETS`] the combiners are (its index + 1), or 0:
+    /// decided once here for the fragment kernels (see [`env::preset`]).
+    pub preset: u8,
+}
+
+impl UnitStage {
+    /// Unit `unit` sampling `sampler`, combining with `rgb` and `alpha`.
+    pub fn new(unit: usize, sampler: Sampler, rgb: Combiner, alpha: Combiner, constant: [f32; 4]) -> Self {
+        UnitStage { unit, sampler, rgb, alpha, constant, preset: env::preset(&rgb, &alpha) }
+    }
 }
 
 /// The texture units a draw uses, in unit order.
@@ -50,7 +60,7 @@ impl Texturing {
             let base = if let super::BaseFormat::Depth(_) = base { obj.params.depth_mode } else { base };
             let (rgb, alpha) = u.env.derived(base);
             let sampler = Sampler::new(obj, target, levels, u.env.lod_bias);
-            units.push(UnitStage { unit: i, sampler, rgb, alpha, constant: u.env.color.map(|c| c.clamp(0.0, 1.0)) });
+            units.push(UnitStage::new(i, sampler, rgb, alpha, u.env.color.map(|c| c.clamp(0.0, 1.0))));
         }
         (!units.is_empty()).then_some(Texturing { units })
     }

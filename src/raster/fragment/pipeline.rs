@@ -4,15 +4,17 @@
 //! can kill a fragment before them), colour interpolation, texturing and
 //! fog, the secondary colour's sum, alpha test, stencil and depth (late),
 //! then the colour write. A stage the draw does not need is an `Option`
-//! that is `None`, skipped once per group of eight.
+//! that is `None`, skipped once per group of eight. The common shapes of
+//! texturing and blending have row kernels of their own ([`row_kernel`]), in
+//! which the sampler's, the environment's and the blend's choices are
+//! constants rather than decided per group.
 
-use super::{FragmentOps, store};
 use super::lanes::{F8, Group, I8, N, alpha_unorm8, compare, each, plane};
+use super::{FragmentOps, store};
 use crate::raster::framebuffer::Target;
 use crate::raster::setup::{ColorPlanes, Plane};
 use crate::raster::shading::FragmentPlanes;
 use crate::texture::Target as TextureTarget;
-use crate::texture::env;
 use crate::texture::sample::LanePath;
 
 /// What a primitive's fragments interpolate.
@@ -28,16 +30,9 @@ pub struct Interpolants<'p, 's> {
     pub shading: Option<&'p FragmentPlanes<'s>>,
 }
 
-/// A row kernel: [`shade_run`] compiled for one shape of fragment work.
-pub(crate) type RowKernel = unsafe fn(
-    &mut Target<'_>,
-    &FragmentOps,
-    Option<&[u32; 32]>,
-    &Interpolants<'_, '_>,
-    usize,
-    i64,
-    (i64, i64),
-);
+/// A row kernel: the pipeline over one row's run, compiled for one shape of fragment work.
+pub(crate) type RowKernel =
+    unsafe fn(&mut Target<'_>, &FragmentOps, Option<&[u32; 32]>, &Interpolants<'_, '_>, usize, i64, (i64, i64));
 
 /// The kernels of one texturing shape `TEX` (≠ 0), by `ENV` − 1 and `BLEND`.
 macro_rules! kernels_of {
@@ -71,7 +66,7 @@ pub(crate) fn row_kernel(ops: &FragmentOps, it: &Interpolants<'_, '_>) -> RowKer
 }
 
 /// The texturing shape of `it` that has kernels of their own: `TEX` (see
-/// [`FragmentPlanes::shade_lanes`]) and `ENV` (see [`env::preset`]).
+/// [`FragmentPlanes::shade_lanes`]) and `ENV` (see [`crate::texture::stage::UnitStage::preset`]).
 fn texture_shape(it: &Interpolants<'_, '_>) -> Option<(u8, u8)> {
     let texturing = it.shading.and_then(|p| p.shading().texturing.as_ref())?;
     let [u] = texturing.units.as_slice() else { return None };
@@ -85,10 +80,12 @@ fn texture_shape(it: &Interpolants<'_, '_>) -> Option<(u8, u8)> {
         LanePath::Depth => 4,
         LanePath::OneAtATime => return None,
     };
-    Some((tex, env::preset(&u.rgb, &u.alpha)))
+    Some((tex, u.preset))
 }
 
-/// [`shade_run`] for kernels of shape `TEX`, `ENV` (see
+/// Shade the covered pixels `xl..=xr` of row `py`, whose buffer row starts
+/// at index `row`, eight at a time; `stipple`: the polygon stipple of a
+/// filled polygon. Compiled per shape `TEX`, `ENV` (see
 /// [`FragmentPlanes::shade_lanes`]) and `BLEND` (see [`store::blend_preset`]).
 ///
 /// # Safety
@@ -96,24 +93,6 @@ fn texture_shape(it: &Interpolants<'_, '_>) -> Option<(u8, u8)> {
 /// checks); the interpolants' texturing and the blending have the kernel's shape.
 #[target_feature(enable = "avx2,fma,sse4.1")]
 unsafe fn kernel<const TEX: u8, const ENV: u8, const BLEND: u8>(
-    fb: &mut Target<'_>,
-    ops: &FragmentOps,
-    stipple: Option<&[u32; 32]>,
-    it: &Interpolants<'_, '_>,
-    row: usize,
-    py: i64,
-    run: (i64, i64),
-) {
-    shade_run::<TEX, ENV, BLEND>(fb, ops, stipple, it, row, py, run)
-}
-
-/// Shade the covered pixels `xl..=xr` of row `py`, whose buffer row starts
-/// at index `row`, eight at a time; `stipple`: the polygon stipple of a
-/// filled polygon.
-///
-/// Only for draws whose [`FragmentOps::takes_lanes`] (which checked the host).
-#[inline(always)]
-fn shade_run<const TEX: u8, const ENV: u8, const BLEND: u8>(
     fb: &mut Target<'_>,
     ops: &FragmentOps,
     stipple: Option<&[u32; 32]>,
@@ -430,7 +409,8 @@ mod tests {
     fn random_sampler_of(r: &mut Rng, hot: bool) -> Sampler {
         if hot {
             let target = TextureTarget::Texture2D;
-            let mut texture = TextureObject { target: Some(target), params: target.initial_params(), ..Default::default() };
+            let mut texture =
+                TextureObject { target: Some(target), params: target.initial_params(), ..Default::default() };
             let kind = r.below(3);
             let (base, internal_format) = match (kind, r.coin()) {
                 (2, _) => (BaseFormat::Depth(24), 0x1902),
@@ -546,12 +526,13 @@ mod tests {
                 BaseFormat::Depth(_) => sampler.texture.params.depth_mode,
                 base => base,
             };
-            let env = TexEnv { mode: r.pick(&[EnvMode::Modulate, EnvMode::Replace, EnvMode::Decal]), ..Default::default() };
+            let env =
+                TexEnv { mode: r.pick(&[EnvMode::Modulate, EnvMode::Replace, EnvMode::Decal]), ..Default::default() };
             let (rgb, alpha) = env.derived(base);
             let constant = [r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0)];
             // Unit 1 sometimes: the kernel reads the unit's own texel whatever its number.
             let unit = r.below(2) as usize;
-            return Texturing { units: vec![UnitStage { unit, sampler, rgb, alpha, constant }] };
+            return Texturing { units: vec![UnitStage::new(unit, sampler, rgb, alpha, constant)] };
         }
         let units = (0..1 + r.below(2) as usize)
             .map(|unit| {
@@ -568,7 +549,7 @@ mod tests {
                 };
                 let (rgb, alpha) = env.derived(BaseFormat::Rgba);
                 let constant = [r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0)];
-                UnitStage { unit, sampler: random_sampler(r), rgb, alpha, constant }
+                UnitStage::new(unit, random_sampler(r), rgb, alpha, constant)
             })
             .collect();
         Texturing { units }
@@ -594,7 +575,14 @@ mod tests {
     }
 
     /// Through the kernel a rasterizer would take.
-    unsafe fn wide(fb: &mut Target<'_>, ops: &FragmentOps, it: &Interpolants<'_, '_>, row: usize, py: i64, run: (i64, i64)) {
+    unsafe fn wide(
+        fb: &mut Target<'_>,
+        ops: &FragmentOps,
+        it: &Interpolants<'_, '_>,
+        row: usize,
+        py: i64,
+        run: (i64, i64),
+    ) {
         unsafe { row_kernel(ops, it)(fb, ops, ops.polygon_stipple.as_ref(), it, row, py, run) }
     }
 

@@ -41,7 +41,12 @@ impl FragmentOps {
 /// The blending most programs ask for, which kernels are compiled for:
 /// `glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)`, `GL_FUNC_ADD`.
 pub(crate) const ALPHA_BLEND: Blend = Blend {
-    factors: [BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha, BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha],
+    factors: [
+        BlendFactor::SrcAlpha,
+        BlendFactor::OneMinusSrcAlpha,
+        BlendFactor::SrcAlpha,
+        BlendFactor::OneMinusSrcAlpha,
+    ],
     equations: [BlendEquation::Add; 2],
     constant: [0; 4],
 };
