@@ -574,18 +574,6 @@ mod tests {
         fb
     }
 
-    /// Through the kernel a rasterizer would take.
-    unsafe fn wide(
-        fb: &mut Target<'_>,
-        ops: &FragmentOps,
-        it: &Interpolants<'_, '_>,
-        row: usize,
-        py: i64,
-        run: (i64, i64),
-    ) {
-        unsafe { row_kernel(ops, it)(fb, ops, ops.polygon_stipple.as_ref(), it, row, py, run) }
-    }
-
     #[target_feature(enable = "fma,sse4.1")]
     fn one_at_a_time(
         fb: &mut Target<'_>,
@@ -669,7 +657,8 @@ mod tests {
             let row = a.index(0, py as usize);
             // SAFETY: the host has AVX2, FMA and SSE4.1 (checked above).
             unsafe {
-                wide(&mut a.target(), &ops, &it, row, py, (xl, xr));
+                // Through the kernel a rasterizer would take.
+                row_kernel(&ops, &it)(&mut a.target(), &ops, ops.polygon_stipple.as_ref(), &it, row, py, (xl, xr));
                 one_at_a_time(&mut b.target(), &ops, &it, row, py, (xl, xr));
             }
             let (ta, tb) = (a.target(), b.target());
