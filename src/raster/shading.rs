@@ -304,14 +304,14 @@ impl<'a> FragmentPlanes<'a> {
     /// eight (AVX2 hosts only): the coordinates, 1/w, the sum and fog in
     /// lanes (the same operations lane by lane), each lane's texels and
     /// environments as one fragment's.
-    #[cfg(target_arch = "x86_64")]
-    #[inline(always)]
     ///
     /// `TEX` and `ENV`: what the kernel running it is compiled for (see
     /// `fragment::pipeline::row_kernel`): with `TEX` ≠ 0 one unit samples a
     /// 2D texture — in fixed point at its base level (1 nearest, 2 linear)
     /// or mipmapped (3), or a shadow map (4) — and combines as
     /// `env::PRESETS[ENV - 1]`.
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
     pub fn shade_lanes<const TEX: u8, const ENV: u8>(
         &self,
         primary: &[F8; 4],
@@ -320,30 +320,35 @@ impl<'a> FragmentPlanes<'a> {
     ) -> [F8; 4] {
         let inv_w = self.inv_w_lanes(g.x, g.y);
         let mut c = *primary;
-        if TEX != 0 {
-            let u = &self.shading.texturing.as_ref().expect("the kernel's texturing").units[0];
-            let str = self.coord_lanes(0, g.x, g.y, inv_w);
-            let texels = [match TEX {
-                1 | 2 => u.sampler.sample_base_lanes(TEX == 2, 2, str, g.live),
-                3 => u.sampler.sample_lanes(str, Some(&self.quad_lod_lanes(0, &u.sampler, g)), g.live),
-                _ => u.sampler.sample_depth_lanes(str, g.live),
-            }];
-            let (rgb, alpha) = crate::texture::env::PRESETS[ENV as usize - 1];
-            // The preset has no other unit's texel as a source: `texels` is this unit's alone.
-            let inputs = InputLanes { texels: &texels, unit: 0, constant: u.constant, primary: c, previous: c };
-            c = apply_lanes(&rgb, &alpha, &inputs);
-        } else if let Some(t) = &self.shading.texturing {
-            let mut texels = [[F8::splat(0.0); 4]; MAX_TEXTURE_UNITS];
-            for (k, u) in t.units.iter().enumerate() {
-                let str = self.coord_lanes(k, g.x, g.y, inv_w);
-                texels[u.unit] = self.sample_lanes::<true>(k, &u.sampler, str, g);
+        match &self.shading.texturing {
+            Some(t) if TEX != 0 => {
+                let u = &t.units[0];
+                let str = self.coord_lanes(0, g.x, g.y, inv_w);
+                let texels = [match TEX {
+                    1 | 2 => u.sampler.sample_base_lanes(TEX == 2, 2, str, g.live),
+                    3 => u.sampler.sample_lanes(str, Some(&self.quad_lod_lanes(0, &u.sampler, g)), g.live),
+                    _ => u.sampler.sample_depth_lanes(str, g.live),
+                }];
+                let (rgb, alpha) = crate::texture::env::PRESETS[ENV as usize - 1];
+                // The preset has no other unit's texel as a source: `texels` is this unit's alone.
+                let inputs = InputLanes { texels: &texels, unit: 0, constant: u.constant, primary: c, previous: c };
+                c = apply_lanes(&rgb, &alpha, &inputs);
             }
-            let mut previous = c;
-            for u in &t.units {
-                let inputs = InputLanes { texels: &texels, unit: u.unit, constant: u.constant, primary: c, previous };
-                previous = apply_lanes(&u.rgb, &u.alpha, &inputs);
+            Some(t) => {
+                let mut texels = [[F8::splat(0.0); 4]; MAX_TEXTURE_UNITS];
+                for (k, u) in t.units.iter().enumerate() {
+                    let str = self.coord_lanes(k, g.x, g.y, inv_w);
+                    texels[u.unit] = self.sample_lanes::<true>(k, &u.sampler, str, g);
+                }
+                let mut previous = c;
+                for u in &t.units {
+                    let inputs =
+                        InputLanes { texels: &texels, unit: u.unit, constant: u.constant, primary: c, previous };
+                    previous = apply_lanes(&u.rgb, &u.alpha, &inputs);
+                }
+                c = previous;
             }
-            c = previous;
+            None => {}
         }
         if let Some(s) = secondary {
             for k in 0..3 {

@@ -443,18 +443,13 @@ impl Sampler {
     pub fn sample_lanes(&self, str: [F8; 3], lod: Option<&LodLanes>, live: I8) -> [F8; 4] {
         // Functions, not closures: closures here were outlined (without AVX2).
         #[inline(always)]
-        fn to_float(c: [I8; 4]) -> [F8; 4] {
-            let inv_255 = F8::splat(INV_255);
-            [c[0].to_f32() * inv_255, c[1].to_f32() * inv_255, c[2].to_f32() * inv_255, c[3].to_f32() * inv_255]
-        }
-        #[inline(always)]
         fn flag(on: bool) -> I8 {
             I8::splat(if on { -1 } else { 0 })
         }
         let p = *self.params();
         let cube = self.target == Target::CubeMap;
         if !self.needs_lod() && !cube {
-            return self.sample_base_lanes(p.min_filter.image_linear(), self.target.dims(), str, live);
+            return self.sample_base_lanes(self.base_filter_linear(), self.target.dims(), str, live);
         }
         let (face, str) = if cube {
             let (face, sc, tc) = cube_lookup_lanes(str[0], str[1], str[2]);
@@ -510,9 +505,7 @@ impl Sampler {
     /// target's (a constant where a fragment kernel knows it).
     #[inline(always)]
     pub fn sample_base_lanes(&self, linear: bool, dims: usize, str: [F8; 3], live: I8) -> [F8; 4] {
-        let c = self.level_lanes(0, self.first_level, linear, dims, str, live);
-        let inv_255 = F8::splat(INV_255);
-        [c[0].to_f32() * inv_255, c[1].to_f32() * inv_255, c[2].to_f32() * inv_255, c[3].to_f32() * inv_255]
+        to_float(self.level_lanes(0, self.first_level, linear, dims, str, live))
     }
 
     /// The texels of the lanes of `mask` at (s, t, r), each from its own
@@ -525,6 +518,7 @@ impl Sampler {
             None => [0; 8],
         };
         let (levels, linears) = (level.to_array(), linear.to_array());
+        let dims = self.target.dims();
         let mut out = [I8::zero(); 4];
         let mut todo = mask.bits();
         while todo != 0 {
@@ -533,7 +527,6 @@ impl Sampler {
             if let Some(face) = face {
                 same = same & face.eq(I8::splat(faces[l]));
             }
-            let dims = self.target.dims();
             let c = self.level_lanes(faces[l] as usize, levels[l] as usize, linears[l] != 0, dims, str, same);
             for k in 0..4 {
                 out[k] = I8::select(same, c[k], out[k]);
@@ -845,6 +838,15 @@ fn cube_lookup_lanes(s: F8, t: F8, r: F8) -> (I8, F8, F8) {
     let axis = I8::select(on_r, I8::splat(2), I8::select(on_s, I8::zero(), I8::splat(1)));
     let face = axis.shl::<1>() | major.to_bits().shr::<31>();
     (face, sc * ima + half, tc * ima + half)
+}
+
+/// Eight lanes of 8-bit channels as floats, `x · f32(1/255)`. (A function:
+/// closures here were outlined, without AVX2.)
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn to_float(c: [I8; 4]) -> [F8; 4] {
+    let inv_255 = F8::splat(INV_255);
+    [c[0].to_f32() * inv_255, c[1].to_f32() * inv_255, c[2].to_f32() * inv_255, c[3].to_f32() * inv_255]
 }
 
 /// [`lerp8`] on lanes: `a + ((w·(b − a) + 128) >> 8)`.

@@ -399,57 +399,6 @@ mod tests {
     /// CLAMP_TO_EDGE, the one-at-a-time float path for the others), with a
     /// full mipmap chain but for rectangles.
     fn random_sampler(r: &mut Rng) -> Sampler {
-        random_sampler_of(r, false)
-    }
-
-    /// `hot`: a 2D texture of the shapes with kernels of their own
-    /// (`texture_shape`): RGBA or RGB texels with REPEAT or CLAMP_TO_EDGE
-    /// wraps, at one filter or mipmapped; or a shadow map (one level and
-    /// filter, CLAMP_TO_EDGE, compared or not).
-    fn random_sampler_of(r: &mut Rng, hot: bool) -> Sampler {
-        if hot {
-            let target = TextureTarget::Texture2D;
-            let mut texture =
-                TextureObject { target: Some(target), params: target.initial_params(), ..Default::default() };
-            let kind = r.below(3);
-            let (base, internal_format) = match (kind, r.coin()) {
-                (2, _) => (BaseFormat::Depth(24), 0x1902),
-                (_, true) => (BaseFormat::Rgba, 0x1908),
-                (_, false) => (BaseFormat::Rgb, 0x1907),
-            };
-            let mut size = [1usize << r.below(6), 1 << r.below(6)];
-            for level in 0.. {
-                let [width, height] = size;
-                let depth: Vec<f32> =
-                    if kind == 2 { (0..width * height).map(|_| r.below(9) as f32 / 8.0).collect() } else { vec![] };
-                let texels = (0..width * height)
-                    .map(|k| match base {
-                        BaseFormat::Depth(_) => [(depth[k] * 255.0) as u8; 4],
-                        BaseFormat::Rgb => [r.next() as u8, (r.next() >> 8) as u8, (r.next() >> 16) as u8, 255],
-                        _ => [0, 8, 16, 24].map(|b| (r.next() >> b) as u8),
-                    })
-                    .collect();
-                let image = Image { width, height, slices: 1, internal_format, base, border: 0, texels, depth };
-                texture.set_level(TextureObject::slot(0, level), image);
-                if kind != 1 || size == [1, 1] {
-                    break;
-                }
-                size = size.map(|n| (n / 2).max(1));
-            }
-            let filter = r.pick(&FILTERS[..2]);
-            texture.params.mag_filter = filter;
-            texture.params.min_filter = if kind == 1 { r.pick(&FILTERS[2..]) } else { filter };
-            let wraps: &[Wrap] = if kind == 2 { &[Wrap::ClampToEdge] } else { &[Wrap::Repeat, Wrap::ClampToEdge] };
-            texture.params.wrap = [r.pick(wraps), r.pick(wraps), r.pick(wraps)];
-            texture.params.lod_bias = if r.coin() { 0.0 } else { r.range(-1.5, 1.5) };
-            if kind == 2 {
-                texture.params.compare = r.below(4) != 0;
-                texture.params.compare_func = r.pick(&FUNCS);
-                texture.params.depth_mode = r.pick(&[BaseFormat::Luminance, BaseFormat::Intensity]);
-            }
-            let levels = texture.complete_levels(target).expect("a full chain");
-            return Sampler::new(Arc::new(texture), target, levels, 0.0);
-        }
         let target = r.pick(&[
             TextureTarget::Texture1D,
             TextureTarget::Texture2D,
@@ -517,11 +466,58 @@ mod tests {
         Sampler::new(Arc::new(texture), target, levels, 0.0)
     }
 
+    /// A 2D texture of a shape with kernels of its own (`texture_shape`):
+    /// RGBA or RGB texels with REPEAT or CLAMP_TO_EDGE wraps, at one filter or
+    /// mipmapped; or a shadow map (one level and filter, CLAMP_TO_EDGE,
+    /// compared or not).
+    fn random_kernel_sampler(r: &mut Rng) -> Sampler {
+        let target = TextureTarget::Texture2D;
+        let mut texture = TextureObject { target: Some(target), params: target.initial_params(), ..Default::default() };
+        let kind = r.below(3);
+        let (base, internal_format) = match (kind, r.coin()) {
+            (2, _) => (BaseFormat::Depth(24), 0x1902),
+            (_, true) => (BaseFormat::Rgba, 0x1908),
+            (_, false) => (BaseFormat::Rgb, 0x1907),
+        };
+        let mut size = [1usize << r.below(6), 1 << r.below(6)];
+        for level in 0.. {
+            let [width, height] = size;
+            let depth: Vec<f32> =
+                if kind == 2 { (0..width * height).map(|_| r.below(9) as f32 / 8.0).collect() } else { vec![] };
+            let texels = (0..width * height)
+                .map(|k| match base {
+                    BaseFormat::Depth(_) => [(depth[k] * 255.0) as u8; 4],
+                    BaseFormat::Rgb => [r.next() as u8, (r.next() >> 8) as u8, (r.next() >> 16) as u8, 255],
+                    _ => [0, 8, 16, 24].map(|b| (r.next() >> b) as u8),
+                })
+                .collect();
+            let image = Image { width, height, slices: 1, internal_format, base, border: 0, texels, depth };
+            texture.set_level(TextureObject::slot(0, level), image);
+            if kind != 1 || size == [1, 1] {
+                break;
+            }
+            size = size.map(|n| (n / 2).max(1));
+        }
+        let filter = r.pick(&FILTERS[..2]);
+        texture.params.mag_filter = filter;
+        texture.params.min_filter = if kind == 1 { r.pick(&FILTERS[2..]) } else { filter };
+        let wraps: &[Wrap] = if kind == 2 { &[Wrap::ClampToEdge] } else { &[Wrap::Repeat, Wrap::ClampToEdge] };
+        texture.params.wrap = [r.pick(wraps), r.pick(wraps), r.pick(wraps)];
+        texture.params.lod_bias = if r.coin() { 0.0 } else { r.range(-1.5, 1.5) };
+        if kind == 2 {
+            texture.params.compare = r.below(4) != 0;
+            texture.params.compare_func = r.pick(&FUNCS);
+            texture.params.depth_mode = r.pick(&[BaseFormat::Luminance, BaseFormat::Intensity]);
+        }
+        let levels = texture.complete_levels(target).expect("a full chain");
+        Sampler::new(Arc::new(texture), target, levels, 0.0)
+    }
+
     /// One or two texture units, each with a random environment; half the
     /// time one unit of the shape with kernels of its own.
     fn random_texturing(r: &mut Rng) -> Texturing {
         if r.coin() {
-            let sampler = random_sampler_of(r, true);
+            let sampler = random_kernel_sampler(r);
             let base = match sampler.texture.level(0).expect("level 0").base {
                 BaseFormat::Depth(_) => sampler.texture.params.depth_mode,
                 base => base,

@@ -12,9 +12,9 @@ use crate::state::enums::{BlendEquation, BlendFactor, LogicOp};
 impl FragmentOps {
     /// Write the live lanes' colours `c` (RGBA, unclamped floats): to 8
     /// bits, blended or combined, through the colour mask.
-    #[inline(always)]
     ///
     /// `BLEND` 1: the kernel is compiled for [`ALPHA_BLEND`] (see [`blend_preset`]).
+    #[inline(always)]
     pub(crate) fn write_group<const BLEND: u8>(&self, fb: &mut Target<'_>, g: &Group, c: &[F8; 4]) {
         let byte = I8::splat(0xff);
         let src = each!(4, |k| unorm(c[k], 255.0));
@@ -23,8 +23,8 @@ impl FragmentOps {
         let dst = [old & byte, old.shr::<8>() & byte, old.shr::<16>() & byte, old.shr::<24>()];
         let mut out = match self.color_op {
             ColorOp::Replace => src,
-            // The preset's factors and equations as constants (no constant colour read).
-            ColorOp::Blend(b) if BLEND == 1 => blend(&src, &dst, &Blend { constant: b.constant, ..ALPHA_BLEND }),
+            // The preset's factors and equations as constants (they read no constant colour).
+            ColorOp::Blend(_) if BLEND == 1 => blend(&src, &dst, &ALPHA_BLEND),
             ColorOp::Blend(b) => blend(&src, &dst, &b),
             ColorOp::Logic(op) => each!(4, |k| logic(op, src[k], dst[k]) & byte),
         };
