@@ -7,6 +7,7 @@ use super::fragment::FragmentOps;
 #[cfg(target_arch = "x86_64")]
 use super::fragment::pipeline::{Interpolants, RowKernel, row_kernel};
 use super::framebuffer::Target;
+use super::runs::{Run, Runs};
 use super::setup::{ColorPlanes, Edge, FIXED_ORDER, Plane, ScreenVertex, Varyings};
 use super::shading::{FragmentPlanes, Shading};
 use super::triangle::DrawRegion;
@@ -291,36 +292,39 @@ fn draw_line_any<const WIDE: bool>(
     let it = Interpolants { z: &z, z_offset: 0.0, colors: &colors, shading: texcoords.as_ref() };
     #[cfg(target_arch = "x86_64")]
     let kernel: Option<RowKernel> = if WIDE && ops.takes_lanes() { Some(row_kernel(ops, &it)) } else { None };
-    for py in y0..=y1 {
-        // The row's covered pixels, each edge solved exactly (as the
+    let (mut next, mut batch) = (y0 as i64, Runs::new());
+    while next <= y1 as i64 {
+        // The rows' covered pixels, each edge solved exactly (as the
         // per-pixel test `at > 0` on every edge would find them).
-        let (lo, hi) = Edge::inside_all(&edges, x0 as i64, py as i64, 0, (x1 - x0) as i64);
+        let runs = batch.fill(&mut next, y1 as i64, |py| {
+            let (lo, hi) = Edge::inside_all(&edges, x0 as i64, py, 0, (x1 - x0) as i64);
+            let row = fb.index(0, py as usize);
+            (lo <= hi).then_some(Run { row, py, xl: x0 as i64 + lo, xr: x0 as i64 + hi })
+        });
         #[cfg(target_arch = "x86_64")]
         if let Some(kernel) = kernel {
-            if lo <= hi {
-                let row = fb.index(0, py as usize);
-                // Lines are not stippled as polygons are.
-                // SAFETY: a kernel exists only where the host has AVX2, FMA
-                // and SSE4.1 (`takes_lanes`), and `row_kernel` chose it for `it`.
-                unsafe { kernel(fb, ops, None, &it, row, py as i64, (x0 as i64 + lo, x0 as i64 + hi)) };
-            }
+            // Lines are not stippled as polygons are.
+            // SAFETY: a kernel exists only where the host has AVX2, FMA
+            // and SSE4.1 (`takes_lanes`), and `row_kernel` chose it for `it`.
+            unsafe { kernel(fb, ops, None, &it, runs) };
             continue;
         }
-        for px in (x0 as i64 + lo) as i32..=(x0 as i64 + hi) as i32 {
-            let (fx, fy) = (px as f32, py as f32);
-            let i = fb.index(px as usize, py as usize);
-            ops.shade(
-                fb,
-                i,
-                z.at(fx, fy),
-                #[inline(always)]
-                || match (&texcoords, fused) {
-                    (Some(tc), true) => tc.shade::<true>(&colors, px as i64, py as i64),
-                    (Some(tc), false) => tc.shade::<false>(&colors, px as i64, py as i64),
-                    (None, true) => colors.at::<true>(fx, fy),
-                    (None, false) => colors.at::<false>(fx, fy),
-                },
-            );
+        for &Run { row, py, xl, xr } in runs {
+            for px in xl..=xr {
+                let (fx, fy) = (px as f32, py as f32);
+                ops.shade(
+                    fb,
+                    row + px as usize,
+                    z.at(fx, fy),
+                    #[inline(always)]
+                    || match (&texcoords, fused) {
+                        (Some(tc), true) => tc.shade::<true>(&colors, px, py),
+                        (Some(tc), false) => tc.shade::<false>(&colors, px, py),
+                        (None, true) => colors.at::<true>(fx, fy),
+                        (None, false) => colors.at::<false>(fx, fy),
+                    },
+                );
+            }
         }
     }
 }

@@ -6,6 +6,7 @@ pub mod framebuffer;
 pub mod line;
 pub mod pixels;
 pub mod point;
+pub mod runs;
 pub mod setup;
 pub mod shading;
 pub mod span;

@@ -11,6 +11,7 @@
 
 use super::fragment::{ColorOp, DepthOp, FragmentOps};
 use super::framebuffer::Target;
+use super::runs::Run;
 use super::setup::{ColorPlanes, Plane};
 use crate::simd::unrolled::map;
 use crate::state::enums::CompareFunc;
@@ -35,39 +36,30 @@ impl WideOps {
     }
 }
 
-/// The covered pixels `xl..=xr` of row `py`, whose buffer row starts at index `row`.
-#[derive(Clone, Copy, Debug)]
-pub struct Run {
-    /// Buffer index of the row's first pixel.
-    pub row: usize,
-    /// Row (y-down).
-    pub py: i64,
-    /// First covered pixel.
-    pub xl: i64,
-    /// Last covered pixel.
-    pub xr: i64,
-    /// Polygon offset added to each depth (0 without).
-    pub z_offset: f32,
-}
-
-/// Shade one run of a triangle row.
+/// Shade a batch of a triangle's covered rows; `z_offset`: the polygon
+/// offset added to each depth (0 without).
 ///
 /// # Safety
-/// Only call with a [`WideOps`] (which checked AVX2 and FMA); the run lies
-/// inside the framebuffer row.
+/// Only call with a [`WideOps`] (which checked AVX2 and FMA); the runs lie
+/// inside the framebuffer's rows.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-pub unsafe fn shade_row(fb: &mut Target<'_>, wide: &WideOps, z: &Plane, colors: &ColorPlanes, run: Run) {
+pub unsafe fn shade_runs(
+    fb: &mut Target<'_>,
+    wide: &WideOps,
+    z: &Plane,
+    colors: &ColorPlanes,
+    z_offset: f32,
+    runs: &[Run],
+) {
     use std::arch::x86_64::*;
-    let Run { row, py, xl, xr, z_offset } = run;
     let z_offset = _mm256_set1_ps(z_offset);
-    let fy = _mm256_set1_ps(py as f32);
     let lanes = _mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0);
     let lane_index = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
     let zero = _mm256_setzero_ps();
     let one = _mm256_set1_ps(1.0);
-    // One plane at eight x: fma(dady, y, fma(dadx, x, a0)), as Plane::at_with::<true>.
-    let plane = |p: &Plane, fx: __m256| {
+    // One plane at eight x of row y: fma(dady, y, fma(dadx, x, a0)), as Plane::at_with::<true>.
+    let plane = |p: &Plane, fx: __m256, fy: __m256| {
         _mm256_fmadd_ps(_mm256_set1_ps(p.dady), fy, _mm256_fmadd_ps(_mm256_set1_ps(p.dadx), fx, _mm256_set1_ps(p.a0)))
     };
     // c > 0 ? min(c, 1) : 0 (NaN → 0): max_ps returns its second operand for NaN.
@@ -75,47 +67,50 @@ pub unsafe fn shade_row(fb: &mut Target<'_>, wide: &WideOps, z: &Plane, colors: 
     let len = if wide.depth.is_some() { fb.depth.len().min(fb.color.len()) } else { fb.color.len() };
     let depth_ptr = fb.depth.as_mut_ptr();
     let color_ptr = fb.color.as_mut_ptr().cast::<i32>();
-    let mut px = xl;
-    while px <= xr {
-        let n = (xr - px + 1).min(8) as i32;
-        let valid = _mm256_cmpgt_epi32(_mm256_set1_epi32(n), lane_index);
-        let fx = _mm256_add_ps(_mm256_set1_ps(px as f32), lanes);
-        let i = row + px as usize;
-        // SAFETY: eight values from `i` lie inside the planes (`whole`; lanes
-        // outside the run are written back unchanged, which only this thread
-        // can see); else lanes past `n` are masked off in every load and store.
-        let whole = i + 8 <= len;
-        let mut pass = valid;
-        if let Some(d) = wide.depth {
-            let zf = _mm256_add_ps(plane(z, fx), z_offset);
-            let z24 = _mm256_cvtps_epi32(_mm256_mul_ps(clamp01(zf), _mm256_set1_ps(16_777_215.0)));
-            let at = unsafe { depth_ptr.add(i).cast::<__m256i>() };
-            let stored = if whole {
-                unsafe { _mm256_loadu_si256(at) }
-            } else {
-                unsafe { _mm256_maskload_epi32(at.cast(), valid) }
-            };
-            pass = _mm256_and_si256(pass, compare(d.func, z24, stored));
-            if d.write {
-                unsafe { store(at, stored, z24, pass, whole) };
+    for &Run { row, py, xl, xr } in runs {
+        let fy = _mm256_set1_ps(py as f32);
+        let mut px = xl;
+        while px <= xr {
+            let n = (xr - px + 1).min(8) as i32;
+            let valid = _mm256_cmpgt_epi32(_mm256_set1_epi32(n), lane_index);
+            let fx = _mm256_add_ps(_mm256_set1_ps(px as f32), lanes);
+            let i = row + px as usize;
+            // SAFETY: eight values from `i` lie inside the planes (`whole`; lanes
+            // outside the run are written back unchanged, which only this thread
+            // can see); else lanes past `n` are masked off in every load and store.
+            let whole = i + 8 <= len;
+            let mut pass = valid;
+            if let Some(d) = wide.depth {
+                let zf = _mm256_add_ps(plane(z, fx, fy), z_offset);
+                let z24 = _mm256_cvtps_epi32(_mm256_mul_ps(clamp01(zf), _mm256_set1_ps(16_777_215.0)));
+                let at = unsafe { depth_ptr.add(i).cast::<__m256i>() };
+                let stored = if whole {
+                    unsafe { _mm256_loadu_si256(at) }
+                } else {
+                    unsafe { _mm256_maskload_epi32(at.cast(), valid) }
+                };
+                pass = _mm256_and_si256(pass, compare(d.func, z24, stored));
+                if d.write {
+                    unsafe { store(at, stored, z24, pass, whole) };
+                }
             }
+            if _mm256_movemask_epi8(pass) != 0 {
+                let rgba = if colors.flat {
+                    let c = map(colors.color, |p| p.a0);
+                    to_bytes(map(c, |v| _mm256_set1_ps(v)), clamp01)
+                } else if colors.unit_w() {
+                    // 1/w = 1 (no division: c · 1 is c).
+                    to_bytes(map(colors.color, |p| plane(&p, fx, fy)), clamp01)
+                } else {
+                    let inv_w = _mm256_div_ps(one, plane(&colors.w, fx, fy));
+                    to_bytes(map(colors.color, |p| _mm256_mul_ps(plane(&p, fx, fy), inv_w)), clamp01)
+                };
+                let at = unsafe { color_ptr.add(i).cast::<__m256i>() };
+                let old = if whole { unsafe { _mm256_loadu_si256(at) } } else { _mm256_setzero_si256() };
+                unsafe { store(at, old, rgba, pass, whole) };
+            }
+            px += 8;
         }
-        if _mm256_movemask_epi8(pass) != 0 {
-            let rgba = if colors.flat {
-                let c = map(colors.color, |p| p.a0);
-                to_bytes(map(c, |v| _mm256_set1_ps(v)), clamp01)
-            } else if colors.unit_w() {
-                // 1/w = 1 (no division: c · 1 is c).
-                to_bytes(map(colors.color, |p| plane(&p, fx)), clamp01)
-            } else {
-                let inv_w = _mm256_div_ps(one, plane(&colors.w, fx));
-                to_bytes(map(colors.color, |p| _mm256_mul_ps(plane(&p, fx), inv_w)), clamp01)
-            };
-            let at = unsafe { color_ptr.add(i).cast::<__m256i>() };
-            let old = if whole { unsafe { _mm256_loadu_si256(at) } } else { _mm256_setzero_si256() };
-            unsafe { store(at, old, rgba, pass, whole) };
-        }
-        px += 8;
     }
 }
 

@@ -5,10 +5,11 @@
 use super::fragment::pipeline::{Interpolants, RowKernel, row_kernel};
 use super::fragment::{FragmentOps, triangle_depth_offset};
 use super::framebuffer::Target;
+use super::runs::{Run, Runs};
 use super::setup::{ColorPlanes, Edge, FIXED_ORDER, Plane, PlaneSetup, ScreenVertex, Varyings, snap};
 use super::shading::{FragmentPlanes, Shading};
 #[cfg(target_arch = "x86_64")]
-use super::span::{Run, shade_row};
+use super::span::shade_runs;
 use crate::simd::unrolled::map;
 
 /// Pixel region a draw may touch, y-down, inclusive-exclusive.
@@ -208,54 +209,54 @@ fn draw_triangle_any<const FUSED: bool, const WIDE: bool>(
     let it = Interpolants { z: &z, z_offset, colors: &colors, shading: texcoords.as_ref() };
     #[cfg(target_arch = "x86_64")]
     let kernel: Option<RowKernel> = if WIDE && ops.takes_lanes() { Some(row_kernel(ops, &it)) } else { None };
-    for py in first_row..=y1 {
-        let fy = py as f32;
-        let row = fb.index(0, py as usize);
-        // The covered run of this row, from the three edges.
-        let (lo, hi) = if py == first_row { first_run } else { covered_run(&edges, x0, width, py) };
+    let (mut next, mut batch) = (first_row as i64, Runs::new());
+    while next <= y1 as i64 {
+        // The covered runs of the next rows, from the three edges.
+        let runs = batch.fill(&mut next, y1 as i64, |py| {
+            let (lo, hi) = if py == first_row as i64 { first_run } else { covered_run(&edges, x0, width, py as i32) };
+            let row = fb.index(0, py as usize);
+            (lo <= hi).then_some(Run { row, py, xl: x0 as i64 + lo, xr: x0 as i64 + hi })
+        });
         #[cfg(target_arch = "x86_64")]
         if let Some(w) = &wide {
-            if lo <= hi {
-                // SAFETY: `wide` exists only on an AVX2+FMA host; the run is
-                // inside the clipped bounding box, so inside the row.
-                let run = Run { row, py: py as i64, xl: x0 as i64 + lo, xr: x0 as i64 + hi, z_offset };
-                unsafe { shade_row(fb, w, &z, &colors, run) };
-            }
+            // SAFETY: `wide` exists only on an AVX2+FMA host; the runs are
+            // inside the clipped bounding box, so inside their rows.
+            unsafe { shade_runs(fb, w, &z, &colors, z_offset, runs) };
             continue;
         }
         #[cfg(target_arch = "x86_64")]
         if let Some(kernel) = kernel {
-            if lo <= hi {
-                let run = (x0 as i64 + lo, x0 as i64 + hi);
-                // SAFETY: a kernel exists only where the host has AVX2, FMA
-                // and SSE4.1 (`takes_lanes`), and `row_kernel` chose it for `it`.
-                unsafe { kernel(fb, ops, ops.polygon_stipple.as_ref(), &it, row, py as i64, run) };
-            }
+            // SAFETY: a kernel exists only where the host has AVX2, FMA
+            // and SSE4.1 (`takes_lanes`), and `row_kernel` chose it for `it`.
+            unsafe { kernel(fb, ops, ops.polygon_stipple.as_ref(), &it, runs) };
             continue;
         }
-        // The stipple row of this window row (GL counts y from the bottom).
-        let stipple = ops.polygon_stipple.map(|p| p[(fb.height() - 1 - py as usize) % 32]);
-        for px in (x0 as i64 + lo)..=(x0 as i64 + hi) {
-            if stipple.is_some_and(|bits| bits >> (px % 32) & 1 == 0) {
-                continue;
-            }
-            let (i, fx) = (row + px as usize, px as f32);
-            let z = z.at_with::<FUSED>(fx, fy) + z_offset;
-            match &texcoords {
-                Some(tc) => ops.shade(
-                    fb,
-                    i,
-                    z,
-                    #[inline(always)]
-                    || tc.shade::<FUSED>(&colors, px, py as i64),
-                ),
-                None => ops.shade(
-                    fb,
-                    i,
-                    z,
-                    #[inline(always)]
-                    || colors.at::<FUSED>(fx, fy),
-                ),
+        for &Run { row, py, xl, xr } in runs {
+            let fy = py as f32;
+            // The stipple row of this window row (GL counts y from the bottom).
+            let stipple = ops.polygon_stipple.map(|p| p[(fb.height() - 1 - py as usize) % 32]);
+            for px in xl..=xr {
+                if stipple.is_some_and(|bits| bits >> (px % 32) & 1 == 0) {
+                    continue;
+                }
+                let (i, fx) = (row + px as usize, px as f32);
+                let z = z.at_with::<FUSED>(fx, fy) + z_offset;
+                match &texcoords {
+                    Some(tc) => ops.shade(
+                        fb,
+                        i,
+                        z,
+                        #[inline(always)]
+                        || tc.shade::<FUSED>(&colors, px, py),
+                    ),
+                    None => ops.shade(
+                        fb,
+                        i,
+                        z,
+                        #[inline(always)]
+                        || colors.at::<FUSED>(fx, fy),
+                    ),
+                }
             }
         }
     }

@@ -12,6 +12,7 @@
 use super::lanes::{F8, Group, I8, N, alpha_unorm8, compare, each, plane};
 use super::{FragmentOps, store};
 use crate::raster::framebuffer::Target;
+use crate::raster::runs::Run;
 use crate::raster::setup::{ColorPlanes, Plane};
 use crate::raster::shading::FragmentPlanes;
 use crate::texture::Target as TextureTarget;
@@ -30,9 +31,9 @@ pub struct Interpolants<'p, 's> {
     pub shading: Option<&'p FragmentPlanes<'s>>,
 }
 
-/// A row kernel: the pipeline over one row's run, compiled for one shape of fragment work.
-pub(crate) type RowKernel =
-    unsafe fn(&mut Target<'_>, &FragmentOps, Option<&[u32; 32]>, &Interpolants<'_, '_>, usize, i64, (i64, i64));
+/// A row kernel: the pipeline over a batch of a primitive's covered rows,
+/// compiled for one shape of fragment work.
+pub(crate) type RowKernel = unsafe fn(&mut Target<'_>, &FragmentOps, Option<&[u32; 32]>, &Interpolants<'_, '_>, &[Run]);
 
 /// The kernels of one texturing shape `TEX` (≠ 0), by `ENV` − 1 and `BLEND`.
 macro_rules! kernels_of {
@@ -83,41 +84,41 @@ fn texture_shape(it: &Interpolants<'_, '_>) -> Option<(u8, u8)> {
     Some((tex, u.preset))
 }
 
-/// Shade the covered pixels `xl..=xr` of row `py`, whose buffer row starts
-/// at index `row`, eight at a time; `stipple`: the polygon stipple of a
-/// filled polygon. Compiled per shape `TEX`, `ENV` (see
+/// Shade the covered pixels of `runs`, eight at a time; `stipple`: the
+/// polygon stipple of a filled polygon. Compiled per shape `TEX`, `ENV` (see
 /// [`FragmentPlanes::shade_lanes`]) and `BLEND` (see [`store::blend_preset`]).
 ///
 /// # Safety
 /// The host has AVX2, FMA and SSE4.1 (as [`FragmentOps::takes_lanes`]
-/// checks); the interpolants' texturing and the blending have the kernel's shape.
+/// checks); the interpolants' texturing and the blending have the kernel's
+/// shape; the runs lie inside the target's rows.
 #[target_feature(enable = "avx2,fma,sse4.1")]
 unsafe fn kernel<const TEX: u8, const ENV: u8, const BLEND: u8>(
     fb: &mut Target<'_>,
     ops: &FragmentOps,
     stipple: Option<&[u32; 32]>,
     it: &Interpolants<'_, '_>,
-    row: usize,
-    py: i64,
-    (xl, xr): (i64, i64),
+    runs: &[Run],
 ) {
     let len = shortest_plane(fb);
-    // The stipple row of this window row (GL counts y from the bottom).
-    let stipple = stipple.map(|p| p[(fb.height() - 1 - py as usize) % 32]);
-    let y = F8::splat(py as f32);
-    let mut px = xl;
-    while px <= xr {
-        let i = row + px as usize;
-        let mut live = I8::first(xr - px + 1);
-        if let Some(bits) = stipple {
-            // Bit x mod 32 of the row for each lane's x.
-            let lane_bits: [i32; N] = each!(N, |l| (bits >> ((px + l as i64) % 32) & 1) as i32);
-            live = live & I8::from_array(lane_bits).eq(I8::splat(1));
+    for &Run { row, py, xl, xr } in runs {
+        // The stipple row of this window row (GL counts y from the bottom).
+        let stipple = stipple.map(|p| p[(fb.height() - 1 - py as usize) % 32]);
+        let y = F8::splat(py as f32);
+        let mut px = xl;
+        while px <= xr {
+            let i = row + px as usize;
+            let mut live = I8::first(xr - px + 1);
+            if let Some(bits) = stipple {
+                // Bit x mod 32 of the row for each lane's x.
+                let lane_bits: [i32; N] = each!(N, |l| (bits >> ((px + l as i64) % 32) & 1) as i32);
+                live = live & I8::from_array(lane_bits).eq(I8::splat(1));
+            }
+            // Exact: pixel coordinates are far below 2²⁴.
+            let mut g = Group { i, px, py, x: F8::ramp(px as f32), y, live, whole: i + N <= len };
+            shade_group::<TEX, ENV, BLEND>(fb, ops, it, &mut g);
+            px += N as i64;
         }
-        // Exact: pixel coordinates are far below 2²⁴.
-        let mut g = Group { i, px, py, x: F8::ramp(px as f32), y, live, whole: i + N <= len };
-        shade_group::<TEX, ENV, BLEND>(fb, ops, it, &mut g);
-        px += N as i64;
     }
 }
 
@@ -647,15 +648,22 @@ mod tests {
             blended += store::blend_preset(&ops) as usize;
             let mut a = random_framebuffer(&mut Rng(case + 1), w, h);
             let mut b = a.clone();
-            let py = r.below(h as u32) as i64;
-            let xl = r.below(w as u32) as i64;
-            let xr = (xl + r.below(w as u32) as i64).min(w as i64 - 1);
-            let row = a.index(0, py as usize);
+            // A batch of one to four rows' runs.
+            let runs: Vec<Run> = (0..1 + r.below(4))
+                .map(|_| {
+                    let py = r.below(h as u32) as i64;
+                    let xl = r.below(w as u32) as i64;
+                    let xr = (xl + r.below(w as u32) as i64).min(w as i64 - 1);
+                    Run { row: a.index(0, py as usize), py, xl, xr }
+                })
+                .collect();
             // SAFETY: the host has AVX2, FMA and SSE4.1 (checked above).
             unsafe {
                 // Through the kernel a rasterizer would take.
-                row_kernel(&ops, &it)(&mut a.target(), &ops, ops.polygon_stipple.as_ref(), &it, row, py, (xl, xr));
-                one_at_a_time(&mut b.target(), &ops, &it, row, py, (xl, xr));
+                row_kernel(&ops, &it)(&mut a.target(), &ops, ops.polygon_stipple.as_ref(), &it, &runs);
+                for run in &runs {
+                    one_at_a_time(&mut b.target(), &ops, &it, run.row, run.py, (run.xl, run.xr));
+                }
             }
             let (ta, tb) = (a.target(), b.target());
             assert!(ta.color == tb.color, "colour differs in case {case}: {ops:?}");

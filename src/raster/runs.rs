@@ -1,0 +1,81 @@
+//! A primitive's covered rows, handed to the fragment stage a batch at a
+//! time. A fragment kernel is a function of its own (so the rasterizer's
+//! set-up keeps its registers), and what it prepares before its first pixel
+//! — the draw's state and planes broadcast into vectors, nearly 200
+//! instructions — is paid once a batch: per row, it had been more than the
+//! row's own pixels cost on a lit sphere, whose rows are two groups long.
+
+/// The covered pixels `xl..=xr` of row `py`, whose buffer row starts at index `row`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Run {
+    /// Buffer index of the row's first pixel.
+    pub row: usize,
+    /// The row (y down).
+    pub py: i64,
+    /// First covered pixel.
+    pub xl: i64,
+    /// Last covered pixel.
+    pub xr: i64,
+}
+
+/// Runs a batch holds: a primitive with up to this many covered rows is one call.
+pub const BATCH: usize = 64;
+
+/// Up to [`BATCH`] runs.
+pub struct Runs {
+    runs: [Run; BATCH],
+    len: usize,
+}
+
+impl Runs {
+    /// An empty batch.
+    #[inline(always)]
+    pub fn new() -> Runs {
+        Runs { runs: [Run::default(); BATCH], len: 0 }
+    }
+
+    /// Refill the batch from the rows `*next..=last`, advancing `*next`:
+    /// each row's run from `covered` (`None` where the row has no pixel),
+    /// until the batch is full or the rows run out.
+    #[inline(always)]
+    pub fn fill(&mut self, next: &mut i64, last: i64, mut covered: impl FnMut(i64) -> Option<Run>) -> &[Run] {
+        self.len = 0;
+        while *next <= last && self.len < BATCH {
+            if let Some(run) = covered(*next) {
+                self.runs[self.len] = run;
+                self.len += 1;
+            }
+            *next += 1;
+        }
+        &self.runs[..self.len]
+    }
+}
+
+impl Default for Runs {
+    fn default() -> Runs {
+        Runs::new()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn batches_hold_every_covered_row_once_in_order() {
+        // Rows 0..=200, every third without pixels.
+        let covered = |py: i64| (py % 3 != 2).then_some(Run { row: py as usize * 10, py, xl: py, xr: py + 1 });
+        let (mut next, mut seen, mut batches) = (0, Vec::new(), 0);
+        let mut runs = Runs::new();
+        while next <= 200 {
+            let batch = runs.fill(&mut next, 200, covered);
+            assert!(batch.len() <= BATCH);
+            seen.extend_from_slice(batch);
+            batches += 1;
+        }
+        let expected: Vec<Run> = (0..=200).filter_map(covered).collect();
+        assert_eq!(seen, expected);
+        // 134 covered rows: batches of 64, 64 and 6.
+        assert_eq!(batches, 3);
+    }
+}
