@@ -67,23 +67,33 @@ fn mul8(a: I8, b: I8) -> I8 {
 }
 
 /// [`super::blend`] on eight fragments: each term a [`mul8`] product, then
-/// the equation's saturating add or subtract, or min/max.
+/// the equation's saturating add or subtract, or min/max. The channels are
+/// written out rather than looped over: as a loop, LLVM kept it one (four
+/// passes a group, each through jump tables), so a kernel compiled for
+/// [`ALPHA_BLEND`] still decided its factors per channel.
 #[inline(always)]
 fn blend(src: &[I8; 4], dst: &[I8; 4], b: &Blend) -> [I8; 4] {
-    let mut out = [I8::zero(); 4];
-    for (c, o) in out.iter_mut().enumerate() {
-        let pair = if c == 3 { 1 } else { 0 };
-        let s = mul8(src[c], factor(b.factors[2 * pair], c, src, dst, b.constant));
-        let d = mul8(dst[c], factor(b.factors[2 * pair + 1], c, src, dst, b.constant));
-        *o = match b.equations[pair] {
-            BlendEquation::Add => (s + d).min(I8::splat(255)),
-            BlendEquation::Subtract => (s - d).max(I8::zero()),
-            BlendEquation::ReverseSubtract => (d - s).max(I8::zero()),
-            BlendEquation::Min => s.min(d),
-            BlendEquation::Max => s.max(d),
-        };
+    [
+        blend_channel::<0>(src, dst, b),
+        blend_channel::<1>(src, dst, b),
+        blend_channel::<2>(src, dst, b),
+        blend_channel::<3>(src, dst, b),
+    ]
+}
+
+/// Channel `C` of [`blend`].
+#[inline(always)]
+fn blend_channel<const C: usize>(src: &[I8; 4], dst: &[I8; 4], b: &Blend) -> I8 {
+    let pair = if C == 3 { 1 } else { 0 };
+    let s = mul8(src[C], factor(b.factors[2 * pair], C, src, dst, b.constant));
+    let d = mul8(dst[C], factor(b.factors[2 * pair + 1], C, src, dst, b.constant));
+    match b.equations[pair] {
+        BlendEquation::Add => (s + d).min(I8::splat(255)),
+        BlendEquation::Subtract => (s - d).max(I8::zero()),
+        BlendEquation::ReverseSubtract => (d - s).max(I8::zero()),
+        BlendEquation::Min => s.min(d),
+        BlendEquation::Max => s.max(d),
     }
-    out
 }
 
 /// Blend factor `f` for channel `c` of eight fragments (8-bit values).
