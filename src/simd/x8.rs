@@ -333,6 +333,59 @@ i8_op!(BitAnd, bitand, _mm256_and_si256);
 i8_op!(BitOr, bitor, _mm256_or_si256);
 i8_op!(BitXor, bitxor, _mm256_xor_si256);
 
+/// The four 8-bit channels of eight lanes (packed as in an [`I8`]) widened
+/// to 16-bit words, so one instruction works on all four channels of
+/// eight lanes: llvmpipe's AoS filtering. In two registers, as AVX2's
+/// unpacks work within 128-bit halves: `lo` holds lanes 0, 1, 4, 5 and `hi`
+/// lanes 2, 3, 6, 7.
+#[derive(Clone, Copy, Debug)]
+pub struct Bytes16 {
+    lo: __m256i,
+    hi: __m256i,
+}
+
+impl Bytes16 {
+    /// Each lane's four bytes, widened.
+    #[inline(always)]
+    pub fn widen(v: I8) -> Bytes16 {
+        let zero = unsafe { _mm256_setzero_si256() };
+        Bytes16 { lo: unsafe { _mm256_unpacklo_epi8(v.0, zero) }, hi: unsafe { _mm256_unpackhi_epi8(v.0, zero) } }
+    }
+    /// Each lane's value (at most 16 bits) on each of its four words.
+    #[inline(always)]
+    pub fn per_lane(w: I8) -> Bytes16 {
+        let twice = unsafe { _mm256_or_si256(w.0, _mm256_slli_epi32::<16>(w.0)) };
+        Bytes16 {
+            lo: unsafe { _mm256_unpacklo_epi32(twice, twice) },
+            hi: unsafe { _mm256_unpackhi_epi32(twice, twice) },
+        }
+    }
+    /// Back to packed bytes (saturating, which values of 0..=255 never need).
+    #[inline(always)]
+    pub fn narrow(self) -> I8 {
+        I8(unsafe { _mm256_packus_epi16(self.lo, self.hi) })
+    }
+    /// llvmpipe's 8-bit lerp `a + ((w·(b − a) + 128) >> 8)` per word, for
+    /// bytes `a`, `b` and weights `w` in 0..=255, as `(a·2⁸ + w·(b − a) +
+    /// 128) >> 8` (the same value: `a·2⁸` is a multiple of 2⁸, so the floor
+    /// of the shift does not change by it). That sum is `a·(2⁸ − w) + w·b +
+    /// 128`, in [0, 65408]: wrapping 16-bit arithmetic gives it exactly, and a
+    /// logical shift its floor.
+    #[inline(always)]
+    pub fn lerp(w: Bytes16, a: Bytes16, b: Bytes16) -> Bytes16 {
+        #[inline(always)]
+        fn half(w: __m256i, a: __m256i, b: __m256i) -> __m256i {
+            unsafe {
+                let scaled = _mm256_slli_epi16::<8>(a);
+                let step = _mm256_mullo_epi16(w, _mm256_sub_epi16(b, a));
+                let sum = _mm256_add_epi16(_mm256_add_epi16(scaled, step), _mm256_set1_epi16(128));
+                _mm256_srli_epi16::<8>(sum)
+            }
+        }
+        Bytes16 { lo: half(w.lo, a.lo, b.lo), hi: half(w.hi, a.hi, b.hi) }
+    }
+}
+
 impl Not for I8 {
     type Output = I8;
     #[inline(always)]

@@ -12,7 +12,7 @@ use super::{Image, MipFilter, SamplerParams, Target, TextureObject, Wrap};
 use crate::simd::mathfn::fmuladd;
 use crate::simd::unrolled::{each, map};
 #[cfg(target_arch = "x86_64")]
-use crate::simd::x8::{F8, I8};
+use crate::simd::x8::{Bytes16, F8, I8};
 use std::sync::Arc;
 
 /// A complete texture as one draw samples it.
@@ -492,11 +492,7 @@ impl Sampler {
             return to_float(c0);
         }
         let c1 = self.levels_lanes(face, level1, linear, str, second);
-        let mut c = c0;
-        for k in 0..4 {
-            c[k] = I8::select(second, lerp8_lanes(weight, c0[k], c1[k]), c0[k]);
-        }
-        to_float(c)
+        to_float(I8::select(second, lerp_rgba8(weight, c0, c1), c0))
     }
 
     /// [`Sampler::sample_lanes`] of a texture that needs no level of detail
@@ -512,14 +508,14 @@ impl Sampler {
     /// face (cube maps), level and filter (`linear` a mask): one pass per
     /// distinct triple — the lanes of a group nearly always share one.
     #[inline(always)]
-    fn levels_lanes(&self, face: Option<I8>, level: I8, linear: I8, str: [F8; 3], mask: I8) -> [I8; 4] {
+    fn levels_lanes(&self, face: Option<I8>, level: I8, linear: I8, str: [F8; 3], mask: I8) -> I8 {
         let faces = match face {
             Some(face) => face.to_array(),
             None => [0; 8],
         };
         let (levels, linears) = (level.to_array(), linear.to_array());
         let dims = self.target.dims();
-        let mut out = [I8::zero(); 4];
+        let mut out = I8::zero();
         let mut todo = mask.bits();
         while todo != 0 {
             let l = todo.trailing_zeros() as usize;
@@ -528,9 +524,7 @@ impl Sampler {
                 same = same & face.eq(I8::splat(faces[l]));
             }
             let c = self.level_lanes(faces[l] as usize, levels[l] as usize, linears[l] != 0, dims, str, same);
-            for k in 0..4 {
-                out[k] = I8::select(same, c[k], out[k]);
-            }
+            out = I8::select(same, c, out);
             todo &= !same.bits();
         }
         out
@@ -614,18 +608,11 @@ impl Sampler {
     }
 
     /// One level's texels at (s, t, r) for the lanes of `mask`, fixed point
-    /// (REPEAT / CLAMP_TO_EDGE), each channel's 8-bit values in lanes: the
-    /// operations of `sample_level_fixed` for a 1D, 2D or 3D image.
+    /// (REPEAT / CLAMP_TO_EDGE), packed RGBA8 lanes: the operations of
+    /// `sample_level_fixed` for a 1D, 2D or 3D image, each lerp on all four
+    /// channels at once ([`Bytes16`]).
     #[inline(always)]
-    fn level_lanes(
-        &self,
-        face: usize,
-        level: usize,
-        linear: bool,
-        dims: usize,
-        [s, t, r]: [F8; 3],
-        mask: I8,
-    ) -> [I8; 4] {
+    fn level_lanes(&self, face: usize, level: usize, linear: bool, dims: usize, [s, t, r]: [F8; 3], mask: I8) -> I8 {
         let img = self.face_image(face, level);
         let (wrap, u) = (self.wrap, self.unnormalized);
         let (w, h, d) = (img.width, img.height, img.slices);
@@ -633,25 +620,21 @@ impl Sampler {
         // Functions, not closures: closures here were outlined (without AVX2).
         // `row` counts rows from the image's start (slice · height + j).
         #[inline(always)]
-        fn texel(img: &Image, width: I8, row: I8, i: I8, mask: I8) -> [I8; 4] {
-            let v = I8::gather(&img.texels, row.mul_lo(width) + i, mask);
-            let byte = I8::splat(0xff);
-            [v & byte, v.shr::<8>() & byte, v.shr::<16>() & byte, v.shr::<24>()]
+        fn texel(img: &Image, width: I8, row: I8, i: I8, mask: I8) -> I8 {
+            I8::gather(&img.texels, row.mul_lo(width) + i, mask)
         }
+        /// lp_build_lerp_2d: the rows' lerps in `ws`, then between them in
+        /// `wt`, kept widened in between.
         #[inline(always)]
-        fn lerp(w: I8, a: [I8; 4], b: [I8; 4]) -> [I8; 4] {
-            [
-                lerp8_lanes(w, a[0], b[0]),
-                lerp8_lanes(w, a[1], b[1]),
-                lerp8_lanes(w, a[2], b[2]),
-                lerp8_lanes(w, a[3], b[3]),
-            ]
-        }
-        #[inline(always)]
-        fn bilinear(img: &Image, width: I8, [i0, i1, ws]: [I8; 3], [row0, row1]: [I8; 2], wt: I8, mask: I8) -> [I8; 4] {
-            let top = lerp(ws, texel(img, width, row0, i0, mask), texel(img, width, row0, i1, mask));
-            let bottom = lerp(ws, texel(img, width, row1, i0, mask), texel(img, width, row1, i1, mask));
-            lerp(wt, top, bottom)
+        fn bilinear(img: &Image, width: I8, [i0, i1, ws]: [I8; 3], [row0, row1]: [I8; 2], wt: I8, mask: I8) -> I8 {
+            let t00 = Bytes16::widen(texel(img, width, row0, i0, mask));
+            let t01 = Bytes16::widen(texel(img, width, row0, i1, mask));
+            let t10 = Bytes16::widen(texel(img, width, row1, i0, mask));
+            let t11 = Bytes16::widen(texel(img, width, row1, i1, mask));
+            let ws = Bytes16::per_lane(ws);
+            let top = Bytes16::lerp(ws, t00, t01);
+            let bottom = Bytes16::lerp(ws, t10, t11);
+            Bytes16::lerp(Bytes16::per_lane(wt), top, bottom).narrow()
         }
         let zero = I8::zero();
         if !linear {
@@ -665,7 +648,7 @@ impl Sampler {
         }
         let (i0, i1, ws) = linear_fixed_lanes(s, w, wrap[0], u);
         if dims == 1 {
-            return lerp(ws, texel(img, width, zero, i0, mask), texel(img, width, zero, i1, mask));
+            return lerp_rgba8(ws, texel(img, width, zero, i0, mask), texel(img, width, zero, i1, mask));
         }
         let (j0, j1, wt) = linear_fixed_lanes(t, h, wrap[1], u);
         if dims == 2 {
@@ -676,7 +659,7 @@ impl Sampler {
         let (first, second) = (k0.mul_lo(height), k1.mul_lo(height));
         let a = bilinear(img, width, [i0, i1, ws], [first + j0, first + j1], wt, mask);
         let b = bilinear(img, width, [i0, i1, ws], [second + j0, second + j1], wt, mask);
-        lerp(wr, a, b)
+        lerp_rgba8(wr, a, b)
     }
 }
 
@@ -840,20 +823,21 @@ fn cube_lookup_lanes(s: F8, t: F8, r: F8) -> (I8, F8, F8) {
     (face, sc * ima + half, tc * ima + half)
 }
 
-/// Eight lanes of 8-bit channels as floats, `x · f32(1/255)`. (A function:
-/// closures here were outlined, without AVX2.)
+/// Eight lanes of packed RGBA8 as four channels of floats, `x · f32(1/255)`.
+/// (A function: closures here were outlined, without AVX2.)
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-fn to_float(c: [I8; 4]) -> [F8; 4] {
-    let inv_255 = F8::splat(INV_255);
-    [c[0].to_f32() * inv_255, c[1].to_f32() * inv_255, c[2].to_f32() * inv_255, c[3].to_f32() * inv_255]
+fn to_float(c: I8) -> [F8; 4] {
+    let (byte, inv_255) = (I8::splat(0xff), F8::splat(INV_255));
+    let [r, g, b, a] = [c & byte, c.shr::<8>() & byte, c.shr::<16>() & byte, c.shr::<24>()];
+    [r.to_f32() * inv_255, g.to_f32() * inv_255, b.to_f32() * inv_255, a.to_f32() * inv_255]
 }
 
-/// [`lerp8`] on lanes: `a + ((w·(b − a) + 128) >> 8)`.
+/// [`lerp8`] of each channel of packed RGBA8 lanes, by each lane's weight.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-fn lerp8_lanes(w: I8, a: I8, b: I8) -> I8 {
-    a + (w.mul_lo(b - a) + I8::splat(128)).sar::<8>()
+fn lerp_rgba8(w: I8, a: I8, b: I8) -> I8 {
+    Bytes16::lerp(Bytes16::per_lane(w), Bytes16::widen(a), Bytes16::widen(b)).narrow()
 }
 
 /// [`nearest_fixed`] on lanes.
