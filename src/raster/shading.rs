@@ -54,6 +54,10 @@ pub struct FragmentPlanes<'a> {
     fog: Plane,
     w: Plane,
     unit_w: bool,
+    /// Per unit stage: 1/w is 1 and q the constant 1, so the projected
+    /// (s, t, r) are the planes' own values (`s · 1 · (1 / 1)` is `s`):
+    /// no division by q in lanes.
+    unprojected: [bool; MAX_TEXTURE_UNITS],
     needs_lod: bool,
     /// The last 2×2 quad's level of detail per unit stage (all four of its
     /// pixels take the same one, except on mipmapped cube maps): the row
@@ -106,9 +110,11 @@ impl<'a> FragmentPlanes<'a> {
             }
         }
         let fog = if shading.fog.is_some() { fit(&|i| var[i].fog * v[i].oow) } else { Plane::default() };
-        let unit_w = w.dadx == 0.0 && w.dady == 0.0 && w.a0 == 1.0;
+        let is_one = |p: &Plane| p.dadx == 0.0 && p.dady == 0.0 && p.a0 == 1.0;
+        let unit_w = is_one(&w);
+        let unprojected = std::array::from_fn(|k| unit_w && is_one(&planes[k][3]));
         let needs_lod = shading.texturing.as_ref().is_some_and(|t| t.needs_lod());
-        FragmentPlanes { shading, planes, fog, w, unit_w, needs_lod, quad_lod: Default::default() }
+        FragmentPlanes { shading, planes, fog, w, unit_w, unprojected, needs_lod, quad_lod: Default::default() }
     }
 
     /// The draw's shading these planes are of.
@@ -226,6 +232,9 @@ impl<'a> FragmentPlanes<'a> {
     #[cfg(target_arch = "x86_64")]
     #[inline(always)]
     fn coord_lanes(&self, k: usize, x: F8, y: F8, inv_w: F8) -> [F8; 3] {
+        if self.unprojected[k] {
+            return each!(3, |c| plane_at(&self.planes[k][c], x, y));
+        }
         let [s, t, r, q]: [F8; 4] = each!(4, |c| plane_at(&self.planes[k][c], x, y) * inv_w);
         let rq = F8::splat(1.0) / q;
         [s * rq, t * rq, r * rq]

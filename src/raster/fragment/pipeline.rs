@@ -606,7 +606,9 @@ mod tests {
         for case in 0..8000 {
             let ops = random_ops(&mut r);
             let flat = r.below(4) == 0;
-            let unit_w = r.below(3) == 0;
+            // Affine (orthographic, q = 1) a quarter of the time: 1/w = 1, unprojected coordinates.
+            let affine = r.below(4) == 0;
+            let unit_w = affine || r.below(3) == 0;
             let wplane = if unit_w { Plane::constant(1.0) } else { random_plane(&mut r, 0.5, 2.0) };
             let color: [Plane; 4] = std::array::from_fn(|_| random_plane(&mut r, -0.3, 1.3));
             let secondary = ops.add_secondary.then(|| std::array::from_fn(|_| random_plane(&mut r, -0.2, 0.6)));
@@ -629,11 +631,13 @@ mod tests {
             let fog = if texturing.is_none() || r.coin() { FogStage::new(&fog) } else { None };
             let shading = Shading { texturing, fog };
             let sv = |x: f32, y: f32, oow: f32| ScreenVertex { x, y, oow, ..Default::default() };
-            let v = [sv(0.0, 0.0, 1.0), sv(40.0, 2.0, r.range(0.5, 1.0)), sv(5.0, 12.0, r.range(0.5, 1.0))];
+            let mut oow = || if affine { 1.0 } else { r.range(0.5, 1.0) };
+            let v = [sv(0.0, 0.0, 1.0), sv(40.0, 2.0, oow()), sv(5.0, 12.0, oow())];
             let spread = r.range(0.05, 6.0);
             let var: [Varyings; 3] = std::array::from_fn(|_| Varyings {
                 tex: std::array::from_fn(|_| {
-                    [r.range(-spread, spread), r.range(-spread, spread), r.range(0.0, 1.0), r.range(0.5, 1.5)]
+                    let q = if affine { 1.0 } else { r.range(0.5, 1.5) };
+                    [r.range(-spread, spread), r.range(-spread, spread), r.range(0.0, 1.0), q]
                 }),
                 fog: r.range(0.0, 5.0),
             });
