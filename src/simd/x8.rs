@@ -258,6 +258,19 @@ impl I8 {
         // lanes off the mask are not read.
         I8(unsafe { _mm256_mask_i32gather_epi32::<4>(_mm256_setzero_si256(), v.as_ptr().cast(), idx.0, mask.0) })
     }
+    /// The four bytes of each lane, low first: the channels of packed
+    /// RGBA8 lanes (little-endian, as [`I8::load_rgba`] reads them).
+    #[inline(always)]
+    pub fn bytes(self) -> [I8; 4] {
+        let byte = I8::splat(0xff);
+        [self & byte, self.shr::<8>() & byte, self.shr::<16>() & byte, self.shr::<24>()]
+    }
+    /// Packed lanes from four bytes each (values 0..=255), low first: the
+    /// inverse of [`I8::bytes`].
+    #[inline(always)]
+    pub fn from_bytes(b: [I8; 4]) -> I8 {
+        b[0] | b[1].shl::<8>() | b[2].shl::<16>() | b[3].shl::<24>()
+    }
     /// The mask of one bit per lane (bit `l` for lane `l`).
     #[inline(always)]
     pub fn mask_of_bits(bits: u32) -> I8 {

@@ -828,8 +828,8 @@ fn cube_lookup_lanes(s: F8, t: F8, r: F8) -> (I8, F8, F8) {
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
 fn to_float(c: I8) -> [F8; 4] {
-    let (byte, inv_255) = (I8::splat(0xff), F8::splat(INV_255));
-    let [r, g, b, a] = [c & byte, c.shr::<8>() & byte, c.shr::<16>() & byte, c.shr::<24>()];
+    let inv_255 = F8::splat(INV_255);
+    let [r, g, b, a] = c.bytes();
     [r.to_f32() * inv_255, g.to_f32() * inv_255, b.to_f32() * inv_255, a.to_f32() * inv_255]
 }
 

@@ -20,7 +20,7 @@ impl FragmentOps {
         let src = each!(4, |k| unorm(c[k], 255.0));
         let reads_dst = self.color_op != ColorOp::Replace || self.color_mask != [true; 4];
         let old = if reads_dst || g.whole { I8::load_rgba(fb.color, g.i, g.whole, g.live) } else { I8::zero() };
-        let dst = [old & byte, old.shr::<8>() & byte, old.shr::<16>() & byte, old.shr::<24>()];
+        let dst = old.bytes();
         let mut out = match self.color_op {
             ColorOp::Replace => src,
             // The preset's factors and equations as constants (they read no constant colour).
@@ -33,8 +33,7 @@ impl FragmentOps {
                 *o = dst[k];
             }
         }
-        let packed = out[0] | out[1].shl::<8>() | out[2].shl::<16>() | out[3].shl::<24>();
-        packed.store_rgba(fb.color, g.i, g.whole, old, g.live);
+        I8::from_bytes(out).store_rgba(fb.color, g.i, g.whole, old, g.live);
     }
 }
 
