@@ -14,7 +14,7 @@ use crate::state::fog::FogStage;
 #[cfg(target_arch = "x86_64")]
 use crate::texture::env::{InputLanes, apply_lanes};
 #[cfg(target_arch = "x86_64")]
-use crate::texture::sample::{LanePath, LodLanes};
+use crate::texture::sample::{LanePath, LevelLanes, LodLanes};
 use crate::texture::sample::{Lod, Sampler};
 use crate::texture::stage::Texturing;
 use crate::texture::{MAX_TEXTURE_UNITS, Textures};
@@ -309,6 +309,16 @@ impl<'a> FragmentPlanes<'a> {
         sampler.lod_lanes(d)
     }
 
+    /// The view of the base level of a kernel's one texture unit, taken
+    /// once for a batch of rows by the kernels that sample no other level
+    /// (`TEX` 1 and 2 of [`FragmentPlanes::shade_lanes`]).
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    pub fn base_level(&self) -> Option<LevelLanes<'_>> {
+        let t = self.shading.texturing.as_ref()?;
+        Some(t.units.first()?.sampler.base_view())
+    }
+
     /// [`FragmentPlanes::shade_colors`] for the live lanes of a group of
     /// eight (AVX2 hosts only): the coordinates, 1/w, the sum and fog in
     /// lanes (the same operations lane by lane), each lane's texels and
@@ -318,23 +328,30 @@ impl<'a> FragmentPlanes<'a> {
     /// `fragment::pipeline::row_kernel`): with `TEX` ≠ 0 one unit samples a
     /// 2D texture — in fixed point at its base level (1 nearest, 2 linear)
     /// or mipmapped (3), or a shadow map (4) — and combines as
-    /// `env::PRESETS[ENV - 1]`.
+    /// `env::PRESETS[ENV - 1]`, sampling `base` (the unit's base level, as
+    /// [`FragmentPlanes::base_level`] gives it) when `TEX` is 1 or 2; 5 ([`UNTEXTURED`](crate::raster::fragment::pipeline::UNTEXTURED)):
+    /// the primitive samples no texture.
     #[cfg(target_arch = "x86_64")]
     #[inline(always)]
     pub fn shade_lanes<const TEX: u8, const ENV: u8>(
         &self,
         primary: &[F8; 4],
         secondary: Option<&[F8; 4]>,
+        base: Option<&LevelLanes<'_>>,
         g: &Group,
     ) -> [F8; 4] {
         let inv_w = self.inv_w_lanes(g.x, g.y);
         let mut c = *primary;
         match &self.shading.texturing {
+            _ if TEX == crate::raster::fragment::pipeline::UNTEXTURED => {}
             Some(t) if TEX != 0 => {
                 let u = &t.units[0];
                 let str = self.coord_lanes(0, g.x, g.y, inv_w);
                 let texels = [match TEX {
-                    1 | 2 => u.sampler.sample_base_lanes(TEX == 2, 2, str, g.live),
+                    1 | 2 => match base {
+                        Some(level) => level.sample(TEX == 2, 2, str, g.live),
+                        None => u.sampler.sample_base_lanes(TEX == 2, 2, str, g.live),
+                    },
                     3 => u.sampler.sample_lanes(str, Some(&self.quad_lod_lanes(0, &u.sampler, g)), g.live),
                     _ => u.sampler.sample_depth_lanes(str, g.live),
                 }];

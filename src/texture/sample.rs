@@ -501,7 +501,7 @@ impl Sampler {
     /// target's (a constant where a fragment kernel knows it).
     #[inline(always)]
     pub fn sample_base_lanes(&self, linear: bool, dims: usize, str: [F8; 3], live: I8) -> [F8; 4] {
-        to_float(self.level_lanes(0, self.first_level, linear, dims, str, live))
+        self.base_view().sample(linear, dims, str, live)
     }
 
     /// The texels of the lanes of `mask` at (s, t, r), each from its own
@@ -607,30 +607,84 @@ impl Sampler {
         }
     }
 
-    /// One level's texels at (s, t, r) for the lanes of `mask`, fixed point
+    /// The view of one level (of one face) that [`LevelLanes::texels`] samples.
+    #[inline(always)]
+    pub fn level_view(&self, face: usize, level: usize) -> LevelLanes<'_> {
+        let img = self.face_image(face, level);
+        let size = [img.width, img.height, img.slices];
+        LevelLanes {
+            texels: &img.texels,
+            size: size.map(|n| n as i32),
+            pot: size.map(usize::is_power_of_two),
+            wrap: self.wrap,
+            unnormalized: self.unnormalized,
+        }
+    }
+
+    /// The base level's view, which a fragment kernel sampling no other
+    /// level takes once for a batch of rows ([`Sampler::sample_base_lanes`]).
+    #[inline(always)]
+    pub fn base_view(&self) -> LevelLanes<'_> {
+        self.level_view(0, self.first_level)
+    }
+
+    /// One level's texels at (s, t, r) for the lanes of `mask` (see [`LevelLanes::texels`]).
+    #[inline(always)]
+    fn level_lanes(&self, face: usize, level: usize, linear: bool, dims: usize, str: [F8; 3], mask: I8) -> I8 {
+        self.level_view(face, level).texels(linear, dims, str, mask)
+    }
+}
+
+/// One level of a texture as the eight-wide fixed-point path reads it: its
+/// texels, sizes and how each is wrapped, plain values. A fragment kernel
+/// takes it once for a batch of rows: looked up per group of eight, the
+/// level (through the object, its slot, a bounds check and an `Option`)
+/// and the sizes' conversions were reloaded after every colour store, which
+/// the compiler cannot prove leaves the texture alone.
+#[cfg(target_arch = "x86_64")]
+#[derive(Clone, Copy)]
+pub struct LevelLanes<'a> {
+    texels: &'a [[u8; 4]],
+    /// Width, height and slices.
+    size: [i32; 3],
+    /// Which of them are powers of two.
+    pot: [bool; 3],
+    wrap: [Wrap; 3],
+    unnormalized: bool,
+}
+
+#[cfg(target_arch = "x86_64")]
+impl LevelLanes<'_> {
+    /// The texels at (s, t, r) for the lanes of `mask`, fixed point
     /// (REPEAT / CLAMP_TO_EDGE), packed RGBA8 lanes: the operations of
     /// `sample_level_fixed` for a 1D, 2D or 3D image, each lerp on all four
     /// channels at once ([`Bytes16`]).
     #[inline(always)]
-    fn level_lanes(&self, face: usize, level: usize, linear: bool, dims: usize, [s, t, r]: [F8; 3], mask: I8) -> I8 {
-        let img = self.face_image(face, level);
-        let (wrap, u) = (self.wrap, self.unnormalized);
-        let (w, h, d) = (img.width, img.height, img.slices);
-        let (width, height) = (I8::splat(w as i32), I8::splat(h as i32));
+    pub fn texels(&self, linear: bool, dims: usize, [s, t, r]: [F8; 3], mask: I8) -> I8 {
+        let texels = self.texels;
+        let ([w, h, d], [pw, ph, pd], wrap, u) = (self.size, self.pot, self.wrap, self.unnormalized);
+        let (width, height) = (I8::splat(w), I8::splat(h));
         // Functions, not closures: closures here were outlined (without AVX2).
         // `row` counts rows from the image's start (slice · height + j).
         #[inline(always)]
-        fn texel(img: &Image, width: I8, row: I8, i: I8, mask: I8) -> I8 {
-            I8::gather(&img.texels, row.mul_lo(width) + i, mask)
+        fn texel(texels: &[[u8; 4]], width: I8, row: I8, i: I8, mask: I8) -> I8 {
+            I8::gather(texels, row.mul_lo(width) + i, mask)
         }
         /// lp_build_lerp_2d: the rows' lerps in `ws`, then between them in
         /// `wt`, kept widened in between.
         #[inline(always)]
-        fn bilinear(img: &Image, width: I8, [i0, i1, ws]: [I8; 3], [row0, row1]: [I8; 2], wt: I8, mask: I8) -> I8 {
-            let t00 = Bytes16::widen(texel(img, width, row0, i0, mask));
-            let t01 = Bytes16::widen(texel(img, width, row0, i1, mask));
-            let t10 = Bytes16::widen(texel(img, width, row1, i0, mask));
-            let t11 = Bytes16::widen(texel(img, width, row1, i1, mask));
+        fn bilinear(
+            texels: &[[u8; 4]],
+            width: I8,
+            [i0, i1, ws]: [I8; 3],
+            [row0, row1]: [I8; 2],
+            wt: I8,
+            mask: I8,
+        ) -> I8 {
+            let t00 = Bytes16::widen(texel(texels, width, row0, i0, mask));
+            let t01 = Bytes16::widen(texel(texels, width, row0, i1, mask));
+            let t10 = Bytes16::widen(texel(texels, width, row1, i0, mask));
+            let t11 = Bytes16::widen(texel(texels, width, row1, i1, mask));
             let ws = Bytes16::per_lane(ws);
             let top = Bytes16::lerp(ws, t00, t01);
             let bottom = Bytes16::lerp(ws, t10, t11);
@@ -638,28 +692,37 @@ impl Sampler {
         }
         let zero = I8::zero();
         if !linear {
-            let i = nearest_fixed_lanes(s, w, wrap[0], u);
+            let i = nearest_fixed_lanes(s, w, pw, wrap[0], u);
             let row = match dims {
                 1 => zero,
-                2 => nearest_fixed_lanes(t, h, wrap[1], u),
-                _ => nearest_fixed_lanes(r, d, wrap[2], u).mul_lo(height) + nearest_fixed_lanes(t, h, wrap[1], u),
+                2 => nearest_fixed_lanes(t, h, ph, wrap[1], u),
+                _ => {
+                    nearest_fixed_lanes(r, d, pd, wrap[2], u).mul_lo(height) + nearest_fixed_lanes(t, h, ph, wrap[1], u)
+                }
             };
-            return texel(img, width, row, i, mask);
+            return texel(texels, width, row, i, mask);
         }
-        let (i0, i1, ws) = linear_fixed_lanes(s, w, wrap[0], u);
+        let (i0, i1, ws) = linear_fixed_lanes(s, w, pw, wrap[0], u);
         if dims == 1 {
-            return lerp_rgba8(ws, texel(img, width, zero, i0, mask), texel(img, width, zero, i1, mask));
+            return lerp_rgba8(ws, texel(texels, width, zero, i0, mask), texel(texels, width, zero, i1, mask));
         }
-        let (j0, j1, wt) = linear_fixed_lanes(t, h, wrap[1], u);
+        let (j0, j1, wt) = linear_fixed_lanes(t, h, ph, wrap[1], u);
         if dims == 2 {
-            return bilinear(img, width, [i0, i1, ws], [j0, j1], wt, mask);
+            return bilinear(texels, width, [i0, i1, ws], [j0, j1], wt, mask);
         }
         // lp_build_lerp_3d: between the two slices' bilinear results.
-        let (k0, k1, wr) = linear_fixed_lanes(r, d, wrap[2], u);
+        let (k0, k1, wr) = linear_fixed_lanes(r, d, pd, wrap[2], u);
         let (first, second) = (k0.mul_lo(height), k1.mul_lo(height));
-        let a = bilinear(img, width, [i0, i1, ws], [first + j0, first + j1], wt, mask);
-        let b = bilinear(img, width, [i0, i1, ws], [second + j0, second + j1], wt, mask);
+        let a = bilinear(texels, width, [i0, i1, ws], [first + j0, first + j1], wt, mask);
+        let b = bilinear(texels, width, [i0, i1, ws], [second + j0, second + j1], wt, mask);
         lerp_rgba8(wr, a, b)
+    }
+
+    /// [`LevelLanes::texels`] as floats, one filter (`linear`) for every
+    /// lane: [`Sampler::sample_base_lanes`] of the level this views.
+    #[inline(always)]
+    pub fn sample(&self, linear: bool, dims: usize, str: [F8; 3], live: I8) -> [F8; 4] {
+        to_float(self.texels(linear, dims, str, live))
     }
 }
 
@@ -843,33 +906,34 @@ fn lerp_rgba8(w: I8, a: I8, b: I8) -> I8 {
 /// [`nearest_fixed`] on lanes.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-fn nearest_fixed_lanes(s: F8, len: usize, wrap: Wrap, unnormalized: bool) -> I8 {
-    let n = len as i32;
+fn nearest_fixed_lanes(s: F8, n: i32, pot: bool, wrap: Wrap, unnormalized: bool) -> I8 {
+    // Sizes are far below 2²⁴: exact as floats.
+    let len = n as f32;
     let last = I8::splat(n - 1);
     if wrap == Wrap::Repeat {
-        if len.is_power_of_two() {
-            return (s * F8::splat(len as f32)).floor().trunc_to_int() & last;
+        if pot {
+            return (s * F8::splat(len)).floor().trunc_to_int() & last;
         }
         // fract_safe(s) · len, truncated
         let f = s - s.floor();
         let f = F8::select(f.is_nan(), F8::splat(0.0), f.min(F8::splat(1.0 - f32::EPSILON / 2.0)));
-        return (f * F8::splat(len as f32)).trunc_to_int().max(I8::zero()).min(last);
+        return (f * F8::splat(len)).trunc_to_int().max(I8::zero()).min(last);
     }
-    (s * F8::splat(texel_scale(len, unnormalized))).floor().trunc_to_int().max(I8::zero()).min(last)
+    let scale = if unnormalized { 1.0 } else { len };
+    (s * F8::splat(scale)).floor().trunc_to_int().max(I8::zero()).min(last)
 }
 
 /// [`linear_fixed`] on lanes: the two texels and the 8-bit weight.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-fn linear_fixed_lanes(s: F8, len: usize, wrap: Wrap, unnormalized: bool) -> (I8, I8, I8) {
-    let n = len as i32;
+fn linear_fixed_lanes(s: F8, n: i32, pot: bool, wrap: Wrap, unnormalized: bool) -> (I8, I8, I8) {
     let last = I8::splat(n - 1);
     let byte = I8::splat(0xff);
     let half = I8::splat(128);
-    if wrap == Wrap::Repeat && !len.is_power_of_two() {
+    if wrap == Wrap::Repeat && !pot {
         // lp_build_coord_repeat_npot_linear_int
         let f = s - s.floor();
-        let c = (f * F8::splat(len as f32) * F8::splat(256.0)).round_to_int() - half;
+        let c = (f * F8::splat(n as f32) * F8::splat(256.0)).round_to_int() - half;
         let w = c & byte;
         let i0 = c.sar::<8>();
         let i0 = I8::select(I8::zero().gt(i0), last, i0).min(last);

@@ -16,7 +16,7 @@ use crate::raster::runs::Run;
 use crate::raster::setup::{ColorPlanes, Plane};
 use crate::raster::shading::FragmentPlanes;
 use crate::texture::Target as TextureTarget;
-use crate::texture::sample::LanePath;
+use crate::texture::sample::{LanePath, LevelLanes};
 
 /// What a primitive's fragments interpolate.
 #[derive(Clone, Copy)]
@@ -50,16 +50,26 @@ macro_rules! kernels_of {
 /// Kernels by `TEX` − 1, `ENV` − 1 and `BLEND`.
 static SHAPED: [[[RowKernel; 2]; 4]; 4] = [kernels_of!(1), kernels_of!(2), kernels_of!(3), kernels_of!(4)];
 
+/// `TEX` of the kernels for primitives that sample no texture (fog, or no
+/// colour work at all): no sampler code in them, so fewer registers spilled
+/// around a stage that never runs.
+pub(crate) const UNTEXTURED: u8 = 5;
+
 /// The row kernel for a primitive's interpolants, chosen by the shape of its
 /// texturing and blending: one unit sampling a 2D texture (in fixed point at
 /// its base level, nearest or linear, or mipmapped; or a shadow map) through
 /// a preset environment has kernels of its own, where the sampler's and the
 /// environment's choices are constants, as has the usual blend (source
-/// alpha, one minus source alpha); everything else the general one. Each
+/// alpha, one minus source alpha); a primitive that samples no texture has
+/// kernels without a sampler ([`UNTEXTURED`]); everything else the general
+/// one. Each
 /// kernel is a function of its own, so the rasterizer's set-up does not share
 /// its registers.
 pub(crate) fn row_kernel(ops: &FragmentOps, it: &Interpolants<'_, '_>) -> RowKernel {
     let blend = store::blend_preset(ops) as usize;
+    if it.shading.is_none_or(|p| p.shading().texturing.is_none()) {
+        return [kernel::<UNTEXTURED, 0, 0>, kernel::<UNTEXTURED, 0, 1>][blend];
+    }
     match texture_shape(it) {
         Some((tex, env)) if env > 0 => SHAPED[tex as usize - 1][env as usize - 1][blend],
         _ => [kernel::<0, 0, 0>, kernel::<0, 0, 1>][blend],
@@ -101,6 +111,8 @@ unsafe fn kernel<const TEX: u8, const ENV: u8, const BLEND: u8>(
     runs: &[Run],
 ) {
     let len = shortest_plane(fb);
+    // The one level the kernel samples, looked up once for the batch.
+    let base = if TEX == 1 || TEX == 2 { it.shading.and_then(|p| p.base_level()) } else { None };
     for &Run { row, py, xl, xr } in runs {
         // The stipple row of this window row (GL counts y from the bottom).
         let stipple = stipple.map(|p| p[(fb.height() - 1 - py as usize) % 32]);
@@ -116,7 +128,7 @@ unsafe fn kernel<const TEX: u8, const ENV: u8, const BLEND: u8>(
             }
             // Exact: pixel coordinates are far below 2²⁴.
             let mut g = Group { i, px, py, x: F8::ramp(px as f32), y, live, whole: i + N <= len };
-            shade_group::<TEX, ENV, BLEND>(fb, ops, it, &mut g);
+            shade_group::<TEX, ENV, BLEND>(fb, ops, it, base.as_ref(), &mut g);
             px += N as i64;
         }
     }
@@ -147,6 +159,7 @@ fn shade_group<const TEX: u8, const ENV: u8, const BLEND: u8>(
     fb: &mut Target<'_>,
     ops: &FragmentOps,
     it: &Interpolants<'_, '_>,
+    base: Option<&LevelLanes<'_>>,
     g: &mut Group,
 ) {
     if !g.live.any() {
@@ -172,7 +185,7 @@ fn shade_group<const TEX: u8, const ENV: u8, const BLEND: u8>(
         }
         _ => {}
     }
-    let c = color::<TEX, ENV>(it, g);
+    let c = color::<TEX, ENV>(it, base, g);
     if let Some(a) = ops.alpha {
         g.live = g.live & compare(a.func, alpha_unorm8(c[3]), I8::splat(a.reference as i32));
         if tests {
@@ -189,7 +202,7 @@ fn shade_group<const TEX: u8, const ENV: u8, const BLEND: u8>(
 /// secondary, which the rasterizer fits only when the draw adds it)
 /// interpolated, textured and fogged, the secondary colour added.
 #[inline(always)]
-fn color<const TEX: u8, const ENV: u8>(it: &Interpolants<'_, '_>, g: &Group) -> [F8; 4] {
+fn color<const TEX: u8, const ENV: u8>(it: &Interpolants<'_, '_>, base: Option<&LevelLanes<'_>>, g: &Group) -> [F8; 4] {
     let cp = it.colors;
     // `a · rcp(w)` as lp_bld_interp.c builds it; constants when flat.
     // (Plain `if`s: closures given to `Option::map` were outlined, and
@@ -212,7 +225,7 @@ fn color<const TEX: u8, const ENV: u8>(it: &Interpolants<'_, '_>, g: &Group) -> 
         None => None,
     };
     match it.shading {
-        Some(tc) => tc.shade_lanes::<TEX, ENV>(&primary, secondary.as_ref(), g),
+        Some(tc) => tc.shade_lanes::<TEX, ENV>(&primary, secondary.as_ref(), base, g),
         None => {
             let mut c = primary;
             if let Some(s) = secondary {

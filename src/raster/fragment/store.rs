@@ -20,6 +20,12 @@ impl FragmentOps {
         let src = each!(4, |k| unorm(c[k], 255.0));
         let reads_dst = self.color_op != ColorOp::Replace || self.color_mask != [true; 4];
         let old = if reads_dst || g.whole { I8::load_rgba(fb.color, g.i, g.whole, g.live) } else { I8::zero() };
+        if !reads_dst {
+            // Written as it is: the buffer's bytes are not split (LLVM split
+            // them for the mask's sake on every path when this was one).
+            I8::from_bytes(src).store_rgba(fb.color, g.i, g.whole, old, g.live);
+            return;
+        }
         let dst = old.bytes();
         let mut out = match self.color_op {
             ColorOp::Replace => src,
