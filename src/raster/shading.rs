@@ -269,7 +269,7 @@ impl<'a> FragmentPlanes<'a> {
                 lod_lanes = Some(LodLanes::of(&lods));
             }
         } else if wants_lod {
-            let lod = self.quad_lod_lanes(k, sampler, g);
+            let lod = self.quad_lod_lanes(k, sampler, g, &str);
             if path != LanePath::Fixed {
                 lods = lod.lods(live);
             }
@@ -293,20 +293,33 @@ impl<'a> FragmentPlanes<'a> {
     }
 
     /// The levels of detail of the group's fragments on unit stage k, not
-    /// for a cube map: each lane's 2×2 quad (its top-left pixel and the
-    /// right and lower neighbours, as [`FragmentPlanes::lod`] takes them).
+    /// for a cube map, whose projected coordinates are `here`: each lane's
+    /// 2×2 quad's (its top-left pixel and the right and lower neighbours,
+    /// as [`FragmentPlanes::lod`] takes them). The group starts on an even
+    /// x (the kernels align groups when [`FragmentPlanes::takes_quads`]), so
+    /// lanes 2j and 2j + 1 are one quad's columns: the quad's row of the
+    /// group is `here`, and only its other row is evaluated — the same
+    /// values, at the same pixels, as evaluating each corner apart.
     #[cfg(target_arch = "x86_64")]
     #[inline(always)]
-    fn quad_lod_lanes(&self, k: usize, sampler: &Sampler, g: &Group) -> LodLanes {
-        let qx = F8::from_array(each!(N, |l| ((g.px + l as i64) & !1) as f32));
-        let qy = F8::splat((g.py & !1) as f32);
-        let one = F8::splat(1.0);
-        let (qx1, qy1) = (qx + one, qy + one);
-        let c00 = self.coord_lanes(k, qx, qy, self.inv_w_lanes(qx, qy));
-        let c10 = self.coord_lanes(k, qx1, qy, self.inv_w_lanes(qx1, qy));
-        let c01 = self.coord_lanes(k, qx, qy1, self.inv_w_lanes(qx, qy1));
-        let d = [each!(3, |c| c10[c] - c00[c]), each!(3, |c| c01[c] - c00[c])];
+    fn quad_lod_lanes(&self, k: usize, sampler: &Sampler, g: &Group, here: &[F8; 3]) -> LodLanes {
+        debug_assert!(g.px & 1 == 0, "groups taking quads start on even x");
+        let top_row = g.py & 1 == 0;
+        // Exact: the row's neighbours are small integers.
+        let y = if top_row { g.y + F8::splat(1.0) } else { g.y - F8::splat(1.0) };
+        let there = self.coord_lanes(k, g.x, y, self.inv_w_lanes(g.x, y));
+        let (top, bottom) = if top_row { (here, &there) } else { (&there, here) };
+        let d = [
+            each!(3, |c| top[c].odd_pairs() - top[c].even_pairs()),
+            each!(3, |c| bottom[c].even_pairs() - top[c].even_pairs()),
+        ];
         sampler.lod_lanes(d)
+    }
+
+    /// Whether the kernels must start groups on even x: some unit takes
+    /// its level of detail from 2×2 quads ([`FragmentPlanes::quad_lod_lanes`]).
+    pub fn takes_quads(&self) -> bool {
+        self.needs_lod
     }
 
     /// The view of the base level of a kernel's one texture unit, taken
@@ -352,7 +365,7 @@ impl<'a> FragmentPlanes<'a> {
                         Some(level) => level.sample(TEX == 2, 2, str, g.live),
                         None => u.sampler.sample_base_lanes(TEX == 2, 2, str, g.live),
                     },
-                    3 => u.sampler.sample_lanes(str, Some(&self.quad_lod_lanes(0, &u.sampler, g)), g.live),
+                    3 => u.sampler.sample_lanes(str, Some(&self.quad_lod_lanes(0, &u.sampler, g, &str)), g.live),
                     _ => u.sampler.sample_depth_lanes(str, g.live),
                 }];
                 let (rgb, alpha) = crate::texture::env::PRESETS[ENV as usize - 1];

@@ -55,6 +55,16 @@ impl F8 {
     pub fn ramp(base: f32) -> F8 {
         F8(unsafe { _mm256_add_ps(_mm256_set1_ps(base), _mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0)) })
     }
+    /// Lanes 0, 0, 2, 2, 4, 4, 6, 6: each pair's first lane in both.
+    #[inline(always)]
+    pub fn even_pairs(self) -> F8 {
+        F8(unsafe { _mm256_permute_ps::<0b10_10_00_00>(self.0) })
+    }
+    /// Lanes 1, 1, 3, 3, 5, 5, 7, 7: each pair's second lane in both.
+    #[inline(always)]
+    pub fn odd_pairs(self) -> F8 {
+        F8(unsafe { _mm256_permute_ps::<0b11_11_01_01>(self.0) })
+    }
     /// From an array.
     #[inline(always)]
     pub fn from_array(a: [f32; 8]) -> F8 {

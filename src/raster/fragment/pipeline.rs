@@ -113,18 +113,31 @@ unsafe fn kernel<const TEX: u8, const ENV: u8, const BLEND: u8>(
     let len = shortest_plane(fb);
     // The one level the kernel samples, looked up once for the batch.
     let base = if TEX == 1 || TEX == 2 { it.shading.and_then(|p| p.base_level()) } else { None };
+    // Groups start on even x when a level of detail comes from 2×2 quads
+    // (only the mipmapped and the general kernels take them).
+    let quads = (TEX == 0 || TEX == 3) && it.shading.is_some_and(|p| p.takes_quads());
+    let align = if quads { !1 } else { !0 };
     for &Run { row, py, xl, xr } in runs {
         // The stipple row of this window row (GL counts y from the bottom).
         let stipple = stipple.map(|p| p[(fb.height() - 1 - py as usize) % 32]);
         let y = F8::splat(py as f32);
-        let mut px = xl;
+        let mut px = xl & align;
         while px <= xr {
             let i = row + px as usize;
+            // Never empty (px ≤ xr, and a group aligned before xl still
+            // holds xl) but through the stipple.
             let mut live = I8::first(xr - px + 1);
+            if px < xl {
+                live = live.and_not(I8::first(xl - px));
+            }
             if let Some(bits) = stipple {
                 // Bit x mod 32 of the row for each lane's x.
                 let lane_bits: [i32; N] = each!(N, |l| (bits >> ((px + l as i64) % 32) & 1) as i32);
                 live = live & I8::from_array(lane_bits).eq(I8::splat(1));
+                if !live.any() {
+                    px += N as i64;
+                    continue;
+                }
             }
             // Exact: pixel coordinates are far below 2²⁴.
             let mut g = Group { i, px, py, x: F8::ramp(px as f32), y, live, whole: i + N <= len };
@@ -153,7 +166,7 @@ fn depth(it: &Interpolants<'_, '_>, g: &Group) -> F8 {
     plane(it.z, g) + F8::splat(it.z_offset)
 }
 
-/// The pipeline on one group.
+/// The pipeline on one group, which has a live lane.
 #[inline(always)]
 fn shade_group<const TEX: u8, const ENV: u8, const BLEND: u8>(
     fb: &mut Target<'_>,
@@ -162,9 +175,6 @@ fn shade_group<const TEX: u8, const ENV: u8, const BLEND: u8>(
     base: Option<&LevelLanes<'_>>,
     g: &mut Group,
 ) {
-    if !g.live.any() {
-        return;
-    }
     let tests = ops.depth.is_some() || ops.stencil.is_some();
     let z = if tests { depth(it, g) } else { F8::splat(0.0) };
     match ops.alpha {
