@@ -335,7 +335,25 @@ impl I8 {
     #[inline(always)]
     pub fn store_u8(self, buf: &mut [u8], i: usize, whole: bool, old: I8, mask: I8) {
         let merged = I8::select(mask, self, old);
-        write_lanes(merged, buf, i, if whole { I8::splat(-1) } else { mask }, |v| v as u8);
+        if whole {
+            let s = &mut buf[i..i + 8];
+            // Each lane's low byte, gathered into the low four bytes of each
+            // half, the halves' words side by side: one 8-byte store where a
+            // byte at a time had been eight extractions and bounds checks.
+            // SAFETY: `s` holds the eight bytes stored (the intrinsics: AVX2,
+            // which every caller of the eight-wide path has checked).
+            unsafe {
+                let low_bytes = _mm256_setr_epi8(
+                    0, 4, 8, 12, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, //
+                    0, 4, 8, 12, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1,
+                );
+                let b = _mm256_shuffle_epi8(merged.0, low_bytes);
+                let packed = _mm_unpacklo_epi32(_mm256_castsi256_si128(b), _mm256_extracti128_si256::<1>(b));
+                _mm_storel_epi64(s.as_mut_ptr().cast(), packed);
+            }
+        } else {
+            write_lanes(merged, buf, i, mask, |v| v as u8);
+        }
     }
 }
 
@@ -465,6 +483,28 @@ fn write_lanes<T>(v: I8, buf: &mut [T], i: usize, mask: I8, from_lane: impl Fn(i
     for (l, x) in a.iter().enumerate() {
         if m >> l & 1 != 0 {
             buf[i + l] = from_lane(*x);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stored_bytes_are_the_lanes_low_bytes_where_the_mask_is_set() {
+        if !crate::simd::host_has_avx2_fma() {
+            return;
+        }
+        let v = I8::from_array([0x101, 2, 0x3ff, 4, 5, 6, 7, 0x1_0008]);
+        let old = I8::from_array([10, 20, 30, 40, 50, 60, 70, 80]);
+        let mask = I8::from_array([-1, 0, -1, -1, 0, 0, -1, -1]);
+        for whole in [true, false] {
+            let mut buf = [99u8; 12];
+            v.store_u8(&mut buf, 2, whole, old, mask);
+            // Unmasked lanes: `old` when whole (one store), untouched otherwise.
+            let (b, f) = if whole { (20, 50) } else { (99, 99) };
+            assert_eq!(buf, [99, 99, 1, b, 0xff, 4, f, if whole { 60 } else { 99 }, 7, 8, 99, 99], "whole {whole}");
         }
     }
 }
