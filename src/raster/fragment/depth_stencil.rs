@@ -46,50 +46,19 @@ impl FragmentOps {
     }
 
     /// The live lanes of `g` that would pass the stencil and depth tests at
-    /// depths `z`, nothing written; with what was read, for
-    /// [`FragmentOps::write_tested`].
+    /// depths `z`, nothing written.
     #[inline(always)]
-    pub(crate) fn group_would_pass(&self, fb: &Target<'_>, g: &Group, z: F8) -> (I8, Tested) {
+    pub(crate) fn group_would_pass(&self, fb: &Target<'_>, g: &Group, z: F8) -> I8 {
         let mut live = g.live;
-        let mut tested = Tested { stencil: I8::zero(), depth: I8::zero(), z24: I8::zero() };
         if let Some(s) = self.stencil {
-            tested.stencil = I8::load_u8(fb.stencil, g.i, g.whole, live);
-            live = live & stencil_passes(&s, tested.stencil);
+            live = live & stencil_passes(&s, I8::load_u8(fb.stencil, g.i, g.whole, live));
         }
         if let Some(d) = self.depth {
-            tested.z24 = unorm(z, 16_777_215.0);
-            tested.depth = I8::load_u32(fb.depth, g.i, g.whole, live);
-            live = live & compare(d.func, tested.z24, tested.depth);
+            let stored = I8::load_u32(fb.depth, g.i, g.whole, live);
+            live = live & compare(d.func, unorm(z, 16_777_215.0), stored);
         }
-        (live, tested)
+        live
     }
-
-    /// The writes of [`FragmentOps::test_group`] for the live lanes of `g`,
-    /// every one of which passed both tests in [`FragmentOps::group_would_pass`]
-    /// (`t`: what it read, the buffers unchanged since), when
-    /// [`FragmentOps::failed_tests_change_nothing`]: the depth, and the
-    /// stencil's depth-pass action. The failing lanes keep their values, as
-    /// the test would have kept them; nothing is read twice.
-    #[inline(always)]
-    pub(crate) fn write_tested(&self, fb: &mut Target<'_>, g: &Group, t: &Tested) {
-        if let Some(s) = self.stencil {
-            update(&s, t.stencil, s.ops[2]).store_u8(fb.stencil, g.i, g.whole, t.stencil, g.live);
-        }
-        if let Some(d) = self.depth
-            && d.write
-        {
-            t.z24.store_u32(fb.depth, g.i, g.whole, t.depth, g.live);
-        }
-    }
-}
-
-/// What [`FragmentOps::group_would_pass`] read: the stored stencil values
-/// and depths, and the incoming depths in 24 bits.
-#[derive(Clone, Copy)]
-pub(crate) struct Tested {
-    stencil: I8,
-    depth: I8,
-    z24: I8,
 }
 
 /// The lanes whose stored stencil value passes: `reference & mask` against `stored & mask`.

@@ -177,8 +177,6 @@ fn shade_group<const TEX: u8, const ENV: u8, const BLEND: u8>(
 ) {
     let tests = ops.depth.is_some() || ops.stencil.is_some();
     let z = if tests { depth(it, g) } else { F8::splat(0.0) };
-    // Set when the tests were asked before the alpha test: what they read.
-    let mut pretested = None;
     match ops.alpha {
         None if tests => {
             ops.test_group(fb, g, z);
@@ -189,23 +187,19 @@ fn shade_group<const TEX: u8, const ENV: u8, const BLEND: u8>(
         Some(_) if tests && ops.failed_tests_change_nothing() => {
             // The tests asked first, nothing written: a fragment that would
             // fail them changes nothing, so its colour (texturing) is not
-            // needed. Their writes follow the alpha test.
-            let (live, read) = ops.group_would_pass(fb, g, z);
-            g.live = live;
+            // needed. They run again, with their writes, after the alpha test.
+            g.live = ops.group_would_pass(fb, g, z);
             if !g.live.any() {
                 return;
             }
-            pretested = Some(read);
         }
         _ => {}
     }
     let c = color::<TEX, ENV>(it, base, g);
     if let Some(a) = ops.alpha {
         g.live = g.live & compare(a.func, alpha_unorm8(c[3]), I8::splat(a.reference as i32));
-        match &pretested {
-            Some(read) => ops.write_tested(fb, g, read),
-            None if tests => ops.test_group(fb, g, z),
-            None => {}
+        if tests {
+            ops.test_group(fb, g, z);
         }
         if !g.live.any() {
             return;
