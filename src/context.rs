@@ -1945,6 +1945,21 @@ impl Gl for Context {
         self.with_unpack(ps, |c| c.tex_image(a, Some(data)));
     }
 
+    fn raster_pos(&mut self, position: [f32; 4]) {
+        Context::raster_pos(self, position);
+    }
+
+    fn draw_pixels(&mut self, width: i32, height: i32, format: u32, ty: u32, data: &[u8]) {
+        // Tightly packed rows, as the trait promises.
+        let ps = crate::state::PixelStore { unpack_alignment: 1, ..self.state.pixel_store };
+        self.with_unpack(ps, |c| Context::draw_pixels(c, width, height, format, ty, data));
+    }
+
+    fn bitmap(&mut self, width: i32, height: i32, [xo, yo]: [f32; 2], [xm, ym]: [f32; 2], data: &[u8]) {
+        let ps = crate::state::PixelStore { unpack_alignment: 1, ..self.state.pixel_store };
+        self.with_unpack(ps, |c| Context::bitmap(c, width, height, xo, yo, xm, ym, data));
+    }
+
     fn tex_image_3d(&mut self, level: i32, internal: i32, size: [i32; 3], format: u32, ty: u32, data: &[u8]) {
         let a = TexImageArgs {
             target: GL_TEXTURE_3D,

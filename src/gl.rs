@@ -144,6 +144,13 @@ pub trait Gl {
         ty: u32,
         data: &[u8],
     );
+    /// `glRasterPos4f`.
+    fn raster_pos(&mut self, position: [f32; 4]);
+    /// `glDrawPixels`, rows tightly packed (`GL_UNPACK_ALIGNMENT` 1).
+    fn draw_pixels(&mut self, width: i32, height: i32, format: u32, ty: u32, data: &[u8]);
+    /// `glBitmap`, rows tightly packed (`GL_UNPACK_ALIGNMENT` 1).
+    #[allow(clippy::too_many_arguments)]
+    fn bitmap(&mut self, width: i32, height: i32, origin: [f32; 2], advance: [f32; 2], data: &[u8]);
     /// `glTexImage3D(GL_TEXTURE_3D, …)`, border 0, tightly packed.
     #[allow(clippy::too_many_arguments)]
     fn tex_image_3d(&mut self, level: i32, internal: i32, size: [i32; 3], format: u32, ty: u32, data: &[u8]);

@@ -2,7 +2,8 @@
 //! renderer) so it cannot rot: it must run every renderer, write its table and
 //! plot, find gerel's images identical to llvmpipe's, with gerel's default
 //! threads and with one (the Rust scenes, the feature ladder's bottom and top
-//! rungs, two of the fragment ladder's, the 1920×1080 fill, and a lecture
+//! rungs, two of the fragment ladder's, points, pixel rectangles and bitmaps,
+//! the 1920×1080 fill, and a lecture
 //! program driven through the headless GLUT's benchmark protocol), measure the
 //! error against the exact sphere falling as the tessellation gets finer, and time light.c's
 //! start to first frame on gerel and on Mesa.
@@ -19,7 +20,7 @@ fn a_short_benchmark_run_writes_its_table() {
             "--warmup",
             "0",
             "--scenes",
-            "empty,lecture_sphere,all_lights,sweep_8x6,sweep_64x48,ladder_00_unlit,ladder_16_clip_plane,frag_2_trilinear,frag_5_cube_map,fill_1080p,light.c",
+            "empty,lecture_sphere,all_lights,sweep_8x6,sweep_64x48,ladder_00_unlit,ladder_16_clip_plane,frag_2_trilinear,frag_5_cube_map,points_1,points_6,draw_pixels,bitmap_text,fill_1080p,light.c",
             "--startup",
             "1",
             "--out",
@@ -49,6 +50,13 @@ fn a_short_benchmark_run_writes_its_table() {
         // once per context by the scene's setup).
         "frag_2_trilinear",
         "frag_5_cube_map",
+        // Points one at a time (1 pixel) and through the fragment pipeline
+        // (6 pixels), and pixel rectangles through it: `glDrawPixels` rows
+        // and `glBitmap` glyphs as coverage patterns.
+        "points_1",
+        "points_6",
+        "draw_pixels",
+        "bitmap_text",
         // Its 1920×1080 quads are drawn by every thread in bands of rows
         // (and on one thread by "gerel 1 thread").
         "fill_1080p",

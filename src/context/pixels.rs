@@ -5,7 +5,7 @@
 use super::Context;
 use crate::consts::*;
 use crate::raster::fragment::FragmentOps;
-use crate::raster::pixels::{PixelWriter, dest_range, source_index};
+use crate::raster::pixels::{PixelWriter, RowValues, column_runs, dest_range, source_index};
 use crate::raster::shading::Shading;
 use crate::state::enums::CompareFunc;
 use crate::state::error::GlError;
@@ -235,27 +235,43 @@ impl Context {
             let writer = PixelWriter::new(&c.framebuffer, ops, region, texturing.as_ref(), &rp.texcoords, rp.distance);
             let stencil_mask = c.state.raster.stencil.write_mask as u8;
             let has_stencil = c.framebuffer.stencil_bits > 0;
+            // Every row has the same columns: their sources found once.
+            let columns = column_runs(rp.window[0], zx, width);
+            let (mut row_colors, mut row_depths) = (Vec::new(), Vec::new());
             for y in dest_range(rp.window[1], zy, height) {
                 let Some(j) = source_index(y, rp.window[1], zy, height) else { continue };
-                for x in dest_range(rp.window[0], zx, width) {
-                    let Some(i) = source_index(x, rp.window[0], zx, width) else { continue };
-                    let k = j * width + i;
-                    match rect {
+                let source_row = j * width;
+                for (x0, sources) in &columns {
+                    // The source row itself where the columns take it in
+                    // order (no zoom), else a copy in the columns' order.
+                    let in_order = sources.windows(2).all(|w| w[1] == w[0] + 1);
+                    let span = source_row + sources[0]..source_row + sources[0] + sources.len();
+                    let values = match rect {
+                        Rect::Color(colors) if in_order => RowValues::Colors(&colors[span], rp.window[2]),
                         Rect::Color(colors) => {
-                            writer.fragment(&mut c.framebuffer.target(), x, y, rp.window[2], colors[k])
+                            row_colors.clear();
+                            row_colors.extend(sources.iter().map(|i| colors[source_row + i]));
+                            RowValues::Colors(&row_colors, rp.window[2])
                         }
+                        Rect::Depth(depths) if in_order => RowValues::Depths(&depths[span], raster_color),
                         Rect::Depth(depths) => {
-                            writer.fragment(&mut c.framebuffer.target(), x, y, depths[k], raster_color)
+                            row_depths.clear();
+                            row_depths.extend(sources.iter().map(|i| depths[source_row + i]));
+                            RowValues::Depths(&row_depths, raster_color)
                         }
                         Rect::Stencil(values) => {
-                            if has_stencil && writer.inside(x, y) {
-                                let fb = &mut c.framebuffer;
-                                let at = fb.index(x as usize, fb.height() - 1 - y as usize);
-                                let v = values[k] as u8;
-                                fb.stencil[at] = (fb.stencil[at] & !stencil_mask) | (v & stencil_mask);
+                            for (x, i) in (*x0..).zip(sources) {
+                                if has_stencil && writer.inside(x, y) {
+                                    let fb = &mut c.framebuffer;
+                                    let at = fb.index(x as usize, fb.height() - 1 - y as usize);
+                                    let v = values[source_row + i] as u8;
+                                    fb.stencil[at] = (fb.stencil[at] & !stencil_mask) | (v & stencil_mask);
+                                }
                             }
+                            continue;
                         }
-                    }
+                    };
+                    writer.row(&mut c.framebuffer.target(), *x0, y, values);
                 }
             }
         });
@@ -537,19 +553,7 @@ impl Context {
                 let region = tnl::draw_region(&c.state, &c.framebuffer);
                 let writer =
                     PixelWriter::new(&c.framebuffer, ops, region, texturing.as_ref(), &rp.texcoords, rp.distance);
-                for j in 0..h {
-                    for i in 0..w {
-                        if bit(i, j) {
-                            writer.fragment(
-                                &mut c.framebuffer.target(),
-                                x0 + i as i32,
-                                y0 + j as i32,
-                                rp.window[2],
-                                rp.color,
-                            );
-                        }
-                    }
-                }
+                writer.bitmap(&mut c.framebuffer.target(), (x0, y0), (w, h), bit, rp.window[2], rp.color);
             });
         }
         self.state.pixel.raster.window[0] += xmove;

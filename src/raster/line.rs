@@ -289,7 +289,7 @@ fn draw_line_any<const WIDE: bool>(
     let texcoords = tex.map(|(sh, var)| FragmentPlanes::line(sh, [orig1, orig2], var, w, plane));
     let fused = crate::simd::mathfn::host_has_fma();
     #[cfg(target_arch = "x86_64")]
-    let it = Interpolants { z: &z, z_offset: 0.0, colors: &colors, shading: texcoords.as_ref() };
+    let it = Interpolants { z: &z, z_offset: 0.0, colors: &colors, shading: texcoords.as_ref(), pixels: None };
     #[cfg(target_arch = "x86_64")]
     let kernel: Option<RowKernel> = if WIDE && ops.takes_lanes() { Some(row_kernel(ops, &it)) } else { None };
     let (mut next, mut batch) = (y0 as i64, Runs::new());

@@ -4,19 +4,61 @@
 //! position's coordinates) and the fragment operations of the draw.
 
 use super::fragment::FragmentOps;
+#[cfg(target_arch = "x86_64")]
+use super::fragment::pipeline::{Interpolants, PixelRow, RowKernel, row_kernel};
 use super::framebuffer::{Framebuffer, Target};
-use super::shading::Shading;
+use super::runs::Run;
+use super::setup::{ColorPlanes, Plane};
+use super::shading::{FragmentPlanes, Shading};
 use super::triangle::DrawRegion;
 use crate::texture::MAX_TEXTURE_UNITS;
 
-/// Writes the fragments of one pixel rectangle.
+/// What a rectangle gives the fragments of one row.
+#[derive(Clone, Copy)]
+pub enum RowValues<'v> {
+    /// Each fragment's colour, all at depth `z`.
+    Colors(&'v [[f32; 4]], f32),
+    /// Each fragment's depth, all in colour `color`.
+    Depths(&'v [f32], [f32; 4]),
+}
+
+impl RowValues<'_> {
+    fn len(&self) -> usize {
+        match *self {
+            RowValues::Colors(c, _) => c.len(),
+            RowValues::Depths(d, _) => d.len(),
+        }
+    }
+
+    /// The values from fragment `k` on.
+    fn skip(self, k: usize) -> Self {
+        match self {
+            RowValues::Colors(c, z) => RowValues::Colors(&c[k.min(c.len())..], z),
+            RowValues::Depths(d, color) => RowValues::Depths(&d[k.min(d.len())..], color),
+        }
+    }
+
+    /// Fragment `k`'s depth and colour.
+    fn at(&self, k: usize) -> (f32, [f32; 4]) {
+        match *self {
+            RowValues::Colors(c, z) => (z, c[k]),
+            RowValues::Depths(d, color) => (d[k], color),
+        }
+    }
+}
+
+/// Writes the fragments of one pixel rectangle, a row at a time, through
+/// the draw's fragment pipeline: eight at a time where the host has the
+/// lanes, else one at a time.
 pub struct PixelWriter<'a> {
     ops: FragmentOps,
     region: DrawRegion,
     height: i32,
-    shading: Option<&'a Shading>,
-    coords: [[f32; 3]; MAX_TEXTURE_UNITS],
-    fog_coord: f32,
+    /// The raster position's texture and fog coordinates, when the draw
+    /// textures or fogs.
+    planes: Option<FragmentPlanes<'a>>,
+    #[cfg(target_arch = "x86_64")]
+    kernel: Option<RowKernel>,
 }
 
 impl<'a> PixelWriter<'a> {
@@ -30,14 +72,41 @@ impl<'a> PixelWriter<'a> {
         texcoords: &[[f32; 4]; MAX_TEXTURE_UNITS],
         fog_coord: f32,
     ) -> Self {
-        let mut coords = [[0.0; 3]; MAX_TEXTURE_UNITS];
-        if let Some(t) = shading.and_then(|s| s.texturing.as_ref()) {
-            for (k, u) in t.units.iter().enumerate() {
-                let [s, tt, r, q] = texcoords[u.unit];
-                coords[k] = [s / q, tt / q, r / q];
+        let planes = shading.map(|sh| {
+            let mut coords = [[0.0; 3]; MAX_TEXTURE_UNITS];
+            if let Some(t) = &sh.texturing {
+                for (k, u) in t.units.iter().enumerate() {
+                    let [s, tt, r, q] = texcoords[u.unit];
+                    coords[k] = [s / q, tt / q, r / q];
+                }
             }
+            FragmentPlanes::rect(sh, &coords, fog_coord)
+        });
+        #[cfg(target_arch = "x86_64")]
+        let kernel = ops.takes_lanes().then(|| {
+            let (z, colors) = constant_planes(0.0, [0.0; 4]);
+            row_kernel(
+                &ops,
+                &Interpolants { z: &z, z_offset: 0.0, colors: &colors, shading: planes.as_ref(), pixels: None },
+            )
+        });
+        PixelWriter {
+            ops,
+            region,
+            height: fb.height() as i32,
+            planes,
+            #[cfg(target_arch = "x86_64")]
+            kernel,
         }
-        PixelWriter { ops, region, height: fb.height() as i32, shading, coords, fog_coord }
+    }
+
+    /// The same writer without the lanes (as on a host without AVX2): the
+    /// reference the pipeline's rectangles are held to.
+    #[cfg(test)]
+    pub(crate) fn one_at_a_time(self) -> Self {
+        #[cfg(target_arch = "x86_64")]
+        let this = PixelWriter { kernel: None, ..self };
+        this
     }
 
     /// Whether GL window pixel (x, y) (y up) is inside the region drawn.
@@ -46,22 +115,123 @@ impl<'a> PixelWriter<'a> {
         x >= self.region.x0 && x < self.region.x1 && row >= self.region.y0 && row < self.region.y1
     }
 
-    /// One fragment at GL window pixel (x, y) with depth `z` and colour `color`.
-    pub fn fragment(&self, fb: &mut Target<'_>, x: i32, y: i32, z: f32, color: [f32; 4]) {
-        if !self.inside(x, y) {
+    /// The fragments of GL window row `y` (y up) from pixel `x0` on, one per
+    /// value of `values`, those inside the region drawn.
+    pub fn row(&self, fb: &mut Target<'_>, x0: i32, y: i32, values: RowValues<'_>) {
+        let py = self.height as i64 - 1 - y as i64;
+        if py < self.region.y0 as i64 || py >= self.region.y1 as i64 || values.len() == 0 {
             return;
         }
-        let i = fb.index(x as usize, (self.height - 1 - y) as usize);
-        match self.shading {
-            Some(s) => self.ops.shade(fb, i, z, || {
-                let lods = [None; MAX_TEXTURE_UNITS];
-                let n = s.units();
-                let c = s.texturing.as_ref().map_or(color, |t| t.shade(color, &self.coords[..n], &lods[..n]));
-                s.fog.as_ref().map_or(c, |f| f.apply(self.fog_coord, c))
-            }),
-            None => self.ops.shade(fb, i, z, || color),
+        let (x0, x_end) = (x0 as i64, x0 as i64 + values.len() as i64 - 1);
+        let (xl, xr) = (x0.max(self.region.x0 as i64), x_end.min(self.region.x1 as i64 - 1));
+        if xl > xr {
+            return;
+        }
+        let values = values.skip((xl - x0) as usize);
+        let row = fb.index(0, py as usize);
+        #[cfg(target_arch = "x86_64")]
+        if let Some(kernel) = self.kernel {
+            let (z, color, pixels) = match values {
+                RowValues::Colors(c, z) => (z, [0.0; 4], PixelRow { x0: xl, colors: Some(c), depths: None }),
+                RowValues::Depths(d, color) => (0.0, color, PixelRow { x0: xl, colors: None, depths: Some(d) }),
+            };
+            let (z, colors) = constant_planes(z, color);
+            let it = Interpolants {
+                z: &z,
+                z_offset: 0.0,
+                colors: &colors,
+                shading: self.planes.as_ref(),
+                pixels: Some(pixels),
+            };
+            // SAFETY: a kernel exists only where `takes_lanes` found AVX2,
+            // FMA and SSE4.1; `row_kernel` chose it for these planes; the
+            // run is clipped to the region, inside the target's rows.
+            unsafe { kernel(fb, &self.ops, None, &it, &[Run { row, py, xl, xr }]) };
+            return;
+        }
+        for px in xl..=xr {
+            let (z, color) = values.at((px - xl) as usize);
+            match &self.planes {
+                Some(p) => self.ops.shade(fb, row + px as usize, z, || p.shade_colors::<false>(color, None, px, py)),
+                None => self.ops.shade(fb, row + px as usize, z, || color),
+            }
         }
     }
+}
+
+impl PixelWriter<'_> {
+    /// The fragments of a `width`×`height` bitmap whose lower left pixel is
+    /// at GL window (x0, y0): one of colour `color` at depth `z` where
+    /// `bit(i, j)` is set, those inside the region drawn. Through the
+    /// lanes, each 32×32 tile of it is one kernel call with the tile as its
+    /// coverage pattern (as a polygon stipple: bit x mod 32 of row y mod 32),
+    /// since a glyph's runs of set bits are a few pixels each.
+    #[allow(clippy::too_many_arguments)]
+    pub fn bitmap(
+        &self,
+        fb: &mut Target<'_>,
+        (x0, y0): (i32, i32),
+        (width, height): (usize, usize),
+        bit: impl Fn(usize, usize) -> bool,
+        z: f32,
+        color: [f32; 4],
+    ) {
+        let region = self.region;
+        #[cfg(target_arch = "x86_64")]
+        let lanes = self.kernel.map(|kernel| (kernel, constant_planes(z, color)));
+        for tj in (0..height).step_by(32) {
+            for ti in (0..width).step_by(32) {
+                let (tw, th) = ((width - ti).min(32), (height - tj).min(32));
+                let mut pattern = [0u32; 32];
+                let mut batch = [Run::default(); 32];
+                let mut n = 0;
+                for j in tj..tj + th {
+                    let y = y0 as i64 + j as i64;
+                    let py = self.height as i64 - 1 - y;
+                    if py < region.y0 as i64 || py >= region.y1 as i64 {
+                        continue;
+                    }
+                    let (mut first, mut last) = (i64::MAX, i64::MIN);
+                    for i in ti..ti + tw {
+                        let x = x0 as i64 + i as i64;
+                        if x >= region.x0 as i64 && x < region.x1 as i64 && bit(i, j) {
+                            pattern[y.rem_euclid(32) as usize] |= 1 << x.rem_euclid(32);
+                            (first, last) = (first.min(x), x);
+                        }
+                    }
+                    if first <= last {
+                        batch[n] = Run { row: fb.index(0, py as usize), py, xl: first, xr: last };
+                        n += 1;
+                    }
+                }
+                let runs = &batch[..n];
+                #[cfg(target_arch = "x86_64")]
+                if let Some((kernel, (z, colors))) = &lanes {
+                    let it = Interpolants { z, z_offset: 0.0, colors, shading: self.planes.as_ref(), pixels: None };
+                    // SAFETY: as in `row`; the runs are clipped to the region.
+                    unsafe { kernel(fb, &self.ops, Some(&pattern), &it, runs) };
+                    continue;
+                }
+                for &Run { row, py, xl, xr } in runs {
+                    let bits = pattern[(self.height as i64 - 1 - py).rem_euclid(32) as usize];
+                    for px in (xl..=xr).filter(|px| bits >> px.rem_euclid(32) & 1 != 0) {
+                        match &self.planes {
+                            Some(p) => self
+                                .ops
+                                .shade(fb, row + px as usize, z, || p.shade_colors::<false>(color, None, px, py)),
+                            None => self.ops.shade(fb, row + px as usize, z, || color),
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The planes of a depth and a colour the same at every pixel (flat: no
+/// interpolation, no division).
+fn constant_planes(z: f32, color: [f32; 4]) -> (Plane, ColorPlanes) {
+    (Plane::constant(z), ColorPlanes::new(color.map(Plane::constant), None, Plane::constant(1.0), true))
 }
 
 /// The destination pixels of source index `n` along one axis: pixel centres
@@ -74,6 +244,25 @@ pub fn source_index(p: i32, start: f32, zoom: f32, len: usize) -> Option<usize> 
     }
     let n = ((p as f32 + 0.5 - start) / zoom).floor();
     (n >= 0.0 && n < len as f32).then_some(n as usize)
+}
+
+/// The destination columns of a row of `len` source pixels placed from
+/// `start` with `zoom`, in runs of neighbouring columns that have a source:
+/// each run's first column and its columns' source indices.
+pub fn column_runs(start: f32, zoom: f32, len: usize) -> Vec<(i32, Vec<usize>)> {
+    let mut runs: Vec<(i32, Vec<usize>)> = Vec::new();
+    let mut open = false;
+    for x in dest_range(start, zoom, len) {
+        match source_index(x, start, zoom, len) {
+            Some(i) if open => runs.last_mut().map_or((), |r| r.1.push(i)),
+            Some(i) => {
+                runs.push((x, vec![i]));
+                open = true;
+            }
+            None => open = false,
+        }
+    }
+    runs
 }
 
 /// The destination pixel range along one axis covered by `len` source pixels.

@@ -4,7 +4,13 @@
 //! or the nearest pixel corner (even sizes), and every pixel of it is covered.
 
 use super::fragment::FragmentOps;
+#[cfg(target_arch = "x86_64")]
+use super::fragment::pipeline::{Interpolants, row_kernel};
 use super::framebuffer::Target;
+#[cfg(target_arch = "x86_64")]
+use super::runs::{Run, Runs};
+#[cfg(target_arch = "x86_64")]
+use super::setup::{ColorPlanes, Plane};
 use super::setup::{FIXED_ORDER, ScreenVertex, Varyings};
 use super::shading::{FragmentPlanes, Shading};
 use super::triangle::DrawRegion;
@@ -22,6 +28,12 @@ fn snap_round(v: f32) -> Option<i32> {
 
 /// Largest point side llvmpipe draws (`LP_MAX_POINT_WIDTH`).
 pub const MAX_POINT_SIZE: f32 = 255.0;
+
+/// Points this many pixels wide and wider go through the fragment pipeline
+/// eight pixels at a time; narrower ones one fragment at a time, where a
+/// kernel's set-up would cost more than the point's few pixels
+/// (callgrind, `points_*` scenes of `gerel-bench`).
+const WIDE_POINT: i32 = 2;
 
 /// Rasterize a point of `size` pixels with a constant colour.
 pub fn draw_point(
@@ -52,6 +64,29 @@ pub fn draw_point(
     let x_end = (bx0 + w - 1).min(region.x1 - 1);
     let y_start = by0.max(region.y0);
     let y_end = (by0 + w - 1).min(region.y1 - 1);
+    if x_start > x_end || y_start > y_end {
+        return;
+    }
+    #[cfg(target_arch = "x86_64")]
+    if w >= WIDE_POINT && ops.takes_lanes() {
+        // Every value is the vertex's: constant planes (flat colours, no
+        // division, as `shade_colors` takes them).
+        let z = Plane::constant(v.z);
+        let colors = ColorPlanes::new(color.map(Plane::constant), None, Plane::constant(1.0), true);
+        let it = Interpolants { z: &z, z_offset: 0.0, colors: &colors, shading: texcoords.as_ref(), pixels: None };
+        let kernel = row_kernel(ops, &it);
+        let (mut next, mut batch) = (y_start as i64, Runs::new());
+        while next <= y_end as i64 {
+            let runs = batch.fill(&mut next, y_end as i64, |py| {
+                Some(Run { row: fb.index(0, py as usize), py, xl: x_start as i64, xr: x_end as i64 })
+            });
+            // SAFETY: `takes_lanes` checked the host's AVX2, FMA and SSE4.1,
+            // `row_kernel` chose the kernel for `it`, and the rows are
+            // clipped to the region, inside the target.
+            unsafe { kernel(fb, ops, None, &it, runs) };
+        }
+        return;
+    }
     for py in y_start..=y_end {
         for px in x_start..=x_end {
             let i = fb.index(px as usize, py as usize);

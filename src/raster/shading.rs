@@ -94,6 +94,26 @@ impl<'a> FragmentPlanes<'a> {
         Self::fitted(shading, Plane::constant(v.oow), &[v], &[var], |attr| Plane::constant(attr(0)))
     }
 
+    /// The constant planes of a pixel rectangle: the raster position's
+    /// projected coordinates `coords` by unit stage and its fog coordinate,
+    /// over 1/w = 1 and q = 1 (so the lanes take them as they are, with no
+    /// division), and no level of detail (no derivatives: magnification).
+    pub fn rect(shading: &'a Shading, coords: &[[f32; 3]; MAX_TEXTURE_UNITS], fog: f32) -> Self {
+        let planes = coords.map(|[s, t, r]| [s, t, r, 1.0].map(Plane::constant));
+        let (fog, w) = (Plane::constant(fog), Plane::constant(1.0));
+        let unprojected = [true; MAX_TEXTURE_UNITS];
+        FragmentPlanes {
+            shading,
+            planes,
+            fog,
+            w,
+            unit_w: true,
+            unprojected,
+            needs_lod: false,
+            quad_lod: Default::default(),
+        }
+    }
+
     /// Fit every plane over the vertices `v` (their varyings `var`) with
     /// `fit`, which takes an attribute's value·(1/w) at vertex i.
     fn fitted(
@@ -361,10 +381,8 @@ impl<'a> FragmentPlanes<'a> {
                 let u = &t.units[0];
                 let str = self.coord_lanes(0, g.x, g.y, inv_w);
                 let texels = [match TEX {
-                    1 | 2 => match base {
-                        Some(level) => level.sample(TEX == 2, 2, str, g.live),
-                        None => u.sampler.sample_base_lanes(TEX == 2, 2, str, g.live),
-                    },
+                    // The batch's view of the level, or this group's own.
+                    1 | 2 => base.copied().unwrap_or_else(|| u.sampler.base_view()).sample(TEX == 2, 2, str, g.live),
                     3 => u.sampler.sample_lanes(str, Some(&self.quad_lod_lanes(0, &u.sampler, g, &str)), g.live),
                     _ => u.sampler.sample_depth_lanes(str, g.live),
                 }];

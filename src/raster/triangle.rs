@@ -206,7 +206,7 @@ fn draw_triangle_any<const FUSED: bool, const WIDE: bool>(
     let wide = if FUSED && texcoords.is_none() { ops.wide } else { None };
     // Or the fragment pipeline, eight at a time, where it is compiled in.
     #[cfg(target_arch = "x86_64")]
-    let it = Interpolants { z: &z, z_offset, colors: &colors, shading: texcoords.as_ref() };
+    let it = Interpolants { z: &z, z_offset, colors: &colors, shading: texcoords.as_ref(), pixels: None };
     #[cfg(target_arch = "x86_64")]
     let kernel: Option<RowKernel> = if WIDE && ops.takes_lanes() { Some(row_kernel(ops, &it)) } else { None };
     let (mut next, mut batch) = (first_row as i64, Runs::new());

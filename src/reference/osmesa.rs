@@ -121,6 +121,9 @@ gl_table! {
     glGetString: fn(u32) -> *const u8;
     glReadPixels: fn(i32, i32, i32, i32, u32, u32, *mut c_void);
     glPixelStorei: fn(u32, i32);
+    glRasterPos4f: fn(f32, f32, f32, f32);
+    glDrawPixels: fn(i32, i32, u32, u32, *const c_void);
+    glBitmap: fn(i32, i32, f32, f32, f32, f32, *const u8);
     glGetIntegerv: fn(u32, *mut i32);
     OSMesaGetIntegerv: fn(i32, *mut i32);
 }
@@ -500,6 +503,24 @@ impl Gl for MesaGl {
         unsafe {
             (self.gl.glPixelStorei)(GL_UNPACK_ALIGNMENT, 1);
             (self.gl.glTexImage3D)(GL_TEXTURE_3D, level, internal, w, h, d, 0, format, ty, data.as_ptr().cast());
+            (self.gl.glPixelStorei)(GL_UNPACK_ALIGNMENT, 4);
+        }
+    }
+    fn raster_pos(&mut self, [x, y, z, w]: [f32; 4]) {
+        unsafe { (self.gl.glRasterPos4f)(x, y, z, w) }
+    }
+    fn draw_pixels(&mut self, width: i32, height: i32, format: u32, ty: u32, data: &[u8]) {
+        // Tightly packed rows, as the trait promises.
+        unsafe {
+            (self.gl.glPixelStorei)(GL_UNPACK_ALIGNMENT, 1);
+            (self.gl.glDrawPixels)(width, height, format, ty, data.as_ptr().cast());
+            (self.gl.glPixelStorei)(GL_UNPACK_ALIGNMENT, 4);
+        }
+    }
+    fn bitmap(&mut self, width: i32, height: i32, [xo, yo]: [f32; 2], [xm, ym]: [f32; 2], data: &[u8]) {
+        unsafe {
+            (self.gl.glPixelStorei)(GL_UNPACK_ALIGNMENT, 1);
+            (self.gl.glBitmap)(width, height, xo, yo, xm, ym, data.as_ptr());
             (self.gl.glPixelStorei)(GL_UNPACK_ALIGNMENT, 4);
         }
     }

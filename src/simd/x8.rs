@@ -70,6 +70,63 @@ impl F8 {
     pub fn from_array(a: [f32; 8]) -> F8 {
         F8(unsafe { _mm256_loadu_ps(a.as_ptr()) })
     }
+    /// `buf[i + l]` for the lanes `l` of `mask` inside `buf` (the others
+    /// may hold any value of `buf`, or zero).
+    #[inline(always)]
+    pub fn load(buf: &[f32], i: usize, mask: I8) -> F8 {
+        if let Some(s) = buf.get(i..i.saturating_add(8)) {
+            return F8(unsafe { _mm256_loadu_ps(s.as_ptr()) });
+        }
+        let mut a = [0.0; 8];
+        let m = mask.bits();
+        for (l, v) in a.iter_mut().enumerate() {
+            if m >> l & 1 != 0 {
+                *v = buf.get(i + l).copied().unwrap_or(0.0);
+            }
+        }
+        F8::from_array(a)
+    }
+    /// The colours `buf[i + l]` split into four channels' lanes, for the
+    /// lanes `l` of `mask` inside `buf` (the others may hold any value of
+    /// `buf`, or zero): eight 4-float loads and a transpose when all eight
+    /// are inside.
+    #[inline(always)]
+    pub fn load_rgba(buf: &[[f32; 4]], i: usize, mask: I8) -> [F8; 4] {
+        if let Some(s) = buf.get(i..i.saturating_add(8)) {
+            // SAFETY: `s` holds eight colours of four floats.
+            unsafe {
+                // Colours k and k + 4 in the two halves, then each half's
+                // 4×4 transpose. (Written out: closures here may be
+                // outlined without AVX2.)
+                let p = s.as_ptr().cast::<f32>();
+                let a = [
+                    _mm256_loadu2_m128(p.add(16), p),
+                    _mm256_loadu2_m128(p.add(20), p.add(4)),
+                    _mm256_loadu2_m128(p.add(24), p.add(8)),
+                    _mm256_loadu2_m128(p.add(28), p.add(12)),
+                ];
+                let (xy01, zw01) = (_mm256_unpacklo_ps(a[0], a[1]), _mm256_unpackhi_ps(a[0], a[1]));
+                let (xy23, zw23) = (_mm256_unpacklo_ps(a[2], a[3]), _mm256_unpackhi_ps(a[2], a[3]));
+                return [
+                    F8(_mm256_shuffle_ps::<0b01_00_01_00>(xy01, xy23)),
+                    F8(_mm256_shuffle_ps::<0b11_10_11_10>(xy01, xy23)),
+                    F8(_mm256_shuffle_ps::<0b01_00_01_00>(zw01, zw23)),
+                    F8(_mm256_shuffle_ps::<0b11_10_11_10>(zw01, zw23)),
+                ];
+            }
+        }
+        let mut a = [[0.0; 8]; 4];
+        let m = mask.bits();
+        for l in 0..8 {
+            if m >> l & 1 != 0 {
+                let c = buf.get(i + l).copied().unwrap_or([0.0; 4]);
+                for (channel, v) in a.iter_mut().zip(c) {
+                    channel[l] = v;
+                }
+            }
+        }
+        [F8::from_array(a[0]), F8::from_array(a[1]), F8::from_array(a[2]), F8::from_array(a[3])]
+    }
     /// To an array.
     #[inline(always)]
     pub fn to_array(self) -> [f32; 8] {
@@ -490,6 +547,27 @@ fn write_lanes<T>(v: I8, buf: &mut [T], i: usize, mask: I8, from_lane: impl Fn(i
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn colours_load_split_into_channels_whole_or_lane_by_lane() {
+        if !crate::simd::host_has_avx2_fma() {
+            return;
+        }
+        let buf: Vec<[f32; 4]> = (0..12).map(|k| [k as f32, 100.0 + k as f32, 200.0 + k as f32, -(k as f32)]).collect();
+        let depths: Vec<f32> = (0..12).map(|k| 0.5 + k as f32).collect();
+        let all = I8::splat(-1);
+        // Whole (from 2 and from 4, the last eight), then past the end: the
+        // lanes inside, by the mask.
+        for i in [2, 4, 7] {
+            let mask = if i + 8 <= buf.len() { all } else { I8::first(buf.len() as i64 - i as i64) };
+            let c = F8::load_rgba(&buf, i, mask).map(F8::to_array);
+            let z = F8::load(&depths, i, mask).to_array();
+            for l in 0..(buf.len() - i).min(8) {
+                assert_eq!([c[0][l], c[1][l], c[2][l], c[3][l]], buf[i + l], "from {i}, lane {l}");
+                assert_eq!(z[l], depths[i + l], "from {i}, lane {l}");
+            }
+        }
+    }
 
     #[test]
     fn stored_bytes_are_the_lanes_low_bytes_where_the_mask_is_set() {

@@ -523,7 +523,8 @@ impl Sampler {
             if let Some(face) = face {
                 same = same & face.eq(I8::splat(faces[l]));
             }
-            let c = self.level_lanes(faces[l] as usize, levels[l] as usize, linears[l] != 0, dims, str, same);
+            let view = self.level_view(faces[l] as usize, levels[l] as usize);
+            let c = view.texels(linears[l] != 0, dims, str, same);
             out = I8::select(same, c, out);
             todo &= !same.bits();
         }
@@ -626,12 +627,6 @@ impl Sampler {
     #[inline(always)]
     pub fn base_view(&self) -> LevelLanes<'_> {
         self.level_view(0, self.first_level)
-    }
-
-    /// One level's texels at (s, t, r) for the lanes of `mask` (see [`LevelLanes::texels`]).
-    #[inline(always)]
-    fn level_lanes(&self, face: usize, level: usize, linear: bool, dims: usize, str: [F8; 3], mask: I8) -> I8 {
-        self.level_view(face, level).texels(linear, dims, str, mask)
     }
 }
 
@@ -919,8 +914,7 @@ fn nearest_fixed_lanes(s: F8, n: i32, pot: bool, wrap: Wrap, unnormalized: bool)
         let f = F8::select(f.is_nan(), F8::splat(0.0), f.min(F8::splat(1.0 - f32::EPSILON / 2.0)));
         return (f * F8::splat(len)).trunc_to_int().max(I8::zero()).min(last);
     }
-    let scale = if unnormalized { 1.0 } else { len };
-    (s * F8::splat(scale)).floor().trunc_to_int().max(I8::zero()).min(last)
+    (s * F8::splat(texel_scale(n as usize, unnormalized))).floor().trunc_to_int().max(I8::zero()).min(last)
 }
 
 /// [`linear_fixed`] on lanes: the two texels and the 8-bit weight.

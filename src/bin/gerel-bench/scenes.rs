@@ -469,6 +469,77 @@ fn corridor(gl: &mut dyn Gl, directions: bool) {
     gl.end();
 }
 
+/// Window coordinates: `glOrtho(0, w, 0, h, -1, 1)`, one unit a pixel.
+fn window_ortho(gl: &mut dyn Gl, (w, h): (usize, usize)) {
+    gl.viewport(0, 0, w as i32, h as i32);
+    gl.matrix_mode(MatrixMode::Projection);
+    gl.load_identity();
+    gl.ortho(0.0, w as f64, 0.0, h as f64, -1.0, 1.0);
+    gl.matrix_mode(MatrixMode::Modelview);
+    gl.load_identity();
+}
+
+/// Points of `SIZE` pixels on a grid over the window, each its own colour
+/// and depth, depth-tested: 40,000 of one pixel, fewer as they widen (about
+/// a fifth of the window covered at every size).
+fn points<const SIZE: usize>(gl: &mut dyn Gl, size: (usize, usize)) {
+    window_ortho(gl, size);
+    gl.clear_color(0.0, 0.0, 0.0, 0.0);
+    gl.enable(Capability::DepthTest);
+    gl.point_size(SIZE as f32);
+    gl.clear(CLEAR);
+    let step = 2.5 * SIZE as f32;
+    let n = (size.0 as f32 / step) as usize;
+    gl.begin(PrimitiveMode::Points);
+    for k in 0..n * n {
+        let (i, j) = ((k % n) as f32, (k / n) as f32);
+        gl.color4(i / n as f32, j / n as f32, 0.5, 1.0);
+        gl.vertex3((i + 0.5) * step, (j + 0.5) * step, ((k * 7) % 13) as f32 / 13.0 - 0.5);
+    }
+    gl.end();
+    gl.disable(Capability::DepthTest);
+    gl.point_size(1.0);
+    gl.finish();
+}
+
+/// A 256×256 RGBA image drawn four times with `glDrawPixels`, overlapping,
+/// the last with the usual blend.
+fn draw_pixels(gl: &mut dyn Gl, size: (usize, usize)) {
+    window_ortho(gl, size);
+    gl.clear_color(0.1, 0.1, 0.15, 1.0);
+    gl.clear(CLEAR);
+    let image: Vec<u8> =
+        (0..256 * 256).flat_map(|k| [(k % 256) as u8, (k / 256) as u8, ((k * 13) % 251) as u8, 180]).collect();
+    for (n, (x, y)) in [(10.0, 10.0), (230.0, 20.0), (30.0, 220.0), (200.0, 200.0)].into_iter().enumerate() {
+        if n == 3 {
+            gl.enable(Capability::Blend);
+            gl.blend_func(BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha);
+        }
+        gl.raster_pos([x, y, 0.0, 1.0]);
+        gl.draw_pixels(256, 256, GL_RGBA, GL_UNSIGNED_BYTE, &image);
+    }
+    gl.disable(Capability::Blend);
+    gl.finish();
+}
+
+/// Text as GLUT draws it: 3,000 `glBitmap` glyphs of 8×13 (a pattern of
+/// each character's own), 60 lines of 50, each line its own colour.
+fn bitmap_text(gl: &mut dyn Gl, size: (usize, usize)) {
+    window_ortho(gl, size);
+    gl.clear_color(0.0, 0.0, 0.0, 0.0);
+    gl.clear(CLEAR);
+    let glyphs: Vec<[u8; 13]> =
+        (0..64u32).map(|c| std::array::from_fn(|r| ((c * 37 + r as u32 * 11) % 255) as u8 | 0x81)).collect();
+    for line in 0..60 {
+        gl.color4(1.0 - line as f32 / 60.0, 0.8, line as f32 / 60.0, 1.0);
+        gl.raster_pos([5.0, 490.0 - 8.0 * line as f32, 0.0, 1.0]);
+        for ch in 0..50 {
+            gl.bitmap(8, 13, [0.0, 2.0], [9.7, 0.0], &glyphs[(line * 7 + ch) % 64]);
+        }
+    }
+    gl.finish();
+}
+
 /// The tessellations of the sweep (slices × stacks), coarse to fine.
 pub const SWEEP: &[&str] = &["sweep_8x6", "sweep_16x12", "sweep_32x24", "sweep_64x48", "sweep_128x96", "sweep_256x192"];
 
@@ -511,6 +582,11 @@ pub fn all() -> Vec<Scene> {
         scene(LADDER[14], (500, 500), ladder::<14>, false),
         scene(LADDER[15], (500, 500), ladder::<15>, false),
         scene(LADDER[16], (500, 500), ladder::<16>, false),
+        scene("points_1", (500, 500), points::<1>, false),
+        scene("points_2", (500, 500), points::<2>, false),
+        scene("points_6", (500, 500), points::<6>, false),
+        scene("draw_pixels", (500, 500), draw_pixels, false),
+        scene("bitmap_text", (500, 500), bitmap_text, false),
         fragment_rung(FRAGMENT_LADDER[0], fragment_setup::<0>, fragment::<0>),
         fragment_rung(FRAGMENT_LADDER[1], fragment_setup::<1>, fragment::<1>),
         fragment_rung(FRAGMENT_LADDER[2], fragment_setup::<2>, fragment::<2>),

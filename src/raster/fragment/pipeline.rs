@@ -29,6 +29,30 @@ pub struct Interpolants<'p, 's> {
     pub colors: &'p ColorPlanes,
     /// Texture and fog coordinates, when the draw textures or fogs.
     pub shading: Option<&'p FragmentPlanes<'s>>,
+    /// A pixel rectangle's row: its fragments' own colours or depths, in
+    /// place of the planes' (`glDrawPixels`, `glCopyPixels`).
+    pub pixels: Option<PixelRow<'p>>,
+}
+
+/// The values a pixel rectangle gives the fragments of one row, the first
+/// at pixel `x0`; what it does not give comes from the planes.
+#[derive(Clone, Copy)]
+pub struct PixelRow<'p> {
+    /// The row's first pixel.
+    pub x0: i64,
+    /// Each pixel's colour.
+    pub colors: Option<&'p [[f32; 4]]>,
+    /// Each pixel's depth.
+    pub depths: Option<&'p [f32]>,
+}
+
+impl PixelRow<'_> {
+    /// Index of the group's first lane in the row's values (lanes before the
+    /// row's start are never live: groups of rectangles are not aligned).
+    #[inline(always)]
+    fn index(&self, g: &Group) -> usize {
+        (g.px - self.x0).max(0) as usize
+    }
 }
 
 /// A row kernel: the pipeline over a batch of a primitive's covered rows,
@@ -87,7 +111,10 @@ fn texture_shape(it: &Interpolants<'_, '_>) -> Option<(u8, u8)> {
     }
     let tex = match sampler.lane_path() {
         LanePath::Fixed if !sampler.needs_lod() => 1 + sampler.base_filter_linear() as u8,
-        LanePath::Fixed => 3,
+        // Levels of detail from 2×2 quads (not for pixel rectangles, which
+        // have no derivatives: the general kernel asks the planes).
+        LanePath::Fixed if it.shading.is_some_and(|p| p.takes_quads()) => 3,
+        LanePath::Fixed => return None,
         LanePath::Depth => 4,
         LanePath::OneAtATime => return None,
     };
@@ -115,7 +142,7 @@ unsafe fn kernel<const TEX: u8, const ENV: u8, const BLEND: u8>(
     let base = if TEX == 1 || TEX == 2 { it.shading.and_then(|p| p.base_level()) } else { None };
     // Groups start on even x when a level of detail comes from 2×2 quads
     // (only the mipmapped and the general kernels take them).
-    let quads = (TEX == 0 || TEX == 3) && it.shading.is_some_and(|p| p.takes_quads());
+    let quads = may_take_quads(TEX) && it.shading.is_some_and(|p| p.takes_quads());
     let align = if quads { !1 } else { !0 };
     for &Run { row, py, xl, xr } in runs {
         // The stipple row of this window row (GL counts y from the bottom).
@@ -127,7 +154,7 @@ unsafe fn kernel<const TEX: u8, const ENV: u8, const BLEND: u8>(
             // Never empty (px ≤ xr, and a group aligned before xl still
             // holds xl) but through the stipple.
             let mut live = I8::first(xr - px + 1);
-            if px < xl {
+            if may_take_quads(TEX) && px < xl {
                 live = live.and_not(I8::first(xl - px));
             }
             if let Some(bits) = stipple {
@@ -147,6 +174,12 @@ unsafe fn kernel<const TEX: u8, const ENV: u8, const BLEND: u8>(
     }
 }
 
+/// Whether kernels of shape `TEX` can sample with a level of detail from
+/// 2×2 quads, and so start groups on even x, before a run's first pixel.
+const fn may_take_quads(tex: u8) -> bool {
+    tex == 0 || tex == 3
+}
+
 /// Eight values may be loaded and stored whole up to the shortest plane
 /// the draw touches (buffers it lacks are empty and never touched).
 #[inline(always)]
@@ -163,6 +196,9 @@ fn shortest_plane(fb: &Target<'_>) -> usize {
 /// Depth at the group's pixels, polygon offset added.
 #[inline(always)]
 fn depth(it: &Interpolants<'_, '_>, g: &Group) -> F8 {
+    if let Some(row @ PixelRow { depths: Some(d), .. }) = &it.pixels {
+        return F8::load(d, row.index(g), g.live);
+    }
     plane(it.z, g) + F8::splat(it.z_offset)
 }
 
@@ -228,7 +264,10 @@ fn color<const TEX: u8, const ENV: u8>(it: &Interpolants<'_, '_>, base: Option<&
             plane(p, g) * inv_w
         }
     }
-    let primary: [F8; 4] = each!(4, |k| at(cp, &cp.color[k], g, inv_w));
+    let primary: [F8; 4] = match &it.pixels {
+        Some(row @ PixelRow { colors: Some(c), .. }) => F8::load_rgba(c, row.index(g), g.live),
+        _ => each!(4, |k| at(cp, &cp.color[k], g, inv_w)),
+    };
     #[allow(clippy::manual_map)] // a closure given to `map` was outlined, without AVX2
     let secondary: Option<[F8; 4]> = match cp.secondary {
         Some(s) => Some(each!(4, |k| at(cp, &s[k], g, inv_w))),
@@ -668,7 +707,8 @@ mod tests {
             let planes =
                 FragmentPlanes::triangle(&shading, &setup, [&v[0], &v[1], &v[2]], [&var[0], &var[1], &var[2]], wplane);
             let shaded = shading.texturing.is_some() || r.coin();
-            let it = Interpolants { z: &z, z_offset, colors: &colors, shading: shaded.then_some(&planes) };
+            let it =
+                Interpolants { z: &z, z_offset, colors: &colors, shading: shaded.then_some(&planes), pixels: None };
             if let Some((tex, env)) = texture_shape(&it) {
                 specialised[tex as usize - 1][env as usize] += 1;
             }
@@ -704,5 +744,90 @@ mod tests {
             }
         }
         assert!(blended >= 100, "the preset blend ran {blended} cases");
+    }
+
+    #[test]
+    fn pixel_rectangles_are_the_one_at_a_time_path_bit_for_bit() {
+        use crate::raster::pixels::{PixelWriter, RowValues};
+        use crate::raster::triangle::DrawRegion;
+        use crate::texture::MAX_TEXTURE_UNITS;
+        if !crate::simd::host_has_avx2_fma() || !std::arch::is_x86_feature_detected!("sse4.1") {
+            return; // the pipeline exists only there
+        }
+        let (w, h) = (37, 9);
+        let mut r = Rng(0x2545_f491_4f6c_dd1d);
+        let mut kinds = [0; 3];
+        for case in 0..4000 {
+            // As `Context::pixel_ops` makes them: no secondary colour, no stipple.
+            let ops = FragmentOps { add_secondary: false, polygon_stipple: None, ..random_ops(&mut r) };
+            let fog = Fog {
+                enabled: true,
+                mode: r.pick(&[FogMode::Linear, FogMode::Exp, FogMode::Exp2]),
+                density: r.range(0.1, 2.0),
+                start: r.range(-1.0, 1.0),
+                end: r.range(1.5, 4.0),
+                color: [r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0), 1.0],
+                index: 0.0,
+            };
+            let texturing = (r.below(3) == 0).then(|| random_texturing(&mut r));
+            let fog = if r.coin() { FogStage::new(&fog) } else { None };
+            let shading = Shading { texturing, fog };
+            let shaded = shading.texturing.is_some() || shading.fog.is_some();
+            let texcoords: [[f32; 4]; MAX_TEXTURE_UNITS] =
+                std::array::from_fn(|_| [r.range(-3.0, 3.0), r.range(-3.0, 3.0), r.range(0.0, 1.0), r.range(0.5, 1.5)]);
+            let fog_coord = r.range(0.0, 5.0);
+            // The whole window or a scissored part of it.
+            let region = if r.coin() {
+                DrawRegion { x0: 0, y0: 0, x1: w as i32, y1: h as i32 }
+            } else {
+                let (x0, y0) = (r.below(10) as i32, r.below(4) as i32);
+                DrawRegion {
+                    x0,
+                    y0,
+                    x1: x0 + 1 + r.below(w as u32 - x0 as u32) as i32,
+                    y1: h as i32 - r.below(3) as i32,
+                }
+            };
+            let mut a = random_framebuffer(&mut Rng(case + 1), w, h);
+            let mut b = a.clone();
+            let lanes = PixelWriter::new(&a, ops, region, shaded.then_some(&shading), &texcoords, fog_coord);
+            let scalar =
+                PixelWriter::new(&b, ops, region, shaded.then_some(&shading), &texcoords, fog_coord).one_at_a_time();
+            // Partly outside the window at times.
+            let (x0, y) = (r.below(w as u32 + 8) as i32 - 6, r.below(h as u32 + 2) as i32 - 1);
+            let len = 1 + r.below(45) as usize;
+            let kind = r.below(3) as usize;
+            kinds[kind] += 1;
+            let color = [r.range(-0.2, 1.2), r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0)];
+            let z = r.range(-0.1, 1.1);
+            match kind {
+                0 => {
+                    let colors: Vec<[f32; 4]> = (0..len)
+                        .map(|_| [r.range(-0.2, 1.2), r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0)])
+                        .collect();
+                    lanes.row(&mut a.target(), x0, y, RowValues::Colors(&colors, z));
+                    scalar.row(&mut b.target(), x0, y, RowValues::Colors(&colors, z));
+                }
+                1 => {
+                    let depths: Vec<f32> = (0..len).map(|_| r.range(0.0, 1.0)).collect();
+                    lanes.row(&mut a.target(), x0, y, RowValues::Depths(&depths, color));
+                    scalar.row(&mut b.target(), x0, y, RowValues::Depths(&depths, color));
+                }
+                _ => {
+                    // A bitmap of up to two 32-pixel tiles each way.
+                    let size = (1 + r.below(40) as usize, 1 + r.below(40) as usize);
+                    let bits: Vec<bool> = (0..size.0 * size.1).map(|_| r.below(3) != 0).collect();
+                    let bit = |i: usize, j: usize| bits[j * size.0 + i];
+                    let at = (x0, y - r.below(12) as i32);
+                    lanes.bitmap(&mut a.target(), at, size, bit, z, color);
+                    scalar.bitmap(&mut b.target(), at, size, bit, z, color);
+                }
+            }
+            let (ta, tb) = (a.target(), b.target());
+            assert!(ta.color == tb.color, "colour differs in case {case} (kind {kind}): {ops:?}");
+            assert!(ta.depth == tb.depth, "depth differs in case {case} (kind {kind}): {ops:?}");
+            assert!(ta.stencil == tb.stencil, "stencil differs in case {case} (kind {kind}): {ops:?}");
+        }
+        assert!(kinds.iter().all(|&n| n > 1000), "each kind of rectangle, many times: {kinds:?}");
     }
 }
