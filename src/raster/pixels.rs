@@ -85,10 +85,9 @@ impl<'a> PixelWriter<'a> {
         #[cfg(target_arch = "x86_64")]
         let kernel = ops.takes_lanes().then(|| {
             let (z, colors) = constant_planes(0.0, [0.0; 4]);
-            row_kernel(
-                &ops,
-                &Interpolants { z: &z, z_offset: 0.0, colors: &colors, shading: planes.as_ref(), pixels: None },
-            )
+            // A kernel that reads rows of pixels (also for bitmaps, which give none).
+            let pixels = Some(PixelRow { x0: 0, colors: None, depths: None });
+            row_kernel(&ops, &Interpolants { z: &z, z_offset: 0.0, colors: &colors, shading: planes.as_ref(), pixels })
         });
         PixelWriter {
             ops,

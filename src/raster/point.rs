@@ -31,9 +31,10 @@ pub const MAX_POINT_SIZE: f32 = 255.0;
 
 /// Points this many pixels wide and wider go through the fragment pipeline
 /// eight pixels at a time; narrower ones one fragment at a time, where a
-/// kernel's set-up would cost more than the point's few pixels
-/// (callgrind, `points_*` scenes of `gerel-bench`).
-const WIDE_POINT: i32 = 2;
+/// kernel's set-up costs more than the point's few pixels. Measured with
+/// callgrind on `gerel-bench`'s `points_N` scenes (instructions, kernel
+/// against one at a time): 2 pixels +20%, 3 +8%, 4 −5%, 6 −25%.
+const WIDE_POINT: i32 = 4;
 
 /// Rasterize a point of `size` pixels with a constant colour.
 pub fn draw_point(

@@ -381,8 +381,14 @@ impl<'a> FragmentPlanes<'a> {
                 let u = &t.units[0];
                 let str = self.coord_lanes(0, g.x, g.y, inv_w);
                 let texels = [match TEX {
-                    // The batch's view of the level, or this group's own.
-                    1 | 2 => base.copied().unwrap_or_else(|| u.sampler.base_view()).sample(TEX == 2, 2, str, g.live),
+                    // The batch's view of the level (always given to these
+                    // kernels), or this group's own. (A copy of the view per
+                    // group, `base.copied().unwrap_or_else(..)`, cost
+                    // frag_1 8% more instructions.)
+                    1 | 2 => match base {
+                        Some(level) => level.sample(TEX == 2, 2, str, g.live),
+                        None => u.sampler.base_view().sample(TEX == 2, 2, str, g.live),
+                    },
                     3 => u.sampler.sample_lanes(str, Some(&self.quad_lod_lanes(0, &u.sampler, g, &str)), g.live),
                     _ => u.sampler.sample_depth_lanes(str, g.live),
                 }];

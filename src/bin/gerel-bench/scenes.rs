@@ -584,6 +584,8 @@ pub fn all() -> Vec<Scene> {
         scene(LADDER[16], (500, 500), ladder::<16>, false),
         scene("points_1", (500, 500), points::<1>, false),
         scene("points_2", (500, 500), points::<2>, false),
+        scene("points_3", (500, 500), points::<3>, false),
+        scene("points_4", (500, 500), points::<4>, false),
         scene("points_6", (500, 500), points::<6>, false),
         scene("draw_pixels", (500, 500), draw_pixels, false),
         scene("bitmap_text", (500, 500), bitmap_text, false),

@@ -85,17 +85,17 @@ pub(crate) const UNTEXTURED: u8 = 5;
 /// a preset environment has kernels of its own, where the sampler's and the
 /// environment's choices are constants, as has the usual blend (source
 /// alpha, one minus source alpha); a primitive that samples no texture has
-/// kernels without a sampler ([`UNTEXTURED`]); everything else the general
-/// one. Each
-/// kernel is a function of its own, so the rasterizer's set-up does not share
-/// its registers.
+/// kernels without a sampler ([`UNTEXTURED`]); everything else, and pixel
+/// rectangles (whose rows give colours or depths, [`PixelRow`]), the
+/// general one. Each kernel is a function of its own, so the rasterizer's
+/// set-up does not share its registers.
 pub(crate) fn row_kernel(ops: &FragmentOps, it: &Interpolants<'_, '_>) -> RowKernel {
     let blend = store::blend_preset(ops) as usize;
     if it.shading.is_none_or(|p| p.shading().texturing.is_none()) {
         return [kernel::<UNTEXTURED, 0, 0>, kernel::<UNTEXTURED, 0, 1>][blend];
     }
     match texture_shape(it) {
-        Some((tex, env)) if env > 0 => SHAPED[tex as usize - 1][env as usize - 1][blend],
+        Some((tex, env)) if env > 0 && it.pixels.is_none() => SHAPED[tex as usize - 1][env as usize - 1][blend],
         _ => [kernel::<0, 0, 0>, kernel::<0, 0, 1>][blend],
     }
 }
@@ -174,6 +174,13 @@ unsafe fn kernel<const TEX: u8, const ENV: u8, const BLEND: u8>(
     }
 }
 
+/// Whether kernels of shape `TEX` read a pixel rectangle's own colours and
+/// depths ([`PixelRow`]): the general and the untextured ones, which
+/// [`row_kernel`] gives rectangles; the others compile no code for it.
+const fn reads_pixel_rows(tex: u8) -> bool {
+    tex == 0 || tex == UNTEXTURED
+}
+
 /// Whether kernels of shape `TEX` can sample with a level of detail from
 /// 2×2 quads, and so start groups on even x, before a run's first pixel.
 const fn may_take_quads(tex: u8) -> bool {
@@ -195,8 +202,9 @@ fn shortest_plane(fb: &Target<'_>) -> usize {
 
 /// Depth at the group's pixels, polygon offset added.
 #[inline(always)]
-fn depth(it: &Interpolants<'_, '_>, g: &Group) -> F8 {
-    if let Some(row @ PixelRow { depths: Some(d), .. }) = &it.pixels {
+fn depth<const TEX: u8>(it: &Interpolants<'_, '_>, g: &Group) -> F8 {
+    if !reads_pixel_rows(TEX) {
+    } else if let Some(row @ PixelRow { depths: Some(d), .. }) = &it.pixels {
         return F8::load(d, row.index(g), g.live);
     }
     plane(it.z, g) + F8::splat(it.z_offset)
@@ -212,7 +220,7 @@ fn shade_group<const TEX: u8, const ENV: u8, const BLEND: u8>(
     g: &mut Group,
 ) {
     let tests = ops.depth.is_some() || ops.stencil.is_some();
-    let z = if tests { depth(it, g) } else { F8::splat(0.0) };
+    let z = if tests { depth::<TEX>(it, g) } else { F8::splat(0.0) };
     match ops.alpha {
         None if tests => {
             ops.test_group(fb, g, z);
@@ -265,7 +273,7 @@ fn color<const TEX: u8, const ENV: u8>(it: &Interpolants<'_, '_>, base: Option<&
         }
     }
     let primary: [F8; 4] = match &it.pixels {
-        Some(row @ PixelRow { colors: Some(c), .. }) => F8::load_rgba(c, row.index(g), g.live),
+        Some(row @ PixelRow { colors: Some(c), .. }) if reads_pixel_rows(TEX) => F8::load_rgba(c, row.index(g), g.live),
         _ => each!(4, |k| at(cp, &cp.color[k], g, inv_w)),
     };
     #[allow(clippy::manual_map)] // a closure given to `map` was outlined, without AVX2
