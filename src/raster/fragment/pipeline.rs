@@ -664,10 +664,27 @@ mod tests {
         }
     }
 
+    /// The pipeline exists only on hosts with AVX2, FMA and SSE4.1.
+    fn pipeline_exists() -> bool {
+        crate::simd::host_has_avx2_fma() && std::arch::is_x86_feature_detected!("sse4.1")
+    }
+
+    fn random_fog(r: &mut Rng) -> Fog {
+        Fog {
+            enabled: true,
+            mode: r.pick(&[FogMode::Linear, FogMode::Exp, FogMode::Exp2]),
+            density: r.range(0.1, 2.0),
+            start: r.range(-1.0, 1.0),
+            end: r.range(1.5, 4.0),
+            color: [r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0), 1.0],
+            index: 0.0,
+        }
+    }
+
     #[test]
     fn pipeline_is_the_one_at_a_time_path_bit_for_bit() {
-        if !crate::simd::host_has_avx2_fma() || !std::arch::is_x86_feature_detected!("sse4.1") {
-            return; // the pipeline exists only there
+        if !pipeline_exists() {
+            return;
         }
         let (w, h) = (37, 9);
         let mut r = Rng(0x9e37_79b9_7f4a_7c15);
@@ -686,15 +703,7 @@ mod tests {
             let z = random_plane(&mut r, -0.2, 1.2);
             let z_offset = if r.coin() { 0.0 } else { r.range(-0.01, 0.01) };
             // Fog over a triangle's planes, for some cases.
-            let fog = Fog {
-                enabled: true,
-                mode: r.pick(&[FogMode::Linear, FogMode::Exp, FogMode::Exp2]),
-                density: r.range(0.1, 2.0),
-                start: r.range(-1.0, 1.0),
-                end: r.range(1.5, 4.0),
-                color: [r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0), 1.0],
-                index: 0.0,
-            };
+            let fog = random_fog(&mut r);
             // Textured in a third of the cases, over coordinates spanning from
             // a fraction of a texel per pixel to several (magnified, minified).
             let texturing = (r.below(3) == 0).then(|| random_texturing(&mut r));
@@ -759,8 +768,8 @@ mod tests {
         use crate::raster::pixels::{PixelWriter, RowValues};
         use crate::raster::triangle::DrawRegion;
         use crate::texture::MAX_TEXTURE_UNITS;
-        if !crate::simd::host_has_avx2_fma() || !std::arch::is_x86_feature_detected!("sse4.1") {
-            return; // the pipeline exists only there
+        if !pipeline_exists() {
+            return;
         }
         let (w, h) = (37, 9);
         let mut r = Rng(0x2545_f491_4f6c_dd1d);
@@ -768,15 +777,7 @@ mod tests {
         for case in 0..4000 {
             // As `Context::pixel_ops` makes them: no secondary colour, no stipple.
             let ops = FragmentOps { add_secondary: false, polygon_stipple: None, ..random_ops(&mut r) };
-            let fog = Fog {
-                enabled: true,
-                mode: r.pick(&[FogMode::Linear, FogMode::Exp, FogMode::Exp2]),
-                density: r.range(0.1, 2.0),
-                start: r.range(-1.0, 1.0),
-                end: r.range(1.5, 4.0),
-                color: [r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0), 1.0],
-                index: 0.0,
-            };
+            let fog = random_fog(&mut r);
             let texturing = (r.below(3) == 0).then(|| random_texturing(&mut r));
             let fog = if r.coin() { FogStage::new(&fog) } else { None };
             let shading = Shading { texturing, fog };
