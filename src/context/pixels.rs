@@ -5,7 +5,7 @@
 use super::Context;
 use crate::consts::*;
 use crate::raster::fragment::FragmentOps;
-use crate::raster::pixels::{PixelWriter, RowValues, column_runs, dest_range, source_index};
+use crate::raster::pixels::{ColumnRun, PixelWriter, RowValues, column_runs, dest_range, source_index};
 use crate::raster::shading::Shading;
 use crate::state::enums::CompareFunc;
 use crate::state::error::GlError;
@@ -241,10 +241,10 @@ impl Context {
             for y in dest_range(rp.window[1], zy, height) {
                 let Some(j) = source_index(y, rp.window[1], zy, height) else { continue };
                 let source_row = j * width;
-                for (x0, sources) in &columns {
+                for ColumnRun { x0, sources, in_order } in &columns {
                     // The source row itself where the columns take it in
                     // order (no zoom), else a copy in the columns' order.
-                    let in_order = sources.windows(2).all(|w| w[1] == w[0] + 1);
+                    let in_order = *in_order;
                     let span = source_row + sources[0]..source_row + sources[0] + sources.len();
                     let values = match rect {
                         Rect::Color(colors) if in_order => RowValues::Colors(&colors[span], rp.window[2]),

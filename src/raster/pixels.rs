@@ -84,7 +84,7 @@ impl<'a> PixelWriter<'a> {
         });
         #[cfg(target_arch = "x86_64")]
         let kernel = ops.takes_lanes().then(|| {
-            let (z, colors) = constant_planes(0.0, [0.0; 4]);
+            let (z, colors) = (Plane::constant(0.0), ColorPlanes::constant([0.0; 4]));
             // A kernel that reads rows of pixels (also for bitmaps, which give none).
             let pixels = Some(PixelRow { x0: 0, colors: None, depths: None });
             row_kernel(&ops, &Interpolants { z: &z, z_offset: 0.0, colors: &colors, shading: planes.as_ref(), pixels })
@@ -101,11 +101,9 @@ impl<'a> PixelWriter<'a> {
 
     /// The same writer without the lanes (as on a host without AVX2): the
     /// reference the pipeline's rectangles are held to.
-    #[cfg(test)]
+    #[cfg(all(test, target_arch = "x86_64"))]
     pub(crate) fn one_at_a_time(self) -> Self {
-        #[cfg(target_arch = "x86_64")]
-        let this = PixelWriter { kernel: None, ..self };
-        this
+        PixelWriter { kernel: None, ..self }
     }
 
     /// Whether GL window pixel (x, y) (y up) is inside the region drawn.
@@ -134,7 +132,7 @@ impl<'a> PixelWriter<'a> {
                 RowValues::Colors(c, z) => (z, [0.0; 4], PixelRow { x0: xl, colors: Some(c), depths: None }),
                 RowValues::Depths(d, color) => (0.0, color, PixelRow { x0: xl, colors: None, depths: Some(d) }),
             };
-            let (z, colors) = constant_planes(z, color);
+            let (z, colors) = (Plane::constant(z), ColorPlanes::constant(color));
             let it = Interpolants {
                 z: &z,
                 z_offset: 0.0,
@@ -150,10 +148,7 @@ impl<'a> PixelWriter<'a> {
         }
         for px in xl..=xr {
             let (z, color) = values.at((px - xl) as usize);
-            match &self.planes {
-                Some(p) => self.ops.shade(fb, row + px as usize, z, || p.shade_colors::<false>(color, None, px, py)),
-                None => self.ops.shade(fb, row + px as usize, z, || color),
-            }
+            self.ops.shade_constant(fb, row + px as usize, z, self.planes.as_ref(), color, (px, py));
         }
     }
 }
@@ -165,7 +160,6 @@ impl PixelWriter<'_> {
     /// lanes, each 32×32 tile of it is one kernel call with the tile as its
     /// coverage pattern (as a polygon stipple: bit x mod 32 of row y mod 32),
     /// since a glyph's runs of set bits are a few pixels each.
-    #[allow(clippy::too_many_arguments)]
     pub fn bitmap(
         &self,
         fb: &mut Target<'_>,
@@ -177,7 +171,7 @@ impl PixelWriter<'_> {
     ) {
         let region = self.region;
         #[cfg(target_arch = "x86_64")]
-        let lanes = self.kernel.map(|kernel| (kernel, constant_planes(z, color)));
+        let lanes = self.kernel.map(|kernel| (kernel, (Plane::constant(z), ColorPlanes::constant(color))));
         for tj in (0..height).step_by(32) {
             for ti in (0..width).step_by(32) {
                 let (tw, th) = ((width - ti).min(32), (height - tj).min(32));
@@ -214,23 +208,12 @@ impl PixelWriter<'_> {
                 for &Run { row, py, xl, xr } in runs {
                     let bits = pattern[(self.height as i64 - 1 - py).rem_euclid(32) as usize];
                     for px in (xl..=xr).filter(|px| bits >> px.rem_euclid(32) & 1 != 0) {
-                        match &self.planes {
-                            Some(p) => self
-                                .ops
-                                .shade(fb, row + px as usize, z, || p.shade_colors::<false>(color, None, px, py)),
-                            None => self.ops.shade(fb, row + px as usize, z, || color),
-                        }
+                        self.ops.shade_constant(fb, row + px as usize, z, self.planes.as_ref(), color, (px, py));
                     }
                 }
             }
         }
     }
-}
-
-/// The planes of a depth and a colour the same at every pixel (flat: no
-/// interpolation, no division).
-fn constant_planes(z: f32, color: [f32; 4]) -> (Plane, ColorPlanes) {
-    (Plane::constant(z), ColorPlanes::new(color.map(Plane::constant), None, Plane::constant(1.0), true))
 }
 
 /// The destination pixels of source index `n` along one axis: pixel centres
@@ -245,21 +228,34 @@ pub fn source_index(p: i32, start: f32, zoom: f32, len: usize) -> Option<usize> 
     (n >= 0.0 && n < len as f32).then_some(n as usize)
 }
 
+/// A run of neighbouring destination columns that have a source pixel.
+pub struct ColumnRun {
+    /// The first column.
+    pub x0: i32,
+    /// Each column's source index.
+    pub sources: Vec<usize>,
+    /// The sources are consecutive, left to right (no zoom): a source row
+    /// is the run's values as it stands.
+    pub in_order: bool,
+}
+
 /// The destination columns of a row of `len` source pixels placed from
-/// `start` with `zoom`, in runs of neighbouring columns that have a source:
-/// each run's first column and its columns' source indices.
-pub fn column_runs(start: f32, zoom: f32, len: usize) -> Vec<(i32, Vec<usize>)> {
-    let mut runs: Vec<(i32, Vec<usize>)> = Vec::new();
+/// `start` with `zoom`, in runs of neighbouring columns that have a source.
+pub fn column_runs(start: f32, zoom: f32, len: usize) -> Vec<ColumnRun> {
+    let mut runs: Vec<ColumnRun> = Vec::new();
     let mut open = false;
     for x in dest_range(start, zoom, len) {
-        match source_index(x, start, zoom, len) {
-            Some(i) if open => runs.last_mut().map_or((), |r| r.1.push(i)),
-            Some(i) => {
-                runs.push((x, vec![i]));
+        match (source_index(x, start, zoom, len), runs.last_mut()) {
+            (Some(i), Some(run)) if open => run.sources.push(i),
+            (Some(i), _) => {
+                runs.push(ColumnRun { x0: x, sources: vec![i], in_order: true });
                 open = true;
             }
-            None => open = false,
+            (None, _) => open = false,
         }
+    }
+    for run in &mut runs {
+        run.in_order = run.sources.windows(2).all(|w| w[1] == w[0] + 1);
     }
     runs
 }

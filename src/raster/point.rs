@@ -73,7 +73,7 @@ pub fn draw_point(
         // Every value is the vertex's: constant planes (flat colours, no
         // division, as `shade_colors` takes them).
         let z = Plane::constant(v.z);
-        let colors = ColorPlanes::new(color.map(Plane::constant), None, Plane::constant(1.0), true);
+        let colors = ColorPlanes::constant(color);
         let it = Interpolants { z: &z, z_offset: 0.0, colors: &colors, shading: texcoords.as_ref(), pixels: None };
         let kernel = row_kernel(ops, &it);
         let (mut next, mut batch) = (y_start as i64, Runs::new());
@@ -91,10 +91,7 @@ pub fn draw_point(
     for py in y_start..=y_end {
         for px in x_start..=x_end {
             let i = fb.index(px as usize, py as usize);
-            match &texcoords {
-                Some(tc) => ops.shade(fb, i, v.z, || tc.shade_colors::<false>(color, None, px as i64, py as i64)),
-                None => ops.shade(fb, i, v.z, || color),
-            }
+            ops.shade_constant(fb, i, v.z, texcoords.as_ref(), color, (px as i64, py as i64));
         }
     }
 }

@@ -183,6 +183,12 @@ impl ColorPlanes {
         ColorPlanes { color, secondary, w, flat, unit_w }
     }
 
+    /// One colour at every pixel (flat: no interpolation, no division), as
+    /// a point's or a pixel rectangle's.
+    pub fn constant(color: [f32; 4]) -> Self {
+        ColorPlanes::new(color.map(Plane::constant), None, Plane::constant(1.0), true)
+    }
+
     /// 1/w is exactly 1 everywhere (the division is skipped).
     pub fn unit_w(&self) -> bool {
         self.unit_w

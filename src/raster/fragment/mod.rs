@@ -267,6 +267,25 @@ impl FragmentOps {
         }
     }
 
+    /// [`FragmentOps::shade`] of a fragment of a point or a pixel rectangle
+    /// at pixel (px, py): colour `color` as the primitive gives it,
+    /// textured and fogged by `planes` (constant planes) when there are any.
+    #[inline(always)]
+    pub fn shade_constant(
+        &self,
+        fb: &mut Target<'_>,
+        i: usize,
+        z: f32,
+        planes: Option<&crate::raster::shading::FragmentPlanes<'_>>,
+        color: [f32; 4],
+        (px, py): (i64, i64),
+    ) {
+        match planes {
+            Some(p) => self.shade(fb, i, z, || p.shade_colors::<false>(color, None, px, py)),
+            None => self.shade(fb, i, z, || color),
+        }
+    }
+
     /// The stencil and depth tests for the fragment at `i`, with their
     /// writes: done before the colour is interpolated when no alpha test
     /// needs it, so hidden fragments cost no colour work.

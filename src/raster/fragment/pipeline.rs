@@ -203,8 +203,9 @@ fn shortest_plane(fb: &Target<'_>) -> usize {
 /// Depth at the group's pixels, polygon offset added.
 #[inline(always)]
 fn depth<const TEX: u8>(it: &Interpolants<'_, '_>, g: &Group) -> F8 {
-    if !reads_pixel_rows(TEX) {
-    } else if let Some(row @ PixelRow { depths: Some(d), .. }) = &it.pixels {
+    if reads_pixel_rows(TEX)
+        && let Some(row @ PixelRow { depths: Some(d), .. }) = &it.pixels
+    {
         return F8::load(d, row.index(g), g.live);
     }
     plane(it.z, g) + F8::splat(it.z_offset)
