@@ -79,6 +79,11 @@ static SHAPED: [[[RowKernel; 2]; 4]; 4] = [kernels_of!(1), kernels_of!(2), kerne
 /// around a stage that never runs.
 pub(crate) const UNTEXTURED: u8 = 5;
 
+/// `TEX` of the kernels for primitives whose units (one or more) all sample
+/// a 2D texture in fixed point, at one level or mipmapped, through any
+/// environment: no cube-map, shadow or one-at-a-time sampler in them.
+pub(crate) const UNITS_2D: u8 = 6;
+
 /// The row kernel for a primitive's interpolants, chosen by the shape of its
 /// texturing and blending: one unit sampling a 2D texture (in fixed point at
 /// its base level, nearest or linear, or mipmapped; or a shadow map) through
@@ -95,30 +100,46 @@ pub(crate) fn row_kernel(ops: &FragmentOps, it: &Interpolants<'_, '_>) -> RowKer
         return [kernel::<UNTEXTURED, 0, 0>, kernel::<UNTEXTURED, 0, 1>][blend];
     }
     match texture_shape(it) {
-        Some((tex, env)) if env > 0 && it.pixels.is_none() => SHAPED[tex as usize - 1][env as usize - 1][blend],
-        _ => [kernel::<0, 0, 0>, kernel::<0, 0, 1>][blend],
+        _ if it.pixels.is_some() => [kernel::<0, 0, 0>, kernel::<0, 0, 1>][blend],
+        Some((UNITS_2D, _)) => [kernel::<UNITS_2D, 0, 0>, kernel::<UNITS_2D, 0, 1>][blend],
+        Some((tex, env)) => SHAPED[tex as usize - 1][env as usize - 1][blend],
+        None => [kernel::<0, 0, 0>, kernel::<0, 0, 1>][blend],
     }
 }
 
-/// The texturing shape of `it` that has kernels of their own: `TEX` (see
+/// The texturing shape of `it` that has kernels of its own: `TEX` (see
 /// [`FragmentPlanes::shade_lanes`]) and `ENV` (see [`crate::texture::stage::UnitStage::preset`]).
 fn texture_shape(it: &Interpolants<'_, '_>) -> Option<(u8, u8)> {
-    let texturing = it.shading.and_then(|p| p.shading().texturing.as_ref())?;
-    let [u] = texturing.units.as_slice() else { return None };
-    let sampler = &u.sampler;
-    if sampler.target != TextureTarget::Texture2D {
-        return None;
+    let planes = it.shading?;
+    let texturing = planes.shading().texturing.as_ref()?;
+    // Levels of detail from 2×2 quads (not for pixel rectangles, which have
+    // no derivatives: the general kernel asks the planes).
+    let quads = planes.takes_quads();
+    if let [u] = texturing.units.as_slice()
+        && u.preset > 0
+        && u.sampler.target == TextureTarget::Texture2D
+    {
+        let sampler = &u.sampler;
+        let tex = match sampler.lane_path() {
+            LanePath::Fixed if !sampler.needs_lod() => Some(1 + sampler.base_filter_linear() as u8),
+            LanePath::Fixed if quads => Some(3),
+            LanePath::Depth => Some(4),
+            _ => None,
+        };
+        if let Some(tex) = tex {
+            return Some((tex, u.preset));
+        }
     }
-    let tex = match sampler.lane_path() {
-        LanePath::Fixed if !sampler.needs_lod() => 1 + sampler.base_filter_linear() as u8,
-        // Levels of detail from 2×2 quads (not for pixel rectangles, which
-        // have no derivatives: the general kernel asks the planes).
-        LanePath::Fixed if it.shading.is_some_and(|p| p.takes_quads()) => 3,
-        LanePath::Fixed => return None,
-        LanePath::Depth => 4,
-        LanePath::OneAtATime => return None,
-    };
-    Some((tex, u.preset))
+    texturing
+        .units
+        .iter()
+        .all(|u| {
+            let sampler = &u.sampler;
+            sampler.target == TextureTarget::Texture2D
+                && sampler.lane_path() == LanePath::Fixed
+                && (quads || !sampler.needs_lod())
+        })
+        .then_some((UNITS_2D, 0))
 }
 
 /// Shade the covered pixels of `runs`, eight at a time; `stipple`: the
@@ -184,7 +205,7 @@ const fn reads_pixel_rows(tex: u8) -> bool {
 /// Whether kernels of shape `TEX` can sample with a level of detail from
 /// 2×2 quads, and so start groups on even x, before a run's first pixel.
 const fn may_take_quads(tex: u8) -> bool {
-    tex == 0 || tex == 3
+    tex == 0 || tex == 3 || tex == UNITS_2D
 }
 
 /// Eight values may be loaded and stored whole up to the shortest plane
@@ -585,42 +606,58 @@ mod tests {
         Sampler::new(Arc::new(texture), target, levels, 0.0)
     }
 
-    /// One or two texture units, each with a random environment; half the
-    /// time one unit of the shape with kernels of its own.
+    /// One or two texture units, each with a random environment; a third of
+    /// the time one unit of a shape with kernels of its own, a third units
+    /// of 2D textures in fixed point (the [`UNITS_2D`] kernels when none is
+    /// a shadow map).
     fn random_texturing(r: &mut Rng) -> Texturing {
-        if r.coin() {
-            let sampler = random_kernel_sampler(r);
-            let base = match sampler.texture.level(0).expect("level 0").base {
-                BaseFormat::Depth(_) => sampler.texture.params.depth_mode,
-                base => base,
-            };
-            let env =
-                TexEnv { mode: r.pick(&[EnvMode::Modulate, EnvMode::Replace, EnvMode::Decal]), ..Default::default() };
-            let (rgb, alpha) = env.derived(base);
-            let constant = [r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0)];
-            // Unit 1 sometimes: the kernel reads the unit's own texel whatever its number.
-            let unit = r.below(2) as usize;
-            return Texturing { units: vec![UnitStage::new(unit, sampler, rgb, alpha, constant)] };
-        }
-        let units = (0..1 + r.below(2) as usize)
-            .map(|unit| {
-                let mode = r.pick(&ENVS);
-                let env = if mode == EnvMode::Combine {
-                    TexEnv {
-                        mode,
-                        rgb: random_combiner(r, true),
-                        alpha: random_combiner(r, false),
-                        ..Default::default()
-                    }
-                } else {
-                    TexEnv { mode, ..Default::default() }
+        match r.below(3) {
+            0 => {
+                let sampler = random_kernel_sampler(r);
+                let base = match sampler.texture.level(0).expect("level 0").base {
+                    BaseFormat::Depth(_) => sampler.texture.params.depth_mode,
+                    base => base,
                 };
-                let (rgb, alpha) = env.derived(BaseFormat::Rgba);
+                let env = TexEnv {
+                    mode: r.pick(&[EnvMode::Modulate, EnvMode::Replace, EnvMode::Decal]),
+                    ..Default::default()
+                };
+                let (rgb, alpha) = env.derived(base);
                 let constant = [r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0)];
-                UnitStage::new(unit, random_sampler(r), rgb, alpha, constant)
-            })
-            .collect();
-        Texturing { units }
+                // Unit 1 sometimes: the kernel reads the unit's own texel whatever its number.
+                let unit = r.below(2) as usize;
+                Texturing { units: vec![UnitStage::new(unit, sampler, rgb, alpha, constant)] }
+            }
+            1 => Texturing {
+                units: (0..1 + r.below(2) as usize)
+                    .map(|unit| {
+                        let sampler = random_kernel_sampler(r);
+                        random_unit(r, unit, sampler)
+                    })
+                    .collect(),
+            },
+            _ => Texturing {
+                units: (0..1 + r.below(2) as usize)
+                    .map(|unit| {
+                        let sampler = random_sampler(r);
+                        random_unit(r, unit, sampler)
+                    })
+                    .collect(),
+            },
+        }
+    }
+
+    /// Unit `unit` sampling `sampler` through a random environment.
+    fn random_unit(r: &mut Rng, unit: usize, sampler: Sampler) -> UnitStage {
+        let mode = r.pick(&ENVS);
+        let env = if mode == EnvMode::Combine {
+            TexEnv { mode, rgb: random_combiner(r, true), alpha: random_combiner(r, false), ..Default::default() }
+        } else {
+            TexEnv { mode, ..Default::default() }
+        };
+        let (rgb, alpha) = env.derived(BaseFormat::Rgba);
+        let constant = [r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0)];
+        UnitStage::new(unit, sampler, rgb, alpha, constant)
     }
 
     fn random_plane(r: &mut Rng, lo: f32, hi: f32) -> Plane {
@@ -690,7 +727,7 @@ mod tests {
         let (w, h) = (37, 9);
         let mut r = Rng(0x9e37_79b9_7f4a_7c15);
         // Cases per kernel of its own: [TEX - 1][ENV], and with the preset blend.
-        let (mut specialised, mut blended) = ([[0; 5]; 4], 0);
+        let (mut specialised, mut blended) = ([[0; 5]; UNITS_2D as usize], 0);
         for case in 0..8000 {
             let ops = random_ops(&mut r);
             let flat = r.below(4) == 0;
@@ -756,11 +793,13 @@ mod tests {
             assert!(ta.stencil == tb.stencil, "stencil differs in case {case}: {ops:?}");
         }
         // Every kernel of its own was held to the same bits, dozens of times.
-        for (tex, counts) in specialised.iter().enumerate() {
+        for (tex, counts) in specialised.iter().enumerate().take(4) {
             for (env, &n) in counts.iter().enumerate().skip(1) {
                 assert!(n >= 10, "kernel (TEX {}, ENV {env}) ran {n} cases: {specialised:?}", tex + 1);
             }
         }
+        let units_2d = specialised[UNITS_2D as usize - 1][0];
+        assert!(units_2d >= 100, "the UNITS_2D kernels ran {units_2d} cases");
         assert!(blended >= 100, "the preset blend ran {blended} cases");
     }
 
