@@ -30,6 +30,7 @@ pub mod glu;
 pub mod glut;
 #[cfg(feature = "capi")]
 pub mod glx;
+pub mod guard;
 pub mod list;
 pub mod proc_address;
 pub mod raster;

@@ -11,6 +11,7 @@ use super::lib::glu::quadric::{DrawStyle, Normals, Quadric};
 use super::lib::glut::consts::*;
 use super::lib::glut::runtime::{self, GlutHandle};
 use super::lib::glut::shapes;
+use super::lib::guard::guard;
 use std::ffi::{CStr, c_char, c_int, c_uchar, c_uint, c_void};
 
 type H = super::Handle;
@@ -29,94 +30,110 @@ fn c_str(p: *const c_char) -> String {
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glutInit(argc: *mut c_int, argv: *mut *mut c_char) {
-    let mut args = Vec::new();
-    if !argc.is_null() && !argv.is_null() {
-        // SAFETY: argv holds *argc C strings.
-        let n = unsafe { *argc }.max(0) as usize;
-        for i in 0..n {
-            args.push(c_str(unsafe { *argv.add(i) }));
-        }
-    }
-    let runtime::GlutOptions { consumed, geometry, display } = runtime::glut_options(&args);
-    if !consumed.is_empty() {
-        // Remove GLUT's own options from argv, as freeglut does.
-        let mut kept = 0usize;
-        for i in 0..args.len() {
-            if !consumed.contains(&i) {
-                // SAFETY: both indices are within the original argv.
-                unsafe { *argv.add(kept) = *argv.add(i) };
-                kept += 1;
+    guard("glutInit", || {
+        let mut args = Vec::new();
+        if !argc.is_null() && !argv.is_null() {
+            // SAFETY: argv holds *argc C strings.
+            let n = unsafe { *argc }.max(0) as usize;
+            for i in 0..n {
+                args.push(c_str(unsafe { *argv.add(i) }));
             }
         }
-        // SAFETY: argc is valid; argv keeps its NULL terminator slot.
-        unsafe {
-            *argv.add(kept) = std::ptr::null_mut();
-            *argc = kept as c_int;
-        }
-    }
-    let program = args
-        .first()
-        .map(|a| std::path::Path::new(a).file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default())
-        .filter(|p| !p.is_empty());
-    H::with(|g| {
-        g.initialized = true;
-        g.display_name = display;
-        if let Some(p) = program {
-            g.program = p;
-        }
-        if let Some((size, pos)) = geometry {
-            g.init_size = size;
-            if let Some(p) = pos {
-                g.init_position = p;
+        let runtime::GlutOptions { consumed, geometry, display } = runtime::glut_options(&args);
+        if !consumed.is_empty() {
+            // Remove GLUT's own options from argv, as freeglut does.
+            let mut kept = 0usize;
+            for i in 0..args.len() {
+                if !consumed.contains(&i) {
+                    // SAFETY: both indices are within the original argv.
+                    unsafe { *argv.add(kept) = *argv.add(i) };
+                    kept += 1;
+                }
+            }
+            // SAFETY: argc is valid; argv keeps its NULL terminator slot.
+            unsafe {
+                *argv.add(kept) = std::ptr::null_mut();
+                *argc = kept as c_int;
             }
         }
-    });
+        let program = args
+            .first()
+            .map(|a| std::path::Path::new(a).file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default())
+            .filter(|p| !p.is_empty());
+        H::with(|g| {
+            g.initialized = true;
+            g.display_name = display;
+            if let Some(p) = program {
+                g.program = p;
+            }
+            if let Some((size, pos)) = geometry {
+                g.init_size = size;
+                if let Some(p) = pos {
+                    g.init_position = p;
+                }
+            }
+        });
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitDisplayMode(mode: c_uint) {
-    H::with(|g| g.display_mode = mode);
+    guard("glutInitDisplayMode", || {
+        H::with(|g| g.display_mode = mode);
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitWindowSize(w: c_int, h: c_int) {
-    H::with(|g| {
-        if w > 0 && h > 0 {
-            g.init_size = (w, h)
-        }
-    });
+    guard("glutInitWindowSize", || {
+        H::with(|g| {
+            if w > 0 && h > 0 {
+                g.init_size = (w, h)
+            }
+        });
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitWindowPosition(x: c_int, y: c_int) {
-    H::with(|g| g.init_position = (x, y));
+    guard("glutInitWindowPosition", || {
+        H::with(|g| g.init_position = (x, y));
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutCreateWindow(title: *const c_char) -> c_int {
-    let title = c_str(title);
-    H::with(|g| g.create_window(&title)).unwrap_or(0)
+    guard("glutCreateWindow", || {
+        let title = c_str(title);
+        H::with(|g| g.create_window(&title)).unwrap_or(0)
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutDestroyWindow(id: c_int) {
-    H::with(|g| g.destroy_window(id));
+    guard("glutDestroyWindow", || {
+        H::with(|g| g.destroy_window(id));
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSetWindow(id: c_int) {
-    H::with(|g| g.set_window(id));
+    guard("glutSetWindow", || {
+        H::with(|g| g.set_window(id));
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutGetWindow() -> c_int {
-    H::with(|g| g.current_id()).unwrap_or(0)
+    guard("glutGetWindow", || H::with(|g| g.current_id()).unwrap_or(0))
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSetWindowTitle(title: *const c_char) {
-    let title = c_str(title);
-    H::with(|g| g.set_title(&title));
+    guard("glutSetWindowTitle", || {
+        let title = c_str(title);
+        H::with(|g| g.set_title(&title));
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -124,139 +141,177 @@ pub extern "C" fn glutSetIconTitle(_title: *const c_char) {}
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutReshapeWindow(w: c_int, h: c_int) {
-    H::with(|g| g.reshape_window(w, h));
+    guard("glutReshapeWindow", || {
+        H::with(|g| g.reshape_window(w, h));
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutPositionWindow(x: c_int, y: c_int) {
-    H::with(|g| g.position_window(x, y));
+    guard("glutPositionWindow", || {
+        H::with(|g| g.position_window(x, y));
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutFullScreen() {
-    H::with(|g| g.set_full_screen(true));
+    guard("glutFullScreen", || {
+        H::with(|g| g.set_full_screen(true));
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutLeaveFullScreen() {
-    H::with(|g| g.set_full_screen(false));
+    guard("glutLeaveFullScreen", || {
+        H::with(|g| g.set_full_screen(false));
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutFullScreenToggle() {
-    H::with(|g| g.toggle_full_screen());
+    guard("glutFullScreenToggle", || {
+        H::with(|g| g.toggle_full_screen());
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutPopWindow() {
-    H::with(|g| g.with_surface(|s| s.restack(true)));
+    guard("glutPopWindow", || {
+        H::with(|g| g.with_surface(|s| s.restack(true)));
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutPushWindow() {
-    H::with(|g| g.with_surface(|s| s.restack(false)));
+    guard("glutPushWindow", || {
+        H::with(|g| g.with_surface(|s| s.restack(false)));
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWarpPointer(x: c_int, y: c_int) {
-    H::with(|g| g.with_surface(|s| s.warp_pointer(x, y)));
+    guard("glutWarpPointer", || {
+        H::with(|g| g.with_surface(|s| s.warp_pointer(x, y)));
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSetCursor(cursor: c_int) {
-    H::with(|g| {
-        if let Some(w) = g.current_window() {
-            w.cursor = cursor;
-        }
-        g.with_surface(|s| s.set_cursor(cursor));
-    });
+    guard("glutSetCursor", || {
+        H::with(|g| {
+            if let Some(w) = g.current_window() {
+                w.cursor = cursor;
+            }
+            g.with_surface(|s| s.set_cursor(cursor));
+        });
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSetWindowData(data: *mut c_void) {
-    H::with(|g| {
-        if let Some(w) = g.current_window() {
-            w.user_data = data as usize;
-        }
-    });
+    guard("glutSetWindowData", || {
+        H::with(|g| {
+            if let Some(w) = g.current_window() {
+                w.user_data = data as usize;
+            }
+        });
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutGetWindowData() -> *mut c_void {
-    H::with(|g| g.current_window().map(|w| w.user_data)).flatten().unwrap_or(0) as *mut c_void
+    guard("glutGetWindowData", || {
+        H::with(|g| g.current_window().map(|w| w.user_data)).flatten().unwrap_or(0) as *mut c_void
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutIgnoreKeyRepeat(ignore: c_int) {
-    H::with(|g| {
-        if let Some(w) = g.current_window() {
-            w.ignore_key_repeat = ignore != 0;
-        }
-    });
+    guard("glutIgnoreKeyRepeat", || {
+        H::with(|g| {
+            if let Some(w) = g.current_window() {
+                w.ignore_key_repeat = ignore != 0;
+            }
+        });
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSetKeyRepeat(mode: c_int) {
-    match mode as u32 {
+    guard("glutSetKeyRepeat", || match mode as u32 {
         GLUT_KEY_REPEAT_OFF | GLUT_KEY_REPEAT_ON | GLUT_KEY_REPEAT_DEFAULT => {
             H::with(|g| g.key_repeat = mode as u32);
         }
         _ => eprintln!("gerel: glutSetKeyRepeat: invalid mode {mode}"),
-    }
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutExit() {
-    H::with(|g| g.exit());
+    guard("glutExit", || {
+        H::with(|g| g.exit());
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitContextVersion(major: c_int, minor: c_int) {
-    H::with(|g| (g.context_request.0, g.context_request.1) = (major, minor));
+    guard("glutInitContextVersion", || {
+        H::with(|g| (g.context_request.0, g.context_request.1) = (major, minor));
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitContextFlags(flags: c_int) {
-    H::with(|g| g.context_request.2 = flags);
+    guard("glutInitContextFlags", || {
+        H::with(|g| g.context_request.2 = flags);
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitContextProfile(profile: c_int) {
-    H::with(|g| g.context_request.3 = profile);
+    guard("glutInitContextProfile", || {
+        H::with(|g| g.context_request.3 = profile);
+    })
 }
 
 /// `glutReportErrors`: each pending GL error on stderr, as freeglut words it.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutReportErrors() {
-    let program = H::with(|g| g.program.clone()).unwrap_or_default();
-    let mut errors = Vec::new();
-    gl_do(&mut |gl| {
-        // A context holds at most one error flag per kind; stop at a repeat all the same.
-        while let Some(e) = Some(gl.get_error()).filter(|&e| e != 0 && errors.len() < 8) {
-            errors.push(e);
+    guard("glutReportErrors", || {
+        let program = H::with(|g| g.program.clone()).unwrap_or_default();
+        let mut errors = Vec::new();
+        gl_do(&mut |gl| {
+            // A context holds at most one error flag per kind; stop at a repeat all the same.
+            while let Some(e) = Some(gl.get_error()).filter(|&e| e != 0 && errors.len() < 8) {
+                errors.push(e);
+            }
+        });
+        for e in errors {
+            let text = super::lib::glu::error_string(e).map_or("unknown error", |t| t.trim_end_matches('\0'));
+            eprintln!("freeglut ({program}): GL error: {text}");
         }
-    });
-    for e in errors {
-        let text = super::lib::glu::error_string(e).map_or("unknown error", |t| t.trim_end_matches('\0'));
-        eprintln!("freeglut ({program}): GL error: {text}");
-    }
+    })
 }
 
 /// `glutExtensionSupported`: whether `name` is a whole word of `GL_EXTENSIONS`.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutExtensionSupported(name: *const c_char) -> c_int {
-    let name = c_str(name);
-    let mut supported = false;
-    gl_do(&mut |gl| supported = super::lib::glu::extension_listed(&name, &gl.query_string(GL_EXTENSIONS)));
-    supported as c_int
+    guard("glutExtensionSupported", || {
+        let name = c_str(name);
+        let mut supported = false;
+        gl_do(&mut |gl| supported = super::lib::glu::extension_listed(&name, &gl.query_string(GL_EXTENSIONS)));
+        supported as c_int
+    })
 }
 
 /// `glutGetProcAddress`: any entry point this library exports (GL 1.0 included),
 /// else whatever the process's libraries export under that name.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glutGetProcAddress(name: *const c_char) -> GLUTproc {
-    // SAFETY: a C string or null.
-    unsafe { super::lib::proc_address::lookup(name) }
+    guard("glutGetProcAddress", || {
+        // SAFETY: a C string or null.
+        unsafe { super::lib::proc_address::lookup(name) }
+    })
 }
 
 /// `GLUTproc`: a function pointer of unknown type, cast by the caller.
@@ -271,127 +326,175 @@ pub extern "C" fn glutIconifyWindow() {}
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutPostRedisplay() {
-    H::with(|g| {
-        if let Some(w) = g.current_window() {
-            w.redisplay = true;
-        }
-    });
+    guard("glutPostRedisplay", || {
+        H::with(|g| {
+            if let Some(w) = g.current_window() {
+                w.redisplay = true;
+            }
+        });
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutPostWindowRedisplay(id: c_int) {
-    H::with(|g| {
-        if let Some(w) = g.window(id) {
-            w.redisplay = true;
-        }
-    });
+    guard("glutPostWindowRedisplay", || {
+        H::with(|g| {
+            if let Some(w) = g.window(id) {
+                w.redisplay = true;
+            }
+        });
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSwapBuffers() {
-    gl_do(&mut |gl| gl.finish());
-    H::with(|g| g.swap_current());
+    guard("glutSwapBuffers", || {
+        gl_do(&mut |gl| gl.finish());
+        H::with(|g| g.swap_current());
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMainLoop() {
-    runtime::main_loop::<H>();
+    guard("glutMainLoop", || {
+        runtime::main_loop::<H>();
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMainLoopEvent() {
-    runtime::main_loop_event::<H>();
+    guard("glutMainLoopEvent", || {
+        runtime::main_loop_event::<H>();
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutLeaveMainLoop() {
-    H::with(|g| g.leave_main_loop());
+    guard("glutLeaveMainLoop", || {
+        H::with(|g| g.leave_main_loop());
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSetOption(what: u32, value: c_int) {
-    H::with(|g| {
-        if what == GLUT_ACTION_ON_WINDOW_CLOSE {
-            g.action_on_close = value as u32;
-        }
-    });
+    guard("glutSetOption", || {
+        H::with(|g| {
+            if what == GLUT_ACTION_ON_WINDOW_CLOSE {
+                g.action_on_close = value as u32;
+            }
+        });
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutGet(query: u32) -> c_int {
-    H::with(|g| g.get(query)).unwrap_or(-1)
+    guard("glutGet", || H::with(|g| g.get(query)).unwrap_or(-1))
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutGetModifiers() -> c_int {
-    // Outside an input callback freeglut warns and answers 0.
-    H::with(|g| g.modifiers).flatten().unwrap_or(0)
+    guard("glutGetModifiers", || {
+        // Outside an input callback freeglut warns and answers 0.
+        H::with(|g| g.modifiers).flatten().unwrap_or(0)
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutDisplayFunc(f: Option<extern "C" fn()>) {
-    set_callback("glutDisplayFunc", |c| c.display = f);
+    guard("glutDisplayFunc", || {
+        set_callback("glutDisplayFunc", |c| c.display = f);
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutReshapeFunc(f: Option<extern "C" fn(c_int, c_int)>) {
-    set_callback("glutReshapeFunc", |c| c.reshape = f);
+    guard("glutReshapeFunc", || {
+        set_callback("glutReshapeFunc", |c| c.reshape = f);
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutKeyboardFunc(f: Option<extern "C" fn(c_uchar, c_int, c_int)>) {
-    set_callback("glutKeyboardFunc", |c| c.keyboard = f);
+    guard("glutKeyboardFunc", || {
+        set_callback("glutKeyboardFunc", |c| c.keyboard = f);
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutKeyboardUpFunc(f: Option<extern "C" fn(c_uchar, c_int, c_int)>) {
-    set_callback("glutKeyboardUpFunc", |c| c.keyboard_up = f);
+    guard("glutKeyboardUpFunc", || {
+        set_callback("glutKeyboardUpFunc", |c| c.keyboard_up = f);
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSpecialFunc(f: Option<extern "C" fn(c_int, c_int, c_int)>) {
-    set_callback("glutSpecialFunc", |c| c.special = f);
+    guard("glutSpecialFunc", || {
+        set_callback("glutSpecialFunc", |c| c.special = f);
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSpecialUpFunc(f: Option<extern "C" fn(c_int, c_int, c_int)>) {
-    set_callback("glutSpecialUpFunc", |c| c.special_up = f);
+    guard("glutSpecialUpFunc", || {
+        set_callback("glutSpecialUpFunc", |c| c.special_up = f);
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMouseFunc(f: Option<extern "C" fn(c_int, c_int, c_int, c_int)>) {
-    set_callback("glutMouseFunc", |c| c.mouse = f);
+    guard("glutMouseFunc", || {
+        set_callback("glutMouseFunc", |c| c.mouse = f);
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMotionFunc(f: Option<extern "C" fn(c_int, c_int)>) {
-    set_callback("glutMotionFunc", |c| c.motion = f);
+    guard("glutMotionFunc", || {
+        set_callback("glutMotionFunc", |c| c.motion = f);
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutPassiveMotionFunc(f: Option<extern "C" fn(c_int, c_int)>) {
-    set_callback("glutPassiveMotionFunc", |c| c.passive_motion = f);
+    guard("glutPassiveMotionFunc", || {
+        set_callback("glutPassiveMotionFunc", |c| c.passive_motion = f);
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutVisibilityFunc(f: Option<extern "C" fn(c_int)>) {
-    set_callback("glutVisibilityFunc", |c| c.visibility = f);
+    guard("glutVisibilityFunc", || {
+        set_callback("glutVisibilityFunc", |c| c.visibility = f);
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutEntryFunc(f: Option<extern "C" fn(c_int)>) {
-    set_callback("glutEntryFunc", |c| c.entry = f);
+    guard("glutEntryFunc", || {
+        set_callback("glutEntryFunc", |c| c.entry = f);
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutCloseFunc(f: Option<extern "C" fn()>) {
-    set_callback("glutCloseFunc", |c| c.close = f);
+    guard("glutCloseFunc", || {
+        set_callback("glutCloseFunc", |c| c.close = f);
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWMCloseFunc(f: Option<extern "C" fn()>) {
-    set_callback("glutWMCloseFunc", |c| c.close = f);
+    guard("glutWMCloseFunc", || {
+        set_callback("glutWMCloseFunc", |c| c.close = f);
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMouseWheelFunc(f: Option<extern "C" fn(c_int, c_int, c_int, c_int)>) {
-    set_callback("glutMouseWheelFunc", |c| c.mouse_wheel = f);
+    guard("glutMouseWheelFunc", || {
+        set_callback("glutMouseWheelFunc", |c| c.mouse_wheel = f);
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutPositionFunc(f: Option<extern "C" fn(c_int, c_int)>) {
-    set_callback("glutPositionFunc", |c| c.position = f);
+    guard("glutPositionFunc", || {
+        set_callback("glutPositionFunc", |c| c.position = f);
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWindowStatusFunc(f: Option<extern "C" fn(c_int)>) {
-    set_callback("glutWindowStatusFunc", |c| c.window_status = f);
+    guard("glutWindowStatusFunc", || {
+        set_callback("glutWindowStatusFunc", |c| c.window_status = f);
+    })
 }
 
 /// Set one of the current window's callbacks (freeglut warns without a window).
@@ -404,110 +507,160 @@ fn set_callback(name: &str, set: impl FnOnce(&mut runtime::Callbacks)) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutIdleFunc(f: Option<extern "C" fn()>) {
-    H::with(|g| g.set_idle(f));
+    guard("glutIdleFunc", || {
+        H::with(|g| g.set_idle(f));
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutTimerFunc(ms: c_uint, f: Option<extern "C" fn(c_int)>, value: c_int) {
-    if let Some(f) = f {
-        H::with(|g| g.add_timer(ms, f, value));
-    }
+    guard("glutTimerFunc", || {
+        if let Some(f) = f {
+            H::with(|g| g.add_timer(ms, f, value));
+        }
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSolidSphere(r: f64, slices: c_int, stacks: c_int) {
-    gl_do(&mut |gl| shapes::solid_sphere(gl, r, slices, stacks));
+    guard("glutSolidSphere", || {
+        gl_do(&mut |gl| shapes::solid_sphere(gl, r, slices, stacks));
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWireSphere(r: f64, slices: c_int, stacks: c_int) {
-    gl_do(&mut |gl| shapes::wire_sphere(gl, r, slices, stacks));
+    guard("glutWireSphere", || {
+        gl_do(&mut |gl| shapes::wire_sphere(gl, r, slices, stacks));
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSolidCone(b: f64, h: f64, slices: c_int, stacks: c_int) {
-    gl_do(&mut |gl| shapes::solid_cone(gl, b, h, slices, stacks));
+    guard("glutSolidCone", || {
+        gl_do(&mut |gl| shapes::solid_cone(gl, b, h, slices, stacks));
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWireCone(b: f64, h: f64, slices: c_int, stacks: c_int) {
-    gl_do(&mut |gl| shapes::wire_cone(gl, b, h, slices, stacks));
+    guard("glutWireCone", || {
+        gl_do(&mut |gl| shapes::wire_cone(gl, b, h, slices, stacks));
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSolidCylinder(r: f64, h: f64, slices: c_int, stacks: c_int) {
-    gl_do(&mut |gl| shapes::solid_cylinder(gl, r, h, slices, stacks));
+    guard("glutSolidCylinder", || {
+        gl_do(&mut |gl| shapes::solid_cylinder(gl, r, h, slices, stacks));
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWireCylinder(r: f64, h: f64, slices: c_int, stacks: c_int) {
-    gl_do(&mut |gl| shapes::wire_cylinder(gl, r, h, slices, stacks));
+    guard("glutWireCylinder", || {
+        gl_do(&mut |gl| shapes::wire_cylinder(gl, r, h, slices, stacks));
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSolidTorus(i: f64, o: f64, sides: c_int, rings: c_int) {
-    gl_do(&mut |gl| shapes::solid_torus(gl, i, o, sides, rings));
+    guard("glutSolidTorus", || {
+        gl_do(&mut |gl| shapes::solid_torus(gl, i, o, sides, rings));
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWireTorus(i: f64, o: f64, sides: c_int, rings: c_int) {
-    gl_do(&mut |gl| shapes::wire_torus(gl, i, o, sides, rings));
+    guard("glutWireTorus", || {
+        gl_do(&mut |gl| shapes::wire_torus(gl, i, o, sides, rings));
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSolidCube(size: f64) {
-    gl_do(&mut |gl| shapes::solid_cube(gl, size));
+    guard("glutSolidCube", || {
+        gl_do(&mut |gl| shapes::solid_cube(gl, size));
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWireCube(size: f64) {
-    gl_do(&mut |gl| shapes::wire_cube(gl, size));
+    guard("glutWireCube", || {
+        gl_do(&mut |gl| shapes::wire_cube(gl, size));
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSolidTeapot(size: f64) {
-    gl_do(&mut |gl| shapes::solid_teapot(gl, size));
+    guard("glutSolidTeapot", || {
+        gl_do(&mut |gl| shapes::solid_teapot(gl, size));
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWireTeapot(size: f64) {
-    gl_do(&mut |gl| shapes::wire_teapot(gl, size));
+    guard("glutWireTeapot", || {
+        gl_do(&mut |gl| shapes::wire_teapot(gl, size));
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSolidTetrahedron() {
-    gl_do(&mut |gl| shapes::solid_tetrahedron(gl));
+    guard("glutSolidTetrahedron", || {
+        gl_do(&mut |gl| shapes::solid_tetrahedron(gl));
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWireTetrahedron() {
-    gl_do(&mut |gl| shapes::wire_tetrahedron(gl));
+    guard("glutWireTetrahedron", || {
+        gl_do(&mut |gl| shapes::wire_tetrahedron(gl));
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSolidOctahedron() {
-    gl_do(&mut |gl| shapes::solid_octahedron(gl));
+    guard("glutSolidOctahedron", || {
+        gl_do(&mut |gl| shapes::solid_octahedron(gl));
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWireOctahedron() {
-    gl_do(&mut |gl| shapes::wire_octahedron(gl));
+    guard("glutWireOctahedron", || {
+        gl_do(&mut |gl| shapes::wire_octahedron(gl));
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSolidDodecahedron() {
-    gl_do(&mut |gl| shapes::solid_dodecahedron(gl));
+    guard("glutSolidDodecahedron", || {
+        gl_do(&mut |gl| shapes::solid_dodecahedron(gl));
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWireDodecahedron() {
-    gl_do(&mut |gl| shapes::wire_dodecahedron(gl));
+    guard("glutWireDodecahedron", || {
+        gl_do(&mut |gl| shapes::wire_dodecahedron(gl));
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSolidIcosahedron() {
-    gl_do(&mut |gl| shapes::solid_icosahedron(gl));
+    guard("glutSolidIcosahedron", || {
+        gl_do(&mut |gl| shapes::solid_icosahedron(gl));
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWireIcosahedron() {
-    gl_do(&mut |gl| shapes::wire_icosahedron(gl));
+    guard("glutWireIcosahedron", || {
+        gl_do(&mut |gl| shapes::wire_icosahedron(gl));
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSolidRhombicDodecahedron() {
-    gl_do(&mut |gl| shapes::solid_rhombic_dodecahedron(gl));
+    guard("glutSolidRhombicDodecahedron", || {
+        gl_do(&mut |gl| shapes::solid_rhombic_dodecahedron(gl));
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWireRhombicDodecahedron() {
-    gl_do(&mut |gl| shapes::wire_rhombic_dodecahedron(gl));
+    guard("glutWireRhombicDodecahedron", || {
+        gl_do(&mut |gl| shapes::wire_rhombic_dodecahedron(gl));
+    })
 }
 
 // ------------------------------------------------------------ GLU
 
 #[unsafe(no_mangle)]
 pub extern "C" fn gluOrtho2D(l: GLdouble, r: GLdouble, b: GLdouble, t: GLdouble) {
-    gl_do(&mut |gl| super::lib::glu::ortho_2d(gl, l, r, b, t));
+    guard("gluOrtho2D", || {
+        gl_do(&mut |gl| super::lib::glu::ortho_2d(gl, l, r, b, t));
+    })
 }
 
 /// `gluBuild2DMipmaps` (8-bit data): the client image read under the unpack
@@ -522,42 +675,55 @@ pub unsafe extern "C" fn gluBuild2DMipmaps(
     ty: GLenum,
     data: *const c_void,
 ) -> GLint {
-    let mut rc = super::lib::glu::consts::GLU_INVALID_VALUE as GLint;
-    gl_do(&mut |gl| {
-        let comps = match format {
-            super::lib::consts::GL_RGBA | super::lib::consts::GL_BGRA => 4,
-            super::lib::consts::GL_RGB | super::lib::consts::GL_BGR => 3,
-            super::lib::consts::GL_LUMINANCE_ALPHA => 2,
-            _ => 1,
-        };
-        if ty != super::lib::consts::GL_UNSIGNED_BYTE {
-            // Only 8-bit data is built so far.
-            rc = super::lib::glu::consts::GLU_INVALID_ENUM as GLint;
-            return;
-        }
-        if data.is_null() || width < 1 || height < 1 {
-            return;
-        }
-        let [align, row_length, skip_rows, skip_pixels] = gl.unpack_state();
-        let (w, h) = (width as usize, height as usize);
-        let row_groups = if row_length > 0 { row_length as usize } else { w };
-        let align = align.max(1) as usize;
-        let stride = (row_groups * comps).div_ceil(align) * align;
-        let start = skip_rows.max(0) as usize * stride + skip_pixels.max(0) as usize * comps;
-        let mut packed = Vec::with_capacity(w * h * comps);
-        for row in 0..h {
-            // SAFETY: GL requires the image the unpack state describes at `data`.
-            let src = unsafe { std::slice::from_raw_parts(data.cast::<u8>().add(start + row * stride), w * comps) };
-            packed.extend_from_slice(src);
-        }
-        rc = super::lib::glu::mipmap::build_2d_mipmaps(gl, target, internal_format, width, height, format, ty, &packed);
-    });
-    rc
+    guard("gluBuild2DMipmaps", || {
+        let mut rc = super::lib::glu::consts::GLU_INVALID_VALUE as GLint;
+        gl_do(&mut |gl| {
+            let comps = match format {
+                super::lib::consts::GL_RGBA | super::lib::consts::GL_BGRA => 4,
+                super::lib::consts::GL_RGB | super::lib::consts::GL_BGR => 3,
+                super::lib::consts::GL_LUMINANCE_ALPHA => 2,
+                _ => 1,
+            };
+            if ty != super::lib::consts::GL_UNSIGNED_BYTE {
+                // Only 8-bit data is built so far.
+                rc = super::lib::glu::consts::GLU_INVALID_ENUM as GLint;
+                return;
+            }
+            if data.is_null() || width < 1 || height < 1 {
+                return;
+            }
+            let [align, row_length, skip_rows, skip_pixels] = gl.unpack_state();
+            let (w, h) = (width as usize, height as usize);
+            let row_groups = if row_length > 0 { row_length as usize } else { w };
+            let align = align.max(1) as usize;
+            let stride = (row_groups * comps).div_ceil(align) * align;
+            let start = skip_rows.max(0) as usize * stride + skip_pixels.max(0) as usize * comps;
+            let mut packed = Vec::with_capacity(w * h * comps);
+            for row in 0..h {
+                // SAFETY: GL requires the image the unpack state describes at `data`.
+                let src = unsafe { std::slice::from_raw_parts(data.cast::<u8>().add(start + row * stride), w * comps) };
+                packed.extend_from_slice(src);
+            }
+            rc = super::lib::glu::mipmap::build_2d_mipmaps(
+                gl,
+                target,
+                internal_format,
+                width,
+                height,
+                format,
+                ty,
+                &packed,
+            );
+        });
+        rc
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn gluPerspective(fovy: GLdouble, aspect: GLdouble, n: GLdouble, f: GLdouble) {
-    gl_do(&mut |gl| super::lib::glu::perspective(gl, fovy, aspect, n, f));
+    guard("gluPerspective", || {
+        gl_do(&mut |gl| super::lib::glu::perspective(gl, fovy, aspect, n, f));
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -572,18 +738,22 @@ pub extern "C" fn gluLookAt(
     uy: GLdouble,
     uz: GLdouble,
 ) {
-    gl_do(&mut |gl| super::lib::glu::look_at(gl, ex, ey, ez, cx, cy, cz, ux, uy, uz));
+    guard("gluLookAt", || {
+        gl_do(&mut |gl| super::lib::glu::look_at(gl, ex, ey, ez, cx, cy, cz, ux, uy, uz));
+    })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn gluPickMatrix(x: GLdouble, y: GLdouble, dx: GLdouble, dy: GLdouble, viewport: *mut GLint) {
-    if viewport.is_null() {
-        return;
-    }
-    // SAFETY: GLU takes a 4-int viewport.
-    let vp = unsafe { std::slice::from_raw_parts(viewport, 4) };
-    let vp = [vp[0], vp[1], vp[2], vp[3]];
-    gl_do(&mut |gl| super::lib::glu::pick_matrix(gl, x, y, dx, dy, vp));
+    guard("gluPickMatrix", || {
+        if viewport.is_null() {
+            return;
+        }
+        // SAFETY: GLU takes a 4-int viewport.
+        let vp = unsafe { std::slice::from_raw_parts(viewport, 4) };
+        let vp = [vp[0], vp[1], vp[2], vp[3]];
+        gl_do(&mut |gl| super::lib::glu::pick_matrix(gl, x, y, dx, dy, vp));
+    })
 }
 
 unsafe fn read16(p: *const GLdouble) -> Option<[GLdouble; 16]> {
@@ -616,20 +786,22 @@ pub unsafe extern "C" fn gluProject(
     wy: *mut GLdouble,
     wz: *mut GLdouble,
 ) -> GLint {
-    // SAFETY: pointers as GLU documents them.
-    let (Some(m), Some(p), Some(v)) =
-        (unsafe { read16(model) }, unsafe { read16(proj) }, unsafe { read_viewport(viewport) })
-    else {
-        return 0;
-    };
-    match super::lib::glu::project([ox, oy, oz], &m, &p, v) {
-        Some(w) if !wx.is_null() && !wy.is_null() && !wz.is_null() => {
-            // SAFETY: non-null outputs.
-            unsafe { (*wx, *wy, *wz) = (w[0], w[1], w[2]) };
-            1
+    guard("gluProject", || {
+        // SAFETY: pointers as GLU documents them.
+        let (Some(m), Some(p), Some(v)) =
+            (unsafe { read16(model) }, unsafe { read16(proj) }, unsafe { read_viewport(viewport) })
+        else {
+            return 0;
+        };
+        match super::lib::glu::project([ox, oy, oz], &m, &p, v) {
+            Some(w) if !wx.is_null() && !wy.is_null() && !wz.is_null() => {
+                // SAFETY: non-null outputs.
+                unsafe { (*wx, *wy, *wz) = (w[0], w[1], w[2]) };
+                1
+            }
+            _ => 0,
         }
-        _ => 0,
-    }
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -644,20 +816,22 @@ pub unsafe extern "C" fn gluUnProject(
     oy: *mut GLdouble,
     oz: *mut GLdouble,
 ) -> GLint {
-    // SAFETY: pointers as GLU documents them.
-    let (Some(m), Some(p), Some(v)) =
-        (unsafe { read16(model) }, unsafe { read16(proj) }, unsafe { read_viewport(viewport) })
-    else {
-        return 0;
-    };
-    match super::lib::glu::un_project([wx, wy, wz], &m, &p, v) {
-        Some(o) if !ox.is_null() && !oy.is_null() && !oz.is_null() => {
-            // SAFETY: non-null outputs.
-            unsafe { (*ox, *oy, *oz) = (o[0], o[1], o[2]) };
-            1
+    guard("gluUnProject", || {
+        // SAFETY: pointers as GLU documents them.
+        let (Some(m), Some(p), Some(v)) =
+            (unsafe { read16(model) }, unsafe { read16(proj) }, unsafe { read_viewport(viewport) })
+        else {
+            return 0;
+        };
+        match super::lib::glu::un_project([wx, wy, wz], &m, &p, v) {
+            Some(o) if !ox.is_null() && !oy.is_null() && !oz.is_null() => {
+                // SAFETY: non-null outputs.
+                unsafe { (*ox, *oy, *oz) = (o[0], o[1], o[2]) };
+                1
+            }
+            _ => 0,
         }
-        _ => 0,
-    }
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -676,37 +850,41 @@ pub unsafe extern "C" fn gluUnProject4(
     oz: *mut GLdouble,
     ow: *mut GLdouble,
 ) -> GLint {
-    // SAFETY: pointers as GLU documents them.
-    let (Some(m), Some(p), Some(v)) =
-        (unsafe { read16(model) }, unsafe { read16(proj) }, unsafe { read_viewport(viewport) })
-    else {
-        return 0;
-    };
-    match super::lib::glu::un_project4([wx, wy, wz, clip_w], &m, &p, v, near, far) {
-        Some(o) if ![ox, oy, oz, ow].iter().any(|p| p.is_null()) => {
-            // SAFETY: non-null outputs.
-            unsafe { (*ox, *oy, *oz, *ow) = (o[0], o[1], o[2], o[3]) };
-            1
+    guard("gluUnProject4", || {
+        // SAFETY: pointers as GLU documents them.
+        let (Some(m), Some(p), Some(v)) =
+            (unsafe { read16(model) }, unsafe { read16(proj) }, unsafe { read_viewport(viewport) })
+        else {
+            return 0;
+        };
+        match super::lib::glu::un_project4([wx, wy, wz, clip_w], &m, &p, v, near, far) {
+            Some(o) if ![ox, oy, oz, ow].iter().any(|p| p.is_null()) => {
+                // SAFETY: non-null outputs.
+                unsafe { (*ox, *oy, *oz, *ow) = (o[0], o[1], o[2], o[3]) };
+                1
+            }
+            _ => 0,
         }
-        _ => 0,
-    }
+    })
 }
 
 /// `gluCheckExtension`: `name` is a whole word of `list`.
 #[unsafe(no_mangle)]
 pub extern "C" fn gluCheckExtension(name: *const GLubyte, list: *const GLubyte) -> GLboolean {
-    let (name, list) = (c_str(name.cast()), c_str(list.cast()));
-    super::lib::glu::extension_listed(&name, &list) as GLboolean
+    guard("gluCheckExtension", || {
+        let (name, list) = (c_str(name.cast()), c_str(list.cast()));
+        super::lib::glu::extension_listed(&name, &list) as GLboolean
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn gluErrorString(code: GLenum) -> *const GLubyte {
-    super::lib::glu::error_string(code).map_or(std::ptr::null(), |s| s.as_ptr())
+    guard("gluErrorString", || super::lib::glu::error_string(code).map_or(std::ptr::null(), |s| s.as_ptr()))
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn gluGetString(name: GLenum) -> *const GLubyte {
-    super::lib::glu::get_string(name).map_or(std::ptr::null(), |s| s.as_ptr())
+    guard("gluGetString", || super::lib::glu::get_string(name).map_or(std::ptr::null(), |s| s.as_ptr()))
 }
 
 /// `GLUquadric`, opaque to C (no `repr(C)`: cbindgen declares it incomplete).
@@ -743,61 +921,73 @@ unsafe fn quadric<'a>(q: *mut GLUquadric) -> Option<&'a mut QuadricObject> {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn gluNewQuadric() -> *mut GLUquadric {
-    Box::into_raw(Box::new(QuadricObject { q: Quadric::default(), error: None })).cast()
+    guard("gluNewQuadric", || Box::into_raw(Box::new(QuadricObject { q: Quadric::default(), error: None })).cast())
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn gluDeleteQuadric(q: *mut GLUquadric) {
-    if !q.is_null() {
-        // SAFETY: from gluNewQuadric, deleted once.
-        drop(unsafe { Box::from_raw(q.cast::<QuadricObject>()) });
-    }
+    guard("gluDeleteQuadric", || {
+        if !q.is_null() {
+            // SAFETY: from gluNewQuadric, deleted once.
+            drop(unsafe { Box::from_raw(q.cast::<QuadricObject>()) });
+        }
+    })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn gluQuadricCallback(q: *mut GLUquadric, which: GLenum, f: Option<unsafe extern "C" fn()>) {
-    let Some(q) = (unsafe { quadric(q) }) else { return };
-    if which == GLU_ERROR { q.error = f } else { q.report(GLU_INVALID_ENUM) }
+    guard("gluQuadricCallback", || {
+        let Some(q) = (unsafe { quadric(q) }) else { return };
+        if which == GLU_ERROR { q.error = f } else { q.report(GLU_INVALID_ENUM) }
+    })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn gluQuadricNormals(q: *mut GLUquadric, normals: GLenum) {
-    let Some(q) = (unsafe { quadric(q) }) else { return };
-    q.q.normals = match normals {
-        GLU_SMOOTH => Normals::Smooth,
-        GLU_FLAT => Normals::Flat,
-        GLU_NONE => Normals::None,
-        _ => return q.report(GLU_INVALID_ENUM),
-    };
+    guard("gluQuadricNormals", || {
+        let Some(q) = (unsafe { quadric(q) }) else { return };
+        q.q.normals = match normals {
+            GLU_SMOOTH => Normals::Smooth,
+            GLU_FLAT => Normals::Flat,
+            GLU_NONE => Normals::None,
+            _ => return q.report(GLU_INVALID_ENUM),
+        };
+    })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn gluQuadricTexture(q: *mut GLUquadric, texture: GLboolean) {
-    if let Some(q) = unsafe { quadric(q) } {
-        q.q.texture = texture != 0;
-    }
+    guard("gluQuadricTexture", || {
+        if let Some(q) = unsafe { quadric(q) } {
+            q.q.texture = texture != 0;
+        }
+    })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn gluQuadricOrientation(q: *mut GLUquadric, orientation: GLenum) {
-    let Some(q) = (unsafe { quadric(q) }) else { return };
-    q.q.inside = match orientation {
-        GLU_OUTSIDE => false,
-        GLU_INSIDE => true,
-        _ => return q.report(GLU_INVALID_ENUM),
-    };
+    guard("gluQuadricOrientation", || {
+        let Some(q) = (unsafe { quadric(q) }) else { return };
+        q.q.inside = match orientation {
+            GLU_OUTSIDE => false,
+            GLU_INSIDE => true,
+            _ => return q.report(GLU_INVALID_ENUM),
+        };
+    })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn gluQuadricDrawStyle(q: *mut GLUquadric, style: GLenum) {
-    let Some(q) = (unsafe { quadric(q) }) else { return };
-    q.q.style = match style {
-        GLU_FILL => DrawStyle::Fill,
-        GLU_LINE => DrawStyle::Line,
-        GLU_SILHOUETTE => DrawStyle::Silhouette,
-        GLU_POINT => DrawStyle::Point,
-        _ => return q.report(GLU_INVALID_ENUM),
-    };
+    guard("gluQuadricDrawStyle", || {
+        let Some(q) = (unsafe { quadric(q) }) else { return };
+        q.q.style = match style {
+            GLU_FILL => DrawStyle::Fill,
+            GLU_LINE => DrawStyle::Line,
+            GLU_SILHOUETTE => DrawStyle::Silhouette,
+            GLU_POINT => DrawStyle::Point,
+            _ => return q.report(GLU_INVALID_ENUM),
+        };
+    })
 }
 
 fn quadric_draw(
@@ -823,12 +1013,16 @@ pub extern "C" fn gluCylinder(
     slices: GLint,
     stacks: GLint,
 ) {
-    quadric_draw(q, &mut |s, gl| s.cylinder(gl, base, top, height, slices, stacks));
+    guard("gluCylinder", || {
+        quadric_draw(q, &mut |s, gl| s.cylinder(gl, base, top, height, slices, stacks));
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn gluDisk(q: *mut GLUquadric, inner: GLdouble, outer: GLdouble, slices: GLint, loops: GLint) {
-    quadric_draw(q, &mut |s, gl| s.disk(gl, inner, outer, slices, loops));
+    guard("gluDisk", || {
+        quadric_draw(q, &mut |s, gl| s.disk(gl, inner, outer, slices, loops));
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -841,10 +1035,14 @@ pub extern "C" fn gluPartialDisk(
     start: GLdouble,
     sweep: GLdouble,
 ) {
-    quadric_draw(q, &mut |s, gl| s.partial_disk(gl, inner, outer, slices, loops, start, sweep));
+    guard("gluPartialDisk", || {
+        quadric_draw(q, &mut |s, gl| s.partial_disk(gl, inner, outer, slices, loops, start, sweep));
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn gluSphere(q: *mut GLUquadric, radius: GLdouble, slices: GLint, stacks: GLint) {
-    quadric_draw(q, &mut |s, gl| s.sphere(gl, radius, slices, stacks));
+    guard("gluSphere", || {
+        quadric_draw(q, &mut |s, gl| s.sphere(gl, radius, slices, stacks));
+    })
 }

@@ -4,8 +4,8 @@
 use crate::glx::config::{self, Config, names::*};
 use crate::glx::xlib::{self, Display, XVisualInfo};
 use crate::glx::{self, GlxContext};
+use crate::guard::{guard, guard_or};
 use std::ffi::{c_char, c_int, c_uint, c_ulong};
-use std::panic::{AssertUnwindSafe, catch_unwind};
 
 // The C types of GL/glx.h. `Display`, `XVisualInfo`, `Bool`, `Window` and
 // `Pixmap` are Xlib's (the generated header includes X11/Xlib.h for them).
@@ -49,11 +49,6 @@ fn context(c: GLXContext) -> *mut GlxContext {
 
 const EXTENSIONS: &str = "GLX_ARB_get_proc_address \0";
 
-/// Run `f`, or return `default` if it panics (no unwinding into C).
-fn guarded<R>(default: R, f: impl FnOnce() -> R) -> R {
-    catch_unwind(AssertUnwindSafe(f)).unwrap_or(default)
-}
-
 /// A configuration from a `GLXFBConfig` the application holds.
 fn config_from(c: GLXFBConfig) -> Option<&'static Config> {
     let p = c.cast_const().cast::<Config>();
@@ -91,7 +86,7 @@ unsafe fn config_array(chosen: &[&'static Config], n: *mut c_int) -> *mut GLXFBC
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glXQueryExtension(dpy: *mut Display, error_base: *mut c_int, event_base: *mut c_int) -> Bool {
-    guarded(0, || unsafe {
+    guard_or("glXQueryExtension", 0, || unsafe {
         put(error_base, 0);
         put(event_base, 0);
         (!dpy.is_null() && xlib::xlib().is_some()) as Bool
@@ -100,7 +95,7 @@ pub unsafe extern "C" fn glXQueryExtension(dpy: *mut Display, error_base: *mut c
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glXQueryVersion(dpy: *mut Display, major: *mut c_int, minor: *mut c_int) -> Bool {
-    guarded(0, || unsafe {
+    guard_or("glXQueryVersion", 0, || unsafe {
         put(major, 1);
         put(minor, 4);
         (!dpy.is_null()) as Bool
@@ -119,22 +114,22 @@ fn client_string(name: c_int) -> *const c_char {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glXQueryExtensionsString(_dpy: *mut Display, _screen: c_int) -> *const c_char {
-    EXTENSIONS.as_ptr().cast()
+    guard("glXQueryExtensionsString", || EXTENSIONS.as_ptr().cast())
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glXGetClientString(_dpy: *mut Display, name: c_int) -> *const c_char {
-    client_string(name)
+    guard("glXGetClientString", || client_string(name))
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glXQueryServerString(_dpy: *mut Display, _screen: c_int, name: c_int) -> *const c_char {
-    client_string(name)
+    guard("glXQueryServerString", || client_string(name))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glXChooseVisual(dpy: *mut Display, screen: c_int, attribs: *mut c_int) -> *mut XVisualInfo {
-    guarded(std::ptr::null_mut(), || unsafe {
+    guard_or("glXChooseVisual", std::ptr::null_mut(), || unsafe {
         let Some(all) = glx::configs(dpy, screen) else { return std::ptr::null_mut() };
         let request = config::visual_request(&config::read_attributes(attribs, true));
         match all.iter().find(|c| config::satisfies(c, &request, false) == Ok(true)) {
@@ -154,7 +149,7 @@ pub unsafe extern "C" fn glXGetConfig(
     attrib: c_int,
     value: *mut c_int,
 ) -> c_int {
-    guarded(GLX_BAD_VISUAL, || unsafe {
+    guard_or("glXGetConfig", GLX_BAD_VISUAL, || unsafe {
         if vis.is_null() {
             return GLX_BAD_VISUAL;
         }
@@ -178,7 +173,7 @@ pub unsafe extern "C" fn glXGetConfig(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glXGetFBConfigs(dpy: *mut Display, screen: c_int, n: *mut c_int) -> *mut GLXFBConfig {
-    guarded(std::ptr::null_mut(), || unsafe {
+    guard_or("glXGetFBConfigs", std::ptr::null_mut(), || unsafe {
         let all: Vec<&'static Config> = glx::configs(dpy, screen).map(|c| c.iter().collect()).unwrap_or_default();
         config_array(&all, n)
     })
@@ -191,7 +186,7 @@ pub unsafe extern "C" fn glXChooseFBConfig(
     attribs: *const c_int,
     n: *mut c_int,
 ) -> *mut GLXFBConfig {
-    guarded(std::ptr::null_mut(), || unsafe {
+    guard_or("glXChooseFBConfig", std::ptr::null_mut(), || unsafe {
         let Some(all) = glx::configs(dpy, screen) else {
             put(n, 0);
             return std::ptr::null_mut();
@@ -229,7 +224,7 @@ pub unsafe extern "C" fn glXGetFBConfigAttrib(
     attribute: c_int,
     value: *mut c_int,
 ) -> c_int {
-    guarded(GLX_BAD_ATTRIBUTE, || unsafe {
+    guard_or("glXGetFBConfigAttrib", GLX_BAD_ATTRIBUTE, || unsafe {
         let Some(c) = config_from(config) else { return GLX_BAD_VALUE };
         match c.attribute(attribute) {
             Some(v) => {
@@ -243,7 +238,7 @@ pub unsafe extern "C" fn glXGetFBConfigAttrib(
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glXGetVisualFromFBConfig(_dpy: *mut Display, config: GLXFBConfig) -> *mut XVisualInfo {
-    guarded(std::ptr::null_mut(), || match config_from(config) {
+    guard_or("glXGetVisualFromFBConfig", std::ptr::null_mut(), || match config_from(config) {
         Some(c) => xlib::malloc_visual_info(&c.visual),
         None => std::ptr::null_mut(),
     })
@@ -256,7 +251,7 @@ pub unsafe extern "C" fn glXCreateContext(
     _share: GLXContext,
     _direct: Bool,
 ) -> GLXContext {
-    guarded(std::ptr::null_mut(), || unsafe {
+    guard_or("glXCreateContext", std::ptr::null_mut(), || unsafe {
         if vis.is_null() {
             return std::ptr::null_mut();
         }
@@ -275,7 +270,7 @@ pub extern "C" fn glXCreateNewContext(
     _share: GLXContext,
     _direct: Bool,
 ) -> GLXContext {
-    guarded(std::ptr::null_mut(), || match config_from(config) {
+    guard_or("glXCreateNewContext", std::ptr::null_mut(), || match config_from(config) {
         Some(c) if render_type == GLX_RGBA_TYPE => Box::into_raw(GlxContext::new(*c)).cast(),
         _ => std::ptr::null_mut(),
     })
@@ -283,7 +278,7 @@ pub extern "C" fn glXCreateNewContext(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glXDestroyContext(_dpy: *mut Display, ctx: GLXContext) {
-    guarded((), || {
+    guard_or("glXDestroyContext", (), || {
         if ctx.is_null() {
             return;
         }
@@ -301,61 +296,71 @@ pub unsafe extern "C" fn glXMakeContextCurrent(
     read: GLXDrawable,
     ctx: GLXContext,
 ) -> Bool {
-    guarded(0, || unsafe { glx::make_current(dpy, draw, read, context(ctx)) as Bool })
+    guard_or("glXMakeContextCurrent", 0, || unsafe { glx::make_current(dpy, draw, read, context(ctx)) as Bool })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glXMakeCurrent(dpy: *mut Display, drawable: GLXDrawable, ctx: GLXContext) -> Bool {
-    unsafe { glXMakeContextCurrent(dpy, drawable, drawable, ctx) }
+    guard("glXMakeCurrent", || unsafe { glXMakeContextCurrent(dpy, drawable, drawable, ctx) })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glXSwapBuffers(_dpy: *mut Display, drawable: GLXDrawable) {
-    guarded((), || glx::swap_buffers(drawable));
+    guard_or("glXSwapBuffers", (), || glx::swap_buffers(drawable));
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glXGetCurrentContext() -> GLXContext {
-    glx::current().cast()
+    guard("glXGetCurrentContext", || glx::current().cast())
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glXGetCurrentDrawable() -> GLXDrawable {
-    let c = glx::current();
-    // SAFETY: a current context is live.
-    if c.is_null() { 0 } else { unsafe { (*c).drawable } }
+    guard("glXGetCurrentDrawable", || {
+        let c = glx::current();
+        // SAFETY: a current context is live.
+        if c.is_null() { 0 } else { unsafe { (*c).drawable } }
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glXGetCurrentReadDrawable() -> GLXDrawable {
-    let c = glx::current();
-    // SAFETY: a current context is live.
-    if c.is_null() { 0 } else { unsafe { (*c).read_drawable } }
+    guard("glXGetCurrentReadDrawable", || {
+        let c = glx::current();
+        // SAFETY: a current context is live.
+        if c.is_null() { 0 } else { unsafe { (*c).read_drawable } }
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glXGetCurrentDisplay() -> *mut Display {
-    glx::current_display()
+    guard("glXGetCurrentDisplay", glx::current_display)
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glXIsDirect(_dpy: *mut Display, ctx: GLXContext) -> Bool {
-    (!ctx.is_null()) as Bool
+    guard("glXIsDirect", || (!ctx.is_null()) as Bool)
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glXWaitGL() {
-    super::gl::glFinish();
+    guard("glXWaitGL", || {
+        super::gl::glFinish();
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glXWaitX() {
-    // Presenting goes through the same connection, in order: nothing to wait for.
+    guard("glXWaitX", || {
+        // Presenting goes through the same connection, in order: nothing to wait for.
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glXCreateGLXPixmap(_dpy: *mut Display, _vis: *mut XVisualInfo, pixmap: Pixmap) -> GLXPixmap {
-    pixmap // gerel draws into the X pixmap itself
+    guard("glXCreateGLXPixmap", || {
+        pixmap // gerel draws into the X pixmap itself
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -368,7 +373,7 @@ pub extern "C" fn glXCreatePixmap(
     pixmap: Pixmap,
     _attribs: *const c_int,
 ) -> GLXPixmap {
-    pixmap
+    guard("glXCreatePixmap", || pixmap)
 }
 
 #[unsafe(no_mangle)]
@@ -381,7 +386,7 @@ pub extern "C" fn glXCreateWindow(
     window: Window,
     _attribs: *const c_int,
 ) -> GLXWindow {
-    window
+    guard("glXCreateWindow", || window)
 }
 
 #[unsafe(no_mangle)]
@@ -389,7 +394,7 @@ pub extern "C" fn glXDestroyWindow(_dpy: *mut Display, _window: GLXWindow) {}
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glXQueryDrawable(dpy: *mut Display, draw: GLXDrawable, attribute: c_int, value: *mut c_uint) {
-    guarded((), || unsafe {
+    guard_or("glXQueryDrawable", (), || unsafe {
         let Some(x) = xlib::xlib() else { return };
         match attribute {
             GLX_WIDTH | GLX_HEIGHT => {
@@ -416,7 +421,7 @@ pub unsafe extern "C" fn glXQueryContext(
     attribute: c_int,
     value: *mut c_int,
 ) -> c_int {
-    guarded(GLX_BAD_ATTRIBUTE, || unsafe {
+    guard_or("glXQueryContext", GLX_BAD_ATTRIBUTE, || unsafe {
         if ctx.is_null() {
             return 5; // GLX_BAD_CONTEXT
         }
@@ -435,17 +440,17 @@ pub unsafe extern "C" fn glXQueryContext(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glXGetProcAddress(name: *const u8) -> __GLXextFuncPtr {
     // SAFETY: GLX requires a C string.
-    guarded(None, || unsafe { crate::proc_address::lookup(name.cast()) })
+    guard_or("glXGetProcAddress", None, || unsafe { crate::proc_address::lookup(name.cast()) })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glXGetProcAddressARB(name: *const u8) -> __GLXextFuncPtr {
-    unsafe { glXGetProcAddress(name) }
+    guard("glXGetProcAddressARB", || unsafe { glXGetProcAddress(name) })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glXCopyContext(_dpy: *mut Display, src: GLXContext, dst: GLXContext, mask: c_ulong) {
-    guarded((), || {
+    guard_or("glXCopyContext", (), || {
         // GLX: copying into the current context, or a context onto itself, is an error.
         if src.is_null() || dst.is_null() || src == dst || context(dst) == glx::current() {
             return;
@@ -458,11 +463,15 @@ pub unsafe extern "C" fn glXCopyContext(_dpy: *mut Display, src: GLXContext, dst
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glXSelectEvent(_dpy: *mut Display, drawable: GLXDrawable, mask: c_ulong) {
-    glx::select_events(drawable, mask);
+    guard("glXSelectEvent", || {
+        glx::select_events(drawable, mask);
+    })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glXGetSelectedEvent(_dpy: *mut Display, drawable: GLXDrawable, mask: *mut c_ulong) {
-    // SAFETY: the caller's out-parameter.
-    unsafe { put(mask, glx::selected_events(drawable)) };
+    guard("glXGetSelectedEvent", || {
+        // SAFETY: the caller's out-parameter.
+        unsafe { put(mask, glx::selected_events(drawable)) };
+    })
 }

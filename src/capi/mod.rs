@@ -2,8 +2,9 @@
 //! contexts, OSMesa) names and signatures. This layer converts raw pointers to
 //! slices and `GLenum`s to typed enums (unknown values become
 //! `GL_INVALID_ENUM`) and forwards to the current [`Context`]; no GL logic
-//! lives here. No panic crosses the boundary: each entry point runs under
-//! `catch_unwind`, and a call with no current context does nothing.
+//! lives here. No panic crosses the boundary: each GL entry point runs
+//! under [`with_current`], the GLU, GLUT, GLX and OSMesa ones under
+//! [`crate::guard`], and a GL call with no current context does nothing.
 
 pub mod buffers;
 pub mod fbo;
@@ -55,8 +56,10 @@ pub(crate) fn with_current<R>(default: R, f: impl FnOnce(&mut Context) -> R) -> 
     let ctx = unsafe { &mut *ptr };
     match catch_unwind(AssertUnwindSafe(|| f(ctx))) {
         Ok(r) => r,
-        Err(_) => {
-            // A bug in gerel: report it as GL reports running out of resources.
+        Err(payload) => {
+            // A bug in gerel: said on stderr, and left for `glGetError` as GL
+            // reports running out of resources.
+            crate::guard::report("a GL command", payload.as_ref());
             // SAFETY: as above; the panicking borrow has ended.
             unsafe { (*ptr).record_error(GlError::OutOfMemory) };
             default

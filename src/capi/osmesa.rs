@@ -5,6 +5,7 @@
 use super::{current_ptr, set_current};
 use crate::Context;
 use crate::consts::*;
+use crate::guard::guard;
 use std::cell::Cell;
 use std::ffi::{c_char, c_uint, c_void};
 
@@ -230,14 +231,16 @@ pub extern "C" fn OSMesaCreateContextExt(
     accum_bits: GLint,
     sharelist: OSMesaContext,
 ) -> OSMesaContext {
-    // Contexts share nothing (no display lists or textures yet).
-    let _ = sharelist;
-    create(format, depth_bits, stencil_bits, accum_bits)
+    guard("OSMesaCreateContextExt", || {
+        // Contexts share nothing (no display lists or textures yet).
+        let _ = sharelist;
+        create(format, depth_bits, stencil_bits, accum_bits)
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn OSMesaCreateContext(format: GLenum, sharelist: OSMesaContext) -> OSMesaContext {
-    OSMesaCreateContextExt(format, 24, 8, 0, sharelist)
+    guard("OSMesaCreateContext", || OSMesaCreateContextExt(format, 24, 8, 0, sharelist))
 }
 
 /// `OSMesaCreateContextAttribs`: Mesa's attribute list and checks. A context
@@ -245,61 +248,65 @@ pub extern "C" fn OSMesaCreateContext(format: GLenum, sharelist: OSMesaContext) 
 /// would make one).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn OSMesaCreateContextAttribs(attribs: *const GLint, sharelist: OSMesaContext) -> OSMesaContext {
-    let _ = sharelist;
-    let (mut format, mut depth, mut stencil, mut accum, mut version) = (GL_RGBA, 0, 0, 0, (1, 0));
-    if attribs.is_null() {
-        return std::ptr::null_mut();
-    }
-    let mut i = 0;
-    loop {
-        // SAFETY: a zero-terminated list of (name, value) pairs, as documented.
-        let name = unsafe { *attribs.add(i) };
-        if name == 0 {
-            break;
+    guard("OSMesaCreateContextAttribs", || {
+        let _ = sharelist;
+        let (mut format, mut depth, mut stencil, mut accum, mut version) = (GL_RGBA, 0, 0, 0, (1, 0));
+        if attribs.is_null() {
+            return std::ptr::null_mut();
         }
-        // SAFETY: see above: a name other than 0 is followed by its value.
-        let value = unsafe { *attribs.add(i + 1) };
-        match name {
-            OSMESA_FORMAT if known_format(value as u32) => format = value as u32,
-            OSMESA_DEPTH_BITS if value >= 0 => depth = value,
-            OSMESA_STENCIL_BITS if value >= 0 => stencil = value,
-            OSMESA_ACCUM_BITS if value >= 0 => accum = value,
-            OSMESA_PROFILE if value == OSMESA_COMPAT_PROFILE => {}
-            OSMESA_PROFILE if value == OSMESA_CORE_PROFILE => return std::ptr::null_mut(),
-            OSMESA_CONTEXT_MAJOR_VERSION if value >= 1 => version.0 = value,
-            OSMESA_CONTEXT_MINOR_VERSION if value >= 0 => version.1 = value,
-            OSMESA_FORMAT
-            | OSMESA_DEPTH_BITS
-            | OSMESA_STENCIL_BITS
-            | OSMESA_ACCUM_BITS
-            | OSMESA_PROFILE
-            | OSMESA_CONTEXT_MAJOR_VERSION
-            | OSMESA_CONTEXT_MINOR_VERSION => return std::ptr::null_mut(),
-            _ => {
-                eprintln!("Bad attribute in OSMesaCreateContextAttribs()");
-                return std::ptr::null_mut();
+        let mut i = 0;
+        loop {
+            // SAFETY: a zero-terminated list of (name, value) pairs, as documented.
+            let name = unsafe { *attribs.add(i) };
+            if name == 0 {
+                break;
             }
+            // SAFETY: see above: a name other than 0 is followed by its value.
+            let value = unsafe { *attribs.add(i + 1) };
+            match name {
+                OSMESA_FORMAT if known_format(value as u32) => format = value as u32,
+                OSMESA_DEPTH_BITS if value >= 0 => depth = value,
+                OSMESA_STENCIL_BITS if value >= 0 => stencil = value,
+                OSMESA_ACCUM_BITS if value >= 0 => accum = value,
+                OSMESA_PROFILE if value == OSMESA_COMPAT_PROFILE => {}
+                OSMESA_PROFILE if value == OSMESA_CORE_PROFILE => return std::ptr::null_mut(),
+                OSMESA_CONTEXT_MAJOR_VERSION if value >= 1 => version.0 = value,
+                OSMESA_CONTEXT_MINOR_VERSION if value >= 0 => version.1 = value,
+                OSMESA_FORMAT
+                | OSMESA_DEPTH_BITS
+                | OSMESA_STENCIL_BITS
+                | OSMESA_ACCUM_BITS
+                | OSMESA_PROFILE
+                | OSMESA_CONTEXT_MAJOR_VERSION
+                | OSMESA_CONTEXT_MINOR_VERSION => return std::ptr::null_mut(),
+                _ => {
+                    eprintln!("Bad attribute in OSMesaCreateContextAttribs()");
+                    return std::ptr::null_mut();
+                }
+            }
+            i += 2;
         }
-        i += 2;
-    }
-    if version > (1, 3) {
-        return std::ptr::null_mut();
-    }
-    create(format, depth, stencil, accum)
+        if version > (1, 3) {
+            return std::ptr::null_mut();
+        }
+        create(format, depth, stencil, accum)
+    })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
-    if ctx.is_null() {
-        return;
-    }
-    let p = ctx.cast::<OsMesaContext>();
-    if CURRENT_OSMESA.with(|c| c.get()) == p {
-        CURRENT_OSMESA.with(|c| c.set(std::ptr::null_mut()));
-        set_current(std::ptr::null_mut());
-    }
-    // SAFETY: `ctx` came from OSMesaCreateContext* and is destroyed once.
-    drop(unsafe { Box::from_raw(p) });
+    guard("OSMesaDestroyContext", || {
+        if ctx.is_null() {
+            return;
+        }
+        let p = ctx.cast::<OsMesaContext>();
+        if CURRENT_OSMESA.with(|c| c.get()) == p {
+            CURRENT_OSMESA.with(|c| c.set(std::ptr::null_mut()));
+            set_current(std::ptr::null_mut());
+        }
+        // SAFETY: `ctx` came from OSMesaCreateContext* and is destroyed once.
+        drop(unsafe { Box::from_raw(p) });
+    })
 }
 
 /// `OSMesaMakeCurrent`: render into `buffer` (`GL_UNSIGNED_BYTE` pixels of the
@@ -315,49 +322,53 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
     width: GLsizei,
     height: GLsizei,
 ) -> GLboolean {
-    if ctx.is_null() && buffer.is_null() {
-        CURRENT_OSMESA.with(|c| c.set(std::ptr::null_mut()));
-        set_current(std::ptr::null_mut());
-        return 1;
-    }
-    if ctx.is_null() || buffer.is_null() || width < 1 || height < 1 {
-        return 0;
-    }
-    let p = ctx.cast::<OsMesaContext>();
-    // SAFETY: `ctx` came from OSMesaCreateContext*.
-    let c = unsafe { &mut *p };
-    if ty != GL_UNSIGNED_BYTE || bytes_per_pixel(c.format).is_none() || width > 16384 || height > 16384 {
-        eprintln!("OSMesaMakeCurrent(unsupported format/type)");
-        return 0;
-    }
-    let (w, h) = (width as usize, height as usize);
-    if !c.ever_current {
-        // As Mesa: the first binding sets the viewport and scissor to the buffer.
-        c.ctx = Context::new(w, h);
-        let ds = c.depth_stencil;
-        c.ctx.set_visual(
-            matches!(ds, DepthStencil::Z24S8 | DepthStencil::Z24X8),
-            matches!(ds, DepthStencil::Z24S8 | DepthStencil::S8),
-        );
-        c.ctx.set_accum(c.accum);
-        c.ever_current = true;
-    } else if c.ctx.window_framebuffer().width() != w || c.ctx.window_framebuffer().height() != h {
-        // A new size is a new buffer, as in Mesa (contents lost).
-        c.ctx.resize(w, h);
-        c.refresh_depth_copy();
-    }
-    c.buffer = buffer.cast();
-    c.width = w;
-    c.height = h;
-    CURRENT_OSMESA.with(|cur| cur.set(p));
-    set_current(&mut c.ctx);
-    1
+    guard("OSMesaMakeCurrent", || {
+        if ctx.is_null() && buffer.is_null() {
+            CURRENT_OSMESA.with(|c| c.set(std::ptr::null_mut()));
+            set_current(std::ptr::null_mut());
+            return 1;
+        }
+        if ctx.is_null() || buffer.is_null() || width < 1 || height < 1 {
+            return 0;
+        }
+        let p = ctx.cast::<OsMesaContext>();
+        // SAFETY: `ctx` came from OSMesaCreateContext*.
+        let c = unsafe { &mut *p };
+        if ty != GL_UNSIGNED_BYTE || bytes_per_pixel(c.format).is_none() || width > 16384 || height > 16384 {
+            eprintln!("OSMesaMakeCurrent(unsupported format/type)");
+            return 0;
+        }
+        let (w, h) = (width as usize, height as usize);
+        if !c.ever_current {
+            // As Mesa: the first binding sets the viewport and scissor to the buffer.
+            c.ctx = Context::new(w, h);
+            let ds = c.depth_stencil;
+            c.ctx.set_visual(
+                matches!(ds, DepthStencil::Z24S8 | DepthStencil::Z24X8),
+                matches!(ds, DepthStencil::Z24S8 | DepthStencil::S8),
+            );
+            c.ctx.set_accum(c.accum);
+            c.ever_current = true;
+        } else if c.ctx.window_framebuffer().width() != w || c.ctx.window_framebuffer().height() != h {
+            // A new size is a new buffer, as in Mesa (contents lost).
+            c.ctx.resize(w, h);
+            c.refresh_depth_copy();
+        }
+        c.buffer = buffer.cast();
+        c.width = w;
+        c.height = h;
+        CURRENT_OSMESA.with(|cur| cur.set(p));
+        set_current(&mut c.ctx);
+        1
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn OSMesaGetCurrentContext() -> OSMesaContext {
-    let _ = current_ptr();
-    CURRENT_OSMESA.with(|c| c.get()).cast()
+    guard("OSMesaGetCurrentContext", || {
+        let _ = current_ptr();
+        CURRENT_OSMESA.with(|c| c.get()).cast()
+    })
 }
 
 /// The current OSMesa context, if any.
@@ -369,36 +380,40 @@ fn current<'a>() -> Option<&'a mut OsMesaContext> {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn OSMesaPixelStore(pname: GLint, value: GLint) {
-    let Some(c) = current() else { return };
-    match pname {
-        OSMESA_ROW_LENGTH => c.user_row_length = value,
-        OSMESA_Y_UP => c.y_up = value != 0,
-        _ => eprintln!("Invalid pname in OSMesaPixelStore()"),
-    }
+    guard("OSMesaPixelStore", || {
+        let Some(c) = current() else { return };
+        match pname {
+            OSMESA_ROW_LENGTH => c.user_row_length = value,
+            OSMESA_Y_UP => c.y_up = value != 0,
+            _ => eprintln!("Invalid pname in OSMesaPixelStore()"),
+        }
+    })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn OSMesaGetIntegerv(pname: GLint, value: *mut GLint) {
-    if value.is_null() {
-        return;
-    }
-    let c = current();
-    let v = match (pname, c) {
-        (OSMESA_WIDTH, c) => c.map_or(0, |c| c.width as i32),
-        (OSMESA_HEIGHT, c) => c.map_or(0, |c| c.height as i32),
-        (OSMESA_MAX_WIDTH | OSMESA_MAX_HEIGHT, _) => 16384,
-        (OSMESA_FORMAT, Some(c)) => c.format as i32,
-        (OSMESA_TYPE, Some(_)) => GL_UNSIGNED_BYTE as i32,
-        (OSMESA_ROW_LENGTH, Some(c)) => c.user_row_length,
-        (OSMESA_Y_UP, Some(c)) => c.y_up as i32,
-        (OSMESA_FORMAT | OSMESA_TYPE | OSMESA_ROW_LENGTH | OSMESA_Y_UP, None) => return,
-        _ => {
-            eprintln!("Invalid pname in OSMesaGetIntegerv()");
+    guard("OSMesaGetIntegerv", || {
+        if value.is_null() {
             return;
         }
-    };
-    // SAFETY: `value` points to one int.
-    unsafe { *value = v };
+        let c = current();
+        let v = match (pname, c) {
+            (OSMESA_WIDTH, c) => c.map_or(0, |c| c.width as i32),
+            (OSMESA_HEIGHT, c) => c.map_or(0, |c| c.height as i32),
+            (OSMESA_MAX_WIDTH | OSMESA_MAX_HEIGHT, _) => 16384,
+            (OSMESA_FORMAT, Some(c)) => c.format as i32,
+            (OSMESA_TYPE, Some(_)) => GL_UNSIGNED_BYTE as i32,
+            (OSMESA_ROW_LENGTH, Some(c)) => c.user_row_length,
+            (OSMESA_Y_UP, Some(c)) => c.y_up as i32,
+            (OSMESA_FORMAT | OSMESA_TYPE | OSMESA_ROW_LENGTH | OSMESA_Y_UP, None) => return,
+            _ => {
+                eprintln!("Invalid pname in OSMesaGetIntegerv()");
+                return;
+            }
+        };
+        // SAFETY: `value` points to one int.
+        unsafe { *value = v };
+    })
 }
 
 /// Write `values` through the four out-pointers `OSMesaGet*Buffer` take.
@@ -425,26 +440,28 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
     bytes_per_value: *mut GLint,
     buffer: *mut *mut c_void,
 ) -> GLboolean {
-    // SAFETY: `ctx` came from OSMesaCreateContext* (or is null).
-    let c = unsafe { ctx.cast::<OsMesaContext>().as_mut() };
-    // Mesa hands out nothing for a stencil-only context either.
-    let has_depth = |c: &&mut OsMesaContext| matches!(c.depth_stencil, DepthStencil::Z24S8 | DepthStencil::Z24X8);
-    let Some(c) = c.filter(|c| c.ever_current && has_depth(c)) else {
+    guard("OSMesaGetDepthBuffer", || {
+        // SAFETY: `ctx` came from OSMesaCreateContext* (or is null).
+        let c = unsafe { ctx.cast::<OsMesaContext>().as_mut() };
+        // Mesa hands out nothing for a stencil-only context either.
+        let has_depth = |c: &&mut OsMesaContext| matches!(c.depth_stencil, DepthStencil::Z24S8 | DepthStencil::Z24X8);
+        let Some(c) = c.filter(|c| c.ever_current && has_depth(c)) else {
+            // SAFETY: the caller's out-pointers.
+            unsafe { store_out([width, height, bytes_per_value], [0; 3], buffer, std::ptr::null_mut()) };
+            return 0;
+        };
+        // Taken at the first call; after that only flushes refresh it, as in Mesa.
+        if c.depth_copy.is_none() {
+            c.depth_copy = Some(Vec::new());
+            c.refresh_depth_copy();
+        }
+        let fb = &c.ctx.window_framebuffer();
+        let dims = [fb.width() as GLint, fb.height() as GLint, c.depth_stencil.bytes_per_value() as GLint];
+        let pointer = c.depth_copy.as_mut().map_or(std::ptr::null_mut(), |v| v.as_mut_ptr().cast());
         // SAFETY: the caller's out-pointers.
-        unsafe { store_out([width, height, bytes_per_value], [0; 3], buffer, std::ptr::null_mut()) };
-        return 0;
-    };
-    // Taken at the first call; after that only flushes refresh it, as in Mesa.
-    if c.depth_copy.is_none() {
-        c.depth_copy = Some(Vec::new());
-        c.refresh_depth_copy();
-    }
-    let fb = &c.ctx.window_framebuffer();
-    let dims = [fb.width() as GLint, fb.height() as GLint, c.depth_stencil.bytes_per_value() as GLint];
-    let pointer = c.depth_copy.as_mut().map_or(std::ptr::null_mut(), |v| v.as_mut_ptr().cast());
-    // SAFETY: the caller's out-pointers.
-    unsafe { store_out([width, height, bytes_per_value], dims, buffer, pointer) };
-    1
+        unsafe { store_out([width, height, bytes_per_value], dims, buffer, pointer) };
+        1
+    })
 }
 
 /// `OSMesaGetColorBuffer`: the caller's own buffer, its size and format.
@@ -456,15 +473,17 @@ pub unsafe extern "C" fn OSMesaGetColorBuffer(
     format: *mut GLint,
     buffer: *mut *mut c_void,
 ) -> GLboolean {
-    // SAFETY: `ctx` came from OSMesaCreateContext* (or is null).
-    let c = unsafe { ctx.cast::<OsMesaContext>().as_ref() }.filter(|c| c.ever_current);
-    let (values, pointer) = match c {
-        Some(c) => ([c.width as GLint, c.height as GLint, c.format as GLint], c.buffer.cast()),
-        None => ([0; 3], std::ptr::null_mut()),
-    };
-    // SAFETY: the caller's out-pointers.
-    unsafe { store_out([width, height, format], values, buffer, pointer) };
-    c.is_some() as GLboolean
+    guard("OSMesaGetColorBuffer", || {
+        // SAFETY: `ctx` came from OSMesaCreateContext* (or is null).
+        let c = unsafe { ctx.cast::<OsMesaContext>().as_ref() }.filter(|c| c.ever_current);
+        let (values, pointer) = match c {
+            Some(c) => ([c.width as GLint, c.height as GLint, c.format as GLint], c.buffer.cast()),
+            None => ([0; 3], std::ptr::null_mut()),
+        };
+        // SAFETY: the caller's out-pointers.
+        unsafe { store_out([width, height, format], values, buffer, pointer) };
+        c.is_some() as GLboolean
+    })
 }
 
 /// `OSMESAproc`: a function pointer of unknown type, cast by the caller.
@@ -473,8 +492,10 @@ pub type OSMESAproc = Option<unsafe extern "C" fn()>;
 /// `OSMesaGetProcAddress`: every OSMesa and GL entry point gerel exports.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn OSMesaGetProcAddress(name: *const c_char) -> OSMESAproc {
-    // SAFETY: a C string or null.
-    unsafe { crate::proc_address::lookup(name) }
+    guard("OSMesaGetProcAddress", || {
+        // SAFETY: a C string or null.
+        unsafe { crate::proc_address::lookup(name) }
+    })
 }
 
 /// `OSMesaColorClamp`: fragment colour clamping, which matters only for
@@ -482,19 +503,23 @@ pub unsafe extern "C" fn OSMesaGetProcAddress(name: *const c_char) -> OSMESAproc
 /// 8-bit buffers are.
 #[unsafe(no_mangle)]
 pub extern "C" fn OSMesaColorClamp(enable: GLboolean) {
-    let _ = enable;
+    guard("OSMesaColorClamp", || {
+        let _ = enable;
+    })
 }
 
 /// `OSMesaPostprocess`: gerel has none of Mesa's post-processing filters
 /// (cel shading, MLAA, …); enabling one is reported and ignored.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn OSMesaPostprocess(ctx: OSMesaContext, filter: *const c_char, enable_value: c_uint) {
-    let _ = ctx;
-    if enable_value != 0 && !filter.is_null() {
-        // SAFETY: a C string.
-        let name = unsafe { std::ffi::CStr::from_ptr(filter) }.to_string_lossy();
-        eprintln!("gerel: OSMesaPostprocess filter {name:?} is not supported; ignored");
-    }
+    guard("OSMesaPostprocess", || {
+        let _ = ctx;
+        if enable_value != 0 && !filter.is_null() {
+            // SAFETY: a C string.
+            let name = unsafe { std::ffi::CStr::from_ptr(filter) }.to_string_lossy();
+            eprintln!("gerel: OSMesaPostprocess filter {name:?} is not supported; ignored");
+        }
+    })
 }
 
 #[cfg(test)]
