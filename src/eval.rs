@@ -206,6 +206,15 @@ pub fn de_casteljau_surf(
     uorder: usize,
     vorder: usize,
 ) {
+    if uorder < 2 || vorder < 2 {
+        // Of order 1 in u or v the surface is constant along that parameter:
+        // its derivative there is 0, and so the normal (Mesa's code reads
+        // past the control points here, and gerel's had panicked).
+        horner_surf(cn, out, u, v, dim, uorder, vorder);
+        du[..dim].fill(0.0);
+        dv[..dim].fill(0.0);
+        return;
+    }
     let (us, vs) = (1.0 - u, 1.0 - v);
     let minorder = uorder.min(vorder);
     let uinc = vorder * dim;

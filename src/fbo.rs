@@ -301,13 +301,7 @@ impl FramebufferObjects {
             let Some(a) = *a else { continue };
             any = true;
             let Some(info) = self.image_info(a, textures) else { return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT };
-            let fits = matches!(
-                (k, info.kind),
-                (0, RenderbufferKind::Color(_))
-                    | (1, RenderbufferKind::Depth(_) | RenderbufferKind::DepthStencil(_))
-                    | (2, RenderbufferKind::Stencil | RenderbufferKind::DepthStencil(_))
-            );
-            if !fits || info.width == 0 || info.height == 0 {
+            if !fits_point(k, info.kind) || info.width == 0 || info.height == 0 {
                 return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
             }
             let image_samples = match a {
@@ -337,7 +331,12 @@ impl FramebufferObjects {
     /// planes filled from the attached images (1×1 when nothing is attached).
     pub fn materialize(&self, name: u32, textures: &Textures) -> Framebuffer {
         let f = self.framebuffers.get(&name).cloned().unwrap_or_default();
-        let infos = f.attachments.map(|a| a.and_then(|a| self.image_info(a, textures)));
+        // An image that does not fit its attachment point (a stencil image
+        // as the depth attachment) makes the framebuffer incomplete, so
+        // nothing is drawn; it is not a plane of it either.
+        let infos = std::array::from_fn::<_, 3, _>(|k| {
+            f.attachments[k].and_then(|a| self.image_info(a, textures)).filter(|i| fits_point(k, i.kind))
+        });
         let (w, h) = infos
             .iter()
             .flatten()
@@ -372,6 +371,14 @@ impl FramebufferObjects {
         fb
     }
 
+    /// Which of `f`'s attachments hold an image that fits its point (see
+    /// [`fits_point`]): those copied in and out.
+    fn fitting_attachments(&self, f: &FramebufferObject, textures: &Textures) -> [bool; 3] {
+        std::array::from_fn(|k| {
+            f.attachments[k].and_then(|a| self.image_info(a, textures)).is_some_and(|i| fits_point(k, i.kind))
+        })
+    }
+
     /// Samples per pixel of a framebuffer object: its renderbuffers'
     /// (completeness makes them agree), 0 for single-sample images.
     fn samples_of(&self, f: &FramebufferObject) -> usize {
@@ -389,7 +396,11 @@ impl FramebufferObjects {
     /// multisample renderbuffers) from the images attached to `f`.
     fn copy_in(&self, f: &FramebufferObject, fb: &mut Framebuffer, sample: usize, textures: &Textures) {
         let (w, h) = (fb.width(), fb.height());
+        let fits = self.fitting_attachments(f, textures);
         for (k, a) in f.attachments.iter().enumerate() {
+            if !fits[k] {
+                continue;
+            }
             match *a {
                 Some(Attachment::Renderbuffer(rb)) => {
                     let Some(rb) = self.renderbuffers.get(&rb) else { continue };
@@ -444,7 +455,11 @@ impl FramebufferObjects {
 
     fn copy_out(&mut self, f: &FramebufferObject, fb: &Framebuffer, sample: usize, textures: &mut Textures) {
         let (w, h) = (fb.width(), fb.height());
+        let fits = self.fitting_attachments(f, textures);
         for (k, a) in f.attachments.iter().enumerate() {
+            if !fits[k] {
+                continue;
+            }
             match *a {
                 Some(Attachment::Renderbuffer(rb)) => {
                     let Some(rb) = self.renderbuffers.get_mut(&rb) else { continue };
@@ -515,4 +530,15 @@ impl FramebufferObjects {
     pub fn renderbuffer_sizes(rb: &Renderbuffer) -> [i32; 6] {
         rb.kind.map_or([0; 6], RenderbufferKind::sizes)
     }
+}
+
+/// Whether an image of `kind` fits attachment point `k` (0 colour, 1 depth,
+/// 2 stencil).
+fn fits_point(k: usize, kind: RenderbufferKind) -> bool {
+    matches!(
+        (k, kind),
+        (0, RenderbufferKind::Color(_))
+            | (1, RenderbufferKind::Depth(_) | RenderbufferKind::DepthStencil(_))
+            | (2, RenderbufferKind::Stencil | RenderbufferKind::DepthStencil(_))
+    )
 }

@@ -8,6 +8,7 @@
 
 use super::{slice, with_current};
 use crate::consts::*;
+use crate::state::pixel::MAX_PIXEL_MAP_TABLE;
 use std::ffi::c_void;
 
 /// `glRasterPos`: the given coordinates, the others (0, 0, 0, 1).
@@ -450,8 +451,8 @@ fn is_color_map(map: GLenum) -> bool {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glPixelMapfv(map: GLenum, mapsize: GLsizei, values: *const GLfloat) {
     with_current((), |c| {
-        // SAFETY: the application passes `mapsize` values.
-        let v = unsafe { slice(values, mapsize.max(0) as usize) }.unwrap_or(&[]);
+        // SAFETY: the application passes `mapsize` values when the size is legal.
+        let v = unsafe { slice(values, legal_map_size(mapsize)) }.unwrap_or(&[]);
         c.pixel_map(map, v);
     });
 }
@@ -459,8 +460,8 @@ pub unsafe extern "C" fn glPixelMapfv(map: GLenum, mapsize: GLsizei, values: *co
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glPixelMapuiv(map: GLenum, mapsize: GLsizei, values: *const GLuint) {
     with_current((), |c| {
-        // SAFETY: the application passes `mapsize` values.
-        let v = unsafe { slice(values, mapsize.max(0) as usize) }.unwrap_or(&[]);
+        // SAFETY: the application passes `mapsize` values when the size is legal.
+        let v = unsafe { slice(values, legal_map_size(mapsize)) }.unwrap_or(&[]);
         let f: Vec<f32> =
             v.iter().map(|&x| if is_color_map(map) { (x as f64 / u32::MAX as f64) as f32 } else { x as f32 }).collect();
         c.pixel_map(map, &f);
@@ -470,11 +471,19 @@ pub unsafe extern "C" fn glPixelMapuiv(map: GLenum, mapsize: GLsizei, values: *c
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glPixelMapusv(map: GLenum, mapsize: GLsizei, values: *const GLushort) {
     with_current((), |c| {
-        // SAFETY: the application passes `mapsize` values.
-        let v = unsafe { slice(values, mapsize.max(0) as usize) }.unwrap_or(&[]);
+        // SAFETY: the application passes `mapsize` values when the size is legal.
+        let v = unsafe { slice(values, legal_map_size(mapsize)) }.unwrap_or(&[]);
         let f: Vec<f32> = v.iter().map(|&x| if is_color_map(map) { x as f32 / 65535.0 } else { x as f32 }).collect();
         c.pixel_map(map, &f);
     });
+}
+
+/// How many of a `glPixelMap*` call's values to read: `mapsize` when it is
+/// a legal size, else none (the call then raises `GL_INVALID_VALUE`). An
+/// illegal size says nothing of the array's length, so nothing is read: a
+/// size of 1000 over a 16-value array had read past its end.
+fn legal_map_size(mapsize: GLsizei) -> usize {
+    if (1..=MAX_PIXEL_MAP_TABLE as GLsizei).contains(&mapsize) { mapsize as usize } else { 0 }
 }
 
 fn write_out<T: Copy>(out: *mut T, values: &[T]) {

@@ -5,12 +5,15 @@
 use super::Context;
 use crate::consts::*;
 use crate::raster::fragment::FragmentOps;
-use crate::raster::pixels::{ColumnRun, PixelWriter, RowValues, column_runs, dest_range, source_index};
+use crate::raster::pixels::{
+    ColumnRun, PixelWriter, RowValues, column_runs, dest_range, source_index, visible_sources,
+};
 use crate::raster::shading::Shading;
 use crate::state::enums::CompareFunc;
 use crate::state::error::GlError;
 use crate::state::pixel::MAX_PIXEL_MAP_TABLE;
 use crate::texture::unpack::{ClientFormat, ClientType, Layout, unpack_indices, unpack_rgba_f32, unpack_rgba8};
+use std::ops::Range;
 
 /// `GL_UNSIGNED_INT_24_8`'s element: one 32-bit word, depth above stencil.
 const UINT_24_8: ClientType = ClientType::Plain { bytes: 4, signed: false, float: false };
@@ -24,6 +27,20 @@ enum Rect {
     Depth(Vec<f32>),
     /// Stencil indices.
     Stencil(Vec<i64>),
+}
+
+/// The part of a `width`×`height` pixel rectangle that lands inside the
+/// buffer drawn (source columns and rows, the rest never unpacked or read).
+struct SourceRect {
+    cols: Range<usize>,
+    rows: Range<usize>,
+}
+
+impl SourceRect {
+    /// All of a `width`×`height` rectangle.
+    fn whole(width: usize, height: usize) -> Self {
+        SourceRect { cols: 0..width, rows: 0..height }
+    }
 }
 
 /// `f32(1/255)`: what llvmpipe turns an 8-bit texel into a float with (Mesa
@@ -138,12 +155,16 @@ impl Context {
         if !self.outside_begin() {
             return;
         }
+        // Mesa's order: the size, then the map, then the index-to-x maps'
+        // power-of-two size.
+        let n = values.len();
+        if n == 0 || n > MAX_PIXEL_MAP_TABLE {
+            return self.error.set(GlError::InvalidValue);
+        }
         let Some(k) = map.checked_sub(GL_PIXEL_MAP_I_TO_I).filter(|&k| k < 10) else {
             return self.error.set(GlError::InvalidEnum);
         };
-        let n = values.len();
-        // The index-to-x maps need a power-of-two size.
-        if n == 0 || n > MAX_PIXEL_MAP_TABLE || (k < 6 && !n.is_power_of_two()) {
+        if k < 6 && !n.is_power_of_two() {
             return self.error.set(GlError::InvalidValue);
         }
         let clamp = k >= 2; // maps to colours hold [0, 1]
@@ -220,14 +241,32 @@ impl Context {
         (ops, Shading::new(&self.state, &self.textures))
     }
 
-    /// Write a rectangle of `width`×`height` values at the raster position,
-    /// zoomed, into every drawn colour buffer.
-    fn write_rect(&mut self, width: usize, height: usize, rect: &Rect) {
-        let rp = self.state.pixel.raster;
+    /// The part of a `width`×`height` rectangle drawn at the raster
+    /// position, zoomed, whose pixels land inside the buffer: none when the
+    /// raster position is invalid.
+    fn visible_rect(&self, width: usize, height: usize) -> SourceRect {
+        let rp = &self.state.pixel.raster;
         if !rp.valid {
+            return SourceRect { cols: 0..0, rows: 0..0 };
+        }
+        let [zx, zy] = self.state.pixel.zoom;
+        let (w, h) = (self.framebuffer.width() as i32, self.framebuffer.height() as i32);
+        SourceRect {
+            cols: visible_sources(rp.window[0], zx, width, 0..w),
+            rows: visible_sources(rp.window[1], zy, height, 0..h),
+        }
+    }
+
+    /// Write the `visible` part of a rectangle of `width`×`height` values
+    /// (`rect` holds that part's, row by row) at the raster position,
+    /// zoomed, into every drawn colour buffer.
+    fn write_rect(&mut self, width: usize, height: usize, visible: &SourceRect, rect: &Rect) {
+        let rp = self.state.pixel.raster;
+        if !rp.valid || visible.cols.is_empty() || visible.rows.is_empty() {
             return;
         }
         let [zx, zy] = self.state.pixel.zoom;
+        let (fb_w, fb_h) = (self.framebuffer.width() as i32, self.framebuffer.height() as i32);
         let (ops, texturing) = self.pixel_ops();
         let raster_color = rp.color;
         self.with_draw_buffer(|c| {
@@ -236,11 +275,13 @@ impl Context {
             let stencil_mask = c.state.raster.stencil.write_mask as u8;
             let has_stencil = c.framebuffer.stencil_bits > 0;
             // Every row has the same columns: their sources found once.
-            let columns = column_runs(rp.window[0], zx, width);
+            let columns = column_runs(rp.window[0], zx, width, 0..fb_w, &visible.cols);
             let (mut row_colors, mut row_depths) = (Vec::new(), Vec::new());
-            for y in dest_range(rp.window[1], zy, height) {
-                let Some(j) = source_index(y, rp.window[1], zy, height) else { continue };
-                let source_row = j * width;
+            for y in dest_range(rp.window[1], zy, height, 0..fb_h) {
+                let Some(j) = source_index(y, rp.window[1], zy, height).filter(|j| visible.rows.contains(j)) else {
+                    continue;
+                };
+                let source_row = (j - visible.rows.start) * visible.cols.len();
                 for ColumnRun { x0, sources, in_order } in &columns {
                     // The source row itself where the columns take it in
                     // order (no zoom), else a copy in the columns' order.
@@ -312,10 +353,21 @@ impl Context {
             return self.error.set(GlError::InvalidOperation);
         }
         let (w, h) = (width as usize, height as usize);
-        let layout = Layout::unpack(&self.state.pixel_store, w, f, t);
-        if data.len() < layout.span(w, h) {
+        if data.len() < Layout::unpack(&self.state.pixel_store, w, f, t).span(w, h) {
             return self.error.set(GlError::InvalidOperation);
         }
+        // Only the part that lands in the buffer is unpacked: its first
+        // pixel skipped to, the full rectangle's row length kept.
+        let visible = self.visible_rect(w, h);
+        let mut ps = self.state.pixel_store;
+        if ps.unpack_row_length <= 0 {
+            ps.unpack_row_length = width;
+        }
+        ps.unpack_skip_pixels += visible.cols.start as i32;
+        ps.unpack_skip_rows += visible.rows.start as i32;
+        let layout = Layout::unpack(&ps, w, f, t);
+        let (w_all, h_all) = (w, h);
+        let (w, h) = (visible.cols.len(), visible.rows.len());
         let rect = match format {
             GL_DEPTH_COMPONENT => {
                 let [scale, bias] = self.state.pixel.transfer.depth;
@@ -339,7 +391,7 @@ impl Context {
                 Rect::Color(v.into_iter().map(|c| self.transfer_color(c)).collect())
             }
         };
-        self.write_rect(w, h, &rect);
+        self.write_rect(w_all, h_all, &visible, &rect);
     }
 
     /// `glDrawPixels(GL_COLOR_INDEX, …)` in RGBA mode: each index (a bit of a
@@ -362,10 +414,11 @@ impl Context {
         let saved = (r.depth_test, r.depth_func, r.depth_mask, r.alpha_test, r.stencil_test);
         (r.depth_test, r.depth_func, r.depth_mask, r.alpha_test, r.stencil_test) =
             (true, CompareFunc::Always, true, false, false);
-        self.write_rect(w, h, &Rect::Depth(depth));
+        let whole = SourceRect::whole(w, h);
+        self.write_rect(w, h, &whole, &Rect::Depth(depth));
         let r = &mut self.state.raster;
         (r.depth_test, r.depth_func, r.depth_mask, r.alpha_test, r.stencil_test) = saved;
-        self.write_rect(w, h, &Rect::Stencil(stencil));
+        self.write_rect(w, h, &whole, &Rect::Stencil(stencil));
     }
 
     /// `w`×`h` groups of `GL_DEPTH_STENCIL` data under the unpack state: as
@@ -409,7 +462,7 @@ impl Context {
 
     fn draw_color_index_pixels(&mut self, w: usize, h: usize, ty: u32, data: &[u8]) {
         match self.color_index_rgba(w, h, ty, data) {
-            Ok(colors) => self.write_rect(w, h, &Rect::Color(colors)),
+            Ok(colors) => self.write_rect(w, h, &SourceRect::whole(w, h), &Rect::Color(colors)),
             Err(e) => self.error.set(e),
         }
     }
@@ -488,6 +541,9 @@ impl Context {
         let (w, h) = (width as usize, height as usize);
         // A multisample buffer is copied from its resolve (into every sample).
         self.framebuffer.resolve();
+        // Only the part that lands in the buffer is read (a 20000² copy had
+        // read 7.8 GB, nearly all of it outside both buffers).
+        let visible = self.visible_rect(w, h);
         let fb = &self.framebuffer;
         let inside = |gx: i32, gy: i32| gx >= 0 && gy >= 0 && (gx as usize) < fb.width() && (gy as usize) < fb.height();
         let index = |gx: i32, gy: i32| fb.index(gx as usize, fb.height() - 1 - gy as usize);
@@ -495,9 +551,10 @@ impl Context {
         let mut colors = Vec::new();
         let mut depths = Vec::new();
         let mut stencils = Vec::new();
-        for row in 0..h as i32 {
-            for col in 0..w as i32 {
-                let (gx, gy) = (x + col, y + row);
+        for row in visible.rows.clone() {
+            for col in visible.cols.clone() {
+                // Exact: both are inside i32 (a pixel of an i32-sized rectangle).
+                let (gx, gy) = (x.saturating_add(col as i32), y.saturating_add(row as i32));
                 let ok = inside(gx, gy);
                 match ty {
                     GL_COLOR => colors.push(if ok { plane[index(gx, gy)] } else { [0; 4] }),
@@ -519,7 +576,7 @@ impl Context {
             }
             _ => Rect::Stencil(stencils),
         };
-        self.write_rect(w, h, &rect);
+        self.write_rect(w, h, &visible, &rect);
     }
 
     /// `glBitmap`; `data` holds `pixel_rect_bytes(w, h, GL_COLOR_INDEX, GL_BITMAP)`

@@ -184,13 +184,13 @@ impl Context {
             ClientType::Packed { .. } => 0,
         };
         let ubyte = t == ClientType::Plain { bytes: 1, signed: false, float: false };
-        for row in 0..height {
+        // Pixels outside the buffer are undefined, left untouched: only the
+        // rows and columns inside are visited (a 1×INT_MAX read had looped
+        // over every row, for seconds).
+        for row in inside_buffer(y, height, fb.height()) {
             let gy = y + row;
-            for col in 0..width {
+            for col in inside_buffer(x, width, fb.width()) {
                 let gx = x + col;
-                if gx < 0 || gy < 0 || gx as usize >= fb.width() || gy as usize >= fb.height() {
-                    continue; // outside the window: undefined; left untouched
-                }
                 let idx = fb.index(gx as usize, fb.height() - 1 - gy as usize);
                 let at = (ps.pack_skip_rows + row) as usize * stride + (ps.pack_skip_pixels + col) as usize * group;
                 match src {
@@ -260,4 +260,12 @@ impl Context {
             }
         }
     }
+}
+
+/// The offsets `k` in `0..len` with `start + k` in `0..size`: a read's rows
+/// or columns inside the buffer (computed wide, so no sum overflows).
+fn inside_buffer(start: i32, len: i32, size: usize) -> std::ops::Range<i32> {
+    let lo = (-(start as i64)).clamp(0, len as i64);
+    let hi = (size as i64 - start as i64).clamp(lo, len as i64);
+    lo as i32..hi as i32
 }

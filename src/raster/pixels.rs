@@ -12,6 +12,7 @@ use super::setup::{ColorPlanes, Plane};
 use super::shading::{FragmentPlanes, Shading};
 use super::triangle::DrawRegion;
 use crate::texture::MAX_TEXTURE_UNITS;
+use std::ops::Range;
 
 /// What a rectangle gives the fragments of one row.
 #[derive(Clone, Copy)]
@@ -221,31 +222,36 @@ impl PixelWriter<'_> {
 /// zoom), as GL's pixel zoom places them. Returns the source index of
 /// destination pixel `p`, or `None`.
 pub fn source_index(p: i32, start: f32, zoom: f32, len: usize) -> Option<usize> {
-    if zoom == 0.0 {
-        return None;
-    }
-    let n = ((p as f32 + 0.5 - start) / zoom).floor();
+    let n = source_position(p, start, zoom)?;
     (n >= 0.0 && n < len as f32).then_some(n as usize)
+}
+
+/// The source position (not yet an index: any integer) of destination
+/// pixel `p`; `None` at zoom 0, where no pixel has a source.
+fn source_position(p: i32, start: f32, zoom: f32) -> Option<f32> {
+    (zoom != 0.0).then(|| ((p as f32 + 0.5 - start) / zoom).floor())
 }
 
 /// A run of neighbouring destination columns that have a source pixel.
 pub struct ColumnRun {
     /// The first column.
     pub x0: i32,
-    /// Each column's source index.
+    /// Each column's source index, counted from the first visible one.
     pub sources: Vec<usize>,
     /// The sources are consecutive, left to right (no zoom): a source row
     /// is the run's values as it stands.
     pub in_order: bool,
 }
 
-/// The destination columns of a row of `len` source pixels placed from
-/// `start` with `zoom`, in runs of neighbouring columns that have a source.
-pub fn column_runs(start: f32, zoom: f32, len: usize) -> Vec<ColumnRun> {
+/// The destination columns inside `clip` of a row of `len` source pixels
+/// placed from `start` with `zoom`, in runs of neighbouring columns whose
+/// source is among `visible` (indices counted from its start).
+pub fn column_runs(start: f32, zoom: f32, len: usize, clip: Range<i32>, visible: &Range<usize>) -> Vec<ColumnRun> {
     let mut runs: Vec<ColumnRun> = Vec::new();
     let mut open = false;
-    for x in dest_range(start, zoom, len) {
-        match (source_index(x, start, zoom, len), runs.last_mut()) {
+    for x in dest_range(start, zoom, len, clip) {
+        let source = source_index(x, start, zoom, len).filter(|i| visible.contains(i)).map(|i| i - visible.start);
+        match (source, runs.last_mut()) {
             (Some(i), Some(run)) if open => run.sources.push(i),
             (Some(i), _) => {
                 runs.push(ColumnRun { x0: x, sources: vec![i], in_order: true });
@@ -260,11 +266,37 @@ pub fn column_runs(start: f32, zoom: f32, len: usize) -> Vec<ColumnRun> {
     runs
 }
 
-/// The destination pixel range along one axis covered by `len` source pixels.
-pub fn dest_range(start: f32, zoom: f32, len: usize) -> std::ops::Range<i32> {
+/// The destination pixels along one axis covered by `len` source pixels,
+/// those inside `clip` (the buffer's extent): so a huge zoom, a huge or
+/// non-finite raster position or zoom costs no more than the buffer's
+/// pixels (it had looped over up to 2·10⁹ of them).
+pub fn dest_range(start: f32, zoom: f32, len: usize, clip: Range<i32>) -> Range<i32> {
     let end = start + zoom * len as f32;
     let (lo, hi) = if zoom >= 0.0 { (start, end) } else { (end, start) };
-    let lo = (lo - 0.5).ceil().max(-1e9) as i32;
-    let hi = (hi - 0.5).ceil().min(1e9) as i32;
+    // NaN (a NaN position or zoom, or 0 · ∞): nothing.
+    if !(lo <= hi) {
+        return 0..0;
+    }
+    let lo = (lo - 0.5).ceil().max(clip.start as f32) as i32;
+    let hi = (hi - 0.5).ceil().min(clip.end as f32) as i32;
     lo..hi.max(lo)
+}
+
+/// The source indices along one axis of `len` pixels placed from `start`
+/// with `zoom` whose destination pixels lie inside `clip`: the part of a
+/// rectangle to unpack or read (a 20000² rectangle mostly off the window
+/// had been unpacked whole, 7.8 GB).
+pub fn visible_sources(start: f32, zoom: f32, len: usize, clip: Range<i32>) -> Range<usize> {
+    let dest = dest_range(start, zoom, len, clip);
+    if dest.is_empty() || len == 0 {
+        return 0..0;
+    }
+    let (Some(a), Some(b)) = (source_position(dest.start, start, zoom), source_position(dest.end - 1, start, zoom))
+    else {
+        return 0..0;
+    };
+    // The positions at both ends (monotonic between), clamped to the row.
+    let last = (len - 1) as f32;
+    let (a, b) = (a.clamp(0.0, last) as usize, b.clamp(0.0, last) as usize);
+    a.min(b)..a.max(b) + 1
 }

@@ -1,0 +1,93 @@
+/* Bad and extreme input through the C ABI (issue 16's findings), one case
+ * per run: `bad_input <case>` prints the GL error after each call, then
+ * reads a pixel back. Linked against gerel and against Mesa's OSMesa by
+ * tests/bad_input.rs, which runs each case under a time limit and compares
+ * what the two print (or, where Mesa crashes, what the spec says). */
+#define _DEFAULT_SOURCE
+#define GL_GLEXT_PROTOTYPES
+#include <GL/osmesa.h>
+#include <GL/gl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <math.h>
+#include <limits.h>
+#include <sys/mman.h>
+
+static unsigned char fb[64*64*4];
+static void err(const char *what) { printf("%s: 0x%x\n", what, glGetError()); fflush(stdout); }
+
+/* A buffer of `bytes` that ends where an unmapped page begins: a read past
+ * its end is a SIGSEGV. */
+static void *page_end(size_t bytes) {
+  size_t page = 4096, n = (bytes + page - 1) / page * page;
+  unsigned char *p = mmap(NULL, n + page, PROT_READ|PROT_WRITE, MAP_PRIVATE|MAP_ANONYMOUS, -1, 0);
+  mprotect(p + n, page, PROT_NONE);
+  return p + n - bytes;
+}
+
+int main(int argc, char **argv) {
+  if (argc < 2) return 2;
+  OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
+  OSMesaMakeCurrent(c, fb, GL_UNSIGNED_BYTE, 64, 64);
+  const char *k = argv[1];
+  if (!strcmp(k, "pixelmap_usv")) {
+    GLushort *v = page_end(16 * sizeof(GLushort));
+    glPixelMapusv(GL_PIXEL_MAP_R_TO_R, 1000, v); err("usv 1000");
+    GLuint *u = page_end(16 * sizeof(GLuint));
+    glPixelMapuiv(GL_PIXEL_MAP_R_TO_R, 1000, u); err("uiv 1000");
+  } else if (!strcmp(k, "copy_huge")) {
+    glCopyPixels(0, 0, 20000, 20000, GL_COLOR); err("copy 20000");
+  } else if (!strcmp(k, "draw_huge")) {
+    unsigned char *d = calloc(20000u * 20000u, 1);
+    glDrawPixels(20000, 20000, GL_LUMINANCE, GL_UNSIGNED_BYTE, d); err("draw 20000");
+  } else if (!strcmp(k, "zoom_huge")) {
+    unsigned char d[16] = {0};
+    glPixelZoom(1e9f, 1e9f); glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, d); err("zoom 1e9");
+    glPixelZoom(NAN, NAN); glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, d); err("zoom nan");
+  } else if (!strcmp(k, "windowpos_nan")) {
+    unsigned char *d = calloc(100 * 100 * 4, 1);
+    glWindowPos2f(NAN, NAN); glDrawPixels(100, 100, GL_RGBA, GL_UNSIGNED_BYTE, d); err("windowpos nan");
+  } else if (!strcmp(k, "read_tall")) {
+    unsigned char d[64*4];
+    glReadPixels(20, 0, 1, INT_MAX, GL_RGBA, GL_UNSIGNED_BYTE, d); err("read INT_MAX");
+  } else if (!strcmp(k, "list_self")) {
+    glNewList(1, GL_COMPILE); glBegin(GL_TRIANGLES); glCallList(1); glEnd(); glEndList();
+    glCallList(1); err("list self");
+  } else if (!strcmp(k, "list_self2")) {
+    glNewList(1, GL_COMPILE); glCallList(1); glEndList();
+    glBegin(GL_TRIANGLES); glCallList(1); glEnd(); err("list self in begin");
+  } else if (!strcmp(k, "list_self3")) {
+    glNewList(1, GL_COMPILE); glBegin(GL_TRIANGLES); glVertex2f(0,0); glCallList(1); glVertex2f(1,0); glEnd(); glEndList();
+    glCallList(1); err("list self 3");
+  } else if (!strcmp(k, "list_self4")) {
+    glNewList(1, GL_COMPILE); glVertex2f(0,0); glCallList(1); glEndList();
+    glBegin(GL_POINTS); glCallList(1); glEnd(); err("list self 4");
+  } else if (!strcmp(k, "fbo_stencil_on_depth")) {
+    GLuint f, r, col;
+    glGenFramebuffers(1, &f); glBindFramebuffer(GL_FRAMEBUFFER, f);
+    glGenRenderbuffers(1, &col); glBindRenderbuffer(GL_RENDERBUFFER, col);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, 16, 16);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, col);
+    glGenRenderbuffers(1, &r); glBindRenderbuffer(GL_RENDERBUFFER, r);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_STENCIL_INDEX8, 16, 16); err("storage");
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, r); err("attach");
+    printf("status 0x%x\n", glCheckFramebufferStatus(GL_FRAMEBUFFER));
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT); err("clear");
+    glBegin(GL_TRIANGLES); glVertex2f(0,0); glVertex2f(1,0); glVertex2f(0,1); glEnd(); err("draw");
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  } else if (!strcmp(k, "auto_normal")) {
+    GLfloat pts[3*2*2] = {0,0,0, 1,0,0, 0,1,0, 1,1,0};
+    glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 1, 0, 1, 3, 4, pts); err("map2 order 1");
+    glEnable(GL_MAP2_VERTEX_3); glEnable(GL_AUTO_NORMAL);
+    glMapGrid2f(4, 0, 1, 4, 0, 1); glEvalMesh2(GL_FILL, 0, 4, 0, 4); err("evalmesh");
+    glBegin(GL_TRIANGLES); glVertex2f(0,0); glVertex2f(1,0); glVertex2f(0,1); glEnd(); err("draw after");
+  } else if (!strcmp(k, "pixelmap_list")) {
+    GLfloat v[4] = {0};
+    glNewList(1, GL_COMPILE); glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 1 << 30, v); glEndList(); err("pixelmap in list");
+    glCallList(1); err("list run");
+  }
+  unsigned char p[4]; glReadPixels(1, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p); err("read after");
+  OSMesaDestroyContext(c);
+  return 0;
+}
