@@ -274,7 +274,7 @@ pub fn dest_range(start: f32, zoom: f32, len: usize, clip: Range<i32>) -> Range<
     let end = start + zoom * len as f32;
     let (lo, hi) = if zoom >= 0.0 { (start, end) } else { (end, start) };
     // NaN (a NaN position or zoom, or 0 · ∞): nothing.
-    if !(lo <= hi) {
+    if lo.is_nan() || hi.is_nan() {
         return 0..0;
     }
     let lo = (lo - 0.5).ceil().max(clip.start as f32) as i32;
