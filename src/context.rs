@@ -12,7 +12,7 @@ use crate::state::error::{ErrorFlag, GlError};
 use crate::state::lighting::{MAX_LIGHTS, faces};
 use crate::state::matrix::Matrix;
 use crate::state::raster::Rect;
-use crate::state::{MAX_ATTRIB_DEPTH, MAX_CLIP_PLANES, MAX_VIEWPORT, State};
+use crate::state::{MAX_ATTRIB_DEPTH, MAX_CLIP_PLANES, MAX_VERTEX_ATTRIB_STRIDE, MAX_VIEWPORT, State, VIEWPORT_BOUNDS};
 use crate::tnl::{self, Batch, VertexIn};
 
 /// While a display list is being compiled, store the call as a closure that
@@ -540,7 +540,9 @@ impl Context {
             ],
             ClientArray::EdgeFlag => &[DataType::UnsignedByte],
         };
-        if !sizes.contains(&size) || stride < 0 {
+        // Mesa bounds strides by GL_MAX_VERTEX_ATTRIB_STRIDE (2048) in every
+        // profile: a larger one is GL_INVALID_VALUE, as a negative one.
+        if !sizes.contains(&size) || !(0..=MAX_VERTEX_ATTRIB_STRIDE).contains(&stride) {
             self.error.set(GlError::InvalidValue);
             return;
         }
@@ -941,7 +943,7 @@ impl Context {
             GL_MAX_MODELVIEW_STACK_DEPTH => vec![s.transform.modelview.max_depth() as f64],
             GL_MAX_PROJECTION_STACK_DEPTH => vec![s.transform.projection.max_depth() as f64],
             GL_MAX_TEXTURE_STACK_DEPTH => vec![s.transform.texture[0].max_depth() as f64],
-            GL_MAX_ATTRIB_STACK_DEPTH => vec![MAX_ATTRIB_DEPTH as f64],
+            GL_MAX_ATTRIB_STACK_DEPTH | GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => vec![MAX_ATTRIB_DEPTH as f64],
             GL_ATTRIB_STACK_DEPTH => vec![self.attrib_stack.len() as f64],
             GL_VIEWPORT => rect(s.viewport.rect),
             GL_DEPTH_RANGE => s.viewport.depth_range.to_vec(),
@@ -977,10 +979,11 @@ impl Context {
             GL_FRONT_FACE => vec![s.raster.front_face as u32 as f64],
             GL_POLYGON_MODE => s.raster.polygon_mode.iter().map(|&m| m as u32 as f64).collect(),
             GL_POINT_SIZE => vec![s.raster.point_size as f64],
-            GL_POINT_SIZE_RANGE => vec![1.0, 255.0],
+            // llvmpipe's limits, smooth and aliased alike.
+            GL_POINT_SIZE_RANGE | GL_ALIASED_POINT_SIZE_RANGE => vec![1.0, 255.0],
             GL_POINT_SIZE_GRANULARITY => vec![0.125],
             GL_LINE_WIDTH => vec![s.raster.line_width as f64],
-            GL_LINE_WIDTH_RANGE => vec![1.0, 255.0],
+            GL_LINE_WIDTH_RANGE | GL_ALIASED_LINE_WIDTH_RANGE => vec![1.0, 255.0],
             GL_LINE_WIDTH_GRANULARITY => vec![0.125],
             GL_DEPTH_FUNC => vec![s.raster.depth_func as u32 as f64],
             GL_DEPTH_WRITEMASK => vec![b(s.raster.depth_mask)],
@@ -1302,6 +1305,8 @@ impl Gl for Context {
             self.error.set(GlError::InvalidValue);
             return;
         }
+        // The origin within GL_VIEWPORT_BOUNDS_RANGE, as Mesa clamps it.
+        let (x, y) = (x.clamp(VIEWPORT_BOUNDS[0], VIEWPORT_BOUNDS[1]), y.clamp(VIEWPORT_BOUNDS[0], VIEWPORT_BOUNDS[1]));
         self.state.viewport.rect = Rect { x, y, width: width.min(MAX_VIEWPORT), height: height.min(MAX_VIEWPORT) };
     }
 

@@ -131,14 +131,33 @@ impl DisplayLists {
     /// `glGenLists`: reserve `range` consecutive unused names after the
     /// largest one in use (Mesa's choice); 0 when they would not fit.
     pub fn reserve(&mut self, range: u32) -> u32 {
-        let base = self.lists.keys().next_back().map_or(1, |&k| k.saturating_add(1));
-        if range == 0 || base.checked_add(range - 1).is_none() {
-            return 0;
-        }
+        let Some(base) = self.free_block(range) else { return 0 };
         for id in base..base + range {
             self.lists.insert(id, Arc::from(Vec::new()));
         }
         base
+    }
+
+    /// The first of `range` consecutive unused names (none for 0): after the
+    /// largest in use when they fit below 2³², else the first gap wide
+    /// enough, as Mesa's `_mesa_HashFindFreeKeyBlock` (after a list named
+    /// 0xFFFFFFFF the name after the largest had been that name again).
+    fn free_block(&self, range: u32) -> Option<u32> {
+        if range == 0 {
+            return None;
+        }
+        let after_largest = self.lists.keys().next_back().map_or(Some(1), |&k| k.checked_add(1));
+        if let Some(base) = after_largest.filter(|b| b.checked_add(range - 1).is_some()) {
+            return Some(base);
+        }
+        let mut base = 1u32;
+        for &used in self.lists.keys() {
+            if used - base >= range {
+                return Some(base);
+            }
+            base = used.checked_add(1)?;
+        }
+        base.checked_add(range - 1).map(|_| base)
     }
 
     /// `glDeleteLists`.

@@ -13,7 +13,7 @@ use std::time::{Duration, Instant};
 
 /// Each case, and what it must print where Mesa cannot be asked (it
 /// crashes on them): `None` to compare with Mesa.
-const CASES: [(&str, Option<&str>); 13] = [
+const CASES: [(&str, Option<&str>); 19] = [
     // glPixelMapusv/uiv of size 1000 over a 16-value array: read past it.
     ("pixelmap_usv", None),
     // A 20000² glCopyPixels: 7.8 GB allocated and 11 s before clipping.
@@ -39,6 +39,19 @@ const CASES: [(&str, Option<&str>); 13] = [
     // glPixelMapfv of size 2³⁰ compiled into a list: copied before the
     // size was checked (the error is raised when the list runs).
     ("pixelmap_list", None),
+    // Vertex array strides above GL_MAX_VERTEX_ATTRIB_STRIDE (2048).
+    ("stride_max", None),
+    // glMapBuffer of an empty store: GL_INVALID_OPERATION, null.
+    ("map_empty_buffer", None),
+    // glGenLists after a list named 0xFFFFFFFF: had given that name again.
+    ("lists_after_max", None),
+    // GL_MAX_CLIENT_ATTRIB_STACK_DEPTH and GL_ALIASED_*_RANGE: had been refused.
+    ("limits", None),
+    // The viewport's origin, clear colour, depth range and border colour as
+    // Mesa clamps them.
+    ("clamps", None),
+    // OSMesaCreateContextExt with negative sizes: no context.
+    ("osmesa_bits", None),
 ];
 
 /// Each case's limit: all of them take milliseconds now; Mesa's slowest

@@ -202,7 +202,8 @@ fn known_format(format: u32) -> bool {
 }
 
 fn create(format: GLenum, depth_bits: GLint, stencil_bits: GLint, accum_bits: GLint) -> OSMesaContext {
-    if !known_format(format) {
+    // Mesa refuses negative sizes as it refuses an unknown format.
+    if !known_format(format) || depth_bits < 0 || stencil_bits < 0 || accum_bits < 0 {
         return std::ptr::null_mut();
     }
     let depth_stencil = DepthStencil::choose(depth_bits, stencil_bits);

@@ -121,7 +121,8 @@ impl Context {
             self.error.set(GlError::InvalidOperation);
             return std::ptr::null_mut();
         };
-        if b.mapped.is_some() {
+        // An empty store has nothing to map (Mesa: GL_INVALID_OPERATION).
+        if b.mapped.is_some() || b.data.is_empty() {
             self.error.set(GlError::InvalidOperation);
             return std::ptr::null_mut();
         }

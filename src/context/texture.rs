@@ -705,7 +705,10 @@ impl Context {
             GL_TEXTURE_WRAP_S => e(p.wrap[0].to_gl()),
             GL_TEXTURE_WRAP_T => e(p.wrap[1].to_gl()),
             GL_TEXTURE_WRAP_R => e(p.wrap[2].to_gl()),
-            GL_TEXTURE_BORDER_COLOR => p.border_color.to_vec(),
+            // Kept as given (and sampled so), read back clamped: Mesa clamps
+            // the query while fragment colours are clamped, as they always
+            // are in gerel's fixed-point buffers.
+            GL_TEXTURE_BORDER_COLOR => p.border_color.map(|c| c.clamp(0.0, 1.0)).to_vec(),
             GL_TEXTURE_PRIORITY => vec![p.priority],
             GL_TEXTURE_RESIDENT => vec![1.0],
             GL_TEXTURE_MIN_LOD => vec![p.lod_range[0]],

@@ -25,6 +25,11 @@ pub const MAX_ATTRIB_DEPTH: usize = 16;
 pub const MAX_CLIP_PLANES: usize = 8;
 /// Largest framebuffer side.
 pub const MAX_VIEWPORT: i32 = 16384;
+/// `GL_VIEWPORT_BOUNDS_RANGE`: where a viewport's origin may lie (Mesa's
+/// for llvmpipe, twice the largest side either way).
+pub const VIEWPORT_BOUNDS: [i32; 2] = [-2 * MAX_VIEWPORT, 2 * MAX_VIEWPORT - 1];
+/// `GL_MAX_VERTEX_ATTRIB_STRIDE` (Mesa's).
+pub const MAX_VERTEX_ATTRIB_STRIDE: i32 = 2048;
 
 /// The current vertex attributes (`glNormal`, `glColor`, `glTexCoord`, `glEdgeFlag`).
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -76,6 +76,51 @@ int main(int argc, char **argv) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT); err("clear");
     glBegin(GL_TRIANGLES); glVertex2f(0,0); glVertex2f(1,0); glVertex2f(0,1); glEnd(); err("draw");
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  } else if (!strcmp(k, "stride_max")) {
+    static GLfloat v[9];
+    glVertexPointer(3, GL_FLOAT, INT_MAX, v); err("vertex stride INT_MAX");
+    glVertexPointer(3, GL_FLOAT, 2048, v); err("vertex stride 2048");
+    glVertexPointer(3, GL_FLOAT, 2049, v); err("vertex stride 2049");
+    glColorPointer(4, GL_FLOAT, INT_MAX, v); err("color stride INT_MAX");
+    glTexCoordPointer(2, GL_FLOAT, INT_MAX, v); err("texcoord stride INT_MAX");
+    glNormalPointer(GL_FLOAT, INT_MAX, v); err("normal stride INT_MAX");
+  } else if (!strcmp(k, "map_empty_buffer")) {
+    GLuint b;
+    glGenBuffers(1, &b); glBindBuffer(GL_ARRAY_BUFFER, b);
+    glBufferData(GL_ARRAY_BUFFER, 0, NULL, GL_STATIC_DRAW); err("buffer data 0");
+    void *p = glMapBuffer(GL_ARRAY_BUFFER, GL_WRITE_ONLY);
+    printf("mapped %s\n", p ? "a pointer" : "null"); err("map size 0");
+  } else if (!strcmp(k, "lists_after_max")) {
+    glNewList(0xFFFFFFFFu, GL_COMPILE); glEndList(); err("list 0xffffffff");
+    GLuint n = glGenLists(1); err("gen 1");
+    printf("gen gives %u, a list: %d\n", n, glIsList(n));
+  } else if (!strcmp(k, "limits")) {
+    GLint i[4] = {0}; GLfloat f[4] = {0};
+    glGetIntegerv(GL_MAX_CLIENT_ATTRIB_STACK_DEPTH, i); err("max client attrib stack"); printf("%d\n", i[0]);
+    glGetFloatv(GL_ALIASED_POINT_SIZE_RANGE, f); err("aliased point range"); printf("%g %g\n", f[0], f[1]);
+    glGetFloatv(GL_ALIASED_LINE_WIDTH_RANGE, f); err("aliased line range"); printf("%g %g\n", f[0], f[1]);
+  } else if (!strcmp(k, "clamps")) {
+    GLint i[4] = {0}; GLfloat f[4] = {0};
+    glViewport(-100000000, 100000000, 10, 10); glGetIntegerv(GL_VIEWPORT, i); err("viewport");
+    printf("%d %d %d %d\n", i[0], i[1], i[2], i[3]);
+    glClearColor(2, -1, 0.5f, 3); glGetFloatv(GL_COLOR_CLEAR_VALUE, f); err("clear colour");
+    printf("%g %g %g %g\n", f[0], f[1], f[2], f[3]);
+    glDepthRange(-1, 2); glGetFloatv(GL_DEPTH_RANGE, f); err("depth range"); printf("%g %g\n", f[0], f[1]);
+    glClearDepth(5); glGetFloatv(GL_DEPTH_CLEAR_VALUE, f); err("clear depth"); printf("%g\n", f[0]);
+    GLfloat border[4] = {2, -1, 0.5f, 3};
+    glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+    glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, f); err("border colour");
+    printf("%g %g %g %g\n", f[0], f[1], f[2], f[3]);
+  } else if (!strcmp(k, "osmesa_bits")) {
+    OSMesaContext d = OSMesaCreateContextExt(OSMESA_RGBA, -1, 8, 0, NULL);
+    printf("depth -1: %s\n", d ? "a context" : "null");
+    if (d) OSMesaDestroyContext(d);
+    d = OSMesaCreateContextExt(OSMESA_RGBA, 24, -1, 0, NULL);
+    printf("stencil -1: %s\n", d ? "a context" : "null");
+    if (d) OSMesaDestroyContext(d);
+    d = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, -1, NULL);
+    printf("accum -1: %s\n", d ? "a context" : "null");
+    if (d) OSMesaDestroyContext(d);
   } else if (!strcmp(k, "auto_normal")) {
     GLfloat pts[3*2*2] = {0,0,0, 1,0,0, 0,1,0, 1,1,0};
     glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 1, 0, 1, 3, 4, pts); err("map2 order 1");
