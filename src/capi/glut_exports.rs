@@ -756,6 +756,38 @@ pub unsafe extern "C" fn gluPickMatrix(x: GLdouble, y: GLdouble, dx: GLdouble, d
     })
 }
 
+/// `glu::project` or `glu::un_project`.
+type PointMap = fn([f64; 3], &[f64; 16], &[f64; 16], [i32; 4]) -> Option<[f64; 3]>;
+
+/// `gluProject` / `gluUnProject`: `point` through `map` under the matrices
+/// and viewport the caller points to, written to the three outputs;
+/// `GL_TRUE` (1) when all of it could be done.
+///
+/// # Safety
+/// Pointers as GLU documents them: 16 doubles, 4 ints, one double each
+/// (any may be null, which fails the call).
+unsafe fn map_point(
+    map: PointMap,
+    point: [f64; 3],
+    (model, proj, viewport): (*const GLdouble, *const GLdouble, *const GLint),
+    out: [*mut GLdouble; 3],
+) -> GLint {
+    // SAFETY: as the caller promises.
+    let (Some(m), Some(p), Some(v)) =
+        (unsafe { read16(model) }, unsafe { read16(proj) }, unsafe { read_viewport(viewport) })
+    else {
+        return 0;
+    };
+    match map(point, &m, &p, v) {
+        Some(r) if out.iter().all(|o| !o.is_null()) => {
+            // SAFETY: non-null outputs.
+            unsafe { (*out[0], *out[1], *out[2]) = (r[0], r[1], r[2]) };
+            1
+        }
+        _ => 0,
+    }
+}
+
 unsafe fn read16(p: *const GLdouble) -> Option<[GLdouble; 16]> {
     if p.is_null() {
         return None;
@@ -786,21 +818,8 @@ pub unsafe extern "C" fn gluProject(
     wy: *mut GLdouble,
     wz: *mut GLdouble,
 ) -> GLint {
-    guard("gluProject", || {
-        // SAFETY: pointers as GLU documents them.
-        let (Some(m), Some(p), Some(v)) =
-            (unsafe { read16(model) }, unsafe { read16(proj) }, unsafe { read_viewport(viewport) })
-        else {
-            return 0;
-        };
-        match super::lib::glu::project([ox, oy, oz], &m, &p, v) {
-            Some(w) if !wx.is_null() && !wy.is_null() && !wz.is_null() => {
-                // SAFETY: non-null outputs.
-                unsafe { (*wx, *wy, *wz) = (w[0], w[1], w[2]) };
-                1
-            }
-            _ => 0,
-        }
+    guard("gluProject", || unsafe {
+        map_point(super::lib::glu::project, [ox, oy, oz], (model, proj, viewport), [wx, wy, wz])
     })
 }
 
@@ -816,21 +835,8 @@ pub unsafe extern "C" fn gluUnProject(
     oy: *mut GLdouble,
     oz: *mut GLdouble,
 ) -> GLint {
-    guard("gluUnProject", || {
-        // SAFETY: pointers as GLU documents them.
-        let (Some(m), Some(p), Some(v)) =
-            (unsafe { read16(model) }, unsafe { read16(proj) }, unsafe { read_viewport(viewport) })
-        else {
-            return 0;
-        };
-        match super::lib::glu::un_project([wx, wy, wz], &m, &p, v) {
-            Some(o) if !ox.is_null() && !oy.is_null() && !oz.is_null() => {
-                // SAFETY: non-null outputs.
-                unsafe { (*ox, *oy, *oz) = (o[0], o[1], o[2]) };
-                1
-            }
-            _ => 0,
-        }
+    guard("gluUnProject", || unsafe {
+        map_point(super::lib::glu::un_project, [wx, wy, wz], (model, proj, viewport), [ox, oy, oz])
     })
 }
 
