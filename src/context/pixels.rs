@@ -366,12 +366,11 @@ impl Context {
         ps.unpack_skip_pixels += visible.cols.start as i32;
         ps.unpack_skip_rows += visible.rows.start as i32;
         let layout = Layout::unpack(&ps, w, f, t);
-        let (w_all, h_all) = (w, h);
-        let (w, h) = (visible.cols.len(), visible.rows.len());
+        let (vw, vh) = (visible.cols.len(), visible.rows.len());
         let rect = match format {
             GL_DEPTH_COMPONENT => {
                 let [scale, bias] = self.state.pixel.transfer.depth;
-                let v = unpack_rgba_f32(data, &layout, w, h, f, t);
+                let v = unpack_rgba_f32(data, &layout, vw, vh, f, t);
                 Rect::Depth(v.iter().map(|c| (c[0] * scale + bias).clamp(0.0, 1.0)).collect())
             }
             GL_STENCIL_INDEX => {
@@ -379,19 +378,19 @@ impl Context {
                 let shift = |v: i64| {
                     if tr.index_shift >= 0 { v << tr.index_shift.min(62) } else { v >> (-tr.index_shift).min(62) }
                 };
-                let v = unpack_indices(data, &layout, w, h, t);
+                let v = unpack_indices(data, &layout, vw, vh, t);
                 Rect::Stencil(v.into_iter().map(|v| shift(v) + tr.index_offset as i64).collect())
             }
             _ if self.state.pixel.transfer.is_identity() && ty == GL_UNSIGNED_BYTE => {
-                let v = unpack_rgba8(data, &layout, w, h, f, t);
+                let v = unpack_rgba8(data, &layout, vw, vh, f, t);
                 Rect::Color(v.iter().map(|p| p.map(|c| c as f32 * INV_255)).collect())
             }
             _ => {
-                let v = unpack_rgba_f32(data, &layout, w, h, f, t);
+                let v = unpack_rgba_f32(data, &layout, vw, vh, f, t);
                 Rect::Color(v.into_iter().map(|c| self.transfer_color(c)).collect())
             }
         };
-        self.write_rect(w_all, h_all, &visible, &rect);
+        self.write_rect(w, h, &visible, &rect);
     }
 
     /// `glDrawPixels(GL_COLOR_INDEX, …)` in RGBA mode: each index (a bit of a

@@ -388,7 +388,7 @@ impl<'a> FragmentPlanes<'a> {
                     texels[u.unit] = if sampler.needs_lod() {
                         sampler.sample_lanes(str, Some(&self.quad_lod_lanes(k, sampler, g, &str)), g.live)
                     } else {
-                        sampler.base_view().sample(sampler.base_filter_linear(), 2, str, g.live)
+                        sampler.sample_base_lanes(sampler.base_filter_linear(), 2, str, g.live)
                     };
                 }
                 c = units_env(t, &texels, c);
@@ -408,10 +408,9 @@ impl<'a> FragmentPlanes<'a> {
                     3 => u.sampler.sample_lanes(str, Some(&self.quad_lod_lanes(0, &u.sampler, g, &str)), g.live),
                     _ => u.sampler.sample_depth_lanes(str, g.live),
                 }];
-                let (rgb, alpha) = crate::texture::env::PRESETS[ENV as usize - 1];
                 // The preset has no other unit's texel as a source: `texels` is this unit's alone.
                 let inputs = InputLanes { texels: &texels, unit: 0, constant: u.constant, primary: c, previous: c };
-                c = apply_lanes(&rgb, &alpha, &inputs);
+                c = apply_preset::<ENV>(&inputs);
             }
             Some(t) => {
                 let mut texels = [[F8::splat(0.0); 4]; MAX_TEXTURE_UNITS];

@@ -100,7 +100,6 @@ pub(crate) fn row_kernel(ops: &FragmentOps, it: &Interpolants<'_, '_>) -> RowKer
         return [kernel::<UNTEXTURED, 0, 0>, kernel::<UNTEXTURED, 0, 1>][blend];
     }
     match texture_shape(it) {
-        _ if it.pixels.is_some() => [kernel::<0, 0, 0>, kernel::<0, 0, 1>][blend],
         Some((UNITS_2D, _)) => [kernel::<UNITS_2D, 0, 0>, kernel::<UNITS_2D, 0, 1>][blend],
         Some((tex, env)) => SHAPED[tex as usize - 1][env as usize - 1][blend],
         None => [kernel::<0, 0, 0>, kernel::<0, 0, 1>][blend],
@@ -109,7 +108,11 @@ pub(crate) fn row_kernel(ops: &FragmentOps, it: &Interpolants<'_, '_>) -> RowKer
 
 /// The texturing shape of `it` that has kernels of its own: `TEX` (see
 /// [`FragmentPlanes::shade_lanes`]) and `ENV` (see [`crate::texture::stage::UnitStage::preset`]).
+/// Pixel rectangles have none: only the general kernel reads their rows.
 fn texture_shape(it: &Interpolants<'_, '_>) -> Option<(u8, u8)> {
+    if it.pixels.is_some() {
+        return None;
+    }
     let planes = it.shading?;
     let texturing = planes.shading().texturing.as_ref()?;
     // Levels of detail from 2×2 quads (not for pixel rectangles, which have
@@ -628,18 +631,10 @@ mod tests {
                 let unit = r.below(2) as usize;
                 Texturing { units: vec![UnitStage::new(unit, sampler, rgb, alpha, constant)] }
             }
-            1 => Texturing {
+            kind => Texturing {
                 units: (0..1 + r.below(2) as usize)
                     .map(|unit| {
-                        let sampler = random_kernel_sampler(r);
-                        random_unit(r, unit, sampler)
-                    })
-                    .collect(),
-            },
-            _ => Texturing {
-                units: (0..1 + r.below(2) as usize)
-                    .map(|unit| {
-                        let sampler = random_sampler(r);
+                        let sampler = if kind == 1 { random_kernel_sampler(r) } else { random_sampler(r) };
                         random_unit(r, unit, sampler)
                     })
                     .collect(),
