@@ -8,7 +8,7 @@ use super::fragment::FragmentOps;
 use super::fragment::pipeline::{Interpolants, RowKernel, row_kernel};
 use super::framebuffer::Target;
 use super::runs::{Run, Runs};
-use super::setup::{ColorPlanes, Edge, FIXED_ORDER, Plane, ScreenVertex, Varyings};
+use super::setup::{ColorPlanes, Edge, EdgeRows, FIXED_ORDER, Plane, ScreenVertex, Varyings};
 use super::shading::{FragmentPlanes, Shading};
 use super::triangle::DrawRegion;
 use crate::simd::unrolled::each;
@@ -292,12 +292,14 @@ fn draw_line_any<const WIDE: bool>(
     let it = Interpolants { z: &z, z_offset: 0.0, colors: &colors, shading: texcoords.as_ref(), pixels: None };
     #[cfg(target_arch = "x86_64")]
     let kernel: Option<RowKernel> = if WIDE && ops.takes_lanes() { Some(row_kernel(ops, &it)) } else { None };
+    // The rows' covered pixels, each edge's bound solved exactly (as the
+    // per-pixel test `at > 0` on every edge would find them) and stepped
+    // from row to row.
+    let mut bounds: [EdgeRows; 4] = each(|i| edges[i].rows(x0 as i64, y0 as i64));
     let (mut next, mut batch) = (y0 as i64, Runs::new());
     while next <= y1 as i64 {
-        // The rows' covered pixels, each edge solved exactly (as the
-        // per-pixel test `at > 0` on every edge would find them).
         let runs = batch.fill(&mut next, y1 as i64, |py| {
-            let (lo, hi) = Edge::inside_all(&edges, x0 as i64, py, 0, (x1 - x0) as i64);
+            let (lo, hi) = EdgeRows::run_and_step(&mut bounds, 0, (x1 - x0) as i64);
             let row = fb.index(0, py as usize);
             (lo <= hi).then_some(Run { row, py, xl: x0 as i64 + lo, xr: x0 as i64 + hi })
         });

@@ -5,6 +5,8 @@
 //! instructions — is paid once a batch: per row, it had been more than the
 //! row's own pixels cost on a lit sphere, whose rows are two groups long.
 
+use std::mem::MaybeUninit;
+
 /// The covered pixels `xl..=xr` of row `py`, whose buffer row starts at index `row`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Run {
@@ -21,9 +23,11 @@ pub struct Run {
 /// Runs a batch holds: a primitive with up to this many covered rows is one call.
 pub const BATCH: usize = 64;
 
-/// Up to [`BATCH`] runs.
+/// Up to [`BATCH`] runs. The slots are left uninitialised until filled: a
+/// batch is made per primitive, and zeroing its 2 KB was a `memset` for every
+/// triangle of a dense mesh (8% of `heavy`'s frame, most triangles one run).
 pub struct Runs {
-    runs: [Run; BATCH],
+    runs: [MaybeUninit<Run>; BATCH],
     len: usize,
 }
 
@@ -31,7 +35,11 @@ impl Runs {
     /// An empty batch.
     #[inline(always)]
     pub fn new() -> Runs {
-        Runs { runs: [Run::default(); BATCH], len: 0 }
+        // Not `[MaybeUninit::uninit(); BATCH]`: that repeat was compiled to
+        // the same 2 KB `memset` as the zeroed array.
+        // SAFETY: an array of `MaybeUninit` needs no initialisation.
+        let runs = unsafe { MaybeUninit::<[MaybeUninit<Run>; BATCH]>::uninit().assume_init() };
+        Runs { runs, len: 0 }
     }
 
     /// Refill the batch from the rows `*next..=last`, advancing `*next`:
@@ -42,12 +50,14 @@ impl Runs {
         self.len = 0;
         while *next <= last && self.len < BATCH {
             if let Some(run) = covered(*next) {
-                self.runs[self.len] = run;
+                self.runs[self.len] = MaybeUninit::new(run);
                 self.len += 1;
             }
             *next += 1;
         }
-        &self.runs[..self.len]
+        // SAFETY: the first `len` slots were written just above, and
+        // `MaybeUninit<Run>` has `Run`'s layout.
+        unsafe { std::slice::from_raw_parts(self.runs.as_ptr().cast::<Run>(), self.len) }
     }
 }
 

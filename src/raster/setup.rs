@@ -105,11 +105,86 @@ impl Edge {
         }
     }
 
-    /// The pixels `lo..=hi` (offsets from `x0`) of row `py` inside every one
-    /// of `edges`, each solved exactly with [`Edge::inside_span`].
-    #[inline]
-    pub fn inside_all(edges: &[Edge], x0: i64, py: i64, lo: i64, hi: i64) -> (i64, i64) {
-        edges.iter().fold((lo, hi), |(lo, hi), e| e.inside_span(x0, py, lo, hi))
+    /// This edge's bound on rows `py, py + 1, …` of a box starting at `x0`:
+    /// [`Edge::inside_span`] for each row in turn, without its division.
+    pub fn rows(&self, x0: i64, py: i64) -> EdgeRows {
+        let e0 = self.at(x0, py);
+        let (s, d) = (self.dcdx << FIXED_ORDER, self.dcdy << FIXED_ORDER);
+        // The bound is ⌊n / t⌋ for a numerator n that grows by `delta` a row
+        // (y is down, so the next row's edge value is e0 + d).
+        let (side, n, delta, t) = match s.signum() {
+            1 => (Side::Right, e0 - 1, d, s),
+            -1 => (Side::Left, -e0, -d, -s),
+            // A horizontal edge: the row is inside or not; `q` holds e0.
+            _ => return EdgeRows { side: Side::Whole, q: e0, r: 0, t: i64::MAX, dq: d, dr: 0 },
+        };
+        EdgeRows { side, q: n.div_euclid(t), r: n.rem_euclid(t), t, dq: delta.div_euclid(t), dr: delta.rem_euclid(t) }
+    }
+}
+
+/// Which end of a row an edge bounds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Side {
+    /// The last pixel inside (`dcdx > 0`).
+    Right,
+    /// The first pixel inside (`dcdx < 0`).
+    Left,
+    /// All of the row or none (`dcdx = 0`).
+    Whole,
+}
+
+/// One edge's bound on the pixels of successive rows (from [`Edge::rows`]),
+/// stepped as an exact quotient and remainder: a division per row per edge
+/// had been 40% of the set-up of the lecture sphere's triangles, thirteen
+/// rows each.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct EdgeRows {
+    side: Side,
+    /// ⌊n / t⌋ for this row (for `Whole`, the edge value itself).
+    q: i64,
+    /// n − q·t, in `0..t`.
+    r: i64,
+    /// The divisor, > 0 (`i64::MAX` for `Whole`, so `r` never carries).
+    t: i64,
+    /// ⌊delta / t⌋ and its remainder: a row's step.
+    dq: i64,
+    dr: i64,
+}
+
+impl EdgeRows {
+    /// `lo..=hi` narrowed to this row's pixels inside the edge (empty when
+    /// `lo > hi`), as [`Edge::inside_span`] gives it.
+    #[inline(always)]
+    pub fn clip(&self, lo: i64, hi: i64) -> (i64, i64) {
+        match self.side {
+            Side::Right => (lo, hi.min(self.q)),
+            Side::Left => (lo.max(self.q + 1), hi),
+            Side::Whole if self.q > 0 => (lo, hi),
+            Side::Whole => (lo, lo - 1),
+        }
+    }
+
+    /// Move to the next row down.
+    #[inline(always)]
+    pub fn next_row(&mut self) {
+        self.q += self.dq;
+        self.r += self.dr;
+        if self.r >= self.t {
+            self.r -= self.t;
+            self.q += 1;
+        }
+    }
+
+    /// The run `lo..=hi` of this row inside all of `edges`, then each moved
+    /// to the next row.
+    #[inline(always)]
+    pub fn run_and_step<const N: usize>(edges: &mut [EdgeRows; N], lo: i64, hi: i64) -> (i64, i64) {
+        let mut run = (lo, hi);
+        for e in edges.iter_mut() {
+            run = e.clip(run.0, run.1);
+            e.next_row();
+        }
+        run
     }
 }
 
@@ -275,6 +350,28 @@ mod tests {
                     for k in 0..=20 {
                         assert_eq!((lo..=hi).contains(&k), e.at(x0 + k, py) > 0, "{e:?} row {py} x0 {x0} k {k}");
                     }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn stepped_rows_are_each_rows_inside_span() {
+        let edges = [
+            Edge::new(0, 0, 3000, 700),
+            Edge::new(3000, 700, -500, 2600),
+            Edge::new(-500, 2600, 0, 0),
+            Edge::new(100, -40_000, 90, 60_000),
+            Edge { c: 5, dcdx: 0, dcdy: 0 },
+            Edge { c: 0, dcdx: 0, dcdy: 3 },
+            Edge { c: -700, dcdx: 0, dcdy: 1 },
+        ];
+        for e in edges {
+            for x0 in [-7i64, 0, 4] {
+                let mut rows = e.rows(x0, -3);
+                for py in -3..40 {
+                    assert_eq!(rows.clip(0, 20), e.inside_span(x0, py, 0, 20), "{e:?} row {py} x0 {x0}");
+                    rows.next_row();
                 }
             }
         }

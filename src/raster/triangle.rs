@@ -6,7 +6,7 @@ use super::fragment::pipeline::{Interpolants, RowKernel, row_kernel};
 use super::fragment::{FragmentOps, triangle_depth_offset};
 use super::framebuffer::Target;
 use super::runs::{Run, Runs};
-use super::setup::{ColorPlanes, Edge, FIXED_ORDER, Plane, PlaneSetup, ScreenVertex, Varyings, snap};
+use super::setup::{ColorPlanes, Edge, EdgeRows, FIXED_ORDER, Plane, PlaneSetup, ScreenVertex, Varyings, snap};
 use super::shading::{FragmentPlanes, Shading};
 #[cfg(target_arch = "x86_64")]
 use super::span::shade_runs;
@@ -177,9 +177,10 @@ fn draw_triangle_any<const FUSED: bool, const WIDE: bool>(
     // fused multiply-add in them was a call to a software `fmaf`.
     // Most triangles of a finely tessellated mesh cover no pixel centre:
     // find that out before any attribute plane is set up.
+    let mut rows = CoveredRows::new(edges, x0, width, y0);
     let mut first = None;
     for py in y0..=y1 {
-        let (lo, hi) = covered_run(&edges, x0, width, py);
+        let (lo, hi) = rows.next(py);
         if lo <= hi {
             first = Some((py, (lo, hi)));
             break;
@@ -213,7 +214,7 @@ fn draw_triangle_any<const FUSED: bool, const WIDE: bool>(
     while next <= y1 as i64 {
         // The covered runs of the next rows, from the three edges.
         let runs = batch.fill(&mut next, y1 as i64, |py| {
-            let (lo, hi) = if py == first_row as i64 { first_run } else { covered_run(&edges, x0, width, py as i32) };
+            let (lo, hi) = if py == first_row as i64 { first_run } else { rows.next(py as i32) };
             let row = fb.index(0, py as usize);
             (lo <= hi).then_some(Run { row, py, xl: x0 as i64 + lo, xr: x0 as i64 + hi })
         });
@@ -262,16 +263,39 @@ fn draw_triangle_any<const FUSED: bool, const WIDE: bool>(
     }
 }
 
-/// The covered run `lo..=hi` (offsets from `x0`) of row `py` in a bounding box
-/// `width + 1` pixels wide. Narrow boxes (most triangles of a dense mesh)
-/// test their few pixels; wide ones solve each edge with one division.
-#[inline(always)]
-fn covered_run(edges: &[Edge; 3], x0: i32, width: i64, py: i32) -> (i64, i64) {
-    if width < 8 {
-        let mut e = map(*edges, |ed| ed.at(x0 as i64, py as i64));
-        let steps = map(*edges, |ed| ed.dcdx << FIXED_ORDER);
-        let (mut lo, mut hi) = (width + 1, width);
-        for k in 0..=width {
+/// The covered runs `lo..=hi` (offsets from `x0`) of a triangle's box
+/// `width + 1` pixels wide, row after row from the top. Narrow boxes (most
+/// triangles of a dense mesh) test their few pixels; wide ones step each
+/// edge's exact bound from row to row ([`EdgeRows`]), which costs two
+/// divisions an edge once.
+struct CoveredRows {
+    edges: [Edge; 3],
+    stepped: Option<[EdgeRows; 3]>,
+    x0: i32,
+    width: i64,
+}
+
+impl CoveredRows {
+    #[inline(always)]
+    fn new(edges: [Edge; 3], x0: i32, width: i64, top: i32) -> CoveredRows {
+        let (x, y) = (x0 as i64, top as i64);
+        // Not `bool::then`: its closure was compiled out of line.
+        let stepped =
+            if width >= 8 { Some([edges[0].rows(x, y), edges[1].rows(x, y), edges[2].rows(x, y)]) } else { None };
+        CoveredRows { edges, stepped, x0, width }
+    }
+
+    /// The run of row `py`, which is the row after the last one asked (the
+    /// top row first).
+    #[inline(always)]
+    fn next(&mut self, py: i32) -> (i64, i64) {
+        if let Some(stepped) = &mut self.stepped {
+            return EdgeRows::run_and_step(stepped, 0, self.width);
+        }
+        let mut e = map(self.edges, |ed| ed.at(self.x0 as i64, py as i64));
+        let steps = map(self.edges, |ed| ed.dcdx << FIXED_ORDER);
+        let (mut lo, mut hi) = (self.width + 1, self.width);
+        for k in 0..=self.width {
             if e[0] > 0 && e[1] > 0 && e[2] > 0 {
                 lo = lo.min(k);
                 hi = k;
@@ -280,9 +304,8 @@ fn covered_run(edges: &[Edge; 3], x0: i32, width: i64, py: i32) -> (i64, i64) {
                 e[j] -= steps[j];
             }
         }
-        return (lo, hi);
+        (lo, hi)
     }
-    Edge::inside_all(edges, x0 as i64, py as i64, 0, width)
 }
 
 /// The four planes of a colour over its vertices' `1/w` (`oow`); flat: the
