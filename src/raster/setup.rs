@@ -107,6 +107,7 @@ impl Edge {
 
     /// This edge's bound on rows `py, py + 1, …` of a box starting at `x0`:
     /// [`Edge::inside_span`] for each row in turn, without its division.
+    #[inline]
     pub fn rows(&self, x0: i64, py: i64) -> EdgeRows {
         let e0 = self.at(x0, py);
         let (s, d) = (self.dcdx << FIXED_ORDER, self.dcdy << FIXED_ORDER);
@@ -167,12 +168,12 @@ impl EdgeRows {
     /// Move to the next row down.
     #[inline(always)]
     pub fn next_row(&mut self) {
-        self.q += self.dq;
-        self.r += self.dr;
-        if self.r >= self.t {
-            self.r -= self.t;
-            self.q += 1;
-        }
+        // The carry as a select, not a branch: its pattern is the edge's
+        // slope, which a branch predictor cannot learn.
+        let r = self.r + self.dr;
+        let carry = r >= self.t;
+        self.r = if carry { r - self.t } else { r };
+        self.q += self.dq + carry as i64;
     }
 
     /// The run `lo..=hi` of this row inside all of `edges`, then each moved
