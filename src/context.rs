@@ -151,6 +151,8 @@ pub struct Context {
     format_has_position: bool,
     format_has_color: bool,
     batch: Batch,
+    /// The open primitive's pieces (a long one is drawn as its batch fills).
+    pieces: crate::tnl::pieces::Pieces,
     pub(crate) lists: DisplayLists,
     /// Texture objects.
     pub textures: crate::texture::Textures,
@@ -190,6 +192,7 @@ impl Context {
             format_has_position: false,
             format_has_color: false,
             batch: Batch::default(),
+            pieces: crate::tnl::pieces::Pieces::new(PrimitiveMode::Points),
             lists: DisplayLists::default(),
             textures: crate::texture::Textures::default(),
             buffers: crate::buffer::Buffers::default(),
@@ -1135,6 +1138,19 @@ impl Context {
             edge_flag: c.edge_flag,
             material,
         });
+        if let Some(carry) = self.pieces.full(&self.batch, &self.state) {
+            let mut batch = std::mem::take(&mut self.batch);
+            batch.uniform_color = self.batch_color_uniform();
+            self.draw_batch(self.pieces.piece_mode(), &batch, self.begin_from_list);
+            self.pieces.cut(&mut batch, carry);
+            self.batch = batch;
+        }
+    }
+
+    /// Whether the open primitive's vertices so far all have one colour
+    /// (see `Batch::uniform_color`).
+    fn batch_color_uniform(&self) -> bool {
+        if self.begin_from_list { !self.lists.color_seen() } else { !self.format_has_color }
     }
 
     /// `glBegin`, from the application or (`from_list`) replayed from a display list.
@@ -1148,6 +1164,7 @@ impl Context {
             self.format_has_color = false;
         }
         self.begin_mode = Some(mode);
+        self.pieces = crate::tnl::pieces::Pieces::new(mode);
         self.begin_from_list = from_list;
         self.batch.vertices.clear();
         self.batch.materials.clear();
@@ -1272,20 +1289,30 @@ impl Context {
             }
         }
         let mut batch = Batch {
-            vertices: Vec::with_capacity(count),
+            vertices: Vec::with_capacity(count.min(PIECE_VERTICES)),
             materials: vec![self.state.lighting.materials],
             uniform_color: !fetched.color,
         };
         let c = self.state.current;
+        let mut pieces = crate::tnl::pieces::Pieces::new(mode);
         for i in 0..count {
             let mut v = VertexIn::with_current(&c);
             fetch(i, &mut v);
             batch.vertices.push(v);
+            if i + 1 < count
+                && let Some(carry) = pieces.full(&batch, &self.state)
+            {
+                self.draw_batch(pieces.piece_mode(), &batch, indexed);
+                pieces.cut(&mut batch, carry);
+            }
         }
         // GL leaves the current normal/colour undefined after arrays; Mesa keeps the last.
+        let mode = pieces.finish(&mut batch);
         self.draw_batch(mode, &batch, indexed);
     }
 }
+
+use crate::tnl::pieces::PIECE_VERTICES;
 
 fn transpose(m: &[f32; 16]) -> [f32; 16] {
     std::array::from_fn(|i| m[(i % 4) * 4 + i / 4])
@@ -1682,12 +1709,13 @@ impl Gl for Context {
         if self.lists.recording() && !self.lists.record(Command::End) {
             return;
         }
-        let Some(mode) = self.begin_mode.take() else {
+        if self.begin_mode.take().is_none() {
             self.error.set(GlError::InvalidOperation);
             return;
-        };
+        }
         let mut batch = std::mem::take(&mut self.batch);
-        batch.uniform_color = if self.begin_from_list { !self.lists.color_seen() } else { !self.format_has_color };
+        batch.uniform_color = self.batch_color_uniform();
+        let mode = self.pieces.finish(&mut batch);
         self.draw_batch(mode, &batch, self.begin_from_list);
         self.batch = batch;
     }

@@ -13,7 +13,7 @@ use std::time::{Duration, Instant};
 
 /// Each case, and what it must print where Mesa cannot be asked (it
 /// crashes on them): `None` to compare with Mesa.
-const CASES: [(&str, Option<&str>); 19] = [
+const CASES: [(&str, Option<&str>); 20] = [
     // glPixelMapusv/uiv of size 1000 over a 16-value array: read past it.
     ("pixelmap_usv", None),
     // A 20000² glCopyPixels: 7.8 GB allocated and 11 s before clipping.
@@ -39,6 +39,9 @@ const CASES: [(&str, Option<&str>); 19] = [
     // glPixelMapfv of size 2³⁰ compiled into a list: copied before the
     // size was checked (the error is raised when the list runs).
     ("pixelmap_list", None),
+    // Each mode with 100,003 vertices between glBegin and glEnd: drawn in
+    // pieces (5·10⁷ points had taken 11 GB); the pixels as Mesa's.
+    ("long_primitives", None),
     // Vertex array strides above GL_MAX_VERTEX_ATTRIB_STRIDE (2048).
     ("stride_max", None),
     // glMapBuffer of an empty store: GL_INVALID_OPERATION, null.

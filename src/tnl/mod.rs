@@ -5,6 +5,7 @@
 pub mod assemble;
 pub mod clip;
 pub mod light;
+pub mod pieces;
 pub mod texcoord;
 
 use crate::consts::{GL_LINE_RESET_TOKEN, GL_LINE_TOKEN, GL_POINT_TOKEN, GL_POLYGON_TOKEN};

@@ -121,6 +121,40 @@ int main(int argc, char **argv) {
     d = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, -1, NULL);
     printf("accum -1: %s\n", d ? "a context" : "null");
     if (d) OSMesaDestroyContext(d);
+  } else if (!strcmp(k, "long_primitives")) {
+    /* Over 65536 vertices between glBegin and glEnd: drawn in pieces, each
+     * ending on a whole primitive; the pixels as Mesa's (which flushes its
+     * own, smaller, buffer). A hash of the framebuffer after each. */
+    static const GLenum modes[] = { GL_POINTS, GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP, GL_TRIANGLES,
+      GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, GL_QUAD_STRIP, GL_POLYGON };
+    const int n = 100003;
+    glShadeModel(GL_SMOOTH);
+    for (int m = 0; m < 10; m++) {
+      glClear(GL_COLOR_BUFFER_BIT);
+      glBegin(modes[m]);
+      for (int i = 0; i < n; i++) {
+        float t = (float)i / n, a = 6.2831853f * t * 3.0f;
+        glColor3f((i % 7) / 7.0f, (i % 11) / 11.0f, t);
+        if (modes[m] == GL_TRIANGLE_FAN || modes[m] == GL_POLYGON) {
+          if (i == 0) glVertex2f(0.1f, -0.05f); else glVertex2f(0.9f * cosf(a / 3.0f), 0.9f * sinf(a / 3.0f));
+        } else if (modes[m] == GL_TRIANGLE_STRIP || modes[m] == GL_QUAD_STRIP) {
+          glVertex2f(-0.95f + 1.9f * (i / 2) / (n / 2), (i % 2 ? 0.6f : -0.6f) + 0.3f * sinf(a));
+        } else if (modes[m] == GL_TRIANGLES || modes[m] == GL_QUADS) {
+          /* Scattered: each triangle or quad spans the window. */
+          float u = 0.618034f * i, v = 0.414214f * i;
+          glVertex2f(1.8f * (u - floorf(u)) - 0.9f, 1.8f * (v - floorf(v)) - 0.9f);
+        } else {
+          glVertex2f(0.95f * sinf(a * 1.7f) * cosf(a), 0.95f * cosf(a * 2.3f));
+        }
+      }
+      glEnd();
+      unsigned char px[64*64*4];
+      glReadPixels(0, 0, 64, 64, GL_RGBA, GL_UNSIGNED_BYTE, px);
+      unsigned h = 2166136261u, lit = 0;
+      for (int i = 0; i < 64*64*4; i++) h = (h ^ px[i]) * 16777619u;
+      for (int i = 0; i < 64*64; i++) lit += px[4*i] | px[4*i+1] | px[4*i+2] ? 1 : 0;
+      printf("mode 0x%x: %u pixels lit, hash %08x\n", modes[m], lit, h); err("drawn");
+    }
   } else if (!strcmp(k, "auto_normal")) {
     GLfloat pts[3*2*2] = {0,0,0, 1,0,0, 0,1,0, 1,1,0};
     glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 1, 0, 1, 3, 4, pts); err("map2 order 1");
