@@ -125,7 +125,7 @@ fn carry(mode: PrimitiveMode, n: usize, splits: bool) -> Option<Carry> {
         Triangles => Carry::Tail(n % 3),
         Quads => Carry::Tail(n % 4),
         LineStrip | LineLoop => Carry::Tail(1),
-        TriangleStrip | QuadStrip if n % 2 == 0 => Carry::Tail(2),
+        TriangleStrip | QuadStrip if n.is_multiple_of(2) => Carry::Tail(2),
         TriangleStrip | QuadStrip => return None,
         TriangleFan | Polygon => Carry::FirstAndLast,
     })
