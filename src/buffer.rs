@@ -3,7 +3,7 @@
 //! vertex arrays and indices are read from when a buffer is bound.
 
 use crate::consts::*;
-use std::collections::{BTreeSet, HashMap};
+use std::collections::HashMap;
 
 /// One buffer object.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -59,7 +59,6 @@ impl BufferTarget {
 #[derive(Clone, Debug, Default)]
 pub struct Buffers {
     objects: HashMap<u32, Buffer>,
-    reserved: BTreeSet<u32>,
     /// The largest name generated or bound so far.
     largest_name: u32,
     /// `GL_ARRAY_BUFFER_BINDING`.
@@ -79,7 +78,6 @@ impl Buffers {
         let first = self.largest_name.saturating_add(1);
         let names: Vec<u32> = (first..first.saturating_add(n as u32)).collect();
         self.largest_name = names.last().copied().unwrap_or(self.largest_name);
-        self.reserved.extend(&names);
         names
     }
 
@@ -97,7 +95,6 @@ impl Buffers {
     pub fn bind(&mut self, target: BufferTarget, name: u32) {
         if name != 0 {
             self.objects.entry(name).or_default();
-            self.reserved.remove(&name);
             self.largest_name = self.largest_name.max(name);
         }
         match target {
@@ -110,7 +107,6 @@ impl Buffers {
 
     /// `glDeleteBuffers` of one name; true when it existed (bindings to it revert to 0).
     pub fn delete(&mut self, name: u32) -> bool {
-        self.reserved.remove(&name);
         if name == 0 || self.objects.remove(&name).is_none() {
             return false;
         }

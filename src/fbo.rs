@@ -15,7 +15,7 @@ use crate::consts::*;
 use crate::raster::framebuffer::{Framebuffer, unorm24};
 use crate::state::enums::ColorBuffer;
 use crate::texture::{BaseFormat, DEPTH_FLOAT32, Target, TextureObject, Textures};
-use std::collections::{BTreeSet, HashMap};
+use std::collections::HashMap;
 
 /// Renderbuffers and framebuffers as large as textures (`GL_MAX_RENDERBUFFER_SIZE`).
 pub const MAX_RENDERBUFFER_SIZE: i32 = crate::texture::MAX_TEXTURE_SIZE;
@@ -212,10 +212,6 @@ pub struct FramebufferObjects {
     pub framebuffers: HashMap<u32, FramebufferObject>,
     /// Renderbuffers by name.
     pub renderbuffers: HashMap<u32, Renderbuffer>,
-    /// Names generated and not yet bound.
-    pub generated_framebuffers: BTreeSet<u32>,
-    /// See `generated_framebuffers`.
-    pub generated_renderbuffers: BTreeSet<u32>,
     /// `GL_DRAW_FRAMEBUFFER_BINDING` (0: the window's).
     pub draw: u32,
     /// `GL_READ_FRAMEBUFFER_BINDING`.
@@ -234,11 +230,6 @@ impl FramebufferObjects {
     pub fn generate(&mut self, n: usize, renderbuffers: bool) -> Vec<u32> {
         let first = self.largest_name(renderbuffers).saturating_add(1);
         let names: Vec<u32> = (first..first.saturating_add(n as u32)).collect();
-        if renderbuffers {
-            self.generated_renderbuffers.extend(&names);
-        } else {
-            self.generated_framebuffers.extend(&names);
-        }
         self.note_name(names.last().copied().unwrap_or(0), renderbuffers);
         names
     }

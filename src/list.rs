@@ -50,8 +50,12 @@ struct Compiling {
 /// A context's display lists and the compile/replay bookkeeping.
 #[derive(Default)]
 pub struct DisplayLists {
-    /// Finished lists by name; an empty list is a name `glGenLists` reserved.
+    /// Finished lists by name.
     lists: BTreeMap<u32, Arc<[Command]>>,
+    /// Names `glGenLists` reserved that no list has been compiled under yet,
+    /// as runs (first → last): an entry per name had been 53 s and 7.6 GB
+    /// for `glGenLists(100000000)`.
+    reserved: BTreeMap<u32, u32>,
     compiling: Option<Compiling>,
     /// `glCallList` nesting now; nothing is recorded while a list runs.
     depth: u32,
@@ -116,6 +120,7 @@ impl DisplayLists {
     pub fn close(&mut self) -> bool {
         match self.compiling.take() {
             Some(c) => {
+                self.unreserve(c.id, c.id);
                 self.lists.insert(c.id, c.commands.into());
                 true
             }
@@ -125,16 +130,14 @@ impl DisplayLists {
 
     /// `glIsList`.
     pub fn exists(&self, id: u32) -> bool {
-        self.lists.contains_key(&id)
+        self.lists.contains_key(&id) || self.reserved.range(..=id).next_back().is_some_and(|(_, &last)| last >= id)
     }
 
     /// `glGenLists`: reserve `range` consecutive unused names after the
     /// largest one in use (Mesa's choice); 0 when they would not fit.
     pub fn reserve(&mut self, range: u32) -> u32 {
         let Some(base) = self.free_block(range) else { return 0 };
-        for id in base..base + range {
-            self.lists.insert(id, Arc::from(Vec::new()));
-        }
+        self.reserved.insert(base, base + (range - 1));
         base
     }
 
@@ -146,27 +149,65 @@ impl DisplayLists {
         if range == 0 {
             return None;
         }
-        let after_largest = self.lists.keys().next_back().map_or(Some(1), |&k| k.checked_add(1));
+        let largest = self.lists.keys().next_back().copied().max(self.reserved.values().next_back().copied());
+        let after_largest = largest.map_or(Some(1), |k| k.checked_add(1));
         if let Some(base) = after_largest.filter(|b| b.checked_add(range - 1).is_some()) {
             return Some(base);
         }
         let mut base = 1u32;
-        for &used in self.lists.keys() {
-            if used - base >= range {
+        for (first, last) in self.used_runs() {
+            if first - base >= range {
                 return Some(base);
             }
-            base = used.checked_add(1)?;
+            base = last.checked_add(1)?;
         }
         base.checked_add(range - 1).map(|_| base)
     }
 
+    /// The names in use as runs `(first, last)` in order: the lists' names
+    /// and the reserved runs (which never overlap: a list compiled under a
+    /// reserved name takes it out of its run).
+    fn used_runs(&self) -> impl Iterator<Item = (u32, u32)> + '_ {
+        let mut lists = self.lists.keys().map(|&k| (k, k)).peekable();
+        let mut runs = self.reserved.iter().map(|(&first, &last)| (first, last)).peekable();
+        std::iter::from_fn(move || match (lists.peek(), runs.peek()) {
+            (Some(a), Some(b)) if a.0 < b.0 => lists.next(),
+            (Some(_), None) => lists.next(),
+            _ => runs.next(),
+        })
+    }
+
+    /// Take the names `first..=last` out of the reserved runs.
+    fn unreserve(&mut self, first: u32, last: u32) {
+        let overlapping: Vec<(u32, u32)> = self
+            .reserved
+            .range(..=last)
+            .rev()
+            .take_while(|&(_, &end)| end >= first)
+            .map(|(&start, &end)| (start, end))
+            .collect();
+        for (start, end) in overlapping {
+            self.reserved.remove(&start);
+            if start < first {
+                self.reserved.insert(start, first - 1);
+            }
+            if end > last {
+                self.reserved.insert(last + 1, end);
+            }
+        }
+    }
+
     /// `glDeleteLists`.
     pub fn delete(&mut self, first: u32, range: u32) {
-        let last = first.saturating_add(range);
-        let doomed: Vec<u32> = self.lists.range(first..last).map(|(&k, _)| k).collect();
+        if range == 0 {
+            return;
+        }
+        let last = first.saturating_add(range - 1);
+        let doomed: Vec<u32> = self.lists.range(first..=last).map(|(&k, _)| k).collect();
         for id in doomed {
             self.lists.remove(&id);
         }
+        self.unreserve(first, last);
     }
 
     /// The commands of list `id`, if it exists and nesting allows one more level.
@@ -229,5 +270,39 @@ impl Context {
             }
             Command::Call(f) => f(self),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reserved_names_are_runs_split_by_lists_and_deletes() {
+        let mut lists = DisplayLists::default();
+        assert_eq!(lists.reserve(100_000_000), 1);
+        assert!(lists.exists(1) && lists.exists(100_000_000) && !lists.exists(100_000_001));
+        assert_eq!(lists.reserved.len(), 1);
+        // A list compiled under a reserved name, then names deleted around it.
+        assert!(lists.open(50, ListMode::Compile) && lists.close());
+        lists.delete(40, 5);
+        assert!(lists.exists(39) && !lists.exists(40) && !lists.exists(44) && lists.exists(45));
+        assert!(lists.exists(50));
+        assert_eq!(lists.reserve(2), 100_000_001);
+        lists.delete(1, 200_000_000);
+        assert!(!lists.exists(50) && !lists.exists(7) && lists.reserved.is_empty() && lists.lists.is_empty());
+        assert_eq!(lists.reserve(3), 1);
+    }
+
+    #[test]
+    fn near_the_last_name_the_first_gap_wide_enough() {
+        let mut lists = DisplayLists::default();
+        assert!(lists.open(u32::MAX, ListMode::Compile) && lists.close());
+        assert_eq!(lists.reserve(10), 1);
+        lists.delete(4, 3);
+        // Names 1–3 and 7–10 reserved, 4–6 free, the list at u32::MAX.
+        assert_eq!(lists.reserve(3), 4);
+        assert_eq!(lists.reserve(5), 11);
+        assert_eq!(lists.reserve(u32::MAX), 0);
     }
 }

@@ -13,7 +13,7 @@ use std::time::{Duration, Instant};
 
 /// Each case, and what it must print where Mesa cannot be asked (it
 /// crashes on them): `None` to compare with Mesa.
-const CASES: [(&str, Option<&str>); 20] = [
+const CASES: [(&str, Option<&str>); 22] = [
     // glPixelMapusv/uiv of size 1000 over a 16-value array: read past it.
     ("pixelmap_usv", None),
     // A 20000² glCopyPixels: 7.8 GB allocated and 11 s before clipping.
@@ -42,6 +42,25 @@ const CASES: [(&str, Option<&str>); 20] = [
     // Each mode with 100,003 vertices between glBegin and glEnd: drawn in
     // pieces (5·10⁷ points had taken 11 GB); the pixels as Mesa's.
     ("long_primitives", None),
+    // glGenLists(10⁸): a run of names, not an entry each (53 s and 7.6 GB;
+    // Mesa takes 54 s and 9.7 GB, too long to ask: the spec's answers).
+    (
+        "gen_lists_huge",
+        Some(concat!(
+            "gen lists 10^8: 0x0\nfirst 1\nis list: 1 1 0\nlist in the block: 0x0\nafter delete: 0 1\n",
+            "next: 100000001\ndelete: 0x0\nis list: 0 0\nread after: 0x0\n"
+        )),
+    ),
+    // 2²² texture and buffer names: nothing kept per name until bound
+    // (3.4 s and 280 MB for the textures had gone to a set of the names
+    // generated; Mesa prints the same but takes 8 s and 5 GB: not asked).
+    (
+        "gen_names_huge",
+        Some(concat!(
+            "gen textures: 0x0\nlast 4194304\nis texture: 1 0\ndelete textures: 0x0\n",
+            "gen buffers: 0x0\nlast 4194304\ndelete buffers: 0x0\nread after: 0x0\n"
+        )),
+    ),
     // Vertex array strides above GL_MAX_VERTEX_ATTRIB_STRIDE (2048).
     ("stride_max", None),
     // glMapBuffer of an empty store: GL_INVALID_OPERATION, null.

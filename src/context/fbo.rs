@@ -175,7 +175,6 @@ impl Context {
         }
         let Some(binding) = self.binding(target) else { return };
         if name != 0 {
-            self.fbos.generated_framebuffers.remove(&name);
             self.fbos.framebuffers.entry(name).or_default();
             self.fbos.note_name(name, false);
         }
@@ -235,7 +234,6 @@ impl Context {
                 self.fbos.read = 0;
             }
             self.fbos.framebuffers.remove(&name);
-            self.fbos.generated_framebuffers.remove(&name);
         }
     }
 
@@ -496,7 +494,6 @@ impl Context {
         }
         if name != 0 {
             self.fbos.note_name(name, true);
-            self.fbos.generated_renderbuffers.remove(&name);
             self.fbos
                 .renderbuffers
                 .entry(name)
@@ -516,7 +513,6 @@ impl Context {
             if self.fbos.renderbuffer == name {
                 self.fbos.renderbuffer = 0;
             }
-            self.fbos.generated_renderbuffers.remove(&name);
         }
         self.draw_target_ready_quietly();
     }

@@ -155,6 +155,22 @@ int main(int argc, char **argv) {
       for (int i = 0; i < 64*64; i++) lit += px[4*i] | px[4*i+1] | px[4*i+2] ? 1 : 0;
       printf("mode 0x%x: %u pixels lit, hash %08x\n", modes[m], lit, h); err("drawn");
     }
+  } else if (!strcmp(k, "gen_lists_huge")) {
+    GLuint l = glGenLists(100000000); err("gen lists 10^8"); printf("first %u\n", l);
+    printf("is list: %d %d %d\n", glIsList(l), glIsList(l + 99999999), glIsList(l + 100000000));
+    glNewList(l + 5, GL_COMPILE); glEndList(); err("list in the block");
+    glDeleteLists(l, 4); printf("after delete: %d %d\n", glIsList(l + 3), glIsList(l + 4));
+    printf("next: %u\n", glGenLists(2));
+    glDeleteLists(l, 100000002); err("delete");
+    printf("is list: %d %d\n", glIsList(l + 5), glIsList(l + 100000001));
+  } else if (!strcmp(k, "gen_names_huge")) {
+    int n = 1 << 22; GLuint *t = malloc(n * sizeof *t);
+    glGenTextures(n, t); err("gen textures"); printf("last %u\n", t[n - 1]);
+    glBindTexture(GL_TEXTURE_2D, t[5]); printf("is texture: %d %d\n", glIsTexture(t[5]), glIsTexture(t[6]));
+    glDeleteTextures(n, t); err("delete textures");
+    glGenBuffers(n, t); err("gen buffers"); printf("last %u\n", t[n - 1]);
+    glDeleteBuffers(n, t); err("delete buffers");
+    free(t);
   } else if (!strcmp(k, "auto_normal")) {
     GLfloat pts[3*2*2] = {0,0,0, 1,0,0, 0,1,0, 1,1,0};
     glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 1, 0, 1, 3, 4, pts); err("map2 order 1");
