@@ -1318,6 +1318,15 @@ fn transpose(m: &[f32; 16]) -> [f32; 16] {
     std::array::from_fn(|i| m[(i % 4) * 4 + i / 4])
 }
 
+/// Whether `bytes` (`None`: more than `usize` holds) can be allocated now:
+/// tried, and freed at once, before storage of a size the application chose
+/// is made, so that storage too large for the memory left is
+/// `GL_OUT_OF_MEMORY` rather than an abort of the program (Rust's allocation
+/// failure). The allocations that follow are of the sizes tried.
+pub(crate) fn can_allocate(bytes: Option<usize>) -> bool {
+    bytes.is_some_and(|b| Vec::<u8>::new().try_reserve_exact(b).is_ok())
+}
+
 fn finite_f32(v: f64) -> f32 {
     v as f32
 }

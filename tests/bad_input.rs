@@ -13,7 +13,7 @@ use std::time::{Duration, Instant};
 
 /// Each case, and what it must print where Mesa cannot be asked (it
 /// crashes on them): `None` to compare with Mesa.
-const CASES: [(&str, Option<&str>); 22] = [
+const CASES: [(&str, Option<&str>); 23] = [
     // glPixelMapusv/uiv of size 1000 over a 16-value array: read past it.
     ("pixelmap_usv", None),
     // A 20000² glCopyPixels: 7.8 GB allocated and 11 s before clipping.
@@ -61,6 +61,9 @@ const CASES: [(&str, Option<&str>); 22] = [
             "gen buffers: 0x0\nlast 4194304\ndelete buffers: 0x0\nread after: 0x0\n"
         )),
     ),
+    // 4096² images under a 1 GiB address-space limit: GL_OUT_OF_MEMORY (it
+    // had been an abort), then the context draws on.
+    ("teximage_oom", None),
     // Vertex array strides above GL_MAX_VERTEX_ATTRIB_STRIDE (2048).
     ("stride_max", None),
     // glMapBuffer of an empty store: GL_INVALID_OPERATION, null.

@@ -559,6 +559,10 @@ impl Context {
         self.fbo_flush();
         let samples = if samples > 0 { MAX_SAMPLES } else { 0 };
         let n = width as usize * height as usize * samples.max(1);
+        // Colour (4 bytes), depth (4) and stencil (1) a sample at most.
+        if !crate::context::can_allocate(n.checked_mul(9)) {
+            return self.error.set(GlError::OutOfMemory);
+        }
         let holds = |yes: bool| if yes { n } else { 0 };
         let rb = Renderbuffer {
             internal_format: internal,

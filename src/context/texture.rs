@@ -267,7 +267,10 @@ impl Context {
         if too_large {
             return self.error.set(GlError::InvalidValue);
         }
-        let count = inner.iter().product();
+        let count: usize = inner.iter().product();
+        if !storage_fits(count, depth_format, self.state.pixel.transfer.is_identity()) {
+            return self.error.set(GlError::OutOfMemory);
+        }
         let (texels, depth) = match data {
             Some(d) => {
                 let Some(unpacked) = self.unpack_image(d, raw, b as usize, target, format, ty, base) else {
@@ -315,21 +318,19 @@ impl Context {
         }
         // A 3D image's border slices are dropped with the rest of the border.
         let slices = if target == Target::Texture3D { border..d - border } else { 0..1 };
+        // Each slice's values are moved, not copied, where they are the
+        // image (a 2D image without border): the copies had tripled the
+        // memory an upload held.
         let (mut texels, mut depth) = (Vec::new(), Vec::new());
         for k in slices {
             let slice = &data[k * layout.image_stride..];
             if let BaseFormat::Depth(bits) = base {
-                let z = strip_border(&self.depth_values(slice, &layout, w, h, ty, bits), w, h, border, target);
+                let z = strip_border(self.depth_values(slice, &layout, w, h, ty, bits), w, h, border, target);
                 texels.extend(z.iter().map(|&z| depth_texel(z)));
-                depth.extend(z);
+                append_moved(&mut depth, z);
             } else {
-                texels.extend(strip_border(
-                    &self.unpack_texels(slice, &layout, w, h, format, ty),
-                    w,
-                    h,
-                    border,
-                    target,
-                ));
+                let part = strip_border(self.unpack_texels(slice, &layout, w, h, format, ty), w, h, border, target);
+                append_moved(&mut texels, part);
             }
         }
         Some((texels, depth))
@@ -1040,10 +1041,20 @@ fn depth_texel(z: f32) -> [u8; 4] {
     [l, l, l, 255]
 }
 
-/// The inner texels of a `w`×`h` image with a border (Mesa strips borders for gallium).
-fn strip_border<T: Copy>(all: &[T], w: usize, h: usize, border: usize, target: Target) -> Vec<T> {
+/// `part` after `all`: moved into it when `all` is empty.
+fn append_moved<T>(all: &mut Vec<T>, mut part: Vec<T>) {
+    if all.is_empty() {
+        *all = part;
+    } else {
+        all.append(&mut part);
+    }
+}
+
+/// The inner texels of a `w`×`h` image with a border (Mesa strips borders
+/// for gallium); without one, the image as it is.
+fn strip_border<T: Copy>(all: Vec<T>, w: usize, h: usize, border: usize, target: Target) -> Vec<T> {
     if border == 0 {
-        return all.to_vec();
+        return all;
     }
     let by = if target == Target::Texture1D { 0 } else { border };
     let mut out = Vec::with_capacity(w.saturating_sub(2 * border) * h.saturating_sub(2 * by));
@@ -1150,4 +1161,17 @@ pub(super) fn generate_mipmaps(obj: &mut TextureObject, base: usize) {
         obj.set_level(level, next.clone());
         prev = next;
     }
+}
+
+/// Whether an image of `count` texels can be stored now: the bytes its
+/// unpacking holds at once (the RGBA8 texels, depth values for a depth
+/// format, 16-byte float colours through a pixel transfer that is not the
+/// identity, a third more for mipmaps) are tried before anything is
+/// unpacked, so that an image too large for the memory left gives
+/// `GL_OUT_OF_MEMORY`, as Mesa does, instead of aborting the program (a loop
+/// of 4096² images under a 3 GiB address-space limit had ended in SIGABRT
+/// at the 38th).
+fn storage_fits(count: usize, depth_format: bool, plain_transfer: bool) -> bool {
+    let per_texel = 4 + if depth_format { 4 } else { 0 } + if plain_transfer { 0 } else { 16 };
+    crate::context::can_allocate(count.checked_mul(per_texel).and_then(|b| b.checked_add(b / 3)))
 }

@@ -13,6 +13,7 @@
 #include <math.h>
 #include <limits.h>
 #include <sys/mman.h>
+#include <sys/resource.h>
 
 static unsigned char fb[64*64*4];
 static void err(const char *what) { printf("%s: 0x%x\n", what, glGetError()); fflush(stdout); }
@@ -171,6 +172,28 @@ int main(int argc, char **argv) {
     glGenBuffers(n, t); err("gen buffers"); printf("last %u\n", t[n - 1]);
     glDeleteBuffers(n, t); err("delete buffers");
     free(t);
+  } else if (!strcmp(k, "teximage_oom")) {
+    /* 4096² images under a 1 GiB address-space limit: GL_OUT_OF_MEMORY
+     * within a few dozen (Mesa at the 8th or so, gerel later: its images
+     * are smaller), then the context draws on. */
+    int n = 4096, i, oom = 0; void *px = calloc((size_t)n * n, 4);
+    GLuint t[64];
+    struct rlimit r = { 1024u << 20, 1024u << 20 }; setrlimit(RLIMIT_AS, &r);
+    for (i = 0; i < 64 && !oom; i++) {
+      glGenTextures(1, &t[i]); glBindTexture(GL_TEXTURE_2D, t[i]);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, n, n, 0, GL_RGBA, GL_UNSIGNED_BYTE, px);
+      oom = glGetError() == GL_OUT_OF_MEMORY;
+    }
+    printf("out of memory before 64 images: %s\n", oom ? "yes" : "no");
+    glDeleteTextures(i, t); free(px); err("deleted");
+    GLubyte red[4] = {255, 0, 0, 255};
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, red); err("small image");
+    glEnable(GL_TEXTURE_2D);
+    glBegin(GL_QUADS); glTexCoord2f(0, 0); glVertex2f(-1, -1); glVertex2f(1, -1); glVertex2f(1, 1); glVertex2f(-1, 1); glEnd();
+    GLubyte p[4]; glReadPixels(5, 5, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
+    printf("drawn: %d %d %d %d\n", p[0], p[1], p[2], p[3]);
   } else if (!strcmp(k, "auto_normal")) {
     GLfloat pts[3*2*2] = {0,0,0, 1,0,0, 0,1,0, 1,1,0};
     glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 1, 0, 1, 3, 4, pts); err("map2 order 1");
