@@ -1028,6 +1028,10 @@ impl Context {
             GL_UNPACK_ROW_LENGTH => vec![s.pixel_store.unpack_row_length as f64],
             GL_UNPACK_SKIP_ROWS => vec![s.pixel_store.unpack_skip_rows as f64],
             GL_UNPACK_SKIP_PIXELS => vec![s.pixel_store.unpack_skip_pixels as f64],
+            GL_UNPACK_LSB_FIRST => vec![b(s.pixel_store.unpack_lsb_first)],
+            GL_PACK_LSB_FIRST => vec![b(s.pixel_store.other_flags[0])],
+            GL_PACK_SWAP_BYTES => vec![b(s.pixel_store.other_flags[1])],
+            GL_UNPACK_SWAP_BYTES => vec![b(s.pixel_store.other_flags[2])],
             GL_PACK_IMAGE_HEIGHT => vec![s.pixel_store.images[0] as f64],
             GL_PACK_SKIP_IMAGES => vec![s.pixel_store.images[1] as f64],
             GL_UNPACK_IMAGE_HEIGHT => vec![s.pixel_store.images[2] as f64],
@@ -1998,7 +2002,15 @@ impl Gl for Context {
     }
 
     fn bitmap(&mut self, width: i32, height: i32, [xo, yo]: [f32; 2], [xm, ym]: [f32; 2], data: &[u8]) {
-        let ps = crate::state::PixelStore { unpack_alignment: 1, ..self.state.pixel_store };
+        let mut ps = crate::state::PixelStore {
+            unpack_alignment: 1,
+            unpack_row_length: 0,
+            unpack_skip_rows: 0,
+            unpack_skip_pixels: 0,
+            unpack_lsb_first: false,
+            ..self.state.pixel_store
+        };
+        ps.other_flags[2] = false; // GL_UNPACK_SWAP_BYTES
         self.with_unpack(ps, |c| Context::bitmap(c, width, height, xo, yo, xm, ym, data));
     }
 

@@ -148,7 +148,9 @@ pub trait Gl {
     fn raster_pos(&mut self, position: [f32; 4]);
     /// `glDrawPixels`, rows tightly packed (`GL_UNPACK_ALIGNMENT` 1).
     fn draw_pixels(&mut self, width: i32, height: i32, format: u32, ty: u32, data: &[u8]);
-    /// `glBitmap`, rows tightly packed (`GL_UNPACK_ALIGNMENT` 1).
+    /// `glBitmap` as freeglut draws a glyph: rows tightly packed, most
+    /// significant bit first, whatever the caller's unpack state (which is
+    /// left as it was); `data` empty only moves the raster position.
     #[allow(clippy::too_many_arguments)]
     fn bitmap(&mut self, width: i32, height: i32, origin: [f32; 2], advance: [f32; 2], data: &[u8]);
     /// `glTexImage3D(GL_TEXTURE_3D, …)`, border 0, tightly packed.

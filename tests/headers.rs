@@ -58,7 +58,18 @@ const HEADERS: &[Header] = &[
         owns: |n| n.starts_with("GLUT_") || n.starts_with("glut"),
         // freeglut's own spelling: an unprototyped function pointer, which
         // cbindgen cannot write (it would say `(void)`, a different type to C).
-        preamble: "typedef void (*GLUTproc)();\n",
+        // The font handles are the addresses of the font variables declared
+        // below, token for token as freeglut's Unix headers spell them.
+        preamble: "typedef void (*GLUTproc)();\n\
+                   #define GLUT_STROKE_ROMAN ((void *) &glutStrokeRoman)\n\
+                   #define GLUT_STROKE_MONO_ROMAN ((void *) &glutStrokeMonoRoman)\n\
+                   #define GLUT_BITMAP_9_BY_15 ((void *) &glutBitmap9By15)\n\
+                   #define GLUT_BITMAP_8_BY_13 ((void *) &glutBitmap8By13)\n\
+                   #define GLUT_BITMAP_TIMES_ROMAN_10 ((void *) &glutBitmapTimesRoman10)\n\
+                   #define GLUT_BITMAP_TIMES_ROMAN_24 ((void *) &glutBitmapTimesRoman24)\n\
+                   #define GLUT_BITMAP_HELVETICA_10 ((void *) &glutBitmapHelvetica10)\n\
+                   #define GLUT_BITMAP_HELVETICA_12 ((void *) &glutBitmapHelvetica12)\n\
+                   #define GLUT_BITMAP_HELVETICA_18 ((void *) &glutBitmapHelvetica18)\n",
     },
     Header {
         file: "glx.h",
@@ -119,6 +130,9 @@ fn all_names(text: &str) -> BTreeSet<String> {
             rest.split_whitespace().next()
         } else if line.starts_with("typedef") {
             line.trim_end_matches(';').rsplit([' ', '*']).next().map(|s| s.split('[').next().unwrap_or(s))
+        } else if line.starts_with("extern ") && !line.contains('(') {
+            // A global: `extern void *glutBitmap9By15;`.
+            line.trim_end_matches(';').rsplit([' ', '*']).next()
         } else if line.ends_with(");") {
             line.split('(').next().and_then(|s| s.rsplit([' ', '*']).next())
         } else {

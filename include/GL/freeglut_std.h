@@ -6,6 +6,15 @@
 #include <GL/gl.h>
 #include <GL/glu.h>
 typedef void (*GLUTproc)();
+#define GLUT_STROKE_ROMAN ((void *) &glutStrokeRoman)
+#define GLUT_STROKE_MONO_ROMAN ((void *) &glutStrokeMonoRoman)
+#define GLUT_BITMAP_9_BY_15 ((void *) &glutBitmap9By15)
+#define GLUT_BITMAP_8_BY_13 ((void *) &glutBitmap8By13)
+#define GLUT_BITMAP_TIMES_ROMAN_10 ((void *) &glutBitmapTimesRoman10)
+#define GLUT_BITMAP_TIMES_ROMAN_24 ((void *) &glutBitmapTimesRoman24)
+#define GLUT_BITMAP_HELVETICA_10 ((void *) &glutBitmapHelvetica10)
+#define GLUT_BITMAP_HELVETICA_12 ((void *) &glutBitmapHelvetica12)
+#define GLUT_BITMAP_HELVETICA_18 ((void *) &glutBitmapHelvetica18)
 
 
 #define GLUT_API_VERSION 4
@@ -458,6 +467,24 @@ typedef void (*GLUTproc)();
 extern "C" {
 #endif // __cplusplus
 
+extern void *glutStrokeRoman;
+
+extern void *glutStrokeMonoRoman;
+
+extern void *glutBitmap9By15;
+
+extern void *glutBitmap8By13;
+
+extern void *glutBitmapTimesRoman10;
+
+extern void *glutBitmapTimesRoman24;
+
+extern void *glutBitmapHelvetica10;
+
+extern void *glutBitmapHelvetica12;
+
+extern void *glutBitmapHelvetica18;
+
 void glutInit(int *argc, char **argv);
 
 void glutInitDisplayMode(unsigned int mode);
@@ -621,6 +648,30 @@ void glutWireIcosahedron(void);
 void glutSolidRhombicDodecahedron(void);
 
 void glutWireRhombicDodecahedron(void);
+
+void glutBitmapCharacter(void *font, int character);
+
+void glutBitmapString(void *font, const unsigned char *string);
+
+int glutBitmapWidth(void *font, int character);
+
+int glutBitmapLength(void *font, const unsigned char *string);
+
+int glutBitmapHeight(void *font);
+
+void glutStrokeCharacter(void *font, int character);
+
+void glutStrokeString(void *font, const unsigned char *string);
+
+float glutStrokeWidthf(void *font, int character);
+
+int glutStrokeWidth(void *font, int character);
+
+float glutStrokeLengthf(void *font, const unsigned char *string);
+
+int glutStrokeLength(void *font, const unsigned char *string);
+
+float glutStrokeHeight(void *font);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -10,7 +10,7 @@ use super::lib::glu::consts::*;
 use super::lib::glu::quadric::{DrawStyle, Normals, Quadric};
 use super::lib::glut::consts::*;
 use super::lib::glut::runtime::{self, GlutHandle};
-use super::lib::glut::shapes;
+use super::lib::glut::{fonts, shapes};
 use super::lib::guard::guard;
 use std::ffi::{CStr, c_char, c_int, c_uchar, c_uint, c_void};
 
@@ -378,10 +378,10 @@ pub extern "C" fn glutLeaveMainLoop() {
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSetOption(what: u32, value: c_int) {
     guard("glutSetOption", || {
-        H::with(|g| {
-            if what == GLUT_ACTION_ON_WINDOW_CLOSE {
-                g.action_on_close = value as u32;
-            }
+        H::with(|g| match what {
+            GLUT_ACTION_ON_WINDOW_CLOSE => g.action_on_close = value as u32,
+            GLUT_STROKE_FONT_DRAW_JOIN_DOTS => g.stroke_join_dots = value != 0,
+            _ => {}
         });
     })
 }
@@ -1051,4 +1051,177 @@ pub extern "C" fn gluSphere(q: *mut GLUquadric, radius: GLdouble, slices: GLint,
     guard("gluSphere", || {
         quadric_draw(q, &mut |s, gl| s.sphere(gl, radius, slices, stacks));
     })
+}
+
+// ---- Fonts (freeglut's fg_font.c) ----
+
+// The font handles' data symbols (`GLUT_BITMAP_9_BY_15` is `&glutBitmap9By15`);
+// only their addresses mean anything, and they are pointer-sized as freeglut's
+// `void *` variables are, so a program linked against freeglut's copies them.
+#[unsafe(no_mangle)]
+#[allow(non_upper_case_globals)]
+pub static mut glutStrokeRoman: *mut c_void = std::ptr::null_mut();
+#[unsafe(no_mangle)]
+#[allow(non_upper_case_globals)]
+pub static mut glutStrokeMonoRoman: *mut c_void = std::ptr::null_mut();
+#[unsafe(no_mangle)]
+#[allow(non_upper_case_globals)]
+pub static mut glutBitmap9By15: *mut c_void = std::ptr::null_mut();
+#[unsafe(no_mangle)]
+#[allow(non_upper_case_globals)]
+pub static mut glutBitmap8By13: *mut c_void = std::ptr::null_mut();
+#[unsafe(no_mangle)]
+#[allow(non_upper_case_globals)]
+pub static mut glutBitmapTimesRoman10: *mut c_void = std::ptr::null_mut();
+#[unsafe(no_mangle)]
+#[allow(non_upper_case_globals)]
+pub static mut glutBitmapTimesRoman24: *mut c_void = std::ptr::null_mut();
+#[unsafe(no_mangle)]
+#[allow(non_upper_case_globals)]
+pub static mut glutBitmapHelvetica10: *mut c_void = std::ptr::null_mut();
+#[unsafe(no_mangle)]
+#[allow(non_upper_case_globals)]
+pub static mut glutBitmapHelvetica12: *mut c_void = std::ptr::null_mut();
+#[unsafe(no_mangle)]
+#[allow(non_upper_case_globals)]
+pub static mut glutBitmapHelvetica18: *mut c_void = std::ptr::null_mut();
+
+fn font(handle: *const c_void) -> Option<fonts::Font> {
+    let own = [
+        &raw const glutStrokeRoman as usize,
+        &raw const glutStrokeMonoRoman as usize,
+        &raw const glutBitmap9By15 as usize,
+        &raw const glutBitmap8By13 as usize,
+        &raw const glutBitmapTimesRoman10 as usize,
+        &raw const glutBitmapTimesRoman24 as usize,
+        &raw const glutBitmapHelvetica10 as usize,
+        &raw const glutBitmapHelvetica12 as usize,
+        &raw const glutBitmapHelvetica18 as usize,
+    ];
+    fonts::resolve(handle, &own)
+}
+
+/// The bitmap font of `handle`, or freeglut's warning for `call`.
+fn bitmap_font(call: &str, handle: *const c_void) -> Option<&'static fonts::BitmapFont> {
+    match font(handle) {
+        Some(fonts::Font::Bitmap(f)) => Some(f),
+        _ => {
+            font_warning(call, "bitmap", handle, "stroke");
+            None
+        }
+    }
+}
+
+/// The stroke font of `handle`, or freeglut's warning for `call`.
+fn stroke_font(call: &str, handle: *const c_void) -> Option<&'static fonts::StrokeFont> {
+    match font(handle) {
+        Some(fonts::Font::Stroke(f)) => Some(f),
+        _ => {
+            font_warning(call, "stroke", handle, "bitmap");
+            None
+        }
+    }
+}
+
+fn font_warning(call: &str, kind: &str, handle: *const c_void, other: &str) {
+    let program = H::with(|g| g.program.clone()).unwrap_or_default();
+    eprintln!(
+        "freeglut ({program}): {call}: {kind} font 0x{:08x} not found. Make sure you're not passing a {other} font.\n",
+        handle as usize as u32
+    );
+}
+
+/// A NUL-terminated C string's bytes (none for a null pointer).
+fn c_bytes<'a>(p: *const c_uchar) -> &'a [u8] {
+    if p.is_null() {
+        return &[];
+    }
+    // SAFETY: GLUT strings are NUL-terminated C strings.
+    unsafe { CStr::from_ptr(p.cast()) }.to_bytes()
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutBitmapCharacter(font: *mut c_void, character: c_int) {
+    guard("glutBitmapCharacter", || {
+        if let Some(f) = bitmap_font("glutBitmapCharacter", font) {
+            gl_do(&mut |gl| fonts::bitmap_character(gl, f, character));
+        }
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glutBitmapString(font: *mut c_void, string: *const c_uchar) {
+    guard("glutBitmapString", || {
+        if let Some(f) = bitmap_font("glutBitmapString", font) {
+            let text = c_bytes(string);
+            gl_do(&mut |gl| fonts::bitmap_string(gl, f, text));
+        }
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutBitmapWidth(font: *mut c_void, character: c_int) -> c_int {
+    guard("glutBitmapWidth", || bitmap_font("glutBitmapWidth", font).map_or(0, |f| fonts::bitmap_width(f, character)))
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glutBitmapLength(font: *mut c_void, string: *const c_uchar) -> c_int {
+    guard("glutBitmapLength", || {
+        bitmap_font("glutBitmapLength", font).map_or(0, |f| fonts::bitmap_length(f, c_bytes(string)))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutBitmapHeight(font: *mut c_void) -> c_int {
+    guard("glutBitmapHeight", || bitmap_font("glutBitmapHeight", font).map_or(0, |f| f.height))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutStrokeCharacter(font: *mut c_void, character: c_int) {
+    guard("glutStrokeCharacter", || {
+        if let Some(f) = stroke_font("glutStrokeCharacter", font) {
+            let join_dots = H::with(|g| g.stroke_join_dots).unwrap_or(false);
+            gl_do(&mut |gl| fonts::stroke_character(gl, f, character, join_dots));
+        }
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glutStrokeString(font: *mut c_void, string: *const c_uchar) {
+    guard("glutStrokeString", || {
+        if let Some(f) = stroke_font("glutStrokeString", font) {
+            let text = c_bytes(string);
+            gl_do(&mut |gl| fonts::stroke_string(gl, f, text));
+        }
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutStrokeWidthf(font: *mut c_void, character: c_int) -> f32 {
+    guard("glutStrokeWidthf", || {
+        stroke_font("glutStrokeWidth", font).map_or(0.0, |f| fonts::stroke_width(f, character))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutStrokeWidth(font: *mut c_void, character: c_int) -> c_int {
+    fonts::rounded(glutStrokeWidthf(font, character))
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glutStrokeLengthf(font: *mut c_void, string: *const c_uchar) -> f32 {
+    guard("glutStrokeLengthf", || {
+        stroke_font("glutStrokeLength", font).map_or(0.0, |f| fonts::stroke_length(f, c_bytes(string)))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glutStrokeLength(font: *mut c_void, string: *const c_uchar) -> c_int {
+    // SAFETY: the caller's string, passed on.
+    fonts::rounded(unsafe { glutStrokeLengthf(font, string) })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutStrokeHeight(font: *mut c_void) -> f32 {
+    guard("glutStrokeHeight", || stroke_font("glutStrokeHeight", font).map_or(0.0, |f| f.height))
 }

@@ -1,12 +1,17 @@
 //! The GLUT layer: windows, callbacks and the main loop ([`runtime`]), the
-//! surfaces frames go to ([`surface`]), and freeglut's shapes ([`shapes`]),
+//! surfaces frames go to ([`surface`]), freeglut's shapes ([`shapes`]) and
+//! fonts ([`fonts`]),
 //! all written against [`Gl`](crate::Gl) and a [`runtime::Backend`], so the
 //! same code drives gerel and, for the reference build, Mesa.
 
 pub mod consts;
+pub mod fonts;
 pub mod runtime;
 pub mod shapes;
 pub mod surface;
 
+// Generated (tests/c/font_dump.c): rustfmt would rewrap its tables.
+#[rustfmt::skip]
+mod font_data;
 mod polyhedra_data;
 mod teapot_data;

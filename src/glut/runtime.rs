@@ -159,6 +159,9 @@ pub struct Glut<B: Backend> {
     leave: bool,
     /// `GLUT_ACTION_ON_WINDOW_CLOSE`.
     pub action_on_close: u32,
+    /// `GLUT_STROKE_FONT_DRAW_JOIN_DOTS`: `glutStrokeCharacter` draws each
+    /// strip's vertices as points too.
+    pub stroke_join_dots: bool,
     /// `glutInit`'s `-display`.
     pub display_name: Option<String>,
     /// The X display windows open on; `None` while headless.
@@ -199,6 +202,7 @@ impl<B: Backend> Glut<B> {
             turns: 0,
             leave: false,
             action_on_close: GLUT_ACTION_EXIT,
+            stroke_join_dots: false,
             display_name: None,
             x11: None,
             window_system_chosen: false,
@@ -462,6 +466,7 @@ impl<B: Backend> Glut<B> {
             GLUT_ELAPSED_TIME => self.now_ms().min(i32::MAX as u64) as c_int,
             GLUT_INIT_STATE => self.initialized as c_int,
             GLUT_ACTION_ON_WINDOW_CLOSE => self.action_on_close as c_int,
+            GLUT_STROKE_FONT_DRAW_JOIN_DOTS => self.stroke_join_dots as c_int,
             GLUT_VERSION => 30400,
             GLUT_FULL_SCREEN => self.current_window().is_some_and(|w| w.windowed_geometry.is_some()) as c_int,
             GLUT_WINDOW_CURSOR => self.current_window().map_or(0, |w| w.cursor),

@@ -124,6 +124,8 @@ gl_table! {
     glRasterPos4f: fn(f32, f32, f32, f32);
     glDrawPixels: fn(i32, i32, u32, u32, *const c_void);
     glBitmap: fn(i32, i32, f32, f32, f32, f32, *const u8);
+    glPushClientAttrib: fn(u32);
+    glPopClientAttrib: fn();
     glGetIntegerv: fn(u32, *mut i32);
     OSMesaGetIntegerv: fn(i32, *mut i32);
 }
@@ -518,10 +520,23 @@ impl Gl for MesaGl {
         }
     }
     fn bitmap(&mut self, width: i32, height: i32, [xo, yo]: [f32; 2], [xm, ym]: [f32; 2], data: &[u8]) {
+        // As freeglut draws a glyph: the unpack state at its defaults but for
+        // an alignment of 1, the caller's restored after.
         unsafe {
+            (self.gl.glPushClientAttrib)(GL_CLIENT_PIXEL_STORE_BIT);
+            for pname in [
+                GL_UNPACK_SWAP_BYTES,
+                GL_UNPACK_LSB_FIRST,
+                GL_UNPACK_ROW_LENGTH,
+                GL_UNPACK_SKIP_ROWS,
+                GL_UNPACK_SKIP_PIXELS,
+            ] {
+                (self.gl.glPixelStorei)(pname, 0);
+            }
             (self.gl.glPixelStorei)(GL_UNPACK_ALIGNMENT, 1);
-            (self.gl.glBitmap)(width, height, xo, yo, xm, ym, data.as_ptr());
-            (self.gl.glPixelStorei)(GL_UNPACK_ALIGNMENT, 4);
+            let data = if data.is_empty() { std::ptr::null() } else { data.as_ptr() };
+            (self.gl.glBitmap)(width, height, xo, yo, xm, ym, data);
+            (self.gl.glPopClientAttrib)();
         }
     }
     fn tex_image_2d(

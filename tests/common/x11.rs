@@ -14,10 +14,15 @@ pub struct Xvfb {
 }
 
 impl Xvfb {
-    /// Start one on a display number the server picks.
+    /// Start one on a display number the server picks, its screen 640×480.
     pub fn start() -> Xvfb {
+        Xvfb::with_screen("640x480x24")
+    }
+
+    /// Start one whose screen is `geometry` (`WxHxDEPTH`).
+    pub fn with_screen(geometry: &str) -> Xvfb {
         let mut server = Command::new("Xvfb")
-            .args(["-displayfd", "1", "-screen", "0", "640x480x24", "-nolisten", "tcp"])
+            .args(["-displayfd", "1", "-screen", "0", geometry, "-nolisten", "tcp"])
             .stdout(Stdio::piped())
             .stderr(Stdio::null())
             .spawn()
