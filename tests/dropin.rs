@@ -107,7 +107,6 @@ fn reason(soname: &str, name: &str, declared_in_gl_h: &std::collections::BTreeSe
         }
         _ if name.starts_with("glu") && !soname.starts_with("libglut") => "GLU: not implemented yet",
         _ if name.ends_with("Ucall") => "freeglut 3.4's user-data callback variants: not yet",
-        _ if name.contains("Menu") || name == "glutAttachMenu" || name == "glutDetachMenu" => "GLUT menus: not yet",
         _ if starts(&[
             "glutJoystick",
             "glutForceJoystick",

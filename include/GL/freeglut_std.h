@@ -673,6 +673,40 @@ int glutStrokeLength(void *font, const unsigned char *string);
 
 float glutStrokeHeight(void *font);
 
+int glutCreateMenu(void (*callback)(int));
+
+void glutDestroyMenu(int menu);
+
+int glutGetMenu(void);
+
+void glutSetMenu(int menu);
+
+void glutAddMenuEntry(const char *text, int value);
+
+void glutAddSubMenu(const char *text, int sub);
+
+void glutChangeToMenuEntry(int item, const char *text, int value);
+
+void glutChangeToSubMenu(int item, const char *text, int sub);
+
+void glutRemoveMenuItem(int item);
+
+void glutSetMenuFont(int menu, void *font);
+
+void glutAttachMenu(int button);
+
+void glutDetachMenu(int button);
+
+void glutMenuDestroyFunc(void (*callback)(void));
+
+void glutMenuStateFunc(void (*callback)(int));
+
+void glutMenuStatusFunc(void (*callback)(int, int, int));
+
+void *glutGetMenuData(void);
+
+void glutSetMenuData(void *data);
+
 #ifdef __cplusplus
 }  // extern "C"
 #endif  // __cplusplus

@@ -10,7 +10,7 @@ use super::lib::glu::consts::*;
 use super::lib::glu::quadric::{DrawStyle, Normals, Quadric};
 use super::lib::glut::consts::*;
 use super::lib::glut::runtime::{self, GlutHandle};
-use super::lib::glut::{fonts, shapes};
+use super::lib::glut::{fonts, menu, shapes};
 use super::lib::guard::guard;
 use std::ffi::{CStr, c_char, c_int, c_uchar, c_uint, c_void};
 
@@ -1224,4 +1224,239 @@ pub unsafe extern "C" fn glutStrokeLength(font: *mut c_void, string: *const c_uc
 #[unsafe(no_mangle)]
 pub extern "C" fn glutStrokeHeight(font: *mut c_void) -> f32 {
     guard("glutStrokeHeight", || stroke_font("glutStrokeHeight", font).map_or(0.0, |f| f.height))
+}
+
+// ---- Menus (freeglut's fg_menu.c) ----
+
+/// freeglut ends the program when a menu is changed while one is open;
+/// gerel says so and leaves the menus as they are.
+fn menus_unchanged_while_open(g: &runtime::Glut<<H as GlutHandle>::B>) -> bool {
+    let open = g.menu_in_use();
+    if open {
+        eprintln!("freeglut ({}): Menu manipulation not allowed while menus in use.", g.program);
+    }
+    !open
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutCreateMenu(callback: Option<extern "C" fn(c_int)>) -> c_int {
+    guard("glutCreateMenu", || {
+        H::with(|g| {
+            if !menus_unchanged_while_open(g) {
+                return 0;
+            }
+            g.take_menu_window_id();
+            g.menus.create(callback)
+        })
+        .unwrap_or(0)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutDestroyMenu(menu: c_int) {
+    guard("glutDestroyMenu", || {
+        let destroyed = H::with(|g| {
+            if g.menus.get(menu).is_none() || !menus_unchanged_while_open(g) {
+                return None;
+            }
+            g.forget_menu(menu);
+            let destroy = g.menus.destroy(menu).flatten();
+            Some((destroy, g.menus.current))
+        });
+        // freeglut calls the destroy callback with the menu current.
+        if let Some(Some((Some(f), after))) = destroyed {
+            H::with(|g| g.menus.current = menu);
+            f();
+            H::with(|g| g.menus.current = after);
+        }
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutGetMenu() -> c_int {
+    guard("glutGetMenu", || H::with(|g| g.menus.current).unwrap_or(0))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetMenu(menu: c_int) {
+    guard("glutSetMenu", || {
+        H::with(|g| {
+            if g.menus.get(menu).is_some() {
+                g.menus.current = menu;
+            }
+        });
+    })
+}
+
+/// Change the current menu with `f` (given which menu ids exist), if there
+/// is one and no menu is open.
+fn with_current_menu(f: impl FnOnce(&mut menu::Menu, &dyn Fn(c_int) -> bool)) {
+    H::with(|g| {
+        if g.menus.get(g.menus.current).is_none() || !menus_unchanged_while_open(g) {
+            return;
+        }
+        let ids = g.menus.ids();
+        if let Some(m) = g.menus.current_mut() {
+            f(m, &|id| ids.contains(&id));
+        }
+    });
+}
+
+fn label(p: *const c_char) -> Vec<u8> {
+    if p.is_null() {
+        return Vec::new();
+    }
+    // SAFETY: GLUT labels are NUL-terminated C strings.
+    unsafe { CStr::from_ptr(p) }.to_bytes().to_vec()
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glutAddMenuEntry(text: *const c_char, value: c_int) {
+    guard("glutAddMenuEntry", || {
+        let label = label(text);
+        with_current_menu(|m, _| m.entries.push(menu::Entry { label, kind: menu::EntryKind::Value(value) }));
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glutAddSubMenu(text: *const c_char, sub: c_int) {
+    guard("glutAddSubMenu", || {
+        let label = label(text);
+        with_current_menu(|m, exists| {
+            if exists(sub) {
+                m.entries.push(menu::Entry { label, kind: menu::EntryKind::SubMenu(Some(sub)) });
+            }
+        });
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glutChangeToMenuEntry(item: c_int, text: *const c_char, value: c_int) {
+    guard("glutChangeToMenuEntry", || {
+        let label = label(text);
+        with_current_menu(|m, _| {
+            if let Some(e) = entry_mut(m, item) {
+                *e = menu::Entry { label, kind: menu::EntryKind::Value(value) };
+            }
+        });
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glutChangeToSubMenu(item: c_int, text: *const c_char, sub: c_int) {
+    guard("glutChangeToSubMenu", || {
+        let label = label(text);
+        with_current_menu(|m, exists| {
+            if let (true, Some(e)) = (exists(sub), entry_mut(m, item)) {
+                *e = menu::Entry { label, kind: menu::EntryKind::SubMenu(Some(sub)) };
+            }
+        });
+    })
+}
+
+/// Entry `item`, numbered from 1 as GLUT numbers them.
+fn entry_mut(m: &mut menu::Menu, item: c_int) -> Option<&mut menu::Entry> {
+    usize::try_from(item).ok().and_then(|i| i.checked_sub(1)).and_then(|i| m.entries.get_mut(i))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutRemoveMenuItem(item: c_int) {
+    guard("glutRemoveMenuItem", || {
+        with_current_menu(|m, _| {
+            if entry_mut(m, item).is_some() {
+                m.entries.remove(item as usize - 1);
+            }
+        });
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetMenuFont(menu: c_int, font: *mut c_void) {
+    guard("glutSetMenuFont", || {
+        let Some(f) = H::with(|g| g.menus.get(menu).is_some()).unwrap_or(false).then(|| font_of(font)).flatten() else {
+            return;
+        };
+        // freeglut checks that `menu` exists but sets the current menu's font.
+        with_current_menu(|m, _| m.font = f);
+    })
+}
+
+fn font_of(handle: *mut c_void) -> Option<&'static fonts::BitmapFont> {
+    match font(handle) {
+        Some(fonts::Font::Bitmap(f)) => Some(f),
+        _ => {
+            let program = H::with(|g| g.program.clone()).unwrap_or_default();
+            eprintln!(
+                "freeglut ({program}): glutChangeMenuFont: bitmap font 0x{:08x} not found. Make sure you're not passing a stroke font. Ignoring...\n",
+                handle as usize as u32
+            );
+            None
+        }
+    }
+}
+
+/// `glutAttachMenu` (`Some`) / `glutDetachMenu` (`None`) on the current window.
+fn attach(button: c_int, menu: bool) {
+    H::with(|g| {
+        let current = g.menus.current;
+        if g.menus.get(current).is_none() || !menus_unchanged_while_open(g) {
+            return;
+        }
+        if let (Ok(b @ 0..=2), Some(w)) = (usize::try_from(button), g.current_window()) {
+            w.menu_buttons[b] = if menu { current } else { 0 };
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutAttachMenu(button: c_int) {
+    guard("glutAttachMenu", || attach(button, true))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutDetachMenu(button: c_int) {
+    guard("glutDetachMenu", || attach(button, false))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMenuDestroyFunc(callback: Option<extern "C" fn()>) {
+    guard("glutMenuDestroyFunc", || {
+        H::with(|g| {
+            if let Some(m) = g.menus.current_mut() {
+                m.destroy = callback;
+            }
+        });
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMenuStateFunc(callback: Option<extern "C" fn(c_int)>) {
+    guard("glutMenuStateFunc", || {
+        H::with(|g| g.menus.state_fn = callback);
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMenuStatusFunc(callback: Option<extern "C" fn(c_int, c_int, c_int)>) {
+    guard("glutMenuStatusFunc", || {
+        H::with(|g| g.menus.status_fn = callback);
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutGetMenuData() -> *mut c_void {
+    guard("glutGetMenuData", || {
+        H::with(|g| g.menus.get(g.menus.current).map_or(0, |m| m.user_data)).unwrap_or(0) as *mut c_void
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetMenuData(data: *mut c_void) {
+    guard("glutSetMenuData", || {
+        H::with(|g| {
+            if let Some(m) = g.menus.current_mut() {
+                m.user_data = data as usize;
+            }
+        });
+    })
 }

@@ -6,6 +6,8 @@
 
 pub mod consts;
 pub mod fonts;
+pub mod menu;
+pub mod popup;
 pub mod runtime;
 pub mod shapes;
 pub mod surface;

@@ -7,6 +7,8 @@
 //! what it needs, releases it, then calls.
 
 use super::consts::*;
+use super::menu::Menus;
+use super::popup::{MenuCall, OpenMenu};
 use super::surface::headless::PngSurface;
 use super::surface::keys::{self, GlutKey};
 use super::surface::{self, Display, Frame, Surface, WindowEvent};
@@ -121,6 +123,9 @@ pub struct Window<C> {
     pub windowed_geometry: Option<((c_int, c_int), (c_int, c_int))>,
     /// `glutSetCursor`.
     pub cursor: c_int,
+    /// `glutAttachMenu`: the menu each of the left, middle and right buttons
+    /// opens (0: none).
+    pub menu_buttons: [c_int; 3],
     /// The GL context.
     pub context: C,
     surface: Box<dyn Surface>,
@@ -139,7 +144,14 @@ pub struct Glut<B: Backend> {
     pub backend: B,
     windows: Vec<Window<B::Context>>,
     current: Option<c_int>,
-    next_id: c_int,
+    /// The next window id (freeglut's menus take one each too).
+    pub(super) next_id: c_int,
+    /// Every menu, and the current one.
+    pub menus: Menus,
+    /// The open pop-up menus: the one a button opened, then each sub-menu.
+    pub(super) open_menus: Vec<OpenMenu<B::Context>>,
+    /// The window whose button opened them.
+    pub(super) menu_parent: Option<c_int>,
     /// `glutInitDisplayMode`.
     pub display_mode: u32,
     /// `glutInitWindowSize`.
@@ -165,7 +177,7 @@ pub struct Glut<B: Backend> {
     /// `glutInit`'s `-display`.
     pub display_name: Option<String>,
     /// The X display windows open on; `None` while headless.
-    x11: Option<Rc<Display>>,
+    pub(super) x11: Option<Rc<Display>>,
     /// Whether a display has been looked for (once, at the first window).
     window_system_chosen: bool,
     /// Start of the real clock (windowed programs).
@@ -190,6 +202,9 @@ impl<B: Backend> Glut<B> {
             windows: Vec::new(),
             current: None,
             next_id: 1,
+            menus: Menus::default(),
+            open_menus: Vec::new(),
+            menu_parent: None,
             display_mode: GLUT_RGBA | GLUT_SINGLE,
             init_size: (300, 300),
             init_position: (-1, -1),
@@ -310,6 +325,7 @@ impl<B: Backend> Glut<B> {
             key_repeating: false,
             windowed_geometry: None,
             cursor: GLUT_CURSOR_INHERIT as c_int,
+            menu_buttons: [0; 3],
             context,
             surface,
         });
@@ -319,6 +335,10 @@ impl<B: Backend> Glut<B> {
 
     /// `glutDestroyWindow`.
     pub fn destroy_window(&mut self, id: c_int) {
+        if self.menu_parent == Some(id) {
+            // Its menus close with it (no status callback: the window is gone).
+            let _ = self.close_menus();
+        }
         if let Some(i) = self.window_index(id) {
             let mut w = self.windows.remove(i);
             self.backend.destroy(&mut w.context);
@@ -467,6 +487,7 @@ impl<B: Backend> Glut<B> {
             GLUT_INIT_STATE => self.initialized as c_int,
             GLUT_ACTION_ON_WINDOW_CLOSE => self.action_on_close as c_int,
             GLUT_STROKE_FONT_DRAW_JOIN_DOTS => self.stroke_join_dots as c_int,
+            GLUT_MENU_NUM_ITEMS => self.menus.get(self.menus.current).map_or(0, |m| m.entries.len() as c_int),
             GLUT_VERSION => 30400,
             GLUT_FULL_SCREEN => self.current_window().is_some_and(|w| w.windowed_geometry.is_some()) as c_int,
             GLUT_WINDOW_CURSOR => self.current_window().map_or(0, |w| w.cursor),
@@ -743,7 +764,12 @@ impl<B: Backend> Glut<B> {
     /// The window system's events, each with the GLUT window it is for.
     fn take_events(&self) -> Vec<(c_int, WindowEvent)> {
         let Some(display) = &self.x11 else { return Vec::new() };
-        let window_of = |native| self.windows.iter().find(|w| w.surface.native_id() == Some(native)).map(|w| w.id);
+        // The open menus' windows are "windows" −1, −2, … (see `menu_pointer`).
+        let window_of = |native| {
+            let window = self.windows.iter().find(|w| w.surface.native_id() == Some(native)).map(|w| w.id);
+            let menu = || self.open_menus.iter().position(|m| m.native_id() == Some(native)).map(|i| -1 - i as c_int);
+            window.or_else(menu)
+        };
         display.take_events().into_iter().filter_map(|(native, e)| Some((window_of(native)?, e))).collect()
     }
 }
@@ -766,6 +792,9 @@ fn with_modifiers<H: GlutHandle>(state: u16, f: impl FnOnce()) {
 /// a callback runs), then the callback freeglut would call.
 fn dispatch<H: GlutHandle>(id: c_int, event: WindowEvent) {
     use WindowEvent as E;
+    if let Some(calls) = H::with(|g| g.menu_pointer(id, &event)).flatten() {
+        return run_menu_calls::<H>(calls);
+    }
     let callbacks = H::with(|g| {
         let key_repeat_off = g.key_repeat == GLUT_KEY_REPEAT_OFF;
         let display = g.x11.clone();
@@ -828,12 +857,12 @@ fn dispatch<H: GlutHandle>(id: c_int, event: WindowEvent) {
         }
         // The wheel (buttons 3 and 4) goes to the wheel callback when there is
         // one — presses only, 3 as +1 — and to the mouse callback otherwise.
-        E::Button { down, button: b @ (3 | 4), x, y, state } if cbs.mouse_wheel.is_some() => {
+        E::Button { down, button: b @ (3 | 4), x, y, state, .. } if cbs.mouse_wheel.is_some() => {
             if let (true, Some(f)) = (down, cbs.mouse_wheel) {
                 with_modifiers::<H>(state, || f(0, if b == 3 { 1 } else { -1 }, x, y));
             }
         }
-        E::Button { down, button, x, y, state } => {
+        E::Button { down, button, x, y, state, .. } => {
             if let Some(f) = cbs.mouse {
                 with_modifiers::<H>(state, || f(button, up_down(down), x, y));
             }
@@ -843,13 +872,13 @@ fn dispatch<H: GlutHandle>(id: c_int, event: WindowEvent) {
                 f(x, y);
             }
         }
-        E::Motion { x, y, state } => {
+        E::Motion { x, y, state, .. } => {
             let held = state & keys::BUTTONS_MASK != 0;
             if let Some(f) = if held { cbs.motion } else { cbs.passive_motion } {
                 with_modifiers::<H>(state, || f(x, y));
             }
         }
-        E::Crossing { entered } => {
+        E::Crossing { entered, .. } => {
             if let Some(f) = cbs.entry {
                 f(if entered { GLUT_ENTERED } else { GLUT_LEFT } as c_int);
             }
@@ -865,6 +894,44 @@ fn dispatch<H: GlutHandle>(id: c_int, event: WindowEvent) {
         }
         E::Close => close_window::<H>(id, cbs.close),
         _ => {}
+    }
+}
+
+/// Run the callbacks the menus asked for, GLUT's state released: a status
+/// callback with its menu and window current (left so, as freeglut leaves
+/// them), a chosen entry's callback with its menu and window current (the
+/// ones before restored after).
+fn run_menu_calls<H: GlutHandle>(calls: Vec<MenuCall>) {
+    let make_current = |menu: c_int, window: Option<c_int>| {
+        H::with(|g| {
+            g.menus.current = menu;
+            if let Some(w) = window {
+                g.set_window(w);
+            }
+        });
+    };
+    for call in calls {
+        match call {
+            MenuCall::Status { in_use, pointer, menu, window, state_fn, status_fn } => {
+                if state_fn.is_none() && status_fn.is_none() {
+                    continue;
+                }
+                make_current(menu, Some(window));
+                let status = if in_use { GLUT_MENU_IN_USE } else { GLUT_MENU_NOT_IN_USE } as c_int;
+                if let Some(f) = state_fn {
+                    f(status);
+                }
+                if let Some(f) = status_fn {
+                    f(status, pointer.0, pointer.1);
+                }
+            }
+            MenuCall::Choose { callback, value, menu, window } => {
+                let before = H::with(|g| (g.menus.current, g.current_id())).unwrap_or((0, 0));
+                make_current(menu, Some(window));
+                callback(value);
+                make_current(before.0, Some(before.1).filter(|&w| w != 0));
+            }
+        }
     }
 }
 

@@ -72,22 +72,26 @@ pub enum WindowEvent {
         y: i32,
         state: u16,
     },
-    /// `button` is GLUT's (0 left, 1 middle, 2 right, 3/4 wheel).
+    /// `button` is GLUT's (0 left, 1 middle, 2 right, 3/4 wheel); `root` is
+    /// the pointer on the screen (pop-up menus follow it across windows).
     Button {
         down: bool,
         button: i32,
         x: i32,
         y: i32,
+        root: (i32, i32),
         state: u16,
     },
     Motion {
         x: i32,
         y: i32,
+        root: (i32, i32),
         state: u16,
     },
-    /// The pointer entered or left.
+    /// The pointer entered or left, at `root` on the screen.
     Crossing {
         entered: bool,
+        root: (i32, i32),
     },
     /// `GLUT_HIDDEN`, `GLUT_FULLY_RETAINED`, `GLUT_PARTIALLY_RETAINED` or `GLUT_FULLY_COVERED`.
     Status(i32),
@@ -123,6 +127,9 @@ mod no_window_system {
         ) -> Option<Box<dyn Surface>> {
             match **self {}
         }
+        pub fn create_popup(self: &Rc<Self>, _position: (i32, i32), _size: (i32, i32)) -> Option<Box<dyn Surface>> {
+            match **self {}
+        }
         pub fn take_events(&self) -> Vec<(u32, WindowEvent)> {
             match *self {}
         }
@@ -130,6 +137,9 @@ mod no_window_system {
             match *self {}
         }
         pub fn key_is_down(&self, _keycode: u8) -> bool {
+            match *self {}
+        }
+        pub fn pointer(&self) -> Option<(i32, i32)> {
             match *self {}
         }
     }

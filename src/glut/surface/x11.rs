@@ -147,6 +147,13 @@ impl X11Display {
         (s.width_in_pixels as i32, s.height_in_pixels as i32)
     }
 
+    /// Where the pointer is on the screen (`QueryPointer`).
+    pub fn pointer(&self) -> Option<(i32, i32)> {
+        let root = self.conn.setup().roots[self.screen].root;
+        let reply = self.conn.query_pointer(root).ok()?.reply().ok()?;
+        Some((reply.root_x as i32, reply.root_y as i32))
+    }
+
     fn refresh_keymap(&self) {
         let setup = self.conn.setup();
         let (min, max) = (setup.min_keycode, setup.max_keycode);
@@ -222,6 +229,44 @@ impl X11Display {
         Some(Box::new(surface))
     }
 
+    /// A pop-up menu's window: `size` at `position` on the screen, above
+    /// every other, left alone by the window manager (override-redirect),
+    /// mapped. Its pointer events come as any window's.
+    pub fn create_popup(self: &Rc<Self>, position: (i32, i32), size: (i32, i32)) -> Option<Box<dyn Surface>> {
+        let conn = &self.conn;
+        let root = conn.setup().roots[self.screen].root;
+        let (window, gc) = (conn.generate_id().ok()?, conn.generate_id().ok()?);
+        let mask = EventMask::EXPOSURE
+            | EventMask::BUTTON_PRESS
+            | EventMask::BUTTON_RELEASE
+            | EventMask::POINTER_MOTION
+            | EventMask::LEAVE_WINDOW;
+        let (w, h) = (size.0.clamp(1, 16384) as u16, size.1.clamp(1, 16384) as u16);
+        let clamp16 = |v: i32| v.clamp(i16::MIN as i32, i16::MAX as i32) as i16;
+        let aux =
+            CreateWindowAux::new().event_mask(mask).background_pixmap(x11rb::NONE).border_pixel(0).override_redirect(1);
+        let sent = conn
+            .create_window(
+                0,
+                window,
+                root,
+                clamp16(position.0),
+                clamp16(position.1),
+                w,
+                h,
+                0,
+                WindowClass::INPUT_OUTPUT,
+                0,
+                &aux,
+            )
+            .and_then(|_| conn.create_gc(gc, window, &CreateGCAux::new().graphics_exposures(0)))
+            .and_then(|_| conn.map_window(window));
+        if let Err(e) = sent {
+            connection_lost(e);
+        }
+        Some(Box::new(X11Window { display: Rc::clone(self), window, gc, shown: None, last: Vec::new() }))
+    }
+
     /// Every event that has arrived, translated, with the window it is for.
     pub fn take_events(&self) -> Vec<(u32, WindowEvent)> {
         let mut out = Vec::new();
@@ -273,13 +318,17 @@ impl X11Display {
             Event::ButtonPress(e) | Event::ButtonRelease(e) => {
                 let down = e.response_type & 0x7f == x11rb::protocol::xproto::BUTTON_PRESS_EVENT;
                 let (x, y, state) = (e.event_x as i32, e.event_y as i32, u16::from(e.state));
-                (e.event, W::Button { down, button: e.detail as i32 - 1, x, y, state })
+                let root = (e.root_x as i32, e.root_y as i32);
+                (e.event, W::Button { down, button: e.detail as i32 - 1, x, y, root, state })
             }
             Event::MotionNotify(e) => {
-                (e.event, W::Motion { x: e.event_x as i32, y: e.event_y as i32, state: u16::from(e.state) })
+                let root = (e.root_x as i32, e.root_y as i32);
+                (e.event, W::Motion { x: e.event_x as i32, y: e.event_y as i32, root, state: u16::from(e.state) })
             }
-            Event::EnterNotify(e) => (e.event, W::Crossing { entered: true }),
-            Event::LeaveNotify(e) => (e.event, W::Crossing { entered: false }),
+            Event::EnterNotify(e) => (e.event, W::Crossing { entered: true, root: (e.root_x as i32, e.root_y as i32) }),
+            Event::LeaveNotify(e) => {
+                (e.event, W::Crossing { entered: false, root: (e.root_x as i32, e.root_y as i32) })
+            }
             Event::UnmapNotify(e) => (e.window, W::Status(GLUT_HIDDEN as i32)),
             Event::VisibilityNotify(e) => {
                 use x11rb::protocol::xproto::Visibility;
@@ -572,7 +621,13 @@ impl Drop for X11Window {
 /// Read a window's pixels back from the server as RGBA, top row first — for
 /// tests that compare what a window shows with the headless image.
 pub fn read_window(conn: &RustConnection, window: u32, width: u16, height: u16) -> Option<Vec<u8>> {
-    let (image, visual_id) = Image::get(conn, window, 0, 0, width, height).ok()?;
+    read_area(conn, window, (0, 0), width, height)
+}
+
+/// [`read_window`] of the `width`×`height` area at `origin` of `window` (the
+/// root window's: what the screen shows there, pop-up menus included).
+pub fn read_area(conn: &RustConnection, window: u32, origin: (i16, i16), width: u16, height: u16) -> Option<Vec<u8>> {
+    let (image, visual_id) = Image::get(conn, window, origin.0, origin.1, width, height).ok()?;
     let visual = conn
         .setup()
         .roots
