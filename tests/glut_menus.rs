@@ -7,22 +7,18 @@
 
 mod common;
 
-use common::x11::Xvfb;
+use common::x11::{Program, Xvfb};
 use common::{cargo_build, root, run as check};
 use gerel::glut::fonts::{self, Font};
 use gerel::glut::menu::{BORDER, Entry, EntryKind, Menu};
 use gerel::glut::surface::x11::read_area;
-use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Stdio};
-use std::sync::mpsc::{Receiver, channel};
-use std::time::{Duration, Instant};
+use std::process::Command;
+use std::time::Duration;
 use x11rb::connection::Connection;
 use x11rb::protocol::xproto::{BUTTON_PRESS_EVENT, BUTTON_RELEASE_EVENT, ConnectionExt as _, MOTION_NOTIFY_EVENT};
 use x11rb::protocol::xtest::ConnectionExt as _;
 use x11rb::rust_connection::RustConnection;
-
-const TIMEOUT: Duration = Duration::from_secs(10);
 
 /// The program built against gerel and against the system's freeglut.
 fn build() -> (PathBuf, PathBuf) {
@@ -57,73 +53,12 @@ fn menus_answer_queries_as_freeglut_s() {
     assert!(ours.contains("items 5") && ours.contains("destroyed menu 3"), "{ours}");
 }
 
-/// A running program and the lines it has printed.
-struct Program {
-    name: String,
-    child: Child,
-    lines: Receiver<String>,
-    seen: Vec<String>,
-}
-
-impl Program {
-    fn start(exe: &Path, display: &str) -> Program {
-        let mut child = Command::new(exe)
-            .env("DISPLAY", display)
-            .env_remove("GEREL_HEADLESS")
-            .env_remove("GEREL_FRAMES")
-            .stdout(Stdio::piped())
-            .spawn()
-            .unwrap();
-        let stdout = child.stdout.take().unwrap();
-        let (send, lines) = channel();
-        std::thread::spawn(move || {
-            for line in BufReader::new(stdout).lines().map_while(Result::ok) {
-                if send.send(line).is_err() {
-                    break;
-                }
-            }
-        });
-        Program { name: exe.display().to_string(), child, lines, seen: Vec::new() }
-    }
-
-    /// Wait for a line starting with `want`, or fail.
-    fn expect(&mut self, want: &str) {
-        let deadline = Instant::now() + TIMEOUT;
-        while let Some(left) = deadline.checked_duration_since(Instant::now()) {
-            match self.lines.recv_timeout(left) {
-                Ok(line) => {
-                    let found = line.starts_with(want);
-                    self.seen.push(line);
-                    if found {
-                        return;
-                    }
-                }
-                Err(_) => break,
-            }
-        }
-        let _ = self.child.kill();
-        panic!("{}: no line {want:?}; it printed:\n{}", self.name, self.seen.join("\n"));
-    }
-
-    /// Every line but the frames (how often a window is redrawn after a
-    /// menu closes is the X server's business), after the program ended.
-    fn finish(mut self) -> Vec<String> {
-        let deadline = Instant::now() + TIMEOUT;
-        let status = loop {
-            if let Some(status) = self.child.try_wait().unwrap() {
-                break status;
-            }
-            if Instant::now() > deadline {
-                let _ = self.child.kill();
-                self.seen.extend(self.lines.try_iter());
-                panic!("{} did not end; it printed:\n{}", self.name, self.seen.join("\n"));
-            }
-            std::thread::sleep(Duration::from_millis(20));
-        };
-        assert!(status.success(), "the program ended with {status}");
-        self.seen.extend(self.lines.try_iter());
-        self.seen.into_iter().filter(|l| l != "display").collect()
-    }
+/// Every line the program printed but the frames (how often a window is
+/// redrawn after a menu closes is the X server's business), once it ended.
+fn finish(mut program: Program) -> Vec<String> {
+    let status = program.wait();
+    assert!(status.success(), "the program ended with {status}");
+    program.seen.into_iter().filter(|l| l != "display").collect()
 }
 
 /// The program's menus as gerel measures them (freeglut's Helvetica 18).
@@ -144,7 +79,7 @@ fn menu_sizes() -> ((i32, i32), (i32, i32), i32) {
 /// menu twice (the menu alone, then with its sub-menu open).
 fn session(exe: &Path) -> (Vec<String>, Vec<Vec<u8>>) {
     let server = Xvfb::with_screen("800x600x24");
-    let mut program = Program::start(exe, &server.display);
+    let mut program = Program::start(exe, &server.display, &[]);
     program.expect("display");
     let (conn, screen) = RustConnection::connect(Some(&server.display)).unwrap();
     let root_window = conn.setup().roots[screen].root;
@@ -183,7 +118,7 @@ fn session(exe: &Path) -> (Vec<String>, Vec<Vec<u8>>) {
     let at = (150, 150);
     to(at.0, at.1);
     button(3, true);
-    program.expect("status 1");
+    program.expect_prefix("status 1");
     // (freeglut shows the menu's window black until the pointer lights an entry.)
     let (x, y) = entry(at, 0);
     to(x, y);
@@ -197,10 +132,10 @@ fn session(exe: &Path) -> (Vec<String>, Vec<Vec<u8>>) {
     shot(w + sw, h.max(2 * eh + sh), at);
     button(1, true);
     // The menus close (the status callback) before the choice is made.
-    program.expect("status 0");
+    program.expect_prefix("status 0");
     // glutGetMenu answers the first menu there (freeglut's closing made it
     // current for the status callback).
-    program.expect("menu 2 value 11");
+    program.expect_prefix("menu 2 value 11");
     button(1, false);
 
     // A click (press and release without moving) leaves the menu open; a
@@ -209,12 +144,12 @@ fn session(exe: &Path) -> (Vec<String>, Vec<Vec<u8>>) {
     to(at.0, at.1);
     button(3, true);
     button(3, false);
-    program.expect("status 1");
+    program.expect_prefix("status 1");
     let (x, y) = entry(at, 1);
     to(x, y);
     button(1, true);
-    program.expect("status 0");
-    program.expect("menu 2 value 2");
+    program.expect_prefix("status 0");
+    program.expect_prefix("menu 2 value 2");
     button(1, false);
 
     // A press outside the open menu closes it and is not the mouse
@@ -222,12 +157,12 @@ fn session(exe: &Path) -> (Vec<String>, Vec<Vec<u8>>) {
     to(100, 100);
     button(3, true);
     button(3, false);
-    program.expect("status 1");
+    program.expect_prefix("status 1");
     to(260, 30);
     button(1, true);
-    program.expect("status 0");
+    program.expect_prefix("status 0");
     button(1, false);
-    program.expect("mouse 0 1");
+    program.expect_prefix("mouse 0 1");
 
     // "Quit" ends the program.
     let at = (20, 20);
@@ -236,7 +171,7 @@ fn session(exe: &Path) -> (Vec<String>, Vec<Vec<u8>>) {
     let (x, y) = entry(at, 4);
     to(x, y);
     button(3, false);
-    (program.finish(), shots)
+    (finish(program), shots)
 }
 
 /// Rows in the other order (screen shots are top row first, PNGs written

@@ -7,13 +7,12 @@
 
 mod common;
 
-use common::x11::{Xvfb, find_window};
+use common::x11::{Program, Xvfb, find_window};
 use common::{cargo_build, root, run as check};
 use gerel::glut::surface::x11::read_window;
-use std::io::{BufRead, BufReader, Read};
+use std::io::Read;
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Stdio};
-use std::sync::mpsc::{Receiver, channel};
+use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 use x11rb::connection::Connection;
 use x11rb::protocol::xproto::{
@@ -23,7 +22,6 @@ use x11rb::protocol::xproto::{
 use x11rb::protocol::xtest::ConnectionExt as _;
 use x11rb::rust_connection::RustConnection;
 
-const TIMEOUT: Duration = Duration::from_secs(10);
 const TITLE: &str = "gerel window test";
 
 /// The test program, compiled against `include/` and linked with gerel (once).
@@ -49,55 +47,6 @@ fn build_program_once() -> PathBuf {
             .args(["-lgerel", "-lm"]),
     );
     exe
-}
-
-/// The program under test, its stdout read line by line.
-struct Program {
-    child: Child,
-    lines: Receiver<String>,
-    seen: Vec<String>,
-}
-
-impl Program {
-    fn start(exe: &Path, display: &str, args: &[&str]) -> Program {
-        let mut child = Command::new(exe)
-            .args(args)
-            .env("DISPLAY", display)
-            .env_remove("GEREL_HEADLESS")
-            .env_remove("GEREL_FRAMES")
-            .stdout(Stdio::piped())
-            .spawn()
-            .unwrap();
-        let stdout = child.stdout.take().unwrap();
-        let (send, lines) = channel();
-        std::thread::spawn(move || {
-            for line in BufReader::new(stdout).lines().map_while(Result::ok) {
-                if send.send(line).is_err() {
-                    break;
-                }
-            }
-        });
-        Program { child, lines, seen: Vec::new() }
-    }
-
-    /// Wait for the line `want` (other lines may come between), or fail.
-    fn expect(&mut self, want: &str) {
-        let deadline = Instant::now() + TIMEOUT;
-        while let Some(left) = deadline.checked_duration_since(Instant::now()) {
-            match self.lines.recv_timeout(left) {
-                Ok(line) => {
-                    let found = line == want;
-                    self.seen.push(line);
-                    if found {
-                        return;
-                    }
-                }
-                Err(_) => break,
-            }
-        }
-        let _ = self.child.kill();
-        panic!("no line {want:?}; the program printed:\n{}", self.seen.join("\n"));
-    }
 }
 
 /// The headless PNG of the program at `args`, as RGBA top row first.
@@ -278,14 +227,7 @@ fn a_glut_window_on_xvfb_shows_the_frame_and_delivers_input_resize_and_close() {
     conn.send_event(false, window, EventMask::NO_EVENT, close).unwrap();
     sync(&conn);
     program.expect("close 1 0 0 0");
-    let deadline = Instant::now() + TIMEOUT;
-    let status = loop {
-        if let Some(s) = program.child.try_wait().unwrap() {
-            break s;
-        }
-        assert!(Instant::now() < deadline, "the program did not exit after its window closed");
-        std::thread::sleep(Duration::from_millis(10));
-    };
+    let status = program.wait();
     assert!(status.success(), "exit status {status}");
 }
 

@@ -1,7 +1,10 @@
-//! What the X11 tests share: a private Xvfb server and finding a window by title.
+//! What the X11 tests share: a private Xvfb server, a program run on it with
+//! its output read line by line, and finding a window by title.
 
 use std::io::{BufRead, BufReader};
-use std::process::{Child, Command, Stdio};
+use std::path::Path;
+use std::process::{Child, Command, ExitStatus, Stdio};
+use std::sync::mpsc::{Receiver, channel};
 use std::time::{Duration, Instant};
 use x11rb::protocol::xproto::{AtomEnum, ConnectionExt as _};
 use x11rb::rust_connection::RustConnection;
@@ -55,4 +58,86 @@ pub fn find_window(conn: &RustConnection, title: &str, root_window: u32) -> u32 
         std::thread::sleep(Duration::from_millis(10));
     }
     panic!("no window titled {title:?} appeared");
+}
+
+/// How long a program has to print an awaited line or to end.
+const TIMEOUT: Duration = Duration::from_secs(10);
+
+/// A program running on a display, its stdout read line by line.
+pub struct Program {
+    name: String,
+    child: Child,
+    lines: Receiver<String>,
+    /// The lines read so far.
+    pub seen: Vec<String>,
+}
+
+impl Program {
+    /// Start `exe` with `args` on `display` (never headless).
+    pub fn start(exe: &Path, display: &str, args: &[&str]) -> Program {
+        let mut child = Command::new(exe)
+            .args(args)
+            .env("DISPLAY", display)
+            .env_remove("GEREL_HEADLESS")
+            .env_remove("GEREL_FRAMES")
+            .stdout(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let stdout = child.stdout.take().unwrap();
+        let (send, lines) = channel();
+        std::thread::spawn(move || {
+            for line in BufReader::new(stdout).lines().map_while(Result::ok) {
+                if send.send(line).is_err() {
+                    break;
+                }
+            }
+        });
+        Program { name: exe.display().to_string(), child, lines, seen: Vec::new() }
+    }
+
+    /// Wait for the line `want` (other lines may come between), or fail.
+    pub fn expect(&mut self, want: &str) {
+        self.expect_where(want, |line| line == want)
+    }
+
+    /// Wait for a line starting with `want`, or fail.
+    pub fn expect_prefix(&mut self, want: &str) {
+        self.expect_where(want, |line| line.starts_with(want))
+    }
+
+    fn expect_where(&mut self, want: &str, found: impl Fn(&str) -> bool) {
+        let deadline = Instant::now() + TIMEOUT;
+        while let Some(left) = deadline.checked_duration_since(Instant::now()) {
+            match self.lines.recv_timeout(left) {
+                Ok(line) => {
+                    let done = found(&line);
+                    self.seen.push(line);
+                    if done {
+                        return;
+                    }
+                }
+                Err(_) => break,
+            }
+        }
+        let _ = self.child.kill();
+        panic!("{}: no line {want:?}; it printed:\n{}", self.name, self.seen.join("\n"));
+    }
+
+    /// Wait for the program to end (failing after the timeout); its status,
+    /// every line it printed in `seen`.
+    pub fn wait(&mut self) -> ExitStatus {
+        let deadline = Instant::now() + TIMEOUT;
+        loop {
+            if let Some(status) = self.child.try_wait().unwrap() {
+                self.seen.extend(self.lines.try_iter());
+                return status;
+            }
+            if Instant::now() > deadline {
+                let _ = self.child.kill();
+                self.seen.extend(self.lines.try_iter());
+                panic!("{} did not end; it printed:\n{}", self.name, self.seen.join("\n"));
+            }
+            std::thread::sleep(Duration::from_millis(10));
+        }
+    }
 }
