@@ -323,3 +323,28 @@ fn assert_gerel_headers_used(source: &Path, include: &Path) {
     let deps = String::from_utf8_lossy(&out.stdout);
     assert!(!deps.contains("/usr/include/GL/"), "{} still reads system GL headers:\n{deps}", source.display());
 }
+
+#[test]
+fn classic_glu_and_glut_spellings_compile_against_gerel_headers() {
+    // GLU 1.1's quadric type and GLUT's font handles, as textbook programs write them.
+    let c = "#include <GL/glut.h>\n\
+             void draw(void) {\n\
+                 GLUquadricObj *q = gluNewQuadric();\n\
+                 gluSphere(q, 1.0, 8, 8);\n\
+                 gluDeleteQuadric(q);\n\
+                 glRasterPos2i(0, 0);\n\
+                 glutBitmapCharacter(GLUT_BITMAP_HELVETICA_18, 'a');\n\
+                 glutStrokeCharacter(GLUT_STROKE_ROMAN, 'a');\n\
+             }\n";
+    let dir = root().join("target").join("headers");
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("classic.c");
+    std::fs::write(&path, c).unwrap();
+    let out = Command::new("cc")
+        .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-fsyntax-only"])
+        .arg(format!("-I{}", root().join("include").display()))
+        .arg(&path)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+}

@@ -311,6 +311,8 @@
 
 typedef struct GLUquadric GLUquadric;
 
+typedef GLUquadric GLUquadricObj;
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
