@@ -9,7 +9,7 @@ mod common;
 
 use common::x11::{Program, Xvfb};
 use common::{cargo_build, root, run as check};
-use gerel::glut::fonts::{self, Font};
+use gerel::glut::fonts;
 use gerel::glut::menu::{BORDER, Entry, EntryKind, Menu};
 use gerel::glut::surface::x11::read_area;
 use std::path::{Path, PathBuf};
@@ -63,7 +63,7 @@ fn finish(mut program: Program) -> Vec<String> {
 
 /// The program's menus as gerel measures them (freeglut's Helvetica 18).
 fn menu_sizes() -> ((i32, i32), (i32, i32), i32) {
-    let Some(Font::Bitmap(font)) = fonts::by_number(8) else { unreachable!() };
+    let font = fonts::MENU_FONT;
     let menu = |entries: &[(&str, EntryKind)]| {
         let mut m = Menu::new(1, None, font);
         m.entries = entries.iter().map(|(l, k)| Entry { label: l.as_bytes().to_vec(), kind: *k }).collect();

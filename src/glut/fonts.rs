@@ -91,6 +91,9 @@ impl StrokeChar {
     }
 }
 
+/// freeglut's menu font (`fgState.MenuFont`): Helvetica 18.
+pub const MENU_FONT: &BitmapFont = &HELVETICA_18;
+
 /// The fonts by freeglut's numbering (the small-integer handles of its
 /// Windows headers and of original GLUT's: `GLUT_STROKE_ROMAN` is 0).
 #[derive(Clone, Copy)]

@@ -172,11 +172,7 @@ impl Menus {
     /// `glutCreateMenu`: a new menu, made current; its id.
     pub fn create(&mut self, callback: Option<MenuFn>) -> c_int {
         self.last_id += 1;
-        let font = match fonts::by_number(8) {
-            Some(fonts::Font::Bitmap(f)) => f,
-            _ => unreachable!("handle 8 is Helvetica 18"),
-        };
-        self.menus.push(Menu::new(self.last_id, callback, font));
+        self.menus.push(Menu::new(self.last_id, callback, fonts::MENU_FONT));
         self.current = self.last_id;
         self.last_id
     }

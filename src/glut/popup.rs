@@ -103,7 +103,7 @@ impl<B: Backend> Glut<B> {
         let mut handled = false;
         if self.menu_in_use() {
             let over = self.follow_pointer(root);
-            let Some((button, down)) = button else { return Some(calls) };
+            let Some((_, down)) = button else { return Some(calls) };
             handled = true;
             if over.is_some() {
                 // freeglut chooses the lit entry of the menu whose window the
@@ -131,7 +131,6 @@ impl<B: Backend> Glut<B> {
             if down {
                 calls.extend(self.close_menus());
             }
-            let _ = button;
         }
         if let Some((button @ 0..=2, true)) = button
             && !own
@@ -207,7 +206,7 @@ impl<B: Backend> Glut<B> {
             let kind = menu.entries[entry].kind;
             let entry_height = menu.entry_height();
             if open.highlight != Some(entry) {
-                self.open_menus.truncate(level + 1);
+                self.close_levels(level + 1);
                 self.open_menus[level].highlight = Some(entry);
                 self.draw_menu(level);
             }
@@ -236,15 +235,20 @@ impl<B: Backend> Glut<B> {
     /// `fgDeactivateMenu`: every open menu closed; the status callbacks.
     pub fn close_menus(&mut self) -> Vec<MenuCall> {
         let Some(first) = self.open_menus.first().map(|m| m.menu) else { return Vec::new() };
-        for mut open in self.open_menus.drain(..) {
-            self.backend.destroy(&mut open.context);
-        }
-        let id = self.current_id();
-        self.set_window(id);
+        self.close_levels(0);
         let window = self.menu_parent.take().unwrap_or(0);
         let pointer = self.x11.as_ref().and_then(|d| d.pointer()).unwrap_or((0, 0));
         let origin = self.window(window).map_or((0, 0), |w| w.position);
         vec![self.status_call(false, (pointer.0 - origin.0, pointer.1 - origin.1), first, window)]
+    }
+
+    /// The open menus from `level` on closed, their contexts let go.
+    fn close_levels(&mut self, level: usize) {
+        for mut open in self.open_menus.drain(level.min(self.open_menus.len())..) {
+            self.backend.destroy(&mut open.context);
+        }
+        let id = self.current_id();
+        self.set_window(id);
     }
 
     fn screen_size(&self) -> (i32, i32) {
