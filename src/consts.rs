@@ -895,6 +895,39 @@ pub const GL_BLEND_DST_ALPHA: GLenum = 0x80CA;
 pub const GL_BLEND_SRC_ALPHA: GLenum = 0x80CB;
 pub const GL_INCR_WRAP: GLenum = 0x8507;
 pub const GL_DECR_WRAP: GLenum = 0x8508;
+// GL 1.4 fog coordinates and secondary colour (GL_EXT_fog_coord, GL_EXT_secondary_color)
+pub const GL_FOG_COORDINATE_SOURCE: GLenum = 0x8450;
+pub const GL_FOG_COORDINATE: GLenum = 0x8451;
+pub const GL_FRAGMENT_DEPTH: GLenum = 0x8452;
+pub const GL_CURRENT_FOG_COORDINATE: GLenum = 0x8453;
+pub const GL_FOG_COORDINATE_ARRAY_TYPE: GLenum = 0x8454;
+pub const GL_FOG_COORDINATE_ARRAY_STRIDE: GLenum = 0x8455;
+pub const GL_FOG_COORDINATE_ARRAY_POINTER: GLenum = 0x8456;
+pub const GL_FOG_COORDINATE_ARRAY: GLenum = 0x8457;
+pub const GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING: GLenum = 0x889D;
+pub const GL_COLOR_SUM: GLenum = 0x8458;
+pub const GL_CURRENT_SECONDARY_COLOR: GLenum = 0x8459;
+pub const GL_SECONDARY_COLOR_ARRAY_SIZE: GLenum = 0x845A;
+pub const GL_SECONDARY_COLOR_ARRAY_TYPE: GLenum = 0x845B;
+pub const GL_SECONDARY_COLOR_ARRAY_STRIDE: GLenum = 0x845C;
+pub const GL_SECONDARY_COLOR_ARRAY_POINTER: GLenum = 0x845D;
+pub const GL_SECONDARY_COLOR_ARRAY: GLenum = 0x845E;
+pub const GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING: GLenum = 0x889C;
+// GL 1.5 names of the same
+pub const GL_FOG_COORD_SRC: GLenum = 0x8450;
+pub const GL_FOG_COORD: GLenum = 0x8451;
+pub const GL_CURRENT_FOG_COORD: GLenum = 0x8453;
+pub const GL_FOG_COORD_ARRAY_TYPE: GLenum = 0x8454;
+pub const GL_FOG_COORD_ARRAY_STRIDE: GLenum = 0x8455;
+pub const GL_FOG_COORD_ARRAY_POINTER: GLenum = 0x8456;
+pub const GL_FOG_COORD_ARRAY: GLenum = 0x8457;
+pub const GL_FOG_COORD_ARRAY_BUFFER_BINDING: GLenum = 0x889D;
+// GL 1.4 point parameters (GL_ARB_point_parameters)
+pub const GL_POINT_SIZE_MIN: GLenum = 0x8126;
+pub const GL_POINT_SIZE_MAX: GLenum = 0x8127;
+pub const GL_POINT_FADE_THRESHOLD_SIZE: GLenum = 0x8128;
+pub const GL_POINT_DISTANCE_ATTENUATION: GLenum = 0x8129;
+
 // GL 2.0 / GL_EXT_blend_equation_separate
 pub const GL_BLEND_EQUATION_RGB: GLenum = 0x8009;
 pub const GL_BLEND_EQUATION_ALPHA: GLenum = 0x883D;

@@ -42,6 +42,7 @@ mod pixels;
 mod readback;
 mod select;
 mod texture;
+mod vertex_attribs;
 pub use texture::TexImageArgs;
 pub(crate) use texture::quantize_depth;
 
@@ -90,6 +91,10 @@ pub struct ClientArrays {
     pub texcoord: [ArrayPointer; crate::texture::MAX_TEXTURE_UNITS],
     /// `glEdgeFlagPointer` enable (pointer unused)
     pub edge_flag: ArrayPointer,
+    /// `glSecondaryColorPointer`
+    pub secondary_color: ArrayPointer,
+    /// `glFogCoordPointer`
+    pub fog_coord: ArrayPointer,
 }
 
 impl Default for ClientArrays {
@@ -100,6 +105,8 @@ impl Default for ClientArrays {
             color: ArrayPointer::new(4),
             texcoord: [ArrayPointer::new(4); crate::texture::MAX_TEXTURE_UNITS],
             edge_flag: ArrayPointer::new(1),
+            secondary_color: ArrayPointer::new(3),
+            fog_coord: ArrayPointer::new(1),
         }
     }
 }
@@ -116,6 +123,10 @@ pub struct Fetched {
     pub texcoord: u8,
     /// Edge flags come from an array.
     pub edge_flag: bool,
+    /// Secondary colours come from an array.
+    pub secondary_color: bool,
+    /// Fog coordinates come from an array.
+    pub fog_coord: bool,
 }
 
 impl ClientArrays {
@@ -127,6 +138,8 @@ impl ClientArrays {
             color: on(&self.color),
             texcoord: self.texcoord.iter().enumerate().fold(0, |m, (i, a)| if on(a) { m | 1 << i } else { m }),
             edge_flag: on(&self.edge_flag),
+            secondary_color: on(&self.secondary_color),
+            fog_coord: on(&self.fog_coord),
         }
     }
 }
@@ -454,6 +467,8 @@ impl Context {
             ClientArray::Color => &self.arrays.color,
             ClientArray::TexCoord => &self.arrays.texcoord[self.state.texture.client_active],
             ClientArray::EdgeFlag => &self.arrays.edge_flag,
+            ClientArray::SecondaryColor => &self.arrays.secondary_color,
+            ClientArray::FogCoord => &self.arrays.fog_coord,
         }
     }
 
@@ -465,6 +480,8 @@ impl Context {
             ClientArray::Color => &mut self.arrays.color,
             ClientArray::TexCoord => &mut self.arrays.texcoord[self.state.texture.client_active],
             ClientArray::EdgeFlag => &mut self.arrays.edge_flag,
+            ClientArray::SecondaryColor => &mut self.arrays.secondary_color,
+            ClientArray::FogCoord => &mut self.arrays.fog_coord,
         }
     }
 
@@ -522,16 +539,17 @@ impl Context {
         let sizes: &[i32] = match array {
             ClientArray::Vertex => &[2, 3, 4],
             ClientArray::Normal => &[3],
-            ClientArray::Color => &[3, 4],
+            ClientArray::Color | ClientArray::SecondaryColor => &[3, 4],
             ClientArray::TexCoord => &[1, 2, 3, 4],
-            ClientArray::EdgeFlag => &[1],
+            ClientArray::EdgeFlag | ClientArray::FogCoord => &[1],
         };
         let types: &[DataType] = match array {
             ClientArray::Vertex | ClientArray::TexCoord => {
                 &[DataType::Short, DataType::Int, DataType::Float, DataType::Double]
             }
             ClientArray::Normal => &[DataType::Byte, DataType::Short, DataType::Int, DataType::Float, DataType::Double],
-            ClientArray::Color => &[
+            ClientArray::FogCoord => &[DataType::Float, DataType::Double],
+            ClientArray::Color | ClientArray::SecondaryColor => &[
                 DataType::Byte,
                 DataType::UnsignedByte,
                 DataType::Short,
@@ -733,6 +751,9 @@ impl Context {
         }
         if has(GL_FOG_BIT) {
             s.fog = saved.fog;
+            // In the fog group as well as the enable group (GL 1.4's state
+            // tables), though Mesa's glPopAttrib restores it with neither.
+            s.restore_stored_cap(saved, GL_COLOR_SUM);
         }
         if has(GL_ENABLE_BIT) {
             s.fog.enabled = saved.fog.enabled;
@@ -802,6 +823,7 @@ impl Context {
         }
         if has(GL_POINT_BIT) {
             s.raster.point_size = saved.raster.point_size;
+            s.raster.point_params = saved.raster.point_params;
         }
         if has(GL_LINE_BIT) {
             s.raster.line_width = saved.raster.line_width;
@@ -1074,6 +1096,7 @@ impl Context {
             p if self.eval_get(p).is_some() => self.eval_get(p).unwrap_or_default(),
             p if self.pixel_get(p).is_some() => self.pixel_get(p).unwrap_or_default(),
             p if self.buffer_get(p).is_some() => self.buffer_get(p).unwrap_or_default(),
+            p if self.vertex_attrib_get(p).is_some() => self.vertex_attrib_get(p).unwrap_or_default(),
             p => match (Capability::try_from(p), ClientArray::try_from(p)) {
                 (Ok(cap), _) => vec![b(self.is_enabled(cap))],
                 (_, Ok(a)) => vec![b(self.is_array_enabled(a))],
@@ -1113,8 +1136,7 @@ impl Context {
             GL_FOG_END => f.end = v0,
             GL_FOG_INDEX => f.index = v0,
             GL_FOG_COLOR if values.len() >= 4 => f.color = [0, 1, 2, 3].map(|k| values[k].clamp(0.0, 1.0)),
-            // GL_FOG_COORDINATE_SOURCE: only the fragment depth (no glFogCoord yet).
-            0x8450 if v0 as u32 == 0x8452 => {}
+            GL_FOG_COORDINATE_SOURCE => self.fog_coord_source(v0 as u32),
             _ => self.error.set(GlError::InvalidEnum),
         }
     }
@@ -1134,14 +1156,7 @@ impl Context {
     fn emit_vertex(&mut self, position: [f32; 4]) {
         let c = &self.state.current;
         let material = self.batch.materials.len().saturating_sub(1) as u32;
-        self.batch.vertices.push(VertexIn {
-            position,
-            normal: c.normal,
-            color: c.color,
-            texcoord: c.texcoord,
-            edge_flag: c.edge_flag,
-            material,
-        });
+        self.batch.vertices.push(VertexIn { position, material, ..VertexIn::with_current(c) });
         if let Some(carry) = self.pieces.full(&self.batch, &self.state) {
             let mut batch = std::mem::take(&mut self.batch);
             batch.uniform_color = self.batch_color_uniform();
@@ -1246,6 +1261,14 @@ impl Context {
                 let flag = v.edge_flag;
                 body.push(Command::Call(Box::new(move |c: &mut Context| c.edge_flag(flag))));
             }
+            if fetched.secondary_color {
+                let [r, g, b] = v.secondary;
+                body.push(Command::SecondaryColor([r, g, b]));
+            }
+            if fetched.fog_coord {
+                let f = v.fog_coord;
+                body.push(Command::Call(Box::new(move |c: &mut Context| c.fog_coord(f))));
+            }
             body.push(Command::Vertex(v.position));
         }
         self.lists.record(Command::Arrays(mode, body));
@@ -1295,7 +1318,7 @@ impl Context {
         let mut batch = Batch {
             vertices: Vec::with_capacity(count.min(PIECE_VERTICES)),
             materials: vec![self.state.lighting.materials],
-            uniform_color: !fetched.color,
+            uniform_color: !fetched.color && !fetched.secondary_color,
         };
         let c = self.state.current;
         let mut pieces = crate::tnl::pieces::Pieces::new(mode);
@@ -1787,7 +1810,7 @@ impl Gl for Context {
             normal: arrays.normal.is_some(),
             color: arrays.color.is_some(),
             texcoord: arrays.texcoord.is_some() as u8,
-            edge_flag: false,
+            ..Fetched::default()
         };
         self.draw_fetched(mode, count, indices.is_some(), fetched, &mut |k, v| {
             let i = indices.map_or(first + k, |ix| ix[k] as usize);

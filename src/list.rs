@@ -32,6 +32,8 @@ pub enum Command {
     Color([f32; 4]),
     /// `glMultiTexCoord` (unit 0: `glTexCoord`).
     TexCoord(u8, [f32; 4]),
+    /// `glSecondaryColor` (per vertex, as a colour is: see `color_seen`).
+    SecondaryColor([f32; 3]),
     /// A compiled `glDrawArrays` / `glDrawElements`: the elements' vertex
     /// commands, replayed as one primitive — or, inside `glBegin`, refused
     /// with `GL_INVALID_OPERATION` as a whole (as Mesa refuses its list node).
@@ -59,7 +61,8 @@ pub struct DisplayLists {
     compiling: Option<Compiling>,
     /// `glCallList` nesting now; nothing is recorded while a list runs.
     depth: u32,
-    /// A colour command ran in the list being run (its vertices carry colour).
+    /// A colour or secondary colour command ran in the list being run (its
+    /// vertices carry colour).
     color_seen: bool,
 }
 
@@ -259,6 +262,10 @@ impl Context {
                 self.color4(c[0], c[1], c[2], c[3])
             }
             Command::TexCoord(u, t) => self.multi_tex_coord4(*u as usize, *t),
+            Command::SecondaryColor([r, g, b]) => {
+                self.lists.color_seen = true;
+                self.secondary_color(*r, *g, *b)
+            }
             Command::Arrays(mode, body) => {
                 if self.outside_begin() {
                     self.open_primitive(*mode, true);

@@ -220,9 +220,7 @@ fn lit_vertex_colours_are_bit_identical_to_mesa() {
                 position: position_at(i % N, i / N),
                 normal: normal_at(i % N, i / N),
                 color,
-                texcoord: [[0.0, 0.0, 0.0, 1.0]; gerel::texture::MAX_TEXTURE_UNITS],
-                edge_flag: true,
-                material: 0,
+                ..VertexIn::with_current(&ctx.state.current)
             })
             .collect();
         let ours = light_vertices(&ctx.state, &vertices);

@@ -38,27 +38,29 @@ typedef void GLvoid;
 
 #define GL_CLIENT_VERTEX_ARRAY_BIT 2
 
+typedef uint8_t GLboolean;
+
 typedef int32_t GLsizei;
 
 typedef uint32_t GLuint;
 
 typedef uint32_t GLenum;
 
-typedef uint8_t GLboolean;
+typedef int32_t GLint;
+
+typedef double GLdouble;
+
+typedef float GLfloat;
+
+typedef float GLclampf;
+
+typedef int16_t GLshort;
 
 typedef ptrdiff_t GLsizeiptr;
 
 typedef ptrdiff_t GLintptr;
 
 typedef uint32_t GLbitfield;
-
-typedef int32_t GLint;
-
-typedef int16_t GLshort;
-
-typedef float GLfloat;
-
-typedef double GLdouble;
 
 typedef int8_t GLbyte;
 
@@ -67,8 +69,6 @@ typedef uint8_t GLubyte;
 typedef uint16_t GLushort;
 
 typedef double GLclampd;
-
-typedef float GLclampf;
 
 #define GL_NO_ERROR 0
 
@@ -1708,6 +1708,64 @@ typedef float GLclampf;
 
 #define GL_DECR_WRAP 34056
 
+#define GL_FOG_COORDINATE_SOURCE 33872
+
+#define GL_FOG_COORDINATE 33873
+
+#define GL_FRAGMENT_DEPTH 33874
+
+#define GL_CURRENT_FOG_COORDINATE 33875
+
+#define GL_FOG_COORDINATE_ARRAY_TYPE 33876
+
+#define GL_FOG_COORDINATE_ARRAY_STRIDE 33877
+
+#define GL_FOG_COORDINATE_ARRAY_POINTER 33878
+
+#define GL_FOG_COORDINATE_ARRAY 33879
+
+#define GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING 34973
+
+#define GL_COLOR_SUM 33880
+
+#define GL_CURRENT_SECONDARY_COLOR 33881
+
+#define GL_SECONDARY_COLOR_ARRAY_SIZE 33882
+
+#define GL_SECONDARY_COLOR_ARRAY_TYPE 33883
+
+#define GL_SECONDARY_COLOR_ARRAY_STRIDE 33884
+
+#define GL_SECONDARY_COLOR_ARRAY_POINTER 33885
+
+#define GL_SECONDARY_COLOR_ARRAY 33886
+
+#define GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING 34972
+
+#define GL_FOG_COORD_SRC 33872
+
+#define GL_FOG_COORD 33873
+
+#define GL_CURRENT_FOG_COORD 33875
+
+#define GL_FOG_COORD_ARRAY_TYPE 33876
+
+#define GL_FOG_COORD_ARRAY_STRIDE 33877
+
+#define GL_FOG_COORD_ARRAY_POINTER 33878
+
+#define GL_FOG_COORD_ARRAY 33879
+
+#define GL_FOG_COORD_ARRAY_BUFFER_BINDING 34973
+
+#define GL_POINT_SIZE_MIN 33062
+
+#define GL_POINT_SIZE_MAX 33063
+
+#define GL_POINT_FADE_THRESHOLD_SIZE 33064
+
+#define GL_POINT_DISTANCE_ATTENUATION 33065
+
 #define GL_BLEND_EQUATION_RGB 32777
 
 #define GL_BLEND_EQUATION_ALPHA 34877
@@ -1891,6 +1949,157 @@ typedef float GLclampf;
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
+
+GLboolean glAreTexturesResidentEXT(GLsizei n, const GLuint *textures, GLboolean *residences);
+
+void glBindTextureEXT(GLenum target, GLuint texture);
+
+void glCompressedTexImage1DARB(GLenum _target,
+                               GLint _level,
+                               GLenum _internalformat,
+                               GLsizei _width,
+                               GLint _border,
+                               GLsizei _image_size,
+                               const void *_data);
+
+void glCompressedTexImage2DARB(GLenum _target,
+                               GLint _level,
+                               GLenum _internalformat,
+                               GLsizei _width,
+                               GLsizei _height,
+                               GLint _border,
+                               GLsizei _image_size,
+                               const void *_data);
+
+void glCompressedTexSubImage1DARB(GLenum _target,
+                                  GLint _level,
+                                  GLint _xoffset,
+                                  GLsizei _width,
+                                  GLenum _format,
+                                  GLsizei _image_size,
+                                  const void *_data);
+
+void glCompressedTexSubImage2DARB(GLenum _target,
+                                  GLint _level,
+                                  GLint _xoffset,
+                                  GLint _yoffset,
+                                  GLsizei _width,
+                                  GLsizei _height,
+                                  GLenum _format,
+                                  GLsizei _image_size,
+                                  const void *_data);
+
+void glCopyTexImage1DEXT(GLenum target,
+                         GLint level,
+                         GLenum internalformat,
+                         GLint x,
+                         GLint y,
+                         GLsizei width,
+                         GLint border);
+
+void glCopyTexImage2DEXT(GLenum target,
+                         GLint level,
+                         GLenum internalformat,
+                         GLint x,
+                         GLint y,
+                         GLsizei width,
+                         GLsizei height,
+                         GLint border);
+
+void glCopyTexSubImage1DEXT(GLenum target,
+                            GLint level,
+                            GLint xoffset,
+                            GLint x,
+                            GLint y,
+                            GLsizei width);
+
+void glCopyTexSubImage2DEXT(GLenum target,
+                            GLint level,
+                            GLint xoffset,
+                            GLint yoffset,
+                            GLint x,
+                            GLint y,
+                            GLsizei width,
+                            GLsizei height);
+
+void glDeleteTexturesEXT(GLsizei n, const GLuint *textures);
+
+void glDrawRangeElementsEXT(GLenum mode,
+                            GLuint start,
+                            GLuint end,
+                            GLsizei count,
+                            GLenum ty,
+                            const void *indices);
+
+void glGenTexturesEXT(GLsizei n, GLuint *textures);
+
+void glGetCompressedTexImageARB(GLenum _target, GLint _level, void *_img);
+
+GLboolean glIsTextureEXT(GLuint texture);
+
+void glLoadTransposeMatrixdARB(const GLdouble *m);
+
+void glLoadTransposeMatrixfARB(const GLfloat *m);
+
+void glMultTransposeMatrixdARB(const GLdouble *m);
+
+void glMultTransposeMatrixfARB(const GLfloat *m);
+
+void glPointParameterfSGIS(GLenum pname, GLfloat param);
+
+void glPointParameterfvSGIS(GLenum pname, const GLfloat *params);
+
+void glPrioritizeTexturesEXT(GLsizei n, const GLuint *textures, const GLclampf *priorities);
+
+void glTexSubImage1DEXT(GLenum target,
+                        GLint level,
+                        GLint xoffset,
+                        GLsizei width,
+                        GLenum format,
+                        GLenum ty,
+                        const void *pixels);
+
+void glTexSubImage2DEXT(GLenum target,
+                        GLint level,
+                        GLint xoffset,
+                        GLint yoffset,
+                        GLsizei width,
+                        GLsizei height,
+                        GLenum format,
+                        GLenum ty,
+                        const void *pixels);
+
+void glWindowPos2dMESA(GLdouble x, GLdouble y);
+
+void glWindowPos2dvMESA(const GLdouble *v);
+
+void glWindowPos2fMESA(GLfloat x, GLfloat y);
+
+void glWindowPos2fvMESA(const GLfloat *v);
+
+void glWindowPos2iMESA(GLint x, GLint y);
+
+void glWindowPos2ivMESA(const GLint *v);
+
+void glWindowPos2sMESA(GLshort x, GLshort y);
+
+void glWindowPos2svMESA(const GLshort *v);
+
+void glWindowPos3dMESA(GLdouble x, GLdouble y, GLdouble z);
+
+void glWindowPos3dvMESA(const GLdouble *v);
+
+void glWindowPos3fMESA(GLfloat x, GLfloat y, GLfloat z);
+
+void glWindowPos3fvMESA(const GLfloat *v);
+
+void glWindowPos3iMESA(GLint x, GLint y, GLint z);
+
+void glWindowPos3ivMESA(const GLint *v);
+
+void glWindowPos3sMESA(GLshort x, GLshort y, GLshort z);
+
+void glWindowPos3svMESA(const GLshort *v);
 
 void glGenBuffers(GLsizei n, GLuint *buffers);
 
@@ -3207,6 +3416,126 @@ void glGetCompressedTexImage(GLenum _target, GLint _level, void *_img);
 void glSampleCoverage(GLclampf value, GLboolean invert);
 
 void glSampleCoverageARB(GLclampf value, GLboolean invert);
+
+void glSecondaryColor3b(GLbyte r, GLbyte g, GLbyte b);
+
+void glSecondaryColor3bv(const GLbyte *v);
+
+void glSecondaryColor3bEXT(GLbyte r, GLbyte g, GLbyte b);
+
+void glSecondaryColor3bvEXT(const GLbyte *v);
+
+void glSecondaryColor3s(GLshort r, GLshort g, GLshort b);
+
+void glSecondaryColor3sv(const GLshort *v);
+
+void glSecondaryColor3sEXT(GLshort r, GLshort g, GLshort b);
+
+void glSecondaryColor3svEXT(const GLshort *v);
+
+void glSecondaryColor3i(GLint r, GLint g, GLint b);
+
+void glSecondaryColor3iv(const GLint *v);
+
+void glSecondaryColor3iEXT(GLint r, GLint g, GLint b);
+
+void glSecondaryColor3ivEXT(const GLint *v);
+
+void glSecondaryColor3f(GLfloat r, GLfloat g, GLfloat b);
+
+void glSecondaryColor3fv(const GLfloat *v);
+
+void glSecondaryColor3fEXT(GLfloat r, GLfloat g, GLfloat b);
+
+void glSecondaryColor3fvEXT(const GLfloat *v);
+
+void glSecondaryColor3d(GLdouble r, GLdouble g, GLdouble b);
+
+void glSecondaryColor3dv(const GLdouble *v);
+
+void glSecondaryColor3dEXT(GLdouble r, GLdouble g, GLdouble b);
+
+void glSecondaryColor3dvEXT(const GLdouble *v);
+
+void glSecondaryColor3ub(GLubyte r, GLubyte g, GLubyte b);
+
+void glSecondaryColor3ubv(const GLubyte *v);
+
+void glSecondaryColor3ubEXT(GLubyte r, GLubyte g, GLubyte b);
+
+void glSecondaryColor3ubvEXT(const GLubyte *v);
+
+void glSecondaryColor3us(GLushort r, GLushort g, GLushort b);
+
+void glSecondaryColor3usv(const GLushort *v);
+
+void glSecondaryColor3usEXT(GLushort r, GLushort g, GLushort b);
+
+void glSecondaryColor3usvEXT(const GLushort *v);
+
+void glSecondaryColor3ui(GLuint r, GLuint g, GLuint b);
+
+void glSecondaryColor3uiv(const GLuint *v);
+
+void glSecondaryColor3uiEXT(GLuint r, GLuint g, GLuint b);
+
+void glSecondaryColor3uivEXT(const GLuint *v);
+
+void glSecondaryColorPointer(GLint size, GLenum ty, GLsizei stride, const void *ptr);
+
+void glSecondaryColorPointerEXT(GLint size, GLenum ty, GLsizei stride, const void *ptr);
+
+void glFogCoordf(GLfloat f);
+
+void glFogCoordfv(const GLfloat *v);
+
+void glFogCoordfEXT(GLfloat f);
+
+void glFogCoordfvEXT(const GLfloat *v);
+
+void glFogCoordd(GLdouble f);
+
+void glFogCoorddv(const GLdouble *v);
+
+void glFogCoorddEXT(GLdouble f);
+
+void glFogCoorddvEXT(const GLdouble *v);
+
+void glFogCoordPointer(GLenum ty, GLsizei stride, const void *ptr);
+
+void glFogCoordPointerEXT(GLenum ty, GLsizei stride, const void *ptr);
+
+void glPointParameterf(GLenum pname, GLfloat param);
+
+void glPointParameterfv(GLenum pname, const GLfloat *params);
+
+void glPointParameteri(GLenum pname, GLint param);
+
+void glPointParameteriv(GLenum pname, const GLint *params);
+
+void glPointParameterfARB(GLenum pname, GLfloat param);
+
+void glPointParameterfvARB(GLenum pname, const GLfloat *params);
+
+void glPointParameterfEXT(GLenum pname, GLfloat param);
+
+void glPointParameterfvEXT(GLenum pname, const GLfloat *params);
+
+void glMultiDrawArrays(GLenum mode, const GLint *first, const GLsizei *count, GLsizei draws);
+
+void glMultiDrawArraysEXT(GLenum mode, const GLint *first, const GLsizei *count, GLsizei draws);
+
+void glMultiDrawElements(GLenum mode,
+                         const GLsizei *count,
+                         GLenum ty,
+                         const void *const *indices,
+                         GLsizei draws);
+
+void glMultiDrawElementsEXT(GLenum mode,
+                            const GLsizei *count,
+                            GLenum ty,
+                            const void *const *indices,
+                            GLsizei draws);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -195,6 +195,8 @@ pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut c_void) 
             GL_COLOR_ARRAY_POINTER => a.color.address,
             GL_TEXTURE_COORD_ARRAY_POINTER => a.texcoord[c.state.texture.client_active].address,
             GL_EDGE_FLAG_ARRAY_POINTER => a.edge_flag.address,
+            GL_SECONDARY_COLOR_ARRAY_POINTER => a.secondary_color.address,
+            GL_FOG_COORDINATE_ARRAY_POINTER => a.fog_coord.address,
             _ => return c.record_error(GlError::InvalidEnum),
         };
         if !params.is_null() {

@@ -860,7 +860,7 @@ pub extern "C" fn glDisableClientState(array: GLenum) {
     });
 }
 
-fn set_pointer(array: ClientArray, size: GLint, ty: GLenum, stride: GLsizei, ptr: *const c_void) {
+pub(super) fn set_pointer(array: ClientArray, size: GLint, ty: GLenum, stride: GLsizei, ptr: *const c_void) {
     with_current((), |c| {
         if let Some(t) = enum_or_error::<DataType>(c, ty) {
             c.set_array_pointer(array, size, t, stride, ptr as usize);
@@ -972,6 +972,14 @@ unsafe fn fetch_element(arrays: &crate::context::ClientArrays, i: usize, v: &mut
         if a.enabled && a.address != 0 {
             v.edge_flag = read_component(a, i, 0, false) != 0.0;
         }
+        let a = &arrays.secondary_color;
+        if a.enabled && a.address != 0 {
+            v.secondary = std::array::from_fn(|k| read_component(a, i, k, true));
+        }
+        let a = &arrays.fog_coord;
+        if a.enabled && a.address != 0 {
+            v.fog_coord = read_component(a, i, 0, false);
+        }
     }
 }
 
@@ -999,6 +1007,12 @@ pub extern "C" fn glArrayElement(i: GLint) {
         }
         if arrays.edge_flag.enabled {
             c.edge_flag(v.edge_flag);
+        }
+        if arrays.secondary_color.enabled {
+            c.secondary_color(v.secondary[0], v.secondary[1], v.secondary[2]);
+        }
+        if arrays.fog_coord.enabled {
+            c.fog_coord(v.fog_coord);
         }
         if arrays.vertex.enabled {
             c.vertex4(v.position[0], v.position[1], v.position[2], v.position[3]);
@@ -1643,6 +1657,7 @@ fn is_normalized_query(pname: GLenum) -> bool {
         GL_FOG_COLOR
             | GL_CURRENT_RASTER_COLOR
             | GL_CURRENT_COLOR
+            | GL_CURRENT_SECONDARY_COLOR
             | GL_COLOR_CLEAR_VALUE
             | GL_LIGHT_MODEL_AMBIENT
             | GL_DEPTH_RANGE

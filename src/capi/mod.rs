@@ -6,6 +6,7 @@
 //! under [`with_current`], the GLU, GLUT, GLX and OSMesa ones under
 //! [`crate::guard`], and a GL call with no current context does nothing.
 
+pub mod aliases;
 pub mod buffers;
 pub mod fbo;
 pub mod gl;
@@ -15,6 +16,7 @@ pub mod glx;
 pub mod osmesa;
 pub mod pixels;
 pub mod texture;
+pub mod vertex_attribs;
 
 // What `glut_exports` expects of its parent (it is shared with refglut/).
 use crate as lib;

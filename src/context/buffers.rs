@@ -30,7 +30,14 @@ impl Context {
         for &name in names {
             if self.buffers.delete(name) {
                 let arrays = &mut self.arrays;
-                let all = [&mut arrays.vertex, &mut arrays.normal, &mut arrays.color, &mut arrays.edge_flag];
+                let all = [
+                    &mut arrays.vertex,
+                    &mut arrays.normal,
+                    &mut arrays.color,
+                    &mut arrays.edge_flag,
+                    &mut arrays.secondary_color,
+                    &mut arrays.fog_coord,
+                ];
                 for a in all.into_iter().chain(arrays.texcoord.iter_mut()) {
                     if a.buffer == name {
                         a.buffer = u32::MAX;
@@ -262,6 +269,8 @@ impl Context {
             GL_COLOR_ARRAY_BUFFER_BINDING => name(a.color.buffer),
             GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING => name(a.texcoord[self.state.texture.client_active].buffer),
             GL_EDGE_FLAG_ARRAY_BUFFER_BINDING => name(a.edge_flag.buffer),
+            GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING => name(a.secondary_color.buffer),
+            GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING => name(a.fog_coord.buffer),
             _ => return None,
         })
     }

@@ -73,9 +73,11 @@ impl Context {
         let zc = z.clamp(0.0, 1.0) as f64;
         rp.window = [x, y, (n + zc * (f - n)) as f32, 1.0];
         rp.valid = true;
-        rp.color = self.state.current.color.map(|c| c.clamp(0.0, 1.0));
-        rp.texcoords = self.state.current.texcoord;
-        rp.distance = 0.0;
+        let current = &self.state.current;
+        rp.color = current.color.map(|c| c.clamp(0.0, 1.0));
+        rp.secondary = current.secondary_color.map(|c| c.clamp(0.0, 1.0));
+        rp.texcoords = current.texcoord;
+        rp.distance = if self.state.fog.from_coord { current.fog_coord } else { 0.0 };
     }
 
     /// `glPixelZoom`.
@@ -232,6 +234,13 @@ impl Context {
     }
 
     /// The fragment stage of a pixel rectangle and the texturing it gets.
+    ///
+    /// Its fragments are fogged with the raster position's distance, as GL
+    /// asks (§2.13: under `GL_FOG_COORDINATE` the current fog coordinate).
+    /// Mesa's gallium drivers differ: their pixel-rectangle vertex shader
+    /// (`st_make_passthrough_vertex_shader`) writes no fog coordinate, which
+    /// llvmpipe then reads as 0 (`DRAW_ATTR_NONEXIST`), so a fogged
+    /// `glDrawPixels` or `glBitmap` there is fogged as if at the eye.
     fn pixel_ops(&self) -> (FragmentOps, Option<Shading>) {
         let mut ops = FragmentOps::from_state(&self.state, &self.framebuffer);
         // Rectangles take no polygon offset and no secondary colour.

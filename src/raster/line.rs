@@ -276,16 +276,12 @@ fn draw_line_any<const WIDE: bool>(
     let plane = |a1: f32, a2: f32| line_plane(a1, a2, info_dx, info_dy, ooa, orig1);
     let z = plane(orig1.z, orig2.z);
     let w = plane(orig1.oow, orig2.oow);
-    let color: [Plane; 4] = each(|c| {
-        if flat {
-            Plane::constant(orig2.color[c])
-        } else {
-            plane(orig1.color[c] * orig1.oow, orig2.color[c] * orig2.oow)
-        }
-    });
-    // Lines take the primary colour only: the secondary colour of separate
-    // specular is not added to lines yet (no scene compares that with Mesa).
-    let colors = ColorPlanes::new(color, None, w, flat);
+    let planes = |a: &[f32; 4], b: &[f32; 4]| -> [Plane; 4] {
+        each(|c| if flat { Plane::constant(b[c]) } else { plane(a[c] * orig1.oow, b[c] * orig2.oow) })
+    };
+    let color = planes(&orig1.color, &orig2.color);
+    let secondary = ops.add_secondary.then(|| planes(&orig1.spec, &orig2.spec));
+    let colors = ColorPlanes::new(color, secondary, w, flat);
     let texcoords = tex.map(|(sh, var)| FragmentPlanes::line(sh, [orig1, orig2], var, w, plane));
     let fused = crate::simd::mathfn::host_has_fma();
     #[cfg(target_arch = "x86_64")]

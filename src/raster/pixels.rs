@@ -85,7 +85,7 @@ impl<'a> PixelWriter<'a> {
         });
         #[cfg(target_arch = "x86_64")]
         let kernel = ops.takes_lanes().then(|| {
-            let (z, colors) = (Plane::constant(0.0), ColorPlanes::constant([0.0; 4]));
+            let (z, colors) = (Plane::constant(0.0), ColorPlanes::constant([0.0; 4], None));
             // A kernel that reads rows of pixels (also for bitmaps, which give none).
             let pixels = Some(PixelRow { x0: 0, colors: None, depths: None });
             row_kernel(&ops, &Interpolants { z: &z, z_offset: 0.0, colors: &colors, shading: planes.as_ref(), pixels })
@@ -133,7 +133,7 @@ impl<'a> PixelWriter<'a> {
                 RowValues::Colors(c, z) => (z, [0.0; 4], PixelRow { x0: xl, colors: Some(c), depths: None }),
                 RowValues::Depths(d, color) => (0.0, color, PixelRow { x0: xl, colors: None, depths: Some(d) }),
             };
-            let (z, colors) = (Plane::constant(z), ColorPlanes::constant(color));
+            let (z, colors) = (Plane::constant(z), ColorPlanes::constant(color, None));
             let it = Interpolants {
                 z: &z,
                 z_offset: 0.0,
@@ -149,7 +149,7 @@ impl<'a> PixelWriter<'a> {
         }
         for px in xl..=xr {
             let (z, color) = values.at((px - xl) as usize);
-            self.ops.shade_constant(fb, row + px as usize, z, self.planes.as_ref(), color, (px, py));
+            self.ops.shade_constant(fb, row + px as usize, z, self.planes.as_ref(), (color, None), (px, py));
         }
     }
 }
@@ -172,7 +172,7 @@ impl PixelWriter<'_> {
     ) {
         let region = self.region;
         #[cfg(target_arch = "x86_64")]
-        let lanes = self.kernel.map(|kernel| (kernel, (Plane::constant(z), ColorPlanes::constant(color))));
+        let lanes = self.kernel.map(|kernel| (kernel, (Plane::constant(z), ColorPlanes::constant(color, None))));
         for tj in (0..height).step_by(32) {
             for ti in (0..width).step_by(32) {
                 let (tw, th) = ((width - ti).min(32), (height - tj).min(32));
@@ -209,7 +209,14 @@ impl PixelWriter<'_> {
                 for &Run { row, py, xl, xr } in runs {
                     let bits = pattern[(self.height as i64 - 1 - py).rem_euclid(32) as usize];
                     for px in (xl..=xr).filter(|px| bits >> px.rem_euclid(32) & 1 != 0) {
-                        self.ops.shade_constant(fb, row + px as usize, z, self.planes.as_ref(), color, (px, py));
+                        self.ops.shade_constant(
+                            fb,
+                            row + px as usize,
+                            z,
+                            self.planes.as_ref(),
+                            (color, None),
+                            (px, py),
+                        );
                     }
                 }
             }

@@ -26,8 +26,7 @@ fn snap_round(v: f32) -> Option<i32> {
     Some(if f >= 0.0 { (f + 0.5) as i32 } else { (f - 0.5) as i32 })
 }
 
-/// Largest point side llvmpipe draws (`LP_MAX_POINT_WIDTH`).
-pub const MAX_POINT_SIZE: f32 = 255.0;
+pub use crate::state::raster::MAX_POINT_SIZE;
 
 /// Points this many pixels wide and wider go through the fragment pipeline
 /// eight pixels at a time; narrower ones one fragment at a time, where a
@@ -36,16 +35,18 @@ pub const MAX_POINT_SIZE: f32 = 255.0;
 /// against one at a time): 2 pixels +20%, 3 +8%, 4 −5%, 6 −25%.
 const WIDE_POINT: i32 = 4;
 
-/// Rasterize a point of `size` pixels with a constant colour.
+/// Rasterize a point of `size` pixels with constant primary and secondary
+/// colours (the secondary added where `ops.add_secondary` says).
 pub fn draw_point(
     fb: &mut Target<'_>,
     ops: &FragmentOps,
     region: DrawRegion,
     v: &ScreenVertex,
     size: f32,
-    color: [f32; 4],
+    (color, secondary): ([f32; 4], [f32; 4]),
     tex: Option<(&Shading, &Varyings)>,
 ) {
+    let secondary = ops.add_secondary.then_some(secondary);
     let texcoords = tex.map(|(sh, var)| FragmentPlanes::point(sh, v, var));
     let size = size.min(MAX_POINT_SIZE);
     let (Some(x0), Some(y0), Some(s)) = (snap_round(v.x), snap_round(v.y), snap_round(size)) else {
@@ -73,7 +74,7 @@ pub fn draw_point(
         // Every value is the vertex's: constant planes (flat colours, no
         // division, as `shade_colors` takes them).
         let z = Plane::constant(v.z);
-        let colors = ColorPlanes::constant(color);
+        let colors = ColorPlanes::constant(color, secondary);
         let it = Interpolants { z: &z, z_offset: 0.0, colors: &colors, shading: texcoords.as_ref(), pixels: None };
         let kernel = row_kernel(ops, &it);
         let (mut next, mut batch) = (y_start as i64, Runs::new());
@@ -91,7 +92,7 @@ pub fn draw_point(
     for py in y_start..=y_end {
         for px in x_start..=x_end {
             let i = fb.index(px as usize, py as usize);
-            ops.shade_constant(fb, i, v.z, texcoords.as_ref(), color, (px as i64, py as i64));
+            ops.shade_constant(fb, i, v.z, texcoords.as_ref(), (color, secondary), (px as i64, py as i64));
         }
     }
 }

@@ -31,6 +31,9 @@ pub struct ScreenVertex {
     pub back: [f32; 4],
     /// Back-face secondary colour.
     pub back_spec: [f32; 4],
+    /// Point size, when the vertex stage computes one per vertex
+    /// (`GL_POINT_DISTANCE_ATTENUATION`); else unused.
+    pub size: f32,
 }
 
 /// A vertex's texture and fog coordinates: made, beside its
@@ -260,9 +263,10 @@ impl ColorPlanes {
     }
 
     /// One colour at every pixel (flat: no interpolation, no division), as
-    /// a point's or a pixel rectangle's.
-    pub fn constant(color: [f32; 4]) -> Self {
-        ColorPlanes::new(color.map(Plane::constant), None, Plane::constant(1.0), true)
+    /// a point's or a pixel rectangle's, and the secondary one if added.
+    pub fn constant(color: [f32; 4], secondary: Option<[f32; 4]>) -> Self {
+        let secondary = secondary.map(|s| s.map(Plane::constant));
+        ColorPlanes::new(color.map(Plane::constant), secondary, Plane::constant(1.0), true)
     }
 
     /// 1/w is exactly 1 everywhere (the division is skipped).

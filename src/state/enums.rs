@@ -150,6 +150,7 @@ impl TryFrom<u32> for Capability {
             | GL_LINE_STIPPLE
             | GL_POLYGON_SMOOTH
             | GL_POLYGON_STIPPLE
+            | GL_COLOR_SUM
             | GL_AUTO_NORMAL => Capability::Stored(value),
             v if (GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4).contains(&v)
                 || (GL_MAP2_COLOR_4..=GL_MAP2_VERTEX_4).contains(&v) =>
@@ -180,6 +181,10 @@ gl_enum! {
         TexCoord = GL_TEXTURE_COORD_ARRAY,
         /// `GL_EDGE_FLAG_ARRAY`
         EdgeFlag = GL_EDGE_FLAG_ARRAY,
+        /// `GL_SECONDARY_COLOR_ARRAY`
+        SecondaryColor = GL_SECONDARY_COLOR_ARRAY,
+        /// `GL_FOG_COORDINATE_ARRAY`
+        FogCoord = GL_FOG_COORDINATE_ARRAY,
     }
 }
 

@@ -57,11 +57,24 @@ pub struct Fog {
     pub color: [f32; 4],
     /// `GL_FOG_INDEX` (stored).
     pub index: f32,
+    /// `GL_FOG_COORDINATE_SOURCE` is `GL_FOG_COORDINATE`: the fog coordinate is
+    /// the vertex's `glFogCoord` (its absolute value, as ffvertex_prog takes
+    /// it), not the eye-space depth.
+    pub from_coord: bool,
 }
 
 impl Default for Fog {
     fn default() -> Self {
-        Fog { enabled: false, mode: FogMode::Exp, density: 1.0, start: 0.0, end: 1.0, color: [0.0; 4], index: 0.0 }
+        Fog {
+            enabled: false,
+            mode: FogMode::Exp,
+            density: 1.0,
+            start: 0.0,
+            end: 1.0,
+            color: [0.0; 4],
+            index: 0.0,
+            from_coord: false,
+        }
     }
 }
 

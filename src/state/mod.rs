@@ -45,6 +45,10 @@ pub struct Current {
     /// Current colour index (`glIndex`: kept and queryable; in RGBA mode it
     /// colours nothing).
     pub index: f32,
+    /// `glSecondaryColor` (alpha 1, as Mesa keeps it; only RGB is added).
+    pub secondary_color: [f32; 4],
+    /// `glFogCoord`.
+    pub fog_coord: f32,
 }
 
 impl Default for Current {
@@ -55,6 +59,8 @@ impl Default for Current {
             texcoord: [[0.0, 0.0, 0.0, 1.0]; crate::texture::MAX_TEXTURE_UNITS],
             edge_flag: true,
             index: 1.0,
+            secondary_color: [0.0, 0.0, 0.0, 1.0],
+            fog_coord: 0.0,
         }
     }
 }

@@ -34,6 +34,10 @@ pub struct RasterState {
     pub polygon_mode: [PolygonMode; 2],
     /// `glPointSize`
     pub point_size: f32,
+    /// `glPointParameter`: `GL_POINT_SIZE_MIN`, `GL_POINT_SIZE_MAX`,
+    /// `GL_POINT_FADE_THRESHOLD_SIZE` (kept and queryable: llvmpipe fades
+    /// nothing) and `GL_POINT_DISTANCE_ATTENUATION`.
+    pub point_params: PointParams,
     /// `glLineWidth`
     pub line_width: f32,
     /// `glLineStipple`: repeat factor (clamped to 1..=256) and 16-bit pattern.
@@ -99,6 +103,71 @@ pub struct RasterState {
     pub read_buffer: ColorBuffer,
 }
 
+/// `glPointParameter`'s state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PointParams {
+    /// `GL_POINT_SIZE_MIN`
+    pub min: f32,
+    /// `GL_POINT_SIZE_MAX`
+    pub max: f32,
+    /// `GL_POINT_FADE_THRESHOLD_SIZE`
+    pub fade_threshold: f32,
+    /// `GL_POINT_DISTANCE_ATTENUATION`: (a, b, c) of `1 / √(a + b·d + c·d²)`.
+    pub attenuation: [f32; 3],
+}
+
+/// The largest point llvmpipe draws (`LP_MAX_POINT_WIDTH`), which is also
+/// Mesa's initial `GL_POINT_SIZE_MAX`.
+pub const MAX_POINT_SIZE: f32 = 255.0;
+
+/// The smallest point size llvmpipe reports (`PIPE_CAPF_MIN_POINT_SIZE`).
+const MIN_IMPL_POINT_SIZE: f32 = 1.0;
+
+impl Default for PointParams {
+    fn default() -> Self {
+        PointParams { min: 0.0, max: MAX_POINT_SIZE, fade_threshold: 1.0, attenuation: [1.0, 0.0, 0.0] }
+    }
+}
+
+/// C's `CLAMP(x, lo, hi)`: `lo` when below it, else `hi` when above (no
+/// panic when `lo > hi`, unlike `f32::clamp`; a NaN `x` stays NaN).
+fn c_clamp(x: f32, lo: f32, hi: f32) -> f32 {
+    if x < lo {
+        lo
+    } else if x > hi {
+        hi
+    } else {
+        x
+    }
+}
+
+impl PointParams {
+    /// Whether the size varies with the distance (Mesa's `_Attenuated`): the
+    /// vertex stage then computes each point's size.
+    pub fn attenuated(&self) -> bool {
+        self.attenuation != [1.0, 0.0, 0.0]
+    }
+
+    /// The size of every point when not attenuated: st/mesa's rasterizer
+    /// state clamps `glPointSize` by the minimum and maximum.
+    pub fn fixed_size(&self, size: f32) -> f32 {
+        c_clamp(size, self.min, self.max)
+    }
+
+    /// The size of a point `eye_z` deep in eye space when attenuated, as
+    /// ffvertex_prog's `build_atten_pointsize` computes it: `d = |z|`,
+    /// `a + d·(b + d·c)` in unfused multiply-adds, `size · rsq(…)`, then
+    /// `max` with the minimum and `min` with the maximum (each bounded by
+    /// the implementation's 1 and 255, `STATE_POINT_SIZE_CLAMPED`).
+    pub fn attenuated_size(&self, size: f32, eye_z: f32) -> f32 {
+        let [a, b, c] = self.attenuation;
+        let d = eye_z.abs();
+        let factor = d * (d * c + b) + a;
+        let s = size * (1.0 / factor.abs().sqrt());
+        s.max(self.min.max(MIN_IMPL_POINT_SIZE)).min(self.max.min(MAX_POINT_SIZE))
+    }
+}
+
 impl RasterState {
     /// GL's initial state for a window of the given size.
     pub fn new(width: i32, height: i32) -> Self {
@@ -109,6 +178,7 @@ impl RasterState {
             front_face: FrontFace::Ccw,
             polygon_mode: [PolygonMode::Fill; 2],
             point_size: 1.0,
+            point_params: PointParams::default(),
             line_width: 1.0,
             line_stipple: (1, 0xffff),
             depth_test: false,

@@ -44,6 +44,10 @@ pub struct VertexIn {
     pub edge_flag: bool,
     /// Index of the materials in force at this vertex (`glMaterial` inside `glBegin`).
     pub material: u32,
+    /// Secondary colour (`glSecondaryColor`; RGB: only that is added).
+    pub secondary: [f32; 3],
+    /// Fog coordinate (`glFogCoord`).
+    pub fog_coord: f32,
 }
 
 impl VertexIn {
@@ -57,6 +61,8 @@ impl VertexIn {
             texcoord: c.texcoord,
             edge_flag: c.edge_flag,
             material: 0,
+            secondary: [c.secondary_color[0], c.secondary_color[1], c.secondary_color[2]],
+            fog_coord: c.fog_coord,
         }
     }
 }
@@ -300,7 +306,8 @@ fn draw_verts(
     let constant_color = flat || (batch.uniform_color && !state.lighting.enabled);
     let ctx = DrawContext {
         fill: Fill { ops, region, facing, flat, constant_color, two_side, user, map },
-        point_size: raster.point_size,
+        point_size: raster.point_params.fixed_size(raster.point_size),
+        point_size_per_vertex: raster.point_params.attenuated(),
         line_width: raster.line_width,
         polygon_mode: raster.polygon_mode,
         stipple: state.stored_cap(crate::consts::GL_LINE_STIPPLE).then_some(raster.line_stipple),
@@ -532,6 +539,11 @@ fn vertex_range(
 ) {
     let VertexSetup { state, map, batch, user, tex, mv, mvp, ref lighting, need_eye, .. } = *setup;
     let fog = state.fog.enabled;
+    let fog_from_coord = state.fog.from_coord;
+    // With lighting off the colour sum adds the vertices' own secondary colour.
+    let secondary = lighting.is_none() && state.stored_cap(crate::consts::GL_COLOR_SUM);
+    let points = &state.raster.point_params;
+    let attenuated = points.attenuated();
     // Without an eye position the fog's z is one DP4 with the modelview's
     // third row (ffvertex_prog's get_eye_position_z).
     let mv_row2 = [mv.m[2], mv.m[6], mv.m[10], mv.m[14]];
@@ -578,7 +590,17 @@ fn vertex_range(
                     screen.back = lit.back;
                     screen.back_spec = lit.back_spec;
                 }
-                None => screen.color = clamp4(v.color),
+                None => {
+                    screen.color = clamp4(v.color);
+                    if secondary {
+                        let [r, g, b] = v.secondary;
+                        screen.spec = clamp4([r, g, b, 0.0]);
+                    }
+                }
+            }
+            if attenuated {
+                let z = if need_eye { eye[2] } else { texcoord::dp4(&v.position, &mv_row2) };
+                screen.size = points.attenuated_size(state.raster.point_size, z);
             }
             let mut attr = 0;
             if let Some(vs) = var.as_deref_mut() {
@@ -587,7 +609,14 @@ fn vertex_range(
                     t.compute(&v.position, &eye, v.normal, &v.texcoord, &mut varyings.tex, state.transform.normalize);
                 }
                 if fog {
-                    varyings.fog = if need_eye { eye[2] } else { texcoord::dp4(&v.position, &mv_row2) }.abs();
+                    varyings.fog = if fog_from_coord {
+                        v.fog_coord
+                    } else if need_eye {
+                        eye[2]
+                    } else {
+                        texcoord::dp4(&v.position, &mv_row2)
+                    }
+                    .abs();
                 }
                 attr = (first + slot) as u32;
                 vs[slot] = MaybeUninit::new(varyings);
@@ -645,6 +674,7 @@ fn lerp_screen(a: &ScreenVertex, b: &ScreenVertex, t: f32) -> ScreenVertex {
         spec: l4(a.spec, b.spec),
         back: l4(a.back, b.back),
         back_spec: l4(a.back_spec, b.back_spec),
+        size: l(a.size, b.size),
     }
 }
 
@@ -658,7 +688,9 @@ fn lerp_varyings(a: &Varyings, b: &Varyings, t: f32) -> Varyings {
 struct DrawContext<'a> {
     /// What filled triangles need (all a band thread is given).
     fill: Fill,
+    /// Every point's size, unless the vertex stage computed one per vertex.
     point_size: f32,
+    point_size_per_vertex: bool,
     line_width: f32,
     polygon_mode: [PolygonMode; 2],
     /// `glLineStipple`'s factor and pattern while `GL_LINE_STIPPLE` is on.
@@ -930,6 +962,7 @@ impl DrawContext<'_> {
                         let mut b2 = *b;
                         if self.fill.flat {
                             b2.color = s[2].color;
+                            b2.spec = s[2].spec;
                         }
                         self.stippled_line(
                             fb,
@@ -942,8 +975,8 @@ impl DrawContext<'_> {
             PolygonMode::Point => {
                 for (k, v) in s.iter().enumerate() {
                     if edges[k] && tri[k].edge {
-                        let color = if self.fill.flat { s[2].color } else { v.color };
-                        draw_point(fb, &self.fill.ops, self.fill.region, v, self.point_size, color, attrs(k));
+                        let colors = if self.fill.flat { (s[2].color, s[2].spec) } else { (v.color, v.spec) };
+                        draw_point(fb, &self.fill.ops, self.fill.region, v, self.point_size(v), colors, attrs(k));
                     }
                 }
             }
@@ -1135,7 +1168,13 @@ impl DrawContext<'_> {
         }
         let var = self.shading.map(|(sh, vs)| (sh, vs.borrow()));
         let attrs = var.as_ref().map(|(sh, vs)| (*sh, &vs[v.attr as usize]));
-        draw_point(fb, &self.fill.ops, self.fill.region, &v.screen, self.point_size, v.screen.color, attrs);
+        let (s, colors) = (&v.screen, (v.screen.color, v.screen.spec));
+        draw_point(fb, &self.fill.ops, self.fill.region, s, self.point_size(s), colors, attrs);
+    }
+
+    /// The size a point at `v` is drawn.
+    fn point_size(&self, v: &ScreenVertex) -> f32 {
+        if self.point_size_per_vertex { v.size } else { self.point_size }
     }
 }
 
@@ -1166,10 +1205,12 @@ pub fn raster_position(state: &State, fb_height: usize, position: [f32; 4]) -> c
     rp.valid = true;
     rp.window = [s.x, fb_height as f32 - s.y, s.z, s.oow];
     rp.color = s.color;
-    rp.secondary = s.spec;
+    // Unlit, Mesa's raster secondary colour is the current one as it is.
+    rp.secondary = if state.lighting.enabled { s.spec } else { state.current.secondary_color };
     rp.texcoords = varyings.first().map_or(rp.texcoords, |v| v.tex);
     let eye = transform4(&state.transform.modelview.top().m, &position);
-    // The fog coordinate Mesa keeps for the raster position: |z| in eye space.
-    rp.distance = eye[2].abs();
+    // The fog coordinate Mesa keeps for the raster position: |z| in eye
+    // space, or the current fog coordinate as it is (`_mesa_RasterPos`).
+    rp.distance = if state.fog.from_coord { state.current.fog_coord } else { eye[2].abs() };
     rp
 }

@@ -1168,6 +1168,109 @@ static void selection_and_objects(void) {
     err("after selection and objects");
 }
 
+/* GL 1.4's vertex attributes and point parameters: current values, array
+ * state, push/pop, and the errors their misuse gives. */
+static void gl14_attribs(void) {
+    static const GLfloat fogs[4] = { 1, 2, 3, 4 };
+    static const GLubyte colors[12] = { 0 };
+    static const GLint firsts[2] = { 0, 0 };
+    static const GLsizei counts[2] = { 3, -1 };
+    void *p = NULL;
+    glGetError();
+    print_floats("initial secondary colour", GL_CURRENT_SECONDARY_COLOR, 4);
+    print_floats("initial fog coordinate", GL_CURRENT_FOG_COORDINATE, 1);
+    print_ints("initial fog coordinate source", GL_FOG_COORDINATE_SOURCE, 1);
+    glSecondaryColor3ub(255, 128, 0);
+    print_floats("secondary colour 3ub", GL_CURRENT_SECONDARY_COLOR, 4);
+    print_ints("secondary colour as integers", GL_CURRENT_SECONDARY_COLOR, 4);
+    glSecondaryColor3sEXT(-32768, 16384, 32767);
+    print_floats("secondary colour 3sEXT", GL_CURRENT_SECONDARY_COLOR, 4);
+    glFogCoordd(-2.5);
+    print_floats("fog coordinate", GL_CURRENT_FOG_COORDINATE, 1);
+    glPushAttrib(GL_CURRENT_BIT | GL_FOG_BIT | GL_POINT_BIT | GL_ENABLE_BIT);
+    glFogCoordf(7.0f);
+    glSecondaryColor3f(0, 0, 1);
+    glFogi(GL_FOG_COORDINATE_SOURCE, GL_FOG_COORDINATE);
+    glEnable(GL_COLOR_SUM);
+    glPointParameterf(GL_POINT_SIZE_MIN, 2.0f);
+    printf("%-40s %d\n", "GL_COLOR_SUM enabled", glIsEnabled(GL_COLOR_SUM));
+    print_ints("fog coordinate source set", GL_FOG_COORDINATE_SOURCE, 1);
+    glPopAttrib();
+    print_floats("fog coordinate after pop", GL_CURRENT_FOG_COORDINATE, 1);
+    print_floats("secondary colour after pop", GL_CURRENT_SECONDARY_COLOR, 4);
+    /* Not printed: GL_FOG_COORDINATE_SOURCE and GL_COLOR_SUM after the pop.
+     * Mesa's glPopAttrib(GL_FOG_BIT) restores neither (attrib.c), where GL
+     * 1.4's state tables put both in the fog group (GL_COLOR_SUM in fog and
+     * enable); gerel restores them, tested in src/context/vertex_attribs.rs. */
+    glFogi(GL_FOG_COORDINATE_SOURCE, GL_FRAGMENT_DEPTH);
+    glDisable(GL_COLOR_SUM);
+    print_floats("point size min after pop", GL_POINT_SIZE_MIN, 1);
+    err("after GL 1.4 current values");
+    glFogi(GL_FOG_COORDINATE_SOURCE, GL_LINEAR); err("fog coordinate source GL_LINEAR");
+    print_floats("point size min", GL_POINT_SIZE_MIN, 1);
+    print_floats("point size max", GL_POINT_SIZE_MAX, 1);
+    print_floats("point fade threshold", GL_POINT_FADE_THRESHOLD_SIZE, 1);
+    print_floats("point distance attenuation", GL_POINT_DISTANCE_ATTENUATION, 3);
+    glPointParameterf(GL_POINT_SIZE_MIN, -1.0f); err("point size min -1");
+    glPointParameterf(GL_POINT_SIZE_MAX, -0.5f); err("point size max -0.5");
+    glPointParameterf(GL_POINT_FADE_THRESHOLD_SIZE, -2.0f); err("fade threshold -2");
+    glPointParameterf(GL_POINT_SIZE, 3.0f); err("point parameter GL_POINT_SIZE");
+    {
+        GLint att[3] = { 1, 2, 3 };
+        glPointParameteriv(GL_POINT_DISTANCE_ATTENUATION, att);
+        print_floats("attenuation from integers", GL_POINT_DISTANCE_ATTENUATION, 3);
+        glPointParameterfARB(GL_POINT_SIZE_MAX, 64.0f);
+        glPointParameterfEXT(GL_POINT_FADE_THRESHOLD_SIZE, 3.5f);
+        print_floats("point size max ARB", GL_POINT_SIZE_MAX, 1);
+        print_floats("fade threshold EXT", GL_POINT_FADE_THRESHOLD_SIZE, 1);
+        glPointParameterf(GL_POINT_DISTANCE_ATTENUATION, 1.0f);
+        print_floats("attenuation from one float", GL_POINT_DISTANCE_ATTENUATION, 3);
+        glPointParameterf(GL_POINT_SIZE_MAX, 255.0f);
+        glPointParameterf(GL_POINT_FADE_THRESHOLD_SIZE, 1.0f);
+    }
+    err("after point parameters");
+    glSecondaryColorPointer(2, GL_FLOAT, 0, colors); err("secondary colour array size 2");
+    glSecondaryColorPointer(3, GL_BITMAP, 0, colors); err("secondary colour array GL_BITMAP");
+    glSecondaryColorPointer(3, GL_UNSIGNED_BYTE, -4, colors); err("secondary colour array stride -4");
+    glSecondaryColorPointer(3, GL_UNSIGNED_BYTE, 4, colors); err("secondary colour array");
+    print_ints("secondary array size", GL_SECONDARY_COLOR_ARRAY_SIZE, 1);
+    print_ints("secondary array type", GL_SECONDARY_COLOR_ARRAY_TYPE, 1);
+    print_ints("secondary array stride", GL_SECONDARY_COLOR_ARRAY_STRIDE, 1);
+    glGetPointerv(GL_SECONDARY_COLOR_ARRAY_POINTER, &p);
+    printf("%-40s %d\n", "secondary array pointer", p == (void *)colors);
+    glFogCoordPointer(GL_INT, 0, fogs); err("fog coordinate array GL_INT");
+    glFogCoordPointerEXT(GL_FLOAT, 8, fogs); err("fog coordinate array");
+    print_ints("fog array type", GL_FOG_COORDINATE_ARRAY_TYPE, 1);
+    print_ints("fog array stride", GL_FOG_COORDINATE_ARRAY_STRIDE, 1);
+    glGetPointerv(GL_FOG_COORDINATE_ARRAY_POINTER, &p);
+    printf("%-40s %d\n", "fog array pointer", p == (void *)fogs);
+    glEnableClientState(GL_SECONDARY_COLOR_ARRAY);
+    glEnableClientState(GL_FOG_COORDINATE_ARRAY);
+    printf("%-40s %d %d\n", "arrays enabled", glIsEnabled(GL_SECONDARY_COLOR_ARRAY), glIsEnabled(GL_FOG_COORDINATE_ARRAY));
+    glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
+    glDisableClientState(GL_SECONDARY_COLOR_ARRAY);
+    glFogCoordPointer(GL_DOUBLE, 0, fogs);
+    glPopClientAttrib();
+    printf("%-40s %d\n", "secondary array after client pop", glIsEnabled(GL_SECONDARY_COLOR_ARRAY));
+    print_ints("fog array type after client pop", GL_FOG_COORDINATE_ARRAY_TYPE, 1);
+    glDisableClientState(GL_SECONDARY_COLOR_ARRAY);
+    glDisableClientState(GL_FOG_COORDINATE_ARRAY);
+    glMultiDrawArrays(GL_TRIANGLES, firsts, counts, -1); err("glMultiDrawArrays draws -1");
+    glMultiDrawArrays(GL_TRIANGLES, firsts, counts, 2); err("glMultiDrawArrays a count -1");
+    glMultiDrawArrays(0x77, firsts, counts, 1); err("glMultiDrawArrays bad mode");
+    glMultiDrawArraysEXT(GL_TRIANGLES, firsts, counts, 1); err("glMultiDrawArraysEXT");
+    glBegin(GL_TRIANGLES);
+    glSecondaryColor3f(0.5f, 0.5f, 0.5f);
+    glFogCoordf(3.0f);
+    err("attributes inside glBegin");
+    glEnd();
+    print_floats("secondary colour from glBegin", GL_CURRENT_SECONDARY_COLOR, 4);
+    print_floats("fog coordinate from glBegin", GL_CURRENT_FOG_COORDINATE, 1);
+    glBegin(GL_POINTS); glPointParameterf(GL_POINT_SIZE_MIN, 1.0f); err("glPointParameter inside glBegin"); glEnd();
+    glSecondaryColor3f(0, 0, 0);
+    glFogCoordf(0);
+}
+
 int main(void) {
     static unsigned char image[W * H * 4];
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 16, NULL);
@@ -1185,6 +1288,7 @@ int main(void) {
     read_back();
     textures_pixels_buffers();
     selection_and_objects();
+    gl14_attribs();
     OSMesaDestroyContext(ctx);
     return 0;
 }

@@ -176,7 +176,10 @@ pub struct FragmentOps {
     pub color_op: ColorOp,
     /// Channels written.
     pub color_mask: [bool; 4],
-    /// Add the secondary colour (separate specular).
+    /// Add the secondary colour: the separate specular when lit, else the
+    /// vertices' `glSecondaryColor` under `GL_COLOR_SUM`
+    /// (`texenv_doing_secondary_color`; lit with a single colour the
+    /// secondary is zero).
     pub add_secondary: bool,
     /// Polygon offset of filled triangles: units (in depth-buffer steps, as
     /// llvmpipe scales them) and factor.
@@ -222,7 +225,11 @@ impl FragmentOps {
                 ColorOp::Replace
             },
             color_mask: fb.writable(r.color_mask),
-            add_secondary: state.lighting.enabled && state.lighting.model.separate_specular,
+            add_secondary: if state.lighting.enabled {
+                state.lighting.model.separate_specular
+            } else {
+                state.stored_cap(crate::consts::GL_COLOR_SUM)
+            },
             polygon_offset: polygon_offset(r.polygon_offset_enabled, r.polygon_offset),
             polygon_stipple: state.stored_cap(crate::consts::GL_POLYGON_STIPPLE).then_some(r.polygon_stipple),
             wide: None,
@@ -277,12 +284,20 @@ impl FragmentOps {
         i: usize,
         z: f32,
         planes: Option<&crate::raster::shading::FragmentPlanes<'_>>,
-        color: [f32; 4],
+        (color, secondary): ([f32; 4], Option<[f32; 4]>),
         (px, py): (i64, i64),
     ) {
         match planes {
-            Some(p) => self.shade(fb, i, z, || p.shade_colors::<false>(color, None, px, py)),
-            None => self.shade(fb, i, z, || color),
+            Some(p) => self.shade(fb, i, z, || p.shade_colors::<false>(color, secondary, px, py)),
+            None => self.shade(fb, i, z, || {
+                let mut c = color;
+                if let Some(s) = secondary {
+                    for k in 0..3 {
+                        c[k] += s[k];
+                    }
+                }
+                c
+            }),
         }
     }
 

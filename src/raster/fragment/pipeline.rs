@@ -711,6 +711,7 @@ mod tests {
             end: r.range(1.5, 4.0),
             color: [r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0), 1.0],
             index: 0.0,
+            from_coord: false,
         }
     }
 
