@@ -922,6 +922,22 @@ pub const GL_FOG_COORD_ARRAY_STRIDE: GLenum = 0x8455;
 pub const GL_FOG_COORD_ARRAY_POINTER: GLenum = 0x8456;
 pub const GL_FOG_COORD_ARRAY: GLenum = 0x8457;
 pub const GL_FOG_COORD_ARRAY_BUFFER_BINDING: GLenum = 0x889D;
+// GL 1.5 occlusion queries (GL_ARB_occlusion_query)
+pub const GL_SAMPLES_PASSED: GLenum = 0x8914;
+pub const GL_QUERY_COUNTER_BITS: GLenum = 0x8864;
+pub const GL_CURRENT_QUERY: GLenum = 0x8865;
+pub const GL_QUERY_RESULT: GLenum = 0x8866;
+pub const GL_QUERY_RESULT_AVAILABLE: GLenum = 0x8867;
+// GL 1.5's names for GL_ARB_texture_env_combine's sources
+pub const GL_SRC0_RGB: GLenum = 0x8580;
+pub const GL_SRC1_RGB: GLenum = 0x8581;
+pub const GL_SRC2_RGB: GLenum = 0x8582;
+pub const GL_SRC0_ALPHA: GLenum = 0x8588;
+pub const GL_SRC1_ALPHA: GLenum = 0x8589;
+pub const GL_SRC2_ALPHA: GLenum = 0x858A;
+// GL_EXT_compiled_vertex_array
+pub const GL_ARRAY_ELEMENT_LOCK_FIRST_EXT: GLenum = 0x81A8;
+pub const GL_ARRAY_ELEMENT_LOCK_COUNT_EXT: GLenum = 0x81A9;
 // GL 1.4 point parameters (GL_ARB_point_parameters)
 pub const GL_POINT_SIZE_MIN: GLenum = 0x8126;
 pub const GL_POINT_SIZE_MAX: GLenum = 0x8127;

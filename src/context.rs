@@ -39,6 +39,7 @@ mod buffers;
 mod eval;
 mod fbo;
 mod pixels;
+mod queries;
 mod readback;
 mod select;
 mod texture;
@@ -46,8 +47,18 @@ mod vertex_attribs;
 pub use texture::TexImageArgs;
 pub(crate) use texture::quantize_depth;
 
+/// The OpenGL version gerel reports, as a literal (for `concat!`).
+macro_rules! gl_version {
+    () => {
+        "1.5"
+    };
+}
+
+/// The OpenGL version gerel reports (`major.minor`).
+pub const GL_VERSION_NUMBER: &str = gl_version!();
+
 /// The version string `glGetString(GL_VERSION)` returns.
-pub const VERSION: &str = concat!("1.3 gerel ", env!("CARGO_PKG_VERSION"));
+pub const VERSION: &str = concat!(gl_version!(), " gerel ", env!("CARGO_PKG_VERSION"));
 
 /// One client-side array as `gl*Pointer` set it (the address is only
 /// dereferenced by the C ABI, which knows its lifetime).
@@ -95,6 +106,11 @@ pub struct ClientArrays {
     pub secondary_color: ArrayPointer,
     /// `glFogCoordPointer`
     pub fog_coord: ArrayPointer,
+    /// `glIndexPointer` (never read: see [`ClientArray::Index`])
+    pub index: ArrayPointer,
+    /// `glLockArraysEXT`'s first element and count (count 0: unlocked). A
+    /// hint only: draws read the arrays as they are either way.
+    pub locked: (i32, i32),
 }
 
 impl Default for ClientArrays {
@@ -107,6 +123,8 @@ impl Default for ClientArrays {
             edge_flag: ArrayPointer::new(1),
             secondary_color: ArrayPointer::new(3),
             fog_coord: ArrayPointer::new(1),
+            index: ArrayPointer::new(1),
+            locked: (0, 0),
         }
     }
 }
@@ -173,6 +191,8 @@ pub struct Context {
     pub buffers: crate::buffer::Buffers,
     /// Framebuffer and renderbuffer objects.
     pub fbos: crate::fbo::FramebufferObjects,
+    /// Occlusion query objects and the active query.
+    queries: queries::Queries,
     /// `glRenderMode`: `GL_RENDER`, `GL_SELECT` or `GL_FEEDBACK`.
     render_mode: u32,
     /// Selection mode's name stack and hit records.
@@ -210,6 +230,7 @@ impl Context {
             textures: crate::texture::Textures::default(),
             buffers: crate::buffer::Buffers::default(),
             fbos: Default::default(),
+            queries: Default::default(),
             render_mode: GL_RENDER,
             selection: Default::default(),
             feedback: Default::default(),
@@ -329,7 +350,14 @@ impl Context {
         if !self.rendering() || !self.draw_target_ready() {
             return;
         }
-        self.for_each_sample(|c| c.with_draw_buffer_plane(&draw));
+        // While an occlusion query is active, each plane's draws count the
+        // fragments that pass into its counter.
+        let counter = self.queries.counter();
+        self.for_each_sample(|c| {
+            c.framebuffer.samples_passed = counter.clone();
+            c.with_draw_buffer_plane(&draw);
+            c.framebuffer.samples_passed = None;
+        });
     }
 
     /// Run `change` on each sample plane of a multisample framebuffer in
@@ -364,7 +392,10 @@ impl Context {
             let depth = std::mem::replace(&mut self.framebuffer.depth, depth);
             let stencil = std::mem::replace(&mut self.framebuffer.stencil, stencil);
             self.framebuffer.select(true);
+            // The same fragments again: an occlusion query counts them once.
+            let counter = self.framebuffer.samples_passed.take();
             draw(self);
+            self.framebuffer.samples_passed = counter;
             (self.framebuffer.depth, self.framebuffer.stencil) = (depth, stencil);
         } else {
             self.framebuffer.select(buffer.plane(double).unwrap_or(true));
@@ -469,6 +500,7 @@ impl Context {
             ClientArray::EdgeFlag => &self.arrays.edge_flag,
             ClientArray::SecondaryColor => &self.arrays.secondary_color,
             ClientArray::FogCoord => &self.arrays.fog_coord,
+            ClientArray::Index => &self.arrays.index,
         }
     }
 
@@ -482,6 +514,7 @@ impl Context {
             ClientArray::EdgeFlag => &mut self.arrays.edge_flag,
             ClientArray::SecondaryColor => &mut self.arrays.secondary_color,
             ClientArray::FogCoord => &mut self.arrays.fog_coord,
+            ClientArray::Index => &mut self.arrays.index,
         }
     }
 
@@ -541,7 +574,7 @@ impl Context {
             ClientArray::Normal => &[3],
             ClientArray::Color | ClientArray::SecondaryColor => &[3, 4],
             ClientArray::TexCoord => &[1, 2, 3, 4],
-            ClientArray::EdgeFlag | ClientArray::FogCoord => &[1],
+            ClientArray::EdgeFlag | ClientArray::FogCoord | ClientArray::Index => &[1],
         };
         let types: &[DataType] = match array {
             ClientArray::Vertex | ClientArray::TexCoord => {
@@ -560,6 +593,9 @@ impl Context {
                 DataType::Double,
             ],
             ClientArray::EdgeFlag => &[DataType::UnsignedByte],
+            ClientArray::Index => {
+                &[DataType::UnsignedByte, DataType::Short, DataType::Int, DataType::Float, DataType::Double]
+            }
         };
         // Mesa bounds strides by GL_MAX_VERTEX_ATTRIB_STRIDE (2048) in every
         // profile: a larger one is GL_INVALID_VALUE, as a negative one.
@@ -609,13 +645,15 @@ impl Context {
         match name {
             StringName::Vendor => "gerel\0",
             StringName::Renderer => "gerel software rasterizer\0",
-            StringName::Version => concat!("1.3 gerel ", env!("CARGO_PKG_VERSION"), "\0"),
+            StringName::Version => concat!(gl_version!(), " gerel ", env!("CARGO_PKG_VERSION"), "\0"),
             // Mesa ends the list with a space; programs that split it (piglit's glinfo) rely on that.
             StringName::Extensions => concat!(
                 "GL_ARB_depth_buffer_float GL_ARB_depth_texture GL_ARB_framebuffer_object GL_ARB_map_buffer_range GL_ARB_multisample GL_ARB_multitexture GL_ARB_shadow GL_ARB_texture_border_clamp GL_ARB_texture_env_add ",
                 "GL_ARB_texture_cube_map GL_ARB_texture_env_combine ",
                 "GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_ARB_texture_mirrored_repeat ",
                 "GL_ARB_texture_non_power_of_two GL_ARB_texture_rectangle GL_ARB_texture_rg GL_ARB_transpose_matrix GL_ARB_vertex_buffer_object GL_ARB_window_pos ",
+                "GL_ARB_point_parameters GL_EXT_point_parameters GL_EXT_fog_coord GL_EXT_secondary_color GL_EXT_multi_draw_arrays ",
+                "GL_EXT_compiled_vertex_array GL_EXT_draw_range_elements GL_MESA_window_pos GL_ARB_occlusion_query ",
                 "GL_EXT_blend_color GL_EXT_blend_equation_separate GL_EXT_blend_func_separate GL_EXT_blend_minmax ",
                 "GL_EXT_framebuffer_blit GL_EXT_framebuffer_multisample GL_EXT_framebuffer_object GL_EXT_packed_depth_stencil ",
                 "GL_EXT_blend_subtract GL_EXT_rescale_normal ",

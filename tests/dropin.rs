@@ -89,7 +89,7 @@ fn reason(soname: &str, name: &str, declared_in_gl_h: &std::collections::BTreeSe
             "GL 1.0–1.3 (declared in GL/gl.h) not implemented yet: the imaging subset, compressed 3D images"
         }
         _ if name.starts_with("gl") && name[2..].starts_with(char::is_uppercase) && !soname.starts_with("libglut") => {
-            "beyond GL 1.3, the version gerel reports (GL 1.4+ and extensions)"
+            "beyond GL 1.5, the version gerel reports (GL 2.0+ and extensions)"
         }
         _ if starts(&["gluTess", "gluNewTess", "gluDeleteTess", "gluGetTess", "gluBeginPolygon", "gluEndPolygon"])
             || name == "gluNextContour" =>

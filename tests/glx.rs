@@ -168,7 +168,7 @@ fn glxinfo_describes_gerel() {
         "GLX version: 1.4",
         "OpenGL vendor string: gerel",
         "OpenGL renderer string: gerel software rasterizer",
-        "OpenGL version string: 1.3 gerel",
+        "OpenGL version string: 1.5 gerel",
     ] {
         assert!(text.contains(want), "glxinfo lacks {want:?}:\n{text}");
     }

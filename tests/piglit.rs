@@ -127,7 +127,7 @@ fn the_gl1x_subset_gives_what_docs_piglit_md_records() {
     check(Command::new(gerel()).arg("piglit").arg("--out").arg(&fresh));
     let now = gerel_column(&std::fs::read_to_string(&fresh).unwrap());
     let recorded = gerel_column(&std::fs::read_to_string(root().join("docs/piglit.md")).expect("docs/piglit.md"));
-    assert_eq!(now.len(), 437, "the subset is piglit's 437 GL 1.x tests");
+    assert_eq!(now.len(), 445, "the subset is piglit's 445 GL 1.x tests");
     let changed: Vec<String> = now
         .iter()
         .filter(|(name, r)| recorded.get(*name) != Some(r))

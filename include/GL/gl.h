@@ -1758,6 +1758,32 @@ typedef double GLclampd;
 
 #define GL_FOG_COORD_ARRAY_BUFFER_BINDING 34973
 
+#define GL_SAMPLES_PASSED 35092
+
+#define GL_QUERY_COUNTER_BITS 34916
+
+#define GL_CURRENT_QUERY 34917
+
+#define GL_QUERY_RESULT 34918
+
+#define GL_QUERY_RESULT_AVAILABLE 34919
+
+#define GL_SRC0_RGB 34176
+
+#define GL_SRC1_RGB 34177
+
+#define GL_SRC2_RGB 34178
+
+#define GL_SRC0_ALPHA 34184
+
+#define GL_SRC1_ALPHA 34185
+
+#define GL_SRC2_ALPHA 34186
+
+#define GL_ARRAY_ELEMENT_LOCK_FIRST_EXT 33192
+
+#define GL_ARRAY_ELEMENT_LOCK_COUNT_EXT 33193
+
 #define GL_POINT_SIZE_MIN 33062
 
 #define GL_POINT_SIZE_MAX 33063
@@ -2812,7 +2838,7 @@ void glTexCoordPointerEXT(GLint size, GLenum ty, GLsizei stride, GLsizei count, 
 
 void glEdgeFlagPointerEXT(GLsizei stride, GLsizei count, const GLboolean *ptr);
 
-void glIndexPointer(GLenum ty, GLsizei stride, const void *_ptr);
+void glIndexPointer(GLenum ty, GLsizei stride, const void *ptr);
 
 void glIndexPointerEXT(GLenum ty, GLsizei stride, GLsizei count, const void *ptr);
 
@@ -3043,6 +3069,38 @@ void glPolygonStipple(const GLubyte *mask);
 void glGetPolygonStipple(GLubyte *mask);
 
 void glLineStipple(GLint factor, GLushort pattern);
+
+void glGenQueries(GLsizei n, GLuint *ids);
+
+void glDeleteQueries(GLsizei n, const GLuint *ids);
+
+GLboolean glIsQuery(GLuint id);
+
+void glBeginQuery(GLenum target, GLuint id);
+
+void glEndQuery(GLenum target);
+
+void glGetQueryiv(GLenum target, GLenum pname, GLint *params);
+
+void glGetQueryObjectiv(GLuint id, GLenum pname, GLint *params);
+
+void glGetQueryObjectuiv(GLuint id, GLenum pname, GLuint *params);
+
+void glGenQueriesARB(GLsizei n, GLuint *ids);
+
+void glDeleteQueriesARB(GLsizei n, const GLuint *ids);
+
+GLboolean glIsQueryARB(GLuint id);
+
+void glBeginQueryARB(GLenum target, GLuint id);
+
+void glEndQueryARB(GLenum target);
+
+void glGetQueryivARB(GLenum target, GLenum pname, GLint *params);
+
+void glGetQueryObjectivARB(GLuint id, GLenum pname, GLint *params);
+
+void glGetQueryObjectuivARB(GLuint id, GLenum pname, GLuint *params);
 
 void glGenTextures(GLsizei n, GLuint *textures);
 
@@ -3536,6 +3594,12 @@ void glMultiDrawElementsEXT(GLenum mode,
                             GLenum ty,
                             const void *const *indices,
                             GLsizei draws);
+
+void glLockArraysEXT(GLint first, GLsizei count);
+
+void glUnlockArraysEXT(void);
+
+void glPolygonOffsetEXT(GLfloat factor, GLfloat bias);
 
 #ifdef __cplusplus
 }  // extern "C"

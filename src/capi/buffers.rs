@@ -197,6 +197,7 @@ pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut c_void) 
             GL_EDGE_FLAG_ARRAY_POINTER => a.edge_flag.address,
             GL_SECONDARY_COLOR_ARRAY_POINTER => a.secondary_color.address,
             GL_FOG_COORDINATE_ARRAY_POINTER => a.fog_coord.address,
+            GL_INDEX_ARRAY_POINTER => a.index.address,
             _ => return c.record_error(GlError::InvalidEnum),
         };
         if !params.is_null() {

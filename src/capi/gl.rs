@@ -2188,18 +2188,11 @@ pub extern "C" fn glEdgeFlagPointerEXT(stride: GLsizei, count: GLsizei, ptr: *co
     }
 }
 
-/// `glIndexPointer`: colour indices do nothing in RGBA mode (gerel's only
-/// mode), so the array is checked and not kept.
+/// `glIndexPointer`: kept and queryable, never read (colour indices do
+/// nothing in RGBA mode, gerel's only mode).
 #[unsafe(no_mangle)]
-pub extern "C" fn glIndexPointer(ty: GLenum, stride: GLsizei, _ptr: *const c_void) {
-    with_current((), |c| {
-        if !c.outside_begin_end() {
-        } else if !matches!(ty, GL_UNSIGNED_BYTE | GL_SHORT | GL_INT | GL_FLOAT | GL_DOUBLE) {
-            c.record_error(GlError::InvalidEnum);
-        } else if stride < 0 {
-            c.record_error(GlError::InvalidValue);
-        }
-    });
+pub extern "C" fn glIndexPointer(ty: GLenum, stride: GLsizei, ptr: *const c_void) {
+    set_pointer(ClientArray::Index, 1, ty, stride, ptr);
 }
 
 #[unsafe(no_mangle)]

@@ -15,6 +15,7 @@ pub mod glut_exports;
 pub mod glx;
 pub mod osmesa;
 pub mod pixels;
+pub mod queries;
 pub mod texture;
 pub mod vertex_attribs;
 

@@ -393,3 +393,18 @@ pub unsafe extern "C" fn glMultiDrawElementsEXT(
 ) {
     unsafe { glMultiDrawElements(mode, count, ty, indices, draws) }
 }
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glLockArraysEXT(first: GLint, count: GLsizei) {
+    with_current((), |c| c.lock_arrays(first, count));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glUnlockArraysEXT() {
+    with_current((), |c| c.unlock_arrays());
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPolygonOffsetEXT(factor: GLfloat, bias: GLfloat) {
+    with_current((), |c| c.polygon_offset_ext(factor, bias));
+}

@@ -271,6 +271,7 @@ impl Context {
             GL_EDGE_FLAG_ARRAY_BUFFER_BINDING => name(a.edge_flag.buffer),
             GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING => name(a.secondary_color.buffer),
             GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING => name(a.fog_coord.buffer),
+            GL_INDEX_ARRAY_BUFFER_BINDING => name(a.index.buffer),
             _ => return None,
         })
     }

@@ -47,6 +47,40 @@ impl Context {
         }
     }
 
+    /// `glLockArraysEXT` (`GL_EXT_compiled_vertex_array`), with Mesa's checks.
+    pub fn lock_arrays(&mut self, first: i32, count: i32) {
+        if !self.outside_begin_end() {
+            return;
+        }
+        if first < 0 || count <= 0 {
+            return self.error.set(GlError::InvalidValue);
+        }
+        if self.arrays.locked.1 != 0 {
+            return self.error.set(GlError::InvalidOperation);
+        }
+        self.arrays.locked = (first, count);
+    }
+
+    /// `glUnlockArraysEXT`.
+    pub fn unlock_arrays(&mut self) {
+        if !self.outside_begin_end() {
+            return;
+        }
+        if self.arrays.locked.1 == 0 {
+            return self.error.set(GlError::InvalidOperation);
+        }
+        self.arrays.locked = (0, 0);
+    }
+
+    /// `glPolygonOffsetEXT`: its bias is in depth-range units, which Mesa
+    /// scales by the draw buffer's largest depth value into `glPolygonOffset`'s
+    /// (that of a 16-bit buffer when there is none, as Mesa takes it).
+    pub fn polygon_offset_ext(&mut self, factor: f32, bias: f32) {
+        let bits = if self.framebuffer.depth_bits == 0 { 16 } else { self.framebuffer.depth_bits.min(32) };
+        let depth_max = ((1u64 << bits) - 1) as f32;
+        crate::gl::Gl::polygon_offset(self, factor, bias * depth_max);
+    }
+
     /// `glFog(GL_FOG_COORDINATE_SOURCE, …)`.
     pub(super) fn fog_coord_source(&mut self, source: u32) {
         match source {
@@ -72,10 +106,15 @@ impl Context {
             GL_SECONDARY_COLOR_ARRAY_STRIDE => vec![a.secondary_color.stride as f64],
             GL_FOG_COORDINATE_ARRAY_TYPE => vec![a.fog_coord.ty as u32 as f64],
             GL_FOG_COORDINATE_ARRAY_STRIDE => vec![a.fog_coord.stride as f64],
+            GL_EDGE_FLAG_ARRAY_STRIDE => vec![a.edge_flag.stride as f64],
+            GL_INDEX_ARRAY_TYPE => vec![a.index.ty as u32 as f64],
+            GL_INDEX_ARRAY_STRIDE => vec![a.index.stride as f64],
             GL_POINT_SIZE_MIN => vec![p.min as f64],
             GL_POINT_SIZE_MAX => vec![p.max as f64],
             GL_POINT_FADE_THRESHOLD_SIZE => vec![p.fade_threshold as f64],
             GL_POINT_DISTANCE_ATTENUATION => p.attenuation.iter().map(|&x| x as f64).collect(),
+            GL_ARRAY_ELEMENT_LOCK_FIRST_EXT => vec![a.locked.0 as f64],
+            GL_ARRAY_ELEMENT_LOCK_COUNT_EXT => vec![a.locked.1 as f64],
             _ => return None,
         })
     }

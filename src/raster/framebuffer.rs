@@ -56,6 +56,9 @@ pub struct Framebuffer {
     /// object's colour image of format RGB, RED, RG or ALPHA holds fewer, and
     /// the others are never written (they read as 0, alpha as 1).
     pub channels: [bool; 4],
+    /// While an occlusion query is active and a draw runs: where the
+    /// fragments that pass every test are counted (`GL_SAMPLES_PASSED`).
+    pub samples_passed: Option<std::sync::Arc<std::sync::atomic::AtomicU64>>,
 }
 
 /// The rows of a framebuffer a draw writes into: its colour buffer, depth
@@ -71,6 +74,9 @@ pub struct Target<'a> {
     pub stencil: &'a mut [u8],
     /// Of a sample plane: which sample it holds.
     pub sample: Option<SampleSlot>,
+    /// Where the fragments that pass every test are counted, while an
+    /// occlusion query is active.
+    pub samples_passed: Option<&'a std::sync::atomic::AtomicU64>,
     width: usize,
     height: usize,
     first_row: usize,
@@ -107,6 +113,7 @@ impl<'a> Target<'a> {
             depth,
             stencil,
             sample: self.sample,
+            samples_passed: self.samples_passed,
             width: self.width,
             height: self.height,
             first_row,
@@ -173,6 +180,7 @@ impl Framebuffer {
             sample: None,
             accum: Vec::new(),
             channels: [true; 4],
+            samples_passed: None,
         }
     }
     /// A colour mask cut to the channels the buffer holds (what any write
@@ -335,6 +343,7 @@ impl Framebuffer {
             depth: &mut self.depth,
             stencil: &mut self.stencil,
             sample: self.sample,
+            samples_passed: self.samples_passed.as_deref(),
             width: self.width,
             height: self.height,
             first_row: 0,

@@ -185,6 +185,9 @@ gl_enum! {
         SecondaryColor = GL_SECONDARY_COLOR_ARRAY,
         /// `GL_FOG_COORDINATE_ARRAY`
         FogCoord = GL_FOG_COORDINATE_ARRAY,
+        /// `GL_INDEX_ARRAY` (kept and queryable: colour indices colour
+        /// nothing in RGBA mode, gerel's only one)
+        Index = GL_INDEX_ARRAY,
     }
 }
 

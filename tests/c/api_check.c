@@ -1271,6 +1271,144 @@ static void gl14_attribs(void) {
     glFogCoordf(0);
 }
 
+static void print_query(const char *what, GLuint q) {
+    GLuint result = 12345, available = 7;
+    GLint iresult = -1;
+    glGetQueryObjectuiv(q, GL_QUERY_RESULT, &result);
+    glGetQueryObjectiv(q, GL_QUERY_RESULT, &iresult);
+    glGetQueryObjectuiv(q, GL_QUERY_RESULT_AVAILABLE, &available);
+    printf("%-40s %u %d %u\n", what, result, iresult, available);
+}
+
+static void quad(float x0, float y0, float x1, float y1, float z) {
+    glBegin(GL_QUADS);
+    glVertex3f(x0, y0, z); glVertex3f(x1, y0, z); glVertex3f(x1, y1, z); glVertex3f(x0, y1, z);
+    glEnd();
+}
+
+/* GL 1.5's occlusion queries: what passes is counted, and the errors. */
+static void occlusion_queries(void) {
+    GLuint q[3] = { 0, 0, 0 };
+    GLint v = -1;
+    static const GLubyte bits[8] = { 0xff, 0x81, 0x81, 0xff, 0x18, 0x18, 0x3c, 0xff };
+    static GLubyte pixels[10 * 7 * 4];
+    glGetError();
+    glGenQueries(3, q);
+    printf("%-40s %u %u %u\n", "generated query names", q[0], q[1], q[2]);
+    printf("%-40s %d\n", "generated name is a query", glIsQuery(q[0]));
+    glGetQueryiv(GL_SAMPLES_PASSED, GL_QUERY_COUNTER_BITS, &v);
+    printf("%-40s %d\n", "query counter bits", v);
+    glGetQueryiv(GL_SAMPLES_PASSED, GL_CURRENT_QUERY, &v);
+    printf("%-40s %d\n", "current query before", v);
+    print_query("result of a query never begun", q[0]);
+    err("result of a query never begun");
+
+    glViewport(0, 0, W, H);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity();
+    glMatrixMode(GL_MODELVIEW); glLoadIdentity();
+    glClearColor(0, 0, 0, 0); glClearDepth(1.0); glClearStencil(0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    quad(-0.5f, -0.5f, 0.5f, 0.5f, 0.0f);
+
+    glBeginQuery(GL_SAMPLES_PASSED, q[0]);
+    glGetQueryiv(GL_SAMPLES_PASSED, GL_CURRENT_QUERY, &v);
+    printf("%-40s %d\n", "current query while active", v);
+    printf("%-40s %d\n", "active query is a query", glIsQuery(q[0]));
+    print_query("result while active", q[0]);
+    err("result while active");
+    glBeginQuery(GL_SAMPLES_PASSED, q[1]); err("second glBeginQuery");
+    /* Half behind the first quad, half in front of nothing. */
+    quad(0.0f, -0.25f, 0.9f, 0.25f, 0.5f);
+    /* A triangle, lines and points, all in front. */
+    glBegin(GL_TRIANGLES); glVertex3f(-0.9f, -0.9f, -0.5f); glVertex3f(-0.2f, -0.8f, -0.5f); glVertex3f(-0.6f, -0.3f, -0.5f); glEnd();
+    glBegin(GL_LINES); glVertex3f(-0.95f, 0.9f, -0.5f); glVertex3f(0.95f, 0.7f, -0.5f); glEnd();
+    glPointSize(3.0f);
+    glBegin(GL_POINTS); glVertex3f(0.8f, -0.8f, -0.5f); glVertex3f(0.7f, 0.85f, -0.5f); glEnd();
+    glPointSize(1.0f);
+    glEndQuery(GL_SAMPLES_PASSED);
+    print_query("quads, triangle, line, points", q[0]);
+    printf("%-40s %d\n", "ended query is a query", glIsQuery(q[0]));
+
+    /* Masked colour writes still count; failed tests do not. */
+    glBeginQuery(GL_SAMPLES_PASSED, q[1]);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    quad(-0.25f, -0.25f, 0.25f, 0.25f, -0.8f);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_EQUAL, 1, 0xff);
+    quad(-1.0f, -1.0f, 1.0f, 1.0f, -0.9f);
+    glDisable(GL_STENCIL_TEST);
+    glEnable(GL_ALPHA_TEST);
+    glAlphaFunc(GL_GREATER, 0.5f);
+    glColor4f(1, 1, 1, 0.25f);
+    quad(-1.0f, -1.0f, 1.0f, 1.0f, -0.9f);
+    glColor4f(1, 1, 1, 1);
+    glDisable(GL_ALPHA_TEST);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, 10, 10);
+    quad(-1.0f, -1.0f, 1.0f, 1.0f, -0.95f);
+    glDisable(GL_SCISSOR_TEST);
+    glEndQuery(GL_SAMPLES_PASSED);
+    print_query("masked, stencilled, alpha, scissored", q[1]);
+
+    /* Pixel rectangles and bitmaps, with the depth test off. */
+    glDisable(GL_DEPTH_TEST);
+    glBeginQuery(GL_SAMPLES_PASSED, q[2]);
+    glRasterPos2f(-0.5f, -0.5f);
+    glDrawPixels(10, 7, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+    glBitmap(8, 8, 0, 0, 0, 0, bits);
+    glEndQuery(GL_SAMPLES_PASSED);
+    print_query("glDrawPixels and glBitmap", q[2]);
+
+    /* Errors. */
+    glBeginQuery(GL_SAMPLES_PASSED, 0); err("glBeginQuery of name 0");
+    glBeginQuery(GL_TEXTURE_2D, q[0]); err("glBeginQuery of a bad target");
+    glEndQuery(GL_SAMPLES_PASSED); err("glEndQuery with none active");
+    glEndQuery(GL_TEXTURE_2D); err("glEndQuery of a bad target");
+    glGetQueryiv(GL_SAMPLES_PASSED, GL_QUERY_RESULT, &v); err("glGetQueryiv bad pname");
+    glGetQueryObjectuiv(q[0], GL_CURRENT_QUERY, (GLuint *)&v); err("glGetQueryObjectuiv bad pname");
+    glGetQueryObjectuiv(0, GL_QUERY_RESULT, (GLuint *)&v); err("result of query 0");
+    glGetQueryObjectuiv(999, GL_QUERY_RESULT, (GLuint *)&v); err("result of an unknown name");
+    glGenQueries(-1, q); err("glGenQueries(-1)");
+    glDeleteQueries(-1, q); err("glDeleteQueries(-1)");
+    /* A name never generated (compatibility contexts take it). */
+    glBeginQuery(GL_SAMPLES_PASSED, 777); err("glBeginQuery of an ungenerated name");
+    glDeleteQueries(1, &q[0]);
+    glDeleteQueries(1, (const GLuint[]){ 777 });
+    glGetQueryiv(GL_SAMPLES_PASSED, GL_CURRENT_QUERY, &v);
+    printf("%-40s %d\n", "current query after deleting it", v);
+    printf("%-40s %d %d\n", "deleted names are queries", glIsQuery(q[0]), glIsQuery(777));
+    glEndQuery(GL_SAMPLES_PASSED); err("glEndQuery after deleting the active");
+    glDeleteQueries(2, &q[1]);
+    err("after occlusion queries");
+    glBegin(GL_POINTS); glBeginQuery(GL_SAMPLES_PASSED, q[0]); glEnd(); err("glBeginQuery inside glBegin");
+    glGetQueryiv(GL_SAMPLES_PASSED, GL_CURRENT_QUERY, &v);
+    printf("%-40s %d\n", "current query after that", v);
+    glBegin(GL_POINTS); glEndQuery(GL_SAMPLES_PASSED); glEnd(); err("glEndQuery inside glBegin");
+    glEndQuery(GL_SAMPLES_PASSED); glGetError();
+}
+
+/* Entry points under their core and extension names, as programs look them up
+ * after reading the extension string (every one present on both). */
+static void proc_addresses(void) {
+    static const char *const names[] = {
+        "glSecondaryColor3f", "glSecondaryColor3fEXT", "glSecondaryColor3ubvEXT", "glSecondaryColorPointerEXT",
+        "glFogCoordf", "glFogCoordfEXT", "glFogCoorddvEXT", "glFogCoordPointerEXT",
+        "glPointParameterf", "glPointParameterfARB", "glPointParameterfvEXT", "glPointParameteri",
+        "glMultiDrawArrays", "glMultiDrawArraysEXT", "glMultiDrawElementsEXT",
+        "glLockArraysEXT", "glUnlockArraysEXT", "glPolygonOffsetEXT",
+        "glLoadTransposeMatrixfARB", "glMultTransposeMatrixdARB", "glBindTextureEXT", "glGenTexturesEXT",
+        "glDeleteTexturesEXT", "glIsTextureEXT", "glAreTexturesResidentEXT", "glPrioritizeTexturesEXT",
+        "glCopyTexSubImage2DEXT", "glTexSubImage2DEXT", "glDrawRangeElementsEXT", "glWindowPos2iMESA",
+        "glWindowPos3fvMESA", "glTexImage3DEXT", "glCompressedTexImage2DARB",
+        "glGenQueries", "glGenQueriesARB", "glBeginQueryARB", "glGetQueryObjectuivARB",
+    };
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
+        printf("%-40s %d\n", names[i], OSMesaGetProcAddress(names[i]) != NULL);
+}
+
 int main(void) {
     static unsigned char image[W * H * 4];
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 16, NULL);
@@ -1289,6 +1427,8 @@ int main(void) {
     textures_pixels_buffers();
     selection_and_objects();
     gl14_attribs();
+    occlusion_queries();
+    proc_addresses();
     OSMesaDestroyContext(ctx);
     return 0;
 }

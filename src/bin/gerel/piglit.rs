@@ -4,7 +4,7 @@
 //! taken from the `quick_gl` profile and run the way `piglit run -p glx`
 //! runs them, but each in window mode (`-auto`, no `-fbo`), under GLX on gerel
 //! through the drop-in directory — and, with `--reference`, on Mesa's
-//! llvmpipe and on llvmpipe reporting GL 1.3, in the same run.
+//! llvmpipe and on llvmpipe reporting gerel's GL version, in the same run.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -24,6 +24,7 @@ const SUBSET: &[&str] = &[
     "spec@ext_texture_env_combine@",
     "spec@arb_texture_env_crossbar@",
     "spec@ext_fog_coord@",
+    "spec@arb_occlusion_query@",
     "spec@sgis_generate_mipmap@",
     "spec@ext_texture_lod_bias@",
     "spec@arb_depth_texture@",
@@ -49,15 +50,16 @@ struct Test {
 enum Renderer {
     Gerel,
     Llvmpipe,
-    Llvmpipe13,
+    LlvmpipeAtOurVersion,
 }
 
 impl Renderer {
-    fn label(self) -> &'static str {
+    fn label(self) -> String {
+        let version = gerel::context::GL_VERSION_NUMBER;
         match self {
-            Renderer::Gerel => "gerel (GL 1.3)",
-            Renderer::Llvmpipe => "Mesa llvmpipe",
-            Renderer::Llvmpipe13 => "llvmpipe reporting GL 1.3",
+            Renderer::Gerel => format!("gerel (GL {version})"),
+            Renderer::Llvmpipe => "Mesa llvmpipe".into(),
+            Renderer::LlvmpipeAtOurVersion => format!("llvmpipe reporting GL {version}"),
         }
     }
 }
@@ -163,8 +165,8 @@ fn feature_of(function: &str) -> &'static str {
     let any = |prefixes: &[&str]| prefixes.iter().any(|p| function.starts_with(p));
     if any(&["glColorTable", "glConvolution", "glHistogram", "glMinmax", "glSeparableFilter", "glGetHistogram"]) {
         "the imaging subset, not yet"
-    } else if any(&["glFogCoord", "glSecondaryColor", "glPointParameter"]) {
-        "a GL 1.4 feature gerel does not have yet"
+    } else if any(&["glGenQueries", "glBeginQuery", "glEndQuery", "glGetQuery", "glIsQuery", "glDeleteQueries"]) {
+        "occlusion queries (GL 1.5), not yet"
     } else {
         "a GL entry point gerel lacks"
     }
@@ -185,6 +187,12 @@ const KNOWN_FAILURES: &[(&str, &str)] = &[
     ("@windowoverlap", "the test's binary is not in Debian's piglit package (it cannot start on Mesa either)"),
 ];
 
+/// Tests gerel skips without saying why, and the reason (from their source).
+const KNOWN_SKIPS: &[(&str, &str)] = &[(
+    "@gl-1.4-rgba-mipmap-texture-with-rgb-visual",
+    "needs a visual without alpha bits (GL_ALPHA_BITS 0): gerel's visuals all have 8",
+)];
+
 /// Why a test did not pass, from what it printed (and whether it asked for a
 /// multisample visual).
 fn explain(output: &str, multisample: bool) -> String {
@@ -196,14 +204,14 @@ fn explain(output: &str, multisample: bool) -> String {
     let lines: Vec<&str> = output.lines().map(str::trim).filter(|l| !l.is_empty()).collect();
     for l in &lines {
         if let Some(v) = l.strip_prefix("Test requires GL version ") {
-            return format!("needs GL {v} (gerel reports 1.3)");
+            return format!("needs GL {v} (gerel reports {})", gerel::context::GL_VERSION_NUMBER);
         }
         if let Some(e) = l.strip_prefix("Test requires ") {
             return format!("needs {e}, which gerel does not offer yet");
         }
         if let Some(at) = l.find("Requested a OpenGL ") {
             let v = l[at + 19..].split_whitespace().next().unwrap_or("?");
-            return format!("needs a GL {v} context (gerel reports 1.3)");
+            return format!("needs a GL {v} context (gerel reports {})", gerel::context::GL_VERSION_NUMBER);
         }
         if l.contains("waffle_config_choose failed") {
             return if multisample {
@@ -244,8 +252,8 @@ fn run_once(dir: &Path, test: &Test, renderer: Renderer, display: &str, dropin: 
         Renderer::Llvmpipe => {
             cmd.env("GALLIUM_DRIVER", "llvmpipe");
         }
-        Renderer::Llvmpipe13 => {
-            cmd.env("GALLIUM_DRIVER", "llvmpipe").env("MESA_GL_VERSION_OVERRIDE", "1.3");
+        Renderer::LlvmpipeAtOurVersion => {
+            cmd.env("GALLIUM_DRIVER", "llvmpipe").env("MESA_GL_VERSION_OVERRIDE", gerel::context::GL_VERSION_NUMBER);
         }
     }
     let Ok(mut child) = cmd.spawn() else {
@@ -300,6 +308,12 @@ fn run_once(dir: &Path, test: &Test, renderer: Renderer, display: &str, dropin: 
             let why = match known {
                 _ if r == "pass" => String::new(),
                 Some((_, why)) if renderer == Renderer::Gerel && r == "fail" => why.to_string(),
+                _ if renderer == Renderer::Gerel && r == "skip" => {
+                    match KNOWN_SKIPS.iter().find(|(name, _)| test.name.ends_with(name)) {
+                        Some((_, why)) => why.to_string(),
+                        None => explain(&output),
+                    }
+                }
                 _ => explain(&output),
             };
             Outcome { result: r, why }
@@ -423,7 +437,7 @@ pub fn main(args: &[String], dropin: &Path) -> Result<std::process::ExitCode, St
     let xvfb = Xvfb::start()?;
     let mut renderers = vec![Renderer::Gerel];
     if o.reference {
-        renderers.extend([Renderer::Llvmpipe, Renderer::Llvmpipe13]);
+        renderers.extend([Renderer::Llvmpipe, Renderer::LlvmpipeAtOurVersion]);
     }
     let mut runs = Vec::new();
     for r in renderers {

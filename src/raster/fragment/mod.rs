@@ -234,7 +234,9 @@ impl FragmentOps {
             polygon_stipple: state.stored_cap(crate::consts::GL_POLYGON_STIPPLE).then_some(r.polygon_stipple),
             wide: None,
         };
-        ops.wide = WideOps::for_ops(&ops);
+        // The wide path of the simplest state counts no samples: while an
+        // occlusion query counts them, the pipeline's kernels draw instead.
+        ops.wide = if fb.samples_passed.is_none() { WideOps::for_ops(&ops) } else { None };
         ops
     }
 
@@ -254,6 +256,7 @@ impl FragmentOps {
         match self.alpha {
             None => {
                 if self.tests_pass(fb, i, z) {
+                    count_sample(fb);
                     self.write_color(fb, i, color());
                 }
             }
@@ -268,6 +271,7 @@ impl FragmentOps {
                     }
                 }
                 if a.func.passes(alpha_unorm8(c[3]), a.reference) && self.tests_pass(fb, i, z) {
+                    count_sample(fb);
                     self.write_color(fb, i, c);
                 }
             }
@@ -503,6 +507,14 @@ pub(crate) fn logic(op: LogicOp, s: u8, d: u8) -> u8 {
         LogicOp::OrInverted => !s | d,
         LogicOp::Nand => !(s & d),
         LogicOp::Set => 255,
+    }
+}
+
+/// One fragment passed every test: counted while an occlusion query is active.
+#[inline(always)]
+fn count_sample(fb: &Target<'_>) {
+    if let Some(counter) = fb.samples_passed {
+        counter.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     }
 }
 

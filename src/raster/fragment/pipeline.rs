@@ -274,6 +274,9 @@ fn shade_group<const TEX: u8, const ENV: u8, const BLEND: u8>(
             return;
         }
     }
+    if let Some(counter) = fb.samples_passed {
+        counter.fetch_add(u64::from(g.live.bits().count_ones()), std::sync::atomic::Ordering::Relaxed);
+    }
     ops.write_group::<BLEND>(fb, g, &c);
 }
 
