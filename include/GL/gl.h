@@ -1980,40 +1980,40 @@ GLboolean glAreTexturesResidentEXT(GLsizei n, const GLuint *textures, GLboolean 
 
 void glBindTextureEXT(GLenum target, GLuint texture);
 
-void glCompressedTexImage1DARB(GLenum _target,
-                               GLint _level,
-                               GLenum _internalformat,
-                               GLsizei _width,
-                               GLint _border,
-                               GLsizei _image_size,
-                               const void *_data);
+void glCompressedTexImage1DARB(GLenum target,
+                               GLint level,
+                               GLenum internalformat,
+                               GLsizei width,
+                               GLint border,
+                               GLsizei image_size,
+                               const void *data);
 
-void glCompressedTexImage2DARB(GLenum _target,
-                               GLint _level,
-                               GLenum _internalformat,
-                               GLsizei _width,
-                               GLsizei _height,
-                               GLint _border,
-                               GLsizei _image_size,
-                               const void *_data);
+void glCompressedTexImage2DARB(GLenum target,
+                               GLint level,
+                               GLenum internalformat,
+                               GLsizei width,
+                               GLsizei height,
+                               GLint border,
+                               GLsizei image_size,
+                               const void *data);
 
-void glCompressedTexSubImage1DARB(GLenum _target,
-                                  GLint _level,
-                                  GLint _xoffset,
-                                  GLsizei _width,
-                                  GLenum _format,
-                                  GLsizei _image_size,
-                                  const void *_data);
+void glCompressedTexSubImage1DARB(GLenum target,
+                                  GLint level,
+                                  GLint xoffset,
+                                  GLsizei width,
+                                  GLenum format,
+                                  GLsizei image_size,
+                                  const void *data);
 
-void glCompressedTexSubImage2DARB(GLenum _target,
-                                  GLint _level,
-                                  GLint _xoffset,
-                                  GLint _yoffset,
-                                  GLsizei _width,
-                                  GLsizei _height,
-                                  GLenum _format,
-                                  GLsizei _image_size,
-                                  const void *_data);
+void glCompressedTexSubImage2DARB(GLenum target,
+                                  GLint level,
+                                  GLint xoffset,
+                                  GLint yoffset,
+                                  GLsizei width,
+                                  GLsizei height,
+                                  GLenum format,
+                                  GLsizei image_size,
+                                  const void *data);
 
 void glCopyTexImage1DEXT(GLenum target,
                          GLint level,
@@ -2059,7 +2059,7 @@ void glDrawRangeElementsEXT(GLenum mode,
 
 void glGenTexturesEXT(GLsizei n, GLuint *textures);
 
-void glGetCompressedTexImageARB(GLenum _target, GLint _level, void *_img);
+void glGetCompressedTexImageARB(GLenum target, GLint level, void *img);
 
 GLboolean glIsTextureEXT(GLuint texture);
 

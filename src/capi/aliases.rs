@@ -24,67 +24,57 @@ pub extern "C" fn glBindTextureEXT(target: GLenum, texture: GLuint) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glCompressedTexImage1DARB(
-    _target: GLenum,
-    _level: GLint,
-    _internalformat: GLenum,
-    _width: GLsizei,
-    _border: GLint,
-    _image_size: GLsizei,
-    _data: *const c_void,
+    target: GLenum,
+    level: GLint,
+    internalformat: GLenum,
+    width: GLsizei,
+    border: GLint,
+    image_size: GLsizei,
+    data: *const c_void,
 ) {
-    texture::glCompressedTexImage1D(_target, _level, _internalformat, _width, _border, _image_size, _data)
+    texture::glCompressedTexImage1D(target, level, internalformat, width, border, image_size, data)
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glCompressedTexImage2DARB(
-    _target: GLenum,
-    _level: GLint,
-    _internalformat: GLenum,
-    _width: GLsizei,
-    _height: GLsizei,
-    _border: GLint,
-    _image_size: GLsizei,
-    _data: *const c_void,
+    target: GLenum,
+    level: GLint,
+    internalformat: GLenum,
+    width: GLsizei,
+    height: GLsizei,
+    border: GLint,
+    image_size: GLsizei,
+    data: *const c_void,
 ) {
-    texture::glCompressedTexImage2D(_target, _level, _internalformat, _width, _height, _border, _image_size, _data)
+    texture::glCompressedTexImage2D(target, level, internalformat, width, height, border, image_size, data)
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glCompressedTexSubImage1DARB(
-    _target: GLenum,
-    _level: GLint,
-    _xoffset: GLint,
-    _width: GLsizei,
-    _format: GLenum,
-    _image_size: GLsizei,
-    _data: *const c_void,
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    width: GLsizei,
+    format: GLenum,
+    image_size: GLsizei,
+    data: *const c_void,
 ) {
-    texture::glCompressedTexSubImage1D(_target, _level, _xoffset, _width, _format, _image_size, _data)
+    texture::glCompressedTexSubImage1D(target, level, xoffset, width, format, image_size, data)
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glCompressedTexSubImage2DARB(
-    _target: GLenum,
-    _level: GLint,
-    _xoffset: GLint,
-    _yoffset: GLint,
-    _width: GLsizei,
-    _height: GLsizei,
-    _format: GLenum,
-    _image_size: GLsizei,
-    _data: *const c_void,
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    image_size: GLsizei,
+    data: *const c_void,
 ) {
-    texture::glCompressedTexSubImage2D(
-        _target,
-        _level,
-        _xoffset,
-        _yoffset,
-        _width,
-        _height,
-        _format,
-        _image_size,
-        _data,
-    )
+    texture::glCompressedTexSubImage2D(target, level, xoffset, yoffset, width, height, format, image_size, data)
 }
 
 #[unsafe(no_mangle)]
@@ -163,8 +153,8 @@ pub unsafe extern "C" fn glGenTexturesEXT(n: GLsizei, textures: *mut GLuint) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glGetCompressedTexImageARB(_target: GLenum, _level: GLint, _img: *mut c_void) {
-    texture::glGetCompressedTexImage(_target, _level, _img)
+pub extern "C" fn glGetCompressedTexImageARB(target: GLenum, level: GLint, img: *mut c_void) {
+    texture::glGetCompressedTexImage(target, level, img)
 }
 
 #[unsafe(no_mangle)]

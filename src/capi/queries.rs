@@ -59,29 +59,30 @@ pub unsafe extern "C" fn glGetQueryiv(target: GLenum, pname: GLenum, params: *mu
     });
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glGetQueryObjectiv(id: GLuint, pname: GLenum, params: *mut GLint) {
+/// `glGetQueryObject*v`: the value written as `T` (Mesa clamps a count
+/// too large for the type).
+///
+/// # Safety
+/// `params` is null or has room for one `T`.
+unsafe fn get_query_object<T>(id: GLuint, pname: GLenum, params: *mut T, convert: fn(u64) -> T) {
     with_current((), |c| {
         if let Some(v) = c.get_query_object(id, pname)
             && !params.is_null()
         {
-            // Mesa clamps a count too large for the type.
-            // SAFETY: the application passes room for one value.
-            unsafe { params.write(v.min(i32::MAX as u64) as GLint) };
+            // SAFETY: forwarded from the caller.
+            unsafe { params.write(convert(v)) };
         }
     });
 }
 
 #[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetQueryObjectiv(id: GLuint, pname: GLenum, params: *mut GLint) {
+    unsafe { get_query_object(id, pname, params, |v| v.min(i32::MAX as u64) as GLint) }
+}
+
+#[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetQueryObjectuiv(id: GLuint, pname: GLenum, params: *mut GLuint) {
-    with_current((), |c| {
-        if let Some(v) = c.get_query_object(id, pname)
-            && !params.is_null()
-        {
-            // SAFETY: the application passes room for one value.
-            unsafe { params.write(v.min(u32::MAX as u64) as GLuint) };
-        }
-    });
+    unsafe { get_query_object(id, pname, params, |v| v.min(u32::MAX as u64) as GLuint) }
 }
 
 #[unsafe(no_mangle)]
