@@ -598,9 +598,16 @@ fn vertex_range(
                     }
                 }
             }
+            // Eye-space z, once, for whichever of the point size and the fog takes it.
+            let eye_z = if !attenuated && (!fog || fog_from_coord) {
+                0.0
+            } else if need_eye {
+                eye[2]
+            } else {
+                texcoord::dp4(&v.position, &mv_row2)
+            };
             if attenuated {
-                let z = if need_eye { eye[2] } else { texcoord::dp4(&v.position, &mv_row2) };
-                screen.size = points.attenuated_size(state.raster.point_size, z);
+                screen.size = points.attenuated_size(state.raster.point_size, eye_z);
             }
             let mut attr = 0;
             if let Some(vs) = var.as_deref_mut() {
@@ -609,14 +616,7 @@ fn vertex_range(
                     t.compute(&v.position, &eye, v.normal, &v.texcoord, &mut varyings.tex, state.transform.normalize);
                 }
                 if fog {
-                    varyings.fog = if fog_from_coord {
-                        v.fog_coord
-                    } else if need_eye {
-                        eye[2]
-                    } else {
-                        texcoord::dp4(&v.position, &mv_row2)
-                    }
-                    .abs();
+                    varyings.fog = if fog_from_coord { v.fog_coord } else { eye_z }.abs();
                 }
                 attr = (first + slot) as u32;
                 vs[slot] = MaybeUninit::new(varyings);
