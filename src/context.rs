@@ -2168,3 +2168,35 @@ impl Gl for Context {
         self.framebuffer.rgba_bottom_up()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn colour_material_tracks_the_current_colour_from_the_moment_it_is_enabled() {
+        // GL 1.5 §2.14.3: while GL_COLOR_MATERIAL is enabled the chosen
+        // parameters are the current colour, from glEnable on. Mesa keeps an
+        // earlier glMaterial's value instead when no glColor follows (vbo
+        // copies its stale material "attribute" back at the next flush, and
+        // ffvertex_prog reads the material state when the colour is not a
+        // per-vertex input); gerel follows GL, as drivers on hardware do.
+        let mut c = Context::new(4, 4);
+        let diffuse = |c: &mut Context| c.get_material(Face::Front, MaterialParam::Diffuse).unwrap();
+        c.material(Face::Front, MaterialParam::Diffuse, &[0.5, 0.5, 0.5, 1.0]);
+        c.color_material(Face::Front, ColorMaterialParam::Diffuse);
+        c.set_capability(Capability::ColorMaterial, true);
+        assert_eq!(diffuse(&mut c), [1.0; 4]);
+        // A glMaterial of a tracked parameter does not outlive the tracking.
+        c.material(Face::Front, MaterialParam::Diffuse, &[0.5, 0.5, 0.5, 1.0]);
+        assert_eq!(diffuse(&mut c), [1.0; 4]);
+        c.color4(0.25, 0.5, 0.75, 1.0);
+        assert_eq!(diffuse(&mut c), [0.25, 0.5, 0.75, 1.0]);
+        // Disabled, the last tracked colour stays.
+        c.set_capability(Capability::ColorMaterial, false);
+        c.color4(1.0, 0.0, 0.0, 1.0);
+        assert_eq!(diffuse(&mut c), [0.25, 0.5, 0.75, 1.0]);
+        assert_eq!(c.get_material(Face::Front, MaterialParam::Ambient).unwrap(), [0.2, 0.2, 0.2, 1.0]);
+        assert_eq!(c.get_error(), GL_NO_ERROR);
+    }
+}

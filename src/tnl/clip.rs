@@ -97,69 +97,97 @@ pub fn interpolate(t: f32, out: &Vert, inn: &Vert, map: &WindowMap, var: Option<
     v
 }
 
-/// Clip the triangle `tri` (whose vertices' masks are not all zero) and return
-/// the polygon, or an empty list. `flat` copies the provoking vertex's colours
-/// to the polygon's first vertex, as Mesa does.
+/// A clipped triangle: a convex polygon, and for each vertex whether the
+/// edge from it to the next is a boundary edge of the primitive the triangle
+/// came from (the polygon's outline in `GL_LINE` mode).
+#[derive(Debug, Default)]
+pub struct Polygon {
+    /// The vertices, in the triangle's winding.
+    pub verts: Vec<Vert>,
+    /// `boundary[i]`: the edge `verts[i]` → `verts[i + 1]` (cyclically).
+    pub boundary: Vec<bool>,
+}
+
+/// Clip the triangle `tri` (whose vertices' masks are not all zero), whose
+/// edge `i` (from `tri[i]` to the next) is a boundary edge when `edges[i]`,
+/// and return the polygon, empty when nothing is left. `flat` copies the
+/// provoking vertex's colours to the polygon's first vertex, as Mesa does.
+///
+/// Edge flags follow `do_clip_tri`: an edge cut by a plane keeps its
+/// boundary flag; the edge a view-volume plane creates is hidden by the
+/// vertex edge flag of the vertex starting it (false), the one a user plane
+/// creates is shown (true), and a vertex where the outline comes back in
+/// takes the edge flag of the outside vertex before it.
 pub fn clip_triangle(
     tri: [&Vert; 3],
+    edges: [bool; 3],
     mut mask: u16,
     map: &WindowMap,
     flat: bool,
     user: &UserPlanes,
     mut var: Option<&mut Vec<Varyings>>,
-) -> Vec<Vert> {
-    let mut poly: Vec<Vert> = tri.iter().map(|v| **v).collect();
+) -> Polygon {
+    let mut poly = Polygon { verts: tri.iter().map(|v| **v).collect(), boundary: edges.to_vec() };
     let provoking = *tri[2];
-    while mask != 0 && poly.len() >= 3 {
+    while mask != 0 && poly.verts.len() >= 3 {
         let plane = mask.trailing_zeros() as usize;
         mask &= !(1 << plane);
-        let n = poly.len();
-        let mut out = Vec::with_capacity(n + 1);
-        let mut prev = poly[0];
+        let n = poly.verts.len();
+        let mut out = Polygon { verts: Vec::with_capacity(n + 1), boundary: Vec::with_capacity(n + 1) };
+        let (mut prev, mut edge_prev) = (poly.verts[0], poly.boundary[0]);
         let mut dp_prev = plane_distance(&prev.clip, plane, user);
         if !dp_prev.is_finite() {
-            return Vec::new();
+            return Polygon::default();
         }
         for i in 1..=n {
-            let vert = poly[i % n];
+            let (vert, edge) = (poly.verts[i % n], poly.boundary[i % n]);
             let dp = plane_distance(&vert.clip, plane, user);
             if !dp.is_finite() {
-                return Vec::new();
+                return Polygon::default();
             }
             let different_sign = if dp_prev >= 0.0 {
-                out.push(prev);
+                out.verts.push(prev);
+                out.boundary.push(edge_prev);
                 dp < 0.0
             } else {
                 dp >= 0.0
             };
             if different_sign {
                 let denom = dp - dp_prev;
-                let new_vert = if dp < 0.0 {
-                    if -dp < dp_prev {
+                let (mut new_vert, new_edge) = if dp < 0.0 {
+                    let v = if -dp < dp_prev {
                         interpolate(dp / denom, &vert, &prev, map, var.as_deref_mut())
                     } else {
                         interpolate(-dp_prev / denom, &prev, &vert, map, var.as_deref_mut())
-                    }
-                } else if -dp_prev < dp {
-                    interpolate(-dp_prev / denom, &prev, &vert, map, var.as_deref_mut())
+                    };
+                    // Going out: the new vertex starts the edge along the plane.
+                    (v, if plane >= 6 { (true, true) } else { (false, edge_prev) })
                 } else {
-                    interpolate(dp / denom, &vert, &prev, map, var.as_deref_mut())
+                    let v = if -dp_prev < dp {
+                        interpolate(-dp_prev / denom, &prev, &vert, map, var.as_deref_mut())
+                    } else {
+                        interpolate(dp / denom, &vert, &prev, map, var.as_deref_mut())
+                    };
+                    (v, (prev.edge, edge_prev))
                 };
-                out.push(new_vert);
+                new_vert.edge = new_edge.0;
+                out.verts.push(new_vert);
+                out.boundary.push(new_edge.1);
             }
-            prev = vert;
+            (prev, edge_prev) = (vert, edge);
             dp_prev = dp;
         }
         poly = out;
     }
-    if poly.len() < 3 {
-        return Vec::new();
+    if poly.verts.len() < 3 {
+        return Polygon::default();
     }
-    if flat && poly[0] != provoking {
-        poly[0].screen.color = provoking.screen.color;
-        poly[0].screen.spec = provoking.screen.spec;
-        poly[0].screen.back = provoking.screen.back;
-        poly[0].screen.back_spec = provoking.screen.back_spec;
+    let first = &mut poly.verts[0];
+    if flat && *first != provoking {
+        first.screen.color = provoking.screen.color;
+        first.screen.spec = provoking.screen.spec;
+        first.screen.back = provoking.screen.back;
+        first.screen.back_spec = provoking.screen.back_spec;
     }
     poly
 }
@@ -179,7 +207,9 @@ mod tests {
     fn triangle_crossing_near_plane_is_cut_on_it() {
         let map = WindowMap { scale: [1.0; 3], translate: [0.0; 3] };
         let (a, b, c) = (vert(0.0, 0.0, -2.0, 1.0), vert(0.5, 0.0, 0.0, 1.0), vert(0.0, 0.5, 0.0, 1.0));
-        let poly = clip_triangle([&a, &b, &c], a.mask | b.mask | c.mask, &map, false, &UserPlanes::default(), None);
+        let poly =
+            clip_triangle([&a, &b, &c], [true; 3], a.mask | b.mask | c.mask, &map, false, &UserPlanes::default(), None);
+        let poly = poly.verts;
         assert_eq!(poly.len(), 4);
         for v in &poly {
             assert!(v.clip[2] >= -v.clip[3] - 1e-6);
@@ -189,9 +219,27 @@ mod tests {
     }
 
     #[test]
+    fn only_the_primitive_s_own_edges_stay_outline_edges() {
+        let map = WindowMap { scale: [1.0; 3], translate: [0.0; 3] };
+        let (mut a, mut b, mut c) = (vert(0.0, 0.0, -2.0, 1.0), vert(0.5, 0.0, 0.0, 1.0), vert(0.0, 0.5, 0.0, 1.0));
+        (a.edge, b.edge, c.edge) = (true, true, true);
+        // b→c is an inner diagonal of a quad; a is behind the near plane.
+        let poly = clip_triangle([&a, &b, &c], [true, false, true], a.mask, &map, false, &UserPlanes::default(), None);
+        // Where a→b comes back in, b, c, where c→a goes out.
+        let shown: Vec<bool> = poly.verts.iter().zip(&poly.boundary).map(|(v, &e)| v.edge && e).collect();
+        assert_eq!(poly.verts.len(), 4);
+        assert_eq!(shown, [true, false, true, false]);
+        // Cut by a user plane instead, the edge along it is drawn.
+        let user = UserPlanes { planes: [[0.0, 0.0, 1.0, 1.0]; MAX_CLIP_PLANES], enabled: 1 };
+        let poly = clip_triangle([&a, &b, &c], [true, false, true], 1 << 6, &map, false, &user, None);
+        let shown: Vec<bool> = poly.verts.iter().zip(&poly.boundary).map(|(v, &e)| v.edge && e).collect();
+        assert_eq!(shown, [true, false, true, true]);
+    }
+
+    #[test]
     fn nan_vertex_drops_the_triangle() {
         let map = WindowMap { scale: [1.0; 3], translate: [0.0; 3] };
         let (a, b, c) = (vert(f32::NAN, 0.0, 0.0, 1.0), vert(2.0, 0.0, 0.0, 1.0), vert(0.0, 0.5, 0.0, 1.0));
-        assert!(clip_triangle([&a, &b, &c], 1, &map, false, &UserPlanes::default(), None).is_empty());
+        assert!(clip_triangle([&a, &b, &c], [true; 3], 1, &map, false, &UserPlanes::default(), None).verts.is_empty());
     }
 }

@@ -734,13 +734,15 @@ fn clipped(
     }
     let poly = {
         let mut var = var.map(|v| v.borrow_mut());
-        clip_triangle(tri, mask, map, flat, user, var.as_deref_mut())
+        clip_triangle(tri, edges, mask, map, flat, user, var.as_deref_mut())
     };
-    for i in 2..poly.len() {
-        // emit_poly: (v[i-1], v[i], v0), the provoking vertex last.
-        let e = [true, i == poly.len() - 1, i == 2];
-        let edges = if poly.len() == 3 { edges } else { e };
-        emit([&poly[i - 1], &poly[i], &poly[0]], edges);
+    let (v, boundary) = (&poly.verts, &poly.boundary);
+    let n = v.len();
+    for i in 2..n {
+        // emit_poly: (v[i-1], v[i], v0), the provoking vertex last; of the
+        // fan's edges only the polygon's own can be boundaries.
+        let edges = [boundary[i - 1], i == n - 1 && boundary[i], i == 2 && boundary[0]];
+        emit([&v[i - 1], &v[i], &v[0]], edges);
     }
 }
 
