@@ -250,7 +250,9 @@ impl Context {
         let window = self.window_framebuffer_mut();
         let (depth_bits, stencil_bits) = (window.depth_bits, window.stencil_bits);
         let (double, samples, accum) = (window.double_buffered(), window.sample_count(), window.accum_bits() > 0);
+        let alpha = window.has_alpha();
         *window = Framebuffer::with_visual(w, h, depth_bits, stencil_bits);
+        window.set_alpha(alpha);
         window.set_double_buffered(double);
         window.set_accum(accum);
         window.set_samples(samples, false);
@@ -260,6 +262,13 @@ impl Context {
     /// one, `GLUT_ACCUM`, OSMesa's accumulation bits) or take it away.
     pub fn set_accum(&mut self, accum: bool) {
         self.window_framebuffer_mut().set_accum(accum);
+    }
+
+    /// Give the drawable an alpha channel (8 bits) or none: `GLUT_RGB`
+    /// windows without `GLUT_ALPHA`, OSMesa's `OSMESA_RGB`/`BGR` buffers.
+    /// Without one, alpha reads as 1 and `GL_ALPHA_BITS` is 0.
+    pub fn set_alpha(&mut self, alpha: bool) {
+        self.window_framebuffer_mut().set_alpha(alpha);
     }
 
     /// Make the drawable multisampled (GLX's 4× configurations, GLUT_MULTISAMPLE)
@@ -272,8 +281,9 @@ impl Context {
     /// or none (contents are lost). OSMesa contexts ask for this.
     pub fn set_visual(&mut self, depth: bool, stencil: bool) {
         let window = self.window_framebuffer_mut();
-        let (w, h, accum) = (window.width(), window.height(), window.accum_bits() > 0);
+        let (w, h, accum, alpha) = (window.width(), window.height(), window.accum_bits() > 0, window.has_alpha());
         *window = Framebuffer::with_visual(w, h, if depth { 24 } else { 0 }, if stencil { 8 } else { 0 });
+        window.set_alpha(alpha);
         window.set_accum(accum);
     }
 
@@ -1018,7 +1028,12 @@ impl Context {
             GL_MAX_LIST_NESTING => vec![MAX_LIST_NESTING as f64],
             GL_MAX_CLIP_PLANES => vec![MAX_CLIP_PLANES as f64],
             GL_SUBPIXEL_BITS => vec![8.0],
-            GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => vec![8.0],
+            GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => {
+                // The channels the draw buffer holds (a window without alpha,
+                // a framebuffer object's RGB or RED image) have 8 bits.
+                let channel = (pname - GL_RED_BITS) as usize;
+                vec![if self.framebuffer.channels[channel] { 8.0 } else { 0.0 }]
+            }
             GL_DEPTH_BITS => vec![self.framebuffer.depth_bits as f64],
             GL_STENCIL_BITS => vec![self.framebuffer.stencil_bits as f64],
             GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => {
@@ -2150,6 +2165,11 @@ impl Gl for Context {
     }
 
     fn get_error(&mut self) -> u32 {
+        // Between glBegin and glEnd glGetError is itself an error (GL 1.5
+        // §2.5): it records GL_INVALID_OPERATION and returns 0, as Mesa's.
+        if !self.outside_begin_end() {
+            return GL_NO_ERROR;
+        }
         self.take_error().map_or(GL_NO_ERROR, |e| e as u32)
     }
 
@@ -2197,6 +2217,47 @@ mod tests {
         c.color4(1.0, 0.0, 0.0, 1.0);
         assert_eq!(diffuse(&mut c), [0.25, 0.5, 0.75, 1.0]);
         assert_eq!(c.get_material(Face::Front, MaterialParam::Ambient).unwrap(), [0.2, 0.2, 0.2, 1.0]);
+        assert_eq!(c.get_error(), GL_NO_ERROR);
+    }
+
+    #[test]
+    fn a_list_called_inside_begin_runs_as_if_its_commands_were_issued_there() {
+        // GL 1.5 §5.4: glCallList executes the list's commands in order. Its
+        // glShadeModel and glBegin are errors between glBegin and glEnd, its
+        // vertices join the outer primitive and its glEnd ends it. (Mesa's
+        // vbo refuses the compiled glBegin…glEnd block whole and drops its
+        // vertices; gerel follows GL.)
+        let mut c = Context::new(4, 4);
+        c.ortho(0.0, 4.0, 0.0, 4.0, -1.0, 1.0);
+        let list = c.gen_lists(1);
+        c.new_list(list, ListMode::Compile);
+        c.shade_model(ShadeModel::Flat);
+        c.begin(PrimitiveMode::Triangles);
+        c.vertex2(4.0, 0.0);
+        c.vertex2(4.0, 4.0);
+        c.end();
+        c.end_list();
+        c.begin(PrimitiveMode::Triangles);
+        c.vertex2(0.0, 0.0);
+        c.call_list(list);
+        assert!(!c.in_begin(), "the list's glEnd ended the outer primitive");
+        c.end();
+        assert_eq!(c.get_error(), GL_INVALID_OPERATION);
+        assert_eq!(c.get(GL_SHADE_MODEL), Some(vec![GL_SMOOTH as f64]));
+        // The triangle (0,0), (4,0), (4,4) was drawn: white below the diagonal.
+        let rgba = c.read_rgba();
+        let lit = |x: usize, y: usize| rgba[(y * 4 + x) * 4] == 255;
+        assert!(lit(3, 0) && !lit(0, 3), "the outer triangle with the list's vertices");
+    }
+
+    #[test]
+    fn get_error_between_begin_and_end_is_itself_an_error() {
+        let mut c = Context::new(4, 4);
+        c.begin(PrimitiveMode::Points);
+        c.clear(GL_COLOR_BUFFER_BIT); // an error, kept
+        assert_eq!(c.get_error(), GL_NO_ERROR);
+        c.end();
+        assert_eq!(c.get_error(), GL_INVALID_OPERATION);
         assert_eq!(c.get_error(), GL_NO_ERROR);
     }
 }

@@ -21,13 +21,18 @@ impl Backend for MesaBackend {
         height: usize,
         _double: bool,
         _samples: usize,
-        _accum: bool,
+        _alpha: bool,
+        accum: bool,
     ) -> Option<OsMesa> {
         // OSMesa has only a front buffer: GLUT_DOUBLE windows draw into it
         // too; and no multisample buffers: GLUT_MULTISAMPLE windows are
-        // single-sample (so the lecture programs do not ask for it). The
-        // lecture programs use no accumulation buffer either.
-        OsMesa::new(width, height).map_err(|e| eprintln!("gerel-refglut: {e}")).ok()
+        // single-sample (so the lecture programs do not ask for it). Every
+        // window has alpha bits: Mesa's OSMESA_RGB buffers are an R8G8B8
+        // render target that llvmpipe draws into garbled (tests/visuals.rs
+        // compares alpha-less windows with Mesa's GLX instead); a program
+        // that neither blends with nor reads the destination's alpha sees
+        // no difference.
+        OsMesa::with_accum(width, height, accum).map_err(|e| eprintln!("gerel-refglut: {e}")).ok()
     }
     fn make_current(&mut self, ctx: &mut OsMesa) {
         if let Err(e) = ctx.make_current() {

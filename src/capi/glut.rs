@@ -20,9 +20,11 @@ impl Backend for GerelBackend {
         height: usize,
         double: bool,
         samples: usize,
+        alpha: bool,
         accum: bool,
     ) -> Option<Box<Context>> {
         let mut ctx = Box::new(Context::new(width, height));
+        ctx.set_alpha(alpha);
         ctx.set_double_buffered(double);
         ctx.set_accum(accum);
         ctx.set_samples(samples);

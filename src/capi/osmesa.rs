@@ -349,6 +349,8 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
                 matches!(ds, DepthStencil::Z24S8 | DepthStencil::S8),
             );
             c.ctx.set_accum(c.accum);
+            // Packed RGB buffers have no alpha bits (alpha reads as 1), as Mesa's.
+            c.ctx.set_alpha(bytes_per_pixel(c.format) == Some(4));
             c.ever_current = true;
         } else if c.ctx.window_framebuffer().width() != w || c.ctx.window_framebuffer().height() != h {
             // A new size is a new buffer, as in Mesa (contents lost).

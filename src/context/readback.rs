@@ -88,6 +88,9 @@ fn write_value(out: &mut [u8], at: usize, v: f64, ty: ClientType, integer: bool)
         (v as i64).clamp(min, max as i64)
     } else if signed {
         (v.clamp(-1.0, 1.0) * max as f64).round() as i64
+    } else if bytes < 4 {
+        // _mesa_float_to_unorm: the product in float, rounded half to even.
+        ((v as f32).clamp(0.0, 1.0) * max as f32).round_ties_even() as i64
     } else {
         (v.clamp(0.0, 1.0) * max as f64).round() as i64
     };
@@ -184,6 +187,25 @@ impl Context {
             ClientType::Packed { .. } => 0,
         };
         let ubyte = t == ClientType::Plain { bytes: 1, signed: false, float: false };
+        // glPixelTransfer applies to what is read as to what is drawn
+        // (Mesa's _mesa_readpixels: scale and bias, the colour maps, then a
+        // clamp unless floats are read; depth scaled, biased and clamped;
+        // stencil shifted, offset and mapped, in bytes).
+        let transfer = self.state.pixel.transfer;
+        let maps = &self.state.pixel.maps;
+        let color_transfer = !transfer.is_identity();
+        let float_out = matches!(t, ClientType::Plain { float: true, .. });
+        let depth_transfer = transfer.depth != [1.0, 0.0];
+        let stencil_transfer = transfer.index_shift != 0 || transfer.index_offset != 0 || transfer.map_stencil;
+        let stencil_of = |s: u8| -> u8 {
+            if !stencil_transfer {
+                return s;
+            }
+            let shift = transfer.index_shift.clamp(-31, 31);
+            let v = if shift >= 0 { (s as i32) << shift } else { (s as i32) >> -shift };
+            let v = v.wrapping_add(transfer.index_offset) as u8;
+            if transfer.map_stencil { maps.stencil_entry(v) } else { v }
+        };
         // Pixels outside the buffer are undefined, left untouched: only the
         // rows and columns inside are visited (a 1×INT_MAX read had looped
         // over every row, for seconds).
@@ -195,14 +217,17 @@ impl Context {
                 let at = (ps.pack_skip_rows + row) as usize * stride + (ps.pack_skip_pixels + col) as usize * group;
                 match src {
                     Source::Depth => {
-                        let d = fb.depth[idx] as f32 / 16_777_215.0;
+                        let mut d = fb.depth[idx] as f32 / 16_777_215.0;
+                        if depth_transfer {
+                            d = (d * transfer.depth[0] + transfer.depth[1]).clamp(0.0, 1.0);
+                        }
                         if ubyte {
                             out[at] = unorm8(d);
                         } else {
                             write_value(out, at, d as f64, t, false);
                         }
                     }
-                    Source::Stencil => write_value(out, at, fb.stencil[idx] as f64, t, true),
+                    Source::Stencil => write_value(out, at, stencil_of(fb.stencil[idx]) as f64, t, true),
                     Source::DepthStencil => {
                         let v = (fb.depth[idx] << 8) | fb.stencil[idx] as u32;
                         out[at..at + 4].copy_from_slice(&v.to_ne_bytes());
@@ -215,7 +240,17 @@ impl Context {
                     }
                     Source::Color(f) => {
                         let p = plane[idx];
-                        let n = |k: usize| p[k] as f32 * (1.0 / 255.0);
+                        let mut rgba = p.map(|c| c as f32 * (1.0 / 255.0));
+                        if color_transfer {
+                            rgba = std::array::from_fn(|k| rgba[k] * transfer.scale[k] + transfer.bias[k]);
+                            if transfer.map_color {
+                                rgba = std::array::from_fn(|k| maps.lookup(6 + k, rgba[k]));
+                            }
+                            if !float_out || matches!(f, ClientFormat::Luminance | ClientFormat::LuminanceAlpha) {
+                                rgba = rgba.map(|c| c.clamp(0.0, 1.0));
+                            }
+                        }
+                        let n = |k: usize| rgba[k];
                         let lum = || (n(0) + n(1) + n(2)).min(1.0);
                         let comps: Vec<f32> = match f {
                             ClientFormat::Rgba => vec![n(0), n(1), n(2), n(3)],
@@ -230,7 +265,8 @@ impl Context {
                             ClientFormat::LuminanceAlpha => vec![lum(), n(3)],
                             ClientFormat::Rg => vec![n(0), n(1)],
                         };
-                        let direct = !matches!(f, ClientFormat::Luminance | ClientFormat::LuminanceAlpha);
+                        let direct =
+                            !color_transfer && !matches!(f, ClientFormat::Luminance | ClientFormat::LuminanceAlpha);
                         if ubyte && direct {
                             // The stored bytes, in the format's order.
                             let order: &[usize] = match f {

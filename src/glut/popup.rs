@@ -173,7 +173,7 @@ impl<B: Backend> Glut<B> {
     fn open_level(&mut self, menu: c_int, position: (i32, i32), size: (i32, i32)) -> bool {
         let Some(display) = self.x11.clone() else { return false };
         let Some(surface) = display.create_popup(position, size) else { return false };
-        let Some(context) = self.backend.create_context(size.0 as usize, size.1 as usize, true, 0, false) else {
+        let Some(context) = self.backend.create_context(size.0 as usize, size.1 as usize, true, 0, true, false) else {
             return false;
         };
         self.open_menus.push(OpenMenu { menu, position, size, highlight: None, context, surface });

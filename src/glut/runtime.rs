@@ -41,13 +41,15 @@ pub trait Backend: Default {
     type Context;
     /// Make a context with a `width`×`height` drawable, with a back buffer
     /// when `double` (`GLUT_DOUBLE`), `samples` per pixel (`GLUT_MULTISAMPLE`;
-    /// 0: single-sample), an accumulation buffer when `accum` (`GLUT_ACCUM`).
+    /// 0: single-sample), an alpha channel when `alpha` (`GLUT_ALPHA`), an
+    /// accumulation buffer when `accum` (`GLUT_ACCUM`).
     fn create_context(
         &mut self,
         width: usize,
         height: usize,
         double: bool,
         samples: usize,
+        alpha: bool,
         accum: bool,
     ) -> Option<Self::Context>;
     /// Make `ctx` current on this thread.
@@ -103,6 +105,10 @@ pub struct Window<C> {
     pub double_buffered: bool,
     /// Samples per pixel (`GLUT_MULTISAMPLE`), 0 if single-sample.
     pub samples: usize,
+    /// The colour buffer has alpha bits (`GLUT_ALPHA`).
+    pub alpha: bool,
+    /// The window has an accumulation buffer (`GLUT_ACCUM`).
+    pub accum: bool,
     /// Callbacks.
     pub callbacks: Callbacks,
     /// A redisplay is posted.
@@ -298,7 +304,11 @@ impl<B: Backend> Glut<B> {
         // freeglut asks for 4 samples by default; gerel's multisample windows have them.
         let samples = if self.display_mode & GLUT_MULTISAMPLE != 0 { MULTISAMPLE_SAMPLES } else { 0 };
         let accum = self.display_mode & GLUT_ACCUM != 0;
-        let Some(mut context) = self.backend.create_context(w as usize, h as usize, double, samples, accum) else {
+        // GLUT_RGBA is GLUT_RGB (0): as with freeglut, only GLUT_ALPHA asks
+        // for alpha bits.
+        let alpha = self.display_mode & GLUT_ALPHA != 0;
+        let Some(mut context) = self.backend.create_context(w as usize, h as usize, double, samples, alpha, accum)
+        else {
             eprintln!("gerel: cannot create a {w}x{h} GL context");
             return 0;
         };
@@ -315,6 +325,8 @@ impl<B: Backend> Glut<B> {
             pending_size: None,
             double_buffered: double,
             samples,
+            alpha,
+            accum,
             callbacks: Callbacks::default(),
             redisplay: true,
             mapped: false,
@@ -461,14 +473,20 @@ impl<B: Backend> Glut<B> {
         let mode = self.display_mode;
         let win = self.current_window().map(|w| (w.size, w.position, w.double_buffered, w.samples));
         let (size, pos, double, _) = win.unwrap_or(((0, 0), (0, 0), false, 0));
+        let (alpha, accum) = self.current_window().map_or((false, false), |w| (w.alpha, w.accum));
         let screen = self.x11.as_ref().map_or((1920, 1080), |d| d.screen_size());
         match query {
             GLUT_WINDOW_X => pos.0.max(0),
             GLUT_WINDOW_Y => pos.1.max(0),
             GLUT_WINDOW_WIDTH => size.0,
             GLUT_WINDOW_HEIGHT => size.1,
-            GLUT_WINDOW_BUFFER_SIZE => 32,
-            GLUT_WINDOW_RED_SIZE | GLUT_WINDOW_GREEN_SIZE | GLUT_WINDOW_BLUE_SIZE | GLUT_WINDOW_ALPHA_SIZE => 8,
+            GLUT_WINDOW_BUFFER_SIZE => 24 + 8 * alpha as c_int,
+            GLUT_WINDOW_RED_SIZE | GLUT_WINDOW_GREEN_SIZE | GLUT_WINDOW_BLUE_SIZE => 8,
+            GLUT_WINDOW_ALPHA_SIZE => 8 * alpha as c_int,
+            GLUT_WINDOW_ACCUM_RED_SIZE
+            | GLUT_WINDOW_ACCUM_GREEN_SIZE
+            | GLUT_WINDOW_ACCUM_BLUE_SIZE
+            | GLUT_WINDOW_ACCUM_ALPHA_SIZE => 16 * accum as c_int,
             GLUT_WINDOW_DEPTH_SIZE => 24,
             GLUT_WINDOW_STENCIL_SIZE => 8,
             GLUT_WINDOW_DOUBLEBUFFER => double as c_int,
@@ -701,6 +719,11 @@ fn bench_loop<H: GlutHandle>() {
                     let w = windows.first_mut()?;
                     let mut rgba = Vec::new();
                     backend.with_frame(&mut w.context, &mut |frame| rgba = frame.rgba_bottom_up());
+                    if !w.alpha {
+                        // What a visual without alpha bits holds (gerel-refglut's
+                        // OSMesa buffers all have alpha; see its create_context).
+                        rgba.chunks_exact_mut(4).for_each(|p| p[3] = 255);
+                    }
                     Some((rgba, w.size))
                 })
                 .flatten();

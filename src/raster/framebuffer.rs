@@ -188,6 +188,28 @@ impl Framebuffer {
     pub fn writable(&self, mask: [bool; 4]) -> [bool; 4] {
         std::array::from_fn(|c| mask[c] && self.channels[c])
     }
+    /// Give the drawable an alpha channel or take it away (a visual without
+    /// alpha bits, as freeglut gives `GLUT_RGB` windows): without one,
+    /// alpha is never written and reads as 1 (stored as 255), so blending
+    /// with the destination's alpha and `glReadPixels` see what Mesa's
+    /// alpha-less buffers give.
+    pub fn set_alpha(&mut self, alpha: bool) {
+        self.each_plane(|fb| {
+            fb.channels[3] = alpha;
+            if !alpha {
+                fb.color.iter_mut().chain(fb.other.iter_mut()).for_each(|p| p[3] = 255);
+            }
+        });
+    }
+    /// The drawable's alpha channel exists ([`Framebuffer::set_alpha`]).
+    pub fn has_alpha(&self) -> bool {
+        self.channels[3]
+    }
+    /// What an untouched pixel holds: black, and transparent where the
+    /// buffer has an alpha channel.
+    fn blank(&self) -> [u8; 4] {
+        [0, 0, 0, if self.channels[3] { 0 } else { 255 }]
+    }
     /// Give the drawable an accumulation buffer (cleared to 0) or take it away.
     pub fn set_accum(&mut self, accum: bool) {
         self.accum = if accum { vec![[0; 4]; self.width * self.height] } else { Vec::new() };
@@ -285,7 +307,7 @@ impl Framebuffer {
     pub fn set_double_buffered(&mut self, double: bool) {
         self.each_plane(|fb| {
             fb.select_plane(true);
-            fb.other = if double { vec![[0, 0, 0, 0]; fb.width * fb.height] } else { Vec::new() };
+            fb.other = if double { vec![fb.blank(); fb.width * fb.height] } else { Vec::new() };
             fb.select_plane(!double);
         });
     }

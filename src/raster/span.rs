@@ -20,6 +20,9 @@ use crate::state::enums::CompareFunc;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct WideOps {
     depth: Option<DepthOp>,
+    /// Or'ed into each stored pixel: alpha 255 in a buffer without alpha
+    /// ([`FragmentOps::opaque`]), else 0.
+    alpha_fill: i32,
 }
 
 impl WideOps {
@@ -32,7 +35,8 @@ impl WideOps {
             && ops.color_mask == [true; 4]
             && !ops.add_secondary
             && ops.polygon_stipple.is_none();
-        (simple && crate::simd::host_has_avx2_fma()).then_some(WideOps { depth: ops.depth })
+        let alpha_fill = if ops.opaque { 0xff00_0000u32 as i32 } else { 0 };
+        (simple && crate::simd::host_has_avx2_fma()).then_some(WideOps { depth: ops.depth, alpha_fill })
     }
 }
 
@@ -58,6 +62,7 @@ pub unsafe fn shade_runs(
     let lane_index = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
     let zero = _mm256_setzero_ps();
     let one = _mm256_set1_ps(1.0);
+    let alpha_fill = _mm256_set1_epi32(wide.alpha_fill);
     // One plane at eight x of row y: fma(dady, y, fma(dadx, x, a0)), as Plane::at_with::<true>.
     let plane = |p: &Plane, fx: __m256, fy: __m256| {
         _mm256_fmadd_ps(_mm256_set1_ps(p.dady), fy, _mm256_fmadd_ps(_mm256_set1_ps(p.dadx), fx, _mm256_set1_ps(p.a0)))
@@ -105,6 +110,7 @@ pub unsafe fn shade_runs(
                     let inv_w = _mm256_div_ps(one, plane(&colors.w, fx, fy));
                     to_bytes(map(colors.color, |p| _mm256_mul_ps(plane(&p, fx, fy), inv_w)), clamp01)
                 };
+                let rgba = _mm256_or_si256(rgba, alpha_fill);
                 let at = unsafe { color_ptr.add(i).cast::<__m256i>() };
                 let old = if whole { unsafe { _mm256_loadu_si256(at) } } else { _mm256_setzero_si256() };
                 unsafe { store(at, old, rgba, pass, whole) };

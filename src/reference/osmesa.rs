@@ -197,10 +197,21 @@ impl OsMesa {
     /// Like [`OsMesa::new`], with a `GL_FLOAT` RGBA colour buffer when `float`:
     /// fragment colours are then stored unquantized (for diagnosing 1-ulp differences).
     pub fn with_type(width: usize, height: usize, float: bool) -> Result<OsMesa, String> {
+        Self::create(width, height, float, false)
+    }
+
+    /// Like [`OsMesa::new`], with a 16-bit accumulation buffer when `accum`
+    /// (a `GLUT_ACCUM` window).
+    pub fn with_accum(width: usize, height: usize, accum: bool) -> Result<OsMesa, String> {
+        Self::create(width, height, false, accum)
+    }
+
+    fn create(width: usize, height: usize, float: bool, accum: bool) -> Result<OsMesa, String> {
         let mesa = MesaGl::load()?;
         const OSMESA_RGBA: u32 = GL_RGBA;
+        let accum_bits = if accum { 16 } else { 0 };
         // SAFETY: plain OSMesa call with valid arguments.
-        let ctx = unsafe { (mesa.gl.OSMesaCreateContextExt)(OSMESA_RGBA, 24, 8, 0, std::ptr::null_mut()) };
+        let ctx = unsafe { (mesa.gl.OSMesaCreateContextExt)(OSMESA_RGBA, 24, 8, accum_bits, std::ptr::null_mut()) };
         if ctx.is_null() {
             return Err("OSMesaCreateContextExt failed".into());
         }

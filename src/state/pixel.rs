@@ -91,8 +91,15 @@ impl PixelMaps {
     /// Look `v` (in [0, 1]) up in map `k` as GL does: index round(v·(n−1)).
     pub fn lookup(&self, k: usize, v: f32) -> f32 {
         let m = &self.maps[k];
-        let i = (v.clamp(0.0, 1.0) * (m.len() - 1) as f32).round() as usize;
+        // _mesa_map_rgba: the entry nearest, halves to even (lroundevenf).
+        let i = (v.clamp(0.0, 1.0) * (m.len() - 1) as f32).round_ties_even() as usize;
         m[i.min(m.len() - 1)]
+    }
+    /// `GL_PIXEL_MAP_S_TO_S`'s entry for stencil value `s` (the map's size is
+    /// a power of two: `s` masked to it), as a stencil byte.
+    pub fn stencil_entry(&self, s: u8) -> u8 {
+        let m = &self.maps[1];
+        m[s as usize & (m.len() - 1)] as u8
     }
 }
 

@@ -269,6 +269,81 @@ static void read_back(void) {
     err("after reads");
 }
 
+/* glPixelTransfer applies to glReadPixels too: colour scales, biases and
+ * maps (then a clamp unless floats are read), depth scale and bias, stencil
+ * shift, offset and map. */
+static void read_transfer(void) {
+    static unsigned char buf[W * H * 4];
+    static float fbuf[W * H * 4];
+    static const GLfloat ramp[4] = {0.0f, 0.2f, 0.7f, 1.0f}, flip[2] = {1.0f, 0.0f}, half[3] = {0.5f, 0.5f, 0.25f};
+    static const GLuint smap[4] = {3, 2, 1, 0};
+    float px[4];
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, 20, 20);
+    glClearStencil(6);
+    glClearDepth(0.3);
+    glClearColor(0.2f, 0.4f, 0.6f, 0.8f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glScissor(20, 0, 20, 20);
+    glClearStencil(201);
+    glClearDepth(0.9);
+    glClearColor(0.9f, 0.1f, 0.5f, 0.3f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+    glClearStencil(0);
+    glClearDepth(1.0);
+    glClearColor(0, 0, 0, 0);
+    glPixelTransferf(GL_RED_SCALE, 0.5f);
+    glPixelTransferf(GL_GREEN_BIAS, 0.25f);
+    glPixelTransferf(GL_BLUE_SCALE, 2.0f);
+    glPixelTransferf(GL_ALPHA_BIAS, -0.5f);
+    glReadPixels(5, 5, 1, 1, GL_RGBA, GL_FLOAT, px);
+    printf("%-40s %.6f %.6f %.6f %.6f\n", "scaled and biased, float", px[0], px[1], px[2], px[3]);
+    glReadPixels(25, 5, 1, 1, GL_RGBA, GL_FLOAT, px);
+    printf("%-40s %.6f %.6f %.6f %.6f\n", "scaled and biased, float (2)", px[0], px[1], px[2], px[3]);
+    glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, buf);
+    printf("%-40s %08lx\n", "scaled and biased, RGBA bytes", checksum(buf, W * H * 4));
+    glReadPixels(0, 0, W, H, GL_BGRA, GL_UNSIGNED_BYTE, buf);
+    printf("%-40s %08lx\n", "scaled and biased, BGRA bytes", checksum(buf, W * H * 4));
+    glReadPixels(0, 0, W, H, GL_LUMINANCE_ALPHA, GL_FLOAT, fbuf);
+    printf("%-40s %08lx\n", "scaled and biased, LA floats", checksum((unsigned char *)fbuf, W * H * 8));
+    glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 4, ramp);
+    glPixelMapfv(GL_PIXEL_MAP_G_TO_G, 2, flip);
+    glPixelMapfv(GL_PIXEL_MAP_B_TO_B, 3, half);
+    glPixelTransferi(GL_MAP_COLOR, GL_TRUE);
+    glReadPixels(5, 5, 1, 1, GL_RGBA, GL_FLOAT, px);
+    printf("%-40s %.6f %.6f %.6f %.6f\n", "mapped, float", px[0], px[1], px[2], px[3]);
+    glReadPixels(0, 0, W, H, GL_RGB, GL_UNSIGNED_BYTE, buf);
+    printf("%-40s %08lx\n", "mapped, RGB bytes", checksum(buf, W * H * 3));
+    glPixelTransferi(GL_MAP_COLOR, GL_FALSE);
+    glPixelTransferf(GL_RED_SCALE, 1.0f);
+    glPixelTransferf(GL_GREEN_BIAS, 0.0f);
+    glPixelTransferf(GL_BLUE_SCALE, 1.0f);
+    glPixelTransferf(GL_ALPHA_BIAS, 0.0f);
+    glPixelTransferf(GL_DEPTH_SCALE, 0.5f);
+    glPixelTransferf(GL_DEPTH_BIAS, 0.6f);
+    glReadPixels(5, 5, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, px);
+    glReadPixels(25, 5, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, px + 1);
+    printf("%-40s %.6f %.6f\n", "depth scaled and biased", px[0], px[1]);
+    glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT, buf);
+    printf("%-40s %08lx\n", "depth scaled and biased, shorts", checksum(buf, W * H * 2));
+    glPixelTransferf(GL_DEPTH_SCALE, 1.0f);
+    glPixelTransferf(GL_DEPTH_BIAS, 0.0f);
+    glPixelTransferi(GL_INDEX_SHIFT, 2);
+    glPixelTransferi(GL_INDEX_OFFSET, 3);
+    glReadPixels(0, 0, W, H, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, buf);
+    printf("%-40s %d %d %08lx\n", "stencil shifted and offset", buf[5 * W + 5], buf[5 * W + 25], checksum(buf, W * H));
+    glPixelTransferi(GL_INDEX_SHIFT, -1);
+    glPixelMapuiv(GL_PIXEL_MAP_S_TO_S, 4, smap);
+    glPixelTransferi(GL_MAP_STENCIL, GL_TRUE);
+    glReadPixels(0, 0, W, H, GL_STENCIL_INDEX, GL_UNSIGNED_INT, fbuf);
+    printf("%-40s %08lx\n", "stencil shifted and mapped, uints", checksum((unsigned char *)fbuf, W * H * 4));
+    glPixelTransferi(GL_MAP_STENCIL, GL_FALSE);
+    glPixelTransferi(GL_INDEX_SHIFT, 0);
+    glPixelTransferi(GL_INDEX_OFFSET, 0);
+    err("after reads with transfer");
+}
+
 /* Textures, pixel rectangles and buffer objects: errors, queries, pixels. */
 static void textures_pixels_buffers(void) {
     static GLubyte tex[8 * 8 * 4], buf[W * H * 4];
@@ -1424,6 +1499,7 @@ int main(void) {
     draw();
     printf("%-40s %08lx\n", "OSMesa buffer after glFinish", checksum(image, sizeof image));
     read_back();
+    read_transfer();
     textures_pixels_buffers();
     selection_and_objects();
     gl14_attribs();

@@ -176,6 +176,11 @@ pub struct FragmentOps {
     pub color_op: ColorOp,
     /// Channels written.
     pub color_mask: [bool; 4],
+    /// The buffer has no alpha channel (a visual without alpha bits, an RGB
+    /// or RED image): it holds 255 there, and a write whose mask lets alpha
+    /// through stores 255 — the same bytes as leaving it, without reading
+    /// the pixel to keep it.
+    pub opaque: bool,
     /// Add the secondary colour: the separate specular when lit, else the
     /// vertices' `glSecondaryColor` under `GL_COLOR_SUM`
     /// (`texenv_doing_secondary_color`; lit with a single colour the
@@ -225,6 +230,7 @@ impl FragmentOps {
                 ColorOp::Replace
             },
             color_mask: fb.writable(r.color_mask),
+            opaque: false,
             add_secondary: if state.lighting.enabled {
                 state.lighting.model.separate_specular
             } else {
@@ -234,6 +240,10 @@ impl FragmentOps {
             polygon_stipple: state.stored_cap(crate::consts::GL_POLYGON_STIPPLE).then_some(r.polygon_stipple),
             wide: None,
         };
+        if !fb.channels[3] && r.color_mask[3] {
+            ops.opaque = true;
+            ops.color_mask[3] = true;
+        }
         // The wide path of the simplest state counts no samples: while an
         // occlusion query counts them, the pipeline's kernels draw instead.
         ops.wide = if fb.samples_passed.is_none() { WideOps::for_ops(&ops) } else { None };
@@ -343,7 +353,7 @@ impl FragmentOps {
     #[inline(always)]
     fn write_color(&self, fb: &mut Target<'_>, i: usize, color: [f32; 4]) {
         let src = [unorm8(color[0]), unorm8(color[1]), unorm8(color[2]), unorm8(color[3])];
-        let rgba = match self.color_op {
+        let mut rgba = match self.color_op {
             ColorOp::Replace => src,
             ColorOp::Blend(b) => blend(src, fb.color[i], &b),
             ColorOp::Logic(op) => {
@@ -351,6 +361,9 @@ impl FragmentOps {
                 crate::simd::unrolled::each(|c| logic(op, src[c], dst[c]))
             }
         };
+        if self.opaque {
+            rgba[3] = 255;
+        }
         if self.color_mask == [true; 4] {
             fb.color[i] = rgba;
         } else {

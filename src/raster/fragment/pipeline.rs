@@ -448,6 +448,7 @@ mod tests {
             depth,
             color_op,
             color_mask,
+            opaque: r.below(4) == 0,
             add_secondary: r.coin(),
             polygon_offset: None,
             polygon_stipple,

@@ -17,10 +17,13 @@ impl FragmentOps {
     #[inline(always)]
     pub(crate) fn write_group<const BLEND: u8>(&self, fb: &mut Target<'_>, g: &Group, c: &[F8; 4]) {
         let byte = I8::splat(0xff);
-        let src = each!(4, |k| unorm(c[k], 255.0));
+        let mut src = each!(4, |k| unorm(c[k], 255.0));
         let reads_dst = self.color_op != ColorOp::Replace || self.color_mask != [true; 4];
         let old = if reads_dst || g.whole { I8::load_rgba(fb.color, g.i, g.whole, g.live) } else { I8::zero() };
         if !reads_dst {
+            if self.opaque {
+                src[3] = byte;
+            }
             // Written as it is: the buffer's bytes are not split (LLVM split
             // them for the mask's sake on every path when this was one).
             I8::from_bytes(src).store_rgba(fb.color, g.i, g.whole, old, g.live);
@@ -34,6 +37,9 @@ impl FragmentOps {
             ColorOp::Blend(b) => blend(&src, &dst, &b),
             ColorOp::Logic(op) => each!(4, |k| logic(op, src[k], dst[k]) & byte),
         };
+        if self.opaque {
+            out[3] = byte;
+        }
         for (k, o) in out.iter_mut().enumerate() {
             if !self.color_mask[k] {
                 *o = dst[k];
