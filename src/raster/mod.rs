@@ -9,6 +9,7 @@ pub mod point;
 pub mod runs;
 pub mod setup;
 pub mod shading;
+pub mod smooth;
 pub mod span;
 pub mod triangle;
 pub mod workers;

@@ -26,6 +26,65 @@ pub struct Shading {
     pub texturing: Option<Texturing>,
     /// Fog.
     pub fog: Option<FogStage>,
+    /// The coverage of a smooth line or point ([`crate::raster::smooth`]),
+    /// last: only its quads have one.
+    pub coverage: Option<CoverageStage>,
+}
+
+/// How a smooth primitive's coverage changes a fragment's alpha, from the
+/// four values its quad's vertices carry in an unused texture-coordinate slot
+/// (perspective-interpolated like them): the draw module's aaline and aapoint
+/// fragment shaders as NIR lowers them (`nir_lower_aaline_fs`,
+/// `nir_lower_aapoint_fs`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CoverageStage {
+    /// Which of [`Varyings::tex`] holds the values.
+    pub slot: usize,
+    /// Of a line or of a point.
+    pub kind: Coverage,
+}
+
+/// See [`CoverageStage`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Coverage {
+    /// (x, y, z, w): the distances across and along the line, each against
+    /// its half extent; alpha times `sat(y − |x|) · sat(w − |z|)`.
+    Line,
+    /// (x, y, k, 1): (x, y) on the point's disc of radius 1, k = (1 − 1/r)²
+    /// (each value interpolated, the 1 too). Outside the disc (d = x² + y²
+    /// beyond the interpolated 1) the fragment is discarded; where d ≤ k
+    /// alpha is multiplied by (1 − d)/(1 − k) ≥ 1, elsewhere by 1 — the
+    /// comparison the NIR lowering has the wrong way round, so llvmpipe's
+    /// smooth points are hard-edged discs.
+    Point,
+}
+
+impl Coverage {
+    /// The fragment's alpha `a` (after fog, clamped as the shader's output
+    /// is) changed by the interpolated values `v`.
+    #[inline(always)]
+    pub fn alpha(self, a: f32, v: [f32; 4]) -> f32 {
+        // fsat: min(max(x, 0), 1), NaN to 0.
+        let sat = |x: f32| x.max(0.0).min(1.0);
+        let a = sat(a);
+        match self {
+            Coverage::Line => a * (sat(v[1] + -v[0].abs()) * sat(v[3] + -v[2].abs())),
+            Coverage::Point => {
+                let (k, one, d) = (v[2], v[3], v[0] * v[0] + v[1] * v[1]);
+                let cov = (1.0 / (one + -k)) * (one + -d);
+                a * if k >= d { cov } else { one }
+            }
+        }
+    }
+
+    /// The fragment is discarded (outside a point's disc).
+    #[inline(always)]
+    pub fn discards(self, v: [f32; 4]) -> bool {
+        match self {
+            Coverage::Line => false,
+            Coverage::Point => v[3] < v[0] * v[0] + v[1] * v[1],
+        }
+    }
 }
 
 impl Shading {
@@ -33,7 +92,15 @@ impl Shading {
     pub fn new(state: &State, textures: &Textures) -> Option<Shading> {
         let texturing = Texturing::new(state, textures);
         let fog = FogStage::new(&state.fog);
-        (texturing.is_some() || fog.is_some()).then_some(Shading { texturing, fog })
+        (texturing.is_some() || fog.is_some()).then_some(Shading { texturing, fog, coverage: None })
+    }
+
+    /// A texture-coordinate slot no unit of the draw samples (`None` when
+    /// all are: a smooth primitive is then drawn aliased).
+    pub fn free_slot(shading: Option<&Shading>) -> Option<usize> {
+        let used =
+            |u: usize| shading.and_then(|s| s.texturing.as_ref()).is_some_and(|t| t.units.iter().any(|s| s.unit == u));
+        (0..MAX_TEXTURE_UNITS).find(|&u| !used(u))
     }
 
     /// The units sampled (none without texturing).
@@ -52,6 +119,8 @@ pub struct FragmentPlanes<'a> {
     planes: [[Plane; 4]; MAX_TEXTURE_UNITS],
     /// The fog coordinate over 1/w.
     fog: Plane,
+    /// The smooth primitive's coverage values over 1/w (see [`CoverageStage`]).
+    coverage: [Plane; 4],
     w: Plane,
     unit_w: bool,
     /// Per unit stage: 1/w is 1 and q the constant 1, so the projected
@@ -106,6 +175,7 @@ impl<'a> FragmentPlanes<'a> {
             shading,
             planes,
             fog,
+            coverage: Default::default(),
             w,
             unit_w: true,
             unprojected,
@@ -130,11 +200,25 @@ impl<'a> FragmentPlanes<'a> {
             }
         }
         let fog = if shading.fog.is_some() { fit(&|i| var[i].fog * v[i].oow) } else { Plane::default() };
+        let coverage = match shading.coverage {
+            Some(c) => [0, 1, 2, 3].map(|k| fit(&|i| var[i].tex[c.slot][k] * v[i].oow)),
+            None => Default::default(),
+        };
         let is_one = |p: &Plane| p.dadx == 0.0 && p.dady == 0.0 && p.a0 == 1.0;
         let unit_w = is_one(&w);
         let unprojected = std::array::from_fn(|k| unit_w && is_one(&planes[k][3]));
         let needs_lod = shading.texturing.as_ref().is_some_and(|t| t.needs_lod());
-        FragmentPlanes { shading, planes, fog, w, unit_w, unprojected, needs_lod, quad_lod: Default::default() }
+        FragmentPlanes {
+            shading,
+            planes,
+            fog,
+            coverage,
+            w,
+            unit_w,
+            unprojected,
+            needs_lod,
+            quad_lod: Default::default(),
+        }
     }
 
     /// The draw's shading these planes are of.
@@ -237,7 +321,23 @@ impl<'a> FragmentPlanes<'a> {
             let fc = self.fog.at_with::<FUSED>(fx, fy) * self.inv_w::<FUSED>(fx, fy);
             c = fog.apply(fc, c);
         }
+        if let Some(cov) = self.shading.coverage {
+            c[3] = cov.kind.alpha(c[3], self.coverage_values::<FUSED>(fx, fy));
+        }
         c
+    }
+
+    /// The smooth primitive's coverage values at pixel (x, y).
+    #[inline(always)]
+    fn coverage_values<const FUSED: bool>(&self, x: f32, y: f32) -> [f32; 4] {
+        let inv_w = self.inv_w::<FUSED>(x, y);
+        crate::simd::unrolled::map(self.coverage, |p| p.at_with::<FUSED>(x, y) * inv_w)
+    }
+
+    /// The fragment at pixel (px, py) is discarded by the coverage stage.
+    #[inline(always)]
+    pub fn discards<const FUSED: bool>(&self, px: i64, py: i64) -> bool {
+        self.shading.coverage.is_some_and(|c| c.kind.discards(self.coverage_values::<FUSED>(px as f32, py as f32)))
     }
 
     /// 1/w at eight pixels (x, y), as [`FragmentPlanes::inv_w`] computes it.

@@ -208,8 +208,11 @@ fn draw_triangle_any<const FUSED: bool, const WIDE: bool>(
     // Or the fragment pipeline, eight at a time, where it is compiled in.
     #[cfg(target_arch = "x86_64")]
     let it = Interpolants { z: &z, z_offset, colors: &colors, shading: texcoords.as_ref(), pixels: None };
+    // A smooth primitive's quad (a coverage stage) is shaded one fragment at a time.
+    let coverage = texcoords.as_ref().is_some_and(|t| t.shading().coverage.is_some());
     #[cfg(target_arch = "x86_64")]
-    let kernel: Option<RowKernel> = if WIDE && ops.takes_lanes() { Some(row_kernel(ops, &it)) } else { None };
+    let kernel: Option<RowKernel> =
+        if WIDE && ops.takes_lanes() && !coverage { Some(row_kernel(ops, &it)) } else { None };
     let (mut next, mut batch) = (first_row as i64, Runs::new());
     while next <= y1 as i64 {
         // The covered runs of the next rows, from the three edges.
@@ -238,6 +241,9 @@ fn draw_triangle_any<const FUSED: bool, const WIDE: bool>(
             let stipple = ops.polygon_stipple.map(|p| p[(fb.height() - 1 - py as usize) % 32]);
             for px in xl..=xr {
                 if stipple.is_some_and(|bits| bits >> (px % 32) & 1 == 0) {
+                    continue;
+                }
+                if coverage && texcoords.as_ref().is_some_and(|t| t.discards::<FUSED>(px, py)) {
                     continue;
                 }
                 let (i, fx) = (row + px as usize, px as f32);

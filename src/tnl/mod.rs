@@ -15,6 +15,7 @@ use crate::raster::line::draw_line;
 use crate::raster::point::draw_point;
 use crate::raster::setup::{ScreenVertex, Varyings};
 use crate::raster::shading::Shading;
+use crate::raster::smooth::{draw_smooth_line, draw_smooth_point};
 use crate::raster::triangle::{DrawRegion, Facing, draw_triangle, fixed_area, is_front};
 use crate::simd::lanes::{self, F32x8, LANES, each};
 use crate::simd::mathfn::{self, fmuladd};
@@ -225,7 +226,7 @@ fn draw_or_select(
     let shading = match select {
         None => Shading::new(state, textures),
         // Feedback carries unit 0's coordinates through clipping, untextured.
-        Some(Capture::Feedback(..)) => Some(Shading { texturing: None, fog: None }),
+        Some(Capture::Feedback(..)) => Some(Shading { texturing: None, fog: None, coverage: None }),
         Some(Capture::Select(_)) => None,
     };
     let coords = if feedback {
@@ -309,6 +310,13 @@ fn draw_verts(
         point_size: raster.point_params.fixed_size(raster.point_size),
         point_size_per_vertex: raster.point_params.attenuated(),
         line_width: raster.line_width,
+        smooth: {
+            // llvmpipe's smooth primitives are single-sample ones (st/mesa
+            // turns line_smooth and point_smooth off when multisampling).
+            let multisample = fb.samples_per_pixel() > 0 && state.stored_cap(crate::consts::GL_MULTISAMPLE);
+            let on = |cap| state.stored_cap(cap) && !multisample && select.is_none();
+            (on(crate::consts::GL_LINE_SMOOTH), on(crate::consts::GL_POINT_SMOOTH))
+        },
         polygon_mode: raster.polygon_mode,
         stipple: state.stored_cap(crate::consts::GL_LINE_STIPPLE).then_some(raster.line_stipple),
         draw_offset,
@@ -692,6 +700,9 @@ struct DrawContext<'a> {
     point_size: f32,
     point_size_per_vertex: bool,
     line_width: f32,
+    /// `GL_LINE_SMOOTH` and `GL_POINT_SMOOTH` take effect
+    /// ([`crate::raster::smooth`]).
+    smooth: (bool, bool),
     polygon_mode: [PolygonMode; 2],
     /// `glLineStipple`'s factor and pattern while `GL_LINE_STIPPLE` is on.
     stipple: Option<(u32, u16)>,
@@ -978,7 +989,7 @@ impl DrawContext<'_> {
                 for (k, v) in s.iter().enumerate() {
                     if edges[k] && tri[k].edge {
                         let colors = if self.fill.flat { (s[2].color, s[2].spec) } else { (v.color, v.spec) };
-                        draw_point(fb, &self.fill.ops, self.fill.region, v, self.point_size(v), colors, attrs(k));
+                        self.draw_point(fb, v, colors, attrs(k));
                     }
                 }
             }
@@ -990,7 +1001,11 @@ impl DrawContext<'_> {
         // by the draw region.
         let (mut a, mut b) = (*a, *b);
         let user_planes = (0..MAX_CLIP_PLANES).filter(|i| self.fill.user.enabled & (1 << i) != 0).map(|i| 6 + i);
-        for plane in [4usize, 5].into_iter().chain(user_planes) {
+        // A smooth line is widened after clipping, so its end caps are where
+        // the view volume cuts it: x and y are clipped too (as Mesa's clip
+        // stage does before the aaline stage).
+        let xy: &[usize] = if self.smooth.0 { &[0, 1, 2, 3] } else { &[] };
+        for plane in xy.iter().copied().chain([4usize, 5]).chain(user_planes) {
             let da = clip::plane_distance(&a.clip, plane, &self.fill.user);
             let db = clip::plane_distance(&b.clip, plane, &self.fill.user);
             if !(da.is_finite() && db.is_finite()) || (da < 0.0 && db < 0.0) {
@@ -1112,12 +1127,18 @@ impl DrawContext<'_> {
         attrs: Option<(&Shading, [&Varyings; 2])>,
     ) {
         let draw = |fb: &mut Target<'_>, p: &ScreenVertex, q: &ScreenVertex, at: Option<(&Shading, [&Varyings; 2])>| {
-            draw_line(fb, &self.fill.ops, self.fill.region, p, q, self.line_width, self.fill.constant_color, at)
+            let (ops, region, flat) = (&self.fill.ops, self.fill.region, self.fill.constant_color);
+            if !(self.smooth.0 && draw_smooth_line(fb, ops, region, p, q, self.line_width, flat, at)) {
+                draw_line(fb, ops, region, p, q, self.line_width, flat, at)
+            }
         };
         let Some((factor, pattern)) = self.stipple else {
             return draw(fb, a, b, attrs);
         };
-        let length = (a.x - b.x).abs().max((a.y - b.y).abs());
+        // st/mesa's line_rectangular (set for smooth lines): the pattern
+        // runs along the Euclidean length, else along the major axis.
+        let (dx, dy) = ((a.x - b.x).abs(), (a.y - b.y).abs());
+        let length = if self.smooth.0 { (dx * dx + dy * dy).sqrt() } else { dx.max(dy) };
         let pixels = if length.is_finite() { length.ceil() as u32 } else { 0 };
         let counter = self.stipple_counter.get();
         let on = |i: u32| pattern >> ((counter.wrapping_add(i) / factor) & 0xf) & 1 != 0;
@@ -1170,8 +1191,22 @@ impl DrawContext<'_> {
         }
         let var = self.shading.map(|(sh, vs)| (sh, vs.borrow()));
         let attrs = var.as_ref().map(|(sh, vs)| (*sh, &vs[v.attr as usize]));
-        let (s, colors) = (&v.screen, (v.screen.color, v.screen.spec));
-        draw_point(fb, &self.fill.ops, self.fill.region, s, self.point_size(s), colors, attrs);
+        self.draw_point(fb, &v.screen, (v.screen.color, v.screen.spec), attrs);
+    }
+
+    /// Draw the point at `s` in `colors` (primary, secondary), smooth or not.
+    fn draw_point(
+        &self,
+        fb: &mut Target<'_>,
+        s: &ScreenVertex,
+        colors: ([f32; 4], [f32; 4]),
+        attrs: Option<(&Shading, &Varyings)>,
+    ) {
+        let (ops, region, size) = (&self.fill.ops, self.fill.region, self.point_size(s));
+        let sized = (size, self.point_size_per_vertex);
+        if !(self.smooth.1 && draw_smooth_point(fb, ops, region, s, sized, self.fill.constant_color, colors, attrs)) {
+            draw_point(fb, ops, region, s, size, colors, attrs);
+        }
     }
 
     /// The size a point at `v` is drawn.

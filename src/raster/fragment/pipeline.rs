@@ -746,7 +746,7 @@ mod tests {
             // a fraction of a texel per pixel to several (magnified, minified).
             let texturing = (r.below(3) == 0).then(|| random_texturing(&mut r));
             let fog = if texturing.is_none() || r.coin() { FogStage::new(&fog) } else { None };
-            let shading = Shading { texturing, fog };
+            let shading = Shading { texturing, fog, coverage: None };
             let sv = |x: f32, y: f32, oow: f32| ScreenVertex { x, y, oow, ..Default::default() };
             let mut oow = || if affine { 1.0 } else { r.range(0.5, 1.0) };
             let v = [sv(0.0, 0.0, 1.0), sv(40.0, 2.0, oow()), sv(5.0, 12.0, oow())];
@@ -820,7 +820,7 @@ mod tests {
             let fog = random_fog(&mut r);
             let texturing = (r.below(3) == 0).then(|| random_texturing(&mut r));
             let fog = if r.coin() { FogStage::new(&fog) } else { None };
-            let shading = Shading { texturing, fog };
+            let shading = Shading { texturing, fog, coverage: None };
             let shaded = shading.texturing.is_some() || shading.fog.is_some();
             let texcoords: [[f32; 4]; MAX_TEXTURE_UNITS] =
                 std::array::from_fn(|_| [r.range(-3.0, 3.0), r.range(-3.0, 3.0), r.range(0.0, 1.0), r.range(0.5, 1.5)]);
