@@ -64,7 +64,8 @@ impl Coverage {
     /// is) changed by the interpolated values `v`.
     #[inline(always)]
     pub fn alpha(self, a: f32, v: [f32; 4]) -> f32 {
-        // fsat: min(max(x, 0), 1), NaN to 0.
+        // fsat: min(max(x, 0), 1), NaN to 0 (`clamp` would keep a NaN).
+        #[allow(clippy::manual_clamp)]
         let sat = |x: f32| x.max(0.0).min(1.0);
         let a = sat(a);
         match self {
