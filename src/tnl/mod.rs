@@ -999,7 +999,7 @@ impl DrawContext<'_> {
     fn line(&self, fb: &mut Target<'_>, a: &Vert, b: &Vert) {
         // Lines are clipped against near and far and the user planes; x and y
         // by the draw region.
-        let (mut a, mut b) = (*a, *b);
+        let (mut a, mut b, provoking) = (*a, *b, b.screen);
         let user_planes = (0..MAX_CLIP_PLANES).filter(|i| self.fill.user.enabled & (1 << i) != 0).map(|i| 6 + i);
         // A smooth line is widened after clipping, so its end caps are where
         // the view volume cuts it: x and y are clipped too (as Mesa's clip
@@ -1020,6 +1020,13 @@ impl DrawContext<'_> {
         }
         if a.clip[3] <= 0.0 || b.clip[3] <= 0.0 {
             return;
+        }
+        if self.fill.flat {
+            // A flat line keeps its last vertex's colours where clipping cut
+            // that end (clip_line's copy_flat).
+            let s = &mut b.screen;
+            (s.color, s.spec, s.back, s.back_spec) =
+                (provoking.color, provoking.spec, provoking.back, provoking.back_spec);
         }
         if let Some(Capture::Feedback(out, layout)) = self.select {
             // Mesa's feedback stage marks a reset only where draw's unfilled
