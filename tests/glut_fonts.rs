@@ -8,8 +8,8 @@
 
 mod common;
 
-use common::x11::Xvfb;
-use common::{cargo_build, root, run as check};
+use common::freeglut::FreeglutPair;
+use common::{root, run as check};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -68,38 +68,21 @@ fn compare(name: &str, ours: &Path, ours_text: &[u8], reference: &Path, referenc
 
 #[test]
 fn every_glyph_draws_and_measures_as_freeglut_s() {
-    let lib = cargo_build(&["--bin", "gerel", "--lib"]);
     let dir = out_dir();
-    let (gerel_exe, system_exe) = (dir.join("glut_fonts-gerel"), dir.join("glut_fonts-system"));
-    build(
-        "tests/c/glut_fonts.c",
-        &gerel_exe,
-        &[
-            format!("-I{}", root().join("include").display()),
-            format!("-L{}", lib.display()),
-            format!("-Wl,-rpath,{}", lib.display()),
-            "-lgerel".into(),
-        ],
-    );
-    build("tests/c/glut_fonts.c", &system_exe, &["-lglut".into(), "-lGL".into()]);
-
+    let program = FreeglutPair::build("tests/c/glut_fonts.c", &dir);
     // The reference: freeglut and Mesa in a window on Xvfb (the window is
     // 512×512, so the screen is larger than the usual test server's).
-    let server = Xvfb::with_screen("1024x768x24");
     let reference = dir.join("freeglut.rgba");
-    let reference_run = check(Command::new(&system_exe).arg(&reference).env("DISPLAY", &server.display));
-    drop(server);
+    let reference_run = program.on_mesa("1024x768x24", &reference);
 
     let ours = dir.join("gerel.rgba");
-    let run = check(Command::new(&gerel_exe).arg(&ours).env("GEREL_HEADLESS", "1"));
+    let run = program.linked(&ours);
     compare("linked", &ours, &run.stdout, &reference, &reference_run.stdout);
 
     // Built against the system's headers and freeglut, which name the fonts
     // by the addresses of its data symbols; run on gerel through the drop-in
     // directory, the program passes its own copies of them.
-    let dropin = String::from_utf8(check(Command::new(lib.join("gerel")).arg("dropin")).stdout).unwrap();
     let dropped = dir.join("dropin.rgba");
-    let run =
-        check(Command::new(&system_exe).arg(&dropped).env("LD_LIBRARY_PATH", dropin.trim()).env("GEREL_HEADLESS", "1"));
+    let run = program.dropin(&dropped);
     compare("drop-in", &dropped, &run.stdout, &reference, &reference_run.stdout);
 }

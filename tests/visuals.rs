@@ -11,10 +11,9 @@
 
 mod common;
 
-use common::x11::Xvfb;
-use common::{cargo_build, root, run as check};
+use common::freeglut::FreeglutPair;
+use common::root;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 const BYTES: usize = 64 * 64 * 4;
 
@@ -22,11 +21,6 @@ fn out_dir() -> PathBuf {
     let out = root().join("target").join("visuals");
     std::fs::create_dir_all(&out).unwrap();
     out
-}
-
-fn build(exe: &Path, args: &[String]) {
-    let source = root().join("tests/c/visuals.c");
-    check(Command::new("cc").args(["-Wall", "-Werror"]).arg(source).arg("-o").arg(exe).args(args));
 }
 
 fn compare(name: &str, ours: &Path, ours_text: &[u8], reference: &Path, reference_text: &[u8]) {
@@ -48,36 +42,18 @@ fn compare(name: &str, ours: &Path, ours_text: &[u8], reference: &Path, referenc
 
 #[test]
 fn a_glut_rgb_window_has_no_alpha_as_with_freeglut_and_mesa() {
-    let lib = cargo_build(&["--bin", "gerel", "--lib"]);
     let dir = out_dir();
-    let (gerel_exe, system_exe) = (dir.join("visuals-gerel"), dir.join("visuals-system"));
-    build(
-        &gerel_exe,
-        &[
-            format!("-I{}", root().join("include").display()),
-            format!("-L{}", lib.display()),
-            format!("-Wl,-rpath,{}", lib.display()),
-            "-lgerel".into(),
-        ],
-    );
-    build(&system_exe, &["-lglut".into(), "-lGL".into()]);
-
-    let server = Xvfb::with_screen("640x480x24");
+    let program = FreeglutPair::build("tests/c/visuals.c", &dir);
     let reference = dir.join("mesa.rgba");
-    let reference_run = check(Command::new(&system_exe).arg(&reference).env("DISPLAY", &server.display));
-    drop(server);
+    let reference_run = program.on_mesa("640x480x24", &reference);
     assert!(
         String::from_utf8_lossy(&reference_run.stdout).starts_with("alpha bits 0,"),
         "Mesa's window was expected to have no alpha bits"
     );
-
     let ours = dir.join("gerel.rgba");
-    let run = check(Command::new(&gerel_exe).arg(&ours).env("GEREL_HEADLESS", "1"));
+    let run = program.linked(&ours);
     compare("linked", &ours, &run.stdout, &reference, &reference_run.stdout);
-
-    let dropin = String::from_utf8(check(Command::new(lib.join("gerel")).arg("dropin")).stdout).unwrap();
     let dropped = dir.join("dropin.rgba");
-    let run =
-        check(Command::new(&system_exe).arg(&dropped).env("LD_LIBRARY_PATH", dropin.trim()).env("GEREL_HEADLESS", "1"));
+    let run = program.dropin(&dropped);
     compare("drop-in", &dropped, &run.stdout, &reference, &reference_run.stdout);
 }

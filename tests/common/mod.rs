@@ -3,6 +3,7 @@
 //! and building and running the programs the tests compare.
 #![allow(dead_code)]
 
+pub mod freeglut;
 pub mod programs;
 pub mod x11;
 
