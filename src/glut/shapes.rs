@@ -90,11 +90,29 @@ fn draw_wire(
     }
 }
 
+/// The most vertices a round shape is generated with (2²⁴: with normals
+/// and strip indices about 400 MB). freeglut allocates whatever is asked and
+/// ends the program when the allocation fails; gerel says so on stderr and
+/// draws nothing, so `glutSolidSphere(1, 1e6, 1e6)` neither aborts nor takes
+/// the machine's memory.
+const MAX_SHAPE_VERTICES: u64 = 1 << 24;
+
+/// Whether `name` may be generated with `slices` × `stacks` + `extra`
+/// vertices (computed without overflow).
+fn within_budget(name: &str, slices: i32, stacks: i32, extra: u64) -> bool {
+    let count = (slices.max(0) as u64) * (stacks.max(0) as u64) + extra;
+    let fits = count <= MAX_SHAPE_VERTICES;
+    if !fits {
+        eprintln!("gerel: the {name} would have {count} vertices (at most {MAX_SHAPE_VERTICES}): nothing drawn");
+    }
+    fits
+}
+
 // ------------------------------------------------------------------ sphere
 
 /// Vertices and normals of freeglut's sphere (`fghGenerateSphere`).
 pub fn sphere_geometry(radius: f32, slices: i32, stacks: i32) -> (Vec<f32>, Vec<f32>) {
-    if slices <= 0 || stacks < 2 {
+    if slices <= 0 || stacks < 2 || !within_budget("sphere", slices, stacks - 1, 2) {
         return (Vec::new(), Vec::new());
     }
     let (sint1, cost1) = circle_table(-slices, false);
@@ -175,7 +193,7 @@ pub fn wire_sphere(gl: &mut dyn Gl, radius: f64, slices: i32, stacks: i32) {
 // -------------------------------------------------------- cone and cylinder
 
 fn cone_geometry(base: f32, height: f32, slices: i32, stacks: i32) -> (Vec<f32>, Vec<f32>) {
-    if slices <= 0 || stacks < 1 {
+    if slices <= 0 || stacks < 1 || !within_budget("cone", slices, stacks.saturating_add(2), 1) {
         return (Vec::new(), Vec::new());
     }
     let (sint, cost) = circle_table(-slices, false);
@@ -203,7 +221,7 @@ fn cone_geometry(base: f32, height: f32, slices: i32, stacks: i32) -> (Vec<f32>,
 }
 
 fn cylinder_geometry(radius: f32, height: f32, slices: i32, stacks: i32) -> (Vec<f32>, Vec<f32>) {
-    if slices <= 0 || stacks < 1 {
+    if slices <= 0 || stacks < 1 || !within_budget("cylinder", slices, stacks.saturating_add(3), 2) {
         return (Vec::new(), Vec::new());
     }
     let (sint, cost) = circle_table(-slices, false);
@@ -316,7 +334,7 @@ pub fn wire_cylinder(gl: &mut dyn Gl, radius: f64, height: f64, slices: i32, sta
 // -------------------------------------------------------------------- torus
 
 fn torus(gl: &mut dyn Gl, inner: f64, outer: f64, sides: i32, rings: i32, wire: bool) {
-    if sides < 2 || rings < 2 {
+    if sides < 2 || rings < 2 || !within_budget("torus", sides, rings, 0) {
         return;
     }
     let (ir, or) = (inner as f32, outer as f32);
@@ -659,6 +677,18 @@ pub fn wire_teapot(gl: &mut dyn Gl, size: f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn absurd_slices_and_stacks_draw_nothing_rather_than_exhaust_memory() {
+        // glutSolidSphere(1, 1e6, 1e6): 10¹² vertices; freeglut's allocation
+        // fails and it exits, gerel draws nothing.
+        assert!(sphere_geometry(1.0, 1_000_000, 1_000_000).0.is_empty());
+        assert!(sphere_geometry(1.0, i32::MAX, i32::MAX).0.is_empty());
+        assert!(cone_geometry(1.0, 1.0, i32::MAX, i32::MAX).0.is_empty());
+        assert!(cylinder_geometry(1.0, 1.0, 1 << 20, 1 << 20).0.is_empty());
+        // The largest that fits is still made.
+        assert_eq!(sphere_geometry(1.0, 4096, 4096).0.len(), (4096 * 4095 + 2) * 3);
+    }
 
     #[test]
     fn sphere_vertices_lie_on_the_sphere() {
