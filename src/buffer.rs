@@ -140,7 +140,9 @@ impl Buffers {
             return Some(p);
         }
         let b = self.objects.get_mut(&self.pixel_pack)?;
-        (p.checked_add(len)? <= b.data.len()).then(|| b.data.as_mut_ptr() as usize + p)
+        // A mapped buffer is no command's destination (GL 1.5 §2.9).
+        let fits = b.mapped.is_none() && p.checked_add(len)? <= b.data.len();
+        fits.then(|| b.data.as_mut_ptr() as usize + p)
     }
 
     /// Where a pixel upload reads `len` bytes given the application's
@@ -150,7 +152,9 @@ impl Buffers {
             return Some(p);
         }
         let b = self.objects.get(&self.pixel_unpack)?;
-        (p.checked_add(len)? <= b.data.len()).then(|| b.data.as_ptr() as usize + p)
+        // A mapped buffer is no command's source (GL 1.5 §2.9).
+        let fits = b.mapped.is_none() && p.checked_add(len)? <= b.data.len();
+        fits.then(|| b.data.as_ptr() as usize + p)
     }
 
     /// The data of buffer `name`.

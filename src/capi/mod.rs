@@ -110,8 +110,8 @@ pub(crate) unsafe fn slice<'a, T>(ptr: *const T, len: usize) -> Option<&'a [T]> 
 
 /// The `n` bytes a pixel upload reads at the application's `p`: from the
 /// bound `GL_PIXEL_UNPACK_BUFFER` at offset `p` (empty when they do not fit
-/// there, which the command then refuses), else from client memory (`None`
-/// for a null pointer).
+/// there or the buffer is mapped, which the command then refuses), else from
+/// client memory (`None` for a null pointer).
 ///
 /// # Safety
 /// Without an unpack buffer, `p` must point to `n` readable bytes or be null.
@@ -123,6 +123,25 @@ pub(crate) unsafe fn unpack_bytes<'a>(c: &Context, p: *const std::ffi::c_void, n
     }
     // SAFETY: forwarded from the caller.
     unsafe { slice(p.cast::<u8>(), n) }
+}
+
+/// [`unpack_bytes`] for `glBitmap` and `glPolygonStipple`, which check the
+/// unpack buffer themselves: bytes that do not fit in it, or a mapped one,
+/// are `GL_INVALID_OPERATION` (`_mesa_validate_pbo_access`) and `Err`.
+///
+/// # Safety
+/// As [`unpack_bytes`].
+pub(crate) unsafe fn unpack_image<'a>(
+    c: &mut Context,
+    p: *const std::ffi::c_void,
+    n: usize,
+) -> Result<Option<&'a [u8]>, GlError> {
+    if c.buffers.pixel_unpack != 0 && c.buffers.unpack_source(p as usize, n).is_none() {
+        c.record_error(GlError::InvalidOperation);
+        return Err(GlError::InvalidOperation);
+    }
+    // SAFETY: forwarded from the caller.
+    Ok(unsafe { unpack_bytes(c, p, n) })
 }
 
 /// Where a pixel read of `n` bytes writes for the application's `p`: into

@@ -402,8 +402,8 @@ pub unsafe extern "C" fn glBitmap(
     with_current((), |c| {
         let n = c.pixel_rect_bytes(width, height, GL_COLOR_INDEX, GL_BITMAP).unwrap_or(0);
         // SAFETY: GL requires the bitmap the unpack state describes at `bitmap`.
-        let data = unsafe { super::unpack_bytes(c, bitmap.cast(), n) }.unwrap_or(&[]);
-        c.bitmap(width, height, xorig, yorig, xmove, ymove, data);
+        let Ok(data) = (unsafe { super::unpack_image(c, bitmap.cast(), n) }) else { return };
+        c.bitmap(width, height, xorig, yorig, xmove, ymove, data.unwrap_or(&[]));
     });
 }
 
@@ -524,7 +524,7 @@ pub unsafe extern "C" fn glPolygonStipple(mask: *const GLubyte) {
     with_current((), |c| {
         let n = c.pixel_rect_bytes(32, 32, GL_COLOR_INDEX, GL_BITMAP).unwrap_or(0);
         // SAFETY: GL requires the 32×32 bitmap the unpack state describes at `mask`.
-        if let Some(data) = unsafe { super::unpack_bytes(c, mask.cast(), n) } {
+        if let Ok(Some(data)) = unsafe { super::unpack_image(c, mask.cast(), n) } {
             c.polygon_stipple(data);
         }
     });

@@ -344,6 +344,53 @@ static void read_transfer(void) {
     err("after reads with transfer");
 }
 
+/* Pixel buffer objects that are mapped, or too short for what a command
+ * reads or writes: GL_INVALID_OPERATION (GL 1.5 §2.9, ARB_pixel_buffer_object). */
+static void pbo_errors(void) {
+    GLuint b[2];
+    GLubyte stipple[128];
+    glGenBuffers(2, b);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, b[0]);
+    glBufferData(GL_PIXEL_PACK_BUFFER, 4096, NULL, GL_STREAM_READ);
+    glMapBuffer(GL_PIXEL_PACK_BUFFER, GL_READ_ONLY);
+    err("map pack buffer");
+    glReadPixels(0, 0, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, 0);
+    err("glReadPixels into mapped pack buffer");
+    glGetPolygonStipple(0);
+    err("glGetPolygonStipple into mapped pack");
+    glUnmapBuffer(GL_PIXEL_PACK_BUFFER);
+    glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, 0);
+    err("glReadPixels past pack buffer end");
+    glReadPixels(0, 0, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, 0);
+    err("glReadPixels into pack buffer");
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, b[1]);
+    glBufferData(GL_PIXEL_UNPACK_BUFFER, 16, NULL, GL_STREAM_DRAW);
+    glRasterPos2i(0, 0);
+    glBitmap(64, 64, 0, 0, 5, 0, 0);
+    err("glBitmap past unpack buffer end");
+    glPolygonStipple(0);
+    err("glPolygonStipple past unpack buffer end");
+    glDrawPixels(8, 8, GL_RGBA, GL_UNSIGNED_BYTE, 0);
+    err("glDrawPixels past unpack buffer end");
+    glMapBuffer(GL_PIXEL_UNPACK_BUFFER, GL_WRITE_ONLY);
+    glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, 0);
+    err("glDrawPixels from mapped unpack buffer");
+    glBitmap(8, 8, 0, 0, 5, 0, 0);
+    err("glBitmap from mapped unpack buffer");
+    glPolygonStipple(0);
+    err("glPolygonStipple from mapped unpack");
+    glUnmapBuffer(GL_PIXEL_UNPACK_BUFFER);
+    glBitmap(8, 1, 0, 0, 5, 0, 0);
+    err("glBitmap from unpack buffer");
+    print_floats("raster position after the bitmaps", GL_CURRENT_RASTER_POSITION, 2);
+    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+    glGetPolygonStipple(stipple);
+    printf("%-40s %08lx\n", "polygon stipple", checksum(stipple, sizeof stipple));
+    glDeleteBuffers(2, b);
+    err("after pixel buffer errors");
+}
+
 /* Textures, pixel rectangles and buffer objects: errors, queries, pixels. */
 static void textures_pixels_buffers(void) {
     static GLubyte tex[8 * 8 * 4], buf[W * H * 4];
@@ -1500,6 +1547,7 @@ int main(void) {
     printf("%-40s %08lx\n", "OSMesa buffer after glFinish", checksum(image, sizeof image));
     read_back();
     read_transfer();
+    pbo_errors();
     textures_pixels_buffers();
     selection_and_objects();
     gl14_attribs();
