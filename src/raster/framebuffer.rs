@@ -381,7 +381,12 @@ impl Framebuffer {
     pub fn clear_color(&mut self, rect: (usize, usize, usize, usize), value: [u8; 4], mask: [bool; 4]) {
         self.each_plane(|fb| fb.clear_color_plane(rect, value, mask));
     }
-    fn clear_color_plane(&mut self, rect: (usize, usize, usize, usize), value: [u8; 4], mask: [bool; 4]) {
+    fn clear_color_plane(&mut self, rect: (usize, usize, usize, usize), mut value: [u8; 4], mut mask: [bool; 4]) {
+        if !self.channels[3] {
+            // A buffer without alpha holds 255 there: writing 255 changes
+            // nothing and keeps the clear a fill of whole pixels.
+            (value[3], mask[3]) = (255, true);
+        }
         let full = mask == [true; 4];
         each_row(&mut self.color, self.width, rect, |row| {
             if full {
