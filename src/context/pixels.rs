@@ -190,13 +190,7 @@ impl Context {
 
     /// Scale, bias and map a colour as `glPixelTransfer` says.
     pub(super) fn transfer_color(&self, c: [f32; 4]) -> [f32; 4] {
-        let t = &self.state.pixel.transfer;
-        let mut out: [f32; 4] = std::array::from_fn(|k| (c[k] * t.scale[k] + t.bias[k]).clamp(0.0, 1.0));
-        if t.map_color {
-            // GL_PIXEL_MAP_R_TO_R ... A_TO_A are maps 6..9.
-            out = std::array::from_fn(|k| self.state.pixel.maps.lookup(6 + k, out[k]));
-        }
-        out
+        self.state.pixel.transfer.color(&self.state.pixel.maps, c, true)
     }
 
     /// Bytes of client data a `glDrawPixels`/`glBitmap` rectangle covers, or
@@ -384,11 +378,8 @@ impl Context {
             }
             GL_STENCIL_INDEX => {
                 let tr = &self.state.pixel.transfer;
-                let shift = |v: i64| {
-                    if tr.index_shift >= 0 { v << tr.index_shift.min(62) } else { v >> (-tr.index_shift).min(62) }
-                };
                 let v = unpack_indices(data, &layout, vw, vh, t);
-                Rect::Stencil(v.into_iter().map(|v| shift(v) + tr.index_offset as i64).collect())
+                Rect::Stencil(v.into_iter().map(|v| tr.shift_index(v)).collect())
             }
             _ if self.state.pixel.transfer.is_identity() && ty == GL_UNSIGNED_BYTE => {
                 let v = unpack_rgba8(data, &layout, vw, vh, f, t);
@@ -511,8 +502,7 @@ impl Context {
         Ok(indices
             .into_iter()
             .map(|v| {
-                let v = if tr.index_shift >= 0 { v << tr.index_shift.min(62) } else { v >> (-tr.index_shift).min(62) };
-                let index = v + tr.index_offset as i64;
+                let index = tr.shift_index(v);
                 [2, 3, 4, 5].map(|k| entry(k, index).clamp(0.0, 1.0))
             })
             .collect())

@@ -201,9 +201,8 @@ impl Context {
             if !stencil_transfer {
                 return s;
             }
-            let shift = transfer.index_shift.clamp(-31, 31);
-            let v = if shift >= 0 { (s as i32) << shift } else { (s as i32) >> -shift };
-            let v = v.wrapping_add(transfer.index_offset) as u8;
+            // Mesa keeps the shifted index in a byte.
+            let v = transfer.shift_index(s as i64) as u8;
             if transfer.map_stencil { maps.stencil_entry(v) } else { v }
         };
         // Pixels outside the buffer are undefined, left untouched: only the
@@ -242,13 +241,8 @@ impl Context {
                         let p = plane[idx];
                         let mut rgba = p.map(|c| c as f32 * (1.0 / 255.0));
                         if color_transfer {
-                            rgba = std::array::from_fn(|k| rgba[k] * transfer.scale[k] + transfer.bias[k]);
-                            if transfer.map_color {
-                                rgba = std::array::from_fn(|k| maps.lookup(6 + k, rgba[k]));
-                            }
-                            if !float_out || matches!(f, ClientFormat::Luminance | ClientFormat::LuminanceAlpha) {
-                                rgba = rgba.map(|c| c.clamp(0.0, 1.0));
-                            }
+                            let lum = matches!(f, ClientFormat::Luminance | ClientFormat::LuminanceAlpha);
+                            rgba = transfer.color(maps, rgba, !float_out || lum);
                         }
                         let n = |k: usize| rgba[k];
                         let lum = || (n(0) + n(1) + n(2)).min(1.0);

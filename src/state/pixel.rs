@@ -72,6 +72,26 @@ impl PixelTransfer {
     pub fn is_identity(&self) -> bool {
         self.scale == [1.0; 4] && self.bias == [0.0; 4] && !self.map_color
     }
+
+    /// A colour scaled and biased, then through the R/G/B/A maps when
+    /// `GL_MAP_COLOR` (whose lookup clamps), then clamped to [0, 1] when
+    /// `clamp` (`_mesa_apply_rgba_transfer_ops`; reads into floats do not clamp).
+    pub fn color(&self, maps: &PixelMaps, c: [f32; 4], clamp: bool) -> [f32; 4] {
+        let mut out: [f32; 4] = std::array::from_fn(|k| c[k] * self.scale[k] + self.bias[k]);
+        if self.map_color {
+            // GL_PIXEL_MAP_R_TO_R ... A_TO_A are maps 6..9.
+            out = std::array::from_fn(|k| maps.lookup(6 + k, out[k]));
+        }
+        if clamp { out.map(|v| v.clamp(0.0, 1.0)) } else { out }
+    }
+
+    /// A colour or stencil index shifted by `GL_INDEX_SHIFT` (left when
+    /// positive) and offset by `GL_INDEX_OFFSET`.
+    pub fn shift_index(&self, v: i64) -> i64 {
+        let shifted =
+            if self.index_shift >= 0 { v << self.index_shift.min(62) } else { v >> (-self.index_shift).min(62) };
+        shifted + self.index_offset as i64
+    }
 }
 
 /// The ten pixel maps of `glPixelMap`, by `GL_PIXEL_MAP_I_TO_I` order.
