@@ -1345,12 +1345,15 @@ impl Context {
         self.with_draw_buffer(|c| tnl::draw(&c.state, &c.textures, &mut c.framebuffer, mode, batch, indexed));
     }
 
-    /// Draw `count` array elements fetched by `fetch` (index → vertex).
+    /// Draw `count` array elements fetched by `fetch` (position in the
+    /// draw → vertex); `index_of`, for an indexed draw, the array element at
+    /// a position: a vertex named again soon after is fetched and transformed
+    /// once (see [`ElementCache`]).
     pub fn draw_fetched(
         &mut self,
         mode: PrimitiveMode,
         count: usize,
-        indexed: bool,
+        index_of: Option<&dyn Fn(usize) -> usize>,
         fetched: Fetched,
         fetch: &mut dyn FnMut(usize, &mut VertexIn),
     ) {
@@ -1368,27 +1371,79 @@ impl Context {
                 return;
             }
         }
+        let indexed = index_of.is_some();
         let mut batch = Batch {
             vertices: Vec::with_capacity(count.min(PIECE_VERTICES)),
+            elements: Vec::with_capacity(if indexed { count.min(PIECE_VERTICES) } else { 0 }),
             materials: vec![self.state.lighting.materials],
             uniform_color: !fetched.color && !fetched.secondary_color,
         };
         let c = self.state.current;
         let mut pieces = crate::tnl::pieces::Pieces::new(mode);
+        let mut cache = indexed.then(ElementCache::new);
         for i in 0..count {
-            let mut v = VertexIn::with_current(&c);
-            fetch(i, &mut v);
-            batch.vertices.push(v);
+            match (index_of, cache.as_mut()) {
+                (Some(index_of), Some(cache)) => {
+                    let index = index_of(i);
+                    let slot = cache.slot(index, batch.vertices.len() as u32);
+                    if slot as usize == batch.vertices.len() {
+                        let mut v = VertexIn::with_current(&c);
+                        fetch(i, &mut v);
+                        batch.vertices.push(v);
+                    }
+                    batch.elements.push(slot);
+                }
+                _ => {
+                    let mut v = VertexIn::with_current(&c);
+                    fetch(i, &mut v);
+                    batch.vertices.push(v);
+                }
+            }
             if i + 1 < count
                 && let Some(carry) = pieces.full(&batch, &self.state)
             {
                 self.draw_batch(pieces.piece_mode(), &batch, indexed);
                 pieces.cut(&mut batch, carry);
+                // The slots it knew are gone with the piece.
+                cache = indexed.then(ElementCache::new);
             }
         }
         // GL leaves the current normal/colour undefined after arrays; Mesa keeps the last.
         let mode = pieces.finish(&mut batch);
         self.draw_batch(mode, &batch, indexed);
+    }
+}
+
+/// The vertices an indexed draw fetched lately, by array element: a
+/// direct-mapped table, as Mesa's vsplit keeps one, so an element named
+/// again within a few hundred indices (the shared corners of a mesh's
+/// triangles) reuses its slot. A miss fetches the vertex again, which
+/// changes nothing but the time.
+struct ElementCache {
+    /// (element + 1, slot) per entry; 0: empty (elements from u32::MAX on
+    /// are not kept: always a miss).
+    entries: [(u32, u32); ElementCache::SIZE],
+}
+
+impl ElementCache {
+    const SIZE: usize = 512;
+
+    fn new() -> Self {
+        ElementCache { entries: [(0, 0); Self::SIZE] }
+    }
+
+    /// The slot of `element`: the one it was given, or `fresh`, which it
+    /// now holds (the caller then fills slot `fresh`).
+    fn slot(&mut self, element: usize, fresh: u32) -> u32 {
+        let Some(key) = u32::try_from(element).ok().and_then(|e| e.checked_add(1)) else {
+            return fresh;
+        };
+        let entry = &mut self.entries[element % Self::SIZE];
+        if entry.0 == key {
+            return entry.1;
+        }
+        *entry = (key, fresh);
+        fresh
     }
 }
 
@@ -1865,7 +1920,9 @@ impl Gl for Context {
             texcoord: arrays.texcoord.is_some() as u8,
             ..Fetched::default()
         };
-        self.draw_fetched(mode, count, indices.is_some(), fetched, &mut |k, v| {
+        let index_of = indices.map(|ix| move |k: usize| ix[k] as usize);
+        let index_of = index_of.as_ref().map(|f| f as &dyn Fn(usize) -> usize);
+        self.draw_fetched(mode, count, index_of, fetched, &mut |k, v| {
             let i = indices.map_or(first + k, |ix| ix[k] as usize);
             if let Some(p) = get(arrays.vertex.1, vsize, i, [0.0, 0.0, 0.0, 1.0]) {
                 v.position = p;

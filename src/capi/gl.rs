@@ -1031,13 +1031,13 @@ pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
         }
         if !c.arrays.vertex.enabled {
             // Nothing to draw, but still the errors (and the compiled draw) of one.
-            return c.draw_fetched(m, 0, false, Fetched::default(), &mut |_, _| {});
+            return c.draw_fetched(m, 0, None, Fetched::default(), &mut |_, _| {});
         }
         let last = (count > 0).then(|| first as usize + count as usize - 1);
         let Some(arrays) = c.resolved_arrays(last) else { return };
         // SAFETY: the application promises elements first..first+count exist
         // (in client memory; buffer objects were checked just above).
-        c.draw_fetched(m, count as usize, false, arrays.fetched(), &mut |k, v| unsafe {
+        c.draw_fetched(m, count as usize, None, arrays.fetched(), &mut |k, v| unsafe {
             fetch_element(&arrays, first as usize + k, v)
         });
     });
@@ -1060,7 +1060,7 @@ pub unsafe extern "C" fn glDrawElements(mode: GLenum, count: GLsizei, ty: GLenum
         };
         let base = c.resolved_indices(indices as usize, count as usize, index_size);
         let (true, Some(base)) = (c.arrays.vertex.enabled, base) else {
-            return c.draw_fetched(m, 0, true, Fetched::default(), &mut |_, _| {});
+            return c.draw_fetched(m, 0, Some(&|k| k), Fetched::default(), &mut |_, _| {});
         };
         let index = |k: usize| -> usize {
             let p = (base + k * index_size) as *const u8;
@@ -1077,7 +1077,7 @@ pub unsafe extern "C" fn glDrawElements(mode: GLenum, count: GLsizei, ty: GLenum
         let Some(arrays) = c.resolved_arrays(last) else { return };
         // SAFETY: the application promises every index names an existing element
         // (in client memory; buffer objects were checked just above).
-        c.draw_fetched(m, count as usize, true, arrays.fetched(), &mut |k, v| unsafe {
+        c.draw_fetched(m, count as usize, Some(&index), arrays.fetched(), &mut |k, v| unsafe {
             fetch_element(&arrays, index(k), v)
         });
     });

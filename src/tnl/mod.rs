@@ -89,12 +89,46 @@ pub struct Vert {
 pub struct Batch {
     /// The vertices.
     pub vertices: Vec<VertexIn>,
+    /// An indexed draw's primitive sequence: each entry the slot in
+    /// `vertices` of the sequence's next vertex, so that a vertex the
+    /// indices name several times is fetched, transformed and lit once (as
+    /// Mesa's vsplit cache does; a vertex's results depend on it alone, so the
+    /// pixels are the same). Empty: the sequence is `vertices` in order.
+    pub elements: Vec<u32>,
     /// Material snapshots referenced by `VertexIn::material`.
     pub materials: Vec<[Material; 2]>,
     /// The colour is the same uniform value for every vertex (see
     /// `Context::end`): with lighting off Mesa's fragment shader then reads
     /// it exactly, not interpolated.
     pub uniform_color: bool,
+}
+
+impl Batch {
+    /// Vertices in the primitive sequence.
+    pub fn len(&self) -> usize {
+        if self.elements.is_empty() { self.vertices.len() } else { self.elements.len() }
+    }
+
+    /// Whether the sequence is empty.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The vertex at position `k` of the sequence.
+    pub fn at(&self, k: usize) -> &VertexIn {
+        match self.elements.get(k) {
+            Some(&slot) => &self.vertices[slot as usize],
+            None => &self.vertices[k],
+        }
+    }
+
+    /// Append `v` to the sequence.
+    pub fn push(&mut self, v: VertexIn) {
+        if !self.elements.is_empty() {
+            self.elements.push(self.vertices.len() as u32);
+        }
+        self.vertices.push(v);
+    }
 }
 
 /// Viewport transform in y-down window space, as st/mesa sets llvmpipe's.
@@ -210,8 +244,7 @@ fn draw_or_select(
     indexed: bool,
     select: Option<Capture>,
 ) {
-    let n = batch.vertices.len();
-    if n == 0 {
+    if batch.is_empty() {
         return;
     }
     let mut map = window_map(state, fb.height());
@@ -269,7 +302,7 @@ fn draw_verts(
     user: UserPlanes,
     select: Option<Capture>,
 ) {
-    let n = batch.vertices.len();
+    let n = batch.len();
     let any_clipped = verts.iter().any(|v| v.mask != 0);
     let route = Route {
         indexed,
@@ -283,6 +316,13 @@ fn draw_verts(
     prims.lines.clear();
     prims.points.clear();
     assemble(mode, n, route, &mut prims);
+    if !batch.elements.is_empty() {
+        // Positions in the sequence to the slots of the vertices there.
+        let slot = |k: &mut u32| *k = batch.elements[*k as usize];
+        prims.tris.iter_mut().for_each(|t| t.v.iter_mut().for_each(slot));
+        prims.lines.iter_mut().for_each(|l| l.iter_mut().for_each(slot));
+        prims.points.iter_mut().for_each(slot);
+    }
     let mut ops = FragmentOps::from_state(state, fb);
     // llvmpipe's draw pipeline runs for unfilled polygons and stippling.
     let draw_pipeline = draw_module_pipeline(state);
@@ -1232,7 +1272,12 @@ pub fn raster_position(state: &State, fb_height: usize, position: [f32; 4]) -> c
     let user = user_planes(state);
     let mut v = VertexIn::with_current(&state.current);
     v.position = position;
-    let batch = Batch { vertices: vec![v], materials: vec![state.lighting.materials], uniform_color: false };
+    let batch = Batch {
+        vertices: vec![v],
+        elements: Vec::new(),
+        materials: vec![state.lighting.materials],
+        uniform_color: false,
+    };
     let all_units: Vec<usize> = (0..crate::texture::MAX_TEXTURE_UNITS).collect();
     let coords = TexCoordStage::new(state, &all_units);
     let mut verts = Vec::with_capacity(1);

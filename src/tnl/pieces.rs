@@ -55,7 +55,7 @@ impl Pieces {
     /// on a primitive boundary that can be cut under `state`): then draw it
     /// as [`Pieces::piece_mode`] and [`Pieces::cut`] it.
     pub fn full(&self, batch: &Batch, state: &State) -> Option<Carry> {
-        let n = batch.vertices.len();
+        let n = batch.len();
         if n < PIECE_VERTICES {
             return None;
         }
@@ -64,14 +64,20 @@ impl Pieces {
 
     /// Keep of the drawn `batch` what the next piece begins with.
     pub fn cut(&mut self, batch: &mut Batch, carry: Carry) {
-        if self.mode == PrimitiveMode::LineLoop && self.loop_first.is_none() {
-            self.loop_first = batch.vertices.first().copied();
+        let n = batch.len();
+        if self.mode == PrimitiveMode::LineLoop && self.loop_first.is_none() && n > 0 {
+            self.loop_first = Some(*batch.at(0));
         }
-        let n = batch.vertices.len();
         let kept: Vec<VertexIn> = match carry {
-            Carry::Tail(k) => batch.vertices[n - k.min(n)..].to_vec(),
-            Carry::FirstAndLast => vec![batch.vertices[0], batch.vertices[n - 1]],
+            Carry::Tail(k) => (n - k.min(n)..n).map(|p| *batch.at(p)).collect(),
+            Carry::FirstAndLast => vec![*batch.at(0), *batch.at(n - 1)],
         };
+        // An indexed sequence goes on indexed: the kept vertices first.
+        let indexed = !batch.elements.is_empty();
+        batch.elements.clear();
+        if indexed {
+            batch.elements.extend(0..kept.len() as u32);
+        }
         // The materials the kept vertices refer to, then the one in force
         // (the next vertices take the last).
         let in_force = batch.materials.last().copied();
@@ -93,7 +99,7 @@ impl Pieces {
     pub fn finish(&mut self, batch: &mut Batch) -> PrimitiveMode {
         match self.loop_first.take() {
             Some(first) => {
-                batch.vertices.push(first);
+                batch.push(first);
                 PrimitiveMode::LineStrip
             }
             None => self.mode,
@@ -137,8 +143,10 @@ mod tests {
     use super::*;
 
     /// The primitives of `n` vertices of `mode` as lists of vertex numbers,
-    /// drawn whole and drawn in pieces of `piece` vertices.
-    fn whole_and_pieces(mode: PrimitiveMode, n: usize, piece: usize) -> (Vec<Vec<u32>>, Vec<Vec<u32>>) {
+    /// drawn whole and drawn in pieces of `piece` vertices; `indexed`: an
+    /// indexed draw naming each array element twice in a row (the batch
+    /// holds it once, its slot twice in `elements`).
+    fn whole_and_pieces(mode: PrimitiveMode, n: usize, piece: usize, indexed: bool) -> (Vec<Vec<u32>>, Vec<Vec<u32>>) {
         let route = Route { indexed: true, ..Default::default() };
         let listed = |mode, ids: &[u32], out: &mut Vec<Vec<u32>>| {
             let mut a = Assembled::default();
@@ -147,7 +155,8 @@ mod tests {
             out.extend(a.lines.iter().map(|l| l.iter().map(|&i| ids[i as usize]).collect()));
             out.extend(a.points.iter().map(|&i| vec![ids[i as usize]]));
         };
-        let ids: Vec<u32> = (0..n as u32).collect();
+        let element = |k: u32| if indexed { k / 2 } else { k };
+        let ids: Vec<u32> = (0..n as u32).map(element).collect();
         let mut whole = Vec::new();
         listed(mode, &ids, &mut whole);
         // The same cutting as Pieces, over vertex numbers (the material slot
@@ -155,11 +164,21 @@ mod tests {
         let vertex = |i: u32| VertexIn { material: i, ..VertexIn::with_current(&State::new(1, 1).current) };
         let mut pieces = Pieces::new(mode);
         let (mut batch, mut drawn) = (Batch::default(), Vec::new());
-        let numbers = |b: &Batch| b.vertices.iter().map(|v| v.material).collect::<Vec<u32>>();
-        for i in 0..n as u32 {
-            batch.vertices.push(vertex(i));
-            if batch.vertices.len() >= piece
-                && let Some(c) = carry(mode, batch.vertices.len(), true)
+        let numbers = |b: &Batch| (0..b.len()).map(|p| b.at(p).material).collect::<Vec<u32>>();
+        for k in 0..n as u32 {
+            let number = element(k);
+            if !indexed {
+                batch.vertices.push(vertex(number));
+            } else {
+                // A slot per element, as the draw's element cache gives them.
+                let slot = batch.vertices.iter().position(|v| v.material == number).unwrap_or_else(|| {
+                    batch.vertices.push(vertex(number));
+                    batch.vertices.len() - 1
+                });
+                batch.elements.push(slot as u32);
+            }
+            if batch.len() >= piece
+                && let Some(c) = carry(mode, batch.len(), true)
             {
                 listed(pieces.piece_mode(), &numbers(&batch), &mut drawn);
                 // No materials: `cut` leaves the numbers as they are.
@@ -179,8 +198,10 @@ mod tests {
         for mode in modes {
             for n in [0, 1, 2, 3, 7, 8, 9, 30, 31, 64] {
                 for piece in [4, 5, 6, 9] {
-                    let (whole, pieces) = whole_and_pieces(mode, n, piece);
-                    assert_eq!(pieces, whole, "{mode:?}, {n} vertices, pieces of {piece}");
+                    for indexed in [false, true] {
+                        let (whole, pieces) = whole_and_pieces(mode, n, piece, indexed);
+                        assert_eq!(pieces, whole, "{mode:?}, {n} vertices, pieces of {piece}, indexed {indexed}");
+                    }
                 }
             }
         }

@@ -33,6 +33,11 @@ pub struct TexCoordStage {
     normal_matrix: Option<[f32; 16]>,
     /// Some unit generates from the eye position.
     pub needs_eye: bool,
+    /// Some unit generates from the eye-space normal (sphere, reflection or
+    /// normal map): only then are the normal and the reflection computed —
+    /// each a square root and a division, which the compiler would otherwise
+    /// hoist out of the unit loop and pay for every vertex of every draw.
+    needs_normal: bool,
 }
 
 /// DP4 as the vertex program computes it (the lowered dot: highest component first).
@@ -74,7 +79,7 @@ impl TexCoordStage {
             })
             .collect();
         let normal_matrix = needs_normal.then(|| state.transform.modelview.top().inverse());
-        TexCoordStage { units, normal_matrix, needs_eye }
+        TexCoordStage { units, normal_matrix, needs_eye, needs_normal }
     }
 
     /// The output coordinates of one vertex: object position `pos`, its
@@ -89,22 +94,27 @@ impl TexCoordStage {
         out: &mut [[f32; 4]; MAX_TEXTURE_UNITS],
         normalize: bool,
     ) {
+        // The eye-space normal by the inverse transpose, as the lighting
+        // takes it (DP3 order), normalized with the program's rsq; and the
+        // reflection (build_reflect_texgen: t = n·u; t = t + t; r = (−t)·n + u).
+        let (n_eye, reflect) = if self.needs_normal {
+            let n_eye = self.normal_matrix.map(|m| {
+                let n = [dot3(&normal, &m[0..3]), dot3(&normal, &m[4..7]), dot3(&normal, &m[8..11])];
+                if normalize { normalize_prog(n) } else { n }
+            });
+            let eye_hat = normalize_prog([eye[0], eye[1], eye[2]]);
+            let reflect = n_eye.map(|n| {
+                let t = dot3(&n, &eye_hat);
+                let t2 = t + t;
+                std::array::from_fn(|k| -t2 * n[k] + eye_hat[k])
+            });
+            (n_eye, reflect)
+        } else {
+            (None, None)
+        };
         for u in &self.units {
             let mut tc = input[u.unit];
             if let Some(generate) = &u.generate {
-                // The eye-space normal by the inverse transpose, as the lighting
-                // takes it (DP3 order), normalized with the program's rsq.
-                let n_eye = self.normal_matrix.map(|m| {
-                    let n = [dot3(&normal, &m[0..3]), dot3(&normal, &m[4..7]), dot3(&normal, &m[8..11])];
-                    if normalize { normalize_prog(n) } else { n }
-                });
-                let eye_hat = normalize_prog([eye[0], eye[1], eye[2]]);
-                // build_reflect_texgen: t = n·u; t = t + t; r = (−t)·n + u.
-                let reflect = n_eye.map(|n| {
-                    let t = dot3(&n, &eye_hat);
-                    let t2 = t + t;
-                    std::array::from_fn(|k| -t2 * n[k] + eye_hat[k])
-                });
                 for (k, g) in generate.iter().enumerate() {
                     let Some((mode, plane)) = g else { continue };
                     tc[k] = match mode {
@@ -112,7 +122,7 @@ impl TexCoordStage {
                         TexGenMode::EyeLinear => dp4(eye, plane),
                         TexGenMode::SphereMap => {
                             // build_sphere_texgen: 1/m = rsq(|r + (0,0,1)|²)·½, then r/m + ½.
-                            let r = reflect.unwrap_or([0.0; 3]);
+                            let r: [f32; 3] = reflect.unwrap_or([0.0; 3]);
                             let q = [r[0], r[1], r[2] + 1.0];
                             let inv_m = rsq(dot3(&q, &q)) * 0.5;
                             r[k.min(1)] * inv_m + 0.5
