@@ -524,12 +524,69 @@ impl Context {
         if !box_fits(img, t.dims(), offset, [w, h, 1]) {
             return self.error.set(GlError::InvalidValue);
         }
-        let depth = matches!(img.base, BaseFormat::Depth(_));
-        let Some((bytes, format, ty)) = self.with_read_framebuffer(|c| c.read_rect_for_copy(x, y, w, h, depth)) else {
+        let depth_bits = if let BaseFormat::Depth(bits) = img.base { Some(bits) } else { None };
+        if depth_bits.is_some() || self.state.pixel.transfer.is_identity() {
+            // The texels straight from the read buffer: what uploading its
+            // rectangle (as RGBA bytes or depth floats) would store, without
+            // the client-memory round trip (a shadow map's 512² depth copy had
+            // been a third of shadow_map.c's frame).
+            let Some((texels, depth)) = self.with_read_framebuffer(|c| c.read_rect_as_texels(x, y, w, h, depth_bits))
+            else {
+                return;
+            };
+            self.fbo_flush();
+            self.fbo_changed();
+            let slot = TextureObject::slot(face, level as usize);
+            if let Some(obj) = self.bound_mut(t) {
+                if let Some(Some(img)) = obj.levels.get_mut(slot) {
+                    write_box(img, offset, [w, h, 1], &texels, &depth);
+                }
+                if obj.params.generate_mipmap && slot == obj.params.levels[0].max(0) as usize {
+                    generate_mipmaps(obj, slot);
+                }
+            }
+            return;
+        }
+        let Some((bytes, format, ty)) = self.with_read_framebuffer(|c| c.read_rect_for_copy(x, y, w, h, false)) else {
             return;
         };
         let args = TexImageArgs { target, level, internal_format: 0, offset, size: [w, h, 1], border: 0, format, ty };
         self.with_unpack(Default::default(), |c| c.tex_sub_image(args, &bytes));
+    }
+
+    /// A rectangle of the read buffer as a texture stores it (the texels,
+    /// and for a depth texture of `depth_bits` its values): what
+    /// [`Context::read_rect_for_copy`] and unpacking that would give, with
+    /// the depth scale and bias applied; colour only without pixel transfer.
+    fn read_rect_as_texels(&self, x: i32, y: i32, w: i32, h: i32, depth_bits: Option<u8>) -> (Vec<[u8; 4]>, Vec<f32>) {
+        let Some(bits) = depth_bits else {
+            return (self.read_rect_rgba8(x, y, w, h), Vec::new());
+        };
+        let fb = &self.framebuffer;
+        let [scale, bias] = self.state.pixel.transfer.depth;
+        let (fw, fh) = (fb.width() as i64, fb.height() as i64);
+        // The columns inside the window; the rest reads 0.
+        let (first, end) = ((-(x as i64)).clamp(0, w as i64), (fw - x as i64).clamp(0, w as i64));
+        let convert = |z: u32| {
+            // As read_rect_for_copy's float, then depth_values' transfer and quantization.
+            let value = (z as f64 / 16_777_215.0) as f32;
+            quantize_depth((value * scale + bias).clamp(0.0, 1.0), bits)
+        };
+        let outside = convert(0);
+        let mut depth = Vec::with_capacity((w.max(0) * h.max(0)) as usize);
+        for row in 0..h as i64 {
+            let gy = y as i64 + row;
+            if gy < 0 || gy >= fh || first >= end {
+                depth.extend(std::iter::repeat_n(outside, w.max(0) as usize));
+                continue;
+            }
+            let start = fb.index((x as i64 + first) as usize, (fh - 1 - gy) as usize);
+            let inside = &fb.depth[start..start + (end - first) as usize];
+            depth.extend(std::iter::repeat_n(outside, first as usize));
+            depth.extend(inside.iter().map(|&z| convert(z)));
+            depth.extend(std::iter::repeat_n(outside, (w as i64 - end) as usize));
+        }
+        (depth.iter().map(|&z| depth_texel(z)).collect(), depth)
     }
 
     /// A rectangle of the read buffer as client data for a copy into a
@@ -1090,26 +1147,34 @@ fn box_fits(img: &Image, dims: usize, offset: [i32; 3], size: [i32; 3]) -> bool 
 /// starts at 0) into `img`; `depth` holds its depth values for a depth image
 /// (else empty).
 fn write_box(img: &mut Image, offset: [i32; 3], size: [i32; 3], texels: &[[u8; 4]], depth: &[f32]) {
-    let [w, h, d] = size;
-    let mut from = 0;
+    let [w, h, d] = size.map(|n| n.max(0) as usize);
+    // The columns of each row inside the image (the rest is the stripped border).
+    let first = (-offset[0]).clamp(0, w as i32) as usize;
+    let end = (img.width as i64 - offset[0] as i64).clamp(first as i64, w as i64) as usize;
     for slice in 0..d {
+        let tz = offset[2] as i64 + slice as i64;
         for row in 0..h {
-            for col in 0..w {
-                let (tx, ty, tz) = (offset[0] + col, offset[1] + row, offset[2] + slice);
-                let inside = tx >= 0
-                    && ty >= 0
-                    && tz >= 0
-                    && (tx as usize) < img.width
-                    && (ty as usize) < img.height
-                    && (tz as usize) < img.slices;
-                if inside {
-                    let at = (tz as usize * img.height + ty as usize) * img.width + tx as usize;
-                    img.texels[at] = img.base.expand(texels[from]);
-                    if let (Some(slot), Some(&z)) = (img.depth.get_mut(at), depth.get(from)) {
-                        *slot = z;
-                    }
-                } // else: the stripped border
-                from += 1;
+            let ty = offset[1] as i64 + row as i64;
+            if tz < 0 || ty < 0 || tz as usize >= img.slices || ty as usize >= img.height {
+                continue;
+            }
+            let from = (slice * h + row) * w;
+            let at = (tz as usize * img.height + ty as usize) * img.width;
+            let cols = first..end;
+            let to = at.wrapping_add_signed(offset[0] as isize);
+            let (Some(src), Some(dst)) = (
+                texels.get(from + cols.start..from + cols.end),
+                img.texels.get_mut(to.wrapping_add(cols.start)..to.wrapping_add(cols.end)),
+            ) else {
+                continue;
+            };
+            let base = img.base;
+            dst.iter_mut().zip(src).for_each(|(t, &c)| *t = base.expand(c));
+            if let (Some(src), Some(dst)) = (
+                depth.get(from + cols.start..from + cols.end),
+                img.depth.get_mut(to.wrapping_add(cols.start)..to.wrapping_add(cols.end)),
+            ) {
+                dst.copy_from_slice(src);
             }
         }
     }

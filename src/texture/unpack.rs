@@ -273,7 +273,11 @@ pub fn float_to_unorm8(v: f32) -> u8 {
     if v.is_nan() {
         return 0;
     }
-    (v.clamp(0.0, 1.0) * 255.0).round_ties_even() as u8
+    // Rounded to nearest, ties to even, by adding and taking away 2²³ (exact
+    // for 0..=255; the same bits as `round_ties_even`, which without SSE4.1
+    // compiled in is a call to libm's `rintf`).
+    const ROUND: f32 = 8_388_608.0;
+    ((v.clamp(0.0, 1.0) * 255.0 + ROUND) - ROUND) as u8
 }
 
 /// The groups of a `width`×`height` rectangle in `data`, row by row from the bottom.
