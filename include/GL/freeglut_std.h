@@ -485,6 +485,78 @@ extern void *glutBitmapHelvetica12;
 
 extern void *glutBitmapHelvetica18;
 
+void glutJoystickFunc(void (*f)(unsigned int, int, int, int), int poll_interval);
+
+void glutForceJoystickFunc(void);
+
+int glutJoystickGetNumAxes(int ident);
+
+int glutJoystickGetNumButtons(int ident);
+
+int glutJoystickNotWorking(int ident);
+
+float glutJoystickGetDeadBand(int ident, int axis);
+
+void glutJoystickSetDeadBand(int ident, int axis, float db);
+
+float glutJoystickGetSaturation(int ident, int axis);
+
+void glutJoystickSetSaturation(int ident, int axis, float st);
+
+void glutJoystickSetMinRange(int ident, float *axes);
+
+void glutJoystickSetMaxRange(int ident, float *axes);
+
+void glutJoystickSetCenter(int ident, float *axes);
+
+void glutJoystickGetMinRange(int ident, float *axes);
+
+void glutJoystickGetMaxRange(int ident, float *axes);
+
+void glutJoystickGetCenter(int ident, float *axes);
+
+void glutSpaceballMotionFunc(void (*f)(int, int, int));
+
+void glutSpaceballRotateFunc(void (*f)(int, int, int));
+
+void glutSpaceballButtonFunc(void (*f)(int, int));
+
+void glutButtonBoxFunc(void (*f)(int, int));
+
+void glutDialsFunc(void (*f)(int, int));
+
+void glutTabletMotionFunc(void (*f)(int, int));
+
+void glutTabletButtonFunc(void (*f)(int, int, int, int));
+
+void glutMultiEntryFunc(void (*f)(int, int));
+
+void glutMultiButtonFunc(void (*f)(int, int, int, int, int));
+
+void glutMultiMotionFunc(void (*f)(int, int, int));
+
+void glutMultiPassiveFunc(void (*f)(int, int, int));
+
+int glutDeviceGet(uint32_t what);
+
+void glutGameModeString(const char *text);
+
+int glutEnterGameMode(void);
+
+void glutLeaveGameMode(void);
+
+int glutGameModeGet(uint32_t what);
+
+int glutVideoResizeGet(uint32_t _what);
+
+void glutSetupVideoResizing(void);
+
+void glutStopVideoResizing(void);
+
+void glutVideoResize(int _x, int _y, int _width, int _height);
+
+void glutVideoPan(int _x, int _y, int _width, int _height);
+
 void glutInit(int *argc, char **argv);
 
 void glutInitDisplayMode(unsigned int mode);

@@ -89,5 +89,7 @@ fn with_gl(f: &mut dyn FnMut(&mut dyn Gl)) {
     with_mesa_gl(f);
 }
 
+#[path = "../../src/capi/glut_devices.rs"]
+mod glut_devices;
 #[path = "../../src/capi/glut_exports.rs"]
 mod glut_exports;

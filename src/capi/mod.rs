@@ -11,6 +11,7 @@ pub mod buffers;
 pub mod fbo;
 pub mod gl;
 pub mod glut;
+pub mod glut_devices;
 pub mod glut_exports;
 pub mod glx;
 pub mod osmesa;

@@ -5,6 +5,7 @@
 //! same code drives gerel and, for the reference build, Mesa.
 
 pub mod consts;
+pub mod devices;
 pub mod fonts;
 pub mod menu;
 pub mod popup;

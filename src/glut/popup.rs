@@ -252,6 +252,6 @@ impl<B: Backend> Glut<B> {
     }
 
     fn screen_size(&self) -> (i32, i32) {
-        self.x11.as_ref().map_or((1920, 1080), |d| d.screen_size())
+        self.x11.as_ref().map_or(super::runtime::HEADLESS_SCREEN, |d| d.screen_size())
     }
 }

@@ -32,6 +32,13 @@ pub type MouseFn = extern "C" fn(c_int, c_int, c_int, c_int);
 /// `void (*)(int)`: visibility, entry, timers.
 pub type IntFn = extern "C" fn(c_int);
 
+/// The screen headless GLUT reports (`GLUT_SCREEN_WIDTH`, `_HEIGHT`; game mode's size).
+pub(super) const HEADLESS_SCREEN: (c_int, c_int) = (1920, 1080);
+
+/// The pointer's buttons headless (`GLUT_NUM_MOUSE_BUTTONS`): no X server to
+/// ask, so the three of the GLUT specification's mouse.
+const HEADLESS_MOUSE_BUTTONS: c_int = 3;
+
 /// Simulated time per main-loop turn in headless mode (a 62.5 Hz frame clock).
 pub const FRAME_MS: u64 = 16;
 
@@ -111,6 +118,8 @@ pub struct Window<C> {
     pub accum: bool,
     /// Callbacks.
     pub callbacks: Callbacks,
+    /// The input devices' callbacks (kept, never called: no such device here).
+    pub devices: super::devices::DeviceCallbacks,
     /// A redisplay is posted.
     pub redisplay: bool,
     /// Reshape (and visibility) have been sent.
@@ -198,6 +207,14 @@ pub struct Glut<B: Backend> {
     /// `GEREL_BENCH`: the benchmark drives the headless loop ([`bench_loop`]),
     /// so frames are not presented (no PNG per frame).
     bench: bool,
+    /// The joysticks freeglut would have opened (none here).
+    pub joysticks: super::devices::Joysticks,
+    /// Whether a spaceball was looked for.
+    pub spaceball: super::devices::Spaceball,
+    /// `glutGameModeString`.
+    pub game_mode: super::devices::GameModeRequest,
+    /// The game-mode window, while in game mode.
+    pub game_mode_window: Option<c_int>,
 }
 
 impl<B: Backend> Glut<B> {
@@ -229,9 +246,14 @@ impl<B: Backend> Glut<B> {
             window_system_chosen: false,
             started: Instant::now(),
             modifiers: None,
-            key_repeat: GLUT_KEY_REPEAT_DEFAULT,
+            // freeglut's initial fgState.KeyRepeat (glutDeviceGet(GLUT_DEVICE_KEY_REPEAT)).
+            key_repeat: GLUT_KEY_REPEAT_ON,
             context_request: (1, 0, 0, 0),
             bench: false,
+            joysticks: Default::default(),
+            spaceball: Default::default(),
+            game_mode: Default::default(),
+            game_mode_window: None,
         }
     }
 
@@ -334,6 +356,7 @@ impl<B: Backend> Glut<B> {
             status: None,
             user_data: 0,
             ignore_key_repeat: false,
+            devices: Default::default(),
             key_repeating: false,
             windowed_geometry: None,
             cursor: GLUT_CURSOR_INHERIT as c_int,
@@ -351,11 +374,87 @@ impl<B: Backend> Glut<B> {
             // Its menus close with it (no status callback: the window is gone).
             let _ = self.close_menus();
         }
+        if self.game_mode_window == Some(id) {
+            self.game_mode_window = None;
+        }
         if let Some(i) = self.window_index(id) {
             let mut w = self.windows.remove(i);
             self.backend.destroy(&mut w.context);
             if self.current == Some(id) {
                 self.current = None;
+            }
+        }
+    }
+
+    /// The screen game mode can use (see `GameModeRequest::fit`): the X
+    /// screen's size if the server has XFree86-VidMode (Debian's freeglut
+    /// is built with it and without XRandR), none without (Xvfb), the
+    /// headless screen's; the display opened if none was yet (game mode may come
+    /// before any window).
+    fn game_mode_screen(&mut self) -> Option<(c_int, c_int)> {
+        match self.window_system() {
+            Some(d) => d.has_vidmode().then(|| d.screen_size()),
+            None => Some(HEADLESS_SCREEN),
+        }
+    }
+
+    /// `glutDeviceGet`: −1 with a warning for a query freeglut does not know.
+    pub fn device_get(&mut self, what: u32) -> c_int {
+        let mouse_buttons = self.window_system().map_or(HEADLESS_MOUSE_BUTTONS, |d| d.pointer_buttons());
+        let window = self.current_window().map(|w| (w.devices.joystick_poll_rate, w.ignore_key_repeat));
+        let query = super::devices::DeviceQuery { window, key_repeat: self.key_repeat, mouse_buttons };
+        super::devices::device_get(what, &mut self.joysticks, &mut self.spaceball, &query).unwrap_or_else(|| {
+            eprintln!("gerel: glutDeviceGet(): missing enum handle {what}");
+            -1
+        })
+    }
+
+    /// `glutEnterGameMode`: a full-screen window titled "FREEGLUT" of the
+    /// requested size, which must be the screen's (gerel switches no display
+    /// mode); its id, or 0 with a warning. A game-mode window already open
+    /// is replaced.
+    pub fn enter_game_mode(&mut self) -> c_int {
+        if let Some(old) = self.game_mode_window.take() {
+            self.destroy_window(old);
+        }
+        let screen = self.game_mode_screen();
+        if !self.game_mode.fit(screen) {
+            eprintln!("gerel: failed to change screen settings (gerel switches no display mode)");
+            return 0;
+        }
+        let saved = (self.init_size, self.init_position);
+        (self.init_size, self.init_position) = ((self.game_mode.width, self.game_mode.height), (0, 0));
+        let id = self.create_window("FREEGLUT");
+        (self.init_size, self.init_position) = saved;
+        if id != 0 {
+            self.set_full_screen(true);
+            self.game_mode_window = Some(id);
+        }
+        id
+    }
+
+    /// `glutLeaveGameMode`: the game-mode window closes.
+    pub fn leave_game_mode(&mut self) {
+        if let Some(id) = self.game_mode_window.take() {
+            self.destroy_window(id);
+        }
+    }
+
+    /// `glutGameModeGet`: −1 with a warning for an unknown query.
+    pub fn game_mode_get(&mut self, what: u32) -> c_int {
+        match what {
+            GLUT_GAME_MODE_ACTIVE | GLUT_GAME_MODE_DISPLAY_CHANGED => self.game_mode_window.is_some() as c_int,
+            GLUT_GAME_MODE_POSSIBLE => {
+                let screen = self.game_mode_screen();
+                self.game_mode.fit(screen) as c_int
+            }
+            GLUT_GAME_MODE_WIDTH => self.game_mode.width,
+            GLUT_GAME_MODE_HEIGHT => self.game_mode.height,
+            GLUT_GAME_MODE_PIXEL_DEPTH => self.game_mode.depth,
+            GLUT_GAME_MODE_REFRESH_RATE => self.game_mode.refresh,
+            _ => {
+                eprintln!("gerel: Unknown gamemode get: {what}");
+                -1
             }
         }
     }
@@ -474,7 +573,7 @@ impl<B: Backend> Glut<B> {
         let win = self.current_window().map(|w| (w.size, w.position, w.double_buffered, w.samples));
         let (size, pos, double, _) = win.unwrap_or(((0, 0), (0, 0), false, 0));
         let (alpha, accum) = self.current_window().map_or((false, false), |w| (w.alpha, w.accum));
-        let screen = self.x11.as_ref().map_or((1920, 1080), |d| d.screen_size());
+        let screen = self.x11.as_ref().map_or(HEADLESS_SCREEN, |d| d.screen_size());
         match query {
             GLUT_WINDOW_X => pos.0.max(0),
             GLUT_WINDOW_Y => pos.1.max(0),

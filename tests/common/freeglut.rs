@@ -48,6 +48,12 @@ impl FreeglutPair {
         run(Command::new(&self.system).arg(out).env("DISPLAY", &server.display))
     }
 
+    /// Gerel's build in a window on an Xvfb screen of `geometry`, writing to `out`.
+    pub fn linked_on_xvfb(&self, geometry: &str, out: &Path) -> Output {
+        let server = Xvfb::with_screen(geometry);
+        run(Command::new(&self.gerel).arg(out).env("DISPLAY", &server.display))
+    }
+
     /// Gerel's build, headless, writing to `out`.
     pub fn linked(&self, out: &Path) -> Output {
         run(Command::new(&self.gerel).arg(out).env("GEREL_HEADLESS", "1"))

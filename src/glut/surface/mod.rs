@@ -119,6 +119,12 @@ mod no_window_system {
         pub fn screen_size(&self) -> (i32, i32) {
             match *self {}
         }
+        pub fn pointer_buttons(&self) -> i32 {
+            match *self {}
+        }
+        pub fn has_vidmode(&self) -> bool {
+            match *self {}
+        }
         pub fn create_window(
             self: &Rc<Self>,
             _title: &str,

@@ -147,6 +147,21 @@ impl X11Display {
         (s.width_in_pixels as i32, s.height_in_pixels as i32)
     }
 
+    /// The pointer's buttons (`GetPointerMapping`, as freeglut's
+    /// `XGetPointerMapping` counts them: a wheel is two).
+    pub fn pointer_buttons(&self) -> i32 {
+        let reply = self.conn.get_pointer_mapping().ok().and_then(|c| c.reply().ok());
+        reply.map_or(0, |r| r.map.len() as i32)
+    }
+
+    /// Whether the server has the XFree86-VidMode extension, through which
+    /// Debian's freeglut (built without XRandR) changes display modes for
+    /// game mode (Xvfb has not).
+    pub fn has_vidmode(&self) -> bool {
+        let reply = self.conn.query_extension(b"XFree86-VidModeExtension").ok().and_then(|c| c.reply().ok());
+        reply.is_some_and(|r| r.present)
+    }
+
     /// Where the pointer is on the screen (`QueryPointer`).
     pub fn pointer(&self) -> Option<(i32, i32)> {
         let root = self.conn.setup().roots[self.screen].root;
