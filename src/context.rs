@@ -1061,7 +1061,7 @@ impl Context {
             GL_POINT_SIZE_RANGE | GL_ALIASED_POINT_SIZE_RANGE => vec![1.0, 255.0],
             GL_POINT_SIZE_GRANULARITY => vec![0.125],
             GL_LINE_WIDTH => vec![s.raster.line_width as f64],
-            GL_LINE_WIDTH_RANGE | GL_ALIASED_LINE_WIDTH_RANGE => vec![1.0, 255.0],
+            GL_LINE_WIDTH_RANGE | GL_ALIASED_LINE_WIDTH_RANGE => vec![1.0, crate::tnl::MAX_LINE_WIDTH as f64],
             GL_LINE_WIDTH_GRANULARITY => vec![0.125],
             GL_DEPTH_FUNC => vec![s.raster.depth_func as u32 as f64],
             GL_DEPTH_WRITEMASK => vec![b(s.raster.depth_mask)],
@@ -2275,6 +2275,54 @@ mod tests {
         assert_eq!(diffuse(&mut c), [0.25, 0.5, 0.75, 1.0]);
         assert_eq!(c.get_material(Face::Front, MaterialParam::Ambient).unwrap(), [0.2, 0.2, 0.2, 1.0]);
         assert_eq!(c.get_error(), GL_NO_ERROR);
+    }
+
+    /// Found by tests/fuzz.rs: a line wider than 255 had overflowed its
+    /// fixed-point width (and drawn wider than llvmpipe, which st/mesa
+    /// clamps to 255); the width set still reads back.
+    #[test]
+    fn lines_are_at_most_255_wide_as_llvmpipe_draws_them() {
+        let draw = |width: f32| {
+            let mut c = Context::new(600, 600);
+            c.ortho(0.0, 600.0, 0.0, 600.0, -1.0, 1.0);
+            c.line_width(width);
+            c.begin(PrimitiveMode::Lines);
+            c.vertex2(10.0, 300.0);
+            c.vertex2(590.0, 300.0);
+            c.end();
+            assert_eq!(c.get_error(), GL_NO_ERROR);
+            (c.read_rgba(), c.state.raster.line_width)
+        };
+        let (widest, _) = draw(255.0);
+        for width in [256.0, 1e6, 1e30, f32::MAX, f32::INFINITY] {
+            let (pixels, kept) = draw(width);
+            assert!(pixels == widest, "width {width}");
+            assert_eq!(kept, width);
+        }
+        let lit = |p: &[u8]| p.chunks(4).filter(|px| px[0] > 0).count();
+        assert_eq!(lit(&widest), 580 * 255);
+    }
+
+    /// Found by tests/fuzz.rs: a scissor box from INT_MIN overflowed the
+    /// draw region's arithmetic; a blit of INT_MIN..INT_MAX visited 2⁶⁴
+    /// destination pixels, most of them outside the buffer.
+    #[test]
+    fn boxes_at_the_integer_limits_are_clipped_before_any_arithmetic() {
+        let mut c = Context::new(8, 8);
+        c.scissor(i32::MIN, i32::MIN, i32::MAX, i32::MAX);
+        c.set_capability(Capability::ScissorTest, true);
+        let region = crate::tnl::draw_region(&c.state, &c.framebuffer);
+        assert!(region.x0 >= region.x1 || region.y0 >= region.y1, "nothing of the buffer is inside");
+        c.scissor(-4, -4, i32::MAX, i32::MAX);
+        let region = crate::tnl::draw_region(&c.state, &c.framebuffer);
+        assert_eq!((region.x0, region.x1, region.y0, region.y1), (0, 8, 0, 8));
+        c.set_capability(Capability::ScissorTest, false);
+        c.clear_color(1.0, 0.0, 0.0, 1.0);
+        c.clear(GL_COLOR_BUFFER_BIT);
+        let start = std::time::Instant::now();
+        c.blit_framebuffer([0, 0, 8, 8], [i32::MIN, i32::MIN, i32::MAX, i32::MAX], GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        assert_eq!(c.get_error(), GL_NO_ERROR);
+        assert!(start.elapsed() < std::time::Duration::from_secs(5), "the blit visits only the buffer's pixels");
     }
 
     #[test]

@@ -36,7 +36,8 @@ fn device_and_game_mode_answers_are_freeglut_s() {
     assert!(headless.contains("enter 1920x1080: window 2, current 2"), "{headless}");
     assert!(headless.contains("entered: game mode active 1 possible 1 size 1920x1080"), "{headless}");
     assert!(headless.contains("left: game mode active 0"), "{headless}");
-    let same = |line: &&str| !line.contains("NUM_MOUSE_BUTTONS") && !line.contains("game mode") && !line.contains("enter ");
+    let same =
+        |line: &&str| !line.contains("NUM_MOUSE_BUTTONS") && !line.contains("game mode") && !line.contains("enter ");
     let strip = |t: &str| t.lines().filter(same).map(str::to_string).collect::<Vec<_>>();
     assert_eq!(strip(&headless), strip(&reference));
 }

@@ -662,7 +662,8 @@ impl Context {
         // GL 3.0 §4.3.3: into a multisample framebuffer only from one of the
         // same sample count, and a multisample source's rectangle unscaled.
         let (from, to) = (source.sample_count(), self.framebuffer.sample_count());
-        let same_rect = src[2] - src[0] == dst[2] - dst[0] && src[3] - src[1] == dst[3] - dst[1];
+        let extent = |r: [i32; 4], k: usize| r[k + 2] as i64 - r[k] as i64;
+        let same_rect = extent(src, 0) == extent(dst, 0) && extent(src, 1) == extent(dst, 1);
         if (to > 0 && from != to) || (from > 0 && !same_rect) {
             return self.error.set(GlError::InvalidOperation);
         }
@@ -712,15 +713,18 @@ fn blit_pixels(
     let (sw, sh) = (source.width() as i32, source.height() as i32);
     let h = fb.height() as i32;
     let channels = fb.writable([true; 4]);
-    for dy in dy0.min(dy1)..dy0.max(dy1) {
-        for dx in dx0.min(dx1)..dx0.max(dx1) {
-            let inside = dx >= region.x0 && dx < region.x1 && (h - 1 - dy) >= region.y0 && (h - 1 - dy) < region.y1;
-            if !inside {
-                continue;
-            }
+    // Only the destination pixels inside the region are visited (a
+    // rectangle of INT_MIN..INT_MAX is the region's few pixels, not 2⁶⁴
+    // steps); rows count from the top inside the region.
+    let xs = dx0.min(dx1).max(region.x0)..dx0.max(dx1).min(region.x1);
+    let ys = dy0.min(dy1).max(h - region.y1)..dy0.max(dy1).min(h - region.y0);
+    // The destination's extents, which overflow i32 for such rectangles.
+    let (dw, dh) = ((dx1 as i64 - dx0 as i64) as f32, (dy1 as i64 - dy0 as i64) as f32);
+    for dy in ys {
+        for dx in xs.clone() {
             // The source point the destination pixel's centre maps to.
-            let u = sx0 + (dx as f32 + 0.5 - dx0 as f32) * (sx1 - sx0) / (dx1 - dx0) as f32;
-            let v = sy0 + (dy as f32 + 0.5 - dy0 as f32) * (sy1 - sy0) / (dy1 - dy0) as f32;
+            let u = sx0 + (dx as f32 + 0.5 - dx0 as f32) * (sx1 - sx0) / dw;
+            let v = sy0 + (dy as f32 + 0.5 - dy0 as f32) * (sy1 - sy0) / dh;
             let (x, y) = (u.floor() as i32, v.floor() as i32);
             if x < 0 || y < 0 || x >= sw || y >= sh {
                 continue;

@@ -195,6 +195,9 @@ fn draw_line_any<const WIDE: bool>(
         let sx1 = snap_round(v2.x + x_offset_end - 0.5);
         let sy0 = snap_round(v1.y + y_offset - 0.5);
         let sy1 = snap_round(v2.y + y_offset_end - 0.5);
+        if [sx0, sx1, sy0, sy1].contains(&i32::MIN) {
+            return;
+        }
         x = [sx0, sx1, sx1, sx0];
         y = [sy0 - fixed_width / 2, sy1 - fixed_width / 2, sy1 + fixed_width / 2, sy0 + fixed_width / 2];
     } else {
@@ -250,13 +253,13 @@ fn draw_line_any<const WIDE: bool>(
         let sx1 = snap_round(v2.x + x_offset_end - 0.5);
         let sy0 = snap_round(v1.y + y_offset - 0.5);
         let sy1 = snap_round(v2.y + y_offset_end - 0.5);
+        if [sx0, sx1, sy0, sy1].contains(&i32::MIN) {
+            return;
+        }
         x = [sx0 - fixed_width / 2, sx1 - fixed_width / 2, sx1 + fixed_width / 2, sx0 + fixed_width / 2];
         y = [sy0, sy1, sy1, sy0];
     }
     let _ = (dx, dy);
-    if x.iter().chain(y.iter()).any(|&c| c == i32::MIN) {
-        return;
-    }
     let min = |v: &[i32; 4]| *v.iter().min().unwrap_or(&0);
     let max = |v: &[i32; 4]| *v.iter().max().unwrap_or(&0);
     let adj = 1;

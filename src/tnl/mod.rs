@@ -159,11 +159,15 @@ pub fn draw_region(state: &State, fb: &Framebuffer) -> DrawRegion {
     let (w, h) = (fb.width() as i32, fb.height() as i32);
     let mut r = DrawRegion { x0: 0, y0: 0, x1: w, y1: h };
     if state.raster.scissor_test {
+        // In i64: a scissor box may reach from INT_MIN (its origin is any
+        // integer) past INT_MAX; the region stays inside the buffer.
         let s = state.raster.scissor;
-        r.x0 = r.x0.max(s.x);
-        r.x1 = r.x1.min(s.x.saturating_add(s.width));
-        r.y0 = r.y0.max(h - s.y.saturating_add(s.height));
-        r.y1 = r.y1.min(h - s.y);
+        let (x, y, hh) = (s.x as i64, s.y as i64, h as i64);
+        let inside = |v: i64, hi: i32| v.clamp(0, hi as i64) as i32;
+        r.x0 = inside(x, w);
+        r.x1 = inside(x + s.width as i64, w);
+        r.y0 = inside(hh - (y + s.height as i64), h);
+        r.y1 = inside(hh - y, h);
     }
     r
 }
@@ -349,7 +353,9 @@ fn draw_verts(
         fill: Fill { ops, region, facing, flat, constant_color, two_side, user, map },
         point_size: raster.point_params.fixed_size(raster.point_size),
         point_size_per_vertex: raster.point_params.attenuated(),
-        line_width: raster.line_width,
+        // st/mesa clamps the width it gives llvmpipe to [MinLineWidth,
+        // MaxLineWidth], 1 and 255 for it (glGetFloatv still reads the width set).
+        line_width: raster.line_width.clamp(1.0, MAX_LINE_WIDTH),
         smooth: {
             // llvmpipe's smooth primitives are single-sample ones (st/mesa
             // turns line_smooth and point_smooth off when multisampling).
@@ -451,6 +457,10 @@ fn user_planes(state: &State) -> UserPlanes {
     }
     user
 }
+
+/// llvmpipe's widest line (`PIPE_CAPF_MAX_LINE_WIDTH`, as smooth ones), which
+/// `GL_ALIASED_LINE_WIDTH_RANGE` reports.
+pub const MAX_LINE_WIDTH: f32 = 255.0;
 
 /// Vertices of a batch from which the vertex stage runs on the rasterizer
 /// threads, in pieces of [`VERTEX_PIECE`] (a vertex costs 20-40 ns; the
