@@ -165,6 +165,11 @@ impl ClientArrays {
 /// A GL context with its own framebuffer.
 #[derive(Debug)]
 pub struct Context {
+    /// The thread this context is current on (`capi::set_current`'s tag; 0:
+    /// none): a context is current on one thread at a time. (Only the C
+    /// ABI makes contexts current: unread in a build without it.)
+    #[cfg_attr(not(feature = "capi"), allow(dead_code))]
+    pub(crate) current_on: std::sync::atomic::AtomicU64,
     /// Server state.
     pub state: State,
     /// The framebuffer drawn into.
@@ -225,6 +230,7 @@ impl Context {
             format_has_position: false,
             format_has_color: false,
             batch: Batch::default(),
+            current_on: std::sync::atomic::AtomicU64::new(0),
             pieces: crate::tnl::pieces::Pieces::new(PrimitiveMode::Points),
             lists: DisplayLists::default(),
             textures: crate::texture::Textures::default(),

@@ -31,14 +31,15 @@ impl Backend for GerelBackend {
         Some(ctx)
     }
     fn make_current(&mut self, ctx: &mut Box<Context>) {
-        set_current(&mut **ctx);
+        // One thread runs GLUT: its windows' contexts are current nowhere else.
+        let _ = set_current(&mut **ctx);
     }
     fn resize(&mut self, ctx: &mut Box<Context>, width: usize, height: usize) {
         ctx.resize(width, height);
     }
     fn destroy(&mut self, ctx: &mut Box<Context>) {
         if std::ptr::eq(super::current_ptr(), &**ctx) {
-            set_current(std::ptr::null_mut());
+            let _ = set_current(std::ptr::null_mut());
         }
     }
     fn with_frame(&mut self, ctx: &mut Box<Context>, show: &mut dyn FnMut(Frame<'_>)) {

@@ -37,9 +37,48 @@ thread_local! {
     static CURRENT: Cell<*mut Context> = const { Cell::new(std::ptr::null_mut()) };
 }
 
-/// Make `ctx` current on this thread (null: none).
-pub(crate) fn set_current(ctx: *mut Context) {
+/// This thread's tag for [`Context::current_on`] (never 0).
+fn thread_tag() -> u64 {
+    use std::sync::atomic::{AtomicU64, Ordering};
+    static NEXT: AtomicU64 = AtomicU64::new(1);
+    thread_local! {
+        static TAG: u64 = NEXT.fetch_add(1, Ordering::Relaxed);
+    }
+    TAG.with(|t| *t)
+}
+
+/// Whether `ctx` is current on a thread other than this one: a make-current
+/// call refuses it before it touches the context.
+pub(crate) fn current_elsewhere(ctx: &Context) -> bool {
+    let on = ctx.current_on.load(std::sync::atomic::Ordering::Acquire);
+    on != 0 && on != thread_tag()
+}
+
+/// Make `ctx` current on this thread (null: none), releasing the one that
+/// was; `false`, and nothing changed, when `ctx` is current on another
+/// thread (GLX's `BadAccess`): two threads in one context would race on
+/// all of its state (a glibc "double free" abort had followed).
+#[must_use]
+pub(crate) fn set_current(ctx: *mut Context) -> bool {
+    use std::sync::atomic::Ordering;
+    let (me, old) = (thread_tag(), current_ptr());
+    if !ctx.is_null() && ctx != old {
+        // SAFETY: a context being made current is live (its owner's contract:
+        // OSMesa, GLX and GLUT pass their own, undestroyed).
+        let claim = unsafe { &(*ctx).current_on };
+        if let Err(other) = claim.compare_exchange(0, me, Ordering::AcqRel, Ordering::Acquire)
+            && other != me
+        {
+            return false;
+        }
+    }
+    if !old.is_null() && old != ctx {
+        // SAFETY: the context current here is live: destroying it clears it
+        // from this thread first.
+        unsafe { &(*old).current_on }.store(0, Ordering::Release);
+    }
     CURRENT.with(|c| c.set(ctx));
+    true
 }
 
 /// The context current on this thread, or null.

@@ -303,7 +303,7 @@ pub unsafe extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
         let p = ctx.cast::<OsMesaContext>();
         if CURRENT_OSMESA.with(|c| c.get()) == p {
             CURRENT_OSMESA.with(|c| c.set(std::ptr::null_mut()));
-            set_current(std::ptr::null_mut());
+            let _ = set_current(std::ptr::null_mut());
         }
         // SAFETY: `ctx` came from OSMesaCreateContext* and is destroyed once.
         drop(unsafe { Box::from_raw(p) });
@@ -326,7 +326,7 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
     guard("OSMesaMakeCurrent", || {
         if ctx.is_null() && buffer.is_null() {
             CURRENT_OSMESA.with(|c| c.set(std::ptr::null_mut()));
-            set_current(std::ptr::null_mut());
+            let _ = set_current(std::ptr::null_mut());
             return 1;
         }
         if ctx.is_null() || buffer.is_null() || width < 1 || height < 1 {
@@ -335,6 +335,12 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
         let p = ctx.cast::<OsMesaContext>();
         // SAFETY: `ctx` came from OSMesaCreateContext*.
         let c = unsafe { &mut *p };
+        if super::current_elsewhere(&c.ctx) {
+            // Current on another thread: refused before anything of it is
+            // touched (Mesa does not check, and the two threads then race).
+            eprintln!("OSMesaMakeCurrent(the context is current in another thread)");
+            return 0;
+        }
         if ty != GL_UNSIGNED_BYTE || bytes_per_pixel(c.format).is_none() || width > 16384 || height > 16384 {
             eprintln!("OSMesaMakeCurrent(unsupported format/type)");
             return 0;
@@ -360,8 +366,10 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
         c.buffer = buffer.cast();
         c.width = w;
         c.height = h;
+        if !set_current(&mut c.ctx) {
+            return 0;
+        }
         CURRENT_OSMESA.with(|cur| cur.set(p));
-        set_current(&mut c.ctx);
         1
     })
 }

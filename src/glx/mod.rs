@@ -174,12 +174,15 @@ pub unsafe fn make_current(dpy: *mut Display, draw: Xid, read: Xid, ctx: *mut Gl
             return false; // BadMatch: a drawable needs a context
         }
         CURRENT.with(|c| c.set(std::ptr::null_mut()));
-        crate::capi::set_current(std::ptr::null_mut());
+        let _ = crate::capi::set_current(std::ptr::null_mut());
         return true;
     }
     let Some(x) = xlib::xlib() else { return false };
     // SAFETY: live context (caller).
     let c = unsafe { &mut *ctx };
+    if crate::capi::current_elsewhere(&c.gl) {
+        return false; // BadAccess: current to another thread
+    }
     let first_binding = c.drawable == 0;
     if c.drawable != draw {
         c.release_presenter();
@@ -196,8 +199,10 @@ pub unsafe fn make_current(dpy: *mut Display, draw: Xid, read: Xid, ctx: *mut Gl
         c.gl.state.viewport.rect = crate::state::raster::Rect { x: 0, y: 0, width: w, height: h };
         c.gl.state.raster.scissor = crate::state::raster::Rect { x: 0, y: 0, width: w, height: h };
     }
+    if !crate::capi::set_current(&mut c.gl) {
+        return false;
+    }
     CURRENT.with(|cur| cur.set(ctx));
-    crate::capi::set_current(&mut c.gl);
     true
 }
 
@@ -397,7 +402,7 @@ pub fn current_display() -> *mut Display {
 pub fn forget(ctx: *mut GlxContext) {
     if current() == ctx {
         CURRENT.with(|c| c.set(std::ptr::null_mut()));
-        crate::capi::set_current(std::ptr::null_mut());
+        let _ = crate::capi::set_current(std::ptr::null_mut());
     }
 }
 
