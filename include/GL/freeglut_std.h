@@ -603,6 +603,12 @@ void glutIgnoreKeyRepeat(int ignore);
 
 void glutSetKeyRepeat(int mode);
 
+void glutSetColor(int _index, float _red, float _green, float _blue);
+
+float glutGetColor(int _index, int _component);
+
+void glutCopyColormap(int _window);
+
 void glutExit(void);
 
 void glutInitContextVersion(int major, int minor);

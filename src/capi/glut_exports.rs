@@ -246,6 +246,24 @@ pub extern "C" fn glutSetKeyRepeat(mode: c_int) {
     })
 }
 
+/// `glutSetColor`: gerel's windows are RGBA, where freeglut's X11 window has
+/// no colour map entries (`cmap_size` 0): nothing happens.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetColor(_index: c_int, _red: f32, _green: f32, _blue: f32) {}
+
+/// `glutGetColor`: −1, as freeglut answers for an RGBA window (no colour
+/// map entries).
+#[unsafe(no_mangle)]
+pub extern "C" fn glutGetColor(_index: c_int, _component: c_int) -> f32 {
+    -1.0
+}
+
+/// `glutCopyColormap`: freeglut's X11 build says it is not implemented.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutCopyColormap(_window: c_int) {
+    eprintln!("gerel: glutCopyColormap not implemented yet on X11 (as freeglut)");
+}
+
 #[unsafe(no_mangle)]
 pub extern "C" fn glutExit() {
     guard("glutExit", || {

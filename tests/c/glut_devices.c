@@ -1,7 +1,8 @@
 /*
  * glut_devices.c — what freeglut's device, game-mode and video-resize
  * functions answer on a machine without joystick, spaceball, dials or tablet
- * and a display whose mode is not switched: every answer printed, one per
+ * and a display whose mode is not switched, and the colour-map calls of an
+ * RGBA window: every answer printed, one per
  * line, for tests/glut_devices.rs to compare with freeglut's on Xvfb. The
  * device callbacks must never be called. (The joystick queries come after
  * glutJoystickFunc: freeglut reads through a null pointer before.)
@@ -108,6 +109,10 @@ int main(int argc, char **argv)
    glutVideoResize(0, 0, 10, 10);
    glutVideoPan(0, 0, 10, 10);
    glutStopVideoResizing();
+   glutSetColor(5, 1.0f, 0.5f, 0.25f);
+   printf("colour map of an RGBA window: %g %g %g\n", glutGetColor(5, GLUT_RED), glutGetColor(0, GLUT_BLUE),
+          glutGetColor(300, GLUT_GREEN));
+   glutCopyColormap(1);
    printf("unknown device query: %d\n", glutDeviceGet(0x7777));
    fflush(stdout);
    return 0;
