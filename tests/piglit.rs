@@ -125,13 +125,17 @@ fn key_piglit_tests_pass_on_gerel() {
 fn the_gl1x_subset_gives_what_docs_piglit_md_records() {
     let fresh = root().join("target/piglit-gerel.md");
     check(Command::new(gerel()).arg("piglit").arg("--out").arg(&fresh));
-    let now = gerel_column(&std::fs::read_to_string(&fresh).unwrap());
+    let fresh_report = std::fs::read_to_string(&fresh).unwrap();
+    let now = gerel_column(&fresh_report);
+    // A changed result's whole line (with the runner's reason: the signal of a crash).
+    let line_of =
+        |name: &str| fresh_report.lines().find(|l| l.contains(&format!("`{name}`"))).unwrap_or("").to_string();
     let recorded = gerel_column(&std::fs::read_to_string(root().join("docs/piglit.md")).expect("docs/piglit.md"));
     assert_eq!(now.len(), 445, "the subset is piglit's 445 GL 1.x tests");
     let changed: Vec<String> = now
         .iter()
         .filter(|(name, r)| recorded.get(*name) != Some(r))
-        .map(|(name, r)| format!("{name}: now {r}, recorded {:?}", recorded.get(name)))
+        .map(|(name, r)| format!("{name}: now {r}, recorded {:?} ({})", recorded.get(name), line_of(name)))
         .collect();
     assert!(
         changed.is_empty(),
