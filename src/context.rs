@@ -1388,23 +1388,17 @@ impl Context {
         let mut pieces = crate::tnl::pieces::Pieces::new(mode);
         let mut cache = indexed.then(ElementCache::new);
         for i in 0..count {
-            match (index_of, cache.as_mut()) {
-                (Some(index_of), Some(cache)) => {
-                    let index = index_of(i);
-                    let slot = cache.slot(index, batch.vertices.len() as u32);
-                    if slot as usize == batch.vertices.len() {
-                        let mut v = VertexIn::with_current(&c);
-                        fetch(i, &mut v);
-                        batch.vertices.push(v);
-                    }
-                    batch.elements.push(slot);
-                }
-                _ => {
-                    let mut v = VertexIn::with_current(&c);
-                    fetch(i, &mut v);
-                    batch.vertices.push(v);
-                }
+            // An indexed draw's element already fetched lately reuses its slot.
+            let slot = match (index_of, cache.as_mut()) {
+                (Some(index_of), Some(cache)) => Some(cache.slot(index_of(i), batch.vertices.len() as u32)),
+                _ => None,
+            };
+            if slot.is_none_or(|s| s as usize == batch.vertices.len()) {
+                let mut v = VertexIn::with_current(&c);
+                fetch(i, &mut v);
+                batch.vertices.push(v);
             }
+            batch.elements.extend(slot);
             if i + 1 < count
                 && let Some(carry) = pieces.full(&batch, &self.state)
             {

@@ -116,10 +116,7 @@ impl Batch {
 
     /// The vertex at position `k` of the sequence.
     pub fn at(&self, k: usize) -> &VertexIn {
-        match self.elements.get(k) {
-            Some(&slot) => &self.vertices[slot as usize],
-            None => &self.vertices[k],
-        }
+        if self.elements.is_empty() { &self.vertices[k] } else { &self.vertices[self.elements[k] as usize] }
     }
 
     /// Append `v` to the sequence.
