@@ -1384,7 +1384,7 @@ impl Context {
             materials: vec![self.state.lighting.materials],
             uniform_color: !fetched.color && !fetched.secondary_color,
         };
-        let c = self.state.current;
+        let template = VertexIn::with_current(&self.state.current);
         let mut pieces = crate::tnl::pieces::Pieces::new(mode);
         let mut cache = indexed.then(ElementCache::new);
         for i in 0..count {
@@ -1394,9 +1394,10 @@ impl Context {
                 _ => None,
             };
             if slot.is_none_or(|s| s as usize == batch.vertices.len()) {
-                let mut v = VertexIn::with_current(&c);
-                fetch(i, &mut v);
-                batch.vertices.push(v);
+                // Fetched where it stays: a vertex built aside and pushed had been
+                // two calls to memcpy (a tenth of a dense mesh's frame).
+                batch.vertices.push(template);
+                fetch(i, batch.vertices.last_mut().expect("pushed"));
             }
             batch.elements.extend(slot);
             if i + 1 < count
@@ -1825,7 +1826,12 @@ impl Gl for Context {
         self.state.lighting.apply_color_material(color);
         if self.in_begin() {
             // glMaterial between glBegin and glEnd applies from the next vertex on.
-            self.batch.materials.push(self.state.lighting.materials);
+            // One equal to the last is not repeated: a primitive whose glMaterial
+            // calls change nothing keeps one snapshot and is lit in lanes.
+            let now = self.state.lighting.materials;
+            if self.batch.materials.last() != Some(&now) {
+                self.batch.materials.push(now);
+            }
         }
     }
 
@@ -2274,6 +2280,26 @@ mod tests {
         c.color4(1.0, 0.0, 0.0, 1.0);
         assert_eq!(diffuse(&mut c), [0.25, 0.5, 0.75, 1.0]);
         assert_eq!(c.get_material(Face::Front, MaterialParam::Ambient).unwrap(), [0.2, 0.2, 0.2, 1.0]);
+        assert_eq!(c.get_error(), GL_NO_ERROR);
+    }
+
+    #[test]
+    fn a_glmaterial_inside_begin_that_changes_nothing_keeps_one_snapshot() {
+        // More than one snapshot lights the primitive one vertex at a time.
+        let mut c = Context::new(4, 4);
+        let red = [1.0, 0.0, 0.0, 1.0];
+        c.material(Face::Front, MaterialParam::Diffuse, &red);
+        c.begin(PrimitiveMode::Triangles);
+        for _ in 0..3 {
+            c.material(Face::Front, MaterialParam::Diffuse, &red);
+            c.vertex3(0.0, 0.0, 0.0);
+        }
+        assert_eq!(c.batch.materials.len(), 1);
+        c.material(Face::Front, MaterialParam::Diffuse, &[0.0, 1.0, 0.0, 1.0]);
+        c.vertex3(0.0, 0.0, 0.0);
+        assert_eq!(c.batch.materials.len(), 2);
+        assert_eq!(c.batch.vertices.iter().map(|v| v.material).collect::<Vec<_>>(), [0, 0, 0, 1]);
+        c.end();
         assert_eq!(c.get_error(), GL_NO_ERROR);
     }
 

@@ -14,6 +14,7 @@
 use super::{Batch, VertexIn};
 use crate::state::State;
 use crate::state::enums::{PolygonMode, PrimitiveMode};
+use crate::state::lighting::Material;
 
 /// Vertices a piece holds before it is drawn: far above what a lecture
 /// program puts between `glBegin` and `glEnd` (so those draw whole, as
@@ -79,18 +80,27 @@ impl Pieces {
             batch.elements.extend(0..kept.len() as u32);
         }
         // The materials the kept vertices refer to, then the one in force
-        // (the next vertices take the last).
+        // (the next vertices take the last), each once in a row: a piece
+        // whose vertices share one material is lit in lanes
+        // (`LightingSetup::lanes_allowed`).
         let in_force = batch.materials.last().copied();
         let mut materials = Vec::with_capacity(kept.len() + 1);
+        let mut take = |m: [Material; 2]| {
+            if materials.last() != Some(&m) {
+                materials.push(m);
+            }
+            materials.len() as u32 - 1
+        };
         batch.vertices.clear();
         for mut v in kept {
             if let Some(&m) = batch.materials.get(v.material as usize) {
-                materials.push(m);
-                v.material = materials.len() as u32 - 1;
+                v.material = take(m);
             }
             batch.vertices.push(v);
         }
-        materials.extend(in_force);
+        if let Some(m) = in_force {
+            take(m);
+        }
         batch.materials = materials;
     }
 
@@ -205,6 +215,22 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn a_cut_of_one_material_keeps_one() {
+        // Several snapshots would light the next piece one vertex at a time
+        // (`LightingSetup::lanes_allowed`), though nothing varies.
+        let mut batch = Batch::default();
+        batch.materials = vec![[crate::state::lighting::Material::default(); 2]];
+        for _ in 0..5 {
+            batch.vertices.push(VertexIn::with_current(&State::new(1, 1).current));
+        }
+        let mut pieces = Pieces::new(PrimitiveMode::TriangleStrip);
+        pieces.cut(&mut batch, Carry::Tail(2));
+        assert_eq!(batch.vertices.len(), 2);
+        assert_eq!(batch.materials.len(), 1);
+        assert!(batch.vertices.iter().all(|v| v.material == 0));
     }
 
     #[test]
