@@ -943,6 +943,14 @@ pub const GL_POINT_SIZE_MIN: GLenum = 0x8126;
 pub const GL_POINT_SIZE_MAX: GLenum = 0x8127;
 pub const GL_POINT_FADE_THRESHOLD_SIZE: GLenum = 0x8128;
 pub const GL_POINT_DISTANCE_ATTENUATION: GLenum = 0x8129;
+// GL_ARB_point_sprite (GL 2.0's point sprites; the origin's names for glGet)
+pub const GL_POINT_SPRITE: GLenum = 0x8861;
+pub const GL_POINT_SPRITE_ARB: GLenum = 0x8861;
+pub const GL_COORD_REPLACE: GLenum = 0x8862;
+pub const GL_COORD_REPLACE_ARB: GLenum = 0x8862;
+pub const GL_POINT_SPRITE_COORD_ORIGIN: GLenum = 0x8CA0;
+pub const GL_LOWER_LEFT: GLenum = 0x8CA1;
+pub const GL_UPPER_LEFT: GLenum = 0x8CA2;
 
 // GL 2.0 / GL_EXT_blend_equation_separate
 pub const GL_BLEND_EQUATION_RGB: GLenum = 0x8009;

@@ -668,7 +668,7 @@ impl Context {
                 "GL_ARB_texture_cube_map GL_ARB_texture_env_combine ",
                 "GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_ARB_texture_mirrored_repeat ",
                 "GL_ARB_texture_non_power_of_two GL_ARB_texture_rectangle GL_ARB_texture_rg GL_ARB_transpose_matrix GL_ARB_vertex_buffer_object GL_ARB_window_pos ",
-                "GL_ARB_point_parameters GL_EXT_point_parameters GL_EXT_fog_coord GL_EXT_secondary_color GL_EXT_multi_draw_arrays ",
+                "GL_ARB_point_parameters GL_ARB_point_sprite GL_EXT_point_parameters GL_EXT_fog_coord GL_EXT_secondary_color GL_EXT_multi_draw_arrays ",
                 "GL_EXT_compiled_vertex_array GL_EXT_draw_range_elements GL_MESA_window_pos GL_ARB_occlusion_query ",
                 "GL_EXT_blend_color GL_EXT_blend_equation_separate GL_EXT_blend_func_separate GL_EXT_blend_minmax ",
                 "GL_EXT_framebuffer_blit GL_EXT_framebuffer_multisample GL_EXT_framebuffer_object GL_EXT_packed_depth_stencil ",
@@ -878,6 +878,7 @@ impl Context {
         if has(GL_POINT_BIT) {
             s.raster.point_size = saved.raster.point_size;
             s.raster.point_params = saved.raster.point_params;
+            s.restore_stored_cap(saved, GL_POINT_SPRITE);
         }
         if has(GL_LINE_BIT) {
             s.raster.line_width = saved.raster.line_width;
@@ -2300,6 +2301,38 @@ mod tests {
         assert_eq!(c.batch.materials.len(), 2);
         assert_eq!(c.batch.vertices.iter().map(|v| v.material).collect::<Vec<_>>(), [0, 0, 0, 1]);
         c.end();
+        assert_eq!(c.get_error(), GL_NO_ERROR);
+    }
+
+    #[test]
+    fn point_sprite_state_is_mesas() {
+        // GL_ARB_point_sprite: the enable and each unit's GL_COORD_REPLACE,
+        // point state saved by GL_POINT_BIT; Mesa's errors for bad values.
+        let mut c = Context::new(4, 4);
+        let sprite = Capability::try_from(GL_POINT_SPRITE).unwrap();
+        assert!(!c.is_enabled(sprite));
+        c.set_capability(sprite, true);
+        assert_eq!(c.get(GL_POINT_SPRITE), Some(vec![1.0]));
+        c.active_texture(GL_TEXTURE1);
+        c.tex_env(GL_POINT_SPRITE, GL_COORD_REPLACE, &[1.0]);
+        assert_eq!(c.get_tex_env(GL_POINT_SPRITE, GL_COORD_REPLACE), Some(vec![1.0]));
+        c.active_texture(GL_TEXTURE0);
+        assert_eq!(c.get_tex_env(GL_POINT_SPRITE, GL_COORD_REPLACE), Some(vec![0.0]));
+        assert_eq!(c.get_error(), GL_NO_ERROR);
+        c.tex_env(GL_POINT_SPRITE, GL_COORD_REPLACE, &[2.0]);
+        assert_eq!(c.get_error(), GL_INVALID_VALUE);
+        c.tex_env(GL_POINT_SPRITE, GL_TEXTURE_ENV_MODE, &[GL_MODULATE as f32]);
+        assert_eq!(c.get_error(), GL_INVALID_ENUM);
+        // The origin reads back, but is GL 2.0's to set.
+        assert_eq!(c.get(GL_POINT_SPRITE_COORD_ORIGIN), Some(vec![GL_UPPER_LEFT as f64]));
+        c.point_parameter(GL_POINT_SPRITE_COORD_ORIGIN, &[GL_LOWER_LEFT as f32]);
+        assert_eq!(c.get_error(), GL_INVALID_ENUM);
+        c.push_attrib(GL_POINT_BIT);
+        c.set_capability(sprite, false);
+        c.tex_env(GL_POINT_SPRITE, GL_COORD_REPLACE, &[1.0]);
+        c.pop_attrib();
+        assert!(c.is_enabled(sprite));
+        assert_eq!(c.state.raster.point_params.coord_replace, 0b10);
         assert_eq!(c.get_error(), GL_NO_ERROR);
     }
 

@@ -905,6 +905,9 @@ impl Context {
         }
         let v0 = values.first().copied().unwrap_or(0.0);
         let e = v0 as u32;
+        if target == GL_POINT_SPRITE {
+            return self.coord_replace(pname, v0);
+        }
         let env = &mut self.state.texture.unit_mut().env;
         let ok = match (target, pname) {
             (GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS) => {
@@ -950,6 +953,21 @@ impl Context {
         }
     }
 
+    /// `glTexEnv(GL_POINT_SPRITE, GL_COORD_REPLACE, v)` for the active unit,
+    /// with Mesa's errors (the value must be `GL_TRUE` or `GL_FALSE`).
+    fn coord_replace(&mut self, pname: u32, value: f32) {
+        if pname != GL_COORD_REPLACE {
+            return self.error.set(GlError::InvalidEnum);
+        }
+        let bit = 1u8 << self.state.texture.active;
+        let replace = &mut self.state.raster.point_params.coord_replace;
+        match value as i32 as u32 {
+            GL_TRUE => *replace |= bit,
+            GL_FALSE => *replace &= !bit,
+            _ => self.error.set(GlError::InvalidValue),
+        }
+    }
+
     /// `glGetTexEnvfv`.
     pub fn get_tex_env(&mut self, target: u32, pname: u32) -> Option<Vec<f32>> {
         if !self.outside_begin() {
@@ -957,7 +975,9 @@ impl Context {
         }
         let env = self.state.texture.unit().env;
         let e = |v: u32| vec![v as f32];
+        let replacing = self.state.raster.point_params.coord_replace >> self.state.texture.active & 1;
         let v = match (target, pname) {
+            (GL_POINT_SPRITE, GL_COORD_REPLACE) => e(replacing as u32),
             (GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS) => vec![env.lod_bias],
             (GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE) => e(env.mode.to_gl()),
             (GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR) => env.color.to_vec(),

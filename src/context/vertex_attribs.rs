@@ -113,6 +113,8 @@ impl Context {
             GL_POINT_SIZE_MAX => vec![p.max as f64],
             GL_POINT_FADE_THRESHOLD_SIZE => vec![p.fade_threshold as f64],
             GL_POINT_DISTANCE_ATTENUATION => p.attenuation.iter().map(|&x| x as f64).collect(),
+            // Readable, but settable only from GL 2.0 on (Mesa): always upper left.
+            GL_POINT_SPRITE_COORD_ORIGIN => vec![GL_UPPER_LEFT as f64],
             GL_ARRAY_ELEMENT_LOCK_FIRST_EXT => vec![a.locked.0 as f64],
             GL_ARRAY_ELEMENT_LOCK_COUNT_EXT => vec![a.locked.1 as f64],
             _ => return None,

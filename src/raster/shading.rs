@@ -164,6 +164,33 @@ impl<'a> FragmentPlanes<'a> {
         Self::fitted(shading, Plane::constant(v.oow), &[v], &[var], |attr| Plane::constant(attr(0)))
     }
 
+    /// The planes of a point sprite (`GL_POINT_SPRITE`) `fixed_width`
+    /// 256ths of a pixel wide: [`FragmentPlanes::point`]'s, but the units
+    /// whose bit is set in `coord_replace` (`GL_COORD_REPLACE`, a bit per
+    /// texture unit) take llvmpipe's sprite coordinates (`texcoord_coef` in
+    /// lp_setup_point.c, upper-left origin): s from 0 at the square's left
+    /// to 1 at its right, t from 0 at its top, r 0, q 1, each times 1/w as a
+    /// perspective-interpolated input is. The texture matrix does not apply.
+    pub fn sprite(shading: &'a Shading, v: &ScreenVertex, var: &Varyings, coord_replace: u8, fixed_width: i32) -> Self {
+        let mut planes = Self::point(shading, v, var);
+        let Some(t) = &shading.texturing else { return planes };
+        let w0 = v.oow;
+        let step = 256.0 / fixed_width as f32;
+        let (x0, y0) = (v.x - 0.5, v.y - 0.5);
+        // `0.5 - (dadx * x0 + dady * y0)`, the other step 0; the 0.5 is C's
+        // double, so the difference is rounded once, from double.
+        let a0 = |along: f32, across: f32| (0.5 - (step * along + 0.0 * across) as f64) as f32 * w0;
+        let s = Plane { a0: a0(x0, y0), dadx: step * w0, dady: 0.0 * w0 };
+        let t_plane = Plane { a0: a0(y0, x0), dadx: 0.0 * w0, dady: step * w0 };
+        for (k, u) in t.units.iter().enumerate() {
+            if coord_replace >> u.unit & 1 == 1 {
+                planes.planes[k] = [s, t_plane, Plane::constant(0.0), Plane::constant(w0)];
+                planes.unprojected[k] = planes.unit_w;
+            }
+        }
+        planes
+    }
+
     /// The constant planes of a pixel rectangle: the raster position's
     /// projected coordinates `coords` by unit stage and its fog coordinate,
     /// over 1/w = 1 and q = 1 (so the lanes take them as they are, with no

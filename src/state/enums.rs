@@ -146,6 +146,7 @@ impl TryFrom<u32> for Capability {
             | GL_SAMPLE_COVERAGE
             | GL_INDEX_LOGIC_OP
             | GL_POINT_SMOOTH
+            | GL_POINT_SPRITE
             | GL_LINE_SMOOTH
             | GL_LINE_STIPPLE
             | GL_POLYGON_SMOOTH

@@ -114,6 +114,9 @@ pub struct PointParams {
     pub fade_threshold: f32,
     /// `GL_POINT_DISTANCE_ATTENUATION`: (a, b, c) of `1 / √(a + b·d + c·d²)`.
     pub attenuation: [f32; 3],
+    /// `glTexEnv(GL_POINT_SPRITE, GL_COORD_REPLACE, …)`, a bit per texture
+    /// unit (point state, as Mesa keeps it: `GL_POINT_BIT` saves it).
+    pub coord_replace: u8,
 }
 
 /// The largest point llvmpipe draws (`LP_MAX_POINT_WIDTH`), which is also
@@ -125,7 +128,13 @@ const MIN_IMPL_POINT_SIZE: f32 = 1.0;
 
 impl Default for PointParams {
     fn default() -> Self {
-        PointParams { min: 0.0, max: MAX_POINT_SIZE, fade_threshold: 1.0, attenuation: [1.0, 0.0, 0.0] }
+        PointParams {
+            min: 0.0,
+            max: MAX_POINT_SIZE,
+            fade_threshold: 1.0,
+            attenuation: [1.0, 0.0, 0.0],
+            coord_replace: 0,
+        }
     }
 }
 

@@ -12,7 +12,7 @@ use crate::consts::{GL_LINE_RESET_TOKEN, GL_LINE_TOKEN, GL_POINT_TOKEN, GL_POLYG
 use crate::raster::fragment::FragmentOps;
 use crate::raster::framebuffer::{Framebuffer, Target};
 use crate::raster::line::draw_line;
-use crate::raster::point::draw_point;
+use crate::raster::point::{Sprite, draw_point};
 use crate::raster::setup::{ScreenVertex, Varyings};
 use crate::raster::shading::Shading;
 use crate::raster::smooth::{draw_smooth_line, draw_smooth_point};
@@ -346,6 +346,9 @@ fn draw_verts(
     };
     let two_side = state.lighting.enabled && state.lighting.model.two_side;
     let constant_color = flat || (batch.uniform_color && !state.lighting.enabled);
+    let sprite = state
+        .stored_cap(crate::consts::GL_POINT_SPRITE)
+        .then_some(Sprite { coord_replace: raster.point_params.coord_replace, flat });
     let ctx = DrawContext {
         fill: Fill { ops, region, facing, flat, constant_color, two_side, user, map },
         point_size: raster.point_params.fixed_size(raster.point_size),
@@ -358,8 +361,10 @@ fn draw_verts(
             // turns line_smooth and point_smooth off when multisampling).
             let multisample = fb.samples_per_pixel() > 0 && state.stored_cap(crate::consts::GL_MULTISAMPLE);
             let on = |cap| state.stored_cap(cap) && !multisample && select.is_none();
-            (on(crate::consts::GL_LINE_SMOOTH), on(crate::consts::GL_POINT_SMOOTH))
+            // Nor are sprites smooth (st/mesa's point_smooth).
+            (on(crate::consts::GL_LINE_SMOOTH), on(crate::consts::GL_POINT_SMOOTH) && sprite.is_none())
         },
+        sprite,
         polygon_mode: raster.polygon_mode,
         stipple: state.stored_cap(crate::consts::GL_LINE_STIPPLE).then_some(raster.line_stipple),
         draw_offset,
@@ -750,6 +755,8 @@ struct DrawContext<'a> {
     /// `GL_LINE_SMOOTH` and `GL_POINT_SMOOTH` take effect
     /// ([`crate::raster::smooth`]).
     smooth: (bool, bool),
+    /// `GL_POINT_SPRITE` is on: points are drawn as sprites.
+    sprite: Option<Sprite>,
     polygon_mode: [PolygonMode; 2],
     /// `glLineStipple`'s factor and pattern while `GL_LINE_STIPPLE` is on.
     stipple: Option<(u32, u16)>,
@@ -1259,7 +1266,7 @@ impl DrawContext<'_> {
         let (ops, region, size) = (&self.fill.ops, self.fill.region, self.point_size(s));
         let sized = (size, self.point_size_per_vertex);
         if !(self.smooth.1 && draw_smooth_point(fb, ops, region, s, sized, self.fill.constant_color, colors, attrs)) {
-            draw_point(fb, ops, region, s, size, colors, attrs);
+            draw_point(fb, ops, region, s, size, colors, attrs, self.sprite);
         }
     }
 

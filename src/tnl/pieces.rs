@@ -221,8 +221,7 @@ mod tests {
     fn a_cut_of_one_material_keeps_one() {
         // Several snapshots would light the next piece one vertex at a time
         // (`LightingSetup::lanes_allowed`), though nothing varies.
-        let mut batch = Batch::default();
-        batch.materials = vec![[crate::state::lighting::Material::default(); 2]];
+        let mut batch = Batch { materials: vec![[Material::default(); 2]], ..Batch::default() };
         for _ in 0..5 {
             batch.vertices.push(VertexIn::with_current(&State::new(1, 1).current));
         }

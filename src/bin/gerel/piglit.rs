@@ -21,6 +21,7 @@ const SUBSET: &[&str] = &[
     "spec@arb_multisample@",
     "spec@arb_texture_cube_map@",
     "spec@arb_point_parameters@",
+    "spec@arb_point_sprite@",
     "spec@ext_texture_env_combine@",
     "spec@arb_texture_env_crossbar@",
     "spec@ext_fog_coord@",
