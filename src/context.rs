@@ -2214,6 +2214,22 @@ impl Gl for Context {
         [ps.unpack_alignment, ps.unpack_row_length, ps.unpack_skip_rows, ps.unpack_skip_pixels]
     }
 
+    fn store_modes(&mut self) -> [[i32; 6]; 2] {
+        let ps = &self.state.pixel_store;
+        let [pack_lsb, pack_swap, unpack_swap] = ps.other_flags.map(i32::from);
+        [
+            [
+                ps.unpack_alignment,
+                ps.unpack_row_length,
+                ps.unpack_skip_rows,
+                ps.unpack_skip_pixels,
+                ps.unpack_lsb_first as i32,
+                unpack_swap,
+            ],
+            [ps.pack_alignment, ps.pack_row_length, ps.pack_skip_rows, ps.pack_skip_pixels, pack_lsb, pack_swap],
+        ]
+    }
+
     fn multi_tex_coord(&mut self, unit: u32, t: [f32; 4]) {
         if let Some(u) = unit.checked_sub(GL_TEXTURE0) {
             self.multi_tex_coord4(u as usize, t);

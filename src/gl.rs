@@ -179,6 +179,9 @@ pub trait Gl {
     fn multi_tex_coord(&mut self, unit: u32, t: [f32; 4]);
     /// The unpack state: `GL_UNPACK_ALIGNMENT`, `_ROW_LENGTH`, `_SKIP_ROWS`, `_SKIP_PIXELS`.
     fn unpack_state(&mut self) -> [i32; 4];
+    /// The pixel-store modes GLU reads (`retrieveStoreModes`), unpack then
+    /// pack: alignment, row length, skip rows, skip pixels, LSB first, swap bytes.
+    fn store_modes(&mut self) -> [[i32; 6]; 2];
 
     fn finish(&mut self);
     fn get_error(&mut self) -> u32;

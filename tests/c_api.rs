@@ -1,7 +1,8 @@
 //! The C ABI from C: `tests/c/api_check.c` is compiled once, linked against
 //! gerel (`libgerel.so`) and against Mesa's `libOSMesa.so.8`, and both programs
 //! must print the same thing: the same GL errors for the same misuse, the same
-//! queried state, the same pixel checksums.
+//! queried state, the same pixel checksums; and `tests/c/glu_scale_check.c`,
+//! gerel's GLU against the system's libGLU.
 
 mod common;
 
@@ -23,9 +24,10 @@ fn compile(source: &Path, object: &Path) {
         .arg(object));
 }
 
-/// Compile `tests/c/<name>.c` once, link it against gerel and against Mesa,
-/// run both and compare what they print, line by line.
-fn same_output_as_mesa(name: &str) {
+/// Compile `tests/c/<name>.c` once, link it against gerel and against Mesa
+/// (with `mesa_first`, libraries linked before `libOSMesa.so.8`, such as
+/// the system's libGLU), run both and compare what they print, line by line.
+fn same_output_as_mesa(name: &str, mesa_first: &[&str]) {
     let lib_dir = cargo_build(&["--lib"]);
     let out = root().join("target").join("c_api");
     std::fs::create_dir_all(&out).unwrap();
@@ -40,7 +42,7 @@ fn same_output_as_mesa(name: &str) {
         .arg(format!("-L{}", lib_dir.display()))
         .arg("-lgerel")
         .arg(format!("-Wl,-rpath,{}", lib_dir.display())));
-    run(Command::new("cc").arg(&object).arg("-o").arg(&with_mesa).arg("-l:libOSMesa.so.8"));
+    run(Command::new("cc").arg(&object).arg("-o").arg(&with_mesa).args(mesa_first).arg("-l:libOSMesa.so.8"));
     let ours = stdout_of(&mut Command::new(&with_gerel));
     let theirs = stdout_of(&mut Command::new(&with_mesa));
     std::fs::write(out.join(format!("{name}.gerel.txt")), &ours).unwrap();
@@ -59,11 +61,19 @@ fn same_output_as_mesa(name: &str) {
 /// GL errors for misuse, queried state, pixel checksums.
 #[test]
 fn c_program_sees_the_same_gl_as_mesa() {
-    same_output_as_mesa("api_check");
+    same_output_as_mesa("api_check", &[]);
 }
 
 /// The OSMesa calls: return values, outputs, buffers in every format.
 #[test]
 fn c_program_sees_the_same_osmesa_as_mesa() {
-    same_output_as_mesa("osmesa_check");
+    same_output_as_mesa("osmesa_check", &[]);
+}
+
+/// `gluScaleImage` against the system's libGLU (over OSMesa, whose
+/// `glGetIntegerv` it reads the pixel-store modes with): every format and
+/// type, the store modes, the errors — the same bytes.
+#[test]
+fn glu_scale_image_is_libglus() {
+    same_output_as_mesa("glu_scale_check", &["-l:libGLU.so.1"]);
 }

@@ -327,6 +327,16 @@ GLint gluBuild2DMipmaps(GLenum target,
                         GLenum ty,
                         const void *data);
 
+GLint gluScaleImage(GLenum format,
+                    GLint widthin,
+                    GLint heightin,
+                    GLenum typein,
+                    const void *datain,
+                    GLint widthout,
+                    GLint heightout,
+                    GLenum typeout,
+                    void *dataout);
+
 void gluPerspective(GLdouble fovy, GLdouble aspect, GLdouble n, GLdouble f);
 
 void gluLookAt(GLdouble ex,

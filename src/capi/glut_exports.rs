@@ -737,6 +737,51 @@ pub unsafe extern "C" fn gluBuild2DMipmaps(
     })
 }
 
+/// `gluScaleImage`: every format and type libGLU takes, read and written
+/// under the pixel-store modes (`glu::scale`).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluScaleImage(
+    format: GLenum,
+    widthin: GLint,
+    heightin: GLint,
+    typein: GLenum,
+    datain: *const c_void,
+    widthout: GLint,
+    heightout: GLint,
+    typeout: GLenum,
+    dataout: *mut c_void,
+) -> GLint {
+    use super::lib::glu::scale;
+    guard("gluScaleImage", || {
+        let sizes = [widthin, heightin, widthout, heightout];
+        match scale::check(format, sizes, typein, typeout) {
+            Ok(true) => {}
+            Ok(false) => return 0,
+            Err(e) => return e,
+        }
+        if datain.is_null() || dataout.is_null() {
+            // libGLU would dereference them; a host program keeps running here.
+            return super::lib::glu::consts::GLU_INVALID_VALUE as GLint;
+        }
+        let mut modes = [[0; 6]; 2];
+        gl_do(&mut |gl| modes = gl.store_modes());
+        let [unpack, pack] = modes.map(scale::StoreModes::from_gl);
+        let (wi, hi, wo, ho) = (widthin as usize, heightin as usize, widthout as usize, heightout as usize);
+        let in_len = scale::client_bytes(&unpack, wi, hi, format, typein);
+        let out_len = scale::client_bytes(&pack, wo, ho, format, typeout);
+        // SAFETY: GLU requires the images the store modes describe at `datain`
+        // and `dataout`, which are these many bytes from each pointer.
+        let (input, output) = unsafe {
+            (
+                std::slice::from_raw_parts(datain.cast::<u8>(), in_len),
+                std::slice::from_raw_parts_mut(dataout.cast::<u8>(), out_len),
+            )
+        };
+        scale::scale_image((&unpack, &pack), format, (wi, hi), typein, input, (wo, ho), typeout, output);
+        0
+    })
+}
+
 #[unsafe(no_mangle)]
 pub extern "C" fn gluPerspective(fovy: GLdouble, aspect: GLdouble, n: GLdouble, f: GLdouble) {
     guard("gluPerspective", || {

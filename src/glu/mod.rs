@@ -6,6 +6,7 @@
 pub mod consts;
 pub mod mipmap;
 pub mod quadric;
+pub mod scale;
 
 use crate::gl::Gl;
 

@@ -1,7 +1,8 @@
-//! Non-sprite points as llvmpipe draws them (`lp_setup_point.c`, "legacy
-//! points"): the size is rounded to whole pixels (halves down), a square of
+//! Points as llvmpipe draws them (`lp_setup_point.c`). Non-sprite ("legacy")
+//! points: the size is rounded to whole pixels (halves down), a square of
 //! that many pixels is placed around the pixel holding the vertex (odd sizes)
 //! or the nearest pixel corner (even sizes), and every pixel of it is covered.
+//! Sprites (`GL_POINT_SPRITE`): see [`Sprite`].
 
 use super::fragment::FragmentOps;
 #[cfg(target_arch = "x86_64")]
@@ -9,9 +10,7 @@ use super::fragment::pipeline::{Interpolants, row_kernel};
 use super::framebuffer::Target;
 #[cfg(target_arch = "x86_64")]
 use super::runs::{Run, Runs};
-#[cfg(target_arch = "x86_64")]
-use super::setup::{ColorPlanes, Plane};
-use super::setup::{FIXED_ORDER, ScreenVertex, Varyings};
+use super::setup::{ColorPlanes, FIXED_ORDER, Plane, ScreenVertex, Varyings};
 use super::shading::{FragmentPlanes, Shading};
 use super::triangle::DrawRegion;
 
@@ -79,21 +78,9 @@ pub fn draw_point(
     if w >= WIDE_POINT && ops.takes_lanes() {
         // Every value is the vertex's: constant planes (flat colours, no
         // division, as `shade_colors` takes them).
-        let z = Plane::constant(v.z);
         let colors = ColorPlanes::constant(color, secondary);
-        let it = Interpolants { z: &z, z_offset: 0.0, colors: &colors, shading: texcoords.as_ref(), pixels: None };
-        let kernel = row_kernel(ops, &it);
-        let (mut next, mut batch) = (y_start as i64, Runs::new());
-        while next <= y_end as i64 {
-            let runs = batch.fill(&mut next, y_end as i64, |py| {
-                Some(Run { row: fb.index(0, py as usize), py, xl: x_start as i64, xr: x_end as i64 })
-            });
-            // SAFETY: `takes_lanes` checked the host's AVX2, FMA and SSE4.1,
-            // `row_kernel` chose the kernel for `it`, and the rows are
-            // clipped to the region, inside the target.
-            unsafe { kernel(fb, ops, None, &it, runs) };
-        }
-        return;
+        let square = [x_start, x_end, y_start, y_end].map(i64::from);
+        return shade_square(fb, ops, v.z, &colors, texcoords.as_ref(), square);
     }
     for py in y_start..=y_end {
         for px in x_start..=x_end {
@@ -161,19 +148,7 @@ fn draw_sprite(
         // Constant depth and colours (as a point's), varying coordinates:
         // the kernels, whatever the size, so the planes are evaluated with
         // fused multiply-adds as llvmpipe's are on this host.
-        let z = Plane::constant(v.z);
-        let it = Interpolants { z: &z, z_offset: 0.0, colors: &colors, shading: planes.as_ref(), pixels: None };
-        let kernel = row_kernel(ops, &it);
-        let (mut next, mut batch) = (y_start, Runs::new());
-        while next <= y_end {
-            let runs = batch
-                .fill(&mut next, y_end, |py| Some(Run { row: fb.index(0, py as usize), py, xl: x_start, xr: x_end }));
-            // SAFETY: `takes_lanes` checked the host's AVX2, FMA and SSE4.1,
-            // `row_kernel` chose the kernel for `it`, and the rows are
-            // clipped to the region, inside the target.
-            unsafe { kernel(fb, ops, None, &it, runs) };
-        }
-        return;
+        return shade_square(fb, ops, v.z, &colors, planes.as_ref(), [x_start, x_end, y_start, y_end]);
     }
     let fused = crate::simd::mathfn::host_has_fma();
     for py in y_start..=y_end {
@@ -187,5 +162,30 @@ fn draw_sprite(
                 None => ops.shade(fb, i, v.z, || colors.at::<false>(fx, fy)),
             }
         }
+    }
+}
+
+/// The pixels `x0..=x1` × `y0..=y1` (`square`, clipped to the target) at
+/// depth `z` through the fragment pipeline's kernels, eight at a time.
+/// Only on a host where `ops.takes_lanes()`.
+#[cfg(target_arch = "x86_64")]
+fn shade_square(
+    fb: &mut Target<'_>,
+    ops: &FragmentOps,
+    z: f32,
+    colors: &ColorPlanes,
+    shading: Option<&FragmentPlanes<'_>>,
+    [x0, x1, y0, y1]: [i64; 4],
+) {
+    let z = Plane::constant(z);
+    let it = Interpolants { z: &z, z_offset: 0.0, colors, shading, pixels: None };
+    let kernel = row_kernel(ops, &it);
+    let (mut next, mut batch) = (y0, Runs::new());
+    while next <= y1 {
+        let runs = batch.fill(&mut next, y1, |py| Some(Run { row: fb.index(0, py as usize), py, xl: x0, xr: x1 }));
+        // SAFETY: the caller checked `takes_lanes` (the host's AVX2, FMA and
+        // SSE4.1), `row_kernel` chose the kernel for `it`, and the rows are
+        // clipped to the region, inside the target.
+        unsafe { kernel(fb, ops, None, &it, runs) };
     }
 }

@@ -603,6 +603,23 @@ impl Gl for MesaGl {
             v
         })
     }
+    fn store_modes(&mut self) -> [[i32; 6]; 2] {
+        let names = [
+            [GL_UNPACK_ALIGNMENT, GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_ROWS, GL_UNPACK_SKIP_PIXELS],
+            [GL_PACK_ALIGNMENT, GL_PACK_ROW_LENGTH, GL_PACK_SKIP_ROWS, GL_PACK_SKIP_PIXELS],
+        ];
+        let flags = [[GL_UNPACK_LSB_FIRST, GL_UNPACK_SWAP_BYTES], [GL_PACK_LSB_FIRST, GL_PACK_SWAP_BYTES]];
+        let mut get = |n| {
+            let mut v = 0;
+            unsafe { (self.gl.glGetIntegerv)(n, &mut v) };
+            v
+        };
+        [0, 1].map(|d| {
+            let [a, b, c, e] = names[d].map(&mut get);
+            let [f, g] = flags[d].map(&mut get);
+            [a, b, c, e, f, g]
+        })
+    }
     fn multi_tex_coord(&mut self, unit: u32, t: [f32; 4]) {
         unsafe { (self.gl.glMultiTexCoord4f)(unit, t[0], t[1], t[2], t[3]) }
     }

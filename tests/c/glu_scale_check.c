@@ -1,0 +1,121 @@
+/*
+ * glu_scale_check.c: gluScaleImage for every format and type libGLU takes,
+ * enlarging, shrinking, halving exactly and both at once, under the default
+ * pixel-store modes and under unusual ones (alignment, row length, skips,
+ * swapped bytes, LSB-first bitmaps), into and out of other types. Prints the
+ * return code and a hash of the whole output buffer (filled with 0xAB
+ * first, so the bytes it must not touch count too) for each case: the
+ * output must be libGLU's byte for byte.
+ */
+#include <GL/gl.h>
+#include <GL/glu.h>
+#include <GL/osmesa.h>
+#include <stdio.h>
+#include <string.h>
+
+#define IN_BYTES 8192
+#define OUT_BYTES 16384
+
+static unsigned char input[IN_BYTES];
+static unsigned char output[OUT_BYTES];
+
+static unsigned long hash(const unsigned char *p, size_t n)
+{
+   unsigned long h = 1469598103934665603UL;
+   for (size_t i = 0; i < n; i++) {
+      h ^= p[i];
+      h *= 1099511628211UL;
+   }
+   return h;
+}
+
+/* Bytes, or floats in [0, 1] (and up to 255 for colour indices): libGLU
+ * converts out-of-range floats with C's undefined conversion. */
+static void fill_input(GLenum type, GLenum format)
+{
+   unsigned int seed = 12345u;
+   for (int i = 0; i < IN_BYTES; i++) {
+      seed = seed * 1103515245u + 12345u;
+      input[i] = (unsigned char)(seed >> 16);
+   }
+   if (type == GL_FLOAT) {
+      float *f = (float *)input;
+      for (int i = 0; i < IN_BYTES / 4; i++)
+         f[i] = format == GL_COLOR_INDEX ? (float)(input[i] % 200) : (float)input[i] / 255.0f;
+   }
+}
+
+static void modes(int unusual)
+{
+   glPixelStorei(GL_UNPACK_ALIGNMENT, unusual ? 8 : 4);
+   glPixelStorei(GL_UNPACK_ROW_LENGTH, unusual ? 11 : 0);
+   glPixelStorei(GL_UNPACK_SKIP_ROWS, unusual ? 2 : 0);
+   glPixelStorei(GL_UNPACK_SKIP_PIXELS, unusual ? 3 : 0);
+   glPixelStorei(GL_UNPACK_SWAP_BYTES, unusual);
+   glPixelStorei(GL_UNPACK_LSB_FIRST, unusual);
+   glPixelStorei(GL_PACK_ALIGNMENT, unusual ? 2 : 4);
+   glPixelStorei(GL_PACK_ROW_LENGTH, unusual ? 9 : 0);
+   glPixelStorei(GL_PACK_SKIP_ROWS, unusual ? 1 : 0);
+   glPixelStorei(GL_PACK_SKIP_PIXELS, unusual ? 2 : 0);
+   glPixelStorei(GL_PACK_SWAP_BYTES, unusual);
+   glPixelStorei(GL_PACK_LSB_FIRST, unusual);
+}
+
+static void scale(const char *what, GLenum format, GLenum typein, GLenum typeout, int wi, int hi, int wo, int ho)
+{
+   memset(output, 0xAB, sizeof output);
+   GLint rc = gluScaleImage(format, wi, hi, typein, input, wo, ho, typeout, output);
+   printf("%s fmt %#x in %#x %dx%d out %#x %dx%d: rc %d hash %016lx\n", what, format, typein, wi, hi, typeout, wo,
+          ho, rc, hash(output, sizeof output));
+}
+
+int main(void)
+{
+   static const GLenum formats[] = { GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_RGB, GL_RGBA, GL_BGRA, GL_ALPHA, GL_COLOR_INDEX };
+   static const GLenum types[] = {
+      GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT, GL_UNSIGNED_INT, GL_INT, GL_FLOAT, GL_BITMAP,
+      GL_UNSIGNED_BYTE_3_3_2, GL_UNSIGNED_BYTE_2_3_3_REV, GL_UNSIGNED_SHORT_5_6_5, GL_UNSIGNED_SHORT_5_6_5_REV,
+      GL_UNSIGNED_SHORT_4_4_4_4, GL_UNSIGNED_SHORT_4_4_4_4_REV, GL_UNSIGNED_SHORT_5_5_5_1,
+      GL_UNSIGNED_SHORT_1_5_5_5_REV, GL_UNSIGNED_INT_8_8_8_8, GL_UNSIGNED_INT_8_8_8_8_REV,
+      GL_UNSIGNED_INT_10_10_10_2, GL_UNSIGNED_INT_2_10_10_10_REV,
+   };
+   static const int sizes[][4] = { { 5, 3, 8, 8 }, { 8, 6, 4, 3 }, { 7, 5, 3, 2 }, { 3, 3, 7, 2 }, { 1, 1, 3, 3 } };
+   static GLubyte pixel[4 * 4 * 4];
+   OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, NULL);
+   if (!ctx || !OSMesaMakeCurrent(ctx, pixel, GL_UNSIGNED_BYTE, 4, 4)) {
+      printf("no context\n");
+      return 1;
+   }
+   for (int unusual = 0; unusual < 2; unusual++) {
+      modes(unusual);
+      for (unsigned f = 0; f < sizeof formats / sizeof formats[0]; f++) {
+         for (unsigned t = 0; t < sizeof types / sizeof types[0]; t++) {
+            fill_input(types[t], formats[f]);
+            for (unsigned s = 0; s < sizeof sizes / sizeof sizes[0]; s++) {
+               scale(unusual ? "unusual" : "default", formats[f], types[t], types[t], sizes[s][0], sizes[s][1],
+                     sizes[s][2], sizes[s][3]);
+            }
+         }
+      }
+   }
+   /* Across types: bytes to floats and back, shorts to bytes, packed to plain. */
+   modes(0);
+   fill_input(GL_UNSIGNED_BYTE, GL_RGB);
+   scale("cross", GL_RGB, GL_UNSIGNED_BYTE, GL_FLOAT, 6, 4, 9, 5);
+   scale("cross", GL_RGBA, GL_SHORT, GL_UNSIGNED_BYTE, 6, 4, 4, 7);
+   scale("cross", GL_RGB, GL_UNSIGNED_SHORT_5_6_5, GL_UNSIGNED_BYTE, 6, 4, 3, 2);
+   scale("cross", GL_RGBA, GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT_4_4_4_4_REV, 6, 4, 5, 5);
+   scale("cross", GL_LUMINANCE, GL_INT, GL_BITMAP, 16, 4, 13, 3);
+   fill_input(GL_FLOAT, GL_RGBA);
+   scale("cross", GL_RGBA, GL_FLOAT, GL_UNSIGNED_INT_10_10_10_2, 6, 4, 3, 8);
+   /* What is refused, and the zero and negative sizes. */
+   scale("error", GL_RGBA, GL_UNSIGNED_SHORT_5_6_5, GL_UNSIGNED_BYTE, 4, 4, 2, 2);
+   scale("error", GL_RGB, GL_UNSIGNED_BYTE, GL_UNSIGNED_INT_8_8_8_8, 4, 4, 2, 2);
+   scale("error", GL_RGB, GL_DOUBLE, GL_UNSIGNED_BYTE, 4, 4, 2, 2);
+   scale("error", GL_INTENSITY, GL_UNSIGNED_BYTE, GL_UNSIGNED_BYTE, 4, 4, 2, 2);
+   scale("error", GL_RGB, GL_UNSIGNED_BYTE, GL_UNSIGNED_BYTE, -1, 4, 2, 2);
+   scale("error", GL_RGB, GL_UNSIGNED_BYTE, GL_UNSIGNED_BYTE, 0, 4, 2, 2);
+   scale("error", GL_RGB, GL_DOUBLE, GL_UNSIGNED_BYTE, 4, 4, 0, 2);
+   OSMesaDestroyContext(ctx);
+   return 0;
+}
