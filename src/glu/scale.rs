@@ -454,11 +454,13 @@ mod tests {
     }
 
     #[test]
-    fn enlarging_a_ramp_keeps_its_ends() {
+    fn enlarging_wraps_around_the_edges_as_libglu_indexes() {
+        // Output 0's box is x in [-0.25, 0.75]: a quarter of it wraps to the
+        // last input pixel (65535), so (0.25·65535 + 0.5) / 1 = 16384, >> 8.
         let out = scale(GL_LUMINANCE, 2, 1, GL_UNSIGNED_BYTE, &[0, 255], 4, 1);
         assert_eq!(out.len(), 4);
-        assert_eq!(out[0], 0);
-        assert_eq!(out[3], 255);
+        assert_eq!(out[0], 64);
+        assert_eq!(out[3], 191);
     }
 
     #[test]
