@@ -2126,8 +2126,9 @@ impl Gl for Context {
             format,
             ty,
         };
-        // Tightly packed rows, as the trait promises.
-        let ps = crate::state::PixelStore { unpack_alignment: 1, ..self.state.pixel_store };
+        // Tightly packed rows, as the trait promises (whatever the caller's
+        // row length and skips: gluBuild2DMipmaps had read its image twice so).
+        let ps = self.tight_unpack();
         self.with_unpack(ps, |c| c.tex_image(a, Some(data)));
     }
 
@@ -2137,7 +2138,7 @@ impl Gl for Context {
 
     fn draw_pixels(&mut self, width: i32, height: i32, format: u32, ty: u32, data: &[u8]) {
         // Tightly packed rows, as the trait promises.
-        let ps = crate::state::PixelStore { unpack_alignment: 1, ..self.state.pixel_store };
+        let ps = self.tight_unpack();
         self.with_unpack(ps, |c| Context::draw_pixels(c, width, height, format, ty, data));
     }
 
@@ -2165,7 +2166,7 @@ impl Gl for Context {
             format,
             ty,
         };
-        let ps = crate::state::PixelStore { unpack_alignment: 1, ..self.state.pixel_store };
+        let ps = self.tight_unpack();
         self.with_unpack(ps, |c| c.tex_image(a, Some(data)));
     }
 

@@ -131,7 +131,7 @@ fn the_gl1x_subset_gives_what_docs_piglit_md_records() {
     let line_of =
         |name: &str| fresh_report.lines().find(|l| l.contains(&format!("`{name}`"))).unwrap_or("").to_string();
     let recorded = gerel_column(&std::fs::read_to_string(root().join("docs/piglit.md")).expect("docs/piglit.md"));
-    assert_eq!(now.len(), 445, "the subset is piglit's 445 GL 1.x tests");
+    assert_eq!(now.len(), 448, "the subset is piglit's 448 GL 1.x and point-sprite tests");
     let changed: Vec<String> = now
         .iter()
         .filter(|(name, r)| recorded.get(*name) != Some(r))

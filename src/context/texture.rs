@@ -627,6 +627,17 @@ impl Context {
 
     /// Run `f` with `ps` as the pixel-store state (a list replays with the
     /// unpack state it was compiled under).
+    /// The pixel-store state with its unpack side tight (alignment 1, no row
+    /// length, skips or byte swapping), for the `Gl` trait's packed images:
+    /// GLU hands them over so, as libGLU resets those modes around its uploads.
+    pub(crate) fn tight_unpack(&self) -> crate::state::PixelStore {
+        let mut ps = self.state.pixel_store;
+        (ps.unpack_alignment, ps.unpack_row_length, ps.unpack_skip_rows, ps.unpack_skip_pixels) = (1, 0, 0, 0);
+        ps.other_flags[2] = false; // GL_UNPACK_SWAP_BYTES
+        (ps.images[2], ps.images[3]) = (0, 0); // GL_UNPACK_IMAGE_HEIGHT, _SKIP_IMAGES
+        ps
+    }
+
     pub(crate) fn with_unpack(&mut self, ps: crate::state::PixelStore, f: impl FnOnce(&mut Self)) {
         let saved = std::mem::replace(&mut self.state.pixel_store, ps);
         f(self);

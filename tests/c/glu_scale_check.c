@@ -116,6 +116,29 @@ int main(void)
    scale("error", GL_RGB, GL_UNSIGNED_BYTE, GL_UNSIGNED_BYTE, -1, 4, 2, 2);
    scale("error", GL_RGB, GL_UNSIGNED_BYTE, GL_UNSIGNED_BYTE, 0, 4, 2, 2);
    scale("error", GL_RGB, GL_DOUBLE, GL_UNSIGNED_BYTE, 4, 4, 0, 2);
+   /* gluBuild2DMipmaps of an image under unusual unpack modes: each level
+    * read back, and the modes left as they were. */
+   modes(0);
+   glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
+   glPixelStorei(GL_UNPACK_ROW_LENGTH, 9);
+   glPixelStorei(GL_UNPACK_SKIP_ROWS, 1);
+   glPixelStorei(GL_UNPACK_SKIP_PIXELS, 2);
+   fill_input(GL_UNSIGNED_BYTE, GL_RGB);
+   GLuint tex;
+   glGenTextures(1, &tex);
+   glBindTexture(GL_TEXTURE_2D, tex);
+   GLint rc = gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGB, 6, 5, GL_RGB, GL_UNSIGNED_BYTE, input);
+   GLint row_length = -1;
+   glGetIntegerv(GL_UNPACK_ROW_LENGTH, &row_length);
+   printf("build2d rc %d, unpack row length after %d\n", rc, row_length);
+   for (int level = 0; level < 5; level++) {
+      GLint w = 0, h = 0;
+      glGetTexLevelParameteriv(GL_TEXTURE_2D, level, GL_TEXTURE_WIDTH, &w);
+      glGetTexLevelParameteriv(GL_TEXTURE_2D, level, GL_TEXTURE_HEIGHT, &h);
+      memset(output, 0xAB, sizeof output);
+      glGetTexImage(GL_TEXTURE_2D, level, GL_RGB, GL_UNSIGNED_BYTE, output);
+      printf("build2d level %d: %dx%d hash %016lx\n", level, w, h, hash(output, sizeof output));
+   }
    OSMesaDestroyContext(ctx);
    return 0;
 }
