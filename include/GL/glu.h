@@ -337,6 +337,23 @@ GLint gluScaleImage(GLenum format,
                     GLenum typeout,
                     void *dataout);
 
+GLint gluBuild1DMipmaps(GLenum target,
+                        GLint internal_format,
+                        GLint width,
+                        GLenum format,
+                        GLenum ty,
+                        const void *data);
+
+GLint gluBuild1DMipmapLevels(GLenum target,
+                             GLint internal_format,
+                             GLint width,
+                             GLenum format,
+                             GLenum ty,
+                             GLint user_level,
+                             GLint base_level,
+                             GLint max_level,
+                             const void *data);
+
 void gluPerspective(GLdouble fovy, GLdouble aspect, GLdouble n, GLdouble f);
 
 void gluLookAt(GLdouble ex,

@@ -782,6 +782,94 @@ pub unsafe extern "C" fn gluScaleImage(
     })
 }
 
+/// The client row a 1D mipmap builder reads, under the unpack modes, with
+/// libGLU's argument checks first (`Err`: the GLU error to return).
+unsafe fn mipmap_row<'a>(
+    width: GLint,
+    format: GLenum,
+    ty: GLenum,
+    data: *const c_void,
+    unpack: &super::lib::glu::scale::StoreModes,
+) -> Result<&'a [u8], GLint> {
+    use super::lib::glu::scale;
+    scale::check_mipmap_args(format, ty)?;
+    if width < 1 || data.is_null() {
+        // A null image would crash libGLU; here it is refused.
+        return Err(GLU_INVALID_VALUE as GLint);
+    }
+    let len = scale::client_bytes(unpack, width as usize, 1, format, ty);
+    // SAFETY: GLU requires the row the unpack modes describe at `data`.
+    Ok(unsafe { std::slice::from_raw_parts(data.cast::<u8>(), len) })
+}
+
+/// `gluBuild1DMipmaps`: libGLU's 16-bit path for every format and type.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluBuild1DMipmaps(
+    target: GLenum,
+    internal_format: GLint,
+    width: GLint,
+    format: GLenum,
+    ty: GLenum,
+    data: *const c_void,
+) -> GLint {
+    use super::lib::glu::scale;
+    guard("gluBuild1DMipmaps", || {
+        let mut rc = 0;
+        gl_do(&mut |gl| {
+            let [unpack, _] = gl.store_modes().map(scale::StoreModes::from_gl);
+            // SAFETY: the caller's row, as GLU requires it.
+            match unsafe { mipmap_row(width, format, ty, data, &unpack) } {
+                Ok(row) => {
+                    scale::build_1d_mipmaps(gl, target, internal_format, width as usize, (format, ty), &unpack, row)
+                }
+                Err(e) => rc = e,
+            }
+        });
+        rc
+    })
+}
+
+/// `gluBuild1DMipmapLevels`: levels `baseLevel..=maxLevel` of the chain
+/// whose level `userLevel` is the row as given (its width a power of two).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluBuild1DMipmapLevels(
+    target: GLenum,
+    internal_format: GLint,
+    width: GLint,
+    format: GLenum,
+    ty: GLenum,
+    user_level: GLint,
+    base_level: GLint,
+    max_level: GLint,
+    data: *const c_void,
+) -> GLint {
+    use super::lib::glu::scale;
+    guard("gluBuild1DMipmapLevels", || {
+        let mut rc = 0;
+        gl_do(&mut |gl| {
+            let [unpack, _] = gl.store_modes().map(scale::StoreModes::from_gl);
+            // SAFETY: the caller's row, as GLU requires it.
+            let built = unsafe { mipmap_row(width, format, ty, data, &unpack) }.and_then(|row| {
+                let levels = (user_level, base_level, max_level);
+                scale::build_1d_mipmap_levels(
+                    gl,
+                    target,
+                    internal_format,
+                    width as usize,
+                    (format, ty),
+                    levels,
+                    &unpack,
+                    row,
+                )
+            });
+            if let Err(e) = built {
+                rc = e;
+            }
+        });
+        rc
+    })
+}
+
 #[unsafe(no_mangle)]
 pub extern "C" fn gluPerspective(fovy: GLdouble, aspect: GLdouble, n: GLdouble, f: GLdouble) {
     guard("gluPerspective", || {

@@ -25,6 +25,20 @@ fn nearest_power(value: u32) -> u32 {
     }
 }
 
+/// libGLU's `closestFit`: the sizes' nearest powers of two, halved together
+/// until level 1 fits (the proxy texture libGLU asks, answered by the largest
+/// size gerel takes).
+pub(super) fn closest_fit(width: usize, height: usize) -> (usize, usize) {
+    let (mut pw, mut ph) = (nearest_power(width as u32) as usize, nearest_power(height as u32) as usize);
+    while (pw > 1 || ph > 1)
+        && ((pw / 2).max(1) > MAX_TEXTURE_SIZE as usize || (ph / 2).max(1) > MAX_TEXTURE_SIZE as usize)
+    {
+        pw = (pw / 2).max(1);
+        ph = (ph / 2).max(1);
+    }
+    (pw, ph)
+}
+
 /// Components per group of a client format.
 fn components(format: u32) -> Option<usize> {
     Some(match format {
@@ -208,14 +222,7 @@ pub fn build_2d_mipmaps(
     if data.len() < w * h * c {
         return GLU_INVALID_VALUE as i32;
     }
-    // closestFit: powers of two, halved together until level 1 fits.
-    let (mut pw, mut ph) = (nearest_power(width as u32) as usize, nearest_power(height as u32) as usize);
-    while (pw > 1 || ph > 1)
-        && ((pw / 2).max(1) > MAX_TEXTURE_SIZE as usize || (ph / 2).max(1) > MAX_TEXTURE_SIZE as usize)
-    {
-        pw = (pw / 2).max(1);
-        ph = (ph / 2).max(1);
-    }
+    let (pw, ph) = closest_fit(w, h);
     let image = Image { w, h, c, px: data[..w * h * c].to_vec() };
     let mut level_image = if (w, h) == (pw, ph) { image } else { scale(&image, pw, ph) };
     let mut level = 0;

@@ -8,6 +8,7 @@
 
 use super::consts::{GLU_INVALID_ENUM, GLU_INVALID_OPERATION, GLU_INVALID_VALUE};
 use crate::consts::*;
+use crate::gl::Gl;
 
 /// One direction's pixel-store modes, in `retrieveStoreModes`' terms.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -180,6 +181,18 @@ fn read_u32(b: &[u8], swap: bool) -> u32 {
     if swap { u32::from_be_bytes(a) } else { u32::from_le_bytes(a) }
 }
 
+/// An element of `b.len()` bytes (1, 2 or 4) holding the low bits of `v`,
+/// in the host's (little-endian) order or, with `swap`, reversed.
+fn write_element(b: &mut [u8], v: u32, swap: bool) {
+    match b.len() {
+        1 => b[0] = v as u8,
+        2 if swap => b.copy_from_slice(&(v as u16).to_be_bytes()),
+        2 => b.copy_from_slice(&(v as u16).to_le_bytes()),
+        _ if swap => b.copy_from_slice(&v.to_be_bytes()),
+        _ => b.copy_from_slice(&v.to_le_bytes()),
+    }
+}
+
 /// `fill_image`: the client image into 16-bit components.
 fn fill_image(modes: &StoreModes, width: usize, height: usize, format: u32, ty: u32, data: &[u8]) -> Vec<u16> {
     let index = matches!(format, GL_COLOR_INDEX | GL_STENCIL_INDEX);
@@ -276,14 +289,7 @@ fn empty_image(modes: &StoreModes, width: usize, height: usize, format: u32, ty:
                     };
                     v |= (field << shift) & mask;
                 }
-                let b = &mut line[g * p.bytes..(g + 1) * p.bytes];
-                match p.bytes {
-                    1 => b[0] = v as u8,
-                    2 if swap => b.copy_from_slice(&(v as u16).to_be_bytes()),
-                    2 => b.copy_from_slice(&(v as u16).to_le_bytes()),
-                    _ if swap => b.copy_from_slice(&v.to_be_bytes()),
-                    _ => b.copy_from_slice(&v.to_le_bytes()),
-                }
+                write_element(&mut line[g * p.bytes..(g + 1) * p.bytes], v, swap);
             }
         } else {
             let size = plain_size(ty).unwrap_or(1);
@@ -307,13 +313,7 @@ fn empty_image(modes: &StoreModes, width: usize, height: usize, format: u32, ty:
                     // GL_FLOAT
                     _ => (v as f32 / 65535.0).to_bits(),
                 };
-                match size {
-                    1 => b[0] = bits as u8,
-                    2 if swap => b.copy_from_slice(&(bits as u16).to_be_bytes()),
-                    2 => b.copy_from_slice(&(bits as u16).to_le_bytes()),
-                    _ if swap => b.copy_from_slice(&bits.to_be_bytes()),
-                    _ => b.copy_from_slice(&bits.to_le_bytes()),
-                }
+                write_element(b, bits, swap);
             }
         }
     }
@@ -431,6 +431,98 @@ pub fn scale_image(
     let c = format_components(format).unwrap_or(1);
     let after = scale_internal(c, (wi, hi), &before, (wo, ho));
     empty_image(pack, wo, ho, format, typeout, &after, output);
+}
+
+/// `checkMipmapArgs`: libGLU's checks of a mipmap builder's format and type.
+pub fn check_mipmap_args(format: u32, ty: u32) -> Result<(), i32> {
+    let legal_type = ty == GL_BITMAP || plain_size(ty).is_some() || packed(ty).is_some();
+    if format_components(format).is_none() || !legal_type || format == GL_STENCIL_INDEX {
+        return Err(GLU_INVALID_ENUM as i32);
+    }
+    if !packed_fits(format, ty) {
+        return Err(GLU_INVALID_OPERATION as i32);
+    }
+    Ok(())
+}
+
+/// `gluBuild1DMipmaps` on checked arguments: the row's nearest power of two
+/// that fits (`closestFit`), then every level down to 1.
+pub fn build_1d_mipmaps(
+    gl: &mut dyn Gl,
+    target: u32,
+    internal: i32,
+    width: usize,
+    (format, ty): (u32, u32),
+    unpack: &StoreModes,
+    data: &[u8],
+) {
+    let (pow2, _) = super::mipmap::closest_fit(width, 1);
+    let levels = compute_log(pow2);
+    build_1d_levels_core(gl, target, internal, (width, pow2), (format, ty), (0, 0, levels), unpack, data);
+}
+
+/// `computeLog`: log₂ of a power of two, else -1.
+fn compute_log(value: usize) -> i32 {
+    if value.is_power_of_two() { value.trailing_zeros() as i32 } else { -1 }
+}
+
+/// `gluBuild1DMipmapLevels`' level check (`isLegalLevels`), then the build:
+/// `Err` with a GLU error, or the levels uploaded.
+#[allow(clippy::too_many_arguments)]
+pub fn build_1d_mipmap_levels(
+    gl: &mut dyn Gl,
+    target: u32,
+    internal: i32,
+    width: usize,
+    (format, ty): (u32, u32),
+    (user, base, max): (i32, i32, i32),
+    unpack: &StoreModes,
+    data: &[u8],
+) -> Result<(), i32> {
+    let total = compute_log(width) + user;
+    if base < 0 || base < user || max < base || total < max {
+        return Err(GLU_INVALID_VALUE as i32);
+    }
+    build_1d_levels_core(gl, target, internal, (width, width), (format, ty), (user, base, max), unpack, data);
+    Ok(())
+}
+
+/// `gluBuild1DMipmapLevelsCore`: the row read into 16-bit components, each
+/// level scaled from the last by the box filter (a 1-row image never takes
+/// the exact-halving path) and uploaded as `GL_UNSIGNED_SHORT` data.
+#[allow(clippy::too_many_arguments)]
+pub fn build_1d_levels_core(
+    gl: &mut dyn Gl,
+    target: u32,
+    internal: i32,
+    (width, width_pow2): (usize, usize),
+    (format, ty): (u32, u32),
+    (user, base, max): (i32, i32, i32),
+    unpack: &StoreModes,
+    data: &[u8],
+) {
+    let group = format_components(format).unwrap_or(1);
+    // `elements_per_group(format, type)`: 1 for a packed type, whose groups
+    // libGLU then scales as if they had one component (the rest of each
+    // scaled level is memory it never wrote; zeros here).
+    let scaled_components = if packed(ty).is_some() { 1 } else { group };
+    let mut image = fill_image(unpack, width, 1, format, ty, data);
+    let (mut image_width, mut new_width) = (width, width_pow2);
+    let levels = compute_log(width_pow2) + user;
+    for level in user..=levels {
+        if image_width != new_width {
+            image = scale_internal(scaled_components, (image_width, 1), &image, (new_width, 1));
+            image.resize(new_width * group, 0);
+            image_width = new_width;
+        }
+        if (base..=max).contains(&level) {
+            let bytes: Vec<u8> = image.iter().flat_map(|v| v.to_le_bytes()).collect();
+            gl.tex_image_2d(target, level, internal, image_width as i32, 1, format, GL_UNSIGNED_SHORT, &bytes);
+        }
+        if new_width > 1 {
+            new_width /= 2;
+        }
+    }
 }
 
 #[cfg(test)]

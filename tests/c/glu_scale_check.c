@@ -139,6 +139,52 @@ int main(void)
       glGetTexImage(GL_TEXTURE_2D, level, GL_RGB, GL_UNSIGNED_BYTE, output);
       printf("build2d level %d: %dx%d hash %016lx\n", level, w, h, hash(output, sizeof output));
    }
+   /* gluBuild1DMipmaps and gluBuild1DMipmapLevels: every level read back. */
+   static const struct { GLenum format, type; int width, unusual; } rows[] = {
+      { GL_RGB, GL_UNSIGNED_BYTE, 6, 0 },   { GL_LUMINANCE, GL_SHORT, 13, 0 },
+      { GL_RGBA, GL_FLOAT, 5, 0 },          { GL_LUMINANCE_ALPHA, GL_UNSIGNED_INT, 16, 0 },
+      { GL_RGBA, GL_UNSIGNED_BYTE, 9, 1 },  { GL_ALPHA, GL_UNSIGNED_SHORT, 3, 1 },
+   };
+   glBindTexture(GL_TEXTURE_2D, 0);
+   for (unsigned r = 0; r < sizeof rows / sizeof rows[0]; r++) {
+      modes(rows[r].unusual);
+      glPixelStorei(GL_PACK_SWAP_BYTES, 0);
+      fill_input(rows[r].type, rows[r].format);
+      GLuint t1;
+      glGenTextures(1, &t1);
+      glBindTexture(GL_TEXTURE_1D, t1);
+      rc = gluBuild1DMipmaps(GL_TEXTURE_1D, GL_RGBA, rows[r].width, rows[r].format, rows[r].type, input);
+      printf("build1d %u rc %d\n", r, rc);
+      for (int level = 0; level < 6; level++) {
+         GLint w = 0;
+         glGetTexLevelParameteriv(GL_TEXTURE_1D, level, GL_TEXTURE_WIDTH, &w);
+         memset(output, 0xAB, sizeof output);
+         glGetTexImage(GL_TEXTURE_1D, level, GL_RGBA, GL_UNSIGNED_BYTE, output);
+         printf("build1d %u level %d: %d hash %016lx\n", r, level, w, hash(output, sizeof output));
+      }
+      glDeleteTextures(1, &t1);
+   }
+   modes(0);
+   fill_input(GL_UNSIGNED_BYTE, GL_RGB);
+   GLuint t2;
+   glGenTextures(1, &t2);
+   glBindTexture(GL_TEXTURE_1D, t2);
+   printf("levels rc %d\n", gluBuild1DMipmapLevels(GL_TEXTURE_1D, GL_RGB, 8, GL_RGB, GL_UNSIGNED_BYTE, 1, 2, 3, input));
+   for (int level = 0; level < 5; level++) {
+      GLint w = 0;
+      glGetTexLevelParameteriv(GL_TEXTURE_1D, level, GL_TEXTURE_WIDTH, &w);
+      memset(output, 0xAB, sizeof output);
+      glGetTexImage(GL_TEXTURE_1D, level, GL_RGB, GL_UNSIGNED_BYTE, output);
+      printf("levels level %d: %d hash %016lx\n", level, w, hash(output, sizeof output));
+   }
+   printf("levels not a power of two rc %d\n",
+          gluBuild1DMipmapLevels(GL_TEXTURE_1D, GL_RGB, 6, GL_RGB, GL_UNSIGNED_BYTE, 0, 0, 2, input));
+   printf("levels base below user rc %d\n",
+          gluBuild1DMipmapLevels(GL_TEXTURE_1D, GL_RGB, 8, GL_RGB, GL_UNSIGNED_BYTE, 1, 0, 2, input));
+   printf("build1d stencil rc %d\n", gluBuild1DMipmaps(GL_TEXTURE_1D, 1, 4, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, input));
+   printf("build1d width 0 rc %d\n", gluBuild1DMipmaps(GL_TEXTURE_1D, GL_RGB, 0, GL_RGB, GL_UNSIGNED_BYTE, input));
+   printf("build1d 565 rgba rc %d\n",
+          gluBuild1DMipmaps(GL_TEXTURE_1D, GL_RGB, 4, GL_RGBA, GL_UNSIGNED_SHORT_5_6_5, input));
    OSMesaDestroyContext(ctx);
    return 0;
 }
