@@ -327,6 +327,17 @@ GLint gluBuild2DMipmaps(GLenum target,
                         GLenum ty,
                         const void *data);
 
+GLint gluBuild2DMipmapLevels(GLenum target,
+                             GLint internal_format,
+                             GLint width,
+                             GLint height,
+                             GLenum format,
+                             GLenum ty,
+                             GLint user_level,
+                             GLint base_level,
+                             GLint max_level,
+                             const void *data);
+
 GLint gluScaleImage(GLenum format,
                     GLint widthin,
                     GLint heightin,

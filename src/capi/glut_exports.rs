@@ -681,6 +681,41 @@ pub extern "C" fn gluOrtho2D(l: GLdouble, r: GLdouble, b: GLdouble, t: GLdouble)
     })
 }
 
+/// An 8-bit client image read under the unpack state into tight rows
+/// (empty when there is nothing to read: the builders' checks, in libGLU's
+/// order, then answer — a null image as a short one).
+unsafe fn client_rows_u8(
+    gl: &mut dyn Gl,
+    data: *const c_void,
+    width: GLint,
+    height: GLint,
+    format: GLenum,
+    ty: GLenum,
+) -> Vec<u8> {
+    if data.is_null() || width < 1 || height < 1 || ty != super::lib::consts::GL_UNSIGNED_BYTE {
+        return Vec::new();
+    }
+    let comps = match format {
+        super::lib::consts::GL_RGBA | super::lib::consts::GL_BGRA => 4,
+        super::lib::consts::GL_RGB | super::lib::consts::GL_BGR => 3,
+        super::lib::consts::GL_LUMINANCE_ALPHA => 2,
+        _ => 1,
+    };
+    let [align, row_length, skip_rows, skip_pixels] = gl.unpack_state();
+    let (w, h) = (width as usize, height as usize);
+    let row_groups = if row_length > 0 { row_length as usize } else { w };
+    let align = align.max(1) as usize;
+    let stride = (row_groups * comps).div_ceil(align) * align;
+    let start = skip_rows.max(0) as usize * stride + skip_pixels.max(0) as usize * comps;
+    let mut packed = Vec::with_capacity(w * h * comps);
+    for row in 0..h {
+        // SAFETY: GL requires the image the unpack state describes at `data`.
+        let src = unsafe { std::slice::from_raw_parts(data.cast::<u8>().add(start + row * stride), w * comps) };
+        packed.extend_from_slice(src);
+    }
+    packed
+}
+
 /// `gluBuild2DMipmaps` (8-bit data): the client image read under the unpack
 /// state, then libGLU's scaling and halving (`glu::mipmap`).
 #[unsafe(no_mangle)]
@@ -693,44 +728,48 @@ pub unsafe extern "C" fn gluBuild2DMipmaps(
     ty: GLenum,
     data: *const c_void,
 ) -> GLint {
+    use super::lib::glu::mipmap;
     guard("gluBuild2DMipmaps", || {
-        let mut rc = super::lib::glu::consts::GLU_INVALID_VALUE as GLint;
+        let mut rc = 0;
         gl_do(&mut |gl| {
-            let comps = match format {
-                super::lib::consts::GL_RGBA | super::lib::consts::GL_BGRA => 4,
-                super::lib::consts::GL_RGB | super::lib::consts::GL_BGR => 3,
-                super::lib::consts::GL_LUMINANCE_ALPHA => 2,
-                _ => 1,
-            };
-            if ty != super::lib::consts::GL_UNSIGNED_BYTE {
-                // Only 8-bit data is built so far.
-                rc = super::lib::glu::consts::GLU_INVALID_ENUM as GLint;
-                return;
-            }
-            if data.is_null() || width < 1 || height < 1 {
-                return;
-            }
-            let [align, row_length, skip_rows, skip_pixels] = gl.unpack_state();
-            let (w, h) = (width as usize, height as usize);
-            let row_groups = if row_length > 0 { row_length as usize } else { w };
-            let align = align.max(1) as usize;
-            let stride = (row_groups * comps).div_ceil(align) * align;
-            let start = skip_rows.max(0) as usize * stride + skip_pixels.max(0) as usize * comps;
-            let mut packed = Vec::with_capacity(w * h * comps);
-            for row in 0..h {
-                // SAFETY: GL requires the image the unpack state describes at `data`.
-                let src = unsafe { std::slice::from_raw_parts(data.cast::<u8>().add(start + row * stride), w * comps) };
-                packed.extend_from_slice(src);
-            }
-            rc = super::lib::glu::mipmap::build_2d_mipmaps(
+            // SAFETY: the caller's image, as GLU requires it.
+            let rows = unsafe { client_rows_u8(gl, data, width, height, format, ty) };
+            rc = mipmap::build_2d_mipmaps(gl, target, internal_format, width, height, format, ty, &rows);
+        });
+        rc
+    })
+}
+
+/// `gluBuild2DMipmapLevels` (8-bit data): levels `baseLevel..=maxLevel` of
+/// the chain whose level `userLevel` is the image as given.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluBuild2DMipmapLevels(
+    target: GLenum,
+    internal_format: GLint,
+    width: GLint,
+    height: GLint,
+    format: GLenum,
+    ty: GLenum,
+    user_level: GLint,
+    base_level: GLint,
+    max_level: GLint,
+    data: *const c_void,
+) -> GLint {
+    use super::lib::glu::mipmap;
+    guard("gluBuild2DMipmapLevels", || {
+        let mut rc = 0;
+        gl_do(&mut |gl| {
+            // SAFETY: the caller's image, as GLU requires it.
+            let rows = unsafe { client_rows_u8(gl, data, width, height, format, ty) };
+            let levels = (user_level, base_level, max_level);
+            rc = mipmap::build_2d_mipmap_levels(
                 gl,
                 target,
                 internal_format,
-                width,
-                height,
-                format,
-                ty,
-                &packed,
+                (width, height),
+                (format, ty),
+                levels,
+                &rows,
             );
         });
         rc

@@ -39,17 +39,6 @@ pub(super) fn closest_fit(width: usize, height: usize) -> (usize, usize) {
     (pw, ph)
 }
 
-/// Components per group of a client format.
-fn components(format: u32) -> Option<usize> {
-    Some(match format {
-        GL_RGBA | GL_BGRA => 4,
-        GL_RGB | GL_BGR => 3,
-        GL_LUMINANCE_ALPHA => 2,
-        GL_RED | GL_GREEN | GL_BLUE | GL_ALPHA | GL_LUMINANCE | GL_INTENSITY => 1,
-        _ => return None,
-    })
-}
-
 /// An image of `c`-component 8-bit groups, tightly packed.
 struct Image {
     w: usize,
@@ -211,37 +200,89 @@ pub fn build_2d_mipmaps(
     ty: u32,
     data: &[u8],
 ) -> i32 {
-    let Some(c) = components(format) else { return GLU_INVALID_ENUM as i32 };
+    let image = match tight_image(width, height, format, ty, data) {
+        Ok(image) => image,
+        Err(e) => return e,
+    };
+    let (pw, ph) = closest_fit(image.w, image.h);
+    let levels = compute_log(pw).max(compute_log(ph));
+    build_2d_levels(gl, target, internal, image, (pw, ph), (format, ty), (0, 0, levels));
+    0
+}
+
+/// `gluBuild2DMipmapLevels` for `GL_UNSIGNED_BYTE` data, given tightly
+/// packed: levels `base..=max` of the chain whose level `user` is the image
+/// as given (no resizing); 0 or a GLU error.
+#[allow(clippy::too_many_arguments)]
+pub fn build_2d_mipmap_levels(
+    gl: &mut dyn Gl,
+    target: u32,
+    internal: i32,
+    (width, height): (i32, i32),
+    (format, ty): (u32, u32),
+    (user, base, max): (i32, i32, i32),
+    data: &[u8],
+) -> i32 {
+    let image = match tight_image(width, height, format, ty, data) {
+        Ok(image) => image,
+        Err(e) => return e,
+    };
+    // isLegalLevels, over libGLU's count (-1 for a side that is no power of two).
+    let levels = compute_log(image.w).max(compute_log(image.h)) + user;
+    if base < 0 || base < user || max < base || levels < max {
+        return GLU_INVALID_VALUE as i32;
+    }
+    let size = (image.w, image.h);
+    build_2d_levels(gl, target, internal, image, size, (format, ty), (user, base, max));
+    0
+}
+
+/// The checks the 2D builders share, in libGLU's order (8-bit data only so
+/// far: other types are refused), and the image.
+fn tight_image(width: i32, height: i32, format: u32, ty: u32, data: &[u8]) -> Result<Image, i32> {
+    super::scale::check_mipmap_args(format, ty)?;
+    let Some(c) = super::scale::format_components(format) else { return Err(GLU_INVALID_ENUM as i32) };
     if ty != GL_UNSIGNED_BYTE {
-        return GLU_INVALID_ENUM as i32;
+        return Err(GLU_INVALID_ENUM as i32);
     }
     if width < 1 || height < 1 {
-        return GLU_INVALID_VALUE as i32;
+        return Err(GLU_INVALID_VALUE as i32);
     }
     let (w, h) = (width as usize, height as usize);
     if data.len() < w * h * c {
-        return GLU_INVALID_VALUE as i32;
+        return Err(GLU_INVALID_VALUE as i32);
     }
-    let (pw, ph) = closest_fit(w, h);
-    let image = Image { w, h, c, px: data[..w * h * c].to_vec() };
-    let mut level_image = if (w, h) == (pw, ph) { image } else { scale(&image, pw, ph) };
-    let mut level = 0;
-    loop {
-        gl.tex_image_2d(
-            target,
-            level,
-            internal,
-            level_image.w as i32,
-            level_image.h as i32,
-            format,
-            ty,
-            &level_image.px,
-        );
-        if level_image.w == 1 && level_image.h == 1 {
-            return 0;
+    Ok(Image { w, h, c, px: data[..w * h * c].to_vec() })
+}
+
+/// `computeLog`: log₂ of a power of two, else -1.
+fn compute_log(value: usize) -> i32 {
+    if value.is_power_of_two() { value.trailing_zeros() as i32 } else { -1 }
+}
+
+/// `gluBuild2DMipmapLevelsCore` for 8-bit data: `image` scaled to `size`
+/// (when it is not that size), then halved level after level from level
+/// `user` to libGLU's last (`user` plus the larger side's log₂), the levels
+/// `base..=max` uploaded.
+fn build_2d_levels(
+    gl: &mut dyn Gl,
+    target: u32,
+    internal: i32,
+    image: Image,
+    (pw, ph): (usize, usize),
+    (format, ty): (u32, u32),
+    (user, base, max): (i32, i32, i32),
+) {
+    let last = compute_log(pw).max(compute_log(ph)) + user;
+    let mut level_image = if (image.w, image.h) == (pw, ph) { image } else { scale(&image, pw, ph) };
+    for level in user..=last {
+        if level > user {
+            level_image = halve(&level_image);
         }
-        level_image = halve(&level_image);
-        level += 1;
+        if (base..=max).contains(&level) {
+            let (w, h) = (level_image.w as i32, level_image.h as i32);
+            gl.tex_image_2d(target, level, internal, w, h, format, ty, &level_image.px);
+        }
     }
 }
 

@@ -117,8 +117,8 @@ fn plain_size(ty: u32) -> Option<usize> {
     })
 }
 
-/// `elements_per_group(format, 0)`, for a legal format.
-fn format_components(format: u32) -> Option<usize> {
+/// `elements_per_group(format, 0)`, for a legal format (`legalFormat`).
+pub(super) fn format_components(format: u32) -> Option<usize> {
     Some(match format {
         GL_RGB | GL_BGR => 3,
         GL_LUMINANCE_ALPHA => 2,

@@ -185,6 +185,32 @@ int main(void)
    printf("build1d width 0 rc %d\n", gluBuild1DMipmaps(GL_TEXTURE_1D, GL_RGB, 0, GL_RGB, GL_UNSIGNED_BYTE, input));
    printf("build1d 565 rgba rc %d\n",
           gluBuild1DMipmaps(GL_TEXTURE_1D, GL_RGB, 4, GL_RGBA, GL_UNSIGNED_SHORT_5_6_5, input));
+   /* gluBuild2DMipmapLevels: a chain from level 1, levels 2..3 uploaded; a
+    * side that is no power of two; the level checks. */
+   modes(0);
+   fill_input(GL_UNSIGNED_BYTE, GL_RGBA);
+   static const int shapes[][5] = { { 8, 4, 1, 2, 3 }, { 12, 4, 0, 0, 2 }, { 4, 16, 2, 2, 6 } };
+   for (unsigned k = 0; k < sizeof shapes / sizeof shapes[0]; k++) {
+      GLuint t3;
+      glGenTextures(1, &t3);
+      glBindTexture(GL_TEXTURE_2D, t3);
+      rc = gluBuild2DMipmapLevels(GL_TEXTURE_2D, GL_RGBA, shapes[k][0], shapes[k][1], GL_RGBA, GL_UNSIGNED_BYTE,
+                                  shapes[k][2], shapes[k][3], shapes[k][4], input);
+      printf("levels2d %u rc %d\n", k, rc);
+      for (int level = 0; level < 7; level++) {
+         GLint w = 0, h = 0;
+         glGetTexLevelParameteriv(GL_TEXTURE_2D, level, GL_TEXTURE_WIDTH, &w);
+         glGetTexLevelParameteriv(GL_TEXTURE_2D, level, GL_TEXTURE_HEIGHT, &h);
+         memset(output, 0xAB, sizeof output);
+         glGetTexImage(GL_TEXTURE_2D, level, GL_RGBA, GL_UNSIGNED_BYTE, output);
+         printf("levels2d %u level %d: %dx%d hash %016lx\n", k, level, w, h, hash(output, sizeof output));
+      }
+      glDeleteTextures(1, &t3);
+   }
+   printf("levels2d max past the chain rc %d\n",
+          gluBuild2DMipmapLevels(GL_TEXTURE_2D, GL_RGBA, 8, 4, GL_RGBA, GL_UNSIGNED_BYTE, 0, 0, 4, input));
+   printf("levels2d bad format rc %d\n",
+          gluBuild2DMipmapLevels(GL_TEXTURE_2D, GL_RGBA, 0, 4, GL_INTENSITY, GL_UNSIGNED_BYTE, 0, 0, 1, input));
    OSMesaDestroyContext(ctx);
    return 0;
 }
