@@ -2210,11 +2210,6 @@ impl Gl for Context {
         Context::fog(self, pname, values)
     }
 
-    fn unpack_state(&mut self) -> [i32; 4] {
-        let ps = &self.state.pixel_store;
-        [ps.unpack_alignment, ps.unpack_row_length, ps.unpack_skip_rows, ps.unpack_skip_pixels]
-    }
-
     fn store_modes(&mut self) -> [[i32; 6]; 2] {
         let ps = &self.state.pixel_store;
         let [pack_lsb, pack_swap, unpack_swap] = ps.other_flags.map(i32::from);

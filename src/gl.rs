@@ -177,8 +177,6 @@ pub trait Gl {
     fn fog(&mut self, pname: u32, values: &[f32]);
     /// `glMultiTexCoord4f`.
     fn multi_tex_coord(&mut self, unit: u32, t: [f32; 4]);
-    /// The unpack state: `GL_UNPACK_ALIGNMENT`, `_ROW_LENGTH`, `_SKIP_ROWS`, `_SKIP_PIXELS`.
-    fn unpack_state(&mut self) -> [i32; 4];
     /// The pixel-store modes GLU reads (`retrieveStoreModes`), unpack then
     /// pack: alignment, row length, skip rows, skip pixels, LSB first, swap bytes.
     fn store_modes(&mut self) -> [[i32; 6]; 2];

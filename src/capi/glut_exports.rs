@@ -681,7 +681,7 @@ pub extern "C" fn gluOrtho2D(l: GLdouble, r: GLdouble, b: GLdouble, t: GLdouble)
     })
 }
 
-/// An 8-bit client image read under the unpack state into tight rows
+/// An 8-bit client image read under the unpack modes into tight rows
 /// (empty when there is nothing to read: the builders' checks, in libGLU's
 /// order, then answer — a null image as a short one).
 unsafe fn client_rows_u8(
@@ -692,28 +692,18 @@ unsafe fn client_rows_u8(
     format: GLenum,
     ty: GLenum,
 ) -> Vec<u8> {
-    if data.is_null() || width < 1 || height < 1 || ty != super::lib::consts::GL_UNSIGNED_BYTE {
+    use super::lib::glu::scale;
+    let legal = scale::check_mipmap_args(format, ty).is_ok();
+    if data.is_null() || width < 1 || height < 1 || ty != super::lib::consts::GL_UNSIGNED_BYTE || !legal {
         return Vec::new();
     }
-    let comps = match format {
-        super::lib::consts::GL_RGBA | super::lib::consts::GL_BGRA => 4,
-        super::lib::consts::GL_RGB | super::lib::consts::GL_BGR => 3,
-        super::lib::consts::GL_LUMINANCE_ALPHA => 2,
-        _ => 1,
-    };
-    let [align, row_length, skip_rows, skip_pixels] = gl.unpack_state();
+    let [unpack, _] = gl.store_modes().map(scale::StoreModes::from_gl);
     let (w, h) = (width as usize, height as usize);
-    let row_groups = if row_length > 0 { row_length as usize } else { w };
-    let align = align.max(1) as usize;
-    let stride = (row_groups * comps).div_ceil(align) * align;
-    let start = skip_rows.max(0) as usize * stride + skip_pixels.max(0) as usize * comps;
-    let mut packed = Vec::with_capacity(w * h * comps);
-    for row in 0..h {
-        // SAFETY: GL requires the image the unpack state describes at `data`.
-        let src = unsafe { std::slice::from_raw_parts(data.cast::<u8>().add(start + row * stride), w * comps) };
-        packed.extend_from_slice(src);
-    }
-    packed
+    let len = scale::client_bytes(&unpack, w, h, format, ty);
+    // SAFETY: GL requires the image the unpack modes describe at `data`:
+    // these many bytes from it.
+    let client = unsafe { std::slice::from_raw_parts(data.cast::<u8>(), len) };
+    scale::tight_rows(&unpack, w, h, format, ty, client)
 }
 
 /// `gluBuild2DMipmaps` (8-bit data): the client image read under the unpack

@@ -5,6 +5,7 @@
 //! truncated mean of pairs once one side is 1 (`(a + b) / 2`).
 
 use super::consts::{GLU_INVALID_ENUM, GLU_INVALID_VALUE};
+use super::scale::compute_log;
 use crate::consts::*;
 use crate::gl::Gl;
 use crate::texture::MAX_TEXTURE_SIZE;
@@ -253,11 +254,6 @@ fn tight_image(width: i32, height: i32, format: u32, ty: u32, data: &[u8]) -> Re
         return Err(GLU_INVALID_VALUE as i32);
     }
     Ok(Image { w, h, c, px: data[..w * h * c].to_vec() })
-}
-
-/// `computeLog`: log₂ of a power of two, else -1.
-fn compute_log(value: usize) -> i32 {
-    if value.is_power_of_two() { value.trailing_zeros() as i32 } else { -1 }
 }
 
 /// `gluBuild2DMipmapLevelsCore` for 8-bit data: `image` scaled to `size`

@@ -166,6 +166,14 @@ pub fn client_bytes(modes: &StoreModes, width: usize, height: usize, format: u32
     start + (height - 1) * rowsize + row_bytes
 }
 
+/// The rows of a (non-bitmap) image under `modes`, each as many bytes as it
+/// reads, one after another: the image tightly packed, unconverted. `data`
+/// holds its [`client_bytes`].
+pub fn tight_rows(modes: &StoreModes, width: usize, height: usize, format: u32, ty: u32, data: &[u8]) -> Vec<u8> {
+    let (start, rowsize, row_bytes, _) = layout(modes, width, format, ty);
+    (0..height).flat_map(|row| &data[start + row * rowsize..][..row_bytes]).copied().collect()
+}
+
 /// C's float-to-integer conversion as x86-64 does it (`cvttss2si`): out of
 /// range or NaN gives `i32::MIN`, where Rust's `as` would saturate.
 fn x86_f32_to_i32(f: f32) -> i32 {
@@ -462,7 +470,7 @@ pub fn build_1d_mipmaps(
 }
 
 /// `computeLog`: log₂ of a power of two, else -1.
-fn compute_log(value: usize) -> i32 {
+pub(super) fn compute_log(value: usize) -> i32 {
     if value.is_power_of_two() { value.trailing_zeros() as i32 } else { -1 }
 }
 

@@ -145,9 +145,9 @@ fn draw_sprite(
     };
     #[cfg(target_arch = "x86_64")]
     if ops.takes_lanes() {
-        // Constant depth and colours (as a point's), varying coordinates:
-        // the kernels, whatever the size, so the planes are evaluated with
-        // fused multiply-adds as llvmpipe's are on this host.
+        // The kernels, whatever the size: the coordinate planes vary across
+        // the square, and are evaluated with fused multiply-adds as
+        // llvmpipe's are on this host.
         return shade_square(fb, ops, v.z, &colors, planes.as_ref(), [x_start, x_end, y_start, y_end]);
     }
     let fused = crate::simd::mathfn::host_has_fma();

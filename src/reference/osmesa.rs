@@ -595,14 +595,6 @@ impl Gl for MesaGl {
     fn active_texture(&mut self, unit: u32) {
         unsafe { (self.gl.glActiveTexture)(unit) }
     }
-    fn unpack_state(&mut self) -> [i32; 4] {
-        let names = [GL_UNPACK_ALIGNMENT, GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_ROWS, GL_UNPACK_SKIP_PIXELS];
-        names.map(|n| {
-            let mut v = 0;
-            unsafe { (self.gl.glGetIntegerv)(n, &mut v) };
-            v
-        })
-    }
     fn store_modes(&mut self) -> [[i32; 6]; 2] {
         let names = [
             [GL_UNPACK_ALIGNMENT, GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_ROWS, GL_UNPACK_SKIP_PIXELS],
