@@ -1,8 +1,9 @@
 //! The C ABI from C: `tests/c/api_check.c` is compiled once, linked against
 //! gerel (`libgerel.so`) and against Mesa's `libOSMesa.so.8`, and both programs
 //! must print the same thing: the same GL errors for the same misuse, the same
-//! queried state, the same pixel checksums; and `tests/c/glu_scale_check.c`,
-//! gerel's GLU against the system's libGLU.
+//! queried state, the same pixel checksums; `tests/c/imaging_check.c`, the
+//! imaging subset as Mesa has it (every entry point, none implemented); and
+//! `tests/c/glu_scale_check.c`, gerel's GLU against the system's libGLU.
 
 mod common;
 
@@ -68,6 +69,13 @@ fn c_program_sees_the_same_gl_as_mesa() {
 #[test]
 fn c_program_sees_the_same_osmesa_as_mesa() {
     same_output_as_mesa("osmesa_check", &[]);
+}
+
+/// The imaging subset and compressed 3-D images: the same errors, nothing
+/// written back, the same enables and queries refused.
+#[test]
+fn the_imaging_subset_is_mesas() {
+    same_output_as_mesa("imaging_check", &[]);
 }
 
 /// `gluScaleImage` against the system's libGLU (over OSMesa, whose

@@ -85,9 +85,7 @@ fn reason(soname: &str, name: &str, declared_in_gl_h: &std::collections::BTreeSe
         _ if name == "glXUseXFont" => "GLX fonts: reading X server fonts into bitmaps, not yet",
         _ if name.starts_with("glX") => "GLX extensions gerel does not advertise (it offers GLX_ARB_get_proc_address)",
         _ if name.starts_with("OSMesa") => "OSMesa calls not implemented yet",
-        _ if declared_in_gl_h.contains(name) => {
-            "GL 1.0–1.3 (declared in GL/gl.h) not implemented yet: the imaging subset, compressed 3D images"
-        }
+        _ if declared_in_gl_h.contains(name) => "GL 1.0–1.3 (declared in GL/gl.h) not implemented yet",
         _ if name.starts_with("gl") && name[2..].starts_with(char::is_uppercase) && !soname.starts_with("libglut") => {
             "beyond GL 1.5, the version gerel reports (GL 2.0+ and extensions)"
         }

@@ -71,8 +71,9 @@ const KEY_TESTS: &[&str] = &[
     "spec@!opengl 1.0@gl-1.0-drawpixels-depth-test",
     "spec@!opengl 1.0@gl-1.0-scissor-copypixels",
     "spec@!opengl 1.1@draw-pixel-with-texture",
-    "spec@!opengl 1.1@teximage-scale-bias",
     "spec@!opengl 1.1@fog-modes",
+    // a visual without alpha bits
+    "spec@!opengl 1.4@gl-1.4-rgba-mipmap-texture-with-rgb-visual",
     "spec@!opengl 1.1@gl-1.1-drawarrays-vertex-count 100000 vbo gl_quads",
     // blending, stippling, 3D and cube textures, selection and feedback, evaluators
     "spec@!opengl 1.4@blendsquare",

@@ -2029,6 +2029,28 @@ void glCompressedTexSubImage2DARB(GLenum target,
                                   GLsizei image_size,
                                   const void *data);
 
+void glCompressedTexImage3DARB(GLenum target,
+                               GLint level,
+                               GLenum internalformat,
+                               GLsizei width,
+                               GLsizei height,
+                               GLsizei depth,
+                               GLint border,
+                               GLsizei image_size,
+                               const void *data);
+
+void glCompressedTexSubImage3DARB(GLenum target,
+                                  GLint level,
+                                  GLint xoffset,
+                                  GLint yoffset,
+                                  GLint zoffset,
+                                  GLsizei width,
+                                  GLsizei height,
+                                  GLsizei depth,
+                                  GLenum format,
+                                  GLsizei image_size,
+                                  const void *data);
+
 void glCopyTexImage1DEXT(GLenum target,
                          GLint level,
                          GLenum internalformat,
@@ -2936,6 +2958,231 @@ void glEvalMesh1(GLenum mode, GLint i1, GLint i2);
 
 void glEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2);
 
+void glColorTable(GLenum _target,
+                  GLenum _internalformat,
+                  GLsizei _width,
+                  GLenum _format,
+                  GLenum _type_,
+                  const void *_table);
+
+void glColorSubTable(GLenum _target,
+                     GLsizei _start,
+                     GLsizei _count,
+                     GLenum _format,
+                     GLenum _type_,
+                     const void *_data);
+
+void glColorTableParameterfv(GLenum _target, GLenum _pname, const GLfloat *_params);
+
+void glColorTableParameteriv(GLenum _target, GLenum _pname, const GLint *_params);
+
+void glCopyColorTable(GLenum _target, GLenum _internalformat, GLint _x, GLint _y, GLsizei _width);
+
+void glCopyColorSubTable(GLenum _target, GLsizei _start, GLint _x, GLint _y, GLsizei _width);
+
+void glGetColorTable(GLenum _target, GLenum _format, GLenum _type_, void *_table);
+
+void glGetColorTableParameterfv(GLenum _target, GLenum _pname, GLfloat *_params);
+
+void glGetColorTableParameteriv(GLenum _target, GLenum _pname, GLint *_params);
+
+void glConvolutionFilter1D(GLenum _target,
+                           GLenum _internalformat,
+                           GLsizei _width,
+                           GLenum _format,
+                           GLenum _type_,
+                           const void *_image);
+
+void glConvolutionFilter2D(GLenum _target,
+                           GLenum _internalformat,
+                           GLsizei _width,
+                           GLsizei _height,
+                           GLenum _format,
+                           GLenum _type_,
+                           const void *_image);
+
+void glConvolutionParameterf(GLenum _target, GLenum _pname, GLfloat _params);
+
+void glConvolutionParameterfv(GLenum _target, GLenum _pname, const GLfloat *_params);
+
+void glConvolutionParameteri(GLenum _target, GLenum _pname, GLint _params);
+
+void glConvolutionParameteriv(GLenum _target, GLenum _pname, const GLint *_params);
+
+void glCopyConvolutionFilter1D(GLenum _target,
+                               GLenum _internalformat,
+                               GLint _x,
+                               GLint _y,
+                               GLsizei _width);
+
+void glCopyConvolutionFilter2D(GLenum _target,
+                               GLenum _internalformat,
+                               GLint _x,
+                               GLint _y,
+                               GLsizei _width,
+                               GLsizei _height);
+
+void glGetConvolutionFilter(GLenum _target, GLenum _format, GLenum _type_, void *_image);
+
+void glGetConvolutionParameterfv(GLenum _target, GLenum _pname, GLfloat *_params);
+
+void glGetConvolutionParameteriv(GLenum _target, GLenum _pname, GLint *_params);
+
+void glSeparableFilter2D(GLenum _target,
+                         GLenum _internalformat,
+                         GLsizei _width,
+                         GLsizei _height,
+                         GLenum _format,
+                         GLenum _type_,
+                         const void *_row,
+                         const void *_column);
+
+void glGetSeparableFilter(GLenum _target,
+                          GLenum _format,
+                          GLenum _type_,
+                          void *_row,
+                          void *_column,
+                          void *_span);
+
+void glHistogram(GLenum _target, GLsizei _width, GLenum _internalformat, GLboolean _sink);
+
+void glResetHistogram(GLenum _target);
+
+void glGetHistogram(GLenum _target, GLboolean _reset, GLenum _format, GLenum _type_, void *_values);
+
+void glGetHistogramParameterfv(GLenum _target, GLenum _pname, GLfloat *_params);
+
+void glGetHistogramParameteriv(GLenum _target, GLenum _pname, GLint *_params);
+
+void glMinmax(GLenum _target, GLenum _internalformat, GLboolean _sink);
+
+void glResetMinmax(GLenum _target);
+
+void glGetMinmax(GLenum _target, GLboolean _reset, GLenum _format, GLenum _type_, void *_values);
+
+void glGetMinmaxParameterfv(GLenum _target, GLenum _pname, GLfloat *_params);
+
+void glGetMinmaxParameteriv(GLenum _target, GLenum _pname, GLint *_params);
+
+void glColorSubTableEXT(GLenum target,
+                        GLsizei start,
+                        GLsizei count,
+                        GLenum format,
+                        GLenum type_,
+                        const void *data);
+
+void glColorTableEXT(GLenum target,
+                     GLenum internalformat,
+                     GLsizei width,
+                     GLenum format,
+                     GLenum type_,
+                     const void *table);
+
+void glConvolutionFilter1DEXT(GLenum target,
+                              GLenum internalformat,
+                              GLsizei width,
+                              GLenum format,
+                              GLenum type_,
+                              const void *image);
+
+void glConvolutionFilter2DEXT(GLenum target,
+                              GLenum internalformat,
+                              GLsizei width,
+                              GLsizei height,
+                              GLenum format,
+                              GLenum type_,
+                              const void *image);
+
+void glConvolutionParameterfEXT(GLenum target, GLenum pname, GLfloat params);
+
+void glConvolutionParameterfvEXT(GLenum target, GLenum pname, const GLfloat *params);
+
+void glConvolutionParameteriEXT(GLenum target, GLenum pname, GLint params);
+
+void glConvolutionParameterivEXT(GLenum target, GLenum pname, const GLint *params);
+
+void glCopyColorSubTableEXT(GLenum target, GLsizei start, GLint x, GLint y, GLsizei width);
+
+void glCopyConvolutionFilter1DEXT(GLenum target,
+                                  GLenum internalformat,
+                                  GLint x,
+                                  GLint y,
+                                  GLsizei width);
+
+void glCopyConvolutionFilter2DEXT(GLenum target,
+                                  GLenum internalformat,
+                                  GLint x,
+                                  GLint y,
+                                  GLsizei width,
+                                  GLsizei height);
+
+void glGetColorTableEXT(GLenum target, GLenum format, GLenum type_, void *table);
+
+void glGetColorTableParameterfvEXT(GLenum target, GLenum pname, GLfloat *params);
+
+void glGetColorTableParameterivEXT(GLenum target, GLenum pname, GLint *params);
+
+void glGetConvolutionFilterEXT(GLenum target, GLenum format, GLenum type_, void *image);
+
+void glGetConvolutionParameterfvEXT(GLenum target, GLenum pname, GLfloat *params);
+
+void glGetConvolutionParameterivEXT(GLenum target, GLenum pname, GLint *params);
+
+void glGetHistogramEXT(GLenum target, GLboolean reset, GLenum format, GLenum type_, void *values);
+
+void glGetHistogramParameterfvEXT(GLenum target, GLenum pname, GLfloat *params);
+
+void glGetHistogramParameterivEXT(GLenum target, GLenum pname, GLint *params);
+
+void glGetMinmaxEXT(GLenum target, GLboolean reset, GLenum format, GLenum type_, void *values);
+
+void glGetMinmaxParameterfvEXT(GLenum target, GLenum pname, GLfloat *params);
+
+void glGetMinmaxParameterivEXT(GLenum target, GLenum pname, GLint *params);
+
+void glGetSeparableFilterEXT(GLenum target,
+                             GLenum format,
+                             GLenum type_,
+                             void *row,
+                             void *column,
+                             void *span);
+
+void glHistogramEXT(GLenum target, GLsizei width, GLenum internalformat, GLboolean sink);
+
+void glMinmaxEXT(GLenum target, GLenum internalformat, GLboolean sink);
+
+void glResetHistogramEXT(GLenum target);
+
+void glResetMinmaxEXT(GLenum target);
+
+void glSeparableFilter2DEXT(GLenum target,
+                            GLenum internalformat,
+                            GLsizei width,
+                            GLsizei height,
+                            GLenum format,
+                            GLenum type_,
+                            const void *row,
+                            const void *column);
+
+void glColorTableSGI(GLenum target,
+                     GLenum internalformat,
+                     GLsizei width,
+                     GLenum format,
+                     GLenum type_,
+                     const void *table);
+
+void glColorTableParameterfvSGI(GLenum target, GLenum pname, const GLfloat *params);
+
+void glColorTableParameterivSGI(GLenum target, GLenum pname, const GLint *params);
+
+void glCopyColorTableSGI(GLenum target, GLenum internalformat, GLint x, GLint y, GLsizei width);
+
+void glGetColorTableSGI(GLenum target, GLenum format, GLenum type_, void *table);
+
+void glGetColorTableParameterfvSGI(GLenum target, GLenum pname, GLfloat *params);
+
+void glGetColorTableParameterivSGI(GLenum target, GLenum pname, GLint *params);
+
 void glRasterPos2s(GLshort x, GLshort y);
 
 void glRasterPos2sv(const GLshort *v);
@@ -3465,21 +3712,43 @@ void glCompressedTexImage2D(GLenum _target,
                             GLsizei _image_size,
                             const void *_data);
 
-void glCompressedTexSubImage1D(GLenum _target,
+void glCompressedTexSubImage1D(GLenum target,
                                GLint _level,
                                GLint _xoffset,
                                GLsizei _width,
-                               GLenum _format,
+                               GLenum format,
                                GLsizei _image_size,
                                const void *_data);
 
-void glCompressedTexSubImage2D(GLenum _target,
+void glCompressedTexSubImage2D(GLenum target,
                                GLint _level,
                                GLint _xoffset,
                                GLint _yoffset,
                                GLsizei _width,
                                GLsizei _height,
-                               GLenum _format,
+                               GLenum format,
+                               GLsizei _image_size,
+                               const void *_data);
+
+void glCompressedTexImage3D(GLenum _target,
+                            GLint _level,
+                            GLenum _internalformat,
+                            GLsizei _width,
+                            GLsizei _height,
+                            GLsizei _depth,
+                            GLint _border,
+                            GLsizei _image_size,
+                            const void *_data);
+
+void glCompressedTexSubImage3D(GLenum target,
+                               GLint _level,
+                               GLint _xoffset,
+                               GLint _yoffset,
+                               GLint _zoffset,
+                               GLsizei _width,
+                               GLsizei _height,
+                               GLsizei _depth,
+                               GLenum format,
                                GLsizei _image_size,
                                const void *_data);
 

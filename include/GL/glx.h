@@ -149,7 +149,7 @@ GLXFBConfig *glXChooseFBConfig(Display *dpy, int screen, const int *attribs, int
 
 int glXGetFBConfigAttrib(Display *_dpy, GLXFBConfig config, int attribute, int *value);
 
-XVisualInfo *glXGetVisualFromFBConfig(Display *_dpy, GLXFBConfig config);
+XVisualInfo *glXGetVisualFromFBConfig(Display *dpy, GLXFBConfig config);
 
 GLXContext glXCreateContext(Display *dpy, XVisualInfo *vis, GLXContext _share, Bool _direct);
 

@@ -78,6 +78,40 @@ pub extern "C" fn glCompressedTexSubImage2DARB(
 }
 
 #[unsafe(no_mangle)]
+pub extern "C" fn glCompressedTexImage3DARB(
+    target: GLenum,
+    level: GLint,
+    internalformat: GLenum,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    border: GLint,
+    image_size: GLsizei,
+    data: *const c_void,
+) {
+    texture::glCompressedTexImage3D(target, level, internalformat, width, height, depth, border, image_size, data)
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCompressedTexSubImage3DARB(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    zoffset: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    format: GLenum,
+    image_size: GLsizei,
+    data: *const c_void,
+) {
+    texture::glCompressedTexSubImage3D(
+        target, level, xoffset, yoffset, zoffset, width, height, depth, format, image_size, data,
+    )
+}
+
+#[unsafe(no_mangle)]
 pub extern "C" fn glCopyTexImage1DEXT(
     target: GLenum,
     level: GLint,

@@ -134,8 +134,9 @@ pub unsafe extern "C" fn glXChooseVisual(dpy: *mut Display, screen: c_int, attri
         let request = config::visual_request(&config::read_attributes(attribs, true));
         match all.iter().find(|c| config::satisfies(c, &request, false) == Ok(true)) {
             Some(c) => {
-                glx::remember_choice(dpy, c);
-                xlib::malloc_visual_info(&c.visual)
+                let info = xlib::malloc_visual_info(&c.visual);
+                glx::remember_choice(dpy, c, info, true);
+                info
             }
             None => std::ptr::null_mut(),
         }
@@ -210,9 +211,11 @@ pub unsafe extern "C" fn glXChooseFBConfig(
                 }
             }
         }
-        // GLX 1.4 §3.3.3 sorts single-buffered before double-buffered,
-        // then fewer samples first.
-        chosen.sort_by_key(|c| (c.double, c.samples, c.accum, c.id));
+        // GLX 1.4 §3.3.3's order as Mesa's `fbconfig_compare` takes it: no
+        // alpha before alpha (colour sizes "larger, or zero" first), then
+        // single-buffered before double-buffered, fewer samples first, no
+        // accumulation buffer before one.
+        chosen.sort_by_key(|c| (c.alpha, c.double, c.samples, c.accum, c.id));
         config_array(&chosen, n)
     })
 }
@@ -237,9 +240,14 @@ pub unsafe extern "C" fn glXGetFBConfigAttrib(
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glXGetVisualFromFBConfig(_dpy: *mut Display, config: GLXFBConfig) -> *mut XVisualInfo {
+pub extern "C" fn glXGetVisualFromFBConfig(dpy: *mut Display, config: GLXFBConfig) -> *mut XVisualInfo {
     guard_or("glXGetVisualFromFBConfig", std::ptr::null_mut(), || match config_from(config) {
-        Some(c) => xlib::malloc_visual_info(&c.visual),
+        Some(c) => {
+            // A context made from this visual is one of this configuration.
+            let info = xlib::malloc_visual_info(&c.visual);
+            glx::remember_choice(dpy, c, info, false);
+            info
+        }
         None => std::ptr::null_mut(),
     })
 }

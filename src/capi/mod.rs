@@ -14,6 +14,7 @@ pub mod glut;
 pub mod glut_devices;
 pub mod glut_exports;
 pub mod glx;
+pub mod imaging;
 pub mod osmesa;
 pub mod pixels;
 pub mod queries;

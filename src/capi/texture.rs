@@ -1255,11 +1255,58 @@ pub unsafe extern "C" fn glMultiTexCoord4dvARB(target: GLenum, v: *const GLdoubl
 
 // ---------------------------------------------------------------- compressed textures, multisample
 
-/// `glCompressedTexImage*` / `glCompressedTexSubImage*`: gerel offers no
-/// compressed format (`GL_NUM_COMPRESSED_TEXTURE_FORMATS` is 0, as GL 1.3
-/// allows), so every format named is `GL_INVALID_ENUM`.
+/// `glCompressedTexImage*`: gerel offers no compressed format
+/// (`GL_NUM_COMPRESSED_TEXTURE_FORMATS` is 0, as GL 1.3 allows), so every
+/// format named is `GL_INVALID_ENUM`.
 fn no_compressed_format() {
     with_current((), |c| c.command_error(GlError::InvalidEnum));
+}
+
+/// `glCompressedTexSubImage{dims}D`'s error, in Mesa's order
+/// (`compressed_subtexture_target_check`, then
+/// `compressed_subtexture_error_check`): a target the dimensions do not
+/// take is `GL_INVALID_ENUM` (every 1-D one: no 1-D format is compressed),
+/// a 3-D texture only takes BPTC formats (else `GL_INVALID_OPERATION`); then
+/// a generic compressed token is `GL_INVALID_ENUM`, and any other format
+/// `GL_INVALID_OPERATION` — an uncompressed one, or a compressed one that no
+/// level of gerel's can hold, where Mesa finds the level's format differs.
+fn compressed_sub_image_error(dims: u8, target: GLenum, format: GLenum) -> GlError {
+    // The sRGB generic tokens (GL 2.1) and the BPTC formats (GL 4.2), which
+    // gerel's GL/gl.h does not name.
+    const SRGB_GENERIC: [GLenum; 4] = [0x8C48, 0x8C49, 0x8C4A, 0x8C4B];
+    const BPTC: std::ops::RangeInclusive<GLenum> = 0x8E8C..=0x8E8F;
+    let target_ok = match dims {
+        2 => {
+            target == GL_TEXTURE_2D
+                || (GL_TEXTURE_CUBE_MAP_POSITIVE_X..=GL_TEXTURE_CUBE_MAP_NEGATIVE_Z).contains(&target)
+        }
+        3 if target == GL_TEXTURE_3D => {
+            if !BPTC.contains(&format) {
+                return GlError::InvalidOperation;
+            }
+            true
+        }
+        _ => false,
+    };
+    let generic = matches!(
+        format,
+        GL_COMPRESSED_RED
+            | GL_COMPRESSED_RG
+            | GL_COMPRESSED_RGB
+            | GL_COMPRESSED_RGBA
+            | GL_COMPRESSED_ALPHA
+            | GL_COMPRESSED_LUMINANCE
+            | GL_COMPRESSED_LUMINANCE_ALPHA
+            | GL_COMPRESSED_INTENSITY
+    ) || SRGB_GENERIC.contains(&format);
+    match () {
+        _ if !target_ok || generic => GlError::InvalidEnum,
+        _ => GlError::InvalidOperation,
+    }
+}
+
+fn no_compressed_sub_image(dims: u8, target: GLenum, format: GLenum) {
+    with_current((), |c| c.command_error(compressed_sub_image_error(dims, target, format)));
 }
 
 #[unsafe(no_mangle)]
@@ -1291,11 +1338,41 @@ pub extern "C" fn glCompressedTexImage2D(
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glCompressedTexSubImage1D(
-    _target: GLenum,
+    target: GLenum,
     _level: GLint,
     _xoffset: GLint,
     _width: GLsizei,
-    _format: GLenum,
+    format: GLenum,
+    _image_size: GLsizei,
+    _data: *const c_void,
+) {
+    no_compressed_sub_image(1, target, format);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCompressedTexSubImage2D(
+    target: GLenum,
+    _level: GLint,
+    _xoffset: GLint,
+    _yoffset: GLint,
+    _width: GLsizei,
+    _height: GLsizei,
+    format: GLenum,
+    _image_size: GLsizei,
+    _data: *const c_void,
+) {
+    no_compressed_sub_image(2, target, format);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCompressedTexImage3D(
+    _target: GLenum,
+    _level: GLint,
+    _internalformat: GLenum,
+    _width: GLsizei,
+    _height: GLsizei,
+    _depth: GLsizei,
+    _border: GLint,
     _image_size: GLsizei,
     _data: *const c_void,
 ) {
@@ -1303,18 +1380,20 @@ pub extern "C" fn glCompressedTexSubImage1D(
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glCompressedTexSubImage2D(
-    _target: GLenum,
+pub extern "C" fn glCompressedTexSubImage3D(
+    target: GLenum,
     _level: GLint,
     _xoffset: GLint,
     _yoffset: GLint,
+    _zoffset: GLint,
     _width: GLsizei,
     _height: GLsizei,
-    _format: GLenum,
+    _depth: GLsizei,
+    format: GLenum,
     _image_size: GLsizei,
     _data: *const c_void,
 ) {
-    no_compressed_format();
+    no_compressed_sub_image(3, target, format);
 }
 
 /// `glGetCompressedTexImage`: no texture of gerel's is compressed.

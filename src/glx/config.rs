@@ -2,10 +2,10 @@
 //! screen, and the attribute matching of `glXChooseVisual` / `glXChooseFBConfig`.
 //!
 //! Every TrueColor visual of 15 bits or more can be drawn into (gerel renders
-//! RGBA8 in memory and converts when presenting). Each visual gives eight
-//! configurations, double- and single-buffered, single-sample and 4×
-//! multisample, without and with a 16-bit accumulation buffer, all with 8
-//! alpha, 24 depth and 8 stencil bits.
+//! RGBA8 in memory and converts when presenting). Each visual gives sixteen
+//! configurations: without and with 8 alpha bits, double- and
+//! single-buffered, single-sample and 4× multisample, without and with a
+//! 16-bit accumulation buffer, all with 24 depth and 8 stencil bits.
 
 use super::xlib::XVisualInfo;
 use std::ffi::c_int;
@@ -80,6 +80,11 @@ pub struct Config {
     pub samples: u8,
     /// Has a 16-bit-a-channel accumulation buffer.
     pub accum: bool,
+    /// Has 8 alpha bits; without them alpha reads as 1, as in Mesa's
+    /// configurations without alpha, which its chooser ranks first when a
+    /// request asks for no alpha (GLX 1.4 §3.3.3's "larger, or zero"
+    /// colour sizes): what a `GLX_RGBA` program without `GLX_ALPHA_SIZE` gets.
+    pub alpha: bool,
 }
 
 impl Config {
@@ -87,10 +92,9 @@ impl Config {
         mask.count_ones() as i32
     }
 
-    /// Alpha bits: gerel's colour buffers always hold alpha (in memory; what
-    /// the X visual shows is RGB), as Mesa's configurations on 24-bit visuals do.
+    /// Alpha bits (held in memory; what the X visual shows is RGB).
     fn alpha_bits(&self) -> i32 {
-        8
+        if self.alpha { 8 } else { 0 }
     }
 
     /// The value of attribute `name`, or `None` for an unknown one.
@@ -140,16 +144,18 @@ impl Config {
 const MULTISAMPLE_SAMPLES: u8 = crate::raster::framebuffer::MULTISAMPLE_SAMPLES as u8;
 
 /// The configurations of one screen, from its TrueColor visuals: without
-/// an accumulation buffer and single-sample first (what a request that asks
-/// for neither finds), double-buffered before single-buffered, in the
-/// server's visual order.
+/// alpha, without an accumulation buffer and single-sample first (what a
+/// request that asks for none of them finds, as on Mesa),
+/// double-buffered before single-buffered, in the server's visual order.
 pub fn configs_for(visuals: &[XVisualInfo]) -> Vec<Config> {
-    let mut out = Vec::with_capacity(visuals.len() * 8);
-    for accum in [false, true] {
-        for samples in [0, MULTISAMPLE_SAMPLES] {
-            for double in [true, false] {
-                for v in visuals {
-                    out.push(Config { id: out.len() as i32 + 1, visual: *v, double, samples, accum });
+    let mut out = Vec::with_capacity(visuals.len() * 16);
+    for alpha in [false, true] {
+        for accum in [false, true] {
+            for samples in [0, MULTISAMPLE_SAMPLES] {
+                for double in [true, false] {
+                    for v in visuals {
+                        out.push(Config { id: out.len() as i32 + 1, visual: *v, double, samples, accum, alpha });
+                    }
                 }
             }
         }
@@ -266,18 +272,23 @@ mod tests {
         let request = visual_request(&attrs);
         let configs = configs_for(&[visual(24)]);
         let fits: Vec<bool> = configs.iter().map(|c| satisfies(c, &request, false).unwrap()).collect();
-        assert_eq!(fits, vec![true, false, true, false, true, false, true, false]); // the double-buffered ones
+        assert_eq!(fits, [true, false].repeat(8)); // the double-buffered ones, without and with alpha
+        assert!(!configs[0].alpha && configs[8].alpha); // those without alpha first, as Mesa ranks them
         let multisample = visual_request(&[(GLX_RGBA, 1), (GLX_SAMPLE_BUFFERS, 1), (GLX_SAMPLES, 2)]);
         let fits: Vec<bool> = configs.iter().map(|c| satisfies(c, &multisample, false).unwrap()).collect();
-        assert_eq!(fits, vec![false, false, false, true, false, false, false, true]); // single-buffered, 4 samples
+        assert_eq!(fits, [false, false, false, true].repeat(4)); // single-buffered, 4 samples
         assert_eq!(configs[3].attribute(GLX_SAMPLES), Some(4));
     }
 
     #[test]
     fn unmet_and_unknown_requests() {
         let c = configs_for(&[visual(24)])[0];
-        assert_eq!(satisfies(&c, &[(GLX_ALPHA_SIZE, 8)], true), Ok(true)); // alpha in memory
-        assert_eq!(satisfies(&c, &[(GLX_ALPHA_SIZE, 9)], true), Ok(false));
+        assert_eq!(satisfies(&c, &[(GLX_ALPHA_SIZE, 1)], true), Ok(false)); // the first have none
+        assert_eq!(c.attribute(GLX_BUFFER_SIZE), Some(24));
+        let with_alpha = configs_for(&[visual(24)])[8];
+        assert_eq!(satisfies(&with_alpha, &[(GLX_ALPHA_SIZE, 8)], true), Ok(true)); // alpha in memory
+        assert_eq!(with_alpha.attribute(GLX_BUFFER_SIZE), Some(32));
+        assert_eq!(satisfies(&with_alpha, &[(GLX_ALPHA_SIZE, 9)], true), Ok(false));
         assert_eq!(satisfies(&c, &[(GLX_STEREO, 1)], true), Ok(false));
         assert_eq!(satisfies(&c, &[(GLX_ACCUM_RED_SIZE, 1)], true), Ok(false));
         let with_accum = configs_for(&[visual(24)])[4];

@@ -25,10 +25,30 @@ use xshm::SharedImage;
 /// life of the process so `GLXFBConfig` pointers into them stay valid.
 static SCREENS: Mutex<Vec<(usize, c_int, &'static [Config])>> = Mutex::new(Vec::new());
 
-/// The configuration `glXChooseVisual` chose per (display, visual), for
-/// `glXCreateContext` and `glXGetConfig` on that visual (Mesa's software GLX
-/// keeps the same record). A visual never chosen is double-buffered.
-static CHOSEN: Mutex<Vec<(usize, Config)>> = Mutex::new(Vec::new());
+/// A configuration handed out with an `XVisualInfo` (by `glXChooseVisual`
+/// or `glXGetVisualFromFBConfig`), for `glXCreateContext` and `glXGetConfig`
+/// on it.
+struct Choice {
+    display: usize,
+    config: Config,
+    /// The `XVisualInfo` it was handed out in.
+    info: usize,
+    /// Chosen by `glXChooseVisual`: also what the visual means when it
+    /// arrives in another `XVisualInfo` (Mesa's software GLX keeps the same
+    /// record per visual).
+    for_visual: bool,
+}
+
+/// What was chosen, newest last. On Mesa each X visual belongs to one
+/// configuration; here a visual serves several (with and without alpha,
+/// double- and single-buffered …), so the `XVisualInfo` a choice came in
+/// says which one a program means, and a visual never chosen is
+/// double-buffered with alpha.
+static CHOSEN: Mutex<Vec<Choice>> = Mutex::new(Vec::new());
+
+/// Choices remembered by the `XVisualInfo` they came in, beyond which the
+/// oldest are forgotten (a program freeing and choosing again in a loop).
+const REMEMBERED: usize = 64;
 
 /// The configurations of `screen`, or `None` if the display has no such screen.
 ///
@@ -57,28 +77,43 @@ pub fn is_config(config: *const Config) -> bool {
     screens.iter().any(|(_, _, c)| c.as_ptr_range().contains(&config))
 }
 
-/// Remember the configuration `glXChooseVisual` chose for a visual.
-pub fn remember_choice(dpy: *mut Display, config: &Config) {
-    let visual = config.visual.visualid;
+/// Remember the configuration handed out in `info` (`for_visual`: by
+/// `glXChooseVisual`, so also for its visual).
+pub fn remember_choice(dpy: *mut Display, config: &Config, info: *const xlib::XVisualInfo, for_visual: bool) {
+    let (display, visual, info) = (dpy as usize, config.visual.visualid, info as usize);
     let mut chosen = CHOSEN.lock().unwrap_or_else(|e| e.into_inner());
-    chosen.retain(|(d, c)| (*d, c.visual.visualid) != (dpy as usize, visual));
-    chosen.push((dpy as usize, *config));
+    let same_visual = |c: &Choice| (c.display, c.config.visual.visualid) == (display, visual);
+    chosen.retain(|c| c.info != info);
+    if for_visual {
+        // The newest choice is what the visual means elsewhere; the older
+        // ones still hold for the `XVisualInfo`s they came in.
+        chosen.iter_mut().filter(|c| same_visual(c)).for_each(|c| c.for_visual = false);
+    }
+    if chosen.len() >= REMEMBERED {
+        chosen.remove(0);
+    }
+    chosen.push(Choice { display, config: *config, info, for_visual });
 }
 
-/// The configuration a context made from `visual` uses.
+/// The configuration a context made from `visual` uses: the one handed out
+/// in that very `XVisualInfo`, else the one last chosen for its visual.
 ///
 /// # Safety
 /// `dpy` is a live Xlib display.
 pub unsafe fn config_of_visual(dpy: *mut Display, visual: &xlib::XVisualInfo) -> Option<Config> {
+    let (display, info) = (dpy as usize, visual as *const xlib::XVisualInfo as usize);
     let chosen = CHOSEN.lock().unwrap_or_else(|e| e.into_inner());
-    if let Some((_, c)) = chosen.iter().find(|(d, c)| (*d, c.visual.visualid) == (dpy as usize, visual.visualid)) {
-        return Some(*c);
+    let same_visual = |c: &&Choice| (c.display, c.config.visual.visualid) == (display, visual.visualid);
+    let handed_out = chosen.iter().rev().filter(same_visual).find(|c| c.info == info);
+    if let Some(c) = handed_out.or_else(|| chosen.iter().rev().filter(same_visual).find(|c| c.for_visual)) {
+        return Some(c.config);
     }
-    // Never chosen: its first configuration (double-buffered, single-sample,
-    // no accumulation buffer).
+    // Never chosen: its first configuration with alpha (double-buffered,
+    // single-sample, no accumulation buffer), as Mesa's on Xvfb's default
+    // visual (a program that takes a visual from Xlib gets alpha).
     // SAFETY: forwarded.
     let all = unsafe { configs(dpy, visual.screen) }?;
-    all.iter().find(|c| c.visual.visualid == visual.visualid).copied()
+    all.iter().find(|c| c.visual.visualid == visual.visualid && c.alpha).copied()
 }
 
 /// A GLX context (`GLXContext` points at one).
@@ -112,6 +147,7 @@ impl GlxContext {
         gl.set_double_buffered(config.double);
         gl.set_accum(config.accum);
         gl.set_samples(config.samples as usize);
+        gl.set_alpha(config.alpha);
         Box::new(GlxContext {
             gl,
             config,

@@ -153,6 +153,25 @@ int main(void) {
     }
     printf("\n");
     printf("%-44s %d\n", "glXGetConfig(unknown attribute)", glXGetConfig(dpy, vi, 0x7777, &v));
+    /* Alpha: none unless asked for (Mesa ranks configurations without it
+     * first); a visual taken from Xlib, never chosen, has it. */
+    int alpha = -1, size = -1;
+    glXGetConfig(dpy, vi, GLX_ALPHA_SIZE, &alpha);
+    glXGetConfig(dpy, vi, GLX_BUFFER_SIZE, &size);
+    printf("%-44s %d %d\n", "chosen visual: alpha, buffer size", alpha, size);
+    int alpha_attrs[] = {GLX_RGBA, GLX_ALPHA_SIZE, 1, GLX_DOUBLEBUFFER, None};
+    XVisualInfo *with_alpha = glXChooseVisual(dpy, screen, alpha_attrs);
+    alpha = -1;
+    if (with_alpha) glXGetConfig(dpy, with_alpha, GLX_ALPHA_SIZE, &alpha);
+    printf("%-44s %d\n", "visual asking for alpha: alpha", alpha);
+    XFree(with_alpha);
+    XVisualInfo default_visual = {.visualid = XVisualIDFromVisual(DefaultVisual(dpy, screen))};
+    int count = 0;
+    XVisualInfo *from_xlib = XGetVisualInfo(dpy, VisualIDMask, &default_visual, &count);
+    alpha = -1;
+    if (from_xlib) glXGetConfig(dpy, from_xlib, GLX_ALPHA_SIZE, &alpha);
+    printf("%-44s %d\n", "default visual from Xlib: alpha", alpha);
+    XFree(from_xlib);
 
     int fb_attrs[] = {GLX_DOUBLEBUFFER, True, GLX_DEPTH_SIZE, 24, GLX_RED_SIZE, 8, None};
     int n = 0;
@@ -166,6 +185,9 @@ int main(void) {
         glXGetFBConfigAttrib(dpy, configs[0], GLX_DRAWABLE_TYPE, &draw);
         printf("%-44s %d %d %d %d\n", "first: double, depth>=24, rgba bit, window bit", db, depth >= 24, type & GLX_RGBA_BIT,
                draw & GLX_WINDOW_BIT);
+        int first_alpha = -1;
+        glXGetFBConfigAttrib(dpy, configs[0], GLX_ALPHA_SIZE, &first_alpha);
+        printf("%-44s %d\n", "first: alpha", first_alpha);
         XVisualInfo *fv = glXGetVisualFromFBConfig(dpy, configs[0]);
         printf("%-44s %d\n", "its visual", fv != NULL);
         XFree(fv);
@@ -191,6 +213,13 @@ int main(void) {
            glXGetCurrentDrawable() == win, glXGetCurrentDisplay() == dpy);
     print_ints("GL_VIEWPORT after first glXMakeCurrent", GL_VIEWPORT, 4);
     print_ints("GL_DOUBLEBUFFER", GL_DOUBLEBUFFER, 1);
+    print_ints("GL_ALPHA_BITS", GL_ALPHA_BITS, 1);
+    glClearColor(0, 0, 0, 0.25f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    GLubyte cleared_alpha = 0;
+    glReadPixels(0, 0, 1, 1, GL_ALPHA, GL_UNSIGNED_BYTE, &cleared_alpha);
+    printf("%-44s %d\n", "alpha read back after clearing to 0.25", cleared_alpha);
+    glClearColor(0, 0, 0, 0);
     print_ints("GL_DRAW_BUFFER", GL_DRAW_BUFFER, 1);
     print_ints("GL_READ_BUFFER", GL_READ_BUFFER, 1);
     glDrawBuffer(GL_FRONT_RIGHT);

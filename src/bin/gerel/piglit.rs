@@ -164,9 +164,7 @@ fn subset(dir: &Path) -> Result<Vec<Test>, String> {
 /// The GL feature a missing entry point belongs to.
 fn feature_of(function: &str) -> &'static str {
     let any = |prefixes: &[&str]| prefixes.iter().any(|p| function.starts_with(p));
-    if any(&["glColorTable", "glConvolution", "glHistogram", "glMinmax", "glSeparableFilter", "glGetHistogram"]) {
-        "the imaging subset, not yet"
-    } else if any(&["glGenQueries", "glBeginQuery", "glEndQuery", "glGetQuery", "glIsQuery", "glDeleteQueries"]) {
+    if any(&["glGenQueries", "glBeginQuery", "glEndQuery", "glGetQuery", "glIsQuery", "glDeleteQueries"]) {
         "occlusion queries (GL 1.5), not yet"
     } else {
         "a GL entry point gerel lacks"
@@ -186,13 +184,17 @@ const KNOWN_FAILURES: &[(&str, &str)] = &[
          vector parameter, which gerel raises and Mesa (whose behaviour the test expects) does not",
     ),
     ("@windowoverlap", "the test's binary is not in Debian's piglit package (it cannot start on Mesa either)"),
+    (
+        "@teximage-scale-bias",
+        "it asks for no alpha bits and expects alpha 0.5 back; in a buffer without alpha, alpha reads 1 \
+         (llvmpipe fails it the same way)",
+    ),
 ];
 
 /// Tests gerel skips without saying why, and the reason (from their source).
-const KNOWN_SKIPS: &[(&str, &str)] = &[(
-    "@gl-1.4-rgba-mipmap-texture-with-rgb-visual",
-    "needs a visual without alpha bits (GL_ALPHA_BITS 0): gerel's visuals all have 8",
-)];
+/// None at present: `gl-1.4-rgba-mipmap-texture-with-rgb-visual` skipped
+/// while every GLX configuration of gerel's had alpha bits.
+const KNOWN_SKIPS: &[(&str, &str)] = &[];
 
 /// Why a test did not pass, from what it printed (and whether it asked for a
 /// multisample visual).
