@@ -561,6 +561,8 @@ void glutInit(int *argc, char **argv);
 
 void glutInitDisplayMode(unsigned int mode);
 
+void glutInitDisplayString(const char *text);
+
 void glutInitWindowSize(int w, int h);
 
 void glutInitWindowPosition(int x, int y);

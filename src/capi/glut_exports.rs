@@ -10,7 +10,7 @@ use super::lib::glu::consts::*;
 use super::lib::glu::quadric::{DrawStyle, Normals, Quadric};
 use super::lib::glut::consts::*;
 use super::lib::glut::runtime::{self, GlutHandle};
-use super::lib::glut::{fonts, menu, shapes};
+use super::lib::glut::{display_string, fonts, menu, shapes};
 use super::lib::guard::guard;
 use std::ffi::{CStr, c_char, c_int, c_uchar, c_uint, c_void};
 
@@ -79,6 +79,24 @@ pub unsafe extern "C" fn glutInit(argc: *mut c_int, argv: *mut *mut c_char) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitDisplayMode(mode: c_uint) {
     guard("glutInitDisplayMode", || {
+        H::with(|g| g.display_mode = mode);
+    })
+}
+
+/// `glutInitDisplayString`: freeglut's reading of the string
+/// ([`display_string`]); a null string changes nothing.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glutInitDisplayString(text: *const c_char) {
+    guard("glutInitDisplayString", || {
+        if text.is_null() {
+            return;
+        }
+        // SAFETY: a NUL-terminated string, as GLUT requires.
+        let bytes = unsafe { CStr::from_ptr(text) }.to_bytes();
+        let (mode, unknown) = display_string::parse(bytes);
+        for token in unknown {
+            eprintln!("gerel: glutInitDisplayString: display string token not recognized: {token}");
+        }
         H::with(|g| g.display_mode = mode);
     })
 }

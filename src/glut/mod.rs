@@ -6,6 +6,7 @@
 
 pub mod consts;
 pub mod devices;
+pub mod display_string;
 pub mod fonts;
 pub mod menu;
 pub mod popup;

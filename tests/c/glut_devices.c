@@ -6,6 +6,7 @@
  * line, for tests/glut_devices.rs to compare with freeglut's on Xvfb. The
  * device callbacks must never be called. (The joystick queries come after
  * glutJoystickFunc: freeglut reads through a null pointer before.)
+ * First, the display modes glutInitDisplayString makes of a few strings.
  */
 #include <GL/freeglut.h>
 #include <stdio.h>
@@ -47,6 +48,16 @@ int main(int argc, char **argv)
 {
    int id;
    glutInit(&argc, argv);
+   static const char *strings[] = {
+      "rgb double depth", "rgba\tdouble depth>=16 stencil~4 samples=4", "  single   alpha ", "acc", "acca alpha",
+      "d", "do", ">=16", "s", "index", "luminance stereo", "borderless aux", "double rgbx depthy", "", "num=2 xvisual=0x21",
+      "red>=8 green>=8 blue>=8 conformant slow",
+   };
+   for (unsigned i = 0; i < sizeof strings / sizeof strings[0]; i++) {
+      glutInitDisplayString(strings[i]);
+      printf("glutInitDisplayString(\"%s\") -> mode 0x%x\n", strings[i], glutGet(GLUT_INIT_DISPLAY_MODE));
+   }
+   glutInitDisplayMode(GLUT_RGBA | GLUT_SINGLE | GLUT_DEPTH);
    glutInitWindowSize(64, 64);
    glutCreateWindow("devices");
    glutDisplayFunc(display);
