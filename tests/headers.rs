@@ -40,7 +40,22 @@ const HEADERS: &[Header] = &[
         guard: "GEREL_GL_H",
         includes: &["stddef.h", "stdint.h"],
         owns: is_gl,
-        preamble: "typedef void GLvoid;\n",
+        // The calling-convention macros programs spell their own
+        // declarations with (empty on Unix, as in Mesa's gl.h), and the
+        // version and extension macros of the API the header declares.
+        preamble: "typedef void GLvoid;\n\
+                   #ifndef GLAPI\n#define GLAPI extern\n#endif\n\
+                   #ifndef GLAPIENTRY\n#define GLAPIENTRY\n#endif\n\
+                   #ifndef GLAPIENTRYP\n#define GLAPIENTRYP GLAPIENTRY *\n#endif\n\
+                   #ifndef APIENTRY\n#define APIENTRY GLAPIENTRY\n#endif\n\
+                   #ifndef APIENTRYP\n#define APIENTRYP APIENTRY *\n#endif\n\
+                   #define GL_VERSION_1_1 1\n\
+                   #define GL_VERSION_1_2 1\n\
+                   #define GL_VERSION_1_3 1\n\
+                   #define GL_VERSION_1_4 1\n\
+                   #define GL_VERSION_1_5 1\n\
+                   #define GL_ARB_imaging 1\n\
+                   #define GL_ARB_multitexture 1\n",
     },
     Header {
         file: "glu.h",
@@ -49,7 +64,17 @@ const HEADERS: &[Header] = &[
         owns: |n| {
             (n.starts_with("GLU_") || n.starts_with("glu") || n.starts_with("GLUquadric")) && !n.starts_with("glut")
         },
-        preamble: "",
+        // The tessellator's and NURBS renderer's handle types and GLU 1.1's
+        // names for them, and the callback type of `gluTessCallback` and
+        // `gluNurbsCallback`, as Mesa's glu.h names them (programs declare
+        // them before calling anything).
+        preamble: "#define GLU_TESS_MAX_COORD 1.0e150\n\
+                   typedef struct GLUnurbs GLUnurbs;\n\
+                   typedef struct GLUtesselator GLUtesselator;\n\
+                   typedef GLUnurbs GLUnurbsObj;\n\
+                   typedef GLUtesselator GLUtesselatorObj;\n\
+                   typedef GLUtesselator GLUtriangulatorObj;\n\
+                   typedef void (*_GLUfuncptr)(void);\n",
     },
     Header {
         file: "freeglut_std.h",
@@ -60,7 +85,10 @@ const HEADERS: &[Header] = &[
         // cbindgen cannot write (it would say `(void)`, a different type to C).
         // The font handles are the addresses of the font variables declared
         // below, token for token as freeglut's Unix headers spell them.
-        preamble: "typedef void (*GLUTproc)();\n\
+        preamble: "#define FREEGLUT 1\n\
+                   #define FREEGLUT_VERSION_2_0 1\n\
+                   #if defined(__GNUC__)\n#define FGUNUSED __attribute__((unused))\n#else\n#define FGUNUSED\n#endif\n\
+                   typedef void (*GLUTproc)();\n\
                    #define GLUT_STROKE_ROMAN ((void *) &glutStrokeRoman)\n\
                    #define GLUT_STROKE_MONO_ROMAN ((void *) &glutStrokeMonoRoman)\n\
                    #define GLUT_BITMAP_9_BY_15 ((void *) &glutBitmap9By15)\n\
@@ -192,12 +220,77 @@ fn expected_headers() -> Vec<(String, String)> {
         cfg.export.exclude.extend(names.iter().filter(|n| !(h.owns)(n)).cloned());
         // cbindgen's `exclude` covers constants and types; its function
         // declarations are split per API here.
-        out.push((h.file.to_string(), keep_functions(&generate(cfg), h.owns)));
+        let mut text = keep_functions(&generate(cfg), h.owns);
+        if h.file == "gl.h" {
+            text = with_pointer_types(&text);
+        }
+        out.push((h.file.to_string(), text));
     }
     for (file, text) in WRAPPERS {
         out.push((file.to_string(), text.to_string()));
     }
     out
+}
+
+/// Every GL function declaration of `text` (one string each, as cbindgen
+/// writes it: the return type, name and parameters, perhaps over lines).
+fn declarations(text: &str) -> Vec<(String, String, String)> {
+    let mut out = Vec::new();
+    let mut pending = String::new();
+    for line in text.lines() {
+        let starts = line.contains('(')
+            && line.starts_with(|c: char| c.is_ascii_alphabetic())
+            && !line.starts_with("typedef")
+            && !line.starts_with("extern");
+        if pending.is_empty() && !starts {
+            continue;
+        }
+        pending.push_str(line.trim());
+        pending.push(' ');
+        if line.trim_end().ends_with(';') {
+            let decl = pending.trim().trim_end_matches(';').to_string();
+            pending.clear();
+            let Some(open) = decl.find('(') else { continue };
+            let head = &decl[..open];
+            let Some(cut) = head.rfind([' ', '*']) else { continue };
+            let (ret, name) = (head[..=cut].trim(), head[cut + 1..].trim());
+            if name.starts_with("gl") {
+                out.push((ret.to_string(), name.to_string(), decl[open..].to_string()));
+            }
+        }
+    }
+    out
+}
+
+/// The function-pointer types programs cast `glXGetProcAddress`'s answers
+/// to (`PFNGLACTIVETEXTUREARBPROC`, …), for each GL function gerel
+/// declares whose type a program including Mesa's `GL/gl.h` can name (from
+/// `GL/glext.h`, which it includes; GL 1.0 and 1.1 functions have none),
+/// each written from gerel's own prototype, inserted before the header's
+/// closing guard.
+fn with_pointer_types(text: &str) -> String {
+    // What a program including the system's GL/gl.h can name (glext.h's
+    // GL 1.2 and 1.3 sections are skipped there: gl.h has them already).
+    let khronos = {
+        let dir = root().join("target").join("headers");
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("system_gl.c");
+        std::fs::write(&path, "#include <GL/gl.h>\n").unwrap();
+        let out = Command::new("cc").args(["-E", "-P"]).arg(&path).output().expect("a C compiler");
+        assert!(out.status.success(), "libgl-dev's GL/gl.h: {}", String::from_utf8_lossy(&out.stderr));
+        String::from_utf8_lossy(&out.stdout).into_owned()
+    };
+    let mut typedefs = String::from(
+        "/* Function-pointer types of the entry points, as GL/glext.h names them. */\n",
+    );
+    for (ret, name, params) in declarations(text) {
+        let pfn = format!("PFN{}PROC", name.to_uppercase());
+        if khronos.contains(&format!("{pfn})")) {
+            typedefs += &format!("typedef {ret} (*{pfn}){params};\n");
+        }
+    }
+    let end = text.rfind("#endif").expect("an include guard");
+    format!("{}{typedefs}\n{}", &text[..end], &text[end..])
 }
 
 #[test]
@@ -294,6 +387,24 @@ fn every_constant_is_known_to_the_system_headers() {
 }
 
 #[test]
+fn every_pointer_type_is_known_to_the_system_headers() {
+    // As for constants: a function-pointer type only gerel names would be an
+    // invention (its agreement with the system's is checked above).
+    let text = std::fs::read_to_string(root().join("include").join("GL").join("gl.h")).expect("generated header");
+    let mut c = String::from(SYSTEM_HEADERS);
+    let mut count = 0;
+    for line in text.lines().filter(|l| l.starts_with("typedef") && l.contains("(*PFN")) {
+        let name = line.split("(*").nth(1).and_then(|r| r.split(')').next()).expect("a pointer type's name");
+        c += &format!("static {name} check_{count};\n");
+        count += 1;
+    }
+    assert!(count > 300, "only {count} function-pointer types in gl.h");
+    if let Err(e) = compile(&c, "pointer_types.c") {
+        panic!("{e}");
+    }
+}
+
+#[test]
 fn lecture_programs_compile_against_gerel_headers_alone() {
     // -nostdinc-like isolation for GL: only include/ provides <GL/...>.
     let include = root().join("include");
@@ -326,8 +437,19 @@ fn assert_gerel_headers_used(source: &Path, include: &Path) {
 
 #[test]
 fn classic_glu_and_glut_spellings_compile_against_gerel_headers() {
-    // GLU 1.1's quadric type and GLUT's font handles, as textbook programs write them.
+    // GLU 1.1's quadric type and GLUT's font handles, as textbook programs
+    // write them; the tessellator's and NURBS renderer's handle types; an
+    // extension's entry point fetched into its Khronos function-pointer type.
     let c = "#include <GL/glut.h>\n\
+             static GLUtesselator *tess;\n\
+             static GLUtriangulatorObj *old_tess;\n\
+             static GLUnurbsObj *nurbs;\n\
+             static _GLUfuncptr callback;\n\
+             typedef void (APIENTRYP my_proc)(GLenum);\n\
+             static void GLAPIENTRY on_vertex(void *v) { glVertex3dv((const GLdouble *)v); }\n\
+             #if !defined(GL_VERSION_1_3) || !defined(FREEGLUT) || !defined(GLU_VERSION_1_3)\n\
+             #error version macros\n\
+             #endif\n\
              void draw(void) {\n\
                  GLUquadricObj *q = gluNewQuadric();\n\
                  gluSphere(q, 1.0, 8, 8);\n\
@@ -335,6 +457,13 @@ fn classic_glu_and_glut_spellings_compile_against_gerel_headers() {
                  glRasterPos2i(0, 0);\n\
                  glutBitmapCharacter(GLUT_BITMAP_HELVETICA_18, 'a');\n\
                  glutStrokeCharacter(GLUT_STROKE_ROMAN, 'a');\n\
+                 PFNGLACTIVETEXTUREARBPROC active = (PFNGLACTIVETEXTUREARBPROC)glutGetProcAddress(\"glActiveTextureARB\");\n\
+                 PFNGLMULTITEXCOORD2FARBPROC coord = glMultiTexCoord2fARB;\n\
+                 if (active) active(GL_TEXTURE1_ARB);\n\
+                 coord(GL_TEXTURE0, 0.f, 0.f);\n\
+                 my_proc proc = active;\n\
+                 (void)tess; (void)old_tess; (void)nurbs; (void)callback; (void)proc; (void)on_vertex;\n\
+                 (void)GLU_TESS_MAX_COORD;\n\
              }\n";
     let dir = root().join("target").join("headers");
     std::fs::create_dir_all(&dir).unwrap();

@@ -5,6 +5,13 @@
 
 #include <GL/gl.h>
 #include <GL/glu.h>
+#define FREEGLUT 1
+#define FREEGLUT_VERSION_2_0 1
+#if defined(__GNUC__)
+#define FGUNUSED __attribute__((unused))
+#else
+#define FGUNUSED
+#endif
 typedef void (*GLUTproc)();
 #define GLUT_STROKE_ROMAN ((void *) &glutStrokeRoman)
 #define GLUT_STROKE_MONO_ROMAN ((void *) &glutStrokeMonoRoman)

@@ -6,6 +6,28 @@
 #include <stddef.h>
 #include <stdint.h>
 typedef void GLvoid;
+#ifndef GLAPI
+#define GLAPI extern
+#endif
+#ifndef GLAPIENTRY
+#define GLAPIENTRY
+#endif
+#ifndef GLAPIENTRYP
+#define GLAPIENTRYP GLAPIENTRY *
+#endif
+#ifndef APIENTRY
+#define APIENTRY GLAPIENTRY
+#endif
+#ifndef APIENTRYP
+#define APIENTRYP APIENTRY *
+#endif
+#define GL_VERSION_1_1 1
+#define GL_VERSION_1_2 1
+#define GL_VERSION_1_3 1
+#define GL_VERSION_1_4 1
+#define GL_VERSION_1_5 1
+#define GL_ARB_imaging 1
+#define GL_ARB_multitexture 1
 
 
 #define GL_CURRENT_BIT 1
@@ -3887,5 +3909,324 @@ void glPolygonOffsetEXT(GLfloat factor, GLfloat bias);
 #ifdef __cplusplus
 }  // extern "C"
 #endif  // __cplusplus
+
+/* Function-pointer types of the entry points, as GL/glext.h names them. */
+typedef GLboolean (*PFNGLARETEXTURESRESIDENTEXTPROC)(GLsizei n, const GLuint *textures, GLboolean *residences);
+typedef void (*PFNGLBINDTEXTUREEXTPROC)(GLenum target, GLuint texture);
+typedef void (*PFNGLCOMPRESSEDTEXIMAGE1DARBPROC)(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLint border, GLsizei image_size, const void *data);
+typedef void (*PFNGLCOMPRESSEDTEXIMAGE2DARBPROC)(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLsizei height, GLint border, GLsizei image_size, const void *data);
+typedef void (*PFNGLCOMPRESSEDTEXSUBIMAGE1DARBPROC)(GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format, GLsizei image_size, const void *data);
+typedef void (*PFNGLCOMPRESSEDTEXSUBIMAGE2DARBPROC)(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width, GLsizei height, GLenum format, GLsizei image_size, const void *data);
+typedef void (*PFNGLCOMPRESSEDTEXIMAGE3DARBPROC)(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLsizei height, GLsizei depth, GLint border, GLsizei image_size, const void *data);
+typedef void (*PFNGLCOMPRESSEDTEXSUBIMAGE3DARBPROC)(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLsizei image_size, const void *data);
+typedef void (*PFNGLCOPYTEXIMAGE1DEXTPROC)(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y, GLsizei width, GLint border);
+typedef void (*PFNGLCOPYTEXIMAGE2DEXTPROC)(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y, GLsizei width, GLsizei height, GLint border);
+typedef void (*PFNGLCOPYTEXSUBIMAGE1DEXTPROC)(GLenum target, GLint level, GLint xoffset, GLint x, GLint y, GLsizei width);
+typedef void (*PFNGLCOPYTEXSUBIMAGE2DEXTPROC)(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y, GLsizei width, GLsizei height);
+typedef void (*PFNGLDELETETEXTURESEXTPROC)(GLsizei n, const GLuint *textures);
+typedef void (*PFNGLDRAWRANGEELEMENTSEXTPROC)(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum ty, const void *indices);
+typedef void (*PFNGLGENTEXTURESEXTPROC)(GLsizei n, GLuint *textures);
+typedef void (*PFNGLGETCOMPRESSEDTEXIMAGEARBPROC)(GLenum target, GLint level, void *img);
+typedef GLboolean (*PFNGLISTEXTUREEXTPROC)(GLuint texture);
+typedef void (*PFNGLLOADTRANSPOSEMATRIXDARBPROC)(const GLdouble *m);
+typedef void (*PFNGLLOADTRANSPOSEMATRIXFARBPROC)(const GLfloat *m);
+typedef void (*PFNGLMULTTRANSPOSEMATRIXDARBPROC)(const GLdouble *m);
+typedef void (*PFNGLMULTTRANSPOSEMATRIXFARBPROC)(const GLfloat *m);
+typedef void (*PFNGLPOINTPARAMETERFSGISPROC)(GLenum pname, GLfloat param);
+typedef void (*PFNGLPOINTPARAMETERFVSGISPROC)(GLenum pname, const GLfloat *params);
+typedef void (*PFNGLPRIORITIZETEXTURESEXTPROC)(GLsizei n, const GLuint *textures, const GLclampf *priorities);
+typedef void (*PFNGLTEXSUBIMAGE1DEXTPROC)(GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format, GLenum ty, const void *pixels);
+typedef void (*PFNGLTEXSUBIMAGE2DEXTPROC)(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width, GLsizei height, GLenum format, GLenum ty, const void *pixels);
+typedef void (*PFNGLWINDOWPOS2DMESAPROC)(GLdouble x, GLdouble y);
+typedef void (*PFNGLWINDOWPOS2DVMESAPROC)(const GLdouble *v);
+typedef void (*PFNGLWINDOWPOS2FMESAPROC)(GLfloat x, GLfloat y);
+typedef void (*PFNGLWINDOWPOS2FVMESAPROC)(const GLfloat *v);
+typedef void (*PFNGLWINDOWPOS2IMESAPROC)(GLint x, GLint y);
+typedef void (*PFNGLWINDOWPOS2IVMESAPROC)(const GLint *v);
+typedef void (*PFNGLWINDOWPOS2SMESAPROC)(GLshort x, GLshort y);
+typedef void (*PFNGLWINDOWPOS2SVMESAPROC)(const GLshort *v);
+typedef void (*PFNGLWINDOWPOS3DMESAPROC)(GLdouble x, GLdouble y, GLdouble z);
+typedef void (*PFNGLWINDOWPOS3DVMESAPROC)(const GLdouble *v);
+typedef void (*PFNGLWINDOWPOS3FMESAPROC)(GLfloat x, GLfloat y, GLfloat z);
+typedef void (*PFNGLWINDOWPOS3FVMESAPROC)(const GLfloat *v);
+typedef void (*PFNGLWINDOWPOS3IMESAPROC)(GLint x, GLint y, GLint z);
+typedef void (*PFNGLWINDOWPOS3IVMESAPROC)(const GLint *v);
+typedef void (*PFNGLWINDOWPOS3SMESAPROC)(GLshort x, GLshort y, GLshort z);
+typedef void (*PFNGLWINDOWPOS3SVMESAPROC)(const GLshort *v);
+typedef void (*PFNGLGENBUFFERSPROC)(GLsizei n, GLuint *buffers);
+typedef void (*PFNGLDELETEBUFFERSPROC)(GLsizei n, const GLuint *buffers);
+typedef void (*PFNGLBINDBUFFERPROC)(GLenum target, GLuint buffer);
+typedef GLboolean (*PFNGLISBUFFERPROC)(GLuint buffer);
+typedef void (*PFNGLBUFFERDATAPROC)(GLenum target, GLsizeiptr size, const void *data, GLenum usage);
+typedef void (*PFNGLBUFFERSUBDATAPROC)(GLenum target, GLintptr offset, GLsizeiptr size, const void *data);
+typedef void (*PFNGLGETBUFFERSUBDATAPROC)(GLenum target, GLintptr offset, GLsizeiptr size, void *data);
+typedef void * (*PFNGLMAPBUFFERPROC)(GLenum target, GLenum access);
+typedef void * (*PFNGLMAPBUFFERRANGEPROC)(GLenum target, GLintptr offset, GLsizeiptr length, GLbitfield access);
+typedef void (*PFNGLFLUSHMAPPEDBUFFERRANGEPROC)(GLenum target, GLintptr offset, GLsizeiptr length);
+typedef GLboolean (*PFNGLUNMAPBUFFERPROC)(GLenum target);
+typedef void (*PFNGLGETBUFFERPARAMETERIVPROC)(GLenum target, GLenum pname, GLint *params);
+typedef void (*PFNGLGETBUFFERPOINTERVPROC)(GLenum target, GLenum pname, void **params);
+typedef void (*PFNGLGENBUFFERSARBPROC)(GLsizei n, GLuint *buffers);
+typedef void (*PFNGLDELETEBUFFERSARBPROC)(GLsizei n, const GLuint *buffers);
+typedef void (*PFNGLBINDBUFFERARBPROC)(GLenum target, GLuint buffer);
+typedef GLboolean (*PFNGLISBUFFERARBPROC)(GLuint buffer);
+typedef void (*PFNGLBUFFERDATAARBPROC)(GLenum target, GLsizeiptr size, const void *data, GLenum usage);
+typedef void (*PFNGLBUFFERSUBDATAARBPROC)(GLenum target, GLintptr offset, GLsizeiptr size, const void *data);
+typedef void (*PFNGLGETBUFFERSUBDATAARBPROC)(GLenum target, GLintptr offset, GLsizeiptr size, void *data);
+typedef void * (*PFNGLMAPBUFFERARBPROC)(GLenum target, GLenum access);
+typedef GLboolean (*PFNGLUNMAPBUFFERARBPROC)(GLenum target);
+typedef void (*PFNGLGETBUFFERPARAMETERIVARBPROC)(GLenum target, GLenum pname, GLint *params);
+typedef void (*PFNGLGETBUFFERPOINTERVARBPROC)(GLenum target, GLenum pname, void **params);
+typedef void (*PFNGLGENFRAMEBUFFERSPROC)(GLsizei n, GLuint *framebuffers);
+typedef void (*PFNGLGENFRAMEBUFFERSEXTPROC)(GLsizei n, GLuint *framebuffers);
+typedef void (*PFNGLDELETEFRAMEBUFFERSPROC)(GLsizei n, const GLuint *framebuffers);
+typedef void (*PFNGLDELETEFRAMEBUFFERSEXTPROC)(GLsizei n, const GLuint *framebuffers);
+typedef void (*PFNGLBINDFRAMEBUFFERPROC)(GLenum target, GLuint framebuffer);
+typedef void (*PFNGLBINDFRAMEBUFFEREXTPROC)(GLenum target, GLuint framebuffer);
+typedef GLboolean (*PFNGLISFRAMEBUFFERPROC)(GLuint framebuffer);
+typedef GLboolean (*PFNGLISFRAMEBUFFEREXTPROC)(GLuint framebuffer);
+typedef GLenum (*PFNGLCHECKFRAMEBUFFERSTATUSPROC)(GLenum target);
+typedef GLenum (*PFNGLCHECKFRAMEBUFFERSTATUSEXTPROC)(GLenum target);
+typedef void (*PFNGLFRAMEBUFFERTEXTURE1DPROC)(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level);
+typedef void (*PFNGLFRAMEBUFFERTEXTURE1DEXTPROC)(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level);
+typedef void (*PFNGLFRAMEBUFFERTEXTURE2DPROC)(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level);
+typedef void (*PFNGLFRAMEBUFFERTEXTURE2DEXTPROC)(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level);
+typedef void (*PFNGLFRAMEBUFFERTEXTURE3DPROC)(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level, GLint zoffset);
+typedef void (*PFNGLFRAMEBUFFERTEXTURE3DEXTPROC)(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level, GLint zoffset);
+typedef void (*PFNGLFRAMEBUFFERRENDERBUFFERPROC)(GLenum target, GLenum attachment, GLenum renderbuffertarget, GLuint renderbuffer);
+typedef void (*PFNGLFRAMEBUFFERRENDERBUFFEREXTPROC)(GLenum target, GLenum attachment, GLenum renderbuffertarget, GLuint renderbuffer);
+typedef void (*PFNGLGETFRAMEBUFFERATTACHMENTPARAMETERIVPROC)(GLenum target, GLenum attachment, GLenum pname, GLint *params);
+typedef void (*PFNGLGETFRAMEBUFFERATTACHMENTPARAMETERIVEXTPROC)(GLenum target, GLenum attachment, GLenum pname, GLint *params);
+typedef void (*PFNGLGENRENDERBUFFERSPROC)(GLsizei n, GLuint *renderbuffers);
+typedef void (*PFNGLGENRENDERBUFFERSEXTPROC)(GLsizei n, GLuint *renderbuffers);
+typedef void (*PFNGLDELETERENDERBUFFERSPROC)(GLsizei n, const GLuint *renderbuffers);
+typedef void (*PFNGLDELETERENDERBUFFERSEXTPROC)(GLsizei n, const GLuint *renderbuffers);
+typedef void (*PFNGLBINDRENDERBUFFERPROC)(GLenum target, GLuint renderbuffer);
+typedef void (*PFNGLBINDRENDERBUFFEREXTPROC)(GLenum target, GLuint renderbuffer);
+typedef GLboolean (*PFNGLISRENDERBUFFERPROC)(GLuint renderbuffer);
+typedef GLboolean (*PFNGLISRENDERBUFFEREXTPROC)(GLuint renderbuffer);
+typedef void (*PFNGLRENDERBUFFERSTORAGEPROC)(GLenum target, GLenum internalformat, GLsizei width, GLsizei height);
+typedef void (*PFNGLRENDERBUFFERSTORAGEEXTPROC)(GLenum target, GLenum internalformat, GLsizei width, GLsizei height);
+typedef void (*PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC)(GLenum target, GLsizei samples, GLenum internalformat, GLsizei width, GLsizei height);
+typedef void (*PFNGLRENDERBUFFERSTORAGEMULTISAMPLEEXTPROC)(GLenum target, GLsizei samples, GLenum internalformat, GLsizei width, GLsizei height);
+typedef void (*PFNGLFRAMEBUFFERTEXTURELAYERPROC)(GLenum target, GLenum attachment, GLuint texture, GLint level, GLint layer);
+typedef void (*PFNGLFRAMEBUFFERTEXTURELAYEREXTPROC)(GLenum target, GLenum attachment, GLuint texture, GLint level, GLint layer);
+typedef void (*PFNGLGETRENDERBUFFERPARAMETERIVPROC)(GLenum target, GLenum pname, GLint *params);
+typedef void (*PFNGLGETRENDERBUFFERPARAMETERIVEXTPROC)(GLenum target, GLenum pname, GLint *params);
+typedef void (*PFNGLGENERATEMIPMAPPROC)(GLenum target);
+typedef void (*PFNGLGENERATEMIPMAPEXTPROC)(GLenum target);
+typedef void (*PFNGLBLITFRAMEBUFFERPROC)(GLint src_x0, GLint src_y0, GLint src_x1, GLint src_y1, GLint dst_x0, GLint dst_y0, GLint dst_x1, GLint dst_y1, GLbitfield mask, GLenum filter);
+typedef void (*PFNGLBLITFRAMEBUFFEREXTPROC)(GLint src_x0, GLint src_y0, GLint src_x1, GLint src_y1, GLint dst_x0, GLint dst_y0, GLint dst_x1, GLint dst_y1, GLbitfield mask, GLenum filter);
+typedef void (*PFNGLBLENDFUNCSEPARATEPROC)(GLenum src_rgb, GLenum dst_rgb, GLenum src_alpha, GLenum dst_alpha);
+typedef void (*PFNGLBLENDFUNCSEPARATEEXTPROC)(GLenum src_rgb, GLenum dst_rgb, GLenum src_alpha, GLenum dst_alpha);
+typedef void (*PFNGLBLENDEQUATIONSEPARATEPROC)(GLenum mode_rgb, GLenum mode_alpha);
+typedef void (*PFNGLBLENDEQUATIONSEPARATEEXTPROC)(GLenum mode_rgb, GLenum mode_alpha);
+typedef void (*PFNGLBLENDEQUATIONPROC)(GLenum mode);
+typedef void (*PFNGLBLENDEQUATIONEXTPROC)(GLenum mode);
+typedef void (*PFNGLBLENDCOLORPROC)(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha);
+typedef void (*PFNGLBLENDCOLOREXTPROC)(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha);
+typedef void (*PFNGLDRAWRANGEELEMENTSPROC)(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum ty, const void *indices);
+typedef void (*PFNGLVERTEXPOINTEREXTPROC)(GLint size, GLenum ty, GLsizei stride, GLsizei count, const void *ptr);
+typedef void (*PFNGLNORMALPOINTEREXTPROC)(GLenum ty, GLsizei stride, GLsizei count, const void *ptr);
+typedef void (*PFNGLCOLORPOINTEREXTPROC)(GLint size, GLenum ty, GLsizei stride, GLsizei count, const void *ptr);
+typedef void (*PFNGLTEXCOORDPOINTEREXTPROC)(GLint size, GLenum ty, GLsizei stride, GLsizei count, const void *ptr);
+typedef void (*PFNGLEDGEFLAGPOINTEREXTPROC)(GLsizei stride, GLsizei count, const GLboolean *ptr);
+typedef void (*PFNGLINDEXPOINTEREXTPROC)(GLenum ty, GLsizei stride, GLsizei count, const void *ptr);
+typedef void (*PFNGLGETPOINTERVEXTPROC)(GLenum pname, void **params);
+typedef void (*PFNGLARRAYELEMENTEXTPROC)(GLint i);
+typedef void (*PFNGLDRAWARRAYSEXTPROC)(GLenum mode, GLint first, GLsizei count);
+typedef void (*PFNGLCOLORSUBTABLEEXTPROC)(GLenum target, GLsizei start, GLsizei count, GLenum format, GLenum type_, const void *data);
+typedef void (*PFNGLCOLORTABLEEXTPROC)(GLenum target, GLenum internalformat, GLsizei width, GLenum format, GLenum type_, const void *table);
+typedef void (*PFNGLCONVOLUTIONFILTER1DEXTPROC)(GLenum target, GLenum internalformat, GLsizei width, GLenum format, GLenum type_, const void *image);
+typedef void (*PFNGLCONVOLUTIONFILTER2DEXTPROC)(GLenum target, GLenum internalformat, GLsizei width, GLsizei height, GLenum format, GLenum type_, const void *image);
+typedef void (*PFNGLCONVOLUTIONPARAMETERFEXTPROC)(GLenum target, GLenum pname, GLfloat params);
+typedef void (*PFNGLCONVOLUTIONPARAMETERFVEXTPROC)(GLenum target, GLenum pname, const GLfloat *params);
+typedef void (*PFNGLCONVOLUTIONPARAMETERIEXTPROC)(GLenum target, GLenum pname, GLint params);
+typedef void (*PFNGLCONVOLUTIONPARAMETERIVEXTPROC)(GLenum target, GLenum pname, const GLint *params);
+typedef void (*PFNGLCOPYCOLORSUBTABLEEXTPROC)(GLenum target, GLsizei start, GLint x, GLint y, GLsizei width);
+typedef void (*PFNGLCOPYCONVOLUTIONFILTER1DEXTPROC)(GLenum target, GLenum internalformat, GLint x, GLint y, GLsizei width);
+typedef void (*PFNGLCOPYCONVOLUTIONFILTER2DEXTPROC)(GLenum target, GLenum internalformat, GLint x, GLint y, GLsizei width, GLsizei height);
+typedef void (*PFNGLGETCOLORTABLEEXTPROC)(GLenum target, GLenum format, GLenum type_, void *table);
+typedef void (*PFNGLGETCOLORTABLEPARAMETERFVEXTPROC)(GLenum target, GLenum pname, GLfloat *params);
+typedef void (*PFNGLGETCOLORTABLEPARAMETERIVEXTPROC)(GLenum target, GLenum pname, GLint *params);
+typedef void (*PFNGLGETCONVOLUTIONFILTEREXTPROC)(GLenum target, GLenum format, GLenum type_, void *image);
+typedef void (*PFNGLGETCONVOLUTIONPARAMETERFVEXTPROC)(GLenum target, GLenum pname, GLfloat *params);
+typedef void (*PFNGLGETCONVOLUTIONPARAMETERIVEXTPROC)(GLenum target, GLenum pname, GLint *params);
+typedef void (*PFNGLGETHISTOGRAMEXTPROC)(GLenum target, GLboolean reset, GLenum format, GLenum type_, void *values);
+typedef void (*PFNGLGETHISTOGRAMPARAMETERFVEXTPROC)(GLenum target, GLenum pname, GLfloat *params);
+typedef void (*PFNGLGETHISTOGRAMPARAMETERIVEXTPROC)(GLenum target, GLenum pname, GLint *params);
+typedef void (*PFNGLGETMINMAXEXTPROC)(GLenum target, GLboolean reset, GLenum format, GLenum type_, void *values);
+typedef void (*PFNGLGETMINMAXPARAMETERFVEXTPROC)(GLenum target, GLenum pname, GLfloat *params);
+typedef void (*PFNGLGETMINMAXPARAMETERIVEXTPROC)(GLenum target, GLenum pname, GLint *params);
+typedef void (*PFNGLGETSEPARABLEFILTEREXTPROC)(GLenum target, GLenum format, GLenum type_, void *row, void *column, void *span);
+typedef void (*PFNGLHISTOGRAMEXTPROC)(GLenum target, GLsizei width, GLenum internalformat, GLboolean sink);
+typedef void (*PFNGLMINMAXEXTPROC)(GLenum target, GLenum internalformat, GLboolean sink);
+typedef void (*PFNGLRESETHISTOGRAMEXTPROC)(GLenum target);
+typedef void (*PFNGLRESETMINMAXEXTPROC)(GLenum target);
+typedef void (*PFNGLSEPARABLEFILTER2DEXTPROC)(GLenum target, GLenum internalformat, GLsizei width, GLsizei height, GLenum format, GLenum type_, const void *row, const void *column);
+typedef void (*PFNGLCOLORTABLESGIPROC)(GLenum target, GLenum internalformat, GLsizei width, GLenum format, GLenum type_, const void *table);
+typedef void (*PFNGLCOLORTABLEPARAMETERFVSGIPROC)(GLenum target, GLenum pname, const GLfloat *params);
+typedef void (*PFNGLCOLORTABLEPARAMETERIVSGIPROC)(GLenum target, GLenum pname, const GLint *params);
+typedef void (*PFNGLCOPYCOLORTABLESGIPROC)(GLenum target, GLenum internalformat, GLint x, GLint y, GLsizei width);
+typedef void (*PFNGLGETCOLORTABLESGIPROC)(GLenum target, GLenum format, GLenum type_, void *table);
+typedef void (*PFNGLGETCOLORTABLEPARAMETERFVSGIPROC)(GLenum target, GLenum pname, GLfloat *params);
+typedef void (*PFNGLGETCOLORTABLEPARAMETERIVSGIPROC)(GLenum target, GLenum pname, GLint *params);
+typedef void (*PFNGLWINDOWPOS2SPROC)(GLshort x, GLshort y);
+typedef void (*PFNGLWINDOWPOS2SVPROC)(const GLshort *v);
+typedef void (*PFNGLWINDOWPOS2SARBPROC)(GLshort x, GLshort y);
+typedef void (*PFNGLWINDOWPOS2SVARBPROC)(const GLshort *v);
+typedef void (*PFNGLWINDOWPOS2IPROC)(GLint x, GLint y);
+typedef void (*PFNGLWINDOWPOS2IVPROC)(const GLint *v);
+typedef void (*PFNGLWINDOWPOS2IARBPROC)(GLint x, GLint y);
+typedef void (*PFNGLWINDOWPOS2IVARBPROC)(const GLint *v);
+typedef void (*PFNGLWINDOWPOS2FPROC)(GLfloat x, GLfloat y);
+typedef void (*PFNGLWINDOWPOS2FVPROC)(const GLfloat *v);
+typedef void (*PFNGLWINDOWPOS2FARBPROC)(GLfloat x, GLfloat y);
+typedef void (*PFNGLWINDOWPOS2FVARBPROC)(const GLfloat *v);
+typedef void (*PFNGLWINDOWPOS2DPROC)(GLdouble x, GLdouble y);
+typedef void (*PFNGLWINDOWPOS2DVPROC)(const GLdouble *v);
+typedef void (*PFNGLWINDOWPOS2DARBPROC)(GLdouble x, GLdouble y);
+typedef void (*PFNGLWINDOWPOS2DVARBPROC)(const GLdouble *v);
+typedef void (*PFNGLWINDOWPOS3SPROC)(GLshort x, GLshort y, GLshort z);
+typedef void (*PFNGLWINDOWPOS3SVPROC)(const GLshort *v);
+typedef void (*PFNGLWINDOWPOS3SARBPROC)(GLshort x, GLshort y, GLshort z);
+typedef void (*PFNGLWINDOWPOS3SVARBPROC)(const GLshort *v);
+typedef void (*PFNGLWINDOWPOS3IPROC)(GLint x, GLint y, GLint z);
+typedef void (*PFNGLWINDOWPOS3IVPROC)(const GLint *v);
+typedef void (*PFNGLWINDOWPOS3IARBPROC)(GLint x, GLint y, GLint z);
+typedef void (*PFNGLWINDOWPOS3IVARBPROC)(const GLint *v);
+typedef void (*PFNGLWINDOWPOS3FPROC)(GLfloat x, GLfloat y, GLfloat z);
+typedef void (*PFNGLWINDOWPOS3FVPROC)(const GLfloat *v);
+typedef void (*PFNGLWINDOWPOS3FARBPROC)(GLfloat x, GLfloat y, GLfloat z);
+typedef void (*PFNGLWINDOWPOS3FVARBPROC)(const GLfloat *v);
+typedef void (*PFNGLWINDOWPOS3DPROC)(GLdouble x, GLdouble y, GLdouble z);
+typedef void (*PFNGLWINDOWPOS3DVPROC)(const GLdouble *v);
+typedef void (*PFNGLWINDOWPOS3DARBPROC)(GLdouble x, GLdouble y, GLdouble z);
+typedef void (*PFNGLWINDOWPOS3DVARBPROC)(const GLdouble *v);
+typedef void (*PFNGLGENQUERIESPROC)(GLsizei n, GLuint *ids);
+typedef void (*PFNGLDELETEQUERIESPROC)(GLsizei n, const GLuint *ids);
+typedef GLboolean (*PFNGLISQUERYPROC)(GLuint id);
+typedef void (*PFNGLBEGINQUERYPROC)(GLenum target, GLuint id);
+typedef void (*PFNGLENDQUERYPROC)(GLenum target);
+typedef void (*PFNGLGETQUERYIVPROC)(GLenum target, GLenum pname, GLint *params);
+typedef void (*PFNGLGETQUERYOBJECTIVPROC)(GLuint id, GLenum pname, GLint *params);
+typedef void (*PFNGLGETQUERYOBJECTUIVPROC)(GLuint id, GLenum pname, GLuint *params);
+typedef void (*PFNGLGENQUERIESARBPROC)(GLsizei n, GLuint *ids);
+typedef void (*PFNGLDELETEQUERIESARBPROC)(GLsizei n, const GLuint *ids);
+typedef GLboolean (*PFNGLISQUERYARBPROC)(GLuint id);
+typedef void (*PFNGLBEGINQUERYARBPROC)(GLenum target, GLuint id);
+typedef void (*PFNGLENDQUERYARBPROC)(GLenum target);
+typedef void (*PFNGLGETQUERYIVARBPROC)(GLenum target, GLenum pname, GLint *params);
+typedef void (*PFNGLGETQUERYOBJECTIVARBPROC)(GLuint id, GLenum pname, GLint *params);
+typedef void (*PFNGLGETQUERYOBJECTUIVARBPROC)(GLuint id, GLenum pname, GLuint *params);
+typedef void (*PFNGLTEXIMAGE3DPROC)(GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height, GLsizei depth, GLint border, GLenum format, GLenum ty, const void *pixels);
+typedef void (*PFNGLTEXSUBIMAGE3DPROC)(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLenum ty, const void *pixels);
+typedef void (*PFNGLCOPYTEXSUBIMAGE3DPROC)(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLint x, GLint y, GLsizei width, GLsizei height);
+typedef void (*PFNGLTEXIMAGE3DEXTPROC)(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLsizei height, GLsizei depth, GLint border, GLenum format, GLenum ty, const void *pixels);
+typedef void (*PFNGLTEXSUBIMAGE3DEXTPROC)(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLenum ty, const void *pixels);
+typedef void (*PFNGLCOPYTEXSUBIMAGE3DEXTPROC)(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLint x, GLint y, GLsizei width, GLsizei height);
+typedef void (*PFNGLACTIVETEXTUREPROC)(GLenum texture);
+typedef void (*PFNGLACTIVETEXTUREARBPROC)(GLenum texture);
+typedef void (*PFNGLCLIENTACTIVETEXTUREARBPROC)(GLenum texture);
+typedef void (*PFNGLMULTITEXCOORD1SARBPROC)(GLenum target, GLshort s);
+typedef void (*PFNGLMULTITEXCOORD1SVARBPROC)(GLenum target, const GLshort *v);
+typedef void (*PFNGLMULTITEXCOORD1IARBPROC)(GLenum target, GLint s);
+typedef void (*PFNGLMULTITEXCOORD1IVARBPROC)(GLenum target, const GLint *v);
+typedef void (*PFNGLMULTITEXCOORD1FARBPROC)(GLenum target, GLfloat s);
+typedef void (*PFNGLMULTITEXCOORD1FVARBPROC)(GLenum target, const GLfloat *v);
+typedef void (*PFNGLMULTITEXCOORD1DARBPROC)(GLenum target, GLdouble s);
+typedef void (*PFNGLMULTITEXCOORD1DVARBPROC)(GLenum target, const GLdouble *v);
+typedef void (*PFNGLMULTITEXCOORD2SARBPROC)(GLenum target, GLshort s, GLshort t);
+typedef void (*PFNGLMULTITEXCOORD2SVARBPROC)(GLenum target, const GLshort *v);
+typedef void (*PFNGLMULTITEXCOORD2IARBPROC)(GLenum target, GLint s, GLint t);
+typedef void (*PFNGLMULTITEXCOORD2IVARBPROC)(GLenum target, const GLint *v);
+typedef void (*PFNGLMULTITEXCOORD2FARBPROC)(GLenum target, GLfloat s, GLfloat t);
+typedef void (*PFNGLMULTITEXCOORD2FVARBPROC)(GLenum target, const GLfloat *v);
+typedef void (*PFNGLMULTITEXCOORD2DARBPROC)(GLenum target, GLdouble s, GLdouble t);
+typedef void (*PFNGLMULTITEXCOORD2DVARBPROC)(GLenum target, const GLdouble *v);
+typedef void (*PFNGLMULTITEXCOORD3SARBPROC)(GLenum target, GLshort s, GLshort t, GLshort r);
+typedef void (*PFNGLMULTITEXCOORD3SVARBPROC)(GLenum target, const GLshort *v);
+typedef void (*PFNGLMULTITEXCOORD3IARBPROC)(GLenum target, GLint s, GLint t, GLint r);
+typedef void (*PFNGLMULTITEXCOORD3IVARBPROC)(GLenum target, const GLint *v);
+typedef void (*PFNGLMULTITEXCOORD3FARBPROC)(GLenum target, GLfloat s, GLfloat t, GLfloat r);
+typedef void (*PFNGLMULTITEXCOORD3FVARBPROC)(GLenum target, const GLfloat *v);
+typedef void (*PFNGLMULTITEXCOORD3DARBPROC)(GLenum target, GLdouble s, GLdouble t, GLdouble r);
+typedef void (*PFNGLMULTITEXCOORD3DVARBPROC)(GLenum target, const GLdouble *v);
+typedef void (*PFNGLMULTITEXCOORD4SARBPROC)(GLenum target, GLshort s, GLshort t, GLshort r, GLshort q);
+typedef void (*PFNGLMULTITEXCOORD4SVARBPROC)(GLenum target, const GLshort *v);
+typedef void (*PFNGLMULTITEXCOORD4IARBPROC)(GLenum target, GLint s, GLint t, GLint r, GLint q);
+typedef void (*PFNGLMULTITEXCOORD4IVARBPROC)(GLenum target, const GLint *v);
+typedef void (*PFNGLMULTITEXCOORD4FARBPROC)(GLenum target, GLfloat s, GLfloat t, GLfloat r, GLfloat q);
+typedef void (*PFNGLMULTITEXCOORD4FVARBPROC)(GLenum target, const GLfloat *v);
+typedef void (*PFNGLMULTITEXCOORD4DARBPROC)(GLenum target, GLdouble s, GLdouble t, GLdouble r, GLdouble q);
+typedef void (*PFNGLMULTITEXCOORD4DVARBPROC)(GLenum target, const GLdouble *v);
+typedef void (*PFNGLCOMPRESSEDTEXIMAGE1DPROC)(GLenum _target, GLint _level, GLenum _internalformat, GLsizei _width, GLint _border, GLsizei _image_size, const void *_data);
+typedef void (*PFNGLCOMPRESSEDTEXIMAGE2DPROC)(GLenum _target, GLint _level, GLenum _internalformat, GLsizei _width, GLsizei _height, GLint _border, GLsizei _image_size, const void *_data);
+typedef void (*PFNGLCOMPRESSEDTEXSUBIMAGE1DPROC)(GLenum target, GLint _level, GLint _xoffset, GLsizei _width, GLenum format, GLsizei _image_size, const void *_data);
+typedef void (*PFNGLCOMPRESSEDTEXSUBIMAGE2DPROC)(GLenum target, GLint _level, GLint _xoffset, GLint _yoffset, GLsizei _width, GLsizei _height, GLenum format, GLsizei _image_size, const void *_data);
+typedef void (*PFNGLCOMPRESSEDTEXIMAGE3DPROC)(GLenum _target, GLint _level, GLenum _internalformat, GLsizei _width, GLsizei _height, GLsizei _depth, GLint _border, GLsizei _image_size, const void *_data);
+typedef void (*PFNGLCOMPRESSEDTEXSUBIMAGE3DPROC)(GLenum target, GLint _level, GLint _xoffset, GLint _yoffset, GLint _zoffset, GLsizei _width, GLsizei _height, GLsizei _depth, GLenum format, GLsizei _image_size, const void *_data);
+typedef void (*PFNGLGETCOMPRESSEDTEXIMAGEPROC)(GLenum _target, GLint _level, void *_img);
+typedef void (*PFNGLSAMPLECOVERAGEPROC)(GLclampf value, GLboolean invert);
+typedef void (*PFNGLSAMPLECOVERAGEARBPROC)(GLclampf value, GLboolean invert);
+typedef void (*PFNGLSECONDARYCOLOR3BPROC)(GLbyte r, GLbyte g, GLbyte b);
+typedef void (*PFNGLSECONDARYCOLOR3BVPROC)(const GLbyte *v);
+typedef void (*PFNGLSECONDARYCOLOR3BEXTPROC)(GLbyte r, GLbyte g, GLbyte b);
+typedef void (*PFNGLSECONDARYCOLOR3BVEXTPROC)(const GLbyte *v);
+typedef void (*PFNGLSECONDARYCOLOR3SPROC)(GLshort r, GLshort g, GLshort b);
+typedef void (*PFNGLSECONDARYCOLOR3SVPROC)(const GLshort *v);
+typedef void (*PFNGLSECONDARYCOLOR3SEXTPROC)(GLshort r, GLshort g, GLshort b);
+typedef void (*PFNGLSECONDARYCOLOR3SVEXTPROC)(const GLshort *v);
+typedef void (*PFNGLSECONDARYCOLOR3IPROC)(GLint r, GLint g, GLint b);
+typedef void (*PFNGLSECONDARYCOLOR3IVPROC)(const GLint *v);
+typedef void (*PFNGLSECONDARYCOLOR3IEXTPROC)(GLint r, GLint g, GLint b);
+typedef void (*PFNGLSECONDARYCOLOR3IVEXTPROC)(const GLint *v);
+typedef void (*PFNGLSECONDARYCOLOR3FPROC)(GLfloat r, GLfloat g, GLfloat b);
+typedef void (*PFNGLSECONDARYCOLOR3FVPROC)(const GLfloat *v);
+typedef void (*PFNGLSECONDARYCOLOR3FEXTPROC)(GLfloat r, GLfloat g, GLfloat b);
+typedef void (*PFNGLSECONDARYCOLOR3FVEXTPROC)(const GLfloat *v);
+typedef void (*PFNGLSECONDARYCOLOR3DPROC)(GLdouble r, GLdouble g, GLdouble b);
+typedef void (*PFNGLSECONDARYCOLOR3DVPROC)(const GLdouble *v);
+typedef void (*PFNGLSECONDARYCOLOR3DEXTPROC)(GLdouble r, GLdouble g, GLdouble b);
+typedef void (*PFNGLSECONDARYCOLOR3DVEXTPROC)(const GLdouble *v);
+typedef void (*PFNGLSECONDARYCOLOR3UBPROC)(GLubyte r, GLubyte g, GLubyte b);
+typedef void (*PFNGLSECONDARYCOLOR3UBVPROC)(const GLubyte *v);
+typedef void (*PFNGLSECONDARYCOLOR3UBEXTPROC)(GLubyte r, GLubyte g, GLubyte b);
+typedef void (*PFNGLSECONDARYCOLOR3UBVEXTPROC)(const GLubyte *v);
+typedef void (*PFNGLSECONDARYCOLOR3USPROC)(GLushort r, GLushort g, GLushort b);
+typedef void (*PFNGLSECONDARYCOLOR3USVPROC)(const GLushort *v);
+typedef void (*PFNGLSECONDARYCOLOR3USEXTPROC)(GLushort r, GLushort g, GLushort b);
+typedef void (*PFNGLSECONDARYCOLOR3USVEXTPROC)(const GLushort *v);
+typedef void (*PFNGLSECONDARYCOLOR3UIPROC)(GLuint r, GLuint g, GLuint b);
+typedef void (*PFNGLSECONDARYCOLOR3UIVPROC)(const GLuint *v);
+typedef void (*PFNGLSECONDARYCOLOR3UIEXTPROC)(GLuint r, GLuint g, GLuint b);
+typedef void (*PFNGLSECONDARYCOLOR3UIVEXTPROC)(const GLuint *v);
+typedef void (*PFNGLSECONDARYCOLORPOINTERPROC)(GLint size, GLenum ty, GLsizei stride, const void *ptr);
+typedef void (*PFNGLSECONDARYCOLORPOINTEREXTPROC)(GLint size, GLenum ty, GLsizei stride, const void *ptr);
+typedef void (*PFNGLFOGCOORDFPROC)(GLfloat f);
+typedef void (*PFNGLFOGCOORDFVPROC)(const GLfloat *v);
+typedef void (*PFNGLFOGCOORDFEXTPROC)(GLfloat f);
+typedef void (*PFNGLFOGCOORDFVEXTPROC)(const GLfloat *v);
+typedef void (*PFNGLFOGCOORDDPROC)(GLdouble f);
+typedef void (*PFNGLFOGCOORDDVPROC)(const GLdouble *v);
+typedef void (*PFNGLFOGCOORDDEXTPROC)(GLdouble f);
+typedef void (*PFNGLFOGCOORDDVEXTPROC)(const GLdouble *v);
+typedef void (*PFNGLFOGCOORDPOINTERPROC)(GLenum ty, GLsizei stride, const void *ptr);
+typedef void (*PFNGLFOGCOORDPOINTEREXTPROC)(GLenum ty, GLsizei stride, const void *ptr);
+typedef void (*PFNGLPOINTPARAMETERFPROC)(GLenum pname, GLfloat param);
+typedef void (*PFNGLPOINTPARAMETERFVPROC)(GLenum pname, const GLfloat *params);
+typedef void (*PFNGLPOINTPARAMETERIPROC)(GLenum pname, GLint param);
+typedef void (*PFNGLPOINTPARAMETERIVPROC)(GLenum pname, const GLint *params);
+typedef void (*PFNGLPOINTPARAMETERFARBPROC)(GLenum pname, GLfloat param);
+typedef void (*PFNGLPOINTPARAMETERFVARBPROC)(GLenum pname, const GLfloat *params);
+typedef void (*PFNGLPOINTPARAMETERFEXTPROC)(GLenum pname, GLfloat param);
+typedef void (*PFNGLPOINTPARAMETERFVEXTPROC)(GLenum pname, const GLfloat *params);
+typedef void (*PFNGLMULTIDRAWARRAYSPROC)(GLenum mode, const GLint *first, const GLsizei *count, GLsizei draws);
+typedef void (*PFNGLMULTIDRAWARRAYSEXTPROC)(GLenum mode, const GLint *first, const GLsizei *count, GLsizei draws);
+typedef void (*PFNGLMULTIDRAWELEMENTSPROC)(GLenum mode, const GLsizei *count, GLenum ty, const void *const *indices, GLsizei draws);
+typedef void (*PFNGLMULTIDRAWELEMENTSEXTPROC)(GLenum mode, const GLsizei *count, GLenum ty, const void *const *indices, GLsizei draws);
+typedef void (*PFNGLLOCKARRAYSEXTPROC)(GLint first, GLsizei count);
+typedef void (*PFNGLUNLOCKARRAYSEXTPROC)(void);
+typedef void (*PFNGLPOLYGONOFFSETEXTPROC)(GLfloat factor, GLfloat bias);
 
 #endif  /* GEREL_GL_H */

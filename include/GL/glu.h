@@ -4,6 +4,14 @@
 #define GEREL_GLU_H
 
 #include <GL/gl.h>
+#define GLU_TESS_MAX_COORD 1.0e150
+typedef struct GLUnurbs GLUnurbs;
+typedef struct GLUtesselator GLUtesselator;
+typedef GLUnurbs GLUnurbsObj;
+typedef GLUtesselator GLUtesselatorObj;
+typedef GLUtesselator GLUtriangulatorObj;
+typedef void (*_GLUfuncptr)(void);
+
 
 #define GLU_FALSE 0
 
