@@ -280,9 +280,7 @@ fn with_pointer_types(text: &str) -> String {
         assert!(out.status.success(), "libgl-dev's GL/gl.h: {}", String::from_utf8_lossy(&out.stderr));
         String::from_utf8_lossy(&out.stdout).into_owned()
     };
-    let mut typedefs = String::from(
-        "/* Function-pointer types of the entry points, as GL/glext.h names them. */\n",
-    );
+    let mut typedefs = String::from("/* Function-pointer types of the entry points, as GL/glext.h names them. */\n");
     for (ret, name, params) in declarations(text) {
         let pfn = format!("PFN{}PROC", name.to_uppercase());
         if khronos.contains(&format!("{pfn})")) {
