@@ -716,6 +716,14 @@ void glutSolidTeapot(double size);
 
 void glutWireTeapot(double size);
 
+void glutSolidTeacup(double size);
+
+void glutWireTeacup(double size);
+
+void glutSolidTeaspoon(double size);
+
+void glutWireTeaspoon(double size);
+
 void glutSolidTetrahedron(void);
 
 void glutWireTetrahedron(void);

@@ -630,6 +630,30 @@ pub extern "C" fn glutWireTeapot(size: f64) {
     })
 }
 #[unsafe(no_mangle)]
+pub extern "C" fn glutSolidTeacup(size: f64) {
+    guard("glutSolidTeacup", || {
+        gl_do(&mut |gl| shapes::solid_teacup(gl, size));
+    })
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireTeacup(size: f64) {
+    guard("glutWireTeacup", || {
+        gl_do(&mut |gl| shapes::wire_teacup(gl, size));
+    })
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidTeaspoon(size: f64) {
+    guard("glutSolidTeaspoon", || {
+        gl_do(&mut |gl| shapes::solid_teaspoon(gl, size));
+    })
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireTeaspoon(size: f64) {
+    guard("glutWireTeaspoon", || {
+        gl_do(&mut |gl| shapes::wire_teaspoon(gl, size));
+    })
+}
+#[unsafe(no_mangle)]
 pub extern "C" fn glutSolidTetrahedron() {
     guard("glutSolidTetrahedron", || {
         gl_do(&mut |gl| shapes::solid_tetrahedron(gl));

@@ -19,3 +19,4 @@ pub mod surface;
 mod font_data;
 mod polyhedra_data;
 mod teapot_data;
+mod teaset_data;

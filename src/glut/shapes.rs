@@ -7,6 +7,7 @@
 
 use super::polyhedra_data::{CUBE, DODECAHEDRON, ICOSAHEDRON, OCTAHEDRON, RHOMBIC_DODECAHEDRON, TETRAHEDRON};
 use super::teapot_data::{CONTROL_POINTS, PATCHES};
+use super::teaset_data::{TEACUP_PATCHES, TEACUP_POINTS, TEASPOON_PATCHES, TEASPOON_POINTS};
 use crate::gl::{Elements, FloatArrays, Gl};
 use crate::state::enums::PrimitiveMode;
 use std::sync::Mutex;
@@ -485,13 +486,66 @@ pub fn wire_rhombic_dodecahedron(gl: &mut dyn Gl) {
     polyhedron(gl, &RHOMBIC_DODECAHEDRON, None, true);
 }
 
-// ------------------------------------------------------------------- teapot
+// ------------------------------------------------------- teapot, teacup, teaspoon
 
 const SOLID_SUBDIVISIONS: usize = 8;
 const WIRE_SUBDIVISIONS: usize = 10;
-/// Six patches rotated into four quadrants, four mirrored once.
-const TEAPOT_PATCHES: usize = 6 * 4 + 4 * 2;
-const TEAPOT_Z_OFFSET: f32 = 1.575;
+
+/// One of freeglut's tea set (`fghTeaset`'s arguments).
+struct Teaset {
+    patches: &'static [[usize; 16]],
+    points: &'static [[f32; 3]],
+    /// The teapot's lid-top and bottom-centre normals set straight up and down.
+    normal_fix: bool,
+    /// The first six patches rotated into four quadrants and the rest
+    /// mirrored once (teapot, teacup), or each used once (teaspoon).
+    rotate_and_flip: bool,
+    /// Lowered by this along z (the model's up) before scaling.
+    z_offset: f32,
+    /// Which of [`TEASET_NORMALS`] holds its normals.
+    slot: usize,
+}
+
+impl Teaset {
+    /// Copies of input patch `p` drawn (`evalBezier`'s flag).
+    fn copies(&self, p: usize) -> usize {
+        match (self.rotate_and_flip, p < 6) {
+            (false, _) => 1,
+            (true, true) => 4,
+            (true, false) => 2,
+        }
+    }
+
+    /// Patches drawn.
+    fn drawn_patches(&self) -> usize {
+        (0..self.patches.len()).map(|p| self.copies(p)).sum()
+    }
+}
+
+const TEAPOT: Teaset = Teaset {
+    patches: &PATCHES,
+    points: &CONTROL_POINTS,
+    normal_fix: true,
+    rotate_and_flip: true,
+    z_offset: 1.575,
+    slot: 0,
+};
+const TEACUP: Teaset = Teaset {
+    patches: &TEACUP_PATCHES,
+    points: &TEACUP_POINTS,
+    normal_fix: false,
+    rotate_and_flip: true,
+    z_offset: 1.5121,
+    slot: 1,
+};
+const TEASPOON: Teaset = Teaset {
+    patches: &TEASPOON_PATCHES,
+    points: &TEASPOON_POINTS,
+    normal_fix: false,
+    rotate_and_flip: false,
+    z_offset: -0.0315,
+    slot: 2,
+};
 
 /// `bernstein3`: the cubic Bernstein basis and its derivative at `x`.
 fn bernstein3(i: usize, x: f32) -> (f32, f32) {
@@ -531,8 +585,12 @@ fn bernstein_tables(n: usize) -> (Bernstein, Bernstein) {
 }
 
 /// `rotOrReflect`: append 3 rotated copies (`copies` 4) or a mirrored copy
-/// with reversed rows (`copies` 2) of the first patch's values.
+/// with reversed rows (`copies` 2) of the first patch's values; nothing for
+/// a patch used once (`copies` 1).
 fn rotate_or_reflect(copies: usize, n: usize, vals: &mut Vec<f32>, start: usize) {
+    if copies < 2 {
+        return;
+    }
     let n_vals = n * n * 3;
     let patch: Vec<f32> = vals[start..start + n_vals].to_vec();
     if copies == 4 {
@@ -556,22 +614,22 @@ fn rotate_or_reflect(copies: usize, n: usize, vals: &mut Vec<f32>, start: usize)
     }
 }
 
-/// The teapot's vertices and normals at one scale (`fghTeaset`, `evalBezierWithNorm`).
-fn teapot_geometry(scale: f32, n: usize) -> (Vec<f32>, Vec<f32>) {
+/// A tea-set piece's vertices and normals at one scale (`fghTeaset`, `evalBezierWithNorm`).
+fn teaset_geometry(set: &Teaset, scale: f32, n: usize) -> (Vec<f32>, Vec<f32>) {
     let (b0, b1) = bernstein_tables(n);
-    let mut verts = Vec::with_capacity(n * n * TEAPOT_PATCHES * 3);
-    let mut norms = Vec::with_capacity(n * n * TEAPOT_PATCHES * 3);
-    for (p, patch) in PATCHES.iter().enumerate() {
-        let copies = if p < 6 { 4 } else { 2 };
-        let normal_fix = match p {
-            3 => Some(1.0f32),
-            5 => Some(-1.0),
+    let mut verts = Vec::with_capacity(n * n * set.drawn_patches() * 3);
+    let mut norms = Vec::with_capacity(n * n * set.drawn_patches() * 3);
+    for (p, patch) in set.patches.iter().enumerate() {
+        let copies = set.copies(p);
+        let normal_fix = match (set.normal_fix, p) {
+            (true, 3) => Some(1.0f32),
+            (true, 5) => Some(-1.0),
             _ => None,
         };
         let mut cp = [[[0.0f32; 3]; 4]; 4];
         for (i, &k) in patch.iter().enumerate() {
-            let c = CONTROL_POINTS[k];
-            cp[i / 4][i % 4] = [c[0] * scale / 2.0, (c[2] - TEAPOT_Z_OFFSET) * scale / 2.0, -c[1] * scale / 2.0];
+            let c = set.points[k];
+            cp[i / 4][i % 4] = [c[0] * scale / 2.0, (c[2] - set.z_offset) * scale / 2.0, -c[1] * scale / 2.0];
         }
         let (vstart, nstart) = (verts.len(), norms.len());
         for u in 0..n {
@@ -611,45 +669,45 @@ fn teapot_geometry(scale: f32, n: usize) -> (Vec<f32>, Vec<f32>) {
     (verts, norms)
 }
 
-/// freeglut computes the teapot's normals once, at the scale of the first call,
-/// and reuses them; so does gerel, per solid and wire form.
-static TEAPOT_NORMALS: Mutex<[Option<Vec<f32>>; 2]> = Mutex::new([None, None]);
+/// freeglut computes a tea-set piece's normals once, at the scale of the
+/// first call, and reuses them; so does gerel, per piece and form (solid, wire).
+static TEASET_NORMALS: Mutex<[[Option<Vec<f32>>; 2]; 3]> = Mutex::new([[None, None], [None, None], [None, None]]);
 
-fn teapot(gl: &mut dyn Gl, size: f64, wire: bool) {
-    let scale = size as f32;
+fn teaset(gl: &mut dyn Gl, set: &Teaset, scale: f32, wire: bool) {
     let n = if wire { WIRE_SUBDIVISIONS } else { SOLID_SUBDIVISIONS };
-    let (verts, fresh_normals) = teapot_geometry(scale, n);
+    let (verts, fresh_normals) = teaset_geometry(set, scale, n);
     let norms = {
-        let mut cache = TEAPOT_NORMALS.lock().unwrap_or_else(|e| e.into_inner());
-        cache[usize::from(wire)].get_or_insert(fresh_normals).clone()
+        let mut cache = TEASET_NORMALS.lock().unwrap_or_else(|e| e.into_inner());
+        cache[set.slot][usize::from(wire)].get_or_insert(fresh_normals).clone()
     };
+    let patches = set.drawn_patches();
     if wire {
-        let mut idx = Vec::with_capacity(TEAPOT_PATCHES * n * n * 2);
-        for p in 0..TEAPOT_PATCHES {
+        let mut idx = Vec::with_capacity(patches * n * n * 2);
+        for p in 0..patches {
             let base = n * n * p;
             for c in 0..n {
                 idx.extend((0..n).map(|r| (base + r * n + c) as u32));
             }
         }
-        for p in 0..TEAPOT_PATCHES {
+        for p in 0..patches {
             let base = n * n * p;
             for r in 0..n {
                 idx.extend((0..n).map(|c| (base + r * n + c) as u32));
             }
         }
-        let first = WireParts { indices: Some(&idx), parts: TEAPOT_PATCHES * n * 2, per_part: n };
+        let first = WireParts { indices: Some(&idx), parts: patches * n * 2, per_part: n };
         draw_wire(gl, &verts, &norms, PrimitiveMode::LineStrip, first, None);
     } else {
-        let mut texcs = Vec::with_capacity(TEAPOT_PATCHES * n * n * 2);
-        for _ in 0..TEAPOT_PATCHES {
+        let mut texcs = Vec::with_capacity(patches * n * n * 2);
+        for _ in 0..patches {
             for r in 0..n {
                 for c in 0..n {
                     texcs.extend_from_slice(&[r as f32 / (n as f32 - 1.0), c as f32 / (n as f32 - 1.0)]);
                 }
             }
         }
-        let mut idx = Vec::with_capacity(TEAPOT_PATCHES * (n - 1) * (n - 1) * 6);
-        for p in 0..TEAPOT_PATCHES {
+        let mut idx = Vec::with_capacity(patches * (n - 1) * (n - 1) * 6);
+        for p in 0..patches {
             let base = n * n * p;
             for r in 0..n - 1 {
                 for c in 0..n - 1 {
@@ -666,12 +724,32 @@ fn teapot(gl: &mut dyn Gl, size: f64, wire: bool) {
 
 /// `glutSolidTeapot`.
 pub fn solid_teapot(gl: &mut dyn Gl, size: f64) {
-    teapot(gl, size, false);
+    teaset(gl, &TEAPOT, size as f32, false);
 }
 
 /// `glutWireTeapot`.
 pub fn wire_teapot(gl: &mut dyn Gl, size: f64) {
-    teapot(gl, size, true);
+    teaset(gl, &TEAPOT, size as f32, true);
+}
+
+/// `glutSolidTeacup`: freeglut draws the cup at 1/2.5 of the size asked.
+pub fn solid_teacup(gl: &mut dyn Gl, size: f64) {
+    teaset(gl, &TEACUP, size as f32 / 2.5, false);
+}
+
+/// `glutWireTeacup`.
+pub fn wire_teacup(gl: &mut dyn Gl, size: f64) {
+    teaset(gl, &TEACUP, size as f32 / 2.5, true);
+}
+
+/// `glutSolidTeaspoon`: at 1/2.5 of the size asked, as the cup.
+pub fn solid_teaspoon(gl: &mut dyn Gl, size: f64) {
+    teaset(gl, &TEASPOON, size as f32 / 2.5, false);
+}
+
+/// `glutWireTeaspoon`.
+pub fn wire_teaspoon(gl: &mut dyn Gl, size: f64) {
+    teaset(gl, &TEASPOON, size as f32 / 2.5, true);
 }
 
 #[cfg(test)]
@@ -719,10 +797,18 @@ mod tests {
 
     #[test]
     fn teapot_has_freeglut_counts() {
-        let (v, n) = teapot_geometry(1.0, SOLID_SUBDIVISIONS);
+        let (v, n) = teaset_geometry(&TEAPOT, 1.0, SOLID_SUBDIVISIONS);
         assert_eq!(v.len(), 2048 * 3);
         assert_eq!(n.len(), 2048 * 3);
         // Lid top and bottom centre normals are fixed to ±y.
         assert_eq!(&n[3 * 64 * 4 * 3..3 * 64 * 4 * 3 + 3], &[0.0, 1.0, 0.0]);
+    }
+
+    #[test]
+    fn teacup_and_teaspoon_have_freeglut_counts() {
+        // Six patches in four quadrants and the handle mirrored; the
+        // teaspoon's sixteen patches once each.
+        assert_eq!(teaset_geometry(&TEACUP, 1.0, SOLID_SUBDIVISIONS).0.len(), (6 * 4 + 2) * 64 * 3);
+        assert_eq!(teaset_geometry(&TEASPOON, 1.0, WIRE_SUBDIVISIONS).0.len(), 16 * 100 * 3);
     }
 }

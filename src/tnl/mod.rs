@@ -1051,15 +1051,14 @@ impl DrawContext<'_> {
     }
 
     fn line(&self, fb: &mut Target<'_>, a: &Vert, b: &Vert) {
-        // Lines are clipped against near and far and the user planes; x and y
-        // by the draw region.
+        // Lines are clipped against the view volume (x and y too: llvmpipe
+        // keeps no guard band for them when the drawable has a depth buffer,
+        // so a line leaving a viewport smaller than the window stops at its
+        // edge, and a smooth line's end caps are where the volume cuts it,
+        // as Mesa's clip stage does before the aaline stage) and the user planes.
         let (mut a, mut b, provoking) = (*a, *b, b.screen);
         let user_planes = (0..MAX_CLIP_PLANES).filter(|i| self.fill.user.enabled & (1 << i) != 0).map(|i| 6 + i);
-        // A smooth line is widened after clipping, so its end caps are where
-        // the view volume cuts it: x and y are clipped too (as Mesa's clip
-        // stage does before the aaline stage).
-        let xy: &[usize] = if self.smooth.0 { &[0, 1, 2, 3] } else { &[] };
-        for plane in xy.iter().copied().chain([4usize, 5]).chain(user_planes) {
+        for plane in [0usize, 1, 2, 3, 4, 5].into_iter().chain(user_planes) {
             let da = clip::plane_distance(&a.clip, plane, &self.fill.user);
             let db = clip::plane_distance(&b.clip, plane, &self.fill.user);
             if !(da.is_finite() && db.is_finite()) || (da < 0.0 && db < 0.0) {
