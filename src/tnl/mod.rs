@@ -1056,9 +1056,17 @@ impl DrawContext<'_> {
         // so a line leaving a viewport smaller than the window stops at its
         // edge, and a smooth line's end caps are where the volume cuts it,
         // as Mesa's clip stage does before the aaline stage) and the user planes.
+        // Only the planes an end lies outside can cut the segment (a convex
+        // half-space holds every point between two of its points), so the
+        // vertex stage's outcodes choose them, as Mesa's do_clip_line does.
+        if !a.clip.iter().chain(&b.clip).all(|c| c.is_finite()) {
+            return;
+        }
         let (mut a, mut b, provoking) = (*a, *b, b.screen);
-        let user_planes = (0..MAX_CLIP_PLANES).filter(|i| self.fill.user.enabled & (1 << i) != 0).map(|i| 6 + i);
-        for plane in [0usize, 1, 2, 3, 4, 5].into_iter().chain(user_planes) {
+        let mut planes = a.mask | b.mask;
+        while planes != 0 {
+            let plane = planes.trailing_zeros() as usize;
+            planes &= planes - 1;
             let da = clip::plane_distance(&a.clip, plane, &self.fill.user);
             let db = clip::plane_distance(&b.clip, plane, &self.fill.user);
             if !(da.is_finite() && db.is_finite()) || (da < 0.0 && db < 0.0) {
