@@ -3,7 +3,8 @@
 //! must print the same thing: the same GL errors for the same misuse, the same
 //! queried state, the same pixel checksums; `tests/c/imaging_check.c`, the
 //! imaging subset as Mesa has it (every entry point, none implemented); and
-//! `tests/c/glu_scale_check.c`, gerel's GLU against the system's libGLU.
+//! `tests/c/glu_scale_check.c` and `tests/c/glu_tess_check.c`, gerel's GLU
+//! against the system's libGLU.
 
 mod common;
 
@@ -42,8 +43,9 @@ fn same_output_as_mesa(name: &str, mesa_first: &[&str]) {
         .arg(&with_gerel)
         .arg(format!("-L{}", lib_dir.display()))
         .arg("-lgerel")
-        .arg(format!("-Wl,-rpath,{}", lib_dir.display())));
-    run(Command::new("cc").arg(&object).arg("-o").arg(&with_mesa).args(mesa_first).arg("-l:libOSMesa.so.8"));
+        .arg(format!("-Wl,-rpath,{}", lib_dir.display()))
+        .arg("-lm"));
+    run(Command::new("cc").arg(&object).arg("-o").arg(&with_mesa).args(mesa_first).args(["-l:libOSMesa.so.8", "-lm"]));
     let ours = stdout_of(&mut Command::new(&with_gerel));
     let theirs = stdout_of(&mut Command::new(&with_mesa));
     std::fs::write(out.join(format!("{name}.gerel.txt")), &ours).unwrap();
@@ -84,4 +86,19 @@ fn the_imaging_subset_is_mesas() {
 #[test]
 fn glu_scale_image_is_libglus() {
     same_output_as_mesa("glu_scale_check", &["-l:libGLU.so.1"]);
+}
+
+/// The tessellator against the system's libGLU: fifteen shapes (convex,
+/// concave, holes either way round, the Red Book's `tess.c` and
+/// `tesswind.c` contours, a spiral, duplicated and collinear vertices,
+/// contours too short to draw, touching contours, a pentagram, 310 vertices
+/// past the cache with a self-crossing inner contour, a comb crossing its
+/// spine) under every winding rule, with edge flags, boundary only, the
+/// `_DATA` callbacks, no combine callback, given normals and a tilted
+/// plane: every callback with its arguments (combined coordinates to 17
+/// digits) and the drawn pixels' hash; then the misuse errors, GLU 1.1's
+/// calls and a deletion mid-polygon.
+#[test]
+fn glu_tessellator_is_libglus() {
+    same_output_as_mesa("glu_tess_check", &["-l:libGLU.so.1"]);
 }

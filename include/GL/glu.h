@@ -325,6 +325,34 @@ typedef GLUquadric GLUquadricObj;
 extern "C" {
 #endif // __cplusplus
 
+GLUtesselator *gluNewTess(void);
+
+void gluDeleteTess(GLUtesselator *tess);
+
+void gluTessBeginPolygon(GLUtesselator *tess, void *data);
+
+void gluTessBeginContour(GLUtesselator *tess);
+
+void gluTessVertex(GLUtesselator *tess, GLdouble *location, void *data);
+
+void gluTessEndContour(GLUtesselator *tess);
+
+void gluTessEndPolygon(GLUtesselator *tess);
+
+void gluTessProperty(GLUtesselator *tess, GLenum which, GLdouble data);
+
+void gluGetTessProperty(GLUtesselator *tess, GLenum which, GLdouble *data);
+
+void gluTessNormal(GLUtesselator *tess, GLdouble x, GLdouble y, GLdouble z);
+
+void gluTessCallback(GLUtesselator *tess, GLenum which, _GLUfuncptr callback);
+
+void gluBeginPolygon(GLUtesselator *tess);
+
+void gluNextContour(GLUtesselator *tess, GLenum _type);
+
+void gluEndPolygon(GLUtesselator *tess);
+
 void gluOrtho2D(GLdouble l, GLdouble r, GLdouble b, GLdouble t);
 
 GLint gluBuild2DMipmaps(GLenum target,

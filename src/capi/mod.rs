@@ -10,6 +10,7 @@ pub mod aliases;
 pub mod buffers;
 pub mod fbo;
 pub mod gl;
+pub mod glu_tess;
 pub mod glut;
 pub mod glut_devices;
 pub mod glut_exports;

@@ -7,6 +7,7 @@ pub mod consts;
 pub mod mipmap;
 pub mod quadric;
 pub mod scale;
+pub mod tess;
 
 use crate::gl::Gl;
 
