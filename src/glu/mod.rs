@@ -167,9 +167,64 @@ pub fn error_string(code: u32) -> Option<&'static str> {
         100902 => "out of memory\0",
         100903 => "incompatible gl version\0",
         100904 => "invalid operation\0",
+        GLU_NURBS_ERROR1..=GLU_NURBS_ERROR37 => NURBS_ERRORS[(code - GLU_NURBS_ERROR1) as usize],
+        GLU_TESS_ERROR1..=GLU_TESS_ERROR6 => TESS_ERRORS[(code - GLU_TESS_ERROR1) as usize],
         _ => return None,
     })
 }
+
+use consts::{GLU_NURBS_ERROR1, GLU_NURBS_ERROR37, GLU_TESS_ERROR1, GLU_TESS_ERROR6};
+
+/// libGLU's messages for `GLU_TESS_ERROR1` … `6`.
+const TESS_ERRORS: [&str; 6] = [
+    "gluTessBeginPolygon() must precede a gluTessEndPolygon()\0",
+    "gluTessBeginContour() must precede a gluTessEndContour()\0",
+    "gluTessEndPolygon() must follow a gluTessBeginPolygon()\0",
+    "gluTessEndContour() must follow a gluTessBeginContour()\0",
+    "a coordinate is too large\0",
+    "need combine callback\0",
+];
+
+/// libGLU's messages for `GLU_NURBS_ERROR1` … `37` (its spelling kept).
+const NURBS_ERRORS: [&str; 37] = [
+    "spline order un-supported\0",
+    "too few knots\0",
+    "valid knot range is empty\0",
+    "decreasing knot sequence knot\0",
+    "knot multiplicity greater than order of spline\0",
+    "gluEndCurve() must follow gluBeginCurve()\0",
+    "gluBeginCurve() must precede gluEndCurve()\0",
+    "missing or extra geometric data\0",
+    "can't draw piecewise linear trimming curves\0",
+    "missing or extra domain data\0",
+    "missing or extra domain data\0",
+    "gluEndTrim() must precede gluEndSurface()\0",
+    "gluBeginSurface() must precede gluEndSurface()\0",
+    "curve of improper type passed as trim curve\0",
+    "gluBeginSurface() must precede gluBeginTrim()\0",
+    "gluEndTrim() must follow gluBeginTrim()\0",
+    "gluBeginTrim() must precede gluEndTrim()\0",
+    "invalid or missing trim curve\0",
+    "gluBeginTrim() must precede gluPwlCurve()\0",
+    "piecewise linear trimming curve referenced twice\0",
+    "piecewise linear trimming curve and nurbs curve mixed\0",
+    "improper usage of trim data type\0",
+    "nurbs curve referenced twice\0",
+    "nurbs curve and piecewise linear trimming curve mixed\0",
+    "nurbs surface referenced twice\0",
+    "invalid property\0",
+    "gluEndSurface() must follow gluBeginSurface()\0",
+    "intersecting or misoriented trim curves\0",
+    "intersecting trim curves\0",
+    "UNUSED\0",
+    "unconnected trim curves\0",
+    "unknown knot error\0",
+    "negative vertex count encountered\0",
+    "negative byte-stride encounteed\0",
+    "unknown type descriptor\0",
+    "null control point reference\0",
+    "duplicate point on piecewise linear trimming curve\0",
+];
 
 /// `gluCheckExtension` and `glutExtensionSupported`: `name` is one of the
 /// space-separated words of `list` (a prefix of a longer name does not count).

@@ -77,7 +77,7 @@ static void GLAPIENTRY on_end(void)
 
 static void GLAPIENTRY on_error(GLenum code)
 {
-   printf(" error %u\n", code);
+   printf(" error %u %s\n", code, (const char *)gluErrorString(code));
 }
 
 static void GLAPIENTRY on_combine(GLdouble coords[3], void *data[4], GLfloat weight[4], void **out)
@@ -291,6 +291,10 @@ static void misuse(GLUtesselator *t)
    gluGetTessProperty(t, GLU_TESS_WINDING_RULE, &value);
    printf(" rule %g", value);
    gluTessCallback(t, GL_TRUE, NULL);
+   for (GLenum code = 100150; code <= 100157; code++)
+      printf(" [%u %s]", code, gluErrorString(code) ? (const char *)gluErrorString(code) : "null");
+   for (GLenum code = 100250; code <= 100288; code++)
+      printf(" [%u %s]", code, gluErrorString(code) ? (const char *)gluErrorString(code) : "null");
    xyz[0] = 2e150;
    gluTessBeginPolygon(t, NULL);
    gluTessBeginContour(t);
