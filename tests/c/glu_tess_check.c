@@ -371,6 +371,26 @@ int main(void)
       run_shape(t, &shapes[s], GLU_TESS_WINDING_ODD, TILTED);
       run_shape(t, &shapes[s], GLU_TESS_WINDING_ODD, TILTED | FLAGS);
    }
+   /* Random contours on small grids: coincident, collinear and crossing
+    * vertices everywhere, the sweep's degenerate paths. */
+   static double grid_xy[2 * 48];
+   static int grid_n[4];
+   unsigned seed = 2024;
+   for (int round = 0; round < 240; round++) {
+      int contours = 1 + round % 4, total = 0, size = 3 + round / 60 * 2;
+      for (int c = 0; c < contours; c++) {
+         seed = seed * 1103515245u + 12345u;
+         grid_n[c] = 3 + (seed >> 16) % 9;
+         for (int i = 0; i < grid_n[c]; i++, total++) {
+            seed = seed * 1103515245u + 12345u;
+            grid_xy[2 * total] = (seed >> 16) % size;
+            seed = seed * 1103515245u + 12345u;
+            grid_xy[2 * total + 1] = (seed >> 16) % size;
+         }
+      }
+      Shape grid = {"grid", contours, grid_n, grid_xy};
+      run_shape(t, &grid, rules[round % 5], round % 3 == 0 ? FLAGS : round % 7 == 0 ? BOUNDARY : PLAIN);
+   }
    misuse(t);
    glu11(t);
    gluDeleteTess(t);

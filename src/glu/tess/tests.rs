@@ -217,3 +217,33 @@ fn many_random_contours_tile_their_area() {
         assert!(!rec.triangles.is_empty() && (up || down), "{n}");
     }
 }
+
+#[test]
+fn stiff_inputs_end_without_panicking() {
+    // Vertices on a coarse grid (many coincident and collinear ones),
+    // tiny and huge scales, several contours, every rule, with and
+    // without edge flags: the sweep must end, and every triangle must
+    // name vertices it was given or combined.
+    let mut seed = 99u64;
+    let mut rnd = move || {
+        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (seed >> 33) as u32
+    };
+    let rules = [WindingRule::Odd, WindingRule::NonZero, WindingRule::Positive, WindingRule::Negative, WindingRule::AbsGeqTwo];
+    for round in 0..400 {
+        let scale = [1e-300, 1e-9, 1.0, 1e9, 1e149, 1e160][round % 6];
+        let grid = [2, 3, 5, 50][round / 6 % 4];
+        let contours: Vec<Vec<[f64; 2]>> = (0..1 + rnd() % 4)
+            .map(|_| {
+                (0..1 + rnd() % 12)
+                    .map(|_| [(rnd() % grid) as f64 * scale, (rnd() % grid) as f64 * scale])
+                    .collect()
+            })
+            .collect();
+        let refs: Vec<&[[f64; 2]]> = contours.iter().map(|c| c.as_slice()).collect();
+        let mut rec = Record { edge_flags: round % 2 == 1, ..Record::default() };
+        tessellate(&refs, rules[round % 5], &mut rec);
+        let known = rec.points.len();
+        assert!(rec.triangles.iter().flatten().all(|&d| (1..=known).contains(&d)), "round {round}");
+    }
+}
