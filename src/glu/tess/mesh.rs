@@ -168,6 +168,30 @@ impl Mesh {
         self.e[b as usize].onext = a_onext;
     }
 
+    /// `v` the origin of every edge around `start`'s origin ring.
+    fn set_ring_org(&mut self, start: Id, v: Id) {
+        let mut e = start;
+        loop {
+            self.e[e as usize].org = v;
+            e = self.onext(e);
+            if e == start {
+                break;
+            }
+        }
+    }
+
+    /// `f` the left face of every edge of `start`'s left loop.
+    fn set_loop_face(&mut self, start: Id, f: Id) {
+        let mut e = start;
+        loop {
+            self.e[e as usize].lface = f;
+            e = self.lnext(e);
+            if e == start {
+                break;
+            }
+        }
+    }
+
     /// A new vertex, the origin of every edge of `e`'s ring, inserted before `next`.
     fn make_vertex(&mut self, e_orig: Id, next: Id) {
         let v = self.v.len() as Id;
@@ -175,14 +199,7 @@ impl Mesh {
         self.v.push(Vertex { next, prev, an_edge: e_orig, ..NO_VERTEX });
         self.v[prev as usize].next = v;
         self.v[next as usize].prev = v;
-        let mut e = e_orig;
-        loop {
-            self.e[e as usize].org = v;
-            e = self.onext(e);
-            if e == e_orig {
-                break;
-            }
-        }
+        self.set_ring_org(e_orig, v);
     }
 
     /// A new face, the left face of `e`'s loop, inserted before `next` and
@@ -194,14 +211,7 @@ impl Mesh {
         self.f.push(Face { next, prev, an_edge: e_orig, inside, ..NO_FACE });
         self.f[prev as usize].next = f;
         self.f[next as usize].prev = f;
-        let mut e = e_orig;
-        loop {
-            self.e[e as usize].lface = f;
-            e = self.lnext(e);
-            if e == e_orig {
-                break;
-            }
-        }
+        self.set_loop_face(e_orig, f);
     }
 
     fn kill_edge(&mut self, mut e: Id) {
@@ -215,30 +225,14 @@ impl Mesh {
     }
 
     fn kill_vertex(&mut self, v: Id, new_org: Id) {
-        let start = self.v[v as usize].an_edge;
-        let mut e = start;
-        loop {
-            self.e[e as usize].org = new_org;
-            e = self.onext(e);
-            if e == start {
-                break;
-            }
-        }
+        self.set_ring_org(self.v[v as usize].an_edge, new_org);
         let Vertex { prev, next, .. } = self.v[v as usize];
         self.v[next as usize].prev = prev;
         self.v[prev as usize].next = next;
     }
 
     fn kill_face(&mut self, f: Id, new_lface: Id) {
-        let start = self.f[f as usize].an_edge;
-        let mut e = start;
-        loop {
-            self.e[e as usize].lface = new_lface;
-            e = self.lnext(e);
-            if e == start {
-                break;
-            }
-        }
+        self.set_loop_face(self.f[f as usize].an_edge, new_lface);
         let Face { prev, next, .. } = self.f[f as usize];
         self.f[next as usize].prev = prev;
         self.f[prev as usize].next = next;

@@ -196,19 +196,26 @@ impl<'a> Sweep<'a> {
         }
     }
 
-    fn add_region_below(&mut self, above: Id, e_new_up: Id) -> Id {
+    /// A new region of upper edge `e_up`, put in order below dictionary
+    /// node `node` (libGLU leaves its winding to be set by the caller).
+    fn insert_region(&mut self, e_up: Id, sentinel: bool, node: Id) -> Id {
         let r = self.regions.len() as Id;
         self.regions.push(Region {
-            e_up: e_new_up,
+            e_up,
             node: NIL,
             winding_number: 0,
             inside: false,
-            sentinel: false,
+            sentinel,
             dirty: false,
             fix_upper_edge: false,
         });
-        let node = self.insert_before(self.regions[above as usize].node, r);
+        let node = self.insert_before(node, r);
         self.reg(r).node = node;
+        r
+    }
+
+    fn add_region_below(&mut self, above: Id, e_new_up: Id) -> Id {
+        let r = self.insert_region(e_new_up, false, self.regions[above as usize].node);
         self.mesh.edge_mut(e_new_up).region = r;
         r
     }
@@ -737,18 +744,8 @@ impl<'a> Sweep<'a> {
         (self.mesh.vert_mut(o).s, self.mesh.vert_mut(o).t) = (SENTINEL_COORD, t);
         (self.mesh.vert_mut(d).s, self.mesh.vert_mut(d).t) = (-SENTINEL_COORD, t);
         self.event = d;
-        let r = self.regions.len() as Id;
-        self.regions.push(Region {
-            e_up: e,
-            node: NIL,
-            winding_number: 0,
-            inside: false,
-            sentinel: true,
-            dirty: false,
-            fix_upper_edge: false,
-        });
-        let node = self.insert_before(0, r);
-        self.reg(r).node = node;
+        // Its edge does not name it, as in libGLU.
+        self.insert_region(e, true, 0);
     }
 
     /// Zero-length edges merged away, and loops of one or two edges removed.

@@ -229,15 +229,14 @@ fn stiff_inputs_end_without_panicking() {
         seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
         (seed >> 33) as u32
     };
-    let rules = [WindingRule::Odd, WindingRule::NonZero, WindingRule::Positive, WindingRule::Negative, WindingRule::AbsGeqTwo];
+    let rules =
+        [WindingRule::Odd, WindingRule::NonZero, WindingRule::Positive, WindingRule::Negative, WindingRule::AbsGeqTwo];
     for round in 0..400 {
         let scale = [1e-300, 1e-9, 1.0, 1e9, 1e149, 1e160][round % 6];
         let grid = [2, 3, 5, 50][round / 6 % 4];
         let contours: Vec<Vec<[f64; 2]>> = (0..1 + rnd() % 4)
             .map(|_| {
-                (0..1 + rnd() % 12)
-                    .map(|_| [(rnd() % grid) as f64 * scale, (rnd() % grid) as f64 * scale])
-                    .collect()
+                (0..1 + rnd() % 12).map(|_| [(rnd() % grid) as f64 * scale, (rnd() % grid) as f64 * scale]).collect()
             })
             .collect();
         let refs: Vec<&[[f64; 2]]> = contours.iter().map(|c| c.as_slice()).collect();
