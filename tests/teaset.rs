@@ -1,6 +1,7 @@
 //! freeglut's teacup and teaspoon (`glutSolidTeacup`, `glutWireTeaspoon`, …)
 //! against freeglut and Mesa in an Xvfb window: `tests/c/teaset.c` draws
-//! them lit, with the teapot whose patch code they share, and every pixel
+//! them lit, with the teapot whose patch code they share, and its Sierpinski
+//! sponges (`glutSolidSierpinskiSponge`, `glutWireSierpinskiSponge`), and every pixel
 //! read back must be Mesa's, linked against gerel (headless) and built
 //! against the system's libraries through the drop-in directory.
 

@@ -716,6 +716,10 @@ void glutSolidTeapot(double size);
 
 void glutWireTeapot(double size);
 
+void glutSolidSierpinskiSponge(int num_levels, double *offset, double scale);
+
+void glutWireSierpinskiSponge(int num_levels, double *offset, double scale);
+
 void glutSolidTeacup(double size);
 
 void glutWireTeacup(double size);

@@ -629,6 +629,31 @@ pub extern "C" fn glutWireTeapot(size: f64) {
         gl_do(&mut |gl| shapes::wire_teapot(gl, size));
     })
 }
+/// A null `offset` draws nothing (freeglut would read through it).
+fn sponge(name: &str, levels: c_int, offset: *const f64, scale: f64, wire: bool) {
+    guard(name, || {
+        if offset.is_null() {
+            return;
+        }
+        // SAFETY: a double[3], as the call's contract says.
+        let offset = unsafe { std::ptr::read_unaligned(offset.cast::<[f64; 3]>()) };
+        gl_do(&mut |gl| {
+            if wire {
+                shapes::wire_sierpinski_sponge(gl, levels, offset, scale)
+            } else {
+                shapes::solid_sierpinski_sponge(gl, levels, offset, scale)
+            }
+        });
+    })
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glutSolidSierpinskiSponge(num_levels: c_int, offset: *mut f64, scale: f64) {
+    sponge("glutSolidSierpinskiSponge", num_levels, offset, scale, false);
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glutWireSierpinskiSponge(num_levels: c_int, offset: *mut f64, scale: f64) {
+    sponge("glutWireSierpinskiSponge", num_levels, offset, scale, true);
+}
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSolidTeacup(size: f64) {
     guard("glutSolidTeacup", || {

@@ -437,6 +437,59 @@ fn polyhedron(gl: &mut dyn Gl, p: &Polyhedron, scale: Option<f32>, wire: bool) {
     }
 }
 
+/// Tetrahedra in a sponge of `levels` levels (`ipow(4, levels)`, in
+/// freeglut's `unsigned int`: from 16 levels on it wraps to 0 and nothing
+/// is drawn).
+fn sponge_tetrahedra(levels: i32) -> u64 {
+    if levels < 0 { 0 } else { 4u64.checked_pow(levels as u32).unwrap_or(0) & u32::MAX as u64 }
+}
+
+/// `fghSierpinskiSpongeGenerate`: each level four half-size copies, at
+/// the tetrahedron's vertices; offsets in `double`, corners in `float`.
+fn sponge_geometry(levels: i32, offset: [f64; 3], scale: f32, verts: &mut Vec<f32>, norms: &mut Vec<f32>) {
+    let t = &TETRAHEDRON;
+    if levels == 0 {
+        for (f, face) in t.faces.iter().enumerate() {
+            for &corner in face.iter() {
+                let v = t.vertices[corner as usize];
+                verts.extend((0..3).map(|c| offset[c] as f32 + scale * v[c]));
+                norms.extend_from_slice(&t.normals[f]);
+            }
+        }
+    } else if levels > 0 {
+        let scale = (scale as f64 / 2.0) as f32;
+        for v in t.vertices.iter().take(t.faces.len()) {
+            let local: [f64; 3] = std::array::from_fn(|c| offset[c] + (scale * v[c]) as f64);
+            sponge_geometry(levels - 1, local, scale, verts, norms);
+        }
+    }
+}
+
+fn sierpinski_sponge(gl: &mut dyn Gl, levels: i32, offset: [f64; 3], scale: f64, wire: bool) {
+    let tetrahedra = sponge_tetrahedra(levels);
+    let faces = tetrahedra * TETRAHEDRON.faces.len() as u64;
+    if tetrahedra == 0 || !within_budget("Sierpinski sponge", 1, 0, faces * 3) {
+        return;
+    }
+    let (mut v, mut n) = (Vec::new(), Vec::new());
+    sponge_geometry(levels, offset, scale as f32, &mut v, &mut n);
+    if wire {
+        let loops = WireParts { indices: None, parts: faces as usize, per_part: 3 };
+        draw_wire(gl, &v, &n, PrimitiveMode::LineLoop, loops, None);
+    } else {
+        draw_solid(gl, &v, &n, None, None, 1, 0);
+    }
+}
+
+/// `glutSolidSierpinskiSponge`.
+pub fn solid_sierpinski_sponge(gl: &mut dyn Gl, levels: i32, offset: [f64; 3], scale: f64) {
+    sierpinski_sponge(gl, levels, offset, scale, false);
+}
+/// `glutWireSierpinskiSponge`.
+pub fn wire_sierpinski_sponge(gl: &mut dyn Gl, levels: i32, offset: [f64; 3], scale: f64) {
+    sierpinski_sponge(gl, levels, offset, scale, true);
+}
+
 /// `glutSolidCube`.
 pub fn solid_cube(gl: &mut dyn Gl, size: f64) {
     polyhedron(gl, &CUBE, Some(size as f32), false);
@@ -793,6 +846,19 @@ mod tests {
                 assert!(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] > 0.0);
             }
         }
+    }
+
+    #[test]
+    fn sponges_have_freeglut_counts() {
+        assert_eq!(sponge_tetrahedra(-1), 0);
+        assert_eq!(sponge_tetrahedra(0), 1);
+        assert_eq!(sponge_tetrahedra(3), 64);
+        assert_eq!(sponge_tetrahedra(16), 0);
+        let (mut v, mut n) = (Vec::new(), Vec::new());
+        sponge_geometry(2, [0.0; 3], 1.0, &mut v, &mut n);
+        assert_eq!((v.len(), n.len()), (16 * 36, 16 * 36));
+        // The corners stay inside the level-0 tetrahedron's bounding sphere.
+        assert!(v.chunks(3).all(|p| p.iter().map(|c| c * c).sum::<f32>() <= 1.0001));
     }
 
     #[test]

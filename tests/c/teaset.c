@@ -1,8 +1,9 @@
 /* freeglut's tea set beside its teapot: the solid and wire teacup and
- * teaspoon (and the teapot, whose code they share), lit, in four cells of a
+ * teaspoon (and the teapot, whose code they share), lit, in cells of a
  * 256x256 window, the teacup drawn twice at two sizes (freeglut keeps the
- * normals of the first scale). The window's pixels go to argv[1] (RGBA,
- * bottom row first) for tests/teaset.rs to compare with freeglut's. */
+ * normals of the first scale); and its Sierpinski sponges, solid and wire,
+ * at several levels, offsets and scales. The window's pixels go to argv[1]
+ * (RGBA, bottom row first) for tests/teaset.rs to compare with freeglut's. */
 #include <GL/freeglut.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -11,7 +12,7 @@
 static const char *out_path;
 
 static void cell(int i, float angle) {
-    glViewport((i % 3) * SIZE / 3, (i / 3) * SIZE / 2, SIZE / 3, SIZE / 2);
+    glViewport((i % 3) * SIZE / 3, (i / 3) * SIZE / 3, SIZE / 3, SIZE / 3);
     glLoadIdentity();
     glTranslatef(0.f, 0.f, -4.f);
     glRotatef(angle, 1.f, 1.f, 0.f);
@@ -23,7 +24,7 @@ static void display(void) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
-    glFrustum(-0.5, 0.5, -0.75, 0.75, 1.5, 20.);
+    glFrustum(-0.5, 0.5, -0.5, 0.5, 1.5, 20.);
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
     glLightfv(GL_LIGHT0, GL_POSITION, light);
@@ -38,6 +39,13 @@ static void display(void) {
     cell(3, 70.f); glutWireTeaspoon(2.0);
     cell(4, 40.f); glutSolidTeacup(2.4); /* the normals of the first call's scale */
     cell(5, 25.f); glutSolidTeapot(0.8);
+    {
+        double centre[3] = {0., 0., 0.}, aside[3] = {0.3, -0.2, 0.1};
+        cell(6, 35.f); glutSolidSierpinskiSponge(3, centre, 1.5);
+        cell(7, 60.f); glutWireSierpinskiSponge(2, aside, 1.2);
+        cell(8, 15.f); glutSolidSierpinskiSponge(0, aside, 1.0);
+        glutSolidSierpinskiSponge(-1, centre, 1.0); /* nothing */
+    }
     glFinish();
     {
         static unsigned char all[SIZE * SIZE * 4];
