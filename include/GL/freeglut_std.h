@@ -654,6 +654,8 @@ void glutSetOption(uint32_t what, int value);
 
 int glutGet(uint32_t query);
 
+int *glutGetModeValues(GLenum what, int *size);
+
 int glutGetModifiers(void);
 
 void glutDisplayFunc(void (*f)(void));

@@ -427,6 +427,39 @@ pub extern "C" fn glutGet(query: u32) -> c_int {
     guard("glutGet", || H::with(|g| g.get(query)).unwrap_or(-1))
 }
 
+/// freeglut's `glutGetModeValues`: the sample counts a `GLUT_MULTISAMPLE`
+/// window can have (gerel's have 4, as freeglut finds on Mesa), in an array
+/// the program frees; nothing (null, 0) for anything else — `GLUT_AUX`
+/// included, gerel having no auxiliary buffers.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glutGetModeValues(what: GLenum, size: *mut c_int) -> *mut c_int {
+    guard("glutGetModeValues", || {
+        let values: &[c_int] = if what == GLUT_MULTISAMPLE {
+            &[super::lib::raster::framebuffer::MULTISAMPLE_SAMPLES as c_int]
+        } else {
+            &[]
+        };
+        let array = if values.is_empty() {
+            std::ptr::null_mut()
+        } else {
+            unsafe extern "C" {
+                fn malloc(size: usize) -> *mut c_void;
+            }
+            // SAFETY: C's malloc, so the program's free() releases it; filled below.
+            let p = unsafe { malloc(std::mem::size_of_val(values)) }.cast::<c_int>();
+            if !p.is_null() {
+                unsafe { p.copy_from_nonoverlapping(values.as_ptr(), values.len()) };
+            }
+            p
+        };
+        if !size.is_null() {
+            // SAFETY: the program's int.
+            unsafe { size.write(if array.is_null() { 0 } else { values.len() as c_int }) };
+        }
+        array
+    })
+}
+
 #[unsafe(no_mangle)]
 pub extern "C" fn glutGetModifiers() -> c_int {
     guard("glutGetModifiers", || {

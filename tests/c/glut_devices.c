@@ -6,7 +6,8 @@
  * line, for tests/glut_devices.rs to compare with freeglut's on Xvfb. The
  * device callbacks must never be called. (The joystick queries come after
  * glutJoystickFunc: freeglut reads through a null pointer before.)
- * First, the display modes glutInitDisplayString makes of a few strings.
+ * First, the display modes glutInitDisplayString makes of a few strings,
+ * and what glutGetModeValues offers.
  */
 #include <GL/freeglut.h>
 #include <stdio.h>
@@ -56,6 +57,17 @@ int main(int argc, char **argv)
    for (unsigned i = 0; i < sizeof strings / sizeof strings[0]; i++) {
       glutInitDisplayString(strings[i]);
       printf("glutInitDisplayString(\"%s\") -> mode 0x%x\n", strings[i], glutGet(GLUT_INIT_DISPLAY_MODE));
+   }
+   {
+      static const GLenum modes[] = {GLUT_MULTISAMPLE, GLUT_AUX, GLUT_DEPTH};
+      for (unsigned i = 0; i < sizeof modes / sizeof modes[0]; i++) {
+         int size = -1, *values = glutGetModeValues(modes[i], &size);
+         printf("glutGetModeValues(0x%x): %d%s", modes[i], size, values ? ":" : " (null)");
+         for (int k = 0; values && k < size; k++)
+            printf(" %d", values[k]);
+         printf("\n");
+         free(values);
+      }
    }
    glutInitDisplayMode(GLUT_RGBA | GLUT_SINGLE | GLUT_DEPTH);
    glutInitWindowSize(64, 64);
