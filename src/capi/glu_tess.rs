@@ -185,17 +185,16 @@ pub extern "C" fn gluNewTess() -> *mut GLUtesselator {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn gluDeleteTess(tess: *mut GLUtesselator) {
     guard("gluDeleteTess", || {
-        // SAFETY: as in with_tess; the box is freed only when not borrowed.
+        // SAFETY: as in with_tess. A call from one of its own callbacks
+        // finds it borrowed and is ignored; otherwise nothing holds it once
+        // `finish` (whose error callbacks cannot re-enter it) returns.
         let Some(cell) = (unsafe { tess.cast::<RefCell<TessObject>>().as_ref() }) else { return };
-        {
-            let Ok(mut obj) = cell.try_borrow_mut() else { return };
-            let TessObject { tess, callbacks } = &mut *obj;
-            tess.finish(callbacks);
-        }
-        if cell.try_borrow_mut().is_ok() {
-            // SAFETY: from gluNewTess, deleted once, not in use.
-            drop(unsafe { Box::from_raw(tess.cast::<RefCell<TessObject>>()) });
-        }
+        let Ok(mut obj) = cell.try_borrow_mut() else { return };
+        let TessObject { tess: t, callbacks } = &mut *obj;
+        t.finish(callbacks);
+        drop(obj);
+        // SAFETY: from gluNewTess, deleted once, not in use.
+        drop(unsafe { Box::from_raw(tess.cast::<RefCell<TessObject>>()) });
     })
 }
 

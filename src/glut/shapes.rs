@@ -101,7 +101,11 @@ const MAX_SHAPE_VERTICES: u64 = 1 << 24;
 /// Whether `name` may be generated with `slices` × `stacks` + `extra`
 /// vertices (computed without overflow).
 fn within_budget(name: &str, slices: i32, stacks: i32, extra: u64) -> bool {
-    let count = (slices.max(0) as u64) * (stacks.max(0) as u64) + extra;
+    vertices_within_budget(name, (slices.max(0) as u64) * (stacks.max(0) as u64) + extra)
+}
+
+/// Whether `name` may be generated with `count` vertices.
+fn vertices_within_budget(name: &str, count: u64) -> bool {
     let fits = count <= MAX_SHAPE_VERTICES;
     if !fits {
         eprintln!("gerel: the {name} would have {count} vertices (at most {MAX_SHAPE_VERTICES}): nothing drawn");
@@ -468,7 +472,7 @@ fn sponge_geometry(levels: i32, offset: [f64; 3], scale: f32, verts: &mut Vec<f3
 fn sierpinski_sponge(gl: &mut dyn Gl, levels: i32, offset: [f64; 3], scale: f64, wire: bool) {
     let tetrahedra = sponge_tetrahedra(levels);
     let faces = tetrahedra * TETRAHEDRON.faces.len() as u64;
-    if tetrahedra == 0 || !within_budget("Sierpinski sponge", 1, 0, faces * 3) {
+    if tetrahedra == 0 || !vertices_within_budget("Sierpinski sponge", faces * 3) {
         return;
     }
     let (mut v, mut n) = (Vec::new(), Vec::new());

@@ -1051,15 +1051,12 @@ impl DrawContext<'_> {
     }
 
     fn line(&self, fb: &mut Target<'_>, a: &Vert, b: &Vert) {
-        // Lines are clipped against the view volume (x and y too: llvmpipe
-        // keeps no guard band for them when the drawable has a depth buffer,
-        // so a line leaving a viewport smaller than the window stops at its
-        // edge, and a smooth line's end caps are where the volume cuts it,
-        // as Mesa's clip stage does before the aaline stage) and the user planes.
-        // Only the planes an end lies outside can cut the segment (a convex
-        // half-space holds every point between two of its points), so the
-        // vertex stage's outcodes choose them, as Mesa's do_clip_line does.
-        if !a.clip.iter().chain(&b.clip).all(|c| c.is_finite()) {
+        // Lines are clipped against the whole view volume and the user
+        // planes: llvmpipe keeps no x/y guard band for them when the
+        // drawable has a depth buffer, and a smooth line's end caps are where
+        // the volume cuts it. Only the planes an end lies outside (the vertex
+        // stage's outcodes) can cut the segment, as in Mesa's do_clip_line.
+        if a.mask & b.mask != 0 || !a.clip.iter().chain(&b.clip).all(|c| c.is_finite()) {
             return;
         }
         let (mut a, mut b, provoking) = (*a, *b, b.screen);

@@ -6,6 +6,8 @@
 //! order the callbacks receive primitives in. Elements a deletion removes are
 //! unlinked and left in their arena (a polygon's mesh is short-lived).
 
+use super::geom::St;
+
 /// An index into one of the arenas; [`NIL`] names nothing.
 pub type Id = u32;
 /// No element.
@@ -125,6 +127,11 @@ impl Mesh {
     }
     pub fn winding(&self, e: Id) -> i32 {
         self.e[e as usize].winding
+    }
+    /// The vertex's projected position.
+    pub fn st(&self, v: Id) -> St {
+        let v = &self.v[v as usize];
+        St { s: v.s, t: v.t }
     }
     pub fn vert(&self, v: Id) -> &Vertex {
         &self.v[v as usize]

@@ -154,13 +154,9 @@ impl Tessellator {
         }
     }
 
-    fn error(&self, cb: &mut dyn TessCallbacks, code: u32) {
-        cb.error(code, self.polygon_data);
-    }
-
-    /// An error of a call outside the tessellator proper (`gluTessCallback`'s).
+    /// An error, with the polygon's word (also `gluTessCallback`'s).
     pub fn report(&self, cb: &mut dyn TessCallbacks, code: u32) {
-        self.error(cb, code);
+        cb.error(code, self.polygon_data);
     }
 
     fn make_dormant(&mut self) {
@@ -176,11 +172,11 @@ impl Tessellator {
             if self.state < wanted {
                 match self.state {
                     State::Dormant => {
-                        self.error(cb, GLU_TESS_MISSING_BEGIN_POLYGON);
+                        self.report(cb, GLU_TESS_MISSING_BEGIN_POLYGON);
                         self.begin_polygon(cb, 0);
                     }
                     State::InPolygon => {
-                        self.error(cb, GLU_TESS_MISSING_BEGIN_CONTOUR);
+                        self.report(cb, GLU_TESS_MISSING_BEGIN_CONTOUR);
                         self.begin_contour(cb);
                     }
                     State::InContour => {}
@@ -188,11 +184,11 @@ impl Tessellator {
             } else {
                 match self.state {
                     State::InContour => {
-                        self.error(cb, GLU_TESS_MISSING_END_CONTOUR);
+                        self.report(cb, GLU_TESS_MISSING_END_CONTOUR);
                         self.end_contour(cb);
                     }
                     State::InPolygon => {
-                        self.error(cb, GLU_TESS_MISSING_END_POLYGON);
+                        self.report(cb, GLU_TESS_MISSING_END_POLYGON);
                         self.make_dormant();
                     }
                     State::Dormant => {}
@@ -231,9 +227,9 @@ impl Tessellator {
                 self.boundary_only = value != 0.0;
                 return;
             }
-            _ => return self.error(cb, GLU_INVALID_ENUM),
+            _ => return self.report(cb, GLU_INVALID_ENUM),
         }
-        self.error(cb, GLU_INVALID_VALUE);
+        self.report(cb, GLU_INVALID_VALUE);
     }
 
     /// `gluGetTessProperty`: 0 and `GLU_INVALID_ENUM` for an unknown name.
@@ -243,7 +239,7 @@ impl Tessellator {
             GLU_TESS_WINDING_RULE => self.rule.to_gl() as f64,
             GLU_TESS_BOUNDARY_ONLY => self.boundary_only as u8 as f64,
             _ => {
-                self.error(cb, GLU_INVALID_ENUM);
+                self.report(cb, GLU_INVALID_ENUM);
                 0.0
             }
         }
@@ -327,7 +323,7 @@ impl Tessellator {
             }
         });
         if too_large {
-            self.error(cb, GLU_TESS_COORD_TOO_LARGE);
+            self.report(cb, GLU_TESS_COORD_TOO_LARGE);
         }
         if self.mesh.is_none() {
             if self.cache.len() < MAX_CACHE {

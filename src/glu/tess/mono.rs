@@ -1,39 +1,34 @@
 //! After the sweep: monotone faces cut into triangles, or only the
 //! boundary kept (libGLU's `tessmono.c`).
 
-use super::geom::{St, edge_sign, vert_leq};
+use super::geom::{edge_sign, vert_leq};
 use super::mesh::{HEAD, Id, Mesh, sym};
 
-fn st(m: &Mesh, v: Id) -> St {
-    let v = m.vert(v);
-    St { s: v.s, t: v.t }
-}
-
 fn goes_left(m: &Mesh, e: Id) -> bool {
-    vert_leq(st(m, m.dst(e)), st(m, m.org(e)))
+    vert_leq(m.st(m.dst(e)), m.st(m.org(e)))
 }
 
 fn goes_right(m: &Mesh, e: Id) -> bool {
-    vert_leq(st(m, m.org(e)), st(m, m.dst(e)))
+    vert_leq(m.st(m.org(e)), m.st(m.dst(e)))
 }
 
 /// `__gl_meshTessellateMonoRegion`: a monotone face cut into triangles
 /// by edges from its upper and lower chains, leftmost first.
 fn tessellate_mono_region(m: &mut Mesh, face: Id) {
     let mut up = m.face(face).an_edge;
-    while vert_leq(st(m, m.dst(up)), st(m, m.org(up))) {
+    while vert_leq(m.st(m.dst(up)), m.st(m.org(up))) {
         up = m.lprev(up);
     }
-    while vert_leq(st(m, m.org(up)), st(m, m.dst(up))) {
+    while vert_leq(m.st(m.org(up)), m.st(m.dst(up))) {
         up = m.lnext(up);
     }
     let mut lo = m.lprev(up);
     while m.lnext(up) != lo {
-        if vert_leq(st(m, m.dst(up)), st(m, m.org(lo))) {
+        if vert_leq(m.st(m.dst(up)), m.st(m.org(lo))) {
             // up's destination is left of lo's origin: triangles on lo's side.
             while m.lnext(lo) != up
                 && (goes_left(m, m.lnext(lo))
-                    || edge_sign(st(m, m.org(lo)), st(m, m.dst(lo)), st(m, m.dst(m.lnext(lo)))) <= 0.0)
+                    || edge_sign(m.st(m.org(lo)), m.st(m.dst(lo)), m.st(m.dst(m.lnext(lo)))) <= 0.0)
             {
                 lo = sym(m.connect(m.lnext(lo), lo));
             }
@@ -41,7 +36,7 @@ fn tessellate_mono_region(m: &mut Mesh, face: Id) {
         } else {
             while m.lnext(lo) != up
                 && (goes_right(m, m.lprev(up))
-                    || edge_sign(st(m, m.dst(up)), st(m, m.org(up)), st(m, m.org(m.lprev(up)))) >= 0.0)
+                    || edge_sign(m.st(m.dst(up)), m.st(m.org(up)), m.st(m.org(m.lprev(up)))) >= 0.0)
             {
                 up = sym(m.connect(up, m.lprev(up)));
             }

@@ -74,8 +74,7 @@ impl<'a> Sweep<'a> {
     }
 
     fn st(&self, v: Id) -> St {
-        let v = self.mesh.vert(v);
-        St { s: v.s, t: v.t }
+        self.mesh.st(v)
     }
 
     // Regions and the dictionary.
@@ -220,13 +219,9 @@ impl<'a> Sweep<'a> {
         r
     }
 
-    fn is_winding_inside(&self, n: i32) -> bool {
-        self.rule.is_inside(n)
-    }
-
     fn compute_winding(&mut self, r: Id) {
         let n = self.regions[self.above(r) as usize].winding_number + self.mesh.winding(self.e_up(r));
-        let inside = self.is_winding_inside(n);
+        let inside = self.rule.is_inside(n);
         let reg = self.reg(r);
         reg.winding_number = n;
         reg.inside = inside;
@@ -304,7 +299,7 @@ impl<'a> Sweep<'a> {
                 self.mesh.splice(self.mesh.oprev(e_prev), e);
             }
             let n = self.regions[reg_prev as usize].winding_number - self.mesh.winding(e);
-            let inside = self.is_winding_inside(n);
+            let inside = self.rule.is_inside(n);
             let r = self.reg(reg);
             r.winding_number = n;
             r.inside = inside;
@@ -435,10 +430,7 @@ impl<'a> Sweep<'a> {
     }
 
     fn leq_vertices(mesh: &Mesh) -> impl Fn(Id, Id) -> bool + '_ {
-        |a, b| {
-            let (a, b) = (mesh.vert(a), mesh.vert(b));
-            vert_leq(St { s: a.s, t: a.t }, St { s: b.s, t: b.t })
-        }
+        |a, b| vert_leq(mesh.st(a), mesh.st(b))
     }
 
     fn pop_event(&mut self) -> Option<Id> {

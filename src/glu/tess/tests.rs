@@ -198,7 +198,7 @@ fn bad_coordinates_render_nothing_or_clamped() {
 }
 
 #[test]
-fn many_random_contours_tile_their_area() {
+fn random_self_crossing_contours_come_out_one_way_round() {
     // Random polygons (self-intersecting): under the non-zero rule, every
     // triangle turns the same way (the tessellator's faces all face the
     // normal), and the sweep terminates.
