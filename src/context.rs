@@ -1387,7 +1387,11 @@ impl Context {
         };
         let template = VertexIn::with_current(&self.state.current);
         let mut pieces = crate::tnl::pieces::Pieces::new(mode);
-        let mut cache = indexed.then(ElementCache::new);
+        let mut cache = indexed.then(|| {
+            let mut table = ELEMENT_CACHE.take();
+            table.start();
+            table
+        });
         for i in 0..count {
             // An indexed draw's element already fetched lately reuses its slot.
             let slot = match (index_of, cache.as_mut()) {
@@ -1407,12 +1411,17 @@ impl Context {
                 self.draw_batch(pieces.piece_mode(), &batch, indexed);
                 pieces.cut(&mut batch, carry);
                 // The slots it knew are gone with the piece.
-                cache = indexed.then(ElementCache::new);
+                if let Some(table) = cache.as_mut() {
+                    table.start();
+                }
             }
         }
         // GL leaves the current normal/colour undefined after arrays; Mesa keeps the last.
         let mode = pieces.finish(&mut batch);
         self.draw_batch(mode, &batch, indexed);
+        if let Some(table) = cache {
+            ELEMENT_CACHE.set(table);
+        }
     }
 }
 
@@ -1420,18 +1429,31 @@ impl Context {
 /// direct-mapped table, as Mesa's vsplit keeps one, so an element named
 /// again within a few hundred indices (the shared corners of a mesh's
 /// triangles) reuses its slot. A miss fetches the vertex again, which
-/// changes nothing but the time.
+/// changes nothing but the time. One table a thread, kept from draw to
+/// draw: a draw (or a piece of one) starts a new generation instead of
+/// clearing it — a wire teapot is 640 draws of ten indices, and clearing
+/// (then moving) a 4 KB table for each was a sixth of its frame.
+#[derive(Default)]
 struct ElementCache {
-    /// (element + 1, slot) per entry; 0: empty (elements from u32::MAX on
-    /// are not kept: always a miss).
-    entries: [(u32, u32); ElementCache::SIZE],
+    /// (generation, element + 1, slot) per entry; an entry of another
+    /// generation is empty (elements from u32::MAX on are not kept: always
+    /// a miss).
+    entries: Vec<(u32, u32, u32)>,
+    generation: u32,
 }
 
 impl ElementCache {
     const SIZE: usize = 512;
 
-    fn new() -> Self {
-        ElementCache { entries: [(0, 0); Self::SIZE] }
+    /// Forget every element: the slots they named are gone with the piece.
+    fn start(&mut self) {
+        self.entries.resize(Self::SIZE, (0, 0, 0));
+        self.generation = self.generation.wrapping_add(1);
+        if self.generation == 0 {
+            // Wrapped: entries of generation 0 would look current.
+            self.entries.fill((0, 0, 0));
+            self.generation = 1;
+        }
     }
 
     /// The slot of `element`: the one it was given, or `fresh`, which it
@@ -1441,12 +1463,18 @@ impl ElementCache {
             return fresh;
         };
         let entry = &mut self.entries[element % Self::SIZE];
-        if entry.0 == key {
-            return entry.1;
+        if entry.0 == self.generation && entry.1 == key {
+            return entry.2;
         }
-        *entry = (key, fresh);
+        *entry = (self.generation, key, fresh);
         fresh
     }
+}
+
+thread_local! {
+    /// The element table of indexed draws ([`ElementCache`]), taken by a
+    /// draw and given back.
+    static ELEMENT_CACHE: std::cell::Cell<ElementCache> = std::cell::Cell::new(ElementCache::default());
 }
 
 use crate::tnl::pieces::PIECE_VERTICES;

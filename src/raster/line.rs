@@ -5,10 +5,10 @@
 
 use super::fragment::FragmentOps;
 #[cfg(target_arch = "x86_64")]
-use super::fragment::pipeline::{Interpolants, RowKernel, row_kernel};
+use super::fragment::pipeline::{Interpolants, RowKernel, pixel_kernel, row_kernel};
 use super::framebuffer::Target;
-use super::runs::{Run, Runs};
-use super::setup::{ColorPlanes, Edge, EdgeRows, FIXED_ORDER, Plane, ScreenVertex, Varyings};
+use super::runs::{Pixel, Pixels, Run, Runs};
+use super::setup::{ColorPlanes, Edge, EdgeRows, FIXED_ORDER, Plane, QuadRows, ScreenVertex, Varyings};
 use super::shading::{FragmentPlanes, Shading};
 use super::triangle::DrawRegion;
 use crate::simd::unrolled::each;
@@ -289,16 +289,45 @@ fn draw_line_any<const WIDE: bool>(
     let fused = crate::simd::mathfn::host_has_fma();
     #[cfg(target_arch = "x86_64")]
     let it = Interpolants { z: &z, z_offset: 0.0, colors: &colors, shading: texcoords.as_ref(), pixels: None };
-    #[cfg(target_arch = "x86_64")]
-    let kernel: Option<RowKernel> = if WIDE && ops.takes_lanes() { Some(row_kernel(ops, &it)) } else { None };
     // The rows' covered pixels, each edge's bound solved exactly (as the
     // per-pixel test `at > 0` on every edge would find them) and stepped
     // from row to row.
-    let mut bounds: [EdgeRows; 4] = each(|i| edges[i].rows(x0 as i64, y0 as i64));
-    let (mut next, mut batch) = (y0 as i64, Runs::new());
-    while next <= y1 as i64 {
-        let runs = batch.fill(&mut next, y1 as i64, |py| {
-            let (lo, hi) = EdgeRows::run_and_step(&mut bounds, 0, (x1 - x0) as i64);
+    let bounds: [EdgeRows; 4] = each(|i| edges[i].rows(x0 as i64, y0 as i64));
+    let mut walk = QuadRows::new(bounds, 0, (x1 - x0) as i64, (y1 - y0) as i64);
+    let (first, last) = (y0 as i64 + walk.rows().start(), y0 as i64 + walk.rows().end());
+    #[cfg(target_arch = "x86_64")]
+    if WIDE
+        && ops.takes_lanes()
+        && let Some(pixels_kernel) = pixel_kernel(ops, &it)
+    {
+        // A line one pixel wide covers one pixel a row (or a column), a
+        // wide one a few: a row's group of eight would shade one or two, so
+        // the line's pixels go eight at a time along it.
+        let mut pixels = Pixels::new();
+        for py in first..=last {
+            let (lo, hi) = walk.run_and_step();
+            let row = fb.index(0, py as usize);
+            for px in x0 as i64 + lo..=x0 as i64 + hi {
+                if pixels.push(Pixel { index: row + px as usize, x: px as i32, y: py as i32 }) {
+                    // SAFETY: as the row kernel's below; the pixels are
+                    // inside the region, each once.
+                    unsafe { pixels_kernel(fb, ops, &it, pixels.take()) };
+                }
+            }
+        }
+        let rest = pixels.take();
+        if !rest.is_empty() {
+            // SAFETY: as above.
+            unsafe { pixels_kernel(fb, ops, &it, rest) };
+        }
+        return;
+    }
+    #[cfg(target_arch = "x86_64")]
+    let kernel: Option<RowKernel> = if WIDE && ops.takes_lanes() { Some(row_kernel(ops, &it)) } else { None };
+    let (mut next, mut batch) = (first, Runs::new());
+    while next <= last {
+        let runs = batch.fill(&mut next, last, |py| {
+            let (lo, hi) = walk.run_and_step();
             let row = fb.index(0, py as usize);
             (lo <= hi).then_some(Run { row, py, xl: x0 as i64 + lo, xr: x0 as i64 + hi })
         });

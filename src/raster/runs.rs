@@ -23,25 +23,53 @@ pub struct Run {
 /// Runs a batch holds: a primitive with up to this many covered rows is one call.
 pub const BATCH: usize = 64;
 
-/// Up to [`BATCH`] runs. The slots are left uninitialised until filled: a
-/// batch is made per primitive, and zeroing its 2 KB was a `memset` for every
-/// triangle of a dense mesh (8% of `heavy`'s frame, most triangles one run).
-pub struct Runs {
-    runs: [MaybeUninit<Run>; BATCH],
+/// Up to [`BATCH`] values (runs, or a line's pixels). The slots are left
+/// uninitialised until filled: a batch is made per primitive, and zeroing
+/// its 2 KB was a `memset` for every triangle of a dense mesh (8% of
+/// `heavy`'s frame, most triangles one run).
+pub struct Batch<T> {
+    slots: [MaybeUninit<T>; BATCH],
     len: usize,
 }
 
-impl Runs {
+/// A batch of a primitive's rows.
+pub type Runs = Batch<Run>;
+
+/// A batch of a line's pixels, for a kernel that shades them eight at a
+/// time along the line (a line one pixel wide has one pixel a row or a
+/// column, so a row's group of eight had shaded one or two).
+pub type Pixels = Batch<Pixel>;
+
+impl<T: Copy> Batch<T> {
     /// An empty batch.
     #[inline(always)]
-    pub fn new() -> Runs {
+    pub fn new() -> Batch<T> {
         // Not `[MaybeUninit::uninit(); BATCH]`: that repeat was compiled to
         // the same 2 KB `memset` as the zeroed array.
         // SAFETY: an array of `MaybeUninit` needs no initialisation.
-        let runs = unsafe { MaybeUninit::<[MaybeUninit<Run>; BATCH]>::uninit().assume_init() };
-        Runs { runs, len: 0 }
+        let slots = unsafe { MaybeUninit::<[MaybeUninit<T>; BATCH]>::uninit().assume_init() };
+        Batch { slots, len: 0 }
     }
 
+    /// Add `v`; true when the batch is then full.
+    #[inline(always)]
+    pub fn push(&mut self, v: T) -> bool {
+        self.slots[self.len] = MaybeUninit::new(v);
+        self.len += 1;
+        self.len == BATCH
+    }
+
+    /// The values added since the last `take`, and the batch emptied.
+    #[inline(always)]
+    pub fn take(&mut self) -> &[T] {
+        let len = std::mem::take(&mut self.len);
+        // SAFETY: the first `len` slots were written by `push`, and
+        // `MaybeUninit<T>` has `T`'s layout.
+        unsafe { std::slice::from_raw_parts(self.slots.as_ptr().cast::<T>(), len) }
+    }
+}
+
+impl Runs {
     /// Refill the batch from the rows `*next..=last`, advancing `*next`:
     /// each row's run from `covered` (`None` where the row has no pixel),
     /// until the batch is full or the rows run out.
@@ -50,20 +78,28 @@ impl Runs {
         self.len = 0;
         while *next <= last && self.len < BATCH {
             if let Some(run) = covered(*next) {
-                self.runs[self.len] = MaybeUninit::new(run);
-                self.len += 1;
+                self.push(run);
             }
             *next += 1;
         }
-        // SAFETY: the first `len` slots were written just above, and
-        // `MaybeUninit<Run>` has `Run`'s layout.
-        unsafe { std::slice::from_raw_parts(self.runs.as_ptr().cast::<Run>(), self.len) }
+        self.take()
     }
 }
 
-impl Default for Runs {
-    fn default() -> Runs {
-        Runs::new()
+/// One covered pixel: its buffer index and position.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Pixel {
+    /// Buffer index.
+    pub index: usize,
+    /// Column.
+    pub x: i32,
+    /// Row (y down).
+    pub y: i32,
+}
+
+impl<T: Copy> Default for Batch<T> {
+    fn default() -> Batch<T> {
+        Batch::new()
     }
 }
 

@@ -192,6 +192,81 @@ impl EdgeRows {
     }
 }
 
+/// A quad's four edges over the rows of its box, with what is the same on
+/// every row worked out once: an edge whose bound does not move from row to
+/// row (a line's ends, vertical for a line wider than tall) narrows the
+/// columns, and a horizontal one (its ends when taller than wide) the rows,
+/// so a row steps only the edges that slant — two of a line's four, which
+/// was half of a wire-frame line's set-up when every row stepped all four.
+/// The runs are [`EdgeRows::run_and_step`]'s over all four.
+pub struct QuadRows {
+    /// The slanting edges, the first `slanting` of them.
+    edges: [EdgeRows; 4],
+    slanting: usize,
+    /// The columns the other edges leave.
+    lo: i64,
+    hi: i64,
+    /// The first and last rows (offsets from the box's first) inside the
+    /// horizontal edges; empty when `first > last`.
+    first: i64,
+    last: i64,
+}
+
+impl QuadRows {
+    /// The edges' bounds on the box's first row, `edges`, over the columns
+    /// `lo..=hi` and rows `0..=last` of the box. (Inlined: called, it
+    /// copied the edges three times.)
+    #[inline(always)]
+    pub fn new(edges: [EdgeRows; 4], lo: i64, hi: i64, last: i64) -> QuadRows {
+        let mut walk = QuadRows { edges, slanting: 0, lo, hi, first: 0, last };
+        for e in edges {
+            if e.side == Side::Whole {
+                // Inside on row k where q + k·dq > 0.
+                let (q, dq) = (e.q, e.dq);
+                if dq > 0 {
+                    walk.first = walk.first.max((-q).div_euclid(dq) + 1);
+                } else if dq < 0 && q > 0 {
+                    walk.last = walk.last.min((q - 1).div_euclid(-dq));
+                } else if q <= 0 {
+                    walk.last = -1;
+                }
+            } else if e.dq == 0 && e.dr == 0 {
+                (walk.lo, walk.hi) = e.clip(walk.lo, walk.hi);
+            } else {
+                walk.edges[walk.slanting] = e;
+                walk.slanting += 1;
+            }
+        }
+        if walk.lo > walk.hi {
+            walk.last = -1;
+        }
+        // The slanting edges moved to the first row inside.
+        for e in &mut walk.edges[..walk.slanting] {
+            for _ in 0..walk.first.min(walk.last + 1) {
+                e.next_row();
+            }
+        }
+        walk
+    }
+
+    /// The rows (offsets from the box's first) that may hold pixels.
+    #[inline(always)]
+    pub fn rows(&self) -> std::ops::RangeInclusive<i64> {
+        self.first..=self.last
+    }
+
+    /// The run `lo..=hi` of the next of [`QuadRows::rows`] (empty when `lo > hi`).
+    #[inline(always)]
+    pub fn run_and_step(&mut self) -> (i64, i64) {
+        let mut run = (self.lo, self.hi);
+        for e in &mut self.edges[..self.slanting] {
+            run = e.clip(run.0, run.1);
+            e.next_row();
+        }
+        run
+    }
+}
+
 /// The float setup llvmpipe's JIT does once per triangle.
 #[derive(Clone, Copy, Debug)]
 pub struct PlaneSetup {
@@ -380,6 +455,52 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn quad_rows_are_the_runs_of_all_four_edges() {
+        // Quads as the line rasterizer makes them (ends on one axis, in 256ths,
+        // either way round and either orientation), and some that are not.
+        let mut seed = 0x2545_f491_u64;
+        let mut next = |n: i32| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 33) as i32 % n
+        };
+        let mut covered_rows = 0;
+        for case in 0..3000 {
+            let (sx0, sy0, sx1, sy1) = (next(6000) - 500, next(6000) - 500, next(6000) - 500, next(6000) - 500);
+            let h = 128 * (1 + next(3));
+            let (x, y) = match case % 3 {
+                0 => ([sx0, sx1, sx1, sx0], [sy0 - h, sy1 - h, sy1 + h, sy0 + h]),
+                1 => ([sx0 - h, sx1 - h, sx1 + h, sx0 + h], [sy0, sy1, sy1, sy0]),
+                _ => ([sx0, sx1, next(6000), next(6000)], [sy0, sy1, next(6000), next(6000)]),
+            };
+            let edges: [Edge; 4] = std::array::from_fn(|i| Edge::new(x[i], y[i], x[(i + 1) % 4], y[(i + 1) % 4]));
+            let (x0, y0, width, rows) = (next(8) as i64, next(8) as i64 - 2, 24 + next(8) as i64, 26 + next(8) as i64);
+            let mut all: [EdgeRows; 4] = std::array::from_fn(|i| edges[i].rows(x0, y0));
+            let mut walk = QuadRows::new(all, 0, width, rows);
+            let mut runs = Vec::new();
+            for k in walk.rows() {
+                let run = walk.run_and_step();
+                if run.0 <= run.1 {
+                    runs.push((k, run));
+                }
+            }
+            let mut expected = Vec::new();
+            for k in 0..=rows {
+                let run = EdgeRows::run_and_step(&mut all, 0, width);
+                if run.0 <= run.1 {
+                    expected.push((k, run));
+                }
+            }
+            assert_eq!(runs, expected, "quad {x:?} {y:?} from ({x0}, {y0})");
+            covered_rows += runs.len();
+        }
+        // Not an empty comparison: the quads facing the right way (about
+        // half) cover rows of the box (8,429 rows when written).
+        assert!(covered_rows > 5_000, "{covered_rows} rows covered");
     }
 
     fn sv(x: f32, y: f32) -> ScreenVertex {

@@ -19,7 +19,7 @@ impl FragmentOps {
             }
             return;
         };
-        let stored = I8::load_u8(fb.stencil, g.i, g.whole, g.live);
+        let stored = g.load_u8(fb.stencil, g.live);
         let stencil_pass = stencil_passes(&s, stored);
         let fail = g.live.and_not(stencil_pass);
         let tested = g.live & stencil_pass;
@@ -32,7 +32,7 @@ impl FragmentOps {
         let on_depth_fail = update(&s, stored, s.ops[1]);
         let on_fail = update(&s, stored, s.ops[0]);
         let new = I8::select(fail, on_fail, I8::select(depth_pass, on_pass, on_depth_fail));
-        new.store_u8(fb.stencil, g.i, g.whole, stored, g.live);
+        g.store_u8(new, fb.stencil, stored, g.live);
         g.live = depth_pass;
     }
 
@@ -51,10 +51,10 @@ impl FragmentOps {
     pub(crate) fn group_would_pass(&self, fb: &Target<'_>, g: &Group, z: F8) -> I8 {
         let mut live = g.live;
         if let Some(s) = self.stencil {
-            live = live & stencil_passes(&s, I8::load_u8(fb.stencil, g.i, g.whole, live));
+            live = live & stencil_passes(&s, g.load_u8(fb.stencil, live));
         }
         if let Some(d) = self.depth {
-            let stored = I8::load_u32(fb.depth, g.i, g.whole, live);
+            let stored = g.load_u32(fb.depth, live);
             live = live & compare(d.func, unorm(z, 16_777_215.0), stored);
         }
         live
@@ -91,10 +91,10 @@ fn update(s: &StencilOp, stored: I8, action: StencilAction) -> I8 {
 #[inline(always)]
 fn depth_test(d: DepthOp, fb: &mut Target<'_>, g: &Group, z: F8, live: I8) -> I8 {
     let z24 = unorm(z, 16_777_215.0);
-    let stored = I8::load_u32(fb.depth, g.i, g.whole, live);
+    let stored = g.load_u32(fb.depth, live);
     let pass = live & compare(d.func, z24, stored);
     if d.write {
-        z24.store_u32(fb.depth, g.i, g.whole, stored, pass);
+        g.store_u32(z24, fb.depth, stored, pass);
     }
     pass
 }

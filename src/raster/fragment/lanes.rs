@@ -24,7 +24,9 @@ macro_rules! each {
 }
 pub(crate) use each;
 
-/// Eight fragments of row `py`, at x = `px`..`px + 8`.
+/// Eight fragments of row `py`, at x = `px`..`px + 8` — or, when
+/// `scatter` names each lane's pixel, eight pixels anywhere (a thin line's,
+/// eight along the line).
 #[derive(Clone, Copy, Debug)]
 pub struct Group {
     /// Buffer index of lane 0.
@@ -35,7 +37,7 @@ pub struct Group {
     pub py: i64,
     /// Each lane's x as a float.
     pub x: F8,
-    /// The row as a float.
+    /// Each lane's row as a float.
     pub y: F8,
     /// The lanes with a fragment (mask).
     pub live: I8,
@@ -44,6 +46,95 @@ pub struct Group {
     /// masked stores were two thirds of the fill time on the AMD machines
     /// this runs on).
     pub whole: bool,
+    /// Each lane's own buffer index, for a group whose lanes are not side
+    /// by side in one row (`i`, `px` and `py` are then lane 0's, and `whole`
+    /// is false); `None`: lane `l` is at `i + l`. The row kernels build
+    /// their groups with `None` written out, so the compiler drops the
+    /// scattered loads and stores from them.
+    pub scatter: Option<[usize; N]>,
+}
+
+/// The buffers' values at a group's lanes: side by side from `i` (whole or
+/// lane by lane, as [`I8::load_u32`] and its kin), or at each lane's own
+/// index.
+impl Group {
+    /// The depth (or any 32-bit) values of the lanes of `mask`.
+    #[inline(always)]
+    pub fn load_u32(&self, buf: &[u32], mask: I8) -> I8 {
+        match &self.scatter {
+            Some(at) => read_at(buf, at, mask, |v| v as i32),
+            None => I8::load_u32(buf, self.i, self.whole, mask),
+        }
+    }
+
+    /// Store the lanes of `mask` of `v` (`old`: what [`Group::load_u32`] found).
+    #[inline(always)]
+    pub fn store_u32(&self, v: I8, buf: &mut [u32], old: I8, mask: I8) {
+        match &self.scatter {
+            Some(at) => write_at(v, buf, at, mask, |v| v as u32),
+            None => v.store_u32(buf, self.i, self.whole, old, mask),
+        }
+    }
+
+    /// The packed RGBA8 colours of the lanes of `mask`.
+    #[inline(always)]
+    pub fn load_rgba(&self, buf: &[[u8; 4]], mask: I8) -> I8 {
+        match &self.scatter {
+            Some(at) => read_at(buf, at, mask, i32::from_le_bytes),
+            None => I8::load_rgba(buf, self.i, self.whole, mask),
+        }
+    }
+
+    /// Store packed RGBA8 lanes (as [`Group::store_u32`]).
+    #[inline(always)]
+    pub fn store_rgba(&self, v: I8, buf: &mut [[u8; 4]], old: I8, mask: I8) {
+        match &self.scatter {
+            Some(at) => write_at(v, buf, at, mask, i32::to_le_bytes),
+            None => v.store_rgba(buf, self.i, self.whole, old, mask),
+        }
+    }
+
+    /// The stencil values of the lanes of `mask`.
+    #[inline(always)]
+    pub fn load_u8(&self, buf: &[u8], mask: I8) -> I8 {
+        match &self.scatter {
+            Some(at) => read_at(buf, at, mask, |v| v as i32),
+            None => I8::load_u8(buf, self.i, self.whole, mask),
+        }
+    }
+
+    /// Store the low bytes of the lanes of `mask` (as [`Group::store_u32`]).
+    #[inline(always)]
+    pub fn store_u8(&self, v: I8, buf: &mut [u8], old: I8, mask: I8) {
+        match &self.scatter {
+            Some(at) => write_at(v, buf, at, mask, |v| v as u8),
+            None => v.store_u8(buf, self.i, self.whole, old, mask),
+        }
+    }
+}
+
+/// `buf[at[l]]` as lanes, for the lanes `l` of `mask` (others zero).
+#[inline(always)]
+fn read_at<T: Copy>(buf: &[T], at: &[usize; N], mask: I8, to_lane: impl Fn(T) -> i32) -> I8 {
+    let mut a = [0i32; N];
+    let m = mask.bits();
+    for (l, v) in a.iter_mut().enumerate() {
+        if m >> l & 1 != 0 {
+            *v = to_lane(buf[at[l]]);
+        }
+    }
+    I8::from_array(a)
+}
+
+/// `buf[at[l]] = v[l]` for the lanes `l` of `mask`.
+#[inline(always)]
+fn write_at<T>(v: I8, buf: &mut [T], at: &[usize; N], mask: I8, from_lane: impl Fn(i32) -> T) {
+    let (a, m) = (v.to_array(), mask.bits());
+    for (l, x) in a.iter().enumerate() {
+        if m >> l & 1 != 0 {
+            buf[at[l]] = from_lane(*x);
+        }
+    }
 }
 
 /// A plane at the group's eight pixels: `fma(dady, y, fma(dadx, x, a0))`,

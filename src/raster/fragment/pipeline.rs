@@ -12,7 +12,7 @@
 use super::lanes::{F8, Group, I8, N, alpha_unorm8, compare, each, plane};
 use super::{FragmentOps, store};
 use crate::raster::framebuffer::Target;
-use crate::raster::runs::Run;
+use crate::raster::runs::{Pixel, Run};
 use crate::raster::setup::{ColorPlanes, Plane};
 use crate::raster::shading::FragmentPlanes;
 use crate::texture::Target as TextureTarget;
@@ -191,10 +191,61 @@ unsafe fn kernel<const TEX: u8, const ENV: u8, const BLEND: u8>(
                 }
             }
             // Exact: pixel coordinates are far below 2²⁴.
-            let mut g = Group { i, px, py, x: F8::ramp(px as f32), y, live, whole: i + N <= len };
+            let mut g = Group { i, px, py, x: F8::ramp(px as f32), y, live, whole: i + N <= len, scatter: None };
             shade_group::<TEX, ENV, BLEND>(fb, ops, it, base.as_ref(), &mut g);
             px += N as i64;
         }
+    }
+}
+
+/// A kernel over pixels anywhere (a thin line's), eight at a time in the
+/// order given; no two of them the same pixel.
+pub(crate) type PixelKernel = unsafe fn(&mut Target<'_>, &FragmentOps, &Interpolants<'_, '_>, &[Pixel]);
+
+/// The pixel kernel for a primitive's interpolants, when it has one: a
+/// primitive that samples no texture (its levels of detail would come from
+/// 2×2 quads of a row) and is no pixel rectangle.
+pub(crate) fn pixel_kernel(ops: &FragmentOps, it: &Interpolants<'_, '_>) -> Option<PixelKernel> {
+    let untextured = it.shading.is_none_or(|p| p.shading().texturing.is_none());
+    (untextured && it.pixels.is_none())
+        .then(|| [scattered::<0> as PixelKernel, scattered::<1>][store::blend_preset(ops) as usize])
+}
+
+/// Shade `pixels`, eight at a time: each group's lanes at their own
+/// positions, through the untextured pipeline ([`UNTEXTURED`]) the row
+/// kernels run — the same operations on the same values at each pixel, so
+/// the same bits.
+///
+/// # Safety
+/// As [`kernel`]'s; the pixels lie inside the target and are distinct.
+#[target_feature(enable = "avx2,fma,sse4.1")]
+unsafe fn scattered<const BLEND: u8>(
+    fb: &mut Target<'_>,
+    ops: &FragmentOps,
+    it: &Interpolants<'_, '_>,
+    pixels: &[Pixel],
+) {
+    for group in pixels.chunks(N) {
+        let n = group.len();
+        // Lanes past the end repeat the first pixel (never live).
+        let (mut at, mut x, mut y) = ([0usize; N], [0i32; N], [0i32; N]);
+        for l in 0..N {
+            let p = group[if l < n { l } else { 0 }];
+            (at[l], x[l], y[l]) = (p.index, p.x, p.y);
+        }
+        let first = group[0];
+        let mut g = Group {
+            i: first.index,
+            px: first.x as i64,
+            py: first.y as i64,
+            // Exact: pixel coordinates are far below 2²⁴.
+            x: I8::from_array(x).to_f32(),
+            y: I8::from_array(y).to_f32(),
+            live: I8::first(n as i64),
+            whole: false,
+            scatter: Some(at),
+        };
+        shade_group::<UNTEXTURED, 0, BLEND>(fb, ops, it, None, &mut g);
     }
 }
 

@@ -19,14 +19,14 @@ impl FragmentOps {
         let byte = I8::splat(0xff);
         let mut src = each!(4, |k| unorm(c[k], 255.0));
         let reads_dst = self.color_op != ColorOp::Replace || self.color_mask != [true; 4];
-        let old = if reads_dst || g.whole { I8::load_rgba(fb.color, g.i, g.whole, g.live) } else { I8::zero() };
+        let old = if reads_dst || g.whole { g.load_rgba(fb.color, g.live) } else { I8::zero() };
         if !reads_dst {
             if self.opaque {
                 src[3] = byte;
             }
             // Written as it is: the buffer's bytes are not split (LLVM split
             // them for the mask's sake on every path when this was one).
-            I8::from_bytes(src).store_rgba(fb.color, g.i, g.whole, old, g.live);
+            g.store_rgba(I8::from_bytes(src), fb.color, old, g.live);
             return;
         }
         let dst = old.bytes();
@@ -45,7 +45,7 @@ impl FragmentOps {
                 *o = dst[k];
             }
         }
-        I8::from_bytes(out).store_rgba(fb.color, g.i, g.whole, old, g.live);
+        g.store_rgba(I8::from_bytes(out), fb.color, old, g.live);
     }
 }
 
