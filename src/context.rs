@@ -1379,12 +1379,19 @@ impl Context {
             }
         }
         let indexed = index_of.is_some();
-        let mut batch = Batch {
-            vertices: Vec::with_capacity(count.min(PIECE_VERTICES)),
-            elements: Vec::with_capacity(if indexed { count.min(PIECE_VERTICES) } else { 0 }),
-            materials: vec![self.state.lighting.materials],
-            uniform_color: !fetched.color && !fetched.secondary_color,
-        };
+        // The batch's buffers kept from draw to draw (as the element table
+        // is): three allocations a draw were a tenth of a frame of small
+        // draws (the wire teapot's 640).
+        let mut batch = BATCH_SCRATCH.take();
+        batch.vertices.clear();
+        batch.vertices.reserve(count.min(PIECE_VERTICES));
+        batch.elements.clear();
+        if indexed {
+            batch.elements.reserve(count.min(PIECE_VERTICES));
+        }
+        batch.materials.clear();
+        batch.materials.push(self.state.lighting.materials);
+        batch.uniform_color = !fetched.color && !fetched.secondary_color;
         let template = VertexIn::with_current(&self.state.current);
         let mut pieces = crate::tnl::pieces::Pieces::new(mode);
         let mut cache = indexed.then(|| {
@@ -1422,6 +1429,7 @@ impl Context {
         if let Some(table) = cache {
             ELEMENT_CACHE.set(table);
         }
+        BATCH_SCRATCH.set(batch);
     }
 }
 
@@ -1475,6 +1483,8 @@ thread_local! {
     /// The element table of indexed draws ([`ElementCache`]), taken by a
     /// draw and given back.
     static ELEMENT_CACHE: std::cell::Cell<ElementCache> = std::cell::Cell::new(ElementCache::default());
+    /// The vertex batch of array draws, taken by a draw and given back.
+    static BATCH_SCRATCH: std::cell::Cell<Batch> = std::cell::Cell::new(Batch::default());
 }
 
 use crate::tnl::pieces::PIECE_VERTICES;
