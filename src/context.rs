@@ -1380,8 +1380,8 @@ impl Context {
         }
         let indexed = index_of.is_some();
         // The batch's buffers kept from draw to draw (as the element table
-        // is): three allocations a draw were a tenth of a frame of small
-        // draws (the wire teapot's 640).
+        // is): its three allocations a draw were 2.6% of the instructions
+        // of a frame of small draws (the wire teapot's 640).
         let mut batch = BATCH_SCRATCH.take();
         batch.vertices.clear();
         batch.vertices.reserve(count.min(PIECE_VERTICES));
@@ -1439,8 +1439,8 @@ impl Context {
 /// triangles) reuses its slot. A miss fetches the vertex again, which
 /// changes nothing but the time. One table a thread, kept from draw to
 /// draw: a draw (or a piece of one) starts a new generation instead of
-/// clearing it — a wire teapot is 640 draws of ten indices, and clearing
-/// (then moving) a 4 KB table for each was a sixth of its frame.
+/// clearing it — a wire teapot is 640 draws of ten indices, and clearing a
+/// 4 KB table for each was 11% of the instructions of `wire_shapes.c`.
 #[derive(Default)]
 struct ElementCache {
     /// (generation, element + 1, slot) per entry; an entry of another
