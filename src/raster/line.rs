@@ -293,8 +293,8 @@ fn draw_line_any<const WIDE: bool>(
     // per-pixel test `at > 0` on every edge would find them) and stepped
     // from row to row.
     let bounds: [EdgeRows; 4] = each(|i| edges[i].rows(x0 as i64, y0 as i64));
-    let mut walk = QuadRows::new(bounds, 0, (x1 - x0) as i64, (y1 - y0) as i64);
-    let (first, last) = (y0 as i64 + walk.rows().start(), y0 as i64 + walk.rows().end());
+    let mut walk = QuadRows::new(bounds, 0, (x1 - x0) as i64, y0 as i64, y1 as i64);
+    let (first, last) = (*walk.rows().start(), *walk.rows().end());
     #[cfg(target_arch = "x86_64")]
     if WIDE
         && ops.takes_lanes()

@@ -206,19 +206,19 @@ pub struct QuadRows {
     /// The columns the other edges leave.
     lo: i64,
     hi: i64,
-    /// The first and last rows (offsets from the box's first) inside the
-    /// horizontal edges; empty when `first > last`.
+    /// The first and last rows inside the horizontal edges; empty when
+    /// `first > last`.
     first: i64,
     last: i64,
 }
 
 impl QuadRows {
-    /// The edges' bounds on the box's first row, `edges`, over the columns
-    /// `lo..=hi` and rows `0..=last` of the box. (Inlined: called, it
-    /// copied the edges three times.)
+    /// The edges' bounds on row `top`, `edges`, over the columns `lo..=hi`
+    /// and rows `top..=bottom` of the box. (Inlined: called, it copied the
+    /// edges three times.)
     #[inline(always)]
-    pub fn new(edges: [EdgeRows; 4], lo: i64, hi: i64, last: i64) -> QuadRows {
-        let mut walk = QuadRows { edges, slanting: 0, lo, hi, first: 0, last };
+    pub fn new(edges: [EdgeRows; 4], lo: i64, hi: i64, top: i64, bottom: i64) -> QuadRows {
+        let mut walk = QuadRows { edges, slanting: 0, lo, hi, first: 0, last: bottom - top };
         for e in edges {
             if e.side == Side::Whole {
                 // Inside on row k where q + k·dq > 0.
@@ -246,10 +246,11 @@ impl QuadRows {
                 e.next_row();
             }
         }
+        (walk.first, walk.last) = (top + walk.first, top + walk.last);
         walk
     }
 
-    /// The rows (offsets from the box's first) that may hold pixels.
+    /// The rows that may hold pixels.
     #[inline(always)]
     pub fn rows(&self) -> std::ops::RangeInclusive<i64> {
         self.first..=self.last
@@ -480,7 +481,7 @@ mod tests {
             let edges: [Edge; 4] = std::array::from_fn(|i| Edge::new(x[i], y[i], x[(i + 1) % 4], y[(i + 1) % 4]));
             let (x0, y0, width, rows) = (next(8) as i64, next(8) as i64 - 2, 24 + next(8) as i64, 26 + next(8) as i64);
             let mut all: [EdgeRows; 4] = std::array::from_fn(|i| edges[i].rows(x0, y0));
-            let mut walk = QuadRows::new(all, 0, width, rows);
+            let mut walk = QuadRows::new(all, 0, width, 0, rows);
             let mut runs = Vec::new();
             for k in walk.rows() {
                 let run = walk.run_and_step();
