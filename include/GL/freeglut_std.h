@@ -576,6 +576,8 @@ void glutInitWindowPosition(int x, int y);
 
 int glutCreateWindow(const char *title);
 
+int glutCreateSubWindow(int parent, int x, int y, int width, int height);
+
 void glutDestroyWindow(int id);
 
 void glutSetWindow(int id);

@@ -127,6 +127,13 @@ pub extern "C" fn glutCreateWindow(title: *const c_char) -> c_int {
     })
 }
 
+/// freeglut's glutCreateSubWindow: a window inside window `parent` (see
+/// `Glut::create_sub_window` for how negative values count), made current.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutCreateSubWindow(parent: c_int, x: c_int, y: c_int, width: c_int, height: c_int) -> c_int {
+    guard("glutCreateSubWindow", || H::with(|g| g.create_sub_window(parent, x, y, width, height)).unwrap_or(0))
+}
+
 #[unsafe(no_mangle)]
 pub extern "C" fn glutDestroyWindow(id: c_int) {
     guard("glutDestroyWindow", || {
@@ -354,9 +361,18 @@ pub unsafe extern "C" fn glutGetProcAddress(name: *const c_char) -> GLUTproc {
 pub type GLUTproc = Option<unsafe extern "C" fn()>;
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glutShowWindow() {}
+pub extern "C" fn glutShowWindow() {
+    guard("glutShowWindow", || {
+        H::with(|g| g.show_window(true));
+    })
+}
+
 #[unsafe(no_mangle)]
-pub extern "C" fn glutHideWindow() {}
+pub extern "C" fn glutHideWindow() {
+    guard("glutHideWindow", || {
+        H::with(|g| g.show_window(false));
+    })
+}
 #[unsafe(no_mangle)]
 pub extern "C" fn glutIconifyWindow() {}
 

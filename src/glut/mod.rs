@@ -1,9 +1,11 @@
 //! The GLUT layer: windows, callbacks and the main loop ([`runtime`]), the
-//! surfaces frames go to ([`surface`]), freeglut's shapes ([`shapes`]) and
+//! surfaces frames go to ([`surface`]; headless sub-windows composed into
+//! their top-level window's frame by [`compose`]), freeglut's shapes ([`shapes`]) and
 //! fonts ([`fonts`]),
 //! all written against [`Gl`](crate::Gl) and a [`runtime::Backend`], so the
 //! same code drives gerel and, for the reference build, Mesa.
 
+pub mod compose;
 pub mod consts;
 pub mod devices;
 pub mod display_string;

@@ -6,10 +6,11 @@
 //! is never borrowed while one runs: every step takes the state, copies out
 //! what it needs, releases it, then calls.
 
+use super::compose::{Canvas, Placement};
 use super::consts::*;
 use super::menu::Menus;
 use super::popup::{MenuCall, OpenMenu};
-use super::surface::headless::PngSurface;
+use super::surface::headless::{PngSurface, SubWindowSurface};
 use super::surface::keys::{self, GlutKey};
 use super::surface::{self, Display, Frame, Surface, WindowEvent};
 use crate::gl::Gl;
@@ -102,10 +103,16 @@ pub struct Window<C> {
     pub id: c_int,
     /// Title.
     pub title: String,
+    /// The window this is a sub-window of (`glutCreateSubWindow`).
+    pub parent: Option<c_int>,
     /// Size of the drawable.
     pub size: (c_int, c_int),
-    /// Position (as requested; headless has no screen).
+    /// Position (as requested; headless has no screen): on the screen, or
+    /// for a sub-window in its parent's pixels, y down.
     pub position: (c_int, c_int),
+    /// Mapped (`glutShowWindow`, the default) or not (`glutHideWindow`):
+    /// a hidden window is not displayed, nor composed into its parent.
+    pub shown: bool,
     /// A size requested by `glutReshapeWindow`, applied at the next loop turn.
     pub pending_size: Option<(c_int, c_int)>,
     /// `GLUT_DOUBLE`.
@@ -273,9 +280,48 @@ impl<B: Backend> Glut<B> {
         self.windows.get_mut(i)
     }
 
-    /// Ids of all windows, in creation order.
+    /// Ids of all windows in the order freeglut visits them: each top-level
+    /// window (in creation order) followed by its sub-windows, depth first.
     pub fn window_ids(&self) -> Vec<c_int> {
-        self.windows.iter().map(|w| w.id).collect()
+        let mut ids = Vec::with_capacity(self.windows.len());
+        for top in self.windows.iter().filter(|w| w.parent.is_none()) {
+            self.push_tree(top.id, &mut ids);
+        }
+        ids
+    }
+
+    /// `id` and its sub-windows, depth first, onto `ids`.
+    fn push_tree(&self, id: c_int, ids: &mut Vec<c_int>) {
+        ids.push(id);
+        for child in self.children(id) {
+            self.push_tree(child, ids);
+        }
+    }
+
+    /// The sub-windows of `id`, in creation order.
+    fn children(&self, id: c_int) -> Vec<c_int> {
+        self.windows.iter().filter(|w| w.parent == Some(id)).map(|w| w.id).collect()
+    }
+
+    /// The top-level window `id` is in (itself, if top-level).
+    fn top_level_of(&self, mut id: c_int) -> c_int {
+        while let Some(parent) = self.windows.iter().find(|w| w.id == id).and_then(|w| w.parent) {
+            id = parent;
+        }
+        id
+    }
+
+    /// Whether window `id` and every window it is inside are shown.
+    fn showing(&self, mut id: c_int) -> bool {
+        loop {
+            match self.windows.iter().find(|w| w.id == id) {
+                Some(w) if w.shown => match w.parent {
+                    Some(p) => id = p,
+                    None => return true,
+                },
+                _ => return false,
+            }
+        }
     }
 
     /// The current window's id, or 0.
@@ -321,7 +367,53 @@ impl<B: Backend> Glut<B> {
 
     /// `glutCreateWindow`: a window of the initial size, made current; 0 on failure.
     pub fn create_window(&mut self, title: &str) -> c_int {
-        let (w, h) = (self.init_size.0.clamp(1, 16384), self.init_size.1.clamp(1, 16384));
+        let size = (self.init_size.0.clamp(1, 16384), self.init_size.1.clamp(1, 16384));
+        self.open_window(title, None, self.init_position, size)
+    }
+
+    /// `glutCreateSubWindow`: a window inside window `parent`, at (x, y) of
+    /// its pixels (y down), `width`×`height`, made current; 0 if there is no
+    /// such parent. As freeglut reads them, a negative x or y counts from the
+    /// parent's right or bottom edge, and a negative width or height leaves
+    /// that many pixels of the parent beyond the sub-window — of the size the
+    /// parent last reported to its reshape callback: freeglut learns a
+    /// window's size from the window system's first configure event, so a
+    /// parent not yet shown by the main loop counts as 0×0.
+    pub fn create_sub_window(&mut self, parent: c_int, x: c_int, y: c_int, width: c_int, height: c_int) -> c_int {
+        let Some(parent_size) = self.window(parent).map(|w| if w.mapped { w.size } else { (0, 0) }) else {
+            return 0;
+        };
+        // freeglut's glutCreateSubWindow (without GLUT_ALLOW_NEGATIVE_WINDOW_POSITION).
+        let place = |mut at: c_int, mut len: c_int, parent_len: c_int| {
+            if at < 0 {
+                at = parent_len.saturating_add(at);
+                if len > 0 {
+                    at = at.saturating_sub(len);
+                }
+            }
+            if len < 0 {
+                len = parent_len.saturating_sub(at).saturating_add(len);
+            }
+            if len < 0 {
+                at = at.saturating_add(len);
+                len = len.saturating_neg();
+            }
+            (at, len)
+        };
+        let ((x, width), (y, height)) = (place(x, width, parent_size.0), place(y, height, parent_size.1));
+        self.open_window("", Some(parent), (x, y), (width.clamp(1, 16384), height.clamp(1, 16384)))
+    }
+
+    /// A new window (of `parent`, or top-level) with the initial display
+    /// mode, made current; its id, or 0 on failure.
+    fn open_window(
+        &mut self,
+        title: &str,
+        parent: Option<c_int>,
+        position: (c_int, c_int),
+        size: (c_int, c_int),
+    ) -> c_int {
+        let (w, h) = size;
         let double = self.display_mode & GLUT_DOUBLE != 0;
         // freeglut asks for 4 samples by default; gerel's multisample windows have them.
         let samples = if self.display_mode & GLUT_MULTISAMPLE != 0 { MULTISAMPLE_SAMPLES } else { 0 };
@@ -337,13 +429,25 @@ impl<B: Backend> Glut<B> {
         self.backend.make_current(&mut context);
         let id = self.next_id;
         self.next_id += 1;
-        let window = self.window_system().and_then(|d| d.create_window(title, (w, h), self.init_position));
-        let surface = window.unwrap_or_else(|| Box::new(PngSurface::new(self.output_path(id))));
+        let display = self.window_system();
+        let surface = match parent {
+            None => display.and_then(|d| d.create_window(title, (w, h), position)),
+            Some(p) => {
+                let native = self.window(p).and_then(|w| w.surface.native_id());
+                match (display, native) {
+                    (Some(d), Some(native)) => d.create_child(native, position, (w, h)),
+                    _ => Some(Box::new(SubWindowSurface) as Box<dyn Surface>),
+                }
+            }
+        };
+        let surface = surface.unwrap_or_else(|| Box::new(PngSurface::new(self.output_path(id))));
         self.windows.push(Window {
             id,
             title: title.to_string(),
+            parent,
             size: (w, h),
-            position: self.init_position,
+            position,
+            shown: true,
             pending_size: None,
             double_buffered: double,
             samples,
@@ -368,8 +472,11 @@ impl<B: Backend> Glut<B> {
         id
     }
 
-    /// `glutDestroyWindow`.
+    /// `glutDestroyWindow`: the window and its sub-windows (theirs first).
     pub fn destroy_window(&mut self, id: c_int) {
+        for child in self.children(id) {
+            self.destroy_window(child);
+        }
         if self.menu_parent == Some(id) {
             // Its menus close with it (no status callback: the window is gone).
             let _ = self.close_menus();
@@ -476,11 +583,83 @@ impl<B: Backend> Glut<B> {
         self.present_current();
     }
 
-    /// Present the current window's frame to its surface.
+    /// Present the current window's frame to its surface — headless, a
+    /// window with sub-windows or inside one presents its whole tree.
     pub fn present_current(&mut self) {
         let Some(i) = self.current.and_then(|id| self.window_index(id)).filter(|_| !self.bench) else { return };
+        let id = self.windows[i].id;
+        if self.x11.is_none() && (self.windows[i].parent.is_some() || !self.children(id).is_empty()) {
+            return self.present_tree(self.top_level_of(id));
+        }
         let w = &mut self.windows[i];
         self.backend.with_frame(&mut w.context, &mut |frame| w.surface.present(frame));
+    }
+
+    /// Present top-level window `top` headless with its shown sub-windows'
+    /// front buffers over it, as an X server shows them.
+    fn present_tree(&mut self, top: c_int) {
+        let Some(t) = self.window_index(top) else { return };
+        let size = self.windows[t].size;
+        let mut canvas = Canvas::new(size.0 as usize, size.1 as usize);
+        let mut ids = Vec::new();
+        self.push_tree(top, &mut ids);
+        for id in ids {
+            let (Some(i), Some(at)) = (self.window_index(id), self.placement(id)) else { continue };
+            if !self.showing(id) {
+                continue;
+            }
+            let Glut { backend, windows, .. } = self;
+            backend.with_frame(&mut windows[i].context, &mut |frame| canvas.paint(frame, at));
+        }
+        self.windows[t].surface.present(canvas.frame());
+    }
+
+    /// Where window `id` shows in its top-level window.
+    fn placement(&self, id: c_int) -> Option<Placement> {
+        let w = self.windows.iter().find(|w| w.id == id)?;
+        match w.parent {
+            None => Some(Placement::top(w.size)),
+            Some(p) => Some(self.placement(p)?.child(w.position, w.size)),
+        }
+    }
+
+    /// Whether window `id` may be displayed, as freeglut decides: with a
+    /// display, unless the server reported it fully covered (a sub-window
+    /// wholly outside its parent is); headless, unless it is a sub-window
+    /// wholly outside its ancestors. (Headless, siblings are not taken to
+    /// cover one another.)
+    fn uncovered(&self, id: c_int) -> bool {
+        match self.windows.iter().find(|w| w.id == id) {
+            Some(w) if self.x11.is_some() => w.visible,
+            Some(_) => self.placement(id).is_some_and(|p| !p.is_hidden()),
+            None => false,
+        }
+    }
+
+    /// `glutShowWindow` (`shown`) / `glutHideWindow` of the current window:
+    /// a window shown again is displayed again; headless, the parent of a
+    /// sub-window shown or hidden displays again (the area was exposed).
+    pub fn show_window(&mut self, shown: bool) {
+        let Some(w) = self.current_window() else { return };
+        if w.shown == shown {
+            return;
+        }
+        w.shown = shown;
+        w.redisplay |= shown;
+        w.surface.set_shown(shown);
+        let parent = w.parent;
+        self.expose_parent(parent);
+    }
+
+    /// Headless, a sub-window moved, resized, shown or hidden uncovers part
+    /// of its parent, which (as an X server asks with an exposure) displays
+    /// again; with a display the server reports it.
+    fn expose_parent(&mut self, parent: Option<c_int>) {
+        if self.x11.is_none()
+            && let Some(p) = parent.and_then(|p| self.window(p))
+        {
+            p.redisplay = true;
+        }
     }
 
     /// `glutSetWindowTitle`.
@@ -493,19 +672,21 @@ impl<B: Backend> Glut<B> {
 
     /// `glutReshapeWindow`: asked of the window system, or applied at the next turn.
     pub fn reshape_window(&mut self, width: c_int, height: c_int) {
-        if let Some(w) = self.current_window()
-            && !w.surface.request_size(width, height)
-        {
+        let Some(w) = self.current_window() else { return };
+        if !w.surface.request_size(width, height) {
             w.pending_size = Some((width, height));
+            let parent = w.parent;
+            self.expose_parent(parent);
         }
     }
 
     /// `glutPositionWindow`.
     pub fn position_window(&mut self, x: c_int, y: c_int) {
-        if let Some(w) = self.current_window()
-            && !w.surface.request_position(x, y)
-        {
+        let Some(w) = self.current_window() else { return };
+        if !w.surface.request_position(x, y) && w.position != (x, y) {
             w.position = (x, y);
+            let parent = w.parent;
+            self.expose_parent(parent);
         }
     }
 
@@ -574,9 +755,13 @@ impl<B: Backend> Glut<B> {
         let (size, pos, double, _) = win.unwrap_or(((0, 0), (0, 0), false, 0));
         let (alpha, accum) = self.current_window().map_or((false, false), |w| (w.alpha, w.accum));
         let screen = self.x11.as_ref().map_or(HEADLESS_SCREEN, |d| d.screen_size());
+        let parent = self.current_window().and_then(|w| w.parent);
+        let children = self.current.map_or(0, |id| self.children(id).len() as c_int);
+        // A sub-window's position is in its parent's pixels, and may be negative.
+        let pos = if parent.is_some() { pos } else { (pos.0.max(0), pos.1.max(0)) };
         match query {
-            GLUT_WINDOW_X => pos.0.max(0),
-            GLUT_WINDOW_Y => pos.1.max(0),
+            GLUT_WINDOW_X => pos.0,
+            GLUT_WINDOW_Y => pos.1,
             GLUT_WINDOW_WIDTH => size.0,
             GLUT_WINDOW_HEIGHT => size.1,
             GLUT_WINDOW_BUFFER_SIZE => 24 + 8 * alpha as c_int,
@@ -591,7 +776,9 @@ impl<B: Backend> Glut<B> {
             GLUT_WINDOW_DOUBLEBUFFER => double as c_int,
             GLUT_WINDOW_RGBA => 1,
             GLUT_WINDOW_NUM_SAMPLES => win.map_or(0, |w| w.3 as c_int),
-            GLUT_WINDOW_PARENT | GLUT_WINDOW_NUM_CHILDREN | GLUT_WINDOW_STEREO => 0,
+            GLUT_WINDOW_PARENT => parent.unwrap_or(0),
+            GLUT_WINDOW_NUM_CHILDREN => children,
+            GLUT_WINDOW_STEREO => 0,
             GLUT_SCREEN_WIDTH => screen.0,
             GLUT_SCREEN_HEIGHT => screen.1,
             GLUT_INIT_WINDOW_X => self.init_position.0,
@@ -651,7 +838,9 @@ fn map_new_windows<H: GlutHandle>() {
             }
             let first = !w.mapped;
             w.mapped = true;
-            w.visible |= first;
+            // Shown now, unless the window system has already said how much
+            // of it shows (a sub-window wholly outside its parent: covered).
+            w.visible |= first && w.status.is_none();
             if w.callbacks.reshape.is_none() {
                 backend.gl(&mut w.context).viewport(0, 0, w.size.0, w.size.1);
             }
@@ -674,11 +863,17 @@ fn display_pending<H: GlutHandle>() {
     let ids = H::with(|g| g.window_ids()).unwrap_or_default();
     for id in ids {
         let todo = H::with(|g| {
+            let showing = g.showing(id) && g.uncovered(id);
             let w = g.window(id)?;
             if !w.redisplay {
                 return None;
             }
+            // As freeglut: a redisplay posted to a hidden window is dropped
+            // (showing it posts one).
             w.redisplay = false;
+            if !showing {
+                return None;
+            }
             let (display, double) = (w.callbacks.display, w.double_buffered);
             g.set_window(id);
             Some((display, double))

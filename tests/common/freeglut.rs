@@ -41,6 +41,11 @@ impl FreeglutPair {
         FreeglutPair { gerel, system, lib }
     }
 
+    /// The executables: gerel's build, and the system's.
+    pub fn executables(&self) -> (&Path, &Path) {
+        (&self.gerel, &self.system)
+    }
+
     /// The system build on freeglut and Mesa, in a window on an Xvfb screen
     /// of `geometry` (`WxHxDEPTH`), writing to `out`.
     pub fn on_mesa(&self, geometry: &str, out: &Path) -> Output {

@@ -123,6 +123,12 @@ impl Program {
         panic!("{}: no line {want:?}; it printed:\n{}", self.name, self.seen.join("\n"));
     }
 
+    /// Stop the program (one that would run on), and reap it.
+    pub fn kill(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+
     /// Wait for the program to end (failing after the timeout); its status,
     /// every line it printed in `seen`.
     pub fn wait(&mut self) -> ExitStatus {

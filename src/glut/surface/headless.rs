@@ -1,5 +1,7 @@
-//! The headless surface: each presented frame is written as a PNG (alpha set
-//! to 255, as a window would show it), replacing the previous one.
+//! The headless surfaces: each frame a top-level window presents is written
+//! as a PNG (alpha set to 255, as a window would show it), replacing the
+//! previous one; a sub-window's frames reach that PNG through its top-level
+//! window's ([`super::super::compose`]).
 
 use super::{Frame, Surface};
 use std::path::PathBuf;
@@ -57,4 +59,14 @@ impl Surface for PngSurface {
             None => eprintln!("gerel: cannot encode a {}x{} frame", frame.width, frame.height),
         }
     }
+}
+
+/// A headless sub-window's surface: it keeps nothing, since GLUT composes
+/// the sub-window's front buffer into its top-level window's frame whenever
+/// a window of that tree presents.
+#[derive(Debug)]
+pub struct SubWindowSurface;
+
+impl Surface for SubWindowSurface {
+    fn present(&mut self, _frame: Frame<'_>) {}
 }

@@ -41,6 +41,8 @@ pub trait Surface {
     fn set_full_screen(&mut self, _on: bool, _position: (i32, i32), _size: (i32, i32)) -> bool {
         false
     }
+    /// `glutShowWindow` (`shown`) / `glutHideWindow`: map or unmap it.
+    fn set_shown(&mut self, _shown: bool) {}
     /// `glutPopWindow` (`raise`) / `glutPushWindow`.
     fn restack(&mut self, _raise: bool) {}
     /// `glutWarpPointer`, in window coordinates.
@@ -130,6 +132,14 @@ mod no_window_system {
             _title: &str,
             _size: (i32, i32),
             _position: (i32, i32),
+        ) -> Option<Box<dyn Surface>> {
+            match **self {}
+        }
+        pub fn create_child(
+            self: &Rc<Self>,
+            _parent: u32,
+            _position: (i32, i32),
+            _size: (i32, i32),
         ) -> Option<Box<dyn Surface>> {
             match **self {}
         }

@@ -50,6 +50,20 @@ struct PixelFormat {
     bgrx: bool,
 }
 
+/// The events a GLUT window (top-level or sub-window) selects.
+fn window_events() -> EventMask {
+    EventMask::EXPOSURE
+        | EventMask::STRUCTURE_NOTIFY
+        | EventMask::KEY_PRESS
+        | EventMask::KEY_RELEASE
+        | EventMask::BUTTON_PRESS
+        | EventMask::BUTTON_RELEASE
+        | EventMask::POINTER_MOTION
+        | EventMask::ENTER_WINDOW
+        | EventMask::LEAVE_WINDOW
+        | EventMask::VISIBILITY_CHANGE
+}
+
 /// One connection to an X server, shared by all windows.
 pub struct X11Display {
     conn: RustConnection,
@@ -190,16 +204,7 @@ impl X11Display {
         let conn = &self.conn;
         let root = conn.setup().roots[self.screen].root;
         let (window, gc) = (conn.generate_id().ok()?, conn.generate_id().ok()?);
-        let mask = EventMask::EXPOSURE
-            | EventMask::STRUCTURE_NOTIFY
-            | EventMask::KEY_PRESS
-            | EventMask::KEY_RELEASE
-            | EventMask::BUTTON_PRESS
-            | EventMask::BUTTON_RELEASE
-            | EventMask::POINTER_MOTION
-            | EventMask::ENTER_WINDOW
-            | EventMask::LEAVE_WINDOW
-            | EventMask::VISIBILITY_CHANGE;
+        let mask = window_events();
         let (w, h) = (size.0.clamp(1, 16384) as u16, size.1.clamp(1, 16384) as u16);
         let placed = position.0 >= 0 && position.1 >= 0;
         let (x, y) = if placed {
@@ -242,6 +247,36 @@ impl X11Display {
         let mut surface = X11Window { display: Rc::clone(self), window, gc, shown: None, last: Vec::new() };
         surface.set_title(title);
         Some(Box::new(surface))
+    }
+
+    /// Open a sub-window (`glutCreateSubWindow`): a child of the X window
+    /// `parent`, `size` at `position` in the parent's pixels (y down), mapped.
+    /// It selects the events a top-level window does, so its input is its
+    /// own; the window manager never sees it (no title, no close button).
+    pub fn create_child(
+        self: &Rc<Self>,
+        parent: u32,
+        position: (i32, i32),
+        size: (i32, i32),
+    ) -> Option<Box<dyn Surface>> {
+        let conn = &self.conn;
+        let (window, gc) = (conn.generate_id().ok()?, conn.generate_id().ok()?);
+        let (w, h) = (size.0.clamp(1, 16384) as u16, size.1.clamp(1, 16384) as u16);
+        let clamp16 = |v: i32| v.clamp(i16::MIN as i32, i16::MAX as i32) as i16;
+        let aux = CreateWindowAux::new().event_mask(window_events()).background_pixmap(x11rb::NONE).border_pixel(0);
+        let (x, y) = (clamp16(position.0), clamp16(position.1));
+        let sent = conn
+            .create_window(0, window, parent, x, y, w, h, 0, WindowClass::INPUT_OUTPUT, 0, &aux)
+            .and_then(|_| conn.create_gc(gc, window, &CreateGCAux::new().graphics_exposures(0)))
+            .and_then(|_| conn.map_window(window));
+        // A round trip, so that how much of it shows (a visibility event:
+        // none, if it lies outside its parent) has arrived before the main
+        // loop first asks, as it has for freeglut, whose GLX calls wait on the server.
+        match sent.and_then(|_| conn.get_input_focus()) {
+            Ok(cookie) => drop(cookie.reply()),
+            Err(e) => connection_lost(e),
+        }
+        Some(Box::new(X11Window { display: Rc::clone(self), window, gc, shown: None, last: Vec::new() }))
     }
 
     /// A pop-up menu's window: `size` at `position` on the screen, above
@@ -587,6 +622,11 @@ impl Surface for X11Window {
             d.conn.send_event(false, root, mask, message).and_then(|_| d.conn.configure_window(self.window, &aux)),
         );
         true
+    }
+
+    fn set_shown(&mut self, shown: bool) {
+        let conn = &self.display.conn;
+        self.send(if shown { conn.map_window(self.window) } else { conn.unmap_window(self.window) });
     }
 
     fn restack(&mut self, raise: bool) {
