@@ -692,6 +692,16 @@ void glutPositionFunc(void (*f)(int, int));
 
 void glutWindowStatusFunc(void (*f)(int));
 
+void glutInitContextFunc(void (*f)(void));
+
+void glutAppStatusFunc(void (*f)(int));
+
+void glutSetVertexAttribCoord3(GLint location);
+
+void glutSetVertexAttribNormal(GLint location);
+
+void glutSetVertexAttribTexCoord2(GLint location);
+
 void glutIdleFunc(void (*f)(void));
 
 void glutTimerFunc(unsigned int ms, void (*f)(int), int value);

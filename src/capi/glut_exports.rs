@@ -582,6 +582,48 @@ pub extern "C" fn glutWindowStatusFunc(f: Option<extern "C" fn(c_int)>) {
     })
 }
 
+/// freeglut's glutInitContextFunc: called once before the current window's first display.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutInitContextFunc(f: Option<extern "C" fn()>) {
+    guard("glutInitContextFunc", || {
+        set_callback("glutInitContextFunc", |c| c.init_context = f);
+    })
+}
+
+/// freeglut's glutAppStatusFunc: kept, never called (freeglut calls it on mobile systems only).
+#[unsafe(no_mangle)]
+pub extern "C" fn glutAppStatusFunc(f: Option<extern "C" fn(c_int)>) {
+    guard("glutAppStatusFunc", || {
+        set_callback("glutAppStatusFunc", |c| c.app_status = f);
+    })
+}
+
+/// freeglut's glutSetVertexAttribCoord3, …Normal and …TexCoord2: the current
+/// window's attribute locations for its shapes under a GL 2 shader, kept
+/// (gerel has no shaders; its shapes go through the fixed-function arrays).
+fn set_shape_attribute(which: usize, location: GLint) {
+    H::with(|g| {
+        if let Some(w) = g.current_window() {
+            w.shape_attributes[which] = location;
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetVertexAttribCoord3(location: GLint) {
+    guard("glutSetVertexAttribCoord3", || set_shape_attribute(0, location))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetVertexAttribNormal(location: GLint) {
+    guard("glutSetVertexAttribNormal", || set_shape_attribute(1, location))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetVertexAttribTexCoord2(location: GLint) {
+    guard("glutSetVertexAttribTexCoord2", || set_shape_attribute(2, location))
+}
+
 /// Set one of the current window's callbacks (freeglut warns without a window).
 fn set_callback(name: &str, set: impl FnOnce(&mut runtime::Callbacks)) {
     H::with(|g| match g.current_window() {

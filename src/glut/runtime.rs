@@ -95,6 +95,11 @@ pub struct Callbacks {
     pub mouse_wheel: Option<MouseFn>,
     pub position: Option<IntIntFn>,
     pub window_status: Option<IntFn>,
+    /// `glutInitContextFunc`: called once, before the window's first display.
+    pub init_context: Option<VoidFn>,
+    /// `glutAppStatusFunc`: kept, never called (freeglut calls it only on
+    /// mobile systems, when the application is paused or resumed).
+    pub app_status: Option<IntFn>,
 }
 
 /// One GLUT window.
@@ -148,6 +153,11 @@ pub struct Window<C> {
     /// `glutAttachMenu`: the menu each of the left, middle and right buttons
     /// opens (0: none).
     pub menu_buttons: [c_int; 3],
+    /// `glutSetVertexAttribCoord3`, `…Normal`, `…TexCoord2` (−1: none):
+    /// where freeglut would feed its shapes to a GL 2 program's shader. Kept
+    /// only: gerel has no shaders, and its shapes always go through the
+    /// fixed-function arrays.
+    pub shape_attributes: [c_int; 3],
     /// The GL context.
     pub context: C,
     surface: Box<dyn Surface>,
@@ -465,6 +475,7 @@ impl<B: Backend> Glut<B> {
             windowed_geometry: None,
             cursor: GLUT_CURSOR_INHERIT as c_int,
             menu_buttons: [0; 3],
+            shape_attributes: [-1; 3],
             context,
             surface,
         });
@@ -853,6 +864,10 @@ fn map_new_windows<H: GlutHandle>() {
             }
             if let (true, Some(vis)) = (first, cbs.visibility) {
                 vis(GLUT_VISIBLE as c_int);
+            }
+            // freeglut's first work on a window, before its first display.
+            if let (true, Some(init)) = (first, cbs.init_context) {
+                init();
             }
         }
     }

@@ -7,12 +7,14 @@
  * of them with a sub-window of its own that reaches past it (cut at its
  * edges). Each window clears to its own colour and draws a triangle in its
  * own context. Then one sub-window moves, one is hidden, one resized.
+ * Each window's glutInitContextFunc callback says when it runs (once,
+ * before the first display); glutAppStatusFunc's is never called.
  * Every window's glutGet answers are printed at each step, one line each,
  * for tests/glut_subwindows.rs to compare with freeglut's on Xvfb (and the
  * window's pixels with gerel's headless PNG); "shown" when all is drawn.
  * In a window it then waits to be stopped; headless, GEREL_FRAMES ends it.
  */
-#include <GL/glut.h>
+#include <GL/freeglut.h>
 #include <stdio.h>
 
 #define MAX_WINDOWS 8
@@ -59,6 +61,17 @@ static void reshape(int w, int h)
    glViewport(0, 0, w, h);
 }
 
+static void init_context(void)
+{
+   printf("init context of window %d\n", glutGetWindow());
+   fflush(stdout);
+}
+
+static void app_status(int status)
+{
+   printf("app status %d called\n", status);
+}
+
 static void report(const char *when)
 {
    int i, current = glutGetWindow();
@@ -78,6 +91,7 @@ static int sub_window(int parent, int x, int y, int w, int h)
    printf("glutCreateSubWindow(%d, %d, %d, %d, %d) = %d, current %d\n", parent, x, y, w, h, id, glutGetWindow());
    glutDisplayFunc(display);
    glutReshapeFunc(reshape);
+   glutInitContextFunc(init_context);
    windows[count++] = id;
    return id;
 }
@@ -129,6 +143,12 @@ int main(int argc, char **argv)
    main_window = glutCreateWindow("gerel sub-windows");
    glutDisplayFunc(display);
    glutReshapeFunc(reshape);
+   glutInitContextFunc(init_context);
+   glutAppStatusFunc(app_status);
+   /* Kept: no shader takes freeglut's shapes here (none are drawn). */
+   glutSetVertexAttribCoord3(-1);
+   glutSetVertexAttribNormal(-1);
+   glutSetVertexAttribTexCoord2(-1);
    windows[count++] = main_window;
    a = sub_window(main_window, 10, 10, 100, 80);
    sub_window(main_window, -20, 10, 90, 60);
