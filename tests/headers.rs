@@ -85,7 +85,8 @@ const HEADERS: &[Header] = &[
         // cbindgen cannot write (it would say `(void)`, a different type to C).
         // The font handles are the addresses of the font variables declared
         // below, token for token as freeglut's Unix headers spell them.
-        preamble: "#define FREEGLUT 1\n\
+        preamble: "#include <stdarg.h>\n\
+                   #define FREEGLUT 1\n\
                    #define FREEGLUT_VERSION_2_0 1\n\
                    #if defined(__GNUC__)\n#define FGUNUSED __attribute__((unused))\n#else\n#define FGUNUSED\n#endif\n\
                    typedef void (*GLUTproc)();\n\

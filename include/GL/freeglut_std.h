@@ -5,6 +5,7 @@
 
 #include <GL/gl.h>
 #include <GL/glu.h>
+#include <stdarg.h>
 #define FREEGLUT 1
 #define FREEGLUT_VERSION_2_0 1
 #if defined(__GNUC__)
@@ -691,6 +692,10 @@ void glutMouseWheelFunc(void (*f)(int, int, int, int));
 void glutPositionFunc(void (*f)(int, int));
 
 void glutWindowStatusFunc(void (*f)(int));
+
+void glutInitErrorFunc(void (*callback)(const char *fmt, va_list ap));
+
+void glutInitWarningFunc(void (*callback)(const char *fmt, va_list ap));
 
 void glutInitContextFunc(void (*f)(void));
 

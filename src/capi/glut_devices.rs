@@ -19,7 +19,7 @@ type H = super::Handle;
 fn set_device_callback(name: &str, set: impl FnOnce(&mut DeviceCallbacks)) {
     H::with(|g| match g.current_window() {
         Some(w) => set(&mut w.devices),
-        None => eprintln!("gerel: {name} called with no current window"),
+        None => super::lib::glut::messages::warning(&format!("gerel: {name} called with no current window")),
     });
 }
 
@@ -222,7 +222,7 @@ pub unsafe extern "C" fn glutGameModeString(text: *const c_char) {
         };
         let (request, matched) = GameModeRequest::parse(&text);
         if !matched {
-            eprintln!("gerel: unable to parse game mode string `{text}'");
+            super::lib::glut::messages::warning(&format!("gerel: unable to parse game mode string `{text}'"));
         }
         H::with(|g| g.game_mode = request);
     })

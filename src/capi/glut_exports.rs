@@ -95,7 +95,9 @@ pub unsafe extern "C" fn glutInitDisplayString(text: *const c_char) {
         let bytes = unsafe { CStr::from_ptr(text) }.to_bytes();
         let (mode, unknown) = display_string::parse(bytes);
         for token in unknown {
-            eprintln!("gerel: glutInitDisplayString: display string token not recognized: {token}");
+            super::lib::glut::messages::warning(&format!(
+                "gerel: glutInitDisplayString: display string token not recognized: {token}"
+            ));
         }
         H::with(|g| g.display_mode = mode);
     })
@@ -267,7 +269,7 @@ pub extern "C" fn glutSetKeyRepeat(mode: c_int) {
         GLUT_KEY_REPEAT_OFF | GLUT_KEY_REPEAT_ON | GLUT_KEY_REPEAT_DEFAULT => {
             H::with(|g| g.key_repeat = mode as u32);
         }
-        _ => eprintln!("gerel: glutSetKeyRepeat: invalid mode {mode}"),
+        _ => super::lib::glut::messages::warning(&format!("gerel: glutSetKeyRepeat: invalid mode {mode}")),
     })
 }
 
@@ -286,7 +288,7 @@ pub extern "C" fn glutGetColor(_index: c_int, _component: c_int) -> f32 {
 /// `glutCopyColormap`: freeglut's X11 build says it is not implemented.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutCopyColormap(_window: c_int) {
-    eprintln!("gerel: glutCopyColormap not implemented yet on X11 (as freeglut)");
+    super::lib::glut::messages::warning("gerel: glutCopyColormap not implemented yet on X11 (as freeglut)");
 }
 
 #[unsafe(no_mangle)]
@@ -331,7 +333,7 @@ pub extern "C" fn glutReportErrors() {
         });
         for e in errors {
             let text = super::lib::glu::error_string(e).map_or("unknown error", |t| t.trim_end_matches('\0'));
-            eprintln!("freeglut ({program}): GL error: {text}");
+            super::lib::glut::messages::warning(&format!("freeglut ({program}): GL error: {text}"));
         }
     })
 }
@@ -582,6 +584,26 @@ pub extern "C" fn glutWindowStatusFunc(f: Option<extern "C" fn(c_int)>) {
     })
 }
 
+/// C's `va_list` as a parameter (`<stdarg.h>`'s, named in the header): a
+/// pointer on the ABIs gerel builds for.
+#[allow(non_camel_case_types)]
+pub type va_list = *mut c_void;
+
+/// freeglut's glutInitErrorFunc: GLUT's errors go to `callback` (as a format
+/// without conversions and an empty argument list) instead of stderr; null
+/// prints them again. gerel's GLUT ends no program on an error.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutInitErrorFunc(callback: Option<unsafe extern "C" fn(fmt: *const c_char, ap: va_list)>) {
+    guard("glutInitErrorFunc", || super::lib::glut::messages::set_error_fn(callback))
+}
+
+/// freeglut's glutInitWarningFunc: GLUT's warnings go to `callback` instead
+/// of stderr, as for glutInitErrorFunc.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutInitWarningFunc(callback: Option<unsafe extern "C" fn(fmt: *const c_char, ap: va_list)>) {
+    guard("glutInitWarningFunc", || super::lib::glut::messages::set_warning_fn(callback))
+}
+
 /// freeglut's glutInitContextFunc: called once before the current window's first display.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitContextFunc(f: Option<extern "C" fn()>) {
@@ -628,7 +650,7 @@ pub extern "C" fn glutSetVertexAttribTexCoord2(location: GLint) {
 fn set_callback(name: &str, set: impl FnOnce(&mut runtime::Callbacks)) {
     H::with(|g| match g.current_window() {
         Some(w) => set(&mut w.callbacks),
-        None => eprintln!("gerel: {name} called with no current window"),
+        None => super::lib::glut::messages::warning(&format!("gerel: {name} called with no current window")),
     });
 }
 
@@ -1463,10 +1485,10 @@ fn stroke_font(call: &str, handle: *const c_void) -> Option<&'static fonts::Stro
 
 fn font_warning(call: &str, kind: &str, handle: *const c_void, other: &str) {
     let program = H::with(|g| g.program.clone()).unwrap_or_default();
-    eprintln!(
+    super::lib::glut::messages::warning(&format!(
         "freeglut ({program}): {call}: {kind} font 0x{:08x} not found. Make sure you're not passing a {other} font.\n",
         handle as usize as u32
-    );
+    ));
 }
 
 /// A NUL-terminated C string's bytes (none for a null pointer).
@@ -1571,7 +1593,10 @@ pub extern "C" fn glutStrokeHeight(font: *mut c_void) -> f32 {
 fn menus_unchanged_while_open(g: &runtime::Glut<<H as GlutHandle>::B>) -> bool {
     let open = g.menu_in_use();
     if open {
-        eprintln!("freeglut ({}): Menu manipulation not allowed while menus in use.", g.program);
+        super::lib::glut::messages::warning(&format!(
+            "freeglut ({}): Menu manipulation not allowed while menus in use.",
+            g.program
+        ));
     }
     !open
 }
@@ -1724,10 +1749,10 @@ fn font_of(handle: *mut c_void) -> Option<&'static fonts::BitmapFont> {
         Some(fonts::Font::Bitmap(f)) => Some(f),
         _ => {
             let program = H::with(|g| g.program.clone()).unwrap_or_default();
-            eprintln!(
+            super::lib::glut::messages::warning(&format!(
                 "freeglut ({program}): glutChangeMenuFont: bitmap font 0x{:08x} not found. Make sure you're not passing a stroke font. Ignoring...\n",
                 handle as usize as u32
-            );
+            ));
             None
         }
     }

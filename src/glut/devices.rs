@@ -172,13 +172,13 @@ pub fn device_get(what: u32, joysticks: &mut Joysticks, spaceball: &mut Spacebal
         GLUT_HAS_DIAL_AND_BUTTON_BOX | GLUT_NUM_DIALS | GLUT_NUM_BUTTON_BOX_BUTTONS => 0,
         GLUT_HAS_SPACEBALL => {
             if spaceball.look() {
-                eprintln!("gerel: fgInitialiseSpaceball failed (no spacenavd)");
+                super::messages::warning("gerel: fgInitialiseSpaceball failed (no spacenavd)");
             }
             0
         }
         GLUT_NUM_SPACEBALL_BUTTONS => {
             if spaceball.look() {
-                eprintln!("gerel: fgInitialiseSpaceball failed (no spacenavd)");
+                super::messages::warning("gerel: fgInitialiseSpaceball failed (no spacenavd)");
                 0
             } else {
                 2

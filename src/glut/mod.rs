@@ -11,6 +11,7 @@ pub mod devices;
 pub mod display_string;
 pub mod fonts;
 pub mod menu;
+pub mod messages;
 pub mod popup;
 pub mod runtime;
 pub mod shapes;

@@ -433,7 +433,7 @@ impl<B: Backend> Glut<B> {
         let alpha = self.display_mode & GLUT_ALPHA != 0;
         let Some(mut context) = self.backend.create_context(w as usize, h as usize, double, samples, alpha, accum)
         else {
-            eprintln!("gerel: cannot create a {w}x{h} GL context");
+            super::messages::error(&format!("gerel: cannot create a {w}x{h} GL context"));
             return 0;
         };
         self.backend.make_current(&mut context);
@@ -522,7 +522,7 @@ impl<B: Backend> Glut<B> {
         let window = self.current_window().map(|w| (w.devices.joystick_poll_rate, w.ignore_key_repeat));
         let query = super::devices::DeviceQuery { window, key_repeat: self.key_repeat, mouse_buttons };
         super::devices::device_get(what, &mut self.joysticks, &mut self.spaceball, &query).unwrap_or_else(|| {
-            eprintln!("gerel: glutDeviceGet(): missing enum handle {what}");
+            super::messages::warning(&format!("gerel: glutDeviceGet(): missing enum handle {what}"));
             -1
         })
     }
@@ -537,7 +537,7 @@ impl<B: Backend> Glut<B> {
         }
         let screen = self.game_mode_screen();
         if !self.game_mode.fit(screen) {
-            eprintln!("gerel: failed to change screen settings (gerel switches no display mode)");
+            super::messages::warning("gerel: failed to change screen settings (gerel switches no display mode)");
             return 0;
         }
         let saved = (self.init_size, self.init_position);
@@ -571,7 +571,7 @@ impl<B: Backend> Glut<B> {
             GLUT_GAME_MODE_PIXEL_DEPTH => self.game_mode.depth,
             GLUT_GAME_MODE_REFRESH_RATE => self.game_mode.refresh,
             _ => {
-                eprintln!("gerel: Unknown gamemode get: {what}");
+                super::messages::warning(&format!("gerel: Unknown gamemode get: {what}"));
                 -1
             }
         }

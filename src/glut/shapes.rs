@@ -108,7 +108,9 @@ fn within_budget(name: &str, slices: i32, stacks: i32, extra: u64) -> bool {
 fn vertices_within_budget(name: &str, count: u64) -> bool {
     let fits = count <= MAX_SHAPE_VERTICES;
     if !fits {
-        eprintln!("gerel: the {name} would have {count} vertices (at most {MAX_SHAPE_VERTICES}): nothing drawn");
+        super::messages::warning(&format!(
+            "gerel: the {name} would have {count} vertices (at most {MAX_SHAPE_VERTICES}): nothing drawn"
+        ));
     }
     fits
 }

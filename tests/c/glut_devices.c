@@ -1,8 +1,9 @@
 /*
  * glut_devices.c — what freeglut's device, game-mode and video-resize
  * functions answer on a machine without joystick, spaceball, dials or tablet
- * and a display whose mode is not switched, and the colour-map calls of an
- * RGBA window: every answer printed, one per
+ * and a display whose mode is not switched, the colour-map calls of an
+ * RGBA window, and a warning handed to the program's glutInitWarningFunc
+ * function: every answer printed, one per
  * line, for tests/glut_devices.rs to compare with freeglut's on Xvfb. The
  * device callbacks must never be called. (The joystick queries come after
  * glutJoystickFunc: freeglut reads through a null pointer before.)
@@ -10,6 +11,7 @@
  * and what glutGetModeValues offers.
  */
 #include <GL/freeglut.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -19,6 +21,12 @@ static void int2(int a, int b) { printf("device callback called %d %d\n", a, b);
 static void int4(int a, int b, int c, int d) { printf("device callback called %d %d %d %d\n", a, b, c, d); }
 static void int5(int a, int b, int c, int d, int e) { printf("device callback called %d %d %d %d %d\n", a, b, c, d, e); }
 static void display(void) { }
+static void warning_to_stdout(const char *fmt, va_list ap)
+{
+   printf("warning: ");
+   vprintf(fmt, ap);
+   printf("\n");
+}
 
 static void devices(const char *when)
 {
@@ -136,6 +144,10 @@ int main(int argc, char **argv)
    printf("colour map of an RGBA window: %g %g %g\n", glutGetColor(5, GLUT_RED), glutGetColor(0, GLUT_BLUE),
           glutGetColor(300, GLUT_GREEN));
    glutCopyColormap(1);
+   /* A warning through the program's function, then on stderr again. */
+   glutInitWarningFunc(warning_to_stdout);
+   printf("gamemode get 12345: %d\n", glutGameModeGet(12345));
+   glutInitWarningFunc(NULL);
    printf("unknown device query: %d\n", glutDeviceGet(0x7777));
    fflush(stdout);
    return 0;
