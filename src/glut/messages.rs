@@ -48,7 +48,8 @@ fn deliver(slot: &AtomicUsize, text: &str) {
     // The message alone, as freeglut's format is (its "freeglut (program): "
     // prefix is added only when it prints), every '%' doubled so the format
     // asks for no argument: the empty argument list is then never read.
-    let message = text.strip_prefix("gerel: ").or_else(|| text.split_once("): ").map(|(_, m)| m)).unwrap_or(text);
+    let freeglut_s = || text.strip_prefix("freeglut (").and_then(|t| t.split_once("): ")).map(|(_, m)| m);
+    let message = text.strip_prefix("gerel: ").or_else(freeglut_s).unwrap_or(text);
     let Ok(format) = CString::new(message.replace('%', "%%")) else { return };
     let mut no_arguments = [0u64; 4];
     // SAFETY: a NUL-terminated format without conversions, and an argument
@@ -74,8 +75,16 @@ mod tests {
         set_warning_fn(Some(receive));
         warning("gerel: glutSetKeyRepeat: invalid mode 7");
         warning("freeglut (prog): Unknown gamemode get: 100%");
+        warning("a message of neither prefix (kept whole): x");
         set_warning_fn(None);
         warning("gerel: printed, not received");
-        assert_eq!(*RECEIVED.lock().unwrap(), ["glutSetKeyRepeat: invalid mode 7", "Unknown gamemode get: 100%%"]);
+        assert_eq!(
+            *RECEIVED.lock().unwrap(),
+            [
+                "glutSetKeyRepeat: invalid mode 7",
+                "Unknown gamemode get: 100%%",
+                "a message of neither prefix (kept whole): x"
+            ]
+        );
     }
 }

@@ -599,7 +599,8 @@ impl<B: Backend> Glut<B> {
     pub fn present_current(&mut self) {
         let Some(i) = self.current.and_then(|id| self.window_index(id)).filter(|_| !self.bench) else { return };
         let id = self.windows[i].id;
-        if self.x11.is_none() && (self.windows[i].parent.is_some() || !self.children(id).is_empty()) {
+        let in_tree = self.windows[i].parent.is_some() || self.windows.iter().any(|w| w.parent == Some(id));
+        if self.x11.is_none() && in_tree {
             return self.present_tree(self.top_level_of(id));
         }
         let w = &mut self.windows[i];
