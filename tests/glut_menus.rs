@@ -20,8 +20,15 @@ use x11rb::protocol::xproto::{BUTTON_PRESS_EVENT, BUTTON_RELEASE_EVENT, Connecti
 use x11rb::protocol::xtest::ConnectionExt as _;
 use x11rb::rust_connection::RustConnection;
 
-/// The program built against gerel and against the system's freeglut.
+/// The program built against gerel and against the system's freeglut, once
+/// for the binary's tests: they run in parallel, and one test's `cc` writing
+/// an executable while the other runs it fails the run (EACCES, seen in CI).
 fn build() -> (PathBuf, PathBuf) {
+    static BUILT: std::sync::OnceLock<(PathBuf, PathBuf)> = std::sync::OnceLock::new();
+    BUILT.get_or_init(build_both).clone()
+}
+
+fn build_both() -> (PathBuf, PathBuf) {
     let lib = cargo_build(&["--lib"]);
     let dir = root().join("target").join("glut-menus");
     std::fs::create_dir_all(&dir).unwrap();
