@@ -428,9 +428,9 @@ impl Framebuffer {
 }
 
 /// Pixels of a rectangle below which a clear stays on its thread: a
-/// 500×500 colour or depth clear (1 MB) takes ~0.1 ms, worth two cores
-/// already awake (it never wakes a parked one); a small scissored one is
-/// not worth the hand-off.
+/// 500×500 colour or depth clear (1 MB) takes ~0.1 ms, worth two cores; a
+/// small scissored one is not worth the hand-off. A large clear wakes
+/// parked workers: it begins a frame, whose draws then find them awake.
 const PARALLEL_CLEAR_PIXELS: usize = 64 * 1024;
 
 /// Call `fill` on the `x0..x1` part of each row `y0..y1` (y down) of a
@@ -448,7 +448,7 @@ fn each_row<T: Send>(
         return;
     }
     let fill_rows = |band: &mut [T]| band.chunks_exact_mut(width).for_each(|row| fill(&mut row[x0..x1]));
-    if (x1 - x0) * (y1 - y0) < PARALLEL_CLEAR_PIXELS || !super::workers::shares(false) {
+    if (x1 - x0) * (y1 - y0) < PARALLEL_CLEAR_PIXELS || !super::workers::shares(true) {
         return fill_rows(rows);
     }
     // The rasterizer's bands (whole bands of the framebuffer), so each is
@@ -462,7 +462,7 @@ fn each_row<T: Send>(
         bands.push(std::sync::Mutex::new(band));
         (rest, y) = (after, end);
     }
-    super::workers::run(bands.len(), y0 / band_rows, false, &|k| {
+    super::workers::run(bands.len(), y0 / band_rows, true, &|k| {
         fill_rows(&mut bands[k].lock().unwrap_or_else(|e| e.into_inner()))
     });
 }

@@ -5,6 +5,7 @@ pub mod fragment;
 pub mod framebuffer;
 pub mod line;
 pub mod pixels;
+mod placement;
 pub mod point;
 pub mod runs;
 pub mod setup;

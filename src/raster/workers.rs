@@ -7,13 +7,17 @@
 //! Workers spin for a short while after a job (a frame's draws follow one
 //! another within microseconds; a spinning worker takes a job in ~0.4 µs,
 //! see docs/speed-gaps.md) and then park on a condition variable, so an
-//! idle program costs nothing. Parked workers are woken only for a job of
-//! milliseconds ([`shares`]): on the CI machine waking a core costs the
-//! caller about a millisecond.
+//! idle program costs nothing. Parked workers are woken for a job of a
+//! tenth of a millisecond or more ([`shares`]), steered off the caller's
+//! core first ([`Placement`]): a parked worker then starts 50–90 µs after
+//! the wake-up on the 2-core CI machine, and the frame's later draws find
+//! it still spinning.
 
 use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
 use std::sync::{Arc, Condvar, Mutex, OnceLock};
 use std::time::{Duration, Instant};
+
+use super::placement::Placement;
 
 /// How long a worker keeps looking for the next job before it parks.
 const SPIN: Duration = Duration::from_micros(200);
@@ -52,6 +56,8 @@ struct Shared {
     /// One caller at a time: a second context drawing on another thread at
     /// the same moment runs its job alone rather than waiting.
     caller: Mutex<()>,
+    /// The workers' threads, steered off the caller's core before a wake-up.
+    placement: Placement,
 }
 
 /// The pool: its shared state and how many threads draw (the caller included).
@@ -102,6 +108,7 @@ impl Pool {
             panicked: AtomicBool::new(false),
             parked: AtomicUsize::new(0),
             caller: Mutex::new(()),
+            placement: Placement::new(threads - 1),
         });
         for k in 1..threads {
             let shared = Arc::clone(&shared);
@@ -120,8 +127,9 @@ impl Pool {
 /// (a band of rows by its place in the framebuffer) finds each piece's
 /// pixels in the cache of the core that drew them last. A thread that has
 /// run its own pieces takes any left over, so none waits for a slow one.
-/// `large`: the job is worth waking parked workers for (milliseconds of
-/// work); a smaller one runs on the caller alone unless they are awake.
+/// `large`: the job is worth waking parked workers for (a tenth of a
+/// millisecond of work or more); a smaller one runs on the caller alone
+/// unless they are awake.
 pub fn run(pieces: usize, home: usize, large: bool, piece: &(dyn Fn(usize) + Sync)) {
     let Some(pool) = pool().filter(|_| pieces > 1) else {
         return (0..pieces).for_each(piece);
@@ -130,13 +138,12 @@ pub fn run(pieces: usize, home: usize, large: bool, piece: &(dyn Fn(usize) + Syn
     let Ok(_one_caller) = shared.caller.try_lock() else {
         return (0..pieces).for_each(piece);
     };
-    // Parked workers are woken only for a large job: measured on the 2-core
-    // CI machine (a Firecracker VM), waking the second core slows the
-    // caller's core by about a millisecond (`lecture_sphere`, 0.6 ms a frame
-    // on one thread, took 1.9 ms when frames came 5 ms apart and its draws
-    // woke the worker; 2.0 ms when they only woke it and were drawn, still
-    // binned, alone; 0.7 ms with a worker that never parks). A worker still
-    // spinning from the last job takes any job.
+    // Parked workers are woken only for a large job: one takes 50–90 µs to
+    // start (an idle virtual CPU's wake-up on the CI machine), which a
+    // small job would not repay. Before `Placement::steer` a woken worker
+    // was queued on the caller's own core, and waking it cost the caller
+    // about a millisecond (`lecture_sphere`: 0.6 ms a frame on one thread,
+    // 1.9 ms when its draws woke the worker); see `placement`.
     if !large && shared.parked.load(Ordering::Relaxed) > 0 {
         return (0..pieces).for_each(piece);
     }
@@ -159,6 +166,10 @@ pub fn run(pieces: usize, home: usize, large: bool, piece: &(dyn Fn(usize) + Syn
     let job_ref = JobRef(unsafe {
         std::mem::transmute::<*const (dyn Fn(usize) + Sync + '_), *const (dyn Fn(usize) + Sync + 'static)>(erased)
     });
+    if shared.parked.load(Ordering::Relaxed) > 0 {
+        // Else a woken worker waits its turn on this core (see `placement`).
+        shared.placement.steer();
+    }
     {
         let mut slot = lock(&shared.slot);
         slot.job = Some(job_ref);
@@ -194,6 +205,7 @@ impl Drop for Retract<'_> {
 
 /// Worker `thread` (from 1): wait for a job, take its pieces, and again.
 fn work(shared: &Shared, thread: usize) {
+    shared.placement.register(thread - 1);
     let mut seen = 0u64;
     loop {
         wait_for_new_job(shared, seen);

@@ -466,12 +466,13 @@ pub const MAX_LINE_WIDTH: f32 = 255.0;
 
 /// Vertices of a batch from which the vertex stage runs on the rasterizer
 /// threads, in pieces of [`VERTEX_PIECE`] (a vertex costs 20-40 ns; the
-/// hand-off to a spinning worker ~0.4 µs, to a parked one ~20 µs).
+/// hand-off to a spinning worker ~0.4 µs, to a parked one 50–90 µs).
 const PARALLEL_VERTICES: usize = 512;
 
-/// Vertices of a batch worth waking parked rasterizer threads for (~2 ms
-/// of work; see `workers::run`).
-const WAKING_VERTICES: usize = 65_536;
+/// Vertices of a batch worth waking parked rasterizer threads for (0.1 ms
+/// of work or more; a parked worker starts 50–90 µs after the wake-up, see
+/// `workers::run`).
+const WAKING_VERTICES: usize = 4_096;
 
 /// Vertices per piece of a parallel vertex stage (a multiple of [`LANES`]).
 const VERTEX_PIECE: usize = 256;
@@ -856,9 +857,11 @@ mod band {
     /// (a threshold of 64,000, which leaves them on one, 0.68).
     const MIN_WORK: i64 = 4_000;
 
-    /// Work worth waking parked threads for (~2 ms; see `workers::run`): the
-    /// 1920×1080 fill's quads, not the 500×500 ones.
-    const WAKING_WORK: i64 = 1_000_000;
+    /// Work worth waking parked threads for (0.1–0.2 ms at 5–10 ns a
+    /// fragment; a parked worker starts 50–90 µs after the wake-up, see
+    /// `workers::run`): a lecture sphere's textured strips, or its first
+    /// draws when the frame's clear was too small to wake them.
+    const WAKING_WORK: i64 = 20_000;
 
     /// A triangle's set-up, in pixels of fill: what a pixel-less triangle of
     /// a dense mesh costs the rasterizer.
