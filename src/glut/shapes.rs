@@ -10,6 +10,7 @@ use super::teapot_data::{CONTROL_POINTS, PATCHES};
 use super::teaset_data::{TEACUP_PATCHES, TEACUP_POINTS, TEASPOON_PATCHES, TEASPOON_POINTS};
 use crate::gl::{Elements, FloatArrays, Gl};
 use crate::state::enums::PrimitiveMode;
+use crate::tnl::assemble::strip_triangle;
 use std::sync::Mutex;
 
 /// freeglut's `fghCircleTable`: `n` samples of a full (or half) circle plus a
@@ -50,9 +51,20 @@ fn draw_solid(
     match indices {
         None => gl.draw_float_arrays(PrimitiveMode::Triangles, &arrays, Elements::all(verts.len() / 3)),
         Some(ix) if parts > 1 => {
+            // freeglut draws each strip with its own glDrawElements; one draw
+            // of the strips' triangles, each with its vertices in the order
+            // the strip gives them (`tnl::assemble`), is the same triangles
+            // in the same order (so the same pixels), but a vertex shared by
+            // two strips is transformed once, and the rasterizer's threads
+            // share the whole shape rather than a strip a draw (a fine
+            // sphere's strips each lie in one band of rows).
+            let mut tris = Vec::with_capacity(parts * per_part.saturating_sub(2) * 3);
             for part in ix.chunks(per_part).take(parts) {
-                gl.draw_float_arrays(PrimitiveMode::TriangleStrip, &arrays, Elements::Indices(part));
+                for i in 2..part.len() {
+                    tris.extend(strip_triangle(i).map(|k| part[k]));
+                }
             }
+            gl.draw_float_arrays(PrimitiveMode::Triangles, &arrays, Elements::Indices(&tris));
         }
         Some(ix) => {
             gl.draw_float_arrays(PrimitiveMode::Triangles, &arrays, Elements::Indices(&ix[..per_part.min(ix.len())]))

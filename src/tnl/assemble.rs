@@ -50,6 +50,14 @@ impl Route {
     }
 }
 
+/// Triangle `i − 2` of a triangle strip (`i` ≥ 2): its vertices' places in
+/// the strip. Odd triangles swap their first two vertices so the newest
+/// stays last (the provoking vertex) and the winding alternates back.
+pub fn strip_triangle(i: usize) -> [usize; 3] {
+    let odd = i & 1;
+    [i + odd - 2, i - odd - 1, i]
+}
+
 /// Decompose `n` vertices drawn as `mode`.
 pub fn assemble(mode: PrimitiveMode, n: usize, route: Route, out: &mut Assembled) {
     use PrimitiveMode::*;
@@ -65,13 +73,7 @@ pub fn assemble(mode: PrimitiveMode, n: usize, route: Route, out: &mut Assembled
             }
         }
         Triangles => out.tris.extend((0..n / 3).map(|i| tri([3 * i, 3 * i + 1, 3 * i + 2], [true; 3]))),
-        TriangleStrip => {
-            for i in 2..n {
-                // Odd triangles swap their first two vertices so the newest stays last.
-                let odd = i & 1;
-                out.tris.push(tri([i + odd - 2, i - odd - 1, i], [true; 3]));
-            }
-        }
+        TriangleStrip => out.tris.extend((2..n).map(|i| tri(strip_triangle(i), [true; 3]))),
         TriangleFan => out.tris.extend((2..n).map(|i| tri([0, i - 1, i], [true; 3]))),
         Quads => {
             for q in 0..n / 4 {

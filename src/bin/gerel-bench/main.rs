@@ -208,7 +208,8 @@ fn selects(pattern: &str, name: &str) -> bool {
 /// (A B C D, B C D A, …). The rotation matters: with a fixed order the
 /// first renderer's frame always came right after softpipe's long one, and
 /// was measured 15–25% slower for it (the two gerel rows, swapped, swapped
-/// which was slower: `fill` 7.2 ms first against 5.9 second).
+/// which was slower: `fill` 7.2 ms first against 5.9 second). Frames are
+/// [`FRAME_GAP`] apart.
 fn interleaved(frame: &mut [Box<dyn FnMut() -> f64 + '_>], o: &Options) -> Vec<Vec<f64>> {
     for _ in 0..o.warmup {
         frame.iter_mut().for_each(|f| {
@@ -220,11 +221,19 @@ fn interleaved(frame: &mut [Box<dyn FnMut() -> f64 + '_>], o: &Options) -> Vec<V
     for round in 0..o.frames {
         for k in 0..n {
             let r = (round + k) % n;
+            std::thread::sleep(FRAME_GAP);
             times[r].push(frame[r]());
         }
     }
     times
 }
+
+/// The pause before each measured frame: longer than gerel's workers spin
+/// after a job (0.2 ms, `raster::workers`), so no renderer's threads are
+/// still spinning from its frame on the cores the next renderer's frame
+/// needs, and each frame starts with the renderer's threads idle, as an
+/// interactive program's frames, milliseconds apart, do.
+const FRAME_GAP: std::time::Duration = std::time::Duration::from_millis(1);
 
 /// The table being written and the plot's points.
 #[derive(Default)]
