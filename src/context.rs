@@ -2248,6 +2248,10 @@ impl Gl for Context {
         Context::fog(self, pname, values)
     }
 
+    fn compiling_list(&mut self) -> bool {
+        self.lists.recording()
+    }
+
     fn store_modes(&mut self) -> [[i32; 6]; 2] {
         let ps = &self.state.pixel_store;
         let [pack_lsb, pack_swap, unpack_swap] = ps.other_flags.map(i32::from);

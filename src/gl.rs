@@ -180,6 +180,8 @@ pub trait Gl {
     /// The pixel-store modes GLU reads (`retrieveStoreModes`), unpack then
     /// pack: alignment, row length, skip rows, skip pixels, LSB first, swap bytes.
     fn store_modes(&mut self) -> [[i32; 6]; 2];
+    /// Whether a display list is being compiled (`GL_LIST_INDEX` ≠ 0).
+    fn compiling_list(&mut self) -> bool;
 
     fn finish(&mut self);
     fn get_error(&mut self) -> u32;

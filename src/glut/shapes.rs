@@ -3,7 +3,10 @@
 //! as freeglut draws them — client arrays, `glDrawArrays` for triangle-faced
 //! polyhedra, one `glDrawElements(GL_TRIANGLES)` for the others, and one
 //! `glDrawElements(GL_TRIANGLE_STRIP)` per stack for round shapes — so gerel and
-//! Mesa receive identical vertices.
+//! Mesa receive identical vertices. (Outside a display list the round shapes'
+//! strips go as draws of their triangles, many strips a draw, each triangle
+//! as its strip makes it: the same triangles in the same order; see
+//! [`draw_solid`].)
 
 use super::polyhedra_data::{CUBE, DODECAHEDRON, ICOSAHEDRON, OCTAHEDRON, RHOMBIC_DODECAHEDRON, TETRAHEDRON};
 use super::teapot_data::{CONTROL_POINTS, PATCHES};
@@ -50,27 +53,46 @@ fn draw_solid(
     let arrays = FloatArrays { vertex: (3, verts), normal: Some(norms), color: None, texcoord: texcs.map(|t| (2, t)) };
     match indices {
         None => gl.draw_float_arrays(PrimitiveMode::Triangles, &arrays, Elements::all(verts.len() / 3)),
-        Some(ix) if parts > 1 => {
-            // freeglut draws each strip with its own glDrawElements; one draw
-            // of the strips' triangles, each with its vertices in the order
-            // the strip gives them (`tnl::assemble`), is the same triangles
-            // in the same order (so the same pixels), but a vertex shared by
-            // two strips is transformed once, and the rasterizer's threads
-            // share the whole shape rather than a strip a draw (a fine
-            // sphere's strips each lie in one band of rows).
-            let mut tris = Vec::with_capacity(parts * per_part.saturating_sub(2) * 3);
+        // A display list keeps each strip's vertices (a list of triangles
+        // would hold each vertex about three times, transformed at every call).
+        Some(ix) if parts > 1 && gl.compiling_list() => {
             for part in ix.chunks(per_part).take(parts) {
+                gl.draw_float_arrays(PrimitiveMode::TriangleStrip, &arrays, Elements::Indices(part));
+            }
+        }
+        Some(ix) if parts > 1 => {
+            // freeglut draws each strip with its own glDrawElements; draws of
+            // many strips' triangles, each triangle with its vertices in the
+            // order the strip gives them (`tnl::assemble`), are the same
+            // triangles in the same order (so the same pixels), but a vertex
+            // shared by two strips is transformed once, and the rasterizer's
+            // threads share many strips at once rather than a strip a draw (a
+            // fine sphere's strips each lie in one band of rows). Up to
+            // MERGED_INDICES indices a draw, so the list stays a few MB.
+            let mut tris = Vec::with_capacity(MERGED_INDICES.min(parts * per_part.saturating_sub(2) * 3));
+            for part in ix.chunks(per_part).take(parts) {
+                let triangles = part.len().saturating_sub(2) * 3;
+                if !tris.is_empty() && tris.len() + triangles > MERGED_INDICES {
+                    gl.draw_float_arrays(PrimitiveMode::Triangles, &arrays, Elements::Indices(&tris));
+                    tris.clear();
+                }
                 for i in 2..part.len() {
                     tris.extend(strip_triangle(i).map(|k| part[k]));
                 }
             }
-            gl.draw_float_arrays(PrimitiveMode::Triangles, &arrays, Elements::Indices(&tris));
+            if !tris.is_empty() {
+                gl.draw_float_arrays(PrimitiveMode::Triangles, &arrays, Elements::Indices(&tris));
+            }
         }
         Some(ix) => {
             gl.draw_float_arrays(PrimitiveMode::Triangles, &arrays, Elements::Indices(&ix[..per_part.min(ix.len())]))
         }
     }
 }
+
+/// Indices of one draw of merged strips ([`draw_solid`]): 1 MB, about the
+/// vertices of one of the vertex stage's pieces (`tnl::pieces`).
+const MERGED_INDICES: usize = 1 << 18;
 
 /// A set of line primitives for `fghDrawGeometryWire`.
 struct WireParts<'a> {
@@ -104,7 +126,7 @@ fn draw_wire(
 }
 
 /// The most vertices a round shape is generated with (2²⁴: with normals
-/// and strip indices about 400 MB). freeglut allocates whatever is asked and
+/// and strip indices about 400 MB; drawn in pieces of [`MERGED_INDICES`]). freeglut allocates whatever is asked and
 /// ends the program when the allocation fails; gerel says so on stderr and
 /// draws nothing, so `glutSolidSphere(1, 1e6, 1e6)` neither aborts nor takes
 /// the machine's memory.

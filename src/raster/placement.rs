@@ -17,8 +17,12 @@
 /// The workers' thread ids and the cores they may use.
 #[cfg(target_os = "linux")]
 pub struct Placement {
-    /// The cores the process could use when the pool started.
+    /// The cores the thread that started the pool could use then (a later
+    /// change to the process's affinity is not followed).
     allowed: libc::cpu_set_t,
+    /// The process that started the workers: a child forked from it has
+    /// its `tids` but not its threads, and steers nothing.
+    owner: libc::pid_t,
     /// Each worker's thread id, 0 until the worker has started.
     tids: Vec<std::sync::atomic::AtomicI32>,
     /// The core the workers were last steered away from (−1: none).
@@ -41,6 +45,8 @@ impl Placement {
         }
         Placement {
             allowed,
+            // SAFETY: getpid has no preconditions.
+            owner: unsafe { libc::getpid() },
             tids: (0..workers).map(|_| std::sync::atomic::AtomicI32::new(0)).collect(),
             avoided: std::sync::atomic::AtomicI32::new(-1),
         }
@@ -61,14 +67,18 @@ impl Placement {
     /// depends on it: a failed call leaves the worker where it was.
     pub fn steer(&self) {
         use std::sync::atomic::Ordering;
-        // SAFETY: sched_getcpu has no preconditions (−1 on failure).
-        let cpu = unsafe { libc::sched_getcpu() };
-        if cpu < 0 || cpu == self.avoided.load(Ordering::Relaxed) {
+        // SAFETY: sched_getcpu and getpid have no preconditions (−1 on failure).
+        let (cpu, pid) = unsafe { (libc::sched_getcpu(), libc::getpid()) };
+        // A core past the set's size (CPU_CLR would index out of it), or one
+        // the workers already avoid, or a forked child: nothing to do.
+        if cpu < 0 || cpu as usize >= libc::CPU_SETSIZE as usize || pid != self.owner {
+            return;
+        }
+        if cpu == self.avoided.load(Ordering::Relaxed) {
             return;
         }
         let mut others = self.allowed;
-        // SAFETY: plain bit operations on a set held by value (a core past
-        // the set's size is ignored).
+        // SAFETY: plain bit operations on a set held by value, `cpu` inside it.
         if unsafe {
             libc::CPU_CLR(cpu as usize, &mut others);
             libc::CPU_COUNT(&others)
@@ -76,16 +86,24 @@ impl Placement {
         {
             return;
         }
+        let mut all_steered = true;
         for tid in &self.tids {
             let tid = tid.load(Ordering::Relaxed);
             // 0 would be the caller itself: a worker not yet started is skipped.
-            if tid != 0 {
-                // SAFETY: `others` is a valid set of its size; `tid` is one
-                // of the pool's threads, which live as long as the process.
-                unsafe { libc::sched_setaffinity(tid, std::mem::size_of::<libc::cpu_set_t>(), &others) };
+            if tid == 0 {
+                all_steered = false;
+                continue;
             }
+            // SAFETY: `others` is a valid set of its size; `tid` is one of
+            // the pool's threads (this is the process that started them),
+            // which live as long as it.
+            all_steered &=
+                unsafe { libc::sched_setaffinity(tid, std::mem::size_of::<libc::cpu_set_t>(), &others) } == 0;
         }
-        self.avoided.store(cpu, Ordering::Relaxed);
+        // Asked again at the next wake-up until every worker has been moved.
+        if all_steered {
+            self.avoided.store(cpu, Ordering::Relaxed);
+        }
     }
 }
 

@@ -135,8 +135,11 @@ pub fn run(pieces: usize, home: usize, large: bool, piece: &(dyn Fn(usize) + Syn
         return (0..pieces).for_each(piece);
     };
     let shared = &*pool.shared;
-    let Ok(_one_caller) = shared.caller.try_lock() else {
-        return (0..pieces).for_each(piece);
+    // (A caller that panicked in a piece poisoned the lock; it guards no data.)
+    let _one_caller = match shared.caller.try_lock() {
+        Ok(guard) => guard,
+        Err(std::sync::TryLockError::Poisoned(p)) => p.into_inner(),
+        Err(std::sync::TryLockError::WouldBlock) => return (0..pieces).for_each(piece),
     };
     // Parked workers are woken only for a large job: one takes 50–90 µs to
     // start (an idle virtual CPU's wake-up on the CI machine), which a

@@ -595,6 +595,12 @@ impl Gl for MesaGl {
     fn active_texture(&mut self, unit: u32) {
         unsafe { (self.gl.glActiveTexture)(unit) }
     }
+    fn compiling_list(&mut self) -> bool {
+        let mut index = 0;
+        unsafe { (self.gl.glGetIntegerv)(GL_LIST_INDEX, &mut index) };
+        index != 0
+    }
+
     fn store_modes(&mut self) -> [[i32; 6]; 2] {
         let names = [
             [GL_UNPACK_ALIGNMENT, GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_ROWS, GL_UNPACK_SKIP_PIXELS],
