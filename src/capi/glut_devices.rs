@@ -6,6 +6,7 @@
 use super::lib::glut::devices::{
     DeviceCallbacks, GameModeRequest, JOYSTICK_AXES, JOYSTICK_BUTTONS, Joystick, MAX_AXES,
 };
+use super::lib::glut::messages;
 use super::lib::glut::runtime::GlutHandle;
 use super::lib::guard::guard;
 use std::ffi::{CStr, c_char, c_int, c_uint};
@@ -19,7 +20,7 @@ type H = super::Handle;
 fn set_device_callback(name: &str, set: impl FnOnce(&mut DeviceCallbacks)) {
     H::with(|g| match g.current_window() {
         Some(w) => set(&mut w.devices),
-        None => super::lib::glut::messages::warning(&format!("gerel: {name} called with no current window")),
+        None => messages::warning(&format!("gerel: {name} called with no current window")),
     });
 }
 
@@ -222,7 +223,7 @@ pub unsafe extern "C" fn glutGameModeString(text: *const c_char) {
         };
         let (request, matched) = GameModeRequest::parse(&text);
         if !matched {
-            super::lib::glut::messages::warning(&format!("gerel: unable to parse game mode string `{text}'"));
+            messages::warning(&format!("gerel: unable to parse game mode string `{text}'"));
         }
         H::with(|g| g.game_mode = request);
     })

@@ -10,7 +10,7 @@ use super::lib::glu::consts::*;
 use super::lib::glu::quadric::{DrawStyle, Normals, Quadric};
 use super::lib::glut::consts::*;
 use super::lib::glut::runtime::{self, GlutHandle};
-use super::lib::glut::{display_string, fonts, menu, shapes};
+use super::lib::glut::{display_string, fonts, menu, messages, shapes};
 use super::lib::guard::guard;
 use std::ffi::{CStr, c_char, c_int, c_uchar, c_uint, c_void};
 
@@ -95,9 +95,7 @@ pub unsafe extern "C" fn glutInitDisplayString(text: *const c_char) {
         let bytes = unsafe { CStr::from_ptr(text) }.to_bytes();
         let (mode, unknown) = display_string::parse(bytes);
         for token in unknown {
-            super::lib::glut::messages::warning(&format!(
-                "gerel: glutInitDisplayString: display string token not recognized: {token}"
-            ));
+            messages::warning(&format!("gerel: glutInitDisplayString: display string token not recognized: {token}"));
         }
         H::with(|g| g.display_mode = mode);
     })
@@ -269,7 +267,7 @@ pub extern "C" fn glutSetKeyRepeat(mode: c_int) {
         GLUT_KEY_REPEAT_OFF | GLUT_KEY_REPEAT_ON | GLUT_KEY_REPEAT_DEFAULT => {
             H::with(|g| g.key_repeat = mode as u32);
         }
-        _ => super::lib::glut::messages::warning(&format!("gerel: glutSetKeyRepeat: invalid mode {mode}")),
+        _ => messages::warning(&format!("gerel: glutSetKeyRepeat: invalid mode {mode}")),
     })
 }
 
@@ -288,7 +286,7 @@ pub extern "C" fn glutGetColor(_index: c_int, _component: c_int) -> f32 {
 /// `glutCopyColormap`: freeglut's X11 build says it is not implemented.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutCopyColormap(_window: c_int) {
-    super::lib::glut::messages::warning("gerel: glutCopyColormap not implemented yet on X11 (as freeglut)");
+    messages::warning("gerel: glutCopyColormap not implemented yet on X11 (as freeglut)");
 }
 
 #[unsafe(no_mangle)]
@@ -333,7 +331,7 @@ pub extern "C" fn glutReportErrors() {
         });
         for e in errors {
             let text = super::lib::glu::error_string(e).map_or("unknown error", |t| t.trim_end_matches('\0'));
-            super::lib::glut::messages::warning(&format!("freeglut ({program}): GL error: {text}"));
+            messages::warning(&format!("freeglut ({program}): GL error: {text}"));
         }
     })
 }
@@ -488,100 +486,68 @@ pub extern "C" fn glutGetModifiers() -> c_int {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutDisplayFunc(f: Option<extern "C" fn()>) {
-    guard("glutDisplayFunc", || {
-        set_callback("glutDisplayFunc", |c| c.display = f);
-    })
+    set_callback("glutDisplayFunc", |c| c.display = f)
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutReshapeFunc(f: Option<extern "C" fn(c_int, c_int)>) {
-    guard("glutReshapeFunc", || {
-        set_callback("glutReshapeFunc", |c| c.reshape = f);
-    })
+    set_callback("glutReshapeFunc", |c| c.reshape = f)
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutKeyboardFunc(f: Option<extern "C" fn(c_uchar, c_int, c_int)>) {
-    guard("glutKeyboardFunc", || {
-        set_callback("glutKeyboardFunc", |c| c.keyboard = f);
-    })
+    set_callback("glutKeyboardFunc", |c| c.keyboard = f)
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutKeyboardUpFunc(f: Option<extern "C" fn(c_uchar, c_int, c_int)>) {
-    guard("glutKeyboardUpFunc", || {
-        set_callback("glutKeyboardUpFunc", |c| c.keyboard_up = f);
-    })
+    set_callback("glutKeyboardUpFunc", |c| c.keyboard_up = f)
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSpecialFunc(f: Option<extern "C" fn(c_int, c_int, c_int)>) {
-    guard("glutSpecialFunc", || {
-        set_callback("glutSpecialFunc", |c| c.special = f);
-    })
+    set_callback("glutSpecialFunc", |c| c.special = f)
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSpecialUpFunc(f: Option<extern "C" fn(c_int, c_int, c_int)>) {
-    guard("glutSpecialUpFunc", || {
-        set_callback("glutSpecialUpFunc", |c| c.special_up = f);
-    })
+    set_callback("glutSpecialUpFunc", |c| c.special_up = f)
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMouseFunc(f: Option<extern "C" fn(c_int, c_int, c_int, c_int)>) {
-    guard("glutMouseFunc", || {
-        set_callback("glutMouseFunc", |c| c.mouse = f);
-    })
+    set_callback("glutMouseFunc", |c| c.mouse = f)
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMotionFunc(f: Option<extern "C" fn(c_int, c_int)>) {
-    guard("glutMotionFunc", || {
-        set_callback("glutMotionFunc", |c| c.motion = f);
-    })
+    set_callback("glutMotionFunc", |c| c.motion = f)
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutPassiveMotionFunc(f: Option<extern "C" fn(c_int, c_int)>) {
-    guard("glutPassiveMotionFunc", || {
-        set_callback("glutPassiveMotionFunc", |c| c.passive_motion = f);
-    })
+    set_callback("glutPassiveMotionFunc", |c| c.passive_motion = f)
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutVisibilityFunc(f: Option<extern "C" fn(c_int)>) {
-    guard("glutVisibilityFunc", || {
-        set_callback("glutVisibilityFunc", |c| c.visibility = f);
-    })
+    set_callback("glutVisibilityFunc", |c| c.visibility = f)
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutEntryFunc(f: Option<extern "C" fn(c_int)>) {
-    guard("glutEntryFunc", || {
-        set_callback("glutEntryFunc", |c| c.entry = f);
-    })
+    set_callback("glutEntryFunc", |c| c.entry = f)
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutCloseFunc(f: Option<extern "C" fn()>) {
-    guard("glutCloseFunc", || {
-        set_callback("glutCloseFunc", |c| c.close = f);
-    })
+    set_callback("glutCloseFunc", |c| c.close = f)
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWMCloseFunc(f: Option<extern "C" fn()>) {
-    guard("glutWMCloseFunc", || {
-        set_callback("glutWMCloseFunc", |c| c.close = f);
-    })
+    set_callback("glutWMCloseFunc", |c| c.close = f)
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMouseWheelFunc(f: Option<extern "C" fn(c_int, c_int, c_int, c_int)>) {
-    guard("glutMouseWheelFunc", || {
-        set_callback("glutMouseWheelFunc", |c| c.mouse_wheel = f);
-    })
+    set_callback("glutMouseWheelFunc", |c| c.mouse_wheel = f)
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutPositionFunc(f: Option<extern "C" fn(c_int, c_int)>) {
-    guard("glutPositionFunc", || {
-        set_callback("glutPositionFunc", |c| c.position = f);
-    })
+    set_callback("glutPositionFunc", |c| c.position = f)
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWindowStatusFunc(f: Option<extern "C" fn(c_int)>) {
-    guard("glutWindowStatusFunc", || {
-        set_callback("glutWindowStatusFunc", |c| c.window_status = f);
-    })
+    set_callback("glutWindowStatusFunc", |c| c.window_status = f)
 }
 
 /// C's `va_list` as a parameter (`<stdarg.h>`'s, named in the header): a
@@ -594,30 +560,26 @@ pub type va_list = *mut c_void;
 /// prints them again. gerel's GLUT ends no program on an error.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitErrorFunc(callback: Option<unsafe extern "C" fn(fmt: *const c_char, ap: va_list)>) {
-    guard("glutInitErrorFunc", || super::lib::glut::messages::set_error_fn(callback))
+    guard("glutInitErrorFunc", || messages::set_error_fn(callback))
 }
 
 /// freeglut's glutInitWarningFunc: GLUT's warnings go to `callback` instead
 /// of stderr, as for glutInitErrorFunc.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitWarningFunc(callback: Option<unsafe extern "C" fn(fmt: *const c_char, ap: va_list)>) {
-    guard("glutInitWarningFunc", || super::lib::glut::messages::set_warning_fn(callback))
+    guard("glutInitWarningFunc", || messages::set_warning_fn(callback))
 }
 
 /// freeglut's glutInitContextFunc: called once before the current window's first display.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitContextFunc(f: Option<extern "C" fn()>) {
-    guard("glutInitContextFunc", || {
-        set_callback("glutInitContextFunc", |c| c.init_context = f);
-    })
+    set_callback("glutInitContextFunc", |c| c.init_context = f)
 }
 
 /// freeglut's glutAppStatusFunc: kept, never called (freeglut calls it on mobile systems only).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutAppStatusFunc(f: Option<extern "C" fn(c_int)>) {
-    guard("glutAppStatusFunc", || {
-        set_callback("glutAppStatusFunc", |c| c.app_status = f);
-    })
+    set_callback("glutAppStatusFunc", |c| c.app_status = f)
 }
 
 /// freeglut's glutSetVertexAttribCoord3, …Normal and …TexCoord2: the current
@@ -646,12 +608,15 @@ pub extern "C" fn glutSetVertexAttribTexCoord2(location: GLint) {
     guard("glutSetVertexAttribTexCoord2", || set_shape_attribute(2, location))
 }
 
-/// Set one of the current window's callbacks (freeglut warns without a window).
+/// The entry point `name`, guarded: set one of the current window's
+/// callbacks (freeglut warns without a window).
 fn set_callback(name: &str, set: impl FnOnce(&mut runtime::Callbacks)) {
-    H::with(|g| match g.current_window() {
-        Some(w) => set(&mut w.callbacks),
-        None => super::lib::glut::messages::warning(&format!("gerel: {name} called with no current window")),
-    });
+    guard(name, || {
+        H::with(|g| match g.current_window() {
+            Some(w) => set(&mut w.callbacks),
+            None => messages::warning(&format!("gerel: {name} called with no current window")),
+        });
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -1485,7 +1450,7 @@ fn stroke_font(call: &str, handle: *const c_void) -> Option<&'static fonts::Stro
 
 fn font_warning(call: &str, kind: &str, handle: *const c_void, other: &str) {
     let program = H::with(|g| g.program.clone()).unwrap_or_default();
-    super::lib::glut::messages::warning(&format!(
+    messages::warning(&format!(
         "freeglut ({program}): {call}: {kind} font 0x{:08x} not found. Make sure you're not passing a {other} font.\n",
         handle as usize as u32
     ));
@@ -1593,10 +1558,7 @@ pub extern "C" fn glutStrokeHeight(font: *mut c_void) -> f32 {
 fn menus_unchanged_while_open(g: &runtime::Glut<<H as GlutHandle>::B>) -> bool {
     let open = g.menu_in_use();
     if open {
-        super::lib::glut::messages::warning(&format!(
-            "freeglut ({}): Menu manipulation not allowed while menus in use.",
-            g.program
-        ));
+        messages::warning(&format!("freeglut ({}): Menu manipulation not allowed while menus in use.", g.program));
     }
     !open
 }
@@ -1749,7 +1711,7 @@ fn font_of(handle: *mut c_void) -> Option<&'static fonts::BitmapFont> {
         Some(fonts::Font::Bitmap(f)) => Some(f),
         _ => {
             let program = H::with(|g| g.program.clone()).unwrap_or_default();
-            super::lib::glut::messages::warning(&format!(
+            messages::warning(&format!(
                 "freeglut ({program}): glutChangeMenuFont: bitmap font 0x{:08x} not found. Make sure you're not passing a stroke font. Ignoring...\n",
                 handle as usize as u32
             ));

@@ -126,10 +126,10 @@ fn draw_wire(
 }
 
 /// The most vertices a round shape is generated with (2²⁴: with normals
-/// and strip indices about 400 MB; drawn in pieces of [`MERGED_INDICES`]). freeglut allocates whatever is asked and
-/// ends the program when the allocation fails; gerel says so on stderr and
-/// draws nothing, so `glutSolidSphere(1, 1e6, 1e6)` neither aborts nor takes
-/// the machine's memory.
+/// and strip indices about 400 MB; drawn in pieces of [`MERGED_INDICES`]).
+/// freeglut allocates whatever is asked and ends the program when the
+/// allocation fails; gerel says so on stderr and draws nothing, so
+/// `glutSolidSphere(1, 1e6, 1e6)` neither aborts nor takes the machine's memory.
 const MAX_SHAPE_VERTICES: u64 = 1 << 24;
 
 /// Whether `name` may be generated with `slices` × `stacks` + `extra`

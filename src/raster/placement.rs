@@ -71,10 +71,8 @@ impl Placement {
         let (cpu, pid) = unsafe { (libc::sched_getcpu(), libc::getpid()) };
         // A core past the set's size (CPU_CLR would index out of it), or one
         // the workers already avoid, or a forked child: nothing to do.
-        if cpu < 0 || cpu as usize >= libc::CPU_SETSIZE as usize || pid != self.owner {
-            return;
-        }
-        if cpu == self.avoided.load(Ordering::Relaxed) {
+        let past_set = cpu as usize >= libc::CPU_SETSIZE as usize;
+        if cpu < 0 || past_set || cpu == self.avoided.load(Ordering::Relaxed) || pid != self.owner {
             return;
         }
         let mut others = self.allowed;
