@@ -1,6 +1,6 @@
-//! GLUT's input devices, game mode and video resizing against freeglut's:
+//! GLUT's input devices, game mode, video resizing and overlays against freeglut's:
 //! `tests/c/glut_devices.c` prints every answer of `glutDeviceGet`, the
-//! joystick queries and game mode, and sets every device callback; built
+//! joystick queries, game mode and overlay layers, and sets every device callback; built
 //! against gerel and against the system's freeglut, both run on the same
 //! kind of Xvfb screen, the two print the same lines (and no device callback
 //! is ever called). Headless, where freeglut cannot run, gerel answers as on

@@ -701,6 +701,24 @@ void glutInitContextFunc(void (*f)(void));
 
 void glutAppStatusFunc(void (*f)(int));
 
+void glutOverlayDisplayFunc(void (*f)(void));
+
+void glutEstablishOverlay(void);
+
+void glutRemoveOverlay(void);
+
+void glutUseLayer(GLenum _layer);
+
+void glutPostOverlayRedisplay(void);
+
+void glutPostWindowOverlayRedisplay(int _window);
+
+void glutShowOverlay(void);
+
+void glutHideOverlay(void);
+
+int glutLayerGet(GLenum what);
+
 void glutSetVertexAttribCoord3(GLint location);
 
 void glutSetVertexAttribNormal(GLint location);

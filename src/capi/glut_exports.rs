@@ -11,7 +11,7 @@ use super::lib::glu::quadric::{DrawStyle, Normals, Quadric};
 use super::lib::glut::consts::*;
 use super::lib::glut::runtime::{self, GlutHandle};
 use super::lib::glut::{display_string, fonts, menu, messages, shapes};
-use super::lib::guard::guard;
+use super::lib::guard::{guard, guard_or};
 use std::ffi::{CStr, c_char, c_int, c_uchar, c_uint, c_void};
 
 type H = super::Handle;
@@ -580,6 +580,52 @@ pub extern "C" fn glutInitContextFunc(f: Option<extern "C" fn()>) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glutAppStatusFunc(f: Option<extern "C" fn(c_int)>) {
     set_callback("glutAppStatusFunc", |c| c.app_status = f)
+}
+
+/// glutOverlayDisplayFunc: kept, never called — no window has an overlay
+/// (freeglut implements none: `glutLayerGet(GLUT_OVERLAY_POSSIBLE)` is 0).
+#[unsafe(no_mangle)]
+pub extern "C" fn glutOverlayDisplayFunc(f: Option<extern "C" fn()>) {
+    set_callback("glutOverlayDisplayFunc", |c| c.overlay_display = f)
+}
+
+/// glutEstablishOverlay: nothing, as freeglut ("not implemented"): no
+/// overlay is possible, and the normal plane stays the one drawn into.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutEstablishOverlay() {}
+/// glutRemoveOverlay: nothing (there is no overlay), as freeglut.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutRemoveOverlay() {}
+/// glutUseLayer: nothing — drawing stays in the normal plane, as freeglut.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutUseLayer(_layer: GLenum) {}
+/// glutPostOverlayRedisplay: nothing (no overlay to redisplay), as freeglut.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutPostOverlayRedisplay() {}
+/// glutPostWindowOverlayRedisplay: nothing, as freeglut.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutPostWindowOverlayRedisplay(_window: c_int) {}
+/// glutShowOverlay: nothing, as freeglut.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutShowOverlay() {}
+/// glutHideOverlay: nothing, as freeglut.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutHideOverlay() {}
+
+/// glutLayerGet: freeglut's answers for windows that never have an
+/// overlay — none possible, none in use or damaged (`GLUT_OVERLAY_DAMAGED`
+/// −1), the normal layer in use; −1 and freeglut's warning for anything else.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutLayerGet(what: GLenum) -> c_int {
+    guard_or("glutLayerGet", -1, || match what {
+        GLUT_OVERLAY_POSSIBLE | GLUT_HAS_OVERLAY | GLUT_TRANSPARENT_INDEX | GLUT_NORMAL_DAMAGED => 0,
+        GLUT_LAYER_IN_USE => GLUT_NORMAL as c_int,
+        GLUT_OVERLAY_DAMAGED => -1,
+        _ => {
+            messages::warning(&format!("gerel: glutLayerGet(): missing enum handle {what}"));
+            -1
+        }
+    })
 }
 
 /// freeglut's glutSetVertexAttribCoord3, …Normal and …TexCoord2: the current

@@ -100,6 +100,9 @@ pub struct Callbacks {
     /// `glutAppStatusFunc`: kept, never called (freeglut calls it only on
     /// mobile systems, when the application is paused or resumed).
     pub app_status: Option<IntFn>,
+    /// `glutOverlayDisplayFunc`: kept, never called (no window has an
+    /// overlay, as none has in freeglut).
+    pub overlay_display: Option<VoidFn>,
 }
 
 /// One GLUT window.

@@ -53,6 +53,14 @@ static void game_mode(const char *when)
           glutGameModeGet(GLUT_GAME_MODE_DISPLAY_CHANGED));
 }
 
+static void layers(const char *when)
+{
+   printf("%s: overlay possible %d, layer in use %d, has overlay %d, transparent index %d, "
+          "normal damaged %d, overlay damaged %d\n", when, glutLayerGet(GLUT_OVERLAY_POSSIBLE),
+          glutLayerGet(GLUT_LAYER_IN_USE), glutLayerGet(GLUT_HAS_OVERLAY), glutLayerGet(GLUT_TRANSPARENT_INDEX),
+          glutLayerGet(GLUT_NORMAL_DAMAGED), glutLayerGet(GLUT_OVERLAY_DAMAGED));
+}
+
 int main(int argc, char **argv)
 {
    int id;
@@ -144,9 +152,23 @@ int main(int argc, char **argv)
    printf("colour map of an RGBA window: %g %g %g\n", glutGetColor(5, GLUT_RED), glutGetColor(0, GLUT_BLUE),
           glutGetColor(300, GLUT_GREEN));
    glutCopyColormap(1);
+   /* Overlays: none is possible, so establishing one changes no answer. */
+   layers("before an overlay");
+   glutOverlayDisplayFunc(display);
+   glutEstablishOverlay();
+   glutUseLayer(GLUT_OVERLAY);
+   glutShowOverlay();
+   glutPostOverlayRedisplay();
+   glutPostWindowOverlayRedisplay(1);
+   glutMainLoopEvent();
+   layers("after glutEstablishOverlay");
+   glutHideOverlay();
+   glutUseLayer(GLUT_NORMAL);
+   glutRemoveOverlay();
    /* A warning through the program's function, then on stderr again. */
    glutInitWarningFunc(warning_to_stdout);
    printf("gamemode get 12345: %d\n", glutGameModeGet(12345));
+   printf("layer get 12345: %d\n", glutLayerGet(12345));
    glutInitWarningFunc(NULL);
    printf("unknown device query: %d\n", glutDeviceGet(0x7777));
    fflush(stdout);
