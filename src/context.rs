@@ -2193,17 +2193,17 @@ impl Gl for Context {
         self.with_unpack(ps, |c| Context::bitmap(c, width, height, xo, yo, xm, ym, data));
     }
 
-    fn tex_image_3d(&mut self, level: i32, internal: i32, size: [i32; 3], format: u32, ty: u32, data: &[u8]) {
-        let a = TexImageArgs {
-            target: GL_TEXTURE_3D,
-            level,
-            internal_format: internal,
-            offset: [0; 3],
-            size,
-            border: 0,
-            format,
-            ty,
-        };
+    fn tex_image_3d(
+        &mut self,
+        target: u32,
+        level: i32,
+        internal: i32,
+        size: [i32; 3],
+        format: u32,
+        ty: u32,
+        data: &[u8],
+    ) {
+        let a = TexImageArgs { target, level, internal_format: internal, offset: [0; 3], size, border: 0, format, ty };
         let ps = self.tight_unpack();
         self.with_unpack(ps, |c| c.tex_image(a, Some(data)));
     }
@@ -2250,6 +2250,11 @@ impl Gl for Context {
 
     fn compiling_list(&mut self) -> bool {
         self.lists.recording()
+    }
+
+    fn unpack_image_modes(&mut self) -> [i32; 2] {
+        let images = self.state.pixel_store.images;
+        [images[2], images[3]]
     }
 
     fn store_modes(&mut self) -> [[i32; 6]; 2] {

@@ -155,7 +155,17 @@ pub trait Gl {
     fn bitmap(&mut self, width: i32, height: i32, origin: [f32; 2], advance: [f32; 2], data: &[u8]);
     /// `glTexImage3D(GL_TEXTURE_3D, …)`, border 0, tightly packed.
     #[allow(clippy::too_many_arguments)]
-    fn tex_image_3d(&mut self, level: i32, internal: i32, size: [i32; 3], format: u32, ty: u32, data: &[u8]);
+    #[allow(clippy::too_many_arguments)]
+    fn tex_image_3d(
+        &mut self,
+        target: u32,
+        level: i32,
+        internal: i32,
+        size: [i32; 3],
+        format: u32,
+        ty: u32,
+        data: &[u8],
+    );
     /// `glGenFramebuffers(1, &name)` (framebuffer objects, GL_EXT_framebuffer_object).
     fn gen_framebuffer(&mut self) -> u32;
     /// `glBindFramebuffer`.
@@ -180,6 +190,9 @@ pub trait Gl {
     /// The pixel-store modes GLU reads (`retrieveStoreModes`), unpack then
     /// pack: alignment, row length, skip rows, skip pixels, LSB first, swap bytes.
     fn store_modes(&mut self) -> [[i32; 6]; 2];
+    /// The unpack modes of 3-D images GLU reads (`retrieveStoreModes3D`):
+    /// `GL_UNPACK_IMAGE_HEIGHT`, `GL_UNPACK_SKIP_IMAGES`.
+    fn unpack_image_modes(&mut self) -> [i32; 2];
     /// Whether a display list is being compiled (`GL_LIST_INDEX` ≠ 0).
     fn compiling_list(&mut self) -> bool;
 

@@ -3,8 +3,8 @@
 //! must print the same thing: the same GL errors for the same misuse, the same
 //! queried state, the same pixel checksums; `tests/c/imaging_check.c`, the
 //! imaging subset as Mesa has it (every entry point, none implemented); and
-//! `tests/c/glu_scale_check.c` and `tests/c/glu_tess_check.c`, gerel's GLU
-//! against the system's libGLU.
+//! `tests/c/glu_scale_check.c`, `tests/c/glu_mipmap3d_check.c` and
+//! `tests/c/glu_tess_check.c`, gerel's GLU against the system's libGLU.
 
 mod common;
 
@@ -86,6 +86,14 @@ fn the_imaging_subset_is_mesas() {
 #[test]
 fn glu_scale_image_is_libglus() {
     same_output_as_mesa("glu_scale_check", &["-l:libGLU.so.1"]);
+}
+
+/// gluBuild3DMipmaps and gluBuild3DMipmapLevels against the system's
+/// libGLU: every level of 8-bit chains of many shapes and formats, scaled
+/// and not, with skips and level ranges, and the errors — the same bytes.
+#[test]
+fn glu_3d_mipmaps_are_libglus() {
+    same_output_as_mesa("glu_mipmap3d_check", &["-l:libGLU.so.1"]);
 }
 
 /// The tessellator against the system's libGLU: fifteen shapes (convex,

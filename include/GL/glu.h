@@ -374,6 +374,27 @@ GLint gluBuild2DMipmapLevels(GLenum target,
                              GLint max_level,
                              const void *data);
 
+GLint gluBuild3DMipmaps(GLenum target,
+                        GLint internal_format,
+                        GLint width,
+                        GLint height,
+                        GLint depth,
+                        GLenum format,
+                        GLenum ty,
+                        const void *data);
+
+GLint gluBuild3DMipmapLevels(GLenum target,
+                             GLint internal_format,
+                             GLint width,
+                             GLint height,
+                             GLint depth,
+                             GLenum format,
+                             GLenum ty,
+                             GLint user_level,
+                             GLint base_level,
+                             GLint max_level,
+                             const void *data);
+
 GLint gluScaleImage(GLenum format,
                     GLint widthin,
                     GLint heightin,

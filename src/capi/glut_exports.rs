@@ -7,6 +7,7 @@
 use super::lib::Gl;
 use super::lib::consts::{GL_EXTENSIONS, GLboolean, GLdouble, GLenum, GLint, GLubyte};
 use super::lib::glu::consts::*;
+use super::lib::glu::mipmap3d;
 use super::lib::glu::quadric::{DrawStyle, Normals, Quadric};
 use super::lib::glut::consts::*;
 use super::lib::glut::runtime::{self, GlutHandle};
@@ -952,6 +953,87 @@ pub unsafe extern "C" fn gluBuild2DMipmapLevels(
                 levels,
                 &rows,
             );
+        });
+        rc
+    })
+}
+
+/// A 3-D builder's 8-bit client image, read under the unpack modes, or
+/// the GLU error its arguments give (a null image as a short one).
+unsafe fn client_volume(
+    gl: &mut dyn Gl,
+    data: *const c_void,
+    size: [GLint; 3],
+    format: GLenum,
+    ty: GLenum,
+) -> Result<mipmap3d::Volume, GLint> {
+    let [alignment, row_length, skip_rows, skip_pixels, ..] = gl.store_modes()[0];
+    let [image_height, skip_images] = gl.unpack_image_modes();
+    let modes = [alignment, row_length, skip_rows, skip_pixels, image_height, skip_images];
+    let len = mipmap3d::client_bytes(size, (format, ty), modes);
+    let client: &[u8] = if data.is_null() || len == 0 {
+        &[]
+    } else {
+        // SAFETY: GL requires the image the unpack modes describe at
+        // `data`: these many bytes from it.
+        unsafe { std::slice::from_raw_parts(data.cast::<u8>(), len) }
+    };
+    mipmap3d::image(size, (format, ty), modes, client)
+}
+
+/// `gluBuild3DMipmaps` (8-bit data): the client image read under the unpack
+/// state, scaled to powers of two and halved as libGLU does (`glu::mipmap3d`).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluBuild3DMipmaps(
+    target: GLenum,
+    internal_format: GLint,
+    width: GLint,
+    height: GLint,
+    depth: GLint,
+    format: GLenum,
+    ty: GLenum,
+    data: *const c_void,
+) -> GLint {
+    guard("gluBuild3DMipmaps", || {
+        let mut rc = 0;
+        gl_do(&mut |gl| {
+            // SAFETY: the caller's image, as GLU requires it.
+            rc = match unsafe { client_volume(gl, data, [width, height, depth], format, ty) } {
+                Ok(volume) => mipmap3d::build_3d_mipmaps(gl, target, internal_format, (format, ty), volume),
+                Err(e) => e,
+            };
+        });
+        rc
+    })
+}
+
+/// `gluBuild3DMipmapLevels` (8-bit data): levels `baseLevel..=maxLevel` of
+/// the chain whose level `userLevel` is the image as given.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluBuild3DMipmapLevels(
+    target: GLenum,
+    internal_format: GLint,
+    width: GLint,
+    height: GLint,
+    depth: GLint,
+    format: GLenum,
+    ty: GLenum,
+    user_level: GLint,
+    base_level: GLint,
+    max_level: GLint,
+    data: *const c_void,
+) -> GLint {
+    guard("gluBuild3DMipmapLevels", || {
+        let mut rc = 0;
+        gl_do(&mut |gl| {
+            // SAFETY: the caller's image, as GLU requires it.
+            rc = match unsafe { client_volume(gl, data, [width, height, depth], format, ty) } {
+                Ok(volume) => {
+                    let levels = (user_level, base_level, max_level);
+                    mipmap3d::build_3d_mipmap_levels(gl, target, internal_format, (format, ty), levels, volume)
+                }
+                Err(e) => e,
+            };
         });
         rc
     })

@@ -12,7 +12,7 @@ use crate::texture::MAX_TEXTURE_SIZE;
 
 /// libGLU's `nearestPower`: the power of two nearest below, or above when
 /// the two leading bits are set.
-fn nearest_power(value: u32) -> u32 {
+pub(super) fn nearest_power(value: u32) -> u32 {
     let (mut v, mut i) = (value, 1u32);
     loop {
         match v {
@@ -79,6 +79,11 @@ fn halve(img: &Image) -> Image {
         }
     }
     Image { w: nw, h: nh, c, px }
+}
+
+/// [`halve`] of a tightly packed `w`×`h` image of `c`-byte groups.
+pub(super) fn halve_2d(w: usize, h: usize, c: usize, px: &[u8]) -> Vec<u8> {
+    halve(&Image { w, h, c, px: px.to_vec() }).px
 }
 
 /// `scale_internal_ubyte`: each output texel the area-weighted mean of the

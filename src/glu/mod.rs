@@ -5,6 +5,7 @@
 
 pub mod consts;
 pub mod mipmap;
+pub mod mipmap3d;
 pub mod quadric;
 pub mod scale;
 pub mod tess;

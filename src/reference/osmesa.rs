@@ -512,10 +512,19 @@ impl Gl for MesaGl {
         }
         name
     }
-    fn tex_image_3d(&mut self, level: i32, internal: i32, [w, h, d]: [i32; 3], format: u32, ty: u32, data: &[u8]) {
+    fn tex_image_3d(
+        &mut self,
+        target: u32,
+        level: i32,
+        internal: i32,
+        [w, h, d]: [i32; 3],
+        format: u32,
+        ty: u32,
+        data: &[u8],
+    ) {
         unsafe {
             (self.gl.glPixelStorei)(GL_UNPACK_ALIGNMENT, 1);
-            (self.gl.glTexImage3D)(GL_TEXTURE_3D, level, internal, w, h, d, 0, format, ty, data.as_ptr().cast());
+            (self.gl.glTexImage3D)(target, level, internal, w, h, d, 0, format, ty, data.as_ptr().cast());
             (self.gl.glPixelStorei)(GL_UNPACK_ALIGNMENT, 4);
         }
     }
@@ -601,6 +610,13 @@ impl Gl for MesaGl {
         index != 0
     }
 
+    fn unpack_image_modes(&mut self) -> [i32; 2] {
+        [GL_UNPACK_IMAGE_HEIGHT, GL_UNPACK_SKIP_IMAGES].map(|name| {
+            let mut v = 0;
+            unsafe { (self.gl.glGetIntegerv)(name, &mut v) };
+            v
+        })
+    }
     fn store_modes(&mut self) -> [[i32; 6]; 2] {
         let names = [
             [GL_UNPACK_ALIGNMENT, GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_ROWS, GL_UNPACK_SKIP_PIXELS],

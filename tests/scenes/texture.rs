@@ -713,7 +713,7 @@ pub fn texture_3d(gl: &mut dyn Gl) {
     gl.clear(CLEAR);
     let volume = gl.gen_texture();
     gl.bind_texture(GL_TEXTURE_3D, volume);
-    gl.tex_image_3d(0, GL_RGBA8 as i32, [8, 8, 4], GL_RGBA, GL_UNSIGNED_BYTE, &pattern(8, 32, 3));
+    gl.tex_image_3d(GL_TEXTURE_3D, 0, GL_RGBA8 as i32, [8, 8, 4], GL_RGBA, GL_UNSIGNED_BYTE, &pattern(8, 32, 3));
     gl.enable(Capability::Texture(3));
     gl.tex_env(GL_TEXTURE_ENV_MODE, &[GL_REPLACE as f32]);
     let wraps = [GL_REPEAT, GL_CLAMP_TO_EDGE, GL_CLAMP, GL_MIRRORED_REPEAT];
@@ -745,6 +745,7 @@ pub fn texture_3d(gl: &mut dyn Gl) {
     let (mut w, mut h, mut d, mut level) = (16, 16, 8, 0);
     loop {
         gl.tex_image_3d(
+            GL_TEXTURE_3D,
             level,
             GL_RGBA as i32,
             [w, h, d],

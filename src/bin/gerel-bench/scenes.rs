@@ -354,7 +354,7 @@ fn fragment_setup<const RUNG: usize>(gl: &mut dyn Gl) {
     let volume: Vec<u8> = (0..16 * 16 * 16)
         .flat_map(|k: u32| [(k % 16 * 16) as u8, (k / 16 % 16 * 16) as u8, (k / 256 * 16) as u8, 255])
         .collect();
-    gl.tex_image_3d(0, GL_RGBA as i32, [16, 16, 16], GL_RGBA, GL_UNSIGNED_BYTE, &volume);
+    gl.tex_image_3d(GL_TEXTURE_3D, 0, GL_RGBA as i32, [16, 16, 16], GL_RGBA, GL_UNSIGNED_BYTE, &volume);
     gl.tex_parameter(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, &[GL_LINEAR as f32]);
     let (min, mag) = match RUNG {
         0 => (GL_NEAREST, GL_NEAREST),
