@@ -133,6 +133,10 @@ const WRAPPERS: &[(&str, &str)] = &[
         "/* gerel: freeglut's extensions live in freeglut_std.h. */\n#ifndef GEREL_FREEGLUT_EXT_H\n#define GEREL_FREEGLUT_EXT_H\n#include <GL/freeglut_std.h>\n#endif\n",
     ),
     (
+        "freeglut_ucall.h",
+        "/* gerel: freeglut 3.4's user-data callbacks live in freeglut_std.h. */\n#ifndef GEREL_FREEGLUT_UCALL_H\n#define GEREL_FREEGLUT_UCALL_H\n#include <GL/freeglut_std.h>\n#endif\n",
+    ),
+    (
         "freeglut.h",
         "/* gerel: freeglut's full API. */\n#ifndef GEREL_FREEGLUT_H\n#define GEREL_FREEGLUT_H\n#include <GL/freeglut_std.h>\n#include <GL/freeglut_ext.h>\n#endif\n",
     ),

@@ -495,6 +495,10 @@ extern void *glutBitmapHelvetica18;
 
 void glutJoystickFunc(void (*f)(unsigned int, int, int, int), int poll_interval);
 
+void glutJoystickFuncUcall(void (*f)(unsigned int, int, int, int, void*),
+                           int poll_interval,
+                           void *data);
+
 void glutForceJoystickFunc(void);
 
 int glutJoystickGetNumAxes(int ident);
@@ -544,6 +548,28 @@ void glutMultiButtonFunc(void (*f)(int, int, int, int, int));
 void glutMultiMotionFunc(void (*f)(int, int, int));
 
 void glutMultiPassiveFunc(void (*f)(int, int, int));
+
+void glutSpaceballMotionFuncUcall(void (*f)(int, int, int, void*), void *data);
+
+void glutSpaceballRotateFuncUcall(void (*f)(int, int, int, void*), void *data);
+
+void glutSpaceballButtonFuncUcall(void (*f)(int, int, void*), void *data);
+
+void glutButtonBoxFuncUcall(void (*f)(int, int, void*), void *data);
+
+void glutDialsFuncUcall(void (*f)(int, int, void*), void *data);
+
+void glutTabletMotionFuncUcall(void (*f)(int, int, void*), void *data);
+
+void glutTabletButtonFuncUcall(void (*f)(int, int, int, int, void*), void *data);
+
+void glutMultiEntryFuncUcall(void (*f)(int, int, void*), void *data);
+
+void glutMultiButtonFuncUcall(void (*f)(int, int, int, int, int, void*), void *data);
+
+void glutMultiMotionFuncUcall(void (*f)(int, int, int, void*), void *data);
+
+void glutMultiPassiveFuncUcall(void (*f)(int, int, int, void*), void *data);
 
 int glutDeviceGet(uint32_t what);
 
@@ -693,9 +719,52 @@ void glutPositionFunc(void (*f)(int, int));
 
 void glutWindowStatusFunc(void (*f)(int));
 
+void glutDisplayFuncUcall(void (*f)(void*), void *data);
+
+void glutReshapeFuncUcall(void (*f)(int, int, void*), void *data);
+
+void glutKeyboardFuncUcall(void (*f)(unsigned char, int, int, void*), void *data);
+
+void glutKeyboardUpFuncUcall(void (*f)(unsigned char, int, int, void*), void *data);
+
+void glutSpecialFuncUcall(void (*f)(int, int, int, void*), void *data);
+
+void glutSpecialUpFuncUcall(void (*f)(int, int, int, void*), void *data);
+
+void glutMouseFuncUcall(void (*f)(int, int, int, int, void*), void *data);
+
+void glutMotionFuncUcall(void (*f)(int, int, void*), void *data);
+
+void glutPassiveMotionFuncUcall(void (*f)(int, int, void*), void *data);
+
+void glutVisibilityFuncUcall(void (*f)(int, void*), void *data);
+
+void glutEntryFuncUcall(void (*f)(int, void*), void *data);
+
+void glutCloseFuncUcall(void (*f)(void*), void *data);
+
+void glutWMCloseFuncUcall(void (*f)(void*), void *data);
+
+void glutMouseWheelFuncUcall(void (*f)(int, int, int, int, void*), void *data);
+
+void glutPositionFuncUcall(void (*f)(int, int, void*), void *data);
+
+void glutWindowStatusFuncUcall(void (*f)(int, void*), void *data);
+
+void glutInitContextFuncUcall(void (*f)(void*), void *data);
+
+void glutAppStatusFuncUcall(void (*f)(int, void*), void *data);
+
+void glutOverlayDisplayFuncUcall(void (*f)(void*), void *data);
+
 void glutInitErrorFunc(void (*callback)(const char *fmt, va_list ap));
 
 void glutInitWarningFunc(void (*callback)(const char *fmt, va_list ap));
+
+void glutInitErrorFuncUcall(void (*callback)(const char *fmt, va_list ap, void *data), void *data);
+
+void glutInitWarningFuncUcall(void (*callback)(const char *fmt, va_list ap, void *data),
+                              void *data);
 
 void glutInitContextFunc(void (*f)(void));
 
@@ -727,7 +796,11 @@ void glutSetVertexAttribTexCoord2(GLint location);
 
 void glutIdleFunc(void (*f)(void));
 
+void glutIdleFuncUcall(void (*f)(void*), void *data);
+
 void glutTimerFunc(unsigned int ms, void (*f)(int), int value);
+
+void glutTimerFuncUcall(unsigned int ms, void (*f)(int, void*), int value, void *data);
 
 void glutSolidSphere(double r, int slices, int stacks);
 
@@ -811,6 +884,8 @@ float glutStrokeHeight(void *font);
 
 int glutCreateMenu(void (*callback)(int));
 
+int glutCreateMenuUcall(void (*callback)(int, void*), void *data);
+
 void glutDestroyMenu(int menu);
 
 int glutGetMenu(void);
@@ -835,9 +910,13 @@ void glutDetachMenu(int button);
 
 void glutMenuDestroyFunc(void (*callback)(void));
 
+void glutMenuDestroyFuncUcall(void (*callback)(void*), void *data);
+
 void glutMenuStateFunc(void (*callback)(int));
 
 void glutMenuStatusFunc(void (*callback)(int, int, int));
+
+void glutMenuStatusFuncUcall(void (*callback)(int, int, int, void*), void *data);
 
 void *glutGetMenuData(void);
 

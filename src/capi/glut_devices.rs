@@ -3,13 +3,14 @@
 //! library and the reference GLUT over Mesa (`refglut/`).
 #![allow(non_snake_case, clippy::missing_safety_doc, missing_docs)]
 
+use super::lib::glut::callback::Callback;
 use super::lib::glut::devices::{
-    DeviceCallbacks, GameModeRequest, JOYSTICK_AXES, JOYSTICK_BUTTONS, Joystick, MAX_AXES,
+    DeviceCallbacks, GameModeRequest, JOYSTICK_AXES, JOYSTICK_BUTTONS, Joystick, JoystickFn, MAX_AXES,
 };
 use super::lib::glut::messages;
 use super::lib::glut::runtime::GlutHandle;
 use super::lib::guard::guard;
-use std::ffi::{CStr, c_char, c_int, c_uint};
+use std::ffi::{CStr, c_char, c_int, c_uint, c_void};
 
 // The callbacks' types are written out in each signature (not the aliases
 // of `glut::devices`): cbindgen, which writes the headers, sees only this file.
@@ -32,9 +33,25 @@ fn set_spaceball_callback(name: &str, set: impl FnOnce(&mut DeviceCallbacks)) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutJoystickFunc(f: Option<extern "C" fn(c_uint, c_int, c_int, c_int)>, poll_interval: c_int) {
-    guard("glutJoystickFunc", || {
+    set_joystick("glutJoystickFunc", f.map(Callback::Plain), poll_interval)
+}
+
+/// freeglut 3.4's glutJoystickFuncUcall: glutJoystickFunc with the program's pointer.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutJoystickFuncUcall(
+    f: Option<extern "C" fn(c_uint, c_int, c_int, c_int, *mut c_void)>,
+    poll_interval: c_int,
+    data: *mut c_void,
+) {
+    set_joystick("glutJoystickFuncUcall", f.map(|f| Callback::user(f, data)), poll_interval)
+}
+
+/// The entry point `name`: the joysticks initialised (as freeglut does
+/// first), the callback and its poll interval kept on the current window.
+fn set_joystick(name: &str, f: Option<JoystickFn>, poll_interval: c_int) {
+    guard(name, || {
         H::with(|g| g.joysticks.initialise());
-        set_device_callback("glutJoystickFunc", |d| {
+        set_device_callback(name, |d| {
             d.joystick = f;
             d.joystick_poll_rate = poll_interval;
         });
@@ -152,59 +169,179 @@ pub unsafe extern "C" fn glutJoystickGetCenter(ident: c_int, axes: *mut f32) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSpaceballMotionFunc(f: Option<extern "C" fn(c_int, c_int, c_int)>) {
-    guard("glutSpaceballMotionFunc", || set_spaceball_callback("glutSpaceballMotionFunc", |d| d.spaceball_motion = f))
+    guard("glutSpaceballMotionFunc", || {
+        set_spaceball_callback("glutSpaceballMotionFunc", |d| d.spaceball_motion = f.map(Callback::Plain))
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSpaceballRotateFunc(f: Option<extern "C" fn(c_int, c_int, c_int)>) {
-    guard("glutSpaceballRotateFunc", || set_spaceball_callback("glutSpaceballRotateFunc", |d| d.spaceball_rotate = f))
+    guard("glutSpaceballRotateFunc", || {
+        set_spaceball_callback("glutSpaceballRotateFunc", |d| d.spaceball_rotate = f.map(Callback::Plain))
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSpaceballButtonFunc(f: Option<extern "C" fn(c_int, c_int)>) {
-    guard("glutSpaceballButtonFunc", || set_spaceball_callback("glutSpaceballButtonFunc", |d| d.spaceball_button = f))
+    guard("glutSpaceballButtonFunc", || {
+        set_spaceball_callback("glutSpaceballButtonFunc", |d| d.spaceball_button = f.map(Callback::Plain))
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutButtonBoxFunc(f: Option<extern "C" fn(c_int, c_int)>) {
-    guard("glutButtonBoxFunc", || set_device_callback("glutButtonBoxFunc", |d| d.button_box = f))
+    guard("glutButtonBoxFunc", || set_device_callback("glutButtonBoxFunc", |d| d.button_box = f.map(Callback::Plain)))
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutDialsFunc(f: Option<extern "C" fn(c_int, c_int)>) {
-    guard("glutDialsFunc", || set_device_callback("glutDialsFunc", |d| d.dials = f))
+    guard("glutDialsFunc", || set_device_callback("glutDialsFunc", |d| d.dials = f.map(Callback::Plain)))
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutTabletMotionFunc(f: Option<extern "C" fn(c_int, c_int)>) {
-    guard("glutTabletMotionFunc", || set_device_callback("glutTabletMotionFunc", |d| d.tablet_motion = f))
+    guard("glutTabletMotionFunc", || {
+        set_device_callback("glutTabletMotionFunc", |d| d.tablet_motion = f.map(Callback::Plain))
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutTabletButtonFunc(f: Option<extern "C" fn(c_int, c_int, c_int, c_int)>) {
-    guard("glutTabletButtonFunc", || set_device_callback("glutTabletButtonFunc", |d| d.tablet_button = f))
+    guard("glutTabletButtonFunc", || {
+        set_device_callback("glutTabletButtonFunc", |d| d.tablet_button = f.map(Callback::Plain))
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMultiEntryFunc(f: Option<extern "C" fn(c_int, c_int)>) {
-    guard("glutMultiEntryFunc", || set_device_callback("glutMultiEntryFunc", |d| d.multi_entry = f))
+    guard("glutMultiEntryFunc", || {
+        set_device_callback("glutMultiEntryFunc", |d| d.multi_entry = f.map(Callback::Plain))
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMultiButtonFunc(f: Option<extern "C" fn(c_int, c_int, c_int, c_int, c_int)>) {
-    guard("glutMultiButtonFunc", || set_device_callback("glutMultiButtonFunc", |d| d.multi_button = f))
+    guard("glutMultiButtonFunc", || {
+        set_device_callback("glutMultiButtonFunc", |d| d.multi_button = f.map(Callback::Plain))
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMultiMotionFunc(f: Option<extern "C" fn(c_int, c_int, c_int)>) {
-    guard("glutMultiMotionFunc", || set_device_callback("glutMultiMotionFunc", |d| d.multi_motion = f))
+    guard("glutMultiMotionFunc", || {
+        set_device_callback("glutMultiMotionFunc", |d| d.multi_motion = f.map(Callback::Plain))
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMultiPassiveFunc(f: Option<extern "C" fn(c_int, c_int, c_int)>) {
-    guard("glutMultiPassiveFunc", || set_device_callback("glutMultiPassiveFunc", |d| d.multi_passive = f))
+    guard("glutMultiPassiveFunc", || {
+        set_device_callback("glutMultiPassiveFunc", |d| d.multi_passive = f.map(Callback::Plain))
+    })
 }
 
+// Their `*Ucall` setters (freeglut 3.4): the program's pointer given last.
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSpaceballMotionFuncUcall(
+    f: Option<extern "C" fn(c_int, c_int, c_int, *mut c_void)>,
+    data: *mut c_void,
+) {
+    guard("glutSpaceballMotionFuncUcall", || {
+        set_spaceball_callback("glutSpaceballMotionFuncUcall", |d| {
+            d.spaceball_motion = f.map(|f| Callback::user(f, data))
+        })
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSpaceballRotateFuncUcall(
+    f: Option<extern "C" fn(c_int, c_int, c_int, *mut c_void)>,
+    data: *mut c_void,
+) {
+    guard("glutSpaceballRotateFuncUcall", || {
+        set_spaceball_callback("glutSpaceballRotateFuncUcall", |d| {
+            d.spaceball_rotate = f.map(|f| Callback::user(f, data))
+        })
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSpaceballButtonFuncUcall(f: Option<extern "C" fn(c_int, c_int, *mut c_void)>, data: *mut c_void) {
+    guard("glutSpaceballButtonFuncUcall", || {
+        set_spaceball_callback("glutSpaceballButtonFuncUcall", |d| {
+            d.spaceball_button = f.map(|f| Callback::user(f, data))
+        })
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutButtonBoxFuncUcall(f: Option<extern "C" fn(c_int, c_int, *mut c_void)>, data: *mut c_void) {
+    guard("glutButtonBoxFuncUcall", || {
+        set_device_callback("glutButtonBoxFuncUcall", |d| d.button_box = f.map(|f| Callback::user(f, data)))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutDialsFuncUcall(f: Option<extern "C" fn(c_int, c_int, *mut c_void)>, data: *mut c_void) {
+    guard("glutDialsFuncUcall", || {
+        set_device_callback("glutDialsFuncUcall", |d| d.dials = f.map(|f| Callback::user(f, data)))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutTabletMotionFuncUcall(f: Option<extern "C" fn(c_int, c_int, *mut c_void)>, data: *mut c_void) {
+    guard("glutTabletMotionFuncUcall", || {
+        set_device_callback("glutTabletMotionFuncUcall", |d| d.tablet_motion = f.map(|f| Callback::user(f, data)))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutTabletButtonFuncUcall(
+    f: Option<extern "C" fn(c_int, c_int, c_int, c_int, *mut c_void)>,
+    data: *mut c_void,
+) {
+    guard("glutTabletButtonFuncUcall", || {
+        set_device_callback("glutTabletButtonFuncUcall", |d| d.tablet_button = f.map(|f| Callback::user(f, data)))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMultiEntryFuncUcall(f: Option<extern "C" fn(c_int, c_int, *mut c_void)>, data: *mut c_void) {
+    guard("glutMultiEntryFuncUcall", || {
+        set_device_callback("glutMultiEntryFuncUcall", |d| d.multi_entry = f.map(|f| Callback::user(f, data)))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMultiButtonFuncUcall(
+    f: Option<extern "C" fn(c_int, c_int, c_int, c_int, c_int, *mut c_void)>,
+    data: *mut c_void,
+) {
+    guard("glutMultiButtonFuncUcall", || {
+        set_device_callback("glutMultiButtonFuncUcall", |d| d.multi_button = f.map(|f| Callback::user(f, data)))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMultiMotionFuncUcall(
+    f: Option<extern "C" fn(c_int, c_int, c_int, *mut c_void)>,
+    data: *mut c_void,
+) {
+    guard("glutMultiMotionFuncUcall", || {
+        set_device_callback("glutMultiMotionFuncUcall", |d| d.multi_motion = f.map(|f| Callback::user(f, data)))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMultiPassiveFuncUcall(
+    f: Option<extern "C" fn(c_int, c_int, c_int, *mut c_void)>,
+    data: *mut c_void,
+) {
+    guard("glutMultiPassiveFuncUcall", || {
+        set_device_callback("glutMultiPassiveFuncUcall", |d| d.multi_passive = f.map(|f| Callback::user(f, data)))
+    })
+}
 #[unsafe(no_mangle)]
 pub extern "C" fn glutDeviceGet(what: u32) -> c_int {
     guard("glutDeviceGet", || H::with(|g| g.device_get(what)).unwrap_or(-1))

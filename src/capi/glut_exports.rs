@@ -9,6 +9,7 @@ use super::lib::consts::{GL_EXTENSIONS, GLboolean, GLdouble, GLenum, GLint, GLub
 use super::lib::glu::consts::*;
 use super::lib::glu::mipmap3d;
 use super::lib::glu::quadric::{DrawStyle, Normals, Quadric};
+use super::lib::glut::callback::Callback;
 use super::lib::glut::consts::*;
 use super::lib::glut::runtime::{self, GlutHandle};
 use super::lib::glut::{display_string, fonts, menu, messages, shapes};
@@ -487,68 +488,163 @@ pub extern "C" fn glutGetModifiers() -> c_int {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutDisplayFunc(f: Option<extern "C" fn()>) {
-    set_callback("glutDisplayFunc", |c| c.display = f)
+    set_callback("glutDisplayFunc", |c| c.display = f.map(Callback::Plain))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutReshapeFunc(f: Option<extern "C" fn(c_int, c_int)>) {
-    set_callback("glutReshapeFunc", |c| c.reshape = f)
+    set_callback("glutReshapeFunc", |c| c.reshape = f.map(Callback::Plain))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutKeyboardFunc(f: Option<extern "C" fn(c_uchar, c_int, c_int)>) {
-    set_callback("glutKeyboardFunc", |c| c.keyboard = f)
+    set_callback("glutKeyboardFunc", |c| c.keyboard = f.map(Callback::Plain))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutKeyboardUpFunc(f: Option<extern "C" fn(c_uchar, c_int, c_int)>) {
-    set_callback("glutKeyboardUpFunc", |c| c.keyboard_up = f)
+    set_callback("glutKeyboardUpFunc", |c| c.keyboard_up = f.map(Callback::Plain))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSpecialFunc(f: Option<extern "C" fn(c_int, c_int, c_int)>) {
-    set_callback("glutSpecialFunc", |c| c.special = f)
+    set_callback("glutSpecialFunc", |c| c.special = f.map(Callback::Plain))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSpecialUpFunc(f: Option<extern "C" fn(c_int, c_int, c_int)>) {
-    set_callback("glutSpecialUpFunc", |c| c.special_up = f)
+    set_callback("glutSpecialUpFunc", |c| c.special_up = f.map(Callback::Plain))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMouseFunc(f: Option<extern "C" fn(c_int, c_int, c_int, c_int)>) {
-    set_callback("glutMouseFunc", |c| c.mouse = f)
+    set_callback("glutMouseFunc", |c| c.mouse = f.map(Callback::Plain))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMotionFunc(f: Option<extern "C" fn(c_int, c_int)>) {
-    set_callback("glutMotionFunc", |c| c.motion = f)
+    set_callback("glutMotionFunc", |c| c.motion = f.map(Callback::Plain))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutPassiveMotionFunc(f: Option<extern "C" fn(c_int, c_int)>) {
-    set_callback("glutPassiveMotionFunc", |c| c.passive_motion = f)
+    set_callback("glutPassiveMotionFunc", |c| c.passive_motion = f.map(Callback::Plain))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutVisibilityFunc(f: Option<extern "C" fn(c_int)>) {
-    set_callback("glutVisibilityFunc", |c| c.visibility = f)
+    set_callback("glutVisibilityFunc", |c| c.visibility = f.map(Callback::Plain))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutEntryFunc(f: Option<extern "C" fn(c_int)>) {
-    set_callback("glutEntryFunc", |c| c.entry = f)
+    set_callback("glutEntryFunc", |c| c.entry = f.map(Callback::Plain))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutCloseFunc(f: Option<extern "C" fn()>) {
-    set_callback("glutCloseFunc", |c| c.close = f)
+    set_callback("glutCloseFunc", |c| c.close = f.map(Callback::Plain))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWMCloseFunc(f: Option<extern "C" fn()>) {
-    set_callback("glutWMCloseFunc", |c| c.close = f)
+    set_callback("glutWMCloseFunc", |c| c.close = f.map(Callback::Plain))
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMouseWheelFunc(f: Option<extern "C" fn(c_int, c_int, c_int, c_int)>) {
-    set_callback("glutMouseWheelFunc", |c| c.mouse_wheel = f)
+    set_callback("glutMouseWheelFunc", |c| c.mouse_wheel = f.map(Callback::Plain))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutPositionFunc(f: Option<extern "C" fn(c_int, c_int)>) {
-    set_callback("glutPositionFunc", |c| c.position = f)
+    set_callback("glutPositionFunc", |c| c.position = f.map(Callback::Plain))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWindowStatusFunc(f: Option<extern "C" fn(c_int)>) {
-    set_callback("glutWindowStatusFunc", |c| c.window_status = f)
+    set_callback("glutWindowStatusFunc", |c| c.window_status = f.map(Callback::Plain))
+}
+
+// freeglut 3.4's `*Ucall` setters: the same callbacks, each function given
+// the program's pointer as its last argument.
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutDisplayFuncUcall(f: Option<extern "C" fn(*mut c_void)>, data: *mut c_void) {
+    set_callback("glutDisplayFuncUcall", |c| c.display = f.map(|f| Callback::user(f, data)))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutReshapeFuncUcall(f: Option<extern "C" fn(c_int, c_int, *mut c_void)>, data: *mut c_void) {
+    set_callback("glutReshapeFuncUcall", |c| c.reshape = f.map(|f| Callback::user(f, data)))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutKeyboardFuncUcall(
+    f: Option<extern "C" fn(c_uchar, c_int, c_int, *mut c_void)>,
+    data: *mut c_void,
+) {
+    set_callback("glutKeyboardFuncUcall", |c| c.keyboard = f.map(|f| Callback::user(f, data)))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutKeyboardUpFuncUcall(
+    f: Option<extern "C" fn(c_uchar, c_int, c_int, *mut c_void)>,
+    data: *mut c_void,
+) {
+    set_callback("glutKeyboardUpFuncUcall", |c| c.keyboard_up = f.map(|f| Callback::user(f, data)))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSpecialFuncUcall(f: Option<extern "C" fn(c_int, c_int, c_int, *mut c_void)>, data: *mut c_void) {
+    set_callback("glutSpecialFuncUcall", |c| c.special = f.map(|f| Callback::user(f, data)))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSpecialUpFuncUcall(
+    f: Option<extern "C" fn(c_int, c_int, c_int, *mut c_void)>,
+    data: *mut c_void,
+) {
+    set_callback("glutSpecialUpFuncUcall", |c| c.special_up = f.map(|f| Callback::user(f, data)))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMouseFuncUcall(
+    f: Option<extern "C" fn(c_int, c_int, c_int, c_int, *mut c_void)>,
+    data: *mut c_void,
+) {
+    set_callback("glutMouseFuncUcall", |c| c.mouse = f.map(|f| Callback::user(f, data)))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMotionFuncUcall(f: Option<extern "C" fn(c_int, c_int, *mut c_void)>, data: *mut c_void) {
+    set_callback("glutMotionFuncUcall", |c| c.motion = f.map(|f| Callback::user(f, data)))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutPassiveMotionFuncUcall(f: Option<extern "C" fn(c_int, c_int, *mut c_void)>, data: *mut c_void) {
+    set_callback("glutPassiveMotionFuncUcall", |c| c.passive_motion = f.map(|f| Callback::user(f, data)))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutVisibilityFuncUcall(f: Option<extern "C" fn(c_int, *mut c_void)>, data: *mut c_void) {
+    set_callback("glutVisibilityFuncUcall", |c| c.visibility = f.map(|f| Callback::user(f, data)))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutEntryFuncUcall(f: Option<extern "C" fn(c_int, *mut c_void)>, data: *mut c_void) {
+    set_callback("glutEntryFuncUcall", |c| c.entry = f.map(|f| Callback::user(f, data)))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutCloseFuncUcall(f: Option<extern "C" fn(*mut c_void)>, data: *mut c_void) {
+    set_callback("glutCloseFuncUcall", |c| c.close = f.map(|f| Callback::user(f, data)))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWMCloseFuncUcall(f: Option<extern "C" fn(*mut c_void)>, data: *mut c_void) {
+    set_callback("glutWMCloseFuncUcall", |c| c.close = f.map(|f| Callback::user(f, data)))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMouseWheelFuncUcall(
+    f: Option<extern "C" fn(c_int, c_int, c_int, c_int, *mut c_void)>,
+    data: *mut c_void,
+) {
+    set_callback("glutMouseWheelFuncUcall", |c| c.mouse_wheel = f.map(|f| Callback::user(f, data)))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutPositionFuncUcall(f: Option<extern "C" fn(c_int, c_int, *mut c_void)>, data: *mut c_void) {
+    set_callback("glutPositionFuncUcall", |c| c.position = f.map(|f| Callback::user(f, data)))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWindowStatusFuncUcall(f: Option<extern "C" fn(c_int, *mut c_void)>, data: *mut c_void) {
+    set_callback("glutWindowStatusFuncUcall", |c| c.window_status = f.map(|f| Callback::user(f, data)))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutInitContextFuncUcall(f: Option<extern "C" fn(*mut c_void)>, data: *mut c_void) {
+    set_callback("glutInitContextFuncUcall", |c| c.init_context = f.map(|f| Callback::user(f, data)))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutAppStatusFuncUcall(f: Option<extern "C" fn(c_int, *mut c_void)>, data: *mut c_void) {
+    set_callback("glutAppStatusFuncUcall", |c| c.app_status = f.map(|f| Callback::user(f, data)))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glutOverlayDisplayFuncUcall(f: Option<extern "C" fn(*mut c_void)>, data: *mut c_void) {
+    set_callback("glutOverlayDisplayFuncUcall", |c| c.overlay_display = f.map(|f| Callback::user(f, data)))
 }
 
 /// C's `va_list` as a parameter (`<stdarg.h>`'s, named in the header): a
@@ -561,33 +657,51 @@ pub type va_list = *mut c_void;
 /// prints them again. gerel's GLUT ends no program on an error.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitErrorFunc(callback: Option<unsafe extern "C" fn(fmt: *const c_char, ap: va_list)>) {
-    guard("glutInitErrorFunc", || messages::set_error_fn(callback))
+    guard("glutInitErrorFunc", || messages::set_error_fn(callback.map(Callback::Plain)))
 }
 
 /// freeglut's glutInitWarningFunc: GLUT's warnings go to `callback` instead
 /// of stderr, as for glutInitErrorFunc.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitWarningFunc(callback: Option<unsafe extern "C" fn(fmt: *const c_char, ap: va_list)>) {
-    guard("glutInitWarningFunc", || messages::set_warning_fn(callback))
+    guard("glutInitWarningFunc", || messages::set_warning_fn(callback.map(Callback::Plain)))
+}
+
+/// freeglut 3.4's glutInitErrorFuncUcall: glutInitErrorFunc with the program's pointer.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutInitErrorFuncUcall(
+    callback: Option<unsafe extern "C" fn(fmt: *const c_char, ap: va_list, data: *mut c_void)>,
+    data: *mut c_void,
+) {
+    guard("glutInitErrorFuncUcall", || messages::set_error_fn(callback.map(|f| Callback::user(f, data))))
+}
+
+/// freeglut 3.4's glutInitWarningFuncUcall: glutInitWarningFunc with the program's pointer.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutInitWarningFuncUcall(
+    callback: Option<unsafe extern "C" fn(fmt: *const c_char, ap: va_list, data: *mut c_void)>,
+    data: *mut c_void,
+) {
+    guard("glutInitWarningFuncUcall", || messages::set_warning_fn(callback.map(|f| Callback::user(f, data))))
 }
 
 /// freeglut's glutInitContextFunc: called once before the current window's first display.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitContextFunc(f: Option<extern "C" fn()>) {
-    set_callback("glutInitContextFunc", |c| c.init_context = f)
+    set_callback("glutInitContextFunc", |c| c.init_context = f.map(Callback::Plain))
 }
 
 /// freeglut's glutAppStatusFunc: kept, never called (freeglut calls it on mobile systems only).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutAppStatusFunc(f: Option<extern "C" fn(c_int)>) {
-    set_callback("glutAppStatusFunc", |c| c.app_status = f)
+    set_callback("glutAppStatusFunc", |c| c.app_status = f.map(Callback::Plain))
 }
 
 /// glutOverlayDisplayFunc: kept, never called — no window has an overlay
 /// (freeglut implements none: `glutLayerGet(GLUT_OVERLAY_POSSIBLE)` is 0).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutOverlayDisplayFunc(f: Option<extern "C" fn()>) {
-    set_callback("glutOverlayDisplayFunc", |c| c.overlay_display = f)
+    set_callback("glutOverlayDisplayFunc", |c| c.overlay_display = f.map(Callback::Plain))
 }
 
 /// glutEstablishOverlay: nothing, as freeglut ("not implemented"): no
@@ -669,7 +783,15 @@ fn set_callback(name: &str, set: impl FnOnce(&mut runtime::Callbacks)) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glutIdleFunc(f: Option<extern "C" fn()>) {
     guard("glutIdleFunc", || {
-        H::with(|g| g.set_idle(f));
+        H::with(|g| g.set_idle(f.map(Callback::Plain)));
+    })
+}
+
+/// freeglut 3.4's glutIdleFuncUcall: the idle function given the program's pointer.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutIdleFuncUcall(f: Option<extern "C" fn(*mut c_void)>, data: *mut c_void) {
+    guard("glutIdleFuncUcall", || {
+        H::with(|g| g.set_idle(f.map(|f| Callback::user(f, data))));
     })
 }
 
@@ -677,7 +799,23 @@ pub extern "C" fn glutIdleFunc(f: Option<extern "C" fn()>) {
 pub extern "C" fn glutTimerFunc(ms: c_uint, f: Option<extern "C" fn(c_int)>, value: c_int) {
     guard("glutTimerFunc", || {
         if let Some(f) = f {
-            H::with(|g| g.add_timer(ms, f, value));
+            H::with(|g| g.add_timer(ms, Callback::Plain(f), value));
+        }
+    })
+}
+
+/// freeglut 3.4's glutTimerFuncUcall: a timer whose function is given its
+/// value and the program's pointer.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutTimerFuncUcall(
+    ms: c_uint,
+    f: Option<extern "C" fn(c_int, *mut c_void)>,
+    value: c_int,
+    data: *mut c_void,
+) {
+    guard("glutTimerFuncUcall", || {
+        if let Some(f) = f {
+            H::with(|g| g.add_timer(ms, Callback::user(f, data), value));
         }
     })
 }
@@ -1693,7 +1831,20 @@ fn menus_unchanged_while_open(g: &runtime::Glut<<H as GlutHandle>::B>) -> bool {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutCreateMenu(callback: Option<extern "C" fn(c_int)>) -> c_int {
-    guard("glutCreateMenu", || {
+    create_menu("glutCreateMenu", callback.map(Callback::Plain))
+}
+
+/// freeglut 3.4's glutCreateMenuUcall: a menu whose callback is given the
+/// chosen value and the program's pointer.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutCreateMenuUcall(callback: Option<extern "C" fn(c_int, *mut c_void)>, data: *mut c_void) -> c_int {
+    create_menu("glutCreateMenuUcall", callback.map(|f| Callback::user(f, data)))
+}
+
+/// The entry point `name`: a new menu with `callback`, current (0 while a
+/// menu is open, as freeglut refuses it then).
+fn create_menu(name: &str, callback: Option<menu::MenuFn>) -> c_int {
+    guard(name, || {
         H::with(|g| {
             if !menus_unchanged_while_open(g) {
                 return 0;
@@ -1719,7 +1870,7 @@ pub extern "C" fn glutDestroyMenu(menu: c_int) {
         // freeglut calls the destroy callback with the menu current.
         if let Some(Some((Some(f), after))) = destroyed {
             H::with(|g| g.menus.current = menu);
-            f();
+            f.call();
             H::with(|g| g.menus.current = after);
         }
     })
@@ -1873,7 +2024,18 @@ pub extern "C" fn glutDetachMenu(button: c_int) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMenuDestroyFunc(callback: Option<extern "C" fn()>) {
-    guard("glutMenuDestroyFunc", || {
+    set_menu_destroy("glutMenuDestroyFunc", callback.map(Callback::Plain))
+}
+
+/// freeglut 3.4's glutMenuDestroyFuncUcall: glutMenuDestroyFunc with the program's pointer.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMenuDestroyFuncUcall(callback: Option<extern "C" fn(*mut c_void)>, data: *mut c_void) {
+    set_menu_destroy("glutMenuDestroyFuncUcall", callback.map(|f| Callback::user(f, data)))
+}
+
+/// The entry point `name`: the current menu's destroy callback.
+fn set_menu_destroy(name: &str, callback: Option<runtime::VoidFn>) {
+    guard(name, || {
         H::with(|g| {
             if let Some(m) = g.menus.current_mut() {
                 m.destroy = callback;
@@ -1885,14 +2047,25 @@ pub extern "C" fn glutMenuDestroyFunc(callback: Option<extern "C" fn()>) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMenuStateFunc(callback: Option<extern "C" fn(c_int)>) {
     guard("glutMenuStateFunc", || {
-        H::with(|g| g.menus.state_fn = callback);
+        H::with(|g| g.menus.state_fn = callback.map(Callback::Plain));
     })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMenuStatusFunc(callback: Option<extern "C" fn(c_int, c_int, c_int)>) {
     guard("glutMenuStatusFunc", || {
-        H::with(|g| g.menus.status_fn = callback);
+        H::with(|g| g.menus.status_fn = callback.map(Callback::Plain));
+    })
+}
+
+/// freeglut 3.4's glutMenuStatusFuncUcall: glutMenuStatusFunc with the program's pointer.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMenuStatusFuncUcall(
+    callback: Option<extern "C" fn(c_int, c_int, c_int, *mut c_void)>,
+    data: *mut c_void,
+) {
+    guard("glutMenuStatusFuncUcall", || {
+        H::with(|g| g.menus.status_fn = callback.map(|f| Callback::user(f, data)));
     })
 }
 

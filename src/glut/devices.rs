@@ -20,16 +20,16 @@ pub const MAX_JOYSTICKS: usize = 2;
 /// freeglut's `_JS_MAX_AXES`.
 pub const MAX_AXES: usize = 16;
 
-/// `glutJoystickFunc`: (buttons, x, y, z).
-pub type JoystickFn = extern "C" fn(u32, c_int, c_int, c_int);
 /// Callbacks of three `int`s (spaceball motion and rotation, multi-touch motion).
-pub type Int3Fn = extern "C" fn(c_int, c_int, c_int);
-/// Callbacks of two `int`s (spaceball, button box and dial buttons, tablet motion, multi-touch entry).
-pub type Int2Fn = extern "C" fn(c_int, c_int);
+pub use super::callback::Int3Fn;
 /// Callbacks of four `int`s (tablet buttons).
-pub type Int4Fn = extern "C" fn(c_int, c_int, c_int, c_int);
+pub use super::callback::Int4Fn;
 /// `glutMultiButtonFunc`: (id, x, y, button, state).
-pub type Int5Fn = extern "C" fn(c_int, c_int, c_int, c_int, c_int);
+pub use super::callback::Int5Fn;
+/// Callbacks of two `int`s (spaceball, button box and dial buttons, tablet motion, multi-touch entry).
+pub use super::callback::IntIntFn as Int2Fn;
+/// `glutJoystickFunc`: (buttons, x, y, z).
+pub use super::callback::JoystickFn;
 
 /// A window's device callbacks: kept as freeglut keeps them; no device
 /// here ever calls them.

@@ -9,10 +9,10 @@ use crate::gl::Gl;
 use crate::state::enums::{Capability, MatrixMode, PrimitiveMode};
 use std::ffi::c_int;
 
-/// `void (*)(int)`: a menu's callback, given the chosen entry's value.
-pub type MenuFn = extern "C" fn(c_int);
 /// `void (*)(int, int, int)`: `glutMenuStatusFunc` (status, x, y).
-pub type MenuStatusFn = extern "C" fn(c_int, c_int, c_int);
+pub use super::callback::Int3Fn as MenuStatusFn;
+/// `void (*)(int)`: a menu's callback, given the chosen entry's value.
+pub use super::callback::IntFn as MenuFn;
 
 /// freeglut's `FREEGLUT_MENU_BORDER`.
 pub const BORDER: i32 = 2;
@@ -49,7 +49,7 @@ pub struct Menu {
     /// `glutSetMenuData`.
     pub user_data: usize,
     /// `glutMenuDestroyFunc`.
-    pub destroy: Option<extern "C" fn()>,
+    pub destroy: Option<super::callback::VoidFn>,
 }
 
 impl Menu {
@@ -165,7 +165,7 @@ pub struct Menus {
     /// `glutMenuStatusFunc`.
     pub status_fn: Option<MenuStatusFn>,
     /// `glutMenuStateFunc`.
-    pub state_fn: Option<extern "C" fn(c_int)>,
+    pub state_fn: Option<super::callback::IntFn>,
 }
 
 impl Menus {
@@ -201,7 +201,7 @@ impl Menus {
     /// `glutDestroyMenu`: the menu removed and every entry opening it left
     /// opening nothing; its destroy callback is returned for the caller to
     /// run (with the menu current), as freeglut does.
-    pub fn destroy(&mut self, id: c_int) -> Option<Option<extern "C" fn()>> {
+    pub fn destroy(&mut self, id: c_int) -> Option<Option<super::callback::VoidFn>> {
         let i = self.menus.iter().position(|m| m.id == id)?;
         let menu = self.menus.remove(i);
         for m in &mut self.menus {

@@ -5,6 +5,7 @@
 //! all written against [`Gl`](crate::Gl) and a [`runtime::Backend`], so the
 //! same code drives gerel and, for the reference build, Mesa.
 
+pub mod callback;
 pub mod compose;
 pub mod consts;
 pub mod devices;

@@ -49,7 +49,7 @@ pub enum MenuCall {
         pointer: (c_int, c_int),
         menu: c_int,
         window: c_int,
-        state_fn: Option<extern "C" fn(c_int)>,
+        state_fn: Option<super::callback::IntFn>,
         status_fn: Option<MenuStatusFn>,
     },
     /// A chosen entry: the menu's callback with its value, the menu and the

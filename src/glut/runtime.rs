@@ -15,23 +15,16 @@ use super::surface::keys::{self, GlutKey};
 use super::surface::{self, Display, Frame, Surface, WindowEvent};
 use crate::gl::Gl;
 use crate::raster::framebuffer::MULTISAMPLE_SAMPLES;
-use std::ffi::{c_int, c_uchar};
+use std::ffi::c_int;
 use std::path::PathBuf;
 use std::rc::Rc;
 use std::time::{Duration, Instant};
 
-/// `void (*)(void)`: display, idle, close.
-pub type VoidFn = extern "C" fn();
-/// `void (*)(int, int)`: reshape, motion.
-pub type IntIntFn = extern "C" fn(c_int, c_int);
-/// `void (*)(unsigned char, int, int)`: keyboard.
-pub type KeyboardFn = extern "C" fn(c_uchar, c_int, c_int);
-/// `void (*)(int, int, int)`: special keys.
-pub type SpecialFn = extern "C" fn(c_int, c_int, c_int);
-/// `void (*)(int, int, int, int)`: mouse buttons.
-pub type MouseFn = extern "C" fn(c_int, c_int, c_int, c_int);
-/// `void (*)(int)`: visibility, entry, timers.
-pub type IntFn = extern "C" fn(c_int);
+pub use super::callback::{Callback, IntFn, IntIntFn, KeyboardFn, VoidFn};
+/// Special keys: `void (*)(int key, int x, int y)`.
+pub type SpecialFn = super::callback::Int3Fn;
+/// Mouse buttons and wheel: `void (*)(int, int, int x, int y)`.
+pub type MouseFn = super::callback::Int4Fn;
 
 /// The screen headless GLUT reports (`GLUT_SCREEN_WIDTH`, `_HEIGHT`; game mode's size).
 pub(super) const HEADLESS_SCREEN: (c_int, c_int) = (1920, 1080);
@@ -864,14 +857,14 @@ fn map_new_windows<H: GlutHandle>() {
         .flatten();
         if let Some((size, cbs, first)) = todo {
             if let Some(reshape) = cbs.reshape {
-                reshape(size.0, size.1);
+                reshape.call(size.0, size.1);
             }
             if let (true, Some(vis)) = (first, cbs.visibility) {
-                vis(GLUT_VISIBLE as c_int);
+                vis.call(GLUT_VISIBLE as c_int);
             }
             // freeglut's first work on a window, before its first display.
             if let (true, Some(init)) = (first, cbs.init_context) {
-                init();
+                init.call();
             }
         }
     }
@@ -899,7 +892,7 @@ fn display_pending<H: GlutHandle>() {
         })
         .flatten();
         if let Some((Some(display), double)) = todo {
-            display();
+            display.call();
             if !double {
                 // A single-buffered window shows what display drew.
                 H::with(|g| {
@@ -928,7 +921,7 @@ fn fire_timers<H: GlutHandle>() {
         })
         .flatten();
         match next {
-            Some((f, v)) => f(v),
+            Some((f, v)) => f.call(v),
             None => break,
         }
     }
@@ -946,7 +939,7 @@ pub fn loop_turn<H: GlutHandle>() {
         H::with(|g| g.clock_ms += FRAME_MS);
         fire_timers::<H>();
         if let Some(idle) = H::with(|g| g.idle).flatten() {
-            idle();
+            idle.call();
         }
     }
     map_new_windows::<H>();
@@ -1076,7 +1069,7 @@ fn window_loop<H: GlutHandle>() {
             break;
         }
         match H::with(|g| g.idle).flatten() {
-            Some(idle) => idle(),
+            Some(idle) => idle.call(),
             None => {
                 H::with(|g| g.wait_for_work());
             }
@@ -1183,49 +1176,49 @@ fn dispatch<H: GlutHandle>(id: c_int, event: WindowEvent) {
     match event {
         E::Key { down, key: GlutKey::Char(c), x, y, state, .. } => {
             if let Some(f) = if down { cbs.keyboard } else { cbs.keyboard_up } {
-                with_modifiers::<H>(state, || f(c, x, y));
+                with_modifiers::<H>(state, || f.call(c, x, y));
             }
         }
         E::Key { down, key: GlutKey::Special(k), x, y, state, .. } => {
             if let Some(f) = if down { cbs.special } else { cbs.special_up } {
-                with_modifiers::<H>(state, || f(k, x, y));
+                with_modifiers::<H>(state, || f.call(k, x, y));
             }
         }
         // The wheel (buttons 3 and 4) goes to the wheel callback when there is
         // one — presses only, 3 as +1 — and to the mouse callback otherwise.
         E::Button { down, button: b @ (3 | 4), x, y, state, .. } if cbs.mouse_wheel.is_some() => {
             if let (true, Some(f)) = (down, cbs.mouse_wheel) {
-                with_modifiers::<H>(state, || f(0, if b == 3 { 1 } else { -1 }, x, y));
+                with_modifiers::<H>(state, || f.call(0, if b == 3 { 1 } else { -1 }, x, y));
             }
         }
         E::Button { down, button, x, y, state, .. } => {
             if let Some(f) = cbs.mouse {
-                with_modifiers::<H>(state, || f(button, up_down(down), x, y));
+                with_modifiers::<H>(state, || f.call(button, up_down(down), x, y));
             }
         }
         E::Configure { x, y, .. } if moved => {
             if let Some(f) = cbs.position {
-                f(x, y);
+                f.call(x, y);
             }
         }
         E::Motion { x, y, state, .. } => {
             let held = state & keys::BUTTONS_MASK != 0;
             if let Some(f) = if held { cbs.motion } else { cbs.passive_motion } {
-                with_modifiers::<H>(state, || f(x, y));
+                with_modifiers::<H>(state, || f.call(x, y));
             }
         }
         E::Crossing { entered, .. } => {
             if let Some(f) = cbs.entry {
-                f(if entered { GLUT_ENTERED } else { GLUT_LEFT } as c_int);
+                f.call(if entered { GLUT_ENTERED } else { GLUT_LEFT } as c_int);
             }
         }
         E::Status(status) => {
             if let Some(f) = cbs.window_status {
-                f(status);
+                f.call(status);
             }
             let visible = status != GLUT_HIDDEN as c_int && status != GLUT_FULLY_COVERED as c_int;
             if let (true, Some(f)) = (visibility_changed, cbs.visibility) {
-                f(if visible { GLUT_VISIBLE } else { GLUT_NOT_VISIBLE } as c_int);
+                f.call(if visible { GLUT_VISIBLE } else { GLUT_NOT_VISIBLE } as c_int);
             }
         }
         E::Close => close_window::<H>(id, cbs.close),
@@ -1255,16 +1248,16 @@ fn run_menu_calls<H: GlutHandle>(calls: Vec<MenuCall>) {
                 make_current(menu, Some(window));
                 let status = if in_use { GLUT_MENU_IN_USE } else { GLUT_MENU_NOT_IN_USE } as c_int;
                 if let Some(f) = state_fn {
-                    f(status);
+                    f.call(status);
                 }
                 if let Some(f) = status_fn {
-                    f(status, pointer.0, pointer.1);
+                    f.call(status, pointer.0, pointer.1);
                 }
             }
             MenuCall::Choose { callback, value, menu, window } => {
                 let before = H::with(|g| (g.menus.current, g.current_id())).unwrap_or((0, 0));
                 make_current(menu, Some(window));
-                callback(value);
+                callback.call(value);
                 make_current(before.0, Some(before.1).filter(|&w| w != 0));
             }
         }
@@ -1275,7 +1268,7 @@ fn run_menu_calls<H: GlutHandle>(calls: Vec<MenuCall>) {
 /// the window destroyed, then `GLUT_ACTION_ON_WINDOW_CLOSE`.
 fn close_window<H: GlutHandle>(id: c_int, close: Option<VoidFn>) {
     if let Some(f) = close {
-        f();
+        f.call();
     }
     let action = H::with(|g| {
         g.destroy_window(id);
