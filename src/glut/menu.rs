@@ -272,7 +272,7 @@ mod tests {
         assert_eq!(m.entry_at(BORDER, BORDER + eh), Some(1));
         assert_eq!(m.entry_at(w - BORDER, BORDER), None);
         assert_eq!(m.entry_at(BORDER, h - BORDER), None);
-        assert_eq!(menus.destroy(2), None, "no menu 2");
+        assert!(menus.destroy(2).is_none(), "no menu 2");
         assert!(menus.destroy(1).is_some());
         assert_eq!(menus.current, 0);
     }
