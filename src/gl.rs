@@ -153,8 +153,7 @@ pub trait Gl {
     /// left as it was); `data` empty only moves the raster position.
     #[allow(clippy::too_many_arguments)]
     fn bitmap(&mut self, width: i32, height: i32, origin: [f32; 2], advance: [f32; 2], data: &[u8]);
-    /// `glTexImage3D(GL_TEXTURE_3D, …)`, border 0, tightly packed.
-    #[allow(clippy::too_many_arguments)]
+    /// `glTexImage3D` (`GL_TEXTURE_3D` or its proxy), border 0, tightly packed.
     #[allow(clippy::too_many_arguments)]
     fn tex_image_3d(
         &mut self,
