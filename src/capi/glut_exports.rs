@@ -728,8 +728,10 @@ pub extern "C" fn glutShowOverlay() {}
 pub extern "C" fn glutHideOverlay() {}
 
 /// glutLayerGet: freeglut's answers for windows that never have an
-/// overlay — none possible, none in use or damaged (`GLUT_OVERLAY_DAMAGED`
-/// −1), the normal layer in use; −1 and freeglut's warning for anything else.
+/// overlay — 0 for `GLUT_OVERLAY_POSSIBLE`, `GLUT_HAS_OVERLAY`,
+/// `GLUT_TRANSPARENT_INDEX` and `GLUT_NORMAL_DAMAGED`, `GLUT_NORMAL` for
+/// `GLUT_LAYER_IN_USE`, −1 for `GLUT_OVERLAY_DAMAGED`; −1 and freeglut's
+/// warning for anything else.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutLayerGet(what: GLenum) -> c_int {
     guard_or("glutLayerGet", -1, || match what {
@@ -1132,7 +1134,7 @@ pub unsafe extern "C" fn gluBuild3DMipmaps(
     ty: GLenum,
     data: *const c_void,
 ) -> GLint {
-    guard("gluBuild3DMipmaps", || {
+    guard_or("gluBuild3DMipmaps", GLU_OUT_OF_MEMORY as GLint, || {
         let mut rc = 0;
         gl_do(&mut |gl| {
             // SAFETY: the caller's image, as GLU requires it.
@@ -1161,7 +1163,7 @@ pub unsafe extern "C" fn gluBuild3DMipmapLevels(
     max_level: GLint,
     data: *const c_void,
 ) -> GLint {
-    guard("gluBuild3DMipmapLevels", || {
+    guard_or("gluBuild3DMipmapLevels", GLU_OUT_OF_MEMORY as GLint, || {
         let mut rc = 0;
         gl_do(&mut |gl| {
             // SAFETY: the caller's image, as GLU requires it.

@@ -27,13 +27,13 @@ pub(super) fn nearest_power(value: u32) -> u32 {
 }
 
 /// libGLU's `closestFit`: the sizes' nearest powers of two, halved together
-/// until level 1 fits (the proxy texture libGLU asks, answered by the largest
-/// size gerel takes).
+/// until level 1 fits (the proxy texture libGLU asks at level 1, where gerel
+/// takes sides up to half its largest, as at every level `l` up to
+/// `GL_MAX_TEXTURE_SIZE >> l`).
 pub(super) fn closest_fit(width: usize, height: usize) -> (usize, usize) {
     let (mut pw, mut ph) = (nearest_power(width as u32) as usize, nearest_power(height as u32) as usize);
-    while (pw > 1 || ph > 1)
-        && ((pw / 2).max(1) > MAX_TEXTURE_SIZE as usize || (ph / 2).max(1) > MAX_TEXTURE_SIZE as usize)
-    {
+    let level_1_max = (MAX_TEXTURE_SIZE >> 1) as usize;
+    while (pw > 1 || ph > 1) && ((pw / 2).max(1) > level_1_max || (ph / 2).max(1) > level_1_max) {
         pw = (pw / 2).max(1);
         ph = (ph / 2).max(1);
     }

@@ -7,16 +7,23 @@
 //! `halveImageSlice`), once it is 1 the 2-D halving of `gluBuild2DMipmaps`
 //! (rounded 2×2 means, truncated pairs).
 //!
-//! Where libGLU's behaviour is undefined gerel does the defined thing: its
-//! levels narrower than the unpack alignment are uploaded as tight rows
-//! under that alignment (read past the end of its buffer), and after two
-//! levels one texel high its slice stride is stale (read past the level);
-//! gerel uploads and halves the levels it means. Its scaled image is read
-//! with the unpack alignment and skips but not `GL_UNPACK_ROW_LENGTH` or
-//! `GL_UNPACK_IMAGE_HEIGHT`, which it has reset by then; gerel reads the
-//! image as those modes describe it in every case.
+//! The levels are libGLU's byte for byte under the default pixel-store
+//! modes for images whose rows' bytes are multiples of the unpack alignment
+//! (tests/c/glu_mipmap3d_check.c). Where libGLU misreads its own buffers
+//! gerel builds the levels it means instead: libGLU uploads its tightly
+//! packed levels under the program's unpack alignment (a level whose rows'
+//! bytes are no multiple of it, as an RGB or luminance chain's small levels
+//! at alignment 4, is read askew and past the end of its buffer); it writes
+//! a scaled image under the *pack* modes and then reads it as tight; it
+//! uploads an unscaled image, and reads a scaled one, without
+//! `GL_UNPACK_ROW_LENGTH` and `GL_UNPACK_IMAGE_HEIGHT` (reset by then),
+//! and its first halving of rows padded to the alignment steps by the
+//! padding twice; after a level of odd width (`gluBuild3DMipmapLevels` of
+//! a side that is no power of two) or two levels one texel high its row or
+//! slice stride is stale. gerel reads the image as the unpack modes
+//! describe it and halves and uploads tight levels in every case.
 
-use super::consts::{GLU_INVALID_ENUM, GLU_INVALID_VALUE};
+use super::consts::{GLU_INVALID_ENUM, GLU_INVALID_VALUE, GLU_OUT_OF_MEMORY};
 use super::mipmap::{self, nearest_power};
 use super::scale::compute_log;
 use crate::consts::*;
@@ -85,7 +92,8 @@ fn halve(v: &Volume) -> Volume {
 fn scale(v: &Volume, out: [usize; 3], index: bool) -> Volume {
     let c = v.c;
     let [wi, hi, di] = v.size.map(|n| n as i32);
-    let wide: Vec<f32> = v.px.iter().map(|&b| if index { b as f32 } else { (b as u32 * 257) as f32 }).collect();
+    // Each value widened as fillImage3D widens it (exact in float).
+    let wide = |at: usize| if index { v.px[at] as f32 } else { (v.px[at] as u32 * 257) as f32 };
     // Per axis: the box's low and high ends of output texel `n`, as libGLU
     // computes them (the centre in double, stored as float).
     let box_of = |len_in: i32, len_out: usize, n: usize| -> (f32, f32) {
@@ -130,7 +138,7 @@ fn scale(v: &Volume, out: [usize; 3], index: bool) -> Volume {
                             volume += percent;
                             let at = (xi + yi * wi as usize + zi * (wi * hi) as usize) * c;
                             for (k, t) in totals.iter_mut().enumerate().take(c) {
-                                *t += wide[at + k] * percent;
+                                *t += wide(at + k) * percent;
                             }
                         }
                     }
@@ -147,11 +155,12 @@ fn scale(v: &Volume, out: [usize; 3], index: bool) -> Volume {
 }
 
 /// libGLU's `closestFit3D`: the sides' nearest powers of two, halved
-/// together until level 1 fits (the 3-D proxy answered by the largest side
-/// gerel takes).
+/// together until level 1 fits (the 3-D proxy libGLU asks at level 1, where
+/// gerel takes sides up to half its largest).
 fn closest_fit(size: [usize; 3]) -> [usize; 3] {
     let mut p = size.map(|n| nearest_power(n as u32) as usize);
-    while p.iter().any(|&n| (n / 2).max(1) > MAX_3D_TEXTURE_SIZE as usize) && p != [1, 1, 1] {
+    let level_1_max = (MAX_3D_TEXTURE_SIZE >> 1) as usize;
+    while p.iter().any(|&n| (n / 2).max(1) > level_1_max) && p != [1, 1, 1] {
         p = p.map(|n| (n / 2).max(1));
     }
     p
@@ -193,7 +202,7 @@ pub fn build_3d_mipmap_levels(
     volume: Volume,
 ) -> i32 {
     // isLegalLevels, over libGLU's count.
-    let levels = log_levels(volume.size) + user;
+    let Some(levels) = log_levels(volume.size).checked_add(user) else { return GLU_INVALID_VALUE as i32 };
     if base < 0 || base < user || max < base || levels < max {
         return GLU_INVALID_VALUE as i32;
     }
@@ -206,21 +215,29 @@ pub fn build_3d_mipmap_levels(
 /// row length, skip rows, skip pixels, image height, skip images]`: the
 /// first texel's byte, and the bytes from a row to the next and from a
 /// slice to the next.
-fn layout([w, h, _]: [usize; 3], c: usize, modes: [i32; 6]) -> (usize, usize, usize) {
+/// `None` when the sizes do not fit in memory's addresses.
+fn layout([w, h, _]: [usize; 3], c: usize, modes: [i32; 6]) -> Option<(usize, usize, usize)> {
     let [alignment, row_length, skip_rows, skip_pixels, image_height, skip_images] = modes.map(|m| m.max(0) as usize);
-    let row = (if row_length > 0 { row_length } else { w } * c).next_multiple_of(alignment.max(1));
-    let slice = if image_height > 0 { image_height } else { h } * row;
-    (skip_images * slice + skip_rows * row + skip_pixels * c, row, slice)
+    let row =
+        (if row_length > 0 { row_length } else { w }).checked_mul(c)?.checked_next_multiple_of(alignment.max(1))?;
+    let slice = if image_height > 0 { image_height } else { h }.checked_mul(row)?;
+    let start =
+        skip_images.checked_mul(slice)?.checked_add(skip_rows.checked_mul(row)?)?.checked_add(skip_pixels * c)?;
+    Some((start, row, slice))
 }
 
 /// Bytes of client memory [`image`] reads for these arguments, from the
-/// caller's pointer (0 when they are refused before any is read).
+/// caller's pointer (0 when they are refused before any is read, or when
+/// they describe more than memory can hold: [`image`] refuses them then).
 pub fn client_bytes(size: [i32; 3], (format, ty): (u32, u32), modes: [i32; 6]) -> usize {
     let Ok(()) = check(size, format, ty) else { return 0 };
     let Some(c) = super::scale::format_components(format) else { return 0 };
-    let size = size.map(|n| n as usize);
-    let (start, row, slice) = layout(size, c, modes);
-    start + (size[2] - 1) * slice + (size[1] - 1) * row + size[0] * c
+    let [w, h, d] = size.map(|n| n as usize);
+    let end = |(start, row, slice): (usize, usize, usize)| {
+        let last = (d - 1).checked_mul(slice)?.checked_add((h - 1).checked_mul(row)?)?;
+        start.checked_add(last)?.checked_add(w * c).filter(|&n| n <= isize::MAX as usize)
+    };
+    layout([w, h, d], c, modes).and_then(end).unwrap_or(0)
 }
 
 /// The volume a 3-D builder is given, read from `client` (the caller's
@@ -231,9 +248,12 @@ pub fn image(size: [i32; 3], (format, ty): (u32, u32), modes: [i32; 6], client: 
     check(size, format, ty)?;
     let c = super::scale::format_components(format).ok_or(GLU_INVALID_ENUM as i32)?;
     let size = size.map(|n| n as usize);
-    let (start, row, slice) = layout(size, c, modes);
+    let out_of_memory = GLU_OUT_OF_MEMORY as i32;
+    let (start, row, slice) = layout(size, c, modes).ok_or(out_of_memory)?;
     let [w, h, d] = size;
-    let mut px = Vec::with_capacity(w * h * d * c);
+    let bytes = w.checked_mul(h).and_then(|n| n.checked_mul(d)).and_then(|n| n.checked_mul(c)).ok_or(out_of_memory)?;
+    let mut px = Vec::new();
+    px.try_reserve_exact(bytes).map_err(|_| out_of_memory)?;
     for z in 0..d {
         for y in 0..h {
             let from = start + z * slice + y * row;
@@ -285,6 +305,29 @@ mod tests {
         // Depth 1: the 2-D halving, which rounds.
         let flat = Volume { size: [2, 2, 1], c: 1, px: vec![1, 2, 2, 2] };
         assert_eq!(halve(&flat).px, vec![2]);
+    }
+
+    #[test]
+    fn the_fit_halves_every_side_until_level_1_fits() {
+        // 400 rounds to 512, whose level 1 (256) is over gerel's 128 there.
+        assert_eq!(closest_fit([400, 4, 4]), [256, 2, 2]);
+        assert_eq!(closest_fit([5, 3, 7]), [4, 4, 8]);
+        assert_eq!(closest_fit([1, 1, 1]), [1, 1, 1]);
+    }
+
+    #[test]
+    fn images_larger_than_memory_are_refused_not_read() {
+        let huge = [i32::MAX, i32::MAX, i32::MAX];
+        let modes = [4, 0, 0, 0, 0, 0];
+        assert_eq!(client_bytes(huge, (GL_RGBA, GL_UNSIGNED_BYTE), modes), 0);
+        assert_eq!(image(huge, (GL_RGBA, GL_UNSIGNED_BYTE), modes, &[]).err(), Some(GLU_OUT_OF_MEMORY as i32));
+        let skips = [4, 0, i32::MAX, i32::MAX, i32::MAX, i32::MAX];
+        assert_eq!(client_bytes([2, 2, 2], (GL_RGBA, GL_UNSIGNED_BYTE), skips), 0);
+        // A short image is the caller's error.
+        assert_eq!(
+            image([2, 2, 2], (GL_RGBA, GL_UNSIGNED_BYTE), modes, &[0; 31]).err(),
+            Some(GLU_INVALID_VALUE as i32)
+        );
     }
 
     #[test]
