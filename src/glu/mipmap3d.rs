@@ -119,21 +119,26 @@ fn scale(v: &Volume, out: [usize; 3], index: bool) -> Volume {
         parts
     };
     let [wo, ho, dout] = out;
+    // Each axis's pieces for each output index, found once (they depend on
+    // that axis alone).
+    let axis = |len_in: i32, len_out: usize| -> Vec<Vec<(usize, f32)>> {
+        (0..len_out)
+            .map(|n| {
+                let (low, high) = box_of(len_in, len_out, n);
+                pieces(low, high, len_in)
+            })
+            .collect()
+    };
+    let (xss, yss, zss) = (axis(wi, wo), axis(hi, ho), axis(di, dout));
     let mut px = vec![0u8; wo * ho * dout * c];
-    for d in 0..dout {
-        let (lowz, highz) = box_of(di, dout, d);
-        let zs = pieces(lowz, highz, di);
-        for i in 0..ho {
-            let (lowy, highy) = box_of(hi, ho, i);
-            let ys = pieces(lowy, highy, hi);
-            for j in 0..wo {
-                let (lowx, highx) = box_of(wi, wo, j);
-                let xs = pieces(lowx, highx, wi);
+    for (d, zs) in zss.iter().enumerate() {
+        for (i, ys) in yss.iter().enumerate() {
+            for (j, xs) in xss.iter().enumerate() {
                 let mut totals = [0.0f32; 4];
                 let mut volume = 0.0f32;
-                for &(zi, zp) in &zs {
-                    for &(yi, yp) in &ys {
-                        for &(xi, xp) in &xs {
+                for &(zi, zp) in zs {
+                    for &(yi, yp) in ys {
+                        for &(xi, xp) in xs {
                             let percent = xp * yp * zp;
                             volume += percent;
                             let at = (xi + yi * wi as usize + zi * (wi * hi) as usize) * c;
