@@ -1387,7 +1387,7 @@ impl Context {
         batch.vertices.reserve(count.min(PIECE_VERTICES));
         batch.elements.clear();
         if indexed {
-            batch.elements.reserve(count.min(PIECE_VERTICES));
+            batch.elements.reserve(count.min(PIECE_ELEMENTS));
         }
         batch.materials.clear();
         batch.materials.push(self.state.lighting.materials);
@@ -1487,7 +1487,7 @@ thread_local! {
     static BATCH_SCRATCH: std::cell::Cell<Batch> = std::cell::Cell::new(Batch::default());
 }
 
-use crate::tnl::pieces::PIECE_VERTICES;
+use crate::tnl::pieces::{PIECE_ELEMENTS, PIECE_VERTICES};
 
 fn transpose(m: &[f32; 16]) -> [f32; 16] {
     std::array::from_fn(|i| m[(i % 4) * 4 + i / 4])

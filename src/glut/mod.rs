@@ -12,6 +12,7 @@ pub mod devices;
 pub mod display_string;
 pub mod fonts;
 pub mod menu;
+pub mod mesh_cache;
 pub mod messages;
 pub mod popup;
 pub mod runtime;

@@ -8,12 +8,14 @@
 //! as its strip makes it: the same triangles in the same order; see
 //! [`draw_solid`].)
 
+use super::mesh_cache::{self, Key, Mesh, Shape, Strips};
 use super::polyhedra_data::{CUBE, DODECAHEDRON, ICOSAHEDRON, OCTAHEDRON, RHOMBIC_DODECAHEDRON, TETRAHEDRON};
 use super::teapot_data::{CONTROL_POINTS, PATCHES};
 use super::teaset_data::{TEACUP_PATCHES, TEACUP_POINTS, TEASPOON_PATCHES, TEASPOON_POINTS};
 use crate::gl::{Elements, FloatArrays, Gl};
 use crate::state::enums::PrimitiveMode;
 use crate::tnl::assemble::strip_triangle;
+use std::rc::Rc;
 use std::sync::Mutex;
 
 /// freeglut's `fghCircleTable`: `n` samples of a full (or half) circle plus a
@@ -40,54 +42,78 @@ pub fn circle_table(n: i32, half_circle: bool) -> (Vec<f32>, Vec<f32>) {
     (sint, cost)
 }
 
-/// `fghDrawGeometrySolid` (the GL 1.1 path).
-fn draw_solid(
-    gl: &mut dyn Gl,
-    verts: &[f32],
-    norms: &[f32],
-    texcs: Option<&[f32]>,
-    indices: Option<&[u32]>,
-    parts: usize,
-    per_part: usize,
-) {
+/// `fghDrawGeometrySolid` (the GL 1.1 path): `glDrawArrays` of the
+/// triangles without indices, else the draws of `strips`.
+fn draw_solid(gl: &mut dyn Gl, verts: &[f32], norms: &[f32], texcs: Option<&[f32]>, strips: Option<&Strips>) {
     let arrays = FloatArrays { vertex: (3, verts), normal: Some(norms), color: None, texcoord: texcs.map(|t| (2, t)) };
-    match indices {
-        None => gl.draw_float_arrays(PrimitiveMode::Triangles, &arrays, Elements::all(verts.len() / 3)),
+    let Some(s) = strips else {
+        return gl.draw_float_arrays(PrimitiveMode::Triangles, &arrays, Elements::all(verts.len() / 3));
+    };
+    if s.parts == 1 {
+        let ix = &s.indices[..s.per_part.min(s.indices.len())];
+        return gl.draw_float_arrays(PrimitiveMode::Triangles, &arrays, Elements::Indices(ix));
+    }
+    if gl.compiling_list() {
         // A display list keeps each strip's vertices (a list of triangles
         // would hold each vertex about three times, transformed at every call).
-        Some(ix) if parts > 1 && gl.compiling_list() => {
-            for part in ix.chunks(per_part).take(parts) {
-                gl.draw_float_arrays(PrimitiveMode::TriangleStrip, &arrays, Elements::Indices(part));
+        for part in s.indices.chunks(s.per_part).take(s.parts) {
+            gl.draw_float_arrays(PrimitiveMode::TriangleStrip, &arrays, Elements::Indices(part));
+        }
+        return;
+    }
+    for tris in &s.merged {
+        gl.draw_float_arrays(PrimitiveMode::Triangles, &arrays, Elements::Indices(tris));
+    }
+}
+
+/// A solid's index list of `parts` strips of `per_part` indices (one part:
+/// a triangle list), with its triangles merged into draws. freeglut draws
+/// each strip with its own glDrawElements; draws of many strips'
+/// triangles, each triangle with its vertices in the order the strip gives
+/// them (`tnl::assemble`), are the same triangles in the same order (so the
+/// same pixels), but a vertex shared by two strips is transformed once, and
+/// the rasterizer's threads share many strips at once rather than a strip a
+/// draw (a fine sphere's strips each lie in one band of rows). Up to
+/// [`MERGED_INDICES`] indices a draw, so each list stays a few MB.
+fn strips(indices: Vec<u32>, parts: usize, per_part: usize) -> Strips {
+    let mut merged = Vec::new();
+    if parts > 1 {
+        let mut tris = Vec::with_capacity(MERGED_INDICES.min(parts * per_part.saturating_sub(2) * 3));
+        for part in indices.chunks(per_part).take(parts) {
+            let triangles = part.len().saturating_sub(2) * 3;
+            if !tris.is_empty() && tris.len() + triangles > MERGED_INDICES {
+                merged.push(std::mem::take(&mut tris));
+            }
+            for i in 2..part.len() {
+                tris.extend(strip_triangle(i).map(|k| part[k]));
             }
         }
-        Some(ix) if parts > 1 => {
-            // freeglut draws each strip with its own glDrawElements; draws of
-            // many strips' triangles, each triangle with its vertices in the
-            // order the strip gives them (`tnl::assemble`), are the same
-            // triangles in the same order (so the same pixels), but a vertex
-            // shared by two strips is transformed once, and the rasterizer's
-            // threads share many strips at once rather than a strip a draw (a
-            // fine sphere's strips each lie in one band of rows). Up to
-            // MERGED_INDICES indices a draw, so the list stays a few MB.
-            let mut tris = Vec::with_capacity(MERGED_INDICES.min(parts * per_part.saturating_sub(2) * 3));
-            for part in ix.chunks(per_part).take(parts) {
-                let triangles = part.len().saturating_sub(2) * 3;
-                if !tris.is_empty() && tris.len() + triangles > MERGED_INDICES {
-                    gl.draw_float_arrays(PrimitiveMode::Triangles, &arrays, Elements::Indices(&tris));
-                    tris.clear();
-                }
-                for i in 2..part.len() {
-                    tris.extend(strip_triangle(i).map(|k| part[k]));
-                }
-            }
-            if !tris.is_empty() {
-                gl.draw_float_arrays(PrimitiveMode::Triangles, &arrays, Elements::Indices(&tris));
-            }
-        }
-        Some(ix) => {
-            gl.draw_float_arrays(PrimitiveMode::Triangles, &arrays, Elements::Indices(&ix[..per_part.min(ix.len())]))
+        if !tris.is_empty() {
+            merged.push(tris);
         }
     }
+    Strips { indices, parts, per_part, merged }
+}
+
+/// A triangle list (one part of its whole length).
+fn triangle_list(indices: Vec<u32>) -> Strips {
+    let count = indices.len();
+    strips(indices, 1, count)
+}
+
+/// The mesh of a round shape (`key`) from its `geometry` (kept, see
+/// [`mesh_cache`]); `None` when the shape has no vertices.
+fn round_mesh(key: Key, geometry: impl FnOnce() -> (Vec<f32>, Vec<f32>)) -> Option<Rc<Mesh>> {
+    let mesh = mesh_cache::mesh(key, || {
+        let (vertices, normals) = geometry();
+        Mesh { vertices, normals, ..Mesh::default() }
+    });
+    (!mesh.vertices.is_empty()).then_some(mesh)
+}
+
+/// A round shape's solid draws: its strips (made once per kept mesh).
+fn draw_round_solid(gl: &mut dyn Gl, mesh: &Mesh, make: impl FnOnce() -> Strips) {
+    draw_solid(gl, &mesh.vertices, &mesh.normals, None, Some(mesh.solid.get_or_init(make)));
 }
 
 /// Indices of one draw of merged strips ([`draw_solid`]): 1 MB, about the
@@ -199,10 +225,9 @@ pub fn sphere_strips(slices: i32, stacks: i32) -> Vec<u32> {
 }
 
 fn sphere(gl: &mut dyn Gl, radius: f64, slices: i32, stacks: i32, wire: bool) {
-    let (v, n) = sphere_geometry(radius as f32, slices, stacks);
-    if v.is_empty() {
-        return;
-    }
+    let key = Key::new(Shape::Sphere, [radius as f32, 0.0], [slices, stacks]);
+    let Some(mesh) = round_mesh(key, || sphere_geometry(radius as f32, slices, stacks)) else { return };
+    let (v, n) = (&mesh.vertices, &mesh.normals);
     let (sl, st) = (slices as usize, stacks as usize);
     if wire {
         let n_vert = (v.len() / 3) as u32;
@@ -215,9 +240,9 @@ fn sphere(gl: &mut dyn Gl, radius: f64, slices: i32, stacks: i32, wire: bool) {
         }
         let first = WireParts { indices: Some(&slice_idx), parts: sl, per_part: st + 1 };
         let second = WireParts { indices: Some(&stack_idx), parts: st - 1, per_part: sl };
-        draw_wire(gl, &v, &n, PrimitiveMode::LineStrip, first, Some(second));
+        draw_wire(gl, v, n, PrimitiveMode::LineStrip, first, Some(second));
     } else {
-        draw_solid(gl, &v, &n, None, Some(&sphere_strips(slices, stacks)), st, (sl + 1) * 2);
+        draw_round_solid(gl, &mesh, || strips(sphere_strips(slices, stacks), st, (sl + 1) * 2));
     }
 }
 
@@ -320,15 +345,13 @@ fn cone_wire(gl: &mut dyn Gl, v: &[f32], n: &[f32], slices: usize, stacks: usize
 }
 
 fn cone(gl: &mut dyn Gl, base: f64, height: f64, slices: i32, stacks: i32, wire: bool) {
-    let (v, n) = cone_geometry(base as f32, height as f32, slices, stacks);
-    if v.is_empty() {
-        return;
-    }
+    let key = Key::new(Shape::Cone, [base as f32, height as f32], [slices, stacks]);
+    let Some(mesh) = round_mesh(key, || cone_geometry(base as f32, height as f32, slices, stacks)) else { return };
     let (sl, st) = (slices as usize, stacks as usize);
     if wire {
-        cone_wire(gl, &v, &n, sl, st, st);
+        cone_wire(gl, &mesh.vertices, &mesh.normals, sl, st, st);
     } else {
-        draw_solid(gl, &v, &n, None, Some(&cap_and_side_strips(sl as u32, st as u32)), st + 1, (sl + 1) * 2);
+        draw_round_solid(gl, &mesh, || strips(cap_and_side_strips(sl as u32, st as u32), st + 1, (sl + 1) * 2));
     }
 }
 
@@ -343,22 +366,23 @@ pub fn wire_cone(gl: &mut dyn Gl, base: f64, height: f64, slices: i32, stacks: i
 }
 
 fn cylinder(gl: &mut dyn Gl, radius: f64, height: f64, slices: i32, stacks: i32, wire: bool) {
-    let (v, n) = cylinder_geometry(radius as f32, height as f32, slices, stacks);
-    if v.is_empty() {
-        return;
-    }
+    let key = Key::new(Shape::Cylinder, [radius as f32, height as f32], [slices, stacks]);
+    let geometry = || cylinder_geometry(radius as f32, height as f32, slices, stacks);
+    let Some(mesh) = round_mesh(key, geometry) else { return };
     let (sl, st) = (slices as usize, stacks as usize);
     if wire {
-        cone_wire(gl, &v, &n, sl, st, st + 1);
+        cone_wire(gl, &mesh.vertices, &mesh.normals, sl, st, st + 1);
     } else {
-        let mut idx = cap_and_side_strips(sl as u32, st as u32);
-        let n_vert = (v.len() / 3) as u32;
-        let offset = (1 + (st + 2) * sl) as u32;
-        for j in 0..sl as u32 {
-            idx.extend_from_slice(&[offset + j, n_vert - 1]);
-        }
-        idx.extend_from_slice(&[offset, n_vert - 1]);
-        draw_solid(gl, &v, &n, None, Some(&idx), st + 2, (sl + 1) * 2);
+        let n_vert = (mesh.vertices.len() / 3) as u32;
+        draw_round_solid(gl, &mesh, || {
+            let mut idx = cap_and_side_strips(sl as u32, st as u32);
+            let offset = (1 + (st + 2) * sl) as u32;
+            for j in 0..sl as u32 {
+                idx.extend_from_slice(&[offset + j, n_vert - 1]);
+            }
+            idx.extend_from_slice(&[offset, n_vert - 1]);
+            strips(idx, st + 2, (sl + 1) * 2)
+        });
     }
 }
 
@@ -374,39 +398,48 @@ pub fn wire_cylinder(gl: &mut dyn Gl, radius: f64, height: f64, slices: i32, sta
 
 // -------------------------------------------------------------------- torus
 
+/// Vertices and normals of freeglut's torus (`fghGenerateTorus`).
+fn torus_geometry(inner: f32, outer: f32, sides: usize, rings: usize) -> (Vec<f32>, Vec<f32>) {
+    let (spsi, cpsi) = circle_table(rings as i32, false);
+    let (sphi, cphi) = circle_table(-(sides as i32), false);
+    let mut v = Vec::with_capacity(sides * rings * 3);
+    let mut n = Vec::with_capacity(sides * rings * 3);
+    for j in 0..rings {
+        for i in 0..sides {
+            let r = outer + cphi[i] * inner;
+            v.extend_from_slice(&[cpsi[j] * r, spsi[j] * r, sphi[i] * inner]);
+            n.extend_from_slice(&[cpsi[j] * cphi[i], spsi[j] * cphi[i], sphi[i]]);
+        }
+    }
+    (v, n)
+}
+
 fn torus(gl: &mut dyn Gl, inner: f64, outer: f64, sides: i32, rings: i32, wire: bool) {
     if sides < 2 || rings < 2 || !within_budget("torus", sides, rings, 0) {
         return;
     }
-    let (ir, or) = (inner as f32, outer as f32);
-    let (spsi, cpsi) = circle_table(rings, false);
-    let (sphi, cphi) = circle_table(-sides, false);
     let (ns, nr) = (sides as usize, rings as usize);
-    let mut v = Vec::with_capacity(ns * nr * 3);
-    let mut n = Vec::with_capacity(ns * nr * 3);
-    for j in 0..nr {
-        for i in 0..ns {
-            v.extend_from_slice(&[cpsi[j] * (or + cphi[i] * ir), spsi[j] * (or + cphi[i] * ir), sphi[i] * ir]);
-            n.extend_from_slice(&[cpsi[j] * cphi[i], spsi[j] * cphi[i], sphi[i]]);
-        }
-    }
+    let key = Key::new(Shape::Torus, [inner as f32, outer as f32], [sides, rings]);
+    let Some(mesh) = round_mesh(key, || torus_geometry(inner as f32, outer as f32, ns, nr)) else { return };
     if wire {
         let ring_idx: Vec<u32> = (0..nr).flat_map(|j| (0..ns).map(move |i| (j * ns + i) as u32)).collect();
         let side_idx: Vec<u32> = (0..ns).flat_map(|i| (0..nr).map(move |j| (j * ns + i) as u32)).collect();
         let first = WireParts { indices: Some(&ring_idx), parts: nr, per_part: ns };
         let second = WireParts { indices: Some(&side_idx), parts: ns, per_part: nr };
-        draw_wire(gl, &v, &n, PrimitiveMode::LineLoop, first, Some(second));
+        draw_wire(gl, &mesh.vertices, &mesh.normals, PrimitiveMode::LineLoop, first, Some(second));
     } else {
-        let mut idx = Vec::with_capacity(ns * (nr + 1) * 2);
-        for i in 0..ns as i64 {
-            let ioff = if i == ns as i64 - 1 { -i } else { 1 };
-            for j in 0..nr as i64 {
-                let offset = j * ns as i64 + i;
-                idx.extend_from_slice(&[offset as u32, (offset + ioff) as u32]);
+        draw_round_solid(gl, &mesh, || {
+            let mut idx = Vec::with_capacity(ns * (nr + 1) * 2);
+            for i in 0..ns as i64 {
+                let ioff = if i == ns as i64 - 1 { -i } else { 1 };
+                for j in 0..nr as i64 {
+                    let offset = j * ns as i64 + i;
+                    idx.extend_from_slice(&[offset as u32, (offset + ioff) as u32]);
+                }
+                idx.extend_from_slice(&[i as u32, (i + ioff) as u32]);
             }
-            idx.extend_from_slice(&[i as u32, (i + ioff) as u32]);
-        }
-        draw_solid(gl, &v, &n, None, Some(&idx), ns, (nr + 1) * 2);
+            strips(idx, ns, (nr + 1) * 2)
+        });
     }
 }
 
@@ -472,8 +505,7 @@ fn polyhedron(gl: &mut dyn Gl, p: &Polyhedron, scale: Option<f32>, wire: bool) {
             None,
         );
     } else {
-        let count = idx.as_ref().map_or(0, |i| i.len());
-        draw_solid(gl, &v, &n, None, idx.as_deref(), 1, count);
+        draw_solid(gl, &v, &n, None, idx.map(triangle_list).as_ref());
     }
 }
 
@@ -517,7 +549,7 @@ fn sierpinski_sponge(gl: &mut dyn Gl, levels: i32, offset: [f64; 3], scale: f64,
         let loops = WireParts { indices: None, parts: faces as usize, per_part: 3 };
         draw_wire(gl, &v, &n, PrimitiveMode::LineLoop, loops, None);
     } else {
-        draw_solid(gl, &v, &n, None, None, 1, 0);
+        draw_solid(gl, &v, &n, None, None);
     }
 }
 
@@ -768,11 +800,18 @@ static TEASET_NORMALS: Mutex<[[Option<Vec<f32>>; 2]; 3]> = Mutex::new([[None, No
 
 fn teaset(gl: &mut dyn Gl, set: &Teaset, scale: f32, wire: bool) {
     let n = if wire { WIRE_SUBDIVISIONS } else { SOLID_SUBDIVISIONS };
-    let (verts, fresh_normals) = teaset_geometry(set, scale, n);
+    let key = Key::new(Shape::Teaset { slot: set.slot, wire }, [scale, 0.0], [n as i32, 0]);
+    // A kept mesh was built by an earlier call of the same piece and form,
+    // which left its normals in TEASET_NORMALS.
+    let mesh = mesh_cache::mesh(key, || {
+        let (vertices, normals) = teaset_geometry(set, scale, n);
+        Mesh { vertices, normals, ..Mesh::default() }
+    });
     let norms = {
         let mut cache = TEASET_NORMALS.lock().unwrap_or_else(|e| e.into_inner());
-        cache[set.slot][usize::from(wire)].get_or_insert(fresh_normals).clone()
+        cache[set.slot][usize::from(wire)].get_or_insert_with(|| mesh.normals.clone()).clone()
     };
+    let verts = &mesh.vertices;
     let patches = set.drawn_patches();
     if wire {
         let mut idx = Vec::with_capacity(patches * n * n * 2);
@@ -789,29 +828,34 @@ fn teaset(gl: &mut dyn Gl, set: &Teaset, scale: f32, wire: bool) {
             }
         }
         let first = WireParts { indices: Some(&idx), parts: patches * n * 2, per_part: n };
-        draw_wire(gl, &verts, &norms, PrimitiveMode::LineStrip, first, None);
+        draw_wire(gl, verts, &norms, PrimitiveMode::LineStrip, first, None);
     } else {
-        let mut texcs = Vec::with_capacity(patches * n * n * 2);
-        for _ in 0..patches {
-            for r in 0..n {
-                for c in 0..n {
-                    texcs.extend_from_slice(&[r as f32 / (n as f32 - 1.0), c as f32 / (n as f32 - 1.0)]);
+        let texcs = mesh.texcoords_or_init(|| {
+            let mut texcs = Vec::with_capacity(patches * n * n * 2);
+            for _ in 0..patches {
+                for r in 0..n {
+                    for c in 0..n {
+                        texcs.extend_from_slice(&[r as f32 / (n as f32 - 1.0), c as f32 / (n as f32 - 1.0)]);
+                    }
                 }
             }
-        }
-        let mut idx = Vec::with_capacity(patches * (n - 1) * (n - 1) * 6);
-        for p in 0..patches {
-            let base = n * n * p;
-            for r in 0..n - 1 {
-                for c in 0..n - 1 {
-                    let row1 = (base + r * n + c) as u32;
-                    let row2 = row1 + n as u32;
-                    idx.extend_from_slice(&[row1, row2, row2 + 1, row1, row2 + 1, row1 + 1]);
+            texcs
+        });
+        let triangles = mesh.solid.get_or_init(|| {
+            let mut idx = Vec::with_capacity(patches * (n - 1) * (n - 1) * 6);
+            for p in 0..patches {
+                let base = n * n * p;
+                for r in 0..n - 1 {
+                    for c in 0..n - 1 {
+                        let row1 = (base + r * n + c) as u32;
+                        let row2 = row1 + n as u32;
+                        idx.extend_from_slice(&[row1, row2, row2 + 1, row1, row2 + 1, row1 + 1]);
+                    }
                 }
             }
-        }
-        let count = idx.len();
-        draw_solid(gl, &verts, &norms, Some(&texcs), Some(&idx), 1, count);
+            triangle_list(idx)
+        });
+        draw_solid(gl, verts, &norms, Some(texcs), Some(triangles));
     }
 }
 

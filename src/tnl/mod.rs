@@ -384,7 +384,7 @@ fn draw_verts(
         && prims.lines.is_empty()
         && prims.points.is_empty();
     if let Some(large) = bandable.then(|| band::worth_it(&prims.tris, verts, region)).flatten() {
-        band::draw(ctx.fill, target, &prims.tris, verts, ctx.shading, large);
+        band::draw(ctx.fill, target, &prims.tris, verts, any_clipped, ctx.shading, large);
         PRIM_SCRATCH.with(|p| *p.borrow_mut() = prims);
         return;
     }
@@ -900,71 +900,102 @@ mod band {
     }
 
     thread_local! {
-        /// The bins, kept from draw to draw.
-        static BINS: RefCell<Bins> = RefCell::new(Bins::default());
+        /// The bins of each part of a draw's triangles, kept from draw to draw.
+        static BINS: RefCell<Vec<Bins>> = const { RefCell::new(Vec::new()) };
     }
+
+    /// Triangles a part of a draw binned by one thread holds at least: fewer
+    /// are binned by the caller alone (a hand-off to a spinning worker costs
+    /// about what binning 200 triangles does).
+    const BIN_PART: usize = 8_192;
 
     /// Draw `tris` with `fill` (and `shading`, the draw's varyings) into
     /// `target`. Triangles that cross a clip plane are clipped here first,
-    /// their new vertices (and varyings) kept beside the draw's.
+    /// their new vertices (and varyings) kept beside the draw's; a draw with
+    /// no vertex outside a plane (`clipping` false) is binned in parts on
+    /// the pool's threads, each part into bins of its own, and every band
+    /// then draws the parts' triangles part after part — the command order.
     /// `large`: worth waking parked threads for.
     pub fn draw(
         fill: Fill,
         target: Target<'_>,
         tris: &[Tri],
         verts: &[Vert],
+        clipping: bool,
         shading: Option<(&Shading, &RefCell<Vec<Varyings>>)>,
         large: bool,
     ) {
-        let mut bins = BINS.with(|b| std::mem::take(&mut *b.borrow_mut()));
-        bins.reset(fill.region);
+        let mut parts = BINS.with(|b| std::mem::take(&mut *b.borrow_mut()));
+        let count = if clipping { 1 } else { (tris.len() / BIN_PART).clamp(1, 2 * workers::threads()) };
+        if parts.len() < count {
+            parts.resize_with(count, Bins::default);
+        }
+        let parts_used = &mut parts[..count];
+        parts_used.iter_mut().for_each(|b| b.reset(fill.region));
         let mut extra: Vec<Vert> = Vec::new();
         let base = verts.len() as u32;
         let var = shading.map(|(_, v)| v);
-        let y_range = |s: [&Vert; 3]| {
-            let y = s.map(|v| v.screen.y);
-            (y[0].min(y[1]).min(y[2]), y[0].max(y[1]).max(y[2]))
-        };
-        for t in tris {
-            let tri = t.v.map(|i| &verts[i as usize]);
-            if tri[0].mask | tri[1].mask | tri[2].mask == 0 {
-                let (lo, hi) = y_range(tri);
-                bins.add(t.v, lo, hi);
-                continue;
+        if count == 1 {
+            let bins = &mut parts_used[0];
+            for t in tris {
+                let tri = t.v.map(|i| &verts[i as usize]);
+                if tri[0].mask | tri[1].mask | tri[2].mask == 0 {
+                    let (lo, hi) = y_range(tri);
+                    bins.add(t.v, lo, hi);
+                    continue;
+                }
+                clipped(tri, [true; 3], &fill.map, fill.flat, &fill.user, var, |c, _| {
+                    let first = base + extra.len() as u32;
+                    extra.extend(c.iter().map(|v| **v));
+                    let (lo, hi) = y_range(c);
+                    bins.add([first, first + 1, first + 2], lo, hi);
+                });
             }
-            clipped(tri, [true; 3], &fill.map, fill.flat, &fill.user, var, |c, _| {
-                let first = base + extra.len() as u32;
-                extra.extend(c.iter().map(|v| **v));
-                let (lo, hi) = y_range(c);
-                bins.add([first, first + 1, first + 2], lo, hi);
+        } else {
+            let per_part = tris.len().div_ceil(count);
+            let cells: Vec<Mutex<&mut Bins>> = parts_used.iter_mut().map(Mutex::new).collect();
+            workers::run(count, 0, large, &|k| {
+                let mut bins = cells[k].lock().unwrap_or_else(|e| e.into_inner());
+                for t in tris.chunks(per_part).nth(k).unwrap_or_default() {
+                    let (lo, hi) = y_range(t.v.map(|i| &verts[i as usize]));
+                    bins.add(t.v, lo, hi);
+                }
             });
         }
+        let parts_used = &parts[..count];
         let vert = |i: u32| if i < base { &verts[i as usize] } else { &extra[(i - base) as usize] };
         let varyings = var.map(|v| v.borrow());
         let shading = shading.map(|(sh, _)| sh).zip(varyings.as_deref().map(Vec::as_slice));
-        // Each band's rows, to be taken by the thread that draws the band.
+        // Each band's rows, to be taken by the thread that draws the band
+        // (every part has the same bands).
+        let bands = &parts_used[0];
         let mut rest = Some(target);
-        let targets: Vec<Mutex<Option<Target<'_>>>> = (0..bins.len())
+        let targets: Vec<Mutex<Option<Target<'_>>>> = (0..bands.len())
             .map(|k| {
-                let (_, end) = bins.rows(k);
+                let (_, end) = bands.rows(k);
                 let (band, after) = rest.take().map(|t| t.split_rows(end as usize)).unzip();
                 rest = after;
                 Mutex::new(band)
             })
             .collect();
-        let bins_ref = &bins;
-        workers::run(bins.len(), bins.first_band(), large, &|k| {
+        workers::run(bands.len(), bands.first_band(), large, &|k| {
             let Some(mut fb) = targets[k].lock().unwrap_or_else(|e| e.into_inner()).take() else { return };
-            let (y0, y1) = bins_ref.rows(k);
+            let (y0, y1) = bands.rows(k);
             let fill = Fill { region: DrawRegion { y0, y1, ..fill.region }, ..fill };
-            for t in bins_ref.band(k) {
+            for t in parts_used.iter().flat_map(|bins| bins.band(k)) {
                 let v = t.map(vert);
                 let tex = shading.map(|(sh, var)| (sh, v.map(|p| &var[p.attr as usize])));
                 fill.rasterize(&mut fb, [&v[0].screen, &v[1].screen, &v[2].screen], tex);
             }
         });
         drop(targets);
-        BINS.with(|b| *b.borrow_mut() = bins);
+        BINS.with(|b| *b.borrow_mut() = parts);
+    }
+
+    /// The lowest and highest window y of a triangle's vertices.
+    fn y_range(s: [&Vert; 3]) -> (f32, f32) {
+        let y = s.map(|v| v.screen.y);
+        (y[0].min(y[1]).min(y[2]), y[0].max(y[1]).max(y[2]))
     }
 }
 

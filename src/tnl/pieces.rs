@@ -21,6 +21,14 @@ use crate::state::lighting::Material;
 /// before), and a few MB of vertices.
 pub const PIECE_VERTICES: usize = 1 << 16;
 
+/// Positions of an indexed piece's sequence (its indices into the piece's
+/// vertices) before it is drawn, however few vertices they name: 4 MB of
+/// indices. An indexed draw of a mesh names each vertex about six times,
+/// and every piece pays for handing its stages to the rasterizer's threads
+/// (a 400×400 sphere had been fifteen pieces of 65,536 indices, three
+/// hand-offs each).
+pub const PIECE_ELEMENTS: usize = 1 << 20;
+
 /// The vertices of a drawn piece that begin the next one.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Carry {
@@ -56,11 +64,10 @@ impl Pieces {
     /// on a primitive boundary that can be cut under `state`): then draw it
     /// as [`Pieces::piece_mode`] and [`Pieces::cut`] it.
     pub fn full(&self, batch: &Batch, state: &State) -> Option<Carry> {
-        let n = batch.len();
-        if n < PIECE_VERTICES {
+        if batch.vertices.len() < PIECE_VERTICES && batch.elements.len() < PIECE_ELEMENTS {
             return None;
         }
-        carry(self.mode, n, splits(self.mode, state))
+        carry(self.mode, batch.len(), splits(self.mode, state))
     }
 
     /// Keep of the drawn `batch` what the next piece begins with.
