@@ -1355,15 +1355,20 @@ impl Context {
     /// Draw `count` array elements fetched by `fetch` (position in the
     /// draw → vertex); `index_of`, for an indexed draw, the array element at
     /// a position: a vertex named again soon after is fetched and transformed
-    /// once (see [`ElementCache`]).
-    pub fn draw_fetched(
+    /// once (see [`ElementCache`]). Generic over both, so each caller's
+    /// loop calls them inline: as `dyn` calls, one or two a position, they
+    /// had been a third of a dense mesh's fetch.
+    pub fn draw_fetched<I, F>(
         &mut self,
         mode: PrimitiveMode,
         count: usize,
-        index_of: Option<&dyn Fn(usize) -> usize>,
+        index_of: Option<&I>,
         fetched: Fetched,
-        fetch: &mut dyn FnMut(usize, &mut VertexIn),
-    ) {
+        fetch: &mut F,
+    ) where
+        I: Fn(usize) -> usize + ?Sized,
+        F: FnMut(usize, &mut VertexIn) + ?Sized,
+    {
         // Inside a glBegin being compiled and executed: the error goes into
         // the list too, raised again each time it runs (Mesa's save_DrawArrays).
         if self.begin_mode.is_some() && self.lists.recording() {
@@ -1373,7 +1378,7 @@ impl Context {
             return;
         }
         if self.lists.recording() {
-            self.record_fetched(mode, count, fetched, fetch);
+            self.record_fetched(mode, count, fetched, &mut |k, v| fetch(k, v));
             if !self.lists.executing() {
                 return;
             }
@@ -1966,8 +1971,7 @@ impl Gl for Context {
             ..Fetched::default()
         };
         let index_of = indices.map(|ix| move |k: usize| ix[k] as usize);
-        let index_of = index_of.as_ref().map(|f| f as &dyn Fn(usize) -> usize);
-        self.draw_fetched(mode, count, index_of, fetched, &mut |k, v| {
+        self.draw_fetched(mode, count, index_of.as_ref(), fetched, &mut |k, v| {
             let i = indices.map_or(first + k, |ix| ix[k] as usize);
             if let Some(p) = get(arrays.vertex.1, vsize, i, [0.0, 0.0, 0.0, 1.0]) {
                 v.position = p;

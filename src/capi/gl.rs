@@ -1031,13 +1031,13 @@ pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
         }
         if !c.arrays.vertex.enabled {
             // Nothing to draw, but still the errors (and the compiled draw) of one.
-            return c.draw_fetched(m, 0, None, Fetched::default(), &mut |_, _| {});
+            return c.draw_fetched(m, 0, None::<&fn(usize) -> usize>, Fetched::default(), &mut |_, _| {});
         }
         let last = (count > 0).then(|| first as usize + count as usize - 1);
         let Some(arrays) = c.resolved_arrays(last) else { return };
         // SAFETY: the application promises elements first..first+count exist
         // (in client memory; buffer objects were checked just above).
-        c.draw_fetched(m, count as usize, None, arrays.fetched(), &mut |k, v| unsafe {
+        c.draw_fetched(m, count as usize, None::<&fn(usize) -> usize>, arrays.fetched(), &mut |k, v| unsafe {
             fetch_element(&arrays, first as usize + k, v)
         });
     });
