@@ -13,7 +13,7 @@ use std::time::{Duration, Instant};
 
 /// Each case, and what it must print where Mesa cannot be asked (it
 /// crashes on them): `None` to compare with Mesa.
-const CASES: [(&str, Option<&str>); 23] = [
+const CASES: [(&str, Option<&str>); 24] = [
     // glPixelMapusv/uiv of size 1000 over a 16-value array: read past it.
     ("pixelmap_usv", None),
     // A 20000² glCopyPixels: 7.8 GB allocated and 11 s before clipping.
@@ -66,6 +66,9 @@ const CASES: [(&str, Option<&str>); 23] = [
     ("teximage_oom", None),
     // Vertex array strides above GL_MAX_VERTEX_ATTRIB_STRIDE (2048).
     ("stride_max", None),
+    // A 2 GiB glBufferData under a 1 GiB address-space limit:
+    // GL_OUT_OF_MEMORY, then a small store is drawn from.
+    ("buffer_oom", None),
     // glMapBuffer of an empty store: GL_INVALID_OPERATION, null.
     ("map_empty_buffer", None),
     // glGenLists after a list named 0xFFFFFFFF: had given that name again.

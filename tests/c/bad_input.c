@@ -91,6 +91,20 @@ int main(int argc, char **argv) {
     glBufferData(GL_ARRAY_BUFFER, 0, NULL, GL_STATIC_DRAW); err("buffer data 0");
     void *p = glMapBuffer(GL_ARRAY_BUFFER, GL_WRITE_ONLY);
     printf("mapped %s\n", p ? "a pointer" : "null"); err("map size 0");
+  } else if (!strcmp(k, "buffer_oom")) {
+    /* A 2 GiB buffer store under a 1 GiB address-space limit:
+     * GL_OUT_OF_MEMORY and no store, then a small one is drawn from. */
+    GLuint b; GLint size = -1;
+    glGenBuffers(1, &b); glBindBuffer(GL_ARRAY_BUFFER, b);
+    struct rlimit r = { 1024u << 20, 1024u << 20 }; setrlimit(RLIMIT_AS, &r);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)2048 << 20, NULL, GL_STATIC_DRAW); err("buffer data 2 GiB");
+    glGetBufferParameteriv(GL_ARRAY_BUFFER, GL_BUFFER_SIZE, &size); printf("size %d\n", size);
+    GLfloat quad[8] = {-1, -1, 1, -1, 1, 1, -1, 1};
+    glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW); err("buffer data 32 bytes");
+    glVertexPointer(2, GL_FLOAT, 0, 0); glEnableClientState(GL_VERTEX_ARRAY);
+    glColor3f(0, 1, 0); glDrawArrays(GL_QUADS, 0, 4); err("drawn");
+    GLubyte p[4]; glReadPixels(5, 5, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
+    printf("pixel: %d %d %d %d\n", p[0], p[1], p[2], p[3]);
   } else if (!strcmp(k, "lists_after_max")) {
     glNewList(0xFFFFFFFFu, GL_COMPILE); glEndList(); err("list 0xffffffff");
     GLuint n = glGenLists(1); err("gen 1");
