@@ -98,7 +98,9 @@ thread_local! {
     static MESHES: RefCell<Vec<(Key, Rc<Mesh>)>> = const { RefCell::new(Vec::new()) };
 }
 
-/// The mesh of `key`: the kept one, or `build()`'s, kept if it fits.
+/// The mesh of `key`: the kept one, or `build()`'s, kept if it fits. An
+/// empty mesh (a shape refused for its size, or of no vertices) is not
+/// kept, so a refused shape says so at every call, as before.
 pub fn mesh(key: Key, build: impl FnOnce() -> Mesh) -> Rc<Mesh> {
     let kept = MESHES.with(|m| {
         let mut meshes = m.borrow_mut();
@@ -113,7 +115,7 @@ pub fn mesh(key: Key, build: impl FnOnce() -> Mesh) -> Rc<Mesh> {
     }
     let mesh = Rc::new(build());
     let vertices = mesh.vertices.len() / 3;
-    if vertices <= MAX_VERTICES {
+    if (1..=MAX_VERTICES).contains(&vertices) {
         MESHES.with(|m| {
             let mut meshes = m.borrow_mut();
             meshes.push((key, Rc::clone(&mesh)));
