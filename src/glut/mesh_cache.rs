@@ -64,13 +64,6 @@ pub struct Mesh {
     pub solid: OnceCell<Strips>,
 }
 
-impl Mesh {
-    /// The texture coordinates, made by `make` at the first call.
-    pub fn texcoords_or_init(&self, make: impl FnOnce() -> Vec<f32>) -> &[f32] {
-        self.texcoords.get_or_init(make)
-    }
-}
-
 /// A solid's index list: `parts` strips (or, for one part, a triangle
 /// list) of `per_part` indices, and the same triangles merged into draws of
 /// triangle lists (see `shapes::draw_solid`), made once.

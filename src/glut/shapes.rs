@@ -830,7 +830,7 @@ fn teaset(gl: &mut dyn Gl, set: &Teaset, scale: f32, wire: bool) {
         let first = WireParts { indices: Some(&idx), parts: patches * n * 2, per_part: n };
         draw_wire(gl, verts, &norms, PrimitiveMode::LineStrip, first, None);
     } else {
-        let texcs = mesh.texcoords_or_init(|| {
+        let texcs = mesh.texcoords.get_or_init(|| {
             let mut texcs = Vec::with_capacity(patches * n * n * 2);
             for _ in 0..patches {
                 for r in 0..n {
@@ -855,7 +855,7 @@ fn teaset(gl: &mut dyn Gl, set: &Teaset, scale: f32, wire: bool) {
             }
             triangle_list(idx)
         });
-        draw_solid(gl, verts, &norms, Some(texcs), Some(triangles));
+        draw_solid(gl, verts, &norms, Some(texcs.as_slice()), Some(triangles));
     }
 }
 

@@ -935,13 +935,17 @@ mod band {
         let mut extra: Vec<Vert> = Vec::new();
         let base = verts.len() as u32;
         let var = shading.map(|(_, v)| v);
+        // A triangle inside every plane goes to its bands as it is.
+        let bin_inside = |bins: &mut Bins, t: &Tri| {
+            let (lo, hi) = y_range(t.v.map(|i| &verts[i as usize]));
+            bins.add(t.v, lo, hi);
+        };
         if count == 1 {
             let bins = &mut parts_used[0];
             for t in tris {
                 let tri = t.v.map(|i| &verts[i as usize]);
                 if tri[0].mask | tri[1].mask | tri[2].mask == 0 {
-                    let (lo, hi) = y_range(tri);
-                    bins.add(t.v, lo, hi);
+                    bin_inside(bins, t);
                     continue;
                 }
                 clipped(tri, [true; 3], &fill.map, fill.flat, &fill.user, var, |c, _| {
@@ -956,10 +960,8 @@ mod band {
             let cells: Vec<Mutex<&mut Bins>> = parts_used.iter_mut().map(Mutex::new).collect();
             workers::run(count, 0, large, &|k| {
                 let mut bins = cells[k].lock().unwrap_or_else(|e| e.into_inner());
-                for t in tris.chunks(per_part).nth(k).unwrap_or_default() {
-                    let (lo, hi) = y_range(t.v.map(|i| &verts[i as usize]));
-                    bins.add(t.v, lo, hi);
-                }
+                let part = &tris[(k * per_part).min(tris.len())..((k + 1) * per_part).min(tris.len())];
+                part.iter().for_each(|t| bin_inside(&mut bins, t));
             });
         }
         let parts_used = &parts[..count];
