@@ -1,13 +1,17 @@
 //! Lanes for the vertex stage's batch-at-a-time lighting: the lighting is
-//! written once over a [`Lane`] and runs on one vertex (`f32`) or on eight
-//! at once ([`F32x8`], structure of arrays).
+//! written once over a [`Lane`] and runs on one vertex (`f32`) or, on hosts
+//! with AVX2 and FMA, on eight at once (`simd::x8::F8`, structure of arrays,
+//! the fragment pipeline's register type).
 //!
-//! Every `F32x8` operation is the scalar `f32` operation applied lane by lane
-//! (the same `max`, `min`, fused multiply-add, `sqrt`, `floor`, exponent bits),
-//! and a scalar `if` becomes a [`Lane::select`] of two values computed without
-//! side effects, so each lane's result is bit for bit the scalar one (gallivm's
-//! `exp2`/`log2` in mathfn.rs are written over a `Lane` too). Compiled inside
-//! an AVX2 function, the lane loops become vector instructions.
+//! Every eight-lane operation is the scalar `f32` operation applied lane by
+//! lane (the same `max`, `min`, fused multiply-add, `sqrt`, `floor`, exponent
+//! bits), and a scalar `if` becomes a [`Lane::select`] of two values computed
+//! without side effects, so each lane's result is bit for bit the scalar one
+//! (gallivm's `exp2`/`log2` in mathfn.rs are written over a `Lane` too).
+//! Eight lanes had been `[f32; 8]` arrays left to the compiler: most of their
+//! operations stayed four-wide or scalar (the exponent's saturating `as i32`
+//! a compare and branch per lane), and lighting was a sixth of an
+//! immediate-mode frame.
 
 use super::mathfn;
 pub use crate::simd::unrolled::{each, map};
@@ -124,140 +128,11 @@ impl Lane for f32 {
     }
 }
 
-/// Whether the host runs the lanes as vectors (AVX2 and FMA).
-pub fn host_has_avx2_fma() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        false
-    }
-}
-
 /// Lanes per batch.
 pub const LANES: usize = 8;
-
-/// Eight vertices' values of one quantity.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct F32x8(pub [f32; LANES]);
 
 /// Constants as lanes.
 #[inline(always)]
 pub fn splat<L: Lane, const N: usize>(a: [f32; N]) -> [L; N] {
     map(a, L::splat)
-}
-
-impl F32x8 {
-    #[inline(always)]
-    fn map(self, f: impl Fn(f32) -> f32) -> Self {
-        F32x8(map(self.0, f))
-    }
-    #[inline(always)]
-    fn zip(self, o: Self, f: impl Fn(f32, f32) -> f32) -> Self {
-        F32x8(each(|i| f(self.0[i], o.0[i])))
-    }
-    #[inline(always)]
-    fn test(self, o: Self, f: impl Fn(f32, f32) -> bool) -> [bool; LANES] {
-        each(|i| f(self.0[i], o.0[i]))
-    }
-}
-
-macro_rules! lanewise_op {
-    ($trait:ident, $method:ident, $op:tt) => {
-        impl $trait for F32x8 {
-            type Output = F32x8;
-            #[inline(always)]
-            fn $method(self, o: F32x8) -> F32x8 {
-                self.zip(o, |a, b| a $op b)
-            }
-        }
-    };
-}
-lanewise_op!(Add, add, +);
-lanewise_op!(Sub, sub, -);
-lanewise_op!(Mul, mul, *);
-lanewise_op!(Div, div, /);
-
-impl Neg for F32x8 {
-    type Output = F32x8;
-    #[inline(always)]
-    fn neg(self) -> F32x8 {
-        self.map(|a| -a)
-    }
-}
-
-impl Lane for F32x8 {
-    type Mask = [bool; LANES];
-    #[inline(always)]
-    fn splat(v: f32) -> Self {
-        F32x8([v; LANES])
-    }
-    #[inline(always)]
-    fn max(self, o: Self) -> Self {
-        self.zip(o, f32::max)
-    }
-    #[inline(always)]
-    fn min(self, o: Self) -> Self {
-        self.zip(o, f32::min)
-    }
-    #[inline(always)]
-    fn clamp(self, lo: f32, hi: f32) -> Self {
-        self.map(|a| a.clamp(lo, hi))
-    }
-    #[inline(always)]
-    fn abs(self) -> Self {
-        self.map(f32::abs)
-    }
-    #[inline(always)]
-    fn sqrt(self) -> Self {
-        self.map(f32::sqrt)
-    }
-    #[inline(always)]
-    fn fmuladd(self, b: Self, c: Self) -> Self {
-        // The host is asked once for the eight lanes, so each loop vectorizes.
-        if mathfn::host_has_fma() {
-            F32x8(each(|i| self.0[i].mul_add(b.0[i], c.0[i])))
-        } else {
-            F32x8(each(|i| self.0[i] * b.0[i] + c.0[i]))
-        }
-    }
-    #[inline(always)]
-    fn floor(self) -> Self {
-        self.map(f32::floor)
-    }
-    #[inline(always)]
-    fn pow2i(self) -> Self {
-        self.map(<f32 as Lane>::pow2i)
-    }
-    #[inline(always)]
-    fn exponent_mantissa(self) -> (Self, Self) {
-        let parts: [(f32, f32); LANES] = each(|i| self.0[i].exponent_mantissa());
-        (F32x8(each(|i| parts[i].0)), F32x8(each(|i| parts[i].1)))
-    }
-    #[inline(always)]
-    fn is_nan(self) -> Self::Mask {
-        each(|i| self.0[i].is_nan())
-    }
-    #[inline(always)]
-    fn or(a: Self::Mask, b: Self::Mask) -> Self::Mask {
-        each(|i| a[i] || b[i])
-    }
-    #[inline(always)]
-    fn gt(self, o: Self) -> Self::Mask {
-        self.test(o, |a, b| a > b)
-    }
-    #[inline(always)]
-    fn ge(self, o: Self) -> Self::Mask {
-        self.test(o, |a, b| a >= b)
-    }
-    #[inline(always)]
-    fn eq(self, o: Self) -> Self::Mask {
-        self.test(o, |a, b| a == b)
-    }
-    #[inline(always)]
-    fn select(m: Self::Mask, a: Self, b: Self) -> Self {
-        F32x8(each(|i| if m[i] { a.0[i] } else { b.0[i] }))
-    }
 }

@@ -129,6 +129,38 @@ mod tests {
         assert!(exp2(-500.0) < 1e-37);
     }
 
+    /// `exp2`, `pow` and `pow2i` on eight lanes of AVX2, lane by lane.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn in_lanes(x: [f32; 8], y: [f32; 8]) -> [[u32; 8]; 3] {
+        use crate::simd::x8::F8;
+        let (x, y) = (F8::from_array(x), F8::from_array(y));
+        [exp2(x), pow(x.abs(), y), y.pow2i()].map(|v| v.to_array().map(f32::to_bits))
+    }
+
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn eight_lanes_give_the_scalar_bits() {
+        if !crate::simd::host_has_avx2_fma() {
+            return;
+        }
+        // Inputs across exp2's and pow's range (NaN, infinities, zeros, the
+        // clamp's ends), each against every exponent `exp2` asks `pow2i` for.
+        let xs = [f32::NAN, f32::INFINITY, -f32::INFINITY, 0.0, -0.0, 1.0, 0.5, 127.9, 128.0, -126.99, -127.5, -300.0];
+        let exponents: Vec<f32> = (-127..=128).map(|e| e as f32).collect();
+        for (k, group) in exponents.chunks(8).enumerate() {
+            let x: [f32; 8] = std::array::from_fn(|i| xs[(k + i) % xs.len()]);
+            let y: [f32; 8] = std::array::from_fn(|i| group[i % group.len()]);
+            // SAFETY: the host has AVX2 and FMA (checked above).
+            let [e, p, p2] = unsafe { in_lanes(x, y) };
+            for i in 0..8 {
+                assert_eq!(e[i], exp2(x[i]).to_bits(), "exp2({})", x[i]);
+                assert_eq!(p[i], pow(x[i].abs(), y[i]).to_bits(), "pow({}, {})", x[i].abs(), y[i]);
+                assert_eq!(p2[i], y[i].pow2i().to_bits(), "pow2i({})", y[i]);
+            }
+        }
+    }
+
     #[test]
     fn log2_of_powers_of_two_is_exact() {
         for e in -20..20 {

@@ -544,6 +544,105 @@ fn write_lanes<T>(v: I8, buf: &mut [T], i: usize, mask: I8, from_lane: impl Fn(i
     }
 }
 
+impl std::ops::Neg for F8 {
+    type Output = F8;
+    /// The sign bit flipped, as the scalar `-a`.
+    #[inline(always)]
+    fn neg(self) -> F8 {
+        F8(unsafe { _mm256_xor_ps(self.0, _mm256_set1_ps(-0.0)) })
+    }
+}
+
+/// The vertex stage's lanes ([`super::lanes::Lane`]) in AVX2 registers.
+/// Each method is the scalar `f32` operation lane by lane, by the same
+/// instructions LLVM lowers the scalar one to: `f32::max`/`min` (maxnum) are
+/// `maxps(o, self)` with a NaN `self` replaced by `o` — which also decides
+/// which zero of `±0` comes out — and `f32::clamp` is its two compares and
+/// selects. (The inherent [`F8::max`]/[`F8::min`] are the bare instructions,
+/// for the fragment pipeline's clamps.)
+impl super::lanes::Lane for F8 {
+    type Mask = I8;
+    #[inline(always)]
+    fn splat(v: f32) -> Self {
+        F8::splat(v)
+    }
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        F8::select(self.is_nan(), o, o.max(self))
+    }
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        F8::select(self.is_nan(), o, o.min(self))
+    }
+    #[inline(always)]
+    fn clamp(self, lo: f32, hi: f32) -> Self {
+        let (lo, hi) = (F8::splat(lo), F8::splat(hi));
+        let x = F8::select(lo.gt(self), lo, self);
+        F8::select(x.gt(hi), hi, x)
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        F8::abs(self)
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        F8(unsafe { _mm256_sqrt_ps(self.0) })
+    }
+    #[inline(always)]
+    fn fmuladd(self, b: Self, c: Self) -> Self {
+        // F8 runs only on hosts with FMA, where `mathfn::fmuladd` fuses.
+        self.mul_add(b, c)
+    }
+    #[inline(always)]
+    fn floor(self) -> Self {
+        F8::floor(self)
+    }
+    #[inline(always)]
+    fn pow2i(self) -> Self {
+        // Exact for the integers [-127, 128] it is given: (v + 127) << 23.
+        let e = unsafe { _mm256_add_epi32(_mm256_cvttps_epi32(self.0), _mm256_set1_epi32(127)) };
+        F8(unsafe { _mm256_castsi256_ps(_mm256_slli_epi32::<23>(e)) })
+    }
+    #[inline(always)]
+    fn exponent_mantissa(self) -> (Self, Self) {
+        let bits = self.to_bits().0;
+        let exponent = unsafe {
+            _mm256_sub_epi32(
+                _mm256_srli_epi32::<23>(_mm256_and_si256(bits, _mm256_set1_epi32(0x7f80_0000))),
+                _mm256_set1_epi32(127),
+            )
+        };
+        let mantissa = unsafe {
+            _mm256_or_si256(_mm256_and_si256(bits, _mm256_set1_epi32(0x007f_ffff)), _mm256_set1_epi32(0x3f80_0000))
+        };
+        (F8(unsafe { _mm256_cvtepi32_ps(exponent) }), F8::from_bits(I8(mantissa)))
+    }
+    #[inline(always)]
+    fn is_nan(self) -> Self::Mask {
+        F8::is_nan(self)
+    }
+    #[inline(always)]
+    fn or(a: Self::Mask, b: Self::Mask) -> Self::Mask {
+        a | b
+    }
+    #[inline(always)]
+    fn gt(self, o: Self) -> Self::Mask {
+        F8::gt(self, o)
+    }
+    #[inline(always)]
+    fn ge(self, o: Self) -> Self::Mask {
+        F8::ge(self, o)
+    }
+    #[inline(always)]
+    fn eq(self, o: Self) -> Self::Mask {
+        I8(unsafe { _mm256_castps_si256(_mm256_cmp_ps::<_CMP_EQ_OQ>(self.0, o.0)) })
+    }
+    #[inline(always)]
+    fn select(m: Self::Mask, a: Self, b: Self) -> Self {
+        F8::select(m, a, b)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -418,20 +418,26 @@ impl LightingSetup {
     /// `len_sq` is the squared distance to a positional light.
     #[inline(always)]
     fn attenuation<L: Lane>(&self, l: &LightSetup, vp: [L; 3], len_sq: L) -> Option<L> {
-        let spot = l.spot.map(|(dir, cos_cutoff, exponent)| {
+        // `if let`s, not `Option::map`: a closure is compiled apart from its
+        // caller, without the lanes' AVX2 (and was not inlined).
+        let spot = if let Some((dir, cos_cutoff, exponent)) = l.spot {
             let s = dot3(&[-vp[0], -vp[1], -vp[2]], &splat(dir));
             let inside = L::select(s.gt(L::splat(cos_cutoff)), L::splat(1.0), L::splat(0.0));
-            inside * pow(s.abs(), L::splat(exponent))
-        });
-        let distance = l.attenuation.map(|k| {
+            Some(inside * pow(s.abs(), L::splat(exponent)))
+        } else {
+            None
+        };
+        let distance = if let Some(k) = l.attenuation {
             // The program forms (1/d · d, d, d · d) from RSQ and RCP(RSQ). NIR
             // rewrites RCP(RSQ(x)) as SQRT(x) and SQRT(x)·SQRT(x) as |x|, so d is a
             // correctly rounded square root and d² is the squared length itself.
             let inv_d = rsq(len_sq);
             let d = len_sq.abs().sqrt();
             let terms = [inv_d * d, d, len_sq.abs()];
-            L::splat(1.0) / dot3(&splat(k), &terms)
-        });
+            Some(L::splat(1.0) / dot3(&splat(k), &terms))
+        } else {
+            None
+        };
         match (spot, distance) {
             (Some(s), Some(d)) => Some(d * s),
             (Some(s), None) => Some(s),
@@ -444,7 +450,14 @@ impl LightingSetup {
 /// Vertex colours are clamped to [0, 1] before interpolation.
 #[inline(always)]
 pub fn clamp4<L: Lane>(c: [L; 4]) -> [L; 4] {
-    lanes::map(c, |v| L::select(v.gt(L::splat(0.0)), v.min(L::splat(1.0)), L::splat(0.0)))
+    // Written out, without a closure (see `attenuation`).
+    [clamp01(c[0]), clamp01(c[1]), clamp01(c[2]), clamp01(c[3])]
+}
+
+/// `if v > 0 { v.min(1) } else { 0 }`.
+#[inline(always)]
+fn clamp01<L: Lane>(v: L) -> L {
+    L::select(v.gt(L::splat(0.0)), v.min(L::splat(1.0)), L::splat(0.0))
 }
 
 #[cfg(test)]
@@ -519,9 +532,31 @@ mod tests {
         setup.shade([0.0, 0.6, 0.8], [0.0; 4], [1.0; 4], &lighting.materials, &mut out);
         assert_eq!(out.front[0], 1.0);
     }
+    /// Eight vertices lit in AVX2 lanes (the test's own function is not
+    /// compiled with AVX2, so the lanes' code runs inside this one).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn lit_in_lanes(
+        setup: &LightingSetup,
+        normals: &[[f32; 3]; 8],
+        eyes: &[[f32; 4]; 8],
+        materials: &[Material; 2],
+    ) -> [[[u32; 4]; 4]; 8] {
+        use crate::simd::x8::F8;
+        let n = std::array::from_fn(|c| F8::from_array(normals.map(|v| v[c])));
+        let e = std::array::from_fn(|c| F8::from_array(eyes.map(|v| v[c])));
+        let wide = setup.shade_lanes(setup.prepare_normal(n), e, materials);
+        let parts = [wide.front, wide.front_spec, wide.back, wide.back_spec].map(|v| v.map(F8::to_array));
+        std::array::from_fn(|k| parts.map(|part| part.map(|c| c[k].to_bits())))
+    }
+
     #[test]
+    #[cfg(target_arch = "x86_64")]
     fn lanes_light_each_vertex_to_the_same_bits() {
-        use crate::simd::lanes::{F32x8, LANES};
+        use crate::simd::lanes::LANES;
+        if !crate::simd::host_has_avx2_fma() {
+            return;
+        }
         // Every combination of the features the lighting branches on.
         for features in 0..128u32 {
             let on = |bit: u32| features & (1 << bit) != 0;
@@ -555,16 +590,14 @@ mod tests {
             };
             let normals: [[f32; 3]; LANES] = std::array::from_fn(|_| [next(), next(), next()]);
             let eyes: [[f32; 4]; LANES] = std::array::from_fn(|_| [next(), next(), next() - 3.0, 1.0]);
-            let n = std::array::from_fn(|c| F32x8(normals.map(|v| v[c])));
-            let e = std::array::from_fn(|c| F32x8(eyes.map(|v| v[c])));
-            let wide = setup.shade_lanes(setup.prepare_normal(n), e, &lighting.materials);
-            for k in 0..LANES {
+            // SAFETY: the host has AVX2 and FMA (checked above).
+            let wide = unsafe { lit_in_lanes(&setup, &normals, &eyes, &lighting.materials) };
+            for (k, lane) in wide.iter().enumerate() {
                 let mut one = LitColors::default();
                 setup.shade(setup.prepare_normal(normals[k]), eyes[k], [1.0; 4], &lighting.materials, &mut one);
-                let lane = |v: &[F32x8; 4]| v.map(|c| c.0[k].to_bits());
                 let bits = |v: &[f32; 4]| v.map(f32::to_bits);
                 assert_eq!(
-                    [lane(&wide.front), lane(&wide.front_spec), lane(&wide.back), lane(&wide.back_spec)],
+                    *lane,
                     [bits(&one.front), bits(&one.front_spec), bits(&one.back), bits(&one.back_spec)],
                     "features {features:#b}, vertex {k}"
                 );

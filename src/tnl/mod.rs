@@ -17,8 +17,10 @@ use crate::raster::setup::{ScreenVertex, Varyings};
 use crate::raster::shading::Shading;
 use crate::raster::smooth::{draw_smooth_line, draw_smooth_point};
 use crate::raster::triangle::{DrawRegion, Facing, draw_triangle, fixed_area, is_front};
-use crate::simd::lanes::{self, F32x8, LANES, each};
+use crate::simd::lanes::{self, LANES, each};
 use crate::simd::mathfn::{self, fmuladd};
+#[cfg(target_arch = "x86_64")]
+use crate::simd::x8::F8;
 use crate::state::MAX_CLIP_PLANES;
 use crate::state::State;
 use crate::state::enums::{Face, FrontFace, PolygonMode, PrimitiveMode, ShadeModel};
@@ -57,7 +59,7 @@ impl VertexIn {
     pub fn with_current(c: &crate::state::Current) -> Self {
         VertexIn {
             position: [0.0, 0.0, 0.0, 1.0],
-            normal: c.normal,
+            normal: floats(&c.normal),
             color: c.color,
             texcoord: c.texcoord,
             edge_flag: c.edge_flag,
@@ -126,6 +128,20 @@ impl Batch {
         }
         self.vertices.push(v);
     }
+}
+
+/// A copy of an attribute read a float at a time. In immediate mode the
+/// normal was stored by `glNormal3f` (three 4-byte stores) just before
+/// `glVertex` copies it; a copy in merged 8- or 16-byte loads spans several
+/// of those stores, cannot be forwarded from them and waits for them to
+/// reach the cache: one stall per vertex, most of `glVertex`'s time (the
+/// colour and texture coordinates, copied the same way, are left as they
+/// are: read a float at a time, all of them, the vertex went through a
+/// spilled copy and `glVertex` was slower).
+#[inline(always)]
+fn floats<const N: usize>(a: &[f32; N]) -> [f32; N] {
+    // SAFETY: each pointer is to an element of `a`, aligned and initialized.
+    each(|i| unsafe { std::ptr::read_volatile(&a[i]) })
 }
 
 /// Viewport transform in y-down window space, as st/mesa sets llvmpipe's.
@@ -631,7 +647,10 @@ fn vertex_range(
         if let Some(setup) = in_lanes {
             let materials = batch.materials.get(material as usize).unwrap_or(&state.lighting.materials);
             // SAFETY: `lanes` exists only on a host with AVX2 and FMA.
-            unsafe { light_in_lanes(setup, group, &eyes, materials, &mut lit_lanes) };
+            #[cfg(target_arch = "x86_64")]
+            unsafe {
+                light_in_lanes(setup, group, &eyes, materials, &mut lit_lanes)
+            };
         }
         for (k, v) in group.iter().enumerate() {
             let clip = transform4(&mvp.m, &v.position);
@@ -698,9 +717,10 @@ fn vertex_range(
 /// `eyes` are their eye-space positions (computed when the lighting needs them).
 ///
 /// # Safety
-/// The host has AVX2 and FMA ([`lanes::host_has_avx2_fma`]; elsewhere it is
-/// never called, as that answers no).
-#[cfg_attr(target_arch = "x86_64", target_feature(enable = "avx2,fma"))]
+/// The host has AVX2 and FMA ([`crate::simd::host_has_avx2_fma`]; elsewhere it
+/// is never called, as that answers no).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
 unsafe fn light_in_lanes(
     setup: &LightingSetup,
     group: &[VertexIn],
@@ -708,16 +728,22 @@ unsafe fn light_in_lanes(
     materials: &[Material; 2],
     out: &mut [LitColors; LANES],
 ) {
-    let normal = each(|c| F32x8(each(|k| group[k].normal[c])));
-    let eye = if setup.needs_eye_position() { each(|c| F32x8(each(|k| eyes[k][c]))) } else { [F32x8([0.0; LANES]); 4] };
+    let normal = each(|c| F8::from_array(each(|k| group[k].normal[c])));
+    let eye =
+        if setup.needs_eye_position() { each(|c| F8::from_array(each(|k| eyes[k][c]))) } else { [F8::splat(0.0); 4] };
     let lit = setup.shade_lanes(setup.prepare_normal(normal), eye, materials);
-    let channel = |v: &[F32x8; 4], k: usize| each(|c| v[c].0[k]);
+    // Plain loops (`lanes::map`), not `<[T; N]>::map`, whose outlined
+    // helper would be compiled without AVX2 (see simd::unrolled).
+    let arrays = |v: &[F8; 4]| lanes::map(*v, |c| c.to_array());
+    let (front, front_spec, back, back_spec) =
+        (arrays(&lit.front), arrays(&lit.front_spec), arrays(&lit.back), arrays(&lit.back_spec));
+    let channel = |v: &[[f32; LANES]; 4], k: usize| each(|c| v[c][k]);
     for (k, o) in out.iter_mut().enumerate() {
         *o = LitColors {
-            front: channel(&lit.front, k),
-            front_spec: channel(&lit.front_spec, k),
-            back: channel(&lit.back, k),
-            back_spec: channel(&lit.back_spec, k),
+            front: channel(&front, k),
+            front_spec: channel(&front_spec, k),
+            back: channel(&back, k),
+            back_spec: channel(&back_spec, k),
         };
     }
 }
