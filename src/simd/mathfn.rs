@@ -145,7 +145,8 @@ mod tests {
             return;
         }
         // Inputs across exp2's and pow's range (NaN, infinities, zeros, the
-        // clamp's ends), each against every exponent `exp2` asks `pow2i` for.
+        // clamp's ends), paired in turn with the exponents: every exponent
+        // `exp2` asks `pow2i` for, each once.
         let xs = [f32::NAN, f32::INFINITY, -f32::INFINITY, 0.0, -0.0, 1.0, 0.5, 127.9, 128.0, -126.99, -127.5, -300.0];
         let exponents: Vec<f32> = (-127..=128).map(|e| e as f32).collect();
         for (k, group) in exponents.chunks(8).enumerate() {

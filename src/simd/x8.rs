@@ -1,5 +1,6 @@
 //! Eight lanes in AVX2 registers: [`F8`] (`f32`) and [`I8`] (`i32`, also
-//! the lane masks: all ones or zero), for the fragment pipeline.
+//! the lane masks: all ones or zero), for the fragment pipeline and the
+//! vertex stage's lighting (`F8` is a [`super::lanes::Lane`]).
 //!
 //! Each operation is the scalar one lane by lane — IEEE add, multiply,
 //! divide and fused multiply-add; `cvtps2dq`'s round-half-even, which is
@@ -554,12 +555,14 @@ impl std::ops::Neg for F8 {
 }
 
 /// The vertex stage's lanes ([`super::lanes::Lane`]) in AVX2 registers.
-/// Each method is the scalar `f32` operation lane by lane, by the same
-/// instructions LLVM lowers the scalar one to: `f32::max`/`min` (maxnum) are
-/// `maxps(o, self)` with a NaN `self` replaced by `o` — which also decides
-/// which zero of `±0` comes out — and `f32::clamp` is its two compares and
-/// selects. (The inherent [`F8::max`]/[`F8::min`] are the bare instructions,
-/// for the fragment pipeline's clamps.)
+/// Each method is the scalar `f32` operation lane by lane. `f32::max`/`min`
+/// (IEEE maxNum/minNum: a NaN operand gives the other) are `maxps(self, o)`
+/// with a NaN `o` replaced by `self`. Which zero `max(-0.0, 0.0)` gives IEEE
+/// leaves open, and LLVM's scalar lowering picks by what it can prove of the
+/// operands; for `x.max(constant)`, the only form the lighting uses, it emits
+/// `maxss(x, constant)` — the constant's zero, as here. `f32::clamp` is its
+/// two compares and selects. (The inherent [`F8::max`]/[`F8::min`] are the
+/// bare instructions, for the fragment pipeline's clamps.)
 impl super::lanes::Lane for F8 {
     type Mask = I8;
     #[inline(always)]
@@ -568,11 +571,11 @@ impl super::lanes::Lane for F8 {
     }
     #[inline(always)]
     fn max(self, o: Self) -> Self {
-        F8::select(self.is_nan(), o, o.max(self))
+        F8::select(o.is_nan(), self, self.max(o))
     }
     #[inline(always)]
     fn min(self, o: Self) -> Self {
-        F8::select(self.is_nan(), o, o.min(self))
+        F8::select(o.is_nan(), self, self.min(o))
     }
     #[inline(always)]
     fn clamp(self, lo: f32, hi: f32) -> Self {
