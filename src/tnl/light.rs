@@ -532,24 +532,6 @@ mod tests {
         setup.shade([0.0, 0.6, 0.8], [0.0; 4], [1.0; 4], &lighting.materials, &mut out);
         assert_eq!(out.front[0], 1.0);
     }
-    /// Eight vertices lit in AVX2 lanes (the test's own function is not
-    /// compiled with AVX2, so the lanes' code runs inside this one).
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,fma")]
-    fn lit_in_lanes(
-        setup: &LightingSetup,
-        normals: &[[f32; 3]; 8],
-        eyes: &[[f32; 4]; 8],
-        materials: &[Material; 2],
-    ) -> [[[u32; 4]; 4]; 8] {
-        use crate::simd::x8::F8;
-        let n = std::array::from_fn(|c| F8::from_array(normals.map(|v| v[c])));
-        let e = std::array::from_fn(|c| F8::from_array(eyes.map(|v| v[c])));
-        let wide = setup.shade_lanes(setup.prepare_normal(n), e, materials);
-        let parts = [wide.front, wide.front_spec, wide.back, wide.back_spec].map(|v| v.map(F8::to_array));
-        std::array::from_fn(|k| parts.map(|part| part.map(|c| c[k].to_bits())))
-    }
-
     #[test]
     #[cfg(target_arch = "x86_64")]
     fn lanes_light_each_vertex_to_the_same_bits() {
@@ -590,17 +572,21 @@ mod tests {
             };
             let normals: [[f32; 3]; LANES] = std::array::from_fn(|_| [next(), next(), next()]);
             let eyes: [[f32; 4]; LANES] = std::array::from_fn(|_| [next(), next(), next() - 3.0, 1.0]);
+            // Through the vertex stage's own eight-lane entry (gathers,
+            // lighting, scatter), as `vertex_range` calls it.
+            let current = crate::state::State::new(1, 1).current;
+            let group: [super::super::VertexIn; LANES] = std::array::from_fn(|k| super::super::VertexIn {
+                normal: normals[k],
+                ..super::super::VertexIn::with_current(&current)
+            });
+            let mut wide = [LitColors::default(); LANES];
             // SAFETY: the host has AVX2 and FMA (checked above).
-            let wide = unsafe { lit_in_lanes(&setup, &normals, &eyes, &lighting.materials) };
+            unsafe { super::super::light_in_lanes(&setup, &group, &eyes, &lighting.materials, &mut wide) };
+            let bits = |c: &LitColors| [c.front, c.front_spec, c.back, c.back_spec].map(|v| v.map(f32::to_bits));
             for (k, lane) in wide.iter().enumerate() {
                 let mut one = LitColors::default();
                 setup.shade(setup.prepare_normal(normals[k]), eyes[k], [1.0; 4], &lighting.materials, &mut one);
-                let bits = |v: &[f32; 4]| v.map(f32::to_bits);
-                assert_eq!(
-                    *lane,
-                    [bits(&one.front), bits(&one.front_spec), bits(&one.back), bits(&one.back_spec)],
-                    "features {features:#b}, vertex {k}"
-                );
+                assert_eq!(bits(lane), bits(&one), "features {features:#b}, vertex {k}");
             }
         }
     }
